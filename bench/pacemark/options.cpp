@@ -1,0 +1,94 @@
+#include "options.hpp"
+
+#include <charconv>
+#include <functional>
+#include <map>
+
+namespace pace::pacemark {
+
+namespace {
+
+bool parse_u32(const std::string& s, std::uint32_t& out, std::uint32_t min_value) {
+    std::uint64_t v = 0;
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || p != s.data() + s.size() || v < min_value || v > 0xffffffffull) return false;
+    out = static_cast<std::uint32_t>(v);
+    return true;
+}
+
+bool parse_size(const std::string& s, std::uint32_t& w, std::uint32_t& h) {
+    const std::size_t x = s.find('x');
+    if (x == std::string::npos) return false;
+    return parse_u32(s.substr(0, x), w, 1) && parse_u32(s.substr(x + 1), h, 1) && w <= 16384 && h <= 16384;
+}
+
+}  // namespace
+
+std::string usage() {
+    return R"(usage: pacemark [flags]
+
+Renders the Pacemark scene (a crowd of boxes around a turning camera) and reports how fast.
+
+  --backend NAME      backend to render with (default: null); see --list-backends
+  --context NAME      backend context (backend-specific)
+  --device N|NAME     backend device (backend-specific)
+  --instances N       number of instances (default: 8000)
+  --frames N          measured frames (default: 100)
+  --warmup N          frames rendered before measuring (default: 5)
+  --size WxH          default target size (default: 1280x720)
+  --mesh PATH.obj     draw this mesh instead of the box, scaled to fit a grid cell
+  --out PATH.png      write the last frame as PNG (backends that draw pixels)
+  --report PATH.json  write the report as JSON
+  --dump-stream PATH  write the last frame's command stream as text
+  --quiet             no summary on stdout
+  --list-backends     list the backends and what works here, then exit
+  --help              this text
+
+Exit status: 0 success, 1 run-time failure (mesh, device, output), 2 bad command line.
+)";
+}
+
+parse_outcome parse_options(const std::vector<std::string>& args) {
+    options o;
+    using setter = std::function<bool(const std::string&)>;
+    const std::map<std::string, std::pair<setter, const char*>> valued = {
+        {"--backend", {[&](const std::string& v) { o.backend = v; return !v.empty(); }, "a backend name"}},
+        {"--context", {[&](const std::string& v) { o.context = v; return !v.empty(); }, "a context name"}},
+        {"--device", {[&](const std::string& v) { o.device = v; return !v.empty(); }, "a device index or name"}},
+        {"--instances", {[&](const std::string& v) { return parse_u32(v, o.instances, 1); }, "a positive integer"}},
+        {"--frames", {[&](const std::string& v) { return parse_u32(v, o.frames, 1); }, "a positive integer"}},
+        {"--warmup", {[&](const std::string& v) { return parse_u32(v, o.warmup, 0); }, "a non-negative integer"}},
+        {"--size", {[&](const std::string& v) { return parse_size(v, o.width, o.height); }, "WxH, e.g. 1280x720"}},
+        {"--mesh", {[&](const std::string& v) { o.mesh = v; return !v.empty(); }, "a path to an .obj file"}},
+        {"--out", {[&](const std::string& v) { o.out = v; return !v.empty(); }, "a path to a .png file"}},
+        {"--report", {[&](const std::string& v) { o.report = v; return !v.empty(); }, "a path to a .json file"}},
+        {"--dump-stream", {[&](const std::string& v) { o.dump_stream = v; return !v.empty(); }, "a path"}},
+    };
+    const std::map<std::string, bool*> switches = {
+        {"--list-backends", &o.list_backends}, {"--help", &o.help}, {"-h", &o.help}, {"--quiet", &o.quiet}};
+
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        std::string flag = args[i];
+        std::optional<std::string> value;
+        if (const std::size_t eq = flag.find('='); flag.rfind("--", 0) == 0 && eq != std::string::npos) {
+            value = flag.substr(eq + 1);
+            flag = flag.substr(0, eq);
+        }
+        if (auto s = switches.find(flag); s != switches.end()) {
+            if (value) return {std::nullopt, "flag '" + flag + "' takes no value"};
+            *s->second = true;
+            continue;
+        }
+        auto f = valued.find(flag);
+        if (f == valued.end()) return {std::nullopt, "unknown flag '" + args[i] + "'"};
+        if (!value) {
+            if (i + 1 >= args.size()) return {std::nullopt, "flag '" + flag + "' needs a value: " + f->second.second};
+            value = args[++i];
+        }
+        if (!f->second.first(*value))
+            return {std::nullopt, "flag '" + flag + "' expects " + f->second.second + ", got '" + *value + "'"};
+    }
+    return {o, {}};
+}
+
+}  // namespace pace::pacemark

@@ -1,0 +1,37 @@
+// pacemark's command line: flags, their defaults, and the usage text.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pace::pacemark {
+
+struct options {
+    std::string backend = "null";
+    std::string context;
+    std::string device;
+    std::uint32_t instances = 8000;
+    std::uint32_t frames = 100;
+    std::uint32_t warmup = 5;
+    std::uint32_t width = 1280;
+    std::uint32_t height = 720;
+    std::string mesh;
+    std::string out;
+    std::string report;
+    std::string dump_stream;
+    bool list_backends = false;
+    bool help = false;
+    bool quiet = false;
+};
+
+struct parse_outcome {
+    std::optional<options> opts;
+    std::string error;  // set when opts is empty: names the flag and the problem
+};
+
+parse_outcome parse_options(const std::vector<std::string>& args);
+std::string usage();
+
+}  // namespace pace::pacemark

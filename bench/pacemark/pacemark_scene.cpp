@@ -1,0 +1,148 @@
+#include "pacemark_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pace/instance.hpp"
+#include "pace/obj_import.hpp"
+
+namespace pace::pacemark {
+
+namespace {
+
+constexpr glm::vec4 face_colors[6] = {
+    {0.9f, 0.2f, 0.2f, 1.0f},  // -Z
+    {0.2f, 0.9f, 0.2f, 1.0f},  // +Z
+    {0.2f, 0.2f, 0.9f, 1.0f},  // -Y
+    {0.9f, 0.9f, 0.2f, 1.0f},  // +Y
+    {0.2f, 0.9f, 0.9f, 1.0f},  // -X
+    {0.9f, 0.2f, 0.9f, 1.0f},  // +X
+};
+
+}  // namespace
+
+glm::vec4 face_color(std::uint32_t face) { return face_colors[face % 6]; }
+
+mesh_data make_box() {
+    mesh_data m;
+    m.name = "box";
+    // Vertex v has x = bit 0, y = bit 1, z = bit 2 (0 -> -0.5, 1 -> +0.5).
+    for (int v = 0; v < 8; ++v)
+        m.positions.emplace_back((v & 1) ? 0.5f : -0.5f, (v & 2) ? 0.5f : -0.5f, (v & 4) ? 0.5f : -0.5f);
+    // Each face as a quad a, b, c, d counter-clockwise seen from outside.
+    const std::uint32_t quads[6][4] = {
+        {0, 2, 3, 1},  // -Z (seen from -Z: x runs right to left)
+        {4, 5, 7, 6},  // +Z
+        {0, 1, 5, 4},  // -Y
+        {2, 6, 7, 3},  // +Y
+        {0, 4, 6, 2},  // -X
+        {1, 3, 7, 5},  // +X
+    };
+    static const char* names[6] = {"face_-z", "face_+z", "face_-y", "face_+y", "face_-x", "face_+x"};
+    for (std::uint32_t f = 0; f < 6; ++f) {
+        const std::uint32_t* q = quads[f];
+        m.submeshes.push_back({static_cast<std::uint32_t>(m.indices.size()), 6, f});
+        m.indices.insert(m.indices.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
+        m.materials.push_back({names[f], face_colors[f], {}});
+    }
+    return m;
+}
+
+std::uint32_t grid_side(std::uint32_t n) {
+    auto s = static_cast<std::uint32_t>(std::cbrt(double(n)));
+    while (std::uint64_t(s) * s * s < n) ++s;
+    while (s > 1 && std::uint64_t(s - 1) * (s - 1) * (s - 1) >= n) --s;
+    return std::max(s, 1u);
+}
+
+glm::vec3 cell_center(std::uint32_t i, std::uint32_t side) {
+    const glm::vec3 cell{float(i % side), float((i / side) % side), float(i / (side * side))};
+    return 2.0f * (cell - glm::vec3(float(side - 1) * 0.5f));
+}
+
+glm::vec3 view_direction(std::uint64_t frame) {
+    const double yaw = glm::radians(0.5 * double(frame));
+    return {float(-std::sin(yaw)), 0.0f, float(-std::cos(yaw))};
+}
+
+result<std::unique_ptr<scene>> scene::create(backend& b, const scene_config& config) {
+    std::unique_ptr<scene> s(new scene(b));
+    if (status st = s->build(config); !st) return st.err();
+    return s;
+}
+
+scene::~scene() {
+    renderer_.reset();
+    db_.reset();
+    for (parameter_block_handle p : parameters_) (void)backend_.destroy(p);
+    if (pipeline_.valid()) (void)backend_.destroy(pipeline_);
+}
+
+status scene::build(const scene_config& config) {
+    config_ = config;
+    if (config.instances == 0) return make_error(log_code::invalid_argument, "pacemark: 0 instances");
+    mesh_data data;
+    glm::mat4 fit{1.0f};  // places the mesh in a unit cell
+    if (config.mesh_path.empty()) {
+        data = make_box();
+    } else {
+        auto imported = import_obj(config.mesh_path);
+        if (!imported) return imported.err();
+        data = std::move(*imported);
+        glm::vec3 lo(INFINITY), hi(-INFINITY);
+        for (const glm::vec3& p : data.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        const float extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-6f});
+        fit = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f / extent)) * glm::translate(glm::mat4(1.0f), -(lo + hi) * 0.5f);
+    }
+
+    auto pipeline = backend_.create_pipeline({.name = "pacemark.flat",
+                                              .program = "flat_color",
+                                              .format = interleaved_format(data),
+                                              .cull = cull_mode::back,
+                                              .depth_test = true,
+                                              .depth_write = true,
+                                              .depth_compare = compare_op::less});
+    if (!pipeline) return pipeline.err();
+    pipeline_ = *pipeline;
+
+    db_ = std::make_unique<scene_database>(backend_);
+    std::vector<material_handle> materials;
+    for (const material_data& md : data.materials) {
+        parameter_block_desc pd{.name = "pacemark." + md.name};
+        pd.set_constants(md.diffuse);
+        auto params = backend_.create_parameter_block(pd);
+        if (!params) return params.err();
+        parameters_.push_back(*params);
+        auto mat = db_->add_material({.name = md.name, .passes = {{*pipeline, *params}}, .translucent = md.diffuse.a < 1.0f});
+        if (!mat) return mat.err();
+        materials.push_back(*mat);
+    }
+    std::vector<material_handle> per_submesh;
+    for (const submesh_data& sm : data.submeshes) per_submesh.push_back(materials[sm.material]);
+    auto mesh = db_->add_mesh(data, per_submesh);
+    if (!mesh) return mesh.err();
+    triangles_per_instance_ = static_cast<std::uint32_t>(data.indices.size() / 3);
+
+    renderer_ = std::make_unique<pace::renderer>(backend_, *db_, config.width, config.height);
+    side_ = grid_side(config.instances);
+    auto world = std::make_unique<default_pass>("world");
+    world->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
+    world->clear_depth = 1.0f;
+    world_ = world.get();
+    renderer_->add_pass(std::move(world));
+
+    for (std::uint32_t i = 0; i < config.instances; ++i) {
+        const glm::mat4 t = glm::translate(glm::mat4(1.0f), cell_center(i, side_)) * fit;
+        renderer_->submit(instance(*mesh, t));
+    }
+    set_frame(0);
+    return {};
+}
+
+void scene::set_frame(std::uint64_t frame) {
+    camera& cam = world_->camera;
+    cam.look_at(glm::vec3(0.0f), view_direction(frame), {0.0f, 1.0f, 0.0f});
+    cam.set_perspective(glm::radians(60.0f), float(config_.width) / float(config_.height), 0.1f, 4.0f * float(side_));
+}
+
+}  // namespace pace::pacemark

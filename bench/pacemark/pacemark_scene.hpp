@@ -1,0 +1,62 @@
+// The Pacemark scene (the thesis's benchmark, DESIGN.md): N instances of a six-coloured box on
+// a cubic grid around a camera that turns half a degree per frame. Tests and pacemark share it.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "pace/default_pass.hpp"
+#include "pace/renderer.hpp"
+#include "pace/scene_database.hpp"
+
+namespace pace::pacemark {
+
+struct scene_config {
+    std::uint32_t instances = 8000;
+    std::uint32_t width = 1280;
+    std::uint32_t height = 720;
+    std::string mesh_path;  // an OBJ to draw instead of the box; scaled to fit a grid cell
+};
+
+// The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),
+// two counter-clockwise triangles each seen from outside.
+mesh_data make_box();
+// The six face colours, in submesh order.
+glm::vec4 face_color(std::uint32_t face);
+
+// ceil(cbrt(n)), exactly, for integers.
+std::uint32_t grid_side(std::uint32_t instances);
+glm::vec3 cell_center(std::uint32_t i, std::uint32_t side);
+// The camera direction at a frame: -Z turned about +Y by 0.5 degrees per frame.
+glm::vec3 view_direction(std::uint64_t frame);
+
+class scene {
+public:
+    static result<std::unique_ptr<scene>> create(backend& b, const scene_config& config);
+    ~scene();
+
+    // Points the camera for `frame` (every rendered frame counts, warm-up included).
+    void set_frame(std::uint64_t frame);
+
+    pace::renderer& renderer() { return *renderer_; }
+    default_pass& world() { return *world_; }
+    scene_database& database() { return *db_; }
+    std::uint32_t side() const { return side_; }
+    std::uint32_t triangles_per_instance() const { return triangles_per_instance_; }
+
+private:
+    explicit scene(backend& b) : backend_(b) {}
+    status build(const scene_config& config);
+
+    backend& backend_;
+    scene_config config_;
+    std::unique_ptr<scene_database> db_;
+    std::unique_ptr<pace::renderer> renderer_;
+    default_pass* world_ = nullptr;
+    std::vector<parameter_block_handle> parameters_;
+    pipeline_handle pipeline_;
+    std::uint32_t side_ = 0;
+    std::uint32_t triangles_per_instance_ = 0;
+};
+
+}  // namespace pace::pacemark

@@ -1,0 +1,97 @@
+#include "report.hpp"
+
+#include <cstdio>
+
+namespace pace::pacemark {
+
+namespace {
+
+std::string hex64(std::uint64_t v) {
+    char buf[19];
+    std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
+    return buf;
+}
+
+double per_second(double count, double ms) { return ms > 0 ? count * 1000.0 / ms : 0.0; }
+
+std::string si(double v) {
+    char buf[32];
+    if (v >= 1e9) std::snprintf(buf, sizeof buf, "%.2f G", v / 1e9);
+    else if (v >= 1e6) std::snprintf(buf, sizeof buf, "%.2f M", v / 1e6);
+    else if (v >= 1e3) std::snprintf(buf, sizeof buf, "%.2f k", v / 1e3);
+    else std::snprintf(buf, sizeof buf, "%.0f ", v);
+    return buf;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const run_result& r) {
+    using nlohmann::json;
+    json state = json::object();
+    const command_type kinds[] = {command_type::bind_pipeline, command_type::bind_vertex_buffer,
+                                  command_type::bind_index_buffer, command_type::bind_parameters,
+                                  command_type::bind_instances};
+    for (command_type k : kinds) state[std::string(to_string(k))] = r.counts.of(k);
+    state["total"] = r.counts.state_changes();
+
+    json stages = json::object();
+    for (std::size_t s = 0; s < stage_count; ++s)
+        if (static_cast<stage>(s) != stage::frame) stages[std::string(to_string(static_cast<stage>(s)))] = r.stage_median_ms[s];
+
+    const double median = r.frame_ms.median;
+    return json{
+        {"schema", "pace.pacemark/1"},
+        {"backend", r.backend},
+        {"device", r.device.name + " (" + r.device.version + ")"},
+        {"size", {{"width", r.opts.width}, {"height", r.opts.height}}},
+        {"mesh", r.opts.mesh.empty() ? "box" : r.opts.mesh},
+        {"instances", r.opts.instances},
+        {"visible_instances", r.visible_instances},
+        {"jobs", r.jobs},
+        {"frames", r.opts.frames},
+        {"warmup", r.opts.warmup},
+        {"frame_ms", {{"median", median}, {"p95", r.frame_ms.p95}, {"min", r.frame_ms.min}, {"max", r.frame_ms.max}}},
+        {"instances_per_s", per_second(r.visible_instances, median)},
+        {"triangles_per_s", per_second(double(r.counts.triangles), median)},
+        {"draw_calls", r.counts.draws},
+        {"state_changes", state},
+        {"stages_ms", stages},
+        {"threads", r.threads},
+        {"pipeline", "serial"},
+        {"command_stream_hash", hex64(r.stream_hash)},
+    };
+}
+
+std::string summary(const run_result& r) {
+    const double median = r.frame_ms.median;
+    char buf[1024];
+    std::string out;
+    std::snprintf(buf, sizeof buf, "pacemark: %s on %s (%s), %ux%u, %u instances of %s, %u frames (+%u warm-up)\n",
+                  r.backend.c_str(), r.device.name.c_str(), r.device.version.c_str(), r.opts.width, r.opts.height,
+                  r.opts.instances, r.opts.mesh.empty() ? "box" : r.opts.mesh.c_str(), r.opts.frames, r.opts.warmup);
+    out += buf;
+    std::snprintf(buf, sizeof buf, "  last frame   %u visible instances, %llu draws, %u state changes, %llu triangles\n",
+                  r.visible_instances, static_cast<unsigned long long>(r.counts.draws), r.counts.state_changes(),
+                  static_cast<unsigned long long>(r.counts.triangles));
+    out += buf;
+    std::snprintf(buf, sizeof buf, "  frame        median %.3f ms, p95 %.3f ms, min %.3f ms, max %.3f ms\n", median,
+                  r.frame_ms.p95, r.frame_ms.min, r.frame_ms.max);
+    out += buf;
+    std::snprintf(buf, sizeof buf, "  throughput   %sinstances/s, %striangles/s\n",
+                  si(per_second(r.visible_instances, median)).c_str(),
+                  si(per_second(double(r.counts.triangles), median)).c_str());
+    out += buf;
+    out += "  stages (ms)  ";
+    for (std::size_t s = 0; s < stage_count; ++s) {
+        if (static_cast<stage>(s) == stage::frame) continue;
+        std::snprintf(buf, sizeof buf, "%s %.3f  ", std::string(to_string(static_cast<stage>(s))).c_str(),
+                      r.stage_median_ms[s]);
+        out += buf;
+    }
+    out += "(medians)\n";
+    std::snprintf(buf, sizeof buf, "  stream hash  %s\n", hex64(r.stream_hash).c_str());
+    out += buf;
+    return out;
+}
+
+}  // namespace pace::pacemark

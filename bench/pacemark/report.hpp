@@ -1,0 +1,31 @@
+// What a pacemark run measured, as the JSON report (schema in the README) and a short summary.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "options.hpp"
+#include "pace/backend.hpp"
+#include "pace/command_stream.hpp"
+#include "pace/profiler.hpp"
+
+namespace pace::pacemark {
+
+struct run_result {
+    options opts;
+    std::string backend;
+    device_info device;
+    std::uint32_t visible_instances = 0;  // last frame
+    std::uint32_t jobs = 0;               // last frame: instances x submeshes drawn
+    stream_counts counts;                 // last frame
+    std::uint64_t stream_hash = 0;        // last frame
+    summary_stats frame_ms;
+    std::array<double, stage_count> stage_median_ms{};
+    std::uint32_t threads = 1;
+    double wall_s = 0;
+};
+
+nlohmann::json to_json(const run_result& r);
+std::string summary(const run_result& r);
+
+}  // namespace pace::pacemark

@@ -1,0 +1,31 @@
+# libpace_core: the renderer, its data structures, the command stream and the null backend.
+# No graphics-API header is reachable from here.
+add_library(pace_core
+  src/backend_registry.cpp
+  src/bounding_sphere.cpp
+  src/camera.cpp
+  src/clear_pass.cpp
+  src/command_io.cpp
+  src/command_stream.cpp
+  src/default_pass.cpp
+  src/image.cpp
+  src/instance.cpp
+  src/log.cpp
+  src/names.cpp
+  src/null_backend.cpp
+  src/obj_import.cpp
+  src/pipeline.cpp
+  src/profiler.cpp
+  src/render_queue.cpp
+  src/renderer.cpp
+  src/scene_database.cpp
+  src/submission_list.cpp
+  src/vertex_format.cpp
+)
+add_library(pace::core ALIAS pace_core)
+target_include_directories(pace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(pace_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+target_link_libraries(pace_core
+  PUBLIC glm::glm TBB::tbb pace_options
+  PRIVATE tinyobjloader::tinyobjloader PkgConfig::stb)
+set_target_properties(pace_core PROPERTIES OUTPUT_NAME pace_core)

@@ -1,0 +1,30 @@
+// Backends by name, chosen at start-up: make_backend("gl" | "vk" | "null", options). The null
+// backend is always there; a backend library registers itself through register_backend.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pace/backend.hpp"
+
+namespace pace {
+
+struct backend_entry {
+    std::string name;
+    std::string description;
+    std::function<result<std::unique_ptr<backend>>(const backend_options&)> create;
+    // Lines describing what works here (contexts, devices); may try to create one.
+    std::function<std::vector<std::string>()> probe;
+};
+
+void register_backend(backend_entry entry);
+std::vector<const backend_entry*> registered_backends();
+std::string backend_names();  // "null, gl, vk" in registration order
+
+// Unknown name: error unknown_backend listing the names. Creation failure: the backend's error.
+result<std::unique_ptr<backend>> make_backend(std::string_view name, const backend_options& options = {});
+
+}  // namespace pace

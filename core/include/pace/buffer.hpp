@@ -1,0 +1,33 @@
+// Buffer descriptors. The five usage values are the thesis's (4.2.3): they tell a backend how
+// often the CPU writes the data and whether it reads it back, which picks the memory it lives in.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+
+namespace pace {
+
+enum class buffer_usage : std::uint8_t {
+    static_,              // written once, read by the CPU too
+    dynamic,              // rewritten now and then, read by the CPU too
+    static_write_only,    // written once at load time, never read back (meshes)
+    dynamic_write_only,   // rewritten often, never read back
+    dynamic_discardable,  // rewritten whole every frame (instance data): old contents may go
+};
+
+enum class buffer_kind : std::uint8_t { vertex, index, instance, uniform };
+
+std::string_view to_string(buffer_usage usage);
+std::string_view to_string(buffer_kind kind);
+
+struct buffer_desc {
+    std::string name;  // debug label
+    buffer_kind kind = buffer_kind::vertex;
+    buffer_usage usage = buffer_usage::static_write_only;
+    std::size_t size = 0;                // bytes; 0 means initial_data.size()
+    std::span<const std::byte> initial_data{};
+};
+
+}  // namespace pace

@@ -1,0 +1,47 @@
+// The backend command list: the one place a command is defined. Each PACE_FIELDS_<name>(F)
+// expands F(type, field) per field; PACE_COMMAND_LIST(X) names every command in order.
+// Everything else (structs, recorder, dispatcher, null backend, text dump and parse, hashing)
+// is generated from these lines, so adding a command is one edit here plus its backend handlers.
+//
+// Field types: std::uint32_t, std::int32_t, std::uint64_t, float, glm::vec4, the handle types,
+// and blob (bytes in the stream's data arena: labels, uploaded instance data).
+
+#define PACE_FIELDS_begin_pass(F) \
+    F(render_target_handle, target) F(std::uint32_t, clear_flags) F(glm::vec4, clear_color) \
+    F(float, clear_depth) F(blob, label)
+#define PACE_FIELDS_end_pass(F)
+#define PACE_FIELDS_set_viewport(F) \
+    F(std::int32_t, x) F(std::int32_t, y) F(std::int32_t, width) F(std::int32_t, height)
+#define PACE_FIELDS_set_scissor(F) \
+    F(std::uint32_t, enabled) F(std::int32_t, x) F(std::int32_t, y) F(std::int32_t, width) \
+    F(std::int32_t, height)
+#define PACE_FIELDS_bind_pipeline(F) F(pipeline_handle, pipeline)
+#define PACE_FIELDS_bind_vertex_buffer(F) \
+    F(std::uint32_t, stream) F(buffer_handle, buffer) F(std::uint64_t, offset)
+#define PACE_FIELDS_bind_index_buffer(F) \
+    F(buffer_handle, buffer) F(std::uint64_t, offset) F(std::uint32_t, format)
+#define PACE_FIELDS_bind_parameters(F) F(parameter_block_handle, parameters)
+#define PACE_FIELDS_bind_instances(F) F(buffer_handle, buffer) F(std::uint64_t, offset)
+#define PACE_FIELDS_update_buffer(F) F(buffer_handle, buffer) F(std::uint64_t, offset) F(blob, data)
+#define PACE_FIELDS_draw_indexed(F) \
+    F(std::uint32_t, index_count) F(std::uint32_t, first_index) F(std::int32_t, base_vertex) \
+    F(std::uint32_t, instance_count) F(std::uint32_t, first_instance)
+#define PACE_FIELDS_debug_group_begin(F) F(blob, label)
+#define PACE_FIELDS_debug_group_end(F)
+#define PACE_FIELDS_timestamp(F) F(std::uint32_t, query)
+
+#define PACE_COMMAND_LIST(X) \
+    X(begin_pass)            \
+    X(end_pass)              \
+    X(set_viewport)          \
+    X(set_scissor)           \
+    X(bind_pipeline)         \
+    X(bind_vertex_buffer)    \
+    X(bind_index_buffer)     \
+    X(bind_parameters)       \
+    X(bind_instances)        \
+    X(update_buffer)         \
+    X(draw_indexed)          \
+    X(debug_group_begin)     \
+    X(debug_group_end)       \
+    X(timestamp)

@@ -1,0 +1,31 @@
+// The default pass: draws every submitted job its camera sees into a target.
+#pragma once
+
+#include "pace/camera.hpp"
+#include "pace/render_pass.hpp"
+#include "pace/render_queue.hpp"
+
+namespace pace {
+
+class default_pass final : public render_pass {
+public:
+    explicit default_pass(std::string name = "world") : render_pass(std::move(name)) {}
+
+    pace::camera camera;
+    render_target_handle target;          // {} = the default target
+    std::uint32_t clear_flags = clear_color_bit | clear_depth_bit;
+    glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};
+    float clear_depth = 1.0f;
+    glm::ivec4 viewport{0};  // x, y, width, height; zero size = the whole default target
+
+    std::uint32_t prepare(frame_context& ctx) override;
+    void encode(frame_context& ctx) override;
+    queue_stats stats() const override { return queue_.stats(); }
+
+    const render_queue& queue() const { return queue_; }
+
+private:
+    render_queue queue_;
+};
+
+}  // namespace pace

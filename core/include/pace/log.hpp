@@ -1,0 +1,44 @@
+// The logger: every message Pace emits has a level and a code from one enumerated list, and goes
+// to one callback the application may replace (default: stderr for warnings and errors).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string_view>
+
+namespace pace {
+
+enum class log_level : std::uint8_t { debug, info, warning, error };
+
+// Every message code, once. Tests match on codes, never on message text.
+#define PACE_LOG_CODES(X)                                                                     \
+    X(ok)                                                                                     \
+    X(invalid_argument)                                                                       \
+    X(stale_handle)                                                                           \
+    X(invalid_handle)                                                                         \
+    X(out_of_range)                                                                           \
+    X(unknown_backend)                                                                        \
+    X(device_creation_failed)                                                                 \
+    X(unsupported)                                                                            \
+    X(file_not_found)                                                                         \
+    X(parse_error)                                                                            \
+    X(io_error)                                                                               \
+    X(backend_message)                                                                        \
+    X(frame_info)
+
+enum class log_code : std::uint16_t {
+#define PACE_LOG_CODE_ENUM(name) name,
+    PACE_LOG_CODES(PACE_LOG_CODE_ENUM)
+#undef PACE_LOG_CODE_ENUM
+};
+
+std::string_view to_string(log_code code);
+std::string_view to_string(log_level level);
+
+using logger_fn = std::function<void(log_level, log_code, std::string_view message)>;
+
+// Replaces the process-wide logger; an empty function restores the default.
+void set_logger(logger_fn fn);
+void log(log_level level, log_code code, std::string_view message);
+
+}  // namespace pace

@@ -1,0 +1,34 @@
+// Pipelines: a program plus all fixed-function state, as one value. Backends cache them by key.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "pace/texture.hpp"
+#include "pace/vertex_format.hpp"
+
+namespace pace {
+
+enum class primitive_type : std::uint8_t { triangles, lines };
+enum class cull_mode : std::uint8_t { none, back, front };
+enum class compare_op : std::uint8_t { never, less, less_equal, equal, greater, always };
+enum class blend_mode : std::uint8_t { opaque, alpha, additive };
+
+struct pipeline_desc {
+    std::string name;
+    std::string program;  // shader program in shaders/, e.g. "flat_color"
+    vertex_format format;
+    primitive_type primitive = primitive_type::triangles;
+    cull_mode cull = cull_mode::back;  // front faces are counter-clockwise
+    bool depth_test = true;
+    bool depth_write = true;
+    compare_op depth_compare = compare_op::less;
+    blend_mode blend = blend_mode::opaque;
+    texture_format color_format = texture_format::rgba8;
+    bool has_depth = true;
+};
+
+// A stable hash of everything that makes two pipelines differ (the name is a label only).
+std::uint64_t pipeline_key(const pipeline_desc& desc);
+
+}  // namespace pace

@@ -1,0 +1,70 @@
+// The CPU profiler: scoped zones per stage, summed per frame, kept for every recorded frame so
+// medians and percentiles can be reported.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace pace {
+
+#define PACE_PROFILE_STAGES(X) \
+    X(cull)                    \
+    X(key)                     \
+    X(sort)                    \
+    X(encode)                  \
+    X(execute)                 \
+    X(frame)
+
+enum class stage : std::uint8_t {
+#define PACE_STAGE_ENUM(name) name,
+    PACE_PROFILE_STAGES(PACE_STAGE_ENUM)
+#undef PACE_STAGE_ENUM
+    count
+};
+inline constexpr std::size_t stage_count = static_cast<std::size_t>(stage::count);
+std::string_view to_string(stage s);
+
+class profiler {
+public:
+    using clock = std::chrono::steady_clock;
+    using frame_times = std::array<double, stage_count>;  // milliseconds
+
+    class zone {
+    public:
+        zone(profiler& p, stage s) : p_(p), s_(s), start_(clock::now()) {}
+        ~zone() { p_.add(s_, std::chrono::duration<double, std::milli>(clock::now() - start_).count()); }
+        zone(const zone&) = delete;
+        zone& operator=(const zone&) = delete;
+
+    private:
+        profiler& p_;
+        stage s_;
+        clock::time_point start_;
+    };
+
+    zone scoped(stage s) { return zone(*this, s); }
+    void add(stage s, double ms) { current_[static_cast<std::size_t>(s)] += ms; }
+
+    // Ends the current frame: its sums are kept if `record` (warm-up frames are not), then reset.
+    void end_frame(bool record = true);
+    const frame_times& last_frame() const { return last_; }
+    const std::vector<frame_times>& frames() const { return frames_; }
+    void reset() { frames_.clear(); current_ = {}; last_ = {}; }
+
+    std::vector<double> samples(stage s) const;
+
+private:
+    frame_times current_{};
+    frame_times last_{};
+    std::vector<frame_times> frames_;
+};
+
+struct summary_stats {
+    double median = 0, p95 = 0, min = 0, max = 0, mean = 0;
+};
+summary_stats summarize(std::vector<double> samples);
+
+}  // namespace pace

@@ -1,0 +1,57 @@
+// Render passes: the renderer's configuration, run in the order added. A pass first prepares
+// (culls and sorts its jobs), then encodes its commands; passes can be disabled or replaced
+// at run time.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "pace/command_stream.hpp"
+#include "pace/profiler.hpp"
+#include "pace/resource_handles.hpp"
+
+namespace pace {
+
+class scene_database;
+class submission_list;
+
+struct frame_context {
+    const scene_database& scene;
+    std::span<const submission_list* const> lists;
+    command_stream& stream;
+    profiler& prof;
+    std::uint8_t pass_index = 0;         // the pass's bits of the sort key
+    buffer_handle instance_buffer;       // this frame's per-instance data
+    std::uint32_t first_instance = 0;    // where this pass's instances start in it
+    std::uint32_t target_width = 0;      // size of the default target
+    std::uint32_t target_height = 0;
+    std::uint64_t frame_index = 0;
+};
+
+// What a pass drew in the latest frame.
+struct queue_stats {
+    std::uint32_t visible_transforms = 0;  // transforms that passed culling
+    std::uint32_t jobs = 0;                // visible jobs = instances drawn
+    std::uint32_t batches = 0;             // instanced draws (per material pass)
+    std::uint32_t binds_skipped = 0;       // redundant binds the encoder dropped
+};
+
+class render_pass {
+public:
+    explicit render_pass(std::string name) : name_(std::move(name)) {}
+    virtual ~render_pass() = default;
+
+    const std::string& name() const { return name_; }
+    bool enabled = true;
+
+    // Cull, key and sort. Returns the number of instances the pass will write this frame.
+    virtual std::uint32_t prepare(frame_context& ctx) = 0;
+    virtual void encode(frame_context& ctx) = 0;
+    virtual queue_stats stats() const { return {}; }
+
+private:
+    std::string name_;
+};
+
+}  // namespace pace

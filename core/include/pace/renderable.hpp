@@ -1,0 +1,27 @@
+// Renderables: anything that yields render jobs. Submitting one to a submission list asks it
+// to emit its transforms (each with a world bounding sphere for culling) and its jobs.
+#pragma once
+
+#include "pace/bounding_sphere.hpp"
+#include "pace/render_job.hpp"
+
+namespace pace {
+
+class scene_database;
+
+// What a renderable writes into. Jobs refer to the most recently added transform unless they
+// name one; submission_list implements it.
+class job_sink {
+public:
+    virtual ~job_sink() = default;
+    virtual std::uint32_t add_transform(const glm::mat4& transform, const bounding_sphere& world) = 0;
+    virtual void add_job(const render_job& job) = 0;
+};
+
+class renderable {
+public:
+    virtual ~renderable() = default;
+    virtual void emit(const scene_database& scene, job_sink& out) const = 0;
+};
+
+}  // namespace pace

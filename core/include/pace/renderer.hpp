@@ -1,0 +1,67 @@
+// The renderer: where the application submits renderables and asks for frames. It owns the
+// pass list, the frame's instance buffer and command stream, and hands the stream to the backend.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "pace/backend.hpp"
+#include "pace/profiler.hpp"
+#include "pace/render_pass.hpp"
+#include "pace/scene_database.hpp"
+#include "pace/submission_list.hpp"
+
+namespace pace {
+
+struct frame_stats {
+    std::uint32_t visible_instances = 0;  // transforms that passed culling, summed over passes
+    std::uint32_t jobs = 0;               // jobs drawn (one per instance and submesh)
+    std::uint32_t draws = 0;
+    std::uint32_t state_changes = 0;
+    std::uint32_t binds_skipped = 0;
+};
+
+class renderer {
+public:
+    renderer(backend& b, scene_database& scene, std::uint32_t width, std::uint32_t height);
+    ~renderer();
+    renderer(const renderer&) = delete;
+    renderer& operator=(const renderer&) = delete;
+
+    // Into the renderer's own submission list (false if r could not be added).
+    bool submit(const renderable& r);
+    // References an application-owned list (e.g. precompiled); it must outlive its frames.
+    void submit(const submission_list& list);
+    void clear_submission_list();
+
+    render_pass& add_pass(std::unique_ptr<render_pass> pass);
+    status replace_pass(std::size_t index, std::unique_ptr<render_pass> pass);
+    std::size_t pass_count() const { return passes_.size(); }
+    render_pass* pass(std::size_t index) { return index < passes_.size() ? passes_[index].get() : nullptr; }
+
+    // Prepares every enabled pass, encodes them into one stream and executes it.
+    status render();
+
+    const command_stream& last_stream() const { return stream_; }
+    const frame_stats& stats() const { return stats_; }
+    pace::profiler& profiler() { return profiler_; }
+    std::uint64_t frame_index() const { return frame_index_; }
+
+private:
+    status ensure_instance_capacity(std::uint32_t instances);
+
+    backend& backend_;
+    scene_database& scene_;
+    std::uint32_t width_, height_;
+    submission_list own_list_;
+    std::vector<const submission_list*> lists_;
+    std::vector<std::unique_ptr<render_pass>> passes_;
+    buffer_handle instance_buffer_;
+    std::uint32_t instance_capacity_ = 0;
+    command_stream stream_;
+    frame_stats stats_;
+    pace::profiler profiler_;
+    std::uint64_t frame_index_ = 0;
+};
+
+}  // namespace pace

@@ -1,0 +1,70 @@
+// The 64-bit render-job sort key. Sorting ascending by key gives the draw order of a frame:
+//
+//   bit  63      56 55 54            39 38                    15 14          0
+//       +----------+--+----------------+------------------------+-------------+
+//       | pass  8  |T0| material  16   | depth 24, near -> far  | reserved 15 |  opaque
+//       +----------+--+----------------+------------------------+-------------+
+//       | pass  8  |T1| depth 24, far -> near   | material  16  | reserved 15 |  translucent
+//       +----------+--+-------------------------+---------------+-------------+
+//
+// Passes run in order; within a pass every opaque job precedes every translucent one (T bit).
+// Opaque jobs group by material (fewest state changes), then front to back (least overdraw);
+// translucent jobs go back to front (correct blending), material only breaking depth ties.
+// Equal keys keep submission order: the sort carries each job's submission index beside its key.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+
+namespace pace::sort_key {
+
+inline constexpr int pass_shift = 56;
+inline constexpr int translucent_shift = 55;
+inline constexpr int opaque_material_shift = 39;
+inline constexpr int opaque_depth_shift = 15;
+inline constexpr int translucent_depth_shift = 31;
+inline constexpr int translucent_material_shift = 15;
+
+inline constexpr std::uint64_t pass_mask = 0xffu;
+inline constexpr std::uint64_t material_mask = 0xffffu;
+inline constexpr std::uint64_t depth_mask = 0xffffffu;
+inline constexpr std::uint32_t max_depth = 0xffffffu;
+
+// Depth in [0, 1] (distance / far plane) to the 24-bit field; out-of-range values clamp.
+constexpr std::uint32_t quantize_depth(float depth01) {
+    const float d = std::clamp(depth01, 0.0f, 1.0f);
+    return static_cast<std::uint32_t>(d * float(max_depth) + 0.5f);
+}
+
+constexpr std::uint64_t encode(std::uint8_t pass, bool translucent, std::uint16_t material,
+                               std::uint32_t depth24) {
+    const std::uint64_t p = std::uint64_t(pass) << pass_shift;
+    const std::uint64_t m = std::uint64_t(material);
+    const std::uint64_t d = std::uint64_t(depth24) & depth_mask;
+    if (!translucent) return p | (m << opaque_material_shift) | (d << opaque_depth_shift);
+    return p | (std::uint64_t(1) << translucent_shift) |
+           ((depth_mask - d) << translucent_depth_shift) | (m << translucent_material_shift);
+}
+
+struct decoded {
+    std::uint8_t pass;
+    bool translucent;
+    std::uint16_t material;
+    std::uint32_t depth24;  // as given to encode (un-inverted for translucent keys)
+};
+
+constexpr decoded decode(std::uint64_t key) {
+    decoded out{};
+    out.pass = static_cast<std::uint8_t>((key >> pass_shift) & pass_mask);
+    out.translucent = ((key >> translucent_shift) & 1u) != 0;
+    if (!out.translucent) {
+        out.material = static_cast<std::uint16_t>((key >> opaque_material_shift) & material_mask);
+        out.depth24 = static_cast<std::uint32_t>((key >> opaque_depth_shift) & depth_mask);
+    } else {
+        out.material = static_cast<std::uint16_t>((key >> translucent_material_shift) & material_mask);
+        out.depth24 = static_cast<std::uint32_t>(depth_mask - ((key >> translucent_depth_shift) & depth_mask));
+    }
+    return out;
+}
+
+}  // namespace pace::sort_key

@@ -1,0 +1,60 @@
+// The submission list: renderables turned into cached render jobs, plus the transforms and
+// world bounding spheres they refer to (stored structure-of-arrays for culling).
+// It is a renderable itself, so lists nest; a precompiled list stores its jobs pre-keyed and
+// pre-sorted, ready for the queue, and is frozen until cleared.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "pace/renderable.hpp"
+
+namespace pace {
+
+class submission_list final : public renderable, public job_sink {
+public:
+    // Emits `r` into this list. A precompiled list refuses new work (returns false).
+    bool submit(const scene_database& scene, const renderable& r);
+
+    // Computes every job's key (depth bits zero: the static order) and sorts the jobs stably
+    // by it. Culling still applies per transform; the sorted order is what the queue starts from.
+    void precompile(std::uint8_t pass = 0);
+    bool precompiled() const { return precompiled_; }
+
+    void clear();
+    void reserve(std::size_t transforms, std::size_t jobs);
+
+    // job_sink
+    std::uint32_t add_transform(const glm::mat4& transform, const bounding_sphere& world) override;
+    void add_job(const render_job& job) override;
+
+    // renderable: appends this list's transforms and jobs to `out` (nesting).
+    void emit(const scene_database& scene, job_sink& out) const override;
+
+    std::span<const render_job> jobs() const { return jobs_; }
+    std::span<const glm::mat4> transforms() const { return transforms_; }
+    std::size_t transform_count() const { return transforms_.size(); }
+
+    // Culling data, one entry per transform.
+    std::span<const float> sphere_x() const { return sx_; }
+    std::span<const float> sphere_y() const { return sy_; }
+    std::span<const float> sphere_z() const { return sz_; }
+    std::span<const float> sphere_r() const { return sr_; }
+    // True while each transform's jobs are contiguous and in transform order; then the jobs of
+    // transform t are jobs()[job_begin[t] .. job_begin[t] + job_count[t]). Precompiled lists
+    // are not grouped: the queue scans their jobs in pre-sorted order instead.
+    bool grouped() const { return grouped_; }
+    std::span<const std::uint32_t> job_begin() const { return job_begin_; }
+    std::span<const std::uint32_t> job_count() const { return job_count_; }
+
+private:
+    std::vector<render_job> jobs_;
+    std::vector<glm::mat4> transforms_;
+    std::vector<float> sx_, sy_, sz_, sr_;
+    std::vector<std::uint32_t> job_begin_, job_count_;
+    bool precompiled_ = false;
+    bool grouped_ = true;
+};
+
+}  // namespace pace

@@ -1,0 +1,42 @@
+// Vertex formats: attribute n of vertex i lives at i * stride(stream) + offset in its stream's
+// buffer. Several streams allow separate (non-interleaved) attribute arrays.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace pace {
+
+enum class vertex_semantic : std::uint8_t { position, normal, uv, color };
+enum class vertex_type : std::uint8_t { float2, float3, float4, unorm8x4 };
+enum class index_type : std::uint8_t { u16, u32 };
+
+std::uint32_t size_of(vertex_type type);
+std::uint32_t size_of(index_type type);
+std::string_view to_string(vertex_semantic semantic);
+
+struct vertex_attribute {
+    vertex_semantic semantic = vertex_semantic::position;
+    vertex_type type = vertex_type::float3;
+    std::uint32_t offset = 0;
+    std::uint32_t stream = 0;
+    friend bool operator==(const vertex_attribute&, const vertex_attribute&) = default;
+};
+
+struct vertex_format {
+    static constexpr std::uint32_t max_streams = 4;
+
+    std::vector<vertex_attribute> attributes;
+    std::array<std::uint32_t, max_streams> strides{};
+
+    // One interleaved stream, attributes packed in the order given.
+    static vertex_format interleaved(std::initializer_list<std::pair<vertex_semantic, vertex_type>> attrs);
+
+    const vertex_attribute* find(vertex_semantic semantic) const;
+    std::uint32_t stream_count() const;
+    friend bool operator==(const vertex_format&, const vertex_format&) = default;
+};
+
+}  // namespace pace

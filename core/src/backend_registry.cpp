@@ -1,0 +1,64 @@
+#include "pace/backend_registry.hpp"
+
+#include <deque>
+#include <mutex>
+
+#include "pace/null_backend.hpp"
+
+namespace pace {
+
+namespace {
+
+struct registry {
+    std::mutex mutex;
+    std::deque<backend_entry> entries;  // deque: pointers handed out stay valid
+
+    registry() {
+        entries.push_back({"null", "records and counts commands; draws nothing",
+                           [](const backend_options& o) -> result<std::unique_ptr<backend>> {
+                               return make_null_backend(o);
+                           },
+                           [] { return std::vector<std::string>{"available"}; }});
+    }
+};
+
+registry& get() {
+    static registry r;
+    return r;
+}
+
+}  // namespace
+
+void register_backend(backend_entry entry) {
+    registry& r = get();
+    std::lock_guard lock(r.mutex);
+    for (backend_entry& e : r.entries)
+        if (e.name == entry.name) {
+            e = std::move(entry);
+            return;
+        }
+    r.entries.push_back(std::move(entry));
+}
+
+std::vector<const backend_entry*> registered_backends() {
+    registry& r = get();
+    std::lock_guard lock(r.mutex);
+    std::vector<const backend_entry*> out;
+    for (const backend_entry& e : r.entries) out.push_back(&e);
+    return out;
+}
+
+std::string backend_names() {
+    std::string names;
+    for (const backend_entry* e : registered_backends()) names += (names.empty() ? "" : ", ") + e->name;
+    return names;
+}
+
+result<std::unique_ptr<backend>> make_backend(std::string_view name, const backend_options& options) {
+    for (const backend_entry* e : registered_backends())
+        if (e->name == name) return e->create(options);
+    return make_error(log_code::unknown_backend,
+                      "unknown backend '" + std::string(name) + "'; available: " + backend_names());
+}
+
+}  // namespace pace

@@ -1,0 +1,72 @@
+// Names of the enumerations that appear in messages, dumps and reports.
+#include "pace/buffer.hpp"
+#include "pace/commands.hpp"
+#include "pace/profiler.hpp"
+#include "pace/texture.hpp"
+#include "pace/vertex_format.hpp"
+
+namespace pace {
+
+std::string_view to_string(buffer_usage usage) {
+    switch (usage) {
+        case buffer_usage::static_: return "static";
+        case buffer_usage::dynamic: return "dynamic";
+        case buffer_usage::static_write_only: return "static_write_only";
+        case buffer_usage::dynamic_write_only: return "dynamic_write_only";
+        case buffer_usage::dynamic_discardable: return "dynamic_discardable";
+    }
+    return "unknown";
+}
+
+std::string_view to_string(buffer_kind kind) {
+    switch (kind) {
+        case buffer_kind::vertex: return "vertex";
+        case buffer_kind::index: return "index";
+        case buffer_kind::instance: return "instance";
+        case buffer_kind::uniform: return "uniform";
+    }
+    return "unknown";
+}
+
+std::string_view to_string(texture_format format) {
+    switch (format) {
+        case texture_format::rgba8: return "rgba8";
+        case texture_format::srgb8_alpha8: return "srgb8_alpha8";
+        case texture_format::depth32f: return "depth32f";
+    }
+    return "unknown";
+}
+
+std::string_view to_string(vertex_semantic semantic) {
+    switch (semantic) {
+        case vertex_semantic::position: return "position";
+        case vertex_semantic::normal: return "normal";
+        case vertex_semantic::uv: return "uv";
+        case vertex_semantic::color: return "color";
+    }
+    return "unknown";
+}
+
+std::string_view to_string(command_type type) {
+    switch (type) {
+#define PACE_COMMAND_NAME(name) \
+    case command_type::name: return #name;
+        PACE_COMMAND_LIST(PACE_COMMAND_NAME)
+#undef PACE_COMMAND_NAME
+        case command_type::count: break;
+    }
+    return "unknown";
+}
+
+std::string_view to_string(stage s) {
+    switch (s) {
+#define PACE_STAGE_NAME(name) \
+    case stage::name: return #name;
+        PACE_PROFILE_STAGES(PACE_STAGE_NAME)
+#undef PACE_STAGE_NAME
+        case stage::count: break;
+    }
+    return "unknown";
+}
+
+}  // namespace pace

@@ -1,0 +1,158 @@
+#include "pace/null_backend.hpp"
+
+#include <string>
+
+namespace pace {
+
+namespace {
+
+struct buffer_record {
+    std::size_t size;
+    buffer_usage usage;
+};
+struct render_target_record {
+    std::uint32_t width, height;
+};
+
+class null_backend final : public backend {
+public:
+    explicit null_backend(const backend_options& o) : options_(o) {}
+
+    std::string_view name() const override { return "null"; }
+    device_info device() const override { return {"null device", "no rasterizer"}; }
+
+    result<buffer_handle> create_buffer(const buffer_desc& d) override {
+        const std::size_t size = d.size ? d.size : d.initial_data.size();
+        if (size == 0) return make_error(log_code::invalid_argument, "buffer '" + d.name + "': size is 0");
+        if (!d.initial_data.empty() && d.initial_data.size() > size)
+            return make_error(log_code::invalid_argument, "buffer '" + d.name + "': initial data larger than size");
+        return buffers_.insert({size, d.usage});
+    }
+    result<texture_handle> create_texture(const texture_desc& d) override {
+        if (d.width == 0 || d.height == 0) return make_error(log_code::invalid_argument, "texture '" + d.name + "': size is 0");
+        return textures_.insert(d.width);
+    }
+    result<pipeline_handle> create_pipeline(const pipeline_desc& d) override {
+        if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
+        return pipelines_.insert(pipeline_key(d));
+    }
+    result<parameter_block_handle> create_parameter_block(const parameter_block_desc& d) override {
+        if (d.constants.size() > parameter_block_desc::max_constants)
+            return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': constants over 256 bytes");
+        for (const texture_binding& t : d.textures)
+            if (textures_.state(t.texture) != handle_state::live)
+                return make_error(log_code::stale_handle, "parameter block '" + d.name + "': texture handle not live");
+        return parameters_.insert(0);
+    }
+    result<render_target_handle> create_render_target(const render_target_desc& d) override {
+        if (d.width == 0 || d.height == 0)
+            return make_error(log_code::invalid_argument, "render target '" + d.name + "': size is 0");
+        return targets_.insert({d.width, d.height});
+    }
+
+    status destroy(buffer_handle h) override { return erase(buffers_, h, "buffer"); }
+    status destroy(texture_handle h) override { return erase(textures_, h, "texture"); }
+    status destroy(pipeline_handle h) override { return erase(pipelines_, h, "pipeline"); }
+    status destroy(parameter_block_handle h) override { return erase(parameters_, h, "parameter block"); }
+    status destroy(render_target_handle h) override { return erase(targets_, h, "render target"); }
+
+    status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override {
+        const buffer_record* b = buffers_.get(h);
+        if (!b) return bad_handle(buffers_.state(h), "update_buffer", "buffer", h);
+        if (offset > b->size || bytes.size() > b->size - offset)
+            return make_error(log_code::out_of_range, "update_buffer: " + std::to_string(bytes.size()) + " bytes at " +
+                                                          std::to_string(offset) + " exceed the buffer's " +
+                                                          std::to_string(b->size));
+        return {};
+    }
+
+    status execute(const command_stream& stream) override;
+    status finish() override { return {}; }
+
+    result<image_rgba8> read_pixels(render_target_handle) override {
+        return make_error(log_code::unsupported, "the null backend draws nothing, so it has no pixels to read");
+    }
+
+    backend_counters counters() const override { return counters_; }
+
+private:
+    template <class Pool, class H>
+    status erase(Pool& pool, H h, const char* what) {
+        if (!pool.erase(h)) return bad_handle(pool.state(h), "destroy", what, h);
+        return {};
+    }
+
+    template <class H>
+    static error bad_handle(handle_state s, const char* where, const char* what, H h) {
+        const bool stale = s == handle_state::stale;
+        return make_error(stale ? log_code::stale_handle : log_code::invalid_handle,
+                          std::string(where) + ": " + (stale ? "stale " : "invalid ") + what + " handle " +
+                              std::to_string(h.index) + ":" + std::to_string(h.generation));
+    }
+
+    backend_options options_;
+    handle_pool<buffer_record, buffer_tag> buffers_;
+    handle_pool<std::uint32_t, texture_tag> textures_;
+    handle_pool<std::uint64_t, pipeline_tag> pipelines_;
+    handle_pool<int, parameter_block_tag> parameters_;
+    handle_pool<render_target_record, render_target_tag> targets_;
+    backend_counters counters_;
+};
+
+status null_backend::execute(const command_stream& stream) {
+    status first;
+    bool in_pass = false;
+    bool have_pipeline = false, have_index = false;
+    auto fail = [&](error e) {
+        ++counters_.errors;
+        log(log_level::error, e.code, e.message);
+        if (first.ok()) first = std::move(e);
+    };
+    auto check = [&](auto& pool, auto h, const char* where, const char* what) {
+        if (pool.state(h) != handle_state::live) {
+            fail(bad_handle(pool.state(h), where, what, h));
+            return false;
+        }
+        return true;
+    };
+    dispatch(stream, [&](const auto& c) {
+        using C = std::remove_cvref_t<decltype(c)>;
+        ++counters_.commands;
+        if constexpr (std::is_same_v<C, begin_pass_cmd>) {
+            if (in_pass) fail(make_error(log_code::invalid_argument, "begin_pass inside a pass"));
+            if (c.target.valid()) check(targets_, c.target, "begin_pass", "render target");
+            in_pass = true;
+            have_pipeline = have_index = false;
+        } else if constexpr (std::is_same_v<C, end_pass_cmd>) {
+            if (!in_pass) fail(make_error(log_code::invalid_argument, "end_pass outside a pass"));
+            in_pass = false;
+        } else if constexpr (std::is_same_v<C, bind_pipeline_cmd>) {
+            have_pipeline = check(pipelines_, c.pipeline, "bind_pipeline", "pipeline");
+        } else if constexpr (std::is_same_v<C, bind_vertex_buffer_cmd>) {
+            check(buffers_, c.buffer, "bind_vertex_buffer", "buffer");
+        } else if constexpr (std::is_same_v<C, bind_index_buffer_cmd>) {
+            have_index = check(buffers_, c.buffer, "bind_index_buffer", "buffer");
+        } else if constexpr (std::is_same_v<C, bind_instances_cmd>) {
+            check(buffers_, c.buffer, "bind_instances", "buffer");
+        } else if constexpr (std::is_same_v<C, bind_parameters_cmd>) {
+            check(parameters_, c.parameters, "bind_parameters", "parameter block");
+        } else if constexpr (std::is_same_v<C, update_buffer_cmd>) {
+            if (status s = update_buffer(c.buffer, c.offset, stream.data(c.data)); !s) fail(s.err());
+        } else if constexpr (std::is_same_v<C, draw_indexed_cmd>) {
+            if (!in_pass || !have_pipeline || !have_index)
+                fail(make_error(log_code::invalid_argument, "draw_indexed outside a pass or without pipeline and index buffer"));
+            ++counters_.draws;
+        }
+    });
+    if (in_pass) fail(make_error(log_code::invalid_argument, "stream ends inside a pass"));
+    ++counters_.frames;
+    return first;
+}
+
+}  // namespace
+
+std::unique_ptr<backend> make_null_backend(const backend_options& options) {
+    return std::make_unique<null_backend>(options);
+}
+
+}  // namespace pace

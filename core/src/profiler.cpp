@@ -1,0 +1,37 @@
+#include "pace/profiler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace pace {
+
+void profiler::end_frame(bool record) {
+    last_ = current_;
+    if (record) frames_.push_back(current_);
+    current_ = {};
+}
+
+std::vector<double> profiler::samples(stage s) const {
+    std::vector<double> out;
+    out.reserve(frames_.size());
+    for (const frame_times& f : frames_) out.push_back(f[static_cast<std::size_t>(s)]);
+    return out;
+}
+
+summary_stats summarize(std::vector<double> v) {
+    summary_stats s;
+    if (v.empty()) return s;
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    s.min = v.front();
+    s.max = v.back();
+    s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    // Nearest-rank percentile: the smallest sample with at least 95% of samples at or below it.
+    const std::size_t rank = static_cast<std::size_t>(std::ceil(0.95 * double(n)));
+    s.p95 = v[std::max<std::size_t>(rank, 1) - 1];
+    s.mean = std::accumulate(v.begin(), v.end(), 0.0) / double(n);
+    return s;
+}
+
+}  // namespace pace

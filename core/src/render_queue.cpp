@@ -1,0 +1,170 @@
+#include "pace/render_queue.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "pace/scene_database.hpp"
+#include "pace/sort_key.hpp"
+
+namespace pace {
+
+void render_queue::begin(std::uint8_t pass, const camera& cam) {
+    pass_ = pass;
+    camera_ = cam;
+    frustum_ = cam.get_frustum();
+    entries_.clear();
+    refs_.clear();
+    batches_.clear();
+    stats_ = {};
+}
+
+void render_queue::insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof) {
+    const std::size_t n = list.transform_count();
+    const float* xs = list.sphere_x().data();
+    const float* ys = list.sphere_y().data();
+    const float* zs = list.sphere_z().data();
+    const float* rs = list.sphere_r().data();
+    {
+        auto zone = prof.scoped(stage::cull);
+        visible_.clear();
+        const std::array<plane, 6>& p = frustum_.planes;
+        for (std::size_t i = 0; i < n; ++i) {
+            bool inside = true;
+            for (int k = 0; k < 6; ++k)
+                inside &= p[k].normal.x * xs[i] + p[k].normal.y * ys[i] + p[k].normal.z * zs[i] + p[k].d >= -rs[i];
+            if (inside) visible_.push_back(static_cast<std::uint32_t>(i));
+        }
+        stats_.visible_transforms += static_cast<std::uint32_t>(visible_.size());
+    }
+
+    auto zone = prof.scoped(stage::key);
+    const glm::vec3 eye = camera_.position();
+    const float inv_far = 1.0f / camera_.far_plane();
+    const std::span<const render_job> jobs = list.jobs();
+    auto depth_of = [&](std::uint32_t t) {
+        const glm::vec3 c{xs[t], ys[t], zs[t]};
+        return sort_key::quantize_depth(glm::length(c - eye) * inv_far);
+    };
+    auto push = [&](std::uint32_t j, std::uint32_t depth24) {
+        const render_job& job = jobs[j];
+        const auto seq = static_cast<std::uint32_t>(entries_.size());
+        entries_.push_back({sort_key::encode(pass_, job.translucent, job.material_key, depth24), seq});
+        refs_.push_back({list_index, j});
+    };
+    if (list.grouped()) {
+        const std::uint32_t* begin = list.job_begin().data();
+        const std::uint32_t* count = list.job_count().data();
+        for (std::uint32_t t : visible_) {
+            const std::uint32_t d = depth_of(t);
+            for (std::uint32_t j = begin[t]; j < begin[t] + count[t]; ++j) push(j, d);
+        }
+    } else {
+        visible_mask_.assign(n, 0);
+        for (std::uint32_t t : visible_) visible_mask_[t] = 1;
+        for (std::uint32_t j = 0; j < jobs.size(); ++j)
+            if (visible_mask_[jobs[j].transform]) push(j, depth_of(jobs[j].transform));
+    }
+    stats_.jobs = static_cast<std::uint32_t>(entries_.size());
+}
+
+void render_queue::sort(profiler& prof) {
+    auto zone = prof.scoped(stage::sort);
+    std::sort(entries_.begin(), entries_.end(),
+              [](const entry& a, const entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; });
+}
+
+std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
+    std::vector<job_ref> out;
+    out.reserve(entries_.size());
+    for (const entry& e : entries_) out.push_back(refs_[e.seq]);
+    return out;
+}
+
+void render_queue::encode_instances(frame_context& ctx) {
+    auto zone = ctx.prof.scoped(stage::encode);
+    batches_.clear();
+    const auto n = static_cast<std::uint32_t>(entries_.size());
+    if (n == 0) return;
+    auto [data, out] = ctx.stream.allocate_data(std::size_t(n) * instance_stride);
+    const render_job* prev = nullptr;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const job_ref ref = refs_[entries_[i].seq];
+        const submission_list& list = *ctx.lists[ref.list];
+        const render_job& job = list.jobs()[ref.job];
+        std::memcpy(out + std::size_t(i) * instance_stride, &list.transforms()[job.transform], instance_stride);
+        // A batch is a run of jobs drawing the same submesh with the same material.
+        if (!prev || job.material != prev->material || job.mesh != prev->mesh || job.submesh != prev->submesh)
+            batches_.push_back({i, i + 1, ref});
+        else
+            batches_.back().end = i + 1;
+        prev = &job;
+    }
+    ctx.stream.update_buffer({.buffer = ctx.instance_buffer,
+                              .offset = std::uint64_t(ctx.first_instance) * instance_stride,
+                              .data = data});
+}
+
+void render_queue::encode_draws(frame_context& ctx) {
+    auto zone = ctx.prof.scoped(stage::encode);
+    if (batches_.empty()) return;
+    command_stream& s = ctx.stream;
+    // The encoder's view of bound state; a pass starts with nothing bound.
+    pipeline_handle pipeline;
+    parameter_block_handle parameters;
+    std::array<buffer_handle, vertex_format::max_streams> vbufs{};
+    std::array<std::uint64_t, vertex_format::max_streams> voffs{};
+    buffer_handle ibuf;
+    std::uint64_t ioff = 0;
+    s.bind_instances({.buffer = ctx.instance_buffer, .offset = 0});
+
+    for (const batch& b : batches_) {
+        const render_job& job = ctx.lists[b.first.list]->jobs()[b.first.job];
+        const mesh* m = ctx.scene.get(job.mesh);
+        const material* mat = ctx.scene.get(job.material);
+        if (!m || !mat || job.submesh >= m->submeshes.size()) {
+            log(log_level::error, log_code::stale_handle, "render_queue: a job's mesh or material is gone; batch skipped");
+            continue;
+        }
+        const submesh& sm = m->submeshes[job.submesh];
+        for (const material_pass& mp : mat->passes) {
+            if (mp.pipeline != pipeline) {
+                s.bind_pipeline({.pipeline = mp.pipeline});
+                pipeline = mp.pipeline;
+            } else {
+                ++stats_.binds_skipped;
+            }
+            const std::uint32_t streams = std::max<std::uint32_t>(m->format.stream_count(), 1);
+            for (std::uint32_t k = 0; k < streams; ++k) {
+                if (m->vertex_buffers[k] != vbufs[k] || m->vertex_offsets[k] != voffs[k]) {
+                    s.bind_vertex_buffer({.stream = k, .buffer = m->vertex_buffers[k], .offset = m->vertex_offsets[k]});
+                    vbufs[k] = m->vertex_buffers[k];
+                    voffs[k] = m->vertex_offsets[k];
+                } else {
+                    ++stats_.binds_skipped;
+                }
+            }
+            if (m->index_buffer != ibuf || m->index_offset != ioff) {
+                s.bind_index_buffer({.buffer = m->index_buffer, .offset = m->index_offset,
+                                     .format = static_cast<std::uint32_t>(m->index_type)});
+                ibuf = m->index_buffer;
+                ioff = m->index_offset;
+            } else {
+                ++stats_.binds_skipped;
+            }
+            if (mp.parameters != parameters) {
+                s.bind_parameters({.parameters = mp.parameters});
+                parameters = mp.parameters;
+            } else {
+                ++stats_.binds_skipped;
+            }
+            s.draw_indexed({.index_count = sm.index_count,
+                            .first_index = sm.first_index,
+                            .base_vertex = sm.base_vertex,
+                            .instance_count = b.end - b.begin,
+                            .first_instance = ctx.first_instance + b.begin});
+            ++stats_.batches;
+        }
+    }
+}
+
+}  // namespace pace

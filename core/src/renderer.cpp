@@ -1,0 +1,102 @@
+#include "pace/renderer.hpp"
+
+#include <algorithm>
+
+#include "pace/render_queue.hpp"
+
+namespace pace {
+
+renderer::renderer(backend& b, scene_database& scene, std::uint32_t width, std::uint32_t height)
+    : backend_(b), scene_(scene), width_(width), height_(height) {
+    lists_.push_back(&own_list_);
+}
+
+renderer::~renderer() {
+    if (instance_buffer_.valid()) (void)backend_.destroy(instance_buffer_);
+}
+
+bool renderer::submit(const renderable& r) { return own_list_.submit(scene_, r); }
+
+void renderer::submit(const submission_list& list) { lists_.push_back(&list); }
+
+void renderer::clear_submission_list() {
+    own_list_.clear();
+    lists_.resize(1);
+}
+
+render_pass& renderer::add_pass(std::unique_ptr<render_pass> pass) {
+    passes_.push_back(std::move(pass));
+    return *passes_.back();
+}
+
+status renderer::replace_pass(std::size_t index, std::unique_ptr<render_pass> pass) {
+    if (index >= passes_.size())
+        return make_error(log_code::out_of_range, "replace_pass: no pass " + std::to_string(index) + " (have " +
+                                                      std::to_string(passes_.size()) + ")");
+    if (!pass) return make_error(log_code::invalid_argument, "replace_pass: null pass");
+    passes_[index] = std::move(pass);
+    return {};
+}
+
+status renderer::ensure_instance_capacity(std::uint32_t instances) {
+    if (instances <= instance_capacity_ && instance_buffer_.valid()) return {};
+    const std::uint32_t capacity = std::max({instances, instance_capacity_ * 2, 1024u});
+    if (instance_buffer_.valid()) (void)backend_.destroy(instance_buffer_);
+    instance_buffer_ = {};
+    instance_capacity_ = 0;
+    auto b = backend_.create_buffer({.name = "pace.instances",
+                                     .kind = buffer_kind::instance,
+                                     .usage = buffer_usage::dynamic_discardable,
+                                     .size = std::size_t(capacity) * render_queue::instance_stride});
+    if (!b) return b.err();
+    instance_buffer_ = *b;
+    instance_capacity_ = capacity;
+    return {};
+}
+
+status renderer::render() {
+    const auto frame_start = pace::profiler::clock::now();
+    stream_.clear();
+    stats_ = {};
+    frame_context ctx{scene_, lists_, stream_, profiler_};
+    ctx.target_width = width_;
+    ctx.target_height = height_;
+    ctx.frame_index = frame_index_;
+
+    if (passes_.size() > 256) return make_error(log_code::out_of_range, "render: more than 256 passes");
+    std::vector<std::uint32_t> first(passes_.size(), 0);
+    std::uint32_t total = 0;
+    for (std::size_t i = 0; i < passes_.size(); ++i) {
+        if (!passes_[i]->enabled) continue;
+        ctx.pass_index = static_cast<std::uint8_t>(i);
+        first[i] = total;
+        total += passes_[i]->prepare(ctx);
+    }
+    if (status s = ensure_instance_capacity(total); !s) return s;
+    ctx.instance_buffer = instance_buffer_;
+    for (std::size_t i = 0; i < passes_.size(); ++i) {
+        if (!passes_[i]->enabled) continue;
+        ctx.pass_index = static_cast<std::uint8_t>(i);
+        ctx.first_instance = first[i];
+        passes_[i]->encode(ctx);
+        const queue_stats q = passes_[i]->stats();
+        stats_.visible_instances += q.visible_transforms;
+        stats_.jobs += q.jobs;
+        stats_.binds_skipped += q.binds_skipped;
+    }
+    stats_.draws = static_cast<std::uint32_t>(stream_.counts().draws);
+    stats_.state_changes = stream_.counts().state_changes();
+
+    status result;
+    {
+        auto zone = profiler_.scoped(stage::execute);
+        result = backend_.execute(stream_);
+    }
+    profiler_.add(stage::frame,
+                  std::chrono::duration<double, std::milli>(pace::profiler::clock::now() - frame_start).count());
+    profiler_.end_frame();
+    ++frame_index_;
+    return result;
+}
+
+}  // namespace pace

@@ -1,0 +1,140 @@
+#include "pace/scene_database.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace pace {
+
+vertex_format interleaved_format(const mesh_data& data) {
+    const bool normals = data.normals.size() == data.positions.size();
+    const bool uvs = data.uvs.size() == data.positions.size();
+    if (normals && uvs)
+        return vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3},
+                                           {vertex_semantic::normal, vertex_type::float3},
+                                           {vertex_semantic::uv, vertex_type::float2}});
+    if (normals)
+        return vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3},
+                                           {vertex_semantic::normal, vertex_type::float3}});
+    if (uvs)
+        return vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3},
+                                           {vertex_semantic::uv, vertex_type::float2}});
+    return vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3}});
+}
+
+scene_database::~scene_database() {
+    std::vector<mesh_handle> all;
+    meshes_.for_each([&](mesh_handle h, mesh&) { all.push_back(h); });
+    for (mesh_handle h : all) (void)remove(h);
+}
+
+result<material_handle> scene_database::add_material(material_desc desc) {
+    if (desc.passes.empty()) return make_error(log_code::invalid_argument, "material '" + desc.name + "': no passes");
+    if (next_material_id_ > 0xffff)
+        return make_error(log_code::out_of_range, "material '" + desc.name + "': more than 65536 materials");
+    material m{std::move(desc.name), std::move(desc.passes), desc.translucent,
+               static_cast<std::uint16_t>(next_material_id_++)};
+    return materials_.insert(std::move(m));
+}
+
+result<mesh_handle> scene_database::add_mesh(const mesh_data& data, std::span<const material_handle> mats) {
+    if (data.positions.empty() || data.indices.empty() || data.submeshes.empty())
+        return make_error(log_code::invalid_argument, "mesh '" + data.name + "': no geometry");
+    if (mats.size() != 1 && mats.size() != data.submeshes.size())
+        return make_error(log_code::invalid_argument, "mesh '" + data.name + "': " + std::to_string(mats.size()) +
+                                                          " materials for " + std::to_string(data.submeshes.size()) +
+                                                          " submeshes");
+    for (std::uint32_t i : data.indices)
+        if (i >= data.positions.size())
+            return make_error(log_code::out_of_range, "mesh '" + data.name + "': index " + std::to_string(i) +
+                                                          " past the last vertex");
+    const bool normals = data.normals.size() == data.positions.size();
+    const bool uvs = data.uvs.size() == data.positions.size();
+    const vertex_format format = interleaved_format(data);
+    const std::uint32_t offset = format.strides[0];
+
+    std::vector<std::byte> vertices(std::size_t(offset) * data.positions.size());
+    for (std::size_t i = 0; i < data.positions.size(); ++i) {
+        std::byte* v = vertices.data() + i * offset;
+        std::memcpy(v, &data.positions[i], 12);
+        if (normals) std::memcpy(v + 12, &data.normals[i], 12);
+        if (uvs) std::memcpy(v + (normals ? 24 : 12), &data.uvs[i], 8);
+    }
+    auto vb = backend_.create_buffer({.name = data.name + ".vertices", .kind = buffer_kind::vertex,
+                                      .usage = buffer_usage::static_write_only, .initial_data = vertices});
+    if (!vb) return vb.err();
+    auto ib = backend_.create_buffer({.name = data.name + ".indices", .kind = buffer_kind::index,
+                                      .usage = buffer_usage::static_write_only,
+                                      .initial_data = std::as_bytes(std::span(data.indices))});
+    if (!ib) {
+        (void)backend_.destroy(*vb);
+        return ib.err();
+    }
+
+    mesh_desc desc{.name = data.name, .format = format, .index_buffer = *ib, .index_type = index_type::u32};
+    desc.vertex_buffers[0] = *vb;
+    std::vector<glm::vec3> points;
+    for (std::size_t i = 0; i < data.submeshes.size(); ++i) {
+        const submesh_data& sd = data.submeshes[i];
+        points.clear();
+        for (std::uint32_t k = 0; k < sd.index_count; ++k) points.push_back(data.positions[data.indices[sd.first_index + k]]);
+        desc.submeshes.push_back({sd.first_index, sd.index_count, 0, mats.size() == 1 ? mats[0] : mats[i],
+                                  compute_bounding_sphere(points)});
+    }
+    auto h = add_mesh(std::move(desc));
+    if (!h) {
+        (void)backend_.destroy(*vb);
+        (void)backend_.destroy(*ib);
+        return h;
+    }
+    meshes_.get(*h)->bounds = compute_bounding_sphere(data.positions);
+    owned_.push_back(h->index);
+    return h;
+}
+
+result<mesh_handle> scene_database::add_mesh(mesh_desc desc) {
+    if (desc.submeshes.empty()) return make_error(log_code::invalid_argument, "mesh '" + desc.name + "': no submeshes");
+    if (!desc.index_buffer.valid() || !desc.vertex_buffers[0].valid())
+        return make_error(log_code::invalid_handle, "mesh '" + desc.name + "': vertex or index buffer missing");
+    for (const submesh& s : desc.submeshes)
+        if (materials_.state(s.material) != handle_state::live)
+            return make_error(materials_.state(s.material) == handle_state::stale ? log_code::stale_handle
+                                                                                  : log_code::invalid_handle,
+                              "mesh '" + desc.name + "': a submesh's material handle is not live");
+    mesh m{std::move(desc.name), std::move(desc.format), desc.vertex_buffers, desc.vertex_offsets,
+           desc.index_buffer,   desc.index_offset,      desc.index_type,     std::move(desc.submeshes), {}};
+    // The mesh sphere encloses its submeshes' spheres.
+    bounding_sphere b = m.submeshes[0].bounds;
+    for (const submesh& s : m.submeshes) {
+        const float d = glm::length(s.bounds.center - b.center);
+        if (d + s.bounds.radius > b.radius) {
+            const float r = (b.radius + d + s.bounds.radius) * 0.5f;
+            if (d > 0) b.center += (s.bounds.center - b.center) * ((r - b.radius) / d);
+            b.radius = r;
+        }
+    }
+    m.bounds = b;
+    return meshes_.insert(std::move(m));
+}
+
+status scene_database::remove(mesh_handle h) {
+    const mesh* m = meshes_.get(h);
+    if (!m) return make_error(meshes_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+                              "remove: mesh handle is not live");
+    auto owned = std::find(owned_.begin(), owned_.end(), h.index);
+    if (owned != owned_.end()) {
+        (void)backend_.destroy(m->vertex_buffers[0]);
+        (void)backend_.destroy(m->index_buffer);
+        owned_.erase(owned);
+    }
+    meshes_.erase(h);
+    return {};
+}
+
+status scene_database::remove(material_handle h) {
+    if (!materials_.erase(h))
+        return make_error(materials_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+                          "remove: material handle is not live");
+    return {};
+}
+
+}  // namespace pace

@@ -1,0 +1,42 @@
+#include "pace/vertex_format.hpp"
+
+#include <algorithm>
+
+namespace pace {
+
+std::uint32_t size_of(vertex_type type) {
+    switch (type) {
+        case vertex_type::float2: return 8;
+        case vertex_type::float3: return 12;
+        case vertex_type::float4: return 16;
+        case vertex_type::unorm8x4: return 4;
+    }
+    return 0;
+}
+
+std::uint32_t size_of(index_type type) { return type == index_type::u16 ? 2u : 4u; }
+
+vertex_format vertex_format::interleaved(std::initializer_list<std::pair<vertex_semantic, vertex_type>> attrs) {
+    vertex_format f;
+    std::uint32_t offset = 0;
+    for (const auto& [semantic, type] : attrs) {
+        f.attributes.push_back({semantic, type, offset, 0});
+        offset += size_of(type);
+    }
+    f.strides[0] = offset;
+    return f;
+}
+
+const vertex_attribute* vertex_format::find(vertex_semantic semantic) const {
+    auto it = std::find_if(attributes.begin(), attributes.end(),
+                           [&](const vertex_attribute& a) { return a.semantic == semantic; });
+    return it == attributes.end() ? nullptr : &*it;
+}
+
+std::uint32_t vertex_format::stream_count() const {
+    std::uint32_t n = 0;
+    for (const vertex_attribute& a : attributes) n = std::max(n, a.stream + 1);
+    return n;
+}
+
+}  // namespace pace

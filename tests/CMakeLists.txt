@@ -1,0 +1,48 @@
+include(GoogleTest)
+
+# Unit tests: every core concept, on the null backend. Each test case is its own ctest test.
+add_executable(pace_unit_tests
+  unit/test_bounding_sphere.cpp
+  unit/test_camera.cpp
+  unit/test_command_stream.cpp
+  unit/test_handle.cpp
+  unit/test_image.cpp
+  unit/test_obj_import.cpp
+  unit/test_pacemark.cpp
+  unit/test_profiler.cpp
+  unit/test_registry.cpp
+  unit/test_render_queue.cpp
+  unit/test_renderer.cpp
+  unit/test_sort_key.cpp
+  unit/test_submission_list.cpp
+)
+target_link_libraries(pace_unit_tests PRIVATE pace_core pace_pacemark_scene GTest::gtest_main)
+gtest_discover_tests(pace_unit_tests
+  PROPERTIES LABELS unit
+  DISCOVERY_TIMEOUT 60)
+
+# The pacemark command line: exit codes and messages for good and bad input.
+if(TARGET pacemark)
+  set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+  function(pacemark_cli_test name code pattern)
+    add_test(NAME cli.pacemark.${name} COMMAND ${EXPECT} ${code} "${pattern}" $<TARGET_FILE:pacemark> ${ARGN})
+    set_tests_properties(cli.pacemark.${name} PROPERTIES LABELS "unit;cli")
+  endfunction()
+  set(OUT ${CMAKE_CURRENT_BINARY_DIR}/cli)
+  file(MAKE_DIRECTORY ${OUT})
+  file(WRITE ${OUT}/broken.obj "v 0 0 0\nv 1 0 0\nf 1 2 3\n")
+  pacemark_cli_test(help 0 "usage: pacemark" --help)
+  pacemark_cli_test(list_backends 0 "null" --list-backends)
+  pacemark_cli_test(unknown_flag 2 "unknown flag '--bogus'" --bogus)
+  pacemark_cli_test(bad_instances 2 "flag '--instances' expects a positive integer, got 'many'" --instances many)
+  pacemark_cli_test(zero_frames 2 "flag '--frames' expects a positive integer, got '0'" --frames 0)
+  pacemark_cli_test(bad_size 2 "flag '--size' expects WxH" --size 1280)
+  pacemark_cli_test(missing_value 2 "flag '--backend' needs a value" --backend)
+  pacemark_cli_test(unknown_backend 2 "unknown backend 'nope'; available: null" --backend nope)
+  pacemark_cli_test(missing_mesh 1 "no-such.obj: cannot open file" --mesh ${OUT}/no-such.obj --frames 1 --warmup 0)
+  pacemark_cli_test(malformed_mesh 1 "broken.obj:3: face refers to vertex 3 but the file defines 2"
+                    --mesh ${OUT}/broken.obj --frames 1 --warmup 0)
+  pacemark_cli_test(null_has_no_pixels 1 "draws nothing" --frames 1 --warmup 0 --out ${OUT}/null.png)
+  pacemark_cli_test(report_932 0 "\"visible_instances\": 932"
+                    --backend null --instances 8000 --warmup 0 --frames 1 --report ${OUT}/r.json --quiet --print-report)
+endif()
