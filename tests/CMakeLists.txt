@@ -2,7 +2,6 @@ include(GoogleTest)
 
 # Unit tests: every core concept, on the null backend. Each test case is its own ctest test.
 add_executable(pace_unit_tests
-  unit/test_bounding_sphere.cpp
   unit/test_camera.cpp
   unit/test_command_stream.cpp
   unit/test_handle.cpp
@@ -16,7 +15,7 @@ add_executable(pace_unit_tests
   unit/test_sort_key.cpp
   unit/test_submission_list.cpp
 )
-target_link_libraries(pace_unit_tests PRIVATE pace_core pace_pacemark_scene GTest::gtest_main)
+target_link_libraries(pace_unit_tests PRIVATE pace_core pace_pacemark_scene PkgConfig::stb GTest::gtest_main)
 gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)

@@ -56,9 +56,12 @@ std::string check_face_indices(std::string_view text, std::string_view name) {
             const long i = r.idx[k];
             // Negative indices count back from the vertices defined so far.
             const bool bad = i > counts[k] || (i < 0 && -i > r.seen[k]);
-            if (bad)
+            if (bad && i > 0)
                 return std::string(name) + ":" + std::to_string(r.line) + ": face refers to " + what[k] + " " +
                        std::to_string(i) + " but the file defines " + std::to_string(counts[k]);
+            if (bad)
+                return std::string(name) + ":" + std::to_string(r.line) + ": face refers to " + what[k] + " " +
+                       std::to_string(i) + " but only " + std::to_string(r.seen[k]) + " are defined before it";
         }
     }
     return {};

@@ -1,1 +1,39 @@
 #include <gtest/gtest.h>
+
+#include <thread>
+
+#include "pace/profiler.hpp"
+
+namespace pace {
+namespace {
+
+TEST(profiler, summary_gives_median_p95_min_max) {
+    std::vector<double> v;
+    for (int i = 1; i <= 100; ++i) v.push_back(double(101 - i));
+    const summary_stats s = summarize(v);
+    EXPECT_DOUBLE_EQ(s.median, 50.5);
+    EXPECT_DOUBLE_EQ(s.p95, 95.0);
+    EXPECT_DOUBLE_EQ(s.min, 1.0);
+    EXPECT_DOUBLE_EQ(s.max, 100.0);
+    EXPECT_DOUBLE_EQ(summarize({3.0, 1.0, 2.0}).median, 2.0);
+    EXPECT_DOUBLE_EQ(summarize({}).median, 0.0);
+}
+
+TEST(profiler, zones_sum_per_stage_within_a_frame) {
+    profiler p;
+    p.add(stage::sort, 1.5);
+    p.add(stage::sort, 2.0);
+    { auto z = p.scoped(stage::cull); std::this_thread::sleep_for(std::chrono::milliseconds(2)); }
+    p.end_frame();
+    ASSERT_EQ(p.frames().size(), 1u);
+    EXPECT_DOUBLE_EQ(p.frames()[0][static_cast<std::size_t>(stage::sort)], 3.5);
+    EXPECT_GE(p.frames()[0][static_cast<std::size_t>(stage::cull)], 2.0);
+    p.add(stage::sort, 9.0);
+    p.end_frame(false);  // not recorded (warm-up)
+    EXPECT_EQ(p.frames().size(), 1u);
+    EXPECT_DOUBLE_EQ(p.last_frame()[static_cast<std::size_t>(stage::sort)], 9.0);
+    EXPECT_EQ(p.samples(stage::sort), (std::vector<double>{3.5}));
+}
+
+}  // namespace
+}  // namespace pace

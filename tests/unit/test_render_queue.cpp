@@ -1,1 +1,133 @@
 #include <gtest/gtest.h>
+
+#include "pace/default_pass.hpp"
+#include "pace/sort_key.hpp"
+#include "test_helpers.hpp"
+
+namespace pace {
+namespace {
+
+struct queue_fixture : ::testing::Test {
+    test::world w;
+    submission_list list;
+    profiler prof;
+    render_queue queue;
+    command_stream stream;
+    std::vector<const submission_list*> lists{&list};
+
+    frame_context context() {
+        frame_context ctx{w.db, lists, stream, prof};
+        ctx.instance_buffer = *w.b->create_buffer({.name = "inst", .kind = buffer_kind::instance,
+                                                   .usage = buffer_usage::dynamic_discardable, .size = 1 << 16});
+        ctx.target_width = 64;
+        ctx.target_height = 64;
+        return ctx;
+    }
+    void run() {
+        queue.begin(0, test::forward_camera());
+        queue.insert_visible(list, 0, prof);
+        queue.sort(prof);
+        frame_context ctx = context();
+        queue.encode_instances(ctx);
+        stream.begin_pass({});
+        queue.encode_draws(ctx);
+        stream.end_pass({});
+    }
+};
+
+TEST_F(queue_fixture, equal_material_mesh_submesh_runs_merge_into_one_instanced_draw) {
+    const material_handle a = w.make_material("a"), b = w.make_material("b");
+    const mesh_handle m = w.make_mesh({a, b});
+    for (int i = 0; i < 5; ++i) list.submit(w.db, instance(m, test::at(0, 0, -5.0f - float(i))));
+    run();
+    EXPECT_EQ(stream.counts().draws, 2u);        // one per submesh material
+    EXPECT_EQ(stream.counts().instances, 10u);
+    EXPECT_EQ(queue.stats().batches, 2u);
+}
+
+TEST_F(queue_fixture, encoder_drops_redundant_binds) {
+    const material_handle a = w.make_material("a"), b = w.make_material("b");
+    const mesh_handle m = w.make_mesh({a, b});
+    list.submit(w.db, instance(m, test::at(0, 0, -5)));
+    run();
+    // Batch 1 binds pipeline, vertex and index buffer, parameters; batch 2 only new parameters.
+    EXPECT_EQ(stream.counts().of(command_type::bind_pipeline), 1u);
+    EXPECT_EQ(stream.counts().of(command_type::bind_vertex_buffer), 1u);
+    EXPECT_EQ(stream.counts().of(command_type::bind_index_buffer), 1u);
+    EXPECT_EQ(stream.counts().of(command_type::bind_parameters), 2u);
+    EXPECT_EQ(queue.stats().binds_skipped, 3u);
+}
+
+TEST_F(queue_fixture, culled_instances_produce_no_jobs) {
+    const mesh_handle m = w.make_mesh({w.make_material("a")});
+    list.submit(w.db, instance(m, test::at(0, 0, -5)));
+    list.submit(w.db, instance(m, test::at(0, 0, 5)));     // behind
+    list.submit(w.db, instance(m, test::at(50, 0, -5)));   // far right
+    run();
+    EXPECT_EQ(queue.stats().visible_transforms, 1u);
+    EXPECT_EQ(stream.counts().instances, 1u);
+}
+
+TEST_F(queue_fixture, opaque_sorted_by_material_then_front_to_back_translucent_last_back_to_front) {
+    const material_handle glass = w.make_material("glass", true);  // sort id 0, but translucent
+    const material_handle a = w.make_material("a");                // sort id 1
+    const material_handle b = w.make_material("b");                // sort id 2
+    const mesh_handle mg = w.make_mesh({glass}), ma = w.make_mesh({a}), mb = w.make_mesh({b});
+    list.submit(w.db, instance(mb, test::at(0, 0, -2)));   // 0
+    list.submit(w.db, instance(mg, test::at(0, 0, -3)));   // 1
+    list.submit(w.db, instance(ma, test::at(0, 0, -9)));   // 2
+    list.submit(w.db, instance(mg, test::at(0, 0, -8)));   // 3
+    list.submit(w.db, instance(ma, test::at(0, 0, -4)));   // 4
+    run();
+    std::vector<std::uint32_t> order;
+    for (auto ref : queue.sorted_jobs()) order.push_back(list.jobs()[ref.job].transform);
+    // a near (4), a far (2), b (0), then glass far (3) before glass near (1).
+    EXPECT_EQ(order, (std::vector<std::uint32_t>{4, 2, 0, 3, 1}));
+}
+
+TEST_F(queue_fixture, equal_keys_keep_submission_order) {
+    const mesh_handle m = w.make_mesh({w.make_material("a")});
+    // Same material, same distance: the keys are equal.
+    for (int i = 0; i < 8; ++i) {
+        const float angle = glm::radians(5.0f * float(i));
+        list.submit(w.db, instance(m, test::at(10.0f * std::sin(angle), 0, -10.0f * std::cos(angle))));
+    }
+    run();
+    std::vector<std::uint32_t> order;
+    for (auto ref : queue.sorted_jobs()) order.push_back(ref.job);
+    EXPECT_EQ(order, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+}
+
+TEST_F(queue_fixture, multi_pass_material_draws_its_instances_once_per_pass) {
+    const material_handle two = w.make_material("two", false, 2);
+    const mesh_handle m = w.make_mesh({two});
+    for (int i = 0; i < 3; ++i) list.submit(w.db, instance(m, test::at(0, 0, -5.0f - float(i))));
+    run();
+    EXPECT_EQ(stream.counts().draws, 2u);
+    EXPECT_EQ(stream.counts().instances, 6u);
+    EXPECT_EQ(stream.counts().of(command_type::bind_parameters), 2u);
+    EXPECT_EQ(stream.counts().of(command_type::update_buffer), 1u);  // instances written once
+}
+
+TEST_F(queue_fixture, instance_data_holds_transforms_in_sorted_order) {
+    const mesh_handle m = w.make_mesh({w.make_material("a")});
+    list.submit(w.db, instance(m, test::at(1, 0, -9)));
+    list.submit(w.db, instance(m, test::at(2, 0, -3)));
+    run();
+    std::vector<float> xs;
+    dispatch(stream, [&](const auto& c) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, update_buffer_cmd>) {
+            const auto bytes = stream.data(c.data);
+            ASSERT_EQ(bytes.size(), 2 * sizeof(glm::mat4));
+            for (int i = 0; i < 2; ++i) {
+                glm::mat4 t;
+                std::memcpy(&t, bytes.data() + i * sizeof t, sizeof t);
+                xs.push_back(t[3].x);
+            }
+        }
+    });
+    EXPECT_EQ(xs, (std::vector<float>{2.0f, 1.0f}));  // nearer first
+}
+
+}  // namespace
+}  // namespace pace

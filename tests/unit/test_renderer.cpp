@@ -1,1 +1,115 @@
 #include <gtest/gtest.h>
+
+#include "pace/clear_pass.hpp"
+#include "pace/default_pass.hpp"
+#include "test_helpers.hpp"
+
+namespace pace {
+namespace {
+
+std::vector<std::string> pass_labels(const command_stream& s) {
+    std::vector<std::string> labels;
+    dispatch(s, [&](const auto& c) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, begin_pass_cmd>) labels.emplace_back(s.text(c.label));
+    });
+    return labels;
+}
+
+struct renderer_fixture : ::testing::Test {
+    test::world w;
+    renderer r{*w.b, w.db, 64, 64};
+    mesh_handle m = w.make_mesh({w.make_material("a")});
+
+    default_pass& add_world(const char* name = "world") {
+        auto p = std::make_unique<default_pass>(name);
+        p->camera = test::forward_camera();
+        return static_cast<default_pass&>(r.add_pass(std::move(p)));
+    }
+};
+
+TEST_F(renderer_fixture, passes_run_in_the_order_added) {
+    r.add_pass(std::make_unique<clear_pass>("clear"));
+    add_world("world");
+    add_world("overlay");
+    ASSERT_TRUE(r.render().ok());
+    EXPECT_EQ(pass_labels(r.last_stream()), (std::vector<std::string>{"clear", "world", "overlay"}));
+}
+
+TEST_F(renderer_fixture, disabled_pass_emits_nothing_and_reenabling_restores_it) {
+    r.submit(instance(m, test::at(0, 0, -5)));
+    default_pass& world = add_world();
+    world.enabled = false;
+    ASSERT_TRUE(r.render().ok());
+    EXPECT_TRUE(r.last_stream().empty());
+    world.enabled = true;
+    ASSERT_TRUE(r.render().ok());
+    EXPECT_EQ(r.last_stream().counts().draws, 1u);
+}
+
+TEST_F(renderer_fixture, pass_replaced_at_run_time_takes_effect_next_frame) {
+    add_world("world");
+    ASSERT_TRUE(r.render().ok());
+    ASSERT_TRUE(r.replace_pass(0, std::make_unique<clear_pass>("clear only")).ok());
+    ASSERT_TRUE(r.render().ok());
+    EXPECT_EQ(pass_labels(r.last_stream()), (std::vector<std::string>{"clear only"}));
+    EXPECT_EQ(r.replace_pass(5, std::make_unique<clear_pass>()).err().code, log_code::out_of_range);
+}
+
+TEST_F(renderer_fixture, clear_pass_clears_without_drawing) {
+    auto cp = std::make_unique<clear_pass>("depth clear");
+    cp->clear_flags = clear_depth_bit;
+    r.add_pass(std::move(cp));
+    r.submit(instance(m, test::at(0, 0, -5)));
+    ASSERT_TRUE(r.render().ok());
+    std::uint32_t flags = 0;
+    dispatch(r.last_stream(), [&](const auto& c) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, begin_pass_cmd>) flags = c.clear_flags;
+    });
+    EXPECT_EQ(flags, clear_depth_bit);
+    EXPECT_EQ(r.last_stream().counts().draws, 0u);
+}
+
+TEST_F(renderer_fixture, clear_submission_list_leaves_nothing_to_draw) {
+    add_world();
+    r.submit(instance(m, test::at(0, 0, -5)));
+    ASSERT_TRUE(r.render().ok());
+    EXPECT_EQ(r.stats().visible_instances, 1u);
+    r.clear_submission_list();
+    ASSERT_TRUE(r.render().ok());
+    EXPECT_EQ(r.stats().visible_instances, 0u);
+    EXPECT_EQ(r.last_stream().counts().draws, 0u);
+}
+
+TEST_F(renderer_fixture, referenced_list_is_drawn_beside_the_own_list) {
+    add_world();
+    submission_list app_list;
+    app_list.submit(w.db, instance(m, test::at(1, 0, -5)));
+    app_list.submit(w.db, instance(m, test::at(-1, 0, -5)));
+    app_list.precompile();
+    r.submit(app_list);
+    r.submit(instance(m, test::at(0, 0, -6)));
+    ASSERT_TRUE(r.render().ok());
+    EXPECT_EQ(r.stats().visible_instances, 3u);
+    EXPECT_EQ(r.last_stream().counts().draws, 1u);  // same material and mesh: one batch across lists
+}
+
+TEST_F(renderer_fixture, two_passes_write_disjoint_instance_ranges) {
+    add_world("a");
+    add_world("b");
+    r.submit(instance(m, test::at(0, 0, -5)));
+    r.submit(instance(m, test::at(0, 0, -7)));
+    ASSERT_TRUE(r.render().ok());
+    std::vector<std::uint32_t> firsts;
+    std::vector<std::uint64_t> offsets;
+    dispatch(r.last_stream(), [&](const auto& c) {
+        using C = std::decay_t<decltype(c)>;
+        if constexpr (std::is_same_v<C, draw_indexed_cmd>) firsts.push_back(c.first_instance);
+        if constexpr (std::is_same_v<C, update_buffer_cmd>) offsets.push_back(c.offset);
+    });
+    EXPECT_EQ(firsts, (std::vector<std::uint32_t>{0, 2}));
+    EXPECT_EQ(offsets, (std::vector<std::uint64_t>{0, 2 * sizeof(glm::mat4)}));
+    EXPECT_EQ(w.b->counters().errors, 0u);
+}
+
+}  // namespace
+}  // namespace pace

@@ -32,8 +32,10 @@ inline constexpr std::uint32_t max_depth = 0xffffffu;
 
 // Depth in [0, 1] (distance / far plane) to the 24-bit field; out-of-range values clamp.
 constexpr std::uint32_t quantize_depth(float depth01) {
-    const float d = std::clamp(depth01, 0.0f, 1.0f);
-    return static_cast<std::uint32_t>(d * float(max_depth) + 0.5f);
+    // In double: 0xffffff + 0.5 is not representable in float and would round up to 2^24,
+    // which the 24-bit mask would wrap to 0 (the farthest job sorting as the nearest).
+    const double d = std::clamp(double(depth01), 0.0, 1.0);
+    return static_cast<std::uint32_t>(d * double(max_depth) + 0.5);
 }
 
 constexpr std::uint64_t encode(std::uint8_t pass, bool translucent, std::uint16_t material,

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Pace's one entry point: installs what it needs, builds, benchmarks and tests.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev libgmock-dev
+          libbenchmark-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev)
+JOBS=$(nproc 2>/dev/null || echo 2)
+
+usage() {
+  cat <<'USAGE'
+usage: ./pace.sh COMMAND [ARGS]
+
+  deps                  install the missing Debian packages (apt-get; sudo when not root)
+  build                 deps, then configure and build into build/
+  bench [PACEMARK ARGS] build, then run pacemark on the default scene; writes out/pacemark.json
+  test [--sanitize[=address|thread]]
+                        build, then run the whole ctest suite; --sanitize builds with
+                        ASan+UBSan in build-asan/ (or TSan in build-tsan/) and runs the unit label
+  help                  this text
+USAGE
+}
+
+deps() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "pace.sh: installing ${missing[*]}"
+  local sudo=()
+  [ "$(id -u)" -ne 0 ] && sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq "${missing[@]}"
+}
+
+# build DIR [CMAKE ARGS...]
+build_in() {
+  local dir=$1; shift
+  deps
+  if [ ! -f "$dir/CMakeCache.txt" ]; then
+    cmake -S . -B "$dir" -G Ninja "$@"
+  fi
+  cmake --build "$dir" -j "$JOBS"
+}
+
+cmd=${1:-help}
+[ $# -gt 0 ] && shift
+case "$cmd" in
+  deps) deps ;;
+  build) build_in build ;;
+  bench)
+    build_in build
+    mkdir -p out
+    ./build/bin/pacemark --report out/pacemark.json "$@"
+    ;;
+  test)
+    sanitize=""
+    for arg in "$@"; do
+      case "$arg" in
+        --sanitize|--sanitize=address) sanitize=address ;;
+        --sanitize=thread) sanitize=thread ;;
+        *) echo "pace.sh test: unknown argument '$arg'" >&2; usage >&2; exit 2 ;;
+      esac
+    done
+    if [ -z "$sanitize" ]; then
+      build_in build
+      ctest --test-dir build --output-on-failure -j "$JOBS"
+    else
+      dir=build-asan; [ "$sanitize" = thread ] && dir=build-tsan
+      build_in "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE="$sanitize"
+      export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+      export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+      export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1}
+      ctest --test-dir "$dir" --output-on-failure -j "$JOBS" -L unit
+    fi
+    ;;
+  help|-h|--help) usage ;;
+  *) echo "pace.sh: unknown command '$cmd'" >&2; usage >&2; exit 2 ;;
+esac
