@@ -13,12 +13,16 @@ void render_queue::begin(std::uint8_t pass, const camera& cam) {
     camera_ = cam;
     frustum_ = cam.get_frustum();
     entries_.clear();
-    refs_.clear();
+    infos_.clear();
     batches_.clear();
+    lists_.clear();
+    instances_ = 0;
     stats_ = {};
 }
 
 void render_queue::insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof) {
+    if (lists_.size() <= list_index) lists_.resize(list_index + 1, nullptr);
+    lists_[list_index] = &list;
     const std::size_t n = list.transform_count();
     const float* xs = list.sphere_x().data();
     const float* ys = list.sphere_y().data();
@@ -49,7 +53,7 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
         const render_job& job = jobs[j];
         const auto seq = static_cast<std::uint32_t>(entries_.size());
         entries_.push_back({sort_key::encode(pass_, job.translucent, job.material_key, depth24), seq});
-        refs_.push_back({list_index, j});
+        infos_.push_back({list_index, j, job.transform, job.material.index, job.mesh.index, job.submesh});
     };
     if (list.grouped()) {
         const std::uint32_t* begin = list.job_begin().data();
@@ -68,36 +72,69 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
 }
 
 void render_queue::sort(profiler& prof) {
-    auto zone = prof.scoped(stage::sort);
-    std::sort(entries_.begin(), entries_.end(),
-              [](const entry& a, const entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; });
+    {
+        auto zone = prof.scoped(stage::sort);
+        std::sort(entries_.begin(), entries_.end(),
+                  [](const entry& a, const entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; });
+    }
+    auto zone = prof.scoped(stage::encode);
+    build_batches();
 }
 
 std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
     std::vector<job_ref> out;
     out.reserve(entries_.size());
-    for (const entry& e : entries_) out.push_back(refs_[e.seq]);
+    for (const entry& e : entries_) out.push_back({infos_[e.seq].list, infos_[e.seq].job});
     return out;
+}
+
+void render_queue::build_batches() {
+    batches_.clear();
+    instances_ = 0;
+    const auto n = static_cast<std::uint32_t>(entries_.size());
+    sorted_.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i) sorted_[i] = infos_[entries_[i].seq];
+
+    // A batch is a run of jobs drawing the same submesh with the same material.
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const job_info& j = sorted_[i];
+        const bool same = i > 0 && j.material == sorted_[i - 1].material && j.mesh == sorted_[i - 1].mesh &&
+                          j.submesh == sorted_[i - 1].submesh;
+        if (same)
+            batches_.back().end = i + 1;
+        else
+            batches_.push_back({i, i + 1, 0, false});
+    }
+    const batch* written = nullptr;  // the last batch that wrote its own range
+    for (batch& b : batches_) {
+        const std::uint32_t len = b.end - b.begin;
+        bool same = written && written->end - written->begin == len;
+        for (std::uint32_t k = 0; same && k < len; ++k) {
+            const job_info& x = sorted_[written->begin + k];
+            const job_info& y = sorted_[b.begin + k];
+            same = x.list == y.list && x.transform == y.transform;
+        }
+        if (same) {
+            b.instance = written->instance;
+            b.reused = true;
+        } else {
+            b.instance = instances_;
+            instances_ += len;
+            written = &b;
+        }
+    }
+    stats_.instances_written = instances_;
 }
 
 void render_queue::encode_instances(frame_context& ctx) {
     auto zone = ctx.prof.scoped(stage::encode);
-    batches_.clear();
-    const auto n = static_cast<std::uint32_t>(entries_.size());
-    if (n == 0) return;
-    auto [data, out] = ctx.stream.allocate_data(std::size_t(n) * instance_stride);
-    const render_job* prev = nullptr;
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const job_ref ref = refs_[entries_[i].seq];
-        const submission_list& list = *ctx.lists[ref.list];
-        const render_job& job = list.jobs()[ref.job];
-        std::memcpy(out + std::size_t(i) * instance_stride, &list.transforms()[job.transform], instance_stride);
-        // A batch is a run of jobs drawing the same submesh with the same material.
-        if (!prev || job.material != prev->material || job.mesh != prev->mesh || job.submesh != prev->submesh)
-            batches_.push_back({i, i + 1, ref});
-        else
-            batches_.back().end = i + 1;
-        prev = &job;
+    if (instances_ == 0) return;
+    auto [data, out] = ctx.stream.allocate_data(std::size_t(instances_) * instance_stride);
+    for (const batch& b : batches_) {
+        if (b.reused) continue;
+        std::byte* dst = out + std::size_t(b.instance) * instance_stride;
+        for (std::uint32_t i = b.begin; i < b.end; ++i, dst += instance_stride)
+            std::memcpy(dst, &lists_[sorted_[i].list]->transforms()[sorted_[i].transform], instance_stride);
     }
     ctx.stream.update_buffer({.buffer = ctx.instance_buffer,
                               .offset = std::uint64_t(ctx.first_instance) * instance_stride,
@@ -118,7 +155,8 @@ void render_queue::encode_draws(frame_context& ctx) {
     s.bind_instances({.buffer = ctx.instance_buffer, .offset = 0});
 
     for (const batch& b : batches_) {
-        const render_job& job = ctx.lists[b.first.list]->jobs()[b.first.job];
+        const job_info& first = sorted_[b.begin];
+        const render_job& job = lists_[first.list]->jobs()[first.job];
         const mesh* m = ctx.scene.get(job.mesh);
         const material* mat = ctx.scene.get(job.material);
         if (!m || !mat || job.submesh >= m->submeshes.size()) {
@@ -161,7 +199,7 @@ void render_queue::encode_draws(frame_context& ctx) {
                             .first_index = sm.first_index,
                             .base_vertex = sm.base_vertex,
                             .instance_count = b.end - b.begin,
-                            .first_instance = ctx.first_instance + b.begin});
+                            .first_instance = ctx.first_instance + b.instance});
             ++stats_.batches;
         }
     }

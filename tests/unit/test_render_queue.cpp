@@ -129,5 +129,49 @@ TEST_F(queue_fixture, instance_data_holds_transforms_in_sorted_order) {
     EXPECT_EQ(xs, (std::vector<float>{2.0f, 1.0f}));  // nearer first
 }
 
+std::vector<std::pair<std::uint32_t, std::uint32_t>> draws_of(const command_stream& s) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;  // (first_instance, instance_count)
+    dispatch(s, [&](const auto& c) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, draw_indexed_cmd>)
+            out.emplace_back(c.first_instance, c.instance_count);
+    });
+    return out;
+}
+
+std::size_t instance_bytes(const command_stream& s) {
+    std::size_t bytes = 0;
+    dispatch(s, [&](const auto& c) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, update_buffer_cmd>) bytes += c.data.size;
+    });
+    return bytes;
+}
+
+TEST_F(queue_fixture, submeshes_of_the_same_instances_share_one_instance_range) {
+    const material_handle a = w.make_material("a"), b = w.make_material("b"), c = w.make_material("c");
+    const mesh_handle m = w.make_mesh({a, b, c});
+    for (int i = 0; i < 4; ++i) list.submit(w.db, instance(m, test::at(float(i) - 1.5f, 0, -6.0f - float(i))));
+    run();
+    using draw = std::pair<std::uint32_t, std::uint32_t>;
+    EXPECT_EQ(draws_of(stream), (std::vector<draw>{{0, 4}, {0, 4}, {0, 4}}));
+    EXPECT_EQ(instance_bytes(stream), 4 * sizeof(glm::mat4));
+    EXPECT_EQ(queue.stats().instances_written, 4u);
+    EXPECT_EQ(queue.instance_count(), 4u);
+}
+
+TEST_F(queue_fixture, batches_with_different_instances_get_their_own_ranges) {
+    const material_handle a = w.make_material("a"), b = w.make_material("b"), o = w.make_material("o");
+    const mesh_handle m = w.make_mesh({a, b});
+    list.submit(w.db, instance(m, test::at(0, 0, -5)));
+    list.submit(w.db, instance(m, test::at(1, 0, -6), o));  // both submeshes drawn with o
+    list.submit(w.db, instance(m, test::at(2, 0, -7)));
+    run();
+    // a: {0, 2}; b: {0, 2} shares a's range; o: its two submeshes are separate batches of one instance,
+    // the second sharing the first's range.
+    using draw = std::pair<std::uint32_t, std::uint32_t>;
+    EXPECT_EQ(draws_of(stream), (std::vector<draw>{{0, 2}, {0, 2}, {2, 1}, {2, 1}}));
+    EXPECT_EQ(queue.stats().instances_written, 3u);
+    EXPECT_EQ(instance_bytes(stream), 3 * sizeof(glm::mat4));
+}
+
 }  // namespace
 }  // namespace pace

@@ -35,6 +35,7 @@ struct queue_stats {
     std::uint32_t jobs = 0;                // visible jobs = instances drawn
     std::uint32_t batches = 0;             // instanced draws (per material pass)
     std::uint32_t binds_skipped = 0;       // redundant binds the encoder dropped
+    std::uint32_t instances_written = 0;   // transforms written to the instance buffer
 };
 
 class render_pass {

@@ -1,6 +1,8 @@
 // The render queue: collects the visible jobs of a pass, sorts them by (key, submission index),
 // merges runs of equal (material, mesh, submesh) into instanced draws and encodes them, writing
 // each instance's transform into the frame's instance buffer and dropping redundant binds.
+// A batch whose instances are the same transforms in the same order as the last written batch
+// (the submeshes of one mesh, sorted alike) reuses that range instead of writing it again.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +22,10 @@ public:
     void begin(std::uint8_t pass, const camera& cam);
     // Culls the list's transforms against the camera and keys the jobs of the visible ones.
     void insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof);
+    // Sorts, then finds the batches and which instance ranges they can share.
     void sort(profiler& prof);
-    std::uint32_t instance_count() const { return static_cast<std::uint32_t>(entries_.size()); }
+    // Instances this queue writes into the frame's instance buffer (valid after sort()).
+    std::uint32_t instance_count() const { return instances_; }
     // Writes the sorted jobs' transforms into the frame's instance buffer (one update_buffer,
     // recorded outside any pass) and finds the batches.
     void encode_instances(frame_context& ctx);
@@ -47,11 +51,23 @@ private:
     camera camera_;
     frustum frustum_;
     std::vector<entry> entries_;
-    std::vector<job_ref> refs_;            // by seq
-    struct batch {
-        std::uint32_t begin, end;  // range of sorted entries
-        job_ref first;
+    // What the batcher and encoder need of a job, captured while keying (when the job is in
+    // cache) so that nothing after the sort chases jobs through the submission lists.
+    struct job_info {
+        std::uint32_t list, job, transform;
+        std::uint32_t material, mesh, submesh;  // batch identity (handle indices)
     };
+    std::vector<job_info> infos_;          // by seq
+    std::vector<job_info> sorted_;         // in sorted order
+    struct batch {
+        std::uint32_t begin, end;   // range of sorted entries
+        std::uint32_t instance;     // first instance, relative to this queue's range
+        bool reused;                // shares the range of an earlier batch
+    };
+    void build_batches();
+
+    std::vector<const submission_list*> lists_;  // by list index, as inserted
+    std::uint32_t instances_ = 0;
     std::vector<batch> batches_;
     std::vector<std::uint32_t> visible_;   // scratch: visible transform indices
     std::vector<std::uint8_t> visible_mask_;  // scratch, for lists whose jobs are not grouped
