@@ -25,6 +25,8 @@ find_package(tinyobjloader REQUIRED)
 pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(core)
+add_subdirectory(shaders)
+add_subdirectory(backend_gl)
 if(PACE_BUILD_BENCH OR PACE_BUILD_TESTS)
   add_subdirectory(bench)
 endif()

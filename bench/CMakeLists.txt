@@ -5,5 +5,5 @@ target_link_libraries(pace_pacemark_scene PUBLIC pace_core)
 
 if(PACE_BUILD_BENCH)
   add_executable(pacemark pacemark/main.cpp pacemark/options.cpp pacemark/report.cpp)
-  target_link_libraries(pacemark PRIVATE pace_pacemark_scene nlohmann_json::nlohmann_json)
+  target_link_libraries(pacemark PRIVATE pace_pacemark_scene pace_gl nlohmann_json::nlohmann_json)
 endif()

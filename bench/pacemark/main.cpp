@@ -8,6 +8,7 @@
 #include "options.hpp"
 #include "pace/backend_registry.hpp"
 #include "pace/command_io.hpp"
+#include "pace/gl/gl_backend.hpp"
 #include "pacemark_scene.hpp"
 #include "report.hpp"
 
@@ -76,6 +77,10 @@ int run(const options& o) {
         if (f == o.warmup) r.profiler().reset();
         s.set_frame(f);
         if (status st = r.render(); !st) return fail(1, "frame " + std::to_string(f) + ": " + st.err().message);
+        // GPU timings arrive a few frames late; each frame records the latest available.
+        double gpu_ms = 0;
+        for (const gpu_pass_time& t : b.gpu_times()) gpu_ms += t.ms;
+        r.profiler().add_to_last(stage::gpu, gpu_ms);
         bar.update(f + 1);
     }
     if (status st = b.finish(); !st) return fail(1, st.err().message);
@@ -120,6 +125,7 @@ int run(const options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    pace::gl::register_gl_backend();
     const parse_outcome parsed = parse_options(std::vector<std::string>(argv + 1, argv + argc));
     if (!parsed.opts) {
         std::fprintf(stderr, "pacemark: %s\n\n%s", parsed.error.c_str(), usage().c_str());

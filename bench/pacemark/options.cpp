@@ -29,8 +29,8 @@ std::string usage() {
 
 Renders the Pacemark scene (a crowd of boxes around a turning camera) and reports how fast.
 
-  --backend NAME      backend to render with (default: null); see --list-backends
-  --context NAME      backend context (backend-specific)
+  --backend NAME      backend to render with: gl (default), null; see --list-backends
+  --context NAME      gl: osmesa (default), egl or glfw (a window)
   --device N|NAME     backend device (backend-specific)
   --instances N       number of instances (default: 8000)
   --frames N          measured frames (default: 100)

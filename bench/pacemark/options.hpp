@@ -9,7 +9,7 @@
 namespace pace::pacemark {
 
 struct options {
-    std::string backend = "null";
+    std::string backend = "gl";
     std::string context;
     std::string device;
     std::uint32_t instances = 8000;

@@ -1,5 +1,6 @@
 #include "pace/default_pass.hpp"
 
+#include "pace/pass_constants.hpp"
 #include "pace/submission_list.hpp"
 
 namespace pace {
@@ -20,10 +21,11 @@ void default_pass::encode(frame_context& ctx) {
                   .clear_depth = clear_depth,
                   .label = s.add_text(name())});
     const bool whole = viewport.z == 0 || viewport.w == 0;
-    s.set_viewport({.x = whole ? 0 : viewport.x,
-                    .y = whole ? 0 : viewport.y,
-                    .width = whole ? std::int32_t(ctx.target_width) : viewport.z,
-                    .height = whole ? std::int32_t(ctx.target_height) : viewport.w});
+    const glm::ivec4 vp = whole ? glm::ivec4(0, 0, ctx.target_width, ctx.target_height) : viewport;
+    s.set_viewport({.x = vp.x, .y = vp.y, .width = vp.z, .height = vp.w});
+    const pass_constants constants{camera.view(), camera.projection(), camera.view_projection(),
+                                   glm::vec4(camera.position(), 1.0f), glm::vec4(vp)};
+    s.set_pass_constants({.data = s.add_data(std::as_bytes(std::span(&constants, 1)))});
     queue_.encode_draws(ctx);
     s.end_pass({});
 }

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "pace/pass_constants.hpp"
+
 namespace pace {
 
 namespace {
@@ -12,6 +14,7 @@ struct buffer_record {
 };
 struct render_target_record {
     std::uint32_t width, height;
+    texture_handle color;
 };
 
 class null_backend final : public backend {
@@ -47,14 +50,23 @@ public:
     result<render_target_handle> create_render_target(const render_target_desc& d) override {
         if (d.width == 0 || d.height == 0)
             return make_error(log_code::invalid_argument, "render target '" + d.name + "': size is 0");
-        return targets_.insert({d.width, d.height});
+        const texture_handle color = textures_.insert(d.width);
+        return targets_.insert({d.width, d.height, color});
+    }
+    result<texture_handle> target_texture(render_target_handle h) override {
+        const render_target_record* t = targets_.get(h);
+        if (!t) return bad_handle(targets_.state(h), "target_texture", "render target", h);
+        return t->color;
     }
 
     status destroy(buffer_handle h) override { return erase(buffers_, h, "buffer"); }
     status destroy(texture_handle h) override { return erase(textures_, h, "texture"); }
     status destroy(pipeline_handle h) override { return erase(pipelines_, h, "pipeline"); }
     status destroy(parameter_block_handle h) override { return erase(parameters_, h, "parameter block"); }
-    status destroy(render_target_handle h) override { return erase(targets_, h, "render target"); }
+    status destroy(render_target_handle h) override {
+        if (const render_target_record* t = targets_.get(h)) textures_.erase(t->color);
+        return erase(targets_, h, "render target");
+    }
 
     status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override {
         const buffer_record* b = buffers_.get(h);
@@ -136,6 +148,10 @@ status null_backend::execute(const command_stream& stream) {
             check(buffers_, c.buffer, "bind_instances", "buffer");
         } else if constexpr (std::is_same_v<C, bind_parameters_cmd>) {
             check(parameters_, c.parameters, "bind_parameters", "parameter block");
+        } else if constexpr (std::is_same_v<C, set_pass_constants_cmd>) {
+            if (c.data.size != sizeof(pass_constants))
+                fail(make_error(log_code::invalid_argument, "set_pass_constants: " + std::to_string(c.data.size) +
+                                                                " bytes, expected " + std::to_string(sizeof(pass_constants))));
         } else if constexpr (std::is_same_v<C, update_buffer_cmd>) {
             if (status s = update_buffer(c.buffer, c.offset, stream.data(c.data)); !s) fail(s.err());
         } else if constexpr (std::is_same_v<C, draw_indexed_cmd>) {

@@ -8,8 +8,14 @@ namespace pace {
 
 void profiler::end_frame(bool record) {
     last_ = current_;
+    last_recorded_ = record;
     if (record) frames_.push_back(current_);
     current_ = {};
+}
+
+void profiler::add_to_last(stage s, double ms) {
+    last_[static_cast<std::size_t>(s)] += ms;
+    if (last_recorded_ && !frames_.empty()) frames_.back()[static_cast<std::size_t>(s)] += ms;
 }
 
 std::vector<double> profiler::samples(stage s) const {

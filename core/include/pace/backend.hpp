@@ -66,6 +66,9 @@ public:
     virtual status destroy(parameter_block_handle h) = 0;
     virtual status destroy(render_target_handle h) = 0;
 
+    // The colour texture of a render target, for parameter blocks of later passes to sample.
+    virtual result<texture_handle> target_texture(render_target_handle target) = 0;
+
     virtual status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) = 0;
 
     // Executes one frame's stream. Returns the first error met; the rest of the stream still runs

@@ -22,6 +22,7 @@
     F(buffer_handle, buffer) F(std::uint64_t, offset) F(std::uint32_t, format)
 #define PACE_FIELDS_bind_parameters(F) F(parameter_block_handle, parameters)
 #define PACE_FIELDS_bind_instances(F) F(buffer_handle, buffer) F(std::uint64_t, offset)
+#define PACE_FIELDS_set_pass_constants(F) F(blob, data)
 #define PACE_FIELDS_update_buffer(F) F(buffer_handle, buffer) F(std::uint64_t, offset) F(blob, data)
 #define PACE_FIELDS_draw_indexed(F) \
     F(std::uint32_t, index_count) F(std::uint32_t, first_index) F(std::int32_t, base_vertex) \
@@ -40,6 +41,7 @@
     X(bind_index_buffer)     \
     X(bind_parameters)       \
     X(bind_instances)        \
+    X(set_pass_constants)    \
     X(update_buffer)         \
     X(draw_indexed)          \
     X(debug_group_begin)     \

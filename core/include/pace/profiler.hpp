@@ -16,6 +16,7 @@ namespace pace {
     X(sort)                    \
     X(encode)                  \
     X(execute)                 \
+    X(gpu)                     \
     X(frame)
 
 enum class stage : std::uint8_t {
@@ -51,14 +52,22 @@ public:
     // Ends the current frame: its sums are kept if `record` (warm-up frames are not), then reset.
     void end_frame(bool record = true);
     const frame_times& last_frame() const { return last_; }
+    // Adds to the frame just ended (e.g. GPU time, known only after the frame was submitted).
+    void add_to_last(stage s, double ms);
     const std::vector<frame_times>& frames() const { return frames_; }
-    void reset() { frames_.clear(); current_ = {}; last_ = {}; }
+    void reset() {
+        frames_.clear();
+        current_ = {};
+        last_ = {};
+        last_recorded_ = false;
+    }
 
     std::vector<double> samples(stage s) const;
 
 private:
     frame_times current_{};
     frame_times last_{};
+    bool last_recorded_ = false;
     std::vector<frame_times> frames_;
 };
 

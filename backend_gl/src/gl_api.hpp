@@ -1,0 +1,34 @@
+// The GL function table, generated from gl_functions.inc. One instance per context; calls read
+// `gl.CreateBuffers(...)`. Every call made through it is counted for the report.
+#pragma once
+
+#include <GL/glcorearb.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "gl_functions.inc"
+#include "pace/result.hpp"
+
+namespace pace::gl {
+
+struct gl_api {
+    // pName is the raw entry point; Name(...) calls it and counts the call.
+#define PACE_GL_MEMBER(type, name)              \
+    type p##name = nullptr;                     \
+    template <class... A>                       \
+    auto name(A... args) const {                \
+        ++calls;                                \
+        return p##name(args...);                \
+    }
+    PACE_GL_FUNCTIONS(PACE_GL_MEMBER)
+#undef PACE_GL_MEMBER
+
+    mutable std::uint64_t calls = 0;
+
+    // Loads every entry point; fails naming the ones the context does not provide.
+    status load(const std::function<void*(const char*)>& get_proc);
+};
+
+}  // namespace pace::gl

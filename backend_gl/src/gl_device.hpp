@@ -1,0 +1,163 @@
+// The GL 4.5 backend object. Split by concern: gl_device.cpp (creation, debug output, counters),
+// gl_resources.cpp (buffers, textures, targets, parameter blocks), gl_pipelines.cpp (programs,
+// vertex arrays, pipelines), gl_execute.cpp (the command stream), gl_timers.cpp (GPU timing).
+#pragma once
+
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gl_api.hpp"
+#include "gl_context.hpp"
+#include "gl_memory_manager.hpp"
+#include "pace/backend.hpp"
+#include "pace/handle.hpp"
+
+namespace pace::gl {
+
+inline constexpr std::uint32_t frames_in_flight = 3;
+inline constexpr GLuint instance_binding = 4;  // vertex buffer binding of the per-instance matrices
+inline constexpr GLuint max_texture_units = 8;
+
+struct gl_buffer {
+    std::string name;
+    buffer_usage usage;
+    std::uint64_t size = 0;
+    gl_allocation storage;         // pooled, own, or the whole ring
+    std::byte* mapped = nullptr;   // dynamic_discardable: persistently mapped ring
+    bool pooled = false;
+};
+
+struct gl_texture {
+    GLuint name = 0;
+    std::uint32_t width = 0, height = 0;
+    texture_format format = texture_format::rgba8;
+    bool owned_by_target = false;
+};
+
+struct gl_target {
+    GLuint fbo = 0;
+    texture_handle color;
+    GLuint depth = 0;
+    std::uint32_t width = 0, height = 0;
+    texture_format format = texture_format::rgba8;
+};
+
+struct gl_parameters {
+    gl_allocation constants;            // as allocated (aligned size)
+    std::uint64_t constants_size = 0;   // bytes the program sees
+    std::vector<texture_binding> textures;
+};
+
+struct gl_pipeline_object {
+    GLuint program = 0;
+    GLuint vao = 0;
+    pipeline_desc desc;
+    std::array<std::uint32_t, vertex_format::max_streams> strides{};
+};
+
+struct gl_counters {
+    std::uint64_t ring_stalls = 0;       // frames that had to wait for the GPU to free a ring region
+    std::uint64_t redundant_skipped = 0; // GL state calls the cache dropped
+};
+
+class gl_device final : public backend {
+public:
+    static result<std::unique_ptr<backend>> create(const backend_options& options);
+    ~gl_device() override;
+
+    std::string_view name() const override { return "gl"; }
+    device_info device() const override { return device_; }
+
+    result<buffer_handle> create_buffer(const buffer_desc& desc) override;
+    result<texture_handle> create_texture(const texture_desc& desc) override;
+    result<pipeline_handle> create_pipeline(const pipeline_desc& desc) override;
+    result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) override;
+    result<render_target_handle> create_render_target(const render_target_desc& desc) override;
+    result<texture_handle> target_texture(render_target_handle target) override;
+
+    status destroy(buffer_handle h) override;
+    status destroy(texture_handle h) override;
+    status destroy(pipeline_handle h) override;
+    status destroy(parameter_block_handle h) override;
+    status destroy(render_target_handle h) override;
+
+    status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override;
+    status execute(const command_stream& stream) override;
+    status finish() override;
+    result<image_rgba8> read_pixels(render_target_handle target) override;
+    std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
+    backend_counters counters() const override;
+
+    const gl_counters& gl_stats() const { return gl_stats_; }
+    std::uint64_t gl_calls() const { return gl_.calls; }
+    void on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity, const char* message);
+
+private:
+    gl_device(std::unique_ptr<gl_context> context, const backend_options& options);
+    status init();
+    void label(GLenum kind, GLuint name, const std::string& text);
+    error report(error e);  // logs and counts an error met while executing
+
+    // resources
+    result<gl_target> make_target(const std::string& name, std::uint32_t w, std::uint32_t h, texture_format format,
+                                  bool depth);
+    GLuint sampler_for(const sampler_desc& s);
+    const gl_target* target_of(render_target_handle h);
+    std::uint64_t ring_base(const gl_buffer& b) const;
+
+    // pipelines
+    result<GLuint> program_for(const std::string& program);
+    GLuint vao_for(const vertex_format& format);
+
+    // timers
+    void begin_frame_timers();
+    void pass_timer(const std::string& label, bool begin);
+    void end_frame_timers();
+
+    std::unique_ptr<gl_context> context_;
+    backend_options options_;
+    gl_api gl_;
+    device_info device_;
+    std::unique_ptr<gl_memory_manager> pool_;
+    GLint ubo_alignment_ = 256;
+
+    handle_pool<gl_buffer, buffer_tag> buffers_;
+    handle_pool<gl_texture, texture_tag> textures_;
+    handle_pool<gl_target, render_target_tag> targets_;
+    handle_pool<gl_parameters, parameter_block_tag> parameters_;
+    handle_pool<std::size_t, pipeline_tag> pipelines_;  // index into pipeline_objects_
+    std::vector<gl_pipeline_object> pipeline_objects_;
+    std::map<std::uint64_t, std::size_t> pipeline_cache_;  // pipeline_key -> object
+    std::map<std::string, GLuint> programs_;
+    std::map<std::vector<std::uint32_t>, GLuint> vaos_;  // by encoded vertex format
+    std::map<std::pair<int, bool>, GLuint> samplers_;
+
+    gl_target default_target_;
+
+    // Per-frame rings: instance data lives in dynamic_discardable buffers; pass constants here.
+    std::uint32_t frame_slot_ = 0;
+    std::array<GLsync, frames_in_flight> fences_{};
+    GLuint constants_ring_ = 0;
+    std::byte* constants_mapped_ = nullptr;
+    std::uint64_t constants_slot_size_ = 64u << 10;
+    std::uint64_t constants_used_ = 0;
+
+    // GPU timers: a few frames of timestamp queries, read back once they are available.
+    struct timer_frame {
+        std::vector<std::pair<std::string, std::array<GLuint, 2>>> passes;
+        bool pending = false;
+    };
+    static constexpr std::uint32_t timer_frames = 4;
+    std::array<timer_frame, timer_frames> timers_;
+    std::vector<GLuint> free_queries_;
+    std::uint64_t frame_index_ = 0;
+    std::vector<gpu_pass_time> latest_times_;
+
+    backend_counters counters_;
+    gl_counters gl_stats_;
+};
+
+}  // namespace pace::gl

@@ -1,0 +1,140 @@
+// Programs (compiled from the embedded shaders/ sources), vertex array objects (one per vertex
+// format) and pipelines (program + fixed state), all cached.
+#include <algorithm>
+
+#include "gl_device.hpp"
+#include "pace/shader_sources.hpp"
+
+namespace pace::gl {
+
+namespace {
+
+struct attrib_format {
+    GLint size;
+    GLenum type;
+    GLboolean normalized;
+};
+
+attrib_format format_of(vertex_type t) {
+    switch (t) {
+        case vertex_type::float2: return {2, GL_FLOAT, GL_FALSE};
+        case vertex_type::float3: return {3, GL_FLOAT, GL_FALSE};
+        case vertex_type::float4: return {4, GL_FLOAT, GL_FALSE};
+        case vertex_type::unorm8x4: return {4, GL_UNSIGNED_BYTE, GL_TRUE};
+    }
+    return {4, GL_FLOAT, GL_FALSE};
+}
+
+std::string shader_log(const gl_api& gl, GLuint obj, bool program) {
+    GLint len = 0;
+    program ? gl.GetProgramiv(obj, GL_INFO_LOG_LENGTH, &len) : gl.GetShaderiv(obj, GL_INFO_LOG_LENGTH, &len);
+    std::string log(std::size_t(std::max(len, 1)), '\0');
+    program ? gl.GetProgramInfoLog(obj, len, nullptr, log.data()) : gl.GetShaderInfoLog(obj, len, nullptr, log.data());
+    while (!log.empty() && (log.back() == '\0' || log.back() == '\n')) log.pop_back();
+    return log;
+}
+
+}  // namespace
+
+result<GLuint> gl_device::program_for(const std::string& program) {
+    if (auto it = programs_.find(program); it != programs_.end()) return it->second;
+    const std::pair<const char*, GLenum> stages[] = {{".vert", GL_VERTEX_SHADER}, {".frag", GL_FRAGMENT_SHADER}};
+    GLuint shaders[2] = {0, 0};
+    auto cleanup = [&] {
+        for (GLuint s : shaders)
+            if (s) gl_.DeleteShader(s);
+    };
+    for (int i = 0; i < 2; ++i) {
+        const std::string file = program + stages[i].first;
+        const shader_source* src = find_shader(file);
+        if (!src) {
+            cleanup();
+            std::string have;
+            for (const shader_source& s : shader_sources()) have += (have.empty() ? "" : ", ") + std::string(s.name);
+            return make_error(log_code::file_not_found, "no shader 'shaders/" + file + "' (have: " + have + ")");
+        }
+        shaders[i] = gl_.CreateShader(stages[i].second);
+        const GLchar* text = src->text.data();
+        const GLint len = GLint(src->text.size());
+        gl_.ShaderSource(shaders[i], 1, &text, &len);
+        gl_.CompileShader(shaders[i]);
+        GLint ok = 0;
+        gl_.GetShaderiv(shaders[i], GL_COMPILE_STATUS, &ok);
+        if (!ok) {
+            // Messages read "0:LINE(COL)": source string 0 is the file itself, 1 is pace.glsl.
+            const std::string why = shader_log(gl_, shaders[i], false);
+            cleanup();
+            return make_error(log_code::parse_error, "shaders/" + file + ": compile failed:\n" + why);
+        }
+    }
+    const GLuint prog = gl_.CreateProgram();
+    for (GLuint s : shaders) gl_.AttachShader(prog, s);
+    gl_.LinkProgram(prog);
+    for (GLuint s : shaders) gl_.DetachShader(prog, s);
+    cleanup();
+    GLint linked = 0;
+    gl_.GetProgramiv(prog, GL_LINK_STATUS, &linked);
+    if (!linked) {
+        const std::string why = shader_log(gl_, prog, true);
+        gl_.DeleteProgram(prog);
+        return make_error(log_code::parse_error, "shaders/" + program + ".vert + .frag: link failed:\n" + why);
+    }
+    label(GL_PROGRAM, prog, program);
+    programs_.emplace(program, prog);
+    return prog;
+}
+
+GLuint gl_device::vao_for(const vertex_format& f) {
+    std::vector<std::uint32_t> key;
+    for (const vertex_attribute& a : f.attributes)
+        key.insert(key.end(), {std::uint32_t(a.semantic), std::uint32_t(a.type), a.offset, a.stream});
+    if (auto it = vaos_.find(key); it != vaos_.end()) return it->second;
+    GLuint vao = 0;
+    gl_.CreateVertexArrays(1, &vao);
+    for (const vertex_attribute& a : f.attributes) {
+        // Locations follow vertex_semantic: position 0, normal 1, uv 2, colour 3 (shaders/pace.glsl).
+        const GLuint loc = GLuint(a.semantic);
+        const attrib_format af = format_of(a.type);
+        gl_.EnableVertexArrayAttrib(vao, loc);
+        gl_.VertexArrayAttribFormat(vao, loc, af.size, af.type, af.normalized, a.offset);
+        gl_.VertexArrayAttribBinding(vao, loc, a.stream);
+    }
+    // The instance matrix: four vec4 columns at locations 4..7, one step per instance. Base
+    // instance offsets it, so draws of one frame index one shared instance buffer.
+    for (GLuint c = 0; c < 4; ++c) {
+        const GLuint loc = instance_binding + c;
+        gl_.EnableVertexArrayAttrib(vao, loc);
+        gl_.VertexArrayAttribFormat(vao, loc, 4, GL_FLOAT, GL_FALSE, c * 16);
+        gl_.VertexArrayAttribBinding(vao, loc, instance_binding);
+    }
+    gl_.VertexArrayBindingDivisor(vao, instance_binding, 1);
+    label(GL_VERTEX_ARRAY, vao, "pace.vao." + std::to_string(vaos_.size()));
+    vaos_.emplace(std::move(key), vao);
+    return vao;
+}
+
+result<pipeline_handle> gl_device::create_pipeline(const pipeline_desc& d) {
+    if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
+    for (const vertex_attribute& a : d.format.attributes)
+        if (a.stream >= vertex_format::max_streams || (d.format.strides[a.stream] == 0))
+            return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': attribute " +
+                                                              std::string(to_string(a.semantic)) + " has no stream stride");
+    const std::uint64_t key = pipeline_key(d);
+    if (auto it = pipeline_cache_.find(key); it != pipeline_cache_.end()) return pipelines_.insert(it->second);
+    auto prog = program_for(d.program);
+    if (!prog) return make_error(prog.err().code, "pipeline '" + d.name + "': " + prog.err().message);
+    gl_pipeline_object obj{*prog, vao_for(d.format), d, d.format.strides};
+    pipeline_objects_.push_back(std::move(obj));
+    pipeline_cache_.emplace(key, pipeline_objects_.size() - 1);
+    return pipelines_.insert(pipeline_objects_.size() - 1);
+}
+
+status gl_device::destroy(pipeline_handle h) {
+    // The cached program and vertex array stay for the next pipeline that wants them.
+    if (!pipelines_.erase(h))
+        return make_error(pipelines_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+                          "destroy: pipeline handle is not live");
+    return {};
+}
+
+}  // namespace pace::gl

@@ -1,0 +1,251 @@
+// Buffers, textures, samplers, render targets and parameter blocks.
+#include <cstring>
+
+#include "gl_device.hpp"
+
+namespace pace::gl {
+
+namespace {
+
+template <class H>
+error not_live(handle_state s, const char* what, H h) {
+    return make_error(s == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+                      std::string(s == handle_state::stale ? "stale " : "invalid ") + what + " handle " +
+                          std::to_string(h.index) + ":" + std::to_string(h.generation));
+}
+
+GLenum internal_format(texture_format f) {
+    switch (f) {
+        case texture_format::rgba8: return GL_RGBA8;
+        case texture_format::srgb8_alpha8: return GL_SRGB8_ALPHA8;
+        case texture_format::depth32f: return GL_DEPTH_COMPONENT32F;
+    }
+    return GL_RGBA8;
+}
+
+std::uint32_t mip_levels(std::uint32_t w, std::uint32_t h) {
+    std::uint32_t levels = 1;
+    while ((w | h) >> levels) ++levels;
+    return levels;
+}
+
+}  // namespace
+
+std::uint64_t gl_device::ring_base(const gl_buffer& b) const {
+    return b.mapped ? std::uint64_t(frame_slot_) * b.size : 0;
+}
+
+result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
+    const std::uint64_t size = d.size ? d.size : d.initial_data.size();
+    if (size == 0) return make_error(log_code::invalid_argument, "buffer '" + d.name + "': size is 0");
+    if (d.initial_data.size() > size)
+        return make_error(log_code::invalid_argument, "buffer '" + d.name + "': initial data larger than size");
+    gl_buffer b{d.name, d.usage, size, {}, nullptr, false};
+    switch (d.usage) {
+        case buffer_usage::static_:
+        case buffer_usage::static_write_only:
+            // Written once: a range of a shared pool buffer.
+            b.storage = pool_->allocate(size);
+            b.pooled = true;
+            if (!d.initial_data.empty())
+                gl_.NamedBufferSubData(b.storage.buffer, GLintptr(b.storage.offset), GLsizeiptr(d.initial_data.size()),
+                                       d.initial_data.data());
+            break;
+        case buffer_usage::dynamic:
+        case buffer_usage::dynamic_write_only: {
+            gl_.CreateBuffers(1, &b.storage.buffer);
+            const GLbitfield flags = GL_DYNAMIC_STORAGE_BIT | (d.usage == buffer_usage::dynamic ? GL_MAP_READ_BIT : 0);
+            gl_.NamedBufferStorage(b.storage.buffer, GLsizeiptr(size), nullptr, flags);
+            if (!d.initial_data.empty())
+                gl_.NamedBufferSubData(b.storage.buffer, 0, GLsizeiptr(d.initial_data.size()), d.initial_data.data());
+            b.storage.size = size;
+            label(GL_BUFFER, b.storage.buffer, d.name);
+            break;
+        }
+        case buffer_usage::dynamic_discardable: {
+            // Rewritten every frame: one region per frame in flight, persistently mapped, so the
+            // CPU writes frame N+1 while the GPU may still read frame N.
+            gl_.CreateBuffers(1, &b.storage.buffer);
+            const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+            b.storage.size = size * frames_in_flight;
+            gl_.NamedBufferStorage(b.storage.buffer, GLsizeiptr(b.storage.size), nullptr, flags);
+            b.mapped = static_cast<std::byte*>(gl_.MapNamedBufferRange(b.storage.buffer, 0, GLsizeiptr(b.storage.size), flags));
+            if (!b.mapped) {
+                gl_.DeleteBuffers(1, &b.storage.buffer);
+                return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': cannot map the ring");
+            }
+            for (std::uint32_t i = 0; i < frames_in_flight && !d.initial_data.empty(); ++i)
+                std::memcpy(b.mapped + i * size, d.initial_data.data(), d.initial_data.size());
+            label(GL_BUFFER, b.storage.buffer, d.name);
+            break;
+        }
+    }
+    return buffers_.insert(std::move(b));
+}
+
+status gl_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
+    gl_buffer* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    if (offset > b->size || bytes.size() > b->size - offset)
+        return make_error(log_code::out_of_range, "update_buffer '" + b->name + "': " + std::to_string(bytes.size()) +
+                                                      " bytes at " + std::to_string(offset) + " exceed its " +
+                                                      std::to_string(b->size));
+    if (bytes.empty()) return {};
+    if (b->mapped)
+        std::memcpy(b->mapped + ring_base(*b) + offset, bytes.data(), bytes.size());
+    else
+        gl_.NamedBufferSubData(b->storage.buffer, GLintptr(b->storage.offset + offset), GLsizeiptr(bytes.size()), bytes.data());
+    return {};
+}
+
+status gl_device::destroy(buffer_handle h) {
+    gl_buffer* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    if (b->pooled) {
+        pool_->free(b->storage);
+    } else {
+        // GL keeps the storage alive until in-flight commands that use it are done.
+        if (b->mapped) gl_.UnmapNamedBuffer(b->storage.buffer);
+        gl_.DeleteBuffers(1, &b->storage.buffer);
+    }
+    buffers_.erase(h);
+    return {};
+}
+
+result<texture_handle> gl_device::create_texture(const texture_desc& d) {
+    if (d.width == 0 || d.height == 0) return make_error(log_code::invalid_argument, "texture '" + d.name + "': size is 0");
+    if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * 4)  // RGBA8 or float depth
+        return make_error(log_code::invalid_argument, "texture '" + d.name + "': " + std::to_string(d.pixels.size()) +
+                                                          " bytes of pixels for " + std::to_string(d.width) + "x" +
+                                                          std::to_string(d.height));
+    gl_texture t{0, d.width, d.height, d.format, false};
+    gl_.CreateTextures(GL_TEXTURE_2D, 1, &t.name);
+    const std::uint32_t levels = d.generate_mipmaps ? mip_levels(d.width, d.height) : 1;
+    gl_.TextureStorage2D(t.name, GLsizei(levels), internal_format(d.format), GLsizei(d.width), GLsizei(d.height));
+    if (!d.pixels.empty()) {
+        const GLenum fmt = d.format == texture_format::depth32f ? GL_DEPTH_COMPONENT : GL_RGBA;
+        const GLenum type = d.format == texture_format::depth32f ? GL_FLOAT : GL_UNSIGNED_BYTE;
+        gl_.TextureSubImage2D(t.name, 0, 0, 0, GLsizei(d.width), GLsizei(d.height), fmt, type, d.pixels.data());
+        if (levels > 1) gl_.GenerateTextureMipmap(t.name);
+    }
+    label(GL_TEXTURE, t.name, d.name);
+    return textures_.insert(t);
+}
+
+status gl_device::destroy(texture_handle h) {
+    gl_texture* t = textures_.get(h);
+    if (!t) return not_live(textures_.state(h), "texture", h);
+    if (t->owned_by_target)
+        return make_error(log_code::invalid_argument, "destroy: the texture belongs to a render target; destroy that");
+    gl_.DeleteTextures(1, &t->name);
+    textures_.erase(h);
+    return {};
+}
+
+GLuint gl_device::sampler_for(const sampler_desc& s) {
+    const auto key = std::make_pair(int(s.filter), s.repeat);
+    if (auto it = samplers_.find(key); it != samplers_.end()) return it->second;
+    GLuint sampler = 0;
+    gl_.CreateSamplers(1, &sampler);
+    const GLint mag = s.filter == texture_filter::nearest ? GL_NEAREST : GL_LINEAR;
+    const GLint min = s.filter == texture_filter::nearest ? GL_NEAREST
+                      : s.filter == texture_filter::linear ? GL_LINEAR
+                                                           : GL_LINEAR_MIPMAP_LINEAR;
+    gl_.SamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, mag);
+    gl_.SamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, min);
+    const GLint wrap = s.repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
+    gl_.SamplerParameteri(sampler, GL_TEXTURE_WRAP_S, wrap);
+    gl_.SamplerParameteri(sampler, GL_TEXTURE_WRAP_T, wrap);
+    samplers_.emplace(key, sampler);
+    return sampler;
+}
+
+result<gl_target> gl_device::make_target(const std::string& name, std::uint32_t w, std::uint32_t h,
+                                         texture_format format, bool depth) {
+    if (w == 0 || h == 0) return make_error(log_code::invalid_argument, "render target '" + name + "': size is 0");
+    if (format == texture_format::depth32f)
+        return make_error(log_code::invalid_argument, "render target '" + name + "': colour format cannot be depth32f");
+    gl_target t;
+    t.width = w, t.height = h, t.format = format;
+    gl_texture color{0, w, h, format, true};
+    gl_.CreateTextures(GL_TEXTURE_2D, 1, &color.name);
+    gl_.TextureStorage2D(color.name, 1, internal_format(format), GLsizei(w), GLsizei(h));
+    label(GL_TEXTURE, color.name, name + ".color");
+    gl_.CreateFramebuffers(1, &t.fbo);
+    gl_.NamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, color.name, 0);
+    if (depth) {
+        gl_.CreateTextures(GL_TEXTURE_2D, 1, &t.depth);
+        gl_.TextureStorage2D(t.depth, 1, GL_DEPTH_COMPONENT32F, GLsizei(w), GLsizei(h));
+        label(GL_TEXTURE, t.depth, name + ".depth");
+        gl_.NamedFramebufferTexture(t.fbo, GL_DEPTH_ATTACHMENT, t.depth, 0);
+    }
+    label(GL_FRAMEBUFFER, t.fbo, name);
+    const GLenum complete = gl_.CheckNamedFramebufferStatus(t.fbo, GL_FRAMEBUFFER);
+    t.color = textures_.insert(color);
+    if (complete != GL_FRAMEBUFFER_COMPLETE) {
+        gl_.DeleteFramebuffers(1, &t.fbo);
+        gl_.DeleteTextures(1, &color.name);
+        if (t.depth) gl_.DeleteTextures(1, &t.depth);
+        textures_.erase(t.color);
+        return make_error(log_code::device_creation_failed,
+                          "render target '" + name + "': framebuffer incomplete (" + std::to_string(complete) + ")");
+    }
+    return t;
+}
+
+result<render_target_handle> gl_device::create_render_target(const render_target_desc& d) {
+    auto t = make_target(d.name, d.width, d.height, d.color_format, d.has_depth);
+    if (!t) return t.err();
+    return targets_.insert(*t);
+}
+
+const gl_target* gl_device::target_of(render_target_handle h) { return h.valid() ? targets_.get(h) : &default_target_; }
+
+result<texture_handle> gl_device::target_texture(render_target_handle h) {
+    const gl_target* t = h.valid() ? targets_.get(h) : &default_target_;
+    if (!t) return not_live(targets_.state(h), "render target", h);
+    return t->color;
+}
+
+status gl_device::destroy(render_target_handle h) {
+    gl_target* t = targets_.get(h);
+    if (!t) return not_live(targets_.state(h), "render target", h);
+    gl_.DeleteFramebuffers(1, &t->fbo);
+    if (t->depth) gl_.DeleteTextures(1, &t->depth);
+    if (gl_texture* c = textures_.get(t->color)) {
+        gl_.DeleteTextures(1, &c->name);
+        textures_.erase(t->color);
+    }
+    targets_.erase(h);
+    return {};
+}
+
+result<parameter_block_handle> gl_device::create_parameter_block(const parameter_block_desc& d) {
+    if (d.constants.size() > parameter_block_desc::max_constants)
+        return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': constants over 256 bytes");
+    if (d.textures.size() > max_texture_units)
+        return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': more than 8 textures");
+    for (const texture_binding& t : d.textures)
+        if (!textures_.get(t.texture))
+            return make_error(log_code::stale_handle, "parameter block '" + d.name + "': " +
+                                                          not_live(textures_.state(t.texture), "texture", t.texture).message);
+    gl_parameters p;
+    if (!d.constants.empty()) {
+        p.constants = pool_->allocate(d.constants.size());
+        gl_.NamedBufferSubData(p.constants.buffer, GLintptr(p.constants.offset), GLsizeiptr(d.constants.size()),
+                               d.constants.data());
+        p.constants_size = d.constants.size();
+    }
+    p.textures = d.textures;
+    return parameters_.insert(std::move(p));
+}
+
+status gl_device::destroy(parameter_block_handle h) {
+    gl_parameters* p = parameters_.get(h);
+    if (!p) return not_live(parameters_.state(h), "parameter block", h);
+    if (p->constants.buffer) pool_->free(p->constants);
+    parameters_.erase(h);
+    return {};
+}
+
+}  // namespace pace::gl

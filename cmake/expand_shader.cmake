@@ -1,0 +1,20 @@
+# cmake -DIN=<shader> -DOUT=<expanded shader> -P expand_shader.cmake
+# Splices shaders/pace.glsl in place of `#include "pace.glsl"`, with #line directives so that
+# compiler messages give the line in the original file (source string 0) or in pace.glsl (1).
+file(READ ${IN} text)
+get_filename_component(dir ${IN} DIRECTORY)
+file(READ ${dir}/pace.glsl common)
+string(REGEX MATCH "^[^\n]*\n[^\n]*\n" head "${text}")
+string(FIND "${text}" "#include \"pace.glsl\"\n" at)
+if(at EQUAL -1)
+  file(WRITE ${OUT} "${text}")
+  return()
+endif()
+string(SUBSTRING "${text}" 0 ${at} before)
+string(LENGTH "#include \"pace.glsl\"\n" inc_len)
+math(EXPR after_at "${at} + ${inc_len}")
+string(SUBSTRING "${text}" ${after_at} -1 after)
+string(REGEX MATCHALL "\n" newlines "${before}")
+list(LENGTH newlines lines_before)
+math(EXPR next_line "${lines_before} + 2")
+file(WRITE ${OUT} "${before}#line 1 1\n${common}#line ${next_line} 0\n${after}")

@@ -1,0 +1,18 @@
+// The per-pass uniform block every program sees at binding 0: the camera of the pass and the
+// viewport. std140 layout, shared by GLSL (shaders/pace.glsl) and C++.
+#pragma once
+
+#include "pace/math.hpp"
+
+namespace pace {
+
+struct pass_constants {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::mat4 view_projection{1.0f};
+    glm::vec4 camera_position{0.0f};  // w unused
+    glm::vec4 viewport{0.0f};         // x, y, width, height in pixels
+};
+static_assert(sizeof(pass_constants) == 224, "std140 layout of pass_block in shaders/pace.glsl");
+
+}  // namespace pace

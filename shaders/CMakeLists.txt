@@ -1,0 +1,34 @@
+# The GLSL programs: each file is expanded (pace.glsl spliced in), validated by glslang for
+# OpenGL, so a shader error fails the build, and embedded into libpace_shaders.
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.frag)
+set(expanded_dir ${CMAKE_CURRENT_BINARY_DIR}/expanded)
+set(expanded)
+set(stamps)
+foreach(name ${PACE_SHADER_FILES})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${name})
+  set(out ${expanded_dir}/${name})
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${src} -DOUT=${out} -P ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
+    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/pace.glsl ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
+    COMMENT "Expanding shader ${name}" VERBATIM)
+  add_custom_command(OUTPUT ${out}.gl.ok
+    COMMAND ${GLSLANG_VALIDATOR} ${out}
+    COMMAND ${CMAKE_COMMAND} -E touch ${out}.gl.ok
+    DEPENDS ${out}
+    COMMENT "Validating shader ${name} for OpenGL" VERBATIM)
+  list(APPEND expanded ${out})
+  list(APPEND stamps ${out}.gl.ok)
+endforeach()
+
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/shader_sources_embedded.cpp)
+add_custom_command(OUTPUT ${embedded}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded} "-DSOURCES=${expanded}" "-DNAMES=${PACE_SHADER_FILES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${expanded} ${stamps} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding shaders" VERBATIM)
+
+add_library(pace_shaders STATIC shader_sources.cpp ${embedded})
+target_include_directories(pace_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pace_shaders PRIVATE pace_options)

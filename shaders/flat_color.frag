@@ -1,0 +1,13 @@
+#version 450
+#include "pace.glsl"
+
+// One colour per material, alpha included (blending is the pipeline's choice).
+PACE_UBO(1, 0, 1) uniform material_block {
+    vec4 color;
+} material;
+
+layout(location = 0) out vec4 frag_color;
+
+void main() {
+    frag_color = material.color;
+}

@@ -1,0 +1,9 @@
+#version 450
+#include "pace.glsl"
+
+layout(location = PACE_POSITION) in vec3 position;
+layout(location = PACE_INSTANCE_MODEL) in mat4 model;
+
+void main() {
+    gl_Position = pass.view_projection * model * vec4(position, 1.0);
+}
