@@ -20,6 +20,18 @@ gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)
 
+# Backend tests (label backend): one fixture, every headless backend and context built.
+add_executable(pace_backend_tests
+  backend/backend_fixture.cpp
+  backend/test_pixels.cpp
+  backend/test_pacemark_image.cpp
+)
+target_link_libraries(pace_backend_tests PRIVATE pace_core pace_gl pace_pacemark_scene GTest::gtest_main)
+target_compile_definitions(pace_backend_tests PRIVATE PACE_HAVE_GL)
+gtest_discover_tests(pace_backend_tests
+  PROPERTIES LABELS backend
+  DISCOVERY_TIMEOUT 60)
+
 # The pacemark command line: exit codes and messages for good and bad input.
 if(TARGET pacemark)
   set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
