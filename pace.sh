@@ -4,7 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev libgmock-dev
-          libbenchmark-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev)
+          libbenchmark-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev
+          libgl-dev libegl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libglfw3-dev
+          glslang-tools xvfb xauth)
 JOBS=$(nproc 2>/dev/null || echo 2)
 
 usage() {
@@ -13,7 +15,8 @@ usage: ./pace.sh COMMAND [ARGS]
 
   deps                  install the missing Debian packages (apt-get; sudo when not root)
   build                 deps, then configure and build into build/
-  bench [PACEMARK ARGS] build, then run pacemark on the default scene; writes out/pacemark.json
+  bench [PACEMARK ARGS] build, then run pacemark on the default scene (gl on osmesa);
+                        writes out/pacemark.png and out/pacemark.json
   test [--sanitize[=address|thread]]
                         build, then run the whole ctest suite; --sanitize builds with
                         ASan+UBSan in build-asan/ (or TSan in build-tsan/) and runs the unit label
@@ -52,7 +55,8 @@ case "$cmd" in
   bench)
     build_in build
     mkdir -p out
-    ./build/bin/pacemark --report out/pacemark.json "$@"
+    ./build/bin/pacemark --report out/pacemark.json --out out/pacemark.png "$@"
+    echo "pace.sh: image out/pacemark.png, report out/pacemark.json"
     ;;
   test)
     sanitize=""
@@ -65,7 +69,12 @@ case "$cmd" in
     done
     if [ -z "$sanitize" ]; then
       build_in build
-      ctest --test-dir build --output-on-failure -j "$JOBS"
+      # The window tests need a display: without one, the whole suite runs under Xvfb.
+      if [ -z "${DISPLAY:-}" ]; then
+        xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build --output-on-failure -j "$JOBS"
+      else
+        ctest --test-dir build --output-on-failure -j "$JOBS"
+      fi
     else
       dir=build-asan; [ "$sanitize" = thread ] && dir=build-tsan
       build_in "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE="$sanitize"

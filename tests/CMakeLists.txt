@@ -32,28 +32,51 @@ gtest_discover_tests(pace_backend_tests
   PROPERTIES LABELS backend
   DISCOVERY_TIMEOUT 60)
 
+# Window tests (label window): a real GLFW window; pace.sh runs the suite under Xvfb.
+add_executable(pace_window_tests window/test_glfw_window.cpp)
+target_link_libraries(pace_window_tests PRIVATE pace_gl pace_pacemark_scene GTest::gtest_main)
+gtest_discover_tests(pace_window_tests
+  PROPERTIES LABELS window RUN_SERIAL TRUE
+  DISCOVERY_TIMEOUT 60)
+
 # The pacemark command line: exit codes and messages for good and bad input.
 if(TARGET pacemark)
   set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+  # Tests of the command line itself run on the null backend (label unit); those about the GL
+  # backend's own errors carry the backend label.
   function(pacemark_cli_test name code pattern)
     add_test(NAME cli.pacemark.${name} COMMAND ${EXPECT} ${code} "${pattern}" $<TARGET_FILE:pacemark> ${ARGN})
     set_tests_properties(cli.pacemark.${name} PROPERTIES LABELS "unit;cli")
+  endfunction()
+  function(pacemark_gl_cli_test name code pattern)
+    add_test(NAME cli.pacemark.gl.${name} COMMAND ${EXPECT} ${code} "${pattern}" $<TARGET_FILE:pacemark> ${ARGN})
+    set_tests_properties(cli.pacemark.gl.${name} PROPERTIES LABELS "backend;cli")
   endfunction()
   set(OUT ${CMAKE_CURRENT_BINARY_DIR}/cli)
   file(MAKE_DIRECTORY ${OUT})
   file(WRITE ${OUT}/broken.obj "v 0 0 0\nv 1 0 0\nf 1 2 3\n")
   pacemark_cli_test(help 0 "usage: pacemark" --help)
-  pacemark_cli_test(list_backends 0 "null" --list-backends)
+  pacemark_gl_cli_test(list_backends 0 "--context osmesa: Mesa off-screen (default) — works" --list-backends)
   pacemark_cli_test(unknown_flag 2 "unknown flag '--bogus'" --bogus)
   pacemark_cli_test(bad_instances 2 "flag '--instances' expects a positive integer, got 'many'" --instances many)
   pacemark_cli_test(zero_frames 2 "flag '--frames' expects a positive integer, got '0'" --frames 0)
   pacemark_cli_test(bad_size 2 "flag '--size' expects WxH" --size 1280)
   pacemark_cli_test(missing_value 2 "flag '--backend' needs a value" --backend)
-  pacemark_cli_test(unknown_backend 2 "unknown backend 'nope'; available: null" --backend nope)
-  pacemark_cli_test(missing_mesh 1 "no-such.obj: cannot open file" --mesh ${OUT}/no-such.obj --frames 1 --warmup 0)
+  pacemark_cli_test(unknown_backend 2 "unknown backend 'nope'; available: null, gl" --backend nope)
+  pacemark_cli_test(missing_mesh 1 "no-such.obj: cannot open file"
+                    --backend null --mesh ${OUT}/no-such.obj --frames 1 --warmup 0)
   pacemark_cli_test(malformed_mesh 1 "broken.obj:3: face refers to vertex 3 but the file defines 2"
-                    --mesh ${OUT}/broken.obj --frames 1 --warmup 0)
-  pacemark_cli_test(null_has_no_pixels 1 "draws nothing" --frames 1 --warmup 0 --out ${OUT}/null.png)
+                    --backend null --mesh ${OUT}/broken.obj --frames 1 --warmup 0)
+  pacemark_cli_test(null_has_no_pixels 1 "draws nothing" --backend null --frames 1 --warmup 0 --out ${OUT}/null.png)
+  pacemark_gl_cli_test(unknown_context 2 "gl: unknown context 'wgl'; available: osmesa, egl, glfw"
+                       --context wgl --frames 1 --warmup 0)
+  add_test(NAME cli.pacemark.gl.glfw_without_display
+           COMMAND ${EXPECT} 1 "no display (DISPLAY is not set); headless, use --context osmesa or --context egl"
+                   env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:pacemark> --context glfw --frames 1 --warmup 0)
+  set_tests_properties(cli.pacemark.gl.glfw_without_display PROPERTIES LABELS "backend;cli")
+  pacemark_gl_cli_test(writes_png 0 "image        ${OUT}/gl.png" --frames 1 --warmup 0 --size 160x90 --out ${OUT}/gl.png)
+  pacemark_gl_cli_test(egl_report 0 "\"draw_calls\": 6"
+                       --context egl --frames 2 --warmup 0 --size 160x90 --report ${OUT}/egl.json --quiet --print-report)
   pacemark_cli_test(report_932 0 "\"visible_instances\": 932"
                     --backend null --instances 8000 --warmup 0 --frames 1 --report ${OUT}/r.json --quiet --print-report)
 endif()

@@ -63,7 +63,11 @@ int run(const options& o) {
     const auto wall_start = std::chrono::steady_clock::now();
     backend_options bo{.width = o.width, .height = o.height, .context = o.context, .device = o.device};
     auto made = make_backend(o.backend, bo);
-    if (!made) return fail(made.err().code == log_code::unknown_backend ? 2 : 1, made.err().message);
+    if (!made) {
+        // An unknown backend or context is a bad command line; a device that fails is not.
+        const bool usage_error = made.err().code == log_code::unknown_backend || made.err().code == log_code::invalid_argument;
+        return fail(usage_error ? 2 : 1, made.err().message);
+    }
     backend& b = **made;
 
     auto created = scene::create(b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
