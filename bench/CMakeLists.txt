@@ -4,6 +4,12 @@ target_include_directories(pace_pacemark_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(pace_pacemark_scene PUBLIC pace_core)
 
 if(PACE_BUILD_BENCH)
-  add_executable(pacemark pacemark/main.cpp pacemark/options.cpp pacemark/report.cpp)
-  target_link_libraries(pacemark PRIVATE pace_pacemark_scene pace_gl nlohmann_json::nlohmann_json)
+  # Hand-written GL baselines: raw GL through the backend's loader and contexts, no renderer.
+  add_library(pace_gl_baselines STATIC baselines/gl_baselines.cpp)
+  target_include_directories(pace_gl_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/baselines
+                             PRIVATE ${PROJECT_SOURCE_DIR}/backend_gl/src)
+  target_link_libraries(pace_gl_baselines PUBLIC pace_core PRIVATE pace_gl pace_pacemark_scene)
+
+  add_executable(pacemark pacemark/main.cpp pacemark/options.cpp pacemark/report.cpp pacemark/compare.cpp)
+  target_link_libraries(pacemark PRIVATE pace_pacemark_scene pace_gl pace_gl_baselines nlohmann_json::nlohmann_json)
 endif()

@@ -25,8 +25,9 @@ add_executable(pace_backend_tests
   backend/backend_fixture.cpp
   backend/test_pixels.cpp
   backend/test_pacemark_image.cpp
+  backend/test_gl_baselines.cpp
 )
-target_link_libraries(pace_backend_tests PRIVATE pace_core pace_gl pace_pacemark_scene GTest::gtest_main)
+target_link_libraries(pace_backend_tests PRIVATE pace_core pace_gl pace_gl_baselines pace_pacemark_scene GTest::gtest_main)
 target_compile_definitions(pace_backend_tests PRIVATE PACE_HAVE_GL)
 gtest_discover_tests(pace_backend_tests
   PROPERTIES LABELS backend
@@ -75,6 +76,9 @@ if(TARGET pacemark)
                    env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:pacemark> --context glfw --frames 1 --warmup 0)
   set_tests_properties(cli.pacemark.gl.glfw_without_display PROPERTIES LABELS "backend;cli")
   pacemark_gl_cli_test(writes_png 0 "image        ${OUT}/gl.png" --frames 1 --warmup 0 --size 160x90 --out ${OUT}/gl.png)
+  pacemark_gl_cli_test(compare 0 "pixels differing from pace: ideal 0, naive 0"
+                       --compare --frames 2 --warmup 0 --size 160x90)
+  pacemark_cli_test(compare_needs_gl 2 "flag '--compare' needs --backend gl" --backend null --compare)
   pacemark_gl_cli_test(egl_report 0 "\"draw_calls\": 6"
                        --context egl --frames 2 --warmup 0 --size 160x90 --report ${OUT}/egl.json --quiet --print-report)
   pacemark_cli_test(report_932 0 "\"visible_instances\": 932"

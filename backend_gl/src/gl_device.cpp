@@ -82,7 +82,7 @@ status gl_device::init() {
 }
 
 gl_device::~gl_device() {
-    context_->make_current();
+    bind_context();
     (void)finish();
     for (GLsync& f : fences_)
         if (f) gl_.DeleteSync(f);
@@ -104,6 +104,12 @@ gl_device::~gl_device() {
     if (const gl_texture* c = textures_.get(default_target_.color)) gl_.DeleteTextures(1, &c->name);
     gl_.DeleteBuffers(1, &constants_ring_);
     pool_.reset();
+}
+
+void gl_device::bind_context() {
+    // Another context may have been made current behind our back (raw GL in the same thread),
+    // so ask the provider each time; OSMesa and EGL make this cheap when nothing changes.
+    context_->make_current();
 }
 
 void gl_device::label(GLenum kind, GLuint name, const std::string& text) {
@@ -135,6 +141,7 @@ backend_counters gl_device::counters() const {
 }
 
 status gl_device::finish() {
+    bind_context();
     gl_.Finish();
     // Errors the debug callback did not see (it always should) still count.
     for (GLenum e = gl_.GetError(); e != GL_NO_ERROR; e = gl_.GetError())
@@ -143,6 +150,7 @@ status gl_device::finish() {
 }
 
 result<image_rgba8> gl_device::read_pixels(render_target_handle target) {
+    bind_context();
     const gl_target* t = target.valid() ? target_of(target) : &default_target_;
     if (!t) return make_error(targets_.state(target) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
                               "read_pixels: render target handle is not live");

@@ -98,6 +98,9 @@ public:
 private:
     gl_device(std::unique_ptr<gl_context> context, const backend_options& options);
     status init();
+    // Makes this device's context current on the calling thread (a no-op when it already is):
+    // several devices, or a baseline's raw context, may share a thread.
+    void bind_context();
     void label(GLenum kind, GLuint name, const std::string& text);
     error report(error e);  // logs and counts an error met while executing
 

@@ -53,7 +53,7 @@ struct state_cache {
 }  // namespace
 
 status gl_device::execute(const command_stream& stream) {
-    context_->make_current();
+    bind_context();
     // The ring region of this frame must be free: the GPU finished with it frames_in_flight ago.
     frame_slot_ = std::uint32_t(frame_index_ % frames_in_flight);
     if (GLsync& fence = fences_[frame_slot_]) {

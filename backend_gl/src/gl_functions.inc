@@ -77,6 +77,10 @@
     X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                              \
     X(PFNGLDRAWELEMENTSINSTANCEDBASEVERTEXBASEINSTANCEPROC,                       \
       DrawElementsInstancedBaseVertexBaseInstance)                                \
+    X(PFNGLDRAWELEMENTSPROC, DrawElements)                                        \
+    X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                      \
+    X(PFNGLPROGRAMUNIFORMMATRIX4FVPROC, ProgramUniformMatrix4fv)                  \
+    X(PFNGLPROGRAMUNIFORM4FVPROC, ProgramUniform4fv)                              \
     X(PFNGLFENCESYNCPROC, FenceSync)                                              \
     X(PFNGLCLIENTWAITSYNCPROC, ClientWaitSync)                                    \
     X(PFNGLDELETESYNCPROC, DeleteSync)                                            \

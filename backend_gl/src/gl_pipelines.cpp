@@ -114,6 +114,7 @@ GLuint gl_device::vao_for(const vertex_format& f) {
 }
 
 result<pipeline_handle> gl_device::create_pipeline(const pipeline_desc& d) {
+    bind_context();
     if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
     for (const vertex_attribute& a : d.format.attributes)
         if (a.stream >= vertex_format::max_streams || (d.format.strides[a.stream] == 0))

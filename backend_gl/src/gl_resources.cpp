@@ -36,6 +36,7 @@ std::uint64_t gl_device::ring_base(const gl_buffer& b) const {
 }
 
 result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
+    bind_context();
     const std::uint64_t size = d.size ? d.size : d.initial_data.size();
     if (size == 0) return make_error(log_code::invalid_argument, "buffer '" + d.name + "': size is 0");
     if (d.initial_data.size() > size)
@@ -84,6 +85,7 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
 }
 
 status gl_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
+    bind_context();
     gl_buffer* b = buffers_.get(h);
     if (!b) return not_live(buffers_.state(h), "buffer", h);
     if (offset > b->size || bytes.size() > b->size - offset)
@@ -99,6 +101,7 @@ status gl_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span
 }
 
 status gl_device::destroy(buffer_handle h) {
+    bind_context();
     gl_buffer* b = buffers_.get(h);
     if (!b) return not_live(buffers_.state(h), "buffer", h);
     if (b->pooled) {
@@ -113,6 +116,7 @@ status gl_device::destroy(buffer_handle h) {
 }
 
 result<texture_handle> gl_device::create_texture(const texture_desc& d) {
+    bind_context();
     if (d.width == 0 || d.height == 0) return make_error(log_code::invalid_argument, "texture '" + d.name + "': size is 0");
     if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * 4)  // RGBA8 or float depth
         return make_error(log_code::invalid_argument, "texture '" + d.name + "': " + std::to_string(d.pixels.size()) +
@@ -133,6 +137,7 @@ result<texture_handle> gl_device::create_texture(const texture_desc& d) {
 }
 
 status gl_device::destroy(texture_handle h) {
+    bind_context();
     gl_texture* t = textures_.get(h);
     if (!t) return not_live(textures_.state(h), "texture", h);
     if (t->owned_by_target)
@@ -194,6 +199,7 @@ result<gl_target> gl_device::make_target(const std::string& name, std::uint32_t 
 }
 
 result<render_target_handle> gl_device::create_render_target(const render_target_desc& d) {
+    bind_context();
     auto t = make_target(d.name, d.width, d.height, d.color_format, d.has_depth);
     if (!t) return t.err();
     return targets_.insert(*t);
@@ -208,6 +214,7 @@ result<texture_handle> gl_device::target_texture(render_target_handle h) {
 }
 
 status gl_device::destroy(render_target_handle h) {
+    bind_context();
     gl_target* t = targets_.get(h);
     if (!t) return not_live(targets_.state(h), "render target", h);
     gl_.DeleteFramebuffers(1, &t->fbo);
@@ -221,6 +228,7 @@ status gl_device::destroy(render_target_handle h) {
 }
 
 result<parameter_block_handle> gl_device::create_parameter_block(const parameter_block_desc& d) {
+    bind_context();
     if (d.constants.size() > parameter_block_desc::max_constants)
         return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': constants over 256 bytes");
     if (d.textures.size() > max_texture_units)
@@ -241,6 +249,7 @@ result<parameter_block_handle> gl_device::create_parameter_block(const parameter
 }
 
 status gl_device::destroy(parameter_block_handle h) {
+    bind_context();
     gl_parameters* p = parameters_.get(h);
     if (!p) return not_live(parameters_.state(h), "parameter block", h);
     if (p->constants.buffer) pool_->free(p->constants);

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <unistd.h>
 
+#include "compare.hpp"
 #include "options.hpp"
 #include "pace/backend_registry.hpp"
 #include "pace/command_io.hpp"
@@ -141,5 +142,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (o.list_backends) return list_backends();
+    if (o.compare) return run_compare(o);
+    if (o.mode != "pace") return run_baseline(o);
     return run(o);
 }

@@ -40,6 +40,10 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --out PATH.png      write the last frame as PNG (backends that draw pixels)
   --report PATH.json  write the report as JSON
   --dump-stream PATH  write the last frame's command stream as text
+  --mode MODE         pace (default), or a hand-written GL baseline: ideal (one instanced
+                      draw per face colour) or naive (one draw per instance and face)
+  --compare           run pace, ideal and naive interleaved in one process (gl only);
+                      every frame is timed to completion; the report adds "compare"
   --quiet             no summary on stdout
   --list-backends     list the backends and what works here, then exit
   --help              this text
@@ -63,9 +67,12 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--out", {[&](const std::string& v) { o.out = v; return !v.empty(); }, "a path to a .png file"}},
         {"--report", {[&](const std::string& v) { o.report = v; return !v.empty(); }, "a path to a .json file"}},
         {"--dump-stream", {[&](const std::string& v) { o.dump_stream = v; return !v.empty(); }, "a path"}},
+        {"--mode", {[&](const std::string& v) { o.mode = v; return v == "pace" || v == "ideal" || v == "naive"; },
+                    "pace, ideal or naive"}},
     };
     const std::map<std::string, bool*> switches = {
-        {"--list-backends", &o.list_backends}, {"--help", &o.help}, {"-h", &o.help}, {"--quiet", &o.quiet}};
+        {"--list-backends", &o.list_backends}, {"--help", &o.help}, {"-h", &o.help}, {"--quiet", &o.quiet},
+        {"--compare", &o.compare}};
 
     for (std::size_t i = 0; i < args.size(); ++i) {
         std::string flag = args[i];
@@ -88,6 +95,10 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         if (!f->second.first(*value))
             return {std::nullopt, "flag '" + flag + "' expects " + f->second.second + ", got '" + *value + "'"};
     }
+    if ((o.mode != "pace" || o.compare) && o.backend != "gl")
+        return {std::nullopt, "flag '" + std::string(o.compare ? "--compare" : "--mode") +
+                                  "' needs --backend gl: the hand-written baselines are GL code"};
+    if (o.compare && o.mode != "pace") return {std::nullopt, "flag '--compare' runs every mode; drop '--mode'"};
     return {o, {}};
 }
 

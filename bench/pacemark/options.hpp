@@ -21,6 +21,8 @@ struct options {
     std::string out;
     std::string report;
     std::string dump_stream;
+    std::string mode = "pace";  // pace | ideal | naive
+    bool compare = false;
     bool list_backends = false;
     bool help = false;
     bool quiet = false;

@@ -1,0 +1,148 @@
+#include "compare.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "gl_baselines.hpp"
+#include "pace/backend_registry.hpp"
+#include "pace/profiler.hpp"
+#include "pacemark_scene.hpp"
+
+namespace pace::pacemark {
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+double ms_since(clock_type::time_point t) { return std::chrono::duration<double, std::milli>(clock_type::now() - t).count(); }
+
+int fail(int code, const std::string& m) {
+    std::fprintf(stderr, "pacemark: %s\n", m.c_str());
+    return code;
+}
+
+nlohmann::json mode_json(const summary_stats& s, std::uint32_t visible, std::uint32_t draws) {
+    return {{"frame_ms", {{"median", s.median}, {"p95", s.p95}, {"min", s.min}, {"max", s.max}}},
+            {"instances_per_s", s.median > 0 ? visible * 1000.0 / s.median : 0.0},
+            {"visible_instances", visible},
+            {"draw_calls", draws}};
+}
+
+std::size_t differing_pixels(const image_rgba8& a, const image_rgba8& b) {
+    if (a.width != b.width || a.height != b.height) return std::size_t(-1);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4) n += std::memcmp(&a.pixels[i], &b.pixels[i], 4) != 0;
+    return n;
+}
+
+void write_report(const options& o, const nlohmann::json& j) {
+    if (o.report.empty()) return;
+    std::ofstream f(o.report);
+    f << j.dump(2) << '\n';
+}
+
+}  // namespace
+
+int run_baseline(const options& o) {
+    const baselines::gl_mode mode = o.mode == "ideal" ? baselines::gl_mode::ideal : baselines::gl_mode::naive;
+    auto b = baselines::gl_baseline::create(mode, {o.instances, o.width, o.height, o.context.empty() ? "osmesa" : o.context});
+    if (!b) return fail(1, b.err().message);
+    std::vector<double> times;
+    for (std::uint32_t f = 0; f < o.warmup + o.frames; ++f) {
+        const auto t = clock_type::now();
+        if (status s = (*b)->render(f); !s) return fail(1, s.err().message);
+        if (f >= o.warmup) times.push_back(ms_since(t));
+    }
+    const summary_stats s = summarize(times);
+    nlohmann::json j = mode_json(s, (*b)->visible_instances(), (*b)->draw_calls());
+    j["schema"] = "pace.pacemark/1";
+    j["mode"] = o.mode;
+    j["instances"] = o.instances;
+    j["frames"] = o.frames;
+    j["gl_errors"] = (*b)->gl_errors();
+    write_report(o, j);
+    if (!o.out.empty()) {
+        auto img = (*b)->read_pixels();
+        if (!img || !write_png(*img, o.out)) return fail(1, "--out: cannot write " + o.out);
+    }
+    if (!o.quiet)
+        std::printf("pacemark: %s baseline on gl, %u instances, %u frames: median %.3f ms, %u visible, %u draws\n",
+                    o.mode.c_str(), o.instances, o.frames, s.median, (*b)->visible_instances(), (*b)->draw_calls());
+    return (*b)->gl_errors() ? fail(1, "the baseline met GL errors") : 0;
+}
+
+int run_compare(const options& o) {
+    const std::string context = o.context.empty() ? "osmesa" : o.context;
+    auto made = make_backend("gl", {.width = o.width, .height = o.height, .context = context});
+    if (!made) return fail(1, made.err().message);
+    backend& gl = **made;
+    auto s = scene::create(gl, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
+    if (!s) return fail(1, s.err().message);
+    const baselines::gl_baseline_config bc{o.instances, o.width, o.height, context};
+    auto ideal = baselines::gl_baseline::create(baselines::gl_mode::ideal, bc);
+    auto naive = baselines::gl_baseline::create(baselines::gl_mode::naive, bc);
+    if (!ideal) return fail(1, ideal.err().message);
+    if (!naive) return fail(1, naive.err().message);
+    if (!o.mesh.empty()) return fail(2, "--compare draws the box; drop --mesh");
+
+    // Interleaved, frame by frame, so all three meet the same machine load; each frame is timed
+    // until the GPU is done with it (pace: render + finish; baselines: draw + glFinish).
+    std::vector<double> tp, ti, tn;
+    for (std::uint32_t f = 0; f < o.warmup + o.frames; ++f) {
+        auto t = clock_type::now();
+        (*s)->set_frame(f);
+        if (status st = (*s)->renderer().render(); !st) return fail(1, st.err().message);
+        (void)gl.finish();
+        const double pace_ms = ms_since(t);
+        t = clock_type::now();
+        if (status st = (*ideal)->render(f); !st) return fail(1, st.err().message);
+        const double ideal_ms = ms_since(t);
+        t = clock_type::now();
+        if (status st = (*naive)->render(f); !st) return fail(1, st.err().message);
+        const double naive_ms = ms_since(t);
+        if (f >= o.warmup) tp.push_back(pace_ms), ti.push_back(ideal_ms), tn.push_back(naive_ms);
+    }
+    const summary_stats sp = summarize(tp), si = summarize(ti), sn = summarize(tn);
+    const std::uint32_t visible = (*s)->renderer().stats().visible_instances;
+    auto pace_img = gl.read_pixels({});
+    auto ideal_img = (*ideal)->read_pixels();
+    auto naive_img = (*naive)->read_pixels();
+    const std::size_t diff_ideal = pace_img && ideal_img ? differing_pixels(*pace_img, *ideal_img) : std::size_t(-1);
+    const std::size_t diff_naive = pace_img && naive_img ? differing_pixels(*pace_img, *naive_img) : std::size_t(-1);
+
+    const double pace_ips = visible * 1000.0 / sp.median;
+    const double ideal_ips = (*ideal)->visible_instances() * 1000.0 / si.median;
+    nlohmann::json j = {
+        {"schema", "pace.pacemark/1"},
+        {"backend", "gl"},
+        {"device", gl.device().name + " (" + gl.device().version + ")"},
+        {"instances", o.instances},
+        {"frames", o.frames},
+        {"warmup", o.warmup},
+        {"compare",
+         {{"pace", mode_json(sp, visible, std::uint32_t((*s)->renderer().last_stream().counts().draws))},
+          {"ideal", mode_json(si, (*ideal)->visible_instances(), (*ideal)->draw_calls())},
+          {"naive", mode_json(sn, (*naive)->visible_instances(), (*naive)->draw_calls())},
+          {"pace_vs_ideal", pace_ips / ideal_ips},
+          {"naive_vs_pace", sn.median / sp.median},
+          {"pixels_differing", {{"ideal", diff_ideal}, {"naive", diff_naive}}}}},
+    };
+    write_report(o, j);
+    if (!o.quiet) {
+        std::printf("pacemark --compare: gl on %s, %ux%u, %u instances, %u frames each (+%u warm-up), interleaved\n",
+                    gl.device().name.c_str(), o.width, o.height, o.instances, o.frames, o.warmup);
+        std::printf("  %-6s median %8.3f ms  p95 %8.3f ms  %6u draws  %10.0f instances/s\n", "pace", sp.median, sp.p95,
+                    unsigned((*s)->renderer().last_stream().counts().draws), pace_ips);
+        std::printf("  %-6s median %8.3f ms  p95 %8.3f ms  %6u draws  %10.0f instances/s\n", "ideal", si.median, si.p95,
+                    (*ideal)->draw_calls(), ideal_ips);
+        std::printf("  %-6s median %8.3f ms  p95 %8.3f ms  %6u draws\n", "naive", sn.median, sn.p95, (*naive)->draw_calls());
+        std::printf("  pace/ideal instances/s %.3f, naive/pace frame time %.2f; pixels differing from pace: ideal %zu, naive %zu\n",
+                    pace_ips / ideal_ips, sn.median / sp.median, diff_ideal, diff_naive);
+        if (!o.report.empty()) std::printf("  report %s\n", o.report.c_str());
+    }
+    return 0;
+}
+
+}  // namespace pace::pacemark

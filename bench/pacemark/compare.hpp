@@ -1,0 +1,12 @@
+// pacemark's baseline modes: a hand-written GL loop alone (--mode ideal|naive), or all three
+// modes interleaved in one process (--compare).
+#pragma once
+
+#include "options.hpp"
+
+namespace pace::pacemark {
+
+int run_baseline(const options& o);
+int run_compare(const options& o);
+
+}  // namespace pace::pacemark
