@@ -163,6 +163,20 @@ TEST_P(backend_test, render_target_drawn_in_one_pass_is_sampled_in_the_next) {
     EXPECT_EQ(rt->at(5, 5), (rgba8{255, 0, 0, 255}));
 }
 
+TEST_P(backend_test, srgb_target_stores_linear_colours_encoded) {
+    auto target = b->create_render_target({.name = "test.srgb", .width = 16, .height = 16,
+                                           .color_format = texture_format::srgb8_alpha8});
+    ASSERT_TRUE(target.ok()) << target.err().message;
+    command_stream s;
+    begin(s, *target, {0.5f, 0.0f, 1.0f, 1.0f}, 16, 16);
+    draw(s, pipeline("flat_color", false), color({0.214f, 0.5f, 0.0f, 1.0f}), quad(-1, -1, 0, 1));  // left half
+    s.end_pass({});
+    const image_rgba8 img = run(s, *target);
+    // sRGB encode: 0.5 -> 0.7354 (188), 0.214 -> 0.5 (128); 0 and 1 stay.
+    EXPECT_TRUE(near(img.at(12, 8), rgba8{188, 0, 255, 255}, 1));  // cleared
+    EXPECT_TRUE(near(img.at(3, 8), rgba8{128, 188, 0, 255}, 1));   // drawn
+}
+
 TEST_P(backend_test, viewport_maps_clip_space_to_its_rectangle) {
     command_stream s;
     begin(s, {}, background);
