@@ -11,5 +11,5 @@ if(PACE_BUILD_BENCH)
   target_link_libraries(pace_gl_baselines PUBLIC pace_core PRIVATE pace_gl pace_pacemark_scene)
 
   add_executable(pacemark pacemark/main.cpp pacemark/options.cpp pacemark/report.cpp pacemark/compare.cpp)
-  target_link_libraries(pacemark PRIVATE pace_pacemark_scene pace_gl pace_gl_baselines nlohmann_json::nlohmann_json)
+  target_link_libraries(pacemark PRIVATE pace_pacemark_scene pace_gl pace_vk pace_gl_baselines nlohmann_json::nlohmann_json)
 endif()

@@ -1,5 +1,6 @@
 # The GLSL programs: each file is expanded (pace.glsl spliced in), validated by glslang for
-# OpenGL, so a shader error fails the build, and embedded into libpace_shaders.
+# OpenGL and compiled to SPIR-V for Vulkan 1.3, so a shader error fails the build; both forms
+# are embedded into libpace_shaders.
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.frag)
@@ -18,9 +19,21 @@ foreach(name ${PACE_SHADER_FILES})
     COMMAND ${CMAKE_COMMAND} -E touch ${out}.gl.ok
     DEPENDS ${out}
     COMMENT "Validating shader ${name} for OpenGL" VERBATIM)
+  add_custom_command(OUTPUT ${out}.spv
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -o ${out}.spv ${out}
+    DEPENDS ${out}
+    COMMENT "Compiling shader ${name} to SPIR-V for Vulkan 1.3" VERBATIM)
   list(APPEND expanded ${out})
   list(APPEND stamps ${out}.gl.ok)
+  list(APPEND spirv ${out}.spv)
 endforeach()
+
+set(embedded_spirv ${CMAKE_CURRENT_BINARY_DIR}/spirv_embedded.cpp)
+add_custom_command(OUTPUT ${embedded_spirv}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded_spirv} "-DSOURCES=${spirv}" "-DNAMES=${PACE_SHADER_FILES}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_spirv.cmake
+  DEPENDS ${spirv} ${PROJECT_SOURCE_DIR}/cmake/embed_spirv.cmake
+  COMMENT "Embedding SPIR-V" VERBATIM)
 
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/shader_sources_embedded.cpp)
 add_custom_command(OUTPUT ${embedded}
@@ -29,6 +42,6 @@ add_custom_command(OUTPUT ${embedded}
   DEPENDS ${expanded} ${stamps} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders" VERBATIM)
 
-add_library(pace_shaders STATIC shader_sources.cpp ${embedded})
+add_library(pace_shaders STATIC shader_sources.cpp ${embedded} ${embedded_spirv})
 target_include_directories(pace_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_shaders PRIVATE pace_options)

@@ -8,4 +8,10 @@ const shader_source* find_shader(std::string_view name) {
     return nullptr;
 }
 
+const spirv_module* find_spirv(std::string_view name) {
+    for (const spirv_module& m : spirv_modules())
+        if (m.name == name) return &m;
+    return nullptr;
+}
+
 }  // namespace pace

@@ -27,8 +27,9 @@ add_executable(pace_backend_tests
   backend/test_pacemark_image.cpp
   backend/test_gl_baselines.cpp
 )
-target_link_libraries(pace_backend_tests PRIVATE pace_core pace_gl pace_gl_baselines pace_pacemark_scene GTest::gtest_main)
-target_compile_definitions(pace_backend_tests PRIVATE PACE_HAVE_GL)
+target_link_libraries(pace_backend_tests PRIVATE pace_core pace_gl pace_vk pace_gl_baselines pace_pacemark_scene
+                      GTest::gtest_main)
+target_compile_definitions(pace_backend_tests PRIVATE PACE_HAVE_GL PACE_HAVE_VK)
 gtest_discover_tests(pace_backend_tests
   PROPERTIES LABELS backend
   DISCOVERY_TIMEOUT 60)

@@ -10,6 +10,7 @@
 #include "pace/backend_registry.hpp"
 #include "pace/command_io.hpp"
 #include "pace/gl/gl_backend.hpp"
+#include "pace/vk/vk_backend.hpp"
 #include "pacemark_scene.hpp"
 #include "report.hpp"
 
@@ -131,6 +132,7 @@ int run(const options& o) {
 
 int main(int argc, char** argv) {
     pace::gl::register_gl_backend();
+    pace::vk::register_vk_backend();
     const parse_outcome parsed = parse_options(std::vector<std::string>(argv + 1, argv + argc));
     if (!parsed.opts) {
         std::fprintf(stderr, "pacemark: %s\n\n%s", parsed.error.c_str(), usage().c_str());

@@ -5,12 +5,18 @@
 #ifdef PACE_HAVE_GL
 #include "pace/gl/gl_backend.hpp"
 #endif
+#ifdef PACE_HAVE_VK
+#include "pace/vk/vk_backend.hpp"
+#endif
 
 namespace pace::test {
 
 void register_backends() {
 #ifdef PACE_HAVE_GL
     gl::register_gl_backend();
+#endif
+#ifdef PACE_HAVE_VK
+    vk::register_vk_backend();
 #endif
 }
 
@@ -19,6 +25,9 @@ std::vector<backend_case> headless_cases() {
 #ifdef PACE_HAVE_GL
     cases.push_back({"gl", "osmesa"});
     cases.push_back({"gl", "egl"});
+#endif
+#ifdef PACE_HAVE_VK
+    cases.push_back({"vk", ""});
 #endif
     return cases;
 }
@@ -44,6 +53,7 @@ void backend_test::TearDown() {
         EXPECT_TRUE(b->finish().ok());
         if (!expect_errors) {
             EXPECT_EQ(b->counters().errors, 0u) << "the backend reported errors";
+            EXPECT_EQ(b->counters().warnings, 0u) << "the backend reported validation warnings";
             for (const std::string& e : errors) ADD_FAILURE() << "logged: " << e;
         }
     }

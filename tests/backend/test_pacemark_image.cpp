@@ -49,6 +49,7 @@ TEST_P(pacemark_image, frame_zero_shows_only_face_colours_and_the_clear_colour) 
     }
     EXPECT_TRUE(b.finish().ok());
     EXPECT_EQ(b.counters().errors, 0u);
+    EXPECT_EQ(b.counters().warnings, 0u);
     for (const std::string& e : errors) ADD_FAILURE() << "logged: " << e;
     set_logger({});
 }

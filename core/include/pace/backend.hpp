@@ -44,7 +44,8 @@ struct backend_counters {
     std::uint64_t frames = 0;
     std::uint64_t commands = 0;
     std::uint64_t draws = 0;
-    std::uint64_t errors = 0;  // invalid or stale handles met while executing, API errors
+    std::uint64_t errors = 0;    // invalid or stale handles met while executing, API errors
+    std::uint64_t warnings = 0;  // API validation warnings
 };
 
 class backend {

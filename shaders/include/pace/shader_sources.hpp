@@ -2,6 +2,7 @@
 // binary needs no shader files at run time. Backends look programs up by name.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string_view>
 
@@ -15,5 +16,13 @@ struct shader_source {
 std::span<const shader_source> shader_sources();
 // nullptr when there is no such file.
 const shader_source* find_shader(std::string_view name);
+
+// The same sources compiled to SPIR-V for Vulkan 1.3 (glslang, VULKAN defined).
+struct spirv_module {
+    std::string_view name;  // e.g. "flat_color.vert"
+    std::span<const std::uint32_t> words;
+};
+std::span<const spirv_module> spirv_modules();
+const spirv_module* find_spirv(std::string_view name);
 
 }  // namespace pace

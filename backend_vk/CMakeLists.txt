@@ -1,0 +1,14 @@
+# libpace_vk: the Vulkan 1.3 backend, through the loader.
+find_package(Vulkan REQUIRED)
+
+add_library(pace_vk
+  src/vk_device.cpp
+  src/vk_execute.cpp
+  src/vk_instance.cpp
+  src/vk_memory.cpp
+  src/vk_pipelines.cpp
+  src/vk_resources.cpp
+)
+add_library(pace::vk ALIAS pace_vk)
+target_include_directories(pace_vk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pace_vk PUBLIC pace_core PRIVATE pace_shaders Vulkan::Vulkan)

@@ -1,0 +1,246 @@
+#include "vk_device.hpp"
+
+#include <cstring>
+
+#include "pace/pass_constants.hpp"
+#include "pace/vk/vk_backend.hpp"
+
+namespace pace::vk {
+
+std::vector<std::string> list_devices(VkInstance instance);
+
+result<std::unique_ptr<backend>> vk_device::create(const backend_options& options) {
+    if (!options.context.empty())
+        return make_error(log_code::invalid_argument, "vk: unknown context '" + options.context +
+                                                          "'; the vk backend renders offscreen (no --context)");
+    std::unique_ptr<vk_device> d(new vk_device(options));
+    if (status s = d->init(); !s) return s.err();
+    return std::unique_ptr<backend>(std::move(d));
+}
+
+void vk_device::name_object(VkObjectType type, std::uint64_t handle, const std::string& name) {
+    if (!set_object_name_ || name.empty()) return;
+    const VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT, nullptr, type, handle,
+                                             name.c_str()};
+    set_object_name_(device_handle_, &info);
+}
+
+status vk_device::init() {
+    if (status s = create_instance(); !s) return s;
+    if (status s = choose_device(); !s) return s;
+
+    std::uint32_t nq = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(gpu_, &nq, nullptr);
+    std::vector<VkQueueFamilyProperties> families(nq);
+    vkGetPhysicalDeviceQueueFamilyProperties(gpu_, &nq, families.data());
+    queue_family_ = UINT32_MAX;
+    for (std::uint32_t i = 0; i < nq && queue_family_ == UINT32_MAX; ++i)
+        if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) queue_family_ = i;
+    if (queue_family_ == UINT32_MAX)
+        return make_error(log_code::device_creation_failed, std::string("vk: ") + gpu_props_.deviceName + " has no graphics queue");
+    timestamps_ = families[queue_family_].timestampValidBits > 0;
+
+    VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v13};
+    vkGetPhysicalDeviceFeatures2(gpu_, &features);
+    if (!v13.dynamicRendering || !v13.synchronization2)
+        return make_error(log_code::device_creation_failed,
+                          std::string("vk: ") + gpu_props_.deviceName + " lacks dynamic rendering or synchronization2");
+    VkPhysicalDeviceVulkan13Features want13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    want13.dynamicRendering = VK_TRUE;
+    want13.synchronization2 = VK_TRUE;
+    const float priority = 1.0f;
+    const VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, queue_family_, 1, &priority};
+    VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want13};
+    info.queueCreateInfoCount = 1;
+    info.pQueueCreateInfos = &queue;
+    if (VkResult r = vkCreateDevice(gpu_, &info, nullptr, &device_handle_); r != VK_SUCCESS)
+        return make_error(log_code::device_creation_failed, "vk: vkCreateDevice failed: " + result_name(r));
+    vkGetDeviceQueue(device_handle_, queue_family_, 0, &queue_);
+
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    vkGetPhysicalDeviceProperties2(gpu_, &props2);
+    device_ = {gpu_props_.deviceName, std::string(driver.driverInfo) + ", Vulkan " +
+                                          std::to_string(VK_API_VERSION_MAJOR(gpu_props_.apiVersion)) + "." +
+                                          std::to_string(VK_API_VERSION_MINOR(gpu_props_.apiVersion)) + "." +
+                                          std::to_string(VK_API_VERSION_PATCH(gpu_props_.apiVersion))};
+
+    memory_ = std::make_unique<vk_memory>(gpu_, device_handle_);
+    const VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO, nullptr,
+                                       VK_COMMAND_POOL_CREATE_TRANSIENT_BIT, queue_family_};
+    vkCreateCommandPool(device_handle_, &pool, nullptr, &upload_pool_);
+    const VkPipelineCacheCreateInfo cache{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    vkCreatePipelineCache(device_handle_, &cache, nullptr, &pipeline_cache_);
+    if (status s = create_layouts(); !s) return s;
+
+    auto ring = make_buffer("pace.pass_constants", pass_slot_size * frames_in_flight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!ring) return ring.err();
+    pass_ring_ = *ring;
+    const VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, descriptor_pool_, 1,
+                                            &pass_layout_};
+    vkAllocateDescriptorSets(device_handle_, &alloc, &pass_set_);
+    const VkDescriptorBufferInfo pass_info{pass_ring_.buffer, 0, sizeof(pass_constants)};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = pass_set_;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
+    write.pBufferInfo = &pass_info;
+    vkUpdateDescriptorSets(device_handle_, 1, &write, 0, nullptr);
+
+    for (vk_frame& f : frames_) {
+        const VkCommandPoolCreateInfo fp{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO, nullptr, 0, queue_family_};
+        vkCreateCommandPool(device_handle_, &fp, nullptr, &f.pool);
+        const VkCommandBufferAllocateInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, f.pool,
+                                             VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
+        vkAllocateCommandBuffers(device_handle_, &cb, &f.cmd);
+        const VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        vkCreateFence(device_handle_, &fence, nullptr, &f.fence);
+        if (timestamps_) {
+            const VkQueryPoolCreateInfo q{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO, nullptr, 0, VK_QUERY_TYPE_TIMESTAMP,
+                                          max_timestamps, 0};
+            vkCreateQueryPool(device_handle_, &q, nullptr, &f.queries);
+        }
+    }
+
+    const std::uint8_t white[4] = {255, 255, 255, 255};
+    auto blank = create_texture({.name = "pace.blank", .width = 1, .height = 1, .pixels = std::as_bytes(std::span(white))});
+    if (!blank) return blank.err();
+    blank_texture_ = *blank;
+
+    render_target_desc d{.name = "pace.default_target", .width = options_.width, .height = options_.height};
+    auto t = create_render_target(d);
+    if (!t) return t.err();
+    default_target_ = *targets_.get(*t);
+    targets_.erase(*t);  // owned directly from now on; its colour stays in the texture pool
+    return {};
+}
+
+vk_device::~vk_device() {
+    if (!device_handle_) {
+        if (instance_) vkDestroyInstance(instance_, nullptr);
+        return;
+    }
+    vkDeviceWaitIdle(device_handle_);
+    for (vk_frame& f : frames_) {
+        vkDestroyCommandPool(device_handle_, f.pool, nullptr);
+        vkDestroyFence(device_handle_, f.fence, nullptr);
+        if (f.queries) vkDestroyQueryPool(device_handle_, f.queries, nullptr);
+        free_buffer(f.staging);
+    }
+    for (vk_pipeline_object& p : pipeline_objects_)
+        for (auto& [k, v] : p.variants) vkDestroyPipeline(device_handle_, v, nullptr);
+    for (auto& [k, m] : modules_) vkDestroyShaderModule(device_handle_, m, nullptr);
+    for (auto& [k, s] : samplers_) vkDestroySampler(device_handle_, s, nullptr);
+    parameters_.for_each([&](parameter_block_handle, vk_parameters& p) {
+        vkDestroyBuffer(device_handle_, p.ubo, nullptr);
+        memory_->free(p.memory);
+    });
+    targets_.for_each([&](render_target_handle, vk_target& t) { free_image(t.depth); });
+    free_image(default_target_.depth);
+    textures_.for_each([&](texture_handle, vk_image& img) { free_image(img); });
+    buffers_.for_each([&](buffer_handle, vk_buffer& b) { free_buffer(b); });
+    free_buffer(pass_ring_);
+    vkDestroyDescriptorPool(device_handle_, descriptor_pool_, nullptr);
+    vkDestroyPipelineLayout(device_handle_, pipeline_layout_, nullptr);
+    vkDestroyDescriptorSetLayout(device_handle_, pass_layout_, nullptr);
+    vkDestroyDescriptorSetLayout(device_handle_, material_layout_, nullptr);
+    vkDestroyPipelineCache(device_handle_, pipeline_cache_, nullptr);
+    vkDestroyCommandPool(device_handle_, upload_pool_, nullptr);
+    memory_.reset();
+    vkDestroyDevice(device_handle_, nullptr);
+    if (messenger_) {
+        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+        if (destroy) destroy(instance_, messenger_, nullptr);
+    }
+    vkDestroyInstance(instance_, nullptr);
+}
+
+status vk_device::submit_now(const std::function<void(VkCommandBuffer)>& record) {
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    const VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, upload_pool_,
+                                            VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
+    vkAllocateCommandBuffers(device_handle_, &alloc, &cmd);
+    const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
+                                         VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
+    vkBeginCommandBuffer(cmd, &begin);
+    record(cmd);
+    vkEndCommandBuffer(cmd);
+    const VkCommandBufferSubmitInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, nullptr, cmd, 0};
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cb;
+    VkFence fence = VK_NULL_HANDLE;
+    const VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    vkCreateFence(device_handle_, &fi, nullptr, &fence);
+    VkResult r = vkQueueSubmit2(queue_, 1, &submit, fence);
+    if (r == VK_SUCCESS) r = vkWaitForFences(device_handle_, 1, &fence, VK_TRUE, UINT64_MAX);
+    vkDestroyFence(device_handle_, fence, nullptr);
+    vkFreeCommandBuffers(device_handle_, upload_pool_, 1, &cmd);
+    if (r != VK_SUCCESS) return make_error(log_code::backend_message, "vk: one-time submit failed: " + result_name(r));
+    return {};
+}
+
+status vk_device::finish() {
+    if (VkResult r = vkQueueWaitIdle(queue_); r != VK_SUCCESS)
+        return make_error(log_code::backend_message, "vk: vkQueueWaitIdle: " + result_name(r));
+    return {};
+}
+
+result<image_rgba8> vk_device::read_pixels(render_target_handle target) {
+    vk_target* t = target_of(target);
+    if (!t) return make_error(targets_.state(target) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+                              "read_pixels: render target handle is not live");
+    vk_image* color = textures_.get(t->color);
+    if (!color) return make_error(log_code::stale_handle, "read_pixels: the target's colour image is gone");
+    if (status s = finish(); !s) return s.err();
+    const VkDeviceSize bytes = VkDeviceSize(t->width) * t->height * 4;
+    auto staging = make_buffer("pace.readback", bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!staging) return staging.err();
+    const VkImageLayout was = color->layout == VK_IMAGE_LAYOUT_UNDEFINED ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
+                                                                        : color->layout;
+    status s = submit_now([&](VkCommandBuffer cmd) {
+        transition(cmd, *color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+        // Row 0 of the image is framebuffer y = 0, clip-space y = -1: Pace's memory order as is.
+        const VkBufferImageCopy region{0, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {t->width, t->height, 1}};
+        vkCmdCopyImageToBuffer(cmd, color->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging->buffer, 1, &region);
+        transition(cmd, *color, was);
+    });
+    image_rgba8 img{t->width, t->height, std::vector<std::uint8_t>(bytes)};
+    if (s) std::memcpy(img.pixels.data(), staging->memory.mapped, bytes);
+    free_buffer(*staging);
+    if (!s) return s.err();
+    return img;
+}
+
+backend_counters vk_device::counters() const {
+    backend_counters c = counters_;
+    c.warnings = warnings_;
+    return c;
+}
+
+std::vector<std::string> probe_devices() {
+    const VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO, nullptr, "pace", 1, "pace", 1, VK_API_VERSION_1_3};
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.pApplicationInfo = &app;
+    VkInstance instance = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateInstance(&info, nullptr, &instance); r != VK_SUCCESS)
+        return {"unavailable: no Vulkan driver (" + result_name(r) + ")"};
+    std::vector<std::string> lines;
+    for (const std::string& d : list_devices(instance)) lines.push_back("--device " + d);
+    if (lines.empty()) lines.push_back("unavailable: no Vulkan device");
+    vkDestroyInstance(instance, nullptr);
+    return lines;
+}
+
+void register_vk_backend() {
+    register_backend({"vk", "Vulkan 1.3 (offscreen; --device N|NAME)",
+                      [](const backend_options& o) { return vk_device::create(o); }, probe_devices});
+}
+
+result<std::unique_ptr<backend>> make_vk_backend(const backend_options& options) { return vk_device::create(options); }
+
+}  // namespace pace::vk

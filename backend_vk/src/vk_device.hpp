@@ -1,0 +1,185 @@
+// The Vulkan 1.3 backend object. Split by concern: vk_instance.cpp (instance, validation,
+// device choice), vk_device.cpp (creation, one-time submits, read-back, counters),
+// vk_resources.cpp (buffers, images, samplers, targets, parameter blocks), vk_pipelines.cpp
+// (shader modules, layouts, pipelines), vk_execute.cpp (recording a command stream, timers).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "pace/backend.hpp"
+#include "pace/handle.hpp"
+#include "vk_memory.hpp"
+
+namespace pace::vk {
+
+inline constexpr std::uint32_t frames_in_flight = 3;
+inline constexpr std::uint32_t instance_binding = 4;
+inline constexpr std::uint32_t max_textures = 8;
+inline constexpr std::uint32_t max_timestamps = 128;
+
+std::string result_name(VkResult r);
+
+struct vk_buffer {
+    std::string name;
+    buffer_usage usage;
+    VkDeviceSize size = 0;        // as asked; a ring holds frames_in_flight of these
+    VkBuffer buffer = VK_NULL_HANDLE;
+    vk_allocation memory;
+    bool ring = false;            // dynamic_discardable: one region per frame in flight
+};
+
+struct vk_image {
+    VkImage image = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    vk_allocation memory;
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    std::uint32_t width = 0, height = 0, levels = 1;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;  // as of the latest recorded command
+    bool owned_by_target = false;
+};
+
+struct vk_target {
+    texture_handle color;
+    vk_image depth;  // image == VK_NULL_HANDLE when the target has no depth
+    std::uint32_t width = 0, height = 0;
+    texture_format format = texture_format::rgba8;
+};
+
+struct vk_parameters {
+    VkBuffer ubo = VK_NULL_HANDLE;
+    vk_allocation memory;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    std::vector<texture_binding> textures;
+};
+
+struct vk_pipeline_object {
+    pipeline_desc desc;
+    std::uint64_t key = 0;
+    // Built on first use for each (colour format, has depth) of the targets it draws into.
+    std::map<std::pair<VkFormat, bool>, VkPipeline> variants;
+};
+
+struct vk_frame {
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    bool submitted = false;
+    VkQueryPool queries = VK_NULL_HANDLE;
+    std::vector<std::pair<std::string, std::array<std::uint32_t, 2>>> timed;  // pass -> queries
+    std::uint32_t queries_used = 0;
+    vk_buffer staging;           // uploads recorded in this frame
+    VkDeviceSize staging_used = 0;
+};
+
+class vk_device final : public backend {
+public:
+    static result<std::unique_ptr<backend>> create(const backend_options& options);
+    ~vk_device() override;
+
+    std::string_view name() const override { return "vk"; }
+    device_info device() const override { return device_; }
+
+    result<buffer_handle> create_buffer(const buffer_desc& desc) override;
+    result<texture_handle> create_texture(const texture_desc& desc) override;
+    result<pipeline_handle> create_pipeline(const pipeline_desc& desc) override;
+    result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) override;
+    result<render_target_handle> create_render_target(const render_target_desc& desc) override;
+    result<texture_handle> target_texture(render_target_handle target) override;
+
+    status destroy(buffer_handle h) override;
+    status destroy(texture_handle h) override;
+    status destroy(pipeline_handle h) override;
+    status destroy(parameter_block_handle h) override;
+    status destroy(render_target_handle h) override;
+
+    status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override;
+    status execute(const command_stream& stream) override;
+    status finish() override;
+    result<image_rgba8> read_pixels(render_target_handle target) override;
+    std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
+    backend_counters counters() const override;
+
+    void on_validation_message(bool is_error, const char* message);
+
+private:
+    explicit vk_device(const backend_options& options) : options_(options) {}
+    status init();
+    status create_instance();
+    status choose_device();
+    status create_layouts();
+    void name_object(VkObjectType type, std::uint64_t handle, const std::string& name);
+
+    // Records `record` into a one-time command buffer, submits it and waits.
+    status submit_now(const std::function<void(VkCommandBuffer)>& record);
+    result<vk_buffer> make_buffer(const std::string& name, VkDeviceSize size, VkBufferUsageFlags usage,
+                                  VkMemoryPropertyFlags memory);
+    void free_buffer(vk_buffer& b);
+    result<vk_image> make_image(const std::string& name, std::uint32_t w, std::uint32_t h, std::uint32_t levels,
+                                VkFormat format, VkImageUsageFlags usage);
+    void free_image(vk_image& img);
+    VkSampler sampler_for(const sampler_desc& s);
+    void transition(VkCommandBuffer cmd, vk_image& img, VkImageLayout to);
+    vk_target* target_of(render_target_handle h);
+    VkDeviceSize ring_base(const vk_buffer& b) const { return b.ring ? VkDeviceSize(frame_slot_) * b.size : 0; }
+
+    result<VkShaderModule> module_for(const std::string& file);
+    result<VkPipeline> variant(vk_pipeline_object& p, VkFormat color, bool depth);
+
+    void read_timers(vk_frame& f);
+
+    backend_options options_;
+    device_info device_;
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    PFN_vkSetDebugUtilsObjectNameEXT set_object_name_ = nullptr;
+    PFN_vkCmdBeginDebugUtilsLabelEXT begin_label_ = nullptr;
+    PFN_vkCmdEndDebugUtilsLabelEXT end_label_ = nullptr;
+    VkPhysicalDevice gpu_ = VK_NULL_HANDLE;
+    VkPhysicalDeviceProperties gpu_props_{};
+    VkDevice device_handle_ = VK_NULL_HANDLE;
+    std::uint32_t queue_family_ = 0;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    std::unique_ptr<vk_memory> memory_;
+    VkCommandPool upload_pool_ = VK_NULL_HANDLE;
+
+    VkDescriptorSetLayout pass_layout_ = VK_NULL_HANDLE;      // set 0: pass constants (dynamic offset)
+    VkDescriptorSetLayout material_layout_ = VK_NULL_HANDLE;  // set 1: constants + textures
+    VkPipelineLayout pipeline_layout_ = VK_NULL_HANDLE;
+    VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
+    VkPipelineCache pipeline_cache_ = VK_NULL_HANDLE;
+    VkDescriptorSet pass_set_ = VK_NULL_HANDLE;
+    vk_buffer pass_ring_;                                      // frames_in_flight x pass_slot_size
+    static constexpr VkDeviceSize pass_slot_size = 64u << 10;
+
+    handle_pool<vk_buffer, buffer_tag> buffers_;
+    handle_pool<vk_image, texture_tag> textures_;
+    handle_pool<vk_target, render_target_tag> targets_;
+    handle_pool<vk_parameters, parameter_block_tag> parameters_;
+    handle_pool<std::size_t, pipeline_tag> pipelines_;
+    std::vector<vk_pipeline_object> pipeline_objects_;
+    std::map<std::uint64_t, std::size_t> pipeline_index_;
+    std::map<std::string, VkShaderModule> modules_;
+    std::map<std::pair<int, bool>, VkSampler> samplers_;
+    vk_target default_target_;
+    texture_handle blank_texture_;  // 1x1 white: fills sampler slots a parameter block leaves empty
+
+    std::array<vk_frame, frames_in_flight> frames_;
+    std::uint32_t frame_slot_ = 0;
+    std::uint64_t frame_index_ = 0;
+    std::vector<gpu_pass_time> latest_times_;
+    bool timestamps_ = false;
+
+    backend_counters counters_;
+    std::uint64_t warnings_ = 0;
+};
+
+}  // namespace pace::vk

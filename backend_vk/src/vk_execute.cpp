@@ -1,0 +1,286 @@
+// Recording a command stream into the frame's command buffer and submitting it. Three frames
+// are in flight: recording frame N waits only for frame N-3's fence.
+#include <cstring>
+
+#include "pace/pass_constants.hpp"
+#include "vk_device.hpp"
+
+namespace pace::vk {
+
+namespace {
+
+VkFormat color_format(texture_format f) {
+    return f == texture_format::srgb8_alpha8 ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+}
+
+}  // namespace
+
+void vk_device::read_timers(vk_frame& f) {
+    if (!timestamps_ || f.timed.empty()) return;
+    std::vector<std::uint64_t> ticks(f.queries_used);
+    if (vkGetQueryPoolResults(device_handle_, f.queries, 0, f.queries_used, ticks.size() * 8, ticks.data(), 8,
+                              VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
+        return;  // not ready: keep the previous figures rather than wait
+    latest_times_.clear();
+    for (auto& [name, q] : f.timed)
+        latest_times_.push_back({name, double(ticks[q[1]] - ticks[q[0]]) * double(gpu_props_.limits.timestampPeriod) * 1e-6});
+}
+
+status vk_device::execute(const command_stream& stream) {
+    frame_slot_ = std::uint32_t(frame_index_ % frames_in_flight);
+    vk_frame& f = frames_[frame_slot_];
+    if (f.submitted) {
+        vkWaitForFences(device_handle_, 1, &f.fence, VK_TRUE, UINT64_MAX);
+        vkResetFences(device_handle_, 1, &f.fence);
+        read_timers(f);
+        f.submitted = false;
+    }
+    vkResetCommandPool(device_handle_, f.pool, 0);
+    f.timed.clear();
+    f.queries_used = 0;
+    f.staging_used = 0;
+    VkDeviceSize pass_used = 0;
+
+    status first;
+    const std::uint64_t errors_before = counters_.errors;
+    auto fail = [&](error e) {
+        ++counters_.errors;
+        log(log_level::error, e.code, "vk: " + e.message);
+        if (first.ok()) first = std::move(e);
+    };
+    const VkCommandBuffer cmd = f.cmd;
+    const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
+                                         VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
+    vkBeginCommandBuffer(cmd, &begin);
+    if (timestamps_) vkCmdResetQueryPool(cmd, f.queries, 0, max_timestamps);
+    auto timestamp = [&](VkPipelineStageFlags2 stage) -> std::uint32_t {
+        if (!timestamps_ || f.queries_used >= max_timestamps) return 0;
+        vkCmdWriteTimestamp2(cmd, stage, f.queries, f.queries_used);
+        return f.queries_used++;
+    };
+
+    vk_target* target = nullptr;
+    vk_image* target_color = nullptr;
+    vk_pipeline_object* pipeline = nullptr;
+    bool pipeline_bound = false;
+    const vk_buffer* index_buffer = nullptr;
+    bool in_pass = false;
+    auto buffer_of = [&](buffer_handle h, const char* where) -> const vk_buffer* {
+        const vk_buffer* b = buffers_.get(h);
+        if (!b)
+            fail(make_error(buffers_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+                            std::string(where) + ": buffer handle " + std::to_string(h.index) + ":" +
+                                std::to_string(h.generation) + " is not live"));
+        return b;
+    };
+    auto full_scissor = [&] {
+        const VkRect2D r{{0, 0}, {target->width, target->height}};
+        vkCmdSetScissor(cmd, 0, 1, &r);
+    };
+
+    dispatch(stream, [&](const auto& c) {
+        using C = std::remove_cvref_t<decltype(c)>;
+        ++counters_.commands;
+        if constexpr (std::is_same_v<C, begin_pass_cmd>) {
+            target = target_of(c.target);
+            if (!target) {
+                fail(make_error(log_code::stale_handle, "begin_pass: render target handle is not live"));
+                target = &default_target_;
+            }
+            target_color = textures_.get(target->color);
+            in_pass = true;
+            pipeline_bound = false;
+            const std::string_view label = stream.text(c.label);
+            const std::string name(label);
+            if (begin_label_) {
+                const VkDebugUtilsLabelEXT l{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT, nullptr, name.c_str(), {0, 0, 0, 0}};
+                begin_label_(cmd, &l);
+            }
+            const std::uint32_t q0 = timestamp(VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+            if (timestamps_) f.timed.push_back({name, {q0, q0}});
+            transition(cmd, *target_color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+            if (target->depth.image) transition(cmd, target->depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+            VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            color.imageView = target_color->view;
+            color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+            color.loadOp = (c.clear_flags & clear_color_bit) ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+            color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            std::memcpy(color.clearValue.color.float32, glm::value_ptr(c.clear_color), 16);
+            VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+            depth.imageView = target->depth.view;
+            depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+            depth.loadOp = (c.clear_flags & clear_depth_bit) ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+            depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+            depth.clearValue.depthStencil = {c.clear_depth, 0};
+            VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+            info.renderArea = {{0, 0}, {target->width, target->height}};
+            info.layerCount = 1;
+            info.colorAttachmentCount = 1;
+            info.pColorAttachments = &color;
+            info.pDepthAttachment = target->depth.image ? &depth : nullptr;
+            vkCmdBeginRendering(cmd, &info);
+            const VkViewport vp{0, 0, float(target->width), float(target->height), 0, 1};
+            vkCmdSetViewport(cmd, 0, 1, &vp);
+            full_scissor();
+        } else if constexpr (std::is_same_v<C, end_pass_cmd>) {
+            if (!in_pass) {
+                fail(make_error(log_code::invalid_argument, "end_pass outside a pass"));
+                return;
+            }
+            vkCmdEndRendering(cmd);
+            if (timestamps_ && !f.timed.empty()) f.timed.back().second[1] = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+            // Render targets end ready to be sampled by later passes; the frame stays an attachment.
+            if (target != &default_target_) transition(cmd, *target_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            if (end_label_) end_label_(cmd);
+            in_pass = false;
+        } else if constexpr (std::is_same_v<C, set_viewport_cmd>) {
+            const VkViewport vp{float(c.x), float(c.y), float(c.width), float(c.height), 0, 1};
+            vkCmdSetViewport(cmd, 0, 1, &vp);
+        } else if constexpr (std::is_same_v<C, set_scissor_cmd>) {
+            if (!target) return;
+            if (!c.enabled) {
+                full_scissor();
+                return;
+            }
+            const VkRect2D r{{c.x, c.y}, {std::uint32_t(c.width), std::uint32_t(c.height)}};
+            vkCmdSetScissor(cmd, 0, 1, &r);
+        } else if constexpr (std::is_same_v<C, bind_pipeline_cmd>) {
+            const std::size_t* index = pipelines_.get(c.pipeline);
+            if (!index || !target) {
+                fail(make_error(log_code::stale_handle, "bind_pipeline: pipeline handle is not live, or no pass"));
+                pipeline = nullptr;
+                return;
+            }
+            pipeline = &pipeline_objects_[*index];
+            auto v = variant(*pipeline, color_format(target->format), target->depth.image != VK_NULL_HANDLE);
+            if (!v) {
+                fail(v.err());
+                pipeline = nullptr;
+                return;
+            }
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, *v);
+            pipeline_bound = true;
+        } else if constexpr (std::is_same_v<C, bind_vertex_buffer_cmd>) {
+            if (c.stream >= vertex_format::max_streams) {
+                fail(make_error(log_code::out_of_range, "bind_vertex_buffer: stream " + std::to_string(c.stream)));
+                return;
+            }
+            if (const vk_buffer* b = buffer_of(c.buffer, "bind_vertex_buffer")) {
+                const VkDeviceSize offset = ring_base(*b) + c.offset;
+                vkCmdBindVertexBuffers(cmd, c.stream, 1, &b->buffer, &offset);
+            }
+        } else if constexpr (std::is_same_v<C, bind_index_buffer_cmd>) {
+            if ((index_buffer = buffer_of(c.buffer, "bind_index_buffer")))
+                vkCmdBindIndexBuffer(cmd, index_buffer->buffer, ring_base(*index_buffer) + c.offset,
+                                     c.format == std::uint32_t(index_type::u16) ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
+        } else if constexpr (std::is_same_v<C, bind_instances_cmd>) {
+            if (const vk_buffer* b = buffer_of(c.buffer, "bind_instances")) {
+                const VkDeviceSize offset = ring_base(*b) + c.offset;
+                vkCmdBindVertexBuffers(cmd, instance_binding, 1, &b->buffer, &offset);
+            }
+        } else if constexpr (std::is_same_v<C, set_pass_constants_cmd>) {
+            const VkDeviceSize align = std::max<VkDeviceSize>(gpu_props_.limits.minUniformBufferOffsetAlignment, 16);
+            const VkDeviceSize slot = (pass_used + align - 1) / align * align;
+            if (c.data.size != sizeof(pass_constants) || slot + c.data.size > pass_slot_size) {
+                fail(make_error(log_code::out_of_range, "set_pass_constants: " + std::to_string(c.data.size) +
+                                                            " bytes, or too many passes in one frame"));
+                return;
+            }
+            const VkDeviceSize at = VkDeviceSize(frame_slot_) * pass_slot_size + slot;
+            std::memcpy(pass_ring_.memory.mapped + at, stream.data(c.data).data(), c.data.size);
+            pass_used = slot + c.data.size;
+            const std::uint32_t dynamic_offset = std::uint32_t(at);
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &pass_set_, 1,
+                                    &dynamic_offset);
+        } else if constexpr (std::is_same_v<C, bind_parameters_cmd>) {
+            const vk_parameters* p = parameters_.get(c.parameters);
+            if (!p) {
+                fail(make_error(log_code::stale_handle, "bind_parameters: parameter block handle is not live"));
+                return;
+            }
+            for (const texture_binding& t : p->textures)
+                if (!textures_.get(t.texture)) fail(make_error(log_code::stale_handle, "bind_parameters: a texture of the block is gone"));
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 1, 1, &p->set, 0, nullptr);
+        } else if constexpr (std::is_same_v<C, update_buffer_cmd>) {
+            const vk_buffer* b = buffer_of(c.buffer, "update_buffer");
+            if (!b) return;
+            const auto bytes = stream.data(c.data);
+            if (c.offset > b->size || bytes.size() > b->size - c.offset) {
+                fail(make_error(log_code::out_of_range, "update_buffer '" + b->name + "': past its end"));
+                return;
+            }
+            if (b->ring) {
+                std::memcpy(b->memory.mapped + ring_base(*b) + c.offset, bytes.data(), bytes.size());
+                return;
+            }
+            if (in_pass) {
+                fail(make_error(log_code::invalid_argument, "update_buffer of a non-ring buffer inside a pass"));
+                return;
+            }
+            // Through the frame's staging buffer, ordered before everything after it.
+            if (f.staging_used + bytes.size() > f.staging.size) {
+                (void)finish();
+                free_buffer(f.staging);
+                auto s = make_buffer("pace.frame_staging", std::max<VkDeviceSize>(1 << 20, (f.staging_used + bytes.size()) * 2),
+                                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                     VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+                if (!s) {
+                    fail(s.err());
+                    return;
+                }
+                f.staging = *s;
+            }
+            std::memcpy(f.staging.memory.mapped + f.staging_used, bytes.data(), bytes.size());
+            const VkBufferCopy region{f.staging_used, c.offset, bytes.size()};
+            vkCmdCopyBuffer(cmd, f.staging.buffer, b->buffer, 1, &region);
+            f.staging_used += (bytes.size() + 15) / 16 * 16;
+            VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+            mb.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+            mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+            mb.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+            mb.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
+            const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 1, &mb, 0, nullptr, 0, nullptr};
+            vkCmdPipelineBarrier2(cmd, &dep);
+        } else if constexpr (std::is_same_v<C, draw_indexed_cmd>) {
+            if (!in_pass || !pipeline_bound || !pipeline || !index_buffer) {
+                fail(make_error(log_code::invalid_argument, "draw_indexed outside a pass or without pipeline and index buffer"));
+                return;
+            }
+            vkCmdDrawIndexed(cmd, c.index_count, c.instance_count, c.first_index, c.base_vertex, c.first_instance);
+            ++counters_.draws;
+        } else if constexpr (std::is_same_v<C, debug_group_begin_cmd>) {
+            const std::string name(stream.text(c.label));
+            if (begin_label_) {
+                const VkDebugUtilsLabelEXT l{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT, nullptr, name.c_str(), {0, 0, 0, 0}};
+                begin_label_(cmd, &l);
+            }
+        } else if constexpr (std::is_same_v<C, debug_group_end_cmd>) {
+            if (end_label_) end_label_(cmd);
+        } else if constexpr (std::is_same_v<C, timestamp_cmd>) {
+            if (in_pass) return;  // timestamps inside dynamic rendering would split it; the pass has its own
+            const std::uint32_t q = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+            if (timestamps_) f.timed.push_back({"timestamp " + std::to_string(c.query), {q, q}});
+        }
+    });
+    if (in_pass) {
+        vkCmdEndRendering(cmd);
+        fail(make_error(log_code::invalid_argument, "stream ends inside a pass"));
+    }
+    vkEndCommandBuffer(cmd);
+    const VkCommandBufferSubmitInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, nullptr, cmd, 0};
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cb;
+    if (VkResult r = vkQueueSubmit2(queue_, 1, &submit, f.fence); r != VK_SUCCESS)
+        fail(make_error(log_code::backend_message, "vkQueueSubmit2: " + result_name(r)));
+    else
+        f.submitted = true;
+    ++frame_index_;
+    ++counters_.frames;
+    if (first.ok() && counters_.errors != errors_before)
+        first = make_error(log_code::backend_message, "Vulkan reported " + std::to_string(counters_.errors - errors_before) +
+                                                          " error(s) this frame (see log)");
+    return first;
+}
+
+}  // namespace pace::vk

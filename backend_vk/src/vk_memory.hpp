@@ -1,0 +1,53 @@
+// Device memory sub-allocated from a few large blocks per memory type, first fit (no
+// allocator library is packaged for Debian). Host-visible blocks stay mapped.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "pace/result.hpp"
+
+namespace pace::vk {
+
+struct vk_allocation {
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize offset = 0;
+    VkDeviceSize size = 0;
+    std::byte* mapped = nullptr;  // host-visible memory: the allocation's first byte
+    std::uint32_t type = 0;
+};
+
+class vk_memory {
+public:
+    static constexpr VkDeviceSize block_size = 32ull << 20;
+
+    vk_memory(VkPhysicalDevice gpu, VkDevice device);
+    ~vk_memory();
+    vk_memory(const vk_memory&) = delete;
+    vk_memory& operator=(const vk_memory&) = delete;
+
+    result<vk_allocation> allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags want);
+    void free(const vk_allocation& a);
+    std::size_t block_count() const { return blocks_.size(); }
+
+private:
+    struct range {
+        VkDeviceSize offset, size;
+    };
+    struct block {
+        VkDeviceMemory memory;
+        std::uint32_t type;
+        VkDeviceSize size;
+        std::byte* mapped;
+        std::vector<range> free;  // sorted by offset, never adjacent
+    };
+
+    VkDevice device_;
+    VkPhysicalDeviceMemoryProperties props_{};
+    VkDeviceSize granularity_ = 1;
+    std::vector<block> blocks_;
+};
+
+}  // namespace pace::vk

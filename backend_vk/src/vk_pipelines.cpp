@@ -1,0 +1,198 @@
+// Descriptor layouts (one for every program), shader modules from the embedded SPIR-V, and
+// pipelines: one object per pipeline_desc, with a VkPipeline built on first use for each
+// target format it draws into, through a VkPipelineCache.
+#include <algorithm>
+
+#include "pace/shader_sources.hpp"
+#include "vk_device.hpp"
+
+namespace pace::vk {
+
+namespace {
+
+VkFormat attribute_format(vertex_type t) {
+    switch (t) {
+        case vertex_type::float2: return VK_FORMAT_R32G32_SFLOAT;
+        case vertex_type::float3: return VK_FORMAT_R32G32B32_SFLOAT;
+        case vertex_type::float4: return VK_FORMAT_R32G32B32A32_SFLOAT;
+        case vertex_type::unorm8x4: return VK_FORMAT_R8G8B8A8_UNORM;
+    }
+    return VK_FORMAT_R32G32B32A32_SFLOAT;
+}
+
+VkCompareOp compare(compare_op op) {
+    switch (op) {
+        case compare_op::never: return VK_COMPARE_OP_NEVER;
+        case compare_op::less: return VK_COMPARE_OP_LESS;
+        case compare_op::less_equal: return VK_COMPARE_OP_LESS_OR_EQUAL;
+        case compare_op::equal: return VK_COMPARE_OP_EQUAL;
+        case compare_op::greater: return VK_COMPARE_OP_GREATER;
+        case compare_op::always: return VK_COMPARE_OP_ALWAYS;
+    }
+    return VK_COMPARE_OP_LESS;
+}
+
+}  // namespace
+
+status vk_device::create_layouts() {
+    const VkDescriptorSetLayoutBinding pass{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,
+                                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.bindingCount = 1;
+    info.pBindings = &pass;
+    vkCreateDescriptorSetLayout(device_handle_, &info, nullptr, &pass_layout_);
+    std::vector<VkDescriptorSetLayoutBinding> material{
+        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+    for (std::uint32_t i = 0; i < max_textures; ++i)
+        material.push_back({1 + i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+    info.bindingCount = std::uint32_t(material.size());
+    info.pBindings = material.data();
+    vkCreateDescriptorSetLayout(device_handle_, &info, nullptr, &material_layout_);
+    const VkDescriptorSetLayout sets[2] = {pass_layout_, material_layout_};
+    VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layout.setLayoutCount = 2;
+    layout.pSetLayouts = sets;
+    vkCreatePipelineLayout(device_handle_, &layout, nullptr, &pipeline_layout_);
+    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 4},
+                                          {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4096},
+                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4096 * max_textures}};
+    VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pool.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+    pool.maxSets = 4100;
+    pool.poolSizeCount = 3;
+    pool.pPoolSizes = sizes;
+    if (VkResult r = vkCreateDescriptorPool(device_handle_, &pool, nullptr, &descriptor_pool_); r != VK_SUCCESS)
+        return make_error(log_code::device_creation_failed, "vk: descriptor pool: " + result_name(r));
+    return {};
+}
+
+result<VkShaderModule> vk_device::module_for(const std::string& file) {
+    if (auto it = modules_.find(file); it != modules_.end()) return it->second;
+    const spirv_module* m = find_spirv(file);
+    if (!m) {
+        std::string have;
+        for (const spirv_module& s : spirv_modules()) have += (have.empty() ? "" : ", ") + std::string(s.name);
+        return make_error(log_code::file_not_found, "no shader 'shaders/" + file + "' (have: " + have + ")");
+    }
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = m->words.size() * 4;
+    info.pCode = m->words.data();
+    VkShaderModule module = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateShaderModule(device_handle_, &info, nullptr, &module); r != VK_SUCCESS)
+        return make_error(log_code::parse_error, "shaders/" + file + ": " + result_name(r));
+    name_object(VK_OBJECT_TYPE_SHADER_MODULE, std::uint64_t(module), file);
+    modules_.emplace(file, module);
+    return module;
+}
+
+result<pipeline_handle> vk_device::create_pipeline(const pipeline_desc& d) {
+    if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
+    for (const vertex_attribute& a : d.format.attributes)
+        if (a.stream >= vertex_format::max_streams || d.format.strides[a.stream] == 0)
+            return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': attribute " +
+                                                              std::string(to_string(a.semantic)) + " has no stream stride");
+    for (const char* stage : {".vert", ".frag"})
+        if (auto m = module_for(d.program + stage); !m)
+            return make_error(m.err().code, "pipeline '" + d.name + "': " + m.err().message);
+    const std::uint64_t key = pipeline_key(d);
+    if (auto it = pipeline_index_.find(key); it == pipeline_index_.end()) {
+        pipeline_objects_.push_back({d, key, {}});
+        pipeline_index_.emplace(key, pipeline_objects_.size() - 1);
+    }
+    return pipelines_.insert(pipeline_index_[key]);
+}
+
+status vk_device::destroy(pipeline_handle h) {
+    // The cached object and its VkPipelines stay for the next pipeline with the same key.
+    if (!pipelines_.erase(h))
+        return make_error(pipelines_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+                          "destroy: pipeline handle is not live");
+    return {};
+}
+
+result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, bool depth) {
+    const auto k = std::make_pair(color, depth);
+    if (auto it = p.variants.find(k); it != p.variants.end()) return it->second;
+    const pipeline_desc& d = p.desc;
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    for (int i = 0; i < 2; ++i) {
+        auto m = module_for(d.program + (i == 0 ? ".vert" : ".frag"));
+        if (!m) return m.err();
+        stages[i] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
+                     i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT, *m, "main", nullptr};
+    }
+    std::vector<VkVertexInputBindingDescription> bindings;
+    for (std::uint32_t s = 0; s < d.format.stream_count(); ++s)
+        bindings.push_back({s, d.format.strides[s], VK_VERTEX_INPUT_RATE_VERTEX});
+    bindings.push_back({instance_binding, 64, VK_VERTEX_INPUT_RATE_INSTANCE});
+    std::vector<VkVertexInputAttributeDescription> attributes;
+    for (const vertex_attribute& a : d.format.attributes)
+        attributes.push_back({std::uint32_t(a.semantic), a.stream, attribute_format(a.type), a.offset});
+    for (std::uint32_t c = 0; c < 4; ++c)
+        attributes.push_back({instance_binding + c, instance_binding, VK_FORMAT_R32G32B32A32_SFLOAT, c * 16});
+    VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    input.vertexBindingDescriptionCount = std::uint32_t(bindings.size());
+    input.pVertexBindingDescriptions = bindings.data();
+    input.vertexAttributeDescriptionCount = std::uint32_t(attributes.size());
+    input.pVertexAttributeDescriptions = attributes.data();
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = d.primitive == primitive_type::lines ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = d.cull == cull_mode::none ? VK_CULL_MODE_NONE : d.cull == cull_mode::back ? VK_CULL_MODE_BACK_BIT
+                                                                                                 : VK_CULL_MODE_FRONT_BIT;
+    // GL's counter-clockwise front faces, seen in Vulkan's framebuffer coordinates (DESIGN.md).
+    raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    ds.depthTestEnable = d.depth_test && depth;
+    ds.depthWriteEnable = d.depth_write && depth;
+    ds.depthCompareOp = compare(d.depth_compare);
+    VkPipelineColorBlendAttachmentState blend{};
+    blend.colorWriteMask = 0xf;
+    if (d.blend != blend_mode::opaque) {
+        blend.blendEnable = VK_TRUE;
+        const bool alpha = d.blend == blend_mode::alpha;
+        blend.srcColorBlendFactor = alpha ? VK_BLEND_FACTOR_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
+        blend.dstColorBlendFactor = alpha ? VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
+        blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        blend.dstAlphaBlendFactor = alpha ? VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
+        blend.colorBlendOp = blend.alphaBlendOp = VK_BLEND_OP_ADD;
+    }
+    VkPipelineColorBlendStateCreateInfo blending{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blending.attachmentCount = 1;
+    blending.pAttachments = &blend;
+    const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamic_states;
+    VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachmentFormats = &color;
+    rendering.depthAttachmentFormat = depth ? VK_FORMAT_D32_SFLOAT : VK_FORMAT_UNDEFINED;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
+    info.stageCount = 2;
+    info.pStages = stages;
+    info.pVertexInputState = &input;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &ds;
+    info.pColorBlendState = &blending;
+    info.pDynamicState = &dynamic;
+    info.layout = pipeline_layout_;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateGraphicsPipelines(device_handle_, pipeline_cache_, 1, &info, nullptr, &pipeline); r != VK_SUCCESS)
+        return make_error(log_code::device_creation_failed, "pipeline '" + d.name + "': " + result_name(r));
+    name_object(VK_OBJECT_TYPE_PIPELINE, std::uint64_t(pipeline), d.name);
+    p.variants.emplace(k, pipeline);
+    return pipeline;
+}
+
+}  // namespace pace::vk

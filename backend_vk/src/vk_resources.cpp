@@ -1,0 +1,429 @@
+// Buffers, images, samplers, render targets and parameter blocks. Static data is uploaded
+// through a staging buffer into device-local memory; rings and uniforms stay host-visible.
+#include <cstring>
+
+#include "vk_device.hpp"
+
+namespace pace::vk {
+
+namespace {
+
+template <class H>
+error not_live(handle_state s, const char* what, H h) {
+    return make_error(s == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+                      std::string(s == handle_state::stale ? "stale " : "invalid ") + what + " handle " +
+                          std::to_string(h.index) + ":" + std::to_string(h.generation));
+}
+
+VkFormat vk_format(texture_format f) {
+    switch (f) {
+        case texture_format::rgba8: return VK_FORMAT_R8G8B8A8_UNORM;
+        case texture_format::srgb8_alpha8: return VK_FORMAT_R8G8B8A8_SRGB;
+        case texture_format::depth32f: return VK_FORMAT_D32_SFLOAT;
+    }
+    return VK_FORMAT_R8G8B8A8_UNORM;
+}
+
+constexpr VkBufferUsageFlags all_buffer_uses = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
+                                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                               VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+constexpr VkMemoryPropertyFlags host_memory = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+
+}  // namespace
+
+result<vk_buffer> vk_device::make_buffer(const std::string& name, VkDeviceSize size, VkBufferUsageFlags usage,
+                                         VkMemoryPropertyFlags memory) {
+    vk_buffer b;
+    b.name = name;
+    b.size = size;
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = size;
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    if (VkResult r = vkCreateBuffer(device_handle_, &info, nullptr, &b.buffer); r != VK_SUCCESS)
+        return make_error(log_code::device_creation_failed, "buffer '" + name + "': " + result_name(r));
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(device_handle_, b.buffer, &req);
+    auto mem = memory_->allocate(req, memory);
+    if (!mem) {
+        vkDestroyBuffer(device_handle_, b.buffer, nullptr);
+        return make_error(mem.err().code, "buffer '" + name + "': " + mem.err().message);
+    }
+    b.memory = *mem;
+    vkBindBufferMemory(device_handle_, b.buffer, b.memory.memory, b.memory.offset);
+    name_object(VK_OBJECT_TYPE_BUFFER, std::uint64_t(b.buffer), name);
+    return b;
+}
+
+void vk_device::free_buffer(vk_buffer& b) {
+    if (!b.buffer) return;
+    vkDestroyBuffer(device_handle_, b.buffer, nullptr);
+    memory_->free(b.memory);
+    b.buffer = VK_NULL_HANDLE;
+}
+
+result<buffer_handle> vk_device::create_buffer(const buffer_desc& d) {
+    const VkDeviceSize size = d.size ? d.size : d.initial_data.size();
+    if (size == 0) return make_error(log_code::invalid_argument, "buffer '" + d.name + "': size is 0");
+    if (d.initial_data.size() > size)
+        return make_error(log_code::invalid_argument, "buffer '" + d.name + "': initial data larger than size");
+    const bool ring = d.usage == buffer_usage::dynamic_discardable;
+    const bool host = ring || d.usage == buffer_usage::dynamic || d.usage == buffer_usage::dynamic_write_only;
+    auto b = make_buffer(d.name, ring ? size * frames_in_flight : size, all_buffer_uses,
+                         host ? host_memory : VkMemoryPropertyFlags(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
+    if (!b) return b.err();
+    b->usage = d.usage;
+    b->size = size;
+    b->ring = ring;
+    if (!d.initial_data.empty()) {
+        if (host) {
+            for (std::uint32_t i = 0; i < (ring ? frames_in_flight : 1u); ++i)
+                std::memcpy(b->memory.mapped + i * size, d.initial_data.data(), d.initial_data.size());
+        } else {
+            auto staging = make_buffer(d.name + ".staging", d.initial_data.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, host_memory);
+            if (!staging) {
+                free_buffer(*b);
+                return staging.err();
+            }
+            std::memcpy(staging->memory.mapped, d.initial_data.data(), d.initial_data.size());
+            const status s = submit_now([&](VkCommandBuffer cmd) {
+                const VkBufferCopy region{0, 0, d.initial_data.size()};
+                vkCmdCopyBuffer(cmd, staging->buffer, b->buffer, 1, &region);
+            });
+            free_buffer(*staging);
+            if (!s) {
+                free_buffer(*b);
+                return s.err();
+            }
+        }
+    }
+    return buffers_.insert(std::move(*b));
+}
+
+status vk_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
+    vk_buffer* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    if (offset > b->size || bytes.size() > b->size - offset)
+        return make_error(log_code::out_of_range, "update_buffer '" + b->name + "': " + std::to_string(bytes.size()) +
+                                                      " bytes at " + std::to_string(offset) + " exceed its " +
+                                                      std::to_string(b->size));
+    if (bytes.empty()) return {};
+    if (b->ring) {
+        std::memcpy(b->memory.mapped + ring_base(*b) + offset, bytes.data(), bytes.size());
+        return {};
+    }
+    // Outside a frame: wait until no submitted frame reads the buffer, then write it.
+    if (status s = finish(); !s) return s;
+    if (b->memory.mapped) {
+        std::memcpy(b->memory.mapped + offset, bytes.data(), bytes.size());
+        return {};
+    }
+    auto staging = make_buffer(b->name + ".staging", bytes.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, host_memory);
+    if (!staging) return staging.err();
+    std::memcpy(staging->memory.mapped, bytes.data(), bytes.size());
+    const status s = submit_now([&](VkCommandBuffer cmd) {
+        const VkBufferCopy region{0, offset, bytes.size()};
+        vkCmdCopyBuffer(cmd, staging->buffer, b->buffer, 1, &region);
+    });
+    free_buffer(*staging);
+    return s;
+}
+
+status vk_device::destroy(buffer_handle h) {
+    vk_buffer* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    (void)finish();  // submitted frames may still read it
+    free_buffer(*b);
+    buffers_.erase(h);
+    return {};
+}
+
+result<vk_image> vk_device::make_image(const std::string& name, std::uint32_t w, std::uint32_t h, std::uint32_t levels,
+                                       VkFormat format, VkImageUsageFlags usage) {
+    vk_image img;
+    img.format = format;
+    img.width = w, img.height = h, img.levels = levels;
+    img.aspect = format == VK_FORMAT_D32_SFLOAT ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    info.imageType = VK_IMAGE_TYPE_2D;
+    info.format = format;
+    info.extent = {w, h, 1};
+    info.mipLevels = levels;
+    info.arrayLayers = 1;
+    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.tiling = VK_IMAGE_TILING_OPTIMAL;
+    info.usage = usage;
+    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    if (VkResult r = vkCreateImage(device_handle_, &info, nullptr, &img.image); r != VK_SUCCESS)
+        return make_error(log_code::device_creation_failed, "image '" + name + "': " + result_name(r));
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(device_handle_, img.image, &req);
+    auto mem = memory_->allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (!mem) {
+        vkDestroyImage(device_handle_, img.image, nullptr);
+        return make_error(mem.err().code, "image '" + name + "': " + mem.err().message);
+    }
+    img.memory = *mem;
+    vkBindImageMemory(device_handle_, img.image, img.memory.memory, img.memory.offset);
+    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    view.image = img.image;
+    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view.format = format;
+    view.subresourceRange = {img.aspect, 0, levels, 0, 1};
+    vkCreateImageView(device_handle_, &view, nullptr, &img.view);
+    name_object(VK_OBJECT_TYPE_IMAGE, std::uint64_t(img.image), name);
+    name_object(VK_OBJECT_TYPE_IMAGE_VIEW, std::uint64_t(img.view), name + ".view");
+    return img;
+}
+
+void vk_device::free_image(vk_image& img) {
+    if (!img.image) return;
+    vkDestroyImageView(device_handle_, img.view, nullptr);
+    vkDestroyImage(device_handle_, img.image, nullptr);
+    memory_->free(img.memory);
+    img.image = VK_NULL_HANDLE;
+}
+
+void vk_device::transition(VkCommandBuffer cmd, vk_image& img, VkImageLayout to) {
+    if (img.layout == to) return;
+    // Conservative: everything before, everything after. Frames here are a few passes, so a
+    // tighter mask would buy little and cost correctness risk.
+    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+    b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    b.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
+    b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    b.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+    b.oldLayout = img.layout;
+    b.newLayout = to;
+    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = img.image;
+    b.subresourceRange = {img.aspect, 0, img.levels, 0, 1};
+    const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 0, nullptr, 0, nullptr, 1, &b};
+    vkCmdPipelineBarrier2(cmd, &dep);
+    img.layout = to;
+}
+
+result<texture_handle> vk_device::create_texture(const texture_desc& d) {
+    if (d.width == 0 || d.height == 0) return make_error(log_code::invalid_argument, "texture '" + d.name + "': size is 0");
+    if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * 4)
+        return make_error(log_code::invalid_argument, "texture '" + d.name + "': " + std::to_string(d.pixels.size()) +
+                                                          " bytes of pixels for " + std::to_string(d.width) + "x" +
+                                                          std::to_string(d.height));
+    std::uint32_t levels = 1;
+    if (d.generate_mipmaps)
+        while ((d.width | d.height) >> levels) ++levels;
+    const VkFormat format = vk_format(d.format);
+    if (levels > 1) {
+        VkFormatProperties fp;
+        vkGetPhysicalDeviceFormatProperties(gpu_, format, &fp);
+        const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
+                                          VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+        if ((fp.optimalTilingFeatures & need) != need)
+            return make_error(log_code::unsupported, "texture '" + d.name + "': the device cannot blit this format for mipmaps");
+    }
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                    (d.format == texture_format::depth32f ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT : 0);
+    auto img = make_image(d.name, d.width, d.height, levels, format, usage);
+    if (!img) return img.err();
+    result<vk_buffer> staging = make_error(log_code::ok, "");
+    if (!d.pixels.empty()) {
+        staging = make_buffer(d.name + ".staging", d.pixels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, host_memory);
+        if (!staging) {
+            free_image(*img);
+            return staging.err();
+        }
+        std::memcpy(staging->memory.mapped, d.pixels.data(), d.pixels.size());
+    }
+    const status s = submit_now([&](VkCommandBuffer cmd) {
+        transition(cmd, *img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        if (!d.pixels.empty()) {
+            const VkBufferImageCopy region{0, 0, 0, {img->aspect, 0, 0, 1}, {0, 0, 0}, {d.width, d.height, 1}};
+            vkCmdCopyBufferToImage(cmd, staging->buffer, img->image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        }
+        // Mipmaps: each level a linear 2:1 blit of the one above (a box filter, as GL's).
+        for (std::uint32_t level = 1; level < levels; ++level) {
+            VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+            b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+            b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+            b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+            b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+            b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+            b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+            b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+            b.image = img->image;
+            b.subresourceRange = {img->aspect, level - 1, 1, 0, 1};
+            const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 0, nullptr, 0, nullptr, 1, &b};
+            vkCmdPipelineBarrier2(cmd, &dep);
+            const auto sw = std::int32_t(std::max(1u, d.width >> (level - 1))), sh = std::int32_t(std::max(1u, d.height >> (level - 1)));
+            const auto dw = std::int32_t(std::max(1u, d.width >> level)), dh = std::int32_t(std::max(1u, d.height >> level));
+            const VkImageBlit blit{{img->aspect, level - 1, 0, 1}, {{0, 0, 0}, {sw, sh, 1}},
+                                   {img->aspect, level, 0, 1}, {{0, 0, 0}, {dw, dh, 1}}};
+            vkCmdBlitImage(cmd, img->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, img->image,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
+        }
+        // All levels to shader-read: the last is in TRANSFER_DST, the others in TRANSFER_SRC.
+        std::vector<VkImageMemoryBarrier2> to_read;
+        for (std::uint32_t level = 0; level < levels; ++level) {
+            VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+            b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+            b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
+            b.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+            b.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
+            b.oldLayout = level + 1 < levels ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+            b.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+            b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+            b.image = img->image;
+            b.subresourceRange = {img->aspect, level, 1, 0, 1};
+            to_read.push_back(b);
+        }
+        const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 0, nullptr, 0, nullptr,
+                                   std::uint32_t(to_read.size()), to_read.data()};
+        vkCmdPipelineBarrier2(cmd, &dep);
+        img->layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    });
+    if (staging) free_buffer(*staging);
+    if (!s) {
+        free_image(*img);
+        return s.err();
+    }
+    return textures_.insert(std::move(*img));
+}
+
+status vk_device::destroy(texture_handle h) {
+    vk_image* img = textures_.get(h);
+    if (!img) return not_live(textures_.state(h), "texture", h);
+    if (img->owned_by_target)
+        return make_error(log_code::invalid_argument, "destroy: the texture belongs to a render target; destroy that");
+    (void)finish();
+    free_image(*img);
+    textures_.erase(h);
+    return {};
+}
+
+VkSampler vk_device::sampler_for(const sampler_desc& s) {
+    const auto key = std::make_pair(int(s.filter), s.repeat);
+    if (auto it = samplers_.find(key); it != samplers_.end()) return it->second;
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = s.filter == texture_filter::nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+    info.minFilter = info.magFilter;
+    // GL_NEAREST / GL_LINEAR sample only level 0: maxLod 0 does the same here.
+    info.mipmapMode = s.filter == texture_filter::linear_mipmap ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.maxLod = s.filter == texture_filter::linear_mipmap ? VK_LOD_CLAMP_NONE : 0.0f;
+    const VkSamplerAddressMode mode = s.repeat ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.addressModeU = info.addressModeV = info.addressModeW = mode;
+    VkSampler sampler = VK_NULL_HANDLE;
+    vkCreateSampler(device_handle_, &info, nullptr, &sampler);
+    samplers_.emplace(key, sampler);
+    return sampler;
+}
+
+result<render_target_handle> vk_device::create_render_target(const render_target_desc& d) {
+    if (d.width == 0 || d.height == 0) return make_error(log_code::invalid_argument, "render target '" + d.name + "': size is 0");
+    if (d.color_format == texture_format::depth32f)
+        return make_error(log_code::invalid_argument, "render target '" + d.name + "': colour format cannot be depth32f");
+    auto color = make_image(d.name + ".color", d.width, d.height, 1, vk_format(d.color_format),
+                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    if (!color) return color.err();
+    color->owned_by_target = true;
+    vk_target t;
+    t.width = d.width, t.height = d.height, t.format = d.color_format;
+    if (d.has_depth) {
+        auto depth = make_image(d.name + ".depth", d.width, d.height, 1, VK_FORMAT_D32_SFLOAT,
+                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+        if (!depth) {
+            free_image(*color);
+            return depth.err();
+        }
+        t.depth = *depth;
+    }
+    t.color = textures_.insert(std::move(*color));
+    return targets_.insert(std::move(t));
+}
+
+vk_target* vk_device::target_of(render_target_handle h) { return h.valid() ? targets_.get(h) : &default_target_; }
+
+result<texture_handle> vk_device::target_texture(render_target_handle h) {
+    const vk_target* t = target_of(h);
+    if (!t) return not_live(targets_.state(h), "render target", h);
+    return t->color;
+}
+
+status vk_device::destroy(render_target_handle h) {
+    vk_target* t = targets_.get(h);
+    if (!t) return not_live(targets_.state(h), "render target", h);
+    (void)finish();
+    if (vk_image* c = textures_.get(t->color)) {
+        free_image(*c);
+        textures_.erase(t->color);
+    }
+    free_image(t->depth);
+    targets_.erase(h);
+    return {};
+}
+
+result<parameter_block_handle> vk_device::create_parameter_block(const parameter_block_desc& d) {
+    if (d.constants.size() > parameter_block_desc::max_constants)
+        return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': constants over 256 bytes");
+    if (d.textures.size() > max_textures)
+        return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': more than 8 textures");
+    for (const texture_binding& t : d.textures)
+        if (!textures_.get(t.texture))
+            return make_error(log_code::stale_handle, "parameter block '" + d.name + "': " +
+                                                          not_live(textures_.state(t.texture), "texture", t.texture).message);
+    vk_parameters p;
+    p.textures = d.textures;
+    // Every block has a uniform buffer, so the material layout is the same for all programs.
+    auto ubo = make_buffer(d.name, parameter_block_desc::max_constants, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, host_memory);
+    if (!ubo) return ubo.err();
+    p.ubo = ubo->buffer;
+    p.memory = ubo->memory;
+    std::memset(p.memory.mapped, 0, parameter_block_desc::max_constants);
+    if (!d.constants.empty()) std::memcpy(p.memory.mapped, d.constants.data(), d.constants.size());
+    const VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, descriptor_pool_, 1,
+                                            &material_layout_};
+    if (VkResult r = vkAllocateDescriptorSets(device_handle_, &alloc, &p.set); r != VK_SUCCESS) {
+        free_buffer(*ubo);
+        return make_error(log_code::device_creation_failed, "parameter block '" + d.name + "': " + result_name(r));
+    }
+    name_object(VK_OBJECT_TYPE_DESCRIPTOR_SET, std::uint64_t(p.set), d.name);
+    const VkDescriptorBufferInfo buffer_info{p.ubo, 0, parameter_block_desc::max_constants};
+    // Every slot is written (unused ones with a blank texture): the set is complete whatever
+    // program binds it, and no driver meets an empty descriptor.
+    std::vector<VkDescriptorImageInfo> images;
+    for (std::uint32_t i = 0; i < max_textures; ++i) {
+        const texture_binding t = i < d.textures.size() ? d.textures[i] : texture_binding{blank_texture_, {}};
+        images.push_back({sampler_for(t.sampler), textures_.get(t.texture)->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+    }
+    std::vector<VkWriteDescriptorSet> writes;
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = p.set;
+    w.dstBinding = 0;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    w.pBufferInfo = &buffer_info;
+    writes.push_back(w);
+    for (std::uint32_t i = 0; i < images.size(); ++i) {
+        VkWriteDescriptorSet t{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        t.dstSet = p.set;
+        t.dstBinding = 1 + i;
+        t.descriptorCount = 1;
+        t.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        t.pImageInfo = &images[i];
+        writes.push_back(t);
+    }
+    vkUpdateDescriptorSets(device_handle_, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
+    return parameters_.insert(std::move(p));
+}
+
+status vk_device::destroy(parameter_block_handle h) {
+    vk_parameters* p = parameters_.get(h);
+    if (!p) return not_live(parameters_.state(h), "parameter block", h);
+    (void)finish();
+    vkFreeDescriptorSets(device_handle_, descriptor_pool_, 1, &p->set);
+    vkDestroyBuffer(device_handle_, p->ubo, nullptr);
+    memory_->free(p->memory);
+    parameters_.erase(h);
+    return {};
+}
+
+}  // namespace pace::vk
