@@ -79,6 +79,15 @@ if(TARGET pacemark)
   pacemark_gl_cli_test(writes_png 0 "image        ${OUT}/gl.png" --frames 1 --warmup 0 --size 160x90 --out ${OUT}/gl.png)
   pacemark_gl_cli_test(compare 0 "pixels differing from pace: ideal 0, naive 0"
                        --compare --frames 2 --warmup 0 --size 160x90)
+  pacemark_gl_cli_test(vk_unknown_device 2 "vk: no device '7'; devices:" --backend vk --device 7 --frames 1)
+  add_test(NAME cli.pacemark.vk.validation_clean
+           COMMAND ${EXPECT} 0 "!vk validation" env VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation
+                   $<TARGET_FILE:pacemark> --backend vk --frames 3 --warmup 0 --size 160x90)
+  set_tests_properties(cli.pacemark.vk.validation_clean PROPERTIES LABELS "backend;cli")
+  add_test(NAME cli.pacemark.vk.no_driver
+           COMMAND ${EXPECT} 1 "vk: no Vulkan 1.3 driver found"
+                   env VK_ICD_FILENAMES=${OUT}/no-such-icd.json $<TARGET_FILE:pacemark> --backend vk --frames 1)
+  set_tests_properties(cli.pacemark.vk.no_driver PROPERTIES LABELS "backend;cli")
   pacemark_cli_test(compare_needs_gl 2 "flag '--compare' needs --backend gl" --backend null --compare)
   pacemark_gl_cli_test(egl_report 0 "\"draw_calls\": 6"
                        --context egl --frames 2 --warmup 0 --size 160x90 --report ${OUT}/egl.json --quiet --print-report)

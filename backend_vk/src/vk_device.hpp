@@ -108,7 +108,7 @@ public:
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
     backend_counters counters() const override;
 
-    void on_validation_message(bool is_error, const char* message);
+    void on_validation_message(bool is_error, const char* prefix, const char* message);
 
 private:
     explicit vk_device(const backend_options& options) : options_(options) {}

@@ -47,6 +47,8 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT
     }
     if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT)
         static_cast<vk_device*>(user)->on_validation_message(severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
+                                                             type == VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT ? "vk loader: "
+                                                                                                                 : "vk validation: ",
                                                              data && data->pMessage ? data->pMessage : "");
     return VK_FALSE;
 }
@@ -83,13 +85,13 @@ int device_rank(VkPhysicalDeviceType t) {
 
 }  // namespace
 
-void vk_device::on_validation_message(bool is_error, const char* message) {
+void vk_device::on_validation_message(bool is_error, const char* prefix, const char* message) {
     if (is_error) {
         ++counters_.errors;
-        log(log_level::error, log_code::backend_message, std::string("vk validation: ") + message);
+        log(log_level::error, log_code::backend_message, std::string(prefix) + message);
     } else {
         ++warnings_;
-        log(log_level::warning, log_code::backend_message, std::string("vk validation: ") + message);
+        log(log_level::warning, log_code::backend_message, std::string(prefix) + message);
     }
 }
 
