@@ -1,5 +1,6 @@
 # libpace_vk: the Vulkan 1.3 backend, through the loader.
 find_package(Vulkan REQUIRED)
+pkg_check_modules(glfw3 REQUIRED IMPORTED_TARGET glfw3)
 
 add_library(pace_vk
   src/vk_device.cpp
@@ -8,7 +9,8 @@ add_library(pace_vk
   src/vk_memory.cpp
   src/vk_pipelines.cpp
   src/vk_resources.cpp
+  src/vk_window.cpp
 )
 add_library(pace::vk ALIAS pace_vk)
 target_include_directories(pace_vk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pace_vk PUBLIC pace_core PRIVATE pace_shaders Vulkan::Vulkan)
+target_link_libraries(pace_vk PUBLIC pace_core PRIVATE pace_shaders Vulkan::Vulkan PkgConfig::glfw3)

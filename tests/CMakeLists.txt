@@ -36,7 +36,7 @@ gtest_discover_tests(pace_backend_tests
 
 # Window tests (label window): a real GLFW window; pace.sh runs the suite under Xvfb.
 add_executable(pace_window_tests window/test_glfw_window.cpp)
-target_link_libraries(pace_window_tests PRIVATE pace_gl pace_pacemark_scene GTest::gtest_main)
+target_link_libraries(pace_window_tests PRIVATE pace_gl pace_vk pace_pacemark_scene GTest::gtest_main)
 gtest_discover_tests(pace_window_tests
   PROPERTIES LABELS window RUN_SERIAL TRUE
   DISCOVERY_TIMEOUT 60)

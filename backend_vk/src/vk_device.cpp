@@ -10,9 +10,9 @@ namespace pace::vk {
 std::vector<std::string> list_devices(VkInstance instance);
 
 result<std::unique_ptr<backend>> vk_device::create(const backend_options& options) {
-    if (!options.context.empty())
+    if (!options.context.empty() && options.context != "glfw")
         return make_error(log_code::invalid_argument, "vk: unknown context '" + options.context +
-                                                          "'; the vk backend renders offscreen (no --context)");
+                                                          "'; available: glfw (a window), or none for offscreen");
     std::unique_ptr<vk_device> d(new vk_device(options));
     if (status s = d->init(); !s) return s.err();
     return std::unique_ptr<backend>(std::move(d));
@@ -26,7 +26,14 @@ void vk_device::name_object(VkObjectType type, std::uint64_t handle, const std::
 }
 
 status vk_device::init() {
+    if (options_.context == "glfw") {
+        auto w = vk_window::open(options_.width, options_.height);
+        if (!w) return w.err();
+        window_ = std::move(*w);
+    }
     if (status s = create_instance(); !s) return s;
+    if (window_)
+        if (status s = window_->create_surface(instance_); !s) return s;
     if (status s = choose_device(); !s) return s;
 
     std::uint32_t nq = 0;
@@ -35,7 +42,7 @@ status vk_device::init() {
     vkGetPhysicalDeviceQueueFamilyProperties(gpu_, &nq, families.data());
     queue_family_ = UINT32_MAX;
     for (std::uint32_t i = 0; i < nq && queue_family_ == UINT32_MAX; ++i)
-        if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) queue_family_ = i;
+        if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && (!window_ || window_->can_present(gpu_, i))) queue_family_ = i;
     if (queue_family_ == UINT32_MAX)
         return make_error(log_code::device_creation_failed, std::string("vk: ") + gpu_props_.deviceName + " has no graphics queue");
     timestamps_ = families[queue_family_].timestampValidBits > 0;
@@ -54,6 +61,11 @@ status vk_device::init() {
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want13};
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queue;
+    const char* swapchain_ext = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+    if (window_) {
+        info.enabledExtensionCount = 1;
+        info.ppEnabledExtensionNames = &swapchain_ext;
+    }
     if (VkResult r = vkCreateDevice(gpu_, &info, nullptr, &device_handle_); r != VK_SUCCESS)
         return make_error(log_code::device_creation_failed, "vk: vkCreateDevice failed: " + result_name(r));
     vkGetDeviceQueue(device_handle_, queue_family_, 0, &queue_);
@@ -109,6 +121,12 @@ status vk_device::init() {
     if (!blank) return blank.err();
     blank_texture_ = *blank;
 
+    if (window_) {
+        if (status st = window_->create_swapchain(gpu_, device_handle_); !st) return st;
+        const VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        for (VkSemaphore& sem : acquired_) vkCreateSemaphore(device_handle_, &si, nullptr, &sem);
+    }
+
     render_target_desc d{.name = "pace.default_target", .width = options_.width, .height = options_.height};
     auto t = create_render_target(d);
     if (!t) return t.err();
@@ -123,6 +141,9 @@ vk_device::~vk_device() {
         return;
     }
     vkDeviceWaitIdle(device_handle_);
+    if (window_) window_->destroy(instance_, device_handle_);
+    for (VkSemaphore sem : acquired_)
+        if (sem) vkDestroySemaphore(device_handle_, sem, nullptr);
     for (vk_frame& f : frames_) {
         vkDestroyCommandPool(device_handle_, f.pool, nullptr);
         vkDestroyFence(device_handle_, f.fence, nullptr);
@@ -236,8 +257,20 @@ std::vector<std::string> probe_devices() {
     return lines;
 }
 
+bool resize_window(backend& b, std::uint32_t width, std::uint32_t height) {
+    auto* d = dynamic_cast<vk_device*>(&b);
+    if (!d || !d->window()) return false;
+    d->window()->resize(width, height);
+    return true;
+}
+
+std::uint64_t swapchains_built(backend& b) {
+    auto* d = dynamic_cast<vk_device*>(&b);
+    return d && d->window() ? d->window()->swapchains_built() : 0;
+}
+
 void register_vk_backend() {
-    register_backend({"vk", "Vulkan 1.3 (offscreen; --device N|NAME)",
+    register_backend({"vk", "Vulkan 1.3 (offscreen, or --context glfw for a window; --device N|NAME)",
                       [](const backend_options& o) { return vk_device::create(o); }, probe_devices});
 }
 

@@ -17,6 +17,7 @@
 #include "pace/backend.hpp"
 #include "pace/handle.hpp"
 #include "vk_memory.hpp"
+#include "vk_window.hpp"
 
 namespace pace::vk {
 
@@ -109,6 +110,7 @@ public:
     backend_counters counters() const override;
 
     void on_validation_message(bool is_error, const char* prefix, const char* message);
+    vk_window* window() { return window_.get(); }
 
 private:
     explicit vk_device(const backend_options& options) : options_(options) {}
@@ -177,6 +179,9 @@ private:
     std::uint64_t frame_index_ = 0;
     std::vector<gpu_pass_time> latest_times_;
     bool timestamps_ = false;
+
+    std::unique_ptr<vk_window> window_;                    // --context glfw
+    std::array<VkSemaphore, frames_in_flight> acquired_{};  // per frame: swapchain image ready
 
     backend_counters counters_;
     std::uint64_t warnings_ = 0;

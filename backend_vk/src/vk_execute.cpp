@@ -35,6 +35,8 @@ status vk_device::execute(const command_stream& stream) {
         read_timers(f);
         f.submitted = false;
     }
+    std::uint32_t image = 0;
+    const bool presenting = window_ && window_->acquire(gpu_, device_handle_, acquired_[frame_slot_], image);
     vkResetCommandPool(device_handle_, f.pool, 0);
     f.timed.clear();
     f.queries_used = 0;
@@ -266,15 +268,29 @@ status vk_device::execute(const command_stream& stream) {
         vkCmdEndRendering(cmd);
         fail(make_error(log_code::invalid_argument, "stream ends inside a pass"));
     }
+    if (presenting) window_->record_blit(cmd, *textures_.get(default_target_.color), image);
     vkEndCommandBuffer(cmd);
     const VkCommandBufferSubmitInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, nullptr, cmd, 0};
     VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     submit.commandBufferInfoCount = 1;
     submit.pCommandBufferInfos = &cb;
+    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    if (presenting) {
+        wait.semaphore = acquired_[frame_slot_];
+        wait.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        signal.semaphore = window_->ready_semaphore(image);
+        signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        submit.waitSemaphoreInfoCount = 1;
+        submit.pWaitSemaphoreInfos = &wait;
+        submit.signalSemaphoreInfoCount = 1;
+        submit.pSignalSemaphoreInfos = &signal;
+    }
     if (VkResult r = vkQueueSubmit2(queue_, 1, &submit, f.fence); r != VK_SUCCESS)
         fail(make_error(log_code::backend_message, "vkQueueSubmit2: " + result_name(r)));
     else
         f.submitted = true;
+    if (presenting && f.submitted) window_->present(gpu_, device_handle_, queue_, image);
     ++frame_index_;
     ++counters_.frames;
     if (first.ok() && counters_.errors != errors_before)

@@ -100,6 +100,8 @@ status vk_device::create_instance() {
     std::vector<const char*> layers, extensions;
     const bool debug_utils = has_instance_extension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     if (debug_utils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    if (window_)
+        for (const char* e : vk_window::instance_extensions()) extensions.push_back(e);
     if (options_.validation) {
         if (!has_layer("VK_LAYER_KHRONOS_validation"))
             return make_error(log_code::device_creation_failed,

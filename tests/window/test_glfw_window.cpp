@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "pace/gl/gl_backend.hpp"
+#include "pace/vk/vk_backend.hpp"
 #include "pacemark_scene.hpp"
 
 namespace pace {
@@ -48,6 +49,48 @@ TEST(glfw_window, without_a_display_the_error_suggests_the_headless_contexts) {
     if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
     ASSERT_FALSE(made.ok());
     EXPECT_NE(made.err().message.find("--context osmesa or --context egl"), std::string::npos) << made.err().message;
+}
+
+TEST(vk_window, swapchain_presents_frames_and_survives_a_resize) {
+    std::vector<std::string> messages;
+    set_logger([&](log_level level, log_code, std::string_view m) {
+        if (level >= log_level::warning) messages.emplace_back(m);
+    });
+    auto made = vk::make_vk_backend({.width = 320, .height = 180, .context = "glfw", .validation = true});
+    ASSERT_TRUE(made.ok()) << made.err().message;
+    backend& b = **made;
+    auto s = pacemark::scene::create(b, {.instances = 8000, .width = 320, .height = 180});
+    ASSERT_TRUE(s.ok());
+    for (std::uint32_t f = 0; f < 5; ++f) {
+        (*s)->set_frame(f);
+        ASSERT_TRUE((*s)->renderer().render().ok());
+    }
+    EXPECT_EQ(vk::swapchains_built(b), 1u);
+    ASSERT_TRUE(vk::resize_window(b, 400, 300));
+    for (std::uint32_t f = 5; f < 10; ++f) {
+        (*s)->set_frame(f);
+        ASSERT_TRUE((*s)->renderer().render().ok());
+    }
+    EXPECT_EQ(vk::swapchains_built(b), 2u) << "the swapchain follows the new window size";
+    auto shown = b.read_pixels({});
+    ASSERT_TRUE(shown.ok());
+    ASSERT_TRUE(b.finish().ok());
+    EXPECT_EQ(b.counters().frames, 10u);
+    EXPECT_EQ(b.counters().errors, 0u);
+    EXPECT_EQ(b.counters().warnings, 0u);
+    for (const std::string& m : messages) ADD_FAILURE() << m;
+    set_logger({});
+
+    // The offscreen frame is the same as a headless backend's.
+    auto headless = vk::make_vk_backend({.width = 320, .height = 180});
+    ASSERT_TRUE(headless.ok());
+    auto hs = pacemark::scene::create(**headless, {.instances = 8000, .width = 320, .height = 180});
+    ASSERT_TRUE(hs.ok());
+    (*hs)->set_frame(9);
+    ASSERT_TRUE((*hs)->renderer().render().ok());
+    auto expected = (*headless)->read_pixels({});
+    ASSERT_TRUE(expected.ok());
+    EXPECT_EQ(shown->pixels, expected->pixels);
 }
 
 }  // namespace
