@@ -107,6 +107,7 @@ status vk_device::init() {
         const VkCommandBufferAllocateInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, f.pool,
                                              VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
         vkAllocateCommandBuffers(device_handle_, &cb, &f.cmd);
+        for (vk_worker& w : f.workers) vkCreateCommandPool(device_handle_, &fp, nullptr, &w.pool);
         const VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
         vkCreateFence(device_handle_, &fence, nullptr, &f.fence);
         if (timestamps_) {
@@ -146,6 +147,7 @@ vk_device::~vk_device() {
         if (sem) vkDestroySemaphore(device_handle_, sem, nullptr);
     for (vk_frame& f : frames_) {
         vkDestroyCommandPool(device_handle_, f.pool, nullptr);
+        for (vk_worker& w : f.workers) vkDestroyCommandPool(device_handle_, w.pool, nullptr);
         vkDestroyFence(device_handle_, f.fence, nullptr);
         if (f.queries) vkDestroyQueryPool(device_handle_, f.queries, nullptr);
         free_buffer(f.staging);

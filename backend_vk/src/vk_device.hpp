@@ -69,9 +69,22 @@ struct vk_pipeline_object {
     std::map<std::pair<VkFormat, bool>, VkPipeline> variants;
 };
 
+// Recording splits into ranges: the frame's primary command buffer holds the passes' begin and
+// end, and each range of commands inside a pass is recorded into a secondary command buffer
+// from a worker's own pool, so workers can record ranges side by side. Today each pass is one
+// range and one worker records it.
+inline constexpr std::uint32_t recording_workers = 1;
+
+struct vk_worker {
+    VkCommandPool pool = VK_NULL_HANDLE;
+    std::vector<VkCommandBuffer> secondaries;  // reused frame after frame
+    std::uint32_t used = 0;
+};
+
 struct vk_frame {
     VkCommandPool pool = VK_NULL_HANDLE;
     VkCommandBuffer cmd = VK_NULL_HANDLE;
+    std::array<vk_worker, recording_workers> workers;
     VkFence fence = VK_NULL_HANDLE;
     bool submitted = false;
     VkQueryPool queries = VK_NULL_HANDLE;

@@ -38,6 +38,10 @@ status vk_device::execute(const command_stream& stream) {
     std::uint32_t image = 0;
     const bool presenting = window_ && window_->acquire(gpu_, device_handle_, acquired_[frame_slot_], image);
     vkResetCommandPool(device_handle_, f.pool, 0);
+    for (vk_worker& w : f.workers) {
+        vkResetCommandPool(device_handle_, w.pool, 0);
+        w.used = 0;
+    }
     f.timed.clear();
     f.queries_used = 0;
     f.staging_used = 0;
@@ -50,10 +54,40 @@ status vk_device::execute(const command_stream& stream) {
         log(log_level::error, e.code, "vk: " + e.message);
         if (first.ok()) first = std::move(e);
     };
-    const VkCommandBuffer cmd = f.cmd;
+    const VkCommandBuffer primary = f.cmd;
+    VkCommandBuffer cmd = primary;  // where the current command goes: the primary, or a pass's range
     const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
     vkBeginCommandBuffer(cmd, &begin);
+    VkFormat range_color = VK_FORMAT_UNDEFINED;
+    auto begin_range = [&](vk_worker& w, VkFormat color, bool depth) {
+        if (w.used == w.secondaries.size()) {
+            VkCommandBuffer sec = VK_NULL_HANDLE;
+            const VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, w.pool,
+                                                    VK_COMMAND_BUFFER_LEVEL_SECONDARY, 1};
+            vkAllocateCommandBuffers(device_handle_, &alloc, &sec);
+            w.secondaries.push_back(sec);
+        }
+        const VkCommandBuffer sec = w.secondaries[w.used++];
+        range_color = color;
+        VkCommandBufferInheritanceRenderingInfo rendering{VK_STRUCTURE_TYPE_COMMAND_BUFFER_INHERITANCE_RENDERING_INFO};
+        rendering.colorAttachmentCount = 1;
+        rendering.pColorAttachmentFormats = &range_color;
+        rendering.depthAttachmentFormat = depth ? VK_FORMAT_D32_SFLOAT : VK_FORMAT_UNDEFINED;
+        rendering.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+        const VkCommandBufferInheritanceInfo inheritance{VK_STRUCTURE_TYPE_COMMAND_BUFFER_INHERITANCE_INFO, &rendering};
+        const VkCommandBufferBeginInfo sb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
+                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT |
+                                              VK_COMMAND_BUFFER_USAGE_RENDER_PASS_CONTINUE_BIT,
+                                          &inheritance};
+        vkBeginCommandBuffer(sec, &sb);
+        return sec;
+    };
+    auto end_range = [&] {
+        vkEndCommandBuffer(cmd);
+        vkCmdExecuteCommands(primary, 1, &cmd);
+        cmd = primary;
+    };
     if (timestamps_) vkCmdResetQueryPool(cmd, f.queries, 0, max_timestamps);
     auto timestamp = [&](VkPipelineStageFlags2 stage) -> std::uint32_t {
         if (!timestamps_ || f.queries_used >= max_timestamps) return 0;
@@ -120,7 +154,10 @@ status vk_device::execute(const command_stream& stream) {
             info.colorAttachmentCount = 1;
             info.pColorAttachments = &color;
             info.pDepthAttachment = target->depth.image ? &depth : nullptr;
+            info.flags = VK_RENDERING_CONTENTS_SECONDARY_COMMAND_BUFFERS_BIT;
             vkCmdBeginRendering(cmd, &info);
+            // A secondary starts with no state: the range sets its own viewport and scissor.
+            cmd = begin_range(f.workers[0], color_format(target->format), target->depth.image != VK_NULL_HANDLE);
             const VkViewport vp{0, 0, float(target->width), float(target->height), 0, 1};
             vkCmdSetViewport(cmd, 0, 1, &vp);
             full_scissor();
@@ -129,6 +166,7 @@ status vk_device::execute(const command_stream& stream) {
                 fail(make_error(log_code::invalid_argument, "end_pass outside a pass"));
                 return;
             }
+            end_range();
             vkCmdEndRendering(cmd);
             if (timestamps_ && !f.timed.empty()) f.timed.back().second[1] = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
             // Render targets end ready to be sampled by later passes; the frame stays an attachment.
@@ -265,6 +303,7 @@ status vk_device::execute(const command_stream& stream) {
         }
     });
     if (in_pass) {
+        end_range();
         vkCmdEndRendering(cmd);
         fail(make_error(log_code::invalid_argument, "stream ends inside a pass"));
     }

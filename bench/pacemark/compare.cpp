@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "gl_baselines.hpp"
 #include "pace/backend_registry.hpp"
@@ -142,6 +143,59 @@ int run_compare(const options& o) {
                     pace_ips / ideal_ips, sn.median / sp.median, diff_ideal, diff_naive);
         if (!o.report.empty()) std::printf("  report %s\n", o.report.c_str());
     }
+    return 0;
+}
+
+int run_backends(const options& o) {
+    struct entry {
+        std::string name;
+        std::unique_ptr<backend> b;
+        std::unique_ptr<scene> s;
+        std::vector<double> times;
+    };
+    std::vector<entry> entries;
+    for (std::size_t at = 0; at <= o.backend.size();) {
+        const std::size_t comma = std::min(o.backend.find(',', at), o.backend.size());
+        const std::string name = o.backend.substr(at, comma - at);
+        at = comma + 1;
+        // --context names a gl context; other backends render offscreen.
+        auto b = make_backend(name, {.width = o.width, .height = o.height, .context = name == "gl" ? o.context : ""});
+        if (!b) return fail(b.err().code == log_code::unknown_backend ? 2 : 1, b.err().message);
+        auto s = scene::create(**b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
+        if (!s) return fail(1, s.err().message);
+        entries.push_back({name, std::move(*b), std::move(*s), {}});
+    }
+    for (std::uint32_t f = 0; f < o.warmup + o.frames; ++f)
+        for (entry& e : entries) {
+            const auto t = clock_type::now();
+            e.s->set_frame(f);
+            if (status st = e.s->renderer().render(); !st) return fail(1, e.name + ": " + st.err().message);
+            (void)e.b->finish();
+            if (f >= o.warmup) e.times.push_back(ms_since(t));
+        }
+    nlohmann::json backends = nlohmann::json::object();
+    std::optional<image_rgba8> first_image;
+    std::size_t differing = 0;
+    if (!o.quiet)
+        std::printf("pacemark: %zu backends interleaved in one process, %ux%u, %u instances, %u frames each (+%u warm-up)\n",
+                    entries.size(), o.width, o.height, o.instances, o.frames, o.warmup);
+    for (entry& e : entries) {
+        const summary_stats st = summarize(e.times);
+        const std::uint32_t visible = e.s->renderer().stats().visible_instances;
+        nlohmann::json j = mode_json(st, visible, std::uint32_t(e.s->renderer().last_stream().counts().draws));
+        j["device"] = e.b->device().name + " (" + e.b->device().version + ")";
+        backends[e.name] = j;
+        if (auto img = e.b->read_pixels({})) {
+            if (!first_image) first_image = *img;
+            else differing += differing_pixels(*first_image, *img);
+        }
+        if (!o.quiet)
+            std::printf("  %-6s median %8.3f ms  p95 %8.3f ms  %10.0f instances/s  %s\n", e.name.c_str(), st.median, st.p95,
+                        visible * 1000.0 / st.median, e.b->device().name.c_str());
+    }
+    if (!o.quiet) std::printf("  pixels differing from %s's image: %zu\n", entries.front().name.c_str(), differing);
+    write_report(o, {{"schema", "pace.pacemark/1"}, {"instances", o.instances}, {"frames", o.frames}, {"backends", backends},
+                     {"pixels_differing", differing}});
     return 0;
 }
 

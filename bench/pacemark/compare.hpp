@@ -8,5 +8,7 @@ namespace pace::pacemark {
 
 int run_baseline(const options& o);
 int run_compare(const options& o);
+// --backend a,b,...: the default scene on each backend, frames interleaved in one process.
+int run_backends(const options& o);
 
 }  // namespace pace::pacemark

@@ -145,6 +145,7 @@ int main(int argc, char** argv) {
     }
     if (o.list_backends) return list_backends();
     if (o.compare) return run_compare(o);
+    if (o.backend.find(',') != std::string::npos) return run_backends(o);
     if (o.mode != "pace") return run_baseline(o);
     return run(o);
 }

@@ -29,8 +29,9 @@ std::string usage() {
 
 Renders the Pacemark scene (a crowd of boxes around a turning camera) and reports how fast.
 
-  --backend NAME      backend to render with: gl (default), null; see --list-backends
-  --context NAME      gl: osmesa (default), egl or glfw (a window)
+  --backend NAME      backend to render with: gl (default), vk, null; see --list-backends;
+                      a list (gl,vk) renders on each, frames interleaved, timed to completion
+  --context NAME      gl: osmesa (default), egl or glfw (a window); vk: glfw (a window)
   --device N|NAME     backend device (backend-specific)
   --instances N       number of instances (default: 8000)
   --frames N          measured frames (default: 100)
@@ -95,6 +96,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         if (!f->second.first(*value))
             return {std::nullopt, "flag '" + flag + "' expects " + f->second.second + ", got '" + *value + "'"};
     }
+    if (o.backend.find(',') != std::string::npos && (o.compare || o.mode != "pace" || !o.out.empty()))
+        return {std::nullopt, "flag '--backend' with a list takes neither --compare, --mode nor --out"};
     if ((o.mode != "pace" || o.compare) && o.backend != "gl")
         return {std::nullopt, "flag '" + std::string(o.compare ? "--compare" : "--mode") +
                                   "' needs --backend gl: the hand-written baselines are GL code"};
