@@ -6,6 +6,7 @@ cd "$(dirname "$0")"
 PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev libgmock-dev
           libbenchmark-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev
           libgl-dev libegl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libglfw3-dev
+          libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
           glslang-tools xvfb xauth)
 JOBS=$(nproc 2>/dev/null || echo 2)
 
@@ -15,7 +16,8 @@ usage: ./pace.sh COMMAND [ARGS]
 
   deps                  install the missing Debian packages (apt-get; sudo when not root)
   build                 deps, then configure and build into build/
-  bench [PACEMARK ARGS] build, then run pacemark on the default scene (gl on osmesa);
+  bench [PACEMARK ARGS] build, then run pacemark on the default scene (gl on osmesa; add
+                        --backend vk, or --backend gl,vk to time both in one run);
                         writes out/pacemark.png and out/pacemark.json
   test [--sanitize[=address|thread]]
                         build, then run the whole ctest suite; --sanitize builds with

@@ -88,6 +88,7 @@ if(TARGET pacemark)
            COMMAND ${EXPECT} 1 "vk: no Vulkan 1.3 driver found"
                    env VK_ICD_FILENAMES=${OUT}/no-such-icd.json $<TARGET_FILE:pacemark> --backend vk --frames 1)
   set_tests_properties(cli.pacemark.vk.no_driver PROPERTIES LABELS "backend;cli")
+  pacemark_gl_cli_test(gl_and_vk_agree 0 "pixels differing from gl's image: 0" --backend gl,vk --frames 1 --warmup 0)
   pacemark_cli_test(compare_needs_gl 2 "flag '--compare' needs --backend gl" --backend null --compare)
   pacemark_gl_cli_test(egl_report 0 "\"draw_calls\": 6"
                        --context egl --frames 2 --warmup 0 --size 160x90 --report ${OUT}/egl.json --quiet --print-report)

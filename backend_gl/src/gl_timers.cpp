@@ -29,6 +29,7 @@ void gl_device::begin_frame_timers() {
 }
 
 void gl_device::pass_timer(const std::string& label, bool begin) {
+    if (!options_.gpu_timers) return;
     timer_frame& f = timers_[frame_index_ % timer_frames];
     auto query = [&] {
         GLuint q = 0;

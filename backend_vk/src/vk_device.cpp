@@ -45,7 +45,7 @@ status vk_device::init() {
         if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && (!window_ || window_->can_present(gpu_, i))) queue_family_ = i;
     if (queue_family_ == UINT32_MAX)
         return make_error(log_code::device_creation_failed, std::string("vk: ") + gpu_props_.deviceName + " has no graphics queue");
-    timestamps_ = families[queue_family_].timestampValidBits > 0;
+    timestamps_ = options_.gpu_timers && families[queue_family_].timestampValidBits > 0;
 
     VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v13};

@@ -76,7 +76,7 @@ int run_baseline(const options& o) {
 
 int run_compare(const options& o) {
     const std::string context = o.context.empty() ? "osmesa" : o.context;
-    auto made = make_backend("gl", {.width = o.width, .height = o.height, .context = context});
+    auto made = make_backend("gl", {.width = o.width, .height = o.height, .context = context, .gpu_timers = o.gpu_timers});
     if (!made) return fail(1, made.err().message);
     backend& gl = **made;
     auto s = scene::create(gl, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
@@ -159,7 +159,8 @@ int run_backends(const options& o) {
         const std::string name = o.backend.substr(at, comma - at);
         at = comma + 1;
         // --context names a gl context; other backends render offscreen.
-        auto b = make_backend(name, {.width = o.width, .height = o.height, .context = name == "gl" ? o.context : ""});
+        auto b = make_backend(name, {.width = o.width, .height = o.height, .context = name == "gl" ? o.context : "",
+                                     .device = name == "vk" ? o.device : "", .gpu_timers = o.gpu_timers});
         if (!b) return fail(b.err().code == log_code::unknown_backend ? 2 : 1, b.err().message);
         auto s = scene::create(**b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
         if (!s) return fail(1, s.err().message);

@@ -63,7 +63,8 @@ private:
 
 int run(const options& o) {
     const auto wall_start = std::chrono::steady_clock::now();
-    backend_options bo{.width = o.width, .height = o.height, .context = o.context, .device = o.device};
+    backend_options bo{.width = o.width, .height = o.height, .context = o.context, .device = o.device,
+                       .gpu_timers = o.gpu_timers};
     auto made = make_backend(o.backend, bo);
     if (!made) {
         // An unknown backend or context is a bad command line; a device that fails is not.

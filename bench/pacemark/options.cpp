@@ -45,6 +45,8 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       draw per face colour) or naive (one draw per instance and face)
   --compare           run pace, ideal and naive interleaved in one process (gl only);
                       every frame is timed to completion; the report adds "compare"
+  --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for
+                      the rasterizer, which costs about a millisecond per pass)
   --quiet             no summary on stdout
   --list-backends     list the backends and what works here, then exit
   --help              this text
@@ -68,6 +70,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--out", {[&](const std::string& v) { o.out = v; return !v.empty(); }, "a path to a .png file"}},
         {"--report", {[&](const std::string& v) { o.report = v; return !v.empty(); }, "a path to a .json file"}},
         {"--dump-stream", {[&](const std::string& v) { o.dump_stream = v; return !v.empty(); }, "a path"}},
+        {"--gpu-timers", {[&](const std::string& v) { o.gpu_timers = v == "on"; return v == "on" || v == "off"; },
+                          "on or off"}},
         {"--mode", {[&](const std::string& v) { o.mode = v; return v == "pace" || v == "ideal" || v == "naive"; },
                     "pace, ideal or naive"}},
     };

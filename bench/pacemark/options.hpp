@@ -23,6 +23,7 @@ struct options {
     std::string dump_stream;
     std::string mode = "pace";  // pace | ideal | naive
     bool compare = false;
+    bool gpu_timers = true;
     bool list_backends = false;
     bool help = false;
     bool quiet = false;

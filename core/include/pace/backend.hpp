@@ -27,6 +27,7 @@ struct backend_options {
     std::string context;          // backend-specific: e.g. "osmesa", "egl", "glfw"
     std::string device;           // backend-specific device choice
     bool validation = false;      // API validation / debug output
+    bool gpu_timers = true;       // timestamp queries per pass (on some drivers they serialise work)
 };
 
 struct device_info {
