@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(pace_unit_tests
   unit/test_camera.cpp
   unit/test_command_stream.cpp
+  unit/test_first_fit.cpp
   unit/test_handle.cpp
   unit/test_image.cpp
   unit/test_obj_import.cpp

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gl_api.hpp"
+#include "pace/first_fit.hpp"
 
 namespace pace::gl {
 
@@ -30,13 +31,9 @@ public:
     std::uint64_t bytes_in_use() const { return in_use_; }
 
 private:
-    struct range {
-        std::uint64_t offset, size;
-    };
     struct block {
         GLuint buffer;
-        std::uint64_t size;
-        std::vector<range> free;  // sorted by offset, never adjacent
+        first_fit ranges;
     };
 
     const gl_api& gl_;

@@ -1,18 +1,14 @@
 // Buffers, textures, samplers, render targets and parameter blocks.
 #include <cstring>
 
+#include "pace/handle_error.hpp"
+
 #include "gl_device.hpp"
 
 namespace pace::gl {
 
 namespace {
 
-template <class H>
-error not_live(handle_state s, const char* what, H h) {
-    return make_error(s == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
-                      std::string(s == handle_state::stale ? "stale " : "invalid ") + what + " handle " +
-                          std::to_string(h.index) + ":" + std::to_string(h.generation));
-}
 
 GLenum internal_format(texture_format f) {
     switch (f) {

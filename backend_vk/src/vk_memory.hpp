@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "pace/first_fit.hpp"
 #include "pace/result.hpp"
 
 namespace pace::vk {
@@ -33,15 +34,11 @@ public:
     std::size_t block_count() const { return blocks_.size(); }
 
 private:
-    struct range {
-        VkDeviceSize offset, size;
-    };
     struct block {
         VkDeviceMemory memory;
         std::uint32_t type;
-        VkDeviceSize size;
         std::byte* mapped;
-        std::vector<range> free;  // sorted by offset, never adjacent
+        first_fit ranges;
     };
 
     VkDevice device_;

@@ -2,18 +2,14 @@
 // through a staging buffer into device-local memory; rings and uniforms stay host-visible.
 #include <cstring>
 
+#include "pace/handle_error.hpp"
+
 #include "vk_device.hpp"
 
 namespace pace::vk {
 
 namespace {
 
-template <class H>
-error not_live(handle_state s, const char* what, H h) {
-    return make_error(s == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
-                      std::string(s == handle_state::stale ? "stale " : "invalid ") + what + " handle " +
-                          std::to_string(h.index) + ":" + std::to_string(h.generation));
-}
 
 VkFormat vk_format(texture_format f) {
     switch (f) {

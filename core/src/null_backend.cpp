@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "pace/handle_error.hpp"
 #include "pace/pass_constants.hpp"
 
 namespace pace {
@@ -55,7 +56,7 @@ public:
     }
     result<texture_handle> target_texture(render_target_handle h) override {
         const render_target_record* t = targets_.get(h);
-        if (!t) return bad_handle(targets_.state(h), "target_texture", "render target", h);
+        if (!t) return not_live(targets_.state(h), "target_texture", "render target", h);
         return t->color;
     }
 
@@ -70,7 +71,7 @@ public:
 
     status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override {
         const buffer_record* b = buffers_.get(h);
-        if (!b) return bad_handle(buffers_.state(h), "update_buffer", "buffer", h);
+        if (!b) return not_live(buffers_.state(h), "update_buffer", "buffer", h);
         if (offset > b->size || bytes.size() > b->size - offset)
             return make_error(log_code::out_of_range, "update_buffer: " + std::to_string(bytes.size()) + " bytes at " +
                                                           std::to_string(offset) + " exceed the buffer's " +
@@ -90,17 +91,10 @@ public:
 private:
     template <class Pool, class H>
     status erase(Pool& pool, H h, const char* what) {
-        if (!pool.erase(h)) return bad_handle(pool.state(h), "destroy", what, h);
+        if (!pool.erase(h)) return not_live(pool.state(h), "destroy", what, h);
         return {};
     }
 
-    template <class H>
-    static error bad_handle(handle_state s, const char* where, const char* what, H h) {
-        const bool stale = s == handle_state::stale;
-        return make_error(stale ? log_code::stale_handle : log_code::invalid_handle,
-                          std::string(where) + ": " + (stale ? "stale " : "invalid ") + what + " handle " +
-                              std::to_string(h.index) + ":" + std::to_string(h.generation));
-    }
 
     backend_options options_;
     handle_pool<buffer_record, buffer_tag> buffers_;
@@ -122,7 +116,7 @@ status null_backend::execute(const command_stream& stream) {
     };
     auto check = [&](auto& pool, auto h, const char* where, const char* what) {
         if (pool.state(h) != handle_state::live) {
-            fail(bad_handle(pool.state(h), where, what, h));
+            fail(not_live(pool.state(h), where, what, h));
             return false;
         }
         return true;
