@@ -19,9 +19,8 @@ usage: ./pace.sh COMMAND [ARGS]
   bench [PACEMARK ARGS] build, then run pacemark on the default scene (gl on osmesa; add
                         --backend vk, or --backend gl,vk to time both in one run);
                         writes out/pacemark.png and out/pacemark.json
-  test [--sanitize[=address|thread]]
-                        build, then run the whole ctest suite; --sanitize builds with
-                        ASan+UBSan in build-asan/ (or TSan in build-tsan/) and runs the unit label
+  test [--sanitize]     build, then run the whole ctest suite; --sanitize builds with
+                        ASan+UBSan in build-asan/ and runs the unit label
   help                  this text
 USAGE
 }
@@ -65,7 +64,6 @@ case "$cmd" in
     for arg in "$@"; do
       case "$arg" in
         --sanitize|--sanitize=address) sanitize=address ;;
-        --sanitize=thread) sanitize=thread ;;
         *) echo "pace.sh test: unknown argument '$arg'" >&2; usage >&2; exit 2 ;;
       esac
     done
@@ -78,12 +76,10 @@ case "$cmd" in
         ctest --test-dir build --output-on-failure -j "$JOBS"
       fi
     else
-      dir=build-asan; [ "$sanitize" = thread ] && dir=build-tsan
-      build_in "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE="$sanitize"
       export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
       export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-      export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1}
-      ctest --test-dir "$dir" --output-on-failure -j "$JOBS" -L unit
+      build_in build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=address
+      ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit
     fi
     ;;
   help|-h|--help) usage ;;

@@ -13,3 +13,10 @@ if(PACE_BUILD_BENCH)
   add_executable(pacemark pacemark/main.cpp pacemark/options.cpp pacemark/report.cpp pacemark/compare.cpp)
   target_link_libraries(pacemark PRIVATE pace_pacemark_scene pace_gl pace_vk pace_gl_baselines nlohmann_json::nlohmann_json)
 endif()
+
+# Micro-benchmarks (Google Benchmark): build/bin/pace-microbench. Measurements, not tests.
+if(PACE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(pace-microbench micro/bench_pipeline.cpp)
+  target_link_libraries(pace-microbench PRIVATE pace_pacemark_scene benchmark::benchmark)
+endif()

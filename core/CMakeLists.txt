@@ -17,6 +17,7 @@ add_library(pace_core
   src/obj_import.cpp
   src/pipeline.cpp
   src/profiler.cpp
+  src/radix_sort.cpp
   src/render_queue.cpp
   src/renderer.cpp
   src/scene_database.cpp

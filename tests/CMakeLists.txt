@@ -4,12 +4,14 @@ include(GoogleTest)
 add_executable(pace_unit_tests
   unit/test_camera.cpp
   unit/test_command_stream.cpp
+  unit/test_determinism.cpp
   unit/test_first_fit.cpp
   unit/test_handle.cpp
   unit/test_image.cpp
   unit/test_obj_import.cpp
   unit/test_pacemark.cpp
   unit/test_profiler.cpp
+  unit/test_radix_sort.cpp
   unit/test_registry.cpp
   unit/test_render_queue.cpp
   unit/test_renderer.cpp
@@ -19,6 +21,15 @@ add_executable(pace_unit_tests
 target_link_libraries(pace_unit_tests PRIVATE pace_core pace_pacemark_scene PkgConfig::stb GTest::gtest_main)
 gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit
+  DISCOVERY_TIMEOUT 60)
+
+# The parallel tests, also in their own executable with the label parallel: the TSan build
+# (./pace.sh test --sanitize=thread) runs these.
+add_executable(pace_parallel_tests unit/test_determinism.cpp unit/test_radix_sort.cpp)
+target_link_libraries(pace_parallel_tests PRIVATE pace_core pace_pacemark_scene GTest::gtest_main)
+gtest_discover_tests(pace_parallel_tests
+  TEST_PREFIX parallel.
+  PROPERTIES LABELS parallel
   DISCOVERY_TIMEOUT 60)
 
 # Backend tests (label backend): one fixture, every headless backend and context built.

@@ -5,6 +5,9 @@
 #include <iostream>
 #include <unistd.h>
 
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
 #include "compare.hpp"
 #include "options.hpp"
 #include "pace/backend_registry.hpp"
@@ -77,6 +80,8 @@ int run(const options& o) {
     if (!created) return fail(1, created.err().message);
     scene& s = **created;
     renderer& r = s.renderer();
+    r.set_threads(o.threads);
+    r.set_sort(o.sort == "std" ? sort_algorithm::std_sort : o.sort == "tbb" ? sort_algorithm::tbb_sort : sort_algorithm::radix);
 
     const std::uint32_t total = o.warmup + o.frames;
     progress bar(total);
@@ -100,6 +105,7 @@ int run(const options& o) {
     res.jobs = r.stats().jobs;
     res.counts = r.last_stream().counts();
     res.stream_hash = r.last_stream().hash();
+    res.threads = r.threads();
     res.frame_ms = summarize(r.profiler().samples(stage::frame));
     for (std::size_t st = 0; st < stage_count; ++st)
         res.stage_median_ms[st] = summarize(r.profiler().samples(static_cast<stage>(st))).median;
@@ -145,6 +151,9 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (o.list_backends) return list_backends();
+    // TBB keeps no more workers than cores unless told: --threads above that is honoured.
+    const tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
+                                      std::max<std::size_t>(o.threads, std::size_t(tbb::info::default_concurrency())));
     if (o.compare) return run_compare(o);
     if (o.backend.find(',') != std::string::npos) return run_backends(o);
     if (o.mode != "pace") return run_baseline(o);

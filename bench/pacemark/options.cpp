@@ -45,6 +45,9 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       draw per face colour) or naive (one draw per instance and face)
   --compare           run pace, ideal and naive interleaved in one process (gl only);
                       every frame is timed to completion; the report adds "compare"
+  --threads N         worker threads for cull, key, sort and encode (default: all cores)
+  --sort ALGORITHM    radix (default), or the baselines std (std::sort) and tbb
+                      (tbb::parallel_sort)
   --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for
                       the rasterizer, which costs about a millisecond per pass)
   --quiet             no summary on stdout
@@ -72,6 +75,10 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--dump-stream", {[&](const std::string& v) { o.dump_stream = v; return !v.empty(); }, "a path"}},
         {"--gpu-timers", {[&](const std::string& v) { o.gpu_timers = v == "on"; return v == "on" || v == "off"; },
                           "on or off"}},
+        {"--threads", {[&](const std::string& v) { return parse_u32(v, o.threads, 1) && o.threads <= 1024; },
+                       "a thread count from 1 to 1024"}},
+        {"--sort", {[&](const std::string& v) { o.sort = v; return v == "radix" || v == "std" || v == "tbb"; },
+                    "radix, std or tbb"}},
         {"--mode", {[&](const std::string& v) { o.mode = v; return v == "pace" || v == "ideal" || v == "naive"; },
                     "pace, ideal or naive"}},
     };

@@ -24,6 +24,8 @@ struct options {
     std::string mode = "pace";  // pace | ideal | naive
     bool compare = false;
     bool gpu_timers = true;
+    std::uint32_t threads = 0;  // 0 = all cores
+    std::string sort = "radix";
     bool list_backends = false;
     bool help = false;
     bool quiet = false;

@@ -58,6 +58,7 @@ nlohmann::json to_json(const run_result& r) {
         {"stages_ms", stages},
         {"threads", r.threads},
         {"pipeline", "serial"},
+        {"sort", r.opts.sort},
         {"command_stream_hash", hex64(r.stream_hash)},
     };
 }
@@ -89,7 +90,8 @@ std::string summary(const run_result& r) {
         out += buf;
     }
     out += "(medians)\n";
-    std::snprintf(buf, sizeof buf, "  stream hash  %s\n", hex64(r.stream_hash).c_str());
+    std::snprintf(buf, sizeof buf, "  stream hash  %s (%u threads, %s sort)\n", hex64(r.stream_hash).c_str(), r.threads,
+                  r.opts.sort.c_str());
     out += buf;
     return out;
 }

@@ -1,5 +1,9 @@
 #include "pace/render_queue.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <cstring>
 
@@ -20,6 +24,12 @@ void render_queue::begin(std::uint8_t pass, const camera& cam) {
     stats_ = {};
 }
 
+namespace {
+// Transforms per culling chunk, and jobs per chunk when a list is scanned job by job. Fixed,
+// not derived from the thread count, so chunk boundaries (and results) never vary.
+constexpr std::size_t cull_chunk = 1 << 14;
+}  // namespace
+
 void render_queue::insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof) {
     if (lists_.size() <= list_index) lists_.resize(list_index + 1, nullptr);
     lists_[list_index] = &list;
@@ -28,54 +38,96 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     const float* ys = list.sphere_y().data();
     const float* zs = list.sphere_z().data();
     const float* rs = list.sphere_r().data();
+    const std::span<const render_job> jobs = list.jobs();
+    const bool grouped = list.grouped();
+    const std::size_t cull_chunks = (n + cull_chunk - 1) / cull_chunk;
+    const std::size_t key_chunks = grouped ? cull_chunks : (jobs.size() + cull_chunk - 1) / cull_chunk;
+    if (chunks_.size() < std::max(cull_chunks, key_chunks)) chunks_.resize(std::max(cull_chunks, key_chunks));
     {
         auto zone = prof.scoped(stage::cull);
-        visible_.clear();
-        const std::array<plane, 6>& p = frustum_.planes;
-        for (std::size_t i = 0; i < n; ++i) {
-            bool inside = true;
-            for (int k = 0; k < 6; ++k)
-                inside &= p[k].normal.x * xs[i] + p[k].normal.y * ys[i] + p[k].normal.z * zs[i] + p[k].d >= -rs[i];
-            if (inside) visible_.push_back(static_cast<std::uint32_t>(i));
-        }
-        stats_.visible_transforms += static_cast<std::uint32_t>(visible_.size());
+        const std::array<plane, 6> p = frustum_.planes;
+        tbb::parallel_for(std::size_t(0), cull_chunks, [&](std::size_t c) {
+            std::vector<std::uint32_t>& out = chunks_[c].visible;
+            out.clear();
+            const std::size_t end = std::min(n, (c + 1) * cull_chunk);
+            for (std::size_t i = c * cull_chunk; i < end; ++i) {
+                // Six plane tests on structure-of-arrays spheres: a branch-free inner loop.
+                bool inside = true;
+                for (int k = 0; k < 6; ++k)
+                    inside &= p[k].normal.x * xs[i] + p[k].normal.y * ys[i] + p[k].normal.z * zs[i] + p[k].d >= -rs[i];
+                if (inside) out.push_back(static_cast<std::uint32_t>(i));
+            }
+        });
+        for (std::size_t c = 0; c < cull_chunks; ++c)
+            stats_.visible_transforms += static_cast<std::uint32_t>(chunks_[c].visible.size());
     }
 
     auto zone = prof.scoped(stage::key);
     const glm::vec3 eye = camera_.position();
     const float inv_far = 1.0f / camera_.far_plane();
-    const std::span<const render_job> jobs = list.jobs();
     auto depth_of = [&](std::uint32_t t) {
         const glm::vec3 c{xs[t], ys[t], zs[t]};
         return sort_key::quantize_depth(glm::length(c - eye) * inv_far);
     };
-    auto push = [&](std::uint32_t j, std::uint32_t depth24) {
+    auto push = [&](chunk& ch, std::uint32_t j, std::uint32_t depth24) {
         const render_job& job = jobs[j];
-        const auto seq = static_cast<std::uint32_t>(entries_.size());
-        entries_.push_back({sort_key::encode(pass_, job.translucent, job.material_key, depth24), seq});
-        infos_.push_back({list_index, j, job.transform, job.material.index, job.mesh.index, job.submesh});
+        ch.entries.push_back({sort_key::encode(pass_, job.translucent, job.material_key, depth24),
+                              static_cast<std::uint32_t>(ch.entries.size())});
+        ch.infos.push_back({list_index, j, job.transform, job.material.index, job.mesh.index, job.submesh});
     };
-    if (list.grouped()) {
+    if (grouped) {
         const std::uint32_t* begin = list.job_begin().data();
         const std::uint32_t* count = list.job_count().data();
-        for (std::uint32_t t : visible_) {
-            const std::uint32_t d = depth_of(t);
-            for (std::uint32_t j = begin[t]; j < begin[t] + count[t]; ++j) push(j, d);
-        }
+        tbb::parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
+            chunk& ch = chunks_[c];
+            ch.entries.clear();
+            ch.infos.clear();
+            for (std::uint32_t t : ch.visible) {
+                const std::uint32_t d = depth_of(t);
+                for (std::uint32_t j = begin[t]; j < begin[t] + count[t]; ++j) push(ch, j, d);
+            }
+        });
     } else {
         visible_mask_.assign(n, 0);
-        for (std::uint32_t t : visible_) visible_mask_[t] = 1;
-        for (std::uint32_t j = 0; j < jobs.size(); ++j)
-            if (visible_mask_[jobs[j].transform]) push(j, depth_of(jobs[j].transform));
+        for (std::size_t c = 0; c < cull_chunks; ++c)
+            for (std::uint32_t t : chunks_[c].visible) visible_mask_[t] = 1;
+        tbb::parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
+            chunk& ch = chunks_[c];
+            ch.entries.clear();
+            ch.infos.clear();
+            const std::size_t end = std::min(jobs.size(), (c + 1) * cull_chunk);
+            for (std::size_t j = c * cull_chunk; j < end; ++j)
+                if (visible_mask_[jobs[j].transform]) push(ch, std::uint32_t(j), depth_of(jobs[j].transform));
+        });
     }
+    // Join the buckets in chunk order: submission indices continue across chunks and lists.
+    std::vector<std::size_t> base(key_chunks + 1, entries_.size());
+    for (std::size_t c = 0; c < key_chunks; ++c) base[c + 1] = base[c] + chunks_[c].entries.size();
+    entries_.resize(base[key_chunks]);
+    infos_.resize(base[key_chunks]);
+    tbb::parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
+        const chunk& ch = chunks_[c];
+        for (std::size_t i = 0; i < ch.entries.size(); ++i) {
+            const auto seq = static_cast<std::uint32_t>(base[c] + i);
+            entries_[seq] = {ch.entries[i].key, seq};
+            infos_[seq] = ch.infos[i];
+        }
+    });
     stats_.jobs = static_cast<std::uint32_t>(entries_.size());
 }
 
-void render_queue::sort(profiler& prof) {
+void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
     {
         auto zone = prof.scoped(stage::sort);
-        std::sort(entries_.begin(), entries_.end(),
-                  [](const entry& a, const entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; });
+        auto less = [](const entry& a, const entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; };
+        switch (algorithm) {
+            case sort_algorithm::std_sort: std::sort(entries_.begin(), entries_.end(), less); break;
+            case sort_algorithm::tbb_sort: tbb::parallel_sort(entries_.begin(), entries_.end(), less); break;
+            case sort_algorithm::radix:
+                scratch_.resize(entries_.size());
+                radix_sort(entries_, scratch_);
+                break;
+        }
     }
     auto zone = prof.scoped(stage::encode);
     build_batches();
@@ -93,7 +145,9 @@ void render_queue::build_batches() {
     instances_ = 0;
     const auto n = static_cast<std::uint32_t>(entries_.size());
     sorted_.resize(n);
-    for (std::uint32_t i = 0; i < n; ++i) sorted_[i] = infos_[entries_[i].seq];
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1 << 14), [&](const tbb::blocked_range<std::uint32_t>& r) {
+        for (std::uint32_t i = r.begin(); i < r.end(); ++i) sorted_[i] = infos_[entries_[i].seq];
+    });
 
     // A batch is a run of jobs drawing the same submesh with the same material.
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -130,12 +184,14 @@ void render_queue::encode_instances(frame_context& ctx) {
     auto zone = ctx.prof.scoped(stage::encode);
     if (instances_ == 0) return;
     auto [data, out] = ctx.stream.allocate_data(std::size_t(instances_) * instance_stride);
-    for (const batch& b : batches_) {
-        if (b.reused) continue;
+    // Each batch that writes owns its range of the instance data: batches copy in parallel.
+    tbb::parallel_for(std::size_t(0), batches_.size(), [&](std::size_t k) {
+        const batch& b = batches_[k];
+        if (b.reused) return;
         std::byte* dst = out + std::size_t(b.instance) * instance_stride;
         for (std::uint32_t i = b.begin; i < b.end; ++i, dst += instance_stride)
             std::memcpy(dst, &lists_[sorted_[i].list]->transforms()[sorted_[i].transform], instance_stride);
-    }
+    });
     ctx.stream.update_buffer({.buffer = ctx.instance_buffer,
                               .offset = std::uint64_t(ctx.first_instance) * instance_stride,
                               .data = data});

@@ -38,6 +38,10 @@ status renderer::replace_pass(std::size_t index, std::unique_ptr<render_pass> pa
     return {};
 }
 
+void renderer::set_threads(std::uint32_t threads) {
+    arena_ = std::make_unique<tbb::task_arena>(threads == 0 ? tbb::task_arena::automatic : int(threads));
+}
+
 status renderer::ensure_instance_capacity(std::uint32_t instances) {
     if (instances <= instance_capacity_ && instance_buffer_.valid()) return {};
     const std::uint32_t capacity = std::max({instances, instance_capacity_ * 2, 1024u});
@@ -62,28 +66,33 @@ status renderer::render() {
     ctx.target_width = width_;
     ctx.target_height = height_;
     ctx.frame_index = frame_index_;
+    ctx.sort = sort_;
 
     if (passes_.size() > 256) return make_error(log_code::out_of_range, "render: more than 256 passes");
     std::vector<std::uint32_t> first(passes_.size(), 0);
     std::uint32_t total = 0;
-    for (std::size_t i = 0; i < passes_.size(); ++i) {
-        if (!passes_[i]->enabled) continue;
-        ctx.pass_index = static_cast<std::uint8_t>(i);
-        first[i] = total;
-        total += passes_[i]->prepare(ctx);
-    }
+    arena_->execute([&] {
+        for (std::size_t i = 0; i < passes_.size(); ++i) {
+            if (!passes_[i]->enabled) continue;
+            ctx.pass_index = static_cast<std::uint8_t>(i);
+            first[i] = total;
+            total += passes_[i]->prepare(ctx);
+        }
+    });
     if (status s = ensure_instance_capacity(total); !s) return s;
     ctx.instance_buffer = instance_buffer_;
-    for (std::size_t i = 0; i < passes_.size(); ++i) {
-        if (!passes_[i]->enabled) continue;
-        ctx.pass_index = static_cast<std::uint8_t>(i);
-        ctx.first_instance = first[i];
-        passes_[i]->encode(ctx);
-        const queue_stats q = passes_[i]->stats();
-        stats_.visible_instances += q.visible_transforms;
-        stats_.jobs += q.jobs;
-        stats_.binds_skipped += q.binds_skipped;
-    }
+    arena_->execute([&] {
+        for (std::size_t i = 0; i < passes_.size(); ++i) {
+            if (!passes_[i]->enabled) continue;
+            ctx.pass_index = static_cast<std::uint8_t>(i);
+            ctx.first_instance = first[i];
+            passes_[i]->encode(ctx);
+            const queue_stats q = passes_[i]->stats();
+            stats_.visible_instances += q.visible_transforms;
+            stats_.jobs += q.jobs;
+            stats_.binds_skipped += q.binds_skipped;
+        }
+    });
     stats_.draws = static_cast<std::uint32_t>(stream_.counts().draws);
     stats_.state_changes = stream_.counts().state_changes();
 

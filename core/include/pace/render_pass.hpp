@@ -16,6 +16,9 @@ namespace pace {
 class scene_database;
 class submission_list;
 
+// How the queue sorts: the baselines std::sort and tbb::parallel_sort, or the parallel radix sort.
+enum class sort_algorithm : std::uint8_t { std_sort, tbb_sort, radix };
+
 struct frame_context {
     const scene_database& scene;
     std::span<const submission_list* const> lists;
@@ -27,6 +30,7 @@ struct frame_context {
     std::uint32_t target_width = 0;      // size of the default target
     std::uint32_t target_height = 0;
     std::uint64_t frame_index = 0;
+    sort_algorithm sort = sort_algorithm::radix;
 };
 
 // What a pass drew in the latest frame.

@@ -1,4 +1,7 @@
 // The render queue: collects the visible jobs of a pass, sorts them by (key, submission index),
+// culling and keying in parallel over fixed chunks of transforms (per-chunk buckets, no lock or
+// atomic per instance, chunk results joined in order, so the result is the same for any number
+// of threads),
 // merges runs of equal (material, mesh, submesh) into instanced draws and encodes them, writing
 // each instance's transform into the frame's instance buffer and dropping redundant binds.
 // A batch whose instances are the same transforms in the same order as the last written batch
@@ -9,6 +12,7 @@
 #include <vector>
 
 #include "pace/camera.hpp"
+#include "pace/radix_sort.hpp"
 #include "pace/render_pass.hpp"
 #include "pace/submission_list.hpp"
 
@@ -23,7 +27,7 @@ public:
     // Culls the list's transforms against the camera and keys the jobs of the visible ones.
     void insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof);
     // Sorts, then finds the batches and which instance ranges they can share.
-    void sort(profiler& prof);
+    void sort(profiler& prof, sort_algorithm algorithm = sort_algorithm::radix);
     // Instances this queue writes into the frame's instance buffer (valid after sort()).
     std::uint32_t instance_count() const { return instances_; }
     // Writes the sorted jobs' transforms into the frame's instance buffer (one update_buffer,
@@ -41,11 +45,7 @@ public:
     std::vector<job_ref> sorted_jobs() const;
 
 private:
-    struct entry {
-        std::uint64_t key;
-        std::uint32_t seq;  // submission index: ties keep submission order
-        std::uint32_t pad = 0;
-    };
+    using entry = sort_entry;  // seq: submission index; ties keep submission order
 
     std::uint8_t pass_ = 0;
     camera camera_;
@@ -69,8 +69,15 @@ private:
     std::vector<const submission_list*> lists_;  // by list index, as inserted
     std::uint32_t instances_ = 0;
     std::vector<batch> batches_;
-    std::vector<std::uint32_t> visible_;   // scratch: visible transform indices
-    std::vector<std::uint8_t> visible_mask_;  // scratch, for lists whose jobs are not grouped
+    // Per-chunk buckets, reused frame after frame.
+    struct chunk {
+        std::vector<std::uint32_t> visible;  // transform indices
+        std::vector<entry> entries;          // seq relative to the chunk
+        std::vector<job_info> infos;
+    };
+    std::vector<chunk> chunks_;
+    std::vector<entry> scratch_;              // radix sort ping-pong buffer
+    std::vector<std::uint8_t> visible_mask_;  // for lists whose jobs are not grouped
     queue_stats stats_;
 };
 

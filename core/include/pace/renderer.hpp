@@ -5,6 +5,8 @@
 #include <memory>
 #include <vector>
 
+#include <tbb/task_arena.h>
+
 #include "pace/backend.hpp"
 #include "pace/profiler.hpp"
 #include "pace/render_pass.hpp"
@@ -39,6 +41,11 @@ public:
     std::size_t pass_count() const { return passes_.size(); }
     render_pass* pass(std::size_t index) { return index < passes_.size() ? passes_[index].get() : nullptr; }
 
+    // Worker threads for culling, sorting and encoding (a TBB arena); 0 = all cores.
+    void set_threads(std::uint32_t threads);
+    std::uint32_t threads() const { return static_cast<std::uint32_t>(arena_->max_concurrency()); }
+    void set_sort(sort_algorithm s) { sort_ = s; }
+
     // Prepares every enabled pass, encodes them into one stream and executes it.
     status render();
 
@@ -62,6 +69,8 @@ private:
     frame_stats stats_;
     pace::profiler profiler_;
     std::uint64_t frame_index_ = 0;
+    std::unique_ptr<tbb::task_arena> arena_ = std::make_unique<tbb::task_arena>();
+    sort_algorithm sort_ = sort_algorithm::radix;
 };
 
 }  // namespace pace
