@@ -19,7 +19,7 @@ namespace pace::gl {
 
 inline constexpr std::uint32_t frames_in_flight = 3;
 inline constexpr GLuint instance_binding = 4;  // vertex buffer binding of the per-instance matrices
-inline constexpr GLuint max_texture_units = 8;
+inline constexpr GLuint max_texture_units = GLuint(parameter_block_desc::max_textures);
 
 struct gl_buffer {
     std::string name;

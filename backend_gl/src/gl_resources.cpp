@@ -225,10 +225,7 @@ status gl_device::destroy(render_target_handle h) {
 
 result<parameter_block_handle> gl_device::create_parameter_block(const parameter_block_desc& d) {
     bind_context();
-    if (d.constants.size() > parameter_block_desc::max_constants)
-        return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': constants over 256 bytes");
-    if (d.textures.size() > max_texture_units)
-        return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': more than 8 textures");
+    if (status s = check_limits(d); !s) return s.err();
     for (const texture_binding& t : d.textures)
         if (!textures_.get(t.texture))
             return make_error(log_code::stale_handle, "parameter block '" + d.name + "': " +

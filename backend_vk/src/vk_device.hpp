@@ -23,7 +23,7 @@ namespace pace::vk {
 
 inline constexpr std::uint32_t frames_in_flight = 3;
 inline constexpr std::uint32_t instance_binding = 4;
-inline constexpr std::uint32_t max_textures = 8;
+inline constexpr std::uint32_t max_textures = std::uint32_t(parameter_block_desc::max_textures);
 inline constexpr std::uint32_t max_timestamps = 128;
 
 std::string result_name(VkResult r);

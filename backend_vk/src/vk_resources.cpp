@@ -358,10 +358,7 @@ status vk_device::destroy(render_target_handle h) {
 }
 
 result<parameter_block_handle> vk_device::create_parameter_block(const parameter_block_desc& d) {
-    if (d.constants.size() > parameter_block_desc::max_constants)
-        return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': constants over 256 bytes");
-    if (d.textures.size() > max_textures)
-        return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': more than 8 textures");
+    if (status s = check_limits(d); !s) return s.err();
     for (const texture_binding& t : d.textures)
         if (!textures_.get(t.texture))
             return make_error(log_code::stale_handle, "parameter block '" + d.name + "': " +

@@ -41,8 +41,7 @@ public:
         return pipelines_.insert(pipeline_key(d));
     }
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc& d) override {
-        if (d.constants.size() > parameter_block_desc::max_constants)
-            return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': constants over 256 bytes");
+        if (status s = check_limits(d); !s) return s.err();
         for (const texture_binding& t : d.textures)
             if (textures_.state(t.texture) != handle_state::live)
                 return make_error(log_code::stale_handle, "parameter block '" + d.name + "': texture handle not live");

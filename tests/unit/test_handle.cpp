@@ -77,6 +77,20 @@ TEST(null_backend, update_past_the_end_is_out_of_range) {
     EXPECT_EQ(b->update_buffer(h, 12, bytes).err().code, log_code::out_of_range);
 }
 
+TEST(null_backend, parameter_block_limits_are_enforced) {
+    auto b = make_null_backend();
+    parameter_block_desc big{.name = "big"};
+    big.constants.resize(parameter_block_desc::max_constants + 1);
+    EXPECT_EQ(b->create_parameter_block(big).err().message, "parameter block 'big': constants over 256 bytes");
+    const std::uint8_t white[4] = {255, 255, 255, 255};
+    const texture_handle t = *b->create_texture({.name = "t", .width = 1, .height = 1, .pixels = std::as_bytes(std::span(white))});
+    parameter_block_desc many{.name = "many"};
+    many.textures.assign(parameter_block_desc::max_textures + 1, texture_binding{t, {}});
+    EXPECT_EQ(b->create_parameter_block(many).err().message, "parameter block 'many': more than 8 textures");
+    many.textures.resize(parameter_block_desc::max_textures);
+    EXPECT_TRUE(b->create_parameter_block(many).ok());
+}
+
 TEST(scene_database, removed_mesh_is_stale_and_instance_submits_nothing) {
     test::log_capture logs;
     test::world w;

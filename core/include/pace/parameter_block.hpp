@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pace/resource_handles.hpp"
+#include "pace/result.hpp"
 #include "pace/texture.hpp"
 
 namespace pace {
@@ -19,6 +20,7 @@ struct texture_binding {
 
 struct parameter_block_desc {
     static constexpr std::size_t max_constants = 256;  // bytes; one std140 uniform block
+    static constexpr std::size_t max_textures = 8;
 
     std::string name;
     std::vector<std::byte> constants;
@@ -31,5 +33,14 @@ struct parameter_block_desc {
         std::memcpy(constants.data(), &value, sizeof(T));
     }
 };
+
+// The limits every backend enforces on a parameter block (texture liveness is the backend's).
+inline status check_limits(const parameter_block_desc& d) {
+    if (d.constants.size() > parameter_block_desc::max_constants)
+        return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': constants over 256 bytes");
+    if (d.textures.size() > parameter_block_desc::max_textures)
+        return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': more than 8 textures");
+    return {};
+}
 
 }  // namespace pace
