@@ -3,6 +3,7 @@
 add_library(pace_core
   src/backend_registry.cpp
   src/bounding_sphere.cpp
+  src/buffer.cpp
   src/camera.cpp
   src/clear_pass.cpp
   src/command_io.cpp

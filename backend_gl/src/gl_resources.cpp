@@ -33,10 +33,9 @@ std::uint64_t gl_device::ring_base(const gl_buffer& b) const {
 
 result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
     bind_context();
-    const std::uint64_t size = d.size ? d.size : d.initial_data.size();
-    if (size == 0) return make_error(log_code::invalid_argument, "buffer '" + d.name + "': size is 0");
-    if (d.initial_data.size() > size)
-        return make_error(log_code::invalid_argument, "buffer '" + d.name + "': initial data larger than size");
+    auto checked = checked_size(d);
+    if (!checked) return checked.err();
+    const std::uint64_t size = *checked;
     gl_buffer b{d.name, d.usage, size, {}, nullptr, false};
     switch (d.usage) {
         case buffer_usage::static_:
@@ -84,10 +83,7 @@ status gl_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span
     bind_context();
     gl_buffer* b = buffers_.get(h);
     if (!b) return not_live(buffers_.state(h), "buffer", h);
-    if (offset > b->size || bytes.size() > b->size - offset)
-        return make_error(log_code::out_of_range, "update_buffer '" + b->name + "': " + std::to_string(bytes.size()) +
-                                                      " bytes at " + std::to_string(offset) + " exceed its " +
-                                                      std::to_string(b->size));
+    if (status s = check_update(b->name, b->size, offset, bytes.size()); !s) return s;
     if (bytes.empty()) return {};
     if (b->mapped)
         std::memcpy(b->mapped + ring_base(*b) + offset, bytes.data(), bytes.size());

@@ -245,8 +245,8 @@ status vk_device::execute(const command_stream& stream) {
             const vk_buffer* b = buffer_of(c.buffer, "update_buffer");
             if (!b) return;
             const auto bytes = stream.data(c.data);
-            if (c.offset > b->size || bytes.size() > b->size - c.offset) {
-                fail(make_error(log_code::out_of_range, "update_buffer '" + b->name + "': past its end"));
+            if (status range = check_update(b->name, b->size, c.offset, bytes.size()); !range) {
+                fail(range.err());
                 return;
             }
             if (b->ring) {

@@ -59,10 +59,9 @@ void vk_device::free_buffer(vk_buffer& b) {
 }
 
 result<buffer_handle> vk_device::create_buffer(const buffer_desc& d) {
-    const VkDeviceSize size = d.size ? d.size : d.initial_data.size();
-    if (size == 0) return make_error(log_code::invalid_argument, "buffer '" + d.name + "': size is 0");
-    if (d.initial_data.size() > size)
-        return make_error(log_code::invalid_argument, "buffer '" + d.name + "': initial data larger than size");
+    auto checked = checked_size(d);
+    if (!checked) return checked.err();
+    const VkDeviceSize size = *checked;
     const bool ring = d.usage == buffer_usage::dynamic_discardable;
     const bool host = ring || d.usage == buffer_usage::dynamic || d.usage == buffer_usage::dynamic_write_only;
     auto b = make_buffer(d.name, ring ? size * frames_in_flight : size, all_buffer_uses,
@@ -99,10 +98,7 @@ result<buffer_handle> vk_device::create_buffer(const buffer_desc& d) {
 status vk_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
     vk_buffer* b = buffers_.get(h);
     if (!b) return not_live(buffers_.state(h), "buffer", h);
-    if (offset > b->size || bytes.size() > b->size - offset)
-        return make_error(log_code::out_of_range, "update_buffer '" + b->name + "': " + std::to_string(bytes.size()) +
-                                                      " bytes at " + std::to_string(offset) + " exceed its " +
-                                                      std::to_string(b->size));
+    if (status s = check_update(b->name, b->size, offset, bytes.size()); !s) return s;
     if (bytes.empty()) return {};
     if (b->ring) {
         std::memcpy(b->memory.mapped + ring_base(*b) + offset, bytes.data(), bytes.size());

@@ -10,8 +10,9 @@ namespace pace {
 namespace {
 
 struct buffer_record {
-    std::size_t size;
+    std::uint64_t size;
     buffer_usage usage;
+    std::string name;
 };
 struct render_target_record {
     std::uint32_t width, height;
@@ -26,11 +27,9 @@ public:
     device_info device() const override { return {"null device", "no rasterizer"}; }
 
     result<buffer_handle> create_buffer(const buffer_desc& d) override {
-        const std::size_t size = d.size ? d.size : d.initial_data.size();
-        if (size == 0) return make_error(log_code::invalid_argument, "buffer '" + d.name + "': size is 0");
-        if (!d.initial_data.empty() && d.initial_data.size() > size)
-            return make_error(log_code::invalid_argument, "buffer '" + d.name + "': initial data larger than size");
-        return buffers_.insert({size, d.usage});
+        auto size = checked_size(d);
+        if (!size) return size.err();
+        return buffers_.insert({*size, d.usage, d.name});
     }
     result<texture_handle> create_texture(const texture_desc& d) override {
         if (d.width == 0 || d.height == 0) return make_error(log_code::invalid_argument, "texture '" + d.name + "': size is 0");
@@ -71,11 +70,7 @@ public:
     status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override {
         const buffer_record* b = buffers_.get(h);
         if (!b) return not_live(buffers_.state(h), "update_buffer", "buffer", h);
-        if (offset > b->size || bytes.size() > b->size - offset)
-            return make_error(log_code::out_of_range, "update_buffer: " + std::to_string(bytes.size()) + " bytes at " +
-                                                          std::to_string(offset) + " exceed the buffer's " +
-                                                          std::to_string(b->size));
-        return {};
+        return check_update(b->name, b->size, offset, bytes.size());
     }
 
     status execute(const command_stream& stream) override;

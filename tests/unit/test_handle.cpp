@@ -74,7 +74,10 @@ TEST(null_backend, update_past_the_end_is_out_of_range) {
     const buffer_handle h = *b->create_buffer({.name = "b", .size = 16});
     const std::byte bytes[8]{};
     EXPECT_TRUE(b->update_buffer(h, 8, bytes).ok());
-    EXPECT_EQ(b->update_buffer(h, 12, bytes).err().code, log_code::out_of_range);
+    const status past = b->update_buffer(h, 12, bytes);
+    EXPECT_EQ(past.err().code, log_code::out_of_range);
+    EXPECT_EQ(past.err().message, "update_buffer 'b': 8 bytes at 12 exceed its 16");
+    EXPECT_EQ(b->create_buffer({.name = "empty"}).err().message, "buffer 'empty': size is 0");
 }
 
 TEST(null_backend, parameter_block_limits_are_enforced) {

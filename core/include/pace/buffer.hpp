@@ -7,6 +7,8 @@
 #include <span>
 #include <string>
 
+#include "pace/result.hpp"
+
 namespace pace {
 
 enum class buffer_usage : std::uint8_t {
@@ -29,5 +31,10 @@ struct buffer_desc {
     std::size_t size = 0;                // bytes; 0 means initial_data.size()
     std::span<const std::byte> initial_data{};
 };
+
+// The checks every backend makes. checked_size gives the size a buffer gets (desc.size, or its
+// initial data's); check_update says whether `bytes` at `offset` fit in a buffer of `size`.
+result<std::uint64_t> checked_size(const buffer_desc& desc);
+status check_update(std::string_view name, std::uint64_t size, std::uint64_t offset, std::uint64_t bytes);
 
 }  // namespace pace

@@ -1,0 +1,20 @@
+#include "pace/buffer.hpp"
+
+namespace pace {
+
+result<std::uint64_t> checked_size(const buffer_desc& d) {
+    const std::uint64_t size = d.size ? d.size : d.initial_data.size();
+    if (size == 0) return make_error(log_code::invalid_argument, "buffer '" + d.name + "': size is 0");
+    if (d.initial_data.size() > size)
+        return make_error(log_code::invalid_argument, "buffer '" + d.name + "': initial data larger than size");
+    return size;
+}
+
+status check_update(std::string_view name, std::uint64_t size, std::uint64_t offset, std::uint64_t bytes) {
+    if (offset <= size && bytes <= size - offset) return {};
+    return make_error(log_code::out_of_range, "update_buffer '" + std::string(name) + "': " + std::to_string(bytes) +
+                                                  " bytes at " + std::to_string(offset) + " exceed its " +
+                                                  std::to_string(size));
+}
+
+}  // namespace pace
