@@ -19,8 +19,11 @@ usage: ./pace.sh COMMAND [ARGS]
   bench [PACEMARK ARGS] build, then run pacemark on the default scene (gl on osmesa; add
                         --backend vk, or --backend gl,vk to time both in one run);
                         writes out/pacemark.png and out/pacemark.json
-  test [--sanitize]     build, then run the whole ctest suite; --sanitize builds with
-                        ASan+UBSan in build-asan/ and runs the unit label
+  test [--sanitize]     build, then run the whole ctest suite (unit, parallel, backend,
+                        conformance, window); --sanitize builds with ASan+UBSan in
+                        build-asan/ and runs the unit label
+  test --update-goldens build, redraw every conformance scene and rewrite tests/golden/
+                        (for review: it says which images are new or changed)
   help                  this text
 USAGE
 }
@@ -60,14 +63,19 @@ case "$cmd" in
     echo "pace.sh: image out/pacemark.png, report out/pacemark.json"
     ;;
   test)
-    sanitize=""
+    sanitize="" update_goldens=""
     for arg in "$@"; do
       case "$arg" in
         --sanitize|--sanitize=address) sanitize=address ;;
+        --update-goldens) update_goldens=1 ;;
         *) echo "pace.sh test: unknown argument '$arg'" >&2; usage >&2; exit 2 ;;
       esac
     done
-    if [ -z "$sanitize" ]; then
+    if [ -n "$update_goldens" ]; then
+      build_in build
+      ./build/bin/pace-conformance --update-goldens
+      echo "pace.sh: review the images (git status tests/golden; pace-compare OLD NEW --diff D.png) before committing"
+    elif [ -z "$sanitize" ]; then
       build_in build
       # The window tests need a display: without one, the whole suite runs under Xvfb.
       if [ -z "${DISPLAY:-}" ]; then

@@ -8,6 +8,7 @@ add_executable(pace_unit_tests
   unit/test_first_fit.cpp
   unit/test_handle.cpp
   unit/test_image.cpp
+  unit/test_image_diff.cpp
   unit/test_obj_import.cpp
   unit/test_pacemark.cpp
   unit/test_profiler.cpp
@@ -18,7 +19,7 @@ add_executable(pace_unit_tests
   unit/test_sort_key.cpp
   unit/test_submission_list.cpp
 )
-target_link_libraries(pace_unit_tests PRIVATE pace_core pace_pacemark_scene PkgConfig::stb GTest::gtest_main)
+target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_pacemark_scene PkgConfig::stb GTest::gtest_main)
 gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)
@@ -32,6 +33,11 @@ gtest_discover_tests(pace_parallel_tests
   PROPERTIES LABELS parallel
   DISCOVERY_TIMEOUT 60)
 
+# The headless backend cases every GPU test runs on.
+add_library(pace_test_support STATIC support/backend_cases.cpp support/scene_kit.cpp)
+target_link_libraries(pace_test_support PUBLIC pace_core pace_gl pace_vk)
+target_compile_definitions(pace_test_support PUBLIC PACE_HAVE_GL PACE_HAVE_VK)
+
 # Backend tests (label backend): one fixture, every headless backend and context built.
 add_executable(pace_backend_tests
   backend/backend_fixture.cpp
@@ -39,12 +45,66 @@ add_executable(pace_backend_tests
   backend/test_pacemark_image.cpp
   backend/test_gl_baselines.cpp
 )
-target_link_libraries(pace_backend_tests PRIVATE pace_core pace_gl pace_vk pace_gl_baselines pace_pacemark_scene
+target_link_libraries(pace_backend_tests PRIVATE pace_test_support pace_gl_baselines pace_pacemark_scene
                       GTest::gtest_main)
-target_compile_definitions(pace_backend_tests PRIVATE PACE_HAVE_GL PACE_HAVE_VK)
 gtest_discover_tests(pace_backend_tests
   PROPERTIES LABELS backend
   DISCOVERY_TIMEOUT 60)
+
+# The conformance suite (label conformance): every scene of the table on every headless case,
+# judged against the other backends, the goldens in tests/golden and the scenes' computed pixels.
+# The same library drives build/bin/pace-conformance.
+set(PACE_CONFORMANCE_OUT ${CMAKE_BINARY_DIR}/test-output/conformance)
+add_library(pace_conformance STATIC
+  conformance/scenes.cpp
+  conformance/scenes_raster.cpp
+  conformance/scenes_renderer.cpp
+  conformance/suite.cpp
+)
+target_link_libraries(pace_conformance PUBLIC pace_test_support pace_compare pace_pacemark_scene)
+target_compile_definitions(pace_conformance PRIVATE
+  PACE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  PACE_CONFORMANCE_OUT_DIR="${PACE_CONFORMANCE_OUT}"
+  PACE_CONFORMANCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/conformance/data")
+
+add_executable(pace_conformance_tests conformance/test_conformance.cpp conformance/test_oracles.cpp)
+target_link_libraries(pace_conformance_tests PRIVATE pace_conformance GTest::gtest_main)
+gtest_discover_tests(pace_conformance_tests
+  PROPERTIES LABELS conformance
+  DISCOVERY_TIMEOUT 60)
+
+add_executable(pace-conformance conformance/pace_conformance.cpp)
+target_link_libraries(pace-conformance PRIVATE pace_conformance)
+
+# The two tools' command lines (label conformance).
+set(GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+function(tool_cli_test name code pattern)
+  add_test(NAME cli.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${code} "${pattern}" ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS "conformance;cli")
+endfunction()
+tool_cli_test(compare.equal 0 "against ${GOLDEN}/clear.png: equal"
+              $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/clear.png)
+tool_cli_test(compare.differs 1 "differs: 4096 of 4096 pixels"
+              $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/texture_nearest.png
+              --diff ${CMAKE_CURRENT_BINARY_DIR}/cli/clear-diff.png)
+tool_cli_test(compare.within_tolerance 0 "within tolerance: 0 of 9216 pixels"
+              $<TARGET_FILE:pace-compare> ${GOLDEN}/obj_lambert-gl.png ${GOLDEN}/obj_lambert-vk.png --tolerance 1)
+tool_cli_test(compare.edge_shift 0 "2 excused by the edge shift"
+              $<TARGET_FILE:pace-compare> ${GOLDEN}/pacemark_edge_tie-gl.png ${GOLDEN}/pacemark_edge_tie-vk.png --shift 1)
+tool_cli_test(compare.json 1 "\"differing_pixels\": 4096"
+              $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/texture_nearest.png --json)
+tool_cli_test(compare.size_mismatch 2 "sizes differ: 64x64 against 16x16; images of different sizes cannot be compared"
+              $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/srgb_target.png)
+tool_cli_test(compare.unreadable 2 "no-such.png"
+              $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/no-such.png)
+tool_cli_test(compare.bad_tolerance 2 "flag '--tolerance' expects an integer 0..255, got 'lots'"
+              $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/clear.png --tolerance lots)
+tool_cli_test(compare.one_file 2 "expects two images, got 1" $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png)
+tool_cli_test(conformance.list 0 "pacemark_frame0" $<TARGET_FILE:pace-conformance> --list)
+tool_cli_test(conformance.unknown_scene 2 "unknown scene 'teapot'; scenes: clear," $<TARGET_FILE:pace-conformance> --scene teapot)
+tool_cli_test(conformance.unknown_case 2 "unknown backend case 'dx12'" $<TARGET_FILE:pace-conformance> --backend dx12)
+tool_cli_test(conformance.one_scene 0 "conformance: every check passed"
+              $<TARGET_FILE:pace-conformance> --scene clear,obj_lambert)
 
 # Window tests (label window): a real GLFW window; pace.sh runs the suite under Xvfb.
 add_executable(pace_window_tests window/test_glfw_window.cpp)

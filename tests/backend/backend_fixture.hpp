@@ -9,54 +9,42 @@
 #include <string>
 #include <vector>
 
+#include "../support/backend_cases.hpp"
+#include "../support/scene_kit.hpp"
 #include "pace/backend_registry.hpp"
 #include "pace/pass_constants.hpp"
 
 namespace pace::test {
 
-struct backend_case {
-    std::string backend;
-    std::string context;
-    std::string label() const { return context.empty() ? backend : backend + "_" + context; }
-};
-
-// Every headless case this build can run.
-std::vector<backend_case> headless_cases();
-void register_backends();
-
 inline constexpr std::uint32_t size = 64;
-
-struct quad_vertex {
-    glm::vec3 position;
-    glm::vec2 uv;
-};
 
 class backend_test : public ::testing::TestWithParam<backend_case> {
 protected:
     void SetUp() override;
     void TearDown() override;
 
-    // Resources; each test owns what it creates until the backend goes.
+    // Resources and recording through the shared scene kit (tests/support/scene_kit.hpp); each
+    // test owns what it creates until the backend goes. A helper that fails fails the test.
     pipeline_handle pipeline(const std::string& program, bool textured, cull_mode cull = cull_mode::none,
                              bool depth = true, blend_mode blend = blend_mode::opaque);
     parameter_block_handle color(glm::vec4 rgba, std::vector<texture_binding> textures = {});
-    // A quad from (x0, y0) to (x1, y1) at depth z (world units; the camera maps x, y in [-1, 1]
-    // to the whole target and z in [0, -10] to depth [0, 1]); uv (0,0) at (x0, y0).
-    buffer_handle quad(float x0, float y0, float x1, float y1, float z = -1.0f);
-    buffer_handle triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c, float z = -1.0f);
-    buffer_handle indices();  // 0 1 2, 0 2 3
+    buffer_handle quad(float x0, float y0, float x1, float y1, float z = -1.0f) { return kit->quad(x0, y0, x1, y1, z); }
+    buffer_handle triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c, float z = -1.0f) { return kit->triangle(a, b, c, z); }
+    texture_handle checker(bool mips = false);
 
-    // Recording helpers.
     void begin(command_stream& s, render_target_handle target, glm::vec4 clear, std::uint32_t w = size,
-               std::uint32_t h = size);
+               std::uint32_t h = size) {
+        kit->begin(s, target, clear, clear_color_bit | clear_depth_bit, w, h);
+    }
     void draw(command_stream& s, pipeline_handle p, parameter_block_handle params, buffer_handle vertices,
-              std::uint32_t index_count = 6);
+              std::uint32_t index_count = 6) {
+        kit->draw(s, p, params, vertices, index_count);
+    }
 
     image_rgba8 run(const command_stream& s, render_target_handle target = {});
 
     std::unique_ptr<backend> b;
-    buffer_handle identity_instance;
-    buffer_handle index_buffer;
+    std::unique_ptr<scene_kit> kit;
     std::vector<std::string> errors;  // error-level log messages
     bool expect_errors = false;
 };

@@ -1,6 +1,5 @@
 // The Pacemark scene drawn by each backend: the image holds only the six face colours and the
 // clear colour (it is a flat-colour scene), in the places the camera puts them.
-#include <cstring>
 #include <map>
 
 #include "backend_fixture.hpp"
@@ -55,33 +54,7 @@ TEST_P(pacemark_image, frame_zero_shows_only_face_colours_and_the_clear_colour) 
     set_logger({});
 }
 
-// Backend against backend: every headless backend and context draws the flat-colour Pacemark
-// frames to the bit, the same image.
-TEST(pacemark_images, every_backend_draws_the_same_frames_to_the_bit) {
-    register_backends();
-    const std::uint32_t w = 320, h = 180;
-    for (std::uint64_t frame : {0u, 90u}) {
-        std::vector<std::pair<std::string, image_rgba8>> images;
-        for (const backend_case& c : headless_cases()) {
-            auto b = make_backend(c.backend, {.width = w, .height = h, .context = c.context, .validation = true});
-            ASSERT_TRUE(b.ok()) << b.err().message;
-            auto s = pacemark::scene::create(**b, {.instances = 8000, .width = w, .height = h});
-            ASSERT_TRUE(s.ok());
-            (*s)->set_frame(frame);
-            ASSERT_TRUE((*s)->renderer().render().ok());
-            auto img = (*b)->read_pixels({});
-            ASSERT_TRUE(img.ok()) << img.err().message;
-            images.emplace_back(c.label(), std::move(*img));
-            EXPECT_EQ((*b)->counters().errors, 0u) << c.label();
-        }
-        for (std::size_t i = 1; i < images.size(); ++i) {
-            std::size_t differing = 0;
-            for (std::size_t p = 0; p < images[0].second.pixels.size(); p += 4)
-                differing += std::memcmp(&images[0].second.pixels[p], &images[i].second.pixels[p], 4) != 0;
-            EXPECT_EQ(differing, 0u) << images[i].first << " differs from " << images[0].first << " at frame " << frame;
-        }
-    }
-}
+// Backend against backend and against goldens: the conformance suite (pacemark_* scenes).
 
 INSTANTIATE_TEST_SUITE_P(backends, pacemark_image, ::testing::ValuesIn(headless_cases()),
                          [](const auto& info) { return info.param.label(); });

@@ -87,26 +87,10 @@ TEST_P(backend_test, alpha_blending_mixes_source_over_destination) {
     EXPECT_TRUE(near(img.at(20, 40), rgba8{64, 0, 191, 255}, 1));
 }
 
-// A 2x2 texture, row 0 first: red, green / blue, white.
-texture_handle checker(backend& b, bool mips = false) {
-    const std::uint8_t texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
-    return *b.create_texture({.name = "test.checker", .width = 2, .height = 2, .generate_mipmaps = mips,
-                              .pixels = std::as_bytes(std::span(texels))});
-}
-
-glm::vec4 bilinear_checker(glm::vec2 uv) {
-    const glm::vec4 t[2][2] = {{{1, 0, 0, 1}, {0, 1, 0, 1}}, {{0, 0, 1, 1}, {1, 1, 1, 1}}};  // [row][column]
-    const glm::vec2 p = uv * 2.0f - 0.5f;
-    const glm::vec2 f = p - glm::floor(p);
-    auto at = [&](int x, int y) { return t[std::clamp(y, 0, 1)][std::clamp(x, 0, 1)]; };
-    const int x0 = int(std::floor(p.x)), y0 = int(std::floor(p.y));
-    return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), f.x), glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), f.x), f.y);
-}
-
 TEST_P(backend_test, nearest_sampling_returns_the_texel_under_the_pixel) {
     command_stream s;
     begin(s, {}, background);
-    draw(s, pipeline("textured", true), color({1, 1, 1, 1}, {{checker(*b), {texture_filter::nearest, false}}}),
+    draw(s, pipeline("textured", true), color({1, 1, 1, 1}, {{checker(), {texture_filter::nearest, false}}}),
          quad(-1, -1, 1, 1));
     s.end_pass({});
     const image_rgba8 img = run(s);
@@ -119,7 +103,7 @@ TEST_P(backend_test, nearest_sampling_returns_the_texel_under_the_pixel) {
 TEST_P(backend_test, linear_sampling_blends_neighbouring_texels) {
     command_stream s;
     begin(s, {}, background);
-    draw(s, pipeline("textured", true), color({1, 1, 1, 1}, {{checker(*b), {texture_filter::linear, false}}}),
+    draw(s, pipeline("textured", true), color({1, 1, 1, 1}, {{checker(), {texture_filter::linear, false}}}),
          quad(-1, -1, 1, 1));
     s.end_pass({});
     const image_rgba8 img = run(s);
@@ -134,7 +118,7 @@ TEST_P(backend_test, mipmapped_texture_minified_to_one_pixel_is_the_average) {
     command_stream s;
     begin(s, {}, background);
     const float px = 2.0f / size;
-    draw(s, pipeline("textured", true), color({1, 1, 1, 1}, {{checker(*b, true), {texture_filter::linear_mipmap, false}}}),
+    draw(s, pipeline("textured", true), color({1, 1, 1, 1}, {{checker(true), {texture_filter::linear_mipmap, false}}}),
          quad(0, 0, px, px));
     s.end_pass({});
     const image_rgba8 img = run(s);

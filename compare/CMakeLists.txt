@@ -1,0 +1,9 @@
+# libpace_compare: image differences and tolerances, shared by the conformance suite and the
+# pace-compare tool.
+add_library(pace_compare src/image_diff.cpp)
+add_library(pace::compare ALIAS pace_compare)
+target_include_directories(pace_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pace_compare PUBLIC pace_core PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(pace-compare tools/pace_compare.cpp)
+target_link_libraries(pace-compare PRIVATE pace_compare)

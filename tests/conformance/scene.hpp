@@ -1,0 +1,54 @@
+// A conformance scene is data: a name, what it tests, how exact the backends must agree, the
+// pixels whose values are known, and a function that draws it on any backend. The suite, its
+// command-line runner and the README's table iterate over `all_scenes()`.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pace/image.hpp"
+#include "../support/scene_kit.hpp"
+
+namespace pace::conformance {
+
+using test::quad_vertex;
+using test::scene_kit;
+
+// flat: every pixel is a constant colour or a clear colour, so backends agree to the bit.
+// shaded: filtering, blending, lighting or encoding arithmetic: at most 2/255 per channel and
+// 0.1% of pixels may differ.
+enum class scene_kind { flat, shaded };
+
+// A computed value: the pixel (memory order: row 0 is the bottom) must hold `expected` within
+// `tolerance` per channel, on every backend.
+struct probe {
+    std::uint32_t x = 0, y = 0;
+    rgba8 expected;
+    int tolerance = 0;
+    std::string what;
+};
+
+struct conformance_scene {
+    std::string name;
+    std::string what;
+    scene_kind kind = scene_kind::flat;
+    std::uint32_t width = 64, height = 64;
+    // Non-empty where rasterization rules legitimately differ on shared edges: why a 1-pixel
+    // positional tolerance applies to this scene.
+    std::string edge_rule;
+    std::vector<probe> probes;
+    std::function<result<image_rgba8>(scene_kit&)> draw;
+};
+
+const std::vector<conformance_scene>& all_scenes();
+const conformance_scene* find_scene(std::string_view name);
+
+// The scene tables, one per file.
+void add_raster_scenes(std::vector<conformance_scene>& out);    // streams recorded by hand
+void add_renderer_scenes(std::vector<conformance_scene>& out);  // through the renderer
+
+rgba8 to_rgba8(glm::vec4 c);
+
+}  // namespace pace::conformance

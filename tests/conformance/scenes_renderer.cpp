@@ -1,0 +1,248 @@
+// Scenes drawn through the renderer: the submission list, culling, the 64-bit sort key, batching
+// and encoding decide what the backend gets, so these test Pace as well as the backends.
+#include <algorithm>
+#include <memory>
+#include <numeric>
+
+#include "pace/default_pass.hpp"
+#include "pace/instance.hpp"
+#include "pace/obj_import.hpp"
+#include "pace/renderer.hpp"
+#include "pace/scene_database.hpp"
+#include "pacemark_scene.hpp"
+#include "scene.hpp"
+
+#ifndef PACE_CONFORMANCE_DATA_DIR
+#error "PACE_CONFORMANCE_DATA_DIR must name tests/conformance/data"
+#endif
+
+namespace pace::conformance {
+
+namespace {
+
+const rgba8 pacemark_clear = {26, 26, 26, 255};  // 0.1 of 255, rounded
+
+result<image_rgba8> draw_pacemark(scene_kit& k, std::uint32_t instances, std::uint64_t frame,
+                                  std::uint32_t expected_visible) {
+    auto s = pacemark::scene::create(k.get_backend(), {.instances = instances, .width = k.width(), .height = k.height()});
+    if (!s) return s.err();
+    (*s)->set_frame(frame);
+    if (status st = (*s)->renderer().render(); !st) return st.err();
+    const std::uint32_t visible = (*s)->renderer().stats().visible_instances;
+    if (expected_visible && visible != expected_visible)
+        return make_error(log_code::invalid_argument, "culling kept " + std::to_string(visible) +
+                                                          " instances, expected " + std::to_string(expected_visible));
+    return k.read();
+}
+
+// A unit quad in the z = 0 plane facing +z, for the renderer scenes.
+mesh_data unit_quad() {
+    mesh_data m;
+    m.name = "quad";
+    m.positions = {{-0.5f, -0.5f, 0.0f}, {0.5f, -0.5f, 0.0f}, {0.5f, 0.5f, 0.0f}, {-0.5f, 0.5f, 0.0f}};
+    m.indices = {0, 1, 2, 0, 2, 3};
+    m.submeshes = {{0, 6, 0}};
+    m.materials = {{"quad"}};
+    return m;
+}
+
+glm::vec4 palette(std::uint32_t i) {  // 128 distinct colours: 8 reds x 4 greens x 4 blues
+    return {float(i % 8) / 7.0f, float((i / 8) % 4) / 3.0f, float(i / 32) / 3.0f, 1.0f};
+}
+
+// The material of grid cell `cell` in materials_128: a permutation, so neighbours differ and the
+// submission order (below) is not the material order.
+std::uint32_t material_of_cell(std::uint32_t cell) { return (cell * 37u) % 128u; }
+
+// One database, renderer and world pass over the kit's backend, for a scene's lifetime.
+struct renderer_scene {
+    explicit renderer_scene(scene_kit& k)
+        : db(k.get_backend()), r(k.get_backend(), db, k.width(), k.height()) {
+        auto p = std::make_unique<default_pass>("world");
+        world = p.get();
+        r.add_pass(std::move(p));
+    }
+    scene_database db;
+    renderer r;
+    default_pass* world = nullptr;
+};
+
+result<image_rgba8> draw_materials(scene_kit& k) {
+    renderer_scene rs(k);
+    const mesh_data quad = unit_quad();
+    const pipeline_handle p = k.pipeline({.name = "conformance.materials", .program = "flat_color",
+                                          .format = interleaved_format(quad), .cull = cull_mode::back});
+    std::vector<material_handle> materials;
+    for (std::uint32_t i = 0; i < 128; ++i) {
+        auto m = rs.db.add_material({.name = std::string("m").append(std::to_string(i)), .passes = {{p, k.color(palette(i))}}});
+        if (!m) return m.err();
+        materials.push_back(*m);
+    }
+    auto mesh = rs.db.add_mesh(quad, std::span(materials.data(), 1));
+    if (!mesh) return mesh.err();
+    // 16 x 8 cells of 8x8 pixels, submitted in a scrambled order.
+    for (std::uint32_t n = 0; n < 128; ++n) {
+        const std::uint32_t cell = (n * 53u + 11u) % 128u;
+        const glm::vec3 at{float(cell % 16) + 0.5f, float(cell / 16) + 0.5f, 0.0f};
+        rs.r.submit(instance(*mesh, glm::translate(glm::mat4(1.0f), at) * glm::scale(glm::mat4(1.0f), glm::vec3(0.75f)),
+                             materials[material_of_cell(cell)]));
+    }
+    rs.world->clear_color = {0, 0, 0, 1};
+    rs.world->camera.look_at({0, 0, 1}, {0, 0, 0});
+    rs.world->camera.set_orthographic(0, 16, 0, 8, 0.1f, 10.0f);
+    if (status st = rs.r.render(); !st) return st.err();
+    if (k.failed()) return k.read();
+    if (rs.r.stats().draws != 128 || rs.r.stats().jobs != 128)
+        return make_error(log_code::invalid_argument, std::string("the queue drew ")
+                                                          .append(std::to_string(rs.r.stats().draws))
+                                                          .append(" batches of ")
+                                                          .append(std::to_string(rs.r.stats().jobs))
+                                                          .append(" jobs; expected 128 materials, one batch each"));
+    return k.read();
+}
+
+std::vector<probe> material_probes() {
+    std::vector<probe> out;
+    for (std::uint32_t cell : {0u, 15u, 53u, 100u, 127u}) {
+        const std::uint32_t x = (cell % 16) * 8 + 4, y = (cell / 16) * 8 + 4;
+        out.push_back({x, y, to_rgba8(palette(material_of_cell(cell))), 0, "cell " + std::to_string(cell)});
+    }
+    out.push_back({0, 0, {0, 0, 0, 255}, 0, "gap between cells"});
+    return out;
+}
+
+// An opaque blue backdrop and three half-transparent quads submitted front to back; the queue
+// must draw them back to front, after the opaque one.
+result<image_rgba8> draw_translucent(scene_kit& k) {
+    renderer_scene rs(k);
+    const mesh_data quad = unit_quad();
+    const pipeline_handle opaque = k.pipeline({.name = "conformance.opaque", .program = "flat_color",
+                                               .format = interleaved_format(quad), .cull = cull_mode::none});
+    const pipeline_handle blended = k.pipeline({.name = "conformance.blended", .program = "flat_color",
+                                                .format = interleaved_format(quad), .cull = cull_mode::none,
+                                                .depth_test = true, .depth_write = false, .blend = blend_mode::alpha});
+    auto backdrop = rs.db.add_material({.name = "backdrop", .passes = {{opaque, k.color({0, 0, 1, 1})}}});
+    if (!backdrop) return backdrop.err();
+    auto mesh = rs.db.add_mesh(quad, std::span(&*backdrop, 1));
+    if (!mesh) return mesh.err();
+    struct layer {
+        glm::vec4 color;
+        glm::vec2 centre;
+        float z;
+    };
+    const layer layers[3] = {{{1, 0, 0, 0.5f}, {-0.2f, -0.2f}, -1.0f},   // nearest, submitted first
+                             {{0, 1, 0, 0.5f}, {0.0f, 0.0f}, -2.0f},
+                             {{1, 1, 1, 0.5f}, {0.2f, 0.2f}, -3.0f}};  // farthest
+    for (const layer& l : layers) {
+        auto m = rs.db.add_material({.name = "glass", .passes = {{blended, k.color(l.color)}}, .translucent = true});
+        if (!m) return m.err();
+        rs.r.submit(instance(*mesh, glm::translate(glm::mat4(1.0f), glm::vec3(l.centre, l.z)) *
+                                        glm::scale(glm::mat4(1.0f), glm::vec3(1.2f)), *m));
+    }
+    rs.r.submit(instance(*mesh, glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, -5)) * glm::scale(glm::mat4(1.0f), glm::vec3(2.0f))));
+    rs.world->clear_color = {0, 0, 0, 1};
+    rs.world->camera.look_at({0, 0, 1}, {0, 0, 0});
+    rs.world->camera.set_orthographic(-1, 1, -1, 1, 0.1f, 20.0f);
+    if (status st = rs.r.render(); !st) return st.err();
+    return k.read();
+}
+
+// Blending c over d with alpha 0.5, in order.
+rgba8 blend_over_blue(std::initializer_list<glm::vec3> back_to_front) {
+    glm::vec3 c{0, 0, 1};
+    for (const glm::vec3& s : back_to_front) c = 0.5f * s + 0.5f * c;
+    return to_rgba8(glm::vec4(c, 1.0f));
+}
+
+result<image_rgba8> draw_lambert(scene_kit& k) {
+    auto data = import_obj(std::string(PACE_CONFORMANCE_DATA_DIR) + "/sphere.obj");
+    if (!data) return data.err();
+    renderer_scene rs(k);
+    const pipeline_handle p = k.pipeline({.name = "conformance.lambert", .program = "lambert",
+                                          .format = interleaved_format(*data), .cull = cull_mode::back});
+    const glm::vec4 constants[2] = {{0.9f, 0.6f, 0.3f, 1.0f}, glm::vec4(glm::normalize(glm::vec3(0.3f, 0.5f, 1.0f)), 0.2f)};
+    auto m = rs.db.add_material({.name = "lambert", .passes = {{p, k.constants(std::as_bytes(std::span(constants)))}}});
+    if (!m) return m.err();
+    auto mesh = rs.db.add_mesh(*data, std::span(&*m, 1));
+    if (!mesh) return mesh.err();
+    rs.r.submit(instance(*mesh, glm::mat4(1.0f)));
+    rs.world->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
+    rs.world->camera.look_at({0, 0, 3}, {0, 0, 0});
+    rs.world->camera.set_perspective(glm::radians(45.0f), 1.0f, 0.5f, 10.0f);
+    if (status st = rs.r.render(); !st) return st.err();
+    return k.read();
+}
+
+}  // namespace
+
+void add_renderer_scenes(std::vector<conformance_scene>& out) {
+    const std::vector<probe> frame0_probes = {
+        {160, 90, pacemark_clear, 0, "the gap between columns the camera looks along"},
+        {32, 176, to_rgba8(pacemark::face_color(2)), 0, "-Y faces above the horizon"},
+        {32, 3, to_rgba8(pacemark::face_color(3)), 0, "+Y faces below the horizon"},
+    };
+    out.push_back({
+        .name = "pacemark_frame0",
+        .what = "Pacemark, 8,000 instances, frame 0 (932 visible)",
+        .width = 320,
+        .height = 180,
+        .probes = frame0_probes,
+        .draw = [](scene_kit& k) { return draw_pacemark(k, 8000, 0, 932); },
+    });
+    out.push_back({
+        .name = "pacemark_frame90",
+        .what = "Pacemark, 8,000 instances, frame 90: the camera turned 45 degrees",
+        .width = 320,
+        .height = 180,
+        .draw = [](scene_kit& k) { return draw_pacemark(k, 8000, 90, 0); },
+    });
+    out.push_back({
+        .name = "pacemark_100k",
+        .what = "Pacemark, 100,000 instances, frame 30",
+        .width = 320,
+        .height = 180,
+        .draw = [](scene_kit& k) { return draw_pacemark(k, 100000, 30, 0); },
+    });
+    out.push_back({
+        .name = "pacemark_edge_tie",
+        .what = "Pacemark at 1280x720, frame 104: two pixels on shared edges break the fill-rule tie differently",
+        .width = 1280,
+        .height = 720,
+        .edge_rule = "GL breaks top-left fill-rule ties in y-up window coordinates, Vulkan in y-down framebuffer "
+                     "coordinates; on an edge exactly shared by two faces the other face can win (2 pixels here, "
+                     "at mirrored rows 121 and 598)",
+        .draw = [](scene_kit& k) { return draw_pacemark(k, 8000, 104, 0); },
+    });
+    out.push_back({
+        .name = "materials_128",
+        .what = "128 materials in one pass, submitted scrambled: sorted into 128 instanced draws",
+        .width = 128,
+        .height = 64,
+        .probes = material_probes(),
+        .draw = draw_materials,
+    });
+    out.push_back({
+        .name = "translucent_sorted",
+        .what = "three half-transparent quads submitted front to back are blended back to front over an opaque one",
+        .kind = scene_kind::shaded,
+        .probes = {{32, 32, blend_over_blue({{1, 1, 1}, {0, 1, 0}, {1, 0, 0}}), 2, "all three, back to front"},
+                   {8, 8, blend_over_blue({{1, 0, 0}}), 2, "the near red one only"},
+                   {56, 56, blend_over_blue({{1, 1, 1}}), 2, "the far white one only"},
+                   {1, 62, {0, 0, 255, 255}, 0, "the opaque backdrop"}},
+        .draw = draw_translucent,
+    });
+    out.push_back({
+        .name = "obj_lambert",
+        .what = "an OBJ sphere with vertex normals under a directional light (Lambert, ambient 0.2)",
+        .kind = scene_kind::shaded,
+        .width = 96,
+        .height = 96,
+        .probes = {{62, 71, to_rgba8({0.9f, 0.6f, 0.3f, 1.0f}), 3, "normal towards the light: full diffuse"},
+                   {48, 48, to_rgba8({0.9f * 0.8911f, 0.6f * 0.8911f, 0.3f * 0.8911f, 1.0f}), 3,
+                    "normal towards the camera: 0.2 + 0.8 n.l"},
+                   {2, 2, pacemark_clear, 0, "background"}},
+        .draw = draw_lambert,
+    });
+}
+
+}  // namespace pace::conformance

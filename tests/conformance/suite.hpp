@@ -1,0 +1,65 @@
+// The conformance suite's oracles and files, shared by the GoogleTest suite and pace-conformance.
+//   1. backend against backend: every case's image against the first case's;
+//   2. golden images: tests/golden/<scene>.png, or <scene>-<backend>.png where backends differ;
+//   3. computed values at chosen pixels (the scene's probes).
+// All three compare by the scene's rules: exact for flat scenes, 2/255 and 0.1% for shaded ones,
+// and a 1-pixel edge shift only where the scene documents an edge rule.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "../support/backend_cases.hpp"
+#include "pace/compare/image_diff.hpp"
+#include "scene.hpp"
+
+namespace pace::conformance {
+
+using test::backend_case;
+
+struct rendering {
+    backend_case which;
+    std::string device;  // short device name for file names, e.g. "llvmpipe"
+    image_rgba8 image;
+    std::vector<std::string> problems;  // errors and validation messages the backend reported
+};
+
+// Draws `scene` on a fresh backend of `which` (validation on).
+result<rendering> render(const conformance_scene& scene, const backend_case& which);
+
+compare::tolerance rules(const conformance_scene& scene);
+
+// The probes the image fails, one message each.
+std::vector<std::string> check_probes(const conformance_scene& scene, const image_rgba8& image);
+
+struct verdict {
+    bool ok = false;
+    std::string message;  // what was compared and how it came out
+    std::optional<compare::diff_stats> stats;
+};
+
+// Oracle 1 and 2 in one form: `actual` against `expected` under the scene's rules.
+verdict judge(const conformance_scene& scene, const image_rgba8& actual, const image_rgba8& expected);
+
+struct goldens {
+    std::filesystem::path dir;
+    // The golden for a backend: <scene>-<backend>.png if it exists, else <scene>.png.
+    std::filesystem::path path_for(const conformance_scene& scene, const std::string& backend) const;
+    result<image_rgba8> load(const conformance_scene& scene, const std::string& backend) const;
+    // Writes the goldens for one scene from its renderings: one file when every image is equal to
+    // the bit, one per backend otherwise (removing the other form). Returns one line per file
+    // saying whether it is new, changed (and by how much) or unchanged.
+    result<std::vector<std::string>> update(const conformance_scene& scene, const std::vector<rendering>& images) const;
+};
+
+std::filesystem::path default_golden_dir();
+std::filesystem::path default_output_dir();
+
+// Writes <scene>-<backend>-<device>.actual.png, .expected.png, .diff.png and .mask.png into
+// `dir` and returns their paths, for a failure's log.
+std::vector<std::filesystem::path> write_failure_images(const std::filesystem::path& dir, const conformance_scene& scene,
+                                                        const rendering& actual, const image_rgba8& expected);
+
+}  // namespace pace::conformance

@@ -1,0 +1,72 @@
+// The conformance suite: every scene on every headless backend, judged against the other
+// backends, against its golden image and at its computed pixels. A failure writes the actual,
+// expected, difference and mask images into the build's test output folder and names them.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "suite.hpp"
+
+namespace pace::conformance {
+namespace {
+
+class conformance : public ::testing::TestWithParam<const conformance_scene*> {};
+
+std::string list(const std::vector<std::filesystem::path>& paths) {
+    std::string out;
+    for (const auto& p : paths) out += "\n  " + p.string();
+    return out;
+}
+
+TEST_P(conformance, backends_agree_with_each_other_the_golden_and_the_computed_pixels) {
+    const conformance_scene& scene = *GetParam();
+    std::vector<rendering> images;
+    for (const backend_case& c : test::headless_cases()) {
+        auto r = render(scene, c);
+        ASSERT_TRUE(r.ok()) << r.err().message;
+        for (const std::string& p : r->problems) ADD_FAILURE() << c.label() << " reported: " << p;
+        for (const std::string& f : check_probes(scene, r->image)) ADD_FAILURE() << c.label() << ": " << f;
+        images.push_back(std::move(*r));
+    }
+    ASSERT_FALSE(images.empty());
+    // Oracle 1: backend against backend (the first case is the reference).
+    for (std::size_t i = 1; i < images.size(); ++i) {
+        const verdict v = judge(scene, images[i].image, images[0].image);
+        if (!v.ok)
+            ADD_FAILURE() << images[i].which.label() << " against " << images[0].which.label() << ": " << v.message
+                          << list(write_failure_images(default_output_dir(), scene, images[i], images[0].image));
+    }
+    // Oracle 2: the golden images.
+    const goldens g{default_golden_dir()};
+    for (const rendering& r : images) {
+        auto golden = g.load(scene, r.which.backend);
+        if (!golden) {
+            ADD_FAILURE() << golden.err().message;
+            continue;
+        }
+        const verdict v = judge(scene, r.image, *golden);
+        if (!v.ok)
+            ADD_FAILURE() << r.which.label() << " against " << g.path_for(scene, r.which.backend).string() << ": "
+                          << v.message << list(write_failure_images(default_output_dir(), scene, r, *golden));
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(scenes, conformance, ::testing::ValuesIn([] {
+                             std::vector<const conformance_scene*> out;
+                             for (const conformance_scene& s : all_scenes()) out.push_back(&s);
+                             return out;
+                         }()),
+                         [](const auto& info) { return info.param->name; });
+
+TEST(conformance_table, has_at_least_sixteen_uniquely_named_scenes_with_a_drawing) {
+    std::set<std::string> names;
+    for (const conformance_scene& s : all_scenes()) {
+        EXPECT_TRUE(names.insert(s.name).second) << "two scenes named " << s.name;
+        EXPECT_TRUE(bool(s.draw)) << s.name;
+        EXPECT_FALSE(s.what.empty()) << s.name;
+    }
+    EXPECT_GE(names.size(), 16u);
+}
+
+}  // namespace
+}  // namespace pace::conformance
