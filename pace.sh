@@ -17,13 +17,15 @@ usage: ./pace.sh COMMAND [ARGS]
   deps                  install the missing Debian packages (apt-get; sudo when not root)
   build                 deps, then configure and build into build/
   bench [PACEMARK ARGS] build, then run pacemark on the default scene (gl on osmesa; add
-                        --backend vk, or --backend gl,vk to time both in one run);
-                        writes out/pacemark.png and out/pacemark.json
+                        --backend vk to run on Vulkan) with a trace, then an instances sweep;
+                        writes out/pacemark.{png,json}, out/trace.json, out/sweep.{json,csv,svg}
   test [--sanitize]     build, then run the whole ctest suite (unit, parallel, backend,
                         conformance, window); --sanitize builds with ASan+UBSan in
                         build-asan/ and runs the unit label
   test --update-goldens build, redraw every conformance scene and rewrite tests/golden/
                         (for review: it says which images are new or changed)
+  results               build, then regenerate the README's Results: compare on gl, instance
+                        sweeps on gl and vk, a thread sweep on null; into docs/results/
   help                  this text
 USAGE
 }
@@ -59,8 +61,24 @@ case "$cmd" in
   bench)
     build_in build
     mkdir -p out
-    ./build/bin/pacemark --report out/pacemark.json --out out/pacemark.png "$@"
-    echo "pace.sh: image out/pacemark.png, report out/pacemark.json"
+    # A backend list or --compare is a comparison run: no trace, no sweep.
+    single=1 prev=""
+    for a in "$@"; do
+      case "$a" in --compare|--mode|--mode=*|--backend=*,*) single="" ;; esac
+      [ "$prev" = "--backend" ] && case "$a" in *,*) single="" ;; esac
+      prev=$a
+    done
+    if [ -z "$single" ]; then
+      ./build/bin/pacemark --report out/pacemark.json "$@"
+      echo "pace.sh: report out/pacemark.json"
+      exit 0
+    fi
+    ./build/bin/pacemark --report out/pacemark.json --out out/pacemark.png --trace out/trace.json "$@"
+    # Figure 5.1 of the thesis: instances per second as the crowd grows.
+    ./build/bin/pacemark --sweep instances=1000,8000,64000,512000,1000000 --frames 20 --warmup 2 \
+      --report out/sweep.json "$@"
+    echo "pace.sh: image out/pacemark.png, report out/pacemark.json, trace out/trace.json (Perfetto),"
+    echo "         sweep out/sweep.json and out/sweep.csv, plot out/sweep.svg"
     ;;
   test)
     sanitize="" update_goldens=""
@@ -89,6 +107,19 @@ case "$cmd" in
       build_in build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=address
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit
     fi
+    ;;
+  results)
+    build_in build
+    mkdir -p docs/results
+    sweep=instances=1000,8000,64000,512000,1000000
+    ./build/bin/pacemark --compare --frames 50 --warmup 5 --report docs/results/compare-gl.json
+    ./build/bin/pacemark --backend gl --report docs/results/default-gl.json --frames 50 --warmup 5
+    ./build/bin/pacemark --backend vk --report docs/results/default-vk.json --frames 50 --warmup 5
+    ./build/bin/pacemark --backend gl --sweep "$sweep" --frames 20 --warmup 2 --report docs/results/sweep-gl.json
+    ./build/bin/pacemark --backend vk --sweep "$sweep" --frames 20 --warmup 2 --report docs/results/sweep-vk.json
+    ./build/bin/pacemark --backend null --instances 1000000 --sweep threads=1,2 --frames 20 --warmup 3 \
+      --report docs/results/threads-null.json
+    echo "pace.sh: docs/results/ (machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
     ;;
   help|-h|--help) usage ;;
   *) echo "pace.sh: unknown command '$cmd'" >&2; usage >&2; exit 2 ;;

@@ -10,7 +10,8 @@ if(PACE_BUILD_BENCH)
                              PRIVATE ${PROJECT_SOURCE_DIR}/backend_gl/src)
   target_link_libraries(pace_gl_baselines PUBLIC pace_core PRIVATE pace_gl pace_pacemark_scene)
 
-  add_executable(pacemark pacemark/main.cpp pacemark/options.cpp pacemark/report.cpp pacemark/compare.cpp)
+  add_executable(pacemark pacemark/main.cpp pacemark/options.cpp pacemark/report.cpp pacemark/compare.cpp
+                          pacemark/measure.cpp pacemark/sweep.cpp pacemark/svg_plot.cpp pacemark/trace.cpp)
   target_link_libraries(pacemark PRIVATE pace_pacemark_scene pace_gl pace_vk pace_gl_baselines nlohmann_json::nlohmann_json)
 endif()
 

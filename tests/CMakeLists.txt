@@ -164,6 +164,22 @@ if(TARGET pacemark)
   pacemark_cli_test(compare_needs_gl 2 "flag '--compare' needs --backend gl" --backend null --compare)
   pacemark_gl_cli_test(egl_report 0 "\"draw_calls\": 6"
                        --context egl --frames 2 --warmup 0 --size 160x90 --report ${OUT}/egl.json --quiet --print-report)
+  pacemark_cli_test(sweep_writes_csv_json_svg 0 "report ${OUT}/sweep.json, table ${OUT}/sweep.csv, plot ${OUT}/sweep.svg"
+                    --backend null --sweep instances=1000,8000 --frames 2 --warmup 0 --report ${OUT}/sweep.json)
+  pacemark_cli_test(sweep_threads 0 "speedup at 2 threads"
+                    --backend null --sweep threads=1,2 --instances 8000 --frames 2 --warmup 0 --report ${OUT}/threads.json)
+  pacemark_cli_test(bad_sweep 2 "flag '--sweep' expects instances=N,N,... or threads=N,N,..., got 'frames=3'"
+                    --backend null --sweep frames=3)
+  pacemark_cli_test(sweep_needs_one_backend 2 "flag '--sweep' measures the pace mode on one backend"
+                    --backend null,gl --sweep instances=10)
+  pacemark_cli_test(trace_written 0 "trace        ${OUT}/trace.json"
+                    --backend null --frames 3 --warmup 1 --trace ${OUT}/trace.json)
+  pacemark_cli_test(profile_names_bottleneck 0 "bottleneck   CPU-bound in"
+                    --backend null --instances 8000 --frames 3 --warmup 0)
+  pacemark_gl_cli_test(vk_counters 0 "\"submissions\": 1.0"
+                       --backend vk --frames 2 --warmup 0 --size 160x90 --report ${OUT}/vk.json --quiet --print-report)
+  pacemark_gl_cli_test(gl_counters 0 "\"gl_calls\""
+                       --frames 2 --warmup 0 --size 160x90 --report ${OUT}/gl.json --quiet --print-report)
   pacemark_cli_test(report_932 0 "\"visible_instances\": 932"
                     --backend null --instances 8000 --warmup 0 --frames 1 --report ${OUT}/r.json --quiet --print-report)
 endif()

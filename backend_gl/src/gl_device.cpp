@@ -140,6 +140,14 @@ backend_counters gl_device::counters() const {
     return c;
 }
 
+std::vector<named_count> gl_device::details() const {
+    // Rings are persistently mapped and fenced rather than orphaned: ring_stalls counts the
+    // frames that waited for the GPU to free a region.
+    return {{"gl_calls", gl_.calls},
+            {"state_calls_skipped", gl_stats_.redundant_skipped},
+            {"ring_stalls", gl_stats_.ring_stalls}};
+}
+
 status gl_device::finish() {
     bind_context();
     gl_.Finish();

@@ -90,6 +90,7 @@ public:
     result<image_rgba8> read_pixels(render_target_handle target) override;
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
     backend_counters counters() const override;
+    std::vector<named_count> details() const override;
 
     const gl_counters& gl_stats() const { return gl_stats_; }
     std::uint64_t gl_calls() const { return gl_.calls; }

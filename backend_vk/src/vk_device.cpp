@@ -100,6 +100,7 @@ status vk_device::init() {
     write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC;
     write.pBufferInfo = &pass_info;
     vkUpdateDescriptorSets(device_handle_, 1, &write, 0, nullptr);
+    ++vk_counts_.descriptor_writes;
 
     for (vk_frame& f : frames_) {
         const VkCommandPoolCreateInfo fp{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO, nullptr, 0, queue_family_};
@@ -189,6 +190,7 @@ status vk_device::submit_now(const std::function<void(VkCommandBuffer)>& record)
     const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
     vkBeginCommandBuffer(cmd, &begin);
+    ++vk_counts_.command_buffers;
     record(cmd);
     vkEndCommandBuffer(cmd);
     const VkCommandBufferSubmitInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, nullptr, cmd, 0};
@@ -198,6 +200,7 @@ status vk_device::submit_now(const std::function<void(VkCommandBuffer)>& record)
     VkFence fence = VK_NULL_HANDLE;
     const VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     vkCreateFence(device_handle_, &fi, nullptr, &fence);
+    ++vk_counts_.submissions;
     VkResult r = vkQueueSubmit2(queue_, 1, &submit, fence);
     if (r == VK_SUCCESS) r = vkWaitForFences(device_handle_, 1, &fence, VK_TRUE, UINT64_MAX);
     vkDestroyFence(device_handle_, fence, nullptr);
@@ -243,6 +246,14 @@ backend_counters vk_device::counters() const {
     backend_counters c = counters_;
     c.warnings = warnings_;
     return c;
+}
+
+std::vector<named_count> vk_device::details() const {
+    return {{"command_buffers", vk_counts_.command_buffers},
+            {"submissions", vk_counts_.submissions},
+            {"pipeline_binds", vk_counts_.pipeline_binds},
+            {"descriptor_binds", vk_counts_.descriptor_binds},
+            {"descriptor_writes", vk_counts_.descriptor_writes}};
 }
 
 std::vector<std::string> probe_devices() {

@@ -121,6 +121,7 @@ public:
     result<image_rgba8> read_pixels(render_target_handle target) override;
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
     backend_counters counters() const override;
+    std::vector<named_count> details() const override;
 
     void on_validation_message(bool is_error, const char* prefix, const char* message);
     vk_window* window() { return window_.get(); }
@@ -197,6 +198,13 @@ private:
     std::array<VkSemaphore, frames_in_flight> acquired_{};  // per frame: swapchain image ready
 
     backend_counters counters_;
+    struct vk_counts {
+        std::uint64_t command_buffers = 0;  // primary and secondary command buffers recorded
+        std::uint64_t submissions = 0;      // vkQueueSubmit2 calls
+        std::uint64_t pipeline_binds = 0;
+        std::uint64_t descriptor_binds = 0;  // vkCmdBindDescriptorSets calls
+        std::uint64_t descriptor_writes = 0; // VkWriteDescriptorSet entries written
+    } vk_counts_;
     std::uint64_t warnings_ = 0;
 };
 

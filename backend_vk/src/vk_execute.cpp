@@ -59,6 +59,7 @@ status vk_device::execute(const command_stream& stream) {
     const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
     vkBeginCommandBuffer(cmd, &begin);
+    ++vk_counts_.command_buffers;
     VkFormat range_color = VK_FORMAT_UNDEFINED;
     auto begin_range = [&](vk_worker& w, VkFormat color, bool depth) {
         if (w.used == w.secondaries.size()) {
@@ -81,6 +82,7 @@ status vk_device::execute(const command_stream& stream) {
                                               VK_COMMAND_BUFFER_USAGE_RENDER_PASS_CONTINUE_BIT,
                                           &inheritance};
         vkBeginCommandBuffer(sec, &sb);
+        ++vk_counts_.command_buffers;
         return sec;
     };
     auto end_range = [&] {
@@ -199,6 +201,7 @@ status vk_device::execute(const command_stream& stream) {
                 return;
             }
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, *v);
+            ++vk_counts_.pipeline_binds;
             pipeline_bound = true;
         } else if constexpr (std::is_same_v<C, bind_vertex_buffer_cmd>) {
             if (c.stream >= vertex_format::max_streams) {
@@ -230,6 +233,7 @@ status vk_device::execute(const command_stream& stream) {
             std::memcpy(pass_ring_.memory.mapped + at, stream.data(c.data).data(), c.data.size);
             pass_used = slot + c.data.size;
             const std::uint32_t dynamic_offset = std::uint32_t(at);
+            ++vk_counts_.descriptor_binds;
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &pass_set_, 1,
                                     &dynamic_offset);
         } else if constexpr (std::is_same_v<C, bind_parameters_cmd>) {
@@ -241,6 +245,7 @@ status vk_device::execute(const command_stream& stream) {
             for (const texture_binding& t : p->textures)
                 if (!textures_.get(t.texture)) fail(make_error(log_code::stale_handle, "bind_parameters: a texture of the block is gone"));
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 1, 1, &p->set, 0, nullptr);
+            ++vk_counts_.descriptor_binds;
         } else if constexpr (std::is_same_v<C, update_buffer_cmd>) {
             const vk_buffer* b = buffer_of(c.buffer, "update_buffer");
             if (!b) return;
@@ -325,6 +330,7 @@ status vk_device::execute(const command_stream& stream) {
         submit.signalSemaphoreInfoCount = 1;
         submit.pSignalSemaphoreInfos = &signal;
     }
+    ++vk_counts_.submissions;
     if (VkResult r = vkQueueSubmit2(queue_, 1, &submit, f.fence); r != VK_SUCCESS)
         fail(make_error(log_code::backend_message, "vkQueueSubmit2: " + result_name(r)));
     else

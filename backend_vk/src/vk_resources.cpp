@@ -401,6 +401,7 @@ result<parameter_block_handle> vk_device::create_parameter_block(const parameter
         writes.push_back(t);
     }
     vkUpdateDescriptorSets(device_handle_, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
+    vk_counts_.descriptor_writes += writes.size();
     return parameters_.insert(std::move(p));
 }
 

@@ -9,6 +9,7 @@
 #include <tbb/info.h>
 
 #include "compare.hpp"
+#include "measure.hpp"
 #include "options.hpp"
 #include "pace/backend_registry.hpp"
 #include "pace/command_io.hpp"
@@ -16,6 +17,8 @@
 #include "pace/vk/vk_backend.hpp"
 #include "pacemark_scene.hpp"
 #include "report.hpp"
+#include "sweep.hpp"
+#include "trace.hpp"
 
 namespace {
 
@@ -65,51 +68,18 @@ private:
 };
 
 int run(const options& o) {
-    const auto wall_start = std::chrono::steady_clock::now();
-    backend_options bo{.width = o.width, .height = o.height, .context = o.context, .device = o.device,
-                       .gpu_timers = o.gpu_timers};
-    auto made = make_backend(o.backend, bo);
-    if (!made) {
+    auto ses = open_session(o);
+    if (!ses) {
         // An unknown backend or context is a bad command line; a device that fails is not.
-        const bool usage_error = made.err().code == log_code::unknown_backend || made.err().code == log_code::invalid_argument;
-        return fail(usage_error ? 2 : 1, made.err().message);
+        const bool usage_error = ses.err().code == log_code::unknown_backend || ses.err().code == log_code::invalid_argument;
+        return fail(usage_error ? 2 : 1, ses.err().message);
     }
-    backend& b = **made;
-
-    auto created = scene::create(b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
-    if (!created) return fail(1, created.err().message);
-    scene& s = **created;
-    renderer& r = s.renderer();
-    r.set_threads(o.threads);
-    r.set_sort(o.sort == "std" ? sort_algorithm::std_sort : o.sort == "tbb" ? sort_algorithm::tbb_sort : sort_algorithm::radix);
-
-    const std::uint32_t total = o.warmup + o.frames;
-    progress bar(total);
-    for (std::uint32_t f = 0; f < total; ++f) {
-        if (f == o.warmup) r.profiler().reset();
-        s.set_frame(f);
-        if (status st = r.render(); !st) return fail(1, "frame " + std::to_string(f) + ": " + st.err().message);
-        // GPU timings arrive a few frames late; each frame records the latest available.
-        double gpu_ms = 0;
-        for (const gpu_pass_time& t : b.gpu_times()) gpu_ms += t.ms;
-        r.profiler().add_to_last(stage::gpu, gpu_ms);
-        bar.update(f + 1);
-    }
-    if (status st = b.finish(); !st) return fail(1, st.err().message);
-
-    run_result res;
-    res.opts = o;
-    res.backend = std::string(b.name());
-    res.device = b.device();
-    res.visible_instances = r.stats().visible_instances;
-    res.jobs = r.stats().jobs;
-    res.counts = r.last_stream().counts();
-    res.stream_hash = r.last_stream().hash();
-    res.threads = r.threads();
-    res.frame_ms = summarize(r.profiler().samples(stage::frame));
-    for (std::size_t st = 0; st < stage_count; ++st)
-        res.stage_median_ms[st] = summarize(r.profiler().samples(static_cast<stage>(st))).median;
-    res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    backend& b = *ses->b;
+    progress bar(o.warmup + o.frames);
+    auto m = measure(*ses, o, !o.trace.empty(), [&](std::uint32_t done) { bar.update(done); });
+    if (!m) return fail(1, m.err().message);
+    const run_result& res = m->result;
+    renderer& r = ses->s->renderer();
 
     int code = 0;
     if (!o.out.empty()) {
@@ -122,6 +92,8 @@ int run(const options& o) {
         f << to_text(r.last_stream());
         if (!f) code = fail(1, "--dump-stream: cannot write " + o.dump_stream);
     }
+    if (!o.trace.empty())
+        if (status st = write_trace(*m, res.backend, o.trace); !st) code = fail(1, st.err().message);
     if (!o.report.empty()) {
         std::ofstream f(o.report);
         f << to_json(res).dump(2) << '\n';
@@ -131,6 +103,7 @@ int run(const options& o) {
         std::fputs(summary(res).c_str(), stdout);
         if (!o.report.empty() && code == 0) std::printf("  report       %s\n", o.report.c_str());
         if (!o.out.empty() && code == 0) std::printf("  image        %s\n", o.out.c_str());
+        if (!o.trace.empty() && code == 0) std::printf("  trace        %s (open in https://ui.perfetto.dev or chrome://tracing)\n", o.trace.c_str());
     }
     return code;
 }
@@ -155,6 +128,11 @@ int main(int argc, char** argv) {
     const tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
                                       std::max<std::size_t>(o.threads, std::size_t(tbb::info::default_concurrency())));
     if (o.compare) return run_compare(o);
+    if (!o.sweep_key.empty()) {
+        std::string command = "pacemark";
+        for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+        return run_sweep(o, command);
+    }
     if (o.backend.find(',') != std::string::npos) return run_backends(o);
     if (o.mode != "pace") return run_baseline(o);
     return run(o);

@@ -1,5 +1,6 @@
 #include "options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <functional>
 #include <map>
@@ -41,6 +42,10 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --out PATH.png      write the last frame as PNG (backends that draw pixels)
   --report PATH.json  write the report as JSON
   --dump-stream PATH  write the last frame's command stream as text
+  --trace PATH.json   write the measured frames as Chrome trace events (Perfetto,
+                      chrome://tracing): CPU zones per thread, GPU passes on their own track
+  --sweep KEY=A,B,... run every point: instances=1000,8000,... or threads=1,2,...; writes
+                      the report (default pacemark-sweep.json) with .csv and .svg beside it
   --mode MODE         pace (default), or a hand-written GL baseline: ideal (one instanced
                       draw per face colour) or naive (one draw per instance and face)
   --compare           run pace, ideal and naive interleaved in one process (gl only);
@@ -58,6 +63,24 @@ Exit status: 0 success, 1 run-time failure (mesh, device, output), 2 bad command
 )";
 }
 
+// "instances=1000,8000" -> key and values (positive, at least one).
+bool parse_sweep(const std::string& v, std::string& key, std::vector<std::uint32_t>& values) {
+    const std::size_t eq = v.find('=');
+    if (eq == std::string::npos) return false;
+    key = v.substr(0, eq);
+    if (key != "instances" && key != "threads") return false;
+    values.clear();
+    std::size_t at = eq + 1;
+    while (at <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', at), v.size());
+        std::uint32_t n = 0;
+        if (!parse_u32(v.substr(at, comma - at), n, 1)) return false;
+        values.push_back(n);
+        at = comma + 1;
+    }
+    return !values.empty();
+}
+
 parse_outcome parse_options(const std::vector<std::string>& args) {
     options o;
     using setter = std::function<bool(const std::string&)>;
@@ -73,6 +96,9 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--out", {[&](const std::string& v) { o.out = v; return !v.empty(); }, "a path to a .png file"}},
         {"--report", {[&](const std::string& v) { o.report = v; return !v.empty(); }, "a path to a .json file"}},
         {"--dump-stream", {[&](const std::string& v) { o.dump_stream = v; return !v.empty(); }, "a path"}},
+        {"--trace", {[&](const std::string& v) { o.trace = v; return !v.empty(); }, "a path to a .json file"}},
+        {"--sweep", {[&](const std::string& v) { return parse_sweep(v, o.sweep_key, o.sweep_values); },
+                     "instances=N,N,... or threads=N,N,..."}},
         {"--gpu-timers", {[&](const std::string& v) { o.gpu_timers = v == "on"; return v == "on" || v == "off"; },
                           "on or off"}},
         {"--threads", {[&](const std::string& v) { return parse_u32(v, o.threads, 1) && o.threads <= 1024; },
@@ -112,6 +138,10 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
     if ((o.mode != "pace" || o.compare) && o.backend != "gl")
         return {std::nullopt, "flag '" + std::string(o.compare ? "--compare" : "--mode") +
                                   "' needs --backend gl: the hand-written baselines are GL code"};
+    if (!o.sweep_key.empty() && (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos || !o.out.empty()))
+        return {std::nullopt, "flag '--sweep' measures the pace mode on one backend; drop --compare, --mode, --out and backend lists"};
+    if (!o.trace.empty() && (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos))
+        return {std::nullopt, "flag '--trace' traces the pace mode on one backend; drop --compare, --mode and backend lists"};
     if (o.compare && o.mode != "pace") return {std::nullopt, "flag '--compare' runs every mode; drop '--mode'"};
     return {o, {}};
 }

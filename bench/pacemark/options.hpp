@@ -21,6 +21,9 @@ struct options {
     std::string out;
     std::string report;
     std::string dump_stream;
+    std::string trace;                        // Chrome trace-event JSON of the measured frames
+    std::string sweep_key;                    // "instances" or "threads"; empty: no sweep
+    std::vector<std::uint32_t> sweep_values;
     std::string mode = "pace";  // pace | ideal | naive
     bool compare = false;
     bool gpu_timers = true;

@@ -1,5 +1,6 @@
 #include "report.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace pace::pacemark {
@@ -25,6 +26,56 @@ std::string si(double v) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, double>> details_per_frame(const run_result& r) {
+    std::vector<std::pair<std::string, double>> out;
+    for (const named_count& after : r.details_after) {
+        std::uint64_t before = 0;
+        for (const named_count& b : r.details_before)
+            if (b.name == after.name) before = b.value;
+        out.emplace_back(after.name, double(after.value - before) / double(std::max(1u, r.opts.frames)));
+    }
+    return out;
+}
+
+// The CPU stages the renderer times on its own thread; `execute` is the backend consuming the
+// stream (GL calls, Vulkan recording and submission, and any wait for a free ring region).
+static constexpr stage cpu_stages[] = {stage::cull, stage::key, stage::sort, stage::encode, stage::execute};
+
+std::string bottleneck(const run_result& r) {
+    const double frame = r.stage_median_ms[std::size_t(stage::frame)];
+    if (frame <= 0) return "unknown (no frames)";
+    stage worst = stage::cull;
+    for (stage s : cpu_stages)
+        if (r.stage_median_ms[std::size_t(s)] > r.stage_median_ms[std::size_t(worst)]) worst = s;
+    const double share = r.stage_median_ms[std::size_t(worst)] / frame;
+    char buf[160];
+    if (worst == stage::execute)
+        std::snprintf(buf, sizeof buf, "backend-bound: %s spends %.0f%% of the frame executing the stream", r.backend.c_str(),
+                      100.0 * share);
+    else
+        std::snprintf(buf, sizeof buf, "CPU-bound in %s (%.0f%% of the frame)", std::string(to_string(worst)).c_str(),
+                      100.0 * share);
+    return buf;
+}
+
+std::string profile_text(const run_result& r) {
+    const double frame = r.stage_median_ms[std::size_t(stage::frame)];
+    std::string out = "  profile      ";
+    char buf[96];
+    double sum = 0;
+    for (stage s : cpu_stages) {
+        const double ms = r.stage_median_ms[std::size_t(s)];
+        sum += ms;
+        std::snprintf(buf, sizeof buf, "%s %.0f%%  ", std::string(to_string(s)).c_str(), frame > 0 ? 100.0 * ms / frame : 0.0);
+        out += buf;
+    }
+    std::snprintf(buf, sizeof buf, "other %.0f%%  (shares of the median frame, %.3f ms)\n",
+                  frame > 0 ? std::max(0.0, 100.0 * (frame - sum) / frame) : 0.0, frame);
+    out += buf;
+    out += "  bottleneck   " + bottleneck(r) + "\n";
+    return out;
+}
+
 nlohmann::json to_json(const run_result& r) {
     using nlohmann::json;
     json state = json::object();
@@ -38,6 +89,8 @@ nlohmann::json to_json(const run_result& r) {
     for (std::size_t s = 0; s < stage_count; ++s)
         if (static_cast<stage>(s) != stage::frame) stages[std::string(to_string(static_cast<stage>(s)))] = r.stage_median_ms[s];
 
+    json details = json::object();
+    for (const auto& [name, per_frame] : details_per_frame(r)) details[name] = per_frame;
     const double median = r.frame_ms.median;
     return json{
         {"schema", "pace.pacemark/1"},
@@ -60,6 +113,8 @@ nlohmann::json to_json(const run_result& r) {
         {"pipeline", "serial"},
         {"sort", r.opts.sort},
         {"command_stream_hash", hex64(r.stream_hash)},
+        {"backend_counters_per_frame", details},
+        {"bottleneck", bottleneck(r)},
     };
 }
 
@@ -90,6 +145,15 @@ std::string summary(const run_result& r) {
         out += buf;
     }
     out += "(medians)\n";
+    out += profile_text(r);
+    if (!r.details_after.empty()) {
+        out += "  per frame    ";
+        for (const auto& [name, per_frame] : details_per_frame(r)) {
+            std::snprintf(buf, sizeof buf, "%s %.1f  ", name.c_str(), per_frame);
+            out += buf;
+        }
+        out += "\n";
+    }
     std::snprintf(buf, sizeof buf, "  stream hash  %s (%u threads, %s sort)\n", hex64(r.stream_hash).c_str(), r.threads,
                   r.opts.sort.c_str());
     out += buf;

@@ -23,7 +23,14 @@ struct run_result {
     std::array<double, stage_count> stage_median_ms{};
     std::uint32_t threads = 1;
     double wall_s = 0;
+    std::vector<named_count> details_before, details_after;  // backend counters around the measured frames
 };
+
+// Backend-specific counters per measured frame (after - before) / frames.
+std::vector<std::pair<std::string, double>> details_per_frame(const run_result& r);
+// The thesis-style profile: each stage's share of the median frame and the bottleneck named.
+std::string profile_text(const run_result& r);
+std::string bottleneck(const run_result& r);
 
 nlohmann::json to_json(const run_result& r);
 std::string summary(const run_result& r);

@@ -6,10 +6,16 @@
 
 namespace pace {
 
-void profiler::end_frame(bool record) {
+void profiler::record(stage s, clock::time_point start, clock::time_point end) {
+    const double ms = std::chrono::duration<double, std::milli>(end - start).count();
+    add(s, ms);
+    if (tracing_) events_.push_back({s, start, ms, std::this_thread::get_id(), frames_.size()});
+}
+
+void profiler::end_frame(bool keep) {
     last_ = current_;
-    last_recorded_ = record;
-    if (record) frames_.push_back(current_);
+    last_recorded_ = keep;
+    if (keep) frames_.push_back(current_);
     current_ = {};
 }
 

@@ -101,8 +101,7 @@ status renderer::render() {
         auto zone = profiler_.scoped(stage::execute);
         result = backend_.execute(stream_);
     }
-    profiler_.add(stage::frame,
-                  std::chrono::duration<double, std::milli>(pace::profiler::clock::now() - frame_start).count());
+    profiler_.record(stage::frame, frame_start, pace::profiler::clock::now());
     profiler_.end_frame();
     ++frame_index_;
     return result;

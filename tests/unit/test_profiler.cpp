@@ -35,5 +35,26 @@ TEST(profiler, zones_sum_per_stage_within_a_frame) {
     EXPECT_EQ(p.samples(stage::sort), (std::vector<double>{3.5}));
 }
 
+TEST(profiler, tracing_keeps_each_span_with_its_thread_and_frame) {
+    profiler p;
+    { auto z = p.scoped(stage::cull); }
+    EXPECT_TRUE(p.events().empty());  // off by default
+    p.set_tracing(true);
+    const auto t0 = profiler::clock::now();
+    p.record(stage::sort, t0, t0 + std::chrono::microseconds(1500));
+    p.end_frame();
+    std::thread([&] { p.record(stage::encode, t0, t0 + std::chrono::milliseconds(2)); }).join();
+    ASSERT_EQ(p.events().size(), 2u);
+    EXPECT_EQ(p.events()[0].what, stage::sort);
+    EXPECT_DOUBLE_EQ(p.events()[0].ms, 1.5);
+    EXPECT_EQ(p.events()[0].frame, 0u);
+    EXPECT_EQ(p.events()[0].thread, std::this_thread::get_id());
+    EXPECT_EQ(p.events()[1].frame, 1u);
+    EXPECT_NE(p.events()[1].thread, std::this_thread::get_id());
+    EXPECT_DOUBLE_EQ(p.frames()[0][static_cast<std::size_t>(stage::sort)], 1.5);
+    p.reset();
+    EXPECT_TRUE(p.events().empty());
+}
+
 }  // namespace
 }  // namespace pace

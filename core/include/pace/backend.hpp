@@ -49,6 +49,13 @@ struct backend_counters {
     std::uint64_t warnings = 0;  // API validation warnings
 };
 
+// A backend-specific figure for the report (e.g. {"gl_calls", 1234}), counted since creation;
+// the names are stable.
+struct named_count {
+    std::string name;
+    std::uint64_t value = 0;
+};
+
 class backend {
 public:
     virtual ~backend() = default;
@@ -85,6 +92,7 @@ public:
     // GPU time per pass of the latest frame whose timings are available (may lag a few frames).
     virtual std::vector<gpu_pass_time> gpu_times() { return {}; }
     virtual backend_counters counters() const = 0;
+    virtual std::vector<named_count> details() const { return {}; }
 };
 
 }  // namespace pace

@@ -1,11 +1,13 @@
 // The CPU profiler: scoped zones per stage, summed per frame, kept for every recorded frame so
-// medians and percentiles can be reported.
+// medians and percentiles can be reported. With tracing on it also keeps every zone's start,
+// duration and thread, for a timeline (pacemark --trace writes them as Chrome trace events).
 #pragma once
 
 #include <array>
 #include <chrono>
 #include <cstdint>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 namespace pace {
@@ -33,10 +35,18 @@ public:
     using clock = std::chrono::steady_clock;
     using frame_times = std::array<double, stage_count>;  // milliseconds
 
+    struct trace_event {
+        stage what;
+        clock::time_point start;
+        double ms = 0;
+        std::thread::id thread;
+        std::uint64_t frame = 0;  // frames ended before it, since the last reset
+    };
+
     class zone {
     public:
         zone(profiler& p, stage s) : p_(p), s_(s), start_(clock::now()) {}
-        ~zone() { p_.add(s_, std::chrono::duration<double, std::milli>(clock::now() - start_).count()); }
+        ~zone() { p_.record(s_, start_, clock::now()); }
         zone(const zone&) = delete;
         zone& operator=(const zone&) = delete;
 
@@ -48,15 +58,23 @@ public:
 
     zone scoped(stage s) { return zone(*this, s); }
     void add(stage s, double ms) { current_[static_cast<std::size_t>(s)] += ms; }
+    // A span of `s` that ran from start to end: summed like add, and traced when tracing.
+    void record(stage s, clock::time_point start, clock::time_point end);
 
-    // Ends the current frame: its sums are kept if `record` (warm-up frames are not), then reset.
-    void end_frame(bool record = true);
+    // Tracing keeps every span; off by default (a vector push per zone).
+    void set_tracing(bool on) { tracing_ = on; }
+    bool tracing() const { return tracing_; }
+    const std::vector<trace_event>& events() const { return events_; }
+
+    // Ends the current frame: its sums are kept if `keep` (warm-up frames are not), then reset.
+    void end_frame(bool keep = true);
     const frame_times& last_frame() const { return last_; }
     // Adds to the frame just ended (e.g. GPU time, known only after the frame was submitted).
     void add_to_last(stage s, double ms);
     const std::vector<frame_times>& frames() const { return frames_; }
     void reset() {
         frames_.clear();
+        events_.clear();
         current_ = {};
         last_ = {};
         last_recorded_ = false;
@@ -69,6 +87,8 @@ private:
     frame_times last_{};
     bool last_recorded_ = false;
     std::vector<frame_times> frames_;
+    bool tracing_ = false;
+    std::vector<trace_event> events_;
 };
 
 struct summary_stats {

@@ -1,0 +1,66 @@
+#include "measure.hpp"
+
+#include "pace/backend_registry.hpp"
+
+namespace pace::pacemark {
+
+result<session> open_session(const options& o) {
+    backend_options bo{.width = o.width, .height = o.height, .context = o.context, .device = o.device,
+                       .gpu_timers = o.gpu_timers};
+    auto made = make_backend(o.backend, bo);
+    if (!made) return made.err();
+    session out{std::move(*made), nullptr};
+    auto created = scene::create(*out.b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
+    if (!created) return created.err();
+    out.s = std::move(*created);
+    return out;
+}
+
+result<measurement> measure(session& ses, const options& o, bool trace, const std::function<void(std::uint32_t)>& tick) {
+    backend& b = *ses.b;
+    renderer& r = ses.s->renderer();
+    r.set_threads(o.threads);
+    r.set_sort(o.sort == "std" ? sort_algorithm::std_sort : o.sort == "tbb" ? sort_algorithm::tbb_sort : sort_algorithm::radix);
+    r.profiler().set_tracing(trace);
+
+    measurement m;
+    const auto wall_start = profiler::clock::now();
+    const std::uint32_t total = o.warmup + o.frames;
+    for (std::uint32_t f = 0; f < total; ++f) {
+        if (f == o.warmup) {
+            r.profiler().reset();
+            m.epoch = profiler::clock::now();
+            // Backend counters are reported per measured frame: snapshot them as measuring begins.
+            m.result.details_before = b.details();
+        }
+        ses.s->set_frame(f);
+        if (status st = r.render(); !st) return make_error(st.err().code, "frame " + std::to_string(f) + ": " + st.err().message);
+        // GPU timings arrive a few frames late; each frame records the latest available.
+        double gpu_ms = 0;
+        const std::vector<gpu_pass_time> passes = b.gpu_times();
+        for (const gpu_pass_time& t : passes) gpu_ms += t.ms;
+        r.profiler().add_to_last(stage::gpu, gpu_ms);
+        if (trace && f >= o.warmup) m.gpu.push_back({f - o.warmup, passes});
+        if (tick) tick(f + 1);
+    }
+    if (status st = b.finish(); !st) return st.err();
+
+    run_result& res = m.result;
+    res.opts = o;
+    res.backend = std::string(b.name());
+    res.device = b.device();
+    res.visible_instances = r.stats().visible_instances;
+    res.jobs = r.stats().jobs;
+    res.counts = r.last_stream().counts();
+    res.stream_hash = r.last_stream().hash();
+    res.threads = r.threads();
+    res.frame_ms = summarize(r.profiler().samples(stage::frame));
+    for (std::size_t st = 0; st < stage_count; ++st)
+        res.stage_median_ms[st] = summarize(r.profiler().samples(static_cast<stage>(st))).median;
+    res.details_after = b.details();
+    res.wall_s = std::chrono::duration<double>(profiler::clock::now() - wall_start).count();
+    if (trace) m.events = r.profiler().events();
+    return m;
+}
+
+}  // namespace pace::pacemark

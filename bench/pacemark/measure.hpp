@@ -1,0 +1,41 @@
+// One pacemark measurement: a backend and the scene on it, rendered for warm-up plus measured
+// frames, summarised as a run_result. The single run, the sweeps and the trace share it.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "options.hpp"
+#include "pace/backend.hpp"
+#include "pacemark_scene.hpp"
+#include "report.hpp"
+
+namespace pace::pacemark {
+
+struct session {
+    std::unique_ptr<backend> b;
+    std::unique_ptr<scene> s;
+};
+
+// Fails with unknown_backend or invalid_argument for a bad name (a usage error), otherwise with
+// what the backend or scene reported.
+result<session> open_session(const options& o);
+
+// GPU pass times as the backend reported them after a measured frame.
+struct gpu_frame {
+    std::uint64_t frame = 0;
+    std::vector<gpu_pass_time> passes;
+};
+
+struct measurement {
+    run_result result;
+    std::vector<profiler::trace_event> events;  // with tracing on
+    std::vector<gpu_frame> gpu;                 // with tracing on
+    profiler::clock::time_point epoch;          // when measuring began
+};
+
+// Renders o.warmup + o.frames frames; `tick` is called after each with the frames done.
+result<measurement> measure(session& s, const options& o, bool trace, const std::function<void(std::uint32_t)>& tick);
+
+}  // namespace pace::pacemark
