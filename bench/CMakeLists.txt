@@ -12,7 +12,8 @@ if(PACE_BUILD_BENCH)
 
   add_executable(pacemark pacemark/main.cpp pacemark/options.cpp pacemark/report.cpp pacemark/compare.cpp
                           pacemark/measure.cpp pacemark/sweep.cpp pacemark/svg_plot.cpp pacemark/trace.cpp)
-  target_link_libraries(pacemark PRIVATE pace_pacemark_scene pace_gl pace_vk pace_gl_baselines nlohmann_json::nlohmann_json)
+  target_link_libraries(pacemark PRIVATE pace_pacemark_scene pace_gl pace_vk pace_gl_baselines pace_compare
+                      nlohmann_json::nlohmann_json)
 endif()
 
 # Micro-benchmarks (Google Benchmark): build/bin/pace-microbench. Measurements, not tests.

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "gl_baselines.hpp"
+#include "pace/compare/image_diff.hpp"
 #include "pace/backend_registry.hpp"
 #include "pace/profiler.hpp"
 #include "pacemark_scene.hpp"
@@ -31,11 +32,10 @@ nlohmann::json mode_json(const summary_stats& s, std::uint32_t visible, std::uin
             {"draw_calls", draws}};
 }
 
+// Pixels that differ at all; -1 when the images cannot be compared.
 std::size_t differing_pixels(const image_rgba8& a, const image_rgba8& b) {
-    if (a.width != b.width || a.height != b.height) return std::size_t(-1);
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < a.pixels.size(); i += 4) n += std::memcmp(&a.pixels[i], &b.pixels[i], 4) != 0;
-    return n;
+    auto d = compare::diff(a, b, compare::tolerance::exact());
+    return d ? std::size_t(d->differing) : std::size_t(-1);
 }
 
 void write_report(const options& o, const nlohmann::json& j) {

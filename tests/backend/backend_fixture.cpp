@@ -43,20 +43,10 @@ parameter_block_handle backend_test::color(glm::vec4 rgba, std::vector<texture_b
     return p;
 }
 
-texture_handle backend_test::checker(bool mips) {
-    static const std::uint8_t texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
-    return kit->texture(2, 2, texels, mips);
-}
-
 image_rgba8 backend_test::run(const command_stream& s, render_target_handle target) {
     auto img = kit->run(s, target);
     EXPECT_TRUE(img.ok()) << (img.ok() ? "" : img.err().message);
     return img.ok() ? *img : image_rgba8{};
-}
-
-rgba8 to_rgba8(glm::vec4 c) {
-    auto u = [](float v) { return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
-    return {u(c.r), u(c.g), u(c.b), u(c.a)};
 }
 
 ::testing::AssertionResult near(rgba8 a, rgba8 e, int tol) {

@@ -30,7 +30,7 @@ protected:
     parameter_block_handle color(glm::vec4 rgba, std::vector<texture_binding> textures = {});
     buffer_handle quad(float x0, float y0, float x1, float y1, float z = -1.0f) { return kit->quad(x0, y0, x1, y1, z); }
     buffer_handle triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c, float z = -1.0f) { return kit->triangle(a, b, c, z); }
-    texture_handle checker(bool mips = false);
+    texture_handle checker(bool mips = false) { return kit->checker(mips); }
 
     void begin(command_stream& s, render_target_handle target, glm::vec4 clear, std::uint32_t w = size,
                std::uint32_t h = size) {
@@ -50,7 +50,5 @@ protected:
 };
 
 ::testing::AssertionResult near(rgba8 actual, rgba8 expected, int tolerance);
-// A colour as an RGBA8 target stores it (round to nearest).
-rgba8 to_rgba8(glm::vec4 c);
 
 }  // namespace pace::test

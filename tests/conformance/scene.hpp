@@ -15,6 +15,7 @@ namespace pace::conformance {
 
 using test::quad_vertex;
 using test::scene_kit;
+using test::to_rgba8;
 
 // flat: every pixel is a constant colour or a clear colour, so backends agree to the bit.
 // shaded: filtering, blending, lighting or encoding arithmetic: at most 2/255 per channel and
@@ -48,7 +49,5 @@ const conformance_scene* find_scene(std::string_view name);
 // The scene tables, one per file.
 void add_raster_scenes(std::vector<conformance_scene>& out);    // streams recorded by hand
 void add_renderer_scenes(std::vector<conformance_scene>& out);  // through the renderer
-
-rgba8 to_rgba8(glm::vec4 c);
 
 }  // namespace pace::conformance

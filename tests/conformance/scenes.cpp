@@ -1,6 +1,3 @@
-#include <algorithm>
-#include <cmath>
-
 #include "scene.hpp"
 
 namespace pace::conformance {
@@ -19,11 +16,6 @@ const conformance_scene* find_scene(std::string_view name) {
     for (const conformance_scene& s : all_scenes())
         if (s.name == name) return &s;
     return nullptr;
-}
-
-rgba8 to_rgba8(glm::vec4 c) {
-    auto u = [](float v) { return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
-    return {u(c.r), u(c.g), u(c.b), u(c.a)};
 }
 
 }  // namespace pace::conformance

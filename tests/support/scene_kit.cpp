@@ -61,9 +61,9 @@ texture_handle scene_kit::texture(std::uint32_t w, std::uint32_t h, std::span<co
                                     .generate_mipmaps = mipmaps, .pixels = std::as_bytes(texels)}));
 }
 
-texture_handle scene_kit::checker() {
+texture_handle scene_kit::checker(bool mipmaps) {
     static const std::uint8_t texels[16] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
-    return texture(2, 2, texels, false);
+    return texture(2, 2, texels, mipmaps);
 }
 
 render_target_handle scene_kit::target(const render_target_desc& desc) { return check(b_.create_render_target(desc)); }
@@ -123,6 +123,11 @@ result<image_rgba8> scene_kit::read(render_target_handle target) {
     if (failed_) return first_error_;
     if (status st = b_.finish(); !st) return st.err();
     return b_.read_pixels(target);
+}
+
+rgba8 to_rgba8(glm::vec4 c) {
+    auto u = [](float v) { return std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+    return {u(c.r), u(c.g), u(c.b), u(c.a)};
 }
 
 glm::vec4 bilinear_checker(glm::vec2 uv) {

@@ -40,7 +40,7 @@ public:
     // RGBA8 texels, row 0 first.
     texture_handle texture(std::uint32_t w, std::uint32_t h, std::span<const std::uint8_t> texels, bool mipmaps);
     // A 2x2 texture: red, green (row 0) / blue, white (row 1).
-    texture_handle checker();
+    texture_handle checker(bool mipmaps = false);
     render_target_handle target(const render_target_desc& desc);
 
     // Begins a pass on `target` with the kit's camera over a w x h viewport (0 = the kit's size).
@@ -73,6 +73,9 @@ private:
     bool failed_ = false;
     error first_error_;
 };
+
+// A colour as an RGBA8 target stores it (round to nearest).
+rgba8 to_rgba8(glm::vec4 c);
 
 // The kit's 2x2 checker as linear filtering samples it at uv (away from the border).
 glm::vec4 bilinear_checker(glm::vec2 uv);
