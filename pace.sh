@@ -24,8 +24,9 @@ usage: ./pace.sh COMMAND [ARGS]
                         build-asan/ and runs the unit label
   test --update-goldens build, redraw every conformance scene and rewrite tests/golden/
                         (for review: it says which images are new or changed)
-  results               build, then regenerate the README's Results: compare on gl, instance
-                        sweeps on gl and vk, a thread sweep on null; into docs/results/
+  results               build, then regenerate the README's Results: compare on gl and vk
+                        (1280x720 and 320x180), instance sweeps on gl and vk, a thread
+                        sweep on null; into docs/results/
   help                  this text
 USAGE
 }
@@ -113,6 +114,10 @@ case "$cmd" in
     mkdir -p docs/results
     sweep=instances=1000,8000,64000,512000,1000000
     ./build/bin/pacemark --compare --frames 50 --warmup 5 --report docs/results/compare-gl.json
+    ./build/bin/pacemark --backend vk --compare --frames 50 --warmup 5 --report docs/results/compare-vk.json
+    ./build/bin/pacemark --compare --size 320x180 --frames 50 --warmup 5 --report docs/results/compare-gl-320x180.json
+    ./build/bin/pacemark --backend vk --compare --size 320x180 --frames 50 --warmup 5 \
+      --report docs/results/compare-vk-320x180.json
     ./build/bin/pacemark --backend gl --report docs/results/default-gl.json --frames 50 --warmup 5
     ./build/bin/pacemark --backend vk --report docs/results/default-vk.json --frames 50 --warmup 5
     ./build/bin/pacemark --backend gl --sweep "$sweep" --frames 20 --warmup 2 --report docs/results/sweep-gl.json

@@ -43,9 +43,9 @@ add_executable(pace_backend_tests
   backend/backend_fixture.cpp
   backend/test_pixels.cpp
   backend/test_pacemark_image.cpp
-  backend/test_gl_baselines.cpp
+  backend/test_baselines.cpp
 )
-target_link_libraries(pace_backend_tests PRIVATE pace_test_support pace_gl_baselines pace_pacemark_scene
+target_link_libraries(pace_backend_tests PRIVATE pace_test_support pace_baselines pace_pacemark_scene
                       GTest::gtest_main)
 gtest_discover_tests(pace_backend_tests
   PROPERTIES LABELS backend
@@ -151,6 +151,17 @@ if(TARGET pacemark)
   pacemark_gl_cli_test(writes_png 0 "image        ${OUT}/gl.png" --frames 1 --warmup 0 --size 160x90 --out ${OUT}/gl.png)
   pacemark_gl_cli_test(compare 0 "pixels differing from pace: ideal 0, naive 0"
                        --compare --frames 2 --warmup 0 --size 160x90)
+  pacemark_gl_cli_test(vk_compare 0 "pixels differing from pace: ideal 0, naive 0"
+                       --backend vk --compare --frames 2 --warmup 0 --size 160x90)
+  add_test(NAME cli.pacemark.vk.baselines_validation_clean
+           COMMAND ${EXPECT} 0 "!Validation Error" env VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation
+                   $<TARGET_FILE:pacemark> --backend vk --compare --frames 2 --warmup 0 --size 160x90)
+  set_tests_properties(cli.pacemark.vk.baselines_validation_clean PROPERTIES LABELS "backend;cli")
+  pacemark_gl_cli_test(vk_naive_report 0 "\"draw_calls\": 5"
+                       --backend vk --mode naive --frames 2 --warmup 0 --size 160x90 --report ${OUT}/vk-naive.json --quiet
+                       --print-report)
+  pacemark_gl_cli_test(gl_state_by_kind 0 "\"state.program\": 1.0"
+                       --frames 2 --warmup 0 --size 160x90 --report ${OUT}/gl-state.json --quiet --print-report)
   pacemark_gl_cli_test(vk_unknown_device 2 "vk: no device '7'; devices:" --backend vk --device 7 --frames 1)
   add_test(NAME cli.pacemark.vk.validation_clean
            COMMAND ${EXPECT} 0 "!vk validation" env VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation
@@ -161,7 +172,7 @@ if(TARGET pacemark)
                    env VK_ICD_FILENAMES=${OUT}/no-such-icd.json $<TARGET_FILE:pacemark> --backend vk --frames 1)
   set_tests_properties(cli.pacemark.vk.no_driver PROPERTIES LABELS "backend;cli")
   pacemark_gl_cli_test(gl_and_vk_agree 0 "pixels differing from gl's image: 0" --backend gl,vk --frames 1 --warmup 0)
-  pacemark_cli_test(compare_needs_gl 2 "flag '--compare' needs --backend gl" --backend null --compare)
+  pacemark_cli_test(compare_needs_gl_or_vk 2 "flag '--compare' needs --backend gl or vk" --backend null --compare)
   pacemark_gl_cli_test(egl_report 0 "\"draw_calls\": 6"
                        --context egl --frames 2 --warmup 0 --size 160x90 --report ${OUT}/egl.json --quiet --print-report)
   pacemark_cli_test(sweep_writes_csv_json_svg 0 "report ${OUT}/sweep.json, table ${OUT}/sweep.csv, plot ${OUT}/sweep.svg"

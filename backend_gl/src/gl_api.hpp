@@ -14,12 +14,15 @@
 namespace pace::gl {
 
 struct gl_api {
-    // pName is the raw entry point; Name(...) calls it and counts the call.
+    // pName is the raw entry point; Name(...) calls it and counts the call, in all and per
+    // entry point (nName), so the report can give state changes by kind.
 #define PACE_GL_MEMBER(type, name)              \
     type p##name = nullptr;                     \
+    mutable std::uint64_t n##name = 0;          \
     template <class... A>                       \
     auto name(A... args) const {                \
         ++calls;                                \
+        ++n##name;                              \
         return p##name(args...);                \
     }
     PACE_GL_FUNCTIONS(PACE_GL_MEMBER)

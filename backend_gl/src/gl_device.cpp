@@ -143,7 +143,18 @@ backend_counters gl_device::counters() const {
 std::vector<named_count> gl_device::details() const {
     // Rings are persistently mapped and fenced rather than orphaned: ring_stalls counts the
     // frames that waited for the GPU to free a region.
+    // State changes by kind are the GL calls of each kind actually issued (after the cache).
     return {{"gl_calls", gl_.calls},
+            {"gl_draws", gl_.nDrawElementsInstancedBaseVertexBaseInstance},
+            {"state.program", gl_.nUseProgram},
+            {"state.vertex_array", gl_.nBindVertexArray},
+            {"state.vertex_buffer", gl_.nVertexArrayVertexBuffer + gl_.nVertexArrayElementBuffer},
+            {"state.uniform_buffer", gl_.nBindBufferRange},
+            {"state.texture", gl_.nBindTextureUnit + gl_.nBindSampler},
+            {"state.framebuffer", gl_.nBindFramebuffer},
+            {"state.fixed_function", gl_.nEnable + gl_.nDisable + gl_.nCullFace + gl_.nDepthFunc + gl_.nDepthMask +
+                                         gl_.nBlendFuncSeparate + gl_.nColorMask + gl_.nViewport + gl_.nScissor},
+            {"buffer_uploads", gl_.nNamedBufferSubData},
             {"state_calls_skipped", gl_stats_.redundant_skipped},
             {"ring_stalls", gl_stats_.ring_stalls}};
 }

@@ -57,6 +57,7 @@ status gl_device::execute(const command_stream& stream) {
     // The ring region of this frame must be free: the GPU finished with it frames_in_flight ago.
     frame_slot_ = std::uint32_t(frame_index_ % frames_in_flight);
     if (GLsync& fence = fences_[frame_slot_]) {
+        profiler::zone wait(profiler_, stage::present);
         if (gl_.ClientWaitSync(fence, 0, 0) == GL_TIMEOUT_EXPIRED) {
             ++gl_stats_.ring_stalls;
             gl_.ClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, 5'000'000'000ull);
@@ -278,8 +279,17 @@ status gl_device::execute(const command_stream& stream) {
                                  0, 0, GLint(w), GLint(h), GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
     end_frame_timers();
-    fences_[frame_slot_] = gl_.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-    if (context_->is_window()) context_->present();
+    {
+        // GL has no explicit submit; the flush hands the frame to the driver now, so it renders
+        // while the application builds the next one.
+        profiler::zone submit(profiler_, stage::submit);
+        fences_[frame_slot_] = gl_.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+        gl_.Flush();
+    }
+    if (context_->is_window()) {
+        profiler::zone present(profiler_, stage::present);
+        context_->present();
+    }
     ++frame_index_;
     ++counters_.frames;
     if (first.ok() && counters_.errors != errors_before)

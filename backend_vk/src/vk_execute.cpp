@@ -30,13 +30,18 @@ status vk_device::execute(const command_stream& stream) {
     frame_slot_ = std::uint32_t(frame_index_ % frames_in_flight);
     vk_frame& f = frames_[frame_slot_];
     if (f.submitted) {
+        profiler::zone wait(profiler_, stage::present);
         vkWaitForFences(device_handle_, 1, &f.fence, VK_TRUE, UINT64_MAX);
         vkResetFences(device_handle_, 1, &f.fence);
         read_timers(f);
         f.submitted = false;
     }
     std::uint32_t image = 0;
-    const bool presenting = window_ && window_->acquire(gpu_, device_handle_, acquired_[frame_slot_], image);
+    bool presenting = false;
+    if (window_) {
+        profiler::zone acquire(profiler_, stage::present);
+        presenting = window_->acquire(gpu_, device_handle_, acquired_[frame_slot_], image);
+    }
     vkResetCommandPool(device_handle_, f.pool, 0);
     for (vk_worker& w : f.workers) {
         vkResetCommandPool(device_handle_, w.pool, 0);
@@ -331,11 +336,17 @@ status vk_device::execute(const command_stream& stream) {
         submit.pSignalSemaphoreInfos = &signal;
     }
     ++vk_counts_.submissions;
-    if (VkResult r = vkQueueSubmit2(queue_, 1, &submit, f.fence); r != VK_SUCCESS)
-        fail(make_error(log_code::backend_message, "vkQueueSubmit2: " + result_name(r)));
-    else
-        f.submitted = true;
-    if (presenting && f.submitted) window_->present(gpu_, device_handle_, queue_, image);
+    {
+        profiler::zone submitting(profiler_, stage::submit);
+        if (VkResult r = vkQueueSubmit2(queue_, 1, &submit, f.fence); r != VK_SUCCESS)
+            fail(make_error(log_code::backend_message, "vkQueueSubmit2: " + result_name(r)));
+        else
+            f.submitted = true;
+    }
+    if (presenting && f.submitted) {
+        profiler::zone present(profiler_, stage::present);
+        window_->present(gpu_, device_handle_, queue_, image);
+    }
     ++frame_index_;
     ++counters_.frames;
     if (first.ok() && counters_.errors != errors_before)

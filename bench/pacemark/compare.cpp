@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "gl_baselines.hpp"
+#include "baseline.hpp"
 #include "pace/compare/image_diff.hpp"
 #include "pace/backend_registry.hpp"
 #include "pace/profiler.hpp"
@@ -46,10 +46,18 @@ void write_report(const options& o, const nlohmann::json& j) {
 
 }  // namespace
 
+namespace {
+
+baselines::config baseline_config(const options& o) {
+    return {.instances = o.instances, .width = o.width, .height = o.height, .context = o.context, .device = o.device};
+}
+
+}  // namespace
+
 int run_baseline(const options& o) {
-    const baselines::gl_mode mode = o.mode == "ideal" ? baselines::gl_mode::ideal : baselines::gl_mode::naive;
-    auto b = baselines::gl_baseline::create(mode, {o.instances, o.width, o.height, o.context.empty() ? "osmesa" : o.context});
-    if (!b) return fail(1, b.err().message);
+    const baselines::mode mode = o.mode == "ideal" ? baselines::mode::ideal : baselines::mode::naive;
+    auto b = baselines::make_baseline(o.backend, mode, baseline_config(o));
+    if (!b) return fail(b.err().code == log_code::invalid_argument ? 2 : 1, b.err().message);
     std::vector<double> times;
     for (std::uint32_t f = 0; f < o.warmup + o.frames; ++f) {
         const auto t = clock_type::now();
@@ -59,43 +67,44 @@ int run_baseline(const options& o) {
     const summary_stats s = summarize(times);
     nlohmann::json j = mode_json(s, (*b)->visible_instances(), (*b)->draw_calls());
     j["schema"] = "pace.pacemark/1";
+    j["backend"] = o.backend;
     j["mode"] = o.mode;
     j["instances"] = o.instances;
     j["frames"] = o.frames;
-    j["gl_errors"] = (*b)->gl_errors();
+    j["api_errors"] = (*b)->api_errors();
     write_report(o, j);
     if (!o.out.empty()) {
         auto img = (*b)->read_pixels();
         if (!img || !write_png(*img, o.out)) return fail(1, "--out: cannot write " + o.out);
     }
     if (!o.quiet)
-        std::printf("pacemark: %s baseline on gl, %u instances, %u frames: median %.3f ms, %u visible, %u draws\n",
-                    o.mode.c_str(), o.instances, o.frames, s.median, (*b)->visible_instances(), (*b)->draw_calls());
-    return (*b)->gl_errors() ? fail(1, "the baseline met GL errors") : 0;
+        std::printf("pacemark: %s baseline on %s, %u instances, %u frames: median %.3f ms, %u visible, %u draws\n",
+                    o.mode.c_str(), o.backend.c_str(), o.instances, o.frames, s.median, (*b)->visible_instances(),
+                    (*b)->draw_calls());
+    return (*b)->api_errors() ? fail(1, "the baseline met " + o.backend + " API errors") : 0;
 }
 
 int run_compare(const options& o) {
-    const std::string context = o.context.empty() ? "osmesa" : o.context;
-    auto made = make_backend("gl", {.width = o.width, .height = o.height, .context = context, .gpu_timers = o.gpu_timers});
+    if (!o.mesh.empty()) return fail(2, "--compare draws the box; drop --mesh");
+    auto made = make_backend(o.backend, {.width = o.width, .height = o.height, .context = o.context, .device = o.device,
+                                         .gpu_timers = o.gpu_timers});
     if (!made) return fail(1, made.err().message);
-    backend& gl = **made;
-    auto s = scene::create(gl, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
+    backend& pace_backend = **made;
+    auto s = scene::create(pace_backend, {.instances = o.instances, .width = o.width, .height = o.height});
     if (!s) return fail(1, s.err().message);
-    const baselines::gl_baseline_config bc{o.instances, o.width, o.height, context};
-    auto ideal = baselines::gl_baseline::create(baselines::gl_mode::ideal, bc);
-    auto naive = baselines::gl_baseline::create(baselines::gl_mode::naive, bc);
+    auto ideal = baselines::make_baseline(o.backend, baselines::mode::ideal, baseline_config(o));
+    auto naive = baselines::make_baseline(o.backend, baselines::mode::naive, baseline_config(o));
     if (!ideal) return fail(1, ideal.err().message);
     if (!naive) return fail(1, naive.err().message);
-    if (!o.mesh.empty()) return fail(2, "--compare draws the box; drop --mesh");
 
     // Interleaved, frame by frame, so all three meet the same machine load; each frame is timed
-    // until the GPU is done with it (pace: render + finish; baselines: draw + glFinish).
+    // until the device is done with it (pace: render + finish; baselines: draw + wait).
     std::vector<double> tp, ti, tn;
     for (std::uint32_t f = 0; f < o.warmup + o.frames; ++f) {
         auto t = clock_type::now();
         (*s)->set_frame(f);
         if (status st = (*s)->renderer().render(); !st) return fail(1, st.err().message);
-        (void)gl.finish();
+        (void)pace_backend.finish();
         const double pace_ms = ms_since(t);
         t = clock_type::now();
         if (status st = (*ideal)->render(f); !st) return fail(1, st.err().message);
@@ -107,7 +116,7 @@ int run_compare(const options& o) {
     }
     const summary_stats sp = summarize(tp), si = summarize(ti), sn = summarize(tn);
     const std::uint32_t visible = (*s)->renderer().stats().visible_instances;
-    auto pace_img = gl.read_pixels({});
+    auto pace_img = pace_backend.read_pixels({});
     auto ideal_img = (*ideal)->read_pixels();
     auto naive_img = (*naive)->read_pixels();
     const std::size_t diff_ideal = pace_img && ideal_img ? differing_pixels(*pace_img, *ideal_img) : std::size_t(-1);
@@ -115,10 +124,12 @@ int run_compare(const options& o) {
 
     const double pace_ips = visible * 1000.0 / sp.median;
     const double ideal_ips = (*ideal)->visible_instances() * 1000.0 / si.median;
+    const std::string device = pace_backend.device().name + " (" + pace_backend.device().version + ")";
     nlohmann::json j = {
         {"schema", "pace.pacemark/1"},
-        {"backend", "gl"},
-        {"device", gl.device().name + " (" + gl.device().version + ")"},
+        {"backend", o.backend},
+        {"device", device},
+        {"size", {{"width", o.width}, {"height", o.height}}},
         {"instances", o.instances},
         {"frames", o.frames},
         {"warmup", o.warmup},
@@ -132,8 +143,8 @@ int run_compare(const options& o) {
     };
     write_report(o, j);
     if (!o.quiet) {
-        std::printf("pacemark --compare: gl on %s, %ux%u, %u instances, %u frames each (+%u warm-up), interleaved\n",
-                    gl.device().name.c_str(), o.width, o.height, o.instances, o.frames, o.warmup);
+        std::printf("pacemark --compare: %s on %s, %ux%u, %u instances, %u frames each (+%u warm-up), interleaved\n",
+                    o.backend.c_str(), pace_backend.device().name.c_str(), o.width, o.height, o.instances, o.frames, o.warmup);
         std::printf("  %-6s median %8.3f ms  p95 %8.3f ms  %6u draws  %10.0f instances/s\n", "pace", sp.median, sp.p95,
                     unsigned((*s)->renderer().last_stream().counts().draws), pace_ips);
         std::printf("  %-6s median %8.3f ms  p95 %8.3f ms  %6u draws  %10.0f instances/s\n", "ideal", si.median, si.p95,

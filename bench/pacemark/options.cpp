@@ -46,9 +46,10 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       chrome://tracing): CPU zones per thread, GPU passes on their own track
   --sweep KEY=A,B,... run every point: instances=1000,8000,... or threads=1,2,...; writes
                       the report (default pacemark-sweep.json) with .csv and .svg beside it
-  --mode MODE         pace (default), or a hand-written GL baseline: ideal (one instanced
-                      draw per face colour) or naive (one draw per instance and face)
-  --compare           run pace, ideal and naive interleaved in one process (gl only);
+  --mode MODE         pace (default), or a hand-written gl or vk baseline: ideal (one
+                      instanced draw per face colour) or naive (one draw per instance and
+                      face, the transform a uniform on gl, a push constant on vk)
+  --compare           run pace, ideal and naive interleaved in one process (gl or vk);
                       every frame is timed to completion; the report adds "compare"
   --threads N         worker threads for cull, key, sort and encode (default: all cores)
   --sort ALGORITHM    radix (default), or the baselines std (std::sort) and tbb
@@ -135,9 +136,9 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
     }
     if (o.backend.find(',') != std::string::npos && (o.compare || o.mode != "pace" || !o.out.empty()))
         return {std::nullopt, "flag '--backend' with a list takes neither --compare, --mode nor --out"};
-    if ((o.mode != "pace" || o.compare) && o.backend != "gl")
+    if ((o.mode != "pace" || o.compare) && o.backend != "gl" && o.backend != "vk")
         return {std::nullopt, "flag '" + std::string(o.compare ? "--compare" : "--mode") +
-                                  "' needs --backend gl: the hand-written baselines are GL code"};
+                                  "' needs --backend gl or vk: the hand-written baselines are GL and Vulkan code"};
     if (!o.sweep_key.empty() && (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos || !o.out.empty()))
         return {std::nullopt, "flag '--sweep' measures the pace mode on one backend; drop --compare, --mode, --out and backend lists"};
     if (!o.trace.empty() && (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos))

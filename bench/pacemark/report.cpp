@@ -37,24 +37,36 @@ std::vector<std::pair<std::string, double>> details_per_frame(const run_result& 
     return out;
 }
 
-// The CPU stages the renderer times on its own thread; `execute` is the backend consuming the
-// stream (GL calls, Vulkan recording and submission, and any wait for a free ring region).
-static constexpr stage cpu_stages[] = {stage::cull, stage::key, stage::sort, stage::encode, stage::execute};
+// The stages timed on the calling thread, which add up to the frame: the renderer's cull, key,
+// sort and encode; the backend's execute (turning the stream into API calls or command
+// buffers), submit (vkQueueSubmit2, glFlush) and present (waiting for a free frame slot, and
+// presenting to a window).
+static constexpr stage cpu_stages[] = {stage::cull,    stage::key,    stage::sort,   stage::encode,
+                                       stage::execute, stage::submit, stage::present};
 
 std::string bottleneck(const run_result& r) {
     const double frame = r.stage_median_ms[std::size_t(stage::frame)];
     if (frame <= 0) return "unknown (no frames)";
+    auto ms = [&](stage s) { return r.stage_median_ms[std::size_t(s)]; };
     stage worst = stage::cull;
-    for (stage s : cpu_stages)
-        if (r.stage_median_ms[std::size_t(s)] > r.stage_median_ms[std::size_t(worst)]) worst = s;
-    const double share = r.stage_median_ms[std::size_t(worst)] / frame;
-    char buf[160];
-    if (worst == stage::execute)
-        std::snprintf(buf, sizeof buf, "backend-bound: %s spends %.0f%% of the frame executing the stream", r.backend.c_str(),
-                      100.0 * share);
-    else
+    for (stage s : {stage::cull, stage::key, stage::sort, stage::encode})
+        if (ms(s) > ms(worst)) worst = s;
+    const double backend_ms = ms(stage::execute) + ms(stage::submit) + ms(stage::present);
+    char buf[200];
+    if (backend_ms > ms(worst)) {
+        if (ms(stage::present) > ms(stage::execute) + ms(stage::submit))
+            std::snprintf(buf, sizeof buf, "GPU-bound: %s waits %.0f%% of the frame for the device to finish earlier frames",
+                          r.backend.c_str(), 100.0 * ms(stage::present) / frame);
+        else
+            std::snprintf(buf, sizeof buf,
+                          "backend-bound: %s spends %.0f%% of the frame executing the stream (execute %.0f%%, submit %.0f%%, "
+                          "present/wait %.0f%%)",
+                          r.backend.c_str(), 100.0 * backend_ms / frame, 100.0 * ms(stage::execute) / frame,
+                          100.0 * ms(stage::submit) / frame, 100.0 * ms(stage::present) / frame);
+    } else {
         std::snprintf(buf, sizeof buf, "CPU-bound in %s (%.0f%% of the frame)", std::string(to_string(worst)).c_str(),
-                      100.0 * share);
+                      100.0 * ms(worst) / frame);
+    }
     return buf;
 }
 
@@ -66,7 +78,8 @@ std::string profile_text(const run_result& r) {
     for (stage s : cpu_stages) {
         const double ms = r.stage_median_ms[std::size_t(s)];
         sum += ms;
-        std::snprintf(buf, sizeof buf, "%s %.0f%%  ", std::string(to_string(s)).c_str(), frame > 0 ? 100.0 * ms / frame : 0.0);
+        std::snprintf(buf, sizeof buf, "%s %.0f%%  ", s == stage::present ? "present/wait" : std::string(to_string(s)).c_str(),
+                      frame > 0 ? 100.0 * ms / frame : 0.0);
         out += buf;
     }
     std::snprintf(buf, sizeof buf, "other %.0f%%  (shares of the median frame, %.3f ms)\n",

@@ -6,9 +6,9 @@
 
 namespace pace {
 
-void profiler::record(stage s, clock::time_point start, clock::time_point end) {
+void profiler::record(stage s, clock::time_point start, clock::time_point end, double nested_ms) {
     const double ms = std::chrono::duration<double, std::milli>(end - start).count();
-    add(s, ms);
+    add(s, std::max(0.0, ms - nested_ms));
     if (tracing_) events_.push_back({s, start, ms, std::this_thread::get_id(), frames_.size()});
 }
 

@@ -96,11 +96,14 @@ status renderer::render() {
     stats_.draws = static_cast<std::uint32_t>(stream_.counts().draws);
     stats_.state_changes = stream_.counts().state_changes();
 
-    status result;
-    {
-        auto zone = profiler_.scoped(stage::execute);
-        result = backend_.execute(stream_);
-    }
+    // execute's sum leaves out the submit and present/wait spans the backend records inside it.
+    const double nested_before = profiler_.current(stage::submit) + profiler_.current(stage::present);
+    const auto execute_start = pace::profiler::clock::now();
+    backend_.set_profiler(&profiler_);
+    status result = backend_.execute(stream_);
+    backend_.set_profiler(nullptr);
+    profiler_.record(stage::execute, execute_start, pace::profiler::clock::now(),
+                     profiler_.current(stage::submit) + profiler_.current(stage::present) - nested_before);
     profiler_.record(stage::frame, frame_start, pace::profiler::clock::now());
     profiler_.end_frame();
     ++frame_index_;

@@ -15,6 +15,7 @@
 #include "pace/image.hpp"
 #include "pace/parameter_block.hpp"
 #include "pace/pipeline.hpp"
+#include "pace/profiler.hpp"
 #include "pace/render_target.hpp"
 #include "pace/result.hpp"
 #include "pace/texture.hpp"
@@ -93,6 +94,14 @@ public:
     virtual std::vector<gpu_pass_time> gpu_times() { return {}; }
     virtual backend_counters counters() const = 0;
     virtual std::vector<named_count> details() const { return {}; }
+
+    // While set, execute records its own phases into `p`: stage::submit (handing the frame to
+    // the device: vkQueueSubmit2, glFlush) and stage::present (waiting for a frame slot to come
+    // free, and presenting to a window). The renderer sets it around each execute.
+    void set_profiler(profiler* p) { profiler_ = p; }
+
+protected:
+    profiler* profiler_ = nullptr;
 };
 
 }  // namespace pace

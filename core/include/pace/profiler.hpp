@@ -18,6 +18,8 @@ namespace pace {
     X(sort)                    \
     X(encode)                  \
     X(execute)                 \
+    X(submit)                  \
+    X(present)                 \
     X(gpu)                     \
     X(frame)
 
@@ -43,23 +45,32 @@ public:
         std::uint64_t frame = 0;  // frames ended before it, since the last reset
     };
 
+    // Records a span on destruction; a zone on no profiler (nullptr) records nothing, so a
+    // backend can time its phases whether or not a renderer is profiling it.
     class zone {
     public:
-        zone(profiler& p, stage s) : p_(p), s_(s), start_(clock::now()) {}
-        ~zone() { p_.record(s_, start_, clock::now()); }
+        zone(profiler* p, stage s) : p_(p), s_(s), start_(p ? clock::now() : clock::time_point{}) {}
+        ~zone() {
+            if (p_) p_->record(s_, start_, clock::now());
+        }
         zone(const zone&) = delete;
         zone& operator=(const zone&) = delete;
 
     private:
-        profiler& p_;
+        profiler* p_;
         stage s_;
         clock::time_point start_;
     };
 
-    zone scoped(stage s) { return zone(*this, s); }
+    zone scoped(stage s) { return zone(this, s); }
     void add(stage s, double ms) { current_[static_cast<std::size_t>(s)] += ms; }
     // A span of `s` that ran from start to end: summed like add, and traced when tracing.
-    void record(stage s, clock::time_point start, clock::time_point end);
+    // `nested_ms` is time inside the span already recorded as other stages (the backend's
+    // submit and present inside execute): the sums leave it out, so the stages of a frame add
+    // up to no more than the frame; the trace keeps the whole span, with the others nested.
+    void record(stage s, clock::time_point start, clock::time_point end, double nested_ms = 0.0);
+    // The current frame's sum for `s` so far.
+    double current(stage s) const { return current_[static_cast<std::size_t>(s)]; }
 
     // Tracing keeps every span; off by default (a vector push per zone).
     void set_tracing(bool on) { tracing_ = on; }

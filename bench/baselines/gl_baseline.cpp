@@ -1,8 +1,7 @@
-#include "gl_baselines.hpp"
-
-#include <cmath>
-#include <cstring>
+// The GL baselines, through the GL backend's entry-point loader and context providers.
 #include <vector>
+
+#include "baseline.hpp"
 
 #include "gl_api.hpp"
 #include "gl_context.hpp"
@@ -33,10 +32,10 @@ void APIENTRY count_errors(GLenum, GLenum type, GLuint, GLenum, GLsizei, const G
     if (type == GL_DEBUG_TYPE_ERROR) ++*static_cast<std::uint64_t*>(const_cast<void*>(user));
 }
 
-class baseline final : public gl_baseline {
+class gl_baseline final : public baseline {
 public:
-    baseline(gl_mode mode, const gl_baseline_config& c) : mode_(mode), config_(c) {}
-    ~baseline() override {
+    gl_baseline(mode m, const config& c) : mode_(m), config_(c), crowd_(c.instances, c.width, c.height) {}
+    ~gl_baseline() override {
         if (!ctx_) return;
         ctx_->make_current();
         gl_.DeleteBuffers(1, &vbo_);
@@ -49,6 +48,9 @@ public:
     }
 
     status init() {
+        if (!config_.context.empty() && config_.context != "osmesa" && config_.context != "egl")
+            return make_error(log_code::invalid_argument, "gl baseline: unknown context '" + config_.context +
+                                                              "'; available: osmesa (default), egl");
         auto ctx = config_.context == "egl" ? gl::make_egl_context({config_.width, config_.height, false})
                                             : gl::make_osmesa_context({config_.width, config_.height, false});
         if (!ctx) return ctx.err();
@@ -83,7 +85,7 @@ public:
         gl_.VertexArrayAttribBinding(vao_, 0, 0);
         gl_.VertexArrayVertexBuffer(vao_, 0, vbo_, 0, sizeof(glm::vec3));
         gl_.VertexArrayElementBuffer(vao_, ibo_);
-        if (mode_ == gl_mode::ideal) {
+        if (mode_ == mode::ideal) {
             for (GLuint c = 0; c < 4; ++c) {
                 gl_.EnableVertexArrayAttrib(vao_, 4 + c);
                 gl_.VertexArrayAttribFormat(vao_, 4 + c, 4, GL_FLOAT, GL_FALSE, c * 16);
@@ -98,39 +100,29 @@ public:
         gl_.BindVertexArray(vao_);
         if (status s = build_program(); !s) return s;
 
-        side_ = pacemark::grid_side(config_.instances);
-        for (std::uint32_t i = 0; i < config_.instances; ++i) centres_.push_back(pacemark::cell_center(i, side_));
         return {};
     }
 
     status render(std::uint64_t frame) override {
         ctx_->make_current();
-        camera cam;
-        cam.look_at(glm::vec3(0.0f), pacemark::view_direction(frame));
-        cam.set_perspective(glm::radians(60.0f), float(config_.width) / float(config_.height), 0.1f, 4.0f * float(side_));
-        const frustum f = cam.get_frustum();
-        const float radius = std::sqrt(3.0f) / 2.0f;
-        visible_.clear();
-        for (const glm::vec3& c : centres_)
-            if (f.intersects({c, radius})) visible_.push_back(glm::translate(glm::mat4(1.0f), c));
-
+        visible_ = &crowd_.cull(frame);
         const float clear[4] = {0.1f, 0.1f, 0.1f, 1.0f};
         const float depth = 1.0f;
         gl_.ClearNamedFramebufferfv(fbo_, GL_COLOR, 0, clear);
         gl_.ClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &depth);
-        const glm::mat4 vp = cam.view_projection();
+        const glm::mat4& vp = crowd_.view_projection();
         gl_.ProgramUniformMatrix4fv(program_, 0, 1, GL_FALSE, glm::value_ptr(vp));
         draws_ = 0;
-        const auto n = GLsizei(visible_.size());
-        if (mode_ == gl_mode::ideal) {
-            if (n) gl_.NamedBufferSubData(instances_, 0, GLsizeiptr(sizeof(glm::mat4) * visible_.size()), visible_.data());
+        const auto n = GLsizei(visible_->size());
+        if (mode_ == mode::ideal) {
+            if (n) gl_.NamedBufferSubData(instances_, 0, GLsizeiptr(sizeof(glm::mat4) * visible_->size()), visible_->data());
             for (std::uint32_t face = 0; face < 6; ++face) {
                 gl_.ProgramUniform4fv(program_, 2, 1, glm::value_ptr(pacemark::face_color(face)));
                 gl_.DrawElementsInstanced(GL_TRIANGLES, 6, GL_UNSIGNED_INT, reinterpret_cast<const void*>(face * 24u), n);
                 ++draws_;
             }
         } else {
-            for (const glm::mat4& m : visible_) {
+            for (const glm::mat4& m : *visible_) {
                 gl_.ProgramUniformMatrix4fv(program_, 1, 1, GL_FALSE, glm::value_ptr(m));
                 for (std::uint32_t face = 0; face < 6; ++face) {
                     gl_.ProgramUniform4fv(program_, 2, 1, glm::value_ptr(pacemark::face_color(face)));
@@ -150,13 +142,13 @@ public:
         gl_.ReadPixels(0, 0, GLsizei(config_.width), GLsizei(config_.height), GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
         return img;
     }
-    std::uint32_t visible_instances() const override { return std::uint32_t(visible_.size()); }
+    std::uint32_t visible_instances() const override { return visible_ ? std::uint32_t(visible_->size()) : 0; }
     std::uint32_t draw_calls() const override { return draws_; }
-    std::uint64_t gl_errors() const override { return errors_; }
+    std::uint64_t api_errors() const override { return errors_; }
 
 private:
     status build_program() {
-        const char* sources[2] = {mode_ == gl_mode::ideal ? ideal_vs : naive_vs, fs};
+        const char* sources[2] = {mode_ == mode::ideal ? ideal_vs : naive_vs, fs};
         const GLenum kinds[2] = {GL_VERTEX_SHADER, GL_FRAGMENT_SHADER};
         program_ = gl_.CreateProgram();
         for (int i = 0; i < 2; ++i) {
@@ -177,25 +169,24 @@ private:
         return {};
     }
 
-    gl_mode mode_;
-    gl_baseline_config config_;
+    mode mode_;
+    config config_;
+    crowd crowd_;
     std::unique_ptr<gl::gl_context> ctx_;
     gl::gl_api gl_;
     GLuint vbo_ = 0, ibo_ = 0, instances_ = 0, vao_ = 0, program_ = 0, fbo_ = 0;
     GLuint textures_[2] = {0, 0};
-    std::uint32_t side_ = 0;
-    std::vector<glm::vec3> centres_;
-    std::vector<glm::mat4> visible_;
+    const std::vector<glm::mat4>* visible_ = nullptr;
     std::uint32_t draws_ = 0;
     std::uint64_t errors_ = 0;
 };
 
 }  // namespace
 
-result<std::unique_ptr<gl_baseline>> gl_baseline::create(gl_mode mode, const gl_baseline_config& config) {
-    auto b = std::make_unique<baseline>(mode, config);
+result<std::unique_ptr<baseline>> make_gl_baseline(mode m, const config& c) {
+    auto b = std::make_unique<gl_baseline>(m, c);
     if (status s = b->init(); !s) return s.err();
-    return std::unique_ptr<gl_baseline>(std::move(b));
+    return std::unique_ptr<baseline>(std::move(b));
 }
 
 }  // namespace pace::baselines
