@@ -44,6 +44,7 @@ add_executable(pace_backend_tests
   backend/test_pixels.cpp
   backend/test_pacemark_image.cpp
   backend/test_baselines.cpp
+  backend/test_profile_zones.cpp
 )
 target_link_libraries(pace_backend_tests PRIVATE pace_test_support pace_baselines pace_pacemark_scene
                       GTest::gtest_main)

@@ -56,5 +56,24 @@ TEST(profiler, tracing_keeps_each_span_with_its_thread_and_frame) {
     EXPECT_TRUE(p.events().empty());
 }
 
+TEST(profiler, a_span_leaves_out_the_stages_nested_in_it_but_traces_whole) {
+    profiler p;
+    p.set_tracing(true);
+    const auto t0 = profiler::clock::now();
+    p.record(stage::submit, t0 + std::chrono::milliseconds(1), t0 + std::chrono::milliseconds(2));
+    p.record(stage::present, t0 + std::chrono::milliseconds(2), t0 + std::chrono::milliseconds(5));
+    p.record(stage::execute, t0, t0 + std::chrono::milliseconds(6), p.current(stage::submit) + p.current(stage::present));
+    p.end_frame();
+    const auto& f = p.frames()[0];
+    EXPECT_DOUBLE_EQ(f[static_cast<std::size_t>(stage::execute)], 2.0);
+    EXPECT_DOUBLE_EQ(f[static_cast<std::size_t>(stage::submit)], 1.0);
+    EXPECT_DOUBLE_EQ(f[static_cast<std::size_t>(stage::present)], 3.0);
+    ASSERT_EQ(p.events().size(), 3u);
+    EXPECT_DOUBLE_EQ(p.events()[2].ms, 6.0);  // the trace keeps execute's whole span
+    // Nested time beyond the span never makes a stage negative.
+    p.record(stage::execute, t0, t0 + std::chrono::milliseconds(1), 5.0);
+    EXPECT_DOUBLE_EQ(p.current(stage::execute), 0.0);
+}
+
 }  // namespace
 }  // namespace pace
