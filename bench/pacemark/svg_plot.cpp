@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace pace::pacemark {
 
@@ -39,11 +40,34 @@ double nice_step(double max, int n) {
     return 10 * p;
 }
 
+// The footnote's lines, each wrapped at a space to at most `width` characters (a long command
+// line would otherwise run off the picture).
+std::vector<std::string> wrap(const std::string& text, std::size_t width) {
+    std::vector<std::string> lines;
+    for (std::size_t at = 0; at < text.size();) {
+        const std::size_t nl = std::min(text.find('\n', at), text.size());
+        std::string line = text.substr(at, nl - at);
+        while (line.size() > width) {
+            std::size_t cut = line.rfind(' ', width);
+            if (cut == std::string::npos || cut == 0) cut = width;
+            lines.push_back(line.substr(0, cut));
+            line = "    " + line.substr(line[cut] == ' ' ? cut + 1 : cut);
+        }
+        lines.push_back(line);
+        at = nl + 1;
+    }
+    return lines;
+}
+
 }  // namespace
 
 std::string to_svg(const plot& p) {
-    constexpr double W = 760, H = 460, left = 90, right = 180, top = 50, bottom = 90;
-    const double pw = W - left - right, ph = H - top - bottom;
+    constexpr double W = 760, left = 90, right = 180, top = 50, bottom = 90;
+    // 11-pixel text averages under 6.5 pixels a character.
+    const std::vector<std::string> notes = wrap(p.footnote, std::size_t((W - left - 10) / 6.5));
+    // Room for two footnote lines below the axis label; the picture grows for more.
+    const double H = 460 + 15.0 * double(std::max<std::size_t>(notes.size(), 2) - 2);
+    const double pw = W - left - right, ph = 460 - top - bottom;
     double x_min = INFINITY, x_max = -INFINITY, y_max = 0;
     for (const plot_series& s : p.series)
         for (auto [x, y] : s.points) x_min = std::min(x_min, x), x_max = std::max(x_max, x), y_max = std::max(y_max, y);
@@ -88,7 +112,7 @@ std::string to_svg(const plot& p) {
     if (p.log_x)
         for (double x = x_min; x <= x_max * 1.0001; x *= 10) xticks.push_back(x);
     else
-        for (double step = nice_step(x_max - x_min, 8), x = std::ceil(x_min / step) * step; x <= x_max + 1e-9; x += step)
+        for (double step = p.integer_x ? std::max(1.0, std::round(nice_step(x_max - x_min, 8))) : nice_step(x_max - x_min, 8), x = std::ceil(x_min / step) * step; x <= x_max + 1e-9; x += step)
             xticks.push_back(x);
     for (double x : xticks) {
         std::snprintf(buf, sizeof buf,
@@ -135,13 +159,11 @@ std::string to_svg(const plot& p) {
         legend_y += 20;
     }
     // The footnote, one <text> per line.
-    double note_y = H - 34;
-    for (std::size_t at = 0; at < p.footnote.size();) {
-        const std::size_t nl = std::min(p.footnote.find('\n', at), p.footnote.size());
+    double note_y = 460 - 34;
+    for (const std::string& line : notes) {
         o += "<text x=\"" + std::to_string(int(left)) + "\" y=\"" + std::to_string(int(note_y)) +
-             "\" font-size=\"11\" fill=\"#555\">" + escape(p.footnote.substr(at, nl - at)) + "</text>\n";
+             "\" font-size=\"11\" fill=\"#555\" xml:space=\"preserve\">" + escape(line) + "</text>\n";
         note_y += 15;
-        at = nl + 1;
     }
     o += "</svg>\n";
     return o;

@@ -20,6 +20,7 @@ struct plot {
     std::string title;
     std::string x_label, y_label;
     bool log_x = false;
+    bool integer_x = false;  // ticks only at whole numbers (thread counts)
     std::vector<plot_series> series;
     std::string footnote;  // e.g. the machine and the command
 };

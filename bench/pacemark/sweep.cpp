@@ -127,6 +127,7 @@ int run_sweep(const options& o, const std::string& command_line) {
     } else {
         p.title = "Pacemark: speedup against worker threads";
         p.x_label = "worker threads (--threads)";
+        p.integer_x = true;
         p.y_label = "speedup over " + std::to_string(first.threads) + " thread(s), median frame";
         plot_series s{.name = "pace, " + first.backend, .color = "#d62728"};
         plot_series ideal{.name = "linear", .color = "#999", .dashed = true, .labels = false};
