@@ -18,6 +18,7 @@ add_executable(pace_unit_tests
   unit/test_renderer.cpp
   unit/test_sort_key.cpp
   unit/test_submission_list.cpp
+  unit/test_render_thread.cpp
 )
 target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_pacemark_scene PkgConfig::stb GTest::gtest_main)
 gtest_discover_tests(pace_unit_tests
@@ -26,7 +27,7 @@ gtest_discover_tests(pace_unit_tests
 
 # The parallel tests, also in their own executable with the label parallel: the TSan build
 # (./pace.sh test --sanitize=thread) runs these.
-add_executable(pace_parallel_tests unit/test_determinism.cpp unit/test_radix_sort.cpp)
+add_executable(pace_parallel_tests unit/test_determinism.cpp unit/test_radix_sort.cpp unit/test_render_thread.cpp)
 target_link_libraries(pace_parallel_tests PRIVATE pace_core pace_pacemark_scene GTest::gtest_main)
 gtest_discover_tests(pace_parallel_tests
   TEST_PREFIX parallel.
@@ -45,6 +46,7 @@ add_executable(pace_backend_tests
   backend/test_pacemark_image.cpp
   backend/test_baselines.cpp
   backend/test_profile_zones.cpp
+  backend/test_pipeline_determinism.cpp
 )
 target_link_libraries(pace_backend_tests PRIVATE pace_test_support pace_baselines pace_pacemark_scene
                       GTest::gtest_main)
@@ -192,6 +194,12 @@ if(TARGET pacemark)
                        --backend vk --frames 2 --warmup 0 --size 160x90 --report ${OUT}/vk.json --quiet --print-report)
   pacemark_gl_cli_test(gl_counters 0 "\"gl_calls\""
                        --frames 2 --warmup 0 --size 160x90 --report ${OUT}/gl.json --quiet --print-report)
+  pacemark_cli_test(pipeline_threaded_report 0 "\"pipeline\": \"threaded\""
+                    --backend null --pipeline threaded --frames 3 --warmup 1 --report ${OUT}/threaded.json --quiet
+                    --print-report)
+  pacemark_cli_test(bad_pipeline 2 "flag '--pipeline' expects serial or threaded, got 'async'" --pipeline async)
+  pacemark_gl_cli_test(threaded_window_refused 2 "must be driven from the main thread"
+                       --pipeline threaded --context glfw --frames 1)
   pacemark_cli_test(report_932 0 "\"visible_instances\": 932"
                     --backend null --instances 8000 --warmup 0 --frames 1 --report ${OUT}/r.json --quiet --print-report)
 endif()

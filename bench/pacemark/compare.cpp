@@ -8,6 +8,7 @@
 
 #include "baseline.hpp"
 #include "pace/compare/image_diff.hpp"
+#include "measure.hpp"
 #include "pace/backend_registry.hpp"
 #include "pace/profiler.hpp"
 #include "pacemark_scene.hpp"
@@ -86,7 +87,7 @@ int run_baseline(const options& o) {
 
 int run_compare(const options& o) {
     if (!o.mesh.empty()) return fail(2, "--compare draws the box; drop --mesh");
-    auto made = make_backend(o.backend, {.width = o.width, .height = o.height, .context = o.context, .device = o.device,
+    auto made = make_pace_backend(o, o.backend, {.width = o.width, .height = o.height, .context = o.context, .device = o.device,
                                          .gpu_timers = o.gpu_timers});
     if (!made) return fail(1, made.err().message);
     backend& pace_backend = **made;
@@ -170,7 +171,7 @@ int run_backends(const options& o) {
         const std::string name = o.backend.substr(at, comma - at);
         at = comma + 1;
         // --context names a gl context; other backends render offscreen.
-        auto b = make_backend(name, {.width = o.width, .height = o.height, .context = name == "gl" ? o.context : "",
+        auto b = make_pace_backend(o, name, {.width = o.width, .height = o.height, .context = name == "gl" ? o.context : "",
                                      .device = name == "vk" ? o.device : "", .gpu_timers = o.gpu_timers});
         if (!b) return fail(b.err().code == log_code::unknown_backend ? 2 : 1, b.err().message);
         auto s = scene::create(**b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});

@@ -1,13 +1,18 @@
 #include "measure.hpp"
 
 #include "pace/backend_registry.hpp"
+#include "pace/render_thread.hpp"
 
 namespace pace::pacemark {
+
+result<std::unique_ptr<backend>> make_pace_backend(const options& o, std::string_view name, const backend_options& bo) {
+    return o.pipeline == "threaded" ? make_render_thread_backend(name, bo) : make_backend(name, bo);
+}
 
 result<session> open_session(const options& o) {
     backend_options bo{.width = o.width, .height = o.height, .context = o.context, .device = o.device,
                        .gpu_timers = o.gpu_timers};
-    auto made = make_backend(o.backend, bo);
+    auto made = make_pace_backend(o, o.backend, bo);
     if (!made) return made.err();
     session out{std::move(*made), nullptr};
     auto created = scene::create(*out.b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});

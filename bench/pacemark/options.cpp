@@ -52,6 +52,9 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --compare           run pace, ideal and naive interleaved in one process (gl or vk);
                       every frame is timed to completion; the report adds "compare"
   --threads N         worker threads for cull, key, sort and encode (default: all cores)
+  --pipeline MODE     serial (default): the backend executes each frame on the calling
+                      thread; threaded: a render thread executes frame N while frame N+1
+                      is built (two frames in flight); headless contexts only
   --sort ALGORITHM    radix (default), or the baselines std (std::sort) and tbb
                       (tbb::parallel_sort)
   --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for
@@ -106,6 +109,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                        "a thread count from 1 to 1024"}},
         {"--sort", {[&](const std::string& v) { o.sort = v; return v == "radix" || v == "std" || v == "tbb"; },
                     "radix, std or tbb"}},
+        {"--pipeline", {[&](const std::string& v) { o.pipeline = v; return v == "serial" || v == "threaded"; },
+                        "serial or threaded"}},
         {"--mode", {[&](const std::string& v) { o.mode = v; return v == "pace" || v == "ideal" || v == "naive"; },
                     "pace, ideal or naive"}},
     };

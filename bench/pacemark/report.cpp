@@ -123,7 +123,7 @@ nlohmann::json to_json(const run_result& r) {
         {"state_changes", state},
         {"stages_ms", stages},
         {"threads", r.threads},
-        {"pipeline", "serial"},
+        {"pipeline", r.opts.pipeline},
         {"sort", r.opts.sort},
         {"command_stream_hash", hex64(r.stream_hash)},
         {"backend_counters_per_frame", details},
@@ -167,8 +167,8 @@ std::string summary(const run_result& r) {
         }
         out += "\n";
     }
-    std::snprintf(buf, sizeof buf, "  stream hash  %s (%u threads, %s sort)\n", hex64(r.stream_hash).c_str(), r.threads,
-                  r.opts.sort.c_str());
+    std::snprintf(buf, sizeof buf, "  stream hash  %s (%u threads, %s sort, %s pipeline)\n", hex64(r.stream_hash).c_str(),
+                  r.threads, r.opts.sort.c_str(), r.opts.pipeline.c_str());
     out += buf;
     return out;
 }

@@ -1,0 +1,112 @@
+// The render thread (thesis 4.1.1): a backend that lives on a thread of its own. The inner
+// backend is created there, so a GL context is current on that thread only, and every call is
+// carried out there in the order it was made. execute() hands the frame's stream over and
+// returns at once, so the application builds frame N+1 while frame N executes; at most
+// `frames_in_flight` streams are handed over and not yet executed, and execute() waits for one
+// to finish beyond that (the bounded hand-off). Every other call waits for the thread to carry it
+// out, after the frames handed over before it, so results are those of the serial pipeline.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "pace/backend.hpp"
+
+namespace pace {
+
+class render_thread_backend final : public backend {
+public:
+    using factory = std::function<result<std::unique_ptr<backend>>()>;
+    static constexpr std::uint32_t default_frames_in_flight = 2;
+
+    // Starts the thread and creates the inner backend on it; its error if it cannot be made.
+    static result<std::unique_ptr<backend>> create(factory make, std::uint32_t frames_in_flight = default_frames_in_flight);
+    ~render_thread_backend() override;  // executes what was handed over, destroys the inner backend there
+
+    std::string_view name() const override { return name_; }
+    device_info device() const override { return device_; }
+
+    result<buffer_handle> create_buffer(const buffer_desc& d) override { return call([&] { return inner_->create_buffer(d); }); }
+    result<texture_handle> create_texture(const texture_desc& d) override { return call([&] { return inner_->create_texture(d); }); }
+    result<pipeline_handle> create_pipeline(const pipeline_desc& d) override { return call([&] { return inner_->create_pipeline(d); }); }
+    result<parameter_block_handle> create_parameter_block(const parameter_block_desc& d) override {
+        return call([&] { return inner_->create_parameter_block(d); });
+    }
+    result<render_target_handle> create_render_target(const render_target_desc& d) override {
+        return call([&] { return inner_->create_render_target(d); });
+    }
+    result<texture_handle> target_texture(render_target_handle t) override { return call([&] { return inner_->target_texture(t); }); }
+
+    status destroy(buffer_handle h) override { return call([&] { return inner_->destroy(h); }); }
+    status destroy(texture_handle h) override { return call([&] { return inner_->destroy(h); }); }
+    status destroy(pipeline_handle h) override { return call([&] { return inner_->destroy(h); }); }
+    status destroy(parameter_block_handle h) override { return call([&] { return inner_->destroy(h); }); }
+    status destroy(render_target_handle h) override { return call([&] { return inner_->destroy(h); }); }
+
+    status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override {
+        return call([&] { return inner_->update_buffer(h, offset, bytes); });
+    }
+    // Copies the stream and queues it. Returns the first error of a frame executed since the
+    // previous execute() or finish() (so an error shows one or two frames late).
+    status execute(const command_stream& stream) override;
+    // Waits for every frame handed over, then for the device; returns their first error.
+    status finish() override;
+    result<image_rgba8> read_pixels(render_target_handle t) override { return call([&] { return inner_->read_pixels(t); }); }
+
+    // The times the inner backend gave after the latest frame it executed: no wait.
+    std::vector<gpu_pass_time> gpu_times() override;
+    backend_counters counters() const override { return call([&] { return inner_->counters(); }); }
+    std::vector<named_count> details() const override { return call([&] { return inner_->details(); }); }
+
+    std::uint32_t frames_in_flight() const { return std::uint32_t(streams_.size()); }
+
+private:
+    explicit render_thread_backend(std::uint32_t frames_in_flight);
+    void loop();
+    void post(std::function<void()> task) const;
+    status take_error();
+
+    // Carries out f on the render thread and waits for its result.
+    template <class F>
+    auto call(F&& f) const -> decltype(f()) {
+        // On the heap: GCC 12 misreads a result<image_rgba8> moved out of a std::optional here.
+        std::unique_ptr<decltype(f())> out;
+        post([&] {
+            auto r = std::make_unique<decltype(f())>(f());
+            std::lock_guard lock(mutex_);
+            out = std::move(r);
+            done_.notify_all();
+        });
+        std::unique_lock lock(mutex_);
+        done_.wait(lock, [&] { return out != nullptr; });
+        return std::move(*out);
+    }
+
+    std::unique_ptr<backend> inner_;  // created, used and destroyed on the render thread only
+    std::string name_;
+    device_info device_;
+
+    std::vector<command_stream> streams_;  // one per frame in flight, reused
+    std::vector<command_stream*> free_;    // streams not handed over
+    std::optional<error> frame_error_;     // the first error of a frame executed on the thread
+    std::vector<gpu_pass_time> gpu_times_; // read on the thread after each frame
+
+    mutable std::mutex mutex_;
+    mutable std::condition_variable wake_;  // the thread: a task is queued, or stop
+    mutable std::condition_variable done_;  // the application: a call returned, a stream came free
+    mutable std::deque<std::function<void()>> tasks_;
+    bool stop_ = false;
+    std::thread thread_;
+};
+
+// make_backend(name, options) on a render thread.
+result<std::unique_ptr<backend>> make_render_thread_backend(std::string_view name, const backend_options& options,
+                                                            std::uint32_t frames_in_flight =
+                                                                render_thread_backend::default_frames_in_flight);
+
+}  // namespace pace

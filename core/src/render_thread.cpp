@@ -1,0 +1,113 @@
+#include "pace/render_thread.hpp"
+
+#include "pace/backend_registry.hpp"
+
+namespace pace {
+
+render_thread_backend::render_thread_backend(std::uint32_t frames_in_flight) : streams_(std::max(1u, frames_in_flight)) {
+    for (command_stream& s : streams_) free_.push_back(&s);
+    thread_ = std::thread([this] { loop(); });
+}
+
+result<std::unique_ptr<backend>> render_thread_backend::create(factory make, std::uint32_t frames_in_flight) {
+    std::unique_ptr<render_thread_backend> rt(new render_thread_backend(frames_in_flight));
+    auto inner = rt->call([&] { return make(); });
+    if (!inner) return inner.err();
+    rt->inner_ = std::move(*inner);
+    rt->name_ = std::string(rt->inner_->name());
+    rt->device_ = rt->call([&] { return rt->inner_->device(); });
+    return std::unique_ptr<backend>(std::move(rt));
+}
+
+render_thread_backend::~render_thread_backend() {
+    // Queued frames run first (the queue is in order); then the inner backend goes, on its thread.
+    call([&] {
+        inner_.reset();
+        return 0;
+    });
+    {
+        std::lock_guard lock(mutex_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+}
+
+void render_thread_backend::post(std::function<void()> task) const {
+    {
+        std::lock_guard lock(mutex_);
+        tasks_.push_back(std::move(task));
+    }
+    wake_.notify_one();
+}
+
+void render_thread_backend::loop() {
+    for (;;) {
+        std::function<void()> task;
+        {
+            std::unique_lock lock(mutex_);
+            wake_.wait(lock, [&] { return stop_ || !tasks_.empty(); });
+            if (tasks_.empty()) return;
+            task = std::move(tasks_.front());
+            tasks_.pop_front();
+        }
+        task();
+    }
+}
+
+status render_thread_backend::take_error() {
+    std::lock_guard lock(mutex_);
+    if (!frame_error_) return {};
+    error e = std::move(*frame_error_);
+    frame_error_.reset();
+    return e;
+}
+
+status render_thread_backend::execute(const command_stream& stream) {
+    command_stream* slot = nullptr;
+    {
+        // The bounded hand-off: with every stream in flight, wait for the oldest to execute.
+        profiler::zone wait(profiler_, stage::present);
+        std::unique_lock lock(mutex_);
+        done_.wait(lock, [&] { return !free_.empty(); });
+        slot = free_.back();
+        free_.pop_back();
+    }
+    {
+        profiler::zone handing_over(profiler_, stage::submit);
+        *slot = stream;  // the stream's vectors keep their capacity: a copy, no allocation
+        post([this, slot] {
+            status s = inner_->execute(*slot);
+            std::vector<gpu_pass_time> times = inner_->gpu_times();
+            std::lock_guard lock(mutex_);
+            gpu_times_ = std::move(times);
+            if (!s && !frame_error_) frame_error_ = s.err();
+            free_.push_back(slot);
+            done_.notify_all();
+        });
+    }
+    return take_error();
+}
+
+std::vector<gpu_pass_time> render_thread_backend::gpu_times() {
+    std::lock_guard lock(mutex_);
+    return gpu_times_;
+}
+
+status render_thread_backend::finish() {
+    status s = call([&] { return inner_->finish(); });
+    status earlier = take_error();
+    return earlier ? s : earlier;
+}
+
+result<std::unique_ptr<backend>> make_render_thread_backend(std::string_view name, const backend_options& options,
+                                                            std::uint32_t frames_in_flight) {
+    if (options.context == "glfw")
+        return make_error(log_code::invalid_argument,
+                          "render thread: a window (--context glfw) must be driven from the main thread; "
+                          "use the serial pipeline with a window");
+    const std::string n(name);
+    return render_thread_backend::create([n, options] { return make_backend(n, options); }, frames_in_flight);
+}
+
+}  // namespace pace

@@ -1,0 +1,167 @@
+// The render thread: the inner backend lives on one thread, frames are handed over without
+// waiting (up to the bound), calls keep their order, and errors of executed frames come back
+// (label parallel; runs under TSan).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "pace/backend_registry.hpp"
+#include "pace/null_backend.hpp"
+#include "pace/render_thread.hpp"
+
+namespace pace {
+namespace {
+
+// A null backend whose execute waits at a gate the test opens, and which records the threads
+// it was called on and the hashes of the streams it executed, in order.
+class gated_backend final : public backend {
+public:
+    struct shared {
+        std::mutex mutex;
+        std::condition_variable opened;
+        bool open = true;
+        std::set<std::thread::id> threads;
+        std::vector<std::uint64_t> executed;
+        std::atomic<int> waiting{0};
+    };
+    explicit gated_backend(shared& s) : s_(s), inner_(make_null_backend()) {}
+
+    std::string_view name() const override { return "gated"; }
+    device_info device() const override { return {"gate", "1"}; }
+    result<buffer_handle> create_buffer(const buffer_desc& d) override { return seen(), inner_->create_buffer(d); }
+    result<texture_handle> create_texture(const texture_desc& d) override { return seen(), inner_->create_texture(d); }
+    result<pipeline_handle> create_pipeline(const pipeline_desc& d) override { return seen(), inner_->create_pipeline(d); }
+    result<parameter_block_handle> create_parameter_block(const parameter_block_desc& d) override {
+        return seen(), inner_->create_parameter_block(d);
+    }
+    result<render_target_handle> create_render_target(const render_target_desc& d) override {
+        return seen(), inner_->create_render_target(d);
+    }
+    result<texture_handle> target_texture(render_target_handle t) override { return seen(), inner_->target_texture(t); }
+    status destroy(buffer_handle h) override { return seen(), inner_->destroy(h); }
+    status destroy(texture_handle h) override { return seen(), inner_->destroy(h); }
+    status destroy(pipeline_handle h) override { return seen(), inner_->destroy(h); }
+    status destroy(parameter_block_handle h) override { return seen(), inner_->destroy(h); }
+    status destroy(render_target_handle h) override { return seen(), inner_->destroy(h); }
+    status update_buffer(buffer_handle h, std::uint64_t o, std::span<const std::byte> b) override {
+        return seen(), inner_->update_buffer(h, o, b);
+    }
+    status execute(const command_stream& stream) override {
+        seen();
+        std::unique_lock lock(s_.mutex);
+        ++s_.waiting;
+        s_.opened.wait(lock, [&] { return s_.open; });
+        --s_.waiting;
+        s_.executed.push_back(stream.hash());
+        return inner_->execute(stream);
+    }
+    status finish() override { return seen(), inner_->finish(); }
+    result<image_rgba8> read_pixels(render_target_handle t) override { return seen(), inner_->read_pixels(t); }
+    backend_counters counters() const override { return seen(), inner_->counters(); }
+
+private:
+    void seen() const {
+        std::lock_guard lock(s_.mutex);
+        s_.threads.insert(std::this_thread::get_id());
+    }
+    shared& s_;
+    std::unique_ptr<backend> inner_;
+};
+
+command_stream frame_stream(std::uint32_t n) {
+    command_stream s;
+    s.begin_pass({});
+    s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(n + 1), .height = 1});
+    s.end_pass({});
+    return s;
+}
+
+result<std::unique_ptr<backend>> gated(gated_backend::shared& s) {
+    return render_thread_backend::create([&s]() -> result<std::unique_ptr<backend>> {
+        return std::unique_ptr<backend>(std::make_unique<gated_backend>(s));
+    });
+}
+
+TEST(render_thread, hands_frames_over_without_waiting_up_to_the_bound) {
+    gated_backend::shared s;
+    auto rt = gated(s);
+    ASSERT_TRUE(rt.ok());
+    EXPECT_EQ(static_cast<render_thread_backend&>(**rt).frames_in_flight(), 2u);
+    {
+        std::lock_guard lock(s.mutex);
+        s.open = false;
+    }
+    // Two frames go over while the device is stuck on the first.
+    ASSERT_TRUE((*rt)->execute(frame_stream(0)).ok());
+    ASSERT_TRUE((*rt)->execute(frame_stream(1)).ok());
+    // A third must wait for a free stream.
+    std::atomic<bool> third_returned{false};
+    std::thread app([&] {
+        EXPECT_TRUE((*rt)->execute(frame_stream(2)).ok());
+        third_returned = true;
+    });
+    while (s.waiting.load() == 0) std::this_thread::yield();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_FALSE(third_returned.load());
+    {
+        std::lock_guard lock(s.mutex);
+        s.open = true;
+    }
+    s.opened.notify_all();
+    app.join();
+    EXPECT_TRUE(third_returned.load());
+    ASSERT_TRUE((*rt)->finish().ok());
+    // In order, each its own stream.
+    EXPECT_EQ(s.executed, (std::vector<std::uint64_t>{frame_stream(0).hash(), frame_stream(1).hash(), frame_stream(2).hash()}));
+    EXPECT_EQ((*rt)->counters().frames, 3u);
+    rt->reset();
+    // Every call reached the inner backend on one thread, not the test's.
+    ASSERT_EQ(s.threads.size(), 1u);
+    EXPECT_NE(*s.threads.begin(), std::this_thread::get_id());
+}
+
+TEST(render_thread, calls_after_frames_see_them_executed) {
+    auto rt = make_render_thread_backend("null", {});
+    ASSERT_TRUE(rt.ok()) << rt.err().message;
+    for (std::uint32_t i = 0; i < 5; ++i) ASSERT_TRUE((*rt)->execute(frame_stream(i)).ok());
+    // No finish: the counters call is carried out after the five frames handed over before it.
+    EXPECT_EQ((*rt)->counters().frames, 5u);
+    EXPECT_EQ((*rt)->name(), "null");
+}
+
+TEST(render_thread, an_error_in_a_frame_comes_back_from_a_later_call) {
+    auto rt = make_render_thread_backend("null", {});
+    ASSERT_TRUE(rt.ok());
+    auto buf = (*rt)->create_buffer({.name = "gone", .kind = buffer_kind::vertex, .size = 64});
+    ASSERT_TRUE(buf.ok());
+    ASSERT_TRUE((*rt)->destroy(*buf).ok());
+    command_stream bad;
+    bad.begin_pass({});
+    bad.bind_vertex_buffer({.stream = 0, .buffer = *buf, .offset = 0});
+    bad.end_pass({});
+    const status handed = (*rt)->execute(bad);  // may or may not have run yet
+    const status later = (*rt)->finish();
+    const status& failed = handed.ok() ? later : handed;
+    ASSERT_FALSE(failed.ok());
+    EXPECT_EQ(failed.err().code, log_code::stale_handle) << failed.err().message;
+    // Reported once: the next frame starts clean.
+    EXPECT_TRUE((*rt)->execute(frame_stream(0)).ok());
+    EXPECT_TRUE((*rt)->finish().ok());
+}
+
+TEST(render_thread, a_backend_that_cannot_be_made_is_an_error_not_a_thread) {
+    auto rt = make_render_thread_backend("no-such-backend", {});
+    ASSERT_FALSE(rt.ok());
+    EXPECT_EQ(rt.err().code, log_code::unknown_backend);
+    auto window = make_render_thread_backend("gl", {.context = "glfw"});
+    ASSERT_FALSE(window.ok());
+    EXPECT_NE(window.err().message.find("main thread"), std::string::npos) << window.err().message;
+}
+
+}  // namespace
+}  // namespace pace
