@@ -21,7 +21,8 @@ usage: ./pace.sh COMMAND [ARGS]
                         writes out/pacemark.{png,json}, out/trace.json, out/sweep.{json,csv,svg}
   test [--sanitize]     build, then run the whole ctest suite (unit, parallel, backend,
                         conformance, window); --sanitize builds with ASan+UBSan in
-                        build-asan/ and runs the unit label
+                        build-asan/ and runs the unit label; --sanitize=thread builds
+                        with TSan in build-tsan/ and runs the parallel label
   test --update-goldens build, redraw every conformance scene and rewrite tests/golden/
                         (for review: it says which images are new or changed)
   results               build, then regenerate the README's Results: compare on gl and vk
@@ -45,13 +46,17 @@ deps() {
 }
 
 # build DIR [CMAKE ARGS...]
-build_in() {
+configure_in() {
   local dir=$1; shift
   deps
   if [ ! -f "$dir/CMakeCache.txt" ]; then
     cmake -S . -B "$dir" -G Ninja "$@"
   fi
-  cmake --build "$dir" -j "$JOBS"
+}
+
+build_in() {
+  configure_in "$@"
+  cmake --build "$1" -j "$JOBS"
 }
 
 cmd=${1:-help}
@@ -86,6 +91,7 @@ case "$cmd" in
     for arg in "$@"; do
       case "$arg" in
         --sanitize|--sanitize=address) sanitize=address ;;
+        --sanitize=thread) sanitize=thread ;;
         --update-goldens) update_goldens=1 ;;
         *) echo "pace.sh test: unknown argument '$arg'" >&2; usage >&2; exit 2 ;;
       esac
@@ -102,6 +108,13 @@ case "$cmd" in
       else
         ctest --test-dir build --output-on-failure -j "$JOBS"
       fi
+    elif [ "$sanitize" = thread ]; then
+      # The parallel tests (culling, sorting, the render thread) under ThreadSanitizer; any
+      # report fails the test.
+      export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+      configure_in build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=thread
+      cmake --build build-tsan -j "$JOBS" --target pace_parallel_tests
+      ctest --test-dir build-tsan --output-on-failure -j "$JOBS" -L parallel
     else
       export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
       export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}

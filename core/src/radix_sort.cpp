@@ -1,13 +1,11 @@
 #include "pace/radix_sort.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
-
 #include <algorithm>
 #include <array>
 #include <cstring>
 #include <vector>
+
+#include "pace/parallel.hpp"
 
 namespace pace {
 
@@ -24,27 +22,30 @@ using histogram = std::array<std::uint32_t, 256>;
 int radix_sort(std::span<sort_entry> data, std::span<sort_entry> scratch) {
     const std::size_t n = data.size();
     if (n < 2) return 0;
-    // Which bits differ anywhere: digits whose bits never differ need no pass.
+    // Which bits differ anywhere: digits whose bits never differ need no pass. Per block, then
+    // combined in block order.
+    const std::size_t blocks = (n + block_size - 1) / block_size;
     struct bits {
         std::uint64_t any = 0, all = ~0ull;
     };
-    const bits b = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, n, block_size), bits{},
-        [&](const tbb::blocked_range<std::size_t>& r, bits acc) {
-            for (std::size_t i = r.begin(); i < r.end(); ++i) acc.any |= data[i].key, acc.all &= data[i].key;
-            return acc;
-        },
-        [](bits x, bits y) { return bits{x.any | y.any, x.all & y.all}; });
+    std::vector<bits> block_bits(blocks);
+    parallel_for(std::size_t(0), blocks, [&](std::size_t blk) {
+        bits acc;
+        const std::size_t end = std::min(n, (blk + 1) * block_size);
+        for (std::size_t i = blk * block_size; i < end; ++i) acc.any |= data[i].key, acc.all &= data[i].key;
+        block_bits[blk] = acc;
+    });
+    bits b;
+    for (const bits& x : block_bits) b.any |= x.any, b.all &= x.all;
     const std::uint64_t varying = b.any ^ b.all;
 
-    const std::size_t blocks = (n + block_size - 1) / block_size;
     std::vector<histogram> counts(blocks);
     sort_entry* src = data.data();
     sort_entry* dst = scratch.data();
     int passes = 0;
     for (int shift = 0; shift < 64; shift += 8) {
         if (((varying >> shift) & 0xff) == 0) continue;
-        tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t blk) {
+        parallel_for(std::size_t(0), blocks, [&](std::size_t blk) {
             histogram& h = counts[blk];
             h.fill(0);
             const std::size_t end = std::min(n, (blk + 1) * block_size);
@@ -59,7 +60,7 @@ int radix_sort(std::span<sort_entry> data, std::span<sort_entry> scratch) {
                 counts[blk][d] = offset;
                 offset += c;
             }
-        tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t blk) {
+        parallel_for(std::size_t(0), blocks, [&](std::size_t blk) {
             histogram& pos = counts[blk];
             const std::size_t end = std::min(n, (blk + 1) * block_size);
             for (std::size_t i = blk * block_size; i < end; ++i) dst[pos[(src[i].key >> shift) & 0xff]++] = src[i];

@@ -1,12 +1,11 @@
 #include "pace/render_queue.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cstring>
 
+#include "pace/parallel.hpp"
 #include "pace/scene_database.hpp"
 #include "pace/sort_key.hpp"
 
@@ -46,7 +45,7 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     {
         auto zone = prof.scoped(stage::cull);
         const std::array<plane, 6> p = frustum_.planes;
-        tbb::parallel_for(std::size_t(0), cull_chunks, [&](std::size_t c) {
+        parallel_for(std::size_t(0), cull_chunks, [&](std::size_t c) {
             std::vector<std::uint32_t>& out = chunks_[c].visible;
             out.clear();
             const std::size_t end = std::min(n, (c + 1) * cull_chunk);
@@ -78,7 +77,7 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     if (grouped) {
         const std::uint32_t* begin = list.job_begin().data();
         const std::uint32_t* count = list.job_count().data();
-        tbb::parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
+        parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
             chunk& ch = chunks_[c];
             ch.entries.clear();
             ch.infos.clear();
@@ -91,7 +90,7 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
         visible_mask_.assign(n, 0);
         for (std::size_t c = 0; c < cull_chunks; ++c)
             for (std::uint32_t t : chunks_[c].visible) visible_mask_[t] = 1;
-        tbb::parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
+        parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
             chunk& ch = chunks_[c];
             ch.entries.clear();
             ch.infos.clear();
@@ -105,7 +104,7 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     for (std::size_t c = 0; c < key_chunks; ++c) base[c + 1] = base[c] + chunks_[c].entries.size();
     entries_.resize(base[key_chunks]);
     infos_.resize(base[key_chunks]);
-    tbb::parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
+    parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
         const chunk& ch = chunks_[c];
         for (std::size_t i = 0; i < ch.entries.size(); ++i) {
             const auto seq = static_cast<std::uint32_t>(base[c] + i);
@@ -145,8 +144,9 @@ void render_queue::build_batches() {
     instances_ = 0;
     const auto n = static_cast<std::uint32_t>(entries_.size());
     sorted_.resize(n);
-    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, n, 1 << 14), [&](const tbb::blocked_range<std::uint32_t>& r) {
-        for (std::uint32_t i = r.begin(); i < r.end(); ++i) sorted_[i] = infos_[entries_[i].seq];
+    parallel_for(std::size_t(0), (std::size_t(n) + cull_chunk - 1) / cull_chunk, [&](std::size_t c) {
+        const std::uint32_t end = std::uint32_t(std::min<std::size_t>(n, (c + 1) * cull_chunk));
+        for (std::uint32_t i = std::uint32_t(c * cull_chunk); i < end; ++i) sorted_[i] = infos_[entries_[i].seq];
     });
 
     // A batch is a run of jobs drawing the same submesh with the same material.
@@ -185,7 +185,7 @@ void render_queue::encode_instances(frame_context& ctx) {
     if (instances_ == 0) return;
     auto [data, out] = ctx.stream.allocate_data(std::size_t(instances_) * instance_stride);
     // Each batch that writes owns its range of the instance data: batches copy in parallel.
-    tbb::parallel_for(std::size_t(0), batches_.size(), [&](std::size_t k) {
+    parallel_for(std::size_t(0), batches_.size(), [&](std::size_t k) {
         const batch& b = batches_[k];
         if (b.reused) return;
         std::byte* dst = out + std::size_t(b.instance) * instance_stride;

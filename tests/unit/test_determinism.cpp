@@ -24,13 +24,21 @@ std::uint64_t frame_hash(std::uint32_t threads, sort_algorithm sort, std::uint32
     return (*s)->renderer().last_stream().hash();
 }
 
+#if defined(__SANITIZE_THREAD__)
+// tbb::parallel_sort runs inside Debian's libtbb, which is not built with ThreadSanitizer: TSan
+// cannot see its synchronisation, so the TSan build checks Pace's own sorts only.
+constexpr sort_algorithm sorts_to_check[] = {sort_algorithm::std_sort, sort_algorithm::radix};
+#else
+constexpr sort_algorithm sorts_to_check[] = {sort_algorithm::std_sort, sort_algorithm::tbb_sort, sort_algorithm::radix};
+#endif
+
 TEST(determinism, stream_is_identical_for_1_2_4_threads_and_every_sort) {
     const tbb::global_control allow_four(tbb::global_control::max_allowed_parallelism, 4);
     std::uint32_t visible = 0;
     const std::uint64_t reference = frame_hash(1, sort_algorithm::std_sort, 60'000, 33, visible);
     EXPECT_GT(visible, 1000u);
     for (std::uint32_t threads : {1u, 2u, 4u})
-        for (sort_algorithm sort : {sort_algorithm::std_sort, sort_algorithm::tbb_sort, sort_algorithm::radix}) {
+        for (sort_algorithm sort : sorts_to_check) {
             std::uint32_t v = 0;
             EXPECT_EQ(frame_hash(threads, sort, 60'000, 33, v), reference)
                 << threads << " threads, sort " << int(sort);
