@@ -200,8 +200,32 @@ void render_queue::encode_instances(frame_context& ctx) {
 void render_queue::encode_draws(frame_context& ctx) {
     auto zone = ctx.prof.scoped(stage::encode);
     if (batches_.empty()) return;
-    command_stream& s = ctx.stream;
-    // The encoder's view of bound state; a pass starts with nothing bound.
+    const std::size_t ranges = (batches_.size() + batches_per_range - 1) / batches_per_range;
+    if (ranges == 1) {
+        encode_range(ctx, 0, batches_.size(), ctx.stream, stats_);
+        return;
+    }
+    // Ranges are fixed by batch count, not thread count, so the stream is the same for any
+    // number of threads. Each is encoded into its own stream, then appended in order.
+    if (range_streams_.size() < ranges) range_streams_.resize(ranges);
+    std::vector<queue_stats> range_stats(ranges);
+    parallel_for(std::size_t(0), ranges, [&](std::size_t r) {
+        command_stream& rs = range_streams_[r];
+        rs.clear();
+        const std::size_t first = r * batches_per_range, last = std::min(batches_.size(), first + batches_per_range);
+        rs.begin_range({.index = std::uint32_t(r)});
+        encode_range(ctx, first, last, rs, range_stats[r]);
+    });
+    for (std::size_t r = 0; r < ranges; ++r) {
+        ctx.stream.append(range_streams_[r]);
+        stats_.batches += range_stats[r].batches;
+        stats_.binds_skipped += range_stats[r].binds_skipped;
+    }
+}
+
+void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s,
+                                queue_stats& st) const {
+    // The encoder's view of bound state; a range starts with nothing bound.
     pipeline_handle pipeline;
     parameter_block_handle parameters;
     std::array<buffer_handle, vertex_format::max_streams> vbufs{};
@@ -210,9 +234,10 @@ void render_queue::encode_draws(frame_context& ctx) {
     std::uint64_t ioff = 0;
     s.bind_instances({.buffer = ctx.instance_buffer, .offset = 0});
 
-    for (const batch& b : batches_) {
-        const job_info& first = sorted_[b.begin];
-        const render_job& job = lists_[first.list]->jobs()[first.job];
+    for (std::size_t k = first; k < last; ++k) {
+        const batch& b = batches_[k];
+        const job_info& first_job = sorted_[b.begin];
+        const render_job& job = lists_[first_job.list]->jobs()[first_job.job];
         const mesh* m = ctx.scene.get(job.mesh);
         const material* mat = ctx.scene.get(job.material);
         if (!m || !mat || job.submesh >= m->submeshes.size()) {
@@ -225,16 +250,16 @@ void render_queue::encode_draws(frame_context& ctx) {
                 s.bind_pipeline({.pipeline = mp.pipeline});
                 pipeline = mp.pipeline;
             } else {
-                ++stats_.binds_skipped;
+                ++st.binds_skipped;
             }
             const std::uint32_t streams = std::max<std::uint32_t>(m->format.stream_count(), 1);
-            for (std::uint32_t k = 0; k < streams; ++k) {
-                if (m->vertex_buffers[k] != vbufs[k] || m->vertex_offsets[k] != voffs[k]) {
-                    s.bind_vertex_buffer({.stream = k, .buffer = m->vertex_buffers[k], .offset = m->vertex_offsets[k]});
-                    vbufs[k] = m->vertex_buffers[k];
-                    voffs[k] = m->vertex_offsets[k];
+            for (std::uint32_t v = 0; v < streams; ++v) {
+                if (m->vertex_buffers[v] != vbufs[v] || m->vertex_offsets[v] != voffs[v]) {
+                    s.bind_vertex_buffer({.stream = v, .buffer = m->vertex_buffers[v], .offset = m->vertex_offsets[v]});
+                    vbufs[v] = m->vertex_buffers[v];
+                    voffs[v] = m->vertex_offsets[v];
                 } else {
-                    ++stats_.binds_skipped;
+                    ++st.binds_skipped;
                 }
             }
             if (m->index_buffer != ibuf || m->index_offset != ioff) {
@@ -243,20 +268,20 @@ void render_queue::encode_draws(frame_context& ctx) {
                 ibuf = m->index_buffer;
                 ioff = m->index_offset;
             } else {
-                ++stats_.binds_skipped;
+                ++st.binds_skipped;
             }
             if (mp.parameters != parameters) {
                 s.bind_parameters({.parameters = mp.parameters});
                 parameters = mp.parameters;
             } else {
-                ++stats_.binds_skipped;
+                ++st.binds_skipped;
             }
             s.draw_indexed({.index_count = sm.index_count,
                             .first_index = sm.first_index,
                             .base_vertex = sm.base_vertex,
                             .instance_count = b.end - b.begin,
                             .first_instance = ctx.first_instance + b.instance});
-            ++stats_.batches;
+            ++st.batches;
         }
     }
 }

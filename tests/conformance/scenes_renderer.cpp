@@ -98,6 +98,10 @@ result<image_rgba8> draw_materials(scene_kit& k) {
                                                           .append(" batches of ")
                                                           .append(std::to_string(rs.r.stats().jobs))
                                                           .append(" jobs; expected 128 materials, one batch each"));
+    // 128 batches make two ranges of 64: on Vulkan, two secondaries recorded side by side.
+    if (const std::uint32_t ranges = rs.r.last_stream().counts().of(command_type::begin_range); ranges != 2)
+        return make_error(log_code::invalid_argument,
+                          std::string("the queue encoded ").append(std::to_string(ranges)).append(" draw ranges; expected 2"));
     return k.read();
 }
 
@@ -215,7 +219,7 @@ void add_renderer_scenes(std::vector<conformance_scene>& out) {
     });
     out.push_back({
         .name = "materials_128",
-        .what = "128 materials in one pass, submitted scrambled: sorted into 128 instanced draws",
+        .what = "128 materials in one pass, submitted scrambled: sorted into 128 instanced draws in two draw ranges",
         .width = 128,
         .height = 64,
         .probes = material_probes(),

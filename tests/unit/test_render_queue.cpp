@@ -175,3 +175,50 @@ TEST_F(queue_fixture, batches_with_different_instances_get_their_own_ranges) {
 
 }  // namespace
 }  // namespace pace
+
+namespace pace {
+namespace {
+
+TEST_F(queue_fixture, many_batches_split_into_self_contained_ranges) {
+    // 200 materials, one instance each: 200 batches make ranges of 64, 64, 64 and 8.
+    for (int i = 0; i < 200; ++i) {
+        const std::string name = std::string("m").append(std::to_string(i));
+        const mesh_handle m = w.make_mesh({w.make_material(name.c_str())});
+        list.submit(w.db, instance(m, test::at(0, 0, -5.0f - 0.01f * float(i))));
+    }
+    run();
+    EXPECT_EQ(stream.counts().draws, 200u);
+    EXPECT_EQ(stream.counts().of(command_type::begin_range), 4u);
+    // Each range starts with its marker, then binds the instances and everything it draws with.
+    std::vector<command_type> after_marker;
+    std::vector<std::uint32_t> indices, draws_per_range;
+    bool next = false;
+    dispatch(stream, [&](const auto& c) {
+        using C = std::remove_cvref_t<decltype(c)>;
+        if (next) after_marker.push_back(C::type), next = false;
+        if constexpr (std::is_same_v<C, begin_range_cmd>) {
+            indices.push_back(c.index);
+            draws_per_range.push_back(0);
+            next = true;
+        }
+        if constexpr (std::is_same_v<C, draw_indexed_cmd>) ++draws_per_range.back();
+    });
+    EXPECT_EQ(indices, (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(draws_per_range, (std::vector<std::uint32_t>{64, 64, 64, 8}));
+    EXPECT_EQ(after_marker, std::vector<command_type>(4, command_type::bind_instances));
+    EXPECT_EQ(stream.counts().of(command_type::bind_pipeline), 4u);  // once per range: one pipeline
+}
+
+TEST_F(queue_fixture, up_to_64_batches_stay_one_range_without_a_marker) {
+    for (int i = 0; i < 64; ++i) {
+        const std::string name = std::string("m").append(std::to_string(i));
+        const mesh_handle m = w.make_mesh({w.make_material(name.c_str())});
+        list.submit(w.db, instance(m, test::at(0, 0, -5.0f - 0.01f * float(i))));
+    }
+    run();
+    EXPECT_EQ(stream.counts().draws, 64u);
+    EXPECT_EQ(stream.counts().of(command_type::begin_range), 0u);
+}
+
+}  // namespace
+}  // namespace pace

@@ -30,6 +30,10 @@
 #define PACE_FIELDS_debug_group_begin(F) F(blob, label)
 #define PACE_FIELDS_debug_group_end(F)
 #define PACE_FIELDS_timestamp(F) F(std::uint32_t, query)
+// Starts a self-contained range of a pass's draws: it binds everything it draws with, inheriting
+// only the pass's viewport, scissor and constants, so a backend may record it apart from the
+// rest (Vulkan: a secondary command buffer per range, recorded by workers side by side).
+#define PACE_FIELDS_begin_range(F) F(std::uint32_t, index)
 
 #define PACE_COMMAND_LIST(X) \
     X(begin_pass)            \
@@ -46,4 +50,5 @@
     X(draw_indexed)          \
     X(debug_group_begin)     \
     X(debug_group_end)       \
-    X(timestamp)
+    X(timestamp)             \
+    X(begin_range)

@@ -33,8 +33,12 @@ public:
     // Writes the sorted jobs' transforms into the frame's instance buffer (one update_buffer,
     // recorded outside any pass) and finds the batches.
     void encode_instances(frame_context& ctx);
-    // Emits the batches' binds and instanced draws; call inside the pass.
+    // Emits the batches' binds and instanced draws; call inside the pass. More than
+    // batches_per_range batches are split into ranges at batch boundaries, encoded in parallel
+    // into per-range streams and appended in order, each after a begin_range and binding
+    // everything it draws with.
     void encode_draws(frame_context& ctx);
+    static constexpr std::size_t batches_per_range = 64;
 
     const queue_stats& stats() const { return stats_; }
     // The sorted order, as (list, job) pairs; valid after sort().
@@ -65,6 +69,7 @@ private:
         bool reused;                // shares the range of an earlier batch
     };
     void build_batches();
+    void encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s, queue_stats& st) const;
 
     std::vector<const submission_list*> lists_;  // by list index, as inserted
     std::uint32_t instances_ = 0;
@@ -76,6 +81,7 @@ private:
         std::vector<job_info> infos;
     };
     std::vector<chunk> chunks_;
+    std::vector<command_stream> range_streams_;  // one per draw range, reused
     std::vector<entry> scratch_;              // radix sort ping-pong buffer
     std::vector<std::uint8_t> visible_mask_;  // for lists whose jobs are not grouped
     queue_stats stats_;
