@@ -10,6 +10,8 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -70,10 +72,10 @@ struct vk_pipeline_object {
 };
 
 // Recording splits into ranges: the frame's primary command buffer holds the passes' begin and
-// end, and each range of commands inside a pass is recorded into a secondary command buffer
-// from a worker's own pool, so workers can record ranges side by side. Today each pass is one
-// range and one worker records it.
-inline constexpr std::uint32_t recording_workers = 1;
+// end; a pass's own commands go into a secondary of worker 0, and each draw range (begin_range)
+// into a secondary from a worker's own pool, so up to max_recording_workers workers record a
+// pass's ranges side by side.
+inline constexpr std::uint32_t max_recording_workers = 8;
 
 struct vk_worker {
     VkCommandPool pool = VK_NULL_HANDLE;
@@ -84,7 +86,7 @@ struct vk_worker {
 struct vk_frame {
     VkCommandPool pool = VK_NULL_HANDLE;
     VkCommandBuffer cmd = VK_NULL_HANDLE;
-    std::array<vk_worker, recording_workers> workers;
+    std::array<vk_worker, max_recording_workers> workers;
     VkFence fence = VK_NULL_HANDLE;
     bool submitted = false;
     VkQueryPool queries = VK_NULL_HANDLE;
@@ -93,6 +95,8 @@ struct vk_frame {
     vk_buffer staging;           // uploads recorded in this frame
     VkDeviceSize staging_used = 0;
 };
+
+struct vk_recorder;
 
 class vk_device final : public backend {
 public:
@@ -124,6 +128,7 @@ public:
     std::vector<named_count> details() const override;
 
     void on_validation_message(bool is_error, const char* prefix, const char* message);
+    static VkFormat color_format(texture_format f);
     vk_window* window() { return window_.get(); }
 
 private:
@@ -151,6 +156,15 @@ private:
     result<VkPipeline> variant(vk_pipeline_object& p, VkFormat color, bool depth);
 
     void read_timers(vk_frame& f);
+    // The worker's next secondary, begun inside dynamic rendering with these attachment formats.
+    VkCommandBuffer next_secondary(vk_worker& w, VkFormat color, bool depth);
+    // Records the pass's draw ranges (byte spans of the stream) side by side and executes them
+    // into the primary in order; returns each range's recorder for its counts and errors.
+    std::vector<vk_recorder> record_ranges(const command_stream& stream, vk_frame& f,
+                                           std::span<const std::pair<std::size_t, std::size_t>> spans,
+                                           const vk_recorder& pass, std::optional<std::uint32_t> pass_offset,
+                                           VkCommandBuffer primary);
+    friend struct vk_recorder;
 
     backend_options options_;
     device_info device_;
@@ -185,6 +199,7 @@ private:
     std::map<std::uint64_t, std::size_t> pipeline_index_;
     std::map<std::string, VkShaderModule> modules_;
     std::map<std::pair<int, bool>, VkSampler> samplers_;
+    std::mutex variants_mutex_;  // range workers may build a pipeline variant at once
     vk_target default_target_;
     texture_handle blank_texture_;  // 1x1 white: fills sampler slots a parameter block leaves empty
 

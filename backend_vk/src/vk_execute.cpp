@@ -1,19 +1,87 @@
 // Recording a command stream into the frame's command buffer and submitting it. Three frames
 // are in flight: recording frame N waits only for frame N-3's fence.
-#include <cstring>
+#include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <cstring>
+#include <optional>
+
+#include "pace/parallel.hpp"
 #include "pace/pass_constants.hpp"
 #include "vk_device.hpp"
+#include "vk_recorder.hpp"
 
 namespace pace::vk {
 
-namespace {
-
-VkFormat color_format(texture_format f) {
+VkFormat vk_device::color_format(texture_format f) {
     return f == texture_format::srgb8_alpha8 ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
 }
 
-}  // namespace
+VkCommandBuffer vk_device::next_secondary(vk_worker& w, VkFormat color, bool depth) {
+    if (w.used == w.secondaries.size()) {
+        VkCommandBuffer sec = VK_NULL_HANDLE;
+        const VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, w.pool,
+                                                VK_COMMAND_BUFFER_LEVEL_SECONDARY, 1};
+        vkAllocateCommandBuffers(device_handle_, &alloc, &sec);
+        w.secondaries.push_back(sec);
+    }
+    const VkCommandBuffer sec = w.secondaries[w.used++];
+    VkCommandBufferInheritanceRenderingInfo rendering{VK_STRUCTURE_TYPE_COMMAND_BUFFER_INHERITANCE_RENDERING_INFO};
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachmentFormats = &color;
+    rendering.depthAttachmentFormat = depth ? VK_FORMAT_D32_SFLOAT : VK_FORMAT_UNDEFINED;
+    rendering.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    const VkCommandBufferInheritanceInfo inheritance{VK_STRUCTURE_TYPE_COMMAND_BUFFER_INHERITANCE_INFO, &rendering};
+    const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
+                                         VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT |
+                                             VK_COMMAND_BUFFER_USAGE_RENDER_PASS_CONTINUE_BIT,
+                                         &inheritance};
+    vkBeginCommandBuffer(sec, &begin);
+    return sec;
+}
+
+std::vector<vk_recorder> vk_device::record_ranges(const command_stream& stream, vk_frame& f,
+                                                  std::span<const std::pair<std::size_t, std::size_t>> spans,
+                                                  const vk_recorder& pass, std::optional<std::uint32_t> pass_offset,
+                                                  VkCommandBuffer primary) {
+    const std::size_t n = spans.size();
+    // Worker w records ranges w, w + workers, ... into secondaries from its own pool (a pool is
+    // used by one thread at a time); the primary executes them in range order.
+    const std::size_t workers = std::min({n, std::size_t(max_recording_workers),
+                                          std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()))});
+    std::vector<vk_recorder> recs(n, vk_recorder{*this});
+    const VkFormat color = color_format(pass.target->format);
+    const bool depth = pass.target->depth.image != VK_NULL_HANDLE;
+    parallel_for(std::size_t(0), workers, [&](std::size_t w) {
+        for (std::size_t r = w; r < n; r += workers) {
+            vk_recorder& rec = recs[r];
+            rec.reset(pass.target);
+            rec.cmd = next_secondary(f.workers[w], color, depth);
+            rec.set_viewport(pass.viewport);
+            rec.set_scissor(pass.scissor);
+            if (pass_offset) {
+                vkCmdBindDescriptorSets(rec.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &pass_set_, 1,
+                                        &*pass_offset);
+                ++rec.descriptor_binds;
+            }
+            dispatch(stream, spans[r].first, spans[r].second, [&](const auto& c) {
+                using C = std::remove_cvref_t<decltype(c)>;
+                ++rec.commands;
+                if constexpr (!std::is_same_v<C, begin_range_cmd>)
+                    if (!rec.record(stream, c))
+                        rec.fail(make_error(log_code::invalid_argument,
+                                            std::string(to_string(C::type)) +
+                                                " inside a draw range: a range holds viewport, scissor, binds and draws only"));
+            });
+            vkEndCommandBuffer(rec.cmd);
+        }
+    });
+    std::vector<VkCommandBuffer> cmds;
+    for (const vk_recorder& rec : recs) cmds.push_back(rec.cmd);
+    vkCmdExecuteCommands(primary, std::uint32_t(n), cmds.data());
+    vk_counts_.command_buffers += n;
+    return recs;
+}
 
 void vk_device::read_timers(vk_frame& f) {
     if (!timestamps_ || f.timed.empty()) return;
@@ -60,41 +128,11 @@ status vk_device::execute(const command_stream& stream) {
         if (first.ok()) first = std::move(e);
     };
     const VkCommandBuffer primary = f.cmd;
-    VkCommandBuffer cmd = primary;  // where the current command goes: the primary, or a pass's range
+    VkCommandBuffer cmd = primary;  // where pass-level commands go: the primary, or the pass's own secondary
     const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
     vkBeginCommandBuffer(cmd, &begin);
     ++vk_counts_.command_buffers;
-    VkFormat range_color = VK_FORMAT_UNDEFINED;
-    auto begin_range = [&](vk_worker& w, VkFormat color, bool depth) {
-        if (w.used == w.secondaries.size()) {
-            VkCommandBuffer sec = VK_NULL_HANDLE;
-            const VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, w.pool,
-                                                    VK_COMMAND_BUFFER_LEVEL_SECONDARY, 1};
-            vkAllocateCommandBuffers(device_handle_, &alloc, &sec);
-            w.secondaries.push_back(sec);
-        }
-        const VkCommandBuffer sec = w.secondaries[w.used++];
-        range_color = color;
-        VkCommandBufferInheritanceRenderingInfo rendering{VK_STRUCTURE_TYPE_COMMAND_BUFFER_INHERITANCE_RENDERING_INFO};
-        rendering.colorAttachmentCount = 1;
-        rendering.pColorAttachmentFormats = &range_color;
-        rendering.depthAttachmentFormat = depth ? VK_FORMAT_D32_SFLOAT : VK_FORMAT_UNDEFINED;
-        rendering.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-        const VkCommandBufferInheritanceInfo inheritance{VK_STRUCTURE_TYPE_COMMAND_BUFFER_INHERITANCE_INFO, &rendering};
-        const VkCommandBufferBeginInfo sb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
-                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT |
-                                              VK_COMMAND_BUFFER_USAGE_RENDER_PASS_CONTINUE_BIT,
-                                          &inheritance};
-        vkBeginCommandBuffer(sec, &sb);
-        ++vk_counts_.command_buffers;
-        return sec;
-    };
-    auto end_range = [&] {
-        vkEndCommandBuffer(cmd);
-        vkCmdExecuteCommands(primary, 1, &cmd);
-        cmd = primary;
-    };
     if (timestamps_) vkCmdResetQueryPool(cmd, f.queries, 0, max_timestamps);
     auto timestamp = [&](VkPipelineStageFlags2 stage) -> std::uint32_t {
         if (!timestamps_ || f.queries_used >= max_timestamps) return 0;
@@ -102,37 +140,61 @@ status vk_device::execute(const command_stream& stream) {
         return f.queries_used++;
     };
 
-    vk_target* target = nullptr;
+    // Where each draw range of the stream starts and ends in the command arena (a range runs to
+    // the next begin_range or to the end of its pass).
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;
+    {
+        const std::span<const std::byte> arena = stream.command_arena();
+        bool open = false;
+        for (std::size_t at = 0; at < arena.size();) {
+            command_stream::header h;
+            std::memcpy(&h, arena.data() + at, sizeof h);
+            if (open && (h.type == command_type::begin_range || h.type == command_type::end_pass)) ranges.back().second = at;
+            if (h.type == command_type::begin_range) ranges.push_back({at, arena.size()});
+            open = h.type == command_type::begin_range || (open && h.type != command_type::end_pass);
+            at += h.size;
+        }
+    }
+    std::size_t next_range = 0;
+
+    vk_recorder rec{*this};
     vk_image* target_color = nullptr;
-    vk_pipeline_object* pipeline = nullptr;
-    bool pipeline_bound = false;
-    const vk_buffer* index_buffer = nullptr;
     bool in_pass = false;
-    auto buffer_of = [&](buffer_handle h, const char* where) -> const vk_buffer* {
-        const vk_buffer* b = buffers_.get(h);
-        if (!b)
-            fail(make_error(buffers_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
-                            std::string(where) + ": buffer handle " + std::to_string(h.index) + ":" +
-                                std::to_string(h.generation) + " is not live"));
-        return b;
+    bool in_ranges = false;  // the pass's draw ranges were recorded by workers; skip to its end
+    std::optional<std::uint32_t> pass_offset;  // the pass constants' dynamic offset, once set
+    auto drain = [&](vk_recorder& r) {
+        counters_.commands += r.commands;
+        counters_.draws += r.draws;
+        vk_counts_.pipeline_binds += r.pipeline_binds;
+        vk_counts_.descriptor_binds += r.descriptor_binds;
+        r.commands = r.draws = r.pipeline_binds = r.descriptor_binds = 0;
+        for (error& e : r.errors) fail(std::move(e));
+        r.errors.clear();
     };
-    auto full_scissor = [&] {
-        const VkRect2D r{{0, 0}, {target->width, target->height}};
-        vkCmdSetScissor(cmd, 0, 1, &r);
+    auto begin_secondary = [&](vk_worker& w) {
+        VkCommandBuffer sec = next_secondary(w, color_format(rec.target->format), rec.target->depth.image != VK_NULL_HANDLE);
+        ++vk_counts_.command_buffers;
+        return sec;
+    };
+    auto end_secondary = [&] {
+        vkEndCommandBuffer(cmd);
+        vkCmdExecuteCommands(primary, 1, &cmd);
+        cmd = primary;
     };
 
     dispatch(stream, [&](const auto& c) {
         using C = std::remove_cvref_t<decltype(c)>;
+        if (in_ranges && !std::is_same_v<C, end_pass_cmd>) return;  // counted by the range's worker
         ++counters_.commands;
         if constexpr (std::is_same_v<C, begin_pass_cmd>) {
-            target = target_of(c.target);
+            vk_target* target = target_of(c.target);
             if (!target) {
                 fail(make_error(log_code::stale_handle, "begin_pass: render target handle is not live"));
                 target = &default_target_;
             }
             target_color = textures_.get(target->color);
             in_pass = true;
-            pipeline_bound = false;
+            pass_offset.reset();
             const std::string_view label = stream.text(c.label);
             const std::string name(label);
             if (begin_label_) {
@@ -163,69 +225,40 @@ status vk_device::execute(const command_stream& stream) {
             info.pDepthAttachment = target->depth.image ? &depth : nullptr;
             info.flags = VK_RENDERING_CONTENTS_SECONDARY_COMMAND_BUFFERS_BIT;
             vkCmdBeginRendering(cmd, &info);
-            // A secondary starts with no state: the range sets its own viewport and scissor.
-            cmd = begin_range(f.workers[0], color_format(target->format), target->depth.image != VK_NULL_HANDLE);
-            const VkViewport vp{0, 0, float(target->width), float(target->height), 0, 1};
-            vkCmdSetViewport(cmd, 0, 1, &vp);
-            full_scissor();
+            // The pass's own commands go into a secondary of worker 0; a secondary starts with no
+            // state, so it sets its viewport and scissor.
+            rec.reset(target);
+            cmd = rec.cmd = begin_secondary(f.workers[0]);
+            rec.set_viewport({0, 0, float(target->width), float(target->height), 0, 1});
+            rec.full_scissor();
         } else if constexpr (std::is_same_v<C, end_pass_cmd>) {
             if (!in_pass) {
                 fail(make_error(log_code::invalid_argument, "end_pass outside a pass"));
                 return;
             }
-            end_range();
+            if (!in_ranges) end_secondary();
+            in_ranges = false;
             vkCmdEndRendering(cmd);
             if (timestamps_ && !f.timed.empty()) f.timed.back().second[1] = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
             // Render targets end ready to be sampled by later passes; the frame stays an attachment.
-            if (target != &default_target_) transition(cmd, *target_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            if (rec.target != &default_target_) transition(cmd, *target_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
             if (end_label_) end_label_(cmd);
             in_pass = false;
-        } else if constexpr (std::is_same_v<C, set_viewport_cmd>) {
-            const VkViewport vp{float(c.x), float(c.y), float(c.width), float(c.height), 0, 1};
-            vkCmdSetViewport(cmd, 0, 1, &vp);
-        } else if constexpr (std::is_same_v<C, set_scissor_cmd>) {
-            if (!target) return;
-            if (!c.enabled) {
-                full_scissor();
+            rec.target = nullptr;
+        } else if constexpr (std::is_same_v<C, begin_range_cmd>) {
+            if (!in_pass) {
+                fail(make_error(log_code::invalid_argument, "begin_range outside a pass"));
                 return;
             }
-            const VkRect2D r{{c.x, c.y}, {std::uint32_t(c.width), std::uint32_t(c.height)}};
-            vkCmdSetScissor(cmd, 0, 1, &r);
-        } else if constexpr (std::is_same_v<C, bind_pipeline_cmd>) {
-            const std::size_t* index = pipelines_.get(c.pipeline);
-            if (!index || !target) {
-                fail(make_error(log_code::stale_handle, "bind_pipeline: pipeline handle is not live, or no pass"));
-                pipeline = nullptr;
-                return;
-            }
-            pipeline = &pipeline_objects_[*index];
-            auto v = variant(*pipeline, color_format(target->format), target->depth.image != VK_NULL_HANDLE);
-            if (!v) {
-                fail(v.err());
-                pipeline = nullptr;
-                return;
-            }
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, *v);
-            ++vk_counts_.pipeline_binds;
-            pipeline_bound = true;
-        } else if constexpr (std::is_same_v<C, bind_vertex_buffer_cmd>) {
-            if (c.stream >= vertex_format::max_streams) {
-                fail(make_error(log_code::out_of_range, "bind_vertex_buffer: stream " + std::to_string(c.stream)));
-                return;
-            }
-            if (const vk_buffer* b = buffer_of(c.buffer, "bind_vertex_buffer")) {
-                const VkDeviceSize offset = ring_base(*b) + c.offset;
-                vkCmdBindVertexBuffers(cmd, c.stream, 1, &b->buffer, &offset);
-            }
-        } else if constexpr (std::is_same_v<C, bind_index_buffer_cmd>) {
-            if ((index_buffer = buffer_of(c.buffer, "bind_index_buffer")))
-                vkCmdBindIndexBuffer(cmd, index_buffer->buffer, ring_base(*index_buffer) + c.offset,
-                                     c.format == std::uint32_t(index_type::u16) ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
-        } else if constexpr (std::is_same_v<C, bind_instances_cmd>) {
-            if (const vk_buffer* b = buffer_of(c.buffer, "bind_instances")) {
-                const VkDeviceSize offset = ring_base(*b) + c.offset;
-                vkCmdBindVertexBuffers(cmd, instance_binding, 1, &b->buffer, &offset);
-            }
+            // This and the pass's following ranges: one secondary each, recorded by workers.
+            end_secondary();
+            std::size_t last = next_range;
+            while (last + 1 < ranges.size() && ranges[last].second == ranges[last + 1].first) ++last;
+            for (vk_recorder& r : record_ranges(stream, f, std::span(ranges).subspan(next_range, last + 1 - next_range), rec,
+                                                pass_offset, primary))
+                drain(r);
+            next_range = last + 1;
+            in_ranges = true;
         } else if constexpr (std::is_same_v<C, set_pass_constants_cmd>) {
             const VkDeviceSize align = std::max<VkDeviceSize>(gpu_props_.limits.minUniformBufferOffsetAlignment, 16);
             const VkDeviceSize slot = (pass_used + align - 1) / align * align;
@@ -237,22 +270,11 @@ status vk_device::execute(const command_stream& stream) {
             const VkDeviceSize at = VkDeviceSize(frame_slot_) * pass_slot_size + slot;
             std::memcpy(pass_ring_.memory.mapped + at, stream.data(c.data).data(), c.data.size);
             pass_used = slot + c.data.size;
-            const std::uint32_t dynamic_offset = std::uint32_t(at);
+            pass_offset = std::uint32_t(at);
             ++vk_counts_.descriptor_binds;
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &pass_set_, 1,
-                                    &dynamic_offset);
-        } else if constexpr (std::is_same_v<C, bind_parameters_cmd>) {
-            const vk_parameters* p = parameters_.get(c.parameters);
-            if (!p) {
-                fail(make_error(log_code::stale_handle, "bind_parameters: parameter block handle is not live"));
-                return;
-            }
-            for (const texture_binding& t : p->textures)
-                if (!textures_.get(t.texture)) fail(make_error(log_code::stale_handle, "bind_parameters: a texture of the block is gone"));
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 1, 1, &p->set, 0, nullptr);
-            ++vk_counts_.descriptor_binds;
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &pass_set_, 1, &*pass_offset);
         } else if constexpr (std::is_same_v<C, update_buffer_cmd>) {
-            const vk_buffer* b = buffer_of(c.buffer, "update_buffer");
+            const vk_buffer* b = rec.buffer_of(c.buffer, "update_buffer");
             if (!b) return;
             const auto bytes = stream.data(c.data);
             if (status range = check_update(b->name, b->size, c.offset, bytes.size()); !range) {
@@ -291,29 +313,18 @@ status vk_device::execute(const command_stream& stream) {
             mb.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
             const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 1, &mb, 0, nullptr, 0, nullptr};
             vkCmdPipelineBarrier2(cmd, &dep);
-        } else if constexpr (std::is_same_v<C, draw_indexed_cmd>) {
-            if (!in_pass || !pipeline_bound || !pipeline || !index_buffer) {
-                fail(make_error(log_code::invalid_argument, "draw_indexed outside a pass or without pipeline and index buffer"));
-                return;
-            }
-            vkCmdDrawIndexed(cmd, c.index_count, c.instance_count, c.first_index, c.base_vertex, c.first_instance);
-            ++counters_.draws;
-        } else if constexpr (std::is_same_v<C, debug_group_begin_cmd>) {
-            const std::string name(stream.text(c.label));
-            if (begin_label_) {
-                const VkDebugUtilsLabelEXT l{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT, nullptr, name.c_str(), {0, 0, 0, 0}};
-                begin_label_(cmd, &l);
-            }
-        } else if constexpr (std::is_same_v<C, debug_group_end_cmd>) {
-            if (end_label_) end_label_(cmd);
         } else if constexpr (std::is_same_v<C, timestamp_cmd>) {
             if (in_pass) return;  // timestamps inside dynamic rendering would split it; the pass has its own
             const std::uint32_t q = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
             if (timestamps_) f.timed.push_back({"timestamp " + std::to_string(c.query), {q, q}});
+        } else {
+            rec.cmd = cmd;
+            rec.record(stream, c);
+            drain(rec);
         }
     });
     if (in_pass) {
-        end_range();
+        if (!in_ranges) end_secondary();
         vkCmdEndRendering(cmd);
         fail(make_error(log_code::invalid_argument, "stream ends inside a pass"));
     }

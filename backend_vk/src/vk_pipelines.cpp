@@ -111,6 +111,7 @@ status vk_device::destroy(pipeline_handle h) {
 }
 
 result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, bool depth) {
+    std::lock_guard lock(variants_mutex_);
     const auto k = std::make_pair(color, depth);
     if (auto it = p.variants.find(k); it != p.variants.end()) return it->second;
     const pipeline_desc& d = p.desc;

@@ -5,7 +5,12 @@
 
 #include <tbb/global_control.h>
 
+#include <cstring>
+#include <set>
+
 #include "pace/backend_registry.hpp"
+#include "pace/default_pass.hpp"
+#include "pace/instance.hpp"
 #include "pace/gl/gl_backend.hpp"
 #include "pace/render_thread.hpp"
 #include "pace/vk/vk_backend.hpp"
@@ -59,6 +64,89 @@ TEST_P(pipeline_determinism, same_stream_and_image_for_any_threads_serial_or_thr
             const frame_result r = render_frames(GetParam(), threaded, threads);
             EXPECT_EQ(r.hash, reference.hash);
             EXPECT_EQ(r.visible, reference.visible);
+            EXPECT_TRUE(r.pixels == reference.pixels);
+        }
+}
+
+// 300 quads, each its own material: 300 batches in five draw ranges, which Vulkan records into
+// one secondary each, side by side.
+frame_result render_materials(const std::string& api, bool threaded, std::uint32_t threads, std::uint64_t* vk_buffers) {
+    const backend_options bo{.width = 120, .height = 90, .validation = api != "null", .gpu_timers = false};
+    auto b = threaded ? make_render_thread_backend(api, bo) : make_backend(api, bo);
+    EXPECT_TRUE(b.ok()) << b.err().message;
+    if (!b) return {};
+    frame_result out;
+    {
+        scene_database db(**b);
+        renderer r(**b, db, 120, 90);
+        r.set_threads(threads);
+        auto world = std::make_unique<default_pass>("world");
+        default_pass& w = *world;
+        r.add_pass(std::move(world));
+        mesh_data quad{.name = "quad"};
+        quad.positions = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}};
+        quad.indices = {0, 1, 2, 0, 2, 3};
+        quad.submeshes = {{0, 6, 0}};
+        auto pipeline = (*b)->create_pipeline({.name = "quads", .program = "flat_color", .format = interleaved_format(quad)});
+        EXPECT_TRUE(pipeline.ok());
+        std::vector<parameter_block_handle> blocks;
+        for (std::uint32_t i = 0; i < 300; ++i) {
+            parameter_block_desc pd{.name = "quad"};
+            pd.set_constants(glm::vec4(float(i % 7) / 6.0f, float(i % 11) / 10.0f, float(i % 13) / 12.0f, 1.0f));
+            blocks.push_back(*(*b)->create_parameter_block(pd));
+            auto m = db.add_material({.name = "quad", .passes = {{*pipeline, blocks.back()}}});
+            auto mesh = db.add_mesh(quad, std::span(&*m, 1));
+            r.submit(instance(*mesh, glm::translate(glm::mat4(1.0f), {float(i % 20) + 0.5f, float(i / 20) + 0.5f, 0.0f})));
+        }
+        w.camera.look_at({0, 0, 1}, {0, 0, 0});
+        w.camera.set_orthographic(0, 20, 0, 15, 0.1f, 10.0f);
+        const std::vector<named_count> before = (*b)->details();
+        EXPECT_TRUE(r.render().ok());
+        EXPECT_TRUE((*b)->finish().ok());
+        out = {r.last_stream().hash(), r.stats().draws, {}};
+        EXPECT_EQ(r.last_stream().counts().of(command_type::begin_range), 5u);
+        if (vk_buffers)
+            for (const named_count& after : (*b)->details())
+                for (const named_count& was : before)
+                    if (after.name == "command_buffers" && was.name == after.name) *vk_buffers = after.value - was.value;
+        if (api != "null") {
+            auto img = (*b)->read_pixels({});
+            EXPECT_TRUE(img.ok());
+            if (img) out.pixels = std::move(img->pixels);
+        }
+        for (parameter_block_handle p : blocks) (void)(*b)->destroy(p);
+    }
+    EXPECT_EQ((*b)->counters().errors, 0u);
+    EXPECT_EQ((*b)->counters().warnings, 0u);
+    return out;
+}
+
+TEST_P(pipeline_determinism, draw_ranges_give_the_same_stream_and_image_for_any_threads) {
+    gl::register_gl_backend();
+    vk::register_vk_backend();
+    const tbb::global_control allow_four(tbb::global_control::max_allowed_parallelism, 4);
+    std::uint64_t buffers = 0;
+    const frame_result reference = render_materials(GetParam(), false, 1, &buffers);
+    EXPECT_EQ(reference.visible, 300u);  // draws
+    // Vulkan: the primary, the pass's own secondary and one secondary per range.
+    if (GetParam() == "vk") {
+        EXPECT_EQ(buffers, 1u + 1u + 5u);
+    }
+    if (GetParam() != "null") {
+        // Every quad drawn in its own colour (the 300 colours are distinct); they tile the view.
+        std::set<std::uint32_t> colours;
+        for (std::size_t p = 0; p + 3 < reference.pixels.size(); p += 4) {
+            std::uint32_t c;
+            std::memcpy(&c, &reference.pixels[p], 4);
+            colours.insert(c);
+        }
+        EXPECT_EQ(colours.size(), 300u);
+    }
+    for (bool threaded : {false, true})
+        for (std::uint32_t threads : {2u, 4u}) {
+            SCOPED_TRACE((threaded ? "threaded, " : "serial, ") + std::to_string(threads) + " threads");
+            const frame_result r = render_materials(GetParam(), threaded, threads, nullptr);
+            EXPECT_EQ(r.hash, reference.hash);
             EXPECT_TRUE(r.pixels == reference.pixels);
         }
 }

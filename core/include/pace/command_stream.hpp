@@ -2,11 +2,13 @@
 // queue records into it, a backend executes it, and it can be hashed, dumped and replayed.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstring>
 #include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "pace/commands.hpp"
@@ -103,12 +105,13 @@ private:
     stream_counts counts_;
 };
 
-// Calls h(cmd) for every command of the stream, in order, with the command's own struct type.
+// Calls h(cmd) for every command of the stream whose header lies in [from, to) of the command
+// arena (offsets at command boundaries), in order, with the command's own struct type.
 template <class H>
-void dispatch(const command_stream& stream, H&& h) {
+void dispatch(const command_stream& stream, std::size_t from, std::size_t to, H&& h) {
     const std::span<const std::byte> arena = stream.command_arena();
-    std::size_t at = 0;
-    while (at < arena.size()) {
+    std::size_t at = from;
+    while (at < std::min(to, arena.size())) {
         command_stream::header hd;
         std::memcpy(&hd, arena.data() + at, sizeof hd);
         const std::byte* payload = arena.data() + at + sizeof hd;
@@ -126,6 +129,12 @@ void dispatch(const command_stream& stream, H&& h) {
         }
         at += hd.size;
     }
+}
+
+// Calls h(cmd) for every command of the stream, in order.
+template <class H>
+void dispatch(const command_stream& stream, H&& h) {
+    dispatch(stream, 0, stream.command_bytes(), std::forward<H>(h));
 }
 
 // Re-records every command of `from` (with its blobs) into `to`: a replay through the dispatcher.
