@@ -58,6 +58,34 @@ struct gl_pipeline_object {
     std::array<std::uint32_t, vertex_format::max_streams> strides{};
 };
 
+struct binding {
+    GLuint buffer = 0;
+    GLintptr offset = -1;
+    GLsizei stride = 0;
+    friend bool operator==(const binding&, const binding&) = default;
+};
+
+// What GL has bound, as far as this frame knows; -1 / ~0 mean "unknown, set it".
+struct state_cache {
+    GLuint fbo = ~0u;
+    GLuint program = ~0u;
+    GLuint vao = ~0u;
+    int cull = -1, depth_test = -1, depth_write = -1, depth_func = -1, blend = -1, scissor = -1, srgb = -1;
+    std::array<binding, 2> ubo{};  // binding 0: pass constants, 1: material constants
+    std::array<std::pair<GLuint, GLuint>, max_texture_units> units{};
+    std::map<GLuint, std::array<binding, vertex_format::max_streams + 1>> vao_bindings;  // + instance binding
+    std::map<GLuint, GLuint> vao_elements;
+
+    // Wanted by the latest binds; applied at draw time.
+    std::array<binding, vertex_format::max_streams> vertex{};
+    binding instances{};
+    GLuint elements = 0;
+    std::uint64_t element_offset = 0;
+    GLenum element_type = GL_UNSIGNED_INT;
+    const gl_pipeline_object* pipeline = nullptr;
+    const gl_target* target = nullptr;
+};
+
 struct gl_counters {
     std::uint64_t ring_stalls = 0;       // frames that had to wait for the GPU to free a ring region
     std::uint64_t redundant_skipped = 0; // GL state calls the cache dropped
@@ -86,6 +114,7 @@ public:
 
     status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override;
     status execute(const command_stream& stream) override;
+    status execute_part(const command_stream& part) override;
     status finish() override;
     result<image_rgba8> read_pixels(render_target_handle target) override;
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
@@ -118,6 +147,8 @@ private:
 
     // timers
     void begin_frame_timers();
+    void begin_frame();
+    status run(const command_stream& stream);  // a frame's part: commands only, the frame stays open
     void pass_timer(const std::string& label, bool begin);
     void end_frame_timers();
 
@@ -162,6 +193,13 @@ private:
 
     backend_counters counters_;
     gl_counters gl_stats_;
+    // The frame being executed, carried from part to part (execute_part) until execute ends it.
+    struct frame_state {
+        bool open = false;
+        bool in_pass = false;
+        std::uint64_t errors_before = 0;
+        state_cache cache;
+    } frame_;
 };
 
 }  // namespace pace::gl

@@ -22,38 +22,9 @@ GLenum gl_compare(compare_op op) {
     return GL_LESS;
 }
 
-struct binding {
-    GLuint buffer = 0;
-    GLintptr offset = -1;
-    GLsizei stride = 0;
-    friend bool operator==(const binding&, const binding&) = default;
-};
-
-// What GL has bound, as far as this frame knows; -1 / ~0 mean "unknown, set it".
-struct state_cache {
-    GLuint fbo = ~0u;
-    GLuint program = ~0u;
-    GLuint vao = ~0u;
-    int cull = -1, depth_test = -1, depth_write = -1, depth_func = -1, blend = -1, scissor = -1, srgb = -1;
-    std::array<binding, 2> ubo{};  // binding 0: pass constants, 1: material constants
-    std::array<std::pair<GLuint, GLuint>, max_texture_units> units{};
-    std::map<GLuint, std::array<binding, vertex_format::max_streams + 1>> vao_bindings;  // + instance binding
-    std::map<GLuint, GLuint> vao_elements;
-
-    // Wanted by the latest binds; applied at draw time.
-    std::array<binding, vertex_format::max_streams> vertex{};
-    binding instances{};
-    GLuint elements = 0;
-    std::uint64_t element_offset = 0;
-    GLenum element_type = GL_UNSIGNED_INT;
-    const gl_pipeline_object* pipeline = nullptr;
-    const gl_target* target = nullptr;
-};
-
 }  // namespace
 
-status gl_device::execute(const command_stream& stream) {
-    bind_context();
+void gl_device::begin_frame() {
     // The ring region of this frame must be free: the GPU finished with it frames_in_flight ago.
     frame_slot_ = std::uint32_t(frame_index_ % frames_in_flight);
     if (GLsync& fence = fences_[frame_slot_]) {
@@ -67,14 +38,58 @@ status gl_device::execute(const command_stream& stream) {
     }
     constants_used_ = 0;
     begin_frame_timers();
+    frame_ = {};
+    frame_.open = true;
+    frame_.errors_before = counters_.errors;
+}
 
+status gl_device::execute_part(const command_stream& part) {
+    bind_context();
+    if (!frame_.open) begin_frame();
+    return run(part);
+}
+
+status gl_device::execute(const command_stream& stream) {
+    status first = execute_part(stream);
+    if (frame_.in_pass) {
+        error e = report(make_error(log_code::invalid_argument, "stream ends inside a pass"));
+        if (first.ok()) first = std::move(e);
+    }
+    if (context_->is_window()) {
+        std::uint32_t w = 0, h = 0;
+        context_->framebuffer_size(w, h);
+        gl_.BlitNamedFramebuffer(default_target_.fbo, 0, 0, 0, GLint(default_target_.width), GLint(default_target_.height),
+                                 0, 0, GLint(w), GLint(h), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    end_frame_timers();
+    {
+        // GL has no explicit submit; the flush hands the frame to the driver now, so it renders
+        // while the application builds the next one.
+        profiler::zone submit(profiler_, stage::submit);
+        fences_[frame_slot_] = gl_.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+        gl_.Flush();
+    }
+    if (context_->is_window()) {
+        profiler::zone present(profiler_, stage::present);
+        context_->present();
+    }
+    ++frame_index_;
+    ++counters_.frames;
+    if (first.ok() && counters_.errors != frame_.errors_before)
+        first = make_error(log_code::backend_message, "GL reported " + std::to_string(counters_.errors - frame_.errors_before) +
+                                                          " error(s) this frame (see log)");
+    frame_ = {};
+    return first;
+}
+
+status gl_device::run(const command_stream& stream) {
     status first;
-    const std::uint64_t errors_before = counters_.errors;
     auto fail = [&](error e) {
         e = report(std::move(e));
         if (first.ok()) first = std::move(e);
     };
-    state_cache st;
+    // The frame's state carries over from part to part.
+    state_cache& st = frame_.cache;
     auto set_flag = [&](int& cached, int want, GLenum cap) {
         if (cached == want) {
             ++gl_stats_.redundant_skipped;
@@ -105,7 +120,7 @@ status gl_device::execute(const command_stream& stream) {
                                 std::to_string(h.generation) + " is not live"));
         return b;
     };
-    bool in_pass = false;
+    bool& in_pass = frame_.in_pass;
 
     dispatch(stream, [&](const auto& c) {
         using C = std::remove_cvref_t<decltype(c)>;
@@ -270,31 +285,6 @@ status gl_device::execute(const command_stream& stream) {
             pass_timer({}, false);
         }
     });
-    if (in_pass) fail(make_error(log_code::invalid_argument, "stream ends inside a pass"));
-
-    if (context_->is_window()) {
-        std::uint32_t w = 0, h = 0;
-        context_->framebuffer_size(w, h);
-        gl_.BlitNamedFramebuffer(default_target_.fbo, 0, 0, 0, GLint(default_target_.width), GLint(default_target_.height),
-                                 0, 0, GLint(w), GLint(h), GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
-    end_frame_timers();
-    {
-        // GL has no explicit submit; the flush hands the frame to the driver now, so it renders
-        // while the application builds the next one.
-        profiler::zone submit(profiler_, stage::submit);
-        fences_[frame_slot_] = gl_.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-        gl_.Flush();
-    }
-    if (context_->is_window()) {
-        profiler::zone present(profiler_, stage::present);
-        context_->present();
-    }
-    ++frame_index_;
-    ++counters_.frames;
-    if (first.ok() && counters_.errors != errors_before)
-        first = make_error(log_code::backend_message, "GL reported " + std::to_string(counters_.errors - errors_before) +
-                                                          " error(s) this frame (see log)");
     return first;
 }
 

@@ -4,6 +4,7 @@
 
 #include "pace/pass_constants.hpp"
 #include "pace/vk/vk_backend.hpp"
+#include "vk_recorder.hpp"
 
 namespace pace::vk {
 
@@ -79,6 +80,7 @@ status vk_device::init() {
                                           std::to_string(VK_API_VERSION_PATCH(gpu_props_.apiVersion))};
 
     memory_ = std::make_unique<vk_memory>(gpu_, device_handle_);
+    pass_recorder_.reset(new vk_recorder{*this});
     const VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO, nullptr,
                                        VK_COMMAND_POOL_CREATE_TRANSIENT_BIT, queue_family_};
     vkCreateCommandPool(device_handle_, &pool, nullptr, &upload_pool_);
@@ -136,6 +138,8 @@ status vk_device::init() {
     targets_.erase(*t);  // owned directly from now on; its colour stays in the texture pool
     return {};
 }
+
+void vk_device::recorder_deleter::operator()(vk_recorder* r) const { delete r; }
 
 vk_device::~vk_device() {
     if (!device_handle_) {

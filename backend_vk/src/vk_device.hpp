@@ -121,6 +121,7 @@ public:
 
     status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override;
     status execute(const command_stream& stream) override;
+    status execute_part(const command_stream& part) override;
     status finish() override;
     result<image_rgba8> read_pixels(render_target_handle target) override;
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
@@ -156,6 +157,8 @@ private:
     result<VkPipeline> variant(vk_pipeline_object& p, VkFormat color, bool depth);
 
     void read_timers(vk_frame& f);
+    void begin_frame();
+    status run(const command_stream& stream);  // a frame's part, recorded into the open frame
     // The worker's next secondary, begun inside dynamic rendering with these attachment formats.
     VkCommandBuffer next_secondary(vk_worker& w, VkFormat color, bool depth);
     // Records the pass's draw ranges (byte spans of the stream) side by side and executes them
@@ -211,6 +214,24 @@ private:
 
     std::unique_ptr<vk_window> window_;                    // --context glfw
     std::array<VkSemaphore, frames_in_flight> acquired_{};  // per frame: swapchain image ready
+
+    // The frame being recorded, carried from part to part (execute_part) until execute submits it.
+    struct frame_recording {
+        bool open = false;
+        bool presenting = false;
+        std::uint32_t image = 0;  // the swapchain image, when presenting
+        VkCommandBuffer primary = VK_NULL_HANDLE;
+        VkCommandBuffer cmd = VK_NULL_HANDLE;  // the primary, or the open pass's own secondary
+        VkDeviceSize pass_used = 0;            // bytes of this frame's pass-constants slot
+        std::uint64_t errors_before = 0;
+        bool in_pass = false;
+        vk_image* target_color = nullptr;
+        std::optional<std::uint32_t> pass_offset;
+    } frame_;
+    struct recorder_deleter {
+        void operator()(vk_recorder* r) const;  // where vk_recorder is complete
+    };
+    std::unique_ptr<vk_recorder, recorder_deleter> pass_recorder_;  // the walker's recorder for the open pass
 
     backend_counters counters_;
     struct vk_counts {

@@ -94,7 +94,7 @@ void vk_device::read_timers(vk_frame& f) {
         latest_times_.push_back({name, double(ticks[q[1]] - ticks[q[0]]) * double(gpu_props_.limits.timestampPeriod) * 1e-6});
 }
 
-status vk_device::execute(const command_stream& stream) {
+void vk_device::begin_frame() {
     frame_slot_ = std::uint32_t(frame_index_ % frames_in_flight);
     vk_frame& f = frames_[frame_slot_];
     if (f.submitted) {
@@ -104,11 +104,10 @@ status vk_device::execute(const command_stream& stream) {
         read_timers(f);
         f.submitted = false;
     }
-    std::uint32_t image = 0;
-    bool presenting = false;
+    frame_ = {};
     if (window_) {
         profiler::zone acquire(profiler_, stage::present);
-        presenting = window_->acquire(gpu_, device_handle_, acquired_[frame_slot_], image);
+        frame_.presenting = window_->acquire(gpu_, device_handle_, acquired_[frame_slot_], frame_.image);
     }
     vkResetCommandPool(device_handle_, f.pool, 0);
     for (vk_worker& w : f.workers) {
@@ -118,50 +117,67 @@ status vk_device::execute(const command_stream& stream) {
     f.timed.clear();
     f.queries_used = 0;
     f.staging_used = 0;
-    VkDeviceSize pass_used = 0;
 
+    frame_.open = true;
+    frame_.errors_before = counters_.errors;
+    frame_.primary = frame_.cmd = f.cmd;
+    const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
+                                         VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
+    vkBeginCommandBuffer(f.cmd, &begin);
+    ++vk_counts_.command_buffers;
+    if (timestamps_) vkCmdResetQueryPool(f.cmd, f.queries, 0, max_timestamps);
+}
+
+status vk_device::execute_part(const command_stream& part) {
+    if (!frame_.open) begin_frame();
+    return run(part);
+}
+
+status vk_device::run(const command_stream& stream) {
     status first;
-    const std::uint64_t errors_before = counters_.errors;
+    vk_frame& f = frames_[frame_slot_];
     auto fail = [&](error e) {
         ++counters_.errors;
         log(log_level::error, e.code, "vk: " + e.message);
         if (first.ok()) first = std::move(e);
     };
-    const VkCommandBuffer primary = f.cmd;
-    VkCommandBuffer cmd = primary;  // where pass-level commands go: the primary, or the pass's own secondary
-    const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
-                                         VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
-    vkBeginCommandBuffer(cmd, &begin);
-    ++vk_counts_.command_buffers;
-    if (timestamps_) vkCmdResetQueryPool(cmd, f.queries, 0, max_timestamps);
+    // The frame's recording state carries over from part to part.
+    const VkCommandBuffer primary = frame_.primary;
+    VkCommandBuffer& cmd = frame_.cmd;  // where pass-level commands go: the primary, or the pass's own secondary
+    VkDeviceSize& pass_used = frame_.pass_used;
     auto timestamp = [&](VkPipelineStageFlags2 stage) -> std::uint32_t {
         if (!timestamps_ || f.queries_used >= max_timestamps) return 0;
         vkCmdWriteTimestamp2(cmd, stage, f.queries, f.queries_used);
         return f.queries_used++;
     };
 
-    // Where each draw range of the stream starts and ends in the command arena (a range runs to
-    // the next begin_range or to the end of its pass).
-    std::vector<std::pair<std::size_t, std::size_t>> ranges;
+    // Where each draw range of this part starts and ends in its command arena, and how many
+    // commands it holds (a range runs to the next begin_range, the end of its pass or the end
+    // of the part).
+    struct range_span {
+        std::size_t begin, end, commands;
+    };
+    std::vector<range_span> ranges;
     {
         const std::span<const std::byte> arena = stream.command_arena();
         bool open = false;
         for (std::size_t at = 0; at < arena.size();) {
             command_stream::header h;
             std::memcpy(&h, arena.data() + at, sizeof h);
-            if (open && (h.type == command_type::begin_range || h.type == command_type::end_pass)) ranges.back().second = at;
-            if (h.type == command_type::begin_range) ranges.push_back({at, arena.size()});
+            if (open && (h.type == command_type::begin_range || h.type == command_type::end_pass)) ranges.back().end = at;
+            if (h.type == command_type::begin_range) ranges.push_back({at, arena.size(), 0});
             open = h.type == command_type::begin_range || (open && h.type != command_type::end_pass);
+            if (open) ++ranges.back().commands;
             at += h.size;
         }
     }
     std::size_t next_range = 0;
+    std::size_t skip = 0;  // commands of ranges the workers recorded
 
-    vk_recorder rec{*this};
-    vk_image* target_color = nullptr;
-    bool in_pass = false;
-    bool in_ranges = false;  // the pass's draw ranges were recorded by workers; skip to its end
-    std::optional<std::uint32_t> pass_offset;  // the pass constants' dynamic offset, once set
+    vk_recorder& rec = *pass_recorder_;
+    vk_image*& target_color = frame_.target_color;
+    bool& in_pass = frame_.in_pass;
+    std::optional<std::uint32_t>& pass_offset = frame_.pass_offset;  // the pass constants, once set
     auto drain = [&](vk_recorder& r) {
         counters_.commands += r.commands;
         counters_.draws += r.draws;
@@ -184,7 +200,10 @@ status vk_device::execute(const command_stream& stream) {
 
     dispatch(stream, [&](const auto& c) {
         using C = std::remove_cvref_t<decltype(c)>;
-        if (in_ranges && !std::is_same_v<C, end_pass_cmd>) return;  // counted by the range's worker
+        if (skip) {
+            --skip;  // recorded and counted by the range's worker
+            return;
+        }
         ++counters_.commands;
         if constexpr (std::is_same_v<C, begin_pass_cmd>) {
             vk_target* target = target_of(c.target);
@@ -236,8 +255,7 @@ status vk_device::execute(const command_stream& stream) {
                 fail(make_error(log_code::invalid_argument, "end_pass outside a pass"));
                 return;
             }
-            if (!in_ranges) end_secondary();
-            in_ranges = false;
+            if (cmd != primary) end_secondary();
             vkCmdEndRendering(cmd);
             if (timestamps_ && !f.timed.empty()) f.timed.back().second[1] = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
             // Render targets end ready to be sampled by later passes; the frame stays an attachment.
@@ -250,15 +268,20 @@ status vk_device::execute(const command_stream& stream) {
                 fail(make_error(log_code::invalid_argument, "begin_range outside a pass"));
                 return;
             }
-            // This and the pass's following ranges: one secondary each, recorded by workers.
-            end_secondary();
+            // This and the pass's following ranges in this part: one secondary each, recorded by
+            // workers; the walker skips their commands.
+            if (cmd != primary) end_secondary();
             std::size_t last = next_range;
-            while (last + 1 < ranges.size() && ranges[last].second == ranges[last + 1].first) ++last;
-            for (vk_recorder& r : record_ranges(stream, f, std::span(ranges).subspan(next_range, last + 1 - next_range), rec,
-                                                pass_offset, primary))
-                drain(r);
+            while (last + 1 < ranges.size() && ranges[last].end == ranges[last + 1].begin) ++last;
+            std::vector<std::pair<std::size_t, std::size_t>> spans;
+            for (std::size_t r = next_range; r <= last; ++r) {
+                spans.push_back({ranges[r].begin, ranges[r].end});
+                skip += ranges[r].commands;
+            }
+            --skip;                // this begin_range is the current command
+            --counters_.commands;  // and its worker counts it
+            for (vk_recorder& r : record_ranges(stream, f, spans, rec, pass_offset, primary)) drain(r);
             next_range = last + 1;
-            in_ranges = true;
         } else if constexpr (std::is_same_v<C, set_pass_constants_cmd>) {
             const VkDeviceSize align = std::max<VkDeviceSize>(gpu_props_.limits.minUniformBufferOffsetAlignment, 16);
             const VkDeviceSize slot = (pass_used + align - 1) / align * align;
@@ -318,13 +341,42 @@ status vk_device::execute(const command_stream& stream) {
             const std::uint32_t q = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
             if (timestamps_) f.timed.push_back({"timestamp " + std::to_string(c.query), {q, q}});
         } else {
+            if (in_pass && cmd == primary) {
+                // Commands after a pass's ranges: into a new secondary, with the pass's state.
+                cmd = begin_secondary(f.workers[0]);
+                rec.cmd = cmd;
+                rec.set_viewport(rec.viewport);
+                rec.set_scissor(rec.scissor);
+                if (pass_offset)
+                    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &pass_set_, 1,
+                                            &*pass_offset);
+                rec.reset(rec.target);
+            }
             rec.cmd = cmd;
             rec.record(stream, c);
             drain(rec);
         }
     });
-    if (in_pass) {
-        if (!in_ranges) end_secondary();
+    return first;
+}
+
+status vk_device::execute(const command_stream& stream) {
+    status first = execute_part(stream);
+    vk_frame& f = frames_[frame_slot_];
+    VkCommandBuffer& cmd = frame_.cmd;
+    const bool presenting = frame_.presenting;
+    const std::uint32_t image = frame_.image;
+    auto fail = [&](error e) {
+        ++counters_.errors;
+        log(log_level::error, e.code, "vk: " + e.message);
+        if (first.ok()) first = std::move(e);
+    };
+    if (frame_.in_pass) {
+        if (cmd != frame_.primary) {
+            vkEndCommandBuffer(cmd);
+            vkCmdExecuteCommands(frame_.primary, 1, &cmd);
+            cmd = frame_.primary;
+        }
         vkCmdEndRendering(cmd);
         fail(make_error(log_code::invalid_argument, "stream ends inside a pass"));
     }
@@ -360,6 +412,8 @@ status vk_device::execute(const command_stream& stream) {
     }
     ++frame_index_;
     ++counters_.frames;
+    const std::uint64_t errors_before = frame_.errors_before;
+    frame_ = {};
     if (first.ok() && counters_.errors != errors_before)
         first = make_error(log_code::backend_message, "Vulkan reported " + std::to_string(counters_.errors - errors_before) +
                                                           " error(s) this frame (see log)");

@@ -74,6 +74,7 @@ public:
     }
 
     status execute(const command_stream& stream) override;
+    status execute_part(const command_stream& part) override { return run(part); }
     status finish() override { return {}; }
 
     result<image_rgba8> read_pixels(render_target_handle) override {
@@ -97,12 +98,31 @@ private:
     handle_pool<int, parameter_block_tag> parameters_;
     handle_pool<render_target_record, render_target_tag> targets_;
     backend_counters counters_;
+    // What a frame has bound so far: it carries over from part to part.
+    struct frame_state {
+        bool in_pass = false, have_pipeline = false, have_index = false;
+    } frame_;
+    status run(const command_stream& stream);
 };
 
 status null_backend::execute(const command_stream& stream) {
+    status first = run(stream);
+    if (frame_.in_pass) {
+        ++counters_.errors;
+        error e = make_error(log_code::invalid_argument, "stream ends inside a pass");
+        log(log_level::error, e.code, e.message);
+        if (first.ok()) first = std::move(e);
+    }
+    frame_ = {};
+    ++counters_.frames;
+    return first;
+}
+
+status null_backend::run(const command_stream& stream) {
     status first;
-    bool in_pass = false;
-    bool have_pipeline = false, have_index = false;
+    bool& in_pass = frame_.in_pass;
+    bool& have_pipeline = frame_.have_pipeline;
+    bool& have_index = frame_.have_index;
     auto fail = [&](error e) {
         ++counters_.errors;
         log(log_level::error, e.code, e.message);
@@ -148,8 +168,6 @@ status null_backend::execute(const command_stream& stream) {
             ++counters_.draws;
         }
     });
-    if (in_pass) fail(make_error(log_code::invalid_argument, "stream ends inside a pass"));
-    ++counters_.frames;
     return first;
 }
 

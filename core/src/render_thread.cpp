@@ -4,8 +4,8 @@
 
 namespace pace {
 
-render_thread_backend::render_thread_backend(std::uint32_t frames_in_flight) : streams_(std::max(1u, frames_in_flight)) {
-    for (command_stream& s : streams_) free_.push_back(&s);
+render_thread_backend::render_thread_backend(std::uint32_t frames_in_flight)
+    : frames_in_flight_(std::max(1u, frames_in_flight)) {
     thread_ = std::thread([this] { loop(); });
 }
 
@@ -63,24 +63,38 @@ status render_thread_backend::take_error() {
     return e;
 }
 
-status render_thread_backend::execute(const command_stream& stream) {
+status render_thread_backend::execute(const command_stream& stream) { return hand_over(stream, true); }
+
+status render_thread_backend::execute_part(const command_stream& part) { return hand_over(part, false); }
+
+status render_thread_backend::hand_over(const command_stream& stream, bool ends_frame) {
     command_stream* slot = nullptr;
     {
-        // The bounded hand-off: with every stream in flight, wait for the oldest to execute.
+        // The bounded hand-off: with frames_in_flight frames (or max_parts_in_flight streams)
+        // handed over, wait for the oldest to execute.
         profiler::zone wait(profiler_, stage::present);
         std::unique_lock lock(mutex_);
-        done_.wait(lock, [&] { return !free_.empty(); });
+        done_.wait(lock, [&] {
+            return (!ends_frame || frames_pending_ < frames_in_flight_) &&
+                   (!free_.empty() || streams_.size() < max_parts_in_flight);
+        });
+        if (free_.empty()) free_.push_back(&streams_.emplace_back());
         slot = free_.back();
         free_.pop_back();
+        if (ends_frame) ++frames_pending_;
     }
     {
         profiler::zone handing_over(profiler_, stage::submit);
-        *slot = stream;  // the stream's vectors keep their capacity: a copy, no allocation
-        post([this, slot] {
-            status s = inner_->execute(*slot);
-            std::vector<gpu_pass_time> times = inner_->gpu_times();
+        *slot = stream;  // a reused stream keeps its capacity: a copy, no allocation
+        post([this, slot, ends_frame] {
+            status s = ends_frame ? inner_->execute(*slot) : inner_->execute_part(*slot);
+            std::vector<gpu_pass_time> times;
+            if (ends_frame) times = inner_->gpu_times();
             std::lock_guard lock(mutex_);
-            gpu_times_ = std::move(times);
+            if (ends_frame) {
+                gpu_times_ = std::move(times);
+                --frames_pending_;
+            }
             if (!s && !frame_error_) frame_error_ = s.err();
             free_.push_back(slot);
             done_.notify_all();

@@ -60,6 +60,12 @@ public:
         s_.executed.push_back(stream.hash());
         return inner_->execute(stream);
     }
+    status execute_part(const command_stream& part) override {
+        seen();
+        std::lock_guard lock(s_.mutex);
+        s_.executed.push_back(part.hash());
+        return inner_->execute_part(part);
+    }
     status finish() override { return seen(), inner_->finish(); }
     result<image_rgba8> read_pixels(render_target_handle t) override { return seen(), inner_->read_pixels(t); }
     backend_counters counters() const override { return seen(), inner_->counters(); }

@@ -84,6 +84,12 @@ public:
     // Executes one frame's stream. Returns the first error met; the rest of the stream still runs
     // where it can, so one bad handle does not lose the frame.
     virtual status execute(const command_stream& stream) = 0;
+    // The thesis's intermediary submission: a frame handed over in parts. Every part but the
+    // last goes through execute_part, the last through execute, which ends the frame; the parts
+    // run in order as one frame, so the backend can start on the first while the rest is still
+    // being built. A part ends at a command boundary (the renderer cuts between draw ranges or
+    // passes; a pass may span parts).
+    virtual status execute_part(const command_stream& part) = 0;
     // Waits until the device has finished all submitted work.
     virtual status finish() = 0;
 

@@ -2,9 +2,11 @@
 // backend is created there, so a GL context is current on that thread only, and every call is
 // carried out there in the order it was made. execute() hands the frame's stream over and
 // returns at once, so the application builds frame N+1 while frame N executes; at most
-// `frames_in_flight` streams are handed over and not yet executed, and execute() waits for one
-// to finish beyond that (the bounded hand-off). Every other call waits for the thread to carry it
-// out, after the frames handed over before it, so results are those of the serial pipeline.
+// `frames_in_flight` frames are handed over and not yet executed, and execute() waits for one
+// to finish beyond that (the bounded hand-off). execute_part() hands over part of a frame (the
+// intermediary submission) the same way, so the thread starts on it while the rest is built;
+// at most max_parts_in_flight parts wait. Every other call waits for the thread to carry it
+// out, after everything handed over before it, so results are those of the serial pipeline.
 #pragma once
 
 #include <condition_variable>
@@ -23,6 +25,7 @@ class render_thread_backend final : public backend {
 public:
     using factory = std::function<result<std::unique_ptr<backend>>()>;
     static constexpr std::uint32_t default_frames_in_flight = 2;
+    static constexpr std::size_t max_parts_in_flight = 16;
 
     // Starts the thread and creates the inner backend on it; its error if it cannot be made.
     static result<std::unique_ptr<backend>> create(factory make, std::uint32_t frames_in_flight = default_frames_in_flight);
@@ -54,6 +57,7 @@ public:
     // Copies the stream and queues it. Returns the first error of a frame executed since the
     // previous execute() or finish() (so an error shows one or two frames late).
     status execute(const command_stream& stream) override;
+    status execute_part(const command_stream& part) override;
     // Waits for every frame handed over, then for the device; returns their first error.
     status finish() override;
     result<image_rgba8> read_pixels(render_target_handle t) override { return call([&] { return inner_->read_pixels(t); }); }
@@ -63,13 +67,14 @@ public:
     backend_counters counters() const override { return call([&] { return inner_->counters(); }); }
     std::vector<named_count> details() const override { return call([&] { return inner_->details(); }); }
 
-    std::uint32_t frames_in_flight() const { return std::uint32_t(streams_.size()); }
+    std::uint32_t frames_in_flight() const { return frames_in_flight_; }
 
 private:
     explicit render_thread_backend(std::uint32_t frames_in_flight);
     void loop();
     void post(std::function<void()> task) const;
     status take_error();
+    status hand_over(const command_stream& stream, bool ends_frame);
 
     // Carries out f on the render thread and waits for its result.
     template <class F>
@@ -91,7 +96,9 @@ private:
     std::string name_;
     device_info device_;
 
-    std::vector<command_stream> streams_;  // one per frame in flight, reused
+    std::uint32_t frames_in_flight_;
+    std::uint32_t frames_pending_ = 0;     // frames handed over, not yet executed
+    std::deque<command_stream> streams_;   // grown on demand up to max_parts_in_flight, reused
     std::vector<command_stream*> free_;    // streams not handed over
     std::optional<error> frame_error_;     // the first error of a frame executed on the thread
     std::vector<gpu_pass_time> gpu_times_; // read on the thread after each frame
