@@ -197,6 +197,9 @@ if(TARGET pacemark)
   pacemark_cli_test(pipeline_threaded_report 0 "\"pipeline\": \"threaded\""
                     --backend null --pipeline threaded --frames 3 --warmup 1 --report ${OUT}/threaded.json --quiet
                     --print-report)
+  pacemark_cli_test(intermediary_report 0 "\"parts\": 2"
+                    --backend null --intermediary 100 --frames 2 --warmup 0 --report ${OUT}/intermediary.json --quiet
+                    --print-report)
   pacemark_cli_test(bad_pipeline 2 "flag '--pipeline' expects serial or threaded, got 'async'" --pipeline async)
   pacemark_gl_cli_test(threaded_window_refused 2 "must be driven from the main thread"
                        --pipeline threaded --context glfw --frames 1)

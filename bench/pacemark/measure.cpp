@@ -25,6 +25,7 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     backend& b = *ses.b;
     renderer& r = ses.s->renderer();
     r.set_threads(o.threads);
+    r.set_intermediary_submission(o.intermediary);
     r.set_sort(o.sort == "std" ? sort_algorithm::std_sort : o.sort == "tbb" ? sort_algorithm::tbb_sort : sort_algorithm::radix);
     r.profiler().set_tracing(trace);
 
@@ -59,6 +60,7 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     res.counts = r.last_stream().counts();
     res.stream_hash = r.last_stream().hash();
     res.threads = r.threads();
+    res.parts = r.stats().parts;
     res.frame_ms = summarize(r.profiler().samples(stage::frame));
     for (std::size_t st = 0; st < stage_count; ++st)
         res.stage_median_ms[st] = summarize(r.profiler().samples(static_cast<stage>(st))).median;

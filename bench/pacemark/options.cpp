@@ -55,6 +55,9 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --pipeline MODE     serial (default): the backend executes each frame on the calling
                       thread; threaded: a render thread executes frame N while frame N+1
                       is built (two frames in flight); headless contexts only
+  --intermediary JOBS intermediary submission: hand the commands encoded so far to the
+                      backend each time JOBS more jobs are encoded, at the next draw-range
+                      boundary (default 0: the frame goes over whole)
   --sort ALGORITHM    radix (default), or the baselines std (std::sort) and tbb
                       (tbb::parallel_sort)
   --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for
@@ -109,6 +112,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                        "a thread count from 1 to 1024"}},
         {"--sort", {[&](const std::string& v) { o.sort = v; return v == "radix" || v == "std" || v == "tbb"; },
                     "radix, std or tbb"}},
+        {"--intermediary", {[&](const std::string& v) { return parse_u32(v, o.intermediary, 0); },
+                            "a job count (0: off)"}},
         {"--pipeline", {[&](const std::string& v) { o.pipeline = v; return v == "serial" || v == "threaded"; },
                         "serial or threaded"}},
         {"--mode", {[&](const std::string& v) { o.mode = v; return v == "pace" || v == "ideal" || v == "naive"; },

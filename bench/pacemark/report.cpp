@@ -124,6 +124,7 @@ nlohmann::json to_json(const run_result& r) {
         {"stages_ms", stages},
         {"threads", r.threads},
         {"pipeline", r.opts.pipeline},
+        {"intermediary_submission", {{"jobs", r.opts.intermediary}, {"parts", r.parts}}},
         {"sort", r.opts.sort},
         {"command_stream_hash", hex64(r.stream_hash)},
         {"backend_counters_per_frame", details},

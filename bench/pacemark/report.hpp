@@ -22,6 +22,7 @@ struct run_result {
     summary_stats frame_ms;
     std::array<double, stage_count> stage_median_ms{};
     std::uint32_t threads = 1;
+    std::uint32_t parts = 1;              // last frame: pieces handed to the backend
     double wall_s = 0;
     std::vector<named_count> details_before, details_after;  // backend counters around the measured frames
 };

@@ -71,6 +71,10 @@ std::pair<blob, std::byte*> command_stream::allocate_data(std::size_t size) {
 
 void command_stream::append(const command_stream& other) { replay(other, *this); }
 
+void command_stream::append(const command_stream& other, std::size_t from, std::size_t to) {
+    replay(other, from, to, *this);
+}
+
 void command_stream::clear() {
     commands_.clear();
     data_.clear();
@@ -97,8 +101,10 @@ std::uint64_t command_stream::hash() const {
     return h;
 }
 
-void replay(const command_stream& from, command_stream& to) {
-    dispatch(from, [&](auto c) {
+void replay(const command_stream& from, command_stream& to) { replay(from, 0, from.command_bytes(), to); }
+
+void replay(const command_stream& from, std::size_t begin, std::size_t end, command_stream& to) {
+    dispatch(from, begin, end, [&](auto c) {
         visit_fields(c, [&](const char*, auto& v) {
             if constexpr (std::is_same_v<std::remove_cvref_t<decltype(v)>, blob>) v = to.add_data(from.data(v));
         });

@@ -198,11 +198,20 @@ void render_queue::encode_instances(frame_context& ctx) {
 }
 
 void render_queue::encode_draws(frame_context& ctx) {
-    auto zone = ctx.prof.scoped(stage::encode);
     if (batches_.empty()) return;
+    const auto start = profiler::clock::now();
+    double handing_over_ms = 0;  // in ctx.range_encoded: the renderer's, not the encoder's
+    auto range_done = [&](std::size_t first, std::size_t last) {
+        if (!ctx.range_encoded) return;
+        std::uint32_t jobs = 0;
+        for (std::size_t k = first; k < last; ++k) jobs += batches_[k].end - batches_[k].begin;
+        handing_over_ms += ctx.range_encoded(jobs);
+    };
     const std::size_t ranges = (batches_.size() + batches_per_range - 1) / batches_per_range;
     if (ranges == 1) {
         encode_range(ctx, 0, batches_.size(), ctx.stream, stats_);
+        range_done(0, batches_.size());
+        ctx.prof.record(stage::encode, start, profiler::clock::now(), handing_over_ms);
         return;
     }
     // Ranges are fixed by batch count, not thread count, so the stream is the same for any
@@ -220,7 +229,9 @@ void render_queue::encode_draws(frame_context& ctx) {
         ctx.stream.append(range_streams_[r]);
         stats_.batches += range_stats[r].batches;
         stats_.binds_skipped += range_stats[r].binds_skipped;
+        range_done(r * batches_per_range, std::min(batches_.size(), (r + 1) * batches_per_range));
     }
+    ctx.prof.record(stage::encode, start, profiler::clock::now(), handing_over_ms);
 }
 
 void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s,

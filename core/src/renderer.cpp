@@ -1,6 +1,7 @@
 #include "pace/renderer.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "pace/render_queue.hpp"
 
@@ -58,6 +59,27 @@ status renderer::ensure_instance_capacity(std::uint32_t instances) {
     return {};
 }
 
+status renderer::hand_over(bool last) {
+    const command_stream* piece = &stream_;
+    if (handed_ > 0 || !last) {
+        part_.clear();
+        part_.append(stream_, handed_, stream_.command_bytes());
+        handed_ = stream_.command_bytes();
+        jobs_since_hand_off_ = 0;
+        piece = &part_;
+    }
+    ++stats_.parts;
+    // execute's sum leaves out the submit and present/wait spans the backend records inside it.
+    const double nested_before = profiler_.current(stage::submit) + profiler_.current(stage::present);
+    const auto execute_start = pace::profiler::clock::now();
+    backend_.set_profiler(&profiler_);
+    status result = last ? backend_.execute(*piece) : backend_.execute_part(*piece);
+    backend_.set_profiler(nullptr);
+    profiler_.record(stage::execute, execute_start, pace::profiler::clock::now(),
+                     profiler_.current(stage::submit) + profiler_.current(stage::present) - nested_before);
+    return result;
+}
+
 status renderer::render() {
     const auto frame_start = pace::profiler::clock::now();
     stream_.clear();
@@ -67,6 +89,17 @@ status renderer::render() {
     ctx.target_height = height_;
     ctx.frame_index = frame_index_;
     ctx.sort = sort_;
+    handed_ = 0;
+    jobs_since_hand_off_ = 0;
+    part_error_ = {};
+    if (intermediary_jobs_ > 0)
+        ctx.range_encoded = [this](std::uint32_t jobs) {
+            jobs_since_hand_off_ += jobs;
+            if (jobs_since_hand_off_ < intermediary_jobs_) return 0.0;
+            const auto start = pace::profiler::clock::now();
+            if (status s = hand_over(false); !s && part_error_.ok()) part_error_ = s;
+            return std::chrono::duration<double, std::milli>(pace::profiler::clock::now() - start).count();
+        };
 
     if (passes_.size() > 256) return make_error(log_code::out_of_range, "render: more than 256 passes");
     std::vector<std::uint32_t> first(passes_.size(), 0);
@@ -96,14 +129,8 @@ status renderer::render() {
     stats_.draws = static_cast<std::uint32_t>(stream_.counts().draws);
     stats_.state_changes = stream_.counts().state_changes();
 
-    // execute's sum leaves out the submit and present/wait spans the backend records inside it.
-    const double nested_before = profiler_.current(stage::submit) + profiler_.current(stage::present);
-    const auto execute_start = pace::profiler::clock::now();
-    backend_.set_profiler(&profiler_);
-    status result = backend_.execute(stream_);
-    backend_.set_profiler(nullptr);
-    profiler_.record(stage::execute, execute_start, pace::profiler::clock::now(),
-                     profiler_.current(stage::submit) + profiler_.current(stage::present) - nested_before);
+    status result = hand_over(true);
+    if (result.ok() && !part_error_.ok()) result = part_error_;
     profiler_.record(stage::frame, frame_start, pace::profiler::clock::now());
     profiler_.end_frame();
     ++frame_index_;

@@ -23,6 +23,7 @@ struct frame_result {
     std::uint64_t hash = 0;
     std::uint32_t visible = 0;
     std::vector<std::uint8_t> pixels;  // empty on null
+    std::uint32_t parts = 0;           // pieces the frame went to the backend in
 };
 
 frame_result render_frames(const std::string& api, bool threaded, std::uint32_t threads) {
@@ -70,7 +71,8 @@ TEST_P(pipeline_determinism, same_stream_and_image_for_any_threads_serial_or_thr
 
 // 300 quads, each its own material: 300 batches in five draw ranges, which Vulkan records into
 // one secondary each, side by side.
-frame_result render_materials(const std::string& api, bool threaded, std::uint32_t threads, std::uint64_t* vk_buffers) {
+frame_result render_materials(const std::string& api, bool threaded, std::uint32_t threads, std::uint64_t* vk_buffers,
+                              std::uint32_t intermediary = 0) {
     const backend_options bo{.width = 120, .height = 90, .validation = api != "null", .gpu_timers = false};
     auto b = threaded ? make_render_thread_backend(api, bo) : make_backend(api, bo);
     EXPECT_TRUE(b.ok()) << b.err().message;
@@ -80,6 +82,7 @@ frame_result render_materials(const std::string& api, bool threaded, std::uint32
         scene_database db(**b);
         renderer r(**b, db, 120, 90);
         r.set_threads(threads);
+        r.set_intermediary_submission(intermediary);
         auto world = std::make_unique<default_pass>("world");
         default_pass& w = *world;
         r.add_pass(std::move(world));
@@ -103,7 +106,7 @@ frame_result render_materials(const std::string& api, bool threaded, std::uint32
         const std::vector<named_count> before = (*b)->details();
         EXPECT_TRUE(r.render().ok());
         EXPECT_TRUE((*b)->finish().ok());
-        out = {r.last_stream().hash(), r.stats().draws, {}};
+        out = {r.last_stream().hash(), r.stats().draws, {}, r.stats().parts};
         EXPECT_EQ(r.last_stream().counts().of(command_type::begin_range), 5u);
         if (vk_buffers)
             for (const named_count& after : (*b)->details())
@@ -142,6 +145,7 @@ TEST_P(pipeline_determinism, draw_ranges_give_the_same_stream_and_image_for_any_
         }
         EXPECT_EQ(colours.size(), 300u);
     }
+    EXPECT_EQ(reference.parts, 1u);
     for (bool threaded : {false, true})
         for (std::uint32_t threads : {2u, 4u}) {
             SCOPED_TRACE((threaded ? "threaded, " : "serial, ") + std::to_string(threads) + " threads");
@@ -149,6 +153,18 @@ TEST_P(pipeline_determinism, draw_ranges_give_the_same_stream_and_image_for_any_
             EXPECT_EQ(r.hash, reference.hash);
             EXPECT_TRUE(r.pixels == reference.pixels);
         }
+    // Intermediary submission: the frame goes over in pieces once 64 jobs are encoded (after
+    // each of the first four ranges of 64, the last 44 with the end of the frame); the stream
+    // and the image stay the same.
+    for (bool threaded : {false, true}) {
+        SCOPED_TRACE(threaded ? "intermediary, threaded" : "intermediary, serial");
+        const frame_result r = render_materials(GetParam(), threaded, 2, nullptr, 64);
+        EXPECT_EQ(r.parts, 5u);
+        EXPECT_EQ(r.hash, reference.hash);
+        EXPECT_TRUE(r.pixels == reference.pixels);
+    }
+    // A threshold above the frame's jobs hands it over whole.
+    EXPECT_EQ(render_materials(GetParam(), false, 2, nullptr, 1000).parts, 1u);
 }
 
 INSTANTIATE_TEST_SUITE_P(backends, pipeline_determinism, ::testing::Values("null", "gl", "vk"),

@@ -69,6 +69,8 @@ public:
 
     // Appends another stream, rebasing its blobs into this stream's data arena.
     void append(const command_stream& other);
+    // Appends the commands of `other` whose headers lie in [from, to) of its command arena.
+    void append(const command_stream& other, std::size_t from, std::size_t to);
     void clear();
     void reserve(std::size_t command_bytes, std::size_t data_bytes);
 
@@ -139,5 +141,7 @@ void dispatch(const command_stream& stream, H&& h) {
 
 // Re-records every command of `from` (with its blobs) into `to`: a replay through the dispatcher.
 void replay(const command_stream& from, command_stream& to);
+// The same for the commands whose headers lie in [begin, end) of from's command arena.
+void replay(const command_stream& from, std::size_t begin, std::size_t end, command_stream& to);
 
 }  // namespace pace

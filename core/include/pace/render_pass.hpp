@@ -3,6 +3,8 @@
 // at run time.
 #pragma once
 
+#include <functional>
+
 #include <cstdint>
 #include <span>
 #include <string>
@@ -31,6 +33,10 @@ struct frame_context {
     std::uint32_t target_height = 0;
     std::uint64_t frame_index = 0;
     sort_algorithm sort = sort_algorithm::radix;
+    // Called after each range of draws is encoded, with the jobs it drew, at a point where the
+    // stream may be cut and its commands so far handed to the backend (intermediary submission).
+    // Returns the milliseconds it spent, which the encoder leaves out of its own time.
+    std::function<double(std::uint32_t jobs)> range_encoded;
 };
 
 // What a pass drew in the latest frame.

@@ -21,6 +21,7 @@ struct frame_stats {
     std::uint32_t draws = 0;
     std::uint32_t state_changes = 0;
     std::uint32_t binds_skipped = 0;
+    std::uint32_t parts = 0;  // pieces the frame went to the backend in (1 without intermediary submission)
 };
 
 class renderer {
@@ -45,6 +46,12 @@ public:
     void set_threads(std::uint32_t threads);
     std::uint32_t threads() const { return static_cast<std::uint32_t>(arena_->max_concurrency()); }
     void set_sort(sort_algorithm s) { sort_ = s; }
+    // Intermediary submission (thesis 4.1.1): once `jobs` jobs have been encoded since the last
+    // hand-off, the commands so far go to the backend (execute_part) at the next range boundary,
+    // so it starts on them while the rest of the frame is encoded. 0 (the default): the frame
+    // goes over whole. The stream and the image are the same either way.
+    void set_intermediary_submission(std::uint32_t jobs) { intermediary_jobs_ = jobs; }
+    std::uint32_t intermediary_submission() const { return intermediary_jobs_; }
 
     // Prepares every enabled pass, encodes them into one stream and executes it.
     status render();
@@ -56,6 +63,8 @@ public:
 
 private:
     status ensure_instance_capacity(std::uint32_t instances);
+    // Hands stream_[handed_, end) to the backend: a part, or the frame's last piece.
+    status hand_over(bool last);
 
     backend& backend_;
     scene_database& scene_;
@@ -71,6 +80,11 @@ private:
     std::uint64_t frame_index_ = 0;
     std::unique_ptr<tbb::task_arena> arena_ = std::make_unique<tbb::task_arena>();
     sort_algorithm sort_ = sort_algorithm::radix;
+    std::uint32_t intermediary_jobs_ = 0;
+    std::uint32_t jobs_since_hand_off_ = 0;
+    std::size_t handed_ = 0;  // command bytes of stream_ already handed to the backend
+    command_stream part_;     // the piece being handed over
+    status part_error_;       // the first error of this frame's parts
 };
 
 }  // namespace pace
