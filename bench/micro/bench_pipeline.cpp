@@ -61,6 +61,12 @@ void bm_frame(benchmark::State& state) {
     auto s = pacemark::scene::create(*b, {.instances = std::uint32_t(state.range(0))});
     s.value()->renderer().set_threads(std::uint32_t(state.range(1)));
     std::uint64_t frame = 0;
+    // Warm-up: the first frames size the queues' buffers (page faults), as pacemark's --warmup.
+    for (; frame < 3; ++frame) {
+        s.value()->set_frame(frame);
+        (void)s.value()->renderer().render();
+    }
+    s.value()->renderer().profiler().reset();
     for (auto _ : state) {
         s.value()->set_frame(frame++);
         benchmark::DoNotOptimize(s.value()->renderer().render());
