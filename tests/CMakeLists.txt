@@ -200,7 +200,10 @@ if(TARGET pacemark)
   pacemark_cli_test(intermediary_report 0 "\"parts\": 2"
                     --backend null --intermediary 100 --frames 2 --warmup 0 --report ${OUT}/intermediary.json --quiet
                     --print-report)
-  pacemark_cli_test(bad_pipeline 2 "flag '--pipeline' expects serial or threaded, got 'async'" --pipeline async)
+  pacemark_cli_test(pipelines_side_by_side 0 "; last streams identical"
+                    --backend null --pipeline serial,threaded --instances 8000 --frames 20 --warmup 1)
+  pacemark_cli_test(bad_pipeline 2 "flag '--pipeline' expects serial, threaded or serial,threaded, got 'async'"
+                    --pipeline async)
   pacemark_gl_cli_test(threaded_window_refused 2 "must be driven from the main thread"
                        --pipeline threaded --context glfw --frames 1)
   pacemark_cli_test(report_932 0 "\"visible_instances\": 932"

@@ -212,4 +212,77 @@ int run_backends(const options& o) {
     return 0;
 }
 
+int run_pipelines(const options& o) {
+    // Each pipeline gets its own backend and scene. They take turns in blocks of frames, each
+    // block rendered back to back and finished, so the threaded pipeline overlaps its frames
+    // as it does in use; a frame's time is its block's wall time over the block's frames.
+    constexpr std::uint32_t block = 10;
+    struct entry {
+        std::string pipeline;
+        std::unique_ptr<backend> b;
+        std::unique_ptr<scene> s;
+        std::vector<double> per_frame_ms;  // one per measured block
+        std::uint64_t frame = 0;
+    };
+    std::vector<entry> entries;
+    for (const std::string& p : {o.pipeline.substr(0, o.pipeline.find(',')), o.pipeline.substr(o.pipeline.find(',') + 1)}) {
+        options po = o;
+        po.pipeline = p;
+        auto b = make_pace_backend(po, o.backend, {.width = o.width, .height = o.height, .context = o.context,
+                                                   .device = o.device, .gpu_timers = o.gpu_timers});
+        if (!b) return fail(b.err().code == log_code::unknown_backend || b.err().code == log_code::invalid_argument ? 2 : 1,
+                            b.err().message);
+        auto s = scene::create(**b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
+        if (!s) return fail(1, s.err().message);
+        (*s)->renderer().set_threads(o.threads);
+        (*s)->renderer().set_intermediary_submission(o.intermediary);
+        (*s)->renderer().set_sort(sort_from(o));
+        entries.push_back({p, std::move(*b), std::move(*s), {}, 0});
+    }
+    auto run_block = [&](entry& e, std::uint32_t frames) -> result<double> {
+        const auto t = clock_type::now();
+        for (std::uint32_t i = 0; i < frames; ++i) {
+            e.s->set_frame(e.frame++);
+            if (status st = e.s->renderer().render(); !st) return st.err();
+        }
+        if (status st = e.b->finish(); !st) return st.err();
+        return ms_since(t) / frames;
+    };
+    for (entry& e : entries)
+        if (auto w = run_block(e, std::max(1u, o.warmup)); !w) return fail(1, e.pipeline + ": " + w.err().message);
+    const std::uint32_t blocks = std::max(1u, (o.frames + block - 1) / block);
+    for (std::uint32_t k = 0; k < blocks; ++k)
+        for (entry& e : entries) {
+            auto ms = run_block(e, block);
+            if (!ms) return fail(1, e.pipeline + ": " + ms.err().message);
+            e.per_frame_ms.push_back(*ms);
+        }
+    nlohmann::json pipelines = nlohmann::json::object();
+    std::optional<std::uint64_t> first_hash;
+    bool same_stream = true;
+    if (!o.quiet)
+        std::printf("pacemark: %s pipelines on %s, %ux%u, %u instances, %u blocks of %u frames each, alternating\n",
+                    o.pipeline.c_str(), o.backend.c_str(), o.width, o.height, o.instances, blocks, block);
+    for (entry& e : entries) {
+        const summary_stats st = summarize(e.per_frame_ms);
+        const std::uint32_t visible = e.s->renderer().stats().visible_instances;
+        pipelines[e.pipeline] = {{"frame_ms", {{"median", st.median}, {"min", st.min}, {"max", st.max}}},
+                                 {"instances_per_s", st.median > 0 ? visible * 1000.0 / st.median : 0.0}};
+        const std::uint64_t h = e.s->renderer().last_stream().hash();
+        if (!first_hash) first_hash = h;
+        same_stream &= h == *first_hash;
+        if (!o.quiet)
+            std::printf("  %-9s median %8.3f ms per frame (blocks: min %.3f, max %.3f)  %10.0f instances/s\n",
+                        e.pipeline.c_str(), st.median, st.min, st.max, visible * 1000.0 / st.median);
+    }
+    const double ratio = summarize(entries[0].per_frame_ms).median / summarize(entries[1].per_frame_ms).median;
+    if (!o.quiet)
+        std::printf("  %s/%s frame time %.3f; last streams %s\n", entries[0].pipeline.c_str(), entries[1].pipeline.c_str(),
+                    ratio, same_stream ? "identical" : "DIFFER");
+    write_report(o, {{"schema", "pace.pacemark/1"}, {"backend", o.backend}, {"instances", o.instances},
+                     {"blocks", blocks}, {"frames_per_block", block}, {"pipelines", pipelines},
+                     {"frame_time_ratio", ratio}, {"same_stream", same_stream}});
+    return same_stream ? 0 : fail(1, "the two pipelines encoded different streams");
+}
+
 }  // namespace pace::pacemark

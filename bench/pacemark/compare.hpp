@@ -10,5 +10,7 @@ int run_baseline(const options& o);
 int run_compare(const options& o);
 // --backend a,b,...: the default scene on each backend, frames interleaved in one process.
 int run_backends(const options& o);
+// --pipeline serial,threaded: both pipelines on one backend, in alternating blocks of frames.
+int run_pipelines(const options& o);
 
 }  // namespace pace::pacemark

@@ -134,6 +134,7 @@ int main(int argc, char** argv) {
         return run_sweep(o, command);
     }
     if (o.backend.find(',') != std::string::npos) return run_backends(o);
+    if (o.pipeline.find(',') != std::string::npos) return run_pipelines(o);
     if (o.mode != "pace") return run_baseline(o);
     return run(o);
 }

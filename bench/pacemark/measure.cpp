@@ -9,6 +9,10 @@ result<std::unique_ptr<backend>> make_pace_backend(const options& o, std::string
     return o.pipeline == "threaded" ? make_render_thread_backend(name, bo) : make_backend(name, bo);
 }
 
+sort_algorithm sort_from(const options& o) {
+    return o.sort == "std" ? sort_algorithm::std_sort : o.sort == "tbb" ? sort_algorithm::tbb_sort : sort_algorithm::radix;
+}
+
 result<session> open_session(const options& o) {
     backend_options bo{.width = o.width, .height = o.height, .context = o.context, .device = o.device,
                        .gpu_timers = o.gpu_timers};
@@ -26,7 +30,7 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     renderer& r = ses.s->renderer();
     r.set_threads(o.threads);
     r.set_intermediary_submission(o.intermediary);
-    r.set_sort(o.sort == "std" ? sort_algorithm::std_sort : o.sort == "tbb" ? sort_algorithm::tbb_sort : sort_algorithm::radix);
+    r.set_sort(sort_from(o));
     r.profiler().set_tracing(trace);
 
     measurement m;

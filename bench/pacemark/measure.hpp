@@ -21,6 +21,9 @@ struct session {
 // The backend pace renders with: make_backend, on a render thread with --pipeline threaded.
 result<std::unique_ptr<backend>> make_pace_backend(const options& o, std::string_view name, const backend_options& bo);
 
+// --sort as the renderer's enum.
+sort_algorithm sort_from(const options& o);
+
 // Fails with unknown_backend or invalid_argument for a bad name (a usage error), otherwise with
 // what the backend or scene reported.
 result<session> open_session(const options& o);

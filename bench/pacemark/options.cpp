@@ -54,7 +54,8 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --threads N         worker threads for cull, key, sort and encode (default: all cores)
   --pipeline MODE     serial (default): the backend executes each frame on the calling
                       thread; threaded: a render thread executes frame N while frame N+1
-                      is built (two frames in flight); headless contexts only
+                      is built (two frames in flight); headless contexts only;
+                      serial,threaded: both in one process, alternating blocks of 10 frames
   --intermediary JOBS intermediary submission: hand the commands encoded so far to the
                       backend each time JOBS more jobs are encoded, at the next draw-range
                       boundary (default 0: the frame goes over whole)
@@ -114,8 +115,11 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                     "radix, std or tbb"}},
         {"--intermediary", {[&](const std::string& v) { return parse_u32(v, o.intermediary, 0); },
                             "a job count (0: off)"}},
-        {"--pipeline", {[&](const std::string& v) { o.pipeline = v; return v == "serial" || v == "threaded"; },
-                        "serial or threaded"}},
+        {"--pipeline", {[&](const std::string& v) {
+                            o.pipeline = v;
+                            return v == "serial" || v == "threaded" || v == "serial,threaded" || v == "threaded,serial";
+                        },
+                        "serial, threaded or serial,threaded"}},
         {"--mode", {[&](const std::string& v) { o.mode = v; return v == "pace" || v == "ideal" || v == "naive"; },
                     "pace, ideal or naive"}},
     };
@@ -154,6 +158,11 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
     if (!o.trace.empty() && (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos))
         return {std::nullopt, "flag '--trace' traces the pace mode on one backend; drop --compare, --mode and backend lists"};
     if (o.compare && o.mode != "pace") return {std::nullopt, "flag '--compare' runs every mode; drop '--mode'"};
+    if (o.pipeline.find(',') != std::string::npos &&
+        (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos || !o.sweep_key.empty() ||
+         !o.trace.empty() || !o.out.empty()))
+        return {std::nullopt, "flag '--pipeline' with both pipelines compares them on one backend; drop --compare, --mode, "
+                              "--sweep, --trace, --out and backend lists"};
     return {o, {}};
 }
 
