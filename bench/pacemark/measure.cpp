@@ -34,11 +34,14 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     r.profiler().set_tracing(trace);
 
     measurement m;
+    m.main_thread = std::this_thread::get_id();
+    auto* render_thread = dynamic_cast<render_thread_backend*>(&b);
     const auto wall_start = profiler::clock::now();
     const std::uint32_t total = o.warmup + o.frames;
     for (std::uint32_t f = 0; f < total; ++f) {
         if (f == o.warmup) {
             r.profiler().reset();
+            if (render_thread && trace) render_thread->set_tracing(true);  // after the warm-up frames executed
             m.epoch = profiler::clock::now();
             // Backend counters are reported per measured frame: snapshot them as measuring begins.
             m.result.details_before = b.details();
@@ -70,7 +73,12 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
         res.stage_median_ms[st] = summarize(r.profiler().samples(static_cast<stage>(st))).median;
     res.details_after = b.details();
     res.wall_s = std::chrono::duration<double>(profiler::clock::now() - wall_start).count();
-    if (trace) m.events = r.profiler().events();
+    if (trace) {
+        // The render thread's events first: GPU passes are placed where each frame began executing.
+        if (render_thread) m.events = render_thread->trace_events();
+        const std::vector<profiler::trace_event>& own = r.profiler().events();
+        m.events.insert(m.events.end(), own.begin(), own.end());
+    }
     return m;
 }
 

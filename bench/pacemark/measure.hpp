@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <thread>
 #include <memory>
 #include <vector>
 
@@ -39,6 +40,7 @@ struct measurement {
     std::vector<profiler::trace_event> events;  // with tracing on
     std::vector<gpu_frame> gpu;                 // with tracing on
     profiler::clock::time_point epoch;          // when measuring began
+    std::thread::id main_thread;                // the thread that built the frames
 };
 
 // Renders o.warmup + o.frames frames; `tick` is called after each with the frames done.

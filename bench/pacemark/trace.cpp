@@ -24,7 +24,7 @@ status write_trace(const measurement& m, const std::string& backend_name, const 
     }
     for (const auto& [id, tid] : tids)
         events.push_back({{"name", "thread_name"}, {"ph", "M"}, {"pid", 1}, {"tid", tid},
-                          {"args", {{"name", tid == 1 ? "render thread" : "worker " + std::to_string(tid)}}}});
+                          {"args", {{"name", id == m.main_thread ? "main thread" : "render thread"}}}});
     // GPU timestamps come back a few frames late and on the device's clock: each pass is drawn
     // with its measured duration, starting where the frame that received it began executing.
     constexpr int gpu_tid = 1000;

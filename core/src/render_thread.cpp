@@ -87,7 +87,15 @@ status render_thread_backend::hand_over(const command_stream& stream, bool ends_
         profiler::zone handing_over(profiler_, stage::submit);
         *slot = stream;  // a reused stream keeps its capacity: a copy, no allocation
         post([this, slot, ends_frame] {
+            const double nested_before = thread_profiler_.current(stage::submit) + thread_profiler_.current(stage::present);
+            const auto start = profiler::clock::now();
+            inner_->set_profiler(&thread_profiler_);
             status s = ends_frame ? inner_->execute(*slot) : inner_->execute_part(*slot);
+            inner_->set_profiler(nullptr);
+            thread_profiler_.record(stage::execute, start, profiler::clock::now(),
+                                    thread_profiler_.current(stage::submit) + thread_profiler_.current(stage::present) -
+                                        nested_before);
+            if (ends_frame) thread_profiler_.end_frame();
             std::vector<gpu_pass_time> times;
             if (ends_frame) times = inner_->gpu_times();
             std::lock_guard lock(mutex_);
@@ -101,6 +109,18 @@ status render_thread_backend::hand_over(const command_stream& stream, bool ends_
         });
     }
     return take_error();
+}
+
+void render_thread_backend::set_tracing(bool on) {
+    call([&] {
+        thread_profiler_.reset();
+        thread_profiler_.set_tracing(on);
+        return 0;
+    });
+}
+
+std::vector<profiler::trace_event> render_thread_backend::trace_events() const {
+    return call([&] { return thread_profiler_.events(); });
 }
 
 std::vector<gpu_pass_time> render_thread_backend::gpu_times() {

@@ -160,6 +160,26 @@ TEST(render_thread, an_error_in_a_frame_comes_back_from_a_later_call) {
     EXPECT_TRUE((*rt)->finish().ok());
 }
 
+TEST(render_thread, traces_its_own_timeline_on_its_own_thread) {
+    auto made = make_render_thread_backend("null", {});
+    ASSERT_TRUE(made.ok());
+    auto& rt = static_cast<render_thread_backend&>(**made);
+    ASSERT_TRUE(rt.execute(frame_stream(0)).ok());  // before tracing: not kept
+    rt.set_tracing(true);
+    for (std::uint32_t i = 0; i < 3; ++i) {
+        ASSERT_TRUE(rt.execute_part(frame_stream(i)).ok());
+        ASSERT_TRUE(rt.execute(frame_stream(i)).ok());
+    }
+    ASSERT_TRUE(rt.finish().ok());
+    const std::vector<profiler::trace_event> events = rt.trace_events();
+    ASSERT_EQ(events.size(), 6u);  // one execute per piece handed over
+    for (std::size_t i = 0; i < events.size(); ++i) {
+        EXPECT_EQ(events[i].what, stage::execute);
+        EXPECT_EQ(events[i].frame, i / 2);  // two pieces a frame
+        EXPECT_NE(events[i].thread, std::this_thread::get_id());
+    }
+}
+
 TEST(render_thread, a_backend_that_cannot_be_made_is_an_error_not_a_thread) {
     auto rt = make_render_thread_backend("no-such-backend", {});
     ASSERT_FALSE(rt.ok());

@@ -69,6 +69,12 @@ public:
 
     std::uint32_t frames_in_flight() const { return frames_in_flight_; }
 
+    // The render thread's own timeline, for traces: each handed-over piece's execute, with the
+    // inner backend's submit and present/wait inside it, as events on the render thread. Turning
+    // tracing on (or off) clears what was kept, after everything handed over so far.
+    void set_tracing(bool on);
+    std::vector<profiler::trace_event> trace_events() const;
+
 private:
     explicit render_thread_backend(std::uint32_t frames_in_flight);
     void loop();
@@ -102,6 +108,7 @@ private:
     std::vector<command_stream*> free_;    // streams not handed over
     std::optional<error> frame_error_;     // the first error of a frame executed on the thread
     std::vector<gpu_pass_time> gpu_times_; // read on the thread after each frame
+    profiler thread_profiler_;             // used on the render thread only
 
     mutable std::mutex mutex_;
     mutable std::condition_variable wake_;  // the thread: a task is queued, or stop
