@@ -3,7 +3,8 @@
 # are embedded into libpace_shaders.
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
-set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.frag lambert.vert lambert.frag)
+set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.frag lambert.vert lambert.frag
+                      hud.vert hud.frag)
 set(expanded_dir ${CMAKE_CURRENT_BINARY_DIR}/expanded)
 set(expanded)
 set(stamps)

@@ -7,6 +7,7 @@
 #include "pace/default_pass.hpp"
 #include "pace/instance.hpp"
 #include "pace/obj_import.hpp"
+#include "pace/overlay_pass.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
 #include "pacemark_scene.hpp"
@@ -151,6 +152,32 @@ result<image_rgba8> draw_translucent(scene_kit& k) {
     return k.read();
 }
 
+// The overlay pass over a world: a half-transparent panel with text and an opaque bar, in
+// pixels from the top-left, with no depth test, over a green quad the world pass drew nearer.
+result<image_rgba8> draw_hud(scene_kit& k) {
+    renderer_scene rs(k);
+    const mesh_data quad = unit_quad();
+    const pipeline_handle p = k.pipeline({.name = "conformance.world", .program = "flat_color",
+                                          .format = interleaved_format(quad), .cull = cull_mode::none});
+    auto green = rs.db.add_material({.name = "green", .passes = {{p, k.color({0, 1, 0, 1})}}});
+    if (!green) return green.err();
+    auto mesh = rs.db.add_mesh(quad, std::span(&*green, 1));
+    if (!mesh) return mesh.err();
+    rs.r.submit(instance(*mesh, glm::scale(glm::mat4(1.0f), glm::vec3(1.5f))));
+    rs.world->clear_color = {0, 0, 0.5f, 1};
+    rs.world->camera.look_at({0, 0, 1}, {0, 0, 0});
+    rs.world->camera.set_orthographic(-1, 1, -1, 1, 0.1f, 10.0f);
+    auto hud = overlay_pass::create(k.get_backend());
+    if (!hud) return hud.err();
+    overlay_pass& o = **hud;
+    o.add_rect({2, 2}, {62, 22}, {0, 0, 0, 128});       // panel, top left: half-transparent black
+    o.add_text({4, 4}, "PACE", {255, 255, 255, 255}, 2.0f);
+    o.add_rect({2, 56}, {62, 62}, {255, 0, 0, 255});    // bar along the bottom
+    rs.r.add_pass(std::move(*hud));
+    if (status st = rs.r.render(); !st) return st.err();
+    return k.read();
+}
+
 // Blending c over d with alpha 0.5, in order.
 rgba8 blend_over_blue(std::initializer_list<glm::vec3> back_to_front) {
     glm::vec3 c{0, 0, 1};
@@ -224,6 +251,16 @@ void add_renderer_scenes(std::vector<conformance_scene>& out) {
         .height = 64,
         .probes = material_probes(),
         .draw = draw_materials,
+    });
+    out.push_back({
+        .name = "hud",
+        .what = "the overlay pass: text and panels in pixels from the top-left, blended over the world with no depth test",
+        // Memory order: row 0 is the bottom of the picture, so pixel-space y = 63 - row.
+        .probes = {{32, 63 - 59, {255, 0, 0, 255}, 0, "the opaque bar at the bottom"},
+                   {32, 32, {0, 255, 0, 255}, 0, "the world, uncovered"},
+                   {50, 63 - 20, {0, 128, 0, 255}, 1, "the panel: black at half alpha over green"},
+                   {1, 1, {0, 0, 128, 255}, 1, "the world's clear colour"}},
+        .draw = draw_hud,
     });
     out.push_back({
         .name = "translucent_sorted",

@@ -40,7 +40,8 @@ result<rendering> render(const conformance_scene& scene, const backend_case& whi
     test::register_backends();
     rendering out{.which = which};
     set_logger([&](log_level level, log_code, std::string_view message) {
-        if (level == log_level::error) out.problems.emplace_back(message);
+        // Warnings are kept too: a validation warning fails the scene, and says why.
+        if (level == log_level::error || level == log_level::warning) out.problems.emplace_back(message);
     });
     struct restore_logger {
         ~restore_logger() { set_logger({}); }

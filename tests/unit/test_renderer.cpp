@@ -113,3 +113,42 @@ TEST_F(renderer_fixture, two_passes_write_disjoint_instance_ranges) {
 
 }  // namespace
 }  // namespace pace
+
+#include "pace/overlay_pass.hpp"
+
+namespace pace {
+namespace {
+
+TEST(overlay_pass, text_becomes_quads_drawn_in_one_call_over_the_frame) {
+    auto b = make_null_backend();
+    scene_database db(*b);
+    renderer r(*b, db, 64, 64);
+    auto made = overlay_pass::create(*b, "hud", 64);
+    ASSERT_TRUE(made.ok()) << made.err().message;
+    overlay_pass& hud = **made;
+    hud.add_text({4, 4}, "Hi", {255, 255, 255, 255});
+    const std::uint32_t text_quads = hud.quads();
+    EXPECT_GT(text_quads, 2u);  // strokes of two letters
+    hud.add_rect({0, 0}, {10, 10}, {0, 0, 0, 128});
+    EXPECT_EQ(hud.quads(), text_quads + 1);
+    r.add_pass(std::move(*made));
+    ASSERT_TRUE(r.render().ok());
+    EXPECT_EQ(r.last_stream().counts().draws, 1u);
+    EXPECT_EQ(r.last_stream().counts().triangles, 2u * (text_quads + 1));
+    EXPECT_EQ(b->counters().errors, 0u);
+    // Cleared: nothing to draw, no pass at all.
+    hud.clear();
+    ASSERT_TRUE(r.render().ok());
+    EXPECT_EQ(r.last_stream().counts().draws, 0u);
+    EXPECT_EQ(r.last_stream().counts().of(command_type::begin_pass), 0u);
+    // More than max_quads are dropped, not written past the ring.
+    for (int i = 0; i < 100; ++i) hud.add_rect({0, 0}, {1, 1}, {1, 2, 3, 4});
+    EXPECT_EQ(hud.quads(), 64u);
+    hud.add_text({0, 0}, "more", {255, 255, 255, 255});
+    EXPECT_EQ(hud.quads(), 64u);
+    ASSERT_TRUE(r.render().ok());
+    EXPECT_EQ(b->counters().errors, 0u);
+}
+
+}  // namespace
+}  // namespace pace
