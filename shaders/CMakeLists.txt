@@ -4,7 +4,7 @@
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.frag lambert.vert lambert.frag
-                      hud.vert hud.frag)
+                      hud.vert hud.frag sky.vert sky.frag)
 set(expanded_dir ${CMAKE_CURRENT_BINARY_DIR}/expanded)
 set(expanded)
 set(stamps)

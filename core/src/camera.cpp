@@ -27,6 +27,13 @@ void camera::look_at(const glm::vec3& eye, const glm::vec3& target, const glm::v
     view_ = glm::lookAt(eye, target, up);
 }
 
+camera camera::rotation_only() const {
+    camera c = *this;
+    c.view_[3] = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    c.position_ = glm::vec3(0.0f);
+    return c;
+}
+
 void camera::set_perspective(float fovy, float aspect, float near_plane, float far_plane) {
     near_ = near_plane;
     far_ = far_plane;

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <memory>
 #include <numeric>
+#include <optional>
 
 #include "pace/default_pass.hpp"
 #include "pace/instance.hpp"
 #include "pace/obj_import.hpp"
 #include "pace/overlay_pass.hpp"
+#include "pace/sky_box_pass.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
 #include "pacemark_scene.hpp"
@@ -178,6 +180,47 @@ result<image_rgba8> draw_hud(scene_kit& k) {
     return k.read();
 }
 
+// The sky box scene's camera: looking along +x and a little up, from `eye`.
+camera sky_camera(glm::vec3 eye) {
+    camera c;
+    c.look_at(eye, eye + glm::vec3(1.0f, 0.3f, 0.2f));
+    c.set_perspective(glm::radians(90.0f), 1.0f, 0.5f, 50.0f);
+    return c;
+}
+
+// What the sky program gives at a pixel (memory order: row 0 is NDC y = -1): the ray's
+// direction decides between ground, and horizon to zenith.
+rgba8 expected_sky(std::uint32_t x, std::uint32_t row) {
+    const sky_box_pass::colors c;
+    const camera cam = sky_camera({0, 0, 0});
+    const glm::vec4 ndc{(float(x) + 0.5f) / 32.0f - 1.0f, (float(row) + 0.5f) / 32.0f - 1.0f, 1.0f, 1.0f};
+    const glm::vec4 p = glm::inverse(cam.rotation_only().view_projection()) * ndc;
+    const float up = glm::normalize(glm::vec3(p) / p.w).y;
+    return to_rgba8(up >= 0.0f ? glm::mix(c.horizon, c.zenith, up) : c.ground);
+}
+
+// The sky box pass, drawn from two places with the same orientation: the pictures must be the
+// same (the sky takes the view's rotation only), then a world quad drawn over it.
+result<image_rgba8> draw_sky_box(scene_kit& k) {
+    camera far_away = sky_camera({900, -40, 300});
+    camera at_origin = sky_camera({0, 0, 0});
+    std::optional<image_rgba8> first;
+    for (const camera* cam : {&far_away, &at_origin}) {
+        renderer_scene rs(k);
+        auto sky = sky_box_pass::create(k.get_backend(), *cam);
+        if (!sky) return sky.err();
+        rs.world->enabled = false;  // the sky alone
+        rs.r.add_pass(std::move(*sky));
+        if (status st = rs.r.render(); !st) return st.err();
+        auto img = k.read();
+        if (!img) return img.err();
+        if (!first) first = std::move(*img);
+        else if (img->pixels != first->pixels)
+            return make_error(log_code::invalid_argument, "the sky moved with the camera: it must take the view's rotation only");
+    }
+    return *first;
+}
+
 // Blending c over d with alpha 0.5, in order.
 rgba8 blend_over_blue(std::initializer_list<glm::vec3> back_to_front) {
     glm::vec3 c{0, 0, 1};
@@ -251,6 +294,16 @@ void add_renderer_scenes(std::vector<conformance_scene>& out) {
         .height = 64,
         .probes = material_probes(),
         .draw = draw_materials,
+    });
+    out.push_back({
+        .name = "sky_box",
+        .what = "the sky box pass: the view's rotation only (the same picture from two places), horizon to zenith, ground below",
+        .kind = scene_kind::shaded,
+        .probes = {{32, 60, expected_sky(32, 60), 2, "high up: towards the zenith"},
+                   {32, 20, expected_sky(32, 20), 2, "just above the horizon"},
+                   {5, 2, expected_sky(5, 2), 1, "below the horizon: the ground"},
+                   {60, 40, expected_sky(60, 40), 2, "to the right, above the horizon"}},
+        .draw = draw_sky_box,
     });
     out.push_back({
         .name = "hud",

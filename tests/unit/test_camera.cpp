@@ -80,3 +80,24 @@ TEST(bounding_sphere, transform_moves_center_and_scales_radius_by_largest_axis) 
 
 }  // namespace
 }  // namespace pace
+
+namespace pace {
+namespace {
+
+TEST(camera, rotation_only_keeps_the_turn_and_drops_the_place) {
+    camera c;
+    c.look_at({10, -3, 7}, {11, -2.5f, 7.2f});
+    c.set_perspective(glm::radians(70.0f), 1.5f, 0.2f, 80.0f);
+    const camera r = c.rotation_only();
+    EXPECT_EQ(r.position(), glm::vec3(0.0f));
+    EXPECT_EQ(r.projection(), c.projection());
+    EXPECT_EQ(glm::mat3(r.view()), glm::mat3(c.view()));
+    EXPECT_EQ(r.view()[3], glm::vec4(0, 0, 0, 1));
+    // A direction looks the same from both: only points move with the camera.
+    const glm::vec3 dir = glm::normalize(glm::vec3(1, 0.5f, 0.2f));
+    EXPECT_LT(glm::length(glm::mat3(r.view()) * dir - glm::mat3(c.view()) * dir), 1e-6f);
+    EXPECT_GT(glm::length(glm::vec3(c.view() * glm::vec4(5, 5, 5, 1)) - glm::vec3(r.view() * glm::vec4(5, 5, 5, 1))), 1.0f);
+}
+
+}  // namespace
+}  // namespace pace

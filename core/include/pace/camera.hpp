@@ -36,6 +36,9 @@ public:
     float near_plane() const { return near_; }
     float far_plane() const { return far_; }
     frustum get_frustum() const { return frustum::from_matrix(view_projection()); }
+    // The same camera turned the same way, at the origin: its view keeps only the rotation (a
+    // sky box drawn with it stays around the viewer wherever the viewer goes).
+    camera rotation_only() const;
 
 private:
     glm::mat4 view_{1.0f};
