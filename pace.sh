@@ -68,9 +68,10 @@ case "$cmd" in
     build_in build
     mkdir -p out
     # A backend list or --compare is a comparison run: no trace, no sweep.
-    single=1 prev=""
+    single=1 sweep=1 prev=""
     for a in "$@"; do
       case "$a" in --compare|--mode|--mode=*|--backend=*,*) single="" ;; esac
+      case "$a" in --scene|--scene=*) sweep="" ;; esac  # the sweep measures the pacemark scene
       [ "$prev" = "--backend" ] && case "$a" in *,*) single="" ;; esac
       prev=$a
     done
@@ -80,11 +81,16 @@ case "$cmd" in
       exit 0
     fi
     ./build/bin/pacemark --report out/pacemark.json --out out/pacemark.png --trace out/trace.json "$@"
-    # Figure 5.1 of the thesis: instances per second as the crowd grows.
-    ./build/bin/pacemark --sweep instances=1000,8000,64000,512000,1000000 --frames 20 --warmup 2 \
-      --report out/sweep.json "$@"
+    if [ -n "$sweep" ]; then
+      # Figure 5.1 of the thesis: instances per second as the crowd grows.
+      ./build/bin/pacemark --sweep instances=1000,8000,64000,512000,1000000 --frames 20 --warmup 2 \
+        --report out/sweep.json "$@"
+      # The layered frame: sky box, the crowd on the ground, a HUD.
+      ./build/bin/pacemark --scene showcase --frames 1 --warmup 40 --out out/showcase.png --quiet
+    fi
     echo "pace.sh: image out/pacemark.png, report out/pacemark.json, trace out/trace.json (Perfetto),"
-    echo "         sweep out/sweep.json and out/sweep.csv, plot out/sweep.svg"
+    [ -n "$sweep" ] && echo "         sweep out/sweep.json and out/sweep.csv, plot out/sweep.svg, showcase out/showcase.png"
+    true
     ;;
   test)
     sanitize="" update_goldens=""

@@ -47,8 +47,9 @@ add_executable(pace_backend_tests
   backend/test_baselines.cpp
   backend/test_profile_zones.cpp
   backend/test_pipeline_determinism.cpp
+  backend/test_showcase.cpp
 )
-target_link_libraries(pace_backend_tests PRIVATE pace_test_support pace_baselines pace_pacemark_scene
+target_link_libraries(pace_backend_tests PRIVATE pace_test_support pace_baselines pace_pacemark_scene pace_compare
                       GTest::gtest_main)
 gtest_discover_tests(pace_backend_tests
   PROPERTIES LABELS backend
@@ -202,6 +203,10 @@ if(TARGET pacemark)
                     --print-report)
   pacemark_cli_test(pipelines_side_by_side 0 "; last streams identical"
                     --backend null --pipeline serial,threaded --instances 8000 --frames 20 --warmup 1)
+  pacemark_gl_cli_test(showcase_png 0 "image        ${OUT}/showcase.png"
+                       --scene showcase --frames 2 --warmup 0 --size 160x90 --out ${OUT}/showcase.png)
+  pacemark_cli_test(showcase_without_baselines 2 "flag '--scene showcase' renders the showcase"
+                    --scene showcase --compare)
   pacemark_cli_test(bad_pipeline 2 "flag '--pipeline' expects serial, threaded or serial,threaded, got 'async'"
                     --pipeline async)
   pacemark_gl_cli_test(threaded_window_refused 2 "must be driven from the main thread"

@@ -174,7 +174,7 @@ int run_backends(const options& o) {
         auto b = make_pace_backend(o, name, {.width = o.width, .height = o.height, .context = name == "gl" ? o.context : "",
                                      .device = name == "vk" ? o.device : "", .gpu_timers = o.gpu_timers});
         if (!b) return fail(b.err().code == log_code::unknown_backend ? 2 : 1, b.err().message);
-        auto s = scene::create(**b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
+        auto s = scene::create(**b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh, .showcase = o.scene == "showcase"});
         if (!s) return fail(1, s.err().message);
         entries.push_back({name, std::move(*b), std::move(*s), {}});
     }
@@ -232,7 +232,7 @@ int run_pipelines(const options& o) {
                                                    .device = o.device, .gpu_timers = o.gpu_timers});
         if (!b) return fail(b.err().code == log_code::unknown_backend || b.err().code == log_code::invalid_argument ? 2 : 1,
                             b.err().message);
-        auto s = scene::create(**b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
+        auto s = scene::create(**b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh, .showcase = o.scene == "showcase"});
         if (!s) return fail(1, s.err().message);
         (*s)->renderer().set_threads(o.threads);
         (*s)->renderer().set_intermediary_submission(o.intermediary);

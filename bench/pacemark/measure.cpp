@@ -19,7 +19,7 @@ result<session> open_session(const options& o) {
     auto made = make_pace_backend(o, o.backend, bo);
     if (!made) return made.err();
     session out{std::move(*made), nullptr};
-    auto created = scene::create(*out.b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh});
+    auto created = scene::create(*out.b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh, .showcase = o.scene == "showcase"});
     if (!created) return created.err();
     out.s = std::move(*created);
     return out;

@@ -38,6 +38,9 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --frames N          measured frames (default: 100)
   --warmup N          frames rendered before measuring (default: 5)
   --size WxH          default target size (default: 1280x720)
+  --scene NAME        pacemark (default: the crowd on a cubic grid around a turning camera)
+                      or showcase (the crowd on a ground plane, a circling camera, a sky
+                      box before the world and a HUD of live figures after it)
   --mesh PATH.obj     draw this mesh instead of the box, scaled to fit a grid cell
   --out PATH.png      write the last frame as PNG (backends that draw pixels)
   --report PATH.json  write the report as JSON
@@ -100,6 +103,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--frames", {[&](const std::string& v) { return parse_u32(v, o.frames, 1); }, "a positive integer"}},
         {"--warmup", {[&](const std::string& v) { return parse_u32(v, o.warmup, 0); }, "a non-negative integer"}},
         {"--size", {[&](const std::string& v) { return parse_size(v, o.width, o.height); }, "WxH, e.g. 1280x720"}},
+        {"--scene", {[&](const std::string& v) { o.scene = v; return v == "pacemark" || v == "showcase"; },
+                     "pacemark or showcase"}},
         {"--mesh", {[&](const std::string& v) { o.mesh = v; return !v.empty(); }, "a path to an .obj file"}},
         {"--out", {[&](const std::string& v) { o.out = v; return !v.empty(); }, "a path to a .png file"}},
         {"--report", {[&](const std::string& v) { o.report = v; return !v.empty(); }, "a path to a .json file"}},
@@ -157,6 +162,9 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         return {std::nullopt, "flag '--sweep' measures the pace mode on one backend; drop --compare, --mode, --out and backend lists"};
     if (!o.trace.empty() && (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos))
         return {std::nullopt, "flag '--trace' traces the pace mode on one backend; drop --compare, --mode and backend lists"};
+    if (o.scene == "showcase" && (o.compare || o.mode != "pace" || !o.sweep_key.empty()))
+        return {std::nullopt, "flag '--scene showcase' renders the showcase; the baselines and sweeps measure the "
+                              "pacemark scene, so drop --compare, --mode and --sweep"};
     if (o.compare && o.mode != "pace") return {std::nullopt, "flag '--compare' runs every mode; drop '--mode'"};
     if (o.pipeline.find(',') != std::string::npos &&
         (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos || !o.sweep_key.empty() ||

@@ -18,6 +18,7 @@ struct options {
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     std::string mesh;
+    std::string scene = "pacemark";  // pacemark | showcase
     std::string out;
     std::string report;
     std::string dump_stream;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "pace/instance.hpp"
 #include "pace/obj_import.hpp"
@@ -75,6 +76,7 @@ scene::~scene() {
     renderer_.reset();
     db_.reset();
     for (parameter_block_handle p : parameters_) (void)backend_.destroy(p);
+    if (ground_colour_.valid()) (void)backend_.destroy(ground_colour_);
     if (pipeline_.valid()) (void)backend_.destroy(pipeline_);
 }
 
@@ -129,20 +131,89 @@ status scene::build(const scene_config& config) {
     world->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
     world->clear_depth = 1.0f;
     world_ = world.get();
-    renderer_->add_pass(std::move(world));
-
-    for (std::uint32_t i = 0; i < config.instances; ++i) {
-        const glm::mat4 t = glm::translate(glm::mat4(1.0f), cell_center(i, side_)) * fit;
-        renderer_->submit(instance(*mesh, t));
+    if (config.showcase) {
+        if (status st = build_showcase(*pipeline, *mesh, fit); !st) return st;
+        renderer_->add_pass(std::move(world));
+        auto hud = overlay_pass::create(backend_);
+        if (!hud) return hud.err();
+        hud_ = hud->get();
+        renderer_->add_pass(std::move(*hud));
+    } else {
+        renderer_->add_pass(std::move(world));
+        for (std::uint32_t i = 0; i < config.instances; ++i) {
+            const glm::mat4 t = glm::translate(glm::mat4(1.0f), cell_center(i, side_)) * fit;
+            renderer_->submit(instance(*mesh, t));
+        }
     }
     set_frame(0);
     return {};
 }
 
+status scene::build_showcase(pipeline_handle pipeline, mesh_handle mesh, const glm::mat4& fit) {
+    // The sky first: it clears depth and covers every pixel, so the world clears nothing.
+    // Below the horizon the sky takes a haze near the ground's colour, so the far edge blends in.
+    auto sky = sky_box_pass::create(backend_, world_->camera,
+                                    {.zenith = {0.22f, 0.40f, 0.80f, 1.0f}, .horizon = {0.78f, 0.86f, 0.94f, 1.0f},
+                                     .ground = {0.50f, 0.55f, 0.50f, 1.0f}});
+    if (!sky) return sky.err();
+    sky_ = sky->get();
+    renderer_->add_pass(std::move(*sky));
+    world_->clear_flags = 0;
+    // The crowd on a square grid two units apart, standing on the ground (y = 0).
+    side_ = std::max(1u, std::uint32_t(std::ceil(std::sqrt(double(config_.instances)))));
+    const float half = float(side_ - 1);
+    for (std::uint32_t i = 0; i < config_.instances; ++i) {
+        const glm::vec3 at{2.0f * float(i % side_) - half, 0.5f, 2.0f * float(i / side_) - half};
+        renderer_->submit(instance(mesh, glm::translate(glm::mat4(1.0f), at) * fit));
+    }
+    parameter_block_desc pd{.name = "showcase.ground"};
+    pd.set_constants(glm::vec4(0.35f, 0.42f, 0.30f, 1.0f));
+    auto colour = backend_.create_parameter_block(pd);
+    if (!colour) return colour.err();
+    ground_colour_ = *colour;
+    auto ground_material = db_->add_material({.name = "ground", .passes = {{pipeline, ground_colour_}}});
+    if (!ground_material) return ground_material.err();
+    // The ground: one quad facing up (counter-clockwise seen from above), reaching past the crowd.
+    const float g = half + 12.0f;
+    mesh_data ground{.name = "ground"};
+    ground.positions = {{-g, 0, -g}, {-g, 0, g}, {g, 0, g}, {g, 0, -g}};
+    ground.indices = {0, 1, 2, 0, 2, 3};
+    ground.submeshes = {{0, 6, 0}};
+    auto ground_mesh = db_->add_mesh(ground, std::span(&*ground_material, 1));
+    if (!ground_mesh) return ground_mesh.err();
+    renderer_->submit(instance(*ground_mesh, glm::mat4(1.0f)));
+    return {};
+}
+
 void scene::set_frame(std::uint64_t frame) {
     camera& cam = world_->camera;
+    if (config_.showcase) {
+        // Circling the crowd at a quarter degree a frame, above it, looking at its middle.
+        const double yaw = glm::radians(0.25 * double(frame));
+        const float r = 1.1f * float(side_) + 6.0f;
+        const glm::vec3 eye{float(std::sin(yaw)) * r, 0.35f * r + 2.0f, float(std::cos(yaw)) * r};
+        cam.look_at(eye, glm::vec3(0.0f, 0.0f, 0.0f), {0.0f, 1.0f, 0.0f});
+        cam.set_perspective(glm::radians(60.0f), float(config_.width) / float(config_.height), 0.5f, 8.0f * r);
+        update_hud(frame);
+        return;
+    }
     cam.look_at(glm::vec3(0.0f), view_direction(frame), {0.0f, 1.0f, 0.0f});
     cam.set_perspective(glm::radians(60.0f), float(config_.width) / float(config_.height), 0.1f, 4.0f * float(side_));
+}
+
+void scene::update_hud(std::uint64_t frame) {
+    if (!hud_) return;
+    // The figures of the frame before: this one is not drawn yet.
+    const frame_stats& st = renderer_->stats();
+    const double ms = renderer_->profiler().last_frame()[std::size_t(stage::frame)];
+    char text[256];
+    std::snprintf(text, sizeof text, "PACE showcase   frame %llu\n%u visible of %u   %u draws   %.2f ms CPU",
+                  static_cast<unsigned long long>(frame), st.visible_instances, config_.instances, st.draws, ms);
+    hud_->clear();
+    const glm::vec2 size = overlay_pass::text_size(text, 2.0f);
+    hud_panel_ = {8.0f, 8.0f, 8.0f + 16.0f + size.x, 8.0f + 12.0f + size.y};
+    hud_->add_rect({hud_panel_.x, hud_panel_.y}, {hud_panel_.z, hud_panel_.w}, {0, 0, 0, 140});
+    hud_->add_text({16, 14}, text, {255, 255, 255, 255}, 2.0f);
 }
 
 }  // namespace pace::pacemark

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "pace/default_pass.hpp"
+#include "pace/overlay_pass.hpp"
+#include "pace/sky_box_pass.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
 
@@ -16,6 +18,9 @@ struct scene_config {
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     std::string mesh_path;  // an OBJ to draw instead of the box; scaled to fit a grid cell
+    // The showcase (thesis 3.3.6's layered frame): the crowd on a square grid on a ground plane,
+    // a camera circling above it, a sky box before the world and a HUD of live figures after it.
+    bool showcase = false;
 };
 
 // The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),
@@ -40,6 +45,10 @@ public:
 
     pace::renderer& renderer() { return *renderer_; }
     default_pass& world() { return *world_; }
+    sky_box_pass* sky() { return sky_; }    // the showcase's passes; null otherwise
+    overlay_pass* hud() { return hud_; }
+    // The HUD panel's corners, pixels from the top-left (everything the HUD draws is inside).
+    glm::vec4 hud_panel() const { return hud_panel_; }
     scene_database& database() { return *db_; }
     std::uint32_t side() const { return side_; }
     std::uint32_t triangles_per_instance() const { return triangles_per_instance_; }
@@ -47,12 +56,19 @@ public:
 private:
     explicit scene(backend& b) : backend_(b) {}
     status build(const scene_config& config);
+    status build_showcase(pipeline_handle pipeline, mesh_handle mesh, const glm::mat4& fit);
+    void update_hud(std::uint64_t frame);
 
     backend& backend_;
     scene_config config_;
     std::unique_ptr<scene_database> db_;
     std::unique_ptr<pace::renderer> renderer_;
     default_pass* world_ = nullptr;
+    sky_box_pass* sky_ = nullptr;
+    overlay_pass* hud_ = nullptr;
+    glm::vec4 hud_panel_{0.0f};
+    // The showcase's ground: its own pipeline-free material on the flat pipeline.
+    parameter_block_handle ground_colour_;
     std::vector<parameter_block_handle> parameters_;
     pipeline_handle pipeline_;
     std::uint32_t side_ = 0;

@@ -46,6 +46,11 @@ overlay_pass::~overlay_pass() {
 
 void overlay_pass::clear() { vertices_.clear(); }
 
+glm::vec2 overlay_pass::text_size(std::string_view text, float scale) {
+    std::string copy(text);
+    return glm::vec2(float(stb_easy_font_width(copy.data())), float(stb_easy_font_height(copy.data()))) * scale;
+}
+
 void overlay_pass::add_text(glm::vec2 at, std::string_view text, glm::u8vec4 color, float scale) {
     if (text.empty() || quads() >= max_quads_) return;
     std::string copy(text);  // stb_easy_font takes a mutable string

@@ -31,6 +31,8 @@ public:
     // A filled rectangle from `from` to `to`, pixels from the top-left.
     void add_rect(glm::vec2 from, glm::vec2 to, glm::u8vec4 color);
     void clear();  // forget this frame's text and rectangles
+    // The size add_text would give `text` at `scale`, in pixels (for panels behind it).
+    static glm::vec2 text_size(std::string_view text, float scale = 1.0f);
     std::uint32_t quads() const { return std::uint32_t(vertices_.size() / 4); }
 
     std::uint32_t prepare(frame_context& ctx) override;
