@@ -19,8 +19,9 @@ add_executable(pace_unit_tests
   unit/test_sort_key.cpp
   unit/test_submission_list.cpp
   unit/test_render_thread.cpp
+  unit/test_renderer_config.cpp
 )
-target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_pacemark_scene PkgConfig::stb GTest::gtest_main)
+target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_config pace_pacemark_scene PkgConfig::stb GTest::gtest_main)
 gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)
@@ -205,6 +206,15 @@ if(TARGET pacemark)
                     --backend null --pipeline serial,threaded --instances 8000 --frames 20 --warmup 1)
   pacemark_gl_cli_test(showcase_png 0 "image        ${OUT}/showcase.png"
                        --scene showcase --frames 2 --warmup 0 --size 160x90 --out ${OUT}/showcase.png)
+  file(WRITE ${OUT}/showcase-config.json "{\n  \"passes\": [\n    { \"type\": \"sky_box\", \"zenith\": [0.9, 0.4, 0.2] },\n    { \"type\": \"world\", \"clear\": [] },\n    { \"type\": \"hud\", \"enabled\": false }\n  ]\n}\n")
+  file(WRITE ${OUT}/showcase-bad.json "{\n  \"passes\": [\n    { \"type\": \"world\" },\n    { \"type\": \"bloom\" }\n  ]\n}\n")
+  pacemark_gl_cli_test(showcase_config 0 "image        ${OUT}/showcase-config.png"
+                       --scene showcase --config ${OUT}/showcase-config.json --frames 1 --warmup 0 --size 160x90
+                       --out ${OUT}/showcase-config.png)
+  pacemark_cli_test(showcase_bad_config 1 "showcase-bad.json:4: pass 2: unknown pass type \"bloom\""
+                    --backend null --scene showcase --config ${OUT}/showcase-bad.json --frames 1)
+  pacemark_cli_test(config_needs_showcase 2 "flag '--config' configures the showcase's passes"
+                    --config ${OUT}/showcase-config.json)
   pacemark_cli_test(showcase_without_baselines 2 "flag '--scene showcase' renders the showcase"
                     --scene showcase --compare)
   pacemark_cli_test(bad_pipeline 2 "flag '--pipeline' expects serial, threaded or serial,threaded, got 'async'"

@@ -19,7 +19,14 @@ result<session> open_session(const options& o) {
     auto made = make_pace_backend(o, o.backend, bo);
     if (!made) return made.err();
     session out{std::move(*made), nullptr};
-    auto created = scene::create(*out.b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh, .showcase = o.scene == "showcase"});
+    scene_config sc{.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh,
+                    .showcase = o.scene == "showcase"};
+    if (!o.config.empty()) {
+        auto cfg = config::load_renderer_config(o.config);
+        if (!cfg) return cfg.err();
+        sc.passes = std::move(*cfg);
+    }
+    auto created = scene::create(*out.b, sc);
     if (!created) return created.err();
     out.s = std::move(*created);
     return out;

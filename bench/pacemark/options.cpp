@@ -41,6 +41,8 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --scene NAME        pacemark (default: the crowd on a cubic grid around a turning camera)
                       or showcase (the crowd on a ground plane, a circling camera, a sky
                       box before the world and a HUD of live figures after it)
+  --config FILE.json  the showcase's passes and targets (sky_box, world, hud, clear); a
+                      mistake is reported with its line
   --mesh PATH.obj     draw this mesh instead of the box, scaled to fit a grid cell
   --out PATH.png      write the last frame as PNG (backends that draw pixels)
   --report PATH.json  write the report as JSON
@@ -105,6 +107,7 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--size", {[&](const std::string& v) { return parse_size(v, o.width, o.height); }, "WxH, e.g. 1280x720"}},
         {"--scene", {[&](const std::string& v) { o.scene = v; return v == "pacemark" || v == "showcase"; },
                      "pacemark or showcase"}},
+        {"--config", {[&](const std::string& v) { o.config = v; return !v.empty(); }, "a path to a .json file"}},
         {"--mesh", {[&](const std::string& v) { o.mesh = v; return !v.empty(); }, "a path to an .obj file"}},
         {"--out", {[&](const std::string& v) { o.out = v; return !v.empty(); }, "a path to a .png file"}},
         {"--report", {[&](const std::string& v) { o.report = v; return !v.empty(); }, "a path to a .json file"}},
@@ -162,6 +165,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         return {std::nullopt, "flag '--sweep' measures the pace mode on one backend; drop --compare, --mode, --out and backend lists"};
     if (!o.trace.empty() && (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos))
         return {std::nullopt, "flag '--trace' traces the pace mode on one backend; drop --compare, --mode and backend lists"};
+    if (!o.config.empty() && o.scene != "showcase")
+        return {std::nullopt, "flag '--config' configures the showcase's passes; add '--scene showcase'"};
     if (o.scene == "showcase" && (o.compare || o.mode != "pace" || !o.sweep_key.empty()))
         return {std::nullopt, "flag '--scene showcase' renders the showcase; the baselines and sweeps measure the "
                               "pacemark scene, so drop --compare, --mode and --sweep"};

@@ -19,6 +19,7 @@ struct options {
     std::uint32_t height = 720;
     std::string mesh;
     std::string scene = "pacemark";  // pacemark | showcase
+    std::string config;              // the showcase's renderer configuration (JSON)
     std::string out;
     std::string report;
     std::string dump_stream;

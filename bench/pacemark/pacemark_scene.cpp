@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
+#include "pace/clear_pass.hpp"
 #include "pace/instance.hpp"
 #include "pace/obj_import.hpp"
 
@@ -77,6 +79,7 @@ scene::~scene() {
     db_.reset();
     for (parameter_block_handle p : parameters_) (void)backend_.destroy(p);
     if (ground_colour_.valid()) (void)backend_.destroy(ground_colour_);
+    for (render_target_handle t : targets_) (void)backend_.destroy(t);
     if (pipeline_.valid()) (void)backend_.destroy(pipeline_);
 }
 
@@ -133,11 +136,8 @@ status scene::build(const scene_config& config) {
     world_ = world.get();
     if (config.showcase) {
         if (status st = build_showcase(*pipeline, *mesh, fit); !st) return st;
-        renderer_->add_pass(std::move(world));
-        auto hud = overlay_pass::create(backend_);
-        if (!hud) return hud.err();
-        hud_ = hud->get();
-        renderer_->add_pass(std::move(*hud));
+        if (status st = add_configured_passes(config.passes ? *config.passes : showcase_config(), std::move(world)); !st)
+            return st;
     } else {
         renderer_->add_pass(std::move(world));
         for (std::uint32_t i = 0; i < config.instances; ++i) {
@@ -149,16 +149,79 @@ status scene::build(const scene_config& config) {
     return {};
 }
 
+config::renderer_config showcase_config() {
+    config::renderer_config c;
+    // The sky first: it clears depth and covers every pixel, so the world clears nothing. Below
+    // the horizon the sky takes a haze near the ground's colour, so the far edge blends in.
+    c.passes.push_back({.type = config::pass_type::sky_box, .name = "sky", .zenith = glm::vec4(0.22f, 0.40f, 0.80f, 1.0f),
+                        .horizon = glm::vec4(0.78f, 0.86f, 0.94f, 1.0f), .ground = glm::vec4(0.50f, 0.55f, 0.50f, 1.0f)});
+    c.passes.push_back({.type = config::pass_type::world, .name = "world", .clear_flags = 0u});
+    c.passes.push_back({.type = config::pass_type::hud, .name = "hud"});
+    return c;
+}
+
+status scene::add_configured_passes(const config::renderer_config& cfg, std::unique_ptr<default_pass> world) {
+    std::map<std::string, render_target_handle> targets;
+    for (const config::target_config& t : cfg.targets) {
+        const std::uint32_t w = t.width ? t.width : std::max(1u, std::uint32_t(float(config_.width) * t.scale));
+        const std::uint32_t h = t.height ? t.height : std::max(1u, std::uint32_t(float(config_.height) * t.scale));
+        auto made = backend_.create_render_target({.name = "showcase." + t.name, .width = w, .height = h, .color_format = t.format});
+        if (!made) return made.err();
+        targets_.push_back(*made);
+        targets[t.name] = *made;
+    }
+    auto target_of = [&](const config::pass_config& p) { return p.target.empty() ? render_target_handle{} : targets[p.target]; };
+    for (const config::pass_config& p : cfg.passes) {
+        const std::string where = "pass '" + p.name + "' (line " + std::to_string(p.line) + ")";
+        std::unique_ptr<render_pass> pass;
+        switch (p.type) {
+            case config::pass_type::sky_box: {
+                const sky_box_pass::colors defaults;
+                auto sky = sky_box_pass::create(backend_, world_->camera,
+                                                {.zenith = p.zenith.value_or(defaults.zenith),
+                                                 .horizon = p.horizon.value_or(defaults.horizon),
+                                                 .ground = p.ground.value_or(defaults.ground)},
+                                                p.name);
+                if (!sky) return sky.err();
+                (*sky)->target = target_of(p);
+                if (p.clear_flags) (*sky)->clear_flags = *p.clear_flags;
+                if (!sky_) sky_ = sky->get();
+                pass = std::move(*sky);
+                break;
+            }
+            case config::pass_type::world:
+                if (!world)
+                    return make_error(log_code::parse_error, where + ": the showcase has one world pass (the crowd's camera)");
+                world->target = target_of(p);
+                if (p.clear_flags) world->clear_flags = *p.clear_flags;
+                if (p.clear_color) world->clear_color = *p.clear_color;
+                pass = std::move(world);
+                break;
+            case config::pass_type::hud: {
+                auto hud = overlay_pass::create(backend_, p.name);
+                if (!hud) return hud.err();
+                (*hud)->target = target_of(p);
+                if (!hud_) hud_ = hud->get();
+                pass = std::move(*hud);
+                break;
+            }
+            case config::pass_type::clear: {
+                auto clear = std::make_unique<clear_pass>(p.name);
+                clear->target = target_of(p);
+                if (p.clear_flags) clear->clear_flags = *p.clear_flags;
+                if (p.clear_color) clear->clear_color = *p.clear_color;
+                pass = std::move(clear);
+                break;
+            }
+        }
+        pass->enabled = p.enabled;
+        renderer_->add_pass(std::move(pass));
+    }
+    if (world) return make_error(log_code::parse_error, "the showcase's configuration needs a world pass (type \"world\")");
+    return {};
+}
+
 status scene::build_showcase(pipeline_handle pipeline, mesh_handle mesh, const glm::mat4& fit) {
-    // The sky first: it clears depth and covers every pixel, so the world clears nothing.
-    // Below the horizon the sky takes a haze near the ground's colour, so the far edge blends in.
-    auto sky = sky_box_pass::create(backend_, world_->camera,
-                                    {.zenith = {0.22f, 0.40f, 0.80f, 1.0f}, .horizon = {0.78f, 0.86f, 0.94f, 1.0f},
-                                     .ground = {0.50f, 0.55f, 0.50f, 1.0f}});
-    if (!sky) return sky.err();
-    sky_ = sky->get();
-    renderer_->add_pass(std::move(*sky));
-    world_->clear_flags = 0;
     // The crowd on a square grid two units apart, standing on the ground (y = 0).
     side_ = std::max(1u, std::uint32_t(std::ceil(std::sqrt(double(config_.instances)))));
     const float half = float(side_ - 1);
@@ -207,8 +270,10 @@ void scene::update_hud(std::uint64_t frame) {
     const frame_stats& st = renderer_->stats();
     const double ms = renderer_->profiler().last_frame()[std::size_t(stage::frame)];
     char text[256];
-    std::snprintf(text, sizeof text, "PACE showcase   frame %llu\n%u visible of %u   %u draws   %.2f ms CPU",
-                  static_cast<unsigned long long>(frame), st.visible_instances, config_.instances, st.draws, ms);
+    const int n = std::snprintf(text, sizeof text, "PACE showcase   frame %llu\n%u visible of %u   %u draws",
+                                static_cast<unsigned long long>(frame), st.visible_instances, config_.instances, st.draws);
+    if (ms > 0 && n > 0 && std::size_t(n) < sizeof text)  // no figure before the first timed frame
+        std::snprintf(text + n, sizeof text - std::size_t(n), "   %.2f ms CPU", ms);
     hud_->clear();
     const glm::vec2 size = overlay_pass::text_size(text, 2.0f);
     hud_panel_ = {8.0f, 8.0f, 8.0f + 16.0f + size.x, 8.0f + 12.0f + size.y};

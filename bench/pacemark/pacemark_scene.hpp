@@ -3,8 +3,10 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "pace/config/renderer_config.hpp"
 #include "pace/default_pass.hpp"
 #include "pace/overlay_pass.hpp"
 #include "pace/sky_box_pass.hpp"
@@ -21,7 +23,12 @@ struct scene_config {
     // The showcase (thesis 3.3.6's layered frame): the crowd on a square grid on a ground plane,
     // a camera circling above it, a sky box before the world and a HUD of live figures after it.
     bool showcase = false;
+    // The showcase's passes and targets; empty: showcase_config().
+    std::optional<config::renderer_config> passes;
 };
+
+// The showcase's passes when no configuration is given: sky box, world, HUD.
+config::renderer_config showcase_config();
 
 // The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),
 // two counter-clockwise triangles each seen from outside.
@@ -57,6 +64,7 @@ private:
     explicit scene(backend& b) : backend_(b) {}
     status build(const scene_config& config);
     status build_showcase(pipeline_handle pipeline, mesh_handle mesh, const glm::mat4& fit);
+    status add_configured_passes(const config::renderer_config& cfg, std::unique_ptr<default_pass> world);
     void update_hud(std::uint64_t frame);
 
     backend& backend_;
@@ -67,6 +75,7 @@ private:
     sky_box_pass* sky_ = nullptr;
     overlay_pass* hud_ = nullptr;
     glm::vec4 hud_panel_{0.0f};
+    std::vector<render_target_handle> targets_;  // the configuration's
     // The showcase's ground: its own pipeline-free material on the flat pipeline.
     parameter_block_handle ground_colour_;
     std::vector<parameter_block_handle> parameters_;

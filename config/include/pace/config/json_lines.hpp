@@ -1,0 +1,16 @@
+// Lines of a JSON text's object keys, in document order, so errors about a parsed value can say
+// where it was: nlohmann-json keeps no positions once parsed, but an ordered_json walked depth
+// first meets its keys in the order they appear in the text.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+namespace pace::config {
+
+// The 1-based line of every object key, in the order the keys appear.
+std::vector<int> key_lines(std::string_view text);
+// The 1-based line of byte `offset`.
+int line_of(std::string_view text, std::size_t offset);
+
+}  // namespace pace::config

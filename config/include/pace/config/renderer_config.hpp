@@ -1,0 +1,60 @@
+// The renderer configuration (thesis 3.3.6: a renderer is a list of passes, some drawing into
+// targets later passes use), read from JSON:
+//
+//   { "targets": [ { "name": "scene", "scale": 1.0, "format": "rgba8" } ],
+//     "passes":  [ { "type": "sky_box", "name": "sky", "zenith": [0.2, 0.4, 0.8, 1] },
+//                  { "type": "world", "clear": ["depth"] },
+//                  { "type": "hud", "enabled": true } ] }
+//
+// Pass types: sky_box, world, hud, clear. Every key is checked: an unknown key or pass type, a
+// value of the wrong kind, a target that does not exist, a duplicate name is an error naming the
+// key or value and its line ("config.json:7: pass 2: unknown key 'colour'"), as is malformed
+// JSON. A configuration that fails to load changes nothing.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pace/math.hpp"
+#include "pace/result.hpp"
+#include "pace/texture.hpp"
+
+namespace pace::config {
+
+struct target_config {
+    std::string name;
+    std::uint32_t width = 0, height = 0;  // pixels; zero: `scale` of the default target
+    float scale = 1.0f;
+    texture_format format = texture_format::rgba8;
+    int line = 0;
+};
+
+enum class pass_type { sky_box, world, hud, clear };
+std::string_view to_string(pass_type t);
+
+struct pass_config {
+    pass_type type = pass_type::world;
+    std::string name;       // defaults to the type's name
+    bool enabled = true;
+    std::string target;     // empty: the default target; else a name from `targets`
+    std::optional<std::uint32_t> clear_flags;  // "clear": ["color", "depth"]; unset: the pass's default
+    std::optional<glm::vec4> clear_color;
+    // sky_box only
+    std::optional<glm::vec4> zenith, horizon, ground;
+    int line = 0;
+};
+
+struct renderer_config {
+    std::vector<target_config> targets;
+    std::vector<pass_config> passes;
+    const target_config* find_target(std::string_view name) const;
+    const pass_config* find_pass(std::string_view name) const;
+};
+
+// `source` names the text in errors (a path, usually).
+result<renderer_config> parse_renderer_config(std::string_view text, std::string_view source = "config");
+result<renderer_config> load_renderer_config(const std::string& path);
+
+}  // namespace pace::config
