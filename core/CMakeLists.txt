@@ -22,6 +22,7 @@ add_library(pace_core
   src/render_queue.cpp
   src/overlay_pass.cpp
   src/sky_box_pass.cpp
+  src/debug_bounds_pass.cpp
   src/render_thread.cpp
   src/renderer.cpp
   src/scene_database.cpp

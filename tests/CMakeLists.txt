@@ -211,7 +211,7 @@ if(TARGET pacemark)
   pacemark_gl_cli_test(showcase_config 0 "image        ${OUT}/showcase-config.png"
                        --scene showcase --config ${OUT}/showcase-config.json --frames 1 --warmup 0 --size 160x90
                        --out ${OUT}/showcase-config.png)
-  pacemark_cli_test(showcase_bad_config 1 "showcase-bad.json:4: pass 2: unknown pass type \"bloom\""
+  pacemark_cli_test(showcase_bad_config 1 "showcase-bad.json:4: pass 2: unknown pass type \"bloom\" (known:"
                     --backend null --scene showcase --config ${OUT}/showcase-bad.json --frames 1)
   pacemark_cli_test(config_needs_showcase 2 "flag '--config' configures the showcase's passes"
                     --config ${OUT}/showcase-config.json)

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "pace/clear_pass.hpp"
+#include "pace/debug_bounds_pass.hpp"
 #include "pace/instance.hpp"
 #include "pace/obj_import.hpp"
 
@@ -156,6 +157,7 @@ config::renderer_config showcase_config() {
     c.passes.push_back({.type = config::pass_type::sky_box, .name = "sky", .zenith = glm::vec4(0.22f, 0.40f, 0.80f, 1.0f),
                         .horizon = glm::vec4(0.78f, 0.86f, 0.94f, 1.0f), .ground = glm::vec4(0.50f, 0.55f, 0.50f, 1.0f)});
     c.passes.push_back({.type = config::pass_type::world, .name = "world", .clear_flags = 0u});
+    c.passes.push_back({.type = config::pass_type::debug_bounds, .name = "debug_bounds", .enabled = false});
     c.passes.push_back({.type = config::pass_type::hud, .name = "hud"});
     return c;
 }
@@ -203,6 +205,15 @@ status scene::add_configured_passes(const config::renderer_config& cfg, std::uni
                 (*hud)->target = target_of(p);
                 if (!hud_) hud_ = hud->get();
                 pass = std::move(*hud);
+                break;
+            }
+            case config::pass_type::debug_bounds: {
+                auto debug = p.color ? debug_bounds_pass::create(backend_, world_->camera, *p.color, p.name)
+                                     : debug_bounds_pass::create(backend_, world_->camera, {1.0f, 0.9f, 0.1f, 1.0f}, p.name);
+                if (!debug) return debug.err();
+                (*debug)->target = target_of(p);
+                if (!debug_) debug_ = debug->get();
+                pass = std::move(*debug);
                 break;
             }
             case config::pass_type::clear: {

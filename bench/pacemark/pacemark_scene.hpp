@@ -7,6 +7,7 @@
 #include <string>
 
 #include "pace/config/renderer_config.hpp"
+#include "pace/debug_bounds_pass.hpp"
 #include "pace/default_pass.hpp"
 #include "pace/overlay_pass.hpp"
 #include "pace/sky_box_pass.hpp"
@@ -54,6 +55,7 @@ public:
     default_pass& world() { return *world_; }
     sky_box_pass* sky() { return sky_; }    // the showcase's passes; null otherwise
     overlay_pass* hud() { return hud_; }
+    debug_bounds_pass* debug_bounds() { return debug_; }
     // The HUD panel's corners, pixels from the top-left (everything the HUD draws is inside).
     glm::vec4 hud_panel() const { return hud_panel_; }
     scene_database& database() { return *db_; }
@@ -74,6 +76,7 @@ private:
     default_pass* world_ = nullptr;
     sky_box_pass* sky_ = nullptr;
     overlay_pass* hud_ = nullptr;
+    debug_bounds_pass* debug_ = nullptr;
     glm::vec4 hud_panel_{0.0f};
     std::vector<render_target_handle> targets_;  // the configuration's
     // The showcase's ground: its own pipeline-free material on the flat pipeline.

@@ -54,6 +54,7 @@ result<pass_type> type_of(const std::string& s) {
     if (s == "world") return pass_type::world;
     if (s == "hud") return pass_type::hud;
     if (s == "clear") return pass_type::clear;
+    if (s == "debug_bounds") return pass_type::debug_bounds;
     return make_error(log_code::invalid_argument, "");
 }
 
@@ -93,11 +94,13 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
     pass_config out{.line = line};
     bool typed = false;
     std::vector<std::pair<std::string, int>> sky_keys;
+    int color_line = 0;
     for (const auto& [key, v] : p.items()) {
         const int at = rd.next_key_line();
         if (key == "type") {
             auto t = v.is_string() ? type_of(v.get<std::string>()) : result<pass_type>(make_error(log_code::invalid_argument, ""));
-            if (!t) return rd.fail(at, where + ": unknown pass type " + v.dump() + " (known: sky_box, world, hud, clear)");
+            if (!t)
+                return rd.fail(at, where + ": unknown pass type " + v.dump() + " (known: sky_box, world, hud, clear, debug_bounds)");
             out.type = *t;
             typed = true;
         } else if (key == "name") {
@@ -122,6 +125,11 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
             auto c = rd.colour(v, at, where + ": 'clear_color'");
             if (!c) return c.err();
             out.clear_color = *c;
+        } else if (key == "color") {
+            auto c = rd.colour(v, at, where + ": 'color'");
+            if (!c) return c.err();
+            out.color = *c;
+            color_line = at;
         } else if (key == "zenith" || key == "horizon" || key == "ground") {
             auto c = rd.colour(v, at, where + ": '" + key + "'");
             if (!c) return c.err();
@@ -129,13 +137,15 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
             sky_keys.emplace_back(key, at);
         } else {
             return rd.fail(at, where + ": unknown key '" + key +
-                                   "' (known: type, name, enabled, target, clear, clear_color, zenith, horizon, ground)");
+                                   "' (known: type, name, enabled, target, clear, clear_color, zenith, horizon, ground, color)");
         }
     }
-    if (!typed) return rd.fail(line, where + " has no 'type' (sky_box, world, hud or clear)");
+    if (!typed) return rd.fail(line, where + " has no 'type' (sky_box, world, hud, clear or debug_bounds)");
     if (out.type != pass_type::sky_box && !sky_keys.empty())
         return rd.fail(sky_keys.front().second, where + ": '" + sky_keys.front().first + "' is a sky_box option, not " +
                                                      std::string(to_string(out.type)) + "'s");
+    if (out.type != pass_type::debug_bounds && color_line)
+        return rd.fail(color_line, where + ": 'color' is a debug_bounds option, not " + std::string(to_string(out.type)) + "'s");
     if (out.name.empty()) out.name = std::string(to_string(out.type));
     return out;
 }
@@ -148,6 +158,7 @@ std::string_view to_string(pass_type t) {
         case pass_type::world: return "world";
         case pass_type::hud: return "hud";
         case pass_type::clear: return "clear";
+        case pass_type::debug_bounds: return "debug_bounds";
     }
     return "unknown";
 }

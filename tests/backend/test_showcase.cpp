@@ -42,7 +42,7 @@ image_rgba8 frame(showcase_run& r, std::uint64_t f) {
 
 class showcase_on : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(showcase_on, turning_the_hud_off_changes_only_the_hud_and_the_sky_only_the_sky) {
+TEST_P(showcase_on, turning_a_pass_on_or_off_changes_exactly_what_it_draws) {
     showcase_run r = open_showcase(GetParam());
     ASSERT_TRUE(r.s);
     ASSERT_NE(r.s->sky(), nullptr);
@@ -64,6 +64,17 @@ TEST_P(showcase_on, turning_the_hud_off_changes_only_the_hud_and_the_sky_only_th
         }
     EXPECT_GT(inside, 2000u);  // the panel darkens everything behind it
     EXPECT_EQ(outside, 0u);
+    // The debug pass is off until asked for; on, it outlines the visible instances' bounds.
+    ASSERT_NE(r.s->debug_bounds(), nullptr);
+    EXPECT_FALSE(r.s->debug_bounds()->enabled);
+    r.s->debug_bounds()->enabled = true;
+    const image_rgba8 debug = frame(r, 30);
+    EXPECT_EQ(r.s->debug_bounds()->boxes(), r.s->renderer().stats().visible_instances);  // the same cull test
+    std::size_t outlined = 0;
+    for (std::size_t p = 0; p < debug.pixels.size(); p += 4)
+        outlined += !std::equal(&debug.pixels[p], &debug.pixels[p] + 4, &no_hud.pixels[p]);
+    EXPECT_GT(outlined, std::size_t(w * h / 20));
+    r.s->debug_bounds()->enabled = false;
     // Without the sky, the pixels it drew show the world's (absent) clear: only sky pixels change,
     // and they are the ones above the ground's far edge, the top of the picture.
     r.s->sky()->enabled = false;

@@ -8,6 +8,7 @@
 #include "pace/default_pass.hpp"
 #include "pace/instance.hpp"
 #include "pace/obj_import.hpp"
+#include "pace/debug_bounds_pass.hpp"
 #include "pace/overlay_pass.hpp"
 #include "pace/sky_box_pass.hpp"
 #include "pace/renderer.hpp"
@@ -221,6 +222,31 @@ result<image_rgba8> draw_sky_box(scene_kit& k) {
     return *first;
 }
 
+// The debug pass over a world quad: the quad's bounding sphere (radius sqrt(1/2) around its
+// centre) as a wire cube, whose front edges pass the depth test over the quad.
+result<image_rgba8> draw_debug_bounds(scene_kit& k) {
+    renderer_scene rs(k);
+    const mesh_data quad = unit_quad();
+    const pipeline_handle p = k.pipeline({.name = "conformance.world", .program = "flat_color",
+                                          .format = interleaved_format(quad), .cull = cull_mode::none});
+    auto green = rs.db.add_material({.name = "green", .passes = {{p, k.color({0, 1, 0, 1})}}});
+    if (!green) return green.err();
+    auto mesh = rs.db.add_mesh(quad, std::span(&*green, 1));
+    if (!mesh) return mesh.err();
+    rs.r.submit(instance(*mesh, glm::mat4(1.0f)));
+    rs.world->clear_color = {0, 0, 0.5f, 1};
+    rs.world->camera.look_at({0, 0, 5}, {0, 0, 0});
+    rs.world->camera.set_orthographic(-2, 2, -2, 2, 0.1f, 20.0f);
+    auto debug = debug_bounds_pass::create(k.get_backend(), rs.world->camera, {1, 1, 0, 1});
+    if (!debug) return debug.err();
+    debug_bounds_pass& d = **debug;
+    rs.r.add_pass(std::move(*debug));
+    if (status st = rs.r.render(); !st) return st.err();
+    if (d.boxes() != 1)
+        return make_error(log_code::invalid_argument, "the debug pass drew " + std::to_string(d.boxes()) + " boxes; expected 1");
+    return k.read();
+}
+
 // Blending c over d with alpha 0.5, in order.
 rgba8 blend_over_blue(std::initializer_list<glm::vec3> back_to_front) {
     glm::vec3 c{0, 0, 1};
@@ -304,6 +330,22 @@ void add_renderer_scenes(std::vector<conformance_scene>& out) {
                    {5, 2, expected_sky(5, 2), 1, "below the horizon: the ground"},
                    {60, 40, expected_sky(60, 40), 2, "to the right, above the horizon"}},
         .draw = draw_sky_box,
+    });
+    out.push_back({
+        .name = "debug_bounds",
+        .what = "the debug pass: an instance's bounding sphere as a wire cube, depth-tested over the world",
+        // Large enough that the four corner pixels stay under the edge rule's 0.01%.
+        .width = 256,
+        .height = 256,
+        .edge_rule = "line ends: GL's diamond-exit rule leaves out a line's last pixel and Vulkan's lines keep it, "
+                     "so the box's four corners may be drawn by one backend and not the other",
+        // 64 pixels a unit, the sphere's radius 0.707: the cube's edges at 128 -+ 45.25 pixels.
+        .probes = {{128, 128, {0, 255, 0, 255}, 0, "the quad inside the box"},
+                   {82, 128, {255, 255, 0, 255}, 0, "the box's left edge"},
+                   {173, 128, {255, 255, 0, 255}, 0, "the box's right edge"},
+                   {128, 82, {255, 255, 0, 255}, 0, "the box's bottom edge"},
+                   {10, 10, {0, 0, 128, 255}, 1, "the clear colour outside"}},
+        .draw = draw_debug_bounds,
     });
     out.push_back({
         .name = "hud",

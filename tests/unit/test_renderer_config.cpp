@@ -48,9 +48,11 @@ TEST(renderer_config, reads_targets_and_passes_in_order) {
 TEST(renderer_config, every_mistake_names_its_line_and_what_is_wrong) {
     EXPECT_EQ(error_of("{\n  \"passes\": [\n    { \"type\": \"world\",\n      \"colour\": 1 }\n  ]\n}"),
               "c.json:4: pass 1: unknown key 'colour' (known: type, name, enabled, target, clear, clear_color, zenith, "
-              "horizon, ground)");
+              "horizon, ground, color)");
     EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"bloom\" } ] }"),
-              "c.json:1: pass 1: unknown pass type \"bloom\" (known: sky_box, world, hud, clear)");
+              "c.json:1: pass 1: unknown pass type \"bloom\" (known: sky_box, world, hud, clear, debug_bounds)");
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"hud\", \"color\": [1, 0, 0] } ] }"),
+              "c.json:1: pass 1: 'color' is a debug_bounds option, not hud's");
     EXPECT_EQ(error_of("{\n\"passes\": [ {\"type\": \"world\", \"target\": \"nowhere\"} ]\n}"),
               "c.json:2: pass 'world' draws into target 'nowhere', which is not among 'targets'");
     EXPECT_EQ(error_of("{\n\"passes\": [ {\"type\": \"hud\"},\n {\"type\": \"hud\"} ]}"), "c.json:2: two passes are called 'hud'");

@@ -6,7 +6,7 @@
 //                  { "type": "world", "clear": ["depth"] },
 //                  { "type": "hud", "enabled": true } ] }
 //
-// Pass types: sky_box, world, hud, clear. Every key is checked: an unknown key or pass type, a
+// Pass types: sky_box, world, hud, clear, debug_bounds. Every key is checked: an unknown key or pass type, a
 // value of the wrong kind, a target that does not exist, a duplicate name is an error naming the
 // key or value and its line ("config.json:7: pass 2: unknown key 'colour'"), as is malformed
 // JSON. A configuration that fails to load changes nothing.
@@ -31,7 +31,7 @@ struct target_config {
     int line = 0;
 };
 
-enum class pass_type { sky_box, world, hud, clear };
+enum class pass_type { sky_box, world, hud, clear, debug_bounds };
 std::string_view to_string(pass_type t);
 
 struct pass_config {
@@ -43,6 +43,8 @@ struct pass_config {
     std::optional<glm::vec4> clear_color;
     // sky_box only
     std::optional<glm::vec4> zenith, horizon, ground;
+    // debug_bounds only: the wire boxes' colour
+    std::optional<glm::vec4> color;
     int line = 0;
 };
 
