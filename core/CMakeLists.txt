@@ -21,6 +21,7 @@ add_library(pace_core
   src/radix_sort.cpp
   src/render_queue.cpp
   src/overlay_pass.cpp
+  src/pass_drawable.cpp
   src/sky_box_pass.cpp
   src/debug_bounds_pass.cpp
   src/render_thread.cpp

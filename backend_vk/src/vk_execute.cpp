@@ -55,15 +55,8 @@ std::vector<vk_recorder> vk_device::record_ranges(const command_stream& stream, 
     parallel_for(std::size_t(0), workers, [&](std::size_t w) {
         for (std::size_t r = w; r < n; r += workers) {
             vk_recorder& rec = recs[r];
-            rec.reset(pass.target);
-            rec.cmd = next_secondary(f.workers[w], color, depth);
-            rec.set_viewport(pass.viewport);
-            rec.set_scissor(pass.scissor);
-            if (pass_offset) {
-                vkCmdBindDescriptorSets(rec.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &pass_set_, 1,
-                                        &*pass_offset);
-                ++rec.descriptor_binds;
-            }
+            rec.target = pass.target;
+            rec.start(next_secondary(f.workers[w], color, depth), pass.viewport, pass.scissor, pass_offset);
             dispatch(stream, spans[r].first, spans[r].second, [&](const auto& c) {
                 using C = std::remove_cvref_t<decltype(c)>;
                 ++rec.commands;
@@ -246,10 +239,10 @@ status vk_device::run(const command_stream& stream) {
             vkCmdBeginRendering(cmd, &info);
             // The pass's own commands go into a secondary of worker 0; a secondary starts with no
             // state, so it sets its viewport and scissor.
-            rec.reset(target);
-            cmd = rec.cmd = begin_secondary(f.workers[0]);
-            rec.set_viewport({0, 0, float(target->width), float(target->height), 0, 1});
-            rec.full_scissor();
+            rec.target = target;
+            cmd = begin_secondary(f.workers[0]);
+            rec.start(cmd, {0, 0, float(target->width), float(target->height), 0, 1}, {{0, 0}, {target->width, target->height}},
+                      std::nullopt);
         } else if constexpr (std::is_same_v<C, end_pass_cmd>) {
             if (!in_pass) {
                 fail(make_error(log_code::invalid_argument, "end_pass outside a pass"));
@@ -344,13 +337,7 @@ status vk_device::run(const command_stream& stream) {
             if (in_pass && cmd == primary) {
                 // Commands after a pass's ranges: into a new secondary, with the pass's state.
                 cmd = begin_secondary(f.workers[0]);
-                rec.cmd = cmd;
-                rec.set_viewport(rec.viewport);
-                rec.set_scissor(rec.scissor);
-                if (pass_offset)
-                    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &pass_set_, 1,
-                                            &*pass_offset);
-                rec.reset(rec.target);
+                rec.start(cmd, rec.viewport, rec.scissor, pass_offset);
             }
             rec.cmd = cmd;
             rec.record(stream, c);

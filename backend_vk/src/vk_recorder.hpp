@@ -5,6 +5,7 @@
 // in order afterwards. It reads the device's handle pools and never changes them.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "vk_device.hpp"
@@ -51,6 +52,21 @@ struct vk_recorder {
         vkCmdSetScissor(cmd, 0, 1, &scissor);
     }
     void full_scissor() { set_scissor({{0, 0}, {target->width, target->height}}); }
+
+    // Records from now on into `secondary`, a fresh secondary of the open pass: it inherits no
+    // state, so the pass's viewport, scissor and constants (once set) are set again there and
+    // nothing else is bound.
+    void start(VkCommandBuffer secondary, const VkViewport& v, const VkRect2D& r, std::optional<std::uint32_t> pass_offset) {
+        cmd = secondary;
+        reset(target);
+        set_viewport(v);
+        set_scissor(r);
+        if (pass_offset) {
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, dev.pipeline_layout_, 0, 1, &dev.pass_set_, 1,
+                                    &*pass_offset);
+            ++descriptor_binds;
+        }
+    }
 
     // Records c if it is a draw-level command; false for the commands the walker handles.
     template <class C>

@@ -208,8 +208,8 @@ status scene::add_configured_passes(const config::renderer_config& cfg, std::uni
                 break;
             }
             case config::pass_type::debug_bounds: {
-                auto debug = p.color ? debug_bounds_pass::create(backend_, world_->camera, *p.color, p.name)
-                                     : debug_bounds_pass::create(backend_, world_->camera, {1.0f, 0.9f, 0.1f, 1.0f}, p.name);
+                auto debug = debug_bounds_pass::create(backend_, world_->camera,
+                                                       p.color.value_or(debug_bounds_pass::default_color), p.name);
                 if (!debug) return debug.err();
                 (*debug)->target = target_of(p);
                 if (!debug_) debug_ = debug->get();

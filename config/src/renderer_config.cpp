@@ -94,7 +94,7 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
     pass_config out{.line = line};
     bool typed = false;
     std::vector<std::pair<std::string, int>> sky_keys;
-    int color_line = 0;
+    int color_line = 0, clear_line = 0, clear_color_line = 0;
     for (const auto& [key, v] : p.items()) {
         const int at = rd.next_key_line();
         if (key == "type") {
@@ -121,10 +121,12 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
                 else return rd.fail(at, where + ": 'clear' holds " + f.dump() + "; it takes \"color\" and \"depth\"");
             }
             out.clear_flags = flags;
+            clear_line = at;
         } else if (key == "clear_color") {
             auto c = rd.colour(v, at, where + ": 'clear_color'");
             if (!c) return c.err();
             out.clear_color = *c;
+            clear_color_line = at;
         } else if (key == "color") {
             auto c = rd.colour(v, at, where + ": 'color'");
             if (!c) return c.err();
@@ -144,6 +146,13 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
     if (out.type != pass_type::sky_box && !sky_keys.empty())
         return rd.fail(sky_keys.front().second, where + ": '" + sky_keys.front().first + "' is a sky_box option, not " +
                                                      std::string(to_string(out.type)) + "'s");
+    // Passes that draw over the frame clear nothing; only world and clear passes take a colour.
+    const bool draws_over = out.type == pass_type::hud || out.type == pass_type::debug_bounds;
+    if (draws_over && clear_line)
+        return rd.fail(clear_line, where + ": 'clear' is not a " + std::string(to_string(out.type)) +
+                                       " option: it draws over what earlier passes drew");
+    if ((draws_over || out.type == pass_type::sky_box) && clear_color_line)
+        return rd.fail(clear_color_line, where + ": 'clear_color' is not a " + std::string(to_string(out.type)) + " option");
     if (out.type != pass_type::debug_bounds && color_line)
         return rd.fail(color_line, where + ": 'color' is a debug_bounds option, not " + std::string(to_string(out.type)) + "'s");
     if (out.name.empty()) out.name = std::string(to_string(out.type));

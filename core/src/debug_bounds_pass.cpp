@@ -2,7 +2,6 @@
 
 #include <array>
 
-#include "pace/pass_constants.hpp"
 #include "pace/submission_list.hpp"
 
 namespace pace {
@@ -18,38 +17,24 @@ constexpr std::array<std::uint32_t, 24> edges = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5
 
 result<std::unique_ptr<debug_bounds_pass>> debug_bounds_pass::create(backend& b, const camera& follows, glm::vec4 color,
                                                                      std::string name) {
-    std::unique_ptr<debug_bounds_pass> p(new debug_bounds_pass(b, follows, std::move(name)));
-    auto pipeline = b.create_pipeline({.name = p->name() + ".pipeline",
-                                       .program = "flat_color",
-                                       .format = vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3}}),
-                                       .primitive = primitive_type::lines,
-                                       .cull = cull_mode::none,
-                                       .depth_test = true,
-                                       .depth_write = false,
-                                       .depth_compare = compare_op::less_equal});
-    if (!pipeline) return pipeline.err();
-    p->pipeline_ = *pipeline;
-    auto vb = b.create_buffer({.name = p->name() + ".cube", .kind = buffer_kind::vertex, .usage = buffer_usage::static_write_only,
-                               .initial_data = std::as_bytes(std::span(corners))});
-    if (!vb) return vb.err();
-    p->vertices_ = *vb;
-    auto ib = b.create_buffer({.name = p->name() + ".edges", .kind = buffer_kind::index, .usage = buffer_usage::static_write_only,
-                               .initial_data = std::as_bytes(std::span(edges))});
-    if (!ib) return ib.err();
-    p->indices_ = *ib;
-    parameter_block_desc pd{.name = p->name() + ".color"};
-    pd.set_constants(color);
-    auto block = b.create_parameter_block(pd);
-    if (!block) return block.err();
-    p->color_ = *block;
-    return p;
-}
-
-debug_bounds_pass::~debug_bounds_pass() {
-    if (color_.valid()) (void)backend_.destroy(color_);
-    if (indices_.valid()) (void)backend_.destroy(indices_);
-    if (vertices_.valid()) (void)backend_.destroy(vertices_);
-    if (pipeline_.valid()) (void)backend_.destroy(pipeline_);
+    parameter_block_desc colour{.name = name + ".color"};
+    colour.set_constants(color);
+    auto cube = pass_drawable::create(
+        b, {.pipeline = {.name = name + ".pipeline",
+                         .program = "flat_color",
+                         .format = vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3}}),
+                         .primitive = primitive_type::lines,
+                         .cull = cull_mode::none,
+                         .depth_test = true,
+                         .depth_write = false,
+                         .depth_compare = compare_op::less_equal},
+            .vertices = {.name = name + ".cube", .kind = buffer_kind::vertex, .usage = buffer_usage::static_write_only,
+                         .initial_data = std::as_bytes(std::span(corners))},
+            .indices = {.name = name + ".edges", .kind = buffer_kind::index, .usage = buffer_usage::static_write_only,
+                        .initial_data = std::as_bytes(std::span(edges))},
+            .parameters = colour});
+    if (!cube) return cube.err();
+    return std::unique_ptr<debug_bounds_pass>(new debug_bounds_pass(std::move(name), follows, std::move(*cube)));
 }
 
 std::uint32_t debug_bounds_pass::prepare(frame_context& ctx) {
@@ -70,22 +55,11 @@ std::uint32_t debug_bounds_pass::prepare(frame_context& ctx) {
 void debug_bounds_pass::encode(frame_context& ctx) {
     if (boxes_.empty()) return;
     command_stream& s = ctx.stream;
-    s.update_buffer({.buffer = ctx.instance_buffer,
-                     .offset = std::uint64_t(ctx.first_instance) * sizeof(glm::mat4),
-                     .data = s.add_data(std::as_bytes(std::span(boxes_)))});
+    write_instances(s, ctx, boxes_);
     s.begin_pass({.target = target, .clear_flags = 0, .label = s.add_text(name())});
     s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(ctx.target_width), .height = std::int32_t(ctx.target_height)});
-    const pass_constants constants{follows_.view(), follows_.projection(), follows_.view_projection(),
-                                   glm::vec4(follows_.position(), 1.0f),
-                                   glm::vec4(0.0f, 0.0f, float(ctx.target_width), float(ctx.target_height))};
-    s.set_pass_constants({.data = s.add_data(std::as_bytes(std::span(&constants, 1)))});
-    s.bind_pipeline({.pipeline = pipeline_});
-    s.bind_vertex_buffer({.stream = 0, .buffer = vertices_, .offset = 0});
-    s.bind_index_buffer({.buffer = indices_, .offset = 0, .format = std::uint32_t(index_type::u32)});
-    s.bind_parameters({.parameters = color_});
-    s.bind_instances({.buffer = ctx.instance_buffer, .offset = 0});
-    s.draw_indexed({.index_count = std::uint32_t(edges.size()), .first_index = 0, .base_vertex = 0,
-                    .instance_count = std::uint32_t(boxes_.size()), .first_instance = ctx.first_instance});
+    set_pass_camera(s, follows_, glm::vec4(0.0f, 0.0f, float(ctx.target_width), float(ctx.target_height)));
+    cube_.draw(s, ctx.instance_buffer, std::uint32_t(edges.size()), std::uint32_t(boxes_.size()), ctx.first_instance);
     s.end_pass({});
 }
 

@@ -1,6 +1,6 @@
 #include "pace/default_pass.hpp"
 
-#include "pace/pass_constants.hpp"
+#include "pace/pass_drawable.hpp"
 #include "pace/submission_list.hpp"
 
 namespace pace {
@@ -23,9 +23,7 @@ void default_pass::encode(frame_context& ctx) {
     const bool whole = viewport.z == 0 || viewport.w == 0;
     const glm::ivec4 vp = whole ? glm::ivec4(0, 0, ctx.target_width, ctx.target_height) : viewport;
     s.set_viewport({.x = vp.x, .y = vp.y, .width = vp.z, .height = vp.w});
-    const pass_constants constants{camera.view(), camera.projection(), camera.view_projection(),
-                                   glm::vec4(camera.position(), 1.0f), glm::vec4(vp)};
-    s.set_pass_constants({.data = s.add_data(std::as_bytes(std::span(&constants, 1)))});
+    set_pass_camera(s, camera, glm::vec4(vp));
     queue_.encode_draws(ctx);
     s.end_pass({});
 }

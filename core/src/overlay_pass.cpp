@@ -4,44 +4,31 @@
 
 #include <stb_easy_font.h>
 
-#include "pace/pass_constants.hpp"
 
 namespace pace {
 
 result<std::unique_ptr<overlay_pass>> overlay_pass::create(backend& b, std::string name, std::uint32_t max_quads) {
-    std::unique_ptr<overlay_pass> p(new overlay_pass(b, std::move(name), std::max(1u, max_quads)));
-    const vertex_format format = vertex_format::interleaved(
-        {{vertex_semantic::position, vertex_type::float3}, {vertex_semantic::color, vertex_type::unorm8x4}});
-    auto pipeline = b.create_pipeline({.name = p->name() + ".pipeline",
-                                       .program = "hud",
-                                       .format = format,
-                                       .cull = cull_mode::none,
-                                       .depth_test = false,
-                                       .depth_write = false,
-                                       .blend = blend_mode::alpha});
-    if (!pipeline) return pipeline.err();
-    p->pipeline_ = *pipeline;
-    auto ring = b.create_buffer({.name = p->name() + ".vertices", .kind = buffer_kind::vertex,
-                                 .usage = buffer_usage::dynamic_discardable,
-                                 .size = std::size_t(p->max_quads_) * 4 * sizeof(vertex)});
-    if (!ring) return ring.err();
-    p->vertex_ring_ = *ring;
+    max_quads = std::max(1u, max_quads);
     // Two triangles per quad, in stb_easy_font's vertex order.
     std::vector<std::uint32_t> indices;
-    indices.reserve(std::size_t(p->max_quads_) * 6);
-    for (std::uint32_t q = 0; q < p->max_quads_; ++q)
+    indices.reserve(std::size_t(max_quads) * 6);
+    for (std::uint32_t q = 0; q < max_quads; ++q)
         for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(q * 4 + k);
-    auto ib = b.create_buffer({.name = p->name() + ".indices", .kind = buffer_kind::index, .usage = buffer_usage::static_write_only,
-                               .size = indices.size() * 4, .initial_data = std::as_bytes(std::span(indices))});
-    if (!ib) return ib.err();
-    p->indices_ = *ib;
-    return p;
-}
-
-overlay_pass::~overlay_pass() {
-    if (indices_.valid()) (void)backend_.destroy(indices_);
-    if (vertex_ring_.valid()) (void)backend_.destroy(vertex_ring_);
-    if (pipeline_.valid()) (void)backend_.destroy(pipeline_);
+    auto quads = pass_drawable::create(
+        b, {.pipeline = {.name = name + ".pipeline",
+                         .program = "hud",
+                         .format = vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3},
+                                                               {vertex_semantic::color, vertex_type::unorm8x4}}),
+                         .cull = cull_mode::none,
+                         .depth_test = false,
+                         .depth_write = false,
+                         .blend = blend_mode::alpha},
+            .vertices = {.name = name + ".vertices", .kind = buffer_kind::vertex, .usage = buffer_usage::dynamic_discardable,
+                         .size = std::size_t(max_quads) * 4 * sizeof(vertex)},
+            .indices = {.name = name + ".indices", .kind = buffer_kind::index, .usage = buffer_usage::static_write_only,
+                        .initial_data = std::as_bytes(std::span(indices))}});
+    if (!quads) return quads.err();
+    return std::unique_ptr<overlay_pass>(new overlay_pass(std::move(name), max_quads, std::move(*quads)));
 }
 
 void overlay_pass::clear() { vertices_.clear(); }
@@ -76,25 +63,18 @@ std::uint32_t overlay_pass::prepare(frame_context&) { return vertices_.empty() ?
 void overlay_pass::encode(frame_context& ctx) {
     if (vertices_.empty()) return;
     command_stream& s = ctx.stream;
-    // Outside the pass: this frame's quads into the ring, and the one (unused) instance.
-    s.update_buffer({.buffer = vertex_ring_, .offset = 0, .data = s.add_data(std::as_bytes(std::span(vertices_)))});
+    // Outside the pass: this frame's quads into the ring, and the one (identity) instance.
+    s.update_buffer({.buffer = quads_.vertices(), .offset = 0, .data = s.add_data(std::as_bytes(std::span(vertices_)))});
     const glm::mat4 identity(1.0f);
-    s.update_buffer({.buffer = ctx.instance_buffer,
-                     .offset = std::uint64_t(ctx.first_instance) * sizeof(glm::mat4),
-                     .data = s.add_data(std::as_bytes(std::span(&identity, 1)))});
+    write_instances(s, ctx, std::span(&identity, 1));
     const float w = float(size.x ? size.x : ctx.target_width), h = float(size.y ? size.y : ctx.target_height);
     s.begin_pass({.target = target, .clear_flags = 0, .label = s.add_text(name())});
     s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(w), .height = std::int32_t(h)});
     // Pixels from the top-left: y = 0 is the top of the picture (the last row in memory order).
-    const glm::mat4 projection = glm::ortho(0.0f, w, h, 0.0f, -1.0f, 1.0f);
-    const pass_constants constants{glm::mat4(1.0f), projection, projection, glm::vec4(0.0f), glm::vec4(0.0f, 0.0f, w, h)};
-    s.set_pass_constants({.data = s.add_data(std::as_bytes(std::span(&constants, 1)))});
-    s.bind_pipeline({.pipeline = pipeline_});
-    s.bind_vertex_buffer({.stream = 0, .buffer = vertex_ring_, .offset = 0});
-    s.bind_index_buffer({.buffer = indices_, .offset = 0, .format = std::uint32_t(index_type::u32)});
-    s.bind_instances({.buffer = ctx.instance_buffer, .offset = 0});
-    s.draw_indexed({.index_count = quads() * 6, .first_index = 0, .base_vertex = 0, .instance_count = 1,
-                    .first_instance = ctx.first_instance});
+    camera pixels;
+    pixels.set_orthographic(0.0f, w, h, 0.0f, -1.0f, 1.0f);
+    set_pass_camera(s, pixels, glm::vec4(0.0f, 0.0f, w, h));
+    quads_.draw(s, ctx.instance_buffer, quads() * 6, 1, ctx.first_instance);
     s.end_pass({});
 }
 

@@ -155,10 +155,9 @@ result<image_rgba8> draw_translucent(scene_kit& k) {
     return k.read();
 }
 
-// The overlay pass over a world: a half-transparent panel with text and an opaque bar, in
-// pixels from the top-left, with no depth test, over a green quad the world pass drew nearer.
-result<image_rgba8> draw_hud(scene_kit& k) {
-    renderer_scene rs(k);
+// The world of the pass scenes: one green quad (cull none) placed by `at` on a dark blue clear,
+// seen straight on through an orthographic camera spanning -half..half.
+status add_green_quad(renderer_scene& rs, scene_kit& k, const glm::mat4& at, float half) {
     const mesh_data quad = unit_quad();
     const pipeline_handle p = k.pipeline({.name = "conformance.world", .program = "flat_color",
                                           .format = interleaved_format(quad), .cull = cull_mode::none});
@@ -166,10 +165,18 @@ result<image_rgba8> draw_hud(scene_kit& k) {
     if (!green) return green.err();
     auto mesh = rs.db.add_mesh(quad, std::span(&*green, 1));
     if (!mesh) return mesh.err();
-    rs.r.submit(instance(*mesh, glm::scale(glm::mat4(1.0f), glm::vec3(1.5f))));
+    rs.r.submit(instance(*mesh, at));
     rs.world->clear_color = {0, 0, 0.5f, 1};
-    rs.world->camera.look_at({0, 0, 1}, {0, 0, 0});
-    rs.world->camera.set_orthographic(-1, 1, -1, 1, 0.1f, 10.0f);
+    rs.world->camera.look_at({0, 0, 5}, {0, 0, 0});
+    rs.world->camera.set_orthographic(-half, half, -half, half, 0.1f, 20.0f);
+    return {};
+}
+
+// The overlay pass over a world: a half-transparent panel with text and an opaque bar, in
+// pixels from the top-left, with no depth test, over a green quad the world pass drew nearer.
+result<image_rgba8> draw_hud(scene_kit& k) {
+    renderer_scene rs(k);
+    if (status st = add_green_quad(rs, k, glm::scale(glm::mat4(1.0f), glm::vec3(1.5f)), 1.0f); !st) return st.err();
     auto hud = overlay_pass::create(k.get_backend());
     if (!hud) return hud.err();
     overlay_pass& o = **hud;
@@ -200,8 +207,8 @@ rgba8 expected_sky(std::uint32_t x, std::uint32_t row) {
     return to_rgba8(up >= 0.0f ? glm::mix(c.horizon, c.zenith, up) : c.ground);
 }
 
-// The sky box pass, drawn from two places with the same orientation: the pictures must be the
-// same (the sky takes the view's rotation only), then a world quad drawn over it.
+// The sky box pass alone, drawn from two places with the same orientation: the pictures must be
+// the same (the sky takes the view's rotation only).
 result<image_rgba8> draw_sky_box(scene_kit& k) {
     camera far_away = sky_camera({900, -40, 300});
     camera at_origin = sky_camera({0, 0, 0});
@@ -226,17 +233,7 @@ result<image_rgba8> draw_sky_box(scene_kit& k) {
 // centre) as a wire cube, whose front edges pass the depth test over the quad.
 result<image_rgba8> draw_debug_bounds(scene_kit& k) {
     renderer_scene rs(k);
-    const mesh_data quad = unit_quad();
-    const pipeline_handle p = k.pipeline({.name = "conformance.world", .program = "flat_color",
-                                          .format = interleaved_format(quad), .cull = cull_mode::none});
-    auto green = rs.db.add_material({.name = "green", .passes = {{p, k.color({0, 1, 0, 1})}}});
-    if (!green) return green.err();
-    auto mesh = rs.db.add_mesh(quad, std::span(&*green, 1));
-    if (!mesh) return mesh.err();
-    rs.r.submit(instance(*mesh, glm::mat4(1.0f)));
-    rs.world->clear_color = {0, 0, 0.5f, 1};
-    rs.world->camera.look_at({0, 0, 5}, {0, 0, 0});
-    rs.world->camera.set_orthographic(-2, 2, -2, 2, 0.1f, 20.0f);
+    if (status st = add_green_quad(rs, k, glm::mat4(1.0f), 2.0f); !st) return st.err();
     auto debug = debug_bounds_pass::create(k.get_backend(), rs.world->camera, {1, 1, 0, 1});
     if (!debug) return debug.err();
     debug_bounds_pass& d = **debug;

@@ -53,6 +53,10 @@ TEST(renderer_config, every_mistake_names_its_line_and_what_is_wrong) {
               "c.json:1: pass 1: unknown pass type \"bloom\" (known: sky_box, world, hud, clear, debug_bounds)");
     EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"hud\", \"color\": [1, 0, 0] } ] }"),
               "c.json:1: pass 1: 'color' is a debug_bounds option, not hud's");
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"hud\",\n \"clear\": [\"color\"] } ] }"),
+              "c.json:2: pass 1: 'clear' is not a hud option: it draws over what earlier passes drew");
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"sky_box\", \"clear_color\": [0, 0, 0] } ] }"),
+              "c.json:1: pass 1: 'clear_color' is not a sky_box option");
     EXPECT_EQ(error_of("{\n\"passes\": [ {\"type\": \"world\", \"target\": \"nowhere\"} ]\n}"),
               "c.json:2: pass 'world' draws into target 'nowhere', which is not among 'targets'");
     EXPECT_EQ(error_of("{\n\"passes\": [ {\"type\": \"hud\"},\n {\"type\": \"hud\"} ]}"), "c.json:2: two passes are called 'hud'");

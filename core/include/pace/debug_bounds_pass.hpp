@@ -8,17 +8,19 @@
 
 #include "pace/backend.hpp"
 #include "pace/camera.hpp"
+#include "pace/pass_drawable.hpp"
 #include "pace/render_pass.hpp"
 
 namespace pace {
 
 class debug_bounds_pass final : public render_pass {
 public:
+    static constexpr glm::vec4 default_color{1.0f, 0.9f, 0.1f, 1.0f};
+
     // Creates the wire cube and its pipeline on `b`, which must outlive the pass.
     static result<std::unique_ptr<debug_bounds_pass>> create(backend& b, const camera& follows,
-                                                             glm::vec4 color = {1.0f, 0.9f, 0.1f, 1.0f},
+                                                             glm::vec4 color = default_color,
                                                              std::string name = "debug_bounds");
-    ~debug_bounds_pass() override;
 
     render_target_handle target;  // {} = the default target: draw over the world's pass
 
@@ -28,14 +30,11 @@ public:
     std::uint32_t boxes() const { return std::uint32_t(boxes_.size()); }
 
 private:
-    debug_bounds_pass(backend& b, const camera& follows, std::string name)
-        : render_pass(std::move(name)), backend_(b), follows_(follows) {}
+    debug_bounds_pass(std::string name, const camera& follows, pass_drawable cube)
+        : render_pass(std::move(name)), follows_(follows), cube_(std::move(cube)) {}
 
-    backend& backend_;
     const camera& follows_;
-    pipeline_handle pipeline_;
-    buffer_handle vertices_, indices_;
-    parameter_block_handle color_;
+    pass_drawable cube_;
     std::vector<glm::mat4> boxes_;  // this frame's: the unit cube moved and scaled onto each sphere
 };
 

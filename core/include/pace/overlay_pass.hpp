@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pace/backend.hpp"
+#include "pace/pass_drawable.hpp"
 #include "pace/render_pass.hpp"
 
 namespace pace {
@@ -20,7 +21,6 @@ public:
     // Creates the pass's pipeline, vertex ring and index buffer on `b`, which must outlive it.
     static result<std::unique_ptr<overlay_pass>> create(backend& b, std::string name = "hud",
                                                         std::uint32_t max_quads = default_max_quads);
-    ~overlay_pass() override;
 
     render_target_handle target;  // {} = the default target
     glm::uvec2 size{0};           // the target's size in pixels; zero = the default target's
@@ -45,13 +45,11 @@ public:
     static_assert(sizeof(vertex) == 16);
 
 private:
-    overlay_pass(backend& b, std::string name, std::uint32_t max_quads)
-        : render_pass(std::move(name)), backend_(b), max_quads_(max_quads) {}
+    overlay_pass(std::string name, std::uint32_t max_quads, pass_drawable quads)
+        : render_pass(std::move(name)), max_quads_(max_quads), quads_(std::move(quads)) {}
 
-    backend& backend_;
     std::uint32_t max_quads_;
-    pipeline_handle pipeline_;
-    buffer_handle vertex_ring_, indices_;
+    pass_drawable quads_;  // its vertex buffer is a per-frame ring the quads are written into
     std::vector<vertex> vertices_;
 };
 

@@ -8,6 +8,7 @@
 
 #include "pace/backend.hpp"
 #include "pace/camera.hpp"
+#include "pace/pass_drawable.hpp"
 #include "pace/render_pass.hpp"
 
 namespace pace {
@@ -27,7 +28,6 @@ public:
     static result<std::unique_ptr<sky_box_pass>> create(backend& b, const camera& follows) {
         return create(b, follows, colors{});
     }
-    ~sky_box_pass() override;
 
     render_target_handle target;  // {} = the default target
     // The sky covers every pixel, so it needs no colour clear; the depth clear readies the
@@ -39,14 +39,11 @@ public:
     void encode(frame_context& ctx) override;
 
 private:
-    sky_box_pass(backend& b, const camera& follows, std::string name)
-        : render_pass(std::move(name)), backend_(b), follows_(follows) {}
+    sky_box_pass(std::string name, const camera& follows, pass_drawable cube)
+        : render_pass(std::move(name)), follows_(follows), cube_(std::move(cube)) {}
 
-    backend& backend_;
     const camera& follows_;
-    pipeline_handle pipeline_;
-    buffer_handle vertices_, indices_;
-    parameter_block_handle colors_;
+    pass_drawable cube_;
 };
 
 }  // namespace pace
