@@ -22,6 +22,8 @@ add_library(pace_core
   src/render_queue.cpp
   src/overlay_pass.cpp
   src/pass_drawable.cpp
+  src/shadow_map_pass.cpp
+  src/post_process_pass.cpp
   src/sky_box_pass.cpp
   src/debug_bounds_pass.cpp
   src/render_thread.cpp

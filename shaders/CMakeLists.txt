@@ -4,7 +4,8 @@
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.frag lambert.vert lambert.frag
-                      hud.vert hud.frag sky.vert sky.frag)
+                      hud.vert hud.frag sky.vert sky.frag depth_only.vert depth_only.frag
+                      shadowed.vert shadowed.frag post.vert post.frag)
 set(expanded_dir ${CMAKE_CURRENT_BINARY_DIR}/expanded)
 set(expanded)
 set(stamps)

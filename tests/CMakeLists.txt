@@ -64,6 +64,7 @@ add_library(pace_conformance STATIC
   conformance/scenes.cpp
   conformance/scenes_raster.cpp
   conformance/scenes_renderer.cpp
+  conformance/scenes_passes.cpp
   conformance/suite.cpp
 )
 target_link_libraries(pace_conformance PUBLIC pace_test_support pace_compare pace_pacemark_scene)

@@ -73,7 +73,7 @@ status gl_device::init() {
         gl_.MapNamedBufferRange(constants_ring_, 0, GLsizeiptr(constants_slot_size_ * frames_in_flight), ring_flags));
     label(GL_BUFFER, constants_ring_, "pace.pass_constants");
 
-    auto t = make_target("pace.default_target", options_.width, options_.height, texture_format::rgba8, true);
+    auto t = make_target({.name = "pace.default_target", .width = options_.width, .height = options_.height});
     if (!t) return t.err();
     default_target_ = *t;
     if (counters_.errors != 0)
@@ -100,8 +100,7 @@ gl_device::~gl_device() {
         for (auto& [name, q] : f.passes) gl_.DeleteQueries(2, q.data());
     if (!free_queries_.empty()) gl_.DeleteQueries(GLsizei(free_queries_.size()), free_queries_.data());
     gl_.DeleteFramebuffers(1, &default_target_.fbo);
-    gl_.DeleteTextures(1, &default_target_.depth);
-    if (const gl_texture* c = textures_.get(default_target_.color)) gl_.DeleteTextures(1, &c->name);
+    // The default target's textures went with the texture pool above.
     gl_.DeleteBuffers(1, &constants_ring_);
     pool_.reset();
 }
@@ -173,6 +172,7 @@ result<image_rgba8> gl_device::read_pixels(render_target_handle target) {
     const gl_target* t = target.valid() ? target_of(target) : &default_target_;
     if (!t) return make_error(targets_.state(target) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
                               "read_pixels: render target handle is not live");
+    if (!t->color.valid()) return make_error(log_code::invalid_argument, "read_pixels: the target is depth-only");
     image_rgba8 img{t->width, t->height, std::vector<std::uint8_t>(std::size_t(t->width) * t->height * 4)};
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, t->fbo);
     gl_.NamedFramebufferReadBuffer(t->fbo, GL_COLOR_ATTACHMENT0);

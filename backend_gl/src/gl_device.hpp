@@ -39,8 +39,9 @@ struct gl_texture {
 
 struct gl_target {
     GLuint fbo = 0;
-    texture_handle color;
-    GLuint depth = 0;
+    texture_handle color;          // absent in a depth-only target
+    GLuint depth = 0;              // 0: no depth
+    texture_handle depth_texture;  // the same depth, for sampling
     std::uint32_t width = 0, height = 0;
     texture_format format = texture_format::rgba8;
 };
@@ -105,6 +106,7 @@ public:
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) override;
     result<render_target_handle> create_render_target(const render_target_desc& desc) override;
     result<texture_handle> target_texture(render_target_handle target) override;
+    result<texture_handle> target_depth_texture(render_target_handle target) override;
 
     status destroy(buffer_handle h) override;
     status destroy(texture_handle h) override;
@@ -135,8 +137,7 @@ private:
     error report(error e);  // logs and counts an error met while executing
 
     // resources
-    result<gl_target> make_target(const std::string& name, std::uint32_t w, std::uint32_t h, texture_format format,
-                                  bool depth);
+    result<gl_target> make_target(const render_target_desc& d);
     GLuint sampler_for(const sampler_desc& s);
     const gl_target* target_of(render_target_handle h);
     std::uint64_t ring_base(const gl_buffer& b) const;

@@ -143,7 +143,7 @@ status gl_device::run(const command_stream& stream) {
             set_flag(st.srgb, t->format == texture_format::srgb8_alpha8, GL_FRAMEBUFFER_SRGB);
             set_flag(st.scissor, 0, GL_SCISSOR_TEST);  // clears and draws start unclipped
             gl_.Viewport(0, 0, GLsizei(t->width), GLsizei(t->height));
-            if (c.clear_flags & clear_color_bit) {
+            if ((c.clear_flags & clear_color_bit) && t->color.valid()) {
                 gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
                 gl_.ClearNamedFramebufferfv(t->fbo, GL_COLOR, 0, glm::value_ptr(c.clear_color));
             }

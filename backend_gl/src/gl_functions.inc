@@ -42,6 +42,7 @@
     X(PFNGLCLEARNAMEDFRAMEBUFFERFVPROC, ClearNamedFramebufferfv)                  \
     X(PFNGLBLITNAMEDFRAMEBUFFERPROC, BlitNamedFramebuffer)                        \
     X(PFNGLNAMEDFRAMEBUFFERREADBUFFERPROC, NamedFramebufferReadBuffer)            \
+    X(PFNGLNAMEDFRAMEBUFFERDRAWBUFFERPROC, NamedFramebufferDrawBuffer)            \
     X(PFNGLREADPIXELSPROC, ReadPixels)                                            \
     X(PFNGLPIXELSTOREIPROC, PixelStorei)                                          \
     X(PFNGLCREATESHADERPROC, CreateShader)                                        \

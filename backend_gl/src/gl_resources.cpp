@@ -157,42 +157,48 @@ GLuint gl_device::sampler_for(const sampler_desc& s) {
     return sampler;
 }
 
-result<gl_target> gl_device::make_target(const std::string& name, std::uint32_t w, std::uint32_t h,
-                                         texture_format format, bool depth) {
-    if (w == 0 || h == 0) return make_error(log_code::invalid_argument, "render target '" + name + "': size is 0");
-    if (format == texture_format::depth32f)
-        return make_error(log_code::invalid_argument, "render target '" + name + "': colour format cannot be depth32f");
+result<gl_target> gl_device::make_target(const render_target_desc& d) {
+    if (status s = check_attachments(d); !s) return s.err();
+    const std::uint32_t w = d.width, h = d.height;
     gl_target t;
-    t.width = w, t.height = h, t.format = format;
-    gl_texture color{0, w, h, format, true};
-    gl_.CreateTextures(GL_TEXTURE_2D, 1, &color.name);
-    gl_.TextureStorage2D(color.name, 1, internal_format(format), GLsizei(w), GLsizei(h));
-    label(GL_TEXTURE, color.name, name + ".color");
+    t.width = w, t.height = h, t.format = d.color_format;
     gl_.CreateFramebuffers(1, &t.fbo);
-    gl_.NamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, color.name, 0);
-    if (depth) {
-        gl_.CreateTextures(GL_TEXTURE_2D, 1, &t.depth);
-        gl_.TextureStorage2D(t.depth, 1, GL_DEPTH_COMPONENT32F, GLsizei(w), GLsizei(h));
-        label(GL_TEXTURE, t.depth, name + ".depth");
-        gl_.NamedFramebufferTexture(t.fbo, GL_DEPTH_ATTACHMENT, t.depth, 0);
+    gl_texture color{0, w, h, d.color_format, true};
+    if (d.has_color) {
+        gl_.CreateTextures(GL_TEXTURE_2D, 1, &color.name);
+        gl_.TextureStorage2D(color.name, 1, internal_format(d.color_format), GLsizei(w), GLsizei(h));
+        label(GL_TEXTURE, color.name, d.name + ".color");
+        gl_.NamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, color.name, 0);
+    } else {
+        // Depth only: no colour buffer to draw into or read from, or the framebuffer is incomplete.
+        gl_.NamedFramebufferDrawBuffer(t.fbo, GL_NONE);
+        gl_.NamedFramebufferReadBuffer(t.fbo, GL_NONE);
     }
-    label(GL_FRAMEBUFFER, t.fbo, name);
+    gl_texture depth{0, w, h, texture_format::depth32f, true};
+    if (d.has_depth) {
+        gl_.CreateTextures(GL_TEXTURE_2D, 1, &depth.name);
+        gl_.TextureStorage2D(depth.name, 1, GL_DEPTH_COMPONENT32F, GLsizei(w), GLsizei(h));
+        label(GL_TEXTURE, depth.name, d.name + ".depth");
+        gl_.NamedFramebufferTexture(t.fbo, GL_DEPTH_ATTACHMENT, depth.name, 0);
+        t.depth = depth.name;
+    }
+    label(GL_FRAMEBUFFER, t.fbo, d.name);
     const GLenum complete = gl_.CheckNamedFramebufferStatus(t.fbo, GL_FRAMEBUFFER);
-    t.color = textures_.insert(color);
     if (complete != GL_FRAMEBUFFER_COMPLETE) {
         gl_.DeleteFramebuffers(1, &t.fbo);
-        gl_.DeleteTextures(1, &color.name);
-        if (t.depth) gl_.DeleteTextures(1, &t.depth);
-        textures_.erase(t.color);
+        if (color.name) gl_.DeleteTextures(1, &color.name);
+        if (depth.name) gl_.DeleteTextures(1, &depth.name);
         return make_error(log_code::device_creation_failed,
-                          "render target '" + name + "': framebuffer incomplete (" + std::to_string(complete) + ")");
+                          "render target '" + d.name + "': framebuffer incomplete (" + std::to_string(complete) + ")");
     }
+    if (color.name) t.color = textures_.insert(color);
+    if (depth.name) t.depth_texture = textures_.insert(depth);
     return t;
 }
 
 result<render_target_handle> gl_device::create_render_target(const render_target_desc& d) {
     bind_context();
-    auto t = make_target(d.name, d.width, d.height, d.color_format, d.has_depth);
+    auto t = make_target(d);
     if (!t) return t.err();
     return targets_.insert(*t);
 }
@@ -202,7 +208,15 @@ const gl_target* gl_device::target_of(render_target_handle h) { return h.valid()
 result<texture_handle> gl_device::target_texture(render_target_handle h) {
     const gl_target* t = h.valid() ? targets_.get(h) : &default_target_;
     if (!t) return not_live(targets_.state(h), "render target", h);
+    if (!t->color.valid()) return make_error(log_code::invalid_argument, "target_texture: the target has no colour");
     return t->color;
+}
+
+result<texture_handle> gl_device::target_depth_texture(render_target_handle h) {
+    const gl_target* t = h.valid() ? targets_.get(h) : &default_target_;
+    if (!t) return not_live(targets_.state(h), "render target", h);
+    if (!t->depth_texture.valid()) return make_error(log_code::invalid_argument, "target_depth_texture: the target has no depth");
+    return t->depth_texture;
 }
 
 status gl_device::destroy(render_target_handle h) {
@@ -210,11 +224,11 @@ status gl_device::destroy(render_target_handle h) {
     gl_target* t = targets_.get(h);
     if (!t) return not_live(targets_.state(h), "render target", h);
     gl_.DeleteFramebuffers(1, &t->fbo);
-    if (t->depth) gl_.DeleteTextures(1, &t->depth);
-    if (gl_texture* c = textures_.get(t->color)) {
-        gl_.DeleteTextures(1, &c->name);
-        textures_.erase(t->color);
-    }
+    for (texture_handle owned : {t->color, t->depth_texture})
+        if (gl_texture* c = textures_.get(owned)) {
+            gl_.DeleteTextures(1, &c->name);
+            textures_.erase(owned);
+        }
     targets_.erase(h);
     return {};
 }

@@ -165,8 +165,7 @@ vk_device::~vk_device() {
         vkDestroyBuffer(device_handle_, p.ubo, nullptr);
         memory_->free(p.memory);
     });
-    targets_.for_each([&](render_target_handle, vk_target& t) { free_image(t.depth); });
-    free_image(default_target_.depth);
+    // Targets' colour and depth images are in the texture pool.
     textures_.for_each([&](texture_handle, vk_image& img) { free_image(img); });
     buffers_.for_each([&](buffer_handle, vk_buffer& b) { free_buffer(b); });
     free_buffer(pass_ring_);
@@ -223,6 +222,7 @@ result<image_rgba8> vk_device::read_pixels(render_target_handle target) {
     vk_target* t = target_of(target);
     if (!t) return make_error(targets_.state(target) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
                               "read_pixels: render target handle is not live");
+    if (!t->color.valid()) return make_error(log_code::invalid_argument, "read_pixels: the target is depth-only");
     vk_image* color = textures_.get(t->color);
     if (!color) return make_error(log_code::stale_handle, "read_pixels: the target's colour image is gone");
     if (status s = finish(); !s) return s.err();

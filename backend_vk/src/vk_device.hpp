@@ -51,8 +51,8 @@ struct vk_image {
 };
 
 struct vk_target {
-    texture_handle color;
-    vk_image depth;  // image == VK_NULL_HANDLE when the target has no depth
+    texture_handle color;  // absent in a depth-only target
+    texture_handle depth;  // absent when the target has no depth
     std::uint32_t width = 0, height = 0;
     texture_format format = texture_format::rgba8;
 };
@@ -112,6 +112,7 @@ public:
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) override;
     result<render_target_handle> create_render_target(const render_target_desc& desc) override;
     result<texture_handle> target_texture(render_target_handle target) override;
+    result<texture_handle> target_depth_texture(render_target_handle target) override;
 
     status destroy(buffer_handle h) override;
     status destroy(texture_handle h) override;
@@ -130,6 +131,10 @@ public:
 
     void on_validation_message(bool is_error, const char* prefix, const char* message);
     static VkFormat color_format(texture_format f);
+    // The attachment formats a pipeline or secondary drawing into `t` is built for: UNDEFINED
+    // colour for a depth-only target.
+    static VkFormat color_format(const vk_target& t) { return t.color.valid() ? color_format(t.format) : VK_FORMAT_UNDEFINED; }
+    static bool has_depth(const vk_target& t) { return t.depth.valid(); }
     vk_window* window() { return window_.get(); }
 
 private:

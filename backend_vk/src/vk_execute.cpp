@@ -27,7 +27,7 @@ VkCommandBuffer vk_device::next_secondary(vk_worker& w, VkFormat color, bool dep
     }
     const VkCommandBuffer sec = w.secondaries[w.used++];
     VkCommandBufferInheritanceRenderingInfo rendering{VK_STRUCTURE_TYPE_COMMAND_BUFFER_INHERITANCE_RENDERING_INFO};
-    rendering.colorAttachmentCount = 1;
+    rendering.colorAttachmentCount = color == VK_FORMAT_UNDEFINED ? 0 : 1;
     rendering.pColorAttachmentFormats = &color;
     rendering.depthAttachmentFormat = depth ? VK_FORMAT_D32_SFLOAT : VK_FORMAT_UNDEFINED;
     rendering.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
@@ -50,8 +50,8 @@ std::vector<vk_recorder> vk_device::record_ranges(const command_stream& stream, 
     const std::size_t workers = std::min({n, std::size_t(max_recording_workers),
                                           std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()))});
     std::vector<vk_recorder> recs(n, vk_recorder{*this});
-    const VkFormat color = color_format(pass.target->format);
-    const bool depth = pass.target->depth.image != VK_NULL_HANDLE;
+    const VkFormat color = color_format(*pass.target);
+    const bool depth = has_depth(*pass.target);
     parallel_for(std::size_t(0), workers, [&](std::size_t w) {
         for (std::size_t r = w; r < n; r += workers) {
             vk_recorder& rec = recs[r];
@@ -181,7 +181,7 @@ status vk_device::run(const command_stream& stream) {
         r.errors.clear();
     };
     auto begin_secondary = [&](vk_worker& w) {
-        VkCommandBuffer sec = next_secondary(w, color_format(rec.target->format), rec.target->depth.image != VK_NULL_HANDLE);
+        VkCommandBuffer sec = next_secondary(w, color_format(*rec.target), has_depth(*rec.target));
         ++vk_counts_.command_buffers;
         return sec;
     };
@@ -204,7 +204,8 @@ status vk_device::run(const command_stream& stream) {
                 fail(make_error(log_code::stale_handle, "begin_pass: render target handle is not live"));
                 target = &default_target_;
             }
-            target_color = textures_.get(target->color);
+            target_color = target->color.valid() ? textures_.get(target->color) : nullptr;
+            vk_image* target_depth = target->depth.valid() ? textures_.get(target->depth) : nullptr;
             in_pass = true;
             pass_offset.reset();
             const std::string_view label = stream.text(c.label);
@@ -215,16 +216,16 @@ status vk_device::run(const command_stream& stream) {
             }
             const std::uint32_t q0 = timestamp(VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
             if (timestamps_) f.timed.push_back({name, {q0, q0}});
-            transition(cmd, *target_color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-            if (target->depth.image) transition(cmd, target->depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+            if (target_color) transition(cmd, *target_color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+            if (target_depth) transition(cmd, *target_depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
             VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-            color.imageView = target_color->view;
+            color.imageView = target_color ? target_color->view : VK_NULL_HANDLE;
             color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
             color.loadOp = (c.clear_flags & clear_color_bit) ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
             color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
             std::memcpy(color.clearValue.color.float32, glm::value_ptr(c.clear_color), 16);
             VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-            depth.imageView = target->depth.view;
+            depth.imageView = target_depth ? target_depth->view : VK_NULL_HANDLE;
             depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
             depth.loadOp = (c.clear_flags & clear_depth_bit) ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
             depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
@@ -232,9 +233,9 @@ status vk_device::run(const command_stream& stream) {
             VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
             info.renderArea = {{0, 0}, {target->width, target->height}};
             info.layerCount = 1;
-            info.colorAttachmentCount = 1;
+            info.colorAttachmentCount = target_color ? 1 : 0;
             info.pColorAttachments = &color;
-            info.pDepthAttachment = target->depth.image ? &depth : nullptr;
+            info.pDepthAttachment = target_depth ? &depth : nullptr;
             info.flags = VK_RENDERING_CONTENTS_SECONDARY_COMMAND_BUFFERS_BIT;
             vkCmdBeginRendering(cmd, &info);
             // The pass's own commands go into a secondary of worker 0; a secondary starts with no
@@ -252,7 +253,11 @@ status vk_device::run(const command_stream& stream) {
             vkCmdEndRendering(cmd);
             if (timestamps_ && !f.timed.empty()) f.timed.back().second[1] = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
             // Render targets end ready to be sampled by later passes; the frame stays an attachment.
-            if (rec.target != &default_target_) transition(cmd, *target_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            if (rec.target != &default_target_) {
+                if (target_color) transition(cmd, *target_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+                if (vk_image* d = rec.target->depth.valid() ? textures_.get(rec.target->depth) : nullptr)
+                    transition(cmd, *d, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            }
             if (end_label_) end_label_(cmd);
             in_pass = false;
             rec.target = nullptr;

@@ -85,7 +85,7 @@ struct vk_recorder {
                 return true;
             }
             pipeline = &dev.pipeline_objects_[*index];
-            auto v = dev.variant(*pipeline, vk_device::color_format(target->format), target->depth.image != VK_NULL_HANDLE);
+            auto v = dev.variant(*pipeline, vk_device::color_format(*target), vk_device::has_depth(*target));
             if (!v) {
                 fail(v.err());
                 pipeline = nullptr;

@@ -310,25 +310,27 @@ VkSampler vk_device::sampler_for(const sampler_desc& s) {
 }
 
 result<render_target_handle> vk_device::create_render_target(const render_target_desc& d) {
-    if (d.width == 0 || d.height == 0) return make_error(log_code::invalid_argument, "render target '" + d.name + "': size is 0");
-    if (d.color_format == texture_format::depth32f)
-        return make_error(log_code::invalid_argument, "render target '" + d.name + "': colour format cannot be depth32f");
-    auto color = make_image(d.name + ".color", d.width, d.height, 1, vk_format(d.color_format),
-                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-    if (!color) return color.err();
-    color->owned_by_target = true;
+    if (status s = check_attachments(d); !s) return s.err();
     vk_target t;
     t.width = d.width, t.height = d.height, t.format = d.color_format;
+    // Both attachments may be sampled by later passes (the depth as a shadow map).
+    if (d.has_color) {
+        auto color = make_image(d.name + ".color", d.width, d.height, 1, vk_format(d.color_format),
+                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+        if (!color) return color.err();
+        color->owned_by_target = true;
+        t.color = textures_.insert(std::move(*color));
+    }
     if (d.has_depth) {
         auto depth = make_image(d.name + ".depth", d.width, d.height, 1, VK_FORMAT_D32_SFLOAT,
-                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
         if (!depth) {
-            free_image(*color);
+            if (vk_image* c = textures_.get(t.color)) free_image(*c), textures_.erase(t.color);
             return depth.err();
         }
-        t.depth = *depth;
+        depth->owned_by_target = true;
+        t.depth = textures_.insert(std::move(*depth));
     }
-    t.color = textures_.insert(std::move(*color));
     return targets_.insert(std::move(t));
 }
 
@@ -337,18 +339,26 @@ vk_target* vk_device::target_of(render_target_handle h) { return h.valid() ? tar
 result<texture_handle> vk_device::target_texture(render_target_handle h) {
     const vk_target* t = target_of(h);
     if (!t) return not_live(targets_.state(h), "render target", h);
+    if (!t->color.valid()) return make_error(log_code::invalid_argument, "target_texture: the target has no colour");
     return t->color;
+}
+
+result<texture_handle> vk_device::target_depth_texture(render_target_handle h) {
+    const vk_target* t = target_of(h);
+    if (!t) return not_live(targets_.state(h), "render target", h);
+    if (!t->depth.valid()) return make_error(log_code::invalid_argument, "target_depth_texture: the target has no depth");
+    return t->depth;
 }
 
 status vk_device::destroy(render_target_handle h) {
     vk_target* t = targets_.get(h);
     if (!t) return not_live(targets_.state(h), "render target", h);
     (void)finish();
-    if (vk_image* c = textures_.get(t->color)) {
-        free_image(*c);
-        textures_.erase(t->color);
-    }
-    free_image(t->depth);
+    for (texture_handle owned : {t->color, t->depth})
+        if (vk_image* img = textures_.get(owned)) {
+            free_image(*img);
+            textures_.erase(owned);
+        }
     targets_.erase(h);
     return {};
 }

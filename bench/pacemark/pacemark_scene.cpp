@@ -52,6 +52,30 @@ mesh_data make_box() {
     return m;
 }
 
+mesh_data make_shaded_box() {
+    const mesh_data flat = make_box();
+    mesh_data m;
+    m.name = "shaded_box";
+    m.materials = flat.materials;
+    // Four vertices per face, so each carries its face's normal and the uv square's corners.
+    const glm::vec2 corners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (const submesh_data& sm : flat.submeshes) {
+        const std::uint32_t base = static_cast<std::uint32_t>(m.positions.size());
+        const std::uint32_t* tri = &flat.indices[sm.first_index];
+        const std::uint32_t quad[4] = {tri[0], tri[1], tri[2], tri[5]};
+        const glm::vec3 a = flat.positions[quad[0]], b = flat.positions[quad[1]], c = flat.positions[quad[2]];
+        const glm::vec3 normal = glm::normalize(glm::cross(b - a, c - a));
+        for (int k = 0; k < 4; ++k) {
+            m.positions.push_back(flat.positions[quad[k]]);
+            m.normals.push_back(normal);
+            m.uvs.push_back(corners[k]);
+        }
+        m.submeshes.push_back({static_cast<std::uint32_t>(m.indices.size()), 6, sm.material});
+        m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+    return m;
+}
+
 std::uint32_t grid_side(std::uint32_t n) {
     auto s = static_cast<std::uint32_t>(std::cbrt(double(n)));
     while (std::uint64_t(s) * s * s < n) ++s;

@@ -34,6 +34,9 @@ config::renderer_config showcase_config();
 // The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),
 // two counter-clockwise triangles each seen from outside.
 mesh_data make_box();
+// The same box with a normal and uvs (0..1 over each face) per vertex, 24 vertices: what lit,
+// textured and shadowed programs draw.
+mesh_data make_shaded_box();
 // The six face colours, in submesh order.
 glm::vec4 face_color(std::uint32_t face);
 

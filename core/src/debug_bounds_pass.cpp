@@ -57,8 +57,9 @@ void debug_bounds_pass::encode(frame_context& ctx) {
     command_stream& s = ctx.stream;
     write_instances(s, ctx, boxes_);
     s.begin_pass({.target = target, .clear_flags = 0, .label = s.add_text(name())});
-    s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(ctx.target_width), .height = std::int32_t(ctx.target_height)});
-    set_pass_camera(s, follows_, glm::vec4(0.0f, 0.0f, float(ctx.target_width), float(ctx.target_height)));
+    const glm::uvec2 size = extent(ctx);
+    s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(size.x), .height = std::int32_t(size.y)});
+    set_pass_camera(s, follows_, glm::vec4(0.0f, 0.0f, float(size.x), float(size.y)));
     cube_.draw(s, ctx.instance_buffer, std::uint32_t(edges.size()), std::uint32_t(boxes_.size()), ctx.first_instance);
     s.end_pass({});
 }

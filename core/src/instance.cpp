@@ -31,6 +31,7 @@ void instance::emit(const scene_database& scene, job_sink& out) const {
         job.transform = t;
         job.material_key = mat->sort_id;
         job.translucent = mat->translucent;
+        job.contexts = mat->contexts;
         out.add_job(job);
     }
 }

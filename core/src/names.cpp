@@ -1,11 +1,28 @@
 // Names of the enumerations that appear in messages, dumps and reports.
 #include "pace/buffer.hpp"
 #include "pace/commands.hpp"
+#include "pace/material.hpp"
 #include "pace/profiler.hpp"
 #include "pace/texture.hpp"
 #include "pace/vertex_format.hpp"
 
 namespace pace {
+
+namespace material_context {
+std::optional<std::uint8_t> from_name(std::string_view n) {
+    for (std::uint8_t c = 0; c < count; ++c)
+        if (name(c) == n) return c;
+    return std::nullopt;
+}
+std::string_view name(std::uint8_t context) {
+    switch (context) {
+        case world: return "world";
+        case shadow: return "shadow";
+        default: return "unknown";
+    }
+}
+}  // namespace material_context
+
 
 std::string_view to_string(buffer_usage usage) {
     switch (usage) {

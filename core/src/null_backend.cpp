@@ -16,7 +16,7 @@ struct buffer_record {
 };
 struct render_target_record {
     std::uint32_t width, height;
-    texture_handle color;
+    texture_handle color, depth;  // either may be absent
 };
 
 class null_backend final : public backend {
@@ -47,15 +47,22 @@ public:
         return parameters_.insert(0);
     }
     result<render_target_handle> create_render_target(const render_target_desc& d) override {
-        if (d.width == 0 || d.height == 0)
-            return make_error(log_code::invalid_argument, "render target '" + d.name + "': size is 0");
-        const texture_handle color = textures_.insert(d.width);
-        return targets_.insert({d.width, d.height, color});
+        if (status s = check_attachments(d); !s) return s.err();
+        const texture_handle color = d.has_color ? textures_.insert(d.width) : texture_handle{};
+        const texture_handle depth = d.has_depth ? textures_.insert(d.width) : texture_handle{};
+        return targets_.insert({d.width, d.height, color, depth});
     }
     result<texture_handle> target_texture(render_target_handle h) override {
         const render_target_record* t = targets_.get(h);
         if (!t) return not_live(targets_.state(h), "target_texture", "render target", h);
+        if (!t->color.valid()) return make_error(log_code::invalid_argument, "target_texture: the target has no colour");
         return t->color;
+    }
+    result<texture_handle> target_depth_texture(render_target_handle h) override {
+        const render_target_record* t = targets_.get(h);
+        if (!t) return not_live(targets_.state(h), "target_depth_texture", "render target", h);
+        if (!t->depth.valid()) return make_error(log_code::invalid_argument, "target_depth_texture: the target has no depth");
+        return t->depth;
     }
 
     status destroy(buffer_handle h) override { return erase(buffers_, h, "buffer"); }
@@ -63,7 +70,10 @@ public:
     status destroy(pipeline_handle h) override { return erase(pipelines_, h, "pipeline"); }
     status destroy(parameter_block_handle h) override { return erase(parameters_, h, "parameter block"); }
     status destroy(render_target_handle h) override {
-        if (const render_target_record* t = targets_.get(h)) textures_.erase(t->color);
+        if (const render_target_record* t = targets_.get(h)) {
+            if (t->color.valid()) textures_.erase(t->color);
+            if (t->depth.valid()) textures_.erase(t->depth);
+        }
         return erase(targets_, h, "render target");
     }
 

@@ -67,7 +67,8 @@ std::string check_face_indices(std::string_view text, std::string_view name) {
     return {};
 }
 
-result<mesh_data> convert(const tinyobj::ObjReader& reader, std::string_view name) {
+// `file`: the OBJ's path when read from a file; texture paths in its MTL are relative to it.
+result<mesh_data> convert(const tinyobj::ObjReader& reader, std::string_view name, const std::filesystem::path* file) {
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
     mesh_data out;
     out.name = std::string(name);
@@ -76,6 +77,8 @@ result<mesh_data> convert(const tinyobj::ObjReader& reader, std::string_view nam
         md.name = m.name;
         md.diffuse = {m.diffuse[0], m.diffuse[1], m.diffuse[2], m.dissolve};
         md.diffuse_texture = m.diffuse_texname;
+        if (file && !md.diffuse_texture.empty() && std::filesystem::path(md.diffuse_texture).is_relative())
+            md.diffuse_texture = (file->parent_path() / md.diffuse_texture).lexically_normal().string();
         out.materials.push_back(md);
     }
     const bool has_default = out.materials.empty();
@@ -152,7 +155,7 @@ result<mesh_data> parse(std::string_view obj_text, std::string_view mtl_text, st
         while (!w.empty() && w.back() == '\n') w.pop_back();
         log(log_level::warning, log_code::parse_error, std::string(name) + ": " + w);
     }
-    return convert(reader, name);
+    return convert(reader, name, file);
 }
 
 }  // namespace

@@ -67,7 +67,8 @@ void overlay_pass::encode(frame_context& ctx) {
     s.update_buffer({.buffer = quads_.vertices(), .offset = 0, .data = s.add_data(std::as_bytes(std::span(vertices_)))});
     const glm::mat4 identity(1.0f);
     write_instances(s, ctx, std::span(&identity, 1));
-    const float w = float(size.x ? size.x : ctx.target_width), h = float(size.y ? size.y : ctx.target_height);
+    const glm::uvec2 size = extent(ctx);
+    const float w = float(size.x), h = float(size.y);
     s.begin_pass({.target = target, .clear_flags = 0, .label = s.add_text(name())});
     s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(w), .height = std::int32_t(h)});
     // Pixels from the top-left: y = 0 is the top of the picture (the last row in memory order).

@@ -11,8 +11,9 @@
 
 namespace pace {
 
-void render_queue::begin(std::uint8_t pass, const camera& cam) {
+void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t contexts) {
     pass_ = pass;
+    contexts_ = contexts;
     camera_ = cam;
     frustum_ = cam.get_frustum();
     entries_.clear();
@@ -68,8 +69,10 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
         const glm::vec3 c{xs[t], ys[t], zs[t]};
         return sort_key::quantize_depth(glm::length(c - eye) * inv_far);
     };
+    const std::uint8_t contexts = contexts_;
     auto push = [&](chunk& ch, std::uint32_t j, std::uint32_t depth24) {
         const render_job& job = jobs[j];
+        if (!(job.contexts & contexts)) return;  // nothing to draw in this pass's contexts
         ch.entries.push_back({sort_key::encode(pass_, job.translucent, job.material_key, depth24),
                               static_cast<std::uint32_t>(ch.entries.size())});
         ch.infos.push_back({list_index, j, job.transform, job.material.index, job.mesh.index, job.submesh});
@@ -257,6 +260,7 @@ void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size
         }
         const submesh& sm = m->submeshes[job.submesh];
         for (const material_pass& mp : mat->passes) {
+            if (!(material_context::bit(mp.context) & contexts_)) continue;
             if (mp.pipeline != pipeline) {
                 s.bind_pipeline({.pipeline = mp.pipeline});
                 pipeline = mp.pipeline;

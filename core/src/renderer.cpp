@@ -116,8 +116,11 @@ status renderer::render() {
     ctx.instance_buffer = instance_buffer_;
     arena_->execute([&] {
         for (std::size_t i = 0; i < passes_.size(); ++i) {
-            if (!passes_[i]->enabled) continue;
             ctx.pass_index = static_cast<std::uint8_t>(i);
+            if (!passes_[i]->enabled) {
+                passes_[i]->encode_disabled(ctx);
+                continue;
+            }
             ctx.first_instance = first[i];
             passes_[i]->encode(ctx);
             const queue_stats q = passes_[i]->stats();

@@ -31,8 +31,15 @@ result<material_handle> scene_database::add_material(material_desc desc) {
     if (desc.passes.empty()) return make_error(log_code::invalid_argument, "material '" + desc.name + "': no passes");
     if (next_material_id_ > 0xffff)
         return make_error(log_code::out_of_range, "material '" + desc.name + "': more than 65536 materials");
+    std::uint8_t contexts = 0;
+    for (const material_pass& p : desc.passes) {
+        if (p.context >= material_context::count)
+            return make_error(log_code::invalid_argument, "material '" + desc.name + "': unknown material context " +
+                                                              std::to_string(p.context));
+        contexts |= material_context::bit(p.context);
+    }
     material m{std::move(desc.name), std::move(desc.passes), desc.translucent,
-               static_cast<std::uint16_t>(next_material_id_++)};
+               static_cast<std::uint16_t>(next_material_id_++), contexts};
     return materials_.insert(std::move(m));
 }
 

@@ -42,8 +42,9 @@ void sky_box_pass::encode(frame_context& ctx) {
     const glm::mat4 identity(1.0f);
     write_instances(s, ctx, std::span(&identity, 1));
     s.begin_pass({.target = target, .clear_flags = clear_flags, .clear_depth = clear_depth, .label = s.add_text(name())});
-    s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(ctx.target_width), .height = std::int32_t(ctx.target_height)});
-    set_pass_camera(s, follows_.rotation_only(), glm::vec4(0.0f, 0.0f, float(ctx.target_width), float(ctx.target_height)));
+    const glm::uvec2 size = extent(ctx);
+    s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(size.x), .height = std::int32_t(size.y)});
+    set_pass_camera(s, follows_.rotation_only(), glm::vec4(0.0f, 0.0f, float(size.x), float(size.y)));
     cube_.draw(s, ctx.instance_buffer, std::uint32_t(cube_indices.size()), 1, ctx.first_instance);
     s.end_pass({});
 }

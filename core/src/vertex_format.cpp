@@ -27,6 +27,14 @@ vertex_format vertex_format::interleaved(std::initializer_list<std::pair<vertex_
     return f;
 }
 
+vertex_format vertex_format::with_only(std::initializer_list<vertex_semantic> keep) const {
+    vertex_format f;
+    f.strides = strides;
+    for (const vertex_attribute& a : attributes)
+        if (std::find(keep.begin(), keep.end(), a.semantic) != keep.end()) f.attributes.push_back(a);
+    return f;
+}
+
 const vertex_attribute* vertex_format::find(vertex_semantic semantic) const {
     auto it = std::find_if(attributes.begin(), attributes.end(),
                            [&](const vertex_attribute& a) { return a.semantic == semantic; });

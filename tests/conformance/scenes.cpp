@@ -7,6 +7,7 @@ const std::vector<conformance_scene>& all_scenes() {
         std::vector<conformance_scene> out;
         add_raster_scenes(out);
         add_renderer_scenes(out);
+        add_pass_scenes(out);
         return out;
     }();
     return scenes;

@@ -14,6 +14,7 @@
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
 #include "pacemark_scene.hpp"
+#include "renderer_scene.hpp"
 #include "scene.hpp"
 
 #ifndef PACE_CONFORMANCE_DATA_DIR
@@ -39,16 +40,6 @@ result<image_rgba8> draw_pacemark(scene_kit& k, std::uint32_t instances, std::ui
     return k.read();
 }
 
-// A unit quad in the z = 0 plane facing +z, for the renderer scenes.
-mesh_data unit_quad() {
-    mesh_data m;
-    m.name = "quad";
-    m.positions = {{-0.5f, -0.5f, 0.0f}, {0.5f, -0.5f, 0.0f}, {0.5f, 0.5f, 0.0f}, {-0.5f, 0.5f, 0.0f}};
-    m.indices = {0, 1, 2, 0, 2, 3};
-    m.submeshes = {{0, 6, 0}};
-    m.materials = {{"quad"}};
-    return m;
-}
 
 glm::vec4 palette(std::uint32_t i) {  // 128 distinct colours: 8 reds x 4 greens x 4 blues
     return {float(i % 8) / 7.0f, float((i / 8) % 4) / 3.0f, float(i / 32) / 3.0f, 1.0f};
@@ -58,18 +49,6 @@ glm::vec4 palette(std::uint32_t i) {  // 128 distinct colours: 8 reds x 4 greens
 // submission order (below) is not the material order.
 std::uint32_t material_of_cell(std::uint32_t cell) { return (cell * 37u) % 128u; }
 
-// One database, renderer and world pass over the kit's backend, for a scene's lifetime.
-struct renderer_scene {
-    explicit renderer_scene(scene_kit& k)
-        : db(k.get_backend()), r(k.get_backend(), db, k.width(), k.height()) {
-        auto p = std::make_unique<default_pass>("world");
-        world = p.get();
-        r.add_pass(std::move(p));
-    }
-    scene_database db;
-    renderer r;
-    default_pass* world = nullptr;
-};
 
 result<image_rgba8> draw_materials(scene_kit& k) {
     renderer_scene rs(k);

@@ -43,6 +43,9 @@ public:
         return seen(), inner_->create_render_target(d);
     }
     result<texture_handle> target_texture(render_target_handle t) override { return seen(), inner_->target_texture(t); }
+    result<texture_handle> target_depth_texture(render_target_handle t) override {
+        return seen(), inner_->target_depth_texture(t);
+    }
     status destroy(buffer_handle h) override { return seen(), inner_->destroy(h); }
     status destroy(texture_handle h) override { return seen(), inner_->destroy(h); }
     status destroy(pipeline_handle h) override { return seen(), inner_->destroy(h); }

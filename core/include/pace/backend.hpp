@@ -78,6 +78,8 @@ public:
 
     // The colour texture of a render target, for parameter blocks of later passes to sample.
     virtual result<texture_handle> target_texture(render_target_handle target) = 0;
+    // Its depth texture (depth32f, one channel read as .r): a shadow map for later passes.
+    virtual result<texture_handle> target_depth_texture(render_target_handle target) = 0;
 
     virtual status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) = 0;
 

@@ -16,7 +16,7 @@ namespace pace {
 struct material_data {
     std::string name;
     glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
-    std::string diffuse_texture;  // path, empty if none
+    std::string diffuse_texture;  // MTL map_Kd: a path (beside the OBJ when relative there), empty if none
 };
 
 struct submesh_data {

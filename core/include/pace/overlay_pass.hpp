@@ -23,7 +23,6 @@ public:
                                                         std::uint32_t max_quads = default_max_quads);
 
     render_target_handle target;  // {} = the default target
-    glm::uvec2 size{0};           // the target's size in pixels; zero = the default target's
 
     // Text at (x, y) pixels from the top-left (the top of its first line), `scale` times the
     // font's 7-pixel capitals; '\n' starts a new line. Quads beyond max_quads are dropped.

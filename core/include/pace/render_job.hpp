@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "pace/material.hpp"
 #include "pace/resource_handles.hpp"
 
 namespace pace {
@@ -16,6 +17,7 @@ struct render_job {
     std::uint32_t transform = 0;   // index into the owning submission list's transforms
     std::uint16_t material_key = 0;  // the material's sort id, cached at submission
     bool translucent = false;
+    std::uint8_t contexts = material_context::bit(material_context::world);  // the material's, cached
 };
 
 }  // namespace pace

@@ -55,11 +55,23 @@ public:
 
     const std::string& name() const { return name_; }
     bool enabled = true;
+    // The size of the target the pass draws into, where that is not the frame's size (an
+    // off-screen target of another size); zero: the frame's size.
+    glm::uvec2 target_size{0};
 
     // Cull, key and sort. Returns the number of instances the pass will write this frame.
     virtual std::uint32_t prepare(frame_context& ctx) = 0;
     virtual void encode(frame_context& ctx) = 0;
+    // Encoded instead of encode() while the pass is disabled: what a pass whose target later
+    // passes read leaves there when off (the shadow map: cleared, so nothing is in shadow).
+    virtual void encode_disabled(frame_context&) {}
     virtual queue_stats stats() const { return {}; }
+
+protected:
+    // The pixels the pass covers: target_size, or the frame's.
+    glm::uvec2 extent(const frame_context& ctx) const {
+        return {target_size.x ? target_size.x : ctx.target_width, target_size.y ? target_size.y : ctx.target_height};
+    }
 
 private:
     std::string name_;

@@ -23,7 +23,9 @@ public:
     // Per-instance data in the instance buffer: the model matrix.
     static constexpr std::size_t instance_stride = sizeof(glm::mat4);
 
-    void begin(std::uint8_t pass, const camera& cam);
+    // `contexts`: the material_context bits this queue draws; jobs of other materials are left out.
+    void begin(std::uint8_t pass, const camera& cam,
+               std::uint8_t contexts = material_context::bit(material_context::world));
     // Culls the list's transforms against the camera and keys the jobs of the visible ones.
     void insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof);
     // Sorts, then finds the batches and which instance ranges they can share.
@@ -52,6 +54,7 @@ private:
     using entry = sort_entry;  // seq: submission index; ties keep submission order
 
     std::uint8_t pass_ = 0;
+    std::uint8_t contexts_ = 0;
     camera camera_;
     frustum frustum_;
     std::vector<entry> entries_;

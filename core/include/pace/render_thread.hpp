@@ -44,6 +44,9 @@ public:
         return call([&] { return inner_->create_render_target(d); });
     }
     result<texture_handle> target_texture(render_target_handle t) override { return call([&] { return inner_->target_texture(t); }); }
+    result<texture_handle> target_depth_texture(render_target_handle t) override {
+        return call([&] { return inner_->target_depth_texture(t); });
+    }
 
     status destroy(buffer_handle h) override { return call([&] { return inner_->destroy(h); }); }
     status destroy(texture_handle h) override { return call([&] { return inner_->destroy(h); }); }

@@ -34,6 +34,10 @@ struct vertex_format {
     // One interleaved stream, attributes packed in the order given.
     static vertex_format interleaved(std::initializer_list<std::pair<vertex_semantic, vertex_type>> attrs);
 
+    // The same streams and strides with only the attributes of `keep`: a pipeline that reads
+    // less of a mesh than its other pipelines (a depth-only pass wants the position alone).
+    vertex_format with_only(std::initializer_list<vertex_semantic> keep) const;
+
     const vertex_attribute* find(vertex_semantic semantic) const;
     std::uint32_t stream_count() const;
     friend bool operator==(const vertex_format&, const vertex_format&) = default;

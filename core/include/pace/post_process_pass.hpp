@@ -1,0 +1,40 @@
+// The post-process pass: a full-screen triangle that reads an off-screen target the passes
+// before it drew (the world, usually) and writes the frame: a glow (what is brighter than a
+// threshold, blurred and added back), then a tone map (shaders/post.frag). It reads every texel
+// with texelFetch, so both backends compute the same picture.
+#pragma once
+
+#include <memory>
+
+#include "pace/backend.hpp"
+#include "pace/pass_drawable.hpp"
+#include "pace/render_pass.hpp"
+
+namespace pace {
+
+class post_process_pass final : public render_pass {
+public:
+    struct settings {
+        float exposure = 1.0f;        // tone-map curve: > 0; larger lifts the mid-tones more
+        float glow_strength = 0.8f;   // 0: no glow
+        float glow_threshold = 0.7f;  // what is brighter than this glows
+        float glow_step = 2.0f;       // texels between the 5x5 blur's taps (the glow's width / 4)
+    };
+
+    // `source`: the texture it reads (a render target's colour). `b` must outlive the pass.
+    static result<std::unique_ptr<post_process_pass>> create(backend& b, texture_handle source, const settings& s,
+                                                             std::string name = "post");
+
+    render_target_handle target;  // {} = the default target (the frame)
+
+    std::uint32_t prepare(frame_context& ctx) override;
+    void encode(frame_context& ctx) override;
+
+private:
+    post_process_pass(std::string name, pass_drawable triangle)
+        : render_pass(std::move(name)), triangle_(std::move(triangle)) {}
+
+    pass_drawable triangle_;
+};
+
+}  // namespace pace

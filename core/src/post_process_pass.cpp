@@ -1,0 +1,53 @@
+#include "pace/post_process_pass.hpp"
+
+#include <array>
+
+namespace pace {
+
+namespace {
+
+// One triangle over the whole screen (clip space), counter-clockwise; no diagonal seam.
+constexpr std::array<glm::vec3, 3> corners = {{{-1, -1, 0}, {3, -1, 0}, {-1, 3, 0}}};
+constexpr std::array<std::uint32_t, 3> indices = {0, 1, 2};
+
+}  // namespace
+
+result<std::unique_ptr<post_process_pass>> post_process_pass::create(backend& b, texture_handle source,
+                                                                     const settings& s, std::string name) {
+    if (!(s.exposure > 0.0f)) return make_error(log_code::invalid_argument, "post pass '" + name + "': exposure must be > 0");
+    if (!(s.glow_step >= 1.0f)) return make_error(log_code::invalid_argument, "post pass '" + name + "': glow_step must be >= 1");
+    parameter_block_desc params{.name = name + ".settings",
+                                .textures = {{source, {.filter = texture_filter::nearest, .repeat = false}}}};
+    params.set_constants(glm::vec4(s.exposure, s.glow_strength, s.glow_threshold, s.glow_step));
+    auto triangle = pass_drawable::create(
+        b, {.pipeline = {.name = name + ".pipeline",
+                         .program = "post",
+                         .format = vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3}}),
+                         .cull = cull_mode::none,
+                         .depth_test = false,
+                         .depth_write = false},
+            .vertices = {.name = name + ".triangle", .kind = buffer_kind::vertex, .usage = buffer_usage::static_write_only,
+                         .initial_data = std::as_bytes(std::span(corners))},
+            .indices = {.name = name + ".indices", .kind = buffer_kind::index, .usage = buffer_usage::static_write_only,
+                        .initial_data = std::as_bytes(std::span(indices))},
+            .parameters = params});
+    if (!triangle) return triangle.err();
+    return std::unique_ptr<post_process_pass>(new post_process_pass(std::move(name), std::move(*triangle)));
+}
+
+std::uint32_t post_process_pass::prepare(frame_context&) { return 1; }
+
+void post_process_pass::encode(frame_context& ctx) {
+    command_stream& s = ctx.stream;
+    const glm::mat4 identity(1.0f);
+    write_instances(s, ctx, std::span(&identity, 1));
+    // Every pixel is written, so nothing is cleared.
+    s.begin_pass({.target = target, .clear_flags = 0, .label = s.add_text(name())});
+    const glm::uvec2 size = extent(ctx);
+    s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(size.x), .height = std::int32_t(size.y)});
+    set_pass_camera(s, camera{}, glm::vec4(0.0f, 0.0f, float(size.x), float(size.y)));
+    triangle_.draw(s, ctx.instance_buffer, std::uint32_t(indices.size()), 1, ctx.first_instance);
+    s.end_pass({});
+}
+
+}  // namespace pace

@@ -1,0 +1,47 @@
+#version 450
+#include "pace.glsl"
+
+// The material colour times its base texture (a white texel when it has none), lit by Lambert
+// diffuse under one directional light and an ambient term, and the light's shadow map
+// (core/include/pace/shadow_map_pass.hpp) with percentage-closer filtering: each of the
+// (2r+1)^2 texels around the point votes lit or shadowed by its own depth test, and the votes
+// are averaged. texelFetch reads depths exactly, so no backend's filtering enters the test.
+PACE_UBO(1, 0, 1) uniform material_block {
+    vec4 color;
+    vec4 light_direction;       // xyz: towards the light, world space, unit length; w: ambient
+    mat4 light_view_projection; // world to the shadow map's clip space (depth 0..1)
+    vec4 shadow;                // x: depth bias, y: PCF radius r in texels
+} material;
+PACE_TEXTURE(1, 1, 0) uniform sampler2D shadow_map;
+PACE_TEXTURE(1, 2, 1) uniform sampler2D base_texture;
+
+layout(location = 0) in vec3 v_normal;
+layout(location = 1) in vec3 v_world;
+layout(location = 2) in vec2 v_uv;
+layout(location = 0) out vec4 frag_color;
+
+float lit_fraction() {
+    const vec4 clip = material.light_view_projection * vec4(v_world, 1.0);
+    const vec3 p = clip.xyz / clip.w;
+    // Row 0 of the map is clip-space y = -1 on every backend (Pace's memory order).
+    const vec2 uv = p.xy * 0.5 + 0.5;
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z > 1.0) return 1.0;
+    const ivec2 size = textureSize(shadow_map, 0);
+    const ivec2 centre = ivec2(floor(uv * vec2(size)));
+    const int r = int(material.shadow.y);
+    float lit = 0.0;
+    for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+            const ivec2 t = clamp(centre + ivec2(dx, dy), ivec2(0), size - 1);
+            lit += p.z - material.shadow.x <= texelFetch(shadow_map, t, 0).r ? 1.0 : 0.0;
+        }
+    return lit / float((2 * r + 1) * (2 * r + 1));
+}
+
+void main() {
+    const float diffuse = max(dot(normalize(v_normal), material.light_direction.xyz), 0.0);
+    const float ambient = material.light_direction.w;
+    const float light = ambient + (1.0 - ambient) * diffuse * lit_fraction();
+    const vec4 base = material.color * texture(base_texture, v_uv);
+    frag_color = vec4(base.rgb * light, base.a);
+}

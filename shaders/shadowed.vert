@@ -1,0 +1,22 @@
+#version 450
+#include "pace.glsl"
+
+// Lambert with a base texture and a shadow map: the world position goes to the fragment shader,
+// which looks it up in the light's depth.
+layout(location = PACE_POSITION) in vec3 position;
+layout(location = PACE_NORMAL) in vec3 normal;
+layout(location = PACE_UV) in vec2 uv;
+layout(location = PACE_INSTANCE_MODEL) in mat4 model;
+
+layout(location = 0) out vec3 v_normal;
+layout(location = 1) out vec3 v_world;
+layout(location = 2) out vec2 v_uv;
+
+void main() {
+    // Rotations, translations and uniform scales only (as lambert.vert): mat3(model) keeps normals.
+    v_normal = mat3(model) * normal;
+    const vec4 world = model * vec4(position, 1.0);
+    v_world = world.xyz;
+    v_uv = uv;
+    gl_Position = pass.view_projection * world;
+}
