@@ -8,6 +8,7 @@
 // pushed past white. Texels are read with texelFetch, so no backend's filtering enters.
 PACE_UBO(1, 0, 1) uniform material_block {
     vec4 settings;  // x: exposure, y: glow strength, z: glow threshold, w: glow tap step in texels
+    vec4 mode;      // x: 1 applies the effect, 0 copies the source as it is (the pass turned off)
 } material;
 PACE_TEXTURE(1, 1, 0) uniform sampler2D source;
 
@@ -18,6 +19,10 @@ void main() {
     const ivec2 size = textureSize(source, 0);
     const ivec2 at = clamp(ivec2(floor(v_uv * vec2(size))), ivec2(0), size - 1);
     const vec3 base = texelFetch(source, at, 0).rgb;
+    if (material.mode.x == 0.0) {
+        frag_color = vec4(base, 1.0);
+        return;
+    }
     const float weights[5] = float[5](1.0, 4.0, 6.0, 4.0, 1.0);
     const int step = max(int(material.settings.w), 1);
     vec3 glow = vec3(0.0);

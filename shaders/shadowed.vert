@@ -15,8 +15,10 @@ layout(location = 2) out vec2 v_uv;
 void main() {
     // Rotations, translations and uniform scales only (as lambert.vert): mat3(model) keeps normals.
     v_normal = mat3(model) * normal;
-    const vec4 world = model * vec4(position, 1.0);
-    v_world = world.xyz;
+    v_world = (model * vec4(position, 1.0)).xyz;
     v_uv = uv;
-    gl_Position = pass.view_projection * world;
+    // The same expression as flat_color.vert, so a second material pass drawn with that program
+    // at equal depth (a coat) meets exactly these depths. (An invariant qualifier would say so
+    // to the compiler, but Mesa's SPIR-V reader warns about it on gl_PerVertex.)
+    gl_Position = pass.view_projection * model * vec4(position, 1.0);
 }

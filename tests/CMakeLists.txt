@@ -41,6 +41,7 @@ target_link_libraries(pace_test_support PUBLIC pace_core pace_gl pace_vk)
 target_compile_definitions(pace_test_support PUBLIC PACE_HAVE_GL PACE_HAVE_VK)
 
 # Backend tests (label backend): one fixture, every headless backend and context built.
+pkg_check_modules(glfw3 REQUIRED IMPORTED_TARGET glfw3)
 add_executable(pace_backend_tests
   backend/backend_fixture.cpp
   backend/test_pixels.cpp
@@ -50,7 +51,7 @@ add_executable(pace_backend_tests
   backend/test_pipeline_determinism.cpp
   backend/test_showcase.cpp
 )
-target_link_libraries(pace_backend_tests PRIVATE pace_test_support pace_baselines pace_pacemark_scene pace_compare
+target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 pace_test_support pace_baselines pace_pacemark_scene pace_compare
                       GTest::gtest_main)
 gtest_discover_tests(pace_backend_tests
   PROPERTIES LABELS backend

@@ -23,6 +23,7 @@ public:
     virtual void present() {}
     virtual bool is_window() const { return false; }
     virtual bool should_close() const { return false; }
+    virtual void* native_window() const { return nullptr; }  // the GLFWwindow*, for windows
     virtual void framebuffer_size(std::uint32_t& w, std::uint32_t& h) const { (void)w, (void)h; }
 };
 

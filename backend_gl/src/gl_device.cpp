@@ -194,6 +194,11 @@ std::vector<std::string> probe_contexts() {
     return lines;
 }
 
+void* glfw_window(backend& b) {
+    auto* d = dynamic_cast<gl_device*>(&b);
+    return d ? d->context().native_window() : nullptr;
+}
+
 void register_gl_backend() {
     register_backend({"gl", "OpenGL 4.5 core (contexts: osmesa, egl, glfw)",
                       [](const backend_options& o) { return gl_device::create(o); }, probe_contexts});

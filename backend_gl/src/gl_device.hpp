@@ -107,6 +107,7 @@ public:
     result<render_target_handle> create_render_target(const render_target_desc& desc) override;
     result<texture_handle> target_texture(render_target_handle target) override;
     result<texture_handle> target_depth_texture(render_target_handle target) override;
+    const gl_context& context() const { return *context_; }
 
     status destroy(buffer_handle h) override;
     status destroy(texture_handle h) override;

@@ -37,6 +37,7 @@ public:
     }
     bool is_window() const override { return true; }
     bool should_close() const override { return glfwWindowShouldClose(window_) != 0; }
+    void* native_window() const override { return window_; }
     void framebuffer_size(std::uint32_t& w, std::uint32_t& h) const override {
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window_, &fw, &fh);

@@ -281,6 +281,11 @@ bool resize_window(backend& b, std::uint32_t width, std::uint32_t height) {
     return true;
 }
 
+void* glfw_window(backend& b) {
+    auto* d = dynamic_cast<vk_device*>(&b);
+    return d && d->window() ? d->window()->native() : nullptr;
+}
+
 std::uint64_t swapchains_built(backend& b) {
     auto* d = dynamic_cast<vk_device*>(&b);
     return d && d->window() ? d->window()->swapchains_built() : 0;

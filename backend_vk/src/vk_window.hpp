@@ -19,6 +19,7 @@ struct vk_image;
 
 class vk_window {
 public:
+    GLFWwindow* native() const { return window_; }
     static result<std::unique_ptr<vk_window>> open(std::uint32_t width, std::uint32_t height);
     ~vk_window();
 

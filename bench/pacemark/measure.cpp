@@ -1,6 +1,8 @@
 #include "measure.hpp"
 
 #include "pace/backend_registry.hpp"
+#include "pace/gl/gl_backend.hpp"
+#include "pace/vk/vk_backend.hpp"
 #include "pace/render_thread.hpp"
 
 namespace pace::pacemark {
@@ -29,6 +31,11 @@ result<session> open_session(const options& o) {
     auto created = scene::create(*out.b, sc);
     if (!created) return created.err();
     out.s = std::move(*created);
+    if (showcase* sc = out.s->get_showcase()) {
+        out.controls = std::make_unique<showcase_controls>(*sc, o.config);
+        void* window = gl::glfw_window(*out.b);
+        out.controls->attach(window ? window : vk::glfw_window(*out.b));
+    }
     return out;
 }
 
@@ -53,6 +60,7 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
             // Backend counters are reported per measured frame: snapshot them as measuring begins.
             m.result.details_before = b.details();
         }
+        if (ses.controls && !ses.controls->step()) break;  // Esc, or the window closed
         ses.s->set_frame(f);
         if (status st = r.render(); !st) return make_error(st.err().code, "frame " + std::to_string(f) + ": " + st.err().message);
         // GPU timings arrive a few frames late; each frame records the latest available.

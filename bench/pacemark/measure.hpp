@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "options.hpp"
+#include "showcase_controls.hpp"
 #include "pace/backend.hpp"
 #include "pacemark_scene.hpp"
 #include "report.hpp"
@@ -17,6 +18,7 @@ namespace pace::pacemark {
 struct session {
     std::unique_ptr<backend> b;
     std::unique_ptr<scene> s;
+    std::unique_ptr<showcase_controls> controls;  // the showcase's reloads and window keys
 };
 
 // The backend pace renders with: make_backend, on a render thread with --pipeline threaded.

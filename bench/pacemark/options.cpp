@@ -39,10 +39,13 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --warmup N          frames rendered before measuring (default: 5)
   --size WxH          default target size (default: 1280x720)
   --scene NAME        pacemark (default: the crowd on a cubic grid around a turning camera)
-                      or showcase (the crowd on a ground plane, a circling camera, a sky
-                      box before the world and a HUD of live figures after it)
-  --config FILE.json  the showcase's passes and targets (sky_box, world, hud, clear); a
-                      mistake is reported with its line
+                      or showcase (the crowd on a textured ground under a sky box, a
+                      shadow map, glass and two-pass coated boxes, a post pass and a HUD);
+                      with --context glfw, keys 1-6 turn passes on and off, R reloads
+                      the --config file, Esc quits
+  --config FILE.json  the showcase's passes and targets (shadow_map, sky_box, world, post,
+                      hud, clear, debug_bounds); a mistake is reported with its line; the
+                      file is reloaded when it changes, and a bad edit keeps the running one
   --mesh PATH.obj     draw this mesh instead of the box, scaled to fit a grid cell
   --out PATH.png      write the last frame as PNG (backends that draw pixels)
   --report PATH.json  write the report as JSON

@@ -7,12 +7,10 @@
 #include <string>
 
 #include "pace/config/renderer_config.hpp"
-#include "pace/debug_bounds_pass.hpp"
 #include "pace/default_pass.hpp"
-#include "pace/overlay_pass.hpp"
-#include "pace/sky_box_pass.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
+#include "showcase.hpp"
 
 namespace pace::pacemark {
 
@@ -27,9 +25,6 @@ struct scene_config {
     // The showcase's passes and targets; empty: showcase_config().
     std::optional<config::renderer_config> passes;
 };
-
-// The showcase's passes when no configuration is given: sky box, world, HUD.
-config::renderer_config showcase_config();
 
 // The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),
 // two counter-clockwise triangles each seen from outside.
@@ -55,12 +50,13 @@ public:
     void set_frame(std::uint64_t frame);
 
     pace::renderer& renderer() { return *renderer_; }
-    default_pass& world() { return *world_; }
-    sky_box_pass* sky() { return sky_; }    // the showcase's passes; null otherwise
-    overlay_pass* hud() { return hud_; }
-    debug_bounds_pass* debug_bounds() { return debug_; }
+    default_pass& world() { return showcase_ ? showcase_->world() : *world_; }
+    pacemark::showcase* get_showcase() { return showcase_.get(); }  // null unless scene_config::showcase
+    sky_box_pass* sky() { return showcase_ ? showcase_->sky() : nullptr; }
+    overlay_pass* hud() { return showcase_ ? showcase_->hud() : nullptr; }
+    debug_bounds_pass* debug_bounds() { return showcase_ ? showcase_->debug_bounds() : nullptr; }
     // The HUD panel's corners, pixels from the top-left (everything the HUD draws is inside).
-    glm::vec4 hud_panel() const { return hud_panel_; }
+    glm::vec4 hud_panel() const { return showcase_ ? showcase_->hud_panel() : glm::vec4(0.0f); }
     scene_database& database() { return *db_; }
     std::uint32_t side() const { return side_; }
     std::uint32_t triangles_per_instance() const { return triangles_per_instance_; }
@@ -68,22 +64,13 @@ public:
 private:
     explicit scene(backend& b) : backend_(b) {}
     status build(const scene_config& config);
-    status build_showcase(pipeline_handle pipeline, mesh_handle mesh, const glm::mat4& fit);
-    status add_configured_passes(const config::renderer_config& cfg, std::unique_ptr<default_pass> world);
-    void update_hud(std::uint64_t frame);
 
     backend& backend_;
     scene_config config_;
     std::unique_ptr<scene_database> db_;
     std::unique_ptr<pace::renderer> renderer_;
     default_pass* world_ = nullptr;
-    sky_box_pass* sky_ = nullptr;
-    overlay_pass* hud_ = nullptr;
-    debug_bounds_pass* debug_ = nullptr;
-    glm::vec4 hud_panel_{0.0f};
-    std::vector<render_target_handle> targets_;  // the configuration's
-    // The showcase's ground: its own pipeline-free material on the flat pipeline.
-    parameter_block_handle ground_colour_;
+    std::unique_ptr<pacemark::showcase> showcase_;
     std::vector<parameter_block_handle> parameters_;
     pipeline_handle pipeline_;
     std::uint32_t side_ = 0;

@@ -1,5 +1,6 @@
 #include "pace/config/renderer_config.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -7,6 +8,7 @@
 
 #include "pace/config/json_lines.hpp"
 #include "pace/commands.hpp"
+#include "pace/material.hpp"
 
 namespace pace::config {
 
@@ -55,6 +57,8 @@ result<pass_type> type_of(const std::string& s) {
     if (s == "hud") return pass_type::hud;
     if (s == "clear") return pass_type::clear;
     if (s == "debug_bounds") return pass_type::debug_bounds;
+    if (s == "shadow_map") return pass_type::shadow_map;
+    if (s == "post") return pass_type::post;
     return make_error(log_code::invalid_argument, "");
 }
 
@@ -94,13 +98,27 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
     pass_config out{.line = line};
     bool typed = false;
     std::vector<std::pair<std::string, int>> sky_keys;
-    int color_line = 0, clear_line = 0, clear_color_line = 0;
+    int color_line = 0, clear_line = 0, clear_color_line = 0, target_line = 0, source_line = 0;
+    // Options of one or two pass types only: which, and where each was given.
+    struct owned_key {
+        std::string key;
+        int line;
+        std::vector<pass_type> owners;
+    };
+    std::vector<owned_key> owned;
+    auto number = [&](const json& v, int at, const std::string& key, double lo, double hi) -> result<float> {
+        if (!v.is_number() || v.get<double>() < lo || v.get<double>() > hi)
+            return rd.fail(at, where + ": '" + key + "' must be a number from " + json(lo).dump() + " to " + json(hi).dump() +
+                                   ", got " + v.dump());
+        return v.get<float>();
+    };
     for (const auto& [key, v] : p.items()) {
         const int at = rd.next_key_line();
         if (key == "type") {
             auto t = v.is_string() ? type_of(v.get<std::string>()) : result<pass_type>(make_error(log_code::invalid_argument, ""));
             if (!t)
-                return rd.fail(at, where + ": unknown pass type " + v.dump() + " (known: sky_box, world, hud, clear, debug_bounds)");
+                return rd.fail(at, where + ": unknown pass type " + v.dump() +
+                                       " (known: sky_box, world, hud, clear, debug_bounds, shadow_map, post)");
             out.type = *t;
             typed = true;
         } else if (key == "name") {
@@ -112,6 +130,7 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
         } else if (key == "target") {
             if (!v.is_string()) return rd.fail(at, where + ": 'target' must be a target's name, got " + v.dump());
             out.target = v.get<std::string>();
+            target_line = at;
         } else if (key == "clear") {
             if (!v.is_array()) return rd.fail(at, where + ": 'clear' must be a list of \"color\" and \"depth\", got " + v.dump());
             std::uint32_t flags = 0;
@@ -137,20 +156,72 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
             if (!c) return c.err();
             (key == "zenith" ? out.zenith : key == "horizon" ? out.horizon : out.ground) = *c;
             sky_keys.emplace_back(key, at);
+        } else if (key == "contexts") {
+            std::uint8_t bits = 0;
+            if (!v.is_array() || v.empty())
+                return rd.fail(at, where + ": 'contexts' must be a non-empty list of material contexts, got " + v.dump());
+            for (const json& c : v) {
+                auto ctx = c.is_string() ? material_context::from_name(c.get<std::string>()) : std::nullopt;
+                if (!ctx) return rd.fail(at, where + ": 'contexts' holds " + c.dump() + "; the material contexts are \"world\" and \"shadow\"");
+                bits |= material_context::bit(*ctx);
+            }
+            out.contexts = bits;
+            owned.push_back({key, at, {pass_type::world, pass_type::shadow_map}});
+        } else if (key == "size") {
+            if (!v.is_number_unsigned() || v.get<std::uint64_t>() < 16 || v.get<std::uint64_t>() > 8192)
+                return rd.fail(at, where + ": 'size' must be a whole number of texels from 16 to 8192, got " + v.dump());
+            out.size = v.get<std::uint32_t>();
+            owned.push_back({key, at, {pass_type::shadow_map}});
+        } else if (key == "direction") {
+            if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+                return rd.fail(at, where + ": 'direction' must be [x, y, z], got " + v.dump());
+            const glm::vec3 d{v[0].get<float>(), v[1].get<float>(), v[2].get<float>()};
+            if (glm::length(d) < 1e-6f) return rd.fail(at, where + ": 'direction' must not be [0, 0, 0]");
+            out.direction = d;
+            owned.push_back({key, at, {pass_type::shadow_map}});
+        } else if (key == "source") {
+            if (!v.is_string() || v.get<std::string>().empty()) return rd.fail(at, where + ": 'source' must be a target's name, got " + v.dump());
+            out.source = v.get<std::string>();
+            source_line = at;
+            owned.push_back({key, at, {pass_type::post}});
+        } else if (key == "exposure" || key == "glow_strength" || key == "glow_threshold" || key == "glow_step") {
+            const bool step = key == "glow_step";
+            auto n = number(v, at, key, key == "exposure" ? 0.01 : step ? 1.0 : 0.0, key == "exposure" ? 16.0 : step ? 16.0 : 4.0);
+            if (!n) return n.err();
+            (key == "exposure" ? out.exposure : key == "glow_strength" ? out.glow_strength
+                                            : key == "glow_threshold"  ? out.glow_threshold
+                                                                       : out.glow_step) = *n;
+            owned.push_back({key, at, {pass_type::post}});
         } else {
             return rd.fail(at, where + ": unknown key '" + key +
-                                   "' (known: type, name, enabled, target, clear, clear_color, zenith, horizon, ground, color)");
+                                   "' (known: type, name, enabled, target, clear, clear_color, zenith, horizon, ground, color, "
+                                   "contexts, size, direction, source, exposure, glow_strength, glow_threshold, glow_step)");
         }
     }
-    if (!typed) return rd.fail(line, where + " has no 'type' (sky_box, world, hud, clear or debug_bounds)");
+    if (!typed) return rd.fail(line, where + " has no 'type' (sky_box, world, hud, clear, debug_bounds, shadow_map or post)");
+    for (const owned_key& k : owned)
+        if (std::find(k.owners.begin(), k.owners.end(), out.type) == k.owners.end()) {
+            std::string owners;
+            for (pass_type o : k.owners) owners += (owners.empty() ? "" : " or ") + std::string(to_string(o));
+            return rd.fail(k.line, where + ": '" + k.key + "' is a " + owners + " option, not " + std::string(to_string(out.type)) + "'s");
+        }
+    if (out.type == pass_type::post && out.source.empty())
+        return rd.fail(line, where + ": a post pass needs a 'source', the target it reads");
+    if (out.type == pass_type::post && out.source == out.target)
+        return rd.fail(source_line, where + ": a post pass cannot read the target it draws into ('" + out.source + "')");
+    if (out.type == pass_type::shadow_map && target_line)
+        return rd.fail(target_line, where + ": a shadow_map draws into its own depth-only target; it takes no 'target'");
     if (out.type != pass_type::sky_box && !sky_keys.empty())
         return rd.fail(sky_keys.front().second, where + ": '" + sky_keys.front().first + "' is a sky_box option, not " +
                                                      std::string(to_string(out.type)) + "'s");
     // Passes that draw over the frame clear nothing; only world and clear passes take a colour.
-    const bool draws_over = out.type == pass_type::hud || out.type == pass_type::debug_bounds;
+    const bool draws_over = out.type == pass_type::hud || out.type == pass_type::debug_bounds ||
+                            out.type == pass_type::post || out.type == pass_type::shadow_map;
     if (draws_over && clear_line)
-        return rd.fail(clear_line, where + ": 'clear' is not a " + std::string(to_string(out.type)) +
-                                       " option: it draws over what earlier passes drew");
+        return rd.fail(clear_line, where + ": 'clear' is not a " + std::string(to_string(out.type)) + " option: " +
+                                       (out.type == pass_type::shadow_map ? "it clears its own depth each frame"
+                                        : out.type == pass_type::post     ? "it writes every pixel"
+                                                                          : "it draws over what earlier passes drew"));
     if ((draws_over || out.type == pass_type::sky_box) && clear_color_line)
         return rd.fail(clear_color_line, where + ": 'clear_color' is not a " + std::string(to_string(out.type)) + " option");
     if (out.type != pass_type::debug_bounds && color_line)
@@ -168,6 +239,8 @@ std::string_view to_string(pass_type t) {
         case pass_type::hud: return "hud";
         case pass_type::clear: return "clear";
         case pass_type::debug_bounds: return "debug_bounds";
+        case pass_type::shadow_map: return "shadow_map";
+        case pass_type::post: return "post";
     }
     return "unknown";
 }
@@ -220,9 +293,12 @@ result<renderer_config> parse_renderer_config(std::string_view text, std::string
         }
     }
     if (!has_passes) return rd.fail(1, "the configuration has no 'passes'");
-    for (const pass_config& p : out.passes)
+    for (const pass_config& p : out.passes) {
         if (!p.target.empty() && !out.find_target(p.target))
             return rd.fail(p.line, "pass '" + p.name + "' draws into target '" + p.target + "', which is not among 'targets'");
+        if (!p.source.empty() && !out.find_target(p.source))
+            return rd.fail(p.line, "pass '" + p.name + "' reads target '" + p.source + "', which is not among 'targets'");
+    }
     return out;
 }
 

@@ -6,7 +6,7 @@
 namespace pace {
 
 std::uint32_t default_pass::prepare(frame_context& ctx) {
-    queue_.begin(ctx.pass_index, camera);
+    queue_.begin(ctx.pass_index, camera, contexts);
     for (std::uint32_t i = 0; i < ctx.lists.size(); ++i) queue_.insert_visible(*ctx.lists[i], i, ctx.prof);
     queue_.sort(ctx.prof, ctx.sort);
     return queue_.instance_count();

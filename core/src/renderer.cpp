@@ -106,10 +106,9 @@ status renderer::render() {
     std::uint32_t total = 0;
     arena_->execute([&] {
         for (std::size_t i = 0; i < passes_.size(); ++i) {
-            if (!passes_[i]->enabled) continue;
             ctx.pass_index = static_cast<std::uint8_t>(i);
             first[i] = total;
-            total += passes_[i]->prepare(ctx);
+            total += passes_[i]->enabled ? passes_[i]->prepare(ctx) : passes_[i]->instances_when_disabled();
         }
     });
     if (status s = ensure_instance_capacity(total); !s) return s;
@@ -117,11 +116,11 @@ status renderer::render() {
     arena_->execute([&] {
         for (std::size_t i = 0; i < passes_.size(); ++i) {
             ctx.pass_index = static_cast<std::uint8_t>(i);
+            ctx.first_instance = first[i];
             if (!passes_[i]->enabled) {
                 passes_[i]->encode_disabled(ctx);
                 continue;
             }
-            ctx.first_instance = first[i];
             passes_[i]->encode(ctx);
             const queue_stats q = passes_[i]->stats();
             stats_.visible_instances += q.visible_transforms;

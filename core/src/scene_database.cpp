@@ -43,6 +43,18 @@ result<material_handle> scene_database::add_material(material_desc desc) {
     return materials_.insert(std::move(m));
 }
 
+status scene_database::set_passes(material_handle h, std::vector<material_pass> passes) {
+    material* m = materials_.get(h);
+    if (!m) return make_error(log_code::stale_handle, "set_passes: material handle is not live");
+    std::uint8_t contexts = 0;
+    for (const material_pass& p : passes)
+        contexts |= p.context < material_context::count ? material_context::bit(p.context) : 0xff;
+    if (passes.empty() || contexts != m->contexts)
+        return make_error(log_code::invalid_argument, "material '" + m->name + "': new passes must keep its material contexts");
+    m->passes = std::move(passes);
+    return {};
+}
+
 result<mesh_handle> scene_database::add_mesh(const mesh_data& data, std::span<const material_handle> mats) {
     if (data.positions.empty() || data.indices.empty() || data.submeshes.empty())
         return make_error(log_code::invalid_argument, "mesh '" + data.name + "': no geometry");

@@ -57,8 +57,18 @@ parameter_block_desc shadow_map_pass::receiver_parameters(std::string name, glm:
     return d;
 }
 
+parameter_block_desc shadow_map_pass::unshadowed_parameters(std::string name, glm::vec3 towards_light, glm::vec4 color,
+                                                            float ambient, texture_handle base_texture,
+                                                            const sampler_desc& base_sampler) {
+    glm::mat4 past_far(0.0f);  // clip = (0, 0, 2, 1): depth 2, beyond every map
+    past_far[3] = glm::vec4(0.0f, 0.0f, 2.0f, 1.0f);
+    parameter_block_desc d{.name = std::move(name), .textures = {{base_texture, {}}, {base_texture, base_sampler}}};
+    d.set_constants(receiver_constants{color, glm::vec4(glm::normalize(towards_light), ambient), past_far, glm::vec4(0.0f)});
+    return d;
+}
+
 std::uint32_t shadow_map_pass::prepare(frame_context& ctx) {
-    queue_.begin(ctx.pass_index, camera_, material_context::bit(material_context::shadow));
+    queue_.begin(ctx.pass_index, camera_, contexts);
     for (std::uint32_t i = 0; i < ctx.lists.size(); ++i) queue_.insert_visible(*ctx.lists[i], i, ctx.prof);
     queue_.sort(ctx.prof, ctx.sort);
     return queue_.instance_count();

@@ -1,12 +1,19 @@
-// The showcase frame (sky box, world, HUD) draws the same on gl and vk, and turning a pass off
-// changes exactly what that pass drew.
+// The showcase frame (shadow map, sky box, world, post, HUD) draws the same on gl and vk, and
+// turning a pass off changes exactly what that pass drew.
 #include <gtest/gtest.h>
 
 #include "pace/backend_registry.hpp"
 #include "pace/compare/image_diff.hpp"
 #include "pace/gl/gl_backend.hpp"
 #include "pace/vk/vk_backend.hpp"
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
 #include "pacemark_scene.hpp"
+#include "showcase_controls.hpp"
 
 namespace pace {
 namespace {
@@ -69,7 +76,7 @@ TEST_P(showcase_on, turning_a_pass_on_or_off_changes_exactly_what_it_draws) {
     EXPECT_FALSE(r.s->debug_bounds()->enabled);
     r.s->debug_bounds()->enabled = true;
     const image_rgba8 debug = frame(r, 30);
-    EXPECT_EQ(r.s->debug_bounds()->boxes(), r.s->renderer().stats().visible_instances);  // the same cull test
+    EXPECT_EQ(r.s->debug_bounds()->boxes(), r.s->world().stats().visible_transforms);  // the same cull test
     std::size_t outlined = 0;
     for (std::size_t p = 0; p < debug.pixels.size(); p += 4)
         outlined += !std::equal(&debug.pixels[p], &debug.pixels[p] + 4, &no_hud.pixels[p]);
@@ -83,6 +90,34 @@ TEST_P(showcase_on, turning_a_pass_on_or_off_changes_exactly_what_it_draws) {
     const std::size_t top_row = std::size_t(h - 1) * w * 4, bottom_row = 0;
     EXPECT_FALSE(std::equal(&no_hud.pixels[top_row], &no_hud.pixels[top_row] + 4, &no_sky.pixels[top_row]));
     EXPECT_TRUE(std::equal(&no_hud.pixels[bottom_row], &no_hud.pixels[bottom_row] + w * 4, &no_sky.pixels[bottom_row]));
+    r.s->sky()->enabled = true;
+    r.s->world().clear_flags = 0;
+    // Without the shadow map, the shadows on the ground and the crowd light up; the sky above
+    // the ground's far edge (the top rows) has none to lose.
+    pacemark::showcase& sc = *r.s->get_showcase();
+    ASSERT_NE(sc.shadow_map(), nullptr);
+    sc.shadow_map()->enabled = false;
+    const image_rgba8 no_shadow = frame(r, 30);
+    std::size_t lit = 0, brighter = 0;
+    for (std::size_t p = 0; p < no_shadow.pixels.size(); p += 4) {
+        if (std::equal(&no_shadow.pixels[p], &no_shadow.pixels[p] + 4, &no_hud.pixels[p])) continue;
+        ++lit;
+        brighter += no_shadow.pixels[p] + no_shadow.pixels[p + 1] + no_shadow.pixels[p + 2] >
+                    no_hud.pixels[p] + no_hud.pixels[p + 1] + no_hud.pixels[p + 2];
+    }
+    EXPECT_GT(lit, std::size_t(w * h / 50));
+    EXPECT_EQ(brighter, lit);  // a shadow only ever darkens
+    EXPECT_TRUE(std::equal(&no_hud.pixels[top_row], &no_hud.pixels[top_row] + w * 4, &no_shadow.pixels[top_row]));
+    sc.shadow_map()->enabled = true;
+    // Without the post pass, the frame is the world's target as it is.
+    ASSERT_NE(sc.post(), nullptr);
+    sc.post()->enabled = false;
+    const image_rgba8 no_post = frame(r, 30);
+    auto scene_target = r.b->read_pixels(sc.world().target);
+    ASSERT_TRUE(scene_target.ok()) << scene_target.err().message;
+    EXPECT_TRUE(sc.world().target.valid());
+    EXPECT_EQ(no_post.pixels, scene_target->pixels);
+    EXPECT_NE(no_post.pixels, no_hud.pixels);
 }
 
 TEST(showcase, gl_and_vk_draw_the_same_frame) {
@@ -94,6 +129,72 @@ TEST(showcase, gl_and_vk_draw_the_same_frame) {
     auto d = compare::diff(a, b, compare::tolerance::shaded());
     ASSERT_TRUE(d.ok()) << d.err().message;
     EXPECT_TRUE(d->within) << compare::summary(*d);
+}
+
+std::vector<std::string> pass_names(pacemark::scene& s) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < s.renderer().pass_count(); ++i) out.push_back(s.renderer().pass(i)->name());
+    return out;
+}
+
+TEST(showcase, a_configuration_applied_while_running_replaces_the_passes_and_a_bad_one_changes_nothing) {
+    showcase_run r = open_showcase("gl");
+    ASSERT_TRUE(r.s);
+    r.s->hud()->enabled = false;
+    const std::vector<std::string> before = pass_names(*r.s);
+    const image_rgba8 first = frame(r, 10);
+    pacemark::showcase& sc = *r.s->get_showcase();
+    // Parses, but cannot be built: no world pass. The running configuration stays, and draws the same.
+    auto no_world = config::parse_renderer_config(R"({ "passes": [ { "type": "sky_box" } ] })");
+    ASSERT_TRUE(no_world.ok());
+    status st = sc.apply(*no_world);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.err().message.find("needs a world pass"), std::string::npos) << st.err().message;
+    EXPECT_EQ(pass_names(*r.s), before);
+    EXPECT_EQ(frame(r, 10).pixels, first.pixels);
+    // A target the post pass reads but that the world does not draw: built, applied, drawn.
+    auto simple = config::parse_renderer_config(R"({ "passes": [ { "type": "sky_box" }, { "type": "world", "clear": [] } ] })");
+    ASSERT_TRUE(simple.ok());
+    ASSERT_TRUE(sc.apply(*simple).ok());
+    EXPECT_EQ(pass_names(*r.s), (std::vector<std::string>{"sky_box", "world"}));
+    EXPECT_EQ(sc.shadow_map(), nullptr);
+    const image_rgba8 unshadowed = frame(r, 10);
+    EXPECT_NE(unshadowed.pixels, first.pixels);
+    // And back to the default, which draws what it drew before.
+    ASSERT_TRUE(sc.apply(pacemark::showcase_config()).ok());
+    sc.hud()->enabled = false;
+    EXPECT_EQ(pass_names(*r.s), before);
+    EXPECT_EQ(frame(r, 10).pixels, first.pixels);
+}
+
+TEST(showcase, controls_reload_a_changed_file_and_keep_running_on_a_bad_one) {
+    showcase_run r = open_showcase("gl");
+    ASSERT_TRUE(r.s);
+    const std::filesystem::path path = std::filesystem::temp_directory_path() / "pace-showcase-reload.json";
+    auto write = [&](const std::string& text, int seconds) {
+        std::ofstream(path) << text;
+        // A later modification time than the last one seen, whatever the file system's resolution.
+        std::filesystem::last_write_time(path, std::filesystem::file_time_type::clock::now() + std::chrono::seconds(seconds));
+    };
+    write(R"({ "passes": [ { "type": "world" } ] })", 0);
+    pacemark::showcase_controls controls(*r.s->get_showcase(), path.string());
+    ASSERT_TRUE(controls.reload().ok());
+    EXPECT_EQ(pass_names(*r.s), (std::vector<std::string>{"world"}));
+    write(R"({ "passes": [ { "type": "world" }, { "type": "bloom" } ] })", 5);
+    EXPECT_TRUE(controls.step());  // sees the change, fails to load it: the world alone stays
+    EXPECT_EQ(pass_names(*r.s), (std::vector<std::string>{"world"}));
+    write(R"({ "passes": [ { "type": "sky_box" }, { "type": "world", "clear": ["depth"] }, { "type": "hud" } ] })", 10);
+    EXPECT_TRUE(controls.step());
+    EXPECT_EQ(pass_names(*r.s), (std::vector<std::string>{"sky_box", "world", "hud"}));
+    frame(r, 3);
+    std::filesystem::remove(path);
+    // The keys' passes.
+    EXPECT_EQ(pacemark::showcase_controls::pass_for_key(GLFW_KEY_1), "shadow_map");
+    EXPECT_EQ(pacemark::showcase_controls::pass_for_key(GLFW_KEY_6), "hud");
+    EXPECT_EQ(pacemark::showcase_controls::pass_for_key(GLFW_KEY_7), "");
+    EXPECT_TRUE(r.s->get_showcase()->toggle("hud"));
+    EXPECT_FALSE(r.s->get_showcase()->hud()->enabled);
+    EXPECT_FALSE(r.s->get_showcase()->toggle("bloom"));
 }
 
 INSTANTIATE_TEST_SUITE_P(apis, showcase_on, ::testing::Values("gl", "vk"), [](const auto& info) { return info.param; });

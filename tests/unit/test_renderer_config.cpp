@@ -4,6 +4,7 @@
 #include "pace/config/json_lines.hpp"
 #include "pace/commands.hpp"
 #include "pace/config/renderer_config.hpp"
+#include "pace/material.hpp"
 
 namespace pace::config {
 namespace {
@@ -48,9 +49,10 @@ TEST(renderer_config, reads_targets_and_passes_in_order) {
 TEST(renderer_config, every_mistake_names_its_line_and_what_is_wrong) {
     EXPECT_EQ(error_of("{\n  \"passes\": [\n    { \"type\": \"world\",\n      \"colour\": 1 }\n  ]\n}"),
               "c.json:4: pass 1: unknown key 'colour' (known: type, name, enabled, target, clear, clear_color, zenith, "
-              "horizon, ground, color)");
+              "horizon, ground, color, contexts, size, direction, source, exposure, glow_strength, glow_threshold, "
+              "glow_step)");
     EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"bloom\" } ] }"),
-              "c.json:1: pass 1: unknown pass type \"bloom\" (known: sky_box, world, hud, clear, debug_bounds)");
+              "c.json:1: pass 1: unknown pass type \"bloom\" (known: sky_box, world, hud, clear, debug_bounds, shadow_map, post)");
     EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"hud\", \"color\": [1, 0, 0] } ] }"),
               "c.json:1: pass 1: 'color' is a debug_bounds option, not hud's");
     EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"hud\",\n \"clear\": [\"color\"] } ] }"),
@@ -71,6 +73,50 @@ TEST(renderer_config, every_mistake_names_its_line_and_what_is_wrong) {
     EXPECT_EQ(error_of("{ \"pases\": [] }"), "c.json:1: unknown key 'pases' (known: targets, passes)");
     EXPECT_EQ(error_of("{ \"targets\": [] }"), "c.json:1: the configuration has no 'passes'");
     EXPECT_EQ(error_of("[1, 2]"), "c.json:1: the configuration must be a JSON object, got array");
+}
+
+TEST(renderer_config, reads_shadow_map_post_and_contexts) {
+    const char* text = R"({
+  "targets": [ { "name": "scene" } ],
+  "passes": [
+    { "type": "shadow_map", "size": 1024, "direction": [0, -1, -1], "contexts": ["shadow", "world"] },
+    { "type": "world", "target": "scene", "contexts": ["world"] },
+    { "type": "post", "source": "scene", "exposure": 2, "glow_step": 3 }
+  ]
+})";
+    auto c = parse_renderer_config(text, "c.json");
+    ASSERT_TRUE(c.ok()) << c.err().message;
+    ASSERT_EQ(c->passes.size(), 3u);
+    EXPECT_EQ(c->passes[0].type, pass_type::shadow_map);
+    EXPECT_EQ(*c->passes[0].size, 1024u);
+    EXPECT_EQ(*c->passes[0].direction, glm::vec3(0, -1, -1));
+    EXPECT_EQ(*c->passes[0].contexts, material_context::bit(material_context::shadow) | material_context::bit(material_context::world));
+    EXPECT_EQ(*c->passes[1].contexts, material_context::bit(material_context::world));
+    EXPECT_EQ(c->passes[2].source, "scene");
+    EXPECT_FLOAT_EQ(*c->passes[2].exposure, 2.0f);
+    EXPECT_FLOAT_EQ(*c->passes[2].glow_step, 3.0f);
+    EXPECT_FALSE(c->passes[2].glow_strength.has_value());
+}
+
+TEST(renderer_config, shadow_map_and_post_mistakes_name_their_line) {
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"world\",\n \"size\": 512 } ] }"),
+              "c.json:2: pass 1: 'size' is a shadow_map option, not world's");
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"hud\", \"contexts\": [\"world\"] } ] }"),
+              "c.json:1: pass 1: 'contexts' is a world or shadow_map option, not hud's");
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"world\", \"contexts\": [\"glow\"] } ] }"),
+              "c.json:1: pass 1: 'contexts' holds \"glow\"; the material contexts are \"world\" and \"shadow\"");
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"shadow_map\", \"size\": 8 } ] }"),
+              "c.json:1: pass 1: 'size' must be a whole number of texels from 16 to 8192, got 8");
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"shadow_map\", \"target\": \"x\" } ] }"),
+              "c.json:1: pass 1: a shadow_map draws into its own depth-only target; it takes no 'target'");
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"post\" } ] }"),
+              "c.json:1: pass 1: a post pass needs a 'source', the target it reads");
+    EXPECT_EQ(error_of("{ \"passes\": [\n { \"type\": \"post\", \"source\": \"scene\" } ] }"),
+              "c.json:1: pass 'post' reads target 'scene', which is not among 'targets'");
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"post\", \"source\": \"s\", \"exposure\": 0 } ] }"),
+              "c.json:1: pass 1: 'exposure' must be a number from 0.01 to 16.0, got 0");
+    EXPECT_EQ(error_of("{ \"passes\": [ { \"type\": \"post\", \"source\": \"s\", \"target\": \"s\" } ] }"),
+              "c.json:1: pass 1: a post pass cannot read the target it draws into ('s')");
 }
 
 TEST(renderer_config, malformed_json_names_the_line) {

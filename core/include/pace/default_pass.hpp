@@ -2,6 +2,7 @@
 #pragma once
 
 #include "pace/camera.hpp"
+#include "pace/material.hpp"
 #include "pace/render_pass.hpp"
 #include "pace/render_queue.hpp"
 
@@ -17,6 +18,7 @@ public:
     glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};
     float clear_depth = 1.0f;
     glm::ivec4 viewport{0};  // x, y, width, height; zero size = the whole default target
+    std::uint8_t contexts = material_context::bit(material_context::world);  // material passes it draws
 
     std::uint32_t prepare(frame_context& ctx) override;
     void encode(frame_context& ctx) override;

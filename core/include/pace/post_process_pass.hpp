@@ -1,7 +1,7 @@
 // The post-process pass: a full-screen triangle that reads an off-screen target the passes
 // before it drew (the world, usually) and writes the frame: a glow (what is brighter than a
 // threshold, blurred and added back), then a tone map (shaders/post.frag). It reads every texel
-// with texelFetch, so both backends compute the same picture.
+// with texelFetch, so both backends compute the same picture. Off, it copies the source.
 #pragma once
 
 #include <memory>
@@ -29,12 +29,16 @@ public:
 
     std::uint32_t prepare(frame_context& ctx) override;
     void encode(frame_context& ctx) override;
+    // Off, the source is copied to the target as it is: the frame shows the world unprocessed.
+    void encode_disabled(frame_context& ctx) override;
+    std::uint32_t instances_when_disabled() const override { return 1; }
 
 private:
-    post_process_pass(std::string name, pass_drawable triangle)
-        : render_pass(std::move(name)), triangle_(std::move(triangle)) {}
+    post_process_pass(std::string name, pass_drawable effect, pass_drawable copy)
+        : render_pass(std::move(name)), effect_(std::move(effect)), copy_(std::move(copy)) {}
+    void draw(frame_context& ctx, const pass_drawable& with);
 
-    pass_drawable triangle_;
+    pass_drawable effect_, copy_;
 };
 
 }  // namespace pace

@@ -65,6 +65,8 @@ public:
     // Encoded instead of encode() while the pass is disabled: what a pass whose target later
     // passes read leaves there when off (the shadow map: cleared, so nothing is in shadow).
     virtual void encode_disabled(frame_context&) {}
+    // The instances encode_disabled writes (reserved for it as prepare's are).
+    virtual std::uint32_t instances_when_disabled() const { return 0; }
     virtual queue_stats stats() const { return {}; }
 
 protected:

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <tbb/task_arena.h>
@@ -39,6 +40,8 @@ public:
 
     render_pass& add_pass(std::unique_ptr<render_pass> pass);
     status replace_pass(std::size_t index, std::unique_ptr<render_pass> pass);
+    // Hands every pass back, in order (a configuration being replaced); none is left.
+    std::vector<std::unique_ptr<render_pass>> take_passes() { return std::exchange(passes_, {}); }
     std::size_t pass_count() const { return passes_.size(); }
     render_pass* pass(std::size_t index) { return index < passes_.size() ? passes_[index].get() : nullptr; }
 

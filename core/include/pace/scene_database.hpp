@@ -40,6 +40,10 @@ public:
     result<mesh_handle> add_mesh(const mesh_data& data, std::span<const material_handle> submesh_materials);
     result<mesh_handle> add_mesh(mesh_desc desc);
 
+    // New passes for a material (its parameters after a configuration reload). Its contexts
+    // must stay the same: submitted jobs cache them, so a change would go unseen.
+    status set_passes(material_handle h, std::vector<material_pass> passes);
+
     status remove(mesh_handle h);     // destroys its buffers when add_mesh(mesh_data) made them
     status remove(material_handle h);
 

@@ -10,6 +10,7 @@
 
 #include "pace/backend.hpp"
 #include "pace/camera.hpp"
+#include "pace/material.hpp"
 #include "pace/render_pass.hpp"
 #include "pace/render_queue.hpp"
 
@@ -25,9 +26,17 @@ public:
 
     // Makes the size x size depth-only target on `b`, which must outlive the pass; the pass
     // destroys the target with itself.
+    // With no shadow map: the receiver constants of a light towards `towards_light` that puts
+    // nothing in shadow (every point maps past the far plane); `base_texture` also fills the
+    // map's binding, which is then never read.
+    static parameter_block_desc unshadowed_parameters(std::string name, glm::vec3 towards_light, glm::vec4 color,
+                                                      float ambient, texture_handle base_texture,
+                                                      const sampler_desc& base_sampler = {});
     static result<std::unique_ptr<shadow_map_pass>> create(backend& b, std::uint32_t size, const light& l,
                                                            std::string name = "shadow_map");
     ~shadow_map_pass() override;
+
+    std::uint8_t contexts = material_context::bit(material_context::shadow);  // material passes it draws
 
     std::uint32_t prepare(frame_context& ctx) override;
     void encode(frame_context& ctx) override;

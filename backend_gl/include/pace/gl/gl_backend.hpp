@@ -14,5 +14,8 @@ void register_gl_backend();
 result<std::unique_ptr<backend>> make_gl_backend(const backend_options& options);
 // One line per context provider: whether it works here, and the device it gives.
 std::vector<std::string> probe_contexts();
+// The GLFWwindow* of a gl backend made with context "glfw" (for the application's input
+// callbacks), else null.
+void* glfw_window(backend& b);
 
 }  // namespace pace::gl

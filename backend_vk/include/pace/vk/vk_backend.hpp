@@ -19,6 +19,9 @@ std::vector<std::string> probe_devices();
 // For a vk backend made with context "glfw": resizes its window (the swapchain follows on the
 // next frame). False for any other backend.
 bool resize_window(backend& b, std::uint32_t width, std::uint32_t height);
+// The GLFWwindow* of a vk backend made with context "glfw" (for the application's input
+// callbacks), else null.
+void* glfw_window(backend& b);
 // How often the window's swapchain was built (1 + rebuilds after resizes or out-of-date).
 std::uint64_t swapchains_built(backend& b);
 

@@ -2,11 +2,15 @@
 // targets later passes use), read from JSON:
 //
 //   { "targets": [ { "name": "scene", "scale": 1.0, "format": "rgba8" } ],
-//     "passes":  [ { "type": "sky_box", "name": "sky", "zenith": [0.2, 0.4, 0.8, 1] },
-//                  { "type": "world", "clear": ["depth"] },
+//     "passes":  [ { "type": "shadow_map", "size": 2048, "direction": [-0.5, -1, -0.3] },
+//                  { "type": "sky_box", "name": "sky", "target": "scene", "zenith": [0.2, 0.4, 0.8, 1] },
+//                  { "type": "world", "target": "scene", "clear": ["depth"], "contexts": ["world"] },
+//                  { "type": "post", "source": "scene", "exposure": 1.2 },
 //                  { "type": "hud", "enabled": true } ] }
 //
-// Pass types: sky_box, world, hud, clear, debug_bounds. Every key is checked: an unknown key or pass type, a
+// Pass types: sky_box, world, hud, clear, debug_bounds, shadow_map, post. The world and
+// shadow_map passes draw the material passes of their "contexts" (material contexts: world,
+// shadow; the defaults ["world"] and ["shadow"]). Every key is checked: an unknown key or pass type, a
 // value of the wrong kind, a target that does not exist, a duplicate name is an error naming the
 // key or value and its line ("config.json:7: pass 2: unknown key 'colour'"), as is malformed
 // JSON. A configuration that fails to load changes nothing.
@@ -31,7 +35,7 @@ struct target_config {
     int line = 0;
 };
 
-enum class pass_type { sky_box, world, hud, clear, debug_bounds };
+enum class pass_type { sky_box, world, hud, clear, debug_bounds, shadow_map, post };
 std::string_view to_string(pass_type t);
 
 struct pass_config {
@@ -45,6 +49,14 @@ struct pass_config {
     std::optional<glm::vec4> zenith, horizon, ground;
     // debug_bounds only: the wire boxes' colour
     std::optional<glm::vec4> color;
+    // world and shadow_map: the material_context bits it draws
+    std::optional<std::uint8_t> contexts;
+    // shadow_map only: the map's size in texels, and the way the light travels
+    std::optional<std::uint32_t> size;
+    std::optional<glm::vec3> direction;
+    // post only: the target it reads (required), and its settings
+    std::string source;
+    std::optional<float> exposure, glow_strength, glow_threshold, glow_step;
     int line = 0;
 };
 
