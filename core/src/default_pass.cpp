@@ -1,16 +1,10 @@
 #include "pace/default_pass.hpp"
 
 #include "pace/pass_drawable.hpp"
-#include "pace/submission_list.hpp"
 
 namespace pace {
 
-std::uint32_t default_pass::prepare(frame_context& ctx) {
-    queue_.begin(ctx.pass_index, camera, contexts);
-    for (std::uint32_t i = 0; i < ctx.lists.size(); ++i) queue_.insert_visible(*ctx.lists[i], i, ctx.prof);
-    queue_.sort(ctx.prof, ctx.sort);
-    return queue_.instance_count();
-}
+std::uint32_t default_pass::prepare(frame_context& ctx) { return queue_.prepare(ctx, camera, contexts); }
 
 void default_pass::encode(frame_context& ctx) {
     queue_.encode_instances(ctx);

@@ -24,6 +24,13 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     stats_ = {};
 }
 
+std::uint32_t render_queue::prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts) {
+    begin(ctx.pass_index, cam, contexts);
+    for (std::uint32_t i = 0; i < ctx.lists.size(); ++i) insert_visible(*ctx.lists[i], i, ctx.prof);
+    sort(ctx.prof, ctx.sort);
+    return instance_count();
+}
+
 namespace {
 // Transforms per culling chunk, and jobs per chunk when a list is scanned job by job. Fixed,
 // not derived from the thread count, so chunk boundaries (and results) never vary.

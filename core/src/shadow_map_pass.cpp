@@ -67,12 +67,7 @@ parameter_block_desc shadow_map_pass::unshadowed_parameters(std::string name, gl
     return d;
 }
 
-std::uint32_t shadow_map_pass::prepare(frame_context& ctx) {
-    queue_.begin(ctx.pass_index, camera_, contexts);
-    for (std::uint32_t i = 0; i < ctx.lists.size(); ++i) queue_.insert_visible(*ctx.lists[i], i, ctx.prof);
-    queue_.sort(ctx.prof, ctx.sort);
-    return queue_.instance_count();
-}
+std::uint32_t shadow_map_pass::prepare(frame_context& ctx) { return queue_.prepare(ctx, camera_, contexts); }
 
 void shadow_map_pass::encode(frame_context& ctx) {
     queue_.encode_instances(ctx);

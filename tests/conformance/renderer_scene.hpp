@@ -37,4 +37,16 @@ inline mesh_data unit_quad() {
     return m;
 }
 
+// The translucent scenes' pipelines over the unit quad (flat_color, culling nothing): opaque,
+// and alpha-blended with the depth test but no depth write.
+struct glass_pipelines {
+    pipeline_handle opaque, blended;
+};
+inline glass_pipelines make_glass_pipelines(scene_kit& k) {
+    const vertex_format format = interleaved_format(unit_quad());
+    return {k.pipeline({.name = "conformance.opaque", .program = "flat_color", .format = format, .cull = cull_mode::none}),
+            k.pipeline({.name = "conformance.blended", .program = "flat_color", .format = format, .cull = cull_mode::none,
+                        .depth_test = true, .depth_write = false, .blend = blend_mode::alpha})};
+}
+
 }  // namespace pace::conformance

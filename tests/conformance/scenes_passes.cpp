@@ -247,11 +247,7 @@ std::vector<probe> textured_probes() {
 result<image_rgba8> draw_translucent_after_opaque(scene_kit& k) {
     renderer_scene rs(k);
     const mesh_data quad = unit_quad();
-    const pipeline_handle opaque = k.pipeline({.name = "conformance.opaque", .program = "flat_color",
-                                               .format = interleaved_format(quad), .cull = cull_mode::none});
-    const pipeline_handle blended = k.pipeline({.name = "conformance.blended", .program = "flat_color",
-                                                .format = interleaved_format(quad), .cull = cull_mode::none,
-                                                .depth_test = true, .depth_write = false, .blend = blend_mode::alpha});
+    const auto [opaque, blended] = make_glass_pipelines(k);
     auto red = rs.db.add_material({.name = "red", .passes = {{opaque, k.color({1, 0, 0, 1})}}});
     auto glass = rs.db.add_material({.name = "glass", .passes = {{blended, k.color({0, 1, 0, 0.5f})}}, .translucent = true});
     if (!red || !glass) return (!red ? red : glass).err();

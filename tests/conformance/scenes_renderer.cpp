@@ -103,11 +103,7 @@ std::vector<probe> material_probes() {
 result<image_rgba8> draw_translucent(scene_kit& k) {
     renderer_scene rs(k);
     const mesh_data quad = unit_quad();
-    const pipeline_handle opaque = k.pipeline({.name = "conformance.opaque", .program = "flat_color",
-                                               .format = interleaved_format(quad), .cull = cull_mode::none});
-    const pipeline_handle blended = k.pipeline({.name = "conformance.blended", .program = "flat_color",
-                                                .format = interleaved_format(quad), .cull = cull_mode::none,
-                                                .depth_test = true, .depth_write = false, .blend = blend_mode::alpha});
+    const auto [opaque, blended] = make_glass_pipelines(k);
     auto backdrop = rs.db.add_material({.name = "backdrop", .passes = {{opaque, k.color({0, 0, 1, 1})}}});
     if (!backdrop) return backdrop.err();
     auto mesh = rs.db.add_mesh(quad, std::span(&*backdrop, 1));

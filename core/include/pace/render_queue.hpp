@@ -26,6 +26,9 @@ public:
     // `contexts`: the material_context bits this queue draws; jobs of other materials are left out.
     void begin(std::uint8_t pass, const camera& cam,
                std::uint8_t contexts = material_context::bit(material_context::world));
+    // What a pass drawing the frame's jobs does in prepare(): begin, insert_visible for every
+    // list of the frame, sort. Returns instance_count().
+    std::uint32_t prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts);
     // Culls the list's transforms against the camera and keys the jobs of the visible ones.
     void insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof);
     // Sorts, then finds the batches and which instance ranges they can share.
