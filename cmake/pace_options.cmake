@@ -14,6 +14,12 @@ if(PACE_SANITIZE STREQUAL "address")
 elseif(PACE_SANITIZE STREQUAL "thread")
   target_compile_options(pace_options INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
   target_link_options(pace_options INTERFACE -fsanitize=thread)
+elseif(PACE_SANITIZE STREQUAL "fuzzer")
+  # The libFuzzer build (clang): every library instrumented for coverage, ASan and UBSan; the
+  # fuzz targets add libFuzzer's main (fuzz/CMakeLists.txt).
+  target_compile_options(pace_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                                                -fno-sanitize-recover=undefined)
+  target_link_options(pace_options INTERFACE -fsanitize=address,undefined)
 elseif(NOT PACE_SANITIZE STREQUAL "")
-  message(FATAL_ERROR "PACE_SANITIZE must be empty, 'address' or 'thread', not '${PACE_SANITIZE}'")
+  message(FATAL_ERROR "PACE_SANITIZE must be empty, 'address', 'thread' or 'fuzzer', not '${PACE_SANITIZE}'")
 endif()

@@ -9,6 +9,7 @@ add_library(pace_core
   src/command_io.cpp
   src/command_stream.cpp
   src/default_pass.cpp
+  src/file_io.cpp
   src/first_fit.cpp
   src/image.cpp
   src/instance.cpp

@@ -7,6 +7,7 @@ add_executable(pace_unit_tests
   unit/test_determinism.cpp
   unit/test_first_fit.cpp
   unit/test_handle.cpp
+  unit/test_hostile_inputs.cpp
   unit/test_image.cpp
   unit/test_image_diff.cpp
   unit/test_obj_import.cpp
@@ -106,6 +107,14 @@ tool_cli_test(compare.unreadable 2 "no-such.png"
               $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/no-such.png)
 tool_cli_test(compare.bad_tolerance 2 "flag '--tolerance' expects an integer 0..255, got 'lots'"
               $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/clear.png --tolerance lots)
+tool_cli_test(compare.nan_fraction 2 "flag '--max-fraction' expects a fraction 0..1, got 'nan'"
+              $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/clear.png --max-fraction nan)
+# An 18-byte TGA that claims 16384x16384: PNG only by default, and over the size limit if asked.
+set(CLAIM ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/claim.tga)
+tool_cli_test(compare.tga_refused 2 "claim.tga: not a PNG file" $<TARGET_FILE:pace-compare> ${CLAIM} ${CLAIM})
+tool_cli_test(compare.tga_over_limit 2 "16384x16384 is over the limit" $<TARGET_FILE:pace-compare> ${CLAIM} ${CLAIM} --any-format)
+tool_cli_test(conformance.empty_scene 2 "flag '--scene' needs at least one name" $<TARGET_FILE:pace-conformance> --scene ",")
+tool_cli_test(conformance.empty_backend 2 "flag '--backend' needs at least one name" $<TARGET_FILE:pace-conformance> --backend ",")
 tool_cli_test(compare.one_file 2 "expects two images, got 1" $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png)
 tool_cli_test(conformance.list 0 "pacemark_frame0" $<TARGET_FILE:pace-conformance> --list)
 tool_cli_test(conformance.unknown_scene 2 "unknown scene 'teapot'; scenes: clear," $<TARGET_FILE:pace-conformance> --scene teapot)
@@ -139,12 +148,13 @@ if(TARGET pacemark)
   pacemark_cli_test(help 0 "usage: pacemark" --help)
   pacemark_gl_cli_test(list_backends 0 "--context osmesa: Mesa off-screen (default) — works" --list-backends)
   pacemark_cli_test(unknown_flag 2 "unknown flag '--bogus'" --bogus)
-  pacemark_cli_test(bad_instances 2 "flag '--instances' expects a positive integer, got 'many'" --instances many)
+  pacemark_cli_test(bad_instances 2 "flag '--instances' expects a whole number of instances from 1 to 16777216, got 'many'"
+                    --instances many)
   pacemark_cli_test(zero_frames 2 "flag '--frames' expects a positive integer, got '0'" --frames 0)
   pacemark_cli_test(bad_size 2 "flag '--size' expects WxH" --size 1280)
   pacemark_cli_test(missing_value 2 "flag '--backend' needs a value" --backend)
   pacemark_cli_test(unknown_backend 2 "unknown backend 'nope'; available: null, gl" --backend nope)
-  pacemark_cli_test(missing_mesh 1 "no-such.obj: cannot open file"
+  pacemark_cli_test(missing_mesh 1 "no-such.obj: cannot open the OBJ: no such file"
                     --backend null --mesh ${OUT}/no-such.obj --frames 1 --warmup 0)
   pacemark_cli_test(malformed_mesh 1 "broken.obj:3: face refers to vertex 3 but the file defines 2"
                     --backend null --mesh ${OUT}/broken.obj --frames 1 --warmup 0)
@@ -169,7 +179,7 @@ if(TARGET pacemark)
                        --print-report)
   pacemark_gl_cli_test(gl_state_by_kind 0 "\"state.program\": 1.0"
                        --frames 2 --warmup 0 --size 160x90 --report ${OUT}/gl-state.json --quiet --print-report)
-  pacemark_gl_cli_test(vk_unknown_device 2 "vk: no device '7'; devices:" --backend vk --device 7 --frames 1)
+  pacemark_gl_cli_test(vk_unknown_device 1 "vk: no device '7'; devices:" --backend vk --device 7 --frames 1)
   add_test(NAME cli.pacemark.vk.validation_clean
            COMMAND ${EXPECT} 0 "!vk validation" env VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation
                    $<TARGET_FILE:pacemark> --backend vk --frames 3 --warmup 0 --size 160x90)
@@ -186,7 +196,7 @@ if(TARGET pacemark)
                     --backend null --sweep instances=1000,8000 --frames 2 --warmup 0 --report ${OUT}/sweep.json)
   pacemark_cli_test(sweep_threads 0 "speedup at 2 threads"
                     --backend null --sweep threads=1,2 --instances 8000 --frames 2 --warmup 0 --report ${OUT}/threads.json)
-  pacemark_cli_test(bad_sweep 2 "flag '--sweep' expects instances=N,N,... or threads=N,N,..., got 'frames=3'"
+  pacemark_cli_test(bad_sweep 2 "flag '--sweep' expects instances=N,N,... (up to 16777216) or threads=N,N,... (up to 1024), got 'frames=3'"
                     --backend null --sweep frames=3)
   pacemark_cli_test(sweep_needs_one_backend 2 "flag '--sweep' measures the pace mode on one backend"
                     --backend null,gl --sweep instances=10)
@@ -223,6 +233,23 @@ if(TARGET pacemark)
                     --pipeline async)
   pacemark_gl_cli_test(threaded_window_refused 2 "must be driven from the main thread"
                        --pipeline threaded --context glfw --frames 1)
+  # Hostile command lines: refused at once with the reason, or a run-time failure named.
+  pacemark_cli_test(too_many_instances 2 "flag '--instances' expects a whole number of instances from 1 to 16777216, got '4000000000'"
+                    --backend null --instances 4000000000)
+  pacemark_cli_test(too_large_size 2 "each side from 1 to 8192, got '16384x16384'" --size 16384x16384)
+  pacemark_cli_test(sweep_too_many_threads 2 "flag '--sweep' expects" --backend null --sweep threads=100000)
+  pacemark_cli_test(null_takes_no_context 2 "null: takes no context (got 'egl')" --backend null --context egl --frames 1)
+  pacemark_cli_test(null_takes_no_device 2 "null: takes no device (got '0')" --backend null --device 0 --frames 1)
+  pacemark_gl_cli_test(gl_takes_no_device 2 "gl: takes no device (got '0')" --device 0 --frames 1)
+  pacemark_gl_cli_test(out_to_full_disk 1 "cannot write /dev/full" --frames 1 --warmup 0 --size 64x64 --out /dev/full)
+  pacemark_cli_test(report_to_full_disk 1 "--report: cannot write /dev/full"
+                    --backend null --frames 1 --warmup 0 --report /dev/full --quiet)
+  pacemark_cli_test(sweep_report_to_full_disk 1 "cannot write /dev/full"
+                    --backend null --sweep instances=10 --frames 1 --warmup 0 --report /dev/full)
+  pacemark_cli_test(mesh_device_refused 1 "/dev/zero: not a regular file"
+                    --backend null --mesh /dev/zero --frames 1 --warmup 0)
+  pacemark_cli_test(config_device_refused 1 "/dev/zero: not a regular file"
+                    --backend null --scene showcase --config /dev/zero --frames 1 --warmup 0)
   pacemark_cli_test(report_932 0 "\"visible_instances\": 932"
                     --backend null --instances 8000 --warmup 0 --frames 1 --report ${OUT}/r.json --quiet --print-report)
 endif()

@@ -17,6 +17,9 @@ gl_device::gl_device(std::unique_ptr<gl_context> context, const backend_options&
     : context_(std::move(context)), options_(options) {}
 
 result<std::unique_ptr<backend>> gl_device::create(const backend_options& options) {
+    if (!options.device.empty())
+        return make_error(log_code::invalid_argument, "gl: takes no device (got '" + options.device +
+                                                          "'); the context picks it: --context osmesa, egl or glfw");
     const std::string ctx_name = options.context.empty() ? "osmesa" : options.context;
     const context_request request{options.width, options.height, options.validation};
     result<std::unique_ptr<gl_context>> ctx = make_error(log_code::invalid_argument, "");

@@ -156,6 +156,7 @@ vk_device::~vk_device() {
         vkDestroyFence(device_handle_, f.fence, nullptr);
         if (f.queries) vkDestroyQueryPool(device_handle_, f.queries, nullptr);
         free_buffer(f.staging);
+        for (vk_buffer& r : f.retired_staging) free_buffer(r);
     }
     for (vk_pipeline_object& p : pipeline_objects_)
         for (auto& [k, v] : p.variants) vkDestroyPipeline(device_handle_, v, nullptr);

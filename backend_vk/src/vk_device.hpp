@@ -94,6 +94,9 @@ struct vk_frame {
     std::uint32_t queries_used = 0;
     vk_buffer staging;           // uploads recorded in this frame
     VkDeviceSize staging_used = 0;
+    // Staging buffers outgrown while the frame was recorded: its copies still read them, so
+    // they go when the frame's fence says the device is done with it.
+    std::vector<vk_buffer> retired_staging;
 };
 
 struct vk_recorder;

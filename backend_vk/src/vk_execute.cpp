@@ -97,6 +97,8 @@ void vk_device::begin_frame() {
         read_timers(f);
         f.submitted = false;
     }
+    for (vk_buffer& r : f.retired_staging) free_buffer(r);
+    f.retired_staging.clear();
     frame_ = {};
     if (window_) {
         profiler::zone acquire(profiler_, stage::present);
@@ -312,16 +314,18 @@ status vk_device::run(const command_stream& stream) {
             }
             // Through the frame's staging buffer, ordered before everything after it.
             if (f.staging_used + bytes.size() > f.staging.size) {
-                (void)finish();
-                free_buffer(f.staging);
-                auto s = make_buffer("pace.frame_staging", std::max<VkDeviceSize>(1 << 20, (f.staging_used + bytes.size()) * 2),
+                // A bigger one; the old one holds this frame's earlier uploads, which the open
+                // command buffer still copies from, so it is retired, not freed.
+                auto s = make_buffer("pace.frame_staging", std::max<VkDeviceSize>(1 << 20, (f.staging.size + bytes.size()) * 2),
                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
                 if (!s) {
                     fail(s.err());
                     return;
                 }
+                if (f.staging.buffer) f.retired_staging.push_back(f.staging);
                 f.staging = *s;
+                f.staging_used = 0;
             }
             std::memcpy(f.staging.memory.mapped + f.staging_used, bytes.data(), bytes.size());
             const VkBufferCopy region{f.staging_used, c.offset, bytes.size()};

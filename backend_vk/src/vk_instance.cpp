@@ -187,8 +187,8 @@ status vk_device::choose_device() {
         if (p.apiVersion < VK_API_VERSION_1_3) continue;
         if (device_rank(p.deviceType) < best_rank) best = int(i), best_rank = device_rank(p.deviceType);
     }
-    if (best < 0)
-        return make_error(log_code::invalid_argument,
+    if (best < 0)  // the machine lacks it: a run-time failure, not a bad command line
+        return make_error(log_code::device_creation_failed,
                           options_.device.empty() ? "vk: no device supports Vulkan 1.3; devices:" + listing
                                                   : "vk: no device '" + options_.device + "'; devices:" + listing);
     gpu_ = gpus[std::size_t(best)];

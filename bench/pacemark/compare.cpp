@@ -39,10 +39,14 @@ std::size_t differing_pixels(const image_rgba8& a, const image_rgba8& b) {
     return d ? std::size_t(d->differing) : std::size_t(-1);
 }
 
-void write_report(const options& o, const nlohmann::json& j) {
-    if (o.report.empty()) return;
+// 0, or 1 when the report cannot be written.
+int write_report(const options& o, const nlohmann::json& j) {
+    if (o.report.empty()) return 0;
     std::ofstream f(o.report);
     f << j.dump(2) << '\n';
+    f.close();  // flushes: a full disk fails here
+    if (!f) return fail(1, "--report: cannot write " + o.report);
+    return 0;
 }
 
 }  // namespace
@@ -73,7 +77,7 @@ int run_baseline(const options& o) {
     j["instances"] = o.instances;
     j["frames"] = o.frames;
     j["api_errors"] = (*b)->api_errors();
-    write_report(o, j);
+    if (int code = write_report(o, j)) return code;
     if (!o.out.empty()) {
         auto img = (*b)->read_pixels();
         if (!img || !write_png(*img, o.out)) return fail(1, "--out: cannot write " + o.out);
@@ -142,7 +146,7 @@ int run_compare(const options& o) {
           {"naive_vs_pace", sn.median / sp.median},
           {"pixels_differing", {{"ideal", diff_ideal}, {"naive", diff_naive}}}}},
     };
-    write_report(o, j);
+    if (int code = write_report(o, j)) return code;
     if (!o.quiet) {
         std::printf("pacemark --compare: %s on %s, %ux%u, %u instances, %u frames each (+%u warm-up), interleaved\n",
                     o.backend.c_str(), pace_backend.device().name.c_str(), o.width, o.height, o.instances, o.frames, o.warmup);
@@ -207,8 +211,9 @@ int run_backends(const options& o) {
                         visible * 1000.0 / st.median, e.b->device().name.c_str());
     }
     if (!o.quiet) std::printf("  pixels differing from %s's image: %zu\n", entries.front().name.c_str(), differing);
-    write_report(o, {{"schema", "pace.pacemark/1"}, {"instances", o.instances}, {"frames", o.frames}, {"backends", backends},
-                     {"pixels_differing", differing}});
+    if (int code = write_report(o, {{"schema", "pace.pacemark/1"}, {"instances", o.instances}, {"frames", o.frames}, {"backends", backends},
+                     {"pixels_differing", differing}}))
+        return code;
     return 0;
 }
 
@@ -279,9 +284,10 @@ int run_pipelines(const options& o) {
     if (!o.quiet)
         std::printf("  %s/%s frame time %.3f; last streams %s\n", entries[0].pipeline.c_str(), entries[1].pipeline.c_str(),
                     ratio, same_stream ? "identical" : "DIFFER");
-    write_report(o, {{"schema", "pace.pacemark/1"}, {"backend", o.backend}, {"instances", o.instances},
+    if (int code = write_report(o, {{"schema", "pace.pacemark/1"}, {"backend", o.backend}, {"instances", o.instances},
                      {"blocks", blocks}, {"frames_per_block", block}, {"pipelines", pipelines},
-                     {"frame_time_ratio", ratio}, {"same_stream", same_stream}});
+                     {"frame_time_ratio", ratio}, {"same_stream", same_stream}}))
+        return code;
     return same_stream ? 0 : fail(1, "the two pipelines encoded different streams");
 }
 

@@ -90,6 +90,7 @@ int run(const options& o) {
     if (!o.dump_stream.empty()) {
         std::ofstream f(o.dump_stream);
         f << to_text(r.last_stream());
+        f.close();  // flushes: a full disk fails here, not silently later
         if (!f) code = fail(1, "--dump-stream: cannot write " + o.dump_stream);
     }
     if (!o.trace.empty())
@@ -97,6 +98,7 @@ int run(const options& o) {
     if (!o.report.empty()) {
         std::ofstream f(o.report);
         f << to_json(res).dump(2) << '\n';
+        f.close();  // flushes: a full disk fails here, not silently later
         if (!f) code = fail(1, "--report: cannot write " + o.report);
     }
     if (!o.quiet) {

@@ -9,6 +9,16 @@ namespace pace::pacemark {
 
 namespace {
 
+// Limits a run on a small machine can meet: past them a run would take minutes or exhaust memory
+// before it said a word. 8192x8192 is 256 MiB a colour target.
+constexpr std::uint32_t max_instances = 1u << 24;
+constexpr std::uint32_t max_side = 8192;
+constexpr std::uint32_t max_threads = 1024;
+const std::string instances_expected = "a whole number of instances from 1 to " + std::to_string(max_instances);
+const std::string size_expected = "WxH, e.g. 1280x720, each side from 1 to " + std::to_string(max_side);
+const std::string sweep_expected = "instances=N,N,... (up to " + std::to_string(max_instances) + ") or threads=N,N,... (up to " +
+                                   std::to_string(max_threads) + ")";
+
 bool parse_u32(const std::string& s, std::uint32_t& out, std::uint32_t min_value) {
     std::uint64_t v = 0;
     auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -20,7 +30,7 @@ bool parse_u32(const std::string& s, std::uint32_t& out, std::uint32_t min_value
 bool parse_size(const std::string& s, std::uint32_t& w, std::uint32_t& h) {
     const std::size_t x = s.find('x');
     if (x == std::string::npos) return false;
-    return parse_u32(s.substr(0, x), w, 1) && parse_u32(s.substr(x + 1), h, 1) && w <= 16384 && h <= 16384;
+    return parse_u32(s.substr(0, x), w, 1) && parse_u32(s.substr(x + 1), h, 1) && w <= max_side && h <= max_side;
 }
 
 }  // namespace
@@ -91,6 +101,8 @@ bool parse_sweep(const std::string& v, std::string& key, std::vector<std::uint32
         const std::size_t comma = std::min(v.find(',', at), v.size());
         std::uint32_t n = 0;
         if (!parse_u32(v.substr(at, comma - at), n, 1)) return false;
+        if (key == "threads" && n > max_threads) return false;
+        if (key == "instances" && n > max_instances) return false;
         values.push_back(n);
         at = comma + 1;
     }
@@ -100,14 +112,15 @@ bool parse_sweep(const std::string& v, std::string& key, std::vector<std::uint32
 parse_outcome parse_options(const std::vector<std::string>& args) {
     options o;
     using setter = std::function<bool(const std::string&)>;
-    const std::map<std::string, std::pair<setter, const char*>> valued = {
+    const std::map<std::string, std::pair<setter, std::string>> valued = {
         {"--backend", {[&](const std::string& v) { o.backend = v; return !v.empty(); }, "a backend name"}},
         {"--context", {[&](const std::string& v) { o.context = v; return !v.empty(); }, "a context name"}},
         {"--device", {[&](const std::string& v) { o.device = v; return !v.empty(); }, "a device index or name"}},
-        {"--instances", {[&](const std::string& v) { return parse_u32(v, o.instances, 1); }, "a positive integer"}},
+        {"--instances", {[&](const std::string& v) { return parse_u32(v, o.instances, 1) && o.instances <= max_instances; },
+                         instances_expected}},
         {"--frames", {[&](const std::string& v) { return parse_u32(v, o.frames, 1); }, "a positive integer"}},
         {"--warmup", {[&](const std::string& v) { return parse_u32(v, o.warmup, 0); }, "a non-negative integer"}},
-        {"--size", {[&](const std::string& v) { return parse_size(v, o.width, o.height); }, "WxH, e.g. 1280x720"}},
+        {"--size", {[&](const std::string& v) { return parse_size(v, o.width, o.height); }, size_expected}},
         {"--scene", {[&](const std::string& v) { o.scene = v; return v == "pacemark" || v == "showcase"; },
                      "pacemark or showcase"}},
         {"--config", {[&](const std::string& v) { o.config = v; return !v.empty(); }, "a path to a .json file"}},
@@ -117,10 +130,10 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--dump-stream", {[&](const std::string& v) { o.dump_stream = v; return !v.empty(); }, "a path"}},
         {"--trace", {[&](const std::string& v) { o.trace = v; return !v.empty(); }, "a path to a .json file"}},
         {"--sweep", {[&](const std::string& v) { return parse_sweep(v, o.sweep_key, o.sweep_values); },
-                     "instances=N,N,... or threads=N,N,..."}},
+                     sweep_expected}},
         {"--gpu-timers", {[&](const std::string& v) { o.gpu_timers = v == "on"; return v == "on" || v == "off"; },
                           "on or off"}},
-        {"--threads", {[&](const std::string& v) { return parse_u32(v, o.threads, 1) && o.threads <= 1024; },
+        {"--threads", {[&](const std::string& v) { return parse_u32(v, o.threads, 1) && o.threads <= max_threads; },
                        "a thread count from 1 to 1024"}},
         {"--sort", {[&](const std::string& v) { o.sort = v; return v == "radix" || v == "std" || v == "tbb"; },
                     "radix, std or tbb"}},

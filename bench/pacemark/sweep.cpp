@@ -92,6 +92,7 @@ int run_sweep(const options& o, const std::string& command_line) {
                             {"points", points}}
                  .dump(2)
           << '\n';
+        f.close();  // flushes: a full disk fails here, not silently later
         if (!f) return fail(1, "cannot write " + json_path.string());
     }
     // CSV: one row per point.
@@ -109,6 +110,7 @@ int run_sweep(const options& o, const std::string& command_line) {
                 if (static_cast<stage>(s) != stage::frame) f << ',' << r.stage_median_ms[s];
             f << ",\"" << bottleneck(r) << "\"\n";
         }
+        f.close();  // flushes: a full disk fails here, not silently later
         if (!f) return fail(1, "cannot write " + csv_path.string());
     }
     // SVG: instances/s against instances (thesis figure 5.1), or speedup against threads.
@@ -141,6 +143,7 @@ int run_sweep(const options& o, const std::string& command_line) {
     {
         std::ofstream f(svg_path);
         f << to_svg(p);
+        f.close();  // flushes: a full disk fails here, not silently later
         if (!f) return fail(1, "cannot write " + svg_path.string());
     }
 

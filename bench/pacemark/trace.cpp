@@ -41,6 +41,7 @@ status write_trace(const measurement& m, const std::string& backend_name, const 
     }
     std::ofstream f(path);
     f << json{{"traceEvents", events}, {"displayTimeUnit", "ms"}}.dump() << '\n';
+    f.close();  // flushes: a full disk fails here, not silently later
     if (!f) return make_error(log_code::io_error, "--trace: cannot write " + path);
     return {};
 }

@@ -23,7 +23,10 @@ constexpr const char* usage_text =
     "  --diff OUT.png        write |A - B| amplified 16x, and a red/green error mask to OUT-mask.png\n"
     "  --mask OUT.png        write the error mask here instead\n"
     "  --json                print the figures as JSON\n"
+    "  --any-format          read TGA, BMP, JPEG and the other formats stb_image knows, not just PNG\n"
     "  --help                this text\n"
+    "\n"
+    "Images are at most 16384 pixels a side and 64 Mpixels.\n"
     "\n"
     "exit status: 0 equal within the tolerance, 1 different, 2 bad input\n";
 
@@ -46,6 +49,7 @@ int main(int argc, char** argv) {
     compare::tolerance t;
     std::string diff_path, mask_path;
     bool json = false;
+    image_read_options formats;
     for (int i = 1; i < argc; ++i) {
         const std::string_view a = argv[i];
         auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -54,6 +58,8 @@ int main(int argc, char** argv) {
             return 0;
         } else if (a == "--json") {
             json = true;
+        } else if (a == "--any-format") {
+            formats.any_format = true;
         } else if (a == "--tolerance" || a == "--max-fraction" || a == "--shift" || a == "--max-shifted" ||
                    a == "--diff" || a == "--mask") {
             const char* v = value();
@@ -67,7 +73,7 @@ int main(int argc, char** argv) {
                     return bad("flag '--shift' expects 0 or 1, got '" + std::string(sv) + "'");
             } else if (a == "--max-fraction" || a == "--max-shifted") {
                 double f = 0;
-                if (!parse_number(sv, f) || f < 0.0 || f > 1.0)
+                if (!parse_number(sv, f) || !(f >= 0.0 && f <= 1.0))  // NaN is no fraction
                     return bad("flag '" + std::string(a) + "' expects a fraction 0..1, got '" + std::string(sv) + "'");
                 (a == "--max-fraction" ? t.max_fraction : t.max_shifted_fraction) = f;
             } else {
@@ -83,9 +89,9 @@ int main(int argc, char** argv) {
         std::fputs(usage_text, stderr);
         return bad("expects two images, got " + std::to_string(files.size()));
     }
-    auto actual = read_png(files[0]);
+    auto actual = read_png(files[0], formats);
     if (!actual) return bad(actual.err().message);
-    auto expected = read_png(files[1]);
+    auto expected = read_png(files[1], formats);
     if (!expected) return bad(expected.err().message);
     auto s = compare::diff(*actual, *expected, t);
     if (!s) return bad(files[0] + " against " + files[1] + ": " + s.err().message);

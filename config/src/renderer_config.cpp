@@ -1,13 +1,13 @@
 #include "pace/config/renderer_config.hpp"
 
 #include <algorithm>
-#include <fstream>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "pace/config/json_lines.hpp"
 #include "pace/commands.hpp"
+#include "pace/file_io.hpp"
 #include "pace/material.hpp"
 
 namespace pace::config {
@@ -32,7 +32,7 @@ public:
             return fail(line, where + " must be [r, g, b] or [r, g, b, a], got " + v.dump());
         glm::vec4 c{0, 0, 0, 1};
         for (std::size_t i = 0; i < v.size(); ++i) {
-            if (!v[i].is_number() || v[i].get<double>() < 0.0 || v[i].get<double>() > 1.0)
+            if (!v[i].is_number() || !(v[i].get<double>() >= 0.0 && v[i].get<double>() <= 1.0))
                 return fail(line, where + " must hold numbers from 0 to 1, got " + v.dump());
             c[int(i)] = v[i].get<float>();
         }
@@ -76,7 +76,7 @@ result<target_config> read_target(reader& rd, const json& t, int line, std::size
                 return rd.fail(at, where + ": '" + key + "' must be a whole number from 1 to 16384, got " + v.dump());
             (key == "width" ? out.width : out.height) = v.get<std::uint32_t>();
         } else if (key == "scale") {
-            if (!v.is_number() || v.get<double>() <= 0.0 || v.get<double>() > 4.0)
+            if (!v.is_number() || !(v.get<double>() > 0.0 && v.get<double>() <= 4.0))
                 return rd.fail(at, where + ": 'scale' must be a number above 0 and at most 4, got " + v.dump());
             out.scale = v.get<float>();
         } else if (key == "format") {
@@ -107,7 +107,7 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
     };
     std::vector<owned_key> owned;
     auto number = [&](const json& v, int at, const std::string& key, double lo, double hi) -> result<float> {
-        if (!v.is_number() || v.get<double>() < lo || v.get<double>() > hi)
+        if (!v.is_number() || !(v.get<double>() >= lo && v.get<double>() <= hi))
             return rd.fail(at, where + ": '" + key + "' must be a number from " + json(lo).dump() + " to " + json(hi).dump() +
                                    ", got " + v.dump());
         return v.get<float>();
@@ -175,6 +175,9 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
         } else if (key == "direction") {
             if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
                 return rd.fail(at, where + ": 'direction' must be [x, y, z], got " + v.dump());
+            for (const json& c : v)
+                if (!(std::fabs(c.get<double>()) <= 1e6))
+                    return rd.fail(at, where + ": 'direction' must hold numbers from -1e6 to 1e6, got " + v.dump());
             const glm::vec3 d{v[0].get<float>(), v[1].get<float>(), v[2].get<float>()};
             if (glm::length(d) < 1e-6f) return rd.fail(at, where + ": 'direction' must not be [0, 0, 0]");
             out.direction = d;
@@ -258,12 +261,23 @@ const pass_config* renderer_config::find_pass(std::string_view name) const {
 }
 
 result<renderer_config> parse_renderer_config(std::string_view text, std::string_view source) {
+    if (text.size() > max_config_bytes)
+        return make_error(log_code::input_too_large, std::string(source) + ": the configuration is " + std::to_string(text.size()) +
+                                                         " bytes; the limit is " + std::to_string(max_config_bytes));
+    // nlohmann-json parses nesting by recursion: bound it before it can exhaust the stack.
+    if (auto deep = first_too_deep(text, max_config_depth))
+        return make_error(log_code::nesting_too_deep, std::string(source) + ":" + std::to_string(line_of(text, *deep)) +
+                                                          ": nested deeper than " + std::to_string(max_config_depth) +
+                                                          " levels; a configuration needs a handful");
     json doc;
     try {
         doc = json::parse(text.begin(), text.end());
     } catch (const json::parse_error& e) {
         return make_error(log_code::parse_error, std::string(source) + ":" + std::to_string(line_of(text, e.byte > 0 ? e.byte - 1 : 0)) +
                                                      ": malformed JSON: " + e.what());
+    } catch (const json::exception& e) {
+        // A number too large for a double (1e309) and the like.
+        return make_error(log_code::number_out_of_range, std::string(source) + ": " + e.what());
     }
     reader rd(text, source);
     if (!doc.is_object()) return rd.fail(1, "the configuration must be a JSON object, got " + std::string(doc.type_name()));
@@ -303,11 +317,9 @@ result<renderer_config> parse_renderer_config(std::string_view text, std::string
 }
 
 result<renderer_config> load_renderer_config(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) return make_error(log_code::io_error, path + ": cannot open the configuration file");
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return parse_renderer_config(ss.str(), path);
+    auto text = read_file(path, max_config_bytes, "configuration file");
+    if (!text) return text.err();
+    return parse_renderer_config(*text, path);
 }
 
 }  // namespace pace::config

@@ -16,6 +16,13 @@ struct registry {
     registry() {
         entries.push_back({"null", "records and counts commands; draws nothing",
                            [](const backend_options& o) -> result<std::unique_ptr<backend>> {
+                               // It has neither contexts nor devices: a choice of one is a mistake.
+                               if (!o.context.empty())
+                                   return make_error(log_code::invalid_argument,
+                                                     "null: takes no context (got '" + o.context + "'); it draws nothing");
+                               if (!o.device.empty())
+                                   return make_error(log_code::invalid_argument,
+                                                     "null: takes no device (got '" + o.device + "'); it draws nothing");
                                return make_null_backend(o);
                            },
                            [] { return std::vector<std::string>{"available"}; }});

@@ -2,9 +2,12 @@
 
 #include <charconv>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "pace/file_io.hpp"
 
 namespace pace {
 
@@ -173,6 +176,7 @@ result<command_stream> parse_text(std::string_view text) {
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         if (line.empty() || line.front() == '#') continue;
         const std::vector<std::string_view> tokens = tokenize(line);
+        if (tokens.empty()) continue;  // spaces only
         const std::string_view name = tokens.front();
         const std::span<const std::string_view> fields = std::span(tokens).subspan(1);
         std::string problem = "unknown command '" + std::string(name) + "'";
@@ -207,26 +211,26 @@ status save_stream(const command_stream& stream, const std::filesystem::path& pa
 }
 
 result<command_stream> load_stream(const std::filesystem::path& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) return make_error(log_code::file_not_found, "cannot open " + path.string());
+    auto bytes = read_file(path, max_stream_file_bytes, "command stream file");
+    if (!bytes) return bytes.err();
+    return load_stream_bytes(std::as_bytes(std::span(bytes->data(), bytes->size())), path.string());
+}
+
+result<command_stream> load_stream_bytes(std::span<const std::byte> bytes, std::string_view name) {
+    const std::string file(name);
     char magic[sizeof file_magic];
     std::uint64_t sizes[2] = {};
-    f.read(magic, sizeof magic);
-    f.read(reinterpret_cast<char*>(sizes), sizeof sizes);
-    if (!f || std::memcmp(magic, file_magic, sizeof magic) != 0)
-        return make_error(log_code::parse_error, path.string() + ": not a Pace command stream file");
-    f.seekg(0, std::ios::end);
-    const std::uint64_t file_size = static_cast<std::uint64_t>(f.tellg());
-    const std::uint64_t header_size = sizeof magic + sizeof sizes;
-    if (sizes[0] > file_size || sizes[1] > file_size || header_size + sizes[0] + sizes[1] != file_size)
-        return make_error(log_code::parse_error, path.string() + ": sizes in the header do not match the file");
-    f.seekg(std::streamoff(header_size));
-    std::vector<std::byte> commands(sizes[0]), data(sizes[1]);
-    f.read(reinterpret_cast<char*>(commands.data()), std::streamsize(sizes[0]));
-    f.read(reinterpret_cast<char*>(data.data()), std::streamsize(sizes[1]));
-    if (!f) return make_error(log_code::io_error, path.string() + ": read failed");
+    constexpr std::size_t header_size = sizeof magic + sizeof sizes;
+    if (bytes.size() < header_size || std::memcmp(bytes.data(), file_magic, sizeof magic) != 0)
+        return make_error(log_code::parse_error, file + ": not a Pace command stream file");
+    std::memcpy(sizes, bytes.data() + sizeof magic, sizeof sizes);
+    const std::uint64_t body = bytes.size() - header_size;
+    if (sizes[0] > body || sizes[1] > body - sizes[0] || sizes[0] + sizes[1] != body)
+        return make_error(log_code::parse_error, file + ": sizes in the header do not match the file");
+    const std::byte* at = bytes.data() + header_size;
+    std::vector<std::byte> commands(at, at + sizes[0]), data(at + sizes[0], at + sizes[0] + sizes[1]);
     auto stream = command_stream::from_arenas(std::move(commands), std::move(data));
-    if (!stream) return make_error(stream.err().code, path.string() + ": " + stream.err().message);
+    if (!stream) return make_error(stream.err().code, file + ": " + stream.err().message);
     return stream;
 }
 

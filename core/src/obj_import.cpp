@@ -1,21 +1,49 @@
 #include "pace/obj_import.hpp"
 
-#include <fstream>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <tuple>
 
 #include <tiny_obj_loader.h>
 
+#include "pace/file_io.hpp"
+
 namespace pace {
 
 namespace {
 
-// tinyobjloader does not check that face indices refer to existing vertices, and names no
-// line when it does not. This pass finds the first face that points outside the file's
-// arrays, so the message can name its line.
-std::string check_face_indices(std::string_view text, std::string_view name) {
+bool is_tag(std::string_view tag, std::string_view t) { return tag == t; }
+
+// Splits a line at spaces and tabs.
+std::vector<std::string_view> words(std::string_view line) {
+    std::vector<std::string_view> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+        if (i > start) out.push_back(line.substr(start, i - start));
+    }
+    return out;
+}
+
+bool finite_number(std::string_view w) {
+    const std::string s(w);
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    return end == s.c_str() + s.size() && std::isfinite(v) && std::fabs(v) <= 3.0e38;
+}
+
+// tinyobjloader trusts its input: it reads past a line's end for a vertex with too few numbers,
+// mis-splits lines at control characters, and does not check that face indices refer to
+// existing vertices. This pass checks each line first, so a malformed file is an error that
+// names its line, and the library only ever sees lines it parses correctly.
+std::string check_lines(std::string_view text, std::string_view name) {
     long counts[3] = {0, 0, 0};  // v, vt, vn
     struct face_ref {
         std::size_t line;
@@ -24,31 +52,73 @@ std::string check_face_indices(std::string_view text, std::string_view name) {
     };
     std::vector<face_ref> refs;
     std::size_t line_no = 0;
-    std::istringstream in{std::string(text)};
-    std::string line;
-    while (std::getline(in, line)) {
+    auto at = [&](std::size_t line) { return std::string(name) + ":" + std::to_string(line) + ": "; };
+    while (!text.empty()) {
+        const std::size_t nl = text.find('\n');
+        std::string_view line = text.substr(0, nl);
+        text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
         ++line_no;
-        std::istringstream ls(line);
-        std::string tag;
-        ls >> tag;
-        if (tag == "v") ++counts[0];
-        else if (tag == "vt") ++counts[1];
-        else if (tag == "vn") ++counts[2];
-        else if (tag == "f") {
-            std::string vert;
-            while (ls >> vert) {
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        for (char ch : line) {
+            const auto c = static_cast<unsigned char>(ch);
+            if ((c < 0x20 && c != '\t') || c == 0x7f) {
+                char hex[8];
+                std::snprintf(hex, sizeof hex, "0x%02x", c);
+                return at(line_no) + "control character " + hex + " in the line; an OBJ holds text lines only";
+            }
+        }
+        const std::vector<std::string_view> w = words(line);
+        if (w.empty() || w[0].front() == '#') continue;
+        const std::string_view tag = w[0];
+        const std::size_t n = w.size() - 1;
+        auto numbers = [&](std::size_t lo, std::size_t hi, const char* what) -> std::string {
+            if (n < lo || n > hi)
+                return at(line_no) + "'" + std::string(tag) + "' needs " +
+                       (lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi)) + " numbers (" + what +
+                       "), got " + std::to_string(n);
+            for (std::size_t i = 1; i <= n; ++i)
+                if (!finite_number(w[i]))
+                    return at(line_no) + "'" + std::string(tag) + "': '" + std::string(w[i]) + "' is not a finite number";
+            return {};
+        };
+        std::string problem;
+        if (is_tag(tag, "v")) {
+            // x y z, with an optional w, or with an r g b colour
+            problem = numbers(3, 7, "x y z [w] or x y z r g b");
+            ++counts[0];
+        } else if (is_tag(tag, "vt")) {
+            problem = numbers(1, 3, "u [v [w]]");
+            ++counts[1];
+        } else if (is_tag(tag, "vn")) {
+            problem = numbers(3, 3, "x y z");
+            ++counts[2];
+        } else if (is_tag(tag, "f") || is_tag(tag, "l") || is_tag(tag, "p")) {
+            if (n == 0) return at(line_no) + "'" + std::string(tag) + "' names no vertex";
+            for (std::size_t k = 1; k <= n; ++k) {
+                const std::string_view vert = w[k];
                 face_ref r{line_no, {0, 0, 0}, {counts[0], counts[1], counts[2]}};
                 std::size_t part = 0, start = 0;
-                for (std::size_t i = 0; i <= vert.size() && part < 3; ++i) {
-                    if (i == vert.size() || vert[i] == '/') {
-                        if (i > start) r.idx[part] = std::strtol(vert.c_str() + start, nullptr, 10);
-                        ++part;
-                        start = i + 1;
+                for (std::size_t i = 0; i <= vert.size(); ++i) {
+                    if (i < vert.size() && vert[i] != '/') continue;
+                    if (part >= 3) return at(line_no) + "vertex '" + std::string(vert) + "' has more than three parts";
+                    const std::string_view num = vert.substr(start, i - start);
+                    if (num.empty()) {
+                        if (part == 0) return at(line_no) + "vertex '" + std::string(vert) + "' has no position index";
+                    } else {
+                        long v = 0;
+                        auto [p, ec] = std::from_chars(num.data(), num.data() + num.size(), v);
+                        if (ec != std::errc() || p != num.data() + num.size() || v == 0)
+                            return at(line_no) + "vertex '" + std::string(vert) + "': '" + std::string(num) +
+                                   "' is not an index (a non-zero whole number)";
+                        r.idx[part] = v;
                     }
+                    ++part;
+                    start = i + 1;
                 }
                 refs.push_back(r);
             }
         }
+        if (!problem.empty()) return problem;
     }
     static const char* what[3] = {"vertex", "texture coordinate", "normal"};
     for (const face_ref& r : refs) {
@@ -57,28 +127,81 @@ std::string check_face_indices(std::string_view text, std::string_view name) {
             // Negative indices count back from the vertices defined so far.
             const bool bad = i > counts[k] || (i < 0 && -i > r.seen[k]);
             if (bad && i > 0)
-                return std::string(name) + ":" + std::to_string(r.line) + ": face refers to " + what[k] + " " +
-                       std::to_string(i) + " but the file defines " + std::to_string(counts[k]);
+                return at(r.line) + "face refers to " + what[k] + " " + std::to_string(i) + " but the file defines " +
+                       std::to_string(counts[k]);
             if (bad)
-                return std::string(name) + ":" + std::to_string(r.line) + ": face refers to " + what[k] + " " +
-                       std::to_string(i) + " but only " + std::to_string(r.seen[k]) + " are defined before it";
+                return at(r.line) + "face refers to " + what[k] + " " + std::to_string(i) + " but only " +
+                       std::to_string(r.seen[k]) + " are defined before it";
         }
     }
     return {};
 }
 
+// Reads the MTL files an OBJ names: from memory (one text for every mtllib), or from files
+// beside the OBJ, within bounds. A path out of the OBJ's folder fails the import.
+class mtl_reader final : public tinyobj::MaterialReader {
+public:
+    mtl_reader(const std::filesystem::path* obj, std::string_view text) : obj_(obj), text_(text) {}
+
+    bool operator()(const std::string& id, std::vector<tinyobj::material_t>* materials, std::map<std::string, int>* map,
+                    std::string* warn, std::string* err) override {
+        std::string text;
+        if (!obj_) {
+            text = std::string(text_);
+        } else {
+            auto path = resolve_beside(*obj_, id, "mtllib");
+            if (!path) return failed(path.err());
+            auto bytes = read_file(*path, max_mtl_bytes, "MTL file");
+            if (!bytes) return failed(bytes.err());
+            if (std::string problem = check_mtl(*bytes, path->string()); !problem.empty())
+                return failed(make_error(log_code::parse_error, problem));
+            text = std::move(*bytes);
+        }
+        std::istringstream in(text);
+        tinyobj::LoadMtl(map, materials, &in, warn, err);
+        return true;
+    }
+
+    const std::optional<error>& problem() const { return problem_; }
+
+    // The MTL's own lines: text only.
+    static std::string check_mtl(std::string_view text, std::string_view name) {
+        std::size_t line = 1;
+        for (char ch : text) {
+            const auto c = static_cast<unsigned char>(ch);
+            if (c == '\n') ++line;
+            else if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
+                return std::string(name) + ":" + std::to_string(line) + ": control character in the line; an MTL holds text lines only";
+        }
+        return {};
+    }
+
+private:
+    bool failed(error e) {
+        if (!problem_) problem_ = std::move(e);
+        return false;
+    }
+    const std::filesystem::path* obj_;
+    std::string_view text_;
+    std::optional<error> problem_;
+};
+
 // `file`: the OBJ's path when read from a file; texture paths in its MTL are relative to it.
-result<mesh_data> convert(const tinyobj::ObjReader& reader, std::string_view name, const std::filesystem::path* file) {
-    const tinyobj::attrib_t& attrib = reader.GetAttrib();
+result<mesh_data> convert(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shape_t>& shapes,
+                          const std::vector<tinyobj::material_t>& materials, std::string_view name,
+                          const std::filesystem::path* file) {
     mesh_data out;
     out.name = std::string(name);
-    for (const tinyobj::material_t& m : reader.GetMaterials()) {
+    for (const tinyobj::material_t& m : materials) {
         material_data md;
         md.name = m.name;
         md.diffuse = {m.diffuse[0], m.diffuse[1], m.diffuse[2], m.dissolve};
         md.diffuse_texture = m.diffuse_texname;
-        if (file && !md.diffuse_texture.empty() && std::filesystem::path(md.diffuse_texture).is_relative())
-            md.diffuse_texture = (file->parent_path() / md.diffuse_texture).lexically_normal().string();
+        if (file && !md.diffuse_texture.empty()) {
+            auto path = resolve_beside(*file, md.diffuse_texture, "map_Kd");
+            if (!path) return path.err();
+            md.diffuse_texture = path->string();
+        }
         out.materials.push_back(md);
     }
     const bool has_default = out.materials.empty();
@@ -86,7 +209,7 @@ result<mesh_data> convert(const tinyobj::ObjReader& reader, std::string_view nam
 
     // Group triangles by material; one submesh each, in material order.
     std::map<int, std::vector<tinyobj::index_t>> by_material;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    for (const tinyobj::shape_t& shape : shapes) {
         const auto& ids = shape.mesh.material_ids;
         for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
             if (shape.mesh.num_face_vertices[f] != 3) continue;  // lines or points; triangulated otherwise
@@ -133,40 +256,40 @@ result<mesh_data> convert(const tinyobj::ObjReader& reader, std::string_view nam
 
 result<mesh_data> parse(std::string_view obj_text, std::string_view mtl_text, std::string_view name,
                         const std::filesystem::path* file) {
-    if (std::string problem = check_face_indices(obj_text, name); !problem.empty())
+    if (obj_text.size() > max_obj_bytes)
+        return make_error(log_code::input_too_large, std::string(name) + ": the OBJ is " + std::to_string(obj_text.size()) +
+                                                         " bytes; the limit is " + std::to_string(max_obj_bytes));
+    if (std::string problem = check_lines(obj_text, name); !problem.empty())
         return make_error(log_code::parse_error, problem);
-    tinyobj::ObjReader reader;
-    tinyobj::ObjReaderConfig config;
-    config.vertex_color = false;
-    bool ok;
-    if (file) {
-        config.mtl_search_path = file->parent_path().string();
-        ok = reader.ParseFromFile(file->string(), config);
-    } else {
-        ok = reader.ParseFromString(std::string(obj_text), std::string(mtl_text), config);
-    }
+    if (!file && !mtl_text.empty())
+        if (std::string problem = mtl_reader::check_mtl(mtl_text, std::string(name) + " (MTL)"); !problem.empty())
+            return make_error(log_code::parse_error, problem);
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warn, err;
+    std::istringstream in{std::string(obj_text)};
+    mtl_reader mtl(file, mtl_text);
+    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, /*triangulate=*/true,
+                                     /*default_vcols_fallback=*/false);
+    if (mtl.problem()) return *mtl.problem();
     if (!ok) {
-        std::string why = reader.Error();
-        while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
-        return make_error(log_code::parse_error, std::string(name) + ": " + (why.empty() ? "malformed OBJ" : why));
+        while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+        return make_error(log_code::parse_error, std::string(name) + ": " + (err.empty() ? "malformed OBJ" : err));
     }
-    if (!reader.Warning().empty()) {
-        std::string w = reader.Warning();
-        while (!w.empty() && w.back() == '\n') w.pop_back();
-        log(log_level::warning, log_code::parse_error, std::string(name) + ": " + w);
+    if (!warn.empty()) {
+        while (!warn.empty() && warn.back() == '\n') warn.pop_back();
+        log(log_level::warning, log_code::parse_error, std::string(name) + ": " + warn);
     }
-    return convert(reader, name, file);
+    return convert(attrib, shapes, materials, name, file);
 }
 
 }  // namespace
 
 result<mesh_data> import_obj(const std::filesystem::path& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) return make_error(log_code::file_not_found, path.string() + ": cannot open file");
-    std::stringstream ss;
-    ss << f.rdbuf();
-    const std::string text = ss.str();
-    return parse(text, {}, path.string(), &path);
+    auto text = read_file(path, max_obj_bytes, "OBJ");
+    if (!text) return text.err();
+    return parse(*text, {}, path.string(), &path);
 }
 
 result<mesh_data> import_obj_text(std::string_view obj_text, std::string_view mtl_text, std::string_view name) {

@@ -15,7 +15,10 @@ void profiler::record(stage s, clock::time_point start, clock::time_point end, d
 void profiler::end_frame(bool keep) {
     last_ = current_;
     last_recorded_ = keep;
-    if (keep) frames_.push_back(current_);
+    if (keep) {
+        frames_.push_back(current_);
+        trim();
+    }
     current_ = {};
 }
 

@@ -218,5 +218,32 @@ INSTANTIATE_TEST_SUITE_P(backends, backend_test, ::testing::ValuesIn(headless_ca
                          [](const auto& info) { return info.param.label(); });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(backend_test);
 
+// Uploads of one frame that outgrow the staging buffer: the buffer grows while the frame's
+// earlier copies from the old one are still unsubmitted, so the old one must live until the
+// frame is done (Vulkan). The quad's vertices are uploaded between two large uploads; the image
+// shows them, and validation sees no destroyed buffer in the submitted work.
+TEST_P(backend_test, uploads_that_outgrow_the_staging_buffer_keep_earlier_copies) {
+    const buffer_handle vertices = quad(-1, -1, 1, 1);  // the whole target, replaced below
+    const std::size_t big = 900 * 1024;
+    auto filler = b->create_buffer({.name = "test.filler", .usage = buffer_usage::static_write_only, .size = 3 * big});
+    ASSERT_TRUE(filler.ok()) << filler.err().message;
+    const std::vector<std::byte> junk(big, std::byte{0x5a});
+    const quad_vertex left[4] = {{{-1, -1, -1}, {0, 0}}, {{0, -1, -1}, {1, 0}}, {{0, 1, -1}, {1, 1}}, {{-1, 1, -1}, {0, 1}}};
+    for (int frame = 0; frame < 2; ++frame) {
+        command_stream s;
+        s.update_buffer({.buffer = *filler, .offset = 0, .data = s.add_data(junk)});
+        s.update_buffer({.buffer = vertices, .offset = 0, .data = s.add_data(std::as_bytes(std::span(left)))});
+        s.update_buffer({.buffer = *filler, .offset = big, .data = s.add_data(junk)});
+        s.update_buffer({.buffer = *filler, .offset = 2 * big, .data = s.add_data(junk)});
+        begin(s, {}, background);
+        draw(s, pipeline("flat_color", false), color({1, 0, 0, 1}), vertices);
+        s.end_pass({});
+        const image_rgba8 img = run(s);
+        EXPECT_EQ(img.at(10, 32), (rgba8{255, 0, 0, 255})) << "frame " << frame;
+        EXPECT_EQ(img.at(54, 32), to_rgba8(background)) << "frame " << frame;
+    }
+    EXPECT_TRUE(b->destroy(*filler).ok());
+}
+
 }  // namespace
 }  // namespace pace::test

@@ -115,6 +115,8 @@ int main(int argc, char** argv) {
         } else if (a == "--scene" || a == "--backend" || a == "--goldens" || a == "--out" || a == "--sheet") {
             const char* v = value();
             if (!v) return bad("flag '" + a + "' needs a value");
+            if ((a == "--scene" || a == "--backend") && split(v).empty())
+                return bad("flag '" + a + "' needs at least one name, got '" + std::string(v) + "' (see --list)");
             if (a == "--scene") scene_names = split(v);
             if (a == "--backend") case_names = split(v);
             if (a == "--goldens") g.dir = v;

@@ -94,7 +94,7 @@ TEST(obj_import, missing_file_names_the_path) {
     auto r = import_obj("/nonexistent/dir/model.obj");
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.err().code, log_code::file_not_found);
-    EXPECT_EQ(r.err().message, "/nonexistent/dir/model.obj: cannot open file");
+    EXPECT_EQ(r.err().message, "/nonexistent/dir/model.obj: cannot open the OBJ: no such file");
 }
 
 TEST(obj_import, face_past_the_last_vertex_names_file_and_line) {

@@ -103,7 +103,7 @@ TEST(pacemark, missing_mesh_is_reported_with_its_path) {
     auto b = make_null_backend();
     auto s = scene::create(*b, {.instances = 10, .mesh_path = "/nonexistent/crowd.obj"});
     ASSERT_FALSE(s.ok());
-    EXPECT_EQ(s.err().message, "/nonexistent/crowd.obj: cannot open file");
+    EXPECT_EQ(s.err().message, "/nonexistent/crowd.obj: cannot open the OBJ: no such file");
 }
 
 }  // namespace

@@ -75,5 +75,19 @@ TEST(profiler, a_span_leaves_out_the_stages_nested_in_it_but_traces_whole) {
     EXPECT_DOUBLE_EQ(p.current(stage::execute), 0.0);
 }
 
+TEST(profiler, keeps_a_bounded_window_of_the_latest_frames) {
+    profiler p;
+    EXPECT_EQ(p.frame_capacity(), profiler::default_frame_capacity);
+    p.set_frame_capacity(3);
+    for (int f = 0; f < 10; ++f) {
+        p.add(stage::sort, double(f));
+        p.end_frame();
+    }
+    ASSERT_EQ(p.frames().size(), 3u);
+    EXPECT_EQ(p.samples(stage::sort), (std::vector<double>{7, 8, 9}));
+    p.add_to_last(stage::sort, 0.5);
+    EXPECT_DOUBLE_EQ(p.frames().back()[static_cast<std::size_t>(stage::sort)], 9.5);
+}
+
 }  // namespace
 }  // namespace pace

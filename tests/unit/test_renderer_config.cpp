@@ -123,7 +123,7 @@ TEST(renderer_config, malformed_json_names_the_line) {
     const std::string e = error_of("{\n  \"passes\": [\n    { \"type\": \"world\" },\n    { \"type\": }\n  ]\n}");
     EXPECT_EQ(e.rfind("c.json:4: malformed JSON:", 0), 0u) << e;
     EXPECT_EQ(load_renderer_config("/no/such/config.json").err().message,
-              "/no/such/config.json: cannot open the configuration file");
+              "/no/such/config.json: cannot open the configuration file: no such file");
 }
 
 TEST(renderer_config, key_lines_follow_the_text) {

@@ -17,6 +17,9 @@ std::string to_text(const command_stream& stream);
 result<command_stream> parse_text(std::string_view text);
 
 status save_stream(const command_stream& stream, const std::filesystem::path& path);
+// A file of at most max_stream_file_bytes (file_io.hpp); every header and blob is checked.
 result<command_stream> load_stream(const std::filesystem::path& path);
+// The same from the file's bytes; `name` stands for the file in errors.
+result<command_stream> load_stream_bytes(std::span<const std::byte> bytes, std::string_view name = "<memory>");
 
 }  // namespace pace

@@ -4,7 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <cstddef>
 #include <filesystem>
+#include <span>
+#include <string_view>
 #include <vector>
 
 #include "pace/result.hpp"
@@ -24,7 +27,20 @@ struct image_rgba8 {
     rgba8 at(std::uint32_t x, std::uint32_t y) const;
 };
 
+// What an image input may be: PNG only unless any_format (then what stb_image reads: TGA, BMP,
+// JPEG, ...), and no larger than the limits, checked from the header before decoding.
+struct image_read_options {
+    bool any_format = false;
+    std::uint32_t max_side = 16384;
+    std::uint64_t max_pixels = 1ull << 26;  // 64 Mpixels: 256 MiB of RGBA8
+};
+
+// Fails on a full disk or a closed file as well as on an unopenable path.
 status write_png(const image_rgba8& image, const std::filesystem::path& path);
-result<image_rgba8> read_png(const std::filesystem::path& path);
+// A file of at most max_image_file_bytes (file_io.hpp), decoded within `options`.
+result<image_rgba8> read_png(const std::filesystem::path& path, const image_read_options& options = {});
+// The same from the file's bytes; `name` stands for the file in errors.
+result<image_rgba8> decode_image(std::span<const std::byte> bytes, std::string_view name,
+                                 const image_read_options& options = {});
 
 }  // namespace pace

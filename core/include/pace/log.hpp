@@ -23,6 +23,10 @@ enum class log_level : std::uint8_t { debug, info, warning, error };
     X(file_not_found)                                                                         \
     X(parse_error)                                                                            \
     X(io_error)                                                                               \
+    X(input_too_large)                                                                        \
+    X(invalid_path)                                                                           \
+    X(nesting_too_deep)                                                                       \
+    X(number_out_of_range)                                                                    \
     X(backend_message)                                                                        \
     X(frame_info)
 

@@ -3,9 +3,11 @@
 // duration and thread, for a timeline (pacemark --trace writes them as Chrome trace events).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <string_view>
 #include <thread>
 #include <vector>
@@ -82,7 +84,12 @@ public:
     const frame_times& last_frame() const { return last_; }
     // Adds to the frame just ended (e.g. GPU time, known only after the frame was submitted).
     void add_to_last(stage s, double ms);
-    const std::vector<frame_times>& frames() const { return frames_; }
+    // The kept frames, oldest first: at most frame_capacity() of them, the latest ones, so a
+    // long run holds a bounded window rather than every frame it ever drew.
+    const std::deque<frame_times>& frames() const { return frames_; }
+    void set_frame_capacity(std::size_t frames) { capacity_ = std::max<std::size_t>(frames, 1); trim(); }
+    std::size_t frame_capacity() const { return capacity_; }
+    static constexpr std::size_t default_frame_capacity = 10000;
     void reset() {
         frames_.clear();
         events_.clear();
@@ -97,7 +104,11 @@ private:
     frame_times current_{};
     frame_times last_{};
     bool last_recorded_ = false;
-    std::vector<frame_times> frames_;
+    void trim() {
+        while (frames_.size() > capacity_) frames_.pop_front();
+    }
+    std::deque<frame_times> frames_;
+    std::size_t capacity_ = default_frame_capacity;
     bool tracing_ = false;
     std::vector<trace_event> events_;
 };

@@ -67,7 +67,11 @@ struct renderer_config {
     const pass_config* find_pass(std::string_view name) const;
 };
 
-// `source` names the text in errors (a path, usually).
+// A configuration nests four levels (object, passes, pass, colour); deeper is a mistake.
+inline constexpr int max_config_depth = 32;
+
+// `source` names the text in errors (a path, usually). Every number must be finite and in its
+// option's range; text over max_config_bytes or nested past max_config_depth is refused.
 result<renderer_config> parse_renderer_config(std::string_view text, std::string_view source = "config");
 result<renderer_config> load_renderer_config(const std::string& path);
 
