@@ -8,6 +8,8 @@ PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev li
           libgl-dev libegl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libglfw3-dev
           libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
           glslang-tools xvfb xauth)
+FUZZ_PACKAGES=(clang libclang-rt-dev)
+FUZZERS=(obj_text obj_file config stream_text stream_binary image)
 JOBS=$(nproc 2>/dev/null || echo 2)
 
 usage() {
@@ -25,6 +27,9 @@ usage: ./pace.sh COMMAND [ARGS]
                         with TSan in build-tsan/ and runs the parallel label
   test --update-goldens build, redraw every conformance scene and rewrite tests/golden/
                         (for review: it says which images are new or changed)
+  fuzz [SECONDS]         build the libFuzzer targets (clang, ASan+UBSan) in build-fuzz/ and
+                        run each for SECONDS (default 60) from its seeds in fuzz/corpus/;
+                        a crash, leak or UB report fails it, and the input is kept
   results               build, then regenerate the README's Results: compare on gl and vk
                         (1280x720 and 320x180), instance sweeps on gl and vk, a thread
                         sweep on null; into docs/results/
@@ -34,7 +39,7 @@ USAGE
 
 deps() {
   local missing=()
-  for p in "${PACKAGES[@]}"; do
+  for p in "${PACKAGES[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -43,6 +48,36 @@ deps() {
   [ "$(id -u)" -ne 0 ] && sudo=(sudo)
   "${sudo[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq "${missing[@]}"
+}
+
+# fuzz SECONDS: every target, one after another; the corpus grows in build-fuzz/corpus/NAME.
+fuzz() {
+  local seconds=${1:-60}
+  case "$seconds" in ''|*[!0-9]*) echo "pace.sh fuzz: SECONDS must be a whole number, got '$seconds'" >&2; exit 2 ;; esac
+  deps "${FUZZ_PACKAGES[@]}"
+  if [ ! -f build-fuzz/CMakeCache.txt ]; then
+    CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=fuzzer \
+      -DPACE_BUILD_TESTS=OFF -DPACE_BUILD_BENCH=OFF
+  fi
+  cmake --build build-fuzz -j "$JOBS" --target "${FUZZERS[@]/#/fuzz_}"
+  local failed=() runs=0
+  for f in "${FUZZERS[@]}"; do
+    mkdir -p "build-fuzz/corpus/$f" "build-fuzz/crashes/$f"
+    echo "pace.sh fuzz: $f for ${seconds} s"
+    if ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+       "build-fuzz/bin/fuzz_$f" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 \
+         -artifact_prefix="build-fuzz/crashes/$f/" "build-fuzz/corpus/$f" "fuzz/corpus/$f" \
+         > "build-fuzz/$f.log" 2>&1; then
+      runs=$(grep -m1 'stat::number_of_executed_units' "build-fuzz/$f.log" | awk '{print $2}')
+      echo "  $f: ${runs:-?} executions, no finding"
+    else
+      failed+=("$f")
+      tail -40 "build-fuzz/$f.log"
+      echo "  $f: FINDING, input in build-fuzz/crashes/$f/ (log build-fuzz/$f.log)"
+    fi
+  done
+  echo "fuzz: $(( ${#FUZZERS[@]} - ${#failed[@]} )) passed, ${#failed[@]} failed"
+  [ ${#failed[@]} -eq 0 ]
 }
 
 # build DIR [CMAKE ARGS...]
@@ -128,6 +163,7 @@ case "$cmd" in
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit
     fi
     ;;
+  fuzz) fuzz "$@" ;;
   results)
     build_in build
     mkdir -p docs/results

@@ -31,6 +31,7 @@ add_library(pace_core
   src/renderer.cpp
   src/scene_database.cpp
   src/submission_list.cpp
+  src/validating_backend.cpp
   src/vertex_format.cpp
 )
 add_library(pace::core ALIAS pace_core)

@@ -18,6 +18,7 @@ add_executable(pace_unit_tests
   unit/test_render_queue.cpp
   unit/test_renderer.cpp
   unit/test_sort_key.cpp
+  unit/test_validating_backend.cpp
   unit/test_submission_list.cpp
   unit/test_render_thread.cpp
   unit/test_renderer_config.cpp

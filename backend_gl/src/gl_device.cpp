@@ -198,7 +198,7 @@ std::vector<std::string> probe_contexts() {
 }
 
 void* glfw_window(backend& b) {
-    auto* d = dynamic_cast<gl_device*>(&b);
+    auto* d = dynamic_cast<gl_device*>(&innermost(b));
     return d ? d->context().native_window() : nullptr;
 }
 

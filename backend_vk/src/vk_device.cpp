@@ -276,19 +276,19 @@ std::vector<std::string> probe_devices() {
 }
 
 bool resize_window(backend& b, std::uint32_t width, std::uint32_t height) {
-    auto* d = dynamic_cast<vk_device*>(&b);
+    auto* d = dynamic_cast<vk_device*>(&innermost(b));
     if (!d || !d->window()) return false;
     d->window()->resize(width, height);
     return true;
 }
 
 void* glfw_window(backend& b) {
-    auto* d = dynamic_cast<vk_device*>(&b);
+    auto* d = dynamic_cast<vk_device*>(&innermost(b));
     return d && d->window() ? d->window()->native() : nullptr;
 }
 
 std::uint64_t swapchains_built(backend& b) {
-    auto* d = dynamic_cast<vk_device*>(&b);
+    auto* d = dynamic_cast<vk_device*>(&innermost(b));
     return d && d->window() ? d->window()->swapchains_built() : 0;
 }
 

@@ -17,7 +17,7 @@ sort_algorithm sort_from(const options& o) {
 
 result<session> open_session(const options& o) {
     backend_options bo{.width = o.width, .height = o.height, .context = o.context, .device = o.device,
-                       .gpu_timers = o.gpu_timers};
+                       .validate = o.validate, .gpu_timers = o.gpu_timers};
     auto made = make_pace_backend(o, o.backend, bo);
     if (!made) return made.err();
     session out{std::move(*made), nullptr};

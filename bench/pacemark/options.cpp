@@ -81,6 +81,8 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       (tbb::parallel_sort)
   --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for
                       the rasterizer, which costs about a millisecond per pass)
+  --validate          wrap the backend in Pace's validating layer: every call and command
+                      checked (handles, ranges, pass state, limits) before the backend sees it
   --quiet             no summary on stdout
   --list-backends     list the backends and what works here, then exit
   --help              this text
@@ -149,6 +151,7 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
     };
     const std::map<std::string, bool*> switches = {
         {"--list-backends", &o.list_backends}, {"--help", &o.help}, {"-h", &o.help}, {"--quiet", &o.quiet},
+        {"--validate", &o.validate},
         {"--compare", &o.compare}};
 
     for (std::size_t i = 0; i < args.size(); ++i) {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "pace/backend.hpp"
+
 namespace pace::pacemark {
 
 struct options {
@@ -36,6 +38,7 @@ struct options {
     bool list_backends = false;
     bool help = false;
     bool quiet = false;
+    bool validate = backend_options{}.validate;  // the validating layer: on in debug builds, --validate
 };
 
 struct parse_outcome {

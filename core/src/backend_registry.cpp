@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "pace/null_backend.hpp"
+#include "pace/validating_backend.hpp"
 
 namespace pace {
 
@@ -63,7 +64,11 @@ std::string backend_names() {
 
 result<std::unique_ptr<backend>> make_backend(std::string_view name, const backend_options& options) {
     for (const backend_entry* e : registered_backends())
-        if (e->name == name) return e->create(options);
+        if (e->name == name) {
+            auto made = e->create(options);
+            if (!made || !options.validate) return made;
+            return make_validating_backend(std::move(*made), {.default_width = options.width, .default_height = options.height});
+        }
     return make_error(log_code::unknown_backend,
                       "unknown backend '" + std::string(name) + "'; available: " + backend_names());
 }

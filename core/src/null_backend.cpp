@@ -91,7 +91,9 @@ public:
         return make_error(log_code::unsupported, "the null backend draws nothing, so it has no pixels to read");
     }
 
+    std::vector<gpu_pass_time> gpu_times() override { return {}; }  // no GPU
     backend_counters counters() const override { return counters_; }
+    std::vector<named_count> details() const override { return {}; }
 
 private:
     template <class Pool, class H>

@@ -236,6 +236,16 @@ result<mesh_data> convert(const tinyobj::attrib_t& attrib, const std::vector<tin
                                              has_uvs ? i.texcoord_index : -1);
             auto [it, inserted] = unique.try_emplace(key, static_cast<std::uint32_t>(out.positions.size()));
             if (inserted) {
+                // The line check counts as the OBJ format does; tinyobjloader's own arrays are
+                // checked again here, so no index it returns is trusted.
+                const auto in = [](int index, std::size_t values, std::size_t per) {
+                    return index >= 0 && (std::size_t(index) + 1) * per <= values;
+                };
+                if (!in(i.vertex_index, attrib.vertices.size(), 3) ||
+                    (has_normals && i.normal_index >= 0 && !in(i.normal_index, attrib.normals.size(), 3)) ||
+                    (has_uvs && i.texcoord_index >= 0 && !in(i.texcoord_index, attrib.texcoords.size(), 2)))
+                    return make_error(log_code::parse_error, std::string(name) + ": a face refers to a vertex, normal or "
+                                                                               "texture coordinate the file does not define");
                 const float* v = &attrib.vertices[3 * std::size_t(i.vertex_index)];
                 out.positions.emplace_back(v[0], v[1], v[2]);
                 if (has_normals) {

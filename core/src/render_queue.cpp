@@ -193,7 +193,9 @@ void render_queue::build_batches() {
 void render_queue::encode_instances(frame_context& ctx) {
     auto zone = ctx.prof.scoped(stage::encode);
     if (instances_ == 0) return;
-    auto [data, out] = ctx.stream.allocate_data(std::size_t(instances_) * instance_stride);
+    const auto allocation = ctx.stream.allocate_data(std::size_t(instances_) * instance_stride);
+    const blob data = allocation.first;
+    std::byte* const out = allocation.second;  // a plain name: clang 14 cannot capture structured bindings
     // Each batch that writes owns its range of the instance data: batches copy in parallel.
     parallel_for(std::size_t(0), batches_.size(), [&](std::size_t k) {
         const batch& b = batches_[k];

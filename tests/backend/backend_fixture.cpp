@@ -9,7 +9,7 @@ void backend_test::SetUp() {
     set_logger([this](log_level level, log_code, std::string_view message) {
         if (level == log_level::error) errors.emplace_back(message);
     });
-    backend_options o{.width = size, .height = size, .context = GetParam().context, .validation = true};
+    backend_options o{.width = size, .height = size, .context = GetParam().context, .validation = true, .validate = true};
     auto made = make_backend(GetParam().backend, o);
     ASSERT_TRUE(made.ok()) << made.err().message;
     b = std::move(*made);

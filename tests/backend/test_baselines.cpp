@@ -22,7 +22,7 @@ protected:
 TEST_P(baselines_on, ideal_and_naive_draw_the_same_image_as_pace) {
     const std::string api = GetParam();
     const std::uint32_t w = 320, h = 180, frame = 40;
-    auto made = make_backend(api, {.width = w, .height = h, .context = api == "gl" ? "osmesa" : "", .validation = true});
+    auto made = make_backend(api, {.width = w, .height = h, .context = api == "gl" ? "osmesa" : "", .validation = true, .validate = true});
     ASSERT_TRUE(made.ok()) << made.err().message;
     backend& b = **made;
     auto s = pacemark::scene::create(b, {.instances = 8000, .width = w, .height = h});

@@ -17,7 +17,7 @@ TEST_P(pacemark_image, frame_zero_shows_only_face_colours_and_the_clear_colour) 
         if (level == log_level::error) errors.emplace_back(m);
     });
     const std::uint32_t w = 320, h = 180;
-    auto made = make_backend(GetParam().backend, {.width = w, .height = h, .context = GetParam().context, .validation = true});
+    auto made = make_backend(GetParam().backend, {.width = w, .height = h, .context = GetParam().context, .validation = true, .validate = true});
     ASSERT_TRUE(made.ok()) << made.err().message;
     backend& b = **made;
     {

@@ -27,7 +27,7 @@ struct frame_result {
 };
 
 frame_result render_frames(const std::string& api, bool threaded, std::uint32_t threads) {
-    const backend_options bo{.width = 320, .height = 180, .validation = api != "null", .gpu_timers = false};
+    const backend_options bo{.width = 320, .height = 180, .validation = api != "null", .validate = true, .gpu_timers = false};
     auto b = threaded ? make_render_thread_backend(api, bo) : make_backend(api, bo);
     EXPECT_TRUE(b.ok()) << b.err().message;
     if (!b) return {};
@@ -73,7 +73,7 @@ TEST_P(pipeline_determinism, same_stream_and_image_for_any_threads_serial_or_thr
 // one secondary each, side by side.
 frame_result render_materials(const std::string& api, bool threaded, std::uint32_t threads, std::uint64_t* vk_buffers,
                               std::uint32_t intermediary = 0) {
-    const backend_options bo{.width = 120, .height = 90, .validation = api != "null", .gpu_timers = false};
+    const backend_options bo{.width = 120, .height = 90, .validation = api != "null", .validate = true, .gpu_timers = false};
     auto b = threaded ? make_render_thread_backend(api, bo) : make_backend(api, bo);
     EXPECT_TRUE(b.ok()) << b.err().message;
     if (!b) return {};

@@ -15,7 +15,7 @@ class profile_zones_on : public ::testing::TestWithParam<std::string> {};
 TEST_P(profile_zones_on, submit_and_present_are_timed_inside_execute) {
     gl::register_gl_backend();
     vk::register_vk_backend();
-    auto b = make_backend(GetParam(), {.width = 160, .height = 90, .gpu_timers = false});
+    auto b = make_backend(GetParam(), {.width = 160, .height = 90, .validate = true, .gpu_timers = false});
     ASSERT_TRUE(b.ok()) << b.err().message;
     auto s = pacemark::scene::create(**b, {.instances = 8000, .width = 160, .height = 90});
     ASSERT_TRUE(s.ok());

@@ -28,7 +28,7 @@ struct showcase_run {
 showcase_run open_showcase(const std::string& api) {
     gl::register_gl_backend();
     vk::register_vk_backend();
-    auto b = make_backend(api, {.width = w, .height = h, .validation = true, .gpu_timers = false});
+    auto b = make_backend(api, {.width = w, .height = h, .validation = true, .validate = true, .gpu_timers = false});
     EXPECT_TRUE(b.ok()) << b.err().message;
     if (!b) return {};
     auto s = pacemark::scene::create(**b, {.instances = 2000, .width = w, .height = h, .showcase = true});

@@ -47,7 +47,7 @@ result<rendering> render(const conformance_scene& scene, const backend_case& whi
         ~restore_logger() { set_logger({}); }
     } restore;
     auto made = make_backend(which.backend,
-                             {.width = scene.width, .height = scene.height, .context = which.context, .validation = true});
+                             {.width = scene.width, .height = scene.height, .context = which.context, .validation = true, .validate = true});
     if (!made) return made.err();
     std::unique_ptr<backend> b = std::move(*made);
     out.device = short_device_name(b->device().name);

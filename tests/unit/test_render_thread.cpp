@@ -33,27 +33,10 @@ public:
 
     std::string_view name() const override { return "gated"; }
     device_info device() const override { return {"gate", "1"}; }
-    result<buffer_handle> create_buffer(const buffer_desc& d) override { return seen(), inner_->create_buffer(d); }
-    result<texture_handle> create_texture(const texture_desc& d) override { return seen(), inner_->create_texture(d); }
-    result<pipeline_handle> create_pipeline(const pipeline_desc& d) override { return seen(), inner_->create_pipeline(d); }
-    result<parameter_block_handle> create_parameter_block(const parameter_block_desc& d) override {
-        return seen(), inner_->create_parameter_block(d);
-    }
-    result<render_target_handle> create_render_target(const render_target_desc& d) override {
-        return seen(), inner_->create_render_target(d);
-    }
-    result<texture_handle> target_texture(render_target_handle t) override { return seen(), inner_->target_texture(t); }
-    result<texture_handle> target_depth_texture(render_target_handle t) override {
-        return seen(), inner_->target_depth_texture(t);
-    }
-    status destroy(buffer_handle h) override { return seen(), inner_->destroy(h); }
-    status destroy(texture_handle h) override { return seen(), inner_->destroy(h); }
-    status destroy(pipeline_handle h) override { return seen(), inner_->destroy(h); }
-    status destroy(parameter_block_handle h) override { return seen(), inner_->destroy(h); }
-    status destroy(render_target_handle h) override { return seen(), inner_->destroy(h); }
-    status update_buffer(buffer_handle h, std::uint64_t o, std::span<const std::byte> b) override {
-        return seen(), inner_->update_buffer(h, o, b);
-    }
+#define PACE_SEEN_CALL(ret, fn, params, args, qual) \
+    ret fn params qual override { return seen(), inner_->fn args; }
+    PACE_BACKEND_CALLS(PACE_SEEN_CALL)
+#undef PACE_SEEN_CALL
     status execute(const command_stream& stream) override {
         seen();
         std::unique_lock lock(s_.mutex);
@@ -70,8 +53,7 @@ public:
         return inner_->execute_part(part);
     }
     status finish() override { return seen(), inner_->finish(); }
-    result<image_rgba8> read_pixels(render_target_handle t) override { return seen(), inner_->read_pixels(t); }
-    backend_counters counters() const override { return seen(), inner_->counters(); }
+    std::vector<gpu_pass_time> gpu_times() override { return seen(), inner_->gpu_times(); }
 
 private:
     void seen() const {

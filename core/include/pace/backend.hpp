@@ -20,6 +20,8 @@
 #include "pace/result.hpp"
 #include "pace/texture.hpp"
 
+#include "pace/backend_api.inc"
+
 namespace pace {
 
 struct backend_options {
@@ -27,7 +29,14 @@ struct backend_options {
     std::uint32_t height = 720;
     std::string context;          // backend-specific: e.g. "osmesa", "egl", "glfw"
     std::string device;           // backend-specific device choice
-    bool validation = false;      // API validation / debug output
+    bool validation = false;      // the API's own validation / debug output (Vulkan layers, KHR_debug)
+    // Pace's validating layer around the backend (validating_backend.hpp): every call and command
+    // checked before the backend sees it. On in debug builds; tests and --validate turn it on.
+#ifdef NDEBUG
+    bool validate = false;
+#else
+    bool validate = true;
+#endif
     bool gpu_timers = true;       // timestamp queries per pass (on some drivers they serialise work)
 };
 
@@ -61,55 +70,37 @@ class backend {
 public:
     virtual ~backend() = default;
 
+    // Its identity, fixed at creation: "gl", "vk", "null", and the device it drives.
     virtual std::string_view name() const = 0;
     virtual device_info device() const = 0;
 
-    virtual result<buffer_handle> create_buffer(const buffer_desc& desc) = 0;
-    virtual result<texture_handle> create_texture(const texture_desc& desc) = 0;
-    virtual result<pipeline_handle> create_pipeline(const pipeline_desc& desc) = 0;
-    virtual result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) = 0;
-    virtual result<render_target_handle> create_render_target(const render_target_desc& desc) = 0;
+    // Every call, generated from backend_api.inc.
+#define PACE_BACKEND_VIRTUAL(ret, fn, params, args, qual) virtual ret fn params qual = 0;
+    PACE_BACKEND_CALLS(PACE_BACKEND_VIRTUAL)
+    PACE_BACKEND_FRAME_CALLS(PACE_BACKEND_VIRTUAL)
+#undef PACE_BACKEND_VIRTUAL
 
-    virtual status destroy(buffer_handle h) = 0;
-    virtual status destroy(texture_handle h) = 0;
-    virtual status destroy(pipeline_handle h) = 0;
-    virtual status destroy(parameter_block_handle h) = 0;
-    virtual status destroy(render_target_handle h) = 0;
-
-    // The colour texture of a render target, for parameter blocks of later passes to sample.
-    virtual result<texture_handle> target_texture(render_target_handle target) = 0;
-    // Its depth texture (depth32f, one channel read as .r): a shadow map for later passes.
-    virtual result<texture_handle> target_depth_texture(render_target_handle target) = 0;
-
-    virtual status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) = 0;
-
-    // Executes one frame's stream. Returns the first error met; the rest of the stream still runs
-    // where it can, so one bad handle does not lose the frame.
-    virtual status execute(const command_stream& stream) = 0;
-    // The thesis's intermediary submission: a frame handed over in parts. Every part but the
-    // last goes through execute_part, the last through execute, which ends the frame; the parts
-    // run in order as one frame, so the backend can start on the first while the rest is still
-    // being built. A part ends at a command boundary (the renderer cuts between draw ranges or
-    // passes; a pass may span parts).
-    virtual status execute_part(const command_stream& part) = 0;
-    // Waits until the device has finished all submitted work.
-    virtual status finish() = 0;
-
-    // The colour of a target (the default target for render_target_handle{}), RGBA8 in memory order.
-    virtual result<image_rgba8> read_pixels(render_target_handle target) = 0;
-
-    // GPU time per pass of the latest frame whose timings are available (may lag a few frames).
-    virtual std::vector<gpu_pass_time> gpu_times() { return {}; }
-    virtual backend_counters counters() const = 0;
-    virtual std::vector<named_count> details() const { return {}; }
+    // The backend a decorator (the validating layer) wraps, for calls that reach past it to the
+    // backend's own extras (its window); null for a backend that wraps none.
+    virtual backend* wrapped() { return nullptr; }
 
     // While set, execute records its own phases into `p`: stage::submit (handing the frame to
     // the device: vkQueueSubmit2, glFlush) and stage::present (waiting for a frame slot to come
     // free, and presenting to a window). The renderer sets it around each execute.
-    void set_profiler(profiler* p) { profiler_ = p; }
+    void set_profiler(profiler* p) {
+        profiler_ = p;
+        if (backend* w = wrapped()) w->set_profiler(p);  // the wrapped backend times its own phases
+    }
 
 protected:
     profiler* profiler_ = nullptr;
 };
+
+// The backend under every decorator around `b`.
+inline backend& innermost(backend& b) {
+    backend* at = &b;
+    while (backend* w = at->wrapped()) at = w;
+    return *at;
+}
 
 }  // namespace pace

@@ -27,6 +27,28 @@ enum class log_level : std::uint8_t { debug, info, warning, error };
     X(invalid_path)                                                                           \
     X(nesting_too_deep)                                                                       \
     X(number_out_of_range)                                                                    \
+    /* The validating layer's checks (validating_backend.hpp), one code each. */              \
+    X(validate_texture_size)                                                                  \
+    X(validate_texture_data)                                                                  \
+    X(validate_target_size)                                                                   \
+    X(validate_target_texture_owned)                                                          \
+    X(validate_update_inside_pass)                                                            \
+    X(validate_pass_inside_pass)                                                              \
+    X(validate_end_pass_outside_pass)                                                         \
+    X(validate_stream_ends_inside_pass)                                                       \
+    X(validate_command_outside_pass)                                                          \
+    X(validate_command_inside_range)                                                          \
+    X(validate_viewport)                                                                      \
+    X(validate_scissor)                                                                       \
+    X(validate_vertex_stream)                                                                 \
+    X(validate_buffer_offset)                                                                 \
+    X(validate_index_format)                                                                  \
+    X(validate_pass_constants_size)                                                           \
+    X(validate_draw_without_pipeline)                                                         \
+    X(validate_draw_without_index_buffer)                                                     \
+    X(validate_draw_index_range)                                                              \
+    X(validate_draw_instance_range)                                                           \
+    X(validate_debug_group_unbalanced)                                                        \
     X(backend_message)                                                                        \
     X(frame_info)
 

@@ -34,41 +34,21 @@ public:
     std::string_view name() const override { return name_; }
     device_info device() const override { return device_; }
 
-    result<buffer_handle> create_buffer(const buffer_desc& d) override { return call([&] { return inner_->create_buffer(d); }); }
-    result<texture_handle> create_texture(const texture_desc& d) override { return call([&] { return inner_->create_texture(d); }); }
-    result<pipeline_handle> create_pipeline(const pipeline_desc& d) override { return call([&] { return inner_->create_pipeline(d); }); }
-    result<parameter_block_handle> create_parameter_block(const parameter_block_desc& d) override {
-        return call([&] { return inner_->create_parameter_block(d); });
-    }
-    result<render_target_handle> create_render_target(const render_target_desc& d) override {
-        return call([&] { return inner_->create_render_target(d); });
-    }
-    result<texture_handle> target_texture(render_target_handle t) override { return call([&] { return inner_->target_texture(t); }); }
-    result<texture_handle> target_depth_texture(render_target_handle t) override {
-        return call([&] { return inner_->target_depth_texture(t); });
-    }
+    // Every call of backend_api.inc's PACE_BACKEND_CALLS, carried out on the render thread.
+#define PACE_FORWARD_CALL(ret, fn, params, args, qual) \
+    ret fn params qual override { return call([&] { return inner_->fn args; }); }
+    PACE_BACKEND_CALLS(PACE_FORWARD_CALL)
+#undef PACE_FORWARD_CALL
 
-    status destroy(buffer_handle h) override { return call([&] { return inner_->destroy(h); }); }
-    status destroy(texture_handle h) override { return call([&] { return inner_->destroy(h); }); }
-    status destroy(pipeline_handle h) override { return call([&] { return inner_->destroy(h); }); }
-    status destroy(parameter_block_handle h) override { return call([&] { return inner_->destroy(h); }); }
-    status destroy(render_target_handle h) override { return call([&] { return inner_->destroy(h); }); }
-
-    status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override {
-        return call([&] { return inner_->update_buffer(h, offset, bytes); });
-    }
     // Copies the stream and queues it. Returns the first error of a frame executed since the
     // previous execute() or finish() (so an error shows one or two frames late).
     status execute(const command_stream& stream) override;
     status execute_part(const command_stream& part) override;
     // Waits for every frame handed over, then for the device; returns their first error.
     status finish() override;
-    result<image_rgba8> read_pixels(render_target_handle t) override { return call([&] { return inner_->read_pixels(t); }); }
 
     // The times the inner backend gave after the latest frame it executed: no wait.
     std::vector<gpu_pass_time> gpu_times() override;
-    backend_counters counters() const override { return call([&] { return inner_->counters(); }); }
-    std::vector<named_count> details() const override { return call([&] { return inner_->details(); }); }
 
     std::uint32_t frames_in_flight() const { return frames_in_flight_; }
 

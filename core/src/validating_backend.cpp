@@ -1,0 +1,479 @@
+#include "pace/validating_backend.hpp"
+
+#include <string>
+#include <unordered_map>
+
+#include "pace/handle_error.hpp"
+#include "pace/pass_constants.hpp"
+#include "pace/render_queue.hpp"
+
+namespace pace {
+
+namespace {
+
+// What the layer knows of each object it saw created: enough to check the calls and commands
+// that name it. Keyed by pool index; the latest generation tells a stale handle from an invalid one.
+template <class Tag, class T>
+class object_table {
+public:
+    void add(handle<Tag> h, T info) { slots_[h.index] = {h.generation, true, std::move(info)}; }
+    void remove(handle<Tag> h) {
+        if (auto it = slots_.find(h.index); it != slots_.end() && it->second.generation == h.generation) it->second.live = false;
+    }
+    const T* get(handle<Tag> h) const {
+        auto it = slots_.find(h.index);
+        return it != slots_.end() && it->second.live && it->second.generation == h.generation ? &it->second.info : nullptr;
+    }
+    handle_state state(handle<Tag> h) const {
+        if (get(h)) return handle_state::live;
+        auto it = slots_.find(h.index);
+        if (h.generation == 0 || it == slots_.end() || h.generation > it->second.generation) return handle_state::invalid;
+        return handle_state::stale;
+    }
+
+private:
+    struct slot {
+        std::uint32_t generation = 0;
+        bool live = false;
+        T info;
+    };
+    std::unordered_map<std::uint32_t, slot> slots_;
+};
+
+struct buffer_info {
+    std::uint64_t size;
+    buffer_usage usage;
+    std::string name;
+};
+struct texture_info {
+    bool owned_by_target;
+};
+struct target_info {
+    std::uint32_t width, height;
+    texture_handle color, depth;  // once asked for: they go with the target
+};
+struct parameters_info {
+    std::vector<texture_handle> textures;
+};
+
+std::string dims(std::uint32_t w, std::uint32_t h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+class validating_backend final : public backend {
+public:
+    validating_backend(std::unique_ptr<backend> inner, const validation_limits& limits)
+        : inner_(std::move(inner)), limits_(limits) {}
+
+    std::string_view name() const override { return inner_->name(); }
+    device_info device() const override { return inner_->device(); }
+    backend* wrapped() override { return inner_.get(); }
+
+    // Every call checked first (checked_* below), generated from backend_api.inc.
+#define PACE_VALIDATED_CALL(ret, fn, params, args, qual) \
+    ret fn params qual override { return checked_##fn args; }
+    PACE_BACKEND_CALLS(PACE_VALIDATED_CALL)
+    PACE_BACKEND_FRAME_CALLS(PACE_VALIDATED_CALL)
+#undef PACE_VALIDATED_CALL
+
+private:
+    error report(error e) const {
+        ++errors_;
+        log(log_level::error, e.code, "validation: " + e.message);
+        return e;
+    }
+    template <class Table, class H>
+    bool live(const Table& t, H h, std::string_view where, std::string_view what, status& s) const {
+        if (t.state(h) == handle_state::live) return true;
+        s = report(not_live(t.state(h), where, what, h));
+        return false;
+    }
+
+    result<buffer_handle> checked_create_buffer(const buffer_desc& d) {
+        auto size = checked_size(d);
+        if (!size) return report(size.err());
+        auto h = inner_->create_buffer(d);
+        if (h) buffers_.add(*h, {*size, d.usage, d.name});
+        return h;
+    }
+    result<texture_handle> checked_create_texture(const texture_desc& d) {
+        if (d.width == 0 || d.height == 0 || d.width > limits_.max_texture_size || d.height > limits_.max_texture_size)
+            return report(make_error(log_code::validate_texture_size, "texture '" + d.name + "': " + dims(d.width, d.height) +
+                                                                          "; each side must be 1 to " +
+                                                                          std::to_string(limits_.max_texture_size)));
+        if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * 4)
+            return report(make_error(log_code::validate_texture_data,
+                                     "texture '" + d.name + "': " + std::to_string(d.pixels.size()) + " bytes of texels for " +
+                                         dims(d.width, d.height) + ", which needs " +
+                                         std::to_string(std::size_t(d.width) * d.height * 4)));
+        auto h = inner_->create_texture(d);
+        if (h) textures_.add(*h, {false});
+        return h;
+    }
+    result<pipeline_handle> checked_create_pipeline(const pipeline_desc& d) {
+        auto h = inner_->create_pipeline(d);
+        if (h) pipelines_.add(*h, 0);
+        return h;
+    }
+    result<parameter_block_handle> checked_create_parameter_block(const parameter_block_desc& d) {
+        if (status s = check_limits(d); !s) return report(s.err());
+        status s;
+        for (const texture_binding& t : d.textures)
+            if (!live(textures_, t.texture, "parameter block '" + d.name + "'", "texture", s)) return s.err();
+        auto h = inner_->create_parameter_block(d);
+        if (h) {
+            parameters_info info;
+            for (const texture_binding& t : d.textures) info.textures.push_back(t.texture);
+            parameters_.add(*h, std::move(info));
+        }
+        return h;
+    }
+    result<render_target_handle> checked_create_render_target(const render_target_desc& d) {
+        if (status s = check_attachments(d); !s) return report(s.err());
+        if (d.width > limits_.max_texture_size || d.height > limits_.max_texture_size)
+            return report(make_error(log_code::validate_target_size, "render target '" + d.name + "': " + dims(d.width, d.height) +
+                                                                         "; each side must be at most " +
+                                                                         std::to_string(limits_.max_texture_size)));
+        auto h = inner_->create_render_target(d);
+        if (h) targets_.add(*h, {d.width, d.height, {}, {}});
+        return h;
+    }
+
+    template <class Table, class H>
+    status destroy_in(Table& t, H h, const char* what) {
+        status s;
+        if (!live(t, h, "destroy", what, s)) return s;
+        s = inner_->destroy(h);
+        if (s) t.remove(h);
+        return s;
+    }
+    status checked_destroy(buffer_handle h) { return destroy_in(buffers_, h, "buffer"); }
+    status checked_destroy(texture_handle h) {
+        if (const texture_info* t = textures_.get(h); t && t->owned_by_target)
+            return report(make_error(log_code::validate_target_texture_owned,
+                                     "destroy: texture " + std::to_string(h.index) + ":" + std::to_string(h.generation) +
+                                         " belongs to a render target; it goes when the target is destroyed"));
+        return destroy_in(textures_, h, "texture");
+    }
+    status checked_destroy(pipeline_handle h) { return destroy_in(pipelines_, h, "pipeline"); }
+    status checked_destroy(parameter_block_handle h) { return destroy_in(parameters_, h, "parameter block"); }
+    status checked_destroy(render_target_handle h) {
+        const target_info* t = targets_.get(h);
+        const target_info copy = t ? *t : target_info{};
+        status s = destroy_in(targets_, h, "render target");
+        if (s && copy.color.valid()) textures_.remove(copy.color);
+        if (s && copy.depth.valid()) textures_.remove(copy.depth);
+        return s;
+    }
+
+    result<texture_handle> target_texture_of(render_target_handle h, bool depth) {
+        status s;
+        if (!live(targets_, h, depth ? "target_depth_texture" : "target_texture", "render target", s)) return s.err();
+        auto tex = depth ? inner_->target_depth_texture(h) : inner_->target_texture(h);
+        if (tex) {
+            textures_.add(*tex, {true});
+            target_info info = *targets_.get(h);
+            (depth ? info.depth : info.color) = *tex;
+            targets_.add(h, info);
+        }
+        return tex;
+    }
+    result<texture_handle> checked_target_texture(render_target_handle h) { return target_texture_of(h, false); }
+    result<texture_handle> checked_target_depth_texture(render_target_handle h) { return target_texture_of(h, true); }
+
+    status checked_update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
+        status s;
+        if (!live(buffers_, h, "update_buffer", "buffer", s)) return s;
+        const buffer_info& b = *buffers_.get(h);
+        if (status range = check_update(b.name, b.size, offset, bytes.size()); !range) return report(range.err());
+        return inner_->update_buffer(h, offset, bytes);
+    }
+    result<image_rgba8> checked_read_pixels(render_target_handle t) {
+        status s;
+        if (t.valid() && !live(targets_, t, "read_pixels", "render target", s)) return s.err();
+        return inner_->read_pixels(t);
+    }
+    backend_counters checked_counters() const {
+        backend_counters c = inner_->counters();
+        c.errors += errors_;
+        return c;
+    }
+    std::vector<named_count> checked_details() const { return inner_->details(); }
+    std::vector<gpu_pass_time> checked_gpu_times() { return inner_->gpu_times(); }
+    status checked_finish() { return inner_->finish(); }
+
+    status checked_execute(const command_stream& stream) { return run(stream, true); }
+    status checked_execute_part(const command_stream& part) { return run(part, false); }
+
+    status run(const command_stream& stream, bool ends_frame);
+
+    // The frame's state as the commands so far left it (it carries over from part to part).
+    struct frame_state {
+        bool in_pass = false, in_range = false;
+        std::uint32_t target_width = 0, target_height = 0;
+        bool pipeline = false;
+        const buffer_info* index = nullptr;
+        std::uint64_t index_offset = 0, index_size = 4;
+        const buffer_info* instances = nullptr;
+        std::uint64_t instance_offset = 0;
+        int groups = 0, groups_at_pass = 0;
+    };
+    struct checker;
+
+    std::unique_ptr<backend> inner_;
+    validation_limits limits_;
+    object_table<buffer_tag, buffer_info> buffers_;
+    object_table<texture_tag, texture_info> textures_;
+    object_table<pipeline_tag, int> pipelines_;
+    object_table<parameter_block_tag, parameters_info> parameters_;
+    object_table<render_target_tag, target_info> targets_;
+    frame_state frame_;
+    command_stream valid_;  // a stream's valid commands, built only once a mistake is met
+    mutable std::uint64_t errors_ = 0;
+};
+
+// One check per command: true keeps it. Each mistake is reported once, with its own code.
+struct validating_backend::checker {
+    validating_backend& v;
+    const command_stream& stream;
+    frame_state& f;
+    status first;
+
+    bool fail(log_code code, std::string message) {
+        error e = v.report(make_error(code, std::move(message)));
+        if (first.ok()) first = std::move(e);
+        return false;
+    }
+    template <class Table, class H>
+    bool live(const Table& t, H h, const char* where, const char* what) {
+        status s;
+        if (v.live(t, h, where, what, s)) return true;
+        if (first.ok()) first = s;
+        return false;
+    }
+    bool in_pass(command_type t) {
+        if (f.in_pass) return true;
+        return fail(log_code::validate_command_outside_pass, std::string(to_string(t)) + " outside a pass");
+    }
+    bool outside_range(command_type t) {
+        if (!f.in_range) return true;
+        return fail(log_code::validate_command_inside_range,
+                    std::string(to_string(t)) + " inside a draw range: a range holds viewport, scissor, binds and draws only");
+    }
+    bool rect(log_code code, const char* what, std::int32_t x, std::int32_t y, std::int32_t w, std::int32_t h, bool empty_ok) {
+        const std::int64_t x1 = std::int64_t(x) + w, y1 = std::int64_t(y) + h;
+        if (x >= 0 && y >= 0 && (empty_ok ? w >= 0 && h >= 0 : w > 0 && h > 0) && x1 <= f.target_width && y1 <= f.target_height)
+            return true;
+        return fail(code, std::string(what) + " (" + std::to_string(x) + ", " + std::to_string(y) + ") " + std::to_string(w) +
+                              "x" + std::to_string(h) + " does not lie inside the " + dims(f.target_width, f.target_height) +
+                              " target");
+    }
+    const buffer_info* buffer(buffer_handle h, const char* where) {
+        return live(v.buffers_, h, where, "buffer") ? v.buffers_.get(h) : nullptr;
+    }
+    bool offset_in(const buffer_info& b, std::uint64_t offset, const char* where) {
+        if (offset <= b.size) return true;
+        return fail(log_code::validate_buffer_offset, std::string(where) + ": offset " + std::to_string(offset) +
+                                                          " past the end of buffer '" + b.name + "' (" +
+                                                          std::to_string(b.size) + " bytes)");
+    }
+
+    bool check(const begin_pass_cmd& c) {
+        if (f.in_pass) return fail(log_code::validate_pass_inside_pass, "begin_pass inside a pass; end the open pass first");
+        std::uint32_t w = v.limits_.default_width, h = v.limits_.default_height;
+        if (c.target.valid()) {
+            if (!live(v.targets_, c.target, "begin_pass", "render target")) return false;
+            const target_info& t = *v.targets_.get(c.target);
+            w = t.width;
+            h = t.height;
+        }
+        f = frame_state{.in_pass = true, .target_width = w, .target_height = h, .groups = f.groups, .groups_at_pass = f.groups};
+        return true;
+    }
+    bool check(const end_pass_cmd&) {
+        if (!f.in_pass) return fail(log_code::validate_end_pass_outside_pass, "end_pass outside a pass");
+        if (f.groups != f.groups_at_pass) {
+            fail(log_code::validate_debug_group_unbalanced, "end_pass with " + std::to_string(f.groups - f.groups_at_pass) +
+                                                                " debug group(s) of the pass still open; they are closed here");
+            return false;  // the caller closes them, then ends the pass
+        }
+        f.in_pass = f.in_range = false;
+        return true;
+    }
+    bool check(const set_viewport_cmd& c) {
+        return in_pass(c.type) && rect(log_code::validate_viewport, "viewport", c.x, c.y, c.width, c.height, false);
+    }
+    bool check(const set_scissor_cmd& c) {
+        return in_pass(c.type) && (!c.enabled || rect(log_code::validate_scissor, "scissor", c.x, c.y, c.width, c.height, true));
+    }
+    bool check(const bind_pipeline_cmd& c) {
+        if (!in_pass(c.type)) return false;
+        f.pipeline = live(v.pipelines_, c.pipeline, "bind_pipeline", "pipeline");
+        return f.pipeline;
+    }
+    bool check(const bind_vertex_buffer_cmd& c) {
+        if (!in_pass(c.type)) return false;
+        if (c.stream >= vertex_format::max_streams)
+            return fail(log_code::validate_vertex_stream, "bind_vertex_buffer: stream " + std::to_string(c.stream) +
+                                                              "; streams are 0 to " + std::to_string(vertex_format::max_streams - 1));
+        const buffer_info* b = buffer(c.buffer, "bind_vertex_buffer");
+        return b && offset_in(*b, c.offset, "bind_vertex_buffer");
+    }
+    bool check(const bind_index_buffer_cmd& c) {
+        if (!in_pass(c.type)) return false;
+        f.index = nullptr;
+        if (c.format != std::uint32_t(index_type::u16) && c.format != std::uint32_t(index_type::u32))
+            return fail(log_code::validate_index_format, "bind_index_buffer: format " + std::to_string(c.format) +
+                                                             " is neither u16 (0) nor u32 (1)");
+        const buffer_info* b = buffer(c.buffer, "bind_index_buffer");
+        if (!b || !offset_in(*b, c.offset, "bind_index_buffer")) return false;
+        const std::uint64_t size = size_of(index_type(c.format));
+        if (c.offset % size != 0)
+            return fail(log_code::validate_buffer_offset, "bind_index_buffer: offset " + std::to_string(c.offset) +
+                                                              " is not a multiple of the index size " + std::to_string(size));
+        f.index = b;
+        f.index_offset = c.offset;
+        f.index_size = size;
+        return true;
+    }
+    bool check(const bind_parameters_cmd& c) {
+        if (!in_pass(c.type) || !live(v.parameters_, c.parameters, "bind_parameters", "parameter block")) return false;
+        for (texture_handle t : v.parameters_.get(c.parameters)->textures)
+            if (!live(v.textures_, t, "bind_parameters", "texture of the block")) return false;
+        return true;
+    }
+    bool check(const bind_instances_cmd& c) {
+        if (!in_pass(c.type)) return false;
+        f.instances = nullptr;
+        const buffer_info* b = buffer(c.buffer, "bind_instances");
+        if (!b || !offset_in(*b, c.offset, "bind_instances")) return false;
+        f.instances = b;
+        f.instance_offset = c.offset;
+        return true;
+    }
+    bool check(const set_pass_constants_cmd& c) {
+        if (!in_pass(c.type) || !outside_range(c.type)) return false;
+        if (c.data.size == sizeof(pass_constants)) return true;
+        return fail(log_code::validate_pass_constants_size, "set_pass_constants: " + std::to_string(c.data.size) +
+                                                                " bytes; the pass constants are " +
+                                                                std::to_string(sizeof(pass_constants)));
+    }
+    bool check(const update_buffer_cmd& c) {
+        if (!outside_range(c.type)) return false;
+        const buffer_info* b = buffer(c.buffer, "update_buffer");
+        if (!b) return false;
+        if (status s = check_update(b->name, b->size, c.offset, c.data.size); !s) {
+            error e = v.report(s.err());
+            if (first.ok()) first = std::move(e);
+            return false;
+        }
+        if (f.in_pass && b->usage != buffer_usage::dynamic_discardable)
+            return fail(log_code::validate_update_inside_pass,
+                        "update_buffer of '" + b->name + "' (" + std::string(to_string(b->usage)) +
+                            ") inside a pass: only dynamic_discardable buffers are rewritten while a pass draws");
+        return true;
+    }
+    bool check(const draw_indexed_cmd& c) {
+        if (!in_pass(c.type)) return false;
+        if (!f.pipeline) return fail(log_code::validate_draw_without_pipeline, "draw_indexed with no pipeline bound");
+        if (!f.index) return fail(log_code::validate_draw_without_index_buffer, "draw_indexed with no index buffer bound");
+        const std::uint64_t end = f.index_offset + (std::uint64_t(c.first_index) + c.index_count) * f.index_size;
+        if (end > f.index->size)
+            return fail(log_code::validate_draw_index_range,
+                        "draw_indexed: indices " + std::to_string(c.first_index) + " to " +
+                            std::to_string(std::uint64_t(c.first_index) + c.index_count) + " reach past index buffer '" +
+                            f.index->name + "' (" + std::to_string(f.index->size) + " bytes)");
+        if (c.instance_count > v.limits_.max_instances_per_draw)
+            return fail(log_code::validate_draw_instance_range, "draw_indexed: " + std::to_string(c.instance_count) +
+                                                                    " instances; a draw takes at most " +
+                                                                    std::to_string(v.limits_.max_instances_per_draw));
+        if (f.instances) {
+            const std::uint64_t need =
+                f.instance_offset + (std::uint64_t(c.first_instance) + c.instance_count) * render_queue::instance_stride;
+            if (need > f.instances->size)
+                return fail(log_code::validate_draw_instance_range,
+                            "draw_indexed: instances " + std::to_string(c.first_instance) + " to " +
+                                std::to_string(std::uint64_t(c.first_instance) + c.instance_count) +
+                                " reach past instance buffer '" + f.instances->name + "' (" +
+                                std::to_string(f.instances->size) + " bytes)");
+        }
+        return true;
+    }
+    bool check(const debug_group_begin_cmd&) {
+        ++f.groups;
+        return true;
+    }
+    bool check(const debug_group_end_cmd&) {
+        if (f.groups > (f.in_pass ? f.groups_at_pass : 0)) {
+            --f.groups;
+            return true;
+        }
+        return fail(log_code::validate_debug_group_unbalanced, "debug_group_end with no group of its own open");
+    }
+    bool check(const timestamp_cmd& c) { return outside_range(c.type); }
+    bool check(const begin_range_cmd& c) {
+        if (!in_pass(c.type)) return false;
+        // A range binds everything it draws with.
+        f.in_range = true;
+        f.pipeline = false;
+        f.index = f.instances = nullptr;
+        return true;
+    }
+};
+
+status validating_backend::run(const command_stream& stream, bool ends_frame) {
+    checker ck{*this, stream, frame_, {}};
+    bool copying = false;  // the first mistake starts a copy of the valid commands
+    const std::span<const std::byte> arena = stream.command_arena();
+    std::size_t at = 0;
+    dispatch(stream, [&](const auto& c) {
+        command_stream::header h;
+        std::memcpy(&h, arena.data() + at, sizeof h);
+        const std::size_t here = at;
+        at += h.size;
+        if (ck.check(c)) {
+            if (copying) valid_.append(stream, here, at);
+            return;
+        }
+        if (!copying) {
+            valid_.clear();
+            valid_.append(stream, 0, here);
+            copying = true;
+        }
+        // An end_pass with the pass's groups open: close them, then end it.
+        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(c)>, end_pass_cmd>) {
+            if (frame_.in_pass) {
+                for (; frame_.groups > frame_.groups_at_pass; --frame_.groups) valid_.debug_group_end({});
+                valid_.end_pass({});
+                frame_.in_pass = frame_.in_range = false;
+            }
+        }
+    });
+    if (ends_frame && (frame_.in_pass || frame_.groups > 0)) {
+        if (!copying) {
+            valid_.clear();
+            valid_.append(stream);
+            copying = true;
+        }
+        if (frame_.in_pass) {
+            ck.fail(log_code::validate_stream_ends_inside_pass, "the frame's stream ends inside a pass; it is ended here");
+            for (; frame_.groups > frame_.groups_at_pass; --frame_.groups) valid_.debug_group_end({});
+            valid_.end_pass({});
+        }
+        if (frame_.groups > 0) {
+            ck.fail(log_code::validate_debug_group_unbalanced,
+                    "the frame's stream ends with " + std::to_string(frame_.groups) + " debug group(s) open; they are closed here");
+            for (; frame_.groups > 0; --frame_.groups) valid_.debug_group_end({});
+        }
+    }
+    if (ends_frame) frame_ = {};
+    const command_stream& forwarded = copying ? valid_ : stream;
+    status s = ends_frame ? inner_->execute(forwarded) : inner_->execute_part(forwarded);
+    return ck.first.ok() ? s : ck.first;
+}
+
+}  // namespace
+
+std::unique_ptr<backend> make_validating_backend(std::unique_ptr<backend> inner, const validation_limits& limits) {
+    return std::make_unique<validating_backend>(std::move(inner), limits);
+}
+
+}  // namespace pace

@@ -1,0 +1,14 @@
+# libFuzzer targets, one per parser (clang, PACE_SANITIZE=fuzzer): ./pace.sh fuzz [SECONDS]
+# builds them in build-fuzz/ and runs each from its seed corpus in fuzz/corpus/NAME.
+function(pace_fuzzer name)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARGN})
+endfunction()
+
+pace_fuzzer(obj_text pace_core)
+pace_fuzzer(obj_file pace_core)
+pace_fuzzer(config pace_config)
+pace_fuzzer(stream_text pace_core)
+pace_fuzzer(stream_binary pace_core)
+pace_fuzzer(image pace_core)

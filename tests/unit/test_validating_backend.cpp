@@ -1,0 +1,188 @@
+// The validating layer: each mistake in a call or a stream is reported with its own code, and the
+// backend under it only ever sees a valid, balanced stream (the null backend under it reports
+// nothing of its own).
+#include <gtest/gtest.h>
+
+#include "pace/null_backend.hpp"
+#include "pace/pass_constants.hpp"
+#include "pace/render_queue.hpp"
+#include "pace/validating_backend.hpp"
+#include "test_helpers.hpp"
+
+namespace pace {
+namespace {
+
+struct validated {
+    test::log_capture logs;
+    backend* inner = nullptr;
+    std::unique_ptr<backend> b;
+    buffer_handle vertices, indices, instances, dynamic;
+    pipeline_handle pipeline;
+
+    validated() {
+        auto n = make_null_backend();
+        inner = n.get();
+        b = make_validating_backend(std::move(n), {.default_width = 64, .default_height = 32});
+        const std::byte bytes[96]{};
+        vertices = *b->create_buffer({.name = "vertices", .initial_data = bytes});
+        indices = *b->create_buffer({.name = "indices", .kind = buffer_kind::index, .size = 24});  // 6 u32 indices
+        instances = *b->create_buffer({.name = "instances", .kind = buffer_kind::instance, .size = 2 * render_queue::instance_stride});
+        dynamic = *b->create_buffer({.name = "ring", .usage = buffer_usage::dynamic_discardable, .size = 64});
+        pipeline = *b->create_pipeline({.name = "p", .program = "flat_color"});
+    }
+    // A pass with everything bound for a draw.
+    void open(command_stream& s) {
+        s.begin_pass({});
+        s.bind_pipeline({.pipeline = pipeline});
+        s.bind_vertex_buffer({.buffer = vertices});
+        s.bind_index_buffer({.buffer = indices, .format = std::uint32_t(index_type::u32)});
+        s.bind_instances({.buffer = instances});
+    }
+    // Runs a frame; the codes the layer reported, in order. The inner backend must see no mistake.
+    std::vector<log_code> run(const command_stream& s) {
+        logs.entries.clear();
+        (void)b->execute(s);
+        std::vector<log_code> codes;
+        for (const auto& e : logs.entries)
+            if (e.level == log_level::error) codes.push_back(e.code);
+        EXPECT_EQ(inner->counters().errors, 0u) << "the inner backend met a mistake the layer let through";
+        return codes;
+    }
+};
+
+using codes = std::vector<log_code>;
+
+TEST(validating_backend, a_valid_frame_passes_untouched) {
+    validated v;
+    command_stream s;
+    v.open(s);
+    s.set_viewport({.x = 0, .y = 0, .width = 64, .height = 32});
+    s.set_scissor({.enabled = 1, .x = 8, .y = 8, .width = 8, .height = 8});
+    s.draw_indexed({.index_count = 6, .instance_count = 2});
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), codes{});
+    EXPECT_EQ(v.inner->counters().draws, 1u);
+    EXPECT_EQ(v.b->counters().errors, 0u);
+}
+
+TEST(validating_backend, pass_state_mistakes_have_their_codes_and_the_frame_ends_balanced) {
+    validated v;
+    command_stream s;
+    s.end_pass({});
+    s.begin_pass({});
+    s.begin_pass({});
+    s.debug_group_begin({});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_end_pass_outside_pass, log_code::validate_pass_inside_pass,
+                               log_code::validate_stream_ends_inside_pass}));
+    command_stream g;
+    g.debug_group_end({});
+    g.debug_group_begin({});
+    EXPECT_EQ(v.run(g), (codes{log_code::validate_debug_group_unbalanced, log_code::validate_debug_group_unbalanced}));
+}
+
+TEST(validating_backend, commands_outside_a_pass_or_inside_a_range_are_refused) {
+    validated v;
+    command_stream s;
+    s.bind_pipeline({.pipeline = v.pipeline});
+    s.draw_indexed({.index_count = 3, .instance_count = 1});
+    s.begin_pass({});
+    s.begin_range({});
+    s.update_buffer({.buffer = v.dynamic, .data = s.add_data(std::vector<std::byte>(4))});
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_command_outside_pass, log_code::validate_command_outside_pass,
+                               log_code::validate_command_inside_range}));
+}
+
+TEST(validating_backend, viewports_and_scissors_lie_inside_the_target) {
+    validated v;
+    command_stream s;
+    s.begin_pass({});
+    s.set_viewport({.x = -1, .y = 0, .width = 64, .height = 32});
+    s.set_viewport({.x = 0, .y = 0, .width = 65, .height = 32});
+    s.set_viewport({.x = 0, .y = 0, .width = 0, .height = 32});
+    s.set_scissor({.enabled = 1, .x = 0, .y = 0, .width = -5, .height = 2});
+    s.set_scissor({.enabled = 0, .x = -100});  // disabled: its rectangle is not used
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_viewport, log_code::validate_viewport, log_code::validate_viewport,
+                               log_code::validate_scissor}));
+}
+
+TEST(validating_backend, binds_check_streams_offsets_and_formats) {
+    validated v;
+    command_stream s;
+    s.begin_pass({});
+    s.bind_vertex_buffer({.stream = 9, .buffer = v.vertices});
+    s.bind_vertex_buffer({.buffer = v.vertices, .offset = 97});
+    s.bind_index_buffer({.buffer = v.indices, .format = 7});
+    s.bind_index_buffer({.buffer = v.indices, .offset = 2, .format = std::uint32_t(index_type::u32)});
+    s.set_pass_constants({.data = s.add_data(std::vector<std::byte>(3))});
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_vertex_stream, log_code::validate_buffer_offset,
+                               log_code::validate_index_format, log_code::validate_buffer_offset,
+                               log_code::validate_pass_constants_size}));
+}
+
+TEST(validating_backend, draws_need_their_binds_and_stay_inside_their_buffers) {
+    validated v;
+    command_stream s;
+    s.begin_pass({});
+    s.draw_indexed({.index_count = 3, .instance_count = 1});
+    s.bind_pipeline({.pipeline = v.pipeline});
+    s.draw_indexed({.index_count = 3, .instance_count = 1});
+    s.bind_index_buffer({.buffer = v.indices, .format = std::uint32_t(index_type::u32)});
+    s.bind_instances({.buffer = v.instances});
+    s.draw_indexed({.index_count = 6, .first_index = 1, .instance_count = 1});  // index 7 of 6
+    s.draw_indexed({.index_count = 6, .instance_count = 3});                    // 3 of 2 instances
+    s.draw_indexed({.index_count = 6, .instance_count = 4000000000u});          // the draw that hung a backend
+    s.draw_indexed({.index_count = 6, .instance_count = 2});                    // fine
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_draw_without_pipeline, log_code::validate_draw_without_index_buffer,
+                               log_code::validate_draw_index_range, log_code::validate_draw_instance_range,
+                               log_code::validate_draw_instance_range}));
+    EXPECT_EQ(v.inner->counters().draws, 1u);  // only the valid draw reached the backend
+}
+
+TEST(validating_backend, updates_inside_a_pass_only_for_per_frame_buffers) {
+    validated v;
+    command_stream s;
+    s.begin_pass({});
+    s.update_buffer({.buffer = v.dynamic, .data = s.add_data(std::vector<std::byte>(64))});
+    s.update_buffer({.buffer = v.vertices, .data = s.add_data(std::vector<std::byte>(4))});
+    s.update_buffer({.buffer = v.dynamic, .offset = 8, .data = s.add_data(std::vector<std::byte>(64))});
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_update_inside_pass, log_code::out_of_range}));
+}
+
+TEST(validating_backend, stale_handles_are_named_in_calls_and_streams) {
+    validated v;
+    ASSERT_TRUE(v.b->destroy(v.pipeline).ok());
+    EXPECT_EQ(v.b->destroy(v.pipeline).err().code, log_code::stale_handle);
+    EXPECT_EQ(v.b->destroy(pipeline_handle{40, 1}).err().code, log_code::invalid_handle);
+    command_stream s;
+    s.begin_pass({});
+    s.bind_pipeline({.pipeline = v.pipeline});
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), (codes{log_code::stale_handle}));
+    const status st = v.b->execute(s);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.err().message.find("bind_pipeline: stale pipeline handle"), std::string::npos) << st.err().message;
+}
+
+TEST(validating_backend, resource_calls_are_checked_against_the_limits) {
+    validated v;
+    EXPECT_EQ(v.b->create_texture({.name = "huge", .width = 20000, .height = 4}).err().code, log_code::validate_texture_size);
+    const std::byte few[8]{};
+    EXPECT_EQ(v.b->create_texture({.name = "short", .width = 4, .height = 4, .pixels = few}).err().code,
+              log_code::validate_texture_data);
+    EXPECT_EQ(v.b->create_render_target({.name = "wide", .width = 40000, .height = 8}).err().code,
+              log_code::validate_target_size);
+    const render_target_handle t = *v.b->create_render_target({.name = "t", .width = 8, .height = 8});
+    const texture_handle color = *v.b->target_texture(t);
+    EXPECT_EQ(v.b->destroy(color).err().code, log_code::validate_target_texture_owned);
+    ASSERT_TRUE(v.b->destroy(t).ok());
+    EXPECT_EQ(v.b->destroy(color).err().code, log_code::stale_handle);
+    EXPECT_EQ(v.b->update_buffer(v.vertices, 90, few).err().code, log_code::out_of_range);
+}
+
+}  // namespace
+}  // namespace pace
