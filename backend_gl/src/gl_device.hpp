@@ -129,6 +129,7 @@ public:
     void on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity, const char* message);
 
 private:
+    friend struct gl_executor;  // gl_execute.cpp: one member per command
     gl_device(std::unique_ptr<gl_context> context, const backend_options& options);
     status init();
     // Makes this device's context current on the calling thread (a no-op when it already is):

@@ -141,6 +141,7 @@ public:
     vk_window* window() { return window_.get(); }
 
 private:
+    friend struct vk_executor;  // vk_execute.cpp: the frame's walker, one member per command
     explicit vk_device(const backend_options& options) : options_(options) {}
     status init();
     status create_instance();

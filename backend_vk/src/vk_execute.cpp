@@ -57,14 +57,11 @@ std::vector<vk_recorder> vk_device::record_ranges(const command_stream& stream, 
             vk_recorder& rec = recs[r];
             rec.target = pass.target;
             rec.start(next_secondary(f.workers[w], color, depth), pass.viewport, pass.scissor, pass_offset);
+            rec.stream = &stream;
             dispatch(stream, spans[r].first, spans[r].second, [&](const auto& c) {
-                using C = std::remove_cvref_t<decltype(c)>;
                 ++rec.commands;
-                if constexpr (!std::is_same_v<C, begin_range_cmd>)
-                    if (!rec.record(stream, c))
-                        rec.fail(make_error(log_code::invalid_argument,
-                                            std::string(to_string(C::type)) +
-                                                " inside a draw range: a range holds viewport, scissor, binds and draws only"));
+                // The validating layer admits only the recorder's commands into a range.
+                if constexpr (range_command<std::remove_cvref_t<decltype(c)>>) rec.execute(c);
             });
             vkEndCommandBuffer(rec.cmd);
         }
@@ -128,23 +125,19 @@ status vk_device::execute_part(const command_stream& part) {
     return run(part);
 }
 
-status vk_device::run(const command_stream& stream) {
+// The frame's walker: one member per command (command_stream.hpp's command_executor). Pass-level
+// commands are recorded here; draw-level ones go to the pass's recorder, and each run of draw
+// ranges to the workers (record_ranges), whose commands the walker then skips. The stream
+// arrives checked by the validating layer.
+struct vk_executor {
+    vk_device& d;
+    const command_stream& stream;
+    vk_frame& f = d.frames_[d.frame_slot_];
+    vk_recorder& rec = *d.pass_recorder_;
+    vk_device::frame_recording& fr = d.frame_;  // carries over from part to part
+    const VkCommandBuffer primary = fr.primary;
+    VkCommandBuffer& cmd = fr.cmd;  // where pass-level commands go: the primary, or the pass's own secondary
     status first;
-    vk_frame& f = frames_[frame_slot_];
-    auto fail = [&](error e) {
-        ++counters_.errors;
-        log(log_level::error, e.code, "vk: " + e.message);
-        if (first.ok()) first = std::move(e);
-    };
-    // The frame's recording state carries over from part to part.
-    const VkCommandBuffer primary = frame_.primary;
-    VkCommandBuffer& cmd = frame_.cmd;  // where pass-level commands go: the primary, or the pass's own secondary
-    VkDeviceSize& pass_used = frame_.pass_used;
-    auto timestamp = [&](VkPipelineStageFlags2 stage) -> std::uint32_t {
-        if (!timestamps_ || f.queries_used >= max_timestamps) return 0;
-        vkCmdWriteTimestamp2(cmd, stage, f.queries, f.queries_used);
-        return f.queries_used++;
-    };
 
     // Where each draw range of this part starts and ends in its command arena, and how many
     // commands it holds (a range runs to the next begin_range, the end of its pass or the end
@@ -153,7 +146,15 @@ status vk_device::run(const command_stream& stream) {
         std::size_t begin, end, commands;
     };
     std::vector<range_span> ranges;
-    {
+    std::size_t next_range = 0;
+    std::size_t skip = 0;  // commands of ranges the workers recorded
+
+    void fail(error e) {
+        ++d.counters_.errors;
+        log(log_level::error, e.code, "vk: " + e.message);
+        if (first.ok()) first = std::move(e);
+    }
+    void find_ranges() {
         const std::span<const std::byte> arena = stream.command_arena();
         bool open = false;
         for (std::size_t at = 0; at < arena.size();) {
@@ -166,194 +167,200 @@ status vk_device::run(const command_stream& stream) {
             at += h.size;
         }
     }
-    std::size_t next_range = 0;
-    std::size_t skip = 0;  // commands of ranges the workers recorded
-
-    vk_recorder& rec = *pass_recorder_;
-    vk_image*& target_color = frame_.target_color;
-    bool& in_pass = frame_.in_pass;
-    std::optional<std::uint32_t>& pass_offset = frame_.pass_offset;  // the pass constants, once set
-    auto drain = [&](vk_recorder& r) {
-        counters_.commands += r.commands;
-        counters_.draws += r.draws;
-        vk_counts_.pipeline_binds += r.pipeline_binds;
-        vk_counts_.descriptor_binds += r.descriptor_binds;
+    std::uint32_t timestamp(VkPipelineStageFlags2 stage) {
+        if (!d.timestamps_ || f.queries_used >= max_timestamps) return 0;
+        vkCmdWriteTimestamp2(cmd, stage, f.queries, f.queries_used);
+        return f.queries_used++;
+    }
+    void drain(vk_recorder& r) {
+        d.counters_.commands += r.commands;
+        d.counters_.draws += r.draws;
+        d.vk_counts_.pipeline_binds += r.pipeline_binds;
+        d.vk_counts_.descriptor_binds += r.descriptor_binds;
         r.commands = r.draws = r.pipeline_binds = r.descriptor_binds = 0;
         for (error& e : r.errors) fail(std::move(e));
         r.errors.clear();
-    };
-    auto begin_secondary = [&](vk_worker& w) {
-        VkCommandBuffer sec = next_secondary(w, color_format(*rec.target), has_depth(*rec.target));
-        ++vk_counts_.command_buffers;
+    }
+    VkCommandBuffer begin_secondary(vk_worker& w) {
+        VkCommandBuffer sec = d.next_secondary(w, vk_device::color_format(*rec.target), vk_device::has_depth(*rec.target));
+        ++d.vk_counts_.command_buffers;
         return sec;
-    };
-    auto end_secondary = [&] {
+    }
+    void end_secondary() {
         vkEndCommandBuffer(cmd);
         vkCmdExecuteCommands(primary, 1, &cmd);
         cmd = primary;
-    };
+    }
+    // A draw-level command: into the pass's secondary (a new one after the pass's ranges, with
+    // the pass's state), through the recorder.
+    template <class C>
+    void draw_level(const C& c) {
+        if (fr.in_pass && cmd == primary) {
+            cmd = begin_secondary(f.workers[0]);
+            rec.start(cmd, rec.viewport, rec.scissor, fr.pass_offset);
+        }
+        rec.cmd = cmd;
+        rec.stream = &stream;
+        rec.execute(c);
+        drain(rec);
+    }
 
+    void execute(const begin_pass_cmd& c) {
+        vk_target* target = d.target_of(c.target);
+        if (!target) target = &d.default_target_;
+        fr.target_color = target->color.valid() ? d.textures_.get(target->color) : nullptr;
+        vk_image* target_depth = target->depth.valid() ? d.textures_.get(target->depth) : nullptr;
+        fr.in_pass = true;
+        fr.pass_offset.reset();
+        const std::string name(stream.text(c.label));
+        if (d.begin_label_) {
+            const VkDebugUtilsLabelEXT l{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT, nullptr, name.c_str(), {0, 0, 0, 0}};
+            d.begin_label_(cmd, &l);
+        }
+        const std::uint32_t q0 = timestamp(VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+        if (d.timestamps_) f.timed.push_back({name, {q0, q0}});
+        if (fr.target_color) d.transition(cmd, *fr.target_color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+        if (target_depth) d.transition(cmd, *target_depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+        VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        color.imageView = fr.target_color ? fr.target_color->view : VK_NULL_HANDLE;
+        color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        color.loadOp = (c.clear_flags & clear_color_bit) ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        std::memcpy(color.clearValue.color.float32, glm::value_ptr(c.clear_color), 16);
+        VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+        depth.imageView = target_depth ? target_depth->view : VK_NULL_HANDLE;
+        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+        depth.loadOp = (c.clear_flags & clear_depth_bit) ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+        depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        depth.clearValue.depthStencil = {c.clear_depth, 0};
+        VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+        info.renderArea = {{0, 0}, {target->width, target->height}};
+        info.layerCount = 1;
+        info.colorAttachmentCount = fr.target_color ? 1 : 0;
+        info.pColorAttachments = &color;
+        info.pDepthAttachment = target_depth ? &depth : nullptr;
+        info.flags = VK_RENDERING_CONTENTS_SECONDARY_COMMAND_BUFFERS_BIT;
+        vkCmdBeginRendering(cmd, &info);
+        // The pass's own commands go into a secondary of worker 0; a secondary starts with no
+        // state, so it sets its viewport and scissor.
+        rec.target = target;
+        cmd = begin_secondary(f.workers[0]);
+        rec.start(cmd, {0, 0, float(target->width), float(target->height), 0, 1}, {{0, 0}, {target->width, target->height}},
+                  std::nullopt);
+    }
+    void execute(const end_pass_cmd&) {
+        if (!fr.in_pass) return;
+        if (cmd != primary) end_secondary();
+        vkCmdEndRendering(cmd);
+        if (d.timestamps_ && !f.timed.empty()) f.timed.back().second[1] = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+        // Render targets end ready to be sampled by later passes; the frame stays an attachment.
+        if (rec.target != &d.default_target_) {
+            if (fr.target_color) d.transition(cmd, *fr.target_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            if (vk_image* dp = rec.target->depth.valid() ? d.textures_.get(rec.target->depth) : nullptr)
+                d.transition(cmd, *dp, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        }
+        if (d.end_label_) d.end_label_(cmd);
+        fr.in_pass = false;
+        rec.target = nullptr;
+    }
+    void execute(const begin_range_cmd&) {
+        if (!fr.in_pass) return;
+        // This and the pass's following ranges in this part: one secondary each, recorded by
+        // workers; the walker skips their commands.
+        if (cmd != primary) end_secondary();
+        std::size_t last = next_range;
+        while (last + 1 < ranges.size() && ranges[last].end == ranges[last + 1].begin) ++last;
+        std::vector<std::pair<std::size_t, std::size_t>> spans;
+        for (std::size_t r = next_range; r <= last; ++r) {
+            spans.push_back({ranges[r].begin, ranges[r].end});
+            skip += ranges[r].commands;
+        }
+        --skip;                  // this begin_range is the current command
+        --d.counters_.commands;  // and its worker counts it
+        for (vk_recorder& r : d.record_ranges(stream, f, spans, rec, fr.pass_offset, primary)) drain(r);
+        next_range = last + 1;
+    }
+    void execute(const set_pass_constants_cmd& c) {
+        const VkDeviceSize align = std::max<VkDeviceSize>(d.gpu_props_.limits.minUniformBufferOffsetAlignment, 16);
+        const VkDeviceSize slot = (fr.pass_used + align - 1) / align * align;
+        // The ring's capacity is this backend's own limit: passes past it in one frame are reported.
+        if (slot + c.data.size > vk_device::pass_slot_size) {
+            fail(make_error(log_code::out_of_range, "set_pass_constants: more passes in one frame than the " +
+                                                        std::to_string(vk_device::pass_slot_size) + "-byte ring holds"));
+            return;
+        }
+        const VkDeviceSize at = VkDeviceSize(d.frame_slot_) * vk_device::pass_slot_size + slot;
+        std::memcpy(d.pass_ring_.memory.mapped + at, stream.data(c.data).data(), c.data.size);
+        fr.pass_used = slot + c.data.size;
+        fr.pass_offset = std::uint32_t(at);
+        ++d.vk_counts_.descriptor_binds;
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, d.pipeline_layout_, 0, 1, &d.pass_set_, 1, &*fr.pass_offset);
+    }
+    void execute(const update_buffer_cmd& c) {
+        const vk_buffer* b = d.buffers_.get(c.buffer);
+        if (!b) return;
+        const auto bytes = stream.data(c.data);
+        if (b->ring) {
+            std::memcpy(b->memory.mapped + d.ring_base(*b) + c.offset, bytes.data(), bytes.size());
+            return;
+        }
+        // Through the frame's staging buffer, ordered before everything after it.
+        if (f.staging_used + bytes.size() > f.staging.size) {
+            // A bigger one; the old one holds this frame's earlier uploads, which the open
+            // command buffer still copies from, so it is retired, not freed.
+            auto s = d.make_buffer("pace.frame_staging", std::max<VkDeviceSize>(1 << 20, (f.staging.size + bytes.size()) * 2),
+                                   VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+            if (!s) {
+                fail(s.err());
+                return;
+            }
+            if (f.staging.buffer) f.retired_staging.push_back(f.staging);
+            f.staging = *s;
+            f.staging_used = 0;
+        }
+        std::memcpy(f.staging.memory.mapped + f.staging_used, bytes.data(), bytes.size());
+        const VkBufferCopy region{f.staging_used, c.offset, bytes.size()};
+        vkCmdCopyBuffer(cmd, f.staging.buffer, b->buffer, 1, &region);
+        f.staging_used += (bytes.size() + 15) / 16 * 16;
+        VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        mb.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+        mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+        mb.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        mb.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
+        const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 1, &mb, 0, nullptr, 0, nullptr};
+        vkCmdPipelineBarrier2(cmd, &dep);
+    }
+    void execute(const timestamp_cmd& c) {
+        if (fr.in_pass) return;  // timestamps inside dynamic rendering would split it; the pass has its own
+        const std::uint32_t q = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+        if (d.timestamps_) f.timed.push_back({"timestamp " + std::to_string(c.query), {q, q}});
+    }
+    void execute(const set_viewport_cmd& c) { draw_level(c); }
+    void execute(const set_scissor_cmd& c) { draw_level(c); }
+    void execute(const bind_pipeline_cmd& c) { draw_level(c); }
+    void execute(const bind_vertex_buffer_cmd& c) { draw_level(c); }
+    void execute(const bind_index_buffer_cmd& c) { draw_level(c); }
+    void execute(const bind_parameters_cmd& c) { draw_level(c); }
+    void execute(const bind_instances_cmd& c) { draw_level(c); }
+    void execute(const draw_indexed_cmd& c) { draw_level(c); }
+    void execute(const debug_group_begin_cmd& c) { draw_level(c); }
+    void execute(const debug_group_end_cmd& c) { draw_level(c); }
+};
+static_assert(command_executor<vk_executor>, "the walker handles every command of command_list.inc");
+
+status vk_device::run(const command_stream& stream) {
+    vk_executor e{*this, stream};
+    e.find_ranges();
     dispatch(stream, [&](const auto& c) {
-        using C = std::remove_cvref_t<decltype(c)>;
-        if (skip) {
-            --skip;  // recorded and counted by the range's worker
+        if (e.skip) {
+            --e.skip;  // recorded and counted by the range's worker
             return;
         }
         ++counters_.commands;
-        if constexpr (std::is_same_v<C, begin_pass_cmd>) {
-            vk_target* target = target_of(c.target);
-            if (!target) {
-                fail(make_error(log_code::stale_handle, "begin_pass: render target handle is not live"));
-                target = &default_target_;
-            }
-            target_color = target->color.valid() ? textures_.get(target->color) : nullptr;
-            vk_image* target_depth = target->depth.valid() ? textures_.get(target->depth) : nullptr;
-            in_pass = true;
-            pass_offset.reset();
-            const std::string_view label = stream.text(c.label);
-            const std::string name(label);
-            if (begin_label_) {
-                const VkDebugUtilsLabelEXT l{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT, nullptr, name.c_str(), {0, 0, 0, 0}};
-                begin_label_(cmd, &l);
-            }
-            const std::uint32_t q0 = timestamp(VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-            if (timestamps_) f.timed.push_back({name, {q0, q0}});
-            if (target_color) transition(cmd, *target_color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-            if (target_depth) transition(cmd, *target_depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
-            VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-            color.imageView = target_color ? target_color->view : VK_NULL_HANDLE;
-            color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-            color.loadOp = (c.clear_flags & clear_color_bit) ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
-            color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-            std::memcpy(color.clearValue.color.float32, glm::value_ptr(c.clear_color), 16);
-            VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-            depth.imageView = target_depth ? target_depth->view : VK_NULL_HANDLE;
-            depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-            depth.loadOp = (c.clear_flags & clear_depth_bit) ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
-            depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-            depth.clearValue.depthStencil = {c.clear_depth, 0};
-            VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
-            info.renderArea = {{0, 0}, {target->width, target->height}};
-            info.layerCount = 1;
-            info.colorAttachmentCount = target_color ? 1 : 0;
-            info.pColorAttachments = &color;
-            info.pDepthAttachment = target_depth ? &depth : nullptr;
-            info.flags = VK_RENDERING_CONTENTS_SECONDARY_COMMAND_BUFFERS_BIT;
-            vkCmdBeginRendering(cmd, &info);
-            // The pass's own commands go into a secondary of worker 0; a secondary starts with no
-            // state, so it sets its viewport and scissor.
-            rec.target = target;
-            cmd = begin_secondary(f.workers[0]);
-            rec.start(cmd, {0, 0, float(target->width), float(target->height), 0, 1}, {{0, 0}, {target->width, target->height}},
-                      std::nullopt);
-        } else if constexpr (std::is_same_v<C, end_pass_cmd>) {
-            if (!in_pass) {
-                fail(make_error(log_code::invalid_argument, "end_pass outside a pass"));
-                return;
-            }
-            if (cmd != primary) end_secondary();
-            vkCmdEndRendering(cmd);
-            if (timestamps_ && !f.timed.empty()) f.timed.back().second[1] = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
-            // Render targets end ready to be sampled by later passes; the frame stays an attachment.
-            if (rec.target != &default_target_) {
-                if (target_color) transition(cmd, *target_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-                if (vk_image* d = rec.target->depth.valid() ? textures_.get(rec.target->depth) : nullptr)
-                    transition(cmd, *d, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-            }
-            if (end_label_) end_label_(cmd);
-            in_pass = false;
-            rec.target = nullptr;
-        } else if constexpr (std::is_same_v<C, begin_range_cmd>) {
-            if (!in_pass) {
-                fail(make_error(log_code::invalid_argument, "begin_range outside a pass"));
-                return;
-            }
-            // This and the pass's following ranges in this part: one secondary each, recorded by
-            // workers; the walker skips their commands.
-            if (cmd != primary) end_secondary();
-            std::size_t last = next_range;
-            while (last + 1 < ranges.size() && ranges[last].end == ranges[last + 1].begin) ++last;
-            std::vector<std::pair<std::size_t, std::size_t>> spans;
-            for (std::size_t r = next_range; r <= last; ++r) {
-                spans.push_back({ranges[r].begin, ranges[r].end});
-                skip += ranges[r].commands;
-            }
-            --skip;                // this begin_range is the current command
-            --counters_.commands;  // and its worker counts it
-            for (vk_recorder& r : record_ranges(stream, f, spans, rec, pass_offset, primary)) drain(r);
-            next_range = last + 1;
-        } else if constexpr (std::is_same_v<C, set_pass_constants_cmd>) {
-            const VkDeviceSize align = std::max<VkDeviceSize>(gpu_props_.limits.minUniformBufferOffsetAlignment, 16);
-            const VkDeviceSize slot = (pass_used + align - 1) / align * align;
-            if (c.data.size != sizeof(pass_constants) || slot + c.data.size > pass_slot_size) {
-                fail(make_error(log_code::out_of_range, "set_pass_constants: " + std::to_string(c.data.size) +
-                                                            " bytes, or too many passes in one frame"));
-                return;
-            }
-            const VkDeviceSize at = VkDeviceSize(frame_slot_) * pass_slot_size + slot;
-            std::memcpy(pass_ring_.memory.mapped + at, stream.data(c.data).data(), c.data.size);
-            pass_used = slot + c.data.size;
-            pass_offset = std::uint32_t(at);
-            ++vk_counts_.descriptor_binds;
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout_, 0, 1, &pass_set_, 1, &*pass_offset);
-        } else if constexpr (std::is_same_v<C, update_buffer_cmd>) {
-            const vk_buffer* b = rec.buffer_of(c.buffer, "update_buffer");
-            if (!b) return;
-            const auto bytes = stream.data(c.data);
-            if (status range = check_update(b->name, b->size, c.offset, bytes.size()); !range) {
-                fail(range.err());
-                return;
-            }
-            if (b->ring) {
-                std::memcpy(b->memory.mapped + ring_base(*b) + c.offset, bytes.data(), bytes.size());
-                return;
-            }
-            if (in_pass) {
-                fail(make_error(log_code::invalid_argument, "update_buffer of a non-ring buffer inside a pass"));
-                return;
-            }
-            // Through the frame's staging buffer, ordered before everything after it.
-            if (f.staging_used + bytes.size() > f.staging.size) {
-                // A bigger one; the old one holds this frame's earlier uploads, which the open
-                // command buffer still copies from, so it is retired, not freed.
-                auto s = make_buffer("pace.frame_staging", std::max<VkDeviceSize>(1 << 20, (f.staging.size + bytes.size()) * 2),
-                                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                     VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-                if (!s) {
-                    fail(s.err());
-                    return;
-                }
-                if (f.staging.buffer) f.retired_staging.push_back(f.staging);
-                f.staging = *s;
-                f.staging_used = 0;
-            }
-            std::memcpy(f.staging.memory.mapped + f.staging_used, bytes.data(), bytes.size());
-            const VkBufferCopy region{f.staging_used, c.offset, bytes.size()};
-            vkCmdCopyBuffer(cmd, f.staging.buffer, b->buffer, 1, &region);
-            f.staging_used += (bytes.size() + 15) / 16 * 16;
-            VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-            mb.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-            mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-            mb.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-            mb.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
-            const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 1, &mb, 0, nullptr, 0, nullptr};
-            vkCmdPipelineBarrier2(cmd, &dep);
-        } else if constexpr (std::is_same_v<C, timestamp_cmd>) {
-            if (in_pass) return;  // timestamps inside dynamic rendering would split it; the pass has its own
-            const std::uint32_t q = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
-            if (timestamps_) f.timed.push_back({"timestamp " + std::to_string(c.query), {q, q}});
-        } else {
-            if (in_pass && cmd == primary) {
-                // Commands after a pass's ranges: into a new secondary, with the pass's state.
-                cmd = begin_secondary(f.workers[0]);
-                rec.start(cmd, rec.viewport, rec.scissor, pass_offset);
-            }
-            rec.cmd = cmd;
-            rec.record(stream, c);
-            drain(rec);
-        }
+        e.execute(c);
     });
-    return first;
+    return e.first;
 }
 
 status vk_device::execute(const command_stream& stream) {
@@ -373,8 +380,7 @@ status vk_device::execute(const command_stream& stream) {
             vkCmdExecuteCommands(frame_.primary, 1, &cmd);
             cmd = frame_.primary;
         }
-        vkCmdEndRendering(cmd);
-        fail(make_error(log_code::invalid_argument, "stream ends inside a pass"));
+        vkCmdEndRendering(cmd);  // unvalidated streams only: the validating layer ends the pass itself
     }
     if (presenting) window_->record_blit(cmd, *textures_.get(default_target_.color), image);
     vkEndCommandBuffer(cmd);

@@ -34,15 +34,6 @@ struct vk_recorder {
     }
     void fail(error e) { errors.push_back(std::move(e)); }
 
-    const vk_buffer* buffer_of(buffer_handle h, const char* where) {
-        const vk_buffer* b = dev.buffers_.get(h);
-        if (!b)
-            fail(make_error(dev.buffers_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
-                            std::string(where) + ": buffer handle " + std::to_string(h.index) + ":" +
-                                std::to_string(h.generation) + " is not live"));
-        return b;
-    }
-
     void set_viewport(const VkViewport& v) {
         viewport = v;
         vkCmdSetViewport(cmd, 0, 1, &viewport);
@@ -68,80 +59,75 @@ struct vk_recorder {
         }
     }
 
-    // Records c if it is a draw-level command; false for the commands the walker handles.
-    template <class C>
-    bool record([[maybe_unused]] const command_stream& stream, const C& c) {
-        if constexpr (std::is_same_v<C, set_viewport_cmd>) {
-            set_viewport({float(c.x), float(c.y), float(c.width), float(c.height), 0, 1});
-        } else if constexpr (std::is_same_v<C, set_scissor_cmd>) {
-            if (!target) return true;
-            if (!c.enabled) full_scissor();
-            else set_scissor({{c.x, c.y}, {std::uint32_t(c.width), std::uint32_t(c.height)}});
-        } else if constexpr (std::is_same_v<C, bind_pipeline_cmd>) {
-            const std::size_t* index = dev.pipelines_.get(c.pipeline);
-            if (!index || !target) {
-                fail(make_error(log_code::stale_handle, "bind_pipeline: pipeline handle is not live, or no pass"));
-                pipeline = nullptr;
-                return true;
-            }
-            pipeline = &dev.pipeline_objects_[*index];
-            auto v = dev.variant(*pipeline, vk_device::color_format(*target), vk_device::has_depth(*target));
-            if (!v) {
-                fail(v.err());
-                pipeline = nullptr;
-                return true;
-            }
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, *v);
-            ++pipeline_binds;
-            pipeline_bound = true;
-        } else if constexpr (std::is_same_v<C, bind_vertex_buffer_cmd>) {
-            if (c.stream >= vertex_format::max_streams) {
-                fail(make_error(log_code::out_of_range, "bind_vertex_buffer: stream " + std::to_string(c.stream)));
-                return true;
-            }
-            if (const vk_buffer* b = buffer_of(c.buffer, "bind_vertex_buffer")) {
-                const VkDeviceSize offset = dev.ring_base(*b) + c.offset;
-                vkCmdBindVertexBuffers(cmd, c.stream, 1, &b->buffer, &offset);
-            }
-        } else if constexpr (std::is_same_v<C, bind_index_buffer_cmd>) {
-            if ((index_buffer = buffer_of(c.buffer, "bind_index_buffer")))
-                vkCmdBindIndexBuffer(cmd, index_buffer->buffer, dev.ring_base(*index_buffer) + c.offset,
-                                     c.format == std::uint32_t(index_type::u16) ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
-        } else if constexpr (std::is_same_v<C, bind_instances_cmd>) {
-            if (const vk_buffer* b = buffer_of(c.buffer, "bind_instances")) {
-                const VkDeviceSize offset = dev.ring_base(*b) + c.offset;
-                vkCmdBindVertexBuffers(cmd, instance_binding, 1, &b->buffer, &offset);
-            }
-        } else if constexpr (std::is_same_v<C, bind_parameters_cmd>) {
-            const vk_parameters* p = dev.parameters_.get(c.parameters);
-            if (!p) {
-                fail(make_error(log_code::stale_handle, "bind_parameters: parameter block handle is not live"));
-                return true;
-            }
-            for (const texture_binding& t : p->textures)
-                if (!dev.textures_.get(t.texture)) fail(make_error(log_code::stale_handle, "bind_parameters: a texture of the block is gone"));
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, dev.pipeline_layout_, 1, 1, &p->set, 0, nullptr);
-            ++descriptor_binds;
-        } else if constexpr (std::is_same_v<C, draw_indexed_cmd>) {
-            if (!target || !pipeline_bound || !pipeline || !index_buffer) {
-                fail(make_error(log_code::invalid_argument, "draw_indexed outside a pass or without pipeline and index buffer"));
-                return true;
-            }
-            vkCmdDrawIndexed(cmd, c.index_count, c.instance_count, c.first_index, c.base_vertex, c.first_instance);
-            ++draws;
-        } else if constexpr (std::is_same_v<C, debug_group_begin_cmd>) {
-            const std::string name(stream.text(c.label));
-            if (dev.begin_label_) {
-                const VkDebugUtilsLabelEXT l{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT, nullptr, name.c_str(), {0, 0, 0, 0}};
-                dev.begin_label_(cmd, &l);
-            }
-        } else if constexpr (std::is_same_v<C, debug_group_end_cmd>) {
-            if (dev.end_label_) dev.end_label_(cmd);
-        } else {
-            return false;
-        }
-        return true;
+    // The draw-level commands, one member each (the walker, vk_execute.cpp, handles the rest).
+    // Streams arrive checked by the validating layer; the guards here only keep a missing object
+    // from being dereferenced.
+    const command_stream* stream = nullptr;  // where labels live
+
+    void execute(const set_viewport_cmd& c) { set_viewport({float(c.x), float(c.y), float(c.width), float(c.height), 0, 1}); }
+    void execute(const set_scissor_cmd& c) {
+        if (!target) return;
+        if (!c.enabled) full_scissor();
+        else set_scissor({{c.x, c.y}, {std::uint32_t(c.width), std::uint32_t(c.height)}});
     }
+    void execute(const bind_pipeline_cmd& c) {
+        const std::size_t* index = dev.pipelines_.get(c.pipeline);
+        pipeline = index && target ? &dev.pipeline_objects_[*index] : nullptr;
+        pipeline_bound = false;
+        if (!pipeline) return;
+        auto v = dev.variant(*pipeline, vk_device::color_format(*target), vk_device::has_depth(*target));
+        if (!v) {  // building the pipeline for this target failed: the device's own error
+            fail(v.err());
+            pipeline = nullptr;
+            return;
+        }
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, *v);
+        ++pipeline_binds;
+        pipeline_bound = true;
+    }
+    void execute(const bind_vertex_buffer_cmd& c) {
+        if (const vk_buffer* b = dev.buffers_.get(c.buffer)) {
+            const VkDeviceSize offset = dev.ring_base(*b) + c.offset;
+            vkCmdBindVertexBuffers(cmd, c.stream, 1, &b->buffer, &offset);
+        }
+    }
+    void execute(const bind_index_buffer_cmd& c) {
+        if ((index_buffer = dev.buffers_.get(c.buffer)))
+            vkCmdBindIndexBuffer(cmd, index_buffer->buffer, dev.ring_base(*index_buffer) + c.offset,
+                                 c.format == std::uint32_t(index_type::u16) ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
+    }
+    void execute(const bind_instances_cmd& c) {
+        if (const vk_buffer* b = dev.buffers_.get(c.buffer)) {
+            const VkDeviceSize offset = dev.ring_base(*b) + c.offset;
+            vkCmdBindVertexBuffers(cmd, instance_binding, 1, &b->buffer, &offset);
+        }
+    }
+    void execute(const bind_parameters_cmd& c) {
+        const vk_parameters* p = dev.parameters_.get(c.parameters);
+        if (!p) return;
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, dev.pipeline_layout_, 1, 1, &p->set, 0, nullptr);
+        ++descriptor_binds;
+    }
+    void execute(const draw_indexed_cmd& c) {
+        if (!target || !pipeline_bound || !index_buffer) return;
+        vkCmdDrawIndexed(cmd, c.index_count, c.instance_count, c.first_index, c.base_vertex, c.first_instance);
+        ++draws;
+    }
+    void execute(const debug_group_begin_cmd& c) {
+        if (!dev.begin_label_) return;
+        const std::string name(stream->text(c.label));
+        const VkDebugUtilsLabelEXT l{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT, nullptr, name.c_str(), {0, 0, 0, 0}};
+        dev.begin_label_(cmd, &l);
+    }
+    void execute(const debug_group_end_cmd&) {
+        if (dev.end_label_) dev.end_label_(cmd);
+    }
+    // A range's own start: its secondary is begun by whoever records it.
+    void execute(const begin_range_cmd&) {}
 };
+
+// The commands a draw range may hold: those the recorder records.
+template <class C>
+concept range_command = requires(vk_recorder& r, const C& c) { r.execute(c); };
 
 }  // namespace pace::vk

@@ -3,7 +3,6 @@
 #include <string>
 
 #include "pace/handle_error.hpp"
-#include "pace/pass_constants.hpp"
 
 namespace pace {
 
@@ -31,23 +30,13 @@ public:
         if (!size) return size.err();
         return buffers_.insert({*size, d.usage, d.name});
     }
-    result<texture_handle> create_texture(const texture_desc& d) override {
-        if (d.width == 0 || d.height == 0) return make_error(log_code::invalid_argument, "texture '" + d.name + "': size is 0");
-        return textures_.insert(d.width);
-    }
+    result<texture_handle> create_texture(const texture_desc& d) override { return textures_.insert(d.width); }
     result<pipeline_handle> create_pipeline(const pipeline_desc& d) override {
         if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
         return pipelines_.insert(pipeline_key(d));
     }
-    result<parameter_block_handle> create_parameter_block(const parameter_block_desc& d) override {
-        if (status s = check_limits(d); !s) return s.err();
-        for (const texture_binding& t : d.textures)
-            if (textures_.state(t.texture) != handle_state::live)
-                return make_error(log_code::stale_handle, "parameter block '" + d.name + "': texture handle not live");
-        return parameters_.insert(0);
-    }
+    result<parameter_block_handle> create_parameter_block(const parameter_block_desc&) override { return parameters_.insert(0); }
     result<render_target_handle> create_render_target(const render_target_desc& d) override {
-        if (status s = check_attachments(d); !s) return s.err();
         const texture_handle color = d.has_color ? textures_.insert(d.width) : texture_handle{};
         const texture_handle depth = d.has_depth ? textures_.insert(d.width) : texture_handle{};
         return targets_.insert({d.width, d.height, color, depth});
@@ -77,10 +66,9 @@ public:
         return erase(targets_, h, "render target");
     }
 
-    status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override {
-        const buffer_record* b = buffers_.get(h);
-        if (!b) return not_live(buffers_.state(h), "update_buffer", "buffer", h);
-        return check_update(b->name, b->size, offset, bytes.size());
+    status update_buffer(buffer_handle h, std::uint64_t, std::span<const std::byte>) override {
+        if (!buffers_.get(h)) return not_live(buffers_.state(h), "update_buffer", "buffer", h);
+        return {};
     }
 
     status execute(const command_stream& stream) override;
@@ -110,77 +98,49 @@ private:
     handle_pool<int, parameter_block_tag> parameters_;
     handle_pool<render_target_record, render_target_tag> targets_;
     backend_counters counters_;
-    // What a frame has bound so far: it carries over from part to part.
-    struct frame_state {
-        bool in_pass = false, have_pipeline = false, have_index = false;
-    } frame_;
     status run(const command_stream& stream);
 };
 
-status null_backend::execute(const command_stream& stream) {
-    status first = run(stream);
-    if (frame_.in_pass) {
-        ++counters_.errors;
-        error e = make_error(log_code::invalid_argument, "stream ends inside a pass");
-        log(log_level::error, e.code, e.message);
-        if (first.ok()) first = std::move(e);
+// Counts what a frame holds. The checks are the validating layer's (validating_backend.hpp):
+// under it, a stream arrives valid and balanced.
+struct null_executor {
+    backend_counters& counters;
+
+    template <class C>
+    void count(const C&) {
+        ++counters.commands;
     }
-    frame_ = {};
+    void execute(const begin_pass_cmd& c) { count(c); }
+    void execute(const end_pass_cmd& c) { count(c); }
+    void execute(const set_viewport_cmd& c) { count(c); }
+    void execute(const set_scissor_cmd& c) { count(c); }
+    void execute(const bind_pipeline_cmd& c) { count(c); }
+    void execute(const bind_vertex_buffer_cmd& c) { count(c); }
+    void execute(const bind_index_buffer_cmd& c) { count(c); }
+    void execute(const bind_parameters_cmd& c) { count(c); }
+    void execute(const bind_instances_cmd& c) { count(c); }
+    void execute(const set_pass_constants_cmd& c) { count(c); }
+    void execute(const update_buffer_cmd& c) { count(c); }
+    void execute(const draw_indexed_cmd& c) {
+        count(c);
+        ++counters.draws;
+    }
+    void execute(const debug_group_begin_cmd& c) { count(c); }
+    void execute(const debug_group_end_cmd& c) { count(c); }
+    void execute(const timestamp_cmd& c) { count(c); }
+    void execute(const begin_range_cmd& c) { count(c); }
+};
+
+status null_backend::execute(const command_stream& stream) {
+    status s = run(stream);
     ++counters_.frames;
-    return first;
+    return s;
 }
 
 status null_backend::run(const command_stream& stream) {
-    status first;
-    bool& in_pass = frame_.in_pass;
-    bool& have_pipeline = frame_.have_pipeline;
-    bool& have_index = frame_.have_index;
-    auto fail = [&](error e) {
-        ++counters_.errors;
-        log(log_level::error, e.code, e.message);
-        if (first.ok()) first = std::move(e);
-    };
-    auto check = [&](auto& pool, auto h, const char* where, const char* what) {
-        if (pool.state(h) != handle_state::live) {
-            fail(not_live(pool.state(h), where, what, h));
-            return false;
-        }
-        return true;
-    };
-    dispatch(stream, [&](const auto& c) {
-        using C = std::remove_cvref_t<decltype(c)>;
-        ++counters_.commands;
-        if constexpr (std::is_same_v<C, begin_pass_cmd>) {
-            if (in_pass) fail(make_error(log_code::invalid_argument, "begin_pass inside a pass"));
-            if (c.target.valid()) check(targets_, c.target, "begin_pass", "render target");
-            in_pass = true;
-            have_pipeline = have_index = false;
-        } else if constexpr (std::is_same_v<C, end_pass_cmd>) {
-            if (!in_pass) fail(make_error(log_code::invalid_argument, "end_pass outside a pass"));
-            in_pass = false;
-        } else if constexpr (std::is_same_v<C, bind_pipeline_cmd>) {
-            have_pipeline = check(pipelines_, c.pipeline, "bind_pipeline", "pipeline");
-        } else if constexpr (std::is_same_v<C, bind_vertex_buffer_cmd>) {
-            check(buffers_, c.buffer, "bind_vertex_buffer", "buffer");
-        } else if constexpr (std::is_same_v<C, bind_index_buffer_cmd>) {
-            have_index = check(buffers_, c.buffer, "bind_index_buffer", "buffer");
-        } else if constexpr (std::is_same_v<C, bind_instances_cmd>) {
-            check(buffers_, c.buffer, "bind_instances", "buffer");
-        } else if constexpr (std::is_same_v<C, bind_parameters_cmd>) {
-            check(parameters_, c.parameters, "bind_parameters", "parameter block");
-        } else if constexpr (std::is_same_v<C, set_pass_constants_cmd>) {
-            if (c.data.size != sizeof(pass_constants))
-                fail(make_error(log_code::invalid_argument, "set_pass_constants: " + std::to_string(c.data.size) +
-                                                                " bytes, expected " + std::to_string(sizeof(pass_constants))));
-        } else if constexpr (std::is_same_v<C, update_buffer_cmd>) {
-            if (status s = update_buffer(c.buffer, c.offset, stream.data(c.data)); !s) fail(s.err());
-        } else if constexpr (std::is_same_v<C, draw_indexed_cmd>) {
-            if (!in_pass || !have_pipeline || !have_index)
-                fail(make_error(log_code::invalid_argument, "draw_indexed outside a pass or without pipeline and index buffer"));
-            ++counters_.draws;
-        }
-    });
-    return first;
+    null_executor e{counters_};
+    execute_commands(stream, e);
+    return {};
 }
 
 }  // namespace

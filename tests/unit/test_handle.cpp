@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "pace/backend_registry.hpp"
 #include "pace/handle.hpp"
 #include "test_helpers.hpp"
 
@@ -53,9 +54,15 @@ TEST(null_backend, destroyed_buffer_is_reported_stale) {
     EXPECT_EQ(b->destroy(h).err().code, log_code::stale_handle);
 }
 
-TEST(null_backend, executing_a_stream_with_a_stale_handle_fails_and_counts) {
+// The null backend behind the validating layer, as make_backend gives it with validate on.
+std::unique_ptr<backend> validated_null() {
+    auto made = make_backend("null", {.validate = true});
+    return made ? std::move(*made) : nullptr;
+}
+
+TEST(validated_null_backend, executing_a_stream_with_a_stale_handle_fails_and_counts) {
     test::log_capture logs;
-    auto b = make_null_backend();
+    auto b = validated_null();
     const buffer_handle h = *b->create_buffer({.name = "b", .size = 64});
     ASSERT_TRUE(b->destroy(h).ok());
     command_stream s;
@@ -69,8 +76,8 @@ TEST(null_backend, executing_a_stream_with_a_stale_handle_fails_and_counts) {
     EXPECT_TRUE(logs.saw(log_code::stale_handle));
 }
 
-TEST(null_backend, update_past_the_end_is_out_of_range) {
-    auto b = make_null_backend();
+TEST(validated_null_backend, update_past_the_end_is_out_of_range) {
+    auto b = validated_null();
     const buffer_handle h = *b->create_buffer({.name = "b", .size = 16});
     const std::byte bytes[8]{};
     EXPECT_TRUE(b->update_buffer(h, 8, bytes).ok());
@@ -80,8 +87,8 @@ TEST(null_backend, update_past_the_end_is_out_of_range) {
     EXPECT_EQ(b->create_buffer({.name = "empty"}).err().message, "buffer 'empty': size is 0");
 }
 
-TEST(null_backend, parameter_block_limits_are_enforced) {
-    auto b = make_null_backend();
+TEST(validated_null_backend, parameter_block_limits_are_enforced) {
+    auto b = validated_null();
     parameter_block_desc big{.name = "big"};
     big.constants.resize(parameter_block_desc::max_constants + 1);
     EXPECT_EQ(b->create_parameter_block(big).err().message, "parameter block 'big': constants over 256 bytes");

@@ -126,7 +126,7 @@ TEST(render_thread, calls_after_frames_see_them_executed) {
 }
 
 TEST(render_thread, an_error_in_a_frame_comes_back_from_a_later_call) {
-    auto rt = make_render_thread_backend("null", {});
+    auto rt = make_render_thread_backend("null", {.validate = true});
     ASSERT_TRUE(rt.ok());
     auto buf = (*rt)->create_buffer({.name = "gone", .kind = buffer_kind::vertex, .size = 64});
     ASSERT_TRUE(buf.ok());

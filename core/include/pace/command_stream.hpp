@@ -139,6 +139,23 @@ void dispatch(const command_stream& stream, H&& h) {
     dispatch(stream, 0, stream.command_bytes(), std::forward<H>(h));
 }
 
+// A command executor: one execute(const X_cmd&) member for each command of command_list.inc.
+// Backends run their streams through execute_commands, so a command added to the list that a
+// backend does not handle fails to compile there instead of being skipped.
+#define PACE_EXECUTOR_REQUIRES(name) &&requires(E & e, const name##_cmd& c) { e.execute(c); }
+template <class E>
+concept command_executor = true PACE_COMMAND_LIST(PACE_EXECUTOR_REQUIRES);
+#undef PACE_EXECUTOR_REQUIRES
+
+template <command_executor E>
+void execute_commands(const command_stream& stream, std::size_t from, std::size_t to, E& e) {
+    dispatch(stream, from, to, [&](const auto& c) { e.execute(c); });
+}
+template <command_executor E>
+void execute_commands(const command_stream& stream, E& e) {
+    execute_commands(stream, 0, stream.command_bytes(), e);
+}
+
 // Re-records every command of `from` (with its blobs) into `to`: a replay through the dispatcher.
 void replay(const command_stream& from, command_stream& to);
 // The same for the commands whose headers lie in [begin, end) of from's command arena.

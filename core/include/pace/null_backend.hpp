@@ -1,6 +1,7 @@
-// The null backend: executes streams by checking and counting them, draws nothing. It validates
-// every handle a command names (a stale one is an error), so the CPU pipeline can be tested and
-// benchmarked without a GPU.
+// The null backend: executes streams by counting them, draws nothing, so the CPU pipeline can be
+// tested and benchmarked without a GPU. It checks nothing itself: make_backend("null") with
+// backend_options::validate puts the validating layer in front of it (validating_backend.hpp),
+// as for every backend.
 #pragma once
 
 #include <memory>
