@@ -30,6 +30,10 @@ usage: ./pace.sh COMMAND [ARGS]
   fuzz [SECONDS]         build the libFuzzer targets (clang, ASan+UBSan) in build-fuzz/ and
                         run each for SECONDS (default 60) from its seeds in fuzz/corpus/;
                         a crash, leak or UB report fails it, and the input is kept
+  soak [FRAMES] [SHOWCASE_FRAMES] [SIZE]
+                        build, then soak gl and vk, serial and threaded (FRAMES, default
+                        10000) and the showcase on each (default 2000 frames), at SIZE
+                        (default 320x180): resident memory and live objects must stay flat
   results               build, then regenerate the README's Results: compare on gl and vk
                         (1280x720 and 320x180), instance sweeps on gl and vk, a thread
                         sweep on null; into docs/results/
@@ -164,6 +168,7 @@ case "$cmd" in
     fi
     ;;
   fuzz) fuzz "$@" ;;
+  soak) build_in build; bench/soak.sh "$@" ;;
   results)
     build_in build
     mkdir -p docs/results

@@ -28,7 +28,7 @@ if(PACE_BUILD_BENCH)
   target_link_libraries(pace_baselines PUBLIC pace_core PRIVATE pace_gl pace_pacemark_scene Vulkan::Vulkan)
 
   add_executable(pacemark pacemark/main.cpp pacemark/options.cpp pacemark/report.cpp pacemark/compare.cpp
-                          pacemark/measure.cpp pacemark/sweep.cpp pacemark/svg_plot.cpp pacemark/trace.cpp)
+                          pacemark/measure.cpp pacemark/soak.cpp pacemark/sweep.cpp pacemark/svg_plot.cpp pacemark/trace.cpp)
   target_link_libraries(pacemark PRIVATE pace_pacemark_scene pace_gl pace_vk pace_baselines pace_compare
                       nlohmann_json::nlohmann_json)
 endif()

@@ -251,6 +251,10 @@ if(TARGET pacemark)
                     --backend null --mesh /dev/zero --frames 1 --warmup 0)
   pacemark_cli_test(config_device_refused 1 "/dev/zero: not a regular file"
                     --backend null --scene showcase --config /dev/zero --frames 1 --warmup 0)
+  pacemark_cli_test(bad_soak 2 "flag '--soak' expects minutes, above 0 and at most 1440, got '0'" --soak 0)
+  pacemark_cli_test(soak_one_backend 2 "flag '--soak' runs one backend and one pipeline" --soak 1 --backend gl,vk)
+  pacemark_cli_test(validate_counts_live_objects 0 "live objects buffers 3  textures 0  pipelines 1  parameter_blocks 6  render_targets 0"
+                    --backend null --validate --frames 3 --warmup 0)
   pacemark_cli_test(report_932 0 "\"visible_instances\": 932"
                     --backend null --instances 8000 --warmup 0 --frames 1 --report ${OUT}/r.json --quiet --print-report)
 endif()

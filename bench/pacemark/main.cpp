@@ -17,6 +17,7 @@
 #include "pace/vk/vk_backend.hpp"
 #include "pacemark_scene.hpp"
 #include "report.hpp"
+#include "soak.hpp"
 #include "sweep.hpp"
 #include "trace.hpp"
 
@@ -129,6 +130,7 @@ int main(int argc, char** argv) {
     // TBB keeps no more workers than cores unless told: --threads above that is honoured.
     const tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
                                       std::max<std::size_t>(o.threads, std::size_t(tbb::info::default_concurrency())));
+    if (o.soak_minutes > 0) return run_soak(o);
     if (o.compare) return run_compare(o);
     if (!o.sweep_key.empty()) {
         std::string command = "pacemark";

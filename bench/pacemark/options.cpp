@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <functional>
 #include <map>
 
@@ -81,6 +82,9 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       (tbb::parallel_sort)
   --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for
                       the rasterizer, which costs about a millisecond per pass)
+  --soak MINUTES      render for MINUTES (or --frames frames, when given, whichever comes
+                      first) through the validating layer, sampling resident memory and the
+                      live object counts; the verdict says whether either grew after warm-up
   --validate          wrap the backend in Pace's validating layer: every call and command
                       checked (handles, ranges, pass state, limits) before the backend sees it
   --quiet             no summary on stdout
@@ -120,7 +124,13 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--device", {[&](const std::string& v) { o.device = v; return !v.empty(); }, "a device index or name"}},
         {"--instances", {[&](const std::string& v) { return parse_u32(v, o.instances, 1) && o.instances <= max_instances; },
                          instances_expected}},
-        {"--frames", {[&](const std::string& v) { return parse_u32(v, o.frames, 1); }, "a positive integer"}},
+        {"--frames", {[&](const std::string& v) { return o.frames_given = parse_u32(v, o.frames, 1); }, "a positive integer"}},
+        {"--soak", {[&](const std::string& v) {
+                        char* end = nullptr;
+                        o.soak_minutes = std::strtod(v.c_str(), &end);
+                        return !v.empty() && end == v.c_str() + v.size() && o.soak_minutes > 0 && o.soak_minutes <= 24 * 60;
+                    },
+                    "minutes, above 0 and at most 1440"}},
         {"--warmup", {[&](const std::string& v) { return parse_u32(v, o.warmup, 0); }, "a non-negative integer"}},
         {"--size", {[&](const std::string& v) { return parse_size(v, o.width, o.height); }, size_expected}},
         {"--scene", {[&](const std::string& v) { o.scene = v; return v == "pacemark" || v == "showcase"; },
@@ -189,6 +199,9 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
     if (o.scene == "showcase" && (o.compare || o.mode != "pace" || !o.sweep_key.empty()))
         return {std::nullopt, "flag '--scene showcase' renders the showcase; the baselines and sweeps measure the "
                               "pacemark scene, so drop --compare, --mode and --sweep"};
+    if (o.soak_minutes > 0 && (o.compare || o.mode != "pace" || !o.sweep_key.empty() || o.backend.find(',') != std::string::npos ||
+                               o.pipeline.find(',') != std::string::npos || !o.trace.empty()))
+        return {std::nullopt, "flag '--soak' runs one backend and one pipeline; drop --compare, --mode, --sweep, --trace and lists"};
     if (o.compare && o.mode != "pace") return {std::nullopt, "flag '--compare' runs every mode; drop '--mode'"};
     if (o.pipeline.find(',') != std::string::npos &&
         (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos || !o.sweep_key.empty() ||

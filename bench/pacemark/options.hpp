@@ -38,7 +38,9 @@ struct options {
     bool list_backends = false;
     bool help = false;
     bool quiet = false;
-    bool validate = backend_options{}.validate;  // the validating layer: on in debug builds, --validate
+    bool validate = backend_options{}.validate;
+    double soak_minutes = 0;  // --soak: render until then (or --frames, when given), sampling memory
+    bool frames_given = false;  // the validating layer: on in debug builds, --validate
 };
 
 struct parse_outcome {

@@ -29,6 +29,7 @@ std::string si(double v) {
 std::vector<std::pair<std::string, double>> details_per_frame(const run_result& r) {
     std::vector<std::pair<std::string, double>> out;
     for (const named_count& after : r.details_after) {
+        if (after.name.rfind("objects.", 0) == 0) continue;  // live objects (the validating layer's): a level, not a rate
         std::uint64_t before = 0;
         for (const named_count& b : r.details_before)
             if (b.name == after.name) before = b.value;
@@ -160,7 +161,11 @@ std::string summary(const run_result& r) {
     }
     out += "(medians)\n";
     out += profile_text(r);
-    if (!r.details_after.empty()) {
+    std::string objects;
+    for (const named_count& d : r.details_after)
+        if (d.name.rfind("objects.", 0) == 0) objects += d.name.substr(8) + " " + std::to_string(d.value) + "  ";
+    if (!objects.empty()) out += "  live objects " + objects + "\n";
+    if (!details_per_frame(r).empty()) {
         out += "  per frame    ";
         for (const auto& [name, per_frame] : details_per_frame(r)) {
             std::snprintf(buf, sizeof buf, "%s %.1f  ", name.c_str(), per_frame);

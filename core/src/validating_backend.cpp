@@ -24,6 +24,11 @@ public:
         auto it = slots_.find(h.index);
         return it != slots_.end() && it->second.live && it->second.generation == h.generation ? &it->second.info : nullptr;
     }
+    std::uint64_t live_count() const {
+        std::uint64_t n = 0;
+        for (const auto& [index, s] : slots_) n += s.live;
+        return n;
+    }
     handle_state state(handle<Tag> h) const {
         if (get(h)) return handle_state::live;
         auto it = slots_.find(h.index);
@@ -196,7 +201,16 @@ private:
         c.errors += errors_;
         return c;
     }
-    std::vector<named_count> checked_details() const { return inner_->details(); }
+    // The backend's own figures, and the live objects of each kind (the soak watches them).
+    std::vector<named_count> checked_details() const {
+        std::vector<named_count> d = inner_->details();
+        d.push_back({"objects.buffers", buffers_.live_count()});
+        d.push_back({"objects.textures", textures_.live_count()});
+        d.push_back({"objects.pipelines", pipelines_.live_count()});
+        d.push_back({"objects.parameter_blocks", parameters_.live_count()});
+        d.push_back({"objects.render_targets", targets_.live_count()});
+        return d;
+    }
     std::vector<gpu_pass_time> checked_gpu_times() { return inner_->gpu_times(); }
     status checked_finish() { return inner_->finish(); }
 
