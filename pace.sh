@@ -23,7 +23,9 @@ usage: ./pace.sh COMMAND [ARGS]
                         writes out/pacemark.{png,json}, out/trace.json, out/sweep.{json,csv,svg}
   test [--sanitize]     build, then run the whole ctest suite (unit, parallel, backend,
                         conformance, window); --sanitize builds with ASan+UBSan in
-                        build-asan/ and runs the unit label; --sanitize=thread builds
+                        build-asan/ and runs the unit label, then the backend and
+                        conformance tests (Mesa's own leaks suppressed by library in
+                        tests/sanitizers/lsan.supp); --sanitize=thread builds
                         with TSan in build-tsan/ and runs the parallel label
   test --update-goldens build, redraw every conformance scene and rewrite tests/golden/
                         (for review: it says which images are new or changed)
@@ -161,10 +163,21 @@ case "$cmd" in
       cmake --build build-tsan -j "$JOBS" --target pace_parallel_tests
       ctest --test-dir build-tsan --output-on-failure -j "$JOBS" -L parallel
     else
+      # The unit label under ASan+UBSan, then the backend and conformance tests on every headless
+      # context: leaks inside Mesa's drivers and the validation layer are suppressed by library
+      # (tests/sanitizers/lsan.supp), with the drivers kept loaded until the leak check.
       export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
       export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-      build_in build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=address
+      configure_in build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=address
+      cmake --build build-asan -j "$JOBS" --target pace_unit_tests pacemark pace_backend_tests pace_conformance_tests \
+        pace-compare pace-conformance pace_keep_loaded
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit
+      preload="$(g++ -print-file-name=libasan.so) $PWD/build-asan/lib/libpace_keep_loaded.so"
+      for t in pace_backend_tests pace_conformance_tests; do
+        echo "pace.sh: $t under ASan+UBSan"
+        LD_PRELOAD="$preload" LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0" \
+          "build-asan/bin/$t" --gtest_brief=1  # headless contexts only: no display needed
+      done
     fi
     ;;
   fuzz) fuzz "$@" ;;

@@ -37,6 +37,13 @@ gtest_discover_tests(pace_parallel_tests
   PROPERTIES LABELS parallel
   DISCOVERY_TIMEOUT 60)
 
+# The ASan+UBSan runs of the GPU tests preload this (./pace.sh test --sanitize): it keeps Mesa's
+# drivers loaded until LeakSanitizer has looked, so tests/sanitizers/lsan.supp can name them.
+if(PACE_SANITIZE STREQUAL "address")
+  add_library(pace_keep_loaded MODULE sanitizers/keep_loaded.cpp)
+  set_target_properties(pace_keep_loaded PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+endif()
+
 # The headless backend cases every GPU test runs on.
 add_library(pace_test_support STATIC support/backend_cases.cpp support/scene_kit.cpp)
 target_link_libraries(pace_test_support PUBLIC pace_core pace_gl pace_vk)
