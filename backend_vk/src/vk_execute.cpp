@@ -326,8 +326,12 @@ struct vk_executor {
         VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
         mb.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
         mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        mb.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-        mb.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT;
+        // What reads an uploaded buffer (vertices, indices, constants) and the next upload.
+        mb.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT |
+                          VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                          VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+        mb.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT |
+                           VK_ACCESS_2_TRANSFER_WRITE_BIT;
         const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 1, &mb, 0, nullptr, 0, nullptr};
         vkCmdPipelineBarrier2(cmd, &dep);
     }
@@ -392,7 +396,7 @@ status vk_device::execute(const command_stream& stream) {
     VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     if (presenting) {
         wait.semaphore = acquired_[frame_slot_];
-        wait.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+        wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;  // the acquired image is first written by the blit
         signal.semaphore = window_->ready_semaphore(image);
         signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
         submit.waitSemaphoreInfoCount = 1;

@@ -4,6 +4,7 @@
 
 #include "pace/handle_error.hpp"
 
+#include "vk_barriers.hpp"
 #include "vk_device.hpp"
 
 namespace pace::vk {
@@ -178,18 +179,7 @@ void vk_device::free_image(vk_image& img) {
 
 void vk_device::transition(VkCommandBuffer cmd, vk_image& img, VkImageLayout to) {
     if (img.layout == to) return;
-    // Conservative: everything before, everything after. Frames here are a few passes, so a
-    // tighter mask would buy little and cost correctness risk.
-    VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-    b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    b.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
-    b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    b.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
-    b.oldLayout = img.layout;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = img.image;
-    b.subresourceRange = {img.aspect, 0, img.levels, 0, 1};
+    const VkImageMemoryBarrier2 b = layout_barrier(img.image, img.aspect, img.levels, img.layout, to);
     const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 0, nullptr, 0, nullptr, 1, &b};
     vkCmdPipelineBarrier2(cmd, &dep);
     img.layout = to;

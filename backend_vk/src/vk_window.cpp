@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "vk_barriers.hpp"
 #include "vk_device.hpp"
 #include "vk_window.hpp"
 
@@ -136,30 +137,22 @@ bool vk_window::acquire(VkPhysicalDevice gpu, VkDevice device, VkSemaphore signa
 }
 
 void vk_window::record_blit(VkCommandBuffer cmd, vk_image& frame, std::uint32_t index) {
-    auto barrier = [&](VkImage image, VkImageLayout from, VkImageLayout to) {
-        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-        b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-        b.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
-        b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-        b.dstAccessMask = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
-        b.oldLayout = from;
-        b.newLayout = to;
-        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        b.image = image;
-        b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    auto barrier = [&](VkImage image, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 after) {
+        const VkImageMemoryBarrier2 b = layout_barrier(image, VK_IMAGE_ASPECT_COLOR_BIT, 1, from, to, after);
         const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 0, nullptr, 0, nullptr, 1, &b};
         vkCmdPipelineBarrier2(cmd, &dep);
     };
-    barrier(frame.image, frame.layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    barrier(frame.image, frame.layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_NONE);
     frame.layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    barrier(images_[index], VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    // Chained to the acquire semaphore, which the submit waits on at the blit stage.
+    barrier(images_[index], VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT);
     const VkImageBlit blit{{VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
                            {{0, std::int32_t(frame.height), 0}, {std::int32_t(frame.width), 0, 1}},  // the one flip
                            {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
                            {{0, 0, 0}, {std::int32_t(extent_.width), std::int32_t(extent_.height), 1}}};
     vkCmdBlitImage(cmd, frame.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, images_[index],
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_NEAREST);
-    barrier(images_[index], VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    barrier(images_[index], VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE);
 }
 
 void vk_window::present(VkPhysicalDevice gpu, VkDevice device, VkQueue queue, std::uint32_t index) {
