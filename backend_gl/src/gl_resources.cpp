@@ -109,7 +109,6 @@ status gl_device::destroy(buffer_handle h) {
 
 result<texture_handle> gl_device::create_texture(const texture_desc& d) {
     bind_context();
-    if (d.width == 0 || d.height == 0) return make_error(log_code::invalid_argument, "texture '" + d.name + "': size is 0");
     if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * 4)  // RGBA8 or float depth
         return make_error(log_code::invalid_argument, "texture '" + d.name + "': " + std::to_string(d.pixels.size()) +
                                                           " bytes of pixels for " + std::to_string(d.width) + "x" +
@@ -132,8 +131,6 @@ status gl_device::destroy(texture_handle h) {
     bind_context();
     gl_texture* t = textures_.get(h);
     if (!t) return not_live(textures_.state(h), "texture", h);
-    if (t->owned_by_target)
-        return make_error(log_code::invalid_argument, "destroy: the texture belongs to a render target; destroy that");
     gl_.DeleteTextures(1, &t->name);
     textures_.erase(h);
     return {};
@@ -158,7 +155,6 @@ GLuint gl_device::sampler_for(const sampler_desc& s) {
 }
 
 result<gl_target> gl_device::make_target(const render_target_desc& d) {
-    if (status s = check_attachments(d); !s) return s.err();
     const std::uint32_t w = d.width, h = d.height;
     gl_target t;
     t.width = w, t.height = h, t.format = d.color_format;
@@ -208,14 +204,12 @@ const gl_target* gl_device::target_of(render_target_handle h) { return h.valid()
 result<texture_handle> gl_device::target_texture(render_target_handle h) {
     const gl_target* t = h.valid() ? targets_.get(h) : &default_target_;
     if (!t) return not_live(targets_.state(h), "render target", h);
-    if (!t->color.valid()) return make_error(log_code::invalid_argument, "target_texture: the target has no colour");
     return t->color;
 }
 
 result<texture_handle> gl_device::target_depth_texture(render_target_handle h) {
     const gl_target* t = h.valid() ? targets_.get(h) : &default_target_;
     if (!t) return not_live(targets_.state(h), "render target", h);
-    if (!t->depth_texture.valid()) return make_error(log_code::invalid_argument, "target_depth_texture: the target has no depth");
     return t->depth_texture;
 }
 
@@ -235,11 +229,6 @@ status gl_device::destroy(render_target_handle h) {
 
 result<parameter_block_handle> gl_device::create_parameter_block(const parameter_block_desc& d) {
     bind_context();
-    if (status s = check_limits(d); !s) return s.err();
-    for (const texture_binding& t : d.textures)
-        if (!textures_.get(t.texture))
-            return make_error(log_code::stale_handle, "parameter block '" + d.name + "': " +
-                                                          not_live(textures_.state(t.texture), "texture", t.texture).message);
     gl_parameters p;
     if (!d.constants.empty()) {
         p.constants = pool_->allocate(d.constants.size());

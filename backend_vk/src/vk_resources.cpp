@@ -186,7 +186,6 @@ void vk_device::transition(VkCommandBuffer cmd, vk_image& img, VkImageLayout to)
 }
 
 result<texture_handle> vk_device::create_texture(const texture_desc& d) {
-    if (d.width == 0 || d.height == 0) return make_error(log_code::invalid_argument, "texture '" + d.name + "': size is 0");
     if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * 4)
         return make_error(log_code::invalid_argument, "texture '" + d.name + "': " + std::to_string(d.pixels.size()) +
                                                           " bytes of pixels for " + std::to_string(d.width) + "x" +
@@ -274,8 +273,6 @@ result<texture_handle> vk_device::create_texture(const texture_desc& d) {
 status vk_device::destroy(texture_handle h) {
     vk_image* img = textures_.get(h);
     if (!img) return not_live(textures_.state(h), "texture", h);
-    if (img->owned_by_target)
-        return make_error(log_code::invalid_argument, "destroy: the texture belongs to a render target; destroy that");
     (void)finish();
     free_image(*img);
     textures_.erase(h);
@@ -300,7 +297,6 @@ VkSampler vk_device::sampler_for(const sampler_desc& s) {
 }
 
 result<render_target_handle> vk_device::create_render_target(const render_target_desc& d) {
-    if (status s = check_attachments(d); !s) return s.err();
     vk_target t;
     t.width = d.width, t.height = d.height, t.format = d.color_format;
     // Both attachments may be sampled by later passes (the depth as a shadow map).
@@ -329,14 +325,12 @@ vk_target* vk_device::target_of(render_target_handle h) { return h.valid() ? tar
 result<texture_handle> vk_device::target_texture(render_target_handle h) {
     const vk_target* t = target_of(h);
     if (!t) return not_live(targets_.state(h), "render target", h);
-    if (!t->color.valid()) return make_error(log_code::invalid_argument, "target_texture: the target has no colour");
     return t->color;
 }
 
 result<texture_handle> vk_device::target_depth_texture(render_target_handle h) {
     const vk_target* t = target_of(h);
     if (!t) return not_live(targets_.state(h), "render target", h);
-    if (!t->depth.valid()) return make_error(log_code::invalid_argument, "target_depth_texture: the target has no depth");
     return t->depth;
 }
 
@@ -354,11 +348,6 @@ status vk_device::destroy(render_target_handle h) {
 }
 
 result<parameter_block_handle> vk_device::create_parameter_block(const parameter_block_desc& d) {
-    if (status s = check_limits(d); !s) return s.err();
-    for (const texture_binding& t : d.textures)
-        if (!textures_.get(t.texture))
-            return make_error(log_code::stale_handle, "parameter block '" + d.name + "': " +
-                                                          not_live(textures_.state(t.texture), "texture", t.texture).message);
     vk_parameters p;
     p.textures = d.textures;
     // Every block has a uniform buffer, so the material layout is the same for all programs.
@@ -381,7 +370,10 @@ result<parameter_block_handle> vk_device::create_parameter_block(const parameter
     std::vector<VkDescriptorImageInfo> images;
     for (std::uint32_t i = 0; i < max_textures; ++i) {
         const texture_binding t = i < d.textures.size() ? d.textures[i] : texture_binding{blank_texture_, {}};
-        images.push_back({sampler_for(t.sampler), textures_.get(t.texture)->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+        // A texture that is not live (the validating layer refuses it) reads as the blank one.
+        const vk_image* img = textures_.get(t.texture);
+        if (!img) img = textures_.get(blank_texture_);
+        images.push_back({sampler_for(t.sampler), img->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
     }
     std::vector<VkWriteDescriptorSet> writes;
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};

@@ -55,6 +55,7 @@ struct texture_info {
 };
 struct target_info {
     std::uint32_t width, height;
+    bool has_color, has_depth;
     texture_handle color, depth;  // once asked for: they go with the target
 };
 struct parameters_info {
@@ -138,7 +139,7 @@ private:
                                                                          "; each side must be at most " +
                                                                          std::to_string(limits_.max_texture_size)));
         auto h = inner_->create_render_target(d);
-        if (h) targets_.add(*h, {d.width, d.height, {}, {}});
+        if (h) targets_.add(*h, {d.width, d.height, d.has_color, d.has_depth, {}, {}});
         return h;
     }
 
@@ -170,14 +171,23 @@ private:
     }
 
     result<texture_handle> target_texture_of(render_target_handle h, bool depth) {
+        const char* where = depth ? "target_depth_texture" : "target_texture";
         status s;
-        if (!live(targets_, h, depth ? "target_depth_texture" : "target_texture", "render target", s)) return s.err();
+        if (h.valid() && !live(targets_, h, where, "render target", s)) return s.err();
+        if (h.valid()) {
+            const target_info& t = *targets_.get(h);
+            if (!(depth ? t.has_depth : t.has_color))
+                return report(make_error(log_code::validate_target_attachment,
+                                         std::string(where) + ": the target has no " + (depth ? "depth" : "colour")));
+        }
         auto tex = depth ? inner_->target_depth_texture(h) : inner_->target_texture(h);
         if (tex) {
             textures_.add(*tex, {true});
-            target_info info = *targets_.get(h);
-            (depth ? info.depth : info.color) = *tex;
-            targets_.add(h, info);
+            if (h.valid()) {
+                target_info info = *targets_.get(h);
+                (depth ? info.depth : info.color) = *tex;
+                targets_.add(h, info);
+            }
         }
         return tex;
     }

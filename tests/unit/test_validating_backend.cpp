@@ -182,6 +182,9 @@ TEST(validating_backend, resource_calls_are_checked_against_the_limits) {
     ASSERT_TRUE(v.b->destroy(t).ok());
     EXPECT_EQ(v.b->destroy(color).err().code, log_code::stale_handle);
     EXPECT_EQ(v.b->update_buffer(v.vertices, 90, few).err().code, log_code::out_of_range);
+    const render_target_handle shadow = *v.b->create_render_target({.name = "shadow", .width = 8, .height = 8, .has_color = false});
+    EXPECT_EQ(v.b->target_texture(shadow).err().code, log_code::validate_target_attachment);
+    EXPECT_TRUE(v.b->target_depth_texture(shadow).ok());
 }
 
 }  // namespace

@@ -32,6 +32,7 @@ enum class log_level : std::uint8_t { debug, info, warning, error };
     X(validate_texture_data)                                                                  \
     X(validate_target_size)                                                                   \
     X(validate_target_texture_owned)                                                          \
+    X(validate_target_attachment)                                                             \
     X(validate_update_inside_pass)                                                            \
     X(validate_pass_inside_pass)                                                              \
     X(validate_end_pass_outside_pass)                                                         \
