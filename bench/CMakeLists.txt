@@ -2,7 +2,7 @@
 pkg_check_modules(glfw3 REQUIRED IMPORTED_TARGET glfw3)
 add_library(pace_pacemark_scene STATIC pacemark/pacemark_scene.cpp pacemark/showcase.cpp pacemark/showcase_controls.cpp)
 target_include_directories(pace_pacemark_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/pacemark)
-target_link_libraries(pace_pacemark_scene PUBLIC pace_core pace_config PRIVATE PkgConfig::glfw3)
+target_link_libraries(pace_pacemark_scene PUBLIC pace_core pace_passes pace_assets pace_config PRIVATE PkgConfig::glfw3)
 
 if(PACE_BUILD_BENCH)
   # Hand-written baselines: raw GL through the backend's loader and contexts, raw Vulkan through

@@ -5,5 +5,3 @@ add_library(pace::compare ALIAS pace_compare)
 target_include_directories(pace_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_compare PUBLIC pace_core PRIVATE nlohmann_json::nlohmann_json)
 
-add_executable(pace-compare tools/pace_compare.cpp)
-target_link_libraries(pace-compare PRIVATE pace_compare)

@@ -5,10 +5,8 @@ add_library(pace_core
   src/bounding_sphere.cpp
   src/buffer.cpp
   src/camera.cpp
-  src/clear_pass.cpp
   src/command_io.cpp
   src/command_stream.cpp
-  src/default_pass.cpp
   src/file_io.cpp
   src/first_fit.cpp
   src/image.cpp
@@ -16,17 +14,10 @@ add_library(pace_core
   src/log.cpp
   src/names.cpp
   src/null_backend.cpp
-  src/obj_import.cpp
   src/pipeline.cpp
   src/profiler.cpp
   src/radix_sort.cpp
   src/render_queue.cpp
-  src/overlay_pass.cpp
-  src/pass_drawable.cpp
-  src/shadow_map_pass.cpp
-  src/post_process_pass.cpp
-  src/sky_box_pass.cpp
-  src/debug_bounds_pass.cpp
   src/render_thread.cpp
   src/renderer.cpp
   src/scene_database.cpp
@@ -39,5 +30,5 @@ target_include_directories(pace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(pace_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_link_libraries(pace_core
   PUBLIC glm::glm TBB::tbb pace_options
-  PRIVATE tinyobjloader::tinyobjloader PkgConfig::stb)
+  PRIVATE PkgConfig::stb)
 set_target_properties(pace_core PROPERTIES OUTPUT_NAME pace_core)

@@ -78,6 +78,7 @@ add_library(pace_conformance STATIC
   conformance/suite.cpp
 )
 target_link_libraries(pace_conformance PUBLIC pace_test_support pace_compare pace_pacemark_scene)
+target_include_directories(pace_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/conformance)
 target_compile_definitions(pace_conformance PRIVATE
   PACE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   PACE_CONFORMANCE_OUT_DIR="${PACE_CONFORMANCE_OUT}"
@@ -89,8 +90,6 @@ gtest_discover_tests(pace_conformance_tests
   PROPERTIES LABELS conformance
   DISCOVERY_TIMEOUT 60)
 
-add_executable(pace-conformance conformance/pace_conformance.cpp)
-target_link_libraries(pace-conformance PRIVATE pace_conformance)
 
 # The two tools' command lines (label conformance).
 set(GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden)

@@ -67,6 +67,7 @@ int run_soak(const options& given) {
     auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
     double next_sample = 0;
     const bool tty = isatty(2) != 0;
+    std::uint64_t warm_rss = 0;  // resident memory when warm-up ended
     std::uint64_t f = 0;
     for (; f < frame_limit && elapsed() < limit_s; ++f) {
         if (ses->controls && !ses->controls->step()) break;
@@ -79,6 +80,16 @@ int run_soak(const options& given) {
         if (elapsed() >= next_sample) {
             (void)b.finish();  // what is in flight is counted where it belongs
             samples.push_back({f + 1, elapsed(), resident_kib(), live_objects(b)});
+            // A run that has more than doubled its memory since warm-up has answered: stop it
+            // before it takes the machine's memory with it.
+            const bool warm = o.frames_given ? f + 1 >= frame_limit / 10 : elapsed() >= limit_s / 10.0;
+            if (warm && !warm_rss) warm_rss = samples.back().rss_kib;
+            if (warm_rss && samples.back().rss_kib > 2 * warm_rss + (512u << 10)) {
+                std::fprintf(stderr, "pacemark: soak stopped at frame %llu: resident memory more than doubled since warm-up\n",
+                             (unsigned long long)(f + 1));
+                ++f;
+                break;
+            }
             next_sample += 1.0;  // a sample a second: reading /proc and the counts is cheap
             // A live line on a terminal; a line every twentieth sample otherwise.
             if (!o.quiet && (tty || samples.size() % 20 == 1))
@@ -95,7 +106,7 @@ int run_soak(const options& given) {
     if (!o.quiet && tty) std::fprintf(stderr, "\n");
     // Warm-up: the first tenth of the run (caches, pipelines, pools fill); judged from there on.
     // The run ends at its frame count or its time: the tenth is of whichever ended it.
-    const bool by_frames = f >= frame_limit;
+    const bool by_frames = f >= frame_limit || warm_rss != 0;
     std::size_t base = 0;
     while (base + 1 < samples.size() &&
            (by_frames ? samples[base].frame < f / 10 : samples[base].seconds < samples.back().seconds / 10.0))

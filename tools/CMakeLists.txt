@@ -1,0 +1,9 @@
+# The library's command-line tools: pace-compare (two images, as the conformance suite compares
+# them) and pace-conformance (the conformance suite's runner; built with the tests it shares).
+add_executable(pace-compare pace_compare.cpp)
+target_link_libraries(pace-compare PRIVATE pace_compare)
+
+if(TARGET pace_conformance)
+  add_executable(pace-conformance pace_conformance.cpp)
+  target_link_libraries(pace-conformance PRIVATE pace_conformance)
+endif()
