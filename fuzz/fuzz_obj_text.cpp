@@ -5,14 +5,12 @@
 
 #include "pace/log.hpp"
 #include "pace/obj_import.hpp"
+#include "split_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const bool quiet = (pace::set_logger([](pace::log_level, pace::log_code, std::string_view) {}), true);
     (void)quiet;
-    const std::string_view all(reinterpret_cast<const char*>(data), size);
-    const std::size_t nul = all.find('\0');
-    const std::string_view obj = all.substr(0, nul);
-    const std::string_view mtl = nul == std::string_view::npos ? std::string_view{} : all.substr(nul + 1);
+    const auto [obj, mtl] = split_at_nul(data, size);
     auto mesh = pace::import_obj_text(obj, mtl, "fuzz.obj");
     if (mesh) {
         // What an import returns is whole: every index names a vertex, every submesh lies in the indices.

@@ -1,7 +1,12 @@
 // Shared set-up for the unit tests: a null backend with a flat pipeline, materials and a quad.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "pace/camera.hpp"
@@ -11,6 +16,19 @@
 #include "pace/scene_database.hpp"
 
 namespace pace::test {
+
+// A fresh folder for one test, named after it, removed afterwards; write() puts a file in it.
+struct temp_dir {
+    std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                 ("pace_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    temp_dir() { std::filesystem::create_directories(path); }
+    ~temp_dir() { std::filesystem::remove_all(path); }
+    std::filesystem::path write(const std::string& name, const std::string& text) const {
+        std::filesystem::create_directories((path / name).parent_path());
+        std::ofstream(path / name, std::ios::binary) << text;
+        return path / name;
+    }
+};
 
 // Collects log messages while alive, so tests can assert on codes.
 struct log_capture {

@@ -12,23 +12,14 @@
 #include "pace/file_io.hpp"
 #include "pace/image.hpp"
 #include "pace/obj_import.hpp"
+#include "test_helpers.hpp"
 
 namespace pace {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct temp_dir {
-    fs::path path = fs::temp_directory_path() /
-                    ("pace_hostile_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    temp_dir() { fs::create_directories(path); }
-    ~temp_dir() { fs::remove_all(path); }
-    fs::path write(const std::string& name, const std::string& text) const {
-        fs::create_directories((path / name).parent_path());
-        std::ofstream(path / name, std::ios::binary) << text;
-        return path / name;
-    }
-};
+using test::temp_dir;
 
 bool contains(const std::string& s, std::string_view part) { return s.find(part) != std::string::npos; }
 

@@ -11,17 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Writes files into a fresh folder for one test.
-struct temp_dir {
-    fs::path path = fs::temp_directory_path() /
-                    ("pace_obj_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    temp_dir() { fs::create_directories(path); }
-    ~temp_dir() { fs::remove_all(path); }
-    fs::path write(const std::string& name, const std::string& text) const {
-        std::ofstream(path / name) << text;
-        return path / name;
-    }
-};
+using test::temp_dir;  // a fresh folder for one test
 
 constexpr const char* two_material_quad = R"(mtllib quad.mtl
 v 0 0 0
