@@ -23,6 +23,7 @@ add_executable(pace_unit_tests
   unit/test_render_thread.cpp
   unit/test_renderer_config.cpp
 )
+target_compile_definitions(pace_unit_tests PRIVATE PACE_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus")
 target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_config pace_pacemark_scene PkgConfig::stb GTest::gtest_main)
 gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit

@@ -103,6 +103,27 @@ TEST(hostile_obj, a_device_or_a_huge_file_is_refused_without_reading_it) {
     EXPECT_TRUE(contains(m.err().message, "the OBJ is 1024 MiB; the limit is 128 MiB")) << m.err().message;
 }
 
+// Inputs the fuzzers found (fuzz/corpus/*/regression-*): each imports whole or fails cleanly.
+TEST(hostile_obj, fuzzer_findings_import_whole_or_fail_cleanly) {
+    int seen = 0;
+    for (const auto& e : fs::directory_iterator(fs::path(PACE_FUZZ_CORPUS_DIR) / "obj_text")) {
+        if (e.path().filename().string().rfind("regression-", 0) != 0) continue;
+        ++seen;
+        auto bytes = read_file(e.path(), max_obj_bytes, "OBJ");
+        ASSERT_TRUE(bytes.ok()) << bytes.err().message;
+        const std::size_t nul = bytes->find('\0');
+        auto m = import_obj_text(std::string_view(*bytes).substr(0, nul),
+                                 nul == std::string::npos ? std::string_view{} : std::string_view(*bytes).substr(nul + 1),
+                                 e.path().filename().string());
+        if (!m) continue;  // an error is a clean end
+        for (std::uint32_t i : m->indices) ASSERT_LT(i, m->positions.size()) << e.path();
+        if (!m->uvs.empty()) {
+            EXPECT_EQ(m->uvs.size(), m->positions.size()) << e.path();
+        }
+    }
+    EXPECT_GE(seen, 1) << "the regression inputs are in " << PACE_FUZZ_CORPUS_DIR;
+}
+
 // --- renderer configuration ---
 
 TEST(hostile_config, deep_nesting_is_an_error_not_a_stack_overflow) {
