@@ -12,12 +12,11 @@
 #include <tiny_obj_loader.h>
 
 #include "pace/file_io.hpp"
+#include "pace/text_lines.hpp"
 
 namespace pace {
 
 namespace {
-
-bool is_tag(std::string_view tag, std::string_view t) { return tag == t; }
 
 // Splits a line at spaces and tabs.
 std::vector<std::string_view> words(std::string_view line) {
@@ -54,18 +53,12 @@ std::string check_lines(std::string_view text, std::string_view name) {
     std::size_t line_no = 0;
     auto at = [&](std::size_t line) { return std::string(name) + ":" + std::to_string(line) + ": "; };
     while (!text.empty()) {
-        const std::size_t nl = text.find('\n');
-        std::string_view line = text.substr(0, nl);
-        text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
+        const std::string_view line = next_line(text);
         ++line_no;
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        for (char ch : line) {
-            const auto c = static_cast<unsigned char>(ch);
-            if ((c < 0x20 && c != '\t') || c == 0x7f) {
-                char hex[8];
-                std::snprintf(hex, sizeof hex, "0x%02x", c);
-                return at(line_no) + "control character " + hex + " in the line; an OBJ holds text lines only";
-            }
+        if (const int c = control_character(line); c >= 0) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "0x%02x", c);
+            return at(line_no) + "control character " + hex + " in the line; an OBJ holds text lines only";
         }
         const std::vector<std::string_view> w = words(line);
         if (w.empty() || w[0].front() == '#') continue;
@@ -82,17 +75,17 @@ std::string check_lines(std::string_view text, std::string_view name) {
             return {};
         };
         std::string problem;
-        if (is_tag(tag, "v")) {
+        if (tag == "v") {
             // x y z, with an optional w, or with an r g b colour
             problem = numbers(3, 7, "x y z [w] or x y z r g b");
             ++counts[0];
-        } else if (is_tag(tag, "vt")) {
+        } else if (tag == "vt") {
             problem = numbers(1, 3, "u [v [w]]");
             ++counts[1];
-        } else if (is_tag(tag, "vn")) {
+        } else if (tag == "vn") {
             problem = numbers(3, 3, "x y z");
             ++counts[2];
-        } else if (is_tag(tag, "f") || is_tag(tag, "l") || is_tag(tag, "p")) {
+        } else if (tag == "f" || tag == "l" || tag == "p") {
             if (n == 0) return at(line_no) + "'" + std::string(tag) + "' names no vertex";
             for (std::size_t k = 1; k <= n; ++k) {
                 const std::string_view vert = w[k];
@@ -166,13 +159,9 @@ public:
 
     // The MTL's own lines: text only.
     static std::string check_mtl(std::string_view text, std::string_view name) {
-        std::size_t line = 1;
-        for (char ch : text) {
-            const auto c = static_cast<unsigned char>(ch);
-            if (c == '\n') ++line;
-            else if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
+        for (std::size_t line = 1; !text.empty(); ++line)
+            if (control_character(next_line(text)) >= 0)
                 return std::string(name) + ":" + std::to_string(line) + ": control character in the line; an MTL holds text lines only";
-        }
         return {};
     }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pace/file_io.hpp"
+#include "pace/text_lines.hpp"
 
 namespace pace {
 
@@ -169,11 +170,8 @@ result<command_stream> parse_text(std::string_view text) {
     command_stream out;
     std::size_t line_no = 0;
     while (!text.empty()) {
-        const std::size_t nl = text.find('\n');
-        std::string_view line = text.substr(0, nl);
-        text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
+        const std::string_view line = next_line(text);
         ++line_no;
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         if (line.empty() || line.front() == '#') continue;
         const std::vector<std::string_view> tokens = tokenize(line);
         if (tokens.empty()) continue;  // spaces only

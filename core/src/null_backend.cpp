@@ -101,45 +101,17 @@ private:
     status run(const command_stream& stream);
 };
 
-// Counts what a frame holds. The checks are the validating layer's (validating_backend.hpp):
-// under it, a stream arrives valid and balanced.
-struct null_executor {
-    backend_counters& counters;
-
-    template <class C>
-    void count(const C&) {
-        ++counters.commands;
-    }
-    void execute(const begin_pass_cmd& c) { count(c); }
-    void execute(const end_pass_cmd& c) { count(c); }
-    void execute(const set_viewport_cmd& c) { count(c); }
-    void execute(const set_scissor_cmd& c) { count(c); }
-    void execute(const bind_pipeline_cmd& c) { count(c); }
-    void execute(const bind_vertex_buffer_cmd& c) { count(c); }
-    void execute(const bind_index_buffer_cmd& c) { count(c); }
-    void execute(const bind_parameters_cmd& c) { count(c); }
-    void execute(const bind_instances_cmd& c) { count(c); }
-    void execute(const set_pass_constants_cmd& c) { count(c); }
-    void execute(const update_buffer_cmd& c) { count(c); }
-    void execute(const draw_indexed_cmd& c) {
-        count(c);
-        ++counters.draws;
-    }
-    void execute(const debug_group_begin_cmd& c) { count(c); }
-    void execute(const debug_group_end_cmd& c) { count(c); }
-    void execute(const timestamp_cmd& c) { count(c); }
-    void execute(const begin_range_cmd& c) { count(c); }
-};
-
 status null_backend::execute(const command_stream& stream) {
     status s = run(stream);
     ++counters_.frames;
     return s;
 }
 
+// What a frame holds, as the stream counted it while it was recorded. The checks are the
+// validating layer's (validating_backend.hpp): under it, a stream arrives valid and balanced.
 status null_backend::run(const command_stream& stream) {
-    null_executor e{counters_};
-    execute_commands(stream, e);
+    counters_.commands += stream.command_count();
+    counters_.draws += stream.counts().draws;
     return {};
 }
 

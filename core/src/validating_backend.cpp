@@ -446,15 +446,9 @@ struct validating_backend::checker {
 status validating_backend::run(const command_stream& stream, bool ends_frame) {
     checker ck{*this, stream, frame_, {}};
     bool copying = false;  // the first mistake starts a copy of the valid commands
-    const std::span<const std::byte> arena = stream.command_arena();
-    std::size_t at = 0;
-    dispatch(stream, [&](const auto& c) {
-        command_stream::header h;
-        std::memcpy(&h, arena.data() + at, sizeof h);
-        const std::size_t here = at;
-        at += h.size;
+    dispatch(stream, [&](const auto& c, std::size_t here, std::size_t next) {
         if (ck.check(c)) {
-            if (copying) valid_.append(stream, here, at);
+            if (copying) valid_.append(stream, here, next);
             return;
         }
         if (!copying) {

@@ -108,7 +108,8 @@ private:
 };
 
 // Calls h(cmd) for every command of the stream whose header lies in [from, to) of the command
-// arena (offsets at command boundaries), in order, with the command's own struct type.
+// arena (offsets at command boundaries), in order, with the command's own struct type; a
+// handler that takes h(cmd, begin, end) also gets the command's span in the arena.
 template <class H>
 void dispatch(const command_stream& stream, std::size_t from, std::size_t to, H&& h) {
     const std::span<const std::byte> arena = stream.command_arena();
@@ -122,7 +123,10 @@ void dispatch(const command_stream& stream, std::size_t from, std::size_t to, H&
     case command_type::name: {                          \
         name##_cmd c;                                   \
         std::memcpy(&c, payload, sizeof c);             \
-        h(c);                                           \
+        if constexpr (std::is_invocable_v<H&, const name##_cmd&, std::size_t, std::size_t>) \
+            h(c, at, at + hd.size);                     \
+        else                                            \
+            h(c);                                       \
         break;                                          \
     }
             PACE_COMMAND_LIST(PACE_DISPATCH_CASE)
