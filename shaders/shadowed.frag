@@ -4,13 +4,19 @@
 // The material colour times its base texture (a white texel when it has none), lit by Lambert
 // diffuse under one directional light and an ambient term, and the light's shadow map
 // (core/include/pace/shadow_map_pass.hpp) with percentage-closer filtering: each of the
-// (2r+1)^2 texels around the point votes lit or shadowed by its own depth test, and the votes
-// are averaged. texelFetch reads depths exactly, so no backend's filtering enters the test.
+// 3x3 texels around the point votes lit or shadowed by its own depth test, and the votes are
+// averaged. texelFetch reads depths exactly, so no backend's filtering enters the test.
+//
+// The filter's radius is a constant of the program, not a material constant. lavapipe (Mesa
+// 22.3) compiles a loop bounded by a uniform again, with the value inlined, each time the
+// material's block is bound, and keeps every such variant: the showcase grew by about 15 MiB
+// and spent about 60 ms of compiling a frame.
+const int pcf_radius = 1;
 PACE_UBO(1, 0, 1) uniform material_block {
     vec4 color;
     vec4 light_direction;       // xyz: towards the light, world space, unit length; w: ambient
     mat4 light_view_projection; // world to the shadow map's clip space (depth 0..1)
-    vec4 shadow;                // x: depth bias, y: PCF radius r in texels
+    vec4 shadow;                // x: depth bias; yzw: zero
 } material;
 PACE_TEXTURE(1, 1, 0) uniform sampler2D shadow_map;
 PACE_TEXTURE(1, 2, 1) uniform sampler2D base_texture;
@@ -28,14 +34,13 @@ float lit_fraction() {
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z > 1.0) return 1.0;
     const ivec2 size = textureSize(shadow_map, 0);
     const ivec2 centre = ivec2(floor(uv * vec2(size)));
-    const int r = int(material.shadow.y);
     float lit = 0.0;
-    for (int dy = -r; dy <= r; ++dy)
-        for (int dx = -r; dx <= r; ++dx) {
+    for (int dy = -pcf_radius; dy <= pcf_radius; ++dy)
+        for (int dx = -pcf_radius; dx <= pcf_radius; ++dx) {
             const ivec2 t = clamp(centre + ivec2(dx, dy), ivec2(0), size - 1);
             lit += p.z - material.shadow.x <= texelFetch(shadow_map, t, 0).r ? 1.0 : 0.0;
         }
-    return lit / float((2 * r + 1) * (2 * r + 1));
+    return lit / float((2 * pcf_radius + 1) * (2 * pcf_radius + 1));
 }
 
 void main() {

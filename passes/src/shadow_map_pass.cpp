@@ -47,13 +47,12 @@ float shadow_map_pass::depth_bias() const {
 }
 
 parameter_block_desc shadow_map_pass::receiver_parameters(std::string name, glm::vec4 color, float ambient,
-                                                          texture_handle base_texture, const sampler_desc& base_sampler,
-                                                          int pcf_radius) const {
+                                                          texture_handle base_texture, const sampler_desc& base_sampler) const {
     parameter_block_desc d{.name = std::move(name),
                            .textures = {{depth_, {.filter = texture_filter::nearest, .repeat = false}},
                                         {base_texture, base_sampler}}};
     d.set_constants(receiver_constants{color, glm::vec4(towards_light(), ambient), light_view_projection(),
-                                       glm::vec4(depth_bias(), float(pcf_radius), 0.0f, 0.0f)});
+                                       glm::vec4(depth_bias(), 0.0f, 0.0f, 0.0f)});
     return d;
 }
 

@@ -59,13 +59,13 @@ public:
         glm::vec4 color;
         glm::vec4 light_direction;  // xyz: towards the light; w: ambient
         glm::mat4 light_view_projection;
-        glm::vec4 shadow;  // x: depth bias, y: PCF radius in texels
+        glm::vec4 shadow;  // x: depth bias; yzw: zero
     };
     // A parameter block for a material that receives this map's shadows: its colour times
-    // `base_texture` (a 1x1 white texture for none), lit with `ambient`, filtered over
-    // (2 pcf_radius + 1)^2 texels.
+    // `base_texture` (a 1x1 white texture for none), lit with `ambient`, its shadow filtered
+    // over 3x3 texels (the program's constant radius).
     parameter_block_desc receiver_parameters(std::string name, glm::vec4 color, float ambient, texture_handle base_texture,
-                                             const sampler_desc& base_sampler = {}, int pcf_radius = 1) const;
+                                             const sampler_desc& base_sampler = {}) const;
 
 private:
     shadow_map_pass(std::string name, backend& b, std::uint32_t size, const light& l);
