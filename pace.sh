@@ -176,7 +176,7 @@ case "$cmd" in
       for t in pace_backend_tests pace_conformance_tests; do
         echo "pace.sh: $t under ASan+UBSan"
         LD_PRELOAD="$preload" LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0" \
-          "build-asan/bin/$t" --gtest_brief=1  # headless contexts only: no display needed
+          "build-asan/bin/$t" --gtest_brief=1 --gtest_filter=-*resident_memory*  # headless only; ASan holds freed memory resident
       done
     fi
     ;;

@@ -19,6 +19,7 @@ add_library(pace_core
   src/radix_sort.cpp
   src/render_queue.cpp
   src/render_thread.cpp
+  src/resident_memory.cpp
   src/renderer.cpp
   src/scene_database.cpp
   src/submission_list.cpp

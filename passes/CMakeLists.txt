@@ -1,10 +1,12 @@
 # libpace_passes: the render passes a frame is built from (default, clear, sky box, overlay/HUD,
-# shadow map, post-process, debug bounds) on top of core's render_pass interface.
+# shadow map, post-process, debug bounds) on top of core's render_pass interface, and the factory
+# that makes a renderer configuration's targets and passes.
 add_library(pace_passes
   src/clear_pass.cpp
   src/debug_bounds_pass.cpp
   src/default_pass.cpp
   src/overlay_pass.cpp
+  src/pass_factory.cpp
   src/pass_drawable.cpp
   src/post_process_pass.cpp
   src/shadow_map_pass.cpp
@@ -12,4 +14,4 @@ add_library(pace_passes
 )
 add_library(pace::passes ALIAS pace_passes)
 target_include_directories(pace_passes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pace_passes PUBLIC pace_core PRIVATE PkgConfig::stb)
+target_link_libraries(pace_passes PUBLIC pace_core pace_config PRIVATE PkgConfig::stb)

@@ -24,7 +24,7 @@ add_executable(pace_unit_tests
   unit/test_renderer_config.cpp
 )
 target_compile_definitions(pace_unit_tests PRIVATE PACE_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus")
-target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_config pace_pacemark_scene PkgConfig::stb GTest::gtest_main)
+target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_config pace_scenes PkgConfig::stb GTest::gtest_main)
 gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)
@@ -32,7 +32,7 @@ gtest_discover_tests(pace_unit_tests
 # The parallel tests, also in their own executable with the label parallel: the TSan build
 # (./pace.sh test --sanitize=thread) runs these.
 add_executable(pace_parallel_tests unit/test_determinism.cpp unit/test_radix_sort.cpp unit/test_render_thread.cpp)
-target_link_libraries(pace_parallel_tests PRIVATE pace_core pace_pacemark_scene GTest::gtest_main)
+target_link_libraries(pace_parallel_tests PRIVATE pace_core pace_scenes GTest::gtest_main)
 gtest_discover_tests(pace_parallel_tests
   TEST_PREFIX parallel.
   PROPERTIES LABELS parallel
@@ -61,7 +61,7 @@ add_executable(pace_backend_tests
   backend/test_pipeline_determinism.cpp
   backend/test_showcase.cpp
 )
-target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 pace_test_support pace_baselines pace_pacemark_scene pace_compare
+target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 pace_test_support pace_baselines pace_scenes pace_compare
                       GTest::gtest_main)
 gtest_discover_tests(pace_backend_tests
   PROPERTIES LABELS backend
@@ -78,7 +78,7 @@ add_library(pace_conformance STATIC
   conformance/scenes_passes.cpp
   conformance/suite.cpp
 )
-target_link_libraries(pace_conformance PUBLIC pace_test_support pace_compare pace_pacemark_scene)
+target_link_libraries(pace_conformance PUBLIC pace_test_support pace_compare pace_scenes)
 target_include_directories(pace_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/conformance)
 target_compile_definitions(pace_conformance PRIVATE
   PACE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -132,7 +132,7 @@ tool_cli_test(conformance.one_scene 0 "conformance: every check passed"
 
 # Window tests (label window): a real GLFW window; pace.sh runs the suite under Xvfb.
 add_executable(pace_window_tests window/test_glfw_window.cpp)
-target_link_libraries(pace_window_tests PRIVATE pace_gl pace_vk pace_pacemark_scene GTest::gtest_main)
+target_link_libraries(pace_window_tests PRIVATE pace_gl pace_vk pace_scenes GTest::gtest_main)
 gtest_discover_tests(pace_window_tests
   PROPERTIES LABELS window RUN_SERIAL TRUE
   DISCOVERY_TIMEOUT 60)
@@ -239,7 +239,7 @@ if(TARGET pacemark)
                     --scene showcase --compare)
   pacemark_cli_test(bad_pipeline 2 "flag '--pipeline' expects serial, threaded or serial,threaded, got 'async'"
                     --pipeline async)
-  pacemark_gl_cli_test(threaded_window_refused 2 "must be driven from the main thread"
+  pacemark_gl_cli_test(threaded_window_refused 2 "must be driven from the thread that made it"
                        --pipeline threaded --context glfw --frames 1)
   # Hostile command lines: refused at once with the reason, or a run-time failure named.
   pacemark_cli_test(too_many_instances 2 "flag '--instances' expects a whole number of instances from 1 to 16777216, got '4000000000'"

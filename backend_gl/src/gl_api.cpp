@@ -1,4 +1,4 @@
-#include "gl_api.hpp"
+#include "pace/gl/gl_api.hpp"
 
 namespace pace::gl {
 

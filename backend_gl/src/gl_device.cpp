@@ -204,7 +204,8 @@ void* glfw_window(backend& b) {
 
 void register_gl_backend() {
     register_backend({"gl", "OpenGL 4.5 core (contexts: osmesa, egl, glfw)",
-                      [](const backend_options& o) { return gl_device::create(o); }, probe_contexts});
+                      [](const backend_options& o) { return gl_device::create(o); }, probe_contexts,
+                      [](const backend_options& o) { return o.context == "glfw"; }});
 }
 
 result<std::unique_ptr<backend>> make_gl_backend(const backend_options& options) { return gl_device::create(options); }

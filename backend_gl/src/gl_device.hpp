@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "gl_api.hpp"
-#include "gl_context.hpp"
+#include "pace/gl/gl_api.hpp"
+#include "pace/gl/gl_context.hpp"
 #include "gl_memory_manager.hpp"
 #include "pace/backend.hpp"
 #include "pace/handle.hpp"

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "gl_api.hpp"
+#include "pace/gl/gl_api.hpp"
 #include "pace/first_fit.hpp"
 
 namespace pace::gl {

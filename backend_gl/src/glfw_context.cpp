@@ -6,7 +6,7 @@
 
 #include <cstdlib>
 
-#include "gl_context.hpp"
+#include "pace/gl/gl_context.hpp"
 
 namespace pace::gl {
 

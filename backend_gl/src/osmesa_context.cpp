@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "gl_context.hpp"
+#include "pace/gl/gl_context.hpp"
 
 namespace pace::gl {
 

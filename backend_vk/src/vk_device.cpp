@@ -294,7 +294,8 @@ std::uint64_t swapchains_built(backend& b) {
 
 void register_vk_backend() {
     register_backend({"vk", "Vulkan 1.3 (offscreen, or --context glfw for a window; --device N|NAME)",
-                      [](const backend_options& o) { return vk_device::create(o); }, probe_devices});
+                      [](const backend_options& o) { return vk_device::create(o); }, probe_devices,
+                      [](const backend_options& o) { return o.context == "glfw"; }});
 }
 
 result<std::unique_ptr<backend>> make_vk_backend(const backend_options& options) { return vk_device::create(options); }

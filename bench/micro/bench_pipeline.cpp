@@ -16,7 +16,7 @@
 #include "pace/render_queue.hpp"
 #include "pace/instance.hpp"
 #include "pace/sort_key.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "measure.hpp"
 #include "pace/backend_registry.hpp"
 #include "pace/profiler.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::pacemark {
 

@@ -15,7 +15,7 @@
 #include "pace/command_io.hpp"
 #include "pace/gl/gl_backend.hpp"
 #include "pace/vk/vk_backend.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 #include "report.hpp"
 #include "soak.hpp"
 #include "sweep.hpp"

@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "options.hpp"
-#include "showcase_controls.hpp"
+#include "pace/scenes/showcase_controls.hpp"
 #include "pace/backend.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 #include "report.hpp"
 
 namespace pace::pacemark {

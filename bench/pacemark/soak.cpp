@@ -9,25 +9,11 @@
 #include <string>
 
 #include "measure.hpp"
+#include "pace/resident_memory.hpp"
 
 namespace pace::pacemark {
 
 namespace {
-
-// The process's resident memory (VmRSS), in KiB; 0 where /proc does not say.
-std::uint64_t resident_kib() {
-    std::ifstream f("/proc/self/status");
-    std::string key;
-    while (f >> key) {
-        if (key == "VmRSS:") {
-            std::uint64_t kib = 0;
-            f >> kib;
-            return kib;
-        }
-        f.ignore(4096, '\n');
-    }
-    return 0;
-}
 
 struct sample {
     std::uint64_t frame = 0;
@@ -79,7 +65,7 @@ int run_soak(const options& given) {
         (void)b.gpu_times();
         if (elapsed() >= next_sample) {
             (void)b.finish();  // what is in flight is counted where it belongs
-            samples.push_back({f + 1, elapsed(), resident_kib(), live_objects(b)});
+            samples.push_back({f + 1, elapsed(), resident_memory_kib(), live_objects(b)});
             // A run that has more than doubled its memory since warm-up has answered: stop it
             // before it takes the machine's memory with it.
             const bool warm = o.frames_given ? f + 1 >= frame_limit / 10 : elapsed() >= limit_s / 10.0;
@@ -102,7 +88,7 @@ int run_soak(const options& given) {
         std::fprintf(stderr, "\npacemark: soak: %s\n", st.err().message.c_str());
         return 1;
     }
-    samples.push_back({f, elapsed(), resident_kib(), live_objects(b)});
+    samples.push_back({f, elapsed(), resident_memory_kib(), live_objects(b)});
     if (!o.quiet && tty) std::fprintf(stderr, "\n");
     // Warm-up: the first tenth of the run (caches, pipelines, pools fill); judged from there on.
     // The run ends at its frame count or its time: the tenth is of whichever ended it.

@@ -62,6 +62,12 @@ std::string backend_names() {
     return names;
 }
 
+bool backend_needs_main_thread(std::string_view name, const backend_options& options) {
+    for (const backend_entry* e : registered_backends())
+        if (e->name == name) return e->needs_main_thread && e->needs_main_thread(options);
+    return false;
+}
+
 result<std::unique_ptr<backend>> make_backend(std::string_view name, const backend_options& options) {
     for (const backend_entry* e : registered_backends())
         if (e->name == name) {

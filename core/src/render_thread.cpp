@@ -136,10 +136,10 @@ status render_thread_backend::finish() {
 
 result<std::unique_ptr<backend>> make_render_thread_backend(std::string_view name, const backend_options& options,
                                                             std::uint32_t frames_in_flight) {
-    if (options.context == "glfw")
+    if (backend_needs_main_thread(name, options))
         return make_error(log_code::invalid_argument,
-                          "render thread: a window (--context glfw) must be driven from the main thread; "
-                          "use the serial pipeline with a window");
+                          "render thread: " + std::string(name) + " with context '" + options.context +
+                              "' must be driven from the thread that made it (a window); use the serial pipeline");
     const std::string n(name);
     return render_thread_backend::create([n, options] { return make_backend(n, options); }, frames_in_flight);
 }

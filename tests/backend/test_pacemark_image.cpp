@@ -3,7 +3,7 @@
 #include <map>
 
 #include "backend_fixture.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::test {
 namespace {

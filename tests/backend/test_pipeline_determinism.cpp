@@ -14,7 +14,7 @@
 #include "pace/gl/gl_backend.hpp"
 #include "pace/render_thread.hpp"
 #include "pace/vk/vk_backend.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace {
 namespace {

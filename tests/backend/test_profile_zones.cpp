@@ -5,7 +5,7 @@
 #include "pace/backend_registry.hpp"
 #include "pace/gl/gl_backend.hpp"
 #include "pace/vk/vk_backend.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace {
 namespace {

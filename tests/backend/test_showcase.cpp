@@ -12,8 +12,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pacemark_scene.hpp"
-#include "showcase_controls.hpp"
+#include "pace/resident_memory.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
+#include "pace/scenes/showcase_controls.hpp"
 
 namespace pace {
 namespace {
@@ -195,6 +196,22 @@ TEST(showcase, controls_reload_a_changed_file_and_keep_running_on_a_bad_one) {
     EXPECT_TRUE(r.s->get_showcase()->toggle("hud"));
     EXPECT_FALSE(r.s->get_showcase()->hud()->enabled);
     EXPECT_FALSE(r.s->get_showcase()->toggle("bloom"));
+}
+
+// Resident memory stays flat over frames once warm. On vk it did not: the shadowed program's
+// PCF loop was bounded by a material constant, and lavapipe compiled and kept a variant of the
+// fragment shader with the value inlined on every bind of a material's block, about 10 MiB a
+// frame here. (Not run under ASan, whose quarantine holds freed memory resident.)
+TEST_P(showcase_on, resident_memory_stays_flat_once_warm) {
+    showcase_run r = open_showcase(GetParam());
+    ASSERT_TRUE(r.s);
+    for (std::uint64_t f = 0; f < 10; ++f) (void)frame(r, f);
+    const std::uint64_t warm = resident_memory_kib();
+    ASSERT_GT(warm, 0u) << "no VmRSS in /proc/self/status";
+    for (std::uint64_t f = 10; f < 40; ++f) (void)frame(r, f);
+    const std::uint64_t end = resident_memory_kib();
+    EXPECT_LT(end, warm + 24 * 1024) << "resident memory grew from " << warm / 1024 << " MiB to " << end / 1024
+                                     << " MiB over 30 frames";
 }
 
 INSTANTIATE_TEST_SUITE_P(apis, showcase_on, ::testing::Values("gl", "vk"), [](const auto& info) { return info.param; });

@@ -9,7 +9,7 @@
 #include "pace/obj_import.hpp"
 #include "pace/post_process_pass.hpp"
 #include "pace/shadow_map_pass.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 #include "renderer_scene.hpp"
 
 #ifndef PACE_CONFORMANCE_DATA_DIR

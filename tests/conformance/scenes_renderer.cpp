@@ -13,7 +13,7 @@
 #include "pace/sky_box_pass.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 #include "renderer_scene.hpp"
 #include "scene.hpp"
 

@@ -5,7 +5,7 @@
 #include <tbb/global_control.h>
 
 #include "pace/null_backend.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace {
 namespace {

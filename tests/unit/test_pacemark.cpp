@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "pace/null_backend.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace {
 namespace {

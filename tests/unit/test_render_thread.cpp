@@ -169,9 +169,19 @@ TEST(render_thread, a_backend_that_cannot_be_made_is_an_error_not_a_thread) {
     auto rt = make_render_thread_backend("no-such-backend", {});
     ASSERT_FALSE(rt.ok());
     EXPECT_EQ(rt.err().code, log_code::unknown_backend);
-    auto window = make_render_thread_backend("gl", {.context = "glfw"});
+    // A backend whose options tie it to the thread that made it (a window) is refused; the same
+    // backend with other options runs on the render thread.
+    register_backend({"test-windowed", "a null backend that is a window with context 'window'",
+                      [](const backend_options&) { return make_null_backend({}); }, {},
+                      [](const backend_options& o) { return o.context == "window"; }});
+    auto window = make_render_thread_backend("test-windowed", {.context = "window"});
     ASSERT_FALSE(window.ok());
-    EXPECT_NE(window.err().message.find("main thread"), std::string::npos) << window.err().message;
+    EXPECT_NE(window.err().message.find("test-windowed with context 'window' must be driven from the thread that made it"),
+              std::string::npos)
+        << window.err().message;
+    auto offscreen = make_render_thread_backend("test-windowed", {});
+    ASSERT_TRUE(offscreen.ok()) << offscreen.err().message;
+    EXPECT_TRUE((*offscreen)->finish().ok());
 }
 
 }  // namespace

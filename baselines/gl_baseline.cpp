@@ -1,11 +1,11 @@
-// The GL baselines, through the GL backend's entry-point loader and context providers.
+// The GL baselines, through the GL backend's public entry-point loader and context providers.
 #include <vector>
 
 #include "baseline.hpp"
 
-#include "gl_api.hpp"
-#include "gl_context.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/gl/gl_api.hpp"
+#include "pace/gl/gl_context.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::baselines {
 

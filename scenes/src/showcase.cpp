@@ -1,11 +1,9 @@
-#include "showcase.hpp"
+#include "pace/scenes/showcase.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
-#include "pace/clear_pass.hpp"
 #include "pace/instance.hpp"
 
 namespace pace::pacemark {
@@ -121,8 +119,8 @@ result<std::unique_ptr<showcase>> showcase::create(backend& b, scene_database& d
     if (!ground_mesh) return s->release(*l), result<std::unique_ptr<showcase>>(ground_mesh.err());
     r.submit(instance(*ground_mesh, glm::mat4(1.0f)));
     s->now_ = std::move(*l);
-    for (std::unique_ptr<render_pass>& p : s->now_.passes) r.add_pass(std::move(p));
-    s->now_.passes.clear();
+    for (std::unique_ptr<render_pass>& p : s->now_.built.passes) r.add_pass(std::move(p));
+    s->now_.built.passes.clear();
     s->set_frame(0);
     return s;
 }
@@ -205,7 +203,7 @@ status showcase::build_materials(layout& l) {
         const sampler_desc sampler{.filter = texture_filter::linear_mipmap, .repeat = true};
         const std::string name = "showcase.material." + std::to_string(i);
         const parameter_block_desc d =
-            l.shadow ? l.shadow->receiver_parameters(name, s.colour, ambient, s.texture, sampler)
+            l.built.shadow ? l.built.shadow->receiver_parameters(name, s.colour, ambient, s.texture, sampler)
                      : shadow_map_pass::unshadowed_parameters(name, -default_light, s.colour, ambient, s.texture, sampler);
         auto block = backend_.create_parameter_block(d);
         if (!block) return block.err();
@@ -220,126 +218,21 @@ status showcase::build_materials(layout& l) {
 }
 
 result<showcase::layout> showcase::build(const config::renderer_config& cfg) {
-    layout l;
-    auto fail = [&](error e) {
+    auto built = build_passes(backend_, cfg,
+                              {.width = options_.width, .height = options_.height, .name_prefix = "showcase.",
+                               .light_direction = default_light, .light_extent = float(side_) + 4.0f});
+    if (!built) return built.err();
+    layout l{.built = std::move(*built)};
+    if (status st = build_materials(l); !st) {
         release(l);
-        return result<layout>(std::move(e));
-    };
-    std::map<std::string, std::pair<render_target_handle, glm::uvec2>> targets;
-    for (const config::target_config& t : cfg.targets) {
-        const std::uint32_t w = t.width ? t.width : std::max(1u, std::uint32_t(float(options_.width) * t.scale));
-        const std::uint32_t h = t.height ? t.height : std::max(1u, std::uint32_t(float(options_.height) * t.scale));
-        auto made = backend_.create_render_target({.name = "showcase." + t.name, .width = w, .height = h, .color_format = t.format});
-        if (!made) return fail(made.err());
-        l.targets.push_back(*made);
-        targets[t.name] = {*made, {w, h}};
+        return st.err();
     }
-    auto place = [&](render_pass& pass, const config::pass_config& p) {
-        if (p.target.empty()) return render_target_handle{};
-        pass.target_size = targets[p.target].second;
-        return targets[p.target].first;
-    };
-    // The world first, wherever it is in the list: the sky box and debug passes follow its camera.
-    auto world_pass = std::make_unique<default_pass>("world");
-    l.world = world_pass.get();
-    bool has_world = false;
-    for (const config::pass_config& p : cfg.passes) {
-        const std::string where = "pass '" + p.name + "' (line " + std::to_string(p.line) + ")";
-        std::unique_ptr<render_pass> pass;
-        switch (p.type) {
-            case config::pass_type::shadow_map: {
-                if (l.shadow) return fail(make_error(log_code::parse_error, where + ": the showcase takes one shadow_map pass"));
-                const float extent = float(side_) + 4.0f;
-                auto shadow = shadow_map_pass::create(
-                    backend_, p.size.value_or(2048u),
-                    {.direction = p.direction.value_or(default_light), .centre = glm::vec3(0.0f), .extent = extent}, p.name);
-                if (!shadow) return fail(shadow.err());
-                if (p.contexts) (*shadow)->contexts = *p.contexts;
-                l.shadow = shadow->get();
-                pass = std::move(*shadow);
-                break;
-            }
-            case config::pass_type::sky_box: {
-                const sky_box_pass::colors defaults;
-                auto sky = sky_box_pass::create(backend_, l.world->camera,
-                                                {.zenith = p.zenith.value_or(defaults.zenith),
-                                                 .horizon = p.horizon.value_or(defaults.horizon),
-                                                 .ground = p.ground.value_or(defaults.ground)},
-                                                p.name);
-                if (!sky) return fail(sky.err());
-                (*sky)->target = place(**sky, p);
-                if (p.clear_flags) (*sky)->clear_flags = *p.clear_flags;
-                if (!l.sky) l.sky = sky->get();
-                pass = std::move(*sky);
-                break;
-            }
-            case config::pass_type::world: {
-                if (has_world)
-                    return fail(make_error(log_code::parse_error, where + ": the showcase has one world pass (the crowd's camera)"));
-                has_world = true;
-                default_pass& w = *world_pass;
-                w.target = place(w, p);
-                w.clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
-                if (p.clear_flags) w.clear_flags = *p.clear_flags;
-                if (p.clear_color) w.clear_color = *p.clear_color;
-                if (p.contexts) w.contexts = *p.contexts;
-                pass = std::move(world_pass);
-                break;
-            }
-            case config::pass_type::hud: {
-                auto hud = overlay_pass::create(backend_, p.name);
-                if (!hud) return fail(hud.err());
-                (*hud)->target = place(**hud, p);
-                if (!l.hud) l.hud = hud->get();
-                pass = std::move(*hud);
-                break;
-            }
-            case config::pass_type::debug_bounds: {
-                auto debug = debug_bounds_pass::create(backend_, l.world->camera,
-                                                       p.color.value_or(debug_bounds_pass::default_color), p.name);
-                if (!debug) return fail(debug.err());
-                (*debug)->target = place(**debug, p);
-                if (!l.debug) l.debug = debug->get();
-                pass = std::move(*debug);
-                break;
-            }
-            case config::pass_type::post: {
-                auto source = backend_.target_texture(targets[p.source].first);
-                if (!source) return fail(source.err());
-                const post_process_pass::settings defaults;
-                auto post = post_process_pass::create(backend_, *source,
-                                                      {.exposure = p.exposure.value_or(defaults.exposure),
-                                                       .glow_strength = p.glow_strength.value_or(defaults.glow_strength),
-                                                       .glow_threshold = p.glow_threshold.value_or(defaults.glow_threshold),
-                                                       .glow_step = p.glow_step.value_or(defaults.glow_step)},
-                                                      p.name);
-                if (!post) return fail(post.err());
-                (*post)->target = place(**post, p);
-                if (!l.post) l.post = post->get();
-                pass = std::move(*post);
-                break;
-            }
-            case config::pass_type::clear: {
-                auto clear = std::make_unique<clear_pass>(p.name);
-                clear->target = place(*clear, p);
-                if (p.clear_flags) clear->clear_flags = *p.clear_flags;
-                if (p.clear_color) clear->clear_color = *p.clear_color;
-                pass = std::move(clear);
-                break;
-            }
-        }
-        pass->enabled = p.enabled;
-        l.passes.push_back(std::move(pass));
-    }
-    if (!has_world) return fail(make_error(log_code::parse_error, "the showcase's configuration needs a world pass (type \"world\")"));
-    if (status st = build_materials(l); !st) return fail(st.err());
     return l;
 }
 
 void showcase::release(layout& l) {
-    l.passes.clear();  // a shadow map's pass destroys its own target
+    pace::release(backend_, l.built);
     for (parameter_block_handle p : l.parameters) (void)backend_.destroy(p);
-    for (render_target_handle t : l.targets) (void)backend_.destroy(t);
     l = layout{};
 }
 
@@ -353,14 +246,14 @@ status showcase::apply(const config::renderer_config& cfg) {
             release(*next);
             return st;
         }
-    next->world->camera = now_.world->camera;
+    next->built.world->camera = now_.built.world->camera;
     // Frames in flight may still read the old targets and parameters.
     (void)backend_.finish();
-    now_.passes = renderer_.take_passes();
+    now_.built.passes = renderer_.take_passes();
     release(now_);
     now_ = std::move(*next);
-    for (std::unique_ptr<render_pass>& p : now_.passes) renderer_.add_pass(std::move(p));
-    now_.passes.clear();
+    for (std::unique_ptr<render_pass>& p : now_.built.passes) renderer_.add_pass(std::move(p));
+    now_.built.passes.clear();
     return {};
 }
 
@@ -374,26 +267,26 @@ bool showcase::toggle(std::string_view name) {
 }
 
 void showcase::set_frame(std::uint64_t frame) {
-    camera& cam = now_.world->camera;
+    camera& cam = now_.built.world->camera;
     // Circling the crowd at a quarter degree a frame, above it, looking at its middle.
     const double yaw = glm::radians(0.25 * double(frame));
     const float r = 1.1f * float(side_) + 6.0f;
     const glm::vec3 eye{float(std::sin(yaw)) * r, 0.35f * r + 2.0f, float(std::cos(yaw)) * r};
     cam.look_at(eye, glm::vec3(0.0f, 0.0f, 0.0f), {0.0f, 1.0f, 0.0f});
     cam.set_perspective(glm::radians(60.0f), float(options_.width) / float(options_.height), 0.5f, 8.0f * r);
-    if (!now_.hud) return;
+    if (!now_.built.hud) return;
     // The figures of the frame before: this one is not drawn yet.
     const frame_stats& st = renderer_.stats();
     const double ms = renderer_.profiler().last_frame()[std::size_t(stage::frame)];
     char text[256];
     const int n = std::snprintf(text, sizeof text, "PACE showcase   frame %llu\n%u visible of %u   %u draws",
-                                static_cast<unsigned long long>(frame), now_.world->stats().visible_transforms,
+                                static_cast<unsigned long long>(frame), now_.built.world->stats().visible_transforms,
                                 options_.instances, st.draws);
     if (ms > 0 && n > 0 && std::size_t(n) < sizeof text)  // no figure before the first timed frame
         std::snprintf(text + n, sizeof text - std::size_t(n), "   %.2f ms CPU", ms);
     std::string lines = text;
     if (!hud_note_.empty()) lines += "\n" + hud_note_;
-    overlay_pass& hud = *now_.hud;
+    overlay_pass& hud = *now_.built.hud;
     hud.clear();
     const glm::vec2 size = overlay_pass::text_size(lines, 2.0f);
     hud_panel_ = {8.0f, 8.0f, 8.0f + 16.0f + size.x, 8.0f + 12.0f + size.y};

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "showcase.hpp"
+#include "pace/scenes/showcase.hpp"
 
 namespace pace::pacemark {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::baselines {
 

@@ -10,7 +10,7 @@
 #include "pace/default_pass.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
-#include "showcase.hpp"
+#include "pace/scenes/showcase.hpp"
 
 namespace pace::pacemark {
 

@@ -1,4 +1,4 @@
-#include "showcase_controls.hpp"
+#include "pace/scenes/showcase_controls.hpp"
 
 #include <GLFW/glfw3.h>
 

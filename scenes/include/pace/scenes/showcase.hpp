@@ -12,14 +12,9 @@
 
 #include "pace/backend.hpp"
 #include "pace/config/renderer_config.hpp"
-#include "pace/debug_bounds_pass.hpp"
-#include "pace/default_pass.hpp"
-#include "pace/overlay_pass.hpp"
-#include "pace/post_process_pass.hpp"
+#include "pace/pass_factory.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
-#include "pace/shadow_map_pass.hpp"
-#include "pace/sky_box_pass.hpp"
 
 namespace pace::pacemark {
 
@@ -49,12 +44,12 @@ public:
     // Circles the camera for `frame` and rebuilds the HUD.
     void set_frame(std::uint64_t frame);
 
-    default_pass& world() { return *now_.world; }
-    sky_box_pass* sky() { return now_.sky; }
-    overlay_pass* hud() { return now_.hud; }
-    debug_bounds_pass* debug_bounds() { return now_.debug; }
-    shadow_map_pass* shadow_map() { return now_.shadow; }
-    post_process_pass* post() { return now_.post; }
+    default_pass& world() { return *now_.built.world; }
+    sky_box_pass* sky() { return now_.built.sky; }
+    overlay_pass* hud() { return now_.built.hud; }
+    debug_bounds_pass* debug_bounds() { return now_.built.debug; }
+    shadow_map_pass* shadow_map() { return now_.built.shadow; }
+    post_process_pass* post() { return now_.built.post; }
     // The HUD panel's corners, pixels from the top-left (everything the HUD draws is inside).
     glm::vec4 hud_panel() const { return hud_panel_; }
     std::uint32_t side() const { return side_; }
@@ -67,19 +62,12 @@ private:
     showcase(backend& b, scene_database& db, renderer& r, const options& o) : backend_(b), db_(db), renderer_(r), options_(o) {}
     status build_fixed(const mesh_data& crowd);
 
-    // What one configuration makes: its passes (handed to the renderer), targets and the
+    // What one configuration makes: its passes (handed to the renderer) and targets, and the
     // materials' parameter blocks that sample its shadow map.
     struct layout {
-        std::vector<std::unique_ptr<render_pass>> passes;
-        std::vector<render_target_handle> targets;
+        built_passes built;
         std::vector<parameter_block_handle> parameters;
         std::vector<std::vector<material_pass>> material_passes;  // per entry of materials_
-        default_pass* world = nullptr;
-        sky_box_pass* sky = nullptr;
-        overlay_pass* hud = nullptr;
-        debug_bounds_pass* debug = nullptr;
-        shadow_map_pass* shadow = nullptr;
-        post_process_pass* post = nullptr;
     };
     result<layout> build(const config::renderer_config& cfg);
     status build_materials(layout& l);

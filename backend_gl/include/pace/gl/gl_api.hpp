@@ -8,7 +8,7 @@
 #include <functional>
 #include <string>
 
-#include "gl_functions.inc"
+#include "pace/gl/gl_functions.inc"
 #include "pace/result.hpp"
 
 namespace pace::gl {

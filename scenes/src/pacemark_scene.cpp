@@ -1,4 +1,4 @@
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 #include <algorithm>
 #include <cmath>

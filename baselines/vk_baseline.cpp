@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "baseline.hpp"
-#include "pacemark_scene.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 #include "vk_baseline_shaders.hpp"
 
 namespace pace::baselines {
