@@ -24,7 +24,9 @@ inline layout_use use_of(VkImageLayout layout) {
             return {VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
         case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL:
-            return {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_ACCESS_2_NONE};
+            // SHADER_READ rather than synchronization2's narrower SHADER_SAMPLED_READ: the same
+            // reads here, and the one the best-practices layer expects with this layout.
+            return {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT, VK_ACCESS_2_NONE};
         case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL:
             return {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_NONE};
         case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL:
@@ -39,9 +41,11 @@ inline layout_use use_of(VkImageLayout layout) {
 // From `from` to `to`: the earlier use's stages and writes made available, the next use's stages
 // and accesses made to wait. `after` adds stages the earlier work ran in that the layout does
 // not say (a semaphore's wait stage, for an image just acquired).
+// `levels` from `base_level`.
 inline VkImageMemoryBarrier2 layout_barrier(VkImage image, VkImageAspectFlags aspect, std::uint32_t levels,
                                             VkImageLayout from, VkImageLayout to,
-                                            VkPipelineStageFlags2 after = VK_PIPELINE_STAGE_2_NONE) {
+                                            VkPipelineStageFlags2 after = VK_PIPELINE_STAGE_2_NONE,
+                                            std::uint32_t base_level = 0) {
     const layout_use src = use_of(from), dst = use_of(to);
     VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
     b.srcStageMask = src.stages | after;
@@ -52,7 +56,7 @@ inline VkImageMemoryBarrier2 layout_barrier(VkImage image, VkImageAspectFlags as
     b.newLayout = to;
     b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     b.image = image;
-    b.subresourceRange = {aspect, 0, levels, 0, 1};
+    b.subresourceRange = {aspect, base_level, levels, 0, 1};
     return b;
 }
 

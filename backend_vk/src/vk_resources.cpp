@@ -223,16 +223,8 @@ result<texture_handle> vk_device::create_texture(const texture_desc& d) {
         }
         // Mipmaps: each level a linear 2:1 blit of the one above (a box filter, as GL's).
         for (std::uint32_t level = 1; level < levels; ++level) {
-            VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-            b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-            b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-            b.dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-            b.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-            b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-            b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-            b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-            b.image = img->image;
-            b.subresourceRange = {img->aspect, level - 1, 1, 0, 1};
+            const VkImageMemoryBarrier2 b = layout_barrier(img->image, img->aspect, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, level - 1);
             const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 0, nullptr, 0, nullptr, 1, &b};
             vkCmdPipelineBarrier2(cmd, &dep);
             const auto sw = std::int32_t(std::max(1u, d.width >> (level - 1))), sh = std::int32_t(std::max(1u, d.height >> (level - 1)));
@@ -245,17 +237,10 @@ result<texture_handle> vk_device::create_texture(const texture_desc& d) {
         // All levels to shader-read: the last is in TRANSFER_DST, the others in TRANSFER_SRC.
         std::vector<VkImageMemoryBarrier2> to_read;
         for (std::uint32_t level = 0; level < levels; ++level) {
-            VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-            b.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-            b.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT;
-            b.dstStageMask = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
-            b.dstAccessMask = VK_ACCESS_2_SHADER_SAMPLED_READ_BIT;
-            b.oldLayout = level + 1 < levels ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-            b.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-            b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-            b.image = img->image;
-            b.subresourceRange = {img->aspect, level, 1, 0, 1};
-            to_read.push_back(b);
+            to_read.push_back(layout_barrier(img->image, img->aspect, 1,
+                                             level + 1 < levels ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL
+                                                                : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, level));
         }
         const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 0, nullptr, 0, nullptr,
                                    std::uint32_t(to_read.size()), to_read.data()};
