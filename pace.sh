@@ -9,7 +9,7 @@ PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev li
           libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
           glslang-tools xvfb xauth)
 FUZZ_PACKAGES=(clang libclang-rt-dev)
-FUZZERS=(obj_text obj_file config stream_text stream_binary image)
+FUZZERS=(obj_text obj_file config stream_text stream_binary image capture)
 JOBS=$(nproc 2>/dev/null || echo 2)
 
 usage() {

@@ -3,6 +3,7 @@ include(GoogleTest)
 # Unit tests: every core concept, on the null backend. Each test case is its own ctest test.
 add_executable(pace_unit_tests
   unit/test_camera.cpp
+  unit/test_capture.cpp
   unit/test_command_stream.cpp
   unit/test_determinism.cpp
   unit/test_first_fit.cpp
@@ -24,7 +25,7 @@ add_executable(pace_unit_tests
   unit/test_renderer_config.cpp
 )
 target_compile_definitions(pace_unit_tests PRIVATE PACE_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus")
-target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_config pace_scenes PkgConfig::stb GTest::gtest_main)
+target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_config pace_scenes pace_capture PkgConfig::stb GTest::gtest_main)
 gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)
@@ -60,8 +61,9 @@ add_executable(pace_backend_tests
   backend/test_profile_zones.cpp
   backend/test_pipeline_determinism.cpp
   backend/test_showcase.cpp
+  backend/test_capture_replay.cpp
 )
-target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 pace_test_support pace_baselines pace_scenes pace_compare
+target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 pace_test_support pace_baselines pace_scenes pace_compare pace_capture
                       GTest::gtest_main)
 gtest_discover_tests(pace_backend_tests
   PROPERTIES LABELS backend

@@ -1,5 +1,6 @@
 # The library's command-line tools: pace-compare (two images, as the conformance suite compares
-# them) and pace-conformance (the conformance suite's runner; built with the tests it shares).
+# them), pace-replay (a captured frame on any backend) and pace-conformance (the conformance
+# suite's runner; built with the tests it shares).
 add_executable(pace-compare pace_compare.cpp)
 target_link_libraries(pace-compare PRIVATE pace_compare)
 
@@ -7,3 +8,6 @@ if(TARGET pace_conformance)
   add_executable(pace-conformance pace_conformance.cpp)
   target_link_libraries(pace-conformance PRIVATE pace_conformance)
 endif()
+
+add_executable(pace-replay pace_replay.cpp)
+target_link_libraries(pace-replay PRIVATE pace_capture pace_gl pace_vk pace_compare)

@@ -1,6 +1,7 @@
 // pacemark: the Pacemark benchmark (thesis chapter 5) on any backend.
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <unistd.h>
@@ -96,6 +97,18 @@ int run(const options& o) {
     }
     if (!o.trace.empty())
         if (status st = write_trace(*m, res.backend, o.trace); !st) code = fail(1, st.err().message);
+    if (!o.capture.empty()) {
+        if (!ses->capture->captured()) {
+            code = fail(1, "--capture " + o.capture + ": the run ended before its last frame");
+        } else if (status st = capture::save(ses->capture->capture(), o.capture); !st) {
+            code = fail(1, "--capture: " + st.err().message);
+        } else if (b.name() != "null") {  // the image to compare a replay with
+            auto pixels = b.read_pixels({});
+            if (!pixels) code = fail(1, "--capture " + o.capture + ": " + pixels.err().message);
+            else if (status st = write_png(*pixels, std::filesystem::path(o.capture) / "frame.png"); !st)
+                code = fail(1, st.err().message);
+        }
+    }
     if (!o.report.empty()) {
         std::ofstream f(o.report);
         f << to_json(res).dump(2) << '\n';
@@ -106,6 +119,11 @@ int run(const options& o) {
         std::fputs(summary(res).c_str(), stdout);
         if (!o.report.empty() && code == 0) std::printf("  report       %s\n", o.report.c_str());
         if (!o.out.empty() && code == 0) std::printf("  image        %s\n", o.out.c_str());
+        if (!o.capture.empty() && code == 0) {
+            const capture::frame_capture& c = ses->capture->capture();
+            std::printf("  capture      %s (%zu resources, %zu commands; pace-replay %s --backend gl,vk)\n",
+                        o.capture.c_str(), c.resources.size(), c.stream.command_count(), o.capture.c_str());
+        }
         if (!o.trace.empty() && code == 0) std::printf("  trace        %s (open in https://ui.perfetto.dev or chrome://tracing)\n", o.trace.c_str());
     }
     return code;

@@ -1,6 +1,7 @@
 #include "measure.hpp"
 
 #include "pace/backend_registry.hpp"
+#include "pace/capture/capturing_backend.hpp"
 #include "pace/gl/gl_backend.hpp"
 #include "pace/vk/vk_backend.hpp"
 #include "pace/render_thread.hpp"
@@ -21,6 +22,13 @@ result<session> open_session(const options& o) {
     auto made = make_pace_backend(o, o.backend, bo);
     if (!made) return made.err();
     session out{std::move(*made), nullptr};
+    if (!o.capture.empty()) {
+        // Outermost, so it sees what the renderer asks for; the last frame is the one taken.
+        auto layer = std::make_unique<capture::capturing_backend>(std::move(out.b), std::uint64_t(o.warmup) + o.frames - 1,
+                                                                  o.width, o.height);
+        out.capture = layer.get();
+        out.b = std::move(layer);
+    }
     scene_config sc{.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh,
                     .showcase = o.scene == "showcase"};
     if (!o.config.empty()) {
@@ -51,7 +59,8 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
 
     measurement m;
     m.main_thread = std::this_thread::get_id();
-    auto* render_thread = dynamic_cast<render_thread_backend*>(&b);
+    render_thread_backend* render_thread = nullptr;  // under the capture layer, when there is one
+    for (backend* at = &b; at && !render_thread; at = at->wrapped()) render_thread = dynamic_cast<render_thread_backend*>(at);
     const auto wall_start = profiler::clock::now();
     const std::uint32_t total = o.warmup + o.frames;
     for (std::uint32_t f = 0; f < total; ++f) {

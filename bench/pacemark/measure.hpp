@@ -10,6 +10,7 @@
 #include "options.hpp"
 #include "pace/scenes/showcase_controls.hpp"
 #include "pace/backend.hpp"
+#include "pace/capture/capturing_backend.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 #include "report.hpp"
 
@@ -19,6 +20,7 @@ struct session {
     std::unique_ptr<backend> b;
     std::unique_ptr<scene> s;
     std::unique_ptr<showcase_controls> controls;  // the showcase's reloads and window keys
+    capture::capturing_backend* capture = nullptr;  // with --capture: the layer around b
 };
 
 // The backend pace renders with: make_backend, on a render thread with --pipeline threaded.

@@ -61,6 +61,8 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --out PATH.png      write the last frame as PNG (backends that draw pixels)
   --report PATH.json  write the report as JSON
   --dump-stream PATH  write the last frame's command stream as text
+  --capture DIR       write the last frame whole (every resource alive and its stream, and
+                      its image as DIR/frame.png) for pace-replay to draw on any backend
   --trace PATH.json   write the measured frames as Chrome trace events (Perfetto,
                       chrome://tracing): CPU zones per thread, GPU passes on their own track
   --sweep KEY=A,B,... run every point: instances=1000,8000,... or threads=1,2,...; writes
@@ -140,6 +142,7 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--out", {[&](const std::string& v) { o.out = v; return !v.empty(); }, "a path to a .png file"}},
         {"--report", {[&](const std::string& v) { o.report = v; return !v.empty(); }, "a path to a .json file"}},
         {"--dump-stream", {[&](const std::string& v) { o.dump_stream = v; return !v.empty(); }, "a path"}},
+        {"--capture", {[&](const std::string& v) { o.capture = v; return !v.empty(); }, "a folder"}},
         {"--trace", {[&](const std::string& v) { o.trace = v; return !v.empty(); }, "a path to a .json file"}},
         {"--sweep", {[&](const std::string& v) { return parse_sweep(v, o.sweep_key, o.sweep_values); },
                      sweep_expected}},
@@ -203,6 +206,9 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                                o.pipeline.find(',') != std::string::npos || !o.trace.empty()))
         return {std::nullopt, "flag '--soak' runs one backend and one pipeline; drop --compare, --mode, --sweep, --trace and lists"};
     if (o.compare && o.mode != "pace") return {std::nullopt, "flag '--compare' runs every mode; drop '--mode'"};
+    if (!o.capture.empty() && (o.compare || o.mode != "pace" || !o.sweep_key.empty() || o.backend.find(',') != std::string::npos ||
+                               o.pipeline.find(',') != std::string::npos || o.soak_minutes > 0))
+        return {std::nullopt, "flag '--capture' captures one run's last frame; drop --compare, --mode, --sweep, --soak and lists"};
     if (o.pipeline.find(',') != std::string::npos &&
         (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos || !o.sweep_key.empty() ||
          !o.trace.empty() || !o.out.empty()))

@@ -25,6 +25,7 @@ struct options {
     std::string out;
     std::string report;
     std::string dump_stream;
+    std::string capture;                      // a folder: the last frame, whole, for pace-replay
     std::string trace;                        // Chrome trace-event JSON of the measured frames
     std::string sweep_key;                    // "instances" or "threads"; empty: no sweep
     std::vector<std::uint32_t> sweep_values;

@@ -27,6 +27,11 @@ enum class log_level : std::uint8_t { debug, info, warning, error };
     X(invalid_path)                                                                           \
     X(nesting_too_deep)                                                                       \
     X(number_out_of_range)                                                                    \
+    /* Frame captures (capture/): a manifest that is not one, a range outside the data file, */ \
+    /* a resource naming one that is not an earlier resource of the right kind. */             \
+    X(capture_format)                                                                         \
+    X(capture_data_range)                                                                     \
+    X(capture_reference)                                                                      \
     /* The validating layer's checks (validating_backend.hpp), one code each. */              \
     X(validate_texture_size)                                                                  \
     X(validate_texture_data)                                                                  \

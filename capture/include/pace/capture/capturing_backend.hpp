@@ -1,0 +1,61 @@
+// The capturing layer: a backend wrapped around any other that keeps a copy of every resource
+// made through it (a buffer's bytes follow its updates, in calls and in streams) and, when the
+// chosen frame runs, takes the resources alive at its start and its stream, whole (intermediary
+// parts joined). Everything is forwarded unchanged. Put it outermost (around the validating
+// layer or the render thread), so it sees the calls the application makes.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <tuple>
+
+#include "pace/backend.hpp"
+#include "pace/capture/capture.hpp"
+
+namespace pace::capture {
+
+class capturing_backend final : public backend {
+public:
+    // Captures the frame of index `frame` (0 is the first executed), whose default target is
+    // width x height.
+    capturing_backend(std::unique_ptr<backend> inner, std::uint64_t frame, std::uint32_t width, std::uint32_t height);
+
+    std::string_view name() const override { return name_; }
+    device_info device() const override { return device_; }
+    backend* wrapped() override { return inner_.get(); }
+
+#define PACE_CAPTURED_CALL(ret, fn, params, args, qual) ret fn params qual override;
+    PACE_BACKEND_CALLS(PACE_CAPTURED_CALL)
+    PACE_BACKEND_FRAME_CALLS(PACE_CAPTURED_CALL)
+#undef PACE_CAPTURED_CALL
+
+    // Whether the frame has run, and what was taken.
+    bool captured() const { return done_; }
+    const frame_capture& capture() const { return capture_; }
+
+private:
+    using key = std::tuple<int, std::uint32_t, std::uint32_t>;  // pool, index, generation
+    template <class H>
+    static key key_of(int pool, H h) {
+        return {pool, h.index, h.generation};
+    }
+    void add(int pool, captured_handle h, resource_desc d);
+    void remove(int pool, captured_handle h);
+    void apply_updates(const command_stream& s);
+    void begin_frame_capture();
+    status run(const command_stream& s, bool ends_frame);
+
+    std::unique_ptr<backend> inner_;
+    std::string name_;
+    device_info device_;
+    std::uint64_t frame_target_;
+    std::uint64_t frame_ = 0;
+    bool in_frame_ = false;  // a part of the target frame has been taken
+    bool done_ = false;
+    std::uint64_t next_order_ = 0;
+    std::map<std::uint64_t, resource> live_;  // by creation order
+    std::map<key, std::uint64_t> order_of_;
+    frame_capture capture_;
+};
+
+}  // namespace pace::capture

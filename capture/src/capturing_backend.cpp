@@ -1,0 +1,185 @@
+#include "pace/capture/capturing_backend.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace pace::capture {
+
+namespace {
+
+// The handle pools, as capture.hpp's resource_desc orders its kinds (target textures are textures).
+enum pool : int { buffers = 0, textures = 1, pipelines = 2, parameter_blocks = 3, render_targets = 4 };
+
+template <class H>
+captured_handle as_captured(H h) {
+    return {h.index, h.generation};
+}
+
+}  // namespace
+
+capturing_backend::capturing_backend(std::unique_ptr<backend> inner, std::uint64_t frame, std::uint32_t width,
+                                     std::uint32_t height)
+    : inner_(std::move(inner)), name_(inner_->name()), device_(inner_->device()), frame_target_(frame) {
+    capture_.width = width;
+    capture_.height = height;
+    capture_.backend = name_;
+    capture_.device = device_.name;
+}
+
+void capturing_backend::add(int p, captured_handle h, resource_desc d) {
+    const std::uint64_t order = next_order_++;
+    order_of_[{p, h.index, h.generation}] = order;
+    live_.emplace(order, resource{h, std::move(d)});
+}
+
+void capturing_backend::remove(int p, captured_handle h) {
+    auto it = order_of_.find({p, h.index, h.generation});
+    if (it == order_of_.end()) return;
+    live_.erase(it->second);
+    order_of_.erase(it);
+}
+
+result<buffer_handle> capturing_backend::create_buffer(const buffer_desc& d) {
+    auto made = inner_->create_buffer(d);
+    if (!made) return made;
+    auto size = checked_size(d);
+    buffer_record r{.name = d.name, .kind = d.kind, .usage = d.usage};
+    r.bytes.assign(size ? std::size_t(*size) : d.initial_data.size(), std::byte{0});
+    std::copy_n(d.initial_data.begin(), std::min(d.initial_data.size(), r.bytes.size()), r.bytes.begin());
+    add(buffers, as_captured(*made), std::move(r));
+    return made;
+}
+
+result<texture_handle> capturing_backend::create_texture(const texture_desc& d) {
+    auto made = inner_->create_texture(d);
+    if (!made) return made;
+    add(textures, as_captured(*made),
+        texture_record{.name = d.name, .width = d.width, .height = d.height, .format = d.format,
+                       .generate_mipmaps = d.generate_mipmaps, .pixels = {d.pixels.begin(), d.pixels.end()}});
+    return made;
+}
+
+result<pipeline_handle> capturing_backend::create_pipeline(const pipeline_desc& d) {
+    auto made = inner_->create_pipeline(d);
+    if (made) add(pipelines, as_captured(*made), d);
+    return made;
+}
+
+result<parameter_block_handle> capturing_backend::create_parameter_block(const parameter_block_desc& d) {
+    auto made = inner_->create_parameter_block(d);
+    if (!made) return made;
+    parameter_block_record r{.name = d.name, .constants = d.constants};
+    for (const texture_binding& t : d.textures) r.textures.push_back({as_captured(t.texture), t.sampler});
+    add(parameter_blocks, as_captured(*made), std::move(r));
+    return made;
+}
+
+result<render_target_handle> capturing_backend::create_render_target(const render_target_desc& d) {
+    auto made = inner_->create_render_target(d);
+    if (made) add(render_targets, as_captured(*made), d);
+    return made;
+}
+
+status capturing_backend::destroy(buffer_handle h) {
+    status s = inner_->destroy(h);
+    if (s) remove(buffers, as_captured(h));
+    return s;
+}
+status capturing_backend::destroy(texture_handle h) {
+    status s = inner_->destroy(h);
+    if (s) remove(textures, as_captured(h));
+    return s;
+}
+status capturing_backend::destroy(pipeline_handle h) {
+    status s = inner_->destroy(h);
+    if (s) remove(pipelines, as_captured(h));
+    return s;
+}
+status capturing_backend::destroy(parameter_block_handle h) {
+    status s = inner_->destroy(h);
+    if (s) remove(parameter_blocks, as_captured(h));
+    return s;
+}
+status capturing_backend::destroy(render_target_handle h) {
+    status s = inner_->destroy(h);
+    if (!s) return s;
+    remove(render_targets, as_captured(h));
+    // Its textures go with it.
+    std::vector<captured_handle> owned;
+    for (const auto& [order, r] : live_)
+        if (const auto* t = std::get_if<target_texture_record>(&r.desc); t && t->target == as_captured(h))
+            owned.push_back(r.handle);
+    for (captured_handle t : owned) remove(textures, t);
+    return s;
+}
+
+result<texture_handle> capturing_backend::target_texture(render_target_handle target) {
+    auto made = inner_->target_texture(target);
+    if (made && !order_of_.count({textures, made->index, made->generation}))
+        add(textures, as_captured(*made), target_texture_record{as_captured(target), false});
+    return made;
+}
+
+result<texture_handle> capturing_backend::target_depth_texture(render_target_handle target) {
+    auto made = inner_->target_depth_texture(target);
+    if (made && !order_of_.count({textures, made->index, made->generation}))
+        add(textures, as_captured(*made), target_texture_record{as_captured(target), true});
+    return made;
+}
+
+status capturing_backend::update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
+    status s = inner_->update_buffer(h, offset, bytes);
+    if (!s) return s;
+    if (auto it = order_of_.find({buffers, h.index, h.generation}); it != order_of_.end()) {
+        auto& b = std::get<buffer_record>(live_.at(it->second).desc);
+        if (offset <= b.bytes.size() && bytes.size() <= b.bytes.size() - offset)
+            std::memcpy(b.bytes.data() + offset, bytes.data(), bytes.size());
+    }
+    return s;
+}
+
+result<image_rgba8> capturing_backend::read_pixels(render_target_handle target) { return inner_->read_pixels(target); }
+backend_counters capturing_backend::counters() const { return inner_->counters(); }
+std::vector<named_count> capturing_backend::details() const { return inner_->details(); }
+status capturing_backend::finish() { return inner_->finish(); }
+std::vector<gpu_pass_time> capturing_backend::gpu_times() { return inner_->gpu_times(); }
+
+// A buffer's copy follows the stream's updates too, so a buffer a later frame no longer
+// rewrites is captured as the earlier frames left it.
+void capturing_backend::apply_updates(const command_stream& s) {
+    dispatch(s, [&](const auto& c) {
+        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(c)>, update_buffer_cmd>) {
+            auto it = order_of_.find({buffers, c.buffer.index, c.buffer.generation});
+            if (it == order_of_.end()) return;
+            auto& b = std::get<buffer_record>(live_.at(it->second).desc);
+            const std::span<const std::byte> bytes = s.data(c.data);
+            if (c.offset <= b.bytes.size() && bytes.size() <= b.bytes.size() - c.offset)
+                std::memcpy(b.bytes.data() + c.offset, bytes.data(), bytes.size());
+        }
+    });
+}
+
+void capturing_backend::begin_frame_capture() {
+    in_frame_ = true;
+    capture_.resources.clear();
+    for (const auto& [order, r] : live_) capture_.resources.push_back(r);
+}
+
+status capturing_backend::run(const command_stream& s, bool ends_frame) {
+    if (!done_ && frame_ == frame_target_) {
+        if (!in_frame_) begin_frame_capture();
+        capture_.stream.append(s);
+    }
+    status st = ends_frame ? inner_->execute(s) : inner_->execute_part(s);
+    if (!done_) apply_updates(s);
+    if (ends_frame) {
+        if (in_frame_) done_ = true, in_frame_ = false;
+        ++frame_;
+    }
+    return st;
+}
+
+status capturing_backend::execute(const command_stream& stream) { return run(stream, true); }
+status capturing_backend::execute_part(const command_stream& part) { return run(part, false); }
+
+}  // namespace pace::capture
