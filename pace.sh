@@ -170,7 +170,7 @@ case "$cmd" in
       export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
       configure_in build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=address
       cmake --build build-asan -j "$JOBS" --target pace_unit_tests pacemark pace_backend_tests pace_conformance_tests \
-        pace-compare pace-conformance pace_keep_loaded
+        pace-compare pace-conformance pace-replay pace_keep_loaded
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit
       preload="$(g++ -print-file-name=libasan.so) $PWD/build-asan/lib/libpace_keep_loaded.so"
       for t in pace_backend_tests pace_conformance_tests; do
