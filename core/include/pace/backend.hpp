@@ -27,7 +27,7 @@ namespace pace {
 struct backend_options {
     std::uint32_t width = 1280;   // size of the default render target
     std::uint32_t height = 720;
-    std::string context;          // backend-specific: e.g. "osmesa", "egl", "glfw"
+    std::string context;          // backend-specific: where the backend draws (--list-backends lists each)
     std::string device;           // backend-specific device choice
     bool validation = false;      // the API's own validation / debug output (Vulkan layers, KHR_debug)
     // Pace's validating layer around the backend (validating_backend.hpp): every call and command
