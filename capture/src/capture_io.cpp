@@ -225,13 +225,18 @@ result<resource_desc> read_buffer(const field_reader& f) {
     return resource_desc(std::move(b));
 }
 
-result<resource_desc> read_texture(const field_reader& f) {
-    texture_record t;
-    PACE_TRY(name, f.text("name"));
-    t.name = std::move(name);
+// The name and size a texture and a render target both have.
+status read_named_size(const field_reader& f, std::string& name, std::uint32_t& width, std::uint32_t& height) {
+    PACE_TRY(n, f.text("name"));
     PACE_TRY(w, f.number("width"));
     PACE_TRY(h, f.number("height"));
-    t.width = w, t.height = h;
+    name = std::move(n), width = w, height = h;
+    return {};
+}
+
+result<resource_desc> read_texture(const field_reader& f) {
+    texture_record t;
+    PACE_TRY_STATUS(read_named_size(f, t.name, t.width, t.height));
     PACE_TRY_STATUS(f.choice("format", texture_formats, t.format));
     PACE_TRY(mipmaps, f.flag("mipmaps"));
     t.generate_mipmaps = mipmaps;
@@ -298,11 +303,7 @@ result<resource_desc> read_parameter_block(const field_reader& f) {
 
 result<resource_desc> read_render_target(const field_reader& f) {
     render_target_desc t;
-    PACE_TRY(name, f.text("name"));
-    t.name = std::move(name);
-    PACE_TRY(w, f.number("width"));
-    PACE_TRY(h, f.number("height"));
-    t.width = w, t.height = h;
+    PACE_TRY_STATUS(read_named_size(f, t.name, t.width, t.height));
     PACE_TRY_STATUS(f.choice("color_format", texture_formats, t.color_format));
     PACE_TRY(has_color, f.flag("has_color"));
     PACE_TRY(has_depth, f.flag("has_depth"));

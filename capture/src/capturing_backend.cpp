@@ -80,30 +80,20 @@ result<render_target_handle> capturing_backend::create_render_target(const rende
     return made;
 }
 
-status capturing_backend::destroy(buffer_handle h) {
+template <class H>
+status capturing_backend::forget(int pool, H h) {
     status s = inner_->destroy(h);
-    if (s) remove(buffers, as_captured(h));
+    if (s) remove(pool, as_captured(h));
     return s;
 }
-status capturing_backend::destroy(texture_handle h) {
-    status s = inner_->destroy(h);
-    if (s) remove(textures, as_captured(h));
-    return s;
-}
-status capturing_backend::destroy(pipeline_handle h) {
-    status s = inner_->destroy(h);
-    if (s) remove(pipelines, as_captured(h));
-    return s;
-}
-status capturing_backend::destroy(parameter_block_handle h) {
-    status s = inner_->destroy(h);
-    if (s) remove(parameter_blocks, as_captured(h));
-    return s;
-}
+
+status capturing_backend::destroy(buffer_handle h) { return forget(buffers, h); }
+status capturing_backend::destroy(texture_handle h) { return forget(textures, h); }
+status capturing_backend::destroy(pipeline_handle h) { return forget(pipelines, h); }
+status capturing_backend::destroy(parameter_block_handle h) { return forget(parameter_blocks, h); }
 status capturing_backend::destroy(render_target_handle h) {
-    status s = inner_->destroy(h);
+    status s = forget(render_targets, h);
     if (!s) return s;
-    remove(render_targets, as_captured(h));
     // Its textures go with it.
     std::vector<captured_handle> owned;
     for (const auto& [order, r] : live_)

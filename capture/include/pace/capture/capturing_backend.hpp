@@ -35,12 +35,11 @@ public:
 
 private:
     using key = std::tuple<int, std::uint32_t, std::uint32_t>;  // pool, index, generation
-    template <class H>
-    static key key_of(int pool, H h) {
-        return {pool, h.index, h.generation};
-    }
     void add(int pool, captured_handle h, resource_desc d);
     void remove(int pool, captured_handle h);
+    // The inner backend's destroy, then the record's.
+    template <class H>
+    status forget(int pool, H h);
     void apply_updates(const command_stream& s);
     void begin_frame_capture();
     status run(const command_stream& s, bool ends_frame);
