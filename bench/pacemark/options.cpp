@@ -61,7 +61,7 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --out PATH.png      write the last frame as PNG (backends that draw pixels)
   --report PATH.json  write the report as JSON
   --dump-stream PATH  write the last frame's command stream as text
-  --capture DIR       write the last frame whole (every resource alive and its stream, and
+  --capture DIR       write the last frame whole (every resource it uses and its stream, and
                       its image as DIR/frame.png) for pace-replay to draw on any backend
   --trace PATH.json   write the measured frames as Chrome trace events (Perfetto,
                       chrome://tracing): CPU zones per thread, GPU passes on their own track

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <set>
 
 namespace pace::capture {
 
@@ -155,6 +156,34 @@ void capturing_backend::begin_frame_capture() {
     for (const auto& [order, r] : live_) capture_.resources.push_back(r);
 }
 
+// Keeps the resources the frame uses: those its stream names, the textures its parameter blocks
+// sample, and the render targets those textures belong to.
+void capturing_backend::keep_used() {
+    std::set<key> used;
+    dispatch(capture_.stream, [&](auto c) {
+        visit_fields(c, [&](const char*, const auto& v) {
+            using V = std::remove_cvref_t<decltype(v)>;
+            if constexpr (std::is_same_v<V, buffer_handle>) used.insert({buffers, v.index, v.generation});
+            else if constexpr (std::is_same_v<V, pipeline_handle>) used.insert({pipelines, v.index, v.generation});
+            else if constexpr (std::is_same_v<V, parameter_block_handle>) used.insert({parameter_blocks, v.index, v.generation});
+            else if constexpr (std::is_same_v<V, render_target_handle>) used.insert({render_targets, v.index, v.generation});
+        });
+    });
+    // Later resources name earlier ones only, so one walk from the newest back finds them all.
+    for (auto it = capture_.resources.rbegin(); it != capture_.resources.rend(); ++it) {
+        const int pool = std::holds_alternative<target_texture_record>(it->desc) ? int(textures) : int(it->desc.index());
+        if (!used.count({pool, it->handle.index, it->handle.generation})) continue;
+        if (const auto* p = std::get_if<parameter_block_record>(&it->desc))
+            for (const parameter_texture& t : p->textures) used.insert({textures, t.texture.index, t.texture.generation});
+        if (const auto* t = std::get_if<target_texture_record>(&it->desc))
+            used.insert({render_targets, t->target.index, t->target.generation});
+    }
+    std::erase_if(capture_.resources, [&](const resource& r) {
+        const int pool = std::holds_alternative<target_texture_record>(r.desc) ? int(textures) : int(r.desc.index());
+        return !used.count({pool, r.handle.index, r.handle.generation});
+    });
+}
+
 status capturing_backend::run(const command_stream& s, bool ends_frame) {
     if (!done_ && frame_ == frame_target_) {
         if (!in_frame_) begin_frame_capture();
@@ -163,7 +192,10 @@ status capturing_backend::run(const command_stream& s, bool ends_frame) {
     status st = ends_frame ? inner_->execute(s) : inner_->execute_part(s);
     if (!done_) apply_updates(s);
     if (ends_frame) {
-        if (in_frame_) done_ = true, in_frame_ = false;
+        if (in_frame_) {
+            keep_used();
+            done_ = true, in_frame_ = false;
+        }
         ++frame_;
     }
     return st;

@@ -67,6 +67,21 @@ TEST(capture, a_captured_frame_replays_to_the_same_stream) {
     EXPECT_EQ(b->counters().draws, 3 * p.capture.stream.counts().draws);
 }
 
+TEST(capture, only_what_the_frame_uses_is_taken) {
+    capturing_backend c(make_null_backend(), 0, 16, 16);
+    const std::byte bytes[16]{};
+    auto used = c.create_buffer({.name = "used", .initial_data = bytes});
+    (void)c.create_buffer({.name = "unused", .initial_data = bytes});
+    (void)c.create_texture({.name = "unsampled", .width = 1, .height = 1});
+    command_stream s;
+    s.begin_pass({});
+    s.bind_vertex_buffer({.stream = 0, .buffer = *used});
+    s.end_pass({});
+    ASSERT_TRUE(c.execute(s).ok());
+    ASSERT_EQ(c.capture().resources.size(), 1u);
+    EXPECT_EQ(std::get<capture::buffer_record>(c.capture().resources[0].desc).name, "used");
+}
+
 TEST(capture, a_frame_in_intermediary_parts_is_captured_whole) {
     const captured_pacemark whole = capture_pacemark(2);
     const captured_pacemark parts = capture_pacemark(2, 50);
@@ -127,16 +142,21 @@ struct capture_files {
 capture_files small_capture() {
     capturing_backend c(make_null_backend(), 0, 16, 16);
     const std::byte texel[4]{};
+    // A texture and a target's texture sampled by a parameter block: the frame draws into the
+    // target and binds the block, so it uses all four.
     auto t = c.create_texture({.name = "t", .width = 1, .height = 1, .pixels = texel});
-    parameter_block_desc pd{.name = "p", .textures = {{*t, {}}}};
-    pd.set_constants(glm::vec4(1.0f));
-    (void)c.create_parameter_block(pd);
     auto target = c.create_render_target({.name = "rt", .width = 8, .height = 8});
-    (void)c.target_texture(*target);
+    auto tt = c.target_texture(*target);
+    parameter_block_desc pd{.name = "p", .textures = {{*t, {}}, {*tt, {}}}};
+    pd.set_constants(glm::vec4(1.0f));
+    auto p = c.create_parameter_block(pd);
     command_stream s;
-    s.begin_pass({});
+    s.begin_pass({.target = *target});
     s.end_pass({});
-    (void)c.execute(s);
+    s.begin_pass({});
+    s.bind_parameters({.parameters = *p});
+    s.end_pass({});
+    EXPECT_TRUE(c.execute(s).ok());
     test::temp_dir dir;
     EXPECT_TRUE(capture::save(c.capture(), dir.path).ok());
     auto slurp = [&](const char* name) {

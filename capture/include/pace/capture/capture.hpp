@@ -1,4 +1,4 @@
-// A captured frame: every backend resource alive when the frame ran (buffers with their
+// A captured frame: every backend resource the frame uses (buffers with their
 // contents, textures with their texels, pipelines, parameter blocks, render targets and the
 // textures taken from them), in the order they were created, and the frame's command stream.
 // Replayed (replay.hpp) on any backend, it draws the frame again, so a frame captured on one

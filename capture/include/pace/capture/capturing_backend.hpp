@@ -1,8 +1,8 @@
-// The capturing layer: a backend wrapped around any other that keeps a copy of every resource
-// made through it (a buffer's bytes follow its updates, in calls and in streams) and, when the
-// chosen frame runs, takes the resources alive at its start and its stream, whole (intermediary
-// parts joined). Everything is forwarded unchanged. Put it outermost (around the validating
-// layer or the render thread), so it sees the calls the application makes.
+// The capturing layer: a backend wrapped around any other that keeps a copy of every resource made
+// through it (a buffer's bytes follow its updates, in calls and in streams) and, when the chosen
+// frame runs, takes its stream, whole (intermediary parts joined), and the resources it uses as
+// they were at its start. Everything is forwarded unchanged. Put it outermost (around the
+// validating layer or the render thread), so it sees the calls the application makes.
 #pragma once
 
 #include <map>
@@ -42,6 +42,7 @@ private:
     status forget(int pool, H h);
     void apply_updates(const command_stream& s);
     void begin_frame_capture();
+    void keep_used();
     status run(const command_stream& s, bool ends_frame);
 
     std::unique_ptr<backend> inner_;
