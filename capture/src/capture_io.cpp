@@ -318,9 +318,6 @@ result<resource_desc> read_target_texture(const field_reader& f) {
     return resource_desc(target_texture_record{h, depth});
 }
 
-// Which handle pool a resource's handle is in: target textures are textures.
-int pool_of(const resource_desc& d) { return std::holds_alternative<target_texture_record>(d) ? 1 : int(d.index()); }
-
 // Each reference names an earlier resource of the right kind.
 status check_references(const std::vector<resource>& resources, std::string_view name) {
     std::map<std::tuple<int, std::uint32_t, std::uint32_t>, std::size_t> seen;
@@ -330,16 +327,16 @@ status check_references(const std::vector<resource>& resources, std::string_view
         auto earlier = [&](int pool, captured_handle h) { return seen.count({pool, h.index, h.generation}) > 0; };
         if (const auto* p = std::get_if<parameter_block_record>(&r.desc))
             for (const parameter_texture& t : p->textures)
-                if (!earlier(1, t.texture))
+                if (!earlier(texture_pool, t.texture))
                     return make_error(log_code::capture_reference, where + ": texture [" + std::to_string(t.texture.index) + ", " +
                                                                        std::to_string(t.texture.generation) +
                                                                        "] is not an earlier texture");
         if (const auto* t = std::get_if<target_texture_record>(&r.desc))
-            if (!earlier(4, t->target))
+            if (!earlier(render_target_pool, t->target))
                 return make_error(log_code::capture_reference, where + ": target [" + std::to_string(t->target.index) + ", " +
                                                                    std::to_string(t->target.generation) +
                                                                    "] is not an earlier render target");
-        if (!seen.emplace(std::make_tuple(pool_of(r.desc), r.handle.index, r.handle.generation), i).second)
+        if (!seen.emplace(std::make_tuple(int(pool_of(r.desc)), r.handle.index, r.handle.generation), i).second)
             return make_error(log_code::capture_reference, where + ": handle [" + std::to_string(r.handle.index) + ", " +
                                                                std::to_string(r.handle.generation) + "] is taken twice");
     }

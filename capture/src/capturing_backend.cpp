@@ -8,9 +8,6 @@ namespace pace::capture {
 
 namespace {
 
-// The handle pools, as capture.hpp's resource_desc orders its kinds (target textures are textures).
-enum pool : int { buffers = 0, textures = 1, pipelines = 2, parameter_blocks = 3, render_targets = 4 };
-
 template <class H>
 captured_handle as_captured(H h) {
     return {h.index, h.generation};
@@ -47,14 +44,14 @@ result<buffer_handle> capturing_backend::create_buffer(const buffer_desc& d) {
     buffer_record r{.name = d.name, .kind = d.kind, .usage = d.usage};
     r.bytes.assign(size ? std::size_t(*size) : d.initial_data.size(), std::byte{0});
     std::copy_n(d.initial_data.begin(), std::min(d.initial_data.size(), r.bytes.size()), r.bytes.begin());
-    add(buffers, as_captured(*made), std::move(r));
+    add(buffer_pool, as_captured(*made), std::move(r));
     return made;
 }
 
 result<texture_handle> capturing_backend::create_texture(const texture_desc& d) {
     auto made = inner_->create_texture(d);
     if (!made) return made;
-    add(textures, as_captured(*made),
+    add(texture_pool, as_captured(*made),
         texture_record{.name = d.name, .width = d.width, .height = d.height, .format = d.format,
                        .generate_mipmaps = d.generate_mipmaps, .pixels = {d.pixels.begin(), d.pixels.end()}});
     return made;
@@ -62,7 +59,7 @@ result<texture_handle> capturing_backend::create_texture(const texture_desc& d) 
 
 result<pipeline_handle> capturing_backend::create_pipeline(const pipeline_desc& d) {
     auto made = inner_->create_pipeline(d);
-    if (made) add(pipelines, as_captured(*made), d);
+    if (made) add(pipeline_pool, as_captured(*made), d);
     return made;
 }
 
@@ -71,13 +68,13 @@ result<parameter_block_handle> capturing_backend::create_parameter_block(const p
     if (!made) return made;
     parameter_block_record r{.name = d.name, .constants = d.constants};
     for (const texture_binding& t : d.textures) r.textures.push_back({as_captured(t.texture), t.sampler});
-    add(parameter_blocks, as_captured(*made), std::move(r));
+    add(parameter_block_pool, as_captured(*made), std::move(r));
     return made;
 }
 
 result<render_target_handle> capturing_backend::create_render_target(const render_target_desc& d) {
     auto made = inner_->create_render_target(d);
-    if (made) add(render_targets, as_captured(*made), d);
+    if (made) add(render_target_pool, as_captured(*made), d);
     return made;
 }
 
@@ -88,40 +85,40 @@ status capturing_backend::forget(int pool, H h) {
     return s;
 }
 
-status capturing_backend::destroy(buffer_handle h) { return forget(buffers, h); }
-status capturing_backend::destroy(texture_handle h) { return forget(textures, h); }
-status capturing_backend::destroy(pipeline_handle h) { return forget(pipelines, h); }
-status capturing_backend::destroy(parameter_block_handle h) { return forget(parameter_blocks, h); }
+status capturing_backend::destroy(buffer_handle h) { return forget(buffer_pool, h); }
+status capturing_backend::destroy(texture_handle h) { return forget(texture_pool, h); }
+status capturing_backend::destroy(pipeline_handle h) { return forget(pipeline_pool, h); }
+status capturing_backend::destroy(parameter_block_handle h) { return forget(parameter_block_pool, h); }
 status capturing_backend::destroy(render_target_handle h) {
-    status s = forget(render_targets, h);
+    status s = forget(render_target_pool, h);
     if (!s) return s;
     // Its textures go with it.
     std::vector<captured_handle> owned;
     for (const auto& [order, r] : live_)
         if (const auto* t = std::get_if<target_texture_record>(&r.desc); t && t->target == as_captured(h))
             owned.push_back(r.handle);
-    for (captured_handle t : owned) remove(textures, t);
+    for (captured_handle t : owned) remove(texture_pool, t);
     return s;
 }
 
 result<texture_handle> capturing_backend::target_texture(render_target_handle target) {
     auto made = inner_->target_texture(target);
-    if (made && !order_of_.count({textures, made->index, made->generation}))
-        add(textures, as_captured(*made), target_texture_record{as_captured(target), false});
+    if (made && !order_of_.count({texture_pool, made->index, made->generation}))
+        add(texture_pool, as_captured(*made), target_texture_record{as_captured(target), false});
     return made;
 }
 
 result<texture_handle> capturing_backend::target_depth_texture(render_target_handle target) {
     auto made = inner_->target_depth_texture(target);
-    if (made && !order_of_.count({textures, made->index, made->generation}))
-        add(textures, as_captured(*made), target_texture_record{as_captured(target), true});
+    if (made && !order_of_.count({texture_pool, made->index, made->generation}))
+        add(texture_pool, as_captured(*made), target_texture_record{as_captured(target), true});
     return made;
 }
 
 status capturing_backend::update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
     status s = inner_->update_buffer(h, offset, bytes);
     if (!s) return s;
-    if (auto it = order_of_.find({buffers, h.index, h.generation}); it != order_of_.end()) {
+    if (auto it = order_of_.find({buffer_pool, h.index, h.generation}); it != order_of_.end()) {
         auto& b = std::get<buffer_record>(live_.at(it->second).desc);
         if (offset <= b.bytes.size() && bytes.size() <= b.bytes.size() - offset)
             std::memcpy(b.bytes.data() + offset, bytes.data(), bytes.size());
@@ -140,7 +137,7 @@ std::vector<gpu_pass_time> capturing_backend::gpu_times() { return inner_->gpu_t
 void capturing_backend::apply_updates(const command_stream& s) {
     dispatch(s, [&](const auto& c) {
         if constexpr (std::is_same_v<std::remove_cvref_t<decltype(c)>, update_buffer_cmd>) {
-            auto it = order_of_.find({buffers, c.buffer.index, c.buffer.generation});
+            auto it = order_of_.find({buffer_pool, c.buffer.index, c.buffer.generation});
             if (it == order_of_.end()) return;
             auto& b = std::get<buffer_record>(live_.at(it->second).desc);
             const std::span<const std::byte> bytes = s.data(c.data);
@@ -150,51 +147,42 @@ void capturing_backend::apply_updates(const command_stream& s) {
     });
 }
 
-void capturing_backend::begin_frame_capture() {
-    in_frame_ = true;
-    capture_.resources.clear();
-    for (const auto& [order, r] : live_) capture_.resources.push_back(r);
-}
-
-// Keeps the resources the frame uses: those its stream names, the textures its parameter blocks
-// sample, and the render targets those textures belong to.
-void capturing_backend::keep_used() {
+// Takes the resources the frame uses, as they were at its start (its own updates are not applied
+// yet): those its stream names, the textures its parameter blocks sample, and the render targets
+// those textures belong to.
+void capturing_backend::take_used() {
     std::set<key> used;
     dispatch(capture_.stream, [&](auto c) {
         visit_fields(c, [&](const char*, const auto& v) {
             using V = std::remove_cvref_t<decltype(v)>;
-            if constexpr (std::is_same_v<V, buffer_handle>) used.insert({buffers, v.index, v.generation});
-            else if constexpr (std::is_same_v<V, pipeline_handle>) used.insert({pipelines, v.index, v.generation});
-            else if constexpr (std::is_same_v<V, parameter_block_handle>) used.insert({parameter_blocks, v.index, v.generation});
-            else if constexpr (std::is_same_v<V, render_target_handle>) used.insert({render_targets, v.index, v.generation});
+            if constexpr (pool_of_handle<V>() >= 0) used.insert({pool_of_handle<V>(), v.index, v.generation});
         });
     });
     // Later resources name earlier ones only, so one walk from the newest back finds them all.
-    for (auto it = capture_.resources.rbegin(); it != capture_.resources.rend(); ++it) {
-        const int pool = std::holds_alternative<target_texture_record>(it->desc) ? int(textures) : int(it->desc.index());
-        if (!used.count({pool, it->handle.index, it->handle.generation})) continue;
-        if (const auto* p = std::get_if<parameter_block_record>(&it->desc))
-            for (const parameter_texture& t : p->textures) used.insert({textures, t.texture.index, t.texture.generation});
-        if (const auto* t = std::get_if<target_texture_record>(&it->desc))
-            used.insert({render_targets, t->target.index, t->target.generation});
+    std::vector<const resource*> taken;
+    for (auto it = live_.rbegin(); it != live_.rend(); ++it) {
+        const resource& r = it->second;
+        if (!used.count({pool_of(r.desc), r.handle.index, r.handle.generation})) continue;
+        taken.push_back(&r);
+        if (const auto* p = std::get_if<parameter_block_record>(&r.desc))
+            for (const parameter_texture& t : p->textures) used.insert({texture_pool, t.texture.index, t.texture.generation});
+        if (const auto* t = std::get_if<target_texture_record>(&r.desc))
+            used.insert({render_target_pool, t->target.index, t->target.generation});
     }
-    std::erase_if(capture_.resources, [&](const resource& r) {
-        const int pool = std::holds_alternative<target_texture_record>(r.desc) ? int(textures) : int(r.desc.index());
-        return !used.count({pool, r.handle.index, r.handle.generation});
-    });
+    capture_.resources.clear();
+    for (auto it = taken.rbegin(); it != taken.rend(); ++it) capture_.resources.push_back(**it);
 }
 
 status capturing_backend::run(const command_stream& s, bool ends_frame) {
-    if (!done_ && frame_ == frame_target_) {
-        if (!in_frame_) begin_frame_capture();
-        capture_.stream.append(s);
-    }
+    const bool taking = !done_ && frame_ == frame_target_;
+    if (taking) capture_.stream.append(s);
     status st = ends_frame ? inner_->execute(s) : inner_->execute_part(s);
-    if (!done_) apply_updates(s);
+    // Earlier frames' updates only: the captured frame's own stream makes its updates again.
+    if (!done_ && !taking) apply_updates(s);
     if (ends_frame) {
-        if (in_frame_) {
-            keep_used();
-            done_ = true, in_frame_ = false;
+        if (taking) {
+            take_used();
+            done_ = true;
         }
         ++frame_;
     }

@@ -6,20 +6,8 @@ namespace pace::capture {
 
 namespace {
 
-enum pool : int { buffers = 0, textures = 1, pipelines = 2, parameter_blocks = 3, render_targets = 4 };
-
 // No pool hands out this index, so a handle mapped to it is reported as invalid.
 constexpr std::uint32_t unheld_index = 0xffffffffu;
-
-template <class H>
-constexpr int pool_of() {
-    if constexpr (std::is_same_v<H, buffer_handle>) return buffers;
-    else if constexpr (std::is_same_v<H, texture_handle>) return textures;
-    else if constexpr (std::is_same_v<H, pipeline_handle>) return pipelines;
-    else if constexpr (std::is_same_v<H, parameter_block_handle>) return parameter_blocks;
-    else if constexpr (std::is_same_v<H, render_target_handle>) return render_targets;
-    else return -1;
-}
 
 }  // namespace
 
@@ -42,28 +30,28 @@ status replayer::make(const resource& r) {
         [&](const auto& d) -> status {
             using D = std::remove_cvref_t<decltype(d)>;
             if constexpr (std::is_same_v<D, buffer_record>) {
-                return keep(buffers, backend_.create_buffer({.name = d.name, .kind = d.kind, .usage = d.usage,
+                return keep(buffer_pool, backend_.create_buffer({.name = d.name, .kind = d.kind, .usage = d.usage,
                                                              .size = d.bytes.size(), .initial_data = d.bytes}));
             } else if constexpr (std::is_same_v<D, texture_record>) {
-                return keep(textures, backend_.create_texture({.name = d.name, .width = d.width, .height = d.height,
+                return keep(texture_pool, backend_.create_texture({.name = d.name, .width = d.width, .height = d.height,
                                                                .format = d.format, .generate_mipmaps = d.generate_mipmaps,
                                                                .pixels = d.pixels}));
             } else if constexpr (std::is_same_v<D, pipeline_desc>) {
-                return keep(pipelines, backend_.create_pipeline(d));
+                return keep(pipeline_pool, backend_.create_pipeline(d));
             } else if constexpr (std::is_same_v<D, parameter_block_record>) {
                 parameter_block_desc p{.name = d.name, .constants = d.constants};
                 for (const parameter_texture& t : d.textures)
-                    p.textures.push_back({mapped<texture_handle>(textures, t.texture), t.sampler});
-                return keep(parameter_blocks, backend_.create_parameter_block(p));
+                    p.textures.push_back({mapped<texture_handle>(texture_pool, t.texture), t.sampler});
+                return keep(parameter_block_pool, backend_.create_parameter_block(p));
             } else if constexpr (std::is_same_v<D, render_target_desc>) {
-                return keep(render_targets, backend_.create_render_target(d));
+                return keep(render_target_pool, backend_.create_render_target(d));
             } else {
                 static_assert(std::is_same_v<D, target_texture_record>);
-                const auto target = mapped<render_target_handle>(render_targets, d.target);
+                const auto target = mapped<render_target_handle>(render_target_pool, d.target);
                 auto t = d.depth ? backend_.target_depth_texture(target) : backend_.target_texture(target);
                 if (!t) return t.err();
                 // Owned by its target: recorded for the stream's handles, not destroyed on its own.
-                map_[{textures, r.handle.index, r.handle.generation}] = {t->index, t->generation};
+                map_[{texture_pool, r.handle.index, r.handle.generation}] = {t->index, t->generation};
                 return {};
             }
         },
@@ -75,7 +63,7 @@ void replayer::rewrite(const command_stream& from) {
         visit_fields(c, [&](const char*, auto& v) {
             using V = std::remove_cvref_t<decltype(v)>;
             if constexpr (std::is_same_v<V, blob>) v = stream_.add_data(from.data(v));
-            else if constexpr (pool_of<V>() >= 0) v = mapped<V>(pool_of<V>(), {v.index, v.generation});
+            else if constexpr (pool_of_handle<V>() >= 0) v = mapped<V>(pool_of_handle<V>(), {v.index, v.generation});
         });
         stream_.push(c);
     });
@@ -95,11 +83,11 @@ replayer::~replayer() {
     (void)backend_.finish();
     for (auto it = made_.rbegin(); it != made_.rend(); ++it) {
         switch (it->pool) {
-            case buffers: (void)backend_.destroy(buffer_handle{it->index, it->generation}); break;
-            case textures: (void)backend_.destroy(texture_handle{it->index, it->generation}); break;
-            case pipelines: (void)backend_.destroy(pipeline_handle{it->index, it->generation}); break;
-            case parameter_blocks: (void)backend_.destroy(parameter_block_handle{it->index, it->generation}); break;
-            case render_targets: (void)backend_.destroy(render_target_handle{it->index, it->generation}); break;
+            case buffer_pool: (void)backend_.destroy(buffer_handle{it->index, it->generation}); break;
+            case texture_pool: (void)backend_.destroy(texture_handle{it->index, it->generation}); break;
+            case pipeline_pool: (void)backend_.destroy(pipeline_handle{it->index, it->generation}); break;
+            case parameter_block_pool: (void)backend_.destroy(parameter_block_handle{it->index, it->generation}); break;
+            case render_target_pool: (void)backend_.destroy(render_target_handle{it->index, it->generation}); break;
         }
     }
 }

@@ -18,6 +18,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -26,6 +27,7 @@
 #include "pace/parameter_block.hpp"
 #include "pace/pipeline.hpp"
 #include "pace/render_target.hpp"
+#include "pace/resource_handles.hpp"
 #include "pace/result.hpp"
 #include "pace/texture.hpp"
 
@@ -80,6 +82,25 @@ struct resource {
 
 // "buffer", "texture", "pipeline", "parameter_block", "render_target", "target_texture".
 std::string_view kind_name(const resource_desc& d);
+
+// The backend's handle pools: a handle is unique within its pool. A texture taken from a target
+// is a texture; every other kind is its own pool, in resource_desc's order.
+enum handle_pool : int { buffer_pool, texture_pool, pipeline_pool, parameter_block_pool, render_target_pool };
+
+inline handle_pool pool_of(const resource_desc& d) {
+    return std::holds_alternative<target_texture_record>(d) ? texture_pool : handle_pool(d.index());
+}
+
+// The pool of a handle type, or -1 for a type that is not a backend handle.
+template <class H>
+constexpr int pool_of_handle() {
+    if constexpr (std::is_same_v<H, buffer_handle>) return buffer_pool;
+    else if constexpr (std::is_same_v<H, texture_handle>) return texture_pool;
+    else if constexpr (std::is_same_v<H, pipeline_handle>) return pipeline_pool;
+    else if constexpr (std::is_same_v<H, parameter_block_handle>) return parameter_block_pool;
+    else if constexpr (std::is_same_v<H, render_target_handle>) return render_target_pool;
+    else return -1;
+}
 
 struct frame_capture {
     std::uint32_t width = 0, height = 0;  // the default target

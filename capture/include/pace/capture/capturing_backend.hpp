@@ -41,8 +41,7 @@ private:
     template <class H>
     status forget(int pool, H h);
     void apply_updates(const command_stream& s);
-    void begin_frame_capture();
-    void keep_used();
+    void take_used();
     status run(const command_stream& s, bool ends_frame);
 
     std::unique_ptr<backend> inner_;
@@ -50,7 +49,6 @@ private:
     device_info device_;
     std::uint64_t frame_target_;
     std::uint64_t frame_ = 0;
-    bool in_frame_ = false;  // a part of the target frame has been taken
     bool done_ = false;
     std::uint64_t next_order_ = 0;
     std::map<std::uint64_t, resource> live_;  // by creation order
