@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "split_list.hpp"
 #include "suite.hpp"
 
 namespace {
@@ -32,19 +33,6 @@ constexpr const char* usage_text =
     "  --help             this text\n"
     "\n"
     "exit status: 0 every check passed, 1 a check failed, 2 bad arguments\n";
-
-std::vector<std::string> split(const std::string& s) {
-    std::vector<std::string> out;
-    std::size_t start = 0;
-    while (start <= s.size()) {
-        const std::size_t comma = s.find(',', start);
-        const std::string part = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        if (!part.empty()) out.push_back(part);
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-    }
-    return out;
-}
 
 // "equal", or the worst channel difference and the differing pixels.
 std::string brief(const verdict& v) {
@@ -115,10 +103,10 @@ int main(int argc, char** argv) {
         } else if (a == "--scene" || a == "--backend" || a == "--goldens" || a == "--out" || a == "--sheet") {
             const char* v = value();
             if (!v) return bad("flag '" + a + "' needs a value");
-            if ((a == "--scene" || a == "--backend") && split(v).empty())
+            if ((a == "--scene" || a == "--backend") && split_list(v).empty())
                 return bad("flag '" + a + "' needs at least one name, got '" + std::string(v) + "' (see --list)");
-            if (a == "--scene") scene_names = split(v);
-            if (a == "--backend") case_names = split(v);
+            if (a == "--scene") scene_names = split_list(v);
+            if (a == "--backend") case_names = split_list(v);
             if (a == "--goldens") g.dir = v;
             if (a == "--out") out_dir = v;
             if (a == "--sheet") sheet_path = v;

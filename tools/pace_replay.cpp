@@ -19,6 +19,7 @@
 #include "pace/gl/gl_backend.hpp"
 #include "pace/image.hpp"
 #include "pace/vk/vk_backend.hpp"
+#include "split_list.hpp"
 
 namespace {
 
@@ -46,17 +47,6 @@ int bad(const std::string& message) {
 int failed(const std::string& message) {
     std::fprintf(stderr, "pace-replay: %s\n", message.c_str());
     return 1;
-}
-
-std::vector<std::string> split(std::string_view s) {
-    std::vector<std::string> out;
-    std::size_t at = 0;
-    while (at <= s.size()) {
-        const std::size_t comma = std::min(s.find(',', at), s.size());
-        out.emplace_back(s.substr(at, comma - at));
-        at = comma + 1;
-    }
-    return out;
 }
 
 std::string out_path(const std::string& out, const std::string& backend, bool several) {
@@ -99,7 +89,8 @@ int main(int argc, char** argv) {
     if (dir.empty()) return bad("no capture folder given (see --help)");
     gl::register_gl_backend();
     vk::register_vk_backend();
-    const std::vector<std::string> names = split(backends);
+    const std::vector<std::string> names = split_list(backends);
+    if (names.empty()) return bad("flag '--backend' needs at least one name");
     for (const std::string& n : names) {
         bool known = false;
         for (const backend_entry* e : registered_backends()) known |= e->name == n;
