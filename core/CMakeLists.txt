@@ -7,10 +7,12 @@ add_library(pace_core
   src/camera.cpp
   src/command_io.cpp
   src/command_stream.cpp
+  src/cull_grid.cpp
   src/file_io.cpp
   src/first_fit.cpp
   src/image.cpp
   src/instance.cpp
+  src/job_groups.cpp
   src/log.cpp
   src/names.cpp
   src/null_backend.cpp

@@ -5,6 +5,7 @@ add_executable(pace_unit_tests
   unit/test_camera.cpp
   unit/test_capture.cpp
   unit/test_command_stream.cpp
+  unit/test_cull_grid.cpp
   unit/test_determinism.cpp
   unit/test_first_fit.cpp
   unit/test_handle.cpp
@@ -32,7 +33,7 @@ gtest_discover_tests(pace_unit_tests
 
 # The parallel tests, also in their own executable with the label parallel: the TSan build
 # (./pace.sh test --sanitize=thread) runs these.
-add_executable(pace_parallel_tests unit/test_determinism.cpp unit/test_radix_sort.cpp unit/test_render_thread.cpp)
+add_executable(pace_parallel_tests unit/test_cull_grid.cpp unit/test_determinism.cpp unit/test_radix_sort.cpp unit/test_render_thread.cpp)
 target_link_libraries(pace_parallel_tests PRIVATE pace_core pace_scenes GTest::gtest_main)
 gtest_discover_tests(pace_parallel_tests
   TEST_PREFIX parallel.

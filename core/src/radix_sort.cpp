@@ -17,9 +17,8 @@ constexpr std::size_t block_size = 1 << 16;
 
 using histogram = std::array<std::uint32_t, 256>;
 
-}  // namespace
-
-int radix_sort(std::span<sort_entry> data, std::span<sort_entry> scratch) {
+template <class T, class Key>
+int sort_by_digits(std::span<T> data, std::span<T> scratch, std::uint64_t sorted_bits, Key key_of) {
     const std::size_t n = data.size();
     if (n < 2) return 0;
     // Which bits differ anywhere: digits whose bits never differ need no pass. Per block, then
@@ -32,16 +31,16 @@ int radix_sort(std::span<sort_entry> data, std::span<sort_entry> scratch) {
     parallel_for(std::size_t(0), blocks, [&](std::size_t blk) {
         bits acc;
         const std::size_t end = std::min(n, (blk + 1) * block_size);
-        for (std::size_t i = blk * block_size; i < end; ++i) acc.any |= data[i].key, acc.all &= data[i].key;
+        for (std::size_t i = blk * block_size; i < end; ++i) acc.any |= key_of(data[i]), acc.all &= key_of(data[i]);
         block_bits[blk] = acc;
     });
     bits b;
     for (const bits& x : block_bits) b.any |= x.any, b.all &= x.all;
-    const std::uint64_t varying = b.any ^ b.all;
+    const std::uint64_t varying = (b.any ^ b.all) & sorted_bits;
 
     std::vector<histogram> counts(blocks);
-    sort_entry* src = data.data();
-    sort_entry* dst = scratch.data();
+    T* src = data.data();
+    T* dst = scratch.data();
     int passes = 0;
     for (int shift = 0; shift < 64; shift += 8) {
         if (((varying >> shift) & 0xff) == 0) continue;
@@ -49,7 +48,7 @@ int radix_sort(std::span<sort_entry> data, std::span<sort_entry> scratch) {
             histogram& h = counts[blk];
             h.fill(0);
             const std::size_t end = std::min(n, (blk + 1) * block_size);
-            for (std::size_t i = blk * block_size; i < end; ++i) ++h[(src[i].key >> shift) & 0xff];
+            for (std::size_t i = blk * block_size; i < end; ++i) ++h[(key_of(src[i]) >> shift) & 0xff];
         });
         // Exclusive prefix over digit-major, block-minor order: block k's digit d goes after
         // every smaller digit and after blocks < k with digit d, which keeps the sort stable.
@@ -63,13 +62,23 @@ int radix_sort(std::span<sort_entry> data, std::span<sort_entry> scratch) {
         parallel_for(std::size_t(0), blocks, [&](std::size_t blk) {
             histogram& pos = counts[blk];
             const std::size_t end = std::min(n, (blk + 1) * block_size);
-            for (std::size_t i = blk * block_size; i < end; ++i) dst[pos[(src[i].key >> shift) & 0xff]++] = src[i];
+            for (std::size_t i = blk * block_size; i < end; ++i) dst[pos[(key_of(src[i]) >> shift) & 0xff]++] = src[i];
         });
         std::swap(src, dst);
         ++passes;
     }
-    if (src != data.data()) std::memcpy(data.data(), src, n * sizeof(sort_entry));
+    if (src != data.data()) std::memcpy(data.data(), src, n * sizeof(T));
     return passes;
+}
+
+}  // namespace
+
+int radix_sort(std::span<sort_entry> data, std::span<sort_entry> scratch) {
+    return sort_by_digits(data, scratch, ~0ull, [](const sort_entry& e) { return e.key; });
+}
+
+int radix_sort(std::span<std::uint64_t> data, std::span<std::uint64_t> scratch, std::uint64_t bits) {
+    return sort_by_digits(data, scratch, bits, [](std::uint64_t k) { return k; });
 }
 
 }  // namespace pace

@@ -11,15 +11,58 @@
 
 namespace pace {
 
+namespace {
+
+// Transforms per culling and keying chunk, and instances per copy chunk. Fixed, not derived
+// from the thread count, so chunk boundaries (and results) never vary.
+constexpr std::size_t cull_chunk = std::size_t(1) << 14;
+constexpr std::size_t copy_chunk = std::size_t(1) << 14;
+// The bits of an order word that hold the depth: the visible index below them is the tie-break.
+constexpr std::uint64_t depth_bits = std::uint64_t(sort_key::depth_mask) << 32;
+constexpr std::uint32_t no_group = std::uint32_t(-1);
+
+// Calls f(i) for every i in [begin, end) with mask[i] set, skipping zero bytes eight at a time.
+template <class F>
+void for_each_set(const std::uint8_t* mask, std::size_t begin, std::size_t end, F&& f) {
+    std::size_t i = begin;
+    while (i < end) {
+        if (i + 8 <= end) {
+            std::uint64_t word;
+            std::memcpy(&word, mask + i, 8);
+            if (word == 0) {
+                i += 8;
+                continue;
+            }
+        }
+        if (mask[i]) f(i);
+        ++i;
+    }
+}
+
+}  // namespace
+
 void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t contexts) {
     pass_ = pass;
     contexts_ = contexts;
     camera_ = cam;
     frustum_ = cam.get_frustum();
-    entries_.clear();
-    infos_.clear();
-    batches_.clear();
     lists_.clear();
+    list_groups_.clear();
+    if (groups_.size() > (1u << 16)) groups_.clear();  // bounded: the lists' groups are mapped again each frame
+    vis_transform_.clear();
+    vis_group_.clear();
+    vis_list_.clear();
+    vis_index_.clear();
+    order_.clear();
+    precompiled_.clear();
+    precompiled_ranges_.clear();
+    translucent_.clear();
+    translucent_jobs_.clear();
+    batches_.clear();
+    arena_.clear();
+    arena_slots_.clear();
+    one_group_ = true;
+    single_group_ = no_group;
     instances_ = 0;
     stats_ = {};
 }
@@ -31,163 +74,382 @@ std::uint32_t render_queue::prepare(frame_context& ctx, const camera& cam, std::
     return instance_count();
 }
 
-namespace {
-// Transforms per culling chunk, and jobs per chunk when a list is scanned job by job. Fixed,
-// not derived from the thread count, so chunk boundaries (and results) never vary.
-constexpr std::size_t cull_chunk = 1 << 14;
-}  // namespace
+void render_queue::map_groups(const submission_list& list, std::uint32_t list_index) {
+    const job_groups& from = list.groups();
+    std::vector<std::uint32_t>& map = list_groups_[list_index];
+    map.resize(from.size());
+    for (std::uint32_t g = 0; g < from.size(); ++g) {
+        std::uint32_t q = job_groups::empty;
+        for (const group_job& j : from.jobs(g)) q = groups_.with(q, j);
+        map[g] = q;
+    }
+    use_.resize(groups_.size());
+    for (std::uint32_t q : map) {
+        group_use u;
+        for (const group_job& j : groups_.jobs(q)) {
+            if (!(j.contexts & contexts_)) continue;
+            (j.translucent ? u.translucent : u.opaque) = true;
+        }
+        use_[q] = u;
+    }
+}
 
 void render_queue::insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof) {
-    if (lists_.size() <= list_index) lists_.resize(list_index + 1, nullptr);
+    if (lists_.size() <= list_index) {
+        lists_.resize(list_index + 1, nullptr);
+        list_groups_.resize(list_index + 1);
+    }
     lists_[list_index] = &list;
     const std::size_t n = list.transform_count();
-    const float* xs = list.sphere_x().data();
-    const float* ys = list.sphere_y().data();
-    const float* zs = list.sphere_z().data();
-    const float* rs = list.sphere_r().data();
-    const std::span<const render_job> jobs = list.jobs();
-    const bool grouped = list.grouped();
-    const std::size_t cull_chunks = (n + cull_chunk - 1) / cull_chunk;
-    const std::size_t key_chunks = grouped ? cull_chunks : (jobs.size() + cull_chunk - 1) / cull_chunk;
-    if (chunks_.size() < std::max(cull_chunks, key_chunks)) chunks_.resize(std::max(cull_chunks, key_chunks));
+    if (n == 0) return;
+    const sphere_soa spheres{list.sphere_x().data(), list.sphere_y().data(), list.sphere_z().data(),
+                             list.sphere_r().data(), n};
+    const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
+    mask_.resize(n);
     {
         auto zone = prof.scoped(stage::cull);
-        const std::array<plane, 6> p = frustum_.planes;
-        parallel_for(std::size_t(0), cull_chunks, [&](std::size_t c) {
-            std::vector<std::uint32_t>& out = chunks_[c].visible;
-            out.clear();
-            const std::size_t end = std::min(n, (c + 1) * cull_chunk);
-            for (std::size_t i = c * cull_chunk; i < end; ++i) {
-                // Six plane tests on structure-of-arrays spheres: a branch-free inner loop.
-                bool inside = true;
-                for (int k = 0; k < 6; ++k)
-                    inside &= p[k].normal.x * xs[i] + p[k].normal.y * ys[i] + p[k].normal.z * zs[i] + p[k].d >= -rs[i];
-                if (inside) out.push_back(static_cast<std::uint32_t>(i));
-            }
-        });
-        for (std::size_t c = 0; c < cull_chunks; ++c)
-            stats_.visible_transforms += static_cast<std::uint32_t>(chunks_[c].visible.size());
+        const frustum_planes planes = frustum_.planes;
+        if (const cull_grid* grid = list.grid()) {
+            const cull_grid::counts c = grid->cull(planes, spheres, mask_.data());
+            stats_.cells_outside += c.outside;
+            stats_.cells_inside += c.inside;
+            stats_.cells_straddling += c.straddling;
+            stats_.spheres_tested += c.tested;
+        } else {
+            parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+                cull_spheres(planes, spheres, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), mask_.data());
+            });
+            stats_.spheres_tested += static_cast<std::uint32_t>(n);
+        }
     }
 
     auto zone = prof.scoped(stage::key);
+    map_groups(list, list_index);
+    // Compaction: count each chunk's visible transforms, then each chunk writes its own range.
+    chunk_visible_.assign(chunks + 1, 0);
+    const std::uint8_t* mask = mask_.data();
+    parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+        std::uint32_t count = 0;
+        for (std::size_t i = c * cull_chunk, e = std::min(n, (c + 1) * cull_chunk); i < e; ++i) count += mask[i];
+        chunk_visible_[c + 1] = count;
+    });
+    for (std::size_t c = 0; c < chunks; ++c) chunk_visible_[c + 1] += chunk_visible_[c];
+    const std::uint32_t visible = chunk_visible_[chunks];
+    stats_.visible_transforms += visible;
+    if (visible == 0) return;
+
+    const std::size_t base = vis_transform_.size();
+    vis_transform_.resize(base + visible);
+    vis_group_.resize(base + visible);
+    vis_list_.resize(base + visible);
+    vis_index_.resize(base + visible);
+    const bool precompiled = list.precompiled();
+    const std::size_t order_base = order_.size();
+    if (precompiled)
+        visible_of_.resize(n);
+    else
+        order_.resize(order_base + visible);
+
+    const glm::mat4* transforms = list.transforms().data();
+    const std::uint32_t* list_group = list.transform_groups().data();
+    const std::uint32_t* to_queue = list_groups_[list_index].data();
     const glm::vec3 eye = camera_.position();
     const float inv_far = 1.0f / camera_.far_plane();
-    auto depth_of = [&](std::uint32_t t) {
-        const glm::vec3 c{xs[t], ys[t], zs[t]};
-        return sort_key::quantize_depth(glm::length(c - eye) * inv_far);
-    };
-    const std::uint8_t contexts = contexts_;
-    auto push = [&](chunk& ch, std::uint32_t j, std::uint32_t depth24) {
-        const render_job& job = jobs[j];
-        if (!(job.contexts & contexts)) return;  // nothing to draw in this pass's contexts
-        ch.entries.push_back({sort_key::encode(pass_, job.translucent, job.material_key, depth24),
-                              static_cast<std::uint32_t>(ch.entries.size())});
-        ch.infos.push_back({list_index, j, job.transform, job.material.index, job.mesh.index, job.submesh});
-    };
-    if (grouped) {
-        const std::uint32_t* begin = list.job_begin().data();
-        const std::uint32_t* count = list.job_count().data();
-        parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
-            chunk& ch = chunks_[c];
-            ch.entries.clear();
-            ch.infos.clear();
-            for (std::uint32_t t : ch.visible) {
-                const std::uint32_t d = depth_of(t);
-                for (std::uint32_t j = begin[t]; j < begin[t] + count[t]; ++j) push(ch, j, d);
+    std::vector<std::uint32_t> chunk_group(chunks, 0);
+    std::vector<std::uint8_t> chunk_mixed(chunks, 0);
+    parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+        std::size_t v = base + chunk_visible_[c];
+        std::uint64_t* order = order_.data() + order_base + chunk_visible_[c];
+        std::uint32_t first_group = 0;
+        bool have = false, mixed = false;
+        for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t t) {
+            const std::uint32_t g = to_queue[list_group[t]];
+            vis_transform_[v] = transforms + t;
+            vis_group_[v] = g;
+            vis_list_[v] = list_index;
+            vis_index_[v] = static_cast<std::uint32_t>(t);
+            if (precompiled) {
+                visible_of_[t] = static_cast<std::uint32_t>(v);
+            } else {
+                const glm::vec3 centre{spheres.x[t], spheres.y[t], spheres.z[t]};
+                const std::uint32_t depth = sort_key::quantize_depth(glm::length(centre - eye) * inv_far);
+                *order++ = std::uint64_t(depth) << 32 | std::uint64_t(v);
+                mixed |= have && g != first_group;
+                if (!have) first_group = g, have = true;
             }
+            ++v;
         });
-    } else {
-        visible_mask_.assign(n, 0);
-        for (std::size_t c = 0; c < cull_chunks; ++c)
-            for (std::uint32_t t : chunks_[c].visible) visible_mask_[t] = 1;
-        parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
-            chunk& ch = chunks_[c];
-            ch.entries.clear();
-            ch.infos.clear();
-            const std::size_t end = std::min(jobs.size(), (c + 1) * cull_chunk);
-            for (std::size_t j = c * cull_chunk; j < end; ++j)
-                if (visible_mask_[jobs[j].transform]) push(ch, std::uint32_t(j), depth_of(jobs[j].transform));
-        });
-    }
-    // Join the buckets in chunk order: submission indices continue across chunks and lists.
-    std::vector<std::size_t> base(key_chunks + 1, entries_.size());
-    for (std::size_t c = 0; c < key_chunks; ++c) base[c + 1] = base[c] + chunks_[c].entries.size();
-    entries_.resize(base[key_chunks]);
-    infos_.resize(base[key_chunks]);
-    parallel_for(std::size_t(0), key_chunks, [&](std::size_t c) {
-        const chunk& ch = chunks_[c];
-        for (std::size_t i = 0; i < ch.entries.size(); ++i) {
-            const auto seq = static_cast<std::uint32_t>(base[c] + i);
-            entries_[seq] = {ch.entries[i].key, seq};
-            infos_[seq] = ch.infos[i];
-        }
+        chunk_group[c] = have ? first_group : no_group;
+        chunk_mixed[c] = mixed;
     });
-    stats_.jobs = static_cast<std::uint32_t>(entries_.size());
+    if (precompiled) {
+        walk_precompiled(list, visible_of_);
+        return;
+    }
+    for (std::size_t c = 0; c < chunks; ++c) {
+        if (chunk_group[c] == no_group) continue;
+        if (chunk_mixed[c] || (single_group_ != no_group && single_group_ != chunk_group[c])) one_group_ = false;
+        if (single_group_ == no_group) single_group_ = chunk_group[c];
+    }
+}
+
+void render_queue::walk_precompiled(const submission_list& list, const std::vector<std::uint32_t>& visible_of) {
+    // The stored order is the draw order: only the visible jobs of this queue's contexts are kept.
+    const std::span<const render_job> jobs = list.jobs();
+    const std::span<const std::uint32_t> slots = list.job_slots();
+    const std::size_t n = list.transform_count();
+    const std::size_t first = precompiled_.size();
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+        const std::uint32_t t = jobs[k].transform;
+        if (t >= n || !mask_[t] || !(jobs[k].contexts & contexts_)) continue;
+        precompiled_.push_back({visible_of[t], slots[k]});
+    }
+    precompiled_ranges_.emplace_back(first, precompiled_.size());
 }
 
 void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
     {
         auto zone = prof.scoped(stage::sort);
-        auto less = [](const entry& a, const entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; };
+        sort_translucent(algorithm);  // from order_ in submission order, before it is sorted
         switch (algorithm) {
-            case sort_algorithm::std_sort: std::sort(entries_.begin(), entries_.end(), less); break;
-            case sort_algorithm::tbb_sort: tbb::parallel_sort(entries_.begin(), entries_.end(), less); break;
+            // Order words are unique (the visible index), so every sort gives the same order.
+            case sort_algorithm::std_sort: std::sort(order_.begin(), order_.end()); break;
+            case sort_algorithm::tbb_sort: tbb::parallel_sort(order_.begin(), order_.end()); break;
             case sort_algorithm::radix:
-                scratch_.resize(entries_.size());
-                radix_sort(entries_, scratch_);
+                order_scratch_.resize(order_.size());
+                radix_sort(order_, order_scratch_, depth_bits);
                 break;
+        }
+        stats_.sort_entries = static_cast<std::uint32_t>(order_.size() + translucent_.size());
+        const std::size_t m = order_.size();
+        sorted_.resize(m);
+        const std::size_t chunks = (m + cull_chunk - 1) / cull_chunk;
+        parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+            for (std::size_t i = c * cull_chunk, e = std::min(m, (c + 1) * cull_chunk); i < e; ++i)
+                sorted_[i] = static_cast<std::uint32_t>(order_[i]);
+        });
+        // Each group's transforms in depth order: a stable counting partition of sorted_ by group.
+        group_first_.assign(groups_.size() + 1, 0);
+        if (one_group_) {
+            if (single_group_ != no_group)
+                for (std::size_t g = single_group_; g < groups_.size(); ++g) group_first_[g + 1] = static_cast<std::uint32_t>(m);
+        } else {
+            for (std::uint32_t v : sorted_) ++group_first_[vis_group_[v] + 1];
+            for (std::size_t g = 0; g < groups_.size(); ++g) group_first_[g + 1] += group_first_[g];
+            by_group_.resize(m);
+            std::vector<std::uint32_t> at(group_first_.begin(), group_first_.end() - 1);
+            for (std::uint32_t v : sorted_) by_group_[at[vis_group_[v]]++] = v;
         }
     }
     auto zone = prof.scoped(stage::encode);
     build_batches();
 }
 
-std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
-    std::vector<job_ref> out;
-    out.reserve(entries_.size());
-    for (const entry& e : entries_) out.push_back({infos_[e.seq].list, infos_[e.seq].job});
-    return out;
+void render_queue::sort_translucent(sort_algorithm algorithm) {
+    bool any = false;
+    for (std::uint32_t q = 0; q < use_.size() && !any; ++q) any = use_[q].translucent;
+    if (!any) return;
+    for (std::uint64_t word : order_) {
+        const auto v = static_cast<std::uint32_t>(word);
+        const std::uint32_t g = vis_group_[v];
+        if (!use_[g].translucent) continue;
+        const auto depth = static_cast<std::uint32_t>(word >> 32);
+        const std::span<const group_job> jobs = groups_.jobs(g);
+        for (std::uint32_t j = 0; j < jobs.size(); ++j) {
+            if (!jobs[j].translucent || !(jobs[j].contexts & contexts_)) continue;
+            translucent_.push_back({sort_key::encode(pass_, true, jobs[j].material_key, depth),
+                                    static_cast<std::uint32_t>(translucent_jobs_.size())});
+            translucent_jobs_.push_back({v, j});
+        }
+    }
+    auto less = [](const sort_entry& a, const sort_entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; };
+    switch (algorithm) {
+        case sort_algorithm::std_sort: std::sort(translucent_.begin(), translucent_.end(), less); break;
+        case sort_algorithm::tbb_sort: tbb::parallel_sort(translucent_.begin(), translucent_.end(), less); break;
+        case sort_algorithm::radix:
+            translucent_scratch_.resize(translucent_.size());
+            radix_sort(translucent_, translucent_scratch_);
+            break;
+    }
+}
+
+render_queue::identity render_queue::identity_of(std::uint32_t group, std::uint32_t slot) const {
+    const group_job& j = groups_.jobs(group)[slot];
+    return {j.material, j.mesh, j.submesh};
+}
+
+void render_queue::add_elements(const identity& what, const std::uint32_t* visible, const std::uint32_t* slots,
+                                std::uint32_t slot, std::uint32_t count) {
+    if (count == 0) return;
+    if (batches_.empty() || !(batches_.back().what == what)) {
+        batches_.push_back({.what = what, .visible = visible, .slots = slots, .slot = slot, .count = count});
+        return;
+    }
+    for (std::uint32_t k = 0; k < count; ++k) add_element(what, visible[k], slots ? slots[k] : slot);
+}
+
+void render_queue::add_element(const identity& what, std::uint32_t visible, std::uint32_t slot) {
+    if (!batches_.empty() && batches_.back().what == what) {
+        batch& b = batches_.back();
+        if (!b.in_arena) {  // a span so far: its instances move to the arena, where the run goes on
+            b.arena = arena_.size();
+            for (std::uint32_t k = 0; k < b.count; ++k) {
+                arena_.push_back(b.visible[k]);
+                arena_slots_.push_back(b.slots ? b.slots[k] : b.slot);
+            }
+            b.in_arena = true;
+        }
+        arena_.push_back(visible);
+        arena_slots_.push_back(slot);
+        ++b.count;
+        return;
+    }
+    batches_.push_back({.what = what, .arena = arena_.size(), .count = 1, .in_arena = true});
+    arena_.push_back(visible);
+    arena_slots_.push_back(slot);
 }
 
 void render_queue::build_batches() {
     batches_.clear();
+    arena_.clear();
+    arena_slots_.clear();
     instances_ = 0;
-    const auto n = static_cast<std::uint32_t>(entries_.size());
-    sorted_.resize(n);
-    parallel_for(std::size_t(0), (std::size_t(n) + cull_chunk - 1) / cull_chunk, [&](std::size_t c) {
-        const std::uint32_t end = std::uint32_t(std::min<std::size_t>(n, (c + 1) * cull_chunk));
-        for (std::uint32_t i = std::uint32_t(c * cull_chunk); i < end; ++i) sorted_[i] = infos_[entries_[i].seq];
-    });
+    const std::uint32_t* grouped = one_group_ ? sorted_.data() : by_group_.data();
 
-    // A batch is a run of jobs drawing the same submesh with the same material.
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const job_info& j = sorted_[i];
-        const bool same = i > 0 && j.material == sorted_[i - 1].material && j.mesh == sorted_[i - 1].mesh &&
-                          j.submesh == sorted_[i - 1].submesh;
-        if (same)
-            batches_.back().end = i + 1;
-        else
-            batches_.push_back({i, i + 1, 0, false});
-    }
-    const batch* written = nullptr;  // the last batch that wrote its own range
-    for (batch& b : batches_) {
-        const std::uint32_t len = b.end - b.begin;
-        bool same = written && written->end - written->begin == len;
-        for (std::uint32_t k = 0; same && k < len; ++k) {
-            const job_info& x = sorted_[written->begin + k];
-            const job_info& y = sorted_[b.begin + k];
-            same = x.list == y.list && x.transform == y.transform;
+    // The opaque jobs this queue draws, by material key: (key, group, job within the group).
+    struct use {
+        std::uint16_t key;
+        std::uint32_t group, slot;
+        bool operator<(const use& o) const {
+            return key != o.key ? key < o.key : group != o.group ? group < o.group : slot < o.slot;
         }
+    };
+    std::vector<use> uses;
+    for (std::uint32_t g = 0; g < groups_.size(); ++g) {
+        if (group_first_[g + 1] == group_first_[g] || !use_[g].opaque) continue;
+        const std::span<const group_job> jobs = groups_.jobs(g);
+        for (std::uint32_t j = 0; j < jobs.size(); ++j)
+            if (!jobs[j].translucent && (jobs[j].contexts & contexts_)) uses.push_back({jobs[j].material_key, g, j});
+    }
+    std::sort(uses.begin(), uses.end());
+
+    // Precompiled lists' jobs, each list's in stored order: opaque by key, then translucent.
+    std::vector<std::size_t> cursor;
+    for (const auto& r : precompiled_ranges_) cursor.push_back(r.first);
+    auto stored = [&](const stored_job& s) -> const group_job& { return groups_.jobs(vis_group_[s.visible])[s.slot]; };
+
+    std::size_t u = 0;
+    for (;;) {
+        // The next opaque material key, from the frame's jobs or a precompiled list's.
+        std::uint32_t key = 0x10000;
+        if (u < uses.size()) key = uses[u].key;
+        for (std::size_t r = 0; r < cursor.size(); ++r)
+            if (cursor[r] < precompiled_ranges_[r].second && !stored(precompiled_[cursor[r]]).translucent)
+                key = std::min<std::uint32_t>(key, stored(precompiled_[cursor[r]]).material_key);
+        if (key == 0x10000) break;
+        for (std::size_t r = 0; r < cursor.size(); ++r)
+            for (; cursor[r] < precompiled_ranges_[r].second; ++cursor[r]) {
+                const stored_job& s = precompiled_[cursor[r]];
+                const group_job& j = stored(s);
+                if (j.translucent || j.material_key != key) break;
+                add_element({j.material, j.mesh, j.submesh}, s.visible, s.slot);
+            }
+        std::size_t end = u;
+        while (end < uses.size() && uses[end].key == key) ++end;
+        if (end == u) continue;
+        const std::uint32_t g = uses[u].group;
+        const bool one = std::all_of(uses.begin() + std::ptrdiff_t(u), uses.begin() + std::ptrdiff_t(end),
+                                     [&](const use& x) { return x.group == g; });
+        if (end - u == 1) {
+            // The common case: one job of one group draws with this material, so its batch is the
+            // group's sorted transforms as they stand.
+            add_elements(identity_of(g, uses[u].slot), grouped + group_first_[g], nullptr, uses[u].slot,
+                         group_first_[g + 1] - group_first_[g]);
+        } else if (one) {
+            for (std::uint32_t k = group_first_[g]; k < group_first_[g + 1]; ++k)
+                for (std::size_t x = u; x < end; ++x) add_element(identity_of(g, uses[x].slot), grouped[k], uses[x].slot);
+        } else {
+            // Several groups share the material: their transforms interleave in depth order.
+            if (rank_.size() < vis_transform_.size()) rank_.resize(vis_transform_.size());
+            for (std::uint32_t k = 0; k < sorted_.size(); ++k) rank_[sorted_[k]] = k;
+            struct head {
+                std::uint32_t at, end;
+                std::size_t first_use, last_use;
+            };
+            std::vector<head> heads;
+            for (std::size_t x = u; x < end;) {
+                std::size_t y = x;
+                while (y < end && uses[y].group == uses[x].group) ++y;
+                heads.push_back({group_first_[uses[x].group], group_first_[uses[x].group + 1], x, y});
+                x = y;
+            }
+            for (;;) {
+                head* best = nullptr;
+                for (head& h : heads)
+                    if (h.at < h.end && (!best || rank_[grouped[h.at]] < rank_[grouped[best->at]])) best = &h;
+                if (!best) break;
+                const std::uint32_t v = grouped[best->at++];
+                for (std::size_t x = best->first_use; x < best->last_use; ++x)
+                    add_element(identity_of(uses[x].group, uses[x].slot), v, uses[x].slot);
+            }
+        }
+        u = end;
+    }
+
+    // Translucent jobs: the frame's, back to front, then the precompiled lists' by key.
+    for (const sort_entry& e : translucent_) {
+        const stored_job& s = translucent_jobs_[e.seq];
+        add_element(identity_of(vis_group_[s.visible], s.slot), s.visible, s.slot);
+    }
+    std::vector<stored_job> rest;
+    for (std::size_t r = 0; r < cursor.size(); ++r)
+        rest.insert(rest.end(), precompiled_.begin() + std::ptrdiff_t(cursor[r]),
+                    precompiled_.begin() + std::ptrdiff_t(precompiled_ranges_[r].second));
+    std::stable_sort(rest.begin(), rest.end(),
+                     [&](const stored_job& a, const stored_job& b) { return stored(a).material_key < stored(b).material_key; });
+    for (const stored_job& s : rest) add_element(identity_of(vis_group_[s.visible], s.slot), s.visible, s.slot);
+
+    // The arena is complete: batches formed element by element point into it now.
+    for (batch& b : batches_)
+        if (b.in_arena) {
+            b.visible = arena_.data() + b.arena;
+            b.slots = arena_slots_.data() + b.arena;
+        }
+
+    const batch* written = nullptr;  // the last batch that wrote its own range
+    written_.clear();
+    write_first_.clear();
+    std::uint32_t jobs = 0;
+    for (std::size_t k = 0; k < batches_.size(); ++k) {
+        batch& b = batches_[k];
+        jobs += b.count;
+        const bool same = written && written->count == b.count &&
+                          (written->visible == b.visible ||
+                           std::memcmp(written->visible, b.visible, b.count * sizeof(std::uint32_t)) == 0);
         if (same) {
             b.instance = written->instance;
             b.reused = true;
         } else {
             b.instance = instances_;
-            instances_ += len;
+            instances_ += b.count;
             written = &b;
+            written_.push_back(static_cast<std::uint32_t>(k));
+            write_first_.push_back(b.instance);
         }
     }
+    stats_.jobs = jobs;
     stats_.instances_written = instances_;
+}
+
+std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
+    std::vector<job_ref> out;
+    for (const batch& b : batches_)
+        for (std::uint32_t k = 0; k < b.count; ++k) {
+            const std::uint32_t v = b.visible[k];
+            const std::uint32_t slot = b.slots ? b.slots[k] : b.slot;
+            out.push_back({vis_list_[v], lists_[vis_list_[v]]->job_index(vis_index_[v], slot)});
+        }
+    return out;
 }
 
 void render_queue::encode_instances(frame_context& ctx) {
@@ -196,13 +458,20 @@ void render_queue::encode_instances(frame_context& ctx) {
     const auto allocation = ctx.stream.allocate_data(std::size_t(instances_) * instance_stride);
     const blob data = allocation.first;
     std::byte* const out = allocation.second;  // a plain name: clang 14 cannot capture structured bindings
-    // Each batch that writes owns its range of the instance data: batches copy in parallel.
-    parallel_for(std::size_t(0), batches_.size(), [&](std::size_t k) {
-        const batch& b = batches_[k];
-        if (b.reused) return;
-        std::byte* dst = out + std::size_t(b.instance) * instance_stride;
-        for (std::uint32_t i = b.begin; i < b.end; ++i, dst += instance_stride)
-            std::memcpy(dst, &lists_[sorted_[i].list]->transforms()[sorted_[i].transform], instance_stride);
+    // Fixed chunks of the written instances, across batch boundaries, so that one large batch
+    // copies on every thread.
+    parallel_for(std::size_t(0), (std::size_t(instances_) + copy_chunk - 1) / copy_chunk, [&](std::size_t c) {
+        const auto first = static_cast<std::uint32_t>(c * copy_chunk);
+        const auto last = static_cast<std::uint32_t>(std::min<std::size_t>(instances_, (c + 1) * copy_chunk));
+        std::size_t w = std::size_t(std::upper_bound(write_first_.begin(), write_first_.end(), first) - write_first_.begin()) - 1;
+        for (std::uint32_t i = first; i < last;) {
+            const batch& b = batches_[written_[w]];
+            const std::uint32_t end = std::min(last, b.instance + b.count);
+            std::byte* dst = out + std::size_t(i) * instance_stride;
+            for (const std::uint32_t* v = b.visible + (i - b.instance); i < end; ++i, ++v, dst += instance_stride)
+                std::memcpy(dst, vis_transform_[*v], instance_stride);
+            ++w;
+        }
     });
     ctx.stream.update_buffer({.buffer = ctx.instance_buffer,
                               .offset = std::uint64_t(ctx.first_instance) * instance_stride,
@@ -216,7 +485,7 @@ void render_queue::encode_draws(frame_context& ctx) {
     auto range_done = [&](std::size_t first, std::size_t last) {
         if (!ctx.range_encoded) return;
         std::uint32_t jobs = 0;
-        for (std::size_t k = first; k < last; ++k) jobs += batches_[k].end - batches_[k].begin;
+        for (std::size_t k = first; k < last; ++k) jobs += batches_[k].count;
         handing_over_ms += ctx.range_encoded(jobs);
     };
     const std::size_t ranges = (batches_.size() + batches_per_range - 1) / batches_per_range;
@@ -259,15 +528,13 @@ void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size
 
     for (std::size_t k = first; k < last; ++k) {
         const batch& b = batches_[k];
-        const job_info& first_job = sorted_[b.begin];
-        const render_job& job = lists_[first_job.list]->jobs()[first_job.job];
-        const mesh* m = ctx.scene.get(job.mesh);
-        const material* mat = ctx.scene.get(job.material);
-        if (!m || !mat || job.submesh >= m->submeshes.size()) {
+        const mesh* m = ctx.scene.get(b.what.mesh);
+        const material* mat = ctx.scene.get(b.what.material);
+        if (!m || !mat || b.what.submesh >= m->submeshes.size()) {
             log(log_level::error, log_code::stale_handle, "render_queue: a job's mesh or material is gone; batch skipped");
             continue;
         }
-        const submesh& sm = m->submeshes[job.submesh];
+        const submesh& sm = m->submeshes[b.what.submesh];
         for (const material_pass& mp : mat->passes) {
             if (!(material_context::bit(mp.context) & contexts_)) continue;
             if (mp.pipeline != pipeline) {
@@ -303,7 +570,7 @@ void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size
             s.draw_indexed({.index_count = sm.index_count,
                             .first_index = sm.first_index,
                             .base_vertex = sm.base_vertex,
-                            .instance_count = b.end - b.begin,
+                            .instance_count = b.count,
                             .first_instance = ctx.first_instance + b.instance});
             ++st.batches;
         }

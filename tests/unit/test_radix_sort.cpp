@@ -57,5 +57,17 @@ TEST(radix_sort, trivial_inputs_are_left_alone) {
     EXPECT_EQ(same[499].seq, 499u);
 }
 
+TEST(radix_sort, words_sort_by_the_given_bits_alone_keeping_the_rest_in_order) {
+    // Depth in bits 32..55 over an index below: ties stay in index order, and the index bits
+    // (which vary) cost no pass.
+    std::mt19937_64 rng(4);
+    std::vector<std::uint64_t> v(150'000), scratch(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = (rng() % 5000) << 32 | i;
+    std::vector<std::uint64_t> expected = v;
+    std::stable_sort(expected.begin(), expected.end(), [](std::uint64_t a, std::uint64_t b) { return a >> 32 < b >> 32; });
+    EXPECT_EQ(radix_sort(v, scratch, 0x00ffffff00000000ull), 2);  // 5000 < 2^16: two depth digits vary
+    EXPECT_EQ(v, expected);
+}
+
 }  // namespace
 }  // namespace pace

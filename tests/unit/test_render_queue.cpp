@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "pace/default_pass.hpp"
 #include "pace/sort_key.hpp"
 #include "test_helpers.hpp"
@@ -171,6 +173,102 @@ TEST_F(queue_fixture, batches_with_different_instances_get_their_own_ranges) {
     EXPECT_EQ(draws_of(stream), (std::vector<draw>{{0, 2}, {0, 2}, {2, 1}, {2, 1}}));
     EXPECT_EQ(queue.stats().instances_written, 3u);
     EXPECT_EQ(instance_bytes(stream), 3 * sizeof(glm::mat4));
+}
+
+// What the queue must give: every visible job keyed by (pass, material, depth) and sorted by key,
+// equal keys in submission order (list, transform, the transform's jobs in order).
+std::vector<render_queue::job_ref> reference_order(const std::vector<const submission_list*>& lists, const camera& cam) {
+    struct keyed {
+        std::uint64_t key;
+        std::uint32_t list, transform, slot, job;
+    };
+    std::vector<keyed> all;
+    const frustum f = cam.get_frustum();
+    for (std::uint32_t l = 0; l < lists.size(); ++l) {
+        const submission_list& list = *lists[l];
+        std::vector<std::uint32_t> slot(list.transform_count(), 0);
+        for (std::uint32_t k = 0; k < list.jobs().size(); ++k) {
+            const render_job& j = list.jobs()[k];
+            const std::uint32_t t = j.transform;
+            const glm::vec3 c{list.sphere_x()[t], list.sphere_y()[t], list.sphere_z()[t]};
+            const std::uint32_t s = slot[t]++;
+            if (!f.intersects({c, list.sphere_r()[t]})) continue;
+            const std::uint32_t depth = sort_key::quantize_depth(glm::length(c - cam.position()) / cam.far_plane());
+            all.push_back({sort_key::encode(0, j.translucent, j.material_key, depth), l, t, s, k});
+        }
+    }
+    std::sort(all.begin(), all.end(), [](const keyed& a, const keyed& b) {
+        return std::tie(a.key, a.list, a.transform, a.slot) < std::tie(b.key, b.list, b.transform, b.slot);
+    });
+    std::vector<render_queue::job_ref> out;
+    for (const keyed& k : all) out.push_back({k.list, k.job});
+    return out;
+}
+
+TEST_F(queue_fixture, sorting_one_entry_per_transform_gives_the_order_of_a_sort_of_every_job) {
+    // Meshes of one to three submeshes, some materials translucent, overrides on some instances,
+    // two lists, a list made ungrouped by nesting, and ties in depth: every path of the queue.
+    std::mt19937 rng(5);
+    std::vector<material_handle> mats;
+    const char* names[] = {"m0", "m1", "m2", "m3", "m4", "m5"};
+    for (int i = 0; i < 6; ++i) mats.push_back(w.make_material(names[i], i == 4 || i == 5));
+    const std::vector<mesh_handle> meshes = {w.make_mesh({mats[0], mats[1], mats[2]}), w.make_mesh({mats[1]}),
+                                             w.make_mesh({mats[4], mats[0]}), w.make_mesh({mats[3], mats[3]})};
+    submission_list second, nested_source;
+    auto place = [&](submission_list& into, int count) {
+        std::uniform_int_distribution<int> pick(0, 3), coord(-20, 20), override_pick(0, 9);
+        for (int i = 0; i < count; ++i) {
+            const glm::mat4 t = test::at(float(coord(rng)), float(coord(rng)) * 0.25f, -float(std::abs(coord(rng))) - 1.0f);
+            const int o = override_pick(rng);
+            into.submit(w.db, instance(meshes[std::size_t(pick(rng))], t, o == 0 ? mats[5] : o == 1 ? mats[2] : material_handle{}));
+        }
+    };
+    place(list, 3000);
+    place(second, 2000);
+    place(nested_source, 500);
+    nested_source.precompile();
+    second.submit(w.db, nested_source);  // jobs in key order now: the list is no longer grouped
+    ASSERT_FALSE(second.grouped());
+    lists = {&list, &second};
+    for (const camera& cam : {test::forward_camera(), test::forward_camera(8.0f)}) {
+        queue.begin(0, cam);
+        queue.insert_visible(list, 0, prof);
+        queue.insert_visible(second, 1, prof);
+        queue.sort(prof);
+        const std::vector<render_queue::job_ref> got = queue.sorted_jobs(), want = reference_order(lists, cam);
+        ASSERT_EQ(got.size(), want.size());
+        for (std::size_t i = 0; i < got.size(); ++i) {
+            ASSERT_EQ(got[i].list, want[i].list) << i;
+            ASSERT_EQ(got[i].job, want[i].job) << i;
+        }
+        EXPECT_GT(queue.stats().jobs, 1000u);
+        EXPECT_EQ(queue.stats().jobs, got.size());
+        EXPECT_LT(queue.stats().sort_entries, got.size());  // one word per transform, not per job
+    }
+}
+
+TEST_F(queue_fixture, a_precompiled_list_keeps_its_stored_order_first_in_its_material) {
+    const material_handle a = w.make_material("a");
+    const mesh_handle m = w.make_mesh({a});
+    submission_list pre;
+    for (int i = 0; i < 4; ++i) pre.submit(w.db, instance(m, test::at(0, 0, -2.0f - 3.0f * float(i))));  // near to far
+    pre.submit(w.db, instance(m, test::at(0, 0, 50)));                                                   // behind: culled
+    pre.submit(w.db, instance(m, test::at(0, 0, -1.5f)));                                                // nearest
+    pre.precompile();
+    list.submit(w.db, instance(m, test::at(0, 0, -4)));
+    list.submit(w.db, instance(m, test::at(0, 0, -3)));
+    queue.begin(0, test::forward_camera());
+    queue.insert_visible(list, 0, prof);
+    queue.insert_visible(pre, 1, prof);
+    queue.sort(prof);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> order;  // (list, transform)
+    for (auto ref : queue.sorted_jobs())
+        order.emplace_back(ref.list, (ref.list == 0 ? list : pre).jobs()[ref.job].transform);
+    // The stored order (submission order: no depth sort), then the frame's jobs front to back.
+    using p = std::pair<std::uint32_t, std::uint32_t>;
+    EXPECT_EQ(order, (std::vector<p>{{1, 0}, {1, 1}, {1, 2}, {1, 3}, {1, 5}, {0, 1}, {0, 0}}));
+    EXPECT_EQ(queue.stats().sort_entries, 2u);  // only the frame's own transforms are sorted
+    EXPECT_EQ(queue.stats().batches + 1, 1u);   // counted when encoded
 }
 
 }  // namespace

@@ -20,4 +20,8 @@ struct sort_entry {
 // digit passes made (0..8).
 int radix_sort(std::span<sort_entry> data, std::span<sort_entry> scratch);
 
+// Sorts 64-bit words by the bits of `bits` alone (stable, so the other bits keep their order:
+// a key in the high bits and an index in the low ones sorts by key, ties in index order).
+int radix_sort(std::span<std::uint64_t> data, std::span<std::uint64_t> scratch, std::uint64_t bits);
+
 }  // namespace pace

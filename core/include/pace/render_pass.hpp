@@ -46,6 +46,11 @@ struct queue_stats {
     std::uint32_t batches = 0;             // instanced draws (per material pass)
     std::uint32_t binds_skipped = 0;       // redundant binds the encoder dropped
     std::uint32_t instances_written = 0;   // transforms written to the instance buffer
+    std::uint32_t sort_entries = 0;        // words sorted: one per visible transform, one per translucent job
+    // Hierarchical culling (cull_grid.hpp): grid cells wholly outside, wholly inside and
+    // straddling the frustum, and the spheres tested one by one (all of a list without a grid).
+    std::uint32_t cells_outside = 0, cells_inside = 0, cells_straddling = 0;
+    std::uint32_t spheres_tested = 0;
 };
 
 class render_pass {

@@ -1,17 +1,26 @@
-// The render queue: collects the visible jobs of a pass, sorts them by (key, submission index),
-// culling and keying in parallel over fixed chunks of transforms (per-chunk buckets, no lock or
-// atomic per instance, chunk results joined in order, so the result is the same for any number
-// of threads),
-// merges runs of equal (material, mesh, submesh) into instanced draws and encodes them, writing
-// each instance's transform into the frame's instance buffer and dropping redundant binds.
-// A batch whose instances are the same transforms in the same order as the last written batch
-// (the submeshes of one mesh, sorted alike) reuses that range instead of writing it again.
+// The render queue: collects what a pass draws, in the order of the 64-bit keys (sort_key.hpp),
+// and encodes it as instanced draws.
+//
+// It sorts what differs. A crowd is many transforms with the same jobs (one per submesh), so the
+// queue culls transforms (cull_grid.hpp), sorts one 64-bit word per visible transform (its depth
+// over its submission index), and expands the jobs only when it forms batches: for each opaque
+// material in key order, the visible transforms of each job group that draws with it, in depth
+// order (one batch per group and submesh, a span of the one sorted list). That is the order a
+// sort of every job by (key, submission index) gives, without a sort entry per job. Translucent
+// jobs, whose order interleaves materials by depth, are sorted one entry per job. A precompiled
+// list keeps its stored order: it is culled, not keyed or sorted, and its jobs come first among
+// the jobs of their material (their stored keys have depth 0).
+//
+// Batches that draw the same instances in the same order (the submeshes of one mesh) share one
+// range of the frame's instance data. Culling, keying, sorting and the instance copy run in
+// parallel over fixed chunks, joined in order, so the result is the same for any thread count.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "pace/camera.hpp"
+#include "pace/job_groups.hpp"
 #include "pace/radix_sort.hpp"
 #include "pace/render_pass.hpp"
 #include "pace/submission_list.hpp"
@@ -29,14 +38,14 @@ public:
     // What a pass drawing the frame's jobs does in prepare(): begin, insert_visible for every
     // list of the frame, sort. Returns instance_count().
     std::uint32_t prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts);
-    // Culls the list's transforms against the camera and keys the jobs of the visible ones.
+    // Culls the list's transforms against the camera and keys the visible ones.
     void insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof);
-    // Sorts, then finds the batches and which instance ranges they can share.
+    // Sorts, then forms the batches and finds which instance ranges they can share.
     void sort(profiler& prof, sort_algorithm algorithm = sort_algorithm::radix);
     // Instances this queue writes into the frame's instance buffer (valid after sort()).
     std::uint32_t instance_count() const { return instances_; }
-    // Writes the sorted jobs' transforms into the frame's instance buffer (one update_buffer,
-    // recorded outside any pass) and finds the batches.
+    // Writes the batches' transforms into the frame's instance buffer (one update_buffer,
+    // recorded outside any pass).
     void encode_instances(frame_context& ctx);
     // Emits the batches' binds and instanced draws; call inside the pass. More than
     // batches_per_range batches are split into ranges at batch boundaries, encoded in parallel
@@ -46,7 +55,7 @@ public:
     static constexpr std::size_t batches_per_range = 64;
 
     const queue_stats& stats() const { return stats_; }
-    // The sorted order, as (list, job) pairs; valid after sort().
+    // The drawn jobs in order, as (list, index into the list's jobs()); valid after sort().
     struct job_ref {
         std::uint32_t list;
         std::uint32_t job;
@@ -54,42 +63,80 @@ public:
     std::vector<job_ref> sorted_jobs() const;
 
 private:
-    using entry = sort_entry;  // seq: submission index; ties keep submission order
+    // What a batch draws: one submesh with one material.
+    struct identity {
+        material_handle material;
+        mesh_handle mesh;
+        std::uint32_t submesh = 0;
+        bool operator==(const identity&) const = default;
+    };
+    struct batch {
+        identity what;
+        const std::uint32_t* visible = nullptr;  // its instances (visible indices), in order...
+        std::size_t arena = 0;                   // ...or, while forming, where they are in arena_
+        const std::uint32_t* slots = nullptr;    // each instance's job within its group, or null:
+        std::uint32_t slot = 0;                  // the same job for all
+        std::uint32_t count = 0;
+        std::uint32_t instance = 0;  // first instance, relative to this queue's range
+        bool in_arena = false;
+        bool reused = false;  // shares the range of an earlier batch
+    };
+    // Per queue group: which jobs this queue draws.
+    struct group_use {
+        bool opaque = false, translucent = false;
+    };
+
+    void map_groups(const submission_list& list, std::uint32_t list_index);
+    void walk_precompiled(const submission_list& list, const std::vector<std::uint32_t>& visible_of);
+    void sort_translucent(sort_algorithm algorithm);
+    void build_batches();
+    void add_elements(const identity& what, const std::uint32_t* visible, const std::uint32_t* slots, std::uint32_t slot,
+                      std::uint32_t count);
+    void add_element(const identity& what, std::uint32_t visible, std::uint32_t slot);
+    identity identity_of(std::uint32_t group, std::uint32_t slot) const;
+    void encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s, queue_stats& st) const;
 
     std::uint8_t pass_ = 0;
     std::uint8_t contexts_ = 0;
     camera camera_;
     frustum frustum_;
-    std::vector<entry> entries_;
-    // What the batcher and encoder need of a job, captured while keying (when the job is in
-    // cache) so that nothing after the sort chases jobs through the submission lists.
-    struct job_info {
-        std::uint32_t list, job, transform;
-        std::uint32_t material, mesh, submesh;  // batch identity (handle indices)
-    };
-    std::vector<job_info> infos_;          // by seq
-    std::vector<job_info> sorted_;         // in sorted order
-    struct batch {
-        std::uint32_t begin, end;   // range of sorted entries
-        std::uint32_t instance;     // first instance, relative to this queue's range
-        bool reused;                // shares the range of an earlier batch
-    };
-    void build_batches();
-    void encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s, queue_stats& st) const;
-
     std::vector<const submission_list*> lists_;  // by list index, as inserted
-    std::uint32_t instances_ = 0;
-    std::vector<batch> batches_;
-    // Per-chunk buckets, reused frame after frame.
-    struct chunk {
-        std::vector<std::uint32_t> visible;  // transform indices
-        std::vector<entry> entries;          // seq relative to the chunk
-        std::vector<job_info> infos;
+
+    // The job groups of every list, merged (equal job lists share one queue group).
+    job_groups groups_;
+    std::vector<std::vector<std::uint32_t>> list_groups_;  // by list: list group -> queue group
+    std::vector<group_use> use_;                           // by queue group, this frame
+
+    // The visible transforms of this frame, in submission order (list, then transform).
+    std::vector<const glm::mat4*> vis_transform_;
+    std::vector<std::uint32_t> vis_group_, vis_list_, vis_index_;  // queue group, list, transform index
+    // One word per visible transform of the lists that are not precompiled: depth24 << 32 | visible index.
+    std::vector<std::uint64_t> order_, order_scratch_;
+    std::vector<std::uint32_t> sorted_;     // visible indices in depth order
+    std::vector<std::uint32_t> by_group_;   // sorted_ partitioned by group (stable), when groups > 1
+    std::vector<std::uint32_t> group_first_;
+    std::vector<std::uint32_t> rank_;       // visible index -> position in sorted_ (merging groups)
+    // Precompiled lists' visible jobs in stored order: (visible index, job within its group).
+    struct stored_job {
+        std::uint32_t visible, slot;
     };
-    std::vector<chunk> chunks_;
+    std::vector<stored_job> precompiled_;
+    std::vector<std::pair<std::size_t, std::size_t>> precompiled_ranges_;  // per precompiled list, in order
+    std::vector<std::uint32_t> visible_of_;  // per transform of a precompiled list
+    // Translucent jobs: one sort entry each; seq indexes translucent_jobs_.
+    std::vector<sort_entry> translucent_, translucent_scratch_;
+    std::vector<stored_job> translucent_jobs_;
+
+    std::uint32_t single_group_ = std::uint32_t(-1);  // the queue group of every sorted transform, if one_group_
+    bool one_group_ = true;
+    std::vector<std::uint8_t> mask_;    // per transform of the list being culled
+    std::vector<std::uint32_t> chunk_visible_;  // per culling chunk: visible transforms
+    std::vector<batch> batches_;
+    std::vector<std::uint32_t> arena_, arena_slots_;  // instances of batches formed element by element
+    std::vector<std::uint32_t> write_first_;          // per written batch: first instance (for the copy)
+    std::vector<std::uint32_t> written_;              // indices of batches that write their range
+    std::uint32_t instances_ = 0;
     std::vector<command_stream> range_streams_;  // one per draw range, reused
-    std::vector<entry> scratch_;              // radix sort ping-pong buffer
-    std::vector<std::uint8_t> visible_mask_;  // for lists whose jobs are not grouped
     queue_stats stats_;
 };
 

@@ -10,7 +10,8 @@
 // Passes run in order; within a pass every opaque job precedes every translucent one (T bit).
 // Opaque jobs group by material (fewest state changes), then front to back (least overdraw);
 // translucent jobs go back to front (correct blending), material only breaking depth ties.
-// Equal keys keep submission order: the sort carries each job's submission index beside its key.
+// Equal keys keep submission order (list, then transform, then the transform's jobs in order):
+// the render queue sorts each visible transform's depth over its submission index.
 #pragma once
 
 #include <algorithm>

@@ -4,10 +4,14 @@
 // pre-sorted, ready for the queue, and is frozen until cleared.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <span>
 #include <vector>
 
+#include "pace/cull_grid.hpp"
+#include "pace/job_groups.hpp"
 #include "pace/renderable.hpp"
 
 namespace pace {
@@ -48,13 +52,39 @@ public:
     std::span<const std::uint32_t> job_begin() const { return job_begin_; }
     std::span<const std::uint32_t> job_count() const { return job_count_; }
 
+    // The job groups (job_groups.hpp) of the transforms: transform t's jobs are groups().jobs(
+    // transform_groups()[t]), the j-th of them being jobs()[job_index(t, j)]. Kept as jobs are
+    // added to a grouped list; worked out on first use after a list stops being grouped.
+    const job_groups& groups() const;
+    std::span<const std::uint32_t> transform_groups() const;
+    std::uint32_t job_index(std::uint32_t transform, std::uint32_t j) const;
+    // For each job of jobs(), its j within its transform's group (for precompiled lists, whose
+    // jobs are stored in key order).
+    std::span<const std::uint32_t> job_slots() const;
+    // The culling grid over the spheres, built on first use after the transforms change; null
+    // for lists too small for one (cull_grid::min_spheres).
+    const cull_grid* grid() const;
+
 private:
+    void ensure_groups() const;
     std::vector<render_job> jobs_;
     std::vector<glm::mat4> transforms_;
     std::vector<float> sx_, sy_, sz_, sr_;
     std::vector<std::uint32_t> job_begin_, job_count_;
     bool precompiled_ = false;
     bool grouped_ = true;
+
+    // Derived data, worked out on first use by whichever pass asks first (passes prepare in
+    // parallel): the groups of an ungrouped list, and the culling grid.
+    mutable std::mutex derive_mutex_;
+    mutable std::atomic<bool> groups_ready_{true};
+    mutable std::atomic<bool> grid_ready_{false};
+    mutable job_groups groups_;
+    mutable std::vector<std::uint32_t> group_of_;     // per transform
+    mutable std::vector<std::uint32_t> by_transform_; // ungrouped: job indices, transform by transform
+    mutable std::vector<std::uint32_t> by_transform_first_;  // where each transform's start in it
+    mutable std::vector<std::uint32_t> job_slot_;     // per job: its j in its transform's group
+    mutable cull_grid grid_;
 };
 
 }  // namespace pace
