@@ -26,7 +26,7 @@ struct gl_buffer {
     buffer_usage usage;
     std::uint64_t size = 0;
     gl_allocation storage;         // pooled, own, or the whole ring
-    std::byte* mapped = nullptr;   // dynamic_discardable: persistently mapped ring
+    std::byte* mapped = nullptr;   // dynamic_discardable: persistently mapped ring; mapped: the buffer
     bool pooled = false;
 };
 
@@ -99,6 +99,8 @@ public:
 
     std::string_view name() const override { return "gl"; }
     device_info device() const override { return device_; }
+    // Frame F + frames_in_flight waits for frame F's fence before it starts.
+    std::uint32_t frame_latency() const override { return frames_in_flight; }
 
     result<buffer_handle> create_buffer(const buffer_desc& desc) override;
     result<texture_handle> create_texture(const texture_desc& desc) override;
@@ -107,6 +109,7 @@ public:
     result<render_target_handle> create_render_target(const render_target_desc& desc) override;
     result<texture_handle> target_texture(render_target_handle target) override;
     result<texture_handle> target_depth_texture(render_target_handle target) override;
+    result<std::span<std::byte>> map_buffer(buffer_handle h) override;
     const gl_context& context() const { return *context_; }
 
     status destroy(buffer_handle h) override;

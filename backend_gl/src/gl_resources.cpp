@@ -28,7 +28,7 @@ std::uint32_t mip_levels(std::uint32_t w, std::uint32_t h) {
 }  // namespace
 
 std::uint64_t gl_device::ring_base(const gl_buffer& b) const {
-    return b.mapped ? std::uint64_t(frame_slot_) * b.size : 0;
+    return b.usage == buffer_usage::dynamic_discardable ? std::uint64_t(frame_slot_) * b.size : 0;
 }
 
 result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
@@ -75,6 +75,22 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
             label(GL_BUFFER, b.storage.buffer, d.name);
             break;
         }
+        case buffer_usage::mapped: {
+            // Written in place by the application, from any thread, while earlier frames draw
+            // from other bytes of it: persistent and coherent, readable for captures.
+            gl_.CreateBuffers(1, &b.storage.buffer);
+            const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+            b.storage.size = size;
+            gl_.NamedBufferStorage(b.storage.buffer, GLsizeiptr(size), nullptr, flags);
+            b.mapped = static_cast<std::byte*>(gl_.MapNamedBufferRange(b.storage.buffer, 0, GLsizeiptr(size), flags));
+            if (!b.mapped) {
+                gl_.DeleteBuffers(1, &b.storage.buffer);
+                return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': cannot map it");
+            }
+            if (!d.initial_data.empty()) std::memcpy(b.mapped, d.initial_data.data(), d.initial_data.size());
+            label(GL_BUFFER, b.storage.buffer, d.name);
+            break;
+        }
     }
     return buffers_.insert(std::move(b));
 }
@@ -90,6 +106,13 @@ status gl_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span
     else
         gl_.NamedBufferSubData(b->storage.buffer, GLintptr(b->storage.offset + offset), GLsizeiptr(bytes.size()), bytes.data());
     return {};
+}
+
+result<std::span<std::byte>> gl_device::map_buffer(buffer_handle h) {
+    gl_buffer* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    if (b->usage != buffer_usage::mapped) return not_mapped(b->name, b->usage);
+    return std::span<std::byte>(b->mapped, std::size_t(b->size));
 }
 
 status gl_device::destroy(buffer_handle h) {

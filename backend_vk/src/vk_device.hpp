@@ -108,6 +108,9 @@ public:
 
     std::string_view name() const override { return "vk"; }
     device_info device() const override { return device_; }
+    // Frame F + frames_in_flight waits for frame F's fence before it starts.
+    std::uint32_t frame_latency() const override { return frames_in_flight; }
+    result<std::span<std::byte>> map_buffer(buffer_handle h) override;
 
     result<buffer_handle> create_buffer(const buffer_desc& desc) override;
     result<texture_handle> create_texture(const texture_desc& desc) override;

@@ -64,7 +64,8 @@ result<buffer_handle> vk_device::create_buffer(const buffer_desc& d) {
     if (!checked) return checked.err();
     const VkDeviceSize size = *checked;
     const bool ring = d.usage == buffer_usage::dynamic_discardable;
-    const bool host = ring || d.usage == buffer_usage::dynamic || d.usage == buffer_usage::dynamic_write_only;
+    const bool host = ring || d.usage == buffer_usage::dynamic || d.usage == buffer_usage::dynamic_write_only ||
+                      d.usage == buffer_usage::mapped;
     auto b = make_buffer(d.name, ring ? size * frames_in_flight : size, all_buffer_uses,
                          host ? host_memory : VkMemoryPropertyFlags(VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT));
     if (!b) return b.err();
@@ -101,7 +102,7 @@ status vk_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span
     if (!b) return not_live(buffers_.state(h), "buffer", h);
     if (status s = check_update(b->name, b->size, offset, bytes.size()); !s) return s;
     if (bytes.empty()) return {};
-    if (b->ring) {
+    if (b->ring || b->usage == buffer_usage::mapped) {  // the writer keeps frames in flight apart
         std::memcpy(b->memory.mapped + ring_base(*b) + offset, bytes.data(), bytes.size());
         return {};
     }
@@ -120,6 +121,13 @@ status vk_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span
     });
     free_buffer(*staging);
     return s;
+}
+
+result<std::span<std::byte>> vk_device::map_buffer(buffer_handle h) {
+    vk_buffer* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    if (b->usage != buffer_usage::mapped) return not_mapped(b->name, b->usage);
+    return std::span<std::byte>(b->memory.mapped, std::size_t(b->size));
 }
 
 status vk_device::destroy(buffer_handle h) {

@@ -273,7 +273,7 @@ int run_pipelines(const options& o) {
         const std::uint32_t visible = e.s->renderer().stats().visible_instances;
         pipelines[e.pipeline] = {{"frame_ms", {{"median", st.median}, {"min", st.min}, {"max", st.max}}},
                                  {"instances_per_s", st.median > 0 ? visible * 1000.0 / st.median : 0.0}};
-        const std::uint64_t h = e.s->renderer().last_stream().hash();
+        const std::uint64_t h = e.s->renderer().frame_hash();
         if (!first_hash) first_hash = h;
         same_stream &= h == *first_hash;
         if (!o.quiet)

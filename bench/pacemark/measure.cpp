@@ -92,6 +92,7 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     res.jobs = r.stats().jobs;
     res.counts = r.last_stream().counts();
     res.stream_hash = r.last_stream().hash();
+    res.frame_hash = r.frame_hash();
     res.threads = r.threads();
     res.parts = r.stats().parts;
     res.frame_ms = summarize(r.profiler().samples(stage::frame));

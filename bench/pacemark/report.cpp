@@ -128,6 +128,7 @@ nlohmann::json to_json(const run_result& r) {
         {"intermediary_submission", {{"jobs", r.opts.intermediary}, {"parts", r.parts}}},
         {"sort", r.opts.sort},
         {"command_stream_hash", hex64(r.stream_hash)},
+        {"frame_hash", hex64(r.frame_hash)},
         {"backend_counters_per_frame", details},
         {"bottleneck", bottleneck(r)},
     };
@@ -173,7 +174,7 @@ std::string summary(const run_result& r) {
         }
         out += "\n";
     }
-    std::snprintf(buf, sizeof buf, "  stream hash  %s (%u threads, %s sort, %s pipeline)\n", hex64(r.stream_hash).c_str(),
+    std::snprintf(buf, sizeof buf, "  frame hash   %s (stream and instance data; %u threads, %s sort, %s pipeline)\n", hex64(r.frame_hash).c_str(),
                   r.threads, r.opts.sort.c_str(), r.opts.pipeline.c_str());
     out += buf;
     return out;

@@ -18,7 +18,8 @@ struct run_result {
     std::uint32_t visible_instances = 0;  // last frame
     std::uint32_t jobs = 0;               // last frame: instances x submeshes drawn
     stream_counts counts;                 // last frame
-    std::uint64_t stream_hash = 0;        // last frame
+    std::uint64_t stream_hash = 0;        // last frame's stream
+    std::uint64_t frame_hash = 0;         // last frame's stream and instance data
     summary_stats frame_ms;
     std::array<double, stage_count> stage_median_ms{};
     std::uint32_t threads = 1;

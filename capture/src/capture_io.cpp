@@ -19,7 +19,8 @@ using json = nlohmann::ordered_json;
 // The manifest names every enumeration by its value's name: readable, and a value outside the
 // list is an error instead of a cast.
 constexpr std::array buffer_kinds{"vertex", "index", "instance", "uniform"};
-constexpr std::array buffer_usages{"static", "dynamic", "static_write_only", "dynamic_write_only", "dynamic_discardable"};
+constexpr std::array buffer_usages{"static", "dynamic", "static_write_only", "dynamic_write_only", "dynamic_discardable",
+                                 "mapped"};
 constexpr std::array texture_formats{"rgba8", "srgb8_alpha8", "depth32f"};
 constexpr std::array texture_filters{"nearest", "linear", "linear_mipmap"};
 constexpr std::array semantics{"position", "normal", "uv", "color"};

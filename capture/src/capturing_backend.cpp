@@ -4,6 +4,8 @@
 #include <cstring>
 #include <set>
 
+#include "pace/render_queue.hpp"
+
 namespace pace::capture {
 
 namespace {
@@ -85,7 +87,10 @@ status capturing_backend::forget(int pool, H h) {
     return s;
 }
 
-status capturing_backend::destroy(buffer_handle h) { return forget(buffer_pool, h); }
+status capturing_backend::destroy(buffer_handle h) {
+    mapped_.erase({buffer_pool, h.index, h.generation});
+    return forget(buffer_pool, h);
+}
 status capturing_backend::destroy(texture_handle h) { return forget(texture_pool, h); }
 status capturing_backend::destroy(pipeline_handle h) { return forget(pipeline_pool, h); }
 status capturing_backend::destroy(parameter_block_handle h) { return forget(parameter_block_pool, h); }
@@ -124,6 +129,36 @@ status capturing_backend::update_buffer(buffer_handle h, std::uint64_t offset, s
             std::memcpy(b.bytes.data() + offset, bytes.data(), bytes.size());
     }
     return s;
+}
+
+result<std::span<std::byte>> capturing_backend::map_buffer(buffer_handle h) {
+    auto m = inner_->map_buffer(h);
+    if (m) mapped_[{buffer_pool, h.index, h.generation}] = *m;
+    return m;
+}
+
+// A mapped buffer's bytes reach the device without a call or a command: when the captured frame
+// runs, the instances its draws read are taken from the memory, as the frame wrote them.
+void capturing_backend::take_mapped(const command_stream& s) {
+    buffer_handle bound;
+    std::uint64_t base = 0;
+    dispatch(s, [&](const auto& c) {
+        using C = std::remove_cvref_t<decltype(c)>;
+        if constexpr (std::is_same_v<C, bind_instances_cmd>) {
+            bound = c.buffer;
+            base = c.offset;
+        } else if constexpr (std::is_same_v<C, draw_indexed_cmd>) {
+            const key k{buffer_pool, bound.index, bound.generation};
+            auto m = mapped_.find(k);
+            auto it = order_of_.find(k);
+            if (m == mapped_.end() || it == order_of_.end()) return;
+            auto& b = std::get<buffer_record>(live_.at(it->second).desc);
+            const std::uint64_t from = base + std::uint64_t(c.first_instance) * render_queue::instance_stride;
+            const std::uint64_t bytes = std::uint64_t(c.instance_count) * render_queue::instance_stride;
+            const std::uint64_t size = std::min<std::uint64_t>(b.bytes.size(), m->second.size());
+            if (from <= size && bytes <= size - from) std::memcpy(b.bytes.data() + from, m->second.data() + from, bytes);
+        }
+    });
 }
 
 result<image_rgba8> capturing_backend::read_pixels(render_target_handle target) { return inner_->read_pixels(target); }
@@ -175,7 +210,10 @@ void capturing_backend::take_used() {
 
 status capturing_backend::run(const command_stream& s, bool ends_frame) {
     const bool taking = !done_ && frame_ == frame_target_;
-    if (taking) capture_.stream.append(s);
+    if (taking) {
+        capture_.stream.append(s);
+        take_mapped(s);
+    }
     status st = ends_frame ? inner_->execute(s) : inner_->execute_part(s);
     // Earlier frames' updates only: the captured frame's own stream makes its updates again.
     if (!done_ && !taking) apply_updates(s);

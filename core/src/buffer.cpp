@@ -17,4 +17,9 @@ status check_update(std::string_view name, std::uint64_t size, std::uint64_t off
                                                   std::to_string(size));
 }
 
+error not_mapped(std::string_view name, buffer_usage usage) {
+    return {log_code::invalid_argument, "map_buffer '" + std::string(name) + "': a " + std::string(to_string(usage)) +
+                                            " buffer; only buffers made with usage mapped can be mapped"};
+}
+
 }  // namespace pace

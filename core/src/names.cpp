@@ -31,6 +31,7 @@ std::string_view to_string(buffer_usage usage) {
         case buffer_usage::static_write_only: return "static_write_only";
         case buffer_usage::dynamic_write_only: return "dynamic_write_only";
         case buffer_usage::dynamic_discardable: return "dynamic_discardable";
+        case buffer_usage::mapped: return "mapped";
     }
     return "unknown";
 }

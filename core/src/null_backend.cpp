@@ -1,6 +1,7 @@
 #include "pace/null_backend.hpp"
 
 #include <string>
+#include <vector>
 
 #include "pace/handle_error.hpp"
 
@@ -12,6 +13,7 @@ struct buffer_record {
     std::uint64_t size;
     buffer_usage usage;
     std::string name;
+    std::vector<std::byte> bytes;  // mapped buffers only: the memory map_buffer hands out
 };
 struct render_target_record {
     std::uint32_t width, height;
@@ -24,11 +26,17 @@ public:
 
     std::string_view name() const override { return "null"; }
     device_info device() const override { return {"null device", "no rasterizer"}; }
+    std::uint32_t frame_latency() const override { return 0; }  // nothing reads a frame after it executes
 
     result<buffer_handle> create_buffer(const buffer_desc& d) override {
         auto size = checked_size(d);
         if (!size) return size.err();
-        return buffers_.insert({*size, d.usage, d.name});
+        buffer_record r{*size, d.usage, d.name, {}};
+        if (d.usage == buffer_usage::mapped) {
+            r.bytes.assign(std::size_t(*size), std::byte{0});
+            std::copy(d.initial_data.begin(), d.initial_data.end(), r.bytes.begin());
+        }
+        return buffers_.insert(std::move(r));
     }
     result<texture_handle> create_texture(const texture_desc& d) override { return textures_.insert(d.width); }
     result<pipeline_handle> create_pipeline(const pipeline_desc& d) override {
@@ -66,9 +74,18 @@ public:
         return erase(targets_, h, "render target");
     }
 
-    status update_buffer(buffer_handle h, std::uint64_t, std::span<const std::byte>) override {
-        if (!buffers_.get(h)) return not_live(buffers_.state(h), "update_buffer", "buffer", h);
+    status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override {
+        buffer_record* b = buffers_.get(h);
+        if (!b) return not_live(buffers_.state(h), "update_buffer", "buffer", h);
+        if (status s = check_update(b->name, b->size, offset, bytes.size()); !s) return s;
+        if (!b->bytes.empty() && !bytes.empty()) std::copy(bytes.begin(), bytes.end(), b->bytes.begin() + std::ptrdiff_t(offset));
         return {};
+    }
+    result<std::span<std::byte>> map_buffer(buffer_handle h) override {
+        buffer_record* b = buffers_.get(h);
+        if (!b) return not_live(buffers_.state(h), "map_buffer", "buffer", h);
+        if (b->usage != buffer_usage::mapped) return not_mapped(b->name, b->usage);
+        return std::span<std::byte>(b->bytes);
     }
 
     status execute(const command_stream& stream) override;

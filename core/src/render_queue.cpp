@@ -455,9 +455,24 @@ std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
 void render_queue::encode_instances(frame_context& ctx) {
     auto zone = ctx.prof.scoped(stage::encode);
     if (instances_ == 0) return;
-    const auto allocation = ctx.stream.allocate_data(std::size_t(instances_) * instance_stride);
-    const blob data = allocation.first;
-    std::byte* const out = allocation.second;  // a plain name: clang 14 cannot capture structured bindings
+    // In place into the frame's mapped instance memory (the one copy of each transform), or into
+    // the stream's data for an update_buffer where there is none.
+    const std::size_t bytes = std::size_t(instances_) * instance_stride;
+    const std::size_t at = std::size_t(ctx.first_instance) * instance_stride;
+    const bool in_place = !ctx.instance_memory.empty();
+    if (in_place && (at > ctx.instance_memory.size() || bytes > ctx.instance_memory.size() - at)) {
+        log(log_level::error, log_code::out_of_range, "render_queue: the frame's instance memory is too small; instances not written");
+        return;
+    }
+    blob data;
+    std::byte* out = nullptr;
+    if (in_place) {
+        out = ctx.instance_memory.data() + at;
+    } else {
+        const auto allocation = ctx.stream.allocate_data(bytes);
+        data = allocation.first;
+        out = allocation.second;
+    }
     // Fixed chunks of the written instances, across batch boundaries, so that one large batch
     // copies on every thread.
     parallel_for(std::size_t(0), (std::size_t(instances_) + copy_chunk - 1) / copy_chunk, [&](std::size_t c) {
@@ -473,9 +488,8 @@ void render_queue::encode_instances(frame_context& ctx) {
             ++w;
         }
     });
-    ctx.stream.update_buffer({.buffer = ctx.instance_buffer,
-                              .offset = std::uint64_t(ctx.first_instance) * instance_stride,
-                              .data = data});
+    if (!in_place)
+        ctx.stream.update_buffer({.buffer = ctx.instance_buffer, .offset = ctx.instance_base + at, .data = data});
 }
 
 void render_queue::encode_draws(frame_context& ctx) {
@@ -524,7 +538,7 @@ void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size
     std::array<std::uint64_t, vertex_format::max_streams> voffs{};
     buffer_handle ibuf;
     std::uint64_t ioff = 0;
-    s.bind_instances({.buffer = ctx.instance_buffer, .offset = 0});
+    s.bind_instances({.buffer = ctx.instance_buffer, .offset = ctx.instance_base});
 
     for (std::size_t k = first; k < last; ++k) {
         const batch& b = batches_[k];

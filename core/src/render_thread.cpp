@@ -16,6 +16,7 @@ result<std::unique_ptr<backend>> render_thread_backend::create(factory make, std
     rt->inner_ = std::move(*inner);
     rt->name_ = std::string(rt->inner_->name());
     rt->device_ = rt->call([&] { return rt->inner_->device(); });
+    rt->inner_latency_ = rt->call([&] { return rt->inner_->frame_latency(); });
     return std::unique_ptr<backend>(std::move(rt));
 }
 

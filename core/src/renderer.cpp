@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "pace/hash.hpp"
 #include "pace/render_queue.hpp"
 
 namespace pace {
@@ -48,16 +49,26 @@ status renderer::ensure_instance_capacity(std::uint32_t instances) {
     const std::uint32_t capacity = std::max({instances, instance_capacity_ * 2, 1024u});
     if (instance_buffer_.valid()) (void)backend_.destroy(instance_buffer_);
     instance_buffer_ = {};
+    instance_memory_ = {};
     instance_capacity_ = 0;
+    regions_ = std::max(backend_.frame_latency() + 1, min_instance_regions);
     auto b = backend_.create_buffer({.name = "pace.instances",
                                      .kind = buffer_kind::instance,
-                                     .usage = buffer_usage::dynamic_discardable,
-                                     .size = std::size_t(capacity) * render_queue::instance_stride});
+                                     .usage = buffer_usage::mapped,
+                                     .size = std::size_t(regions_) * capacity * render_queue::instance_stride});
     if (!b) return b.err();
+    auto memory = backend_.map_buffer(*b);
+    if (!memory) {
+        (void)backend_.destroy(*b);
+        return memory.err();
+    }
     instance_buffer_ = *b;
+    instance_memory_ = *memory;
     instance_capacity_ = capacity;
     return {};
 }
+
+std::uint64_t renderer::frame_hash() const { return fnv1a(last_instances_, stream_.hash()); }
 
 status renderer::hand_over(bool last) {
     const command_stream* piece = &stream_;
@@ -113,6 +124,10 @@ status renderer::render() {
     });
     if (status s = ensure_instance_capacity(total); !s) return s;
     ctx.instance_buffer = instance_buffer_;
+    const std::size_t region_bytes = std::size_t(instance_capacity_) * render_queue::instance_stride;
+    ctx.instance_base = std::uint64_t(frame_index_ % regions_) * region_bytes;
+    ctx.instance_memory = instance_memory_.subspan(std::size_t(ctx.instance_base), region_bytes);
+    last_instances_ = ctx.instance_memory.first(std::size_t(total) * render_queue::instance_stride);
     arena_->execute([&] {
         for (std::size_t i = 0; i < passes_.size(); ++i) {
             ctx.pass_index = static_cast<std::uint8_t>(i);

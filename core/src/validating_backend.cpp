@@ -71,6 +71,7 @@ public:
 
     std::string_view name() const override { return inner_->name(); }
     device_info device() const override { return inner_->device(); }
+    std::uint32_t frame_latency() const override { return inner_->frame_latency(); }
     backend* wrapped() override { return inner_.get(); }
 
     // Every call checked first (checked_* below), generated from backend_api.inc.
@@ -200,6 +201,13 @@ private:
         const buffer_info& b = *buffers_.get(h);
         if (status range = check_update(b.name, b.size, offset, bytes.size()); !range) return report(range.err());
         return inner_->update_buffer(h, offset, bytes);
+    }
+    result<std::span<std::byte>> checked_map_buffer(buffer_handle h) {
+        status s;
+        if (!live(buffers_, h, "map_buffer", "buffer", s)) return s.err();
+        const buffer_info& b = *buffers_.get(h);
+        if (b.usage != buffer_usage::mapped) return report(not_mapped(b.name, b.usage));
+        return inner_->map_buffer(h);
     }
     result<image_rgba8> checked_read_pixels(render_target_handle t) {
         status s;

@@ -60,7 +60,7 @@ void debug_bounds_pass::encode(frame_context& ctx) {
     const glm::uvec2 size = extent(ctx);
     s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(size.x), .height = std::int32_t(size.y)});
     set_pass_camera(s, follows_, glm::vec4(0.0f, 0.0f, float(size.x), float(size.y)));
-    cube_.draw(s, ctx.instance_buffer, std::uint32_t(edges.size()), std::uint32_t(boxes_.size()), ctx.first_instance);
+    cube_.draw(s, ctx, std::uint32_t(edges.size()), std::uint32_t(boxes_.size()));
     s.end_pass({});
 }
 

@@ -75,7 +75,7 @@ void overlay_pass::encode(frame_context& ctx) {
     camera pixels;
     pixels.set_orthographic(0.0f, w, h, 0.0f, -1.0f, 1.0f);
     set_pass_camera(s, pixels, glm::vec4(0.0f, 0.0f, w, h));
-    quads_.draw(s, ctx.instance_buffer, quads() * 6, 1, ctx.first_instance);
+    quads_.draw(s, ctx, quads() * 6, 1);
     s.end_pass({});
 }
 

@@ -1,5 +1,7 @@
 #include "pace/pass_drawable.hpp"
 
+#include <cstring>
+
 #include "pace/pass_constants.hpp"
 
 namespace pace {
@@ -38,20 +40,26 @@ pass_drawable::~pass_drawable() {
     if (pipeline_.valid()) (void)backend_->destroy(pipeline_);
 }
 
-void pass_drawable::draw(command_stream& s, buffer_handle instance_buffer, std::uint32_t index_count,
-                         std::uint32_t instance_count, std::uint32_t first_instance) const {
+void pass_drawable::draw(command_stream& s, const frame_context& ctx, std::uint32_t index_count,
+                         std::uint32_t instance_count) const {
     s.bind_pipeline({.pipeline = pipeline_});
     s.bind_vertex_buffer({.stream = 0, .buffer = vertices_, .offset = 0});
     s.bind_index_buffer({.buffer = indices_, .offset = 0, .format = std::uint32_t(index_type::u32)});
     if (parameters_.valid()) s.bind_parameters({.parameters = parameters_});
-    s.bind_instances({.buffer = instance_buffer, .offset = 0});
+    s.bind_instances({.buffer = ctx.instance_buffer, .offset = ctx.instance_base});
     s.draw_indexed({.index_count = index_count, .first_index = 0, .base_vertex = 0, .instance_count = instance_count,
-                    .first_instance = first_instance});
+                    .first_instance = ctx.first_instance});
 }
 
 void write_instances(command_stream& s, const frame_context& ctx, std::span<const glm::mat4> transforms) {
+    const std::size_t at = std::size_t(ctx.first_instance) * sizeof(glm::mat4);
+    if (!ctx.instance_memory.empty()) {
+        if (at <= ctx.instance_memory.size() && transforms.size_bytes() <= ctx.instance_memory.size() - at)
+            std::memcpy(ctx.instance_memory.data() + at, transforms.data(), transforms.size_bytes());
+        return;
+    }
     s.update_buffer({.buffer = ctx.instance_buffer,
-                     .offset = std::uint64_t(ctx.first_instance) * sizeof(glm::mat4),
+                     .offset = ctx.instance_base + at,
                      .data = s.add_data(std::as_bytes(transforms))});
 }
 

@@ -55,7 +55,7 @@ void post_process_pass::draw(frame_context& ctx, const pass_drawable& with) {
     const glm::uvec2 size = extent(ctx);
     s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(size.x), .height = std::int32_t(size.y)});
     set_pass_camera(s, camera{}, glm::vec4(0.0f, 0.0f, float(size.x), float(size.y)));
-    with.draw(s, ctx.instance_buffer, std::uint32_t(indices.size()), 1, ctx.first_instance);
+    with.draw(s, ctx, std::uint32_t(indices.size()), 1);
     s.end_pass({});
 }
 

@@ -40,7 +40,7 @@ frame_result render_frames(const std::string& api, bool threaded, std::uint32_t 
         EXPECT_TRUE((*s)->renderer().render().ok());
     }
     EXPECT_TRUE((*b)->finish().ok());
-    frame_result out{(*s)->renderer().last_stream().hash(), (*s)->renderer().stats().visible_instances, {}};
+    frame_result out{(*s)->renderer().frame_hash(), (*s)->renderer().stats().visible_instances, {}};
     if (api != "null") {
         auto img = (*b)->read_pixels({});
         EXPECT_TRUE(img.ok());
@@ -106,7 +106,7 @@ frame_result render_materials(const std::string& api, bool threaded, std::uint32
         const std::vector<named_count> before = (*b)->details();
         EXPECT_TRUE(r.render().ok());
         EXPECT_TRUE((*b)->finish().ok());
-        out = {r.last_stream().hash(), r.stats().draws, {}, r.stats().parts};
+        out = {r.frame_hash(), r.stats().draws, {}, r.stats().parts};
         EXPECT_EQ(r.last_stream().counts().of(command_type::begin_range), 5u);
         if (vk_buffers)
             for (const named_count& after : (*b)->details())

@@ -21,7 +21,7 @@ std::uint64_t frame_hash(std::uint32_t threads, sort_algorithm sort, std::uint32
     EXPECT_TRUE((*s)->renderer().render().ok());
     visible = (*s)->renderer().stats().visible_instances;
     EXPECT_EQ(b->counters().errors, 0u);
-    return (*s)->renderer().last_stream().hash();
+    return (*s)->renderer().frame_hash();
 }
 
 #if defined(__SANITIZE_THREAD__)

@@ -33,6 +33,7 @@ public:
 
     std::string_view name() const override { return "gated"; }
     device_info device() const override { return {"gate", "1"}; }
+    std::uint32_t frame_latency() const override { return inner_->frame_latency(); }
 #define PACE_SEEN_CALL(ret, fn, params, args, qual) \
     ret fn params qual override { return seen(), inner_->fn args; }
     PACE_BACKEND_CALLS(PACE_SEEN_CALL)
@@ -114,6 +115,15 @@ TEST(render_thread, hands_frames_over_without_waiting_up_to_the_bound) {
     // Every call reached the inner backend on one thread, not the test's.
     ASSERT_EQ(s.threads.size(), 1u);
     EXPECT_NE(*s.threads.begin(), std::this_thread::get_id());
+}
+
+TEST(render_thread, a_frame_stays_in_use_for_the_frames_it_may_wait_behind) {
+    gated_backend::shared shared;
+    auto rt = render_thread_backend::create([&]() -> result<std::unique_ptr<backend>> {
+        return std::unique_ptr<backend>(new gated_backend(shared));
+    }, 3);
+    ASSERT_TRUE(rt.ok());
+    EXPECT_EQ((*rt)->frame_latency(), 0u + 3u);  // the null backend's none, plus three frames handed over
 }
 
 TEST(render_thread, calls_after_frames_see_them_executed) {

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <set>
+
 #include "pace/clear_pass.hpp"
 #include "pace/default_pass.hpp"
 #include "test_helpers.hpp"
@@ -100,15 +103,41 @@ TEST_F(renderer_fixture, two_passes_write_disjoint_instance_ranges) {
     r.submit(instance(m, test::at(0, 0, -7)));
     ASSERT_TRUE(r.render().ok());
     std::vector<std::uint32_t> firsts;
-    std::vector<std::uint64_t> offsets;
+    std::set<std::uint64_t> bases;
     dispatch(r.last_stream(), [&](const auto& c) {
         using C = std::decay_t<decltype(c)>;
         if constexpr (std::is_same_v<C, draw_indexed_cmd>) firsts.push_back(c.first_instance);
-        if constexpr (std::is_same_v<C, update_buffer_cmd>) offsets.push_back(c.offset);
+        if constexpr (std::is_same_v<C, bind_instances_cmd>) bases.insert(c.offset);
     });
     EXPECT_EQ(firsts, (std::vector<std::uint32_t>{0, 2}));
-    EXPECT_EQ(offsets, (std::vector<std::uint64_t>{0, 2 * sizeof(glm::mat4)}));
+    EXPECT_EQ(bases, (std::set<std::uint64_t>{0}));  // the first frame's region
+    // The transforms were written in place, not carried by the stream: each pass's, front to back.
+    EXPECT_EQ(r.last_stream().counts().of(command_type::update_buffer), 0u);
+    const std::span<const std::byte> data = r.last_instance_data();
+    ASSERT_EQ(data.size(), 4 * sizeof(glm::mat4));
+    std::vector<float> zs;
+    for (int i = 0; i < 4; ++i) {
+        glm::mat4 t;
+        std::memcpy(&t, data.data() + i * sizeof t, sizeof t);
+        zs.push_back(t[3].z);
+    }
+    EXPECT_EQ(zs, (std::vector<float>{-5, -7, -5, -7}));
     EXPECT_EQ(w.b->counters().errors, 0u);
+}
+
+TEST_F(renderer_fixture, each_frame_writes_its_own_region_of_the_instance_buffer) {
+    add_world();
+    r.submit(instance(m, test::at(0, 0, -5)));
+    std::vector<std::uint64_t> bases;
+    for (int f = 0; f < 8; ++f) {
+        ASSERT_TRUE(r.render().ok());
+        dispatch(r.last_stream(), [&](const auto& c) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(c)>, bind_instances_cmd>) bases.push_back(c.offset);
+        });
+    }
+    // Six regions of 1024 instances: no region comes back before six frames have passed.
+    const std::uint64_t region = 1024 * sizeof(glm::mat4);
+    EXPECT_EQ(bases, (std::vector<std::uint64_t>{0, region, 2 * region, 3 * region, 4 * region, 5 * region, 0, region}));
 }
 
 }  // namespace

@@ -187,5 +187,24 @@ TEST(validating_backend, resource_calls_are_checked_against_the_limits) {
     EXPECT_TRUE(v.b->target_depth_texture(shadow).ok());
 }
 
+TEST(validating_backend, only_mapped_buffers_map_and_their_writes_land_in_place) {
+    validated v;
+    auto m = v.b->map_buffer(v.dynamic);
+    ASSERT_FALSE(m.ok());
+    EXPECT_NE(m.err().message.find("ring"), std::string::npos);  // names the buffer
+    EXPECT_NE(m.err().message.find("dynamic_discardable"), std::string::npos);
+    const buffer_handle mapped = *v.b->create_buffer({.name = "mapped", .kind = buffer_kind::instance,
+                                                      .usage = buffer_usage::mapped, .size = 128});
+    auto bytes = v.b->map_buffer(mapped);
+    ASSERT_TRUE(bytes.ok());
+    ASSERT_EQ(bytes->size(), 128u);
+    const std::byte b7{7};
+    ASSERT_TRUE(v.b->update_buffer(mapped, 64, std::span(&b7, 1)).ok());
+    EXPECT_EQ((*bytes)[64], b7);  // the same memory
+    ASSERT_TRUE(v.b->destroy(mapped).ok());
+    EXPECT_FALSE(v.b->map_buffer(mapped).ok());  // stale
+    EXPECT_TRUE(v.logs.saw(log_code::stale_handle));
+}
+
 }  // namespace
 }  // namespace pace

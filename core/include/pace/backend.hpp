@@ -73,6 +73,11 @@ public:
     // Its identity, fixed at creation: "gl", "vk", "null", and the device it drives.
     virtual std::string_view name() const = 0;
     virtual device_info device() const = 0;
+    // How many frames the device may still read a frame's data after its execute() returns: what
+    // frame F reads in a mapped buffer may be rewritten once execute(F + frame_latency()) has
+    // returned. A writer that keeps frame_latency() + 1 regions and writes region F % that
+    // never overwrites bytes in use. Fixed at creation.
+    virtual std::uint32_t frame_latency() const = 0;
 
     // Every call, generated from backend_api.inc.
 #define PACE_BACKEND_VIRTUAL(ret, fn, params, args, qual) virtual ret fn params qual = 0;

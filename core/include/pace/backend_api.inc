@@ -25,6 +25,8 @@
     X(result<texture_handle>, target_depth_texture, (render_target_handle target), (target), )                       \
     X(status, update_buffer, (buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes),              \
       (h, offset, bytes), )                                                                                          \
+    /* The bytes of a mapped buffer, to write in place from any thread; valid until it is destroyed. */             \
+    X(result<std::span<std::byte>>, map_buffer, (buffer_handle h), (h), )                                            \
     /* The colour of a target (the default target for render_target_handle{}), RGBA8 in memory order. */             \
     X(result<image_rgba8>, read_pixels, (render_target_handle target), (target), )                                   \
     X(backend_counters, counters, (), (), const)                                                                     \

@@ -1,5 +1,6 @@
-// Buffer descriptors. The five usage values are the thesis's (4.2.3): they tell a backend how
-// often the CPU writes the data and whether it reads it back, which picks the memory it lives in.
+// Buffer descriptors. The first five usage values are the thesis's (4.2.3): they tell a backend
+// how often the CPU writes the data and whether it reads it back, which picks the memory it lives
+// in. The sixth, mapped, is memory the CPU writes in place every frame (map_buffer).
 #pragma once
 
 #include <cstddef>
@@ -16,7 +17,10 @@ enum class buffer_usage : std::uint8_t {
     dynamic,              // rewritten now and then, read by the CPU too
     static_write_only,    // written once at load time, never read back (meshes)
     dynamic_write_only,   // rewritten often, never read back
-    dynamic_discardable,  // rewritten whole every frame (instance data): old contents may go
+    dynamic_discardable,  // rewritten whole every frame: old contents may go (one region per frame in flight)
+    // Persistently mapped, written by the CPU in place (backend::map_buffer) with no copy in
+    // between: the writer keeps apart the bytes frames in flight still read (frame_latency).
+    mapped,
 };
 
 enum class buffer_kind : std::uint8_t { vertex, index, instance, uniform };
@@ -36,5 +40,7 @@ struct buffer_desc {
 // initial data's); check_update says whether `bytes` at `offset` fit in a buffer of `size`.
 result<std::uint64_t> checked_size(const buffer_desc& desc);
 status check_update(std::string_view name, std::uint64_t size, std::uint64_t offset, std::uint64_t bytes);
+// The error of map_buffer on a buffer that was not made with buffer_usage::mapped.
+error not_mapped(std::string_view name, buffer_usage usage);
 
 }  // namespace pace

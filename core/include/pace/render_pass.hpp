@@ -29,6 +29,11 @@ struct frame_context {
     std::uint8_t pass_index = 0;         // the pass's bits of the sort key
     buffer_handle instance_buffer;       // this frame's per-instance data
     std::uint32_t first_instance = 0;    // where this pass's instances start in it
+    // The frame's region of the instance buffer, mapped (buffer_usage::mapped): passes write
+    // their instances there in place, at first_instance, and bind the buffer at instance_base
+    // (where the region starts). Empty: they record update_buffer commands instead.
+    std::span<std::byte> instance_memory;
+    std::uint64_t instance_base = 0;
     std::uint32_t target_width = 0;      // size of the default target
     std::uint32_t target_height = 0;
     std::uint64_t frame_index = 0;

@@ -44,8 +44,9 @@ public:
     void sort(profiler& prof, sort_algorithm algorithm = sort_algorithm::radix);
     // Instances this queue writes into the frame's instance buffer (valid after sort()).
     std::uint32_t instance_count() const { return instances_; }
-    // Writes the batches' transforms into the frame's instance buffer (one update_buffer,
-    // recorded outside any pass).
+    // Writes the batches' transforms, in parallel, straight into the frame's mapped instance
+    // memory (ctx.instance_memory): the one copy of each. Without one, into the stream's data
+    // for one update_buffer, recorded outside any pass.
     void encode_instances(frame_context& ctx);
     // Emits the batches' binds and instanced draws; call inside the pass. More than
     // batches_per_range batches are split into ranges at batch boundaries, encoded in parallel

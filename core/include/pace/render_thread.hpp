@@ -33,6 +33,8 @@ public:
 
     std::string_view name() const override { return name_; }
     device_info device() const override { return device_; }
+    // The inner backend's, plus the frames handed over and not yet executed.
+    std::uint32_t frame_latency() const override { return inner_latency_ + frames_in_flight_; }
 
     // Every call of backend_api.inc's PACE_BACKEND_CALLS, carried out on the render thread.
 #define PACE_FORWARD_CALL(ret, fn, params, args, qual) \
@@ -84,6 +86,7 @@ private:
     std::unique_ptr<backend> inner_;  // created, used and destroyed on the render thread only
     std::string name_;
     device_info device_;
+    std::uint32_t inner_latency_ = 0;
 
     std::uint32_t frames_in_flight_;
     std::uint32_t frames_pending_ = 0;     // frames handed over, not yet executed

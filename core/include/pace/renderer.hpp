@@ -60,6 +60,11 @@ public:
     status render();
 
     const command_stream& last_stream() const { return stream_; }
+    // The instance data the latest frame wrote (its region of the mapped instance buffer), for
+    // checks and hashes: the stream carries where it is, not the bytes. Valid until the next frame.
+    std::span<const std::byte> last_instance_data() const { return last_instances_; }
+    // FNV-1a of the latest frame: its stream and its instance data.
+    std::uint64_t frame_hash() const;
     const frame_stats& stats() const { return stats_; }
     pace::profiler& profiler() { return profiler_; }
     std::uint64_t frame_index() const { return frame_index_; }
@@ -75,8 +80,16 @@ private:
     submission_list own_list_;
     std::vector<const submission_list*> lists_;
     std::vector<std::unique_ptr<render_pass>> passes_;
+    // The instances live in one mapped buffer of frame_latency() + 1 regions of
+    // instance_capacity_ each; frame F writes region F % regions_, which no frame the device
+    // may still read uses. At least six: what the threaded pipeline needs at its default depth,
+    // so that a frame's stream (which names the region) is the same serial or threaded.
+    static constexpr std::uint32_t min_instance_regions = 6;
     buffer_handle instance_buffer_;
+    std::span<std::byte> instance_memory_;
     std::uint32_t instance_capacity_ = 0;
+    std::uint32_t regions_ = 1;
+    std::span<const std::byte> last_instances_;
     command_stream stream_;
     frame_stats stats_;
     pace::profiler profiler_;

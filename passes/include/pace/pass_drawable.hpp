@@ -31,9 +31,8 @@ public:
 
     buffer_handle vertices() const { return vertices_; }
     // Binds the pipeline, the buffers, the parameters (if any) and the frame's instances, and
-    // draws `index_count` indices (u32) for `instance_count` instances from `first_instance`.
-    void draw(command_stream& s, buffer_handle instance_buffer, std::uint32_t index_count, std::uint32_t instance_count,
-              std::uint32_t first_instance) const;
+    // draws `index_count` indices (u32) for `instance_count` instances from the pass's first instance.
+    void draw(command_stream& s, const frame_context& ctx, std::uint32_t index_count, std::uint32_t instance_count) const;
 
 private:
     explicit pass_drawable(backend& b) : backend_(&b) {}
@@ -44,7 +43,8 @@ private:
     parameter_block_handle parameters_;
 };
 
-// Writes `transforms` into the frame's instance buffer at the pass's first instance (outside a pass).
+// Writes `transforms` into the frame's instance buffer at the pass's first instance: in place
+// into its mapped memory, or by an update_buffer command (outside a pass).
 void write_instances(command_stream& s, const frame_context& ctx, std::span<const glm::mat4> transforms);
 // Sets the pass constants to `cam` and the viewport (x, y, width, height in pixels).
 void set_pass_camera(command_stream& s, const camera& cam, glm::vec4 viewport);

@@ -22,6 +22,7 @@ public:
 
     std::string_view name() const override { return name_; }
     device_info device() const override { return device_; }
+    std::uint32_t frame_latency() const override { return inner_->frame_latency(); }
     backend* wrapped() override { return inner_.get(); }
 
 #define PACE_CAPTURED_CALL(ret, fn, params, args, qual) ret fn params qual override;
@@ -42,6 +43,7 @@ private:
     status forget(int pool, H h);
     void apply_updates(const command_stream& s);
     void take_used();
+    void take_mapped(const command_stream& s);
     status run(const command_stream& s, bool ends_frame);
 
     std::unique_ptr<backend> inner_;
@@ -53,6 +55,7 @@ private:
     std::uint64_t next_order_ = 0;
     std::map<std::uint64_t, resource> live_;  // by creation order
     std::map<key, std::uint64_t> order_of_;
+    std::map<key, std::span<std::byte>> mapped_;  // mapped buffers' memory, as map_buffer gave it
     frame_capture capture_;
 };
 
