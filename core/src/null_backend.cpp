@@ -1,7 +1,10 @@
 #include "pace/null_backend.hpp"
 
+#include <sys/mman.h>
+
+#include <cstdlib>
+#include <memory>
 #include <string>
-#include <vector>
 
 #include "pace/handle_error.hpp"
 
@@ -9,11 +12,28 @@ namespace pace {
 
 namespace {
 
+// Host memory for a mapped buffer, in huge pages where the kernel gives them (as drivers place
+// large mappings): the first touch of a page costs one fault per 2 MiB, not per 4 KiB.
+struct host_memory_free {
+    void operator()(std::byte* p) const { std::free(p); }
+};
+using host_memory = std::unique_ptr<std::byte[], host_memory_free>;
+
+host_memory allocate_host(std::size_t size) {
+    constexpr std::size_t huge = std::size_t(1) << 21;
+    const std::size_t rounded = (size + huge - 1) / huge * huge;
+    auto* p = static_cast<std::byte*>(std::aligned_alloc(huge, rounded));
+    if (p) (void)madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without it, plain pages
+    return host_memory(p);
+}
+
 struct buffer_record {
     std::uint64_t size;
     buffer_usage usage;
     std::string name;
-    std::vector<std::byte> bytes;  // mapped buffers only: the memory map_buffer hands out
+    // Mapped buffers only: the memory map_buffer hands out. Not zeroed (as a device's is not), so
+    // its pages are only touched where the application writes.
+    host_memory bytes;
 };
 struct render_target_record {
     std::uint32_t width, height;
@@ -33,8 +53,9 @@ public:
         if (!size) return size.err();
         buffer_record r{*size, d.usage, d.name, {}};
         if (d.usage == buffer_usage::mapped) {
-            r.bytes.assign(std::size_t(*size), std::byte{0});
-            std::copy(d.initial_data.begin(), d.initial_data.end(), r.bytes.begin());
+            r.bytes = allocate_host(std::size_t(*size));
+            if (!r.bytes) return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': no memory for " + std::to_string(*size) + " bytes");
+            std::copy(d.initial_data.begin(), d.initial_data.end(), r.bytes.get());
         }
         return buffers_.insert(std::move(r));
     }
@@ -78,14 +99,14 @@ public:
         buffer_record* b = buffers_.get(h);
         if (!b) return not_live(buffers_.state(h), "update_buffer", "buffer", h);
         if (status s = check_update(b->name, b->size, offset, bytes.size()); !s) return s;
-        if (!b->bytes.empty() && !bytes.empty()) std::copy(bytes.begin(), bytes.end(), b->bytes.begin() + std::ptrdiff_t(offset));
+        if (b->bytes && !bytes.empty()) std::copy(bytes.begin(), bytes.end(), b->bytes.get() + offset);
         return {};
     }
     result<std::span<std::byte>> map_buffer(buffer_handle h) override {
         buffer_record* b = buffers_.get(h);
         if (!b) return not_live(buffers_.state(h), "map_buffer", "buffer", h);
         if (b->usage != buffer_usage::mapped) return not_mapped(b->name, b->usage);
-        return std::span<std::byte>(b->bytes);
+        return std::span<std::byte>(b->bytes.get(), std::size_t(b->size));
     }
 
     status execute(const command_stream& stream) override;

@@ -12,6 +12,16 @@ void profiler::record(stage s, clock::time_point start, clock::time_point end, d
     if (tracing_) events_.push_back({s, start, ms, std::this_thread::get_id(), frames_.size()});
 }
 
+void profiler::absorb(profiler& other) {
+    for (std::size_t s = 0; s < stage_count; ++s) current_[s] += other.current_[s];
+    other.current_ = {};
+    for (trace_event e : other.events_) {
+        e.frame = frames_.size();
+        if (tracing_) events_.push_back(e);
+    }
+    other.events_.clear();
+}
+
 void profiler::end_frame(bool keep) {
     last_ = current_;
     last_recorded_ = keep;

@@ -483,8 +483,13 @@ void render_queue::encode_instances(frame_context& ctx) {
             const batch& b = batches_[written_[w]];
             const std::uint32_t end = std::min(last, b.instance + b.count);
             std::byte* dst = out + std::size_t(i) * instance_stride;
-            for (const std::uint32_t* v = b.visible + (i - b.instance); i < end; ++i, ++v, dst += instance_stride)
+            const std::uint32_t* v = b.visible + (i - b.instance);
+            // A gather in depth order: each source is a miss, so the ones a few ahead are fetched early.
+            constexpr std::uint32_t ahead = 8;
+            for (; i < end; ++i, ++v, dst += instance_stride) {
+                if (i + ahead < end) __builtin_prefetch(vis_transform_[v[ahead]]);
                 std::memcpy(dst, vis_transform_[*v], instance_stride);
+            }
             ++w;
         }
     });

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "pace/hash.hpp"
+#include "pace/parallel.hpp"
 #include "pace/render_queue.hpp"
 
 namespace pace {
@@ -113,15 +114,29 @@ status renderer::render() {
         };
 
     if (passes_.size() > 256) return make_error(log_code::out_of_range, "render: more than 256 passes");
+    // The passes prepare side by side, each timed by its own profiler; the stream is encoded
+    // after, pass by pass, in order, so it is the same as if they had prepared one by one.
+    std::vector<std::uint32_t> counts(passes_.size(), 0);
+    if (pass_profilers_.size() < passes_.size()) pass_profilers_.resize(passes_.size());
+    for (std::size_t i = 0; i < passes_.size(); ++i) pass_profilers_[i].set_tracing(profiler_.tracing());
+    arena_->execute([&] {
+        parallel_for(std::size_t(0), passes_.size(), [&](std::size_t i) {
+            frame_context pass_ctx{scene_, lists_, stream_, pass_profilers_[i]};
+            pass_ctx.target_width = width_;
+            pass_ctx.target_height = height_;
+            pass_ctx.frame_index = frame_index_;
+            pass_ctx.sort = sort_;
+            pass_ctx.pass_index = static_cast<std::uint8_t>(i);
+            counts[i] = passes_[i]->enabled ? passes_[i]->prepare(pass_ctx) : passes_[i]->instances_when_disabled();
+        });
+    });
     std::vector<std::uint32_t> first(passes_.size(), 0);
     std::uint32_t total = 0;
-    arena_->execute([&] {
-        for (std::size_t i = 0; i < passes_.size(); ++i) {
-            ctx.pass_index = static_cast<std::uint8_t>(i);
-            first[i] = total;
-            total += passes_[i]->enabled ? passes_[i]->prepare(ctx) : passes_[i]->instances_when_disabled();
-        }
-    });
+    for (std::size_t i = 0; i < passes_.size(); ++i) {
+        profiler_.absorb(pass_profilers_[i]);
+        first[i] = total;
+        total += counts[i];
+    }
     if (status s = ensure_instance_capacity(total); !s) return s;
     ctx.instance_buffer = instance_buffer_;
     const std::size_t region_bytes = std::size_t(instance_capacity_) * render_queue::instance_stride;

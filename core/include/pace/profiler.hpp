@@ -71,6 +71,10 @@ public:
     // submit and present inside execute): the sums leave it out, so the stages of a frame add
     // up to no more than the frame; the trace keeps the whole span, with the others nested.
     void record(stage s, clock::time_point start, clock::time_point end, double nested_ms = 0.0);
+    // Adds what `other` recorded (its current sums and its trace events) to this profiler's
+    // current frame, and clears them there: how work timed on other threads side by side joins
+    // the frame. Side by side, a frame's stage sums can add up to more than the frame.
+    void absorb(profiler& other);
     // The current frame's sum for `s` so far.
     double current(stage s) const { return current_[static_cast<std::size_t>(s)]; }
 

@@ -70,6 +70,8 @@ public:
     glm::uvec2 target_size{0};
 
     // Cull, key and sort. Returns the number of instances the pass will write this frame.
+    // Passes prepare side by side (thesis 3.3.6), so prepare reads the frame's lists and scene
+    // and changes nothing but the pass's own state; it records nothing into the stream.
     virtual std::uint32_t prepare(frame_context& ctx) = 0;
     virtual void encode(frame_context& ctx) = 0;
     // Encoded instead of encode() while the pass is disabled: what a pass whose target later

@@ -93,6 +93,7 @@ private:
     command_stream stream_;
     frame_stats stats_;
     pace::profiler profiler_;
+    std::vector<pace::profiler> pass_profilers_;  // one per pass while passes prepare side by side
     std::uint64_t frame_index_ = 0;
     std::unique_ptr<tbb::task_arena> arena_ = std::make_unique<tbb::task_arena>();
     sort_algorithm sort_ = sort_algorithm::radix;
