@@ -31,6 +31,7 @@ result<session> open_session(const options& o) {
     }
     scene_config sc{.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh,
                     .showcase = o.scene == "showcase"};
+    sc.crowd = o.resubmit ? submission::every_frame : o.precompiled ? submission::precompiled : submission::once;
     if (!o.config.empty()) {
         auto cfg = config::load_renderer_config(o.config);
         if (!cfg) return cfg.err();

@@ -89,6 +89,11 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       live object counts; the verdict says whether either grew after warm-up
   --validate          wrap the backend in Pace's validating layer: every call and command
                       checked (handles, ranges, pass state, limits) before the backend sees it
+  --resubmit          submit the whole crowd again every frame, as the thesis's loop does (the
+                      list cleared, every instance submitted: the resubmit stage, part of
+                      the frame); the default submits it once and keeps the list
+  --precompiled       submit the crowd once as a precompiled list: culled each frame, drawn
+                      in its stored order, never keyed or sorted
   --quiet             no summary on stdout
   --list-backends     list the backends and what works here, then exit
   --help              this text
@@ -165,6 +170,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
     const std::map<std::string, bool*> switches = {
         {"--list-backends", &o.list_backends}, {"--help", &o.help}, {"-h", &o.help}, {"--quiet", &o.quiet},
         {"--validate", &o.validate},
+        {"--resubmit", &o.resubmit},
+        {"--precompiled", &o.precompiled},
         {"--compare", &o.compare}};
 
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -197,6 +204,12 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         return {std::nullopt, "flag '--sweep' measures the pace mode on one backend; drop --compare, --mode, --out and backend lists"};
     if (!o.trace.empty() && (o.compare || o.mode != "pace" || o.backend.find(',') != std::string::npos))
         return {std::nullopt, "flag '--trace' traces the pace mode on one backend; drop --compare, --mode and backend lists"};
+    if ((o.resubmit || o.precompiled) && (o.scene == "showcase" || o.mode != "pace" || o.compare))
+        return {std::nullopt, std::string("flag '") + (o.resubmit ? "--resubmit" : "--precompiled") +
+                                  "' changes how the pacemark scene's crowd reaches Pace's renderer; drop --scene showcase, "
+                                  "--mode and --compare"};
+    if (o.resubmit && o.precompiled)
+        return {std::nullopt, "flags '--resubmit' and '--precompiled' exclude each other: a precompiled list is submitted once"};
     if (!o.config.empty() && o.scene != "showcase")
         return {std::nullopt, "flag '--config' configures the showcase's passes; add '--scene showcase'"};
     if (o.scene == "showcase" && (o.compare || o.mode != "pace" || !o.sweep_key.empty()))

@@ -39,6 +39,8 @@ struct options {
     bool list_backends = false;
     bool help = false;
     bool quiet = false;
+    bool resubmit = false;     // submit the crowd again every frame (the resubmit stage)
+    bool precompiled = false;  // the crowd as a precompiled list
     bool validate = backend_options{}.validate;
     double soak_minutes = 0;  // --soak: render until then (or --frames, when given), sampling memory
     bool frames_given = false;  // the validating layer: on in debug builds, --validate

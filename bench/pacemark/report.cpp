@@ -38,19 +38,20 @@ std::vector<std::pair<std::string, double>> details_per_frame(const run_result& 
     return out;
 }
 
-// The stages timed on the calling thread, which add up to the frame: the renderer's cull, key,
+// The stages timed on the calling thread, which add up to the frame: the scene's resubmit (with
+// --resubmit), the renderer's cull, key,
 // sort and encode; the backend's execute (turning the stream into API calls or command
 // buffers), submit (vkQueueSubmit2, glFlush) and present (waiting for a free frame slot, and
 // presenting to a window).
-static constexpr stage cpu_stages[] = {stage::cull,    stage::key,    stage::sort,   stage::encode,
-                                       stage::execute, stage::submit, stage::present};
+static constexpr stage cpu_stages[] = {stage::resubmit, stage::cull,   stage::key,    stage::sort,
+                                       stage::encode,   stage::execute, stage::submit, stage::present};
 
 std::string bottleneck(const run_result& r) {
     const double frame = r.stage_median_ms[std::size_t(stage::frame)];
     if (frame <= 0) return "unknown (no frames)";
     auto ms = [&](stage s) { return r.stage_median_ms[std::size_t(s)]; };
     stage worst = stage::cull;
-    for (stage s : {stage::cull, stage::key, stage::sort, stage::encode})
+    for (stage s : {stage::resubmit, stage::cull, stage::key, stage::sort, stage::encode})
         if (ms(s) > ms(worst)) worst = s;
     const double backend_ms = ms(stage::execute) + ms(stage::submit) + ms(stage::present);
     char buf[200];

@@ -54,15 +54,15 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     vis_list_.clear();
     vis_index_.clear();
     order_.clear();
-    precompiled_.clear();
-    precompiled_ranges_.clear();
+    frame_.order.clear();
+    frame_.one_group = true;
+    frame_.single_group = no_group;
+    precompiled_used_ = 0;
     translucent_.clear();
     translucent_jobs_.clear();
     batches_.clear();
     arena_.clear();
     arena_slots_.clear();
-    one_group_ = true;
-    single_group_ = no_group;
     instances_ = 0;
     stats_ = {};
 }
@@ -143,12 +143,19 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     vis_group_.resize(base + visible);
     vis_list_.resize(base + visible);
     vis_index_.resize(base + visible);
+    // A precompiled list's transforms keep their order (its stored jobs' order within a key);
+    // the others get an order word each, for the depth sort.
     const bool precompiled = list.precompiled();
+    sequence* pre = nullptr;
+    if (precompiled) {
+        if (precompiled_used_ == precompiled_.size()) precompiled_.emplace_back();
+        pre = &precompiled_[precompiled_used_++];
+        pre->order.resize(visible);
+        pre->one_group = true;
+        pre->single_group = no_group;
+    }
     const std::size_t order_base = order_.size();
-    if (precompiled)
-        visible_of_.resize(n);
-    else
-        order_.resize(order_base + visible);
+    if (!precompiled) order_.resize(order_base + visible);
 
     const glm::mat4* transforms = list.transforms().data();
     const std::uint32_t* list_group = list.transform_groups().data();
@@ -159,9 +166,10 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     std::vector<std::uint8_t> chunk_mixed(chunks, 0);
     parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::size_t v = base + chunk_visible_[c];
-        std::uint64_t* order = order_.data() + order_base + chunk_visible_[c];
-        std::uint32_t first_group = 0;
-        bool have = false, mixed = false;
+        std::uint64_t* order = precompiled ? nullptr : order_.data() + order_base + chunk_visible_[c];
+        std::uint32_t* kept = precompiled ? pre->order.data() + chunk_visible_[c] : nullptr;
+        std::uint32_t first_group = no_group;
+        bool mixed = false;
         for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t t) {
             const std::uint32_t g = to_queue[list_group[t]];
             vis_transform_[v] = transforms + t;
@@ -169,42 +177,44 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
             vis_list_[v] = list_index;
             vis_index_[v] = static_cast<std::uint32_t>(t);
             if (precompiled) {
-                visible_of_[t] = static_cast<std::uint32_t>(v);
+                *kept++ = static_cast<std::uint32_t>(v);
             } else {
                 const glm::vec3 centre{spheres.x[t], spheres.y[t], spheres.z[t]};
                 const std::uint32_t depth = sort_key::quantize_depth(glm::length(centre - eye) * inv_far);
                 *order++ = std::uint64_t(depth) << 32 | std::uint64_t(v);
-                mixed |= have && g != first_group;
-                if (!have) first_group = g, have = true;
             }
+            mixed |= first_group != no_group && g != first_group;
+            if (first_group == no_group) first_group = g;
             ++v;
         });
-        chunk_group[c] = have ? first_group : no_group;
+        chunk_group[c] = first_group;
         chunk_mixed[c] = mixed;
     });
-    if (precompiled) {
-        walk_precompiled(list, visible_of_);
-        return;
-    }
-    for (std::size_t c = 0; c < chunks; ++c) {
-        if (chunk_group[c] == no_group) continue;
-        if (chunk_mixed[c] || (single_group_ != no_group && single_group_ != chunk_group[c])) one_group_ = false;
-        if (single_group_ == no_group) single_group_ = chunk_group[c];
-    }
+    sequence& into = precompiled ? *pre : frame_;
+    for (std::size_t c = 0; c < chunks; ++c)
+        if (chunk_group[c] != no_group) into.note_group(chunk_group[c], chunk_mixed[c]);
+    if (precompiled) pre->partition(vis_group_, groups_.size());
 }
 
-void render_queue::walk_precompiled(const submission_list& list, const std::vector<std::uint32_t>& visible_of) {
-    // The stored order is the draw order: only the visible jobs of this queue's contexts are kept.
-    const std::span<const render_job> jobs = list.jobs();
-    const std::span<const std::uint32_t> slots = list.job_slots();
-    const std::size_t n = list.transform_count();
-    const std::size_t first = precompiled_.size();
-    for (std::size_t k = 0; k < jobs.size(); ++k) {
-        const std::uint32_t t = jobs[k].transform;
-        if (t >= n || !mask_[t] || !(jobs[k].contexts & contexts_)) continue;
-        precompiled_.push_back({visible_of[t], slots[k]});
+void render_queue::sequence::note_group(std::uint32_t g, bool mixed) {
+    if (mixed || (single_group != no_group && single_group != g)) one_group = false;
+    if (single_group == no_group) single_group = g;
+}
+
+void render_queue::sequence::partition(std::span<const std::uint32_t> vis_group, std::size_t groups) {
+    // Each group's transforms in order: a stable counting partition by group.
+    const auto m = static_cast<std::uint32_t>(order.size());
+    group_first.assign(groups + 1, 0);
+    if (one_group) {
+        if (single_group != no_group)
+            for (std::size_t g = single_group; g < groups; ++g) group_first[g + 1] = m;
+        return;
     }
-    precompiled_ranges_.emplace_back(first, precompiled_.size());
+    for (std::uint32_t v : order) ++group_first[vis_group[v] + 1];
+    for (std::size_t g = 0; g < groups; ++g) group_first[g + 1] += group_first[g];
+    by_group.resize(m);
+    std::vector<std::uint32_t> at(group_first.begin(), group_first.end() - 1);
+    for (std::uint32_t v : order) by_group[at[vis_group[v]]++] = v;
 }
 
 void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
@@ -222,24 +232,13 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
         }
         stats_.sort_entries = static_cast<std::uint32_t>(order_.size() + translucent_.size());
         const std::size_t m = order_.size();
-        sorted_.resize(m);
+        frame_.order.resize(m);
         const std::size_t chunks = (m + cull_chunk - 1) / cull_chunk;
         parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
             for (std::size_t i = c * cull_chunk, e = std::min(m, (c + 1) * cull_chunk); i < e; ++i)
-                sorted_[i] = static_cast<std::uint32_t>(order_[i]);
+                frame_.order[i] = static_cast<std::uint32_t>(order_[i]);
         });
-        // Each group's transforms in depth order: a stable counting partition of sorted_ by group.
-        group_first_.assign(groups_.size() + 1, 0);
-        if (one_group_) {
-            if (single_group_ != no_group)
-                for (std::size_t g = single_group_; g < groups_.size(); ++g) group_first_[g + 1] = static_cast<std::uint32_t>(m);
-        } else {
-            for (std::uint32_t v : sorted_) ++group_first_[vis_group_[v] + 1];
-            for (std::size_t g = 0; g < groups_.size(); ++g) group_first_[g + 1] += group_first_[g];
-            by_group_.resize(m);
-            std::vector<std::uint32_t> at(group_first_.begin(), group_first_.end() - 1);
-            for (std::uint32_t v : sorted_) by_group_[at[vis_group_[v]]++] = v;
-        }
+        frame_.partition(vis_group_, groups_.size());
     }
     auto zone = prof.scoped(stage::encode);
     build_batches();
@@ -309,105 +308,110 @@ void render_queue::add_element(const identity& what, std::uint32_t visible, std:
     arena_slots_.push_back(slot);
 }
 
+std::vector<render_queue::use> render_queue::uses_of(const sequence& s, bool translucent) const {
+    std::vector<use> uses;
+    for (std::uint32_t g = 0; g < groups_.size(); ++g) {
+        if (s.group_first[g + 1] == s.group_first[g] || !(translucent ? use_[g].translucent : use_[g].opaque)) continue;
+        const std::span<const group_job> jobs = groups_.jobs(g);
+        for (std::uint32_t j = 0; j < jobs.size(); ++j)
+            if (jobs[j].translucent == translucent && (jobs[j].contexts & contexts_))
+                uses.push_back({jobs[j].material_key, translucent, g, j});
+    }
+    std::sort(uses.begin(), uses.end());
+    return uses;
+}
+
+// The jobs of one material key in sequence `s`: [first, last) of its uses, all of that key.
+void render_queue::add_bucket(const sequence& s, const use* first, const use* last) {
+    const std::uint32_t* grouped = s.grouped();
+    const std::uint32_t g = first->group;
+    if (last - first == 1) {
+        // The common case: one job of one group draws with this material, so its batch is the
+        // group's transforms as they stand in the sequence.
+        add_elements(identity_of(g, first->slot), grouped + s.group_first[g], nullptr, first->slot,
+                     s.group_first[g + 1] - s.group_first[g]);
+        return;
+    }
+    if (std::all_of(first, last, [&](const use& x) { return x.group == g; })) {
+        for (std::uint32_t k = s.group_first[g]; k < s.group_first[g + 1]; ++k)
+            for (const use* x = first; x < last; ++x) add_element(identity_of(g, x->slot), grouped[k], x->slot);
+        return;
+    }
+    // Several groups share the material: their transforms interleave in the sequence's order.
+    if (rank_.size() < vis_transform_.size()) rank_.resize(vis_transform_.size());
+    for (std::uint32_t k = 0; k < s.order.size(); ++k) rank_[s.order[k]] = k;
+    struct head {
+        std::uint32_t at, end;
+        const use *first, *last;
+    };
+    std::vector<head> heads;
+    for (const use* x = first; x < last;) {
+        const use* y = x;
+        while (y < last && y->group == x->group) ++y;
+        heads.push_back({s.group_first[x->group], s.group_first[x->group + 1], x, y});
+        x = y;
+    }
+    for (;;) {
+        head* best = nullptr;
+        for (head& h : heads)
+            if (h.at < h.end && (!best || rank_[grouped[h.at]] < rank_[grouped[best->at]])) best = &h;
+        if (!best) break;
+        const std::uint32_t v = grouped[best->at++];
+        for (const use* x = best->first; x < best->last; ++x) add_element(identity_of(x->group, x->slot), v, x->slot);
+    }
+}
+
 void render_queue::build_batches() {
     batches_.clear();
     arena_.clear();
     arena_slots_.clear();
     instances_ = 0;
-    const std::uint32_t* grouped = one_group_ ? sorted_.data() : by_group_.data();
+    const std::span<const sequence> pre(precompiled_.data(), precompiled_used_);
 
-    // The opaque jobs this queue draws, by material key: (key, group, job within the group).
-    struct use {
-        std::uint16_t key;
-        std::uint32_t group, slot;
-        bool operator<(const use& o) const {
-            return key != o.key ? key < o.key : group != o.group ? group < o.group : slot < o.slot;
-        }
+    // Opaque jobs by material key. A precompiled list's stored keys have depth 0, so its jobs
+    // come first among those of their key, list by list; the frame's follow, front to back.
+    std::vector<std::vector<use>> pre_uses;
+    for (const sequence& p : pre) pre_uses.push_back(uses_of(p, false));
+    const std::vector<use> frame_uses = uses_of(frame_, false);
+    std::vector<std::size_t> at(pre.size() + 1, 0);
+    auto bucket_end = [](const std::vector<use>& u, std::size_t from, std::uint16_t key) {
+        while (from < u.size() && u[from].key == key) ++from;
+        return from;
     };
-    std::vector<use> uses;
-    for (std::uint32_t g = 0; g < groups_.size(); ++g) {
-        if (group_first_[g + 1] == group_first_[g] || !use_[g].opaque) continue;
-        const std::span<const group_job> jobs = groups_.jobs(g);
-        for (std::uint32_t j = 0; j < jobs.size(); ++j)
-            if (!jobs[j].translucent && (jobs[j].contexts & contexts_)) uses.push_back({jobs[j].material_key, g, j});
-    }
-    std::sort(uses.begin(), uses.end());
-
-    // Precompiled lists' jobs, each list's in stored order: opaque by key, then translucent.
-    std::vector<std::size_t> cursor;
-    for (const auto& r : precompiled_ranges_) cursor.push_back(r.first);
-    auto stored = [&](const stored_job& s) -> const group_job& { return groups_.jobs(vis_group_[s.visible])[s.slot]; };
-
-    std::size_t u = 0;
     for (;;) {
-        // The next opaque material key, from the frame's jobs or a precompiled list's.
         std::uint32_t key = 0x10000;
-        if (u < uses.size()) key = uses[u].key;
-        for (std::size_t r = 0; r < cursor.size(); ++r)
-            if (cursor[r] < precompiled_ranges_[r].second && !stored(precompiled_[cursor[r]]).translucent)
-                key = std::min<std::uint32_t>(key, stored(precompiled_[cursor[r]]).material_key);
+        for (std::size_t p = 0; p < pre.size(); ++p)
+            if (at[p] < pre_uses[p].size()) key = std::min<std::uint32_t>(key, pre_uses[p][at[p]].key);
+        if (at[pre.size()] < frame_uses.size()) key = std::min<std::uint32_t>(key, frame_uses[at[pre.size()]].key);
         if (key == 0x10000) break;
-        for (std::size_t r = 0; r < cursor.size(); ++r)
-            for (; cursor[r] < precompiled_ranges_[r].second; ++cursor[r]) {
-                const stored_job& s = precompiled_[cursor[r]];
-                const group_job& j = stored(s);
-                if (j.translucent || j.material_key != key) break;
-                add_element({j.material, j.mesh, j.submesh}, s.visible, s.slot);
-            }
-        std::size_t end = u;
-        while (end < uses.size() && uses[end].key == key) ++end;
-        if (end == u) continue;
-        const std::uint32_t g = uses[u].group;
-        const bool one = std::all_of(uses.begin() + std::ptrdiff_t(u), uses.begin() + std::ptrdiff_t(end),
-                                     [&](const use& x) { return x.group == g; });
-        if (end - u == 1) {
-            // The common case: one job of one group draws with this material, so its batch is the
-            // group's sorted transforms as they stand.
-            add_elements(identity_of(g, uses[u].slot), grouped + group_first_[g], nullptr, uses[u].slot,
-                         group_first_[g + 1] - group_first_[g]);
-        } else if (one) {
-            for (std::uint32_t k = group_first_[g]; k < group_first_[g + 1]; ++k)
-                for (std::size_t x = u; x < end; ++x) add_element(identity_of(g, uses[x].slot), grouped[k], uses[x].slot);
-        } else {
-            // Several groups share the material: their transforms interleave in depth order.
-            if (rank_.size() < vis_transform_.size()) rank_.resize(vis_transform_.size());
-            for (std::uint32_t k = 0; k < sorted_.size(); ++k) rank_[sorted_[k]] = k;
-            struct head {
-                std::uint32_t at, end;
-                std::size_t first_use, last_use;
-            };
-            std::vector<head> heads;
-            for (std::size_t x = u; x < end;) {
-                std::size_t y = x;
-                while (y < end && uses[y].group == uses[x].group) ++y;
-                heads.push_back({group_first_[uses[x].group], group_first_[uses[x].group + 1], x, y});
-                x = y;
-            }
-            for (;;) {
-                head* best = nullptr;
-                for (head& h : heads)
-                    if (h.at < h.end && (!best || rank_[grouped[h.at]] < rank_[grouped[best->at]])) best = &h;
-                if (!best) break;
-                const std::uint32_t v = grouped[best->at++];
-                for (std::size_t x = best->first_use; x < best->last_use; ++x)
-                    add_element(identity_of(uses[x].group, uses[x].slot), v, uses[x].slot);
-            }
+        for (std::size_t p = 0; p <= pre.size(); ++p) {
+            const std::vector<use>& u = p < pre.size() ? pre_uses[p] : frame_uses;
+            const std::size_t end = bucket_end(u, at[p], std::uint16_t(key));
+            if (end > at[p]) add_bucket(p < pre.size() ? pre[p] : frame_, u.data() + at[p], u.data() + end);
+            at[p] = end;
         }
-        u = end;
     }
 
-    // Translucent jobs: the frame's, back to front, then the precompiled lists' by key.
+    // Translucent jobs: the frame's, back to front; then the precompiled lists' by stored key
+    // (depth 0, nearest: drawn last), list by list within a key.
     for (const sort_entry& e : translucent_) {
-        const stored_job& s = translucent_jobs_[e.seq];
-        add_element(identity_of(vis_group_[s.visible], s.slot), s.visible, s.slot);
+        const stored_job& j = translucent_jobs_[e.seq];
+        add_element(identity_of(vis_group_[j.visible], j.slot), j.visible, j.slot);
     }
-    std::vector<stored_job> rest;
-    for (std::size_t r = 0; r < cursor.size(); ++r)
-        rest.insert(rest.end(), precompiled_.begin() + std::ptrdiff_t(cursor[r]),
-                    precompiled_.begin() + std::ptrdiff_t(precompiled_ranges_[r].second));
-    std::stable_sort(rest.begin(), rest.end(),
-                     [&](const stored_job& a, const stored_job& b) { return stored(a).material_key < stored(b).material_key; });
-    for (const stored_job& s : rest) add_element(identity_of(vis_group_[s.visible], s.slot), s.visible, s.slot);
+    pre_uses.clear();
+    for (const sequence& p : pre) pre_uses.push_back(uses_of(p, true));
+    std::fill(at.begin(), at.end(), 0);
+    for (;;) {
+        std::uint32_t key = 0x10000;
+        for (std::size_t p = 0; p < pre.size(); ++p)
+            if (at[p] < pre_uses[p].size()) key = std::min<std::uint32_t>(key, pre_uses[p][at[p]].key);
+        if (key == 0x10000) break;
+        for (std::size_t p = 0; p < pre.size(); ++p) {
+            const std::size_t end = bucket_end(pre_uses[p], at[p], std::uint16_t(key));
+            if (end > at[p]) add_bucket(pre[p], pre_uses[p].data() + at[p], pre_uses[p].data() + end);
+            at[p] = end;
+        }
+    }
 
     // The arena is complete: batches formed element by element point into it now.
     for (batch& b : batches_)

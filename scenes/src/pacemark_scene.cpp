@@ -169,9 +169,18 @@ status scene::build(const scene_config& config) {
     world->clear_depth = 1.0f;
     world_ = world.get();
     renderer_->add_pass(std::move(world));
+    if (config.crowd == submission::every_frame) crowd_.reserve(config.instances);
     for (std::uint32_t i = 0; i < config.instances; ++i) {
-        const glm::mat4 t = glm::translate(glm::mat4(1.0f), cell_center(i, side_)) * fit;
-        renderer_->submit(instance(*mesh, t));
+        const instance one(*mesh, glm::translate(glm::mat4(1.0f), cell_center(i, side_)) * fit);
+        switch (config.crowd) {
+            case submission::once: renderer_->submit(one); break;
+            case submission::every_frame: crowd_.push_back(one); break;
+            case submission::precompiled: crowd_list_.submit(*db_, one); break;
+        }
+    }
+    if (config.crowd == submission::precompiled) {
+        crowd_list_.precompile();
+        renderer_->submit(crowd_list_);
     }
     set_frame(0);
     return {};
@@ -181,6 +190,16 @@ void scene::set_frame(std::uint64_t frame) {
     if (showcase_) {
         showcase_->set_frame(frame);
         return;
+    }
+    if (config_.crowd == submission::every_frame) {
+        // The thesis's loop: every frame the application submits its renderables again. The span
+        // is the frame's too, so the frame's time includes it.
+        const auto start = profiler::clock::now();
+        renderer_->clear_submission_list();
+        for (const instance& one : crowd_) renderer_->submit(one);
+        const auto end = profiler::clock::now();
+        renderer_->profiler().record(stage::resubmit, start, end);
+        renderer_->profiler().add(stage::frame, std::chrono::duration<double, std::milli>(end - start).count());
     }
     camera& cam = world_->camera;
     cam.look_at(glm::vec3(0.0f), view_direction(frame), {0.0f, 1.0f, 0.0f});

@@ -11,9 +11,9 @@ namespace pace {
 namespace {
 
 std::uint64_t frame_hash(std::uint32_t threads, sort_algorithm sort, std::uint32_t instances, std::uint64_t frame,
-                         std::uint32_t& visible) {
+                         std::uint32_t& visible, bool showcase = false) {
     auto b = make_null_backend();
-    auto s = pacemark::scene::create(*b, {.instances = instances});
+    auto s = pacemark::scene::create(*b, {.instances = instances, .showcase = showcase});
     EXPECT_TRUE(s.ok());
     (*s)->renderer().set_threads(threads);
     (*s)->renderer().set_sort(sort);
@@ -44,6 +44,19 @@ TEST(determinism, stream_is_identical_for_1_2_4_threads_and_every_sort) {
                 << threads << " threads, sort " << int(sort);
             EXPECT_EQ(v, visible);
         }
+}
+
+TEST(determinism, passes_prepared_side_by_side_give_the_same_frame_for_any_threads) {
+    // The showcase: a shadow map, glass (translucent jobs), two-pass coated boxes, sky, post, HUD.
+    const tbb::global_control allow_four(tbb::global_control::max_allowed_parallelism, 4);
+    std::uint32_t visible = 0;
+    const std::uint64_t reference = frame_hash(1, sort_algorithm::std_sort, 20'000, 12, visible, true);
+    EXPECT_GT(visible, 1000u);
+    for (std::uint32_t threads : {2u, 4u}) {
+        std::uint32_t v = 0;
+        EXPECT_EQ(frame_hash(threads, sort_algorithm::radix, 20'000, 12, v, true), reference) << threads << " threads";
+        EXPECT_EQ(v, visible);
+    }
 }
 
 TEST(determinism, parallel_culling_counts_what_a_serial_sphere_test_counts) {

@@ -87,9 +87,32 @@ private:
         bool opaque = false, translucent = false;
     };
 
+    // Visible transforms in draw order, and each group's of them: the frame's own in depth order,
+    // and one per precompiled list in its transform order (the order its stored jobs keep).
+    struct sequence {
+        std::vector<std::uint32_t> order;  // visible indices
+        std::vector<std::uint32_t> by_group;     // order partitioned by group (stable), unless one group
+        std::vector<std::uint32_t> group_first;  // by queue group: where its transforms start
+        std::uint32_t single_group = std::uint32_t(-1);  // the group of every transform, if one_group
+        bool one_group = true;
+        const std::uint32_t* grouped() const { return one_group ? order.data() : by_group.data(); }
+        void note_group(std::uint32_t g, bool mixed);
+        void partition(std::span<const std::uint32_t> vis_group, std::size_t groups);
+    };
+    // The jobs of one material key drawn from one sequence: (group, job within it), by group.
+    struct use {
+        std::uint16_t key;
+        bool translucent;
+        std::uint32_t group, slot;
+        bool operator<(const use& o) const {
+            return key != o.key ? key < o.key : group != o.group ? group < o.group : slot < o.slot;
+        }
+    };
+
     void map_groups(const submission_list& list, std::uint32_t list_index);
-    void walk_precompiled(const submission_list& list, const std::vector<std::uint32_t>& visible_of);
     void sort_translucent(sort_algorithm algorithm);
+    std::vector<use> uses_of(const sequence& s, bool translucent) const;
+    void add_bucket(const sequence& s, const use* first, const use* last);
     void build_batches();
     void add_elements(const identity& what, const std::uint32_t* visible, const std::uint32_t* slots, std::uint32_t slot,
                       std::uint32_t count);
@@ -113,23 +136,17 @@ private:
     std::vector<std::uint32_t> vis_group_, vis_list_, vis_index_;  // queue group, list, transform index
     // One word per visible transform of the lists that are not precompiled: depth24 << 32 | visible index.
     std::vector<std::uint64_t> order_, order_scratch_;
-    std::vector<std::uint32_t> sorted_;     // visible indices in depth order
-    std::vector<std::uint32_t> by_group_;   // sorted_ partitioned by group (stable), when groups > 1
-    std::vector<std::uint32_t> group_first_;
-    std::vector<std::uint32_t> rank_;       // visible index -> position in sorted_ (merging groups)
-    // Precompiled lists' visible jobs in stored order: (visible index, job within its group).
+    sequence frame_;                       // from order_, sorted
+    std::vector<sequence> precompiled_;    // one per precompiled list with visible transforms, in list order
+    std::size_t precompiled_used_ = 0;     // of precompiled_ this frame (the rest keep their capacity)
+    std::vector<std::uint32_t> rank_;      // visible index -> position in its sequence (merging groups)
+    // Translucent jobs of the frame: one sort entry each; seq indexes translucent_jobs_.
     struct stored_job {
         std::uint32_t visible, slot;
     };
-    std::vector<stored_job> precompiled_;
-    std::vector<std::pair<std::size_t, std::size_t>> precompiled_ranges_;  // per precompiled list, in order
-    std::vector<std::uint32_t> visible_of_;  // per transform of a precompiled list
-    // Translucent jobs: one sort entry each; seq indexes translucent_jobs_.
     std::vector<sort_entry> translucent_, translucent_scratch_;
     std::vector<stored_job> translucent_jobs_;
 
-    std::uint32_t single_group_ = std::uint32_t(-1);  // the queue group of every sorted transform, if one_group_
-    bool one_group_ = true;
     std::vector<std::uint8_t> mask_;    // per transform of the list being culled
     std::vector<std::uint32_t> chunk_visible_;  // per culling chunk: visible transforms
     std::vector<batch> batches_;

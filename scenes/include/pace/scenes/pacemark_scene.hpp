@@ -8,14 +8,22 @@
 
 #include "pace/config/renderer_config.hpp"
 #include "pace/default_pass.hpp"
+#include "pace/instance.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
 #include "pace/scenes/showcase.hpp"
 
 namespace pace::pacemark {
 
+// How the crowd reaches the renderer: submitted once (the default: the renderer's list is kept
+// frame to frame), submitted again every frame (the thesis's loop: the list is cleared and every
+// instance submitted, timed as the resubmit stage, part of the frame), or as an application-owned
+// precompiled list (culled each frame, never keyed or sorted).
+enum class submission { once, every_frame, precompiled };
+
 struct scene_config {
     std::uint32_t instances = 8000;
+    submission crowd = submission::once;  // the pacemark scene's crowd
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     std::string mesh_path;  // an OBJ to draw instead of the box; scaled to fit a grid cell
@@ -47,6 +55,7 @@ public:
     ~scene();
 
     // Points the camera for `frame` (every rendered frame counts, warm-up included).
+    // With submission::every_frame it also submits the crowd again.
     void set_frame(std::uint64_t frame);
 
     pace::renderer& renderer() { return *renderer_; }
@@ -70,6 +79,8 @@ private:
     std::unique_ptr<scene_database> db_;
     std::unique_ptr<pace::renderer> renderer_;
     default_pass* world_ = nullptr;
+    std::vector<instance> crowd_;        // submission::every_frame: what each frame submits
+    submission_list crowd_list_;         // submission::precompiled: the precompiled crowd
     std::unique_ptr<pacemark::showcase> showcase_;
     std::vector<parameter_block_handle> parameters_;
     pipeline_handle pipeline_;
