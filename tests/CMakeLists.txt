@@ -268,6 +268,14 @@ if(TARGET pacemark)
   pacemark_cli_test(report_932 0 "\"visible_instances\": 932"
                     --backend null --instances 8000 --warmup 0 --frames 1 --report ${OUT}/r.json --quiet --print-report)
   # Capture and replay: a frame taken by pacemark, drawn again by pace-replay.
+  pacemark_cli_test(resubmit_times_its_stage 0 "CPU-bound in resubmit"
+                    --backend null --instances 200000 --frames 3 --warmup 1 --threads 1 --resubmit)
+  pacemark_cli_test(precompiled_culls_as_submitted_once 0 "\"visible_instances\": 932"
+                    --backend null --instances 8000 --warmup 0 --frames 1 --report ${OUT}/p.json --quiet --print-report --precompiled)
+  pacemark_cli_test(resubmit_not_with_showcase 2 "flag '--resubmit' changes how the pacemark scene's crowd"
+                    --backend null --scene showcase --resubmit)
+  pacemark_cli_test(resubmit_or_precompiled 2 "flags '--resubmit' and '--precompiled' exclude each other"
+                    --backend null --resubmit --precompiled)
   pacemark_cli_test(capture_one_run 2 "flag '--capture' captures one run's last frame" --capture ${OUT}/c --backend gl,vk)
   add_test(NAME cli.replay.null_round_trip
            COMMAND ${EXPECT} 0 "null  median" bash -c "rm -rf '${OUT}/capture-null' && '$<TARGET_FILE:pacemark>' --backend null --instances 500 --frames 2 --warmup 0 --capture '${OUT}/capture-null' --quiet && '$<TARGET_FILE:pace-replay>' '${OUT}/capture-null' --backend null --frames 3")

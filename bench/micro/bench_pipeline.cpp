@@ -1,6 +1,7 @@
 // Micro-benchmarks of the frame pipeline's CPU stages (Google Benchmark; not run by ctest):
-// culling + keying, the three sorts, batching + encoding, and the whole CPU frame, at 10k, 100k
-// and 1M jobs or instances, on one thread and on all cores.
+// culling + keying (with each stage's own time as a counter), the three sorts of the queue's
+// order words, building the culling grid, batching + encoding, and the whole CPU frame, at 10k,
+// 100k and 1M instances, on one thread and on all cores.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
+#include "pace/cull_grid.hpp"
 #include "pace/default_pass.hpp"
 #include "pace/null_backend.hpp"
 #include "pace/radix_sort.hpp"
@@ -22,29 +24,26 @@ namespace {
 
 using namespace pace;
 
-std::vector<sort_entry> pacemark_like_keys(std::size_t n) {
-    // A pass, six materials and 24-bit depths, as the Pacemark frame produces them.
+std::vector<std::uint64_t> pacemark_like_words(std::size_t n) {
+    // The queue's order words: a 24-bit depth over the visible index, one per visible transform.
     std::mt19937_64 rng(7);
-    std::vector<sort_entry> v(n);
-    for (std::size_t i = 0; i < n; ++i)
-        v[i] = {pace::sort_key::encode(0, false, std::uint16_t(rng() % 6), std::uint32_t(rng() & 0xffffff)),
-                std::uint32_t(i)};
+    std::vector<std::uint64_t> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = (rng() & 0xffffff) << 32 | i;
     return v;
 }
 
 void bm_sort(benchmark::State& state, sort_algorithm algorithm) {
     const auto n = std::size_t(state.range(0));
-    const std::vector<sort_entry> input = pacemark_like_keys(n);
-    std::vector<sort_entry> v(n), scratch(n);
+    const std::vector<std::uint64_t> input = pacemark_like_words(n);
+    std::vector<std::uint64_t> v(n), scratch(n);
     tbb::task_arena arena(int(state.range(1)));
-    auto less = [](const sort_entry& a, const sort_entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; };
     for (auto _ : state) {
         std::copy(input.begin(), input.end(), v.begin());
         arena.execute([&] {
             switch (algorithm) {
-                case sort_algorithm::std_sort: std::sort(v.begin(), v.end(), less); break;
-                case sort_algorithm::tbb_sort: tbb::parallel_sort(v.begin(), v.end(), less); break;
-                case sort_algorithm::radix: radix_sort(v, scratch); break;
+                case sort_algorithm::std_sort: std::sort(v.begin(), v.end()); break;
+                case sort_algorithm::tbb_sort: tbb::parallel_sort(v.begin(), v.end()); break;
+                case sort_algorithm::radix: radix_sort(v, scratch, 0x00ffffff00000000ull); break;
             }
         });
         benchmark::DoNotOptimize(v.data());
@@ -90,6 +89,7 @@ struct queue_bench {
     profiler prof;
     command_stream stream;
     buffer_handle instances;
+    std::span<std::byte> memory;
     camera cam;
 
     explicit queue_bench(std::uint32_t n) {
@@ -105,8 +105,10 @@ struct queue_bench {
         const std::uint32_t side = pacemark::grid_side(n);
         for (std::uint32_t i = 0; i < n; ++i)
             list.submit(db, instance(mesh, glm::translate(glm::mat4(1.0f), pacemark::cell_center(i, side))));
+        // Mapped, as the renderer's: the encoder writes the transforms in place.
         instances = *b->create_buffer({.name = "instances", .kind = buffer_kind::instance,
-                                       .usage = buffer_usage::dynamic_discardable, .size = std::size_t(n) * 6 * 64});
+                                       .usage = buffer_usage::mapped, .size = std::size_t(n) * 64});
+        memory = *b->map_buffer(instances);
         cam.look_at(glm::vec3(0.0f), pacemark::view_direction(0));
         cam.set_perspective(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 4.0f * float(side));
     }
@@ -118,6 +120,7 @@ struct queue_bench {
         std::vector<const submission_list*> lists{&list};
         frame_context ctx{db, lists, stream, prof};
         ctx.instance_buffer = instances;
+        ctx.instance_memory = memory;
         stream.clear();
         queue.encode_instances(ctx);
         stream.begin_pass({});
@@ -129,9 +132,29 @@ struct queue_bench {
 void bm_cull_key(benchmark::State& state) {
     queue_bench q(std::uint32_t(state.range(0)));
     tbb::task_arena arena(int(state.range(1)));
-    for (auto _ : state) arena.execute([&] { q.cull_and_key(); });
+    arena.execute([&] { q.cull_and_key(); });  // builds the list's grid, once
+    q.prof.reset();
+    for (auto _ : state) {
+        arena.execute([&] { q.cull_and_key(); });
+        q.prof.end_frame();
+    }
     state.SetItemsProcessed(std::int64_t(state.iterations()) * state.range(0));
-    state.counters["visible_jobs"] = double(q.queue.stats().jobs);
+    state.counters["visible"] = double(q.queue.stats().visible_transforms);
+    state.counters["cull_ms"] = summarize(q.prof.samples(stage::cull)).median;
+    state.counters["key_ms"] = summarize(q.prof.samples(stage::key)).median;
+}
+
+// Building the list's culling grid from its spheres: what moving instances would pay each frame
+// if the grid were rebuilt rather than kept current.
+void bm_grid_build(benchmark::State& state) {
+    queue_bench q(std::uint32_t(state.range(0)));
+    const sphere_soa s{q.list.sphere_x().data(), q.list.sphere_y().data(), q.list.sphere_z().data(),
+                       q.list.sphere_r().data(), q.list.transform_count()};
+    cull_grid grid;
+    tbb::task_arena arena(int(state.range(1)));
+    for (auto _ : state) arena.execute([&] { grid.build(s); });
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * state.range(0));
+    state.counters["cells"] = double(grid.cell_count());
 }
 
 void bm_encode(benchmark::State& state) {
@@ -144,6 +167,7 @@ void bm_encode(benchmark::State& state) {
     for (auto _ : state) arena.execute([&] { q.encode(); });
     state.SetItemsProcessed(std::int64_t(state.iterations()) * q.queue.stats().jobs);
     state.counters["visible_jobs"] = double(q.queue.stats().jobs);
+    state.counters["instances_written"] = double(q.queue.stats().instances_written);
 }
 
 const int all = int(tbb::info::default_concurrency());
@@ -154,6 +178,7 @@ BENCHMARK(bm_sort_std)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1}})->Unit(b
 BENCHMARK(bm_sort_tbb)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_sort_radix)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_cull_key)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_grid_build)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_encode)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_frame)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
