@@ -14,6 +14,7 @@
 #include "pace/cull_grid.hpp"
 #include "pace/default_pass.hpp"
 #include "pace/null_backend.hpp"
+#include "pace/parallel.hpp"
 #include "pace/radix_sort.hpp"
 #include "pace/render_queue.hpp"
 #include "pace/instance.hpp"
@@ -144,6 +145,26 @@ void bm_cull_key(benchmark::State& state) {
     state.counters["key_ms"] = summarize(q.prof.samples(stage::key)).median;
 }
 
+// The per-sphere test over every sphere of the list (what a list without a grid, or one that
+// changed since the last frame, is culled with).
+void bm_cull_flat(benchmark::State& state) {
+    queue_bench q(std::uint32_t(state.range(0)));
+    const sphere_soa s{q.list.sphere_x().data(), q.list.sphere_y().data(), q.list.sphere_z().data(),
+                       q.list.sphere_r().data(), q.list.transform_count()};
+    std::vector<std::uint8_t> mask(s.count);
+    const frustum_planes planes = q.cam.get_frustum().planes;
+    tbb::task_arena arena(int(state.range(1)));
+    constexpr std::size_t chunk = std::size_t(1) << 14;
+    for (auto _ : state)
+        arena.execute([&] {
+            pace::parallel_for(std::size_t(0), (s.count + chunk - 1) / chunk, [&](std::size_t c) {
+                cull_spheres(planes, s, c * chunk, std::min(s.count, (c + 1) * chunk), mask.data());
+            });
+        });
+    benchmark::DoNotOptimize(mask.data());
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * state.range(0));
+}
+
 // Building the list's culling grid from its spheres: what moving instances would pay each frame
 // if the grid were rebuilt rather than kept current.
 void bm_grid_build(benchmark::State& state) {
@@ -178,6 +199,7 @@ BENCHMARK(bm_sort_std)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1}})->Unit(b
 BENCHMARK(bm_sort_tbb)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_sort_radix)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_cull_key)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_cull_flat)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_grid_build)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_encode)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_frame)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);

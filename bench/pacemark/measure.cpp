@@ -5,6 +5,7 @@
 #include "pace/gl/gl_backend.hpp"
 #include "pace/vk/vk_backend.hpp"
 #include "pace/render_thread.hpp"
+#include "pace/resident_memory.hpp"
 
 namespace pace::pacemark {
 
@@ -64,6 +65,9 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     for (backend* at = &b; at && !render_thread; at = at->wrapped()) render_thread = dynamic_cast<render_thread_backend*>(at);
     const auto wall_start = profiler::clock::now();
     const std::uint32_t total = o.warmup + o.frames;
+    // What rendering adds to what the scene holds: the peak counts from here.
+    const bool peak_reset = reset_peak_resident_memory();
+    m.result.resident_before_kib = resident_memory_kib();
     for (std::uint32_t f = 0; f < total; ++f) {
         if (f == o.warmup) {
             r.profiler().reset();
@@ -101,6 +105,7 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
         res.stage_median_ms[st] = summarize(r.profiler().samples(static_cast<stage>(st))).median;
     res.details_after = b.details();
     res.wall_s = std::chrono::duration<double>(profiler::clock::now() - wall_start).count();
+    res.resident_peak_kib = peak_reset ? peak_resident_memory_kib() : 0;
     if (trace) {
         // The render thread's events first: GPU passes are placed where each frame began executing.
         if (render_thread) m.events = render_thread->trace_events();

@@ -130,6 +130,8 @@ nlohmann::json to_json(const run_result& r) {
         {"sort", r.opts.sort},
         {"command_stream_hash", hex64(r.stream_hash)},
         {"frame_hash", hex64(r.frame_hash)},
+        {"resident_mib", {{"before_first_frame", double(r.resident_before_kib) / 1024.0},
+                          {"peak_while_rendering", double(r.resident_peak_kib) / 1024.0}}},
         {"backend_counters_per_frame", details},
         {"bottleneck", bottleneck(r)},
     };
@@ -174,6 +176,12 @@ std::string summary(const run_result& r) {
             out += buf;
         }
         out += "\n";
+    }
+    if (r.resident_peak_kib > 0) {
+        const double before = double(r.resident_before_kib) / 1024.0, peak = double(r.resident_peak_kib) / 1024.0;
+        std::snprintf(buf, sizeof buf, "  memory       resident %.1f MiB before the first frame, peak %.1f MiB while rendering (%+.1f)\n",
+                      before, peak, peak - before);
+        out += buf;
     }
     std::snprintf(buf, sizeof buf, "  frame hash   %s (stream and instance data; %u threads, %s sort, %s pipeline)\n", hex64(r.frame_hash).c_str(),
                   r.threads, r.opts.sort.c_str(), r.opts.pipeline.c_str());

@@ -25,6 +25,8 @@ struct run_result {
     std::uint32_t threads = 1;
     std::uint32_t parts = 1;              // last frame: pieces handed to the backend
     double wall_s = 0;
+    // Resident memory just before the first frame, and its peak while the frames ran (KiB).
+    std::uint64_t resident_before_kib = 0, resident_peak_kib = 0;
     std::vector<named_count> details_before, details_after;  // backend counters around the measured frames
 };
 

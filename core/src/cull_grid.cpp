@@ -34,7 +34,14 @@ void cull_spheres(const frustum_planes& p, const sphere_soa& s, std::size_t begi
     const float* __restrict z = s.z;
     const float* __restrict r = s.r;
     std::uint8_t* __restrict m = mask;
-    for (std::size_t i = begin; i < end; ++i) m[i] = std::uint8_t(sphere_inside(p, x[i], y[i], z[i], r[i]));
+    // The planes as locals: a byte store may alias anything, and would make the loop reload them.
+    float nx[6], ny[6], nz[6], d[6];
+    for (int k = 0; k < 6; ++k) nx[k] = p[k].normal.x, ny[k] = p[k].normal.y, nz[k] = p[k].normal.z, d[k] = p[k].d;
+    for (std::size_t i = begin; i < end; ++i) {
+        bool inside = true;
+        for (int k = 0; k < 6; ++k) inside &= nx[k] * x[i] + ny[k] * y[i] + nz[k] * z[i] + d[k] >= -r[i];
+        m[i] = std::uint8_t(inside);
+    }
 }
 
 void cull_grid::clear() {

@@ -109,7 +109,10 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     {
         auto zone = prof.scoped(stage::cull);
         const frustum_planes planes = frustum_.planes;
-        if (const cull_grid* grid = list.grid()) {
+        if (seen_.size() <= list_index) seen_.resize(list_index + 1);
+        const bool stayed = seen_[list_index].list == &list && seen_[list_index].version == list.version();
+        seen_[list_index] = {&list, list.version()};
+        if (const cull_grid* grid = stayed ? list.grid() : nullptr) {
             const cull_grid::counts c = grid->cull(planes, spheres, mask_.data());
             stats_.cells_outside += c.outside;
             stats_.cells_inside += c.inside;

@@ -47,7 +47,8 @@ void renderer::set_threads(std::uint32_t threads) {
 
 status renderer::ensure_instance_capacity(std::uint32_t instances) {
     if (instances <= instance_capacity_ && instance_buffer_.valid()) return {};
-    const std::uint32_t capacity = std::max({instances, instance_capacity_ * 2, 1024u});
+    // A quarter of headroom, so a crowd that comes a little more into view does not regrow it.
+    const std::uint32_t capacity = std::max({instances + instances / 4, instance_capacity_ * 2, 1024u});
     if (instance_buffer_.valid()) (void)backend_.destroy(instance_buffer_);
     instance_buffer_ = {};
     instance_memory_ = {};

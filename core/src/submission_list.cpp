@@ -26,6 +26,7 @@ std::uint32_t submission_list::add_transform(const glm::mat4& transform, const b
     job_count_.push_back(0);
     group_of_.push_back(job_groups::empty);
     grid_ready_.store(false, std::memory_order_relaxed);
+    ++version_;
     return static_cast<std::uint32_t>(transforms_.size() - 1);
 }
 
@@ -33,6 +34,7 @@ void submission_list::add_job(const render_job& job) {
     // Jobs stay grouped while each one belongs to the latest transform.
     if (job.transform + 1 != transforms_.size()) grouped_ = false;
     if (job.transform < job_count_.size()) ++job_count_[job.transform];
+    ++version_;
     if (grouped_) {
         group_of_[job.transform] = groups_.with(group_of_[job.transform], group_job::of(job));
         job_slot_.push_back(job_count_[job.transform] - 1);
@@ -127,6 +129,7 @@ void submission_list::precompile(std::uint8_t pass) {
     std::stable_sort(jobs_.begin(), jobs_.end(), [](const render_job& a, const render_job& b) { return a.key < b.key; });
     precompiled_ = true;
     grouped_ = false;
+    ++version_;
     groups_ready_.store(false, std::memory_order_relaxed);
     ensure_groups();
 }
@@ -143,6 +146,7 @@ void submission_list::clear() {
     groups_ready_.store(true, std::memory_order_relaxed);
     grid_.clear();
     grid_ready_.store(false, std::memory_order_relaxed);
+    ++version_;
 }
 
 void submission_list::reserve(std::size_t transforms, std::size_t jobs) {

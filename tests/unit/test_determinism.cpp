@@ -17,8 +17,12 @@ std::uint64_t frame_hash(std::uint32_t threads, sort_algorithm sort, std::uint32
     EXPECT_TRUE(s.ok());
     (*s)->renderer().set_threads(threads);
     (*s)->renderer().set_sort(sort);
-    (*s)->set_frame(frame);
-    EXPECT_TRUE((*s)->renderer().render().ok());
+    // Two frames: the first culls the new list flat, the second through its grid. (The
+    // showcase's HUD prints the previous frame's times: one frame there.)
+    for (std::uint64_t f = showcase ? frame : frame - 1; f <= frame; ++f) {
+        (*s)->set_frame(f);
+        EXPECT_TRUE((*s)->renderer().render().ok());
+    }
     visible = (*s)->renderer().stats().visible_instances;
     EXPECT_EQ(b->counters().errors, 0u);
     return (*s)->renderer().frame_hash();
@@ -64,8 +68,10 @@ TEST(determinism, parallel_culling_counts_what_a_serial_sphere_test_counts) {
     auto s = pacemark::scene::create(*b, {.instances = 60'000});
     ASSERT_TRUE(s.ok());
     (*s)->renderer().set_threads(2);
-    (*s)->set_frame(71);
-    ASSERT_TRUE((*s)->renderer().render().ok());
+    for (std::uint64_t f : {70, 71}) {  // the second frame culls through the list's grid
+        (*s)->set_frame(f);
+        ASSERT_TRUE((*s)->renderer().render().ok());
+    }
     const frustum f = (*s)->world().camera.get_frustum();
     const std::uint32_t side = pacemark::grid_side(60'000);
     std::uint32_t visible = 0;

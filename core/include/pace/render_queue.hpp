@@ -129,6 +129,14 @@ private:
     // The job groups of every list, merged (equal job lists share one queue group).
     job_groups groups_;
     std::vector<std::vector<std::uint32_t>> list_groups_;  // by list: list group -> queue group
+    // By list index: the list and version culled in the latest frame. A list seen unchanged
+    // gets its grid; one that changed since (resubmitted every frame) is culled flat, since
+    // building a grid costs more than the flat test it saves (bm_grid_build, bm_cull_key).
+    struct seen_list {
+        const submission_list* list = nullptr;
+        std::uint64_t version = 0;
+    };
+    std::vector<seen_list> seen_;
     std::vector<group_use> use_;                           // by queue group, this frame
 
     // The visible transforms of this frame, in submission order (list, then transform).

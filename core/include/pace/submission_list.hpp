@@ -64,6 +64,9 @@ public:
     // The culling grid over the spheres, built on first use after the transforms change; null
     // for lists too small for one (cull_grid::min_spheres).
     const cull_grid* grid() const;
+    // Counts every change (a transform or job added, a clear, a precompile): a queue that saw
+    // the same version in an earlier frame knows the list stayed, and that its grid pays.
+    std::uint64_t version() const { return version_; }
 
 private:
     void ensure_groups() const;
@@ -73,6 +76,7 @@ private:
     std::vector<std::uint32_t> job_begin_, job_count_;
     bool precompiled_ = false;
     bool grouped_ = true;
+    std::uint64_t version_ = 0;
 
     // Derived data, worked out on first use by whichever pass asks first (passes prepare in
     // parallel): the groups of an ungrouped list, and the culling grid.
