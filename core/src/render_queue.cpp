@@ -19,6 +19,8 @@ constexpr std::size_t cull_chunk = std::size_t(1) << 14;
 constexpr std::size_t copy_chunk = std::size_t(1) << 14;
 // The bits of an order word that hold the depth: the visible index below them is the tie-break.
 constexpr std::uint64_t depth_bits = std::uint64_t(sort_key::depth_mask) << 32;
+constexpr std::uint64_t group_bits = std::uint64_t(0xff) << 56;
+constexpr std::uint64_t index_bits = 0xffffffffull;
 constexpr std::uint32_t no_group = std::uint32_t(-1);
 
 // Calls f(i) for every i in [begin, end) with mask[i] set, skipping zero bytes eight at a time.
@@ -57,6 +59,8 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     frame_.order.clear();
     frame_.one_group = true;
     frame_.single_group = no_group;
+    frame_.sorted_by_group = false;
+    frame_.keys = nullptr;
     precompiled_used_ = 0;
     translucent_.clear();
     translucent_jobs_.clear();
@@ -184,7 +188,7 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
             } else {
                 const glm::vec3 centre{spheres.x[t], spheres.y[t], spheres.z[t]};
                 const std::uint32_t depth = sort_key::quantize_depth(glm::length(centre - eye) * inv_far);
-                *order++ = std::uint64_t(depth) << 32 | std::uint64_t(v);
+                *order++ = std::uint64_t(g & 0xff) << 56 | std::uint64_t(depth) << 32 | std::uint64_t(v);
             }
             mixed |= first_group != no_group && g != first_group;
             if (first_group == no_group) first_group = g;
@@ -205,7 +209,8 @@ void render_queue::sequence::note_group(std::uint32_t g, bool mixed) {
 }
 
 void render_queue::sequence::partition(std::span<const std::uint32_t> vis_group, std::size_t groups) {
-    // Each group's transforms in order: a stable counting partition by group.
+    // Each group's transforms in order: a stable counting partition by group (or, sorted by
+    // group already, only the counts).
     const auto m = static_cast<std::uint32_t>(order.size());
     group_first.assign(groups + 1, 0);
     if (one_group) {
@@ -213,8 +218,13 @@ void render_queue::sequence::partition(std::span<const std::uint32_t> vis_group,
             for (std::size_t g = single_group; g < groups; ++g) group_first[g + 1] = m;
         return;
     }
-    for (std::uint32_t v : order) ++group_first[vis_group[v] + 1];
+    if (sorted_by_group) {
+        for (std::uint32_t k = 0; k < m; ++k) ++group_first[(keys[k] >> 56) + 1];  // the group byte: no gather
+    } else {
+        for (std::uint32_t v : order) ++group_first[vis_group[v] + 1];
+    }
     for (std::size_t g = 0; g < groups; ++g) group_first[g + 1] += group_first[g];
+    if (sorted_by_group) return;
     by_group.resize(m);
     std::vector<std::uint32_t> at(group_first.begin(), group_first.end() - 1);
     for (std::uint32_t v : order) by_group[at[vis_group[v]]++] = v;
@@ -224,15 +234,25 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
     {
         auto zone = prof.scoped(stage::sort);
         sort_translucent(algorithm);  // from order_ in submission order, before it is sorted
+        // Up to 256 queue groups, the group byte sorts too; past that it is left out (the
+        // transforms are partitioned by group after).
+        const bool by_group = groups_.size() <= 256 && !frame_.one_group;
+        const std::uint64_t sorted_bits = depth_bits | (by_group ? group_bits : 0);
+        auto less = [&](std::uint64_t a, std::uint64_t b) {
+            const std::uint64_t ka = a & (sorted_bits | index_bits), kb = b & (sorted_bits | index_bits);
+            return ka < kb;
+        };
         switch (algorithm) {
             // Order words are unique (the visible index), so every sort gives the same order.
-            case sort_algorithm::std_sort: std::sort(order_.begin(), order_.end()); break;
-            case sort_algorithm::tbb_sort: tbb::parallel_sort(order_.begin(), order_.end()); break;
+            case sort_algorithm::std_sort: std::sort(order_.begin(), order_.end(), less); break;
+            case sort_algorithm::tbb_sort: tbb::parallel_sort(order_.begin(), order_.end(), less); break;
             case sort_algorithm::radix:
                 order_scratch_.resize(order_.size());
-                radix_sort(order_, order_scratch_, depth_bits);
+                radix_sort(order_, order_scratch_, sorted_bits);
                 break;
         }
+        frame_.sorted_by_group = by_group;
+        frame_.keys = by_group ? order_.data() : nullptr;
         stats_.sort_entries = static_cast<std::uint32_t>(order_.size() + translucent_.size());
         const std::size_t m = order_.size();
         frame_.order.resize(m);
@@ -255,7 +275,7 @@ void render_queue::sort_translucent(sort_algorithm algorithm) {
         const auto v = static_cast<std::uint32_t>(word);
         const std::uint32_t g = vis_group_[v];
         if (!use_[g].translucent) continue;
-        const auto depth = static_cast<std::uint32_t>(word >> 32);
+        const auto depth = static_cast<std::uint32_t>((word >> 32) & sort_key::depth_mask);
         const std::span<const group_job> jobs = groups_.jobs(g);
         for (std::uint32_t j = 0; j < jobs.size(); ++j) {
             if (!jobs[j].translucent || !(jobs[j].contexts & contexts_)) continue;
@@ -340,9 +360,16 @@ void render_queue::add_bucket(const sequence& s, const use* first, const use* la
             for (const use* x = first; x < last; ++x) add_element(identity_of(g, x->slot), grouped[k], x->slot);
         return;
     }
-    // Several groups share the material: their transforms interleave in the sequence's order.
-    if (rank_.size() < vis_transform_.size()) rank_.resize(vis_transform_.size());
-    for (std::uint32_t k = 0; k < s.order.size(); ++k) rank_[s.order[k]] = k;
+    // Several groups share the material: their transforms interleave in the sequence's order,
+    // which the frame's order words give (depth, then index) and otherwise the order itself.
+    const bool keyed = s.keys != nullptr;
+    if (!keyed) {
+        if (rank_.size() < vis_transform_.size()) rank_.resize(vis_transform_.size());
+        for (std::uint32_t k = 0; k < s.order.size(); ++k) rank_[s.order[k]] = k;
+    }
+    auto rank = [&](std::uint32_t at) -> std::uint64_t {
+        return keyed ? s.keys[at] & (depth_bits | index_bits) : rank_[grouped[at]];
+    };
     struct head {
         std::uint32_t at, end;
         const use *first, *last;
@@ -357,7 +384,7 @@ void render_queue::add_bucket(const sequence& s, const use* first, const use* la
     for (;;) {
         head* best = nullptr;
         for (head& h : heads)
-            if (h.at < h.end && (!best || rank_[grouped[h.at]] < rank_[grouped[best->at]])) best = &h;
+            if (h.at < h.end && (!best || rank(h.at) < rank(best->at))) best = &h;
         if (!best) break;
         const std::uint32_t v = grouped[best->at++];
         for (const use* x = best->first; x < best->last; ++x) add_element(identity_of(x->group, x->slot), v, x->slot);

@@ -247,6 +247,27 @@ TEST_F(queue_fixture, sorting_one_entry_per_transform_gives_the_order_of_a_sort_
     }
 }
 
+TEST_F(queue_fixture, more_groups_than_the_order_word_holds_give_the_same_order) {
+    // 300 meshes over three shared materials: 300 job groups, past the 256 the order word sorts
+    // by, so the queue partitions by group after the sort, and merges groups per material.
+    std::mt19937 rng(9);
+    const material_handle mats[] = {w.make_material("a"), w.make_material("b"), w.make_material("c")};
+    std::vector<mesh_handle> meshes;
+    for (int i = 0; i < 300; ++i) meshes.push_back(w.make_mesh({mats[i % 3], mats[(i + 1) % 3]}));
+    std::uniform_int_distribution<int> pick(0, 299), coord(-20, 20);
+    for (int i = 0; i < 4000; ++i)
+        list.submit(w.db, instance(meshes[std::size_t(pick(rng))],
+                                   test::at(float(coord(rng)), float(coord(rng)) * 0.25f, -float(std::abs(coord(rng))) - 1.0f)));
+    const camera cam = test::forward_camera();
+    queue.begin(0, cam);
+    queue.insert_visible(list, 0, prof);
+    queue.sort(prof);
+    const std::vector<render_queue::job_ref> got = queue.sorted_jobs(), want = reference_order(lists, cam);
+    ASSERT_EQ(got.size(), want.size());
+    ASSERT_GT(got.size(), 1000u);
+    for (std::size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i].job, want[i].job) << i;
+}
+
 TEST_F(queue_fixture, a_precompiled_list_keeps_its_stored_order_first_in_its_material) {
     const material_handle a = w.make_material("a");
     const mesh_handle m = w.make_mesh({a});

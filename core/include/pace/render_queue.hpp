@@ -95,7 +95,11 @@ private:
         std::vector<std::uint32_t> group_first;  // by queue group: where its transforms start
         std::uint32_t single_group = std::uint32_t(-1);  // the group of every transform, if one_group
         bool one_group = true;
-        const std::uint32_t* grouped() const { return one_group ? order.data() : by_group.data(); }
+        // The frame's: sorted by (group, depth) already, so `order` is grouped; keys[k] is the
+        // order word of order[k], whose low 56 bits (depth, then index) give its draw order.
+        bool sorted_by_group = false;
+        const std::uint64_t* keys = nullptr;
+        const std::uint32_t* grouped() const { return one_group || sorted_by_group ? order.data() : by_group.data(); }
         void note_group(std::uint32_t g, bool mixed);
         void partition(std::span<const std::uint32_t> vis_group, std::size_t groups);
     };
@@ -142,7 +146,9 @@ private:
     // The visible transforms of this frame, in submission order (list, then transform).
     std::vector<const glm::mat4*> vis_transform_;
     std::vector<std::uint32_t> vis_group_, vis_list_, vis_index_;  // queue group, list, transform index
-    // One word per visible transform of the lists that are not precompiled: depth24 << 32 | visible index.
+    // One word per visible transform of the lists that are not precompiled: its queue group's low
+    // 8 bits << 56 | depth24 << 32 | visible index. With at most 256 queue groups the sort takes
+    // the group too, which groups the transforms without a partition afterwards.
     std::vector<std::uint64_t> order_, order_scratch_;
     sequence frame_;                       // from order_, sorted
     std::vector<sequence> precompiled_;    // one per precompiled list with visible transforms, in list order
