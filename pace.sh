@@ -37,8 +37,8 @@ usage: ./pace.sh COMMAND [ARGS]
                         10000) and the showcase on each (default 2000 frames), at SIZE
                         (default 320x180): resident memory and live objects must stay flat
   results               build, then regenerate the README's Results: compare on gl and vk
-                        (1280x720 and 320x180), instance sweeps on gl and vk, a thread
-                        sweep on null; into docs/results/
+                        (1280x720 and 320x180), instance sweeps on gl and vk, thread
+                        sweeps at 1M instances on null, gl and vk; into docs/results/
   help                  this text
 USAGE
 }
@@ -197,6 +197,11 @@ case "$cmd" in
     ./build/bin/pacemark --backend vk --sweep "$sweep" --frames 20 --warmup 2 --report docs/results/sweep-vk.json
     ./build/bin/pacemark --backend null --instances 1000000 --sweep threads=1,2 --frames 20 --warmup 3 \
       --report docs/results/threads-null.json
+    # The same thread sweep on gl and vk: the CPU stages' share of a frame the device also draws.
+    ./build/bin/pacemark --backend gl --instances 1000000 --sweep threads=1,2 --frames 20 --warmup 3 \
+      --report docs/results/threads-gl.json
+    ./build/bin/pacemark --backend vk --instances 1000000 --sweep threads=1,2 --frames 20 --warmup 3 \
+      --report docs/results/threads-vk.json
     echo "pace.sh: docs/results/ (machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
     ;;
   help|-h|--help) usage ;;
