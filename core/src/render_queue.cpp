@@ -13,10 +13,11 @@ namespace pace {
 
 namespace {
 
-// Transforms per culling and keying chunk, and instances per copy chunk. Fixed, not derived
-// from the thread count, so chunk boundaries (and results) never vary.
+// Transforms per culling and keying chunk, and visible instances per copy chunk (small enough
+// that a frame's 100k split evenly over the threads). Fixed, not derived from the thread count,
+// so chunk boundaries (and results) never vary.
 constexpr std::size_t cull_chunk = std::size_t(1) << 14;
-constexpr std::size_t copy_chunk = std::size_t(1) << 14;
+constexpr std::size_t copy_chunk = std::size_t(1) << 12;
 // The bits of an order word that hold the depth: the visible index below them is the tie-break.
 constexpr std::uint64_t depth_bits = std::uint64_t(sort_key::depth_mask) << 32;
 constexpr std::uint64_t group_bits = std::uint64_t(0xff) << 56;
@@ -256,9 +257,9 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
         stats_.sort_entries = static_cast<std::uint32_t>(order_.size() + translucent_.size());
         const std::size_t m = order_.size();
         frame_.order.resize(m);
-        const std::size_t chunks = (m + cull_chunk - 1) / cull_chunk;
+        const std::size_t chunks = (m + copy_chunk - 1) / copy_chunk;
         parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-            for (std::size_t i = c * cull_chunk, e = std::min(m, (c + 1) * cull_chunk); i < e; ++i)
+            for (std::size_t i = c * copy_chunk, e = std::min(m, (c + 1) * copy_chunk); i < e; ++i)
                 frame_.order[i] = static_cast<std::uint32_t>(order_[i]);
         });
         frame_.partition(vis_group_, groups_.size());
