@@ -42,6 +42,20 @@ void for_each_set(const std::uint8_t* mask, std::size_t begin, std::size_t end, 
     }
 }
 
+// Sorts v by `less` with the chosen algorithm; the radix sort is `radix(v, scratch)`, which
+// must order as `less` does.
+template <class T, class Less, class Radix>
+void sort_with(sort_algorithm algorithm, std::vector<T>& v, std::vector<T>& scratch, Less less, Radix radix) {
+    switch (algorithm) {
+        case sort_algorithm::std_sort: std::sort(v.begin(), v.end(), less); break;
+        case sort_algorithm::tbb_sort: tbb::parallel_sort(v.begin(), v.end(), less); break;
+        case sort_algorithm::radix:
+            scratch.resize(v.size());
+            radix(v, scratch);
+            break;
+    }
+}
+
 }  // namespace
 
 void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t contexts) {
@@ -49,13 +63,10 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     contexts_ = contexts;
     camera_ = cam;
     frustum_ = cam.get_frustum();
-    lists_.clear();
-    list_groups_.clear();
+    lists_.clear();  // list_groups_ keeps its vectors: each list's is rewritten when it is inserted
     if (groups_.size() > (1u << 16)) groups_.clear();  // bounded: the lists' groups are mapped again each frame
     vis_transform_.clear();
     vis_group_.clear();
-    vis_list_.clear();
-    vis_index_.clear();
     order_.clear();
     frame_.order.clear();
     frame_.one_group = true;
@@ -100,10 +111,8 @@ void render_queue::map_groups(const submission_list& list, std::uint32_t list_in
 }
 
 void render_queue::insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof) {
-    if (lists_.size() <= list_index) {
-        lists_.resize(list_index + 1, nullptr);
-        list_groups_.resize(list_index + 1);
-    }
+    if (lists_.size() <= list_index) lists_.resize(list_index + 1, nullptr);
+    if (list_groups_.size() <= list_index) list_groups_.resize(list_index + 1);
     lists_[list_index] = &list;
     const std::size_t n = list.transform_count();
     if (n == 0) return;
@@ -149,8 +158,6 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     const std::size_t base = vis_transform_.size();
     vis_transform_.resize(base + visible);
     vis_group_.resize(base + visible);
-    vis_list_.resize(base + visible);
-    vis_index_.resize(base + visible);
     // A precompiled list's transforms keep their order (its stored jobs' order within a key);
     // the others get an order word each, for the depth sort.
     const bool precompiled = list.precompiled();
@@ -182,8 +189,6 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
             const std::uint32_t g = to_queue[list_group[t]];
             vis_transform_[v] = transforms + t;
             vis_group_[v] = g;
-            vis_list_[v] = list_index;
-            vis_index_[v] = static_cast<std::uint32_t>(t);
             if (precompiled) {
                 *kept++ = static_cast<std::uint32_t>(v);
             } else {
@@ -239,19 +244,12 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
         // transforms are partitioned by group after).
         const bool by_group = groups_.size() <= 256 && !frame_.one_group;
         const std::uint64_t sorted_bits = depth_bits | (by_group ? group_bits : 0);
-        auto less = [&](std::uint64_t a, std::uint64_t b) {
-            const std::uint64_t ka = a & (sorted_bits | index_bits), kb = b & (sorted_bits | index_bits);
-            return ka < kb;
-        };
-        switch (algorithm) {
-            // Order words are unique (the visible index), so every sort gives the same order.
-            case sort_algorithm::std_sort: std::sort(order_.begin(), order_.end(), less); break;
-            case sort_algorithm::tbb_sort: tbb::parallel_sort(order_.begin(), order_.end(), less); break;
-            case sort_algorithm::radix:
-                order_scratch_.resize(order_.size());
-                radix_sort(order_, order_scratch_, sorted_bits);
-                break;
-        }
+        // Order words are unique (the visible index), so every sort gives the same order.
+        const std::uint64_t compared = sorted_bits | index_bits;
+        sort_with(
+            algorithm, order_, order_scratch_,
+            [&](std::uint64_t a, std::uint64_t b) { return (a & compared) < (b & compared); },
+            [&](std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& scratch) { radix_sort(v, scratch, sorted_bits); });
         frame_.sorted_by_group = by_group;
         frame_.keys = by_group ? order_.data() : nullptr;
         stats_.sort_entries = static_cast<std::uint32_t>(order_.size() + translucent_.size());
@@ -285,15 +283,10 @@ void render_queue::sort_translucent(sort_algorithm algorithm) {
             translucent_jobs_.push_back({v, j});
         }
     }
-    auto less = [](const sort_entry& a, const sort_entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; };
-    switch (algorithm) {
-        case sort_algorithm::std_sort: std::sort(translucent_.begin(), translucent_.end(), less); break;
-        case sort_algorithm::tbb_sort: tbb::parallel_sort(translucent_.begin(), translucent_.end(), less); break;
-        case sort_algorithm::radix:
-            translucent_scratch_.resize(translucent_.size());
-            radix_sort(translucent_, translucent_scratch_);
-            break;
-    }
+    sort_with(
+        algorithm, translucent_, translucent_scratch_,
+        [](const sort_entry& a, const sort_entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; },
+        [](std::vector<sort_entry>& v, std::vector<sort_entry>& scratch) { radix_sort(v, scratch); });
 }
 
 render_queue::identity render_queue::identity_of(std::uint32_t group, std::uint32_t slot) const {
@@ -339,7 +332,7 @@ std::vector<render_queue::use> render_queue::uses_of(const sequence& s, bool tra
         const std::span<const group_job> jobs = groups_.jobs(g);
         for (std::uint32_t j = 0; j < jobs.size(); ++j)
             if (jobs[j].translucent == translucent && (jobs[j].contexts & contexts_))
-                uses.push_back({jobs[j].material_key, translucent, g, j});
+                uses.push_back({jobs[j].material_key, g, j});
     }
     std::sort(uses.begin(), uses.end());
     return uses;
@@ -392,6 +385,26 @@ void render_queue::add_bucket(const sequence& s, const use* first, const use* la
     }
 }
 
+// The jobs of `from`'s sequences, opaque or translucent, by material key; within a key,
+// sequence by sequence in the order given.
+void render_queue::add_by_key(std::span<const sequence* const> from, bool translucent) {
+    std::vector<std::vector<use>> uses;
+    for (const sequence* s : from) uses.push_back(uses_of(*s, translucent));
+    std::vector<std::size_t> at(from.size(), 0);
+    for (;;) {
+        std::uint32_t key = 0x10000;  // past every 16-bit key: none left
+        for (std::size_t s = 0; s < from.size(); ++s)
+            if (at[s] < uses[s].size()) key = std::min<std::uint32_t>(key, uses[s][at[s]].key);
+        if (key == 0x10000) return;
+        for (std::size_t s = 0; s < from.size(); ++s) {
+            std::size_t end = at[s];
+            while (end < uses[s].size() && uses[s][end].key == key) ++end;
+            if (end > at[s]) add_bucket(*from[s], uses[s].data() + at[s], uses[s].data() + end);
+            at[s] = end;
+        }
+    }
+}
+
 void render_queue::build_batches() {
     batches_.clear();
     arena_.clear();
@@ -401,48 +414,18 @@ void render_queue::build_batches() {
 
     // Opaque jobs by material key. A precompiled list's stored keys have depth 0, so its jobs
     // come first among those of their key, list by list; the frame's follow, front to back.
-    std::vector<std::vector<use>> pre_uses;
-    for (const sequence& p : pre) pre_uses.push_back(uses_of(p, false));
-    const std::vector<use> frame_uses = uses_of(frame_, false);
-    std::vector<std::size_t> at(pre.size() + 1, 0);
-    auto bucket_end = [](const std::vector<use>& u, std::size_t from, std::uint16_t key) {
-        while (from < u.size() && u[from].key == key) ++from;
-        return from;
-    };
-    for (;;) {
-        std::uint32_t key = 0x10000;
-        for (std::size_t p = 0; p < pre.size(); ++p)
-            if (at[p] < pre_uses[p].size()) key = std::min<std::uint32_t>(key, pre_uses[p][at[p]].key);
-        if (at[pre.size()] < frame_uses.size()) key = std::min<std::uint32_t>(key, frame_uses[at[pre.size()]].key);
-        if (key == 0x10000) break;
-        for (std::size_t p = 0; p <= pre.size(); ++p) {
-            const std::vector<use>& u = p < pre.size() ? pre_uses[p] : frame_uses;
-            const std::size_t end = bucket_end(u, at[p], std::uint16_t(key));
-            if (end > at[p]) add_bucket(p < pre.size() ? pre[p] : frame_, u.data() + at[p], u.data() + end);
-            at[p] = end;
-        }
-    }
-
+    std::vector<const sequence*> from;
+    for (const sequence& p : pre) from.push_back(&p);
+    from.push_back(&frame_);
+    add_by_key(from, false);
     // Translucent jobs: the frame's, back to front; then the precompiled lists' by stored key
     // (depth 0, nearest: drawn last), list by list within a key.
     for (const sort_entry& e : translucent_) {
         const stored_job& j = translucent_jobs_[e.seq];
         add_element(identity_of(vis_group_[j.visible], j.slot), j.visible, j.slot);
     }
-    pre_uses.clear();
-    for (const sequence& p : pre) pre_uses.push_back(uses_of(p, true));
-    std::fill(at.begin(), at.end(), 0);
-    for (;;) {
-        std::uint32_t key = 0x10000;
-        for (std::size_t p = 0; p < pre.size(); ++p)
-            if (at[p] < pre_uses[p].size()) key = std::min<std::uint32_t>(key, pre_uses[p][at[p]].key);
-        if (key == 0x10000) break;
-        for (std::size_t p = 0; p < pre.size(); ++p) {
-            const std::size_t end = bucket_end(pre_uses[p], at[p], std::uint16_t(key));
-            if (end > at[p]) add_bucket(pre[p], pre_uses[p].data() + at[p], pre_uses[p].data() + end);
-            at[p] = end;
-        }
-    }
+    from.pop_back();
+    add_by_key(from, true);
 
     // The arena is complete: batches formed element by element point into it now.
     for (batch& b : batches_)
@@ -462,8 +445,7 @@ void render_queue::build_batches() {
                           (written->visible == b.visible ||
                            std::memcmp(written->visible, b.visible, b.count * sizeof(std::uint32_t)) == 0);
         if (same) {
-            b.instance = written->instance;
-            b.reused = true;
+            b.instance = written->instance;  // shares the range of the batch that wrote it
         } else {
             b.instance = instances_;
             instances_ += b.count;
@@ -480,9 +462,14 @@ std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
     std::vector<job_ref> out;
     for (const batch& b : batches_)
         for (std::uint32_t k = 0; k < b.count; ++k) {
-            const std::uint32_t v = b.visible[k];
-            const std::uint32_t slot = b.slots ? b.slots[k] : b.slot;
-            out.push_back({vis_list_[v], lists_[vis_list_[v]]->job_index(vis_index_[v], slot)});
+            // A visible transform is known by where it is: the list whose transforms hold it.
+            const glm::mat4* t = vis_transform_[b.visible[k]];
+            for (std::uint32_t l = 0; l < lists_.size(); ++l) {
+                const std::span<const glm::mat4> all = lists_[l] ? lists_[l]->transforms() : std::span<const glm::mat4>{};
+                if (t < all.data() || t >= all.data() + all.size()) continue;
+                out.push_back({l, lists_[l]->job_index(std::uint32_t(t - all.data()), b.slots ? b.slots[k] : b.slot)});
+                break;
+            }
         }
     return out;
 }

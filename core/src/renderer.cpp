@@ -97,11 +97,15 @@ status renderer::render() {
     const auto frame_start = pace::profiler::clock::now();
     stream_.clear();
     stats_ = {};
-    frame_context ctx{scene_, lists_, stream_, profiler_};
-    ctx.target_width = width_;
-    ctx.target_height = height_;
-    ctx.frame_index = frame_index_;
-    ctx.sort = sort_;
+    auto context = [&](pace::profiler& prof) {
+        frame_context c{scene_, lists_, stream_, prof};
+        c.target_width = width_;
+        c.target_height = height_;
+        c.frame_index = frame_index_;
+        c.sort = sort_;
+        return c;
+    };
+    frame_context ctx = context(profiler_);
     handed_ = 0;
     jobs_since_hand_off_ = 0;
     part_error_ = {};
@@ -122,11 +126,7 @@ status renderer::render() {
     for (std::size_t i = 0; i < passes_.size(); ++i) pass_profilers_[i].set_tracing(profiler_.tracing());
     arena_->execute([&] {
         parallel_for(std::size_t(0), passes_.size(), [&](std::size_t i) {
-            frame_context pass_ctx{scene_, lists_, stream_, pass_profilers_[i]};
-            pass_ctx.target_width = width_;
-            pass_ctx.target_height = height_;
-            pass_ctx.frame_index = frame_index_;
-            pass_ctx.sort = sort_;
+            frame_context pass_ctx = context(pass_profilers_[i]);
             pass_ctx.pass_index = static_cast<std::uint8_t>(i);
             counts[i] = passes_[i]->enabled ? passes_[i]->prepare(pass_ctx) : passes_[i]->instances_when_disabled();
         });

@@ -37,7 +37,6 @@ void submission_list::add_job(const render_job& job) {
     ++version_;
     if (grouped_) {
         group_of_[job.transform] = groups_.with(group_of_[job.transform], group_job::of(job));
-        job_slot_.push_back(job_count_[job.transform] - 1);
     } else {
         groups_ready_.store(false, std::memory_order_relaxed);
     }
@@ -53,12 +52,10 @@ void submission_list::ensure_groups() const {
     std::vector<std::uint32_t> at(n + 1, 0);
     for (std::size_t t = 0; t < n; ++t) at[t + 1] = at[t] + job_count_[t];
     by_transform_.assign(jobs_.size(), 0);
-    job_slot_.assign(jobs_.size(), 0);
     std::vector<std::uint32_t> next(at.begin(), at.end() - 1);
     for (std::uint32_t k = 0; k < jobs_.size(); ++k) {
         const std::uint32_t t = jobs_[k].transform;
         if (t >= n) continue;  // a job of no transform is never drawn
-        job_slot_[k] = next[t] - at[t];
         by_transform_[next[t]++] = k;
     }
     groups_.clear();
@@ -78,11 +75,6 @@ const job_groups& submission_list::groups() const {
 std::span<const std::uint32_t> submission_list::transform_groups() const {
     ensure_groups();
     return group_of_;
-}
-
-std::span<const std::uint32_t> submission_list::job_slots() const {
-    ensure_groups();
-    return job_slot_;
 }
 
 std::uint32_t submission_list::job_index(std::uint32_t transform, std::uint32_t j) const {
@@ -142,7 +134,7 @@ void submission_list::clear() {
     precompiled_ = false;
     grouped_ = true;
     groups_.clear();
-    group_of_.clear(), by_transform_.clear(), by_transform_first_.clear(), job_slot_.clear();
+    group_of_.clear(), by_transform_.clear(), by_transform_first_.clear();
     groups_ready_.store(true, std::memory_order_relaxed);
     grid_.clear();
     grid_ready_.store(false, std::memory_order_relaxed);
@@ -156,7 +148,6 @@ void submission_list::reserve(std::size_t transforms, std::size_t jobs) {
     job_begin_.reserve(transforms);
     job_count_.reserve(transforms);
     group_of_.reserve(transforms);
-    job_slot_.reserve(jobs);
 }
 
 }  // namespace pace

@@ -268,6 +268,27 @@ TEST_F(queue_fixture, more_groups_than_the_order_word_holds_give_the_same_order)
     for (std::size_t i = 0; i < got.size(); ++i) ASSERT_EQ(got[i].job, want[i].job) << i;
 }
 
+TEST_F(queue_fixture, a_list_is_culled_flat_when_it_changed_and_through_its_grid_once_it_stays) {
+    const mesh_handle m = w.make_mesh({w.make_material("a")});
+    for (int i = 0; i < 100; ++i)
+        for (int k = 0; k < 100; ++k) list.submit(w.db, instance(m, test::at(float(i) - 50.0f, 0, -float(k) - 1.0f)));
+    auto cull = [&] {
+        queue.begin(0, test::forward_camera(60.0f));
+        queue.insert_visible(list, 0, prof);
+        return queue.stats();
+    };
+    const queue_stats first = cull();  // new to this queue: every sphere tested
+    EXPECT_EQ(first.spheres_tested, 10'000u);
+    EXPECT_EQ(first.cells_outside + first.cells_inside + first.cells_straddling, 0u);
+    const queue_stats second = cull();  // unchanged: the grid decides most spheres by their cell
+    EXPECT_GT(second.cells_outside, 0u);
+    EXPECT_GT(second.cells_inside, 0u);
+    EXPECT_LT(second.spheres_tested, 10'000u);
+    EXPECT_EQ(second.visible_transforms, first.visible_transforms);
+    list.submit(w.db, instance(m, test::at(0, 0, -3)));  // changed: flat again
+    EXPECT_EQ(cull().spheres_tested, 10'001u);
+}
+
 TEST_F(queue_fixture, a_precompiled_list_keeps_its_stored_order_first_in_its_material) {
     const material_handle a = w.make_material("a");
     const mesh_handle m = w.make_mesh({a});

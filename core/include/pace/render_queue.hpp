@@ -80,7 +80,6 @@ private:
         std::uint32_t count = 0;
         std::uint32_t instance = 0;  // first instance, relative to this queue's range
         bool in_arena = false;
-        bool reused = false;  // shares the range of an earlier batch
     };
     // Per queue group: which jobs this queue draws.
     struct group_use {
@@ -106,7 +105,6 @@ private:
     // The jobs of one material key drawn from one sequence: (group, job within it), by group.
     struct use {
         std::uint16_t key;
-        bool translucent;
         std::uint32_t group, slot;
         bool operator<(const use& o) const {
             return key != o.key ? key < o.key : group != o.group ? group < o.group : slot < o.slot;
@@ -117,6 +115,7 @@ private:
     void sort_translucent(sort_algorithm algorithm);
     std::vector<use> uses_of(const sequence& s, bool translucent) const;
     void add_bucket(const sequence& s, const use* first, const use* last);
+    void add_by_key(std::span<const sequence* const> from, bool translucent);
     void build_batches();
     void add_elements(const identity& what, const std::uint32_t* visible, const std::uint32_t* slots, std::uint32_t slot,
                       std::uint32_t count);
@@ -145,7 +144,7 @@ private:
 
     // The visible transforms of this frame, in submission order (list, then transform).
     std::vector<const glm::mat4*> vis_transform_;
-    std::vector<std::uint32_t> vis_group_, vis_list_, vis_index_;  // queue group, list, transform index
+    std::vector<std::uint32_t> vis_group_;  // their queue groups (the list and index follow from the pointer)
     // One word per visible transform of the lists that are not precompiled: its queue group's low
     // 8 bits << 56 | depth24 << 32 | visible index. With at most 256 queue groups the sort takes
     // the group too, which groups the transforms without a partition afterwards.

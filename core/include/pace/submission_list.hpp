@@ -58,9 +58,6 @@ public:
     const job_groups& groups() const;
     std::span<const std::uint32_t> transform_groups() const;
     std::uint32_t job_index(std::uint32_t transform, std::uint32_t j) const;
-    // For each job of jobs(), its j within its transform's group (for precompiled lists, whose
-    // jobs are stored in key order).
-    std::span<const std::uint32_t> job_slots() const;
     // The culling grid over the spheres, built on first use after the transforms change; null
     // for lists too small for one (cull_grid::min_spheres).
     const cull_grid* grid() const;
@@ -87,7 +84,6 @@ private:
     mutable std::vector<std::uint32_t> group_of_;     // per transform
     mutable std::vector<std::uint32_t> by_transform_; // ungrouped: job indices, transform by transform
     mutable std::vector<std::uint32_t> by_transform_first_;  // where each transform's start in it
-    mutable std::vector<std::uint32_t> job_slot_;     // per job: its j in its transform's group
     mutable cull_grid grid_;
 };
 
