@@ -1,20 +1,32 @@
-# cmake -DIN=<shader> -DOUT=<expanded shader> -P expand_shader.cmake
-# Splices shaders/pace.glsl in place of `#include "pace.glsl"`, with #line directives so that
-# compiler messages give the line in the original file (source string 0) or in pace.glsl (1).
+# cmake -DIN=<shader> -DOUT=<expanded shader> -DLAYOUT=<instance_layout.h> -P expand_shader.cmake
+# Splices shaders/pace.glsl in place of `#include "pace.glsl"`, and the instance layout (the
+# C header core/include/pace/instance_layout.h, shared with C++) in place of its include there,
+# with #line directives so that compiler messages give the line in the original file (source
+# string 0), in pace.glsl (1) or in instance_layout.h (2).
+
+# Replaces the first `#include "<name>"` line of `text` by `content` (source string `id`), then
+# resumes the including file's numbering (source string `parent`). Sets `out` in the caller.
+function(splice text name content id parent out)
+  set(line "#include \"${name}\"\n")
+  string(FIND "${text}" "${line}" at)
+  if(at EQUAL -1)
+    set(${out} "${text}" PARENT_SCOPE)
+    return()
+  endif()
+  string(SUBSTRING "${text}" 0 ${at} before)
+  string(LENGTH "${line}" inc_len)
+  math(EXPR after_at "${at} + ${inc_len}")
+  string(SUBSTRING "${text}" ${after_at} -1 after)
+  string(REGEX MATCHALL "\n" newlines "${before}")
+  list(LENGTH newlines lines_before)
+  math(EXPR next_line "${lines_before} + 2")
+  set(${out} "${before}#line 1 ${id}\n${content}#line ${next_line} ${parent}\n${after}" PARENT_SCOPE)
+endfunction()
+
 file(READ ${IN} text)
 get_filename_component(dir ${IN} DIRECTORY)
 file(READ ${dir}/pace.glsl common)
-string(REGEX MATCH "^[^\n]*\n[^\n]*\n" head "${text}")
-string(FIND "${text}" "#include \"pace.glsl\"\n" at)
-if(at EQUAL -1)
-  file(WRITE ${OUT} "${text}")
-  return()
-endif()
-string(SUBSTRING "${text}" 0 ${at} before)
-string(LENGTH "#include \"pace.glsl\"\n" inc_len)
-math(EXPR after_at "${at} + ${inc_len}")
-string(SUBSTRING "${text}" ${after_at} -1 after)
-string(REGEX MATCHALL "\n" newlines "${before}")
-list(LENGTH newlines lines_before)
-math(EXPR next_line "${lines_before} + 2")
-file(WRITE ${OUT} "${before}#line 1 1\n${common}#line ${next_line} 0\n${after}")
+file(READ ${LAYOUT} layout)
+splice("${common}" "instance_layout.h" "${layout}" 2 1 common)
+splice("${text}" "pace.glsl" "${common}" 1 0 text)
+file(WRITE ${OUT} "${text}")

@@ -12,6 +12,7 @@ add_library(pace_core
   src/first_fit.cpp
   src/image.cpp
   src/instance.cpp
+  src/instance_record.cpp
   src/job_groups.cpp
   src/log.cpp
   src/names.cpp

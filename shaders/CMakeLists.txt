@@ -7,14 +7,15 @@ set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.fra
                       hud.vert hud.frag sky.vert sky.frag depth_only.vert depth_only.frag
                       shadowed.vert shadowed.frag post.vert post.frag)
 set(expanded_dir ${CMAKE_CURRENT_BINARY_DIR}/expanded)
+set(layout ${PROJECT_SOURCE_DIR}/core/include/pace/instance_layout.h)
 set(expanded)
 set(stamps)
 foreach(name ${PACE_SHADER_FILES})
   set(src ${CMAKE_CURRENT_SOURCE_DIR}/${name})
   set(out ${expanded_dir}/${name})
   add_custom_command(OUTPUT ${out}
-    COMMAND ${CMAKE_COMMAND} -DIN=${src} -DOUT=${out} -P ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
-    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/pace.glsl ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
+    COMMAND ${CMAKE_COMMAND} -DIN=${src} -DOUT=${out} -DLAYOUT=${layout} -P ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
+    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/pace.glsl ${layout} ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
     COMMENT "Expanding shader ${name}" VERBATIM)
   add_custom_command(OUTPUT ${out}.gl.ok
     COMMAND ${GLSLANG_VALIDATOR} ${out}

@@ -2,8 +2,12 @@
 #include "pace.glsl"
 
 layout(location = PACE_POSITION) in vec3 position;
-layout(location = PACE_INSTANCE_MODEL) in mat4 model;
+PACE_INSTANCE_TRANSFORM_INPUTS
+PACE_INSTANCE_TINT_INPUT
+
+layout(location = 0) flat out vec4 v_tint;
 
 void main() {
-    gl_Position = pass.view_projection * model * vec4(position, 1.0);
+    v_tint = pace_instance_tint;
+    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
 }

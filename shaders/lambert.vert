@@ -3,13 +3,14 @@
 
 layout(location = PACE_POSITION) in vec3 position;
 layout(location = PACE_NORMAL) in vec3 normal;
-layout(location = PACE_INSTANCE_MODEL) in mat4 model;
+PACE_INSTANCE_TRANSFORM_INPUTS
+PACE_INSTANCE_TINT_INPUT
 
 layout(location = 0) out vec3 v_normal;
+layout(location = 1) flat out vec4 v_tint;
 
 void main() {
-    // Instances carry rotations, translations and uniform scales: mat3(model) keeps normals
-    // perpendicular, and the fragment shader renormalizes.
-    v_normal = mat3(model) * normal;
-    gl_Position = pass.view_projection * model * vec4(position, 1.0);
+    v_normal = PACE_INSTANCE_NORMAL(normal);
+    v_tint = pace_instance_tint;
+    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
 }

@@ -10,12 +10,28 @@
 #define PACE_TEXTURE(set_, binding_, gl_unit_) layout(binding = gl_unit_)
 #endif
 
-// Vertex attribute locations (vertex_semantic) and the instance matrix (locations 4..7).
+// Vertex attribute locations (vertex_semantic).
 #define PACE_POSITION 0
 #define PACE_NORMAL 1
 #define PACE_UV 2
 #define PACE_COLOR 3
-#define PACE_INSTANCE_MODEL 4
+
+// The instance record (core/include/pace/instance_layout.h, spliced in by the build): a vertex
+// shader declares the parts it reads with these macros, as its pipeline's instance_inputs do.
+#include "instance_layout.h"
+#define PACE_INSTANCE_TRANSFORM_INPUTS                                    \
+    layout(location = PACE_INSTANCE_ROW0) in vec4 pace_instance_row0; \
+    layout(location = PACE_INSTANCE_ROW1) in vec4 pace_instance_row1; \
+    layout(location = PACE_INSTANCE_ROW2) in vec4 pace_instance_row2;
+#define PACE_INSTANCE_TINT_INPUT layout(location = PACE_INSTANCE_TINT) in vec4 pace_instance_tint;
+// The model matrix applied to a point (w = 1) or a direction (w = 0), and its linear part to a
+// normal (instances carry rotations, translations and uniform scales, so normals stay
+// perpendicular; the fragment shader renormalizes). Every program that places geometry uses
+// PACE_INSTANCE_POINT, so two material passes at equal depth meet exactly the same depths.
+#define PACE_INSTANCE_POINT(p) \
+    vec3(dot(pace_instance_row0, (p)), dot(pace_instance_row1, (p)), dot(pace_instance_row2, (p)))
+#define PACE_INSTANCE_NORMAL(n) \
+    vec3(dot(pace_instance_row0.xyz, (n)), dot(pace_instance_row1.xyz, (n)), dot(pace_instance_row2.xyz, (n)))
 
 // The pass's camera (core/include/pace/pass_constants.hpp).
 PACE_UBO(0, 0, 0) uniform pass_block {

@@ -24,6 +24,7 @@ PACE_TEXTURE(1, 2, 1) uniform sampler2D base_texture;
 layout(location = 0) in vec3 v_normal;
 layout(location = 1) in vec3 v_world;
 layout(location = 2) in vec2 v_uv;
+layout(location = 3) flat in vec4 v_tint;
 layout(location = 0) out vec4 frag_color;
 
 float lit_fraction() {
@@ -47,6 +48,6 @@ void main() {
     const float diffuse = max(dot(normalize(v_normal), material.light_direction.xyz), 0.0);
     const float ambient = material.light_direction.w;
     const float light = ambient + (1.0 - ambient) * diffuse * lit_fraction();
-    const vec4 base = material.color * texture(base_texture, v_uv);
+    const vec4 base = material.color * v_tint * texture(base_texture, v_uv);
     frag_color = vec4(base.rgb * light, base.a);
 }

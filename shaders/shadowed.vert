@@ -6,19 +6,21 @@
 layout(location = PACE_POSITION) in vec3 position;
 layout(location = PACE_NORMAL) in vec3 normal;
 layout(location = PACE_UV) in vec2 uv;
-layout(location = PACE_INSTANCE_MODEL) in mat4 model;
+PACE_INSTANCE_TRANSFORM_INPUTS
+PACE_INSTANCE_TINT_INPUT
 
 layout(location = 0) out vec3 v_normal;
 layout(location = 1) out vec3 v_world;
 layout(location = 2) out vec2 v_uv;
+layout(location = 3) flat out vec4 v_tint;
 
 void main() {
-    // Rotations, translations and uniform scales only (as lambert.vert): mat3(model) keeps normals.
-    v_normal = mat3(model) * normal;
-    v_world = (model * vec4(position, 1.0)).xyz;
+    v_normal = PACE_INSTANCE_NORMAL(normal);
+    v_world = PACE_INSTANCE_POINT(vec4(position, 1.0));
     v_uv = uv;
+    v_tint = pace_instance_tint;
     // The same expression as flat_color.vert, so a second material pass drawn with that program
     // at equal depth (a coat) meets exactly these depths. (An invariant qualifier would say so
     // to the compiler, but Mesa's SPIR-V reader warns about it on gl_PerVertex.)
-    gl_Position = pass.view_projection * model * vec4(position, 1.0);
+    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
 }

@@ -3,11 +3,14 @@
 
 layout(location = PACE_POSITION) in vec3 position;
 layout(location = PACE_UV) in vec2 uv;
-layout(location = PACE_INSTANCE_MODEL) in mat4 model;
+PACE_INSTANCE_TRANSFORM_INPUTS
+PACE_INSTANCE_TINT_INPUT
 
 layout(location = 0) out vec2 v_uv;
+layout(location = 1) flat out vec4 v_tint;
 
 void main() {
     v_uv = uv;
-    gl_Position = pass.view_projection * model * vec4(position, 1.0);
+    v_tint = pace_instance_tint;
+    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
 }

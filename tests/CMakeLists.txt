@@ -22,6 +22,7 @@ add_executable(pace_unit_tests
   unit/test_sort_key.cpp
   unit/test_validating_backend.cpp
   unit/test_submission_list.cpp
+  unit/test_instance_record.cpp
   unit/test_render_thread.cpp
   unit/test_renderer_config.cpp
 )

@@ -18,7 +18,7 @@
 namespace pace::gl {
 
 inline constexpr std::uint32_t frames_in_flight = 3;
-inline constexpr GLuint instance_binding = 4;  // vertex buffer binding of the per-instance matrices
+inline constexpr GLuint instance_binding = PACE_INSTANCE_BINDING;  // of the instance records (instance_layout.h)
 inline constexpr GLuint max_texture_units = GLuint(parameter_block_desc::max_textures);
 
 struct gl_buffer {
@@ -149,7 +149,7 @@ private:
 
     // pipelines
     result<GLuint> program_for(const std::string& program);
-    GLuint vao_for(const vertex_format& format);
+    GLuint vao_for(const vertex_format& format, std::uint8_t instance_inputs);
 
     // timers
     void begin_frame_timers();

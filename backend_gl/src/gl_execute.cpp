@@ -189,7 +189,7 @@ struct gl_executor {
         }
     }
     void execute(const bind_instances_cmd& c) {
-        if (const gl_buffer* b = d.buffers_.get(c.buffer)) st.instances = {b->storage.buffer, at(*b, c.offset), 64};
+        if (const gl_buffer* b = d.buffers_.get(c.buffer)) st.instances = {b->storage.buffer, at(*b, c.offset), GLsizei(instance_stride)};
     }
     void execute(const set_pass_constants_cmd& c) {
         const std::uint64_t align = std::uint64_t(d.ubo_alignment_);

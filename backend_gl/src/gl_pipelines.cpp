@@ -84,8 +84,8 @@ result<GLuint> gl_device::program_for(const std::string& program) {
     return prog;
 }
 
-GLuint gl_device::vao_for(const vertex_format& f) {
-    std::vector<std::uint32_t> key;
+GLuint gl_device::vao_for(const vertex_format& f, std::uint8_t instance_inputs) {
+    std::vector<std::uint32_t> key{instance_inputs};
     for (const vertex_attribute& a : f.attributes)
         key.insert(key.end(), {std::uint32_t(a.semantic), std::uint32_t(a.type), a.offset, a.stream});
     if (auto it = vaos_.find(key); it != vaos_.end()) return it->second;
@@ -99,13 +99,14 @@ GLuint gl_device::vao_for(const vertex_format& f) {
         gl_.VertexArrayAttribFormat(vao, loc, af.size, af.type, af.normalized, a.offset);
         gl_.VertexArrayAttribBinding(vao, loc, a.stream);
     }
-    // The instance matrix: four vec4 columns at locations 4..7, one step per instance. Base
-    // instance offsets it, so draws of one frame index one shared instance buffer.
-    for (GLuint c = 0; c < 4; ++c) {
-        const GLuint loc = instance_binding + c;
-        gl_.EnableVertexArrayAttrib(vao, loc);
-        gl_.VertexArrayAttribFormat(vao, loc, 4, GL_FLOAT, GL_FALSE, c * 16);
-        gl_.VertexArrayAttribBinding(vao, loc, instance_binding);
+    // The instance record's attributes the program reads (instance_record.hpp), one step per
+    // instance. Base instance offsets them, so draws of one frame index one shared buffer.
+    for (const instance_attribute& a : instance_attributes) {
+        if (!(a.input & instance_inputs)) continue;
+        const attrib_format af = format_of(a.type);
+        gl_.EnableVertexArrayAttrib(vao, a.location);
+        gl_.VertexArrayAttribFormat(vao, a.location, af.size, af.type, af.normalized, a.offset);
+        gl_.VertexArrayAttribBinding(vao, a.location, instance_binding);
     }
     gl_.VertexArrayBindingDivisor(vao, instance_binding, 1);
     label(GL_VERTEX_ARRAY, vao, "pace.vao." + std::to_string(vaos_.size()));
@@ -124,7 +125,14 @@ result<pipeline_handle> gl_device::create_pipeline(const pipeline_desc& d) {
     if (auto it = pipeline_cache_.find(key); it != pipeline_cache_.end()) return pipelines_.insert(it->second);
     auto prog = program_for(d.program);
     if (!prog) return make_error(prog.err().code, "pipeline '" + d.name + "': " + prog.err().message);
-    gl_pipeline_object obj{*prog, vao_for(d.format), d, d.format.strides};
+    // The instance inputs the program reads (pace.glsl's names) must be among those declared.
+    const std::pair<const char*, std::uint8_t> reads[] = {{"pace_instance_row0", instance_input::transform},
+                                                          {"pace_instance_tint", instance_input::tint}};
+    for (const auto& [input, bit] : reads)
+        if (!(d.instance_inputs & bit) && gl_.GetAttribLocation(*prog, input) >= 0)
+            return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': program '" + d.program +
+                                                              "' reads " + input + ", which instance_inputs leaves out");
+    gl_pipeline_object obj{*prog, vao_for(d.format, d.instance_inputs), d, d.format.strides};
     pipeline_objects_.push_back(std::move(obj));
     pipeline_cache_.emplace(key, pipeline_objects_.size() - 1);
     return pipelines_.insert(pipeline_objects_.size() - 1);

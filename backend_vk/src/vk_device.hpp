@@ -24,7 +24,7 @@
 namespace pace::vk {
 
 inline constexpr std::uint32_t frames_in_flight = 3;
-inline constexpr std::uint32_t instance_binding = 4;
+inline constexpr std::uint32_t instance_binding = PACE_INSTANCE_BINDING;  // instance_layout.h
 inline constexpr std::uint32_t max_textures = std::uint32_t(parameter_block_desc::max_textures);
 inline constexpr std::uint32_t max_timestamps = 128;
 

@@ -94,6 +94,14 @@ result<pipeline_handle> vk_device::create_pipeline(const pipeline_desc& d) {
     for (const char* stage : {".vert", ".frag"})
         if (auto m = module_for(d.program + stage); !m)
             return make_error(m.err().code, "pipeline '" + d.name + "': " + m.err().message);
+    // The instance inputs the vertex shader reads must be among those declared.
+    const std::uint64_t reads = spirv_input_locations(*find_spirv(d.program + ".vert"));
+    for (const instance_attribute& a : instance_attributes)
+        if (!(a.input & d.instance_inputs) && (reads >> a.location & 1))
+            return make_error(log_code::invalid_argument,
+                              "pipeline '" + d.name + "': program '" + d.program + "' reads " +
+                                  (a.input == instance_input::tint ? "pace_instance_tint" : "pace_instance_row0") +
+                                  ", which instance_inputs leaves out");
     const std::uint64_t key = pipeline_key(d);
     if (auto it = pipeline_index_.find(key); it == pipeline_index_.end()) {
         pipeline_objects_.push_back({d, key, {}});
@@ -125,12 +133,12 @@ result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, boo
     std::vector<VkVertexInputBindingDescription> bindings;
     for (std::uint32_t s = 0; s < d.format.stream_count(); ++s)
         bindings.push_back({s, d.format.strides[s], VK_VERTEX_INPUT_RATE_VERTEX});
-    bindings.push_back({instance_binding, 64, VK_VERTEX_INPUT_RATE_INSTANCE});
+    bindings.push_back({instance_binding, std::uint32_t(instance_stride), VK_VERTEX_INPUT_RATE_INSTANCE});
     std::vector<VkVertexInputAttributeDescription> attributes;
     for (const vertex_attribute& a : d.format.attributes)
         attributes.push_back({std::uint32_t(a.semantic), a.stream, attribute_format(a.type), a.offset});
-    for (std::uint32_t c = 0; c < 4; ++c)
-        attributes.push_back({instance_binding + c, instance_binding, VK_FORMAT_R32G32B32A32_SFLOAT, c * 16});
+    for (const instance_attribute& a : instance_attributes)  // those of the record the program reads
+        if (a.input & d.instance_inputs) attributes.push_back({a.location, instance_binding, attribute_format(a.type), a.offset});
     VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     input.vertexBindingDescriptionCount = std::uint32_t(bindings.size());
     input.pVertexBindingDescriptions = bindings.data();

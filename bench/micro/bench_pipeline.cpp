@@ -106,9 +106,9 @@ struct queue_bench {
         const std::uint32_t side = pacemark::grid_side(n);
         for (std::uint32_t i = 0; i < n; ++i)
             list.submit(db, instance(mesh, glm::translate(glm::mat4(1.0f), pacemark::cell_center(i, side))));
-        // Mapped, as the renderer's: the encoder writes the transforms in place.
+        // Mapped, as the renderer's: the encoder writes the instance records in place.
         instances = *b->create_buffer({.name = "instances", .kind = buffer_kind::instance,
-                                       .usage = buffer_usage::mapped, .size = std::size_t(n) * 64});
+                                       .usage = buffer_usage::mapped, .size = std::size_t(n) * instance_stride});
         memory = *b->map_buffer(instances);
         cam.look_at(glm::vec3(0.0f), pacemark::view_direction(0));
         cam.set_perspective(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 4.0f * float(side));

@@ -153,8 +153,8 @@ void capturing_backend::take_mapped(const command_stream& s) {
             auto it = order_of_.find(k);
             if (m == mapped_.end() || it == order_of_.end()) return;
             auto& b = std::get<buffer_record>(live_.at(it->second).desc);
-            const std::uint64_t from = base + std::uint64_t(c.first_instance) * render_queue::instance_stride;
-            const std::uint64_t bytes = std::uint64_t(c.instance_count) * render_queue::instance_stride;
+            const std::uint64_t from = base + std::uint64_t(c.first_instance) * instance_stride;
+            const std::uint64_t bytes = std::uint64_t(c.instance_count) * instance_stride;
             const std::uint64_t size = std::min<std::uint64_t>(b.bytes.size(), m->second.size());
             if (from <= size && bytes <= size - from) std::memcpy(b.bytes.data() + from, m->second.data() + from, bytes);
         }

@@ -19,7 +19,7 @@ void instance::emit(const scene_database& scene, job_sink& out) const {
         log(log_level::error, log_code::stale_handle, "instance: material override is not live; nothing submitted");
         return;
     }
-    const std::uint32_t t = out.add_transform(transform_, transform_sphere(m->bounds, transform_));
+    const std::uint32_t t = out.add_transform(make_instance_record(transform_, tint_), transform_sphere(m->bounds, transform_));
     for (std::uint32_t i = 0; i < m->submeshes.size(); ++i) {
         const material_handle mh = override_mat ? material_override_ : m->submeshes[i].material;
         const material* mat = override_mat ? override_mat : scene.get(mh);

@@ -15,7 +15,8 @@ std::uint64_t pipeline_key(const pipeline_desc& d) {
     for (std::uint32_t s : d.format.strides) h = fnv1a_value(s, h);
     const std::uint8_t state[] = {std::uint8_t(d.primitive), std::uint8_t(d.cull), std::uint8_t(d.depth_test),
                                   std::uint8_t(d.depth_write), std::uint8_t(d.depth_compare),
-                                  std::uint8_t(d.blend), std::uint8_t(d.color_format), std::uint8_t(d.has_depth)};
+                                  std::uint8_t(d.blend), std::uint8_t(d.color_format), std::uint8_t(d.has_depth),
+                                  d.instance_inputs};
     return fnv1a(std::as_bytes(std::span(state)), h);
 }
 

@@ -172,7 +172,7 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     const std::size_t order_base = order_.size();
     if (!precompiled) order_.resize(order_base + visible);
 
-    const glm::mat4* transforms = list.transforms().data();
+    const instance_record* transforms = list.records().data();
     const std::uint32_t* list_group = list.transform_groups().data();
     const std::uint32_t* to_queue = list_groups_[list_index].data();
     const glm::vec3 eye = camera_.position();
@@ -463,9 +463,9 @@ std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
     for (const batch& b : batches_)
         for (std::uint32_t k = 0; k < b.count; ++k) {
             // A visible transform is known by where it is: the list whose transforms hold it.
-            const glm::mat4* t = vis_transform_[b.visible[k]];
+            const instance_record* t = vis_transform_[b.visible[k]];
             for (std::uint32_t l = 0; l < lists_.size(); ++l) {
-                const std::span<const glm::mat4> all = lists_[l] ? lists_[l]->transforms() : std::span<const glm::mat4>{};
+                const std::span<const instance_record> all = lists_[l] ? lists_[l]->records() : std::span<const instance_record>{};
                 if (t < all.data() || t >= all.data() + all.size()) continue;
                 out.push_back({l, lists_[l]->job_index(std::uint32_t(t - all.data()), b.slots ? b.slots[k] : b.slot)});
                 break;

@@ -57,7 +57,7 @@ status renderer::ensure_instance_capacity(std::uint32_t instances) {
     auto b = backend_.create_buffer({.name = "pace.instances",
                                      .kind = buffer_kind::instance,
                                      .usage = buffer_usage::mapped,
-                                     .size = std::size_t(regions_) * capacity * render_queue::instance_stride});
+                                     .size = std::size_t(regions_) * capacity * instance_stride});
     if (!b) return b.err();
     auto memory = backend_.map_buffer(*b);
     if (!memory) {
@@ -140,10 +140,10 @@ status renderer::render() {
     }
     if (status s = ensure_instance_capacity(total); !s) return s;
     ctx.instance_buffer = instance_buffer_;
-    const std::size_t region_bytes = std::size_t(instance_capacity_) * render_queue::instance_stride;
+    const std::size_t region_bytes = std::size_t(instance_capacity_) * instance_stride;
     ctx.instance_base = std::uint64_t(frame_index_ % regions_) * region_bytes;
     ctx.instance_memory = instance_memory_.subspan(std::size_t(ctx.instance_base), region_bytes);
-    last_instances_ = ctx.instance_memory.first(std::size_t(total) * render_queue::instance_stride);
+    last_instances_ = ctx.instance_memory.first(std::size_t(total) * instance_stride);
     arena_->execute([&] {
         for (std::size_t i = 0; i < passes_.size(); ++i) {
             ctx.pass_index = static_cast<std::uint8_t>(i);

@@ -16,8 +16,8 @@ bool submission_list::submit(const scene_database& scene, const renderable& r) {
     return true;
 }
 
-std::uint32_t submission_list::add_transform(const glm::mat4& transform, const bounding_sphere& world) {
-    transforms_.push_back(transform);
+std::uint32_t submission_list::add_transform(const instance_record& record, const bounding_sphere& world) {
+    records_.push_back(record);
     sx_.push_back(world.center.x);
     sy_.push_back(world.center.y);
     sz_.push_back(world.center.z);
@@ -27,12 +27,12 @@ std::uint32_t submission_list::add_transform(const glm::mat4& transform, const b
     group_of_.push_back(job_groups::empty);
     grid_ready_.store(false, std::memory_order_relaxed);
     ++version_;
-    return static_cast<std::uint32_t>(transforms_.size() - 1);
+    return static_cast<std::uint32_t>(records_.size() - 1);
 }
 
 void submission_list::add_job(const render_job& job) {
     // Jobs stay grouped while each one belongs to the latest transform.
-    if (job.transform + 1 != transforms_.size()) grouped_ = false;
+    if (job.transform + 1 != records_.size()) grouped_ = false;
     if (job.transform < job_count_.size()) ++job_count_[job.transform];
     ++version_;
     if (grouped_) {
@@ -48,7 +48,7 @@ void submission_list::ensure_groups() const {
     std::lock_guard lock(derive_mutex_);
     if (groups_ready_.load(std::memory_order_relaxed)) return;
     // Jobs by transform, keeping their order: a counting sort over job_begin_'s sizes.
-    const std::size_t n = transforms_.size();
+    const std::size_t n = records_.size();
     std::vector<std::uint32_t> at(n + 1, 0);
     for (std::size_t t = 0; t < n; ++t) at[t + 1] = at[t] + job_count_[t];
     by_transform_.assign(jobs_.size(), 0);
@@ -84,7 +84,7 @@ std::uint32_t submission_list::job_index(std::uint32_t transform, std::uint32_t 
 }
 
 const cull_grid* submission_list::grid() const {
-    if (transforms_.size() < cull_grid::min_spheres) return nullptr;
+    if (records_.size() < cull_grid::min_spheres) return nullptr;
     if (!grid_ready_.load(std::memory_order_acquire)) {
         std::lock_guard lock(derive_mutex_);
         if (!grid_ready_.load(std::memory_order_relaxed)) {
@@ -97,8 +97,8 @@ const cull_grid* submission_list::grid() const {
 
 void submission_list::emit(const scene_database&, job_sink& out) const {
     if (grouped_) {
-        for (std::size_t t = 0; t < transforms_.size(); ++t) {
-            const std::uint32_t nt = out.add_transform(transforms_[t], {{sx_[t], sy_[t], sz_[t]}, sr_[t]});
+        for (std::size_t t = 0; t < records_.size(); ++t) {
+            const std::uint32_t nt = out.add_transform(records_[t], {{sx_[t], sy_[t], sz_[t]}, sr_[t]});
             for (std::uint32_t j = job_begin_[t]; j < job_begin_[t] + job_count_[t]; ++j) {
                 render_job job = jobs_[j];
                 job.transform = nt;
@@ -107,9 +107,9 @@ void submission_list::emit(const scene_database&, job_sink& out) const {
         }
         return;
     }
-    std::vector<std::uint32_t> remap(transforms_.size());
-    for (std::size_t t = 0; t < transforms_.size(); ++t)
-        remap[t] = out.add_transform(transforms_[t], {{sx_[t], sy_[t], sz_[t]}, sr_[t]});
+    std::vector<std::uint32_t> remap(records_.size());
+    for (std::size_t t = 0; t < records_.size(); ++t)
+        remap[t] = out.add_transform(records_[t], {{sx_[t], sy_[t], sz_[t]}, sr_[t]});
     for (render_job job : jobs_) {
         job.transform = remap[job.transform];
         out.add_job(job);
@@ -128,7 +128,7 @@ void submission_list::precompile(std::uint8_t pass) {
 
 void submission_list::clear() {
     jobs_.clear();
-    transforms_.clear();
+    records_.clear();
     sx_.clear(), sy_.clear(), sz_.clear(), sr_.clear();
     job_begin_.clear(), job_count_.clear();
     precompiled_ = false;
@@ -143,7 +143,7 @@ void submission_list::clear() {
 
 void submission_list::reserve(std::size_t transforms, std::size_t jobs) {
     jobs_.reserve(jobs);
-    transforms_.reserve(transforms);
+    records_.reserve(transforms);
     for (auto* v : {&sx_, &sy_, &sz_, &sr_}) v->reserve(transforms);
     job_begin_.reserve(transforms);
     job_count_.reserve(transforms);

@@ -419,7 +419,7 @@ struct validating_backend::checker {
                                                                     std::to_string(v.limits_.max_instances_per_draw));
         if (f.instances) {
             const std::uint64_t need =
-                f.instance_offset + (std::uint64_t(c.first_instance) + c.instance_count) * render_queue::instance_stride;
+                f.instance_offset + (std::uint64_t(c.first_instance) + c.instance_count) * instance_stride;
             if (need > f.instances->size)
                 return fail(log_code::validate_draw_instance_range,
                             "draw_indexed: instances " + std::to_string(c.first_instance) + " to " +

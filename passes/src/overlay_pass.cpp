@@ -19,6 +19,7 @@ result<std::unique_ptr<overlay_pass>> overlay_pass::create(backend& b, std::stri
                          .program = "hud",
                          .format = vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3},
                                                                {vertex_semantic::color, vertex_type::unorm8x4}}),
+                         .instance_inputs = instance_input::transform,
                          .cull = cull_mode::none,
                          .depth_test = false,
                          .depth_write = false,

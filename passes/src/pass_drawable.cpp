@@ -1,7 +1,9 @@
 #include "pace/pass_drawable.hpp"
 
 #include <cstring>
+#include <vector>
 
+#include "pace/instance_record.hpp"
 #include "pace/pass_constants.hpp"
 
 namespace pace {
@@ -52,15 +54,17 @@ void pass_drawable::draw(command_stream& s, const frame_context& ctx, std::uint3
 }
 
 void write_instances(command_stream& s, const frame_context& ctx, std::span<const glm::mat4> transforms) {
-    const std::size_t at = std::size_t(ctx.first_instance) * sizeof(glm::mat4);
+    std::vector<instance_record> records;
+    records.reserve(transforms.size());
+    for (const glm::mat4& t : transforms) records.push_back(make_instance_record(t));
+    const std::span<const std::byte> bytes = std::as_bytes(std::span(records));
+    const std::size_t at = std::size_t(ctx.first_instance) * instance_stride;
     if (!ctx.instance_memory.empty()) {
-        if (at <= ctx.instance_memory.size() && transforms.size_bytes() <= ctx.instance_memory.size() - at)
-            std::memcpy(ctx.instance_memory.data() + at, transforms.data(), transforms.size_bytes());
+        if (at <= ctx.instance_memory.size() && bytes.size() <= ctx.instance_memory.size() - at)
+            std::memcpy(ctx.instance_memory.data() + at, bytes.data(), bytes.size());
         return;
     }
-    s.update_buffer({.buffer = ctx.instance_buffer,
-                     .offset = ctx.instance_base + at,
-                     .data = s.add_data(std::as_bytes(transforms))});
+    s.update_buffer({.buffer = ctx.instance_buffer, .offset = ctx.instance_base + at, .data = s.add_data(bytes)});
 }
 
 void set_pass_camera(command_stream& s, const camera& cam, glm::vec4 viewport) {

@@ -23,6 +23,7 @@ result<std::unique_ptr<sky_box_pass>> sky_box_pass::create(backend& b, const cam
         b, {.pipeline = {.name = name + ".pipeline",
                          .program = "sky",
                          .format = vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3}}),
+                         .instance_inputs = instance_input::transform,
                          .cull = cull_mode::none,
                          .depth_test = false,
                          .depth_write = false},

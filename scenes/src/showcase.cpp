@@ -181,7 +181,8 @@ status showcase::build_fixed(const mesh_data& crowd) {
         // The coat: a second pass over the base at its own depth, blended.
         {&coat_, {.name = "showcase.coat", .program = "flat_color", .format = positions, .depth_write = false,
                   .depth_compare = compare_op::less_equal, .blend = blend_mode::alpha}},
-        {&depth_, {.name = "showcase.depth", .program = "depth_only", .format = positions}},
+        {&depth_, {.name = "showcase.depth", .program = "depth_only", .format = positions,
+                   .instance_inputs = instance_input::transform}},
     };
     for (const auto& [handle, desc] : pipelines) {
         auto p = backend_.create_pipeline(desc);

@@ -214,6 +214,18 @@ TEST_P(backend_test, missing_program_names_the_shader_file) {
     EXPECT_NE(p.err().message.find("shaders/no_such_program.vert"), std::string::npos) << p.err().message;
 }
 
+// Each backend knows which instance inputs a program reads (GL from the linked program, Vulkan
+// from the SPIR-V): a pipeline that leaves one out is refused with its name, not drawn with zeros.
+TEST_P(backend_test, a_pipeline_leaving_out_an_instance_input_its_program_reads_is_refused) {
+    expect_errors = true;
+    auto p = b->create_pipeline({.name = "untinted", .program = "flat_color",
+                                 .format = vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3}}),
+                                 .instance_inputs = instance_input::transform});
+    ASSERT_FALSE(p.ok());
+    EXPECT_NE(p.err().message.find("pace_instance_tint"), std::string::npos) << p.err().message;
+    EXPECT_NE(p.err().message.find("'untinted'"), std::string::npos) << p.err().message;
+}
+
 INSTANTIATE_TEST_SUITE_P(backends, backend_test, ::testing::ValuesIn(headless_cases()),
                          [](const auto& info) { return info.param.label(); });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(backend_test);

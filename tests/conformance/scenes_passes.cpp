@@ -65,6 +65,7 @@ result<image_rgba8> draw_shadow_map(scene_kit& k) {
                                                 .format = interleaved_format(box), .cull = cull_mode::none});
     const pipeline_handle cast = k.pipeline({.name = "conformance.depth_only", .program = "depth_only",
                                              .format = interleaved_format(box).with_only({vertex_semantic::position}),
+                                             .instance_inputs = instance_input::transform,
                                              .cull = cull_mode::none});
     const std::uint8_t white[4] = {255, 255, 255, 255};
     const texture_handle base = k.texture(1, 1, white, false);

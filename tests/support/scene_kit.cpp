@@ -87,7 +87,7 @@ void scene_kit::set_camera(command_stream& s, const glm::mat4& projection, std::
 
 buffer_handle scene_kit::identity_instance() {
     if (!identity_.valid()) {
-        const glm::mat4 identity(1.0f);
+        const instance_record identity = make_instance_record(glm::mat4(1.0f));
         identity_ = check(b_.create_buffer({.name = "conformance.instance", .kind = buffer_kind::instance,
                                             .usage = buffer_usage::static_write_only,
                                             .initial_data = std::as_bytes(std::span(&identity, 1))}));

@@ -49,7 +49,7 @@ public:
                std::uint32_t h = 0);
     // Replaces the pass camera (e.g. a pixel-space orthographic one for an overlay).
     void set_camera(command_stream& s, const glm::mat4& projection, std::uint32_t w = 0, std::uint32_t h = 0);
-    // One identity instance matrix, and the quad indices 0 1 2, 0 2 3 (u32).
+    // One identity instance record (white), and the quad indices 0 1 2, 0 2 3 (u32).
     buffer_handle identity_instance();
     buffer_handle quad_indices();
     // One instance (identity) of a quad-indexed mesh.

@@ -120,11 +120,12 @@ TEST_F(queue_fixture, instance_data_holds_transforms_in_sorted_order) {
     dispatch(stream, [&](const auto& c) {
         if constexpr (std::is_same_v<std::decay_t<decltype(c)>, update_buffer_cmd>) {
             const auto bytes = stream.data(c.data);
-            ASSERT_EQ(bytes.size(), 2 * sizeof(glm::mat4));
+            ASSERT_EQ(bytes.size(), 2 * instance_stride);
             for (int i = 0; i < 2; ++i) {
-                glm::mat4 t;
+                instance_record t;
                 std::memcpy(&t, bytes.data() + i * sizeof t, sizeof t);
-                xs.push_back(t[3].x);
+                xs.push_back(t.rows[0].w);
+                EXPECT_EQ(t.tint, white_tint);
             }
         }
     });
@@ -155,7 +156,7 @@ TEST_F(queue_fixture, submeshes_of_the_same_instances_share_one_instance_range) 
     run();
     using draw = std::pair<std::uint32_t, std::uint32_t>;
     EXPECT_EQ(draws_of(stream), (std::vector<draw>{{0, 4}, {0, 4}, {0, 4}}));
-    EXPECT_EQ(instance_bytes(stream), 4 * sizeof(glm::mat4));
+    EXPECT_EQ(instance_bytes(stream), 4 * instance_stride);
     EXPECT_EQ(queue.stats().instances_written, 4u);
     EXPECT_EQ(queue.instance_count(), 4u);
 }
@@ -172,7 +173,7 @@ TEST_F(queue_fixture, batches_with_different_instances_get_their_own_ranges) {
     using draw = std::pair<std::uint32_t, std::uint32_t>;
     EXPECT_EQ(draws_of(stream), (std::vector<draw>{{0, 2}, {0, 2}, {2, 1}, {2, 1}}));
     EXPECT_EQ(queue.stats().instances_written, 3u);
-    EXPECT_EQ(instance_bytes(stream), 3 * sizeof(glm::mat4));
+    EXPECT_EQ(instance_bytes(stream), 3 * instance_stride);
 }
 
 // What the queue must give: every visible job keyed by (pass, material, depth) and sorted by key,

@@ -114,12 +114,12 @@ TEST_F(renderer_fixture, two_passes_write_disjoint_instance_ranges) {
     // The transforms were written in place, not carried by the stream: each pass's, front to back.
     EXPECT_EQ(r.last_stream().counts().of(command_type::update_buffer), 0u);
     const std::span<const std::byte> data = r.last_instance_data();
-    ASSERT_EQ(data.size(), 4 * sizeof(glm::mat4));
+    ASSERT_EQ(data.size(), 4 * instance_stride);
     std::vector<float> zs;
     for (int i = 0; i < 4; ++i) {
-        glm::mat4 t;
+        instance_record t;
         std::memcpy(&t, data.data() + i * sizeof t, sizeof t);
-        zs.push_back(t[3].z);
+        zs.push_back(t.rows[2].w);
     }
     EXPECT_EQ(zs, (std::vector<float>{-5, -7, -5, -7}));
     EXPECT_EQ(w.b->counters().errors, 0u);
@@ -136,7 +136,7 @@ TEST_F(renderer_fixture, each_frame_writes_its_own_region_of_the_instance_buffer
         });
     }
     // Six regions of 1024 instances: no region comes back before six frames have passed.
-    const std::uint64_t region = 1024 * sizeof(glm::mat4);
+    const std::uint64_t region = 1024 * instance_stride;
     EXPECT_EQ(bases, (std::vector<std::uint64_t>{0, region, 2 * region, 3 * region, 4 * region, 5 * region, 0, region}));
 }
 

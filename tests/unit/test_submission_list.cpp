@@ -45,7 +45,7 @@ TEST(submission_list, nested_list_appends_its_jobs_with_remapped_transforms) {
     ASSERT_EQ(outer.jobs().size(), 6u);
     EXPECT_EQ(outer.jobs()[2].transform, 1u);
     EXPECT_EQ(outer.jobs()[5].transform, 2u);
-    EXPECT_FLOAT_EQ(outer.transforms()[2][3].x, 2.0f);
+    EXPECT_FLOAT_EQ(to_matrix(outer.records()[2])[3].x, 2.0f);
     EXPECT_TRUE(outer.grouped());
 }
 

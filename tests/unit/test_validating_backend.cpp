@@ -26,7 +26,7 @@ struct validated {
         const std::byte bytes[96]{};
         vertices = *b->create_buffer({.name = "vertices", .initial_data = bytes});
         indices = *b->create_buffer({.name = "indices", .kind = buffer_kind::index, .size = 24});  // 6 u32 indices
-        instances = *b->create_buffer({.name = "instances", .kind = buffer_kind::instance, .size = 2 * render_queue::instance_stride});
+        instances = *b->create_buffer({.name = "instances", .kind = buffer_kind::instance, .size = 2 * instance_stride});
         dynamic = *b->create_buffer({.name = "ring", .usage = buffer_usage::dynamic_discardable, .size = 64});
         pipeline = *b->create_pipeline({.name = "p", .program = "flat_color"});
     }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "pace/instance_record.hpp"
 #include "pace/texture.hpp"
 #include "pace/vertex_format.hpp"
 
@@ -18,6 +19,10 @@ struct pipeline_desc {
     std::string name;
     std::string program;  // shader program in shaders/, e.g. "flat_color"
     vertex_format format;
+    // The parts of the instance record (instance_record.hpp) the program reads: the backends
+    // declare those attributes only. A program that reads one not declared here reads zeros (GL)
+    // or fails validation (Vulkan); GL refuses such a pipeline when it can tell.
+    std::uint8_t instance_inputs = instance_input::all;
     primitive_type primitive = primitive_type::triangles;
     cull_mode cull = cull_mode::back;  // front faces are counter-clockwise
     bool depth_test = true;

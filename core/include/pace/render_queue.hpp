@@ -29,9 +29,6 @@ namespace pace {
 
 class render_queue {
 public:
-    // Per-instance data in the instance buffer: the model matrix.
-    static constexpr std::size_t instance_stride = sizeof(glm::mat4);
-
     // `contexts`: the material_context bits this queue draws; jobs of other materials are left out.
     void begin(std::uint8_t pass, const camera& cam,
                std::uint8_t contexts = material_context::bit(material_context::world));
@@ -44,7 +41,7 @@ public:
     void sort(profiler& prof, sort_algorithm algorithm = sort_algorithm::radix);
     // Instances this queue writes into the frame's instance buffer (valid after sort()).
     std::uint32_t instance_count() const { return instances_; }
-    // Writes the batches' transforms, in parallel, straight into the frame's mapped instance
+    // Writes the batches' instance records, in parallel, straight into the frame's mapped instance
     // memory (ctx.instance_memory): the one copy of each. Without one, into the stream's data
     // for one update_buffer, recorded outside any pass.
     void encode_instances(frame_context& ctx);
@@ -143,7 +140,7 @@ private:
     std::vector<group_use> use_;                           // by queue group, this frame
 
     // The visible transforms of this frame, in submission order (list, then transform).
-    std::vector<const glm::mat4*> vis_transform_;
+    std::vector<const instance_record*> vis_transform_;
     std::vector<std::uint32_t> vis_group_;  // their queue groups (the list and index follow from the pointer)
     // One word per visible transform of the lists that are not precompiled: its queue group's low
     // 8 bits << 56 | depth24 << 32 | visible index. With at most 256 queue groups the sort takes

@@ -3,18 +3,20 @@
 #pragma once
 
 #include "pace/bounding_sphere.hpp"
+#include "pace/instance_record.hpp"
 #include "pace/render_job.hpp"
 
 namespace pace {
 
 class scene_database;
 
-// What a renderable writes into. Jobs refer to the most recently added transform unless they
-// name one; submission_list implements it.
+// What a renderable writes into: transforms (each an instance record, the transform and tint the
+// GPU reads) and jobs. Jobs refer to the most recently added transform unless they name one;
+// submission_list implements it.
 class job_sink {
 public:
     virtual ~job_sink() = default;
-    virtual std::uint32_t add_transform(const glm::mat4& transform, const bounding_sphere& world) = 0;
+    virtual std::uint32_t add_transform(const instance_record& record, const bounding_sphere& world) = 0;
     virtual void add_job(const render_job& job) = 0;
 };
 

@@ -30,15 +30,16 @@ public:
     void reserve(std::size_t transforms, std::size_t jobs);
 
     // job_sink
-    std::uint32_t add_transform(const glm::mat4& transform, const bounding_sphere& world) override;
+    std::uint32_t add_transform(const instance_record& record, const bounding_sphere& world) override;
     void add_job(const render_job& job) override;
 
     // renderable: appends this list's transforms and jobs to `out` (nesting).
     void emit(const scene_database& scene, job_sink& out) const override;
 
     std::span<const render_job> jobs() const { return jobs_; }
-    std::span<const glm::mat4> transforms() const { return transforms_; }
-    std::size_t transform_count() const { return transforms_.size(); }
+    // Per transform: the record the GPU reads (instance_record.hpp), written as it is.
+    std::span<const instance_record> records() const { return records_; }
+    std::size_t transform_count() const { return records_.size(); }
 
     // Culling data, one entry per transform.
     std::span<const float> sphere_x() const { return sx_; }
@@ -68,7 +69,7 @@ public:
 private:
     void ensure_groups() const;
     std::vector<render_job> jobs_;
-    std::vector<glm::mat4> transforms_;
+    std::vector<instance_record> records_;
     std::vector<float> sx_, sy_, sz_, sr_;
     std::vector<std::uint32_t> job_begin_, job_count_;
     bool precompiled_ = false;

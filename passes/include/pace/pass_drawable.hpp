@@ -43,7 +43,7 @@ private:
     parameter_block_handle parameters_;
 };
 
-// Writes `transforms` into the frame's instance buffer at the pass's first instance: in place
+// Writes `transforms` (as instance records, white) into the frame's instance buffer at the pass's first instance: in place
 // into its mapped memory, or by an update_buffer command (outside a pass).
 void write_instances(command_stream& s, const frame_context& ctx, std::span<const glm::mat4> transforms);
 // Sets the pass constants to `cam` and the viewport (x, y, width, height in pixels).

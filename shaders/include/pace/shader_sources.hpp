@@ -24,5 +24,7 @@ struct spirv_module {
 };
 std::span<const spirv_module> spirv_modules();
 const spirv_module* find_spirv(std::string_view name);
+// The locations (below 64, as bits) of the module's input variables: what a vertex shader reads.
+std::uint64_t spirv_input_locations(const spirv_module& module);
 
 }  // namespace pace

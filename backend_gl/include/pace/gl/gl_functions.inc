@@ -57,6 +57,7 @@
     X(PFNGLLINKPROGRAMPROC, LinkProgram)                                          \
     X(PFNGLGETPROGRAMIVPROC, GetProgramiv)                                        \
     X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)                              \
+    X(PFNGLGETATTRIBLOCATIONPROC, GetAttribLocation)                              \
     X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                                      \
     X(PFNGLUSEPROGRAMPROC, UseProgram)                                            \
     X(PFNGLCREATEVERTEXARRAYSPROC, CreateVertexArrays)                            \
