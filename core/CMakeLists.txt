@@ -13,7 +13,9 @@ add_library(pace_core
   src/image.cpp
   src/instance.cpp
   src/instance_record.cpp
+  src/instance_set.cpp
   src/job_groups.cpp
+  src/lod.cpp
   src/log.cpp
   src/names.cpp
   src/null_backend.cpp

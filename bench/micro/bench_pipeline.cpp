@@ -119,7 +119,7 @@ struct queue_bench {
     }
     void encode() {
         std::vector<const submission_list*> lists{&list};
-        frame_context ctx{db, lists, stream, prof};
+        frame_context ctx{db, lists, {}, stream, prof};
         ctx.instance_buffer = instances;
         ctx.instance_memory = memory;
         stream.clear();

@@ -58,14 +58,19 @@ void sort_with(sort_algorithm algorithm, std::vector<T>& v, std::vector<T>& scra
 
 }  // namespace
 
-void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t contexts) {
+void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t contexts, float viewport_height) {
     pass_ = pass;
     contexts_ = contexts;
     camera_ = cam;
     frustum_ = cam.get_frustum();
+    // NDC y = projection[1][1] * y (over the distance, in perspective): a sphere of radius r
+    // covers r * projection[1][1] * height pixels of diameter (/ distance).
+    lod_scale_ = cam.projection()[1][1] * viewport_height;
+    perspective_ = cam.projection()[3][3] == 0.0f;
     lists_.clear();  // list_groups_ keeps its vectors: each list's is rewritten when it is inserted
+    sets_.clear();
     if (groups_.size() > (1u << 16)) groups_.clear();  // bounded: the lists' groups are mapped again each frame
-    vis_transform_.clear();
+    vis_source_.clear();
     vis_group_.clear();
     order_.clear();
     frame_.order.clear();
@@ -83,16 +88,15 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     stats_ = {};
 }
 
-std::uint32_t render_queue::prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts) {
-    begin(ctx.pass_index, cam, contexts);
+std::uint32_t render_queue::prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts, float viewport_height) {
+    begin(ctx.pass_index, cam, contexts, viewport_height);
     for (std::uint32_t i = 0; i < ctx.lists.size(); ++i) insert_visible(*ctx.lists[i], i, ctx.prof);
+    for (std::uint32_t i = 0; i < ctx.sets.size(); ++i) insert_visible(*ctx.sets[i], i, ctx.prof);
     sort(ctx.prof, ctx.sort);
     return instance_count();
 }
 
-void render_queue::map_groups(const submission_list& list, std::uint32_t list_index) {
-    const job_groups& from = list.groups();
-    std::vector<std::uint32_t>& map = list_groups_[list_index];
+void render_queue::map_groups(const job_groups& from, std::vector<std::uint32_t>& map) {
     map.resize(from.size());
     for (std::uint32_t g = 0; g < from.size(); ++g) {
         std::uint32_t q = job_groups::empty;
@@ -141,7 +145,91 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     }
 
     auto zone = prof.scoped(stage::key);
-    map_groups(list, list_index);
+    map_groups(list.groups(), list_groups_[list_index]);
+    // A precompiled list's transforms keep their order (its stored jobs' order within a key);
+    // the others get an order word each, for the depth sort.
+    sequence* pre = nullptr;
+    if (list.precompiled()) {
+        if (precompiled_used_ == precompiled_.size()) precompiled_.emplace_back();
+        pre = &precompiled_[precompiled_used_++];
+    }
+    const instance_record* records = list.records().data();
+    const std::uint32_t* list_group = list.transform_groups().data();
+    const std::uint32_t* to_queue = list_groups_[list_index].data();
+    const std::uint32_t visible = key_visible(
+        n, pre, [&](std::size_t t) { return std::uint64_t(reinterpret_cast<std::uintptr_t>(records + t)); },
+        [&](std::size_t t) { return to_queue[list_group[t]]; },
+        [&](std::size_t t) { return glm::vec3{spheres.x[t], spheres.y[t], spheres.z[t]}; });
+    stats_.lod_instances[0] += visible;
+}
+
+void render_queue::insert_visible(const instance_set& set, std::uint32_t set_index, profiler& prof) {
+    if (sets_.size() <= set_index) sets_.resize(set_index + 1, nullptr);
+    if (set_groups_.size() <= set_index) set_groups_.resize(set_index + 1);
+    sets_[set_index] = &set;
+    const std::size_t n = set.size();
+    if (n == 0) return;
+    const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
+    mask_.resize(n);
+    depth_.resize(n);
+    const std::span<std::uint8_t> levels = set.levels_of_pass(pass_);
+    {
+        // Each instance's sphere is the model's, scaled, rotated and moved with it; its level
+        // follows from the sphere's projected size, and its depth from the sphere's centre.
+        auto zone = prof.scoped(stage::cull);
+        const frustum_planes planes = frustum_.planes;
+        const glm::vec3 eye = camera_.position();
+        const float inv_far = 1.0f / camera_.far_plane();
+        const glm::vec3 centre = set.bounds().center;
+        const float radius = set.bounds().radius;
+        const glm::vec3* p = set.positions().data();
+        const glm::quat* q = set.rotations().data();
+        const float* s = set.scales().data();
+        const lod_thresholds& th = set.thresholds();
+        const bool lod = set.lod && lod_scale_ > 0.0f;
+        parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+            constexpr std::size_t block = 512;  // spheres built on the stack, then tested together
+            float x[block], y[block], z[block], r[block];
+            for (std::size_t b = c * cull_chunk, e = std::min(n, (c + 1) * cull_chunk); b < e; b += block) {
+                const std::size_t m = std::min(block, e - b);
+                for (std::size_t k = 0; k < m; ++k) {
+                    const std::size_t i = b + k;
+                    const glm::vec3 w = p[i] + q[i] * (centre * s[i]);
+                    x[k] = w.x, y[k] = w.y, z[k] = w.z, r[k] = radius * s[i];
+                }
+                cull_spheres(planes, {x, y, z, r, m}, 0, m, mask_.data() + b);
+                for (std::size_t k = 0; k < m; ++k) {
+                    if (!mask_[b + k]) continue;
+                    const float distance = glm::length(glm::vec3{x[k], y[k], z[k]} - eye);
+                    depth_[b + k] = sort_key::quantize_depth(distance * inv_far);
+                    const float pixels = r[k] * lod_scale_ / (perspective_ ? std::max(distance, 1e-6f) : 1.0f);
+                    levels[b + k] = lod ? th.select(pixels, levels[b + k]) : 0;
+                }
+            }
+        });
+        stats_.spheres_tested += static_cast<std::uint32_t>(n);
+    }
+    auto zone = prof.scoped(stage::key);
+    map_groups(set.groups(), set_groups_[set_index]);
+    const std::uint32_t* to_queue = set_groups_[set_index].data();
+    const std::uint8_t* variant = set.variants().data();
+    const std::uint32_t variants = set.variant_count();
+    const std::uint64_t tag = std::uint64_t(set_index) << 42 | 1u;
+    const std::size_t base = vis_source_.size();
+    key_visible(
+        n, nullptr, [&](std::size_t i) { return tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2; },
+        [&](std::size_t i) { return to_queue[set.group_of(levels[i], std::min<std::uint32_t>(variant[i], variants - 1))]; },
+        [&](std::size_t i) { return depth_[i]; });
+    for (std::size_t v = base; v < vis_source_.size(); ++v) ++stats_.lod_instances[(vis_source_[v] >> 34) & 0xff];
+}
+
+// The mask's visible transforms (of n), appended to the frame's in order, in parallel chunks:
+// each gets its source and queue group, and an order word from centre(t) (a point, or a
+// depth24 already computed), unless `kept` is a precompiled list's sequence, which keeps them
+// in order instead. Returns how many were visible.
+template <class Source, class Group, class Centre>
+std::uint32_t render_queue::key_visible(std::size_t n, sequence* kept, Source source, Group group, Centre centre) {
+    const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
     // Compaction: count each chunk's visible transforms, then each chunk writes its own range.
     chunk_visible_.assign(chunks + 1, 0);
     const std::uint8_t* mask = mask_.data();
@@ -153,47 +241,40 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     for (std::size_t c = 0; c < chunks; ++c) chunk_visible_[c + 1] += chunk_visible_[c];
     const std::uint32_t visible = chunk_visible_[chunks];
     stats_.visible_transforms += visible;
-    if (visible == 0) return;
+    if (visible == 0) return 0;
 
-    const std::size_t base = vis_transform_.size();
-    vis_transform_.resize(base + visible);
+    const std::size_t base = vis_source_.size();
+    vis_source_.resize(base + visible);
     vis_group_.resize(base + visible);
-    // A precompiled list's transforms keep their order (its stored jobs' order within a key);
-    // the others get an order word each, for the depth sort.
-    const bool precompiled = list.precompiled();
-    sequence* pre = nullptr;
-    if (precompiled) {
-        if (precompiled_used_ == precompiled_.size()) precompiled_.emplace_back();
-        pre = &precompiled_[precompiled_used_++];
-        pre->order.resize(visible);
-        pre->one_group = true;
-        pre->single_group = no_group;
+    if (kept) {
+        kept->order.resize(visible);
+        kept->one_group = true;
+        kept->single_group = no_group;
     }
     const std::size_t order_base = order_.size();
-    if (!precompiled) order_.resize(order_base + visible);
-
-    const instance_record* transforms = list.records().data();
-    const std::uint32_t* list_group = list.transform_groups().data();
-    const std::uint32_t* to_queue = list_groups_[list_index].data();
+    if (!kept) order_.resize(order_base + visible);
     const glm::vec3 eye = camera_.position();
     const float inv_far = 1.0f / camera_.far_plane();
     std::vector<std::uint32_t> chunk_group(chunks, 0);
     std::vector<std::uint8_t> chunk_mixed(chunks, 0);
     parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::size_t v = base + chunk_visible_[c];
-        std::uint64_t* order = precompiled ? nullptr : order_.data() + order_base + chunk_visible_[c];
-        std::uint32_t* kept = precompiled ? pre->order.data() + chunk_visible_[c] : nullptr;
+        std::uint64_t* order = kept ? nullptr : order_.data() + order_base + chunk_visible_[c];
+        std::uint32_t* keep = kept ? kept->order.data() + chunk_visible_[c] : nullptr;
         std::uint32_t first_group = no_group;
         bool mixed = false;
         for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t t) {
-            const std::uint32_t g = to_queue[list_group[t]];
-            vis_transform_[v] = transforms + t;
+            const std::uint32_t g = group(t);
+            vis_source_[v] = source(t);
             vis_group_[v] = g;
-            if (precompiled) {
-                *kept++ = static_cast<std::uint32_t>(v);
+            if (kept) {
+                *keep++ = static_cast<std::uint32_t>(v);
             } else {
-                const glm::vec3 centre{spheres.x[t], spheres.y[t], spheres.z[t]};
-                const std::uint32_t depth = sort_key::quantize_depth(glm::length(centre - eye) * inv_far);
+                std::uint32_t depth;
+                if constexpr (std::is_same_v<decltype(centre(t)), std::uint32_t>)
+                    depth = centre(t);
+                else
+                    depth = sort_key::quantize_depth(glm::length(centre(t) - eye) * inv_far);
                 *order++ = std::uint64_t(g & 0xff) << 56 | std::uint64_t(depth) << 32 | std::uint64_t(v);
             }
             mixed |= first_group != no_group && g != first_group;
@@ -203,10 +284,11 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
         chunk_group[c] = first_group;
         chunk_mixed[c] = mixed;
     });
-    sequence& into = precompiled ? *pre : frame_;
+    sequence& into = kept ? *kept : frame_;
     for (std::size_t c = 0; c < chunks; ++c)
         if (chunk_group[c] != no_group) into.note_group(chunk_group[c], chunk_mixed[c]);
-    if (precompiled) pre->partition(vis_group_, groups_.size());
+    if (kept) kept->partition(vis_group_, groups_.size());
+    return visible;
 }
 
 void render_queue::sequence::note_group(std::uint32_t g, bool mixed) {
@@ -358,7 +440,7 @@ void render_queue::add_bucket(const sequence& s, const use* first, const use* la
     // which the frame's order words give (depth, then index) and otherwise the order itself.
     const bool keyed = s.keys != nullptr;
     if (!keyed) {
-        if (rank_.size() < vis_transform_.size()) rank_.resize(vis_transform_.size());
+        if (rank_.size() < vis_source_.size()) rank_.resize(vis_source_.size());
         for (std::uint32_t k = 0; k < s.order.size(); ++k) rank_[s.order[k]] = k;
     }
     auto rank = [&](std::uint32_t at) -> std::uint64_t {
@@ -462,8 +544,13 @@ std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
     std::vector<job_ref> out;
     for (const batch& b : batches_)
         for (std::uint32_t k = 0; k < b.count; ++k) {
-            // A visible transform is known by where it is: the list whose transforms hold it.
-            const instance_record* t = vis_transform_[b.visible[k]];
+            const std::uint64_t source = vis_source_[b.visible[k]];
+            if (source & 1) {  // an instance set's
+                out.push_back({set_bit | std::uint32_t(source >> 42), std::uint32_t(source >> 2)});
+                continue;
+            }
+            // A list's visible transform is known by where it is: the list whose records hold it.
+            const auto* t = reinterpret_cast<const instance_record*>(source);
             for (std::uint32_t l = 0; l < lists_.size(); ++l) {
                 const std::span<const instance_record> all = lists_[l] ? lists_[l]->records() : std::span<const instance_record>{};
                 if (t < all.data() || t >= all.data() + all.size()) continue;
@@ -472,6 +559,30 @@ std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
             }
         }
     return out;
+}
+
+void render_queue::prefetch_source(std::uint64_t source) const {
+    if (!(source & 1)) {
+        __builtin_prefetch(reinterpret_cast<const void*>(source));
+        return;
+    }
+    const instance_set& set = *sets_[source >> 42];
+    const std::size_t i = std::uint32_t(source >> 2);
+    __builtin_prefetch(set.positions().data() + i);
+    __builtin_prefetch(set.rotations().data() + i);
+}
+
+void render_queue::write_record(std::uint64_t source, std::byte* dst) const {
+    if (!(source & 1)) {
+        std::memcpy(dst, reinterpret_cast<const void*>(source), instance_stride);
+        return;
+    }
+    // An instance set's: the record of its state, built here (its one copy).
+    const instance_set& set = *sets_[source >> 42];
+    const std::size_t i = std::uint32_t(source >> 2);
+    const std::uint32_t tint = set.show_levels ? instance_set::level_color((source >> 34) & 0xff) : set.tints()[i];
+    const instance_record r = make_instance_record(set.positions()[i], set.rotations()[i], set.scales()[i], tint);
+    std::memcpy(dst, &r, instance_stride);
 }
 
 void render_queue::encode_instances(frame_context& ctx) {
@@ -509,8 +620,8 @@ void render_queue::encode_instances(frame_context& ctx) {
             // A gather in depth order: each source is a miss, so the ones a few ahead are fetched early.
             constexpr std::uint32_t ahead = 8;
             for (; i < end; ++i, ++v, dst += instance_stride) {
-                if (i + ahead < end) __builtin_prefetch(vis_transform_[v[ahead]]);
-                std::memcpy(dst, vis_transform_[*v], instance_stride);
+                if (i + ahead < end) prefetch_source(vis_source_[v[ahead]]);
+                write_record(vis_source_[*v], dst);
             }
             ++w;
         }
@@ -551,6 +662,7 @@ void render_queue::encode_draws(frame_context& ctx) {
         ctx.stream.append(range_streams_[r]);
         stats_.batches += range_stats[r].batches;
         stats_.binds_skipped += range_stats[r].binds_skipped;
+        stats_.triangles += range_stats[r].triangles;
         range_done(r * batches_per_range, std::min(batches_.size(), (r + 1) * batches_per_range));
     }
     ctx.prof.record(stage::encode, start, profiler::clock::now(), handing_over_ms);
@@ -608,6 +720,7 @@ void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size
             } else {
                 ++st.binds_skipped;
             }
+            st.triangles += std::uint64_t(sm.index_count / 3) * b.count;
             s.draw_indexed({.index_count = sm.index_count,
                             .first_index = sm.first_index,
                             .base_vertex = sm.base_vertex,

@@ -22,9 +22,12 @@ bool renderer::submit(const renderable& r) { return own_list_.submit(scene_, r);
 
 void renderer::submit(const submission_list& list) { lists_.push_back(&list); }
 
+void renderer::submit(const instance_set& set) { sets_.push_back(&set); }
+
 void renderer::clear_submission_list() {
     own_list_.clear();
     lists_.resize(1);
+    sets_.clear();
 }
 
 render_pass& renderer::add_pass(std::unique_ptr<render_pass> pass) {
@@ -98,7 +101,7 @@ status renderer::render() {
     stream_.clear();
     stats_ = {};
     auto context = [&](pace::profiler& prof) {
-        frame_context c{scene_, lists_, stream_, prof};
+        frame_context c{scene_, lists_, sets_, stream_, prof};
         c.target_width = width_;
         c.target_height = height_;
         c.frame_index = frame_index_;
@@ -157,6 +160,8 @@ status renderer::render() {
             stats_.visible_instances += q.visible_transforms;
             stats_.jobs += q.jobs;
             stats_.binds_skipped += q.binds_skipped;
+            stats_.triangles += q.triangles;
+            for (std::uint32_t l = 0; l < max_lod_levels; ++l) stats_.lod_instances[l] += q.lod_instances[l];
         }
     });
     stats_.draws = static_cast<std::uint32_t>(stream_.counts().draws);

@@ -4,7 +4,10 @@
 
 namespace pace {
 
-std::uint32_t default_pass::prepare(frame_context& ctx) { return queue_.prepare(ctx, camera, contexts); }
+std::uint32_t default_pass::prepare(frame_context& ctx) {
+    const bool whole = viewport.z == 0 || viewport.w == 0;
+    return queue_.prepare(ctx, camera, contexts, float(whole ? extent(ctx).y : std::uint32_t(viewport.w)));
+}
 
 void default_pass::encode(frame_context& ctx) {
     queue_.encode_instances(ctx);

@@ -66,7 +66,9 @@ parameter_block_desc shadow_map_pass::unshadowed_parameters(std::string name, gl
     return d;
 }
 
-std::uint32_t shadow_map_pass::prepare(frame_context& ctx) { return queue_.prepare(ctx, camera_, contexts); }
+std::uint32_t shadow_map_pass::prepare(frame_context& ctx) {
+    return queue_.prepare(ctx, camera_, contexts, float(extent(ctx).y));
+}
 
 void shadow_map_pass::encode(frame_context& ctx) {
     queue_.encode_instances(ctx);

@@ -18,7 +18,7 @@ struct queue_fixture : ::testing::Test {
     std::vector<const submission_list*> lists{&list};
 
     frame_context context() {
-        frame_context ctx{w.db, lists, stream, prof};
+        frame_context ctx{w.db, lists, {}, stream, prof};
         ctx.instance_buffer = *w.b->create_buffer({.name = "inst", .kind = buffer_kind::instance,
                                                    .usage = buffer_usage::dynamic_discardable, .size = 1 << 16});
         ctx.target_width = 64;

@@ -3,6 +3,7 @@
 // at run time.
 #pragma once
 
+#include <array>
 #include <functional>
 
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "pace/command_stream.hpp"
+#include "pace/lod.hpp"
 #include "pace/profiler.hpp"
 #include "pace/resource_handles.hpp"
 
@@ -17,6 +19,7 @@ namespace pace {
 
 class scene_database;
 class submission_list;
+class instance_set;
 
 // How the queue sorts: the baselines std::sort and tbb::parallel_sort, or the parallel radix sort.
 enum class sort_algorithm : std::uint8_t { std_sort, tbb_sort, radix };
@@ -24,6 +27,7 @@ enum class sort_algorithm : std::uint8_t { std_sort, tbb_sort, radix };
 struct frame_context {
     const scene_database& scene;
     std::span<const submission_list* const> lists;
+    std::span<const instance_set* const> sets;
     command_stream& stream;
     profiler& prof;
     std::uint8_t pass_index = 0;         // the pass's bits of the sort key
@@ -56,6 +60,9 @@ struct queue_stats {
     // straddling the frustum, and the spheres tested one by one (all of a list without a grid).
     std::uint32_t cells_outside = 0, cells_inside = 0, cells_straddling = 0;
     std::uint32_t spheres_tested = 0;
+    std::uint64_t triangles = 0;  // drawn: index count / 3 of every draw, times its instances
+    // Visible instances per LOD level (instance sets; a list's transforms count at level 0).
+    std::array<std::uint32_t, max_lod_levels> lod_instances{};
 };
 
 class render_pass {

@@ -11,6 +11,11 @@
 // list keeps its stored order: it is culled, not keyed or sorted, and its jobs come first among
 // the jobs of their material (their stored keys have depth 0).
 //
+// Instance sets (instance_set.hpp) go the same way: the cull stage tests each instance's sphere
+// (the model's, moved with it) and picks its LOD level from its projected size; its (level,
+// variant) is its job group, so each level is its own batch. Their records are built from the
+// set's arrays as they are written into the instance buffer.
+//
 // Batches that draw the same instances in the same order (the submeshes of one mesh) share one
 // range of the frame's instance data. Culling, keying, sorting and the instance copy run in
 // parallel over fixed chunks, joined in order, so the result is the same for any thread count.
@@ -20,6 +25,7 @@
 #include <vector>
 
 #include "pace/camera.hpp"
+#include "pace/instance_set.hpp"
 #include "pace/job_groups.hpp"
 #include "pace/radix_sort.hpp"
 #include "pace/render_pass.hpp"
@@ -30,13 +36,17 @@ namespace pace {
 class render_queue {
 public:
     // `contexts`: the material_context bits this queue draws; jobs of other materials are left out.
+    // `viewport_height`: the pixels the camera's vertical extent covers, for LOD selection (0:
+    // every instance set draws level 0).
     void begin(std::uint8_t pass, const camera& cam,
-               std::uint8_t contexts = material_context::bit(material_context::world));
+               std::uint8_t contexts = material_context::bit(material_context::world), float viewport_height = 0.0f);
     // What a pass drawing the frame's jobs does in prepare(): begin, insert_visible for every
-    // list of the frame, sort. Returns instance_count().
-    std::uint32_t prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts);
+    // list and instance set of the frame, sort. Returns instance_count().
+    std::uint32_t prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts, float viewport_height);
     // Culls the list's transforms against the camera and keys the visible ones.
     void insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof);
+    // Culls the set's instances, picks each visible one's LOD level, and keys them.
+    void insert_visible(const instance_set& set, std::uint32_t set_index, profiler& prof);
     // Sorts, then forms the batches and finds which instance ranges they can share.
     void sort(profiler& prof, sort_algorithm algorithm = sort_algorithm::radix);
     // Instances this queue writes into the frame's instance buffer (valid after sort()).
@@ -53,11 +63,13 @@ public:
     static constexpr std::size_t batches_per_range = 64;
 
     const queue_stats& stats() const { return stats_; }
-    // The drawn jobs in order, as (list, index into the list's jobs()); valid after sort().
+    // The drawn jobs in order, as (list, index into the list's jobs()), or for an instance set's
+    // (set_bit | set index, instance index); valid after sort().
     struct job_ref {
         std::uint32_t list;
         std::uint32_t job;
     };
+    static constexpr std::uint32_t set_bit = 0x80000000u;
     std::vector<job_ref> sorted_jobs() const;
 
 private:
@@ -108,7 +120,12 @@ private:
         }
     };
 
-    void map_groups(const submission_list& list, std::uint32_t list_index);
+    void map_groups(const job_groups& from, std::vector<std::uint32_t>& map);
+    // Keys the visible transforms of the mask (n of them, in chunks), appending them to the
+    // frame's: source(t) is each one's entry in vis_source_, group(t) its queue group, centre(t)
+    // its sphere's centre (for the depth), or with `kept` (a precompiled list) their order.
+    template <class Source, class Group, class Centre>
+    std::uint32_t key_visible(std::size_t n, sequence* kept, Source source, Group group, Centre centre);
     void sort_translucent(sort_algorithm algorithm);
     std::vector<use> uses_of(const sequence& s, bool translucent) const;
     void add_bucket(const sequence& s, const use* first, const use* last);
@@ -118,6 +135,8 @@ private:
                       std::uint32_t count);
     void add_element(const identity& what, std::uint32_t visible, std::uint32_t slot);
     identity identity_of(std::uint32_t group, std::uint32_t slot) const;
+    void prefetch_source(std::uint64_t source) const;
+    void write_record(std::uint64_t source, std::byte* dst) const;
     void encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s, queue_stats& st) const;
 
     std::uint8_t pass_ = 0;
@@ -125,10 +144,14 @@ private:
     camera camera_;
     frustum frustum_;
     std::vector<const submission_list*> lists_;  // by list index, as inserted
+    std::vector<const instance_set*> sets_;      // by set index, as inserted
+    float lod_scale_ = 0.0f;   // projected diameter in pixels = radius * lod_scale_ (/ distance, perspective)
+    bool perspective_ = true;
 
     // The job groups of every list, merged (equal job lists share one queue group).
     job_groups groups_;
     std::vector<std::vector<std::uint32_t>> list_groups_;  // by list: list group -> queue group
+    std::vector<std::vector<std::uint32_t>> set_groups_;   // by set: set group -> queue group
     // By list index: the list and version culled in the latest frame. A list seen unchanged
     // gets its grid; one that changed since (resubmitted every frame) is culled flat, since
     // building a grid costs more than the flat test it saves (bm_grid_build, bm_cull_key).
@@ -139,8 +162,10 @@ private:
     std::vector<seen_list> seen_;
     std::vector<group_use> use_;                           // by queue group, this frame
 
-    // The visible transforms of this frame, in submission order (list, then transform).
-    std::vector<const instance_record*> vis_transform_;
+    // The visible transforms of this frame, in submission order (lists, then sets): a list's
+    // as the address of its record (low bit 0), a set's as set index << 42 | level << 34 |
+    // instance index << 2 | 1 (its record is built when written).
+    std::vector<std::uint64_t> vis_source_;
     std::vector<std::uint32_t> vis_group_;  // their queue groups (the list and index follow from the pointer)
     // One word per visible transform of the lists that are not precompiled: its queue group's low
     // 8 bits << 56 | depth24 << 32 | visible index. With at most 256 queue groups the sort takes
@@ -158,6 +183,7 @@ private:
     std::vector<stored_job> translucent_jobs_;
 
     std::vector<std::uint8_t> mask_;    // per transform of the list being culled
+    std::vector<std::uint32_t> depth_;  // per instance of the set being culled: its depth24
     std::vector<std::uint32_t> chunk_visible_;  // per culling chunk: visible transforms
     std::vector<batch> batches_;
     std::vector<std::uint32_t> arena_, arena_slots_;  // instances of batches formed element by element

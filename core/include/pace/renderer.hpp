@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 
 #include "pace/backend.hpp"
+#include "pace/instance_set.hpp"
 #include "pace/profiler.hpp"
 #include "pace/render_pass.hpp"
 #include "pace/scene_database.hpp"
@@ -23,6 +24,8 @@ struct frame_stats {
     std::uint32_t state_changes = 0;
     std::uint32_t binds_skipped = 0;
     std::uint32_t parts = 0;  // pieces the frame went to the backend in (1 without intermediary submission)
+    std::uint64_t triangles = 0;  // drawn, summed over passes
+    std::array<std::uint32_t, max_lod_levels> lod_instances{};  // visible instances per LOD level, summed over passes
 };
 
 class renderer {
@@ -36,6 +39,10 @@ public:
     bool submit(const renderable& r);
     // References an application-owned list (e.g. precompiled); it must outlive its frames.
     void submit(const submission_list& list);
+    // References an application-owned instance set (a crowd), drawn every frame from its arrays
+    // as they stand; it must outlive its frames.
+    void submit(const instance_set& set);
+    // Empties the renderer's own list and forgets the referenced lists and sets.
     void clear_submission_list();
 
     render_pass& add_pass(std::unique_ptr<render_pass> pass);
@@ -79,6 +86,7 @@ private:
     std::uint32_t width_, height_;
     submission_list own_list_;
     std::vector<const submission_list*> lists_;
+    std::vector<const instance_set*> sets_;
     std::vector<std::unique_ptr<render_pass>> passes_;
     // The instances live in one mapped buffer of frame_latency() + 1 regions of
     // instance_capacity_ each; frame F writes region F % regions_, which no frame the device

@@ -1,0 +1,180 @@
+// Instance sets: stable ids over swap-remove, models checked on creation, LOD levels with their
+// hysteresis, and the queue drawing a set straight from its arrays.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "pace/instance_set.hpp"
+#include "pace/render_queue.hpp"
+#include "test_helpers.hpp"
+
+namespace pace {
+namespace {
+
+struct set_fixture : ::testing::Test {
+    test::world w;
+    material_handle a = w.make_material("a"), b = w.make_material("b"), c = w.make_material("c");
+    mesh_handle level0 = w.make_mesh({a}), level1 = w.make_mesh({b}), level2 = w.make_mesh({c});
+
+    instance_set make(crowd_model model) {
+        auto s = instance_set::create(w.db, model);
+        EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.err().message);
+        return std::move(*s);
+    }
+    crowd_model three_levels() { return {.levels = {{level0, 20.0f}, {level1, 5.0f}, {level2, 0.0f}}}; }
+};
+
+TEST_F(set_fixture, ids_stay_valid_across_swap_removes_and_removed_ids_are_refused) {
+    instance_set set = make({.levels = {{level0}}});
+    std::vector<instance_id> ids;
+    for (int i = 0; i < 5; ++i) ids.push_back(set.add({.position = {float(i), 0, 0}}));
+    ASSERT_TRUE(set.remove(ids[1]).ok());
+    EXPECT_EQ(set.size(), 4u);
+    // The last instance moved into the gap; its id finds it there.
+    EXPECT_EQ(*set.index_of(ids[4]), 1u);
+    EXPECT_EQ(set.positions()[1].x, 4.0f);
+    EXPECT_EQ(set.id_at(1), ids[4]);
+    for (int i : {0, 2, 3}) EXPECT_EQ(set.positions()[*set.index_of(ids[i])].x, float(i));
+    auto gone = set.index_of(ids[1]);
+    ASSERT_FALSE(gone.ok());
+    EXPECT_EQ(gone.err().code, log_code::stale_handle);
+    EXPECT_NE(gone.err().message.find("was removed"), std::string::npos) << gone.err().message;
+    EXPECT_FALSE(set.remove(ids[1]).ok());
+    // A new instance may reuse the slot, never the id.
+    const instance_id again = set.add({});
+    EXPECT_EQ(again.index, ids[1].index);
+    EXPECT_NE(again, ids[1]);
+    EXPECT_FALSE(set.index_of(ids[1]).ok());
+    EXPECT_FALSE(set.index_of(instance_id{99, 1}).ok());
+}
+
+TEST_F(set_fixture, a_model_with_thresholds_out_of_order_or_a_dead_mesh_is_refused) {
+    auto bad = instance_set::create(w.db, {.levels = {{level0, 5.0f}, {level1, 20.0f}, {level2, 0.0f}}});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.err().message.find("out of order"), std::string::npos) << bad.err().message;
+    auto last = instance_set::create(w.db, {.levels = {{level0, 20.0f}, {level1, 5.0f}}});
+    ASSERT_FALSE(last.ok());
+    EXPECT_NE(last.err().message.find("last level"), std::string::npos) << last.err().message;
+    ASSERT_TRUE(w.db.remove(level2).ok());
+    auto gone = instance_set::create(w.db, {.levels = {{level0, 10.0f}, {level2, 0.0f}}});
+    ASSERT_FALSE(gone.ok());
+    EXPECT_NE(gone.err().message.find("level 1: mesh is not live"), std::string::npos) << gone.err().message;
+    EXPECT_FALSE(instance_set::create(w.db, {}).ok());
+}
+
+TEST(lod_thresholds, an_instance_at_a_threshold_keeps_its_level_inside_the_band) {
+    const float t[] = {20.0f, 5.0f, 0.0f};
+    const lod_thresholds th = *lod_thresholds::make(t, 0.1f);
+    EXPECT_EQ(th.select(25.0f, no_level), 0);
+    EXPECT_EQ(th.select(19.0f, no_level), 1);
+    EXPECT_EQ(th.select(1.0f, no_level), 2);
+    EXPECT_EQ(th.select(19.0f, 0), 0);    // inside the band below 20: stays fine
+    EXPECT_EQ(th.select(17.9f, 0), 1);    // below 18: coarser
+    EXPECT_EQ(th.select(21.0f, 1), 1);    // inside the band above 20: stays coarse
+    EXPECT_EQ(th.select(22.1f, 1), 0);    // above 22: finer
+    EXPECT_EQ(th.select(100.0f, 2), 0);   // far jumps cross several levels
+    EXPECT_EQ(th.select(0.5f, 0), 2);
+    EXPECT_FALSE(lod_thresholds::make(std::vector<float>{10.0f, 0.0f}, 0.5f).ok());
+}
+
+struct set_queue_fixture : set_fixture {
+    render_queue queue;
+    profiler prof;
+    command_stream stream;
+    std::vector<std::byte> memory = std::vector<std::byte>(1 << 16);
+    camera cam = test::forward_camera();
+
+    // One frame of the set through a queue drawing into a 100-pixel-high viewport.
+    void run(const instance_set& set) {
+        queue.begin(0, cam, material_context::bit(material_context::world), 100.0f);
+        queue.insert_visible(set, 0, prof);
+        queue.sort(prof);
+        stream.clear();
+        frame_context ctx{w.db, {}, {}, stream, prof};
+        ctx.instance_memory = memory;
+        queue.encode_instances(ctx);
+        queue.encode_draws(ctx);
+    }
+    instance_record record(std::uint32_t i) const {
+        instance_record r;
+        std::memcpy(&r, memory.data() + i * instance_stride, instance_stride);
+        return r;
+    }
+};
+
+TEST_F(set_queue_fixture, instances_at_computed_distances_draw_their_computed_levels_one_batch_each) {
+    // The quad's sphere has radius sqrt(0.5); at 90 degrees and 100 pixels its projected
+    // diameter is 70.7 / distance: level 0 up to 3.54, level 1 up to 14.1, level 2 beyond.
+    instance_set set = make(three_levels());
+    for (float d : {2.0f, 8.0f, 30.0f, 3.0f, 60.0f}) set.add({.position = {0, 0, -d}, .tint = pack_tint({1, 0.5f, 0, 1})});
+    set.add({.position = {0, 0, 5}});  // behind the camera: culled
+    run(set);
+    const std::span<const std::uint8_t> levels = set.levels_of_pass(0);
+    EXPECT_EQ(std::vector<std::uint8_t>(levels.begin(), levels.begin() + 5), (std::vector<std::uint8_t>{0, 1, 2, 0, 2}));
+    EXPECT_EQ(queue.stats().visible_transforms, 5u);
+    EXPECT_EQ(queue.stats().lod_instances[0], 2u);
+    EXPECT_EQ(queue.stats().lod_instances[1], 1u);
+    EXPECT_EQ(queue.stats().lod_instances[2], 2u);
+    EXPECT_EQ(stream.counts().draws, 3u);  // one batch per level
+    EXPECT_EQ(queue.stats().triangles, 5u * 2u);
+    // Level 0's batch first (material a), nearest first; every record carries the instance's tint.
+    EXPECT_FLOAT_EQ(record(0).rows[2].w, -2.0f);
+    EXPECT_FLOAT_EQ(record(1).rows[2].w, -3.0f);
+    EXPECT_EQ(record(0).tint, pack_tint({1, 0.5f, 0, 1}));
+    const auto jobs = queue.sorted_jobs();
+    ASSERT_EQ(jobs.size(), 5u);
+    EXPECT_EQ(jobs[0].list, render_queue::set_bit | 0u);
+    EXPECT_EQ(jobs[0].job, 0u);
+    EXPECT_EQ(jobs[1].job, 3u);
+}
+
+TEST_F(set_queue_fixture, lod_off_draws_level_0_and_show_levels_tints_by_level) {
+    instance_set set = make(three_levels());
+    for (float d : {2.0f, 8.0f, 30.0f}) set.add({.position = {0, 0, -d}});
+    set.lod = false;
+    run(set);
+    EXPECT_EQ(queue.stats().lod_instances[0], 3u);
+    EXPECT_EQ(stream.counts().draws, 1u);
+    set.lod = true;
+    set.show_levels = true;
+    run(set);
+    EXPECT_EQ(stream.counts().draws, 3u);
+    for (std::uint32_t i = 0; i < 3; ++i) EXPECT_EQ(record(i).tint, instance_set::level_color(i)) << i;
+}
+
+TEST_F(set_queue_fixture, an_instance_moving_across_a_threshold_changes_level_only_past_the_band) {
+    instance_set set = make(three_levels());
+    set.add({});
+    // 70.7 / d pixels against the threshold 20 (band 18..22): d = 3.43 gives 20.6 px.
+    auto level_at = [&](float d) {
+        set.positions()[0] = {0, 0, -d};
+        run(set);
+        return set.levels_of_pass(0)[0];
+    };
+    EXPECT_EQ(level_at(3.43f), 0);  // 20.6 px
+    EXPECT_EQ(level_at(3.80f), 0);  // 18.6 px: in the band, stays
+    EXPECT_EQ(level_at(4.00f), 1);  // 17.7 px: past it
+    EXPECT_EQ(level_at(3.43f), 1);  // 20.6 px: in the band, stays
+    EXPECT_EQ(level_at(3.10f), 0);  // 22.8 px: past it
+}
+
+TEST_F(set_queue_fixture, updates_in_place_are_drawn_without_resubmitting) {
+    instance_set set = make({.levels = {{level0}}, .variants = {a, b}});
+    for (int i = 0; i < 4; ++i) set.add({.position = {0, 0, -3.0f - float(i)}, .variant = std::uint8_t(i % 2)});
+    run(set);
+    EXPECT_EQ(stream.counts().draws, 2u);  // one batch per variant
+    set.positions()[0].z = -50.0f;
+    set.tints()[0] = pack_tint({0, 1, 0, 1});
+    set.variants()[1] = 0;
+    run(set);
+    EXPECT_EQ(stream.counts().draws, 2u);
+    // Variant 0 (material a): instances 0 (now far) and 1, 2; the far one last.
+    EXPECT_FLOAT_EQ(record(0).rows[2].w, -4.0f);
+    EXPECT_FLOAT_EQ(record(1).rows[2].w, -5.0f);
+    EXPECT_FLOAT_EQ(record(2).rows[2].w, -50.0f);
+    EXPECT_EQ(record(2).tint, pack_tint({0, 1, 0, 1}));
+    EXPECT_FLOAT_EQ(record(3).rows[2].w, -6.0f);
+}
+
+}  // namespace
+}  // namespace pace
