@@ -22,6 +22,7 @@ find_package(TBB REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(meshoptimizer REQUIRED)
 pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(core)

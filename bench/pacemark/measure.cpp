@@ -31,7 +31,8 @@ result<session> open_session(const options& o) {
         out.b = std::move(layer);
     }
     scene_config sc{.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh,
-                    .showcase = o.scene == "showcase"};
+                    .showcase = o.scene == "showcase", .crowd_scene = o.scene == "crowd", .orbit = o.orbit,
+                    .lod = o.lod};
     sc.crowd = o.resubmit ? submission::every_frame : o.precompiled ? submission::precompiled : submission::once;
     if (!o.config.empty()) {
         auto cfg = config::load_renderer_config(o.config);
@@ -41,6 +42,13 @@ result<session> open_session(const options& o) {
     auto created = scene::create(*out.b, sc);
     if (!created) return created.err();
     out.s = std::move(*created);
+    if (crowd* c = out.s->get_crowd()) {
+        c->frozen = o.freeze;
+        c->agents().show_levels = o.lod_colors;
+        out.crowd_keys = std::make_unique<crowd_controls>(*c);
+        void* window = gl::glfw_window(*out.b);
+        out.crowd_keys->attach(window ? window : vk::glfw_window(*out.b));
+    }
     if (showcase* sc = out.s->get_showcase()) {
         out.controls = std::make_unique<showcase_controls>(*sc, o.config);
         void* window = gl::glfw_window(*out.b);
@@ -77,6 +85,7 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
             m.result.details_before = b.details();
         }
         if (ses.controls && !ses.controls->step()) break;  // Esc, or the window closed
+        if (ses.crowd_keys && !ses.crowd_keys->step()) break;
         ses.s->set_frame(f);
         if (status st = r.render(); !st) return make_error(st.err().code, "frame " + std::to_string(f) + ": " + st.err().message);
         // GPU timings arrive a few frames late; each frame records the latest available.
@@ -95,6 +104,11 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     res.device = b.device();
     res.visible_instances = r.stats().visible_instances;
     res.jobs = r.stats().jobs;
+    const auto& lod = r.stats().lod_instances;
+    std::size_t used = 1;
+    for (std::size_t l = 0; l < lod.size(); ++l)
+        if (lod[l]) used = l + 1;
+    res.lod_instances.assign(lod.begin(), lod.begin() + std::ptrdiff_t(std::max(used, ses.s->lod_levels())));
     res.counts = r.last_stream().counts();
     res.stream_hash = r.last_stream().hash();
     res.frame_hash = r.frame_hash();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "options.hpp"
+#include "pace/scenes/crowd_controls.hpp"
 #include "pace/scenes/showcase_controls.hpp"
 #include "pace/backend.hpp"
 #include "pace/capture/capturing_backend.hpp"
@@ -20,6 +21,7 @@ struct session {
     std::unique_ptr<backend> b;
     std::unique_ptr<scene> s;
     std::unique_ptr<showcase_controls> controls;  // the showcase's reloads and window keys
+    std::unique_ptr<crowd_controls> crowd_keys;   // the crowd scene's window keys
     capture::capturing_backend* capture = nullptr;  // with --capture: the layer around b
 };
 

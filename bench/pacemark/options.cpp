@@ -49,11 +49,18 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --frames N          measured frames (default: 100)
   --warmup N          frames rendered before measuring (default: 5)
   --size WxH          default target size (default: 1280x720)
-  --scene NAME        pacemark (default: the crowd on a cubic grid around a turning camera)
-                      or showcase (the crowd on a textured ground under a sky box, a
-                      shadow map, glass and two-pass coated boxes, a post pass and a HUD);
+  --scene NAME        pacemark (default: the crowd on a cubic grid around a turning camera),
+                      showcase (the crowd on a textured ground under a sky box, a
+                      shadow map, glass and two-pass coated boxes, a post pass and a HUD;
                       with --context glfw, keys 1-6 turn passes on and off, R reloads
-                      the --config file, Esc quits
+                      the --config file, Esc quits) or crowd (--instances agents, default
+                      10,000, walking on a ground plane: tinted, in two material variants,
+                      with LOD levels and a far impostor; with --context glfw, L turns LOD
+                      on and off, F freezes the crowd, C shows the levels as colours)
+  --lod on|off|colors the crowd's levels of detail (default on); off draws every agent at
+                      level 0; colors tints each agent by its level (red, green, blue, yellow)
+  --camera still|orbit the crowd's camera: still at the ground's edge (default) or circling
+  --freeze            the crowd stands still (no update stage)
   --config FILE.json  the showcase's passes and targets (shadow_map, sky_box, world, post,
                       hud, clear, debug_bounds); a mistake is reported with its line; the
                       file is reloaded when it changes, and a bad edit keeps the running one
@@ -129,7 +136,7 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--backend", {[&](const std::string& v) { o.backend = v; return !v.empty(); }, "a backend name"}},
         {"--context", {[&](const std::string& v) { o.context = v; return !v.empty(); }, "a context name"}},
         {"--device", {[&](const std::string& v) { o.device = v; return !v.empty(); }, "a device index or name"}},
-        {"--instances", {[&](const std::string& v) { return parse_u32(v, o.instances, 1) && o.instances <= max_instances; },
+        {"--instances", {[&](const std::string& v) { o.instances_given = true; return parse_u32(v, o.instances, 1) && o.instances <= max_instances; },
                          instances_expected}},
         {"--frames", {[&](const std::string& v) { return o.frames_given = parse_u32(v, o.frames, 1); }, "a positive integer"}},
         {"--soak", {[&](const std::string& v) {
@@ -140,8 +147,16 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                     "minutes, above 0 and at most 1440"}},
         {"--warmup", {[&](const std::string& v) { return parse_u32(v, o.warmup, 0); }, "a non-negative integer"}},
         {"--size", {[&](const std::string& v) { return parse_size(v, o.width, o.height); }, size_expected}},
-        {"--scene", {[&](const std::string& v) { o.scene = v; return v == "pacemark" || v == "showcase"; },
-                     "pacemark or showcase"}},
+        {"--scene", {[&](const std::string& v) { o.scene = v; return v == "pacemark" || v == "showcase" || v == "crowd"; },
+                     "pacemark, showcase or crowd"}},
+        {"--lod", {[&](const std::string& v) {
+                       o.lod = v != "off";
+                       o.lod_colors = v == "colors";
+                       return v == "on" || v == "off" || v == "colors";
+                   },
+                   "on, off or colors"}},
+        {"--camera", {[&](const std::string& v) { o.orbit = v == "orbit"; return v == "still" || v == "orbit"; },
+                      "still or orbit"}},
         {"--config", {[&](const std::string& v) { o.config = v; return !v.empty(); }, "a path to a .json file"}},
         {"--mesh", {[&](const std::string& v) { o.mesh = v; return !v.empty(); }, "a path to an .obj file"}},
         {"--out", {[&](const std::string& v) { o.out = v; return !v.empty(); }, "a path to a .png file"}},
@@ -172,6 +187,7 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--validate", &o.validate},
         {"--resubmit", &o.resubmit},
         {"--precompiled", &o.precompiled},
+        {"--freeze", &o.freeze},
         {"--compare", &o.compare}};
 
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -208,6 +224,13 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         return {std::nullopt, std::string("flag '") + (o.resubmit ? "--resubmit" : "--precompiled") +
                                   "' changes how the pacemark scene's crowd reaches Pace's renderer; drop --scene showcase, "
                                   "--mode and --compare"};
+    for (const std::string& a : args)
+        if (o.scene != "crowd" && (a.rfind("--lod", 0) == 0 || a.rfind("--camera", 0) == 0 || a == "--freeze"))
+            return {std::nullopt, "flag '" + a.substr(0, a.find('=')) + "' belongs to the crowd scene; add '--scene crowd'"};
+    if (o.scene == "crowd" && (o.compare || o.mode != "pace" || o.resubmit || o.precompiled))
+        return {std::nullopt, "flag '--scene crowd' draws an instance set; the baselines, --resubmit and --precompiled "
+                              "measure the pacemark scene, so drop --compare, --mode, --resubmit and --precompiled"};
+    if (o.scene == "crowd" && !o.instances_given) o.instances = 10'000;
     if (o.resubmit && o.precompiled)
         return {std::nullopt, "flags '--resubmit' and '--precompiled' exclude each other: a precompiled list is submitted once"};
     if (!o.config.empty() && o.scene != "showcase")

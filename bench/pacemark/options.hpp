@@ -20,7 +20,12 @@ struct options {
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
     std::string mesh;
-    std::string scene = "pacemark";  // pacemark | showcase
+    std::string scene = "pacemark";  // pacemark | showcase | crowd
+    bool instances_given = false;    // the crowd's default is 10,000 agents
+    bool lod = true;                 // --lod on|off|colors: the crowd's LOD levels
+    bool lod_colors = false;         // each agent tinted by its level's colour
+    bool orbit = false;              // --camera orbit: the crowd's camera circles
+    bool freeze = false;             // the crowd stands still (no update)
     std::string config;              // the showcase's renderer configuration (JSON)
     std::string out;
     std::string report;

@@ -38,20 +38,19 @@ std::vector<std::pair<std::string, double>> details_per_frame(const run_result& 
     return out;
 }
 
-// The stages timed on the calling thread, which add up to the frame: the scene's resubmit (with
-// --resubmit), the renderer's cull, key,
-// sort and encode; the backend's execute (turning the stream into API calls or command
+// The stages timed on the calling thread, which add up to the frame: the scene's update (the
+// crowd scene's agents) and resubmit (with --resubmit), the renderer's cull, key, sort and encode; the backend's execute (turning the stream into API calls or command
 // buffers), submit (vkQueueSubmit2, glFlush) and present (waiting for a free frame slot, and
 // presenting to a window).
-static constexpr stage cpu_stages[] = {stage::resubmit, stage::cull,   stage::key,    stage::sort,
-                                       stage::encode,   stage::execute, stage::submit, stage::present};
+static constexpr stage cpu_stages[] = {stage::update, stage::resubmit, stage::cull,   stage::key,    stage::sort,
+                                       stage::encode, stage::execute,  stage::submit, stage::present};
 
 std::string bottleneck(const run_result& r) {
     const double frame = r.stage_median_ms[std::size_t(stage::frame)];
     if (frame <= 0) return "unknown (no frames)";
     auto ms = [&](stage s) { return r.stage_median_ms[std::size_t(s)]; };
     stage worst = stage::cull;
-    for (stage s : {stage::resubmit, stage::cull, stage::key, stage::sort, stage::encode})
+    for (stage s : {stage::update, stage::resubmit, stage::cull, stage::key, stage::sort, stage::encode})
         if (ms(s) > ms(worst)) worst = s;
     const double backend_ms = ms(stage::execute) + ms(stage::submit) + ms(stage::present);
     char buf[200];
@@ -122,6 +121,8 @@ nlohmann::json to_json(const run_result& r) {
         {"instances_per_s", per_second(r.visible_instances, median)},
         {"triangles_per_s", per_second(double(r.counts.triangles), median)},
         {"draw_calls", r.counts.draws},
+        {"triangles", r.counts.triangles},
+        {"lod_instances", r.lod_instances},
         {"state_changes", state},
         {"stages_ms", stages},
         {"threads", r.threads},
@@ -149,6 +150,14 @@ std::string summary(const run_result& r) {
                   r.visible_instances, static_cast<unsigned long long>(r.counts.draws), r.counts.state_changes(),
                   static_cast<unsigned long long>(r.counts.triangles));
     out += buf;
+    if (r.lod_instances.size() > 1) {
+        out += "  LOD levels   ";
+        for (std::size_t l = 0; l < r.lod_instances.size(); ++l) {
+            std::snprintf(buf, sizeof buf, "%s%zu: %u", l ? ", " : "", l, r.lod_instances[l]);
+            out += buf;
+        }
+        out += " instances (" + std::string(r.opts.lod ? "LOD on" : "--lod off") + ", the last level is the impostor)\n";
+    }
     std::snprintf(buf, sizeof buf, "  frame        median %.3f ms, p95 %.3f ms, min %.3f ms, max %.3f ms\n", median,
                   r.frame_ms.p95, r.frame_ms.min, r.frame_ms.max);
     out += buf;

@@ -18,6 +18,8 @@ struct run_result {
     std::uint32_t visible_instances = 0;  // last frame
     std::uint32_t jobs = 0;               // last frame: instances x submeshes drawn
     stream_counts counts;                 // last frame
+    // Last frame: visible instances per LOD level, summed over passes (to the coarsest level used).
+    std::vector<std::uint32_t> lod_instances;
     std::uint64_t stream_hash = 0;        // last frame's stream
     std::uint64_t frame_hash = 0;         // last frame's stream and instance data
     summary_stats frame_ms;

@@ -413,14 +413,16 @@ std::vector<render_queue::use> render_queue::uses_of(const sequence& s, bool tra
         if (s.group_first[g + 1] == s.group_first[g] || !(translucent ? use_[g].translucent : use_[g].opaque)) continue;
         const std::span<const group_job> jobs = groups_.jobs(g);
         for (std::uint32_t j = 0; j < jobs.size(); ++j)
-            if (jobs[j].translucent == translucent && (jobs[j].contexts & contexts_))
-                uses.push_back({jobs[j].material_key, g, j});
+            if (jobs[j].translucent == translucent && (jobs[j].contexts & contexts_)) {
+                const std::uint32_t geometry = translucent ? 0 : sort_key::geometry_of(jobs[j].mesh.index, jobs[j].submesh);
+                uses.push_back({std::uint32_t(jobs[j].material_key) << 15 | geometry, g, j});
+            }
     }
     std::sort(uses.begin(), uses.end());
     return uses;
 }
 
-// The jobs of one material key in sequence `s`: [first, last) of its uses, all of that key.
+// The jobs of one bucket (material and geometry) in sequence `s`: [first, last) of its uses.
 void render_queue::add_bucket(const sequence& s, const use* first, const use* last) {
     const std::uint32_t* grouped = s.grouped();
     const std::uint32_t g = first->group;
@@ -467,17 +469,19 @@ void render_queue::add_bucket(const sequence& s, const use* first, const use* la
     }
 }
 
-// The jobs of `from`'s sequences, opaque or translucent, by material key; within a key,
+// The jobs of `from`'s sequences, opaque or translucent, by bucket (material, then geometry);
+// within one,
 // sequence by sequence in the order given.
 void render_queue::add_by_key(std::span<const sequence* const> from, bool translucent) {
     std::vector<std::vector<use>> uses;
     for (const sequence* s : from) uses.push_back(uses_of(*s, translucent));
     std::vector<std::size_t> at(from.size(), 0);
     for (;;) {
-        std::uint32_t key = 0x10000;  // past every 16-bit key: none left
+        constexpr std::uint32_t none = std::uint32_t(1) << 31;  // past every 31-bit bucket: none left
+        std::uint32_t key = none;
         for (std::size_t s = 0; s < from.size(); ++s)
             if (at[s] < uses[s].size()) key = std::min<std::uint32_t>(key, uses[s][at[s]].key);
-        if (key == 0x10000) return;
+        if (key == none) return;
         for (std::size_t s = 0; s < from.size(); ++s) {
             std::size_t end = at[s];
             while (end < uses[s].size() && uses[s][end].key == key) ++end;

@@ -117,7 +117,7 @@ void submission_list::emit(const scene_database&, job_sink& out) const {
 }
 
 void submission_list::precompile(std::uint8_t pass) {
-    for (render_job& j : jobs_) j.key = sort_key::encode(pass, j.translucent, j.material_key, 0);
+    for (render_job& j : jobs_) j.key = sort_key::encode(pass, j.translucent, j.material_key, 0, sort_key::geometry_of(j.mesh.index, j.submesh));
     std::stable_sort(jobs_.begin(), jobs_.end(), [](const render_job& a, const render_job& b) { return a.key < b.key; });
     precompiled_ = true;
     grouped_ = false;

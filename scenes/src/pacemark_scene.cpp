@@ -8,7 +8,9 @@
 #include "pace/clear_pass.hpp"
 #include "pace/debug_bounds_pass.hpp"
 #include "pace/instance.hpp"
+#include "pace/mesh_normals.hpp"
 #include "pace/obj_import.hpp"
+#include "pace/scenes/figure.hpp"
 
 namespace pace::pacemark {
 
@@ -101,6 +103,7 @@ result<std::unique_ptr<scene>> scene::create(backend& b, const scene_config& con
 
 scene::~scene() {
     showcase_.reset();  // its passes are in the renderer, its materials in the database
+    walkers_.reset();
     renderer_.reset();
     db_.reset();
     for (parameter_block_handle p : parameters_) (void)backend_.destroy(p);
@@ -112,6 +115,7 @@ status scene::build(const scene_config& config) {
     if (config.instances == 0) return make_error(log_code::invalid_argument, "pacemark: 0 instances");
     mesh_data data;
     glm::mat4 fit{1.0f};  // places the mesh in a unit cell
+    if (config.crowd_scene) return build_crowd(config);
     if (config.mesh_path.empty()) {
         data = config.showcase ? make_shaded_box() : make_box();
     } else {
@@ -186,9 +190,40 @@ status scene::build(const scene_config& config) {
     return {};
 }
 
+status scene::build_crowd(const scene_config& config) {
+    mesh_data figure = make_figure();
+    if (!config.mesh_path.empty()) {
+        auto imported = import_obj(config.mesh_path);
+        if (!imported) return imported.err();
+        figure = std::move(*imported);
+        // Fitted to the figure's place: 1.8 units tall, feet at y = 0, centred on the vertical axis.
+        glm::vec3 lo(INFINITY), hi(-INFINITY);
+        for (const glm::vec3& p : figure.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        const float s = 1.8f / std::max(hi.y - lo.y, 1e-6f);
+        for (glm::vec3& p : figure.positions) p = (p - glm::vec3(0.5f * (lo.x + hi.x), lo.y, 0.5f * (lo.z + hi.z))) * s;
+        if (figure.normals.size() != figure.positions.size()) fill_normals(figure);
+    }
+    triangles_per_instance_ = static_cast<std::uint32_t>(figure.indices.size() / 3);
+    db_ = std::make_unique<scene_database>(backend_);
+    renderer_ = std::make_unique<pace::renderer>(backend_, *db_, config.width, config.height);
+    auto c = crowd::create(backend_, *db_, *renderer_,
+                           {.agents = config.instances, .width = config.width, .height = config.height,
+                            .orbit = config.orbit, .lod = config.lod},
+                           figure);
+    if (!c) return c.err();
+    walkers_ = std::move(*c);
+    side_ = static_cast<std::uint32_t>(2.0f * walkers_->ground_half());
+    set_frame(0);
+    return {};
+}
+
 void scene::set_frame(std::uint64_t frame) {
     if (showcase_) {
         showcase_->set_frame(frame);
+        return;
+    }
+    if (walkers_) {
+        walkers_->set_frame(frame);
         return;
     }
     if (config_.crowd == submission::every_frame) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "pace/instance.hpp"
+#include "pace/mesh_normals.hpp"
 
 namespace pace::pacemark {
 
@@ -19,15 +20,7 @@ const glm::vec4 ground_colour{1.0f, 1.0f, 1.0f, 1.0f};
 // Area-weighted vertex normals for a mesh that has none, and zero uvs where it has none, so
 // every crowd mesh has the attributes the shadowed program reads.
 void complete_attributes(mesh_data& m) {
-    if (m.normals.size() != m.positions.size()) {
-        m.normals.assign(m.positions.size(), glm::vec3(0.0f));
-        for (std::size_t i = 0; i + 2 < m.indices.size(); i += 3) {
-            const glm::vec3 a = m.positions[m.indices[i]], b = m.positions[m.indices[i + 1]], c = m.positions[m.indices[i + 2]];
-            const glm::vec3 n = glm::cross(b - a, c - a);
-            for (std::size_t k = 0; k < 3; ++k) m.normals[m.indices[i + k]] += n;
-        }
-        for (glm::vec3& n : m.normals) n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 1, 0);
-    }
+    fill_normals(m);
     if (m.uvs.size() != m.positions.size()) m.uvs.assign(m.positions.size(), glm::vec2(0.0f));
 }
 

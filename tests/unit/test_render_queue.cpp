@@ -195,7 +195,7 @@ std::vector<render_queue::job_ref> reference_order(const std::vector<const submi
             const std::uint32_t s = slot[t]++;
             if (!f.intersects({c, list.sphere_r()[t]})) continue;
             const std::uint32_t depth = sort_key::quantize_depth(glm::length(c - cam.position()) / cam.far_plane());
-            all.push_back({sort_key::encode(0, j.translucent, j.material_key, depth), l, t, s, k});
+            all.push_back({sort_key::encode(0, j.translucent, j.material_key, depth, sort_key::geometry_of(j.mesh.index, j.submesh)), l, t, s, k});
         }
     }
     std::sort(all.begin(), all.end(), [](const keyed& a, const keyed& b) {

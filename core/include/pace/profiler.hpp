@@ -15,6 +15,7 @@
 namespace pace {
 
 #define PACE_PROFILE_STAGES(X) \
+    X(update)                  \
     X(resubmit)                \
     X(cull)                    \
     X(key)                     \

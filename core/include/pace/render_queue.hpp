@@ -6,7 +6,8 @@
 // over its submission index), and expands the jobs only when it forms batches: for each opaque
 // material in key order, the visible transforms of each job group that draws with it, in depth
 // order (one batch per group and submesh, a span of the one sorted list). That is the order a
-// sort of every job by (key, submission index) gives, without a sort entry per job. Translucent
+// sort of every job by (key, submission index) gives, without a sort entry per job (the key's
+// geometry field keeps each mesh's jobs of a material together: LOD levels batch apart). Translucent
 // jobs, whose order interleaves materials by depth, are sorted one entry per job. A precompiled
 // list keeps its stored order: it is culled, not keyed or sorted, and its jobs come first among
 // the jobs of their material (their stored keys have depth 0).
@@ -111,9 +112,11 @@ private:
         void note_group(std::uint32_t g, bool mixed);
         void partition(std::span<const std::uint32_t> vis_group, std::size_t groups);
     };
-    // The jobs of one material key drawn from one sequence: (group, job within it), by group.
+    // The jobs of one bucket drawn from one sequence: (group, job within it), by group. A bucket
+    // is the key's fields above the depth: material << 15 | geometry (opaque), material << 15
+    // (translucent).
     struct use {
-        std::uint16_t key;
+        std::uint32_t key;
         std::uint32_t group, slot;
         bool operator<(const use& o) const {
             return key != o.key ? key < o.key : group != o.group ? group < o.group : slot < o.slot;

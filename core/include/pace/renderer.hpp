@@ -2,6 +2,7 @@
 // pass list, the frame's instance buffer and command stream, and hands the stream to the backend.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -55,6 +56,9 @@ public:
     // Worker threads for culling, sorting and encoding (a TBB arena); 0 = all cores.
     void set_threads(std::uint32_t threads);
     std::uint32_t threads() const { return static_cast<std::uint32_t>(arena_->max_concurrency()); }
+    // Runs `work` on the renderer's workers (the application's own parallel updates, with
+    // pace::parallel_for inside, then use the same threads the frame does).
+    void run_on_workers(const std::function<void()>& work) { arena_->execute(work); }
     void set_sort(sort_algorithm s) { sort_ = s; }
     // Intermediary submission (thesis 4.1.1): once `jobs` jobs have been encoded since the last
     // hand-off, the commands so far go to the backend (execute_part) at the next range boundary,

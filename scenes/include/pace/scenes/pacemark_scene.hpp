@@ -11,6 +11,7 @@
 #include "pace/instance.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
+#include "pace/scenes/crowd.hpp"
 #include "pace/scenes/showcase.hpp"
 
 namespace pace::pacemark {
@@ -32,6 +33,11 @@ struct scene_config {
     bool showcase = false;
     // The showcase's passes and targets; empty: showcase_config().
     std::optional<config::renderer_config> passes;
+    // The crowd scene (crowd.hpp): `instances` agents walking on a ground plane, the figure
+    // (or mesh_path, fitted to 1.8 units tall) through an instance set with LOD levels.
+    bool crowd_scene = false;
+    bool orbit = false;  // the crowd scene's camera circles
+    bool lod = true;     // the crowd scene: false draws every agent at level 0
 };
 
 // The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),
@@ -59,7 +65,10 @@ public:
     void set_frame(std::uint64_t frame);
 
     pace::renderer& renderer() { return *renderer_; }
-    default_pass& world() { return showcase_ ? showcase_->world() : *world_; }
+    default_pass& world() { return showcase_ ? showcase_->world() : walkers_ ? walkers_->world() : *world_; }
+    pacemark::crowd* get_crowd() { return walkers_.get(); }  // null unless scene_config::crowd_scene
+    // LOD levels the scene's instances may draw at (1 without an instance set).
+    std::size_t lod_levels() const { return walkers_ ? walkers_->level_count() : 1; }
     pacemark::showcase* get_showcase() { return showcase_.get(); }  // null unless scene_config::showcase
     sky_box_pass* sky() { return showcase_ ? showcase_->sky() : nullptr; }
     overlay_pass* hud() { return showcase_ ? showcase_->hud() : nullptr; }
@@ -73,6 +82,7 @@ public:
 private:
     explicit scene(backend& b) : backend_(b) {}
     status build(const scene_config& config);
+    status build_crowd(const scene_config& config);
 
     backend& backend_;
     scene_config config_;
@@ -82,6 +92,7 @@ private:
     std::vector<instance> crowd_;        // submission::every_frame: what each frame submits
     submission_list crowd_list_;         // submission::precompiled: the precompiled crowd
     std::unique_ptr<pacemark::showcase> showcase_;
+    std::unique_ptr<pacemark::crowd> walkers_;
     std::vector<parameter_block_handle> parameters_;
     pipeline_handle pipeline_;
     std::uint32_t side_ = 0;
