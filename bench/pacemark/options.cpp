@@ -58,7 +58,10 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       with LOD levels and a far impostor; with --context glfw, L turns LOD
                       on and off, F freezes the crowd, C shows the levels as colours)
   --lod on|off|colors the crowd's levels of detail (default on); off draws every agent at
-                      level 0; colors tints each agent by its level (red, green, blue, yellow)
+                      level 0; colors tints each agent by its level (red, green, blue: the impostor)
+  --lod-pixels A,B    the crowd's LOD thresholds: the projected size in pixels below which an
+                      agent leaves mesh level 0 and 1 (default 120,40; level 2 is the impostor)
+  --impostor-views N  views around the vertical axis in the impostor atlas (default 32, 1 to 64)
   --camera still|orbit the crowd's camera: still at the ground's edge (default) or circling
   --freeze            the crowd stands still (no update stage)
   --config FILE.json  the showcase's passes and targets (shadow_map, sky_box, world, post,
@@ -155,6 +158,24 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                        return v == "on" || v == "off" || v == "colors";
                    },
                    "on, off or colors"}},
+        {"--lod-pixels", {[&](const std::string& v) {
+                              o.lod_pixels.clear();
+                              std::size_t at = 0;
+                              while (at <= v.size()) {
+                                  const std::size_t comma = std::min(v.find(',', at), v.size());
+                                  const std::string part = v.substr(at, comma - at);
+                                  char* end = nullptr;
+                                  const float f = std::strtof(part.c_str(), &end);
+                                  if (part.empty() || end != part.c_str() + part.size() || !(f > 0.0f && f < 1e6f)) return false;
+                                  if (!o.lod_pixels.empty() && !(f < o.lod_pixels.back())) return false;
+                                  o.lod_pixels.push_back(f);
+                                  at = comma + 1;
+                              }
+                              return o.lod_pixels.size() == 2;
+                          },
+                          "two decreasing pixel sizes, e.g. 120,40"}},
+        {"--impostor-views", {[&](const std::string& v) { return parse_u32(v, o.impostor_views, 1) && o.impostor_views <= 64; },
+                              "a view count from 1 to 64"}},
         {"--camera", {[&](const std::string& v) { o.orbit = v == "orbit"; return v == "still" || v == "orbit"; },
                       "still or orbit"}},
         {"--config", {[&](const std::string& v) { o.config = v; return !v.empty(); }, "a path to a .json file"}},
@@ -225,7 +246,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                                   "' changes how the pacemark scene's crowd reaches Pace's renderer; drop --scene showcase, "
                                   "--mode and --compare"};
     for (const std::string& a : args)
-        if (o.scene != "crowd" && (a.rfind("--lod", 0) == 0 || a.rfind("--camera", 0) == 0 || a == "--freeze"))
+        if (o.scene != "crowd" && (a.rfind("--lod", 0) == 0 || a.rfind("--camera", 0) == 0 || a == "--freeze" ||
+                                   a.rfind("--impostor-views", 0) == 0))
             return {std::nullopt, "flag '" + a.substr(0, a.find('=')) + "' belongs to the crowd scene; add '--scene crowd'"};
     if (o.scene == "crowd" && (o.compare || o.mode != "pace" || o.resubmit || o.precompiled))
         return {std::nullopt, "flag '--scene crowd' draws an instance set; the baselines, --resubmit and --precompiled "

@@ -111,7 +111,8 @@ nlohmann::json to_json(const run_result& r) {
         {"backend", r.backend},
         {"device", r.device.name + " (" + r.device.version + ")"},
         {"size", {{"width", r.opts.width}, {"height", r.opts.height}}},
-        {"mesh", r.opts.mesh.empty() ? "box" : r.opts.mesh},
+        {"scene", r.opts.scene},
+        {"mesh", r.opts.mesh.empty() ? (r.opts.scene == "crowd" ? "figure" : "box") : r.opts.mesh},
         {"instances", r.opts.instances},
         {"visible_instances", r.visible_instances},
         {"jobs", r.jobs},
@@ -144,7 +145,9 @@ std::string summary(const run_result& r) {
     std::string out;
     std::snprintf(buf, sizeof buf, "pacemark: %s on %s (%s), %ux%u, %u instances of %s, %u frames (+%u warm-up)\n",
                   r.backend.c_str(), r.device.name.c_str(), r.device.version.c_str(), r.opts.width, r.opts.height,
-                  r.opts.instances, r.opts.mesh.empty() ? "box" : r.opts.mesh.c_str(), r.opts.frames, r.opts.warmup);
+                  r.opts.instances,
+                  r.opts.mesh.empty() ? (r.opts.scene == "crowd" ? "the walking figure" : "box") : r.opts.mesh.c_str(),
+                  r.opts.frames, r.opts.warmup);
     out += buf;
     std::snprintf(buf, sizeof buf, "  last frame   %u visible instances, %llu draws, %u state changes, %llu triangles\n",
                   r.visible_instances, static_cast<unsigned long long>(r.counts.draws), r.counts.state_changes(),

@@ -44,15 +44,20 @@ result<instance_set> instance_set::create(const scene_database& scene, const cro
         const std::string which = "instance_set: level " + std::to_string(level);
         if (!m) return make_error(log_code::stale_handle, which + ": mesh is not live");
         if (m->submeshes.empty()) return make_error(log_code::invalid_argument, which + ": mesh '" + m->name + "' has no geometry");
-        if (l.material.valid() && !scene.get(l.material))
-            return make_error(log_code::stale_handle, which + ": material is not live");
+        for (material_handle mh : l.materials)
+            if (!scene.get(mh)) return make_error(log_code::stale_handle, which + ": a level material is not live");
+        if (l.materials.size() > 1 && l.materials.size() != set.variant_count_)
+            return make_error(log_code::invalid_argument, which + ": " + std::to_string(l.materials.size()) +
+                                                              " materials for " + std::to_string(set.variant_count_) +
+                                                              " variants (one, or one per variant)");
         set.bounds_ = level == 0 ? m->bounds : merge(set.bounds_, m->bounds);
         for (const submesh& sm : m->submeshes) set.triangles_[level] += sm.index_count / 3;
         for (std::uint32_t v = 0; v < set.variant_count_; ++v) {
             const material_handle variant = v < model.variants.size() ? model.variants[v] : material_handle{};
+            const material_handle level = l.materials.empty() ? material_handle{} : l.materials[std::min<std::size_t>(v, l.materials.size() - 1)];
             std::uint32_t g = job_groups::empty;
             for (std::uint32_t s = 0; s < m->submeshes.size(); ++s) {
-                const material_handle mh = l.material.valid() ? l.material : variant.valid() ? variant : m->submeshes[s].material;
+                const material_handle mh = level.valid() ? level : variant.valid() ? variant : m->submeshes[s].material;
                 const material* mat = scene.get(mh);
                 if (!mat) return make_error(log_code::stale_handle, which + ": submesh " + std::to_string(s) + "'s material is not live");
                 g = set.groups_.with(g, {l.mesh, mh, s, mat->sort_id, mat->translucent, mat->contexts});

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "pace/impostor_bake.hpp"
 #include "pace/instance.hpp"
 #include "pace/lod_generate.hpp"
 #include "pace/parallel.hpp"
@@ -16,8 +17,8 @@ constexpr float density = 0.2f;
 // The palette the agents' tints come from (RGBA, r lowest): light, so the materials show.
 constexpr std::uint32_t palette[8] = {0xff6060f0u, 0xff60c0f0u, 0xff60f0a0u, 0xfff0d060u,
                                       0xfff07080u, 0xffc0c0c0u, 0xff50a0ffu, 0xffa060f0u};
-// LOD thresholds: projected diameter of the agent's sphere in pixels.
-constexpr float level_pixels[] = {80.0f, 30.0f, 0.0f};
+
+constexpr glm::vec4 suit_color{0.30f, 0.33f, 0.45f, 1.0f};  // the second variant's one material
 
 // A deterministic hash of the agent index (splitmix64), for its starting state.
 std::uint64_t mix(std::uint64_t x) {
@@ -55,18 +56,20 @@ status crowd::build(const mesh_data& figure) {
     if (figure.normals.size() != figure.positions.size())
         return make_error(log_code::invalid_argument, "crowd: the agent mesh '" + figure.name + "' needs a normal per vertex");
     auto lambert = backend_.create_pipeline(
-        {.name = "crowd.lambert", .program = "lambert", .format = interleaved_format(figure), .cull = cull_mode::back});
+        {.name = "crowd.lambert", .program = "lambert",
+         .format = interleaved_format(figure).with_only({vertex_semantic::position, vertex_semantic::normal}),
+         .cull = cull_mode::back});
     if (!lambert) return lambert.err();
     pipelines_.push_back(*lambert);
     const glm::vec4 light(glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f)), 0.35f);
-    auto material = [&](const std::string& name, glm::vec4 color) -> result<material_handle> {
+    auto material = [&](const std::string& name, glm::vec4 color, pipeline_handle pipeline = {}) -> result<material_handle> {
         const glm::vec4 constants[2] = {color, light};
         parameter_block_desc pd{.name = "crowd." + name};
         pd.set_constants(constants);
         auto params = backend_.create_parameter_block(pd);
         if (!params) return params.err();
         parameters_.push_back(*params);
-        return db_.add_material({.name = "crowd." + name, .passes = {{*lambert, *params}}});
+        return db_.add_material({.name = "crowd." + name, .passes = {{pipeline.valid() ? pipeline : *lambert, *params}}});
     };
 
     // The agent: its levels generated from the figure, each uploaded as a mesh.
@@ -76,19 +79,47 @@ status crowd::build(const mesh_data& figure) {
         if (!m) return m.err();
         own.push_back(*m);
     }
-    auto levels = generate_lods(figure, {.ratios = {0.25f, 0.07f}});
+    if (options_.lod_pixels.size() != options_.lod_ratios.size() + 1)
+        return make_error(log_code::invalid_argument, "crowd: " + std::to_string(options_.lod_pixels.size()) +
+                                                          " LOD thresholds for " + std::to_string(options_.lod_ratios.size() + 2) +
+                                                          " levels (one per level after the first)");
+    auto levels = generate_lods(figure, {.ratios = options_.lod_ratios});
     if (!levels) return levels.err();
     crowd_model model;
-    auto suit = material("suit", {0.30f, 0.33f, 0.45f, 1.0f});
+    auto suit = material("suit", suit_color);
     if (!suit) return suit.err();
     model.variants = {material_handle{}, *suit};  // the figure's own materials, or one suit
     for (std::size_t l = 0; l < levels->size(); ++l) {
         std::vector<material_handle> per_submesh;
-        for (const submesh_data& sm : (*levels)[l].submeshes) per_submesh.push_back(own[sm.material]);
-        auto mesh = db_.add_mesh((*levels)[l], per_submesh);
+        for (const submesh_data& sm : (*levels)[l].mesh.submeshes) per_submesh.push_back(own[sm.material]);
+        auto mesh = db_.add_mesh((*levels)[l].mesh, per_submesh);
         if (!mesh) return mesh.err();
-        model.levels.push_back({.mesh = *mesh, .min_pixels = level_pixels[l]});
+        model.levels.push_back({.mesh = *mesh, .min_pixels = options_.lod_pixels[l]});
     }
+    // The impostor: the figure baked into views around it, once per variant (the suit's in its
+    // colour), drawn as a quad with each atlas's material.
+    lod_level impostor{.min_pixels = 0.0f};
+    for (std::size_t v = 0; v < model.variants.size(); ++v) {
+        mesh_data dressed = figure;
+        if (v == 1)
+            for (material_data& md : dressed.materials) md.diffuse = suit_color;
+        auto baked = impostor_atlas::bake(backend_, dressed, {.views = options_.impostor_views});
+        if (!baked) return baked.err();
+        impostors_.push_back(std::make_unique<impostor_atlas>(std::move(*baked)));
+        auto pipeline = backend_.create_pipeline(impostors_.back()->pipeline());
+        if (!pipeline) return pipeline.err();
+        pipelines_.push_back(*pipeline);
+        auto params = backend_.create_parameter_block(impostors_.back()->parameters(glm::vec3(light), light.w));
+        if (!params) return params.err();
+        parameters_.push_back(*params);
+        auto mat = db_.add_material({.name = "crowd.impostor" + std::to_string(v), .passes = {{*pipeline, *params}}});
+        if (!mat) return mat.err();
+        impostor.materials.push_back(*mat);
+    }
+    auto quad = db_.add_mesh(impostors_.front()->quad(), std::span(impostor.materials.data(), 1));
+    if (!quad) return quad.err();
+    impostor.mesh = *quad;
+    model.levels.push_back(impostor);
     auto set = instance_set::create(db_, model);
     if (!set) return set.err();
     agents_ = std::make_unique<instance_set>(std::move(*set));
@@ -101,7 +132,12 @@ status crowd::build(const mesh_data& figure) {
     ground.normals.assign(4, {0, 1, 0});
     ground.indices = {0, 3, 2, 0, 2, 1};  // counter-clockwise seen from above
     ground.submeshes = {{0, 6, 0}};
-    auto ground_material = material("ground", {0.42f, 0.48f, 0.36f, 1.0f});
+    // Its own pipeline: the figure's vertices may carry more than the ground's.
+    auto ground_pipeline = backend_.create_pipeline(
+        {.name = "crowd.ground", .program = "lambert", .format = interleaved_format(ground), .cull = cull_mode::back});
+    if (!ground_pipeline) return ground_pipeline.err();
+    pipelines_.push_back(*ground_pipeline);
+    auto ground_material = material("ground", {0.42f, 0.48f, 0.36f, 1.0f}, *ground_pipeline);
     if (!ground_material) return ground_material.err();
     auto ground_mesh = db_.add_mesh(ground, std::span(&*ground_material, 1));
     if (!ground_mesh) return ground_mesh.err();

@@ -206,10 +206,10 @@ status scene::build_crowd(const scene_config& config) {
     triangles_per_instance_ = static_cast<std::uint32_t>(figure.indices.size() / 3);
     db_ = std::make_unique<scene_database>(backend_);
     renderer_ = std::make_unique<pace::renderer>(backend_, *db_, config.width, config.height);
-    auto c = crowd::create(backend_, *db_, *renderer_,
-                           {.agents = config.instances, .width = config.width, .height = config.height,
-                            .orbit = config.orbit, .lod = config.lod},
-                           figure);
+    crowd::options co{.agents = config.instances, .width = config.width, .height = config.height,
+                      .orbit = config.orbit, .lod = config.lod, .impostor_views = config.impostor_views};
+    if (!config.lod_pixels.empty()) co.lod_pixels = config.lod_pixels;
+    auto c = crowd::create(backend_, *db_, *renderer_, co, figure);
     if (!c) return c.err();
     walkers_ = std::move(*c);
     side_ = static_cast<std::uint32_t>(2.0f * walkers_->ground_half());

@@ -19,8 +19,16 @@ struct lod_generate_options {
     float max_error = 0.05f;
 };
 
+struct lod_mesh {
+    mesh_data mesh;
+    // The largest geometric deviation from the mesh, relative to its extent (meshopt's error,
+    // the largest over the submeshes): drawn at d pixels across, the level is off by about
+    // error * d pixels, so it may stand in for level 0 below 0.5 / error pixels.
+    float error = 0.0f;
+};
+
 // Level 0 (the mesh, its indices optimised) first, then one mesh per ratio. A submesh that
 // cannot be simplified as far keeps what meshopt_simplify reached, then the sloppy simplifier's.
-result<std::vector<mesh_data>> generate_lods(const mesh_data& mesh, const lod_generate_options& options = {});
+result<std::vector<lod_mesh>> generate_lods(const mesh_data& mesh, const lod_generate_options& options = {});
 
 }  // namespace pace

@@ -33,7 +33,9 @@ class scene_database;
 struct lod_level {
     mesh_handle mesh;
     float min_pixels = 0.0f;   // drawn while the projected diameter is at least this (lod.hpp)
-    material_handle material;  // drawn with this for every submesh (an impostor's); none: the variant's
+    // Drawn with these for every submesh, one per variant (an impostor's atlas of each), or one
+    // for all variants; none: the variant's material (or the mesh's own).
+    std::vector<material_handle> materials;
 };
 
 struct crowd_model {

@@ -14,6 +14,7 @@
 
 #include "pace/backend.hpp"
 #include "pace/default_pass.hpp"
+#include "pace/impostor_bake.hpp"
 #include "pace/instance_set.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
@@ -27,6 +28,11 @@ public:
         std::uint32_t width = 1280, height = 720;
         bool orbit = false;  // circle the camera (0.5 degrees per frame) instead of standing still
         bool lod = true;     // false: every agent at level 0
+        // Per mesh level k, the projected diameter in pixels below which an agent leaves it for
+        // level k + 1 (decreasing; the level after the last mesh level is the impostor).
+        std::vector<float> lod_pixels{120.0f, 40.0f};
+        std::vector<float> lod_ratios{0.25f};  // triangles kept by the mesh levels 1, 2, ...
+        std::uint32_t impostor_views = 32;
     };
     // `figure`: the agent's mesh (feet at y = 0, facing +Z, about 1.8 tall, with normals).
     static result<std::unique_ptr<crowd>> create(backend& b, scene_database& db, renderer& r, const options& o,
@@ -62,6 +68,7 @@ private:
     std::vector<float> vx_, vz_;
     default_pass* world_ = nullptr;
     std::uint64_t frame_ = 0;
+    std::vector<std::unique_ptr<impostor_atlas>> impostors_;  // one per material variant
     std::vector<pipeline_handle> pipelines_;
     std::vector<parameter_block_handle> parameters_;
 };

@@ -1,0 +1,183 @@
+#include "pace/impostor_bake.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "pace/default_pass.hpp"
+#include "pace/instance.hpp"
+#include "pace/mesh_normals.hpp"
+#include "pace/renderer.hpp"
+#include "pace/scene_database.hpp"
+
+namespace pace {
+
+namespace {
+
+constexpr std::uint32_t max_views = 64, max_tile = 1024, max_atlas_width = 8192;
+
+// The bake's own resources: its pipelines and parameter blocks, destroyed after the frames
+// that use them are done.
+struct bake_resources {
+    backend& b;
+    std::vector<pipeline_handle> pipelines;
+    std::vector<parameter_block_handle> blocks;
+    ~bake_resources() {
+        (void)b.finish();
+        for (parameter_block_handle p : blocks) (void)b.destroy(p);
+        for (pipeline_handle p : pipelines) (void)b.destroy(p);
+    }
+};
+
+}  // namespace
+
+result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, const impostor_options& o) {
+    if (in.positions.empty() || in.indices.empty() || in.submeshes.empty())
+        return make_error(log_code::invalid_argument, "impostor: mesh '" + in.name + "' has no geometry");
+    if (o.views == 0 || o.views > max_views)
+        return make_error(log_code::out_of_range, "impostor: " + std::to_string(o.views) + " views (1 to 64)");
+    if (o.tile_width == 0 || o.tile_height == 0 || o.tile_width > max_tile || o.tile_height > max_tile ||
+        o.views * o.tile_width > max_atlas_width)
+        return make_error(log_code::out_of_range, "impostor: tiles of " + std::to_string(o.tile_width) + "x" +
+                                                      std::to_string(o.tile_height) + " (1 to 1024 each, " +
+                                                      std::to_string(max_atlas_width) + " wide in all)");
+    for (const submesh_data& sm : in.submeshes)
+        if (sm.material >= in.materials.size())
+            return make_error(log_code::invalid_argument, "impostor: mesh '" + in.name + "' has a submesh without a material");
+    mesh_data m = in;
+    fill_normals(m);
+
+    // The silhouette from any direction around +Y: the widest distance from the axis, and the
+    // height range, a little padded so the filter never reaches a neighbouring tile.
+    float half_width = 0.0f, lo = INFINITY, hi = -INFINITY;
+    for (const glm::vec3& p : m.positions) {
+        half_width = std::max(half_width, std::sqrt(p.x * p.x + p.z * p.z));
+        lo = std::min(lo, p.y);
+        hi = std::max(hi, p.y);
+    }
+    const float pad_x = half_width * (1.0f / float(o.tile_width)) * 2.0f + 1e-4f;
+    const float pad_y = (hi - lo) * (1.0f / float(o.tile_height)) * 2.0f + 1e-4f;
+    half_width += pad_x;
+    lo -= pad_y;
+    hi += pad_y;
+
+    impostor_atlas out(b);
+    out.views_ = o.views;
+    out.quad_.name = in.name + ".impostor";
+    out.quad_.positions = {{-half_width, lo, 0}, {half_width, lo, 0}, {half_width, hi, 0}, {-half_width, hi, 0}};
+    out.quad_.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    out.quad_.indices = {0, 1, 2, 0, 2, 3};
+    out.quad_.submeshes = {{0, 6, 0}};
+    out.quad_.materials = {{"impostor", glm::vec4(1.0f), {}}};
+
+    const std::uint32_t width = o.views * o.tile_width, height = o.tile_height;
+    for (auto [target, texture, name] : {std::tuple{&out.albedo_target_, &out.albedo_texture_, "albedo"},
+                                         std::tuple{&out.normal_target_, &out.normal_texture_, "normals"}}) {
+        auto t = b.create_render_target({.name = in.name + ".impostor." + name, .width = width, .height = height});
+        if (!t) return t.err();
+        *target = *t;
+        auto tex = b.target_texture(*t);
+        if (!tex) return tex.err();
+        *texture = *tex;
+    }
+
+    // The mesh twice: with its materials' colours (flat, unlit) and with its normals as colour.
+    bake_resources res{b, {}, {}};
+    scene_database db(b);
+    const vertex_format format = interleaved_format(m);
+    auto flat = b.create_pipeline(
+        {.name = "impostor.bake.albedo", .program = "flat_color", .format = format.with_only({vertex_semantic::position})});
+    if (!flat) return flat.err();
+    res.pipelines.push_back(*flat);
+    auto normal = b.create_pipeline({.name = "impostor.bake.normals", .program = "impostor_normal",
+                                     .format = format.with_only({vertex_semantic::position, vertex_semantic::normal}),
+                                     .instance_inputs = instance_input::transform});
+    if (!normal) return normal.err();
+    res.pipelines.push_back(*normal);
+    auto block = [&](const std::string& name, glm::vec4 constants) -> result<parameter_block_handle> {
+        parameter_block_desc pd{.name = name};
+        pd.set_constants(constants);
+        auto p = b.create_parameter_block(pd);
+        if (!p) return p.err();
+        res.blocks.push_back(*p);
+        return *p;
+    };
+    std::vector<material_handle> colours;
+    for (const material_data& md : m.materials) {
+        auto p = block("impostor.bake." + md.name, glm::vec4(glm::vec3(md.diffuse), 1.0f));
+        if (!p) return p.err();
+        auto mat = db.add_material({.name = "impostor.bake." + md.name, .passes = {{*flat, *p}}});
+        if (!mat) return mat.err();
+        colours.push_back(*mat);
+    }
+    auto normal_block = block("impostor.bake.normals", glm::vec4(0.0f));
+    if (!normal_block) return normal_block.err();
+    auto normal_material = db.add_material({.name = "impostor.bake.normals", .passes = {{*normal, *normal_block}}});
+    if (!normal_material) return normal_material.err();
+    std::vector<material_handle> per_submesh, normals_only;
+    for (const submesh_data& sm : m.submeshes) {
+        per_submesh.push_back(colours[sm.material]);
+        normals_only.push_back(*normal_material);
+    }
+    auto albedo_mesh = db.add_mesh(m, per_submesh);
+    if (!albedo_mesh) return albedo_mesh.err();
+    auto normal_mesh = db.add_mesh(m, normals_only);
+    if (!normal_mesh) return normal_mesh.err();
+
+    // One frame per atlas: a pass per view, each into its tile, looking at the axis from
+    // azimuth 2πk/views with an orthographic camera that frames the quad.
+    float radius = 0.0f;
+    for (const glm::vec3& p : m.positions) radius = std::max(radius, glm::length(p - glm::vec3(0, 0.5f * (lo + hi), 0)));
+    const float distance = 2.0f * radius + 1.0f;
+    const float centre = 0.5f * (lo + hi);
+    for (auto [target, mesh] : {std::pair{out.albedo_target_, *albedo_mesh}, std::pair{out.normal_target_, *normal_mesh}}) {
+        renderer r(b, db, width, height);
+        r.set_threads(1);
+        if (!r.submit(instance(mesh, glm::mat4(1.0f)))) return make_error(log_code::invalid_argument, "impostor: mesh not drawable");
+        for (std::uint32_t k = 0; k < o.views; ++k) {
+            auto pass = std::make_unique<default_pass>("impostor.view" + std::to_string(k));
+            pass->target = target;
+            pass->target_size = {width, height};
+            pass->viewport = {int(k * o.tile_width), 0, int(o.tile_width), int(o.tile_height)};
+            pass->clear_color = glm::vec4(0.0f);
+            // The first view clears the atlas; each later one the depth only (its colour tile is
+            // still empty).
+            pass->clear_flags = k == 0 ? clear_color_bit | clear_depth_bit : clear_depth_bit;
+            const float a = 2.0f * std::numbers::pi_v<float> * float(k) / float(o.views);
+            const glm::vec3 axis(0.0f, centre, 0.0f);
+            pass->camera.look_at(axis + glm::vec3(std::sin(a), 0.0f, std::cos(a)) * distance, axis);
+            pass->camera.set_orthographic(-half_width, half_width, lo - centre, hi - centre, 0.01f, 2.0f * distance);
+            r.add_pass(std::move(pass));
+        }
+        if (status st = r.render(); !st) return make_error(st.err().code, "impostor: baking '" + in.name + "': " + st.err().message);
+    }
+    return out;
+}
+
+impostor_atlas::impostor_atlas(impostor_atlas&& other) noexcept
+    : backend_(other.backend_), albedo_target_(other.albedo_target_), normal_target_(other.normal_target_),
+      albedo_texture_(other.albedo_texture_), normal_texture_(other.normal_texture_), views_(other.views_),
+      quad_(std::move(other.quad_)) {
+    other.albedo_target_ = other.normal_target_ = {};
+}
+
+impostor_atlas::~impostor_atlas() {
+    for (render_target_handle t : {albedo_target_, normal_target_})
+        if (t.valid()) (void)backend_->destroy(t);
+}
+
+pipeline_desc impostor_atlas::pipeline() const {
+    return {.name = quad_.name, .program = "impostor", .format = interleaved_format(quad_), .cull = cull_mode::back};
+}
+
+parameter_block_desc impostor_atlas::parameters(const glm::vec3& towards_light, float ambient) const {
+    parameter_block_desc pd{.name = quad_.name};
+    const glm::vec4 constants[2] = {glm::vec4(glm::normalize(towards_light), ambient),
+                                    glm::vec4(float(views_), 0, 0, 0)};
+    pd.set_constants(constants);
+    const sampler_desc clamped{.filter = texture_filter::linear, .repeat = false};
+    pd.textures = {{albedo_texture_, clamped}, {normal_texture_, clamped}};
+    return pd;
+}
+
+}  // namespace pace
