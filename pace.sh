@@ -38,7 +38,8 @@ usage: ./pace.sh COMMAND [ARGS]
                         (default 320x180): resident memory and live objects must stay flat
   results               build, then regenerate the README's Results: compare on gl and vk
                         (1280x720 and 320x180), instance sweeps on gl and vk, thread
-                        sweeps at 1M instances on null, gl and vk; into docs/results/
+                        sweeps at 1M instances on null, gl and vk, and the crowd scene
+                        (bench/crowd.sh); into docs/results/
   help                  this text
 USAGE
 }
@@ -128,9 +129,12 @@ case "$cmd" in
         --report out/sweep.json "$@"
       # The layered frame: sky box, the crowd on the ground, a HUD.
       ./build/bin/pacemark --scene showcase --frames 1 --warmup 40 --out out/showcase.png --quiet
+      # The living crowd: 10,000 agents walking, LOD levels and impostors.
+      ./build/bin/pacemark --scene crowd --frames 1 --warmup 30 --out out/crowd.png --quiet
     fi
     echo "pace.sh: image out/pacemark.png, report out/pacemark.json, trace out/trace.json (Perfetto),"
-    [ -n "$sweep" ] && echo "         sweep out/sweep.json and out/sweep.csv, plot out/sweep.svg, showcase out/showcase.png"
+    [ -n "$sweep" ] && echo "         sweep out/sweep.json and out/sweep.csv, plot out/sweep.svg, showcase out/showcase.png," \
+                            "crowd out/crowd.png"
     true
     ;;
   test)
@@ -202,6 +206,8 @@ case "$cmd" in
       --report docs/results/threads-gl.json
     ./build/bin/pacemark --backend vk --instances 1000000 --sweep threads=1,2 --frames 20 --warmup 3 \
       --report docs/results/threads-vk.json
+    # The crowd scene at 10k, 100k and 1M agents, LOD on and off, and its update stage.
+    bench/crowd.sh docs/results
     echo "pace.sh: docs/results/ (machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
     ;;
   help|-h|--help) usage ;;

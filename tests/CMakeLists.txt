@@ -5,6 +5,7 @@ add_executable(pace_unit_tests
   unit/test_camera.cpp
   unit/test_capture.cpp
   unit/test_command_stream.cpp
+  unit/test_crowd_parallel.cpp
   unit/test_cull_grid.cpp
   unit/test_determinism.cpp
   unit/test_first_fit.cpp
@@ -35,7 +36,8 @@ gtest_discover_tests(pace_unit_tests
 
 # The parallel tests, also in their own executable with the label parallel: the TSan build
 # (./pace.sh test --sanitize=thread) runs these.
-add_executable(pace_parallel_tests unit/test_cull_grid.cpp unit/test_determinism.cpp unit/test_radix_sort.cpp unit/test_render_thread.cpp)
+add_executable(pace_parallel_tests unit/test_crowd_parallel.cpp unit/test_cull_grid.cpp unit/test_determinism.cpp
+               unit/test_radix_sort.cpp unit/test_render_thread.cpp)
 target_link_libraries(pace_parallel_tests PRIVATE pace_core pace_scenes GTest::gtest_main)
 gtest_discover_tests(pace_parallel_tests
   TEST_PREFIX parallel.
@@ -82,6 +84,7 @@ add_library(pace_conformance STATIC
   conformance/scenes_raster.cpp
   conformance/scenes_renderer.cpp
   conformance/scenes_passes.cpp
+  conformance/scenes_crowd.cpp
   conformance/suite.cpp
 )
 target_link_libraries(pace_conformance PUBLIC pace_test_support pace_compare pace_scenes)
@@ -111,8 +114,8 @@ tool_cli_test(compare.differs 1 "differs: 4096 of 4096 pixels"
               --diff ${CMAKE_CURRENT_BINARY_DIR}/cli/clear-diff.png)
 tool_cli_test(compare.within_tolerance 0 "within tolerance: 0 of 9216 pixels"
               $<TARGET_FILE:pace-compare> ${GOLDEN}/obj_lambert-gl.png ${GOLDEN}/obj_lambert-vk.png --tolerance 1)
-tool_cli_test(compare.edge_shift 0 "2 excused by the edge shift"
-              $<TARGET_FILE:pace-compare> ${GOLDEN}/pacemark_edge_tie-gl.png ${GOLDEN}/pacemark_edge_tie-vk.png --shift 1)
+tool_cli_test(compare.edge_shift 0 "4 excused by the edge shift"
+              $<TARGET_FILE:pace-compare> ${GOLDEN}/debug_bounds-gl.png ${GOLDEN}/debug_bounds-vk.png --shift 1)
 tool_cli_test(compare.json 1 "\"differing_pixels\": 4096"
               $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/texture_nearest.png --json)
 tool_cli_test(compare.size_mismatch 2 "sizes differ: 64x64 against 16x16; images of different sizes cannot be compared"
@@ -203,6 +206,23 @@ if(TARGET pacemark)
                    env VK_ICD_FILENAMES=${OUT}/no-such-icd.json $<TARGET_FILE:pacemark> --backend vk --frames 1)
   set_tests_properties(cli.pacemark.vk.no_driver PROPERTIES LABELS "backend;cli")
   pacemark_gl_cli_test(gl_and_vk_agree 0 "pixels differing from gl's image: 0" --backend gl,vk --frames 1 --warmup 0)
+  # The crowd scene.
+  pacemark_cli_test(crowd_reports_levels 0 "\"lod_instances\": ["
+                    --backend null --scene crowd --instances 2000 --frames 2 --warmup 0 --report ${OUT}/crowd.json --quiet
+                    --print-report)
+  pacemark_cli_test(crowd_lod_off_draws_level_0 0 ", 1: 0, 2: 0 instances (--lod off"
+                    --backend null --scene crowd --instances 2000 --frames 1 --warmup 0 --lod off)
+  pacemark_cli_test(crowd_flag_needs_crowd 2 "flag '--lod' belongs to the crowd scene; add '--scene crowd'" --lod off)
+  pacemark_cli_test(crowd_bad_lod 2 "flag '--lod' expects on, off or colors, got 'maybe'" --scene crowd --lod maybe)
+  pacemark_cli_test(crowd_thresholds_out_of_order 2 "flag '--lod-pixels' expects two decreasing pixel sizes"
+                    --scene crowd --lod-pixels 20,40)
+  pacemark_cli_test(crowd_no_baselines 2 "flag '--scene crowd' draws an instance set" --scene crowd --compare)
+  pacemark_gl_cli_test(crowd_gl_and_vk_agree 0 "pixels differing from gl's image: 0"
+                       --backend gl,vk --scene crowd --instances 3000 --frames 1 --warmup 0 --size 320x180)
+  add_test(NAME cli.pacemark.vk.crowd_validation_clean
+           COMMAND ${EXPECT} 0 "!vk validation" env VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation
+                   $<TARGET_FILE:pacemark> --backend vk --scene crowd --instances 3000 --frames 3 --warmup 0 --size 160x90)
+  set_tests_properties(cli.pacemark.vk.crowd_validation_clean PROPERTIES LABELS "backend;cli")
   pacemark_cli_test(compare_needs_gl_or_vk 2 "flag '--compare' needs --backend gl or vk" --backend null --compare)
   pacemark_gl_cli_test(egl_report 0 "\"draw_calls\": 6"
                        --context egl --frames 2 --warmup 0 --size 160x90 --report ${OUT}/egl.json --quiet --print-report)

@@ -50,5 +50,6 @@ const conformance_scene* find_scene(std::string_view name);
 void add_raster_scenes(std::vector<conformance_scene>& out);    // streams recorded by hand
 void add_renderer_scenes(std::vector<conformance_scene>& out);  // through the renderer
 void add_pass_scenes(std::vector<conformance_scene>& out);      // the multi-pass renderer's passes and materials
+void add_crowd_scenes(std::vector<conformance_scene>& out);     // instance sets: tints, LOD levels, impostors
 
 }  // namespace pace::conformance

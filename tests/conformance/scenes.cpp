@@ -8,6 +8,7 @@ const std::vector<conformance_scene>& all_scenes() {
         add_raster_scenes(out);
         add_renderer_scenes(out);
         add_pass_scenes(out);
+        add_crowd_scenes(out);
         return out;
     }();
     return scenes;

@@ -276,13 +276,10 @@ void add_renderer_scenes(std::vector<conformance_scene>& out) {
         .draw = [](scene_kit& k) { return draw_pacemark(k, 100000, 30, 0); },
     });
     out.push_back({
-        .name = "pacemark_edge_tie",
-        .what = "Pacemark at 1280x720, frame 104: two pixels on shared edges break the fill-rule tie differently",
+        .name = "pacemark_1280",
+        .what = "Pacemark at 1280x720, frame 104 (where the fill rule once broke a tie on a shared edge differently)",
         .width = 1280,
         .height = 720,
-        .edge_rule = "GL breaks top-left fill-rule ties in y-up window coordinates, Vulkan in y-down framebuffer "
-                     "coordinates; on an edge exactly shared by two faces the other face can win (2 pixels here, "
-                     "at mirrored rows 121 and 598)",
         .draw = [](scene_kit& k) { return draw_pacemark(k, 8000, 104, 0); },
     });
     out.push_back({

@@ -71,22 +71,22 @@ TEST(oracle_controls_exact, flat_scenes_reject_one_changed_pixel) {
 }
 
 TEST(oracle_controls_edge, the_edge_rule_excuses_the_documented_tie_and_nothing_more) {
-    const conformance_scene& scene = *find_scene("pacemark_edge_tie");
+    const conformance_scene& scene = *find_scene("debug_bounds");
     ASSERT_FALSE(scene.edge_rule.empty());
     const goldens g{default_golden_dir()};
     auto gl = g.load(scene, "gl"), vk = g.load(scene, "vk");
     ASSERT_TRUE(gl.ok() && vk.ok());
     const verdict backends = judge(scene, *vk, *gl);
     ASSERT_TRUE(backends.ok) << backends.message;
-    EXPECT_EQ(backends.stats->excused, 2u);  // the two tie pixels, and they alone
-    EXPECT_EQ(backends.stats->differing, 2u);
+    EXPECT_EQ(backends.stats->excused, 4u);  // the box's four corners (line ends), and they alone
+    EXPECT_EQ(backends.stats->differing, 4u);
     // Without the rule the same images differ; with it, a shifted or recoloured picture still fails.
     conformance_scene strict = scene;
     strict.edge_rule.clear();
     EXPECT_FALSE(judge(strict, *vk, *gl).ok);
     EXPECT_FALSE(judge(scene, shifted_right(*gl), *gl).ok);
     EXPECT_FALSE(judge(scene, channels_swapped(*gl), *gl).ok);
-    EXPECT_FALSE(judge(scene, one_pixel_changed(*gl, 640, 360), *gl).ok);
+    EXPECT_FALSE(judge(scene, one_pixel_changed(*gl, 128, 128), *gl).ok);
 }
 
 TEST(golden_oracle, a_missing_golden_fails_and_says_how_to_make_one) {
