@@ -8,7 +8,7 @@
 // off by more than 8/255 at 100k agents, against 3.4%), and it turns early depth tests off.
 PACE_UBO(1, 0, 1) uniform material_block {
     vec4 light_direction;  // xyz: towards the light, world space, unit length; w: ambient
-    vec4 atlas;            // x: views
+    vec4 atlas;            // x: views; y: centre height; z: rows; w: radians between rows
 } material;
 PACE_TEXTURE(1, 1, 0) uniform sampler2D albedo_atlas;
 PACE_TEXTURE(1, 2, 1) uniform sampler2D normal_atlas;

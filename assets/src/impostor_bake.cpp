@@ -36,8 +36,12 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
         return make_error(log_code::invalid_argument, "impostor: mesh '" + in.name + "' has no geometry");
     if (o.views == 0 || o.views > max_views)
         return make_error(log_code::out_of_range, "impostor: " + std::to_string(o.views) + " views (1 to 64)");
+    if (o.elevations == 0 || o.elevations > 8 || !(o.elevation_step >= 0.0f) ||
+        float(o.elevations - 1) * o.elevation_step > 1.5708f)
+        return make_error(log_code::out_of_range, "impostor: " + std::to_string(o.elevations) + " elevations " +
+                                                      std::to_string(o.elevation_step) + " rad apart (1 to 8, at most 90 degrees up)");
     if (o.tile_width == 0 || o.tile_height == 0 || o.tile_width > max_tile || o.tile_height > max_tile ||
-        o.views * o.tile_width > max_atlas_width)
+        o.views * o.tile_width > max_atlas_width || o.elevations * o.tile_height > max_atlas_width)
         return make_error(log_code::out_of_range, "impostor: tiles of " + std::to_string(o.tile_width) + "x" +
                                                       std::to_string(o.tile_height) + " (1 to 1024 each, " +
                                                       std::to_string(max_atlas_width) + " wide in all)");
@@ -47,14 +51,31 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
     mesh_data m = in;
     fill_normals(m);
 
-    // The silhouette from any direction around +Y: the widest distance from the axis, and the
-    // height range, a little padded so the filter never reaches a neighbouring tile.
-    float half_width = 0.0f, lo = INFINITY, hi = -INFINITY;
+    // The silhouette from any of the directions: across, the widest distance from the axis;
+    // up, the extent along each view's up vector about the middle of the mesh's height. A
+    // little padding keeps the filter from reaching a neighbouring tile.
+    float half_width = 0.0f, bottom = INFINITY, top = -INFINITY;
     for (const glm::vec3& p : m.positions) {
         half_width = std::max(half_width, std::sqrt(p.x * p.x + p.z * p.z));
-        lo = std::min(lo, p.y);
-        hi = std::max(hi, p.y);
+        bottom = std::min(bottom, p.y);
+        top = std::max(top, p.y);
     }
+    const float centre = 0.5f * (bottom + top);
+    auto view_direction = [&](std::uint32_t k, std::uint32_t row) {
+        const float a = 2.0f * std::numbers::pi_v<float> * float(k) / float(o.views), e = float(row) * o.elevation_step;
+        return glm::vec3(std::sin(a) * std::cos(e), std::sin(e), std::cos(a) * std::cos(e));
+    };
+    float lo = INFINITY, hi = -INFINITY;
+    for (std::uint32_t row = 0; row < o.elevations; ++row)
+        for (std::uint32_t k = 0; k < o.views; ++k) {
+            const glm::vec3 d = view_direction(k, row);
+            const glm::vec3 up = glm::normalize(glm::vec3(0, 1, 0) - d * d.y);  // the camera's up
+            for (const glm::vec3& p : m.positions) {
+                const float y = glm::dot(p - glm::vec3(0, centre, 0), up);
+                lo = std::min(lo, y);
+                hi = std::max(hi, y);
+            }
+        }
     const float pad_x = half_width * (1.0f / float(o.tile_width)) * 2.0f + 1e-4f;
     const float pad_y = (hi - lo) * (1.0f / float(o.tile_height)) * 2.0f + 1e-4f;
     half_width += pad_x;
@@ -63,6 +84,9 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
 
     impostor_atlas out(b);
     out.views_ = o.views;
+    out.elevations_ = o.elevations;
+    out.step_ = o.elevation_step;
+    out.centre_ = centre;
     out.quad_.name = in.name + ".impostor";
     out.quad_.positions = {{-half_width, lo, 0}, {half_width, lo, 0}, {half_width, hi, 0}, {-half_width, hi, 0}};
     out.quad_.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
@@ -70,7 +94,7 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
     out.quad_.submeshes = {{0, 6, 0}};
     out.quad_.materials = {{"impostor", glm::vec4(1.0f), {}}};
 
-    const std::uint32_t width = o.views * o.tile_width, height = o.tile_height;
+    const std::uint32_t width = o.views * o.tile_width, height = o.elevations * o.tile_height;
     for (auto [target, texture, name] : {std::tuple{&out.albedo_target_, &out.albedo_texture_, "albedo"},
                                          std::tuple{&out.normal_target_, &out.normal_texture_, "normals"}}) {
         auto t = b.create_render_target({.name = in.name + ".impostor." + name, .width = width, .height = height});
@@ -124,31 +148,30 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
     auto normal_mesh = db.add_mesh(m, normals_only);
     if (!normal_mesh) return normal_mesh.err();
 
-    // One frame per atlas: a pass per view, each into its tile, looking at the axis from
-    // azimuth 2πk/views with an orthographic camera that frames the quad.
+    // One frame per atlas: a pass per view, each into its tile, looking at the middle of the
+    // axis from its direction with an orthographic camera that frames the quad.
     float radius = 0.0f;
-    for (const glm::vec3& p : m.positions) radius = std::max(radius, glm::length(p - glm::vec3(0, 0.5f * (lo + hi), 0)));
+    for (const glm::vec3& p : m.positions) radius = std::max(radius, glm::length(p - glm::vec3(0, centre, 0)));
     const float distance = 2.0f * radius + 1.0f;
-    const float centre = 0.5f * (lo + hi);
     for (auto [target, mesh] : {std::pair{out.albedo_target_, *albedo_mesh}, std::pair{out.normal_target_, *normal_mesh}}) {
         renderer r(b, db, width, height);
         r.set_threads(1);
         if (!r.submit(instance(mesh, glm::mat4(1.0f)))) return make_error(log_code::invalid_argument, "impostor: mesh not drawable");
-        for (std::uint32_t k = 0; k < o.views; ++k) {
-            auto pass = std::make_unique<default_pass>("impostor.view" + std::to_string(k));
-            pass->target = target;
-            pass->target_size = {width, height};
-            pass->viewport = {int(k * o.tile_width), 0, int(o.tile_width), int(o.tile_height)};
-            pass->clear_color = glm::vec4(0.0f);
-            // The first view clears the atlas; each later one the depth only (its colour tile is
-            // still empty).
-            pass->clear_flags = k == 0 ? clear_color_bit | clear_depth_bit : clear_depth_bit;
-            const float a = 2.0f * std::numbers::pi_v<float> * float(k) / float(o.views);
-            const glm::vec3 axis(0.0f, centre, 0.0f);
-            pass->camera.look_at(axis + glm::vec3(std::sin(a), 0.0f, std::cos(a)) * distance, axis);
-            pass->camera.set_orthographic(-half_width, half_width, lo - centre, hi - centre, 0.01f, 2.0f * distance);
-            r.add_pass(std::move(pass));
-        }
+        for (std::uint32_t row = 0; row < o.elevations; ++row)
+            for (std::uint32_t k = 0; k < o.views; ++k) {
+                auto pass = std::make_unique<default_pass>("impostor.view" + std::to_string(row) + "." + std::to_string(k));
+                pass->target = target;
+                pass->target_size = {width, height};
+                pass->viewport = {int(k * o.tile_width), int(row * o.tile_height), int(o.tile_width), int(o.tile_height)};
+                pass->clear_color = glm::vec4(0.0f);
+                // The first view clears the atlas; each later one the depth only (its colour tile
+                // is still empty).
+                pass->clear_flags = row == 0 && k == 0 ? clear_color_bit | clear_depth_bit : clear_depth_bit;
+                const glm::vec3 axis(0.0f, centre, 0.0f);
+                pass->camera.look_at(axis + view_direction(k, row) * distance, axis);
+                pass->camera.set_orthographic(-half_width, half_width, lo, hi, 0.01f, 2.0f * distance);
+                r.add_pass(std::move(pass));
+            }
         if (status st = r.render(); !st) return make_error(st.err().code, "impostor: baking '" + in.name + "': " + st.err().message);
     }
     return out;
@@ -157,7 +180,7 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
 impostor_atlas::impostor_atlas(impostor_atlas&& other) noexcept
     : backend_(other.backend_), albedo_target_(other.albedo_target_), normal_target_(other.normal_target_),
       albedo_texture_(other.albedo_texture_), normal_texture_(other.normal_texture_), views_(other.views_),
-      quad_(std::move(other.quad_)) {
+      elevations_(other.elevations_), step_(other.step_), centre_(other.centre_), quad_(std::move(other.quad_)) {
     other.albedo_target_ = other.normal_target_ = {};
 }
 
@@ -173,7 +196,7 @@ pipeline_desc impostor_atlas::pipeline() const {
 parameter_block_desc impostor_atlas::parameters(const glm::vec3& towards_light, float ambient) const {
     parameter_block_desc pd{.name = quad_.name};
     const glm::vec4 constants[2] = {glm::vec4(glm::normalize(towards_light), ambient),
-                                    glm::vec4(float(views_), 0, 0, 0)};
+                                    glm::vec4(float(views_), centre_, float(elevations_), step_)};
     pd.set_constants(constants);
     const sampler_desc clamped{.filter = texture_filter::linear, .repeat = false};
     pd.textures = {{albedo_texture_, clamped}, {normal_texture_, clamped}};

@@ -103,7 +103,8 @@ status crowd::build(const mesh_data& figure) {
         mesh_data dressed = figure;
         if (v == 1)
             for (material_data& md : dressed.materials) md.diffuse = suit_color;
-        auto baked = impostor_atlas::bake(backend_, dressed, {.views = options_.impostor_views});
+        auto baked = impostor_atlas::bake(backend_, dressed,
+                                          {.views = options_.impostor_views, .elevations = options_.impostor_elevations});
         if (!baked) return baked.err();
         impostors_.push_back(std::make_unique<impostor_atlas>(std::move(*baked)));
         auto pipeline = backend_.create_pipeline(impostors_.back()->pipeline());

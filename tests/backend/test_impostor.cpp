@@ -1,6 +1,7 @@
-// Impostors against their meshes: seen from a baked direction, framed as the bake framed it,
-// the impostor of the shaded box (six colours, so a wrong view or a flip shows) gives the
-// box's own lambert image, within the shaded tolerance (2/255, 0.1% of pixels).
+// Impostors against their meshes: seen from a baked direction (around the axis, or from a row
+// of views above the horizon), framed as the bake framed it, the impostor of the shaded box
+// (six colours, so a wrong view or a flip shows) gives the box's own lambert image, within the
+// shaded tolerance (2/255, 0.1% of pixels).
 #include <cmath>
 #include <numbers>
 
@@ -17,9 +18,11 @@ struct framed_views {
     image_rgba8 mesh, impostor;
 };
 
-framed_views draw_both(backend& b, float azimuth_degrees, std::string& error) {
+framed_views draw_both(backend& b, float azimuth_degrees, std::string& error, float elevation_degrees = 0.0f) {
     const mesh_data box = pacemark::make_shaded_box();
-    auto atlas = impostor_atlas::bake(b, box, {.views = 8, .tile_width = 64, .tile_height = 64});
+    // Three rows of views 12 degrees apart: the elevated view is the third row's.
+    auto atlas = impostor_atlas::bake(
+        b, box, {.views = 8, .elevations = 3, .elevation_step = glm::radians(12.0f), .tile_width = 64, .tile_height = 64});
     if (!atlas) {
         error = atlas.err().message;
         return {};
@@ -51,16 +54,16 @@ framed_views draw_both(backend& b, float azimuth_degrees, std::string& error) {
 
     // The bake's framing: orthographic, the quad's extent filling the 64x64 target.
     const std::vector<glm::vec3>& corners = atlas->quad().positions;
-    const float half_width = corners[1].x, lo = corners[0].y, hi = corners[2].y, centre = 0.5f * (lo + hi);
-    const float a = glm::radians(azimuth_degrees);
+    const float half_width = corners[1].x, lo = corners[0].y, hi = corners[2].y, centre = atlas->centre_height();
+    const float a = glm::radians(azimuth_degrees), e = glm::radians(elevation_degrees);
     const glm::vec3 axis(0.0f, centre, 0.0f);
     framed_views out;
     for (image_rgba8* into : {&out.mesh, &out.impostor}) {
         renderer r(b, db, size, size);
         auto pass = std::make_unique<default_pass>("world");
         pass->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
-        pass->camera.look_at(axis + glm::vec3(std::sin(a), 0.0f, std::cos(a)) * 4.0f, axis);
-        pass->camera.set_orthographic(-half_width, half_width, lo - centre, hi - centre, 0.5f, 8.0f);
+        pass->camera.look_at(axis + glm::vec3(std::sin(a) * std::cos(e), std::sin(e), std::cos(a) * std::cos(e)) * 4.0f, axis);
+        pass->camera.set_orthographic(-half_width, half_width, lo, hi, 0.5f, 8.0f);
         r.add_pass(std::move(pass));
         (void)r.submit(instance(into == &out.mesh ? mesh : quad, glm::mat4(1.0f)));
         if (status st = r.render(); !st) {
@@ -97,6 +100,13 @@ void expect_alike(const framed_views& v) {
 TEST_P(backend_test, an_impostor_seen_from_the_front_gives_its_meshs_image) {
     std::string error;
     const framed_views v = draw_both(*b, 0.0f, error);
+    ASSERT_TRUE(error.empty()) << error;
+    expect_alike(v);
+}
+
+TEST_P(backend_test, an_impostor_seen_from_24_degrees_above_gives_its_meshs_image) {
+    std::string error;
+    const framed_views v = draw_both(*b, 45.0f, error, 24.0f);
     ASSERT_TRUE(error.empty()) << error;
     expect_alike(v);
 }

@@ -100,12 +100,12 @@ result<image_rgba8> draw_impostor(scene_kit& k, float azimuth) {
     if (!quad) return quad.err();
     rs.r.submit(instance(*quad, glm::mat4(1.0f)));
     const std::vector<glm::vec3>& corners = atlas->quad().positions;
-    const float half_width = corners[1].x, lo = corners[0].y, hi = corners[2].y, centre = 0.5f * (lo + hi);
+    const float half_width = corners[1].x, lo = corners[0].y, hi = corners[2].y, centre = atlas->centre_height();
     const glm::vec3 axis(0.0f, centre, 0.0f);
     const float a = glm::radians(azimuth);
     rs.world->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
     rs.world->camera.look_at(axis + glm::vec3(std::sin(a), 0.0f, std::cos(a)) * 4.0f, axis);
-    rs.world->camera.set_orthographic(-half_width, half_width, lo - centre, hi - centre, 0.5f, 8.0f);
+    rs.world->camera.set_orthographic(-half_width, half_width, lo, hi, 0.5f, 8.0f);
     status st = rs.r.render();
     auto img = st ? k.read() : result<image_rgba8>(st.err());
     (void)k.get_backend().finish();

@@ -33,6 +33,11 @@ public:
         std::vector<float> lod_pixels{120.0f, 40.0f};
         std::vector<float> lod_ratios{0.25f};  // triangles kept by the mesh levels 1, 2, ...
         std::uint32_t impostor_views = 32;
+        // Rows of impostor views, 12 degrees apart from the horizon up. Three rows (0, 12 and 24
+        // degrees, for the camera above the crowd) measured no better against the meshes' frame
+        // at 100k agents (3.46% of pixels off by more than 8/255, against 3.40% with one row and
+        // 64 views), so one row, a third of the atlas.
+        std::uint32_t impostor_elevations = 1;
     };
     // `figure`: the agent's mesh (feet at y = 0, facing +Z, about 1.8 tall, with normals).
     static result<std::unique_ptr<crowd>> create(backend& b, scene_database& db, renderer& r, const options& o,
