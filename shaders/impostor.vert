@@ -40,11 +40,14 @@ void main() {
     const float view = mod(floor(atan(local.x, local.z) / step + 0.5) + views, views);
     const float elevation = atan(local.y, length(local.xz));
     const float row = clamp(floor(elevation / max(material.atlas.w, 1e-6) + 0.5), 0.0, material.atlas.z - 1.0);
-    // Facing the eye: across, perpendicular to the axis and the direction to the eye; up,
-    // perpendicular to both (an eye straight above keeps the instance's own +Z as "towards").
+    // Facing the eye about the axis, tilted up to the row's elevation (the view's, not the
+    // eye's: the quad stands as the baked view's camera saw it): across, perpendicular to the
+    // axis and the direction to the eye (an eye straight above keeps the instance's own +X).
     vec3 right = cross(up, to_eye);
     right = dot(right, right) > 1e-12 ? normalize(right) : normalize(column0);
-    const vec3 view_up = normalize(cross(normalize(to_eye), right));
+    const vec3 towards = cross(right, up);  // horizontal, towards the eye
+    const float tilt = row * material.atlas.w;
+    const vec3 view_up = up * cos(tilt) - towards * sin(tilt);
     const vec3 world = centre + (right * position.x + view_up * position.y) * scale;
     v_uv = vec2((view + uv.x) / views, (row + uv.y) / material.atlas.z);
     v_tint = pace_instance_tint;

@@ -60,8 +60,10 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --lod on|off|colors the crowd's levels of detail (default on); off draws every agent at
                       level 0; colors tints each agent by its level (red, green, blue: the impostor)
   --lod-pixels A,B    the crowd's LOD thresholds: the projected size in pixels below which an
-                      agent leaves mesh level 0 and 1 (default 120,40; level 2 is the impostor)
-  --impostor-views N  views around the vertical axis in the impostor atlas (default 32, 1 to 64)
+                      agent leaves mesh level 0 and 1 (default 250,100; level 2 is the impostor)
+  --impostor-views N  views around the vertical axis in the impostor atlas (default 64, 1 to 64)
+  --impostor-elevations N
+                      rows of those views, 12 degrees apart from the horizon up (default 3, to 8)
   --camera still|orbit the crowd's camera: still at the ground's edge (default) or circling
   --freeze            the crowd stands still (no update stage)
   --config FILE.json  the showcase's passes and targets (shadow_map, sky_box, world, post,
@@ -173,9 +175,13 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                               }
                               return o.lod_pixels.size() == 2;
                           },
-                          "two decreasing pixel sizes, e.g. 120,40"}},
+                          "two decreasing pixel sizes, e.g. 250,100"}},
         {"--impostor-views", {[&](const std::string& v) { return parse_u32(v, o.impostor_views, 1) && o.impostor_views <= 64; },
                               "a view count from 1 to 64"}},
+        {"--impostor-elevations", {[&](const std::string& v) {
+                                       return parse_u32(v, o.impostor_elevations, 1) && o.impostor_elevations <= 8;
+                                   },
+                                   "a row count from 1 to 8"}},
         {"--camera", {[&](const std::string& v) { o.orbit = v == "orbit"; return v == "still" || v == "orbit"; },
                       "still or orbit"}},
         {"--config", {[&](const std::string& v) { o.config = v; return !v.empty(); }, "a path to a .json file"}},
@@ -247,7 +253,7 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                                   "--mode and --compare"};
     for (const std::string& a : args)
         if (o.scene != "crowd" && (a.rfind("--lod", 0) == 0 || a.rfind("--camera", 0) == 0 || a == "--freeze" ||
-                                   a.rfind("--impostor-views", 0) == 0))
+                                   a.rfind("--impostor-", 0) == 0))
             return {std::nullopt, "flag '" + a.substr(0, a.find('=')) + "' belongs to the crowd scene; add '--scene crowd'"};
     if (o.scene == "crowd" && (o.compare || o.mode != "pace" || o.resubmit || o.precompiled))
         return {std::nullopt, "flag '--scene crowd' draws an instance set; the baselines, --resubmit and --precompiled "

@@ -27,7 +27,8 @@ struct options {
     bool orbit = false;              // --camera orbit: the crowd's camera circles
     bool freeze = false;             // the crowd stands still (no update)
     std::vector<float> lod_pixels;   // --lod-pixels A,B,C: the crowd's thresholds (empty: its own)
-    std::uint32_t impostor_views = 32;
+    std::uint32_t impostor_views = 64;
+    std::uint32_t impostor_elevations = 3;
     std::string config;              // the showcase's renderer configuration (JSON)
     std::string out;
     std::string report;

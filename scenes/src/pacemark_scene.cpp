@@ -207,7 +207,8 @@ status scene::build_crowd(const scene_config& config) {
     db_ = std::make_unique<scene_database>(backend_);
     renderer_ = std::make_unique<pace::renderer>(backend_, *db_, config.width, config.height);
     crowd::options co{.agents = config.instances, .width = config.width, .height = config.height,
-                      .orbit = config.orbit, .lod = config.lod, .impostor_views = config.impostor_views};
+                      .orbit = config.orbit, .lod = config.lod, .impostor_views = config.impostor_views,
+                      .impostor_elevations = config.impostor_elevations};
     if (!config.lod_pixels.empty()) co.lod_pixels = config.lod_pixels;
     auto c = crowd::create(backend_, *db_, *renderer_, co, figure);
     if (!c) return c.err();

@@ -30,14 +30,13 @@ public:
         bool lod = true;     // false: every agent at level 0
         // Per mesh level k, the projected diameter in pixels below which an agent leaves it for
         // level k + 1 (decreasing; the level after the last mesh level is the impostor).
-        std::vector<float> lod_pixels{120.0f, 40.0f};
+        // The defaults are measured: against the frame with every agent at level 0, the impostor
+        // stands in for the figure more faithfully than the simplified mesh from 100 pixels down
+        // (README, "Crowds").
+        std::vector<float> lod_pixels{250.0f, 100.0f};
         std::vector<float> lod_ratios{0.25f};  // triangles kept by the mesh levels 1, 2, ...
-        std::uint32_t impostor_views = 32;
-        // Rows of impostor views, 12 degrees apart from the horizon up. Three rows (0, 12 and 24
-        // degrees, for the camera above the crowd) measured no better against the meshes' frame
-        // at 100k agents (3.46% of pixels off by more than 8/255, against 3.40% with one row and
-        // 64 views), so one row, a third of the atlas.
-        std::uint32_t impostor_elevations = 1;
+        std::uint32_t impostor_views = 64;
+        std::uint32_t impostor_elevations = 3;  // rows of views, 0, 12 and 24 degrees above the horizon
     };
     // `figure`: the agent's mesh (feet at y = 0, facing +Z, about 1.8 tall, with normals).
     static result<std::unique_ptr<crowd>> create(backend& b, scene_database& db, renderer& r, const options& o,

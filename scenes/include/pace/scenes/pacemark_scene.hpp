@@ -39,7 +39,8 @@ struct scene_config {
     bool orbit = false;  // the crowd scene's camera circles
     bool lod = true;     // the crowd scene: false draws every agent at level 0
     std::vector<float> lod_pixels;  // the crowd scene's thresholds; empty: crowd::options' own
-    std::uint32_t impostor_views = 32;
+    std::uint32_t impostor_views = 64;
+    std::uint32_t impostor_elevations = 3;
 };
 
 // The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),
