@@ -141,8 +141,8 @@ tool_cli_test(conformance.one_scene 0 "conformance: every check passed"
               $<TARGET_FILE:pace-conformance> --scene clear,obj_lambert)
 
 # Window tests (label window): a real GLFW window; pace.sh runs the suite under Xvfb.
-add_executable(pace_window_tests window/test_glfw_window.cpp)
-target_link_libraries(pace_window_tests PRIVATE pace_gl pace_vk pace_scenes GTest::gtest_main)
+add_executable(pace_window_tests window/test_glfw_window.cpp window/test_crowd_window.cpp)
+target_link_libraries(pace_window_tests PRIVATE PkgConfig::glfw3 pace_gl pace_vk pace_scenes GTest::gtest_main)
 gtest_discover_tests(pace_window_tests
   PROPERTIES LABELS window RUN_SERIAL TRUE
   DISCOVERY_TIMEOUT 60)
