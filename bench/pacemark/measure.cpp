@@ -25,8 +25,8 @@ result<session> open_session(const options& o) {
     session out{std::move(*made), nullptr};
     if (!o.capture.empty()) {
         // Outermost, so it sees what the renderer asks for; the last frame is the one taken.
-        auto layer = std::make_unique<capture::capturing_backend>(std::move(out.b), std::uint64_t(o.warmup) + o.frames - 1,
-                                                                  o.width, o.height);
+        // It takes no frame until the scene is made (capture_after, below).
+        auto layer = std::make_unique<capture::capturing_backend>(std::move(out.b), std::uint64_t(-1), o.width, o.height);
         out.capture = layer.get();
         out.b = std::move(layer);
     }
@@ -43,6 +43,9 @@ result<session> open_session(const options& o) {
     auto created = scene::create(*out.b, sc);
     if (!created) return created.err();
     out.s = std::move(*created);
+    // The scene may have executed frames while it loaded (the crowd bakes its impostors):
+    // capture the run's last frame counted from here.
+    if (out.capture) out.capture->capture_after(std::uint64_t(o.warmup) + o.frames - 1);
     if (crowd* c = out.s->get_crowd()) {
         c->frozen = o.freeze;
         c->agents().show_levels = o.lod_colors;

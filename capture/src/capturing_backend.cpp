@@ -206,6 +206,18 @@ void capturing_backend::take_used() {
     }
     capture_.resources.clear();
     for (auto it = taken.rbegin(); it != taken.rend(); ++it) capture_.resources.push_back(**it);
+    // A target the frame samples but an earlier frame drew (an impostor atlas) is captured as
+    // a resource, not its pixels: a replay draws with it cleared. Say so.
+    std::set<std::pair<std::uint32_t, std::uint32_t>> drawn;
+    dispatch(capture_.stream, [&](const auto& c) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(c)>, begin_pass_cmd>) drawn.insert({c.target.index, c.target.generation});
+    });
+    for (const resource* r : taken)
+        if (const auto* t = std::get_if<target_texture_record>(&r->desc); t && !drawn.count({t->target.index, t->target.generation}))
+            log(log_level::warning, log_code::invalid_argument,
+                "capture: frame " + std::to_string(frame_target_) + " samples a render target (" +
+                    std::to_string(t->target.index) + ":" + std::to_string(t->target.generation) +
+                    ") that an earlier frame drew; its pixels are not in the capture, so a replay samples it cleared");
 }
 
 status capturing_backend::run(const command_stream& s, bool ends_frame) {

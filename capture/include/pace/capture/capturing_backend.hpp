@@ -19,6 +19,9 @@ public:
     // Captures the frame of index `frame` (0 is the first executed), whose default target is
     // width x height.
     capturing_backend(std::unique_ptr<backend> inner, std::uint64_t frame, std::uint32_t width, std::uint32_t height);
+    // Captures instead the frame `later` frames after those executed so far: a scene that
+    // renders while it loads (an impostor bake) executes frames of its own first.
+    void capture_after(std::uint64_t later) { frame_target_ = frame_ + later; }
 
     std::string_view name() const override { return name_; }
     device_info device() const override { return device_; }
