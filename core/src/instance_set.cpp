@@ -10,6 +10,9 @@ namespace {
 
 constexpr std::uint32_t no_index = std::uint32_t(-1);
 
+// The next generation of a slot, skipping 0 (never valid) on wrap, as handle_pool does.
+std::uint32_t next_generation(std::uint32_t g) { return g + 1 == 0 ? 1 : g + 1; }
+
 // The smallest sphere of the two given that holds both (or one of them, if it holds the other).
 bounding_sphere merge(const bounding_sphere& a, const bounding_sphere& b) {
     const glm::vec3 d = b.center - a.center;
@@ -78,7 +81,7 @@ instance_id instance_set::add(const instance_state& state) {
         generation_.push_back(0);
         dense_of_.push_back(no_index);
     }
-    generation_[slot] = generation_[slot] + 1 == 0 ? 1 : generation_[slot] + 1;
+    generation_[slot] = next_generation(generation_[slot]);
     dense_of_[slot] = size();
     slot_of_.push_back(slot);
     positions_.push_back(state.position);
@@ -120,7 +123,7 @@ status instance_set::remove(instance_id id) {
     dense_of_[slot_of_[last]] = i;
     move_last(slot_of_);
     dense_of_[id.index] = no_index;
-    generation_[id.index] = generation_[id.index] + 1 == 0 ? 1 : generation_[id.index] + 1;  // the id goes stale
+    generation_[id.index] = next_generation(generation_[id.index]);  // the id goes stale
     free_slots_.push_back(id.index);
     return {};
 }
@@ -137,7 +140,7 @@ void instance_set::reserve(std::size_t instances) {
 void instance_set::clear() {
     for (std::uint32_t slot : slot_of_) {
         dense_of_[slot] = no_index;
-        generation_[slot] = generation_[slot] + 1 == 0 ? 1 : generation_[slot] + 1;
+        generation_[slot] = next_generation(generation_[slot]);
         free_slots_.push_back(slot);
     }
     positions_.clear();

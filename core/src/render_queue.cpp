@@ -187,6 +187,8 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         const float* s = set.scales().data();
         const lod_thresholds& th = set.thresholds();
         const bool lod = set.lod && lod_scale_ > 0.0f;
+        // Visible instances per level, counted per chunk while the levels are picked.
+        std::vector<std::array<std::uint32_t, max_lod_levels>> chunk_levels(chunks);
         parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
             constexpr std::size_t block = 512;  // spheres built on the stack, then tested together
             float x[block], y[block], z[block], r[block];
@@ -204,10 +206,13 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
                     depth_[b + k] = sort_key::quantize_depth(distance * inv_far);
                     const float pixels = r[k] * lod_scale_ / (perspective_ ? std::max(distance, 1e-6f) : 1.0f);
                     levels[b + k] = lod ? th.select(pixels, levels[b + k]) : 0;
+                    ++chunk_levels[c][levels[b + k]];
                 }
             }
         });
         stats_.spheres_tested += static_cast<std::uint32_t>(n);
+        for (const auto& counts : chunk_levels)
+            for (std::uint32_t l = 0; l < max_lod_levels; ++l) stats_.lod_instances[l] += counts[l];
     }
     auto zone = prof.scoped(stage::key);
     map_groups(set.groups(), set_groups_[set_index]);
@@ -215,12 +220,10 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     const std::uint8_t* variant = set.variants().data();
     const std::uint32_t variants = set.variant_count();
     const std::uint64_t tag = std::uint64_t(set_index) << 42 | 1u;
-    const std::size_t base = vis_source_.size();
     key_visible(
         n, nullptr, [&](std::size_t i) { return tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2; },
         [&](std::size_t i) { return to_queue[set.group_of(levels[i], std::min<std::uint32_t>(variant[i], variants - 1))]; },
         [&](std::size_t i) { return depth_[i]; });
-    for (std::size_t v = base; v < vis_source_.size(); ++v) ++stats_.lod_instances[(vis_source_[v] >> 34) & 0xff];
 }
 
 // The mask's visible transforms (of n), appended to the frame's in order, in parallel chunks:

@@ -116,7 +116,7 @@ private:
     std::vector<std::uint8_t> variants_;
     std::vector<std::uint32_t> slot_of_;     // dense index -> id slot
     std::vector<std::uint32_t> dense_of_;    // id slot -> dense index
-    std::vector<std::uint32_t> generation_;  // id slot -> generation (odd while live is not needed: dense_of_ says)
+    std::vector<std::uint32_t> generation_;  // id slot -> generation (whether it is live: dense_of_)
     std::vector<std::uint32_t> free_slots_;
 
     lod_thresholds thresholds_;
