@@ -6,7 +6,8 @@
 #  - the pixels LOD changes at 100k: the same frozen frame with LOD on and off, compared at a
 #    tolerance of 8/255 (crowd-100k-pixels.json, and both images);
 #  - the update stage at 1M on one and two threads, and a moving frame against a standing
-#    one, on null: six interleaved runs each (crowd-update.csv).
+#    one, on null: eight interleaved runs each, warmed up past the instance buffer's six
+#    regions so that no measured frame first-touches its pages (crowd-update.csv).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-docs/results}
@@ -39,12 +40,12 @@ echo "crowd: the pixels LOD changes at 100k agents (gl)"
 
 echo "crowd: update and frame at 1M agents on null, moving and standing, 1 and 2 threads"
 echo "run,threads,crowd,frame_ms,update_ms" > "$OUT/crowd-update.csv"
-for run in 1 2 3 4 5 6; do
+for run in 1 2 3 4 5 6 7 8; do
   for t in 1 2; do
     for mode in moving standing; do
       flag=()
       [ "$mode" = standing ] && flag=(--freeze)
-      "$P" --backend null --scene crowd --instances 1000000 --threads "$t" --frames 20 --warmup 3 --quiet \
+      "$P" --backend null --scene crowd --instances 1000000 --threads "$t" --frames 30 --warmup 6 --quiet \
         --report "$OUT/crowd-update-run.json" "${flag[@]}"
       python3 - "$OUT/crowd-update-run.json" "$run" "$t" "$mode" >> "$OUT/crowd-update.csv" <<'PY'
 import json, sys

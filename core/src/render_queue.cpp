@@ -220,10 +220,30 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     const std::uint8_t* variant = set.variants().data();
     const std::uint32_t variants = set.variant_count();
     const std::uint64_t tag = std::uint64_t(set_index) << 42 | 1u;
-    key_visible(
+    const std::size_t base = vis_source_.size();
+    const std::uint32_t visible = key_visible(
         n, nullptr, [&](std::size_t i) { return tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2; },
         [&](std::size_t i) { return to_queue[set.group_of(levels[i], std::min<std::uint32_t>(variant[i], variants - 1))]; },
         [&](std::size_t i) { return depth_[i]; });
+    if (visible == 0) return;
+
+    // The visible instances' records, built here in index order by the chunks that culled them,
+    // so the copy gathers one record per instance in draw order, not four arrays. A gather reads
+    // lines on whichever thread copies them; when those are the set's own arrays, the
+    // application's next update pays to take each line back from the other core (at 1M agents on
+    // two threads it took 3 ms instead of 0.8).
+    if (set_records_.size() < base + visible) set_records_.resize(base + visible);
+    const glm::vec3* p = set.positions().data();
+    const glm::quat* q = set.rotations().data();
+    const float* s = set.scales().data();
+    const std::uint32_t* tints = set.tints().data();
+    const bool show = set.show_levels;
+    parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+        instance_record* r = set_records_.data() + base + chunk_visible_[c];
+        for_each_set(mask_.data(), c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t i) {
+            *r++ = make_instance_record(p[i], q[i], s[i], show ? instance_set::level_color(levels[i]) : tints[i]);
+        });
+    });
 }
 
 // The mask's visible transforms (of n), appended to the frame's in order, in parallel chunks:
@@ -568,28 +588,18 @@ std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
     return out;
 }
 
-void render_queue::prefetch_source(std::uint64_t source) const {
-    if (!(source & 1)) {
-        __builtin_prefetch(reinterpret_cast<const void*>(source));
-        return;
-    }
-    const instance_set& set = *sets_[source >> 42];
-    const std::size_t i = std::uint32_t(source >> 2);
-    __builtin_prefetch(set.positions().data() + i);
-    __builtin_prefetch(set.rotations().data() + i);
+void render_queue::prefetch_source(std::uint32_t visible) const {
+    const std::uint64_t source = vis_source_[visible];
+    __builtin_prefetch(source & 1 ? static_cast<const void*>(set_records_.data() + visible)
+                                  : reinterpret_cast<const void*>(source));
 }
 
-void render_queue::write_record(std::uint64_t source, std::byte* dst) const {
-    if (!(source & 1)) {
-        std::memcpy(dst, reinterpret_cast<const void*>(source), instance_stride);
-        return;
-    }
-    // An instance set's: the record of its state, built here (its one copy).
-    const instance_set& set = *sets_[source >> 42];
-    const std::size_t i = std::uint32_t(source >> 2);
-    const std::uint32_t tint = set.show_levels ? instance_set::level_color((source >> 34) & 0xff) : set.tints()[i];
-    const instance_record r = make_instance_record(set.positions()[i], set.rotations()[i], set.scales()[i], tint);
-    std::memcpy(dst, &r, instance_stride);
+void render_queue::write_record(std::uint32_t visible, std::byte* dst) const {
+    // A list's record where the list holds it; an instance set's where the key stage built it.
+    const std::uint64_t source = vis_source_[visible];
+    const void* from = source & 1 ? static_cast<const void*>(set_records_.data() + visible)
+                                  : reinterpret_cast<const void*>(source);
+    std::memcpy(dst, from, instance_stride);
 }
 
 void render_queue::encode_instances(frame_context& ctx) {
@@ -627,8 +637,8 @@ void render_queue::encode_instances(frame_context& ctx) {
             // A gather in depth order: each source is a miss, so the ones a few ahead are fetched early.
             constexpr std::uint32_t ahead = 8;
             for (; i < end; ++i, ++v, dst += instance_stride) {
-                if (i + ahead < end) prefetch_source(vis_source_[v[ahead]]);
-                write_record(vis_source_[*v], dst);
+                if (i + ahead < end) prefetch_source(v[ahead]);
+                write_record(*v, dst);
             }
             ++w;
         }

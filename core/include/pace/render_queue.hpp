@@ -138,8 +138,8 @@ private:
                       std::uint32_t count);
     void add_element(const identity& what, std::uint32_t visible, std::uint32_t slot);
     identity identity_of(std::uint32_t group, std::uint32_t slot) const;
-    void prefetch_source(std::uint64_t source) const;
-    void write_record(std::uint64_t source, std::byte* dst) const;
+    void prefetch_source(std::uint32_t visible) const;
+    void write_record(std::uint32_t visible, std::byte* dst) const;
     void encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s, queue_stats& st) const;
 
     std::uint8_t pass_ = 0;
@@ -169,6 +169,9 @@ private:
     // as the address of its record (low bit 0), a set's as set index << 42 | level << 34 |
     // instance index << 2 | 1 (its record is built when written).
     std::vector<std::uint64_t> vis_source_;
+    // The instance sets' visible records, by visible index (a list's entries unused), built in
+    // the key stage from the set's arrays, gathered by the copy.
+    std::vector<instance_record> set_records_;
     std::vector<std::uint32_t> vis_group_;  // their queue groups (the list and index follow from the pointer)
     // One word per visible transform of the lists that are not precompiled: its queue group's low
     // 8 bits << 56 | depth24 << 32 | visible index. With at most 256 queue groups the sort takes
