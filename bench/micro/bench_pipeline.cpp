@@ -1,7 +1,8 @@
 // Micro-benchmarks of the frame pipeline's CPU stages (Google Benchmark; not run by ctest):
 // culling + keying (with each stage's own time as a counter), the three sorts of the queue's
 // order words, building the culling grid, batching + encoding, and the whole CPU frame, at 10k,
-// 100k and 1M instances, on one thread and on all cores.
+// 100k and 1M instances, on one thread and on all cores; and a crowd's update after the frame's
+// reads, in order or gathered.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -191,6 +192,45 @@ void bm_encode(benchmark::State& state) {
     state.counters["instances_written"] = double(q.queue.stats().instances_written);
 }
 
+// A crowd's update (positions stepped by velocities, the crowd scene's loop without the turn)
+// after the frame last read its arrays: in index order, in contiguous chunks (what the cull and
+// key stages do), or gathered in a scattered order across the threads (what a copy in draw order
+// does). Arg 2 picks which. A gathered array's lines sit on both cores, and the update's writes
+// must take each back from the other: on two threads it can cost more than on one.
+void bm_update_after_read(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const bool gathered = state.range(2) != 0;
+    std::vector<glm::vec3> p(n, glm::vec3(0.0f));
+    std::vector<float> vx(n, 0.01f), vz(n, 0.02f);
+    tbb::task_arena arena(int(state.range(1)));
+    constexpr std::size_t chunk = std::size_t(1) << 14, line = 64;
+    std::vector<float> sums(n / line + 1);
+    for (auto _ : state) {
+        state.PauseTiming();
+        arena.execute([&] {
+            pace::parallel_for(std::size_t(0), n / line, [&](std::size_t c) {
+                // Gathered: 64-agent runs in a scattered (multiplicative hash) order.
+                const std::size_t b = gathered ? (c * 2654435761u) % (n / line) : c;
+                float a = 0;
+                for (std::size_t i = b * line; i < (b + 1) * line; ++i) a += p[i].x + vx[i];
+                sums[c] = a;
+            });
+        });
+        state.ResumeTiming();
+        arena.execute([&] {
+            pace::parallel_for(std::size_t(0), (n + chunk - 1) / chunk, [&](std::size_t c) {
+                for (std::size_t i = c * chunk, e = std::min(n, (c + 1) * chunk); i < e; ++i) {
+                    p[i].x += vx[i];
+                    p[i].z += vz[i];
+                }
+            });
+        });
+    }
+    benchmark::DoNotOptimize(p.data());
+    benchmark::DoNotOptimize(sums.data());
+    state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(n));
+}
+
 const int all = int(tbb::info::default_concurrency());
 
 }  // namespace
@@ -203,4 +243,5 @@ BENCHMARK(bm_cull_flat)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->
 BENCHMARK(bm_grid_build)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_encode)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
 BENCHMARK(bm_frame)->ArgsProduct({{10'000, 100'000, 1'000'000}, {1, all}})->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_update_after_read)->ArgsProduct({{1'000'000}, {1, all}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();
