@@ -167,7 +167,7 @@ private:
 
     // The visible transforms of this frame, in submission order (lists, then sets): a list's
     // as the address of its record (low bit 0), a set's as set index << 42 | level << 34 |
-    // instance index << 2 | 1 (its record is built when written).
+    // instance index << 2 | 1 (its record is built in the key stage, into set_records_).
     std::vector<std::uint64_t> vis_source_;
     // The instance sets' visible records, by visible index (a list's entries unused), built in
     // the key stage from the set's arrays, gathered by the copy.
