@@ -3,5 +3,5 @@
 # (drawn with Pace's own renderer and passes).
 add_library(pace_assets src/impostor_bake.cpp src/lod_generate.cpp src/mesh_normals.cpp src/obj_import.cpp)
 add_library(pace::assets ALIAS pace_assets)
-target_include_directories(pace_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+pace_public_headers(pace_assets ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_assets PUBLIC pace_core PRIVATE pace_passes tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer)

@@ -6,6 +6,7 @@ pkg_check_modules(glfw3 REQUIRED IMPORTED_TARGET glfw3)
 
 add_library(pace_gl
   src/gl_api.cpp
+  src/gl_autoregister.cpp
   src/gl_device.cpp
   src/gl_execute.cpp
   src/gl_memory_manager.cpp
@@ -17,5 +18,8 @@ add_library(pace_gl
   src/glfw_context.cpp
 )
 add_library(pace::gl ALIAS pace_gl)
-target_include_directories(pace_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+pace_public_headers(pace_gl ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(pace_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pace_gl PUBLIC pace_core PRIVATE pace_shaders PkgConfig::osmesa PkgConfig::egl PkgConfig::glfw3)
+# An application that links pace::gl gets the backend registered (src/gl_autoregister.cpp).
+target_link_options(pace_gl INTERFACE "LINKER:--undefined=pace_gl_autoregistered")

@@ -2,6 +2,6 @@
 # pace-compare tool.
 add_library(pace_compare src/image_diff.cpp)
 add_library(pace::compare ALIAS pace_compare)
-target_include_directories(pace_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+pace_public_headers(pace_compare ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_compare PUBLIC pace_core PRIVATE nlohmann_json::nlohmann_json)
 

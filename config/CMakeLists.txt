@@ -2,5 +2,5 @@
 # nlohmann-json, every error naming the key or value and its line.
 add_library(pace_config src/renderer_config.cpp src/json_lines.cpp)
 add_library(pace::config ALIAS pace_config)
-target_include_directories(pace_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pace_config PUBLIC pace_core PRIVATE nlohmann_json::nlohmann_json pace_options)
+pace_public_headers(pace_config ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pace_config PUBLIC pace_core PRIVATE nlohmann_json::nlohmann_json)

@@ -32,9 +32,10 @@ add_library(pace_core
   src/vertex_format.cpp
 )
 add_library(pace::core ALIAS pace_core)
-target_include_directories(pace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+pace_public_headers(pace_core ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(pace_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_link_libraries(pace_core
-  PUBLIC glm::glm TBB::tbb pace_options
+  PUBLIC glm::glm TBB::tbb
   PRIVATE PkgConfig::stb)
+target_compile_features(pace_core PUBLIC cxx_std_20)
 set_target_properties(pace_core PROPERTIES OUTPUT_NAME pace_core)

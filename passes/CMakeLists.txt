@@ -13,5 +13,5 @@ add_library(pace_passes
   src/sky_box_pass.cpp
 )
 add_library(pace::passes ALIAS pace_passes)
-target_include_directories(pace_passes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+pace_public_headers(pace_passes ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_passes PUBLIC pace_core pace_config PRIVATE PkgConfig::stb)

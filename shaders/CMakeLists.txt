@@ -47,5 +47,4 @@ add_custom_command(OUTPUT ${embedded}
   COMMENT "Embedding shaders" VERBATIM)
 
 add_library(pace_shaders STATIC shader_sources.cpp ${embedded} ${embedded_spirv})
-target_include_directories(pace_shaders PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pace_shaders PRIVATE pace_options)
+pace_public_headers(pace_shaders ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,6 +1,7 @@
 #include "pace/backend_registry.hpp"
 
-#include <deque>
+#include <algorithm>
+#include <list>
 #include <mutex>
 
 #include "pace/null_backend.hpp"
@@ -12,7 +13,7 @@ namespace {
 
 struct registry {
     std::mutex mutex;
-    std::deque<backend_entry> entries;  // deque: pointers handed out stay valid
+    std::list<backend_entry> entries;  // a list: pointers handed out stay valid when one is inserted
 
     registry() {
         entries.push_back({"null", "records and counts commands; draws nothing",
@@ -45,7 +46,10 @@ void register_backend(backend_entry entry) {
             e = std::move(entry);
             return;
         }
-    r.entries.push_back(std::move(entry));
+    // null first, then by name: the order backends register in (initializers of libraries
+    // linked in any order) never shows in a listing.
+    auto at = std::find_if(std::next(r.entries.begin()), r.entries.end(), [&](const backend_entry& e) { return e.name > entry.name; });
+    r.entries.insert(at, std::move(entry));
 }
 
 std::vector<const backend_entry*> registered_backends() {
