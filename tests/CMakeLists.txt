@@ -164,7 +164,7 @@ if(TARGET pacemark)
   file(MAKE_DIRECTORY ${OUT})
   file(WRITE ${OUT}/broken.obj "v 0 0 0\nv 1 0 0\nf 1 2 3\n")
   pacemark_cli_test(help 0 "usage: pacemark" --help)
-  pacemark_gl_cli_test(list_backends 0 "--context osmesa: Mesa off-screen (default) — works" --list-backends)
+  pacemark_gl_cli_test(list_backends 0 "context osmesa: Mesa off-screen (default) — works" --list-backends)
   pacemark_cli_test(unknown_flag 2 "unknown flag '--bogus'" --bogus)
   pacemark_cli_test(bad_instances 2 "flag '--instances' expects a whole number of instances from 1 to 16777216, got 'many'"
                     --instances many)
@@ -180,7 +180,7 @@ if(TARGET pacemark)
   pacemark_gl_cli_test(unknown_context 2 "gl: unknown context 'wgl'; available: osmesa, egl, glfw"
                        --context wgl --frames 1 --warmup 0)
   add_test(NAME cli.pacemark.gl.glfw_without_display
-           COMMAND ${EXPECT} 1 "no display (DISPLAY is not set); headless, use --context osmesa or --context egl"
+           COMMAND ${EXPECT} 1 "no display (DISPLAY is not set); headless, use the osmesa or egl context"
                    env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:pacemark> --context glfw --frames 1 --warmup 0)
   set_tests_properties(cli.pacemark.gl.glfw_without_display PROPERTIES LABELS "backend;cli")
   pacemark_gl_cli_test(writes_png 0 "image        ${OUT}/gl.png" --frames 1 --warmup 0 --size 160x90 --out ${OUT}/gl.png)

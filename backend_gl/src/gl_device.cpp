@@ -19,7 +19,7 @@ gl_device::gl_device(std::unique_ptr<gl_context> context, const backend_options&
 result<std::unique_ptr<backend>> gl_device::create(const backend_options& options) {
     if (!options.device.empty())
         return make_error(log_code::invalid_argument, "gl: takes no device (got '" + options.device +
-                                                          "'); the context picks it: --context osmesa, egl or glfw");
+                                                          "'); its context picks the device: osmesa, egl or glfw");
     const std::string ctx_name = options.context.empty() ? "osmesa" : options.context;
     const context_request request{options.width, options.height, options.validation};
     result<std::unique_ptr<gl_context>> ctx = make_error(log_code::invalid_argument, "");
@@ -190,7 +190,7 @@ std::vector<std::string> probe_contexts() {
     for (const context_kind& k : context_kinds()) {
         backend_options o{.width = 16, .height = 16, .context = std::string(k.name)};
         auto b = gl_device::create(o);
-        lines.push_back("--context " + std::string(k.name) + ": " + std::string(k.description) + " — " +
+        lines.push_back("context " + std::string(k.name) + ": " + std::string(k.description) + " — " +
                         (b ? "works: " + (*b)->device().name + ", " + (*b)->device().version
                            : "unavailable: " + b.err().message));
     }

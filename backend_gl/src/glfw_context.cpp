@@ -60,7 +60,7 @@ result<std::unique_ptr<gl_context>> make_glfw_context(const context_request& r) 
                                     ? "no display (DISPLAY is not set)"
                                     : last_glfw_error;
         return make_error(log_code::device_creation_failed,
-                          "glfw: cannot open a window: " + why + "; headless, use --context osmesa or --context egl");
+                          "glfw: cannot open a window: " + why + "; headless, use the osmesa or egl context");
     }
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, required_major);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, required_minor);

@@ -269,7 +269,7 @@ std::vector<std::string> probe_devices() {
     if (VkResult r = vkCreateInstance(&info, nullptr, &instance); r != VK_SUCCESS)
         return {"unavailable: no Vulkan driver (" + result_name(r) + ")"};
     std::vector<std::string> lines;
-    for (const std::string& d : list_devices(instance)) lines.push_back("--device " + d);
+    for (const std::string& d : list_devices(instance)) lines.push_back("device " + d);
     if (lines.empty()) lines.push_back("unavailable: no Vulkan device");
     vkDestroyInstance(instance, nullptr);
     return lines;
@@ -293,7 +293,7 @@ std::uint64_t swapchains_built(backend& b) {
 }
 
 void register_vk_backend() {
-    register_backend({"vk", "Vulkan 1.3 (offscreen, or --context glfw for a window; --device N|NAME)",
+    register_backend({"vk", "Vulkan 1.3 (offscreen, or context glfw for a window; a device by index or name)",
                       [](const backend_options& o) { return vk_device::create(o); }, probe_devices,
                       [](const backend_options& o) { return o.context == "glfw"; }});
 }

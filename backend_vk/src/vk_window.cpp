@@ -21,7 +21,7 @@ result<std::unique_ptr<vk_window>> vk_window::open(std::uint32_t width, std::uin
         const char* display = std::getenv("DISPLAY");
         const std::string why = (!display || !*display) ? "no display (DISPLAY is not set)" : last_error;
         return make_error(log_code::device_creation_failed,
-                          "vk: cannot open a window: " + why + "; headless, leave out --context");
+                          "vk: cannot open a window: " + why + "; headless, leave the context empty (offscreen)");
     }
     if (!glfwVulkanSupported()) {
         glfwTerminate();

@@ -12,8 +12,7 @@ bool submission_list::submit(const scene_database& scene, const renderable& r) {
         log(log_level::error, log_code::invalid_argument, "submission_list: precompiled lists are frozen; clear() first");
         return false;
     }
-    r.emit(scene, *this);
-    return true;
+    return r.emit(scene, *this);
 }
 
 std::uint32_t submission_list::add_transform(const instance_record& record, const bounding_sphere& world) {
@@ -95,7 +94,7 @@ const cull_grid* submission_list::grid() const {
     return &grid_;
 }
 
-void submission_list::emit(const scene_database&, job_sink& out) const {
+bool submission_list::emit(const scene_database&, job_sink& out) const {
     if (grouped_) {
         for (std::size_t t = 0; t < records_.size(); ++t) {
             const std::uint32_t nt = out.add_transform(records_[t], {{sx_[t], sy_[t], sz_[t]}, sr_[t]});
@@ -105,7 +104,7 @@ void submission_list::emit(const scene_database&, job_sink& out) const {
                 out.add_job(job);
             }
         }
-        return;
+        return true;
     }
     std::vector<std::uint32_t> remap(records_.size());
     for (std::size_t t = 0; t < records_.size(); ++t)
@@ -114,6 +113,7 @@ void submission_list::emit(const scene_database&, job_sink& out) const {
         job.transform = remap[job.transform];
         out.add_job(job);
     }
+    return true;
 }
 
 void submission_list::precompile(std::uint8_t pass) {

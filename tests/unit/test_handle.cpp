@@ -109,7 +109,7 @@ TEST(scene_database, removed_mesh_is_stale_and_instance_submits_nothing) {
     ASSERT_TRUE(w.db.remove(mesh).ok());
     EXPECT_EQ(w.db.state(mesh), handle_state::stale);
     submission_list list;
-    list.submit(w.db, instance(mesh, glm::mat4(1.0f)));
+    EXPECT_FALSE(list.submit(w.db, instance(mesh, glm::mat4(1.0f))));
     EXPECT_EQ(list.jobs().size(), 0u);
     EXPECT_TRUE(logs.saw(log_code::stale_handle));
     EXPECT_EQ(w.db.remove(mesh).err().code, log_code::stale_handle);

@@ -48,7 +48,7 @@ TEST(glfw_window, without_a_display_the_error_suggests_the_headless_contexts) {
     auto made = gl::make_gl_backend({.width = 64, .height = 64, .context = "glfw"});
     if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
     ASSERT_FALSE(made.ok());
-    EXPECT_NE(made.err().message.find("--context osmesa or --context egl"), std::string::npos) << made.err().message;
+    EXPECT_NE(made.err().message.find("use the osmesa or egl context"), std::string::npos) << made.err().message;
 }
 
 TEST(vk_window, swapchain_presents_frames_and_survives_a_resize) {

@@ -11,7 +11,7 @@ public:
              std::uint32_t tint = white_tint)
         : mesh_(mesh), transform_(transform), material_override_(material_override), tint_(tint) {}
 
-    void emit(const scene_database& scene, job_sink& out) const override;
+    bool emit(const scene_database& scene, job_sink& out) const override;
 
     mesh_handle mesh() const { return mesh_; }
     const glm::mat4& transform() const { return transform_; }

@@ -23,7 +23,9 @@ public:
 class renderable {
 public:
     virtual ~renderable() = default;
-    virtual void emit(const scene_database& scene, job_sink& out) const = 0;
+    // False when it emitted nothing because it refers to what the scene no longer holds (a
+    // removed mesh or material); the error is logged, naming the handle.
+    virtual bool emit(const scene_database& scene, job_sink& out) const = 0;
 };
 
 }  // namespace pace

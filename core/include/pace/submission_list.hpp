@@ -18,7 +18,8 @@ namespace pace {
 
 class submission_list final : public renderable, public job_sink {
 public:
-    // Emits `r` into this list. A precompiled list refuses new work (returns false).
+    // Emits `r` into this list. False when nothing was added: a precompiled list refuses new
+    // work, and an instance of a removed mesh or material emits nothing.
     bool submit(const scene_database& scene, const renderable& r);
 
     // Computes every job's key (depth bits zero: the static order) and sorts the jobs stably
@@ -34,7 +35,7 @@ public:
     void add_job(const render_job& job) override;
 
     // renderable: appends this list's transforms and jobs to `out` (nesting).
-    void emit(const scene_database& scene, job_sink& out) const override;
+    bool emit(const scene_database& scene, job_sink& out) const override;
 
     std::span<const render_job> jobs() const { return jobs_; }
     // Per transform: the record the GPU reads (instance_record.hpp), written as it is.
