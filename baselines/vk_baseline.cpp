@@ -1,5 +1,5 @@
 // The Vulkan baselines: raw Vulkan 1.3 through the loader (dynamic rendering, synchronization2),
-// sharing nothing with the vk backend but the conventions (DESIGN.md): depth 0..1, clockwise
+// sharing nothing with the vk backend but the conventions (docs/design.md): depth 0..1, clockwise
 // front faces in memory order, RGBA8 colour and D32 depth, no Y flip. One frame at a time: each
 // render records, submits and waits on a fence, as the GL baselines end with glFinish.
 #include <vulkan/vulkan.h>

@@ -1,5 +1,5 @@
 # libpace_scenes: the Pacemark scenes, shared by pacemark, the tests and the micro-benchmarks —
-# the grid of boxes (DESIGN.md) and the showcase (a configured, layered frame), and the
+# the grid of boxes (docs/design.md) and the showcase (a configured, layered frame), and the
 # showcase's live controls (configuration reload, keys in a window).
 pkg_check_modules(glfw3 REQUIRED IMPORTED_TARGET glfw3)
 add_library(pace_scenes STATIC src/crowd.cpp src/crowd_controls.cpp src/figure.cpp src/pacemark_scene.cpp src/showcase.cpp

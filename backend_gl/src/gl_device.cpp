@@ -57,7 +57,7 @@ status gl_device::init() {
     gl_.DebugMessageCallback(debug_callback, this);
     gl_.DebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
 
-    // The conventions that make GL and Vulkan images agree (DESIGN.md).
+    // The conventions that make GL and Vulkan images agree (docs/design.md).
     gl_.ClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
     gl_.Disable(GL_DITHER);
     gl_.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);

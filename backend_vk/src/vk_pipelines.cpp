@@ -152,7 +152,7 @@ result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, boo
     raster.polygonMode = VK_POLYGON_MODE_FILL;
     raster.cullMode = d.cull == cull_mode::none ? VK_CULL_MODE_NONE : d.cull == cull_mode::back ? VK_CULL_MODE_BACK_BIT
                                                                                                  : VK_CULL_MODE_FRONT_BIT;
-    // GL's counter-clockwise front faces, seen in Vulkan's framebuffer coordinates (DESIGN.md).
+    // GL's counter-clockwise front faces, seen in Vulkan's framebuffer coordinates (docs/design.md).
     raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};

@@ -1,4 +1,4 @@
-// The Pacemark scene (the thesis's benchmark, DESIGN.md): N instances of a six-coloured box on
+// The Pacemark scene (the thesis's benchmark, docs/design.md): N instances of a six-coloured box on
 // a cubic grid around a camera that turns half a degree per frame. Tests and pacemark share it.
 #pragma once
 
