@@ -101,6 +101,13 @@ gtest_discover_tests(pace_conformance_tests
   PROPERTIES LABELS conformance
   DISCOVERY_TIMEOUT 60)
 
+# The guide's code is compiled code: every snippet of docs/guide.md must be in a source the
+# build compiles (label unit).
+add_test(NAME docs.guide_snippets_are_compiled
+         COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/guide.md
+                 "-DSOURCES=${PROJECT_SOURCE_DIR}/examples/hello.cpp|${PROJECT_SOURCE_DIR}/scenes/src/crowd.cpp"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_snippets.cmake)
+set_tests_properties(docs.guide_snippets_are_compiled PROPERTIES LABELS unit)
 
 # The two tools' command lines (label conformance).
 set(GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden)
