@@ -157,7 +157,7 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     const std::uint32_t* list_group = list.transform_groups().data();
     const std::uint32_t* to_queue = list_groups_[list_index].data();
     const std::uint32_t visible = key_visible(
-        n, pre, [&](std::size_t t) { return std::uint64_t(reinterpret_cast<std::uintptr_t>(records + t)); },
+        n, pre, [&](std::size_t t, std::size_t) { return std::uint64_t(reinterpret_cast<std::uintptr_t>(records + t)); },
         [&](std::size_t t) { return to_queue[list_group[t]]; },
         [&](std::size_t t) { return glm::vec3{spheres.x[t], spheres.y[t], spheres.z[t]}; });
     stats_.lod_instances[0] += visible;
@@ -220,30 +220,25 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     const std::uint8_t* variant = set.variants().data();
     const std::uint32_t variants = set.variant_count();
     const std::uint64_t tag = std::uint64_t(set_index) << 42 | 1u;
-    const std::size_t base = vis_source_.size();
-    const std::uint32_t visible = key_visible(
-        n, nullptr, [&](std::size_t i) { return tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2; },
-        [&](std::size_t i) { return to_queue[set.group_of(levels[i], std::min<std::uint32_t>(variant[i], variants - 1))]; },
-        [&](std::size_t i) { return depth_[i]; });
-    if (visible == 0) return;
-
-    // The visible instances' records, built here in index order by the chunks that culled them,
-    // so the copy gathers one record per instance in draw order, not four arrays. A gather reads
-    // lines on whichever thread copies them; when those are the set's own arrays, the
-    // application's next update pays to take each line back from the other core (at 1M agents on
-    // two threads it took 3 ms instead of 0.8).
-    if (set_records_.size() < base + visible) set_records_.resize(base + visible);
+    // Each visible instance's record is built as it is keyed, in index order by the chunk that
+    // culled it, so the copy gathers one record per instance in draw order, not four arrays. A
+    // gather reads lines on whichever thread copies them; when those are the set's own arrays,
+    // the application's next update pays to take each line back from the other core (at 1M
+    // agents on two threads it took 3 ms instead of 0.8). At most n of them are visible.
+    if (set_records_.size() < vis_source_.size() + n) set_records_.resize(vis_source_.size() + n);
     const glm::vec3* p = set.positions().data();
     const glm::quat* q = set.rotations().data();
     const float* s = set.scales().data();
     const std::uint32_t* tints = set.tints().data();
     const bool show = set.show_levels;
-    parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-        instance_record* r = set_records_.data() + base + chunk_visible_[c];
-        for_each_set(mask_.data(), c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t i) {
-            *r++ = make_instance_record(p[i], q[i], s[i], show ? instance_set::level_color(levels[i]) : tints[i]);
-        });
-    });
+    key_visible(
+        n, nullptr,
+        [&](std::size_t i, std::size_t v) {
+            set_records_[v] = make_instance_record(p[i], q[i], s[i], show ? instance_set::level_color(levels[i]) : tints[i]);
+            return tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
+        },
+        [&](std::size_t i) { return to_queue[set.group_of(levels[i], std::min<std::uint32_t>(variant[i], variants - 1))]; },
+        [&](std::size_t i) { return depth_[i]; });
 }
 
 // The mask's visible transforms (of n), appended to the frame's in order, in parallel chunks:
@@ -288,7 +283,7 @@ std::uint32_t render_queue::key_visible(std::size_t n, sequence* kept, Source so
         bool mixed = false;
         for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t t) {
             const std::uint32_t g = group(t);
-            vis_source_[v] = source(t);
+            vis_source_[v] = source(t, v);
             vis_group_[v] = g;
             if (kept) {
                 *keep++ = static_cast<std::uint32_t>(v);
@@ -588,18 +583,10 @@ std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
     return out;
 }
 
-void render_queue::prefetch_source(std::uint32_t visible) const {
-    const std::uint64_t source = vis_source_[visible];
-    __builtin_prefetch(source & 1 ? static_cast<const void*>(set_records_.data() + visible)
-                                  : reinterpret_cast<const void*>(source));
-}
-
-void render_queue::write_record(std::uint32_t visible, std::byte* dst) const {
+const void* render_queue::record_of(std::uint32_t visible) const {
     // A list's record where the list holds it; an instance set's where the key stage built it.
     const std::uint64_t source = vis_source_[visible];
-    const void* from = source & 1 ? static_cast<const void*>(set_records_.data() + visible)
-                                  : reinterpret_cast<const void*>(source);
-    std::memcpy(dst, from, instance_stride);
+    return source & 1 ? static_cast<const void*>(set_records_.data() + visible) : reinterpret_cast<const void*>(source);
 }
 
 void render_queue::encode_instances(frame_context& ctx) {
@@ -637,8 +624,8 @@ void render_queue::encode_instances(frame_context& ctx) {
             // A gather in depth order: each source is a miss, so the ones a few ahead are fetched early.
             constexpr std::uint32_t ahead = 8;
             for (; i < end; ++i, ++v, dst += instance_stride) {
-                if (i + ahead < end) prefetch_source(v[ahead]);
-                write_record(*v, dst);
+                if (i + ahead < end) __builtin_prefetch(record_of(v[ahead]));
+                std::memcpy(dst, record_of(*v), instance_stride);
             }
             ++w;
         }

@@ -125,7 +125,8 @@ private:
 
     void map_groups(const job_groups& from, std::vector<std::uint32_t>& map);
     // Keys the visible transforms of the mask (n of them, in chunks), appending them to the
-    // frame's: source(t) is each one's entry in vis_source_, group(t) its queue group, centre(t)
+    // frame's: source(t, v) is each one's entry in vis_source_ (v its visible index; a set's
+    // source also builds its record, set_records_[v]), group(t) its queue group, centre(t)
     // its sphere's centre (for the depth), or with `kept` (a precompiled list) their order.
     template <class Source, class Group, class Centre>
     std::uint32_t key_visible(std::size_t n, sequence* kept, Source source, Group group, Centre centre);
@@ -138,8 +139,7 @@ private:
                       std::uint32_t count);
     void add_element(const identity& what, std::uint32_t visible, std::uint32_t slot);
     identity identity_of(std::uint32_t group, std::uint32_t slot) const;
-    void prefetch_source(std::uint32_t visible) const;
-    void write_record(std::uint32_t visible, std::byte* dst) const;
+    const void* record_of(std::uint32_t visible) const;  // the record a visible transform's draw reads
     void encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s, queue_stats& st) const;
 
     std::uint8_t pass_ = 0;
