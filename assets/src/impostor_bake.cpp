@@ -154,7 +154,7 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
     for (const glm::vec3& p : m.positions) radius = std::max(radius, glm::length(p - glm::vec3(0, centre, 0)));
     const float distance = 2.0f * radius + 1.0f;
     for (auto [target, mesh] : {std::pair{out.albedo_target_, *albedo_mesh}, std::pair{out.normal_target_, *normal_mesh}}) {
-        renderer r(b, db, width, height);
+        renderer r(b, db);  // every pass draws into its tile of the atlas, at its own size
         r.set_threads(1);
         if (!r.submit(instance(mesh, glm::mat4(1.0f)))) return make_error(log_code::invalid_argument, "impostor: mesh not drawable");
         for (std::uint32_t row = 0; row < o.elevations; ++row)

@@ -38,6 +38,7 @@ struct gl_texture {
 };
 
 struct gl_target {
+    render_target_desc desc;       // as created: a resize rebuilds a scaled target from it
     GLuint fbo = 0;
     texture_handle color;          // absent in a depth-only target
     GLuint depth = 0;              // 0: no depth
@@ -123,6 +124,8 @@ public:
     status execute_part(const command_stream& part) override;
     status finish() override;
     result<image_rgba8> read_pixels(render_target_handle target) override;
+    extent2d default_target_size() const override { return {default_target_.width, default_target_.height}; }
+    status resize(std::uint32_t width, std::uint32_t height) override;
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
     backend_counters counters() const override;
     std::vector<named_count> details() const override;
@@ -143,6 +146,9 @@ private:
 
     // resources
     result<gl_target> make_target(const render_target_desc& d);
+    // Makes `t` again at the size its description gives beside the default target, keeping its
+    // textures' handles (parameter blocks name them; GL resolves a handle at each bind).
+    status rebuild_target(gl_target& t);
     GLuint sampler_for(const sampler_desc& s);
     const gl_target* target_of(render_target_handle h);
     std::uint64_t ring_base(const gl_buffer& b) const;

@@ -178,8 +178,10 @@ GLuint gl_device::sampler_for(const sampler_desc& s) {
 }
 
 result<gl_target> gl_device::make_target(const render_target_desc& d) {
-    const std::uint32_t w = d.width, h = d.height;
+    const extent2d size = target_extent(d, default_target_size());
+    const std::uint32_t w = size.width, h = size.height;
     gl_target t;
+    t.desc = d;
     t.width = w, t.height = h, t.format = d.color_format;
     gl_.CreateFramebuffers(1, &t.fbo);
     gl_texture color{0, w, h, d.color_format, true};
@@ -216,10 +218,48 @@ result<gl_target> gl_device::make_target(const render_target_desc& d) {
 }
 
 result<render_target_handle> gl_device::create_render_target(const render_target_desc& d) {
+    if (status s = check_attachments(d); !s) return s.err();
     bind_context();
     auto t = make_target(d);
     if (!t) return t.err();
     return targets_.insert(*t);
+}
+
+status gl_device::rebuild_target(gl_target& t) {
+    auto made = make_target(t.desc);
+    if (!made) return made.err();
+    gl_target n = *made;
+    for (auto [keep, fresh] : {std::pair{t.color, n.color}, std::pair{t.depth_texture, n.depth_texture}}) {
+        gl_texture* old = textures_.get(keep);
+        if (!old) continue;
+        gl_.DeleteTextures(1, &old->name);
+        *old = *textures_.get(fresh);
+        textures_.erase(fresh);
+    }
+    n.color = t.color;
+    n.depth_texture = t.depth_texture;
+    gl_.DeleteFramebuffers(1, &t.fbo);
+    t = n;
+    return {};
+}
+
+status gl_device::resize(std::uint32_t width, std::uint32_t height) {
+    if (width == 0 || height == 0)
+        return make_error(log_code::invalid_argument,
+                          "gl: resize to " + std::to_string(width) + "x" + std::to_string(height) + ": a side is 0");
+    if (frame_.open) return make_error(log_code::invalid_argument, "gl: resize inside a frame; resize between frames");
+    bind_context();
+    gl_.Finish();  // nothing in flight may still draw into a target about to go
+    default_target_.desc.width = width;
+    default_target_.desc.height = height;
+    if (status s = rebuild_target(default_target_); !s) return s;
+    status first;
+    targets_.for_each([&](render_target_handle, gl_target& t) {
+        if (t.desc.scale > 0.0f)
+            if (status s = rebuild_target(t); !s && first.ok()) first = s;
+    });
+    context_->resize(width, height);
+    return first;
 }
 
 const gl_target* gl_device::target_of(render_target_handle h) { return h.valid() ? targets_.get(h) : &default_target_; }

@@ -44,6 +44,17 @@ public:
         w = std::uint32_t(fw), h = std::uint32_t(fh);
     }
 
+    void resize(std::uint32_t width, std::uint32_t height) override {
+        glfwSetWindowSize(window_, int(width), int(height));
+        // Let the window system deliver the new size before the next frame's blit asks for it.
+        for (int i = 0; i < 50; ++i) {
+            glfwWaitEventsTimeout(0.01);
+            std::uint32_t fw = 0, fh = 0;
+            framebuffer_size(fw, fh);
+            if (fw == width && fh == height) break;
+        }
+    }
+
 private:
     GLFWwindow* window_;
 };

@@ -132,10 +132,9 @@ status vk_device::init() {
     }
 
     render_target_desc d{.name = "pace.default_target", .width = options_.width, .height = options_.height};
-    auto t = create_render_target(d);
+    auto t = make_target(d);  // owned directly; its textures are in the texture pool
     if (!t) return t.err();
-    default_target_ = *targets_.get(*t);
-    targets_.erase(*t);  // owned directly from now on; its colour stays in the texture pool
+    default_target_ = std::move(*t);
     return {};
 }
 
@@ -273,13 +272,6 @@ std::vector<std::string> probe_devices() {
     if (lines.empty()) lines.push_back("unavailable: no Vulkan device");
     vkDestroyInstance(instance, nullptr);
     return lines;
-}
-
-bool resize_window(backend& b, std::uint32_t width, std::uint32_t height) {
-    auto* d = dynamic_cast<vk_device*>(&innermost(b));
-    if (!d || !d->window()) return false;
-    d->window()->resize(width, height);
-    return true;
 }
 
 void* glfw_window(backend& b) {

@@ -51,6 +51,7 @@ struct vk_image {
 };
 
 struct vk_target {
+    render_target_desc desc;  // as created: a resize rebuilds a scaled target from it
     texture_handle color;  // absent in a depth-only target
     texture_handle depth;  // absent when the target has no depth
     std::uint32_t width = 0, height = 0;
@@ -131,6 +132,8 @@ public:
     status execute_part(const command_stream& part) override;
     status finish() override;
     result<image_rgba8> read_pixels(render_target_handle target) override;
+    extent2d default_target_size() const override { return {default_target_.width, default_target_.height}; }
+    status resize(std::uint32_t width, std::uint32_t height) override;
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
     backend_counters counters() const override;
     std::vector<named_count> details() const override;
@@ -163,6 +166,12 @@ private:
     VkSampler sampler_for(const sampler_desc& s);
     void transition(VkCommandBuffer cmd, vk_image& img, VkImageLayout to);
     vk_target* target_of(render_target_handle h);
+    result<vk_target> make_target(const render_target_desc& d);
+    // Makes `t` again at the size its description gives beside the default target, keeping its
+    // textures' handles; the parameter blocks' descriptor sets are written again after.
+    status rebuild_target(vk_target& t);
+    // Writes a parameter block's sampler slots (its textures, the blank one in the rest).
+    void write_textures(const vk_parameters& p);
     VkDeviceSize ring_base(const vk_buffer& b) const { return b.ring ? VkDeviceSize(frame_slot_) * b.size : 0; }
 
     result<VkShaderModule> module_for(const std::string& file);

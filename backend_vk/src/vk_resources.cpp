@@ -289,19 +289,21 @@ VkSampler vk_device::sampler_for(const sampler_desc& s) {
     return sampler;
 }
 
-result<render_target_handle> vk_device::create_render_target(const render_target_desc& d) {
+result<vk_target> vk_device::make_target(const render_target_desc& d) {
+    const extent2d size = target_extent(d, default_target_size());
     vk_target t;
-    t.width = d.width, t.height = d.height, t.format = d.color_format;
+    t.desc = d;
+    t.width = size.width, t.height = size.height, t.format = d.color_format;
     // Both attachments may be sampled by later passes (the depth as a shadow map).
     if (d.has_color) {
-        auto color = make_image(d.name + ".color", d.width, d.height, 1, vk_format(d.color_format),
+        auto color = make_image(d.name + ".color", t.width, t.height, 1, vk_format(d.color_format),
                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
         if (!color) return color.err();
         color->owned_by_target = true;
         t.color = textures_.insert(std::move(*color));
     }
     if (d.has_depth) {
-        auto depth = make_image(d.name + ".depth", d.width, d.height, 1, VK_FORMAT_D32_SFLOAT,
+        auto depth = make_image(d.name + ".depth", t.width, t.height, 1, VK_FORMAT_D32_SFLOAT,
                                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
         if (!depth) {
             if (vk_image* c = textures_.get(t.color)) free_image(*c), textures_.erase(t.color);
@@ -310,7 +312,50 @@ result<render_target_handle> vk_device::create_render_target(const render_target
         depth->owned_by_target = true;
         t.depth = textures_.insert(std::move(*depth));
     }
-    return targets_.insert(std::move(t));
+    return t;
+}
+
+result<render_target_handle> vk_device::create_render_target(const render_target_desc& d) {
+    if (status s = check_attachments(d); !s) return s.err();
+    auto t = make_target(d);
+    if (!t) return t.err();
+    return targets_.insert(std::move(*t));
+}
+
+status vk_device::rebuild_target(vk_target& t) {
+    auto made = make_target(t.desc);
+    if (!made) return made.err();
+    vk_target n = std::move(*made);
+    for (auto [keep, fresh] : {std::pair{t.color, n.color}, std::pair{t.depth, n.depth}}) {
+        vk_image* old = textures_.get(keep);
+        if (!old) continue;
+        free_image(*old);
+        *old = *textures_.get(fresh);
+        textures_.erase(fresh);
+    }
+    n.color = t.color;
+    n.depth = t.depth;
+    t = std::move(n);
+    return {};
+}
+
+status vk_device::resize(std::uint32_t width, std::uint32_t height) {
+    if (width == 0 || height == 0)
+        return make_error(log_code::invalid_argument,
+                          "vk: resize to " + std::to_string(width) + "x" + std::to_string(height) + ": a side is 0");
+    if (frame_.open) return make_error(log_code::invalid_argument, "vk: resize inside a frame; resize between frames");
+    (void)finish();  // nothing in flight may still use an image about to go
+    default_target_.desc.width = width;
+    default_target_.desc.height = height;
+    status first = rebuild_target(default_target_);
+    targets_.for_each([&](render_target_handle, vk_target& t) {
+        if (t.desc.scale > 0.0f)
+            if (status s = rebuild_target(t); !s && first.ok()) first = s;
+    });
+    // Descriptor sets hold image views: every block that samples a rebuilt texture needs them again.
+    parameters_.for_each([&](parameter_block_handle, vk_parameters& p) { write_textures(p); });
+    if (window_) window_->resize(width, height);  // the swapchain follows on the next acquire
+    return first;
 }
 
 vk_target* vk_device::target_of(render_target_handle h) { return h.valid() ? targets_.get(h) : &default_target_; }
@@ -358,36 +403,38 @@ result<parameter_block_handle> vk_device::create_parameter_block(const parameter
     }
     name_object(VK_OBJECT_TYPE_DESCRIPTOR_SET, std::uint64_t(p.set), d.name);
     const VkDescriptorBufferInfo buffer_info{p.ubo, 0, parameter_block_desc::max_constants};
-    // Every slot is written (unused ones with a blank texture): the set is complete whatever
-    // program binds it, and no driver meets an empty descriptor.
-    std::vector<VkDescriptorImageInfo> images;
-    for (std::uint32_t i = 0; i < max_textures; ++i) {
-        const texture_binding t = i < d.textures.size() ? d.textures[i] : texture_binding{blank_texture_, {}};
-        // A texture that is not live (the validating layer refuses it) reads as the blank one.
-        const vk_image* img = textures_.get(t.texture);
-        if (!img) img = textures_.get(blank_texture_);
-        images.push_back({sampler_for(t.sampler), img->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-    }
-    std::vector<VkWriteDescriptorSet> writes;
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = p.set;
     w.dstBinding = 0;
     w.descriptorCount = 1;
     w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     w.pBufferInfo = &buffer_info;
-    writes.push_back(w);
-    for (std::uint32_t i = 0; i < images.size(); ++i) {
-        VkWriteDescriptorSet t{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        t.dstSet = p.set;
-        t.dstBinding = 1 + i;
-        t.descriptorCount = 1;
-        t.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        t.pImageInfo = &images[i];
-        writes.push_back(t);
-    }
-    vkUpdateDescriptorSets(device_handle_, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
-    vk_counts_.descriptor_writes += writes.size();
+    vkUpdateDescriptorSets(device_handle_, 1, &w, 0, nullptr);
+    ++vk_counts_.descriptor_writes;
+    write_textures(p);
     return parameters_.insert(std::move(p));
+}
+
+void vk_device::write_textures(const vk_parameters& p) {
+    // Every slot is written (unused ones with a blank texture): the set is complete whatever
+    // program binds it, and no driver meets an empty descriptor.
+    std::array<VkDescriptorImageInfo, max_textures> images{};
+    std::array<VkWriteDescriptorSet, max_textures> writes{};
+    for (std::uint32_t i = 0; i < max_textures; ++i) {
+        const texture_binding t = i < p.textures.size() ? p.textures[i] : texture_binding{blank_texture_, {}};
+        // A texture that is not live (the validating layer refuses it) reads as the blank one.
+        const vk_image* img = textures_.get(t.texture);
+        if (!img) img = textures_.get(blank_texture_);
+        images[i] = {sampler_for(t.sampler), img->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[i].dstSet = p.set;
+        writes[i].dstBinding = 1 + i;
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        writes[i].pImageInfo = &images[i];
+    }
+    vkUpdateDescriptorSets(device_handle_, max_textures, writes.data(), 0, nullptr);
+    vk_counts_.descriptor_writes += max_textures;
 }
 
 status vk_device::destroy(parameter_block_handle h) {

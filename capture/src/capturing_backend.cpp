@@ -76,8 +76,27 @@ result<parameter_block_handle> capturing_backend::create_parameter_block(const p
 
 result<render_target_handle> capturing_backend::create_render_target(const render_target_desc& d) {
     auto made = inner_->create_render_target(d);
-    if (made) add(render_target_pool, as_captured(*made), d);
+    if (!made) return made;
+    // A capture holds one frame, so a scaled target is kept at the size it has (and follows a resize).
+    render_target_desc fixed = d;
+    const extent2d e = target_extent(d, {capture_.width, capture_.height});
+    fixed.width = e.width, fixed.height = e.height, fixed.scale = 0.0f;
+    add(render_target_pool, as_captured(*made), fixed);
+    if (d.scale > 0.0f) scaled_[{render_target_pool, made->index, made->generation}] = d.scale;
     return made;
+}
+
+extent2d capturing_backend::default_target_size() const { return inner_->default_target_size(); }
+
+status capturing_backend::resize(std::uint32_t width, std::uint32_t height) {
+    status s = inner_->resize(width, height);
+    if (!s) return s;
+    capture_.width = width, capture_.height = height;
+    for (auto& [order, r] : live_)
+        if (auto* t = std::get_if<render_target_desc>(&r.desc))
+            if (auto it = scaled_.find({render_target_pool, r.handle.index, r.handle.generation}); it != scaled_.end())
+                t->width = scaled_side(width, it->second), t->height = scaled_side(height, it->second);
+    return s;
 }
 
 template <class H>
@@ -97,6 +116,7 @@ status capturing_backend::destroy(parameter_block_handle h) { return forget(para
 status capturing_backend::destroy(render_target_handle h) {
     status s = forget(render_target_pool, h);
     if (!s) return s;
+    scaled_.erase({render_target_pool, h.index, h.generation});
     // Its textures go with it.
     std::vector<captured_handle> owned;
     for (const auto& [order, r] : live_)

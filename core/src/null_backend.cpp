@@ -37,12 +37,13 @@ struct buffer_record {
 };
 struct render_target_record {
     std::uint32_t width, height;
+    float scale;                  // above 0: follows the default target
     texture_handle color, depth;  // either may be absent
 };
 
 class null_backend final : public backend {
 public:
-    explicit null_backend(const backend_options& o) : options_(o) {}
+    explicit null_backend(const backend_options& o) : options_(o), size_{o.width, o.height} {}
 
     std::string_view name() const override { return "null"; }
     device_info device() const override { return {"null device", "no rasterizer"}; }
@@ -66,9 +67,21 @@ public:
     }
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc&) override { return parameters_.insert(0); }
     result<render_target_handle> create_render_target(const render_target_desc& d) override {
-        const texture_handle color = d.has_color ? textures_.insert(d.width) : texture_handle{};
-        const texture_handle depth = d.has_depth ? textures_.insert(d.width) : texture_handle{};
-        return targets_.insert({d.width, d.height, color, depth});
+        if (status s = check_attachments(d); !s) return s.err();
+        const extent2d e = target_extent(d, size_);
+        const texture_handle color = d.has_color ? textures_.insert(e.width) : texture_handle{};
+        const texture_handle depth = d.has_depth ? textures_.insert(e.width) : texture_handle{};
+        return targets_.insert({e.width, e.height, d.scale, color, depth});
+    }
+    extent2d default_target_size() const override { return size_; }
+    status resize(std::uint32_t width, std::uint32_t height) override {
+        if (width == 0 || height == 0)
+            return make_error(log_code::invalid_argument, "resize: " + std::to_string(width) + "x" + std::to_string(height) + " has a side of 0");
+        size_ = {width, height};
+        targets_.for_each([&](render_target_handle, render_target_record& t) {
+            if (t.scale > 0.0f) t.width = scaled_side(width, t.scale), t.height = scaled_side(height, t.scale);
+        });
+        return {};
     }
     result<texture_handle> target_texture(render_target_handle h) override {
         const render_target_record* t = targets_.get(h);
@@ -130,6 +143,7 @@ private:
 
 
     backend_options options_;
+    extent2d size_;
     handle_pool<buffer_record, buffer_tag> buffers_;
     handle_pool<std::uint32_t, texture_tag> textures_;
     handle_pool<std::uint64_t, pipeline_tag> pipelines_;

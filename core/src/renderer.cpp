@@ -9,9 +9,29 @@
 
 namespace pace {
 
+renderer::renderer(backend& b, scene_database& scene) : renderer(b, scene, 0, 0) {}
+
 renderer::renderer(backend& b, scene_database& scene, std::uint32_t width, std::uint32_t height)
     : backend_(b), scene_(scene), width_(width), height_(height) {
     lists_.push_back(&own_list_);
+    const extent2d target = backend_.default_target_size();
+    if (width == 0 && height == 0) {
+        width_ = target.width, height_ = target.height;
+    } else if (target != extent2d{width, height}) {
+        // Culling, LOD and every pass's viewport would use the wrong size: refuse to draw.
+        size_error_ = make_error(log_code::invalid_argument,
+                                 "renderer: made for " + std::to_string(width) + "x" + std::to_string(height) + " but the " +
+                                     std::string(backend_.name()) + " backend's default target is " +
+                                     std::to_string(target.width) + "x" + std::to_string(target.height) +
+                                     "; make both the same size (or leave the renderer's size out)");
+    }
+}
+
+status renderer::resize(std::uint32_t width, std::uint32_t height) {
+    if (status s = backend_.resize(width, height); !s) return s;
+    width_ = width, height_ = height;
+    size_error_ = {};
+    return {};
 }
 
 renderer::~renderer() {
@@ -97,6 +117,7 @@ status renderer::hand_over(bool last) {
 }
 
 status renderer::render() {
+    if (!size_error_.ok()) return size_error_;
     const auto frame_start = pace::profiler::clock::now();
     stream_.clear();
     stats_ = {};

@@ -29,6 +29,11 @@ public:
         for (const auto& [index, s] : slots_) n += s.live;
         return n;
     }
+    template <class F>
+    void for_each_live(F&& f) {
+        for (auto& [index, s] : slots_)
+            if (s.live) f(s.info);
+    }
     handle_state state(handle<Tag> h) const {
         if (get(h)) return handle_state::live;
         auto it = slots_.find(h.index);
@@ -55,6 +60,7 @@ struct texture_info {
 };
 struct target_info {
     std::uint32_t width, height;
+    float scale;  // above 0: follows the default target
     bool has_color, has_depth;
     texture_handle color, depth;  // once asked for: they go with the target
 };
@@ -135,13 +141,43 @@ private:
     }
     result<render_target_handle> checked_create_render_target(const render_target_desc& d) {
         if (status s = check_attachments(d); !s) return report(s.err());
-        if (d.width > limits_.max_texture_size || d.height > limits_.max_texture_size)
-            return report(make_error(log_code::validate_target_size, "render target '" + d.name + "': " + dims(d.width, d.height) +
+        const extent2d e = target_extent(d, {limits_.default_width, limits_.default_height});
+        if (e.width > limits_.max_texture_size || e.height > limits_.max_texture_size)
+            return report(make_error(log_code::validate_target_size, "render target '" + d.name + "': " + dims(e.width, e.height) +
                                                                          "; each side must be at most " +
                                                                          std::to_string(limits_.max_texture_size)));
         auto h = inner_->create_render_target(d);
-        if (h) targets_.add(*h, {d.width, d.height, d.has_color, d.has_depth, {}, {}});
+        if (h) targets_.add(*h, {e.width, e.height, d.scale, d.has_color, d.has_depth, {}, {}});
         return h;
+    }
+    extent2d checked_default_target_size() const { return inner_->default_target_size(); }
+    status checked_resize(std::uint32_t width, std::uint32_t height) {
+        if (width == 0 || height == 0 || width > limits_.max_texture_size || height > limits_.max_texture_size)
+            return report(make_error(log_code::validate_target_size, "resize: " + dims(width, height) + "; each side must be 1 to " +
+                                                                         std::to_string(limits_.max_texture_size)));
+        if (frame_open_)
+            return report(make_error(log_code::validate_resize_in_frame,
+                                     "resize: a frame is open (handed over in parts); resize between frames"));
+        // A target made with a scale must stay within the limit too.
+        std::string too_big;
+        targets_.for_each_live([&](const target_info& t) {
+            if (t.scale > 0.0f && (scaled_side(width, t.scale) > limits_.max_texture_size ||
+                                   scaled_side(height, t.scale) > limits_.max_texture_size))
+                too_big = dims(scaled_side(width, t.scale), scaled_side(height, t.scale));
+        });
+        if (!too_big.empty())
+            return report(make_error(log_code::validate_target_size, "resize: " + dims(width, height) +
+                                                                         " makes a scaled render target " + too_big +
+                                                                         "; each side must be at most " +
+                                                                         std::to_string(limits_.max_texture_size)));
+        status s = inner_->resize(width, height);
+        if (!s) return s;
+        limits_.default_width = width;
+        limits_.default_height = height;
+        targets_.for_each_live([&](target_info& t) {
+            if (t.scale > 0.0f) t.width = scaled_side(width, t.scale), t.height = scaled_side(height, t.scale);
+        });
+        return s;
     }
 
     template <class Table, class H>
@@ -258,6 +294,7 @@ private:
     object_table<parameter_block_tag, parameters_info> parameters_;
     object_table<render_target_tag, target_info> targets_;
     frame_state frame_;
+    bool frame_open_ = false;  // execute_part handed over a part; execute has not ended the frame
     command_stream valid_;  // a stream's valid commands, built only once a mistake is met
     mutable std::uint64_t errors_ = 0;
 };
@@ -491,6 +528,7 @@ status validating_backend::run(const command_stream& stream, bool ends_frame) {
         }
     }
     if (ends_frame) frame_ = {};
+    frame_open_ = !ends_frame;
     const command_stream& forwarded = copying ? valid_ : stream;
     status s = ends_frame ? inner_->execute(forwarded) : inner_->execute_part(forwarded);
     return ck.first.ok() ? s : ck.first;

@@ -12,7 +12,8 @@ namespace {
 
 struct placed_target {
     render_target_handle handle;
-    glm::uvec2 size{0};
+    glm::uvec2 size{0};  // fixed; or
+    float scale = 0.0f;  // a fraction of the frame that follows a resize
 };
 
 class factory {
@@ -21,13 +22,17 @@ public:
 
     result<built_passes> build(const config::renderer_config& cfg) {
         for (const config::target_config& t : cfg.targets) {
-            const std::uint32_t w = t.width ? t.width : std::max(1u, std::uint32_t(float(options_.width) * t.scale));
-            const std::uint32_t h = t.height ? t.height : std::max(1u, std::uint32_t(float(options_.height) * t.scale));
-            auto made = backend_.create_render_target(
-                {.name = options_.name_prefix + t.name, .width = w, .height = h, .color_format = t.format});
+            render_target_desc desc{.name = options_.name_prefix + t.name, .color_format = t.format};
+            if (t.width == 0 && t.height == 0) {
+                desc.scale = t.scale;  // follows the frame
+            } else {
+                desc.width = t.width ? t.width : scaled_side(options_.width, t.scale);
+                desc.height = t.height ? t.height : scaled_side(options_.height, t.scale);
+            }
+            auto made = backend_.create_render_target(desc);
             if (!made) return fail(made.err());
             built_.targets.push_back(*made);
-            targets_[t.name] = {*made, {w, h}};
+            targets_[t.name] = {*made, {desc.width, desc.height}, desc.scale};
         }
         // The world first, wherever it is in the list: the sky box and debug passes follow its camera.
         auto world = std::make_unique<default_pass>("world");
@@ -64,6 +69,7 @@ private:
         if (p.target.empty()) return {};
         const placed_target& t = targets_[p.target];
         pass.target_size = t.size;
+        pass.target_scale = t.scale;
         return t.handle;
     }
 

@@ -242,4 +242,12 @@ void scene::set_frame(std::uint64_t frame) {
     cam.set_perspective(glm::radians(60.0f), float(config_.width) / float(config_.height), 0.1f, 4.0f * float(side_));
 }
 
+status scene::resize(std::uint32_t width, std::uint32_t height) {
+    if (status s = renderer_->resize(width, height); !s) return s;
+    config_.width = width, config_.height = height;
+    if (showcase_) showcase_->set_size(width, height);
+    if (walkers_) walkers_->set_size(width, height);
+    return {};
+}
+
 }  // namespace pace::pacemark

@@ -59,7 +59,7 @@ framed_views draw_both(backend& b, float azimuth_degrees, std::string& error, fl
     const glm::vec3 axis(0.0f, centre, 0.0f);
     framed_views out;
     for (image_rgba8* into : {&out.mesh, &out.impostor}) {
-        renderer r(b, db, size, size);
+        renderer r(b, db);
         auto pass = std::make_unique<default_pass>("world");
         pass->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
         pass->camera.look_at(axis + glm::vec3(std::sin(a) * std::cos(e), std::sin(e), std::cos(a) * std::cos(e)) * 4.0f, axis);

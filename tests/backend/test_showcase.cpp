@@ -26,13 +26,13 @@ struct showcase_run {
     std::unique_ptr<pacemark::scene> s;
 };
 
-showcase_run open_showcase(const std::string& api) {
+showcase_run open_showcase(const std::string& api, std::uint32_t width = w, std::uint32_t height = h) {
     gl::register_gl_backend();
     vk::register_vk_backend();
-    auto b = make_backend(api, {.width = w, .height = h, .validation = true, .validate = true, .gpu_timers = false});
+    auto b = make_backend(api, {.width = width, .height = height, .validation = true, .validate = true, .gpu_timers = false});
     EXPECT_TRUE(b.ok()) << b.err().message;
     if (!b) return {};
-    auto s = pacemark::scene::create(**b, {.instances = 2000, .width = w, .height = h, .showcase = true});
+    auto s = pacemark::scene::create(**b, {.instances = 2000, .width = width, .height = height, .showcase = true});
     EXPECT_TRUE(s.ok()) << s.err().message;
     if (!s) return {};
     return {std::move(*b), std::move(*s)};
@@ -49,6 +49,29 @@ image_rgba8 frame(showcase_run& r, std::uint64_t f) {
 }
 
 class showcase_on : public ::testing::TestWithParam<std::string> {};
+
+// A resize rebuilds the default target and the post pass's source (a target of scale 1, which
+// the post pass samples through its parameter block): the frame then equals the one a backend
+// made at the new size draws. The HUD is off: its figures are timings.
+TEST_P(showcase_on, after_a_resize_the_frame_equals_one_made_at_that_size) {
+    showcase_run r = open_showcase(GetParam());
+    ASSERT_TRUE(r.s);
+    r.s->hud()->enabled = false;
+    (void)frame(r, 30);
+    ASSERT_TRUE(r.s->resize(200, 150).ok());
+    EXPECT_EQ(r.b->default_target_size(), (extent2d{200, 150}));
+    EXPECT_EQ(r.s->renderer().size(), (extent2d{200, 150}));
+    const image_rgba8 resized = frame(r, 30);
+    ASSERT_EQ(resized.width, 200u);
+    ASSERT_EQ(resized.height, 150u);
+
+    showcase_run fresh = open_showcase(GetParam(), 200, 150);
+    ASSERT_TRUE(fresh.s);
+    fresh.s->hud()->enabled = false;
+    const image_rgba8 expected = frame(fresh, 30);
+    EXPECT_EQ(resized.pixels, expected.pixels);
+    EXPECT_FALSE(r.s->resize(0, 150).ok());
+}
 
 TEST_P(showcase_on, turning_a_pass_on_or_off_changes_exactly_what_it_draws) {
     showcase_run r = open_showcase(GetParam());

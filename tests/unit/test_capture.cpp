@@ -26,7 +26,7 @@ struct captured_pacemark {
 };
 
 captured_pacemark capture_pacemark(std::uint64_t frame, std::uint32_t intermediary = 0) {
-    auto layer = std::make_unique<capturing_backend>(make_null_backend(), frame, 64, 64);
+    auto layer = std::make_unique<capturing_backend>(make_null_backend({.width = 64, .height = 64}), frame, 64, 64);
     capturing_backend& c = *layer;
     std::unique_ptr<backend> b = std::move(layer);
     auto s = pacemark::scene::create(*b, {.instances = 200, .width = 64, .height = 64});

@@ -21,7 +21,7 @@ struct crowd_frame {
 };
 
 crowd_frame render_crowd(std::uint32_t threads, std::uint32_t agents, std::uint64_t frames) {
-    auto b = make_null_backend();
+    auto b = make_null_backend({.width = 640, .height = 360});
     auto s = pacemark::scene::create(*b, {.instances = agents, .width = 640, .height = 360, .crowd_scene = true});
     EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.err().message);
     if (!s.ok()) return {};
@@ -55,7 +55,7 @@ TEST(crowd_parallel, levels_and_frame_are_identical_for_1_2_4_threads) {
 
 TEST(crowd_parallel, state_written_from_worker_threads_is_what_the_queue_draws) {
     const tbb::global_control allow_four(tbb::global_control::max_allowed_parallelism, 4);
-    auto b = make_null_backend();
+    auto b = make_null_backend({.width = 320, .height = 180});
     auto s = pacemark::scene::create(*b, {.instances = 30'000, .width = 320, .height = 180, .crowd_scene = true});
     ASSERT_TRUE(s.ok());
     (*s)->get_crowd()->frozen = true;  // only this test moves the agents

@@ -50,7 +50,7 @@ struct log_capture {
 };
 
 struct world {
-    std::unique_ptr<backend> b = make_null_backend();
+    std::unique_ptr<backend> b = make_null_backend({.width = 64, .height = 64});
     scene_database db{*b};
     pipeline_handle pipeline = *b->create_pipeline({.name = "flat", .program = "flat_color",
                                                     .format = vertex_format::interleaved(

@@ -30,6 +30,36 @@ struct renderer_fixture : ::testing::Test {
     }
 };
 
+TEST(renderer, a_size_other_than_the_backends_is_refused_naming_both) {
+    test::world w;  // a 64x64 null backend
+    renderer wrong(*w.b, w.db, 80, 60);
+    const status s = wrong.render();
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.err().message.find("80x60"), std::string::npos) << s.err().message;
+    EXPECT_NE(s.err().message.find("64x64"), std::string::npos) << s.err().message;
+    renderer sized(*w.b, w.db);
+    EXPECT_EQ(sized.size(), (extent2d{64, 64}));
+    EXPECT_TRUE(sized.render().ok());
+}
+
+TEST_F(renderer_fixture, a_resize_changes_the_frames_viewport_and_the_backends_target) {
+    add_world();
+    ASSERT_TRUE(r.resize(96, 40).ok());
+    EXPECT_EQ(w.b->default_target_size(), (extent2d{96, 40}));
+    ASSERT_TRUE(r.render().ok());
+    bool seen = false;
+    dispatch(r.last_stream(), [&](const auto& c, std::size_t, std::size_t) {
+        if constexpr (std::is_same_v<std::remove_cvref_t<decltype(c)>, set_viewport_cmd>) {
+            EXPECT_EQ(c.width, 96);
+            EXPECT_EQ(c.height, 40);
+            seen = true;
+        }
+    });
+    EXPECT_TRUE(seen);
+    EXPECT_FALSE(r.resize(0, 40).ok());
+    EXPECT_EQ(r.size(), (extent2d{96, 40}));
+}
+
 TEST_F(renderer_fixture, passes_run_in_the_order_added) {
     r.add_pass(std::make_unique<clear_pass>("clear"));
     add_world("world");
@@ -149,7 +179,7 @@ namespace pace {
 namespace {
 
 TEST(overlay_pass, text_becomes_quads_drawn_in_one_call_over_the_frame) {
-    auto b = make_null_backend();
+    auto b = make_null_backend({.width = 64, .height = 64});
     scene_database db(*b);
     renderer r(*b, db, 64, 64);
     auto made = overlay_pass::create(*b, "hud", 64);

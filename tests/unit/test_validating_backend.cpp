@@ -107,6 +107,44 @@ TEST(validating_backend, viewports_and_scissors_lie_inside_the_target) {
                                log_code::validate_scissor}));
 }
 
+TEST(validating_backend, a_resize_moves_the_bounds_of_the_default_and_scaled_targets) {
+    test::log_capture logs;
+    auto b = make_validating_backend(make_null_backend({.width = 64, .height = 32}),
+                                     {.default_width = 64, .default_height = 32, .max_texture_size = 256});
+    const render_target_handle half = *b->create_render_target({.name = "half", .scale = 0.5f});
+    command_stream part;
+    part.begin_pass({});
+    part.end_pass({});
+    ASSERT_TRUE(b->execute_part(part).ok());
+    const status inside = b->resize(100, 50);
+    ASSERT_FALSE(inside.ok());
+    EXPECT_EQ(inside.err().code, log_code::validate_resize_in_frame);
+    ASSERT_TRUE(b->execute(command_stream{}).ok());
+    ASSERT_TRUE(b->resize(100, 50).ok());
+    EXPECT_EQ(b->default_target_size(), (extent2d{100, 50}));
+
+    command_stream s;
+    s.begin_pass({});
+    s.set_viewport({.x = 0, .y = 0, .width = 100, .height = 50});  // the new default size: inside
+    s.end_pass({});
+    s.begin_pass({.target = half});
+    s.set_viewport({.x = 0, .y = 0, .width = 50, .height = 25});
+    s.set_viewport({.x = 0, .y = 0, .width = 51, .height = 25});  // past the half target's new width
+    s.end_pass({});
+    logs.entries.clear();
+    (void)b->execute(s);
+    ASSERT_EQ(logs.entries.size(), 1u);
+    EXPECT_EQ(logs.entries[0].code, log_code::validate_viewport);
+    EXPECT_NE(logs.entries[0].message.find("50x25"), std::string::npos) << logs.entries[0].message;
+
+    // A scaled target that a resize would push past the size limit refuses the resize.
+    ASSERT_TRUE(b->create_render_target({.name = "quad", .scale = 2.0f}).ok());
+    const status big = b->resize(129, 50);
+    ASSERT_FALSE(big.ok());
+    EXPECT_NE(big.err().message.find("258x100"), std::string::npos) << big.err().message;
+    EXPECT_EQ(b->default_target_size(), (extent2d{100, 50}));
+}
+
 TEST(validating_backend, binds_check_streams_offsets_and_formats) {
     validated v;
     command_stream s;

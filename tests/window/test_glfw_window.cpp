@@ -1,5 +1,6 @@
 // The glfw context in a real window (under Xvfb in CI): it renders the Pacemark frame, shows
 // it, and its read-back equals the headless image of the same frame.
+#include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
 #include "pace/gl/gl_backend.hpp"
@@ -9,16 +10,27 @@
 namespace pace {
 namespace {
 
-result<image_rgba8> render_frame(const std::string& context, std::uint32_t frames, std::uint64_t& errors) {
+// Renders `frames` frames at 320x180, or, with a resize, half of them at 320x180 and the rest at
+// the new size.
+result<image_rgba8> render_frame(const std::string& context, std::uint32_t frames, std::uint64_t& errors,
+                                 extent2d resize_to = {}, extent2d* window_size = nullptr) {
     auto made = gl::make_gl_backend({.width = 320, .height = 180, .context = context, .validation = true});
     if (!made) return made.err();
     backend& b = **made;
     auto s = pacemark::scene::create(b, {.instances = 8000, .width = 320, .height = 180});
     if (!s) return s.err();
     for (std::uint32_t f = 0; f < frames; ++f) {
+        if (resize_to.width != 0 && f == frames / 2)
+            if (status st = (*s)->resize(resize_to.width, resize_to.height); !st) return st.err();
         (*s)->set_frame(f);
         if (status st = (*s)->renderer().render(); !st) return st.err();
     }
+    if (window_size)
+        if (auto* window = static_cast<GLFWwindow*>(gl::glfw_window(b))) {
+            int w = 0, h = 0;
+            glfwGetFramebufferSize(window, &w, &h);
+            *window_size = {std::uint32_t(w), std::uint32_t(h)};
+        }
     auto img = b.read_pixels({});
     (void)b.finish();
     errors = b.counters().errors;
@@ -39,6 +51,21 @@ TEST(glfw_window, presents_frames_and_reads_back_the_headless_image) {
     for (std::size_t i = 0; i < window->pixels.size(); i += 4)
         differing += std::memcmp(&window->pixels[i], &headless->pixels[i], 4) != 0;
     EXPECT_EQ(differing, 0u) << "pixels differ between the window and osmesa";
+}
+
+TEST(glfw_window, a_resize_resizes_the_window_and_the_frame_equals_the_headless_one) {
+    std::uint64_t window_errors = 0, headless_errors = 0;
+    extent2d window_size;
+    auto window = render_frame("glfw", 10, window_errors, {400, 300}, &window_size);
+    ASSERT_TRUE(window.ok()) << window.err().message;
+    EXPECT_EQ(window_size, (extent2d{400, 300}));
+    auto headless = render_frame("osmesa", 10, headless_errors, {400, 300});
+    ASSERT_TRUE(headless.ok()) << headless.err().message;
+    EXPECT_EQ(window_errors, 0u);
+    EXPECT_EQ(headless_errors, 0u);
+    ASSERT_EQ(window->width, 400u);
+    ASSERT_EQ(window->height, 300u);
+    EXPECT_EQ(window->pixels, headless->pixels);
 }
 
 TEST(glfw_window, without_a_display_the_error_suggests_the_headless_contexts) {
@@ -66,7 +93,7 @@ TEST(vk_window, swapchain_presents_frames_and_survives_a_resize) {
         ASSERT_TRUE((*s)->renderer().render().ok());
     }
     EXPECT_EQ(vk::swapchains_built(b), 1u);
-    ASSERT_TRUE(vk::resize_window(b, 400, 300));
+    ASSERT_TRUE((*s)->resize(400, 300).ok());  // the window, the swapchain and the offscreen frame
     for (std::uint32_t f = 5; f < 10; ++f) {
         (*s)->set_frame(f);
         ASSERT_TRUE((*s)->renderer().render().ok());
@@ -81,10 +108,11 @@ TEST(vk_window, swapchain_presents_frames_and_survives_a_resize) {
     for (const std::string& m : messages) ADD_FAILURE() << m;
     set_logger({});
 
-    // The offscreen frame is the same as a headless backend's.
-    auto headless = vk::make_vk_backend({.width = 320, .height = 180});
+    // The offscreen frame is the same as a headless backend's of the new size.
+    ASSERT_EQ(shown->width, 400u);
+    auto headless = vk::make_vk_backend({.width = 400, .height = 300});
     ASSERT_TRUE(headless.ok());
-    auto hs = pacemark::scene::create(**headless, {.instances = 8000, .width = 320, .height = 180});
+    auto hs = pacemark::scene::create(**headless, {.instances = 8000, .width = 400, .height = 300});
     ASSERT_TRUE(hs.ok());
     (*hs)->set_frame(9);
     ASSERT_TRUE((*hs)->renderer().render().ok());

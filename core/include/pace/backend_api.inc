@@ -30,6 +30,12 @@
     /* The colour of a target (the default target for render_target_handle{}), RGBA8 in memory order. */             \
     X(result<image_rgba8>, read_pixels, (render_target_handle target), (target), )                                   \
     X(backend_counters, counters, (), (), const)                                                                     \
+    /* The size of the default target: what a pass without a target of its own covers. */                           \
+    X(extent2d, default_target_size, (), (), const)                                                                  \
+    /* Makes the default target width x height (and the window's swapchain or framebuffer follow); */               \
+    /* targets made with a scale follow too, keeping their handles and their textures' handles. */                  \
+    /* Waits for the device first. Between frames only. */                                                           \
+    X(status, resize, (std::uint32_t width, std::uint32_t height), (width, height), )                               \
     /* Backend-specific figures for the report (e.g. {"gl_calls", 1234}), counted since creation. */                 \
     X(std::vector<named_count>, details, (), (), const)
 

@@ -13,6 +13,7 @@
 #include "pace/command_stream.hpp"
 #include "pace/lod.hpp"
 #include "pace/profiler.hpp"
+#include "pace/render_target.hpp"
 #include "pace/resource_handles.hpp"
 
 namespace pace {
@@ -75,6 +76,9 @@ public:
     // The size of the target the pass draws into, where that is not the frame's size (an
     // off-screen target of another size); zero: the frame's size.
     glm::uvec2 target_size{0};
+    // Or, above 0, the target is this fraction of the frame (render_target_desc::scale) and
+    // follows it when the renderer is resized.
+    float target_scale = 0.0f;
 
     // Cull, key and sort. Returns the number of instances the pass will write this frame.
     // Passes prepare side by side (thesis 3.3.6), so prepare reads the frame's lists and scene
@@ -91,6 +95,7 @@ public:
 protected:
     // The pixels the pass covers: target_size, or the frame's.
     glm::uvec2 extent(const frame_context& ctx) const {
+        if (target_scale > 0.0f) return {scaled_side(ctx.target_width, target_scale), scaled_side(ctx.target_height, target_scale)};
         return {target_size.x ? target_size.x : ctx.target_width, target_size.y ? target_size.y : ctx.target_height};
     }
 

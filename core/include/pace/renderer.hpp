@@ -31,6 +31,9 @@ struct frame_stats {
 
 class renderer {
 public:
+    // Draws frames of the backend's default target size.
+    renderer(backend& b, scene_database& scene);
+    // The same, saying the size: render() refuses to draw when it is not the backend's.
     renderer(backend& b, scene_database& scene, std::uint32_t width, std::uint32_t height);
     ~renderer();
     renderer(const renderer&) = delete;
@@ -67,6 +70,11 @@ public:
     void set_intermediary_submission(std::uint32_t jobs) { intermediary_jobs_ = jobs; }
     std::uint32_t intermediary_submission() const { return intermediary_jobs_; }
 
+    // Resizes the backend's default target (and its window, and the targets made with a scale);
+    // the next frame culls, picks LOD levels and sets viewports for the new size.
+    status resize(std::uint32_t width, std::uint32_t height);
+    extent2d size() const { return {width_, height_}; }
+
     // Prepares every enabled pass, encodes them into one stream and executes it.
     status render();
 
@@ -88,6 +96,7 @@ private:
     backend& backend_;
     scene_database& scene_;
     std::uint32_t width_, height_;
+    status size_error_;  // the size given differs from the backend's
     submission_list own_list_;
     std::vector<const submission_list*> lists_;
     std::vector<const instance_set*> sets_;

@@ -25,6 +25,8 @@ public:
     virtual bool should_close() const { return false; }
     virtual void* native_window() const { return nullptr; }  // the GLFWwindow*, for windows
     virtual void framebuffer_size(std::uint32_t& w, std::uint32_t& h) const { (void)w, (void)h; }
+    // The backend's default target became width x height: a window Pace owns follows it.
+    virtual void resize(std::uint32_t width, std::uint32_t height) { (void)width, (void)height; }
 };
 
 struct context_request {

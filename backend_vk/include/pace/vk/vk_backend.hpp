@@ -16,9 +16,6 @@ result<std::unique_ptr<backend>> make_vk_backend(const backend_options& options)
 // One line per physical device, "--device N: NAME (Vulkan x.y)".
 std::vector<std::string> probe_devices();
 
-// For a vk backend made with context "glfw": resizes its window (the swapchain follows on the
-// next frame). False for any other backend.
-bool resize_window(backend& b, std::uint32_t width, std::uint32_t height);
 // The GLFWwindow* of a vk backend made with context "glfw" (for the application's input
 // callbacks), else null.
 void* glfw_window(backend& b);

@@ -59,6 +59,7 @@ private:
     std::map<std::uint64_t, resource> live_;  // by creation order
     std::map<key, std::uint64_t> order_of_;
     std::map<key, std::span<std::byte>> mapped_;  // mapped buffers' memory, as map_buffer gave it
+    std::map<key, float> scaled_;                 // render targets made with a scale
     frame_capture capture_;
 };
 

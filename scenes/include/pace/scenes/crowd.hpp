@@ -48,6 +48,8 @@ public:
     // Moves the agents on to `frame` (one step per frame since the last; none while frozen)
     // and places the camera.
     void set_frame(std::uint64_t frame);
+    // The frame's new size (the renderer was resized): the camera's aspect follows from the next frame.
+    void set_size(std::uint32_t width, std::uint32_t height) { options_.width = width, options_.height = height; }
 
     default_pass& world() { return *world_; }
     instance_set& agents() { return *agents_; }

@@ -66,6 +66,8 @@ public:
     // Points the camera for `frame` (every rendered frame counts, warm-up included).
     // With submission::every_frame it also submits the crowd again.
     void set_frame(std::uint64_t frame);
+    // Resizes the renderer and its backend; the cameras' aspect follows from the next set_frame.
+    status resize(std::uint32_t width, std::uint32_t height);
 
     pace::renderer& renderer() { return *renderer_; }
     default_pass& world() { return showcase_ ? showcase_->world() : walkers_ ? walkers_->world() : *world_; }

@@ -43,6 +43,8 @@ public:
 
     // Circles the camera for `frame` and rebuilds the HUD.
     void set_frame(std::uint64_t frame);
+    // The frame's new size (the renderer was resized): the camera's aspect follows from the next frame.
+    void set_size(std::uint32_t width, std::uint32_t height) { options_.width = width, options_.height = height; }
 
     default_pass& world() { return *now_.built.world; }
     sky_box_pass* sky() { return now_.built.sky; }
