@@ -1,6 +1,10 @@
-# The GLSL programs: each file is expanded (pace.glsl spliced in), validated by glslang for
-# OpenGL and compiled to SPIR-V for Vulkan 1.3, so a shader error fails the build; both forms
-# are embedded into libpace_shaders.
+# The GLSL programs: each file is expanded (pace.glsl spliced in) and checked by glslang for
+# OpenGL and for Vulkan 1.3, so a shader error fails the build. The expanded sources (and
+# pace.glsl itself, for applications' programs) are embedded into libpace_shaders, whose
+# program compiler (glslang as a library) turns every program into SPIR-V and reflects it at
+# run time: built-in programs take the path applications' programs take.
+find_package(Threads REQUIRED)  # glslang's targets link it
+find_package(glslang CONFIG REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.frag lambert.vert lambert.frag
@@ -23,28 +27,30 @@ foreach(name ${PACE_SHADER_FILES})
     COMMAND ${CMAKE_COMMAND} -E touch ${out}.gl.ok
     DEPENDS ${out}
     COMMENT "Validating shader ${name} for OpenGL" VERBATIM)
-  add_custom_command(OUTPUT ${out}.spv
+  add_custom_command(OUTPUT ${out}.vk.ok
     COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 -o ${out}.spv ${out}
+    COMMAND ${CMAKE_COMMAND} -E touch ${out}.vk.ok
     DEPENDS ${out}
-    COMMENT "Compiling shader ${name} to SPIR-V for Vulkan 1.3" VERBATIM)
+    COMMENT "Checking shader ${name} for Vulkan 1.3" VERBATIM)
   list(APPEND expanded ${out})
-  list(APPEND stamps ${out}.gl.ok)
-  list(APPEND spirv ${out}.spv)
+  list(APPEND stamps ${out}.gl.ok ${out}.vk.ok)
 endforeach()
-
-set(embedded_spirv ${CMAKE_CURRENT_BINARY_DIR}/spirv_embedded.cpp)
-add_custom_command(OUTPUT ${embedded_spirv}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded_spirv} "-DSOURCES=${spirv}" "-DNAMES=${PACE_SHADER_FILES}"
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_spirv.cmake
-  DEPENDS ${spirv} ${PROJECT_SOURCE_DIR}/cmake/embed_spirv.cmake
-  COMMENT "Embedding SPIR-V" VERBATIM)
+set(common ${expanded_dir}/pace.glsl)
+add_custom_command(OUTPUT ${common}
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/pace.glsl -DOUT=${common} -DLAYOUT=${layout} -DCOMMON=1
+          -P ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pace.glsl ${layout} ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
+  COMMENT "Expanding pace.glsl" VERBATIM)
+list(APPEND expanded ${common})
+set(embedded_names ${PACE_SHADER_FILES} pace.glsl)
 
 set(embedded ${CMAKE_CURRENT_BINARY_DIR}/shader_sources_embedded.cpp)
 add_custom_command(OUTPUT ${embedded}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded} "-DSOURCES=${expanded}" "-DNAMES=${PACE_SHADER_FILES}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded} "-DSOURCES=${expanded}" "-DNAMES=${embedded_names}"
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   DEPENDS ${expanded} ${stamps} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders" VERBATIM)
 
-add_library(pace_shaders STATIC shader_sources.cpp ${embedded} ${embedded_spirv})
+add_library(pace_shaders STATIC shader_sources.cpp src/program_compiler.cpp ${embedded})
+target_link_libraries(pace_shaders PUBLIC pace_core PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 pace_public_headers(pace_shaders ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -70,6 +70,7 @@ add_executable(pace_backend_tests
   backend/test_capture_replay.cpp
   backend/test_impostor.cpp
   backend/test_resize.cpp
+  backend/test_programs.cpp
 )
 target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 pace_test_support pace_baselines pace_scenes pace_compare pace_capture
                       GTest::gtest_main)

@@ -14,6 +14,7 @@
 #include "gl_memory_manager.hpp"
 #include "pace/backend.hpp"
 #include "pace/handle.hpp"
+#include "pace/program_compiler.hpp"
 
 namespace pace::gl {
 
@@ -106,6 +107,7 @@ public:
     result<buffer_handle> create_buffer(const buffer_desc& desc) override;
     result<texture_handle> create_texture(const texture_desc& desc) override;
     result<pipeline_handle> create_pipeline(const pipeline_desc& desc) override;
+    status create_program(const program_desc& desc) override;
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) override;
     result<render_target_handle> create_render_target(const render_target_desc& desc) override;
     result<texture_handle> target_texture(render_target_handle target) override;
@@ -154,6 +156,8 @@ private:
     std::uint64_t ring_base(const gl_buffer& b) const;
 
     // pipelines
+    // A built-in program or one create_program made, compiled (program_compiler.hpp).
+    result<const compiled_program*> compiled_for(const std::string& name);
     result<GLuint> program_for(const std::string& program);
     GLuint vao_for(const vertex_format& format, std::uint8_t instance_inputs);
 
@@ -178,6 +182,7 @@ private:
     handle_pool<std::size_t, pipeline_tag> pipelines_;  // index into pipeline_objects_
     std::vector<gl_pipeline_object> pipeline_objects_;
     std::map<std::uint64_t, std::size_t> pipeline_cache_;  // pipeline_key -> object
+    std::map<std::string, std::shared_ptr<const compiled_program>> compiled_;
     std::map<std::string, GLuint> programs_;
     std::map<std::vector<std::uint32_t>, GLuint> vaos_;  // by encoded vertex format
     std::map<std::pair<int, bool>, GLuint> samplers_;

@@ -1,9 +1,10 @@
-// Programs (compiled from the embedded shaders/ sources), vertex array objects (one per vertex
-// format) and pipelines (program + fixed state), all cached.
+// Programs (built in or the application's, through the program compiler: GL compiles its
+// spliced GLSL in the driver), vertex array objects (one per vertex format) and pipelines
+// (program + fixed state), all cached.
 #include <algorithm>
 
 #include "gl_device.hpp"
-#include "pace/shader_sources.hpp"
+#include "pace/program_compiler.hpp"
 
 namespace pace::gl {
 
@@ -36,26 +37,43 @@ std::string shader_log(const gl_api& gl, GLuint obj, bool program) {
 
 }  // namespace
 
+result<const compiled_program*> gl_device::compiled_for(const std::string& name) {
+    if (auto it = compiled_.find(name); it != compiled_.end()) return it->second.get();
+    auto built_in = builtin_program(name);
+    if (!built_in) return built_in.err();
+    return compiled_.emplace(name, *built_in).first->second.get();
+}
+
+status gl_device::create_program(const program_desc& d) {
+    if (compiled_.count(d.name) || is_builtin_program(d.name))
+        return make_error(log_code::invalid_argument, "program '" + d.name + "': a program of that name exists");
+    auto made = compile_program(d);
+    if (!made) return made.err();
+    bind_context();
+    compiled_.emplace(d.name, *made);
+    if (auto linked = program_for(d.name); !linked) {
+        compiled_.erase(d.name);
+        return linked.err();
+    }
+    return {};
+}
+
 result<GLuint> gl_device::program_for(const std::string& program) {
     if (auto it = programs_.find(program); it != programs_.end()) return it->second;
-    const std::pair<const char*, GLenum> stages[] = {{".vert", GL_VERTEX_SHADER}, {".frag", GL_FRAGMENT_SHADER}};
+    auto compiled = compiled_for(program);
+    if (!compiled) return compiled.err();
+    const std::pair<const std::string*, GLenum> stages[] = {{&(*compiled)->vertex_glsl, GL_VERTEX_SHADER},
+                                                            {&(*compiled)->fragment_glsl, GL_FRAGMENT_SHADER}};
     GLuint shaders[2] = {0, 0};
     auto cleanup = [&] {
         for (GLuint s : shaders)
             if (s) gl_.DeleteShader(s);
     };
     for (int i = 0; i < 2; ++i) {
-        const std::string file = program + stages[i].first;
-        const shader_source* src = find_shader(file);
-        if (!src) {
-            cleanup();
-            std::string have;
-            for (const shader_source& s : shader_sources()) have += (have.empty() ? "" : ", ") + std::string(s.name);
-            return make_error(log_code::file_not_found, "no shader 'shaders/" + file + "' (have: " + have + ")");
-        }
+        const std::string file = program + (i == 0 ? ".vert" : ".frag");
         shaders[i] = gl_.CreateShader(stages[i].second);
-        const GLchar* text = src->text.data();
-        const GLint len = GLint(src->text.size());
+        const GLchar* text = stages[i].first->data();
+        const GLint len = GLint(stages[i].first->size());
         gl_.ShaderSource(shaders[i], 1, &text, &len);
         gl_.CompileShader(shaders[i]);
         GLint ok = 0;
@@ -64,7 +82,7 @@ result<GLuint> gl_device::program_for(const std::string& program) {
             // Messages read "0:LINE(COL)": source string 0 is the file itself, 1 is pace.glsl.
             const std::string why = shader_log(gl_, shaders[i], false);
             cleanup();
-            return make_error(log_code::parse_error, "shaders/" + file + ": compile failed:\n" + why);
+            return make_error(log_code::parse_error, file + ": compile failed:\n" + why);
         }
     }
     const GLuint prog = gl_.CreateProgram();
@@ -77,7 +95,7 @@ result<GLuint> gl_device::program_for(const std::string& program) {
     if (!linked) {
         const std::string why = shader_log(gl_, prog, true);
         gl_.DeleteProgram(prog);
-        return make_error(log_code::parse_error, "shaders/" + program + ".vert + .frag: link failed:\n" + why);
+        return make_error(log_code::parse_error, program + ".vert + .frag: link failed:\n" + why);
     }
     label(GL_PROGRAM, prog, program);
     programs_.emplace(program, prog);
@@ -125,13 +143,8 @@ result<pipeline_handle> gl_device::create_pipeline(const pipeline_desc& d) {
     if (auto it = pipeline_cache_.find(key); it != pipeline_cache_.end()) return pipelines_.insert(it->second);
     auto prog = program_for(d.program);
     if (!prog) return make_error(prog.err().code, "pipeline '" + d.name + "': " + prog.err().message);
-    // The instance inputs the program reads (pace.glsl's names) must be among those declared.
-    const std::pair<const char*, std::uint8_t> reads[] = {{"pace_instance_row0", instance_input::transform},
-                                                          {"pace_instance_tint", instance_input::tint}};
-    for (const auto& [input, bit] : reads)
-        if (!(d.instance_inputs & bit) && gl_.GetAttribLocation(*prog, input) >= 0)
-            return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': program '" + d.program +
-                                                              "' reads " + input + ", which instance_inputs leaves out");
+    // Every input the vertex shader reads (reflected by the program compiler) must be provided.
+    if (status s = check_vertex_inputs(**compiled_for(d.program), d.name, d.format, d.instance_inputs); !s) return s.err();
     gl_pipeline_object obj{*prog, vao_for(d.format, d.instance_inputs), d, d.format.strides};
     pipeline_objects_.push_back(std::move(obj));
     pipeline_cache_.emplace(key, pipeline_objects_.size() - 1);

@@ -18,6 +18,7 @@
 
 #include "pace/backend.hpp"
 #include "pace/handle.hpp"
+#include "pace/program_compiler.hpp"
 #include "vk_memory.hpp"
 #include "vk_window.hpp"
 
@@ -116,6 +117,7 @@ public:
     result<buffer_handle> create_buffer(const buffer_desc& desc) override;
     result<texture_handle> create_texture(const texture_desc& desc) override;
     result<pipeline_handle> create_pipeline(const pipeline_desc& desc) override;
+    status create_program(const program_desc& desc) override;
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) override;
     result<render_target_handle> create_render_target(const render_target_desc& desc) override;
     result<texture_handle> target_texture(render_target_handle target) override;
@@ -174,7 +176,9 @@ private:
     void write_textures(const vk_parameters& p);
     VkDeviceSize ring_base(const vk_buffer& b) const { return b.ring ? VkDeviceSize(frame_slot_) * b.size : 0; }
 
-    result<VkShaderModule> module_for(const std::string& file);
+    // A built-in program or one create_program made, compiled (program_compiler.hpp).
+    result<const compiled_program*> program_for(const std::string& name);
+    result<VkShaderModule> module_for(const compiled_program& program, bool vertex);
     result<VkPipeline> variant(vk_pipeline_object& p, VkFormat color, bool depth);
 
     void read_timers(vk_frame& f);
@@ -221,7 +225,8 @@ private:
     handle_pool<std::size_t, pipeline_tag> pipelines_;
     std::vector<vk_pipeline_object> pipeline_objects_;
     std::map<std::uint64_t, std::size_t> pipeline_index_;
-    std::map<std::string, VkShaderModule> modules_;
+    std::map<std::string, std::shared_ptr<const compiled_program>> programs_;
+    std::map<std::string, VkShaderModule> modules_;  // by "program.vert" / "program.frag"
     std::map<std::pair<int, bool>, VkSampler> samplers_;
     std::mutex variants_mutex_;  // range workers may build a pipeline variant at once
     vk_target default_target_;

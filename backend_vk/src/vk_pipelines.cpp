@@ -66,20 +66,32 @@ status vk_device::create_layouts() {
     return {};
 }
 
-result<VkShaderModule> vk_device::module_for(const std::string& file) {
+result<const compiled_program*> vk_device::program_for(const std::string& name) {
+    if (auto it = programs_.find(name); it != programs_.end()) return it->second.get();
+    auto built_in = builtin_program(name);
+    if (!built_in) return built_in.err();
+    return programs_.emplace(name, *built_in).first->second.get();
+}
+
+status vk_device::create_program(const program_desc& d) {
+    if (programs_.count(d.name) || is_builtin_program(d.name))
+        return make_error(log_code::invalid_argument, "program '" + d.name + "': a program of that name exists");
+    auto made = compile_program(d);
+    if (!made) return made.err();
+    programs_.emplace(d.name, *made);
+    return {};
+}
+
+result<VkShaderModule> vk_device::module_for(const compiled_program& program, bool vertex) {
+    const std::string file = program.name + (vertex ? ".vert" : ".frag");
     if (auto it = modules_.find(file); it != modules_.end()) return it->second;
-    const spirv_module* m = find_spirv(file);
-    if (!m) {
-        std::string have;
-        for (const spirv_module& s : spirv_modules()) have += (have.empty() ? "" : ", ") + std::string(s.name);
-        return make_error(log_code::file_not_found, "no shader 'shaders/" + file + "' (have: " + have + ")");
-    }
+    const std::vector<std::uint32_t>& words = vertex ? program.vertex_spirv : program.fragment_spirv;
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    info.codeSize = m->words.size() * 4;
-    info.pCode = m->words.data();
+    info.codeSize = words.size() * 4;
+    info.pCode = words.data();
     VkShaderModule module = VK_NULL_HANDLE;
     if (VkResult r = vkCreateShaderModule(device_handle_, &info, nullptr, &module); r != VK_SUCCESS)
-        return make_error(log_code::parse_error, "shaders/" + file + ": " + result_name(r));
+        return make_error(log_code::parse_error, file + ": " + result_name(r));
     name_object(VK_OBJECT_TYPE_SHADER_MODULE, std::uint64_t(module), file);
     modules_.emplace(file, module);
     return module;
@@ -91,17 +103,13 @@ result<pipeline_handle> vk_device::create_pipeline(const pipeline_desc& d) {
         if (a.stream >= vertex_format::max_streams || d.format.strides[a.stream] == 0)
             return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': attribute " +
                                                               std::string(to_string(a.semantic)) + " has no stream stride");
-    for (const char* stage : {".vert", ".frag"})
-        if (auto m = module_for(d.program + stage); !m)
+    auto program = program_for(d.program);
+    if (!program) return make_error(program.err().code, "pipeline '" + d.name + "': " + program.err().message);
+    for (bool vertex : {true, false})
+        if (auto m = module_for(**program, vertex); !m)
             return make_error(m.err().code, "pipeline '" + d.name + "': " + m.err().message);
-    // The instance inputs the vertex shader reads must be among those declared.
-    const std::uint64_t reads = spirv_input_locations(*find_spirv(d.program + ".vert"));
-    for (const instance_attribute& a : instance_attributes)
-        if (!(a.input & d.instance_inputs) && (reads >> a.location & 1))
-            return make_error(log_code::invalid_argument,
-                              "pipeline '" + d.name + "': program '" + d.program + "' reads " +
-                                  (a.input == instance_input::tint ? "pace_instance_tint" : "pace_instance_row0") +
-                                  ", which instance_inputs leaves out");
+    // Every input the vertex shader reads (reflected by the program compiler) must be provided.
+    if (status s = check_vertex_inputs(**program, d.name, d.format, d.instance_inputs); !s) return s.err();
     const std::uint64_t key = pipeline_key(d);
     if (auto it = pipeline_index_.find(key); it == pipeline_index_.end()) {
         pipeline_objects_.push_back({d, key, {}});
@@ -124,8 +132,10 @@ result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, boo
     if (auto it = p.variants.find(k); it != p.variants.end()) return it->second;
     const pipeline_desc& d = p.desc;
     VkPipelineShaderStageCreateInfo stages[2]{};
+    auto program = program_for(d.program);
+    if (!program) return program.err();
     for (int i = 0; i < 2; ++i) {
-        auto m = module_for(d.program + (i == 0 ? ".vert" : ".frag"));
+        auto m = module_for(**program, i == 0);
         if (!m) return m.err();
         stages[i] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
                      i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT, *m, "main", nullptr};

@@ -66,6 +66,11 @@ public:
         return pipelines_.insert(pipeline_key(d));
     }
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc&) override { return parameters_.insert(0); }
+    // Nothing compiles here: the null backend draws nothing, so it takes the program at its word.
+    status create_program(const program_desc& d) override {
+        if (d.name.empty()) return make_error(log_code::invalid_argument, "create_program: the program has no name");
+        return {};
+    }
     result<render_target_handle> create_render_target(const render_target_desc& d) override {
         if (status s = check_attachments(d); !s) return s.err();
         const extent2d e = target_extent(d, size_);

@@ -1,5 +1,7 @@
 #include "pace/validating_backend.hpp"
 
+#include <map>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
@@ -65,7 +67,15 @@ struct target_info {
     texture_handle color, depth;  // once asked for: they go with the target
 };
 struct parameters_info {
+    std::string name;
+    std::uint32_t constants_size = 0;
     std::vector<texture_handle> textures;
+};
+// What a pipeline's program reads, where its program_desc declared it (create_program); the
+// built-in programs declare nothing here.
+struct pipeline_info {
+    std::string name, program;
+    std::optional<std::uint32_t> constants_size, textures;
 };
 
 std::string dims(std::uint32_t w, std::uint32_t h) { return std::to_string(w) + "x" + std::to_string(h); }
@@ -123,8 +133,20 @@ private:
     }
     result<pipeline_handle> checked_create_pipeline(const pipeline_desc& d) {
         auto h = inner_->create_pipeline(d);
-        if (h) pipelines_.add(*h, 0);
+        if (!h) return h;
+        pipeline_info info{d.name, d.program, {}, {}};
+        if (auto it = programs_.find(d.program); it != programs_.end())
+            info.constants_size = it->second.constants_size, info.textures = it->second.textures;
+        pipelines_.add(*h, std::move(info));
         return h;
+    }
+    status checked_create_program(const program_desc& d) {
+        if (d.name.empty()) return report(make_error(log_code::invalid_argument, "create_program: the program has no name"));
+        if (programs_.count(d.name))
+            return report(make_error(log_code::invalid_argument, "program '" + d.name + "': a program of that name exists"));
+        status s = inner_->create_program(d);
+        if (s) programs_[d.name] = {d.constants_size, d.textures};
+        return s;
     }
     result<parameter_block_handle> checked_create_parameter_block(const parameter_block_desc& d) {
         if (status s = check_limits(d); !s) return report(s.err());
@@ -133,7 +155,7 @@ private:
             if (!live(textures_, t.texture, "parameter block '" + d.name + "'", "texture", s)) return s.err();
         auto h = inner_->create_parameter_block(d);
         if (h) {
-            parameters_info info;
+            parameters_info info{d.name, std::uint32_t(d.constants.size()), {}};
             for (const texture_binding& t : d.textures) info.textures.push_back(t.texture);
             parameters_.add(*h, std::move(info));
         }
@@ -278,6 +300,8 @@ private:
         bool in_pass = false, in_range = false;
         std::uint32_t target_width = 0, target_height = 0;
         bool pipeline = false;
+        const pipeline_info* program = nullptr;        // the bound pipeline's
+        const parameters_info* parameters = nullptr;   // the bound block
         const buffer_info* index = nullptr;
         std::uint64_t index_offset = 0, index_size = 4;
         const buffer_info* instances = nullptr;
@@ -290,7 +314,11 @@ private:
     validation_limits limits_;
     object_table<buffer_tag, buffer_info> buffers_;
     object_table<texture_tag, texture_info> textures_;
-    object_table<pipeline_tag, int> pipelines_;
+    object_table<pipeline_tag, pipeline_info> pipelines_;
+    struct declared {
+        std::optional<std::uint32_t> constants_size, textures;
+    };
+    std::map<std::string, declared> programs_;  // made by create_program, as declared
     object_table<parameter_block_tag, parameters_info> parameters_;
     object_table<render_target_tag, target_info> targets_;
     frame_state frame_;
@@ -376,6 +404,7 @@ struct validating_backend::checker {
     bool check(const bind_pipeline_cmd& c) {
         if (!in_pass(c.type)) return false;
         f.pipeline = live(v.pipelines_, c.pipeline, "bind_pipeline", "pipeline");
+        f.program = f.pipeline ? v.pipelines_.get(c.pipeline) : nullptr;
         return f.pipeline;
     }
     bool check(const bind_vertex_buffer_cmd& c) {
@@ -407,6 +436,22 @@ struct validating_backend::checker {
         if (!in_pass(c.type) || !live(v.parameters_, c.parameters, "bind_parameters", "parameter block")) return false;
         for (texture_handle t : v.parameters_.get(c.parameters)->textures)
             if (!live(v.textures_, t, "bind_parameters", "texture of the block")) return false;
+        f.parameters = v.parameters_.get(c.parameters);
+        return true;
+    }
+    // The bound block gives the program what its program_desc says it reads.
+    bool parameters_fit() {
+        if (!f.program || !f.parameters) return true;
+        const pipeline_info& p = *f.program;
+        const parameters_info& b = *f.parameters;
+        const std::string who = "draw_indexed: pipeline '" + p.name + "' (program '" + p.program + "') reads ";
+        if (p.constants_size && b.constants_size < *p.constants_size)
+            return fail(log_code::validate_parameters_mismatch, who + std::to_string(*p.constants_size) +
+                                                                    " bytes of material constants; parameter block '" + b.name +
+                                                                    "' has " + std::to_string(b.constants_size));
+        if (p.textures && b.textures.size() < *p.textures)
+            return fail(log_code::validate_parameters_mismatch, who + std::to_string(*p.textures) + " texture(s); parameter block '" +
+                                                                    b.name + "' has " + std::to_string(b.textures.size()));
         return true;
     }
     bool check(const bind_instances_cmd& c) {
@@ -443,6 +488,7 @@ struct validating_backend::checker {
     bool check(const draw_indexed_cmd& c) {
         if (!in_pass(c.type)) return false;
         if (!f.pipeline) return fail(log_code::validate_draw_without_pipeline, "draw_indexed with no pipeline bound");
+        if (!parameters_fit()) return false;
         if (!f.index) return fail(log_code::validate_draw_without_index_buffer, "draw_indexed with no index buffer bound");
         const std::uint64_t end = f.index_offset + (std::uint64_t(c.first_index) + c.index_count) * f.index_size;
         if (end > f.index->size)

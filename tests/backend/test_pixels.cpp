@@ -207,11 +207,12 @@ TEST_P(backend_test, stale_handle_in_a_stream_is_reported_not_dereferenced) {
     EXPECT_GE(b->counters().errors, 1u);
 }
 
-TEST_P(backend_test, missing_program_names_the_shader_file) {
+TEST_P(backend_test, missing_program_is_named_with_the_built_in_ones) {
     auto p = b->create_pipeline({.name = "bad", .program = "no_such_program",
                                  .format = vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3}})});
     ASSERT_FALSE(p.ok());
-    EXPECT_NE(p.err().message.find("shaders/no_such_program.vert"), std::string::npos) << p.err().message;
+    EXPECT_NE(p.err().message.find("no program 'no_such_program'"), std::string::npos) << p.err().message;
+    EXPECT_NE(p.err().message.find("flat_color"), std::string::npos) << p.err().message;
 }
 
 // Each backend knows which instance inputs a program reads (GL from the linked program, Vulkan

@@ -15,6 +15,7 @@
 #include "pace/image.hpp"
 #include "pace/parameter_block.hpp"
 #include "pace/pipeline.hpp"
+#include "pace/program.hpp"
 #include "pace/profiler.hpp"
 #include "pace/render_target.hpp"
 #include "pace/result.hpp"

@@ -12,6 +12,8 @@
     X(result<buffer_handle>, create_buffer, (const buffer_desc& desc), (desc), )                                     \
     X(result<texture_handle>, create_texture, (const texture_desc& desc), (desc), )                                  \
     X(result<pipeline_handle>, create_pipeline, (const pipeline_desc& desc), (desc), )                               \
+    /* A program from GLSL 450 source, for pipelines to name; it lives as long as the backend. */                    \
+    X(status, create_program, (const program_desc& desc), (desc), )                                                  \
     X(result<parameter_block_handle>, create_parameter_block, (const parameter_block_desc& desc), (desc), )          \
     X(result<render_target_handle>, create_render_target, (const render_target_desc& desc), (desc), )                \
     X(status, destroy, (buffer_handle h), (h), )                                                                     \

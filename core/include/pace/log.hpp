@@ -37,6 +37,7 @@ enum class log_level : std::uint8_t { debug, info, warning, error };
     X(validate_texture_data)                                                                  \
     X(validate_target_size)                                                                   \
     X(validate_resize_in_frame)                                                               \
+    X(validate_parameters_mismatch)                                                           \
     X(validate_target_texture_owned)                                                          \
     X(validate_target_attachment)                                                             \
     X(validate_update_inside_pass)                                                            \

@@ -1,0 +1,51 @@
+// The one path every program takes, built-in or the application's: its GLSL 450 is compiled
+// with glslang (the library) for Vulkan 1.3 to SPIR-V, and its interface reflected from that
+// compile and checked against the program's description. GL compiles the same spliced GLSL
+// in its driver: the images the existing GL path draws stay what they are, and GL needs no
+// SPIR-V extension. Compiled programs are kept per process, so a backend made again compiles
+// nothing twice.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pace/program.hpp"
+#include "pace/result.hpp"
+#include "pace/vertex_format.hpp"
+
+namespace pace {
+
+// What a program reads, reflected from its shaders (the variables it uses, not only declares).
+struct program_interface {
+    struct input {
+        std::string name;
+        std::uint32_t location = 0;
+    };
+    std::vector<input> vertex_inputs;       // the vertex stage's located inputs
+    std::uint32_t constants_size = 0;       // its material block (set 1, binding 0); 0: none read
+    std::uint32_t texture_slots = 0;        // 1 + the highest sampler slot read; 0: none
+};
+
+struct compiled_program {
+    std::string name;
+    std::string vertex_glsl, fragment_glsl;  // pace.glsl spliced in: what GL compiles
+    std::vector<std::uint32_t> vertex_spirv, fragment_spirv;  // for Vulkan 1.3
+    program_interface interface;
+};
+
+// Compiles and checks `desc`. Errors name the program, the stage's source ("wave.frag") and
+// the line; a reflection that disagrees with the description names both sides.
+result<std::shared_ptr<const compiled_program>> compile_program(const program_desc& desc);
+
+// A built-in program of shaders/ ("flat_color"), through the same path.
+result<std::shared_ptr<const compiled_program>> builtin_program(const std::string& name);
+bool is_builtin_program(const std::string& name);
+
+// Where a pipeline's program reads an input that its vertex format or instance inputs leave out:
+// the error naming the pipeline, the program and the input; nothing when all are provided.
+status check_vertex_inputs(const compiled_program& program, const std::string& pipeline, const vertex_format& format,
+                           std::uint8_t instance_inputs);
+
+}  // namespace pace

@@ -1,0 +1,231 @@
+#include "pace/program_compiler.hpp"
+
+#include <glslang/Include/Types.h>
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+
+#include <map>
+#include <mutex>
+#include <regex>
+#include <sstream>
+
+#include "pace/instance_record.hpp"
+#include "pace/parameter_block.hpp"
+#include "pace/pass_constants.hpp"
+#include "pace/shader_sources.hpp"
+
+namespace pace {
+
+namespace {
+
+constexpr const char* include_line = "#include \"pace.glsl\"";
+
+// Replaces the source's `#include "pace.glsl"` line by Pace's declarations, with #line
+// directives so messages keep the file's own line numbers (source string 0; pace.glsl is 1).
+// No other include is followed: a program is its two sources.
+result<std::string> splice(const std::string& text, const std::string& file) {
+    std::istringstream in(text);
+    std::string out, line;
+    int number = 0;
+    bool spliced = false;
+    while (std::getline(in, line)) {
+        ++number;
+        const auto first = line.find_first_not_of(" \t");
+        if (first != std::string::npos && line.compare(first, 8, "#include") == 0) {
+            if (line.substr(first) != include_line || spliced)
+                return make_error(log_code::parse_error, file + ":" + std::to_string(number) + ": only one `" + include_line +
+                                                             "` may be included (got `" + line.substr(first) + "`)");
+            const shader_source* common = find_shader("pace.glsl");
+            if (!common) return make_error(log_code::file_not_found, file + ": pace.glsl is not embedded");
+            out += common->text;
+            out += "#line " + std::to_string(number + 1) + " 0\n";
+            spliced = true;
+            continue;
+        }
+        out += line;
+        out += '\n';
+    }
+    return out;
+}
+
+// glslang's "ERROR: 0:12: 'x' : undeclared identifier" as "wave.frag:12: 'x' : undeclared
+// identifier"; string 1 is pace.glsl.
+std::string name_lines(const std::string& log, const std::string& file) {
+    static const std::regex where(R"((ERROR|WARNING): ([01]):(\d+):)");
+    std::string out;
+    std::istringstream in(log);
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line.find("compilation terminated") != std::string::npos) continue;
+        std::smatch m;
+        if (std::regex_search(line, m, where))
+            line = (m[2] == "0" ? file : std::string("pace.glsl")) + ":" + m[3].str() + ":" + m.suffix().str();
+        out += (out.empty() ? "" : "\n") + line;
+    }
+    return out;
+}
+
+void initialise_glslang() {
+    static std::once_flag once;
+    std::call_once(once, [] { glslang::InitializeProcess(); });
+}
+
+struct stage_source {
+    EShLanguage stage;
+    std::string file;  // "wave.vert"
+    std::string text;  // spliced
+};
+
+status check_interface(const program_desc& d, const std::string& where, program_interface& io, const glslang::TProgram& p) {
+    // Uniform blocks: set 0 binding 0 is the pass, set 1 binding 0 the material's constants.
+    for (int i = 0; i < p.getNumUniformBlocks(); ++i) {
+        const glslang::TObjectReflection& b = p.getUniformBlock(i);
+        const glslang::TQualifier& q = b.getType()->getQualifier();
+        const int set = q.hasSet() ? int(q.layoutSet) : 0;
+        const int binding = b.getBinding();
+        if (set == 0 && binding == 0) {
+            if (std::uint32_t(b.size) != sizeof(pass_constants))
+                return make_error(log_code::invalid_argument, where + ": its pass block '" + b.name + "' is " +
+                                                                  std::to_string(b.size) + " bytes; Pace's pass constants are " +
+                                                                  std::to_string(sizeof(pass_constants)) + " (pace.glsl)");
+        } else if (set == 1 && binding == 0) {
+            io.constants_size = std::uint32_t(b.size);
+        } else {
+            return make_error(log_code::invalid_argument,
+                              where + ": block '" + b.name + "' at set " + std::to_string(set) + ", binding " +
+                                  std::to_string(binding) +
+                                  "; Pace binds the pass at set 0, binding 0 and the material's constants at set 1, binding 0");
+        }
+    }
+    for (int i = 0; i < p.getNumUniformVariables(); ++i) {
+        const glslang::TObjectReflection& u = p.getUniform(i);
+        const glslang::TType* t = u.getType();
+        if (!t || t->getBasicType() != glslang::EbtSampler) continue;
+        const glslang::TQualifier& q = t->getQualifier();
+        const int set = q.hasSet() ? int(q.layoutSet) : 0;
+        const int binding = u.getBinding();
+        if (set != 1 || binding < 1 || binding > int(parameter_block_desc::max_textures))
+            return make_error(log_code::invalid_argument,
+                              where + ": sampler '" + u.name + "' at set " + std::to_string(set) + ", binding " +
+                                  std::to_string(binding) + "; Pace binds a parameter block's textures at set 1, bindings 1 to " +
+                                  std::to_string(parameter_block_desc::max_textures));
+        io.texture_slots = std::max(io.texture_slots, std::uint32_t(binding));
+    }
+    for (int i = 0; i < p.getNumPipeInputs(); ++i) {
+        const glslang::TObjectReflection& in = p.getPipeInput(i);
+        const glslang::TQualifier& q = in.getType()->getQualifier();
+        if (!(in.stages & EShLangVertexMask) || !q.hasLocation()) continue;  // a fragment input, or gl_VertexIndex
+        io.vertex_inputs.push_back({in.name, std::uint32_t(q.layoutLocation)});
+    }
+    if (d.constants_size && *d.constants_size != io.constants_size)
+        return make_error(log_code::invalid_argument,
+                          where + ": its shaders read a material block of " + std::to_string(io.constants_size) +
+                              " bytes; its program_desc declares constants_size " + std::to_string(*d.constants_size));
+    if (d.textures && io.texture_slots > *d.textures)
+        return make_error(log_code::invalid_argument,
+                          where + ": its shaders sample texture slot " + std::to_string(io.texture_slots - 1) +
+                              "; its program_desc declares " + std::to_string(*d.textures) + " texture(s)");
+    return {};
+}
+
+result<std::shared_ptr<const compiled_program>> compile_now(const program_desc& d) {
+    const std::string where = "program '" + d.name + "'";
+    if (d.name.empty()) return make_error(log_code::invalid_argument, "program: no name");
+    auto out = std::make_shared<compiled_program>();
+    out->name = d.name;
+    auto vertex = splice(d.vertex_source, d.name + ".vert");
+    if (!vertex) return vertex.err();
+    auto fragment = splice(d.fragment_source, d.name + ".frag");
+    if (!fragment) return fragment.err();
+    out->vertex_glsl = *vertex;
+    out->fragment_glsl = *fragment;
+
+    initialise_glslang();
+    const stage_source stages[] = {{EShLangVertex, d.name + ".vert", *vertex}, {EShLangFragment, d.name + ".frag", *fragment}};
+    const auto messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules);
+    std::vector<std::unique_ptr<glslang::TShader>> shaders;
+    glslang::TProgram program;
+    for (const stage_source& s : stages) {
+        if (s.text.find_first_not_of(" \t\r\n") == std::string::npos)
+            return make_error(log_code::parse_error, where + ": " + s.file + " is empty");
+        auto shader = std::make_unique<glslang::TShader>(s.stage);
+        const char* text = s.text.c_str();
+        const char* name = s.file.c_str();
+        const int length = int(s.text.size());
+        shader->setStringsWithLengthsAndNames(&text, &length, &name, 1);
+        shader->setEnvInput(glslang::EShSourceGlsl, s.stage, glslang::EShClientVulkan, 100);
+        shader->setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_3);
+        shader->setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);
+        if (!shader->parse(GetDefaultResources(), 100, false, messages))
+            return make_error(log_code::parse_error, where + ": " + s.file + " does not compile:\n" +
+                                                         name_lines(shader->getInfoLog(), s.file));
+        program.addShader(shader.get());
+        shaders.push_back(std::move(shader));
+    }
+    if (!program.link(messages))
+        return make_error(log_code::parse_error, where + ": its stages do not link:\n" + name_lines(program.getInfoLog(), d.name));
+    if (!program.buildReflection(EShReflectionDefault))
+        return make_error(log_code::parse_error, where + ": glslang cannot reflect its interface");
+    if (status s = check_interface(d, where, out->interface, program); !s) return s.err();
+    glslang::SpvOptions options;
+    options.disableOptimizer = true;  // as the build's glslangValidator compiles
+    glslang::GlslangToSpv(*program.getIntermediate(EShLangVertex), out->vertex_spirv, &options);
+    glslang::GlslangToSpv(*program.getIntermediate(EShLangFragment), out->fragment_spirv, &options);
+    return std::shared_ptr<const compiled_program>(std::move(out));
+}
+
+}  // namespace
+
+result<std::shared_ptr<const compiled_program>> compile_program(const program_desc& d) {
+    // One compile per distinct program in the process: tests and tools make many backends.
+    static std::mutex mutex;
+    static std::map<std::string, std::shared_ptr<const compiled_program>> cache;
+    const std::string key = d.name + '\0' + d.vertex_source + '\0' + d.fragment_source + '\0' +
+                            std::to_string(d.constants_size.value_or(~0u)) + '\0' + std::to_string(d.textures.value_or(~0u));
+    std::lock_guard lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+    auto made = compile_now(d);
+    if (made) cache.emplace(key, *made);
+    return made;
+}
+
+bool is_builtin_program(const std::string& name) { return find_shader(name + ".vert") && find_shader(name + ".frag"); }
+
+result<std::shared_ptr<const compiled_program>> builtin_program(const std::string& name) {
+    const shader_source* vert = find_shader(name + ".vert");
+    const shader_source* frag = find_shader(name + ".frag");
+    if (!vert || !frag) {
+        std::string have;
+        for (const shader_source& s : shader_sources())
+            if (s.name.ends_with(".vert")) have += (have.empty() ? "" : ", ") + std::string(s.name.substr(0, s.name.size() - 5));
+        return make_error(log_code::file_not_found, "no program '" + name + "' (built in: " + have + ")");
+    }
+    return compile_program({.name = name, .vertex_source = std::string(vert->text), .fragment_source = std::string(frag->text)});
+}
+
+status check_vertex_inputs(const compiled_program& program, const std::string& pipeline, const vertex_format& format,
+                           std::uint8_t instance_inputs) {
+    for (const program_interface::input& in : program.interface.vertex_inputs) {
+        bool provided = false;
+        std::string missing;
+        for (const instance_attribute& a : instance_attributes)
+            if (a.location == in.location) {
+                provided = (a.input & instance_inputs) != 0;
+                missing = "which its instance_inputs leave out";
+            }
+        if (missing.empty()) {
+            // Locations follow vertex_semantic: position 0, normal 1, uv 2, colour 3 (pace.glsl).
+            for (const vertex_attribute& a : format.attributes) provided |= std::uint32_t(a.semantic) == in.location;
+            missing = in.location <= std::uint32_t(vertex_semantic::color)
+                          ? "a " + std::string(to_string(vertex_semantic(in.location))) + " its vertex format does not carry"
+                          : "a location no vertex attribute or instance input has";
+        }
+        if (!provided)
+            return make_error(log_code::invalid_argument, "pipeline '" + pipeline + "': program '" + program.name + "' reads " +
+                                                              in.name + " (location " + std::to_string(in.location) + "), " +
+                                                              missing);
+    }
+    return {};
+}
+
+}  // namespace pace
