@@ -4,7 +4,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 # The libraries an application links, by their exported names (pace::NAME).
-set(PACE_EXPORTED_TARGETS pace_core pace_config pace_passes pace_assets pace_capture pace_compare pace_shaders
+set(PACE_EXPORTED_TARGETS pace_core pace_config pace_passes pace_assets pace_capture pace_compare pace_shaders pace_window
                           pace_gl pace_vk pace_pace)
 
 # pace_options (warnings as errors, sanitizers) on every library and executable defined under

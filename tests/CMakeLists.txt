@@ -71,8 +71,10 @@ add_executable(pace_backend_tests
   backend/test_impostor.cpp
   backend/test_resize.cpp
   backend/test_programs.cpp
+  backend/test_app_context.cpp
 )
-target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 pace_test_support pace_baselines pace_scenes pace_compare pace_capture
+pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
+target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 PkgConfig::osmesa pace_test_support pace_baselines pace_scenes pace_compare pace_capture
                       GTest::gtest_main)
 gtest_discover_tests(pace_backend_tests
   PROPERTIES LABELS backend
@@ -150,7 +152,7 @@ tool_cli_test(conformance.one_scene 0 "conformance: every check passed"
               $<TARGET_FILE:pace-conformance> --scene clear,obj_lambert)
 
 # Window tests (label window): a real GLFW window; pace.sh runs the suite under Xvfb.
-add_executable(pace_window_tests window/test_glfw_window.cpp window/test_crowd_window.cpp)
+add_executable(pace_window_tests window/test_glfw_window.cpp window/test_crowd_window.cpp window/test_app_window.cpp)
 target_link_libraries(pace_window_tests PRIVATE PkgConfig::glfw3 pace_gl pace_vk pace_scenes GTest::gtest_main)
 gtest_discover_tests(pace_window_tests
   PROPERTIES LABELS window RUN_SERIAL TRUE

@@ -19,7 +19,7 @@ gl_device::gl_device(std::unique_ptr<gl_context> context, const backend_options&
 result<std::unique_ptr<backend>> gl_device::create(const backend_options& options) {
     if (!options.device.empty())
         return make_error(log_code::invalid_argument, "gl: takes no device (got '" + options.device +
-                                                          "'); its context picks the device: osmesa, egl or glfw");
+                                                          "'); its context picks the device: osmesa, egl, glfw or current");
     const std::string ctx_name = options.context.empty() ? "osmesa" : options.context;
     const context_request request{options.width, options.height, options.validation};
     result<std::unique_ptr<gl_context>> ctx = make_error(log_code::invalid_argument, "");
@@ -35,7 +35,11 @@ result<std::unique_ptr<backend>> gl_device::create(const backend_options& option
     if (!known)
         return make_error(log_code::invalid_argument, "gl: unknown context '" + ctx_name + "'; available: " + names);
     if (!ctx) return ctx.err();
-    std::unique_ptr<gl_device> d(new gl_device(std::move(*ctx), options));
+    return create_on(std::move(*ctx), options);
+}
+
+result<std::unique_ptr<backend>> gl_device::create_on(std::unique_ptr<gl_context> context, const backend_options& options) {
+    std::unique_ptr<gl_device> d(new gl_device(std::move(context), options));
     if (status s = d->init(); !s) return s.err();
     return std::unique_ptr<backend>(std::move(d));
 }
@@ -203,11 +207,19 @@ void* glfw_window(backend& b) {
 }
 
 void register_gl_backend() {
-    register_backend({"gl", "OpenGL 4.5 core (contexts: osmesa, egl, glfw)",
+    register_backend({"gl", "OpenGL 4.5 core (contexts: osmesa, egl, glfw, current)",
                       [](const backend_options& o) { return gl_device::create(o); }, probe_contexts,
                       [](const backend_options& o) { return o.context == "glfw"; }});
 }
 
 result<std::unique_ptr<backend>> make_gl_backend(const backend_options& options) { return gl_device::create(options); }
+
+result<std::unique_ptr<backend>> make_gl_backend_on_current_context(const backend_options& options, gl_proc_loader get_proc) {
+    backend_options o = options;
+    o.context = "current";
+    auto ctx = make_current_context({o.width, o.height, o.validation}, get_proc);
+    if (!ctx) return ctx.err();
+    return gl_device::create_on(std::move(*ctx), o);
+}
 
 }  // namespace pace::gl

@@ -97,6 +97,7 @@ struct gl_counters {
 class gl_device final : public backend {
 public:
     static result<std::unique_ptr<backend>> create(const backend_options& options);
+    static result<std::unique_ptr<backend>> create_on(std::unique_ptr<gl_context> context, const backend_options& options);
     ~gl_device() override;
 
     std::string_view name() const override { return "gl"; }

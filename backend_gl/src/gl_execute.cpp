@@ -56,6 +56,7 @@ status gl_device::execute(const command_stream& stream) {
         context_->framebuffer_size(w, h);
         gl_.BlitNamedFramebuffer(default_target_.fbo, 0, 0, 0, GLint(default_target_.width), GLint(default_target_.height),
                                  0, 0, GLint(w), GLint(h), GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);  // the window's own framebuffer, for whatever draws after
     }
     end_frame_timers();
     {

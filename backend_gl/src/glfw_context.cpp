@@ -4,26 +4,19 @@
 #include <GL/glcorearb.h>
 #include <GLFW/glfw3.h>
 
-#include <cstdlib>
-
 #include "pace/gl/gl_context.hpp"
+#include "pace/glfw_library.hpp"
 
 namespace pace::gl {
 
 namespace {
 
-std::string last_glfw_error;
-
-void on_glfw_error(int code, const char* description) {
-    last_glfw_error = std::string(description ? description : "unknown") + " (" + std::to_string(code) + ")";
-}
-
 class glfw_context final : public gl_context {
 public:
-    explicit glfw_context(GLFWwindow* w) : window_(w) {}
+    glfw_context(glfw_library glfw, GLFWwindow* w) : glfw_(std::move(glfw)), window_(w) {}
     ~glfw_context() override {
+        glfw_errors quiet;
         glfwDestroyWindow(window_);
-        glfwTerminate();
     }
     std::string_view name() const override { return "glfw"; }
     void* get_proc(const char* name) const override { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
@@ -56,33 +49,28 @@ public:
     }
 
 private:
+    glfw_library glfw_;  // goes after the window
     GLFWwindow* window_;
 };
 
 }  // namespace
 
 result<std::unique_ptr<gl_context>> make_glfw_context(const context_request& r) {
-    glfwSetErrorCallback(on_glfw_error);
-    last_glfw_error.clear();
-    if (!glfwInit()) {
-        const char* display = std::getenv("DISPLAY");
-        const char* wayland = std::getenv("WAYLAND_DISPLAY");
-        const std::string why = (!display || !*display) && (!wayland || !*wayland)
-                                    ? "no display (DISPLAY is not set)"
-                                    : last_glfw_error;
-        return make_error(log_code::device_creation_failed,
-                          "glfw: cannot open a window: " + why + "; headless, use the osmesa or egl context");
-    }
+    auto glfw = glfw_library::acquire();
+    if (!glfw) return make_error(glfw.err().code, "glfw: " + glfw.err().message + "; headless, use the osmesa or egl context");
+    glfw_errors errors;
+    // The hints are GLFW's global state too: the application's are put back after the window.
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, required_major);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, required_minor);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, r.debug ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
+    GLFWwindow* previous = glfwGetCurrentContext();
     GLFWwindow* window = glfwCreateWindow(int(r.width), int(r.height), "Pace", nullptr, nullptr);
+    glfwDefaultWindowHints();
     if (!window) {
-        const std::string why = last_glfw_error;
-        glfwDefaultWindowHints();
+        const std::string why = errors.last();
         glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
         std::string offered = "no context at all";
         if (GLFWwindow* any = glfwCreateWindow(16, 16, "probe", nullptr, nullptr)) {
@@ -90,12 +78,13 @@ result<std::unique_ptr<gl_context>> make_glfw_context(const context_request& r) 
             auto get_string = reinterpret_cast<PFNGLGETSTRINGPROC>(glfwGetProcAddress("glGetString"));
             if (const GLubyte* s = get_string ? get_string(GL_VERSION) : nullptr) offered = reinterpret_cast<const char*>(s);
             glfwDestroyWindow(any);
+            glfwMakeContextCurrent(previous);
         }
-        glfwTerminate();
+        glfwDefaultWindowHints();
         return make_error(log_code::device_creation_failed,
                           "glfw: OpenGL 4.5 core profile requested (" + why + "); the display offers " + offered);
     }
-    auto c = std::make_unique<glfw_context>(window);
+    auto c = std::make_unique<glfw_context>(std::move(*glfw), window);
     if (!c->make_current()) return make_error(log_code::device_creation_failed, "glfw: cannot make the context current");
     glfwSwapInterval(0);  // pacemark measures the renderer, not the display's refresh
     return std::unique_ptr<gl_context>(std::move(c));
@@ -104,7 +93,8 @@ result<std::unique_ptr<gl_context>> make_glfw_context(const context_request& r) 
 std::vector<context_kind> context_kinds() {
     return {{"osmesa", "Mesa off-screen (default)", make_osmesa_context},
             {"egl", "EGL surfaceless / device platform", make_egl_context},
-            {"glfw", "a GLFW window (needs a display)", make_glfw_context}};
+            {"glfw", "a GLFW window (needs a display)", make_glfw_context},
+            {"current", "the application's context, current on the calling thread", make_current_context}};
 }
 
 void parse_gl_version(const char* v, int& major, int& minor) {

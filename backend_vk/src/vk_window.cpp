@@ -1,8 +1,9 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
-#include <cstdlib>
 #include <string>
+
+#include "pace/glfw_library.hpp"
 
 #include "vk_barriers.hpp"
 #include "vk_device.hpp"
@@ -10,37 +11,24 @@
 
 namespace pace::vk {
 
-namespace {
-std::string last_error;
-void on_error(int code, const char* text) { last_error = std::string(text ? text : "unknown") + " (" + std::to_string(code) + ")"; }
-}  // namespace
-
 result<std::unique_ptr<vk_window>> vk_window::open(std::uint32_t width, std::uint32_t height) {
-    glfwSetErrorCallback(on_error);
-    if (!glfwInit()) {
-        const char* display = std::getenv("DISPLAY");
-        const std::string why = (!display || !*display) ? "no display (DISPLAY is not set)" : last_error;
-        return make_error(log_code::device_creation_failed,
-                          "vk: cannot open a window: " + why + "; headless, leave the context empty (offscreen)");
-    }
-    if (!glfwVulkanSupported()) {
-        glfwTerminate();
-        return make_error(log_code::device_creation_failed, "vk: GLFW finds no Vulkan loader for windows");
-    }
+    auto glfw = glfw_library::acquire();
+    if (!glfw)
+        return make_error(glfw.err().code, "vk: " + glfw.err().message + "; headless, leave the context empty (offscreen)");
+    glfw_errors errors;
+    if (!glfwVulkanSupported()) return make_error(log_code::device_creation_failed, "vk: GLFW finds no Vulkan loader for windows");
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     GLFWwindow* w = glfwCreateWindow(int(width), int(height), "Pace (vk)", nullptr, nullptr);
-    if (!w) {
-        glfwTerminate();
-        return make_error(log_code::device_creation_failed, "vk: cannot open a window: " + last_error);
-    }
-    auto win = std::make_unique<vk_window>();
+    glfwDefaultWindowHints();  // the hints are the application's too
+    if (!w) return make_error(log_code::device_creation_failed, "vk: cannot open a window: " + errors.last());
+    auto win = std::make_unique<vk_window>(std::move(*glfw));
     win->window_ = w;
     return win;
 }
 
 vk_window::~vk_window() {
+    glfw_errors quiet;
     if (window_) glfwDestroyWindow(window_);
-    glfwTerminate();
 }
 
 std::vector<const char*> vk_window::instance_extensions() {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "pace/glfw_library.hpp"
 #include "pace/result.hpp"
 
 struct GLFWwindow;
@@ -19,6 +20,7 @@ struct vk_image;
 
 class vk_window {
 public:
+    explicit vk_window(glfw_library glfw) : glfw_(std::move(glfw)) {}
     GLFWwindow* native() const { return window_; }
     static result<std::unique_ptr<vk_window>> open(std::uint32_t width, std::uint32_t height);
     ~vk_window();
@@ -40,6 +42,7 @@ public:
     VkExtent2D extent() const { return extent_; }
 
 private:
+    glfw_library glfw_;  // goes after the window
     GLFWwindow* window_ = nullptr;
     VkSurfaceKHR surface_ = VK_NULL_HANDLE;
     VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;

@@ -41,6 +41,11 @@ inline constexpr int required_minor = 5;
 result<std::unique_ptr<gl_context>> make_osmesa_context(const context_request& r);
 result<std::unique_ptr<gl_context>> make_egl_context(const context_request& r);
 result<std::unique_ptr<gl_context>> make_glfw_context(const context_request& r);
+// The context current on the calling thread, its entry points from EGL, GLX or OSMesa (whichever
+// has it current), or from `get_proc` when given.
+using gl_proc_loader = void* (*)(const char* name);
+result<std::unique_ptr<gl_context>> make_current_context(const context_request& r);
+result<std::unique_ptr<gl_context>> make_current_context(const context_request& r, gl_proc_loader get_proc);
 
 struct context_kind {
     std::string_view name;
