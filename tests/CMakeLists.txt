@@ -53,7 +53,7 @@ if(PACE_SANITIZE STREQUAL "address")
 endif()
 
 # The headless backend cases every GPU test runs on.
-add_library(pace_test_support STATIC support/backend_cases.cpp support/scene_kit.cpp)
+add_library(pace_test_support STATIC support/backend_cases.cpp support/scene_kit.cpp support/app_vulkan.cpp)
 target_link_libraries(pace_test_support PUBLIC pace_core pace_gl pace_vk)
 target_compile_definitions(pace_test_support PUBLIC PACE_HAVE_GL PACE_HAVE_VK)
 
@@ -72,6 +72,7 @@ add_executable(pace_backend_tests
   backend/test_resize.cpp
   backend/test_programs.cpp
   backend/test_app_context.cpp
+  backend/test_app_vulkan.cpp
 )
 pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
 target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 PkgConfig::osmesa pace_test_support pace_baselines pace_scenes pace_compare pace_capture
@@ -153,7 +154,7 @@ tool_cli_test(conformance.one_scene 0 "conformance: every check passed"
 
 # Window tests (label window): a real GLFW window; pace.sh runs the suite under Xvfb.
 add_executable(pace_window_tests window/test_glfw_window.cpp window/test_crowd_window.cpp window/test_app_window.cpp)
-target_link_libraries(pace_window_tests PRIVATE PkgConfig::glfw3 pace_gl pace_vk pace_scenes GTest::gtest_main)
+target_link_libraries(pace_window_tests PRIVATE PkgConfig::glfw3 pace_test_support pace_gl pace_vk pace_scenes GTest::gtest_main)
 gtest_discover_tests(pace_window_tests
   PROPERTIES LABELS window RUN_SERIAL TRUE
   DISCOVERY_TIMEOUT 60)

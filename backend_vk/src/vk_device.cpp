@@ -10,11 +10,18 @@ namespace pace::vk {
 
 std::vector<std::string> list_devices(VkInstance instance);
 
-result<std::unique_ptr<backend>> vk_device::create(const backend_options& options) {
+result<std::unique_ptr<backend>> vk_device::create(const backend_options& options, const application_vulkan& app) {
     if (!options.context.empty() && options.context != "glfw")
         return make_error(log_code::invalid_argument, "vk: unknown context '" + options.context +
                                                           "'; available: glfw (a window), or none for offscreen");
-    std::unique_ptr<vk_device> d(new vk_device(options));
+    if ((app.surface || app.device) && !app.instance)
+        return make_error(log_code::invalid_argument, "vk: the application's surface or device comes with its instance");
+    if (app.device && (!app.physical_device || !app.queue))
+        return make_error(log_code::invalid_argument, "vk: the application's device comes with its physical device and queue");
+    if (app.instance && !options.context.empty())
+        return make_error(log_code::invalid_argument, "vk: context 'glfw' opens Pace's own window; give the application's "
+                                                      "surface instead, or no context");
+    std::unique_ptr<vk_device> d(new vk_device(options, app));
     if (status s = d->init(); !s) return s.err();
     return std::unique_ptr<backend>(std::move(d));
 }
@@ -31,10 +38,42 @@ status vk_device::init() {
         auto w = vk_window::open(options_.width, options_.height);
         if (!w) return w.err();
         window_ = std::move(*w);
+    } else if (app_.surface) {
+        window_ = vk_window::on_surface(app_.surface, options_.width, options_.height);
     }
-    if (status s = create_instance(); !s) return s;
-    if (window_)
+    if (app_.instance) {
+        instance_ = app_.instance;  // the application's: its layers and extensions, not Pace's
+    } else if (status s = create_instance(); !s) {
+        return s;
+    }
+    if (window_ && options_.context == "glfw")
         if (status s = window_->create_surface(instance_); !s) return s;
+    if (app_.device) {
+        gpu_ = app_.physical_device;
+        vkGetPhysicalDeviceProperties(gpu_, &gpu_props_);
+        device_handle_ = app_.device;
+        queue_family_ = app_.queue_family;
+        queue_ = app_.queue;
+        if (window_ && !window_->can_present(gpu_, queue_family_))
+            return make_error(log_code::device_creation_failed, "vk: the application's queue family " +
+                                                                    std::to_string(queue_family_) + " cannot present to its surface");
+        std::uint32_t nq = 0;
+        vkGetPhysicalDeviceQueueFamilyProperties(gpu_, &nq, nullptr);
+        std::vector<VkQueueFamilyProperties> families(nq);
+        vkGetPhysicalDeviceQueueFamilyProperties(gpu_, &nq, families.data());
+        if (queue_family_ >= nq || !(families[queue_family_].queueFlags & VK_QUEUE_GRAPHICS_BIT))
+            return make_error(log_code::device_creation_failed,
+                              "vk: the application's queue family " + std::to_string(queue_family_) + " has no graphics queue");
+        timestamps_ = options_.gpu_timers && families[queue_family_].timestampValidBits > 0;
+    } else if (status s = create_device(); !s) {
+        return s;
+    }
+    if (gpu_props_.apiVersion < VK_API_VERSION_1_3)
+        return make_error(log_code::device_creation_failed, std::string("vk: ") + gpu_props_.deviceName + " does not support Vulkan 1.3");
+    return init_device();
+}
+
+status vk_device::create_device() {
     if (status s = choose_device(); !s) return s;
 
     std::uint32_t nq = 0;
@@ -70,7 +109,10 @@ status vk_device::init() {
     if (VkResult r = vkCreateDevice(gpu_, &info, nullptr, &device_handle_); r != VK_SUCCESS)
         return make_error(log_code::device_creation_failed, "vk: vkCreateDevice failed: " + result_name(r));
     vkGetDeviceQueue(device_handle_, queue_family_, 0, &queue_);
+    return {};
+}
 
+status vk_device::init_device() {
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
     VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
     vkGetPhysicalDeviceProperties2(gpu_, &props2);
@@ -141,8 +183,9 @@ status vk_device::init() {
 void vk_device::recorder_deleter::operator()(vk_recorder* r) const { delete r; }
 
 vk_device::~vk_device() {
+    const bool own_instance = !app_.instance, own_device = !app_.device;
     if (!device_handle_) {
-        if (instance_) vkDestroyInstance(instance_, nullptr);
+        if (instance_ && own_instance) vkDestroyInstance(instance_, nullptr);
         return;
     }
     vkDeviceWaitIdle(device_handle_);
@@ -176,7 +219,8 @@ vk_device::~vk_device() {
     vkDestroyPipelineCache(device_handle_, pipeline_cache_, nullptr);
     vkDestroyCommandPool(device_handle_, upload_pool_, nullptr);
     memory_.reset();
-    vkDestroyDevice(device_handle_, nullptr);
+    if (own_device) vkDestroyDevice(device_handle_, nullptr);
+    if (!own_instance) return;  // the application's instance and device stay as they were
     if (messenger_) {
         auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
@@ -286,10 +330,15 @@ std::uint64_t swapchains_built(backend& b) {
 
 void register_vk_backend() {
     register_backend({"vk", "Vulkan 1.3 (offscreen, or context glfw for a window; a device by index or name)",
-                      [](const backend_options& o) { return vk_device::create(o); }, probe_devices,
+                      [](const backend_options& o) { return vk_device::create(o, {}); }, probe_devices,
                       [](const backend_options& o) { return o.context == "glfw"; }});
 }
 
-result<std::unique_ptr<backend>> make_vk_backend(const backend_options& options) { return vk_device::create(options); }
+result<std::unique_ptr<backend>> make_vk_backend(const backend_options& options) { return vk_device::create(options, {}); }
+
+result<std::unique_ptr<backend>> make_vk_backend_on(const backend_options& options, const application_vulkan& app) {
+    if (!app.instance) return make_error(log_code::invalid_argument, "vk: make_vk_backend_on needs the application's instance");
+    return vk_device::create(options, app);
+}
 
 }  // namespace pace::vk

@@ -19,6 +19,7 @@
 #include "pace/backend.hpp"
 #include "pace/handle.hpp"
 #include "pace/program_compiler.hpp"
+#include "pace/vk/vk_backend.hpp"
 #include "vk_memory.hpp"
 #include "vk_window.hpp"
 
@@ -105,7 +106,7 @@ struct vk_recorder;
 
 class vk_device final : public backend {
 public:
-    static result<std::unique_ptr<backend>> create(const backend_options& options);
+    static result<std::unique_ptr<backend>> create(const backend_options& options, const application_vulkan& app);
     ~vk_device() override;
 
     std::string_view name() const override { return "vk"; }
@@ -150,8 +151,10 @@ public:
 
 private:
     friend struct vk_executor;  // vk_execute.cpp: the frame's walker, one member per command
-    explicit vk_device(const backend_options& options) : options_(options) {}
+    vk_device(const backend_options& options, const application_vulkan& app) : options_(options), app_(app) {}
     status init();
+    status create_device();  // chooses a physical device and makes a device on it
+    status init_device();    // everything on the device, Pace's or the application's
     status create_instance();
     status choose_device();
     status create_layouts();
@@ -195,6 +198,7 @@ private:
     friend struct vk_recorder;
 
     backend_options options_;
+    application_vulkan app_;  // what the application lent: Pace destroys none of it
     device_info device_;
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

@@ -21,9 +21,24 @@ result<std::unique_ptr<vk_window>> vk_window::open(std::uint32_t width, std::uin
     GLFWwindow* w = glfwCreateWindow(int(width), int(height), "Pace (vk)", nullptr, nullptr);
     glfwDefaultWindowHints();  // the hints are the application's too
     if (!w) return make_error(log_code::device_creation_failed, "vk: cannot open a window: " + errors.last());
-    auto win = std::make_unique<vk_window>(std::move(*glfw));
+    auto win = std::make_unique<vk_window>(std::optional<glfw_library>(std::move(*glfw)));
     win->window_ = w;
     return win;
+}
+
+std::unique_ptr<vk_window> vk_window::on_surface(VkSurfaceKHR surface, std::uint32_t width, std::uint32_t height) {
+    auto win = std::make_unique<vk_window>(std::nullopt);
+    win->surface_ = surface;
+    win->owns_surface_ = false;
+    win->wanted_ = {width, height};
+    return win;
+}
+
+VkExtent2D vk_window::window_size() const {
+    if (!window_) return wanted_;
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    return {std::uint32_t(fw), std::uint32_t(fh)};
 }
 
 vk_window::~vk_window() {
@@ -62,9 +77,7 @@ status vk_window::create_swapchain(VkPhysicalDevice gpu, VkDevice device) {
                                                 : formats[0];
     for (const VkSurfaceFormatKHR& f : formats)
         if (f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) chosen = f;
-    int fw = 0, fh = 0;
-    glfwGetFramebufferSize(window_, &fw, &fh);
-    extent_ = caps.currentExtent.width != UINT32_MAX ? caps.currentExtent : VkExtent2D{std::uint32_t(fw), std::uint32_t(fh)};
+    extent_ = caps.currentExtent.width != UINT32_MAX ? caps.currentExtent : window_size();
     if (extent_.width == 0 || extent_.height == 0) return {};  // minimised: nothing to present to
     VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
     info.surface = surface_;
@@ -102,15 +115,14 @@ void vk_window::destroy(VkInstance instance, VkDevice device) {
     ready_.clear();
     if (swapchain_) vkDestroySwapchainKHR(device, swapchain_, nullptr);
     swapchain_ = VK_NULL_HANDLE;
-    if (surface_) vkDestroySurfaceKHR(instance, surface_, nullptr);
+    if (surface_ && owns_surface_) vkDestroySurfaceKHR(instance, surface_, nullptr);
     surface_ = VK_NULL_HANDLE;
 }
 
 bool vk_window::acquire(VkPhysicalDevice gpu, VkDevice device, VkSemaphore signalled, std::uint32_t& index) {
-    glfwPollEvents();
-    int fw = 0, fh = 0;
-    glfwGetFramebufferSize(window_, &fw, &fh);
-    const bool resized = std::uint32_t(fw) != extent_.width || std::uint32_t(fh) != extent_.height;
+    if (window_) glfwPollEvents();
+    const VkExtent2D size = window_size();
+    const bool resized = size.width != extent_.width || size.height != extent_.height;
     if (resized || !swapchain_) {
         vkDeviceWaitIdle(device);
         if (!create_swapchain(gpu, device) || !swapchain_) return false;
@@ -158,6 +170,10 @@ void vk_window::present(VkPhysicalDevice gpu, VkDevice device, VkQueue queue, st
 }
 
 void vk_window::resize(std::uint32_t width, std::uint32_t height) {
+    if (!window_) {
+        wanted_ = {width, height};  // the application sized its window; the swapchain follows
+        return;
+    }
     glfwSetWindowSize(window_, int(width), int(height));
     // Let the window system deliver the new size before the next frame asks for it.
     for (int i = 0; i < 50; ++i) {

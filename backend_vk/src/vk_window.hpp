@@ -7,6 +7,7 @@
 #include <vulkan/vulkan.h>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "pace/glfw_library.hpp"
@@ -20,9 +21,12 @@ struct vk_image;
 
 class vk_window {
 public:
-    explicit vk_window(glfw_library glfw) : glfw_(std::move(glfw)) {}
+    explicit vk_window(std::optional<glfw_library> glfw) : glfw_(std::move(glfw)) {}
     GLFWwindow* native() const { return window_; }
+    // Pace's own GLFW window.
     static result<std::unique_ptr<vk_window>> open(std::uint32_t width, std::uint32_t height);
+    // The application's surface (of its own window, which it sizes): presented to, not destroyed.
+    static std::unique_ptr<vk_window> on_surface(VkSurfaceKHR surface, std::uint32_t width, std::uint32_t height);
     ~vk_window();
 
     static std::vector<const char*> instance_extensions();
@@ -42,8 +46,12 @@ public:
     VkExtent2D extent() const { return extent_; }
 
 private:
-    glfw_library glfw_;  // goes after the window
+    VkExtent2D window_size() const;  // the framebuffer's pixels: GLFW's, or as the application last resized
+
+    std::optional<glfw_library> glfw_;  // Pace's own window only; goes after it
     GLFWwindow* window_ = nullptr;
+    bool owns_surface_ = true;
+    VkExtent2D wanted_{};  // the application's surface: the size it last gave
     VkSurfaceKHR surface_ = VK_NULL_HANDLE;
     VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
     VkFormat format_ = VK_FORMAT_UNDEFINED;

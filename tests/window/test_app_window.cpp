@@ -2,8 +2,11 @@
 // made current by the application. A gl backend on that context ("current") draws there,
 // follows a resize, and leaves GLFW as the application set it; Pace's own windows neither
 // terminate a GLFW the application initialised nor keep its error callback.
+#define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
+
+#include "../support/app_vulkan.hpp"
 
 #include "pace/gl/gl_backend.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
@@ -43,7 +46,7 @@ image_rgba8 frames(backend& b, std::uint32_t width, std::uint32_t height, GLFWwi
         }
         (*s)->set_frame(f);
         EXPECT_TRUE((*s)->renderer().render().ok());
-        if (window) glfwSwapBuffers(window);  // the application presents
+        if (window && glfwGetWindowAttrib(window, GLFW_CLIENT_API) != GLFW_NO_API) glfwSwapBuffers(window);  // it presents GL
     }
     auto img = b.read_pixels({});
     EXPECT_TRUE(img.ok());
@@ -86,6 +89,39 @@ TEST(app_window, a_gl_backend_draws_in_the_applications_glfw_window_and_follows_
     ASSERT_EQ(found.width, 400u);
     EXPECT_EQ(found.pixels, expected.pixels);
     EXPECT_EQ(given.pixels, expected.pixels);
+}
+
+TEST(app_window, a_vk_backend_presents_to_the_applications_surface_and_follows_its_resize) {
+    glfwSetErrorCallback(app_error_callback);
+    ASSERT_TRUE(glfwInit());
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    GLFWwindow* window = glfwCreateWindow(320, 180, "application (vk)", nullptr, nullptr);
+    glfwDefaultWindowHints();
+    ASSERT_NE(window, nullptr);
+    std::uint32_t n = 0;
+    const char** names = glfwGetRequiredInstanceExtensions(&n);
+    test::app_vulkan app(std::vector<const char*>(names, names + n));
+    ASSERT_NE(app.instance, VK_NULL_HANDLE);
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    ASSERT_EQ(glfwCreateWindowSurface(app.instance, window, nullptr, &surface), VK_SUCCESS);
+    image_rgba8 shown;
+    {
+        auto b = vk::make_vk_backend_on({.width = 320, .height = 180, .validate = true}, {.instance = app.instance, .surface = surface});
+        ASSERT_TRUE(b.ok()) << b.err().message;
+        shown = frames(**b, 400, 300, window);
+        EXPECT_EQ(vk::swapchains_built(**b), 2u) << "the swapchain is rebuilt for the new size";
+        EXPECT_EQ((*b)->counters().frames, 6u);
+    }
+    for (const std::string& m : app.messages) ADD_FAILURE() << m;
+    vkDestroySurfaceKHR(app.instance, surface, nullptr);  // the application's, destroyed by it
+    glfwDestroyWindow(window);
+    glfwTerminate();
+
+    auto headless = vk::make_vk_backend({.width = 320, .height = 180});
+    ASSERT_TRUE(headless.ok());
+    const image_rgba8 expected = frames(**headless, 400, 300, nullptr);
+    ASSERT_EQ(shown.width, 400u);
+    EXPECT_EQ(shown.pixels, expected.pixels);
 }
 
 TEST(app_window, pace_windows_leave_the_applications_glfw_initialised_and_its_callback_set) {
