@@ -336,3 +336,10 @@ if(TARGET pacemark)
   replay_cli_test(missing_folder 1 "no-such-capture: not a capture folder" ${OUT}/no-such-capture --backend null)
   replay_cli_test(broken_capture 1 "capture.json: resource 0: missing 'handle'" ${OUT}/capture-broken --backend null)
 endif()
+
+# The examples, run as a user runs them (label window: they open windows, under Xvfb).
+if(PACE_BUILD_EXAMPLES)
+  add_test(NAME examples.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/run.sh ${CMAKE_BINARY_DIR}/bin
+                                     ${CMAKE_CURRENT_BINARY_DIR}/examples-out)
+  set_tests_properties(examples.run PROPERTIES LABELS window RUN_SERIAL TRUE)
+endif()

@@ -13,6 +13,7 @@
 #include "pace/camera.hpp"
 #include "pace/image.hpp"
 #include "pace/instance.hpp"
+#include "pace/instance_record.hpp"
 #include "pace/instance_set.hpp"
 #include "pace/lod.hpp"
 #include "pace/material.hpp"

@@ -2,7 +2,8 @@
 # Pace as an application sees it (run by .ci/run): tests/package/check.sh [BUILD_DIR]
 #  1. installs the build (default build/) into a fresh prefix;
 #  2. configures and builds examples/ as a project of its own with find_package(pace), runs
-#     hello (null, gl and vk) and compares the gl and vk images;
+#     hello (null, gl and vk) and compares the gl and vk images, then runs custom_shader,
+#     window and vulkan_app (under Xvfb where there is no display) with a resize;
 #  3. builds an application that adds Pace with add_subdirectory and has a warning of its own.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -21,6 +22,11 @@ cmake -S examples -B "$WORK/examples" -G Ninja -DCMAKE_PREFIX_PATH="$WORK/prefix
 cmake --build "$WORK/examples" -j "$jobs" > "$WORK/examples-build.log"
 "$WORK/examples/hello" "$WORK"
 "$BUILD/bin/pace-compare" "$WORK/hello-gl.png" "$WORK/hello-vk.png"
+if [ -n "${DISPLAY:-}" ]; then
+  tests/examples/run.sh "$WORK/examples" "$WORK/examples-out" "$BUILD/bin/pace-compare"
+else
+  xvfb-run -a -s "-screen 0 1280x1024x24" tests/examples/run.sh "$WORK/examples" "$WORK/examples-out" "$BUILD/bin/pace-compare"
+fi
 
 echo "package: an application with Pace as a subdirectory"
 cmake -S tests/package/subdirectory -B "$WORK/subdirectory" -G Ninja -DPACE_SOURCE_DIR="$PWD" \
