@@ -109,6 +109,7 @@ public:
     result<texture_handle> create_texture(const texture_desc& desc) override;
     result<pipeline_handle> create_pipeline(const pipeline_desc& desc) override;
     status create_program(const program_desc& desc) override;
+    result<vertex_format> pipeline_vertex_format(pipeline_handle h) override;
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) override;
     result<render_target_handle> create_render_target(const render_target_desc& desc) override;
     result<texture_handle> target_texture(render_target_handle target) override;

@@ -151,6 +151,14 @@ result<pipeline_handle> gl_device::create_pipeline(const pipeline_desc& d) {
     return pipelines_.insert(pipeline_objects_.size() - 1);
 }
 
+result<vertex_format> gl_device::pipeline_vertex_format(pipeline_handle h) {
+    const std::size_t* index = pipelines_.get(h);
+    if (!index)
+        return make_error(pipelines_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+                          "pipeline_vertex_format: pipeline handle is not live");
+    return pipeline_objects_[*index].desc.format;
+}
+
 status gl_device::destroy(pipeline_handle h) {
     // The cached program and vertex array stay for the next pipeline that wants them.
     if (!pipelines_.erase(h))

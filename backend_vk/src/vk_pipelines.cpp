@@ -118,6 +118,14 @@ result<pipeline_handle> vk_device::create_pipeline(const pipeline_desc& d) {
     return pipelines_.insert(pipeline_index_[key]);
 }
 
+result<vertex_format> vk_device::pipeline_vertex_format(pipeline_handle h) {
+    const std::size_t* index = pipelines_.get(h);
+    if (!index)
+        return make_error(pipelines_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+                          "pipeline_vertex_format: pipeline handle is not live");
+    return pipeline_objects_[*index].desc.format;
+}
+
 status vk_device::destroy(pipeline_handle h) {
     // The cached object and its VkPipelines stay for the next pipeline with the same key.
     if (!pipelines_.erase(h))

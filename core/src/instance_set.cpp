@@ -63,6 +63,9 @@ result<instance_set> instance_set::create(const scene_database& scene, const cro
                 const material_handle mh = level.valid() ? level : variant.valid() ? variant : m->submeshes[s].material;
                 const material* mat = scene.get(mh);
                 if (!mat) return make_error(log_code::stale_handle, which + ": submesh " + std::to_string(s) + "'s material is not live");
+                if (mh != m->submeshes[s].material)  // the mesh's own were checked when it was added
+                    if (status fits = scene.check_fits(m->format, m->name, mh); !fits)
+                        return make_error(fits.err().code, which + ": " + fits.err().message);
                 g = set.groups_.with(g, {l.mesh, mh, s, mat->sort_id, mat->translucent, mat->contexts});
             }
             set.group_of_.push_back(g);

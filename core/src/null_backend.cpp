@@ -63,7 +63,12 @@ public:
     result<texture_handle> create_texture(const texture_desc& d) override { return textures_.insert(d.width); }
     result<pipeline_handle> create_pipeline(const pipeline_desc& d) override {
         if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
-        return pipelines_.insert(pipeline_key(d));
+        return pipelines_.insert(d.format);
+    }
+    result<vertex_format> pipeline_vertex_format(pipeline_handle h) override {
+        const vertex_format* f = pipelines_.get(h);
+        if (!f) return not_live(pipelines_.state(h), "pipeline_vertex_format", "pipeline", h);
+        return *f;
     }
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc&) override { return parameters_.insert(0); }
     // Nothing compiles here: the null backend draws nothing, so it takes the program at its word.
@@ -151,7 +156,7 @@ private:
     extent2d size_;
     handle_pool<buffer_record, buffer_tag> buffers_;
     handle_pool<std::uint32_t, texture_tag> textures_;
-    handle_pool<std::uint64_t, pipeline_tag> pipelines_;
+    handle_pool<vertex_format, pipeline_tag> pipelines_;
     handle_pool<int, parameter_block_tag> parameters_;
     handle_pool<render_target_record, render_target_tag> targets_;
     backend_counters counters_;

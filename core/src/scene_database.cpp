@@ -119,6 +119,8 @@ result<mesh_handle> scene_database::add_mesh(mesh_desc desc) {
             return make_error(materials_.state(s.material) == handle_state::stale ? log_code::stale_handle
                                                                                   : log_code::invalid_handle,
                               "mesh '" + desc.name + "': a submesh's material handle is not live");
+    for (const submesh& s : desc.submeshes)
+        if (status fits = check_fits(desc.format, desc.name, s.material); !fits) return fits.err();
     mesh m{std::move(desc.name), std::move(desc.format), desc.vertex_buffers, desc.vertex_offsets,
            desc.index_buffer,   desc.index_offset,      desc.index_type,     std::move(desc.submeshes), {}};
     // The mesh sphere encloses its submeshes' spheres.
@@ -133,6 +135,30 @@ result<mesh_handle> scene_database::add_mesh(mesh_desc desc) {
     }
     m.bounds = b;
     return meshes_.insert(std::move(m));
+}
+
+status scene_database::check_fits(const vertex_format& format, const std::string& mesh_name, material_handle mh) const {
+    const material* mat = materials_.get(mh);
+    if (!mat) return make_error(log_code::invalid_handle, "mesh '" + mesh_name + "': a material handle is not live");
+    for (std::size_t p = 0; p < mat->passes.size(); ++p) {
+        auto read = backend_.pipeline_vertex_format(mat->passes[p].pipeline);
+        if (!read) return make_error(read.err().code, "mesh '" + mesh_name + "', material '" + mat->name + "': " + read.err().message);
+        const std::string who = "mesh '" + mesh_name + "': material '" + mat->name + "' (pass " + std::to_string(p) +
+                                ") draws it with a pipeline that reads ";
+        for (const vertex_attribute& a : read->attributes)  // what is missing first: the likelier mistake
+            if (!format.find(a.semantic))
+                return make_error(log_code::invalid_argument, who + std::string(to_string(a.semantic)) + ", which the mesh does not have");
+        for (const vertex_attribute& a : read->attributes) {
+            const vertex_attribute* has = format.find(a.semantic);
+            if (!(*has == a) || format.strides[a.stream] != read->strides[a.stream])
+                return make_error(log_code::invalid_argument,
+                                  who + std::string(to_string(a.semantic)) + " laid out otherwise than the mesh has it (offset " +
+                                      std::to_string(a.offset) + ", stride " + std::to_string(read->strides[a.stream]) +
+                                      "; the mesh: offset " + std::to_string(has->offset) + ", stride " +
+                                      std::to_string(format.strides[has->stream]) + ")");
+        }
+    }
+    return {};
 }
 
 status scene_database::remove(mesh_handle h) {

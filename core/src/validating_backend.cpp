@@ -140,6 +140,11 @@ private:
         pipelines_.add(*h, std::move(info));
         return h;
     }
+    result<vertex_format> checked_pipeline_vertex_format(pipeline_handle h) {
+        status s;
+        if (!live(pipelines_, h, "pipeline_vertex_format", "pipeline", s)) return s.err();
+        return inner_->pipeline_vertex_format(h);
+    }
     status checked_create_program(const program_desc& d) {
         if (d.name.empty()) return report(make_error(log_code::invalid_argument, "create_program: the program has no name"));
         if (programs_.count(d.name))

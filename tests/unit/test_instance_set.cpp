@@ -178,3 +178,37 @@ TEST_F(set_queue_fixture, updates_in_place_are_drawn_without_resubmitting) {
 
 }  // namespace
 }  // namespace pace
+
+namespace pace {
+namespace {
+
+// A material whose pipeline reads normals cannot draw a mesh without them: refused when the mesh
+// is added, and when an instance set would draw the mesh with it, naming mesh, material and input.
+TEST(mesh_fit, a_pipeline_reading_normals_a_mesh_lacks_is_refused_naming_both) {
+    test::world w;
+    const pipeline_handle lit = *w.b->create_pipeline(
+        {.name = "lit", .program = "lambert",
+         .format = vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3},
+                                               {vertex_semantic::normal, vertex_type::float3}})});
+    parameter_block_desc pd{.name = "lit"};
+    const material_handle shaded = *w.db.add_material({.name = "shaded", .passes = {{lit, *w.b->create_parameter_block(pd)}}});
+    mesh_data flat{.name = "flat_quad"};
+    flat.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+    flat.indices = {0, 1, 2};
+    flat.submeshes = {{0, 3, 0}};
+    auto refused = w.db.add_mesh(flat, std::span(&shaded, 1));
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.err().message.find("mesh 'flat_quad'"), std::string::npos) << refused.err().message;
+    EXPECT_NE(refused.err().message.find("material 'shaded'"), std::string::npos) << refused.err().message;
+    EXPECT_NE(refused.err().message.find("reads normal, which the mesh does not have"), std::string::npos)
+        << refused.err().message;
+
+    const mesh_handle plain = w.make_mesh({w.make_material("plain")});
+    auto set = instance_set::create(w.db, {.levels = {{.mesh = plain, .materials = {shaded}}}});
+    ASSERT_FALSE(set.ok());
+    EXPECT_NE(set.err().message.find("level 0"), std::string::npos) << set.err().message;
+    EXPECT_NE(set.err().message.find("normal"), std::string::npos) << set.err().message;
+}
+
+}  // namespace
+}  // namespace pace

@@ -12,6 +12,8 @@
     X(result<buffer_handle>, create_buffer, (const buffer_desc& desc), (desc), )                                     \
     X(result<texture_handle>, create_texture, (const texture_desc& desc), (desc), )                                  \
     X(result<pipeline_handle>, create_pipeline, (const pipeline_desc& desc), (desc), )                               \
+    /* The vertex format a pipeline reads: the scene checks a mesh drawn with it carries what it reads. */          \
+    X(result<vertex_format>, pipeline_vertex_format, (pipeline_handle h), (h), )                                      \
     /* A program from GLSL 450 source, for pipelines to name; it lives as long as the backend. */                    \
     X(status, create_program, (const program_desc& desc), (desc), )                                                  \
     X(result<parameter_block_handle>, create_parameter_block, (const parameter_block_desc& desc), (desc), )          \

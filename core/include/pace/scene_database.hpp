@@ -44,6 +44,10 @@ public:
     // must stay the same: submitted jobs cache them, so a change would go unseen.
     status set_passes(material_handle h, std::vector<material_pass> passes);
 
+    // Whether `material` can draw `format`: every attribute its passes' pipelines read is in the
+    // mesh, at the same place (a program reading normals of a mesh without them is an error, not
+    // zeros or garbage). `mesh_name` names the mesh in the message.
+    status check_fits(const vertex_format& format, const std::string& mesh_name, material_handle material) const;
     status remove(mesh_handle h);     // destroys its buffers when add_mesh(mesh_data) made them
     status remove(material_handle h);
 
