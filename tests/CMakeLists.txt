@@ -110,7 +110,7 @@ gtest_discover_tests(pace_conformance_tests
 # build compiles (label unit).
 add_test(NAME docs.guide_snippets_are_compiled
          COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/guide.md
-                 "-DSOURCES=${PROJECT_SOURCE_DIR}/examples/hello.cpp|${PROJECT_SOURCE_DIR}/scenes/src/crowd.cpp"
+                 "-DSOURCES=${PROJECT_SOURCE_DIR}/examples/hello.cpp|${PROJECT_SOURCE_DIR}/examples/window.cpp|${PROJECT_SOURCE_DIR}/examples/vulkan_app.cpp|${PROJECT_SOURCE_DIR}/examples/custom_shader.cpp|${PROJECT_SOURCE_DIR}/scenes/src/crowd.cpp"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_snippets.cmake)
 set_tests_properties(docs.guide_snippets_are_compiled PROPERTIES LABELS unit)
 
