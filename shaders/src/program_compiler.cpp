@@ -7,8 +7,8 @@
 
 #include <map>
 #include <mutex>
-#include <regex>
 #include <sstream>
+#include <string_view>
 
 #include "pace/instance_record.hpp"
 #include "pace/parameter_block.hpp"
@@ -52,14 +52,21 @@ result<std::string> splice(const std::string& text, const std::string& file) {
 // glslang's "ERROR: 0:12: 'x' : undeclared identifier" as "wave.frag:12: 'x' : undeclared
 // identifier"; string 1 is pace.glsl.
 std::string name_lines(const std::string& log, const std::string& file) {
-    static const std::regex where(R"((ERROR|WARNING): ([01]):(\d+):)");
     std::string out;
     std::istringstream in(log);
     for (std::string line; std::getline(in, line);) {
         if (line.empty() || line.find("compilation terminated") != std::string::npos) continue;
-        std::smatch m;
-        if (std::regex_search(line, m, where))
-            line = (m[2] == "0" ? file : std::string("pace.glsl")) + ":" + m[3].str() + ":" + m.suffix().str();
+        for (const std::string_view kind : {"ERROR: ", "WARNING: "}) {
+            // kind, then the source string (0 or 1), ':', the line number, ':'.
+            if (line.compare(0, kind.size(), kind) != 0 || line.size() < kind.size() + 4) continue;
+            const std::size_t at = kind.size();
+            const char string_index = line[at];
+            const std::size_t number_end = line.find(':', at + 2);
+            if ((string_index != '0' && string_index != '1') || line[at + 1] != ':' || number_end == std::string::npos) continue;
+            const std::string number = line.substr(at + 2, number_end - at - 2);
+            if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) continue;
+            line = (string_index == '0' ? file : std::string("pace.glsl")) + ":" + number + ":" + line.substr(number_end + 1);
+        }
         out += (out.empty() ? "" : "\n") + line;
     }
     return out;
