@@ -53,4 +53,6 @@ add_custom_command(OUTPUT ${embedded}
 
 add_library(pace_shaders STATIC shader_sources.cpp src/program_compiler.cpp ${embedded})
 target_link_libraries(pace_shaders PUBLIC pace_core PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+# glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.
+set_source_files_properties(src/program_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 pace_public_headers(pace_shaders ${CMAKE_CURRENT_SOURCE_DIR}/include)
