@@ -49,13 +49,15 @@ result<std::string> splice(const std::string& text, const std::string& file) {
     return out;
 }
 
-// glslang's "ERROR: 0:12: 'x' : undeclared identifier" as "wave.frag:12: 'x' : undeclared
-// identifier"; string 1 is pace.glsl.
+// glslang's "ERROR: 0:12: 'x' : undeclared identifier" as "ERROR: wave.frag:12: 'x' :
+// undeclared identifier" (string 1 is pace.glsl; string 0 glslang names itself when it can).
 std::string name_lines(const std::string& log, const std::string& file) {
     std::string out;
     std::istringstream in(log);
     for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line.find("compilation terminated") != std::string::npos) continue;
+        if (line.empty() || line.find("compilation terminated") != std::string::npos ||
+            line.find("compilation errors.") != std::string::npos)
+            continue;  // glslang's summary lines
         for (const std::string_view kind : {"ERROR: ", "WARNING: "}) {
             // kind, then the source string (0 or 1), ':', the line number, ':'.
             if (line.compare(0, kind.size(), kind) != 0 || line.size() < kind.size() + 4) continue;
@@ -65,7 +67,8 @@ std::string name_lines(const std::string& log, const std::string& file) {
             if ((string_index != '0' && string_index != '1') || line[at + 1] != ':' || number_end == std::string::npos) continue;
             const std::string number = line.substr(at + 2, number_end - at - 2);
             if (number.empty() || number.find_first_not_of("0123456789") != std::string::npos) continue;
-            line = (string_index == '0' ? file : std::string("pace.glsl")) + ":" + number + ":" + line.substr(number_end + 1);
+            line = std::string(kind) + (string_index == '0' ? file : std::string("pace.glsl")) + ":" + number + ":" +
+                   line.substr(number_end + 1);
         }
         out += (out.empty() ? "" : "\n") + line;
     }
