@@ -15,8 +15,8 @@
 namespace pace {
 namespace {
 
-int app_errors = 0;
-void app_error_callback(int, const char*) { ++app_errors; }
+int not_initialized_errors = 0;  // GLFW_NOT_INITIALIZED: what says whether GLFW is initialised
+void app_error_callback(int code, const char*) { not_initialized_errors += code == GLFW_NOT_INITIALIZED; }
 
 GLFWwindow* app_window(int width, int height) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
@@ -134,10 +134,10 @@ TEST(app_window, pace_windows_leave_the_applications_glfw_initialised_and_its_ca
         ASSERT_TRUE(b.ok()) << b.err().message;
     }
     EXPECT_EQ(glfwSetErrorCallback(app_error_callback), &app_error_callback);
-    app_errors = 0;
-    GLFWwindow* still = app_window(64, 64);  // GLFW is still initialised: no error, a window
+    not_initialized_errors = 0;
+    GLFWwindow* still = app_window(64, 64);  // GLFW is still initialised: a window, no complaint
     EXPECT_NE(still, nullptr);
-    EXPECT_EQ(app_errors, 0);
+    EXPECT_EQ(not_initialized_errors, 0);
     glfwDestroyWindow(still);
     glfwTerminate();
 
@@ -146,9 +146,9 @@ TEST(app_window, pace_windows_leave_the_applications_glfw_initialised_and_its_ca
         auto b = make_backend("gl", {.width = 64, .height = 64, .context = "glfw"});
         ASSERT_TRUE(b.ok()) << b.err().message;
     }
-    app_errors = 0;
+    not_initialized_errors = 0;
     (void)glfwGetTime();
-    EXPECT_EQ(app_errors, 1) << "GLFW reports it is not initialised";
+    EXPECT_EQ(not_initialized_errors, 1) << "GLFW reports it is not initialised";
     glfwSetErrorCallback(nullptr);
 }
 
