@@ -1,7 +1,6 @@
 // The crowd the window examples draw: boxes walking in rings on a plane, lit, tinted one by
 // one, updated in place every frame. The rings are spaced so that no two boxes overlap: the
-// frame is then the same on every backend, to the bit. Shared by window.cpp and vulkan_app.cpp, which differ only
-// in whose window and API objects the backend is made on.
+// frame is then the same on every backend, to the bit.
 #pragma once
 
 #include <cmath>
@@ -90,28 +89,5 @@ private:
     std::unique_ptr<pace::instance_set> set_;
     pace::default_pass* world_ = nullptr;
 };
-
-// The examples' command line: --frames N (0: until the window closes), --resize WxH (at half
-// the frames), --out PNG (the last frame).
-struct options {
-    std::uint64_t frames = 0;
-    pace::extent2d resize;
-    std::string out;
-};
-
-inline bool parse(int argc, char** argv, options& o) {
-    for (int i = 1; i < argc; ++i) {
-        const std::string flag = argv[i];
-        const char* value = i + 1 < argc ? argv[i + 1] : nullptr;
-        if (flag == "--help") return false;
-        if (!value) return std::fprintf(stderr, "%s: %s needs a value\n", argv[0], flag.c_str()), false;
-        ++i;
-        if (flag == "--frames") o.frames = std::strtoull(value, nullptr, 10);
-        else if (flag == "--resize" && std::sscanf(value, "%ux%u", &o.resize.width, &o.resize.height) == 2) continue;
-        else if (flag == "--out") o.out = value;
-        else return std::fprintf(stderr, "%s: unknown flag or bad value '%s %s'\n", argv[0], flag.c_str(), value), false;
-    }
-    return true;
-}
 
 }  // namespace example

@@ -6,12 +6,7 @@
 
 #include <pace/gl/gl_backend.hpp>
 
-#include "example_crowd.hpp"
-
-namespace {
-pace::extent2d framebuffer{1280, 720};
-void on_resize(GLFWwindow*, int w, int h) { framebuffer = {std::uint32_t(w), std::uint32_t(h)}; }
-}  // namespace
+#include "example_window.hpp"
 
 int main(int argc, char** argv) {
     example::options o;
@@ -20,45 +15,17 @@ int main(int argc, char** argv) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    GLFWwindow* window = glfwCreateWindow(int(framebuffer.width), int(framebuffer.height), "Pace in my window", nullptr, nullptr);
+    const pace::extent2d size = example::start_size;
+    GLFWwindow* window = glfwCreateWindow(int(size.width), int(size.height), "Pace in my window", nullptr, nullptr);
     if (!window) return std::fprintf(stderr, "window: no OpenGL 4.5 core context\n"), glfwTerminate(), 1;
     glfwMakeContextCurrent(window);
-    glfwSetFramebufferSizeCallback(window, on_resize);
     int code = 0;
     {
         auto made = pace::gl::make_gl_backend_on_current_context(
-            {.width = framebuffer.width, .height = framebuffer.height},
+            {.width = size.width, .height = size.height},
             [](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); });
         if (!made) return std::fprintf(stderr, "window: %s\n", made.err().message.c_str()), 1;
-        pace::backend& b = **made;
-        pace::scene_database db(b);
-        pace::renderer r(b, db);
-        example::crowd crowd;
-        if (pace::status s = crowd.build(b, db, r, 3000); !s) return std::fprintf(stderr, "window: %s\n", s.err().message.c_str()), 1;
-        for (std::uint64_t f = 0; (o.frames == 0 || f < o.frames) && !glfwWindowShouldClose(window); ++f) {
-            if (o.resize.width && f == o.frames / 2) glfwSetWindowSize(window, int(o.resize.width), int(o.resize.height));
-            glfwPollEvents();
-            if (framebuffer != r.size() && framebuffer.width && framebuffer.height)
-                if (pace::status s = r.resize(framebuffer.width, framebuffer.height); !s) {
-                    std::fprintf(stderr, "window: %s\n", s.err().message.c_str());
-                    code = 1;
-                    break;
-                }
-            crowd.update(f, r.size());
-            if (pace::status s = r.render(); !s) {
-                std::fprintf(stderr, "window: %s\n", s.err().message.c_str());
-                code = 1;
-                break;
-            }
-            glfwSwapBuffers(window);
-        }
-        std::printf("window: %llu frames of %u instances, %u draws, last frame %ux%u\n",
-                    static_cast<unsigned long long>(r.frame_index()), r.stats().visible_instances, r.stats().draws,
-                    r.size().width, r.size().height);
-        if (!o.out.empty()) {
-            auto image = b.read_pixels({});
-            if (!image || !pace::write_png(*image, o.out)) std::fprintf(stderr, "window: cannot write %s\n", o.out.c_str()), code = 1;
-        }
+        code = example::run("window", **made, window, o, glfwSwapBuffers);  // the application presents
     }  // the backend goes while its context is still current
     glfwDestroyWindow(window);
     glfwTerminate();

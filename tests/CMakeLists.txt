@@ -71,8 +71,7 @@ add_executable(pace_backend_tests
   backend/test_impostor.cpp
   backend/test_resize.cpp
   backend/test_programs.cpp
-  backend/test_app_context.cpp
-  backend/test_app_vulkan.cpp
+  backend/test_app_objects.cpp
 )
 pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
 target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 PkgConfig::osmesa pace_test_support pace_baselines pace_scenes pace_compare pace_capture
@@ -110,7 +109,7 @@ gtest_discover_tests(pace_conformance_tests
 # build compiles (label unit).
 add_test(NAME docs.guide_snippets_are_compiled
          COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/guide.md
-                 "-DSOURCES=${PROJECT_SOURCE_DIR}/examples/hello.cpp|${PROJECT_SOURCE_DIR}/examples/window.cpp|${PROJECT_SOURCE_DIR}/examples/vulkan_app.cpp|${PROJECT_SOURCE_DIR}/examples/custom_shader.cpp|${PROJECT_SOURCE_DIR}/scenes/src/crowd.cpp"
+                 "-DSOURCES=${PROJECT_SOURCE_DIR}/examples/hello.cpp|${PROJECT_SOURCE_DIR}/examples/window.cpp|${PROJECT_SOURCE_DIR}/examples/example_window.hpp|${PROJECT_SOURCE_DIR}/examples/vulkan_app.cpp|${PROJECT_SOURCE_DIR}/examples/custom_shader.cpp|${PROJECT_SOURCE_DIR}/scenes/src/crowd.cpp"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_snippets.cmake)
 set_tests_properties(docs.guide_snippets_are_compiled PROPERTIES LABELS unit)
 

@@ -158,8 +158,6 @@ private:
     std::uint64_t ring_base(const gl_buffer& b) const;
 
     // pipelines
-    // A built-in program or one create_program made, compiled (program_compiler.hpp).
-    result<const compiled_program*> compiled_for(const std::string& name);
     result<GLuint> program_for(const std::string& program);
     GLuint vao_for(const vertex_format& format, std::uint8_t instance_inputs);
 
@@ -184,8 +182,8 @@ private:
     handle_pool<std::size_t, pipeline_tag> pipelines_;  // index into pipeline_objects_
     std::vector<gl_pipeline_object> pipeline_objects_;
     std::map<std::uint64_t, std::size_t> pipeline_cache_;  // pipeline_key -> object
-    std::map<std::string, std::shared_ptr<const compiled_program>> compiled_;
-    std::map<std::string, GLuint> programs_;
+    program_set compiled_;                    // built in and the application's (program_compiler.hpp)
+    std::map<std::string, GLuint> programs_;  // linked, by name
     std::map<std::vector<std::uint32_t>, GLuint> vaos_;  // by encoded vertex format
     std::map<std::pair<int, bool>, GLuint> samplers_;
 

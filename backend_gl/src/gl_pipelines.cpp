@@ -37,22 +37,11 @@ std::string shader_log(const gl_api& gl, GLuint obj, bool program) {
 
 }  // namespace
 
-result<const compiled_program*> gl_device::compiled_for(const std::string& name) {
-    if (auto it = compiled_.find(name); it != compiled_.end()) return it->second.get();
-    auto built_in = builtin_program(name);
-    if (!built_in) return built_in.err();
-    return compiled_.emplace(name, *built_in).first->second.get();
-}
-
 status gl_device::create_program(const program_desc& d) {
-    if (compiled_.count(d.name) || is_builtin_program(d.name))
-        return make_error(log_code::invalid_argument, "program '" + d.name + "': a program of that name exists");
-    auto made = compile_program(d);
-    if (!made) return made.err();
+    if (auto made = compiled_.add(d); !made) return made.err();
     bind_context();
-    compiled_.emplace(d.name, *made);
     if (auto linked = program_for(d.name); !linked) {
-        compiled_.erase(d.name);
+        compiled_.remove(d.name);
         return linked.err();
     }
     return {};
@@ -60,7 +49,7 @@ status gl_device::create_program(const program_desc& d) {
 
 result<GLuint> gl_device::program_for(const std::string& program) {
     if (auto it = programs_.find(program); it != programs_.end()) return it->second;
-    auto compiled = compiled_for(program);
+    auto compiled = compiled_.find(program);
     if (!compiled) return compiled.err();
     const std::pair<const std::string*, GLenum> stages[] = {{&(*compiled)->vertex_glsl, GL_VERTEX_SHADER},
                                                             {&(*compiled)->fragment_glsl, GL_FRAGMENT_SHADER}};
@@ -144,7 +133,7 @@ result<pipeline_handle> gl_device::create_pipeline(const pipeline_desc& d) {
     auto prog = program_for(d.program);
     if (!prog) return make_error(prog.err().code, "pipeline '" + d.name + "': " + prog.err().message);
     // Every input the vertex shader reads (reflected by the program compiler) must be provided.
-    if (status s = check_vertex_inputs(**compiled_for(d.program), d.name, d.format, d.instance_inputs); !s) return s.err();
+    if (status s = check_vertex_inputs(**compiled_.find(d.program), d.name, d.format, d.instance_inputs); !s) return s.err();
     gl_pipeline_object obj{*prog, vao_for(d.format, d.instance_inputs), d, d.format.strides};
     pipeline_objects_.push_back(std::move(obj));
     pipeline_cache_.emplace(key, pipeline_objects_.size() - 1);

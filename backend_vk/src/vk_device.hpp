@@ -180,8 +180,6 @@ private:
     void write_textures(const vk_parameters& p);
     VkDeviceSize ring_base(const vk_buffer& b) const { return b.ring ? VkDeviceSize(frame_slot_) * b.size : 0; }
 
-    // A built-in program or one create_program made, compiled (program_compiler.hpp).
-    result<const compiled_program*> program_for(const std::string& name);
     result<VkShaderModule> module_for(const compiled_program& program, bool vertex);
     result<VkPipeline> variant(vk_pipeline_object& p, VkFormat color, bool depth);
 
@@ -230,7 +228,7 @@ private:
     handle_pool<std::size_t, pipeline_tag> pipelines_;
     std::vector<vk_pipeline_object> pipeline_objects_;
     std::map<std::uint64_t, std::size_t> pipeline_index_;
-    std::map<std::string, std::shared_ptr<const compiled_program>> programs_;
+    program_set programs_;  // built in and the application's (program_compiler.hpp)
     std::map<std::string, VkShaderModule> modules_;  // by "program.vert" / "program.frag"
     std::map<std::pair<int, bool>, VkSampler> samplers_;
     std::mutex variants_mutex_;  // range workers may build a pipeline variant at once

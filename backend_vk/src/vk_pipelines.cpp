@@ -66,19 +66,8 @@ status vk_device::create_layouts() {
     return {};
 }
 
-result<const compiled_program*> vk_device::program_for(const std::string& name) {
-    if (auto it = programs_.find(name); it != programs_.end()) return it->second.get();
-    auto built_in = builtin_program(name);
-    if (!built_in) return built_in.err();
-    return programs_.emplace(name, *built_in).first->second.get();
-}
-
 status vk_device::create_program(const program_desc& d) {
-    if (programs_.count(d.name) || is_builtin_program(d.name))
-        return make_error(log_code::invalid_argument, "program '" + d.name + "': a program of that name exists");
-    auto made = compile_program(d);
-    if (!made) return made.err();
-    programs_.emplace(d.name, *made);
+    if (auto made = programs_.add(d); !made) return made.err();
     return {};
 }
 
@@ -103,7 +92,7 @@ result<pipeline_handle> vk_device::create_pipeline(const pipeline_desc& d) {
         if (a.stream >= vertex_format::max_streams || d.format.strides[a.stream] == 0)
             return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': attribute " +
                                                               std::string(to_string(a.semantic)) + " has no stream stride");
-    auto program = program_for(d.program);
+    auto program = programs_.find(d.program);
     if (!program) return make_error(program.err().code, "pipeline '" + d.name + "': " + program.err().message);
     for (bool vertex : {true, false})
         if (auto m = module_for(**program, vertex); !m)
@@ -140,7 +129,7 @@ result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, boo
     if (auto it = p.variants.find(k); it != p.variants.end()) return it->second;
     const pipeline_desc& d = p.desc;
     VkPipelineShaderStageCreateInfo stages[2]{};
-    auto program = program_for(d.program);
+    auto program = programs_.find(d.program);
     if (!program) return program.err();
     for (int i = 0; i < 2; ++i) {
         auto m = module_for(**program, i == 0);

@@ -199,9 +199,8 @@ result<std::shared_ptr<const compiled_program>> compile_program(const program_de
     return made;
 }
 
-bool is_builtin_program(const std::string& name) { return find_shader(name + ".vert") && find_shader(name + ".frag"); }
-
-result<std::shared_ptr<const compiled_program>> builtin_program(const std::string& name) {
+result<const compiled_program*> program_set::find(const std::string& name) {
+    if (auto it = programs_.find(name); it != programs_.end()) return it->second.get();
     const shader_source* vert = find_shader(name + ".vert");
     const shader_source* frag = find_shader(name + ".frag");
     if (!vert || !frag) {
@@ -210,7 +209,18 @@ result<std::shared_ptr<const compiled_program>> builtin_program(const std::strin
             if (s.name.ends_with(".vert")) have += (have.empty() ? "" : ", ") + std::string(s.name.substr(0, s.name.size() - 5));
         return make_error(log_code::file_not_found, "no program '" + name + "' (built in: " + have + ")");
     }
-    return compile_program({.name = name, .vertex_source = std::string(vert->text), .fragment_source = std::string(frag->text)});
+    auto built_in =
+        compile_program({.name = name, .vertex_source = std::string(vert->text), .fragment_source = std::string(frag->text)});
+    if (!built_in) return built_in.err();
+    return programs_.emplace(name, *built_in).first->second.get();
+}
+
+result<const compiled_program*> program_set::add(const program_desc& d) {
+    if (programs_.count(d.name) || (find_shader(d.name + ".vert") && find_shader(d.name + ".frag")))
+        return make_error(log_code::invalid_argument, "program '" + d.name + "': a program of that name exists");
+    auto made = compile_program(d);
+    if (!made) return made.err();
+    return programs_.emplace(d.name, *made).first->second.get();
 }
 
 status check_vertex_inputs(const compiled_program& program, const std::string& pipeline, const vertex_format& format,

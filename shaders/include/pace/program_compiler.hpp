@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,9 +40,20 @@ struct compiled_program {
 // the line; a reflection that disagrees with the description names both sides.
 result<std::shared_ptr<const compiled_program>> compile_program(const program_desc& desc);
 
-// A built-in program of shaders/ ("flat_color"), through the same path.
-result<std::shared_ptr<const compiled_program>> builtin_program(const std::string& name);
-bool is_builtin_program(const std::string& name);
+// The programs a backend knows by name: the built-in ones of shaders/, compiled when first
+// named, and those the application added.
+class program_set {
+public:
+    // A built-in program or an added one; the error lists the built-in names.
+    result<const compiled_program*> find(const std::string& name);
+    // Compiles the application's program and adds it; a name already taken (built in or added)
+    // is an error.
+    result<const compiled_program*> add(const program_desc& desc);
+    void remove(const std::string& name) { programs_.erase(name); }
+
+private:
+    std::map<std::string, std::shared_ptr<const compiled_program>> programs_;
+};
 
 // Where a pipeline's program reads an input that its vertex format or instance inputs leave out:
 // the error naming the pipeline, the program and the input; nothing when all are provided.
