@@ -40,4 +40,5 @@ PACE_UBO(0, 0, 0) uniform pass_block {
     mat4 view_projection;
     vec4 camera_position;
     vec4 viewport;
+    vec4 time;  // x: seconds, the clock animations play by
 } pass;

@@ -22,6 +22,8 @@ attrib_format format_of(vertex_type t) {
         case vertex_type::float3: return {3, GL_FLOAT, GL_FALSE};
         case vertex_type::float4: return {4, GL_FLOAT, GL_FALSE};
         case vertex_type::unorm8x4: return {4, GL_UNSIGNED_BYTE, GL_TRUE};
+        case vertex_type::uint16x4: return {4, GL_UNSIGNED_SHORT, GL_FALSE};
+        case vertex_type::uint1: return {1, GL_UNSIGNED_INT, GL_FALSE};
     }
     return {4, GL_FLOAT, GL_FALSE};
 }
@@ -99,11 +101,13 @@ GLuint gl_device::vao_for(const vertex_format& f, std::uint8_t instance_inputs) 
     GLuint vao = 0;
     gl_.CreateVertexArrays(1, &vao);
     for (const vertex_attribute& a : f.attributes) {
-        // Locations follow vertex_semantic: position 0, normal 1, uv 2, colour 3 (shaders/pace.glsl).
-        const GLuint loc = GLuint(a.semantic);
+        const GLuint loc = location_of(a.semantic);
         const attrib_format af = format_of(a.type);
         gl_.EnableVertexArrayAttrib(vao, loc);
-        gl_.VertexArrayAttribFormat(vao, loc, af.size, af.type, af.normalized, a.offset);
+        if (is_integer(a.type))
+            gl_.VertexArrayAttribIFormat(vao, loc, af.size, af.type, a.offset);
+        else
+            gl_.VertexArrayAttribFormat(vao, loc, af.size, af.type, af.normalized, a.offset);
         gl_.VertexArrayAttribBinding(vao, loc, a.stream);
     }
     // The instance record's attributes the program reads (instance_record.hpp), one step per
@@ -112,7 +116,10 @@ GLuint gl_device::vao_for(const vertex_format& f, std::uint8_t instance_inputs) 
         if (!(a.input & instance_inputs)) continue;
         const attrib_format af = format_of(a.type);
         gl_.EnableVertexArrayAttrib(vao, a.location);
-        gl_.VertexArrayAttribFormat(vao, a.location, af.size, af.type, af.normalized, a.offset);
+        if (is_integer(a.type))
+            gl_.VertexArrayAttribIFormat(vao, a.location, af.size, af.type, a.offset);
+        else
+            gl_.VertexArrayAttribFormat(vao, a.location, af.size, af.type, af.normalized, a.offset);
         gl_.VertexArrayAttribBinding(vao, a.location, instance_binding);
     }
     gl_.VertexArrayBindingDivisor(vao, instance_binding, 1);

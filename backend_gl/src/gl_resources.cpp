@@ -15,8 +15,24 @@ GLenum internal_format(texture_format f) {
         case texture_format::rgba8: return GL_RGBA8;
         case texture_format::srgb8_alpha8: return GL_SRGB8_ALPHA8;
         case texture_format::depth32f: return GL_DEPTH_COMPONENT32F;
+        case texture_format::rgba16f: return GL_RGBA16F;
+        case texture_format::rgba32f: return GL_RGBA32F;
+        case texture_format::r32f: return GL_R32F;
     }
     return GL_RGBA8;
+}
+
+// The client format and type of a texture's texels as Pace gives them.
+std::pair<GLenum, GLenum> upload_format(texture_format f) {
+    switch (f) {
+        case texture_format::rgba8:
+        case texture_format::srgb8_alpha8: return {GL_RGBA, GL_UNSIGNED_BYTE};
+        case texture_format::depth32f: return {GL_DEPTH_COMPONENT, GL_FLOAT};
+        case texture_format::rgba16f: return {GL_RGBA, GL_HALF_FLOAT};
+        case texture_format::rgba32f: return {GL_RGBA, GL_FLOAT};
+        case texture_format::r32f: return {GL_RED, GL_FLOAT};
+    }
+    return {GL_RGBA, GL_UNSIGNED_BYTE};
 }
 
 std::uint32_t mip_levels(std::uint32_t w, std::uint32_t h) {
@@ -132,7 +148,7 @@ status gl_device::destroy(buffer_handle h) {
 
 result<texture_handle> gl_device::create_texture(const texture_desc& d) {
     bind_context();
-    if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * 4)  // RGBA8 or float depth
+    if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * bytes_per_texel(d.format))
         return make_error(log_code::invalid_argument, "texture '" + d.name + "': " + std::to_string(d.pixels.size()) +
                                                           " bytes of pixels for " + std::to_string(d.width) + "x" +
                                                           std::to_string(d.height));
@@ -141,8 +157,7 @@ result<texture_handle> gl_device::create_texture(const texture_desc& d) {
     const std::uint32_t levels = d.generate_mipmaps ? mip_levels(d.width, d.height) : 1;
     gl_.TextureStorage2D(t.name, GLsizei(levels), internal_format(d.format), GLsizei(d.width), GLsizei(d.height));
     if (!d.pixels.empty()) {
-        const GLenum fmt = d.format == texture_format::depth32f ? GL_DEPTH_COMPONENT : GL_RGBA;
-        const GLenum type = d.format == texture_format::depth32f ? GL_FLOAT : GL_UNSIGNED_BYTE;
+        const auto [fmt, type] = upload_format(d.format);
         gl_.TextureSubImage2D(t.name, 0, 0, 0, GLsizei(d.width), GLsizei(d.height), fmt, type, d.pixels.data());
         if (levels > 1) gl_.GenerateTextureMipmap(t.name);
     }

@@ -16,6 +16,8 @@ VkFormat attribute_format(vertex_type t) {
         case vertex_type::float3: return VK_FORMAT_R32G32B32_SFLOAT;
         case vertex_type::float4: return VK_FORMAT_R32G32B32A32_SFLOAT;
         case vertex_type::unorm8x4: return VK_FORMAT_R8G8B8A8_UNORM;
+        case vertex_type::uint16x4: return VK_FORMAT_R16G16B16A16_UINT;
+        case vertex_type::uint1: return VK_FORMAT_R32_UINT;
     }
     return VK_FORMAT_R32G32B32A32_SFLOAT;
 }
@@ -143,7 +145,7 @@ result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, boo
     bindings.push_back({instance_binding, std::uint32_t(instance_stride), VK_VERTEX_INPUT_RATE_INSTANCE});
     std::vector<VkVertexInputAttributeDescription> attributes;
     for (const vertex_attribute& a : d.format.attributes)
-        attributes.push_back({std::uint32_t(a.semantic), a.stream, attribute_format(a.type), a.offset});
+        attributes.push_back({location_of(a.semantic), a.stream, attribute_format(a.type), a.offset});
     for (const instance_attribute& a : instance_attributes)  // those of the record the program reads
         if (a.input & d.instance_inputs) attributes.push_back({a.location, instance_binding, attribute_format(a.type), a.offset});
     VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};

@@ -17,6 +17,9 @@ VkFormat vk_format(texture_format f) {
         case texture_format::rgba8: return VK_FORMAT_R8G8B8A8_UNORM;
         case texture_format::srgb8_alpha8: return VK_FORMAT_R8G8B8A8_SRGB;
         case texture_format::depth32f: return VK_FORMAT_D32_SFLOAT;
+        case texture_format::rgba16f: return VK_FORMAT_R16G16B16A16_SFLOAT;
+        case texture_format::rgba32f: return VK_FORMAT_R32G32B32A32_SFLOAT;
+        case texture_format::r32f: return VK_FORMAT_R32_SFLOAT;
     }
     return VK_FORMAT_R8G8B8A8_UNORM;
 }
@@ -194,7 +197,7 @@ void vk_device::transition(VkCommandBuffer cmd, vk_image& img, VkImageLayout to)
 }
 
 result<texture_handle> vk_device::create_texture(const texture_desc& d) {
-    if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * 4)
+    if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * bytes_per_texel(d.format))
         return make_error(log_code::invalid_argument, "texture '" + d.name + "': " + std::to_string(d.pixels.size()) +
                                                           " bytes of pixels for " + std::to_string(d.width) + "x" +
                                                           std::to_string(d.height));

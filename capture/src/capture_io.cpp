@@ -21,7 +21,7 @@ using json = nlohmann::ordered_json;
 constexpr std::array buffer_kinds{"vertex", "index", "instance", "uniform"};
 constexpr std::array buffer_usages{"static", "dynamic", "static_write_only", "dynamic_write_only", "dynamic_discardable",
                                  "mapped"};
-constexpr std::array texture_formats{"rgba8", "srgb8_alpha8", "depth32f"};
+constexpr std::array texture_formats{"rgba8", "srgb8_alpha8", "depth32f", "rgba16f", "rgba32f", "r32f"};
 constexpr std::array texture_filters{"nearest", "linear", "linear_mipmap"};
 constexpr std::array semantics{"position", "normal", "uv", "color"};
 constexpr std::array vertex_types{"float2", "float3", "float4", "unorm8x4"};

@@ -92,6 +92,7 @@ instance_id instance_set::add(const instance_state& state) {
     scales_.push_back(state.scale);
     tints_.push_back(state.tint);
     variants_.push_back(state.variant < variant_count_ ? state.variant : 0);
+    animations_.push_back(state.animation);
     for (auto& levels : levels_->by_pass)
         if (levels) levels->push_back(no_level);
     return {slot, generation_[slot]};
@@ -121,6 +122,7 @@ status instance_set::remove(instance_id id) {
     move_last(scales_);
     move_last(tints_);
     move_last(variants_);
+    move_last(animations_);
     for (auto& levels : levels_->by_pass)
         if (levels) move_last(*levels);
     dense_of_[slot_of_[last]] = i;
@@ -137,6 +139,7 @@ void instance_set::reserve(std::size_t instances) {
     scales_.reserve(instances);
     tints_.reserve(instances);
     variants_.reserve(instances);
+    animations_.reserve(instances);
     slot_of_.reserve(instances);
 }
 
@@ -151,6 +154,7 @@ void instance_set::clear() {
     scales_.clear();
     tints_.clear();
     variants_.clear();
+    animations_.clear();
     slot_of_.clear();
     for (auto& levels : levels_->by_pass)
         if (levels) levels->clear();

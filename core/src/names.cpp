@@ -51,8 +51,23 @@ std::string_view to_string(texture_format format) {
         case texture_format::rgba8: return "rgba8";
         case texture_format::srgb8_alpha8: return "srgb8_alpha8";
         case texture_format::depth32f: return "depth32f";
+        case texture_format::rgba16f: return "rgba16f";
+        case texture_format::rgba32f: return "rgba32f";
+        case texture_format::r32f: return "r32f";
     }
     return "unknown";
+}
+
+std::uint32_t bytes_per_texel(texture_format format) {
+    switch (format) {
+        case texture_format::rgba8:
+        case texture_format::srgb8_alpha8:
+        case texture_format::depth32f:
+        case texture_format::r32f: return 4;
+        case texture_format::rgba16f: return 8;
+        case texture_format::rgba32f: return 16;
+    }
+    return 4;
 }
 
 std::string_view to_string(vertex_semantic semantic) {
@@ -61,6 +76,8 @@ std::string_view to_string(vertex_semantic semantic) {
         case vertex_semantic::normal: return "normal";
         case vertex_semantic::uv: return "uv";
         case vertex_semantic::color: return "color";
+        case vertex_semantic::joints: return "joints";
+        case vertex_semantic::weights: return "weights";
     }
     return "unknown";
 }

@@ -230,11 +230,13 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     const glm::quat* q = set.rotations().data();
     const float* s = set.scales().data();
     const std::uint32_t* tints = set.tints().data();
+    const instance_animation* animations = set.animations().data();
     const bool show = set.show_levels;
     key_visible(
         n, nullptr,
         [&](std::size_t i, std::size_t v) {
-            set_records_[v] = make_instance_record(p[i], q[i], s[i], show ? instance_set::level_color(levels[i]) : tints[i]);
+            set_records_[v] = make_instance_record(p[i], q[i], s[i], show ? instance_set::level_color(levels[i]) : tints[i],
+                                                   animations[i]);
             return tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
         },
         [&](std::size_t i) { return to_queue[set.group_of(levels[i], std::min<std::uint32_t>(variant[i], variants - 1))]; },

@@ -126,6 +126,7 @@ status renderer::render() {
         c.target_width = width_;
         c.target_height = height_;
         c.frame_index = frame_index_;
+        c.time = float(time_);
         c.sort = sort_;
         return c;
     };

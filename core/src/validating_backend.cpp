@@ -122,11 +122,16 @@ private:
             return report(make_error(log_code::validate_texture_size, "texture '" + d.name + "': " + dims(d.width, d.height) +
                                                                           "; each side must be 1 to " +
                                                                           std::to_string(limits_.max_texture_size)));
-        if (!d.pixels.empty() && d.pixels.size() != std::size_t(d.width) * d.height * 4)
+        const std::size_t bytes = std::size_t(d.width) * d.height * bytes_per_texel(d.format);
+        if (!d.pixels.empty() && d.pixels.size() != bytes)
             return report(make_error(log_code::validate_texture_data,
                                      "texture '" + d.name + "': " + std::to_string(d.pixels.size()) + " bytes of texels for " +
-                                         dims(d.width, d.height) + ", which needs " +
-                                         std::to_string(std::size_t(d.width) * d.height * 4)));
+                                         dims(d.width, d.height) + " " + std::string(to_string(d.format)) +
+                                         ", which needs " + std::to_string(bytes)));
+        if (d.generate_mipmaps && !is_color_target_format(d.format))
+            return report(make_error(log_code::validate_texture_data, "texture '" + d.name + "': mipmaps of " +
+                                                                          std::string(to_string(d.format)) +
+                                                                          " are not generated (rgba8 and srgb8_alpha8 only)"));
         auto h = inner_->create_texture(d);
         if (h) textures_.add(*h, {false});
         return h;

@@ -10,6 +10,8 @@ std::uint32_t size_of(vertex_type type) {
         case vertex_type::float3: return 12;
         case vertex_type::float4: return 16;
         case vertex_type::unorm8x4: return 4;
+        case vertex_type::uint16x4: return 8;
+        case vertex_type::uint1: return 4;
     }
     return 0;
 }

@@ -20,7 +20,7 @@ void default_pass::encode(frame_context& ctx) {
     const bool whole = viewport.z == 0 || viewport.w == 0;
     const glm::ivec4 vp = whole ? glm::ivec4(0, 0, extent(ctx)) : viewport;
     s.set_viewport({.x = vp.x, .y = vp.y, .width = vp.z, .height = vp.w});
-    set_pass_camera(s, camera, glm::vec4(vp));
+    set_pass_camera(s, camera, glm::vec4(vp), ctx.time);
     queue_.encode_draws(ctx);
     s.end_pass({});
 }

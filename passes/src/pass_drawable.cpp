@@ -67,9 +67,9 @@ void write_instances(command_stream& s, const frame_context& ctx, std::span<cons
     s.update_buffer({.buffer = ctx.instance_buffer, .offset = ctx.instance_base + at, .data = s.add_data(bytes)});
 }
 
-void set_pass_camera(command_stream& s, const camera& cam, glm::vec4 viewport) {
+void set_pass_camera(command_stream& s, const camera& cam, glm::vec4 viewport, float time) {
     const pass_constants constants{cam.view(), cam.projection(), cam.view_projection(), glm::vec4(cam.position(), 1.0f),
-                                   viewport};
+                                   viewport, glm::vec4(time, 0.0f, 0.0f, 0.0f)};
     s.set_pass_constants({.data = s.add_data(std::as_bytes(std::span(&constants, 1)))});
 }
 

@@ -75,7 +75,7 @@ void shadow_map_pass::encode(frame_context& ctx) {
     command_stream& s = ctx.stream;
     s.begin_pass({.target = target_, .clear_flags = clear_depth_bit, .clear_depth = 1.0f, .label = s.add_text(name())});
     s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(size_), .height = std::int32_t(size_)});
-    set_pass_camera(s, camera_, glm::vec4(0.0f, 0.0f, float(size_), float(size_)));
+    set_pass_camera(s, camera_, glm::vec4(0.0f, 0.0f, float(size_), float(size_)), ctx.time);
     queue_.encode_draws(ctx);
     s.end_pass({});
 }

@@ -234,11 +234,11 @@ status check_vertex_inputs(const compiled_program& program, const std::string& p
                 missing = "which its instance_inputs leave out";
             }
         if (missing.empty()) {
-            // Locations follow vertex_semantic: position 0, normal 1, uv 2, colour 3 (pace.glsl).
-            for (const vertex_attribute& a : format.attributes) provided |= std::uint32_t(a.semantic) == in.location;
-            missing = in.location <= std::uint32_t(vertex_semantic::color)
-                          ? "a " + std::string(to_string(vertex_semantic(in.location))) + " its vertex format does not carry"
-                          : "a location no vertex attribute or instance input has";
+            for (const vertex_attribute& a : format.attributes) provided |= location_of(a.semantic) == in.location;
+            missing = "a location no vertex attribute or instance input has";
+            for (auto s : {vertex_semantic::position, vertex_semantic::normal, vertex_semantic::uv, vertex_semantic::color,
+                           vertex_semantic::joints, vertex_semantic::weights})
+                if (location_of(s) == in.location) missing = "a " + std::string(to_string(s)) + " its vertex format does not carry";
         }
         if (!provided)
             return make_error(log_code::invalid_argument, "pipeline '" + pipeline + "': program '" + program.name + "' reads " +

@@ -2,7 +2,7 @@
 //
 // A set draws one crowd model (its LOD levels, each a mesh, and its material variants) many
 // times. Each instance's state is structure-of-arrays (position, rotation, uniform scale, tint,
-// variant), dense in [0, size()): the application writes any of it every frame through the
+// variant, animation), dense in [0, size()): the application writes any of it every frame through the
 // spans, from as many threads as it likes, without locks (each element is written by one
 // thread; nothing else runs on the set meanwhile). The render queue culls and draws straight
 // from these arrays: nothing is resubmitted, copied whole or allocated per frame; the one copy
@@ -23,6 +23,7 @@
 #include "pace/handle.hpp"
 #include "pace/job_groups.hpp"
 #include "pace/lod.hpp"
+#include "pace/instance_record.hpp"
 #include "pace/math.hpp"
 #include "pace/result.hpp"
 
@@ -50,6 +51,7 @@ struct instance_state {
     float scale = 1.0f;
     std::uint32_t tint = 0xffffffffu;  // RGBA8 (pack_tint)
     std::uint8_t variant = 0;          // index into crowd_model::variants (0 when there are none)
+    instance_animation animation{};    // what a skinned model plays (instance_record.hpp)
 };
 
 struct instance_tag {};
@@ -76,11 +78,13 @@ public:
     std::span<float> scales() { return scales_; }
     std::span<std::uint32_t> tints() { return tints_; }
     std::span<std::uint8_t> variants() { return variants_; }
+    std::span<instance_animation> animations() { return animations_; }
     std::span<const glm::vec3> positions() const { return positions_; }
     std::span<const glm::quat> rotations() const { return rotations_; }
     std::span<const float> scales() const { return scales_; }
     std::span<const std::uint32_t> tints() const { return tints_; }
     std::span<const std::uint8_t> variants() const { return variants_; }
+    std::span<const instance_animation> animations() const { return animations_; }
 
     // Drawing options: with LOD off every instance draws level 0; showing levels replaces each
     // instance's tint by its level's colour (level_color).
@@ -114,6 +118,7 @@ private:
     std::vector<float> scales_;
     std::vector<std::uint32_t> tints_;
     std::vector<std::uint8_t> variants_;
+    std::vector<instance_animation> animations_;
     std::vector<std::uint32_t> slot_of_;     // dense index -> id slot
     std::vector<std::uint32_t> dense_of_;    // id slot -> dense index
     std::vector<std::uint32_t> generation_;  // id slot -> generation (whether it is live: dense_of_)

@@ -12,7 +12,8 @@ struct pass_constants {
     glm::mat4 view_projection{1.0f};
     glm::vec4 camera_position{0.0f};  // w unused
     glm::vec4 viewport{0.0f};         // x, y, width, height in pixels
+    glm::vec4 time{0.0f};             // x: the renderer's time in seconds (renderer::set_time), the clock animations play by
 };
-static_assert(sizeof(pass_constants) == 224, "std140 layout of pass_block in shaders/pace.glsl");
+static_assert(sizeof(pass_constants) == 240, "std140 layout of pass_block in shaders/pace.glsl");
 
 }  // namespace pace

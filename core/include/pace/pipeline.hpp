@@ -22,7 +22,7 @@ struct pipeline_desc {
     // The parts of the instance record (instance_record.hpp) the program reads: the backends
     // declare those attributes only. A program that reads one not declared here reads zeros (GL)
     // or fails validation (Vulkan); GL refuses such a pipeline when it can tell.
-    std::uint8_t instance_inputs = instance_input::all;
+    std::uint8_t instance_inputs = instance_input::standard;
     primitive_type primitive = primitive_type::triangles;
     cull_mode cull = cull_mode::back;  // front faces are counter-clockwise
     bool depth_test = true;

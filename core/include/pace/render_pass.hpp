@@ -42,6 +42,7 @@ struct frame_context {
     std::uint32_t target_width = 0;      // size of the default target
     std::uint32_t target_height = 0;
     std::uint64_t frame_index = 0;
+    float time = 0.0f;                   // the renderer's clock, seconds (renderer::set_time)
     sort_algorithm sort = sort_algorithm::radix;
     // Called after each range of draws is encoded, with the jobs it drew, at a point where the
     // stream may be cut and its commands so far handed to the backend (intermediary submission).

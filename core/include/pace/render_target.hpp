@@ -55,8 +55,9 @@ inline status check_attachments(const render_target_desc& d) {
                           "render target '" + d.name + "': give a size or a scale of the default target, not both");
     if (d.scale == 0.0f && (d.width == 0 || d.height == 0))
         return make_error(log_code::invalid_argument, "render target '" + d.name + "': size is 0");
-    if (d.has_color && d.color_format == texture_format::depth32f)
-        return make_error(log_code::invalid_argument, "render target '" + d.name + "': colour format cannot be depth32f");
+    if (d.has_color && !is_color_target_format(d.color_format))
+        return make_error(log_code::invalid_argument, "render target '" + d.name + "': colour format cannot be " +
+                                                          std::string(to_string(d.color_format)) + " (rgba8 or srgb8_alpha8)");
     if (!d.has_color && !d.has_depth)
         return make_error(log_code::invalid_argument, "render target '" + d.name + "': neither colour nor depth");
     return {};

@@ -87,6 +87,10 @@ public:
     const frame_stats& stats() const { return stats_; }
     pace::profiler& profiler() { return profiler_; }
     std::uint64_t frame_index() const { return frame_index_; }
+    // The clock skinned programs play animations by (the pass block's time), seconds. The
+    // application sets it (a fixed step keeps frames reproducible); it starts at 0.
+    void set_time(double seconds) { time_ = seconds; }
+    double time() const { return time_; }
 
 private:
     status ensure_instance_capacity(std::uint32_t instances);
@@ -116,6 +120,7 @@ private:
     pace::profiler profiler_;
     std::vector<pace::profiler> pass_profilers_;  // one per pass while passes prepare side by side
     std::uint64_t frame_index_ = 0;
+    double time_ = 0.0;
     std::unique_ptr<tbb::task_arena> arena_ = std::make_unique<tbb::task_arena>();
     sort_algorithm sort_ = sort_algorithm::radix;
     std::uint32_t intermediary_jobs_ = 0;

@@ -9,8 +9,17 @@
 
 namespace pace {
 
-enum class vertex_semantic : std::uint8_t { position, normal, uv, color };
-enum class vertex_type : std::uint8_t { float2, float3, float4, unorm8x4 };
+// A skinned mesh's vertices carry four joint indices and their weights (linear blend skinning).
+enum class vertex_semantic : std::uint8_t { position, normal, uv, color, joints, weights };
+// uint16x4 and uint1 are integer attributes (uvec4 and uint in GLSL), the others float.
+enum class vertex_type : std::uint8_t { float2, float3, float4, unorm8x4, uint16x4, uint1 };
+
+inline constexpr bool is_integer(vertex_type t) { return t == vertex_type::uint16x4 || t == vertex_type::uint1; }
+// The vertex shader's input location of a semantic (shaders/pace.glsl: PACE_POSITION...): 0 to
+// 3, then the instance record's locations, then joints 10 and weights 11.
+inline constexpr std::uint32_t location_of(vertex_semantic s) {
+    return s == vertex_semantic::joints ? 10u : s == vertex_semantic::weights ? 11u : std::uint32_t(s);
+}
 enum class index_type : std::uint8_t { u16, u32 };
 
 std::uint32_t size_of(vertex_type type);

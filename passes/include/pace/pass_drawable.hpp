@@ -47,6 +47,6 @@ private:
 // into its mapped memory, or by an update_buffer command (outside a pass).
 void write_instances(command_stream& s, const frame_context& ctx, std::span<const glm::mat4> transforms);
 // Sets the pass constants to `cam` and the viewport (x, y, width, height in pixels).
-void set_pass_camera(command_stream& s, const camera& cam, glm::vec4 viewport);
+void set_pass_camera(command_stream& s, const camera& cam, glm::vec4 viewport, float time = 0.0f);
 
 }  // namespace pace

@@ -65,6 +65,7 @@
     X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                  \
     X(PFNGLENABLEVERTEXARRAYATTRIBPROC, EnableVertexArrayAttrib)                  \
     X(PFNGLVERTEXARRAYATTRIBFORMATPROC, VertexArrayAttribFormat)                  \
+    X(PFNGLVERTEXARRAYATTRIBIFORMATPROC, VertexArrayAttribIFormat)                \
     X(PFNGLVERTEXARRAYATTRIBBINDINGPROC, VertexArrayAttribBinding)                \
     X(PFNGLVERTEXARRAYBINDINGDIVISORPROC, VertexArrayBindingDivisor)              \
     X(PFNGLVERTEXARRAYVERTEXBUFFERPROC, VertexArrayVertexBuffer)                  \
