@@ -32,6 +32,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(meshoptimizer REQUIRED)
+find_package(TinyGLTF REQUIRED)
 pkg_check_modules(stb REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(core)

@@ -4,7 +4,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev libgmock-dev
-          libbenchmark-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libmeshoptimizer-dev
+          libbenchmark-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev
           libgl-dev libegl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libglfw3-dev
           libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
           glslang-tools glslang-dev xvfb xauth)

@@ -10,7 +10,8 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.frag lambert.vert lambert.frag
                       hud.vert hud.frag sky.vert sky.frag depth_only.vert depth_only.frag
                       shadowed.vert shadowed.frag post.vert post.frag impostor.vert impostor.frag
-                      impostor_normal.vert impostor_normal.frag)
+                      impostor_normal.vert impostor_normal.frag
+                      skinned_lambert.vert skinned_textured.vert skinned_depth_only.vert skinned_flat_color.vert)
 set(expanded_dir ${CMAKE_CURRENT_BINARY_DIR}/expanded)
 set(layout ${PROJECT_SOURCE_DIR}/core/include/pace/instance_layout.h)
 set(expanded)

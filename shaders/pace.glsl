@@ -15,6 +15,8 @@
 #define PACE_NORMAL 1
 #define PACE_UV 2
 #define PACE_COLOR 3
+#define PACE_JOINTS 10  // a skinned vertex's four joints (uvec4) and their weights (vec4)
+#define PACE_WEIGHTS 11
 
 // The instance record (core/include/pace/instance_layout.h, spliced in by the build): a vertex
 // shader declares the parts it reads with these macros, as its pipeline's instance_inputs do.
@@ -24,6 +26,10 @@
     layout(location = PACE_INSTANCE_ROW1) in vec4 pace_instance_row1; \
     layout(location = PACE_INSTANCE_ROW2) in vec4 pace_instance_row2;
 #define PACE_INSTANCE_TINT_INPUT layout(location = PACE_INSTANCE_TINT) in vec4 pace_instance_tint;
+// The animation an instance plays (a skinned program's): its clip word and (start, speed).
+#define PACE_INSTANCE_ANIMATION_INPUTS                                   \
+    layout(location = PACE_INSTANCE_CLIPS) in uint pace_instance_clips; \
+    layout(location = PACE_INSTANCE_TIME) in vec2 pace_instance_time;
 // The model matrix applied to a point (w = 1) or a direction (w = 0), and its linear part to a
 // normal (instances carry rotations, translations and uniform scales, so normals stay
 // perpendicular; the fragment shader renormalizes). Every program that places geometry uses
@@ -42,3 +48,53 @@ PACE_UBO(0, 0, 0) uniform pass_block {
     vec4 viewport;
     vec4 time;  // x: seconds, the clock animations play by
 } pass;
+
+// Skinning from a baked bone palette (assets/include/pace/animation_bake.hpp): an RGBA32F
+// texture whose row 0 is the clip table, texel c = (first row, frames, frames per second,
+// looping), and each row after it one sampled frame, three texels per joint (the rows of the
+// joint's 3x4 matrix). A skinned vertex shader reads its instance's clips at the pass's time:
+//     mat3x4 skin = pace_skin_matrix(palette, joints, weights, pace_instance_clips, pace_instance_time);
+//     vec3 p = vec4(position, 1.0) * skin;  // then PACE_INSTANCE_POINT as ever
+struct pace_clip_frames {
+    int row0, row1;  // the palette rows of the frames before and after the time
+    float weight;    // of row1
+};
+
+pace_clip_frames pace_frames_at(sampler2D palette, uint clip, float time) {
+    const vec4 c = texelFetch(palette, ivec2(int(clip), 0), 0);
+    const float frames = c.y;
+    float f = time * c.z;
+    f = c.w > 0.5 ? f - frames * floor(f / frames) : clamp(f, 0.0, frames - 1.0);
+    const float f0 = min(floor(f), frames - 1.0);
+    const float f1 = c.w > 0.5 ? (f0 + 1.0 >= frames ? 0.0 : f0 + 1.0) : min(f0 + 1.0, frames - 1.0);
+    return pace_clip_frames(int(c.x + f0), int(c.x + f1), f - f0);
+}
+
+mat3x4 pace_palette_joint(sampler2D palette, int row, uint joint) {
+    const int x = int(joint) * 3;
+    return mat3x4(texelFetch(palette, ivec2(x, row), 0), texelFetch(palette, ivec2(x + 1, row), 0),
+                  texelFetch(palette, ivec2(x + 2, row), 0));
+}
+
+// Linear blend skinning at one clip's frames: each influence's matrix blended between the frames.
+mat3x4 pace_clip_skin(sampler2D palette, pace_clip_frames f, uvec4 joints, vec4 weights) {
+    mat3x4 m = mat3x4(0.0);
+    for (int i = 0; i < 4; ++i) {
+        if (weights[i] == 0.0) continue;
+        m += weights[i] * ((1.0 - f.weight) * pace_palette_joint(palette, f.row0, joints[i]) +
+                           f.weight * pace_palette_joint(palette, f.row1, joints[i]));
+    }
+    return m;
+}
+
+// The instance's clip at its time start + speed * pass time, cross-faded into its blend clip.
+mat3x4 pace_skin_matrix(sampler2D palette, uvec4 joints, vec4 weights, uint clips, vec2 start_speed) {
+    const float time = start_speed.x + start_speed.y * pass.time.x;
+    mat3x4 m = pace_clip_skin(palette, pace_frames_at(palette, clips & 0xfffu, time), joints, weights);
+    const float blend = float(clips >> 24) / 255.0;
+    if (blend > 0.0) {
+        const mat3x4 b = pace_clip_skin(palette, pace_frames_at(palette, (clips >> 12) & 0xfffu, time), joints, weights);
+        m = (1.0 - blend) * m + blend * b;
+    }
+    return m;
+}

@@ -6,19 +6,22 @@
 namespace pace {
 
 vertex_format interleaved_format(const mesh_data& data) {
-    const bool normals = data.normals.size() == data.positions.size();
-    const bool uvs = data.uvs.size() == data.positions.size();
-    if (normals && uvs)
-        return vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3},
-                                           {vertex_semantic::normal, vertex_type::float3},
-                                           {vertex_semantic::uv, vertex_type::float2}});
-    if (normals)
-        return vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3},
-                                           {vertex_semantic::normal, vertex_type::float3}});
-    if (uvs)
-        return vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3},
-                                           {vertex_semantic::uv, vertex_type::float2}});
-    return vertex_format::interleaved({{vertex_semantic::position, vertex_type::float3}});
+    // In this order: position, normal, uv, joints, weights (those the data has for every vertex).
+    vertex_format f;
+    std::uint32_t offset = 0;
+    auto add = [&](vertex_semantic s, vertex_type t, std::size_t count) {
+        if (s != vertex_semantic::position && count != data.positions.size()) return;
+        f.attributes.push_back({s, t, offset, 0});
+        offset += size_of(t);
+    };
+    add(vertex_semantic::position, vertex_type::float3, data.positions.size());
+    add(vertex_semantic::normal, vertex_type::float3, data.normals.size());
+    add(vertex_semantic::uv, vertex_type::float2, data.uvs.size());
+    const bool skinned = data.joints.size() == data.positions.size() && data.weights.size() == data.positions.size();
+    add(vertex_semantic::joints, vertex_type::uint16x4, skinned ? data.joints.size() : 0);
+    add(vertex_semantic::weights, vertex_type::float4, skinned ? data.weights.size() : 0);
+    f.strides[0] = offset;
+    return f;
 }
 
 scene_database::~scene_database() {
@@ -66,17 +69,26 @@ result<mesh_handle> scene_database::add_mesh(const mesh_data& data, std::span<co
         if (i >= data.positions.size())
             return make_error(log_code::out_of_range, "mesh '" + data.name + "': index " + std::to_string(i) +
                                                           " past the last vertex");
-    const bool normals = data.normals.size() == data.positions.size();
-    const bool uvs = data.uvs.size() == data.positions.size();
+    if (data.joints.size() != data.weights.size())
+        return make_error(log_code::invalid_argument, "mesh '" + data.name + "': " + std::to_string(data.joints.size()) +
+                                                          " joint sets for " + std::to_string(data.weights.size()) + " weight sets");
     const vertex_format format = interleaved_format(data);
-    const std::uint32_t offset = format.strides[0];
+    const std::uint32_t stride = format.strides[0];
 
-    std::vector<std::byte> vertices(std::size_t(offset) * data.positions.size());
-    for (std::size_t i = 0; i < data.positions.size(); ++i) {
-        std::byte* v = vertices.data() + i * offset;
-        std::memcpy(v, &data.positions[i], 12);
-        if (normals) std::memcpy(v + 12, &data.normals[i], 12);
-        if (uvs) std::memcpy(v + (normals ? 24 : 12), &data.uvs[i], 8);
+    std::vector<std::byte> vertices(std::size_t(stride) * data.positions.size());
+    for (const vertex_attribute& a : format.attributes) {
+        const void* from = nullptr;
+        for (std::size_t i = 0; i < data.positions.size(); ++i) {
+            switch (a.semantic) {
+                case vertex_semantic::position: from = &data.positions[i]; break;
+                case vertex_semantic::normal: from = &data.normals[i]; break;
+                case vertex_semantic::uv: from = &data.uvs[i]; break;
+                case vertex_semantic::joints: from = &data.joints[i]; break;
+                case vertex_semantic::weights: from = &data.weights[i]; break;
+                case vertex_semantic::color: continue;
+            }
+            std::memcpy(vertices.data() + i * stride + a.offset, from, size_of(a.type));
+        }
     }
     auto vb = backend_.create_buffer({.name = data.name + ".vertices", .kind = buffer_kind::vertex,
                                       .usage = buffer_usage::static_write_only, .initial_data = vertices});
@@ -96,6 +108,7 @@ result<mesh_handle> scene_database::add_mesh(const mesh_data& data, std::span<co
         const submesh_data& sd = data.submeshes[i];
         points.clear();
         for (std::uint32_t k = 0; k < sd.index_count; ++k) points.push_back(data.positions[data.indices[sd.first_index + k]]);
+        points.insert(points.end(), data.pose_points.begin(), data.pose_points.end());
         desc.submeshes.push_back({sd.first_index, sd.index_count, 0, mats.size() == 1 ? mats[0] : mats[i],
                                   compute_bounding_sphere(points)});
     }
@@ -105,7 +118,9 @@ result<mesh_handle> scene_database::add_mesh(const mesh_data& data, std::span<co
         (void)backend_.destroy(*ib);
         return h;
     }
-    meshes_.get(*h)->bounds = compute_bounding_sphere(data.positions);
+    points = data.positions;
+    points.insert(points.end(), data.pose_points.begin(), data.pose_points.end());
+    meshes_.get(*h)->bounds = compute_bounding_sphere(points);
     owned_.push_back(h->index);
     return h;
 }

@@ -199,10 +199,23 @@ result<std::shared_ptr<const compiled_program>> compile_program(const program_de
     return made;
 }
 
-result<const compiled_program*> program_set::find(const std::string& name) {
-    if (auto it = programs_.find(name); it != programs_.end()) return it->second.get();
+namespace {
+
+// A built-in program's stages: NAME.vert and NAME.frag, except that a skinned program
+// (skinned_NAME.vert) shades as NAME does, with NAME.frag, unless it has a fragment stage of its own.
+std::pair<const shader_source*, const shader_source*> built_in_stages(const std::string& name) {
     const shader_source* vert = find_shader(name + ".vert");
     const shader_source* frag = find_shader(name + ".frag");
+    constexpr std::string_view skinned = "skinned_";
+    if (vert && !frag && name.starts_with(skinned)) frag = find_shader(name.substr(skinned.size()) + ".frag");
+    return {vert, frag};
+}
+
+}  // namespace
+
+result<const compiled_program*> program_set::find(const std::string& name) {
+    if (auto it = programs_.find(name); it != programs_.end()) return it->second.get();
+    const auto [vert, frag] = built_in_stages(name);
     if (!vert || !frag) {
         std::string have;
         for (const shader_source& s : shader_sources())
@@ -216,7 +229,7 @@ result<const compiled_program*> program_set::find(const std::string& name) {
 }
 
 result<const compiled_program*> program_set::add(const program_desc& d) {
-    if (programs_.count(d.name) || (find_shader(d.name + ".vert") && find_shader(d.name + ".frag")))
+    if (programs_.count(d.name) || (built_in_stages(d.name).first && built_in_stages(d.name).second))
         return make_error(log_code::invalid_argument, "program '" + d.name + "': a program of that name exists");
     auto made = compile_program(d);
     if (!made) return made.err();

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,10 +14,15 @@
 
 namespace pace {
 
+struct image_rgba8;
+
 struct material_data {
     std::string name;
     glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
     std::string diffuse_texture;  // MTL map_Kd: a path (beside the OBJ when relative there), empty if none
+    // The texture already decoded (a glTF's baseColorTexture, rows bottom first as Pace keeps
+    // images): used instead of diffuse_texture when set.
+    std::shared_ptr<const image_rgba8> diffuse_image;
 };
 
 struct submesh_data {
@@ -25,12 +31,19 @@ struct submesh_data {
     std::uint32_t material = 0;  // index into mesh_data::materials
 };
 
-// Geometry on the CPU: attribute arrays (normals and uvs may be empty) and 32-bit indices.
+// Geometry on the CPU: attribute arrays (normals, uvs, joints and weights may be empty) and
+// 32-bit indices. A skinned mesh's vertices name four joints of its skeleton each, with weights
+// that sum to 1; `pose_points` are points its animations reach beyond the bind pose (the
+// skinned vertices of every baked frame, say), which its bounds include so culling never drops
+// an arm that swings out.
 struct mesh_data {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;
     std::vector<glm::vec2> uvs;
+    std::vector<glm::u16vec4> joints;
+    std::vector<glm::vec4> weights;
+    std::vector<glm::vec3> pose_points;
     std::vector<std::uint32_t> indices;
     std::vector<submesh_data> submeshes;
     std::vector<material_data> materials;

@@ -1,0 +1,89 @@
+#include "pace/animation_bake.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <span>
+
+namespace pace {
+
+result<animation_palette> bake_palette(const skeleton& s, const std::vector<animation_clip>& clips,
+                                       const bake_options& options) {
+    if (!(options.rate > 0.0f && options.rate <= 1000.0f))
+        return make_error(log_code::invalid_argument, "bake: a rate of " + std::to_string(options.rate) +
+                                                          " frames per second (more than 0, at most 1000)");
+    if (s.joint_count() == 0) return make_error(log_code::invalid_argument, "bake: the skeleton has no joints");
+    if (clips.size() > PACE_MAX_CLIPS)
+        return make_error(log_code::out_of_range, "bake: " + std::to_string(clips.size()) + " clips (at most " +
+                                                      std::to_string(PACE_MAX_CLIPS) + ")");
+    animation_palette p;
+    p.joints = s.joint_count();
+    const std::uint64_t width = std::max<std::uint64_t>(3ull * p.joints, std::max<std::size_t>(clips.size(), 1));
+    if (width > max_palette_side)
+        return make_error(log_code::out_of_range, "bake: " + std::to_string(p.joints) + " joints need a palette " +
+                                                      std::to_string(width) + " texels wide (at most " +
+                                                      std::to_string(max_palette_side) + ")");
+    p.width = std::uint32_t(width);
+    std::uint64_t rows = 1;
+    const animation_clip rest{"rest", 0.0f, {}};
+    const std::span<const animation_clip> all = clips.empty() ? std::span(&rest, 1) : std::span(clips);
+    for (const animation_clip& c : all) {
+        baked_clip b{c.name, std::uint32_t(rows), 1, 0.0f, options.loop, c.duration};
+        if (c.duration > 0.0f) {
+            const double n = std::max(1.0, std::round(double(c.duration) * options.rate));
+            b.frames = std::uint32_t(std::min(n, double(max_palette_side))) + (options.loop ? 0 : 1);
+            b.frames_per_second = float(n / c.duration);
+        }
+        rows += b.frames;
+        if (rows > max_palette_side)
+            return make_error(log_code::out_of_range, "bake: the clips need " + std::to_string(rows) +
+                                                          " palette rows at " + std::to_string(options.rate) +
+                                                          " frames per second (at most " + std::to_string(max_palette_side) +
+                                                          "); bake at a lower rate");
+        p.clips.push_back(b);
+    }
+    p.height = std::uint32_t(rows);
+    p.texels.assign(std::size_t(p.width) * p.height, glm::vec4(0.0f));
+    for (std::size_t c = 0; c < p.clips.size(); ++c) {
+        const baked_clip& b = p.clips[c];
+        p.texels[c] = {float(b.first_row), float(b.frames), b.frames_per_second, b.loop ? 1.0f : 0.0f};
+        for (std::uint32_t f = 0; f < b.frames; ++f) {
+            const float time = b.frames_per_second > 0 ? float(f) / b.frames_per_second : 0.0f;
+            const std::vector<glm::mat4> m = joint_matrices(s, clips.empty() ? nullptr : &all[c], time);
+            glm::vec4* row = p.texels.data() + std::size_t(b.first_row + f) * p.width;
+            for (std::uint32_t j = 0; j < p.joints; ++j)
+                for (int r = 0; r < 3; ++r) row[3 * j + r] = {m[j][0][r], m[j][1][r], m[j][2][r], m[j][3][r]};
+        }
+    }
+    return p;
+}
+
+texture_desc animation_palette::texture(std::string name) const {
+    return {.name = std::move(name), .width = width, .height = height, .format = texture_format::rgba32f,
+            .pixels = std::as_bytes(std::span(texels))};
+}
+
+std::vector<glm::mat4> animation_palette::frame(std::uint32_t clip, std::uint32_t f) const {
+    const glm::vec4* row = texels.data() + std::size_t(clips[clip].first_row + f) * width;
+    std::vector<glm::mat4> out(joints, glm::mat4(1.0f));
+    for (std::uint32_t j = 0; j < joints; ++j)
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 4; ++c) out[j][c][r] = row[3 * j + r][c];
+    return out;
+}
+
+std::vector<glm::mat4> animation_palette::at(std::uint32_t clip, float time) const {
+    // As pace_skin_matrix in shaders/pace.glsl does it.
+    const baked_clip& b = clips[clip];
+    float f = time * b.frames_per_second;
+    const float last = float(b.frames - 1);
+    f = b.loop ? f - float(b.frames) * std::floor(f / float(b.frames)) : std::clamp(f, 0.0f, last);
+    const float f0 = std::min(std::floor(f), last);
+    const auto i0 = std::uint32_t(f0);
+    const std::uint32_t i1 = b.loop ? (i0 + 1) % b.frames : std::min(i0 + 1, b.frames - 1);
+    const float w = f - f0;
+    std::vector<glm::mat4> a = frame(clip, i0), c = frame(clip, i1);
+    for (std::uint32_t j = 0; j < joints; ++j) a[j] = a[j] * (1.0f - w) + c[j] * w;
+    return a;
+}
+
+}  // namespace pace

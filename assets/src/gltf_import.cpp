@@ -1,0 +1,617 @@
+#include "pace/gltf_import.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <set>
+
+#include <tiny_gltf.h>
+
+#include "pace/file_io.hpp"
+#include "pace/image.hpp"
+#include "pace/log.hpp"
+#include "pace/mesh_normals.hpp"
+
+namespace pace {
+
+namespace {
+
+// The JSON's deepest nesting of objects and arrays, counted outside strings: nlohmann's parser
+// and tinygltf recurse into it, so a file of a million '[' must be refused before them.
+std::uint32_t json_depth(std::string_view text) {
+    std::uint32_t depth = 0, deepest = 0;
+    bool in_string = false, escaped = false;
+    for (char c : text) {
+        if (in_string) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') in_string = false;
+            continue;
+        }
+        if (c == '"') in_string = true;
+        else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
+        else if ((c == ']' || c == '}') && depth > 0) --depth;
+    }
+    return deepest;
+}
+
+// Where tinygltf reads external files (buffers, images): only inside the file's own folder,
+// within the size limits, and nowhere for a file given as bytes.
+struct file_access {
+    std::filesystem::path owner;
+    std::string problem;
+};
+
+bool file_exists(const std::string& uri, void* user) {
+    auto* a = static_cast<file_access*>(user);
+    if (a->owner.empty()) return false;
+    auto p = resolve_beside(a->owner, uri, "glTF");
+    return p && std::filesystem::is_regular_file(*p);
+}
+std::string expand_path(const std::string& path, void*) { return path; }  // no ~, no variables
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& uri, void* user) {
+    auto* a = static_cast<file_access*>(user);
+    if (a->owner.empty()) {
+        *err = a->problem = "external file '" + uri + "' of a glTF given as bytes (nothing beside it may be read)";
+        return false;
+    }
+    auto p = resolve_beside(a->owner, uri, "glTF");
+    if (!p) {
+        *err = a->problem = p.err().message;
+        return false;
+    }
+    auto text = read_file(*p, max_gltf_bytes, "glTF buffer or image");
+    if (!text) {
+        *err = a->problem = text.err().message;
+        return false;
+    }
+    out->assign(text->begin(), text->end());
+    return true;
+}
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    *err = "the importer writes no files";
+    return false;
+}
+
+// Images are decoded by Pace's own bounded reader (rows bottom first, as Pace keeps images).
+struct image_loader {
+    std::string file;
+    std::string problem;
+};
+bool load_image(tinygltf::Image* image, int index, std::string* err, std::string*, int, int, const unsigned char* bytes,
+                int size, void* user) {
+    auto* l = static_cast<image_loader*>(user);
+    auto decoded = decode_image(std::as_bytes(std::span(bytes, std::size_t(size))), l->file + ": image " + std::to_string(index),
+                                {.any_format = true, .max_side = 8192, .max_pixels = 1ull << 24});
+    if (!decoded) {
+        *err = l->problem = decoded.err().message;
+        return false;
+    }
+    image->width = int(decoded->width);
+    image->height = int(decoded->height);
+    image->component = 4;
+    image->bits = 8;
+    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    image->image = std::move(decoded->pixels);
+    return true;
+}
+
+class importer {
+public:
+    importer(const tinygltf::Model& m, std::string file, const gltf_limits& limits) : m_(m), file_(std::move(file)), limits_(limits) {}
+    result<animated_model> run();
+
+private:
+    error fail(const std::string& what) const { return {log_code::parse_error, file_ + ": " + what}; }
+
+    // An accessor's elements as `components` numbers each (floats: normalized integers scaled to
+    // [0, 1] or [-1, 1]), checked against its buffer view and buffer. `types` are the component
+    // types allowed; `what` names the accessor's use in errors.
+    result<std::vector<double>> read(int index, int type, std::initializer_list<int> types, const std::string& what) const;
+
+    status check_hierarchy();
+    status build_mesh(animated_model& out);
+    status build_skin(animated_model& out, int skin);
+    status build_clips(animated_model& out);
+    glm::mat4 rest_local(int node) const;
+    result<node_transform> rest_of(int node) const;
+
+    const tinygltf::Model& m_;
+    std::string file_;
+    gltf_limits limits_;
+    std::vector<int> parent_;
+    std::vector<int> order_;  // the scene's nodes, parents first
+    std::vector<glm::mat4> global_;
+    std::vector<int> skeleton_index_;  // glTF node -> skeleton node, or -1
+};
+
+int components_of(int type) {
+    switch (type) {
+        case TINYGLTF_TYPE_SCALAR: return 1;
+        case TINYGLTF_TYPE_VEC2: return 2;
+        case TINYGLTF_TYPE_VEC3: return 3;
+        case TINYGLTF_TYPE_VEC4: return 4;
+        case TINYGLTF_TYPE_MAT4: return 16;
+    }
+    return 0;
+}
+const char* type_name(int type) {
+    switch (type) {
+        case TINYGLTF_TYPE_SCALAR: return "SCALAR";
+        case TINYGLTF_TYPE_VEC2: return "VEC2";
+        case TINYGLTF_TYPE_VEC3: return "VEC3";
+        case TINYGLTF_TYPE_VEC4: return "VEC4";
+        case TINYGLTF_TYPE_MAT4: return "MAT4";
+    }
+    return "another type";
+}
+std::size_t component_size(int t) {
+    switch (t) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+    }
+    return 0;
+}
+
+result<std::vector<double>> importer::read(int index, int type, std::initializer_list<int> types, const std::string& what) const {
+    const std::string name = "accessor " + std::to_string(index) + " (" + what + ")";
+    if (index < 0 || std::size_t(index) >= m_.accessors.size()) return fail(name + ": no such accessor");
+    const tinygltf::Accessor& a = m_.accessors[std::size_t(index)];
+    if (a.sparse.isSparse) return fail(name + ": sparse accessors are not read");
+    if (a.type != type) return fail(name + ": " + type_name(a.type) + ", expected " + type_name(type));
+    if (std::find(types.begin(), types.end(), a.componentType) == types.end())
+        return fail(name + ": component type " + std::to_string(a.componentType) + " is not one this attribute may have");
+    if (a.count == 0) return fail(name + ": no elements");
+    if (a.count > limits_.max_indices) return fail(name + ": " + std::to_string(a.count) + " elements (at most " +
+                                                   std::to_string(limits_.max_indices) + ")");
+    if (a.bufferView < 0 || std::size_t(a.bufferView) >= m_.bufferViews.size())
+        return fail(name + ": buffer view " + std::to_string(a.bufferView) + " does not exist");
+    const tinygltf::BufferView& v = m_.bufferViews[std::size_t(a.bufferView)];
+    if (v.buffer < 0 || std::size_t(v.buffer) >= m_.buffers.size())
+        return fail(name + ": buffer view " + std::to_string(a.bufferView) + "'s buffer " + std::to_string(v.buffer) + " does not exist");
+    const tinygltf::Buffer& b = m_.buffers[std::size_t(v.buffer)];
+    if (v.byteOffset > b.data.size() || v.byteLength > b.data.size() - v.byteOffset)
+        return fail(name + ": buffer view " + std::to_string(a.bufferView) + " (bytes " + std::to_string(v.byteOffset) + " + " +
+                    std::to_string(v.byteLength) + ") runs past its buffer's " + std::to_string(b.data.size()) + " bytes");
+    const int n = components_of(type);
+    const std::size_t csize = component_size(a.componentType);
+    const std::size_t element = csize * std::size_t(n);
+    const std::size_t stride = v.byteStride ? v.byteStride : element;
+    if (stride < element) return fail(name + ": byte stride " + std::to_string(stride) + " is less than an element's " +
+                                      std::to_string(element) + " bytes");
+    const std::uint64_t end = std::uint64_t(a.byteOffset) + std::uint64_t(a.count - 1) * stride + element;
+    if (end > v.byteLength)
+        return fail(name + ": its " + std::to_string(a.count) + " elements end at byte " + std::to_string(end) +
+                    " of buffer view " + std::to_string(a.bufferView) + ", which holds " + std::to_string(v.byteLength));
+    std::vector<double> out(a.count * std::size_t(n));
+    const unsigned char* base = b.data.data() + v.byteOffset + a.byteOffset;
+    for (std::size_t i = 0; i < a.count; ++i)
+        for (int c = 0; c < n; ++c) {
+            const unsigned char* p = base + i * stride + std::size_t(c) * csize;
+            double x = 0;
+            switch (a.componentType) {
+                case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t q; std::memcpy(&q, p, 1); x = a.normalized ? std::max(q / 127.0, -1.0) : q; break; }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { std::uint8_t q; std::memcpy(&q, p, 1); x = a.normalized ? q / 255.0 : q; break; }
+                case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t q; std::memcpy(&q, p, 2); x = a.normalized ? std::max(q / 32767.0, -1.0) : q; break; }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t q; std::memcpy(&q, p, 2); x = a.normalized ? q / 65535.0 : q; break; }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t q; std::memcpy(&q, p, 4); x = q; break; }
+                case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+                    float q;
+                    std::memcpy(&q, p, 4);
+                    if (!std::isfinite(q)) return fail(name + ": element " + std::to_string(i) + " is not a finite number");
+                    x = q;
+                    break;
+                }
+            }
+            out[i * std::size_t(n) + std::size_t(c)] = x;
+        }
+    return out;
+}
+
+status importer::check_hierarchy() {
+    const std::size_t n = m_.nodes.size();
+    if (n > limits_.max_nodes)
+        return fail(std::to_string(n) + " nodes (at most " + std::to_string(limits_.max_nodes) + ")");
+    parent_.assign(n, -1);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int c : m_.nodes[i].children) {
+            if (c < 0 || std::size_t(c) >= n) return fail("node " + std::to_string(i) + ": child " + std::to_string(c) + " does not exist");
+            if (parent_[std::size_t(c)] >= 0 || std::size_t(c) == i)
+                return fail("node " + std::to_string(c) + " has more than one parent (node " + std::to_string(i) + " too)");
+            parent_[std::size_t(c)] = int(i);
+        }
+    // A node on a cycle has a parent; one with a parent whose chain never reaches a root is on one.
+    for (std::size_t i = 0; i < n; ++i) {
+        int at = int(i);
+        for (std::size_t steps = 0; at >= 0; ++steps, at = parent_[std::size_t(at)])
+            if (steps > n) return fail("node " + std::to_string(i) + ": the node hierarchy has a cycle");
+    }
+    std::vector<int> roots;
+    if (!m_.scenes.empty()) {
+        const int s = m_.defaultScene >= 0 ? m_.defaultScene : 0;
+        if (std::size_t(s) >= m_.scenes.size()) return fail("the default scene " + std::to_string(s) + " does not exist");
+        for (int r : m_.scenes[std::size_t(s)].nodes) {
+            if (r < 0 || std::size_t(r) >= n) return fail("scene " + std::to_string(s) + ": node " + std::to_string(r) + " does not exist");
+            if (parent_[std::size_t(r)] >= 0) return fail("scene " + std::to_string(s) + ": node " + std::to_string(r) + " is not a root");
+            roots.push_back(r);
+        }
+    } else {
+        for (std::size_t i = 0; i < n; ++i)
+            if (parent_[i] < 0) roots.push_back(int(i));
+    }
+    global_.assign(n, glm::mat4(1.0f));
+    std::vector<int> stack(roots.rbegin(), roots.rend());
+    while (!stack.empty()) {
+        const int at = stack.back();
+        stack.pop_back();
+        auto rest = rest_of(at);
+        if (!rest) return rest.err();
+        global_[std::size_t(at)] = parent_[std::size_t(at)] < 0 ? rest->local() : global_[std::size_t(parent_[std::size_t(at)])] * rest->local();
+        order_.push_back(at);
+        const auto& children = m_.nodes[std::size_t(at)].children;
+        for (auto c = children.rbegin(); c != children.rend(); ++c) stack.push_back(*c);
+    }
+    return {};
+}
+
+result<node_transform> importer::rest_of(int index) const {
+    const tinygltf::Node& node = m_.nodes[std::size_t(index)];
+    const std::string name = "node " + std::to_string(index) + (node.name.empty() ? "" : " '" + node.name + "'");
+    auto finite = [](const std::vector<double>& v) {
+        return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x) && std::fabs(x) < 1e30; });
+    };
+    node_transform t;
+    if (!node.matrix.empty()) {
+        if (node.matrix.size() != 16 || !finite(node.matrix)) return fail(name + ": a matrix of 16 finite numbers expected");
+        glm::mat4 m;
+        for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = float(node.matrix[std::size_t(i)]);
+        t.matrix = m;
+        return t;
+    }
+    if (!node.translation.empty()) {
+        if (node.translation.size() != 3 || !finite(node.translation)) return fail(name + ": a translation of 3 finite numbers expected");
+        t.translation = {node.translation[0], node.translation[1], node.translation[2]};
+    }
+    if (!node.rotation.empty()) {
+        if (node.rotation.size() != 4 || !finite(node.rotation)) return fail(name + ": a rotation of 4 finite numbers expected");
+        const glm::quat q(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]), float(node.rotation[2]));
+        if (glm::length(q) < 1e-6f) return fail(name + ": its rotation quaternion has length 0");
+        t.rotation = glm::normalize(q);
+    }
+    if (!node.scale.empty()) {
+        if (node.scale.size() != 3 || !finite(node.scale)) return fail(name + ": a scale of 3 finite numbers expected");
+        t.scale = {node.scale[0], node.scale[1], node.scale[2]};
+    }
+    return t;
+}
+
+status importer::build_mesh(animated_model& out) {
+    // The scene's mesh nodes; with a skin, its skinned ones.
+    int skin = -1;
+    for (int n : order_)
+        if (m_.nodes[std::size_t(n)].mesh >= 0 && m_.nodes[std::size_t(n)].skin >= 0) {
+            const int s = m_.nodes[std::size_t(n)].skin;
+            if (std::size_t(s) >= m_.skins.size()) return fail("node " + std::to_string(n) + ": skin " + std::to_string(s) + " does not exist");
+            if (skin >= 0 && s != skin)
+                return fail("nodes use skins " + std::to_string(skin) + " and " + std::to_string(s) + "; one skinned character a file is imported");
+            skin = s;
+        }
+    if (skin >= 0)
+        if (status st = build_skin(out, skin); !st) return st;
+    mesh_data& mesh = out.mesh;
+    std::vector<int> material_of;  // glTF material -> mesh_data material
+    bool all_normals = true, any_uvs = false;
+    for (int n : order_) {
+        const tinygltf::Node& node = m_.nodes[std::size_t(n)];
+        if (node.mesh < 0) continue;
+        if (std::size_t(node.mesh) >= m_.meshes.size())
+            return fail("node " + std::to_string(n) + ": mesh " + std::to_string(node.mesh) + " does not exist");
+        if (skin >= 0 && node.skin < 0) {
+            log(log_level::warning, log_code::invalid_argument,
+                file_ + ": node " + std::to_string(n) + "'s mesh has no skin beside the skinned character; it is left out");
+            continue;
+        }
+        const tinygltf::Mesh& gm = m_.meshes[std::size_t(node.mesh)];
+        const glm::mat4 place = skin >= 0 ? glm::mat4(1.0f) : global_[std::size_t(n)];  // skinned: the joints place it
+        const glm::mat3 normal_place = glm::transpose(glm::inverse(glm::mat3(place)));
+        for (std::size_t p = 0; p < gm.primitives.size(); ++p) {
+            const tinygltf::Primitive& prim = gm.primitives[p];
+            const std::string where = "mesh " + std::to_string(node.mesh) + (gm.name.empty() ? "" : " '" + gm.name + "'") +
+                                      " primitive " + std::to_string(p);
+            if (prim.mode != -1 && prim.mode != TINYGLTF_MODE_TRIANGLES)
+                return fail(where + ": mode " + std::to_string(prim.mode) + " (triangles, mode 4, only)");
+            auto attribute = [&](const char* a) { auto it = prim.attributes.find(a); return it == prim.attributes.end() ? -1 : it->second; };
+            if (attribute("POSITION") < 0) return fail(where + ": no POSITION");
+            auto pos = read(attribute("POSITION"), TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " POSITION");
+            if (!pos) return pos.err();
+            const std::size_t count = pos->size() / 3;
+            const std::size_t base = mesh.positions.size();
+            if (base + count > limits_.max_vertices)
+                return fail(where + ": more than " + std::to_string(limits_.max_vertices) + " vertices in all");
+            auto same_count = [&](const std::vector<double>& v, int n, const char* what) -> status {
+                if (v.size() / std::size_t(n) != count)
+                    return fail(where + ": " + std::to_string(v.size() / std::size_t(n)) + " " + what + " for " + std::to_string(count) + " positions");
+                return {};
+            };
+            for (std::size_t i = 0; i < count; ++i)
+                mesh.positions.push_back(glm::vec3(place * glm::vec4((*pos)[3 * i], (*pos)[3 * i + 1], (*pos)[3 * i + 2], 1.0)));
+            if (attribute("NORMAL") >= 0) {
+                auto nor = read(attribute("NORMAL"), TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " NORMAL");
+                if (!nor) return nor.err();
+                if (status st = same_count(*nor, 3, "normals"); !st) return st;
+                mesh.normals.resize(base);
+                for (std::size_t i = 0; i < count; ++i) {
+                    glm::vec3 v = normal_place * glm::vec3((*nor)[3 * i], (*nor)[3 * i + 1], (*nor)[3 * i + 2]);
+                    mesh.normals.push_back(glm::length(v) > 1e-12f ? glm::normalize(v) : glm::vec3(0, 1, 0));
+                }
+            } else {
+                all_normals = false;
+            }
+            if (attribute("TEXCOORD_0") >= 0) {
+                auto uv = read(attribute("TEXCOORD_0"), TINYGLTF_TYPE_VEC2,
+                               {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                               where + " TEXCOORD_0");
+                if (!uv) return uv.err();
+                if (status st = same_count(*uv, 2, "texture coordinates"); !st) return st;
+                mesh.uvs.resize(base);
+                // glTF's v runs down the image; Pace's textures keep row 0 at the bottom.
+                for (std::size_t i = 0; i < count; ++i) mesh.uvs.push_back({(*uv)[2 * i], 1.0 - (*uv)[2 * i + 1]});
+                any_uvs = true;
+            }
+            if (skin >= 0) {
+                const std::uint32_t joints = out.skeleton.joint_count();
+                if (attribute("JOINTS_0") < 0 || attribute("WEIGHTS_0") < 0) return fail(where + ": a skinned primitive without JOINTS_0 and WEIGHTS_0");
+                auto j = read(attribute("JOINTS_0"), TINYGLTF_TYPE_VEC4,
+                              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}, where + " JOINTS_0");
+                if (!j) return j.err();
+                auto w = read(attribute("WEIGHTS_0"), TINYGLTF_TYPE_VEC4,
+                              {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                              where + " WEIGHTS_0");
+                if (!w) return w.err();
+                if (status st = same_count(*j, 4, "joint sets"); !st) return st;
+                if (status st = same_count(*w, 4, "weight sets"); !st) return st;
+                for (std::size_t i = 0; i < count; ++i) {
+                    glm::u16vec4 ji(0);
+                    glm::vec4 wi(0.0f);
+                    double sum = 0;
+                    for (int k = 0; k < 4; ++k) {
+                        const double weight = (*w)[4 * i + std::size_t(k)];
+                        const double joint = (*j)[4 * i + std::size_t(k)];
+                        if (weight < 0) return fail(where + " WEIGHTS_0: vertex " + std::to_string(i) + " has a negative weight");
+                        if (weight > 0 && joint >= joints)
+                            return fail(where + " JOINTS_0: vertex " + std::to_string(i) + " names joint " + std::to_string(int(joint)) +
+                                        "; the skin has " + std::to_string(joints));
+                        if (weight > 0) ji[k] = std::uint16_t(joint), wi[k] = float(weight);
+                        sum += weight;
+                    }
+                    if (std::fabs(sum - 1.0) > 0.02)
+                        return fail(where + " WEIGHTS_0: vertex " + std::to_string(i) + "'s weights sum to " + std::to_string(sum) + ", not 1");
+                    mesh.joints.push_back(ji);
+                    mesh.weights.push_back(wi / float(sum));
+                }
+            }
+            // Indices: the accessor's, or the vertices in order.
+            std::vector<std::uint32_t> indices;
+            if (prim.indices >= 0) {
+                auto idx = read(prim.indices, TINYGLTF_TYPE_SCALAR,
+                                {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                                where + " indices");
+                if (!idx) return idx.err();
+                for (double i : *idx) {
+                    if (i >= double(count)) return fail(where + " indices: index " + std::to_string(std::uint64_t(i)) + " past its " +
+                                                        std::to_string(count) + " vertices");
+                    indices.push_back(std::uint32_t(base + std::size_t(i)));
+                }
+            } else {
+                for (std::size_t i = 0; i < count; ++i) indices.push_back(std::uint32_t(base + i));
+            }
+            if (indices.size() % 3 != 0) return fail(where + ": " + std::to_string(indices.size()) + " indices, not whole triangles");
+            if (mesh.indices.size() + indices.size() > limits_.max_indices)
+                return fail(where + ": more than " + std::to_string(limits_.max_indices) + " indices in all");
+            // Its material.
+            const int gmat = prim.material;
+            if (gmat >= int(m_.materials.size())) return fail(where + ": material " + std::to_string(gmat) + " does not exist");
+            if (material_of.empty()) material_of.assign(m_.materials.size() + 1, -1);
+            const std::size_t slot = gmat < 0 ? m_.materials.size() : std::size_t(gmat);
+            if (material_of[slot] < 0) {
+                material_data md{.name = gmat < 0 ? "default" : m_.materials[slot].name};
+                if (md.name.empty()) md.name = "material " + std::to_string(gmat);
+                md.diffuse = glm::vec4(1.0f);
+                if (gmat >= 0) {
+                    const auto& pbr = m_.materials[slot].pbrMetallicRoughness;
+                    if (pbr.baseColorFactor.size() == 4)
+                        for (int c = 0; c < 4; ++c) md.diffuse[c] = float(std::clamp(pbr.baseColorFactor[std::size_t(c)], 0.0, 1.0));
+                    if (const int t = pbr.baseColorTexture.index; t >= 0) {
+                        const std::string mw = "material " + std::to_string(gmat) + " baseColorTexture";
+                        if (std::size_t(t) >= m_.textures.size()) return fail(mw + ": texture " + std::to_string(t) + " does not exist");
+                        const int s = m_.textures[std::size_t(t)].source;
+                        if (s < 0 || std::size_t(s) >= m_.images.size()) return fail(mw + ": image " + std::to_string(s) + " does not exist");
+                        const tinygltf::Image& im = m_.images[std::size_t(s)];
+                        if (im.width <= 0 || im.height <= 0 || im.image.size() != std::size_t(im.width) * std::size_t(im.height) * 4)
+                            return fail(mw + ": image " + std::to_string(s) + " was not decoded");
+                        md.diffuse_image = std::make_shared<image_rgba8>(
+                            image_rgba8{std::uint32_t(im.width), std::uint32_t(im.height), std::vector<std::uint8_t>(im.image.begin(), im.image.end())});
+                        md.diffuse_texture = im.uri.empty() ? "image " + std::to_string(s) : im.uri;
+                    }
+                }
+                material_of[slot] = int(mesh.materials.size());
+                mesh.materials.push_back(std::move(md));
+            }
+            mesh.submeshes.push_back({std::uint32_t(mesh.indices.size()), std::uint32_t(indices.size()), std::uint32_t(material_of[slot])});
+            mesh.indices.insert(mesh.indices.end(), indices.begin(), indices.end());
+        }
+    }
+    if (mesh.positions.empty()) return fail("no triangles in the scene's meshes");
+    if (any_uvs) mesh.uvs.resize(mesh.positions.size(), glm::vec2(0.0f));
+    if (!all_normals) {
+        mesh.normals.clear();
+        fill_normals(mesh);
+    }
+    return {};
+}
+
+status importer::build_skin(animated_model& out, int index) {
+    const tinygltf::Skin& s = m_.skins[std::size_t(index)];
+    const std::string where = "skin " + std::to_string(index);
+    if (s.joints.empty()) return fail(where + ": no joints");
+    if (s.joints.size() > limits_.max_joints)
+        return fail(where + ": " + std::to_string(s.joints.size()) + " joints (at most " + std::to_string(limits_.max_joints) + ")");
+    // The skeleton's nodes: the joints and every node above them, in the scene's order.
+    std::vector<char> in(m_.nodes.size(), 0);
+    for (int j : s.joints) {
+        if (j < 0 || std::size_t(j) >= m_.nodes.size()) return fail(where + ": joint node " + std::to_string(j) + " does not exist");
+        for (int at = j; at >= 0; at = parent_[std::size_t(at)]) in[std::size_t(at)] = 1;
+    }
+    skeleton_index_.assign(m_.nodes.size(), -1);
+    for (int n : order_)
+        if (in[std::size_t(n)]) {
+            skeleton_index_[std::size_t(n)] = int(out.skeleton.nodes.size());
+            auto rest = rest_of(n);
+            if (!rest) return rest.err();
+            const int p = parent_[std::size_t(n)];
+            out.skeleton.nodes.push_back({m_.nodes[std::size_t(n)].name.empty() ? "node " + std::to_string(n) : m_.nodes[std::size_t(n)].name,
+                                          p >= 0 ? skeleton_index_[std::size_t(p)] : -1, *rest});
+        }
+    std::set<int> seen;
+    for (int j : s.joints) {
+        if (skeleton_index_[std::size_t(j)] < 0) return fail(where + ": joint node " + std::to_string(j) + " is not in the scene");
+        if (!seen.insert(j).second) return fail(where + ": joint node " + std::to_string(j) + " appears twice");
+        out.skeleton.joint_nodes.push_back(std::uint32_t(skeleton_index_[std::size_t(j)]));
+    }
+    if (s.inverseBindMatrices >= 0) {
+        auto ibm = read(s.inverseBindMatrices, TINYGLTF_TYPE_MAT4, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " inverseBindMatrices");
+        if (!ibm) return ibm.err();
+        if (ibm->size() / 16 < s.joints.size())
+            return fail(where + ": " + std::to_string(ibm->size() / 16) + " inverse bind matrices for " + std::to_string(s.joints.size()) + " joints");
+        for (std::size_t j = 0; j < s.joints.size(); ++j) {
+            glm::mat4 m;
+            for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = float((*ibm)[16 * j + std::size_t(i)]);
+            out.skeleton.inverse_bind.push_back(m);
+        }
+    } else {
+        out.skeleton.inverse_bind.assign(s.joints.size(), glm::mat4(1.0f));
+    }
+    return {};
+}
+
+status importer::build_clips(animated_model& out) {
+    std::uint64_t keys = 0;
+    for (std::size_t a = 0; a < m_.animations.size(); ++a) {
+        const tinygltf::Animation& ga = m_.animations[a];
+        animation_clip clip{ga.name.empty() ? "animation " + std::to_string(a) : ga.name, 0.0f, {}};
+        for (std::size_t c = 0; c < ga.channels.size(); ++c) {
+            const tinygltf::AnimationChannel& ch = ga.channels[c];
+            const std::string where = "animation " + std::to_string(a) + " channel " + std::to_string(c);
+            if (ch.target_node < 0 || std::size_t(ch.target_node) >= m_.nodes.size())
+                return fail(where + ": target node " + std::to_string(ch.target_node) + " does not exist");
+            const int node = skeleton_index_.empty() ? -1 : skeleton_index_[std::size_t(ch.target_node)];
+            if (node < 0) continue;  // moves nothing the skin follows
+            channel_path path;
+            int type = TINYGLTF_TYPE_VEC3;
+            if (ch.target_path == "translation") path = channel_path::translation;
+            else if (ch.target_path == "scale") path = channel_path::scale;
+            else if (ch.target_path == "rotation") path = channel_path::rotation, type = TINYGLTF_TYPE_VEC4;
+            else continue;  // morph weights: not drawn
+            if (out.skeleton.nodes[std::size_t(node)].rest.matrix)
+                return fail(where + ": node " + std::to_string(ch.target_node) + " has a matrix, which animations may not target");
+            if (ch.sampler < 0 || std::size_t(ch.sampler) >= ga.samplers.size())
+                return fail(where + ": sampler " + std::to_string(ch.sampler) + " does not exist");
+            const tinygltf::AnimationSampler& sm = ga.samplers[std::size_t(ch.sampler)];
+            animation_channel out_channel{std::uint32_t(node), path};
+            if (sm.interpolation == "LINEAR") out_channel.interpolation = interpolation::linear;
+            else if (sm.interpolation == "STEP") out_channel.interpolation = interpolation::step;
+            else if (sm.interpolation == "CUBICSPLINE") out_channel.interpolation = interpolation::cubic_spline;
+            else return fail(where + ": interpolation '" + sm.interpolation + "' (LINEAR, STEP or CUBICSPLINE)");
+            auto times = read(sm.input, TINYGLTF_TYPE_SCALAR, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " input");
+            if (!times) return times.err();
+            auto values = read(sm.output, type,
+                               path == channel_path::rotation
+                                   ? std::initializer_list<int>{TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                                                                TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                                                                TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}
+                                   : std::initializer_list<int>{TINYGLTF_COMPONENT_TYPE_FLOAT},
+                               where + " output");
+            if (!values) return values.err();
+            const std::size_t per_key = out_channel.interpolation == interpolation::cubic_spline ? 3 : 1;
+            const std::size_t n = std::size_t(components_of(type));
+            if (values->size() / n != times->size() * per_key)
+                return fail(where + ": " + std::to_string(values->size() / n) + " output values for " + std::to_string(times->size()) +
+                            " keys (" + (per_key == 3 ? "three" : "one") + " a key)");
+            keys += times->size();
+            if (keys > limits_.max_keys) return fail("more than " + std::to_string(limits_.max_keys) + " animation keys");
+            for (std::size_t k = 0; k < times->size(); ++k) {
+                const double t = (*times)[k];
+                if (t < 0 || (k > 0 && t <= (*times)[k - 1]))
+                    return fail(where + " input: key " + std::to_string(k) + "'s time " + std::to_string(t) + " is not after the one before");
+                out_channel.times.push_back(float(t));
+            }
+            for (std::size_t v = 0; v < values->size() / n; ++v) {
+                glm::vec4 x(0.0f);
+                for (std::size_t i = 0; i < n; ++i) x[int(i)] = float((*values)[v * n + i]);
+                out_channel.values.push_back(x);
+            }
+            clip.duration = std::max(clip.duration, out_channel.times.back());
+            clip.channels.push_back(std::move(out_channel));
+        }
+        if (!out.skeleton.nodes.empty()) out.clips.push_back(std::move(clip));
+    }
+    if (!m_.animations.empty() && out.skeleton.nodes.empty())
+        log(log_level::warning, log_code::invalid_argument, file_ + ": animations without a skin are not played; the meshes stand still");
+    return {};
+}
+
+result<animated_model> importer::run() {
+    if (status st = check_hierarchy(); !st) return st.err();
+    animated_model out;
+    if (status st = build_mesh(out); !st) return st.err();
+    if (status st = build_clips(out); !st) return st.err();
+    return out;
+}
+
+}  // namespace
+
+result<animated_model> import_gltf_bytes(std::span<const std::byte> bytes, std::string_view name, const std::filesystem::path& path,
+                                         const gltf_limits& limits) {
+    const std::string file(name);
+    if (bytes.size() > max_gltf_bytes) return make_error(log_code::input_too_large, file + ": larger than the glTF limit");
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    const bool binary = bytes.size() >= 4 && std::memcmp(data, "glTF", 4) == 0;
+    // The JSON: all of a .gltf, a .glb's first chunk.
+    std::string_view json(reinterpret_cast<const char*>(data), bytes.size());
+    if (binary) {
+        std::uint32_t length = 0;
+        if (bytes.size() >= 20) std::memcpy(&length, data + 12, 4);
+        if (bytes.size() < 20 || length > bytes.size() - 20) return make_error(log_code::parse_error, file + ": a GLB whose JSON chunk is cut short");
+        json = json.substr(20, length);
+    }
+    if (const std::uint32_t depth = json_depth(json); depth > limits.max_json_depth)
+        return make_error(log_code::parse_error, file + ": JSON nested " + std::to_string(depth) + " deep (at most " +
+                                                     std::to_string(limits.max_json_depth) + ")");
+    file_access access{path, {}};
+    image_loader images{file, {}};
+    tinygltf::TinyGLTF loader;
+    loader.SetFsCallbacks({&file_exists, &expand_path, &read_whole_file, &write_whole_file, &access});
+    loader.SetImageLoader(&load_image, &images);
+    tinygltf::Model model;
+    std::string err, warn;
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(bytes.size()), "")
+                           : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data), unsigned(bytes.size()), "");
+    if (!ok) {
+        std::string why = !access.problem.empty() ? access.problem : !images.problem.empty() ? images.problem : err;
+        while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+        return make_error(log_code::parse_error, file + ": " + (why.empty() ? "not a glTF 2.0 file" : why));
+    }
+    return importer(model, file, limits).run();
+}
+
+result<animated_model> import_gltf(const std::filesystem::path& path, const gltf_limits& limits) {
+    auto text = read_file(path, max_gltf_bytes, "glTF");
+    if (!text) return text.err();
+    return import_gltf_bytes(std::as_bytes(std::span(text->data(), text->size())), path.string(), path, limits);
+}
+
+}  // namespace pace

@@ -1,0 +1,20 @@
+#version 450
+#include "pace.glsl"
+
+// flat_color.vert with linear blend skinning first: the skeleton view's lines, each end
+// following its own joint.
+layout(location = PACE_POSITION) in vec3 position;
+layout(location = PACE_JOINTS) in uvec4 joints;
+layout(location = PACE_WEIGHTS) in vec4 weights;
+PACE_INSTANCE_TRANSFORM_INPUTS
+PACE_INSTANCE_TINT_INPUT
+PACE_INSTANCE_ANIMATION_INPUTS
+PACE_TEXTURE(1, 1, 0) uniform sampler2D palette;
+
+layout(location = 0) flat out vec4 v_tint;
+
+void main() {
+    const mat3x4 skin = pace_skin_matrix(palette, joints, weights, pace_instance_clips, pace_instance_time);
+    v_tint = pace_instance_tint;
+    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(vec4(position, 1.0) * skin, 1.0)), 1.0);
+}
