@@ -46,7 +46,7 @@ status vk_device::create_layouts() {
     std::vector<VkDescriptorSetLayoutBinding> material{
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
     for (std::uint32_t i = 0; i < max_textures; ++i)
-        material.push_back({1 + i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+        material.push_back({1 + i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
     info.bindingCount = std::uint32_t(material.size());
     info.pBindings = material.data();
     vkCreateDescriptorSetLayout(device_handle_, &info, nullptr, &material_layout_);

@@ -33,7 +33,8 @@ result<session> open_session(const options& o) {
     scene_config sc{.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh,
                     .showcase = o.scene == "showcase", .crowd_scene = o.scene == "crowd", .orbit = o.orbit,
                     .lod = o.lod, .lod_pixels = o.lod_pixels, .impostor_views = o.impostor_views,
-                    .impostor_elevations = o.impostor_elevations};
+                    .impostor_elevations = o.impostor_elevations, .animation = o.animation,
+                    .show_skeleton = o.show_skeleton, .bake_rate = o.bake_rate};
     sc.crowd = o.resubmit ? submission::every_frame : o.precompiled ? submission::precompiled : submission::once;
     if (!o.config.empty()) {
         auto cfg = config::load_renderer_config(o.config);

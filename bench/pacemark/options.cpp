@@ -66,10 +66,16 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       rows of those views, 12 degrees apart from the horizon up (default 3, to 8)
   --camera still|orbit the crowd's camera: still at the ground's edge (default) or circling
   --freeze            the crowd stands still (no update stage)
+  --animation on|off  the crowd's agents walk and idle with their own clips and phases (default
+                      on), or stand in their bind pose, drawn unskinned (off)
+  --show-skeleton     draw the crowd's joints as lines over the agents
+  --bake-rate HZ      palette frames sampled per clip second (default 30, up to 240)
   --config FILE.json  the showcase's passes and targets (shadow_map, sky_box, world, post,
                       hud, clear, debug_bounds); a mistake is reported with its line; the
                       file is reloaded when it changes, and a bad edit keeps the running one
-  --mesh PATH.obj     draw this mesh instead of the box, scaled to fit a grid cell
+  --mesh PATH         draw this mesh (.obj, .gltf or .glb) instead of the box, scaled to fit
+                      a grid cell; in the crowd scene, the agent (a skinned glTF walks and
+                      idles with its clips named walk and idle, or its first clip)
   --out PATH.png      write the last frame as PNG (backends that draw pixels)
   --report PATH.json  write the report as JSON
   --dump-stream PATH  write the last frame's command stream as text
@@ -182,10 +188,17 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                                        return parse_u32(v, o.impostor_elevations, 1) && o.impostor_elevations <= 8;
                                    },
                                    "a row count from 1 to 8"}},
+        {"--animation", {[&](const std::string& v) { o.animation = v == "on"; return v == "on" || v == "off"; }, "on or off"}},
+        {"--bake-rate", {[&](const std::string& v) {
+                             char* end = nullptr;
+                             o.bake_rate = std::strtof(v.c_str(), &end);
+                             return !v.empty() && end == v.c_str() + v.size() && o.bake_rate >= 1.0f && o.bake_rate <= 240.0f;
+                         },
+                         "frames per second from 1 to 240"}},
         {"--camera", {[&](const std::string& v) { o.orbit = v == "orbit"; return v == "still" || v == "orbit"; },
                       "still or orbit"}},
         {"--config", {[&](const std::string& v) { o.config = v; return !v.empty(); }, "a path to a .json file"}},
-        {"--mesh", {[&](const std::string& v) { o.mesh = v; return !v.empty(); }, "a path to an .obj file"}},
+        {"--mesh", {[&](const std::string& v) { o.mesh = v; return !v.empty(); }, "a path to an .obj, .gltf or .glb file"}},
         {"--out", {[&](const std::string& v) { o.out = v; return !v.empty(); }, "a path to a .png file"}},
         {"--report", {[&](const std::string& v) { o.report = v; return !v.empty(); }, "a path to a .json file"}},
         {"--dump-stream", {[&](const std::string& v) { o.dump_stream = v; return !v.empty(); }, "a path"}},
@@ -215,6 +228,7 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--resubmit", &o.resubmit},
         {"--precompiled", &o.precompiled},
         {"--freeze", &o.freeze},
+        {"--show-skeleton", &o.show_skeleton},
         {"--compare", &o.compare}};
 
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -253,6 +267,7 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                                   "--mode and --compare"};
     for (const std::string& a : args)
         if (o.scene != "crowd" && (a.rfind("--lod", 0) == 0 || a.rfind("--camera", 0) == 0 || a == "--freeze" ||
+                                   a.rfind("--animation", 0) == 0 || a == "--show-skeleton" || a.rfind("--bake-rate", 0) == 0 ||
                                    a.rfind("--impostor-", 0) == 0))
             return {std::nullopt, "flag '" + a.substr(0, a.find('=')) + "' belongs to the crowd scene; add '--scene crowd'"};
     if (o.scene == "crowd" && (o.compare || o.mode != "pace" || o.resubmit || o.precompiled))

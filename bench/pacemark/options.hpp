@@ -26,6 +26,9 @@ struct options {
     bool lod_colors = false;         // each agent tinted by its level's colour
     bool orbit = false;              // --camera orbit: the crowd's camera circles
     bool freeze = false;             // the crowd stands still (no update)
+    bool animation = true;           // --animation on|off: the crowd's agents play their clips
+    bool show_skeleton = false;      // --show-skeleton: the crowd's joints as lines
+    float bake_rate = 30.0f;         // --bake-rate: palette frames per clip second
     std::vector<float> lod_pixels;   // --lod-pixels A,B,C: the crowd's thresholds (empty: its own)
     std::uint32_t impostor_views = 64;
     std::uint32_t impostor_elevations = 3;

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "pace/animation_bake.hpp"
 #include "pace/impostor_bake.hpp"
 #include "pace/instance.hpp"
 #include "pace/lod_generate.hpp"
 #include "pace/parallel.hpp"
+#include "pace/scenes/figure.hpp"
 
 namespace pace::pacemark {
 
@@ -19,6 +21,7 @@ constexpr std::uint32_t palette[8] = {0xff6060f0u, 0xff60c0f0u, 0xff60f0a0u, 0xf
                                       0xfff07080u, 0xffc0c0c0u, 0xff50a0ffu, 0xffa060f0u};
 
 constexpr glm::vec4 suit_color{0.30f, 0.33f, 0.45f, 1.0f};  // the second variant's one material
+constexpr std::uint32_t fade_steps = 8;  // a quarter of a second between walking and idling
 
 // A deterministic hash of the agent index (splitmix64), for its starting state.
 std::uint64_t mix(std::uint64_t x) {
@@ -40,25 +43,51 @@ glm::quat heading(float dx, float dz) {
 }  // namespace
 
 result<std::unique_ptr<crowd>> crowd::create(backend& b, scene_database& db, renderer& r, const options& o,
-                                             const mesh_data& figure) {
+                                             const animated_model& agent) {
     if (o.agents == 0) return make_error(log_code::invalid_argument, "crowd: 0 agents");
     std::unique_ptr<crowd> c(new crowd(b, db, r, o));
-    if (status st = c->build(figure); !st) return st.err();
+    if (status st = c->build(agent); !st) return st.err();
     return c;
 }
 
 crowd::~crowd() {
     for (parameter_block_handle p : parameters_) (void)backend_.destroy(p);
     for (pipeline_handle p : pipelines_) (void)backend_.destroy(p);
+    if (palette_.valid()) (void)backend_.destroy(palette_);
 }
 
-status crowd::build(const mesh_data& figure) {
+status crowd::build(const animated_model& agent) {
+    const mesh_data& figure = agent.mesh;
     if (figure.normals.size() != figure.positions.size())
         return make_error(log_code::invalid_argument, "crowd: the agent mesh '" + figure.name + "' needs a normal per vertex");
+    // An animated agent: its clips baked into the palette its skinned programs read.
+    const bool skinned = agent.skeleton.joint_count() > 0 && figure.joints.size() == figure.positions.size();
+    animated_ = skinned && options_.animation;
+    mesh_data posed = figure;  // with the points its poses reach, for its bounds
+    if (animated_) {
+        auto palette = bake_palette(agent.skeleton, agent.clips, {.rate = options_.bake_rate});
+        if (!palette) return make_error(palette.err().code, "crowd: " + palette.err().message);
+        auto texture = backend_.create_texture(palette->texture("crowd.palette"));
+        if (!texture) return texture.err();
+        palette_ = *texture;
+        const auto walk = agent.find_clip(options_.walk_clip), idle = agent.find_clip(options_.idle_clip);
+        walk_ = std::uint16_t(walk.value_or(0));
+        idle_ = std::uint16_t(idle.value_or(walk_));
+        glm::vec3 lo(INFINITY), hi(-INFINITY);
+        for (std::uint32_t c = 0; c < palette->clips.size(); ++c)
+            for (std::uint32_t f = 0; f < palette->clips[c].frames; ++f)
+                for (const glm::vec3& p : skin_positions(figure, palette->frame(c, f))) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        for (int k = 0; k < 8; ++k) posed.pose_points.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+    }
+    const vertex_format format = interleaved_format(posed);
     auto lambert = backend_.create_pipeline(
-        {.name = "crowd.lambert", .program = "lambert",
-         .format = interleaved_format(figure).with_only({vertex_semantic::position, vertex_semantic::normal}),
-         .cull = cull_mode::back});
+        animated_ ? pipeline_desc{.name = "crowd.skinned_lambert", .program = "skinned_lambert",
+                                  .format = format.with_only({vertex_semantic::position, vertex_semantic::normal,
+                                                              vertex_semantic::joints, vertex_semantic::weights}),
+                                  .instance_inputs = instance_input::all, .cull = cull_mode::back}
+                  : pipeline_desc{.name = "crowd.lambert", .program = "lambert",
+                                  .format = format.with_only({vertex_semantic::position, vertex_semantic::normal}),
+                                  .cull = cull_mode::back});
     if (!lambert) return lambert.err();
     pipelines_.push_back(*lambert);
     const glm::vec4 light(glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f)), 0.35f);
@@ -66,6 +95,7 @@ status crowd::build(const mesh_data& figure) {
         const glm::vec4 constants[2] = {color, light};
         parameter_block_desc pd{.name = "crowd." + name};
         pd.set_constants(constants);
+        if (animated_ && !pipeline.valid()) pd.textures = {{palette_, {.filter = texture_filter::nearest, .repeat = false}}};
         auto params = backend_.create_parameter_block(pd);
         if (!params) return params.err();
         parameters_.push_back(*params);
@@ -83,7 +113,7 @@ status crowd::build(const mesh_data& figure) {
         return make_error(log_code::invalid_argument, "crowd: " + std::to_string(options_.lod_pixels.size()) +
                                                           " LOD thresholds for " + std::to_string(options_.lod_ratios.size() + 2) +
                                                           " levels (one per level after the first)");
-    auto levels = generate_lods(figure, {.ratios = options_.lod_ratios});
+    auto levels = generate_lods(posed, {.ratios = options_.lod_ratios});
     if (!levels) return levels.err();
     crowd_model model;
     auto suit = material("suit", suit_color);
@@ -103,6 +133,7 @@ status crowd::build(const mesh_data& figure) {
         mesh_data dressed = figure;
         if (v == 1)
             for (material_data& md : dressed.materials) md.diffuse = suit_color;
+        dressed.joints.clear(), dressed.weights.clear();  // baked from the bind pose
         auto baked = impostor_atlas::bake(backend_, dressed,
                                           {.views = options_.impostor_views, .elevations = options_.impostor_elevations});
         if (!baked) return baked.err();
@@ -145,10 +176,15 @@ status crowd::build(const mesh_data& figure) {
     const float margin = 1.15f;  // past the border the agents turn at
     renderer_.submit(instance(*ground_mesh, glm::scale(glm::mat4(1.0f), glm::vec3(half_ * margin, 1.0f, half_ * margin))));
 
-    // The agents, each from its own hash: position, heading, speed, size, tint and variant.
+    // The agents, each from its own hash: position, heading, speed, size, tint, variant, and its
+    // walk schedule (8 to 20 seconds walking, 2 to 5 standing) and phase.
     agents_->reserve(options_.agents);
     vx_.resize(options_.agents);
     vz_.resize(options_.agents);
+    walk_steps_.resize(options_.agents);
+    stand_steps_.resize(options_.agents);
+    schedule_offset_.resize(options_.agents);
+    phase_.resize(options_.agents);
     for (std::uint32_t i = 0; i < options_.agents; ++i) {
         const std::uint64_t h = mix(i);
         const float x = (2.0f * unit(mix(h ^ 1)) - 1.0f) * half_, z = (2.0f * unit(mix(h ^ 2)) - 1.0f) * half_;
@@ -157,13 +193,20 @@ status crowd::build(const mesh_data& figure) {
         const float dx = std::sin(angle), dz = std::cos(angle);
         vx_[i] = dx * speed * step_seconds;
         vz_[i] = dz * speed * step_seconds;
+        walk_steps_[i] = std::uint32_t((8.0f + 12.0f * unit(mix(h ^ 8))) / step_seconds);
+        stand_steps_[i] = std::uint32_t((2.0f + 3.0f * unit(mix(h ^ 9))) / step_seconds);
+        schedule_offset_[i] = std::uint32_t(mix(h ^ 10) % (walk_steps_[i] + stand_steps_[i]));
+        phase_[i] = unit(mix(h ^ 11));
         agents_->add({.position = {x, 0.0f, z},
                       .rotation = heading(dx, dz),
                       .scale = 0.9f + 0.2f * unit(mix(h ^ 5)),
                       .tint = palette[mix(h ^ 6) % 8],
-                      .variant = std::uint8_t(mix(h ^ 7) % 4 == 0 ? 1 : 0)});
+                      .variant = std::uint8_t(mix(h ^ 7) % 4 == 0 ? 1 : 0),
+                      .animation = animation_at(i, 0)});
     }
     renderer_.submit(*agents_);
+    if (options_.show_skeleton && animated_)
+        if (status st = build_skeleton_view(agent); !st) return st;
 
     auto world = std::make_unique<default_pass>("world");
     world->clear_color = {0.55f, 0.65f, 0.80f, 1.0f};
@@ -173,19 +216,43 @@ status crowd::build(const mesh_data& figure) {
     return {};
 }
 
+bool crowd::walking_at(std::uint32_t i, std::uint64_t step) const {
+    return (step + schedule_offset_[i]) % (walk_steps_[i] + stand_steps_[i]) < walk_steps_[i];
+}
+
+instance_animation crowd::animation_at(std::uint32_t i, std::uint64_t step) const {
+    // The walk at the agent's speed over the stride, from its phase; the idle at the same clock.
+    // Within fade_steps of a change, the clip it left fades out.
+    const float speed = std::sqrt(vx_[i] * vx_[i] + vz_[i] * vz_[i]) / step_seconds / walk_stride;
+    const std::uint32_t at = std::uint32_t((step + schedule_offset_[i]) % (walk_steps_[i] + stand_steps_[i]));
+    const bool walking = at < walk_steps_[i];
+    const std::uint32_t since = walking ? at : at - walk_steps_[i];
+    const float blend = since < fade_steps ? 1.0f - float(since) / float(fade_steps) : 0.0f;
+    return {.clip = walking ? walk_ : idle_, .blend_clip = walking ? idle_ : walk_, .blend = blend, .start = phase_[i], .speed = speed};
+}
+
 void crowd::update() {
-    // Each agent walks one step; one past the border turns back (its velocity's component
-    // reflected, its rotation recomputed). Agents are independent: any split gives the same state.
+    // Each walking agent takes one step; one past the border turns back (its velocity's component
+    // reflected, its rotation recomputed); an animated one changes clips when it stops or sets
+    // off, and fades between them. Agents are independent: any split gives the same state.
     const std::size_t n = agents_->size();
     glm::vec3* p = agents_->positions().data();
     glm::quat* q = agents_->rotations().data();
+    instance_animation* anim = agents_->animations().data();
     float* vx = vx_.data();
     float* vz = vz_.data();
     const float half = half_;
+    const std::uint64_t step = ++steps_;
+    const bool animated = animated_;
     constexpr std::size_t chunk = std::size_t(1) << 14;
     renderer_.run_on_workers([&] {
         parallel_for(std::size_t(0), (n + chunk - 1) / chunk, [&](std::size_t c) {
             for (std::size_t i = c * chunk, e = std::min(n, (c + 1) * chunk); i < e; ++i) {
+                const auto a = std::uint32_t(i);
+                const std::uint32_t at = std::uint32_t((step + schedule_offset_[a]) % (walk_steps_[a] + stand_steps_[a]));
+                if (animated && (at < fade_steps || (at >= walk_steps_[a] && at < walk_steps_[a] + fade_steps)))
+                    anim[i] = animation_at(a, step);  // a change, or a fade under way
+                if (at >= walk_steps_[a]) continue;  // standing
                 p[i].x += vx[i];
                 p[i].z += vz[i];
                 const bool turn_x = (p[i].x > half && vx[i] > 0) || (p[i].x < -half && vx[i] < 0);
@@ -210,6 +277,13 @@ void crowd::set_frame(std::uint64_t frame) {
         renderer_.profiler().add(stage::frame, std::chrono::duration<double, std::milli>(end - start).count());
     }
     frame_ = frame;
+    renderer_.set_time(double(steps_) * step_seconds);
+    if (skeletons_) {  // the skeleton view follows the agents
+        std::copy(agents_->positions().begin(), agents_->positions().end(), skeletons_->positions().begin());
+        std::copy(agents_->rotations().begin(), agents_->rotations().end(), skeletons_->rotations().begin());
+        std::copy(agents_->scales().begin(), agents_->scales().end(), skeletons_->scales().begin());
+        std::copy(agents_->animations().begin(), agents_->animations().end(), skeletons_->animations().begin());
+    }
     // From above the plane's edge, looking in over the crowd; orbiting, around its centre.
     const float yaw = options_.orbit ? glm::radians(0.5f * float(frame)) : 0.0f;
     const glm::vec3 eye(std::sin(yaw) * half_ * 1.05f, 6.0f + 0.01f * half_, std::cos(yaw) * half_ * 1.05f);
@@ -217,6 +291,56 @@ void crowd::set_frame(std::uint64_t frame) {
     camera& cam = world_->camera;
     cam.look_at(eye, target, {0.0f, 1.0f, 0.0f});
     cam.set_perspective(glm::radians(60.0f), float(options_.width) / float(options_.height), 0.1f, 2.5f * half_);
+}
+
+status crowd::build_skeleton_view(const animated_model& agent) {
+    // One line from each joint's parent joint to it, each end skinned to its own joint only, so
+    // it lands where the pose puts that joint; drawn over the agents (no depth test), yellow.
+    const skeleton& s = agent.skeleton;
+    const std::vector<std::int32_t> joint_of = s.joint_of_nodes();
+    mesh_data lines{.name = "crowd.skeleton"};
+    for (std::uint32_t j = 0; j < s.joint_count(); ++j) {
+        std::int32_t parent = s.nodes[s.joint_nodes[j]].parent;
+        while (parent >= 0 && joint_of[std::size_t(parent)] < 0) parent = s.nodes[std::size_t(parent)].parent;
+        if (parent < 0) continue;
+        for (std::uint32_t end : {std::uint32_t(joint_of[std::size_t(parent)]), j}) {
+            lines.indices.push_back(std::uint32_t(lines.positions.size()));
+            lines.positions.push_back(glm::vec3(glm::inverse(s.inverse_bind[end]) * glm::vec4(0, 0, 0, 1)));
+            lines.joints.push_back({std::uint16_t(end), 0, 0, 0});
+            lines.weights.push_back({1, 0, 0, 0});
+        }
+    }
+    if (lines.indices.empty()) return make_error(log_code::invalid_argument, "crowd: the skeleton has no bones to show");
+    lines.submeshes = {{0, std::uint32_t(lines.indices.size()), 0}};
+    // Its bounds are the agent's, so a skeleton is culled where its agent is.
+    const bounding_sphere& b = agents_->bounds();
+    lines.pose_points = {b.center - glm::vec3(b.radius), b.center + glm::vec3(b.radius)};
+    auto pipeline = backend_.create_pipeline({.name = "crowd.skeleton", .program = "skinned_flat_color",
+                                              .format = interleaved_format(lines), .instance_inputs = instance_input::all,
+                                              .primitive = primitive_type::lines, .cull = cull_mode::none,
+                                              .depth_test = false, .depth_write = false});
+    if (!pipeline) return pipeline.err();
+    pipelines_.push_back(*pipeline);
+    parameter_block_desc pd{.name = "crowd.skeleton"};
+    pd.set_constants(glm::vec4(1.0f, 0.9f, 0.1f, 1.0f));
+    pd.textures = {{palette_, {.filter = texture_filter::nearest, .repeat = false}}};
+    auto params = backend_.create_parameter_block(pd);
+    if (!params) return params.err();
+    parameters_.push_back(*params);
+    // Drawn after the opaque agents: a translucent material sorts last.
+    auto mat = db_.add_material({.name = "crowd.skeleton", .passes = {{*pipeline, *params}}, .translucent = true});
+    if (!mat) return mat.err();
+    auto mesh = db_.add_mesh(lines, std::span(&*mat, 1));
+    if (!mesh) return mesh.err();
+    auto set = instance_set::create(db_, {.levels = {{.mesh = *mesh}}});
+    if (!set) return set.err();
+    skeletons_ = std::make_unique<instance_set>(std::move(*set));
+    skeletons_->lod = false;
+    for (std::uint32_t i = 0; i < agents_->size(); ++i)
+        skeletons_->add({.position = agents_->positions()[i], .rotation = agents_->rotations()[i], .scale = agents_->scales()[i],
+                         .animation = agents_->animations()[i]});
+    renderer_.submit(*skeletons_);
+    return {};
 }
 
 }  // namespace pace::pacemark

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 
 #include "pace/clear_pass.hpp"
 #include "pace/debug_bounds_pass.hpp"
+#include "pace/gltf_export.hpp"
+#include "pace/gltf_import.hpp"
 #include "pace/instance.hpp"
 #include "pace/mesh_normals.hpp"
 #include "pace/obj_import.hpp"
@@ -110,6 +113,22 @@ scene::~scene() {
     if (pipeline_.valid()) (void)backend_.destroy(pipeline_);
 }
 
+namespace {
+
+// An OBJ, or a glTF (.gltf, .glb), by its extension.
+result<animated_model> load_model(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".gltf" || ext == ".glb") return import_gltf(path);
+    if (ext != ".obj")
+        return make_error(log_code::invalid_argument, path + ": a mesh is an .obj, .gltf or .glb file");
+    auto obj = import_obj(path);
+    if (!obj) return obj.err();
+    return animated_model{.mesh = std::move(*obj)};
+}
+
+}  // namespace
+
 status scene::build(const scene_config& config) {
     config_ = config;
     if (config.instances == 0) return make_error(log_code::invalid_argument, "pacemark: 0 instances");
@@ -119,9 +138,9 @@ status scene::build(const scene_config& config) {
     if (config.mesh_path.empty()) {
         data = config.showcase ? make_shaded_box() : make_box();
     } else {
-        auto imported = import_obj(config.mesh_path);
+        auto imported = load_model(config.mesh_path);
         if (!imported) return imported.err();
-        data = std::move(*imported);
+        data = std::move(imported->mesh);  // drawn as it stands
         glm::vec3 lo(INFINITY), hi(-INFINITY);
         for (const glm::vec3& p : data.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
         const float extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z, 1e-6f});
@@ -191,26 +210,32 @@ status scene::build(const scene_config& config) {
 }
 
 status scene::build_crowd(const scene_config& config) {
-    mesh_data figure = make_figure();
-    if (!config.mesh_path.empty()) {
-        auto imported = import_obj(config.mesh_path);
-        if (!imported) return imported.err();
-        figure = std::move(*imported);
-        // Fitted to the figure's place: 1.8 units tall, feet at y = 0, centred on the vertical axis.
-        glm::vec3 lo(INFINITY), hi(-INFINITY);
-        for (const glm::vec3& p : figure.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-        const float s = 1.8f / std::max(hi.y - lo.y, 1e-6f);
-        for (glm::vec3& p : figure.positions) p = (p - glm::vec3(0.5f * (lo.x + hi.x), lo.y, 0.5f * (lo.z + hi.z))) * s;
-        if (figure.normals.size() != figure.positions.size()) fill_normals(figure);
+    // The agent: the built-in walker (written to a GLB and read back, the way a file comes in),
+    // or the given mesh, fitted to the figure's place: 1.8 units tall, feet at y = 0, centred.
+    animated_model agent;
+    if (config.mesh_path.empty()) {
+        auto bytes = export_gltf(make_walker(), true);
+        if (!bytes) return bytes.err();
+        auto walker = import_gltf_bytes(*bytes, "walker.glb");
+        if (!walker) return walker.err();
+        agent = std::move(*walker);
+    } else {
+        auto loaded = load_model(config.mesh_path);
+        if (!loaded) return loaded.err();
+        agent = std::move(*loaded);
+        fit_height(agent, 1.8f);
+        if (agent.mesh.normals.size() != agent.mesh.positions.size()) fill_normals(agent.mesh);
     }
+    const mesh_data& figure = agent.mesh;
     triangles_per_instance_ = static_cast<std::uint32_t>(figure.indices.size() / 3);
     db_ = std::make_unique<scene_database>(backend_);
     renderer_ = std::make_unique<pace::renderer>(backend_, *db_, config.width, config.height);
     crowd::options co{.agents = config.instances, .width = config.width, .height = config.height,
                       .orbit = config.orbit, .lod = config.lod, .impostor_views = config.impostor_views,
-                      .impostor_elevations = config.impostor_elevations};
+                      .impostor_elevations = config.impostor_elevations, .animation = config.animation,
+                      .show_skeleton = config.show_skeleton, .bake_rate = config.bake_rate};
     if (!config.lod_pixels.empty()) co.lod_pixels = config.lod_pixels;
-    auto c = crowd::create(backend_, *db_, *renderer_, co, figure);
+    auto c = crowd::create(backend_, *db_, *renderer_, co, agent);
     if (!c) return c.err();
     walkers_ = std::move(*c);
     side_ = static_cast<std::uint32_t>(2.0f * walkers_->ground_half());

@@ -7,9 +7,17 @@
 // The agents' update is the application's: a deterministic step (fixed time step, each agent
 // on its own) run through pace::parallel_for on the renderer's workers, writing the instance
 // set's positions (and rotations when an agent turns) in place, timed as the update stage.
+//
+// An animated agent (a model with a skeleton and clips: the built-in walker, or a glTF) is drawn
+// by skinned programs from a palette baked at load time (animation_bake.hpp): each agent plays
+// its walk at a playback speed matched to its walking speed from its own phase, stops now and
+// then to idle (cross-fading a quarter of a second each way), and the CPU never touches a
+// joint. With animation off the same agents stand in their bind pose, drawn unskinned. The
+// impostor level is baked from the bind pose.
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "pace/backend.hpp"
@@ -18,6 +26,7 @@
 #include "pace/instance_set.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
+#include "pace/skeleton.hpp"
 
 namespace pace::pacemark {
 
@@ -37,10 +46,15 @@ public:
         std::vector<float> lod_ratios{0.25f};  // triangles kept by the mesh levels 1, 2, ...
         std::uint32_t impostor_views = 64;
         std::uint32_t impostor_elevations = 3;  // rows of views, 0, 12 and 24 degrees above the horizon
+        bool animation = true;       // false: the bind pose, unskinned
+        bool show_skeleton = false;  // the joints as lines over the agents (animated agents)
+        float bake_rate = 30.0f;     // palette frames per clip second
+        std::string walk_clip = "walk", idle_clip = "idle";  // the model's clips (the first, if it has no such)
     };
-    // `figure`: the agent's mesh (feet at y = 0, facing +Z, about 1.8 tall, with normals).
+    // `agent`: the agent's model (feet at y = 0, facing +Z, about 1.8 tall, with normals): a
+    // mesh, or a skinned mesh with its skeleton and clips.
     static result<std::unique_ptr<crowd>> create(backend& b, scene_database& db, renderer& r, const options& o,
-                                                 const mesh_data& figure);
+                                                 const animated_model& agent);
     ~crowd();
     crowd(const crowd&) = delete;
     crowd& operator=(const crowd&) = delete;
@@ -61,8 +75,12 @@ public:
 
 private:
     crowd(backend& b, scene_database& db, renderer& r, const options& o) : backend_(b), db_(db), renderer_(r), options_(o) {}
-    status build(const mesh_data& figure);
+    status build(const animated_model& agent);
+    status build_skeleton_view(const animated_model& agent);
     void update();
+    // Agent i's walk-and-idle state at simulation step `step` (its schedule is its own).
+    instance_animation animation_at(std::uint32_t i, std::uint64_t step) const;
+    bool walking_at(std::uint32_t i, std::uint64_t step) const;
 
     backend& backend_;
     scene_database& db_;
@@ -72,6 +90,14 @@ private:
     std::unique_ptr<instance_set> agents_;
     // The application's own per-agent state beside the set's: velocity (units per step).
     std::vector<float> vx_, vz_;
+    // Its walk schedule: steps walking, then steps standing, from its own offset; its walk's phase.
+    std::vector<std::uint32_t> walk_steps_, stand_steps_, schedule_offset_;
+    std::vector<float> phase_;
+    bool animated_ = false;
+    std::uint16_t walk_ = 0, idle_ = 0;
+    std::uint64_t steps_ = 0;  // simulation steps taken: the animation clock is steps_ * step_seconds
+    std::unique_ptr<instance_set> skeletons_;  // the skeleton view's lines, one per agent
+    texture_handle palette_;
     default_pass* world_ = nullptr;
     std::uint64_t frame_ = 0;
     std::vector<std::unique_ptr<impostor_atlas>> impostors_;  // one per material variant

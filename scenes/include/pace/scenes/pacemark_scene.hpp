@@ -27,7 +27,7 @@ struct scene_config {
     submission crowd = submission::once;  // the pacemark scene's crowd
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
-    std::string mesh_path;  // an OBJ to draw instead of the box; scaled to fit a grid cell
+    std::string mesh_path;  // an OBJ or glTF to draw instead of the box; scaled to fit a grid cell
     // The showcase (thesis 3.3.6's layered frame): the crowd on a square grid on a ground plane,
     // a camera circling above it, a sky box before the world and a HUD of live figures after it.
     bool showcase = false;
@@ -41,6 +41,9 @@ struct scene_config {
     std::vector<float> lod_pixels;  // the crowd scene's thresholds; empty: crowd::options' own
     std::uint32_t impostor_views = 64;
     std::uint32_t impostor_elevations = 3;
+    bool animation = true;        // the crowd scene's agents play their clips (a skinned agent)
+    bool show_skeleton = false;   // the crowd scene's joints as lines
+    float bake_rate = 30.0f;
 };
 
 // The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),
