@@ -53,8 +53,9 @@ if(PACE_SANITIZE STREQUAL "address")
 endif()
 
 # The headless backend cases every GPU test runs on.
-add_library(pace_test_support STATIC support/backend_cases.cpp support/scene_kit.cpp support/app_vulkan.cpp)
-target_link_libraries(pace_test_support PUBLIC pace_core pace_gl pace_vk)
+add_library(pace_test_support STATIC support/backend_cases.cpp support/scene_kit.cpp support/app_vulkan.cpp
+            support/skinned_column.cpp)
+target_link_libraries(pace_test_support PUBLIC pace_core pace_assets pace_gl pace_vk)
 target_compile_definitions(pace_test_support PUBLIC PACE_HAVE_GL PACE_HAVE_VK)
 
 # Backend tests (label backend): one fixture, every headless backend and context built.
@@ -90,6 +91,7 @@ add_library(pace_conformance STATIC
   conformance/scenes_renderer.cpp
   conformance/scenes_passes.cpp
   conformance/scenes_crowd.cpp
+  conformance/scenes_skinned.cpp
   conformance/suite.cpp
 )
 target_link_libraries(pace_conformance PUBLIC pace_test_support pace_compare pace_scenes)

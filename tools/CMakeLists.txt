@@ -11,3 +11,6 @@ endif()
 
 add_executable(pace-replay pace_replay.cpp)
 target_link_libraries(pace-replay PRIVATE pace_capture pace_gl pace_vk pace_compare)
+
+add_executable(pace-character pace_character.cpp)
+target_link_libraries(pace-character PRIVATE pace_scenes pace_assets)

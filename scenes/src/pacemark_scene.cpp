@@ -115,13 +115,11 @@ scene::~scene() {
 
 namespace {
 
-// An OBJ, or a glTF (.gltf, .glb), by its extension.
+// A glTF (.gltf, .glb, by the extension), or an OBJ.
 result<animated_model> load_model(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".gltf" || ext == ".glb") return import_gltf(path);
-    if (ext != ".obj")
-        return make_error(log_code::invalid_argument, path + ": a mesh is an .obj, .gltf or .glb file");
     auto obj = import_obj(path);
     if (!obj) return obj.err();
     return animated_model{.mesh = std::move(*obj)};

@@ -51,5 +51,6 @@ void add_raster_scenes(std::vector<conformance_scene>& out);    // streams recor
 void add_renderer_scenes(std::vector<conformance_scene>& out);  // through the renderer
 void add_pass_scenes(std::vector<conformance_scene>& out);      // the multi-pass renderer's passes and materials
 void add_crowd_scenes(std::vector<conformance_scene>& out);     // instance sets: tints, LOD levels, impostors
+void add_skinned_scenes(std::vector<conformance_scene>& out);   // skinned instances: poses, clips, shadows
 
 }  // namespace pace::conformance

@@ -9,6 +9,7 @@ const std::vector<conformance_scene>& all_scenes() {
         add_renderer_scenes(out);
         add_pass_scenes(out);
         add_crowd_scenes(out);
+        add_skinned_scenes(out);
         return out;
     }();
     return scenes;
