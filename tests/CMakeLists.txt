@@ -1,5 +1,9 @@
 include(GoogleTest)
 
+# Models the tests draw and import (a two-joint skinned column).
+add_library(pace_test_models STATIC support/skinned_column.cpp)
+target_link_libraries(pace_test_models PUBLIC pace_assets)
+
 # Unit tests: every core concept, on the null backend. Each test case is its own ctest test.
 add_executable(pace_unit_tests
   unit/test_camera.cpp
@@ -28,9 +32,12 @@ add_executable(pace_unit_tests
   unit/test_lod_generate.cpp
   unit/test_render_thread.cpp
   unit/test_renderer_config.cpp
+  unit/test_gltf.cpp
+  unit/test_animation_bake.cpp
 )
-target_compile_definitions(pace_unit_tests PRIVATE PACE_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus")
-target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_config pace_scenes pace_capture PkgConfig::stb GTest::gtest_main)
+target_compile_definitions(pace_unit_tests PRIVATE PACE_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus"
+                           PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_config pace_scenes pace_capture pace_test_models PkgConfig::stb GTest::gtest_main)
 gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)
@@ -53,9 +60,8 @@ if(PACE_SANITIZE STREQUAL "address")
 endif()
 
 # The headless backend cases every GPU test runs on.
-add_library(pace_test_support STATIC support/backend_cases.cpp support/scene_kit.cpp support/app_vulkan.cpp
-            support/skinned_column.cpp)
-target_link_libraries(pace_test_support PUBLIC pace_core pace_assets pace_gl pace_vk)
+add_library(pace_test_support STATIC support/backend_cases.cpp support/scene_kit.cpp support/app_vulkan.cpp)
+target_link_libraries(pace_test_support PUBLIC pace_core pace_test_models pace_gl pace_vk)
 target_compile_definitions(pace_test_support PUBLIC PACE_HAVE_GL PACE_HAVE_VK)
 
 # Backend tests (label backend): one fixture, every headless backend and context built.
@@ -72,6 +78,7 @@ add_executable(pace_backend_tests
   backend/test_impostor.cpp
   backend/test_resize.cpp
   backend/test_programs.cpp
+  backend/test_float_textures.cpp
   backend/test_app_objects.cpp
 )
 pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)

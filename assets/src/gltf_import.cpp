@@ -42,14 +42,24 @@ struct file_access {
     std::string problem;
 };
 
-bool file_exists(const std::string& uri, void* user) {
+// tinygltf joins an empty base folder and the URI as "./URI".
+std::string relative(const std::string& path) { return path.rfind("./", 0) == 0 ? path.substr(2) : path; }
+
+bool file_exists(const std::string& path, void* user) {
+    const std::string uri = relative(path);
     auto* a = static_cast<file_access*>(user);
-    if (a->owner.empty()) return false;
+    if (a->owner.empty()) {
+        a->problem = "external file '" + uri + "' of a glTF given as bytes (nothing beside it may be read)";
+        return false;
+    }
     auto p = resolve_beside(a->owner, uri, "glTF");
+    if (!p) a->problem = p.err().message;
+    else if (!std::filesystem::is_regular_file(*p)) a->problem = "external file '" + uri + "' is not there beside it";
     return p && std::filesystem::is_regular_file(*p);
 }
 std::string expand_path(const std::string& path, void*) { return path; }  // no ~, no variables
-bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& uri, void* user) {
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    const std::string uri = relative(path);
     auto* a = static_cast<file_access*>(user);
     if (a->owner.empty()) {
         *err = a->problem = "external file '" + uri + "' of a glTF given as bytes (nothing beside it may be read)";
