@@ -1,7 +1,14 @@
 // Scenes of skinned instances (animation_bake.hpp, shaders/pace.glsl's pace_skin_matrix): the
 // two-joint column of tests/support/skinned_column.hpp bent at known times, several clips in one
 // draw, its shadow, and a textured glTF.
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
 #include "pace/animation_bake.hpp"
+#include "pace/gltf_export.hpp"
+#include "pace/gltf_import.hpp"
 #include "pace/instance.hpp"
 #include "pace/instance_set.hpp"
 #include "pace/shadow_map_pass.hpp"
@@ -160,6 +167,54 @@ result<image_rgba8> draw_skinned_shadow(scene_kit& k) {
     return failure("the straight column's shadow at x = -1.6 equals the bent one's: the shadow pass did not pose it");
 }
 
+// ---- gltf_textured -----------------------------------------------------------------------------
+// A quad from a glTF file whose material's baseColorTexture is a 2x2 PNG beside it (red, green
+// over blue, white as the picture shows it): glTF's texture coordinates run down the image, so
+// the picture stands upright on the quad, red at its top left.
+result<image_rgba8> draw_gltf_textured(scene_kit& k) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pace_conformance_gltf";
+    std::filesystem::create_directories(dir);
+    const image_rgba8 picture{2, 2, {0, 0, 255, 255, 255, 255, 255, 255, 255, 0, 0, 255, 0, 255, 0, 255}};  // bottom row first
+    if (status st = write_png(picture, dir / "checker.png"); !st) return st.err();
+    animated_model quad;
+    quad.mesh = unit_quad();
+    for (glm::vec3& p : quad.mesh.positions) p *= 3.0f;  // [-1.5, 1.5]
+    quad.mesh.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    quad.mesh.materials[0].diffuse = glm::vec4(1.0f);
+    auto bytes = export_gltf(quad, false);
+    if (!bytes) return bytes.err();
+    nlohmann::json j = nlohmann::json::parse(std::string(reinterpret_cast<const char*>(bytes->data()), bytes->size()));
+    j["images"] = {{{"uri", "checker.png"}}};
+    j["samplers"] = {{{"magFilter", 9728}, {"minFilter", 9728}}};
+    j["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+    {
+        std::ofstream f(dir / "quad.gltf");
+        f << j.dump();
+    }
+    auto model = import_gltf(dir / "quad.gltf");
+    std::filesystem::remove_all(dir);
+    if (!model) return model.err();
+    const material_data& md = model->mesh.materials[0];
+    if (!md.diffuse_image) return failure("the glTF's material came without its texture");
+    renderer_scene rs(k);
+    const texture_handle texture = k.texture(md.diffuse_image->width, md.diffuse_image->height, md.diffuse_image->pixels, false);
+    const pipeline_handle p = k.pipeline({.name = "conformance.gltf_textured", .program = "textured",
+                                          .format = interleaved_format(model->mesh).with_only({vertex_semantic::position, vertex_semantic::uv}),
+                                          .cull = cull_mode::none});
+    auto material = rs.db.add_material(
+        {.name = "textured", .passes = {{p, k.color(md.diffuse, {{texture, {.filter = texture_filter::nearest, .repeat = false}}})}}});
+    if (!material) return material.err();
+    auto mesh = rs.db.add_mesh(model->mesh, std::span(&*material, 1));
+    if (!mesh) return mesh.err();
+    rs.r.submit(instance(*mesh, glm::mat4(1.0f)));
+    rs.world->clear_color = {0, 0, 0, 1};
+    rs.world->camera.look_at({0, 0, 5}, {0, 0, 0});
+    rs.world->camera.set_orthographic(-2, 2, -2, 2, 0.1f, 10.0f);
+    if (status st = rs.r.render(); !st) return st.err();
+    return k.read();
+}
+
 }  // namespace
 
 void add_skinned_scenes(std::vector<conformance_scene>& out) {
@@ -221,6 +276,18 @@ void add_skinned_scenes(std::vector<conformance_scene>& out) {
                    {ground_column(-0.6f), 32, ground_lit(0.0f), 2, "in the bent column's shadow"},
                    {ground_column(-1.6f), 8, ground_lit(1.0f), 2, "away from the column: lit"}},
         .draw = draw_skinned_shadow,
+    });
+    // The quad spans [-1.5, 1.5] of [-2, 2]: pixels 8 to 56, each texel 24 pixels.
+    out.push_back({
+        .name = "gltf_textured",
+        .what = "a quad from a glTF whose baseColorTexture is a PNG beside it: the picture upright (glTF's v runs down "
+                "the image), red at the top left",
+        .probes = {{20, 44, red, 0, "top left: red"},
+                   {44, 44, green, 0, "top right: green"},
+                   {20, 20, blue, 0, "bottom left: blue"},
+                   {44, 20, {255, 255, 255, 255}, 0, "bottom right: white"},
+                   {2, 2, black, 0, "outside the quad"}},
+        .draw = draw_gltf_textured,
     });
 }
 
