@@ -237,6 +237,18 @@ if(TARGET pacemark)
   pacemark_cli_test(crowd_bad_lod 2 "flag '--lod' expects on, off or colors, got 'maybe'" --scene crowd --lod maybe)
   pacemark_cli_test(crowd_thresholds_out_of_order 2 "flag '--lod-pixels' expects two decreasing pixel sizes"
                     --scene crowd --lod-pixels 20,40)
+  pacemark_cli_test(crowd_bad_animation 2 "flag '--animation' expects on or off, got 'maybe'" --scene crowd --animation maybe)
+  pacemark_cli_test(crowd_skeleton_needs_crowd 2 "flag '--show-skeleton' belongs to the crowd scene; add '--scene crowd'"
+                    --show-skeleton)
+  pacemark_cli_test(crowd_bad_bake_rate 2 "flag '--bake-rate' expects frames per second from 1 to 240, got '0'"
+                    --scene crowd --bake-rate 0)
+  pacemark_cli_test(crowd_walker_from_the_committed_gltf 0 "500 instances of"
+                    --backend null --scene crowd --mesh ${PROJECT_SOURCE_DIR}/assets/models/walker.gltf --instances 500
+                    --frames 2 --warmup 0 --show-skeleton)
+  pacemark_cli_test(crowd_malformed_gltf 1 "broken.gltf: accessor 5 (mesh 0 'body' primitive 0 POSITION): no such accessor"
+                    --backend null --scene crowd --mesh ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/broken.gltf --frames 1 --warmup 0)
+  pacemark_gl_cli_test(crowd_bind_pose_gl_and_vk_agree 0 "pixels differing from gl's image: 0"
+                       --backend gl,vk --scene crowd --animation off --instances 3000 --frames 1 --warmup 0 --size 320x180)
   pacemark_cli_test(crowd_no_baselines 2 "flag '--scene crowd' draws an instance set" --scene crowd --compare)
   pacemark_gl_cli_test(crowd_gl_and_vk_agree 0 "pixels differing from gl's image: 0"
                        --backend gl,vk --scene crowd --instances 3000 --frames 1 --warmup 0 --size 320x180)
