@@ -142,11 +142,11 @@ status showcase::build_fixed(const mesh_data& crowd) {
                                        .pixels = std::as_bytes(std::span(check))});
     if (!gt) return gt.err();
     ground_texture_ = *gt;
-    // The crowd's materials, textured where the MTL names a map_Kd.
+    // The crowd's materials, textured where the MTL names a map_Kd (or a glTF brought its image).
     for (const material_data& md : crowd.materials) {
         texture_handle t = white_;
-        if (!md.diffuse_texture.empty()) {
-            auto picture = read_png(md.diffuse_texture);
+        if (md.diffuse_image || !md.diffuse_texture.empty()) {
+            auto picture = md.diffuse_image ? result<image_rgba8>(*md.diffuse_image) : read_png(md.diffuse_texture);
             if (!picture) return picture.err();
             auto made = backend_.create_texture({.name = md.diffuse_texture, .width = picture->width, .height = picture->height,
                                                  .generate_mipmaps = true, .pixels = std::as_bytes(std::span(picture->pixels))});

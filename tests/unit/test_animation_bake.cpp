@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "pace/animation_bake.hpp"
+#include "pace/lod_generate.hpp"
+#include "pace/scenes/figure.hpp"
 #include "../support/skinned_column.hpp"
 
 namespace pace {
@@ -81,6 +83,39 @@ TEST(animation_bake, bad_rates_and_oversized_palettes_are_refused) {
     ASSERT_FALSE(tall.ok());
     EXPECT_NE(tall.err().message.find("palette rows"), std::string::npos) << tall.err().message;
     EXPECT_FALSE(bake_palette(skeleton{}, column.clips).ok());
+}
+
+}  // namespace
+}  // namespace pace
+
+namespace pace {
+namespace {
+
+TEST(animation_bake, lod_levels_of_a_skinned_mesh_keep_its_skin) {
+    const animated_model walker = pacemark::make_walker();
+    auto levels = generate_lods(walker.mesh, {.ratios = {0.25f}});
+    ASSERT_TRUE(levels.ok()) << levels.err().message;
+    ASSERT_EQ(levels->size(), 2u);
+    const mesh_data& coarse = (*levels)[1].mesh;
+    EXPECT_LT(coarse.indices.size(), walker.mesh.indices.size() / 2);
+    // The simplified level indexes the mesh's own vertices, each with its own joints and weights.
+    EXPECT_EQ(coarse.joints, walker.mesh.joints);
+    EXPECT_EQ(coarse.weights, walker.mesh.weights);
+    for (std::uint32_t i : coarse.indices) ASSERT_LT(i, coarse.joints.size());
+}
+
+TEST(animation_bake, the_walker_s_weights_sum_to_one_and_its_walk_moves_its_feet) {
+    const animated_model walker = pacemark::make_walker();
+    for (const glm::vec4& w : walker.mesh.weights) EXPECT_NEAR(w.x + w.y + w.z + w.w, 1.0f, 1e-6f);
+    const auto walk = walker.find_clip("walk");
+    ASSERT_TRUE(walk.has_value());
+    // A quarter of the stride on, the left foot is forward of the right (facing +Z).
+    const std::vector<glm::vec3> posed =
+        skin_positions(walker.mesh, joint_matrices(walker.skeleton, &walker.clips[*walk], 0.25f));
+    float left = -1e9f, right = -1e9f;
+    for (std::size_t i = 0; i < posed.size(); ++i)
+        if (walker.mesh.positions[i].y < 0.1f) (walker.mesh.positions[i].x > 0 ? left : right) = std::max(walker.mesh.positions[i].x > 0 ? left : right, posed[i].z);
+    EXPECT_GT(left, right + 0.3f);
 }
 
 }  // namespace
