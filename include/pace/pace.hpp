@@ -29,6 +29,10 @@
 #include "pace/sky_box_pass.hpp"
 
 // Importers and bakers, and the renderer configuration file.
+#include "pace/animation_bake.hpp"
+#include "pace/gltf_export.hpp"
+#include "pace/gltf_import.hpp"
 #include "pace/lod_generate.hpp"
 #include "pace/obj_import.hpp"
+#include "pace/skeleton.hpp"
 #include "pace/pass_factory.hpp"
