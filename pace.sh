@@ -39,7 +39,7 @@ usage: ./pace.sh COMMAND [ARGS]
   results               build, then regenerate the README's Results: compare on gl and vk
                         (1280x720 and 320x180), instance sweeps on gl and vk, thread
                         sweeps at 1M instances on null, gl and vk, and the crowd scene
-                        (bench/crowd.sh); into docs/results/
+                        (bench/crowd.sh, bench/animation.sh); into docs/results/
   help                  this text
 USAGE
 }
@@ -208,6 +208,8 @@ case "$cmd" in
       --report docs/results/threads-vk.json
     # The crowd scene at 10k, 100k and 1M agents, LOD on and off, and its update stage.
     bench/crowd.sh docs/results
+    # The animated crowd against its bind pose, and skinning's own cost.
+    bench/animation.sh docs/results
     echo "pace.sh: docs/results/ (machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
     ;;
   help|-h|--help) usage ;;

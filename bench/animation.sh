@@ -5,7 +5,9 @@
 #    interleaved, five runs each: frame and stage medians (animation-cpu.csv);
 #  - GPU: the same on gl and vk (10k and 100k: 5 frames; 1M: 3), interleaved, two runs each:
 #    frame time, draws and the skinned levels' triangles, from which skinned vertices per second
-#    (animation-gpu.csv).
+#    (animation-gpu.csv);
+#  - skinning itself: 10k agents all at the full figure (--lod off), skinned against unskinned,
+#    on gl and vk (animation-skinning.csv).
 # Prints a summary of medians and the on/off ratios.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -50,8 +52,20 @@ for run in 1 2; do
     done
   done
 done
+# Skinning's own cost: 10k agents all at the full figure (--lod off, 18 M triangles drawn a frame).
+echo "$header" > "$OUT/animation-skinning.csv"
+for run in 1 2; do
+  for b in gl vk; do
+    for anim in on off; do
+      echo "animation: $b, 10000 agents at level 0, animation $anim, run $run"
+      "$P" --backend "$b" --scene crowd --instances 10000 --lod off --animation "$anim" --frames 2 --warmup 1 --quiet \
+        --report "$OUT/animation-run.json"
+      row "$OUT/animation-run.json" "$b" 10000 "$anim" "$run" >> "$OUT/animation-skinning.csv"
+    done
+  done
+done
 rm -f "$OUT/animation-run.json"
-python3 - "$OUT/animation-cpu.csv" "$OUT/animation-gpu.csv" <<'PY'
+python3 - "$OUT/animation-cpu.csv" "$OUT/animation-gpu.csv" "$OUT/animation-skinning.csv" <<'PY'
 import csv, statistics, sys
 def load(path):
     rows = list(csv.DictReader(open(path)))
@@ -77,4 +91,13 @@ for b in ("gl", "vk"):
         f_on, f_off = med(on, "frame_ms"), med(off, "frame_ms")
         tris = med(on, "skinned_triangles")
         print(f"| {b} | {n:,} | {f_on:.1f} | {f_off:.1f} | {f_on / f_off:.2f} | {on[0]['draws']} | {tris:,.0f} | {3 * tris / (f_on / 1000) / 1e6:.1f} M |")
+skin = load(sys.argv[3])
+print()
+print("| backend | 10k agents at level 0: frame ms, skinned | bind pose, unskinned | skinned / unskinned | skinned vertices / s |")
+print("|---|---:|---:|---:|---:|")
+for b in ("gl", "vk"):
+    on, off = skin[(b, 10000, "on")], skin[(b, 10000, "off")]
+    f_on, f_off = med(on, "frame_ms"), med(off, "frame_ms")
+    tris = med(on, "skinned_triangles")
+    print(f"| {b} | {f_on:,.0f} | {f_off:,.0f} | {f_on / f_off:.2f} | {3 * tris / (f_on / 1000) / 1e6:.1f} M |")
 PY

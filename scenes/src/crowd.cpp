@@ -63,13 +63,17 @@ status crowd::build(const animated_model& agent) {
     // An animated agent: its clips baked into the palette its skinned programs read.
     const bool skinned = agent.skeleton.joint_count() > 0 && figure.joints.size() == figure.positions.size();
     animated_ = skinned && options_.animation;
-    mesh_data posed = figure;  // with the points its poses reach, for its bounds
-    if (animated_) {
+    // With the points its poses reach, for its bounds; in the bind pose too, so that a crowd
+    // with animation off culls and picks levels exactly as the animated one does.
+    mesh_data posed = figure;
+    if (skinned) {
         auto palette = bake_palette(agent.skeleton, agent.clips, {.rate = options_.bake_rate});
         if (!palette) return make_error(palette.err().code, "crowd: " + palette.err().message);
-        auto texture = backend_.create_texture(palette->texture("crowd.palette"));
-        if (!texture) return texture.err();
-        palette_ = *texture;
+        if (animated_) {
+            auto texture = backend_.create_texture(palette->texture("crowd.palette"));
+            if (!texture) return texture.err();
+            palette_ = *texture;
+        }
         const auto walk = agent.find_clip(options_.walk_clip), idle = agent.find_clip(options_.idle_clip);
         walk_ = std::uint16_t(walk.value_or(0));
         idle_ = std::uint16_t(idle.value_or(walk_));
