@@ -56,6 +56,9 @@ result<std::vector<std::byte>> export_gltf(const animated_model& model, bool bin
     if (mesh.positions.empty() || mesh.submeshes.empty())
         return make_error(log_code::invalid_argument, "export_gltf: mesh '" + mesh.name + "' has no geometry");
     const bool skinned = model.skeleton.joint_count() > 0;
+    if (model.skeleton.fit != glm::mat4(1.0f))
+        return make_error(log_code::invalid_argument, "export_gltf: mesh '" + mesh.name +
+                                                          "' was fitted (fit_height); glTF has no place for the fit, export it before");
     if (skinned && (mesh.joints.size() != mesh.positions.size() || mesh.weights.size() != mesh.positions.size()))
         return make_error(log_code::invalid_argument, "export_gltf: a skeleton, but mesh '" + mesh.name + "' has no joints and weights");
     tinygltf::Model m;
@@ -122,7 +125,6 @@ result<std::vector<std::byte>> export_gltf(const animated_model& model, bool bin
         }
         tinygltf::Skin skin;
         for (std::uint32_t j : s.joint_nodes) skin.joints.push_back(int(j + 1));
-        // glTF has no place for the skeleton's fit: a model is exported as it was before fit_height.
         skin.inverseBindMatrices = w.add(s.inverse_bind, TINYGLTF_TYPE_MAT4, TINYGLTF_COMPONENT_TYPE_FLOAT, 0);
         m.skins.push_back(skin);
         for (const animation_clip& clip : model.clips) {

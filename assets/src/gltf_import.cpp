@@ -313,7 +313,7 @@ status importer::build_mesh(animated_model& out) {
     if (skin >= 0)
         if (status st = build_skin(out, skin); !st) return st;
     mesh_data& mesh = out.mesh;
-    std::vector<int> material_of;  // glTF material -> mesh_data material
+    std::vector<int> material_of(m_.materials.size() + 1, -1);  // glTF material (last: none) -> mesh_data material
     bool all_normals = true, any_uvs = false;
     for (int n : order_) {
         const tinygltf::Node& node = m_.nodes[std::size_t(n)];
@@ -425,7 +425,6 @@ status importer::build_mesh(animated_model& out) {
             // Its material.
             const int gmat = prim.material;
             if (gmat >= int(m_.materials.size())) return fail(where + ": material " + std::to_string(gmat) + " does not exist");
-            if (material_of.empty()) material_of.assign(m_.materials.size() + 1, -1);
             const std::size_t slot = gmat < 0 ? m_.materials.size() : std::size_t(gmat);
             if (material_of[slot] < 0) {
                 material_data md{.name = gmat < 0 ? "default" : m_.materials[slot].name};

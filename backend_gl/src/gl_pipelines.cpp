@@ -100,28 +100,21 @@ GLuint gl_device::vao_for(const vertex_format& f, std::uint8_t instance_inputs) 
     if (auto it = vaos_.find(key); it != vaos_.end()) return it->second;
     GLuint vao = 0;
     gl_.CreateVertexArrays(1, &vao);
-    for (const vertex_attribute& a : f.attributes) {
-        const GLuint loc = location_of(a.semantic);
-        const attrib_format af = format_of(a.type);
-        gl_.EnableVertexArrayAttrib(vao, loc);
-        if (is_integer(a.type))
-            gl_.VertexArrayAttribIFormat(vao, loc, af.size, af.type, a.offset);
+    // Integer attributes (joints, the clip word) keep their integers: the I format.
+    auto attribute = [&](GLuint location, vertex_type type, std::uint32_t offset, GLuint binding) {
+        const attrib_format af = format_of(type);
+        gl_.EnableVertexArrayAttrib(vao, location);
+        if (is_integer(type))
+            gl_.VertexArrayAttribIFormat(vao, location, af.size, af.type, offset);
         else
-            gl_.VertexArrayAttribFormat(vao, loc, af.size, af.type, af.normalized, a.offset);
-        gl_.VertexArrayAttribBinding(vao, loc, a.stream);
-    }
+            gl_.VertexArrayAttribFormat(vao, location, af.size, af.type, af.normalized, offset);
+        gl_.VertexArrayAttribBinding(vao, location, binding);
+    };
+    for (const vertex_attribute& a : f.attributes) attribute(location_of(a.semantic), a.type, a.offset, a.stream);
     // The instance record's attributes the program reads (instance_record.hpp), one step per
     // instance. Base instance offsets them, so draws of one frame index one shared buffer.
-    for (const instance_attribute& a : instance_attributes) {
-        if (!(a.input & instance_inputs)) continue;
-        const attrib_format af = format_of(a.type);
-        gl_.EnableVertexArrayAttrib(vao, a.location);
-        if (is_integer(a.type))
-            gl_.VertexArrayAttribIFormat(vao, a.location, af.size, af.type, a.offset);
-        else
-            gl_.VertexArrayAttribFormat(vao, a.location, af.size, af.type, af.normalized, a.offset);
-        gl_.VertexArrayAttribBinding(vao, a.location, instance_binding);
-    }
+    for (const instance_attribute& a : instance_attributes)
+        if (a.input & instance_inputs) attribute(a.location, a.type, a.offset, instance_binding);
     gl_.VertexArrayBindingDivisor(vao, instance_binding, 1);
     label(GL_VERTEX_ARRAY, vao, "pace.vao." + std::to_string(vaos_.size()));
     vaos_.emplace(std::move(key), vao);

@@ -206,7 +206,7 @@ status crowd::build(const animated_model& agent) {
                       .scale = 0.9f + 0.2f * unit(mix(h ^ 5)),
                       .tint = palette[mix(h ^ 6) % 8],
                       .variant = std::uint8_t(mix(h ^ 7) % 4 == 0 ? 1 : 0),
-                      .animation = animation_at(i, 0)});
+                      .animation = animation_at(i, cycle_at(i, 0))});
     }
     renderer_.submit(*agents_);
     if (options_.show_skeleton && animated_)
@@ -220,17 +220,12 @@ status crowd::build(const animated_model& agent) {
     return {};
 }
 
-bool crowd::walking_at(std::uint32_t i, std::uint64_t step) const {
-    return (step + schedule_offset_[i]) % (walk_steps_[i] + stand_steps_[i]) < walk_steps_[i];
-}
-
-instance_animation crowd::animation_at(std::uint32_t i, std::uint64_t step) const {
+instance_animation crowd::animation_at(std::uint32_t i, std::uint32_t cycle) const {
     // The walk at the agent's speed over the stride, from its phase; the idle at the same clock.
     // Within fade_steps of a change, the clip it left fades out.
     const float speed = std::sqrt(vx_[i] * vx_[i] + vz_[i] * vz_[i]) / step_seconds / walk_stride;
-    const std::uint32_t at = std::uint32_t((step + schedule_offset_[i]) % (walk_steps_[i] + stand_steps_[i]));
-    const bool walking = at < walk_steps_[i];
-    const std::uint32_t since = walking ? at : at - walk_steps_[i];
+    const bool walking = cycle < walk_steps_[i];
+    const std::uint32_t since = walking ? cycle : cycle - walk_steps_[i];
     const float blend = since < fade_steps ? 1.0f - float(since) / float(fade_steps) : 0.0f;
     return {.clip = walking ? walk_ : idle_, .blend_clip = walking ? idle_ : walk_, .blend = blend, .start = phase_[i], .speed = speed};
 }
@@ -253,9 +248,9 @@ void crowd::update() {
         parallel_for(std::size_t(0), (n + chunk - 1) / chunk, [&](std::size_t c) {
             for (std::size_t i = c * chunk, e = std::min(n, (c + 1) * chunk); i < e; ++i) {
                 const auto a = std::uint32_t(i);
-                const std::uint32_t at = std::uint32_t((step + schedule_offset_[a]) % (walk_steps_[a] + stand_steps_[a]));
+                const std::uint32_t at = cycle_at(a, step);
                 if (animated && (at < fade_steps || (at >= walk_steps_[a] && at < walk_steps_[a] + fade_steps)))
-                    anim[i] = animation_at(a, step);  // a change, or a fade under way
+                    anim[i] = animation_at(a, at);  // a change, or a fade under way
                 if (at >= walk_steps_[a]) continue;  // standing
                 p[i].x += vx[i];
                 p[i].z += vz[i];

@@ -229,7 +229,8 @@ result<const compiled_program*> program_set::find(const std::string& name) {
 }
 
 result<const compiled_program*> program_set::add(const program_desc& d) {
-    if (programs_.count(d.name) || (built_in_stages(d.name).first && built_in_stages(d.name).second))
+    const auto [vert, frag] = built_in_stages(d.name);
+    if (programs_.count(d.name) || (vert && frag))
         return make_error(log_code::invalid_argument, "program '" + d.name + "': a program of that name exists");
     auto made = compile_program(d);
     if (!made) return made.err();

@@ -2,6 +2,7 @@
 // over the kit's backend, and a unit quad to place.
 #pragma once
 
+#include <cmath>
 #include <memory>
 
 #include "pace/default_pass.hpp"
@@ -39,6 +40,33 @@ inline mesh_data unit_quad() {
 
 // The translucent scenes' pipelines over the unit quad (flat_color, culling nothing): opaque,
 // and alpha-blended with the depth test but no depth write.
+// The shadow scenes (shadow_map, skinned_shadow): a ground quad lit along (-1, -1, 0) with the
+// shadowed program, seen from straight above, orthographic over x, z in [-2, 2]: 16 pixels a
+// unit, screen x = world x, row 0 at z = +2.
+inline constexpr float shadow_ambient = 0.25f;
+inline const glm::vec4 ground_colour{0.9f, 0.9f, 0.9f, 1.0f};
+
+// An up-facing surface of colour c, `lit_fraction` of it in the light (at 45 degrees).
+inline rgba8 lit(glm::vec4 c, float lit_fraction) {
+    const float n_dot_l = std::sqrt(0.5f);
+    return to_rgba8(glm::vec4(glm::vec3(c) * (shadow_ambient + (1.0f - shadow_ambient) * n_dot_l * lit_fraction), 1.0f));
+}
+
+// The pixel (memory order) over world (x, z).
+inline std::uint32_t column_of(float x) { return std::uint32_t((x + 2.0f) * 16.0f); }
+inline std::uint32_t row_of(float z) { return std::uint32_t((2.0f - z) * 16.0f); }
+
+inline mesh_data ground_quad(float half) {
+    mesh_data m{.name = "ground"};
+    m.positions = {{-half, 0, -half}, {-half, 0, half}, {half, 0, half}, {half, 0, -half}};
+    m.normals.assign(4, {0, 1, 0});
+    m.uvs = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+    m.indices = {0, 1, 2, 0, 2, 3};
+    m.submeshes = {{0, 6, 0}};
+    m.materials = {{"ground"}};
+    return m;
+}
+
 struct glass_pipelines {
     pipeline_handle opaque, blended;
 };

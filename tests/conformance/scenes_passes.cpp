@@ -30,30 +30,9 @@ glm::mat4 at(glm::vec3 position, float scale = 1.0f) {
 // A box floats over a ground quad, lit along (-1, -1, 0); a camera looks straight down on both
 // (orthographic over x, z in [-2, 2]: 16 pixels a unit, screen x = world x, row 0 at z = +2).
 // The box (x in [0, 1], y in [1, 2], z in [-0.5, 0.5]) casts its shadow on the ground at
-// x in [-2, 0]; the ground has no "shadow" material pass, so it casts nothing.
-constexpr float shadow_ambient = 0.25f;
-const glm::vec4 ground_colour{0.9f, 0.9f, 0.9f, 1.0f};
+// x in [-2, 0]; the ground has no "shadow" material pass, so it casts nothing. (The ground, the
+// light and the pixel mapping: renderer_scene.hpp.)
 const glm::vec4 box_colour{0.9f, 0.3f, 0.2f, 1.0f};
-
-rgba8 lit(glm::vec4 c, float lit_fraction) {
-    const float n_dot_l = std::sqrt(0.5f);  // up-facing surfaces, the light at 45 degrees
-    return to_rgba8(glm::vec4(glm::vec3(c) * (shadow_ambient + (1.0f - shadow_ambient) * n_dot_l * lit_fraction), 1.0f));
-}
-
-// The pixel (memory order) over world (x, z).
-std::uint32_t column_of(float x) { return std::uint32_t((x + 2.0f) * 16.0f); }
-std::uint32_t row_of(float z) { return std::uint32_t((2.0f - z) * 16.0f); }
-
-mesh_data ground_quad(float half) {
-    mesh_data m{.name = "ground"};
-    m.positions = {{-half, 0, -half}, {-half, 0, half}, {half, 0, half}, {half, 0, -half}};
-    m.normals.assign(4, {0, 1, 0});
-    m.uvs = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
-    m.indices = {0, 1, 2, 0, 2, 3};
-    m.submeshes = {{0, 6, 0}};
-    m.materials = {{"ground"}};
-    return m;
-}
 
 result<image_rgba8> draw_shadow_map(scene_kit& k) {
     auto made = shadow_map_pass::create(k.get_backend(), 256, {.direction = {-1, -1, 0}, .centre = {0, 0, 0}, .extent = 3});

@@ -93,15 +93,7 @@ constexpr std::uint32_t packed(rgba8 c) {
 // The column bent right (its tip at x = +1) over a ground quad, lit along (-1, -1, 0), seen from
 // straight above (16 pixels a unit, screen x = world x, row 0 at z = +2): a point (x, y) shades
 // the ground at x - y, so the bent column's shadow ends at x = -1.15 where a straight one's
-// reaches -2.15.
-constexpr float shadow_ambient = 0.25f;
-const glm::vec4 ground_colour{0.9f, 0.9f, 0.9f, 1.0f};
-
-rgba8 ground_lit(float lit_fraction) {
-    const float n_dot_l = std::sqrt(0.5f);
-    return to_rgba8(glm::vec4(glm::vec3(ground_colour) * (shadow_ambient + (1.0f - shadow_ambient) * n_dot_l * lit_fraction), 1.0f));
-}
-std::uint32_t ground_column(float x) { return std::uint32_t((x + 2.0f) * 16.0f); }
+// reaches -2.15. The ground, light and pixel mapping are the shadow_map scene's (renderer_scene.hpp).
 
 result<image_rgba8> draw_skinned_shadow(scene_kit& k) {
     const animated_model column = test::make_column();
@@ -111,13 +103,7 @@ result<image_rgba8> draw_skinned_shadow(scene_kit& k) {
     if (!made) return made.err();
     shadow_map_pass& shadow = **made;
     renderer_scene rs(k, std::move(*made));
-    mesh_data ground{.name = "ground"};
-    ground.positions = {{-2, 0, -2}, {-2, 0, 2}, {2, 0, 2}, {2, 0, -2}};
-    ground.normals.assign(4, {0, 1, 0});
-    ground.uvs = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
-    ground.indices = {0, 1, 2, 0, 2, 3};
-    ground.submeshes = {{0, 6, 0}};
-    ground.materials = {{"ground"}};
+    const mesh_data ground = ground_quad(2.0f);
     const pipeline_handle receive = k.pipeline({.name = "conformance.shadowed", .program = "shadowed",
                                                 .format = interleaved_format(ground), .cull = cull_mode::none});
     const vertex_format format = interleaved_format(column.mesh);
@@ -163,7 +149,7 @@ result<image_rgba8> draw_skinned_shadow(scene_kit& k) {
     if (status st = rs.r.render(); !st) return st.err();
     auto straight = k.read();
     if (!straight) return straight;
-    if (!(straight->at(ground_column(-1.6f), 32) == bent->at(ground_column(-1.6f), 32))) return bent;
+    if (!(straight->at(column_of(-1.6f), row_of(0.0f)) == bent->at(column_of(-1.6f), row_of(0.0f)))) return bent;
     return failure("the straight column's shadow at x = -1.6 equals the bent one's: the shadow pass did not pose it");
 }
 
@@ -272,9 +258,9 @@ void add_skinned_scenes(std::vector<conformance_scene>& out) {
         .what = "the column bent right casts its posed shadow through the shadow-map pass (skinned_depth_only): the "
                 "shadow ends at x = -1.15, not at -2.15 where the straight column's reaches",
         .kind = scene_kind::shaded,
-        .probes = {{ground_column(-1.6f), 32, ground_lit(1.0f), 2, "past the bent column's shadow: lit"},
-                   {ground_column(-0.6f), 32, ground_lit(0.0f), 2, "in the bent column's shadow"},
-                   {ground_column(-1.6f), 8, ground_lit(1.0f), 2, "away from the column: lit"}},
+        .probes = {{column_of(-1.6f), row_of(0.0f), lit(ground_colour, 1.0f), 2, "past the bent column's shadow: lit"},
+                   {column_of(-0.6f), row_of(0.0f), lit(ground_colour, 0.0f), 2, "in the bent column's shadow"},
+                   {column_of(-1.6f), row_of(1.5f), lit(ground_colour, 1.0f), 2, "away from the column: lit"}},
         .draw = draw_skinned_shadow,
     });
     // The quad spans [-1.5, 1.5] of [-2, 2]: pixels 8 to 56, each texel 24 pixels.

@@ -155,9 +155,6 @@ TEST(gltf_import, external_files_are_read_beside_the_file_only) {
     std::filesystem::create_directories(dir / "inner");
     nlohmann::json j = column_json();
     // The buffer moved out into a file beside the glTF: it loads.
-    const std::string uri = j["buffers"][0]["uri"];
-    const std::string b64 = uri.substr(uri.find(',') + 1);
-    (void)b64;
     auto bytes = export_gltf(test::make_column(), true);
     ASSERT_TRUE(bytes.ok());
     // A .glb's binary chunk is the buffer: write it out as column.bin.
@@ -199,6 +196,20 @@ TEST(gltf_import, a_textured_material_carries_its_decoded_image) {
     j["textures"][0]["source"] = 4;
     expect_error(import_text(j.dump(), dir / "column.gltf"), "");
     std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace pace
+
+namespace pace {
+namespace {
+
+TEST(gltf_export, a_fitted_model_is_refused) {
+    animated_model m = test::make_column();
+    fit_height(m, 1.8f);
+    auto bytes = export_gltf(m, false);
+    ASSERT_FALSE(bytes.ok());
+    EXPECT_NE(bytes.err().message.find("fit_height"), std::string::npos) << bytes.err().message;
 }
 
 }  // namespace

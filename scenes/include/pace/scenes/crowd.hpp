@@ -78,9 +78,12 @@ private:
     status build(const animated_model& agent);
     status build_skeleton_view(const animated_model& agent);
     void update();
-    // Agent i's walk-and-idle state at simulation step `step` (its schedule is its own).
-    instance_animation animation_at(std::uint32_t i, std::uint64_t step) const;
-    bool walking_at(std::uint32_t i, std::uint64_t step) const;
+    // Where simulation step `step` falls in agent i's walk-then-stand cycle (its own schedule).
+    std::uint32_t cycle_at(std::uint32_t i, std::uint64_t step) const {
+        return std::uint32_t((step + schedule_offset_[i]) % (walk_steps_[i] + stand_steps_[i]));
+    }
+    // Agent i's animation at that point of its cycle.
+    instance_animation animation_at(std::uint32_t i, std::uint32_t cycle) const;
 
     backend& backend_;
     scene_database& db_;
