@@ -2,12 +2,15 @@
 // `#include "pace.glsl"` (with #line directives, so messages keep each file's own lines).
 // Vulkan has descriptor sets; GL has one namespace of binding points: the macros map
 // (set, binding) to the GL binding, so one source serves both APIs.
+// Storage buffers (bind_storage's slots 0 to 7) are set 2 on Vulkan and GL's own binding points.
 #ifdef VULKAN
 #define PACE_UBO(set_, binding_, gl_binding_) layout(std140, set = set_, binding = binding_)
 #define PACE_TEXTURE(set_, binding_, gl_unit_) layout(set = set_, binding = binding_)
+#define PACE_STORAGE(slot_) layout(std430, set = 2, binding = slot_)
 #else
 #define PACE_UBO(set_, binding_, gl_binding_) layout(std140, binding = gl_binding_)
 #define PACE_TEXTURE(set_, binding_, gl_unit_) layout(binding = gl_unit_)
+#define PACE_STORAGE(slot_) layout(std430, binding = slot_)
 #endif
 
 // Vertex attribute locations (vertex_semantic).

@@ -79,6 +79,7 @@ add_executable(pace_backend_tests
   backend/test_resize.cpp
   backend/test_programs.cpp
   backend/test_float_textures.cpp
+  backend/test_compute.cpp
   backend/test_app_objects.cpp
 )
 pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)

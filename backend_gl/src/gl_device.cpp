@@ -71,6 +71,18 @@ status gl_device::init() {
     gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
 
     gl_.GetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &ubo_alignment_);
+    GLint storage_alignment = 0;
+    gl_.GetIntegerv(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &storage_alignment);
+    if (storage_alignment > GLint(storage_offset_alignment))
+        return make_error(log_code::device_creation_failed, std::string(context_->name()) + ": storage buffer offsets align to " +
+                                                                std::to_string(storage_alignment) + " bytes; Pace binds at " +
+                                                                std::to_string(storage_offset_alignment));
+    GLint extensions = 0;
+    gl_.GetIntegerv(GL_NUM_EXTENSIONS, &extensions);
+    indirect_count_ = major * 10 + minor >= 46;
+    for (GLint i = 0; i < extensions && !indirect_count_; ++i)
+        if (const GLubyte* e = gl_.GetStringi(GL_EXTENSIONS, GLuint(i)))
+            indirect_count_ = std::string_view(reinterpret_cast<const char*>(e)) == "GL_ARB_indirect_parameters";
     pool_ = std::make_unique<gl_memory_manager>(gl_, std::max<std::uint64_t>(256, std::uint64_t(ubo_alignment_)));
 
     gl_.CreateBuffers(1, &constants_ring_);
@@ -155,14 +167,17 @@ std::vector<named_count> gl_device::details() const {
             {"state.program", gl_.nUseProgram},
             {"state.vertex_array", gl_.nBindVertexArray},
             {"state.vertex_buffer", gl_.nVertexArrayVertexBuffer + gl_.nVertexArrayElementBuffer},
-            {"state.uniform_buffer", gl_.nBindBufferRange},
+            {"state.uniform_buffer", gl_.nBindBufferRange - gl_stats_.storage_binds},
+            {"state.storage_buffer", gl_stats_.storage_binds},
             {"state.texture", gl_.nBindTextureUnit + gl_.nBindSampler},
             {"state.framebuffer", gl_.nBindFramebuffer},
             {"state.fixed_function", gl_.nEnable + gl_.nDisable + gl_.nCullFace + gl_.nDepthFunc + gl_.nDepthMask +
                                          gl_.nBlendFuncSeparate + gl_.nColorMask + gl_.nViewport + gl_.nScissor},
             {"buffer_uploads", gl_.nNamedBufferSubData},
             {"state_calls_skipped", gl_stats_.redundant_skipped},
-            {"ring_stalls", gl_stats_.ring_stalls}};
+            {"ring_stalls", gl_stats_.ring_stalls},
+            {"dispatches", gl_stats_.dispatches},
+            {"indirect_draw_commands", gl_stats_.indirect_draws}};
 }
 
 status gl_device::finish() {

@@ -57,8 +57,9 @@ struct gl_parameters {
 struct gl_pipeline_object {
     GLuint program = 0;
     GLuint vao = 0;
-    pipeline_desc desc;
+    pipeline_desc desc;  // a compute pipeline's: its name and program only
     std::array<std::uint32_t, vertex_format::max_streams> strides{};
+    bool compute = false;
 };
 
 struct binding {
@@ -75,6 +76,8 @@ struct state_cache {
     GLuint vao = ~0u;
     int cull = -1, depth_test = -1, depth_write = -1, depth_func = -1, blend = -1, scissor = -1, srgb = -1;
     std::array<binding, 2> ubo{};  // binding 0: pass constants, 1: material constants
+    std::array<binding, max_storage_buffers> storage{};  // bind_storage's slots (stride: the size bound)
+    GLuint draw_indirect = 0, parameter = 0, dispatch_indirect = 0;  // indirect argument buffers
     std::array<std::pair<GLuint, GLuint>, max_texture_units> units{};
     std::map<GLuint, std::array<binding, vertex_format::max_streams + 1>> vao_bindings;  // + instance binding
     std::map<GLuint, GLuint> vao_elements;
@@ -92,6 +95,9 @@ struct state_cache {
 struct gl_counters {
     std::uint64_t ring_stalls = 0;       // frames that had to wait for the GPU to free a ring region
     std::uint64_t redundant_skipped = 0; // GL state calls the cache dropped
+    std::uint64_t dispatches = 0;        // glDispatchCompute(Indirect)
+    std::uint64_t indirect_draws = 0;    // glMultiDrawElementsIndirect(Count) calls
+    std::uint64_t storage_binds = 0;     // glBindBufferRange of storage buffers
 };
 
 class gl_device final : public backend {
@@ -108,6 +114,7 @@ public:
     result<buffer_handle> create_buffer(const buffer_desc& desc) override;
     result<texture_handle> create_texture(const texture_desc& desc) override;
     result<pipeline_handle> create_pipeline(const pipeline_desc& desc) override;
+    result<pipeline_handle> create_compute_pipeline(const compute_pipeline_desc& desc) override;
     status create_program(const program_desc& desc) override;
     result<vertex_format> pipeline_vertex_format(pipeline_handle h) override;
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) override;
@@ -128,6 +135,7 @@ public:
     status execute_part(const command_stream& part) override;
     status finish() override;
     result<image_rgba8> read_pixels(render_target_handle target) override;
+    result<std::vector<std::byte>> read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) override;
     extent2d default_target_size() const override { return {default_target_.width, default_target_.height}; }
     status resize(std::uint32_t width, std::uint32_t height) override;
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
@@ -174,6 +182,7 @@ private:
     device_info device_;
     std::unique_ptr<gl_memory_manager> pool_;
     GLint ubo_alignment_ = 256;
+    bool indirect_count_ = false;  // GL 4.6 or ARB_indirect_parameters: draw_indexed_indirect_count
 
     handle_pool<gl_buffer, buffer_tag> buffers_;
     handle_pool<gl_texture, texture_tag> textures_;

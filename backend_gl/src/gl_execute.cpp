@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "gl_device.hpp"
+#include "pace/barrier.hpp"
 #include "pace/pass_constants.hpp"
 
 namespace pace::gl {
@@ -224,9 +225,11 @@ struct gl_executor {
         }
     }
     void execute(const update_buffer_cmd& c) { (void)d.update_buffer(c.buffer, c.offset, stream.data(c.data)); }
-    void execute(const draw_indexed_cmd& c) {
+    // The bound pipeline's vertex array given the latest vertex, instance and index binds; the
+    // primitive mode, or 0 when nothing can be drawn.
+    GLenum prepare_draw() {
         const gl_pipeline_object* p = st.pipeline;
-        if (!p || !st.elements) return;
+        if (!p || !st.elements) return 0;
         auto& bound = st.vao_bindings[p->vao];
         const std::uint32_t streams = p->desc.format.stream_count();
         for (std::uint32_t s = 0; s < streams; ++s) {
@@ -240,13 +243,95 @@ struct gl_executor {
             bound[vertex_format::max_streams] = st.instances;
         }
         if (auto& e = st.vao_elements[p->vao]; e != st.elements) gl.VertexArrayElementBuffer(p->vao, e = st.elements);
+        return p->desc.primitive == primitive_type::lines ? GL_LINES : GL_TRIANGLES;
+    }
+    void execute(const draw_indexed_cmd& c) {
+        const GLenum mode = prepare_draw();
+        if (!mode) return;
         const std::uint64_t index_size = st.element_type == GL_UNSIGNED_SHORT ? 2 : 4;
-        const GLenum mode = p->desc.primitive == primitive_type::lines ? GL_LINES : GL_TRIANGLES;
         gl.DrawElementsInstancedBaseVertexBaseInstance(
             mode, GLsizei(c.index_count), st.element_type,
             reinterpret_cast<const void*>(st.element_offset + std::uint64_t(c.first_index) * index_size),
             GLsizei(c.instance_count), c.base_vertex, c.first_instance);
         ++d.counters_.draws;
+    }
+    void bind_indirect(GLenum target, GLuint buffer) {
+        GLuint& cached = target == GL_DRAW_INDIRECT_BUFFER ? st.draw_indirect : target == GL_PARAMETER_BUFFER_ARB ? st.parameter
+                                                                                                                 : st.dispatch_indirect;
+        if (cached != buffer) gl.BindBuffer(target, cached = buffer);
+    }
+    void execute(const draw_indexed_indirect_cmd& c) {
+        const gl_buffer* b = d.buffers_.get(c.buffer);
+        const GLenum mode = prepare_draw();
+        if (!mode || !b) return;
+        bind_indirect(GL_DRAW_INDIRECT_BUFFER, b->storage.buffer);
+        gl.MultiDrawElementsIndirect(mode, st.element_type, reinterpret_cast<const void*>(at(*b, c.offset)),
+                                     GLsizei(c.draw_count), GLsizei(c.stride));
+        d.counters_.draws += c.draw_count;
+        ++d.gl_stats_.indirect_draws;
+    }
+    void execute(const draw_indexed_indirect_count_cmd& c) {
+        const gl_buffer* b = d.buffers_.get(c.buffer);
+        const gl_buffer* n = d.buffers_.get(c.count_buffer);
+        const GLenum mode = prepare_draw();
+        if (!mode || !b || !n) return;
+        if (!d.indirect_count_) {
+            (void)d.report(make_error(log_code::unsupported, "draw_indexed_indirect_count: the context has neither GL 4.6 "
+                                                             "nor ARB_indirect_parameters"));
+            return;
+        }
+        bind_indirect(GL_DRAW_INDIRECT_BUFFER, b->storage.buffer);
+        bind_indirect(GL_PARAMETER_BUFFER_ARB, n->storage.buffer);
+        gl.MultiDrawElementsIndirectCountARB(mode, st.element_type, reinterpret_cast<const void*>(at(*b, c.offset)),
+                                             at(*n, c.count_offset), GLsizei(c.max_draws), GLsizei(c.stride));
+        ++d.gl_stats_.indirect_draws;
+    }
+    void execute(const bind_compute_pipeline_cmd& c) {
+        const std::size_t* index = d.pipelines_.get(c.pipeline);
+        if (!index || !d.pipeline_objects_[*index].compute) return;
+        // GL has one program binding: a pass's bind_pipeline sets its own again.
+        st.pipeline = nullptr;
+        if (st.program != d.pipeline_objects_[*index].program) gl.UseProgram(st.program = d.pipeline_objects_[*index].program);
+    }
+    void execute(const bind_storage_cmd& c) {
+        const gl_buffer* b = d.buffers_.get(c.buffer);
+        if (!b || c.slot >= st.storage.size()) return;
+        const binding want{b->storage.buffer, at(*b, c.offset), GLsizei(c.size ? c.size : b->size - c.offset)};
+        if (st.storage[c.slot] == want) {
+            ++d.gl_stats_.redundant_skipped;
+            return;
+        }
+        gl.BindBufferRange(GL_SHADER_STORAGE_BUFFER, c.slot, want.buffer, want.offset, want.stride);
+        st.storage[c.slot] = want;
+        ++d.gl_stats_.storage_binds;
+    }
+    void execute(const dispatch_cmd& c) {
+        gl.DispatchCompute(c.x, c.y, c.z);
+        ++d.gl_stats_.dispatches;
+    }
+    void execute(const dispatch_indirect_cmd& c) {
+        const gl_buffer* b = d.buffers_.get(c.buffer);
+        if (!b) return;
+        bind_indirect(GL_DISPATCH_INDIRECT_BUFFER, b->storage.buffer);
+        gl.DispatchComputeIndirect(at(*b, c.offset));
+        ++d.gl_stats_.dispatches;
+    }
+    // GL orders its own calls; only shader writes (incoherent) need a barrier, whose bits name
+    // how the memory is read next.
+    void execute(const barrier_cmd& c) {
+        if (!(c.before & access::compute_write)) return;
+        GLbitfield bits = 0;
+        if (c.after & (access::compute_read | access::compute_write | access::graphics_read)) bits |= GL_SHADER_STORAGE_BARRIER_BIT;
+        if (c.after & access::indirect) bits |= GL_COMMAND_BARRIER_BIT;
+        if (c.after & access::vertex_input) bits |= GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_ELEMENT_ARRAY_BARRIER_BIT;
+        if (c.after & access::transfer) bits |= GL_BUFFER_UPDATE_BARRIER_BIT;
+        if (bits) gl.MemoryBarrier(bits);
+    }
+    void execute(const fill_buffer_cmd& c) {
+        const gl_buffer* b = d.buffers_.get(c.buffer);
+        if (!b) return;
+        const GLsizeiptr size = GLsizeiptr(c.size ? c.size : b->size - c.offset);
+        gl.ClearNamedBufferSubData(b->storage.buffer, GL_R32UI, at(*b, c.offset), size, GL_RED_INTEGER, GL_UNSIGNED_INT, &c.value);
     }
     void execute(const debug_group_begin_cmd& c) {
         const std::string_view label = stream.text(c.label);

@@ -53,18 +53,27 @@ result<GLuint> gl_device::program_for(const std::string& program) {
     if (auto it = programs_.find(program); it != programs_.end()) return it->second;
     auto compiled = compiled_.find(program);
     if (!compiled) return compiled.err();
-    const std::pair<const std::string*, GLenum> stages[] = {{&(*compiled)->vertex_glsl, GL_VERTEX_SHADER},
-                                                            {&(*compiled)->fragment_glsl, GL_FRAGMENT_SHADER}};
-    GLuint shaders[2] = {0, 0};
+    const compiled_program& cp = **compiled;
+    struct stage {
+        const std::string* text;
+        GLenum kind;
+        const char* ext;
+    };
+    std::vector<stage> stages;
+    if (cp.is_compute())
+        stages = {{&cp.compute_glsl, GL_COMPUTE_SHADER, ".comp"}};
+    else
+        stages = {{&cp.vertex_glsl, GL_VERTEX_SHADER, ".vert"}, {&cp.fragment_glsl, GL_FRAGMENT_SHADER, ".frag"}};
+    std::vector<GLuint> shaders(stages.size(), 0);
     auto cleanup = [&] {
         for (GLuint s : shaders)
             if (s) gl_.DeleteShader(s);
     };
-    for (int i = 0; i < 2; ++i) {
-        const std::string file = program + (i == 0 ? ".vert" : ".frag");
-        shaders[i] = gl_.CreateShader(stages[i].second);
-        const GLchar* text = stages[i].first->data();
-        const GLint len = GLint(stages[i].first->size());
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+        const std::string file = program + stages[i].ext;
+        shaders[i] = gl_.CreateShader(stages[i].kind);
+        const GLchar* text = stages[i].text->data();
+        const GLint len = GLint(stages[i].text->size());
         gl_.ShaderSource(shaders[i], 1, &text, &len);
         gl_.CompileShader(shaders[i]);
         GLint ok = 0;
@@ -86,7 +95,8 @@ result<GLuint> gl_device::program_for(const std::string& program) {
     if (!linked) {
         const std::string why = shader_log(gl_, prog, true);
         gl_.DeleteProgram(prog);
-        return make_error(log_code::parse_error, program + ".vert + .frag: link failed:\n" + why);
+        return make_error(log_code::parse_error, program + (stages.size() == 1 ? ".comp" : ".vert + .frag") +
+                                                     ": link failed:\n" + why);
     }
     label(GL_PROGRAM, prog, program);
     programs_.emplace(program, prog);
@@ -132,11 +142,27 @@ result<pipeline_handle> gl_device::create_pipeline(const pipeline_desc& d) {
     if (auto it = pipeline_cache_.find(key); it != pipeline_cache_.end()) return pipelines_.insert(it->second);
     auto prog = program_for(d.program);
     if (!prog) return make_error(prog.err().code, "pipeline '" + d.name + "': " + prog.err().message);
+    if ((*compiled_.find(d.program))->is_compute())
+        return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': program '" + d.program +
+                                                          "' is a compute program; make a compute pipeline of it");
     // Every input the vertex shader reads (reflected by the program compiler) must be provided.
     if (status s = check_vertex_inputs(**compiled_.find(d.program), d.name, d.format, d.instance_inputs); !s) return s.err();
     gl_pipeline_object obj{*prog, vao_for(d.format, d.instance_inputs), d, d.format.strides};
     pipeline_objects_.push_back(std::move(obj));
     pipeline_cache_.emplace(key, pipeline_objects_.size() - 1);
+    return pipelines_.insert(pipeline_objects_.size() - 1);
+}
+
+result<pipeline_handle> gl_device::create_compute_pipeline(const compute_pipeline_desc& d) {
+    bind_context();
+    const std::string where = "compute pipeline '" + d.name + "'";
+    if (d.program.empty()) return make_error(log_code::invalid_argument, where + ": no program");
+    auto prog = program_for(d.program);
+    if (!prog) return make_error(prog.err().code, where + ": " + prog.err().message);
+    if (!(*compiled_.find(d.program))->is_compute())
+        return make_error(log_code::invalid_argument, where + ": program '" + d.program + "' has no compute stage");
+    gl_pipeline_object obj{*prog, 0, {.name = d.name, .program = d.program}, {}, true};
+    pipeline_objects_.push_back(std::move(obj));
     return pipelines_.insert(pipeline_objects_.size() - 1);
 }
 

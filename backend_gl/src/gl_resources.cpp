@@ -53,7 +53,14 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
     if (!checked) return checked.err();
     const std::uint64_t size = *checked;
     gl_buffer b{d.name, d.usage, size, {}, nullptr, false};
-    switch (d.usage) {
+    // Indirect draws index from the start of the bound index buffer (GL has no index offset
+    // beside the records' first_index), and storage buffers take their own alignment: both get
+    // buffers of their own, never a pool's range.
+    const bool own = d.kind == buffer_kind::index || d.kind == buffer_kind::storage;
+    const buffer_usage usage = own && (d.usage == buffer_usage::static_ || d.usage == buffer_usage::static_write_only)
+                                   ? buffer_usage::dynamic_write_only
+                                   : d.usage;
+    switch (usage) {
         case buffer_usage::static_:
         case buffer_usage::static_write_only:
             // Written once: a range of a shared pool buffer.
@@ -66,7 +73,7 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
         case buffer_usage::dynamic:
         case buffer_usage::dynamic_write_only: {
             gl_.CreateBuffers(1, &b.storage.buffer);
-            const GLbitfield flags = GL_DYNAMIC_STORAGE_BIT | (d.usage == buffer_usage::dynamic ? GL_MAP_READ_BIT : 0);
+            const GLbitfield flags = GL_DYNAMIC_STORAGE_BIT | (usage == buffer_usage::dynamic ? GL_MAP_READ_BIT : 0);
             gl_.NamedBufferStorage(b.storage.buffer, GLsizeiptr(size), nullptr, flags);
             if (!d.initial_data.empty())
                 gl_.NamedBufferSubData(b.storage.buffer, 0, GLsizeiptr(d.initial_data.size()), d.initial_data.data());
@@ -122,6 +129,20 @@ status gl_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span
     else
         gl_.NamedBufferSubData(b->storage.buffer, GLintptr(b->storage.offset + offset), GLsizeiptr(bytes.size()), bytes.data());
     return {};
+}
+
+result<std::vector<std::byte>> gl_device::read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
+    bind_context();
+    gl_buffer* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
+    const std::uint64_t n = size ? size : (offset <= b->size ? b->size - offset : 0);
+    if (status s = check_update(b->name, b->size, offset, n); !s) return s.err();
+    std::vector<std::byte> out(n);
+    if (n == 0) return out;
+    // Shader writes reach glGetBufferSubData only after a barrier for buffer updates.
+    gl_.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    gl_.GetNamedBufferSubData(b->storage.buffer, GLintptr(b->storage.offset + ring_base(*b) + offset), GLsizeiptr(n), out.data());
+    return out;
 }
 
 result<std::span<std::byte>> gl_device::map_buffer(buffer_handle h) {

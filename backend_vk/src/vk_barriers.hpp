@@ -1,10 +1,13 @@
-// Image layout barriers that name the stages and accesses each layout is used with, so a
-// transition waits only for the work that touched the image and blocks only the work that will.
+// Barriers that name the stages and accesses each image layout, or each of a command stream's
+// access:: bits, is used with, so a barrier waits only for the work that touched the memory and
+// blocks only the work that will.
 // Pace samples images in fragment shaders only; attachments are written by dynamic rendering;
 // transfers are uploads, mipmap blits, read-backs and the window's blit.
 #pragma once
 
 #include <vulkan/vulkan.h>
+
+#include "pace/barrier.hpp"
 
 namespace pace::vk {
 
@@ -13,6 +16,32 @@ struct layout_use {
     VkAccessFlags2 reads;
     VkAccessFlags2 writes;
 };
+
+// The stages and accesses of a set of access:: bits (barrier.hpp).
+inline layout_use use_of_access(std::uint32_t bits) {
+    layout_use u{VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_ACCESS_2_NONE};
+    if (bits & (access::compute_read | access::compute_write)) u.stages |= VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    if (bits & access::compute_read) u.reads |= VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+    if (bits & access::compute_write) u.writes |= VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+    if (bits & access::indirect) {
+        u.stages |= VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT;
+        u.reads |= VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT;
+    }
+    if (bits & access::vertex_input) {
+        u.stages |= VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT;
+        u.reads |= VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_INDEX_READ_BIT;
+    }
+    if (bits & access::graphics_read) {
+        u.stages |= VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+        u.reads |= VK_ACCESS_2_SHADER_STORAGE_READ_BIT;
+    }
+    if (bits & access::transfer) {
+        u.stages |= VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+        u.reads |= VK_ACCESS_2_TRANSFER_READ_BIT;
+        u.writes |= VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    }
+    return u;
+}
 
 inline layout_use use_of(VkImageLayout layout) {
     switch (layout) {

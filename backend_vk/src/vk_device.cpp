@@ -1,7 +1,9 @@
 #include "vk_device.hpp"
 
+#include <algorithm>
 #include <cstring>
 
+#include "pace/handle_error.hpp"
 #include "pace/pass_constants.hpp"
 #include "pace/vk/vk_backend.hpp"
 #include "vk_recorder.hpp"
@@ -88,24 +90,44 @@ status vk_device::create_device() {
     timestamps_ = options_.gpu_timers && families[queue_family_].timestampValidBits > 0;
 
     VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v13};
+    VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &v13};
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &v12};
     vkGetPhysicalDeviceFeatures2(gpu_, &features);
     if (!v13.dynamicRendering || !v13.synchronization2)
         return make_error(log_code::device_creation_failed,
                           std::string("vk: ") + gpu_props_.deviceName + " lacks dynamic rendering or synchronization2");
+    // GPU work: multi-draw indirect with a count read from a buffer, and storage buffers pushed
+    // per dispatch or draw (VK_KHR_push_descriptor).
+    std::uint32_t n_ext = 0;
+    vkEnumerateDeviceExtensionProperties(gpu_, nullptr, &n_ext, nullptr);
+    std::vector<VkExtensionProperties> exts(n_ext);
+    vkEnumerateDeviceExtensionProperties(gpu_, nullptr, &n_ext, exts.data());
+    const bool push = std::any_of(exts.begin(), exts.end(), [](const VkExtensionProperties& e) {
+        return std::strcmp(e.extensionName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0;
+    });
+    // SPIR-V 1.6 gives a compute shader's workgroup size as LocalSizeId, which maintenance4 allows.
+    if (!features.features.multiDrawIndirect || !v12.drawIndirectCount || !push || !v13.maintenance4)
+        return make_error(log_code::device_creation_failed,
+                          std::string("vk: ") + gpu_props_.deviceName +
+                              " lacks multiDrawIndirect, drawIndirectCount, maintenance4 or VK_KHR_push_descriptor");
     VkPhysicalDeviceVulkan13Features want13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     want13.dynamicRendering = VK_TRUE;
     want13.synchronization2 = VK_TRUE;
+    want13.maintenance4 = VK_TRUE;
+    VkPhysicalDeviceVulkan12Features want12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &want13};
+    want12.drawIndirectCount = VK_TRUE;
+    VkPhysicalDeviceFeatures2 want{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &want12};
+    want.features.multiDrawIndirect = VK_TRUE;
+    want.features.drawIndirectFirstInstance = features.features.drawIndirectFirstInstance;
     const float priority = 1.0f;
     const VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO, nullptr, 0, queue_family_, 1, &priority};
-    VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want13};
+    VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &want};
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queue;
-    const char* swapchain_ext = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
-    if (window_) {
-        info.enabledExtensionCount = 1;
-        info.ppEnabledExtensionNames = &swapchain_ext;
-    }
+    std::vector<const char*> enabled{VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    if (window_) enabled.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    info.enabledExtensionCount = std::uint32_t(enabled.size());
+    info.ppEnabledExtensionNames = enabled.data();
     if (VkResult r = vkCreateDevice(gpu_, &info, nullptr, &device_handle_); r != VK_SUCCESS)
         return make_error(log_code::device_creation_failed, "vk: vkCreateDevice failed: " + result_name(r));
     vkGetDeviceQueue(device_handle_, queue_family_, 0, &queue_);
@@ -122,6 +144,11 @@ status vk_device::init_device() {
                                           std::to_string(VK_API_VERSION_PATCH(gpu_props_.apiVersion))};
 
     memory_ = std::make_unique<vk_memory>(gpu_, device_handle_);
+    // Pace's own device has what GPU work needs (create_device); an application's says so.
+    gpu_work_ = !app_.device || app_.gpu_work;
+    if (gpu_work_)
+        push_descriptors_ =
+            reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(vkGetDeviceProcAddr(device_handle_, "vkCmdPushDescriptorSetKHR"));
     pass_recorder_.reset(new vk_recorder{*this});
     const VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO, nullptr,
                                        VK_COMMAND_POOL_CREATE_TRANSIENT_BIT, queue_family_};
@@ -200,8 +227,10 @@ vk_device::~vk_device() {
         free_buffer(f.staging);
         for (vk_buffer& r : f.retired_staging) free_buffer(r);
     }
-    for (vk_pipeline_object& p : pipeline_objects_)
+    for (vk_pipeline_object& p : pipeline_objects_) {
         for (auto& [k, v] : p.variants) vkDestroyPipeline(device_handle_, v, nullptr);
+        if (p.compute) vkDestroyPipeline(device_handle_, p.compute, nullptr);
+    }
     for (auto& [k, m] : modules_) vkDestroyShaderModule(device_handle_, m, nullptr);
     for (auto& [k, s] : samplers_) vkDestroySampler(device_handle_, s, nullptr);
     parameters_.for_each([&](parameter_block_handle, vk_parameters& p) {
@@ -216,6 +245,7 @@ vk_device::~vk_device() {
     vkDestroyPipelineLayout(device_handle_, pipeline_layout_, nullptr);
     vkDestroyDescriptorSetLayout(device_handle_, pass_layout_, nullptr);
     vkDestroyDescriptorSetLayout(device_handle_, material_layout_, nullptr);
+    vkDestroyDescriptorSetLayout(device_handle_, storage_layout_, nullptr);
     vkDestroyPipelineCache(device_handle_, pipeline_cache_, nullptr);
     vkDestroyCommandPool(device_handle_, upload_pool_, nullptr);
     memory_.reset();
@@ -290,6 +320,31 @@ result<image_rgba8> vk_device::read_pixels(render_target_handle target) {
     return img;
 }
 
+result<std::vector<std::byte>> vk_device::read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
+    vk_buffer* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
+    const std::uint64_t n = size ? size : (offset <= b->size ? b->size - offset : 0);
+    if (status s = check_update(b->name, b->size, offset, n); !s) return s.err();
+    if (status s = finish(); !s) return s.err();
+    std::vector<std::byte> out(n);
+    if (n == 0) return out;
+    if (b->memory.mapped) {  // host-visible: the device's writes are there once it is idle
+        std::memcpy(out.data(), b->memory.mapped + ring_base(*b) + offset, n);
+        return out;
+    }
+    auto staging = make_buffer(b->name + ".readback", n, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!staging) return staging.err();
+    const status s = submit_now([&](VkCommandBuffer cmd) {
+        const VkBufferCopy region{offset, 0, n};
+        vkCmdCopyBuffer(cmd, b->buffer, staging->buffer, 1, &region);
+    });
+    if (s) std::memcpy(out.data(), staging->memory.mapped, n);
+    free_buffer(*staging);
+    if (!s) return s.err();
+    return out;
+}
+
 backend_counters vk_device::counters() const {
     backend_counters c = counters_;
     c.warnings = warnings_;
@@ -301,7 +356,9 @@ std::vector<named_count> vk_device::details() const {
             {"submissions", vk_counts_.submissions},
             {"pipeline_binds", vk_counts_.pipeline_binds},
             {"descriptor_binds", vk_counts_.descriptor_binds},
-            {"descriptor_writes", vk_counts_.descriptor_writes}};
+            {"descriptor_writes", vk_counts_.descriptor_writes},
+            {"dispatches", vk_counts_.dispatches},
+            {"indirect_draw_commands", vk_counts_.indirect_draws}};
 }
 
 std::vector<std::string> probe_devices() {

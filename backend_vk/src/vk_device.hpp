@@ -68,10 +68,11 @@ struct vk_parameters {
 };
 
 struct vk_pipeline_object {
-    pipeline_desc desc;
+    pipeline_desc desc;  // a compute pipeline's: its name and program only
     std::uint64_t key = 0;
     // Built on first use for each (colour format, has depth) of the targets it draws into.
     std::map<std::pair<VkFormat, bool>, VkPipeline> variants;
+    VkPipeline compute = VK_NULL_HANDLE;  // a compute pipeline, built at creation
 };
 
 // Recording splits into ranges: the frame's primary command buffer holds the passes' begin and
@@ -118,6 +119,7 @@ public:
     result<buffer_handle> create_buffer(const buffer_desc& desc) override;
     result<texture_handle> create_texture(const texture_desc& desc) override;
     result<pipeline_handle> create_pipeline(const pipeline_desc& desc) override;
+    result<pipeline_handle> create_compute_pipeline(const compute_pipeline_desc& desc) override;
     status create_program(const program_desc& desc) override;
     result<vertex_format> pipeline_vertex_format(pipeline_handle h) override;
     result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) override;
@@ -136,6 +138,7 @@ public:
     status execute_part(const command_stream& part) override;
     status finish() override;
     result<image_rgba8> read_pixels(render_target_handle target) override;
+    result<std::vector<std::byte>> read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) override;
     extent2d default_target_size() const override { return {default_target_.width, default_target_.height}; }
     status resize(std::uint32_t width, std::uint32_t height) override;
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
@@ -180,7 +183,7 @@ private:
     void write_textures(const vk_parameters& p);
     VkDeviceSize ring_base(const vk_buffer& b) const { return b.ring ? VkDeviceSize(frame_slot_) * b.size : 0; }
 
-    result<VkShaderModule> module_for(const compiled_program& program, bool vertex);
+    result<VkShaderModule> module_for(const compiled_program& program, VkShaderStageFlagBits stage);
     result<VkPipeline> variant(vk_pipeline_object& p, VkFormat color, bool depth);
 
     void read_timers(vk_frame& f);
@@ -214,6 +217,9 @@ private:
 
     VkDescriptorSetLayout pass_layout_ = VK_NULL_HANDLE;      // set 0: pass constants (dynamic offset)
     VkDescriptorSetLayout material_layout_ = VK_NULL_HANDLE;  // set 1: constants + textures
+    VkDescriptorSetLayout storage_layout_ = VK_NULL_HANDLE;   // set 2: storage buffers, pushed
+    PFN_vkCmdPushDescriptorSetKHR push_descriptors_ = nullptr;
+    bool gpu_work_ = false;  // push descriptors, multi-draw indirect and indirect counts enabled
     VkPipelineLayout pipeline_layout_ = VK_NULL_HANDLE;
     VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
     VkPipelineCache pipeline_cache_ = VK_NULL_HANDLE;
@@ -269,6 +275,8 @@ private:
         std::uint64_t pipeline_binds = 0;
         std::uint64_t descriptor_binds = 0;  // vkCmdBindDescriptorSets calls
         std::uint64_t descriptor_writes = 0; // VkWriteDescriptorSet entries written
+        std::uint64_t dispatches = 0;        // vkCmdDispatch and vkCmdDispatchIndirect
+        std::uint64_t indirect_draws = 0;    // vkCmdDrawIndexedIndirect(Count) commands
     } vk_counts_;
     std::uint64_t warnings_ = 0;
 };

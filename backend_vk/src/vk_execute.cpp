@@ -8,6 +8,7 @@
 
 #include "pace/parallel.hpp"
 #include "pace/pass_constants.hpp"
+#include "vk_barriers.hpp"
 #include "vk_device.hpp"
 #include "vk_recorder.hpp"
 
@@ -177,7 +178,8 @@ struct vk_executor {
         d.counters_.draws += r.draws;
         d.vk_counts_.pipeline_binds += r.pipeline_binds;
         d.vk_counts_.descriptor_binds += r.descriptor_binds;
-        r.commands = r.draws = r.pipeline_binds = r.descriptor_binds = 0;
+        d.vk_counts_.indirect_draws += r.indirect_draws;
+        r.commands = r.draws = r.pipeline_binds = r.descriptor_binds = r.indirect_draws = 0;
         for (error& e : r.errors) fail(std::move(e));
         r.errors.clear();
     }
@@ -294,7 +296,9 @@ struct vk_executor {
         fr.pass_used = slot + c.data.size;
         fr.pass_offset = std::uint32_t(at);
         ++d.vk_counts_.descriptor_binds;
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, d.pipeline_layout_, 0, 1, &d.pass_set_, 1, &*fr.pass_offset);
+        // Outside a pass, for the compute work that follows (a pass sets its own).
+        vkCmdBindDescriptorSets(cmd, fr.in_pass ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE,
+                                d.pipeline_layout_, 0, 1, &d.pass_set_, 1, &*fr.pass_offset);
     }
     void execute(const update_buffer_cmd& c) {
         const vk_buffer* b = d.buffers_.get(c.buffer);
@@ -345,7 +349,51 @@ struct vk_executor {
     void execute(const bind_pipeline_cmd& c) { draw_level(c); }
     void execute(const bind_vertex_buffer_cmd& c) { draw_level(c); }
     void execute(const bind_index_buffer_cmd& c) { draw_level(c); }
-    void execute(const bind_parameters_cmd& c) { draw_level(c); }
+    void execute(const bind_parameters_cmd& c) {
+        if (fr.in_pass) return draw_level(c);
+        if (const vk_parameters* p = d.parameters_.get(c.parameters)) {  // for the compute work that follows
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, d.pipeline_layout_, 1, 1, &p->set, 0, nullptr);
+            ++d.vk_counts_.descriptor_binds;
+        }
+    }
+    void execute(const bind_storage_cmd& c) {
+        if (fr.in_pass) return draw_level(c);
+        rec.cmd = cmd;
+        rec.push_storage(c, VK_PIPELINE_BIND_POINT_COMPUTE);
+        drain(rec);
+    }
+    void execute(const bind_compute_pipeline_cmd& c) {
+        const std::size_t* index = d.pipelines_.get(c.pipeline);
+        if (!index || !d.pipeline_objects_[*index].compute) return;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, d.pipeline_objects_[*index].compute);
+        ++d.vk_counts_.pipeline_binds;
+    }
+    void execute(const dispatch_cmd& c) {
+        vkCmdDispatch(cmd, c.x, c.y, c.z);
+        ++d.vk_counts_.dispatches;
+    }
+    void execute(const dispatch_indirect_cmd& c) {
+        if (const vk_buffer* b = d.buffers_.get(c.buffer)) {
+            vkCmdDispatchIndirect(cmd, b->buffer, c.offset);
+            ++d.vk_counts_.dispatches;
+        }
+    }
+    void execute(const draw_indexed_indirect_cmd& c) { draw_level(c); }
+    void execute(const draw_indexed_indirect_count_cmd& c) { draw_level(c); }
+    void execute(const barrier_cmd& c) {
+        const layout_use before = use_of_access(c.before), after = use_of_access(c.after);
+        VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+        mb.srcStageMask = before.stages;
+        mb.srcAccessMask = before.writes;
+        mb.dstStageMask = after.stages;
+        mb.dstAccessMask = after.reads | after.writes;
+        const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 1, &mb, 0, nullptr, 0, nullptr};
+        vkCmdPipelineBarrier2(cmd, &dep);
+    }
+    void execute(const fill_buffer_cmd& c) {
+        if (const vk_buffer* b = d.buffers_.get(c.buffer))
+            vkCmdFillBuffer(cmd, b->buffer, c.offset, c.size ? c.size : VK_WHOLE_SIZE, c.value);
+    }
     void execute(const bind_instances_cmd& c) { draw_level(c); }
     void execute(const draw_indexed_cmd& c) { draw_level(c); }
     void execute(const debug_group_begin_cmd& c) { draw_level(c); }

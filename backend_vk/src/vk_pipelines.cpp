@@ -3,6 +3,7 @@
 // target format it draws into, through a VkPipelineCache.
 #include <algorithm>
 
+#include "pace/indirect.hpp"
 #include "pace/shader_sources.hpp"
 #include "vk_device.hpp"
 
@@ -37,22 +38,32 @@ VkCompareOp compare(compare_op op) {
 }  // namespace
 
 status vk_device::create_layouts() {
-    const VkDescriptorSetLayoutBinding pass{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1,
-                                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    // Every set is seen by every stage: compute programs read the pass, their parameters and
+    // storage buffers as the graphics ones do.
+    constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+    const VkDescriptorSetLayoutBinding pass{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, stages, nullptr};
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.bindingCount = 1;
     info.pBindings = &pass;
     vkCreateDescriptorSetLayout(device_handle_, &info, nullptr, &pass_layout_);
-    std::vector<VkDescriptorSetLayoutBinding> material{
-        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+    std::vector<VkDescriptorSetLayoutBinding> material{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}};
     for (std::uint32_t i = 0; i < max_textures; ++i)
-        material.push_back({1 + i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr});
+        material.push_back({1 + i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr});
     info.bindingCount = std::uint32_t(material.size());
     info.pBindings = material.data();
     vkCreateDescriptorSetLayout(device_handle_, &info, nullptr, &material_layout_);
-    const VkDescriptorSetLayout sets[2] = {pass_layout_, material_layout_};
+    // Storage buffers are pushed with each bind_storage (no sets to allocate or keep alive); on
+    // a device without push descriptors the set is declared and never bound.
+    std::vector<VkDescriptorSetLayoutBinding> storage;
+    for (std::uint32_t i = 0; i < max_storage_buffers; ++i)
+        storage.push_back({i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr});
+    info.flags = gpu_work_ ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
+    info.bindingCount = std::uint32_t(storage.size());
+    info.pBindings = storage.data();
+    vkCreateDescriptorSetLayout(device_handle_, &info, nullptr, &storage_layout_);
+    const VkDescriptorSetLayout sets[3] = {pass_layout_, material_layout_, storage_layout_};
     VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layout.setLayoutCount = 2;
+    layout.setLayoutCount = 3;
     layout.pSetLayouts = sets;
     vkCreatePipelineLayout(device_handle_, &layout, nullptr, &pipeline_layout_);
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 4},
@@ -73,10 +84,11 @@ status vk_device::create_program(const program_desc& d) {
     return {};
 }
 
-result<VkShaderModule> vk_device::module_for(const compiled_program& program, bool vertex) {
-    const std::string file = program.name + (vertex ? ".vert" : ".frag");
+result<VkShaderModule> vk_device::module_for(const compiled_program& program, VkShaderStageFlagBits stage) {
+    const bool vertex = stage == VK_SHADER_STAGE_VERTEX_BIT, compute = stage == VK_SHADER_STAGE_COMPUTE_BIT;
+    const std::string file = program.name + (vertex ? ".vert" : compute ? ".comp" : ".frag");
     if (auto it = modules_.find(file); it != modules_.end()) return it->second;
-    const std::vector<std::uint32_t>& words = vertex ? program.vertex_spirv : program.fragment_spirv;
+    const std::vector<std::uint32_t>& words = vertex ? program.vertex_spirv : compute ? program.compute_spirv : program.fragment_spirv;
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = words.size() * 4;
     info.pCode = words.data();
@@ -96,8 +108,11 @@ result<pipeline_handle> vk_device::create_pipeline(const pipeline_desc& d) {
                                                               std::string(to_string(a.semantic)) + " has no stream stride");
     auto program = programs_.find(d.program);
     if (!program) return make_error(program.err().code, "pipeline '" + d.name + "': " + program.err().message);
-    for (bool vertex : {true, false})
-        if (auto m = module_for(**program, vertex); !m)
+    if ((*program)->is_compute())
+        return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': program '" + d.program +
+                                                          "' is a compute program; make a compute pipeline of it");
+    for (VkShaderStageFlagBits stage : {VK_SHADER_STAGE_VERTEX_BIT, VK_SHADER_STAGE_FRAGMENT_BIT})
+        if (auto m = module_for(**program, stage); !m)
             return make_error(m.err().code, "pipeline '" + d.name + "': " + m.err().message);
     // Every input the vertex shader reads (reflected by the program compiler) must be provided.
     if (status s = check_vertex_inputs(**program, d.name, d.format, d.instance_inputs); !s) return s.err();
@@ -107,6 +122,28 @@ result<pipeline_handle> vk_device::create_pipeline(const pipeline_desc& d) {
         pipeline_index_.emplace(key, pipeline_objects_.size() - 1);
     }
     return pipelines_.insert(pipeline_index_[key]);
+}
+
+result<pipeline_handle> vk_device::create_compute_pipeline(const compute_pipeline_desc& d) {
+    const std::string where = "compute pipeline '" + d.name + "'";
+    if (d.program.empty()) return make_error(log_code::invalid_argument, where + ": no program");
+    auto program = programs_.find(d.program);
+    if (!program) return make_error(program.err().code, where + ": " + program.err().message);
+    if (!(*program)->is_compute())
+        return make_error(log_code::invalid_argument, where + ": program '" + d.program + "' has no compute stage");
+    auto module = module_for(**program, VK_SHADER_STAGE_COMPUTE_BIT);
+    if (!module) return make_error(module.err().code, where + ": " + module.err().message);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, *module,
+                  "main", nullptr};
+    info.layout = pipeline_layout_;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateComputePipelines(device_handle_, pipeline_cache_, 1, &info, nullptr, &pipeline); r != VK_SUCCESS)
+        return make_error(log_code::device_creation_failed, where + ": " + result_name(r));
+    name_object(VK_OBJECT_TYPE_PIPELINE, std::uint64_t(pipeline), d.name);
+    vk_pipeline_object obj{{.name = d.name, .program = d.program}, 0, {}, pipeline};
+    pipeline_objects_.push_back(std::move(obj));
+    return pipelines_.insert(pipeline_objects_.size() - 1);
 }
 
 result<vertex_format> vk_device::pipeline_vertex_format(pipeline_handle h) {
@@ -134,7 +171,7 @@ result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, boo
     auto program = programs_.find(d.program);
     if (!program) return program.err();
     for (int i = 0; i < 2; ++i) {
-        auto m = module_for(**program, i == 0);
+        auto m = module_for(**program, i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT);
         if (!m) return m.err();
         stages[i] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0,
                      i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT, *m, "main", nullptr};

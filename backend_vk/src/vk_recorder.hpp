@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "pace/indirect.hpp"
 #include "vk_device.hpp"
 
 namespace pace::vk {
@@ -22,7 +23,7 @@ struct vk_recorder {
     bool pipeline_bound = false;
     const vk_buffer* index_buffer = nullptr;
     // Counted here, added to the device's counters by whoever owns the recorder.
-    std::uint64_t commands = 0, draws = 0, pipeline_binds = 0, descriptor_binds = 0;
+    std::uint64_t commands = 0, draws = 0, pipeline_binds = 0, descriptor_binds = 0, indirect_draws = 0;
     std::vector<error> errors;
 
     // A pass (or range) starts with nothing bound.
@@ -112,6 +113,47 @@ struct vk_recorder {
         if (!target || !pipeline_bound || !index_buffer) return;
         vkCmdDrawIndexed(cmd, c.index_count, c.instance_count, c.first_index, c.base_vertex, c.first_instance);
         ++draws;
+    }
+    void execute(const bind_storage_cmd& c) { push_storage(c, VK_PIPELINE_BIND_POINT_GRAPHICS); }
+    bool gpu_work(const char* what) {
+        if (dev.gpu_work_) return true;
+        fail(make_error(log_code::unsupported, std::string(what) + ": the application's device was made without what GPU "
+                                                                 "work needs (application_vulkan::gpu_work)"));
+        return false;
+    }
+    void execute(const draw_indexed_indirect_cmd& c) {
+        const vk_buffer* b = dev.buffers_.get(c.buffer);
+        if (!target || !pipeline_bound || !index_buffer || !b || !gpu_work("draw_indexed_indirect")) return;
+        vkCmdDrawIndexedIndirect(cmd, b->buffer, c.offset, c.draw_count, c.stride ? c.stride : sizeof(draw_indexed_arguments));
+        draws += c.draw_count;
+        ++indirect_draws;
+    }
+    void execute(const draw_indexed_indirect_count_cmd& c) {
+        const vk_buffer* b = dev.buffers_.get(c.buffer);
+        const vk_buffer* n = dev.buffers_.get(c.count_buffer);
+        if (!target || !pipeline_bound || !index_buffer || !b || !n || !gpu_work("draw_indexed_indirect_count")) return;
+        vkCmdDrawIndexedIndirectCount(cmd, b->buffer, c.offset, n->buffer, c.count_offset, c.max_draws,
+                                      c.stride ? c.stride : sizeof(draw_indexed_arguments));
+        ++indirect_draws;
+    }
+    // A storage buffer into set 2 at `point`, pushed (VK_KHR_push_descriptor): the walker pushes
+    // the compute scope's, a pass's recorder its draws'.
+    void push_storage(const bind_storage_cmd& c, VkPipelineBindPoint point) {
+        const vk_buffer* b = dev.buffers_.get(c.buffer);
+        if (!b) return;
+        if (!dev.push_descriptors_) {
+            fail(make_error(log_code::unsupported, "bind_storage: the application's device was made without what GPU work "
+                                                   "needs (application_vulkan::gpu_work)"));
+            return;
+        }
+        const VkDescriptorBufferInfo info{b->buffer, dev.ring_base(*b) + c.offset, c.size ? c.size : VK_WHOLE_SIZE};
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstBinding = c.slot;
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        write.pBufferInfo = &info;
+        dev.push_descriptors_(cmd, point, dev.pipeline_layout_, 2, 1, &write);
+        ++descriptor_binds;
     }
     void execute(const debug_group_begin_cmd& c) {
         if (!dev.begin_label_) return;

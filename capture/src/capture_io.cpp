@@ -18,13 +18,13 @@ using json = nlohmann::ordered_json;
 
 // The manifest names every enumeration by its value's name: readable, and a value outside the
 // list is an error instead of a cast.
-constexpr std::array buffer_kinds{"vertex", "index", "instance", "uniform"};
+constexpr std::array buffer_kinds{"vertex", "index", "instance", "uniform", "storage"};
 constexpr std::array buffer_usages{"static", "dynamic", "static_write_only", "dynamic_write_only", "dynamic_discardable",
                                  "mapped"};
 constexpr std::array texture_formats{"rgba8", "srgb8_alpha8", "depth32f", "rgba16f", "rgba32f", "r32f"};
 constexpr std::array texture_filters{"nearest", "linear", "linear_mipmap"};
-constexpr std::array semantics{"position", "normal", "uv", "color"};
-constexpr std::array vertex_types{"float2", "float3", "float4", "unorm8x4"};
+constexpr std::array semantics{"position", "normal", "uv", "color", "joints", "weights"};
+constexpr std::array vertex_types{"float2", "float3", "float4", "unorm8x4", "uint16x4", "uint1"};
 constexpr std::array primitives{"triangles", "lines"};
 constexpr std::array cull_modes{"none", "back", "front"};
 constexpr std::array compare_ops{"never", "less", "less_equal", "equal", "greater", "always"};
@@ -70,6 +70,10 @@ private:
         j["format"] = name_of(texture_formats, t.format);
         j["mipmaps"] = t.generate_mipmaps;
         j["data"] = range(t.pixels);
+    }
+    void add(json& j, const compute_pipeline_desc& p) {
+        j["name"] = p.name;
+        j["program"] = p.program;
     }
     void add(json& j, const pipeline_desc& p) {
         j["name"] = p.name;
@@ -246,6 +250,14 @@ result<resource_desc> read_texture(const field_reader& f) {
     return resource_desc(std::move(t));
 }
 
+result<resource_desc> read_compute_pipeline(const field_reader& f) {
+    compute_pipeline_desc p;
+    PACE_TRY(name, f.text("name"));
+    PACE_TRY(program, f.text("program"));
+    p.name = std::move(name), p.program = std::move(program);
+    return resource_desc(std::move(p));
+}
+
 result<resource_desc> read_pipeline(const field_reader& f) {
     pipeline_desc p;
     PACE_TRY(name, f.text("name"));
@@ -348,7 +360,7 @@ status check_references(const std::vector<resource>& resources, std::string_view
 
 std::string_view kind_name(const resource_desc& d) {
     constexpr std::array<const char*, std::variant_size_v<resource_desc>> names{
-        "buffer", "texture", "pipeline", "parameter_block", "render_target", "target_texture"};
+        "buffer", "texture", "pipeline", "parameter_block", "render_target", "target_texture", "compute_pipeline"};
     return names[d.index()];
 }
 
@@ -424,6 +436,7 @@ result<frame_capture> parse(std::string_view manifest, std::span<const std::byte
                                      : kind == "parameter_block" ? read_parameter_block(f)
                                      : kind == "render_target"   ? read_render_target(f)
                                      : kind == "target_texture"  ? read_target_texture(f)
+                                     : kind == "compute_pipeline" ? read_compute_pipeline(f)
                                                                  : result<resource_desc>(f.fail("unknown kind '" + kind + "'"));
         if (!desc) return desc.err();
         c.resources.push_back({handle, std::move(*desc)});

@@ -65,6 +65,12 @@ result<pipeline_handle> capturing_backend::create_pipeline(const pipeline_desc& 
     return made;
 }
 
+result<pipeline_handle> capturing_backend::create_compute_pipeline(const compute_pipeline_desc& d) {
+    auto made = inner_->create_compute_pipeline(d);
+    if (made) add(pipeline_pool, as_captured(*made), d);
+    return made;
+}
+
 // A capture replays on a backend made afresh, which knows the built-in programs only: a frame
 // drawn with an application's program replays once the application makes it there too.
 status capturing_backend::create_program(const program_desc& d) { return inner_->create_program(d); }
@@ -186,6 +192,20 @@ void capturing_backend::take_mapped(const command_stream& s) {
     });
 }
 
+// What GPU work wrote into storage buffers reaches no call or command either: as the captured
+// frame starts, each storage buffer's bytes are read back from the device (where it has any).
+void capturing_backend::take_storage() {
+    for (auto& [order, r] : live_) {
+        auto* b = std::get_if<buffer_record>(&r.desc);
+        if (!b || b->kind != buffer_kind::storage) continue;
+        if (auto bytes = inner_->read_buffer({r.handle.index, r.handle.generation}, 0, 0); bytes && bytes->size() == b->bytes.size())
+            b->bytes = std::move(*bytes);
+    }
+}
+
+result<std::vector<std::byte>> capturing_backend::read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
+    return inner_->read_buffer(h, offset, size);
+}
 result<image_rgba8> capturing_backend::read_pixels(render_target_handle target) { return inner_->read_pixels(target); }
 backend_counters capturing_backend::counters() const { return inner_->counters(); }
 std::vector<named_count> capturing_backend::details() const { return inner_->details(); }
@@ -248,6 +268,7 @@ void capturing_backend::take_used() {
 status capturing_backend::run(const command_stream& s, bool ends_frame) {
     const bool taking = !done_ && frame_ == frame_target_;
     if (taking) {
+        if (capture_.stream.empty()) take_storage();  // the frame's first part: nothing of it ran yet
         capture_.stream.append(s);
         take_mapped(s);
     }

@@ -38,6 +38,8 @@ status replayer::make(const resource& r) {
                                                                .pixels = d.pixels}));
             } else if constexpr (std::is_same_v<D, pipeline_desc>) {
                 return keep(pipeline_pool, backend_.create_pipeline(d));
+            } else if constexpr (std::is_same_v<D, compute_pipeline_desc>) {
+                return keep(pipeline_pool, backend_.create_compute_pipeline(d));
             } else if constexpr (std::is_same_v<D, parameter_block_record>) {
                 parameter_block_desc p{.name = d.name, .constants = d.constants};
                 for (const parameter_texture& t : d.textures)

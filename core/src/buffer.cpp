@@ -7,6 +7,9 @@ result<std::uint64_t> checked_size(const buffer_desc& d) {
     if (size == 0) return make_error(log_code::invalid_argument, "buffer '" + d.name + "': size is 0");
     if (d.initial_data.size() > size)
         return make_error(log_code::invalid_argument, "buffer '" + d.name + "': initial data larger than size");
+    // A ring's regions move from frame to frame under the shaders that write them.
+    if (d.kind == buffer_kind::storage && d.usage == buffer_usage::dynamic_discardable)
+        return make_error(log_code::invalid_argument, "buffer '" + d.name + "': a storage buffer is not dynamic_discardable");
     return size;
 }
 

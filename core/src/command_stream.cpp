@@ -94,7 +94,7 @@ std::size_t command_stream::command_count() const {
 
 std::uint64_t command_stream::hash() const {
     std::uint64_t h = fnv_offset;
-    dispatch(*this, [&](const auto& c) {
+    pace::dispatch(*this, [&](const auto& c) {
         h = fnv1a_value(static_cast<std::uint16_t>(c.type), h);
         visit_fields(c, field_hasher{*this, h});
     });
@@ -104,7 +104,7 @@ std::uint64_t command_stream::hash() const {
 void replay(const command_stream& from, command_stream& to) { replay(from, 0, from.command_bytes(), to); }
 
 void replay(const command_stream& from, std::size_t begin, std::size_t end, command_stream& to) {
-    dispatch(from, begin, end, [&](auto c) {
+    pace::dispatch(from, begin, end, [&](auto c) {
         visit_fields(c, [&](const char*, auto& v) {
             if constexpr (std::is_same_v<std::remove_cvref_t<decltype(v)>, blob>) v = to.add_data(from.data(v));
         });
@@ -134,7 +134,7 @@ result<command_stream> command_stream::from_arenas(std::vector<std::byte> comman
     raw.commands_ = std::move(commands);
     raw.data_ = std::move(data);
     std::string bad;
-    dispatch(raw, [&](const auto& c) {
+    pace::dispatch(raw, [&](const auto& c) {
         visit_fields(c, [&](const char* field, const auto& v) {
             if constexpr (std::is_same_v<std::remove_cvref_t<decltype(v)>, blob>) {
                 if (bad.empty() && (v.offset > raw.data_.size() || v.size > raw.data_.size() - v.offset))

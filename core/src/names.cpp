@@ -1,4 +1,5 @@
 // Names of the enumerations that appear in messages, dumps and reports.
+#include "pace/barrier.hpp"
 #include "pace/buffer.hpp"
 #include "pace/commands.hpp"
 #include "pace/material.hpp"
@@ -24,6 +25,20 @@ std::string_view name(std::uint8_t context) {
 }  // namespace material_context
 
 
+std::string access::to_string(std::uint32_t bits) {
+    static constexpr const char* names[] = {"compute_read", "compute_write", "indirect", "vertex_input", "graphics_read",
+                                            "transfer"};
+    std::string out;
+    auto add = [&](std::string_view name) {
+        if (!out.empty()) out.push_back('|');
+        out.append(name);
+    };
+    for (std::uint32_t i = 0; i < std::size(names); ++i)
+        if (bits & (1u << i)) add(names[i]);
+    if (bits & ~all) add("unknown");
+    return out.empty() ? "none" : out;
+}
+
 std::string_view to_string(buffer_usage usage) {
     switch (usage) {
         case buffer_usage::static_: return "static";
@@ -42,6 +57,7 @@ std::string_view to_string(buffer_kind kind) {
         case buffer_kind::index: return "index";
         case buffer_kind::instance: return "instance";
         case buffer_kind::uniform: return "uniform";
+        case buffer_kind::storage: return "storage";
     }
     return "unknown";
 }

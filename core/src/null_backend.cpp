@@ -65,6 +65,10 @@ public:
         if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
         return pipelines_.insert(d.format);
     }
+    result<pipeline_handle> create_compute_pipeline(const compute_pipeline_desc& d) override {
+        if (d.program.empty()) return make_error(log_code::invalid_argument, "compute pipeline '" + d.name + "': no program");
+        return pipelines_.insert(vertex_format{});
+    }
     result<vertex_format> pipeline_vertex_format(pipeline_handle h) override {
         const vertex_format* f = pipelines_.get(h);
         if (!f) return not_live(pipelines_.state(h), "pipeline_vertex_format", "pipeline", h);
@@ -136,6 +140,17 @@ public:
     status execute_part(const command_stream& part) override { return run(part); }
     status finish() override { return {}; }
 
+    // Only a mapped buffer holds bytes here: nothing on the null device writes the others.
+    result<std::vector<std::byte>> read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) override {
+        const buffer_record* b = buffers_.get(h);
+        if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
+        if (!b->bytes)
+            return make_error(log_code::unsupported, "read_buffer: the null backend runs no GPU work, so buffer '" + b->name +
+                                                         "' (" + std::string(to_string(b->usage)) + ") has no contents to read");
+        if (status s = check_update(b->name, b->size, offset, size); !s) return s.err();
+        const std::byte* from = b->bytes.get() + offset;
+        return std::vector<std::byte>(from, from + (size ? size : b->size - offset));
+    }
     result<image_rgba8> read_pixels(render_target_handle) override {
         return make_error(log_code::unsupported, "the null backend draws nothing, so it has no pixels to read");
     }

@@ -56,6 +56,7 @@ struct buffer_info {
     std::uint64_t size;
     buffer_usage usage;
     std::string name;
+    buffer_kind kind = buffer_kind::vertex;
 };
 struct texture_info {
     bool owned_by_target;
@@ -76,6 +77,7 @@ struct parameters_info {
 struct pipeline_info {
     std::string name, program;
     std::optional<std::uint32_t> constants_size, textures;
+    bool compute = false;
 };
 
 std::string dims(std::uint32_t w, std::uint32_t h) { return std::to_string(w) + "x" + std::to_string(h); }
@@ -114,7 +116,7 @@ private:
         auto size = checked_size(d);
         if (!size) return report(size.err());
         auto h = inner_->create_buffer(d);
-        if (h) buffers_.add(*h, {*size, d.usage, d.name});
+        if (h) buffers_.add(*h, {*size, d.usage, d.name, d.kind});
         return h;
     }
     result<texture_handle> checked_create_texture(const texture_desc& d) {
@@ -140,6 +142,15 @@ private:
         auto h = inner_->create_pipeline(d);
         if (!h) return h;
         pipeline_info info{d.name, d.program, {}, {}};
+        if (auto it = programs_.find(d.program); it != programs_.end())
+            info.constants_size = it->second.constants_size, info.textures = it->second.textures;
+        pipelines_.add(*h, std::move(info));
+        return h;
+    }
+    result<pipeline_handle> checked_create_compute_pipeline(const compute_pipeline_desc& d) {
+        auto h = inner_->create_compute_pipeline(d);
+        if (!h) return h;
+        pipeline_info info{d.name, d.program, {}, {}, true};
         if (auto it = programs_.find(d.program); it != programs_.end())
             info.constants_size = it->second.constants_size, info.textures = it->second.textures;
         pipelines_.add(*h, std::move(info));
@@ -277,6 +288,20 @@ private:
         if (b.usage != buffer_usage::mapped) return report(not_mapped(b.name, b.usage));
         return inner_->map_buffer(h);
     }
+    result<std::vector<std::byte>> checked_read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
+        status s;
+        if (!live(buffers_, h, "read_buffer", "buffer", s)) return s.err();
+        const buffer_info& b = *buffers_.get(h);
+        const std::uint64_t n = size ? size : (offset <= b.size ? b.size - offset : 0);
+        if (offset > b.size || n > b.size - offset)
+            return report(make_error(log_code::validate_buffer_offset, "read_buffer: bytes " + std::to_string(offset) + " to " +
+                                                                           std::to_string(offset + n) + " of buffer '" + b.name +
+                                                                           "' (" + std::to_string(b.size) + " bytes)"));
+        if (frame_open_)
+            return report(make_error(log_code::validate_read_in_frame,
+                                     "read_buffer: a frame is open (handed over in parts); read between frames"));
+        return inner_->read_buffer(h, offset, n);
+    }
     result<image_rgba8> checked_read_pixels(render_target_handle t) {
         status s;
         if (t.valid() && !live(targets_, t, "read_pixels", "render target", s)) return s.err();
@@ -317,6 +342,7 @@ private:
         const buffer_info* instances = nullptr;
         std::uint64_t instance_offset = 0;
         int groups = 0, groups_at_pass = 0;
+        const pipeline_info* compute = nullptr;  // outside passes: the bound compute pipeline
     };
     struct checker;
 
@@ -392,6 +418,7 @@ struct validating_backend::checker {
             w = t.width;
             h = t.height;
         }
+        // A pass starts with nothing bound, and ends the compute scope's bindings too.
         f = frame_state{.in_pass = true, .target_width = w, .target_height = h, .groups = f.groups, .groups_at_pass = f.groups};
         return true;
     }
@@ -415,6 +442,12 @@ struct validating_backend::checker {
         if (!in_pass(c.type)) return false;
         f.pipeline = live(v.pipelines_, c.pipeline, "bind_pipeline", "pipeline");
         f.program = f.pipeline ? v.pipelines_.get(c.pipeline) : nullptr;
+        if (f.program && f.program->compute) {
+            f.pipeline = false;
+            f.program = nullptr;
+            return fail(log_code::validate_pipeline_kind, "bind_pipeline: '" + v.pipelines_.get(c.pipeline)->name +
+                                                              "' is a compute pipeline; bind it with bind_compute_pipeline");
+        }
         return f.pipeline;
     }
     bool check(const bind_vertex_buffer_cmd& c) {
@@ -442,19 +475,20 @@ struct validating_backend::checker {
         f.index_size = size;
         return true;
     }
+    // Outside a pass, for the compute work that follows.
     bool check(const bind_parameters_cmd& c) {
-        if (!in_pass(c.type) || !live(v.parameters_, c.parameters, "bind_parameters", "parameter block")) return false;
+        if (!live(v.parameters_, c.parameters, "bind_parameters", "parameter block")) return false;
         for (texture_handle t : v.parameters_.get(c.parameters)->textures)
             if (!live(v.textures_, t, "bind_parameters", "texture of the block")) return false;
         f.parameters = v.parameters_.get(c.parameters);
         return true;
     }
     // The bound block gives the program what its program_desc says it reads.
-    bool parameters_fit() {
+    bool parameters_fit(command_type t) {
         if (!f.program || !f.parameters) return true;
         const pipeline_info& p = *f.program;
         const parameters_info& b = *f.parameters;
-        const std::string who = "draw_indexed: pipeline '" + p.name + "' (program '" + p.program + "') reads ";
+        const std::string who = std::string(to_string(t)) + ": pipeline '" + p.name + "' (program '" + p.program + "') reads ";
         if (p.constants_size && b.constants_size < *p.constants_size)
             return fail(log_code::validate_parameters_mismatch, who + std::to_string(*p.constants_size) +
                                                                     " bytes of material constants; parameter block '" + b.name +
@@ -473,8 +507,9 @@ struct validating_backend::checker {
         f.instance_offset = c.offset;
         return true;
     }
+    // Outside a pass, for the compute work that follows; a pass sets its own.
     bool check(const set_pass_constants_cmd& c) {
-        if (!in_pass(c.type) || !outside_range(c.type)) return false;
+        if (!outside_range(c.type)) return false;
         if (c.data.size == sizeof(pass_constants)) return true;
         return fail(log_code::validate_pass_constants_size, "set_pass_constants: " + std::to_string(c.data.size) +
                                                                 " bytes; the pass constants are " +
@@ -496,10 +531,7 @@ struct validating_backend::checker {
         return true;
     }
     bool check(const draw_indexed_cmd& c) {
-        if (!in_pass(c.type)) return false;
-        if (!f.pipeline) return fail(log_code::validate_draw_without_pipeline, "draw_indexed with no pipeline bound");
-        if (!parameters_fit()) return false;
-        if (!f.index) return fail(log_code::validate_draw_without_index_buffer, "draw_indexed with no index buffer bound");
+        if (!drawable(c.type)) return false;
         const std::uint64_t end = f.index_offset + (std::uint64_t(c.first_index) + c.index_count) * f.index_size;
         if (end > f.index->size)
             return fail(log_code::validate_draw_index_range,
@@ -534,6 +566,129 @@ struct validating_backend::checker {
         return fail(log_code::validate_debug_group_unbalanced, "debug_group_end with no group of its own open");
     }
     bool check(const timestamp_cmd& c) { return outside_range(c.type); }
+
+    // --- GPU work -----------------------------------------------------------------------------
+    bool outside_pass(command_type t) {
+        if (!f.in_pass) return true;
+        return fail(log_code::validate_command_inside_pass,
+                    std::string(to_string(t)) + " inside a pass: compute work and barriers go between passes");
+    }
+    // A live storage buffer, or the error naming `where` and its kind.
+    const buffer_info* storage(buffer_handle h, const char* where) {
+        const buffer_info* b = buffer(h, where);
+        if (!b || b->kind == buffer_kind::storage) return b;
+        fail(log_code::validate_buffer_kind, std::string(where) + ": buffer '" + b->name + "' is a " +
+                                                 std::string(to_string(b->kind)) + " buffer; this takes a storage buffer");
+        return nullptr;
+    }
+    // `bytes` at `offset` (4-byte aligned) lie inside `b`.
+    bool records_in(const buffer_info& b, std::uint64_t offset, std::uint64_t bytes, const char* where, const char* what) {
+        if (offset % 4 != 0)
+            return fail(log_code::validate_buffer_offset, std::string(where) + ": offset " + std::to_string(offset) +
+                                                              " of buffer '" + b.name + "' is not a multiple of 4");
+        if (offset <= b.size && bytes <= b.size - offset) return true;
+        return fail(log_code::validate_indirect_range, std::string(where) + ": " + what + " at bytes " + std::to_string(offset) +
+                                                           " to " + std::to_string(offset + bytes) + " reach past buffer '" +
+                                                           b.name + "' (" + std::to_string(b.size) + " bytes)");
+    }
+    bool check(const bind_compute_pipeline_cmd& c) {
+        if (!outside_pass(c.type)) return false;
+        f.compute = nullptr;
+        if (!live(v.pipelines_, c.pipeline, "bind_compute_pipeline", "pipeline")) return false;
+        const pipeline_info* p = v.pipelines_.get(c.pipeline);
+        if (!p->compute)
+            return fail(log_code::validate_pipeline_kind, "bind_compute_pipeline: '" + p->name +
+                                                              "' is a graphics pipeline; bind it with bind_pipeline in a pass");
+        f.compute = p;
+        return true;
+    }
+    bool check(const bind_storage_cmd& c) {
+        if (c.slot >= max_storage_buffers)
+            return fail(log_code::validate_storage_binding, "bind_storage: slot " + std::to_string(c.slot) + "; slots are 0 to " +
+                                                                std::to_string(max_storage_buffers - 1));
+        const buffer_info* b = storage(c.buffer, "bind_storage");
+        if (!b) return false;
+        if (c.offset % storage_offset_alignment != 0)
+            return fail(log_code::validate_storage_binding, "bind_storage: offset " + std::to_string(c.offset) + " of buffer '" +
+                                                                b->name + "' is not a multiple of " +
+                                                                std::to_string(storage_offset_alignment));
+        const std::uint64_t end = c.size ? c.offset + c.size : c.offset + 1;
+        if (c.offset >= b->size || end > b->size)
+            return fail(log_code::validate_storage_binding, "bind_storage: bytes " + std::to_string(c.offset) + " to " +
+                                                                std::to_string(c.size ? end : b->size) + " of buffer '" +
+                                                                b->name + "' (" + std::to_string(b->size) + " bytes)");
+        return true;
+    }
+    bool dispatchable(command_type t) {
+        if (!outside_pass(t)) return false;
+        if (f.compute) return true;
+        return fail(log_code::validate_dispatch, std::string(to_string(t)) + " with no compute pipeline bound");
+    }
+    bool check(const dispatch_cmd& c) {
+        if (!dispatchable(c.type)) return false;
+        if (c.x <= max_dispatch_groups && c.y <= max_dispatch_groups && c.z <= max_dispatch_groups) return true;
+        return fail(log_code::validate_dispatch, "dispatch: " + std::to_string(c.x) + "x" + std::to_string(c.y) + "x" +
+                                                     std::to_string(c.z) + " workgroups; each side takes at most " +
+                                                     std::to_string(max_dispatch_groups));
+    }
+    bool check(const dispatch_indirect_cmd& c) {
+        if (!dispatchable(c.type)) return false;
+        const buffer_info* b = storage(c.buffer, "dispatch_indirect");
+        return b && records_in(*b, c.offset, sizeof(dispatch_arguments), "dispatch_indirect", "its arguments");
+    }
+    // What every indexed draw needs bound; `where` names the draw command.
+    bool drawable(command_type t) {
+        if (!in_pass(t)) return false;
+        const std::string where(to_string(t));
+        if (!f.pipeline) return fail(log_code::validate_draw_without_pipeline, where + " with no pipeline bound");
+        if (!parameters_fit(t)) return false;
+        if (!f.index) return fail(log_code::validate_draw_without_index_buffer, where + " with no index buffer bound");
+        return true;
+    }
+    bool indirect_records(const buffer_info& b, std::uint64_t offset, std::uint32_t draws, std::uint32_t stride,
+                          const char* where) {
+        if (stride != 0 && (stride < sizeof(draw_indexed_arguments) || stride % 4 != 0))
+            return fail(log_code::validate_indirect_range, std::string(where) + ": stride " + std::to_string(stride) +
+                                                               "; 0 or a multiple of 4 of at least " +
+                                                               std::to_string(sizeof(draw_indexed_arguments)));
+        if (draws > max_indirect_draws)
+            return fail(log_code::validate_indirect_range, std::string(where) + ": " + std::to_string(draws) +
+                                                               " draws; one command takes at most " +
+                                                               std::to_string(max_indirect_draws));
+        const std::uint64_t step = stride ? stride : sizeof(draw_indexed_arguments);
+        const std::uint64_t bytes = draws ? (draws - 1) * step + sizeof(draw_indexed_arguments) : 0;
+        return records_in(b, offset, bytes, where, "its draw records");
+    }
+    bool check(const draw_indexed_indirect_cmd& c) {
+        if (!drawable(c.type)) return false;
+        const buffer_info* b = storage(c.buffer, "draw_indexed_indirect");
+        return b && indirect_records(*b, c.offset, c.draw_count, c.stride, "draw_indexed_indirect");
+    }
+    bool check(const draw_indexed_indirect_count_cmd& c) {
+        if (!drawable(c.type)) return false;
+        const buffer_info* b = storage(c.buffer, "draw_indexed_indirect_count");
+        if (!b || !indirect_records(*b, c.offset, c.max_draws, c.stride, "draw_indexed_indirect_count")) return false;
+        const buffer_info* n = storage(c.count_buffer, "draw_indexed_indirect_count");
+        return n && records_in(*n, c.count_offset, 4, "draw_indexed_indirect_count", "its draw count");
+    }
+    bool check(const barrier_cmd& c) {
+        if (!outside_pass(c.type)) return false;
+        if (c.before == 0 || c.after == 0 || (c.before & ~access::all) || (c.after & ~access::all))
+            return fail(log_code::validate_barrier, "barrier from " + access::to_string(c.before) + " to " +
+                                                        access::to_string(c.after) +
+                                                        ": each side names one or more of access:: (barrier.hpp)");
+        return true;
+    }
+    bool check(const fill_buffer_cmd& c) {
+        if (!outside_pass(c.type)) return false;
+        const buffer_info* b = storage(c.buffer, "fill_buffer");
+        if (!b) return false;
+        const std::uint64_t size = c.size ? c.size : (c.offset <= b->size ? b->size - c.offset : 0);
+        if (size % 4 != 0)
+            return fail(log_code::validate_buffer_offset, "fill_buffer: " + std::to_string(size) + " bytes of buffer '" +
+                                                              b->name + "' is not a multiple of 4");
+        return records_in(*b, c.offset, size, "fill_buffer", "the bytes filled");
+    }
     bool check(const begin_range_cmd& c) {
         if (!in_pass(c.type)) return false;
         // A range binds everything it draws with.

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "pace/indirect.hpp"
 #include "pace/instance_record.hpp"
 #include "pace/parameter_block.hpp"
 #include "pace/pass_constants.hpp"
@@ -88,12 +89,21 @@ struct stage_source {
 
 status check_interface(const program_desc& d, const std::string& where, program_interface& io, const glslang::TProgram& p) {
     // Uniform blocks: set 0 binding 0 is the pass, set 1 binding 0 the material's constants.
+    // Storage blocks (reflected among them): set 2, bindings 0 to max_storage_buffers - 1.
     for (int i = 0; i < p.getNumUniformBlocks(); ++i) {
         const glslang::TObjectReflection& b = p.getUniformBlock(i);
         const glslang::TQualifier& q = b.getType()->getQualifier();
         const int set = q.hasSet() ? int(q.layoutSet) : 0;
         const int binding = b.getBinding();
-        if (set == 0 && binding == 0) {
+        if (q.storage == glslang::EvqBuffer) {
+            if (set != 2 || binding < 0 || binding >= int(max_storage_buffers))
+                return make_error(log_code::invalid_argument,
+                                  where + ": storage block '" + b.name + "' at set " + std::to_string(set) + ", binding " +
+                                      std::to_string(binding) + "; Pace binds storage buffers at set 2, bindings 0 to " +
+                                      std::to_string(max_storage_buffers - 1) + " (PACE_STORAGE)");
+            io.storage_slots |= 1u << binding;
+            if (!q.isReadOnly()) io.storage_writes |= 1u << binding;
+        } else if (set == 0 && binding == 0) {
             if (std::uint32_t(b.size) != sizeof(pass_constants))
                 return make_error(log_code::invalid_argument, where + ": its pass block '" + b.name + "' is " +
                                                                   std::to_string(b.size) + " bytes; Pace's pass constants are " +
@@ -141,17 +151,28 @@ status check_interface(const program_desc& d, const std::string& where, program_
 result<std::shared_ptr<const compiled_program>> compile_now(const program_desc& d) {
     const std::string where = "program '" + d.name + "'";
     if (d.name.empty()) return make_error(log_code::invalid_argument, "program: no name");
+    const bool compute = !d.compute_source.empty();
+    if (compute && (!d.vertex_source.empty() || !d.fragment_source.empty()))
+        return make_error(log_code::invalid_argument, where + ": a compute program has its compute stage alone");
     auto out = std::make_shared<compiled_program>();
     out->name = d.name;
-    auto vertex = splice(d.vertex_source, d.name + ".vert");
-    if (!vertex) return vertex.err();
-    auto fragment = splice(d.fragment_source, d.name + ".frag");
-    if (!fragment) return fragment.err();
-    out->vertex_glsl = *vertex;
-    out->fragment_glsl = *fragment;
+    std::vector<stage_source> stages;
+    if (compute) {
+        auto text = splice(d.compute_source, d.name + ".comp");
+        if (!text) return text.err();
+        out->compute_glsl = *text;
+        stages.push_back({EShLangCompute, d.name + ".comp", *text});
+    } else {
+        auto vertex = splice(d.vertex_source, d.name + ".vert");
+        if (!vertex) return vertex.err();
+        auto fragment = splice(d.fragment_source, d.name + ".frag");
+        if (!fragment) return fragment.err();
+        out->vertex_glsl = *vertex;
+        out->fragment_glsl = *fragment;
+        stages = {{EShLangVertex, d.name + ".vert", *vertex}, {EShLangFragment, d.name + ".frag", *fragment}};
+    }
 
     initialise_glslang();
-    const stage_source stages[] = {{EShLangVertex, d.name + ".vert", *vertex}, {EShLangFragment, d.name + ".frag", *fragment}};
     const auto messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules);
     std::vector<std::unique_ptr<glslang::TShader>> shaders;
     glslang::TProgram program;
@@ -179,8 +200,13 @@ result<std::shared_ptr<const compiled_program>> compile_now(const program_desc& 
     if (status s = check_interface(d, where, out->interface, program); !s) return s.err();
     glslang::SpvOptions options;
     options.disableOptimizer = true;  // as the build's glslangValidator compiles
-    glslang::GlslangToSpv(*program.getIntermediate(EShLangVertex), out->vertex_spirv, &options);
-    glslang::GlslangToSpv(*program.getIntermediate(EShLangFragment), out->fragment_spirv, &options);
+    if (compute) {
+        for (int i = 0; i < 3; ++i) out->interface.local_size[i] = std::uint32_t(program.getLocalSize(i));
+        glslang::GlslangToSpv(*program.getIntermediate(EShLangCompute), out->compute_spirv, &options);
+    } else {
+        glslang::GlslangToSpv(*program.getIntermediate(EShLangVertex), out->vertex_spirv, &options);
+        glslang::GlslangToSpv(*program.getIntermediate(EShLangFragment), out->fragment_spirv, &options);
+    }
     return std::shared_ptr<const compiled_program>(std::move(out));
 }
 
@@ -190,7 +216,7 @@ result<std::shared_ptr<const compiled_program>> compile_program(const program_de
     // One compile per distinct program in the process: tests and tools make many backends.
     static std::mutex mutex;
     static std::map<std::string, std::shared_ptr<const compiled_program>> cache;
-    const std::string key = d.name + '\0' + d.vertex_source + '\0' + d.fragment_source + '\0' +
+    const std::string key = d.name + '\0' + d.vertex_source + '\0' + d.fragment_source + '\0' + d.compute_source + '\0' +
                             std::to_string(d.constants_size.value_or(~0u)) + '\0' + std::to_string(d.textures.value_or(~0u));
     std::lock_guard lock(mutex);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
@@ -202,35 +228,46 @@ result<std::shared_ptr<const compiled_program>> compile_program(const program_de
 namespace {
 
 // A built-in program's stages: NAME.vert and NAME.frag, except that a skinned program
-// (skinned_NAME.vert) shades as NAME does, with NAME.frag, unless it has a fragment stage of its own.
-std::pair<const shader_source*, const shader_source*> built_in_stages(const std::string& name) {
-    const shader_source* vert = find_shader(name + ".vert");
-    const shader_source* frag = find_shader(name + ".frag");
+// (skinned_NAME.vert) shades as NAME does, with NAME.frag, unless it has a fragment stage of its
+// own; a compute program is NAME.comp.
+struct built_in {
+    const shader_source* vert = nullptr;
+    const shader_source* frag = nullptr;
+    const shader_source* comp = nullptr;
+    bool found() const { return comp || (vert && frag); }
+    program_desc desc(const std::string& name) const {
+        if (comp) return {.name = name, .compute_source = std::string(comp->text)};
+        return {.name = name, .vertex_source = std::string(vert->text), .fragment_source = std::string(frag->text)};
+    }
+};
+
+built_in built_in_stages(const std::string& name) {
+    built_in b{find_shader(name + ".vert"), find_shader(name + ".frag"), find_shader(name + ".comp")};
     constexpr std::string_view skinned = "skinned_";
-    if (vert && !frag && name.starts_with(skinned)) frag = find_shader(name.substr(skinned.size()) + ".frag");
-    return {vert, frag};
+    if (b.vert && !b.frag && name.starts_with(skinned)) b.frag = find_shader(name.substr(skinned.size()) + ".frag");
+    return b;
 }
 
 }  // namespace
 
 result<const compiled_program*> program_set::find(const std::string& name) {
     if (auto it = programs_.find(name); it != programs_.end()) return it->second.get();
-    const auto [vert, frag] = built_in_stages(name);
-    if (!vert || !frag) {
+    const built_in stages = built_in_stages(name);
+    if (!stages.found()) {
         std::string have;
         for (const shader_source& s : shader_sources())
-            if (s.name.ends_with(".vert")) have += (have.empty() ? "" : ", ") + std::string(s.name.substr(0, s.name.size() - 5));
+            for (std::string_view ext : {".vert", ".comp"})
+                if (s.name.ends_with(ext))
+                    have += (have.empty() ? "" : ", ") + std::string(s.name.substr(0, s.name.size() - ext.size()));
         return make_error(log_code::file_not_found, "no program '" + name + "' (built in: " + have + ")");
     }
-    auto built_in =
-        compile_program({.name = name, .vertex_source = std::string(vert->text), .fragment_source = std::string(frag->text)});
-    if (!built_in) return built_in.err();
-    return programs_.emplace(name, *built_in).first->second.get();
+    auto made = compile_program(stages.desc(name));
+    if (!made) return made.err();
+    return programs_.emplace(name, *made).first->second.get();
 }
 
 result<const compiled_program*> program_set::add(const program_desc& d) {
-    const auto [vert, frag] = built_in_stages(d.name);
-    if (programs_.count(d.name) || (vert && frag))
+    if (programs_.count(d.name) || built_in_stages(d.name).found())
         return make_error(log_code::invalid_argument, "program '" + d.name + "': a program of that name exists");
     auto made = compile_program(d);
     if (!made) return made.err();

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "pace/barrier.hpp"
 #include "pace/command_io.hpp"
 #include "pace/command_stream.hpp"
 
@@ -79,6 +80,44 @@ TEST(command_stream, text_dump_parses_back_to_the_same_hash) {
     EXPECT_NE(text.find("label=\"world pass\""), std::string::npos);
     EXPECT_NE(text.find("data=x:007f80ff"), std::string::npos);
     EXPECT_NE(text.find("clear_color=0.100000001,0.200000003,0.300000012,1"), std::string::npos);
+}
+
+// The GPU-work commands: dumped, parsed back and hashed like every other command.
+command_stream gpu_stream() {
+    command_stream s;
+    s.fill_buffer({.buffer = {5, 1}, .offset = 16, .size = 64, .value = 0xffffffffu});
+    s.barrier({.before = access::transfer, .after = access::compute_read | access::compute_write});
+    s.bind_compute_pipeline({.pipeline = {6, 1}});
+    s.bind_storage({.slot = 3, .buffer = {5, 1}, .offset = 256, .size = 512});
+    s.dispatch({.x = 4, .y = 2, .z = 1});
+    s.dispatch_indirect({.buffer = {5, 1}, .offset = 12});
+    s.barrier({.before = access::compute_write, .after = access::indirect | access::graphics_read});
+    s.begin_pass({});
+    s.bind_storage({.slot = 0, .buffer = {5, 1}});
+    s.draw_indexed_indirect({.buffer = {5, 1}, .offset = 40, .draw_count = 3, .stride = 32});
+    s.draw_indexed_indirect_count({.buffer = {5, 1}, .offset = 0, .count_buffer = {7, 2}, .count_offset = 8, .max_draws = 9});
+    s.end_pass({});
+    return s;
+}
+
+TEST(command_stream, gpu_work_commands_dump_parse_and_hash_like_the_others) {
+    const command_stream s = gpu_stream();
+    EXPECT_EQ(s.command_count(), 12u);
+    const std::string text = to_text(s);
+    auto parsed = parse_text(text);
+    ASSERT_TRUE(parsed.ok()) << parsed.err().message;
+    EXPECT_EQ(parsed->hash(), s.hash());
+    EXPECT_EQ(to_text(*parsed), text);
+    EXPECT_NE(text.find("dispatch x=4 y=2 z=1"), std::string::npos) << text;
+    EXPECT_NE(text.find("draw_indexed_indirect_count buffer=5:1 offset=0 count_buffer=7:2 count_offset=8 max_draws=9"),
+              std::string::npos)
+        << text;
+    command_stream other = gpu_stream();
+    other.barrier({.before = access::compute_write, .after = access::vertex_input});
+    EXPECT_NE(other.hash(), s.hash());
+    EXPECT_EQ(access::to_string(access::compute_write | access::indirect), "compute_write|indirect");
+    EXPECT_EQ(access::to_string(0), "none");
+    EXPECT_EQ(access::to_string(1u << 12), "unknown");
 }
 
 TEST(command_stream, replay_through_the_dispatcher_gives_the_same_hash) {

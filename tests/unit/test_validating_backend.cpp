@@ -3,6 +3,7 @@
 // nothing of its own).
 #include <gtest/gtest.h>
 
+#include "pace/barrier.hpp"
 #include "pace/null_backend.hpp"
 #include "pace/pass_constants.hpp"
 #include "pace/render_queue.hpp"
@@ -242,6 +243,139 @@ TEST(validating_backend, only_mapped_buffers_map_and_their_writes_land_in_place)
     ASSERT_TRUE(v.b->destroy(mapped).ok());
     EXPECT_FALSE(v.b->map_buffer(mapped).ok());  // stale
     EXPECT_TRUE(v.logs.saw(log_code::stale_handle));
+}
+
+
+// --- GPU work: compute, storage, indirect draws, barriers -----------------------------------
+
+struct validated_gpu : validated {
+    buffer_handle storage, small;
+    pipeline_handle compute;
+    validated_gpu() {
+        storage = *b->create_buffer({.name = "storage", .kind = buffer_kind::storage, .size = 1024});
+        small = *b->create_buffer({.name = "small", .kind = buffer_kind::storage, .size = 16});
+        compute = *b->create_compute_pipeline({.name = "cull", .program = "app.cull"});
+    }
+};
+
+TEST(validating_backend, valid_compute_work_and_indirect_draws_pass_untouched) {
+    validated_gpu v;
+    command_stream s;
+    s.fill_buffer({.buffer = v.storage, .value = 0});
+    s.barrier({.before = access::transfer, .after = access::compute_write});
+    s.set_pass_constants({.data = s.add_data(std::vector<std::byte>(sizeof(pass_constants)))});
+    s.bind_compute_pipeline({.pipeline = v.compute});
+    s.bind_storage({.slot = 0, .buffer = v.storage});
+    s.bind_storage({.slot = 7, .buffer = v.storage, .offset = 256, .size = 512});
+    s.dispatch({.x = 4, .y = 1, .z = 1});
+    s.dispatch_indirect({.buffer = v.storage, .offset = 1012});
+    s.barrier({.before = access::compute_write, .after = access::indirect | access::graphics_read});
+    v.open(s);
+    s.bind_storage({.slot = 0, .buffer = v.storage});
+    s.draw_indexed_indirect({.buffer = v.storage, .offset = 0, .draw_count = 51});  // 51 x 20 = 1020 bytes
+    s.draw_indexed_indirect({.buffer = v.storage, .offset = 0, .draw_count = 2, .stride = 32});
+    s.draw_indexed_indirect_count({.buffer = v.storage, .count_buffer = v.small, .count_offset = 12, .max_draws = 51});
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), codes{});
+    EXPECT_EQ(v.b->counters().errors, 0u);
+}
+
+TEST(validating_backend, compute_work_goes_between_passes_with_a_compute_pipeline) {
+    validated_gpu v;
+    command_stream s;
+    s.dispatch({.x = 1, .y = 1, .z = 1});                 // nothing bound
+    s.bind_compute_pipeline({.pipeline = v.pipeline});   // a graphics pipeline
+    s.bind_compute_pipeline({.pipeline = v.compute});
+    s.dispatch({.x = 65536, .y = 1, .z = 1});            // past the limit
+    s.begin_pass({});
+    s.bind_pipeline({.pipeline = v.compute});            // a compute pipeline drawn with
+    s.dispatch({.x = 1, .y = 1, .z = 1});                // inside a pass
+    s.barrier({.before = access::compute_write, .after = access::indirect});
+    s.fill_buffer({.buffer = v.storage});
+    s.end_pass({});
+    s.dispatch({.x = 1, .y = 1, .z = 1});                // the pass ended the compute scope's bindings
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_dispatch, log_code::validate_pipeline_kind, log_code::validate_dispatch,
+                               log_code::validate_pipeline_kind, log_code::validate_command_inside_pass,
+                               log_code::validate_command_inside_pass, log_code::validate_command_inside_pass,
+                               log_code::validate_dispatch}));
+}
+
+TEST(validating_backend, storage_bindings_take_storage_buffers_at_aligned_offsets_in_range) {
+    validated_gpu v;
+    command_stream s;
+    s.bind_storage({.slot = 8, .buffer = v.storage});
+    s.bind_storage({.slot = 0, .buffer = v.vertices});
+    s.bind_storage({.slot = 0, .buffer = v.storage, .offset = 16});
+    s.bind_storage({.slot = 0, .buffer = v.storage, .offset = 768, .size = 512});
+    s.bind_storage({.slot = 0, .buffer = v.storage, .offset = 1024});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_storage_binding, log_code::validate_buffer_kind,
+                               log_code::validate_storage_binding, log_code::validate_storage_binding,
+                               log_code::validate_storage_binding}));
+}
+
+TEST(validating_backend, indirect_records_lie_inside_their_buffers) {
+    validated_gpu v;
+    command_stream s;
+    v.open(s);
+    s.draw_indexed_indirect({.buffer = v.storage, .draw_count = 52});                   // 1040 bytes of 1024
+    s.draw_indexed_indirect({.buffer = v.storage, .offset = 2, .draw_count = 1});       // unaligned
+    s.draw_indexed_indirect({.buffer = v.storage, .draw_count = 2, .stride = 12});      // stride under a record
+    s.draw_indexed_indirect({.buffer = v.instances, .draw_count = 1});                  // not a storage buffer
+    s.draw_indexed_indirect_count({.buffer = v.storage, .count_buffer = v.small, .count_offset = 16, .max_draws = 1});
+    s.end_pass({});
+    s.dispatch_indirect({.buffer = v.small, .offset = 8});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_indirect_range, log_code::validate_buffer_offset,
+                               log_code::validate_indirect_range, log_code::validate_buffer_kind,
+                               log_code::validate_indirect_range, log_code::validate_dispatch}));
+}
+
+TEST(validating_backend, barriers_name_accesses_and_fills_cover_whole_words) {
+    validated_gpu v;
+    command_stream s;
+    s.barrier({.before = 0, .after = access::indirect});
+    s.barrier({.before = access::compute_write, .after = 1u << 9});
+    s.fill_buffer({.buffer = v.storage, .offset = 0, .size = 6});
+    s.fill_buffer({.buffer = v.storage, .offset = 1020, .size = 8});
+    s.fill_buffer({.buffer = v.vertices});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_barrier, log_code::validate_barrier, log_code::validate_buffer_offset,
+                               log_code::validate_indirect_range, log_code::validate_buffer_kind}));
+}
+
+TEST(validating_backend, buffers_are_read_back_in_range_between_frames) {
+    validated_gpu v;
+    const buffer_handle mapped =
+        *v.b->create_buffer({.name = "mapped", .kind = buffer_kind::storage, .usage = buffer_usage::mapped, .size = 64});
+    std::span<std::byte> bytes = *v.b->map_buffer(mapped);
+    for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = std::byte(i);
+    auto read = v.b->read_buffer(mapped, 8, 4);
+    ASSERT_TRUE(read.ok()) << read.err().message;
+    EXPECT_EQ(*read, (std::vector<std::byte>{std::byte(8), std::byte(9), std::byte(10), std::byte(11)}));
+    EXPECT_EQ(v.b->read_buffer(mapped, 0, 0)->size(), 64u);
+    auto past = v.b->read_buffer(mapped, 60, 8);
+    ASSERT_FALSE(past.ok());
+    EXPECT_EQ(past.err().code, log_code::validate_buffer_offset);
+    command_stream part;
+    part.fill_buffer({.buffer = v.storage});
+    ASSERT_TRUE(v.b->execute_part(part).ok());
+    auto in_frame = v.b->read_buffer(mapped, 0, 4);
+    ASSERT_FALSE(in_frame.ok());
+    EXPECT_EQ(in_frame.err().code, log_code::validate_read_in_frame);
+    (void)v.b->execute(command_stream{});
+    // The null device runs no GPU work: a buffer it does not hold in memory has nothing to read.
+    auto unheld = v.b->read_buffer(v.storage, 0, 4);
+    ASSERT_FALSE(unheld.ok());
+    EXPECT_EQ(unheld.err().code, log_code::unsupported);
+    v.logs.entries.clear();
+}
+
+TEST(validating_backend, a_storage_buffer_is_not_a_ring) {
+    validated_gpu v;
+    auto ring = v.b->create_buffer(
+        {.name = "ring_storage", .kind = buffer_kind::storage, .usage = buffer_usage::dynamic_discardable, .size = 64});
+    ASSERT_FALSE(ring.ok());
+    EXPECT_NE(ring.err().message.find("'ring_storage': a storage buffer is not dynamic_discardable"), std::string::npos)
+        << ring.err().message;
+    v.logs.entries.clear();
 }
 
 }  // namespace

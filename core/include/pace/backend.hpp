@@ -10,7 +10,9 @@
 #include <string_view>
 #include <vector>
 
+#include "pace/barrier.hpp"
 #include "pace/buffer.hpp"
+#include "pace/indirect.hpp"
 #include "pace/command_stream.hpp"
 #include "pace/image.hpp"
 #include "pace/parameter_block.hpp"

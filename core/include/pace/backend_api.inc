@@ -12,6 +12,8 @@
     X(result<buffer_handle>, create_buffer, (const buffer_desc& desc), (desc), )                                     \
     X(result<texture_handle>, create_texture, (const texture_desc& desc), (desc), )                                  \
     X(result<pipeline_handle>, create_pipeline, (const pipeline_desc& desc), (desc), )                               \
+    /* A pipeline of a compute program, bound by bind_compute_pipeline. */                                          \
+    X(result<pipeline_handle>, create_compute_pipeline, (const compute_pipeline_desc& desc), (desc), )               \
     /* The vertex format a pipeline reads: the scene checks a mesh drawn with it carries what it reads. */          \
     X(result<vertex_format>, pipeline_vertex_format, (pipeline_handle h), (h), )                                      \
     /* A program from GLSL 450 source, for pipelines to name; it lives as long as the backend. */                    \
@@ -31,6 +33,10 @@
       (h, offset, bytes), )                                                                                          \
     /* The bytes of a mapped buffer, to write in place from any thread; valid until it is destroyed. */             \
     X(result<std::span<std::byte>>, map_buffer, (buffer_handle h), (h), )                                            \
+    /* size bytes of a buffer from offset (size 0: to its end), as the device last wrote them: what */             \
+    /* compute work wrote, read back. Waits for the device first. Between frames only. */                            \
+    X(result<std::vector<std::byte>>, read_buffer, (buffer_handle h, std::uint64_t offset, std::uint64_t size),      \
+      (h, offset, size), )                                                                                           \
     /* The colour of a target (the default target for render_target_handle{}), RGBA8 in memory order. */             \
     X(result<image_rgba8>, read_pixels, (render_target_handle target), (target), )                                   \
     X(backend_counters, counters, (), (), const)                                                                     \

@@ -23,7 +23,10 @@ enum class buffer_usage : std::uint8_t {
     mapped,
 };
 
-enum class buffer_kind : std::uint8_t { vertex, index, instance, uniform };
+// What a buffer holds. A storage buffer is read and written by shaders (std430, bind_storage)
+// and may also hold indirect arguments, draw counts, vertices or instance records: what a
+// compute pass writes, a draw reads.
+enum class buffer_kind : std::uint8_t { vertex, index, instance, uniform, storage };
 
 std::string_view to_string(buffer_usage usage);
 std::string_view to_string(buffer_kind kind);

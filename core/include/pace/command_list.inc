@@ -34,6 +34,27 @@
 // only the pass's viewport, scissor and constants, so a backend may record it apart from the
 // rest (Vulkan: a secondary command buffer per range, recorded by workers side by side).
 #define PACE_FIELDS_begin_range(F) F(std::uint32_t, index)
+// GPU work (indirect.hpp, barrier.hpp). A compute pipeline is bound, and compute work
+// dispatched, outside passes; storage buffers are bound for the compute work outside passes and
+// for the draws inside (each scope binds its own). Indirect draws read their arguments, and the
+// count variant its draw count, from storage buffers.
+#define PACE_FIELDS_bind_compute_pipeline(F) F(pipeline_handle, pipeline)
+// size 0: from offset to the end of the buffer.
+#define PACE_FIELDS_bind_storage(F) \
+    F(std::uint32_t, slot) F(buffer_handle, buffer) F(std::uint64_t, offset) F(std::uint64_t, size)
+#define PACE_FIELDS_dispatch(F) F(std::uint32_t, x) F(std::uint32_t, y) F(std::uint32_t, z)
+#define PACE_FIELDS_dispatch_indirect(F) F(buffer_handle, buffer) F(std::uint64_t, offset)
+// stride 0: the records lie side by side (sizeof(draw_indexed_arguments)).
+#define PACE_FIELDS_draw_indexed_indirect(F) \
+    F(buffer_handle, buffer) F(std::uint64_t, offset) F(std::uint32_t, draw_count) F(std::uint32_t, stride)
+#define PACE_FIELDS_draw_indexed_indirect_count(F)                                                   \
+    F(buffer_handle, buffer) F(std::uint64_t, offset) F(buffer_handle, count_buffer) F(std::uint64_t, count_offset) \
+    F(std::uint32_t, max_draws) F(std::uint32_t, stride)
+// before, after: access:: bits.
+#define PACE_FIELDS_barrier(F) F(std::uint32_t, before) F(std::uint32_t, after)
+// Sets size bytes from offset (size 0: to the end) to the 32-bit value: counters zeroed.
+#define PACE_FIELDS_fill_buffer(F) \
+    F(buffer_handle, buffer) F(std::uint64_t, offset) F(std::uint64_t, size) F(std::uint32_t, value)
 
 #define PACE_COMMAND_LIST(X) \
     X(begin_pass)            \
@@ -51,4 +72,12 @@
     X(debug_group_begin)     \
     X(debug_group_end)       \
     X(timestamp)             \
-    X(begin_range)
+    X(begin_range)           \
+    X(bind_compute_pipeline) \
+    X(bind_storage)          \
+    X(dispatch)              \
+    X(dispatch_indirect)     \
+    X(draw_indexed_indirect) \
+    X(draw_indexed_indirect_count) \
+    X(barrier)               \
+    X(fill_buffer)

@@ -57,6 +57,14 @@ enum class log_level : std::uint8_t { debug, info, warning, error };
     X(validate_draw_index_range)                                                              \
     X(validate_draw_instance_range)                                                           \
     X(validate_debug_group_unbalanced)                                                        \
+    X(validate_command_inside_pass)                                                           \
+    X(validate_pipeline_kind)                                                                 \
+    X(validate_storage_binding)                                                               \
+    X(validate_buffer_kind)                                                                   \
+    X(validate_indirect_range)                                                                \
+    X(validate_dispatch)                                                                      \
+    X(validate_barrier)                                                                       \
+    X(validate_read_in_frame)                                                                 \
     X(backend_message)                                                                        \
     X(frame_info)
 

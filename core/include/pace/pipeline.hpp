@@ -33,6 +33,13 @@ struct pipeline_desc {
     bool has_depth = true;
 };
 
+// A compute pipeline: a compute program (program_desc::compute_source, or a built-in NAME.comp)
+// for dispatch and dispatch_indirect.
+struct compute_pipeline_desc {
+    std::string name;
+    std::string program;
+};
+
 // A stable hash of everything that makes two pipelines differ (the name is a label only).
 std::uint64_t pipeline_key(const pipeline_desc& desc);
 

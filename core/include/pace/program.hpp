@@ -1,6 +1,6 @@
-// Programs: a vertex and a fragment shader in GLSL 450, made by the application at run time
-// (backend::create_program) or built into Pace (shaders/). Pipelines name them
-// (pipeline_desc::program). What a program reads is reflected from its source and checked
+// Programs: a vertex and a fragment shader, or one compute shader, in GLSL 450, made by the
+// application at run time (backend::create_program) or built into Pace (shaders/). Pipelines
+// name them (pipeline_desc::program, compute_pipeline_desc::program). What a program reads is reflected from its source and checked
 // against what is declared here, against its pipelines' vertex formats and against the
 // parameter blocks drawn with it.
 #pragma once
@@ -18,6 +18,9 @@ struct program_desc {
     // locations, the instance record's inputs and the pass block.
     std::string vertex_source;
     std::string fragment_source;
+    // A compute program has this stage alone (vertex and fragment left empty); it reads the pass
+    // block, its parameter block and storage buffers (PACE_STORAGE), and compute pipelines name it.
+    std::string compute_source;
     // What the application means the program to read; the shaders' reflection must agree.
     // Left empty, whatever the shaders declare is taken (Pace's built-in programs).
     std::optional<std::uint32_t> constants_size;  // bytes of its material block (set 1, binding 0); 0: none

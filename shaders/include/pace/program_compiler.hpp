@@ -27,13 +27,18 @@ struct program_interface {
     std::vector<input> vertex_inputs;       // the vertex stage's located inputs
     std::uint32_t constants_size = 0;       // its material block (set 1, binding 0); 0: none read
     std::uint32_t texture_slots = 0;        // 1 + the highest sampler slot read; 0: none
+    std::uint32_t storage_slots = 0;        // bit s: storage buffer slot s (set 2, binding s) declared
+    std::uint32_t storage_writes = 0;       // bit s: slot s declared without readonly
+    std::uint32_t local_size[3] = {0, 0, 0};  // a compute program's workgroup size
 };
 
 struct compiled_program {
     std::string name;
-    std::string vertex_glsl, fragment_glsl;  // pace.glsl spliced in: what GL compiles
-    std::vector<std::uint32_t> vertex_spirv, fragment_spirv;  // for Vulkan 1.3
+    std::string vertex_glsl, fragment_glsl, compute_glsl;  // pace.glsl spliced in: what GL compiles
+    std::vector<std::uint32_t> vertex_spirv, fragment_spirv, compute_spirv;  // for Vulkan 1.3
     program_interface interface;
+
+    bool is_compute() const { return !compute_spirv.empty(); }
 };
 
 // Compiles and checks `desc`. Errors name the program, the stage's source ("wave.frag") and

@@ -3,6 +3,7 @@
 // get-proc-address, so the backend links no libGL and runs on OSMesa, Mesa's EGL or a vendor's.
 #define PACE_GL_FUNCTIONS(X)                                                      \
     X(PFNGLGETSTRINGPROC, GetString)                                              \
+    X(PFNGLGETSTRINGIPROC, GetStringi)                                            \
     X(PFNGLGETINTEGERVPROC, GetIntegerv)                                          \
     X(PFNGLGETINTEGER64VPROC, GetInteger64v)                                      \
     X(PFNGLGETERRORPROC, GetError)                                                \
@@ -91,4 +92,13 @@
     X(PFNGLDELETEQUERIESPROC, DeleteQueries)                                      \
     X(PFNGLQUERYCOUNTERPROC, QueryCounter)                                        \
     X(PFNGLGETQUERYOBJECTIVPROC, GetQueryObjectiv)                                \
-    X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)
+    X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)                          \
+    X(PFNGLBINDBUFFERPROC, BindBuffer)                                            \
+    X(PFNGLGETNAMEDBUFFERSUBDATAPROC, GetNamedBufferSubData)                      \
+    X(PFNGLCLEARNAMEDBUFFERSUBDATAPROC, ClearNamedBufferSubData)                  \
+    X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)                                  \
+    X(PFNGLDISPATCHCOMPUTEINDIRECTPROC, DispatchComputeIndirect)                  \
+    X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)                                      \
+    X(PFNGLMULTIDRAWELEMENTSINDIRECTPROC, MultiDrawElementsIndirect)              \
+    /* GL 4.6 core, ARB_indirect_parameters before it (checked at creation) */   \
+    X(PFNGLMULTIDRAWELEMENTSINDIRECTCOUNTARBPROC, MultiDrawElementsIndirectCountARB)

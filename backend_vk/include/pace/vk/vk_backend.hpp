@@ -31,6 +31,11 @@ struct application_vulkan {
     VkDevice device = VK_NULL_HANDLE;
     std::uint32_t queue_family = 0;
     VkQueue queue = VK_NULL_HANDLE;
+    // The device was also made with VK_KHR_push_descriptor, multiDrawIndirect, Vulkan 1.2's
+    // drawIndirectCount and 1.3's maintenance4: what compute, storage buffers and indirect draws
+    // need. Without them a stream
+    // that binds storage or draws indirectly is refused.
+    bool gpu_work = false;
 };
 result<std::unique_ptr<backend>> make_vk_backend_on(const backend_options& options, const application_vulkan& app);
 // One line per physical device, "--device N: NAME (Vulkan x.y)".

@@ -73,22 +73,26 @@ struct target_texture_record {
 };
 
 using resource_desc = std::variant<buffer_record, texture_record, pipeline_desc, parameter_block_record,
-                                   render_target_desc, target_texture_record>;
+                                   render_target_desc, target_texture_record, compute_pipeline_desc>;
 
 struct resource {
     captured_handle handle;
     resource_desc desc;
 };
 
-// "buffer", "texture", "pipeline", "parameter_block", "render_target", "target_texture".
+// "buffer", "texture", "pipeline", "parameter_block", "render_target", "target_texture",
+// "compute_pipeline".
 std::string_view kind_name(const resource_desc& d);
 
 // The backend's handle pools: a handle is unique within its pool. A texture taken from a target
-// is a texture; every other kind is its own pool, in resource_desc's order.
+// is a texture, a compute pipeline a pipeline; every other kind is its own pool, in
+// resource_desc's order.
 enum handle_pool : int { buffer_pool, texture_pool, pipeline_pool, parameter_block_pool, render_target_pool };
 
 inline handle_pool pool_of(const resource_desc& d) {
-    return std::holds_alternative<target_texture_record>(d) ? texture_pool : handle_pool(d.index());
+    if (std::holds_alternative<target_texture_record>(d)) return texture_pool;
+    if (std::holds_alternative<compute_pipeline_desc>(d)) return pipeline_pool;
+    return handle_pool(d.index());
 }
 
 // The pool of a handle type, or -1 for a type that is not a backend handle.

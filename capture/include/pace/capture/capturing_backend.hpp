@@ -47,6 +47,7 @@ private:
     void apply_updates(const command_stream& s);
     void take_used();
     void take_mapped(const command_stream& s);
+    void take_storage();
     status run(const command_stream& s, bool ends_frame);
 
     std::unique_ptr<backend> inner_;
