@@ -80,6 +80,7 @@ add_executable(pace_backend_tests
   backend/test_programs.cpp
   backend/test_float_textures.cpp
   backend/test_compute.cpp
+  backend/test_target_formats.cpp
   backend/test_app_objects.cpp
 )
 pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
@@ -100,6 +101,7 @@ add_library(pace_conformance STATIC
   conformance/scenes_passes.cpp
   conformance/scenes_crowd.cpp
   conformance/scenes_skinned.cpp
+  conformance/scenes_gpu.cpp
   conformance/suite.cpp
 )
 target_link_libraries(pace_conformance PUBLIC pace_test_support pace_compare pace_scenes)

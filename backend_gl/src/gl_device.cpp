@@ -196,8 +196,8 @@ result<image_rgba8> gl_device::read_pixels(render_target_handle target) {
                               "read_pixels: render target handle is not live");
     if (!t->color.valid()) return make_error(log_code::invalid_argument, "read_pixels: the target is depth-only");
     image_rgba8 img{t->width, t->height, std::vector<std::uint8_t>(std::size_t(t->width) * t->height * 4)};
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, t->fbo);
-    gl_.NamedFramebufferReadBuffer(t->fbo, GL_COLOR_ATTACHMENT0);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, t->read_fbo());
+    gl_.NamedFramebufferReadBuffer(t->read_fbo(), GL_COLOR_ATTACHMENT0);
     // Rows come back bottom row first: Pace's memory order (clip-space y = -1 at row 0).
     gl_.ReadPixels(0, 0, GLsizei(t->width), GLsizei(t->height), GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);

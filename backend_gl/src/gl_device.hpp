@@ -46,6 +46,10 @@ struct gl_target {
     texture_handle depth_texture;  // the same depth, for sampling
     std::uint32_t width = 0, height = 0;
     texture_format format = texture_format::rgba8;
+    // Multisampled: fbo draws into the multisample textures; resolve_fbo holds the colour texture
+    // the end of each pass resolves into.
+    GLuint resolve_fbo = 0, ms_color = 0, ms_depth = 0;
+    GLuint read_fbo() const { return resolve_fbo ? resolve_fbo : fbo; }
 };
 
 struct gl_parameters {
@@ -158,10 +162,14 @@ private:
 
     // resources
     result<gl_target> make_target(const render_target_desc& d);
+    void free_framebuffers(gl_target& t);  // its framebuffers and multisample textures (not the pool's textures)
     // Makes `t` again at the size its description gives beside the default target, keeping its
     // textures' handles (parameter blocks name them; GL resolves a handle at each bind).
     status rebuild_target(gl_target& t);
     GLuint sampler_for(const sampler_desc& s);
+    // Writes width x height texels at (x, y) of level 0, in the texture's format.
+    void upload_texels(const gl_texture& t, std::uint32_t x, std::uint32_t y, std::uint32_t width, std::uint32_t height,
+                       const void* texels);
     const gl_target* target_of(render_target_handle h);
     std::uint64_t ring_base(const gl_buffer& b) const;
 

@@ -139,6 +139,12 @@ struct gl_executor {
         }
     }
     void execute(const end_pass_cmd&) {
+        // A multisampled target's samples resolve into its colour texture.
+        if (st.target && st.target->resolve_fbo) {
+            const GLint w = GLint(st.target->width), h = GLint(st.target->height);
+            set_flag(st.scissor, 0, GL_SCISSOR_TEST);  // the blit honours the scissor
+            gl.BlitNamedFramebuffer(st.target->fbo, st.target->resolve_fbo, 0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        }
         d.pass_timer({}, false);
         gl.PopDebugGroup();
         d.frame_.in_pass = false;
@@ -326,6 +332,17 @@ struct gl_executor {
         if (c.after & access::vertex_input) bits |= GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_ELEMENT_ARRAY_BARRIER_BIT;
         if (c.after & access::transfer) bits |= GL_BUFFER_UPDATE_BARRIER_BIT;
         if (bits) gl.MemoryBarrier(bits);
+    }
+    // GL orders an update after the draws before it: they read the old contents.
+    void execute(const update_parameters_cmd& c) {
+        const gl_parameters* p = d.parameters_.get(c.parameters);
+        if (!p || !p->constants.buffer) return;
+        gl.NamedBufferSubData(p->constants.buffer, GLintptr(p->constants.offset), GLsizeiptr(c.data.size),
+                              stream.data(c.data).data());
+    }
+    void execute(const update_texture_cmd& c) {
+        if (const gl_texture* t = d.textures_.get(c.texture))
+            d.upload_texels(*t, c.x, c.y, c.width, c.height, stream.data(c.data).data());
     }
     void execute(const fill_buffer_cmd& c) {
         const gl_buffer* b = d.buffers_.get(c.buffer);

@@ -1,4 +1,5 @@
 // Buffers, textures, samplers, render targets and parameter blocks.
+#include <algorithm>
 #include <cstring>
 
 #include "pace/handle_error.hpp"
@@ -18,6 +19,8 @@ GLenum internal_format(texture_format f) {
         case texture_format::rgba16f: return GL_RGBA16F;
         case texture_format::rgba32f: return GL_RGBA32F;
         case texture_format::r32f: return GL_R32F;
+        case texture_format::r32ui: return GL_R32UI;
+        case texture_format::depth24_stencil8: return GL_DEPTH24_STENCIL8;
     }
     return GL_RGBA8;
 }
@@ -31,6 +34,8 @@ std::pair<GLenum, GLenum> upload_format(texture_format f) {
         case texture_format::rgba16f: return {GL_RGBA, GL_HALF_FLOAT};
         case texture_format::rgba32f: return {GL_RGBA, GL_FLOAT};
         case texture_format::r32f: return {GL_RED, GL_FLOAT};
+        case texture_format::r32ui: return {GL_RED_INTEGER, GL_UNSIGNED_INT};
+        case texture_format::depth24_stencil8: return {GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8};
     }
     return {GL_RGBA, GL_UNSIGNED_BYTE};
 }
@@ -178,12 +183,17 @@ result<texture_handle> gl_device::create_texture(const texture_desc& d) {
     const std::uint32_t levels = d.generate_mipmaps ? mip_levels(d.width, d.height) : 1;
     gl_.TextureStorage2D(t.name, GLsizei(levels), internal_format(d.format), GLsizei(d.width), GLsizei(d.height));
     if (!d.pixels.empty()) {
-        const auto [fmt, type] = upload_format(d.format);
-        gl_.TextureSubImage2D(t.name, 0, 0, 0, GLsizei(d.width), GLsizei(d.height), fmt, type, d.pixels.data());
+        upload_texels(t, 0, 0, d.width, d.height, d.pixels.data());
         if (levels > 1) gl_.GenerateTextureMipmap(t.name);
     }
     label(GL_TEXTURE, t.name, d.name);
     return textures_.insert(t);
+}
+
+void gl_device::upload_texels(const gl_texture& t, std::uint32_t x, std::uint32_t y, std::uint32_t width,
+                              std::uint32_t height, const void* texels) {
+    const auto [fmt, type] = upload_format(t.format);
+    gl_.TextureSubImage2D(t.name, 0, GLint(x), GLint(y), GLsizei(width), GLsizei(height), fmt, type, texels);
 }
 
 status gl_device::destroy(texture_handle h) {
@@ -219,30 +229,68 @@ result<gl_target> gl_device::make_target(const render_target_desc& d) {
     gl_target t;
     t.desc = d;
     t.width = w, t.height = h, t.format = d.color_format;
+    const bool multisampled = d.samples > 1;
+    // GL may give more samples than asked; Pace draws exactly the count asked, as Vulkan does,
+    // so a count the format does not list is refused.
+    if (multisampled) {
+        GLint counts = 0;
+        gl_.GetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal_format(d.color_format), GL_NUM_SAMPLE_COUNTS, 1, &counts);
+        std::vector<GLint> listed(std::size_t(std::max(counts, 0)));
+        if (counts > 0)
+            gl_.GetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal_format(d.color_format), GL_SAMPLES, counts, listed.data());
+        if (std::find(listed.begin(), listed.end(), GLint(d.samples)) == listed.end())
+            return make_error(log_code::unsupported, "render target '" + d.name + "': " + device_.name + " cannot draw " +
+                                                         std::to_string(d.samples) + " samples a pixel");
+    }
     gl_.CreateFramebuffers(1, &t.fbo);
+    // A multisampled target draws into multisample textures (fixed sample positions, as
+    // Vulkan's standard ones) and resolves into its colour texture, attached to resolve_fbo.
+    auto multisample = [&](GLenum format, const std::string& what) {
+        GLuint name = 0;
+        gl_.CreateTextures(GL_TEXTURE_2D_MULTISAMPLE, 1, &name);
+        gl_.TextureStorage2DMultisample(name, GLsizei(d.samples), format, GLsizei(w), GLsizei(h), GL_TRUE);
+        label(GL_TEXTURE, name, d.name + what);
+        return name;
+    };
     gl_texture color{0, w, h, d.color_format, true};
     if (d.has_color) {
         gl_.CreateTextures(GL_TEXTURE_2D, 1, &color.name);
         gl_.TextureStorage2D(color.name, 1, internal_format(d.color_format), GLsizei(w), GLsizei(h));
         label(GL_TEXTURE, color.name, d.name + ".color");
-        gl_.NamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, color.name, 0);
+        if (multisampled) {
+            t.ms_color = multisample(internal_format(d.color_format), ".color_samples");
+            gl_.NamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, t.ms_color, 0);
+            gl_.CreateFramebuffers(1, &t.resolve_fbo);
+            gl_.NamedFramebufferTexture(t.resolve_fbo, GL_COLOR_ATTACHMENT0, color.name, 0);
+            label(GL_FRAMEBUFFER, t.resolve_fbo, d.name + ".resolve");
+        } else {
+            gl_.NamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, color.name, 0);
+        }
     } else {
         // Depth only: no colour buffer to draw into or read from, or the framebuffer is incomplete.
         gl_.NamedFramebufferDrawBuffer(t.fbo, GL_NONE);
         gl_.NamedFramebufferReadBuffer(t.fbo, GL_NONE);
     }
-    gl_texture depth{0, w, h, texture_format::depth32f, true};
-    if (d.has_depth) {
+    gl_texture depth{0, w, h, d.depth_format, true};
+    // The depth attachment point of a depth format with stencil takes both.
+    const GLenum depth_point = d.depth_format == texture_format::depth24_stencil8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
+    if (d.has_depth && multisampled) {
+        t.ms_depth = multisample(internal_format(d.depth_format), ".depth_samples");
+        gl_.NamedFramebufferTexture(t.fbo, depth_point, t.ms_depth, 0);
+        t.depth = t.ms_depth;
+    } else if (d.has_depth) {
         gl_.CreateTextures(GL_TEXTURE_2D, 1, &depth.name);
-        gl_.TextureStorage2D(depth.name, 1, GL_DEPTH_COMPONENT32F, GLsizei(w), GLsizei(h));
+        gl_.TextureStorage2D(depth.name, 1, internal_format(d.depth_format), GLsizei(w), GLsizei(h));
         label(GL_TEXTURE, depth.name, d.name + ".depth");
-        gl_.NamedFramebufferTexture(t.fbo, GL_DEPTH_ATTACHMENT, depth.name, 0);
+        gl_.NamedFramebufferTexture(t.fbo, depth_point, depth.name, 0);
         t.depth = depth.name;
     }
     label(GL_FRAMEBUFFER, t.fbo, d.name);
-    const GLenum complete = gl_.CheckNamedFramebufferStatus(t.fbo, GL_FRAMEBUFFER);
+    GLenum complete = gl_.CheckNamedFramebufferStatus(t.fbo, GL_FRAMEBUFFER);
+    if (complete == GL_FRAMEBUFFER_COMPLETE && t.resolve_fbo)
+        complete = gl_.CheckNamedFramebufferStatus(t.resolve_fbo, GL_FRAMEBUFFER);
     if (complete != GL_FRAMEBUFFER_COMPLETE) {
-        gl_.DeleteFramebuffers(1, &t.fbo);
+        free_framebuffers(t);
         if (color.name) gl_.DeleteTextures(1, &color.name);
         if (depth.name) gl_.DeleteTextures(1, &depth.name);
         return make_error(log_code::device_creation_failed,
@@ -251,6 +299,13 @@ result<gl_target> gl_device::make_target(const render_target_desc& d) {
     if (color.name) t.color = textures_.insert(color);
     if (depth.name) t.depth_texture = textures_.insert(depth);
     return t;
+}
+
+void gl_device::free_framebuffers(gl_target& t) {
+    for (GLuint* fb : {&t.fbo, &t.resolve_fbo})
+        if (*fb) gl_.DeleteFramebuffers(1, fb), *fb = 0;
+    for (GLuint* tex : {&t.ms_color, &t.ms_depth})
+        if (*tex) gl_.DeleteTextures(1, tex), *tex = 0;
 }
 
 result<render_target_handle> gl_device::create_render_target(const render_target_desc& d) {
@@ -274,7 +329,7 @@ status gl_device::rebuild_target(gl_target& t) {
     }
     n.color = t.color;
     n.depth_texture = t.depth_texture;
-    gl_.DeleteFramebuffers(1, &t.fbo);
+    free_framebuffers(t);
     t = n;
     return {};
 }
@@ -316,7 +371,7 @@ status gl_device::destroy(render_target_handle h) {
     bind_context();
     gl_target* t = targets_.get(h);
     if (!t) return not_live(targets_.state(h), "render target", h);
-    gl_.DeleteFramebuffers(1, &t->fbo);
+    free_framebuffers(*t);
     for (texture_handle owned : {t->color, t->depth_texture})
         if (gl_texture* c = textures_.get(owned)) {
             gl_.DeleteTextures(1, &c->name);

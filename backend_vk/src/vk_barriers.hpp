@@ -1,7 +1,7 @@
 // Barriers that name the stages and accesses each image layout, or each of a command stream's
 // access:: bits, is used with, so a barrier waits only for the work that touched the memory and
 // blocks only the work that will.
-// Pace samples images in fragment shaders only; attachments are written by dynamic rendering;
+// Pace samples images in vertex, fragment and compute shaders; attachments are written by dynamic rendering;
 // transfers are uploads, mipmap blits, read-backs and the window's blit.
 #pragma once
 
@@ -50,12 +50,16 @@ inline layout_use use_of(VkImageLayout layout) {
             return {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT,
                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT};
         case VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL:
+        case VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL:
             return {VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT};
         case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL:
             // SHADER_READ rather than synchronization2's narrower SHADER_SAMPLED_READ: the same
-            // reads here, and the one the best-practices layer expects with this layout.
-            return {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT, VK_ACCESS_2_NONE};
+            // reads here, and the one the best-practices layer expects with this layout. Vertex
+            // shaders (bone palettes) and compute shaders sample too.
+            return {VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_READ_BIT, VK_ACCESS_2_NONE};
         case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL:
             return {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_ACCESS_2_NONE};
         case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL:

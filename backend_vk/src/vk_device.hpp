@@ -44,12 +44,20 @@ struct vk_buffer {
 struct vk_image {
     VkImage image = VK_NULL_HANDLE;
     VkImageView view = VK_NULL_HANDLE;
+    VkImageView depth_view = VK_NULL_HANDLE;  // depth and stencil: the depth aspect alone, for sampling
     vk_allocation memory;
     VkFormat format = VK_FORMAT_UNDEFINED;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     std::uint32_t width = 0, height = 0, levels = 1;
     VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;  // as of the latest recorded command
     bool owned_by_target = false;
+    VkImageView sampled_view() const { return depth_view ? depth_view : view; }
+    // The layout it is drawn into as an attachment.
+    VkImageLayout attachment_layout() const {
+        return aspect == VK_IMAGE_ASPECT_COLOR_BIT                             ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL
+               : aspect == (VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT) ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL
+                                                                                     : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    }
 };
 
 struct vk_target {
@@ -58,6 +66,17 @@ struct vk_target {
     texture_handle depth;  // absent when the target has no depth
     std::uint32_t width = 0, height = 0;
     texture_format format = texture_format::rgba8;
+    // Multisampled: what passes draw into; the colour resolves into `color` as each pass ends.
+    vk_image ms_color, ms_depth;
+};
+
+// The attachment formats and sample count of a target: what a pipeline and a secondary command
+// buffer drawing into it are made for (UNDEFINED colour or depth where it has none).
+struct vk_attachments {
+    VkFormat color = VK_FORMAT_UNDEFINED;
+    VkFormat depth = VK_FORMAT_UNDEFINED;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    auto operator<=>(const vk_attachments&) const = default;
 };
 
 struct vk_parameters {
@@ -70,8 +89,8 @@ struct vk_parameters {
 struct vk_pipeline_object {
     pipeline_desc desc;  // a compute pipeline's: its name and program only
     std::uint64_t key = 0;
-    // Built on first use for each (colour format, has depth) of the targets it draws into.
-    std::map<std::pair<VkFormat, bool>, VkPipeline> variants;
+    // Built on first use for each kind of target it draws into.
+    std::map<vk_attachments, VkPipeline> variants;
     VkPipeline compute = VK_NULL_HANDLE;  // a compute pipeline, built at creation
 };
 
@@ -150,7 +169,7 @@ public:
     // The attachment formats a pipeline or secondary drawing into `t` is built for: UNDEFINED
     // colour for a depth-only target.
     static VkFormat color_format(const vk_target& t) { return t.color.valid() ? color_format(t.format) : VK_FORMAT_UNDEFINED; }
-    static bool has_depth(const vk_target& t) { return t.depth.valid(); }
+    vk_attachments attachments_of(const vk_target& t);
     vk_window* window() { return window_.get(); }
 
 private:
@@ -170,7 +189,8 @@ private:
                                   VkMemoryPropertyFlags memory);
     void free_buffer(vk_buffer& b);
     result<vk_image> make_image(const std::string& name, std::uint32_t w, std::uint32_t h, std::uint32_t levels,
-                                VkFormat format, VkImageUsageFlags usage);
+                                VkFormat format, VkImageUsageFlags usage, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+    void free_target_images(vk_target& t);  // its multisample images (its textures are in the pool)
     void free_image(vk_image& img);
     VkSampler sampler_for(const sampler_desc& s);
     void transition(VkCommandBuffer cmd, vk_image& img, VkImageLayout to);
@@ -184,13 +204,13 @@ private:
     VkDeviceSize ring_base(const vk_buffer& b) const { return b.ring ? VkDeviceSize(frame_slot_) * b.size : 0; }
 
     result<VkShaderModule> module_for(const compiled_program& program, VkShaderStageFlagBits stage);
-    result<VkPipeline> variant(vk_pipeline_object& p, VkFormat color, bool depth);
+    result<VkPipeline> variant(vk_pipeline_object& p, const vk_attachments& a);
 
     void read_timers(vk_frame& f);
     void begin_frame();
     status run(const command_stream& stream);  // a frame's part, recorded into the open frame
     // The worker's next secondary, begun inside dynamic rendering with these attachment formats.
-    VkCommandBuffer next_secondary(vk_worker& w, VkFormat color, bool depth);
+    VkCommandBuffer next_secondary(vk_worker& w, const vk_attachments& a);
     // Records the pass's draw ranges (byte spans of the stream) side by side and executes them
     // into the primary in order; returns each range's recorder for its counts and errors.
     std::vector<vk_recorder> record_ranges(const command_stream& stream, vk_frame& f,

@@ -18,7 +18,14 @@ VkFormat vk_device::color_format(texture_format f) {
     return f == texture_format::srgb8_alpha8 ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
 }
 
-VkCommandBuffer vk_device::next_secondary(vk_worker& w, VkFormat color, bool depth) {
+vk_attachments vk_device::attachments_of(const vk_target& t) {
+    vk_attachments a{color_format(t), VK_FORMAT_UNDEFINED, VkSampleCountFlagBits(t.desc.samples)};
+    if (const vk_image* d = t.depth.valid() ? textures_.get(t.depth) : nullptr) a.depth = d->format;
+    if (t.ms_depth.image) a.depth = t.ms_depth.format;
+    return a;
+}
+
+VkCommandBuffer vk_device::next_secondary(vk_worker& w, const vk_attachments& a) {
     if (w.used == w.secondaries.size()) {
         VkCommandBuffer sec = VK_NULL_HANDLE;
         const VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, w.pool,
@@ -28,10 +35,10 @@ VkCommandBuffer vk_device::next_secondary(vk_worker& w, VkFormat color, bool dep
     }
     const VkCommandBuffer sec = w.secondaries[w.used++];
     VkCommandBufferInheritanceRenderingInfo rendering{VK_STRUCTURE_TYPE_COMMAND_BUFFER_INHERITANCE_RENDERING_INFO};
-    rendering.colorAttachmentCount = color == VK_FORMAT_UNDEFINED ? 0 : 1;
-    rendering.pColorAttachmentFormats = &color;
-    rendering.depthAttachmentFormat = depth ? VK_FORMAT_D32_SFLOAT : VK_FORMAT_UNDEFINED;
-    rendering.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    rendering.colorAttachmentCount = a.color == VK_FORMAT_UNDEFINED ? 0 : 1;
+    rendering.pColorAttachmentFormats = &a.color;
+    rendering.depthAttachmentFormat = a.depth;
+    rendering.rasterizationSamples = a.samples;
     const VkCommandBufferInheritanceInfo inheritance{VK_STRUCTURE_TYPE_COMMAND_BUFFER_INHERITANCE_INFO, &rendering};
     const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT |
@@ -51,13 +58,12 @@ std::vector<vk_recorder> vk_device::record_ranges(const command_stream& stream, 
     const std::size_t workers = std::min({n, std::size_t(max_recording_workers),
                                           std::size_t(std::max(1, tbb::this_task_arena::max_concurrency()))});
     std::vector<vk_recorder> recs(n, vk_recorder{*this});
-    const VkFormat color = color_format(*pass.target);
-    const bool depth = has_depth(*pass.target);
+    const vk_attachments attachments = attachments_of(*pass.target);
     parallel_for(std::size_t(0), workers, [&](std::size_t w) {
         for (std::size_t r = w; r < n; r += workers) {
             vk_recorder& rec = recs[r];
             rec.target = pass.target;
-            rec.start(next_secondary(f.workers[w], color, depth), pass.viewport, pass.scissor, pass_offset);
+            rec.start(next_secondary(f.workers[w], attachments), pass.viewport, pass.scissor, pass_offset);
             rec.stream = &stream;
             dispatch(stream, spans[r].first, spans[r].second, [&](const auto& c) {
                 ++rec.commands;
@@ -184,7 +190,7 @@ struct vk_executor {
         r.errors.clear();
     }
     VkCommandBuffer begin_secondary(vk_worker& w) {
-        VkCommandBuffer sec = d.next_secondary(w, vk_device::color_format(*rec.target), vk_device::has_depth(*rec.target));
+        VkCommandBuffer sec = d.next_secondary(w, d.attachments_of(*rec.target));
         ++d.vk_counts_.command_buffers;
         return sec;
     }
@@ -212,6 +218,10 @@ struct vk_executor {
         if (!target) target = &d.default_target_;
         fr.target_color = target->color.valid() ? d.textures_.get(target->color) : nullptr;
         vk_image* target_depth = target->depth.valid() ? d.textures_.get(target->depth) : nullptr;
+        // A multisampled target draws into its sample images and resolves into its colour.
+        const bool multisampled = target->ms_color.image != VK_NULL_HANDLE;
+        vk_image* draw_color = multisampled ? &target->ms_color : fr.target_color;
+        if (multisampled) target_depth = target->ms_depth.image ? &target->ms_depth : nullptr;
         fr.in_pass = true;
         fr.pass_offset.reset();
         const std::string name(stream.text(c.label));
@@ -222,16 +232,22 @@ struct vk_executor {
         const std::uint32_t q0 = timestamp(VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
         if (d.timestamps_) f.timed.push_back({name, {q0, q0}});
         if (fr.target_color) d.transition(cmd, *fr.target_color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
-        if (target_depth) d.transition(cmd, *target_depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+        if (multisampled) d.transition(cmd, *draw_color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+        if (target_depth) d.transition(cmd, *target_depth, target_depth->attachment_layout());
         VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        color.imageView = fr.target_color ? fr.target_color->view : VK_NULL_HANDLE;
+        color.imageView = draw_color ? draw_color->view : VK_NULL_HANDLE;
         color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        if (multisampled) {
+            color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+            color.resolveImageView = fr.target_color->view;
+            color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        }
         color.loadOp = (c.clear_flags & clear_color_bit) ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
         color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
         std::memcpy(color.clearValue.color.float32, glm::value_ptr(c.clear_color), 16);
         VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
         depth.imageView = target_depth ? target_depth->view : VK_NULL_HANDLE;
-        depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+        depth.imageLayout = target_depth ? target_depth->attachment_layout() : VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
         depth.loadOp = (c.clear_flags & clear_depth_bit) ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
         depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
         depth.clearValue.depthStencil = {c.clear_depth, 0};
@@ -258,8 +274,8 @@ struct vk_executor {
         // Render targets end ready to be sampled by later passes; the frame stays an attachment.
         if (rec.target != &d.default_target_) {
             if (fr.target_color) d.transition(cmd, *fr.target_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-            if (vk_image* dp = rec.target->depth.valid() ? d.textures_.get(rec.target->depth) : nullptr)
-                d.transition(cmd, *dp, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            vk_image* dp = rec.target->depth.valid() ? d.textures_.get(rec.target->depth) : nullptr;
+            if (dp && !rec.target->ms_color.image) d.transition(cmd, *dp, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         }
         if (d.end_label_) d.end_label_(cmd);
         fr.in_pass = false;
@@ -309,24 +325,10 @@ struct vk_executor {
             return;
         }
         // Through the frame's staging buffer, ordered before everything after it.
-        if (f.staging_used + bytes.size() > f.staging.size) {
-            // A bigger one; the old one holds this frame's earlier uploads, which the open
-            // command buffer still copies from, so it is retired, not freed.
-            auto s = d.make_buffer("pace.frame_staging", std::max<VkDeviceSize>(1 << 20, (f.staging.size + bytes.size()) * 2),
-                                   VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-            if (!s) {
-                fail(s.err());
-                return;
-            }
-            if (f.staging.buffer) f.retired_staging.push_back(f.staging);
-            f.staging = *s;
-            f.staging_used = 0;
-        }
-        std::memcpy(f.staging.memory.mapped + f.staging_used, bytes.data(), bytes.size());
-        const VkBufferCopy region{f.staging_used, c.offset, bytes.size()};
+        const auto from = stage(bytes);
+        if (!from) return;
+        const VkBufferCopy region{*from, c.offset, bytes.size()};
         vkCmdCopyBuffer(cmd, f.staging.buffer, b->buffer, 1, &region);
-        f.staging_used += (bytes.size() + 15) / 16 * 16;
         VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
         mb.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
         mb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
@@ -338,6 +340,58 @@ struct vk_executor {
                            VK_ACCESS_2_TRANSFER_WRITE_BIT;
         const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 1, &mb, 0, nullptr, 0, nullptr};
         vkCmdPipelineBarrier2(cmd, &dep);
+    }
+    // Copies bytes into the frame's staging buffer: where they are in it, or nothing (reported).
+    std::optional<VkDeviceSize> stage(std::span<const std::byte> bytes) {
+        if (f.staging_used + bytes.size() > f.staging.size) {
+            // A bigger one; the old one holds this frame's earlier uploads, which the open
+            // command buffer still copies from, so it is retired, not freed.
+            auto s = d.make_buffer("pace.frame_staging", std::max<VkDeviceSize>(1 << 20, (f.staging.size + bytes.size()) * 2),
+                                   VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+            if (!s) {
+                fail(s.err());
+                return std::nullopt;
+            }
+            if (f.staging.buffer) f.retired_staging.push_back(f.staging);
+            f.staging = *s;
+            f.staging_used = 0;
+        }
+        const VkDeviceSize at = f.staging_used;
+        std::memcpy(f.staging.memory.mapped + at, bytes.data(), bytes.size());
+        f.staging_used += (bytes.size() + 15) / 16 * 16;
+        return at;
+    }
+    void memory_barrier(VkPipelineStageFlags2 src_stages, VkAccessFlags2 src, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst) {
+        const VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2, nullptr, src_stages, src, dst_stages, dst};
+        const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 1, &mb, 0, nullptr, 0, nullptr};
+        vkCmdPipelineBarrier2(cmd, &dep);
+    }
+    static constexpr VkPipelineStageFlags2 shader_stages =
+        VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    // The block's uniform buffer is copied into in the stream's order: after the shaders before
+    // it read the old constants (frames still in flight included), before those after it read.
+    void execute(const update_parameters_cmd& c) {
+        const vk_parameters* p = d.parameters_.get(c.parameters);
+        if (!p) return;
+        const auto from = stage(stream.data(c.data));
+        if (!from) return;
+        memory_barrier(shader_stages, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        const VkBufferCopy region{*from, 0, c.data.size};
+        vkCmdCopyBuffer(cmd, f.staging.buffer, p->ubo, 1, &region);
+        memory_barrier(VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, shader_stages,
+                       VK_ACCESS_2_UNIFORM_READ_BIT);
+    }
+    void execute(const update_texture_cmd& c) {
+        vk_image* img = d.textures_.get(c.texture);
+        if (!img) return;
+        const auto from = stage(stream.data(c.data));
+        if (!from) return;
+        d.transition(cmd, *img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        const VkBufferImageCopy region{*from, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {std::int32_t(c.x), std::int32_t(c.y), 0},
+                                       {c.width, c.height, 1}};
+        vkCmdCopyBufferToImage(cmd, f.staging.buffer, img->image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        d.transition(cmd, *img, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     }
     void execute(const timestamp_cmd& c) {
         if (fr.in_pass) return;  // timestamps inside dynamic rendering would split it; the pass has its own

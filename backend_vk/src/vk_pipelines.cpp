@@ -162,10 +162,11 @@ status vk_device::destroy(pipeline_handle h) {
     return {};
 }
 
-result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, bool depth) {
+result<VkPipeline> vk_device::variant(vk_pipeline_object& p, const vk_attachments& k) {
     std::lock_guard lock(variants_mutex_);
-    const auto k = std::make_pair(color, depth);
     if (auto it = p.variants.find(k); it != p.variants.end()) return it->second;
+    const VkFormat color = k.color;
+    const bool depth = k.depth != VK_FORMAT_UNDEFINED;
     const pipeline_desc& d = p.desc;
     VkPipelineShaderStageCreateInfo stages[2]{};
     auto program = programs_.find(d.program);
@@ -202,7 +203,7 @@ result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, boo
     raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
     raster.lineWidth = 1.0f;
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    multisample.rasterizationSamples = k.samples;
     VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     ds.depthTestEnable = d.depth_test && depth;
     ds.depthWriteEnable = d.depth_write && depth;
@@ -228,7 +229,7 @@ result<VkPipeline> vk_device::variant(vk_pipeline_object& p, VkFormat color, boo
     VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
     rendering.colorAttachmentCount = color == VK_FORMAT_UNDEFINED ? 0 : 1;
     rendering.pColorAttachmentFormats = &color;
-    rendering.depthAttachmentFormat = depth ? VK_FORMAT_D32_SFLOAT : VK_FORMAT_UNDEFINED;
+    rendering.depthAttachmentFormat = k.depth;
 
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
     info.stageCount = 2;

@@ -76,7 +76,7 @@ struct vk_recorder {
         pipeline = index && target ? &dev.pipeline_objects_[*index] : nullptr;
         pipeline_bound = false;
         if (!pipeline) return;
-        auto v = dev.variant(*pipeline, vk_device::color_format(*target), vk_device::has_depth(*target));
+        auto v = dev.variant(*pipeline, dev.attachments_of(*target));
         if (!v) {  // building the pipeline for this target failed: the device's own error
             fail(v.err());
             pipeline = nullptr;

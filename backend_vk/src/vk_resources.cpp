@@ -20,6 +20,8 @@ VkFormat vk_format(texture_format f) {
         case texture_format::rgba16f: return VK_FORMAT_R16G16B16A16_SFLOAT;
         case texture_format::rgba32f: return VK_FORMAT_R32G32B32A32_SFLOAT;
         case texture_format::r32f: return VK_FORMAT_R32_SFLOAT;
+        case texture_format::r32ui: return VK_FORMAT_R32_UINT;
+        case texture_format::depth24_stencil8: return VK_FORMAT_D24_UNORM_S8_UINT;
     }
     return VK_FORMAT_R8G8B8A8_UNORM;
 }
@@ -144,18 +146,20 @@ status vk_device::destroy(buffer_handle h) {
 }
 
 result<vk_image> vk_device::make_image(const std::string& name, std::uint32_t w, std::uint32_t h, std::uint32_t levels,
-                                       VkFormat format, VkImageUsageFlags usage) {
+                                       VkFormat format, VkImageUsageFlags usage, VkSampleCountFlagBits samples) {
     vk_image img;
     img.format = format;
     img.width = w, img.height = h, img.levels = levels;
-    img.aspect = format == VK_FORMAT_D32_SFLOAT ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+    img.aspect = format == VK_FORMAT_D32_SFLOAT           ? VK_IMAGE_ASPECT_DEPTH_BIT
+                 : format == VK_FORMAT_D24_UNORM_S8_UINT ? VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT
+                                                         : VK_IMAGE_ASPECT_COLOR_BIT;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
     info.extent = {w, h, 1};
     info.mipLevels = levels;
     info.arrayLayers = 1;
-    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.samples = samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
@@ -176,6 +180,10 @@ result<vk_image> vk_device::make_image(const std::string& name, std::uint32_t w,
     view.format = format;
     view.subresourceRange = {img.aspect, 0, levels, 0, 1};
     vkCreateImageView(device_handle_, &view, nullptr, &img.view);
+    if (img.aspect == (VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT) && (usage & VK_IMAGE_USAGE_SAMPLED_BIT)) {
+        view.subresourceRange.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;  // a sampled view reads one aspect
+        vkCreateImageView(device_handle_, &view, nullptr, &img.depth_view);
+    }
     name_object(VK_OBJECT_TYPE_IMAGE, std::uint64_t(img.image), name);
     name_object(VK_OBJECT_TYPE_IMAGE_VIEW, std::uint64_t(img.view), name + ".view");
     return img;
@@ -184,6 +192,7 @@ result<vk_image> vk_device::make_image(const std::string& name, std::uint32_t w,
 void vk_device::free_image(vk_image& img) {
     if (!img.image) return;
     vkDestroyImageView(device_handle_, img.view, nullptr);
+    if (img.depth_view) vkDestroyImageView(device_handle_, img.depth_view, nullptr);
     vkDestroyImage(device_handle_, img.image, nullptr);
     memory_->free(img.memory);
     img.image = VK_NULL_HANDLE;
@@ -298,16 +307,48 @@ result<vk_target> vk_device::make_target(const render_target_desc& d) {
     vk_target t;
     t.desc = d;
     t.width = size.width, t.height = size.height, t.format = d.color_format;
+    const VkFormat depth_format = vk_format(d.depth_format);
+    if (d.has_depth) {
+        VkFormatProperties props{};
+        vkGetPhysicalDeviceFormatProperties(gpu_, depth_format, &props);
+        if (!(props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
+            return make_error(log_code::unsupported, "render target '" + d.name + "': " + gpu_props_.deviceName +
+                                                         " cannot draw into " + std::string(to_string(d.depth_format)));
+    }
+    const VkSampleCountFlagBits samples = VkSampleCountFlagBits(d.samples);
+    if (d.samples > 1) {
+        const VkSampleCountFlags can = gpu_props_.limits.framebufferColorSampleCounts & gpu_props_.limits.framebufferDepthSampleCounts;
+        if (!(can & samples))
+            return make_error(log_code::unsupported, "render target '" + d.name + "': " + gpu_props_.deviceName + " cannot draw " +
+                                                         std::to_string(d.samples) + " samples a pixel");
+        // The passes draw into these; the colour resolves into the target's colour texture.
+        auto ms_color = make_image(d.name + ".color_samples", t.width, t.height, 1, vk_format(d.color_format),
+                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, samples);
+        if (!ms_color) return ms_color.err();
+        t.ms_color = *ms_color;
+        if (d.has_depth) {
+            auto ms_depth = make_image(d.name + ".depth_samples", t.width, t.height, 1, depth_format,
+                                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples);
+            if (!ms_depth) {
+                free_target_images(t);
+                return ms_depth.err();
+            }
+            t.ms_depth = *ms_depth;
+        }
+    }
     // Both attachments may be sampled by later passes (the depth as a shadow map).
     if (d.has_color) {
         auto color = make_image(d.name + ".color", t.width, t.height, 1, vk_format(d.color_format),
                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-        if (!color) return color.err();
+        if (!color) {
+            free_target_images(t);
+            return color.err();
+        }
         color->owned_by_target = true;
         t.color = textures_.insert(std::move(*color));
     }
-    if (d.has_depth) {
-        auto depth = make_image(d.name + ".depth", t.width, t.height, 1, VK_FORMAT_D32_SFLOAT,
+    if (d.has_depth && d.samples == 1) {
+        auto depth = make_image(d.name + ".depth", t.width, t.height, 1, depth_format,
                                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
         if (!depth) {
             if (vk_image* c = textures_.get(t.color)) free_image(*c), textures_.erase(t.color);
@@ -317,6 +358,11 @@ result<vk_target> vk_device::make_target(const render_target_desc& d) {
         t.depth = textures_.insert(std::move(*depth));
     }
     return t;
+}
+
+void vk_device::free_target_images(vk_target& t) {
+    free_image(t.ms_color);
+    free_image(t.ms_depth);
 }
 
 result<render_target_handle> vk_device::create_render_target(const render_target_desc& d) {
@@ -339,6 +385,7 @@ status vk_device::rebuild_target(vk_target& t) {
     }
     n.color = t.color;
     n.depth = t.depth;
+    free_target_images(t);
     t = std::move(n);
     return {};
 }
@@ -380,6 +427,7 @@ status vk_device::destroy(render_target_handle h) {
     vk_target* t = targets_.get(h);
     if (!t) return not_live(targets_.state(h), "render target", h);
     (void)finish();
+    free_target_images(*t);
     for (texture_handle owned : {t->color, t->depth})
         if (vk_image* img = textures_.get(owned)) {
             free_image(*img);
@@ -393,7 +441,8 @@ result<parameter_block_handle> vk_device::create_parameter_block(const parameter
     vk_parameters p;
     p.textures = d.textures;
     // Every block has a uniform buffer, so the material layout is the same for all programs.
-    auto ubo = make_buffer(d.name, parameter_block_desc::max_constants, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, host_memory);
+    auto ubo = make_buffer(d.name, parameter_block_desc::max_constants,
+                           VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, host_memory);
     if (!ubo) return ubo.err();
     p.ubo = ubo->buffer;
     p.memory = ubo->memory;
@@ -429,7 +478,7 @@ void vk_device::write_textures(const vk_parameters& p) {
         // A texture that is not live (the validating layer refuses it) reads as the blank one.
         const vk_image* img = textures_.get(t.texture);
         if (!img) img = textures_.get(blank_texture_);
-        images[i] = {sampler_for(t.sampler), img->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        images[i] = {sampler_for(t.sampler), img->sampled_view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         writes[i].dstSet = p.set;
         writes[i].dstBinding = 1 + i;

@@ -21,7 +21,8 @@ using json = nlohmann::ordered_json;
 constexpr std::array buffer_kinds{"vertex", "index", "instance", "uniform", "storage"};
 constexpr std::array buffer_usages{"static", "dynamic", "static_write_only", "dynamic_write_only", "dynamic_discardable",
                                  "mapped"};
-constexpr std::array texture_formats{"rgba8", "srgb8_alpha8", "depth32f", "rgba16f", "rgba32f", "r32f"};
+constexpr std::array texture_formats{"rgba8", "srgb8_alpha8", "depth32f", "rgba16f", "rgba32f", "r32f", "r32ui",
+                                     "depth24_stencil8"};
 constexpr std::array texture_filters{"nearest", "linear", "linear_mipmap"};
 constexpr std::array semantics{"position", "normal", "uv", "color", "joints", "weights"};
 constexpr std::array vertex_types{"float2", "float3", "float4", "unorm8x4", "uint16x4", "uint1"};
@@ -107,6 +108,8 @@ private:
         j["color_format"] = name_of(texture_formats, t.color_format);
         j["has_color"] = t.has_color;
         j["has_depth"] = t.has_depth;
+        j["depth_format"] = name_of(texture_formats, t.depth_format);
+        j["samples"] = t.samples;
     }
     void add(json& j, const target_texture_record& t) {
         j["target"] = handle_json(t.target);
@@ -133,6 +136,7 @@ public:
 
     error fail(const std::string& what) const { return {log_code::capture_format, where_ + ": " + what}; }
 
+    bool has(const char* key) const { return j_.contains(key); }
     result<const json*> field(const char* key) const {
         auto it = j_.find(key);
         if (it == j_.end()) return fail(std::string("missing '") + key + "'");
@@ -321,6 +325,15 @@ result<resource_desc> read_render_target(const field_reader& f) {
     PACE_TRY(has_color, f.flag("has_color"));
     PACE_TRY(has_depth, f.flag("has_depth"));
     t.has_color = has_color, t.has_depth = has_depth;
+    // Captures made before targets had a depth format and samples: depth32f, one sample.
+    if (f.has("depth_format")) {
+        PACE_TRY_STATUS(f.choice("depth_format", texture_formats, t.depth_format));
+    }
+    if (f.has("samples")) {
+        PACE_TRY(samples, f.number("samples", 4));
+        t.samples = samples;
+    }
+    if (status s = check_attachments(t); !s) return f.fail(s.err().message);
     return resource_desc(std::move(t));
 }
 

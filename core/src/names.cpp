@@ -70,6 +70,8 @@ std::string_view to_string(texture_format format) {
         case texture_format::rgba16f: return "rgba16f";
         case texture_format::rgba32f: return "rgba32f";
         case texture_format::r32f: return "r32f";
+        case texture_format::r32ui: return "r32ui";
+        case texture_format::depth24_stencil8: return "depth24_stencil8";
     }
     return "unknown";
 }
@@ -79,7 +81,9 @@ std::uint32_t bytes_per_texel(texture_format format) {
         case texture_format::rgba8:
         case texture_format::srgb8_alpha8:
         case texture_format::depth32f:
-        case texture_format::r32f: return 4;
+        case texture_format::r32f:
+        case texture_format::r32ui:
+        case texture_format::depth24_stencil8: return 4;
         case texture_format::rgba16f: return 8;
         case texture_format::rgba32f: return 16;
     }

@@ -60,12 +60,17 @@ struct buffer_info {
 };
 struct texture_info {
     bool owned_by_target;
+    std::string name;
+    std::uint32_t width = 0, height = 0;
+    texture_format format = texture_format::rgba8;
+    bool mipmaps = false;
 };
 struct target_info {
     std::uint32_t width, height;
     float scale;  // above 0: follows the default target
     bool has_color, has_depth;
     texture_handle color, depth;  // once asked for: they go with the target
+    std::uint32_t samples = 1;
 };
 struct parameters_info {
     std::string name;
@@ -130,12 +135,15 @@ private:
                                      "texture '" + d.name + "': " + std::to_string(d.pixels.size()) + " bytes of texels for " +
                                          dims(d.width, d.height) + " " + std::string(to_string(d.format)) +
                                          ", which needs " + std::to_string(bytes)));
+        if (d.format == texture_format::depth24_stencil8)
+            return report(make_error(log_code::validate_texture_data, "texture '" + d.name +
+                                                                          "': depth24_stencil8 is a render target's depth format"));
         if (d.generate_mipmaps && !is_color_target_format(d.format))
             return report(make_error(log_code::validate_texture_data, "texture '" + d.name + "': mipmaps of " +
                                                                           std::string(to_string(d.format)) +
                                                                           " are not generated (rgba8 and srgb8_alpha8 only)"));
         auto h = inner_->create_texture(d);
-        if (h) textures_.add(*h, {false});
+        if (h) textures_.add(*h, {false, d.name, d.width, d.height, d.format, d.generate_mipmaps});
         return h;
     }
     result<pipeline_handle> checked_create_pipeline(const pipeline_desc& d) {
@@ -172,8 +180,14 @@ private:
     result<parameter_block_handle> checked_create_parameter_block(const parameter_block_desc& d) {
         if (status s = check_limits(d); !s) return report(s.err());
         status s;
-        for (const texture_binding& t : d.textures)
+        for (const texture_binding& t : d.textures) {
             if (!live(textures_, t.texture, "parameter block '" + d.name + "'", "texture", s)) return s.err();
+            const texture_info& ti = *textures_.get(t.texture);
+            if (ti.format == texture_format::r32ui && t.sampler.filter != texture_filter::nearest)
+                return report(make_error(log_code::validate_texture_data,
+                                         "parameter block '" + d.name + "': texture '" + ti.name +
+                                             "' (r32ui) is sampled with filtering; integer textures take nearest"));
+        }
         auto h = inner_->create_parameter_block(d);
         if (h) {
             parameters_info info{d.name, std::uint32_t(d.constants.size()), {}};
@@ -190,7 +204,7 @@ private:
                                                                          "; each side must be at most " +
                                                                          std::to_string(limits_.max_texture_size)));
         auto h = inner_->create_render_target(d);
-        if (h) targets_.add(*h, {e.width, e.height, d.scale, d.has_color, d.has_depth, {}, {}});
+        if (h) targets_.add(*h, {e.width, e.height, d.scale, d.has_color, d.has_depth, {}, {}, d.samples});
         return h;
     }
     extent2d checked_default_target_size() const { return inner_->default_target_size(); }
@@ -259,10 +273,13 @@ private:
             if (!(depth ? t.has_depth : t.has_color))
                 return report(make_error(log_code::validate_target_attachment,
                                          std::string(where) + ": the target has no " + (depth ? "depth" : "colour")));
+            if (depth && t.samples > 1)
+                return report(make_error(log_code::validate_target_attachment,
+                                         std::string(where) + ": the target is multisampled; its depth is not sampled"));
         }
         auto tex = depth ? inner_->target_depth_texture(h) : inner_->target_texture(h);
         if (tex) {
-            textures_.add(*tex, {true});
+            textures_.add(*tex, {true, where, 0, 0, texture_format::rgba8, false});
             if (h.valid()) {
                 target_info info = *targets_.get(h);
                 (depth ? info.depth : info.color) = *tex;
@@ -678,6 +695,34 @@ struct validating_backend::checker {
                                                         access::to_string(c.after) +
                                                         ": each side names one or more of access:: (barrier.hpp)");
         return true;
+    }
+    bool check(const update_parameters_cmd& c) {
+        if (!outside_pass(c.type) || !live(v.parameters_, c.parameters, "update_parameters", "parameter block")) return false;
+        const parameters_info& p = *v.parameters_.get(c.parameters);
+        if (c.data.size > 0 && c.data.size <= p.constants_size) return true;
+        return fail(log_code::validate_parameters_mismatch, "update_parameters: " + std::to_string(c.data.size) +
+                                                                " bytes for parameter block '" + p.name + "' of " +
+                                                                std::to_string(p.constants_size));
+    }
+    bool check(const update_texture_cmd& c) {
+        if (!outside_pass(c.type) || !live(v.textures_, c.texture, "update_texture", "texture")) return false;
+        const texture_info& t = *v.textures_.get(c.texture);
+        if (t.owned_by_target)
+            return fail(log_code::validate_target_texture_owned,
+                        "update_texture: the texture belongs to a render target; its passes draw it");
+        if (t.mipmaps)
+            return fail(log_code::validate_texture_data, "update_texture: texture '" + t.name +
+                                                             "' has generated mipmaps, which an update of level 0 would leave stale");
+        if (c.width == 0 || c.height == 0 || std::uint64_t(c.x) + c.width > t.width || std::uint64_t(c.y) + c.height > t.height)
+            return fail(log_code::validate_texture_size, "update_texture: " + dims(c.width, c.height) + " at (" +
+                                                             std::to_string(c.x) + ", " + std::to_string(c.y) +
+                                                             ") does not lie inside texture '" + t.name + "' (" +
+                                                             dims(t.width, t.height) + ")");
+        const std::uint64_t bytes = std::uint64_t(c.width) * c.height * bytes_per_texel(t.format);
+        if (c.data.size == bytes) return true;
+        return fail(log_code::validate_texture_data, "update_texture: " + std::to_string(c.data.size) + " bytes of texels for " +
+                                                         dims(c.width, c.height) + " " + std::string(to_string(t.format)) +
+                                                         ", which needs " + std::to_string(bytes));
     }
     bool check(const fill_buffer_cmd& c) {
         if (!outside_pass(c.type)) return false;

@@ -52,5 +52,6 @@ void add_renderer_scenes(std::vector<conformance_scene>& out);  // through the r
 void add_pass_scenes(std::vector<conformance_scene>& out);      // the multi-pass renderer's passes and materials
 void add_crowd_scenes(std::vector<conformance_scene>& out);     // instance sets: tints, LOD levels, impostors
 void add_skinned_scenes(std::vector<conformance_scene>& out);   // skinned instances: poses, clips, shadows
+void add_gpu_scenes(std::vector<conformance_scene>& out);       // indirect draws, multisampling, target formats, updates
 
 }  // namespace pace::conformance

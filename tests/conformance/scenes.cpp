@@ -10,6 +10,7 @@ const std::vector<conformance_scene>& all_scenes() {
         add_pass_scenes(out);
         add_crowd_scenes(out);
         add_skinned_scenes(out);
+        add_gpu_scenes(out);
         return out;
     }();
     return scenes;

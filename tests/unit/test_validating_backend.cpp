@@ -378,5 +378,41 @@ TEST(validating_backend, a_storage_buffer_is_not_a_ring) {
     v.logs.entries.clear();
 }
 
+
+TEST(validating_backend, updates_go_between_passes_and_fit_what_they_rewrite) {
+    validated v;
+    const std::byte sixteen[16]{};
+    const parameter_block_handle block =
+        *v.b->create_parameter_block({.name = "block", .constants = std::vector<std::byte>(16)});
+    const texture_handle texture = *v.b->create_texture({.name = "tex", .width = 4, .height = 2});
+    const texture_handle mipmapped = *v.b->create_texture({.name = "mipped", .width = 4, .height = 4, .generate_mipmaps = true});
+    const render_target_handle target = *v.b->create_render_target({.name = "rt", .width = 8, .height = 8});
+    const texture_handle drawn = *v.b->target_texture(target);
+    command_stream s;
+    s.update_parameters({.parameters = block, .data = s.add_data(sixteen)});                                    // fits
+    s.update_parameters({.parameters = block, .data = s.add_data(std::vector<std::byte>(20))});               // past its 16
+    s.update_texture({.texture = texture, .x = 2, .y = 1, .width = 2, .height = 1, .data = s.add_data(std::vector<std::byte>(8))});
+    s.update_texture({.texture = texture, .x = 3, .y = 0, .width = 2, .height = 1, .data = s.add_data(std::vector<std::byte>(8))});
+    s.update_texture({.texture = texture, .width = 1, .height = 1, .data = s.add_data(std::vector<std::byte>(3))});
+    s.update_texture({.texture = mipmapped, .width = 1, .height = 1, .data = s.add_data(std::vector<std::byte>(4))});
+    s.update_texture({.texture = drawn, .width = 1, .height = 1, .data = s.add_data(std::vector<std::byte>(4))});
+    s.begin_pass({});
+    s.update_parameters({.parameters = block, .data = s.add_data(sixteen)});
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_parameters_mismatch, log_code::validate_texture_size,
+                               log_code::validate_texture_data, log_code::validate_texture_data,
+                               log_code::validate_target_texture_owned, log_code::validate_command_inside_pass}));
+}
+
+TEST(validating_backend, depth24_stencil8_is_a_target_depth_format_only) {
+    validated v;
+    auto t = v.b->create_texture({.name = "d24", .width = 4, .height = 4, .format = texture_format::depth24_stencil8});
+    ASSERT_FALSE(t.ok());
+    EXPECT_EQ(t.err().code, log_code::validate_texture_data);
+    EXPECT_NE(t.err().message.find("depth24_stencil8 is a render target's depth format"), std::string::npos);
+    EXPECT_TRUE(v.b->create_render_target({.name = "rt", .width = 4, .height = 4, .depth_format = texture_format::depth24_stencil8}).ok());
+    v.logs.entries.clear();
+}
+
 }  // namespace
 }  // namespace pace

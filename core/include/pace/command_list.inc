@@ -55,6 +55,13 @@
 // Sets size bytes from offset (size 0: to the end) to the 32-bit value: counters zeroed.
 #define PACE_FIELDS_fill_buffer(F) \
     F(buffer_handle, buffer) F(std::uint64_t, offset) F(std::uint64_t, size) F(std::uint32_t, value)
+// Between passes, ordered with the work around them: a parameter block's constants rewritten
+// from their start (data: at most the block's size), and a region of a texture's texels (level
+// 0, rows from y, in memory order; data: width * height texels of its format).
+#define PACE_FIELDS_update_parameters(F) F(parameter_block_handle, parameters) F(blob, data)
+#define PACE_FIELDS_update_texture(F)                                                                 \
+    F(texture_handle, texture) F(std::uint32_t, x) F(std::uint32_t, y) F(std::uint32_t, width) \
+    F(std::uint32_t, height) F(blob, data)
 
 #define PACE_COMMAND_LIST(X) \
     X(begin_pass)            \
@@ -80,4 +87,6 @@
     X(draw_indexed_indirect) \
     X(draw_indexed_indirect_count) \
     X(barrier)               \
-    X(fill_buffer)
+    X(fill_buffer)           \
+    X(update_parameters)     \
+    X(update_texture)

@@ -35,6 +35,11 @@ struct render_target_desc {
     texture_format color_format = texture_format::rgba8;
     bool has_color = true;  // false: a depth-only target (a shadow map); needs has_depth
     bool has_depth = true;
+    texture_format depth_format = texture_format::depth32f;  // or depth24_stencil8
+    // 1, 2 or 4. A multisampled target draws into samples per pixel and resolves its colour into
+    // its colour texture as each pass ends (the average of the samples); its depth is the
+    // pass's own, not sampled afterwards.
+    std::uint32_t samples = 1;
 };
 
 inline constexpr float max_target_scale = 16.0f;
@@ -60,6 +65,16 @@ inline status check_attachments(const render_target_desc& d) {
                                                           std::string(to_string(d.color_format)) + " (rgba8 or srgb8_alpha8)");
     if (!d.has_color && !d.has_depth)
         return make_error(log_code::invalid_argument, "render target '" + d.name + "': neither colour nor depth");
+    if (d.has_depth && !is_depth_format(d.depth_format))
+        return make_error(log_code::invalid_argument, "render target '" + d.name + "': depth format cannot be " +
+                                                          std::string(to_string(d.depth_format)) +
+                                                          " (depth32f or depth24_stencil8)");
+    if (d.samples != 1 && d.samples != 2 && d.samples != 4)
+        return make_error(log_code::invalid_argument, "render target '" + d.name + "': " + std::to_string(d.samples) +
+                                                          " samples (1, 2 or 4)");
+    if (d.samples > 1 && !d.has_color)
+        return make_error(log_code::invalid_argument,
+                          "render target '" + d.name + "': a multisampled target has colour to resolve");
     return {};
 }
 

@@ -27,6 +27,8 @@
     X(PFNGLBINDBUFFERRANGEPROC, BindBufferRange)                                  \
     X(PFNGLCREATETEXTURESPROC, CreateTextures)                                    \
     X(PFNGLTEXTURESTORAGE2DPROC, TextureStorage2D)                                \
+    X(PFNGLTEXTURESTORAGE2DMULTISAMPLEPROC, TextureStorage2DMultisample)          \
+    X(PFNGLGETINTERNALFORMATIVPROC, GetInternalformativ)                          \
     X(PFNGLTEXTURESUBIMAGE2DPROC, TextureSubImage2D)                              \
     X(PFNGLGENERATETEXTUREMIPMAPPROC, GenerateTextureMipmap)                      \
     X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                    \
