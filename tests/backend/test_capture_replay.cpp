@@ -4,12 +4,17 @@
 // validating layer and the API's own validation without a message.
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <filesystem>
+
 #include "pace/backend_registry.hpp"
+#include "pace/barrier.hpp"
 #include "pace/capture/capturing_backend.hpp"
 #include "pace/capture/replay.hpp"
 #include "pace/compare/image_diff.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 #include "../support/backend_cases.hpp"
+#include "../support/scene_kit.hpp"
 
 namespace pace {
 namespace {
@@ -87,6 +92,69 @@ TEST(capture_replay, the_showcase_captured_on_vk_replays_on_every_case) {
         expect_same(img, c.image, at.backend == "vk" ? compare::tolerance::exact() : compare::tolerance::shaded(),
                     "vk -> " + at.label());
     }
+}
+
+
+// What a compute pass wrote reaches the capture too: frame 0 writes draw records into a storage
+// buffer on the GPU, the captured frame 1 only draws from them, and the capture holds the
+// records as the device left them (read back as the frame began), so every case replays it.
+TEST(capture_replay, a_frame_drawn_from_records_a_compute_pass_wrote_replays_everywhere) {
+    test::register_backends();
+    auto made = make_backend("vk", {.width = 64, .height = 64, .validation = true, .validate = true, .gpu_timers = false});
+    ASSERT_TRUE(made.ok()) << made.err().message;
+    auto layer = std::make_unique<capture::capturing_backend>(std::move(*made), 1, 64, 64);
+    capture::capturing_backend& c = *layer;
+    std::unique_ptr<backend> b = std::move(layer);
+    const char* writer = R"(#version 450
+#include "pace.glsl"
+layout(local_size_x = 1) in;
+PACE_STORAGE(0) writeonly buffer args { uint index_count, instance_count, first_index; int base_vertex; uint first_instance; } a;
+void main() { a.index_count = 6u; a.instance_count = 1u; a.first_index = 0u; a.base_vertex = 0; a.first_instance = 0u; }
+)";
+    ASSERT_TRUE(b->create_program({.name = "app.writer", .compute_source = writer}).ok());
+    auto compute = b->create_compute_pipeline({.name = "app.writer", .program = "app.writer"});
+    auto args = b->create_buffer({.name = "args", .kind = buffer_kind::storage, .size = sizeof(draw_indexed_arguments)});
+    ASSERT_TRUE(compute.ok() && args.ok());
+    test::scene_kit kit(*b, 64, 64);
+    command_stream first;
+    first.bind_compute_pipeline({.pipeline = *compute});
+    first.bind_storage({.slot = 0, .buffer = *args});
+    first.dispatch({.x = 1, .y = 1, .z = 1});
+    first.barrier({.before = access::compute_write, .after = access::indirect});
+    ASSERT_TRUE(b->execute(first).ok());
+    const pipeline_handle p = kit.pipeline("flat_color", false);
+    const parameter_block_handle green = kit.color({0, 1, 0, 1});
+    const buffer_handle quad = kit.quad(-0.5f, -0.5f, 0.5f, 0.5f);
+    command_stream second;
+    kit.begin(second, {}, {0, 0, 0, 1}, clear_color_bit | clear_depth_bit);
+    second.bind_pipeline({.pipeline = p});
+    second.bind_parameters({.parameters = green});
+    second.bind_vertex_buffer({.buffer = quad});
+    second.bind_index_buffer({.buffer = kit.quad_indices(), .format = std::uint32_t(index_type::u32)});
+    second.bind_instances({.buffer = kit.identity_instance()});
+    second.draw_indexed_indirect({.buffer = *args, .draw_count = 1});
+    second.end_pass({});
+    auto drawn = kit.run(second);
+    ASSERT_TRUE(drawn.ok()) << drawn.err().message;
+    EXPECT_EQ(drawn->at(32, 32), (rgba8{0, 255, 0, 255}));
+    ASSERT_TRUE(c.captured());
+    EXPECT_EQ(b->counters().errors, 0u);
+    // Through the files, as pace-replay reads them.
+    const auto dir = std::filesystem::temp_directory_path() / "pace_capture_compute";
+    ASSERT_TRUE(capture::save(c.capture(), dir).ok());
+    auto loaded = capture::load(dir);
+    ASSERT_TRUE(loaded.ok()) << loaded.err().message;
+    bool has_records = false;
+    for (const capture::resource& r : loaded->resources)
+        if (const auto* buf = std::get_if<capture::buffer_record>(&r.desc); buf && buf->name == "args") {
+            std::uint32_t words[5];
+            std::memcpy(words, buf->bytes.data(), sizeof words);
+            has_records = words[0] == 6 && words[1] == 1;
+        }
+    EXPECT_TRUE(has_records) << "the capture holds the records the compute pass wrote";
+    for (const test::backend_case& at : test::headless_cases())
+        expect_same(replay_on(at, *loaded), *drawn, compare::tolerance::exact(), "compute-written records -> " + at.label());
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace
