@@ -323,10 +323,14 @@ struct gl_executor {
         ++d.gl_stats_.dispatches;
     }
     // GL orders its own calls; only shader writes (incoherent) need a barrier, whose bits name
-    // how the memory is read next.
+    // how the memory is read next (the CPU's reads of a persistent mapping included).
     void execute(const barrier_cmd& c) {
-        if (!(c.before & access::compute_write)) return;
         GLbitfield bits = 0;
+        if (c.after & access::host_read) bits |= GL_CLIENT_MAPPED_BUFFER_BARRIER_BIT;
+        if (!(c.before & access::compute_write)) {
+            if (bits) gl.MemoryBarrier(bits);
+            return;
+        }
         if (c.after & (access::compute_read | access::compute_write | access::graphics_read)) bits |= GL_SHADER_STORAGE_BARRIER_BIT;
         if (c.after & access::indirect) bits |= GL_COMMAND_BARRIER_BIT;
         if (c.after & access::vertex_input) bits |= GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_ELEMENT_ARRAY_BARRIER_BIT;
@@ -343,6 +347,13 @@ struct gl_executor {
     void execute(const update_texture_cmd& c) {
         if (const gl_texture* t = d.textures_.get(c.texture))
             d.upload_texels(*t, c.x, c.y, c.width, c.height, stream.data(c.data).data());
+    }
+    void execute(const copy_buffer_cmd& c) {
+        const gl_buffer* from = d.buffers_.get(c.source);
+        const gl_buffer* to = d.buffers_.get(c.destination);
+        if (from && to)
+            gl.CopyNamedBufferSubData(from->storage.buffer, to->storage.buffer, at(*from, c.source_offset),
+                                      at(*to, c.destination_offset), GLsizeiptr(c.size));
     }
     void execute(const fill_buffer_cmd& c) {
         const gl_buffer* b = d.buffers_.get(c.buffer);

@@ -40,6 +40,10 @@ inline layout_use use_of_access(std::uint32_t bits) {
         u.reads |= VK_ACCESS_2_TRANSFER_READ_BIT;
         u.writes |= VK_ACCESS_2_TRANSFER_WRITE_BIT;
     }
+    if (bits & access::host_read) {
+        u.stages |= VK_PIPELINE_STAGE_2_HOST_BIT;
+        u.reads |= VK_ACCESS_2_HOST_READ_BIT;
+    }
     return u;
 }
 

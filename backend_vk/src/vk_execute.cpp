@@ -444,6 +444,13 @@ struct vk_executor {
         const VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO, nullptr, 0, 1, &mb, 0, nullptr, 0, nullptr};
         vkCmdPipelineBarrier2(cmd, &dep);
     }
+    void execute(const copy_buffer_cmd& c) {
+        const vk_buffer* from = d.buffers_.get(c.source);
+        const vk_buffer* to = d.buffers_.get(c.destination);
+        if (!from || !to) return;
+        const VkBufferCopy region{d.ring_base(*from) + c.source_offset, c.destination_offset, c.size};
+        vkCmdCopyBuffer(cmd, from->buffer, to->buffer, 1, &region);
+    }
     void execute(const fill_buffer_cmd& c) {
         if (const vk_buffer* b = d.buffers_.get(c.buffer))
             vkCmdFillBuffer(cmd, b->buffer, c.offset, c.size ? c.size : VK_WHOLE_SIZE, c.value);

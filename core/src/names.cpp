@@ -27,7 +27,7 @@ std::string_view name(std::uint8_t context) {
 
 std::string access::to_string(std::uint32_t bits) {
     static constexpr const char* names[] = {"compute_read", "compute_write", "indirect", "vertex_input", "graphics_read",
-                                            "transfer"};
+                                            "transfer", "host_read"};
     std::string out;
     auto add = [&](std::string_view name) {
         if (!out.empty()) out.push_back('|');

@@ -696,6 +696,23 @@ struct validating_backend::checker {
                                                         ": each side names one or more of access:: (barrier.hpp)");
         return true;
     }
+    bool check(const copy_buffer_cmd& c) {
+        if (!outside_pass(c.type)) return false;
+        const buffer_info* from = buffer(c.source, "copy_buffer");
+        const buffer_info* to = from ? buffer(c.destination, "copy_buffer") : nullptr;
+        if (!from || !to) return false;
+        if (to->usage == buffer_usage::dynamic_discardable)
+            return fail(log_code::validate_buffer_kind, "copy_buffer: buffer '" + to->name +
+                                                            "' is dynamic_discardable; its regions are the CPU's to write");
+        if (c.size == 0 || c.size % 4 != 0)
+            return fail(log_code::validate_buffer_offset,
+                        "copy_buffer: " + std::to_string(c.size) + " bytes; copies are whole 4-byte words, at least one");
+        if (c.source.index == c.destination.index && c.source.generation == c.destination.generation &&
+            c.source_offset < c.destination_offset + c.size && c.destination_offset < c.source_offset + c.size)
+            return fail(log_code::validate_buffer_offset, "copy_buffer: the ranges of buffer '" + from->name + "' overlap");
+        return records_in(*from, c.source_offset, c.size, "copy_buffer", "the bytes copied") &&
+               records_in(*to, c.destination_offset, c.size, "copy_buffer", "the bytes written");
+    }
     bool check(const update_parameters_cmd& c) {
         if (!outside_pass(c.type) || !live(v.parameters_, c.parameters, "update_parameters", "parameter block")) return false;
         const parameters_info& p = *v.parameters_.get(c.parameters);

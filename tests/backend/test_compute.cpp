@@ -292,6 +292,42 @@ TEST_P(compute_test, fill_buffer_sets_the_words_it_names) {
     EXPECT_EQ(as<std::uint32_t>(*part), (std::vector<std::uint32_t>{0xabcd1234u, 0xabcd1234u}));
 }
 
+// Counters read a few frames late, without waiting: frame F's compute pass counts F + 1
+// invocations, copies the count into region F of a mapped buffer (frame_latency() + 1 regions),
+// and once frame F + frame_latency() has been executed the CPU reads it there.
+TEST_P(compute_test, counters_copied_into_a_mapped_buffer_are_read_frame_latency_frames_later) {
+    const pipeline_handle counting = compute("app.count_invocations", count_invocations);
+    const buffer_handle counter = storage("counter", {}, 4);
+    const std::uint32_t regions = b->frame_latency() + 1;
+    auto readback = b->create_buffer(
+        {.name = "readback", .kind = buffer_kind::storage, .usage = buffer_usage::mapped, .size = regions * 4});
+    ASSERT_TRUE(readback.ok()) << readback.err().message;
+    const std::span<std::byte> mapped = *b->map_buffer(*readback);
+    constexpr std::uint32_t frames = 8;
+    std::vector<std::uint32_t> seen;
+    for (std::uint32_t f = 0; f < frames; ++f) {
+        command_stream s;
+        s.fill_buffer({.buffer = counter, .value = 0});
+        s.barrier({.before = access::transfer, .after = access::compute_read | access::compute_write});
+        s.bind_compute_pipeline({.pipeline = counting});
+        s.bind_storage({.slot = 0, .buffer = counter});
+        for (std::uint32_t i = 0; i <= f; ++i) s.dispatch({.x = 1, .y = 1, .z = 1});  // 32 invocations each
+        s.barrier({.before = access::compute_write, .after = access::transfer});
+        s.copy_buffer({.source = counter, .destination = *readback, .destination_offset = (f % regions) * 4u, .size = 4});
+        s.barrier({.before = access::transfer, .after = access::host_read});
+        ASSERT_TRUE(b->execute(s).ok());
+        // Frame f - latency is done now: its region holds its count.
+        if (f >= b->frame_latency()) {
+            const std::uint32_t done = f - b->frame_latency();
+            std::uint32_t value = 0;
+            std::memcpy(&value, mapped.data() + (done % regions) * 4, 4);
+            seen.push_back(value);
+            EXPECT_EQ(value, (done + 1) * 32u) << "frame " << done << ", read after frame " << f;
+        }
+    }
+    EXPECT_EQ(seen.size(), frames - b->frame_latency());
+}
+
 TEST_P(compute_test, compute_and_graphics_programs_are_not_interchangeable) {
     ASSERT_TRUE(b->create_program({.name = "app.square", .compute_source = square}).ok());
     auto drawn = b->create_pipeline({.name = "drawn", .program = "app.square"});

@@ -341,6 +341,22 @@ TEST(validating_backend, barriers_name_accesses_and_fills_cover_whole_words) {
                                log_code::validate_indirect_range, log_code::validate_buffer_kind}));
 }
 
+TEST(validating_backend, copies_are_whole_words_inside_both_buffers_and_never_into_a_ring) {
+    validated_gpu v;
+    command_stream s;
+    s.copy_buffer({.source = v.storage, .destination = v.small, .destination_offset = 8, .size = 8});  // fits
+    s.copy_buffer({.source = v.storage, .destination = v.small, .destination_offset = 12, .size = 8}); // past small's 16
+    s.copy_buffer({.source = v.storage, .destination = v.small, .size = 6});                          // not whole words
+    s.copy_buffer({.source = v.storage, .destination = v.dynamic, .size = 4});                        // into a ring
+    s.copy_buffer({.source = v.storage, .source_offset = 0, .destination = v.storage, .destination_offset = 4, .size = 8});
+    s.begin_pass({});
+    s.copy_buffer({.source = v.storage, .destination = v.small, .size = 4});
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_indirect_range, log_code::validate_buffer_offset,
+                               log_code::validate_buffer_kind, log_code::validate_buffer_offset,
+                               log_code::validate_command_inside_pass}));
+}
+
 TEST(validating_backend, buffers_are_read_back_in_range_between_frames) {
     validated_gpu v;
     const buffer_handle mapped =

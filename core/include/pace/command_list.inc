@@ -58,6 +58,11 @@
 // Between passes, ordered with the work around them: a parameter block's constants rewritten
 // from their start (data: at most the block's size), and a region of a texture's texels (level
 // 0, rows from y, in memory order; data: width * height texels of its format).
+// Copies size bytes between buffers (a GPU-written counter into a mapped buffer, to read a few
+// frames later without waiting: see barrier.hpp's host_read).
+#define PACE_FIELDS_copy_buffer(F)                                                                   \
+    F(buffer_handle, source) F(std::uint64_t, source_offset) F(buffer_handle, destination) \
+    F(std::uint64_t, destination_offset) F(std::uint64_t, size)
 #define PACE_FIELDS_update_parameters(F) F(parameter_block_handle, parameters) F(blob, data)
 #define PACE_FIELDS_update_texture(F)                                                                 \
     F(texture_handle, texture) F(std::uint32_t, x) F(std::uint32_t, y) F(std::uint32_t, width) \
@@ -88,5 +93,6 @@
     X(draw_indexed_indirect_count) \
     X(barrier)               \
     X(fill_buffer)           \
+    X(copy_buffer)           \
     X(update_parameters)     \
     X(update_texture)

@@ -98,6 +98,7 @@
     X(PFNGLBINDBUFFERPROC, BindBuffer)                                            \
     X(PFNGLGETNAMEDBUFFERSUBDATAPROC, GetNamedBufferSubData)                      \
     X(PFNGLCLEARNAMEDBUFFERSUBDATAPROC, ClearNamedBufferSubData)                  \
+    X(PFNGLCOPYNAMEDBUFFERSUBDATAPROC, CopyNamedBufferSubData)                    \
     X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)                                  \
     X(PFNGLDISPATCHCOMPUTEINDIRECTPROC, DispatchComputeIndirect)                  \
     X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)                                      \
