@@ -166,6 +166,27 @@ TEST_P(compute_test, a_compute_program_writes_what_the_cpu_computes) {
     for (std::size_t i = 0; i < values.size(); ++i) ASSERT_EQ(squares[i], values[i] * values[i]) << "at " << i;
 }
 
+// An update_buffer in the stream is ordered before the compute work after it, as it is before
+// draws (Vulkan's synchronization validation would name a missing barrier).
+TEST_P(compute_test, a_buffer_updated_in_the_stream_is_what_the_next_dispatch_reads) {
+    std::vector<float> values(256, 3.0f);
+    const buffer_handle in = storage("values", std::as_bytes(std::span(values)));
+    const buffer_handle out = storage("squares", {}, values.size() * 4);
+    std::vector<float> fresh(256);
+    std::iota(fresh.begin(), fresh.end(), -128.0f);
+    command_stream s;
+    s.update_buffer({.buffer = in, .data = s.add_data(std::as_bytes(std::span(fresh)))});
+    s.bind_compute_pipeline({.pipeline = compute("app.square", square)});
+    s.bind_storage({.slot = 0, .buffer = in});
+    s.bind_storage({.slot = 1, .buffer = out});
+    s.dispatch({.x = 256 / 64, .y = 1, .z = 1});
+    s.barrier({.before = access::compute_write, .after = access::transfer});
+    ASSERT_TRUE(b->execute(s).ok());
+    const std::vector<float> squares = as<float>(read(out));
+    ASSERT_EQ(squares.size(), fresh.size());
+    for (std::size_t i = 0; i < fresh.size(); ++i) ASSERT_EQ(squares[i], fresh[i] * fresh[i]) << "at " << i;
+}
+
 TEST_P(compute_test, order_preserving_compaction_keeps_the_cpu_order) {
     constexpr std::uint32_t n = 64 * 40;
     std::vector<std::uint32_t> keys(n);
