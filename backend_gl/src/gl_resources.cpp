@@ -140,8 +140,9 @@ result<std::vector<std::byte>> gl_device::read_buffer(buffer_handle h, std::uint
     bind_context();
     gl_buffer* b = buffers_.get(h);
     if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
-    const std::uint64_t n = size ? size : (offset <= b->size ? b->size - offset : 0);
-    if (status s = check_update(b->name, b->size, offset, n); !s) return s.err();
+    auto range = read_range(b->name, b->size, offset, size);
+    if (!range) return range.err();
+    const std::uint64_t n = *range;
     std::vector<std::byte> out(n);
     if (n == 0) return out;
     // Shader writes reach glGetBufferSubData only after a barrier for buffer updates.

@@ -323,8 +323,9 @@ result<image_rgba8> vk_device::read_pixels(render_target_handle target) {
 result<std::vector<std::byte>> vk_device::read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
     vk_buffer* b = buffers_.get(h);
     if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
-    const std::uint64_t n = size ? size : (offset <= b->size ? b->size - offset : 0);
-    if (status s = check_update(b->name, b->size, offset, n); !s) return s.err();
+    auto range = read_range(b->name, b->size, offset, size);
+    if (!range) return range.err();
+    const std::uint64_t n = *range;
     if (status s = finish(); !s) return s.err();
     std::vector<std::byte> out(n);
     if (n == 0) return out;

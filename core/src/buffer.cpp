@@ -20,6 +20,13 @@ status check_update(std::string_view name, std::uint64_t size, std::uint64_t off
                                                   std::to_string(size));
 }
 
+result<std::uint64_t> read_range(std::string_view name, std::uint64_t size, std::uint64_t offset, std::uint64_t bytes) {
+    const std::uint64_t n = bytes ? bytes : (offset <= size ? size - offset : 0);
+    if (offset <= size && n <= size - offset) return n;
+    return make_error(log_code::out_of_range, "read_buffer '" + std::string(name) + "': " + std::to_string(n) + " bytes at " +
+                                                  std::to_string(offset) + " exceed its " + std::to_string(size));
+}
+
 error not_mapped(std::string_view name, buffer_usage usage) {
     return {log_code::invalid_argument, "map_buffer '" + std::string(name) + "': a " + std::string(to_string(usage)) +
                                             " buffer; only buffers made with usage mapped can be mapped"};

@@ -147,9 +147,10 @@ public:
         if (!b->bytes)
             return make_error(log_code::unsupported, "read_buffer: the null backend runs no GPU work, so buffer '" + b->name +
                                                          "' (" + std::string(to_string(b->usage)) + ") has no contents to read");
-        if (status s = check_update(b->name, b->size, offset, size); !s) return s.err();
+        auto n = read_range(b->name, b->size, offset, size);
+        if (!n) return n.err();
         const std::byte* from = b->bytes.get() + offset;
-        return std::vector<std::byte>(from, from + (size ? size : b->size - offset));
+        return std::vector<std::byte>(from, from + *n);
     }
     result<image_rgba8> read_pixels(render_target_handle) override {
         return make_error(log_code::unsupported, "the null backend draws nothing, so it has no pixels to read");

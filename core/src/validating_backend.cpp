@@ -309,15 +309,12 @@ private:
         status s;
         if (!live(buffers_, h, "read_buffer", "buffer", s)) return s.err();
         const buffer_info& b = *buffers_.get(h);
-        const std::uint64_t n = size ? size : (offset <= b.size ? b.size - offset : 0);
-        if (offset > b.size || n > b.size - offset)
-            return report(make_error(log_code::validate_buffer_offset, "read_buffer: bytes " + std::to_string(offset) + " to " +
-                                                                           std::to_string(offset + n) + " of buffer '" + b.name +
-                                                                           "' (" + std::to_string(b.size) + " bytes)"));
+        auto n = read_range(b.name, b.size, offset, size);
+        if (!n) return report(make_error(log_code::validate_buffer_offset, n.err().message));
         if (frame_open_)
             return report(make_error(log_code::validate_read_in_frame,
                                      "read_buffer: a frame is open (handed over in parts); read between frames"));
-        return inner_->read_buffer(h, offset, n);
+        return inner_->read_buffer(h, offset, *n);
     }
     result<image_rgba8> checked_read_pixels(render_target_handle t) {
         status s;

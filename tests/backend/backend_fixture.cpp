@@ -49,6 +49,28 @@ image_rgba8 backend_test::run(const command_stream& s, render_target_handle targ
     return img.ok() ? *img : image_rgba8{};
 }
 
+pipeline_handle backend_test::textured_program(const std::string& name, const char* fragment_source) {
+    static const char* vertex = R"(#version 450
+#include "pace.glsl"
+layout(location = PACE_POSITION) in vec3 position;
+layout(location = PACE_UV) in vec2 uv;
+PACE_INSTANCE_TRANSFORM_INPUTS
+layout(location = 0) out vec2 v_uv;
+void main() {
+    v_uv = uv;
+    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
+}
+)";
+    const status made = b->create_program(
+        {.name = name, .vertex_source = vertex, .fragment_source = fragment_source, .constants_size = 0, .textures = 1});
+    EXPECT_TRUE(made.ok()) << (made ? "" : made.err().message);
+    vertex_format f;
+    f.attributes = {{vertex_semantic::position, vertex_type::float3, 0, 0}, {vertex_semantic::uv, vertex_type::float2, 12, 0}};
+    f.strides[0] = sizeof(quad_vertex);
+    return kit->pipeline({.name = name, .program = name, .format = f, .instance_inputs = instance_input::transform,
+                          .cull = cull_mode::none});
+}
+
 ::testing::AssertionResult near(rgba8 a, rgba8 e, int tol) {
     const int d = std::max({std::abs(a.r - e.r), std::abs(a.g - e.g), std::abs(a.b - e.b), std::abs(a.a - e.a)});
     if (d <= tol) return ::testing::AssertionSuccess();

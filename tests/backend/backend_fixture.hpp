@@ -31,6 +31,9 @@ protected:
     buffer_handle quad(float x0, float y0, float x1, float y1, float z = -1.0f) { return kit->quad(x0, y0, x1, y1, z); }
     buffer_handle triangle(glm::vec2 a, glm::vec2 b, glm::vec2 c, float z = -1.0f) { return kit->triangle(a, b, c, z); }
     texture_handle checker(bool mips = false) { return kit->checker(mips); }
+    // The application's program `name`: a quad's positions and uvs (its vertex stage passes the
+    // uv on as v_uv at location 0) and `fragment_source`, reading one texture; and its pipeline.
+    pipeline_handle textured_program(const std::string& name, const char* fragment_source);
 
     void begin(command_stream& s, render_target_handle target, glm::vec4 clear, std::uint32_t w = size,
                std::uint32_t h = size) {

@@ -117,6 +117,17 @@ protected:
         EXPECT_TRUE(h.ok()) << (h ? "" : h.err().message);
         return h ? *h : buffer_handle{};
     }
+    // Squares `in` (n floats) into a new buffer after whatever `s` holds already; what it wrote.
+    std::vector<float> squares_of(command_stream& s, buffer_handle in, std::uint32_t n) {
+        const buffer_handle out = storage("squares", {}, n * 4);
+        s.bind_compute_pipeline({.pipeline = compute("app.square", square)});
+        s.bind_storage({.slot = 0, .buffer = in});
+        s.bind_storage({.slot = 1, .buffer = out});
+        s.dispatch({.x = n / 64, .y = 1, .z = 1});
+        s.barrier({.before = access::compute_write, .after = access::transfer});
+        EXPECT_TRUE(b->execute(s).ok());
+        return as<float>(read(out));
+    }
     std::vector<std::byte> read(buffer_handle h) {
         auto bytes = b->read_buffer(h, 0, 0);
         EXPECT_TRUE(bytes.ok()) << (bytes ? "" : bytes.err().message);
@@ -153,15 +164,8 @@ TEST_P(compute_test, a_compute_program_writes_what_the_cpu_computes) {
     std::vector<float> values(1024);
     std::iota(values.begin(), values.end(), 0.0f);
     const buffer_handle in = storage("values", std::as_bytes(std::span(values)));
-    const buffer_handle out = storage("squares", {}, values.size() * 4);
     command_stream s;
-    s.bind_compute_pipeline({.pipeline = compute("app.square", square)});
-    s.bind_storage({.slot = 0, .buffer = in});
-    s.bind_storage({.slot = 1, .buffer = out});
-    s.dispatch({.x = 1024 / 64, .y = 1, .z = 1});
-    s.barrier({.before = access::compute_write, .after = access::transfer});
-    ASSERT_TRUE(b->execute(s).ok());
-    const std::vector<float> squares = as<float>(read(out));
+    const std::vector<float> squares = squares_of(s, in, 1024);
     ASSERT_EQ(squares.size(), values.size());
     for (std::size_t i = 0; i < values.size(); ++i) ASSERT_EQ(squares[i], values[i] * values[i]) << "at " << i;
 }
@@ -171,18 +175,11 @@ TEST_P(compute_test, a_compute_program_writes_what_the_cpu_computes) {
 TEST_P(compute_test, a_buffer_updated_in_the_stream_is_what_the_next_dispatch_reads) {
     std::vector<float> values(256, 3.0f);
     const buffer_handle in = storage("values", std::as_bytes(std::span(values)));
-    const buffer_handle out = storage("squares", {}, values.size() * 4);
     std::vector<float> fresh(256);
     std::iota(fresh.begin(), fresh.end(), -128.0f);
     command_stream s;
     s.update_buffer({.buffer = in, .data = s.add_data(std::as_bytes(std::span(fresh)))});
-    s.bind_compute_pipeline({.pipeline = compute("app.square", square)});
-    s.bind_storage({.slot = 0, .buffer = in});
-    s.bind_storage({.slot = 1, .buffer = out});
-    s.dispatch({.x = 256 / 64, .y = 1, .z = 1});
-    s.barrier({.before = access::compute_write, .after = access::transfer});
-    ASSERT_TRUE(b->execute(s).ok());
-    const std::vector<float> squares = as<float>(read(out));
+    const std::vector<float> squares = squares_of(s, in, 256);
     ASSERT_EQ(squares.size(), fresh.size());
     for (std::size_t i = 0; i < fresh.size(); ++i) ASSERT_EQ(squares[i], fresh[i] * fresh[i]) << "at " << i;
 }

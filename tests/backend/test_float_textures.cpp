@@ -7,18 +7,6 @@
 namespace pace::test {
 namespace {
 
-const char* vertex = R"(#version 450
-#include "pace.glsl"
-layout(location = PACE_POSITION) in vec3 position;
-layout(location = PACE_UV) in vec2 uv;
-PACE_INSTANCE_TRANSFORM_INPUTS
-layout(location = 0) out vec2 v_uv;
-void main() {
-    v_uv = uv;
-    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
-}
-)";
-
 // The texel under the fragment of a 2x2 texture, fetched (no filtering), as the colour.
 const char* fragment = R"(#version 450
 #include "pace.glsl"
@@ -35,14 +23,7 @@ rgba8 expected(glm::vec4 v) { return to_rgba8(v); }
 class float_texture_test : public backend_test {
 protected:
     image_rgba8 draw_with(texture_format format, std::span<const std::byte> data) {
-        EXPECT_TRUE(b->create_program({.name = "app.fetch", .vertex_source = vertex, .fragment_source = fragment,
-                                       .constants_size = 0, .textures = 1})
-                        .ok());
-        vertex_format f;
-        f.attributes = {{vertex_semantic::position, vertex_type::float3, 0, 0}, {vertex_semantic::uv, vertex_type::float2, 12, 0}};
-        f.strides[0] = sizeof(quad_vertex);
-        const pipeline_handle p = kit->pipeline({.name = "app.fetch", .program = "app.fetch", .format = f,
-                                                 .instance_inputs = instance_input::transform, .cull = cull_mode::none});
+        const pipeline_handle p = textured_program("app.fetch", fragment);
         auto t = b->create_texture({.name = "data", .width = 2, .height = 2, .format = format, .pixels = data});
         EXPECT_TRUE(t.ok()) << (t ? "" : t.err().message);
         const parameter_block_handle params =

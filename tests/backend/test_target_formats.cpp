@@ -8,18 +8,6 @@
 namespace pace::test {
 namespace {
 
-const char* vertex = R"(#version 450
-#include "pace.glsl"
-layout(location = PACE_POSITION) in vec3 position;
-layout(location = PACE_UV) in vec2 uv;
-PACE_INSTANCE_TRANSFORM_INPUTS
-layout(location = 0) out vec2 v_uv;
-void main() {
-    v_uv = uv;
-    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
-}
-)";
-
 // The r32ui texel under the fragment of a 2x2 texture, its four bytes as the colour.
 const char* fragment = R"(#version 450
 #include "pace.glsl"
@@ -48,14 +36,7 @@ protected:
 };
 
 TEST_P(target_format_test, r32ui_texels_are_read_as_the_integers_uploaded) {
-    ASSERT_TRUE(b->create_program({.name = "app.fetch_uint", .vertex_source = vertex, .fragment_source = fragment,
-                                   .constants_size = 0, .textures = 1})
-                    .ok());
-    vertex_format f;
-    f.attributes = {{vertex_semantic::position, vertex_type::float3, 0, 0}, {vertex_semantic::uv, vertex_type::float2, 12, 0}};
-    f.strides[0] = sizeof(quad_vertex);
-    const pipeline_handle p = kit->pipeline({.name = "app.fetch_uint", .program = "app.fetch_uint", .format = f,
-                                             .instance_inputs = instance_input::transform, .cull = cull_mode::none});
+    const pipeline_handle p = textured_program("app.fetch_uint", fragment);
     const std::uint32_t texels[4] = {0xff302010u, 0x80ff0001u, 0x12345678u, 0xfedcba98u};
     auto t = b->create_texture({.name = "ids", .width = 2, .height = 2, .format = texture_format::r32ui,
                                 .pixels = std::as_bytes(std::span(texels))});

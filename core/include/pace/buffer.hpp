@@ -43,6 +43,9 @@ struct buffer_desc {
 // initial data's); check_update says whether `bytes` at `offset` fit in a buffer of `size`.
 result<std::uint64_t> checked_size(const buffer_desc& desc);
 status check_update(std::string_view name, std::uint64_t size, std::uint64_t offset, std::uint64_t bytes);
+// The bytes read_buffer reads from `offset` of a buffer of `size` (bytes 0: to its end), or the
+// error when they do not lie inside it.
+result<std::uint64_t> read_range(std::string_view name, std::uint64_t size, std::uint64_t offset, std::uint64_t bytes);
 // The error of map_buffer on a buffer that was not made with buffer_usage::mapped.
 error not_mapped(std::string_view name, buffer_usage usage);
 
