@@ -22,6 +22,7 @@ add_library(pace_core
   src/pipeline.cpp
   src/profiler.cpp
   src/radix_sort.cpp
+  src/gpu_culling.cpp
   src/render_queue.cpp
   src/render_thread.cpp
   src/resident_memory.cpp

@@ -80,6 +80,7 @@ add_executable(pace_backend_tests
   backend/test_programs.cpp
   backend/test_float_textures.cpp
   backend/test_compute.cpp
+  backend/test_gpu_culling.cpp
   backend/test_target_formats.cpp
   backend/test_app_objects.cpp
 )

@@ -27,6 +27,8 @@ constexpr const char* usage_text =
     "  --list             list the scenes and what each tests\n"
     "  --goldens DIR      golden images (default: the source tree's tests/golden)\n"
     "  --out DIR          where failures write actual, expected, diff and mask images\n"
+    "  --culling cpu|gpu  where the scenes drawn through the renderer cull their instance sets\n"
+    "                     (default cpu); gpu must give the same images, so the same goldens\n"
     "  --update-goldens   rewrite the goldens from this run and say which changed\n"
     "  --markdown         print the results as a Markdown table\n"
     "  --sheet FILE.png   also write a contact sheet: each scene's reference image, in table order\n"
@@ -84,6 +86,7 @@ int bad(const std::string& m) {
 int main(int argc, char** argv) {
     std::vector<std::string> scene_names, case_names;
     bool list = false, update = false, markdown = false;
+    culling_mode culling = culling_mode::cpu;
     goldens g{default_golden_dir()};
     std::filesystem::path out_dir = default_output_dir();
     std::string sheet_path;
@@ -100,6 +103,11 @@ int main(int argc, char** argv) {
             update = true;
         } else if (a == "--markdown") {
             markdown = true;
+        } else if (a == "--culling") {
+            const char* v = value();
+            if (!v || (std::string(v) != "cpu" && std::string(v) != "gpu"))
+                return bad("flag '--culling' needs cpu or gpu, got '" + std::string(v ? v : "") + "'");
+            culling = std::string(v) == "gpu" ? culling_mode::gpu : culling_mode::cpu;
         } else if (a == "--scene" || a == "--backend" || a == "--goldens" || a == "--out" || a == "--sheet") {
             const char* v = value();
             if (!v) return bad("flag '" + a + "' needs a value");
@@ -115,6 +123,8 @@ int main(int argc, char** argv) {
         }
     }
 
+    if (update && culling == culling_mode::gpu)
+        return bad("--update-goldens writes the goldens of CPU culling; leave out --culling gpu");
     std::vector<const conformance_scene*> scenes;
     if (scene_names.empty())
         for (const conformance_scene& s : all_scenes()) scenes.push_back(&s);
@@ -154,7 +164,7 @@ int main(int argc, char** argv) {
                                                         (scene.edge_rule.empty() ? "" : ", 1-pixel edge shift")};
         std::string notes;
         for (const backend_case& c : cases) {
-            auto r = render(scene, c);
+            auto r = render(scene, c, culling);
             if (!r) {
                 std::printf("%s on %s: %s\n", scene.name.c_str(), c.label().c_str(), r.err().message.c_str());
                 all_ok = false;

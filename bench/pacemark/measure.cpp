@@ -68,6 +68,7 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     r.set_threads(o.threads);
     r.set_intermediary_submission(o.intermediary);
     r.set_sort(sort_from(o));
+    r.set_culling(o.culling == "gpu" ? culling_mode::gpu : culling_mode::cpu);
     r.profiler().set_tracing(trace);
     // Every measured frame counts in the medians; the window only bounds longer runs.
     r.profiler().set_frame_capacity(std::max<std::size_t>(o.frames, profiler::default_frame_capacity));

@@ -100,6 +100,9 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       boundary (default 0: the frame goes over whole)
   --sort ALGORITHM    radix (default), or the baselines std (std::sort) and tbb
                       (tbb::parallel_sort)
+  --culling cpu|gpu   where the crowd scene's instance sets are culled: cpu (default, the
+                      render queue) or gpu (a compute pass culls, picks levels and compacts
+                      them; indirect draws; counts in the report come a few frames late)
   --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for
                       the rasterizer, which costs about a millisecond per pass)
   --soak MINUTES      render for MINUTES (or --frames frames, when given, whichever comes
@@ -212,6 +215,7 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                        "a thread count from 1 to 1024"}},
         {"--sort", {[&](const std::string& v) { o.sort = v; return v == "radix" || v == "std" || v == "tbb"; },
                     "radix, std or tbb"}},
+        {"--culling", {[&](const std::string& v) { o.culling = v; return v == "cpu" || v == "gpu"; }, "cpu or gpu"}},
         {"--intermediary", {[&](const std::string& v) { return parse_u32(v, o.intermediary, 0); },
                             "a job count (0: off)"}},
         {"--pipeline", {[&](const std::string& v) {

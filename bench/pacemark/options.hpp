@@ -45,6 +45,7 @@ struct options {
     bool gpu_timers = true;
     std::uint32_t threads = 0;  // 0 = all cores
     std::string sort = "radix";
+    std::string culling = "cpu";  // cpu | gpu: where instance sets are culled
     std::uint32_t intermediary = 0;   // jobs per intermediary submission; 0 = the frame goes whole
     std::string pipeline = "serial";  // serial | threaded (a render thread executes the streams)
     bool list_backends = false;

@@ -95,6 +95,7 @@ instance_id instance_set::add(const instance_state& state) {
     animations_.push_back(state.animation);
     for (auto& levels : levels_->by_pass)
         if (levels) levels->push_back(no_level);
+    ++version_;
     return {slot, generation_[slot]};
 }
 
@@ -130,6 +131,8 @@ status instance_set::remove(instance_id id) {
     dense_of_[id.index] = no_index;
     generation_[id.index] = next_generation(generation_[id.index]);  // the id goes stale
     free_slots_.push_back(id.index);
+    ++version_;
+    ++reorders_;
     return {};
 }
 
@@ -158,6 +161,8 @@ void instance_set::clear() {
     slot_of_.clear();
     for (auto& levels : levels_->by_pass)
         if (levels) levels->clear();
+    ++version_;
+    ++reorders_;
 }
 
 std::uint32_t instance_set::level_color(std::uint32_t level) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "pace/gpu_culling.hpp"
 #include "pace/parallel.hpp"
 #include "pace/scene_database.hpp"
 #include "pace/sort_key.hpp"
@@ -67,6 +68,7 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     // covers r * projection[1][1] * height pixels of diameter (/ distance).
     lod_scale_ = cam.projection()[1][1] * viewport_height;
     perspective_ = cam.projection()[3][3] == 0.0f;
+    gpu_sets_.clear();
     lists_.clear();  // list_groups_ keeps its vectors: each list's is rewritten when it is inserted
     sets_.clear();
     if (groups_.size() > (1u << 16)) groups_.clear();  // bounded: the lists' groups are mapped again each frame
@@ -91,7 +93,15 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
 std::uint32_t render_queue::prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts, float viewport_height) {
     begin(ctx.pass_index, cam, contexts, viewport_height);
     for (std::uint32_t i = 0; i < ctx.lists.size(); ++i) insert_visible(*ctx.lists[i], i, ctx.prof);
-    for (std::uint32_t i = 0; i < ctx.sets.size(); ++i) insert_visible(*ctx.sets[i], i, ctx.prof);
+    for (std::uint32_t i = 0; i < ctx.sets.size(); ++i) {
+        if (ctx.gpu && gpu_culling::refusal(*ctx.sets[i], contexts).empty()) {
+            if (sets_.size() <= i) sets_.resize(i + 1, nullptr);
+            sets_[i] = ctx.sets[i];
+            gpu_sets_.push_back(i);
+            continue;
+        }
+        insert_visible(*ctx.sets[i], i, ctx.prof);
+    }
     sort(ctx.prof, ctx.sort);
     return instance_count();
 }
@@ -261,6 +271,7 @@ std::uint32_t render_queue::key_visible(std::size_t n, sequence* kept, Source so
     for (std::size_t c = 0; c < chunks; ++c) chunk_visible_[c + 1] += chunk_visible_[c];
     const std::uint32_t visible = chunk_visible_[chunks];
     stats_.visible_transforms += visible;
+    stats_.culled_instances += static_cast<std::uint32_t>(n) - visible;
     if (visible == 0) return 0;
 
     const std::size_t base = vis_source_.size();
@@ -593,6 +604,7 @@ const void* render_queue::record_of(std::uint32_t visible) const {
 
 void render_queue::encode_instances(frame_context& ctx) {
     auto zone = ctx.prof.scoped(stage::encode);
+    cull_on_gpu(ctx);
     if (instances_ == 0) return;
     // In place into the frame's mapped instance memory (the one copy of each transform), or into
     // the stream's data for an update_buffer where there is none.
@@ -636,7 +648,33 @@ void render_queue::encode_instances(frame_context& ctx) {
         ctx.stream.update_buffer({.buffer = ctx.instance_buffer, .offset = ctx.instance_base + at, .data = data});
 }
 
+void render_queue::cull_on_gpu(frame_context& ctx) {
+    if (gpu_sets_.empty() || !ctx.gpu) return;
+    const gpu_cull_view view{.planes = frustum_.planes, .eye = camera_.position(), .lod_scale = lod_scale_,
+                             .perspective = perspective_, .contexts = contexts_};
+    for (std::uint32_t i : gpu_sets_) {
+        const instance_set& set = *sets_[i];
+        if (status s = ctx.gpu->cull(ctx, set, view); !s) {
+            log(log_level::error, s.err().code, "render_queue: GPU culling of instance set " + std::to_string(i) +
+                                                    " failed; not drawn: " + s.err().message);
+            continue;
+        }
+        const gpu_cull_counts c = ctx.gpu->counts(pass_, set);
+        ++stats_.gpu_sets;
+        if (!c.valid) continue;
+        stats_.gpu_counts_frame = c.frame;
+        stats_.visible_transforms += c.visible();
+        stats_.culled_instances += c.culled;
+        for (std::uint32_t l = 0; l < max_lod_levels; ++l) {
+            stats_.lod_instances[l] += c.lod_instances[l];
+            stats_.triangles += std::uint64_t(c.lod_instances[l]) * set.triangles(l);
+        }
+    }
+}
+
 void render_queue::encode_draws(frame_context& ctx) {
+    if (ctx.gpu)
+        for (std::uint32_t i : gpu_sets_) ctx.gpu->draw(ctx, *sets_[i], stats_);
     if (batches_.empty()) return;
     const auto start = profiler::clock::now();
     double handing_over_ms = 0;  // in ctx.range_encoded: the renderer's, not the encoder's

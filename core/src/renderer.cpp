@@ -35,7 +35,24 @@ status renderer::resize(std::uint32_t width, std::uint32_t height) {
 }
 
 renderer::~renderer() {
+    gpu_.reset();
     if (instance_buffer_.valid()) (void)backend_.destroy(instance_buffer_);
+}
+
+result<gpu_cull_counts> renderer::latest_gpu_counts() {
+    gpu_cull_counts sum;
+    if (!gpu_) return sum;
+    if (status s = backend_.finish(); !s) return s.err();
+    for (std::size_t p = 0; p < passes_.size(); ++p)
+        for (const instance_set* set : sets_) {
+            const gpu_cull_counts c = gpu_->counts(static_cast<std::uint8_t>(p), *set, true);
+            if (!c.valid) continue;
+            sum.valid = true;
+            sum.frame = c.frame;
+            sum.culled += c.culled;
+            for (std::uint32_t l = 0; l < max_lod_levels; ++l) sum.lod_instances[l] += c.lod_instances[l];
+        }
+    return sum;
 }
 
 bool renderer::submit(const renderable& r) { return own_list_.submit(scene_, r); }
@@ -128,8 +145,11 @@ status renderer::render() {
         c.frame_index = frame_index_;
         c.time = float(time_);
         c.sort = sort_;
+        c.gpu = gpu_.get();
         return c;
     };
+    if (culling_ == culling_mode::gpu && !gpu_) gpu_ = std::make_unique<gpu_culling>(backend_);
+    if (culling_ == culling_mode::cpu) gpu_.reset();
     frame_context ctx = context(profiler_);
     handed_ = 0;
     jobs_since_hand_off_ = 0;
@@ -180,6 +200,9 @@ status renderer::render() {
             passes_[i]->encode(ctx);
             const queue_stats q = passes_[i]->stats();
             stats_.visible_instances += q.visible_transforms;
+            stats_.culled_instances += q.culled_instances;
+            stats_.gpu_sets += q.gpu_sets;
+            stats_.gpu_counts_frame = std::max(stats_.gpu_counts_frame, q.gpu_counts_frame);
             stats_.jobs += q.jobs;
             stats_.binds_skipped += q.binds_skipped;
             stats_.triangles += q.triangles;

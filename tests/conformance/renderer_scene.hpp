@@ -16,16 +16,32 @@ namespace pace::conformance {
 // `before_world`, if any, runs before the world (a shadow map the world samples).
 struct renderer_scene {
     explicit renderer_scene(scene_kit& k, std::unique_ptr<render_pass> before_world = nullptr)
-        : db(k.get_backend()), r(k.get_backend(), db, k.width(), k.height()) {
+        : kit(k), db(k.get_backend()), r(k.get_backend(), db, k.width(), k.height()) {
+        r.set_culling(k.culling());
         if (before_world) r.add_pass(std::move(before_world));
         auto p = std::make_unique<default_pass>("world");
         world = p.get();
         r.add_pass(std::move(p));
     }
+    ~renderer_scene() { kit.note_gpu_sets(r.stats().gpu_sets); }
+    scene_kit& kit;
     scene_database db;
     renderer r;
     default_pass* world = nullptr;
 };
+
+// A renderer's first frame's visible instances per LOD level: the renderer's count and, where
+// sets were culled on the GPU, the device's once the frame is done (the renderer's own count of
+// those comes a few frames late, so in a first frame it has none of them).
+inline result<std::array<std::uint32_t, max_lod_levels>> drawn_levels(renderer& r) {
+    std::array<std::uint32_t, max_lod_levels> levels = r.stats().lod_instances;
+    if (r.stats().gpu_sets == 0) return levels;
+    if (r.frame_index() != 1) return make_error(log_code::invalid_argument, "drawn_levels: not the renderer's first frame");
+    auto counts = r.latest_gpu_counts();
+    if (!counts) return counts.err();
+    for (std::uint32_t l = 0; l < max_lod_levels; ++l) levels[l] += counts->lod_instances[l];
+    return levels;
+}
 
 // A unit quad in the z = 0 plane facing +z.
 inline mesh_data unit_quad() {

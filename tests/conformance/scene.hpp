@@ -40,6 +40,8 @@ struct conformance_scene {
     // positional tolerance applies to this scene.
     std::string edge_rule;
     std::vector<probe> probes;
+    // It draws instance sets: culled on the GPU (renderer::set_culling), it must give the same image.
+    bool instance_sets = false;
     std::function<result<image_rgba8>(scene_kit&)> draw;
 };
 

@@ -73,7 +73,9 @@ result<image_rgba8> draw_lod_levels(scene_kit& k) {
     rs.world->camera.look_at({0, 0, 0}, {0, 0, -1});
     rs.world->camera.set_perspective(glm::radians(90.0f), 1.0f, 0.1f, 20.0f);
     if (status st = rs.r.render(); !st) return st.err();
-    const auto& levels = rs.r.stats().lod_instances;
+    auto drawn = drawn_levels(rs.r);
+    if (!drawn) return drawn.err();
+    const auto& levels = *drawn;
     if (!k.failed() && (levels[0] != 1 || levels[1] != 1 || levels[2] != 1))
         return make_error(log_code::invalid_argument, "levels drawn: " + std::to_string(levels[0]) + ", " +
                                                           std::to_string(levels[1]) + ", " + std::to_string(levels[2]) +
@@ -123,9 +125,14 @@ result<image_rgba8> draw_crowd(scene_kit& k) {
     auto s = pacemark::scene::create(k.get_backend(), {.instances = 400, .width = k.width(), .height = k.height(),
                                                        .crowd_scene = true});
     if (!s) return s.err();
+    renderer& r = (*s)->renderer();
+    r.set_culling(k.culling());
     for (std::uint64_t f = 0; f <= 30; ++f) (*s)->set_frame(f);
-    if (status st = (*s)->renderer().render(); !st) return st.err();
-    const auto& levels = (*s)->renderer().stats().lod_instances;
+    if (status st = r.render(); !st) return st.err();
+    k.note_gpu_sets(r.stats().gpu_sets);
+    auto drawn = drawn_levels(r);
+    if (!drawn) return drawn.err();
+    const auto& levels = *drawn;
     if (!k.failed() && (levels[0] == 0 || levels[2] == 0))
         return make_error(log_code::invalid_argument, "the crowd frame drew no agent at level 0 or no impostor");
     return k.read();
@@ -143,6 +150,7 @@ void add_crowd_scenes(std::vector<conformance_scene>& out) {
         .name = "instance_tint",
         .what = "four instances of one mesh and one white material, each with its own tint: one draw, each quad its tint exactly",
         .probes = tint_probes,
+        .instance_sets = true,
         .draw = draw_tints,
     });
     out.push_back({
@@ -153,6 +161,7 @@ void add_crowd_scenes(std::vector<conformance_scene>& out) {
                    {32, 32, to_rgba8(level_colors[1]), 0, "4 units away: level 1"},
                    {51, 32, to_rgba8(level_colors[2]), 0, "8 units away: level 2"},
                    {32, 60, {0, 0, 0, 255}, 0, "the clear colour"}},
+        .instance_sets = true,
         .draw = draw_lod_levels,
     });
     out.push_back({
@@ -177,6 +186,7 @@ void add_crowd_scenes(std::vector<conformance_scene>& out) {
         .kind = scene_kind::shaded,
         .width = 160,
         .height = 90,
+        .instance_sets = true,
         .draw = draw_crowd,
     });
 }

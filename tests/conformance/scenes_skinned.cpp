@@ -211,6 +211,7 @@ void add_skinned_scenes(std::vector<conformance_scene>& out) {
         .probes = {{px(-0.9f), py(1.0f), {255, 128, 0, 255}, 0, "the bent tip, at x = -0.9"},
                    {px(0.0f), py(0.5f), {255, 128, 0, 255}, 0, "the base, unbent"},
                    {px(0.0f), py(1.8f), black, 0, "where the straight column's tip would be"}},
+        .instance_sets = true,
         .draw = [](scene_kit& k) {
             const column_instance c{{0, 0, 0}, 1.0f, packed({255, 128, 0, 255}), {.clip = 0, .start = 0.0f, .speed = 1.0f}};
             return draw_columns(k, std::span(&c, 1), 1.0, 1);
@@ -223,6 +224,7 @@ void add_skinned_scenes(std::vector<conformance_scene>& out) {
         .probes = {{px(-1.34f), py(0.94f), green, 0, "the left column's tip, bent 45 degrees"},
                    {px(0.66f), py(0.94f), green, 0, "the right column's tip, the same pose two seconds later"},
                    {px(-1.0f), py(1.1f), black, 0, "where the left column's straight tip would be"}},
+        .instance_sets = true,
         .draw = [](scene_kit& k) -> result<image_rgba8> {
             const column_instance c[2] = {{{-1, 0, 0}, 0.6f, packed(green), {.start = 0.5f, .speed = 1.0f}},
                                           {{1, 0, 0}, 0.6f, packed(green), {.start = 2.5f, .speed = 1.0f}}};
@@ -245,6 +247,7 @@ void add_skinned_scenes(std::vector<conformance_scene>& out) {
                    {px(0.49f), py(2.31f), yellow, 0, "lean's upper column, 45 degrees over"},
                    {px(1.0f), py(2.6f), black, 0, "where lean's tip would stand"},
                    {px(-1.0f), py(0.85f), black, 0, "where bend_left's tip would stand"}},
+        .instance_sets = true,
         .draw = [](scene_kit& k) {
             const column_instance c[4] = {{{-1, 0, 0}, 0.45f, packed(red), {.clip = 0}},
                                           {{1, 0, 0}, 0.45f, packed(green), {.clip = 1}},
@@ -261,6 +264,7 @@ void add_skinned_scenes(std::vector<conformance_scene>& out) {
         .probes = {{column_of(-1.6f), row_of(0.0f), lit(ground_colour, 1.0f), 2, "past the bent column's shadow: lit"},
                    {column_of(-0.6f), row_of(0.0f), lit(ground_colour, 0.0f), 2, "in the bent column's shadow"},
                    {column_of(-1.6f), row_of(1.5f), lit(ground_colour, 1.0f), 2, "away from the column: lit"}},
+        .instance_sets = true,
         .draw = draw_skinned_shadow,
     });
     // The quad spans [-1.5, 1.5] of [-2, 2]: pixels 8 to 56, each texel 24 pixels.

@@ -24,10 +24,13 @@ struct rendering {
     std::string device;  // short device name for file names, e.g. "llvmpipe"
     image_rgba8 image;
     std::vector<std::string> problems;  // errors and validation messages the backend reported
+    std::uint32_t gpu_sets = 0;         // (pass, instance set) pairs culled on the GPU
 };
 
-// Draws `scene` on a fresh backend of `which` (validation on).
-result<rendering> render(const conformance_scene& scene, const backend_case& which);
+// Draws `scene` on a fresh backend of `which` (validation on), its instance sets culled as
+// `culling` says.
+result<rendering> render(const conformance_scene& scene, const backend_case& which,
+                         culling_mode culling = culling_mode::cpu);
 
 compare::tolerance rules(const conformance_scene& scene);
 

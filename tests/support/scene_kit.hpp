@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pace/backend.hpp"
+#include "pace/render_pass.hpp"
 #include "pace/math.hpp"
 
 namespace pace::test {
@@ -61,6 +62,12 @@ public:
     // Records a failure from outside the helpers (e.g. a renderer scene's own set-up).
     void fail(const error& e);
     bool failed() const { return failed_; }
+    // Where the scenes drawn through the renderer cull their instance sets, and how many
+    // (pass, set) pairs were culled on the GPU in the frames they drew.
+    void set_culling(culling_mode mode) { culling_ = mode; }
+    culling_mode culling() const { return culling_; }
+    void note_gpu_sets(std::uint32_t n) { gpu_sets_ += n; }
+    std::uint32_t gpu_sets() const { return gpu_sets_; }
     result<image_rgba8> read(render_target_handle target = {});
 
 private:
@@ -71,6 +78,8 @@ private:
     std::uint32_t width_, height_;
     buffer_handle identity_, indices_;
     bool failed_ = false;
+    culling_mode culling_ = culling_mode::cpu;
+    std::uint32_t gpu_sets_ = 0;
     error first_error_;
 };
 

@@ -18,8 +18,8 @@ namespace pace {
 
 struct stream_counts {
     std::array<std::uint32_t, command_type_count> commands{};  // by command_type
-    std::uint64_t draws = 0;
-    std::uint64_t instances = 0;
+    std::uint64_t draws = 0;      // draw_indexed, and each record of a draw_indexed_indirect
+    std::uint64_t instances = 0;  // of the direct draws (and triangles)
     std::uint64_t triangles = 0;
 
     std::uint32_t of(command_type t) const { return commands[static_cast<std::size_t>(t)]; }
@@ -100,6 +100,8 @@ private:
             counts_.instances += c.instance_count;
             counts_.triangles += std::uint64_t(c.index_count / 3) * c.instance_count;
         }
+        // An indirect draw's records are draws; their instances are known on the device only.
+        if constexpr (C::type == command_type::draw_indexed_indirect) counts_.draws += c.draw_count;
     }
 
     std::vector<std::byte> commands_;

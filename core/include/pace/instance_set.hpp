@@ -13,6 +13,7 @@
 // invalid (its generation moves on).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -72,13 +73,15 @@ public:
     void reserve(std::size_t instances);
     void clear();
 
-    // The state, in place.
-    std::span<glm::vec3> positions() { return positions_; }
-    std::span<glm::quat> rotations() { return rotations_; }
-    std::span<float> scales() { return scales_; }
-    std::span<std::uint32_t> tints() { return tints_; }
-    std::span<std::uint8_t> variants() { return variants_; }
-    std::span<instance_animation> animations() { return animations_; }
+    // The state, in place. Each writable span moves version() on: a copy of the arrays elsewhere
+    // (GPU culling's, gpu_culling.hpp) is renewed when the version it holds is not the set's, so
+    // take the spans again in every frame that writes through them.
+    std::span<glm::vec3> positions() { return touched(positions_); }
+    std::span<glm::quat> rotations() { return touched(rotations_); }
+    std::span<float> scales() { return touched(scales_); }
+    std::span<std::uint32_t> tints() { return touched(tints_); }
+    std::span<std::uint8_t> variants() { return touched(variants_); }
+    std::span<instance_animation> animations() { return touched(animations_); }
     std::span<const glm::vec3> positions() const { return positions_; }
     std::span<const glm::quat> rotations() const { return rotations_; }
     std::span<const float> scales() const { return scales_; }
@@ -91,6 +94,12 @@ public:
     bool lod = true;
     bool show_levels = false;
     static std::uint32_t level_color(std::uint32_t level);
+
+    // Moves on with every change (add, remove, clear, a writable span taken).
+    std::uint64_t version() const { return std::atomic_ref(version_).load(std::memory_order_relaxed); }
+    // Moves on when instances change places (remove, clear): state kept per index elsewhere (a
+    // GPU copy of each instance's last LOD level) no longer belongs to the same instances.
+    std::uint64_t reorders() const { return reorders_; }
 
     // What the queue reads.
     const lod_thresholds& thresholds() const { return thresholds_; }
@@ -112,6 +121,15 @@ public:
 
 private:
     instance_set() = default;
+    // Spans are taken from several threads at once (each writes its own elements): the count
+    // moves atomically.
+    template <class T>
+    std::span<T> touched(std::vector<T>& v) {
+        std::atomic_ref(version_).fetch_add(1, std::memory_order_relaxed);
+        return v;
+    }
+    mutable std::uint64_t version_ = 0;
+    std::uint64_t reorders_ = 0;
 
     std::vector<glm::vec3> positions_;
     std::vector<glm::quat> rotations_;

@@ -21,6 +21,10 @@ namespace pace {
 class scene_database;
 class submission_list;
 class instance_set;
+class gpu_culling;
+
+// Where instance sets are culled: on the CPU (the render queue), or on the GPU (gpu_culling.hpp).
+enum class culling_mode : std::uint8_t { cpu, gpu };
 
 // How the queue sorts: the baselines std::sort and tbb::parallel_sort, or the parallel radix sort.
 enum class sort_algorithm : std::uint8_t { std_sort, tbb_sort, radix };
@@ -44,6 +48,8 @@ struct frame_context {
     std::uint64_t frame_index = 0;
     float time = 0.0f;                   // the renderer's clock, seconds (renderer::set_time)
     sort_algorithm sort = sort_algorithm::radix;
+    // Set: instance sets are culled and drawn on the GPU (where gpu_culling::refusal allows).
+    gpu_culling* gpu = nullptr;
     // Called after each range of draws is encoded, with the jobs it drew, at a point where the
     // stream may be cut and its commands so far handed to the backend (intermediary submission).
     // Returns the milliseconds it spent, which the encoder leaves out of its own time.
@@ -53,6 +59,11 @@ struct frame_context {
 // What a pass drew in the latest frame.
 struct queue_stats {
     std::uint32_t visible_transforms = 0;  // transforms that passed culling
+    std::uint32_t culled_instances = 0;    // transforms outside the frustum
+    // Instance sets culled on the GPU: their counts above are those of frame `gpu_counts_frame`
+    // (read a few frames late, gpu_culling.hpp); gpu_sets counts the sets.
+    std::uint32_t gpu_sets = 0;
+    std::uint64_t gpu_counts_frame = 0;
     std::uint32_t jobs = 0;                // visible jobs = instances drawn
     std::uint32_t batches = 0;             // instanced draws (per material pass)
     std::uint32_t binds_skipped = 0;       // redundant binds the encoder dropped

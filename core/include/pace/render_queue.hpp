@@ -55,11 +55,13 @@ public:
     // Writes the batches' instance records, in parallel, straight into the frame's mapped instance
     // memory (ctx.instance_memory): the one copy of each. Without one, into the stream's data
     // for one update_buffer, recorded outside any pass.
+    // First, outside the pass, records the GPU culling of the sets that go that way (ctx.gpu).
     void encode_instances(frame_context& ctx);
     // Emits the batches' binds and instanced draws; call inside the pass. More than
     // batches_per_range batches are split into ranges at batch boundaries, encoded in parallel
     // into per-range streams and appended in order, each after a begin_range and binding
     // everything it draws with.
+    // The GPU-culled sets' indirect draws come first.
     void encode_draws(frame_context& ctx);
     static constexpr std::size_t batches_per_range = 64;
 
@@ -123,6 +125,7 @@ private:
         }
     };
 
+    void cull_on_gpu(frame_context& ctx);
     void map_groups(const job_groups& from, std::vector<std::uint32_t>& map);
     // Keys the visible transforms of the mask (n of them, in chunks), appending them to the
     // frame's: source(t, v) is each one's entry in vis_source_ (v its visible index; a set's
@@ -148,6 +151,7 @@ private:
     frustum frustum_;
     std::vector<const submission_list*> lists_;  // by list index, as inserted
     std::vector<const instance_set*> sets_;      // by set index, as inserted
+    std::vector<std::uint32_t> gpu_sets_;        // the sets culled on the GPU (ctx.gpu), by set index
     float lod_scale_ = 0.0f;   // projected diameter in pixels = radius * lod_scale_ (/ distance, perspective)
     bool perspective_ = true;
 

@@ -10,6 +10,7 @@
 #include <tbb/task_arena.h>
 
 #include "pace/backend.hpp"
+#include "pace/gpu_culling.hpp"
 #include "pace/instance_set.hpp"
 #include "pace/profiler.hpp"
 #include "pace/render_pass.hpp"
@@ -19,7 +20,12 @@
 namespace pace {
 
 struct frame_stats {
-    std::uint32_t visible_instances = 0;  // transforms that passed culling, summed over passes
+    // Transforms that passed culling and that were culled, summed over passes. Instance sets
+    // culled on the GPU count from the counters of frame gpu_counts_frame, a few frames back.
+    std::uint32_t visible_instances = 0;
+    std::uint32_t culled_instances = 0;
+    std::uint32_t gpu_sets = 0;  // (pass, set) pairs culled on the GPU
+    std::uint64_t gpu_counts_frame = 0;
     std::uint32_t jobs = 0;               // jobs drawn (one per instance and submesh)
     std::uint32_t draws = 0;
     std::uint32_t state_changes = 0;
@@ -63,6 +69,12 @@ public:
     // pace::parallel_for inside, then use the same threads the frame does).
     void run_on_workers(const std::function<void()>& work) { arena_->execute(work); }
     void set_sort(sort_algorithm s) { sort_ = s; }
+    // Where instance sets are culled (gpu_culling.hpp); cpu by default.
+    void set_culling(culling_mode mode) { culling_ = mode; }
+    culling_mode culling() const { return culling_; }
+    // Waits for the device, then the GPU culling counters of the latest frame, summed over its
+    // passes and sets (valid: some were culled on the GPU).
+    result<gpu_cull_counts> latest_gpu_counts();
     // Intermediary submission (thesis 4.1.1): once `jobs` jobs have been encoded since the last
     // hand-off, the commands so far go to the backend (execute_part) at the next range boundary,
     // so it starts on them while the rest of the frame is encoded. 0 (the default): the frame
@@ -110,6 +122,8 @@ private:
     // may still read uses. At least six: what the threaded pipeline needs at its default depth,
     // so that a frame's stream (which names the region) is the same serial or threaded.
     static constexpr std::uint32_t min_instance_regions = 6;
+    culling_mode culling_ = culling_mode::cpu;
+    std::unique_ptr<gpu_culling> gpu_;  // made on the first frame culled on the GPU
     buffer_handle instance_buffer_;
     std::span<std::byte> instance_memory_;
     std::uint32_t instance_capacity_ = 0;

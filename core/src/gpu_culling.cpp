@@ -1,0 +1,331 @@
+#include "pace/gpu_culling.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+
+#include "pace/barrier.hpp"
+#include "pace/indirect.hpp"
+#include "pace/scene_database.hpp"
+
+namespace pace {
+
+namespace {
+
+// gpu_cull.comp's cull_params, before its tables.
+struct cull_params {
+    glm::vec4 planes[6];
+    glm::vec4 eye;
+    glm::vec4 bounds;
+    glm::vec4 lod;
+    glm::vec4 thresholds[2];
+    std::uint32_t count, groups, variants, levels;
+    std::uint32_t draws, flags, pad0, pad1;
+    std::uint32_t positions_at, rotations_at, scales_at, tints_at;
+    std::uint32_t variants_at, animations_at, group_of_at, draw_table_at;
+    std::uint32_t level_colors[8];
+};
+static_assert(sizeof(cull_params) == 272);
+
+// gpu_cull.comp's group_totals: counters, then per group its total and its first instance.
+constexpr std::uint64_t counters_bytes = 64;
+constexpr std::uint32_t stage_stride = 256;  // storage_offset_alignment
+constexpr std::uint32_t no_class = 0xffffffffu;  // no group, no level drawn before
+
+std::uint32_t workgroups_of(std::uint32_t n) { return (n + gpu_culling::workgroup - 1) / gpu_culling::workgroup; }
+
+// Room for n and a quarter more, so a crowd that grows a little does not remake its buffers.
+std::uint32_t grown(std::uint32_t n) { return std::max<std::uint32_t>(n + n / 4, 1024); }
+
+}  // namespace
+
+std::uint32_t gpu_cull_counts::visible() const {
+    return std::accumulate(lod_instances.begin(), lod_instances.end(), 0u);
+}
+
+gpu_culling::~gpu_culling() {
+    for (auto& [k, copy] : copies_) release(copy.state);
+    for (auto& [k, t] : targets_)
+        for (buffer_handle* h : {&t.params, &t.classes, &t.counts, &t.totals, &t.arguments, &t.records, &t.readback})
+            release(*h);
+    release(stages_);
+    if (pipeline_.valid()) (void)backend_.destroy(pipeline_);
+}
+
+std::string gpu_culling::refusal(const instance_set& set, std::uint8_t contexts) {
+    if (set.size() > max_instances)
+        return "the set has " + std::to_string(set.size()) + " instances; GPU culling takes at most " +
+               std::to_string(max_instances);
+    if (set.groups().size() > max_groups)
+        return "the set has " + std::to_string(set.groups().size()) + " job groups; GPU culling takes at most " +
+               std::to_string(max_groups);
+    for (std::uint32_t g = 0; g < set.groups().size(); ++g)
+        for (const group_job& j : set.groups().jobs(g))
+            if ((j.contexts & contexts) && j.translucent)
+                return "the set draws translucent jobs in this pass, which are sorted back to front on the CPU";
+    return {};
+}
+
+void gpu_culling::release(buffer_handle& h) {
+    if (h.valid()) (void)backend_.destroy(h);
+    h = {};
+}
+
+status gpu_culling::buffer(buffer_handle& h, const std::string& name, std::uint64_t bytes, buffer_usage usage) {
+    release(h);
+    auto made = backend_.create_buffer({.name = name, .kind = buffer_kind::storage, .usage = usage, .size = std::size_t(bytes)});
+    if (!made) return made.err();
+    h = *made;
+    return {};
+}
+
+status gpu_culling::ensure_shared() {
+    if (pipeline_.valid()) return {};
+    std::vector<std::byte> stages(3 * stage_stride);
+    for (std::uint32_t s = 0; s < 3; ++s) std::memcpy(stages.data() + s * stage_stride, &s, 4);
+    auto b = backend_.create_buffer({.name = "pace.gpu_cull.stages", .kind = buffer_kind::storage,
+                                     .usage = buffer_usage::static_write_only, .initial_data = stages});
+    if (!b) return b.err();
+    stages_ = *b;
+    auto p = backend_.create_compute_pipeline({.name = "pace.gpu_cull", .program = "gpu_cull"});
+    if (!p) return p.err();
+    pipeline_ = *p;
+    return {};
+}
+
+status gpu_culling::make_current(frame_context& ctx, const instance_set& set, set_copy& copy) {
+    if (copy.valid && copy.frame == ctx.frame_index) return {};
+    const std::uint32_t n = set.size();
+    const bool stale = !copy.valid || copy.version != set.version();
+    copy.frame = ctx.frame_index;
+    if (!stale) return {};
+    // One buffer of words: positions (3 a instance), rotations (4), scales, tints, variants (4 an
+    // word), animations (4).
+    if (n > copy.capacity || !copy.state.valid()) {
+        const std::uint32_t cap = grown(n);
+        if (status s = buffer(copy.state, "pace.gpu_cull.state", std::uint64_t(cap) * 4 * 13 + cap + 4); !s) return s;
+        copy.capacity = cap;
+    }
+    copy.positions_at = 0;
+    copy.rotations_at = 3 * n;
+    copy.scales_at = 7 * n;
+    copy.tints_at = 8 * n;
+    copy.variants_at = 9 * n;
+    copy.animations_at = 9 * n + (n + 3) / 4;
+    command_stream& s = ctx.stream;
+    auto upload = [&](std::uint32_t at, std::span<const std::byte> bytes) {
+        if (!bytes.empty()) s.update_buffer({.buffer = copy.state, .offset = std::uint64_t(at) * 4, .data = s.add_data(bytes)});
+    };
+    static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::quat) == 16 && sizeof(instance_animation) == 16);
+    upload(copy.positions_at, std::as_bytes(set.positions()));
+    upload(copy.rotations_at, std::as_bytes(set.rotations()));
+    upload(copy.scales_at, std::as_bytes(set.scales()));
+    upload(copy.tints_at, std::as_bytes(set.tints()));
+    std::vector<std::byte> variants((n + 3) / 4 * 4, std::byte{0});
+    std::memcpy(variants.data(), set.variants().data(), n);
+    upload(copy.variants_at, variants);
+    upload(copy.animations_at, std::as_bytes(set.animations()));
+    copy.version = set.version();
+    copy.valid = true;
+    return {};
+}
+
+status gpu_culling::make_target(frame_context& ctx, const instance_set& set, target& t) {
+    const std::uint32_t n = set.size(), groups = set.groups().size();
+    const std::string name = "pace.gpu_cull.pass" + std::to_string(ctx.pass_index);
+    command_stream& s = ctx.stream;
+    if (n > t.capacity || groups > t.groups || !t.records.valid()) {
+        // The levels drawn last live in the classes: a larger buffer keeps those of the
+        // instances it had.
+        const std::uint32_t cap = grown(n), g = std::max(groups, t.groups);
+        buffer_handle old = std::exchange(t.classes, {});
+        if (status st = buffer(t.classes, name + ".classes", std::uint64_t(cap) * 4); !st) return st;
+        s.fill_buffer({.buffer = t.classes, .offset = 0, .size = 0, .value = no_class});
+        if (old.valid() && t.count > 0) {
+            s.barrier({.before = access::transfer, .after = access::transfer});
+            s.copy_buffer({.source = old, .source_offset = 0, .destination = t.classes, .destination_offset = 0,
+                           .size = std::uint64_t(std::min(t.count, n)) * 4});
+        }
+        release(old);
+        if (status st = buffer(t.counts, name + ".counts", std::uint64_t(workgroups_of(cap)) * g * 4); !st) return st;
+        if (status st = buffer(t.totals, name + ".totals", counters_bytes + std::uint64_t(g) * 8); !st) return st;
+        if (status st = buffer(t.records, name + ".records", std::uint64_t(cap) * instance_stride); !st) return st;
+        t.capacity = cap;
+        t.groups = g;
+    }
+    if (t.reorders != set.reorders()) {  // instances moved: the levels drawn last are no one's now
+        s.fill_buffer({.buffer = t.classes, .offset = 0, .size = 0, .value = no_class});
+        t.reorders = set.reorders();
+    }
+    if (!t.readback.valid()) {
+        t.regions = backend_.frame_latency() + 1;
+        if (status st = buffer(t.readback, name + ".counters", counters_bytes * t.regions, buffer_usage::mapped); !st) return st;
+        t.region_frame.assign(t.regions, ~0ull);
+    }
+    return {};
+}
+
+status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_cull_view& view) {
+    target& t = targets_[{ctx.pass_index, &set}];
+    t.ready = false;
+    const std::uint32_t n = set.size();
+    if (n == 0) return {};
+    if (status st = ensure_shared(); !st) return st;
+    command_stream& s = ctx.stream;
+    // What the previous frames read and wrote is done before this one rewrites it.
+    s.barrier({.before = access::compute_read | access::compute_write | access::indirect | access::vertex_input |
+                         access::transfer,
+               .after = access::transfer | access::compute_read | access::compute_write});
+    set_copy& copy = copies_[&set];
+    if (status st = make_current(ctx, set, copy); !st) return st;
+    if (status st = make_target(ctx, set, t); !st) return st;
+
+    // The jobs this pass draws, by material then mesh, each with its group's instances.
+    const job_groups& groups = set.groups();
+    t.jobs.clear();
+    for (std::uint32_t g = 0; g < groups.size(); ++g)
+        for (const group_job& j : groups.jobs(g))
+            if (j.contexts & view.contexts) t.jobs.push_back({j, g});
+    std::stable_sort(t.jobs.begin(), t.jobs.end(), [](const draw_job& a, const draw_job& b) {
+        if (a.job.material_key != b.job.material_key) return a.job.material_key < b.job.material_key;
+        return a.job.mesh.index < b.job.mesh.index;
+    });
+    const auto draws = static_cast<std::uint32_t>(t.jobs.size());
+    if (draws > t.draw_capacity || !t.arguments.valid()) {
+        const std::uint32_t cap = std::max<std::uint32_t>(draws, 16);
+        if (status st = buffer(t.arguments, "pace.gpu_cull.arguments", std::uint64_t(cap) * sizeof(draw_indexed_arguments)); !st)
+            return st;
+        t.draw_capacity = cap;
+    }
+
+    // The parameters: the view, the model, and the tables of groups and draws.
+    cull_params p{};
+    for (int k = 0; k < 6; ++k) p.planes[k] = glm::vec4(view.planes[k].normal, view.planes[k].d);
+    p.eye = glm::vec4(view.eye, 1.0f);
+    p.bounds = glm::vec4(set.bounds().center, set.bounds().radius);
+    const lod_thresholds& th = set.thresholds();
+    p.lod = glm::vec4(view.lod_scale, view.perspective ? 1.0f : 0.0f, th.hysteresis, 0.0f);
+    for (std::uint32_t l = 0; l < max_lod_levels; ++l) p.thresholds[l / 4][l % 4] = th.min_pixels[l];
+    p.count = n;
+    p.groups = groups.size();
+    p.variants = set.variant_count();
+    p.levels = set.level_count();
+    p.draws = draws;
+    p.flags = (set.lod && view.lod_scale > 0.0f ? 1u : 0u) | (set.show_levels ? 2u : 0u);
+    p.positions_at = copy.positions_at;
+    p.rotations_at = copy.rotations_at;
+    p.scales_at = copy.scales_at;
+    p.tints_at = copy.tints_at;
+    p.variants_at = copy.variants_at;
+    p.animations_at = copy.animations_at;
+    for (std::uint32_t l = 0; l < max_lod_levels; ++l) p.level_colors[l] = instance_set::level_color(l);
+    scratch_.clear();
+    p.group_of_at = 0;
+    for (std::uint32_t l = 0; l < p.levels; ++l)
+        for (std::uint32_t v = 0; v < p.variants; ++v) scratch_.push_back(set.group_of(l, v));
+    p.draw_table_at = static_cast<std::uint32_t>(scratch_.size());
+    const scene_database& scene = ctx.scene;
+    for (const draw_job& d : t.jobs) {
+        const mesh* m = scene.get(d.job.mesh);
+        const bool live = m && d.job.submesh < m->submeshes.size();
+        const submesh sm = live ? m->submeshes[d.job.submesh] : submesh{};
+        scratch_.insert(scratch_.end(), {d.group, live ? sm.index_count : 0u, sm.first_index, std::uint32_t(sm.base_vertex)});
+    }
+    std::vector<std::byte> bytes(sizeof(cull_params) + scratch_.size() * 4);
+    std::memcpy(bytes.data(), &p, sizeof p);
+    std::memcpy(bytes.data() + sizeof p, scratch_.data(), scratch_.size() * 4);
+    if (bytes.size() > t.params_capacity || !t.params.valid()) {
+        if (status st = buffer(t.params, "pace.gpu_cull.params", bytes.size()); !st) return st;
+        t.params_capacity = bytes.size();
+    }
+    s.update_buffer({.buffer = t.params, .offset = 0, .data = s.add_data(bytes)});
+    s.fill_buffer({.buffer = t.totals, .offset = 0, .size = 0, .value = 0});
+    s.barrier({.before = access::transfer, .after = access::compute_read | access::compute_write});
+
+    // Classify, scan, scatter.
+    s.bind_compute_pipeline({.pipeline = pipeline_});
+    const buffer_handle slots[8] = {stages_, t.params, copy.state, t.classes, t.counts, t.totals, t.arguments, t.records};
+    for (std::uint32_t k = 1; k < 8; ++k) s.bind_storage({.slot = k, .buffer = slots[k], .offset = 0, .size = 0});
+    const std::uint32_t workgroups = workgroups_of(n);
+    for (std::uint32_t stage = 0; stage < 3; ++stage) {
+        s.bind_storage({.slot = 0, .buffer = stages_, .offset = stage * stage_stride, .size = 4});
+        s.dispatch({.x = stage == 1 ? 1u : workgroups, .y = 1, .z = 1});
+        s.barrier({.before = access::compute_write,
+                   .after = stage < 2 ? access::compute_read | access::compute_write
+                                      : access::indirect | access::vertex_input | access::transfer});
+    }
+    t.count = n;
+
+    // The counters, into this frame's region of the mapped buffer; those of the frame
+    // frame_latency() + 1 before this one are done (this frame's execute has not returned yet).
+    const std::uint64_t lag = std::uint64_t(backend_.frame_latency()) + 1;
+    if (ctx.frame_index >= lag) {
+        const gpu_cull_counts late = read_counts(t, ctx.frame_index - lag);
+        if (late.valid) t.late = late;
+    }
+    const std::uint32_t region = std::uint32_t(ctx.frame_index % t.regions);
+    s.copy_buffer({.source = t.totals, .source_offset = 0, .destination = t.readback,
+                   .destination_offset = region * counters_bytes, .size = counters_bytes});
+    s.barrier({.before = access::transfer, .after = access::host_read});
+    t.region_frame[region] = ctx.frame_index;
+    t.latest = ctx.frame_index;
+    t.ready = true;
+    return {};
+}
+
+void gpu_culling::draw(frame_context& ctx, const instance_set& set, queue_stats& stats) const {
+    const auto found = targets_.find({ctx.pass_index, &set});
+    if (found == targets_.end() || !found->second.ready) return;
+    const target& t = found->second;
+    command_stream& s = ctx.stream;
+    s.bind_instances({.buffer = t.records, .offset = 0});
+    pipeline_handle pipeline;
+    parameter_block_handle parameters;
+    for (std::uint32_t d = 0; d < t.jobs.size(); ++d) {
+        const group_job& j = t.jobs[d].job;
+        const mesh* m = ctx.scene.get(j.mesh);
+        const material* mat = ctx.scene.get(j.material);
+        if (!m || !mat || j.submesh >= m->submeshes.size()) {
+            log(log_level::error, log_code::stale_handle, "gpu_culling: a job's mesh or material is gone; draw skipped");
+            continue;
+        }
+        for (const material_pass& mp : mat->passes) {
+            if (!(material_context::bit(mp.context) & j.contexts)) continue;
+            if (mp.pipeline != pipeline) s.bind_pipeline({.pipeline = pipeline = mp.pipeline});
+            const std::uint32_t streams = std::max<std::uint32_t>(m->format.stream_count(), 1);
+            for (std::uint32_t v = 0; v < streams; ++v)
+                s.bind_vertex_buffer({.stream = v, .buffer = m->vertex_buffers[v], .offset = m->vertex_offsets[v]});
+            s.bind_index_buffer({.buffer = m->index_buffer, .offset = m->index_offset,
+                                 .format = static_cast<std::uint32_t>(m->index_type)});
+            if (mp.parameters != parameters) s.bind_parameters({.parameters = parameters = mp.parameters});
+            s.draw_indexed_indirect({.buffer = t.arguments, .offset = std::uint64_t(d) * sizeof(draw_indexed_arguments),
+                                     .draw_count = 1, .stride = 0});
+            ++stats.batches;
+        }
+    }
+}
+
+gpu_cull_counts gpu_culling::counts(std::uint8_t pass, const instance_set& set, bool finished) const {
+    const auto found = targets_.find({pass, &set});
+    if (found == targets_.end()) return {};
+    const target& t = found->second;
+    return finished ? read_counts(t, t.latest) : t.late;
+}
+
+gpu_cull_counts gpu_culling::read_counts(const target& t, std::uint64_t frame) const {
+    gpu_cull_counts out;
+    if (!t.readback.valid() || frame == ~0ull) return out;
+    const std::uint32_t region = std::uint32_t(frame % t.regions);
+    if (t.region_frame[region] != frame) return out;
+    auto memory = backend_.map_buffer(t.readback);
+    if (!memory) return out;
+    std::uint32_t words[16];
+    std::memcpy(words, memory->data() + region * counters_bytes, sizeof words);
+    out.valid = true;
+    out.frame = frame;
+    std::copy(words, words + max_lod_levels, out.lod_instances.begin());
+    out.culled = words[8];
+    return out;
+}
+
+}  // namespace pace

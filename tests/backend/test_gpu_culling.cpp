@@ -1,0 +1,175 @@
+// GPU culling (gpu_culling.hpp) against the CPU path on every backend: a field of instances in
+// three LOD levels and two variants, drawn by two renderers from the same set while the camera
+// moves in and out, gives the same image to the bit in every frame (each instance's level shown
+// as its colour, so a level picked differently shows), and the device's counts of instances
+// per level and outside the frustum are the CPU's.
+#include <random>
+
+#include "backend_fixture.hpp"
+#include "pace/default_pass.hpp"
+#include "pace/renderer.hpp"
+#include "pace/scene_database.hpp"
+
+namespace pace::test {
+namespace {
+
+mesh_data quad_mesh(const std::string& name) {
+    mesh_data m;
+    m.name = name;
+    m.positions = {{-0.5f, -0.5f, 0.0f}, {0.5f, -0.5f, 0.0f}, {0.5f, 0.5f, 0.0f}, {-0.5f, 0.5f, 0.0f}};
+    m.indices = {0, 1, 2, 0, 2, 3};
+    m.submeshes = {{0, 6, 0}};
+    m.materials = {{name}};
+    return m;
+}
+
+class gpu_culling_test : public backend_test {
+protected:
+    struct field {
+        std::unique_ptr<scene_database> db;
+        std::unique_ptr<instance_set> set;
+    };
+    // n quads facing +z at distinct depths (no two surfaces meet at one depth), turned about z
+    // and scaled at random, in `levels` meshes and two variants (white and grey).
+    field make_field(std::uint32_t n, std::uint32_t levels, blend_mode blend = blend_mode::opaque) {
+        field f{std::make_unique<scene_database>(*b), nullptr};
+        const mesh_data quad = quad_mesh("quad");
+        const pipeline_handle p = kit->pipeline({.name = "test.flat", .program = "flat_color",
+                                                 .format = interleaved_format(quad), .cull = cull_mode::none,
+                                                 .depth_test = true, .depth_write = blend == blend_mode::opaque,
+                                                 .blend = blend});
+        crowd_model model{.hysteresis = 0.2f};
+        const float thresholds[3] = {14.0f, 6.0f, 0.0f};
+        for (std::uint32_t l = 0; l < levels; ++l) {
+            auto m = f.db->add_material({.name = "level" + std::to_string(l), .passes = {{p, color({1, 1, 1, 1})}},
+                                         .translucent = blend != blend_mode::opaque});
+            auto mesh = f.db->add_mesh(quad_mesh("level" + std::to_string(l)), std::span(&*m, 1));
+            EXPECT_TRUE(mesh.ok());
+            model.levels.push_back({.mesh = *mesh, .min_pixels = l + 1 == levels ? 0.0f : thresholds[l]});
+        }
+        for (glm::vec4 c : {glm::vec4(1, 1, 1, 1), glm::vec4(0.6f, 0.6f, 0.6f, 1)}) {
+            auto m = f.db->add_material({.name = "variant", .passes = {{p, color(c)}}, .translucent = blend != blend_mode::opaque});
+            model.variants.push_back(*m);
+        }
+        auto set = instance_set::create(*f.db, model);
+        EXPECT_TRUE(set.ok()) << set.err().message;
+        f.set = std::make_unique<instance_set>(std::move(*set));
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const float angle = unit(rng) * 6.2831853f;
+            f.set->add({.position = {unit(rng) * 24.0f - 12.0f, unit(rng) * 24.0f - 12.0f, -1.0f - 0.0625f * float(i)},
+                        .rotation = glm::angleAxis(angle, glm::vec3(0, 0, 1)),
+                        .scale = 0.5f + unit(rng),
+                        .tint = pack_tint({unit(rng), unit(rng), unit(rng), 1.0f}),
+                        .variant = std::uint8_t(i % 2)});
+        }
+        return f;
+    }
+    std::unique_ptr<renderer> make_renderer(scene_database& db, const instance_set& set, culling_mode mode) {
+        auto r = std::make_unique<renderer>(*b, db);
+        r->set_culling(mode);
+        r->submit(set);
+        auto pass = std::make_unique<default_pass>("world");
+        pass->clear_color = {0, 0, 0, 1};
+        pass->camera.set_perspective(glm::radians(60.0f), 1.0f, 0.1f, 100.0f);
+        r->add_pass(std::move(pass));
+        return r;
+    }
+    static default_pass& world(renderer& r) { return *static_cast<default_pass*>(r.pass(0)); }
+};
+
+TEST_P(gpu_culling_test, draws_and_counts_what_cpu_culling_does_frame_after_frame) {
+    field f = make_field(600, 3);
+    auto cpu = make_renderer(*f.db, *f.set, culling_mode::cpu);
+    auto gpu = make_renderer(*f.db, *f.set, culling_mode::gpu);
+    // In and out again, so levels change both ways and the hysteresis band holds some.
+    const float eye_z[] = {6.0f, 3.0f, 0.0f, -3.0f, -1.5f, 1.0f, 4.0f, 3.9f};
+    std::array<std::uint32_t, max_lod_levels> seen{};
+    std::uint32_t culled_seen = 0;
+    for (std::uint32_t frame = 0; frame < std::size(eye_z); ++frame) {
+        f.set->show_levels = frame % 4 != 3;  // and one frame in four the tints
+        image_rgba8 images[2];
+        for (int k = 0; k < 2; ++k) {
+            renderer& r = k == 0 ? *cpu : *gpu;
+            world(r).camera.look_at({1.0f, 0.5f, eye_z[frame]}, {1.0f, 0.5f, eye_z[frame] - 10.0f});
+            ASSERT_TRUE(r.render().ok());
+            auto img = b->read_pixels({});
+            ASSERT_TRUE(img.ok()) << img.err().message;
+            images[k] = std::move(*img);
+        }
+        EXPECT_EQ(images[0].pixels, images[1].pixels) << "frame " << frame;
+        EXPECT_EQ(gpu->stats().gpu_sets, 1u);
+        EXPECT_EQ(cpu->stats().gpu_sets, 0u);
+        auto counts = gpu->latest_gpu_counts();
+        ASSERT_TRUE(counts.ok()) << counts.err().message;
+        ASSERT_TRUE(counts->valid);
+        EXPECT_EQ(counts->frame, frame);
+        EXPECT_EQ(counts->lod_instances, cpu->stats().lod_instances) << "frame " << frame;
+        EXPECT_EQ(counts->culled, cpu->stats().culled_instances) << "frame " << frame;
+        EXPECT_EQ(counts->visible() + counts->culled, 600u);
+        for (std::uint32_t l = 0; l < max_lod_levels; ++l) seen[l] += counts->lod_instances[l];
+        culled_seen += counts->culled;
+    }
+    // The field is not trivial: every level was drawn and some instances were culled.
+    EXPECT_GT(seen[0], 0u);
+    EXPECT_GT(seen[1], 0u);
+    EXPECT_GT(seen[2], 0u);
+    EXPECT_GT(culled_seen, 0u);
+    EXPECT_TRUE(errors.empty()) << errors.front();
+}
+
+// The renderer's own counts of GPU-culled sets come frame_latency() + 1 frames late, without
+// waiting: the frame they are of says so.
+TEST_P(gpu_culling_test, counts_in_the_frame_stats_are_those_of_a_frame_known_done) {
+    field f = make_field(200, 3);
+    auto gpu = make_renderer(*f.db, *f.set, culling_mode::gpu);
+    world(*gpu).camera.look_at({1.0f, 0.5f, 4.0f}, {1.0f, 0.5f, -6.0f});
+    const std::uint64_t lag = std::uint64_t(b->frame_latency()) + 1;
+    for (std::uint64_t frame = 0; frame < lag + 3; ++frame) {
+        ASSERT_TRUE(gpu->render().ok());
+        const frame_stats& s = gpu->stats();
+        if (frame < lag) {
+            EXPECT_EQ(s.visible_instances, 0u) << "frame " << frame;
+        } else {
+            EXPECT_EQ(s.gpu_counts_frame, frame - lag);
+            EXPECT_EQ(s.visible_instances + s.culled_instances, 200u);
+            EXPECT_GT(s.visible_instances, 0u);
+        }
+    }
+}
+
+// The commands a frame records do not depend on how many instances the set has.
+TEST_P(gpu_culling_test, a_frame_records_the_same_commands_for_any_instance_count) {
+    std::vector<std::uint64_t> counts;
+    for (std::uint32_t n : {100u, 5000u}) {
+        field f = make_field(n, 3);
+        auto gpu = make_renderer(*f.db, *f.set, culling_mode::gpu);
+        world(*gpu).camera.look_at({1.0f, 0.5f, 4.0f}, {1.0f, 0.5f, -6.0f});
+        ASSERT_TRUE(gpu->render().ok());  // the first frame uploads the arrays
+        ASSERT_TRUE(gpu->render().ok());
+        std::uint64_t commands = 0;
+        for (std::uint32_t c : gpu->last_stream().counts().commands) commands += c;
+        counts.push_back(commands);
+        EXPECT_EQ(gpu->last_stream().counts().of(command_type::update_buffer), 1u) << "the parameters only";
+        ASSERT_TRUE(b->finish().ok());
+    }
+    EXPECT_EQ(counts[0], counts[1]);
+}
+
+// A set whose jobs are translucent is sorted back to front on the CPU, GPU culling or not.
+TEST_P(gpu_culling_test, translucent_sets_stay_on_the_cpu) {
+    field f = make_field(100, 1, blend_mode::alpha);
+    EXPECT_FALSE(gpu_culling::refusal(*f.set, material_context::bit(material_context::world)).empty());
+    auto gpu = make_renderer(*f.db, *f.set, culling_mode::gpu);
+    world(*gpu).camera.look_at({1.0f, 0.5f, 4.0f}, {1.0f, 0.5f, -6.0f});
+    ASSERT_TRUE(gpu->render().ok());
+    EXPECT_EQ(gpu->stats().gpu_sets, 0u);
+    EXPECT_GT(gpu->stats().visible_instances, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(backends, gpu_culling_test, ::testing::ValuesIn(headless_cases()),
+                         [](const auto& info) { return info.param.label(); });
+
+}  // namespace
+}  // namespace pace::test
