@@ -1,50 +1,59 @@
 #version 450
 // GPU culling of an instance set for one render pass (core/include/pace/gpu_culling.hpp), in
-// three dispatches of this program, the stage read from slot 0:
+// the stages of this program (the stage read from slot 0) around a radix sort (gpu_sort.comp):
 //   0 classify: each instance's sphere against the frustum, its LOD level (with the hysteresis
-//     of the level it drew last), its job group; per workgroup, how many of each group it kept.
-//   1 scan: one workgroup turns those counts into where each workgroup's instances of each
-//     group go (groups one after another, workgroups in order) and writes the indirect draws.
-//   2 scatter: each kept instance's record, built from the set's arrays, written at its place:
-//     after the earlier workgroups' and the earlier invocations' of its group, so every draw
-//     lists its instances in index order whatever order the GPU ran them in.
-// Every value the CPU path also computes (render_queue.cpp, instance_record.hpp) is computed in
-// the same order with no fused operations (precise), so both keep and build the same instances.
+//     of the level it drew last), its job group and its depth; per workgroup, how many it kept;
+//   1 scan: one workgroup turns those counts into where each workgroup's kept instances go;
+//   2 compact: each kept instance's sort key (group, then depth) and index, in index order;
+//   (the sort: by key, ties in index order, so by group, depth and index: the CPU's draw order)
+//   3 arguments: one workgroup writes each job's indirect draw from its group's range;
+//   4 gather: each sorted instance's record, built from the set's arrays.
+// Every value the CPU path also computes (render_queue.cpp, instance_record.hpp, sort_key.hpp)
+// is computed in the same order with no fused operations (precise), so both keep, order and
+// build the same instances.
 #include "pace.glsl"
 layout(local_size_x = 64) in;
 
 #define NO_GROUP 0xffffffu
-#define MAX_GROUPS 256u
 
 PACE_STORAGE(0) readonly buffer stage_block { uint stage; } stage_;
 PACE_STORAGE(1) readonly buffer cull_params {
     vec4 planes[6];         // normal, d: inside where dot(normal, c) + d >= -r
     vec4 eye;               // the camera's position
     vec4 bounds;            // the model's sphere: centre, radius
-    vec4 lod;               // pixels per unit of radius (x), perspective (y), hysteresis (z)
+    vec4 lod;               // pixels per unit of radius (x), perspective (y), hysteresis (z), 1 / far (w)
     vec4 thresholds[2];     // min_pixels of the levels
     uint count, groups, variants, levels;
-    uint draws, flags, pad0, pad1;  // flags: 1 LOD on, 2 show levels
+    uint draws, flags, capacity, pad0;  // flags: 1 LOD on, 2 show levels; capacity: the scratch's
     uint positions_at, rotations_at, scales_at, tints_at;  // word offsets into the state
     uint variants_at, animations_at, group_of_at, draw_table_at;  // ... and into tables
     uint level_colors[8];
     uint tables[];  // group_of[level * variants + variant]; per draw: group, index count, first index, base vertex
 } params;
 PACE_STORAGE(2) readonly buffer set_state { uint words[]; } state;
-// Per instance: its group this frame << 8 | the level it drew last (0xff: none yet).
-PACE_STORAGE(3) buffer instance_classes { uint of[]; } classes;
-PACE_STORAGE(4) buffer workgroup_counts { uint counts[]; } workgroups;  // [workgroup * groups + group]
-// Counters (per level, then culled), then per group its total and its first instance.
-PACE_STORAGE(5) buffer group_totals { uint level_counts[8]; uint culled; uint pad[7]; uint values[]; } totals;
+// Per instance (capacity words each): its group this frame << 8 | the level it drew last (0xff:
+// none yet), which lasts from frame to frame; its sort key; then per workgroup, its kept count.
+PACE_STORAGE(3) buffer cull_scratch { uint words[]; } scratch;
+// The kept instances' keys, then (capacity words on) their indices: sorted in place.
+PACE_STORAGE(4) buffer sort_pairs { uint words[]; } sorted;
+// Counters (per level, culled), then at word 64 what the sort reads and writes (gpu_sort.comp).
+PACE_STORAGE(5) buffer cull_totals {
+    uint level_counts[8];
+    uint culled;
+    uint pad[55];
+    uint count, values_at, workgroups, pad1;  // the kept instances, where indices start, workgroups run
+    uint first[257];                     // after the sort: the first instance of each group
+} totals;
 struct draw_record { uint index_count, instance_count, first_index; int base_vertex; uint first_instance; };
 PACE_STORAGE(6) writeonly buffer draw_arguments { draw_record draws[]; } arguments;
 struct instance_record { vec4 rows[3]; uint tint, clips; float start, speed; };
 PACE_STORAGE(7) writeonly buffer instance_records { instance_record records[]; } out_;
 
-shared uint group_counts[MAX_GROUPS];
 shared uint level_counts[8];
+shared uint kept;
 shared uint culled;
-shared uint class_of[64];
+shared uint kept_before[64];
+shared uint lane_sums[64];
 
 float word_float(uint at) { return uintBitsToFloat(state.words[at]); }
 vec3 position_of(uint i) {
@@ -87,15 +96,35 @@ vec3 cross_of(precise vec3 a, precise vec3 b) {
     return c;
 }
 
+// sort_key::quantize_depth, exactly as the CPU computes it in double: round(clamp(x, 0, 1) *
+// 0xffffff). With x = m * 2^-s (m its 24-bit significand, s >= 23 as x <= 1) that is
+// (m * 0xffffff + 2^(s-1)) >> s, a 48-bit product.
+uint quantize_depth(float x) {
+    const uint bits = floatBitsToUint(clamp(x, 0.0, 1.0));
+    const uint e = bits >> 23;
+    if (e == 0u) return 0u;  // zero, and values too small to round up
+    const uint s = 150u - e;
+    if (s >= 49u) return 0u;
+    uint hi, lo, carry;
+    umulExtended((bits & 0x7fffffu) | 0x800000u, 0xffffffu, hi, lo);
+    if (s - 1u >= 32u) {
+        hi += 1u << (s - 33u);
+    } else {
+        lo = uaddCarry(lo, 1u << (s - 1u), carry);
+        hi += carry;
+    }
+    return s >= 32u ? hi >> (s - 32u) : (lo >> s) | (hi << (32u - s));
+}
+
+uint workgroup_count_at(uint w) { return 2u * params.capacity + w; }
+
 void classify() {
     const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
-    const uint groups = params.groups;
-    for (uint g = l; g < groups; g += 64u) group_counts[g] = 0u;
     if (l < 8u) level_counts[l] = 0u;
-    if (l == 0u) culled = 0u;
+    if (l == 0u) kept = 0u, culled = 0u;
     barrier();
     if (i < params.count) {
-        const uint previous = classes.of[i] & 0xffu;
+        const uint previous = scratch.words[i] & 0xffu;
         // render_queue's sphere: p + q * (centre * s), radius * s (glm's quaternion rotation).
         const float s = uintBitsToFloat(state.words[params.scales_at + i]);
         const vec4 q = rotation_of(i);
@@ -111,10 +140,11 @@ void classify() {
         }
         uint word = NO_GROUP << 8 | previous;
         if (inside) {
+            precise vec3 e = c - params.eye.xyz;
+            precise float distance = sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
+            precise float depth = distance * params.lod.w;
             uint level = 0u;
             if ((params.flags & 1u) != 0u) {
-                precise vec3 e = c - params.eye.xyz;
-                precise float distance = sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
                 precise float pixels = r * params.lod.x / (params.lod.y > 0.5 ? max(distance, 1e-6) : 1.0);
                 level = select_level(pixels, previous);
             }
@@ -122,51 +152,64 @@ void classify() {
                                      params.variants - 1u);
             const uint g = params.tables[params.group_of_at + level * params.variants + variant];
             word = g << 8 | level;
-            atomicAdd(group_counts[g], 1u);
+            scratch.words[params.capacity + i] = g << 24 | quantize_depth(depth);
+            atomicAdd(kept, 1u);
             atomicAdd(level_counts[level], 1u);
         } else {
             atomicAdd(culled, 1u);
         }
-        classes.of[i] = word;
+        scratch.words[i] = word;
     }
     barrier();
-    for (uint g = l; g < groups; g += 64u) workgroups.counts[w * groups + g] = group_counts[g];
+    if (l == 0u) scratch.words[workgroup_count_at(w)] = kept;
     if (l < 8u && level_counts[l] != 0u) atomicAdd(totals.level_counts[l], level_counts[l]);
     if (l == 0u && culled != 0u) atomicAdd(totals.culled, culled);
 }
 
 void scan() {
-    const uint l = gl_LocalInvocationIndex, groups = params.groups;
-    const uint workgroups_run = (params.count + 63u) / 64u;
-    for (uint g = l; g < groups; g += 64u) {
-        uint sum = 0u;
-        for (uint w = 0u; w < workgroups_run; ++w) {
-            const uint n = workgroups.counts[w * groups + g];
-            workgroups.counts[w * groups + g] = sum;
-            sum += n;
-        }
-        totals.values[g] = sum;
+    // Lane l takes a run of workgroups, then adds the lanes' before it.
+    const uint l = gl_LocalInvocationIndex, run = (params.count + 63u) / 64u, per_lane = (run + 63u) / 64u;
+    const uint first = min(l * per_lane, run), last = min(first + per_lane, run);
+    uint sum = 0u;
+    for (uint w = first; w < last; ++w) {
+        const uint n = scratch.words[workgroup_count_at(w)];
+        scratch.words[workgroup_count_at(w)] = sum;
+        sum += n;
     }
-    memoryBarrierBuffer();
+    lane_sums[l] = sum;
     barrier();
-    if (l == 0u) {
-        uint first = 0u;
-        for (uint g = 0u; g < groups; ++g) {
-            totals.values[groups + g] = first;
-            first += totals.values[g];
-        }
-    }
-    memoryBarrierBuffer();
-    barrier();
-    for (uint d = l; d < params.draws; d += 64u) {
-        const uint at = params.draw_table_at + 4u * d;
-        const uint g = params.tables[at];
-        arguments.draws[d] = draw_record(params.tables[at + 1u], totals.values[g], params.tables[at + 2u],
-                                         int(params.tables[at + 3u]), totals.values[groups + g]);
+    uint before = 0u;
+    for (uint k = 0u; k < l; ++k) before += lane_sums[k];
+    for (uint w = first; w < last; ++w) scratch.words[workgroup_count_at(w)] += before;
+    if (l == 63u) {
+        totals.count = before + sum;
+        totals.values_at = params.capacity;
+        totals.workgroups = run;
     }
 }
 
-// pack_clips: clip, blend clip, the blend rounded half away from zero to unorm8.
+void compact() {
+    const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
+    const bool keep = i < params.count && (scratch.words[i] >> 8) != NO_GROUP;
+    kept_before[l] = keep ? 1u : 0u;
+    barrier();
+    if (!keep) return;
+    uint at = scratch.words[workgroup_count_at(w)];
+    for (uint k = 0u; k < l; ++k) at += kept_before[k];
+    sorted.words[at] = scratch.words[params.capacity + i];
+    sorted.words[params.capacity + at] = i;
+}
+
+void write_arguments() {
+    for (uint d = gl_LocalInvocationIndex; d < params.draws; d += 64u) {
+        const uint at = params.draw_table_at + 4u * d;
+        const uint g = params.tables[at];
+        arguments.draws[d] = draw_record(params.tables[at + 1u], totals.first[g + 1u] - totals.first[g],
+                                         params.tables[at + 2u], int(params.tables[at + 3u]), totals.first[g]);
+    }
+}
+
+// pack_clips: clip, blend clip, the blend rounded values_at away from zero to unorm8.
 uint clips_of(uint i) {
     const uint at = params.animations_at + 4u * i;
     const uint clips = state.words[at];
@@ -176,16 +219,11 @@ uint clips_of(uint i) {
     return (clips & 0xfffu) | ((clips >> 16) & 0xfffu) << 12 | b << 24;
 }
 
-void scatter() {
-    const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
-    const uint word = i < params.count ? classes.of[i] : NO_GROUP << 8;
-    const uint g = word >> 8;
-    class_of[l] = g;
-    barrier();
-    if (g == NO_GROUP) return;
-    uint before = 0u;
-    for (uint k = 0u; k < l; ++k) before += class_of[k] == g ? 1u : 0u;
-    const uint at = totals.values[params.groups + g] + workgroups.counts[w * params.groups + g] + before;
+void gather() {
+    const uint k = gl_GlobalInvocationID.x;
+    if (k >= totals.count) return;
+    const uint i = sorted.words[params.capacity + k];
+    const uint word = scratch.words[i];
     // make_instance_record: glm's mat3_cast(q) * scale, row by row, and the position.
     const vec4 q = rotation_of(i);
     const float s = uintBitsToFloat(state.words[params.scales_at + i]);
@@ -198,17 +236,18 @@ void scatter() {
     const uint level = word & 0xffu;
     const uint tint = (params.flags & 2u) != 0u ? params.level_colors[level] : state.words[params.tints_at + i];
     const uint a = params.animations_at + 4u * i;
-    out_.records[at] = instance_record(vec4[3](vec4(c0.x, c1.x, c2.x, p.x), vec4(c0.y, c1.y, c2.y, p.y),
+    out_.records[k] = instance_record(vec4[3](vec4(c0.x, c1.x, c2.x, p.x), vec4(c0.y, c1.y, c2.y, p.y),
                                                vec4(c0.z, c1.z, c2.z, p.z)),
                                        tint, clips_of(i), uintBitsToFloat(state.words[a + 2u]),
                                        uintBitsToFloat(state.words[a + 3u]));
 }
 
 void main() {
-    if (stage_.stage == 0u)
-        classify();
-    else if (stage_.stage == 1u)
-        scan();
-    else
-        scatter();
+    switch (stage_.stage) {
+        case 0u: classify(); break;
+        case 1u: scan(); break;
+        case 2u: compact(); break;
+        case 3u: write_arguments(); break;
+        default: gather(); break;
+    }
 }

@@ -109,6 +109,9 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     res.backend = std::string(b.name());
     res.device = b.device();
     res.visible_instances = r.stats().visible_instances;
+    res.culled_instances = r.stats().culled_instances;
+    res.gpu_sets = r.stats().gpu_sets;
+    res.gpu_counts_frame = r.stats().gpu_counts_frame;
     res.jobs = r.stats().jobs;
     const auto& lod = r.stats().lod_instances;
     std::size_t used = 1;

@@ -16,6 +16,9 @@ struct run_result {
     std::string backend;
     device_info device;
     std::uint32_t visible_instances = 0;  // last frame
+    std::uint32_t culled_instances = 0;   // last frame: outside the frustum
+    std::uint32_t gpu_sets = 0;           // last frame: (pass, set) pairs culled on the GPU
+    std::uint64_t gpu_counts_frame = 0;   // the frame the GPU-culled sets' counts are of
     std::uint32_t jobs = 0;               // last frame: instances x submeshes drawn
     stream_counts counts;                 // last frame
     // Last frame: visible instances per LOD level, summed over passes (to the coarsest level used).

@@ -20,17 +20,26 @@ struct cull_params {
     glm::vec4 lod;
     glm::vec4 thresholds[2];
     std::uint32_t count, groups, variants, levels;
-    std::uint32_t draws, flags, pad0, pad1;
+    std::uint32_t draws, flags, capacity, pad0;
     std::uint32_t positions_at, rotations_at, scales_at, tints_at;
     std::uint32_t variants_at, animations_at, group_of_at, draw_table_at;
     std::uint32_t level_colors[8];
 };
 static_assert(sizeof(cull_params) == 272);
 
-// gpu_cull.comp's group_totals: counters, then per group its total and its first instance.
+// gpu_cull.comp's cull_totals: the counters, then (at sort_at) gpu_sort.comp's sort_totals.
 constexpr std::uint64_t counters_bytes = 64;
+constexpr std::uint64_t sort_at = 256;
+constexpr std::uint64_t totals_bytes = sort_at + 4 * (4 + 257);
 constexpr std::uint32_t stage_stride = 256;  // storage_offset_alignment
 constexpr std::uint32_t no_class = 0xffffffffu;  // no group, no level drawn before
+// The stage words, one every stage_stride bytes: gpu_cull.comp's five stages, then gpu_sort.comp's
+// (stage, shift) for its three stages of each of its four passes.
+enum cull_stage : std::uint32_t { classify, scan, compact, arguments, gather, cull_stages };
+constexpr std::uint32_t sort_passes = 4;
+std::uint64_t sort_stage_at(std::uint32_t pass, std::uint32_t stage) {
+    return std::uint64_t(cull_stages + pass * 3 + stage) * stage_stride;
+}
 
 std::uint32_t workgroups_of(std::uint32_t n) { return (n + gpu_culling::workgroup - 1) / gpu_culling::workgroup; }
 
@@ -46,10 +55,12 @@ std::uint32_t gpu_cull_counts::visible() const {
 gpu_culling::~gpu_culling() {
     for (auto& [k, copy] : copies_) release(copy.state);
     for (auto& [k, t] : targets_)
-        for (buffer_handle* h : {&t.params, &t.classes, &t.counts, &t.totals, &t.arguments, &t.records, &t.readback})
+        for (buffer_handle* h : {&t.params, &t.scratch, &t.sorted, &t.sorted_back, &t.digits, &t.totals, &t.arguments,
+                                 &t.records, &t.readback})
             release(*h);
     release(stages_);
     if (pipeline_.valid()) (void)backend_.destroy(pipeline_);
+    if (sort_pipeline_.valid()) (void)backend_.destroy(sort_pipeline_);
 }
 
 std::string gpu_culling::refusal(const instance_set& set, std::uint8_t contexts) {
@@ -81,8 +92,13 @@ status gpu_culling::buffer(buffer_handle& h, const std::string& name, std::uint6
 
 status gpu_culling::ensure_shared() {
     if (pipeline_.valid()) return {};
-    std::vector<std::byte> stages(3 * stage_stride);
-    for (std::uint32_t s = 0; s < 3; ++s) std::memcpy(stages.data() + s * stage_stride, &s, 4);
+    std::vector<std::byte> stages(sort_stage_at(sort_passes, 0));
+    for (std::uint32_t s = 0; s < cull_stages; ++s) std::memcpy(stages.data() + s * stage_stride, &s, 4);
+    for (std::uint32_t pass = 0; pass < sort_passes; ++pass)
+        for (std::uint32_t s = 0; s < 3; ++s) {
+            const std::uint32_t words[2] = {s, 8 * pass};
+            std::memcpy(stages.data() + sort_stage_at(pass, s), words, sizeof words);
+        }
     auto b = backend_.create_buffer({.name = "pace.gpu_cull.stages", .kind = buffer_kind::storage,
                                      .usage = buffer_usage::static_write_only, .initial_data = stages});
     if (!b) return b.err();
@@ -90,6 +106,9 @@ status gpu_culling::ensure_shared() {
     auto p = backend_.create_compute_pipeline({.name = "pace.gpu_cull", .program = "gpu_cull"});
     if (!p) return p.err();
     pipeline_ = *p;
+    auto sort = backend_.create_compute_pipeline({.name = "pace.gpu_sort", .program = "gpu_sort"});
+    if (!sort) return sort.err();
+    sort_pipeline_ = *sort;
     return {};
 }
 
@@ -131,30 +150,30 @@ status gpu_culling::make_current(frame_context& ctx, const instance_set& set, se
 }
 
 status gpu_culling::make_target(frame_context& ctx, const instance_set& set, target& t) {
-    const std::uint32_t n = set.size(), groups = set.groups().size();
+    const std::uint32_t n = set.size();
     const std::string name = "pace.gpu_cull.pass" + std::to_string(ctx.pass_index);
     command_stream& s = ctx.stream;
-    if (n > t.capacity || groups > t.groups || !t.records.valid()) {
-        // The levels drawn last live in the classes: a larger buffer keeps those of the
-        // instances it had.
-        const std::uint32_t cap = grown(n), g = std::max(groups, t.groups);
-        buffer_handle old = std::exchange(t.classes, {});
-        if (status st = buffer(t.classes, name + ".classes", std::uint64_t(cap) * 4); !st) return st;
-        s.fill_buffer({.buffer = t.classes, .offset = 0, .size = 0, .value = no_class});
+    if (n > t.capacity || !t.records.valid()) {
+        // The levels drawn last lead the scratch: a larger one keeps those of the instances it had.
+        const std::uint32_t cap = grown(n), workgroups = workgroups_of(cap);
+        buffer_handle old = std::exchange(t.scratch, {});
+        if (status st = buffer(t.scratch, name + ".scratch", (2 * std::uint64_t(cap) + workgroups) * 4); !st) return st;
+        s.fill_buffer({.buffer = t.scratch, .offset = 0, .size = std::uint64_t(cap) * 4, .value = no_class});
         if (old.valid() && t.count > 0) {
             s.barrier({.before = access::transfer, .after = access::transfer});
-            s.copy_buffer({.source = old, .source_offset = 0, .destination = t.classes, .destination_offset = 0,
+            s.copy_buffer({.source = old, .source_offset = 0, .destination = t.scratch, .destination_offset = 0,
                            .size = std::uint64_t(std::min(t.count, n)) * 4});
         }
         release(old);
-        if (status st = buffer(t.counts, name + ".counts", std::uint64_t(workgroups_of(cap)) * g * 4); !st) return st;
-        if (status st = buffer(t.totals, name + ".totals", counters_bytes + std::uint64_t(g) * 8); !st) return st;
+        if (status st = buffer(t.sorted, name + ".sorted", std::uint64_t(cap) * 8); !st) return st;
+        if (status st = buffer(t.sorted_back, name + ".sorting", std::uint64_t(cap) * 8); !st) return st;
+        if (status st = buffer(t.digits, name + ".digits", std::uint64_t(workgroups) * 256 * 4); !st) return st;
+        if (status st = buffer(t.totals, name + ".totals", totals_bytes); !st) return st;
         if (status st = buffer(t.records, name + ".records", std::uint64_t(cap) * instance_stride); !st) return st;
         t.capacity = cap;
-        t.groups = g;
     }
     if (t.reorders != set.reorders()) {  // instances moved: the levels drawn last are no one's now
-        s.fill_buffer({.buffer = t.classes, .offset = 0, .size = 0, .value = no_class});
+        s.fill_buffer({.buffer = t.scratch, .offset = 0, .size = std::uint64_t(t.capacity) * 4, .value = no_class});
         t.reorders = set.reorders();
     }
     if (!t.readback.valid()) {
@@ -204,13 +223,14 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     p.eye = glm::vec4(view.eye, 1.0f);
     p.bounds = glm::vec4(set.bounds().center, set.bounds().radius);
     const lod_thresholds& th = set.thresholds();
-    p.lod = glm::vec4(view.lod_scale, view.perspective ? 1.0f : 0.0f, th.hysteresis, 0.0f);
+    p.lod = glm::vec4(view.lod_scale, view.perspective ? 1.0f : 0.0f, th.hysteresis, view.inv_far);
     for (std::uint32_t l = 0; l < max_lod_levels; ++l) p.thresholds[l / 4][l % 4] = th.min_pixels[l];
     p.count = n;
     p.groups = groups.size();
     p.variants = set.variant_count();
     p.levels = set.level_count();
     p.draws = draws;
+    p.capacity = t.capacity;
     p.flags = (set.lod && view.lod_scale > 0.0f ? 1u : 0u) | (set.show_levels ? 2u : 0u);
     p.positions_at = copy.positions_at;
     p.rotations_at = copy.rotations_at;
@@ -242,18 +262,35 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     s.fill_buffer({.buffer = t.totals, .offset = 0, .size = 0, .value = 0});
     s.barrier({.before = access::transfer, .after = access::compute_read | access::compute_write});
 
-    // Classify, scan, scatter.
-    s.bind_compute_pipeline({.pipeline = pipeline_});
-    const buffer_handle slots[8] = {stages_, t.params, copy.state, t.classes, t.counts, t.totals, t.arguments, t.records};
-    for (std::uint32_t k = 1; k < 8; ++k) s.bind_storage({.slot = k, .buffer = slots[k], .offset = 0, .size = 0});
+    // Classify, scan and compact; sort by (group, depth); the draws' arguments and the records.
     const std::uint32_t workgroups = workgroups_of(n);
-    for (std::uint32_t stage = 0; stage < 3; ++stage) {
-        s.bind_storage({.slot = 0, .buffer = stages_, .offset = stage * stage_stride, .size = 4});
-        s.dispatch({.x = stage == 1 ? 1u : workgroups, .y = 1, .z = 1});
-        s.barrier({.before = access::compute_write,
-                   .after = stage < 2 ? access::compute_read | access::compute_write
-                                      : access::indirect | access::vertex_input | access::transfer});
+    auto run = [&](std::uint64_t stage_at, std::uint32_t groups_x, std::uint32_t after) {
+        s.bind_storage({.slot = 0, .buffer = stages_, .offset = stage_at, .size = 8});
+        s.dispatch({.x = groups_x, .y = 1, .z = 1});
+        s.barrier({.before = access::compute_write, .after = after});
+    };
+    constexpr std::uint32_t next = access::compute_read | access::compute_write;
+    auto bind_cull = [&] {
+        s.bind_compute_pipeline({.pipeline = pipeline_});
+        const buffer_handle slots[8] = {stages_,  t.params, copy.state,  t.scratch,
+                                        t.sorted, t.totals, t.arguments, t.records};
+        for (std::uint32_t k = 1; k < 8; ++k) s.bind_storage({.slot = k, .buffer = slots[k], .offset = 0, .size = 0});
+    };
+    bind_cull();
+    run(classify * stage_stride, workgroups, next);
+    run(scan * stage_stride, 1, next);
+    run(compact * stage_stride, workgroups, next);
+    s.bind_compute_pipeline({.pipeline = sort_pipeline_});
+    s.bind_storage({.slot = 3, .buffer = t.digits, .offset = 0, .size = 0});
+    s.bind_storage({.slot = 4, .buffer = t.totals, .offset = sort_at, .size = 0});
+    for (std::uint32_t pass = 0; pass < sort_passes; ++pass) {  // sorted -> back -> sorted -> back -> sorted
+        s.bind_storage({.slot = 1, .buffer = pass % 2 ? t.sorted_back : t.sorted, .offset = 0, .size = 0});
+        s.bind_storage({.slot = 2, .buffer = pass % 2 ? t.sorted : t.sorted_back, .offset = 0, .size = 0});
+        for (std::uint32_t stage = 0; stage < 3; ++stage) run(sort_stage_at(pass, stage), stage == 1 ? 1 : workgroups, next);
     }
+    bind_cull();
+    run(arguments * stage_stride, 1, next);
+    run(gather * stage_stride, workgroups, access::indirect | access::vertex_input | access::transfer);
     t.count = n;
 
     // The counters, into this frame's region of the mapped buffer; those of the frame

@@ -651,7 +651,7 @@ void render_queue::encode_instances(frame_context& ctx) {
 void render_queue::cull_on_gpu(frame_context& ctx) {
     if (gpu_sets_.empty() || !ctx.gpu) return;
     const gpu_cull_view view{.planes = frustum_.planes, .eye = camera_.position(), .lod_scale = lod_scale_,
-                             .perspective = perspective_, .contexts = contexts_};
+                             .perspective = perspective_, .inv_far = 1.0f / camera_.far_plane(), .contexts = contexts_};
     for (std::uint32_t i : gpu_sets_) {
         const instance_set& set = *sets_[i];
         if (status s = ctx.gpu->cull(ctx, set, view); !s) {

@@ -48,6 +48,39 @@ TEST_F(set_fixture, ids_stay_valid_across_swap_removes_and_removed_ids_are_refus
     EXPECT_FALSE(set.index_of(instance_id{99, 1}).ok());
 }
 
+// What a copy of the arrays elsewhere (GPU culling's) goes by: the version moves with every
+// change and every writable span taken, not with reads; reorders move when instances change places.
+TEST_F(set_fixture, the_version_moves_with_every_change_and_reorders_with_every_move) {
+    instance_set set = make({.levels = {{level0}}});
+    const instance_set& seen = set;
+    std::uint64_t v = set.version();
+    const instance_id first = set.add({});
+    set.add({});
+    EXPECT_GT(set.version(), v);
+    v = set.version();
+    (void)seen.positions();
+    (void)seen.tints();
+    EXPECT_EQ(set.version(), v) << "reads leave it";
+    for (int k = 0; k < 6; ++k) {
+        switch (k) {
+            case 0: set.positions()[0].x = 1.0f; break;
+            case 1: set.rotations()[0] = glm::quat(1, 0, 0, 0); break;
+            case 2: set.scales()[0] = 2.0f; break;
+            case 3: set.tints()[0] = 0; break;
+            case 4: set.variants()[0] = 0; break;
+            case 5: set.animations()[0].speed = 2.0f; break;
+        }
+        EXPECT_GT(set.version(), v) << "span " << k;
+        v = set.version();
+    }
+    EXPECT_EQ(set.reorders(), 0u);
+    ASSERT_TRUE(set.remove(first).ok());
+    EXPECT_GT(set.version(), v);
+    EXPECT_EQ(set.reorders(), 1u);
+    set.clear();
+    EXPECT_EQ(set.reorders(), 2u);
+}
+
 TEST_F(set_fixture, a_model_with_thresholds_out_of_order_or_a_dead_mesh_is_refused) {
     auto bad = instance_set::create(w.db, {.levels = {{level0, 5.0f}, {level1, 20.0f}, {level2, 0.0f}}});
     ASSERT_FALSE(bad.ok());

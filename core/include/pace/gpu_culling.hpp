@@ -44,6 +44,7 @@ struct gpu_cull_view {
     glm::vec3 eye{0.0f};
     float lod_scale = 0.0f;  // projected diameter in pixels per unit of radius (over the distance)
     bool perspective = true;
+    float inv_far = 0.0f;       // 1 / the far plane: depth over it orders the draws
     std::uint8_t contexts = 0;  // material contexts the pass draws
 };
 
@@ -61,7 +62,10 @@ public:
     // Workgroup size of gpu_cull.comp, and the job groups one set may have there.
     static constexpr std::uint32_t workgroup = 64;
     static constexpr std::uint32_t max_groups = 256;
-    static constexpr std::uint32_t max_instances = max_dispatch_groups * workgroup;
+    // The largest set it takes: 2^19 instances. Larger sets (from about 770,000 on) ran for
+    // minutes a frame on llvmpipe and lavapipe, cause not yet found, so they stay on the CPU path.
+    static constexpr std::uint32_t max_instances = 1u << 19;
+    static_assert(max_instances <= max_dispatch_groups * workgroup);
 
     explicit gpu_culling(backend& b) : backend_(b) {}
     ~gpu_culling();
@@ -96,8 +100,8 @@ private:
         std::uint32_t group = 0;
     };
     struct target {  // one pass's culling of one set
-        buffer_handle params, classes, counts, totals, arguments, records, readback;
-        std::uint32_t capacity = 0, groups = 0, draw_capacity = 0;
+        buffer_handle params, scratch, sorted, sorted_back, digits, totals, arguments, records, readback;
+        std::uint32_t capacity = 0, draw_capacity = 0;
         std::size_t params_capacity = 0;
         std::uint32_t count = 0;  // instances culled in the latest frame
         std::uint64_t reorders = 0;
@@ -118,7 +122,7 @@ private:
     void release(buffer_handle& h);
 
     backend& backend_;
-    pipeline_handle pipeline_;
+    pipeline_handle pipeline_, sort_pipeline_;
     buffer_handle stages_;  // the stage word of each dispatch, 256 bytes apart
     std::map<const instance_set*, set_copy> copies_;
     std::map<key, target> targets_;

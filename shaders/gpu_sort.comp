@@ -1,0 +1,81 @@
+#version 450
+// One pass of a stable radix sort of (key, value) pairs on eight bits of the key (from `shift`),
+// in three dispatches, the stage read from slot 0 (core/src/gpu_culling.cpp runs it):
+//   0 histogram: each workgroup counts its pairs' digits;
+//   1 scan: one workgroup turns the counts, digit by digit and workgroups in order, into where
+//     each workgroup's pairs of each digit go;
+//   2 scatter: each pair written there, after the earlier invocations' pairs of its digit.
+// Stable, so passes from the lowest eight bits up sort by the whole key, ties in input order.
+// The pairs are a buffer of keys then values (`values_at` words apart); their count is on the device.
+#include "pace.glsl"
+layout(local_size_x = 64) in;
+
+PACE_STORAGE(0) readonly buffer sort_stage { uint stage, shift; } stage_;
+PACE_STORAGE(1) readonly buffer pairs_in { uint words[]; } in_;
+PACE_STORAGE(2) writeonly buffer pairs_out { uint words[]; } out_;
+PACE_STORAGE(3) buffer digit_counts { uint counts[]; } digits;  // [digit * workgroups + workgroup]
+// The count, where values start, the workgroups run, and the first pair of each digit (the
+// 257th: the count).
+PACE_STORAGE(4) buffer sort_totals { uint count, values_at, workgroups, pad0; uint first[257]; } totals;
+
+shared uint local_counts[256];
+shared uint digit_of[64];
+shared uint lane_sums[64];
+
+uint digit(uint key) { return (key >> stage_.shift) & 0xffu; }
+
+void histogram() {
+    const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
+    for (uint d = l; d < 256u; d += 64u) local_counts[d] = 0u;
+    barrier();
+    if (i < totals.count) atomicAdd(local_counts[digit(in_.words[i])], 1u);
+    barrier();
+    if (w * 64u < totals.count)
+        for (uint d = l; d < 256u; d += 64u) digits.counts[d * totals.workgroups + w] = local_counts[d];
+}
+
+void scan() {
+    // Lane l scans digits 4l to 4l + 3 over the workgroups that had pairs, then adds the sums of
+    // the lanes before it.
+    const uint l = gl_LocalInvocationIndex, run = (totals.count + 63u) / 64u, stride = totals.workgroups;
+    uint sum = 0u;
+    for (uint d = 4u * l; d < 4u * l + 4u; ++d)
+        for (uint w = 0u; w < run; ++w) {
+            const uint n = digits.counts[d * stride + w];
+            digits.counts[d * stride + w] = sum;
+            sum += n;
+        }
+    lane_sums[l] = sum;
+    barrier();
+    uint before = 0u;
+    for (uint k = 0u; k < l; ++k) before += lane_sums[k];
+    for (uint d = 4u * l; d < 4u * l + 4u; ++d) {
+        for (uint w = 0u; w < run; ++w) digits.counts[d * stride + w] += before;
+        totals.first[d] = run > 0u ? digits.counts[d * stride] : 0u;
+    }
+    if (l == 0u) totals.first[256] = totals.count;
+}
+
+void scatter() {
+    const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
+    const bool live = i < totals.count;
+    const uint key = live ? in_.words[i] : 0u;
+    const uint d = live ? digit(key) : 256u;
+    digit_of[l] = d;
+    barrier();
+    if (!live) return;
+    uint before = 0u;
+    for (uint k = 0u; k < l; ++k) before += digit_of[k] == d ? 1u : 0u;
+    const uint at = digits.counts[d * totals.workgroups + w] + before;
+    out_.words[at] = key;
+    out_.words[totals.values_at + at] = in_.words[totals.values_at + i];
+}
+
+void main() {
+    if (stage_.stage == 0u)
+        histogram();
+    else if (stage_.stage == 1u)
+        scan();
+    else
+        scatter();
+}
