@@ -8,6 +8,8 @@
 //   (the sort: by key, ties in index order, so by group, depth and index: the CPU's draw order)
 //   3 arguments: one workgroup writes each job's indirect draw from its group's range;
 //   4 gather: each sorted instance's record, built from the set's arrays.
+// No invocation loops more than a few thousand times: llvmpipe ends every loop of a shader once
+// their iterations add up to 65535, silently.
 // Every value the CPU path also computes (render_queue.cpp, instance_record.hpp, sort_key.hpp)
 // is computed in the same order with no fused operations (precise), so both keep, order and
 // build the same instances.

@@ -1,12 +1,15 @@
 #version 450
 // One pass of a stable radix sort of (key, value) pairs on eight bits of the key (from `shift`),
-// in three dispatches, the stage read from slot 0 (core/src/gpu_culling.cpp runs it):
+// in four dispatches, the stage read from slot 0 (core/src/gpu_culling.cpp runs it):
 //   0 histogram: each workgroup counts its pairs' digits;
-//   1 scan: one workgroup turns the counts, digit by digit and workgroups in order, into where
-//     each workgroup's pairs of each digit go;
-//   2 scatter: each pair written there, after the earlier invocations' pairs of its digit.
+//   1 scan: one workgroup per digit turns its counts, workgroups in order, into where each
+//     workgroup's pairs of that digit go among the digit's;
+//   2 totals: one workgroup turns the digits' totals into where each digit's pairs start;
+//   3 scatter: each pair written there, after the earlier invocations' pairs of its digit.
 // Stable, so passes from the lowest eight bits up sort by the whole key, ties in input order.
 // The pairs are a buffer of keys then values (`values_at` words apart); their count is on the device.
+// No invocation loops more than a few thousand times: llvmpipe ends every loop of a shader
+// once their iterations add up to 65535, silently.
 #include "pace.glsl"
 layout(local_size_x = 64) in;
 
@@ -14,9 +17,12 @@ PACE_STORAGE(0) readonly buffer sort_stage { uint stage, shift; } stage_;
 PACE_STORAGE(1) readonly buffer pairs_in { uint words[]; } in_;
 PACE_STORAGE(2) writeonly buffer pairs_out { uint words[]; } out_;
 PACE_STORAGE(3) buffer digit_counts { uint counts[]; } digits;  // [digit * workgroups + workgroup]
-// The count, where values start, the workgroups run, and the first pair of each digit (the
-// 257th: the count).
-PACE_STORAGE(4) buffer sort_totals { uint count, values_at, workgroups, pad0; uint first[257]; } totals;
+// The count, where values start, the workgroups run (gpu_cull.comp writes them), and the digits.
+PACE_STORAGE(4) buffer sort_totals {
+    uint count, values_at, workgroups, pad0;
+    uint first[257];  // where each digit's pairs start; the 257th: the count
+    uint sums[256];   // each digit's pairs
+} totals;
 
 shared uint local_counts[256];
 shared uint digit_of[64];
@@ -35,23 +41,35 @@ void histogram() {
 }
 
 void scan() {
-    // Lane l scans digits 4l to 4l + 3 over the workgroups that had pairs, then adds the sums of
-    // the lanes before it.
-    const uint l = gl_LocalInvocationIndex, run = (totals.count + 63u) / 64u, stride = totals.workgroups;
+    // Lane l takes a run of workgroups, then adds the lanes' before it.
+    const uint l = gl_LocalInvocationIndex, d = gl_WorkGroupID.x, stride = totals.workgroups;
+    const uint run = (totals.count + 63u) / 64u, per_lane = (run + 63u) / 64u;
+    const uint first = min(l * per_lane, run), last = min(first + per_lane, run);
     uint sum = 0u;
-    for (uint d = 4u * l; d < 4u * l + 4u; ++d)
-        for (uint w = 0u; w < run; ++w) {
-            const uint n = digits.counts[d * stride + w];
-            digits.counts[d * stride + w] = sum;
-            sum += n;
-        }
+    for (uint w = first; w < last; ++w) {
+        const uint n = digits.counts[d * stride + w];
+        digits.counts[d * stride + w] = sum;
+        sum += n;
+    }
     lane_sums[l] = sum;
     barrier();
     uint before = 0u;
     for (uint k = 0u; k < l; ++k) before += lane_sums[k];
+    for (uint w = first; w < last; ++w) digits.counts[d * stride + w] += before;
+    if (l == 63u) totals.sums[d] = before + sum;
+}
+
+void sum_digits() {
+    const uint l = gl_LocalInvocationIndex;
+    uint sum = 0u;
+    for (uint d = 4u * l; d < 4u * l + 4u; ++d) sum += totals.sums[d];
+    lane_sums[l] = sum;
+    barrier();
+    uint first = 0u;
+    for (uint k = 0u; k < l; ++k) first += lane_sums[k];
     for (uint d = 4u * l; d < 4u * l + 4u; ++d) {
-        for (uint w = 0u; w < run; ++w) digits.counts[d * stride + w] += before;
-        totals.first[d] = run > 0u ? digits.counts[d * stride] : 0u;
+        totals.first[d] = first;
+        first += totals.sums[d];
     }
     if (l == 0u) totals.first[256] = totals.count;
 }
@@ -66,16 +84,16 @@ void scatter() {
     if (!live) return;
     uint before = 0u;
     for (uint k = 0u; k < l; ++k) before += digit_of[k] == d ? 1u : 0u;
-    const uint at = digits.counts[d * totals.workgroups + w] + before;
+    const uint at = totals.first[d] + digits.counts[d * totals.workgroups + w] + before;
     out_.words[at] = key;
     out_.words[totals.values_at + at] = in_.words[totals.values_at + i];
 }
 
 void main() {
-    if (stage_.stage == 0u)
-        histogram();
-    else if (stage_.stage == 1u)
-        scan();
-    else
-        scatter();
+    switch (stage_.stage) {
+        case 0u: histogram(); break;
+        case 1u: scan(); break;
+        case 2u: sum_digits(); break;
+        default: scatter(); break;
+    }
 }

@@ -30,15 +30,15 @@ static_assert(sizeof(cull_params) == 272);
 // gpu_cull.comp's cull_totals: the counters, then (at sort_at) gpu_sort.comp's sort_totals.
 constexpr std::uint64_t counters_bytes = 64;
 constexpr std::uint64_t sort_at = 256;
-constexpr std::uint64_t totals_bytes = sort_at + 4 * (4 + 257);
+constexpr std::uint64_t totals_bytes = sort_at + 4 * (4 + 257 + 256);
 constexpr std::uint32_t stage_stride = 256;  // storage_offset_alignment
 constexpr std::uint32_t no_class = 0xffffffffu;  // no group, no level drawn before
 // The stage words, one every stage_stride bytes: gpu_cull.comp's five stages, then gpu_sort.comp's
-// (stage, shift) for its three stages of each of its four passes.
+// (stage, shift) for its four stages of each of its four passes.
 enum cull_stage : std::uint32_t { classify, scan, compact, arguments, gather, cull_stages };
-constexpr std::uint32_t sort_passes = 4;
+constexpr std::uint32_t sort_passes = 4, sort_stages = 4;
 std::uint64_t sort_stage_at(std::uint32_t pass, std::uint32_t stage) {
-    return std::uint64_t(cull_stages + pass * 3 + stage) * stage_stride;
+    return std::uint64_t(cull_stages + pass * sort_stages + stage) * stage_stride;
 }
 
 std::uint32_t workgroups_of(std::uint32_t n) { return (n + gpu_culling::workgroup - 1) / gpu_culling::workgroup; }
@@ -95,7 +95,7 @@ status gpu_culling::ensure_shared() {
     std::vector<std::byte> stages(sort_stage_at(sort_passes, 0));
     for (std::uint32_t s = 0; s < cull_stages; ++s) std::memcpy(stages.data() + s * stage_stride, &s, 4);
     for (std::uint32_t pass = 0; pass < sort_passes; ++pass)
-        for (std::uint32_t s = 0; s < 3; ++s) {
+        for (std::uint32_t s = 0; s < sort_stages; ++s) {
             const std::uint32_t words[2] = {s, 8 * pass};
             std::memcpy(stages.data() + sort_stage_at(pass, s), words, sizeof words);
         }
@@ -286,7 +286,8 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     for (std::uint32_t pass = 0; pass < sort_passes; ++pass) {  // sorted -> back -> sorted -> back -> sorted
         s.bind_storage({.slot = 1, .buffer = pass % 2 ? t.sorted_back : t.sorted, .offset = 0, .size = 0});
         s.bind_storage({.slot = 2, .buffer = pass % 2 ? t.sorted : t.sorted_back, .offset = 0, .size = 0});
-        for (std::uint32_t stage = 0; stage < 3; ++stage) run(sort_stage_at(pass, stage), stage == 1 ? 1 : workgroups, next);
+        const std::uint32_t groups_x[sort_stages] = {workgroups, 256, 1, workgroups};  // histogram, scan, totals, scatter
+        for (std::uint32_t stage = 0; stage < sort_stages; ++stage) run(sort_stage_at(pass, stage), groups_x[stage], next);
     }
     bind_cull();
     run(arguments * stage_stride, 1, next);

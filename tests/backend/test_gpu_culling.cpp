@@ -119,6 +119,42 @@ TEST_P(gpu_culling_test, draws_and_counts_what_cpu_culling_does_frame_after_fram
     EXPECT_TRUE(errors.empty()) << errors.front();
 }
 
+// More kept instances than one invocation can loop over on llvmpipe (which ends a shader's
+// loops after 65535 iterations in all): 600,000 small quads in view, drawn and counted as the
+// CPU path draws and counts them.
+TEST_P(gpu_culling_test, six_hundred_thousand_instances_in_view_draw_as_on_the_cpu) {
+    constexpr std::uint32_t n = 600'000;
+    field f = make_field(0, 3);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    f.set->reserve(n);
+    for (std::uint32_t i = 0; i < n; ++i)
+        f.set->add({.position = {unit(rng) * 4.0f - 2.0f, unit(rng) * 4.0f - 2.0f, -4.0f - 8.0f * unit(rng)},
+                    .scale = 0.04f + 0.04f * unit(rng),
+                    .variant = std::uint8_t(i % 2)});
+    f.set->show_levels = true;
+    image_rgba8 images[2];
+    std::array<std::uint32_t, max_lod_levels> levels[2];
+    for (int k = 0; k < 2; ++k) {
+        auto r = make_renderer(*f.db, *f.set, k == 0 ? culling_mode::cpu : culling_mode::gpu);
+        world(*r).camera.look_at({0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -1.0f});
+        ASSERT_TRUE(r->render().ok());
+        auto img = b->read_pixels({});
+        ASSERT_TRUE(img.ok()) << img.err().message;
+        images[k] = std::move(*img);
+        levels[k] = r->stats().lod_instances;
+        if (k == 1) {
+            auto counts = r->latest_gpu_counts();
+            ASSERT_TRUE(counts.ok() && counts->valid);
+            levels[k] = counts->lod_instances;
+            EXPECT_EQ(counts->culled, 0u);
+        }
+    }
+    EXPECT_EQ(levels[1], levels[0]);
+    EXPECT_EQ(levels[0][0] + levels[0][1] + levels[0][2], n);
+    EXPECT_EQ(images[0].pixels, images[1].pixels);
+}
+
 // The renderer's own counts of GPU-culled sets come frame_latency() + 1 frames late, without
 // waiting: the frame they are of says so.
 TEST_P(gpu_culling_test, counts_in_the_frame_stats_are_those_of_a_frame_known_done) {

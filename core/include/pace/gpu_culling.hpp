@@ -62,10 +62,7 @@ public:
     // Workgroup size of gpu_cull.comp, and the job groups one set may have there.
     static constexpr std::uint32_t workgroup = 64;
     static constexpr std::uint32_t max_groups = 256;
-    // The largest set it takes: 2^19 instances. Larger sets (from about 770,000 on) ran for
-    // minutes a frame on llvmpipe and lavapipe, cause not yet found, so they stay on the CPU path.
-    static constexpr std::uint32_t max_instances = 1u << 19;
-    static_assert(max_instances <= max_dispatch_groups * workgroup);
+    static constexpr std::uint32_t max_instances = max_dispatch_groups * workgroup;  // 4,194,240
 
     explicit gpu_culling(backend& b) : backend_(b) {}
     ~gpu_culling();
