@@ -58,6 +58,7 @@ gpu_culling::~gpu_culling() {
         for (buffer_handle* h : {&t.params, &t.scratch, &t.sorted, &t.sorted_back, &t.digits, &t.totals, &t.arguments,
                                  &t.records, &t.readback})
             release(*h);
+    for (buffer_handle& h : retired_) release(h);
     release(stages_);
     if (pipeline_.valid()) (void)backend_.destroy(pipeline_);
     if (sort_pipeline_.valid()) (void)backend_.destroy(sort_pipeline_);
@@ -118,8 +119,8 @@ status gpu_culling::make_current(frame_context& ctx, const instance_set& set, se
     const bool stale = !copy.valid || copy.version != set.version();
     copy.frame = ctx.frame_index;
     if (!stale) return {};
-    // One buffer of words: positions (3 a instance), rotations (4), scales, tints, variants (4 an
-    // word), animations (4).
+    // One buffer of words: positions (three words an instance), rotations (four), scales, tints,
+    // variants (four to a word), animations (four).
     if (n > copy.capacity || !copy.state.valid()) {
         const std::uint32_t cap = grown(n);
         if (status s = buffer(copy.state, "pace.gpu_cull.state", std::uint64_t(cap) * 4 * 13 + cap + 4); !s) return s;
@@ -164,7 +165,7 @@ status gpu_culling::make_target(frame_context& ctx, const instance_set& set, tar
             s.copy_buffer({.source = old, .source_offset = 0, .destination = t.scratch, .destination_offset = 0,
                            .size = std::uint64_t(std::min(t.count, n)) * 4});
         }
-        release(old);
+        retired_.push_back(old);  // this frame's stream copies from it: released in a later frame
         if (status st = buffer(t.sorted, name + ".sorted", std::uint64_t(cap) * 8); !st) return st;
         if (status st = buffer(t.sorted_back, name + ".sorting", std::uint64_t(cap) * 8); !st) return st;
         if (status st = buffer(t.digits, name + ".digits", std::uint64_t(workgroups) * 256 * 4); !st) return st;
@@ -185,6 +186,11 @@ status gpu_culling::make_target(frame_context& ctx, const instance_set& set, tar
 }
 
 status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_cull_view& view) {
+    if (ctx.frame_index != frame_) {  // buffers retired in earlier frames are no stream's now
+        for (buffer_handle& h : retired_) release(h);
+        retired_.clear();
+        frame_ = ctx.frame_index;
+    }
     target& t = targets_[{ctx.pass_index, &set}];
     t.ready = false;
     const std::uint32_t n = set.size();

@@ -155,6 +155,35 @@ TEST_P(gpu_culling_test, six_hundred_thousand_instances_in_view_draw_as_on_the_c
     EXPECT_EQ(images[0].pixels, images[1].pixels);
 }
 
+// A set that grows past what the device's buffers hold: they are made again, each instance
+// keeps the level it drew last, and the new ones pick theirs afresh, as on the CPU path.
+TEST_P(gpu_culling_test, a_set_that_grows_keeps_drawing_as_on_the_cpu) {
+    field f = make_field(300, 3);
+    auto cpu = make_renderer(*f.db, *f.set, culling_mode::cpu);
+    auto gpu = make_renderer(*f.db, *f.set, culling_mode::gpu);
+    f.set->show_levels = true;
+    for (std::uint32_t frame = 0; frame < 4; ++frame) {
+        if (frame == 2)
+            for (std::uint32_t i = 0; i < 3000; ++i)
+                f.set->add({.position = {float(i % 60) * 0.4f - 12.0f, float(i / 60) * 0.4f - 10.0f, -3.0f - 0.01f * float(i)},
+                            .scale = 0.3f, .variant = std::uint8_t(i % 2)});
+        image_rgba8 images[2];
+        for (int k = 0; k < 2; ++k) {
+            renderer& r = k == 0 ? *cpu : *gpu;
+            world(r).camera.look_at({1.0f, 0.5f, 5.0f - float(frame)}, {1.0f, 0.5f, -5.0f - float(frame)});
+            ASSERT_TRUE(r.render().ok());
+            auto img = b->read_pixels({});
+            ASSERT_TRUE(img.ok()) << img.err().message;
+            images[k] = std::move(*img);
+        }
+        EXPECT_EQ(images[0].pixels, images[1].pixels) << "frame " << frame;
+        auto counts = gpu->latest_gpu_counts();
+        ASSERT_TRUE(counts.ok() && counts->valid);
+        EXPECT_EQ(counts->lod_instances, cpu->stats().lod_instances) << "frame " << frame;
+    }
+    EXPECT_TRUE(errors.empty()) << errors.front();
+}
+
 // The renderer's own counts of GPU-culled sets come frame_latency() + 1 frames late, without
 // waiting: the frame they are of says so.
 TEST_P(gpu_culling_test, counts_in_the_frame_stats_are_those_of_a_frame_known_done) {

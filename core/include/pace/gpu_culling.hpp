@@ -123,6 +123,8 @@ private:
     buffer_handle stages_;  // the stage word of each dispatch, 256 bytes apart
     std::map<const instance_set*, set_copy> copies_;
     std::map<key, target> targets_;
+    std::vector<buffer_handle> retired_;  // replaced while a stream still named them
+    std::uint64_t frame_ = ~0ull;         // the frame culled last
     std::vector<std::uint32_t> scratch_;
 };
 
