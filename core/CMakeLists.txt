@@ -2,6 +2,7 @@
 # No graphics-API header is reachable from here.
 add_library(pace_core
   src/backend_registry.cpp
+  src/bound_state.cpp
   src/bounding_sphere.cpp
   src/buffer.cpp
   src/camera.cpp

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "pace/barrier.hpp"
+#include "pace/bound_state.hpp"
 #include "pace/indirect.hpp"
 #include "pace/scene_database.hpp"
 
@@ -208,6 +209,7 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     // The jobs this pass draws, by material then mesh, each with its group's instances.
     const job_groups& groups = set.groups();
     t.jobs.clear();
+    t.contexts = view.contexts;
     for (std::uint32_t g = 0; g < groups.size(); ++g)
         for (const group_job& j : groups.jobs(g))
             if (j.contexts & view.contexts) t.jobs.push_back({j, g});
@@ -257,14 +259,15 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
         const submesh sm = live ? m->submeshes[d.job.submesh] : submesh{};
         scratch_.insert(scratch_.end(), {d.group, live ? sm.index_count : 0u, sm.first_index, std::uint32_t(sm.base_vertex)});
     }
-    std::vector<std::byte> bytes(sizeof(cull_params) + scratch_.size() * 4);
-    std::memcpy(bytes.data(), &p, sizeof p);
-    std::memcpy(bytes.data() + sizeof p, scratch_.data(), scratch_.size() * 4);
-    if (bytes.size() > t.params_capacity || !t.params.valid()) {
-        if (status st = buffer(t.params, "pace.gpu_cull.params", bytes.size()); !st) return st;
-        t.params_capacity = bytes.size();
+    const std::size_t params_bytes = sizeof(cull_params) + scratch_.size() * 4;
+    if (params_bytes > t.params_capacity || !t.params.valid()) {
+        if (status st = buffer(t.params, "pace.gpu_cull.params", params_bytes); !st) return st;
+        t.params_capacity = params_bytes;
     }
-    s.update_buffer({.buffer = t.params, .offset = 0, .data = s.add_data(bytes)});
+    const auto [params_data, out] = s.allocate_data(params_bytes);  // written in place, once
+    std::memcpy(out, &p, sizeof p);
+    std::memcpy(out + sizeof p, scratch_.data(), scratch_.size() * 4);
+    s.update_buffer({.buffer = t.params, .offset = 0, .data = params_data});
     s.fill_buffer({.buffer = t.totals, .offset = 0, .size = 0, .value = 0});
     s.barrier({.before = access::transfer, .after = access::compute_read | access::compute_write});
 
@@ -323,8 +326,7 @@ void gpu_culling::draw(frame_context& ctx, const instance_set& set, queue_stats&
     const target& t = found->second;
     command_stream& s = ctx.stream;
     s.bind_instances({.buffer = t.records, .offset = 0});
-    pipeline_handle pipeline;
-    parameter_block_handle parameters;
+    bound_state bound;
     for (std::uint32_t d = 0; d < t.jobs.size(); ++d) {
         const group_job& j = t.jobs[d].job;
         const mesh* m = ctx.scene.get(j.mesh);
@@ -334,14 +336,8 @@ void gpu_culling::draw(frame_context& ctx, const instance_set& set, queue_stats&
             continue;
         }
         for (const material_pass& mp : mat->passes) {
-            if (!(material_context::bit(mp.context) & j.contexts)) continue;
-            if (mp.pipeline != pipeline) s.bind_pipeline({.pipeline = pipeline = mp.pipeline});
-            const std::uint32_t streams = std::max<std::uint32_t>(m->format.stream_count(), 1);
-            for (std::uint32_t v = 0; v < streams; ++v)
-                s.bind_vertex_buffer({.stream = v, .buffer = m->vertex_buffers[v], .offset = m->vertex_offsets[v]});
-            s.bind_index_buffer({.buffer = m->index_buffer, .offset = m->index_offset,
-                                 .format = static_cast<std::uint32_t>(m->index_type)});
-            if (mp.parameters != parameters) s.bind_parameters({.parameters = parameters = mp.parameters});
+            if (!(material_context::bit(mp.context) & t.contexts)) continue;  // the pass's, as the CPU path
+            stats.binds_skipped += bound.bind(s, mp, *m);
             s.draw_indexed_indirect({.buffer = t.arguments, .offset = std::uint64_t(d) * sizeof(draw_indexed_arguments),
                                      .draw_count = 1, .stride = 0});
             ++stats.batches;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "pace/bound_state.hpp"
 #include "pace/gpu_culling.hpp"
 #include "pace/parallel.hpp"
 #include "pace/scene_database.hpp"
@@ -714,13 +715,7 @@ void render_queue::encode_draws(frame_context& ctx) {
 
 void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s,
                                 queue_stats& st) const {
-    // The encoder's view of bound state; a range starts with nothing bound.
-    pipeline_handle pipeline;
-    parameter_block_handle parameters;
-    std::array<buffer_handle, vertex_format::max_streams> vbufs{};
-    std::array<std::uint64_t, vertex_format::max_streams> voffs{};
-    buffer_handle ibuf;
-    std::uint64_t ioff = 0;
+    bound_state bound;  // a range starts with nothing bound
     s.bind_instances({.buffer = ctx.instance_buffer, .offset = ctx.instance_base});
 
     for (std::size_t k = first; k < last; ++k) {
@@ -734,36 +729,7 @@ void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size
         const submesh& sm = m->submeshes[b.what.submesh];
         for (const material_pass& mp : mat->passes) {
             if (!(material_context::bit(mp.context) & contexts_)) continue;
-            if (mp.pipeline != pipeline) {
-                s.bind_pipeline({.pipeline = mp.pipeline});
-                pipeline = mp.pipeline;
-            } else {
-                ++st.binds_skipped;
-            }
-            const std::uint32_t streams = std::max<std::uint32_t>(m->format.stream_count(), 1);
-            for (std::uint32_t v = 0; v < streams; ++v) {
-                if (m->vertex_buffers[v] != vbufs[v] || m->vertex_offsets[v] != voffs[v]) {
-                    s.bind_vertex_buffer({.stream = v, .buffer = m->vertex_buffers[v], .offset = m->vertex_offsets[v]});
-                    vbufs[v] = m->vertex_buffers[v];
-                    voffs[v] = m->vertex_offsets[v];
-                } else {
-                    ++st.binds_skipped;
-                }
-            }
-            if (m->index_buffer != ibuf || m->index_offset != ioff) {
-                s.bind_index_buffer({.buffer = m->index_buffer, .offset = m->index_offset,
-                                     .format = static_cast<std::uint32_t>(m->index_type)});
-                ibuf = m->index_buffer;
-                ioff = m->index_offset;
-            } else {
-                ++st.binds_skipped;
-            }
-            if (mp.parameters != parameters) {
-                s.bind_parameters({.parameters = mp.parameters});
-                parameters = mp.parameters;
-            } else {
-                ++st.binds_skipped;
-            }
+            st.binds_skipped += bound.bind(s, mp, *m);
             st.triangles += std::uint64_t(sm.index_count / 3) * b.count;
             s.draw_indexed({.index_count = sm.index_count,
                             .first_index = sm.first_index,

@@ -103,6 +103,7 @@ private:
         std::uint32_t count = 0;  // instances culled in the latest frame
         std::uint64_t reorders = 0;
         std::vector<draw_job> jobs;
+        std::uint8_t contexts = 0;  // the material contexts the pass draws
         std::uint32_t regions = 0;
         std::vector<std::uint64_t> region_frame;  // the frame each readback region holds, ~0: none
         std::uint64_t latest = ~0ull;  // the latest frame culled
