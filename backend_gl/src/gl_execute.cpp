@@ -355,6 +355,18 @@ struct gl_executor {
             gl.CopyNamedBufferSubData(from->storage.buffer, to->storage.buffer, at(*from, c.source_offset),
                                       at(*to, c.destination_offset), GLsizeiptr(c.size));
     }
+    void execute(const copy_depth_cmd& c) {
+        const gl_target* t = c.target.valid() ? d.target_of(c.target) : &d.default_target_;
+        const gl_buffer* b = d.buffers_.get(c.buffer);
+        if (!t || !b || !t->depth || t->ms_depth || t->desc.depth_format != texture_format::depth32f) return;
+        // Into the buffer as a pixel pack buffer; rows bottom row first: Pace's memory order.
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, t->fbo);
+        gl.BindBuffer(GL_PIXEL_PACK_BUFFER, b->storage.buffer);
+        gl.ReadPixels(0, 0, GLsizei(t->width), GLsizei(t->height), GL_DEPTH_COMPONENT, GL_FLOAT,
+                      reinterpret_cast<void*>(at(*b, c.offset)));
+        gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, st.fbo);
+    }
     void execute(const fill_buffer_cmd& c) {
         const gl_buffer* b = d.buffers_.get(c.buffer);
         if (!b) return;

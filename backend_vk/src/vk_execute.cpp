@@ -454,6 +454,20 @@ struct vk_executor {
         const VkBufferCopy region{d.ring_base(*from) + c.source_offset, c.destination_offset, c.size};
         vkCmdCopyBuffer(cmd, from->buffer, to->buffer, 1, &region);
     }
+    void execute(const copy_depth_cmd& c) {
+        vk_target* target = c.target.valid() ? d.target_of(c.target) : &d.default_target_;
+        vk_image* depth = target && target->depth.valid() ? d.textures_.get(target->depth) : nullptr;
+        const vk_buffer* b = d.buffers_.get(c.buffer);
+        if (!depth || !b || depth->format != VK_FORMAT_D32_SFLOAT) return;
+        // The copy waits for the pass's depth writes (the layout's barrier); the image goes back
+        // to the layout it was in, for the passes that draw into or sample it next.
+        const VkImageLayout back = depth->layout;
+        d.transition(cmd, *depth, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+        const VkBufferImageCopy region{c.offset, 0, 0, {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1}, {0, 0, 0},
+                                       {target->width, target->height, 1}};
+        vkCmdCopyImageToBuffer(cmd, depth->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, b->buffer, 1, &region);
+        if (back != VK_IMAGE_LAYOUT_UNDEFINED) d.transition(cmd, *depth, back);
+    }
     void execute(const fill_buffer_cmd& c) {
         if (const vk_buffer* b = d.buffers_.get(c.buffer))
             vkCmdFillBuffer(cmd, b->buffer, c.offset, c.size ? c.size : VK_WHOLE_SIZE, c.value);

@@ -336,7 +336,8 @@ result<vk_target> vk_device::make_target(const render_target_desc& d) {
             t.ms_depth = *ms_depth;
         }
     }
-    // Both attachments may be sampled by later passes (the depth as a shadow map).
+    // Both attachments may be sampled by later passes (the depth as a shadow map), and copied
+    // (read_pixels, copy_depth).
     if (d.has_color) {
         auto color = make_image(d.name + ".color", t.width, t.height, 1, vk_format(d.color_format),
                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
@@ -349,7 +350,8 @@ result<vk_target> vk_device::make_target(const render_target_desc& d) {
     }
     if (d.has_depth && d.samples == 1) {
         auto depth = make_image(d.name + ".depth", t.width, t.height, 1, depth_format,
-                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT);
+                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                    VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
         if (!depth) {
             if (vk_image* c = textures_.get(t.color)) free_image(*c), textures_.erase(t.color);
             return depth.err();

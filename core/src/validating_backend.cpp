@@ -71,6 +71,7 @@ struct target_info {
     bool has_color, has_depth;
     texture_handle color, depth;  // once asked for: they go with the target
     std::uint32_t samples = 1;
+    texture_format depth_format = texture_format::depth32f;
 };
 struct parameters_info {
     std::string name;
@@ -204,7 +205,7 @@ private:
                                                                          "; each side must be at most " +
                                                                          std::to_string(limits_.max_texture_size)));
         auto h = inner_->create_render_target(d);
-        if (h) targets_.add(*h, {e.width, e.height, d.scale, d.has_color, d.has_depth, {}, {}, d.samples});
+        if (h) targets_.add(*h, {e.width, e.height, d.scale, d.has_color, d.has_depth, {}, {}, d.samples, d.depth_format});
         return h;
     }
     extent2d checked_default_target_size() const { return inner_->default_target_size(); }
@@ -709,6 +710,23 @@ struct validating_backend::checker {
             return fail(log_code::validate_buffer_offset, "copy_buffer: the ranges of buffer '" + from->name + "' overlap");
         return records_in(*from, c.source_offset, c.size, "copy_buffer", "the bytes copied") &&
                records_in(*to, c.destination_offset, c.size, "copy_buffer", "the bytes written");
+    }
+    bool check(const copy_depth_cmd& c) {
+        if (!outside_pass(c.type)) return false;
+        // The default target: depth32f, one sample, the limits' size.
+        target_info t{v.limits_.default_width, v.limits_.default_height, 0.0f, true, true, {}, {}, 1, texture_format::depth32f};
+        if (c.target.valid()) {
+            if (!live(v.targets_, c.target, "copy_depth", "render target")) return false;
+            t = *v.targets_.get(c.target);
+        }
+        if (!t.has_depth)
+            return fail(log_code::validate_target_attachment, "copy_depth: the render target has no depth");
+        if (t.depth_format != texture_format::depth32f || t.samples != 1)
+            return fail(log_code::validate_target_attachment,
+                        "copy_depth: the render target's depth is " + std::string(to_string(t.depth_format)) + " with " +
+                            std::to_string(t.samples) + " sample(s); copies take depth32f with one sample");
+        const buffer_info* b = storage(c.buffer, "copy_depth");
+        return b && records_in(*b, c.offset, std::uint64_t(t.width) * t.height * 4, "copy_depth", "the depth copied");
     }
     bool check(const update_parameters_cmd& c) {
         if (!outside_pass(c.type) || !live(v.parameters_, c.parameters, "update_parameters", "parameter block")) return false;

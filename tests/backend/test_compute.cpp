@@ -346,6 +346,40 @@ TEST_P(compute_test, counters_copied_into_a_mapped_buffer_are_read_frame_latency
     EXPECT_EQ(seen.size(), frames - b->frame_latency());
 }
 
+// copy_depth: the depth a pass drew, one float a pixel in memory order (row 0 first, as
+// read_pixels), from the default target and from a render target of another size.
+TEST_P(compute_test, copy_depth_copies_the_depth_a_pass_drew_in_memory_order) {
+    for (const bool own : {false, true}) {
+        SCOPED_TRACE(own ? "a render target of 40x24" : "the default target");
+        const std::uint32_t w = own ? 40 : size, h = own ? 24 : size;
+        const render_target_handle target = own ? kit->target({.name = "depth_source", .width = w, .height = h}) : render_target_handle{};
+        const buffer_handle depth = storage("depth", {}, std::size_t(w) * h * 4);
+        command_stream s;
+        begin(s, target, {0, 0, 0, 1}, w, h);
+        // The lower left quarter (clip y from -1: memory row 0 up), at view z -2: depth 0.2.
+        draw(s, pipeline("flat_color", false), color({1, 0, 0, 1}), quad(-1.0f, -1.0f, 0.0f, 0.0f, -2.0f));
+        s.end_pass({});
+        s.copy_depth({.target = target, .buffer = depth, .offset = 0});
+        s.barrier({.before = access::transfer, .after = access::transfer});
+        const image_rgba8 img = run(s, target);
+        const std::vector<float> z = as<float>(read(depth));
+        ASSERT_EQ(z.size(), std::size_t(w) * h);
+        ASSERT_EQ(img.at(1, 1), (rgba8{255, 0, 0, 255}));  // row 0 is clip y = -1
+        std::uint32_t drawn = 0;
+        for (std::uint32_t y = 0; y < h; ++y)
+            for (std::uint32_t x = 0; x < w; ++x) {
+                const float d = z[std::size_t(y) * w + x];
+                if (img.at(x, y).r == 255) {
+                    ++drawn;
+                    ASSERT_NEAR(d, 0.2f, 1e-6f) << "at " << x << ", " << y;
+                } else {
+                    ASSERT_EQ(d, 1.0f) << "at " << x << ", " << y;  // the clear
+                }
+            }
+        EXPECT_EQ(drawn, w * h / 4);
+    }
+}
+
 TEST_P(compute_test, compute_and_graphics_programs_are_not_interchangeable) {
     ASSERT_TRUE(b->create_program({.name = "app.square", .compute_source = square}).ok());
     auto drawn = b->create_pipeline({.name = "drawn", .program = "app.square"});

@@ -357,6 +357,30 @@ TEST(validating_backend, copies_are_whole_words_inside_both_buffers_and_never_in
                                log_code::validate_command_inside_pass}));
 }
 
+TEST(validating_backend, depth_is_copied_from_single_sampled_depth32f_into_room_for_it) {
+    validated_gpu v;
+    const buffer_handle frame = *v.b->create_buffer({.name = "frame", .kind = buffer_kind::storage, .size = 64 * 32 * 4});
+    const render_target_handle small = *v.b->create_render_target({.name = "small", .width = 4, .height = 4});
+    const render_target_handle stencil =
+        *v.b->create_render_target({.name = "stencil", .width = 2, .height = 2, .depth_format = texture_format::depth24_stencil8});
+    const render_target_handle samples = *v.b->create_render_target({.name = "samples", .width = 2, .height = 2, .samples = 4});
+    const render_target_handle flat = *v.b->create_render_target({.name = "flat", .width = 2, .height = 2, .has_depth = false});
+    command_stream s;
+    s.copy_depth({.target = {}, .buffer = frame});          // the default target, 64x32: fits
+    s.copy_depth({.target = small, .buffer = v.storage, .offset = 960});  // 64 bytes from 960: fits
+    s.copy_depth({.target = {}, .buffer = v.storage});      // 8 KiB into 1 KiB
+    s.copy_depth({.target = small, .buffer = v.vertices});  // not a storage buffer
+    s.copy_depth({.target = stencil, .buffer = v.storage});
+    s.copy_depth({.target = samples, .buffer = v.storage});
+    s.copy_depth({.target = flat, .buffer = v.storage});
+    s.begin_pass({});
+    s.copy_depth({.target = small, .buffer = v.storage});
+    s.end_pass({});
+    EXPECT_EQ(v.run(s), (codes{log_code::validate_indirect_range, log_code::validate_buffer_kind,
+                               log_code::validate_target_attachment, log_code::validate_target_attachment,
+                               log_code::validate_target_attachment, log_code::validate_command_inside_pass}));
+}
+
 TEST(validating_backend, buffers_are_read_back_in_range_between_frames) {
     validated_gpu v;
     const buffer_handle mapped =

@@ -15,7 +15,7 @@ inline constexpr std::uint32_t compute_write = 1u << 1;  // storage buffers writ
 inline constexpr std::uint32_t indirect = 1u << 2;       // indirect draw and dispatch arguments, draw counts
 inline constexpr std::uint32_t vertex_input = 1u << 3;   // vertex, index and instance buffers
 inline constexpr std::uint32_t graphics_read = 1u << 4;  // storage buffers read by vertex and fragment shaders
-inline constexpr std::uint32_t transfer = 1u << 5;       // update_buffer, fill_buffer, copy_buffer, read_buffer
+inline constexpr std::uint32_t transfer = 1u << 5;       // update_buffer, fill_buffer, copy_buffer, copy_depth, read_buffer
 // The CPU reading a mapped buffer once the frame is done (frame_latency() frames after it was
 // executed, or after finish()): what the frame wrote there is visible to it then.
 inline constexpr std::uint32_t host_read = 1u << 6;

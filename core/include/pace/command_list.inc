@@ -63,6 +63,11 @@
 #define PACE_FIELDS_copy_buffer(F)                                                                   \
     F(buffer_handle, source) F(std::uint64_t, source_offset) F(buffer_handle, destination) \
     F(std::uint64_t, destination_offset) F(std::uint64_t, size)
+// Copies the depth of a render target (render_target_handle{}: the default target) into a
+// buffer at offset: one float per pixel, rows in memory order (row 0 first, as read_pixels), for
+// compute work to read (the occlusion culling's depth pyramid). Outside passes; the target's
+// depth is depth32f with one sample.
+#define PACE_FIELDS_copy_depth(F) F(render_target_handle, target) F(buffer_handle, buffer) F(std::uint64_t, offset)
 #define PACE_FIELDS_update_parameters(F) F(parameter_block_handle, parameters) F(blob, data)
 #define PACE_FIELDS_update_texture(F)                                                                 \
     F(texture_handle, texture) F(std::uint32_t, x) F(std::uint32_t, y) F(std::uint32_t, width) \
@@ -94,5 +99,6 @@
     X(barrier)               \
     X(fill_buffer)           \
     X(copy_buffer)           \
+    X(copy_depth)            \
     X(update_parameters)     \
     X(update_texture)
