@@ -8,6 +8,16 @@
 //   (the sort: by key, ties in index order, so by group, depth and index: the CPU's draw order)
 //   3 arguments: one workgroup writes each job's indirect draw from its group's range;
 //   4 gather: each sorted instance's record, built from the set's arrays.
+// With occlusion culling (flags 4) a frame culls in two phases around the pass's depth pyramid
+// (gpu_depth_pyramid.comp): classify keeps only the instances visible in the previous frame
+// (compact takes those, and the pass draws them: the early draws); then
+//   5 occlusion: every instance in the frustum tested by its bounds against the pyramid of what the
+//     early draws left: visible next frame if not hidden, drawn now (late) if visible and not drawn
+//     early; per workgroup, how many are late;
+//   6 compact the late ones, sorted and gathered as before for the late draws.
+// An instance hidden behind the pyramid's farthest depth over its bounds is behind everything
+// drawn there, and later draws only bring depth nearer: it would not have reached a pixel, so the
+// image is the one without occlusion culling.
 // No invocation loops more than a few thousand times: llvmpipe ends every loop of a shader once
 // their iterations add up to 65535, silently.
 // Every value the CPU path also computes (render_queue.cpp, instance_record.hpp, sort_key.hpp)
@@ -26,34 +36,46 @@ PACE_STORAGE(1) readonly buffer cull_params {
     vec4 lod;               // pixels per unit of radius (x), perspective (y), hysteresis (z), 1 / far (w)
     vec4 thresholds[2];     // min_pixels of the levels
     uint count, groups, variants, levels;
-    uint draws, flags, capacity, pad0;  // flags: 1 LOD on, 2 show levels; capacity: the scratch's
+    uint draws, flags, capacity, pad0;  // flags: 1 LOD on, 2 show levels, 4 occlusion; capacity: the scratch's
     uint positions_at, rotations_at, scales_at, tints_at;  // word offsets into the state
     uint variants_at, animations_at, group_of_at, draw_table_at;  // ... and into tables
     uint level_colors[8];
+    mat4 view_projection;   // the pass's camera: the occlusion test projects the bounds with it
+    uvec4 pyramid[16];      // the depth pyramid's levels: word offset, width, height; .w of [0]: levels
     uint tables[];  // group_of[level * variants + variant]; per draw: group, index count, first index, base vertex
 } params;
 PACE_STORAGE(2) readonly buffer set_state { uint words[]; } state;
 // Per instance (capacity words each): its group this frame << 8 | the level it drew last (0xff:
-// none yet), which lasts from frame to frame; its sort key; then per workgroup, its kept count.
+// none yet), which lasts from frame to frame; its sort key; then per workgroup, its kept count
+// (capacity / 64 words); then per instance its visibility (occlusion culling): 1 visible in the
+// frame before (lasts from frame to frame), 2 drawn early, 4 drawn late.
 PACE_STORAGE(3) buffer cull_scratch { uint words[]; } scratch;
 // The kept instances' keys, then (capacity words on) their indices: sorted in place.
 PACE_STORAGE(4) buffer sort_pairs { uint words[]; } sorted;
-// Counters (per level, culled), then at word 64 what the sort reads and writes (gpu_sort.comp).
+// Counters (per level, culled, occluded), then at word 64 what the sort reads and writes
+// (gpu_sort.comp), then the draws' arguments.
+struct draw_record { uint index_count, instance_count, first_index; int base_vertex; uint first_instance; };
 PACE_STORAGE(5) buffer cull_totals {
     uint level_counts[8];
     uint culled;
-    uint pad[55];
+    uint occluded;  // in the frustum, hidden, not drawn
+    uint pad[54];
     uint count, values_at, workgroups, pad1;  // the kept instances, where indices start, workgroups run
     uint first[257];                     // after the sort: the first instance of each group
+    uint sums[256];                      // the sort's digit totals
+    uint pad2[59];
+    draw_record draws[];                 // at byte 2560: each job's indirect draw
 } totals;
-struct draw_record { uint index_count, instance_count, first_index; int base_vertex; uint first_instance; };
-PACE_STORAGE(6) writeonly buffer draw_arguments { draw_record draws[]; } arguments;
 struct instance_record { vec4 rows[3]; uint tint, clips; float start, speed; };
 PACE_STORAGE(7) writeonly buffer instance_records { instance_record records[]; } out_;
+// The depth pyramid: level 0 the pass's depth (copy_depth), each level above the farthest of the
+// 2x2 texels below it (clipped at odd edges), so a texel holds the farthest depth of the pixels it covers.
+PACE_STORAGE(6) readonly buffer depth_pyramid { float depths[]; } pyramid;
 
 shared uint level_counts[8];
 shared uint kept;
 shared uint culled;
+shared uint occluded_count;
 shared uint kept_before[64];
 shared uint lane_sums[64];
 
@@ -118,7 +140,21 @@ uint quantize_depth(float x) {
     return s >= 32u ? hi >> (s - 32u) : (lo >> s) | (hi << (32u - s));
 }
 
+// render_queue's sphere of instance i: p + q * (centre * s), radius * s (glm's quaternion rotation).
+vec4 sphere_of(uint i) {
+    const float s = uintBitsToFloat(state.words[params.scales_at + i]);
+    const vec4 q = rotation_of(i);
+    precise vec3 v = params.bounds.xyz * s;
+    precise vec3 uv = cross_of(q.xyz, v);
+    precise vec3 uuv = cross_of(q.xyz, uv);
+    precise vec3 c = position_of(i) + (v + ((uv * q.w) + uuv) * 2.0);
+    precise float r = params.bounds.w * s;
+    return vec4(c, r);
+}
+
 uint workgroup_count_at(uint w) { return 2u * params.capacity + w; }
+uint visibility_at(uint i) { return 2u * params.capacity + (params.capacity + 63u) / 64u + i; }
+bool occlusion() { return (params.flags & 4u) != 0u; }
 
 void classify() {
     const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
@@ -127,14 +163,9 @@ void classify() {
     barrier();
     if (i < params.count) {
         const uint previous = scratch.words[i] & 0xffu;
-        // render_queue's sphere: p + q * (centre * s), radius * s (glm's quaternion rotation).
-        const float s = uintBitsToFloat(state.words[params.scales_at + i]);
-        const vec4 q = rotation_of(i);
-        precise vec3 v = params.bounds.xyz * s;
-        precise vec3 uv = cross_of(q.xyz, v);
-        precise vec3 uuv = cross_of(q.xyz, uv);
-        precise vec3 c = position_of(i) + (v + ((uv * q.w) + uuv) * 2.0);
-        precise float r = params.bounds.w * s;
+        const vec4 sphere = sphere_of(i);
+        precise vec3 c = sphere.xyz;
+        precise float r = sphere.w;
         bool inside = true;
         for (uint k = 0u; k < 6u; ++k) {
             precise float d = params.planes[k].x * c.x + params.planes[k].y * c.y + params.planes[k].z * c.z + params.planes[k].w;
@@ -155,12 +186,19 @@ void classify() {
             const uint g = params.tables[params.group_of_at + level * params.variants + variant];
             word = g << 8 | level;
             scratch.words[params.capacity + i] = g << 24 | quantize_depth(depth);
-            atomicAdd(kept, 1u);
             atomicAdd(level_counts[level], 1u);
         } else {
             atomicAdd(culled, 1u);
         }
         scratch.words[i] = word;
+        // Kept: every instance in the frustum, or with occlusion culling those visible before.
+        bool keep = inside;
+        if (occlusion()) {
+            const uint seen = scratch.words[visibility_at(i)] & 1u;
+            keep = inside && seen != 0u;
+            scratch.words[visibility_at(i)] = seen | (keep ? 2u : 0u);
+        }
+        if (keep) atomicAdd(kept, 1u);
     }
     barrier();
     if (l == 0u) scratch.words[workgroup_count_at(w)] = kept;
@@ -190,9 +228,11 @@ void scan() {
     }
 }
 
-void compact() {
+// The kept instances: in the frustum; with occlusion culling, those with visibility bit `drawn`.
+void compact(uint drawn) {
     const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
-    const bool keep = i < params.count && (scratch.words[i] >> 8) != NO_GROUP;
+    bool keep = i < params.count && (scratch.words[i] >> 8) != NO_GROUP;
+    if (keep && occlusion()) keep = (scratch.words[visibility_at(i)] & drawn) != 0u;
     kept_before[l] = keep ? 1u : 0u;
     barrier();
     if (!keep) return;
@@ -206,7 +246,7 @@ void write_arguments() {
     for (uint d = gl_LocalInvocationIndex; d < params.draws; d += 64u) {
         const uint at = params.draw_table_at + 4u * d;
         const uint g = params.tables[at];
-        arguments.draws[d] = draw_record(params.tables[at + 1u], totals.first[g + 1u] - totals.first[g],
+        totals.draws[d] = draw_record(params.tables[at + 1u], totals.first[g + 1u] - totals.first[g],
                                          params.tables[at + 2u], int(params.tables[at + 3u]), totals.first[g]);
     }
 }
@@ -244,12 +284,81 @@ void gather() {
                                        uintBitsToFloat(state.words[a + 3u]));
 }
 
+float pyramid_depth(uint level, uint x, uint y) {
+    const uvec4 l = params.pyramid[level];
+    return pyramid.depths[l.x + y * l.y + x];
+}
+
+// Whether the sphere (c, r) lies behind the pyramid's farthest depth over the pixels it covers:
+// the corners of its bounding cube projected (a cube behind the near plane is not tested), the
+// rectangle of pixels they span grown by one, the pyramid level where it spans two texels.
+bool hidden(vec4 sphere) {
+    const vec3 c = sphere.xyz;
+    const float r = sphere.w;
+    vec2 lo = vec2(1.0e30), hi = vec2(-1.0e30);
+    float nearest = 1.0;
+    for (uint k = 0u; k < 8u; ++k) {
+        const vec3 corner = c + vec3((k & 1u) != 0u ? r : -r, (k & 2u) != 0u ? r : -r, (k & 4u) != 0u ? r : -r);
+        const vec4 q = params.view_projection * vec4(corner, 1.0);
+        if (!(q.w > 1.0e-6) || q.z < 0.0) return false;
+        const vec3 n = q.xyz / q.w;
+        lo = min(lo, n.xy);
+        hi = max(hi, n.xy);
+        nearest = min(nearest, n.z);
+    }
+    const uvec4 base = params.pyramid[0];
+    const vec2 size = vec2(base.yz);
+    // Memory row 0 is clip y = -1 on both APIs (copy_depth).
+    const vec2 from = clamp(floor((lo * 0.5 + 0.5) * size) - 1.0, vec2(0.0), size - 1.0);
+    const vec2 to = clamp(floor((hi * 0.5 + 0.5) * size) + 1.0, vec2(0.0), size - 1.0);
+    const uvec2 a = uvec2(from), b = uvec2(to);
+    uint level = 0u;
+    while (level + 1u < base.w && (((b.x >> level) - (a.x >> level)) > 1u || ((b.y >> level) - (a.y >> level)) > 1u)) ++level;
+    const uvec2 a_l = a >> level, b_l = b >> level;
+    const float farthest = max(max(pyramid_depth(level, a_l.x, a_l.y), pyramid_depth(level, b_l.x, a_l.y)),
+                               max(pyramid_depth(level, a_l.x, b_l.y), pyramid_depth(level, b_l.x, b_l.y)));
+    // A margin of 64 steps of float at depth 1 for the rasterizer's rounding of the surfaces' depths.
+    return nearest > farthest + 4.0e-6;
+}
+
+// The late phase's test: which instances in the frustum are hidden, which are visible next frame,
+// which are drawn now.
+void occlusion_test() {
+    const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
+    if (l < 8u) level_counts[l] = 0u;
+    if (l == 0u) kept = 0u, occluded_count = 0u;
+    barrier();
+    if (i < params.count) {
+        const uint word = scratch.words[i];
+        const uint was = scratch.words[visibility_at(i)];
+        uint now = 0u;
+        if ((word >> 8) != NO_GROUP) {
+            const bool early = (was & 2u) != 0u;
+            if (!hidden(sphere_of(i))) {
+                now = early ? 3u : 5u;
+                if (!early) atomicAdd(kept, 1u);
+            } else if (!early) {
+                now = 0u;
+                atomicAdd(occluded_count, 1u);
+                atomicAdd(level_counts[word & 0xffu], 1u);  // counted visible by classify: not drawn
+            }
+        }
+        scratch.words[visibility_at(i)] = now;
+    }
+    barrier();
+    if (l == 0u) scratch.words[workgroup_count_at(w)] = kept;
+    if (l < 8u && level_counts[l] != 0u) atomicAdd(totals.level_counts[l], 0u - level_counts[l]);
+    if (l == 0u && occluded_count != 0u) atomicAdd(totals.occluded, occluded_count);
+}
+
 void main() {
     switch (stage_.stage) {
         case 0u: classify(); break;
         case 1u: scan(); break;
-        case 2u: compact(); break;
+        case 2u: compact(2u); break;
         case 3u: write_arguments(); break;
-        default: gather(); break;
+        case 4u: gather(); break;
+        case 5u: occlusion_test(); break;
+        default: compact(4u); break;
     }
 }

@@ -25,18 +25,22 @@ struct cull_params {
     std::uint32_t positions_at, rotations_at, scales_at, tints_at;
     std::uint32_t variants_at, animations_at, group_of_at, draw_table_at;
     std::uint32_t level_colors[8];
+    glm::mat4 view_projection;
+    std::uint32_t pyramid[16][4];  // per level: word offset, width, height; [0][3]: levels
 };
-static_assert(sizeof(cull_params) == 272);
+static_assert(sizeof(cull_params) == 592);
 
-// gpu_cull.comp's cull_totals: the counters, then (at sort_at) gpu_sort.comp's sort_totals.
+// gpu_cull.comp's cull_totals: the counters, then (at sort_at) gpu_sort.comp's sort_totals, then
+// (at arguments_at) the draws' arguments.
 constexpr std::uint64_t counters_bytes = 64;
 constexpr std::uint64_t sort_at = 256;
-constexpr std::uint64_t totals_bytes = sort_at + 4 * (4 + 257 + 256);
+constexpr std::uint64_t arguments_at = 2560;
+static_assert(sort_at + 4 * (4 + 257 + 256) <= arguments_at);
 constexpr std::uint32_t stage_stride = 256;  // storage_offset_alignment
 constexpr std::uint32_t no_class = 0xffffffffu;  // no group, no level drawn before
 // The stage words, one every stage_stride bytes: gpu_cull.comp's five stages, then gpu_sort.comp's
 // (stage, shift) for its four stages of each of its four passes.
-enum cull_stage : std::uint32_t { classify, scan, compact, arguments, gather, cull_stages };
+enum cull_stage : std::uint32_t { classify, scan, compact, arguments, gather, occlusion_test, compact_late, cull_stages };
 constexpr std::uint32_t sort_passes = 4, sort_stages = 4;
 std::uint64_t sort_stage_at(std::uint32_t pass, std::uint32_t stage) {
     return std::uint64_t(cull_stages + pass * sort_stages + stage) * stage_stride;
@@ -47,6 +51,40 @@ std::uint32_t workgroups_of(std::uint32_t n) { return (n + gpu_culling::workgrou
 // Room for n and a quarter more, so a crowd that grows a little does not remake its buffers.
 std::uint32_t grown(std::uint32_t n) { return std::max<std::uint32_t>(n + n / 4, 1024); }
 
+// The depth pyramid of a target of `extent` pixels: level 0 the depth itself, each level half
+// the one below rounded up, to 1x1; per level its word offset, width and height; [0][3] the
+// levels. Returns the words of all levels.
+constexpr std::uint32_t max_pyramid_levels = 16;
+std::uint64_t pyramid_layout(glm::uvec2 extent, std::uint32_t (&table)[16][4]) {
+    std::uint64_t words = 0;
+    std::uint32_t levels = 0;
+    glm::uvec2 e = glm::max(extent, glm::uvec2(1));
+    for (;; e = (e + 1u) / 2u) {
+        table[levels][0] = std::uint32_t(words);
+        table[levels][1] = e.x;
+        table[levels][2] = e.y;
+        table[levels][3] = 0;
+        words += std::uint64_t(e.x) * e.y;
+        if (++levels == max_pyramid_levels || (e.x == 1 && e.y == 1)) break;
+    }
+    table[0][3] = levels;
+    return words;
+}
+// gpu_depth_pyramid.comp's pyramid_level, one per level above 0, stage_stride bytes apart.
+struct pyramid_level {
+    std::uint32_t below_at, below_width, below_height, at, width, height;
+};
+constexpr std::uint32_t pyramid_far = 0x3f800000u;  // 1.0f: nothing lies behind it
+
+// One dispatch of the bound program's stage (its word at stage_at in `stages`), and the barrier
+// before the next reads what it wrote.
+void run_stage(command_stream& s, buffer_handle stages, std::uint32_t stage, std::uint32_t groups_x,
+               std::uint32_t after = access::compute_read | access::compute_write) {
+    s.bind_storage({.slot = 0, .buffer = stages, .offset = std::uint64_t(stage) * stage_stride, .size = 8});
+    s.dispatch({.x = groups_x, .y = 1, .z = 1});
+    s.barrier({.before = access::compute_write, .after = after});
+}
+
 }  // namespace
 
 std::uint32_t gpu_cull_counts::visible() const {
@@ -56,13 +94,14 @@ std::uint32_t gpu_cull_counts::visible() const {
 gpu_culling::~gpu_culling() {
     for (auto& [k, copy] : copies_) release(copy.state);
     for (auto& [k, t] : targets_)
-        for (buffer_handle* h : {&t.params, &t.scratch, &t.sorted, &t.sorted_back, &t.digits, &t.totals, &t.arguments,
-                                 &t.records, &t.readback})
+        for (buffer_handle* h : {&t.params, &t.scratch, &t.sorted, &t.sorted_back, &t.digits, &t.totals, &t.records, &t.readback})
             release(*h);
+    for (auto& [k, p] : pyramids_) release(p.depths), release(p.levels);
     for (buffer_handle& h : retired_) release(h);
     release(stages_);
     if (pipeline_.valid()) (void)backend_.destroy(pipeline_);
     if (sort_pipeline_.valid()) (void)backend_.destroy(sort_pipeline_);
+    if (pyramid_pipeline_.valid()) (void)backend_.destroy(pyramid_pipeline_);
 }
 
 std::string gpu_culling::refusal(const instance_set& set, std::uint8_t contexts) {
@@ -111,6 +150,57 @@ status gpu_culling::ensure_shared() {
     auto sort = backend_.create_compute_pipeline({.name = "pace.gpu_sort", .program = "gpu_sort"});
     if (!sort) return sort.err();
     sort_pipeline_ = *sort;
+    auto pyramid = backend_.create_compute_pipeline({.name = "pace.gpu_depth_pyramid", .program = "gpu_depth_pyramid"});
+    if (!pyramid) return pyramid.err();
+    pyramid_pipeline_ = *pyramid;
+    return {};
+}
+
+status gpu_culling::ensure_pyramid(std::uint8_t pass, glm::uvec2 extent) {
+    pyramid& p = pyramids_[pass];
+    if (p.depths.valid() && p.extent == extent) return {};
+    std::uint32_t table[16][4];
+    const std::uint64_t words = pyramid_layout(extent, table);
+    const std::string name = "pace.gpu_cull.pass" + std::to_string(pass) + ".pyramid";
+    if (status st = buffer(p.depths, name, words * 4); !st) return st;
+    const std::uint32_t count = table[0][3];
+    std::vector<std::byte> levels(std::size_t(count) * stage_stride);
+    for (std::uint32_t l = 1; l < count; ++l) {
+        const pyramid_level r{table[l - 1][0], table[l - 1][1], table[l - 1][2], table[l][0], table[l][1], table[l][2]};
+        std::memcpy(levels.data() + std::size_t(l) * stage_stride, &r, sizeof r);
+    }
+    release(p.levels);
+    auto made = backend_.create_buffer({.name = name + ".levels", .kind = buffer_kind::storage,
+                                        .usage = buffer_usage::static_write_only, .initial_data = levels});
+    if (!made) return made.err();
+    p.levels = *made;
+    p.extent = extent;
+    return {};
+}
+
+status gpu_culling::build_pyramid(frame_context& ctx, render_target_handle target, glm::uvec2 extent) {
+    if (status st = ensure_shared(); !st) return st;
+    if (status st = ensure_pyramid(ctx.pass_index, extent); !st) return st;
+    pyramid& p = pyramids_[ctx.pass_index];
+    if (p.frame == ctx.frame_index) return {};
+    p.frame = ctx.frame_index;
+    std::uint32_t table[16][4];
+    pyramid_layout(extent, table);
+    command_stream& s = ctx.stream;
+    // Level 0 all far first: were the depth not copied (a target copy_depth refuses), nothing
+    // would be hidden. The previous frame's tests read the pyramid before it is rewritten.
+    s.barrier({.before = access::compute_read, .after = access::transfer});
+    s.fill_buffer({.buffer = p.depths, .offset = 0, .size = std::uint64_t(extent.x) * extent.y * 4, .value = pyramid_far});
+    s.barrier({.before = access::transfer, .after = access::transfer});
+    s.copy_depth({.target = target, .buffer = p.depths, .offset = 0});
+    s.barrier({.before = access::transfer, .after = access::compute_read | access::compute_write});
+    s.bind_compute_pipeline({.pipeline = pyramid_pipeline_});
+    s.bind_storage({.slot = 1, .buffer = p.depths, .offset = 0, .size = 0});
+    for (std::uint32_t l = 1; l < table[0][3]; ++l) {
+        s.bind_storage({.slot = 0, .buffer = p.levels, .offset = std::uint64_t(l) * stage_stride, .size = sizeof(pyramid_level)});
+        s.dispatch({.x = (table[l][1] + 7) / 8, .y = (table[l][2] + 7) / 8, .z = 1});
+        s.barrier({.before = access::compute_write, .after = access::compute_read | access::compute_write});
+    }
     return {};
 }
 
@@ -159,8 +249,10 @@ status gpu_culling::make_target(frame_context& ctx, const instance_set& set, tar
         // The levels drawn last lead the scratch: a larger one keeps those of the instances it had.
         const std::uint32_t cap = grown(n), workgroups = workgroups_of(cap);
         buffer_handle old = std::exchange(t.scratch, {});
-        if (status st = buffer(t.scratch, name + ".scratch", (2 * std::uint64_t(cap) + workgroups) * 4); !st) return st;
+        if (status st = buffer(t.scratch, name + ".scratch", (3 * std::uint64_t(cap) + workgroups) * 4); !st) return st;
         s.fill_buffer({.buffer = t.scratch, .offset = 0, .size = std::uint64_t(cap) * 4, .value = no_class});
+        // Nothing seen yet: the first frame with occlusion draws everything late.
+        s.fill_buffer({.buffer = t.scratch, .offset = (2 * std::uint64_t(cap) + workgroups) * 4, .size = std::uint64_t(cap) * 4, .value = 0});
         if (old.valid() && t.count > 0) {
             s.barrier({.before = access::transfer, .after = access::transfer});
             s.copy_buffer({.source = old, .source_offset = 0, .destination = t.scratch, .destination_offset = 0,
@@ -170,12 +262,13 @@ status gpu_culling::make_target(frame_context& ctx, const instance_set& set, tar
         if (status st = buffer(t.sorted, name + ".sorted", std::uint64_t(cap) * 8); !st) return st;
         if (status st = buffer(t.sorted_back, name + ".sorting", std::uint64_t(cap) * 8); !st) return st;
         if (status st = buffer(t.digits, name + ".digits", std::uint64_t(workgroups) * 256 * 4); !st) return st;
-        if (status st = buffer(t.totals, name + ".totals", totals_bytes); !st) return st;
         if (status st = buffer(t.records, name + ".records", std::uint64_t(cap) * instance_stride); !st) return st;
         t.capacity = cap;
     }
-    if (t.reorders != set.reorders()) {  // instances moved: the levels drawn last are no one's now
+    if (t.reorders != set.reorders()) {  // instances moved: the levels drawn and visibility are no one's now
         s.fill_buffer({.buffer = t.scratch, .offset = 0, .size = std::uint64_t(t.capacity) * 4, .value = no_class});
+        const std::uint64_t visibility_at = 2 * std::uint64_t(t.capacity) + workgroups_of(t.capacity);
+        s.fill_buffer({.buffer = t.scratch, .offset = visibility_at * 4, .size = std::uint64_t(t.capacity) * 4, .value = 0});
         t.reorders = set.reorders();
     }
     if (!t.readback.valid()) {
@@ -218,11 +311,16 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
         return a.job.mesh.index < b.job.mesh.index;
     });
     const auto draws = static_cast<std::uint32_t>(t.jobs.size());
-    if (draws > t.draw_capacity || !t.arguments.valid()) {
+    if (draws > t.draw_capacity || !t.totals.valid()) {
         const std::uint32_t cap = std::max<std::uint32_t>(draws, 16);
-        if (status st = buffer(t.arguments, "pace.gpu_cull.arguments", std::uint64_t(cap) * sizeof(draw_indexed_arguments)); !st)
-            return st;
+        const std::string name = "pace.gpu_cull.pass" + std::to_string(ctx.pass_index) + ".totals";
+        if (status st = buffer(t.totals, name, arguments_at + std::uint64_t(cap) * sizeof(draw_indexed_arguments)); !st) return st;
         t.draw_capacity = cap;
+    }
+    buffer_handle depths = t.scratch;  // bound, not read, without occlusion
+    if (view.occlusion) {
+        if (status st = ensure_pyramid(ctx.pass_index, view.extent); !st) return st;
+        depths = pyramids_[ctx.pass_index].depths;
     }
 
     // The parameters: the view, the model, and the tables of groups and draws.
@@ -239,7 +337,9 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     p.levels = set.level_count();
     p.draws = draws;
     p.capacity = t.capacity;
-    p.flags = (set.lod && view.lod_scale > 0.0f ? 1u : 0u) | (set.show_levels ? 2u : 0u);
+    p.flags = (set.lod && view.lod_scale > 0.0f ? 1u : 0u) | (set.show_levels ? 2u : 0u) | (view.occlusion ? 4u : 0u);
+    p.view_projection = view.view_projection;
+    pyramid_layout(view.extent, p.pyramid);
     p.positions_at = copy.positions_at;
     p.rotations_at = copy.rotations_at;
     p.scales_at = copy.scales_at;
@@ -271,24 +371,48 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     s.fill_buffer({.buffer = t.totals, .offset = 0, .size = 0, .value = 0});
     s.barrier({.before = access::transfer, .after = access::compute_read | access::compute_write});
 
-    // Classify, scan and compact; sort by (group, depth); the draws' arguments and the records.
+    // Classify; then scan, compact, sort by (group, depth), the draws' arguments and the records.
     const std::uint32_t workgroups = workgroups_of(n);
-    auto run = [&](std::uint64_t stage_at, std::uint32_t groups_x, std::uint32_t after) {
-        s.bind_storage({.slot = 0, .buffer = stages_, .offset = stage_at, .size = 8});
-        s.dispatch({.x = groups_x, .y = 1, .z = 1});
-        s.barrier({.before = access::compute_write, .after = after});
-    };
-    constexpr std::uint32_t next = access::compute_read | access::compute_write;
-    auto bind_cull = [&] {
-        s.bind_compute_pipeline({.pipeline = pipeline_});
-        const buffer_handle slots[8] = {stages_,  t.params, copy.state,  t.scratch,
-                                        t.sorted, t.totals, t.arguments, t.records};
-        for (std::uint32_t k = 1; k < 8; ++k) s.bind_storage({.slot = k, .buffer = slots[k], .offset = 0, .size = 0});
-    };
-    bind_cull();
-    run(classify * stage_stride, workgroups, next);
-    run(scan * stage_stride, 1, next);
-    run(compact * stage_stride, workgroups, next);
+    bind_cull(s, t, copy.state, depths);
+    run_stage(s, stages_, classify, workgroups);
+    sort_and_gather(s, t, copy.state, depths, compact, workgroups);
+    t.count = n;
+    t.occlusion = view.occlusion;
+    t.ready = true;
+    if (!t.occlusion) read_back(ctx, t);  // with occlusion, after the late culling
+    return {};
+}
+
+status gpu_culling::cull_late(frame_context& ctx, const instance_set& set) {
+    const auto found = targets_.find({ctx.pass_index, &set});
+    if (found == targets_.end() || !found->second.ready || !found->second.occlusion) return {};
+    target& t = found->second;
+    const auto c = copies_.find(&set);
+    const auto p = pyramids_.find(ctx.pass_index);
+    if (c == copies_.end() || p == pyramids_.end() || p->second.frame != ctx.frame_index)
+        return make_error(log_code::invalid_argument, "gpu_culling: cull_late before cull and build_pyramid in this pass");
+    command_stream& s = ctx.stream;
+    // The early draws read the arguments and records the late culling rewrites.
+    s.barrier({.before = access::indirect | access::vertex_input, .after = access::compute_read | access::compute_write});
+    const std::uint32_t workgroups = workgroups_of(t.count);
+    bind_cull(s, t, c->second.state, p->second.depths);
+    run_stage(s, stages_, occlusion_test, workgroups);
+    sort_and_gather(s, t, c->second.state, p->second.depths, compact_late, workgroups);
+    t.occlusion = false;
+    read_back(ctx, t);
+    return {};
+}
+
+void gpu_culling::bind_cull(command_stream& s, const target& t, buffer_handle state, buffer_handle depths) const {
+    s.bind_compute_pipeline({.pipeline = pipeline_});
+    const buffer_handle slots[8] = {stages_, t.params, state, t.scratch, t.sorted, t.totals, depths, t.records};
+    for (std::uint32_t k = 1; k < 8; ++k) s.bind_storage({.slot = k, .buffer = slots[k], .offset = 0, .size = 0});
+}
+
+void gpu_culling::sort_and_gather(command_stream& s, const target& t, buffer_handle state, buffer_handle depths,
+                                  std::uint32_t compact_stage, std::uint32_t workgroups) const {
+    run_stage(s, stages_, scan, 1);
+    run_stage(s, stages_, compact_stage, workgroups);
     s.bind_compute_pipeline({.pipeline = sort_pipeline_});
     s.bind_storage({.slot = 3, .buffer = t.digits, .offset = 0, .size = 0});
     s.bind_storage({.slot = 4, .buffer = t.totals, .offset = sort_at, .size = 0});
@@ -296,15 +420,21 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
         s.bind_storage({.slot = 1, .buffer = pass % 2 ? t.sorted_back : t.sorted, .offset = 0, .size = 0});
         s.bind_storage({.slot = 2, .buffer = pass % 2 ? t.sorted : t.sorted_back, .offset = 0, .size = 0});
         const std::uint32_t groups_x[sort_stages] = {workgroups, 256, 1, workgroups};  // histogram, scan, totals, scatter
-        for (std::uint32_t stage = 0; stage < sort_stages; ++stage) run(sort_stage_at(pass, stage), groups_x[stage], next);
+        for (std::uint32_t stage = 0; stage < sort_stages; ++stage) {
+            s.bind_storage({.slot = 0, .buffer = stages_, .offset = sort_stage_at(pass, stage), .size = 8});
+            s.dispatch({.x = groups_x[stage], .y = 1, .z = 1});
+            s.barrier({.before = access::compute_write, .after = access::compute_read | access::compute_write});
+        }
     }
-    bind_cull();
-    run(arguments * stage_stride, 1, next);
-    run(gather * stage_stride, workgroups, access::indirect | access::vertex_input | access::transfer);
-    t.count = n;
+    bind_cull(s, t, state, depths);
+    run_stage(s, stages_, arguments, 1);
+    run_stage(s, stages_, gather, workgroups, access::indirect | access::vertex_input | access::transfer);
+}
 
+void gpu_culling::read_back(frame_context& ctx, target& t) {
     // The counters, into this frame's region of the mapped buffer; those of the frame
     // frame_latency() + 1 before this one are done (this frame's execute has not returned yet).
+    command_stream& s = ctx.stream;
     const std::uint64_t lag = std::uint64_t(backend_.frame_latency()) + 1;
     if (ctx.frame_index >= lag) {
         const gpu_cull_counts late = read_counts(t, ctx.frame_index - lag);
@@ -316,8 +446,6 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     s.barrier({.before = access::transfer, .after = access::host_read});
     t.region_frame[region] = ctx.frame_index;
     t.latest = ctx.frame_index;
-    t.ready = true;
-    return {};
 }
 
 void gpu_culling::draw(frame_context& ctx, const instance_set& set, queue_stats& stats) const {
@@ -338,7 +466,7 @@ void gpu_culling::draw(frame_context& ctx, const instance_set& set, queue_stats&
         for (const material_pass& mp : mat->passes) {
             if (!(material_context::bit(mp.context) & t.contexts)) continue;  // the pass's, as the CPU path
             stats.binds_skipped += bound.bind(s, mp, *m);
-            s.draw_indexed_indirect({.buffer = t.arguments, .offset = std::uint64_t(d) * sizeof(draw_indexed_arguments),
+            s.draw_indexed_indirect({.buffer = t.totals, .offset = arguments_at + std::uint64_t(d) * sizeof(draw_indexed_arguments),
                                      .draw_count = 1, .stride = 0});
             ++stats.batches;
         }
@@ -365,6 +493,7 @@ gpu_cull_counts gpu_culling::read_counts(const target& t, std::uint64_t frame) c
     out.frame = frame;
     std::copy(words, words + max_lod_levels, out.lod_instances.begin());
     out.culled = words[8];
+    out.occluded = words[9];
     return out;
 }
 

@@ -603,8 +603,9 @@ const void* render_queue::record_of(std::uint32_t visible) const {
     return source & 1 ? static_cast<const void*>(set_records_.data() + visible) : reinterpret_cast<const void*>(source);
 }
 
-void render_queue::encode_instances(frame_context& ctx) {
+void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* occlusion) {
     auto zone = ctx.prof.scoped(stage::encode);
+    occlusion_ = occlusion ? std::optional<occlusion_pass>(*occlusion) : std::nullopt;
     cull_on_gpu(ctx);
     if (instances_ == 0) return;
     // In place into the frame's mapped instance memory (the one copy of each transform), or into
@@ -652,7 +653,9 @@ void render_queue::encode_instances(frame_context& ctx) {
 void render_queue::cull_on_gpu(frame_context& ctx) {
     if (gpu_sets_.empty() || !ctx.gpu) return;
     const gpu_cull_view view{.planes = frustum_.planes, .eye = camera_.position(), .lod_scale = lod_scale_,
-                             .perspective = perspective_, .inv_far = 1.0f / camera_.far_plane(), .contexts = contexts_};
+                             .perspective = perspective_, .inv_far = 1.0f / camera_.far_plane(), .contexts = contexts_,
+                             .occlusion = occlusion_.has_value(), .view_projection = camera_.view_projection(),
+                             .extent = occlusion_ ? occlusion_->extent : glm::uvec2(0)};
     for (std::uint32_t i : gpu_sets_) {
         const instance_set& set = *sets_[i];
         if (status s = ctx.gpu->cull(ctx, set, view); !s) {
@@ -666,11 +669,31 @@ void render_queue::cull_on_gpu(frame_context& ctx) {
         stats_.gpu_counts_frame = c.frame;
         stats_.visible_transforms += c.visible();
         stats_.culled_instances += c.culled;
+        stats_.occluded_instances += c.occluded;
         for (std::uint32_t l = 0; l < max_lod_levels; ++l) {
             stats_.lod_instances[l] += c.lod_instances[l];
             stats_.triangles += std::uint64_t(c.lod_instances[l]) * set.triangles(l);
         }
     }
+}
+
+void render_queue::cull_late(frame_context& ctx) {
+    if (!occlusion_ || !ctx.gpu) return;
+    auto zone = ctx.prof.scoped(stage::encode);
+    if (status s = ctx.gpu->build_pyramid(ctx, occlusion_->target, occlusion_->extent); !s) {
+        log(log_level::error, s.err().code, "render_queue: the depth pyramid could not be built; late draws left out: " +
+                                                s.err().message);
+        return;
+    }
+    for (std::uint32_t i : gpu_sets_)
+        if (status s = ctx.gpu->cull_late(ctx, *sets_[i]); !s)
+            log(log_level::error, s.err().code, "render_queue: late culling of instance set " + std::to_string(i) +
+                                                    " failed: " + s.err().message);
+}
+
+void render_queue::encode_late_draws(frame_context& ctx) {
+    if (!occlusion_ || !ctx.gpu) return;
+    for (std::uint32_t i : gpu_sets_) ctx.gpu->draw(ctx, *sets_[i], stats_);
 }
 
 void render_queue::encode_draws(frame_context& ctx) {

@@ -50,6 +50,7 @@ result<gpu_cull_counts> renderer::latest_gpu_counts() {
             sum.valid = true;
             sum.frame = c.frame;
             sum.culled += c.culled;
+            sum.occluded += c.occluded;
             for (std::uint32_t l = 0; l < max_lod_levels; ++l) sum.lod_instances[l] += c.lod_instances[l];
         }
     return sum;
@@ -146,6 +147,7 @@ status renderer::render() {
         c.time = float(time_);
         c.sort = sort_;
         c.gpu = gpu_.get();
+        c.occlusion = occlusion_ && gpu_;
         return c;
     };
     if (culling_ == culling_mode::gpu && !gpu_) gpu_ = std::make_unique<gpu_culling>(backend_);
@@ -201,6 +203,7 @@ status renderer::render() {
             const queue_stats q = passes_[i]->stats();
             stats_.visible_instances += q.visible_transforms;
             stats_.culled_instances += q.culled_instances;
+            stats_.occluded_instances += q.occluded_instances;
             stats_.gpu_sets += q.gpu_sets;
             stats_.gpu_counts_frame = std::max(stats_.gpu_counts_frame, q.gpu_counts_frame);
             stats_.jobs += q.jobs;

@@ -7,6 +7,7 @@
 
 #include "backend_fixture.hpp"
 #include "pace/default_pass.hpp"
+#include "pace/instance.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
 
@@ -231,6 +232,58 @@ TEST_P(gpu_culling_test, translucent_sets_stay_on_the_cpu) {
     ASSERT_TRUE(gpu->render().ok());
     EXPECT_EQ(gpu->stats().gpu_sets, 0u);
     EXPECT_GT(gpu->stats().visible_instances, 0u);
+}
+
+// Occlusion culling: a wall (a quad the CPU path draws) hides the left part of the field. With
+// occlusion on, each frame's image is the one without it and the CPU's, to the bit, while the
+// camera moves across (what was hidden comes into view and nothing pops), and the device counts
+// instances hidden behind the wall, never more than lie behind it.
+TEST_P(gpu_culling_test, occlusion_culling_hides_what_lies_behind_a_wall_and_leaves_the_image_as_it_was) {
+    field f = make_field(600, 3);
+    const mesh_data wall_quad = quad_mesh("wall");
+    const pipeline_handle flat = kit->pipeline({.name = "test.wall", .program = "flat_color", .format = interleaved_format(wall_quad),
+                                                .cull = cull_mode::none, .depth_test = true, .depth_write = true});
+    auto wall_material = f.db->add_material({.name = "wall", .passes = {{flat, color({0.2f, 0.3f, 0.9f, 1})}}});
+    ASSERT_TRUE(wall_material.ok());
+    auto wall_mesh = f.db->add_mesh(wall_quad, std::span(&*wall_material, 1));
+    ASSERT_TRUE(wall_mesh.ok()) << wall_mesh.err().message;
+    constexpr float wall_z = -10.03f;  // between two quads' depths
+    const instance wall(*wall_mesh, glm::translate(glm::mat4(1.0f), {-7.0f, 0.5f, wall_z}) *
+                                        glm::scale(glm::mat4(1.0f), {14.0f, 40.0f, 1.0f}));
+    std::uint32_t behind = 0;
+    for (const glm::vec3& p : f.set->positions()) behind += p.z < wall_z ? 1 : 0;
+    std::unique_ptr<renderer> renderers[3];
+    for (int k = 0; k < 3; ++k) {
+        renderers[k] = make_renderer(*f.db, *f.set, k == 0 ? culling_mode::cpu : culling_mode::gpu);
+        renderers[k]->set_occlusion(k == 2);
+        ASSERT_TRUE(renderers[k]->submit(wall));
+    }
+    renderer& occluding = *renderers[2];
+    std::uint32_t hidden_frames = 0;
+    const float eye_x[] = {-3.0f, -3.0f, -1.5f, 0.0f, 1.5f, 3.0f, 1.0f};
+    for (std::uint32_t frame = 0; frame < std::size(eye_x); ++frame) {
+        image_rgba8 images[3];
+        for (int k = 0; k < 3; ++k) {
+            renderer& r = *renderers[k];
+            world(r).camera.look_at({eye_x[frame], 0.5f, 6.0f}, {eye_x[frame], 0.5f, -4.0f});
+            ASSERT_TRUE(r.render().ok());
+            auto img = b->read_pixels({});
+            ASSERT_TRUE(img.ok()) << img.err().message;
+            images[k] = std::move(*img);
+        }
+        EXPECT_EQ(images[0].pixels, images[1].pixels) << "frame " << frame;
+        EXPECT_EQ(images[1].pixels, images[2].pixels) << "frame " << frame;
+        auto counts = occluding.latest_gpu_counts();
+        ASSERT_TRUE(counts.ok()) << counts.err().message;
+        ASSERT_TRUE(counts->valid);
+        EXPECT_EQ(counts->culled, renderers[0]->stats().culled_instances) << "frame " << frame;
+        EXPECT_EQ(counts->visible() + counts->culled + counts->occluded, 600u) << "frame " << frame;
+        EXPECT_LE(counts->occluded, behind) << "frame " << frame;
+        if (counts->occluded > behind / 8) ++hidden_frames;
+    }
+    // The wall is drawn before the pyramid is built, so it hides from the first frame on.
+    EXPECT_EQ(hidden_frames, std::size(eye_x)) << "in every frame the wall hides a good part of the field";
+    EXPECT_TRUE(errors.empty()) << errors.front();
 }
 
 INSTANTIATE_TEST_SUITE_P(backends, gpu_culling_test, ::testing::ValuesIn(headless_cases()),

@@ -20,8 +20,18 @@
 // back: opaque images are the same unless two surfaces meet at exactly the same depth. Sets
 // whose jobs in a pass are translucent (drawn back to front) stay on the CPU path (refusal()).
 //
-// The counters (instances visible per level, culled by the frustum) are copied into a mapped
-// buffer and read frame_latency() frames later, without a wait.
+// The counters (instances visible per level, culled by the frustum, hidden by occlusion) are
+// copied into a mapped buffer and read frame_latency() frames later, without a wait.
+//
+// Occlusion culling (renderer::set_occlusion, gpu_cull_view::occlusion), in two phases as in
+// niagara: cull() keeps the instances in the frustum that were visible in the previous frame and
+// the pass draws them (the early draws, with everything the CPU draws there); build_pyramid()
+// copies the pass's depth and reduces it to a pyramid of farthest depths (gpu_depth_pyramid.comp);
+// cull_late() tests every instance in the frustum by the bounds of its sphere against the
+// pyramid, marks which are visible for the next frame, and keeps those visible now and not drawn
+// early, which a second pass over the same target (loading its colour and depth) draws: the late
+// draws. Nothing is hidden unless it lies behind the farthest depth over every pixel it could
+// cover, and later draws only bring depth nearer, so the image is the one without occlusion.
 #pragma once
 
 #include <array>
@@ -46,6 +56,11 @@ struct gpu_cull_view {
     bool perspective = true;
     float inv_far = 0.0f;       // 1 / the far plane: depth over it orders the draws
     std::uint8_t contexts = 0;  // material contexts the pass draws
+    // Occlusion culling in two phases (cull, build_pyramid, cull_late): the pass's camera and the
+    // size of its target, whose depth the pyramid is built from.
+    bool occlusion = false;
+    glm::mat4 view_projection{1.0f};
+    glm::uvec2 extent{0};
 };
 
 // A frame's counters for one pass and set.
@@ -54,6 +69,7 @@ struct gpu_cull_counts {
     std::uint64_t frame = 0;  // the frame they are of
     std::array<std::uint32_t, max_lod_levels> lod_instances{};  // visible, per level
     std::uint32_t culled = 0;                                   // outside the frustum
+    std::uint32_t occluded = 0;  // in the frustum, hidden by what the early draws drew, not drawn
     std::uint32_t visible() const;
 };
 
@@ -76,8 +92,13 @@ public:
     // records the culling of the set for the pass into ctx.stream. An error (a buffer that could
     // not be made) leaves the set undrawn in this pass.
     status cull(frame_context& ctx, const instance_set& set, const gpu_cull_view& view);
-    // Inside the pass, after cull(): the binds and indirect draws of the set's jobs; adds the
-    // draws to `stats`.
+    // With view.occlusion, after the pass's early draws: the pyramid of its target's depth
+    // (depth32f, one sample; where the depth cannot be copied the pyramid is all far, and
+    // nothing is hidden), once per pass and frame, then for each set the late culling.
+    status build_pyramid(frame_context& ctx, render_target_handle target, glm::uvec2 extent);
+    status cull_late(frame_context& ctx, const instance_set& set);
+    // Inside the pass, after cull() (the early draws with occlusion) or cull_late() (the late
+    // ones): the binds and indirect draws of the set's jobs; adds the draws to `stats`.
     void draw(frame_context& ctx, const instance_set& set, queue_stats& stats) const;
     // The counters of (pass, set) from the latest frame known done when this frame was culled
     // (frame_latency() + 1 before it); with `finished` (after backend::finish()), this frame's.
@@ -97,7 +118,8 @@ private:
         std::uint32_t group = 0;
     };
     struct target {  // one pass's culling of one set
-        buffer_handle params, scratch, sorted, sorted_back, digits, totals, arguments, records, readback;
+        // totals: the counters, the sort's totals and the draws' arguments.
+        buffer_handle params, scratch, sorted, sorted_back, digits, totals, records, readback;
         std::uint32_t capacity = 0, draw_capacity = 0;
         std::size_t params_capacity = 0;
         std::uint32_t count = 0;  // instances culled in the latest frame
@@ -109,10 +131,23 @@ private:
         std::uint64_t latest = ~0ull;  // the latest frame culled
         gpu_cull_counts late;          // the latest counters known done
         bool ready = false;  // culled this frame: draw() draws it
+        bool occlusion = false;  // culled early this frame: cull_late() culls the rest
+    };
+    struct pyramid {  // a pass's depth pyramid
+        buffer_handle depths, levels;  // the levels' depths; each level's dispatch record
+        glm::uvec2 extent{0};
+        std::uint64_t frame = ~0ull;  // the frame it was built in
     };
     using key = std::pair<std::uint8_t, const instance_set*>;
 
     status ensure_shared();
+    status ensure_pyramid(std::uint8_t pass, glm::uvec2 extent);
+    // gpu_cull's pipeline and buffers bound for a (pass, set): slots 1 to 7.
+    void bind_cull(command_stream& s, const target& t, buffer_handle state, buffer_handle depths) const;
+    // Scan, compact (stage `compact`), sort, arguments and records, after a classification.
+    void sort_and_gather(command_stream& s, const target& t, buffer_handle state, buffer_handle depths,
+                         std::uint32_t compact, std::uint32_t workgroups) const;
+    void read_back(frame_context& ctx, target& t);
     status make_current(frame_context& ctx, const instance_set& set, set_copy& copy);
     status make_target(frame_context& ctx, const instance_set& set, target& t);
     gpu_cull_counts read_counts(const target& t, std::uint64_t frame) const;
@@ -120,10 +155,11 @@ private:
     void release(buffer_handle& h);
 
     backend& backend_;
-    pipeline_handle pipeline_, sort_pipeline_;
+    pipeline_handle pipeline_, sort_pipeline_, pyramid_pipeline_;
     buffer_handle stages_;  // the stage word of each dispatch, 256 bytes apart
     std::map<const instance_set*, set_copy> copies_;
     std::map<key, target> targets_;
+    std::map<std::uint8_t, pyramid> pyramids_;
     std::vector<buffer_handle> retired_;  // replaced while a stream still named them
     std::uint64_t frame_ = ~0ull;         // the frame culled last
     std::vector<std::uint32_t> scratch_;

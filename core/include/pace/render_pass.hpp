@@ -50,6 +50,8 @@ struct frame_context {
     sort_algorithm sort = sort_algorithm::radix;
     // Set: instance sets are culled and drawn on the GPU (where gpu_culling::refusal allows).
     gpu_culling* gpu = nullptr;
+    // With gpu: passes that can (default_pass) cull those sets by occlusion too.
+    bool occlusion = false;
     // Called after each range of draws is encoded, with the jobs it drew, at a point where the
     // stream may be cut and its commands so far handed to the backend (intermediary submission).
     // Returns the milliseconds it spent, which the encoder leaves out of its own time.
@@ -60,6 +62,7 @@ struct frame_context {
 struct queue_stats {
     std::uint32_t visible_transforms = 0;  // transforms that passed culling
     std::uint32_t culled_instances = 0;    // transforms outside the frustum
+    std::uint32_t occluded_instances = 0;  // in the frustum, hidden (occlusion culling), not drawn
     // Instance sets culled on the GPU: their counts above are those of frame `gpu_counts_frame`
     // (read a few frames late, gpu_culling.hpp); gpu_sets counts the sets.
     std::uint32_t gpu_sets = 0;

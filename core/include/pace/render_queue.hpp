@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "pace/camera.hpp"
@@ -55,8 +56,21 @@ public:
     // Writes the batches' instance records, in parallel, straight into the frame's mapped instance
     // memory (ctx.instance_memory): the one copy of each. Without one, into the stream's data
     // for one update_buffer, recorded outside any pass.
-    // First, outside the pass, records the GPU culling of the sets that go that way (ctx.gpu).
-    void encode_instances(frame_context& ctx);
+    // First, outside the pass, records the GPU culling of the sets that go that way (ctx.gpu);
+    // with `occlusion`, their early phase (gpu_culling.hpp), the late one following the pass's
+    // draws in cull_late().
+    struct occlusion_pass {
+        render_target_handle target;  // the pass's target, whose depth the pyramid is built from
+        glm::uvec2 extent{0};         // its size, which the pass's viewport covers
+    };
+    void encode_instances(frame_context& ctx, const occlusion_pass* occlusion = nullptr);
+    // Whether the pass can cull its GPU-culled sets by occlusion this frame: there are some, and it
+    // draws nothing translucent (which the late draws would have to come before).
+    bool can_occlude(const frame_context& ctx) const { return ctx.gpu && !gpu_sets_.empty() && translucent_.empty(); }
+    // Outside the pass, after its early draws: the depth pyramid and the late culling of the sets.
+    void cull_late(frame_context& ctx);
+    // Inside a second pass over the target: the late draws.
+    void encode_late_draws(frame_context& ctx);
     // Emits the batches' binds and instanced draws; call inside the pass. More than
     // batches_per_range batches are split into ranges at batch boundaries, encoded in parallel
     // into per-range streams and appended in order, each after a begin_range and binding
@@ -152,6 +166,7 @@ private:
     std::vector<const submission_list*> lists_;  // by list index, as inserted
     std::vector<const instance_set*> sets_;      // by set index, as inserted
     std::vector<std::uint32_t> gpu_sets_;        // the sets culled on the GPU (ctx.gpu), by set index
+    std::optional<occlusion_pass> occlusion_;    // this frame's, while the GPU sets cull by occlusion
     float lod_scale_ = 0.0f;   // projected diameter in pixels = radius * lod_scale_ (/ distance, perspective)
     bool perspective_ = true;
 

@@ -24,6 +24,7 @@ struct frame_stats {
     // culled on the GPU count from the counters of frame gpu_counts_frame, a few frames back.
     std::uint32_t visible_instances = 0;
     std::uint32_t culled_instances = 0;
+    std::uint32_t occluded_instances = 0;  // in the frustum but hidden (occlusion culling), not drawn
     std::uint32_t gpu_sets = 0;  // (pass, set) pairs culled on the GPU
     std::uint64_t gpu_counts_frame = 0;
     std::uint32_t jobs = 0;               // jobs drawn (one per instance and submesh)
@@ -72,6 +73,11 @@ public:
     // Where instance sets are culled (gpu_culling.hpp); cpu by default.
     void set_culling(culling_mode mode) { culling_ = mode; }
     culling_mode culling() const { return culling_; }
+    // Occlusion culling of the GPU-culled sets (gpu_culling.hpp), off by default: each default_pass
+    // whose viewport covers its target (depth32f, one sample) and that draws nothing translucent
+    // draws in two passes around a depth pyramid. Takes effect with culling_mode::gpu.
+    void set_occlusion(bool on) { occlusion_ = on; }
+    bool occlusion() const { return occlusion_; }
     // Waits for the device, then the GPU culling counters of the latest frame, summed over its
     // passes and sets (valid: some were culled on the GPU).
     result<gpu_cull_counts> latest_gpu_counts();
@@ -123,6 +129,7 @@ private:
     // so that a frame's stream (which names the region) is the same serial or threaded.
     static constexpr std::uint32_t min_instance_regions = 6;
     culling_mode culling_ = culling_mode::cpu;
+    bool occlusion_ = false;
     std::unique_ptr<gpu_culling> gpu_;  // made on the first frame culled on the GPU
     buffer_handle instance_buffer_;
     std::span<std::byte> instance_memory_;
