@@ -34,7 +34,7 @@ result<session> open_session(const options& o) {
                     .showcase = o.scene == "showcase", .crowd_scene = o.scene == "crowd", .orbit = o.orbit,
                     .lod = o.lod, .lod_pixels = o.lod_pixels, .impostor_views = o.impostor_views,
                     .impostor_elevations = o.impostor_elevations, .animation = o.animation,
-                    .show_skeleton = o.show_skeleton, .bake_rate = o.bake_rate};
+                    .show_skeleton = o.show_skeleton, .bake_rate = o.bake_rate, .buildings = o.buildings};
     sc.crowd = o.resubmit ? submission::every_frame : o.precompiled ? submission::precompiled : submission::once;
     if (!o.config.empty()) {
         auto cfg = config::load_renderer_config(o.config);
@@ -69,6 +69,7 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     r.set_intermediary_submission(o.intermediary);
     r.set_sort(sort_from(o));
     r.set_culling(o.culling == "gpu" ? culling_mode::gpu : culling_mode::cpu);
+    r.set_occlusion(o.occlusion);
     r.profiler().set_tracing(trace);
     // Every measured frame counts in the medians; the window only bounds longer runs.
     r.profiler().set_frame_capacity(std::max<std::size_t>(o.frames, profiler::default_frame_capacity));
@@ -110,6 +111,7 @@ result<measurement> measure(session& ses, const options& o, bool trace, const st
     res.device = b.device();
     res.visible_instances = r.stats().visible_instances;
     res.culled_instances = r.stats().culled_instances;
+    res.occluded_instances = r.stats().occluded_instances;
     res.gpu_sets = r.stats().gpu_sets;
     res.gpu_counts_frame = r.stats().gpu_counts_frame;
     res.jobs = r.stats().jobs;

@@ -61,6 +61,8 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       level 0; colors tints each agent by its level (red, green, blue: the impostor)
   --lod-pixels A,B    the crowd's LOD thresholds: the projected size in pixels below which an
                       agent leaves mesh level 0 and 1 (default 250,100; level 2 is the impostor)
+  --buildings N       the crowd scene: an N x N grid of buildings over the ground (default 0,
+                      up to 64), occluders for --occlusion on; the agents walk through them
   --impostor-views N  views around the vertical axis in the impostor atlas (default 64, 1 to 64)
   --impostor-elevations N
                       rows of those views, 12 degrees apart from the horizon up (default 3, to 8)
@@ -103,6 +105,9 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --culling cpu|gpu   where the crowd scene's instance sets are culled: cpu (default, the
                       render queue) or gpu (a compute pass culls, picks levels and compacts
                       them; indirect draws; counts in the report come a few frames late)
+  --occlusion on|off  with --culling gpu: occlusion culling too (default off): instances
+                      hidden behind what the frame drew first (the crowd scene's buildings)
+                      are not drawn; two passes around a depth pyramid; same image
   --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for
                       the rasterizer, which costs about a millisecond per pass)
   --soak MINUTES      render for MINUTES (or --frames frames, when given, whichever comes
@@ -185,6 +190,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                               return o.lod_pixels.size() == 2;
                           },
                           "two decreasing pixel sizes, e.g. 250,100"}},
+        {"--buildings", {[&](const std::string& v) { return parse_u32(v, o.buildings, 0) && o.buildings <= 64; },
+                         "a count from 0 to 64"}},
         {"--impostor-views", {[&](const std::string& v) { return parse_u32(v, o.impostor_views, 1) && o.impostor_views <= 64; },
                               "a view count from 1 to 64"}},
         {"--impostor-elevations", {[&](const std::string& v) {
@@ -216,6 +223,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         {"--sort", {[&](const std::string& v) { o.sort = v; return v == "radix" || v == "std" || v == "tbb"; },
                     "radix, std or tbb"}},
         {"--culling", {[&](const std::string& v) { o.culling = v; return v == "cpu" || v == "gpu"; }, "cpu or gpu"}},
+        {"--occlusion", {[&](const std::string& v) { o.occlusion = v == "on"; return v == "on" || v == "off"; },
+                         "on or off"}},
         {"--intermediary", {[&](const std::string& v) { return parse_u32(v, o.intermediary, 0); },
                             "a job count (0: off)"}},
         {"--pipeline", {[&](const std::string& v) {
@@ -256,6 +265,8 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         if (!f->second.first(*value))
             return {std::nullopt, "flag '" + flag + "' expects " + f->second.second + ", got '" + *value + "'"};
     }
+    if (o.occlusion && o.culling != "gpu")
+        return {std::nullopt, "flag '--occlusion on' culls the GPU-culled sets: it needs --culling gpu"};
     if (o.backend.find(',') != std::string::npos && (o.compare || o.mode != "pace" || !o.out.empty()))
         return {std::nullopt, "flag '--backend' with a list takes neither --compare, --mode nor --out"};
     if ((o.mode != "pace" || o.compare) && o.backend != "gl" && o.backend != "vk")

@@ -46,6 +46,8 @@ struct options {
     std::uint32_t threads = 0;  // 0 = all cores
     std::string sort = "radix";
     std::string culling = "cpu";  // cpu | gpu: where instance sets are culled
+    bool occlusion = false;       // --occlusion on: GPU-culled sets culled by occlusion too
+    std::uint32_t buildings = 0;  // --buildings N: the crowd scene's N x N grid of buildings
     std::uint32_t intermediary = 0;   // jobs per intermediary submission; 0 = the frame goes whole
     std::string pipeline = "serial";  // serial | threaded (a render thread executes the streams)
     bool list_backends = false;

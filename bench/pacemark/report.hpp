@@ -17,6 +17,7 @@ struct run_result {
     device_info device;
     std::uint32_t visible_instances = 0;  // last frame
     std::uint32_t culled_instances = 0;   // last frame: outside the frustum
+    std::uint32_t occluded_instances = 0; // last frame: in the frustum, hidden (occlusion culling)
     std::uint32_t gpu_sets = 0;           // last frame: (pass, set) pairs culled on the GPU
     std::uint64_t gpu_counts_frame = 0;   // the frame the GPU-culled sets' counts are of
     std::uint32_t jobs = 0;               // last frame: instances x submeshes drawn

@@ -45,6 +45,7 @@ int run_soak(const options& given) {
     r.set_intermediary_submission(o.intermediary);
     r.set_sort(sort_from(o));
     r.set_culling(o.culling == "gpu" ? culling_mode::gpu : culling_mode::cpu);
+    r.set_occlusion(o.occlusion);
 
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();

@@ -9,6 +9,7 @@
 #include "pace/lod_generate.hpp"
 #include "pace/parallel.hpp"
 #include "pace/scenes/figure.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::pacemark {
 
@@ -180,6 +181,32 @@ status crowd::build(const animated_model& agent) {
     const float margin = 1.15f;  // past the border the agents turn at
     renderer_.submit(instance(*ground_mesh, glm::scale(glm::mat4(1.0f), glm::vec3(half_ * margin, 1.0f, half_ * margin))));
 
+    // The buildings: boxes on a grid of blocks, as tall as 2.5 times the camera's height, so the
+    // front rows hide much of the crowd behind them.
+    if (options_.buildings > 0) {
+        mesh_data box = make_shaded_box();
+        box.name = "crowd.building";
+        box.uvs.clear();
+        box.submeshes = {{0, std::uint32_t(box.indices.size()), 0}};
+        box.materials.resize(1);
+        auto building_pipeline = backend_.create_pipeline(
+            {.name = "crowd.building", .program = "lambert", .format = interleaved_format(box), .cull = cull_mode::back});
+        if (!building_pipeline) return building_pipeline.err();
+        pipelines_.push_back(*building_pipeline);
+        auto building_material = material("building", {0.62f, 0.58f, 0.55f, 1.0f}, *building_pipeline);
+        if (!building_material) return building_material.err();
+        auto building_mesh = db_.add_mesh(box, std::span(&*building_material, 1));
+        if (!building_mesh) return building_mesh.err();
+        const std::uint32_t n = options_.buildings;
+        const float cell = 2.0f * half_ / float(n), height = 2.5f * eye_height(), side = 0.45f * cell;
+        for (std::uint32_t i = 0; i < n; ++i)
+            for (std::uint32_t j = 0; j < n; ++j) {
+                const glm::vec3 centre(-half_ + (float(i) + 0.5f) * cell, 0.5f * height, -half_ + (float(j) + 0.5f) * cell);
+                renderer_.submit(instance(*building_mesh, glm::translate(glm::mat4(1.0f), centre) *
+                                                              glm::scale(glm::mat4(1.0f), glm::vec3(side, height, side))));
+            }
+    }
+
     // The agents, each from its own hash: position, heading, speed, size, tint, variant, and its
     // walk schedule (8 to 20 seconds walking, 2 to 5 standing) and phase.
     agents_->reserve(options_.agents);
@@ -285,7 +312,7 @@ void crowd::set_frame(std::uint64_t frame) {
     }
     // From above the plane's edge, looking in over the crowd; orbiting, around its centre.
     const float yaw = options_.orbit ? glm::radians(0.5f * float(frame)) : 0.0f;
-    const glm::vec3 eye(std::sin(yaw) * half_ * 1.05f, 6.0f + 0.01f * half_, std::cos(yaw) * half_ * 1.05f);
+    const glm::vec3 eye(std::sin(yaw) * half_ * 1.05f, eye_height(), std::cos(yaw) * half_ * 1.05f);
     const glm::vec3 target(std::sin(yaw) * half_ * 0.5f, 0.0f, std::cos(yaw) * half_ * 0.5f);
     camera& cam = world_->camera;
     cam.look_at(eye, target, {0.0f, 1.0f, 0.0f});

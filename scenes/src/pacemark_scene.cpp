@@ -232,6 +232,7 @@ status scene::build_crowd(const scene_config& config) {
                       .orbit = config.orbit, .lod = config.lod, .impostor_views = config.impostor_views,
                       .impostor_elevations = config.impostor_elevations, .animation = config.animation,
                       .show_skeleton = config.show_skeleton, .bake_rate = config.bake_rate};
+    co.buildings = config.buildings;
     if (!config.lod_pixels.empty()) co.lod_pixels = config.lod_pixels;
     auto c = crowd::create(backend_, *db_, *renderer_, co, agent);
     if (!c) return c.err();

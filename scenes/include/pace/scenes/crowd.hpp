@@ -50,6 +50,9 @@ public:
         bool show_skeleton = false;  // the joints as lines over the agents (animated agents)
         float bake_rate = 30.0f;     // palette frames per clip second
         std::string walk_clip = "walk", idle_clip = "idle";  // the model's clips (the first, if it has no such)
+        // N: an N x N grid of buildings over the ground, occluders for occlusion culling (the
+        // agents walk through them: there is no collision); 0: none.
+        std::uint32_t buildings = 0;
     };
     // `agent`: the agent's model (feet at y = 0, facing +Z, about 1.8 tall, with normals): a
     // mesh, or a skinned mesh with its skeleton and clips.
@@ -90,6 +93,7 @@ private:
     renderer& renderer_;
     options options_;
     float half_ = 1.0f;
+    float eye_height() const { return 6.0f + 0.01f * half_; }  // the camera's
     std::unique_ptr<instance_set> agents_;
     // The application's own per-agent state beside the set's: velocity (units per step).
     std::vector<float> vx_, vz_;

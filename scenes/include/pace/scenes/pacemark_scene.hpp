@@ -44,6 +44,7 @@ struct scene_config {
     bool animation = true;        // the crowd scene's agents play their clips (a skinned agent)
     bool show_skeleton = false;   // the crowd scene's joints as lines
     float bake_rate = 30.0f;
+    std::uint32_t buildings = 0;  // the crowd scene's N x N grid of buildings (crowd::options)
 };
 
 // The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),
