@@ -36,8 +36,10 @@ PACE_STORAGE(1) readonly buffer cull_params {
     vec4 lod;               // pixels per unit of radius (x), perspective (y), hysteresis (z), 1 / far (w)
     vec4 thresholds[2];     // min_pixels of the levels
     uint count, groups, variants, levels;
-    uint draws, flags, capacity, pad0;  // flags: 1 LOD on, 2 show levels, 4 occlusion; capacity: the scratch's
-    uint positions_at, rotations_at, scales_at, tints_at;  // word offsets into the state
+    uint draws, flags, capacity, pad0;  // flags: 1 LOD on, 2 show levels, 4 occlusion, 8 a list; capacity: the scratch's
+    // Word offsets into the state; for a list: its records at positions_at, its spheres' x (y, z
+    // and r count words on) at rotations_at, its transforms' groups at scales_at.
+    uint positions_at, rotations_at, scales_at, tints_at;
     uint variants_at, animations_at, group_of_at, draw_table_at;  // ... and into tables
     uint level_colors[8];
     mat4 view_projection;   // the pass's camera: the occlusion test projects the bounds with it
@@ -140,8 +142,15 @@ uint quantize_depth(float x) {
     return s >= 32u ? hi >> (s - 32u) : (lo >> s) | (hi << (32u - s));
 }
 
-// render_queue's sphere of instance i: p + q * (centre * s), radius * s (glm's quaternion rotation).
+bool from_list() { return (params.flags & 8u) != 0u; }
+
+// render_queue's sphere of instance i: p + q * (centre * s), radius * s (glm's quaternion
+// rotation); a list's transform's, as the list holds it.
 vec4 sphere_of(uint i) {
+    if (from_list()) {
+        const uint at = params.rotations_at + i, n = params.count;
+        return vec4(word_float(at), word_float(at + n), word_float(at + 2u * n), word_float(at + 3u * n));
+    }
     const float s = uintBitsToFloat(state.words[params.scales_at + i]);
     const vec4 q = rotation_of(i);
     precise vec3 v = params.bounds.xyz * s;
@@ -181,9 +190,14 @@ void classify() {
                 precise float pixels = r * params.lod.x / (params.lod.y > 0.5 ? max(distance, 1e-6) : 1.0);
                 level = select_level(pixels, previous);
             }
-            const uint variant = min((state.words[params.variants_at + i / 4u] >> (8u * (i % 4u))) & 0xffu,
-                                     params.variants - 1u);
-            const uint g = params.tables[params.group_of_at + level * params.variants + variant];
+            uint g;
+            if (from_list()) {
+                g = state.words[params.scales_at + i];
+            } else {
+                const uint variant = min((state.words[params.variants_at + i / 4u] >> (8u * (i % 4u))) & 0xffu,
+                                         params.variants - 1u);
+                g = params.tables[params.group_of_at + level * params.variants + variant];
+            }
             word = g << 8 | level;
             scratch.words[params.capacity + i] = g << 24 | quantize_depth(depth);
             atomicAdd(level_counts[level], 1u);
@@ -266,6 +280,14 @@ void gather() {
     if (k >= totals.count) return;
     const uint i = sorted.words[params.capacity + k];
     const uint word = scratch.words[i];
+    if (from_list()) {  // the list's record as it is
+        const uint at = params.positions_at + 16u * i;
+        out_.records[k] = instance_record(vec4[3](vec4(word_float(at), word_float(at + 1u), word_float(at + 2u), word_float(at + 3u)),
+                                                   vec4(word_float(at + 4u), word_float(at + 5u), word_float(at + 6u), word_float(at + 7u)),
+                                                   vec4(word_float(at + 8u), word_float(at + 9u), word_float(at + 10u), word_float(at + 11u))),
+                                           state.words[at + 12u], state.words[at + 13u], word_float(at + 14u), word_float(at + 15u));
+        return;
+    }
     // make_instance_record: glm's mat3_cast(q) * scale, row by row, and the position.
     const vec4 q = rotation_of(i);
     const float s = uintBitsToFloat(state.words[params.scales_at + i]);

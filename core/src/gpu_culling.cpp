@@ -76,6 +76,21 @@ struct pyramid_level {
 };
 constexpr std::uint32_t pyramid_far = 0x3f800000u;  // 1.0f: nothing lies behind it
 
+// What the culling of a source depends on.
+struct source_facts {
+    std::uint32_t size = 0;
+    std::uint64_t version = 0, reorders = 0;
+    const job_groups* groups = nullptr;
+};
+source_facts facts_of(cull_source source) {
+    if (const instance_set* const* set = std::get_if<const instance_set*>(&source))
+        return {(*set)->size(), (*set)->version(), (*set)->reorders(), &(*set)->groups()};
+    const submission_list& list = *std::get<const submission_list*>(source);
+    // A list changed may hold other transforms at the same indices: each version starts afresh.
+    return {std::uint32_t(std::min<std::size_t>(list.transform_count(), ~0u)), list.version(), list.version(), &list.groups()};
+}
+constexpr std::uint32_t list_flag = 8;  // gpu_cull.comp's flags: the source is a submission list
+
 // One dispatch of the bound program's stage (its word at stage_at in `stages`), and the barrier
 // before the next reads what it wrote.
 void run_stage(command_stream& s, buffer_handle stages, std::uint32_t stage, std::uint32_t groups_x,
@@ -104,17 +119,32 @@ gpu_culling::~gpu_culling() {
     if (pyramid_pipeline_.valid()) (void)backend_.destroy(pyramid_pipeline_);
 }
 
-std::string gpu_culling::refusal(const instance_set& set, std::uint8_t contexts) {
-    if (set.size() > max_instances)
-        return "the set has " + std::to_string(set.size()) + " instances; GPU culling takes at most " +
+const void* gpu_culling::id_of(cull_source source) {
+    return std::visit([](auto* p) { return static_cast<const void*>(p); }, source);
+}
+
+std::string gpu_culling::refusal(cull_source source, std::uint8_t contexts) {
+    const bool list = std::holds_alternative<const submission_list*>(source);
+    const char* what = list ? "the list" : "the set";
+    if (list) {
+        const submission_list& l = *std::get<const submission_list*>(source);
+        if (l.precompiled()) return "the list is precompiled: it keeps its stored order, which the CPU draws";
+        if (!l.grouped()) return "the list's transforms are not grouped by job set";
+        if (l.transform_count() > max_instances)
+            return "the list has " + std::to_string(l.transform_count()) + " transforms; GPU culling takes at most " +
+                   std::to_string(max_instances);
+    }
+    const source_facts f = facts_of(source);
+    if (f.size > max_instances)
+        return std::string(what) + " has " + std::to_string(f.size) + " instances; GPU culling takes at most " +
                std::to_string(max_instances);
-    if (set.groups().size() > max_groups)
-        return "the set has " + std::to_string(set.groups().size()) + " job groups; GPU culling takes at most " +
+    if (f.groups->size() > max_groups)
+        return std::string(what) + " has " + std::to_string(f.groups->size()) + " job groups; GPU culling takes at most " +
                std::to_string(max_groups);
-    for (std::uint32_t g = 0; g < set.groups().size(); ++g)
-        for (const group_job& j : set.groups().jobs(g))
+    for (std::uint32_t g = 0; g < f.groups->size(); ++g)
+        for (const group_job& j : f.groups->jobs(g))
             if ((j.contexts & contexts) && j.translucent)
-                return "the set draws translucent jobs in this pass, which are sorted back to front on the CPU";
+                return std::string(what) + " draws translucent jobs in this pass, which are sorted back to front on the CPU";
     return {};
 }
 
@@ -204,12 +234,42 @@ status gpu_culling::build_pyramid(frame_context& ctx, render_target_handle targe
     return {};
 }
 
-status gpu_culling::make_current(frame_context& ctx, const instance_set& set, set_copy& copy) {
+status gpu_culling::make_current(frame_context& ctx, cull_source source, set_copy& copy) {
     if (copy.valid && copy.frame == ctx.frame_index) return {};
-    const std::uint32_t n = set.size();
-    const bool stale = !copy.valid || copy.version != set.version();
+    const source_facts f = facts_of(source);
+    const std::uint32_t n = f.size;
+    const bool stale = !copy.valid || copy.version != f.version;
     copy.frame = ctx.frame_index;
     if (!stale) return {};
+    command_stream& s = ctx.stream;
+    auto upload = [&](std::uint32_t at, std::span<const std::byte> bytes) {
+        if (!bytes.empty()) s.update_buffer({.buffer = copy.state, .offset = std::uint64_t(at) * 4, .data = s.add_data(bytes)});
+    };
+    if (const submission_list* const* l = std::get_if<const submission_list*>(&source)) {
+        // A list: its records (16 words each), its spheres' x, y, z and r, its transforms' groups.
+        const submission_list& list = **l;
+        if (n > copy.capacity || !copy.state.valid()) {
+            const std::uint32_t cap = grown(n);
+            if (status st = buffer(copy.state, "pace.gpu_cull.list", std::uint64_t(cap) * 4 * 21); !st) return st;
+            copy.capacity = cap;
+        }
+        copy.positions_at = 0;       // the records
+        copy.rotations_at = 16 * n;  // the spheres' x, then y, z and r n words apart
+        copy.scales_at = 20 * n;     // the groups
+        static_assert(sizeof(instance_record) == 64);
+        upload(copy.positions_at, std::as_bytes(list.records()));
+        upload(copy.rotations_at, std::as_bytes(list.sphere_x()));
+        upload(copy.rotations_at + n, std::as_bytes(list.sphere_y()));
+        upload(copy.rotations_at + 2 * n, std::as_bytes(list.sphere_z()));
+        upload(copy.rotations_at + 3 * n, std::as_bytes(list.sphere_r()));
+        upload(copy.scales_at, std::as_bytes(list.transform_groups()));
+        copy.used_groups.assign(f.groups->size(), 0);
+        for (std::uint32_t g : list.transform_groups()) copy.used_groups[g] = 1;
+        copy.version = f.version;
+        copy.valid = true;
+        return {};
+    }
+    const instance_set& set = *std::get<const instance_set*>(source);
     // One buffer of words: positions (three words an instance), rotations (four), scales, tints,
     // variants (four to a word), animations (four).
     if (n > copy.capacity || !copy.state.valid()) {
@@ -223,10 +283,6 @@ status gpu_culling::make_current(frame_context& ctx, const instance_set& set, se
     copy.tints_at = 8 * n;
     copy.variants_at = 9 * n;
     copy.animations_at = 9 * n + (n + 3) / 4;
-    command_stream& s = ctx.stream;
-    auto upload = [&](std::uint32_t at, std::span<const std::byte> bytes) {
-        if (!bytes.empty()) s.update_buffer({.buffer = copy.state, .offset = std::uint64_t(at) * 4, .data = s.add_data(bytes)});
-    };
     static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::quat) == 16 && sizeof(instance_animation) == 16);
     upload(copy.positions_at, std::as_bytes(set.positions()));
     upload(copy.rotations_at, std::as_bytes(set.rotations()));
@@ -236,13 +292,17 @@ status gpu_culling::make_current(frame_context& ctx, const instance_set& set, se
     std::memcpy(variants.data(), set.variants().data(), n);
     upload(copy.variants_at, variants);
     upload(copy.animations_at, std::as_bytes(set.animations()));
+    copy.used_groups.assign(f.groups->size(), 0);
+    for (std::uint32_t l = 0; l < set.level_count(); ++l)
+        for (std::uint32_t v = 0; v < set.variant_count(); ++v) copy.used_groups[set.group_of(l, v)] = 1;
     copy.version = set.version();
     copy.valid = true;
     return {};
 }
 
-status gpu_culling::make_target(frame_context& ctx, const instance_set& set, target& t) {
-    const std::uint32_t n = set.size();
+status gpu_culling::make_target(frame_context& ctx, cull_source source, target& t) {
+    const source_facts f = facts_of(source);
+    const std::uint32_t n = f.size;
     const std::string name = "pace.gpu_cull.pass" + std::to_string(ctx.pass_index);
     command_stream& s = ctx.stream;
     if (n > t.capacity || !t.records.valid()) {
@@ -253,6 +313,7 @@ status gpu_culling::make_target(frame_context& ctx, const instance_set& set, tar
         s.fill_buffer({.buffer = t.scratch, .offset = 0, .size = std::uint64_t(cap) * 4, .value = no_class});
         // Nothing seen yet: the first frame with occlusion draws everything late.
         s.fill_buffer({.buffer = t.scratch, .offset = (2 * std::uint64_t(cap) + workgroups) * 4, .size = std::uint64_t(cap) * 4, .value = 0});
+        if (!old.valid()) t.reorders = f.reorders;  // a first buffer starts afresh already
         if (old.valid() && t.count > 0) {
             s.barrier({.before = access::transfer, .after = access::transfer});
             s.copy_buffer({.source = old, .source_offset = 0, .destination = t.scratch, .destination_offset = 0,
@@ -265,11 +326,11 @@ status gpu_culling::make_target(frame_context& ctx, const instance_set& set, tar
         if (status st = buffer(t.records, name + ".records", std::uint64_t(cap) * instance_stride); !st) return st;
         t.capacity = cap;
     }
-    if (t.reorders != set.reorders()) {  // instances moved: the levels drawn and visibility are no one's now
+    if (t.reorders != f.reorders) {  // instances moved: the levels drawn and visibility are no one's now
         s.fill_buffer({.buffer = t.scratch, .offset = 0, .size = std::uint64_t(t.capacity) * 4, .value = no_class});
         const std::uint64_t visibility_at = 2 * std::uint64_t(t.capacity) + workgroups_of(t.capacity);
         s.fill_buffer({.buffer = t.scratch, .offset = visibility_at * 4, .size = std::uint64_t(t.capacity) * 4, .value = 0});
-        t.reorders = set.reorders();
+        t.reorders = f.reorders;
     }
     if (!t.readback.valid()) {
         t.regions = backend_.frame_latency() + 1;
@@ -279,15 +340,16 @@ status gpu_culling::make_target(frame_context& ctx, const instance_set& set, tar
     return {};
 }
 
-status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_cull_view& view) {
+status gpu_culling::cull(frame_context& ctx, cull_source source, const gpu_cull_view& view) {
     if (ctx.frame_index != frame_) {  // buffers retired in earlier frames are no stream's now
         for (buffer_handle& h : retired_) release(h);
         retired_.clear();
         frame_ = ctx.frame_index;
     }
-    target& t = targets_[{ctx.pass_index, &set}];
+    target& t = targets_[{ctx.pass_index, id_of(source)}];
     t.ready = false;
-    const std::uint32_t n = set.size();
+    const source_facts f = facts_of(source);
+    const std::uint32_t n = f.size;
     if (n == 0) return {};
     if (status st = ensure_shared(); !st) return st;
     command_stream& s = ctx.stream;
@@ -295,17 +357,18 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     s.barrier({.before = access::compute_read | access::compute_write | access::indirect | access::vertex_input |
                          access::transfer,
                .after = access::transfer | access::compute_read | access::compute_write});
-    set_copy& copy = copies_[&set];
-    if (status st = make_current(ctx, set, copy); !st) return st;
-    if (status st = make_target(ctx, set, t); !st) return st;
+    set_copy& copy = copies_[id_of(source)];
+    if (status st = make_current(ctx, source, copy); !st) return st;
+    if (status st = make_target(ctx, source, t); !st) return st;
 
     // The jobs this pass draws, by material then mesh, each with its group's instances.
-    const job_groups& groups = set.groups();
+    const job_groups& groups = *f.groups;
     t.jobs.clear();
     t.contexts = view.contexts;
     for (std::uint32_t g = 0; g < groups.size(); ++g)
-        for (const group_job& j : groups.jobs(g))
-            if (j.contexts & view.contexts) t.jobs.push_back({j, g});
+        if (g < copy.used_groups.size() && copy.used_groups[g])
+            for (const group_job& j : groups.jobs(g))
+                if (j.contexts & view.contexts) t.jobs.push_back({j, g});
     std::stable_sort(t.jobs.begin(), t.jobs.end(), [](const draw_job& a, const draw_job& b) {
         if (a.job.material_key != b.job.material_key) return a.job.material_key < b.job.material_key;
         return a.job.mesh.index < b.job.mesh.index;
@@ -327,17 +390,19 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     cull_params p{};
     for (int k = 0; k < 6; ++k) p.planes[k] = glm::vec4(view.planes[k].normal, view.planes[k].d);
     p.eye = glm::vec4(view.eye, 1.0f);
-    p.bounds = glm::vec4(set.bounds().center, set.bounds().radius);
-    const lod_thresholds& th = set.thresholds();
+    const instance_set* set = std::holds_alternative<const instance_set*>(source) ? std::get<const instance_set*>(source) : nullptr;
+    const lod_thresholds th = set ? set->thresholds() : lod_thresholds{};
+    if (set) p.bounds = glm::vec4(set->bounds().center, set->bounds().radius);
     p.lod = glm::vec4(view.lod_scale, view.perspective ? 1.0f : 0.0f, th.hysteresis, view.inv_far);
     for (std::uint32_t l = 0; l < max_lod_levels; ++l) p.thresholds[l / 4][l % 4] = th.min_pixels[l];
     p.count = n;
     p.groups = groups.size();
-    p.variants = set.variant_count();
-    p.levels = set.level_count();
+    p.variants = set ? set->variant_count() : 1;
+    p.levels = set ? set->level_count() : 1;
     p.draws = draws;
     p.capacity = t.capacity;
-    p.flags = (set.lod && view.lod_scale > 0.0f ? 1u : 0u) | (set.show_levels ? 2u : 0u) | (view.occlusion ? 4u : 0u);
+    p.flags = (set ? (set->lod && view.lod_scale > 0.0f ? 1u : 0u) | (set->show_levels ? 2u : 0u) : list_flag) |
+              (view.occlusion ? 4u : 0u);
     p.view_projection = view.view_projection;
     pyramid_layout(view.extent, p.pyramid);
     p.positions_at = copy.positions_at;
@@ -349,8 +414,9 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     for (std::uint32_t l = 0; l < max_lod_levels; ++l) p.level_colors[l] = instance_set::level_color(l);
     scratch_.clear();
     p.group_of_at = 0;
-    for (std::uint32_t l = 0; l < p.levels; ++l)
-        for (std::uint32_t v = 0; v < p.variants; ++v) scratch_.push_back(set.group_of(l, v));
+    if (set)
+        for (std::uint32_t l = 0; l < p.levels; ++l)
+            for (std::uint32_t v = 0; v < p.variants; ++v) scratch_.push_back(set->group_of(l, v));
     p.draw_table_at = static_cast<std::uint32_t>(scratch_.size());
     const scene_database& scene = ctx.scene;
     for (const draw_job& d : t.jobs) {
@@ -383,11 +449,11 @@ status gpu_culling::cull(frame_context& ctx, const instance_set& set, const gpu_
     return {};
 }
 
-status gpu_culling::cull_late(frame_context& ctx, const instance_set& set) {
-    const auto found = targets_.find({ctx.pass_index, &set});
+status gpu_culling::cull_late(frame_context& ctx, cull_source source) {
+    const auto found = targets_.find({ctx.pass_index, id_of(source)});
     if (found == targets_.end() || !found->second.ready || !found->second.occlusion) return {};
     target& t = found->second;
-    const auto c = copies_.find(&set);
+    const auto c = copies_.find(id_of(source));
     const auto p = pyramids_.find(ctx.pass_index);
     if (c == copies_.end() || p == pyramids_.end() || p->second.frame != ctx.frame_index)
         return make_error(log_code::invalid_argument, "gpu_culling: cull_late before cull and build_pyramid in this pass");
@@ -448,8 +514,8 @@ void gpu_culling::read_back(frame_context& ctx, target& t) {
     t.latest = ctx.frame_index;
 }
 
-void gpu_culling::draw(frame_context& ctx, const instance_set& set, queue_stats& stats) const {
-    const auto found = targets_.find({ctx.pass_index, &set});
+void gpu_culling::draw(frame_context& ctx, cull_source source, queue_stats& stats) const {
+    const auto found = targets_.find({ctx.pass_index, id_of(source)});
     if (found == targets_.end() || !found->second.ready) return;
     const target& t = found->second;
     command_stream& s = ctx.stream;
@@ -473,8 +539,8 @@ void gpu_culling::draw(frame_context& ctx, const instance_set& set, queue_stats&
     }
 }
 
-gpu_cull_counts gpu_culling::counts(std::uint8_t pass, const instance_set& set, bool finished) const {
-    const auto found = targets_.find({pass, &set});
+gpu_cull_counts gpu_culling::counts(std::uint8_t pass, cull_source source, bool finished) const {
+    const auto found = targets_.find({pass, id_of(source)});
     if (found == targets_.end()) return {};
     const target& t = found->second;
     return finished ? read_counts(t, t.latest) : t.late;

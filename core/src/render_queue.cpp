@@ -69,7 +69,7 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     // covers r * projection[1][1] * height pixels of diameter (/ distance).
     lod_scale_ = cam.projection()[1][1] * viewport_height;
     perspective_ = cam.projection()[3][3] == 0.0f;
-    gpu_sets_.clear();
+    gpu_sources_.clear();
     lists_.clear();  // list_groups_ keeps its vectors: each list's is rewritten when it is inserted
     sets_.clear();
     if (groups_.size() > (1u << 16)) groups_.clear();  // bounded: the lists' groups are mapped again each frame
@@ -93,12 +93,16 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
 
 std::uint32_t render_queue::prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts, float viewport_height) {
     begin(ctx.pass_index, cam, contexts, viewport_height);
-    for (std::uint32_t i = 0; i < ctx.lists.size(); ++i) insert_visible(*ctx.lists[i], i, ctx.prof);
+    for (std::uint32_t i = 0; i < ctx.lists.size(); ++i) {
+        if (ctx.gpu && ctx.lists[i]->transform_count() > 0 && gpu_culling::refusal(ctx.lists[i], contexts).empty()) {
+            gpu_sources_.push_back({ctx.lists[i], i});
+            continue;
+        }
+        insert_visible(*ctx.lists[i], i, ctx.prof);
+    }
     for (std::uint32_t i = 0; i < ctx.sets.size(); ++i) {
-        if (ctx.gpu && gpu_culling::refusal(*ctx.sets[i], contexts).empty()) {
-            if (sets_.size() <= i) sets_.resize(i + 1, nullptr);
-            sets_[i] = ctx.sets[i];
-            gpu_sets_.push_back(i);
+        if (ctx.gpu && gpu_culling::refusal(ctx.sets[i], contexts).empty()) {
+            gpu_sources_.push_back({ctx.sets[i], i});
             continue;
         }
         insert_visible(*ctx.sets[i], i, ctx.prof);
@@ -650,30 +654,55 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
         ctx.stream.update_buffer({.buffer = ctx.instance_buffer, .offset = ctx.instance_base + at, .data = data});
 }
 
+namespace {
+
+std::string name_of(const gpu_source& g) {
+    return (std::holds_alternative<const instance_set*>(g.source) ? "instance set " : "submission list ") + std::to_string(g.index);
+}
+
+// Triangles a GPU-culled source draws for `c`: per level for a set; for a list of one job group,
+// its jobs' in the pass's contexts per transform (a list of several groups is left out: its
+// counts are not per group).
+std::uint64_t triangles_of(const gpu_source& g, const gpu_cull_counts& c, const scene_database& scene, std::uint8_t contexts) {
+    if (const instance_set* const* set = std::get_if<const instance_set*>(&g.source)) {
+        std::uint64_t t = 0;
+        for (std::uint32_t l = 0; l < max_lod_levels; ++l) t += std::uint64_t(c.lod_instances[l]) * (*set)->triangles(l);
+        return t;
+    }
+    const job_groups& groups = std::get<const submission_list*>(g.source)->groups();
+    if (groups.size() != 1) return 0;
+    std::uint64_t per = 0;
+    for (const group_job& j : groups.jobs(0)) {
+        const mesh* m = scene.get(j.mesh);
+        if (m && (j.contexts & contexts) && j.submesh < m->submeshes.size()) per += m->submeshes[j.submesh].index_count / 3;
+    }
+    return per * c.visible();
+}
+
+}  // namespace
+
 void render_queue::cull_on_gpu(frame_context& ctx) {
-    if (gpu_sets_.empty() || !ctx.gpu) return;
+    if (gpu_sources_.empty() || !ctx.gpu) return;
     const gpu_cull_view view{.planes = frustum_.planes, .eye = camera_.position(), .lod_scale = lod_scale_,
                              .perspective = perspective_, .inv_far = 1.0f / camera_.far_plane(), .contexts = contexts_,
                              .occlusion = occlusion_.has_value(), .view_projection = camera_.view_projection(),
                              .extent = occlusion_ ? occlusion_->extent : glm::uvec2(0)};
-    for (std::uint32_t i : gpu_sets_) {
-        const instance_set& set = *sets_[i];
-        if (status s = ctx.gpu->cull(ctx, set, view); !s) {
-            log(log_level::error, s.err().code, "render_queue: GPU culling of instance set " + std::to_string(i) +
-                                                    " failed; not drawn: " + s.err().message);
+    for (const gpu_source& g : gpu_sources_) {
+        if (status s = ctx.gpu->cull(ctx, g.source, view); !s) {
+            log(log_level::error, s.err().code, "render_queue: GPU culling of " + name_of(g) + " failed; not drawn: " +
+                                                    s.err().message);
             continue;
         }
-        const gpu_cull_counts c = ctx.gpu->counts(pass_, set);
+        const gpu_cull_counts c = ctx.gpu->counts(pass_, g.source);
         ++stats_.gpu_sets;
         if (!c.valid) continue;
         stats_.gpu_counts_frame = c.frame;
         stats_.visible_transforms += c.visible();
+        stats_.gpu_visible += c.visible();
         stats_.culled_instances += c.culled;
         stats_.occluded_instances += c.occluded;
-        for (std::uint32_t l = 0; l < max_lod_levels; ++l) {
-            stats_.lod_instances[l] += c.lod_instances[l];
-            stats_.triangles += std::uint64_t(c.lod_instances[l]) * set.triangles(l);
-        }
+        for (std::uint32_t l = 0; l < max_lod_levels; ++l) stats_.lod_instances[l] += c.lod_instances[l];
+        stats_.triangles += triangles_of(g, c, ctx.scene, contexts_);
     }
 }
 
@@ -685,20 +714,19 @@ void render_queue::cull_late(frame_context& ctx) {
                                                 s.err().message);
         return;
     }
-    for (std::uint32_t i : gpu_sets_)
-        if (status s = ctx.gpu->cull_late(ctx, *sets_[i]); !s)
-            log(log_level::error, s.err().code, "render_queue: late culling of instance set " + std::to_string(i) +
-                                                    " failed: " + s.err().message);
+    for (const gpu_source& g : gpu_sources_)
+        if (status s = ctx.gpu->cull_late(ctx, g.source); !s)
+            log(log_level::error, s.err().code, "render_queue: late culling of " + name_of(g) + " failed: " + s.err().message);
 }
 
 void render_queue::encode_late_draws(frame_context& ctx) {
     if (!occlusion_ || !ctx.gpu) return;
-    for (std::uint32_t i : gpu_sets_) ctx.gpu->draw(ctx, *sets_[i], stats_);
+    for (const gpu_source& g : gpu_sources_) ctx.gpu->draw(ctx, g.source, stats_);
 }
 
 void render_queue::encode_draws(frame_context& ctx) {
     if (ctx.gpu)
-        for (std::uint32_t i : gpu_sets_) ctx.gpu->draw(ctx, *sets_[i], stats_);
+        for (const gpu_source& g : gpu_sources_) ctx.gpu->draw(ctx, g.source, stats_);
     if (batches_.empty()) return;
     const auto start = profiler::clock::now();
     double handing_over_ms = 0;  // in ctx.range_encoded: the renderer's, not the encoder's

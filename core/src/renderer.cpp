@@ -43,9 +43,11 @@ result<gpu_cull_counts> renderer::latest_gpu_counts() {
     gpu_cull_counts sum;
     if (!gpu_) return sum;
     if (status s = backend_.finish(); !s) return s.err();
+    std::vector<cull_source> sources(lists_.begin(), lists_.end());
+    sources.insert(sources.end(), sets_.begin(), sets_.end());
     for (std::size_t p = 0; p < passes_.size(); ++p)
-        for (const instance_set* set : sets_) {
-            const gpu_cull_counts c = gpu_->counts(static_cast<std::uint8_t>(p), *set, true);
+        for (const cull_source& source : sources) {
+            const gpu_cull_counts c = gpu_->counts(static_cast<std::uint8_t>(p), source, true);
             if (!c.valid) continue;
             sum.valid = true;
             sum.frame = c.frame;
@@ -205,6 +207,7 @@ status renderer::render() {
             stats_.culled_instances += q.culled_instances;
             stats_.occluded_instances += q.occluded_instances;
             stats_.gpu_sets += q.gpu_sets;
+            stats_.gpu_visible_instances += q.gpu_visible;
             stats_.gpu_counts_frame = std::max(stats_.gpu_counts_frame, q.gpu_counts_frame);
             stats_.jobs += q.jobs;
             stats_.binds_skipped += q.binds_skipped;

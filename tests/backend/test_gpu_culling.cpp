@@ -226,7 +226,7 @@ TEST_P(gpu_culling_test, a_frame_records_the_same_commands_for_any_instance_coun
 // A set whose jobs are translucent is sorted back to front on the CPU, GPU culling or not.
 TEST_P(gpu_culling_test, translucent_sets_stay_on_the_cpu) {
     field f = make_field(100, 1, blend_mode::alpha);
-    EXPECT_FALSE(gpu_culling::refusal(*f.set, material_context::bit(material_context::world)).empty());
+    EXPECT_FALSE(gpu_culling::refusal(f.set.get(), material_context::bit(material_context::world)).empty());
     auto gpu = make_renderer(*f.db, *f.set, culling_mode::gpu);
     world(*gpu).camera.look_at({1.0f, 0.5f, 4.0f}, {1.0f, 0.5f, -6.0f});
     ASSERT_TRUE(gpu->render().ok());
@@ -234,7 +234,7 @@ TEST_P(gpu_culling_test, translucent_sets_stay_on_the_cpu) {
     EXPECT_GT(gpu->stats().visible_instances, 0u);
 }
 
-// Occlusion culling: a wall (a quad the CPU path draws) hides the left part of the field. With
+// Occlusion culling: a wall (a quad in the renderer's own list, GPU-culled as well) hides the left part of the field. With
 // occlusion on, each frame's image is the one without it and the CPU's, to the bit, while the
 // camera moves across (what was hidden comes into view and nothing pops), and the device counts
 // instances hidden behind the wall, never more than lie behind it.
@@ -277,12 +277,18 @@ TEST_P(gpu_culling_test, occlusion_culling_hides_what_lies_behind_a_wall_and_lea
         ASSERT_TRUE(counts.ok()) << counts.err().message;
         ASSERT_TRUE(counts->valid);
         EXPECT_EQ(counts->culled, renderers[0]->stats().culled_instances) << "frame " << frame;
-        EXPECT_EQ(counts->visible() + counts->culled + counts->occluded, 600u) << "frame " << frame;
+        EXPECT_EQ(counts->visible() + counts->culled + counts->occluded, 601u) << "frame " << frame;  // and the wall
         EXPECT_LE(counts->occluded, behind) << "frame " << frame;
-        if (counts->occluded > behind / 8) ++hidden_frames;
+        if (frame < 2) {
+            // Frame 0 saw nothing before, the wall included (its list is culled on the GPU too):
+            // all is drawn late, nothing hidden, all marked visible; so frame 1 draws all early,
+            // and only marks what the wall hides.
+            EXPECT_EQ(counts->occluded, 0u) << "frame " << frame;
+        } else if (counts->occluded > behind / 8) {
+            ++hidden_frames;
+        }
     }
-    // The wall is drawn before the pyramid is built, so it hides from the first frame on.
-    EXPECT_EQ(hidden_frames, std::size(eye_x)) << "in every frame the wall hides a good part of the field";
+    EXPECT_EQ(hidden_frames, std::size(eye_x) - 2) << "from the third frame on, the wall hides a good part of the field";
     EXPECT_TRUE(errors.empty()) << errors.front();
 }
 

@@ -18,12 +18,16 @@ struct renderer_scene {
     explicit renderer_scene(scene_kit& k, std::unique_ptr<render_pass> before_world = nullptr)
         : kit(k), db(k.get_backend()), r(k.get_backend(), db, k.width(), k.height()) {
         r.set_culling(k.culling());
+        r.set_occlusion(k.occlusion());
         if (before_world) r.add_pass(std::move(before_world));
         auto p = std::make_unique<default_pass>("world");
         world = p.get();
         r.add_pass(std::move(p));
     }
-    ~renderer_scene() { kit.note_gpu_sets(r.stats().gpu_sets); }
+    ~renderer_scene() {
+        kit.note_renderer();
+        kit.note_gpu_sets(r.stats().gpu_sets);
+    }
     scene_kit& kit;
     scene_database db;
     renderer r;
@@ -33,6 +37,20 @@ struct renderer_scene {
 // A renderer's first frame's visible instances per LOD level: the renderer's count and, where
 // sets were culled on the GPU, the device's once the frame is done (the renderer's own count of
 // those comes a few frames late, so in a first frame it has none of them).
+// The instances a renderer's latest frame drew: its count and the device's of the GPU-culled
+// sets and lists (waiting for it); noted in the kit with the frame's GPU sets and hidden instances.
+inline result<std::uint32_t> drawn_instances(renderer& r, scene_kit& k) {
+    k.note_renderer();
+    k.note_gpu_sets(r.stats().gpu_sets);
+    std::uint32_t drawn = r.stats().visible_instances;
+    if (r.stats().gpu_sets == 0) return drawn;
+    auto counts = r.latest_gpu_counts();
+    if (!counts) return counts.err();
+    k.note_occluded(counts->occluded);
+    // The renderer's count of the GPU-culled is a few frames late: the device's replaces it.
+    return drawn - r.stats().gpu_visible_instances + counts->visible();
+}
+
 inline result<std::array<std::uint32_t, max_lod_levels>> drawn_levels(renderer& r) {
     std::array<std::uint32_t, max_lod_levels> levels = r.stats().lod_instances;
     if (r.stats().gpu_sets == 0) return levels;

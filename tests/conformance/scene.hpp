@@ -40,8 +40,11 @@ struct conformance_scene {
     // positional tolerance applies to this scene.
     std::string edge_rule;
     std::vector<probe> probes;
-    // It draws instance sets: culled on the GPU (renderer::set_culling), it must give the same image.
+    // It draws instance sets: culled on the GPU (renderer::set_culling), some must be.
     bool instance_sets = false;
+    // It draws with occlusion culling too (renderer::set_occlusion): the same image, to the bit,
+    // and some instances hidden.
+    bool occlusion = false;
     std::function<result<image_rgba8>(scene_kit&)> draw;
 };
 

@@ -115,6 +115,24 @@ result<image_rgba8> draw_impostor(scene_kit& k, float azimuth) {
     return img;
 }
 
+// The crowd among buildings (the occluders of occlusion culling): 2,000 agents, frame 30; three
+// frames of it with occlusion culling (the first draws all late, the second all early, the
+// third hides what the second found hidden).
+result<image_rgba8> draw_crowd_buildings(scene_kit& k) {
+    auto s = pacemark::scene::create(k.get_backend(), {.instances = 2000, .width = k.width(), .height = k.height(),
+                                                       .crowd_scene = true, .buildings = 3});
+    if (!s) return s.err();
+    renderer& r = (*s)->renderer();
+    r.set_culling(k.culling());
+    r.set_occlusion(k.occlusion());
+    for (std::uint64_t f = 0; f <= 30; ++f) (*s)->set_frame(f);
+    for (int f = 0; f < (k.occlusion() ? 3 : 1); ++f)
+        if (status st = r.render(); !st) return st.err();
+    auto drawn = drawn_instances(r, k);
+    if (!drawn) return drawn.err();
+    return k.read();
+}
+
 rgba8 lit(glm::vec3 color, glm::vec3 normal) {
     const float light = impostor_ambient + (1.0f - impostor_ambient) * std::max(glm::dot(normal, impostor_light), 0.0f);
     return to_rgba8(glm::vec4(color * light, 1.0f));
@@ -129,6 +147,7 @@ result<image_rgba8> draw_crowd(scene_kit& k) {
     r.set_culling(k.culling());
     for (std::uint64_t f = 0; f <= 30; ++f) (*s)->set_frame(f);
     if (status st = r.render(); !st) return st.err();
+    k.note_renderer();
     k.note_gpu_sets(r.stats().gpu_sets);
     auto drawn = drawn_levels(r);
     if (!drawn) return drawn.err();
@@ -188,6 +207,16 @@ void add_crowd_scenes(std::vector<conformance_scene>& out) {
         .height = 90,
         .instance_sets = true,
         .draw = draw_crowd,
+    });
+    out.push_back({
+        .name = "crowd_buildings",
+        .what = "the crowd scene, 2,000 agents at frame 30 among a 3 x 3 grid of buildings that hide many of them",
+        .kind = scene_kind::shaded,
+        .width = 160,
+        .height = 90,
+        .instance_sets = true,
+        .occlusion = true,
+        .draw = draw_crowd_buildings,
     });
 }
 

@@ -69,9 +69,10 @@ result<image_rgba8> draw_shadow_map(scene_kit& k) {
     rs.world->camera.set_orthographic(-2, 2, -2, 2, 0.1f, 10.0f);
     if (status st = rs.r.render(); !st) return st.err();
     if (k.failed()) return k.read();
-    if (shadow.stats().jobs != 6)
-        return failure("the shadow map queued " + std::to_string(shadow.stats().jobs) +
-                       " jobs; expected the box's 6 faces (the ground has no shadow pass)");
+    // (With GPU culling the device, not the queue, knows the jobs it draws: the batches, one per face.)
+    if ((k.culling() == culling_mode::cpu ? shadow.stats().jobs : shadow.stats().batches) != 6)
+        return failure("the shadow map queued " + std::to_string(shadow.stats().jobs) + " jobs in " +
+                       std::to_string(shadow.stats().batches) + " batches; expected the box's 6 faces (the ground has no shadow pass)");
     auto shadowed = k.read();
     if (!shadowed) return shadowed;
     // The pass off: its map is cleared, and only the shadow (with its penumbra) lights up.

@@ -31,9 +31,17 @@ result<image_rgba8> draw_pacemark(scene_kit& k, std::uint32_t instances, std::ui
                                   std::uint32_t expected_visible) {
     auto s = pacemark::scene::create(k.get_backend(), {.instances = instances, .width = k.width(), .height = k.height()});
     if (!s) return s.err();
+    renderer& r = (*s)->renderer();
+    r.set_culling(k.culling());
+    r.set_occlusion(k.occlusion());
     (*s)->set_frame(frame);
-    if (status st = (*s)->renderer().render(); !st) return st.err();
-    const std::uint32_t visible = (*s)->renderer().stats().visible_instances;
+    // With occlusion culling, three frames of the same view: the first draws all late, the second
+    // all early, and the third hides what the second found hidden.
+    for (int f = 0; f < (k.occlusion() ? 3 : 1); ++f)
+        if (status st = r.render(); !st) return st.err();
+    auto drawn = drawn_instances(r, k);
+    if (!drawn) return drawn.err();
+    const std::uint32_t visible = *drawn + k.occluded();  // in the frustum: drawn, or hidden by occlusion
     if (expected_visible && visible != expected_visible)
         return make_error(log_code::invalid_argument, "culling kept " + std::to_string(visible) +
                                                           " instances, expected " + std::to_string(expected_visible));
@@ -75,14 +83,17 @@ result<image_rgba8> draw_materials(scene_kit& k) {
     rs.world->camera.set_orthographic(0, 16, 0, 8, 0.1f, 10.0f);
     if (status st = rs.r.render(); !st) return st.err();
     if (k.failed()) return k.read();
-    if (rs.r.stats().draws != 128 || rs.r.stats().jobs != 128)
+    // (With GPU culling the device, not the queue, knows the jobs a draw draws.)
+    if (rs.r.stats().draws != 128 || (k.culling() == culling_mode::cpu && rs.r.stats().jobs != 128))
         return make_error(log_code::invalid_argument, std::string("the queue drew ")
                                                           .append(std::to_string(rs.r.stats().draws))
                                                           .append(" batches of ")
                                                           .append(std::to_string(rs.r.stats().jobs))
                                                           .append(" jobs; expected 128 materials, one batch each"));
-    // 128 batches make two ranges of 64: on Vulkan, two secondaries recorded side by side.
-    if (const std::uint32_t ranges = rs.r.last_stream().counts().of(command_type::begin_range); ranges != 2)
+    // 128 batches make two ranges of 64: on Vulkan, two secondaries recorded side by side. (With
+    // GPU culling, 128 indirect draws outside the ranges.)
+    if (const std::uint32_t ranges = rs.r.last_stream().counts().of(command_type::begin_range);
+        ranges != (k.culling() == culling_mode::cpu ? 2u : 0u))
         return make_error(log_code::invalid_argument,
                           std::string("the queue encoded ").append(std::to_string(ranges)).append(" draw ranges; expected 2"));
     return k.read();
@@ -259,6 +270,7 @@ void add_renderer_scenes(std::vector<conformance_scene>& out) {
         .width = 320,
         .height = 180,
         .probes = frame0_probes,
+        .occlusion = true,
         .draw = [](scene_kit& k) { return draw_pacemark(k, 8000, 0, 932); },
     });
     out.push_back({
@@ -266,6 +278,7 @@ void add_renderer_scenes(std::vector<conformance_scene>& out) {
         .what = "Pacemark, 8,000 instances, frame 90: the camera turned 45 degrees",
         .width = 320,
         .height = 180,
+        .occlusion = true,
         .draw = [](scene_kit& k) { return draw_pacemark(k, 8000, 90, 0); },
     });
     out.push_back({
@@ -280,6 +293,7 @@ void add_renderer_scenes(std::vector<conformance_scene>& out) {
         .what = "Pacemark at 1280x720, frame 104 (where the fill rule once broke a tie on a shared edge differently)",
         .width = 1280,
         .height = 720,
+        .occlusion = true,
         .draw = [](scene_kit& k) { return draw_pacemark(k, 8000, 104, 0); },
     });
     out.push_back({

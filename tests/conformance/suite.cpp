@@ -36,7 +36,7 @@ bool identical(const image_rgba8& a, const image_rgba8& b) {
 std::filesystem::path default_golden_dir() { return PACE_GOLDEN_DIR; }
 std::filesystem::path default_output_dir() { return PACE_CONFORMANCE_OUT_DIR; }
 
-result<rendering> render(const conformance_scene& scene, const backend_case& which, culling_mode culling) {
+result<rendering> render(const conformance_scene& scene, const backend_case& which, culling_mode culling, bool occlusion) {
     test::register_backends();
     rendering out{.which = which};
     set_logger([&](log_level level, log_code, std::string_view message) {
@@ -54,8 +54,11 @@ result<rendering> render(const conformance_scene& scene, const backend_case& whi
     {
         scene_kit kit(*b, scene.width, scene.height);
         kit.set_culling(culling);
+        kit.set_occlusion(occlusion);
         auto image = scene.draw(kit);
         out.gpu_sets = kit.gpu_sets();
+        out.through_renderer = kit.through_renderer();
+        out.occluded = kit.occluded();
         if (!image) return make_error(image.err().code, scene.name + " on " + which.label() + ": " + image.err().message);
         out.image = std::move(*image);
     }

@@ -24,13 +24,15 @@ struct rendering {
     std::string device;  // short device name for file names, e.g. "llvmpipe"
     image_rgba8 image;
     std::vector<std::string> problems;  // errors and validation messages the backend reported
-    std::uint32_t gpu_sets = 0;         // (pass, instance set) pairs culled on the GPU
+    std::uint32_t gpu_sets = 0;         // (pass, instance set or list) pairs culled on the GPU
+    bool through_renderer = false;      // drawn through a renderer
+    std::uint32_t occluded = 0;         // instances occlusion culling hid in the last frame
 };
 
-// Draws `scene` on a fresh backend of `which` (validation on), its instance sets culled as
-// `culling` says.
+// Draws `scene` on a fresh backend of `which` (validation on), its instance sets and lists
+// culled as `culling` says, by occlusion too with `occlusion` (the scenes that draw with it).
 result<rendering> render(const conformance_scene& scene, const backend_case& which,
-                         culling_mode culling = culling_mode::cpu);
+                         culling_mode culling = culling_mode::cpu, bool occlusion = false);
 
 compare::tolerance rules(const conformance_scene& scene);
 

@@ -26,17 +26,28 @@ TEST_P(conformance, backends_agree_with_each_other_the_golden_and_the_computed_p
         ASSERT_TRUE(r.ok()) << r.err().message;
         for (const std::string& p : r->problems) ADD_FAILURE() << c.label() << " reported: " << p;
         for (const std::string& f : check_probes(scene, r->image)) ADD_FAILURE() << c.label() << ": " << f;
-        // A scene of instance sets culled on the GPU: the same image, to the bit.
-        if (scene.instance_sets) {
+        // A scene drawn through a renderer, its instance sets and lists culled on the GPU: the
+        // same image, to the bit; and with occlusion culling where the scene draws with it.
+        auto same = [&](const rendering& other, const char* how) {
+            for (const std::string& p : other.problems) ADD_FAILURE() << c.label() << " with " << how << " reported: " << p;
+            if (other.image.pixels == r->image.pixels) return;
+            const verdict v = judge(scene, other.image, r->image);
+            ADD_FAILURE() << c.label() << " with " << how << " against CPU culling: not equal to the bit; " << v.message
+                          << list(write_failure_images(default_output_dir(), scene, other, r->image));
+        };
+        if (r->through_renderer) {
             auto gpu = render(scene, c, culling_mode::gpu);
             ASSERT_TRUE(gpu.ok()) << gpu.err().message;
-            for (const std::string& p : gpu->problems) ADD_FAILURE() << c.label() << " with GPU culling reported: " << p;
-            EXPECT_GT(gpu->gpu_sets, 0u) << c.label() << ": no instance set was culled on the GPU";
-            if (gpu->image.pixels != r->image.pixels) {
-                const verdict v = judge(scene, gpu->image, r->image);
-                ADD_FAILURE() << c.label() << " with GPU culling against CPU culling: not equal to the bit; " << v.message
-                              << list(write_failure_images(default_output_dir(), scene, *gpu, r->image));
+            same(*gpu, "GPU culling");
+            if (scene.instance_sets) {
+                EXPECT_GT(gpu->gpu_sets, 0u) << c.label() << ": no instance set was culled on the GPU";
             }
+        }
+        if (scene.occlusion) {
+            auto occluding = render(scene, c, culling_mode::gpu, true);
+            ASSERT_TRUE(occluding.ok()) << occluding.err().message;
+            same(*occluding, "GPU and occlusion culling");
+            EXPECT_GT(occluding->occluded, 0u) << c.label() << ": occlusion culling hid nothing";
         }
         images.push_back(std::move(*r));
     }

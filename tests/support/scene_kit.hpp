@@ -68,6 +68,15 @@ public:
     culling_mode culling() const { return culling_; }
     void note_gpu_sets(std::uint32_t n) { gpu_sets_ += n; }
     std::uint32_t gpu_sets() const { return gpu_sets_; }
+    // Whether the scene was drawn through a renderer (which GPU culling would change).
+    void note_renderer() { through_renderer_ = true; }
+    bool through_renderer() const { return through_renderer_; }
+    // Occlusion culling for the scenes that draw with it (with GPU culling), and the instances
+    // their last frame hid.
+    void set_occlusion(bool on) { occlusion_ = on; }
+    bool occlusion() const { return occlusion_; }
+    void note_occluded(std::uint32_t n) { occluded_ += n; }
+    std::uint32_t occluded() const { return occluded_; }
     result<image_rgba8> read(render_target_handle target = {});
 
 private:
@@ -80,6 +89,8 @@ private:
     bool failed_ = false;
     culling_mode culling_ = culling_mode::cpu;
     std::uint32_t gpu_sets_ = 0;
+    bool through_renderer_ = false, occlusion_ = false;
+    std::uint32_t occluded_ = 0;
     error first_error_;
 };
 

@@ -39,12 +39,14 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "pace/backend.hpp"
 #include "pace/cull_grid.hpp"
 #include "pace/instance_set.hpp"
 #include "pace/render_pass.hpp"
+#include "pace/submission_list.hpp"
 
 namespace pace {
 
@@ -62,6 +64,10 @@ struct gpu_cull_view {
     glm::mat4 view_projection{1.0f};
     glm::uvec2 extent{0};
 };
+
+// What GPU culling culls: an instance set's instances, or a submission list's transforms (its
+// records and spheres as the list holds them, each at level 0, in its transform's job group).
+using cull_source = std::variant<const instance_set*, const submission_list*>;
 
 // A frame's counters for one pass and set.
 struct gpu_cull_counts {
@@ -85,33 +91,37 @@ public:
     gpu_culling(const gpu_culling&) = delete;
     gpu_culling& operator=(const gpu_culling&) = delete;
 
-    // Why the set cannot be culled on the GPU in a pass drawing `contexts` (empty: it can).
-    static std::string refusal(const instance_set& set, std::uint8_t contexts);
+    // Why the source cannot be culled on the GPU in a pass drawing `contexts` (empty: it can). A
+    // precompiled list keeps its stored order, and a list whose transforms are not grouped by job
+    // set has no job groups to draw by: both stay on the CPU.
+    static std::string refusal(cull_source source, std::uint8_t contexts);
 
     // Outside a pass: renews the device's copy of the set's arrays if the set changed since, then
     // records the culling of the set for the pass into ctx.stream. An error (a buffer that could
     // not be made) leaves the set undrawn in this pass.
-    status cull(frame_context& ctx, const instance_set& set, const gpu_cull_view& view);
+    status cull(frame_context& ctx, cull_source source, const gpu_cull_view& view);
     // With view.occlusion, after the pass's early draws: the pyramid of its target's depth
     // (depth32f, one sample; where the depth cannot be copied the pyramid is all far, and
     // nothing is hidden), once per pass and frame, then for each set the late culling.
     status build_pyramid(frame_context& ctx, render_target_handle target, glm::uvec2 extent);
-    status cull_late(frame_context& ctx, const instance_set& set);
+    status cull_late(frame_context& ctx, cull_source source);
     // Inside the pass, after cull() (the early draws with occlusion) or cull_late() (the late
     // ones): the binds and indirect draws of the set's jobs; adds the draws to `stats`.
-    void draw(frame_context& ctx, const instance_set& set, queue_stats& stats) const;
+    void draw(frame_context& ctx, cull_source source, queue_stats& stats) const;
     // The counters of (pass, set) from the latest frame known done when this frame was culled
     // (frame_latency() + 1 before it); with `finished` (after backend::finish()), this frame's.
-    gpu_cull_counts counts(std::uint8_t pass, const instance_set& set, bool finished = false) const;
+    gpu_cull_counts counts(std::uint8_t pass, cull_source source, bool finished = false) const;
 
 private:
-    struct set_copy {  // the device's copy of a set's arrays
+    struct set_copy {  // the device's copy of a set's arrays (a list's: records, spheres, groups)
         buffer_handle state;
         std::uint32_t capacity = 0;  // instances it holds room for
         std::uint64_t version = 0;
         std::uint64_t frame = ~0ull;  // the frame it was last made current in
         bool valid = false;
         std::uint32_t positions_at = 0, rotations_at = 0, scales_at = 0, tints_at = 0, variants_at = 0, animations_at = 0;
+        // The job groups an instance can be in (the others are prefixes of them, job_groups.hpp).
+        std::vector<std::uint8_t> used_groups;
     };
     struct draw_job {  // one job a pass draws, with the record of its arguments
         group_job job;
@@ -138,7 +148,8 @@ private:
         glm::uvec2 extent{0};
         std::uint64_t frame = ~0ull;  // the frame it was built in
     };
-    using key = std::pair<std::uint8_t, const instance_set*>;
+    using key = std::pair<std::uint8_t, const void*>;
+    static const void* id_of(cull_source source);
 
     status ensure_shared();
     status ensure_pyramid(std::uint8_t pass, glm::uvec2 extent);
@@ -148,8 +159,8 @@ private:
     void sort_and_gather(command_stream& s, const target& t, buffer_handle state, buffer_handle depths,
                          std::uint32_t compact, std::uint32_t workgroups) const;
     void read_back(frame_context& ctx, target& t);
-    status make_current(frame_context& ctx, const instance_set& set, set_copy& copy);
-    status make_target(frame_context& ctx, const instance_set& set, target& t);
+    status make_current(frame_context& ctx, cull_source source, set_copy& copy);
+    status make_target(frame_context& ctx, cull_source source, target& t);
     gpu_cull_counts read_counts(const target& t, std::uint64_t frame) const;
     status buffer(buffer_handle& h, const std::string& name, std::uint64_t bytes, buffer_usage usage = buffer_usage::static_);
     void release(buffer_handle& h);
@@ -157,7 +168,7 @@ private:
     backend& backend_;
     pipeline_handle pipeline_, sort_pipeline_, pyramid_pipeline_;
     buffer_handle stages_;  // the stage word of each dispatch, 256 bytes apart
-    std::map<const instance_set*, set_copy> copies_;
+    std::map<const void*, set_copy> copies_;
     std::map<key, target> targets_;
     std::map<std::uint8_t, pyramid> pyramids_;
     std::vector<buffer_handle> retired_;  // replaced while a stream still named them

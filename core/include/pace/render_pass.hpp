@@ -67,6 +67,7 @@ struct queue_stats {
     // (read a few frames late, gpu_culling.hpp); gpu_sets counts the sets.
     std::uint32_t gpu_sets = 0;
     std::uint64_t gpu_counts_frame = 0;
+    std::uint32_t gpu_visible = 0;  // the part of visible_transforms that is theirs
     std::uint32_t jobs = 0;                // visible jobs = instances drawn
     std::uint32_t batches = 0;             // instanced draws (per material pass)
     std::uint32_t binds_skipped = 0;       // redundant binds the encoder dropped

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "pace/camera.hpp"
+#include "pace/gpu_culling.hpp"
 #include "pace/instance_set.hpp"
 #include "pace/job_groups.hpp"
 #include "pace/radix_sort.hpp"
@@ -34,6 +35,12 @@
 #include "pace/submission_list.hpp"
 
 namespace pace {
+
+// A set or list the queue leaves to GPU culling, with its index in the frame's sets or lists.
+struct gpu_source {
+    cull_source source;
+    std::uint32_t index = 0;
+};
 
 class render_queue {
 public:
@@ -66,7 +73,7 @@ public:
     void encode_instances(frame_context& ctx, const occlusion_pass* occlusion = nullptr);
     // Whether the pass can cull its GPU-culled sets by occlusion this frame: there are some, and it
     // draws nothing translucent (which the late draws would have to come before).
-    bool can_occlude(const frame_context& ctx) const { return ctx.gpu && !gpu_sets_.empty() && translucent_.empty(); }
+    bool can_occlude(const frame_context& ctx) const { return ctx.gpu && !gpu_sources_.empty() && translucent_.empty(); }
     // Outside the pass, after its early draws: the depth pyramid and the late culling of the sets.
     void cull_late(frame_context& ctx);
     // Inside a second pass over the target: the late draws.
@@ -165,7 +172,7 @@ private:
     frustum frustum_;
     std::vector<const submission_list*> lists_;  // by list index, as inserted
     std::vector<const instance_set*> sets_;      // by set index, as inserted
-    std::vector<std::uint32_t> gpu_sets_;        // the sets culled on the GPU (ctx.gpu), by set index
+    std::vector<gpu_source> gpu_sources_;        // the sets and lists culled on the GPU (ctx.gpu)
     std::optional<occlusion_pass> occlusion_;    // this frame's, while the GPU sets cull by occlusion
     float lod_scale_ = 0.0f;   // projected diameter in pixels = radius * lod_scale_ (/ distance, perspective)
     bool perspective_ = true;

@@ -25,7 +25,8 @@ struct frame_stats {
     std::uint32_t visible_instances = 0;
     std::uint32_t culled_instances = 0;
     std::uint32_t occluded_instances = 0;  // in the frustum but hidden (occlusion culling), not drawn
-    std::uint32_t gpu_sets = 0;  // (pass, set) pairs culled on the GPU
+    std::uint32_t gpu_sets = 0;  // (pass, set or list) pairs culled on the GPU
+    std::uint32_t gpu_visible_instances = 0;  // the part of visible_instances that is theirs
     std::uint64_t gpu_counts_frame = 0;
     std::uint32_t jobs = 0;               // jobs drawn (one per instance and submesh)
     std::uint32_t draws = 0;
