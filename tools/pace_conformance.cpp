@@ -29,6 +29,8 @@ constexpr const char* usage_text =
     "  --out DIR          where failures write actual, expected, diff and mask images\n"
     "  --culling cpu|gpu  where the scenes drawn through the renderer cull their instance sets\n"
     "                     (default cpu); gpu must give the same images, so the same goldens\n"
+    "  --occlusion on|off with --culling gpu, occlusion culling too in the scenes that draw with\n"
+    "                     it (the Pacemark frames, crowd_buildings): again the same images\n"
     "  --update-goldens   rewrite the goldens from this run and say which changed\n"
     "  --markdown         print the results as a Markdown table\n"
     "  --sheet FILE.png   also write a contact sheet: each scene's reference image, in table order\n"
@@ -87,6 +89,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> scene_names, case_names;
     bool list = false, update = false, markdown = false;
     culling_mode culling = culling_mode::cpu;
+    bool occlusion = false;
     goldens g{default_golden_dir()};
     std::filesystem::path out_dir = default_output_dir();
     std::string sheet_path;
@@ -108,6 +111,11 @@ int main(int argc, char** argv) {
             if (!v || (std::string(v) != "cpu" && std::string(v) != "gpu"))
                 return bad("flag '--culling' needs cpu or gpu, got '" + std::string(v ? v : "") + "'");
             culling = std::string(v) == "gpu" ? culling_mode::gpu : culling_mode::cpu;
+        } else if (a == "--occlusion") {
+            const char* v = value();
+            if (!v || (std::string(v) != "on" && std::string(v) != "off"))
+                return bad("flag '--occlusion' needs on or off, got '" + std::string(v ? v : "") + "'");
+            occlusion = std::string(v) == "on";
         } else if (a == "--scene" || a == "--backend" || a == "--goldens" || a == "--out" || a == "--sheet") {
             const char* v = value();
             if (!v) return bad("flag '" + a + "' needs a value");
@@ -123,6 +131,7 @@ int main(int argc, char** argv) {
         }
     }
 
+    if (occlusion && culling != culling_mode::gpu) return bad("--occlusion on needs --culling gpu");
     if (update && culling == culling_mode::gpu)
         return bad("--update-goldens writes the goldens of CPU culling; leave out --culling gpu");
     std::vector<const conformance_scene*> scenes;
@@ -164,7 +173,7 @@ int main(int argc, char** argv) {
                                                         (scene.edge_rule.empty() ? "" : ", 1-pixel edge shift")};
         std::string notes;
         for (const backend_case& c : cases) {
-            auto r = render(scene, c, culling);
+            auto r = render(scene, c, culling, occlusion && scene.occlusion);
             if (!r) {
                 std::printf("%s on %s: %s\n", scene.name.c_str(), c.label().c_str(), r.err().message.c_str());
                 all_ok = false;
