@@ -8,6 +8,7 @@
 #include "pace/bound_state.hpp"
 #include "pace/indirect.hpp"
 #include "pace/scene_database.hpp"
+#include "pace/sort_key.hpp"
 
 namespace pace {
 
@@ -445,6 +446,7 @@ status gpu_culling::cull(frame_context& ctx, cull_source source, const gpu_cull_
     t.count = n;
     t.occlusion = view.occlusion;
     t.ready = true;
+    take_late_counts(ctx, t);  // before this frame's copy may take their region
     if (!t.occlusion) read_back(ctx, t);  // with occlusion, after the late culling
     return {};
 }
@@ -497,15 +499,18 @@ void gpu_culling::sort_and_gather(command_stream& s, const target& t, buffer_han
     run_stage(s, stages_, gather, workgroups, access::indirect | access::vertex_input | access::transfer);
 }
 
-void gpu_culling::read_back(frame_context& ctx, target& t) {
-    // The counters, into this frame's region of the mapped buffer; those of the frame
-    // frame_latency() + 1 before this one are done (this frame's execute has not returned yet).
-    command_stream& s = ctx.stream;
+void gpu_culling::take_late_counts(const frame_context& ctx, target& t) const {
+    // Those of the frame frame_latency() + 1 before this one are done (this frame's execute has
+    // not returned yet).
     const std::uint64_t lag = std::uint64_t(backend_.frame_latency()) + 1;
-    if (ctx.frame_index >= lag) {
-        const gpu_cull_counts late = read_counts(t, ctx.frame_index - lag);
-        if (late.valid) t.late = late;
-    }
+    if (ctx.frame_index < lag) return;
+    const gpu_cull_counts late = read_counts(t, ctx.frame_index - lag);
+    if (late.valid) t.late = late;
+}
+
+void gpu_culling::read_back(frame_context& ctx, target& t) {
+    // The counters, into this frame's region of the mapped buffer.
+    command_stream& s = ctx.stream;
     const std::uint32_t region = std::uint32_t(ctx.frame_index % t.regions);
     s.copy_buffer({.source = t.totals, .source_offset = 0, .destination = t.readback,
                    .destination_offset = region * counters_bytes, .size = counters_bytes});
@@ -514,25 +519,46 @@ void gpu_culling::read_back(frame_context& ctx, target& t) {
     t.latest = ctx.frame_index;
 }
 
-void gpu_culling::draw(frame_context& ctx, cull_source source, queue_stats& stats) const {
-    const auto found = targets_.find({ctx.pass_index, id_of(source)});
-    if (found == targets_.end() || !found->second.ready) return;
-    const target& t = found->second;
+void gpu_culling::draw(frame_context& ctx, std::span<const cull_source> sources, queue_stats& stats) const {
+    // Every source's jobs in the CPU path's order of opaque keys: material, then geometry, then
+    // submission order (the sources in order, lists before sets), so that where two surfaces
+    // meet at one depth the one drawn first is the one the CPU draws first.
+    struct entry {
+        std::uint16_t material_key;
+        std::uint32_t geometry;
+        const target* t;
+        std::uint32_t draw;
+    };
+    std::vector<entry> order;
+    for (const cull_source& source : sources) {
+        const auto found = targets_.find({ctx.pass_index, id_of(source)});
+        if (found == targets_.end() || !found->second.ready) continue;
+        const target& t = found->second;
+        for (std::uint32_t d = 0; d < t.jobs.size(); ++d)
+            order.push_back({t.jobs[d].job.material_key, sort_key::geometry_of(t.jobs[d].job.mesh.index, t.jobs[d].job.submesh), &t, d});
+    }
+    std::stable_sort(order.begin(), order.end(), [](const entry& a, const entry& b) {
+        return a.material_key != b.material_key ? a.material_key < b.material_key : a.geometry < b.geometry;
+    });
     command_stream& s = ctx.stream;
-    s.bind_instances({.buffer = t.records, .offset = 0});
     bound_state bound;
-    for (std::uint32_t d = 0; d < t.jobs.size(); ++d) {
-        const group_job& j = t.jobs[d].job;
+    const target* records = nullptr;  // whose records are bound
+    for (const entry& e : order) {
+        const group_job& j = e.t->jobs[e.draw].job;
         const mesh* m = ctx.scene.get(j.mesh);
         const material* mat = ctx.scene.get(j.material);
         if (!m || !mat || j.submesh >= m->submeshes.size()) {
             log(log_level::error, log_code::stale_handle, "gpu_culling: a job's mesh or material is gone; draw skipped");
             continue;
         }
+        if (records != e.t) {
+            s.bind_instances({.buffer = e.t->records, .offset = 0});
+            records = e.t;
+        }
         for (const material_pass& mp : mat->passes) {
-            if (!(material_context::bit(mp.context) & t.contexts)) continue;  // the pass's, as the CPU path
+            if (!(material_context::bit(mp.context) & e.t->contexts)) continue;  // the pass's, as the CPU path
             stats.binds_skipped += bound.bind(s, mp, *m);
-            s.draw_indexed_indirect({.buffer = t.totals, .offset = arguments_at + std::uint64_t(d) * sizeof(draw_indexed_arguments),
+            s.draw_indexed_indirect({.buffer = e.t->totals, .offset = arguments_at + std::uint64_t(e.draw) * sizeof(draw_indexed_arguments),
                                      .draw_count = 1, .stride = 0});
             ++stats.batches;
         }

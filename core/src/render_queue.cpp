@@ -719,14 +719,20 @@ void render_queue::cull_late(frame_context& ctx) {
             log(log_level::error, s.err().code, "render_queue: late culling of " + name_of(g) + " failed: " + s.err().message);
 }
 
+void render_queue::draw_on_gpu(frame_context& ctx) {
+    std::vector<cull_source> sources;
+    sources.reserve(gpu_sources_.size());
+    for (const gpu_source& g : gpu_sources_) sources.push_back(g.source);
+    ctx.gpu->draw(ctx, sources, stats_);
+}
+
 void render_queue::encode_late_draws(frame_context& ctx) {
     if (!occlusion_ || !ctx.gpu) return;
-    for (const gpu_source& g : gpu_sources_) ctx.gpu->draw(ctx, g.source, stats_);
+    draw_on_gpu(ctx);
 }
 
 void render_queue::encode_draws(frame_context& ctx) {
-    if (ctx.gpu)
-        for (const gpu_source& g : gpu_sources_) ctx.gpu->draw(ctx, g.source, stats_);
+    if (ctx.gpu) draw_on_gpu(ctx);
     if (batches_.empty()) return;
     const auto start = profiler::clock::now();
     double handing_over_ms = 0;  // in ctx.range_encoded: the renderer's, not the encoder's

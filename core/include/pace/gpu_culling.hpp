@@ -106,8 +106,9 @@ public:
     status build_pyramid(frame_context& ctx, render_target_handle target, glm::uvec2 extent);
     status cull_late(frame_context& ctx, cull_source source);
     // Inside the pass, after cull() (the early draws with occlusion) or cull_late() (the late
-    // ones): the binds and indirect draws of the set's jobs; adds the draws to `stats`.
-    void draw(frame_context& ctx, cull_source source, queue_stats& stats) const;
+    // ones): the binds and indirect draws of the sources' jobs, all in the CPU path's order of
+    // opaque keys (material, geometry, submission); adds the draws to `stats`.
+    void draw(frame_context& ctx, std::span<const cull_source> sources, queue_stats& stats) const;
     // The counters of (pass, set) from the latest frame known done when this frame was culled
     // (frame_latency() + 1 before it); with `finished` (after backend::finish()), this frame's.
     gpu_cull_counts counts(std::uint8_t pass, cull_source source, bool finished = false) const;
@@ -158,7 +159,8 @@ private:
     // Scan, compact (stage `compact`), sort, arguments and records, after a classification.
     void sort_and_gather(command_stream& s, const target& t, buffer_handle state, buffer_handle depths,
                          std::uint32_t compact, std::uint32_t workgroups) const;
-    void read_back(frame_context& ctx, target& t);
+    void take_late_counts(const frame_context& ctx, target& t) const;  // the latest known done
+    void read_back(frame_context& ctx, target& t);  // this frame's counters copied out
     status make_current(frame_context& ctx, cull_source source, set_copy& copy);
     status make_target(frame_context& ctx, cull_source source, target& t);
     gpu_cull_counts read_counts(const target& t, std::uint64_t frame) const;

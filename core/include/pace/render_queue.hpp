@@ -147,6 +147,7 @@ private:
     };
 
     void cull_on_gpu(frame_context& ctx);
+    void draw_on_gpu(frame_context& ctx);  // every GPU-culled source's draws, in key order
     void map_groups(const job_groups& from, std::vector<std::uint32_t>& map);
     // Keys the visible transforms of the mask (n of them, in chunks), appending them to the
     // frame's: source(t, v) is each one's entry in vis_source_ (v its visible index; a set's
