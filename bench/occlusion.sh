@@ -5,7 +5,9 @@
 # and --culling gpu --occlusion on, one after the other in one run; per run the median frame,
 # Pace's own CPU stages (cull + key + sort + encode), the instances drawn and hidden, and whether
 # the last frame's image equals the CPU-culled one (pace-compare). Writes occlusion.csv there and
-# prints it as a Markdown table.
+# prints it as a Markdown table. The counts of GPU-culled instances are read frame_latency() + 1
+# frames late; the warm-up lets them come from a frame that hides (occlusion culling hides from
+# its third frame on).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-docs/results}
@@ -20,7 +22,7 @@ for scene in crowd pacemark; do
   for b in gl vk; do
     for n in 100000 1000000; do
       frames=10 warmup=3
-      [ "$n" -ge 1000000 ] && frames=5 warmup=2
+      [ "$n" -ge 1000000 ] && frames=5 warmup=4
       extra=()
       [ "$scene" = crowd ] && extra=(--buildings 4)
       for mode in "cpu off" "gpu off" "gpu on"; do
