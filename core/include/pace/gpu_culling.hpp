@@ -1,24 +1,26 @@
-// GPU culling (renderer::set_culling(culling_mode::gpu)): a crowd culled, given its LOD levels
-// and compacted on the device, and drawn with indirect draws, so the CPU does no work per
-// instance. For each render pass that draws an instance set, the built-in program gpu_cull
-// (shaders/gpu_cull.comp) runs three dispatches outside the pass: classify (each instance's
-// sphere against the frustum, its level with the hysteresis of the level it drew last, its job
-// group, counts per workgroup), scan (where each workgroup's instances of each group go, and the
-// indirect arguments of every job) and scatter (each kept instance's record built from the
-// set's arrays, in index order within its group whatever order the GPU ran it in). Inside the
-// pass the jobs are drawn with one draw_indexed_indirect each: the commands a frame records do
-// not depend on the instance count.
+// GPU culling (renderer::set_culling(culling_mode::gpu)): a crowd culled, given its LOD levels,
+// compacted and sorted on the device, and drawn with indirect draws, so the CPU does no work per
+// instance. For each render pass and each instance set or submission list it draws (a
+// cull_source), outside the pass, the built-in program gpu_cull (shaders/gpu_cull.comp)
+// classifies every instance (its sphere against the frustum, its level with the hysteresis of
+// the level it drew last, its job group, its depth), scans the counts per workgroup and compacts
+// the kept ones in index order; gpu_sort (shaders/gpu_sort.comp) sorts them by (group, depth),
+// ties in index order: the CPU path's order; gpu_cull then writes every job's indirect arguments
+// and gathers the records. Inside the pass each job is one draw_indexed_indirect, all sources'
+// jobs in the CPU path's key order: the commands a frame records do not depend on the instance
+// count.
 //
-// The device holds a copy of the set's arrays, renewed in any frame whose set version differs
-// from the copy's (instance_set::version): a crowd that stands or plays its animations by the
-// clock costs nothing per frame; one that moves copies its arrays once a frame for every pass.
+// The device holds a copy of the source's arrays (a set's positions, rotations, ...; a list's
+// records and spheres), renewed in any frame whose version differs from the copy's
+// (instance_set::version, submission_list::version): a crowd that stands or plays its animations
+// by the clock costs nothing per frame; one that moves copies its arrays once a frame.
 //
 // Everything the CPU path computes for an instance (render_queue.cpp: the sphere, the frustum
-// test, the projected size and level; instance_record.hpp: the record) the program computes in
-// the same order without fused operations, so both cull the same instances and write the same
-// records. Within a draw the instances come in index order, where the CPU draws them front to
-// back: opaque images are the same unless two surfaces meet at exactly the same depth. Sets
-// whose jobs in a pass are translucent (drawn back to front) stay on the CPU path (refusal()).
+// test, the projected size and level, the depth; instance_record.hpp: the record) the programs
+// compute in the same order without fused operations, so both cull the same instances, draw them
+// in the same order and write the same records. Sources whose jobs in a pass are translucent
+// (drawn back to front), precompiled lists and lists of ungrouped transforms stay on the CPU path
+// (refusal()).
 //
 // The counters (instances visible per level, culled by the frustum, hidden by occlusion) are
 // copied into a mapped buffer and read frame_latency() frames later, without a wait.

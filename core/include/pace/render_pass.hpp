@@ -48,7 +48,8 @@ struct frame_context {
     std::uint64_t frame_index = 0;
     float time = 0.0f;                   // the renderer's clock, seconds (renderer::set_time)
     sort_algorithm sort = sort_algorithm::radix;
-    // Set: instance sets are culled and drawn on the GPU (where gpu_culling::refusal allows).
+    // Set: instance sets and submission lists are culled and drawn on the GPU (where
+    // gpu_culling::refusal allows).
     gpu_culling* gpu = nullptr;
     // With gpu: passes that can (default_pass) cull those sets by occlusion too.
     bool occlusion = false;

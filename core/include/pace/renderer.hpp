@@ -71,7 +71,7 @@ public:
     // pace::parallel_for inside, then use the same threads the frame does).
     void run_on_workers(const std::function<void()>& work) { arena_->execute(work); }
     void set_sort(sort_algorithm s) { sort_ = s; }
-    // Where instance sets are culled (gpu_culling.hpp); cpu by default.
+    // Where instance sets and submission lists are culled (gpu_culling.hpp); cpu by default.
     void set_culling(culling_mode mode) { culling_ = mode; }
     culling_mode culling() const { return culling_; }
     // Occlusion culling of the GPU-culled sets (gpu_culling.hpp), off by default: each default_pass
