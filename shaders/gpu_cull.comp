@@ -61,9 +61,7 @@ PACE_STORAGE(5) buffer cull_totals {
     uint level_counts[8];
     uint culled;
     uint occluded;  // in the frustum, hidden, not drawn
-    uint pad0[2];
-    uvec3 kept_groups;  // at byte 48: the workgroups over the kept instances, for dispatch_indirect
-    uint pad[49];
+    uint pad[54];
     uint count, values_at, workgroups, pad1;  // the kept instances, where indices start, workgroups run
     uint first[257];                     // after the sort: the first instance of each group
     uint sums[256];                      // the sort's digit totals
@@ -239,7 +237,6 @@ void scan() {
     for (uint w = first; w < last; ++w) scratch.words[workgroup_count_at(w)] += before;
     if (l == 63u) {
         totals.count = before + sum;
-        totals.kept_groups = uvec3((before + sum + 63u) / 64u, 1u, 1u);
         totals.values_at = params.capacity;
         totals.workgroups = run;
     }

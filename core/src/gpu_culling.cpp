@@ -36,7 +36,6 @@ static_assert(sizeof(cull_params) == 592);
 constexpr std::uint64_t counters_bytes = 64;
 constexpr std::uint64_t sort_at = 256;
 constexpr std::uint64_t arguments_at = 2560;
-constexpr std::uint64_t kept_groups_at = 48;  // the workgroups over the kept instances (dispatch_arguments)
 static_assert(sort_at + 4 * (4 + 257 + 256) <= arguments_at);
 constexpr std::uint32_t stage_stride = 256;  // storage_offset_alignment
 constexpr std::uint32_t no_class = 0xffffffffu;  // no group, no level drawn before
@@ -93,14 +92,10 @@ source_facts facts_of(cull_source source) {
 }
 constexpr std::uint32_t list_flag = 8;  // gpu_cull.comp's flags: the source is a submission list
 
-// What the next culling or sorting stage does with what a stage wrote: reads and writes it, and
-// dispatches by the kept instances' workgroups (in the totals buffer, which every stage binds).
-constexpr std::uint32_t next_stage = access::compute_read | access::compute_write | access::indirect;
-
 // One dispatch of the bound program's stage (its word at stage_at in `stages`), and the barrier
 // before the next reads what it wrote.
 void run_stage(command_stream& s, buffer_handle stages, std::uint32_t stage, std::uint32_t groups_x,
-               std::uint32_t after = next_stage) {
+               std::uint32_t after = access::compute_read | access::compute_write) {
     s.bind_storage({.slot = 0, .buffer = stages, .offset = std::uint64_t(stage) * stage_stride, .size = 8});
     s.dispatch({.x = groups_x, .y = 1, .z = 1});
     s.barrier({.before = access::compute_write, .after = after});
@@ -438,7 +433,7 @@ status gpu_culling::cull(frame_context& ctx, cull_source source, const gpu_cull_
     }
     const auto [params_data, out] = s.allocate_data(params_bytes);  // written in place, once
     std::memcpy(out, &p, sizeof p);
-    std::memcpy(out + sizeof p, scratch_.data(), scratch_.size() * 4);
+    if (!scratch_.empty()) std::memcpy(out + sizeof p, scratch_.data(), scratch_.size() * 4);  // none: a list drawing nothing here
     s.update_buffer({.buffer = t.params, .offset = 0, .data = params_data});
     s.fill_buffer({.buffer = t.totals, .offset = 0, .size = 0, .value = 0});
     s.barrier({.before = access::transfer, .after = access::compute_read | access::compute_write});
@@ -484,8 +479,6 @@ void gpu_culling::bind_cull(command_stream& s, const target& t, buffer_handle st
 
 void gpu_culling::sort_and_gather(command_stream& s, const target& t, buffer_handle state, buffer_handle depths,
                                   std::uint32_t compact_stage, std::uint32_t workgroups) const {
-    // The scan also writes the workgroups over the kept instances: the sort's per-pair stages and
-    // the gather run that many, not one per instance (few are kept late, or in view).
     run_stage(s, stages_, scan, 1);
     run_stage(s, stages_, compact_stage, workgroups);
     s.bind_compute_pipeline({.pipeline = sort_pipeline_});
@@ -494,21 +487,16 @@ void gpu_culling::sort_and_gather(command_stream& s, const target& t, buffer_han
     for (std::uint32_t pass = 0; pass < sort_passes; ++pass) {  // sorted -> back -> sorted -> back -> sorted
         s.bind_storage({.slot = 1, .buffer = pass % 2 ? t.sorted_back : t.sorted, .offset = 0, .size = 0});
         s.bind_storage({.slot = 2, .buffer = pass % 2 ? t.sorted : t.sorted_back, .offset = 0, .size = 0});
-        const std::uint32_t groups_x[sort_stages] = {0, 256, 1, 0};  // histogram (kept), scan, totals, scatter (kept)
+        const std::uint32_t groups_x[sort_stages] = {workgroups, 256, 1, workgroups};  // histogram, scan, totals, scatter
         for (std::uint32_t stage = 0; stage < sort_stages; ++stage) {
             s.bind_storage({.slot = 0, .buffer = stages_, .offset = sort_stage_at(pass, stage), .size = 8});
-            if (groups_x[stage])
-                s.dispatch({.x = groups_x[stage], .y = 1, .z = 1});
-            else
-                s.dispatch_indirect({.buffer = t.totals, .offset = kept_groups_at});
-            s.barrier({.before = access::compute_write, .after = next_stage});
+            s.dispatch({.x = groups_x[stage], .y = 1, .z = 1});
+            s.barrier({.before = access::compute_write, .after = access::compute_read | access::compute_write});
         }
     }
     bind_cull(s, t, state, depths);
     run_stage(s, stages_, arguments, 1);
-    s.bind_storage({.slot = 0, .buffer = stages_, .offset = std::uint64_t(gather) * stage_stride, .size = 8});
-    s.dispatch_indirect({.buffer = t.totals, .offset = kept_groups_at});
-    s.barrier({.before = access::compute_write, .after = access::indirect | access::vertex_input | access::transfer});
+    run_stage(s, stages_, gather, workgroups, access::indirect | access::vertex_input | access::transfer);
 }
 
 void gpu_culling::take_late_counts(const frame_context& ctx, target& t) const {
