@@ -131,9 +131,6 @@ std::string gpu_culling::refusal(cull_source source, std::uint8_t contexts) {
         const submission_list& l = *std::get<const submission_list*>(source);
         if (l.precompiled()) return "the list is precompiled: it keeps its stored order, which the CPU draws";
         if (!l.grouped()) return "the list's transforms are not grouped by job set";
-        if (l.transform_count() > max_instances)
-            return "the list has " + std::to_string(l.transform_count()) + " transforms; GPU culling takes at most " +
-                   std::to_string(max_instances);
     }
     const source_facts f = facts_of(source);
     if (f.size > max_instances)

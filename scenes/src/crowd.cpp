@@ -169,14 +169,18 @@ status crowd::build(const animated_model& agent) {
     ground.normals.assign(4, {0, 1, 0});
     ground.indices = {0, 3, 2, 0, 2, 1};  // counter-clockwise seen from above
     ground.submeshes = {{0, 6, 0}};
-    // Its own pipeline: the figure's vertices may carry more than the ground's.
-    auto ground_pipeline = backend_.create_pipeline(
-        {.name = "crowd.ground", .program = "lambert", .format = interleaved_format(ground), .cull = cull_mode::back});
-    if (!ground_pipeline) return ground_pipeline.err();
-    pipelines_.push_back(*ground_pipeline);
-    auto ground_material = material("ground", {0.42f, 0.48f, 0.36f, 1.0f}, *ground_pipeline);
-    if (!ground_material) return ground_material.err();
-    auto ground_mesh = db_.add_mesh(ground, std::span(&*ground_material, 1));
+    // A lit mesh of one material with its own pipeline: the figure's vertices may carry more
+    // than the ground's and the buildings'.
+    auto static_mesh = [&](const mesh_data& m, const std::string& name, glm::vec4 color) -> result<mesh_handle> {
+        auto pipeline = backend_.create_pipeline(
+            {.name = "crowd." + name, .program = "lambert", .format = interleaved_format(m), .cull = cull_mode::back});
+        if (!pipeline) return pipeline.err();
+        pipelines_.push_back(*pipeline);
+        auto mat = material(name, color, *pipeline);
+        if (!mat) return mat.err();
+        return db_.add_mesh(m, std::span(&*mat, 1));
+    };
+    auto ground_mesh = static_mesh(ground, "ground", {0.42f, 0.48f, 0.36f, 1.0f});
     if (!ground_mesh) return ground_mesh.err();
     const float margin = 1.15f;  // past the border the agents turn at
     renderer_.submit(instance(*ground_mesh, glm::scale(glm::mat4(1.0f), glm::vec3(half_ * margin, 1.0f, half_ * margin))));
@@ -189,13 +193,7 @@ status crowd::build(const animated_model& agent) {
         box.uvs.clear();
         box.submeshes = {{0, std::uint32_t(box.indices.size()), 0}};
         box.materials.resize(1);
-        auto building_pipeline = backend_.create_pipeline(
-            {.name = "crowd.building", .program = "lambert", .format = interleaved_format(box), .cull = cull_mode::back});
-        if (!building_pipeline) return building_pipeline.err();
-        pipelines_.push_back(*building_pipeline);
-        auto building_material = material("building", {0.62f, 0.58f, 0.55f, 1.0f}, *building_pipeline);
-        if (!building_material) return building_material.err();
-        auto building_mesh = db_.add_mesh(box, std::span(&*building_material, 1));
+        auto building_mesh = static_mesh(box, "building", {0.62f, 0.58f, 0.55f, 1.0f});
         if (!building_mesh) return building_mesh.err();
         const std::uint32_t n = options_.buildings;
         const float cell = 2.0f * half_ / float(n), height = 2.5f * eye_height(), side = 0.45f * cell;
