@@ -15,6 +15,7 @@ add_library(pace_core
   src/instance.cpp
   src/instance_record.cpp
   src/instance_set.cpp
+  src/device_instance_memory.cpp
   src/job_groups.cpp
   src/lod.cpp
   src/log.cpp

@@ -29,6 +29,7 @@ add_executable(pace_unit_tests
   unit/test_submission_list.cpp
   unit/test_instance_record.cpp
   unit/test_instance_set.cpp
+  unit/test_placed_set.cpp
   unit/test_lod_generate.cpp
   unit/test_render_thread.cpp
   unit/test_renderer_config.cpp

@@ -101,14 +101,34 @@ void run_stage(command_stream& s, buffer_handle stages, std::uint32_t stage, std
     s.barrier({.before = access::compute_write, .after = after});
 }
 
+// The job groups a set's instances can be in (the others are prefixes of them, job_groups.hpp).
+std::vector<std::uint8_t> used_groups_of(const instance_set& set, const job_groups& groups) {
+    std::vector<std::uint8_t> used(groups.size(), 0);
+    for (std::uint32_t l = 0; l < set.level_count(); ++l)
+        for (std::uint32_t v = 0; v < set.variant_count(); ++v) used[set.group_of(l, v)] = 1;
+    return used;
+}
+
 }  // namespace
+
+// Where each array of a set's region at `base` (bytes) is, in words (instance_set::offset_of).
+void gpu_culling::set_layout(set_copy& copy, std::size_t base, std::uint32_t capacity) {
+    auto word = [&](instance_set::array a) { return std::uint32_t((base + instance_set::offset_of(a, capacity)) / 4); };
+    copy.positions_at = word(instance_set::position);
+    copy.rotations_at = word(instance_set::rotation);
+    copy.scales_at = word(instance_set::scale);
+    copy.tints_at = word(instance_set::tint);
+    copy.variants_at = word(instance_set::variant);
+    copy.animations_at = word(instance_set::animation);
+}
 
 std::uint32_t gpu_cull_counts::visible() const {
     return std::accumulate(lod_instances.begin(), lod_instances.end(), 0u);
 }
 
 gpu_culling::~gpu_culling() {
-    for (auto& [k, copy] : copies_) release(copy.state);
+    for (auto& [k, copy] : copies_)
+        if (!copy.borrowed) release(copy.state);
     for (auto& [k, t] : targets_)
         for (buffer_handle* h : {&t.params, &t.scratch, &t.sorted, &t.sorted_back, &t.digits, &t.totals, &t.records, &t.readback})
             release(*h);
@@ -236,8 +256,27 @@ status gpu_culling::make_current(frame_context& ctx, cull_source source, set_cop
     if (copy.valid && copy.frame == ctx.frame_index) return {};
     const source_facts f = facts_of(source);
     const std::uint32_t n = f.size;
-    const bool stale = !copy.valid || copy.version != f.version;
     copy.frame = ctx.frame_index;
+    const instance_set* placed_set = std::holds_alternative<const instance_set*>(source) ? std::get<const instance_set*>(source) : nullptr;
+    if (placed_set && placed_ && placed_set->placed()) {
+        if (const std::optional<buffer_handle> placed = placed_->buffer_of(*placed_set)) {
+            // Placed: the frame's region of the set's own block, read where the application wrote it.
+            if (!copy.borrowed) release(copy.state);
+            const instance_set::storage at = placed_set->settled();
+            copy.state = *placed;
+            copy.borrowed = true;
+            copy.capacity = at.capacity;
+            copy.state_offset = at.region_offset;  // bound alone: each binding one region
+            copy.state_bytes = instance_set::region_bytes(at.capacity);
+            set_layout(copy, 0, at.capacity);
+            if (!copy.valid) copy.used_groups = used_groups_of(*placed_set, *f.groups);
+            copy.version = f.version;
+            copy.valid = true;
+            return {};
+        }
+    }
+    if (copy.borrowed) copy = {.frame = ctx.frame_index};  // the set left device memory: a copy of its own again
+    const bool stale = !copy.valid || copy.version != f.version;
     if (!stale) return {};
     command_stream& s = ctx.stream;
     auto upload = [&](std::uint32_t at, std::span<const std::byte> bytes) {
@@ -275,12 +314,7 @@ status gpu_culling::make_current(frame_context& ctx, cull_source source, set_cop
         if (status s = buffer(copy.state, "pace.gpu_cull.state", std::uint64_t(cap) * 4 * 13 + cap + 4); !s) return s;
         copy.capacity = cap;
     }
-    copy.positions_at = 0;
-    copy.rotations_at = 3 * n;
-    copy.scales_at = 7 * n;
-    copy.tints_at = 8 * n;
-    copy.variants_at = 9 * n;
-    copy.animations_at = 9 * n + (n + 3) / 4;
+    set_layout(copy, 0, n);  // the set's own layout, packed for n instances
     static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::quat) == 16 && sizeof(instance_animation) == 16);
     upload(copy.positions_at, std::as_bytes(set.positions()));
     upload(copy.rotations_at, std::as_bytes(set.rotations()));
@@ -290,9 +324,7 @@ status gpu_culling::make_current(frame_context& ctx, cull_source source, set_cop
     std::memcpy(variants.data(), set.variants().data(), n);
     upload(copy.variants_at, variants);
     upload(copy.animations_at, std::as_bytes(set.animations()));
-    copy.used_groups.assign(f.groups->size(), 0);
-    for (std::uint32_t l = 0; l < set.level_count(); ++l)
-        for (std::uint32_t v = 0; v < set.variant_count(); ++v) copy.used_groups[set.group_of(l, v)] = 1;
+    copy.used_groups = used_groups_of(set, *f.groups);
     copy.version = set.version();
     copy.valid = true;
     return {};
@@ -437,9 +469,9 @@ status gpu_culling::cull(frame_context& ctx, cull_source source, const gpu_cull_
 
     // Classify; then scan, compact, sort by (group, depth), the draws' arguments and the records.
     const std::uint32_t workgroups = workgroups_of(n);
-    bind_cull(s, t, copy.state, depths);
+    bind_cull(s, t, copy, depths);
     run_stage(s, stages_, classify, workgroups);
-    sort_and_gather(s, t, copy.state, depths, compact, workgroups);
+    sort_and_gather(s, t, copy, depths, compact, workgroups);
     t.count = n;
     t.occlusion = view.occlusion;
     t.ready = true;
@@ -460,21 +492,22 @@ status gpu_culling::cull_late(frame_context& ctx, cull_source source) {
     // The early draws read the arguments and records the late culling rewrites.
     s.barrier({.before = access::indirect | access::vertex_input, .after = access::compute_read | access::compute_write});
     const std::uint32_t workgroups = workgroups_of(t.count);
-    bind_cull(s, t, c->second.state, p->second.depths);
+    bind_cull(s, t, c->second, p->second.depths);
     run_stage(s, stages_, occlusion_test, workgroups);
-    sort_and_gather(s, t, c->second.state, p->second.depths, compact_late, workgroups);
+    sort_and_gather(s, t, c->second, p->second.depths, compact_late, workgroups);
     t.occlusion = false;
     read_back(ctx, t);
     return {};
 }
 
-void gpu_culling::bind_cull(command_stream& s, const target& t, buffer_handle state, buffer_handle depths) const {
+void gpu_culling::bind_cull(command_stream& s, const target& t, const set_copy& state, buffer_handle depths) const {
     s.bind_compute_pipeline({.pipeline = pipeline_});
-    const buffer_handle slots[8] = {stages_, t.params, state, t.scratch, t.sorted, t.totals, depths, t.records};
-    for (std::uint32_t k = 1; k < 8; ++k) s.bind_storage({.slot = k, .buffer = slots[k], .offset = 0, .size = 0});
+    const buffer_handle slots[8] = {stages_, t.params, state.state, t.scratch, t.sorted, t.totals, depths, t.records};
+    for (std::uint32_t k = 1; k < 8; ++k)
+        s.bind_storage({.slot = k, .buffer = slots[k], .offset = k == 2 ? state.state_offset : 0, .size = k == 2 ? state.state_bytes : 0});
 }
 
-void gpu_culling::sort_and_gather(command_stream& s, const target& t, buffer_handle state, buffer_handle depths,
+void gpu_culling::sort_and_gather(command_stream& s, const target& t, const set_copy& state, buffer_handle depths,
                                   std::uint32_t compact_stage, std::uint32_t workgroups) const {
     run_stage(s, stages_, scan, 1);
     run_stage(s, stages_, compact_stage, workgroups);

@@ -1,6 +1,10 @@
 #include "pace/instance_set.hpp"
 
+#include <bit>
+#include <cstring>
 #include <string>
+
+#include "pace/log.hpp"
 
 #include "pace/scene_database.hpp"
 
@@ -74,7 +78,161 @@ result<instance_set> instance_set::create(const scene_database& scene, const cro
     return set;
 }
 
+std::size_t instance_set::offset_of(array a, std::uint32_t capacity) {
+    const std::size_t c = capacity;
+    switch (a) {
+        case position: return 0;
+        case rotation: return 12 * c;
+        case scale: return 28 * c;
+        case tint: return 32 * c;
+        case variant: return 36 * c;
+        case animation: return 36 * c + (c + 3) / 4 * 4;
+    }
+    return 0;
+}
+
+std::size_t instance_set::region_bytes(std::uint32_t capacity) {
+    const std::size_t bytes = offset_of(animation, capacity) + 16 * std::size_t(capacity);
+    return (bytes + 255) / 256 * 256;
+}
+
+namespace {
+
+constexpr std::size_t element_bytes[instance_set::arrays] = {12, 16, 4, 4, 1, 16};
+
+}  // namespace
+
+instance_set::instance_set(instance_set&& o) noexcept { *this = std::move(o); }
+
+instance_set& instance_set::operator=(instance_set&& o) noexcept {
+    if (this == &o) return *this;
+    release_block();
+    version_ = o.version_, reorders_ = o.reorders_;
+    block_ = std::exchange(o.block_, nullptr);
+    own_ = std::move(o.own_);
+    memory_ = std::exchange(o.memory_, nullptr);
+    size_ = std::exchange(o.size_, 0), capacity_ = std::exchange(o.capacity_, 0);
+    regions_ = std::exchange(o.regions_, 1), current_ = std::exchange(o.current_, 0);
+    fresh_ = std::exchange(o.fresh_, {1, 1, 1, 1, 1, 1});
+    slot_of_ = std::move(o.slot_of_), dense_of_ = std::move(o.dense_of_);
+    generation_ = std::move(o.generation_), free_slots_ = std::move(o.free_slots_);
+    thresholds_ = o.thresholds_, variant_count_ = o.variant_count_, bounds_ = o.bounds_;
+    groups_ = std::move(o.groups_), group_of_ = std::move(o.group_of_), triangles_ = o.triangles_;
+    levels_ = std::move(o.levels_);
+    settle_mutex_ = std::move(o.settle_mutex_);
+    o.levels_ = std::make_unique<level_store>();
+    o.settle_mutex_ = std::make_unique<std::mutex>();
+    if (memory_) memory_->moved(&o, this);
+    return *this;
+}
+
+instance_set::~instance_set() { release_block(); }
+
+void instance_set::release_block() {
+    if (memory_) {
+        if (block_) memory_->release(block_);
+        memory_->moved(this, nullptr);
+    }
+    memory_ = nullptr;
+    block_ = nullptr;
+    own_.reset();
+}
+
+std::uint32_t instance_set::latest_region(array a) const {
+    const std::uint8_t mask = fresh(a);
+    if (mask & (1u << current_)) return current_;
+    return mask ? std::uint32_t(std::countr_zero(mask)) : current_;
+}
+
+void instance_set::settle(array a) const {
+    if (fresh(a) & (1u << current_)) return;  // the common case: no lock
+    std::lock_guard lock(*settle_mutex_);
+    const std::uint8_t mask = fresh(a);
+    if (mask & (1u << current_)) return;
+    const std::uint32_t from = latest_region(a);
+    if (size_ > 0) std::memcpy(at<std::byte>(a, current_), at<const std::byte>(a, from), size_ * element_bytes[a]);
+    set_fresh(a, std::uint8_t(mask | (1u << current_)));
+}
+
+void instance_set::settle_all() const {
+    for (std::uint32_t a = 0; a < arrays; ++a) settle(array(a));
+}
+
+instance_set::storage instance_set::settled() const {
+    settle_all();
+    return {block_, capacity_, current_ * region_bytes(capacity_)};
+}
+
+status instance_set::grow(std::uint32_t wanted) {
+    const std::uint32_t capacity = std::max<std::uint32_t>(64, (wanted + 63) / 64 * 64);
+    const std::size_t bytes = regions_ * region_bytes(capacity);
+    std::byte* block = nullptr;
+    std::unique_ptr<std::byte[]> own;
+    if (memory_) {
+        auto b = memory_->allocate(bytes);
+        if (!b) return b.err();
+        block = *b;
+    } else {
+        own = std::make_unique<std::byte[]>(bytes);
+        block = own.get();
+    }
+    // Each array's latest state moves into the current region of the new block.
+    for (std::uint32_t a = 0; a < arrays && size_ > 0; ++a)
+        std::memcpy(block + current_ * region_bytes(capacity) + offset_of(array(a), capacity),
+                    at<const std::byte>(array(a), latest_region(array(a))), size_ * element_bytes[a]);
+    fresh_.fill(std::uint8_t(1u << current_));
+    if (memory_ && block_) memory_->release(block_);
+    block_ = block;
+    own_ = std::move(own);
+    capacity_ = capacity;
+    return {};
+}
+
+status instance_set::place(instance_memory* memory, std::uint32_t region) {
+    if (memory == memory_) {
+        if (memory) current_ = region;
+        return {};
+    }
+    const std::uint32_t regions = memory ? memory->regions() : 1;
+    if (regions == 0 || regions > 8 || region >= regions)
+        return make_error(log_code::invalid_argument, "instance_set: " + std::to_string(regions) +
+                                                          " regions (1 to 8), region " + std::to_string(region));
+    // The latest state, gathered before the block changes.
+    const std::uint32_t capacity = std::max<std::uint32_t>(64, (std::max(size_, capacity_) + 63) / 64 * 64);
+    const std::size_t bytes = regions * region_bytes(capacity);
+    std::byte* block = nullptr;
+    std::unique_ptr<std::byte[]> own;
+    if (memory) {
+        auto b = memory->allocate(bytes);
+        if (!b) return b.err();
+        block = *b;
+    } else {
+        own = std::make_unique<std::byte[]>(bytes);
+        block = own.get();
+    }
+    for (std::uint32_t a = 0; a < arrays && size_ > 0; ++a)
+        std::memcpy(block + region * region_bytes(capacity) + offset_of(array(a), capacity),
+                    at<const std::byte>(array(a), latest_region(array(a))), size_ * element_bytes[a]);
+    release_block();
+    block_ = block;
+    own_ = std::move(own);
+    memory_ = memory;
+    capacity_ = capacity;
+    regions_ = regions;
+    current_ = region;
+    fresh_.fill(std::uint8_t(1u << current_));
+    return {};
+}
+
 instance_id instance_set::add(const instance_state& state) {
+    settle_all();
+    if (size_ == capacity_)
+        if (status s = grow(capacity_ * 2); !s) {
+            // The device's memory is spent: the set goes on in its own (GPU culling copies it).
+            log(log_level::warning, s.err().code, "instance_set: " + s.err().message + "; the state moves out of device memory");
+            (void)place(nullptr, 0);
+            (void)grow(capacity_ * 2);  // in the set's own memory: only allocation itself can fail there
+        }
     std::uint32_t slot;
     if (!free_slots_.empty()) {
         slot = free_slots_.back();
@@ -85,14 +243,17 @@ instance_id instance_set::add(const instance_state& state) {
         dense_of_.push_back(no_index);
     }
     generation_[slot] = next_generation(generation_[slot]);
-    dense_of_[slot] = size();
+    const std::uint32_t i = size_;
+    dense_of_[slot] = i;
     slot_of_.push_back(slot);
-    positions_.push_back(state.position);
-    rotations_.push_back(state.rotation);
-    scales_.push_back(state.scale);
-    tints_.push_back(state.tint);
-    variants_.push_back(state.variant < variant_count_ ? state.variant : 0);
-    animations_.push_back(state.animation);
+    at<glm::vec3>(position, current_)[i] = state.position;
+    at<glm::quat>(rotation, current_)[i] = state.rotation;
+    at<float>(scale, current_)[i] = state.scale;
+    at<std::uint32_t>(tint, current_)[i] = state.tint;
+    at<std::uint8_t>(variant, current_)[i] = state.variant < variant_count_ ? state.variant : 0;
+    at<instance_animation>(animation, current_)[i] = state.animation;
+    ++size_;
+    fresh_.fill(std::uint8_t(1u << current_));
     for (auto& levels : levels_->by_pass)
         if (levels) levels->push_back(no_level);
     ++version_;
@@ -110,20 +271,21 @@ result<std::uint32_t> instance_set::index_of(instance_id id) const {
 }
 
 status instance_set::remove(instance_id id) {
-    auto at = index_of(id);
-    if (!at) return at.err();
-    const std::uint32_t i = *at, last = size() - 1;
+    auto at_index = index_of(id);
+    if (!at_index) return at_index.err();
+    const std::uint32_t i = *at_index, last = size_ - 1;
     // The last instance moves into the gap: every array, and each pass's level.
+    settle_all();
+    for (std::uint32_t a = 0; a < arrays; ++a) {
+        std::byte* base = at<std::byte>(array(a), current_);
+        std::memmove(base + i * element_bytes[a], base + last * element_bytes[a], element_bytes[a]);
+    }
+    --size_;
+    fresh_.fill(std::uint8_t(1u << current_));
     auto move_last = [&](auto& v) {
         v[i] = v[last];
         v.pop_back();
     };
-    move_last(positions_);
-    move_last(rotations_);
-    move_last(scales_);
-    move_last(tints_);
-    move_last(variants_);
-    move_last(animations_);
     for (auto& levels : levels_->by_pass)
         if (levels) move_last(*levels);
     dense_of_[slot_of_[last]] = i;
@@ -137,12 +299,11 @@ status instance_set::remove(instance_id id) {
 }
 
 void instance_set::reserve(std::size_t instances) {
-    positions_.reserve(instances);
-    rotations_.reserve(instances);
-    scales_.reserve(instances);
-    tints_.reserve(instances);
-    variants_.reserve(instances);
-    animations_.reserve(instances);
+    if (instances > capacity_ && instances <= std::size_t(1) << 31) {
+        settle_all();
+        if (status s = grow(std::uint32_t(instances)); !s)
+            log(log_level::warning, s.err().code, "instance_set: reserve: " + s.err().message);
+    }
     slot_of_.reserve(instances);
 }
 
@@ -152,12 +313,8 @@ void instance_set::clear() {
         generation_[slot] = next_generation(generation_[slot]);
         free_slots_.push_back(slot);
     }
-    positions_.clear();
-    rotations_.clear();
-    scales_.clear();
-    tints_.clear();
-    variants_.clear();
-    animations_.clear();
+    size_ = 0;
+    fresh_.fill(0xff);  // nothing to bring up to date
     slot_of_.clear();
     for (auto& levels : levels_->by_pass)
         if (levels) levels->clear();

@@ -36,6 +36,7 @@ status renderer::resize(std::uint32_t width, std::uint32_t height) {
 
 renderer::~renderer() {
     gpu_.reset();
+    device_memory_.reset();  // the placed sets back in their own memory
     if (instance_buffer_.valid()) (void)backend_.destroy(instance_buffer_);
 }
 
@@ -63,6 +64,12 @@ bool renderer::submit(const renderable& r) { return own_list_.submit(scene_, r);
 void renderer::submit(const submission_list& list) { lists_.push_back(&list); }
 
 void renderer::submit(const instance_set& set) { sets_.push_back(&set); }
+
+status renderer::place_on_device(instance_set& set) {
+    if (!device_memory_)
+        device_memory_ = std::make_unique<device_instance_memory>(backend_, std::max(backend_.frame_latency() + 1, min_instance_regions));
+    return device_memory_->place(set, frame_index_);
+}
 
 void renderer::clear_submission_list() {
     own_list_.clear();
@@ -154,6 +161,7 @@ status renderer::render() {
     };
     if (culling_ == culling_mode::gpu && !gpu_) gpu_ = std::make_unique<gpu_culling>(backend_);
     if (culling_ == culling_mode::cpu) gpu_.reset();
+    if (gpu_) gpu_->use_placed(device_memory_.get());
     frame_context ctx = context(profiler_);
     handed_ = 0;
     jobs_since_hand_off_ = 0;
@@ -223,6 +231,7 @@ status renderer::render() {
     profiler_.record(stage::frame, frame_start, pace::profiler::clock::now());
     profiler_.end_frame();
     ++frame_index_;
+    if (device_memory_) device_memory_->next_frame(frame_index_);
     return result;
 }
 

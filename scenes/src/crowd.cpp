@@ -258,34 +258,48 @@ instance_animation crowd::animation_at(std::uint32_t i, std::uint32_t cycle) con
 void crowd::update() {
     // Each walking agent takes one step; one past the border turns back (its velocity's component
     // reflected, its rotation recomputed); an animated one changes clips when it stops or sets
-    // off, and fades between them. Agents are independent: any split gives the same state.
+    // off, and fades between them. Agents are independent: any split gives the same state. A set
+    // in device memory is written whole from the last frame's state (no copy of its arrays);
+    // one in its own memory is written in place, only what changes.
     const std::size_t n = agents_->size();
-    glm::vec3* p = agents_->positions().data();
-    glm::quat* q = agents_->rotations().data();
-    instance_animation* anim = agents_->animations().data();
+    const bool animated = animated_;
+    const rewrite<glm::vec3> p = agents_->rewrite_positions();
+    const rewrite<glm::quat> q = agents_->rewrite_rotations();
+    const rewrite<instance_animation> anim = animated ? agents_->rewrite_animations() : rewrite<instance_animation>{};
+    const bool whole = p.last.data() != p.next.data();
     float* vx = vx_.data();
     float* vz = vz_.data();
     const float half = half_;
     const std::uint64_t step = ++steps_;
-    const bool animated = animated_;
     constexpr std::size_t chunk = std::size_t(1) << 14;
     renderer_.run_on_workers([&] {
         parallel_for(std::size_t(0), (n + chunk - 1) / chunk, [&](std::size_t c) {
             for (std::size_t i = c * chunk, e = std::min(n, (c + 1) * chunk); i < e; ++i) {
                 const auto a = std::uint32_t(i);
                 const std::uint32_t at = cycle_at(a, step);
-                if (animated && (at < fade_steps || (at >= walk_steps_[a] && at < walk_steps_[a] + fade_steps)))
-                    anim[i] = animation_at(a, at);  // a change, or a fade under way
-                if (at >= walk_steps_[a]) continue;  // standing
-                p[i].x += vx[i];
-                p[i].z += vz[i];
-                const bool turn_x = (p[i].x > half && vx[i] > 0) || (p[i].x < -half && vx[i] < 0);
-                const bool turn_z = (p[i].z > half && vz[i] > 0) || (p[i].z < -half && vz[i] < 0);
+                if (animated) {
+                    if (at < fade_steps || (at >= walk_steps_[a] && at < walk_steps_[a] + fade_steps))
+                        anim.next[i] = animation_at(a, at);  // a change, or a fade under way
+                    else if (whole)
+                        anim.next[i] = anim.last[i];
+                }
+                if (at >= walk_steps_[a]) {  // standing
+                    if (whole) p.next[i] = p.last[i], q.next[i] = q.last[i];
+                    continue;
+                }
+                glm::vec3 pos = p.last[i];
+                pos.x += vx[i];
+                pos.z += vz[i];
+                p.next[i] = pos;
+                const bool turn_x = (pos.x > half && vx[i] > 0) || (pos.x < -half && vx[i] < 0);
+                const bool turn_z = (pos.z > half && vz[i] > 0) || (pos.z < -half && vz[i] < 0);
                 if (turn_x | turn_z) [[unlikely]] {
                     if (turn_x) vx[i] = -vx[i];
                     if (turn_z) vz[i] = -vz[i];
                     const float inv = 1.0f / std::sqrt(vx[i] * vx[i] + vz[i] * vz[i]);
-                    q[i] = heading(vx[i] * inv, vz[i] * inv);
+                    q.next[i] = heading(vx[i] * inv, vz[i] * inv);
+                } else if (whole) {
+                    q.next[i] = q.last[i];
                 }
             }
         });
@@ -293,6 +307,10 @@ void crowd::update() {
 }
 
 void crowd::set_frame(std::uint64_t frame) {
+    // Culled on the GPU, the agents live where the device reads them, so moving them copies nothing.
+    if (renderer_.culling() == culling_mode::gpu && !agents_->placed())
+        if (status st = renderer_.place_on_device(*agents_); !st)
+            log(log_level::warning, st.err().code, "crowd: the agents stay in host memory: " + st.err().message);
     if (frame != frame_ && !frozen) {
         const auto start = profiler::clock::now();
         for (std::uint64_t f = frame_; f < frame; ++f) update();
@@ -303,10 +321,11 @@ void crowd::set_frame(std::uint64_t frame) {
     frame_ = frame;
     renderer_.set_time(double(steps_) * step_seconds);
     if (skeletons_) {  // the skeleton view follows the agents
-        std::copy(agents_->positions().begin(), agents_->positions().end(), skeletons_->positions().begin());
-        std::copy(agents_->rotations().begin(), agents_->rotations().end(), skeletons_->rotations().begin());
-        std::copy(agents_->scales().begin(), agents_->scales().end(), skeletons_->scales().begin());
-        std::copy(agents_->animations().begin(), agents_->animations().end(), skeletons_->animations().begin());
+        const instance_set& agents = *agents_;  // read only: nothing of theirs is touched
+        std::ranges::copy(agents.positions(), skeletons_->positions().begin());
+        std::ranges::copy(agents.rotations(), skeletons_->rotations().begin());
+        std::ranges::copy(agents.scales(), skeletons_->scales().begin());
+        std::ranges::copy(agents.animations(), skeletons_->animations().begin());
     }
     // From above the plane's edge, looking in over the crowd; orbiting, around its centre.
     const float yaw = options_.orbit ? glm::radians(0.5f * float(frame)) : 0.0f;

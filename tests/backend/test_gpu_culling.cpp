@@ -223,6 +223,52 @@ TEST_P(gpu_culling_test, a_frame_records_the_same_commands_for_any_instance_coun
     EXPECT_EQ(counts[0], counts[1]);
 }
 
+// A set placed in device memory (renderer::place_on_device) and moved every frame, whole from
+// the last frame's state or in place: GPU culling reads each frame's region where the writer left
+// it, uploads none of it (the frame's one update_buffer is the culling's parameters), and draws
+// what CPU culling draws from the same set.
+TEST_P(gpu_culling_test, a_moving_set_in_device_memory_is_read_in_place_and_draws_as_on_the_cpu) {
+    field f = make_field(600, 3);
+    auto cpu = make_renderer(*f.db, *f.set, culling_mode::cpu);
+    auto gpu = make_renderer(*f.db, *f.set, culling_mode::gpu);
+    ASSERT_TRUE(gpu->place_on_device(*f.set).ok());
+    ASSERT_TRUE(f.set->placed());
+    std::array<std::uint32_t, max_lod_levels> seen{};
+    for (std::uint32_t frame = 0; frame < 10; ++frame) {
+        f.set->show_levels = frame % 4 != 3;
+        if (frame % 3 == 2) {
+            for (std::uint32_t& t : f.set->tints()) t ^= 0x00ff00ffu;  // in place
+            for (glm::quat& q : f.set->rotations()) q = glm::normalize(q * glm::angleAxis(0.3f, glm::vec3(0, 0, 1)));
+        } else {
+            const rewrite<glm::vec3> p = f.set->rewrite_positions();
+            for (std::size_t i = 0; i < p.next.size(); ++i)
+                p.next[i] = p.last[i] + glm::vec3(i % 2 ? 0.4f : -0.3f, 0.2f, i % 3 ? 0.5f : -0.5f);
+        }
+        image_rgba8 images[2];
+        for (int k = 0; k < 2; ++k) {
+            renderer& r = k == 0 ? *cpu : *gpu;
+            world(r).camera.look_at({1.0f, 0.5f, 4.0f - float(frame)}, {1.0f, 0.5f, -6.0f - float(frame)});
+            ASSERT_TRUE(r.render().ok());
+            auto img = b->read_pixels({});
+            ASSERT_TRUE(img.ok()) << img.err().message;
+            images[k] = std::move(*img);
+        }
+        EXPECT_EQ(images[0].pixels, images[1].pixels) << "frame " << frame;
+        EXPECT_EQ(gpu->last_stream().counts().of(command_type::update_buffer), 1u) << "frame " << frame << ": the parameters only";
+        auto counts = gpu->latest_gpu_counts();
+        ASSERT_TRUE(counts.ok() && counts->valid);
+        EXPECT_EQ(counts->lod_instances, cpu->stats().lod_instances) << "frame " << frame;
+        EXPECT_EQ(counts->culled, cpu->stats().culled_instances) << "frame " << frame;
+        for (std::uint32_t l = 0; l < max_lod_levels; ++l) seen[l] += counts->lod_instances[l];
+    }
+    EXPECT_GT(seen[0], 0u);
+    EXPECT_GT(seen[1] + seen[2], 0u);
+    gpu.reset();  // the set goes back into its own memory, as it stood
+    EXPECT_FALSE(f.set->placed());
+    ASSERT_TRUE(cpu->render().ok());
+    EXPECT_TRUE(errors.empty()) << errors.front();
+}
+
 // A set whose jobs are translucent is sorted back to front on the CPU, GPU culling or not.
 TEST_P(gpu_culling_test, translucent_sets_stay_on_the_cpu) {
     field f = make_field(100, 1, blend_mode::alpha);

@@ -13,7 +13,9 @@
 // The device holds a copy of the source's arrays (a set's positions, rotations, ...; a list's
 // records and spheres), renewed in any frame whose version differs from the copy's
 // (instance_set::version, submission_list::version): a crowd that stands or plays its animations
-// by the clock costs nothing per frame; one that moves copies its arrays once a frame.
+// by the clock costs nothing per frame; one that moves copies its arrays once a frame, unless the
+// set is placed in device memory (renderer::place_on_device): then the programs read its arrays
+// where the application wrote them, the frame's region, and nothing is copied.
 //
 // Everything the CPU path computes for an instance (render_queue.cpp: the sphere, the frustum
 // test, the projected size and level, the depth; instance_record.hpp: the record) the programs
@@ -46,6 +48,7 @@
 
 #include "pace/backend.hpp"
 #include "pace/cull_grid.hpp"
+#include "pace/device_instance_memory.hpp"
 #include "pace/instance_set.hpp"
 #include "pace/render_pass.hpp"
 #include "pace/submission_list.hpp"
@@ -93,6 +96,9 @@ public:
     gpu_culling(const gpu_culling&) = delete;
     gpu_culling& operator=(const gpu_culling&) = delete;
 
+    // Where placed sets are (renderer::place_on_device): their arrays are read in place.
+    void use_placed(const device_instance_memory* memory) { placed_ = memory; }
+
     // Why the source cannot be culled on the GPU in a pass drawing `contexts` (empty: it can). A
     // precompiled list keeps its stored order, and a list whose transforms are not grouped by job
     // set has no job groups to draw by: both stay on the CPU.
@@ -122,6 +128,8 @@ private:
         std::uint64_t version = 0;
         std::uint64_t frame = ~0ull;  // the frame it was last made current in
         bool valid = false;
+        bool borrowed = false;  // state is a placed set's block, not the copy's own
+        std::uint64_t state_offset = 0, state_bytes = 0;  // the range bound (0 bytes: all of it)
         std::uint32_t positions_at = 0, rotations_at = 0, scales_at = 0, tints_at = 0, variants_at = 0, animations_at = 0;
         // The job groups an instance can be in (the others are prefixes of them, job_groups.hpp).
         std::vector<std::uint8_t> used_groups;
@@ -157,19 +165,21 @@ private:
     status ensure_shared();
     status ensure_pyramid(std::uint8_t pass, glm::uvec2 extent);
     // gpu_cull's pipeline and buffers bound for a (pass, set): slots 1 to 7.
-    void bind_cull(command_stream& s, const target& t, buffer_handle state, buffer_handle depths) const;
+    void bind_cull(command_stream& s, const target& t, const set_copy& state, buffer_handle depths) const;
     // Scan, compact (stage `compact`), sort, arguments and records, after a classification.
-    void sort_and_gather(command_stream& s, const target& t, buffer_handle state, buffer_handle depths,
+    void sort_and_gather(command_stream& s, const target& t, const set_copy& state, buffer_handle depths,
                          std::uint32_t compact, std::uint32_t workgroups) const;
     void take_late_counts(const frame_context& ctx, target& t) const;  // the latest known done
     void read_back(frame_context& ctx, target& t);  // this frame's counters copied out
     status make_current(frame_context& ctx, cull_source source, set_copy& copy);
+    static void set_layout(set_copy& copy, std::size_t base, std::uint32_t capacity);
     status make_target(frame_context& ctx, cull_source source, target& t);
     gpu_cull_counts read_counts(const target& t, std::uint64_t frame) const;
     status buffer(buffer_handle& h, const std::string& name, std::uint64_t bytes, buffer_usage usage = buffer_usage::static_);
     void release(buffer_handle& h);
 
     backend& backend_;
+    const device_instance_memory* placed_ = nullptr;
     pipeline_handle pipeline_, sort_pipeline_, pyramid_pipeline_;
     buffer_handle stages_;  // the stage word of each dispatch, 256 bytes apart
     std::map<const void*, set_copy> copies_;

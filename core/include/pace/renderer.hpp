@@ -11,6 +11,7 @@
 
 #include "pace/backend.hpp"
 #include "pace/gpu_culling.hpp"
+#include "pace/device_instance_memory.hpp"
 #include "pace/instance_set.hpp"
 #include "pace/profiler.hpp"
 #include "pace/render_pass.hpp"
@@ -54,6 +55,13 @@ public:
     // References an application-owned instance set (a crowd), drawn every frame from its arrays
     // as they stand; it must outlive its frames.
     void submit(const instance_set& set);
+    // Moves the set's state into memory the backend's device reads in place (a mapped storage
+    // buffer, a region per frame in flight: device_instance_memory.hpp), where GPU culling reads
+    // it with no copy; each frame's spans are then that frame's region (take them again each
+    // frame), and rewrite_positions() and the like write it without a copy. CPU culling reads
+    // it there too. The set may be submitted or not; the renderer moves it back into its own
+    // memory when it goes. The backend's error if the buffer cannot be made.
+    status place_on_device(instance_set& set);
     // Empties the renderer's own list and forgets the referenced lists and sets.
     void clear_submission_list();
 
@@ -132,6 +140,7 @@ private:
     culling_mode culling_ = culling_mode::cpu;
     bool occlusion_ = false;
     std::unique_ptr<gpu_culling> gpu_;  // made on the first frame culled on the GPU
+    std::unique_ptr<device_instance_memory> device_memory_;  // made by the first place_on_device
     buffer_handle instance_buffer_;
     std::span<std::byte> instance_memory_;
     std::uint32_t instance_capacity_ = 0;
