@@ -3,9 +3,10 @@
 # (default docs/results). For the crowd scene among buildings (--buildings 4, walking) and the
 # Pacemark grid, at 100,000 and 1,000,000 instances, on gl and vk: --culling cpu, --culling gpu
 # and --culling gpu --occlusion on, one after the other in one run; per run the median frame,
-# Pace's own CPU stages (cull + key + sort + encode), the instances drawn and hidden, and whether
-# the last frame's image equals the CPU-culled one (pace-compare). Writes occlusion.csv there and
-# prints it as a Markdown table. The counts of GPU-culled instances are read frame_latency() + 1
+# Pace's own CPU stages (cull + key + sort + encode), the application's update (the crowd's walk:
+# in place under CPU culling, written whole into the device's region under GPU culling), the
+# instances drawn and hidden, and whether the last frame's image equals the CPU-culled one
+# (pace-compare). Writes occlusion.csv there and prints it as a Markdown table. The counts of GPU-culled instances are read frame_latency() + 1
 # frames late; the warm-up lets them come from a frame that hides (occlusion culling hides from
 # its third frame on).
 set -euo pipefail
@@ -17,7 +18,7 @@ mkdir -p "$OUT"
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 CSV="$OUT/occlusion.csv"
-echo "scene,backend,instances,culling,occlusion,frame_ms,own_ms,drawn,occluded,image" > "$CSV"
+echo "scene,backend,instances,culling,occlusion,frame_ms,own_ms,update_ms,drawn,occluded,image" > "$CSV"
 for scene in crowd pacemark; do
   for b in gl vk; do
     for n in 100000 1000000; do
@@ -40,7 +41,7 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 s = r["stages_ms"]
 own = s["cull"] + s["key"] + s["sort"] + s["encode"]
-print(",".join(sys.argv[2:7] + [f'{r["frame_ms"]["median"]:.1f}', f"{own:.3f}", str(r["visible_instances"]),
+print(",".join(sys.argv[2:7] + [f'{r["frame_ms"]["median"]:.1f}', f"{own:.3f}", f'{s.get("update", 0.0):.2f}', str(r["visible_instances"]),
                                  str(r["occluded_instances"]), sys.argv[7]]))
 PY
       done
@@ -50,10 +51,10 @@ done
 python3 - "$CSV" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
-print("| scene, backend, instances | culling | frame | own stages | drawn | hidden | image |")
-print("|---|---|---|---|---|---|---|")
+print("| scene, backend, instances | culling | frame | own stages | update | drawn | hidden | image |")
+print("|---|---|---|---|---|---|---|---|")
 for r in rows:
     how = r["culling"] + (" + occlusion" if r["occlusion"] == "on" else "")
     print(f'| {r["scene"]}, {r["backend"]}, {int(r["instances"]):,} | {how} | {r["frame_ms"]} ms | {r["own_ms"]} ms | '
-          f'{int(r["drawn"]):,} | {int(r["occluded"]):,} | {r["image"]} |')
+          f'{r["update_ms"]} ms | {int(r["drawn"]):,} | {int(r["occluded"]):,} | {r["image"]} |')
 PY
