@@ -16,6 +16,7 @@ add_library(pace_core
   src/instance_record.cpp
   src/instance_set.cpp
   src/device_instance_memory.cpp
+  src/composite.cpp
   src/job_groups.cpp
   src/lod.cpp
   src/log.cpp

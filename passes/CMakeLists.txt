@@ -9,6 +9,7 @@ add_library(pace_passes
   src/pass_factory.cpp
   src/pass_drawable.cpp
   src/post_process_pass.cpp
+  src/composite_pass.cpp
   src/shadow_map_pass.cpp
   src/sky_box_pass.cpp
 )

@@ -30,6 +30,7 @@ add_executable(pace_unit_tests
   unit/test_instance_record.cpp
   unit/test_instance_set.cpp
   unit/test_placed_set.cpp
+  unit/test_composite.cpp
   unit/test_lod_generate.cpp
   unit/test_render_thread.cpp
   unit/test_renderer_config.cpp
@@ -81,6 +82,7 @@ add_executable(pace_backend_tests
   backend/test_programs.cpp
   backend/test_float_textures.cpp
   backend/test_compute.cpp
+  backend/test_composite_pass.cpp
   backend/test_gpu_culling.cpp
   backend/test_target_formats.cpp
   backend/test_app_objects.cpp

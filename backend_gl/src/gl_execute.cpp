@@ -365,7 +365,8 @@ struct gl_executor {
         gl.ReadPixels(0, 0, GLsizei(t->width), GLsizei(t->height), GL_DEPTH_COMPONENT, GL_FLOAT,
                       reinterpret_cast<void*>(at(*b, c.offset)));
         gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-        gl.BindFramebuffer(GL_READ_FRAMEBUFFER, st.fbo);
+        // Back to the pass's framebuffer; none bound yet in this stream (~0): the one just read.
+        if (st.fbo != ~0u) gl.BindFramebuffer(GL_READ_FRAMEBUFFER, st.fbo);
     }
     void execute(const fill_buffer_cmd& c) {
         const gl_buffer* b = d.buffers_.get(c.buffer);

@@ -1,0 +1,129 @@
+#include "pace/composite.hpp"
+
+#include <cstring>
+#include <string>
+
+#include "pace/parallel.hpp"
+
+namespace pace {
+
+result<depth_frame> read_depth_frame(backend& b, render_target_handle target) {
+    auto colour = b.read_pixels(target);
+    if (!colour) return colour.err();
+    const std::size_t pixels = std::size_t(colour->width) * colour->height;
+    auto buffer = b.create_buffer({.name = "pace.read_depth", .kind = buffer_kind::storage, .usage = buffer_usage::static_,
+                                   .size = pixels * sizeof(float)});
+    if (!buffer) return buffer.err();
+    command_stream s;
+    s.copy_depth({.target = target, .buffer = *buffer, .offset = 0});
+    s.barrier({.before = access::transfer, .after = access::host_read});
+    status done = b.execute(s);
+    result<std::vector<std::byte>> bytes = done ? b.read_buffer(*buffer, 0, 0) : result<std::vector<std::byte>>(done.err());
+    (void)b.destroy(*buffer);
+    if (!bytes) return bytes.err();
+    if (bytes->size() < pixels * sizeof(float))
+        return make_error(log_code::invalid_argument, "read_depth_frame: " + std::to_string(bytes->size()) + " bytes of depth for " +
+                                                          std::to_string(pixels) + " pixels");
+    depth_frame f{colour->width, colour->height, std::move(colour->pixels), std::vector<float>(pixels)};
+    std::memcpy(f.depth.data(), bytes->data(), pixels * sizeof(float));
+    return f;
+}
+
+void depth_merge(std::span<std::uint8_t> colour, std::span<float> depth, std::span<const std::uint8_t> over_colour,
+                 std::span<const float> over_depth, bool over_wins_ties) {
+    const std::size_t n = depth.size();
+    std::uint32_t* c = reinterpret_cast<std::uint32_t*>(colour.data());
+    const std::uint32_t* oc = reinterpret_cast<const std::uint32_t*>(over_colour.data());
+    float* d = depth.data();
+    const float* od = over_depth.data();
+    // Branch-free per pixel, so the loop vectorises: the rule is (depth, index) least wins.
+    if (over_wins_ties) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool take = od[i] <= d[i];
+            c[i] = take ? oc[i] : c[i];
+            d[i] = take ? od[i] : d[i];
+        }
+    } else {
+        for (std::size_t i = 0; i < n; ++i) {
+            const bool take = od[i] < d[i];
+            c[i] = take ? oc[i] : c[i];
+            d[i] = take ? od[i] : d[i];
+        }
+    }
+}
+
+namespace {
+
+status check_layer(const depth_frame& f, std::size_t index, std::uint32_t width, std::uint32_t height) {
+    const std::string which = "depth_composite: layer " + std::to_string(index);
+    if (f.width != width || f.height != height)
+        return make_error(log_code::invalid_argument, which + " is " + std::to_string(f.width) + "x" + std::to_string(f.height) +
+                                                          ", layer 0 " + std::to_string(width) + "x" + std::to_string(height));
+    const std::size_t pixels = std::size_t(width) * height;
+    if (f.colour.size() != pixels * 4 || f.depth.size() != pixels)
+        return make_error(log_code::invalid_argument, which + ": " + std::to_string(f.colour.size()) + " colour bytes and " +
+                                                          std::to_string(f.depth.size()) + " depths for " +
+                                                          std::to_string(pixels) + " pixels");
+    return {};
+}
+
+}  // namespace
+
+result<depth_frame> depth_composite(std::span<const depth_frame> layers) {
+    if (layers.empty()) return make_error(log_code::invalid_argument, "depth_composite: no layers");
+    const std::uint32_t w = layers[0].width, h = layers[0].height;
+    for (std::size_t k = 0; k < layers.size(); ++k)
+        if (status s = check_layer(layers[k], k, w, h); !s) return s.err();
+    depth_frame out = layers[0];
+    // Rows side by side; each row takes the layers in index order, so ties go to the lowest.
+    parallel_for(std::size_t(0), std::size_t(h), [&](std::size_t y) {
+        const std::size_t at = y * w;
+        for (std::size_t k = 1; k < layers.size(); ++k)
+            depth_merge(std::span(out.colour).subspan(at * 4, std::size_t(w) * 4), std::span(out.depth).subspan(at, w),
+                        std::span(layers[k].colour).subspan(at * 4, std::size_t(w) * 4),
+                        std::span(layers[k].depth).subspan(at, w), false);
+    });
+    return out;
+}
+
+result<image_rgba8> tile_composite(std::span<const image_tile> tiles, std::uint32_t width, std::uint32_t height) {
+    image_rgba8 out{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, 0)};
+    std::vector<std::uint8_t> covered(std::size_t(width) * height, 0);
+    for (std::size_t k = 0; k < tiles.size(); ++k) {
+        const image_tile& t = tiles[k];
+        const std::string which = "tile_composite: tile " + std::to_string(k);
+        if (t.image.pixels.size() != std::size_t(t.image.width) * t.image.height * 4)
+            return make_error(log_code::invalid_argument, which + ": its pixels do not match its size");
+        if (std::uint64_t(t.x) + t.image.width > width || std::uint64_t(t.y) + t.image.height > height)
+            return make_error(log_code::out_of_range, which + " (" + std::to_string(t.image.width) + "x" +
+                                                          std::to_string(t.image.height) + " at " + std::to_string(t.x) +
+                                                          "," + std::to_string(t.y) + ") reaches out of the " +
+                                                          std::to_string(width) + "x" + std::to_string(height) + " frame");
+        for (std::uint32_t y = 0; y < t.image.height; ++y) {
+            const std::size_t row = std::size_t(t.y + y) * width + t.x;
+            for (std::uint32_t x = 0; x < t.image.width; ++x)
+                if (covered[row + x]++)
+                    return make_error(log_code::invalid_argument, which + " overlaps another at pixel " +
+                                                                      std::to_string(t.x + x) + "," + std::to_string(t.y + y));
+            std::memcpy(out.pixels.data() + row * 4, t.image.pixels.data() + std::size_t(y) * t.image.width * 4,
+                        std::size_t(t.image.width) * 4);
+        }
+    }
+    for (std::size_t i = 0; i < covered.size(); ++i)
+        if (!covered[i])
+            return make_error(log_code::invalid_argument, "tile_composite: no tile covers pixel " + std::to_string(i % width) +
+                                                              "," + std::to_string(i / width));
+    return out;
+}
+
+std::vector<tile_rect> split_into_tiles(std::uint32_t width, std::uint32_t height, std::uint32_t n) {
+    std::vector<tile_rect> tiles;
+    if (n == 0) return tiles;
+    for (std::uint32_t k = 0; k < n; ++k) {
+        const std::uint32_t x0 = std::uint32_t(std::uint64_t(width) * k / n), x1 = std::uint32_t(std::uint64_t(width) * (k + 1) / n);
+        tiles.push_back({x0, 0, x1 - x0, height});
+    }
+    return tiles;
+}
+
+}  // namespace pace
