@@ -17,6 +17,7 @@ add_library(pace_core
   src/instance_set.cpp
   src/device_instance_memory.cpp
   src/composite.cpp
+  src/multi_device.cpp
   src/job_groups.cpp
   src/lod.cpp
   src/log.cpp

@@ -83,6 +83,7 @@ add_executable(pace_backend_tests
   backend/test_float_textures.cpp
   backend/test_compute.cpp
   backend/test_composite_pass.cpp
+  backend/test_multi_device.cpp
   backend/test_gpu_culling.cpp
   backend/test_target_formats.cpp
   backend/test_app_objects.cpp

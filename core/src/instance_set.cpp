@@ -107,6 +107,7 @@ instance_set::instance_set(instance_set&& o) noexcept { *this = std::move(o); }
 instance_set& instance_set::operator=(instance_set&& o) noexcept {
     if (this == &o) return *this;
     release_block();
+    lod = o.lod, show_levels = o.show_levels;
     version_ = o.version_, reorders_ = o.reorders_;
     block_ = std::exchange(o.block_, nullptr);
     own_ = std::move(o.own_);

@@ -65,6 +65,15 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     contexts_ = contexts;
     camera_ = cam;
     frustum_ = cam.get_frustum();
+    if (cull_columns_ != glm::vec2(-1.0f, 1.0f)) {
+        // Clip x mapped so that the columns span -1 to 1 (x' = scale * (x - centre * w)): the
+        // planes of the narrower frustum.
+        const float scale = 2.0f / (cull_columns_.y - cull_columns_.x), centre = 0.5f * (cull_columns_.x + cull_columns_.y);
+        glm::mat4 narrow(1.0f);
+        narrow[0][0] = scale;
+        narrow[3][0] = -scale * centre;
+        frustum_ = frustum::from_matrix(narrow * cam.view_projection());
+    }
     // NDC y = projection[1][1] * y (over the distance, in perspective): a sphere of radius r
     // covers r * projection[1][1] * height pixels of diameter (/ distance).
     lod_scale_ = cam.projection()[1][1] * viewport_height;

@@ -130,6 +130,13 @@ result<animated_model> load_model(const std::string& path) {
 status scene::build(const scene_config& config) {
     config_ = config;
     if (config.instances == 0) return make_error(log_code::invalid_argument, "pacemark: 0 instances");
+    const device_share& share = config.share;
+    if (share.count == 0 || share.index >= share.count)
+        return make_error(log_code::invalid_argument, "pacemark: device " + std::to_string(share.index) + " of " +
+                                                          std::to_string(share.count));
+    if (share.count > 1 && (config.crowd_scene || config.showcase))
+        return make_error(log_code::invalid_argument, "pacemark: a share of the frame is drawn of the Pacemark grid only "
+                                                      "(not the crowd scene or the showcase)");
     mesh_data data;
     glm::mat4 fit{1.0f};  // places the mesh in a unit cell
     if (config.crowd_scene) return build_crowd(config);
@@ -188,10 +195,15 @@ status scene::build(const scene_config& config) {
     auto world = std::make_unique<default_pass>("world");
     world->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
     world->clear_depth = 1.0f;
+    if (share.split == frame_split::sort_first && share.count > 1)
+        world->scissor = glm::ivec4(share.tile.x, share.tile.y, share.tile.width, share.tile.height);
     world_ = world.get();
     renderer_->add_pass(std::move(world));
     if (config.crowd == submission::every_frame) crowd_.reserve(config.instances);
-    for (std::uint32_t i = 0; i < config.instances; ++i) {
+    const bool slab = share.split == frame_split::sort_last;
+    const auto first = std::uint32_t(slab ? std::uint64_t(config.instances) * share.index / share.count : 0);
+    const auto last = std::uint32_t(slab ? std::uint64_t(config.instances) * (share.index + 1) / share.count : config.instances);
+    for (std::uint32_t i = first; i < last; ++i) {
         const instance one(*mesh, glm::translate(glm::mat4(1.0f), cell_center(i, side_)) * fit);
         switch (config.crowd) {
             case submission::once: renderer_->submit(one); break;

@@ -117,6 +117,8 @@ TEST_F(placed_fixture, writers_in_place_adds_removes_and_growth_keep_the_state) 
 
 TEST_F(placed_fixture, the_memory_hears_of_moves_and_of_the_set_leaving_and_the_state_survives_going_home) {
     auto made = std::make_unique<instance_set>(make(5));
+    made->lod = false;
+    made->show_levels = true;
     ASSERT_TRUE(made->place(&memory, 2).ok());
     instance_set* first = made.get();
     instance_set moved_to(std::move(*made));
@@ -125,6 +127,8 @@ TEST_F(placed_fixture, the_memory_hears_of_moves_and_of_the_set_leaving_and_the_
     EXPECT_EQ(memory.moves[0].second, &moved_to);
     EXPECT_FALSE(made->placed());
     EXPECT_EQ(made->size(), 0u);
+    EXPECT_FALSE(moved_to.lod) << "the drawing options move along";
+    EXPECT_TRUE(moved_to.show_levels);
     // Back into its own memory: the state comes along, the block goes back.
     ASSERT_TRUE(moved_to.place(nullptr, 0).ok());
     EXPECT_FALSE(moved_to.placed());

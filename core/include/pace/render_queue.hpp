@@ -49,6 +49,10 @@ public:
     // every instance set draws level 0).
     void begin(std::uint8_t pass, const camera& cam,
                std::uint8_t contexts = material_context::bit(material_context::world), float viewport_height = 0.0f);
+    // Culls against the columns [x0, x1] of the view (normalised device x, -1 to 1) from the next
+    // begin() on, not the whole frustum: a tile of the frame (sort-first rendering), the rest
+    // of what is drawn (levels, keys, the camera) unchanged.
+    void set_cull_columns(float x0, float x1) { cull_columns_ = {x0, x1}; }
     // What a pass drawing the frame's jobs does in prepare(): begin, insert_visible for every
     // list and instance set of the frame, sort. Returns instance_count().
     std::uint32_t prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts, float viewport_height);
@@ -171,6 +175,7 @@ private:
     std::uint8_t contexts_ = 0;
     camera camera_;
     frustum frustum_;
+    glm::vec2 cull_columns_{-1.0f, 1.0f};
     std::vector<const submission_list*> lists_;  // by list index, as inserted
     std::vector<const instance_set*> sets_;      // by set index, as inserted
     std::vector<gpu_source> gpu_sources_;        // the sets and lists culled on the GPU (ctx.gpu)

@@ -9,6 +9,7 @@
 #include "pace/config/renderer_config.hpp"
 #include "pace/default_pass.hpp"
 #include "pace/instance.hpp"
+#include "pace/multi_device.hpp"
 #include "pace/renderer.hpp"
 #include "pace/scene_database.hpp"
 #include "pace/scenes/crowd.hpp"
@@ -45,6 +46,10 @@ struct scene_config {
     bool show_skeleton = false;   // the crowd scene's joints as lines
     float bake_rate = 30.0f;
     std::uint32_t buildings = 0;  // the crowd scene's N x N grid of buildings (crowd::options)
+    // One device's part of the Pacemark grid (multi_device.hpp): sort-last, the instances
+    // [n * index / count, n * (index + 1) / count) (neighbouring slabs of the grid); sort-first,
+    // all of them, drawn into its tile only. The grid scene only.
+    device_share share;
 };
 
 // The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),
@@ -107,5 +112,9 @@ private:
     std::uint32_t side_ = 0;
     std::uint32_t triangles_per_instance_ = 0;
 };
+
+// The scene as one device's part of a frame (multi_device.hpp): config with its share set to
+// `share`, built on `b`.
+result<std::unique_ptr<device_part>> make_device_part(backend& b, scene_config config, const device_share& share);
 
 }  // namespace pace::pacemark

@@ -1,0 +1,97 @@
+#include "pace/multi_device.hpp"
+
+#include <string>
+
+#include "pace/render_thread.hpp"
+
+namespace pace {
+
+std::string_view to_string(frame_split split) { return split == frame_split::sort_first ? "sort-first" : "sort-last"; }
+
+namespace {
+
+std::string device_name(std::uint32_t index) { return "multi_device: device " + std::to_string(index); }
+
+}  // namespace
+
+result<std::unique_ptr<multi_device>> multi_device::create(std::uint32_t count, frame_split split, std::uint32_t width,
+                                                           std::uint32_t height, const backend_factory& make_backend,
+                                                           const part_factory& make_part) {
+    if (count == 0 || count > 16)
+        return make_error(log_code::invalid_argument, "multi_device: " + std::to_string(count) + " devices (1 to 16)");
+    if (split == frame_split::sort_first && count > width)
+        return make_error(log_code::invalid_argument, "multi_device: " + std::to_string(count) + " tiles in a frame " +
+                                                          std::to_string(width) + " wide");
+    std::unique_ptr<multi_device> m(new multi_device());
+    m->split_ = split;
+    m->width_ = width, m->height_ = height;
+    const std::vector<tile_rect> tiles = split_into_tiles(width, height, count);
+    for (std::uint32_t k = 0; k < count; ++k) {
+        auto b = render_thread_backend::create([&make_backend, k] { return make_backend(k); });
+        if (!b) return make_error(b.err().code, device_name(k) + ": " + b.err().message);
+        const extent2d size = (*b)->default_target_size();
+        if (size != extent2d{width, height})
+            return make_error(log_code::invalid_argument, device_name(k) + ": its default target is " +
+                                                              std::to_string(size.width) + "x" + std::to_string(size.height) +
+                                                              ", the frame " + std::to_string(width) + "x" + std::to_string(height));
+        const device_share share{.index = k, .count = count, .split = split,
+                                 .tile = split == frame_split::sort_first ? tiles[k] : tile_rect{0, 0, width, height}};
+        auto part = make_part(**b, share);
+        if (!part) return make_error(part.err().code, device_name(k) + ": " + part.err().message);
+        m->devices_.push_back({std::move(*b), std::move(*part), share});
+    }
+    m->timings_.device_ms.assign(count, 0.0);
+    return m;
+}
+
+multi_device::~multi_device() {
+    for (device& d : devices_) d.part.reset();  // each scene before its backend
+}
+
+result<depth_frame> multi_device::render(std::uint64_t frame) {
+    using clock = std::chrono::steady_clock;
+    const auto start = clock::now();
+    // Every device's frame handed over first: each render thread executes while the next is built.
+    for (device& d : devices_) {
+        d.part->set_frame(frame);
+        if (status s = d.part->renderer().render(); !s) return make_error(s.err().code, device_name(d.share.index) + ": " + s.err().message);
+    }
+    std::vector<depth_frame> layers;
+    std::vector<image_tile> tiles;
+    timings_.bytes = 0;
+    for (device& d : devices_) {
+        const std::string name = device_name(d.share.index);
+        if (split_ == frame_split::sort_last) {
+            auto f = read_depth_frame(*d.b);
+            if (!f) return make_error(f.err().code, name + ": " + f.err().message);
+            timings_.bytes += f->colour.size() + f->depth.size() * sizeof(float);
+            layers.push_back(std::move(*f));
+        } else {
+            auto img = d.b->read_pixels({});
+            if (!img) return make_error(img.err().code, name + ": " + img.err().message);
+            const tile_rect& r = d.share.tile;
+            image_tile t{r.x, r.y, {r.width, r.height, std::vector<std::uint8_t>(std::size_t(r.width) * r.height * 4)}};
+            for (std::uint32_t y = 0; y < r.height; ++y)
+                std::copy_n(img->pixels.begin() + (std::size_t(r.y + y) * width_ + r.x) * 4, std::size_t(r.width) * 4,
+                            t.image.pixels.begin() + std::size_t(y) * r.width * 4);
+            timings_.bytes += t.image.pixels.size();
+            tiles.push_back(std::move(t));
+        }
+        timings_.device_ms[d.share.index] = std::chrono::duration<double, std::milli>(clock::now() - start).count();
+    }
+    const auto composite_start = clock::now();
+    depth_frame out;
+    if (split_ == frame_split::sort_last) {
+        auto f = depth_composite(layers);
+        if (!f) return f.err();
+        out = std::move(*f);
+    } else {
+        auto img = tile_composite(tiles, width_, height_);
+        if (!img) return img.err();
+        out = {width_, height_, std::move(img->pixels), {}};
+    }
+    timings_.composite_ms = std::chrono::duration<double, std::milli>(clock::now() - composite_start).count();
+    return out;
+}
+
+}  // namespace pace
