@@ -2,7 +2,7 @@
 # hand-written loops libpace_baselines, baselines/).
 if(PACE_BUILD_BENCH)
   add_executable(pacemark pacemark/main.cpp pacemark/options.cpp pacemark/report.cpp pacemark/compare.cpp
-                          pacemark/measure.cpp pacemark/soak.cpp pacemark/sweep.cpp pacemark/svg_plot.cpp pacemark/trace.cpp)
+                          pacemark/measure.cpp pacemark/devices.cpp pacemark/soak.cpp pacemark/sweep.cpp pacemark/svg_plot.cpp pacemark/trace.cpp)
   target_link_libraries(pacemark PRIVATE pace_scenes pace_gl pace_vk pace_baselines pace_compare pace_capture
                       nlohmann_json::nlohmann_json)
 endif()

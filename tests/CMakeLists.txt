@@ -279,6 +279,16 @@ if(TARGET pacemark)
                     --backend null --frames 3 --warmup 1 --trace ${OUT}/trace.json)
   pacemark_cli_test(profile_names_bottleneck 0 "bottleneck   CPU-bound in"
                     --backend null --instances 8000 --frames 3 --warmup 0)
+  pacemark_cli_test(devices_split_needs_devices 2 "flag '--split' shares the frame between devices: add '--devices N'"
+                    --split sort-first)
+  pacemark_cli_test(devices_grid_only 2 "flag '--devices' draws the pacemark grid on several devices"
+                    --devices 2 --scene crowd)
+  pacemark_cli_test(devices_bad_count 2 "flag '--devices' expects 1 to 16, got '17'" --devices 17)
+  pacemark_gl_cli_test(devices_sort_last 0 "image equal to one device's"
+                       --devices 3 --frames 2 --warmup 0 --size 160x90 --instances 2000)
+  pacemark_gl_cli_test(devices_sort_first_vk 0 "\"split\": \"sort-first\""
+                       --backend vk --devices 2 --split sort-first --frames 2 --warmup 0 --size 160x90 --instances 2000
+                       --report ${OUT}/devices.json --quiet --print-report)
   pacemark_gl_cli_test(vk_counters 0 "\"submissions\": 1.0"
                        --backend vk --frames 2 --warmup 0 --size 160x90 --report ${OUT}/vk.json --quiet --print-report)
   pacemark_gl_cli_test(gl_counters 0 "\"gl_calls\""

@@ -18,6 +18,7 @@
 #include "pace/vk/vk_backend.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 #include "report.hpp"
+#include "devices.hpp"
 #include "soak.hpp"
 #include "sweep.hpp"
 #include "trace.hpp"
@@ -149,6 +150,7 @@ int main(int argc, char** argv) {
     const tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
                                       std::max<std::size_t>(o.threads, std::size_t(tbb::info::default_concurrency())));
     if (o.soak_minutes > 0) return run_soak(o);
+    if (o.devices > 1) return run_devices(o);
     if (o.compare) return run_compare(o);
     if (!o.sweep_key.empty()) {
         std::string command = "pacemark";

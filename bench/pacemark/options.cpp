@@ -108,6 +108,12 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --occlusion on|off  with --culling gpu: occlusion culling too (default off): instances
                       hidden behind what the frame drew first (the crowd scene's buildings)
                       are not drawn; two passes around a depth pyramid; same image
+  --devices N         the pacemark grid drawn by N devices (1 to 16) in this process, each
+                      a backend on a render thread of its own, composited into one frame;
+                      measured beside one device in the same run, the last frames compared
+  --split HOW         with --devices: sort-last (default: each device a slab of the grid,
+                      the frames depth-composited) or sort-first (each a column of the
+                      frame, culled against it; the tiles put together)
   --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for
                       the rasterizer, which costs about a millisecond per pass)
   --soak MINUTES      render for MINUTES (or --frames frames, when given, whichever comes
@@ -164,6 +170,13 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                         return !v.empty() && end == v.c_str() + v.size() && o.soak_minutes > 0 && o.soak_minutes <= 24 * 60;
                     },
                     "minutes, above 0 and at most 1440"}},
+        {"--devices", {[&](const std::string& v) { return parse_u32(v, o.devices, 1) && o.devices <= 16; }, "1 to 16"}},
+        {"--split", {[&](const std::string& v) {
+                         o.split = v;
+                         o.split_given = true;
+                         return v == "sort-last" || v == "sort-first";
+                     },
+                     "sort-last or sort-first"}},
         {"--warmup", {[&](const std::string& v) { return parse_u32(v, o.warmup, 0); }, "a non-negative integer"}},
         {"--size", {[&](const std::string& v) { return parse_size(v, o.width, o.height); }, size_expected}},
         {"--scene", {[&](const std::string& v) { o.scene = v; return v == "pacemark" || v == "showcase" || v == "crowd"; },
@@ -265,6 +278,13 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         if (!f->second.first(*value))
             return {std::nullopt, "flag '" + flag + "' expects " + f->second.second + ", got '" + *value + "'"};
     }
+    if (o.split_given && o.devices < 2) return {std::nullopt, "flag '--split' shares the frame between devices: add '--devices N' (N >= 2)"};
+    if (o.devices > 1 && (o.scene != "pacemark" || o.compare || o.mode != "pace" || !o.sweep_key.empty() || o.soak_minutes > 0 ||
+                          o.backend.find(',') != std::string::npos || o.pipeline != "serial" || !o.capture.empty() ||
+                          !o.trace.empty() || o.culling != "cpu" || o.resubmit || o.precompiled))
+        return {std::nullopt, "flag '--devices' draws the pacemark grid on several devices (each on its own render thread); drop "
+                              "--scene, --compare, --mode, --sweep, --soak, --pipeline, --capture, --trace, --culling, "
+                              "--resubmit, --precompiled and backend lists"};
     if (o.occlusion && o.culling != "gpu")
         return {std::nullopt, "flag '--occlusion on' culls the GPU-culled sets: it needs --culling gpu"};
     if (o.backend.find(',') != std::string::npos && (o.compare || o.mode != "pace" || !o.out.empty()))

@@ -48,6 +48,9 @@ struct options {
     std::string culling = "cpu";  // cpu | gpu: where instance sets are culled
     bool occlusion = false;       // --occlusion on: GPU-culled sets culled by occlusion too
     std::uint32_t buildings = 0;  // --buildings N: the crowd scene's N x N grid of buildings
+    std::uint32_t devices = 1;    // --devices N: the grid drawn by N devices, composited (devices.hpp)
+    std::string split = "sort-last";  // --split: how the devices share the frame
+    bool split_given = false;
     std::uint32_t intermediary = 0;   // jobs per intermediary submission; 0 = the frame goes whole
     std::string pipeline = "serial";  // serial | threaded (a render thread executes the streams)
     bool list_backends = false;
