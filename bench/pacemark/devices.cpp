@@ -57,14 +57,13 @@ int run_devices(const options& o) {
         for (int k = 0; k < 2; ++k)
             for (std::uint32_t f = first; f < std::min(total, first + block); ++f) {
                 const auto t0 = clock::now();
-                auto out = runs[k]->render(f);
-                if (!out) {
-                    std::fprintf(stderr, "pacemark: frame %u: %s\n", f, out.err().message.c_str());
+                if (status done = runs[k]->render(f); !done) {
+                    std::fprintf(stderr, "pacemark: frame %u: %s\n", f, done.err().message.c_str());
                     return 1;
                 }
                 const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
                 run_figures& r = figures[k];
-                if (f + 1 == total) r.last = std::move(*out);
+                if (f + 1 == total) r.last = runs[k]->frame();
                 if (f < o.warmup) continue;
                 r.frame_ms.push_back(ms);
                 const multi_device::timings& t = runs[k]->last_timings();

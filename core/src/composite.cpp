@@ -1,5 +1,6 @@
 #include "pace/composite.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
@@ -8,6 +9,12 @@
 namespace pace {
 
 result<depth_frame> read_depth_frame(backend& b, render_target_handle target) {
+    depth_frame f;
+    if (status s = read_depth_frame(b, f, target); !s) return s.err();
+    return f;
+}
+
+status read_depth_frame(backend& b, depth_frame& into, render_target_handle target) {
     auto colour = b.read_pixels(target);
     if (!colour) return colour.err();
     const std::size_t pixels = std::size_t(colour->width) * colour->height;
@@ -24,9 +31,11 @@ result<depth_frame> read_depth_frame(backend& b, render_target_handle target) {
     if (bytes->size() < pixels * sizeof(float))
         return make_error(log_code::invalid_argument, "read_depth_frame: " + std::to_string(bytes->size()) + " bytes of depth for " +
                                                           std::to_string(pixels) + " pixels");
-    depth_frame f{colour->width, colour->height, std::move(colour->pixels), std::vector<float>(pixels)};
-    std::memcpy(f.depth.data(), bytes->data(), pixels * sizeof(float));
-    return f;
+    into.width = colour->width, into.height = colour->height;
+    into.colour = std::move(colour->pixels);
+    into.depth.resize(pixels);
+    std::memcpy(into.depth.data(), bytes->data(), pixels * sizeof(float));
+    return {};
 }
 
 void depth_merge(std::span<std::uint8_t> colour, std::span<float> depth, std::span<const std::uint8_t> over_colour,
@@ -70,25 +79,45 @@ status check_layer(const depth_frame& f, std::size_t index, std::uint32_t width,
 }  // namespace
 
 result<depth_frame> depth_composite(std::span<const depth_frame> layers) {
+    depth_frame out;
+    if (status s = depth_composite(layers, out); !s) return s.err();
+    return out;
+}
+
+status depth_composite(std::span<const depth_frame> layers, depth_frame& out) {
     if (layers.empty()) return make_error(log_code::invalid_argument, "depth_composite: no layers");
     const std::uint32_t w = layers[0].width, h = layers[0].height;
     for (std::size_t k = 0; k < layers.size(); ++k)
-        if (status s = check_layer(layers[k], k, w, h); !s) return s.err();
-    depth_frame out = layers[0];
-    // Rows side by side; each row takes the layers in index order, so ties go to the lowest.
+        if (status s = check_layer(layers[k], k, w, h); !s) return s;
+    out.width = w, out.height = h;
+    out.colour.resize(layers[0].colour.size());
+    out.depth.resize(layers[0].depth.size());
+    // Rows side by side; each row takes layer 0, then the others in index order, so ties go to
+    // the lowest.
     parallel_for(std::size_t(0), std::size_t(h), [&](std::size_t y) {
         const std::size_t at = y * w;
+        std::memcpy(out.colour.data() + at * 4, layers[0].colour.data() + at * 4, std::size_t(w) * 4);
+        std::memcpy(out.depth.data() + at, layers[0].depth.data() + at, std::size_t(w) * sizeof(float));
         for (std::size_t k = 1; k < layers.size(); ++k)
             depth_merge(std::span(out.colour).subspan(at * 4, std::size_t(w) * 4), std::span(out.depth).subspan(at, w),
                         std::span(layers[k].colour).subspan(at * 4, std::size_t(w) * 4),
                         std::span(layers[k].depth).subspan(at, w), false);
     });
-    return out;
+    return {};
 }
 
 result<image_rgba8> tile_composite(std::span<const image_tile> tiles, std::uint32_t width, std::uint32_t height) {
-    image_rgba8 out{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4, 0)};
-    std::vector<std::uint8_t> covered(std::size_t(width) * height, 0);
+    image_rgba8 out;
+    if (status s = tile_composite(tiles, width, height, out); !s) return s.err();
+    return out;
+}
+
+status tile_composite(std::span<const image_tile> tiles, std::uint32_t width, std::uint32_t height, image_rgba8& out) {
+    // The rectangles checked first (inside the frame, apart, covering it), then the rows copied.
+    auto inside = [](const image_tile& t, std::uint32_t x, std::uint32_t y) {
+        return x >= t.x && x < t.x + t.image.width && y >= t.y && y < t.y + t.image.height;
+    };
+    std::uint64_t area = 0;
     for (std::size_t k = 0; k < tiles.size(); ++k) {
         const image_tile& t = tiles[k];
         const std::string which = "tile_composite: tile " + std::to_string(k);
@@ -99,21 +128,29 @@ result<image_rgba8> tile_composite(std::span<const image_tile> tiles, std::uint3
                                                           std::to_string(t.image.height) + " at " + std::to_string(t.x) +
                                                           "," + std::to_string(t.y) + ") reaches out of the " +
                                                           std::to_string(width) + "x" + std::to_string(height) + " frame");
-        for (std::uint32_t y = 0; y < t.image.height; ++y) {
-            const std::size_t row = std::size_t(t.y + y) * width + t.x;
-            for (std::uint32_t x = 0; x < t.image.width; ++x)
-                if (covered[row + x]++)
-                    return make_error(log_code::invalid_argument, which + " overlaps another at pixel " +
-                                                                      std::to_string(t.x + x) + "," + std::to_string(t.y + y));
-            std::memcpy(out.pixels.data() + row * 4, t.image.pixels.data() + std::size_t(y) * t.image.width * 4,
-                        std::size_t(t.image.width) * 4);
+        for (std::size_t j = 0; j < k; ++j) {
+            const image_tile& o = tiles[j];
+            const std::uint32_t x0 = std::max(t.x, o.x), y0 = std::max(t.y, o.y);
+            if (x0 < std::min(t.x + t.image.width, o.x + o.image.width) && y0 < std::min(t.y + t.image.height, o.y + o.image.height))
+                return make_error(log_code::invalid_argument, which + " overlaps tile " + std::to_string(j) + " at pixel " +
+                                                                  std::to_string(x0) + "," + std::to_string(y0));
         }
+        area += std::uint64_t(t.image.width) * t.image.height;
     }
-    for (std::size_t i = 0; i < covered.size(); ++i)
-        if (!covered[i])
-            return make_error(log_code::invalid_argument, "tile_composite: no tile covers pixel " + std::to_string(i % width) +
-                                                              "," + std::to_string(i / width));
-    return out;
+    if (area != std::uint64_t(width) * height)  // apart, so some pixel is left: name the first
+        for (std::uint32_t y = 0; y < height; ++y)
+            for (std::uint32_t x = 0; x < width; ++x)
+                if (std::none_of(tiles.begin(), tiles.end(), [&](const image_tile& t) { return inside(t, x, y); }))
+                    return make_error(log_code::invalid_argument, "tile_composite: no tile covers pixel " + std::to_string(x) +
+                                                                      "," + std::to_string(y));
+    out.width = width, out.height = height;
+    out.pixels.resize(std::size_t(width) * height * 4);
+    for (const image_tile& t : tiles)
+        parallel_for(std::size_t(0), std::size_t(t.image.height), [&](std::size_t y) {
+            std::memcpy(out.pixels.data() + ((t.y + y) * std::size_t(width) + t.x) * 4,
+                        t.image.pixels.data() + y * t.image.width * 4, std::size_t(t.image.width) * 4);
+        });
+    return {};
 }
 
 std::vector<tile_rect> split_into_tiles(std::uint32_t width, std::uint32_t height, std::uint32_t n) {

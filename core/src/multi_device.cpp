@@ -48,7 +48,7 @@ multi_device::~multi_device() {
     for (device& d : devices_) d.part.reset();  // each scene before its backend
 }
 
-result<depth_frame> multi_device::render(std::uint64_t frame) {
+status multi_device::render(std::uint64_t frame) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
     // Every device's frame handed over first: each render thread executes while the next is built.
@@ -56,42 +56,41 @@ result<depth_frame> multi_device::render(std::uint64_t frame) {
         d.part->set_frame(frame);
         if (status s = d.part->renderer().render(); !s) return make_error(s.err().code, device_name(d.share.index) + ": " + s.err().message);
     }
-    std::vector<depth_frame> layers;
-    std::vector<image_tile> tiles;
+    layers_.resize(split_ == frame_split::sort_last ? devices_.size() : 0);
+    tiles_.resize(split_ == frame_split::sort_first ? devices_.size() : 0);
     timings_.bytes = 0;
     for (device& d : devices_) {
         const std::string name = device_name(d.share.index);
         if (split_ == frame_split::sort_last) {
-            auto f = read_depth_frame(*d.b);
-            if (!f) return make_error(f.err().code, name + ": " + f.err().message);
-            timings_.bytes += f->colour.size() + f->depth.size() * sizeof(float);
-            layers.push_back(std::move(*f));
+            depth_frame& f = layers_[d.share.index];
+            if (status s = read_depth_frame(*d.b, f); !s) return make_error(s.err().code, name + ": " + s.err().message);
+            timings_.bytes += f.colour.size() + f.depth.size() * sizeof(float);
         } else {
             auto img = d.b->read_pixels({});
             if (!img) return make_error(img.err().code, name + ": " + img.err().message);
             const tile_rect& r = d.share.tile;
-            image_tile t{r.x, r.y, {r.width, r.height, std::vector<std::uint8_t>(std::size_t(r.width) * r.height * 4)}};
+            image_tile& t = tiles_[d.share.index];
+            t.x = r.x, t.y = r.y;
+            t.image.width = r.width, t.image.height = r.height;
+            t.image.pixels.resize(std::size_t(r.width) * r.height * 4);
             for (std::uint32_t y = 0; y < r.height; ++y)
                 std::copy_n(img->pixels.begin() + (std::size_t(r.y + y) * width_ + r.x) * 4, std::size_t(r.width) * 4,
                             t.image.pixels.begin() + std::size_t(y) * r.width * 4);
             timings_.bytes += t.image.pixels.size();
-            tiles.push_back(std::move(t));
         }
         timings_.device_ms[d.share.index] = std::chrono::duration<double, std::milli>(clock::now() - start).count();
     }
     const auto composite_start = clock::now();
-    depth_frame out;
     if (split_ == frame_split::sort_last) {
-        auto f = depth_composite(layers);
-        if (!f) return f.err();
-        out = std::move(*f);
+        if (status s = depth_composite(layers_, out_); !s) return s;
     } else {
-        auto img = tile_composite(tiles, width_, height_);
-        if (!img) return img.err();
-        out = {width_, height_, std::move(img->pixels), {}};
+        if (status s = tile_composite(tiles_, width_, height_, tiled_); !s) return s;
+        out_.width = width_, out_.height = height_;
+        std::swap(out_.colour, tiled_.pixels);  // the two arrays trade places each frame: both kept
+        out_.depth.clear();
     }
     timings_.composite_ms = std::chrono::duration<double, std::milli>(clock::now() - composite_start).count();
-    return out;
+    return {};
 }
 
 }  // namespace pace

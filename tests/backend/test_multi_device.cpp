@@ -59,9 +59,9 @@ TEST_P(multi_device_test, sort_last_and_sort_first_frames_equal_the_single_devic
                 [&](backend& b, const device_share& share) { return pacemark::make_device_part(b, config(), share); });
             ASSERT_TRUE(m.ok()) << what << ": " << m.err().message;
             for (int f = 0; f < 2; ++f) {
-                auto out = (*m)->render(f == 0 ? 0 : 90);
-                ASSERT_TRUE(out.ok()) << what << ": " << out.err().message;
-                EXPECT_EQ(out->colour, frames[f].pixels) << what << ", frame " << (f == 0 ? 0 : 90);
+                const status done = (*m)->render(f == 0 ? 0 : 90);
+                ASSERT_TRUE(done.ok()) << what << ": " << done.err().message;
+                EXPECT_EQ((*m)->frame().colour, frames[f].pixels) << what << ", frame " << (f == 0 ? 0 : 90);
                 std::uint32_t sum = 0;
                 for (std::uint32_t k = 0; k < n; ++k) {
                     const std::uint32_t seen = (*m)->part(k).renderer().stats().visible_instances;

@@ -35,6 +35,9 @@ struct depth_frame {
 // one sample), after what was executed: a layer to composite. Executes a stream of its own (a
 // copy_depth into a buffer it makes) and waits for the device.
 result<depth_frame> read_depth_frame(backend& b, render_target_handle target = {});
+// The same into `into`, whose depth array is reused (fresh pages cost: a frame-sized allocation
+// faults in every page again).
+status read_depth_frame(backend& b, depth_frame& into, render_target_handle target = {});
 
 // Onto (colour, depth), pixel by pixel, `over`'s pixel where its depth is nearer, or equal and
 // over_wins_ties (over holds lower indices). The spans hold the same pixels (colour four bytes a
@@ -45,6 +48,8 @@ void depth_merge(std::span<std::uint8_t> colour, std::span<float> depth, std::sp
 // The layers composited, layer 0 first; an error naming the layer that is not the first's size
 // or whose arrays do not match it.
 result<depth_frame> depth_composite(std::span<const depth_frame> layers);
+// The same into `out`, reusing its arrays frame after frame.
+status depth_composite(std::span<const depth_frame> layers, depth_frame& out);
 
 struct image_tile {
     std::uint32_t x = 0, y = 0;  // where its row 0, column 0 goes in the frame
@@ -53,6 +58,8 @@ struct image_tile {
 // The tiles placed into a width x height frame; an error naming the tile that reaches out of the
 // frame or over another, or the first pixel no tile covers.
 result<image_rgba8> tile_composite(std::span<const image_tile> tiles, std::uint32_t width, std::uint32_t height);
+// The same into `out`, reusing its pixels frame after frame.
+status tile_composite(std::span<const image_tile> tiles, std::uint32_t width, std::uint32_t height, image_rgba8& out);
 
 // The frame cut into n tiles for sort-first rendering: n columns (stripes the full height), as
 // even as whole pixels allow, left to right.

@@ -53,8 +53,12 @@ public:
                                                         const part_factory& make_part);
     ~multi_device();
 
-    // Renders `frame` on every device and composites it; the first error names the device.
-    result<depth_frame> render(std::uint64_t frame);
+    // Renders `frame` on every device and composites it (frame()); the first error names the device.
+    status render(std::uint64_t frame);
+    // The latest composited frame (sort-first: colour only), valid until the next render. Its
+    // arrays and the layers' are kept from frame to frame: a fresh frame-sized allocation
+    // faults in every page again, which costs more than the compositing (README, "Several devices").
+    const depth_frame& frame() const { return out_; }
 
     struct timings {
         std::vector<double> device_ms;  // each device: from handing its frame over to its pixels read back
@@ -79,6 +83,10 @@ private:
     frame_split split_ = frame_split::sort_last;
     std::uint32_t width_ = 0, height_ = 0;
     timings timings_;
+    std::vector<depth_frame> layers_;
+    std::vector<image_tile> tiles_;
+    image_rgba8 tiled_;
+    depth_frame out_;
 };
 
 }  // namespace pace
