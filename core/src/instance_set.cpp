@@ -164,42 +164,7 @@ instance_set::storage instance_set::settled() const {
     return {block_, capacity_, current_ * region_bytes(capacity_)};
 }
 
-status instance_set::grow(std::uint32_t wanted) {
-    const std::uint32_t capacity = std::max<std::uint32_t>(64, (wanted + 63) / 64 * 64);
-    const std::size_t bytes = regions_ * region_bytes(capacity);
-    std::byte* block = nullptr;
-    std::unique_ptr<std::byte[]> own;
-    if (memory_) {
-        auto b = memory_->allocate(bytes);
-        if (!b) return b.err();
-        block = *b;
-    } else {
-        own = std::make_unique<std::byte[]>(bytes);
-        block = own.get();
-    }
-    // Each array's latest state moves into the current region of the new block.
-    for (std::uint32_t a = 0; a < arrays && size_ > 0; ++a)
-        std::memcpy(block + current_ * region_bytes(capacity) + offset_of(array(a), capacity),
-                    at<const std::byte>(array(a), latest_region(array(a))), size_ * element_bytes[a]);
-    fresh_.fill(std::uint8_t(1u << current_));
-    if (memory_ && block_) memory_->release(block_);
-    block_ = block;
-    own_ = std::move(own);
-    capacity_ = capacity;
-    return {};
-}
-
-status instance_set::place(instance_memory* memory, std::uint32_t region) {
-    if (memory == memory_) {
-        if (memory) current_ = region;
-        return {};
-    }
-    const std::uint32_t regions = memory ? memory->regions() : 1;
-    if (regions == 0 || regions > 8 || region >= regions)
-        return make_error(log_code::invalid_argument, "instance_set: " + std::to_string(regions) +
-                                                          " regions (1 to 8), region " + std::to_string(region));
-    // The latest state, gathered before the block changes.
-    const std::uint32_t capacity = std::max<std::uint32_t>(64, (std::max(size_, capacity_) + 63) / 64 * 64);
+status instance_set::move_block(instance_memory* memory, std::uint32_t regions, std::uint32_t capacity, std::uint32_t region) {
     const std::size_t bytes = regions * region_bytes(capacity);
     std::byte* block = nullptr;
     std::unique_ptr<std::byte[]> own;
@@ -211,10 +176,12 @@ status instance_set::place(instance_memory* memory, std::uint32_t region) {
         own = std::make_unique<std::byte[]>(bytes);
         block = own.get();
     }
+    // Each array's latest state into the new block's region; the old block goes back.
     for (std::uint32_t a = 0; a < arrays && size_ > 0; ++a)
         std::memcpy(block + region * region_bytes(capacity) + offset_of(array(a), capacity),
                     at<const std::byte>(array(a), latest_region(array(a))), size_ * element_bytes[a]);
-    release_block();
+    if (memory_ && block_) memory_->release(block_);
+    if (memory_ && memory_ != memory) memory_->moved(this, nullptr);
     block_ = block;
     own_ = std::move(own);
     memory_ = memory;
@@ -223,6 +190,22 @@ status instance_set::place(instance_memory* memory, std::uint32_t region) {
     current_ = region;
     fresh_.fill(std::uint8_t(1u << current_));
     return {};
+}
+
+status instance_set::grow(std::uint32_t wanted) {
+    return move_block(memory_, regions_, std::max<std::uint32_t>(64, (wanted + 63) / 64 * 64), current_);
+}
+
+status instance_set::place(instance_memory* memory, std::uint32_t region) {
+    if (memory == memory_) {
+        if (memory) current_ = region;
+        return {};
+    }
+    const std::uint32_t regions = memory ? memory->regions() : 1;
+    if (regions == 0 || regions > 8 || region >= regions)
+        return make_error(log_code::invalid_argument, "instance_set: " + std::to_string(regions) +
+                                                          " regions (1 to 8), region " + std::to_string(region));
+    return move_block(memory, regions, std::max<std::uint32_t>(64, (std::max(size_, capacity_) + 63) / 64 * 64), region);
 }
 
 instance_id instance_set::add(const instance_state& state) {

@@ -218,6 +218,9 @@ private:
         set_fresh(a, std::uint8_t(1u << current_));
         return {{at<const T>(a, from), size_}, {at<T>(a, current_), size_}};
     }
+    // A block of `regions` regions for `capacity` instances from `memory` (null: the set's own),
+    // the latest state copied into region `region`, the old block given back.
+    status move_block(instance_memory* memory, std::uint32_t regions, std::uint32_t capacity, std::uint32_t region);
     status grow(std::uint32_t capacity);  // room for `capacity` instances, the state kept
     void release_block();
 
