@@ -36,9 +36,8 @@ void device_instance_memory::next_frame(std::uint64_t frame) {
     });
 }
 
-std::optional<buffer_handle> device_instance_memory::buffer_of(const instance_set& set) const {
-    if (!set.placed()) return std::nullopt;
-    const auto b = blocks_.find(set.settled().block);
+std::optional<buffer_handle> device_instance_memory::buffer_of(const std::byte* block) const {
+    const auto b = blocks_.find(block);
     if (b == blocks_.end()) return std::nullopt;
     return b->second;
 }

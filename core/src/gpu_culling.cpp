@@ -259,10 +259,10 @@ status gpu_culling::make_current(frame_context& ctx, cull_source source, set_cop
     copy.frame = ctx.frame_index;
     const instance_set* placed_set = std::holds_alternative<const instance_set*>(source) ? std::get<const instance_set*>(source) : nullptr;
     if (placed_set && placed_ && placed_set->placed()) {
-        if (const std::optional<buffer_handle> placed = placed_->buffer_of(*placed_set)) {
+        const instance_set::storage at = placed_set->settled();
+        if (const std::optional<buffer_handle> placed = placed_->buffer_of(at.block)) {
             // Placed: the frame's region of the set's own block, read where the application wrote it.
             if (!copy.borrowed) release(copy.state);
-            const instance_set::storage at = placed_set->settled();
             copy.state = *placed;
             copy.borrowed = true;
             copy.capacity = at.capacity;

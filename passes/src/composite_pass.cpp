@@ -5,13 +5,6 @@
 
 namespace pace {
 
-namespace {
-
-constexpr std::array<glm::vec3, 3> corners = {{{-1, -1, 0}, {3, -1, 0}, {-1, 3, 0}}};
-constexpr std::array<std::uint32_t, 3> indices = {0, 1, 2};
-
-}  // namespace
-
 result<std::unique_ptr<composite_pass>> composite_pass::create(backend& b, mode m, std::uint32_t count, std::uint32_t width,
                                                                std::uint32_t height, std::string name) {
     if (count == 0 || count > 64)
@@ -53,9 +46,9 @@ result<std::unique_ptr<composite_pass>> composite_pass::create(backend& b, mode 
                              .depth_test = m == mode::depth,
                              .depth_write = m == mode::depth},
                 .vertices = {.name = which + ".triangle", .kind = buffer_kind::vertex, .usage = buffer_usage::static_write_only,
-                             .initial_data = std::as_bytes(std::span(corners))},
+                             .initial_data = std::as_bytes(std::span(fullscreen_corners))},
                 .indices = {.name = which + ".indices", .kind = buffer_kind::index, .usage = buffer_usage::static_write_only,
-                            .initial_data = std::as_bytes(std::span(indices))},
+                            .initial_data = std::as_bytes(std::span(fullscreen_indices))},
                 .parameters = params});
         if (!drawable) {
             (void)b.destroy(*color);
@@ -133,7 +126,7 @@ void composite_pass::encode(frame_context& ctx) {
     for (const layer& l : layers_) {
         const tile_rect& r = rects_[&l - layers_.data()];
         s.set_viewport({.x = std::int32_t(r.x), .y = std::int32_t(r.y), .width = std::int32_t(r.width), .height = std::int32_t(r.height)});
-        l.drawable.draw(s, ctx, std::uint32_t(indices.size()), 1);
+        l.drawable.draw(s, ctx, std::uint32_t(fullscreen_indices.size()), 1);
     }
     s.end_pass({});
 }

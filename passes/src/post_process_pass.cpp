@@ -4,14 +4,6 @@
 
 namespace pace {
 
-namespace {
-
-// One triangle over the whole screen (clip space), counter-clockwise; no diagonal seam.
-constexpr std::array<glm::vec3, 3> corners = {{{-1, -1, 0}, {3, -1, 0}, {-1, 3, 0}}};
-constexpr std::array<std::uint32_t, 3> indices = {0, 1, 2};
-
-}  // namespace
-
 result<std::unique_ptr<post_process_pass>> post_process_pass::create(backend& b, texture_handle source,
                                                                      const settings& s, std::string name) {
     if (!(s.exposure > 0.0f)) return make_error(log_code::invalid_argument, "post pass '" + name + "': exposure must be > 0");
@@ -30,9 +22,9 @@ result<std::unique_ptr<post_process_pass>> post_process_pass::create(backend& b,
                              .depth_test = false,
                              .depth_write = false},
                 .vertices = {.name = name + ".triangle", .kind = buffer_kind::vertex, .usage = buffer_usage::static_write_only,
-                             .initial_data = std::as_bytes(std::span(corners))},
+                             .initial_data = std::as_bytes(std::span(fullscreen_corners))},
                 .indices = {.name = name + ".indices", .kind = buffer_kind::index, .usage = buffer_usage::static_write_only,
-                            .initial_data = std::as_bytes(std::span(indices))},
+                            .initial_data = std::as_bytes(std::span(fullscreen_indices))},
                 .parameters = params});
     };
     auto effect = make(1.0f);
@@ -56,7 +48,7 @@ void post_process_pass::draw(frame_context& ctx, const pass_drawable& with) {
     const glm::uvec2 size = extent(ctx);
     s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(size.x), .height = std::int32_t(size.y)});
     set_pass_camera(s, camera{}, glm::vec4(0.0f, 0.0f, float(size.x), float(size.y)));
-    with.draw(s, ctx, std::uint32_t(indices.size()), 1);
+    with.draw(s, ctx, std::uint32_t(fullscreen_indices.size()), 1);
     s.end_pass({});
 }
 

@@ -30,8 +30,9 @@ public:
     // Frame `frame` is next: each set's region is frame % regions(); blocks released before the
     // frame before it are destroyed.
     void next_frame(std::uint64_t frame);
-    // The buffer holding the block of a placed set; none for a set that is not here.
-    std::optional<buffer_handle> buffer_of(const instance_set& set) const;
+    // The buffer holding a placed set's block (instance_set::settled().block); none for a block
+    // that is not here.
+    std::optional<buffer_handle> buffer_of(const std::byte* block) const;
 
     std::uint32_t regions() const override { return regions_; }
     result<std::byte*> allocate(std::size_t bytes) override;

@@ -5,6 +5,7 @@
 // its transforms in the frame's instance buffer, and its camera as the pass constants.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <span>
 
@@ -13,6 +14,11 @@
 #include "pace/render_pass.hpp"
 
 namespace pace {
+
+// One triangle over the whole viewport (clip space), counter-clockwise, no diagonal seam: what
+// the post-process and composite passes draw.
+inline constexpr std::array<glm::vec3, 3> fullscreen_corners = {{{-1, -1, 0}, {3, -1, 0}, {-1, 3, 0}}};
+inline constexpr std::array<std::uint32_t, 3> fullscreen_indices = {0, 1, 2};
 
 class pass_drawable {
 public:
