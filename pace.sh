@@ -7,7 +7,7 @@ PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev li
           libbenchmark-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev
           libgl-dev libegl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libglfw3-dev
           libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
-          glslang-tools glslang-dev xvfb xauth)
+          glslang-tools glslang-dev xvfb xauth libopenmpi-dev openmpi-bin)
 FUZZ_PACKAGES=(clang libclang-rt-dev)
 FUZZERS=(obj_text obj_file config stream_text stream_binary image capture gltf)
 JOBS=$(nproc 2>/dev/null || echo 2)

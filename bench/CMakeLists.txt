@@ -5,6 +5,11 @@ if(PACE_BUILD_BENCH)
                           pacemark/measure.cpp pacemark/devices.cpp pacemark/soak.cpp pacemark/sweep.cpp pacemark/svg_plot.cpp pacemark/trace.cpp)
   target_link_libraries(pacemark PRIVATE pace_scenes pace_gl pace_vk pace_baselines pace_compare pace_capture
                       nlohmann_json::nlohmann_json)
+  if(PACE_HAVE_MPI)
+    target_sources(pacemark PRIVATE pacemark/distributed.cpp)
+    target_link_libraries(pacemark PRIVATE pace_distributed)
+    target_compile_definitions(pacemark PRIVATE PACE_HAVE_MPI)
+  endif()
 endif()
 
 # Micro-benchmarks (Google Benchmark): build/bin/pace-microbench. Measurements, not tests.

@@ -19,6 +19,9 @@
 #include "pace/scenes/pacemark_scene.hpp"
 #include "report.hpp"
 #include "devices.hpp"
+#ifdef PACE_HAVE_MPI
+#include "distributed.hpp"
+#endif
 #include "soak.hpp"
 #include "sweep.hpp"
 #include "trace.hpp"
@@ -150,6 +153,14 @@ int main(int argc, char** argv) {
     const tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
                                       std::max<std::size_t>(o.threads, std::size_t(tbb::info::default_concurrency())));
     if (o.soak_minutes > 0) return run_soak(o);
+    if (!o.distributed.empty()) {
+#ifdef PACE_HAVE_MPI
+        return run_distributed(o, argc, argv);
+#else
+        std::fprintf(stderr, "pacemark: --distributed needs Pace built with MPI (Debian: libopenmpi-dev); this build has none\n");
+        return 1;
+#endif
+    }
     if (o.devices > 1) return run_devices(o);
     if (o.compare) return run_compare(o);
     if (!o.sweep_key.empty()) {

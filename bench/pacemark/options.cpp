@@ -114,6 +114,16 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --split HOW         with --devices: sort-last (default: each device a slab of the grid,
                       the frames depth-composited) or sort-first (each a column of the
                       frame, culled against it; the tiles put together)
+  --distributed HOW   under mpirun -np N (1 to 16 ranks): each rank draws its share of the
+                      pacemark grid or the crowd scene on its own backend, composited on
+                      rank 0 over MPI: sort-last (slabs of the instances; binary swap, or
+                      direct send where N is not a power of two) or sort-first (columns of
+                      the frame, gathered); frames pipelined; rank 0 also draws the scene
+                      alone, for the ratio and the image the frame must equal (builds with MPI)
+  --timeout SECONDS   with --distributed: every exchange's deadline (default 60); a rank
+                      that does not answer in time is named and the run ends on every rank
+  --fault WHAT        with --distributed, to try the failure paths: RANK:create (its backend
+                      fails), RANK:die@FRAME (killed there) or RANK:hang@FRAME (stops answering)
   --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for
                       the rasterizer, which costs about a millisecond per pass)
   --soak MINUTES      render for MINUTES (or --frames frames, when given, whichever comes
@@ -177,6 +187,31 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                          return v == "sort-last" || v == "sort-first";
                      },
                      "sort-last or sort-first"}},
+        {"--distributed", {[&](const std::string& v) { o.distributed = v; return v == "sort-last" || v == "sort-first"; },
+                           "sort-last or sort-first"}},
+        {"--timeout", {[&](const std::string& v) {
+                           char* end = nullptr;
+                           o.timeout_s = std::strtod(v.c_str(), &end);
+                           return !v.empty() && end == v.c_str() + v.size() && o.timeout_s >= 0.1 && o.timeout_s <= 3600;
+                       },
+                       "seconds, from 0.1 to 3600"}},
+        {"--fault", {[&](const std::string& v) {
+                         // RANK:create, RANK:die@FRAME or RANK:hang@FRAME
+                         const std::size_t colon = v.find(':');
+                         std::uint32_t r = 0;
+                         if (colon == std::string::npos || !parse_u32(v.substr(0, colon), r, 0) || r >= 16) return false;
+                         o.fault_rank = int(r);
+                         const std::string what = v.substr(colon + 1);
+                         if (what == "create") return o.fault_kind = what, true;
+                         const std::size_t at = what.find('@');
+                         if (at == std::string::npos) return false;
+                         o.fault_kind = what.substr(0, at);
+                         std::uint32_t f = 0;
+                         if (!parse_u32(what.substr(at + 1), f, 0)) return false;
+                         o.fault_frame = f;
+                         return o.fault_kind == "die" || o.fault_kind == "hang";
+                     },
+                     "RANK:create, RANK:die@FRAME or RANK:hang@FRAME"}},
         {"--warmup", {[&](const std::string& v) { return parse_u32(v, o.warmup, 0); }, "a non-negative integer"}},
         {"--size", {[&](const std::string& v) { return parse_size(v, o.width, o.height); }, size_expected}},
         {"--scene", {[&](const std::string& v) { o.scene = v; return v == "pacemark" || v == "showcase" || v == "crowd"; },
@@ -285,6 +320,15 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
         return {std::nullopt, "flag '--devices' draws the pacemark grid on several devices (each on its own render thread); drop "
                               "--scene, --compare, --mode, --sweep, --soak, --pipeline, --capture, --trace, --culling, "
                               "--resubmit, --precompiled and backend lists"};
+    if (!o.distributed.empty() && (o.devices > 1 || o.scene == "showcase" || o.compare || o.mode != "pace" ||
+                                   !o.sweep_key.empty() || o.soak_minutes > 0 || o.backend.find(',') != std::string::npos ||
+                                   o.pipeline != "serial" || !o.capture.empty() || !o.trace.empty() || o.culling != "cpu" ||
+                                   o.resubmit || o.precompiled))
+        return {std::nullopt, "flag '--distributed' draws the pacemark grid or the crowd scene over MPI ranks; drop "
+                              "--devices, --compare, --mode, --sweep, --soak, --pipeline, --capture, --trace, --culling, "
+                              "--resubmit, --precompiled, backend lists and --scene showcase"};
+    if (o.distributed.empty() && o.fault_rank >= 0)
+        return {std::nullopt, "flag '--fault' injects a failure into a distributed run: add '--distributed sort-last|sort-first'"};
     if (o.occlusion && o.culling != "gpu")
         return {std::nullopt, "flag '--occlusion on' culls the GPU-culled sets: it needs --culling gpu"};
     if (o.backend.find(',') != std::string::npos && (o.compare || o.mode != "pace" || !o.out.empty()))

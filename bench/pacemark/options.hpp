@@ -51,6 +51,11 @@ struct options {
     std::uint32_t devices = 1;    // --devices N: the grid drawn by N devices, composited (devices.hpp)
     std::string split = "sort-last";  // --split: how the devices share the frame
     bool split_given = false;
+    std::string distributed;          // --distributed sort-last|sort-first: over MPI (distributed.hpp)
+    double timeout_s = 60.0;          // --timeout: the deadline of every exchange between ranks
+    int fault_rank = -1;              // --fault RANK:create|die@F|hang@F: a failure injected on RANK
+    std::string fault_kind;
+    std::uint64_t fault_frame = 0;
     std::uint32_t intermediary = 0;   // jobs per intermediary submission; 0 = the frame goes whole
     std::string pipeline = "serial";  // serial | threaded (a render thread executes the streams)
     bool list_backends = false;

@@ -32,6 +32,10 @@ enum class log_level : std::uint8_t { debug, info, warning, error };
     X(capture_format)                                                                         \
     X(capture_data_range)                                                                     \
     X(capture_reference)                                                                      \
+    /* Work shared between processes (distributed/): no answer from a peer in time, a peer */ \
+    /* that reported a failure. */                                                            \
+    X(timed_out)                                                                              \
+    X(peer_failed)                                                                            \
     /* The validating layer's checks (validating_backend.hpp), one code each. */              \
     X(validate_texture_size)                                                                  \
     X(validate_texture_data)                                                                  \
