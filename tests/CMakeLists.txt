@@ -175,6 +175,52 @@ gtest_discover_tests(pace_window_tests
   PROPERTIES LABELS window RUN_SERIAL TRUE
   DISCOVERY_TIMEOUT 60)
 
+# Frames over MPI ranks (label distributed; built when CMake finds MPI): the composited frame
+# equals one rank's and the in-process devices' to the bit, for 2, 3 and 4 ranks, both splits, gl
+# and vk, the Pacemark grid and the crowd; the compositor on hard layers; failures named.
+if(TARGET pacemark AND PACE_HAVE_MPI)
+  add_executable(pace_composite_ranks distributed/composite_ranks.cpp)
+  target_link_libraries(pace_composite_ranks PRIVATE pace_distributed)
+  # mpirun refuses root unless told; CI's containers run as root.
+  set(MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+              OMPI_MCA_btl_vader_single_copy_mechanism=none VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation)
+  set(MPI_OUT ${CMAKE_CURRENT_BINARY_DIR}/distributed)
+  foreach(n 2 3 4 5)
+    add_test(NAME distributed.compositor.ranks${n}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} $<TARGET_FILE:pace_composite_ranks>)
+    set_tests_properties(distributed.compositor.ranks${n} PROPERTIES LABELS distributed ENVIRONMENT "${MPI_ENV}" TIMEOUT 120)
+  endforeach()
+  foreach(backend gl vk)
+    foreach(split sort-last sort-first)
+      foreach(n 2 3 4)
+        add_test(NAME distributed.pacemark.${backend}.${split}.ranks${n}
+                 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/distributed/frames.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:pacemark>
+                         ${MPI_OUT}/pacemark-${backend}-${split}-${n} ${n} ${split} ${backend}
+                         --frames 3 --warmup 1 --size 320x180 --instances 8000)
+        add_test(NAME distributed.crowd.${backend}.${split}.ranks${n}
+                 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/distributed/frames.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:pacemark>
+                         ${MPI_OUT}/crowd-${backend}-${split}-${n} ${n} ${split} ${backend}
+                         --scene crowd --instances 2000 --frames 2 --warmup 3 --size 320x180)
+        set_tests_properties(distributed.pacemark.${backend}.${split}.ranks${n} distributed.crowd.${backend}.${split}.ranks${n}
+                             PROPERTIES LABELS distributed ENVIRONMENT "${MPI_ENV}" TIMEOUT 300)
+      endforeach()
+    endforeach()
+  endforeach()
+  # Faults: a rank whose backend fails, one killed mid-run, one that stops answering. Each run
+  # ends on every rank, with the rank named; none hangs (the timeout is 2 s).
+  set(EXPECT_MPI ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+  set(FAULT_RUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 $<TARGET_FILE:pacemark> --distributed sort-last
+                --frames 5 --warmup 1 --size 160x90 --instances 2000 --quiet --timeout 2)
+  add_test(NAME distributed.fault.create COMMAND ${EXPECT_MPI} 1 "rank 0: the run ends: rank 1: backend 'gl' not created"
+           ${FAULT_RUN} --fault 1:create)
+  add_test(NAME distributed.fault.die COMMAND ${EXPECT_MPI} 137 "process rank 2 with PID"
+           ${FAULT_RUN} --fault 2:die@3)
+  add_test(NAME distributed.fault.hang COMMAND ${EXPECT_MPI} 1 "no answer within 2.0 s from rank 2"
+           ${FAULT_RUN} --fault 2:hang@3)
+  set_tests_properties(distributed.fault.create distributed.fault.die distributed.fault.hang
+                       PROPERTIES LABELS distributed ENVIRONMENT "${MPI_ENV}" TIMEOUT 60)
+endif()
+
 # The pacemark command line: exit codes and messages for good and bad input.
 if(TARGET pacemark)
   set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
@@ -281,8 +327,18 @@ if(TARGET pacemark)
                     --backend null --instances 8000 --frames 3 --warmup 0)
   pacemark_cli_test(devices_split_needs_devices 2 "flag '--split' shares the frame between devices: add '--devices N'"
                     --split sort-first)
-  pacemark_cli_test(devices_grid_only 2 "flag '--devices' draws the pacemark grid on several devices"
-                    --devices 2 --scene crowd)
+  pacemark_cli_test(devices_not_showcase 2 "flag '--devices' draws the pacemark grid or the crowd scene on several devices"
+                    --devices 2 --scene showcase)
+  pacemark_gl_cli_test(devices_crowd 0 "image equal to one device's"
+                       --devices 2 --scene crowd --instances 500 --frames 2 --warmup 0 --size 160x90)
+  pacemark_cli_test(distributed_bad_split 2 "flag '--distributed' expects sort-last or sort-first, got 'sideways'"
+                    --distributed sideways)
+  pacemark_cli_test(distributed_not_showcase 2 "flag '--distributed' draws the pacemark grid or the crowd scene over MPI"
+                    --distributed sort-last --scene showcase)
+  pacemark_cli_test(fault_needs_distributed 2 "flag '--fault' injects a failure into a distributed run"
+                    --fault 1:create)
+  pacemark_cli_test(fault_bad 2 "flag '--fault' expects RANK:create, RANK:die@FRAME or RANK:hang@FRAME, got '1:explode'"
+                    --distributed sort-last --fault 1:explode)
   pacemark_cli_test(devices_bad_count 2 "flag '--devices' expects 1 to 16, got '17'" --devices 17)
   pacemark_gl_cli_test(devices_sort_last 0 "image equal to one device's"
                        --devices 3 --frames 2 --warmup 0 --size 160x90 --instances 2000)

@@ -29,12 +29,19 @@ struct run_figures {
 
 }  // namespace
 
+scene_config shared_scene(const options& o) {
+    return {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh,
+            .crowd_scene = o.scene == "crowd", .orbit = o.orbit, .lod = o.lod, .lod_pixels = o.lod_pixels,
+            .impostor_views = o.impostor_views, .impostor_elevations = o.impostor_elevations, .animation = o.animation,
+            .show_skeleton = o.show_skeleton, .bake_rate = o.bake_rate, .buildings = o.buildings};
+}
+
 int run_devices(const options& o) {
     const frame_split split = o.split == "sort-first" ? frame_split::sort_first : frame_split::sort_last;
     const backend_options bo{.width = o.width, .height = o.height, .context = o.context, .device = o.device,
                              .validate = o.validate, .gpu_timers = false};
     auto make = [&](std::uint32_t) { return make_backend(o.backend, bo); };
-    const scene_config sc{.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh};
+    const scene_config sc = shared_scene(o);
     auto part = [&](backend& b, const device_share& share) { return make_device_part(b, sc, share); };
     std::unique_ptr<multi_device> runs[2];
     for (int k = 0; k < 2; ++k) {
@@ -79,6 +86,7 @@ int run_devices(const options& o) {
     nlohmann::json report = {
         {"schema", "pace.pacemark.devices/1"},
         {"backend", o.backend},
+        {"scene", o.scene},
         {"split", to_string(split)},
         {"devices", o.devices},
         {"instances", o.instances},

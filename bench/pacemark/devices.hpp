@@ -6,9 +6,14 @@
 #pragma once
 
 #include "options.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::pacemark {
 
 int run_devices(const options& o);
+
+// The scene a share of the frame is drawn of (--devices, --distributed): the pacemark grid or
+// the crowd scene, as the options give it.
+scene_config shared_scene(const options& o);
 
 }  // namespace pace::pacemark

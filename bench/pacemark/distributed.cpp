@@ -14,6 +14,7 @@
 #include "pace/rank_agreement.hpp"
 #include "pace/render_thread.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
+#include "devices.hpp"
 
 namespace pace::pacemark {
 
@@ -43,11 +44,7 @@ result<rank_part> make_part(const options& o, const device_share& share) {
                              .validate = o.validate, .gpu_timers = false};
     auto b = render_thread_backend::create([&] { return make_backend(o.backend, bo); });
     if (!b) return b.err();
-    const scene_config sc{.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh,
-                          .crowd_scene = o.scene == "crowd", .orbit = o.orbit, .lod = o.lod, .lod_pixels = o.lod_pixels,
-                          .impostor_views = o.impostor_views, .impostor_elevations = o.impostor_elevations,
-                          .animation = o.animation, .show_skeleton = o.show_skeleton, .bake_rate = o.bake_rate,
-                          .buildings = o.buildings};
+    const scene_config sc = shared_scene(o);
     auto part = make_device_part(**b, sc, share);
     if (!part) return part.err();
     return rank_part{std::move(*b), std::move(*part)};

@@ -108,7 +108,7 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --occlusion on|off  with --culling gpu: occlusion culling too (default off): instances
                       hidden behind what the frame drew first (the crowd scene's buildings)
                       are not drawn; two passes around a depth pyramid; same image
-  --devices N         the pacemark grid drawn by N devices (1 to 16) in this process, each
+  --devices N         the pacemark grid (or the crowd scene) drawn by N devices (1 to 16) in this process, each
                       a backend on a render thread of its own, composited into one frame;
                       measured beside one device in the same run, the last frames compared
   --split HOW         with --devices: sort-last (default: each device a slab of the grid,
@@ -314,11 +314,11 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
             return {std::nullopt, "flag '" + flag + "' expects " + f->second.second + ", got '" + *value + "'"};
     }
     if (o.split_given && o.devices < 2) return {std::nullopt, "flag '--split' shares the frame between devices: add '--devices N' (N >= 2)"};
-    if (o.devices > 1 && (o.scene != "pacemark" || o.compare || o.mode != "pace" || !o.sweep_key.empty() || o.soak_minutes > 0 ||
+    if (o.devices > 1 && (o.scene == "showcase" || o.compare || o.mode != "pace" || !o.sweep_key.empty() || o.soak_minutes > 0 ||
                           o.backend.find(',') != std::string::npos || o.pipeline != "serial" || !o.capture.empty() ||
                           !o.trace.empty() || o.culling != "cpu" || o.resubmit || o.precompiled))
-        return {std::nullopt, "flag '--devices' draws the pacemark grid on several devices (each on its own render thread); drop "
-                              "--scene, --compare, --mode, --sweep, --soak, --pipeline, --capture, --trace, --culling, "
+        return {std::nullopt, "flag '--devices' draws the pacemark grid or the crowd scene on several devices (each on its own "
+                              "render thread); drop --scene showcase, --compare, --mode, --sweep, --soak, --pipeline, --capture, --trace, --culling, "
                               "--resubmit, --precompiled and backend lists"};
     if (!o.distributed.empty() && (o.devices > 1 || o.scene == "showcase" || o.compare || o.mode != "pace" ||
                                    !o.sweep_key.empty() || o.soak_minutes > 0 || o.backend.find(',') != std::string::npos ||

@@ -207,15 +207,18 @@ status crowd::build(const animated_model& agent) {
 
     // The agents, each from its own hash: position, heading, speed, size, tint, variant, and its
     // walk schedule (8 to 20 seconds walking, 2 to 5 standing) and phase.
-    agents_->reserve(options_.agents);
-    vx_.resize(options_.agents);
-    vz_.resize(options_.agents);
-    walk_steps_.resize(options_.agents);
-    stand_steps_.resize(options_.agents);
-    schedule_offset_.resize(options_.agents);
-    phase_.resize(options_.agents);
-    for (std::uint32_t i = 0; i < options_.agents; ++i) {
-        const std::uint64_t h = mix(i);
+    const std::uint32_t first = std::min(options_.first_agent, options_.agents);
+    const std::uint32_t drawn = options_.drawn_agents ? std::min(options_.drawn_agents, options_.agents - first)
+                                                      : options_.agents - first;
+    agents_->reserve(drawn);
+    vx_.resize(drawn);
+    vz_.resize(drawn);
+    walk_steps_.resize(drawn);
+    stand_steps_.resize(drawn);
+    schedule_offset_.resize(drawn);
+    phase_.resize(drawn);
+    for (std::uint32_t i = 0; i < drawn; ++i) {
+        const std::uint64_t h = mix(first + i);  // agent first + i of the whole crowd
         const float x = (2.0f * unit(mix(h ^ 1)) - 1.0f) * half_, z = (2.0f * unit(mix(h ^ 2)) - 1.0f) * half_;
         const float angle = 2.0f * std::numbers::pi_v<float> * unit(mix(h ^ 3));
         const float speed = 0.8f + 0.8f * unit(mix(h ^ 4));  // units per second

@@ -134,9 +134,9 @@ status scene::build(const scene_config& config) {
     if (share.count == 0 || share.index >= share.count)
         return make_error(log_code::invalid_argument, "pacemark: device " + std::to_string(share.index) + " of " +
                                                           std::to_string(share.count));
-    if (share.count > 1 && (config.crowd_scene || config.showcase))
-        return make_error(log_code::invalid_argument, "pacemark: a share of the frame is drawn of the Pacemark grid only "
-                                                      "(not the crowd scene or the showcase)");
+    if (share.count > 1 && config.showcase)
+        return make_error(log_code::invalid_argument, "pacemark: a share of the frame is drawn of the Pacemark grid or the "
+                                                      "crowd scene (not the showcase)");
     mesh_data data;
     glm::mat4 fit{1.0f};  // places the mesh in a unit cell
     if (config.crowd_scene) return build_crowd(config);
@@ -246,9 +246,22 @@ status scene::build_crowd(const scene_config& config) {
                       .show_skeleton = config.show_skeleton, .bake_rate = config.bake_rate};
     co.buildings = config.buildings;
     if (!config.lod_pixels.empty()) co.lod_pixels = config.lod_pixels;
+    // A share of the frame: sort-last a slab of the agents (by index: they walk, so no slab
+    // stays a place), sort-first the whole crowd culled against and drawn into its columns.
+    const device_share& share = config.share;
+    if (share.count > 1 && share.split == frame_split::sort_last) {
+        co.first_agent = std::uint32_t(std::uint64_t(config.instances) * share.index / share.count);
+        co.drawn_agents = std::uint32_t(std::uint64_t(config.instances) * (share.index + 1) / share.count) - co.first_agent;
+        if (co.drawn_agents == 0)
+            return make_error(log_code::invalid_argument, "pacemark: device " + std::to_string(share.index) + " of " +
+                                                              std::to_string(share.count) + " has none of the " +
+                                                              std::to_string(config.instances) + " agents");
+    }
     auto c = crowd::create(backend_, *db_, *renderer_, co, agent);
     if (!c) return c.err();
     walkers_ = std::move(*c);
+    if (share.count > 1 && share.split == frame_split::sort_first)
+        walkers_->world().scissor = glm::ivec4(share.tile.x, share.tile.y, share.tile.width, share.tile.height);
     side_ = static_cast<std::uint32_t>(2.0f * walkers_->ground_half());
     set_frame(0);
     return {};

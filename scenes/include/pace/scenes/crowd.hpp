@@ -53,6 +53,10 @@ public:
         // N: an N x N grid of buildings over the ground, occluders for occlusion culling (the
         // agents walk through them: there is no collision); 0: none.
         std::uint32_t buildings = 0;
+        // The agents this crowd draws, [first_agent, first_agent + drawn_agents) of `agents`
+        // (a device's or a rank's share, sort-last): each the same agent, from the same hash,
+        // as in the whole crowd, on the whole crowd's ground. 0 drawn: all from first_agent on.
+        std::uint32_t first_agent = 0, drawn_agents = 0;
     };
     // `agent`: the agent's model (feet at y = 0, facing +Z, about 1.8 tall, with normals): a
     // mesh, or a skinned mesh with its skeleton and clips.
