@@ -219,6 +219,15 @@ int run_distributed(const options& o, int& argc, char**& argv) {
     if (rank != 0) return 0;
 
     const bool equal = out.pixels == alone_image.pixels && out.width == alone_image.width;
+    // Where they differ, how much: two surfaces of different ranks at the same depth are decided
+    // by rank here and by draw order in one process (README, "Several machines").
+    std::size_t different = 0;
+    if (out.pixels.size() == alone_image.pixels.size())
+        for (std::size_t i = 0; i < out.pixels.size(); i += 4)
+            different += !std::equal(out.pixels.begin() + std::ptrdiff_t(i), out.pixels.begin() + std::ptrdiff_t(i + 4),
+                                     alone_image.pixels.begin() + std::ptrdiff_t(i));
+    else
+        different = std::size_t(o.width) * o.height;
     const double many = median(frame_ms), one = median(alone_ms);
     const char* how = split == frame_split::sort_first ? "tiles gathered"
                       : is_power_of_two(size)          ? "binary swap"
@@ -236,6 +245,7 @@ int run_distributed(const options& o, int& argc, char**& argv) {
         {"frame_ms", {{"one_rank", one}, {"ranks", many}}},
         {"ratio_to_one_rank", one > 0 ? many / one : 0.0},
         {"image_equal_to_one_rank", equal},
+        {"pixels_different_from_one_rank", different},
     };
     for (int p = 0; p < size; ++p) {
         const rank_figures& r = all[std::size_t(p)];
@@ -248,10 +258,11 @@ int run_distributed(const options& o, int& argc, char**& argv) {
     }
     if (!o.quiet) {
         std::printf("pacemark: %d ranks, %s (%s), %s, %s, %u instances, %ux%u: frame %.2f ms (one rank %.2f ms, ratio %.2f), "
-                    "image %s\n",
+                    "image %s%s\n",
                     size, std::string(to_string(split)).c_str(), how, o.backend.c_str(), o.scene.c_str(), o.instances,
                     o.width, o.height, many, one, one > 0 ? many / one : 0.0,
-                    equal ? "equal to one rank's" : "DIFFERENT from one rank's");
+                    equal ? "equal to one rank's" : "DIFFERENT from one rank's",
+                    equal ? "" : (" in " + std::to_string(different) + " pixels").c_str());
         for (int p = 0; p < size; ++p) {
             const rank_figures& r = all[std::size_t(p)];
             std::printf("  rank %d: render %.2f ms, composite %.2f ms, wait for the slowest %.2f ms, sent %.2f MiB, "

@@ -109,15 +109,17 @@ TEST_P(multi_device_test, a_device_that_cannot_be_made_is_named) {
         [&](backend& b, const device_share& share) { return pacemark::make_device_part(b, config(), share); });
     ASSERT_FALSE(m.ok());
     EXPECT_NE(m.err().message.find("device 2: no such device"), std::string::npos) << m.err().message;
-    auto crowd = multi_device::create(
+    auto showcase = multi_device::create(
         2, frame_split::sort_last, width, height, [&](std::uint32_t k) { return make(k); },
         [&](backend& b, const device_share& share) {
             pacemark::scene_config c = config();
-            c.crowd_scene = true;
+            c.showcase = true;
             return pacemark::make_device_part(b, c, share);
         });
-    ASSERT_FALSE(crowd.ok());
-    EXPECT_NE(crowd.err().message.find("device 0: pacemark: a share of the frame"), std::string::npos) << crowd.err().message;
+    ASSERT_FALSE(showcase.ok());
+    EXPECT_NE(showcase.err().message.find("device 0: pacemark: a share of the frame is drawn of the Pacemark grid or the crowd"),
+              std::string::npos)
+        << showcase.err().message;
 }
 
 INSTANTIATE_TEST_SUITE_P(backends, multi_device_test, ::testing::ValuesIn(headless_cases()),
