@@ -14,12 +14,6 @@ namespace pace::pacemark {
 
 namespace {
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 struct run_figures {
     std::vector<double> frame_ms, composite_ms;
     std::vector<std::vector<double>> device_ms;
@@ -28,6 +22,29 @@ struct run_figures {
 };
 
 }  // namespace
+
+double median_of(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+bool write_outputs(const options& o, const nlohmann::json& report, const image_rgba8& frame) {
+    if (!o.report.empty()) {
+        std::ofstream f(o.report);
+        f << report.dump(2) << "\n";
+        if (!f) {
+            std::fprintf(stderr, "pacemark: cannot write the report '%s'\n", o.report.c_str());
+            return false;
+        }
+    }
+    if (!o.out.empty())
+        if (status s = write_png(frame, o.out); !s) {
+            std::fprintf(stderr, "pacemark: %s\n", s.err().message.c_str());
+            return false;
+        }
+    return true;
+}
 
 scene_config shared_scene(const options& o) {
     return {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh,
@@ -82,7 +99,7 @@ int run_devices(const options& o) {
                                  std::chrono::duration<double>(clock::now() - start).count());
             }
     const bool equal = figures[0].last.colour == figures[1].last.colour;
-    const double one = median(figures[0].frame_ms), many = median(figures[1].frame_ms);
+    const double one = median_of(figures[0].frame_ms), many = median_of(figures[1].frame_ms);
     nlohmann::json report = {
         {"schema", "pace.pacemark.devices/1"},
         {"backend", o.backend},
@@ -94,34 +111,22 @@ int run_devices(const options& o) {
         {"frames", o.frames},
         {"frame_ms", {{"one_device", one}, {"devices", many}}},
         {"ratio_to_one_device", one > 0 ? many / one : 0.0},
-        {"composite_ms", median(figures[1].composite_ms)},
+        {"composite_ms", median_of(figures[1].composite_ms)},
         {"bytes_per_frame", figures[1].bytes},
         {"image_equal_to_one_device", equal},
     };
     for (std::size_t d = 0; d < figures[1].device_ms.size(); ++d)
-        report["device_ms"].push_back(median(figures[1].device_ms[d]));
+        report["device_ms"].push_back(median_of(figures[1].device_ms[d]));
     if (!o.quiet) {
         std::printf("pacemark: %u devices, %s, %s, %u instances, %ux%u: frame %.2f ms (one device %.2f ms, ratio %.2f), "
                     "composite %.2f ms, %.1f MiB read back a frame, image %s\n",
                     o.devices, std::string(to_string(split)).c_str(), o.backend.c_str(), o.instances, o.width, o.height, many,
-                    one, one > 0 ? many / one : 0.0, median(figures[1].composite_ms), double(figures[1].bytes) / (1 << 20),
+                    one, one > 0 ? many / one : 0.0, median_of(figures[1].composite_ms), double(figures[1].bytes) / (1 << 20),
                     equal ? "equal to one device's" : "DIFFERENT from one device's");
         for (std::size_t d = 0; d < figures[1].device_ms.size(); ++d)
-            std::printf("  device %zu: its pixels after %.2f ms\n", d, median(figures[1].device_ms[d]));
+            std::printf("  device %zu: its pixels after %.2f ms\n", d, median_of(figures[1].device_ms[d]));
     }
-    if (!o.report.empty()) {
-        std::ofstream f(o.report);
-        f << report.dump(2) << "\n";
-        if (!f) {
-            std::fprintf(stderr, "pacemark: cannot write the report '%s'\n", o.report.c_str());
-            return 1;
-        }
-    }
-    if (!o.out.empty())
-        if (status s = write_png(figures[1].last.image(), o.out); !s) {
-            std::fprintf(stderr, "pacemark: %s\n", s.err().message.c_str());
-            return 1;
-        }
+    if (!write_outputs(o, report, figures[1].last.image())) return 1;
     return equal ? 0 : 1;
 }
 

@@ -6,6 +6,10 @@
 #pragma once
 
 #include "options.hpp"
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "pace/image.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::pacemark {
@@ -15,5 +19,10 @@ int run_devices(const options& o);
 // The scene a share of the frame is drawn of (--devices, --distributed): the pacemark grid or
 // the crowd scene, as the options give it.
 scene_config shared_scene(const options& o);
+
+// What both write at the end: the report (--report) and the composited frame (--out); false,
+// with the message on stderr, when either cannot be written.
+bool write_outputs(const options& o, const nlohmann::json& report, const image_rgba8& frame);
+double median_of(std::vector<double> v);
 
 }  // namespace pace::pacemark

@@ -24,12 +24,6 @@ using clock = std::chrono::steady_clock;
 
 double ms_since(clock::time_point t) { return std::chrono::duration<double, std::milli>(clock::now() - t).count(); }
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 // Message kinds outside a frame's (mpi_compositor uses 1..12; kind 0 is a frame's agreement).
 constexpr int setup_kind = 13, block_kind = 14, figures_kind = 15;
 
@@ -205,7 +199,7 @@ int run_distributed(const options& o, int& argc, char**& argv) {
     }
 
     // Every rank's figures to rank 0.
-    const rank_figures own{median(render_ms), median(composite_ms), median(wait_ms), sent, received};
+    const rank_figures own{median_of(render_ms), median_of(composite_ms), median_of(wait_ms), sent, received};
     std::vector<rank_figures> all(static_cast<std::size_t>(size));
     all[std::size_t(rank)] = own;
     if (rank == 0) {
@@ -228,7 +222,7 @@ int run_distributed(const options& o, int& argc, char**& argv) {
                                      alone_image.pixels.begin() + std::ptrdiff_t(i));
     else
         different = std::size_t(o.width) * o.height;
-    const double many = median(frame_ms), one = median(alone_ms);
+    const double many = median_of(frame_ms), one = median_of(alone_ms);
     const char* how = split == frame_split::sort_first ? "tiles gathered"
                       : is_power_of_two(size)          ? "binary swap"
                                                        : "direct send";
@@ -270,19 +264,7 @@ int run_distributed(const options& o, int& argc, char**& argv) {
                         p, r.render_ms, r.composite_ms, r.wait_ms, r.bytes_sent / (1 << 20), r.bytes_received / (1 << 20));
         }
     }
-    if (!o.report.empty()) {
-        std::ofstream f(o.report);
-        f << report.dump(2) << "\n";
-        if (!f) {
-            std::fprintf(stderr, "pacemark: cannot write the report '%s'\n", o.report.c_str());
-            return 1;
-        }
-    }
-    if (!o.out.empty())
-        if (status s = write_png(out, o.out); !s) {
-            std::fprintf(stderr, "pacemark: %s\n", s.err().message.c_str());
-            return 1;
-        }
+    if (!write_outputs(o, report, out)) return 1;
     return equal ? 0 : 1;
 }
 

@@ -19,27 +19,19 @@ std::string mpi_message(int code) {
 
 }  // namespace
 
-status mpi_exchange::send(const void* data, std::size_t bytes, int to, int tag) {
+status mpi_exchange::post(void* data, std::size_t bytes, int peer, int tag, bool is_send) {
+    const char* way = is_send ? "to" : "from";
     if (bytes > std::size_t(INT_MAX))
-        return make_error(log_code::input_too_large, "MPI: a message of " + std::to_string(bytes) + " bytes to rank " +
-                                                         std::to_string(to) + " (at most 2^31 - 1)");
+        return make_error(log_code::input_too_large, "MPI: a message of " + std::to_string(bytes) + " bytes " + way + " rank " +
+                                                         std::to_string(peer) + " (at most 2^31 - 1)");
     MPI_Request r = MPI_REQUEST_NULL;
-    if (int e = MPI_Isend(data, int(bytes), MPI_BYTE, to, tag, comm_, &r); e != MPI_SUCCESS)
-        return make_error(log_code::io_error, "MPI: send to rank " + std::to_string(to) + ": " + mpi_message(e));
+    const int e = is_send ? MPI_Isend(data, int(bytes), MPI_BYTE, peer, tag, comm_, &r)
+                          : MPI_Irecv(data, int(bytes), MPI_BYTE, peer, tag, comm_, &r);
+    if (e != MPI_SUCCESS)
+        return make_error(log_code::io_error, std::string("MPI: ") + (is_send ? "send" : "receive") + " " + way + " rank " +
+                                                  std::to_string(peer) + ": " + mpi_message(e));
     requests_.push_back(r);
-    posted_.push_back({to, true, bytes});
-    return {};
-}
-
-status mpi_exchange::receive(void* data, std::size_t bytes, int from, int tag) {
-    if (bytes > std::size_t(INT_MAX))
-        return make_error(log_code::input_too_large, "MPI: a message of " + std::to_string(bytes) + " bytes from rank " +
-                                                         std::to_string(from) + " (at most 2^31 - 1)");
-    MPI_Request r = MPI_REQUEST_NULL;
-    if (int e = MPI_Irecv(data, int(bytes), MPI_BYTE, from, tag, comm_, &r); e != MPI_SUCCESS)
-        return make_error(log_code::io_error, "MPI: receive from rank " + std::to_string(from) + ": " + mpi_message(e));
-    requests_.push_back(r);
-    posted_.push_back({from, false, bytes});
+    posted_.push_back({peer, is_send, bytes});
     return {};
 }
 

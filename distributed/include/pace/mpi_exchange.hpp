@@ -26,8 +26,10 @@ public:
     mpi_exchange(MPI_Comm comm, std::chrono::milliseconds timeout) : comm_(comm), timeout_(timeout) {}
 
     // Posts a send or a receive of `bytes` (at most 2^31 - 1 each); nothing waits until wait().
-    status send(const void* data, std::size_t bytes, int to, int tag);
-    status receive(void* data, std::size_t bytes, int from, int tag);
+    status send(const void* data, std::size_t bytes, int to, int tag) {
+        return post(const_cast<void*>(data), bytes, to, tag, true);  // MPI_Isend only reads it
+    }
+    status receive(void* data, std::size_t bytes, int from, int tag) { return post(data, bytes, from, tag, false); }
     template <class T>
     status send(std::span<const T> data, int to, int tag) { return send(data.data(), data.size_bytes(), to, tag); }
     template <class T>
@@ -45,6 +47,7 @@ public:
     MPI_Comm comm() const { return comm_; }
 
 private:
+    status post(void* data, std::size_t bytes, int peer, int tag, bool is_send);
     struct posted {
         int peer;
         bool is_send;
