@@ -11,8 +11,9 @@ OUT=${1:-docs/results}
 P=build/bin/pacemark
 command -v mpirun > /dev/null || { echo "bench/distributed.sh: mpirun not found (./pace.sh deps installs OpenMPI)" >&2; exit 1; }
 [ -x "$P" ] || { echo "bench/distributed.sh: build first (./pace.sh build)" >&2; exit 1; }
-# mpirun refuses root unless told; shared memory without ptrace-based single copy.
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl_vader_single_copy_mechanism=none
+# mpirun refuses root unless told. Shared memory keeps Open MPI's single copy (CMA) where the
+# machine allows it: without it (the tests' setting, for containers) a frame's swap takes 2.5x longer.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$OUT"
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT

@@ -189,19 +189,20 @@ status gl_device::finish() {
     return {};
 }
 
-result<image_rgba8> gl_device::read_pixels(render_target_handle target) {
+status gl_device::read_pixels_into(render_target_handle target, image_rgba8& into) {
     bind_context();
     const gl_target* t = target.valid() ? target_of(target) : &default_target_;
     if (!t) return make_error(targets_.state(target) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
                               "read_pixels: render target handle is not live");
     if (!t->color.valid()) return make_error(log_code::invalid_argument, "read_pixels: the target is depth-only");
-    image_rgba8 img{t->width, t->height, std::vector<std::uint8_t>(std::size_t(t->width) * t->height * 4)};
+    into.width = t->width, into.height = t->height;
+    into.pixels.resize(std::size_t(t->width) * t->height * 4);
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, t->read_fbo());
     gl_.NamedFramebufferReadBuffer(t->read_fbo(), GL_COLOR_ATTACHMENT0);
     // Rows come back bottom row first: Pace's memory order (clip-space y = -1 at row 0).
-    gl_.ReadPixels(0, 0, GLsizei(t->width), GLsizei(t->height), GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
+    gl_.ReadPixels(0, 0, GLsizei(t->width), GLsizei(t->height), GL_RGBA, GL_UNSIGNED_BYTE, into.pixels.data());
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    return img;
+    return {};
 }
 
 std::vector<std::string> probe_contexts() {

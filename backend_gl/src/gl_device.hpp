@@ -138,8 +138,9 @@ public:
     status execute(const command_stream& stream) override;
     status execute_part(const command_stream& part) override;
     status finish() override;
-    result<image_rgba8> read_pixels(render_target_handle target) override;
+    status read_pixels_into(render_target_handle target, image_rgba8& into) override;
     result<std::vector<std::byte>> read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) override;
+    status read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) override;
     extent2d default_target_size() const override { return {default_target_.width, default_target_.height}; }
     status resize(std::uint32_t width, std::uint32_t height) override;
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }

@@ -137,18 +137,27 @@ status gl_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span
 }
 
 result<std::vector<std::byte>> gl_device::read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
-    bind_context();
     gl_buffer* b = buffers_.get(h);
     if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
     auto range = read_range(b->name, b->size, offset, size);
     if (!range) return range.err();
-    const std::uint64_t n = *range;
-    std::vector<std::byte> out(n);
-    if (n == 0) return out;
+    std::vector<std::byte> out(*range);
+    if (status s = read_buffer_into(h, offset, out); !s) return s.err();
+    return out;
+}
+
+status gl_device::read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) {
+    bind_context();
+    gl_buffer* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
+    if (into.empty()) return {};
+    auto range = read_range(b->name, b->size, offset, into.size());
+    if (!range) return range.err();
     // Shader writes reach glGetBufferSubData only after a barrier for buffer updates.
     gl_.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    gl_.GetNamedBufferSubData(b->storage.buffer, GLintptr(b->storage.offset + ring_base(*b) + offset), GLsizeiptr(n), out.data());
-    return out;
+    gl_.GetNamedBufferSubData(b->storage.buffer, GLintptr(b->storage.offset + ring_base(*b) + offset), GLsizeiptr(into.size()),
+                              into.data());
+    return {};
 }
 
 result<std::span<std::byte>> gl_device::map_buffer(buffer_handle h) {

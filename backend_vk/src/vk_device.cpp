@@ -227,6 +227,7 @@ vk_device::~vk_device() {
         free_buffer(f.staging);
         for (vk_buffer& r : f.retired_staging) free_buffer(r);
     }
+    free_buffer(readback_);
     for (vk_pipeline_object& p : pipeline_objects_) {
         for (auto& [k, v] : p.variants) vkDestroyPipeline(device_handle_, v, nullptr);
         if (p.compute) vkDestroyPipeline(device_handle_, p.compute, nullptr);
@@ -292,7 +293,7 @@ status vk_device::finish() {
     return {};
 }
 
-result<image_rgba8> vk_device::read_pixels(render_target_handle target) {
+status vk_device::read_pixels_into(render_target_handle target, image_rgba8& into) {
     vk_target* t = target_of(target);
     if (!t) return make_error(targets_.state(target) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
                               "read_pixels: render target handle is not live");
@@ -301,8 +302,7 @@ result<image_rgba8> vk_device::read_pixels(render_target_handle target) {
     if (!color) return make_error(log_code::stale_handle, "read_pixels: the target's colour image is gone");
     if (status s = finish(); !s) return s.err();
     const VkDeviceSize bytes = VkDeviceSize(t->width) * t->height * 4;
-    auto staging = make_buffer("pace.readback", bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    auto staging = readback_buffer(bytes);
     if (!staging) return staging.err();
     const VkImageLayout was = color->layout == VK_IMAGE_LAYOUT_UNDEFINED ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
                                                                         : color->layout;
@@ -310,14 +310,25 @@ result<image_rgba8> vk_device::read_pixels(render_target_handle target) {
         transition(cmd, *color, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
         // Row 0 of the image is framebuffer y = 0, clip-space y = -1: Pace's memory order as is.
         const VkBufferImageCopy region{0, 0, 0, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, {0, 0, 0}, {t->width, t->height, 1}};
-        vkCmdCopyImageToBuffer(cmd, color->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging->buffer, 1, &region);
+        vkCmdCopyImageToBuffer(cmd, color->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, (*staging)->buffer, 1, &region);
         transition(cmd, *color, was);
     });
-    image_rgba8 img{t->width, t->height, std::vector<std::uint8_t>(bytes)};
-    if (s) std::memcpy(img.pixels.data(), staging->memory.mapped, bytes);
-    free_buffer(*staging);
-    if (!s) return s.err();
-    return img;
+    if (s) {
+        into.width = t->width, into.height = t->height;
+        into.pixels.resize(bytes);
+        std::memcpy(into.pixels.data(), (*staging)->memory.mapped, bytes);
+    }
+    return s;
+}
+
+result<vk_buffer*> vk_device::readback_buffer(VkDeviceSize bytes) {
+    if (readback_.buffer && readback_.size >= bytes) return &readback_;
+    free_buffer(readback_);
+    auto made = make_buffer("pace.readback", bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!made) return made.err();
+    readback_ = std::move(*made);
+    return &readback_;
 }
 
 result<std::vector<std::byte>> vk_device::read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
@@ -325,25 +336,31 @@ result<std::vector<std::byte>> vk_device::read_buffer(buffer_handle h, std::uint
     if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
     auto range = read_range(b->name, b->size, offset, size);
     if (!range) return range.err();
-    const std::uint64_t n = *range;
-    if (status s = finish(); !s) return s.err();
-    std::vector<std::byte> out(n);
-    if (n == 0) return out;
+    std::vector<std::byte> out(*range);
+    if (status s = read_buffer_into(h, offset, out); !s) return s.err();
+    return out;
+}
+
+status vk_device::read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) {
+    vk_buffer* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
+    auto range = read_range(b->name, b->size, offset, into.size());
+    if (!range) return range.err();
+    const std::uint64_t n = into.size();
+    if (status s = finish(); !s) return s;
+    if (n == 0) return {};
     if (b->memory.mapped) {  // host-visible: the device's writes are there once it is idle
-        std::memcpy(out.data(), b->memory.mapped + ring_base(*b) + offset, n);
-        return out;
+        std::memcpy(into.data(), b->memory.mapped + ring_base(*b) + offset, n);
+        return {};
     }
-    auto staging = make_buffer(b->name + ".readback", n, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    auto staging = readback_buffer(n);
     if (!staging) return staging.err();
     const status s = submit_now([&](VkCommandBuffer cmd) {
         const VkBufferCopy region{offset, 0, n};
-        vkCmdCopyBuffer(cmd, b->buffer, staging->buffer, 1, &region);
+        vkCmdCopyBuffer(cmd, b->buffer, (*staging)->buffer, 1, &region);
     });
-    if (s) std::memcpy(out.data(), staging->memory.mapped, n);
-    free_buffer(*staging);
-    if (!s) return s.err();
-    return out;
+    if (s) std::memcpy(into.data(), (*staging)->memory.mapped, n);
+    return s;
 }
 
 backend_counters vk_device::counters() const {

@@ -156,8 +156,9 @@ public:
     status execute(const command_stream& stream) override;
     status execute_part(const command_stream& part) override;
     status finish() override;
-    result<image_rgba8> read_pixels(render_target_handle target) override;
+    status read_pixels_into(render_target_handle target, image_rgba8& into) override;
     result<std::vector<std::byte>> read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) override;
+    status read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) override;
     extent2d default_target_size() const override { return {default_target_.width, default_target_.height}; }
     status resize(std::uint32_t width, std::uint32_t height) override;
     std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
@@ -188,6 +189,10 @@ private:
     result<vk_buffer> make_buffer(const std::string& name, VkDeviceSize size, VkBufferUsageFlags usage,
                                   VkMemoryPropertyFlags memory);
     void free_buffer(vk_buffer& b);
+    // The host-visible buffer read-backs copy through, kept and grown to the largest asked: a
+    // fresh one per read of a 3840x2160 frame is 33 MB of new pages to fault in.
+    result<vk_buffer*> readback_buffer(VkDeviceSize bytes);
+    vk_buffer readback_{};
     result<vk_image> make_image(const std::string& name, std::uint32_t w, std::uint32_t h, std::uint32_t levels,
                                 VkFormat format, VkImageUsageFlags usage, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
     void free_target_images(vk_target& t);  // its multisample images (its textures are in the pool)

@@ -124,11 +124,14 @@ int run_distributed(const options& o, int& argc, char**& argv) {
         submitted = clock::now();
         return mine.part->renderer().render();
     };
-    // Frame f's pixels read back: the whole layer (sort-last) or this rank's columns.
+    // Frame f's pixels read back, into arrays kept from frame to frame: the whole layer
+    // (sort-last) or this rank's columns.
+    std::unique_ptr<depth_reader> reader = mine.b ? std::make_unique<depth_reader>(*mine.b) : nullptr;
+    image_rgba8 frame_colour;
     auto read = [&](std::uint64_t) -> status {
-        if (split == frame_split::sort_last) return read_depth_frame(*mine.b, layer);
-        auto img = mine.b->read_pixels({});
-        if (!img) return img.err();
+        if (split == frame_split::sort_last) return reader->read(layer);
+        if (status s = mine.b->read_pixels_into({}, frame_colour); !s) return s;
+        const image_rgba8* img = &frame_colour;
         const tile_rect r = split_into_tiles(o.width, o.height, std::uint32_t(size))[std::size_t(rank)];
         tile.x = r.x, tile.y = r.y, tile.image.width = r.width, tile.image.height = r.height;
         tile.image.pixels.resize(std::size_t(r.width) * r.height * 4);
@@ -183,13 +186,10 @@ int run_distributed(const options& o, int& argc, char**& argv) {
                 alone.part->set_frame(f);
                 alone_done = alone.part->renderer().render();
                 if (!alone_done) break;
-                auto img = alone.b->read_pixels({});
-                if (!img) {
-                    alone_done = img.err();
-                    break;
-                }
+                // Read back the way the ranks read theirs: into pixels kept from frame to frame.
+                alone_done = alone.b->read_pixels_into({}, alone_image);
+                if (!alone_done) break;
                 if (f >= o.warmup) alone_ms.push_back(ms_since(t0));
-                if (f + 1 == total) alone_image = std::move(*img);
             }
         if (!alone_done) alone_done = make_error(alone_done.err().code, "the one-rank frames: " + alone_done.err().message);
         if (status agreed = agree(exchange, rank, size, alone_done, "the one-rank block at frame " + std::to_string(first),

@@ -206,7 +206,12 @@ void capturing_backend::take_storage() {
 result<std::vector<std::byte>> capturing_backend::read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
     return inner_->read_buffer(h, offset, size);
 }
-result<image_rgba8> capturing_backend::read_pixels(render_target_handle target) { return inner_->read_pixels(target); }
+status capturing_backend::read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) {
+    return inner_->read_buffer_into(h, offset, into);
+}
+status capturing_backend::read_pixels_into(render_target_handle target, image_rgba8& into) {
+    return inner_->read_pixels_into(target, into);
+}
 backend_counters capturing_backend::counters() const { return inner_->counters(); }
 std::vector<named_count> capturing_backend::details() const { return inner_->details(); }
 status capturing_backend::finish() { return inner_->finish(); }

@@ -15,27 +15,36 @@ result<depth_frame> read_depth_frame(backend& b, render_target_handle target) {
 }
 
 status read_depth_frame(backend& b, depth_frame& into, render_target_handle target) {
-    auto colour = b.read_pixels(target);
-    if (!colour) return colour.err();
-    const std::size_t pixels = std::size_t(colour->width) * colour->height;
-    auto buffer = b.create_buffer({.name = "pace.read_depth", .kind = buffer_kind::storage, .usage = buffer_usage::static_,
-                                   .size = pixels * sizeof(float)});
-    if (!buffer) return buffer.err();
+    return depth_reader(b).read(into, target);
+}
+
+depth_reader::~depth_reader() {
+    if (buffer_.valid()) (void)b_->destroy(buffer_);
+}
+
+status depth_reader::read(depth_frame& into, render_target_handle target) {
+    image_rgba8 colour{0, 0, std::move(into.colour)};  // its pixels reused
+    status read = b_->read_pixels_into(target, colour);
+    into.colour = std::move(colour.pixels);
+    if (!read) return read;
+    const std::size_t pixels = std::size_t(colour.width) * colour.height;
+    const std::uint64_t bytes = pixels * sizeof(float);
+    if (!buffer_.valid() || size_ < bytes) {
+        if (buffer_.valid()) (void)b_->destroy(buffer_);
+        buffer_ = {};
+        auto made = b_->create_buffer({.name = "pace.read_depth", .kind = buffer_kind::storage, .usage = buffer_usage::static_,
+                                       .size = bytes});
+        if (!made) return made.err();
+        buffer_ = *made;
+        size_ = bytes;
+    }
     command_stream s;
-    s.copy_depth({.target = target, .buffer = *buffer, .offset = 0});
+    s.copy_depth({.target = target, .buffer = buffer_, .offset = 0});
     s.barrier({.before = access::transfer, .after = access::host_read});
-    status done = b.execute(s);
-    result<std::vector<std::byte>> bytes = done ? b.read_buffer(*buffer, 0, 0) : result<std::vector<std::byte>>(done.err());
-    (void)b.destroy(*buffer);
-    if (!bytes) return bytes.err();
-    if (bytes->size() < pixels * sizeof(float))
-        return make_error(log_code::invalid_argument, "read_depth_frame: " + std::to_string(bytes->size()) + " bytes of depth for " +
-                                                          std::to_string(pixels) + " pixels");
-    into.width = colour->width, into.height = colour->height;
-    into.colour = std::move(colour->pixels);
+    if (status done = b_->execute(s); !done) return done;
+    into.width = colour.width, into.height = colour.height;
     into.depth.resize(pixels);
-    std::memcpy(into.depth.data(), bytes->data(), pixels * sizeof(float));
-    return {};
+    return b_->read_buffer_into(buffer_, 0, std::as_writable_bytes(std::span(into.depth)));
 }
 
 void depth_merge(std::span<std::uint8_t> colour, std::span<float> depth, std::span<const std::uint8_t> over_colour,

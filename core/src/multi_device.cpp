@@ -38,14 +38,15 @@ result<std::unique_ptr<multi_device>> multi_device::create(std::uint32_t count, 
                                  .tile = split == frame_split::sort_first ? tiles[k] : tile_rect{0, 0, width, height}};
         auto part = make_part(**b, share);
         if (!part) return make_error(part.err().code, device_name(k) + ": " + part.err().message);
-        m->devices_.push_back({std::move(*b), std::move(*part), share});
+        auto reader = std::make_unique<depth_reader>(**b);
+        m->devices_.push_back({std::move(*b), std::move(*part), share, std::move(reader), {}});
     }
     m->timings_.device_ms.assign(count, 0.0);
     return m;
 }
 
 multi_device::~multi_device() {
-    for (device& d : devices_) d.part.reset();  // each scene before its backend
+    for (device& d : devices_) d.part.reset(), d.reader.reset();  // each scene and reader before its backend
 }
 
 status multi_device::render(std::uint64_t frame) {
@@ -63,11 +64,11 @@ status multi_device::render(std::uint64_t frame) {
         const std::string name = device_name(d.share.index);
         if (split_ == frame_split::sort_last) {
             depth_frame& f = layers_[d.share.index];
-            if (status s = read_depth_frame(*d.b, f); !s) return make_error(s.err().code, name + ": " + s.err().message);
+            if (status s = d.reader->read(f); !s) return make_error(s.err().code, name + ": " + s.err().message);
             timings_.bytes += f.colour.size() + f.depth.size() * sizeof(float);
         } else {
-            auto img = d.b->read_pixels({});
-            if (!img) return make_error(img.err().code, name + ": " + img.err().message);
+            if (status s = d.b->read_pixels_into({}, d.colour); !s) return make_error(s.err().code, name + ": " + s.err().message);
+            const image_rgba8* img = &d.colour;
             const tile_rect& r = d.share.tile;
             image_tile& t = tiles_[d.share.index];
             t.x = r.x, t.y = r.y;

@@ -152,7 +152,14 @@ public:
         const std::byte* from = b->bytes.get() + offset;
         return std::vector<std::byte>(from, from + *n);
     }
-    result<image_rgba8> read_pixels(render_target_handle) override {
+    status read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) override {
+        if (into.empty()) return {};
+        auto bytes = read_buffer(h, offset, into.size());
+        if (!bytes) return bytes.err();
+        std::memcpy(into.data(), bytes->data(), into.size());
+        return {};
+    }
+    status read_pixels_into(render_target_handle, image_rgba8&) override {
         return make_error(log_code::unsupported, "the null backend draws nothing, so it has no pixels to read");
     }
 

@@ -317,10 +317,22 @@ private:
                                      "read_buffer: a frame is open (handed over in parts); read between frames"));
         return inner_->read_buffer(h, offset, *n);
     }
-    result<image_rgba8> checked_read_pixels(render_target_handle t) {
+    status checked_read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) {
+        status s;
+        if (!live(buffers_, h, "read_buffer", "buffer", s)) return s.err();
+        if (into.empty()) return {};
+        const buffer_info& b = *buffers_.get(h);
+        auto n = read_range(b.name, b.size, offset, into.size());
+        if (!n) return report(make_error(log_code::validate_buffer_offset, n.err().message));
+        if (frame_open_)
+            return report(make_error(log_code::validate_read_in_frame,
+                                     "read_buffer: a frame is open (handed over in parts); read between frames"));
+        return inner_->read_buffer_into(h, offset, into);
+    }
+    status checked_read_pixels_into(render_target_handle t, image_rgba8& into) {
         status s;
         if (t.valid() && !live(targets_, t, "read_pixels", "render target", s)) return s.err();
-        return inner_->read_pixels(t);
+        return inner_->read_pixels_into(t, into);
     }
     backend_counters checked_counters() const {
         backend_counters c = inner_->counters();

@@ -88,6 +88,13 @@ public:
     PACE_BACKEND_FRAME_CALLS(PACE_BACKEND_VIRTUAL)
 #undef PACE_BACKEND_VIRTUAL
 
+    // The colour of a target as a fresh image (read_pixels_into, into one of its own).
+    result<image_rgba8> read_pixels(render_target_handle target) {
+        image_rgba8 img;
+        if (status s = read_pixels_into(target, img); !s) return s.err();
+        return img;
+    }
+
     // The backend a decorator (the validating layer) wraps, for calls that reach past it to the
     // backend's own extras (its window); null for a backend that wraps none.
     virtual backend* wrapped() { return nullptr; }

@@ -37,8 +37,12 @@
     /* compute work wrote, read back. Waits for the device first. Between frames only. */                            \
     X(result<std::vector<std::byte>>, read_buffer, (buffer_handle h, std::uint64_t offset, std::uint64_t size),      \
       (h, offset, size), )                                                                                           \
-    /* The colour of a target (the default target for render_target_handle{}), RGBA8 in memory order. */             \
-    X(result<image_rgba8>, read_pixels, (render_target_handle target), (target), )                                   \
+    /* The same, into.size() bytes from offset into `into` (the caller's memory, reused frame to frame). */         \
+    X(status, read_buffer_into, (buffer_handle h, std::uint64_t offset, std::span<std::byte> into), (h, offset, into), ) \
+    /* The colour of a target (the default target for render_target_handle{}), RGBA8 in memory order, */            \
+    /* into `into`, its pixels reused: a fresh frame-sized image faults in every page again, which at */             \
+    /* 3840x2160 costs more than the read. backend::read_pixels gives a fresh one. */                               \
+    X(status, read_pixels_into, (render_target_handle target, image_rgba8& into), (target, into), )                 \
     X(backend_counters, counters, (), (), const)                                                                     \
     /* The size of the default target: what a pass without a target of its own covers. */                           \
     X(extent2d, default_target_size, (), (), const)                                                                  \

@@ -35,9 +35,26 @@ struct depth_frame {
 // one sample), after what was executed: a layer to composite. Executes a stream of its own (a
 // copy_depth into a buffer it makes) and waits for the device.
 result<depth_frame> read_depth_frame(backend& b, render_target_handle target = {});
-// The same into `into`, whose depth array is reused (fresh pages cost: a frame-sized allocation
+// The same into `into`, whose arrays are reused (fresh pages cost: a frame-sized allocation
 // faults in every page again).
 status read_depth_frame(backend& b, depth_frame& into, render_target_handle target = {});
+
+// Layers read from one backend frame after frame, into the caller's arrays, through a depth
+// buffer it keeps (made again only when the frame grows): a fresh one per read is another
+// frame-sized allocation for the device. Destroy it before its backend.
+class depth_reader {
+public:
+    explicit depth_reader(backend& b) : b_(&b) {}
+    ~depth_reader();
+    depth_reader(const depth_reader&) = delete;
+    depth_reader& operator=(const depth_reader&) = delete;
+    status read(depth_frame& into, render_target_handle target = {});
+
+private:
+    backend* b_;
+    buffer_handle buffer_{};
+    std::uint64_t size_ = 0;
+};
 
 // Onto (colour, depth), pixel by pixel, `over`'s pixel where its depth is nearer, or equal and
 // over_wins_ties (over holds lower indices). The spans hold the same pixels (colour four bytes a

@@ -76,6 +76,8 @@ private:
         std::unique_ptr<backend> b;
         std::unique_ptr<device_part> part;
         device_share share;
+        std::unique_ptr<depth_reader> reader;  // sort-last: its layers, read through one kept buffer
+        image_rgba8 colour;                    // sort-first: its frame, read into the same pixels
     };
     multi_device() = default;
 
