@@ -13,7 +13,9 @@ command -v mpirun > /dev/null || { echo "bench/distributed.sh: mpirun not found 
 [ -x "$P" ] || { echo "bench/distributed.sh: build first (./pace.sh build)" >&2; exit 1; }
 # mpirun refuses root unless told. Shared memory keeps Open MPI's single copy (CMA) where the
 # machine allows it: without it (the tests' setting, for containers) a frame's swap takes 2.5x longer.
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# No binding: mpirun binds each of 2 ranks or fewer to one core, where the rank's render thread,
+# Mesa's rasterizer threads and its workers would share it (one rank's frame then takes 1.5x).
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_hwloc_base_binding_policy=none
 mkdir -p "$OUT"
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT

@@ -183,6 +183,7 @@ if(TARGET pacemark AND PACE_HAVE_MPI)
   target_link_libraries(pace_composite_ranks PRIVATE pace_distributed)
   # mpirun refuses root unless told; CI's containers run as root.
   set(MPI_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+              OMPI_MCA_hwloc_base_binding_policy=none
               OMPI_MCA_btl_vader_single_copy_mechanism=none VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation)
   set(MPI_OUT ${CMAKE_CURRENT_BINARY_DIR}/distributed)
   foreach(n 2 3 4 5)

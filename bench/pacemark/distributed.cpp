@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include <sched.h>
+
 #include "pace/backend_registry.hpp"
 #include "pace/mpi_compositor.hpp"
 #include "pace/mpi_world.hpp"
@@ -77,6 +79,17 @@ int run_distributed(const options& o, int& argc, char**& argv) {
         world.abort(1);
         return 1;
     };
+
+    // mpirun binds each of 2 ranks or fewer to one core: the rank's render thread, Mesa's
+    // rasterizer threads and its workers then share that core, and its frames take up to twice
+    // as long as the machine allows (README, "Several machines").
+    if (cpu_set_t cpus; sched_getaffinity(0, sizeof cpus, &cpus) == 0) {
+        const unsigned bound = unsigned(CPU_COUNT(&cpus)), cores = std::thread::hardware_concurrency();
+        if (bound < cores)
+            std::fprintf(stderr, "pacemark: %s is bound to %u of this machine's %u cores, and its device and workers share "
+                                 "them (mpirun --bind-to none gives each rank the machine)\n",
+                         me.c_str(), bound, cores);
+    }
 
     // Each rank its share: sort-last a slab of the instances, sort-first its columns.
     status setup;
