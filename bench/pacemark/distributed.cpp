@@ -116,8 +116,13 @@ int run_distributed(const options& o, int& argc, char**& argv) {
             else setup = make_error(a.err().code, "the one-rank scene: " + a.err().message);
         }
     }
+    // Building a share takes longer than a frame (a large crowd bakes its impostors, rank 0 builds
+    // the whole scene too): the ranks wait ten times the deadline for each other's.
+    const std::chrono::milliseconds deadline = exchange.timeout();
+    exchange.set_timeout(deadline * 10);
     if (status agreed = agree(exchange, rank, size, setup, "setup", frame_tag(0, setup_kind)); !agreed)
         return end_agreed(agreed);
+    exchange.set_timeout(deadline);
 
     std::vector<double> render_ms, composite_ms, wait_ms, frame_ms, alone_ms;
     double sent = 0, received = 0;

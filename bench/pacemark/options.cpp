@@ -120,8 +120,9 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       direct send where N is not a power of two) or sort-first (columns of
                       the frame, gathered); frames pipelined; rank 0 also draws the scene
                       alone, for the ratio and the image the frame must equal (builds with MPI)
-  --timeout SECONDS   with --distributed: every exchange's deadline (default 60); a rank
-                      that does not answer in time is named and the run ends on every rank
+  --timeout SECONDS   with --distributed: every exchange's deadline (default 60; building the
+                      scene, ten times it); a rank that does not answer in time is named and
+                      the run ends on every rank
   --fault WHAT        with --distributed, to try the failure paths: RANK:create (its backend
                       fails), RANK:die@FRAME (killed there) or RANK:hang@FRAME (stops answering)
   --gpu-timers on|off timestamp queries per pass (default on; on lavapipe each one waits for

@@ -44,6 +44,7 @@ public:
     std::uint64_t bytes_received() const { return received_; }
     void reset_counts() { sent_ = received_ = 0; }
     std::chrono::milliseconds timeout() const { return timeout_; }
+    void set_timeout(std::chrono::milliseconds timeout) { timeout_ = timeout; }
     MPI_Comm comm() const { return comm_; }
 
 private:
