@@ -146,16 +146,13 @@ int run_distributed(const options& o, int& argc, char**& argv) {
     // (sort-last) or this rank's columns.
     std::unique_ptr<depth_reader> reader = mine.b ? std::make_unique<depth_reader>(*mine.b) : nullptr;
     image_rgba8 frame_colour;
-    auto read = [&](std::uint64_t) -> status {
+    const tile_rect my_tile = split == frame_split::sort_first
+                                  ? split_into_tiles(o.width, o.height, std::uint32_t(size))[std::size_t(rank)]
+                                  : tile_rect{0, 0, o.width, o.height};
+    auto read = [&]() -> status {
         if (split == frame_split::sort_last) return reader->read(layer);
         if (status s = mine.b->read_pixels_into({}, frame_colour); !s) return s;
-        const image_rgba8* img = &frame_colour;
-        const tile_rect r = split_into_tiles(o.width, o.height, std::uint32_t(size))[std::size_t(rank)];
-        tile.x = r.x, tile.y = r.y, tile.image.width = r.width, tile.image.height = r.height;
-        tile.image.pixels.resize(std::size_t(r.width) * r.height * 4);
-        for (std::uint32_t y = 0; y < r.height; ++y)
-            std::copy_n(img->pixels.begin() + std::ptrdiff_t((std::size_t(r.y + y) * o.width + r.x) * 4), std::size_t(r.width) * 4,
-                        tile.image.pixels.begin() + std::ptrdiff_t(std::size_t(y) * r.width * 4));
+        crop_tile(frame_colour, my_tile, tile);
         return {};
     };
 
@@ -168,7 +165,7 @@ int run_distributed(const options& o, int& argc, char**& argv) {
         clock::time_point last_done{};
         for (std::uint32_t f = first; f < end; ++f) {
             status got = next;
-            if (got) got = read(f);
+            if (got) got = read();
             const double drawn = ms_since(submitted);
             // Pipelined: the device draws frame f + 1 while frame f is composited.
             if (got && f + 1 < end) next = submit(f + 1);

@@ -166,6 +166,16 @@ status tile_composite(std::span<const image_tile> tiles, std::uint32_t width, st
     return {};
 }
 
+void crop_tile(const image_rgba8& frame, const tile_rect& r, image_tile& into) {
+    into.x = r.x, into.y = r.y;
+    into.image.width = r.width, into.image.height = r.height;
+    into.image.pixels.resize(std::size_t(r.width) * r.height * 4);
+    const std::size_t row = std::size_t(r.width) * 4;
+    for (std::uint32_t y = 0; y < r.height; ++y)
+        std::memcpy(into.image.pixels.data() + std::size_t(y) * row,
+                    frame.pixels.data() + (std::size_t(r.y + y) * frame.width + r.x) * 4, row);
+}
+
 std::vector<tile_rect> split_into_tiles(std::uint32_t width, std::uint32_t height, std::uint32_t n) {
     std::vector<tile_rect> tiles;
     if (n == 0) return tiles;

@@ -68,15 +68,8 @@ status multi_device::render(std::uint64_t frame) {
             timings_.bytes += f.colour.size() + f.depth.size() * sizeof(float);
         } else {
             if (status s = d.b->read_pixels_into({}, d.colour); !s) return make_error(s.err().code, name + ": " + s.err().message);
-            const image_rgba8* img = &d.colour;
-            const tile_rect& r = d.share.tile;
             image_tile& t = tiles_[d.share.index];
-            t.x = r.x, t.y = r.y;
-            t.image.width = r.width, t.image.height = r.height;
-            t.image.pixels.resize(std::size_t(r.width) * r.height * 4);
-            for (std::uint32_t y = 0; y < r.height; ++y)
-                std::copy_n(img->pixels.begin() + (std::size_t(r.y + y) * width_ + r.x) * 4, std::size_t(r.width) * 4,
-                            t.image.pixels.begin() + std::size_t(y) * r.width * 4);
+            crop_tile(d.colour, d.share.tile, t);
             timings_.bytes += t.image.pixels.size();
         }
         timings_.device_ms[d.share.index] = std::chrono::duration<double, std::milli>(clock::now() - start).count();

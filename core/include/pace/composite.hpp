@@ -85,4 +85,8 @@ struct tile_rect {
 };
 std::vector<tile_rect> split_into_tiles(std::uint32_t width, std::uint32_t height, std::uint32_t n);
 
+// The tile `r` of a whole frame's colour into `into`, its pixels reused (a sort-first device
+// draws the whole target, scissored; the tile is what it hands on). `r` lies inside the frame.
+void crop_tile(const image_rgba8& frame, const tile_rect& r, image_tile& into);
+
 }  // namespace pace
