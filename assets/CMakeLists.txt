@@ -5,4 +5,4 @@ add_library(pace_assets src/animation_bake.cpp src/impostor_bake.cpp src/lod_gen
                         src/gltf_export.cpp src/gltf_import.cpp src/obj_import.cpp src/skeleton.cpp)
 add_library(pace::assets ALIAS pace_assets)
 pace_public_headers(pace_assets ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pace_assets PUBLIC pace_core PRIVATE pace_passes tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer TinyGLTF::TinyGLTF)
+target_link_libraries(pace_assets PUBLIC pace_frame PRIVATE pace_passes tinyobjloader::tinyobjloader meshoptimizer::meshoptimizer TinyGLTF::TinyGLTF)

@@ -21,6 +21,6 @@ add_library(pace_gl
 add_library(pace::gl ALIAS pace_gl)
 pace_public_headers(pace_gl ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(pace_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pace_gl PUBLIC pace_core PRIVATE pace_shaders pace_window PkgConfig::osmesa PkgConfig::egl PkgConfig::glfw3 ${CMAKE_DL_LIBS})
+target_link_libraries(pace_gl PUBLIC pace_device PRIVATE pace_shaders pace_window PkgConfig::osmesa PkgConfig::egl PkgConfig::glfw3 ${CMAKE_DL_LIBS})
 # An application that links pace::gl gets the backend registered (src/gl_autoregister.cpp).
 target_link_options(pace_gl INTERFACE "LINKER:--undefined=pace_gl_autoregistered")

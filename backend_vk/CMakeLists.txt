@@ -15,6 +15,6 @@ add_library(pace_vk
 add_library(pace::vk ALIAS pace_vk)
 pace_public_headers(pace_vk ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(pace_vk PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pace_vk PUBLIC pace_core PUBLIC Vulkan::Vulkan PRIVATE pace_shaders pace_window PkgConfig::glfw3)
+target_link_libraries(pace_vk PUBLIC pace_device PUBLIC Vulkan::Vulkan PRIVATE pace_shaders pace_window PkgConfig::glfw3)
 # An application that links pace::vk gets the backend registered (src/vk_autoregister.cpp).
 target_link_options(pace_vk INTERFACE "LINKER:--undefined=pace_vk_autoregistered")

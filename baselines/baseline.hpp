@@ -13,9 +13,9 @@
 #include <string_view>
 #include <vector>
 
-#include "pace/camera.hpp"
-#include "pace/image.hpp"
-#include "pace/result.hpp"
+#include "pace/frame/camera.hpp"
+#include "pace/base/image.hpp"
+#include "pace/base/result.hpp"
 
 namespace pace::baselines {
 

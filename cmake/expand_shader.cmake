@@ -1,6 +1,6 @@
 # cmake -DIN=<shader> -DOUT=<expanded shader> -DLAYOUT=<instance_layout.h> -P expand_shader.cmake
 # Splices shaders/pace.glsl in place of `#include "pace.glsl"`, and the instance layout (the
-# C header core/include/pace/instance_layout.h, shared with C++) in place of its include there,
+# C header device/include/pace/device/instance_layout.h, shared with C++) in place of its include there,
 # with #line directives so that compiler messages give the line in the original file (source
 # string 0), in pace.glsl (1) or in instance_layout.h (2).
 

@@ -3,9 +3,26 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# The libraries an application links, by their exported names (pace::NAME).
-set(PACE_EXPORTED_TARGETS pace_core pace_config pace_passes pace_assets pace_capture pace_compare pace_shaders pace_window
-                          pace_gl pace_vk pace_pace)
+# The libraries an application links, by their exported names (pace::NAME), each a component of
+# the package with the components it links and the dependencies it needs found: an application
+# that asks for COMPONENTS gl finds OSMesa, EGL, GLFW and glslang, not Vulkan or tinygltf.
+#   NAME:COMPONENTS IT NEEDS:WHAT paceConfig.cmake finds for it (find_dependency or pkg-config)
+set(PACE_COMPONENTS
+  "base::TBB,glm,pkg-stb"
+  "stream:base:"
+  "device:stream:"
+  "frame:device:"
+  "composite:frame:"
+  "compare:base:nlohmann_json"
+  "window:base:pkg-glfw3"
+  "shaders:device:Threads,glslang"
+  "config:frame:nlohmann_json"
+  "passes:composite,config:pkg-stb"
+  "assets:passes:tinyobjloader,meshoptimizer,TinyGLTF"
+  "capture:frame,config:nlohmann_json"
+  "gl:device,shaders,window:pkg-osmesa,pkg-egl,pkg-glfw3"
+  "vk:device,shaders,window:Vulkan,pkg-glfw3"
+  "pace:frame,composite,passes,config,assets:")
 
 # pace_options (warnings as errors, sanitizers) on every library and executable defined under
 # DIR: linked privately and only in the build tree, so neither an application that adds Pace
@@ -38,16 +55,19 @@ function(pace_public_headers target dir)
 endfunction()
 
 function(pace_install_package)
-  foreach(t IN LISTS PACE_EXPORTED_TARGETS)
-    string(REGEX REPLACE "^pace_" "" name ${t})
-    set_target_properties(${t} PROPERTIES EXPORT_NAME ${name})
-  endforeach()
-  install(TARGETS ${PACE_EXPORTED_TARGETS} EXPORT pace_targets
-          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   set(dest ${CMAKE_INSTALL_LIBDIR}/cmake/pace)
-  install(EXPORT pace_targets NAMESPACE pace:: FILE pace-targets.cmake DESTINATION ${dest})
+  set(PACE_COMPONENT_TABLE "")
+  foreach(entry IN LISTS PACE_COMPONENTS)
+    string(REPLACE ":" ";" parts "${entry}")
+    list(GET parts 0 name)
+    set_target_properties(pace_${name} PROPERTIES EXPORT_NAME ${name})
+    install(TARGETS pace_${name} EXPORT pace_${name}_targets
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+            LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+            INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    install(EXPORT pace_${name}_targets NAMESPACE pace:: FILE pace-${name}-targets.cmake DESTINATION ${dest})
+    string(APPEND PACE_COMPONENT_TABLE "  \"${entry}\"\n")
+  endforeach()
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/paceConfig.cmake.in
                                 ${PROJECT_BINARY_DIR}/paceConfig.cmake INSTALL_DESTINATION ${dest})
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/paceConfigVersion.cmake COMPATIBILITY SameMinorVersion)

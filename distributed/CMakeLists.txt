@@ -9,4 +9,4 @@ add_library(pace_distributed
 )
 add_library(pace::distributed ALIAS pace_distributed)
 target_include_directories(pace_distributed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pace_distributed PUBLIC pace_core MPI::MPI_CXX)
+target_link_libraries(pace_distributed PUBLIC pace_composite MPI::MPI_CXX)

@@ -12,9 +12,9 @@
 
 #include "pace/capture/capture.hpp"
 #include "pace/capture/replay.hpp"
-#include "pace/log.hpp"
-#include "pace/null_backend.hpp"
-#include "pace/validating_backend.hpp"
+#include "pace/base/log.hpp"
+#include "pace/device/null_backend.hpp"
+#include "pace/device/validating_backend.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const bool quiet = (pace::set_logger([](pace::log_level, pace::log_code, std::string_view) {}), true);

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <span>
 
-#include "pace/animation_bake.hpp"
-#include "pace/gltf_import.hpp"
-#include "pace/log.hpp"
+#include "pace/assets/animation_bake.hpp"
+#include "pace/assets/gltf_import.hpp"
+#include "pace/base/log.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const bool quiet = (pace::set_logger([](pace::log_level, pace::log_code, std::string_view) {}), true);

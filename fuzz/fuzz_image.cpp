@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <span>
 
-#include "pace/image.hpp"
+#include "pace/base/image.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const pace::image_read_options small{.any_format = true, .max_side = 4096, .max_pixels = 1u << 20};

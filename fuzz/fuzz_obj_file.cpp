@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "pace/log.hpp"
-#include "pace/obj_import.hpp"
+#include "pace/base/log.hpp"
+#include "pace/assets/obj_import.hpp"
 #include "split_input.hpp"
 
 namespace {

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "pace/log.hpp"
-#include "pace/obj_import.hpp"
+#include "pace/base/log.hpp"
+#include "pace/assets/obj_import.hpp"
 #include "split_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "pace/command_io.hpp"
+#include "pace/stream/command_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     auto s = pace::parse_text(std::string_view(reinterpret_cast<const char*>(data), size));

@@ -3,4 +3,4 @@
 add_library(pace_pace INTERFACE)
 add_library(pace::pace ALIAS pace_pace)
 pace_public_headers(pace_pace ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pace_pace INTERFACE pace_core pace_passes pace_config pace_assets)
+target_link_libraries(pace_pace INTERFACE pace_frame pace_composite pace_passes pace_config pace_assets)

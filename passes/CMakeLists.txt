@@ -15,4 +15,4 @@ add_library(pace_passes
 )
 add_library(pace::passes ALIAS pace_passes)
 pace_public_headers(pace_passes ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(pace_passes PUBLIC pace_core pace_config PRIVATE PkgConfig::stb)
+target_link_libraries(pace_passes PUBLIC pace_composite pace_config PRIVATE PkgConfig::stb)

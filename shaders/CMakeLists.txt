@@ -15,7 +15,7 @@ set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.fra
                       composite.vert composite.frag
                       gpu_cull.comp gpu_sort.comp gpu_depth_pyramid.comp)
 set(expanded_dir ${CMAKE_CURRENT_BINARY_DIR}/expanded)
-set(layout ${PROJECT_SOURCE_DIR}/core/include/pace/instance_layout.h)
+set(layout ${PROJECT_SOURCE_DIR}/device/include/pace/device/instance_layout.h)
 set(expanded)
 set(stamps)
 foreach(name ${PACE_SHADER_FILES})
@@ -54,8 +54,9 @@ add_custom_command(OUTPUT ${embedded}
   DEPENDS ${expanded} ${stamps} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding shaders" VERBATIM)
 
-add_library(pace_shaders STATIC shader_sources.cpp src/program_compiler.cpp ${embedded})
-target_link_libraries(pace_shaders PUBLIC pace_core PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+add_library(pace_shaders STATIC src/shader_sources.cpp src/program_compiler.cpp ${embedded})
+target_link_libraries(pace_shaders PUBLIC pace_device PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 # glslang is built without RTTI: UBSan's vptr check would need its classes' typeinfo.
 set_source_files_properties(src/program_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+add_library(pace::shaders ALIAS pace_shaders)
 pace_public_headers(pace_shaders ${CMAKE_CURRENT_SOURCE_DIR}/include)

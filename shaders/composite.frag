@@ -1,7 +1,7 @@
 #version 450
 #include "pace.glsl"
 
-// The composite pass (passes/include/pace/composite_pass.hpp): one layer's colour and its depth,
+// The composite pass (passes/include/pace/passes/composite_pass.hpp): one layer's colour and its depth,
 // texel for texel. The depth is written as the fragment's, so the depth test (less, in layer
 // order) keeps the nearest layer per pixel and the first on a tie; a tile writes depth 0 over
 // the cleared 1.

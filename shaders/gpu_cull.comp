@@ -1,5 +1,5 @@
 #version 450
-// GPU culling of an instance set for one render pass (core/include/pace/gpu_culling.hpp), in
+// GPU culling of an instance set for one render pass (frame/include/pace/frame/gpu_culling.hpp), in
 // the stages of this program (the stage read from slot 0) around a radix sort (gpu_sort.comp):
 //   0 classify: each instance's sphere against the frustum, its LOD level (with the hysteresis
 //     of the level it drew last), its job group and its depth; per workgroup, how many it kept;

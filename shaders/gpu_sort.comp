@@ -1,6 +1,6 @@
 #version 450
 // One pass of a stable radix sort of (key, value) pairs on eight bits of the key (from `shift`),
-// in four dispatches, the stage read from slot 0 (core/src/gpu_culling.cpp runs it):
+// in four dispatches, the stage read from slot 0 (frame/src/gpu_culling.cpp runs it):
 //   0 histogram: each workgroup counts its pairs' digits;
 //   1 scan: one workgroup per digit turns its counts, workgroups in order, into where each
 //     workgroup's pairs of that digit go among the digit's;

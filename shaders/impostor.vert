@@ -1,7 +1,7 @@
 #version 450
 #include "pace.glsl"
 
-// An impostor (assets/include/pace/impostor_bake.hpp): a quad that faces the camera, turning
+// An impostor (assets/include/pace/assets/impostor_bake.hpp): a quad that faces the camera, turning
 // about the instance's vertical axis and tilting up to it, showing the atlas view baked from
 // the direction nearest the camera's as seen from the instance (views evenly around +Y, view 0
 // from the front, +Z; rows of elevations above the horizon). The quad's corners are in the

@@ -1,7 +1,7 @@
 #version 450
 #include "pace.glsl"
 
-// Baking an impostor's normal atlas (assets/include/pace/impostor_bake.hpp): the mesh drawn
+// Baking an impostor's normal atlas (assets/include/pace/assets/impostor_bake.hpp): the mesh drawn
 // with its model-space normals as colour.
 layout(location = PACE_POSITION) in vec3 position;
 layout(location = PACE_NORMAL) in vec3 normal;

@@ -21,7 +21,7 @@
 #define PACE_JOINTS 10  // a skinned vertex's four joints (uvec4) and their weights (vec4)
 #define PACE_WEIGHTS 11
 
-// The instance record (core/include/pace/instance_layout.h, spliced in by the build): a vertex
+// The instance record (device/include/pace/device/instance_layout.h, spliced in by the build): a vertex
 // shader declares the parts it reads with these macros, as its pipeline's instance_inputs do.
 #include "instance_layout.h"
 #define PACE_INSTANCE_TRANSFORM_INPUTS                                    \
@@ -42,7 +42,7 @@
 #define PACE_INSTANCE_NORMAL(n) \
     vec3(dot(pace_instance_row0.xyz, (n)), dot(pace_instance_row1.xyz, (n)), dot(pace_instance_row2.xyz, (n)))
 
-// The pass's camera (core/include/pace/pass_constants.hpp).
+// The pass's camera (device/include/pace/device/pass_constants.hpp).
 PACE_UBO(0, 0, 0) uniform pass_block {
     mat4 view;
     mat4 projection;
@@ -52,7 +52,7 @@ PACE_UBO(0, 0, 0) uniform pass_block {
     vec4 time;  // x: seconds, the clock animations play by
 } pass;
 
-// Skinning from a baked bone palette (assets/include/pace/animation_bake.hpp): an RGBA32F
+// Skinning from a baked bone palette (assets/include/pace/assets/animation_bake.hpp): an RGBA32F
 // texture whose row 0 is the clip table, texel c = (first row, frames, frames per second,
 // looping), and each row after it one sampled frame, three texels per joint (the rows of the
 // joint's 3x4 matrix). A skinned vertex shader reads its instance's clips at the pass's time:

@@ -39,7 +39,9 @@ add_executable(pace_unit_tests
 )
 target_compile_definitions(pace_unit_tests PRIVATE PACE_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus"
                            PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(pace_unit_tests PRIVATE pace_core pace_compare pace_config pace_scenes pace_capture pace_test_models PkgConfig::stb GTest::gtest_main)
+target_link_libraries(pace_unit_tests PRIVATE pace_frame pace_compare pace_config pace_scenes pace_capture pace_test_models PkgConfig::stb GTest::gtest_main)
+# The tests of GPU culling and placed sets reach the frame library's private headers.
+target_include_directories(pace_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/frame/src)
 gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)
@@ -48,7 +50,7 @@ gtest_discover_tests(pace_unit_tests
 # (./pace.sh test --sanitize=thread) runs these.
 add_executable(pace_parallel_tests unit/test_crowd_parallel.cpp unit/test_cull_grid.cpp unit/test_determinism.cpp
                unit/test_radix_sort.cpp unit/test_render_thread.cpp)
-target_link_libraries(pace_parallel_tests PRIVATE pace_core pace_scenes GTest::gtest_main)
+target_link_libraries(pace_parallel_tests PRIVATE pace_frame pace_scenes GTest::gtest_main)
 gtest_discover_tests(pace_parallel_tests
   TEST_PREFIX parallel.
   PROPERTIES LABELS parallel
@@ -63,7 +65,7 @@ endif()
 
 # The headless backend cases every GPU test runs on.
 add_library(pace_test_support STATIC support/backend_cases.cpp support/scene_kit.cpp support/app_vulkan.cpp)
-target_link_libraries(pace_test_support PUBLIC pace_core pace_test_models pace_gl pace_vk)
+target_link_libraries(pace_test_support PUBLIC pace_frame pace_test_models pace_gl pace_vk)
 target_compile_definitions(pace_test_support PUBLIC PACE_HAVE_GL PACE_HAVE_VK)
 
 # Backend tests (label backend): one fixture, every headless backend and context built.
@@ -88,6 +90,7 @@ add_executable(pace_backend_tests
   backend/test_target_formats.cpp
   backend/test_app_objects.cpp
 )
+target_include_directories(pace_backend_tests PRIVATE ${PROJECT_SOURCE_DIR}/frame/src)  # gpu_culling.hpp
 pkg_check_modules(osmesa REQUIRED IMPORTED_TARGET osmesa)
 target_link_libraries(pace_backend_tests PRIVATE PkgConfig::glfw3 PkgConfig::osmesa pace_test_support pace_baselines pace_scenes pace_compare pace_capture
                       GTest::gtest_main)
@@ -129,6 +132,12 @@ add_test(NAME docs.guide_snippets_are_compiled
                  "-DSOURCES=${PROJECT_SOURCE_DIR}/examples/hello.cpp|${PROJECT_SOURCE_DIR}/examples/window.cpp|${PROJECT_SOURCE_DIR}/examples/example_window.hpp|${PROJECT_SOURCE_DIR}/examples/vulkan_app.cpp|${PROJECT_SOURCE_DIR}/examples/custom_shader.cpp|${PROJECT_SOURCE_DIR}/scenes/src/crowd.cpp"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_snippets.cmake)
 set_tests_properties(docs.guide_snippets_are_compiled PROPERTIES LABELS unit)
+
+# The house's rules (cmake/check_layers.cmake): includes only one floor down or within a
+# library, public headers only under include/pace/LIB/ and including only public headers, and
+# pace/pace.hpp complete (label unit).
+add_test(NAME docs.layers_are_one_way COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(docs.layers_are_one_way PROPERTIES LABELS unit)
 
 # The two tools' command lines (label conformance).
 set(GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden)

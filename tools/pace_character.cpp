@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "pace/gltf_export.hpp"
+#include "pace/assets/gltf_export.hpp"
 #include "pace/scenes/figure.hpp"
 
 int main(int argc, char** argv) {

@@ -12,12 +12,12 @@
 #include <string_view>
 #include <vector>
 
-#include "pace/backend_registry.hpp"
+#include "pace/device/backend_registry.hpp"
 #include "pace/capture/capture.hpp"
 #include "pace/capture/replay.hpp"
 #include "pace/compare/image_diff.hpp"
 #include "pace/gl/gl_backend.hpp"
-#include "pace/image.hpp"
+#include "pace/base/image.hpp"
 #include "pace/vk/vk_backend.hpp"
 #include "split_list.hpp"
 

@@ -1,4 +1,4 @@
-#include "pace/animation_bake.hpp"
+#include "pace/assets/animation_bake.hpp"
 
 #include <cmath>
 #include <cstring>

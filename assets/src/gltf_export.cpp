@@ -1,4 +1,4 @@
-#include "pace/gltf_export.hpp"
+#include "pace/assets/gltf_export.hpp"
 
 #include <cstring>
 #include <sstream>

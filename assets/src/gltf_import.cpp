@@ -1,4 +1,4 @@
-#include "pace/gltf_import.hpp"
+#include "pace/assets/gltf_import.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -7,10 +7,10 @@
 
 #include <tiny_gltf.h>
 
-#include "pace/file_io.hpp"
-#include "pace/image.hpp"
-#include "pace/log.hpp"
-#include "pace/mesh_normals.hpp"
+#include "pace/base/file_io.hpp"
+#include "pace/base/image.hpp"
+#include "pace/base/log.hpp"
+#include "pace/assets/mesh_normals.hpp"
 
 namespace pace {
 

@@ -1,14 +1,14 @@
-#include "pace/impostor_bake.hpp"
+#include "pace/assets/impostor_bake.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "pace/default_pass.hpp"
-#include "pace/instance.hpp"
-#include "pace/mesh_normals.hpp"
-#include "pace/renderer.hpp"
-#include "pace/scene_database.hpp"
+#include "pace/passes/default_pass.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/assets/mesh_normals.hpp"
+#include "pace/frame/renderer.hpp"
+#include "pace/frame/scene_database.hpp"
 
 namespace pace {
 

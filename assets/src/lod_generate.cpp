@@ -1,4 +1,4 @@
-#include "pace/lod_generate.hpp"
+#include "pace/assets/lod_generate.hpp"
 
 #include <meshoptimizer.h>
 

@@ -1,4 +1,4 @@
-#include "pace/mesh_normals.hpp"
+#include "pace/assets/mesh_normals.hpp"
 
 namespace pace {
 

@@ -1,4 +1,4 @@
-#include "pace/obj_import.hpp"
+#include "pace/assets/obj_import.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -11,8 +11,8 @@
 
 #include <tiny_obj_loader.h>
 
-#include "pace/file_io.hpp"
-#include "pace/text_lines.hpp"
+#include "pace/base/file_io.hpp"
+#include "pace/base/text_lines.hpp"
 
 namespace pace {
 

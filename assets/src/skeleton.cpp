@@ -1,4 +1,4 @@
-#include "pace/skeleton.hpp"
+#include "pace/assets/skeleton.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -12,9 +12,9 @@
 #include "pace/gl/gl_api.hpp"
 #include "pace/gl/gl_context.hpp"
 #include "gl_memory_manager.hpp"
-#include "pace/backend.hpp"
-#include "pace/handle.hpp"
-#include "pace/program_compiler.hpp"
+#include "pace/device/backend.hpp"
+#include "pace/base/handle.hpp"
+#include "pace/shaders/program_compiler.hpp"
 
 namespace pace::gl {
 

@@ -4,8 +4,8 @@
 #include <cstring>
 
 #include "gl_device.hpp"
-#include "pace/barrier.hpp"
-#include "pace/pass_constants.hpp"
+#include "pace/stream/barrier.hpp"
+#include "pace/device/pass_constants.hpp"
 
 namespace pace::gl {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "pace/gl/gl_api.hpp"
-#include "pace/first_fit.hpp"
+#include "pace/base/first_fit.hpp"
 
 namespace pace::gl {
 

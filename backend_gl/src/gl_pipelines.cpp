@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "gl_device.hpp"
-#include "pace/program_compiler.hpp"
+#include "pace/shaders/program_compiler.hpp"
 
 namespace pace::gl {
 

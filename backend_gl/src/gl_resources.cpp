@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "pace/handle_error.hpp"
+#include "pace/device/handle_error.hpp"
 
 #include "gl_device.hpp"
 

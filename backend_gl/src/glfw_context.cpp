@@ -5,7 +5,7 @@
 #include <GLFW/glfw3.h>
 
 #include "pace/gl/gl_context.hpp"
-#include "pace/glfw_library.hpp"
+#include "pace/window/glfw_library.hpp"
 
 namespace pace::gl {
 

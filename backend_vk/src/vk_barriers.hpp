@@ -7,7 +7,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "pace/barrier.hpp"
+#include "pace/stream/barrier.hpp"
 
 namespace pace::vk {
 

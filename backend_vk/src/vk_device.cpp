@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
-#include "pace/handle_error.hpp"
-#include "pace/pass_constants.hpp"
+#include "pace/device/handle_error.hpp"
+#include "pace/device/pass_constants.hpp"
 #include "pace/vk/vk_backend.hpp"
 #include "vk_recorder.hpp"
 

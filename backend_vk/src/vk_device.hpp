@@ -16,9 +16,9 @@
 #include <tuple>
 #include <vector>
 
-#include "pace/backend.hpp"
-#include "pace/handle.hpp"
-#include "pace/program_compiler.hpp"
+#include "pace/device/backend.hpp"
+#include "pace/base/handle.hpp"
+#include "pace/shaders/program_compiler.hpp"
 #include "pace/vk/vk_backend.hpp"
 #include "vk_memory.hpp"
 #include "vk_window.hpp"

@@ -6,8 +6,8 @@
 #include <cstring>
 #include <optional>
 
-#include "pace/parallel.hpp"
-#include "pace/pass_constants.hpp"
+#include "pace/base/parallel.hpp"
+#include "pace/device/pass_constants.hpp"
 #include "vk_barriers.hpp"
 #include "vk_device.hpp"
 #include "vk_recorder.hpp"

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "pace/first_fit.hpp"
-#include "pace/result.hpp"
+#include "pace/base/first_fit.hpp"
+#include "pace/base/result.hpp"
 
 namespace pace::vk {
 

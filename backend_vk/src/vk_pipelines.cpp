@@ -3,8 +3,8 @@
 // target format it draws into, through a VkPipelineCache.
 #include <algorithm>
 
-#include "pace/indirect.hpp"
-#include "pace/shader_sources.hpp"
+#include "pace/stream/indirect.hpp"
+#include "pace/shaders/shader_sources.hpp"
 #include "vk_device.hpp"
 
 namespace pace::vk {

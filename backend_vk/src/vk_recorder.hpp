@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "pace/indirect.hpp"
+#include "pace/stream/indirect.hpp"
 #include "vk_device.hpp"
 
 namespace pace::vk {

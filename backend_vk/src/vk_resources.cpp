@@ -2,7 +2,7 @@
 // through a staging buffer into device-local memory; rings and uniforms stay host-visible.
 #include <cstring>
 
-#include "pace/handle_error.hpp"
+#include "pace/device/handle_error.hpp"
 
 #include "vk_barriers.hpp"
 #include "vk_device.hpp"

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "pace/glfw_library.hpp"
+#include "pace/window/glfw_library.hpp"
 
 #include "vk_barriers.hpp"
 #include "vk_device.hpp"

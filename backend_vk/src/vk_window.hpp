@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "pace/glfw_library.hpp"
-#include "pace/result.hpp"
+#include "pace/window/glfw_library.hpp"
+#include "pace/base/result.hpp"
 
 struct GLFWwindow;
 

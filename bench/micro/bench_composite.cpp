@@ -6,7 +6,7 @@
 
 #include <random>
 
-#include "pace/composite.hpp"
+#include "pace/composite/composite.hpp"
 
 namespace {
 

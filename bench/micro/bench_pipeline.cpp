@@ -12,14 +12,14 @@
 #include <tbb/info.h>
 #include <tbb/task_arena.h>
 
-#include "pace/cull_grid.hpp"
-#include "pace/default_pass.hpp"
-#include "pace/null_backend.hpp"
-#include "pace/parallel.hpp"
-#include "pace/radix_sort.hpp"
-#include "pace/render_queue.hpp"
-#include "pace/instance.hpp"
-#include "pace/sort_key.hpp"
+#include "pace/frame/cull_grid.hpp"
+#include "pace/passes/default_pass.hpp"
+#include "pace/device/null_backend.hpp"
+#include "pace/base/parallel.hpp"
+#include "pace/frame/radix_sort.hpp"
+#include "pace/frame/render_queue.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/frame/sort_key.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 
 namespace {

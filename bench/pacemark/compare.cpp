@@ -9,8 +9,8 @@
 #include "baseline.hpp"
 #include "pace/compare/image_diff.hpp"
 #include "measure.hpp"
-#include "pace/backend_registry.hpp"
-#include "pace/profiler.hpp"
+#include "pace/device/backend_registry.hpp"
+#include "pace/base/profiler.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::pacemark {

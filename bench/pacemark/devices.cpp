@@ -6,8 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "pace/backend_registry.hpp"
-#include "pace/multi_device.hpp"
+#include "pace/device/backend_registry.hpp"
+#include "pace/composite/multi_device.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::pacemark {

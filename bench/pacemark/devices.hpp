@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "pace/image.hpp"
+#include "pace/base/image.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::pacemark {

@@ -10,11 +10,11 @@
 
 #include <sched.h>
 
-#include "pace/backend_registry.hpp"
-#include "pace/mpi_compositor.hpp"
-#include "pace/mpi_world.hpp"
-#include "pace/rank_agreement.hpp"
-#include "pace/render_thread.hpp"
+#include "pace/device/backend_registry.hpp"
+#include "pace/distributed/mpi_compositor.hpp"
+#include "pace/distributed/mpi_world.hpp"
+#include "pace/distributed/rank_agreement.hpp"
+#include "pace/device/render_thread.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 #include "devices.hpp"
 

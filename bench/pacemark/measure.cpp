@@ -1,11 +1,11 @@
 #include "measure.hpp"
 
-#include "pace/backend_registry.hpp"
+#include "pace/device/backend_registry.hpp"
 #include "pace/capture/capturing_backend.hpp"
 #include "pace/gl/gl_backend.hpp"
 #include "pace/vk/vk_backend.hpp"
-#include "pace/render_thread.hpp"
-#include "pace/resident_memory.hpp"
+#include "pace/device/render_thread.hpp"
+#include "pace/base/resident_memory.hpp"
 
 namespace pace::pacemark {
 

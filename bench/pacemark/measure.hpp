@@ -10,7 +10,7 @@
 #include "options.hpp"
 #include "pace/scenes/crowd_controls.hpp"
 #include "pace/scenes/showcase_controls.hpp"
-#include "pace/backend.hpp"
+#include "pace/device/backend.hpp"
 #include "pace/capture/capturing_backend.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 #include "report.hpp"

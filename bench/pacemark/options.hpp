@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "pace/backend.hpp"
+#include "pace/device/backend.hpp"
 
 namespace pace::pacemark {
 

@@ -5,9 +5,9 @@
 #include <string>
 
 #include "options.hpp"
-#include "pace/backend.hpp"
-#include "pace/command_stream.hpp"
-#include "pace/profiler.hpp"
+#include "pace/device/backend.hpp"
+#include "pace/stream/command_stream.hpp"
+#include "pace/base/profiler.hpp"
 
 namespace pace::pacemark {
 

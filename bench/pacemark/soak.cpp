@@ -9,7 +9,7 @@
 #include <string>
 
 #include "measure.hpp"
-#include "pace/resident_memory.hpp"
+#include "pace/base/resident_memory.hpp"
 
 namespace pace::pacemark {
 

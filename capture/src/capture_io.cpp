@@ -6,9 +6,9 @@
 #include <set>
 
 #include "pace/capture/capture.hpp"
-#include "pace/command_io.hpp"
+#include "pace/stream/command_io.hpp"
 #include "pace/config/json_lines.hpp"
-#include "pace/file_io.hpp"
+#include "pace/base/file_io.hpp"
 
 namespace pace::capture {
 

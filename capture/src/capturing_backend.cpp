@@ -4,7 +4,7 @@
 #include <cstring>
 #include <set>
 
-#include "pace/render_queue.hpp"
+#include "pace/frame/render_queue.hpp"
 
 namespace pace::capture {
 

@@ -6,9 +6,9 @@
 #include <set>
 
 #include "pace/config/json_lines.hpp"
-#include "pace/commands.hpp"
-#include "pace/file_io.hpp"
-#include "pace/material.hpp"
+#include "pace/stream/commands.hpp"
+#include "pace/base/file_io.hpp"
+#include "pace/frame/material.hpp"
 
 namespace pace::config {
 

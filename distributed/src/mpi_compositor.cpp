@@ -1,4 +1,4 @@
-#include "pace/mpi_compositor.hpp"
+#include "pace/distributed/mpi_compositor.hpp"
 
 #include <algorithm>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "pace/mpi_exchange.hpp"
+#include "pace/distributed/mpi_exchange.hpp"
 
 #include <algorithm>
 #include <climits>

@@ -1,4 +1,4 @@
-#include "pace/mpi_world.hpp"
+#include "pace/distributed/mpi_world.hpp"
 
 #include <cstdlib>
 #include <string>

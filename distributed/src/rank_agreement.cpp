@@ -1,4 +1,4 @@
-#include "pace/rank_agreement.hpp"
+#include "pace/distributed/rank_agreement.hpp"
 
 #include <algorithm>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "pace/clear_pass.hpp"
+#include "pace/passes/clear_pass.hpp"
 
 namespace pace {
 

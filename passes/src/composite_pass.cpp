@@ -1,4 +1,4 @@
-#include "pace/composite_pass.hpp"
+#include "pace/passes/composite_pass.hpp"
 
 #include <array>
 #include <cstring>

@@ -1,8 +1,8 @@
-#include "pace/debug_bounds_pass.hpp"
+#include "pace/passes/debug_bounds_pass.hpp"
 
 #include <array>
 
-#include "pace/submission_list.hpp"
+#include "pace/frame/submission_list.hpp"
 
 namespace pace {
 

@@ -1,6 +1,6 @@
-#include "pace/default_pass.hpp"
+#include "pace/passes/default_pass.hpp"
 
-#include "pace/pass_drawable.hpp"
+#include "pace/passes/pass_drawable.hpp"
 
 namespace pace {
 

@@ -1,4 +1,4 @@
-#include "pace/overlay_pass.hpp"
+#include "pace/passes/overlay_pass.hpp"
 
 #include <string>
 

@@ -1,10 +1,10 @@
-#include "pace/pass_drawable.hpp"
+#include "pace/passes/pass_drawable.hpp"
 
 #include <cstring>
 #include <vector>
 
-#include "pace/instance_record.hpp"
-#include "pace/pass_constants.hpp"
+#include "pace/device/instance_record.hpp"
+#include "pace/device/pass_constants.hpp"
 
 namespace pace {
 

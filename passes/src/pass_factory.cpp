@@ -1,10 +1,10 @@
-#include "pace/pass_factory.hpp"
+#include "pace/passes/pass_factory.hpp"
 
 #include <algorithm>
 #include <map>
 #include <utility>
 
-#include "pace/clear_pass.hpp"
+#include "pace/passes/clear_pass.hpp"
 
 namespace pace {
 

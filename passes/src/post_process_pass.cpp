@@ -1,4 +1,4 @@
-#include "pace/post_process_pass.hpp"
+#include "pace/passes/post_process_pass.hpp"
 
 #include <array>
 

@@ -1,9 +1,9 @@
-#include "pace/shadow_map_pass.hpp"
+#include "pace/passes/shadow_map_pass.hpp"
 
 #include <cmath>
 
-#include "pace/material.hpp"
-#include "pace/pass_drawable.hpp"
+#include "pace/frame/material.hpp"
+#include "pace/passes/pass_drawable.hpp"
 
 namespace pace {
 

@@ -1,4 +1,4 @@
-#include "pace/sky_box_pass.hpp"
+#include "pace/passes/sky_box_pass.hpp"
 
 #include <array>
 

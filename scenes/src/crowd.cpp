@@ -3,11 +3,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "pace/animation_bake.hpp"
-#include "pace/impostor_bake.hpp"
-#include "pace/instance.hpp"
-#include "pace/lod_generate.hpp"
-#include "pace/parallel.hpp"
+#include "pace/assets/animation_bake.hpp"
+#include "pace/assets/impostor_bake.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/assets/lod_generate.hpp"
+#include "pace/base/parallel.hpp"
 #include "pace/scenes/figure.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 

@@ -6,13 +6,13 @@
 #include <filesystem>
 #include <map>
 
-#include "pace/clear_pass.hpp"
-#include "pace/debug_bounds_pass.hpp"
-#include "pace/gltf_export.hpp"
-#include "pace/gltf_import.hpp"
-#include "pace/instance.hpp"
-#include "pace/mesh_normals.hpp"
-#include "pace/obj_import.hpp"
+#include "pace/passes/clear_pass.hpp"
+#include "pace/passes/debug_bounds_pass.hpp"
+#include "pace/assets/gltf_export.hpp"
+#include "pace/assets/gltf_import.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/assets/mesh_normals.hpp"
+#include "pace/assets/obj_import.hpp"
 #include "pace/scenes/figure.hpp"
 
 namespace pace::pacemark {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "pace/instance.hpp"
-#include "pace/mesh_normals.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/assets/mesh_normals.hpp"
 
 namespace pace::pacemark {
 

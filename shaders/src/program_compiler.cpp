@@ -1,4 +1,4 @@
-#include "pace/program_compiler.hpp"
+#include "pace/shaders/program_compiler.hpp"
 
 #include <glslang/Include/Types.h>
 #include <glslang/Public/ResourceLimits.h>
@@ -10,11 +10,11 @@
 #include <sstream>
 #include <string_view>
 
-#include "pace/indirect.hpp"
-#include "pace/instance_record.hpp"
-#include "pace/parameter_block.hpp"
-#include "pace/pass_constants.hpp"
-#include "pace/shader_sources.hpp"
+#include "pace/stream/indirect.hpp"
+#include "pace/device/instance_record.hpp"
+#include "pace/device/parameter_block.hpp"
+#include "pace/device/pass_constants.hpp"
+#include "pace/shaders/shader_sources.hpp"
 
 namespace pace {
 

@@ -11,8 +11,8 @@
 
 #include "../support/backend_cases.hpp"
 #include "../support/scene_kit.hpp"
-#include "pace/backend_registry.hpp"
-#include "pace/pass_constants.hpp"
+#include "pace/device/backend_registry.hpp"
+#include "pace/device/pass_constants.hpp"
 
 namespace pace::test {
 

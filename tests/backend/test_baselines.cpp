@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "baseline.hpp"
-#include "pace/backend_registry.hpp"
+#include "pace/device/backend_registry.hpp"
 #include "pace/gl/gl_backend.hpp"
 #include "pace/vk/vk_backend.hpp"
 #include "pace/scenes/pacemark_scene.hpp"

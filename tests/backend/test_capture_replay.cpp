@@ -7,8 +7,8 @@
 #include <cstring>
 #include <filesystem>
 
-#include "pace/backend_registry.hpp"
-#include "pace/barrier.hpp"
+#include "pace/device/backend_registry.hpp"
+#include "pace/stream/barrier.hpp"
 #include "pace/capture/capturing_backend.hpp"
 #include "pace/capture/replay.hpp"
 #include "pace/compare/image_diff.hpp"

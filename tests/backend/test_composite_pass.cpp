@@ -6,12 +6,12 @@
 #include <random>
 
 #include "backend_fixture.hpp"
-#include "pace/composite.hpp"
-#include "pace/composite_pass.hpp"
-#include "pace/default_pass.hpp"
-#include "pace/instance.hpp"
-#include "pace/renderer.hpp"
-#include "pace/scene_database.hpp"
+#include "pace/composite/composite.hpp"
+#include "pace/passes/composite_pass.hpp"
+#include "pace/passes/default_pass.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/frame/renderer.hpp"
+#include "pace/frame/scene_database.hpp"
 
 namespace pace::test {
 namespace {

@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include "backend_fixture.hpp"
-#include "pace/barrier.hpp"
+#include "pace/stream/barrier.hpp"
 
 namespace pace::test {
 namespace {

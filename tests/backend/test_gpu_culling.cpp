@@ -6,10 +6,11 @@
 #include <random>
 
 #include "backend_fixture.hpp"
-#include "pace/default_pass.hpp"
-#include "pace/instance.hpp"
-#include "pace/renderer.hpp"
-#include "pace/scene_database.hpp"
+#include "pace/passes/default_pass.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/frame/renderer.hpp"
+#include "pace/frame/scene_database.hpp"
+#include "gpu_culling.hpp"  // frame/src: refusal()
 
 namespace pace::test {
 namespace {

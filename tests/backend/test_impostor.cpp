@@ -6,9 +6,9 @@
 #include <numbers>
 
 #include "backend_fixture.hpp"
-#include "pace/impostor_bake.hpp"
-#include "pace/instance.hpp"
-#include "pace/renderer.hpp"
+#include "pace/assets/impostor_bake.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/frame/renderer.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::test {

@@ -9,8 +9,8 @@
 #include <set>
 
 #include "../support/backend_cases.hpp"
-#include "pace/backend_registry.hpp"
-#include "pace/multi_device.hpp"
+#include "pace/device/backend_registry.hpp"
+#include "pace/composite/multi_device.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace::test {

@@ -8,11 +8,11 @@
 #include <cstring>
 #include <set>
 
-#include "pace/backend_registry.hpp"
-#include "pace/default_pass.hpp"
-#include "pace/instance.hpp"
+#include "pace/device/backend_registry.hpp"
+#include "pace/passes/default_pass.hpp"
+#include "pace/frame/instance.hpp"
 #include "pace/gl/gl_backend.hpp"
-#include "pace/render_thread.hpp"
+#include "pace/device/render_thread.hpp"
 #include "pace/vk/vk_backend.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 

@@ -2,7 +2,7 @@
 // the stages of a frame add up to no more than the frame.
 #include <gtest/gtest.h>
 
-#include "pace/backend_registry.hpp"
+#include "pace/device/backend_registry.hpp"
 #include "pace/gl/gl_backend.hpp"
 #include "pace/vk/vk_backend.hpp"
 #include "pace/scenes/pacemark_scene.hpp"

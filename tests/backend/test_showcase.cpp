@@ -2,7 +2,7 @@
 // turning a pass off changes exactly what that pass drew.
 #include <gtest/gtest.h>
 
-#include "pace/backend_registry.hpp"
+#include "pace/device/backend_registry.hpp"
 #include "pace/compare/image_diff.hpp"
 #include "pace/gl/gl_backend.hpp"
 #include "pace/vk/vk_backend.hpp"
@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pace/resident_memory.hpp"
+#include "pace/base/resident_memory.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 #include "pace/scenes/showcase_controls.hpp"
 

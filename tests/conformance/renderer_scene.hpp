@@ -5,9 +5,9 @@
 #include <cmath>
 #include <memory>
 
-#include "pace/default_pass.hpp"
-#include "pace/renderer.hpp"
-#include "pace/scene_database.hpp"
+#include "pace/passes/default_pass.hpp"
+#include "pace/frame/renderer.hpp"
+#include "pace/frame/scene_database.hpp"
 #include "scene.hpp"
 
 namespace pace::conformance {

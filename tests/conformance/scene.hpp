@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "pace/image.hpp"
+#include "pace/base/image.hpp"
 #include "../support/scene_kit.hpp"
 
 namespace pace::conformance {

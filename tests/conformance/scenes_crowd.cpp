@@ -1,7 +1,7 @@
 // Scenes of crowds drawn from instance sets: per-instance tints, LOD levels picked from the
 // projected size, impostors, and a frame of the crowd scene.
-#include "pace/impostor_bake.hpp"
-#include "pace/instance_set.hpp"
+#include "pace/assets/impostor_bake.hpp"
+#include "pace/frame/instance_set.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 #include "renderer_scene.hpp"
 #include "scene.hpp"

@@ -3,7 +3,7 @@
 // parameter block and a texture rewritten between passes, in the stream's order.
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "pace/barrier.hpp"
+#include "pace/stream/barrier.hpp"
 #include "scene.hpp"
 
 namespace pace::conformance {

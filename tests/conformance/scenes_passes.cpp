@@ -5,10 +5,10 @@
 #include <cmath>
 #include <memory>
 
-#include "pace/instance.hpp"
-#include "pace/obj_import.hpp"
-#include "pace/post_process_pass.hpp"
-#include "pace/shadow_map_pass.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/assets/obj_import.hpp"
+#include "pace/passes/post_process_pass.hpp"
+#include "pace/passes/shadow_map_pass.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 #include "renderer_scene.hpp"
 

@@ -299,7 +299,7 @@ void add_raster_scenes(std::vector<conformance_scene>& out) {
             k.draw(s, k.pipeline("flat_color", false), k.color({0, 1, 0, 1}), k.quad(-1, -1, 1, 1, -0.2f));
             s.end_pass({});
             k.begin(s, {}, background, 0);
-            k.set_camera(s, glm::ortho(0.0f, 64.0f, 0.0f, 64.0f, -1.0f, 1.0f));
+            k.set_camera(s, glm::orthoRH_ZO(0.0f, 64.0f, 0.0f, 64.0f, -1.0f, 1.0f));
             const pipeline_handle hud = k.pipeline("flat_color", false, cull_mode::none, false);
             k.draw(s, hud, k.color({1, 1, 1, 1}), k.quad(4, 48, 20, 60, 0.0f));
             k.draw(s, hud, k.color({1, 0, 0, 1}), k.quad(24, 2, 60, 6, 0.0f));

@@ -5,14 +5,14 @@
 #include <numeric>
 #include <optional>
 
-#include "pace/default_pass.hpp"
-#include "pace/instance.hpp"
-#include "pace/obj_import.hpp"
-#include "pace/debug_bounds_pass.hpp"
-#include "pace/overlay_pass.hpp"
-#include "pace/sky_box_pass.hpp"
-#include "pace/renderer.hpp"
-#include "pace/scene_database.hpp"
+#include "pace/passes/default_pass.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/assets/obj_import.hpp"
+#include "pace/passes/debug_bounds_pass.hpp"
+#include "pace/passes/overlay_pass.hpp"
+#include "pace/passes/sky_box_pass.hpp"
+#include "pace/frame/renderer.hpp"
+#include "pace/frame/scene_database.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 #include "renderer_scene.hpp"
 #include "scene.hpp"

@@ -6,12 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pace/animation_bake.hpp"
-#include "pace/gltf_export.hpp"
-#include "pace/gltf_import.hpp"
-#include "pace/instance.hpp"
-#include "pace/instance_set.hpp"
-#include "pace/shadow_map_pass.hpp"
+#include "pace/assets/animation_bake.hpp"
+#include "pace/assets/gltf_export.hpp"
+#include "pace/assets/gltf_import.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/frame/instance_set.hpp"
+#include "pace/passes/shadow_map_pass.hpp"
 #include "renderer_scene.hpp"
 #include "scene.hpp"
 #include "../support/skinned_column.hpp"

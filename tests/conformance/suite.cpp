@@ -4,7 +4,7 @@
 #include <cstring>
 #include <map>
 
-#include "pace/backend_registry.hpp"
+#include "pace/device/backend_registry.hpp"
 
 #ifndef PACE_GOLDEN_DIR
 #error "PACE_GOLDEN_DIR must name tests/golden"

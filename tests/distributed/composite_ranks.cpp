@@ -6,9 +6,9 @@
 #include <random>
 #include <string>
 
-#include "pace/mpi_compositor.hpp"
-#include "pace/mpi_world.hpp"
-#include "pace/rank_agreement.hpp"
+#include "pace/distributed/mpi_compositor.hpp"
+#include "pace/distributed/mpi_world.hpp"
+#include "pace/distributed/rank_agreement.hpp"
 
 namespace {
 

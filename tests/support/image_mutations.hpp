@@ -5,7 +5,7 @@
 #include <cstring>
 #include <utility>
 
-#include "pace/image.hpp"
+#include "pace/base/image.hpp"
 
 namespace pace::test {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "pace/pass_constants.hpp"
+#include "pace/device/pass_constants.hpp"
 
 namespace pace::test {
 
@@ -75,7 +75,7 @@ void scene_kit::begin(command_stream& s, render_target_handle target, glm::vec4 
     s.begin_pass({.target = target, .clear_flags = clear_flags, .clear_color = clear, .clear_depth = 1.0f,
                   .label = s.add_text("conformance pass")});
     s.set_viewport({.x = 0, .y = 0, .width = std::int32_t(w), .height = std::int32_t(h)});
-    set_camera(s, glm::ortho(-1.0f, 1.0f, -1.0f, 1.0f, 0.0f, 10.0f), w, h);
+    set_camera(s, glm::orthoRH_ZO(-1.0f, 1.0f, -1.0f, 1.0f, 0.0f, 10.0f), w, h);
 }
 
 void scene_kit::set_camera(command_stream& s, const glm::mat4& projection, std::uint32_t w, std::uint32_t h) {

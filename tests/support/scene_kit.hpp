@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "pace/backend.hpp"
-#include "pace/render_pass.hpp"
-#include "pace/math.hpp"
+#include "pace/device/backend.hpp"
+#include "pace/frame/render_pass.hpp"
+#include "pace/base/math.hpp"
 
 namespace pace::test {
 

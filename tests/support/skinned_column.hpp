@@ -8,7 +8,7 @@
 // At t = 1 the bent column's tip ring is at x = -1 (or +1), y in [0.85, 1.15].
 #pragma once
 
-#include "pace/skeleton.hpp"
+#include "pace/assets/skeleton.hpp"
 
 namespace pace::test {
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "pace/animation_bake.hpp"
-#include "pace/lod_generate.hpp"
+#include "pace/assets/animation_bake.hpp"
+#include "pace/assets/lod_generate.hpp"
 #include "pace/scenes/figure.hpp"
 #include "../support/skinned_column.hpp"
 

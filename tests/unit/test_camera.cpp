@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "pace/camera.hpp"
+#include "pace/frame/camera.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

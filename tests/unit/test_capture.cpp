@@ -8,9 +8,9 @@
 #include "pace/capture/capture.hpp"
 #include "pace/capture/capturing_backend.hpp"
 #include "pace/capture/replay.hpp"
-#include "pace/null_backend.hpp"
+#include "pace/device/null_backend.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
-#include "pace/validating_backend.hpp"
+#include "pace/device/validating_backend.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pace/barrier.hpp"
-#include "pace/command_io.hpp"
-#include "pace/command_stream.hpp"
+#include "pace/stream/barrier.hpp"
+#include "pace/stream/command_io.hpp"
+#include "pace/stream/command_stream.hpp"
 
 namespace pace {
 namespace {

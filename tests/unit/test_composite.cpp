@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "pace/composite.hpp"
+#include "pace/composite/composite.hpp"
 
 namespace pace {
 namespace {

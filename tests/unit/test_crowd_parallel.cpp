@@ -7,8 +7,8 @@
 
 #include <cstring>
 
-#include "pace/null_backend.hpp"
-#include "pace/parallel.hpp"
+#include "pace/device/null_backend.hpp"
+#include "pace/base/parallel.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace {

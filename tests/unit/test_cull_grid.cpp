@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include "pace/cull_grid.hpp"
-#include "pace/job_groups.hpp"
+#include "pace/frame/cull_grid.hpp"
+#include "pace/frame/job_groups.hpp"
 
 namespace pace {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <tbb/global_control.h>
 
-#include "pace/null_backend.hpp"
+#include "pace/device/null_backend.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "pace/first_fit.hpp"
+#include "pace/base/first_fit.hpp"
 
 namespace pace {
 namespace {

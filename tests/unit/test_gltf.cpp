@@ -8,10 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pace/file_io.hpp"
-#include "pace/gltf_export.hpp"
-#include "pace/gltf_import.hpp"
-#include "pace/image.hpp"
+#include "pace/base/file_io.hpp"
+#include "pace/assets/gltf_export.hpp"
+#include "pace/assets/gltf_import.hpp"
+#include "pace/base/image.hpp"
 #include "pace/scenes/figure.hpp"
 #include "../support/skinned_column.hpp"
 

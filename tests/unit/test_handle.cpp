@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "pace/backend_registry.hpp"
-#include "pace/handle.hpp"
+#include "pace/device/backend_registry.hpp"
+#include "pace/base/handle.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

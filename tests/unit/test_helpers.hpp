@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "pace/camera.hpp"
-#include "pace/instance.hpp"
-#include "pace/null_backend.hpp"
-#include "pace/renderer.hpp"
-#include "pace/scene_database.hpp"
+#include "pace/frame/camera.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/device/null_backend.hpp"
+#include "pace/frame/renderer.hpp"
+#include "pace/frame/scene_database.hpp"
 
 namespace pace::test {
 

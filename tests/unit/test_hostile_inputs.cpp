@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pace/command_io.hpp"
+#include "pace/stream/command_io.hpp"
 #include "pace/config/renderer_config.hpp"
-#include "pace/file_io.hpp"
-#include "pace/image.hpp"
-#include "pace/obj_import.hpp"
+#include "pace/base/file_io.hpp"
+#include "pace/base/image.hpp"
+#include "pace/assets/obj_import.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

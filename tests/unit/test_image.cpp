@@ -5,7 +5,7 @@
 
 #include <stb_image.h>
 
-#include "pace/image.hpp"
+#include "pace/base/image.hpp"
 
 namespace pace {
 namespace {

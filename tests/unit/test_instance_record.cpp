@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "pace/instance.hpp"
+#include "pace/frame/instance.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

@@ -4,8 +4,8 @@
 
 #include <cstring>
 
-#include "pace/instance_set.hpp"
-#include "pace/render_queue.hpp"
+#include "pace/frame/instance_set.hpp"
+#include "pace/frame/render_queue.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

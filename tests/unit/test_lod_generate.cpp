@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "pace/impostor_bake.hpp"
-#include "pace/lod_generate.hpp"
-#include "pace/null_backend.hpp"
+#include "pace/assets/impostor_bake.hpp"
+#include "pace/assets/lod_generate.hpp"
+#include "pace/device/null_backend.hpp"
 #include "pace/scenes/figure.hpp"
 
 namespace pace {

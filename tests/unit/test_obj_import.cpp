@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pace/obj_import.hpp"
+#include "pace/assets/obj_import.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "pace/null_backend.hpp"
+#include "pace/device/null_backend.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 
 namespace pace {

@@ -7,10 +7,10 @@
 #include <cstring>
 #include <map>
 
-#include "pace/device_instance_memory.hpp"
-#include "pace/instance_set.hpp"
-#include "pace/null_backend.hpp"
-#include "pace/renderer.hpp"
+#include "device_instance_memory.hpp"
+#include "pace/frame/instance_set.hpp"
+#include "pace/device/null_backend.hpp"
+#include "pace/frame/renderer.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

@@ -2,7 +2,7 @@
 
 #include <thread>
 
-#include "pace/profiler.hpp"
+#include "pace/base/profiler.hpp"
 
 namespace pace {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <random>
 
-#include "pace/radix_sort.hpp"
+#include "pace/frame/radix_sort.hpp"
 
 namespace pace {
 namespace {

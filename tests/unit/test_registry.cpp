@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "pace/backend_registry.hpp"
+#include "pace/device/backend_registry.hpp"
 
 namespace pace {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <random>
 
-#include "pace/default_pass.hpp"
-#include "pace/sort_key.hpp"
+#include "pace/passes/default_pass.hpp"
+#include "pace/frame/sort_key.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

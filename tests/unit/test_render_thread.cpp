@@ -10,9 +10,9 @@
 #include <set>
 #include <thread>
 
-#include "pace/backend_registry.hpp"
-#include "pace/null_backend.hpp"
-#include "pace/render_thread.hpp"
+#include "pace/device/backend_registry.hpp"
+#include "pace/device/null_backend.hpp"
+#include "pace/device/render_thread.hpp"
 
 namespace pace {
 namespace {

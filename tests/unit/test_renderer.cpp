@@ -3,8 +3,8 @@
 #include <cstring>
 #include <set>
 
-#include "pace/clear_pass.hpp"
-#include "pace/default_pass.hpp"
+#include "pace/passes/clear_pass.hpp"
+#include "pace/passes/default_pass.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {
@@ -173,7 +173,7 @@ TEST_F(renderer_fixture, each_frame_writes_its_own_region_of_the_instance_buffer
 }  // namespace
 }  // namespace pace
 
-#include "pace/overlay_pass.hpp"
+#include "pace/passes/overlay_pass.hpp"
 
 namespace pace {
 namespace {

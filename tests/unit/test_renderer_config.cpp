@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "pace/config/json_lines.hpp"
-#include "pace/commands.hpp"
+#include "pace/stream/commands.hpp"
 #include "pace/config/renderer_config.hpp"
-#include "pace/material.hpp"
+#include "pace/frame/material.hpp"
 
 namespace pace::config {
 namespace {

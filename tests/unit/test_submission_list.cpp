@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "pace/sort_key.hpp"
+#include "pace/frame/sort_key.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

@@ -3,11 +3,11 @@
 // nothing of its own).
 #include <gtest/gtest.h>
 
-#include "pace/barrier.hpp"
-#include "pace/null_backend.hpp"
-#include "pace/pass_constants.hpp"
-#include "pace/render_queue.hpp"
-#include "pace/validating_backend.hpp"
+#include "pace/stream/barrier.hpp"
+#include "pace/device/null_backend.hpp"
+#include "pace/device/pass_constants.hpp"
+#include "pace/frame/render_queue.hpp"
+#include "pace/device/validating_backend.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {

@@ -1,4 +1,4 @@
-#include "pace/glfw_library.hpp"
+#include "pace/window/glfw_library.hpp"
 
 #include <GLFW/glfw3.h>
 

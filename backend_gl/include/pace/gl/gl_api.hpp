@@ -9,7 +9,7 @@
 #include <string>
 
 #include "pace/gl/gl_functions.inc"
-#include "pace/result.hpp"
+#include "pace/base/result.hpp"
 
 namespace pace::gl {
 

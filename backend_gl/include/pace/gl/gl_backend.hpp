@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "pace/backend_registry.hpp"
+#include "pace/device/backend_registry.hpp"
 
 namespace pace::gl {
 

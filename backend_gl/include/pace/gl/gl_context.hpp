@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "pace/result.hpp"
+#include "pace/base/result.hpp"
 
 namespace pace::gl {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "pace/backend_registry.hpp"
+#include "pace/device/backend_registry.hpp"
 
 namespace pace::vk {
 

@@ -22,14 +22,14 @@
 #include <variant>
 #include <vector>
 
-#include "pace/buffer.hpp"
-#include "pace/command_stream.hpp"
-#include "pace/parameter_block.hpp"
-#include "pace/pipeline.hpp"
-#include "pace/render_target.hpp"
-#include "pace/resource_handles.hpp"
-#include "pace/result.hpp"
-#include "pace/texture.hpp"
+#include "pace/device/buffer.hpp"
+#include "pace/stream/command_stream.hpp"
+#include "pace/device/parameter_block.hpp"
+#include "pace/device/pipeline.hpp"
+#include "pace/device/render_target.hpp"
+#include "pace/base/resource_handles.hpp"
+#include "pace/base/result.hpp"
+#include "pace/device/texture.hpp"
 
 namespace pace::capture {
 
@@ -44,7 +44,7 @@ struct buffer_record {
     std::string name;
     buffer_kind kind = buffer_kind::vertex;
     buffer_usage usage = buffer_usage::static_write_only;
-    std::vector<std::byte> bytes;  // the whole buffer as the frame began
+    std::vector<std::byte> bytes{};  // the whole buffer as the frame began
 };
 
 struct texture_record {
@@ -52,7 +52,7 @@ struct texture_record {
     std::uint32_t width = 0, height = 0;
     texture_format format = texture_format::rgba8;
     bool generate_mipmaps = false;
-    std::vector<std::byte> pixels;  // may be empty
+    std::vector<std::byte> pixels{};  // may be empty
 };
 
 struct parameter_texture {
@@ -63,7 +63,7 @@ struct parameter_texture {
 struct parameter_block_record {
     std::string name;
     std::vector<std::byte> constants;
-    std::vector<parameter_texture> textures;
+    std::vector<parameter_texture> textures{};
 };
 
 // A render target's colour (or depth) texture, as backend::target_texture gave it.

@@ -9,7 +9,7 @@
 #include <memory>
 #include <tuple>
 
-#include "pace/backend.hpp"
+#include "pace/device/backend.hpp"
 #include "pace/capture/capture.hpp"
 
 namespace pace::capture {

@@ -9,7 +9,7 @@
 #include <tuple>
 #include <vector>
 
-#include "pace/backend.hpp"
+#include "pace/device/backend.hpp"
 #include "pace/capture/capture.hpp"
 
 namespace pace::capture {

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "pace/image.hpp"
-#include "pace/result.hpp"
+#include "pace/base/image.hpp"
+#include "pace/base/result.hpp"
 
 namespace pace::compare {
 

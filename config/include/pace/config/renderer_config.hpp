@@ -21,14 +21,14 @@
 #include <string_view>
 #include <vector>
 
-#include "pace/math.hpp"
-#include "pace/result.hpp"
-#include "pace/texture.hpp"
+#include "pace/base/math.hpp"
+#include "pace/base/result.hpp"
+#include "pace/device/texture.hpp"
 
 namespace pace::config {
 
 struct target_config {
-    std::string name;
+    std::string name{};
     std::uint32_t width = 0, height = 0;  // pixels; zero: `scale` of the default target
     float scale = 1.0f;
     texture_format format = texture_format::rgba8;
@@ -40,23 +40,23 @@ std::string_view to_string(pass_type t);
 
 struct pass_config {
     pass_type type = pass_type::world;
-    std::string name;       // defaults to the type's name
+    std::string name{};       // defaults to the type's name
     bool enabled = true;
-    std::string target;     // empty: the default target; else a name from `targets`
-    std::optional<std::uint32_t> clear_flags;  // "clear": ["color", "depth"]; unset: the pass's default
-    std::optional<glm::vec4> clear_color;
+    std::string target{};     // empty: the default target; else a name from `targets`
+    std::optional<std::uint32_t> clear_flags{};  // "clear": ["color", "depth"]; unset: the pass's default
+    std::optional<glm::vec4> clear_color{};
     // sky_box only
-    std::optional<glm::vec4> zenith, horizon, ground;
+    std::optional<glm::vec4> zenith{}, horizon{}, ground{};
     // debug_bounds only: the wire boxes' colour
-    std::optional<glm::vec4> color;
+    std::optional<glm::vec4> color{};
     // world and shadow_map: the material_context bits it draws
-    std::optional<std::uint8_t> contexts;
+    std::optional<std::uint8_t> contexts{};
     // shadow_map only: the map's size in texels, and the way the light travels
-    std::optional<std::uint32_t> size;
-    std::optional<glm::vec3> direction;
+    std::optional<std::uint32_t> size{};
+    std::optional<glm::vec3> direction{};
     // post only: the target it reads (required), and its settings
-    std::string source;
-    std::optional<float> exposure, glow_strength, glow_threshold, glow_step;
+    std::string source{};
+    std::optional<float> exposure{}, glow_strength{}, glow_threshold{}, glow_step{};
     int line = 0;
 };
 

@@ -20,13 +20,13 @@
 #include <string>
 #include <vector>
 
-#include "pace/backend.hpp"
-#include "pace/default_pass.hpp"
-#include "pace/impostor_bake.hpp"
-#include "pace/instance_set.hpp"
-#include "pace/renderer.hpp"
-#include "pace/scene_database.hpp"
-#include "pace/skeleton.hpp"
+#include "pace/device/backend.hpp"
+#include "pace/passes/default_pass.hpp"
+#include "pace/assets/impostor_bake.hpp"
+#include "pace/frame/instance_set.hpp"
+#include "pace/frame/renderer.hpp"
+#include "pace/frame/scene_database.hpp"
+#include "pace/assets/skeleton.hpp"
 
 namespace pace::pacemark {
 

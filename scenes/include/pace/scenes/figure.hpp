@@ -9,8 +9,8 @@
 // waist, with weights that blend over a few centimetres.
 #pragma once
 
-#include "pace/mesh.hpp"
-#include "pace/skeleton.hpp"
+#include "pace/frame/mesh.hpp"
+#include "pace/assets/skeleton.hpp"
 
 namespace pace::pacemark {
 

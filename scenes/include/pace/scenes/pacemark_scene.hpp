@@ -7,11 +7,11 @@
 #include <string>
 
 #include "pace/config/renderer_config.hpp"
-#include "pace/default_pass.hpp"
-#include "pace/instance.hpp"
-#include "pace/multi_device.hpp"
-#include "pace/renderer.hpp"
-#include "pace/scene_database.hpp"
+#include "pace/passes/default_pass.hpp"
+#include "pace/frame/instance.hpp"
+#include "pace/composite/multi_device.hpp"
+#include "pace/frame/renderer.hpp"
+#include "pace/frame/scene_database.hpp"
 #include "pace/scenes/crowd.hpp"
 #include "pace/scenes/showcase.hpp"
 
@@ -28,18 +28,18 @@ struct scene_config {
     submission crowd = submission::once;  // the pacemark scene's crowd
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
-    std::string mesh_path;  // an OBJ or glTF to draw instead of the box; scaled to fit a grid cell
+    std::string mesh_path{};  // an OBJ or glTF to draw instead of the box; scaled to fit a grid cell
     // The showcase (thesis 3.3.6's layered frame): the crowd on a square grid on a ground plane,
     // a camera circling above it, a sky box before the world and a HUD of live figures after it.
     bool showcase = false;
     // The showcase's passes and targets; empty: showcase_config().
-    std::optional<config::renderer_config> passes;
+    std::optional<config::renderer_config> passes{};
     // The crowd scene (crowd.hpp): `instances` agents walking on a ground plane, the figure
     // (or mesh_path, fitted to 1.8 units tall) through an instance set with LOD levels.
     bool crowd_scene = false;
     bool orbit = false;  // the crowd scene's camera circles
     bool lod = true;     // the crowd scene: false draws every agent at level 0
-    std::vector<float> lod_pixels;  // the crowd scene's thresholds; empty: crowd::options' own
+    std::vector<float> lod_pixels{};  // the crowd scene's thresholds; empty: crowd::options' own
     std::uint32_t impostor_views = 64;
     std::uint32_t impostor_elevations = 3;
     bool animation = true;        // the crowd scene's agents play their clips (a skinned agent)
@@ -49,7 +49,7 @@ struct scene_config {
     // One device's part of the Pacemark grid (multi_device.hpp): sort-last, the instances
     // [n * index / count, n * (index + 1) / count) (neighbouring slabs of the grid); sort-first,
     // all of them, drawn into its tile only. The grid scene only.
-    device_share share;
+    device_share share{};
 };
 
 // The box: 8 vertices at (+-0.5, +-0.5, +-0.5), one submesh per face (-Z, +Z, -Y, +Y, -X, +X),

@@ -10,11 +10,11 @@
 #include <memory>
 #include <vector>
 
-#include "pace/backend.hpp"
+#include "pace/device/backend.hpp"
 #include "pace/config/renderer_config.hpp"
-#include "pace/pass_factory.hpp"
-#include "pace/renderer.hpp"
-#include "pace/scene_database.hpp"
+#include "pace/passes/pass_factory.hpp"
+#include "pace/frame/renderer.hpp"
+#include "pace/frame/scene_database.hpp"
 
 namespace pace::pacemark {
 
@@ -68,8 +68,8 @@ private:
     // materials' parameter blocks that sample its shadow map.
     struct layout {
         built_passes built;
-        std::vector<parameter_block_handle> parameters;
-        std::vector<std::vector<material_pass>> material_passes;  // per entry of materials_
+        std::vector<parameter_block_handle> parameters{};
+        std::vector<std::vector<material_pass>> material_passes{};  // per entry of materials_
     };
     result<layout> build(const config::renderer_config& cfg);
     status build_materials(layout& l);
@@ -86,7 +86,7 @@ private:
 
     // Made once: pipelines, textures, the coat's parameters, the materials and meshes.
     struct surface {
-        material_handle material;
+        material_handle material{};
         glm::vec4 colour;
         texture_handle texture;  // white_ when the material has none
         bool glass = false, coated = false;

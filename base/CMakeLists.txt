@@ -1,0 +1,14 @@
+# libpace_base: what every room speaks — results and the log, generation-checked handles, the
+# math types, bounded file reads, RGBA8 images, the profiler's stages, TBB helpers and small
+# allocators. It knows no command, no backend and no frame.
+add_library(pace_base
+  src/file_io.cpp
+  src/first_fit.cpp
+  src/image.cpp
+  src/log.cpp
+  src/profiler.cpp
+  src/resident_memory.cpp
+)
+add_library(pace::base ALIAS pace_base)
+pace_public_headers(pace_base ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(pace_base PUBLIC glm::glm TBB::tbb PRIVATE PkgConfig::stb)

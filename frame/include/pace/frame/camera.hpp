@@ -1,0 +1,51 @@
+// Cameras and frusta. The projection uses depth 0..1 for every backend; frustum planes are
+// extracted from projection * view (Gribb & Hartmann) and point inwards.
+#pragma once
+
+#include <array>
+
+#include "pace/frame/bounding_sphere.hpp"
+
+namespace pace {
+
+struct plane {
+    glm::vec3 normal{0.0f};
+    float d = 0.0f;  // dot(normal, p) + d >= 0 inside
+    float distance(const glm::vec3& p) const { return glm::dot(normal, p) + d; }
+};
+
+struct frustum {
+    enum side { left, right, bottom, top, near, far };
+    std::array<plane, 6> planes{};
+
+    static frustum from_matrix(const glm::mat4& view_projection);
+    // True unless the sphere lies wholly outside one plane (conservative near the corners).
+    bool intersects(const bounding_sphere& s) const;
+};
+
+class camera {
+public:
+    void look_at(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up = {0, 1, 0});
+    void set_perspective(float fovy_radians, float aspect, float near_plane, float far_plane);
+    void set_orthographic(float left, float right, float bottom, float top, float near_plane, float far_plane);
+
+    const glm::mat4& view() const { return view_; }
+    const glm::mat4& projection() const { return projection_; }
+    glm::mat4 view_projection() const { return projection_ * view_; }
+    const glm::vec3& position() const { return position_; }
+    float near_plane() const { return near_; }
+    float far_plane() const { return far_; }
+    frustum get_frustum() const { return frustum::from_matrix(view_projection()); }
+    // The same camera turned the same way, at the origin: its view keeps only the rotation (a
+    // sky box drawn with it stays around the viewer wherever the viewer goes).
+    camera rotation_only() const;
+
+private:
+    glm::mat4 view_{1.0f};
+    glm::mat4 projection_{1.0f};
+    glm::vec3 position_{0.0f};
+    float near_ = 0.1f;
+    float far_ = 100.0f;
+};
+
+}  // namespace pace

@@ -1,0 +1,29 @@
+// An instance: a mesh placed in the scene, optionally with its own material. One job per submesh.
+#pragma once
+
+#include "pace/frame/renderable.hpp"
+
+namespace pace {
+
+class instance final : public renderable {
+public:
+    instance(mesh_handle mesh, const glm::mat4& transform, material_handle material_override = {},
+             std::uint32_t tint = white_tint)
+        : mesh_(mesh), transform_(transform), material_override_(material_override), tint_(tint) {}
+
+    bool emit(const scene_database& scene, job_sink& out) const override;
+
+    mesh_handle mesh() const { return mesh_; }
+    const glm::mat4& transform() const { return transform_; }
+    void set_transform(const glm::mat4& t) { transform_ = t; }
+    // RGBA8 (pack_tint), multiplying its materials' colour; white by default.
+    void set_tint(std::uint32_t tint) { tint_ = tint; }
+
+private:
+    mesh_handle mesh_;
+    glm::mat4 transform_;
+    material_handle material_override_;
+    std::uint32_t tint_ = white_tint;
+};
+
+}  // namespace pace

@@ -1,0 +1,810 @@
+#include "pace/frame/render_queue.hpp"
+
+#include <tbb/parallel_sort.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "bound_state.hpp"
+#include "gpu_culling.hpp"
+#include "pace/base/parallel.hpp"
+#include "pace/frame/scene_database.hpp"
+#include "pace/frame/sort_key.hpp"
+
+namespace pace {
+
+namespace {
+
+// Transforms per culling and keying chunk, and visible instances per copy chunk (small enough
+// that a frame's 100k split evenly over the threads). Fixed, not derived from the thread count,
+// so chunk boundaries (and results) never vary.
+constexpr std::size_t cull_chunk = std::size_t(1) << 14;
+constexpr std::size_t copy_chunk = std::size_t(1) << 12;
+// The bits of an order word that hold the depth: the visible index below them is the tie-break.
+constexpr std::uint64_t depth_bits = std::uint64_t(sort_key::depth_mask) << 32;
+constexpr std::uint64_t group_bits = std::uint64_t(0xff) << 56;
+constexpr std::uint64_t index_bits = 0xffffffffull;
+constexpr std::uint32_t no_group = std::uint32_t(-1);
+
+// Calls f(i) for every i in [begin, end) with mask[i] set, skipping zero bytes eight at a time.
+template <class F>
+void for_each_set(const std::uint8_t* mask, std::size_t begin, std::size_t end, F&& f) {
+    std::size_t i = begin;
+    while (i < end) {
+        if (i + 8 <= end) {
+            std::uint64_t word;
+            std::memcpy(&word, mask + i, 8);
+            if (word == 0) {
+                i += 8;
+                continue;
+            }
+        }
+        if (mask[i]) f(i);
+        ++i;
+    }
+}
+
+// Sorts v by `less` with the chosen algorithm; the radix sort is `radix(v, scratch)`, which
+// must order as `less` does.
+template <class T, class Less, class Radix>
+void sort_with(sort_algorithm algorithm, std::vector<T>& v, std::vector<T>& scratch, Less less, Radix radix) {
+    switch (algorithm) {
+        case sort_algorithm::std_sort: std::sort(v.begin(), v.end(), less); break;
+        case sort_algorithm::tbb_sort: tbb::parallel_sort(v.begin(), v.end(), less); break;
+        case sort_algorithm::radix:
+            scratch.resize(v.size());
+            radix(v, scratch);
+            break;
+    }
+}
+
+}  // namespace
+
+void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t contexts, float viewport_height) {
+    pass_ = pass;
+    contexts_ = contexts;
+    camera_ = cam;
+    frustum_ = cam.get_frustum();
+    if (cull_columns_ != glm::vec2(-1.0f, 1.0f)) {
+        // Clip x mapped so that the columns span -1 to 1 (x' = scale * (x - centre * w)): the
+        // planes of the narrower frustum.
+        const float scale = 2.0f / (cull_columns_.y - cull_columns_.x), centre = 0.5f * (cull_columns_.x + cull_columns_.y);
+        glm::mat4 narrow(1.0f);
+        narrow[0][0] = scale;
+        narrow[3][0] = -scale * centre;
+        frustum_ = frustum::from_matrix(narrow * cam.view_projection());
+    }
+    // NDC y = projection[1][1] * y (over the distance, in perspective): a sphere of radius r
+    // covers r * projection[1][1] * height pixels of diameter (/ distance).
+    lod_scale_ = cam.projection()[1][1] * viewport_height;
+    perspective_ = cam.projection()[3][3] == 0.0f;
+    gpu_sources_.clear();
+    lists_.clear();  // list_groups_ keeps its vectors: each list's is rewritten when it is inserted
+    sets_.clear();
+    if (groups_.size() > (1u << 16)) groups_.clear();  // bounded: the lists' groups are mapped again each frame
+    vis_source_.clear();
+    vis_group_.clear();
+    order_.clear();
+    frame_.order.clear();
+    frame_.one_group = true;
+    frame_.single_group = no_group;
+    frame_.sorted_by_group = false;
+    frame_.keys = nullptr;
+    precompiled_used_ = 0;
+    translucent_.clear();
+    translucent_jobs_.clear();
+    batches_.clear();
+    arena_.clear();
+    arena_slots_.clear();
+    instances_ = 0;
+    stats_ = {};
+}
+
+std::uint32_t render_queue::prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts, float viewport_height) {
+    begin(ctx.pass_index, cam, contexts, viewport_height);
+    for (std::uint32_t i = 0; i < ctx.lists.size(); ++i) {
+        if (ctx.gpu && ctx.lists[i]->transform_count() > 0 && gpu_culling::refusal(ctx.lists[i], contexts).empty()) {
+            gpu_sources_.push_back({ctx.lists[i], i});
+            continue;
+        }
+        insert_visible(*ctx.lists[i], i, ctx.prof);
+    }
+    for (std::uint32_t i = 0; i < ctx.sets.size(); ++i) {
+        if (ctx.gpu && gpu_culling::refusal(ctx.sets[i], contexts).empty()) {
+            gpu_sources_.push_back({ctx.sets[i], i});
+            continue;
+        }
+        insert_visible(*ctx.sets[i], i, ctx.prof);
+    }
+    sort(ctx.prof, ctx.sort);
+    return instance_count();
+}
+
+void render_queue::map_groups(const job_groups& from, std::vector<std::uint32_t>& map) {
+    map.resize(from.size());
+    for (std::uint32_t g = 0; g < from.size(); ++g) {
+        std::uint32_t q = job_groups::empty;
+        for (const group_job& j : from.jobs(g)) q = groups_.with(q, j);
+        map[g] = q;
+    }
+    use_.resize(groups_.size());
+    for (std::uint32_t q : map) {
+        group_use u;
+        for (const group_job& j : groups_.jobs(q)) {
+            if (!(j.contexts & contexts_)) continue;
+            (j.translucent ? u.translucent : u.opaque) = true;
+        }
+        use_[q] = u;
+    }
+}
+
+void render_queue::insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof) {
+    if (lists_.size() <= list_index) lists_.resize(list_index + 1, nullptr);
+    if (list_groups_.size() <= list_index) list_groups_.resize(list_index + 1);
+    lists_[list_index] = &list;
+    const std::size_t n = list.transform_count();
+    if (n == 0) return;
+    const sphere_soa spheres{list.sphere_x().data(), list.sphere_y().data(), list.sphere_z().data(),
+                             list.sphere_r().data(), n};
+    const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
+    mask_.resize(n);
+    {
+        auto zone = prof.scoped(stage::cull);
+        const frustum_planes planes = frustum_.planes;
+        if (seen_.size() <= list_index) seen_.resize(list_index + 1);
+        const bool stayed = seen_[list_index].list == &list && seen_[list_index].version == list.version();
+        seen_[list_index] = {&list, list.version()};
+        if (const cull_grid* grid = stayed ? list.grid() : nullptr) {
+            const cull_grid::counts c = grid->cull(planes, spheres, mask_.data());
+            stats_.cells_outside += c.outside;
+            stats_.cells_inside += c.inside;
+            stats_.cells_straddling += c.straddling;
+            stats_.spheres_tested += c.tested;
+        } else {
+            parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+                cull_spheres(planes, spheres, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), mask_.data());
+            });
+            stats_.spheres_tested += static_cast<std::uint32_t>(n);
+        }
+    }
+
+    auto zone = prof.scoped(stage::key);
+    map_groups(list.groups(), list_groups_[list_index]);
+    // A precompiled list's transforms keep their order (its stored jobs' order within a key);
+    // the others get an order word each, for the depth sort.
+    sequence* pre = nullptr;
+    if (list.precompiled()) {
+        if (precompiled_used_ == precompiled_.size()) precompiled_.emplace_back();
+        pre = &precompiled_[precompiled_used_++];
+    }
+    const instance_record* records = list.records().data();
+    const std::uint32_t* list_group = list.transform_groups().data();
+    const std::uint32_t* to_queue = list_groups_[list_index].data();
+    const std::uint32_t visible = key_visible(
+        n, pre, [&](std::size_t t, std::size_t) { return std::uint64_t(reinterpret_cast<std::uintptr_t>(records + t)); },
+        [&](std::size_t t) { return to_queue[list_group[t]]; },
+        [&](std::size_t t) { return glm::vec3{spheres.x[t], spheres.y[t], spheres.z[t]}; });
+    stats_.lod_instances[0] += visible;
+}
+
+void render_queue::insert_visible(const instance_set& set, std::uint32_t set_index, profiler& prof) {
+    if (sets_.size() <= set_index) sets_.resize(set_index + 1, nullptr);
+    if (set_groups_.size() <= set_index) set_groups_.resize(set_index + 1);
+    sets_[set_index] = &set;
+    const std::size_t n = set.size();
+    if (n == 0) return;
+    const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
+    mask_.resize(n);
+    depth_.resize(n);
+    const std::span<std::uint8_t> levels = set.levels_of_pass(pass_);
+    {
+        // Each instance's sphere is the model's, scaled, rotated and moved with it; its level
+        // follows from the sphere's projected size, and its depth from the sphere's centre.
+        auto zone = prof.scoped(stage::cull);
+        const frustum_planes planes = frustum_.planes;
+        const glm::vec3 eye = camera_.position();
+        const float inv_far = 1.0f / camera_.far_plane();
+        const glm::vec3 centre = set.bounds().center;
+        const float radius = set.bounds().radius;
+        const glm::vec3* p = set.positions().data();
+        const glm::quat* q = set.rotations().data();
+        const float* s = set.scales().data();
+        const lod_thresholds& th = set.thresholds();
+        const bool lod = set.lod && lod_scale_ > 0.0f;
+        // Visible instances per level, counted per chunk while the levels are picked.
+        std::vector<std::array<std::uint32_t, max_lod_levels>> chunk_levels(chunks);
+        parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+            constexpr std::size_t block = 512;  // spheres built on the stack, then tested together
+            float x[block], y[block], z[block], r[block];
+            for (std::size_t b = c * cull_chunk, e = std::min(n, (c + 1) * cull_chunk); b < e; b += block) {
+                const std::size_t m = std::min(block, e - b);
+                for (std::size_t k = 0; k < m; ++k) {
+                    const std::size_t i = b + k;
+                    const glm::vec3 w = p[i] + q[i] * (centre * s[i]);
+                    x[k] = w.x, y[k] = w.y, z[k] = w.z, r[k] = radius * s[i];
+                }
+                cull_spheres(planes, {x, y, z, r, m}, 0, m, mask_.data() + b);
+                for (std::size_t k = 0; k < m; ++k) {
+                    if (!mask_[b + k]) continue;
+                    const float distance = glm::length(glm::vec3{x[k], y[k], z[k]} - eye);
+                    depth_[b + k] = sort_key::quantize_depth(distance * inv_far);
+                    const float pixels = r[k] * lod_scale_ / (perspective_ ? std::max(distance, 1e-6f) : 1.0f);
+                    levels[b + k] = lod ? th.select(pixels, levels[b + k]) : 0;
+                    ++chunk_levels[c][levels[b + k]];
+                }
+            }
+        });
+        stats_.spheres_tested += static_cast<std::uint32_t>(n);
+        for (const auto& counts : chunk_levels)
+            for (std::uint32_t l = 0; l < max_lod_levels; ++l) stats_.lod_instances[l] += counts[l];
+    }
+    auto zone = prof.scoped(stage::key);
+    map_groups(set.groups(), set_groups_[set_index]);
+    const std::uint32_t* to_queue = set_groups_[set_index].data();
+    const std::uint8_t* variant = set.variants().data();
+    const std::uint32_t variants = set.variant_count();
+    const std::uint64_t tag = std::uint64_t(set_index) << 42 | 1u;
+    // Each visible instance's record is built as it is keyed, in index order by the chunk that
+    // culled it, so the copy gathers one record per instance in draw order, not four arrays. A
+    // gather reads lines on whichever thread copies them; when those are the set's own arrays,
+    // the application's next update pays to take each line back from the other core (at 1M
+    // agents on two threads it took 3 ms instead of 0.8). At most n of them are visible.
+    if (set_records_.size() < vis_source_.size() + n) set_records_.resize(vis_source_.size() + n);
+    const glm::vec3* p = set.positions().data();
+    const glm::quat* q = set.rotations().data();
+    const float* s = set.scales().data();
+    const std::uint32_t* tints = set.tints().data();
+    const instance_animation* animations = set.animations().data();
+    const bool show = set.show_levels;
+    key_visible(
+        n, nullptr,
+        [&](std::size_t i, std::size_t v) {
+            set_records_[v] = make_instance_record(p[i], q[i], s[i], show ? instance_set::level_color(levels[i]) : tints[i],
+                                                   animations[i]);
+            return tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
+        },
+        [&](std::size_t i) { return to_queue[set.group_of(levels[i], std::min<std::uint32_t>(variant[i], variants - 1))]; },
+        [&](std::size_t i) { return depth_[i]; });
+}
+
+// The mask's visible transforms (of n), appended to the frame's in order, in parallel chunks:
+// each gets its source and queue group, and an order word from centre(t) (a point, or a
+// depth24 already computed), unless `kept` is a precompiled list's sequence, which keeps them
+// in order instead. Returns how many were visible.
+template <class Source, class Group, class Centre>
+std::uint32_t render_queue::key_visible(std::size_t n, sequence* kept, Source source, Group group, Centre centre) {
+    const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
+    // Compaction: count each chunk's visible transforms, then each chunk writes its own range.
+    chunk_visible_.assign(chunks + 1, 0);
+    const std::uint8_t* mask = mask_.data();
+    parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+        std::uint32_t count = 0;
+        for (std::size_t i = c * cull_chunk, e = std::min(n, (c + 1) * cull_chunk); i < e; ++i) count += mask[i];
+        chunk_visible_[c + 1] = count;
+    });
+    for (std::size_t c = 0; c < chunks; ++c) chunk_visible_[c + 1] += chunk_visible_[c];
+    const std::uint32_t visible = chunk_visible_[chunks];
+    stats_.visible_transforms += visible;
+    stats_.culled_instances += static_cast<std::uint32_t>(n) - visible;
+    if (visible == 0) return 0;
+
+    const std::size_t base = vis_source_.size();
+    vis_source_.resize(base + visible);
+    vis_group_.resize(base + visible);
+    if (kept) {
+        kept->order.resize(visible);
+        kept->one_group = true;
+        kept->single_group = no_group;
+    }
+    const std::size_t order_base = order_.size();
+    if (!kept) order_.resize(order_base + visible);
+    const glm::vec3 eye = camera_.position();
+    const float inv_far = 1.0f / camera_.far_plane();
+    std::vector<std::uint32_t> chunk_group(chunks, 0);
+    std::vector<std::uint8_t> chunk_mixed(chunks, 0);
+    parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+        std::size_t v = base + chunk_visible_[c];
+        std::uint64_t* order = kept ? nullptr : order_.data() + order_base + chunk_visible_[c];
+        std::uint32_t* keep = kept ? kept->order.data() + chunk_visible_[c] : nullptr;
+        std::uint32_t first_group = no_group;
+        bool mixed = false;
+        for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t t) {
+            const std::uint32_t g = group(t);
+            vis_source_[v] = source(t, v);
+            vis_group_[v] = g;
+            if (kept) {
+                *keep++ = static_cast<std::uint32_t>(v);
+            } else {
+                std::uint32_t depth;
+                if constexpr (std::is_same_v<decltype(centre(t)), std::uint32_t>)
+                    depth = centre(t);
+                else
+                    depth = sort_key::quantize_depth(glm::length(centre(t) - eye) * inv_far);
+                *order++ = std::uint64_t(g & 0xff) << 56 | std::uint64_t(depth) << 32 | std::uint64_t(v);
+            }
+            mixed |= first_group != no_group && g != first_group;
+            if (first_group == no_group) first_group = g;
+            ++v;
+        });
+        chunk_group[c] = first_group;
+        chunk_mixed[c] = mixed;
+    });
+    sequence& into = kept ? *kept : frame_;
+    for (std::size_t c = 0; c < chunks; ++c)
+        if (chunk_group[c] != no_group) into.note_group(chunk_group[c], chunk_mixed[c]);
+    if (kept) kept->partition(vis_group_, groups_.size());
+    return visible;
+}
+
+void render_queue::sequence::note_group(std::uint32_t g, bool mixed) {
+    if (mixed || (single_group != no_group && single_group != g)) one_group = false;
+    if (single_group == no_group) single_group = g;
+}
+
+void render_queue::sequence::partition(std::span<const std::uint32_t> vis_group, std::size_t groups) {
+    // Each group's transforms in order: a stable counting partition by group (or, sorted by
+    // group already, only the counts).
+    const auto m = static_cast<std::uint32_t>(order.size());
+    group_first.assign(groups + 1, 0);
+    if (one_group) {
+        if (single_group != no_group)
+            for (std::size_t g = single_group; g < groups; ++g) group_first[g + 1] = m;
+        return;
+    }
+    if (sorted_by_group) {
+        for (std::uint32_t k = 0; k < m; ++k) ++group_first[(keys[k] >> 56) + 1];  // the group byte: no gather
+    } else {
+        for (std::uint32_t v : order) ++group_first[vis_group[v] + 1];
+    }
+    for (std::size_t g = 0; g < groups; ++g) group_first[g + 1] += group_first[g];
+    if (sorted_by_group) return;
+    by_group.resize(m);
+    std::vector<std::uint32_t> at(group_first.begin(), group_first.end() - 1);
+    for (std::uint32_t v : order) by_group[at[vis_group[v]]++] = v;
+}
+
+void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
+    {
+        auto zone = prof.scoped(stage::sort);
+        sort_translucent(algorithm);  // from order_ in submission order, before it is sorted
+        // Up to 256 queue groups, the group byte sorts too; past that it is left out (the
+        // transforms are partitioned by group after).
+        const bool by_group = groups_.size() <= 256 && !frame_.one_group;
+        const std::uint64_t sorted_bits = depth_bits | (by_group ? group_bits : 0);
+        // Order words are unique (the visible index), so every sort gives the same order.
+        const std::uint64_t compared = sorted_bits | index_bits;
+        sort_with(
+            algorithm, order_, order_scratch_,
+            [&](std::uint64_t a, std::uint64_t b) { return (a & compared) < (b & compared); },
+            [&](std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& scratch) { radix_sort(v, scratch, sorted_bits); });
+        frame_.sorted_by_group = by_group;
+        frame_.keys = by_group ? order_.data() : nullptr;
+        stats_.sort_entries = static_cast<std::uint32_t>(order_.size() + translucent_.size());
+        const std::size_t m = order_.size();
+        frame_.order.resize(m);
+        const std::size_t chunks = (m + copy_chunk - 1) / copy_chunk;
+        parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+            for (std::size_t i = c * copy_chunk, e = std::min(m, (c + 1) * copy_chunk); i < e; ++i)
+                frame_.order[i] = static_cast<std::uint32_t>(order_[i]);
+        });
+        frame_.partition(vis_group_, groups_.size());
+    }
+    auto zone = prof.scoped(stage::encode);
+    build_batches();
+}
+
+void render_queue::sort_translucent(sort_algorithm algorithm) {
+    bool any = false;
+    for (std::uint32_t q = 0; q < use_.size() && !any; ++q) any = use_[q].translucent;
+    if (!any) return;
+    for (std::uint64_t word : order_) {
+        const auto v = static_cast<std::uint32_t>(word);
+        const std::uint32_t g = vis_group_[v];
+        if (!use_[g].translucent) continue;
+        const auto depth = static_cast<std::uint32_t>((word >> 32) & sort_key::depth_mask);
+        const std::span<const group_job> jobs = groups_.jobs(g);
+        for (std::uint32_t j = 0; j < jobs.size(); ++j) {
+            if (!jobs[j].translucent || !(jobs[j].contexts & contexts_)) continue;
+            translucent_.push_back({sort_key::encode(pass_, true, jobs[j].material_key, depth),
+                                    static_cast<std::uint32_t>(translucent_jobs_.size())});
+            translucent_jobs_.push_back({v, j});
+        }
+    }
+    sort_with(
+        algorithm, translucent_, translucent_scratch_,
+        [](const sort_entry& a, const sort_entry& b) { return a.key != b.key ? a.key < b.key : a.seq < b.seq; },
+        [](std::vector<sort_entry>& v, std::vector<sort_entry>& scratch) { radix_sort(v, scratch); });
+}
+
+render_queue::identity render_queue::identity_of(std::uint32_t group, std::uint32_t slot) const {
+    const group_job& j = groups_.jobs(group)[slot];
+    return {j.material, j.mesh, j.submesh};
+}
+
+void render_queue::add_elements(const identity& what, const std::uint32_t* visible, const std::uint32_t* slots,
+                                std::uint32_t slot, std::uint32_t count) {
+    if (count == 0) return;
+    if (batches_.empty() || !(batches_.back().what == what)) {
+        batches_.push_back({.what = what, .visible = visible, .slots = slots, .slot = slot, .count = count});
+        return;
+    }
+    for (std::uint32_t k = 0; k < count; ++k) add_element(what, visible[k], slots ? slots[k] : slot);
+}
+
+void render_queue::add_element(const identity& what, std::uint32_t visible, std::uint32_t slot) {
+    if (!batches_.empty() && batches_.back().what == what) {
+        batch& b = batches_.back();
+        if (!b.in_arena) {  // a span so far: its instances move to the arena, where the run goes on
+            b.arena = arena_.size();
+            for (std::uint32_t k = 0; k < b.count; ++k) {
+                arena_.push_back(b.visible[k]);
+                arena_slots_.push_back(b.slots ? b.slots[k] : b.slot);
+            }
+            b.in_arena = true;
+        }
+        arena_.push_back(visible);
+        arena_slots_.push_back(slot);
+        ++b.count;
+        return;
+    }
+    batches_.push_back({.what = what, .arena = arena_.size(), .count = 1, .in_arena = true});
+    arena_.push_back(visible);
+    arena_slots_.push_back(slot);
+}
+
+std::vector<render_queue::use> render_queue::uses_of(const sequence& s, bool translucent) const {
+    std::vector<use> uses;
+    for (std::uint32_t g = 0; g < groups_.size(); ++g) {
+        if (s.group_first[g + 1] == s.group_first[g] || !(translucent ? use_[g].translucent : use_[g].opaque)) continue;
+        const std::span<const group_job> jobs = groups_.jobs(g);
+        for (std::uint32_t j = 0; j < jobs.size(); ++j)
+            if (jobs[j].translucent == translucent && (jobs[j].contexts & contexts_)) {
+                const std::uint32_t geometry = translucent ? 0 : sort_key::geometry_of(jobs[j].mesh.index, jobs[j].submesh);
+                uses.push_back({std::uint32_t(jobs[j].material_key) << 15 | geometry, g, j});
+            }
+    }
+    std::sort(uses.begin(), uses.end());
+    return uses;
+}
+
+// The jobs of one bucket (material and geometry) in sequence `s`: [first, last) of its uses.
+void render_queue::add_bucket(const sequence& s, const use* first, const use* last) {
+    const std::uint32_t* grouped = s.grouped();
+    const std::uint32_t g = first->group;
+    if (last - first == 1) {
+        // The common case: one job of one group draws with this material, so its batch is the
+        // group's transforms as they stand in the sequence.
+        add_elements(identity_of(g, first->slot), grouped + s.group_first[g], nullptr, first->slot,
+                     s.group_first[g + 1] - s.group_first[g]);
+        return;
+    }
+    if (std::all_of(first, last, [&](const use& x) { return x.group == g; })) {
+        for (std::uint32_t k = s.group_first[g]; k < s.group_first[g + 1]; ++k)
+            for (const use* x = first; x < last; ++x) add_element(identity_of(g, x->slot), grouped[k], x->slot);
+        return;
+    }
+    // Several groups share the material: their transforms interleave in the sequence's order,
+    // which the frame's order words give (depth, then index) and otherwise the order itself.
+    const bool keyed = s.keys != nullptr;
+    if (!keyed) {
+        if (rank_.size() < vis_source_.size()) rank_.resize(vis_source_.size());
+        for (std::uint32_t k = 0; k < s.order.size(); ++k) rank_[s.order[k]] = k;
+    }
+    auto rank = [&](std::uint32_t at) -> std::uint64_t {
+        return keyed ? s.keys[at] & (depth_bits | index_bits) : rank_[grouped[at]];
+    };
+    struct head {
+        std::uint32_t at, end;
+        const use *first, *last;
+    };
+    std::vector<head> heads;
+    for (const use* x = first; x < last;) {
+        const use* y = x;
+        while (y < last && y->group == x->group) ++y;
+        heads.push_back({s.group_first[x->group], s.group_first[x->group + 1], x, y});
+        x = y;
+    }
+    for (;;) {
+        head* best = nullptr;
+        for (head& h : heads)
+            if (h.at < h.end && (!best || rank(h.at) < rank(best->at))) best = &h;
+        if (!best) break;
+        const std::uint32_t v = grouped[best->at++];
+        for (const use* x = best->first; x < best->last; ++x) add_element(identity_of(x->group, x->slot), v, x->slot);
+    }
+}
+
+// The jobs of `from`'s sequences, opaque or translucent, by bucket (material, then geometry);
+// within one,
+// sequence by sequence in the order given.
+void render_queue::add_by_key(std::span<const sequence* const> from, bool translucent) {
+    std::vector<std::vector<use>> uses;
+    for (const sequence* s : from) uses.push_back(uses_of(*s, translucent));
+    std::vector<std::size_t> at(from.size(), 0);
+    for (;;) {
+        constexpr std::uint32_t none = std::uint32_t(1) << 31;  // past every 31-bit bucket: none left
+        std::uint32_t key = none;
+        for (std::size_t s = 0; s < from.size(); ++s)
+            if (at[s] < uses[s].size()) key = std::min<std::uint32_t>(key, uses[s][at[s]].key);
+        if (key == none) return;
+        for (std::size_t s = 0; s < from.size(); ++s) {
+            std::size_t end = at[s];
+            while (end < uses[s].size() && uses[s][end].key == key) ++end;
+            if (end > at[s]) add_bucket(*from[s], uses[s].data() + at[s], uses[s].data() + end);
+            at[s] = end;
+        }
+    }
+}
+
+void render_queue::build_batches() {
+    batches_.clear();
+    arena_.clear();
+    arena_slots_.clear();
+    instances_ = 0;
+    const std::span<const sequence> pre(precompiled_.data(), precompiled_used_);
+
+    // Opaque jobs by material key. A precompiled list's stored keys have depth 0, so its jobs
+    // come first among those of their key, list by list; the frame's follow, front to back.
+    std::vector<const sequence*> from;
+    for (const sequence& p : pre) from.push_back(&p);
+    from.push_back(&frame_);
+    add_by_key(from, false);
+    // Translucent jobs: the frame's, back to front; then the precompiled lists' by stored key
+    // (depth 0, nearest: drawn last), list by list within a key.
+    for (const sort_entry& e : translucent_) {
+        const stored_job& j = translucent_jobs_[e.seq];
+        add_element(identity_of(vis_group_[j.visible], j.slot), j.visible, j.slot);
+    }
+    from.pop_back();
+    add_by_key(from, true);
+
+    // The arena is complete: batches formed element by element point into it now.
+    for (batch& b : batches_)
+        if (b.in_arena) {
+            b.visible = arena_.data() + b.arena;
+            b.slots = arena_slots_.data() + b.arena;
+        }
+
+    const batch* written = nullptr;  // the last batch that wrote its own range
+    written_.clear();
+    write_first_.clear();
+    std::uint32_t jobs = 0;
+    for (std::size_t k = 0; k < batches_.size(); ++k) {
+        batch& b = batches_[k];
+        jobs += b.count;
+        const bool same = written && written->count == b.count &&
+                          (written->visible == b.visible ||
+                           std::memcmp(written->visible, b.visible, b.count * sizeof(std::uint32_t)) == 0);
+        if (same) {
+            b.instance = written->instance;  // shares the range of the batch that wrote it
+        } else {
+            b.instance = instances_;
+            instances_ += b.count;
+            written = &b;
+            written_.push_back(static_cast<std::uint32_t>(k));
+            write_first_.push_back(b.instance);
+        }
+    }
+    stats_.jobs = jobs;
+    stats_.instances_written = instances_;
+}
+
+std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
+    std::vector<job_ref> out;
+    for (const batch& b : batches_)
+        for (std::uint32_t k = 0; k < b.count; ++k) {
+            const std::uint64_t source = vis_source_[b.visible[k]];
+            if (source & 1) {  // an instance set's
+                out.push_back({set_bit | std::uint32_t(source >> 42), std::uint32_t(source >> 2)});
+                continue;
+            }
+            // A list's visible transform is known by where it is: the list whose records hold it.
+            const auto* t = reinterpret_cast<const instance_record*>(source);
+            for (std::uint32_t l = 0; l < lists_.size(); ++l) {
+                const std::span<const instance_record> all = lists_[l] ? lists_[l]->records() : std::span<const instance_record>{};
+                if (t < all.data() || t >= all.data() + all.size()) continue;
+                out.push_back({l, lists_[l]->job_index(std::uint32_t(t - all.data()), b.slots ? b.slots[k] : b.slot)});
+                break;
+            }
+        }
+    return out;
+}
+
+const void* render_queue::record_of(std::uint32_t visible) const {
+    // A list's record where the list holds it; an instance set's where the key stage built it.
+    const std::uint64_t source = vis_source_[visible];
+    return source & 1 ? static_cast<const void*>(set_records_.data() + visible) : reinterpret_cast<const void*>(source);
+}
+
+void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* occlusion) {
+    auto zone = ctx.prof.scoped(stage::encode);
+    occlusion_ = occlusion ? std::optional<occlusion_pass>(*occlusion) : std::nullopt;
+    cull_on_gpu(ctx);
+    if (instances_ == 0) return;
+    // In place into the frame's mapped instance memory (the one copy of each transform), or into
+    // the stream's data for an update_buffer where there is none.
+    const std::size_t bytes = std::size_t(instances_) * instance_stride;
+    const std::size_t at = std::size_t(ctx.first_instance) * instance_stride;
+    const bool in_place = !ctx.instance_memory.empty();
+    if (in_place && (at > ctx.instance_memory.size() || bytes > ctx.instance_memory.size() - at)) {
+        log(log_level::error, log_code::out_of_range, "render_queue: the frame's instance memory is too small; instances not written");
+        return;
+    }
+    blob data;
+    std::byte* out = nullptr;
+    if (in_place) {
+        out = ctx.instance_memory.data() + at;
+    } else {
+        const auto allocation = ctx.stream.allocate_data(bytes);
+        data = allocation.first;
+        out = allocation.second;
+    }
+    // Fixed chunks of the written instances, across batch boundaries, so that one large batch
+    // copies on every thread.
+    parallel_for(std::size_t(0), (std::size_t(instances_) + copy_chunk - 1) / copy_chunk, [&](std::size_t c) {
+        const auto first = static_cast<std::uint32_t>(c * copy_chunk);
+        const auto last = static_cast<std::uint32_t>(std::min<std::size_t>(instances_, (c + 1) * copy_chunk));
+        std::size_t w = std::size_t(std::upper_bound(write_first_.begin(), write_first_.end(), first) - write_first_.begin()) - 1;
+        for (std::uint32_t i = first; i < last;) {
+            const batch& b = batches_[written_[w]];
+            const std::uint32_t end = std::min(last, b.instance + b.count);
+            std::byte* dst = out + std::size_t(i) * instance_stride;
+            const std::uint32_t* v = b.visible + (i - b.instance);
+            // A gather in depth order: each source is a miss, so the ones a few ahead are fetched early.
+            constexpr std::uint32_t ahead = 8;
+            for (; i < end; ++i, ++v, dst += instance_stride) {
+                if (i + ahead < end) __builtin_prefetch(record_of(v[ahead]));
+                std::memcpy(dst, record_of(*v), instance_stride);
+            }
+            ++w;
+        }
+    });
+    if (!in_place)
+        ctx.stream.update_buffer({.buffer = ctx.instance_buffer, .offset = ctx.instance_base + at, .data = data});
+}
+
+namespace {
+
+std::string name_of(const gpu_source& g) {
+    return (std::holds_alternative<const instance_set*>(g.source) ? "instance set " : "submission list ") + std::to_string(g.index);
+}
+
+// Triangles a GPU-culled source draws for `c`: per level for a set; for a list of one job group,
+// its jobs' in the pass's contexts per transform (a list of several groups is left out: its
+// counts are not per group).
+std::uint64_t triangles_of(const gpu_source& g, const gpu_cull_counts& c, const scene_database& scene, std::uint8_t contexts) {
+    if (const instance_set* const* set = std::get_if<const instance_set*>(&g.source)) {
+        std::uint64_t t = 0;
+        for (std::uint32_t l = 0; l < max_lod_levels; ++l) t += std::uint64_t(c.lod_instances[l]) * (*set)->triangles(l);
+        return t;
+    }
+    const job_groups& groups = std::get<const submission_list*>(g.source)->groups();
+    if (groups.size() != 1) return 0;
+    std::uint64_t per = 0;
+    for (const group_job& j : groups.jobs(0)) {
+        const mesh* m = scene.get(j.mesh);
+        if (m && (j.contexts & contexts) && j.submesh < m->submeshes.size()) per += m->submeshes[j.submesh].index_count / 3;
+    }
+    return per * c.visible();
+}
+
+}  // namespace
+
+void render_queue::cull_on_gpu(frame_context& ctx) {
+    if (gpu_sources_.empty() || !ctx.gpu) return;
+    const gpu_cull_view view{.planes = frustum_.planes, .eye = camera_.position(), .lod_scale = lod_scale_,
+                             .perspective = perspective_, .inv_far = 1.0f / camera_.far_plane(), .contexts = contexts_,
+                             .occlusion = occlusion_.has_value(), .view_projection = camera_.view_projection(),
+                             .extent = occlusion_ ? occlusion_->extent : glm::uvec2(0)};
+    for (const gpu_source& g : gpu_sources_) {
+        if (status s = ctx.gpu->cull(ctx, g.source, view); !s) {
+            log(log_level::error, s.err().code, "render_queue: GPU culling of " + name_of(g) + " failed; not drawn: " +
+                                                    s.err().message);
+            continue;
+        }
+        const gpu_cull_counts c = ctx.gpu->counts(pass_, g.source);
+        ++stats_.gpu_sets;
+        if (!c.valid) continue;
+        stats_.gpu_counts_frame = c.frame;
+        stats_.visible_transforms += c.visible();
+        stats_.gpu_visible += c.visible();
+        stats_.culled_instances += c.culled;
+        stats_.occluded_instances += c.occluded;
+        for (std::uint32_t l = 0; l < max_lod_levels; ++l) stats_.lod_instances[l] += c.lod_instances[l];
+        stats_.triangles += triangles_of(g, c, ctx.scene, contexts_);
+    }
+}
+
+void render_queue::cull_late(frame_context& ctx) {
+    if (!occlusion_ || !ctx.gpu) return;
+    auto zone = ctx.prof.scoped(stage::encode);
+    if (status s = ctx.gpu->build_pyramid(ctx, occlusion_->target, occlusion_->extent); !s) {
+        log(log_level::error, s.err().code, "render_queue: the depth pyramid could not be built; late draws left out: " +
+                                                s.err().message);
+        return;
+    }
+    for (const gpu_source& g : gpu_sources_)
+        if (status s = ctx.gpu->cull_late(ctx, g.source); !s)
+            log(log_level::error, s.err().code, "render_queue: late culling of " + name_of(g) + " failed: " + s.err().message);
+}
+
+void render_queue::draw_on_gpu(frame_context& ctx) {
+    std::vector<cull_source> sources;
+    sources.reserve(gpu_sources_.size());
+    for (const gpu_source& g : gpu_sources_) sources.push_back(g.source);
+    ctx.gpu->draw(ctx, sources, stats_);
+}
+
+void render_queue::encode_late_draws(frame_context& ctx) {
+    if (!occlusion_ || !ctx.gpu) return;
+    draw_on_gpu(ctx);
+}
+
+void render_queue::encode_draws(frame_context& ctx) {
+    if (ctx.gpu) draw_on_gpu(ctx);
+    if (batches_.empty()) return;
+    const auto start = profiler::clock::now();
+    double handing_over_ms = 0;  // in ctx.range_encoded: the renderer's, not the encoder's
+    auto range_done = [&](std::size_t first, std::size_t last) {
+        if (!ctx.range_encoded) return;
+        std::uint32_t jobs = 0;
+        for (std::size_t k = first; k < last; ++k) jobs += batches_[k].count;
+        handing_over_ms += ctx.range_encoded(jobs);
+    };
+    const std::size_t ranges = (batches_.size() + batches_per_range - 1) / batches_per_range;
+    if (ranges == 1) {
+        encode_range(ctx, 0, batches_.size(), ctx.stream, stats_);
+        range_done(0, batches_.size());
+        ctx.prof.record(stage::encode, start, profiler::clock::now(), handing_over_ms);
+        return;
+    }
+    // Ranges are fixed by batch count, not thread count, so the stream is the same for any
+    // number of threads. Each is encoded into its own stream, then appended in order.
+    if (range_streams_.size() < ranges) range_streams_.resize(ranges);
+    std::vector<queue_stats> range_stats(ranges);
+    parallel_for(std::size_t(0), ranges, [&](std::size_t r) {
+        command_stream& rs = range_streams_[r];
+        rs.clear();
+        const std::size_t first = r * batches_per_range, last = std::min(batches_.size(), first + batches_per_range);
+        rs.begin_range({.index = std::uint32_t(r)});
+        encode_range(ctx, first, last, rs, range_stats[r]);
+    });
+    for (std::size_t r = 0; r < ranges; ++r) {
+        ctx.stream.append(range_streams_[r]);
+        stats_.batches += range_stats[r].batches;
+        stats_.binds_skipped += range_stats[r].binds_skipped;
+        stats_.triangles += range_stats[r].triangles;
+        range_done(r * batches_per_range, std::min(batches_.size(), (r + 1) * batches_per_range));
+    }
+    ctx.prof.record(stage::encode, start, profiler::clock::now(), handing_over_ms);
+}
+
+void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s,
+                                queue_stats& st) const {
+    bound_state bound;  // a range starts with nothing bound
+    s.bind_instances({.buffer = ctx.instance_buffer, .offset = ctx.instance_base});
+
+    for (std::size_t k = first; k < last; ++k) {
+        const batch& b = batches_[k];
+        const mesh* m = ctx.scene.get(b.what.mesh);
+        const material* mat = ctx.scene.get(b.what.material);
+        if (!m || !mat || b.what.submesh >= m->submeshes.size()) {
+            log(log_level::error, log_code::stale_handle, "render_queue: a job's mesh or material is gone; batch skipped");
+            continue;
+        }
+        const submesh& sm = m->submeshes[b.what.submesh];
+        for (const material_pass& mp : mat->passes) {
+            if (!(material_context::bit(mp.context) & contexts_)) continue;
+            st.binds_skipped += bound.bind(s, mp, *m);
+            st.triangles += std::uint64_t(sm.index_count / 3) * b.count;
+            s.draw_indexed({.index_count = sm.index_count,
+                            .first_index = sm.first_index,
+                            .base_vertex = sm.base_vertex,
+                            .instance_count = b.count,
+                            .first_instance = ctx.first_instance + b.instance});
+            ++st.batches;
+        }
+    }
+}
+
+}  // namespace pace
