@@ -37,10 +37,13 @@ usage: ./pace.sh COMMAND [ARGS]
                         build, then soak gl and vk, serial and threaded (FRAMES, default
                         10000) and the showcase on each (default 2000 frames), at SIZE
                         (default 320x180): resident memory and live objects must stay flat
-  results               build, then regenerate the README's Results: compare on gl and vk
+  results               build, then measure and write docs/results.md: compare on gl and vk
                         (1280x720 and 320x180), instance sweeps on gl and vk, thread
                         sweeps at 1M instances on null, gl and vk, and the crowd scene
-                        (bench/crowd.sh, bench/animation.sh); into docs/results/
+                        (bench/crowd.sh, bench/animation.sh); files into docs/results/,
+                        each stamped with the commit and machine (docs/results/stamps.tsv)
+  results-doc [FILES]   stamp FILES (in docs/results/, written by a bench/ script) as measured
+                        now, and write docs/results.md again from docs/results/
   help                  this text
 USAGE
 }
@@ -86,6 +89,35 @@ fuzz() {
   done
   echo "fuzz: $(( ${#FUZZERS[@]} - ${#failed[@]} )) passed, ${#failed[@]} failed"
   [ ${#failed[@]} -eq 0 ]
+}
+
+# The machine a figure was measured on, as docs/results.md names it.
+machine() {
+  local cpu mesa
+  cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)
+  mesa=$(dpkg-query -W -f='${Version}' libgl1-mesa-dri 2>/dev/null | cut -d- -f1)
+  echo "$(nproc) cores, ${cpu:-unknown CPU}, Mesa ${mesa:-unknown}"
+}
+
+# stamp_files FILE...: each file of docs/results/ named gets the commit (with -dirty when the tree
+# has changes) and machine it was measured on in docs/results/stamps.tsv, for docs/results.md.
+stamp_files() {
+  local commit stamps=docs/results/stamps.tsv f name
+  commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+  git diff --quiet HEAD 2>/dev/null || commit="$commit-dirty"
+  [ -f "$stamps" ] || printf 'file\tcommit\tmachine\tdate\thow\n' > "$stamps"
+  for f in "$@"; do
+    name=$(basename "$f")
+    grep -v "^$name	" "$stamps" > "$stamps.new" || true
+    mv "$stamps.new" "$stamps"
+    printf '%s\t%s\t%s\t%s\tmeasured\n' "$name" "$commit" "$(machine)" "$(date -u +%F)" >> "$stamps"
+  done
+}
+
+# stamp_results MARKER: every file of docs/results/ written since MARKER.
+stamp_results() {
+  # shellcheck disable=SC2046
+  stamp_files $(find docs/results -maxdepth 1 -type f -newer "$1" ! -name stamps.tsv | sort)
 }
 
 # build DIR [CMAKE ARGS...]
@@ -190,6 +222,7 @@ case "$cmd" in
   results)
     build_in build
     mkdir -p docs/results
+    marker=$(mktemp); trap 'rm -f "$marker"' EXIT
     sweep=instances=1000,8000,64000,512000,1000000
     ./build/bin/pacemark --compare --frames 50 --warmup 5 --report docs/results/compare-gl.json
     ./build/bin/pacemark --backend vk --compare --frames 50 --warmup 5 --report docs/results/compare-vk.json
@@ -211,7 +244,21 @@ case "$cmd" in
     bench/crowd.sh docs/results
     # The animated crowd against its bind pose, and skinning's own cost.
     bench/animation.sh docs/results
-    echo "pace.sh: docs/results/ (machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
+    stamp_results "$marker"
+    ./build/bin/pace-results docs/results docs/results.md
+    echo "pace.sh: docs/results/ and docs/results.md (machine: $(machine))"
+    ;;
+  results-doc)
+    # The bench/ scripts that write into docs/results/ (occlusion, devices, distributed) end here:
+    # the files they name are stamped as measured now, and docs/results.md is written again.
+    configure_in build
+    cmake --build build -j "$JOBS" --target pace-results
+    for f in "$@"; do
+      case "$f" in docs/results/*) [ -f "$f" ] || { echo "pace.sh results-doc: no file '$f'" >&2; exit 2; } ;;
+                   *) echo "pace.sh results-doc: '$f' is not in docs/results/" >&2; exit 2 ;; esac
+    done
+    [ $# -eq 0 ] || stamp_files "$@"
+    ./build/bin/pace-results docs/results docs/results.md
     ;;
   help|-h|--help) usage ;;
   *) echo "pace.sh: unknown command '$cmd'" >&2; usage >&2; exit 2 ;;

@@ -43,3 +43,7 @@ for r in rows:
     print(f'| {r["backend"]}, {r["size"]} | {r["split"]} | {r["devices"]} | {r["frame_ms"]} ms | {r["one_device_ms"]} ms | '
           f'{r["ratio"]} | {r["composite_ms"]} ms | {int(r["bytes"]) / 2**20:.1f} MiB | {r["slowest_device_ms"]} ms | {r["image"]} |')
 PY
+
+# The docs' own figures: stamped with the commit and machine, and docs/results.md written again.
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+if [ "$(realpath "$OUT")" = "$ROOT/docs/results" ]; then (cd "$ROOT" && ./pace.sh results-doc "docs/results/$(basename "$CSV")"); fi

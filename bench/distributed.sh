@@ -77,3 +77,9 @@ print("|---|---|---|---|---|---|")
 for r in csv.DictReader(open(sys.argv[2])):
     print(f'| {r["ranks"]} | {r["frame_ms"]} ms | {r["one_rank_ms"]} ms | {r["render_ms_per_rank"]} ms | {r["composite_ms_per_rank"]} ms | {r["pixels_different"]} |')
 PY
+
+# The docs' own figures: stamped with the commit and machine, and docs/results.md written again.
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+if [ "$(realpath "$OUT")" = "$ROOT/docs/results" ]; then
+  (cd "$ROOT" && ./pace.sh results-doc "docs/results/$(basename "$CSV")" "docs/results/$(basename "$CROWD")")
+fi

@@ -58,3 +58,7 @@ for r in rows:
     print(f'| {r["scene"]}, {r["backend"]}, {int(r["instances"]):,} | {how} | {r["frame_ms"]} ms | {r["own_ms"]} ms | '
           f'{r["update_ms"]} ms | {int(r["drawn"]):,} | {int(r["occluded"]):,} | {r["image"]} |')
 PY
+
+# The docs' own figures: stamped with the commit and machine, and docs/results.md written again.
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+if [ "$(realpath "$OUT")" = "$ROOT/docs/results" ]; then (cd "$ROOT" && ./pace.sh results-doc "docs/results/$(basename "$CSV")"); fi

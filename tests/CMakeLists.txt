@@ -132,6 +132,10 @@ add_test(NAME docs.guide_snippets_are_compiled
                  "-DSOURCES=${PROJECT_SOURCE_DIR}/examples/hello.cpp|${PROJECT_SOURCE_DIR}/examples/window.cpp|${PROJECT_SOURCE_DIR}/examples/example_window.hpp|${PROJECT_SOURCE_DIR}/examples/vulkan_app.cpp|${PROJECT_SOURCE_DIR}/examples/custom_shader.cpp|${PROJECT_SOURCE_DIR}/scenes/src/crowd.cpp"
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_snippets.cmake)
 set_tests_properties(docs.guide_snippets_are_compiled PROPERTIES LABELS unit)
+add_test(NAME docs.readme_snippets_are_compiled
+         COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/README.md "-DSOURCES=${PROJECT_SOURCE_DIR}/examples/hello.cpp"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_snippets.cmake)
+set_tests_properties(docs.readme_snippets_are_compiled PROPERTIES LABELS unit)
 
 # The house's rules (cmake/check_layers.cmake): includes only one floor down or within a
 # library, public headers only under include/pace/LIB/ and including only public headers, and

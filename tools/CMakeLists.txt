@@ -14,3 +14,7 @@ target_link_libraries(pace-replay PRIVATE pace_capture pace_gl pace_vk pace_comp
 
 add_executable(pace-character pace_character.cpp)
 target_link_libraries(pace-character PRIVATE pace_scenes pace_assets)
+
+# docs/results.md from docs/results/ (./pace.sh results).
+add_executable(pace-results pace_results.cpp)
+target_link_libraries(pace-results PRIVATE nlohmann_json::nlohmann_json)

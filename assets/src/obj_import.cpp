@@ -56,7 +56,7 @@ std::string check_lines(std::string_view text, std::string_view name) {
         const std::string_view line = next_line(text);
         ++line_no;
         if (const int c = control_character(line); c >= 0) {
-            char hex[8];
+            char hex[16];  // room for any int: GCC without optimisation cannot bound c
             std::snprintf(hex, sizeof hex, "0x%02x", c);
             return at(line_no) + "control character " + hex + " in the line; an OBJ holds text lines only";
         }

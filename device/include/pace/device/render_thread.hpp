@@ -1,4 +1,4 @@
-// The render thread (thesis 4.1.1): a backend that lives on a thread of its own. The inner
+// The render thread (thesis 3.3.4): a backend that lives on a thread of its own. The inner
 // backend is created there, so a GL context is current on that thread only, and every call is
 // carried out there in the order it was made. execute() hands the frame's stream over and
 // returns at once, so the application builds frame N+1 while frame N executes; at most

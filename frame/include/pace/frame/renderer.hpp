@@ -92,7 +92,7 @@ public:
     // Waits for the device, then the GPU culling counters of the latest frame, summed over its
     // passes and sets (valid: some were culled on the GPU).
     result<gpu_cull_counts> latest_gpu_counts();
-    // Intermediary submission (thesis 4.1.1): once `jobs` jobs have been encoded since the last
+    // Intermediary submission (thesis 3.3.4): once `jobs` jobs have been encoded since the last
     // hand-off, the commands so far go to the backend (execute_part) at the next range boundary,
     // so it starts on them while the rest of the frame is encoded. 0 (the default): the frame
     // goes over whole. The stream and the image are the same either way.
