@@ -7,7 +7,7 @@ PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev li
           libbenchmark-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev
           libgl-dev libegl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libglfw3-dev
           libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
-          glslang-tools glslang-dev xvfb xauth libopenmpi-dev openmpi-bin)
+          glslang-tools glslang-dev xvfb xauth libopenmpi-dev openmpi-bin ccache doxygen)
 FUZZ_PACKAGES=(clang libclang-rt-dev)
 FUZZERS=(obj_text obj_file config stream_text stream_binary image capture gltf)
 JOBS=$(nproc 2>/dev/null || echo 2)
@@ -17,7 +17,8 @@ usage() {
 usage: ./pace.sh COMMAND [ARGS]
 
   deps                  install the missing Debian packages (apt-get; sudo when not root)
-  build                 deps, then configure and build into build/
+  build [--debug]       deps, then configure and build into build/ (--debug: a Debug build of
+                        every target into build-debug/, warnings as errors)
   bench [PACEMARK ARGS] build, then run pacemark on the default scene (gl on osmesa; add
                         --backend vk to run on Vulkan) with a trace, then an instances sweep;
                         writes out/pacemark.{png,json}, out/trace.json, out/sweep.{json,csv,svg}
@@ -44,6 +45,8 @@ usage: ./pace.sh COMMAND [ARGS]
                         each stamped with the commit and machine (docs/results/stamps.tsv)
   results-doc [FILES]   stamp FILES (in docs/results/, written by a bench/ script) as measured
                         now, and write docs/results.md again from docs/results/
+  docs                  the API reference (doxygen over the public headers) into
+                        build/docs/html; warnings in build/docs/warnings.log
   help                  this text
 USAGE
 }
@@ -67,7 +70,8 @@ fuzz() {
   case "$seconds" in ''|*[!0-9]*) echo "pace.sh fuzz: SECONDS must be a whole number, got '$seconds'" >&2; exit 2 ;; esac
   deps "${FUZZ_PACKAGES[@]}"
   if [ ! -f build-fuzz/CMakeCache.txt ]; then
-    CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=fuzzer \
+    # shellcheck disable=SC2046
+    CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja $(launcher) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=fuzzer \
       -DPACE_BUILD_TESTS=OFF -DPACE_BUILD_BENCH=OFF
   fi
   cmake --build build-fuzz -j "$JOBS" --target "${FUZZERS[@]/#/fuzz_}"
@@ -120,12 +124,22 @@ stamp_results() {
   stamp_files $(find docs/results -maxdepth 1 -type f -newer "$1" ! -name stamps.tsv | sort)
 }
 
-# build DIR [CMAKE ARGS...]
+# The compiler cache (ccache, cache outside the clone: ~/.cache/ccache unless CCACHE_DIR says
+# otherwise), shared by every build folder and by clones at other paths: paths are hashed
+# relative to the clone and the build folder is not hashed.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
+launcher() {
+  command -v ccache > /dev/null && echo "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache"
+  true
+}
+
+# configure_in DIR [CMAKE ARGS...]
 configure_in() {
   local dir=$1; shift
   deps
   if [ ! -f "$dir/CMakeCache.txt" ]; then
-    cmake -S . -B "$dir" -G Ninja "$@"
+    # shellcheck disable=SC2046
+    cmake -S . -B "$dir" -G Ninja $(launcher) "$@"
   fi
 }
 
@@ -138,7 +152,13 @@ cmd=${1:-help}
 [ $# -gt 0 ] && shift
 case "$cmd" in
   deps) deps ;;
-  build) build_in build ;;
+  build)
+    case "${1:-}" in
+      "") build_in build ;;
+      --debug) build_in build-debug -DCMAKE_BUILD_TYPE=Debug ;;  # every target, warnings as errors
+      *) echo "pace.sh build: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
+    esac
+    ;;
   bench)
     build_in build
     mkdir -p out
@@ -259,6 +279,15 @@ case "$cmd" in
     done
     [ $# -eq 0 ] || stamp_files "$@"
     ./build/bin/pace-results docs/results docs/results.md
+    ;;
+  docs)
+    # The API reference from the public headers. Each undocumented declaration is a warning,
+    # counted in build/docs/warnings.log.
+    deps
+    mkdir -p build/docs
+    doxygen docs/Doxyfile
+    n=$(grep -c "warning:" build/docs/warnings.log || true)
+    echo "pace.sh: API reference build/docs/html/index.html ($n doxygen warnings, build/docs/warnings.log)"
     ;;
   help|-h|--help) usage ;;
   *) echo "pace.sh: unknown command '$cmd'" >&2; usage >&2; exit 2 ;;

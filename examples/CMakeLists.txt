@@ -7,7 +7,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(pace_examples LANGUAGES CXX)
 if(NOT TARGET pace::pace)
-  find_package(pace 0.1 CONFIG REQUIRED)
+  find_package(pace 0.1 CONFIG REQUIRED COMPONENTS pace gl vk)
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(glfw3 REQUIRED IMPORTED_TARGET glfw3)

@@ -238,4 +238,7 @@ result<std::unique_ptr<backend>> make_gl_backend_on_current_context(const backen
     return gl_device::create_on(std::move(*ctx), o);
 }
 
+extent2d gl_device::default_target_size() const { return {default_target_.width, default_target_.height}; }
+std::vector<gpu_pass_time> gl_device::gpu_times() { return latest_times_; }
+
 }  // namespace pace::gl

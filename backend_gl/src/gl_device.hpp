@@ -115,37 +115,11 @@ public:
     // Frame F + frames_in_flight waits for frame F's fence before it starts.
     std::uint32_t frame_latency() const override { return frames_in_flight; }
 
-    result<buffer_handle> create_buffer(const buffer_desc& desc) override;
-    result<texture_handle> create_texture(const texture_desc& desc) override;
-    result<pipeline_handle> create_pipeline(const pipeline_desc& desc) override;
-    result<pipeline_handle> create_compute_pipeline(const compute_pipeline_desc& desc) override;
-    status create_program(const program_desc& desc) override;
-    result<vertex_format> pipeline_vertex_format(pipeline_handle h) override;
-    result<parameter_block_handle> create_parameter_block(const parameter_block_desc& desc) override;
-    result<render_target_handle> create_render_target(const render_target_desc& desc) override;
-    result<texture_handle> target_texture(render_target_handle target) override;
-    result<texture_handle> target_depth_texture(render_target_handle target) override;
-    result<std::span<std::byte>> map_buffer(buffer_handle h) override;
+    // Every call of the backend API (backend_api.inc), declared from the list.
+    PACE_BACKEND_OVERRIDES
     const gl_context& context() const { return *context_; }
 
-    status destroy(buffer_handle h) override;
-    status destroy(texture_handle h) override;
-    status destroy(pipeline_handle h) override;
-    status destroy(parameter_block_handle h) override;
-    status destroy(render_target_handle h) override;
 
-    status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override;
-    status execute(const command_stream& stream) override;
-    status execute_part(const command_stream& part) override;
-    status finish() override;
-    status read_pixels_into(render_target_handle target, image_rgba8& into) override;
-    result<std::vector<std::byte>> read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) override;
-    status read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) override;
-    extent2d default_target_size() const override { return {default_target_.width, default_target_.height}; }
-    status resize(std::uint32_t width, std::uint32_t height) override;
-    std::vector<gpu_pass_time> gpu_times() override { return latest_times_; }
-    backend_counters counters() const override;
-    std::vector<named_count> details() const override;
 
     const gl_counters& gl_stats() const { return gl_stats_; }
     std::uint64_t gl_calls() const { return gl_.calls; }

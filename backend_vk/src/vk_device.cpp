@@ -416,4 +416,7 @@ result<std::unique_ptr<backend>> make_vk_backend_on(const backend_options& optio
     return vk_device::create(options, app);
 }
 
+extent2d vk_device::default_target_size() const { return {default_target_.width, default_target_.height}; }
+std::vector<gpu_pass_time> vk_device::gpu_times() { return latest_times_; }
+
 }  // namespace pace::vk

@@ -49,123 +49,15 @@ public:
     device_info device() const override { return {"null device", "no rasterizer"}; }
     std::uint32_t frame_latency() const override { return 0; }  // nothing reads a frame after it executes
 
-    result<buffer_handle> create_buffer(const buffer_desc& d) override {
-        auto size = checked_size(d);
-        if (!size) return size.err();
-        buffer_record r{*size, d.usage, d.name, {}};
-        if (d.usage == buffer_usage::mapped) {
-            r.bytes = allocate_host(std::size_t(*size));
-            if (!r.bytes) return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': no memory for " + std::to_string(*size) + " bytes");
-            std::copy(d.initial_data.begin(), d.initial_data.end(), r.bytes.get());
-        }
-        return buffers_.insert(std::move(r));
-    }
-    result<texture_handle> create_texture(const texture_desc& d) override { return textures_.insert(d.width); }
-    result<pipeline_handle> create_pipeline(const pipeline_desc& d) override {
-        if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
-        return pipelines_.insert(d.format);
-    }
-    result<pipeline_handle> create_compute_pipeline(const compute_pipeline_desc& d) override {
-        if (d.program.empty()) return make_error(log_code::invalid_argument, "compute pipeline '" + d.name + "': no program");
-        return pipelines_.insert(vertex_format{});
-    }
-    result<vertex_format> pipeline_vertex_format(pipeline_handle h) override {
-        const vertex_format* f = pipelines_.get(h);
-        if (!f) return not_live(pipelines_.state(h), "pipeline_vertex_format", "pipeline", h);
-        return *f;
-    }
-    result<parameter_block_handle> create_parameter_block(const parameter_block_desc&) override { return parameters_.insert(0); }
+    // Every call of the backend API (backend_api.inc), declared from the list; defined below.
+    PACE_BACKEND_OVERRIDES
     // Nothing compiles here: the null backend draws nothing, so it takes the program at its word.
-    status create_program(const program_desc& d) override {
-        if (d.name.empty()) return make_error(log_code::invalid_argument, "create_program: the program has no name");
-        return {};
-    }
-    result<render_target_handle> create_render_target(const render_target_desc& d) override {
-        if (status s = check_attachments(d); !s) return s.err();
-        const extent2d e = target_extent(d, size_);
-        const texture_handle color = d.has_color ? textures_.insert(e.width) : texture_handle{};
-        const texture_handle depth = d.has_depth ? textures_.insert(e.width) : texture_handle{};
-        return targets_.insert({e.width, e.height, d.scale, color, depth});
-    }
-    extent2d default_target_size() const override { return size_; }
-    status resize(std::uint32_t width, std::uint32_t height) override {
-        if (width == 0 || height == 0)
-            return make_error(log_code::invalid_argument, "resize: " + std::to_string(width) + "x" + std::to_string(height) + " has a side of 0");
-        size_ = {width, height};
-        targets_.for_each([&](render_target_handle, render_target_record& t) {
-            if (t.scale > 0.0f) t.width = scaled_side(width, t.scale), t.height = scaled_side(height, t.scale);
-        });
-        return {};
-    }
-    result<texture_handle> target_texture(render_target_handle h) override {
-        const render_target_record* t = targets_.get(h);
-        if (!t) return not_live(targets_.state(h), "target_texture", "render target", h);
-        if (!t->color.valid()) return make_error(log_code::invalid_argument, "target_texture: the target has no colour");
-        return t->color;
-    }
-    result<texture_handle> target_depth_texture(render_target_handle h) override {
-        const render_target_record* t = targets_.get(h);
-        if (!t) return not_live(targets_.state(h), "target_depth_texture", "render target", h);
-        if (!t->depth.valid()) return make_error(log_code::invalid_argument, "target_depth_texture: the target has no depth");
-        return t->depth;
-    }
 
-    status destroy(buffer_handle h) override { return erase(buffers_, h, "buffer"); }
-    status destroy(texture_handle h) override { return erase(textures_, h, "texture"); }
-    status destroy(pipeline_handle h) override { return erase(pipelines_, h, "pipeline"); }
-    status destroy(parameter_block_handle h) override { return erase(parameters_, h, "parameter block"); }
-    status destroy(render_target_handle h) override {
-        if (const render_target_record* t = targets_.get(h)) {
-            if (t->color.valid()) textures_.erase(t->color);
-            if (t->depth.valid()) textures_.erase(t->depth);
-        }
-        return erase(targets_, h, "render target");
-    }
 
-    status update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) override {
-        buffer_record* b = buffers_.get(h);
-        if (!b) return not_live(buffers_.state(h), "update_buffer", "buffer", h);
-        if (status s = check_update(b->name, b->size, offset, bytes.size()); !s) return s;
-        if (b->bytes && !bytes.empty()) std::copy(bytes.begin(), bytes.end(), b->bytes.get() + offset);
-        return {};
-    }
-    result<std::span<std::byte>> map_buffer(buffer_handle h) override {
-        buffer_record* b = buffers_.get(h);
-        if (!b) return not_live(buffers_.state(h), "map_buffer", "buffer", h);
-        if (b->usage != buffer_usage::mapped) return not_mapped(b->name, b->usage);
-        return std::span<std::byte>(b->bytes.get(), std::size_t(b->size));
-    }
 
-    status execute(const command_stream& stream) override;
-    status execute_part(const command_stream& part) override { return run(part); }
-    status finish() override { return {}; }
 
     // Only a mapped buffer holds bytes here: nothing on the null device writes the others.
-    result<std::vector<std::byte>> read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) override {
-        const buffer_record* b = buffers_.get(h);
-        if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
-        if (!b->bytes)
-            return make_error(log_code::unsupported, "read_buffer: the null backend runs no GPU work, so buffer '" + b->name +
-                                                         "' (" + std::string(to_string(b->usage)) + ") has no contents to read");
-        auto n = read_range(b->name, b->size, offset, size);
-        if (!n) return n.err();
-        const std::byte* from = b->bytes.get() + offset;
-        return std::vector<std::byte>(from, from + *n);
-    }
-    status read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) override {
-        if (into.empty()) return {};
-        auto bytes = read_buffer(h, offset, into.size());
-        if (!bytes) return bytes.err();
-        std::memcpy(into.data(), bytes->data(), into.size());
-        return {};
-    }
-    status read_pixels_into(render_target_handle, image_rgba8&) override {
-        return make_error(log_code::unsupported, "the null backend draws nothing, so it has no pixels to read");
-    }
 
-    std::vector<gpu_pass_time> gpu_times() override { return {}; }  // no GPU
-    backend_counters counters() const override { return counters_; }
-    std::vector<named_count> details() const override { return {}; }
 
 private:
     template <class Pool, class H>
@@ -185,6 +77,116 @@ private:
     backend_counters counters_;
     status run(const command_stream& stream);
 };
+
+result<buffer_handle> null_backend::create_buffer(const buffer_desc& d) {
+    auto size = checked_size(d);
+    if (!size) return size.err();
+    buffer_record r{*size, d.usage, d.name, {}};
+    if (d.usage == buffer_usage::mapped) {
+        r.bytes = allocate_host(std::size_t(*size));
+        if (!r.bytes) return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': no memory for " + std::to_string(*size) + " bytes");
+        std::copy(d.initial_data.begin(), d.initial_data.end(), r.bytes.get());
+    }
+    return buffers_.insert(std::move(r));
+}
+result<texture_handle> null_backend::create_texture(const texture_desc& d) { return textures_.insert(d.width); }
+result<pipeline_handle> null_backend::create_pipeline(const pipeline_desc& d) {
+    if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
+    return pipelines_.insert(d.format);
+}
+result<pipeline_handle> null_backend::create_compute_pipeline(const compute_pipeline_desc& d) {
+    if (d.program.empty()) return make_error(log_code::invalid_argument, "compute pipeline '" + d.name + "': no program");
+    return pipelines_.insert(vertex_format{});
+}
+result<vertex_format> null_backend::pipeline_vertex_format(pipeline_handle h) {
+    const vertex_format* f = pipelines_.get(h);
+    if (!f) return not_live(pipelines_.state(h), "pipeline_vertex_format", "pipeline", h);
+    return *f;
+}
+result<parameter_block_handle> null_backend::create_parameter_block(const parameter_block_desc&) { return parameters_.insert(0); }
+status null_backend::create_program(const program_desc& d) {
+    if (d.name.empty()) return make_error(log_code::invalid_argument, "create_program: the program has no name");
+    return {};
+}
+result<render_target_handle> null_backend::create_render_target(const render_target_desc& d) {
+    if (status s = check_attachments(d); !s) return s.err();
+    const extent2d e = target_extent(d, size_);
+    const texture_handle color = d.has_color ? textures_.insert(e.width) : texture_handle{};
+    const texture_handle depth = d.has_depth ? textures_.insert(e.width) : texture_handle{};
+    return targets_.insert({e.width, e.height, d.scale, color, depth});
+}
+extent2d null_backend::default_target_size() const { return size_; }
+status null_backend::resize(std::uint32_t width, std::uint32_t height) {
+    if (width == 0 || height == 0)
+        return make_error(log_code::invalid_argument, "resize: " + std::to_string(width) + "x" + std::to_string(height) + " has a side of 0");
+    size_ = {width, height};
+    targets_.for_each([&](render_target_handle, render_target_record& t) {
+        if (t.scale > 0.0f) t.width = scaled_side(width, t.scale), t.height = scaled_side(height, t.scale);
+    });
+    return {};
+}
+result<texture_handle> null_backend::target_texture(render_target_handle h) {
+    const render_target_record* t = targets_.get(h);
+    if (!t) return not_live(targets_.state(h), "target_texture", "render target", h);
+    if (!t->color.valid()) return make_error(log_code::invalid_argument, "target_texture: the target has no colour");
+    return t->color;
+}
+result<texture_handle> null_backend::target_depth_texture(render_target_handle h) {
+    const render_target_record* t = targets_.get(h);
+    if (!t) return not_live(targets_.state(h), "target_depth_texture", "render target", h);
+    if (!t->depth.valid()) return make_error(log_code::invalid_argument, "target_depth_texture: the target has no depth");
+    return t->depth;
+}
+status null_backend::destroy(buffer_handle h) { return erase(buffers_, h, "buffer"); }
+status null_backend::destroy(texture_handle h) { return erase(textures_, h, "texture"); }
+status null_backend::destroy(pipeline_handle h) { return erase(pipelines_, h, "pipeline"); }
+status null_backend::destroy(parameter_block_handle h) { return erase(parameters_, h, "parameter block"); }
+status null_backend::destroy(render_target_handle h) {
+    if (const render_target_record* t = targets_.get(h)) {
+        if (t->color.valid()) textures_.erase(t->color);
+        if (t->depth.valid()) textures_.erase(t->depth);
+    }
+    return erase(targets_, h, "render target");
+}
+status null_backend::update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
+    buffer_record* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "update_buffer", "buffer", h);
+    if (status s = check_update(b->name, b->size, offset, bytes.size()); !s) return s;
+    if (b->bytes && !bytes.empty()) std::copy(bytes.begin(), bytes.end(), b->bytes.get() + offset);
+    return {};
+}
+result<std::span<std::byte>> null_backend::map_buffer(buffer_handle h) {
+    buffer_record* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "map_buffer", "buffer", h);
+    if (b->usage != buffer_usage::mapped) return not_mapped(b->name, b->usage);
+    return std::span<std::byte>(b->bytes.get(), std::size_t(b->size));
+}
+status null_backend::execute_part(const command_stream& part) { return run(part); }
+status null_backend::finish() { return {}; }
+result<std::vector<std::byte>> null_backend::read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
+    const buffer_record* b = buffers_.get(h);
+    if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
+    if (!b->bytes)
+        return make_error(log_code::unsupported, "read_buffer: the null backend runs no GPU work, so buffer '" + b->name +
+                                                     "' (" + std::string(to_string(b->usage)) + ") has no contents to read");
+    auto n = read_range(b->name, b->size, offset, size);
+    if (!n) return n.err();
+    const std::byte* from = b->bytes.get() + offset;
+    return std::vector<std::byte>(from, from + *n);
+}
+status null_backend::read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) {
+    if (into.empty()) return {};
+    auto bytes = read_buffer(h, offset, into.size());
+    if (!bytes) return bytes.err();
+    std::memcpy(into.data(), bytes->data(), into.size());
+    return {};
+}
+status null_backend::read_pixels_into(render_target_handle, image_rgba8&) {
+    return make_error(log_code::unsupported, "the null backend draws nothing, so it has no pixels to read");
+}
+std::vector<gpu_pass_time> null_backend::gpu_times() { return {}; }  // no GPU
+backend_counters null_backend::counters() const { return counters_; }
+std::vector<named_count> null_backend::details() const { return {}; }
 
 status null_backend::execute(const command_stream& stream) {
     status s = run(stream);

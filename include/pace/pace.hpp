@@ -1,8 +1,9 @@
-// Everything an application draws with: #include <pace/pace.hpp> and link pace::pace with
-// pace::gl and/or pace::vk (each registers its backend by name when linked). It includes every
-// public header of the libraries pace::pace links (a test checks it stays so); the backends' own
-// headers (pace/gl/gl_backend.hpp, pace/vk/vk_backend.hpp), capture, compare, shaders, window
-// and distributed are included where they are used.
+/// \file
+/// Everything an application draws with: #include <pace/pace.hpp> and link pace::pace with
+/// pace::gl and/or pace::vk (each registers its backend by name when linked). It includes every
+/// public header of the libraries pace::pace links (a test checks it stays so); the backends' own
+/// headers (pace/gl/gl_backend.hpp, pace/vk/vk_backend.hpp), capture, compare, shaders, window
+/// and distributed are included where they are used.
 #pragma once
 
 // base: What every room speaks: results and the log, handles, math, images, the profiler, TBB helpers.

@@ -1,12 +1,13 @@
-// Baking a skeleton's clips into a bone-matrix palette: one RGBA32F texture a skinned program
-// reads (shaders/pace.glsl, pace_skin_matrix), so that every instance plays its own clip at its
-// own time and the CPU never touches a joint while drawing.
-//
-// Layout: row 0 is the clip table, texel c = (first row, frames, frames per second, looping).
-// Each sampled frame is one row after it, three texels per joint: the rows of the joint
-// matrix's upper 3x4 part. A looping clip of duration d is sampled at n = round(d * rate)
-// frames k * d / n (the frame after the last is the first again); a clamped one at n + 1 frames,
-// its end included. The shader interpolates linearly between the two frames around the time.
+/// \file
+/// Baking a skeleton's clips into a bone-matrix palette: one RGBA32F texture a skinned program
+/// reads (shaders/pace.glsl, pace_skin_matrix), so that every instance plays its own clip at its
+/// own time and the CPU never touches a joint while drawing.
+/// 
+/// Layout: row 0 is the clip table, texel c = (first row, frames, frames per second, looping).
+/// Each sampled frame is one row after it, three texels per joint: the rows of the joint
+/// matrix's upper 3x4 part. A looping clip of duration d is sampled at n = round(d * rate)
+/// frames k * d / n (the frame after the last is the first again); a clamped one at n + 1 frames,
+/// its end included. The shader interpolates linearly between the two frames around the time.
 #pragma once
 
 #include <string>
@@ -20,15 +21,15 @@
 namespace pace {
 
 struct bake_options {
-    float rate = 30.0f;  // frames per second sampled
-    bool loop = true;    // every clip loops (else each holds its last frame)
+    float rate = 30.0f;  ///< frames per second sampled
+    bool loop = true;    ///< every clip loops (else each holds its last frame)
 };
 
 struct baked_clip {
-    std::string name;
-    std::uint32_t first_row = 0;  // the palette row of its frame 0
+    std::string name{};
+    std::uint32_t first_row = 0;  ///< the palette row of its frame 0
     std::uint32_t frames = 0;
-    float frames_per_second = 0.0f;  // frames per clip second (0: one pose)
+    float frames_per_second = 0.0f;  ///< frames per clip second (0: one pose)
     bool loop = true;
     float duration = 0.0f;
 };
@@ -36,19 +37,19 @@ struct baked_clip {
 struct animation_palette {
     std::uint32_t joints = 0;
     std::uint32_t width = 0, height = 0;
-    std::vector<baked_clip> clips;
-    std::vector<glm::vec4> texels;  // width * height, row 0 first
+    std::vector<baked_clip> clips{};
+    std::vector<glm::vec4> texels{};  ///< width * height, row 0 first
 
     texture_desc texture(std::string name) const;
-    // The joint matrices of frame `frame` of clip `clip`, as the palette holds them.
+    /// The joint matrices of frame `frame` of clip `clip`, as the palette holds them.
     std::vector<glm::mat4> frame(std::uint32_t clip, std::uint32_t frame) const;
-    // What the shader computes for a clip at a clip time: the two frames around it, blended.
+    /// What the shader computes for a clip at a clip time: the two frames around it, blended.
     std::vector<glm::mat4> at(std::uint32_t clip, float time) const;
 };
 
-inline constexpr std::uint32_t max_palette_side = 16384;  // texels: the texture size both backends allow
+inline constexpr std::uint32_t max_palette_side = 16384;  ///< texels: the texture size both backends allow
 
-// Every clip of the model (at least one; with none, its rest pose as one clip "rest").
+/// Every clip of the model (at least one; with none, its rest pose as one clip "rest").
 result<animation_palette> bake_palette(const skeleton& s, const std::vector<animation_clip>& clips,
                                        const bake_options& options = {});
 

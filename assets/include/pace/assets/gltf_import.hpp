@@ -1,14 +1,15 @@
-// glTF 2.0 import (.gltf with embedded or external buffers, and .glb) through tinygltf: the
-// scene's meshes (each primitive a submesh: POSITION, NORMAL, TEXCOORD_0, JOINTS_0, WEIGHTS_0,
-// indices of any width), their materials (baseColorFactor, baseColorTexture), and a skin with
-// its node hierarchy, inverse bind matrices and animations (translation, rotation, scale;
-// LINEAR, STEP and CUBICSPLINE).
-//
-// One skin per file: a file with a skin gives its skinned meshes (unskinned meshes beside them
-// are left out, with a warning); a file without one gives its meshes placed by their nodes.
-// Every malformed input is an error naming the file and the element (accessor, primitive, skin,
-// node, animation channel); external files must lie in the file's own folder; the JSON's
-// nesting, the vertex, joint and key counts and the images are bounded.
+/// \file
+/// glTF 2.0 import (.gltf with embedded or external buffers, and .glb) through tinygltf: the
+/// scene's meshes (each primitive a submesh: POSITION, NORMAL, TEXCOORD_0, JOINTS_0, WEIGHTS_0,
+/// indices of any width), their materials (baseColorFactor, baseColorTexture), and a skin with
+/// its node hierarchy, inverse bind matrices and animations (translation, rotation, scale;
+/// LINEAR, STEP and CUBICSPLINE).
+/// 
+/// One skin per file: a file with a skin gives its skinned meshes (unskinned meshes beside them
+/// are left out, with a warning); a file without one gives its meshes placed by their nodes.
+/// Every malformed input is an error naming the file and the element (accessor, primitive, skin,
+/// node, animation channel); external files must lie in the file's own folder; the JSON's
+/// nesting, the vertex, joint and key counts and the images are bounded.
 #pragma once
 
 #include <cstddef>
@@ -26,15 +27,15 @@ inline constexpr std::uint64_t max_gltf_bytes = 256ull << 20;
 struct gltf_limits {
     std::uint32_t max_vertices = 1u << 24;
     std::uint32_t max_indices = 1u << 26;
-    std::uint32_t max_joints = 1024;      // a palette row holds 3 texels a joint (animation_bake.hpp)
+    std::uint32_t max_joints = 1024;      ///< a palette row holds 3 texels a joint (animation_bake.hpp)
     std::uint32_t max_nodes = 1u << 16;
-    std::uint64_t max_keys = 1u << 22;    // animation keys in all
+    std::uint64_t max_keys = 1u << 22;    ///< animation keys in all
     std::uint32_t max_json_depth = 64;
 };
 
 result<animated_model> import_gltf(const std::filesystem::path& path, const gltf_limits& limits = {});
-// The file's bytes; `name` stands for it in errors. External buffers and images are read from
-// beside `path` when it is given, and refused when it is not.
+/// The file's bytes; `name` stands for it in errors. External buffers and images are read from
+/// beside `path` when it is given, and refused when it is not.
 result<animated_model> import_gltf_bytes(std::span<const std::byte> bytes, std::string_view name,
                                          const std::filesystem::path& path = {}, const gltf_limits& limits = {});
 

@@ -1,13 +1,14 @@
-// Impostors: a mesh baked at load time into atlases of views around its vertical axis, drawn
-// far away as one camera-facing quad per instance (shaders/impostor.vert).
-//
-// bake renders the mesh with Pace's own renderer and passes: one orthographic view per
-// direction (view k from azimuth 2πk/views, view 0 from the front, +Z; row r from elevation
-// r·elevation_step above the horizon), each into its tile of two atlases, views side by side
-// and rows one above the other: albedo (the materials' colours, alpha = coverage) and
-// model-space normals (so far instances are lit by the scene's light as they turn). The quad
-// it returns spans the mesh's silhouette from any of those directions, in the mesh's units,
-// about the centre of its height (centre_height()).
+/// \file
+/// Impostors: a mesh baked at load time into atlases of views around its vertical axis, drawn
+/// far away as one camera-facing quad per instance (shaders/impostor.vert).
+/// 
+/// bake renders the mesh with Pace's own renderer and passes: one orthographic view per
+/// direction (view k from azimuth 2πk/views, view 0 from the front, +Z; row r from elevation
+/// r·elevation_step above the horizon), each into its tile of two atlases, views side by side
+/// and rows one above the other: albedo (the materials' colours, alpha = coverage) and
+/// model-space normals (so far instances are lit by the scene's light as they turn). The quad
+/// it returns spans the mesh's silhouette from any of those directions, in the mesh's units,
+/// about the centre of its height (centre_height()).
 #pragma once
 
 #include "pace/device/backend.hpp"
@@ -17,15 +18,15 @@
 namespace pace {
 
 struct impostor_options {
-    std::uint32_t views = 8;  // around +Y, 1 to 64
-    std::uint32_t elevations = 1;         // rows, from the horizon up, 1 to 8
-    float elevation_step = 0.2094395f;    // radians between rows (12 degrees)
+    std::uint32_t views = 8;  ///< around +Y, 1 to 64
+    std::uint32_t elevations = 1;         ///< rows, from the horizon up, 1 to 8
+    float elevation_step = 0.2094395f;    ///< radians between rows (12 degrees)
     std::uint32_t tile_width = 64, tile_height = 128;
 };
 
 class impostor_atlas {
 public:
-    // `mesh`: positions, normals (filled in if missing) and its materials' diffuse colours.
+    /// `mesh`: positions, normals (filled in if missing) and its materials' diffuse colours.
     static result<impostor_atlas> bake(backend& b, const mesh_data& mesh, const impostor_options& options = {});
 
     impostor_atlas(impostor_atlas&& other) noexcept;
@@ -37,13 +38,13 @@ public:
     texture_handle normals() const { return normal_texture_; }
     std::uint32_t views() const { return views_; }
     std::uint32_t elevations() const { return elevations_; }
-    // The quad: corners (x across, y up, z 0, about the point centre_height() up the mesh's
-    // axis) and uvs (0..1 over one tile), two triangles counter-clockwise towards +Z.
+    /// The quad: corners (x across, y up, z 0, about the point centre_height() up the mesh's
+    /// axis) and uvs (0..1 over one tile), two triangles counter-clockwise towards +Z.
     const mesh_data& quad() const { return quad_; }
     float centre_height() const { return centre_; }
-    // The pipeline and parameter block an impostor material needs: the "impostor" program
-    // over the quad's format, and constants (light direction and ambient, then the view count)
-    // with both atlases bound, sampled linearly, clamped.
+    /// The pipeline and parameter block an impostor material needs: the "impostor" program
+    /// over the quad's format, and constants (light direction and ambient, then the view count)
+    /// with both atlases bound, sampled linearly, clamped.
     pipeline_desc pipeline() const;
     parameter_block_desc parameters(const glm::vec3& towards_light, float ambient) const;
 

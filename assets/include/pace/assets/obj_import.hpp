@@ -1,6 +1,7 @@
-// Wavefront OBJ (+ MTL) import into CPU-side mesh_data through tinyobjloader: positions,
-// normals and uvs, vertices de-duplicated, one submesh per material. Errors name the file and
-// the line.
+/// \file
+/// Wavefront OBJ (+ MTL) import into CPU-side mesh_data through tinyobjloader: positions,
+/// normals and uvs, vertices de-duplicated, one submesh per material. Errors name the file and
+/// the line.
 #pragma once
 
 #include <filesystem>
@@ -12,7 +13,7 @@
 namespace pace {
 
 result<mesh_data> import_obj(const std::filesystem::path& path);
-// `name` stands for the file in messages; MTL text may be empty.
+/// `name` stands for the file in messages; MTL text may be empty.
 result<mesh_data> import_obj_text(std::string_view obj_text, std::string_view mtl_text,
                                   std::string_view name = "<memory>");
 

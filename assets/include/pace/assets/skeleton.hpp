@@ -1,11 +1,12 @@
-// Skeletons and their animation clips, as imported (gltf_import.hpp) or generated: the nodes
-// that place the joints, the joints' inverse bind matrices, and clips of keyframed channels.
-//
-// A skinned vertex v (in the mesh's bind space) is posed as sum_i w_i * M_{j_i} * v, with the
-// joint matrix M_j = fit * global(node of j) * inverse_bind[j]: its node's transform in the pose,
-// composed up the hierarchy, after the inverse of where the joint stood when the mesh was bound,
-// and the import's normalisation (`fit`) last. The CPU evaluates poses only to bake them
-// (animation_bake.hpp) and for checks; drawing reads the baked palette.
+/// \file
+/// Skeletons and their animation clips, as imported (gltf_import.hpp) or generated: the nodes
+/// that place the joints, the joints' inverse bind matrices, and clips of keyframed channels.
+/// 
+/// A skinned vertex v (in the mesh's bind space) is posed as sum_i w_i * M_{j_i} * v, with the
+/// joint matrix M_j = fit * global(node of j) * inverse_bind[j]: its node's transform in the pose,
+/// composed up the hierarchy, after the inverse of where the joint stood when the mesh was bound,
+/// and the import's normalisation (`fit`) last. The CPU evaluates poses only to bake them
+/// (animation_bake.hpp) and for checks; drawing reads the baked palette.
 #pragma once
 
 #include <cstdint>
@@ -19,65 +20,65 @@
 
 namespace pace {
 
-// A node's local transform: translation, rotation, scale, or a matrix (which no channel animates).
+/// A node's local transform: translation, rotation, scale, or a matrix (which no channel animates).
 struct node_transform {
     glm::vec3 translation{0.0f};
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
     glm::vec3 scale{1.0f};
-    std::optional<glm::mat4> matrix;
+    std::optional<glm::mat4> matrix{};
     glm::mat4 local() const;
 };
 
 enum class channel_path : std::uint8_t { translation, rotation, scale };
 enum class interpolation : std::uint8_t { linear, step, cubic_spline };
 
-// One animated property of one node. values: one per key (xyz in .xyz for translation and
-// scale, a quaternion x y z w for rotation), or three per key for cubic_spline (in-tangent,
-// value, out-tangent), as glTF stores them.
+/// One animated property of one node. values: one per key (xyz in .xyz for translation and
+/// scale, a quaternion x y z w for rotation), or three per key for cubic_spline (in-tangent,
+/// value, out-tangent), as glTF stores them.
 struct animation_channel {
-    std::uint32_t node = 0;  // index into skeleton::nodes
+    std::uint32_t node = 0;  ///< index into skeleton::nodes
     channel_path path = channel_path::translation;
     pace::interpolation interpolation = pace::interpolation::linear;
-    std::vector<float> times{};  // seconds, increasing
+    std::vector<float> times{};  ///< seconds, increasing
     std::vector<glm::vec4> values{};
 };
 
 struct animation_clip {
-    std::string name;
-    float duration = 0.0f;  // the last key's time over all channels
-    std::vector<animation_channel> channels;
+    std::string name{};
+    float duration = 0.0f;  ///< the last key's time over all channels
+    std::vector<animation_channel> channels{};
 };
 
 struct skeleton {
     struct node {
-        std::string name;
-        std::int32_t parent = -1;  // an earlier node, or -1: nodes are in parent-first order
-        node_transform rest;
+        std::string name{};
+        std::int32_t parent = -1;  ///< an earlier node, or -1: nodes are in parent-first order
+        node_transform rest{};
     };
-    std::vector<node> nodes;
-    std::vector<std::uint32_t> joint_nodes;  // joint j's node
-    std::vector<glm::mat4> inverse_bind;     // one per joint
-    glm::mat4 fit{1.0f};                     // applied after every joint matrix (the import's normalisation)
+    std::vector<node> nodes{};
+    std::vector<std::uint32_t> joint_nodes{};  ///< joint j's node
+    std::vector<glm::mat4> inverse_bind{};     ///< one per joint
+    glm::mat4 fit{1.0f};                     ///< applied after every joint matrix (the import's normalisation)
 
     std::uint32_t joint_count() const { return static_cast<std::uint32_t>(joint_nodes.size()); }
-    // The joint of each node, or -1.
+    /// The joint of each node, or -1.
     std::vector<std::int32_t> joint_of_nodes() const;
 };
 
-// A skinned mesh (its vertices carry joints and weights) with its skeleton and clips.
+/// A skinned mesh (its vertices carry joints and weights) with its skeleton and clips.
 struct animated_model {
-    mesh_data mesh;
+    mesh_data mesh{};
     pace::skeleton skeleton{};
     std::vector<animation_clip> clips{};
     std::optional<std::uint32_t> find_clip(std::string_view name) const;
 };
 
-// The joint matrices of `clip` at `time` (seconds, clamped to the clip; no clip: the rest pose).
+/// The joint matrices of `clip` at `time` (seconds, clamped to the clip; no clip: the rest pose).
 std::vector<glm::mat4> joint_matrices(const skeleton& s, const animation_clip* clip, float time);
-// The mesh's vertices posed by those matrices (linear blend skinning with its weights).
+/// The mesh's vertices posed by those matrices (linear blend skinning with its weights).
 std::vector<glm::vec3> skin_positions(const mesh_data& mesh, std::span<const glm::mat4> joints);
-// Scales and moves the model so that its bind pose stands `height` tall, feet at y = 0, centred
-// on the vertical axis (positions, and the skeleton's fit so that poses follow).
+/// Scales and moves the model so that its bind pose stands `height` tall, feet at y = 0, centred
+/// on the vertical axis (positions, and the skeleton's fit so that poses follow).
 void fit_height(animated_model& model, float height);
 
 }  // namespace pace

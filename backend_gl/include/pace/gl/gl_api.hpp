@@ -1,5 +1,6 @@
-// The GL function table, generated from gl_functions.inc. One instance per context; calls read
-// `gl.CreateBuffers(...)`. Every call made through it is counted for the report.
+/// \file
+/// The GL function table, generated from gl_functions.inc. One instance per context; calls read
+/// `gl.CreateBuffers(...)`. Every call made through it is counted for the report.
 #pragma once
 
 #include <GL/glcorearb.h>
@@ -14,8 +15,8 @@
 namespace pace::gl {
 
 struct gl_api {
-    // pName is the raw entry point; Name(...) calls it and counts the call, in all and per
-    // entry point (nName), so the report can give state changes by kind.
+    /// pName is the raw entry point; Name(...) calls it and counts the call, in all and per
+    /// entry point (nName), so the report can give state changes by kind.
 #define PACE_GL_MEMBER(type, name)              \
     type p##name = nullptr;                     \
     mutable std::uint64_t n##name = 0;          \
@@ -30,7 +31,7 @@ struct gl_api {
 
     mutable std::uint64_t calls = 0;
 
-    // Loads every entry point; fails naming the ones the context does not provide.
+    /// Loads every entry point; fails naming the ones the context does not provide.
     status load(const std::function<void*(const char*)>& get_proc);
 };
 

@@ -1,7 +1,8 @@
-// The OpenGL 4.5 backend (libpace_gl). Registers as "gl"; backend_options::context picks the
-// context provider: "osmesa" (default), "egl" (surfaceless), "glfw" (a window Pace opens) or
-// "current" (the application's context, current on the calling thread: each frame is blitted
-// into its default framebuffer, which the application presents).
+/// \file
+/// The OpenGL 4.5 backend (libpace_gl). Registers as "gl"; backend_options::context picks the
+/// context provider: "osmesa" (default), "egl" (surfaceless), "glfw" (a window Pace opens) or
+/// "current" (the application's context, current on the calling thread: each frame is blitted
+/// into its default framebuffer, which the application presents).
 #pragma once
 
 #include <memory>
@@ -14,14 +15,14 @@ namespace pace::gl {
 
 void register_gl_backend();
 result<std::unique_ptr<backend>> make_gl_backend(const backend_options& options);
-// A backend on the application's current context whose entry points come from its own loader
-// (e.g. glfwGetProcAddress, SDL_GL_GetProcAddress): context "current" with any window library.
+/// A backend on the application's current context whose entry points come from its own loader
+/// (e.g. glfwGetProcAddress, SDL_GL_GetProcAddress): context "current" with any window library.
 using gl_proc_loader = void* (*)(const char* name);
 result<std::unique_ptr<backend>> make_gl_backend_on_current_context(const backend_options& options, gl_proc_loader get_proc);
-// One line per context provider: whether it works here, and the device it gives.
+/// One line per context provider: whether it works here, and the device it gives.
 std::vector<std::string> probe_contexts();
-// The GLFWwindow* of a gl backend made with context "glfw" (for the application's input
-// callbacks), else null.
+/// The GLFWwindow* of a gl backend made with context "glfw" (for the application's input
+/// callbacks), else null.
 void* glfw_window(backend& b);
 
 }  // namespace pace::gl

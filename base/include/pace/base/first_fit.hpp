@@ -1,5 +1,6 @@
-// First-fit allocation of ranges in a block of a given size: the bookkeeping both GPU memory
-// managers (GL buffers, Vulkan device memory) share. Offsets only; the caller owns the memory.
+/// \file
+/// First-fit allocation of ranges in a block of a given size: the bookkeeping both GPU memory
+/// managers (GL buffers, Vulkan device memory) share. Offsets only; the caller owns the memory.
 #pragma once
 
 #include <cstdint>
@@ -12,9 +13,9 @@ class first_fit {
 public:
     explicit first_fit(std::uint64_t size) : size_(size), free_{{0, size}} {}
 
-    // The lowest offset, aligned, where `size` bytes fit; nullopt when none does.
+    /// The lowest offset, aligned, where `size` bytes fit; nullopt when none does.
     std::optional<std::uint64_t> allocate(std::uint64_t size, std::uint64_t alignment);
-    // Returns a range given by allocate(); neighbouring free ranges merge.
+    /// Returns a range given by allocate(); neighbouring free ranges merge.
     void free(std::uint64_t offset, std::uint64_t size);
 
     std::uint64_t size() const { return size_; }
@@ -23,10 +24,10 @@ public:
 
 private:
     struct range {
-        std::uint64_t offset, size;
+        std::uint64_t offset{}, size{};
     };
     std::uint64_t size_;
-    std::vector<range> free_;  // sorted by offset, never adjacent
+    std::vector<range> free_;  ///< sorted by offset, never adjacent
 };
 
 }  // namespace pace

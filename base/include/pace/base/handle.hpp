@@ -1,5 +1,6 @@
-// Typed handles: a pool index plus a generation, as in sokol_gfx. A handle to a destroyed object
-// keeps its old generation, so using it is detected and reported instead of dereferenced.
+/// \file
+/// Typed handles: a pool index plus a generation, as in sokol_gfx. A handle to a destroyed object
+/// keeps its old generation, so using it is detected and reported instead of dereferenced.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +12,7 @@ namespace pace {
 template <class Tag>
 struct handle {
     std::uint32_t index = 0;
-    std::uint32_t generation = 0;  // 0 = never valid
+    std::uint32_t generation = 0;  ///< 0 = never valid
 
     bool valid() const { return generation != 0; }
     friend bool operator==(handle, handle) = default;
@@ -19,7 +20,7 @@ struct handle {
 
 enum class handle_state : std::uint8_t { live, stale, invalid };
 
-// A pool of T addressed by handle<Tag>. Freed slots are reused with a bumped generation.
+/// A pool of T addressed by handle<Tag>. Freed slots are reused with a bumped generation.
 template <class T, class Tag>
 class handle_pool {
 public:
@@ -35,7 +36,7 @@ public:
             slots_.push_back({});
         }
         slot& s = slots_[index];
-        s.generation = s.generation + 1 == 0 ? 1 : s.generation + 1;  // skip 0 on wrap
+        s.generation = s.generation + 1 == 0 ? 1 : s.generation + 1;  ///< skip 0 on wrap
         s.value = std::move(value);
         ++live_;
         return {index, s.generation};
@@ -71,7 +72,7 @@ public:
 private:
     struct slot {
         std::uint32_t generation = 0;
-        std::optional<T> value;
+        std::optional<T> value{};
     };
     std::vector<slot> slots_;
     std::vector<std::uint32_t> free_;

@@ -1,4 +1,5 @@
-// FNV-1a, 64 bit: small, stable across runs and platforms; used for stream and pipeline keys.
+/// \file
+/// FNV-1a, 64 bit: small, stable across runs and platforms; used for stream and pipeline keys.
 #pragma once
 
 #include <cstddef>

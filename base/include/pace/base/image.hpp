@@ -1,6 +1,7 @@
-// RGBA8 images in memory order: row 0 is the first row a backend's read-back returns, which
-// under Pace's conventions is the bottom of the picture (clip-space y = -1). PNG files are
-// written upright: write_png flips rows once, read_png flips them back. Nowhere else flips.
+/// \file
+/// RGBA8 images in memory order: row 0 is the first row a backend's read-back returns, which
+/// under Pace's conventions is the bottom of the picture (clip-space y = -1). PNG files are
+/// written upright: write_png flips rows once, read_png flips them back. Nowhere else flips.
 #pragma once
 
 #include <cstdint>
@@ -22,24 +23,24 @@ struct rgba8 {
 struct image_rgba8 {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
-    std::vector<std::uint8_t> pixels;  // width * height * 4, row 0 first
+    std::vector<std::uint8_t> pixels{};  ///< width * height * 4, row 0 first
 
     rgba8 at(std::uint32_t x, std::uint32_t y) const;
 };
 
-// What an image input may be: PNG only unless any_format (then what stb_image reads: TGA, BMP,
-// JPEG, ...), and no larger than the limits, checked from the header before decoding.
+/// What an image input may be: PNG only unless any_format (then what stb_image reads: TGA, BMP,
+/// JPEG, ...), and no larger than the limits, checked from the header before decoding.
 struct image_read_options {
     bool any_format = false;
     std::uint32_t max_side = 16384;
-    std::uint64_t max_pixels = 1ull << 26;  // 64 Mpixels: 256 MiB of RGBA8
+    std::uint64_t max_pixels = 1ull << 26;  ///< 64 Mpixels: 256 MiB of RGBA8
 };
 
-// Fails on a full disk or a closed file as well as on an unopenable path.
+/// Fails on a full disk or a closed file as well as on an unopenable path.
 status write_png(const image_rgba8& image, const std::filesystem::path& path);
-// A file of at most max_image_file_bytes (file_io.hpp), decoded within `options`.
+/// A file of at most max_image_file_bytes (file_io.hpp), decoded within `options`.
 result<image_rgba8> read_png(const std::filesystem::path& path, const image_read_options& options = {});
-// The same from the file's bytes; `name` stands for the file in errors.
+/// The same from the file's bytes; `name` stands for the file in errors.
 result<image_rgba8> decode_image(std::span<const std::byte> bytes, std::string_view name,
                                  const image_read_options& options = {});
 

@@ -1,5 +1,6 @@
-// The logger: every message Pace emits has a level and a code from one enumerated list, and goes
-// to one callback the application may replace (default: stderr for warnings and errors).
+/// \file
+/// The logger: every message Pace emits has a level and a code from one enumerated list, and goes
+/// to one callback the application may replace (default: stderr for warnings and errors).
 #pragma once
 
 #include <cstdint>
@@ -10,7 +11,7 @@ namespace pace {
 
 enum class log_level : std::uint8_t { debug, info, warning, error };
 
-// Every message code, once. Tests match on codes, never on message text.
+/// Every message code, once. Tests match on codes, never on message text.
 #define PACE_LOG_CODES(X)                                                                     \
     X(ok)                                                                                     \
     X(invalid_argument)                                                                       \
@@ -83,7 +84,7 @@ std::string_view to_string(log_level level);
 
 using logger_fn = std::function<void(log_level, log_code, std::string_view message)>;
 
-// Replaces the process-wide logger; an empty function restores the default.
+/// Replaces the process-wide logger; an empty function restores the default.
 void set_logger(logger_fn fn);
 void log(log_level level, log_code code, std::string_view message);
 

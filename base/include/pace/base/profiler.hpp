@@ -1,6 +1,7 @@
-// The CPU profiler: scoped zones per stage, summed per frame, kept for every recorded frame so
-// medians and percentiles can be reported. With tracing on it also keeps every zone's start,
-// duration and thread, for a timeline (pacemark --trace writes them as Chrome trace events).
+/// \file
+/// The CPU profiler: scoped zones per stage, summed per frame, kept for every recorded frame so
+/// medians and percentiles can be reported. With tracing on it also keeps every zone's start,
+/// duration and thread, for a timeline (pacemark --trace writes them as Chrome trace events).
 #pragma once
 
 #include <algorithm>
@@ -39,18 +40,18 @@ std::string_view to_string(stage s);
 class profiler {
 public:
     using clock = std::chrono::steady_clock;
-    using frame_times = std::array<double, stage_count>;  // milliseconds
+    using frame_times = std::array<double, stage_count>;  ///< milliseconds
 
     struct trace_event {
-        stage what;
-        clock::time_point start;
+        stage what{};
+        clock::time_point start{};
         double ms = 0;
-        std::thread::id thread;
-        std::uint64_t frame = 0;  // frames ended before it, since the last reset
+        std::thread::id thread{};
+        std::uint64_t frame = 0;  ///< frames ended before it, since the last reset
     };
 
-    // Records a span on destruction; a zone on no profiler (nullptr) records nothing, so a
-    // backend can time its phases whether or not a renderer is profiling it.
+    /// Records a span on destruction; a zone on no profiler (nullptr) records nothing, so a
+    /// backend can time its phases whether or not a renderer is profiling it.
     class zone {
     public:
         zone(profiler* p, stage s) : p_(p), s_(s), start_(p ? clock::now() : clock::time_point{}) {}
@@ -68,30 +69,30 @@ public:
 
     zone scoped(stage s) { return zone(this, s); }
     void add(stage s, double ms) { current_[static_cast<std::size_t>(s)] += ms; }
-    // A span of `s` that ran from start to end: summed like add, and traced when tracing.
-    // `nested_ms` is time inside the span already recorded as other stages (the backend's
-    // submit and present inside execute): the sums leave it out, so the stages of a frame add
-    // up to no more than the frame; the trace keeps the whole span, with the others nested.
+    /// A span of `s` that ran from start to end: summed like add, and traced when tracing.
+    /// `nested_ms` is time inside the span already recorded as other stages (the backend's
+    /// submit and present inside execute): the sums leave it out, so the stages of a frame add
+    /// up to no more than the frame; the trace keeps the whole span, with the others nested.
     void record(stage s, clock::time_point start, clock::time_point end, double nested_ms = 0.0);
-    // Adds what `other` recorded (its current sums and its trace events) to this profiler's
-    // current frame, and clears them there: how work timed on other threads side by side joins
-    // the frame. Side by side, a frame's stage sums can add up to more than the frame.
+    /// Adds what `other` recorded (its current sums and its trace events) to this profiler's
+    /// current frame, and clears them there: how work timed on other threads side by side joins
+    /// the frame. Side by side, a frame's stage sums can add up to more than the frame.
     void absorb(profiler& other);
-    // The current frame's sum for `s` so far.
+    /// The current frame's sum for `s` so far.
     double current(stage s) const { return current_[static_cast<std::size_t>(s)]; }
 
-    // Tracing keeps every span; off by default (a vector push per zone).
+    /// Tracing keeps every span; off by default (a vector push per zone).
     void set_tracing(bool on) { tracing_ = on; }
     bool tracing() const { return tracing_; }
     const std::vector<trace_event>& events() const { return events_; }
 
-    // Ends the current frame: its sums are kept if `keep` (warm-up frames are not), then reset.
+    /// Ends the current frame: its sums are kept if `keep` (warm-up frames are not), then reset.
     void end_frame(bool keep = true);
     const frame_times& last_frame() const { return last_; }
-    // Adds to the frame just ended (e.g. GPU time, known only after the frame was submitted).
+    /// Adds to the frame just ended (e.g. GPU time, known only after the frame was submitted).
     void add_to_last(stage s, double ms);
-    // The kept frames, oldest first: at most frame_capacity() of them, the latest ones, so a
-    // long run holds a bounded window rather than every frame it ever drew.
+    /// The kept frames, oldest first: at most frame_capacity() of them, the latest ones, so a
+    /// long run holds a bounded window rather than every frame it ever drew.
     const std::deque<frame_times>& frames() const { return frames_; }
     void set_frame_capacity(std::size_t frames) { capacity_ = std::max<std::size_t>(frames, 1); trim(); }
     std::size_t frame_capacity() const { return capacity_; }

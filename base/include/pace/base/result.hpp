@@ -1,5 +1,6 @@
-// Results of operations that can fail. Resource creation and I/O return a result that says what
-// failed and why; nothing in the frame loop throws across the public API.
+/// \file
+/// Results of operations that can fail. Resource creation and I/O return a result that says what
+/// failed and why; nothing in the frame loop throws across the public API.
 #pragma once
 
 #include <cassert>
@@ -13,7 +14,7 @@ namespace pace {
 
 struct error {
     log_code code = log_code::invalid_argument;
-    std::string message;
+    std::string message{};
 };
 
 template <class T>
@@ -39,7 +40,7 @@ private:
     std::variant<T, error> state_;
 };
 
-// A result with no value: success, or an error.
+/// A result with no value: success, or an error.
 class [[nodiscard]] status {
 public:
     status() = default;

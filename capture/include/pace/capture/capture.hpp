@@ -1,16 +1,17 @@
-// A captured frame: every backend resource the frame uses (buffers with their
-// contents, textures with their texels, pipelines, parameter blocks, render targets and the
-// textures taken from them), in the order they were created, and the frame's command stream.
-// Replayed (replay.hpp) on any backend, it draws the frame again, so a frame captured on one
-// API is compared and timed on another.
-//
-// On disk a capture is a folder of three files:
-//   capture.json   the manifest: the frame's size, where it was captured, every resource
-//   data.bin       the bytes the manifest's resources point into (offset, size)
-//   frame.pace     the stream (command_io.hpp's binary stream file)
-// Every reader bounds what it reads; a manifest that is not one, a range outside data.bin or a
-// resource that names one that is not an earlier resource of the right kind is an error naming
-// the resource, never a crash.
+/// \file
+/// A captured frame: every backend resource the frame uses (buffers with their
+/// contents, textures with their texels, pipelines, parameter blocks, render targets and the
+/// textures taken from them), in the order they were created, and the frame's command stream.
+/// Replayed (replay.hpp) on any backend, it draws the frame again, so a frame captured on one
+/// API is compared and timed on another.
+/// 
+/// On disk a capture is a folder of three files:
+///   capture.json   the manifest: the frame's size, where it was captured, every resource
+///   data.bin       the bytes the manifest's resources point into (offset, size)
+///   frame.pace     the stream (command_io.hpp's binary stream file)
+/// Every reader bounds what it reads; a manifest that is not one, a range outside data.bin or a
+/// resource that names one that is not an earlier resource of the right kind is an error naming
+/// the resource, never a crash.
 #pragma once
 
 #include <cstdint>
@@ -33,7 +34,7 @@
 
 namespace pace::capture {
 
-// The handle a resource had where it was captured: the stream refers to it by this value.
+/// The handle a resource had where it was captured: the stream refers to it by this value.
 struct captured_handle {
     std::uint32_t index = 0;
     std::uint32_t generation = 0;
@@ -41,34 +42,34 @@ struct captured_handle {
 };
 
 struct buffer_record {
-    std::string name;
+    std::string name{};
     buffer_kind kind = buffer_kind::vertex;
     buffer_usage usage = buffer_usage::static_write_only;
-    std::vector<std::byte> bytes{};  // the whole buffer as the frame began
+    std::vector<std::byte> bytes{};  ///< the whole buffer as the frame began
 };
 
 struct texture_record {
-    std::string name;
+    std::string name{};
     std::uint32_t width = 0, height = 0;
     texture_format format = texture_format::rgba8;
     bool generate_mipmaps = false;
-    std::vector<std::byte> pixels{};  // may be empty
+    std::vector<std::byte> pixels{};  ///< may be empty
 };
 
 struct parameter_texture {
-    captured_handle texture;
-    sampler_desc sampler;
+    captured_handle texture{};
+    sampler_desc sampler{};
 };
 
 struct parameter_block_record {
-    std::string name;
-    std::vector<std::byte> constants;
+    std::string name{};
+    std::vector<std::byte> constants{};
     std::vector<parameter_texture> textures{};
 };
 
-// A render target's colour (or depth) texture, as backend::target_texture gave it.
+/// A render target's colour (or depth) texture, as backend::target_texture gave it.
 struct target_texture_record {
-    captured_handle target;
+    captured_handle target{};
     bool depth = false;
 };
 
@@ -76,17 +77,17 @@ using resource_desc = std::variant<buffer_record, texture_record, pipeline_desc,
                                    render_target_desc, target_texture_record, compute_pipeline_desc>;
 
 struct resource {
-    captured_handle handle;
-    resource_desc desc;
+    captured_handle handle{};
+    resource_desc desc{};
 };
 
-// "buffer", "texture", "pipeline", "parameter_block", "render_target", "target_texture",
-// "compute_pipeline".
+/// "buffer", "texture", "pipeline", "parameter_block", "render_target", "target_texture",
+/// "compute_pipeline".
 std::string_view kind_name(const resource_desc& d);
 
-// The backend's handle pools: a handle is unique within its pool. A texture taken from a target
-// is a texture, a compute pipeline a pipeline; every other kind is its own pool, in
-// resource_desc's order.
+/// The backend's handle pools: a handle is unique within its pool. A texture taken from a target
+/// is a texture, a compute pipeline a pipeline; every other kind is its own pool, in
+/// resource_desc's order.
 enum handle_pool : int { buffer_pool, texture_pool, pipeline_pool, parameter_block_pool, render_target_pool };
 
 inline handle_pool pool_of(const resource_desc& d) {
@@ -95,7 +96,7 @@ inline handle_pool pool_of(const resource_desc& d) {
     return handle_pool(d.index());
 }
 
-// The pool of a handle type, or -1 for a type that is not a backend handle.
+/// The pool of a handle type, or -1 for a type that is not a backend handle.
 template <class H>
 constexpr int pool_of_handle() {
     if constexpr (std::is_same_v<H, buffer_handle>) return buffer_pool;
@@ -107,26 +108,26 @@ constexpr int pool_of_handle() {
 }
 
 struct frame_capture {
-    std::uint32_t width = 0, height = 0;  // the default target
-    std::string backend;                  // where it was captured: "gl", "vk", "null"
-    std::string device;
-    std::vector<resource> resources;      // in creation order
-    command_stream stream;                // the frame, whole
+    std::uint32_t width = 0, height = 0;  ///< the default target
+    std::string backend{};                  ///< where it was captured: "gl", "vk", "null"
+    std::string device{};
+    std::vector<resource> resources{};      ///< in creation order
+    command_stream stream{};                ///< the frame, whole
 };
 
-// Limits on what a capture may hold.
+/// Limits on what a capture may hold.
 inline constexpr std::uint64_t max_manifest_bytes = 64ull << 20;
 inline constexpr std::uint64_t max_data_bytes = 2ull << 30;
 inline constexpr std::size_t max_resources = 1u << 20;
 inline constexpr int max_manifest_depth = 16;
 
-// Writes DIR/capture.json, DIR/data.bin and DIR/frame.pace (DIR is made if missing).
+/// Writes DIR/capture.json, DIR/data.bin and DIR/frame.pace (DIR is made if missing).
 status save(const frame_capture& c, const std::filesystem::path& dir);
 
-// Reads a capture folder, every file bounded.
+/// Reads a capture folder, every file bounded.
 result<frame_capture> load(const std::filesystem::path& dir);
 
-// The same from the three files' contents; `name` stands for the folder in errors.
+/// The same from the three files' contents; `name` stands for the folder in errors.
 result<frame_capture> parse(std::string_view manifest, std::span<const std::byte> data,
                             std::span<const std::byte> stream, std::string_view name = "<capture>");
 

@@ -1,7 +1,8 @@
-// A captured frame replayed on a backend: its resources made again in their order (each
-// captured handle mapped to the new one), its stream rewritten to the new handles, and run as
-// many times as asked. A handle the capture does not hold is mapped to one no backend gives
-// out, so the validating layer reports it instead of a wrong object being drawn.
+/// \file
+/// A captured frame replayed on a backend: its resources made again in their order (each
+/// captured handle mapped to the new one), its stream rewritten to the new handles, and run as
+/// many times as asked. A handle the capture does not hold is mapped to one no backend gives
+/// out, so the validating layer reports it instead of a wrong object being drawn.
 #pragma once
 
 #include <map>
@@ -16,16 +17,16 @@ namespace pace::capture {
 
 class replayer {
 public:
-    // Makes every resource of `c` on `b` (which must outlive the replayer). Fails, destroying
-    // what it made, with the first resource the backend refuses, named.
+    /// Makes every resource of `c` on `b` (which must outlive the replayer). Fails, destroying
+    /// what it made, with the first resource the backend refuses, named.
     static result<std::unique_ptr<replayer>> create(backend& b, const frame_capture& c);
     ~replayer();
     replayer(const replayer&) = delete;
     replayer& operator=(const replayer&) = delete;
 
-    // Executes the frame once.
+    /// Executes the frame once.
     status frame() { return backend_.execute(stream_); }
-    // The stream as this backend runs it (the capture's, with the new handles).
+    /// The stream as this backend runs it (the capture's, with the new handles).
     const command_stream& stream() const { return stream_; }
     std::size_t resources() const { return made_.size(); }
 
@@ -39,7 +40,7 @@ private:
     backend& backend_;
     std::map<std::tuple<int, std::uint32_t, std::uint32_t>, std::pair<std::uint32_t, std::uint32_t>> map_;
     struct made { int pool; std::uint32_t index, generation; };
-    std::vector<made> made_;  // in creation order; destroyed in reverse
+    std::vector<made> made_;  ///< in creation order; destroyed in reverse
     command_stream stream_;
 };
 

@@ -1,15 +1,16 @@
-// Compositing (sort-last and sort-first rendering, thesis 3.3.4 and 3.3.6): renderings of one
-// frame made apart — on several devices, in several processes — put together into one.
-//
-// Sort-last: each device draws its share of the instances over the whole frame; a layer is its
-// colour and depth. depth_composite keeps, per pixel, the layer whose depth is nearest, and on
-// equal depths the one of the lowest index: the result depends on the layers' indices, never on
-// the order they arrive in, and pixels no layer drew keep the first layer's (its clear colour at
-// depth 1). The merge of two layers is the same rule on any span of pixels, so partial images
-// (binary swap's halves) composite alike when each holds a contiguous range of indices.
-//
-// Sort-first: each device draws a tile of the frame; tile_composite places the tiles, which
-// must cover the frame once.
+/// \file
+/// Compositing (sort-last and sort-first rendering, thesis 3.3.4 and 3.3.6): renderings of one
+/// frame made apart — on several devices, in several processes — put together into one.
+/// 
+/// Sort-last: each device draws its share of the instances over the whole frame; a layer is its
+/// colour and depth. depth_composite keeps, per pixel, the layer whose depth is nearest, and on
+/// equal depths the one of the lowest index: the result depends on the layers' indices, never on
+/// the order they arrive in, and pixels no layer drew keep the first layer's (its clear colour at
+/// depth 1). The merge of two layers is the same rule on any span of pixels, so partial images
+/// (binary swap's halves) composite alike when each holds a contiguous range of indices.
+/// 
+/// Sort-first: each device draws a tile of the frame; tile_composite places the tiles, which
+/// must cover the frame once.
 #pragma once
 
 #include <cstdint>
@@ -22,26 +23,26 @@
 
 namespace pace {
 
-// A frame's colour (RGBA8) and depth (one float a pixel), row 0 first, as read_pixels and
-// copy_depth give them.
+/// A frame's colour (RGBA8) and depth (one float a pixel), row 0 first, as read_pixels and
+/// copy_depth give them.
 struct depth_frame {
     std::uint32_t width = 0, height = 0;
-    std::vector<std::uint8_t> colour;  // width * height * 4
-    std::vector<float> depth;          // width * height
+    std::vector<std::uint8_t> colour{};  ///< width * height * 4
+    std::vector<float> depth{};          ///< width * height
     image_rgba8 image() const { return {width, height, colour}; }
 };
 
-// The colour and depth a target holds now (render_target_handle{}: the default target; depth32f,
-// one sample), after what was executed: a layer to composite. Executes a stream of its own (a
-// copy_depth into a buffer it makes) and waits for the device.
+/// The colour and depth a target holds now (render_target_handle{}: the default target; depth32f,
+/// one sample), after what was executed: a layer to composite. Executes a stream of its own (a
+/// copy_depth into a buffer it makes) and waits for the device.
 result<depth_frame> read_depth_frame(backend& b, render_target_handle target = {});
-// The same into `into`, whose arrays are reused (fresh pages cost: a frame-sized allocation
-// faults in every page again).
+/// The same into `into`, whose arrays are reused (fresh pages cost: a frame-sized allocation
+/// faults in every page again).
 status read_depth_frame(backend& b, depth_frame& into, render_target_handle target = {});
 
-// Layers read from one backend frame after frame, into the caller's arrays, through a depth
-// buffer it keeps (made again only when the frame grows): a fresh one per read is another
-// frame-sized allocation for the device. Destroy it before its backend.
+/// Layers read from one backend frame after frame, into the caller's arrays, through a depth
+/// buffer it keeps (made again only when the frame grows): a fresh one per read is another
+/// frame-sized allocation for the device. Destroy it before its backend.
 class depth_reader {
 public:
     explicit depth_reader(backend& b) : b_(&b) {}
@@ -56,37 +57,37 @@ private:
     std::uint64_t size_ = 0;
 };
 
-// Onto (colour, depth), pixel by pixel, `over`'s pixel where its depth is nearer, or equal and
-// over_wins_ties (over holds lower indices). The spans hold the same pixels (colour four bytes a
-// pixel); the caller checks the lengths.
+/// Onto (colour, depth), pixel by pixel, `over`'s pixel where its depth is nearer, or equal and
+/// over_wins_ties (over holds lower indices). The spans hold the same pixels (colour four bytes a
+/// pixel); the caller checks the lengths.
 void depth_merge(std::span<std::uint8_t> colour, std::span<float> depth, std::span<const std::uint8_t> over_colour,
                  std::span<const float> over_depth, bool over_wins_ties);
 
-// The layers composited, layer 0 first; an error naming the layer that is not the first's size
-// or whose arrays do not match it.
+/// The layers composited, layer 0 first; an error naming the layer that is not the first's size
+/// or whose arrays do not match it.
 result<depth_frame> depth_composite(std::span<const depth_frame> layers);
-// The same into `out`, reusing its arrays frame after frame.
+/// The same into `out`, reusing its arrays frame after frame.
 status depth_composite(std::span<const depth_frame> layers, depth_frame& out);
 
 struct image_tile {
-    std::uint32_t x = 0, y = 0;  // where its row 0, column 0 goes in the frame
-    image_rgba8 image;
+    std::uint32_t x = 0, y = 0;  ///< where its row 0, column 0 goes in the frame
+    image_rgba8 image{};
 };
-// The tiles placed into a width x height frame; an error naming the tile that reaches out of the
-// frame or over another, or the first pixel no tile covers.
+/// The tiles placed into a width x height frame; an error naming the tile that reaches out of the
+/// frame or over another, or the first pixel no tile covers.
 result<image_rgba8> tile_composite(std::span<const image_tile> tiles, std::uint32_t width, std::uint32_t height);
-// The same into `out`, reusing its pixels frame after frame.
+/// The same into `out`, reusing its pixels frame after frame.
 status tile_composite(std::span<const image_tile> tiles, std::uint32_t width, std::uint32_t height, image_rgba8& out);
 
-// The frame cut into n tiles for sort-first rendering: n columns (stripes the full height), as
-// even as whole pixels allow, left to right.
+/// The frame cut into n tiles for sort-first rendering: n columns (stripes the full height), as
+/// even as whole pixels allow, left to right.
 struct tile_rect {
     std::uint32_t x = 0, y = 0, width = 0, height = 0;
 };
 std::vector<tile_rect> split_into_tiles(std::uint32_t width, std::uint32_t height, std::uint32_t n);
 
-// The tile `r` of a whole frame's colour into `into`, its pixels reused (a sort-first device
-// draws the whole target, scissored; the tile is what it hands on). `r` lies inside the frame.
+/// The tile `r` of a whole frame's colour into `into`, its pixels reused (a sort-first device
+/// draws the whole target, scissored; the tile is what it hands on). `r` lies inside the frame.
 void crop_tile(const image_rgba8& frame, const tile_rect& r, image_tile& into);
 
 }  // namespace pace

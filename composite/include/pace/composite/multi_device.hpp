@@ -1,13 +1,14 @@
-// Several devices rendering one frame in one process (thesis 3.3.4: "split the viewport into
-// sections rendered in parallel on multiple contexts"), composited into one (composite.hpp).
-//
-// Each device is a backend of its own on a render thread of its own (render_thread_backend), with
-// the application's part of the scene on it: a part, made once per device by the application's
-// factory, that owns that device's scene and renderer. Sort-last: each part draws its share of
-// the instances over the whole frame, and the layers are depth-composited (the lowest device on
-// a tie). Sort-first: each part draws its tile of the frame (default_pass::scissor, culled
-// against the tile), and the tiles are put together. render() hands every device its frame
-// before it reads any back, so the devices draw side by side.
+/// \file
+/// Several devices rendering one frame in one process (thesis 3.3.4: "split the viewport into
+/// sections rendered in parallel on multiple contexts"), composited into one (composite.hpp).
+/// 
+/// Each device is a backend of its own on a render thread of its own (render_thread_backend), with
+/// the application's part of the scene on it: a part, made once per device by the application's
+/// factory, that owns that device's scene and renderer. Sort-last: each part draws its share of
+/// the instances over the whole frame, and the layers are depth-composited (the lowest device on
+/// a tie). Sort-first: each part draws its tile of the frame (default_pass::scissor, culled
+/// against the tile), and the tiles are put together. render() hands every device its frame
+/// before it reads any back, so the devices draw side by side.
 #pragma once
 
 #include <chrono>
@@ -26,19 +27,19 @@ namespace pace {
 enum class frame_split : std::uint8_t { sort_last, sort_first };
 std::string_view to_string(frame_split split);
 
-// What one device draws: its index among count, and for sort-first its tile.
+/// What one device draws: its index among count, and for sort-first its tile.
 struct device_share {
     std::uint32_t index = 0, count = 1;
     frame_split split = frame_split::sort_last;
-    tile_rect tile{};  // sort-first: the columns it draws (split_into_tiles); sort-last: the frame
+    tile_rect tile{};  ///< sort-first: the columns it draws (split_into_tiles); sort-last: the frame
 };
 
-// The application's scene on one device.
+/// The application's scene on one device.
 class device_part {
 public:
     virtual ~device_part() = default;
     virtual pace::renderer& renderer() = 0;
-    virtual void set_frame(std::uint64_t frame) = 0;  // before each render
+    virtual void set_frame(std::uint64_t frame) = 0;  ///< before each render
 };
 
 class multi_device {
@@ -46,24 +47,24 @@ public:
     using backend_factory = std::function<result<std::unique_ptr<backend>>(std::uint32_t index)>;
     using part_factory = std::function<result<std::unique_ptr<device_part>>(backend& b, const device_share& share)>;
 
-    // `count` devices (1 to 16) of width x height each; the first error of a device or its part,
-    // naming the device.
+    /// `count` devices (1 to 16) of width x height each; the first error of a device or its part,
+    /// naming the device.
     static result<std::unique_ptr<multi_device>> create(std::uint32_t count, frame_split split, std::uint32_t width,
                                                         std::uint32_t height, const backend_factory& make_backend,
                                                         const part_factory& make_part);
     ~multi_device();
 
-    // Renders `frame` on every device and composites it (frame()); the first error names the device.
+    /// Renders `frame` on every device and composites it (frame()); the first error names the device.
     status render(std::uint64_t frame);
-    // The latest composited frame (sort-first: colour only), valid until the next render. Its
-    // arrays and the layers' are kept from frame to frame: a fresh frame-sized allocation
-    // faults in every page again, which costs more than the compositing (README, "Several devices").
+    /// The latest composited frame (sort-first: colour only), valid until the next render. Its
+    /// arrays and the layers' are kept from frame to frame: a fresh frame-sized allocation
+    /// faults in every page again, which costs more than the compositing (README, "Several devices").
     const depth_frame& frame() const { return out_; }
 
     struct timings {
-        std::vector<double> device_ms;  // each device: from handing its frame over to its pixels read back
+        std::vector<double> device_ms{};  ///< each device: from handing its frame over to its pixels read back
         double composite_ms = 0.0;
-        std::uint64_t bytes = 0;  // read back from the devices for the frame
+        std::uint64_t bytes = 0;  ///< read back from the devices for the frame
     };
     const timings& last_timings() const { return timings_; }
     std::uint32_t count() const { return std::uint32_t(devices_.size()); }
@@ -73,11 +74,11 @@ public:
 
 private:
     struct device {
-        std::unique_ptr<backend> b;
-        std::unique_ptr<device_part> part;
-        device_share share;
-        std::unique_ptr<depth_reader> reader;  // sort-last: its layers, read through one kept buffer
-        image_rgba8 colour;                    // sort-first: its frame, read into the same pixels
+        std::unique_ptr<backend> b{};
+        std::unique_ptr<device_part> part{};
+        device_share share{};
+        std::unique_ptr<depth_reader> reader{};  ///< sort-last: its layers, read through one kept buffer
+        image_rgba8 colour{};                    ///< sort-first: its frame, read into the same pixels
     };
     multi_device() = default;
 

@@ -1,19 +1,20 @@
-// The renderer configuration (thesis 3.3.6: a renderer is a list of passes, some drawing into
-// targets later passes use), read from JSON:
-//
-//   { "targets": [ { "name": "scene", "scale": 1.0, "format": "rgba8" } ],
-//     "passes":  [ { "type": "shadow_map", "size": 2048, "direction": [-0.5, -1, -0.3] },
-//                  { "type": "sky_box", "name": "sky", "target": "scene", "zenith": [0.2, 0.4, 0.8, 1] },
-//                  { "type": "world", "target": "scene", "clear": ["depth"], "contexts": ["world"] },
-//                  { "type": "post", "source": "scene", "exposure": 1.2 },
-//                  { "type": "hud", "enabled": true } ] }
-//
-// Pass types: sky_box, world, hud, clear, debug_bounds, shadow_map, post. The world and
-// shadow_map passes draw the material passes of their "contexts" (material contexts: world,
-// shadow; the defaults ["world"] and ["shadow"]). Every key is checked: an unknown key or pass type, a
-// value of the wrong kind, a target that does not exist, a duplicate name is an error naming the
-// key or value and its line ("config.json:7: pass 2: unknown key 'colour'"), as is malformed
-// JSON. A configuration that fails to load changes nothing.
+/// \file
+/// The renderer configuration (thesis 3.3.6: a renderer is a list of passes, some drawing into
+/// targets later passes use), read from JSON:
+/// 
+///   { "targets": [ { "name": "scene", "scale": 1.0, "format": "rgba8" } ],
+///     "passes":  [ { "type": "shadow_map", "size": 2048, "direction": [-0.5, -1, -0.3] },
+///                  { "type": "sky_box", "name": "sky", "target": "scene", "zenith": [0.2, 0.4, 0.8, 1] },
+///                  { "type": "world", "target": "scene", "clear": ["depth"], "contexts": ["world"] },
+///                  { "type": "post", "source": "scene", "exposure": 1.2 },
+///                  { "type": "hud", "enabled": true } ] }
+/// 
+/// Pass types: sky_box, world, hud, clear, debug_bounds, shadow_map, post. The world and
+/// shadow_map passes draw the material passes of their "contexts" (material contexts: world,
+/// shadow; the defaults ["world"] and ["shadow"]). Every key is checked: an unknown key or pass type, a
+/// value of the wrong kind, a target that does not exist, a duplicate name is an error naming the
+/// key or value and its line ("config.json:7: pass 2: unknown key 'colour'"), as is malformed
+/// JSON. A configuration that fails to load changes nothing.
 #pragma once
 
 #include <optional>
@@ -29,7 +30,7 @@ namespace pace::config {
 
 struct target_config {
     std::string name{};
-    std::uint32_t width = 0, height = 0;  // pixels; zero: `scale` of the default target
+    std::uint32_t width = 0, height = 0;  ///< pixels; zero: `scale` of the default target
     float scale = 1.0f;
     texture_format format = texture_format::rgba8;
     int line = 0;
@@ -40,38 +41,38 @@ std::string_view to_string(pass_type t);
 
 struct pass_config {
     pass_type type = pass_type::world;
-    std::string name{};       // defaults to the type's name
+    std::string name{};       ///< defaults to the type's name
     bool enabled = true;
-    std::string target{};     // empty: the default target; else a name from `targets`
-    std::optional<std::uint32_t> clear_flags{};  // "clear": ["color", "depth"]; unset: the pass's default
+    std::string target{};     ///< empty: the default target; else a name from `targets`
+    std::optional<std::uint32_t> clear_flags{};  ///< "clear": ["color", "depth"]; unset: the pass's default
     std::optional<glm::vec4> clear_color{};
-    // sky_box only
+    /// sky_box only
     std::optional<glm::vec4> zenith{}, horizon{}, ground{};
-    // debug_bounds only: the wire boxes' colour
+    /// debug_bounds only: the wire boxes' colour
     std::optional<glm::vec4> color{};
-    // world and shadow_map: the material_context bits it draws
+    /// world and shadow_map: the material_context bits it draws
     std::optional<std::uint8_t> contexts{};
-    // shadow_map only: the map's size in texels, and the way the light travels
+    /// shadow_map only: the map's size in texels, and the way the light travels
     std::optional<std::uint32_t> size{};
     std::optional<glm::vec3> direction{};
-    // post only: the target it reads (required), and its settings
+    /// post only: the target it reads (required), and its settings
     std::string source{};
     std::optional<float> exposure{}, glow_strength{}, glow_threshold{}, glow_step{};
     int line = 0;
 };
 
 struct renderer_config {
-    std::vector<target_config> targets;
-    std::vector<pass_config> passes;
+    std::vector<target_config> targets{};
+    std::vector<pass_config> passes{};
     const target_config* find_target(std::string_view name) const;
     const pass_config* find_pass(std::string_view name) const;
 };
 
-// A configuration nests four levels (object, passes, pass, colour); deeper is a mistake.
+/// A configuration nests four levels (object, passes, pass, colour); deeper is a mistake.
 inline constexpr int max_config_depth = 32;
 
-// `source` names the text in errors (a path, usually). Every number must be finite and in its
-// option's range; text over max_config_bytes or nested past max_config_depth is refused.
+/// `source` names the text in errors (a path, usually). Every number must be finite and in its
+/// option's range; text over max_config_bytes or nested past max_config_depth is refused.
 result<renderer_config> parse_renderer_config(std::string_view text, std::string_view source = "config");
 result<renderer_config> load_renderer_config(const std::string& path);
 

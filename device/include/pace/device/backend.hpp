@@ -1,6 +1,7 @@
-// The backend interface: resource creation, execution of a command stream, read-back and
-// timers. Nothing below it knows about passes or renderables; nothing above it includes a
-// graphics API header. Handles are returned at once; a stale or invalid one is reported.
+/// \file
+/// The backend interface: resource creation, execution of a command stream, read-back and
+/// timers. Nothing below it knows about passes or renderables; nothing above it includes a
+/// graphics API header. Handles are returned at once; a stale or invalid one is reported.
 #pragma once
 
 #include <cstdint>
@@ -28,44 +29,44 @@
 namespace pace {
 
 struct backend_options {
-    std::uint32_t width = 1280;   // size of the default render target
+    std::uint32_t width = 1280;   ///< size of the default render target
     std::uint32_t height = 720;
-    std::string context{};          // backend-specific: where the backend draws (--list-backends lists each)
-    std::string device{};           // backend-specific device choice
-    bool validation = false;      // the API's own validation / debug output (Vulkan layers, KHR_debug)
-    // Pace's validating layer around the backend (validating_backend.hpp): every call and command
-    // checked before the backend sees it. On in debug builds; tests and --validate turn it on.
+    std::string context{};          ///< backend-specific: where the backend draws (--list-backends lists each)
+    std::string device{};           ///< backend-specific device choice
+    bool validation = false;      ///< the API's own validation / debug output (Vulkan layers, KHR_debug)
+    /// Pace's validating layer around the backend (validating_backend.hpp): every call and command
+    /// checked before the backend sees it. On in debug builds; tests and --validate turn it on.
 #ifdef NDEBUG
     bool validate = false;
 #else
     bool validate = true;
 #endif
-    bool gpu_timers = true;       // timestamp queries per pass (on some drivers they serialise work)
+    bool gpu_timers = true;       ///< timestamp queries per pass (on some drivers they serialise work)
 };
 
 struct device_info {
-    std::string name;     // e.g. the GL_RENDERER or VkPhysicalDeviceProperties::deviceName
-    std::string version;  // driver / API version string
+    std::string name{};     ///< e.g. the GL_RENDERER or VkPhysicalDeviceProperties::deviceName
+    std::string version{};  ///< driver / API version string
 };
 
 struct gpu_pass_time {
-    std::string pass;
+    std::string pass{};
     double ms = 0.0;
 };
 
-// Counters every backend keeps; names are stable for the report.
+/// Counters every backend keeps; names are stable for the report.
 struct backend_counters {
     std::uint64_t frames = 0;
     std::uint64_t commands = 0;
     std::uint64_t draws = 0;
-    std::uint64_t errors = 0;    // invalid or stale handles met while executing, API errors
-    std::uint64_t warnings = 0;  // API validation warnings
+    std::uint64_t errors = 0;    ///< invalid or stale handles met while executing, API errors
+    std::uint64_t warnings = 0;  ///< API validation warnings
 };
 
-// A backend-specific figure for the report (e.g. {"gl_calls", 1234}), counted since creation;
-// the names are stable.
+/// A backend-specific figure for the report (e.g. {"gl_calls", 1234}), counted since creation;
+/// the names are stable.
 struct named_count {
-    std::string name;
+    std::string name{};
     std::uint64_t value = 0;
 };
 
@@ -73,45 +74,45 @@ class backend {
 public:
     virtual ~backend() = default;
 
-    // Its identity, fixed at creation: "gl", "vk", "null", and the device it drives.
+    /// Its identity, fixed at creation: "gl", "vk", "null", and the device it drives.
     virtual std::string_view name() const = 0;
     virtual device_info device() const = 0;
-    // How many frames the device may still read a frame's data after its execute() returns: what
-    // frame F reads in a mapped buffer may be rewritten once execute(F + frame_latency()) has
-    // returned. A writer that keeps frame_latency() + 1 regions and writes region F % that
-    // never overwrites bytes in use. Fixed at creation.
+    /// How many frames the device may still read a frame's data after its execute() returns: what
+    /// frame F reads in a mapped buffer may be rewritten once execute(F + frame_latency()) has
+    /// returned. A writer that keeps frame_latency() + 1 regions and writes region F % that
+    /// never overwrites bytes in use. Fixed at creation.
     virtual std::uint32_t frame_latency() const = 0;
 
-    // Every call, generated from backend_api.inc.
+    /// Every call, generated from backend_api.inc.
 #define PACE_BACKEND_VIRTUAL(ret, fn, params, args, qual) virtual ret fn params qual = 0;
     PACE_BACKEND_CALLS(PACE_BACKEND_VIRTUAL)
     PACE_BACKEND_FRAME_CALLS(PACE_BACKEND_VIRTUAL)
 #undef PACE_BACKEND_VIRTUAL
 
-    // The colour of a target as a fresh image (read_pixels_into, into one of its own).
+    /// The colour of a target as a fresh image (read_pixels_into, into one of its own).
     result<image_rgba8> read_pixels(render_target_handle target) {
         image_rgba8 img;
         if (status s = read_pixels_into(target, img); !s) return s.err();
         return img;
     }
 
-    // The backend a decorator (the validating layer) wraps, for calls that reach past it to the
-    // backend's own extras (its window); null for a backend that wraps none.
+    /// The backend a decorator (the validating layer) wraps, for calls that reach past it to the
+    /// backend's own extras (its window); null for a backend that wraps none.
     virtual backend* wrapped() { return nullptr; }
 
-    // While set, execute records its own phases into `p`: stage::submit (handing the frame to
-    // the device: vkQueueSubmit2, glFlush) and stage::present (waiting for a frame slot to come
-    // free, and presenting to a window). The renderer sets it around each execute.
+    /// While set, execute records its own phases into `p`: stage::submit (handing the frame to
+    /// the device: vkQueueSubmit2, glFlush) and stage::present (waiting for a frame slot to come
+    /// free, and presenting to a window). The renderer sets it around each execute.
     void set_profiler(profiler* p) {
         profiler_ = p;
-        if (backend* w = wrapped()) w->set_profiler(p);  // the wrapped backend times its own phases
+        if (backend* w = wrapped()) w->set_profiler(p);  ///< the wrapped backend times its own phases
     }
 
 protected:
     profiler* profiler_ = nullptr;
 };
 
-// The backend under every decorator around `b`.
+/// The backend under every decorator around `b`.
 inline backend& innermost(backend& b) {
     backend* at = &b;
     while (backend* w = at->wrapped()) at = w;
@@ -119,3 +120,12 @@ inline backend& innermost(backend& b) {
 }
 
 }  // namespace pace
+
+/// Declares every call of the backend API (backend_api.inc) as an override, in a concrete
+/// backend's class body, so a backend restates none of them and a call added to the list is one
+/// the backend must define (it fails to link otherwise):
+///   class my_device final : public backend { public: PACE_BACKEND_OVERRIDES ... };
+#define PACE_BACKEND_OVERRIDE(ret, fn, params, args, qual) ret fn params qual override;
+#define PACE_BACKEND_OVERRIDES                        \
+    PACE_BACKEND_CALLS(PACE_BACKEND_OVERRIDE)         \
+    PACE_BACKEND_FRAME_CALLS(PACE_BACKEND_OVERRIDE)

@@ -1,5 +1,6 @@
-// The error for a handle that does not name a live object: stale (its object was destroyed) or
-// invalid (never valid, or from another pool). One wording for every backend and pool.
+/// \file
+/// The error for a handle that does not name a live object: stale (its object was destroyed) or
+/// invalid (never valid, or from another pool). One wording for every backend and pool.
 #pragma once
 
 #include <string>
@@ -18,7 +19,7 @@ error not_live(handle_state s, std::string_view what, handle<Tag> h) {
                           std::to_string(h.index) + ":" + std::to_string(h.generation));
 }
 
-// The same, prefixed by where it was met: "bind_pipeline: stale pipeline handle 3:1".
+/// The same, prefixed by where it was met: "bind_pipeline: stale pipeline handle 3:1".
 template <class Tag>
 error not_live(handle_state s, std::string_view where, std::string_view what, handle<Tag> h) {
     error e = not_live(s, what, h);

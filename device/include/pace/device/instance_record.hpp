@@ -1,5 +1,6 @@
-// The per-instance record the queue writes into the frame's instance buffer (its layout:
-// instance_layout.h, shared with the shaders), and the inputs a pipeline may read from it.
+/// \file
+/// The per-instance record the queue writes into the frame's instance buffer (its layout:
+/// instance_layout.h, shared with the shaders), and the inputs a pipeline may read from it.
 #pragma once
 
 #include <array>
@@ -12,25 +13,25 @@
 
 namespace pace {
 
-// What a skinned program plays for one instance (instance_layout.h): clip `clip` at time
-// start + speed * t for the pass's time t (pass_constants::time), cross-faded into clip
-// `blend_clip` at the same time by `blend` (0: clip alone). Programs that do not skin ignore it.
+/// What a skinned program plays for one instance (instance_layout.h): clip `clip` at time
+/// start + speed * t for the pass's time t (pass_constants::time), cross-faded into clip
+/// `blend_clip` at the same time by `blend` (0: clip alone). Programs that do not skin ignore it.
 struct instance_animation {
     std::uint16_t clip = 0;
     std::uint16_t blend_clip = 0;
     float blend = 0.0f;
-    float start = 0.0f;  // the clip time, seconds, at pass time 0
-    float speed = 1.0f;  // clip seconds per pass second
+    float start = 0.0f;  ///< the clip time, seconds, at pass time 0
+    float speed = 1.0f;  ///< clip seconds per pass second
     friend bool operator==(const instance_animation&, const instance_animation&) = default;
 };
 
-// The record's clip word: clip in bits 0-11, the blend clip in 12-23, the blend as unorm8 in 24-31.
+/// The record's clip word: clip in bits 0-11, the blend clip in 12-23, the blend as unorm8 in 24-31.
 std::uint32_t pack_clips(const instance_animation& a);
 
 struct instance_record {
-    glm::vec4 rows[3];                 // the model matrix's rows 0..2 (an affine transform)
-    std::uint32_t tint = 0xffffffffu;  // RGBA8, r in the lowest byte; white leaves a colour as it is
-    std::uint32_t clips = 0;           // pack_clips
+    glm::vec4 rows[3];                 ///< the model matrix's rows 0..2 (an affine transform)
+    std::uint32_t tint = 0xffffffffu;  ///< RGBA8, r in the lowest byte; white leaves a colour as it is
+    std::uint32_t clips = 0;           ///< pack_clips
     float start = 0.0f;
     float speed = 0.0f;
 };
@@ -43,15 +44,15 @@ static_assert(offsetof(instance_record, start) == PACE_INSTANCE_TIME_OFFSET);
 inline constexpr std::size_t instance_stride = PACE_INSTANCE_STRIDE;
 inline constexpr std::uint32_t white_tint = 0xffffffffu;
 
-// The record of an affine `model` (its last row is taken to be 0 0 0 1).
+/// The record of an affine `model` (its last row is taken to be 0 0 0 1).
 inline instance_record make_instance_record(const glm::mat4& model, std::uint32_t tint = white_tint) {
-    // glm is column-major: row r is (m[0][r], m[1][r], m[2][r], m[3][r]).
+    /// glm is column-major: row r is (m[0][r], m[1][r], m[2][r], m[3][r]).
     instance_record out;
     for (int r = 0; r < 3; ++r) out.rows[r] = {model[0][r], model[1][r], model[2][r], model[3][r]};
     out.tint = tint;
     return out;
 }
-// The record of position, rotation and uniform scale: what a crowd's instance carries.
+/// The record of position, rotation and uniform scale: what a crowd's instance carries.
 inline instance_record make_instance_record(const glm::vec3& position, const glm::quat& rotation, float scale,
                                             std::uint32_t tint) {
     const glm::mat3 r = glm::mat3_cast(rotation) * scale;
@@ -60,7 +61,7 @@ inline instance_record make_instance_record(const glm::vec3& position, const glm
     out.tint = tint;
     return out;
 }
-// The same, playing an animation.
+/// The same, playing an animation.
 inline instance_record make_instance_record(const glm::vec3& position, const glm::quat& rotation, float scale,
                                             std::uint32_t tint, const instance_animation& animation) {
     instance_record out = make_instance_record(position, rotation, scale, tint);
@@ -71,26 +72,26 @@ inline instance_record make_instance_record(const glm::vec3& position, const glm
 }
 glm::mat4 to_matrix(const instance_record& record);
 
-// Packs a colour in [0, 1] to RGBA8 (round to nearest), and back.
+/// Packs a colour in [0, 1] to RGBA8 (round to nearest), and back.
 std::uint32_t pack_tint(const glm::vec4& color);
 glm::vec4 unpack_tint(std::uint32_t tint);
 
-// The parts of the record a pipeline's program reads (pipeline_desc::instance_inputs): the
-// backends bind those attributes only.
+/// The parts of the record a pipeline's program reads (pipeline_desc::instance_inputs): the
+/// backends bind those attributes only.
 namespace instance_input {
 inline constexpr std::uint8_t transform = 1u << 0;
 inline constexpr std::uint8_t tint = 1u << 1;
 inline constexpr std::uint8_t animation = 1u << 2;
-inline constexpr std::uint8_t standard = transform | tint;  // what an unskinned program reads
+inline constexpr std::uint8_t standard = transform | tint;  ///< what an unskinned program reads
 inline constexpr std::uint8_t all = transform | tint | animation;
 }  // namespace instance_input
 
-// One vertex attribute of the record, as a backend declares it.
+/// One vertex attribute of the record, as a backend declares it.
 struct instance_attribute {
-    std::uint32_t location;
-    vertex_type type;
-    std::uint32_t offset;
-    std::uint8_t input;  // the instance_input bit it belongs to
+    std::uint32_t location{};
+    vertex_type type{};
+    std::uint32_t offset{};
+    std::uint8_t input{};  ///< the instance_input bit it belongs to
 };
 inline constexpr std::array<instance_attribute, 6> instance_attributes{{
     {PACE_INSTANCE_ROW0, vertex_type::float4, PACE_INSTANCE_ROWS_OFFSET + 0, instance_input::transform},

@@ -1,4 +1,5 @@
-// Parameter blocks: a material's constants and textures, created once and bound by handle.
+/// \file
+/// Parameter blocks: a material's constants and textures, created once and bound by handle.
 #pragma once
 
 #include <cstddef>
@@ -14,15 +15,15 @@
 namespace pace {
 
 struct texture_binding {
-    texture_handle texture;
-    sampler_desc sampler;
+    texture_handle texture{};
+    sampler_desc sampler{};
 };
 
 struct parameter_block_desc {
-    static constexpr std::size_t max_constants = 256;  // bytes; one std140 uniform block
+    static constexpr std::size_t max_constants = 256;  ///< bytes; one std140 uniform block
     static constexpr std::size_t max_textures = 8;
 
-    std::string name;
+    std::string name{};
     std::vector<std::byte> constants{};
     std::vector<texture_binding> textures{};
 
@@ -34,7 +35,7 @@ struct parameter_block_desc {
     }
 };
 
-// The limits every backend enforces on a parameter block (texture liveness is the backend's).
+/// The limits every backend enforces on a parameter block (texture liveness is the backend's).
 inline status check_limits(const parameter_block_desc& d) {
     if (d.constants.size() > parameter_block_desc::max_constants)
         return make_error(log_code::invalid_argument, "parameter block '" + d.name + "': constants over 256 bytes");

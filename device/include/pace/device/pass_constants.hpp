@@ -1,5 +1,6 @@
-// The per-pass uniform block every program sees at binding 0: the camera of the pass and the
-// viewport. std140 layout, shared by GLSL (shaders/pace.glsl) and C++.
+/// \file
+/// The per-pass uniform block every program sees at binding 0: the camera of the pass and the
+/// viewport. std140 layout, shared by GLSL (shaders/pace.glsl) and C++.
 #pragma once
 
 #include "pace/base/math.hpp"
@@ -10,9 +11,9 @@ struct pass_constants {
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
     glm::mat4 view_projection{1.0f};
-    glm::vec4 camera_position{0.0f};  // w unused
-    glm::vec4 viewport{0.0f};         // x, y, width, height in pixels
-    glm::vec4 time{0.0f};             // x: the renderer's time in seconds (renderer::set_time), the clock animations play by
+    glm::vec4 camera_position{0.0f};  ///< w unused
+    glm::vec4 viewport{0.0f};         ///< x, y, width, height in pixels
+    glm::vec4 time{0.0f};             ///< x: the renderer's time in seconds (renderer::set_time), the clock animations play by
 };
 static_assert(sizeof(pass_constants) == 240, "std140 layout of pass_block in shaders/pace.glsl");
 

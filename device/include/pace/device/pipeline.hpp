@@ -1,4 +1,5 @@
-// Pipelines: a program plus all fixed-function state, as one value. Backends cache them by key.
+/// \file
+/// Pipelines: a program plus all fixed-function state, as one value. Backends cache them by key.
 #pragma once
 
 #include <cstdint>
@@ -16,15 +17,15 @@ enum class compare_op : std::uint8_t { never, less, less_equal, equal, greater, 
 enum class blend_mode : std::uint8_t { opaque, alpha, additive };
 
 struct pipeline_desc {
-    std::string name;
-    std::string program;  // shader program in shaders/, e.g. "flat_color"
+    std::string name{};
+    std::string program{};  ///< shader program in shaders/, e.g. "flat_color"
     vertex_format format{};
-    // The parts of the instance record (instance_record.hpp) the program reads: the backends
-    // declare those attributes only. A program that reads one not declared here reads zeros (GL)
-    // or fails validation (Vulkan); GL refuses such a pipeline when it can tell.
+    /// The parts of the instance record (instance_record.hpp) the program reads: the backends
+    /// declare those attributes only. A program that reads one not declared here reads zeros (GL)
+    /// or fails validation (Vulkan); GL refuses such a pipeline when it can tell.
     std::uint8_t instance_inputs = instance_input::standard;
     primitive_type primitive = primitive_type::triangles;
-    cull_mode cull = cull_mode::back;  // front faces are counter-clockwise
+    cull_mode cull = cull_mode::back;  ///< front faces are counter-clockwise
     bool depth_test = true;
     bool depth_write = true;
     compare_op depth_compare = compare_op::less;
@@ -33,14 +34,14 @@ struct pipeline_desc {
     bool has_depth = true;
 };
 
-// A compute pipeline: a compute program (program_desc::compute_source, or a built-in NAME.comp)
-// for dispatch and dispatch_indirect.
+/// A compute pipeline: a compute program (program_desc::compute_source, or a built-in NAME.comp)
+/// for dispatch and dispatch_indirect.
 struct compute_pipeline_desc {
-    std::string name;
-    std::string program;
+    std::string name{};
+    std::string program{};
 };
 
-// A stable hash of everything that makes two pipelines differ (the name is a label only).
+/// A stable hash of everything that makes two pipelines differ (the name is a label only).
 std::uint64_t pipeline_key(const pipeline_desc& desc);
 
 }  // namespace pace

@@ -1,8 +1,9 @@
-// Programs: a vertex and a fragment shader, or one compute shader, in GLSL 450, made by the
-// application at run time (backend::create_program) or built into Pace (shaders/). Pipelines
-// name them (pipeline_desc::program, compute_pipeline_desc::program). What a program reads is reflected from its source and checked
-// against what is declared here, against its pipelines' vertex formats and against the
-// parameter blocks drawn with it.
+/// \file
+/// Programs: a vertex and a fragment shader, or one compute shader, in GLSL 450, made by the
+/// application at run time (backend::create_program) or built into Pace (shaders/). Pipelines
+/// name them (pipeline_desc::program, compute_pipeline_desc::program). What a program reads is reflected from its source and checked
+/// against what is declared here, against its pipelines' vertex formats and against the
+/// parameter blocks drawn with it.
 #pragma once
 
 #include <cstdint>
@@ -12,19 +13,19 @@
 namespace pace {
 
 struct program_desc {
-    std::string name;  // what pipelines call it; not the name of a built-in or an earlier program
-    // GLSL 450 sources. `#include "pace.glsl"` gives Pace's declarations: the PACE_UBO and
-    // PACE_TEXTURE binding macros (one source serves GL and Vulkan), the vertex attribute
-    // locations, the instance record's inputs and the pass block.
+    std::string name{};  ///< what pipelines call it; not the name of a built-in or an earlier program
+    /// GLSL 450 sources. `#include "pace.glsl"` gives Pace's declarations: the PACE_UBO and
+    /// PACE_TEXTURE binding macros (one source serves GL and Vulkan), the vertex attribute
+    /// locations, the instance record's inputs and the pass block.
     std::string vertex_source{};
     std::string fragment_source{};
-    // A compute program has this stage alone (vertex and fragment left empty); it reads the pass
-    // block, its parameter block and storage buffers (PACE_STORAGE), and compute pipelines name it.
+    /// A compute program has this stage alone (vertex and fragment left empty); it reads the pass
+    /// block, its parameter block and storage buffers (PACE_STORAGE), and compute pipelines name it.
     std::string compute_source{};
-    // What the application means the program to read; the shaders' reflection must agree.
-    // Left empty, whatever the shaders declare is taken (Pace's built-in programs).
-    std::optional<std::uint32_t> constants_size{};  // bytes of its material block (set 1, binding 0); 0: none
-    std::optional<std::uint32_t> textures{};        // sampler slots of its parameter block it reads
+    /// What the application means the program to read; the shaders' reflection must agree.
+    /// Left empty, whatever the shaders declare is taken (Pace's built-in programs).
+    std::optional<std::uint32_t> constants_size{};  ///< bytes of its material block (set 1, binding 0); 0: none
+    std::optional<std::uint32_t> textures{};        ///< sampler slots of its parameter block it reads
 };
 
 }  // namespace pace

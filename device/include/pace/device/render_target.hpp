@@ -1,5 +1,6 @@
-// Render targets: off-screen colour and depth a pass draws into and a later pass samples
-// (backend::target_texture, backend::target_depth_texture).
+/// \file
+/// Render targets: off-screen colour and depth a pass draws into and a later pass samples
+/// (backend::target_texture, backend::target_depth_texture).
 #pragma once
 
 #include <algorithm>
@@ -12,45 +13,45 @@
 
 namespace pace {
 
-// A width and a height in pixels.
+/// A width and a height in pixels.
 struct extent2d {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
     friend bool operator==(const extent2d&, const extent2d&) = default;
 };
 
-// One side of a target that is `scale` times the default target's: at least one pixel.
+/// One side of a target that is `scale` times the default target's: at least one pixel.
 inline std::uint32_t scaled_side(std::uint32_t side, float scale) {
     return std::max(1u, std::uint32_t(float(side) * scale));
 }
 
 struct render_target_desc {
-    std::string name;
+    std::string name{};
     std::uint32_t width = 0;
     std::uint32_t height = 0;
-    // Above 0: the target is this fraction of the default target (width and height stay 0), and
-    // follows it when the backend is resized, keeping its handle and its textures' handles. A
-    // half-resolution effect buffer is 0.5; a target of the frame's own size is 1.
+    /// Above 0: the target is this fraction of the default target (width and height stay 0), and
+    /// follows it when the backend is resized, keeping its handle and its textures' handles. A
+    /// half-resolution effect buffer is 0.5; a target of the frame's own size is 1.
     float scale = 0.0f;
     texture_format color_format = texture_format::rgba8;
-    bool has_color = true;  // false: a depth-only target (a shadow map); needs has_depth
+    bool has_color = true;  ///< false: a depth-only target (a shadow map); needs has_depth
     bool has_depth = true;
-    texture_format depth_format = texture_format::depth32f;  // or depth24_stencil8
-    // 1, 2 or 4. A multisampled target draws into samples per pixel and resolves its colour into
-    // its colour texture as each pass ends (the average of the samples); its depth is the
-    // pass's own, not sampled afterwards.
+    texture_format depth_format = texture_format::depth32f;  ///< or depth24_stencil8
+    /// 1, 2 or 4. A multisampled target draws into samples per pixel and resolves its colour into
+    /// its colour texture as each pass ends (the average of the samples); its depth is the
+    /// pass's own, not sampled afterwards.
     std::uint32_t samples = 1;
 };
 
 inline constexpr float max_target_scale = 16.0f;
 
-// The size a target of this description has beside a default target of `frame` pixels.
+/// The size a target of this description has beside a default target of `frame` pixels.
 inline extent2d target_extent(const render_target_desc& d, extent2d frame) {
     if (d.scale > 0.0f) return {scaled_side(frame.width, d.scale), scaled_side(frame.height, d.scale)};
     return {d.width, d.height};
 }
 
-// What every backend refuses in a render target description.
+/// What every backend refuses in a render target description.
 inline status check_attachments(const render_target_desc& d) {
     if (!(d.scale >= 0.0f && d.scale <= max_target_scale))  // NaN fails too
         return make_error(log_code::invalid_argument, "render target '" + d.name + "': scale " + std::to_string(d.scale) +

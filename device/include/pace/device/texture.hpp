@@ -1,4 +1,5 @@
-// Texture and sampler descriptors.
+/// \file
+/// Texture and sampler descriptors.
 #pragma once
 
 #include <cstddef>
@@ -8,15 +9,15 @@
 
 namespace pace {
 
-// rgba8 and srgb8_alpha8 texels are 4 bytes (r first); rgba16f is 4 halves, rgba32f 4 floats,
-// r32f one float, r32ui one 32-bit unsigned integer (a usampler2D reads it, with nearest
-// filtering only), depth32f one float. Float and integer formats hold data the shaders read (an
-// animation's bone palette, say): sampled, not drawn into. depth24_stencil8 is a render target's
-// depth (render_target_desc::depth_format), sampled as its depth.
+/// rgba8 and srgb8_alpha8 texels are 4 bytes (r first); rgba16f is 4 halves, rgba32f 4 floats,
+/// r32f one float, r32ui one 32-bit unsigned integer (a usampler2D reads it, with nearest
+/// filtering only), depth32f one float. Float and integer formats hold data the shaders read (an
+/// animation's bone palette, say): sampled, not drawn into. depth24_stencil8 is a render target's
+/// depth (render_target_desc::depth_format), sampled as its depth.
 enum class texture_format : std::uint8_t { rgba8, srgb8_alpha8, depth32f, rgba16f, rgba32f, r32f, r32ui, depth24_stencil8 };
 
 std::uint32_t bytes_per_texel(texture_format format);
-// Whether a render target may draw colour into it.
+/// Whether a render target may draw colour into it.
 inline bool is_color_target_format(texture_format f) { return f == texture_format::rgba8 || f == texture_format::srgb8_alpha8; }
 inline bool is_depth_format(texture_format f) { return f == texture_format::depth32f || f == texture_format::depth24_stencil8; }
 enum class texture_filter : std::uint8_t { nearest, linear, linear_mipmap };
@@ -24,12 +25,12 @@ enum class texture_filter : std::uint8_t { nearest, linear, linear_mipmap };
 std::string_view to_string(texture_format format);
 
 struct texture_desc {
-    std::string name;
+    std::string name{};
     std::uint32_t width = 0;
     std::uint32_t height = 0;
     texture_format format = texture_format::rgba8;
     bool generate_mipmaps = false;
-    std::span<const std::byte> pixels{};  // width*height texels, row 0 first; may be empty
+    std::span<const std::byte> pixels{};  ///< width*height texels, row 0 first; may be empty
 };
 
 struct sampler_desc {

@@ -1,13 +1,14 @@
-// The validating layer (NVRHI's validation decorator, sokol_gfx's checks): a backend wrapped
-// around any other that owns every check of how the API is used. It keeps its own record of the
-// objects it saw created (sizes, kinds, usages, formats), checks each call and each command of a
-// stream against them and against the pass state, and hands the inner backend only what is
-// valid: a stream with a mistake runs without the offending commands (and without the draws that
-// depended on them), and the frame still ends balanced. Each check has its own log code
-// (log.hpp, validate_*) and one wording; the success path allocates nothing.
-//
-// On by default in debug builds and in the tests (backend_options::validate); --validate in the
-// tools.
+/// \file
+/// The validating layer (NVRHI's validation decorator, sokol_gfx's checks): a backend wrapped
+/// around any other that owns every check of how the API is used. It keeps its own record of the
+/// objects it saw created (sizes, kinds, usages, formats), checks each call and each command of a
+/// stream against them and against the pass state, and hands the inner backend only what is
+/// valid: a stream with a mistake runs without the offending commands (and without the draws that
+/// depended on them), and the frame still ends balanced. Each check has its own log code
+/// (log.hpp, validate_*) and one wording; the success path allocates nothing.
+/// 
+/// On by default in debug builds and in the tests (backend_options::validate); --validate in the
+/// tools.
 #pragma once
 
 #include <memory>
@@ -16,11 +17,11 @@
 
 namespace pace {
 
-// Limits a validated stream keeps to; past them a draw or a viewport is refused.
+/// Limits a validated stream keeps to; past them a draw or a viewport is refused.
 struct validation_limits {
-    std::uint32_t default_width = 1280;  // the default target's size (backend_options)
+    std::uint32_t default_width = 1280;  ///< the default target's size (backend_options)
     std::uint32_t default_height = 720;
-    std::uint32_t max_texture_size = 16384;        // texels a side, textures and targets
+    std::uint32_t max_texture_size = 16384;        ///< texels a side, textures and targets
     std::uint32_t max_instances_per_draw = 1u << 24;
 };
 

@@ -1,5 +1,6 @@
-// Vertex formats: attribute n of vertex i lives at i * stride(stream) + offset in its stream's
-// buffer. Several streams allow separate (non-interleaved) attribute arrays.
+/// \file
+/// Vertex formats: attribute n of vertex i lives at i * stride(stream) + offset in its stream's
+/// buffer. Several streams allow separate (non-interleaved) attribute arrays.
 #pragma once
 
 #include <array>
@@ -9,14 +10,14 @@
 
 namespace pace {
 
-// A skinned mesh's vertices carry four joint indices and their weights (linear blend skinning).
+/// A skinned mesh's vertices carry four joint indices and their weights (linear blend skinning).
 enum class vertex_semantic : std::uint8_t { position, normal, uv, color, joints, weights };
-// uint16x4 and uint1 are integer attributes (uvec4 and uint in GLSL), the others float.
+/// uint16x4 and uint1 are integer attributes (uvec4 and uint in GLSL), the others float.
 enum class vertex_type : std::uint8_t { float2, float3, float4, unorm8x4, uint16x4, uint1 };
 
 inline constexpr bool is_integer(vertex_type t) { return t == vertex_type::uint16x4 || t == vertex_type::uint1; }
-// The vertex shader's input location of a semantic (shaders/pace.glsl: PACE_POSITION...): 0 to
-// 3, then the instance record's locations, then joints 10 and weights 11.
+/// The vertex shader's input location of a semantic (shaders/pace.glsl: PACE_POSITION...): 0 to
+/// 3, then the instance record's locations, then joints 10 and weights 11.
 inline constexpr std::uint32_t location_of(vertex_semantic s) {
     return s == vertex_semantic::joints ? 10u : s == vertex_semantic::weights ? 11u : std::uint32_t(s);
 }
@@ -37,14 +38,14 @@ struct vertex_attribute {
 struct vertex_format {
     static constexpr std::uint32_t max_streams = 4;
 
-    std::vector<vertex_attribute> attributes;
+    std::vector<vertex_attribute> attributes{};
     std::array<std::uint32_t, max_streams> strides{};
 
-    // One interleaved stream, attributes packed in the order given.
+    /// One interleaved stream, attributes packed in the order given.
     static vertex_format interleaved(std::initializer_list<std::pair<vertex_semantic, vertex_type>> attrs);
 
-    // The same streams and strides with only the attributes of `keep`: a pipeline that reads
-    // less of a mesh than its other pipelines (a depth-only pass wants the position alone).
+    /// The same streams and strides with only the attributes of `keep`: a pipeline that reads
+    /// less of a mesh than its other pipelines (a depth-only pass wants the position alone).
     vertex_format with_only(std::initializer_list<vertex_semantic> keep) const;
 
     const vertex_attribute* find(vertex_semantic semantic) const;

@@ -1,9 +1,10 @@
-// Point-to-point messages between ranks, finished by a deadline. Collectives of MPI cannot say
-// which rank is late; a set of sends and receives can: on timeout the error names every rank
-// whose message has not arrived or has not been taken, and what it was for.
-//
-// Waiting polls (MPI_Testall) with short sleeps rather than blocking in MPI_Waitall: the ranks
-// of a machine share its cores with their render threads, and a spinning wait would take one.
+/// \file
+/// Point-to-point messages between ranks, finished by a deadline. Collectives of MPI cannot say
+/// which rank is late; a set of sends and receives can: on timeout the error names every rank
+/// whose message has not arrived or has not been taken, and what it was for.
+/// 
+/// Waiting polls (MPI_Testall) with short sleeps rather than blocking in MPI_Waitall: the ranks
+/// of a machine share its cores with their render threads, and a spinning wait would take one.
 #pragma once
 
 #include <mpi.h>
@@ -25,7 +26,7 @@ public:
 
     mpi_exchange(MPI_Comm comm, std::chrono::milliseconds timeout) : comm_(comm), timeout_(timeout) {}
 
-    // Posts a send or a receive of `bytes` (at most 2^31 - 1 each); nothing waits until wait().
+    /// Posts a send or a receive of `bytes` (at most 2^31 - 1 each); nothing waits until wait().
     status send(const void* data, std::size_t bytes, int to, int tag) {
         return post(const_cast<void*>(data), bytes, to, tag, true);  // MPI_Isend only reads it
     }
@@ -35,11 +36,11 @@ public:
     template <class T>
     status receive(std::span<T> data, int from, int tag) { return receive(data.data(), data.size_bytes(), from, tag); }
 
-    // Every posted message finished, or by the timeout a timed_out error: "<what>: no answer
-    // from rank 2 within 5 s (receive)" naming each late rank. The posted set is empty after.
+    /// Every posted message finished, or by the timeout a timed_out error: "<what>: no answer
+    /// from rank 2 within 5 s (receive)" naming each late rank. The posted set is empty after.
     status wait(std::string_view what);
 
-    // What the finished messages carried since the last reset.
+    /// What the finished messages carried since the last reset.
     std::uint64_t bytes_sent() const { return sent_; }
     std::uint64_t bytes_received() const { return received_; }
     void reset_counts() { sent_ = received_ = 0; }
@@ -50,9 +51,9 @@ public:
 private:
     status post(void* data, std::size_t bytes, int peer, int tag, bool is_send);
     struct posted {
-        int peer;
-        bool is_send;
-        std::size_t bytes;
+        int peer{};
+        bool is_send{};
+        std::size_t bytes{};
     };
     MPI_Comm comm_;
     std::chrono::milliseconds timeout_;
@@ -65,8 +66,8 @@ private:
 
 namespace pace {
 
-// A message tag for one frame's step: `kind` (0 to 31) of frame `frame` (modulo 1024), so that
-// no message of one frame is taken for the next's. 1024 * 32 - 1 is MPI's least tag bound.
+/// A message tag for one frame's step: `kind` (0 to 31) of frame `frame` (modulo 1024), so that
+/// no message of one frame is taken for the next's. 1024 * 32 - 1 is MPI's least tag bound.
 constexpr int frame_tag(std::uint64_t frame, int kind) { return int(frame % 1024) * 32 + kind; }
 
 }  // namespace pace

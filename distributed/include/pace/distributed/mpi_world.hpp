@@ -1,10 +1,11 @@
-// The MPI world a distributed Pace process runs in: MPI started on construction and finished on
-// destruction, this process's rank among size. Only the thread that made it calls MPI
-// (MPI_THREAD_FUNNELED): the render threads never do.
-//
-// Every exchange between ranks goes through mpi_exchange (mpi_exchange.hpp): point-to-point
-// messages finished by a deadline, so that a rank that stopped answering is named, not waited
-// for.
+/// \file
+/// The MPI world a distributed Pace process runs in: MPI started on construction and finished on
+/// destruction, this process's rank among size. Only the thread that made it calls MPI
+/// (MPI_THREAD_FUNNELED): the render threads never do.
+/// 
+/// Every exchange between ranks goes through mpi_exchange (mpi_exchange.hpp): point-to-point
+/// messages finished by a deadline, so that a rank that stopped answering is named, not waited
+/// for.
 #pragma once
 
 #include <mpi.h>
@@ -17,7 +18,7 @@ namespace pace {
 
 class mpi_world {
 public:
-    // MPI_Init_thread; an error when MPI cannot start or gives less than MPI_THREAD_FUNNELED.
+    /// MPI_Init_thread; an error when MPI cannot start or gives less than MPI_THREAD_FUNNELED.
     static result<std::unique_ptr<mpi_world>> init(int& argc, char**& argv);
     ~mpi_world();
     mpi_world(const mpi_world&) = delete;
@@ -27,8 +28,8 @@ public:
     int size() const { return size_; }
     MPI_Comm comm() const { return MPI_COMM_WORLD; }
 
-    // Ends every rank of the run now (MPI_Abort): for a peer that no longer answers, where a
-    // clean finish would wait on it forever.
+    /// Ends every rank of the run now (MPI_Abort): for a peer that no longer answers, where a
+    /// clean finish would wait on it forever.
     [[noreturn]] void abort(int code) const;
 
 private:

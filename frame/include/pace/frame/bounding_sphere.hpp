@@ -1,4 +1,5 @@
-// Bounding spheres: the culling volume of meshes, submeshes and instances.
+/// \file
+/// Bounding spheres: the culling volume of meshes, submeshes and instances.
 #pragma once
 
 #include <span>
@@ -12,10 +13,10 @@ struct bounding_sphere {
     float radius = 0.0f;
 };
 
-// Ritter's approximate minimal sphere: within a few percent of optimal, one pass plus a grow pass.
+/// Ritter's approximate minimal sphere: within a few percent of optimal, one pass plus a grow pass.
 bounding_sphere compute_bounding_sphere(std::span<const glm::vec3> points);
 
-// The sphere that encloses `local` after `transform` (radius scaled by the largest axis scale).
+/// The sphere that encloses `local` after `transform` (radius scaled by the largest axis scale).
 bounding_sphere transform_sphere(const bounding_sphere& local, const glm::mat4& transform);
 
 }  // namespace pace

@@ -1,5 +1,6 @@
-// Cameras and frusta. The projection uses depth 0..1 for every backend; frustum planes are
-// extracted from projection * view (Gribb & Hartmann) and point inwards.
+/// \file
+/// Cameras and frusta. The projection uses depth 0..1 for every backend; frustum planes are
+/// extracted from projection * view (Gribb & Hartmann) and point inwards.
 #pragma once
 
 #include <array>
@@ -10,7 +11,7 @@ namespace pace {
 
 struct plane {
     glm::vec3 normal{0.0f};
-    float d = 0.0f;  // dot(normal, p) + d >= 0 inside
+    float d = 0.0f;  ///< dot(normal, p) + d >= 0 inside
     float distance(const glm::vec3& p) const { return glm::dot(normal, p) + d; }
 };
 
@@ -19,7 +20,7 @@ struct frustum {
     std::array<plane, 6> planes{};
 
     static frustum from_matrix(const glm::mat4& view_projection);
-    // True unless the sphere lies wholly outside one plane (conservative near the corners).
+    /// True unless the sphere lies wholly outside one plane (conservative near the corners).
     bool intersects(const bounding_sphere& s) const;
 };
 
@@ -36,8 +37,8 @@ public:
     float near_plane() const { return near_; }
     float far_plane() const { return far_; }
     frustum get_frustum() const { return frustum::from_matrix(view_projection()); }
-    // The same camera turned the same way, at the origin: its view keeps only the rotation (a
-    // sky box drawn with it stays around the viewer wherever the viewer goes).
+    /// The same camera turned the same way, at the origin: its view keeps only the rotation (a
+    /// sky box drawn with it stays around the viewer wherever the viewer goes).
     camera rotation_only() const;
 
 private:

@@ -1,4 +1,5 @@
-// An instance: a mesh placed in the scene, optionally with its own material. One job per submesh.
+/// \file
+/// An instance: a mesh placed in the scene, optionally with its own material. One job per submesh.
 #pragma once
 
 #include "pace/frame/renderable.hpp"
@@ -16,7 +17,7 @@ public:
     mesh_handle mesh() const { return mesh_; }
     const glm::mat4& transform() const { return transform_; }
     void set_transform(const glm::mat4& t) { transform_ = t; }
-    // RGBA8 (pack_tint), multiplying its materials' colour; white by default.
+    /// RGBA8 (pack_tint), multiplying its materials' colour; white by default.
     void set_tint(std::uint32_t tint) { tint_ = tint; }
 
 private:

@@ -1,9 +1,10 @@
-// Job groups: the distinct job lists of a submission list's transforms. A crowd is many
-// transforms with the same jobs (one per submesh of the same mesh, with the same materials), so
-// the render queue sorts one entry per visible transform and expands a group's jobs only when it
-// forms batches. Group 0 has no jobs; a transform's group grows job by job (with), each step a
-// lookup in the last group's transitions, so submitting a crowd interns nothing new after its
-// first instance.
+/// \file
+/// Job groups: the distinct job lists of a submission list's transforms. A crowd is many
+/// transforms with the same jobs (one per submesh of the same mesh, with the same materials), so
+/// the render queue sorts one entry per visible transform and expands a group's jobs only when it
+/// forms batches. Group 0 has no jobs; a transform's group grows job by job (with), each step a
+/// lookup in the last group's transitions, so submitting a crowd interns nothing new after its
+/// first instance.
 #pragma once
 
 #include <cstdint>
@@ -15,7 +16,7 @@
 
 namespace pace {
 
-// A job as its group holds it: a render job without its transform and key.
+/// A job as its group holds it: a render job without its transform and key.
 struct group_job {
     mesh_handle mesh{};
     material_handle material{};
@@ -36,7 +37,7 @@ public:
 
     job_groups() { clear(); }
 
-    // The group whose jobs are those of `from` followed by `job`.
+    /// The group whose jobs are those of `from` followed by `job`.
     std::uint32_t with(std::uint32_t from, const group_job& job);
     std::span<const group_job> jobs(std::uint32_t group) const {
         return {jobs_.data() + groups_[group].first, groups_[group].count};
@@ -46,9 +47,9 @@ public:
 
 private:
     struct group {
-        std::uint32_t first = 0, count = 0;  // its jobs in jobs_
+        std::uint32_t first = 0, count = 0;  ///< its jobs in jobs_
         std::uint64_t hash = 0;
-        std::vector<std::pair<group_job, std::uint32_t>> next{};  // transitions seen: job -> group
+        std::vector<std::pair<group_job, std::uint32_t>> next{};  ///< transitions seen: job -> group
     };
     std::vector<group_job> jobs_;
     std::vector<group> groups_;

@@ -1,5 +1,6 @@
-// Meshes: CPU-side mesh_data as imported or generated, and the uploaded mesh of the scene
-// database (one set of vertex buffers, submeshes with their own index range and material).
+/// \file
+/// Meshes: CPU-side mesh_data as imported or generated, and the uploaded mesh of the scene
+/// database (one set of vertex buffers, submeshes with their own index range and material).
 #pragma once
 
 #include <array>
@@ -17,27 +18,27 @@ namespace pace {
 struct image_rgba8;
 
 struct material_data {
-    std::string name;
+    std::string name{};
     glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
-    std::string diffuse_texture{};  // MTL map_Kd: a path (beside the OBJ when relative there), empty if none
-    // The texture already decoded (a glTF's baseColorTexture, rows bottom first as Pace keeps
-    // images): used instead of diffuse_texture when set.
+    std::string diffuse_texture{};  ///< MTL map_Kd: a path (beside the OBJ when relative there), empty if none
+    /// The texture already decoded (a glTF's baseColorTexture, rows bottom first as Pace keeps
+    /// images): used instead of diffuse_texture when set.
     std::shared_ptr<const image_rgba8> diffuse_image{};
 };
 
 struct submesh_data {
     std::uint32_t first_index = 0;
     std::uint32_t index_count = 0;
-    std::uint32_t material = 0;  // index into mesh_data::materials
+    std::uint32_t material = 0;  ///< index into mesh_data::materials
 };
 
-// Geometry on the CPU: attribute arrays (normals, uvs, joints and weights may be empty) and
-// 32-bit indices. A skinned mesh's vertices name four joints of its skeleton each, with weights
-// that sum to 1; `pose_points` are points its animations reach beyond the bind pose (the
-// skinned vertices of every baked frame, say), which its bounds include so culling never drops
-// an arm that swings out.
+/// Geometry on the CPU: attribute arrays (normals, uvs, joints and weights may be empty) and
+/// 32-bit indices. A skinned mesh's vertices name four joints of its skeleton each, with weights
+/// that sum to 1; `pose_points` are points its animations reach beyond the bind pose (the
+/// skinned vertices of every baked frame, say), which its bounds include so culling never drops
+/// an arm that swings out.
 struct mesh_data {
-    std::string name;
+    std::string name{};
     std::vector<glm::vec3> positions{};
     std::vector<glm::vec3> normals{};
     std::vector<glm::vec2> uvs{};
@@ -53,21 +54,21 @@ struct submesh {
     std::uint32_t first_index = 0;
     std::uint32_t index_count = 0;
     std::int32_t base_vertex = 0;
-    material_handle material;
-    bounding_sphere bounds;
+    material_handle material{};
+    bounding_sphere bounds{};
 };
 
-// An uploaded mesh. Vertex streams follow `format`; streams may share one buffer at offsets.
+/// An uploaded mesh. Vertex streams follow `format`; streams may share one buffer at offsets.
 struct mesh {
-    std::string name;
-    vertex_format format;
+    std::string name{};
+    vertex_format format{};
     std::array<buffer_handle, vertex_format::max_streams> vertex_buffers{};
     std::array<std::uint64_t, vertex_format::max_streams> vertex_offsets{};
-    buffer_handle index_buffer;
+    buffer_handle index_buffer{};
     std::uint64_t index_offset = 0;
     pace::index_type index_type = pace::index_type::u32;
-    std::vector<submesh> submeshes;
-    bounding_sphere bounds;
+    std::vector<submesh> submeshes{};
+    bounding_sphere bounds{};
 };
 
 }  // namespace pace

@@ -1,5 +1,6 @@
-// A render job: everything one draw of one submesh needs, as plain data that is cheap to copy
-// and safe to read from many threads while passes run.
+/// \file
+/// A render job: everything one draw of one submesh needs, as plain data that is cheap to copy
+/// and safe to read from many threads while passes run.
 #pragma once
 
 #include <cstdint>
@@ -10,14 +11,14 @@
 namespace pace {
 
 struct render_job {
-    std::uint64_t key = 0;         // sort key; precompiled lists store it, others key per frame
-    mesh_handle mesh;
-    material_handle material;
+    std::uint64_t key = 0;         ///< sort key; precompiled lists store it, others key per frame
+    mesh_handle mesh{};
+    material_handle material{};
     std::uint32_t submesh = 0;
-    std::uint32_t transform = 0;   // index into the owning submission list's transforms
-    std::uint16_t material_key = 0;  // the material's sort id, cached at submission
+    std::uint32_t transform = 0;   ///< index into the owning submission list's transforms
+    std::uint16_t material_key = 0;  ///< the material's sort id, cached at submission
     bool translucent = false;
-    std::uint8_t contexts = material_context::bit(material_context::world);  // the material's, cached
+    std::uint8_t contexts = material_context::bit(material_context::world);  ///< the material's, cached
 };
 
 }  // namespace pace

@@ -1,5 +1,6 @@
-// Renderables: anything that yields render jobs. Submitting one to a submission list asks it
-// to emit its transforms (each with a world bounding sphere for culling) and its jobs.
+/// \file
+/// Renderables: anything that yields render jobs. Submitting one to a submission list asks it
+/// to emit its transforms (each with a world bounding sphere for culling) and its jobs.
 #pragma once
 
 #include "pace/frame/bounding_sphere.hpp"
@@ -10,9 +11,9 @@ namespace pace {
 
 class scene_database;
 
-// What a renderable writes into: transforms (each an instance record, the transform and tint the
-// GPU reads) and jobs. Jobs refer to the most recently added transform unless they name one;
-// submission_list implements it.
+/// What a renderable writes into: transforms (each an instance record, the transform and tint the
+/// GPU reads) and jobs. Jobs refer to the most recently added transform unless they name one;
+/// submission_list implements it.
 class job_sink {
 public:
     virtual ~job_sink() = default;
@@ -23,8 +24,8 @@ public:
 class renderable {
 public:
     virtual ~renderable() = default;
-    // False when it emitted nothing because it refers to what the scene no longer holds (a
-    // removed mesh or material); the error is logged, naming the handle.
+    /// False when it emitted nothing because it refers to what the scene no longer holds (a
+    /// removed mesh or material); the error is logged, naming the handle.
     virtual bool emit(const scene_database& scene, job_sink& out) const = 0;
 };
 

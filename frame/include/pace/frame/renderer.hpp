@@ -1,5 +1,6 @@
-// The renderer: where the application submits renderables and asks for frames. It owns the
-// pass list, the frame's instance buffer and command stream, and hands the stream to the backend.
+/// \file
+/// The renderer: where the application submits renderables and asks for frames. It owns the
+/// pass list, the frame's instance buffer and command stream, and hands the stream to the backend.
 #pragma once
 
 #include <functional>
@@ -19,130 +20,130 @@
 
 namespace pace {
 
-class gpu_culling;             // frame/src/gpu_culling.hpp
-class device_instance_memory;  // frame/src/device_instance_memory.hpp
+class gpu_culling;             ///< frame/src/gpu_culling.hpp
+class device_instance_memory;  ///< frame/src/device_instance_memory.hpp
 
 struct frame_stats {
-    // Transforms that passed culling and that were culled, summed over passes. Instance sets
-    // culled on the GPU count from the counters of frame gpu_counts_frame, a few frames back.
+    /// Transforms that passed culling and that were culled, summed over passes. Instance sets
+    /// culled on the GPU count from the counters of frame gpu_counts_frame, a few frames back.
     std::uint32_t visible_instances = 0;
     std::uint32_t culled_instances = 0;
-    std::uint32_t occluded_instances = 0;  // in the frustum but hidden (occlusion culling), not drawn
-    std::uint32_t gpu_sets = 0;  // (pass, set or list) pairs culled on the GPU
-    std::uint32_t gpu_visible_instances = 0;  // the part of visible_instances that is theirs
+    std::uint32_t occluded_instances = 0;  ///< in the frustum but hidden (occlusion culling), not drawn
+    std::uint32_t gpu_sets = 0;  ///< (pass, set or list) pairs culled on the GPU
+    std::uint32_t gpu_visible_instances = 0;  ///< the part of visible_instances that is theirs
     std::uint64_t gpu_counts_frame = 0;
-    std::uint32_t jobs = 0;               // jobs drawn (one per instance and submesh)
+    std::uint32_t jobs = 0;               ///< jobs drawn (one per instance and submesh)
     std::uint32_t draws = 0;
     std::uint32_t state_changes = 0;
     std::uint32_t binds_skipped = 0;
-    std::uint32_t parts = 0;  // pieces the frame went to the backend in (1 without intermediary submission)
-    std::uint64_t triangles = 0;  // drawn, summed over passes
-    std::array<std::uint32_t, max_lod_levels> lod_instances{};  // visible instances per LOD level, summed over passes
+    std::uint32_t parts = 0;  ///< pieces the frame went to the backend in (1 without intermediary submission)
+    std::uint64_t triangles = 0;  ///< drawn, summed over passes
+    std::array<std::uint32_t, max_lod_levels> lod_instances{};  ///< visible instances per LOD level, summed over passes
 };
 
 class renderer {
 public:
-    // Draws frames of the backend's default target size.
+    /// Draws frames of the backend's default target size.
     renderer(backend& b, scene_database& scene);
-    // The same, saying the size: render() refuses to draw when it is not the backend's.
+    /// The same, saying the size: render() refuses to draw when it is not the backend's.
     renderer(backend& b, scene_database& scene, std::uint32_t width, std::uint32_t height);
     ~renderer();
     renderer(const renderer&) = delete;
     renderer& operator=(const renderer&) = delete;
 
-    // Into the renderer's own submission list (false if r could not be added).
+    /// Into the renderer's own submission list (false if r could not be added).
     bool submit(const renderable& r);
-    // References an application-owned list (e.g. precompiled); it must outlive its frames.
+    /// References an application-owned list (e.g. precompiled); it must outlive its frames.
     void submit(const submission_list& list);
-    // References an application-owned instance set (a crowd), drawn every frame from its arrays
-    // as they stand; it must outlive its frames.
+    /// References an application-owned instance set (a crowd), drawn every frame from its arrays
+    /// as they stand; it must outlive its frames.
     void submit(const instance_set& set);
-    // Moves the set's state into memory the backend's device reads in place (a mapped storage
-    // buffer, a region per frame in flight: device_instance_memory.hpp), where GPU culling reads
-    // it with no copy; each frame's spans are then that frame's region (take them again each
-    // frame), and rewrite_positions() and the like write it without a copy. CPU culling reads
-    // it there too. The set may be submitted or not; the renderer moves it back into its own
-    // memory when it goes. The backend's error if the buffer cannot be made.
+    /// Moves the set's state into memory the backend's device reads in place (a mapped storage
+    /// buffer, a region per frame in flight: device_instance_memory.hpp), where GPU culling reads
+    /// it with no copy; each frame's spans are then that frame's region (take them again each
+    /// frame), and rewrite_positions() and the like write it without a copy. CPU culling reads
+    /// it there too. The set may be submitted or not; the renderer moves it back into its own
+    /// memory when it goes. The backend's error if the buffer cannot be made.
     status place_on_device(instance_set& set);
-    // Empties the renderer's own list and forgets the referenced lists and sets.
+    /// Empties the renderer's own list and forgets the referenced lists and sets.
     void clear_submission_list();
 
     render_pass& add_pass(std::unique_ptr<render_pass> pass);
     status replace_pass(std::size_t index, std::unique_ptr<render_pass> pass);
-    // Hands every pass back, in order (a configuration being replaced); none is left.
+    /// Hands every pass back, in order (a configuration being replaced); none is left.
     std::vector<std::unique_ptr<render_pass>> take_passes() { return std::exchange(passes_, {}); }
     std::size_t pass_count() const { return passes_.size(); }
     render_pass* pass(std::size_t index) { return index < passes_.size() ? passes_[index].get() : nullptr; }
 
-    // Worker threads for culling, sorting and encoding (a TBB arena); 0 = all cores.
+    /// Worker threads for culling, sorting and encoding (a TBB arena); 0 = all cores.
     void set_threads(std::uint32_t threads);
     std::uint32_t threads() const { return static_cast<std::uint32_t>(arena_->max_concurrency()); }
-    // Runs `work` on the renderer's workers (the application's own parallel updates, with
-    // pace::parallel_for inside, then use the same threads the frame does).
+    /// Runs `work` on the renderer's workers (the application's own parallel updates, with
+    /// pace::parallel_for inside, then use the same threads the frame does).
     void run_on_workers(const std::function<void()>& work) { arena_->execute(work); }
     void set_sort(sort_algorithm s) { sort_ = s; }
-    // Where instance sets and submission lists are culled (gpu_culling.hpp); cpu by default.
+    /// Where instance sets and submission lists are culled (gpu_culling.hpp); cpu by default.
     void set_culling(culling_mode mode) { culling_ = mode; }
     culling_mode culling() const { return culling_; }
-    // Occlusion culling of the GPU-culled sets (gpu_culling.hpp), off by default: each default_pass
-    // whose viewport covers its target (depth32f, one sample) and that draws nothing translucent
-    // draws in two passes around a depth pyramid. Takes effect with culling_mode::gpu.
+    /// Occlusion culling of the GPU-culled sets (gpu_culling.hpp), off by default: each default_pass
+    /// whose viewport covers its target (depth32f, one sample) and that draws nothing translucent
+    /// draws in two passes around a depth pyramid. Takes effect with culling_mode::gpu.
     void set_occlusion(bool on) { occlusion_ = on; }
     bool occlusion() const { return occlusion_; }
-    // Waits for the device, then the GPU culling counters of the latest frame, summed over its
-    // passes and sets (valid: some were culled on the GPU).
+    /// Waits for the device, then the GPU culling counters of the latest frame, summed over its
+    /// passes and sets (valid: some were culled on the GPU).
     result<gpu_cull_counts> latest_gpu_counts();
-    // Intermediary submission (thesis 3.3.4): once `jobs` jobs have been encoded since the last
-    // hand-off, the commands so far go to the backend (execute_part) at the next range boundary,
-    // so it starts on them while the rest of the frame is encoded. 0 (the default): the frame
-    // goes over whole. The stream and the image are the same either way.
+    /// Intermediary submission (thesis 3.3.4): once `jobs` jobs have been encoded since the last
+    /// hand-off, the commands so far go to the backend (execute_part) at the next range boundary,
+    /// so it starts on them while the rest of the frame is encoded. 0 (the default): the frame
+    /// goes over whole. The stream and the image are the same either way.
     void set_intermediary_submission(std::uint32_t jobs) { intermediary_jobs_ = jobs; }
     std::uint32_t intermediary_submission() const { return intermediary_jobs_; }
 
-    // Resizes the backend's default target (and its window, and the targets made with a scale);
-    // the next frame culls, picks LOD levels and sets viewports for the new size.
+    /// Resizes the backend's default target (and its window, and the targets made with a scale);
+    /// the next frame culls, picks LOD levels and sets viewports for the new size.
     status resize(std::uint32_t width, std::uint32_t height);
     extent2d size() const { return {width_, height_}; }
 
-    // Prepares every enabled pass, encodes them into one stream and executes it.
+    /// Prepares every enabled pass, encodes them into one stream and executes it.
     status render();
 
     const command_stream& last_stream() const { return stream_; }
-    // The instance data the latest frame wrote (its region of the mapped instance buffer), for
-    // checks and hashes: the stream carries where it is, not the bytes. Valid until the next frame.
+    /// The instance data the latest frame wrote (its region of the mapped instance buffer), for
+    /// checks and hashes: the stream carries where it is, not the bytes. Valid until the next frame.
     std::span<const std::byte> last_instance_data() const { return last_instances_; }
-    // FNV-1a of the latest frame: its stream and its instance data.
+    /// FNV-1a of the latest frame: its stream and its instance data.
     std::uint64_t frame_hash() const;
     const frame_stats& stats() const { return stats_; }
     pace::profiler& profiler() { return profiler_; }
     std::uint64_t frame_index() const { return frame_index_; }
-    // The clock skinned programs play animations by (the pass block's time), seconds. The
-    // application sets it (a fixed step keeps frames reproducible); it starts at 0.
+    /// The clock skinned programs play animations by (the pass block's time), seconds. The
+    /// application sets it (a fixed step keeps frames reproducible); it starts at 0.
     void set_time(double seconds) { time_ = seconds; }
     double time() const { return time_; }
 
 private:
     status ensure_instance_capacity(std::uint32_t instances);
-    // Hands stream_[handed_, end) to the backend: a part, or the frame's last piece.
+    /// Hands stream_[handed_, end) to the backend: a part, or the frame's last piece.
     status hand_over(bool last);
 
     backend& backend_;
     scene_database& scene_;
     std::uint32_t width_, height_;
-    status size_error_;  // the size given differs from the backend's
+    status size_error_;  ///< the size given differs from the backend's
     submission_list own_list_;
     std::vector<const submission_list*> lists_;
     std::vector<const instance_set*> sets_;
     std::vector<std::unique_ptr<render_pass>> passes_;
-    // The instances live in one mapped buffer of frame_latency() + 1 regions of
-    // instance_capacity_ each; frame F writes region F % regions_, which no frame the device
-    // may still read uses. At least six: what the threaded pipeline needs at its default depth,
-    // so that a frame's stream (which names the region) is the same serial or threaded.
+    /// The instances live in one mapped buffer of frame_latency() + 1 regions of
+    /// instance_capacity_ each; frame F writes region F % regions_, which no frame the device
+    /// may still read uses. At least six: what the threaded pipeline needs at its default depth,
+    /// so that a frame's stream (which names the region) is the same serial or threaded.
     static constexpr std::uint32_t min_instance_regions = 6;
     culling_mode culling_ = culling_mode::cpu;
     bool occlusion_ = false;
-    std::unique_ptr<gpu_culling> gpu_;  // made on the first frame culled on the GPU
-    std::unique_ptr<device_instance_memory> device_memory_;  // made by the first place_on_device
+    std::unique_ptr<gpu_culling> gpu_;  ///< made on the first frame culled on the GPU
+    std::unique_ptr<device_instance_memory> device_memory_;  ///< made by the first place_on_device
     buffer_handle instance_buffer_;
     std::span<std::byte> instance_memory_;
     std::uint32_t instance_capacity_ = 0;
@@ -151,16 +152,16 @@ private:
     command_stream stream_;
     frame_stats stats_;
     pace::profiler profiler_;
-    std::vector<pace::profiler> pass_profilers_;  // one per pass while passes prepare side by side
+    std::vector<pace::profiler> pass_profilers_;  ///< one per pass while passes prepare side by side
     std::uint64_t frame_index_ = 0;
     double time_ = 0.0;
     std::unique_ptr<tbb::task_arena> arena_ = std::make_unique<tbb::task_arena>();
     sort_algorithm sort_ = sort_algorithm::radix;
     std::uint32_t intermediary_jobs_ = 0;
     std::uint32_t jobs_since_hand_off_ = 0;
-    std::size_t handed_ = 0;  // command bytes of stream_ already handed to the backend
-    command_stream part_;     // the piece being handed over
-    status part_error_;       // the first error of this frame's parts
+    std::size_t handed_ = 0;  ///< command bytes of stream_ already handed to the backend
+    command_stream part_;     ///< the piece being handed over
+    status part_error_;       ///< the first error of this frame's parts
 };
 
 }  // namespace pace

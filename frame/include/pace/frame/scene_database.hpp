@@ -1,5 +1,6 @@
-// The scene database: static meshes and materials, created at load time and uploaded once
-// through the backend. Render jobs refer to its objects by handle.
+/// \file
+/// The scene database: static meshes and materials, created at load time and uploaded once
+/// through the backend. Render jobs refer to its objects by handle.
 #pragma once
 
 #include <span>
@@ -10,19 +11,19 @@
 
 namespace pace {
 
-// A mesh whose buffers the caller already made (any vertex format, u16 or u32 indices).
+/// A mesh whose buffers the caller already made (any vertex format, u16 or u32 indices).
 struct mesh_desc {
-    std::string name;
-    vertex_format format;
+    std::string name{};
+    vertex_format format{};
     std::array<buffer_handle, vertex_format::max_streams> vertex_buffers{};
     std::array<std::uint64_t, vertex_format::max_streams> vertex_offsets{};
-    buffer_handle index_buffer;
+    buffer_handle index_buffer{};
     std::uint64_t index_offset = 0;
     pace::index_type index_type = pace::index_type::u32;
-    std::vector<submesh> submeshes{};  // bounds of each submesh: filled in by the caller
+    std::vector<submesh> submeshes{};  ///< bounds of each submesh: filled in by the caller
 };
 
-// The interleaved format add_mesh(mesh_data) uploads: position, then normal and uv where present.
+/// The interleaved format add_mesh(mesh_data) uploads: position, then normal and uv where present.
 vertex_format interleaved_format(const mesh_data& data);
 
 class scene_database {
@@ -34,21 +35,21 @@ public:
 
     result<material_handle> add_material(material_desc desc);
 
-    // Uploads mesh_data as one interleaved stream (position, then normal and uv where present)
-    // with 32-bit indices. submesh_materials[i] is the material of submesh i (one entry per
-    // submesh, or a single entry for all).
+    /// Uploads mesh_data as one interleaved stream (position, then normal and uv where present)
+    /// with 32-bit indices. submesh_materials[i] is the material of submesh i (one entry per
+    /// submesh, or a single entry for all).
     result<mesh_handle> add_mesh(const mesh_data& data, std::span<const material_handle> submesh_materials);
     result<mesh_handle> add_mesh(mesh_desc desc);
 
-    // New passes for a material (its parameters after a configuration reload). Its contexts
-    // must stay the same: submitted jobs cache them, so a change would go unseen.
+    /// New passes for a material (its parameters after a configuration reload). Its contexts
+    /// must stay the same: submitted jobs cache them, so a change would go unseen.
     status set_passes(material_handle h, std::vector<material_pass> passes);
 
-    // Whether `material` can draw `format`: every attribute its passes' pipelines read is in the
-    // mesh, at the same place (a program reading normals of a mesh without them is an error, not
-    // zeros or garbage). `mesh_name` names the mesh in the message.
+    /// Whether `material` can draw `format`: every attribute its passes' pipelines read is in the
+    /// mesh, at the same place (a program reading normals of a mesh without them is an error, not
+    /// zeros or garbage). `mesh_name` names the mesh in the message.
     status check_fits(const vertex_format& format, const std::string& mesh_name, material_handle material) const;
-    status remove(mesh_handle h);     // destroys its buffers when add_mesh(mesh_data) made them
+    status remove(mesh_handle h);     ///< destroys its buffers when add_mesh(mesh_data) made them
     status remove(material_handle h);
 
     const mesh* get(mesh_handle h) const { return meshes_.get(h); }
@@ -61,7 +62,7 @@ public:
 private:
     backend& backend_;
     handle_pool<mesh, mesh_tag> meshes_;
-    std::vector<std::uint32_t> owned_;  // mesh indices whose buffers this database created
+    std::vector<std::uint32_t> owned_;  ///< mesh indices whose buffers this database created
     handle_pool<material, material_tag> materials_;
     std::uint32_t next_material_id_ = 0;
 };

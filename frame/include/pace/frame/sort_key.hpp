@@ -1,21 +1,22 @@
-// The 64-bit render-job sort key. Sorting ascending by key gives the draw order of a frame:
-//
-//   bit  63      56 55 54            39 38            24 23                     0
-//       +----------+--+----------------+----------------+-----------------------+
-//       | pass  8  |T0| material  16   | geometry 15    | depth 24, near -> far |  opaque
-//       +----------+--+----------------+---+------------+--+--------------------+
-//       | pass  8  |T1| depth 24, far -> near   | material  16  | reserved 15     |  translucent
-//       +----------+--+-------------------------+---------------+-----------------+
-//
-// Passes run in order; within a pass every opaque job precedes every translucent one (T bit).
-// Opaque jobs group by material (fewest state changes), then by geometry (what is drawn: the
-// mesh's handle index and the submesh, geometry_of; the jobs of one submesh stay together, so a
-// mesh's LOD levels, which share materials, and the submeshes of an instance drawn with one
-// material each form one instanced batch instead of interleaving by depth), then front to back
-// (least overdraw); translucent jobs go back to front (correct blending), material only
-// breaking depth ties.
-// Equal keys keep submission order (list, then transform, then the transform's jobs in order):
-// the render queue sorts each visible transform's depth over its submission index.
+/// \file
+/// The 64-bit render-job sort key. Sorting ascending by key gives the draw order of a frame:
+/// 
+///   bit  63      56 55 54            39 38            24 23                     0
+///       +----------+--+----------------+----------------+-----------------------+
+///       | pass  8  |T0| material  16   | geometry 15    | depth 24, near -> far |  opaque
+///       +----------+--+----------------+---+------------+--+--------------------+
+///       | pass  8  |T1| depth 24, far -> near   | material  16  | reserved 15     |  translucent
+///       +----------+--+-------------------------+---------------+-----------------+
+/// 
+/// Passes run in order; within a pass every opaque job precedes every translucent one (T bit).
+/// Opaque jobs group by material (fewest state changes), then by geometry (what is drawn: the
+/// mesh's handle index and the submesh, geometry_of; the jobs of one submesh stay together, so a
+/// mesh's LOD levels, which share materials, and the submeshes of an instance drawn with one
+/// material each form one instanced batch instead of interleaving by depth), then front to back
+/// (least overdraw); translucent jobs go back to front (correct blending), material only
+/// breaking depth ties.
+/// Equal keys keep submission order (list, then transform, then the transform's jobs in order):
+/// the render queue sorts each visible transform's depth over its submission index.
 #pragma once
 
 #include <algorithm>
@@ -37,21 +38,21 @@ inline constexpr std::uint64_t geometry_mask = 0x7fffu;
 inline constexpr std::uint64_t depth_mask = 0xffffffu;
 inline constexpr std::uint32_t max_depth = 0xffffffu;
 
-// Depth in [0, 1] (distance / far plane) to the 24-bit field; out-of-range values clamp.
+/// Depth in [0, 1] (distance / far plane) to the 24-bit field; out-of-range values clamp.
 constexpr std::uint32_t quantize_depth(float depth01) {
-    // In double: 0xffffff + 0.5 is not representable in float and would round up to 2^24,
-    // which the 24-bit mask would wrap to 0 (the farthest job sorting as the nearest).
+    /// In double: 0xffffff + 0.5 is not representable in float and would round up to 2^24,
+    /// which the 24-bit mask would wrap to 0 (the farthest job sorting as the nearest).
     const double d = std::clamp(double(depth01), 0.0, 1.0);
     return static_cast<std::uint32_t>(d * double(max_depth) + 0.5);
 }
 
-// The geometry field of a submesh: mesh index * 8 + submesh, low 15 bits (4096 meshes of up to
-// 8 submeshes apart; past that two geometries may share a value, which only splits batches).
+/// The geometry field of a submesh: mesh index * 8 + submesh, low 15 bits (4096 meshes of up to
+/// 8 submeshes apart; past that two geometries may share a value, which only splits batches).
 constexpr std::uint32_t geometry_of(std::uint32_t mesh_index, std::uint32_t submesh) {
     return (mesh_index * 8u + submesh) & 0x7fffu;
 }
 
-// `geometry`: geometry_of the job's submesh (low 15 bits kept); translucent keys leave it out.
+/// `geometry`: geometry_of the job's submesh (low 15 bits kept); translucent keys leave it out.
 constexpr std::uint64_t encode(std::uint8_t pass, bool translucent, std::uint16_t material,
                                std::uint32_t depth24, std::uint32_t geometry = 0) {
     const std::uint64_t p = std::uint64_t(pass) << pass_shift;
@@ -65,11 +66,11 @@ constexpr std::uint64_t encode(std::uint8_t pass, bool translucent, std::uint16_
 }
 
 struct decoded {
-    std::uint8_t pass;
-    bool translucent;
-    std::uint16_t material;
-    std::uint32_t depth24;   // as given to encode (un-inverted for translucent keys)
-    std::uint32_t geometry;  // opaque keys; 0 for translucent ones
+    std::uint8_t pass{};
+    bool translucent{};
+    std::uint16_t material{};
+    std::uint32_t depth24{};   ///< as given to encode (un-inverted for translucent keys)
+    std::uint32_t geometry{};  ///< opaque keys; 0 for translucent ones
 };
 
 constexpr decoded decode(std::uint64_t key) {

@@ -1,5 +1,6 @@
-// A clear/composite pass: clears a target's colour and/or depth without drawing, e.g. the
-// depth clear between a sky box layer and the world.
+/// \file
+/// A clear/composite pass: clears a target's colour and/or depth without drawing, e.g. the
+/// depth clear between a sky box layer and the world.
 #pragma once
 
 #include "pace/base/math.hpp"

@@ -1,14 +1,15 @@
-// The composite pass: renderings of one frame made apart (on other devices, or other processes)
-// put together on this backend, as composite.hpp does on the CPU, to the same bits.
-//
-// Layers (sort-last): each layer's colour (RGBA8) and depth (r32f) textures, drawn in layer
-// order as a full-screen triangle that writes the layer's depth as its own, depth test less, over
-// the target cleared to clear_color and depth 1: per pixel the nearest layer, the first on a tie,
-// and the clear where no layer drew. Tiles (sort-first): each tile's colour drawn into its
-// rectangle of the frame.
-//
-// set_layer() and set_tile() give the pixels of the next frame; the pass copies them into its
-// textures in the frame's stream (update_texture), so the frame shows them once it executes.
+/// \file
+/// The composite pass: renderings of one frame made apart (on other devices, or other processes)
+/// put together on this backend, as composite.hpp does on the CPU, to the same bits.
+/// 
+/// Layers (sort-last): each layer's colour (RGBA8) and depth (r32f) textures, drawn in layer
+/// order as a full-screen triangle that writes the layer's depth as its own, depth test less, over
+/// the target cleared to clear_color and depth 1: per pixel the nearest layer, the first on a tie,
+/// and the clear where no layer drew. Tiles (sort-first): each tile's colour drawn into its
+/// rectangle of the frame.
+/// 
+/// set_layer() and set_tile() give the pixels of the next frame; the pass copies them into its
+/// textures in the frame's stream (update_texture), so the frame shows them once it executes.
 #pragma once
 
 #include <memory>
@@ -24,20 +25,20 @@ namespace pace {
 class composite_pass final : public render_pass {
 public:
     enum class mode : std::uint8_t { depth, tiles };
-    // `count` layers of width x height, or `count` tiles of the rectangles split_into_tiles gives
-    // for a frame of width x height. `b` must outlive the pass.
+    /// `count` layers of width x height, or `count` tiles of the rectangles split_into_tiles gives
+    /// for a frame of width x height. `b` must outlive the pass.
     static result<std::unique_ptr<composite_pass>> create(backend& b, mode m, std::uint32_t count, std::uint32_t width,
                                                           std::uint32_t height, std::string name = "composite");
     ~composite_pass() override;
 
-    // Layer `index`'s colour and depth for the next frame (mode::depth); an error naming the
-    // layer for a wrong index or size.
+    /// Layer `index`'s colour and depth for the next frame (mode::depth); an error naming the
+    /// layer for a wrong index or size.
     status set_layer(std::uint32_t index, const depth_frame& layer);
-    // Tile `index`'s colour (mode::tiles), the size of its rectangle (tiles()).
+    /// Tile `index`'s colour (mode::tiles), the size of its rectangle (tiles()).
     status set_tile(std::uint32_t index, const image_rgba8& tile);
     const std::vector<tile_rect>& tiles() const { return rects_; }
 
-    render_target_handle target;  // {} = the default target (the frame)
+    render_target_handle target;  ///< {} = the default target (the frame)
     glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};
 
     std::uint32_t prepare(frame_context& ctx) override;
@@ -45,9 +46,9 @@ public:
 
 private:
     struct layer {
-        texture_handle color, depth;
+        texture_handle color{}, depth{};
         pass_drawable drawable;
-        std::vector<std::byte> color_bytes, depth_bytes;  // what the next frame copies in
+        std::vector<std::byte> color_bytes{}, depth_bytes{};  ///< what the next frame copies in
         bool fresh = false;
     };
     composite_pass(backend& b, std::string name, mode m) : render_pass(std::move(name)), backend_(b), mode_(m) {}

@@ -1,6 +1,7 @@
-// The debug pass: the bounding sphere of every instance the followed camera sees, drawn as a
-// wire cube around the sphere over the scene (lines, depth-tested against what the world drew,
-// not written), so culling can be checked by eye. Off in the showcase until asked for.
+/// \file
+/// The debug pass: the bounding sphere of every instance the followed camera sees, drawn as a
+/// wire cube around the sphere over the scene (lines, depth-tested against what the world drew,
+/// not written), so culling can be checked by eye. Off in the showcase until asked for.
 #pragma once
 
 #include <memory>
@@ -17,12 +18,12 @@ class debug_bounds_pass final : public render_pass {
 public:
     static constexpr glm::vec4 default_color{1.0f, 0.9f, 0.1f, 1.0f};
 
-    // Creates the wire cube and its pipeline on `b`, which must outlive the pass.
+    /// Creates the wire cube and its pipeline on `b`, which must outlive the pass.
     static result<std::unique_ptr<debug_bounds_pass>> create(backend& b, const camera& follows,
                                                              glm::vec4 color = default_color,
                                                              std::string name = "debug_bounds");
 
-    render_target_handle target;  // {} = the default target: draw over the world's pass
+    render_target_handle target;  ///< {} = the default target: draw over the world's pass
 
     std::uint32_t prepare(frame_context& ctx) override;
     void encode(frame_context& ctx) override;
@@ -35,7 +36,7 @@ private:
 
     const camera& follows_;
     pass_drawable cube_;
-    std::vector<glm::mat4> boxes_;  // this frame's: the unit cube moved and scaled onto each sphere
+    std::vector<glm::mat4> boxes_;  ///< this frame's: the unit cube moved and scaled onto each sphere
 };
 
 }  // namespace pace

@@ -1,4 +1,5 @@
-// The default pass: draws every submitted job its camera sees into a target.
+/// \file
+/// The default pass: draws every submitted job its camera sees into a target.
 #pragma once
 
 #include "pace/frame/camera.hpp"
@@ -13,17 +14,17 @@ public:
     explicit default_pass(std::string name = "world") : render_pass(std::move(name)) {}
 
     pace::camera camera;
-    render_target_handle target;          // {} = the default target
+    render_target_handle target;          ///< {} = the default target
     std::uint32_t clear_flags = clear_color_bit | clear_depth_bit;
     glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};
     float clear_depth = 1.0f;
-    glm::ivec4 viewport{0};  // x, y, width, height; zero size = the whole default target
-    // A tile of the viewport (sort-first rendering, multi_device.hpp): x, y, width, height in
-    // pixels; zero size: none. Only these pixels are drawn, and the instances are culled against
-    // its columns (its rows: all of them), so what it draws is the whole frame's there, to the
-    // bit. A pass with a scissor draws in one phase (no occlusion culling).
+    glm::ivec4 viewport{0};  ///< x, y, width, height; zero size = the whole default target
+    /// A tile of the viewport (sort-first rendering, multi_device.hpp): x, y, width, height in
+    /// pixels; zero size: none. Only these pixels are drawn, and the instances are culled against
+    /// its columns (its rows: all of them), so what it draws is the whole frame's there, to the
+    /// bit. A pass with a scissor draws in one phase (no occlusion culling).
     glm::ivec4 scissor{0};
-    std::uint8_t contexts = material_context::bit(material_context::world);  // material passes it draws
+    std::uint8_t contexts = material_context::bit(material_context::world);  ///< material passes it draws
 
     std::uint32_t prepare(frame_context& ctx) override;
     void encode(frame_context& ctx) override;

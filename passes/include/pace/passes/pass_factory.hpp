@@ -1,7 +1,8 @@
-// The renderer configuration made real (thesis 3.3.6): the targets and passes of a
-// config::renderer_config created on a backend, in the configuration's order. The caller hands
-// `passes` to a renderer and keeps the rest; release() destroys the targets. A configuration
-// that cannot be made (a backend error, a second world or shadow map) makes nothing.
+/// \file
+/// The renderer configuration made real (thesis 3.3.6): the targets and passes of a
+/// config::renderer_config created on a backend, in the configuration's order. The caller hands
+/// `passes` to a renderer and keeps the rest; release() destroys the targets. A configuration
+/// that cannot be made (a backend error, a second world or shadow map) makes nothing.
 #pragma once
 
 #include <memory>
@@ -21,10 +22,10 @@
 namespace pace {
 
 struct pass_factory_options {
-    std::uint32_t width = 1280, height = 720;  // the default target: a target's `scale` is of it
-    std::string name_prefix;                   // put before every target's name
-    // The shadow map's light when its pass names no direction, and the half-size of the square
-    // it covers around `light_centre`.
+    std::uint32_t width = 1280, height = 720;  ///< the default target: a target's `scale` is of it
+    std::string name_prefix{};                   ///< put before every target's name
+    /// The shadow map's light when its pass names no direction, and the half-size of the square
+    /// it covers around `light_centre`.
     glm::vec3 light_direction{-0.45f, -1.0f, -0.3f};
     glm::vec3 light_centre{0.0f};
     float light_extent = 16.0f;
@@ -32,10 +33,10 @@ struct pass_factory_options {
 };
 
 struct built_passes {
-    std::vector<std::unique_ptr<render_pass>> passes;  // every pass, in the configuration's order
-    std::vector<render_target_handle> targets;         // the configuration's targets, destroyed by release()
-    // The one world pass (the camera the sky box and debug passes follow), and the first pass of
-    // each other kind, or null: pointers into `passes` (or wherever they are handed on to).
+    std::vector<std::unique_ptr<render_pass>> passes{};  ///< every pass, in the configuration's order
+    std::vector<render_target_handle> targets{};         ///< the configuration's targets, destroyed by release()
+    /// The one world pass (the camera the sky box and debug passes follow), and the first pass of
+    /// each other kind, or null: pointers into `passes` (or wherever they are handed on to).
     default_pass* world = nullptr;
     shadow_map_pass* shadow = nullptr;
     sky_box_pass* sky = nullptr;
@@ -44,11 +45,11 @@ struct built_passes {
     post_process_pass* post = nullptr;
 };
 
-// Errors name the pass and its line. A configuration needs exactly one world pass and at most
-// one shadow map (the materials sample one).
+/// Errors name the pass and its line. A configuration needs exactly one world pass and at most
+/// one shadow map (the materials sample one).
 result<built_passes> build_passes(backend& b, const config::renderer_config& cfg, const pass_factory_options& o);
 
-// Destroys the passes still held and the targets (a shadow map's pass destroys its own target).
+/// Destroys the passes still held and the targets (a shadow map's pass destroys its own target).
 void release(backend& b, built_passes& built);
 
 }  // namespace pace

@@ -1,7 +1,8 @@
-// The sky box pass: a cube around the viewer drawn with the view's orientation only (thesis
-// 3.3.6's first layer), so it stays at the horizon wherever the camera goes. Its colour comes
-// from the direction: horizon to zenith above, the ground colour below. It draws no depth
-// (it sits at the far plane), so the world drawn after it covers it.
+/// \file
+/// The sky box pass: a cube around the viewer drawn with the view's orientation only (thesis
+/// 3.3.6's first layer), so it stays at the horizon wherever the camera goes. Its colour comes
+/// from the direction: horizon to zenith above, the ground colour below. It draws no depth
+/// (it sits at the far plane), so the world drawn after it covers it.
 #pragma once
 
 #include <memory>
@@ -21,17 +22,17 @@ public:
         glm::vec4 ground{0.30f, 0.28f, 0.25f, 1.0f};
     };
 
-    // Creates the cube, the sky program's pipeline and its colours on `b`, which must outlive the
-    // pass; `follows` is the camera whose orientation it takes each frame (usually the world's).
+    /// Creates the cube, the sky program's pipeline and its colours on `b`, which must outlive the
+    /// pass; `follows` is the camera whose orientation it takes each frame (usually the world's).
     static result<std::unique_ptr<sky_box_pass>> create(backend& b, const camera& follows, const colors& c,
                                                         std::string name = "sky");
     static result<std::unique_ptr<sky_box_pass>> create(backend& b, const camera& follows) {
         return create(b, follows, colors{});
     }
 
-    render_target_handle target;  // {} = the default target
-    // The sky covers every pixel, so it needs no colour clear; the depth clear readies the
-    // target for the world (whose own pass then clears nothing, or depth only).
+    render_target_handle target;  ///< {} = the default target
+    /// The sky covers every pixel, so it needs no colour clear; the depth clear readies the
+    /// target for the world (whose own pass then clears nothing, or depth only).
     std::uint32_t clear_flags = clear_depth_bit;
     float clear_depth = 1.0f;
 

@@ -1,9 +1,10 @@
-// The one path every program takes, built-in or the application's: its GLSL 450 is compiled
-// with glslang (the library) for Vulkan 1.3 to SPIR-V, and its interface reflected from that
-// compile and checked against the program's description. GL compiles the same spliced GLSL
-// in its driver: the images the existing GL path draws stay what they are, and GL needs no
-// SPIR-V extension. Compiled programs are kept per process, so a backend made again compiles
-// nothing twice.
+/// \file
+/// The one path every program takes, built-in or the application's: its GLSL 450 is compiled
+/// with glslang (the library) for Vulkan 1.3 to SPIR-V, and its interface reflected from that
+/// compile and checked against the program's description. GL compiles the same spliced GLSL
+/// in its driver: the images the existing GL path draws stay what they are, and GL needs no
+/// SPIR-V extension. Compiled programs are kept per process, so a backend made again compiles
+/// nothing twice.
 #pragma once
 
 #include <cstdint>
@@ -18,41 +19,41 @@
 
 namespace pace {
 
-// What a program reads, reflected from its shaders (the variables it uses, not only declares).
+/// What a program reads, reflected from its shaders (the variables it uses, not only declares).
 struct program_interface {
     struct input {
-        std::string name;
+        std::string name{};
         std::uint32_t location = 0;
     };
-    std::vector<input> vertex_inputs;       // the vertex stage's located inputs
-    std::uint32_t constants_size = 0;       // its material block (set 1, binding 0); 0: none read
-    std::uint32_t texture_slots = 0;        // 1 + the highest sampler slot read; 0: none
-    std::uint32_t storage_slots = 0;        // bit s: storage buffer slot s (set 2, binding s) declared
-    std::uint32_t storage_writes = 0;       // bit s: slot s declared without readonly
-    std::uint32_t local_size[3] = {0, 0, 0};  // a compute program's workgroup size
+    std::vector<input> vertex_inputs{};       ///< the vertex stage's located inputs
+    std::uint32_t constants_size = 0;       ///< its material block (set 1, binding 0); 0: none read
+    std::uint32_t texture_slots = 0;        ///< 1 + the highest sampler slot read; 0: none
+    std::uint32_t storage_slots = 0;        ///< bit s: storage buffer slot s (set 2, binding s) declared
+    std::uint32_t storage_writes = 0;       ///< bit s: slot s declared without readonly
+    std::uint32_t local_size[3] = {0, 0, 0};  ///< a compute program's workgroup size
 };
 
 struct compiled_program {
-    std::string name;
-    std::string vertex_glsl, fragment_glsl, compute_glsl;  // pace.glsl spliced in: what GL compiles
-    std::vector<std::uint32_t> vertex_spirv, fragment_spirv, compute_spirv;  // for Vulkan 1.3
-    program_interface interface;
+    std::string name{};
+    std::string vertex_glsl{}, fragment_glsl{}, compute_glsl{};  ///< pace.glsl spliced in: what GL compiles
+    std::vector<std::uint32_t> vertex_spirv{}, fragment_spirv{}, compute_spirv{};  ///< for Vulkan 1.3
+    program_interface interface{};
 
     bool is_compute() const { return !compute_spirv.empty(); }
 };
 
-// Compiles and checks `desc`. Errors name the program, the stage's source ("wave.frag") and
-// the line; a reflection that disagrees with the description names both sides.
+/// Compiles and checks `desc`. Errors name the program, the stage's source ("wave.frag") and
+/// the line; a reflection that disagrees with the description names both sides.
 result<std::shared_ptr<const compiled_program>> compile_program(const program_desc& desc);
 
-// The programs a backend knows by name: the built-in ones of shaders/, compiled when first
-// named, and those the application added.
+/// The programs a backend knows by name: the built-in ones of shaders/, compiled when first
+/// named, and those the application added.
 class program_set {
 public:
-    // A built-in program or an added one; the error lists the built-in names.
+    /// A built-in program or an added one; the error lists the built-in names.
     result<const compiled_program*> find(const std::string& name);
-    // Compiles the application's program and adds it; a name already taken (built in or added)
-    // is an error.
+    /// Compiles the application's program and adds it; a name already taken (built in or added)
+    /// is an error.
     result<const compiled_program*> add(const program_desc& desc);
     void remove(const std::string& name) { programs_.erase(name); }
 
@@ -60,8 +61,8 @@ private:
     std::map<std::string, std::shared_ptr<const compiled_program>> programs_;
 };
 
-// Where a pipeline's program reads an input that its vertex format or instance inputs leave out:
-// the error naming the pipeline, the program and the input; nothing when all are provided.
+/// Where a pipeline's program reads an input that its vertex format or instance inputs leave out:
+/// the error naming the pipeline, the program and the input; nothing when all are provided.
 status check_vertex_inputs(const compiled_program& program, const std::string& pipeline, const vertex_format& format,
                            std::uint8_t instance_inputs);
 

@@ -1,5 +1,6 @@
-// The GLSL sources of shaders/, embedded at build time (includes already spliced in), so a
-// binary needs no shader files at run time. Backends look programs up by name.
+/// \file
+/// The GLSL sources of shaders/, embedded at build time (includes already spliced in), so a
+/// binary needs no shader files at run time. Backends look programs up by name.
 #pragma once
 
 #include <cstdint>
@@ -9,12 +10,12 @@
 namespace pace {
 
 struct shader_source {
-    std::string_view name;  // file name in shaders/, e.g. "flat_color.vert"
-    std::string_view text;
+    std::string_view name{};  ///< file name in shaders/, e.g. "flat_color.vert"
+    std::string_view text{};
 };
 
 std::span<const shader_source> shader_sources();
-// nullptr when there is no such file.
+/// nullptr when there is no such file.
 const shader_source* find_shader(std::string_view name);
 
 }  // namespace pace

@@ -1,5 +1,6 @@
-// The command stream: POD commands in one linear arena plus a data arena for blobs. The render
-// queue records into it, a backend executes it, and it can be hashed, dumped and replayed.
+/// \file
+/// The command stream: POD commands in one linear arena plus a data arena for blobs. The render
+/// queue records into it, a backend executes it, and it can be hashed, dumped and replayed.
 #pragma once
 
 #include <algorithm>
@@ -17,26 +18,26 @@
 namespace pace {
 
 struct stream_counts {
-    std::array<std::uint32_t, command_type_count> commands{};  // by command_type
-    std::uint64_t draws = 0;      // draw_indexed, and each record of a draw_indexed_indirect
-    std::uint64_t instances = 0;  // of the direct draws (and triangles)
+    std::array<std::uint32_t, command_type_count> commands{};  ///< by command_type
+    std::uint64_t draws = 0;      ///< draw_indexed, and each record of a draw_indexed_indirect
+    std::uint64_t instances = 0;  ///< of the direct draws (and triangles)
     std::uint64_t triangles = 0;
 
     std::uint32_t of(command_type t) const { return commands[static_cast<std::size_t>(t)]; }
-    // Binds of pipelines, buffers, parameters and instance ranges: the state changes.
+    /// Binds of pipelines, buffers, parameters and instance ranges: the state changes.
     std::uint32_t state_changes() const;
 };
 
 class command_stream {
 public:
     struct header {
-        command_type type;
-        std::uint16_t reserved;
-        std::uint32_t size;  // bytes of header + payload, a multiple of alignment
+        command_type type{};
+        std::uint16_t reserved{};
+        std::uint32_t size{};  ///< bytes of header + payload, a multiple of alignment
     };
     static constexpr std::size_t alignment = 8;
 
-    // The recorder: one function per command, generated from command_list.inc.
+    /// The recorder: one function per command, generated from command_list.inc.
 #define PACE_RECORD_FN(name) \
     void name(const name##_cmd& c) { push(c); }
     PACE_COMMAND_LIST(PACE_RECORD_FN)
@@ -55,11 +56,11 @@ public:
         count(c);
     }
 
-    // Copies bytes into the data arena.
+    /// Copies bytes into the data arena.
     blob add_data(std::span<const std::byte> bytes);
     blob add_text(std::string_view text);
-    // Reserves bytes in the data arena for the caller to fill (e.g. instance transforms).
-    // The pointer stays valid until the next add/allocate.
+    /// Reserves bytes in the data arena for the caller to fill (e.g. instance transforms).
+    /// The pointer stays valid until the next add/allocate.
     std::pair<blob, std::byte*> allocate_data(std::size_t size);
 
     std::span<const std::byte> data(blob b) const { return {data_.data() + b.offset, b.size}; }
@@ -67,9 +68,9 @@ public:
         return {reinterpret_cast<const char*>(data_.data() + b.offset), b.size};
     }
 
-    // Appends another stream, rebasing its blobs into this stream's data arena.
+    /// Appends another stream, rebasing its blobs into this stream's data arena.
     void append(const command_stream& other);
-    // Appends the commands of `other` whose headers lie in [from, to) of its command arena.
+    /// Appends the commands of `other` whose headers lie in [from, to) of its command arena.
     void append(const command_stream& other, std::size_t from, std::size_t to);
     void clear();
     void reserve(std::size_t command_bytes, std::size_t data_bytes);
@@ -80,14 +81,14 @@ public:
     std::size_t command_count() const;
     const stream_counts& counts() const { return counts_; }
 
-    // FNV-1a over every command's type, fields and blob contents: equal streams, equal hashes,
-    // independent of padding bytes and of where blobs sit in the arena.
+    /// FNV-1a over every command's type, fields and blob contents: equal streams, equal hashes,
+    /// independent of padding bytes and of where blobs sit in the arena.
     std::uint64_t hash() const;
 
-    // Rebuilds a stream from raw arenas (a file), checking every header and blob range.
+    /// Rebuilds a stream from raw arenas (a file), checking every header and blob range.
     static result<command_stream> from_arenas(std::vector<std::byte> commands, std::vector<std::byte> data);
 
-    // The raw arenas, for dispatch and serialization.
+    /// The raw arenas, for dispatch and serialization.
     std::span<const std::byte> command_arena() const { return commands_; }
     std::span<const std::byte> data_arena() const { return data_; }
 
@@ -100,7 +101,7 @@ private:
             counts_.instances += c.instance_count;
             counts_.triangles += std::uint64_t(c.index_count / 3) * c.instance_count;
         }
-        // An indirect draw's records are draws; their instances are known on the device only.
+        /// An indirect draw's records are draws; their instances are known on the device only.
         if constexpr (C::type == command_type::draw_indexed_indirect) counts_.draws += c.draw_count;
     }
 
@@ -109,9 +110,9 @@ private:
     stream_counts counts_;
 };
 
-// Calls h(cmd) for every command of the stream whose header lies in [from, to) of the command
-// arena (offsets at command boundaries), in order, with the command's own struct type; a
-// handler that takes h(cmd, begin, end) also gets the command's span in the arena.
+/// Calls h(cmd) for every command of the stream whose header lies in [from, to) of the command
+/// arena (offsets at command boundaries), in order, with the command's own struct type; a
+/// handler that takes h(cmd, begin, end) also gets the command's span in the arena.
 template <class H>
 void dispatch(const command_stream& stream, std::size_t from, std::size_t to, H&& h) {
     const std::span<const std::byte> arena = stream.command_arena();
@@ -139,15 +140,15 @@ void dispatch(const command_stream& stream, std::size_t from, std::size_t to, H&
     }
 }
 
-// Calls h(cmd) for every command of the stream, in order.
+/// Calls h(cmd) for every command of the stream, in order.
 template <class H>
 void dispatch(const command_stream& stream, H&& h) {
     dispatch(stream, 0, stream.command_bytes(), std::forward<H>(h));
 }
 
-// A command executor: one execute(const X_cmd&) member for each command of command_list.inc.
-// Backends run their streams through execute_commands, so a command added to the list that a
-// backend does not handle fails to compile there instead of being skipped.
+/// A command executor: one execute(const X_cmd&) member for each command of command_list.inc.
+/// Backends run their streams through execute_commands, so a command added to the list that a
+/// backend does not handle fails to compile there instead of being skipped.
 #define PACE_EXECUTOR_REQUIRES(name) &&requires(E & e, const name##_cmd& c) { e.execute(c); }
 template <class E>
 concept command_executor = true PACE_COMMAND_LIST(PACE_EXECUTOR_REQUIRES);
@@ -162,9 +163,9 @@ void execute_commands(const command_stream& stream, E& e) {
     execute_commands(stream, 0, stream.command_bytes(), e);
 }
 
-// Re-records every command of `from` (with its blobs) into `to`: a replay through the dispatcher.
+/// Re-records every command of `from` (with its blobs) into `to`: a replay through the dispatcher.
 void replay(const command_stream& from, command_stream& to);
-// The same for the commands whose headers lie in [begin, end) of from's command arena.
+/// The same for the commands whose headers lie in [begin, end) of from's command arena.
 void replay(const command_stream& from, std::size_t begin, std::size_t end, command_stream& to);
 
 }  // namespace pace

@@ -1,5 +1,6 @@
-// The command structs, generated from command_list.inc: plain data a backend executes.
-// Fill them with designated initialisers; zero means "default" for every field.
+/// \file
+/// The command structs, generated from command_list.inc: plain data a backend executes.
+/// Fill them with designated initialisers; zero means "default" for every field.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +12,7 @@
 
 namespace pace {
 
-// A byte range in a command stream's data arena.
+/// A byte range in a command stream's data arena.
 struct blob {
     std::uint64_t offset = 0;
     std::uint64_t size = 0;
@@ -43,7 +44,7 @@ PACE_COMMAND_LIST(PACE_COMMAND_STRUCT)
 #undef PACE_COMMAND_STRUCT
 #undef PACE_DECLARE_FIELD
 
-// Calls v(field_name, field_value) for each field of a command, in declaration order.
+/// Calls v(field_name, field_value) for each field of a command, in declaration order.
 #define PACE_VISIT_FIELD(type, field) v(#field, c.field);
 #define PACE_COMMAND_VISIT(name)                                             \
     template <class C, class V>                                              \

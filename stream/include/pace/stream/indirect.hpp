@@ -1,7 +1,8 @@
-// The records indirect commands read from a storage buffer, laid out as both APIs read them
-// (VkDrawIndexedIndirectCommand and GL's DrawElementsIndirectCommand are the same 20 bytes;
-// VkDispatchIndirectCommand and GL's dispatch arguments the same 12), so a compute shader
-// writes them as a std430 struct of these members, in this order.
+/// \file
+/// The records indirect commands read from a storage buffer, laid out as both APIs read them
+/// (VkDrawIndexedIndirectCommand and GL's DrawElementsIndirectCommand are the same 20 bytes;
+/// VkDispatchIndirectCommand and GL's dispatch arguments the same 12), so a compute shader
+/// writes them as a std430 struct of these members, in this order.
 #pragma once
 
 #include <cstdint>
@@ -18,14 +19,14 @@ struct draw_indexed_arguments {
 static_assert(sizeof(draw_indexed_arguments) == 20);
 
 struct dispatch_arguments {
-    std::uint32_t x = 1, y = 1, z = 1;  // workgroups
+    std::uint32_t x = 1, y = 1, z = 1;  ///< workgroups
 };
 static_assert(sizeof(dispatch_arguments) == 12);
 
-// The limits every backend keeps to (the least Vulkan guarantees, and what GL 4.5 gives).
-inline constexpr std::uint32_t max_storage_buffers = 8;           // bind_storage slots 0 to 7
-inline constexpr std::uint64_t storage_offset_alignment = 256;    // of a bind_storage offset
-inline constexpr std::uint32_t max_dispatch_groups = 65535;       // per dimension
-inline constexpr std::uint32_t max_indirect_draws = 1u << 16;     // draws of one indirect command
+/// The limits every backend keeps to (the least Vulkan guarantees, and what GL 4.5 gives).
+inline constexpr std::uint32_t max_storage_buffers = 8;           ///< bind_storage slots 0 to 7
+inline constexpr std::uint64_t storage_offset_alignment = 256;    ///< of a bind_storage offset
+inline constexpr std::uint32_t max_dispatch_groups = 65535;       ///< per dimension
+inline constexpr std::uint32_t max_indirect_draws = 1u << 16;     ///< draws of one indirect command
 
 }  // namespace pace

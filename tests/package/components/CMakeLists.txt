@@ -1,0 +1,23 @@
+# find_package(pace COMPONENTS frame): the frame library and what it links (device, stream,
+# base) are loaded, their dependencies (TBB, GLM, stb) found, and nothing else: no backend, no
+# importer, no Vulkan, glslang or GLFW looked for.
+cmake_minimum_required(VERSION 3.25)
+project(pace_components LANGUAGES CXX)
+find_package(pace 0.1 CONFIG REQUIRED COMPONENTS frame)
+foreach(t pace::frame pace::device pace::stream pace::base)
+  if(NOT TARGET ${t})
+    message(FATAL_ERROR "COMPONENTS frame: no ${t}")
+  endif()
+endforeach()
+foreach(t pace::gl pace::vk pace::assets pace::shaders pace::window pace::pace)
+  if(TARGET ${t})
+    message(FATAL_ERROR "COMPONENTS frame loaded ${t}")
+  endif()
+endforeach()
+foreach(v Vulkan_FOUND glslang_FOUND TinyGLTF_FOUND glfw3_FOUND osmesa_FOUND)
+  if(${v})
+    message(FATAL_ERROR "COMPONENTS frame looked for a dependency it does not need (${v})")
+  endif()
+endforeach()
+add_executable(frame_only frame_only.cpp)
+target_link_libraries(frame_only PRIVATE pace::frame)
