@@ -71,7 +71,7 @@ fuzz() {
   deps "${FUZZ_PACKAGES[@]}"
   if [ ! -f build-fuzz/CMakeCache.txt ]; then
     # shellcheck disable=SC2046
-    CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja $(launcher) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=fuzzer \
+    CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja $(launcher) -DCMAKE_BUILD_TYPE=RelWithDebInfo "${CHECK_BUILD[@]}" -DPACE_SANITIZE=fuzzer \
       -DPACE_BUILD_TESTS=OFF -DPACE_BUILD_BENCH=OFF
   fi
   cmake --build build-fuzz -j "$JOBS" --target "${FUZZERS[@]/#/fuzz_}"
@@ -133,6 +133,11 @@ launcher() {
   true
 }
 
+# The sanitizer, fuzzing and Debug builds (CI's) compile each library as a few unity sources,
+# optimised as sanitizers recommend (-O1) with line tables only (-g1: enough for their reports):
+# a third of the time of one source at a time with full debug information.
+CHECK_BUILD=(-DCMAKE_UNITY_BUILD=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
+
 # configure_in DIR [CMAKE ARGS...]
 configure_in() {
   local dir=$1; shift
@@ -155,7 +160,7 @@ case "$cmd" in
   build)
     case "${1:-}" in
       "") build_in build ;;
-      --debug) build_in build-debug -DCMAKE_BUILD_TYPE=Debug ;;  # every target, warnings as errors
+      --debug) build_in build-debug -DCMAKE_BUILD_TYPE=Debug -DCMAKE_UNITY_BUILD=ON ;;  # every target, warnings as errors
       *) echo "pace.sh build: unknown argument '$1'" >&2; usage >&2; exit 2 ;;
     esac
     ;;
@@ -216,7 +221,7 @@ case "$cmd" in
       # The parallel tests (culling, sorting, the render thread) under ThreadSanitizer; any
       # report fails the test.
       export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
-      configure_in build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=thread
+      configure_in build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo "${CHECK_BUILD[@]}" -DPACE_SANITIZE=thread
       cmake --build build-tsan -j "$JOBS" --target pace_parallel_tests
       ctest --test-dir build-tsan --output-on-failure -j "$JOBS" -L parallel
     else
@@ -225,7 +230,7 @@ case "$cmd" in
       # (tests/sanitizers/lsan.supp), with the drivers kept loaded until the leak check.
       export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
       export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-      configure_in build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACE_SANITIZE=address
+      configure_in build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "${CHECK_BUILD[@]}" -DPACE_SANITIZE=address
       cmake --build build-asan -j "$JOBS" --target pace_unit_tests pacemark pace_backend_tests pace_conformance_tests \
         pace-compare pace-conformance pace-replay pace_keep_loaded
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit

@@ -451,3 +451,8 @@ if(PACE_BUILD_EXAMPLES)
                                      ${CMAKE_CURRENT_BINARY_DIR}/examples-out)
   set_tests_properties(examples.run PROPERTIES LABELS window RUN_SERIAL TRUE)
 endif()
+
+# The CI's sanitizer and Debug builds are unity builds (CMAKE_UNITY_BUILD, ./pace.sh): these
+# test sources each keep helpers of the same names in their own anonymous namespaces, so they
+# compile one by one.
+set_target_properties(pace_backend_tests pace_conformance pace_window_tests PROPERTIES UNITY_BUILD OFF)
