@@ -3,6 +3,7 @@ include(GoogleTest)
 # Models the tests draw and import (a two-joint skinned column).
 add_library(pace_test_models STATIC support/skinned_column.cpp)
 target_link_libraries(pace_test_models PUBLIC pace_assets)
+target_include_directories(pace_test_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # Unit tests: every core concept, on the null backend. Each test case is its own ctest test.
 add_executable(pace_unit_tests
@@ -67,6 +68,7 @@ endif()
 add_library(pace_test_support STATIC support/backend_cases.cpp support/scene_kit.cpp support/app_vulkan.cpp)
 target_link_libraries(pace_test_support PUBLIC pace_frame pace_test_models pace_gl pace_vk)
 target_compile_definitions(pace_test_support PUBLIC PACE_HAVE_GL PACE_HAVE_VK)
+target_include_directories(pace_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # Backend tests (label backend): one fixture, every headless backend and context built.
 pkg_check_modules(glfw3 REQUIRED IMPORTED_TARGET glfw3)
@@ -101,23 +103,7 @@ gtest_discover_tests(pace_backend_tests
 # The conformance suite (label conformance): every scene of the table on every headless case,
 # judged against the other backends, the goldens in tests/golden and the scenes' computed pixels.
 # The same library drives build/bin/pace-conformance.
-set(PACE_CONFORMANCE_OUT ${CMAKE_BINARY_DIR}/test-output/conformance)
-add_library(pace_conformance STATIC
-  conformance/scenes.cpp
-  conformance/scenes_raster.cpp
-  conformance/scenes_renderer.cpp
-  conformance/scenes_passes.cpp
-  conformance/scenes_crowd.cpp
-  conformance/scenes_skinned.cpp
-  conformance/scenes_gpu.cpp
-  conformance/suite.cpp
-)
-target_link_libraries(pace_conformance PUBLIC pace_test_support pace_compare pace_scenes)
-target_include_directories(pace_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/conformance)
-target_compile_definitions(pace_conformance PRIVATE
-  PACE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-  PACE_CONFORMANCE_OUT_DIR="${PACE_CONFORMANCE_OUT}"
-  PACE_CONFORMANCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/conformance/data")
+add_subdirectory(${PROJECT_SOURCE_DIR}/conformance ${CMAKE_BINARY_DIR}/conformance)
 
 add_executable(pace_conformance_tests conformance/test_conformance.cpp conformance/test_oracles.cpp)
 target_link_libraries(pace_conformance_tests PRIVATE pace_conformance GTest::gtest_main)
@@ -455,4 +441,4 @@ endif()
 # The CI's sanitizer and Debug builds are unity builds (CMAKE_UNITY_BUILD, ./pace.sh): these
 # test sources each keep helpers of the same names in their own anonymous namespaces, so they
 # compile one by one.
-set_target_properties(pace_backend_tests pace_conformance pace_window_tests PROPERTIES UNITY_BUILD OFF)
+set_target_properties(pace_backend_tests pace_window_tests PROPERTIES UNITY_BUILD OFF)

@@ -14,7 +14,7 @@
 #include "pace/passes/shadow_map_pass.hpp"
 #include "renderer_scene.hpp"
 #include "scene.hpp"
-#include "../support/skinned_column.hpp"
+#include "skinned_column.hpp"  // tests/support
 
 namespace pace::conformance {
 

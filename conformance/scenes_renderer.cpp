@@ -18,7 +18,7 @@
 #include "scene.hpp"
 
 #ifndef PACE_CONFORMANCE_DATA_DIR
-#error "PACE_CONFORMANCE_DATA_DIR must name tests/conformance/data"
+#error "PACE_CONFORMANCE_DATA_DIR must name conformance/data"
 #endif
 
 namespace pace::conformance {

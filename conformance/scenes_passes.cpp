@@ -13,7 +13,7 @@
 #include "renderer_scene.hpp"
 
 #ifndef PACE_CONFORMANCE_DATA_DIR
-#error "PACE_CONFORMANCE_DATA_DIR must name tests/conformance/data"
+#error "PACE_CONFORMANCE_DATA_DIR must name conformance/data"
 #endif
 
 namespace pace::conformance {

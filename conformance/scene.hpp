@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "pace/base/image.hpp"
-#include "../support/scene_kit.hpp"
+#include "scene_kit.hpp"  // tests/support
 
 namespace pace::conformance {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "../support/backend_cases.hpp"
+#include "backend_cases.hpp"  // tests/support
 #include "pace/compare/image_diff.hpp"
 #include "scene.hpp"
 
