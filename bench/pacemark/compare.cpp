@@ -21,11 +21,6 @@ using clock_type = std::chrono::steady_clock;
 
 double ms_since(clock_type::time_point t) { return std::chrono::duration<double, std::milli>(clock_type::now() - t).count(); }
 
-int fail(int code, const std::string& m) {
-    std::fprintf(stderr, "pacemark: %s\n", m.c_str());
-    return code;
-}
-
 nlohmann::json mode_json(const summary_stats& s, std::uint32_t visible, std::uint32_t draws) {
     return {{"frame_ms", {{"median", s.median}, {"p95", s.p95}, {"min", s.min}, {"max", s.max}}},
             {"instances_per_s", s.median > 0 ? visible * 1000.0 / s.median : 0.0},

@@ -31,11 +31,6 @@ namespace {
 using namespace pace;
 using namespace pace::pacemark;
 
-int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "pacemark: %s\n", message.c_str());
-    return code;
-}
-
 int list_backends() {
     for (const backend_entry* e : registered_backends()) {
         std::printf("%-6s %s\n", e->name.c_str(), e->description.c_str());

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,5 +76,11 @@ struct parse_outcome {
 
 parse_outcome parse_options(const std::vector<std::string>& args);
 std::string usage();
+
+/// Says "pacemark: MESSAGE" on stderr and gives back `code`, the exit status to return.
+inline int fail(int code, const std::string& message) {
+    std::fprintf(stderr, "pacemark: %s\n", message.c_str());
+    return code;
+}
 
 }  // namespace pace::pacemark

@@ -13,9 +13,10 @@ namespace pace::pacemark {
 
 namespace {
 
-int fail(int code, const std::string& m) {
-    std::fprintf(stderr, "\npacemark: %s\n", m.c_str());
-    return code;
+// A failure in the middle of the progress line: the line ended first.
+int fail_mid_line(int code, const std::string& m) {
+    std::fputc('\n', stderr);
+    return fail(code, m);
 }
 
 // The bar on stderr: points and frames done, elapsed, and an ETA from the frames still to go at
@@ -72,10 +73,10 @@ int run_sweep(const options& o, const std::string& command_line) {
         (by_instances ? po.instances : po.threads) = o.sweep_values[i];
         bar.update(i + 1, frames_before, true);
         auto ses = open_session(po);
-        if (!ses) return fail(ses.err().code == log_code::unknown_backend || ses.err().code == log_code::invalid_argument ? 2 : 1,
+        if (!ses) return fail_mid_line(ses.err().code == log_code::unknown_backend || ses.err().code == log_code::invalid_argument ? 2 : 1,
                               ses.err().message);
         auto m = measure(*ses, po, false, [&](std::uint32_t done) { bar.update(i + 1, frames_before + done); });
-        if (!m) return fail(1, o.sweep_key + "=" + std::to_string(o.sweep_values[i]) + ": " + m.err().message);
+        if (!m) return fail_mid_line(1, o.sweep_key + "=" + std::to_string(o.sweep_values[i]) + ": " + m.err().message);
         frames_before += o.warmup + o.frames;
         results.push_back(std::move(m->result));
     }
@@ -93,7 +94,7 @@ int run_sweep(const options& o, const std::string& command_line) {
                  .dump(2)
           << '\n';
         f.close();  // flushes: a full disk fails here, not silently later
-        if (!f) return fail(1, "cannot write " + json_path.string());
+        if (!f) return fail_mid_line(1, "cannot write " + json_path.string());
     }
     // CSV: one row per point.
     {
@@ -111,7 +112,7 @@ int run_sweep(const options& o, const std::string& command_line) {
             f << ",\"" << bottleneck(r) << "\"\n";
         }
         f.close();  // flushes: a full disk fails here, not silently later
-        if (!f) return fail(1, "cannot write " + csv_path.string());
+        if (!f) return fail_mid_line(1, "cannot write " + csv_path.string());
     }
     // SVG: instances/s against instances (thesis figure 5.1), or speedup against threads.
     plot p;
@@ -144,7 +145,7 @@ int run_sweep(const options& o, const std::string& command_line) {
         std::ofstream f(svg_path);
         f << to_svg(p);
         f.close();  // flushes: a full disk fails here, not silently later
-        if (!f) return fail(1, "cannot write " + svg_path.string());
+        if (!f) return fail_mid_line(1, "cannot write " + svg_path.string());
     }
 
     if (!o.quiet) {
