@@ -12,3 +12,5 @@ add_library(pace_base
 add_library(pace::base ALIAS pace_base)
 pace_public_headers(pace_base ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(pace_base PUBLIC glm::glm TBB::tbb PRIVATE PkgConfig::stb)
+# C++20 for every library and for what links them, in-tree or installed.
+target_compile_features(pace_base PUBLIC cxx_std_20)

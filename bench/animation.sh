@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The animated crowd against the same crowd in its bind pose (README, "Animated crowds"):
+# The animated crowd against the same crowd in its bind pose (docs/guide.md, "Animated crowds"):
 # bench/animation.sh [OUT_DIR] (default docs/results).
 #  - CPU: 10k, 100k and 1M agents on null (the frame is Pace's CPU work), --animation on and off
 #    interleaved, five runs each: frame and stage medians (animation-cpu.csv);

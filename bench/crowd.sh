@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The crowd scene's figures (README, "Crowds"): bench/crowd.sh [OUT_DIR] (default docs/results).
+# The crowd scene's figures (docs/guide.md, "Crowds"): bench/crowd.sh [OUT_DIR] (default docs/results).
 #  - 10k, 100k and 1M agents on null, gl and vk, LOD on and off: frame time, every stage and the
 #    triangles drawn (crowd-BACKEND-N[-lodoff].json). A GL or Vulkan frame of 1M full figures is
 #    1.8G triangles (minutes on llvmpipe), so LOD off runs there up to 100k;

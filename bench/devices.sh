@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Several devices in one process (README, "Several devices"): bench/devices.sh [OUT_DIR]
+# Several devices in one process (docs/findings.md, "Several devices"): bench/devices.sh [OUT_DIR]
 # (default docs/results). The Pacemark grid of 100,000 boxes at 1280x720 and 3840x2160, drawn by
 # 2, 3 and 4 devices, sort-last and sort-first, on gl and vk (pacemark --devices N --split S),
 # each run beside one device in the same process; per run the median frame with N devices and

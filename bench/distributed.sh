@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Frames over MPI ranks (README, "Several machines"): bench/distributed.sh [OUT_DIR] (default
+# Frames over MPI ranks (docs/findings.md, "Several machines (MPI)"): bench/distributed.sh [OUT_DIR] (default
 # docs/results). mpirun -np N pacemark --distributed S for N = 1 to 4 ranks on this machine: the
 # Pacemark grid of 100,000 boxes at 1280x720 and 3840x2160, sort-last and sort-first, gl and vk,
 # each run beside rank 0 drawing the whole grid alone (alternating blocks of frames); then the
@@ -52,7 +52,7 @@ echo "ranks,frame_ms,one_rank_ms,render_ms_per_rank,composite_ms_per_rank,pixels
 for n in 1 2 3 4; do
   echo "distributed: the crowd, 100,000 agents, sort-last, $n ranks" >&2
   mpirun --oversubscribe -np "$n" "$P" --distributed sort-last --scene crowd --instances 100000 --frames 10 --warmup 2 \
-    --quiet --report "$TMP/c.json" || true  # the frame may differ from one rank's by a few tied pixels (README)
+    --quiet --report "$TMP/c.json" || true  # the frame may differ from one rank's by a few tied pixels (docs/findings.md)
   python3 - "$TMP/c.json" >> "$CROWD" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))

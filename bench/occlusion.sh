@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# GPU and occlusion culling against CPU culling (README, "GPU culling"): bench/occlusion.sh [OUT_DIR]
+# GPU and occlusion culling against CPU culling (docs/findings.md, "GPU culling"): bench/occlusion.sh [OUT_DIR]
 # (default docs/results). For the crowd scene among buildings (--buildings 4, walking) and the
 # Pacemark grid, at 100,000 and 1,000,000 instances, on gl and vk: --culling cpu, --culling gpu
 # and --culling gpu --occlusion on, one after the other in one run; per run the median frame,

@@ -1,6 +1,6 @@
 // A conformance scene is data: a name, what it tests, how exact the backends must agree, the
 // pixels whose values are known, and a function that draws it on any backend. The suite, its
-// command-line runner and the README's table iterate over `all_scenes()`.
+// command-line runner and docs/testing.md's table iterate over `all_scenes()`.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // Micro-benchmark of compositing's per-pixel work (Google Benchmark; not run by ctest): one
 // depth_merge of a layer onto another at 1280x720 and 3840x2160, half the pixels taken from the
-// layer merged in, and tile_composite of four column tiles. The README's model of frame time
+// layer merged in, and tile_composite of four column tiles. The model of frame time in docs/findings.md
 // against ranks takes its per-pixel merge cost from here.
 #include <benchmark/benchmark.h>
 

@@ -82,7 +82,7 @@ int run_distributed(const options& o, int& argc, char**& argv) {
 
     // mpirun binds each of 2 ranks or fewer to one core: the rank's render thread, Mesa's
     // rasterizer threads and its workers then share that core, and its frames take up to twice
-    // as long as the machine allows (README, "Several machines").
+    // as long as the machine allows (docs/findings.md, "Several machines (MPI)").
     if (cpu_set_t cpus; sched_getaffinity(0, sizeof cpus, &cpus) == 0) {
         const unsigned bound = unsigned(CPU_COUNT(&cpus)), cores = std::thread::hardware_concurrency();
         if (bound < cores)
@@ -229,7 +229,7 @@ int run_distributed(const options& o, int& argc, char**& argv) {
 
     const bool equal = out.pixels == alone_image.pixels && out.width == alone_image.width;
     // Where they differ, how much: two surfaces of different ranks at the same depth are decided
-    // by rank here and by draw order in one process (README, "Several machines").
+    // by rank here and by draw order in one process (docs/findings.md, "Several machines (MPI)").
     std::size_t different = 0;
     if (out.pixels.size() == alone_image.pixels.size())
         for (std::size_t i = 0; i < out.pixels.size(); i += 4)

@@ -1,4 +1,4 @@
-// What a pacemark run measured, as the JSON report (schema in the README) and a short summary.
+// What a pacemark run measured, as the JSON report (schema in docs/guide.md) and a short summary.
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -52,13 +52,10 @@ result<texture_format> format_of(const std::string& s) {
 }
 
 result<pass_type> type_of(const std::string& s) {
-    if (s == "sky_box") return pass_type::sky_box;
-    if (s == "world") return pass_type::world;
-    if (s == "hud") return pass_type::hud;
-    if (s == "clear") return pass_type::clear;
-    if (s == "debug_bounds") return pass_type::debug_bounds;
-    if (s == "shadow_map") return pass_type::shadow_map;
-    if (s == "post") return pass_type::post;
+#define PACE_PASS_TYPE_OF(name) \
+    if (s == #name) return pass_type::name;
+    PACE_PASS_TYPES(PACE_PASS_TYPE_OF)
+#undef PACE_PASS_TYPE_OF
     return make_error(log_code::invalid_argument, "");
 }
 
@@ -118,7 +115,7 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
             auto t = v.is_string() ? type_of(v.get<std::string>()) : result<pass_type>(make_error(log_code::invalid_argument, ""));
             if (!t)
                 return rd.fail(at, where + ": unknown pass type " + v.dump() +
-                                       " (known: sky_box, world, hud, clear, debug_bounds, shadow_map, post)");
+                                       " (known: " + pass_type_names() + ")");
             out.type = *t;
             typed = true;
         } else if (key == "name") {
@@ -201,7 +198,7 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
                                    "contexts, size, direction, source, exposure, glow_strength, glow_threshold, glow_step)");
         }
     }
-    if (!typed) return rd.fail(line, where + " has no 'type' (sky_box, world, hud, clear, debug_bounds, shadow_map or post)");
+    if (!typed) return rd.fail(line, where + " has no 'type' (" + pass_type_names(", ", " or ") + ")");
     for (const owned_key& k : owned)
         if (std::find(k.owners.begin(), k.owners.end(), out.type) == k.owners.end()) {
             std::string owners;
@@ -237,15 +234,26 @@ result<pass_config> read_pass(reader& rd, const json& p, int line, std::size_t i
 
 std::string_view to_string(pass_type t) {
     switch (t) {
-        case pass_type::sky_box: return "sky_box";
-        case pass_type::world: return "world";
-        case pass_type::hud: return "hud";
-        case pass_type::clear: return "clear";
-        case pass_type::debug_bounds: return "debug_bounds";
-        case pass_type::shadow_map: return "shadow_map";
-        case pass_type::post: return "post";
+#define PACE_PASS_TYPE_NAME(name) \
+    case pass_type::name: return #name;
+        PACE_PASS_TYPES(PACE_PASS_TYPE_NAME)
+#undef PACE_PASS_TYPE_NAME
     }
     return "unknown";
+}
+
+std::string pass_type_names(std::string_view separator, std::string_view last) {
+    static constexpr std::string_view names[] = {
+#define PACE_PASS_TYPE_STRING(name) #name,
+        PACE_PASS_TYPES(PACE_PASS_TYPE_STRING)
+#undef PACE_PASS_TYPE_STRING
+    };
+    std::string out;
+    for (std::size_t i = 0; i < std::size(names); ++i) {
+        if (i > 0) out += i + 1 == std::size(names) ? last : separator;
+        out += names[i];
+    }
+    return out;
 }
 
 const target_config* renderer_config::find_target(std::string_view name) const {

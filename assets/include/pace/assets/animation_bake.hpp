@@ -20,11 +20,13 @@
 
 namespace pace {
 
+/// How clips are sampled into a palette: the rate and whether clips loop.
 struct bake_options {
     float rate = 30.0f;  ///< frames per second sampled
     bool loop = true;    ///< every clip loops (else each holds its last frame)
 };
 
+/// One clip of a baked palette: where its frames start, how many, and its rate.
 struct baked_clip {
     std::string name{};
     std::uint32_t first_row = 0;  ///< the palette row of its frame 0
@@ -34,6 +36,7 @@ struct baked_clip {
     float duration = 0.0f;
 };
 
+/// A model's clips baked into one texture of joint matrices that skinned programs read.
 struct animation_palette {
     std::uint32_t joints = 0;
     std::uint32_t width = 0, height = 0;

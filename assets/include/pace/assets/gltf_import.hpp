@@ -24,6 +24,7 @@ namespace pace {
 
 inline constexpr std::uint64_t max_gltf_bytes = 256ull << 20;
 
+/// What a glTF file may declare before it is refused: bytes, counts and nesting.
 struct gltf_limits {
     std::uint32_t max_vertices = 1u << 24;
     std::uint32_t max_indices = 1u << 26;

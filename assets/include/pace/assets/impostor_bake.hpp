@@ -17,6 +17,7 @@
 
 namespace pace {
 
+/// How an impostor atlas is baked: the views around the model and their resolution.
 struct impostor_options {
     std::uint32_t views = 8;  ///< around +Y, 1 to 64
     std::uint32_t elevations = 1;         ///< rows, from the horizon up, 1 to 8
@@ -24,6 +25,7 @@ struct impostor_options {
     std::uint32_t tile_width = 64, tile_height = 128;
 };
 
+/// A model drawn from several directions into one texture, for far levels drawn as quads.
 class impostor_atlas {
 public:
     /// `mesh`: positions, normals (filled in if missing) and its materials' diffuse colours.

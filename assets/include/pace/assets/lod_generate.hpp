@@ -13,6 +13,7 @@
 
 namespace pace {
 
+/// The triangle ratios of the coarser levels to generate, finest first.
 struct lod_generate_options {
     /// Per coarser level, the fraction of the mesh's triangles to aim for (decreasing, in (0, 1)).
     std::vector<float> ratios{0.25f, 0.06f};
@@ -20,6 +21,7 @@ struct lod_generate_options {
     float max_error = 0.05f;
 };
 
+/// One generated level: its mesh data and the error meshoptimizer measured.
 struct lod_mesh {
     mesh_data mesh{};
     /// The largest geometric deviation from the mesh, relative to its extent (meshopt's error,

@@ -43,13 +43,16 @@ struct animation_channel {
     std::vector<glm::vec4> values{};
 };
 
+/// A named clip: its channels, each a joint's keys over time.
 struct animation_clip {
     std::string name{};
     float duration = 0.0f;  ///< the last key's time over all channels
     std::vector<animation_channel> channels{};
 };
 
+/// The joints of a skinned model as a node tree, with their rest poses and inverse binds.
 struct skeleton {
+    /// One node of the tree: its name, parent and rest transform.
     struct node {
         std::string name{};
         std::int32_t parent = -1;  ///< an earlier node, or -1: nodes are in parent-first order

@@ -14,6 +14,7 @@
 
 namespace pace::gl {
 
+/// The GL entry points Pace calls, loaded once per context.
 struct gl_api {
     /// pName is the raw entry point; Name(...) calls it and counts the call, in all and per
     /// entry point (nName), so the report can give state changes by kind.

@@ -14,6 +14,7 @@
 
 namespace pace::gl {
 
+/// A GL context the gl backend draws in (OSMesa, EGL, GLFW or the application's own).
 class gl_context {
 public:
     virtual ~gl_context() = default;
@@ -30,6 +31,7 @@ public:
     virtual void resize(std::uint32_t width, std::uint32_t height) { (void)width, (void)height; }
 };
 
+/// What the gl backend asks of a context: its kind, size and window.
 struct context_request {
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
@@ -48,6 +50,7 @@ using gl_proc_loader = void* (*)(const char* name);
 result<std::unique_ptr<gl_context>> make_current_context(const context_request& r);
 result<std::unique_ptr<gl_context>> make_current_context(const context_request& r, gl_proc_loader get_proc);
 
+/// A context kind by name, as backend_options.context spells it.
 struct context_kind {
     std::string_view name{};
     std::string_view description{};

@@ -9,6 +9,7 @@
 
 namespace pace {
 
+/// A first-fit allocator of ranges in a block of fixed size.
 class first_fit {
 public:
     explicit first_fit(std::uint64_t size) : size_(size), free_{{0, size}} {}

@@ -9,6 +9,7 @@
 
 namespace pace {
 
+/// A typed handle: an index into a pool and the generation that was live when it was made.
 template <class Tag>
 struct handle {
     std::uint32_t index = 0;

@@ -15,11 +15,13 @@
 
 namespace pace {
 
+/// One RGBA8 pixel.
 struct rgba8 {
     std::uint8_t r = 0, g = 0, b = 0, a = 0;
     friend bool operator==(rgba8, rgba8) = default;
 };
 
+/// An RGBA8 image in memory order, row 0 first.
 struct image_rgba8 {
     std::uint32_t width = 0;
     std::uint32_t height = 0;

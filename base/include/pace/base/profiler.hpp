@@ -37,11 +37,13 @@ enum class stage : std::uint8_t {
 inline constexpr std::size_t stage_count = static_cast<std::size_t>(stage::count);
 std::string_view to_string(stage s);
 
+/// Per-frame stage timings and a trace of zones, written by any thread.
 class profiler {
 public:
     using clock = std::chrono::steady_clock;
     using frame_times = std::array<double, stage_count>;  ///< milliseconds
 
+    /// One zone of the trace: its stage, thread and span.
     struct trace_event {
         stage what{};
         clock::time_point start{};
@@ -120,6 +122,7 @@ private:
     std::vector<trace_event> events_;
 };
 
+/// Median, p95, minimum and maximum of a series of samples.
 struct summary_stats {
     double median = 0, p95 = 0, min = 0, max = 0, mean = 0;
 };

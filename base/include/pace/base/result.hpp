@@ -12,11 +12,13 @@
 
 namespace pace {
 
+/// What went wrong: a log code and a message that names the input and the problem.
 struct error {
     log_code code = log_code::invalid_argument;
     std::string message{};
 };
 
+/// A value or the error that prevented it.
 template <class T>
 class [[nodiscard]] result {
 public:

@@ -41,6 +41,7 @@ struct captured_handle {
     friend bool operator==(const captured_handle&, const captured_handle&) = default;
 };
 
+/// A captured buffer: its description and its bytes as the frame began.
 struct buffer_record {
     std::string name{};
     buffer_kind kind = buffer_kind::vertex;
@@ -48,6 +49,7 @@ struct buffer_record {
     std::vector<std::byte> bytes{};  ///< the whole buffer as the frame began
 };
 
+/// A captured texture: its description and its texels.
 struct texture_record {
     std::string name{};
     std::uint32_t width = 0, height = 0;
@@ -56,11 +58,13 @@ struct texture_record {
     std::vector<std::byte> pixels{};  ///< may be empty
 };
 
+/// A texture a captured parameter block binds, by slot.
 struct parameter_texture {
     captured_handle texture{};
     sampler_desc sampler{};
 };
 
+/// A captured parameter block: its constants and its textures.
 struct parameter_block_record {
     std::string name{};
     std::vector<std::byte> constants{};
@@ -76,6 +80,7 @@ struct target_texture_record {
 using resource_desc = std::variant<buffer_record, texture_record, pipeline_desc, parameter_block_record,
                                    render_target_desc, target_texture_record, compute_pipeline_desc>;
 
+/// One captured resource with the handle the frame's stream names it by.
 struct resource {
     captured_handle handle{};
     resource_desc desc{};
@@ -107,6 +112,7 @@ constexpr int pool_of_handle() {
     else return -1;
 }
 
+/// A frame captured whole: its resources, its stream and the image it drew.
 struct frame_capture {
     std::uint32_t width = 0, height = 0;  ///< the default target
     std::string backend{};                  ///< where it was captured: "gl", "vk", "null"

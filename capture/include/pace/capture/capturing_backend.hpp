@@ -15,6 +15,7 @@
 
 namespace pace::capture {
 
+/// A layer around any backend that records every call and the next frame for replay.
 class capturing_backend final : public backend {
 public:
     /// Captures the frame of index `frame` (0 is the first executed), whose default target is

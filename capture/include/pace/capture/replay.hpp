@@ -15,6 +15,7 @@
 
 namespace pace::capture {
 
+/// Recreates a captured frame's resources on any backend and executes its stream.
 class replayer {
 public:
     /// Makes every resource of `c` on `b` (which must outlive the replayer). Fails, destroying

@@ -28,6 +28,7 @@ struct tolerance {
     static tolerance shaded() { return {.channel = 2, .max_fraction = 0.001}; }
 };
 
+/// A rectangle of pixels, for the bounding box of the differences.
 struct pixel_box {
     std::uint32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;  ///< inclusive, memory order
     bool empty = true;
@@ -37,6 +38,7 @@ struct pixel_box {
 /// 0, 1, 2, 3-4, 5-8, 9-16, 17-32, 33-64, 65-128, 129-255.
 inline constexpr std::array<int, 10> histogram_upper = {0, 1, 2, 4, 8, 16, 32, 64, 128, 255};
 
+/// How two images differ: pixels over the tolerance, the largest channel difference, where.
 struct diff_stats {
     std::uint32_t width = 0, height = 0;
     std::array<int, 4> max_difference{};  ///< per channel, r g b a

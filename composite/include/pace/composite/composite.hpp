@@ -69,6 +69,7 @@ result<depth_frame> depth_composite(std::span<const depth_frame> layers);
 /// The same into `out`, reusing its arrays frame after frame.
 status depth_composite(std::span<const depth_frame> layers, depth_frame& out);
 
+/// A rectangle of a frame and its pixels, as a sort-first device draws it.
 struct image_tile {
     std::uint32_t x = 0, y = 0;  ///< where its row 0, column 0 goes in the frame
     image_rgba8 image{};

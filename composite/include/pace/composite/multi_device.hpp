@@ -42,6 +42,7 @@ public:
     virtual void set_frame(std::uint64_t frame) = 0;  ///< before each render
 };
 
+/// Several devices in one process, each drawing its share of the frame on its own render thread.
 class multi_device {
 public:
     using backend_factory = std::function<result<std::unique_ptr<backend>>(std::uint32_t index)>;
@@ -58,9 +59,10 @@ public:
     status render(std::uint64_t frame);
     /// The latest composited frame (sort-first: colour only), valid until the next render. Its
     /// arrays and the layers' are kept from frame to frame: a fresh frame-sized allocation
-    /// faults in every page again, which costs more than the compositing (README, "Several devices").
+    /// faults in every page again, which costs more than the compositing (docs/findings.md, "Several devices").
     const depth_frame& frame() const { return out_; }
 
+    /// Where a frame's time went: each device's time to its pixels and the compositing.
     struct timings {
         std::vector<double> device_ms{};  ///< each device: from handing its frame over to its pixels read back
         double composite_ms = 0.0;

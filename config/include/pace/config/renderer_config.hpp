@@ -28,6 +28,7 @@
 
 namespace pace::config {
 
+/// A render target a configuration declares: its name, size or scale and format.
 struct target_config {
     std::string name{};
     std::uint32_t width = 0, height = 0;  ///< pixels; zero: `scale` of the default target
@@ -36,9 +37,20 @@ struct target_config {
     int line = 0;
 };
 
-enum class pass_type { sky_box, world, hud, clear, debug_bounds, shadow_map, post };
-std::string_view to_string(pass_type t);
+/// The pass types, once: the enumeration, the names the file spells, the reader's messages and
+/// the list of known types come from here; pass_factory.cpp's switch makes each (a type it misses
+/// does not compile: -Wswitch under -Werror).
+#define PACE_PASS_TYPES(X) X(sky_box) X(world) X(hud) X(clear) X(debug_bounds) X(shadow_map) X(post)
 
+#define PACE_PASS_TYPE_ENUM(name) name,
+enum class pass_type { PACE_PASS_TYPES(PACE_PASS_TYPE_ENUM) };
+#undef PACE_PASS_TYPE_ENUM
+/// The type's name as the file spells it ("sky_box").
+std::string_view to_string(pass_type t);
+/// Every type's name, separated by `separator` and the last by `last` ("a, b or c").
+std::string pass_type_names(std::string_view separator = ", ", std::string_view last = ", ");
+
+/// A pass a configuration declares: its type, name, target and the options of its type.
 struct pass_config {
     pass_type type = pass_type::world;
     std::string name{};       ///< defaults to the type's name
@@ -61,6 +73,7 @@ struct pass_config {
     int line = 0;
 };
 
+/// A renderer configuration: its targets and its passes in order.
 struct renderer_config {
     std::vector<target_config> targets{};
     std::vector<pass_config> passes{};

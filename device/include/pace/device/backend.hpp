@@ -28,6 +28,7 @@
 
 namespace pace {
 
+/// What a backend is made with: the default target's size, the context or window, the device.
 struct backend_options {
     std::uint32_t width = 1280;   ///< size of the default render target
     std::uint32_t height = 720;
@@ -44,11 +45,13 @@ struct backend_options {
     bool gpu_timers = true;       ///< timestamp queries per pass (on some drivers they serialise work)
 };
 
+/// The device a backend draws on, as the report names it.
 struct device_info {
     std::string name{};     ///< e.g. the GL_RENDERER or VkPhysicalDeviceProperties::deviceName
     std::string version{};  ///< driver / API version string
 };
 
+/// The GPU time of one pass of a frame.
 struct gpu_pass_time {
     std::string pass{};
     double ms = 0.0;
@@ -70,6 +73,7 @@ struct named_count {
     std::uint64_t value = 0;
 };
 
+/// The backend API: resources made and destroyed, a frame's stream executed, pixels read back.
 class backend {
 public:
     virtual ~backend() = default;

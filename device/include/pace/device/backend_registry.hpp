@@ -13,6 +13,7 @@
 
 namespace pace {
 
+/// A backend registered by name: how to make it and whether it needs the main thread.
 struct backend_entry {
     std::string name{};
     std::string description{};

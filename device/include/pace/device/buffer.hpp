@@ -32,6 +32,7 @@ enum class buffer_kind : std::uint8_t { vertex, index, instance, uniform, storag
 std::string_view to_string(buffer_usage usage);
 std::string_view to_string(buffer_kind kind);
 
+/// A buffer to create: its size, its usage, its kind and optional initial bytes.
 struct buffer_desc {
     std::string name{};  ///< debug label
     buffer_kind kind = buffer_kind::vertex;

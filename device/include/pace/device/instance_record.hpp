@@ -28,6 +28,7 @@ struct instance_animation {
 /// The record's clip word: clip in bits 0-11, the blend clip in 12-23, the blend as unorm8 in 24-31.
 std::uint32_t pack_clips(const instance_animation& a);
 
+/// The 64 bytes the GPU reads per instance: three rows of the transform, a tint and the animation.
 struct instance_record {
     glm::vec4 rows[3];                 ///< the model matrix's rows 0..2 (an affine transform)
     std::uint32_t tint = 0xffffffffu;  ///< RGBA8, r in the lowest byte; white leaves a colour as it is

@@ -14,11 +14,13 @@
 
 namespace pace {
 
+/// A texture bound at a sampler slot of a parameter block.
 struct texture_binding {
     texture_handle texture{};
     sampler_desc sampler{};
 };
 
+/// A parameter block to create: the material block's constants and its textures.
 struct parameter_block_desc {
     static constexpr std::size_t max_constants = 256;  ///< bytes; one std140 uniform block
     static constexpr std::size_t max_textures = 8;

@@ -7,6 +7,7 @@
 
 namespace pace {
 
+/// The block every program reads per pass: camera, light, clock and target size.
 struct pass_constants {
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};

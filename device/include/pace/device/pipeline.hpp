@@ -16,6 +16,7 @@ enum class cull_mode : std::uint8_t { none, back, front };
 enum class compare_op : std::uint8_t { never, less, less_equal, equal, greater, always };
 enum class blend_mode : std::uint8_t { opaque, alpha, additive };
 
+/// A pipeline to create: its program, vertex format and fixed-function state.
 struct pipeline_desc {
     std::string name{};
     std::string program{};  ///< shader program in shaders/, e.g. "flat_color"

@@ -12,6 +12,7 @@
 
 namespace pace {
 
+/// An application program to compile: GLSL 450 sources and what it reads.
 struct program_desc {
     std::string name{};  ///< what pipelines call it; not the name of a built-in or an earlier program
     /// GLSL 450 sources. `#include "pace.glsl"` gives Pace's declarations: the PACE_UBO and

@@ -25,6 +25,7 @@ inline std::uint32_t scaled_side(std::uint32_t side, float scale) {
     return std::max(1u, std::uint32_t(float(side) * scale));
 }
 
+/// A render target to create: colour and depth formats, a size or a scale of the default target.
 struct render_target_desc {
     std::string name{};
     std::uint32_t width = 0;

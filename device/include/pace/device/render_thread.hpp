@@ -22,6 +22,7 @@
 
 namespace pace {
 
+/// Any backend on a thread of its own, its frames handed over without waiting.
 class render_thread_backend final : public backend {
 public:
     using factory = std::function<result<std::unique_ptr<backend>>()>;

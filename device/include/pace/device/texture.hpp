@@ -24,6 +24,7 @@ enum class texture_filter : std::uint8_t { nearest, linear, linear_mipmap };
 
 std::string_view to_string(texture_format format);
 
+/// A texture to create: its size, format, mipmaps and optional texels.
 struct texture_desc {
     std::string name{};
     std::uint32_t width = 0;
@@ -33,6 +34,7 @@ struct texture_desc {
     std::span<const std::byte> pixels{};  ///< width*height texels, row 0 first; may be empty
 };
 
+/// How a texture is sampled: filter and wrap.
 struct sampler_desc {
     texture_filter filter = texture_filter::linear;
     bool repeat = true;

@@ -27,6 +27,7 @@ std::uint32_t size_of(vertex_type type);
 std::uint32_t size_of(index_type type);
 std::string_view to_string(vertex_semantic semantic);
 
+/// One attribute of a vertex format: its semantic, type and offset.
 struct vertex_attribute {
     vertex_semantic semantic = vertex_semantic::position;
     vertex_type type = vertex_type::float3;
@@ -35,6 +36,7 @@ struct vertex_attribute {
     friend bool operator==(const vertex_attribute&, const vertex_attribute&) = default;
 };
 
+/// The attributes of a vertex stream and its stride.
 struct vertex_format {
     static constexpr std::uint32_t max_streams = 4;
 

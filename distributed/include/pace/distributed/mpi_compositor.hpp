@@ -23,6 +23,7 @@
 
 namespace pace {
 
+/// A contiguous range of a frame's pixels that one rank composites.
 struct pixel_range {
     std::size_t first = 0, count = 0;
     bool operator==(const pixel_range&) const = default;
@@ -33,6 +34,7 @@ pixel_range binary_swap_range(std::size_t pixels, int size, int rank);
 pixel_range direct_send_range(std::size_t pixels, int size, int rank);
 bool is_power_of_two(int n);
 
+/// Composites a frame across MPI ranks: binary swap, direct send or tiles gathered.
 class mpi_compositor {
 public:
     mpi_compositor(mpi_exchange& exchange, int rank, int size) : exchange_(exchange), rank_(rank), size_(size) {}

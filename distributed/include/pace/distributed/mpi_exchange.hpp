@@ -20,6 +20,7 @@
 
 namespace pace {
 
+/// Point-to-point messages between ranks, each finished by a deadline that names the late rank.
 class mpi_exchange {
 public:
     using clock = std::chrono::steady_clock;

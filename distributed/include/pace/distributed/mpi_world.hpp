@@ -16,6 +16,7 @@
 
 namespace pace {
 
+/// MPI initialised for the process, with this rank and the count of ranks.
 class mpi_world {
 public:
     /// MPI_Init_thread; an error when MPI cannot start or gives less than MPI_THREAD_FUNNELED.

@@ -8,6 +8,7 @@
 
 namespace pace {
 
+/// A sphere around a mesh or an instance, for culling.
 struct bounding_sphere {
     glm::vec3 center{0.0f};
     float radius = 0.0f;

@@ -9,12 +9,14 @@
 
 namespace pace {
 
+/// A plane as a normal and a distance, its positive side inside.
 struct plane {
     glm::vec3 normal{0.0f};
     float d = 0.0f;  ///< dot(normal, p) + d >= 0 inside
     float distance(const glm::vec3& p) const { return glm::dot(normal, p) + d; }
 };
 
+/// The six planes of a camera's view volume.
 struct frustum {
     enum side { left, right, bottom, top, near, far };
     std::array<plane, 6> planes{};
@@ -24,6 +26,7 @@ struct frustum {
     bool intersects(const bounding_sphere& s) const;
 };
 
+/// A view and a projection (depth 0..1), with the frustum culling uses.
 class camera {
 public:
     void look_at(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up = {0, 1, 0});

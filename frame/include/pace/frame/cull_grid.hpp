@@ -15,6 +15,7 @@
 
 namespace pace {
 
+/// Bounding spheres as structure of arrays, for the culling loops.
 struct sphere_soa {
     const float* x = nullptr;
     const float* y = nullptr;
@@ -28,6 +29,7 @@ using frustum_planes = std::array<plane, 6>;
 /// mask[i] = 1 when sphere i of [begin, end) is not wholly outside any plane, else 0.
 void cull_spheres(const frustum_planes& p, const sphere_soa& s, std::size_t begin, std::size_t end, std::uint8_t* mask);
 
+/// A grid over a set of spheres that culls whole cells before testing their spheres.
 class cull_grid {
 public:
     /// Below this many spheres a grid does not pay for its cells; the flat test runs instead.
@@ -40,6 +42,7 @@ public:
     bool built() const { return built_; }
     std::size_t cell_count() const { return cells_.size(); }
 
+    /// What a cull did: cells taken whole, dropped whole, and spheres tested.
     struct counts {
         std::uint32_t outside = 0, inside = 0, straddling = 0;  ///< cells
         std::uint32_t tested = 0;                               ///< spheres tested one by one

@@ -6,6 +6,7 @@
 
 namespace pace {
 
+/// A renderable of one mesh at one transform, with an optional tint and material.
 class instance final : public renderable {
 public:
     instance(mesh_handle mesh, const glm::mat4& transform, material_handle material_override = {},

@@ -41,6 +41,7 @@ namespace pace {
 
 class scene_database;
 
+/// One level of detail: a mesh and its materials, drawn beyond a projected size.
 struct lod_level {
     mesh_handle mesh{};
     float min_pixels = 0.0f;   ///< drawn while the projected diameter is at least this (lod.hpp)
@@ -49,12 +50,14 @@ struct lod_level {
     std::vector<material_handle> materials{};
 };
 
+/// What an instance set draws: its levels, finest first, an optional impostor and variants.
 struct crowd_model {
     std::vector<lod_level> levels{};           ///< finest first, at least one
     std::vector<material_handle> variants{};   ///< per-instance choice; none: the meshes' own materials
     float hysteresis = 0.1f;                 ///< the band around each threshold (lod.hpp)
 };
 
+/// The state of one instance of a set: position, rotation, scale, tint, variant and animation.
 struct instance_state {
     glm::vec3 position{0.0f};
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
@@ -91,6 +94,7 @@ struct rewrite {
 struct instance_tag {};
 using instance_id = handle<instance_tag>;
 
+/// Application-owned per-instance state, updated in place, culled and drawn without resubmission.
 class instance_set {
 public:
     /// Checks the model against the scene: live meshes with geometry, thresholds in order, live
@@ -177,6 +181,7 @@ public:
     bool placed() const { return memory_ != nullptr; }
     /// The region the next frame writes and reads (frame % regions()).
     void select_region(std::uint32_t region) { current_ = region; }
+    /// The arrays of a set, in host memory or in memory the device reads in place.
     struct storage {
         const std::byte* block = nullptr;
         std::uint32_t capacity = 0;

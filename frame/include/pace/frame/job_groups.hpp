@@ -31,6 +31,7 @@ struct group_job {
     bool operator==(const group_job&) const = default;
 };
 
+/// The distinct job lists of a list's transforms, interned once.
 class job_groups {
 public:
     static constexpr std::uint32_t empty = 0;

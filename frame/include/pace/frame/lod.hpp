@@ -20,6 +20,7 @@ namespace pace {
 inline constexpr std::uint32_t max_lod_levels = 8;
 inline constexpr std::uint8_t no_level = 0xff;  ///< an instance not drawn before: no band applies
 
+/// The projected sizes at which levels change, with their hysteresis band.
 struct lod_thresholds {
     std::array<float, max_lod_levels> min_pixels{};
     std::uint32_t count = 1;

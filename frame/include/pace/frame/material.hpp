@@ -28,18 +28,21 @@ std::optional<std::uint8_t> from_name(std::string_view name);
 std::string_view name(std::uint8_t context);
 }  // namespace material_context
 
+/// What a material draws in one material context: a pipeline and a parameter block.
 struct material_pass {
     pipeline_handle pipeline{};
     parameter_block_handle parameters{};
     std::uint8_t context = material_context::world;
 };
 
+/// A material to add to the scene database: its passes, translucency and sort id.
 struct material_desc {
     std::string name{};
     std::vector<material_pass> passes{};  ///< at least one
     bool translucent = false;           ///< drawn after opaque jobs, back to front
 };
 
+/// A material of the scene database.
 struct material {
     std::string name{};
     std::vector<material_pass> passes{};

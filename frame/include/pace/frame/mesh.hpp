@@ -17,6 +17,7 @@ namespace pace {
 
 struct image_rgba8;
 
+/// A material as an importer reads it: a colour and an optional texture.
 struct material_data {
     std::string name{};
     glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};
@@ -26,6 +27,7 @@ struct material_data {
     std::shared_ptr<const image_rgba8> diffuse_image{};
 };
 
+/// A submesh as an importer reads it: its index range and material.
 struct submesh_data {
     std::uint32_t first_index = 0;
     std::uint32_t index_count = 0;
@@ -50,6 +52,7 @@ struct mesh_data {
     std::vector<material_data> materials{};
 };
 
+/// A submesh of a database mesh: its index range and its material.
 struct submesh {
     std::uint32_t first_index = 0;
     std::uint32_t index_count = 0;

@@ -11,6 +11,7 @@
 
 namespace pace {
 
+/// A sort key and the job it orders.
 struct sort_entry {
     std::uint64_t key{};
     std::uint32_t seq{};  ///< submission index

@@ -10,6 +10,7 @@
 
 namespace pace {
 
+/// One draw's worth of state: mesh, submesh, material, transform index and sort key.
 struct render_job {
     std::uint64_t key = 0;         ///< sort key; precompiled lists store it, others key per frame
     mesh_handle mesh{};

@@ -30,6 +30,7 @@ enum class culling_mode : std::uint8_t { cpu, gpu };
 /// How the queue sorts: the baselines std::sort and tbb::parallel_sort, or the parallel radix sort.
 enum class sort_algorithm : std::uint8_t { std_sort, tbb_sort, radix };
 
+/// What a pass sees of its frame: the backend, the stream, the frame's sets and lists, the profiler.
 struct frame_context {
     const scene_database& scene;
     std::span<const submission_list* const> lists{};
@@ -84,6 +85,7 @@ struct queue_stats {
     std::array<std::uint32_t, max_lod_levels> lod_instances{};
 };
 
+/// The interface of a pass: prepare (cull and sort, side by side with other passes) and encode.
 class render_pass {
 public:
     explicit render_pass(std::string name) : name_(std::move(name)) {}

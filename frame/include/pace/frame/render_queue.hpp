@@ -43,6 +43,7 @@ struct gpu_source {
     std::uint32_t index = 0;
 };
 
+/// A pass's jobs for one frame: culled, keyed, sorted, batched into instanced draws and encoded.
 class render_queue {
 public:
     /// `contexts`: the material_context bits this queue draws; jobs of other materials are left out.

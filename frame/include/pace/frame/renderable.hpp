@@ -21,6 +21,7 @@ public:
     virtual void add_job(const render_job& job) = 0;
 };
 
+/// What the application submits: anything that emits render jobs.
 class renderable {
 public:
     virtual ~renderable() = default;

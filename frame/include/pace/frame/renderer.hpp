@@ -41,6 +41,7 @@ struct frame_stats {
     std::array<std::uint32_t, max_lod_levels> lod_instances{};  ///< visible instances per LOD level, summed over passes
 };
 
+/// Where the application submits renderables and asks for frames, pass by pass.
 class renderer {
 public:
     /// Draws frames of the backend's default target size.

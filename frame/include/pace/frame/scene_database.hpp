@@ -26,6 +26,7 @@ struct mesh_desc {
 /// The interleaved format add_mesh(mesh_data) uploads: position, then normal and uv where present.
 vertex_format interleaved_format(const mesh_data& data);
 
+/// Meshes and materials behind generation-checked handles.
 class scene_database {
 public:
     explicit scene_database(backend& b) : backend_(b) {}

@@ -65,6 +65,7 @@ constexpr std::uint64_t encode(std::uint8_t pass, bool translucent, std::uint16_
            ((depth_mask - d) << translucent_depth_shift) | (m << translucent_material_shift);
 }
 
+/// A sort key taken apart into its fields.
 struct decoded {
     std::uint8_t pass{};
     bool translucent{};

@@ -17,6 +17,7 @@
 
 namespace pace {
 
+/// Transforms as structure of arrays with their jobs interned, resubmitted or precompiled.
 class submission_list final : public renderable, public job_sink {
 public:
     /// Emits `r` into this list. False when nothing was added: a precompiled list refuses new

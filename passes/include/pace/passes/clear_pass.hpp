@@ -8,6 +8,7 @@
 
 namespace pace {
 
+/// A pass that clears a target and draws nothing.
 class clear_pass final : public render_pass {
 public:
     explicit clear_pass(std::string name = "clear") : render_pass(std::move(name)) {}

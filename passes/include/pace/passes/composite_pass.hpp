@@ -22,6 +22,7 @@
 
 namespace pace {
 
+/// A pass that composites layers by depth, or tiles by place, on the device.
 class composite_pass final : public render_pass {
 public:
     enum class mode : std::uint8_t { depth, tiles };

@@ -14,6 +14,7 @@
 
 namespace pace {
 
+/// A pass that draws the bounding boxes of what the frame draws, as lines.
 class debug_bounds_pass final : public render_pass {
 public:
     static constexpr glm::vec4 default_color{1.0f, 0.9f, 0.1f, 1.0f};

@@ -9,6 +9,7 @@
 
 namespace pace {
 
+/// The pass that draws the frame's jobs of its material contexts through a render queue.
 class default_pass final : public render_pass {
 public:
     explicit default_pass(std::string name = "world") : render_pass(std::move(name)) {}

@@ -15,6 +15,7 @@
 
 namespace pace {
 
+/// A pass that draws rectangles and text over the frame (the HUD).
 class overlay_pass final : public render_pass {
 public:
     static constexpr std::uint32_t default_max_quads = 8192;
@@ -38,6 +39,7 @@ public:
     std::uint32_t prepare(frame_context& ctx) override;
     void encode(frame_context& ctx) override;
 
+    /// One vertex of the overlay: position, texture coordinate and colour.
     struct vertex {  // stb_easy_font's vertex: position in pixels, then RGBA8
         float x{}, y{}, z{};
         std::uint8_t color[4];

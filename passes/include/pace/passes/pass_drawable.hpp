@@ -21,8 +21,10 @@ namespace pace {
 inline constexpr std::array<glm::vec3, 3> fullscreen_corners = {{{-1, -1, 0}, {3, -1, 0}, {-1, 3, 0}}};
 inline constexpr std::array<std::uint32_t, 3> fullscreen_indices = {0, 1, 2};
 
+/// The resources a built-in pass draws with, made and released together.
 class pass_drawable {
 public:
+    /// What a pass drawable is made of: pipeline, vertex and index buffers.
     struct desc {
         pipeline_desc pipeline{};
         buffer_desc vertices{};

@@ -21,6 +21,7 @@
 
 namespace pace {
 
+/// What the factory needs beyond the configuration: the default target's size, a name prefix.
 struct pass_factory_options {
     std::uint32_t width = 1280, height = 720;  ///< the default target: a target's `scale` is of it
     std::string name_prefix{};                   ///< put before every target's name
@@ -32,6 +33,7 @@ struct pass_factory_options {
     glm::vec4 world_clear_color{0.1f, 0.1f, 0.1f, 1.0f};
 };
 
+/// The passes and targets a configuration made, in the configuration's order.
 struct built_passes {
     std::vector<std::unique_ptr<render_pass>> passes{};  ///< every pass, in the configuration's order
     std::vector<render_target_handle> targets{};         ///< the configuration's targets, destroyed by release()

@@ -13,8 +13,10 @@
 
 namespace pace {
 
+/// A full-screen pass that reads a target, adds glow and tone maps it.
 class post_process_pass final : public render_pass {
 public:
+    /// Exposure and glow of the post-process pass.
     struct settings {
         float exposure = 1.0f;        ///< tone-map curve: > 0; larger lifts the mid-tones more
         float glow_strength = 0.8f;   ///< 0: no glow

@@ -17,8 +17,10 @@
 
 namespace pace {
 
+/// A depth-only pass from a directional light into a shadow map.
 class shadow_map_pass final : public render_pass {
 public:
+    /// The light a shadow map is drawn from, and the volume it covers.
     struct light {
         glm::vec3 direction{-0.5f, -1.0f, -0.3f};  ///< the way the light travels, world space
         glm::vec3 centre{0.0f};                    ///< of the region that casts and receives

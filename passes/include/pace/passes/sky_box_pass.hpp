@@ -14,8 +14,10 @@
 
 namespace pace {
 
+/// A pass that draws a sky gradient over the whole target.
 class sky_box_pass final : public render_pass {
 public:
+    /// The sky's zenith, horizon and ground colours.
     struct colors {
         glm::vec4 zenith{0.22f, 0.40f, 0.80f, 1.0f};
         glm::vec4 horizon{0.75f, 0.85f, 0.95f, 1.0f};

@@ -42,7 +42,7 @@ public:
         /// level k + 1 (decreasing; the level after the last mesh level is the impostor).
         /// The defaults are measured: against the frame with every agent at level 0, the impostor
         /// stands in for the figure more faithfully than the simplified mesh from 100 pixels down
-        /// (README, "Crowds").
+        /// (docs/guide.md, "Crowds").
         std::vector<float> lod_pixels{250.0f, 100.0f};
         std::vector<float> lod_ratios{0.25f};  ///< triangles kept by the mesh levels 1, 2, ...
         std::uint32_t impostor_views = 64;

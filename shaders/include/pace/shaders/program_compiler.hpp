@@ -21,6 +21,7 @@ namespace pace {
 
 /// What a program reads, reflected from its shaders (the variables it uses, not only declares).
 struct program_interface {
+    /// One vertex or instance input of a program, as reflected.
     struct input {
         std::string name{};
         std::uint32_t location = 0;
@@ -33,6 +34,7 @@ struct program_interface {
     std::uint32_t local_size[3] = {0, 0, 0};  ///< a compute program's workgroup size
 };
 
+/// A program compiled to SPIR-V for each stage, with its reflected interface.
 struct compiled_program {
     std::string name{};
     std::string vertex_glsl{}, fragment_glsl{}, compute_glsl{};  ///< pace.glsl spliced in: what GL compiles

@@ -9,6 +9,7 @@
 
 namespace pace {
 
+/// A built-in GLSL source, embedded at build time, by name.
 struct shader_source {
     std::string_view name{};  ///< file name in shaders/, e.g. "flat_color.vert"
     std::string_view text{};

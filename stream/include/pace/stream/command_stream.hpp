@@ -17,6 +17,7 @@
 
 namespace pace {
 
+/// What a stream holds, counted as it is recorded: commands, draws, passes.
 struct stream_counts {
     std::array<std::uint32_t, command_type_count> commands{};  ///< by command_type
     std::uint64_t draws = 0;      ///< draw_indexed, and each record of a draw_indexed_indirect
@@ -28,8 +29,10 @@ struct stream_counts {
     std::uint32_t state_changes() const;
 };
 
+/// A frame's commands as plain data in one arena, recorded by the frame and executed by a backend.
 class command_stream {
 public:
+    /// The header each command starts with: its type and size.
     struct header {
         command_type type{};
         std::uint16_t reserved{};

@@ -9,6 +9,7 @@
 
 namespace pace {
 
+/// The arguments of one indirect indexed draw, as the device reads them.
 struct draw_indexed_arguments {
     std::uint32_t index_count = 0;
     std::uint32_t instance_count = 0;
@@ -18,6 +19,7 @@ struct draw_indexed_arguments {
 };
 static_assert(sizeof(draw_indexed_arguments) == 20);
 
+/// The arguments of one indirect dispatch.
 struct dispatch_arguments {
     std::uint32_t x = 1, y = 1, z = 1;  ///< workgroups
 };
