@@ -43,8 +43,8 @@ usage: ./pace.sh COMMAND [ARGS]
                         sweeps at 1M instances on null, gl and vk, and the crowd scene
                         (bench/crowd.sh, bench/animation.sh); files into docs/results/,
                         each stamped with the commit and machine (docs/results/stamps.tsv)
-  results-doc [FILES]   stamp FILES (in docs/results/, written by a bench/ script) as measured
-                        now, and write docs/results.md again from docs/results/
+  results-doc [FILES]   stamp those of FILES that are in docs/results/ (a bench/ script's) as
+                        measured now, and write docs/results.md again from docs/results/
   docs                  the API reference (doxygen over the public headers) into
                         build/docs/html; warnings in build/docs/warnings.log
   help                  this text
@@ -274,15 +274,18 @@ case "$cmd" in
     echo "pace.sh: docs/results/ and docs/results.md (machine: $(machine))"
     ;;
   results-doc)
-    # The bench/ scripts that write into docs/results/ (occlusion, devices, distributed) end here:
-    # the files they name are stamped as measured now, and docs/results.md is written again.
+    # The bench/ scripts (occlusion, devices, distributed) end here with the files they wrote:
+    # those in docs/results/ are stamped as measured now and docs/results.md is written again;
+    # a run into another folder leaves the docs alone.
+    files=()
+    for f in "$@"; do
+      [ -f "$f" ] || { echo "pace.sh results-doc: no file '$f'" >&2; exit 2; }
+      [ "$(dirname "$(realpath "$f")")" = "$PWD/docs/results" ] && files+=("docs/results/$(basename "$f")")
+    done
+    [ $# -gt 0 ] && [ ${#files[@]} -eq 0 ] && exit 0
     configure_in build
     cmake --build build -j "$JOBS" --target pace-results
-    for f in "$@"; do
-      case "$f" in docs/results/*) [ -f "$f" ] || { echo "pace.sh results-doc: no file '$f'" >&2; exit 2; } ;;
-                   *) echo "pace.sh results-doc: '$f' is not in docs/results/" >&2; exit 2 ;; esac
-    done
-    [ $# -eq 0 ] || stamp_files "$@"
+    [ ${#files[@]} -eq 0 ] || stamp_files "${files[@]}"
     ./build/bin/pace-results docs/results docs/results.md
     ;;
   docs)

@@ -78,8 +78,5 @@ for r in csv.DictReader(open(sys.argv[2])):
     print(f'| {r["ranks"]} | {r["frame_ms"]} ms | {r["one_rank_ms"]} ms | {r["render_ms_per_rank"]} ms | {r["composite_ms_per_rank"]} ms | {r["pixels_different"]} |')
 PY
 
-# The docs' own figures: stamped with the commit and machine, and docs/results.md written again.
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
-if [ "$(realpath "$OUT")" = "$ROOT/docs/results" ]; then
-  (cd "$ROOT" && ./pace.sh results-doc "docs/results/$(basename "$CSV")" "docs/results/$(basename "$CROWD")")
-fi
+# Stamped with the commit and machine, and docs/results.md written again, when OUT is docs/results.
+"$(dirname "$0")/../pace.sh" results-doc "$(realpath "$CSV")" "$(realpath "$CROWD")"

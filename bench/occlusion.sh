@@ -59,6 +59,5 @@ for r in rows:
           f'{r["update_ms"]} ms | {int(r["drawn"]):,} | {int(r["occluded"]):,} | {r["image"]} |')
 PY
 
-# The docs' own figures: stamped with the commit and machine, and docs/results.md written again.
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
-if [ "$(realpath "$OUT")" = "$ROOT/docs/results" ]; then (cd "$ROOT" && ./pace.sh results-doc "docs/results/$(basename "$CSV")"); fi
+# Stamped with the commit and machine, and docs/results.md written again, when OUT is docs/results.
+"$(dirname "$0")/../pace.sh" results-doc "$(realpath "$CSV")"

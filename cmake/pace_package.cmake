@@ -6,20 +6,21 @@ include(CMakePackageConfigHelpers)
 # The libraries an application links, by their exported names (pace::NAME), each a component of
 # the package with the components it links and the dependencies it needs found: an application
 # that asks for COMPONENTS gl finds OSMesa, EGL, GLFW and glslang, not Vulkan or tinygltf.
-#   NAME:COMPONENTS IT NEEDS:WHAT paceConfig.cmake finds for it (find_dependency or pkg-config)
+#   NAME:COMPONENTS IT NEEDS:WHAT paceConfig.cmake finds for it (NAME[@ARG]: find_dependency(NAME
+#   ARG); pkg-NAME: a pkg-config module)
 set(PACE_COMPONENTS
   "base::TBB,glm,pkg-stb"
   "stream:base:"
   "device:stream:"
   "frame:device:"
   "composite:frame:"
-  "compare:base:nlohmann_json"
+  "compare:base:nlohmann_json@3"
   "window:base:pkg-glfw3"
-  "shaders:device:Threads,glslang"
-  "config:frame:nlohmann_json"
+  "shaders:device:Threads,glslang@CONFIG"
+  "config:frame:nlohmann_json@3"
   "passes:composite,config:pkg-stb"
   "assets:passes:tinyobjloader,meshoptimizer,TinyGLTF"
-  "capture:frame,config:nlohmann_json"
+  "capture:frame,config:nlohmann_json@3"
   "gl:device,shaders,window:pkg-osmesa,pkg-egl,pkg-glfw3"
   "vk:device,shaders,window:Vulkan,pkg-glfw3"
   "pace:frame,composite,passes,config,assets:")

@@ -192,7 +192,7 @@ void sweep(writer& w, const std::string& title, const std::string& command, cons
     }
     w.out << "\n";
     for (const std::string& f : used)
-        if (const std::string svg = f.substr(0, f.size() - 4) + ".svg"; w.exists(svg))
+        if (const std::string svg = f.substr(0, f.size() - 4) + ".svg"; w.has(svg))
             w.out << "![" << svg << "](results/" << svg << ")\n";
     w.out << "\n";
     w.stamp_of(used);

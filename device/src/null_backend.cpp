@@ -89,25 +89,30 @@ result<buffer_handle> null_backend::create_buffer(const buffer_desc& d) {
     }
     return buffers_.insert(std::move(r));
 }
+
 result<texture_handle> null_backend::create_texture(const texture_desc& d) { return textures_.insert(d.width); }
 result<pipeline_handle> null_backend::create_pipeline(const pipeline_desc& d) {
     if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
     return pipelines_.insert(d.format);
 }
+
 result<pipeline_handle> null_backend::create_compute_pipeline(const compute_pipeline_desc& d) {
     if (d.program.empty()) return make_error(log_code::invalid_argument, "compute pipeline '" + d.name + "': no program");
     return pipelines_.insert(vertex_format{});
 }
+
 result<vertex_format> null_backend::pipeline_vertex_format(pipeline_handle h) {
     const vertex_format* f = pipelines_.get(h);
     if (!f) return not_live(pipelines_.state(h), "pipeline_vertex_format", "pipeline", h);
     return *f;
 }
+
 result<parameter_block_handle> null_backend::create_parameter_block(const parameter_block_desc&) { return parameters_.insert(0); }
 status null_backend::create_program(const program_desc& d) {
     if (d.name.empty()) return make_error(log_code::invalid_argument, "create_program: the program has no name");
     return {};
 }
+
 result<render_target_handle> null_backend::create_render_target(const render_target_desc& d) {
     if (status s = check_attachments(d); !s) return s.err();
     const extent2d e = target_extent(d, size_);
@@ -115,6 +120,7 @@ result<render_target_handle> null_backend::create_render_target(const render_tar
     const texture_handle depth = d.has_depth ? textures_.insert(e.width) : texture_handle{};
     return targets_.insert({e.width, e.height, d.scale, color, depth});
 }
+
 extent2d null_backend::default_target_size() const { return size_; }
 status null_backend::resize(std::uint32_t width, std::uint32_t height) {
     if (width == 0 || height == 0)
@@ -125,18 +131,21 @@ status null_backend::resize(std::uint32_t width, std::uint32_t height) {
     });
     return {};
 }
+
 result<texture_handle> null_backend::target_texture(render_target_handle h) {
     const render_target_record* t = targets_.get(h);
     if (!t) return not_live(targets_.state(h), "target_texture", "render target", h);
     if (!t->color.valid()) return make_error(log_code::invalid_argument, "target_texture: the target has no colour");
     return t->color;
 }
+
 result<texture_handle> null_backend::target_depth_texture(render_target_handle h) {
     const render_target_record* t = targets_.get(h);
     if (!t) return not_live(targets_.state(h), "target_depth_texture", "render target", h);
     if (!t->depth.valid()) return make_error(log_code::invalid_argument, "target_depth_texture: the target has no depth");
     return t->depth;
 }
+
 status null_backend::destroy(buffer_handle h) { return erase(buffers_, h, "buffer"); }
 status null_backend::destroy(texture_handle h) { return erase(textures_, h, "texture"); }
 status null_backend::destroy(pipeline_handle h) { return erase(pipelines_, h, "pipeline"); }
@@ -148,6 +157,7 @@ status null_backend::destroy(render_target_handle h) {
     }
     return erase(targets_, h, "render target");
 }
+
 status null_backend::update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
     buffer_record* b = buffers_.get(h);
     if (!b) return not_live(buffers_.state(h), "update_buffer", "buffer", h);
@@ -155,12 +165,14 @@ status null_backend::update_buffer(buffer_handle h, std::uint64_t offset, std::s
     if (b->bytes && !bytes.empty()) std::copy(bytes.begin(), bytes.end(), b->bytes.get() + offset);
     return {};
 }
+
 result<std::span<std::byte>> null_backend::map_buffer(buffer_handle h) {
     buffer_record* b = buffers_.get(h);
     if (!b) return not_live(buffers_.state(h), "map_buffer", "buffer", h);
     if (b->usage != buffer_usage::mapped) return not_mapped(b->name, b->usage);
     return std::span<std::byte>(b->bytes.get(), std::size_t(b->size));
 }
+
 status null_backend::execute_part(const command_stream& part) { return run(part); }
 status null_backend::finish() { return {}; }
 result<std::vector<std::byte>> null_backend::read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
@@ -174,6 +186,7 @@ result<std::vector<std::byte>> null_backend::read_buffer(buffer_handle h, std::u
     const std::byte* from = b->bytes.get() + offset;
     return std::vector<std::byte>(from, from + *n);
 }
+
 status null_backend::read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) {
     if (into.empty()) return {};
     auto bytes = read_buffer(h, offset, into.size());
@@ -181,9 +194,11 @@ status null_backend::read_buffer_into(buffer_handle h, std::uint64_t offset, std
     std::memcpy(into.data(), bytes->data(), into.size());
     return {};
 }
+
 status null_backend::read_pixels_into(render_target_handle, image_rgba8&) {
     return make_error(log_code::unsupported, "the null backend draws nothing, so it has no pixels to read");
 }
+
 std::vector<gpu_pass_time> null_backend::gpu_times() { return {}; }  // no GPU
 backend_counters null_backend::counters() const { return counters_; }
 std::vector<named_count> null_backend::details() const { return {}; }

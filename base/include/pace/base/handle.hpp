@@ -37,7 +37,7 @@ public:
             slots_.push_back({});
         }
         slot& s = slots_[index];
-        s.generation = s.generation + 1 == 0 ? 1 : s.generation + 1;  ///< skip 0 on wrap
+        s.generation = s.generation + 1 == 0 ? 1 : s.generation + 1;  // skip 0 on wrap
         s.value = std::move(value);
         ++live_;
         return {index, s.generation};

@@ -23,11 +23,11 @@ namespace pace {
 template <class Body>
 void parallel_for(std::size_t begin, std::size_t end, const Body& body) {
 #if defined(__SANITIZE_THREAD__)
-    /// Debian's libtbb is not built with ThreadSanitizer, so TSan cannot see the ordering TBB's
-    /// scheduler gives (a task starts after its spawn, the caller goes on after every task) and
-    /// reports races that cannot happen. In a TSan build the same bodies run on plain threads,
-    /// as many as the arena would use, each taking the next index: TSan sees every edge, and a
-    /// race between two bodies is still a race between two threads.
+    // Debian's libtbb is not built with ThreadSanitizer, so TSan cannot see the ordering TBB's
+    // scheduler gives (a task starts after its spawn, the caller goes on after every task) and
+    // reports races that cannot happen. In a TSan build the same bodies run on plain threads,
+    // as many as the arena would use, each taking the next index: TSan sees every edge, and a
+    // race between two bodies is still a race between two threads.
     if (end <= begin) return;
     const std::size_t threads = std::min<std::size_t>(end - begin, std::size_t(std::max(1, tbb::this_task_arena::max_concurrency())));
     std::atomic<std::size_t> next{begin};

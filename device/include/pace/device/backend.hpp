@@ -109,7 +109,7 @@ public:
     /// free, and presenting to a window). The renderer sets it around each execute.
     void set_profiler(profiler* p) {
         profiler_ = p;
-        if (backend* w = wrapped()) w->set_profiler(p);  ///< the wrapped backend times its own phases
+        if (backend* w = wrapped()) w->set_profiler(p);  // the wrapped backend times its own phases
     }
 
 protected:

@@ -210,7 +210,7 @@ private:
     std::span<T> touched(array a) {
         bump();
         settle(a);
-        set_fresh(a, std::uint8_t(1u << current_));  ///< written here: other regions fall behind
+        set_fresh(a, std::uint8_t(1u << current_));  // written here: other regions fall behind
         return {at<T>(a, current_), size_};
     }
     template <class T>

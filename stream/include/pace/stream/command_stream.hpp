@@ -104,7 +104,7 @@ private:
             counts_.instances += c.instance_count;
             counts_.triangles += std::uint64_t(c.index_count / 3) * c.instance_count;
         }
-        /// An indirect draw's records are draws; their instances are known on the device only.
+        // An indirect draw's records are draws; their instances are known on the device only.
         if constexpr (C::type == command_type::draw_indexed_indirect) counts_.draws += c.draw_count;
     }
 
