@@ -67,8 +67,8 @@ std::vector<vk_recorder> vk_device::record_ranges(const command_stream& stream, 
             rec.stream = &stream;
             dispatch(stream, spans[r].first, spans[r].second, [&](const auto& c) {
                 ++rec.commands;
-                // The validating layer admits only the recorder's commands into a range.
-                if constexpr (range_command<std::remove_cvref_t<decltype(c)>>) rec.execute(c);
+                // The validating layer admits only commands of the in-range scopes into a range.
+                if constexpr (in_ranges(std::remove_cvref_t<decltype(c)>::scope)) rec.execute(c);
             });
             vkEndCommandBuffer(rec.cmd);
         }
@@ -401,11 +401,13 @@ struct vk_executor {
         const std::uint32_t q = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
         if (d.timestamps_) f.timed.push_back({"timestamp " + std::to_string(c.query), {q, q}});
     }
-    void execute(const set_viewport_cmd& c) { draw_level(c); }
-    void execute(const set_scissor_cmd& c) { draw_level(c); }
-    void execute(const bind_pipeline_cmd& c) { draw_level(c); }
-    void execute(const bind_vertex_buffer_cmd& c) { draw_level(c); }
-    void execute(const bind_index_buffer_cmd& c) { draw_level(c); }
+    // Draw-level commands (command_list.inc's in_pass and anywhere scopes) go through the pass's
+    // recorder; the two bindings the compute scope uses too are bound here outside passes.
+    template <class C>
+        requires(in_ranges(C::scope))
+    void execute(const C& c) {
+        draw_level(c);
+    }
     void execute(const bind_parameters_cmd& c) {
         if (fr.in_pass) return draw_level(c);
         if (const vk_parameters* p = d.parameters_.get(c.parameters)) {  // for the compute work that follows
@@ -435,8 +437,6 @@ struct vk_executor {
             ++d.vk_counts_.dispatches;
         }
     }
-    void execute(const draw_indexed_indirect_cmd& c) { draw_level(c); }
-    void execute(const draw_indexed_indirect_count_cmd& c) { draw_level(c); }
     void execute(const barrier_cmd& c) {
         const layout_use before = use_of_access(c.before), after = use_of_access(c.after);
         VkMemoryBarrier2 mb{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
@@ -472,10 +472,6 @@ struct vk_executor {
         if (const vk_buffer* b = d.buffers_.get(c.buffer))
             vkCmdFillBuffer(cmd, b->buffer, c.offset, c.size ? c.size : VK_WHOLE_SIZE, c.value);
     }
-    void execute(const bind_instances_cmd& c) { draw_level(c); }
-    void execute(const draw_indexed_cmd& c) { draw_level(c); }
-    void execute(const debug_group_begin_cmd& c) { draw_level(c); }
-    void execute(const debug_group_end_cmd& c) { draw_level(c); }
 };
 static_assert(command_executor<vk_executor>, "the walker handles every command of command_list.inc");
 

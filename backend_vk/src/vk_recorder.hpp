@@ -168,8 +168,12 @@ struct vk_recorder {
     void execute(const begin_range_cmd&) {}
 };
 
-// The commands a draw range may hold: those the recorder records.
 template <class C>
-concept range_command = requires(vk_recorder& r, const C& c) { r.execute(c); };
+concept recordable = requires(vk_recorder& r, const C& c) { r.execute(c); };
+// The recorder records every command a draw range may hold (command_list.inc's scope column).
+#define PACE_RECORDS_IN_RANGES(name, scope) \
+    static_assert(!in_ranges(command_scope::scope) || recordable<name##_cmd>, #name " may lie in a draw range: vk_recorder records it");
+PACE_COMMAND_LIST(PACE_RECORDS_IN_RANGES)
+#undef PACE_RECORDS_IN_RANGES
 
 }  // namespace pace::vk

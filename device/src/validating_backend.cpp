@@ -408,14 +408,32 @@ struct validating_backend::checker {
         if (first.ok()) first = s;
         return false;
     }
-    bool in_pass(command_type t) {
-        if (f.in_pass) return true;
-        return fail(log_code::validate_command_outside_pass, std::string(to_string(t)) + " outside a pass");
-    }
-    bool outside_range(command_type t) {
-        if (!f.in_range) return true;
-        return fail(log_code::validate_command_inside_range,
-                    std::string(to_string(t)) + " inside a draw range: a range holds viewport, scissor, binds and draws only");
+    // Where the command may appear: command_list.inc's scope column, checked before the
+    // command's own check.
+    template <class C>
+    bool in_scope(const C&) {
+        const std::string name(to_string(C::type));
+        switch (C::scope) {
+            case command_scope::opens_pass:
+                if (!f.in_pass) return true;
+                return fail(log_code::validate_pass_inside_pass, name + " inside a pass; end the open pass first");
+            case command_scope::closes_pass:
+                if (f.in_pass) return true;
+                return fail(log_code::validate_end_pass_outside_pass, name + " outside a pass");
+            case command_scope::between_passes:
+                if (!f.in_pass) return true;
+                return fail(log_code::validate_command_inside_pass,
+                            name + " inside a pass: compute work, copies, barriers and updates go between passes");
+            case command_scope::in_pass:
+                if (f.in_pass) return true;
+                return fail(log_code::validate_command_outside_pass, name + " outside a pass");
+            case command_scope::outside_ranges:
+                if (!f.in_range) return true;
+                return fail(log_code::validate_command_inside_range,
+                            name + " inside a draw range: a range holds viewport, scissor, binds and draws only");
+            case command_scope::anywhere: return true;
+        }
+        return true;
     }
     bool rect(log_code code, const char* what, std::int32_t x, std::int32_t y, std::int32_t w, std::int32_t h, bool empty_ok) {
         const std::int64_t x1 = std::int64_t(x) + w, y1 = std::int64_t(y) + h;
@@ -436,7 +454,6 @@ struct validating_backend::checker {
     }
 
     bool check(const begin_pass_cmd& c) {
-        if (f.in_pass) return fail(log_code::validate_pass_inside_pass, "begin_pass inside a pass; end the open pass first");
         std::uint32_t w = v.limits_.default_width, h = v.limits_.default_height;
         if (c.target.valid()) {
             if (!live(v.targets_, c.target, "begin_pass", "render target")) return false;
@@ -449,7 +466,6 @@ struct validating_backend::checker {
         return true;
     }
     bool check(const end_pass_cmd&) {
-        if (!f.in_pass) return fail(log_code::validate_end_pass_outside_pass, "end_pass outside a pass");
         if (f.groups != f.groups_at_pass) {
             fail(log_code::validate_debug_group_unbalanced, "end_pass with " + std::to_string(f.groups - f.groups_at_pass) +
                                                                 " debug group(s) of the pass still open; they are closed here");
@@ -459,13 +475,12 @@ struct validating_backend::checker {
         return true;
     }
     bool check(const set_viewport_cmd& c) {
-        return in_pass(c.type) && rect(log_code::validate_viewport, "viewport", c.x, c.y, c.width, c.height, false);
+        return rect(log_code::validate_viewport, "viewport", c.x, c.y, c.width, c.height, false);
     }
     bool check(const set_scissor_cmd& c) {
-        return in_pass(c.type) && (!c.enabled || rect(log_code::validate_scissor, "scissor", c.x, c.y, c.width, c.height, true));
+        return !c.enabled || rect(log_code::validate_scissor, "scissor", c.x, c.y, c.width, c.height, true);
     }
     bool check(const bind_pipeline_cmd& c) {
-        if (!in_pass(c.type)) return false;
         f.pipeline = live(v.pipelines_, c.pipeline, "bind_pipeline", "pipeline");
         f.program = f.pipeline ? v.pipelines_.get(c.pipeline) : nullptr;
         if (f.program && f.program->compute) {
@@ -477,7 +492,6 @@ struct validating_backend::checker {
         return f.pipeline;
     }
     bool check(const bind_vertex_buffer_cmd& c) {
-        if (!in_pass(c.type)) return false;
         if (c.stream >= vertex_format::max_streams)
             return fail(log_code::validate_vertex_stream, "bind_vertex_buffer: stream " + std::to_string(c.stream) +
                                                               "; streams are 0 to " + std::to_string(vertex_format::max_streams - 1));
@@ -485,7 +499,6 @@ struct validating_backend::checker {
         return b && offset_in(*b, c.offset, "bind_vertex_buffer");
     }
     bool check(const bind_index_buffer_cmd& c) {
-        if (!in_pass(c.type)) return false;
         f.index = nullptr;
         if (c.format != std::uint32_t(index_type::u16) && c.format != std::uint32_t(index_type::u32))
             return fail(log_code::validate_index_format, "bind_index_buffer: format " + std::to_string(c.format) +
@@ -525,7 +538,6 @@ struct validating_backend::checker {
         return true;
     }
     bool check(const bind_instances_cmd& c) {
-        if (!in_pass(c.type)) return false;
         f.instances = nullptr;
         const buffer_info* b = buffer(c.buffer, "bind_instances");
         if (!b || !offset_in(*b, c.offset, "bind_instances")) return false;
@@ -535,14 +547,12 @@ struct validating_backend::checker {
     }
     // Outside a pass, for the compute work that follows; a pass sets its own.
     bool check(const set_pass_constants_cmd& c) {
-        if (!outside_range(c.type)) return false;
         if (c.data.size == sizeof(pass_constants)) return true;
         return fail(log_code::validate_pass_constants_size, "set_pass_constants: " + std::to_string(c.data.size) +
                                                                 " bytes; the pass constants are " +
                                                                 std::to_string(sizeof(pass_constants)));
     }
     bool check(const update_buffer_cmd& c) {
-        if (!outside_range(c.type)) return false;
         const buffer_info* b = buffer(c.buffer, "update_buffer");
         if (!b) return false;
         if (status s = check_update(b->name, b->size, c.offset, c.data.size); !s) {
@@ -591,14 +601,9 @@ struct validating_backend::checker {
         }
         return fail(log_code::validate_debug_group_unbalanced, "debug_group_end with no group of its own open");
     }
-    bool check(const timestamp_cmd& c) { return outside_range(c.type); }
+    bool check(const timestamp_cmd&) { return true; }
 
     // --- GPU work -----------------------------------------------------------------------------
-    bool outside_pass(command_type t) {
-        if (!f.in_pass) return true;
-        return fail(log_code::validate_command_inside_pass,
-                    std::string(to_string(t)) + " inside a pass: compute work and barriers go between passes");
-    }
     // A live storage buffer, or the error naming `where` and its kind.
     const buffer_info* storage(buffer_handle h, const char* where) {
         const buffer_info* b = buffer(h, where);
@@ -618,7 +623,6 @@ struct validating_backend::checker {
                                                            b.name + "' (" + std::to_string(b.size) + " bytes)");
     }
     bool check(const bind_compute_pipeline_cmd& c) {
-        if (!outside_pass(c.type)) return false;
         f.compute = nullptr;
         if (!live(v.pipelines_, c.pipeline, "bind_compute_pipeline", "pipeline")) return false;
         const pipeline_info* p = v.pipelines_.get(c.pipeline);
@@ -646,7 +650,6 @@ struct validating_backend::checker {
         return true;
     }
     bool dispatchable(command_type t) {
-        if (!outside_pass(t)) return false;
         if (f.compute) return true;
         return fail(log_code::validate_dispatch, std::string(to_string(t)) + " with no compute pipeline bound");
     }
@@ -664,7 +667,6 @@ struct validating_backend::checker {
     }
     // What every indexed draw needs bound; `where` names the draw command.
     bool drawable(command_type t) {
-        if (!in_pass(t)) return false;
         const std::string where(to_string(t));
         if (!f.pipeline) return fail(log_code::validate_draw_without_pipeline, where + " with no pipeline bound");
         if (!parameters_fit(t)) return false;
@@ -698,7 +700,6 @@ struct validating_backend::checker {
         return n && records_in(*n, c.count_offset, 4, "draw_indexed_indirect_count", "its draw count");
     }
     bool check(const barrier_cmd& c) {
-        if (!outside_pass(c.type)) return false;
         if (c.before == 0 || c.after == 0 || (c.before & ~access::all) || (c.after & ~access::all))
             return fail(log_code::validate_barrier, "barrier from " + access::to_string(c.before) + " to " +
                                                         access::to_string(c.after) +
@@ -706,7 +707,6 @@ struct validating_backend::checker {
         return true;
     }
     bool check(const copy_buffer_cmd& c) {
-        if (!outside_pass(c.type)) return false;
         const buffer_info* from = buffer(c.source, "copy_buffer");
         const buffer_info* to = from ? buffer(c.destination, "copy_buffer") : nullptr;
         if (!from || !to) return false;
@@ -723,7 +723,6 @@ struct validating_backend::checker {
                records_in(*to, c.destination_offset, c.size, "copy_buffer", "the bytes written");
     }
     bool check(const copy_depth_cmd& c) {
-        if (!outside_pass(c.type)) return false;
         // The default target: depth32f, one sample, the limits' size.
         target_info t{v.limits_.default_width, v.limits_.default_height, 0.0f, true, true, {}, {}, 1, texture_format::depth32f};
         if (c.target.valid()) {
@@ -740,7 +739,7 @@ struct validating_backend::checker {
         return b && records_in(*b, c.offset, std::uint64_t(t.width) * t.height * 4, "copy_depth", "the depth copied");
     }
     bool check(const update_parameters_cmd& c) {
-        if (!outside_pass(c.type) || !live(v.parameters_, c.parameters, "update_parameters", "parameter block")) return false;
+        if (!live(v.parameters_, c.parameters, "update_parameters", "parameter block")) return false;
         const parameters_info& p = *v.parameters_.get(c.parameters);
         if (c.data.size > 0 && c.data.size <= p.constants_size) return true;
         return fail(log_code::validate_parameters_mismatch, "update_parameters: " + std::to_string(c.data.size) +
@@ -748,7 +747,7 @@ struct validating_backend::checker {
                                                                 std::to_string(p.constants_size));
     }
     bool check(const update_texture_cmd& c) {
-        if (!outside_pass(c.type) || !live(v.textures_, c.texture, "update_texture", "texture")) return false;
+        if (!live(v.textures_, c.texture, "update_texture", "texture")) return false;
         const texture_info& t = *v.textures_.get(c.texture);
         if (t.owned_by_target)
             return fail(log_code::validate_target_texture_owned,
@@ -768,7 +767,6 @@ struct validating_backend::checker {
                                                          ", which needs " + std::to_string(bytes));
     }
     bool check(const fill_buffer_cmd& c) {
-        if (!outside_pass(c.type)) return false;
         const buffer_info* b = storage(c.buffer, "fill_buffer");
         if (!b) return false;
         const std::uint64_t size = c.size ? c.size : (c.offset <= b->size ? b->size - c.offset : 0);
@@ -777,8 +775,7 @@ struct validating_backend::checker {
                                                               b->name + "' is not a multiple of 4");
         return records_in(*b, c.offset, size, "fill_buffer", "the bytes filled");
     }
-    bool check(const begin_range_cmd& c) {
-        if (!in_pass(c.type)) return false;
+    bool check(const begin_range_cmd&) {
         // A range binds everything it draws with.
         f.in_range = true;
         f.pipeline = false;
@@ -791,7 +788,7 @@ status validating_backend::run(const command_stream& stream, bool ends_frame) {
     checker ck{*this, stream, frame_, {}};
     bool copying = false;  // the first mistake starts a copy of the valid commands
     dispatch(stream, [&](const auto& c, std::size_t here, std::size_t next) {
-        if (ck.check(c)) {
+        if (ck.in_scope(c) && ck.check(c)) {
             if (copying) valid_.append(stream, here, next);
             return;
         }

@@ -178,7 +178,7 @@ result<command_stream> parse_text(std::string_view text) {
         const std::string_view name = tokens.front();
         const std::span<const std::string_view> fields = std::span(tokens).subspan(1);
         std::string problem = "unknown command '" + std::string(name) + "'";
-#define PACE_PARSE_CASE(cmd)                                                       \
+#define PACE_PARSE_CASE(cmd, scope)                                                      \
     if (name == #cmd) {                                                            \
         cmd##_cmd c;                                                               \
         field_parser p{fields, out, 0, {}};                                             \

@@ -37,7 +37,7 @@ constexpr std::uint32_t record_size() {
 
 std::uint32_t expected_size(command_type t) {
     switch (t) {
-#define PACE_SIZE_CASE(name) \
+#define PACE_SIZE_CASE(name, scope) \
     case command_type::name: return record_size<name##_cmd>();
         PACE_COMMAND_LIST(PACE_SIZE_CASE)
 #undef PACE_SIZE_CASE
@@ -150,7 +150,7 @@ result<command_stream> command_stream::from_arenas(std::vector<std::byte> comman
 
 std::string_view to_string(command_type type) {
     switch (type) {
-#define PACE_COMMAND_NAME(name) \
+#define PACE_COMMAND_NAME(name, scope) \
     case command_type::name: return #name;
         PACE_COMMAND_LIST(PACE_COMMAND_NAME)
 #undef PACE_COMMAND_NAME

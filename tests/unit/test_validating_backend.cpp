@@ -94,6 +94,43 @@ TEST(validating_backend, commands_outside_a_pass_or_inside_a_range_are_refused) 
                                log_code::validate_command_inside_range}));
 }
 
+// Every command of command_list.inc, placed where its scope column forbids it, gets that scope's
+// code before any check of its fields (a default-filled command is enough).
+TEST(validating_backend, every_command_is_refused_outside_its_scope) {
+    validated v;
+    int placed = 0;
+    auto misplace = [&]<class C>(const C& c) {
+        command_stream s;
+        log_code expected{};
+        switch (C::scope) {
+            case command_scope::in_pass:
+                s.push(c);
+                expected = log_code::validate_command_outside_pass;
+                break;
+            case command_scope::between_passes:
+                s.begin_pass({});
+                s.push(c);
+                s.end_pass({});
+                expected = log_code::validate_command_inside_pass;
+                break;
+            case command_scope::outside_ranges:
+                s.begin_pass({});
+                s.begin_range({});
+                s.push(c);
+                s.end_pass({});
+                expected = log_code::validate_command_inside_range;
+                break;
+            default: return;  // the pass brackets have their test above; `anywhere` is refused nowhere
+        }
+        EXPECT_EQ(v.run(s), codes{expected}) << to_string(C::type);
+        ++placed;
+    };
+#define PACE_MISPLACE(name, scope) misplace(name##_cmd{});
+    PACE_COMMAND_LIST(PACE_MISPLACE)
+#undef PACE_MISPLACE
+    EXPECT_EQ(placed, 22);
+}
+
 TEST(validating_backend, viewports_and_scissors_lie_inside_the_target) {
     validated v;
     command_stream s;

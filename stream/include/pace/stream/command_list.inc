@@ -1,7 +1,9 @@
 // The backend command list: the one place a command is defined. Each PACE_FIELDS_<name>(F)
-// expands F(type, field) per field; PACE_COMMAND_LIST(X) names every command in order.
-// Everything else (structs, recorder, dispatcher, null backend, text dump and parse, hashing)
-// is generated from these lines, so adding a command is one edit here plus its backend handlers.
+// expands F(type, field) per field; PACE_COMMAND_LIST(X) names every command in order with the
+// scope it may appear in (commands.hpp's command_scope).
+// Everything else (structs, recorder, dispatcher, null backend, text dump and parse, hashing,
+// the validating layer's scope checks, the Vulkan backend's routing of draw-level commands) is
+// generated from these lines, so adding a command is one edit here plus its backend handlers.
 //
 // Field types: std::uint32_t, std::int32_t, std::uint64_t, float, glm::vec4, the handle types,
 // and blob (bytes in the stream's data arena: labels, uploaded instance data).
@@ -73,32 +75,32 @@
     F(texture_handle, texture) F(std::uint32_t, x) F(std::uint32_t, y) F(std::uint32_t, width) \
     F(std::uint32_t, height) F(blob, data)
 
-#define PACE_COMMAND_LIST(X) \
-    X(begin_pass)            \
-    X(end_pass)              \
-    X(set_viewport)          \
-    X(set_scissor)           \
-    X(bind_pipeline)         \
-    X(bind_vertex_buffer)    \
-    X(bind_index_buffer)     \
-    X(bind_parameters)       \
-    X(bind_instances)        \
-    X(set_pass_constants)    \
-    X(update_buffer)         \
-    X(draw_indexed)          \
-    X(debug_group_begin)     \
-    X(debug_group_end)       \
-    X(timestamp)             \
-    X(begin_range)           \
-    X(bind_compute_pipeline) \
-    X(bind_storage)          \
-    X(dispatch)              \
-    X(dispatch_indirect)     \
-    X(draw_indexed_indirect) \
-    X(draw_indexed_indirect_count) \
-    X(barrier)               \
-    X(fill_buffer)           \
-    X(copy_buffer)           \
-    X(copy_depth)            \
-    X(update_parameters)     \
-    X(update_texture)
+#define PACE_COMMAND_LIST(X)                  \
+    X(begin_pass, opens_pass)                 \
+    X(end_pass, closes_pass)                  \
+    X(set_viewport, in_pass)                  \
+    X(set_scissor, in_pass)                   \
+    X(bind_pipeline, in_pass)                 \
+    X(bind_vertex_buffer, in_pass)            \
+    X(bind_index_buffer, in_pass)             \
+    X(bind_parameters, anywhere)              \
+    X(bind_instances, in_pass)                \
+    X(set_pass_constants, outside_ranges)     \
+    X(update_buffer, outside_ranges)          \
+    X(draw_indexed, in_pass)                  \
+    X(debug_group_begin, anywhere)            \
+    X(debug_group_end, anywhere)              \
+    X(timestamp, outside_ranges)              \
+    X(begin_range, in_pass)                   \
+    X(bind_compute_pipeline, between_passes)  \
+    X(bind_storage, anywhere)                 \
+    X(dispatch, between_passes)               \
+    X(dispatch_indirect, between_passes)      \
+    X(draw_indexed_indirect, in_pass)         \
+    X(draw_indexed_indirect_count, in_pass)   \
+    X(barrier, between_passes)                \
+    X(fill_buffer, between_passes)            \
+    X(copy_buffer, between_passes)            \
+    X(copy_depth, between_passes)             \
+    X(update_parameters, between_passes)      \
+    X(update_texture, between_passes)

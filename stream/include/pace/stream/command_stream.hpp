@@ -41,7 +41,7 @@ public:
     static constexpr std::size_t alignment = 8;
 
     /// The recorder: one function per command, generated from command_list.inc.
-#define PACE_RECORD_FN(name) \
+#define PACE_RECORD_FN(name, scope) \
     void name(const name##_cmd& c) { push(c); }
     PACE_COMMAND_LIST(PACE_RECORD_FN)
 #undef PACE_RECORD_FN
@@ -125,7 +125,7 @@ void dispatch(const command_stream& stream, std::size_t from, std::size_t to, H&
         std::memcpy(&hd, arena.data() + at, sizeof hd);
         const std::byte* payload = arena.data() + at + sizeof hd;
         switch (hd.type) {
-#define PACE_DISPATCH_CASE(name)                        \
+#define PACE_DISPATCH_CASE(name, scope)                       \
     case command_type::name: {                          \
         name##_cmd c;                                   \
         std::memcpy(&c, payload, sizeof c);             \
@@ -152,7 +152,7 @@ void dispatch(const command_stream& stream, H&& h) {
 /// A command executor: one execute(const X_cmd&) member for each command of command_list.inc.
 /// Backends run their streams through execute_commands, so a command added to the list that a
 /// backend does not handle fails to compile there instead of being skipped.
-#define PACE_EXECUTOR_REQUIRES(name) &&requires(E & e, const name##_cmd& c) { e.execute(c); }
+#define PACE_EXECUTOR_REQUIRES(name, scope) &&requires(E & e, const name##_cmd& c) { e.execute(c); }
 template <class E>
 concept command_executor = true PACE_COMMAND_LIST(PACE_EXECUTOR_REQUIRES);
 #undef PACE_EXECUTOR_REQUIRES
