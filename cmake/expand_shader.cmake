@@ -1,8 +1,11 @@
-# cmake -DIN=<shader> -DOUT=<expanded shader> -DLAYOUT=<instance_layout.h> -P expand_shader.cmake
-# Splices shaders/pace.glsl in place of `#include "pace.glsl"`, and the instance layout (the
-# C header device/include/pace/device/instance_layout.h, shared with C++) in place of its include there,
-# with #line directives so that compiler messages give the line in the original file (source
-# string 0), in pace.glsl (1) or in instance_layout.h (2).
+# cmake -DIN=<shader> -DOUT=<expanded shader> -DLAYOUT=<instance_layout.h> -DARRAYS=<instance_arrays.h>
+#       -DCULL_LAYOUT=<gpu_cull_layout.h> -P expand_shader.cmake
+# Splices shaders/pace.glsl in place of `#include "pace.glsl"`, the instance layout (the C header
+# device/include/pace/device/instance_layout.h, shared with C++) in place of its include there,
+# and the GPU culling's headers shared with C++ (frame/include/pace/frame/instance_arrays.h,
+# frame/src/gpu_cull_layout.h) in place of theirs in the shader, with #line directives so that
+# compiler messages give the line in the original file (source string 0), in pace.glsl (1),
+# instance_layout.h (2), instance_arrays.h (3) or gpu_cull_layout.h (4).
 
 # Replaces the first `#include "<name>"` line of `text` by `content` (source string `id`), then
 # resumes the including file's numbering (source string `parent`). Sets `out` in the caller.
@@ -34,4 +37,8 @@ if(COMMON)
   return()
 endif()
 splice("${text}" "pace.glsl" "${common}" 1 0 text)
+file(READ ${ARRAYS} arrays)
+splice("${text}" "instance_arrays.h" "${arrays}" 3 0 text)
+file(READ ${CULL_LAYOUT} cull_layout)
+splice("${text}" "gpu_cull_layout.h" "${cull_layout}" 4 0 text)
 file(WRITE ${OUT} "${text}")

@@ -16,14 +16,17 @@ set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.fra
                       gpu_cull.comp gpu_sort.comp gpu_depth_pyramid.comp)
 set(expanded_dir ${CMAKE_CURRENT_BINARY_DIR}/expanded)
 set(layout ${PROJECT_SOURCE_DIR}/device/include/pace/device/instance_layout.h)
+set(arrays ${PROJECT_SOURCE_DIR}/frame/include/pace/frame/instance_arrays.h)
+set(cull_layout ${PROJECT_SOURCE_DIR}/frame/src/gpu_cull_layout.h)
 set(expanded)
 set(stamps)
 foreach(name ${PACE_SHADER_FILES})
   set(src ${CMAKE_CURRENT_SOURCE_DIR}/${name})
   set(out ${expanded_dir}/${name})
   add_custom_command(OUTPUT ${out}
-    COMMAND ${CMAKE_COMMAND} -DIN=${src} -DOUT=${out} -DLAYOUT=${layout} -P ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
-    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/pace.glsl ${layout} ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
+    COMMAND ${CMAKE_COMMAND} -DIN=${src} -DOUT=${out} -DLAYOUT=${layout} -DARRAYS=${arrays} -DCULL_LAYOUT=${cull_layout}
+            -P ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
+    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/pace.glsl ${layout} ${arrays} ${cull_layout} ${PROJECT_SOURCE_DIR}/cmake/expand_shader.cmake
     COMMENT "Expanding shader ${name}" VERBATIM)
   add_custom_command(OUTPUT ${out}.gl.ok
     COMMAND ${GLSLANG_VALIDATOR} ${out}

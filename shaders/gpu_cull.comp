@@ -8,7 +8,7 @@
 //   (the sort: by key, ties in index order, so by group, depth and index: the CPU's draw order)
 //   3 arguments: one workgroup writes each job's indirect draw from its group's range;
 //   4 gather: each sorted instance's record, built from the set's arrays.
-// With occlusion culling (flags 4) a frame culls in two phases around the pass's depth pyramid
+// With occlusion culling (PACE_CULL_FLAG_OCCLUSION) a frame culls in two phases around the pass's depth pyramid
 // (gpu_depth_pyramid.comp): classify keeps only the instances visible in the previous frame
 // (compact takes those, and the pass draws them: the early draws); then
 //   5 occlusion: every instance in the frustum tested by its bounds against the pyramid of what the
@@ -24,27 +24,15 @@
 // is computed in the same order with no fused operations (precise), so both keep, order and
 // build the same instances.
 #include "pace.glsl"
+#include "instance_arrays.h"
+#include "gpu_cull_layout.h"
 layout(local_size_x = 64) in;
 
-#define NO_GROUP 0xffffffu
-
 PACE_STORAGE(0) readonly buffer stage_block { uint stage; } stage_;
+// The parameters (gpu_cull_layout.h), then the tables.
 PACE_STORAGE(1) readonly buffer cull_params {
-    vec4 planes[6];         // normal, d: inside where dot(normal, c) + d >= -r
-    vec4 eye;               // the camera's position
-    vec4 bounds;            // the model's sphere: centre, radius
-    vec4 lod;               // pixels per unit of radius (x), perspective (y), hysteresis (z), 1 / far (w)
-    vec4 thresholds[2];     // min_pixels of the levels
-    uint count, groups, variants, levels;
-    uint draws, flags, capacity, pad0;  // flags: 1 LOD on, 2 show levels, 4 occlusion, 8 a list; capacity: the scratch's
-    // Word offsets into the state; for a list: its records at positions_at, its spheres' x (y, z
-    // and r count words on) at rotations_at, its transforms' groups at scales_at.
-    uint positions_at, rotations_at, scales_at, tints_at;
-    uint variants_at, animations_at, group_of_at, draw_table_at;  // ... and into tables
-    uint level_colors[8];
-    mat4 view_projection;   // the pass's camera: the occlusion test projects the bounds with it
-    uvec4 pyramid[16];      // the depth pyramid's levels: word offset, width, height; .w of [0]: levels
-    uint tables[];  // group_of[level * variants + variant]; per draw: group, index count, first index, base vertex
+    PACE_CULL_PARAMS_FIELDS
+    uint tables[];
 } params;
 PACE_STORAGE(2) readonly buffer set_state { uint words[]; } state;
 // Per instance (capacity words each): its group this frame << 8 | the level it drew last (0xff:
@@ -54,27 +42,22 @@ PACE_STORAGE(2) readonly buffer set_state { uint words[]; } state;
 PACE_STORAGE(3) buffer cull_scratch { uint words[]; } scratch;
 // The kept instances' keys, then (capacity words on) their indices: sorted in place.
 PACE_STORAGE(4) buffer sort_pairs { uint words[]; } sorted;
-// Counters (per level, culled, occluded), then at word 64 what the sort reads and writes
-// (gpu_sort.comp), then the draws' arguments.
+// The counters, the sort's totals and the draws' arguments, each where gpu_cull_layout.h puts it.
 struct draw_record { uint index_count, instance_count, first_index; int base_vertex; uint first_instance; };
 PACE_STORAGE(5) buffer cull_totals {
-    uint level_counts[8];
-    uint culled;
-    uint occluded;  // in the frustum, hidden, not drawn
-    uint pad[54];
-    uint count, values_at, workgroups, pad1;  // the kept instances, where indices start, workgroups run
-    uint first[257];                     // after the sort: the first instance of each group
-    uint sums[256];                      // the sort's digit totals
-    uint pad2[59];
-    draw_record draws[];                 // at byte 2560: each job's indirect draw
+    PACE_CULL_COUNTER_FIELDS
+    uint to_sort_totals[PACE_CULL_SORT_AT / 4u - PACE_CULL_COUNTER_WORDS];
+    PACE_SORT_TOTALS_FIELDS
+    uint to_draws[(PACE_CULL_DRAWS_AT - PACE_CULL_SORT_AT) / 4u - PACE_SORT_TOTALS_WORDS];
+    draw_record draws[];  // each job's indirect draw
 } totals;
-struct instance_record { vec4 rows[3]; uint tint, clips; float start, speed; };
-PACE_STORAGE(7) writeonly buffer instance_records { instance_record records[]; } out_;
+// The records drawn, PACE_INSTANCE_STRIDE bytes each, laid out as instance_layout.h says.
+PACE_STORAGE(7) writeonly buffer instance_records { uint words[]; } out_;
 // The depth pyramid: level 0 the pass's depth (copy_depth), each level above the farthest of the
 // 2x2 texels below it (clipped at odd edges), so a texel holds the farthest depth of the pixels it covers.
 PACE_STORAGE(6) readonly buffer depth_pyramid { float depths[]; } pyramid;
 
-shared uint level_counts[8];
+shared uint level_counts[PACE_CULL_MAX_LEVELS];
 shared uint kept;
 shared uint culled;
 shared uint occluded_count;
@@ -83,11 +66,11 @@ shared uint lane_sums[64];
 
 float word_float(uint at) { return uintBitsToFloat(state.words[at]); }
 vec3 position_of(uint i) {
-    const uint at = params.positions_at + 3u * i;
+    const uint at = params.position_at + 3u * i;
     return vec3(word_float(at), word_float(at + 1u), word_float(at + 2u));
 }
 vec4 rotation_of(uint i) {  // x, y, z, w (glm's order)
-    const uint at = params.rotations_at + 4u * i;
+    const uint at = params.rotation_at + 4u * i;
     return vec4(word_float(at), word_float(at + 1u), word_float(at + 2u), word_float(at + 3u));
 }
 float threshold(uint level) { return params.thresholds[level / 4u][level % 4u]; }
@@ -142,16 +125,16 @@ uint quantize_depth(float x) {
     return s >= 32u ? hi >> (s - 32u) : (lo >> s) | (hi << (32u - s));
 }
 
-bool from_list() { return (params.flags & 8u) != 0u; }
+bool from_list() { return (params.flags & PACE_CULL_FLAG_LIST) != 0u; }
 
 // render_queue's sphere of instance i: p + q * (centre * s), radius * s (glm's quaternion
 // rotation); a list's transform's, as the list holds it.
 vec4 sphere_of(uint i) {
     if (from_list()) {
-        const uint at = params.rotations_at + i, n = params.count;
+        const uint at = params.list_spheres_at + i, n = params.count;
         return vec4(word_float(at), word_float(at + n), word_float(at + 2u * n), word_float(at + 3u * n));
     }
-    const float s = uintBitsToFloat(state.words[params.scales_at + i]);
+    const float s = uintBitsToFloat(state.words[params.scale_at + i]);
     const vec4 q = rotation_of(i);
     precise vec3 v = params.bounds.xyz * s;
     precise vec3 uv = cross_of(q.xyz, v);
@@ -163,11 +146,11 @@ vec4 sphere_of(uint i) {
 
 uint workgroup_count_at(uint w) { return 2u * params.capacity + w; }
 uint visibility_at(uint i) { return 2u * params.capacity + (params.capacity + 63u) / 64u + i; }
-bool occlusion() { return (params.flags & 4u) != 0u; }
+bool occlusion() { return (params.flags & PACE_CULL_FLAG_OCCLUSION) != 0u; }
 
 void classify() {
     const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
-    if (l < 8u) level_counts[l] = 0u;
+    if (l < PACE_CULL_MAX_LEVELS) level_counts[l] = 0u;
     if (l == 0u) kept = 0u, culled = 0u;
     barrier();
     if (i < params.count) {
@@ -180,21 +163,21 @@ void classify() {
             precise float d = params.planes[k].x * c.x + params.planes[k].y * c.y + params.planes[k].z * c.z + params.planes[k].w;
             inside = inside && d >= -r;
         }
-        uint word = NO_GROUP << 8 | previous;
+        uint word = PACE_CULL_NO_GROUP << 8 | previous;
         if (inside) {
             precise vec3 e = c - params.eye.xyz;
             precise float distance = sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
             precise float depth = distance * params.lod.w;
             uint level = 0u;
-            if ((params.flags & 1u) != 0u) {
+            if ((params.flags & PACE_CULL_FLAG_LOD) != 0u) {
                 precise float pixels = r * params.lod.x / (params.lod.y > 0.5 ? max(distance, 1e-6) : 1.0);
                 level = select_level(pixels, previous);
             }
             uint g;
             if (from_list()) {
-                g = state.words[params.scales_at + i];
+                g = state.words[params.list_groups_at + i];
             } else {
-                const uint variant = min((state.words[params.variants_at + i / 4u] >> (8u * (i % 4u))) & 0xffu,
+                const uint variant = min((state.words[params.variant_at + i / 4u] >> (8u * (i % 4u))) & 0xffu,
                                          params.variants - 1u);
                 g = params.tables[params.group_of_at + level * params.variants + variant];
             }
@@ -216,7 +199,7 @@ void classify() {
     }
     barrier();
     if (l == 0u) scratch.words[workgroup_count_at(w)] = kept;
-    if (l < 8u && level_counts[l] != 0u) atomicAdd(totals.level_counts[l], level_counts[l]);
+    if (l < PACE_CULL_MAX_LEVELS && level_counts[l] != 0u) atomicAdd(totals.level_counts[l], level_counts[l]);
     if (l == 0u && culled != 0u) atomicAdd(totals.culled, culled);
 }
 
@@ -245,7 +228,7 @@ void scan() {
 // The kept instances: in the frustum; with occlusion culling, those with visibility bit `drawn`.
 void compact(uint drawn) {
     const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
-    bool keep = i < params.count && (scratch.words[i] >> 8) != NO_GROUP;
+    bool keep = i < params.count && (scratch.words[i] >> 8) != PACE_CULL_NO_GROUP;
     if (keep && occlusion()) keep = (scratch.words[visibility_at(i)] & drawn) != 0u;
     kept_before[l] = keep ? 1u : 0u;
     barrier();
@@ -265,14 +248,25 @@ void write_arguments() {
     }
 }
 
-// pack_clips: clip, blend clip, the blend rounded values_at away from zero to unorm8.
+// pack_clips: clip, blend clip, the blend rounded half away from zero to unorm8.
 uint clips_of(uint i) {
-    const uint at = params.animations_at + 4u * i;
+    const uint at = params.animation_at + 4u * i;
     const uint clips = state.words[at];
     precise float blend = clamp(uintBitsToFloat(state.words[at + 1u]), 0.0, 1.0) * 255.0;
     uint b = uint(blend);
     if (blend - float(b) >= 0.5) ++b;
     return (clips & 0xfffu) | ((clips >> 16) & 0xfffu) << 12 | b << 24;
+}
+
+// Record k's words, as instance_layout.h lays them out.
+void write_record(uint k, vec4 rows[3], uint tint, uint clips, float start, float speed) {
+    const uint at = k * (PACE_INSTANCE_STRIDE / 4u);
+    for (uint r = 0u; r < 3u; ++r)
+        for (uint c = 0u; c < 4u; ++c) out_.words[at + PACE_INSTANCE_ROWS_OFFSET / 4u + 4u * r + c] = floatBitsToUint(rows[r][c]);
+    out_.words[at + PACE_INSTANCE_TINT_OFFSET / 4u] = tint;
+    out_.words[at + PACE_INSTANCE_CLIPS_OFFSET / 4u] = clips;
+    out_.words[at + PACE_INSTANCE_TIME_OFFSET / 4u] = floatBitsToUint(start);
+    out_.words[at + PACE_INSTANCE_TIME_OFFSET / 4u + 1u] = floatBitsToUint(speed);
 }
 
 void gather() {
@@ -281,16 +275,13 @@ void gather() {
     const uint i = sorted.words[params.capacity + k];
     const uint word = scratch.words[i];
     if (from_list()) {  // the list's record as it is
-        const uint at = params.positions_at + 16u * i;
-        out_.records[k] = instance_record(vec4[3](vec4(word_float(at), word_float(at + 1u), word_float(at + 2u), word_float(at + 3u)),
-                                                   vec4(word_float(at + 4u), word_float(at + 5u), word_float(at + 6u), word_float(at + 7u)),
-                                                   vec4(word_float(at + 8u), word_float(at + 9u), word_float(at + 10u), word_float(at + 11u))),
-                                           state.words[at + 12u], state.words[at + 13u], word_float(at + 14u), word_float(at + 15u));
+        const uint from = params.list_records_at + (PACE_INSTANCE_STRIDE / 4u) * i, to = k * (PACE_INSTANCE_STRIDE / 4u);
+        for (uint w = 0u; w < PACE_INSTANCE_STRIDE / 4u; ++w) out_.words[to + w] = state.words[from + w];
         return;
     }
     // make_instance_record: glm's mat3_cast(q) * scale, row by row, and the position.
     const vec4 q = rotation_of(i);
-    const float s = uintBitsToFloat(state.words[params.scales_at + i]);
+    const float s = uintBitsToFloat(state.words[params.scale_at + i]);
     precise float xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z, xz = q.x * q.z, xy = q.x * q.y, yz = q.y * q.z;
     precise float wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
     precise vec3 c0 = vec3(1.0 - 2.0 * (yy + zz), 2.0 * (xy + wz), 2.0 * (xz - wy)) * s;
@@ -298,12 +289,10 @@ void gather() {
     precise vec3 c2 = vec3(2.0 * (xz + wy), 2.0 * (yz - wx), 1.0 - 2.0 * (xx + yy)) * s;
     const vec3 p = position_of(i);
     const uint level = word & 0xffu;
-    const uint tint = (params.flags & 2u) != 0u ? params.level_colors[level] : state.words[params.tints_at + i];
-    const uint a = params.animations_at + 4u * i;
-    out_.records[k] = instance_record(vec4[3](vec4(c0.x, c1.x, c2.x, p.x), vec4(c0.y, c1.y, c2.y, p.y),
-                                               vec4(c0.z, c1.z, c2.z, p.z)),
-                                       tint, clips_of(i), uintBitsToFloat(state.words[a + 2u]),
-                                       uintBitsToFloat(state.words[a + 3u]));
+    const uint tint = (params.flags & PACE_CULL_FLAG_SHOW_LEVELS) != 0u ? params.level_colors[level] : state.words[params.tint_at + i];
+    const uint a = params.animation_at + 4u * i;
+    write_record(k, vec4[3](vec4(c0.x, c1.x, c2.x, p.x), vec4(c0.y, c1.y, c2.y, p.y), vec4(c0.z, c1.z, c2.z, p.z)), tint,
+                 clips_of(i), uintBitsToFloat(state.words[a + 2u]), uintBitsToFloat(state.words[a + 3u]));
 }
 
 float pyramid_depth(uint level, uint x, uint y) {
@@ -347,14 +336,14 @@ bool hidden(vec4 sphere) {
 // which are drawn now.
 void occlusion_test() {
     const uint l = gl_LocalInvocationIndex, i = gl_GlobalInvocationID.x, w = gl_WorkGroupID.x;
-    if (l < 8u) level_counts[l] = 0u;
+    if (l < PACE_CULL_MAX_LEVELS) level_counts[l] = 0u;
     if (l == 0u) kept = 0u, occluded_count = 0u;
     barrier();
     if (i < params.count) {
         const uint word = scratch.words[i];
         const uint was = scratch.words[visibility_at(i)];
         uint now = 0u;
-        if ((word >> 8) != NO_GROUP) {
+        if ((word >> 8) != PACE_CULL_NO_GROUP) {
             const bool early = (was & 2u) != 0u;
             if (!hidden(sphere_of(i))) {
                 now = early ? 3u : 5u;
@@ -369,18 +358,18 @@ void occlusion_test() {
     }
     barrier();
     if (l == 0u) scratch.words[workgroup_count_at(w)] = kept;
-    if (l < 8u && level_counts[l] != 0u) atomicAdd(totals.level_counts[l], 0u - level_counts[l]);
+    if (l < PACE_CULL_MAX_LEVELS && level_counts[l] != 0u) atomicAdd(totals.level_counts[l], 0u - level_counts[l]);
     if (l == 0u && occluded_count != 0u) atomicAdd(totals.occluded, occluded_count);
 }
 
 void main() {
     switch (stage_.stage) {
-        case 0u: classify(); break;
-        case 1u: scan(); break;
-        case 2u: compact(2u); break;
-        case 3u: write_arguments(); break;
-        case 4u: gather(); break;
-        case 5u: occlusion_test(); break;
+        case PACE_CULL_CLASSIFY: classify(); break;
+        case PACE_CULL_SCAN: scan(); break;
+        case PACE_CULL_COMPACT: compact(2u); break;
+        case PACE_CULL_ARGUMENTS: write_arguments(); break;
+        case PACE_CULL_GATHER: gather(); break;
+        case PACE_CULL_OCCLUSION_TEST: occlusion_test(); break;
         default: compact(4u); break;
     }
 }

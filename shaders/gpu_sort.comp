@@ -11,18 +11,16 @@
 // No invocation loops more than a few thousand times: llvmpipe ends every loop of a shader
 // once their iterations add up to 65535, silently.
 #include "pace.glsl"
+#include "gpu_cull_layout.h"
 layout(local_size_x = 64) in;
 
 PACE_STORAGE(0) readonly buffer sort_stage { uint stage, shift; } stage_;
 PACE_STORAGE(1) readonly buffer pairs_in { uint words[]; } in_;
 PACE_STORAGE(2) writeonly buffer pairs_out { uint words[]; } out_;
 PACE_STORAGE(3) buffer digit_counts { uint counts[]; } digits;  // [digit * workgroups + workgroup]
-// The count, where values start, the workgroups run (gpu_cull.comp writes them), and the digits.
-PACE_STORAGE(4) buffer sort_totals {
-    uint count, values_at, workgroups, pad0;
-    uint first[257];  // where each digit's pairs start; the 257th: the count
-    uint sums[256];   // each digit's pairs
-} totals;
+// The count, where values start, the workgroups run (gpu_cull.comp writes them), and the digits
+// (gpu_cull_layout.h).
+PACE_STORAGE(4) buffer sort_totals { PACE_SORT_TOTALS_FIELDS } totals;
 
 shared uint local_counts[256];
 shared uint digit_of[64];

@@ -1,11 +1,13 @@
 #include "gpu_culling.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <numeric>
 
 #include "pace/stream/barrier.hpp"
 #include "bound_state.hpp"
+#include "gpu_cull_blocks.hpp"
 #include "pace/stream/indirect.hpp"
 #include "pace/frame/scene_database.hpp"
 #include "pace/frame/sort_key.hpp"
@@ -14,34 +16,23 @@ namespace pace {
 
 namespace {
 
-// gpu_cull.comp's cull_params, before its tables.
-struct cull_params {
-    glm::vec4 planes[6];
-    glm::vec4 eye;
-    glm::vec4 bounds;
-    glm::vec4 lod;
-    glm::vec4 thresholds[2];
-    std::uint32_t count, groups, variants, levels;
-    std::uint32_t draws, flags, capacity, pad0;
-    std::uint32_t positions_at, rotations_at, scales_at, tints_at;
-    std::uint32_t variants_at, animations_at, group_of_at, draw_table_at;
-    std::uint32_t level_colors[8];
-    glm::mat4 view_projection;
-    std::uint32_t pyramid[16][4];  // per level: word offset, width, height; [0][3]: levels
-};
-static_assert(sizeof(cull_params) == 592);
-
-// gpu_cull.comp's cull_totals: the counters, then (at sort_at) gpu_sort.comp's sort_totals, then
-// (at arguments_at) the draws' arguments.
-constexpr std::uint64_t counters_bytes = 64;
-constexpr std::uint64_t sort_at = 256;
-constexpr std::uint64_t arguments_at = 2560;
-static_assert(sort_at + 4 * (4 + 257 + 256) <= arguments_at);
+constexpr std::uint64_t counters_bytes = PACE_CULL_COUNTERS_BYTES;
+constexpr std::uint64_t sort_at = PACE_CULL_SORT_AT;
+constexpr std::uint64_t arguments_at = PACE_CULL_DRAWS_AT;
 constexpr std::uint32_t stage_stride = 256;  // storage_offset_alignment
 constexpr std::uint32_t no_class = 0xffffffffu;  // no group, no level drawn before
-// The stage words, one every stage_stride bytes: gpu_cull.comp's five stages, then gpu_sort.comp's
+// The stage words, one every stage_stride bytes: gpu_cull.comp's stages, then gpu_sort.comp's
 // (stage, shift) for its four stages of each of its four passes.
-enum cull_stage : std::uint32_t { classify, scan, compact, arguments, gather, occlusion_test, compact_late, cull_stages };
+enum cull_stage : std::uint32_t {
+    classify = PACE_CULL_CLASSIFY,
+    scan = PACE_CULL_SCAN,
+    compact = PACE_CULL_COMPACT,
+    arguments = PACE_CULL_ARGUMENTS,
+    gather = PACE_CULL_GATHER,
+    occlusion_test = PACE_CULL_OCCLUSION_TEST,
+    compact_late = PACE_CULL_COMPACT_LATE,
+    cull_stages = PACE_CULL_STAGES
+};
 constexpr std::uint32_t sort_passes = 4, sort_stages = 4;
 std::uint64_t sort_stage_at(std::uint32_t pass, std::uint32_t stage) {
     return std::uint64_t(cull_stages + pass * sort_stages + stage) * stage_stride;
@@ -55,8 +46,8 @@ std::uint32_t grown(std::uint32_t n) { return std::max<std::uint32_t>(n + n / 4,
 // The depth pyramid of a target of `extent` pixels: level 0 the depth itself, each level half
 // the one below rounded up, to 1x1; per level its word offset, width and height; [0][3] the
 // levels. Returns the words of all levels.
-constexpr std::uint32_t max_pyramid_levels = 16;
-std::uint64_t pyramid_layout(glm::uvec2 extent, std::uint32_t (&table)[16][4]) {
+constexpr std::uint32_t max_pyramid_levels = PACE_CULL_PYRAMID_LEVELS;
+std::uint64_t pyramid_layout(glm::uvec2 extent, glm::uvec4 (&table)[PACE_CULL_PYRAMID_LEVELS]) {
     std::uint64_t words = 0;
     std::uint32_t levels = 0;
     glm::uvec2 e = glm::max(extent, glm::uvec2(1));
@@ -90,7 +81,6 @@ source_facts facts_of(cull_source source) {
     // A list changed may hold other transforms at the same indices: each version starts afresh.
     return {std::uint32_t(std::min<std::size_t>(list.transform_count(), ~0u)), list.version(), list.version(), &list.groups()};
 }
-constexpr std::uint32_t list_flag = 8;  // gpu_cull.comp's flags: the source is a submission list
 
 // One dispatch of the bound program's stage (its word at stage_at in `stages`), and the barrier
 // before the next reads what it wrote.
@@ -113,13 +103,8 @@ std::vector<std::uint8_t> used_groups_of(const instance_set& set, const job_grou
 
 // Where each array of a set's region at `base` (bytes) is, in words (instance_set::offset_of).
 void gpu_culling::set_layout(set_copy& copy, std::size_t base, std::uint32_t capacity) {
-    auto word = [&](instance_set::array a) { return std::uint32_t((base + instance_set::offset_of(a, capacity)) / 4); };
-    copy.positions_at = word(instance_set::position);
-    copy.rotations_at = word(instance_set::rotation);
-    copy.scales_at = word(instance_set::scale);
-    copy.tints_at = word(instance_set::tint);
-    copy.variants_at = word(instance_set::variant);
-    copy.animations_at = word(instance_set::animation);
+    for (std::uint32_t a = 0; a < instance_set::arrays; ++a)
+        copy.array_at[a] = std::uint32_t((base + instance_set::offset_of(instance_set::array(a), capacity)) / 4);
 }
 
 std::uint32_t gpu_cull_counts::visible() const {
@@ -207,7 +192,7 @@ status gpu_culling::ensure_shared() {
 status gpu_culling::ensure_pyramid(std::uint8_t pass, glm::uvec2 extent) {
     pyramid& p = pyramids_[pass];
     if (p.depths.valid() && p.extent == extent) return {};
-    std::uint32_t table[16][4];
+    glm::uvec4 table[PACE_CULL_PYRAMID_LEVELS];
     const std::uint64_t words = pyramid_layout(extent, table);
     const std::string name = "pace.gpu_cull.pass" + std::to_string(pass) + ".pyramid";
     if (status st = buffer(p.depths, name, words * 4); !st) return st;
@@ -232,7 +217,7 @@ status gpu_culling::build_pyramid(frame_context& ctx, render_target_handle targe
     pyramid& p = pyramids_[ctx.pass_index];
     if (p.frame == ctx.frame_index) return {};
     p.frame = ctx.frame_index;
-    std::uint32_t table[16][4];
+    glm::uvec4 table[PACE_CULL_PYRAMID_LEVELS];
     pyramid_layout(extent, table);
     command_stream& s = ctx.stream;
     // Level 0 all far first: were the depth not copied (a target copy_depth refuses), nothing
@@ -279,8 +264,12 @@ status gpu_culling::make_current(frame_context& ctx, cull_source source, set_cop
     const bool stale = !copy.valid || copy.version != f.version;
     if (!stale) return {};
     command_stream& s = ctx.stream;
-    auto upload = [&](std::uint32_t at, std::span<const std::byte> bytes) {
-        if (!bytes.empty()) s.update_buffer({.buffer = copy.state, .offset = std::uint64_t(at) * 4, .data = s.add_data(bytes)});
+    auto upload = [&](std::uint32_t at, std::span<const std::byte> bytes) {  // padded to whole words
+        if (bytes.empty()) return;
+        const auto [data, out] = s.allocate_data((bytes.size() + 3) / 4 * 4);
+        std::memcpy(out, bytes.data(), bytes.size());
+        std::memset(out + bytes.size(), 0, data.size - bytes.size());
+        s.update_buffer({.buffer = copy.state, .offset = std::uint64_t(at) * 4, .data = data});
     };
     if (const submission_list* const* l = std::get_if<const submission_list*>(&source)) {
         // A list: its records (16 words each), its spheres' x, y, z and r, its transforms' groups.
@@ -290,16 +279,16 @@ status gpu_culling::make_current(frame_context& ctx, cull_source source, set_cop
             if (status st = buffer(copy.state, "pace.gpu_cull.list", std::uint64_t(cap) * 4 * 21); !st) return st;
             copy.capacity = cap;
         }
-        copy.positions_at = 0;       // the records
-        copy.rotations_at = 16 * n;  // the spheres' x, then y, z and r n words apart
-        copy.scales_at = 20 * n;     // the groups
-        static_assert(sizeof(instance_record) == 64);
-        upload(copy.positions_at, std::as_bytes(list.records()));
-        upload(copy.rotations_at, std::as_bytes(list.sphere_x()));
-        upload(copy.rotations_at + n, std::as_bytes(list.sphere_y()));
-        upload(copy.rotations_at + 2 * n, std::as_bytes(list.sphere_z()));
-        upload(copy.rotations_at + 3 * n, std::as_bytes(list.sphere_r()));
-        upload(copy.scales_at, std::as_bytes(list.transform_groups()));
+        copy.list_records_at = 0;
+        copy.list_spheres_at = 16 * n;  // x, then y, z and r n words apart
+        copy.list_groups_at = 20 * n;
+        static_assert(sizeof(instance_record) == 16 * 4);
+        upload(copy.list_records_at, std::as_bytes(list.records()));
+        upload(copy.list_spheres_at, std::as_bytes(list.sphere_x()));
+        upload(copy.list_spheres_at + n, std::as_bytes(list.sphere_y()));
+        upload(copy.list_spheres_at + 2 * n, std::as_bytes(list.sphere_z()));
+        upload(copy.list_spheres_at + 3 * n, std::as_bytes(list.sphere_r()));
+        upload(copy.list_groups_at, std::as_bytes(list.transform_groups()));
         copy.used_groups.assign(f.groups->size(), 0);
         for (std::uint32_t g : list.transform_groups()) copy.used_groups[g] = 1;
         copy.version = f.version;
@@ -307,23 +296,16 @@ status gpu_culling::make_current(frame_context& ctx, cull_source source, set_cop
         return {};
     }
     const instance_set& set = *std::get<const instance_set*>(source);
-    // One buffer of words: positions (three words an instance), rotations (four), scales, tints,
-    // variants (four to a word), animations (four).
+    // One buffer of words: the set's arrays (instance_arrays.h) as a region of the set lays them.
     if (n > copy.capacity || !copy.state.valid()) {
         const std::uint32_t cap = grown(n);
-        if (status s = buffer(copy.state, "pace.gpu_cull.state", std::uint64_t(cap) * 4 * 13 + cap + 4); !s) return s;
+        if (status s = buffer(copy.state, "pace.gpu_cull.state", instance_set::region_bytes(cap)); !s) return s;
         copy.capacity = cap;
     }
     set_layout(copy, 0, n);  // the set's own layout, packed for n instances
-    static_assert(sizeof(glm::vec3) == 12 && sizeof(glm::quat) == 16 && sizeof(instance_animation) == 16);
-    upload(copy.positions_at, std::as_bytes(set.positions()));
-    upload(copy.rotations_at, std::as_bytes(set.rotations()));
-    upload(copy.scales_at, std::as_bytes(set.scales()));
-    upload(copy.tints_at, std::as_bytes(set.tints()));
-    std::vector<std::byte> variants((n + 3) / 4 * 4, std::byte{0});
-    std::memcpy(variants.data(), set.variants().data(), n);
-    upload(copy.variants_at, variants);
-    upload(copy.animations_at, std::as_bytes(set.animations()));
+#define PACE_UPLOAD_ARRAY(name, plural, bytes) upload(copy.array_at[instance_set::name], std::as_bytes(set.plural()));
+    PACE_INSTANCE_ARRAYS(PACE_UPLOAD_ARRAY)
+#undef PACE_UPLOAD_ARRAY
     copy.used_groups = used_groups_of(set, *f.groups);
     copy.version = set.version();
     copy.valid = true;
@@ -431,16 +413,17 @@ status gpu_culling::cull(frame_context& ctx, cull_source source, const gpu_cull_
     p.levels = set ? set->level_count() : 1;
     p.draws = draws;
     p.capacity = t.capacity;
-    p.flags = (set ? (set->lod && view.lod_scale > 0.0f ? 1u : 0u) | (set->show_levels ? 2u : 0u) : list_flag) |
-              (view.occlusion ? 4u : 0u);
+    p.flags = (set ? (set->lod && view.lod_scale > 0.0f ? PACE_CULL_FLAG_LOD : 0u) | (set->show_levels ? PACE_CULL_FLAG_SHOW_LEVELS : 0u)
+                   : PACE_CULL_FLAG_LIST) |
+              (view.occlusion ? PACE_CULL_FLAG_OCCLUSION : 0u);
     p.view_projection = view.view_projection;
     pyramid_layout(view.extent, p.pyramid);
-    p.positions_at = copy.positions_at;
-    p.rotations_at = copy.rotations_at;
-    p.scales_at = copy.scales_at;
-    p.tints_at = copy.tints_at;
-    p.variants_at = copy.variants_at;
-    p.animations_at = copy.animations_at;
+#define PACE_ARRAY_AT(name, plural, bytes) p.name##_at = copy.array_at[instance_set::name];
+    PACE_INSTANCE_ARRAYS(PACE_ARRAY_AT)
+#undef PACE_ARRAY_AT
+    p.list_records_at = copy.list_records_at;
+    p.list_spheres_at = copy.list_spheres_at;
+    p.list_groups_at = copy.list_groups_at;
     for (std::uint32_t l = 0; l < max_lod_levels; ++l) p.level_colors[l] = instance_set::level_color(l);
     scratch_.clear();
     p.group_of_at = 0;
@@ -609,13 +592,13 @@ gpu_cull_counts gpu_culling::read_counts(const target& t, std::uint64_t frame) c
     if (t.region_frame[region] != frame) return out;
     auto memory = backend_.map_buffer(t.readback);
     if (!memory) return out;
-    std::uint32_t words[16];
-    std::memcpy(words, memory->data() + region * counters_bytes, sizeof words);
+    cull_counters c;
+    std::memcpy(&c, memory->data() + region * counters_bytes, sizeof c);
     out.valid = true;
     out.frame = frame;
-    std::copy(words, words + max_lod_levels, out.lod_instances.begin());
-    out.culled = words[8];
-    out.occluded = words[9];
+    std::copy(c.level_counts, c.level_counts + max_lod_levels, out.lod_instances.begin());
+    out.culled = c.culled;
+    out.occluded = c.occluded;
     return out;
 }
 

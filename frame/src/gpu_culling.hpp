@@ -118,7 +118,8 @@ private:
         bool valid = false;
         bool borrowed = false;  // state is a placed set's block, not the copy's own
         std::uint64_t state_offset = 0, state_bytes = 0;  // the range bound (0 bytes: all of it)
-        std::uint32_t positions_at = 0, rotations_at = 0, scales_at = 0, tints_at = 0, variants_at = 0, animations_at = 0;
+        std::uint32_t array_at[instance_set::arrays]{};  // a set's: where each array is, in words
+        std::uint32_t list_records_at = 0, list_spheres_at = 0, list_groups_at = 0;  // a list's
         // The job groups an instance can be in (the others are prefixes of them, job_groups.hpp).
         std::vector<std::uint8_t> used_groups{};
     };

@@ -78,30 +78,6 @@ result<instance_set> instance_set::create(const scene_database& scene, const cro
     return set;
 }
 
-std::size_t instance_set::offset_of(array a, std::uint32_t capacity) {
-    const std::size_t c = capacity;
-    switch (a) {
-        case position: return 0;
-        case rotation: return 12 * c;
-        case scale: return 28 * c;
-        case tint: return 32 * c;
-        case variant: return 36 * c;
-        case animation: return 36 * c + (c + 3) / 4 * 4;
-    }
-    return 0;
-}
-
-std::size_t instance_set::region_bytes(std::uint32_t capacity) {
-    const std::size_t bytes = offset_of(animation, capacity) + 16 * std::size_t(capacity);
-    return (bytes + 255) / 256 * 256;
-}
-
-namespace {
-
-constexpr std::size_t element_bytes[instance_set::arrays] = {12, 16, 4, 4, 1, 16};
-
-}  // namespace
-
 instance_set::instance_set(instance_set&& o) noexcept { *this = std::move(o); }
 
 instance_set& instance_set::operator=(instance_set&& o) noexcept {
@@ -114,7 +90,7 @@ instance_set& instance_set::operator=(instance_set&& o) noexcept {
     memory_ = std::exchange(o.memory_, nullptr);
     size_ = std::exchange(o.size_, 0), capacity_ = std::exchange(o.capacity_, 0);
     regions_ = std::exchange(o.regions_, 1), current_ = std::exchange(o.current_, 0);
-    fresh_ = std::exchange(o.fresh_, {1, 1, 1, 1, 1, 1});
+    fresh_ = std::exchange(o.fresh_, fresh_in(0));
     slot_of_ = std::move(o.slot_of_), dense_of_ = std::move(o.dense_of_);
     generation_ = std::move(o.generation_), free_slots_ = std::move(o.free_slots_);
     thresholds_ = o.thresholds_, variant_count_ = o.variant_count_, bounds_ = o.bounds_;
@@ -230,12 +206,11 @@ instance_id instance_set::add(const instance_state& state) {
     const std::uint32_t i = size_;
     dense_of_[slot] = i;
     slot_of_.push_back(slot);
-    at<glm::vec3>(position, current_)[i] = state.position;
-    at<glm::quat>(rotation, current_)[i] = state.rotation;
-    at<float>(scale, current_)[i] = state.scale;
-    at<std::uint32_t>(tint, current_)[i] = state.tint;
-    at<std::uint8_t>(variant, current_)[i] = state.variant < variant_count_ ? state.variant : 0;
-    at<instance_animation>(animation, current_)[i] = state.animation;
+    instance_state kept = state;
+    if (kept.variant >= variant_count_) kept.variant = 0;
+#define PACE_ARRAY_ADD(name, plural, bytes) at<element<name>>(name, current_)[i] = kept.name;
+    PACE_INSTANCE_ARRAYS(PACE_ARRAY_ADD)
+#undef PACE_ARRAY_ADD
     ++size_;
     fresh_.fill(std::uint8_t(1u << current_));
     for (auto& levels : levels_->by_pass)

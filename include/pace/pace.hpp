@@ -52,6 +52,7 @@
 #include "pace/frame/cull_grid.hpp"
 #include "pace/frame/gpu_cull_counts.hpp"
 #include "pace/frame/instance.hpp"
+#include "pace/frame/instance_arrays.h"
 #include "pace/frame/instance_set.hpp"
 #include "pace/frame/job_groups.hpp"
 #include "pace/frame/lod.hpp"

@@ -27,9 +27,11 @@
 #include <memory>
 #include <mutex>
 #include <span>
+#include <tuple>
 #include <vector>
 
 #include "pace/frame/bounding_sphere.hpp"
+#include "pace/frame/instance_arrays.h"
 #include "pace/base/handle.hpp"
 #include "pace/frame/job_groups.hpp"
 #include "pace/frame/lod.hpp"
@@ -97,6 +99,51 @@ using instance_id = handle<instance_tag>;
 /// Application-owned per-instance state, updated in place, culled and drawn without resubmission.
 class instance_set {
 public:
+    /// Where the state lives (for renderer::place_on_device and GPU culling).
+    enum array : std::uint8_t {
+#define PACE_ARRAY_ENUM(name, plural, bytes) name,
+        PACE_INSTANCE_ARRAYS(PACE_ARRAY_ENUM)
+#undef PACE_ARRAY_ENUM
+    };
+#define PACE_ARRAY_COUNT(name, plural, bytes) +1
+    static constexpr std::uint32_t arrays = 0 PACE_INSTANCE_ARRAYS(PACE_ARRAY_COUNT);
+#undef PACE_ARRAY_COUNT
+    /// The bytes of one element of each array (instance_arrays.h's third column).
+    static constexpr std::size_t element_bytes[arrays] = {
+#define PACE_ARRAY_BYTES(name, plural, bytes) bytes,
+        PACE_INSTANCE_ARRAYS(PACE_ARRAY_BYTES)
+#undef PACE_ARRAY_BYTES
+    };
+    /// Byte offsets of each array in a region of `capacity` instances (a multiple of 64): the
+    /// arrays in instance_arrays.h's order, each padded to whole words; and the region's size
+    /// (a multiple of 256).
+    static constexpr std::size_t offset_of(array a, std::uint32_t capacity) {
+        std::size_t at = 0;
+        for (std::uint32_t b = 0; b < a; ++b) at += (element_bytes[b] * capacity + 3) / 4 * 4;
+        return at;
+    }
+    static constexpr std::size_t region_bytes(std::uint32_t capacity) {
+        const std::size_t bytes = offset_of(array(arrays - 1), capacity) + element_bytes[arrays - 1] * capacity;
+        return (bytes + 255) / 256 * 256;
+    }
+    /// Every array's mask of fresh regions when region `region` alone holds the state.
+    static constexpr std::array<std::uint8_t, arrays> fresh_in(std::uint32_t region) {
+        std::array<std::uint8_t, arrays> mask{};
+        mask.fill(std::uint8_t(1u << region));
+        return mask;
+    }
+    /// The type of array a's elements: instance_state's field of that name.
+    template <std::size_t a>
+    using element = std::tuple_element_t<a, decltype(std::tuple{
+#define PACE_ARRAY_TYPE(name, plural, bytes) std::declval<instance_state>().name,
+        PACE_INSTANCE_ARRAYS(PACE_ARRAY_TYPE)
+#undef PACE_ARRAY_TYPE
+    })>;
+#define PACE_ARRAY_SIZE(name, plural, bytes) \
+    static_assert(sizeof(element<name>) == bytes, #name ": instance_arrays.h's bytes are its type's size");
+    PACE_INSTANCE_ARRAYS(PACE_ARRAY_SIZE)
+#undef PACE_ARRAY_SIZE
+
     /// Checks the model against the scene: live meshes with geometry, thresholds in order, live
     /// materials, at most 256 variants.
     static result<instance_set> create(const scene_database& scene, const crowd_model& model);
@@ -118,24 +165,20 @@ public:
     /// (GPU culling's, gpu_culling.hpp) is renewed when the version it holds is not the set's, so
     /// take the spans again in every frame that writes through them (and, for a placed set, that
     /// reads them: each frame has its region).
-    std::span<glm::vec3> positions() { return touched<glm::vec3>(position); }
-    std::span<glm::quat> rotations() { return touched<glm::quat>(rotation); }
-    std::span<float> scales() { return touched<float>(scale); }
-    std::span<std::uint32_t> tints() { return touched<std::uint32_t>(tint); }
-    std::span<std::uint8_t> variants() { return touched<std::uint8_t>(variant); }
-    std::span<instance_animation> animations() { return touched<instance_animation>(animation); }
-    std::span<const glm::vec3> positions() const { return latest<glm::vec3>(position); }
-    std::span<const glm::quat> rotations() const { return latest<glm::quat>(rotation); }
-    std::span<const float> scales() const { return latest<float>(scale); }
-    std::span<const std::uint32_t> tints() const { return latest<std::uint32_t>(tint); }
-    std::span<const std::uint8_t> variants() const { return latest<std::uint8_t>(variant); }
-    std::span<const instance_animation> animations() const { return latest<instance_animation>(animation); }
+    /// positions(), rotations(), scales(), tints(), variants(), animations(): one per array of
+    /// instance_arrays.h, the type of instance_state's field.
+#define PACE_ARRAY_SPANS(name, plural, bytes)                                                   \
+    std::span<element<name>> plural() { return touched<element<name>>(name); }                 \
+    std::span<const element<name>> plural() const { return latest<element<name>>(name); }
+    PACE_INSTANCE_ARRAYS(PACE_ARRAY_SPANS)
+#undef PACE_ARRAY_SPANS
     /// The state of the last frame, and this frame's to write whole (every element, next[i]
     /// from last[i] alone): no copy in a placed set. Take each once a frame, from one thread
     /// (workers then share the spans); it moves version() on like a writable span.
-    rewrite<glm::vec3> rewrite_positions() { return rewritten<glm::vec3>(position); }
-    rewrite<glm::quat> rewrite_rotations() { return rewritten<glm::quat>(rotation); }
-    rewrite<instance_animation> rewrite_animations() { return rewritten<instance_animation>(animation); }
+#define PACE_ARRAY_REWRITE(name, plural, bytes) \
+    rewrite<element<name>> rewrite_##plural() { return rewritten<element<name>>(name); }
+    PACE_INSTANCE_ARRAYS(PACE_ARRAY_REWRITE)
+#undef PACE_ARRAY_REWRITE
 
     /// Drawing options: with LOD off every instance draws level 0; showing levels replaces each
     /// instance's tint by its level's colour (level_color).
@@ -167,14 +210,6 @@ public:
     /// one array per pass index, made on first use; passes use theirs side by side.
     std::span<std::uint8_t> levels_of_pass(std::uint8_t pass) const;
 
-    /// Where the state lives (for renderer::place_on_device and GPU culling).
-    enum array : std::uint8_t { position, rotation, scale, tint, variant, animation };
-    static constexpr std::uint32_t arrays = 6;
-    /// Byte offsets of each array in a region of `capacity` instances (a multiple of 64), and the
-    /// region's size: positions (12 bytes each), rotations (16), scales, tints (4), variants (1,
-    /// padded to 4), animations (16).
-    static std::size_t offset_of(array a, std::uint32_t capacity);
-    static std::size_t region_bytes(std::uint32_t capacity);
     /// Moves the state into blocks of `memory` (null: back into the set's own), the current region
     /// `region`; an error (a block that could not be had) leaves it where it was.
     status place(instance_memory* memory, std::uint32_t region);
@@ -237,7 +272,7 @@ private:
     std::unique_ptr<std::byte[]> own_;    ///< the block when not placed
     instance_memory* memory_ = nullptr;   ///< where the block is from when placed
     std::uint32_t size_ = 0, capacity_ = 0, regions_ = 1, current_ = 0;
-    mutable std::array<std::uint8_t, arrays> fresh_{1, 1, 1, 1, 1, 1};
+    mutable std::array<std::uint8_t, arrays> fresh_ = fresh_in(0);
     std::vector<std::uint32_t> slot_of_;     ///< dense index -> id slot
     std::vector<std::uint32_t> dense_of_;    ///< id slot -> dense index
     std::vector<std::uint32_t> generation_;  ///< id slot -> generation (whether it is live: dense_of_)
