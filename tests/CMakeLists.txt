@@ -128,6 +128,11 @@ set_tests_properties(docs.readme_snippets_are_compiled PROPERTIES LABELS unit)
 # pace/pace.hpp complete (label unit).
 add_test(NAME docs.layers_are_one_way COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 set_tests_properties(docs.layers_are_one_way PROPERTIES LABELS unit)
+# docs/programs.md is pace-programs' output: regenerated and compared.
+add_test(NAME docs.programs_are_listed
+         COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:pace-programs> -DDOC=${PROJECT_SOURCE_DIR}/docs/programs.md
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/programs.md -P ${PROJECT_SOURCE_DIR}/cmake/check_generated_doc.cmake)
+set_tests_properties(docs.programs_are_listed PROPERTIES LABELS unit)
 
 # The two tools' command lines (label conformance).
 set(GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden)

@@ -18,3 +18,7 @@ target_link_libraries(pace-character PRIVATE pace_scenes pace_assets)
 # docs/results.md from docs/results/ (./pace.sh results).
 add_executable(pace-results pace_results.cpp)
 target_link_libraries(pace-results PRIVATE nlohmann_json::nlohmann_json)
+
+# docs/programs.md: the built-in programs' contracts, from their reflection.
+add_executable(pace-programs pace_programs.cpp)
+target_link_libraries(pace-programs PRIVATE pace_shaders)

@@ -166,6 +166,12 @@ result<pipeline_handle> gl_device::create_compute_pipeline(const compute_pipelin
     return pipelines_.insert(pipeline_objects_.size() - 1);
 }
 
+result<program_contract> gl_device::describe_program(const std::string& program) {
+    auto compiled = compiled_.find(program);
+    if (!compiled) return compiled.err();
+    return contract_of(**compiled);
+}
+
 result<vertex_format> gl_device::pipeline_vertex_format(pipeline_handle h) {
     const std::size_t* index = pipelines_.get(h);
     if (!index)

@@ -146,6 +146,12 @@ result<pipeline_handle> vk_device::create_compute_pipeline(const compute_pipelin
     return pipelines_.insert(pipeline_objects_.size() - 1);
 }
 
+result<program_contract> vk_device::describe_program(const std::string& program) {
+    auto compiled = programs_.find(program);
+    if (!compiled) return compiled.err();
+    return contract_of(**compiled);
+}
+
 result<vertex_format> vk_device::pipeline_vertex_format(pipeline_handle h) {
     const std::size_t* index = pipelines_.get(h);
     if (!index)

@@ -75,6 +75,9 @@ result<pipeline_handle> capturing_backend::create_compute_pipeline(const compute
 // drawn with an application's program replays once the application makes it there too.
 status capturing_backend::create_program(const program_desc& d) { return inner_->create_program(d); }
 result<vertex_format> capturing_backend::pipeline_vertex_format(pipeline_handle h) { return inner_->pipeline_vertex_format(h); }
+result<program_contract> capturing_backend::describe_program(const std::string& program) {
+    return inner_->describe_program(program);
+}
 
 result<parameter_block_handle> capturing_backend::create_parameter_block(const parameter_block_desc& d) {
     auto made = inner_->create_parameter_block(d);

@@ -107,6 +107,11 @@ result<vertex_format> null_backend::pipeline_vertex_format(pipeline_handle h) {
     return *f;
 }
 
+// The null backend compiles nothing, so it knows no program's reads.
+result<program_contract> null_backend::describe_program(const std::string& program) {
+    return make_error(log_code::unsupported, "describe_program: the null backend compiles no programs ('" + program + "')");
+}
+
 result<parameter_block_handle> null_backend::create_parameter_block(const parameter_block_desc&) { return parameters_.insert(0); }
 status null_backend::create_program(const program_desc& d) {
     if (d.name.empty()) return make_error(log_code::invalid_argument, "create_program: the program has no name");

@@ -77,8 +77,9 @@ struct parameters_info {
     std::uint32_t constants_size = 0;
     std::vector<texture_handle> textures;
 };
-// What a pipeline's program reads, where its program_desc declared it (create_program); the
-// built-in programs declare nothing here.
+// What a pipeline's program reads: as its compile reflected it (describe_program), for built-in
+// programs and the application's alike; where the backend compiles nothing (null), as its
+// program_desc declared it.
 struct pipeline_info {
     std::string name, program;
     std::optional<std::uint32_t> constants_size, textures;
@@ -149,19 +150,23 @@ private:
     result<pipeline_handle> checked_create_pipeline(const pipeline_desc& d) {
         auto h = inner_->create_pipeline(d);
         if (!h) return h;
-        pipeline_info info{d.name, d.program, {}, {}};
-        if (auto it = programs_.find(d.program); it != programs_.end())
-            info.constants_size = it->second.constants_size, info.textures = it->second.textures;
-        pipelines_.add(*h, std::move(info));
+        pipelines_.add(*h, reads_of({d.name, d.program, {}, {}}));
         return h;
     }
+    pipeline_info reads_of(pipeline_info info) {
+        if (auto c = inner_->describe_program(info.program)) {
+            info.constants_size = c->constants_size;
+            info.textures = c->texture_slots;
+        } else if (auto it = programs_.find(info.program); it != programs_.end()) {
+            info.constants_size = it->second.constants_size, info.textures = it->second.textures;
+        }
+        return info;
+    }
+    result<program_contract> checked_describe_program(const std::string& program) { return inner_->describe_program(program); }
     result<pipeline_handle> checked_create_compute_pipeline(const compute_pipeline_desc& d) {
         auto h = inner_->create_compute_pipeline(d);
         if (!h) return h;
-        pipeline_info info{d.name, d.program, {}, {}, true};
-        if (auto it = programs_.find(d.program); it != programs_.end())
-            info.constants_size = it->second.constants_size, info.textures = it->second.textures;
-        pipelines_.add(*h, std::move(info));
+        pipelines_.add(*h, reads_of({d.name, d.program, {}, {}, true}));
         return h;
     }
     result<vertex_format> checked_pipeline_vertex_format(pipeline_handle h) {
@@ -522,12 +527,18 @@ struct validating_backend::checker {
         f.parameters = v.parameters_.get(c.parameters);
         return true;
     }
-    // The bound block gives the program what its program_desc says it reads.
+    // The bound block gives the program what it reads (its contract: describe_program).
     bool parameters_fit(command_type t) {
-        if (!f.program || !f.parameters) return true;
+        if (!f.program) return true;
         const pipeline_info& p = *f.program;
-        const parameters_info& b = *f.parameters;
         const std::string who = std::string(to_string(t)) + ": pipeline '" + p.name + "' (program '" + p.program + "') reads ";
+        if (!f.parameters) {
+            if (p.constants_size.value_or(0) == 0 && p.textures.value_or(0) == 0) return true;
+            return fail(log_code::validate_parameters_mismatch,
+                        who + std::to_string(p.constants_size.value_or(0)) + " bytes of material constants and " +
+                            std::to_string(p.textures.value_or(0)) + " texture(s); no parameter block is bound");
+        }
+        const parameters_info& b = *f.parameters;
         if (p.constants_size && b.constants_size < *p.constants_size)
             return fail(log_code::validate_parameters_mismatch, who + std::to_string(*p.constants_size) +
                                                                     " bytes of material constants; parameter block '" + b.name +
@@ -779,6 +790,8 @@ struct validating_backend::checker {
         // A range binds everything it draws with.
         f.in_range = true;
         f.pipeline = false;
+        f.program = nullptr;
+        f.parameters = nullptr;
         f.index = f.instances = nullptr;
         return true;
     }

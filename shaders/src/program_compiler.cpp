@@ -5,6 +5,7 @@
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -87,9 +88,26 @@ struct stage_source {
     std::string text;  // spliced
 };
 
+// A reflected variable's GLSL type: "vec4", "mat4", "uint", "sampler2D", "float[4]".
+std::string glsl_type(const glslang::TType& t) {
+    std::string out;
+    if (t.getBasicType() == glslang::EbtSampler) {
+        out = t.getSampler().getString();
+    } else {
+        const char* prefix = t.getBasicType() == glslang::EbtUint ? "u" : t.getBasicType() == glslang::EbtInt ? "i"
+                           : t.getBasicType() == glslang::EbtBool ? "b" : "";
+        if (t.isMatrix()) out = "mat" + std::to_string(t.getMatrixCols()) + (t.getMatrixCols() == t.getMatrixRows() ? "" : "x" + std::to_string(t.getMatrixRows()));
+        else if (t.isVector()) out = std::string(prefix) + "vec" + std::to_string(t.getVectorSize());
+        else out = t.getBasicTypeString();
+    }
+    if (t.isArray() && t.getArraySizes()) out += "[" + std::to_string(t.getOuterArraySize()) + "]";
+    return out;
+}
+
 status check_interface(const program_desc& d, const std::string& where, program_interface& io, const glslang::TProgram& p) {
     // Uniform blocks: set 0 binding 0 is the pass, set 1 binding 0 the material's constants.
     // Storage blocks (reflected among them): set 2, bindings 0 to max_storage_buffers - 1.
+    int material_block = -1;
     for (int i = 0; i < p.getNumUniformBlocks(); ++i) {
         const glslang::TObjectReflection& b = p.getUniformBlock(i);
         const glslang::TQualifier& q = b.getType()->getQualifier();
@@ -110,6 +128,7 @@ status check_interface(const program_desc& d, const std::string& where, program_
                                                                   std::to_string(sizeof(pass_constants)) + " (pace.glsl)");
         } else if (set == 1 && binding == 0) {
             io.constants_size = std::uint32_t(b.size);
+            material_block = i;
         } else {
             return make_error(log_code::invalid_argument,
                               where + ": block '" + b.name + "' at set " + std::to_string(set) + ", binding " +
@@ -120,6 +139,10 @@ status check_interface(const program_desc& d, const std::string& where, program_
     for (int i = 0; i < p.getNumUniformVariables(); ++i) {
         const glslang::TObjectReflection& u = p.getUniform(i);
         const glslang::TType* t = u.getType();
+        if (t && material_block >= 0 && u.index == material_block) {
+            io.constants.push_back({u.name, std::uint32_t(u.offset), glsl_type(*t)});
+            continue;
+        }
         if (!t || t->getBasicType() != glslang::EbtSampler) continue;
         const glslang::TQualifier& q = t->getQualifier();
         const int set = q.hasSet() ? int(q.layoutSet) : 0;
@@ -130,7 +153,10 @@ status check_interface(const program_desc& d, const std::string& where, program_
                                   std::to_string(binding) + "; Pace binds a parameter block's textures at set 1, bindings 1 to " +
                                   std::to_string(parameter_block_desc::max_textures));
         io.texture_slots = std::max(io.texture_slots, std::uint32_t(binding));
+        io.samplers.push_back({u.name, std::uint32_t(binding - 1), glsl_type(*t)});
     }
+    std::sort(io.constants.begin(), io.constants.end(), [](const auto& a, const auto& b) { return a.offset < b.offset; });
+    std::sort(io.samplers.begin(), io.samplers.end(), [](const auto& a, const auto& b) { return a.slot < b.slot; });
     for (int i = 0; i < p.getNumPipeInputs(); ++i) {
         const glslang::TObjectReflection& in = p.getPipeInput(i);
         const glslang::TQualifier& q = in.getType()->getQualifier();
@@ -250,15 +276,20 @@ built_in built_in_stages(const std::string& name) {
 
 }  // namespace
 
+std::vector<std::string> built_in_programs() {
+    std::vector<std::string> out;
+    for (const shader_source& s : shader_sources())
+        for (std::string_view ext : {".vert", ".comp"})
+            if (s.name.ends_with(ext)) out.emplace_back(s.name.substr(0, s.name.size() - ext.size()));
+    return out;
+}
+
 result<const compiled_program*> program_set::find(const std::string& name) {
     if (auto it = programs_.find(name); it != programs_.end()) return it->second.get();
     const built_in stages = built_in_stages(name);
     if (!stages.found()) {
         std::string have;
-        for (const shader_source& s : shader_sources())
-            for (std::string_view ext : {".vert", ".comp"})
-                if (s.name.ends_with(ext))
-                    have += (have.empty() ? "" : ", ") + std::string(s.name.substr(0, s.name.size() - ext.size()));
+        for (const std::string& n : built_in_programs()) have += (have.empty() ? "" : ", ") + n;
         return make_error(log_code::file_not_found, "no program '" + name + "' (built in: " + have + ")");
     }
     auto made = compile_program(stages.desc(name));

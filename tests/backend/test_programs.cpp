@@ -123,5 +123,50 @@ TEST_P(backend_test, a_parameter_block_smaller_than_the_program_reads_is_refused
     EXPECT_NE(st.err().message.find("has 16"), std::string::npos) << st.err().message;
 }
 
+// The built-in programs are checked as the application's are: what each reads comes from its
+// compile (docs/programs.md lists it), so a block short of it or a texture missing is an error
+// at the draw, naming the program and both sides.
+TEST_P(backend_test, a_built_in_program_says_what_it_reads_and_every_draw_is_checked_against_it) {
+    auto skinned = b->describe_program("skinned_lambert");
+    ASSERT_TRUE(skinned.ok()) << skinned.err().message;
+    EXPECT_EQ(skinned->constants_size, 32u);  // colour, light direction (w: ambient)
+    EXPECT_EQ(skinned->texture_slots, 1u);    // the bone palette
+    EXPECT_FALSE(skinned->compute);
+    auto cull = b->describe_program("gpu_cull");
+    ASSERT_TRUE(cull.ok()) << cull.err().message;
+    EXPECT_TRUE(cull->compute);
+    auto unknown = b->describe_program("no_such_program");
+    ASSERT_FALSE(unknown.ok());
+    EXPECT_NE(unknown.err().message.find("built in: flat_color"), std::string::npos) << unknown.err().message;
+
+    expect_errors = true;
+    const pipeline_handle textured = pipeline("textured", true);
+    command_stream s;
+    begin(s, {}, {0, 0, 0, 1});
+    draw(s, textured, color({1, 1, 1, 1}), quad(-0.5f, -0.5f, 0.5f, 0.5f));  // its 16 bytes, not its texture
+    s.end_pass({});
+    const status st = b->execute(s);
+    ASSERT_FALSE(st.ok());
+    EXPECT_EQ(st.err().code, log_code::validate_parameters_mismatch);
+    EXPECT_NE(st.err().message.find("(program 'textured') reads 1 texture(s)"), std::string::npos) << st.err().message;
+    EXPECT_NE(st.err().message.find("has 0"), std::string::npos) << st.err().message;
+
+    const pipeline_handle flat = pipeline("flat_color", false);
+    command_stream bare;
+    begin(bare, {}, {0, 0, 0, 1});
+    bare.bind_pipeline({.pipeline = flat});  // everything a draw binds but a block
+    bare.bind_vertex_buffer({.stream = 0, .buffer = quad(-0.5f, -0.5f, 0.5f, 0.5f)});
+    bare.bind_index_buffer({.buffer = kit->quad_indices(), .format = std::uint32_t(index_type::u32)});
+    bare.bind_instances({.buffer = kit->identity_instance()});
+    bare.draw_indexed({.index_count = 6, .instance_count = 1});
+    bare.end_pass({});
+    const status none = b->execute(bare);
+    ASSERT_FALSE(none.ok());
+    EXPECT_NE(none.err().message.find("(program 'flat_color') reads 16 bytes of material constants and 0 texture(s); "
+                                      "no parameter block is bound"),
+              std::string::npos)
+        << none.err().message;
+}
+
 }  // namespace
 }  // namespace pace::test

@@ -18,6 +18,8 @@
     X(result<vertex_format>, pipeline_vertex_format, (pipeline_handle h), (h), )                                      \
     /* A program from GLSL 450 source, for pipelines to name; it lives as long as the backend. */                    \
     X(status, create_program, (const program_desc& desc), (desc), )                                                  \
+    /* What a program reads, built in or the application's, as its compile reflected it. */                         \
+    X(result<program_contract>, describe_program, (const std::string& program), (program), )                         \
     X(result<parameter_block_handle>, create_parameter_block, (const parameter_block_desc& desc), (desc), )          \
     X(result<render_target_handle>, create_render_target, (const render_target_desc& desc), (desc), )                \
     X(status, destroy, (buffer_handle h), (h), )                                                                     \

@@ -29,4 +29,13 @@ struct program_desc {
     std::optional<std::uint32_t> textures{};        ///< sampler slots of its parameter block it reads
 };
 
+/// What a program reads, as its compile reflected it (backend::describe_program): what a draw
+/// with it must bind. The validating layer checks every draw against it, for the built-in
+/// programs as for the application's; docs/programs.md lists the built-in ones'.
+struct program_contract {
+    std::uint32_t constants_size = 0;  ///< bytes of its material block (set 1, binding 0) it reads; 0: none
+    std::uint32_t texture_slots = 0;   ///< 1 + the highest sampler slot of its parameter block it reads; 0: none
+    bool compute = false;              ///< a compute program (compute pipelines name it)
+};
+
 }  // namespace pace

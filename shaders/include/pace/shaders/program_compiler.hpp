@@ -26,7 +26,21 @@ struct program_interface {
         std::string name{};
         std::uint32_t location = 0;
     };
+    /// One member of its material block, as reflected: a GLSL type ("vec4", "float[4]").
+    struct member {
+        std::string name{};
+        std::uint32_t offset = 0;
+        std::string type{};
+    };
+    /// One sampler of its parameter block: the block's texture `slot` (set 1, binding slot + 1).
+    struct sampler {
+        std::string name{};
+        std::uint32_t slot = 0;
+        std::string type{};
+    };
     std::vector<input> vertex_inputs{};       ///< the vertex stage's located inputs
+    std::vector<member> constants{};          ///< its material block's members, by offset
+    std::vector<sampler> samplers{};          ///< by slot
     std::uint32_t constants_size = 0;       ///< its material block (set 1, binding 0); 0: none read
     std::uint32_t texture_slots = 0;        ///< 1 + the highest sampler slot read; 0: none
     std::uint32_t storage_slots = 0;        ///< bit s: storage buffer slot s (set 2, binding s) declared
@@ -44,9 +58,17 @@ struct compiled_program {
     bool is_compute() const { return !compute_spirv.empty(); }
 };
 
+/// What a draw with the program must bind (backend::describe_program), from its reflection.
+inline program_contract contract_of(const compiled_program& program) {
+    return {program.interface.constants_size, program.interface.texture_slots, program.is_compute()};
+}
+
 /// Compiles and checks `desc`. Errors name the program, the stage's source ("wave.frag") and
 /// the line; a reflection that disagrees with the description names both sides.
 result<std::shared_ptr<const compiled_program>> compile_program(const program_desc& desc);
+
+/// The names of the built-in programs of shaders/, in order.
+std::vector<std::string> built_in_programs();
 
 /// The programs a backend knows by name: the built-in ones of shaders/, compiled when first
 /// named, and those the application added.
