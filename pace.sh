@@ -289,13 +289,14 @@ case "$cmd" in
     ./build/bin/pace-results docs/results docs/results.md
     ;;
   docs)
-    # The API reference from the public headers. Each undocumented declaration is a warning,
-    # counted in build/docs/warnings.log.
+    # The API reference from the public headers. Each undocumented declaration is a warning
+    # (build/docs/warnings.log), and any warning fails the command: CI runs it.
     deps
     mkdir -p build/docs
     doxygen docs/Doxyfile
     n=$(grep -c "warning:" build/docs/warnings.log || true)
     echo "pace.sh: API reference build/docs/html/index.html ($n doxygen warnings, build/docs/warnings.log)"
+    if [ "$n" != 0 ]; then cat build/docs/warnings.log >&2; exit 1; fi
     ;;
   help|-h|--help) usage ;;
   *) echo "pace.sh: unknown command '$cmd'" >&2; usage >&2; exit 2 ;;

@@ -1,5 +1,5 @@
 /// \file
-/// Everything an application draws with: #include <pace/pace.hpp> and link pace::pace with
+/// Everything an application draws with: \#include <pace/pace.hpp> and link pace::pace with
 /// pace::gl and/or pace::vk (each registers its backend by name when linked). It includes every
 /// public header of the libraries pace::pace links (a test checks it stays so); the backends' own
 /// headers (pace/gl/gl_backend.hpp, pace/vk/vk_backend.hpp), capture, compare, shaders, window

@@ -28,21 +28,24 @@ struct bake_options {
 
 /// One clip of a baked palette: where its frames start, how many, and its rate.
 struct baked_clip {
-    std::string name{};
+    std::string name{};  ///< the clip's name, as the model names it
     std::uint32_t first_row = 0;  ///< the palette row of its frame 0
-    std::uint32_t frames = 0;
+    std::uint32_t frames = 0;  ///< frames sampled
     float frames_per_second = 0.0f;  ///< frames per clip second (0: one pose)
-    bool loop = true;
-    float duration = 0.0f;
+    bool loop = true;  ///< whether it loops (else it holds its last frame)
+    float duration = 0.0f;  ///< seconds
 };
 
 /// A model's clips baked into one texture of joint matrices that skinned programs read.
 struct animation_palette {
-    std::uint32_t joints = 0;
+    std::uint32_t joints = 0;  ///< joints per frame (three texels each)
+    /// the texture's size, texels @{
     std::uint32_t width = 0, height = 0;
-    std::vector<baked_clip> clips{};
+    /// @}
+    std::vector<baked_clip> clips{};  ///< the clips baked, in the model's order
     std::vector<glm::vec4> texels{};  ///< width * height, row 0 first
 
+    /// The palette as an RGBA32F texture named `name`, one mip level.
     texture_desc texture(std::string name) const;
     /// The joint matrices of frame `frame` of clip `clip`, as the palette holds them.
     std::vector<glm::mat4> frame(std::uint32_t clip, std::uint32_t frame) const;

@@ -13,6 +13,7 @@
 
 namespace pace {
 
+/// A model as glTF 2.0: a .glb (binary) or a .gltf with its buffer embedded as a data URI.
 result<std::vector<std::byte>> export_gltf(const animated_model& model, bool binary);
 
 }  // namespace pace

@@ -22,18 +22,20 @@
 
 namespace pace {
 
-inline constexpr std::uint64_t max_gltf_bytes = 256ull << 20;
+inline constexpr std::uint64_t max_gltf_bytes = 256ull << 20;  ///< The largest glTF file (and its buffers) read.
 
 /// What a glTF file may declare before it is refused: bytes, counts and nesting.
 struct gltf_limits {
-    std::uint32_t max_vertices = 1u << 24;
-    std::uint32_t max_indices = 1u << 26;
+    std::uint32_t max_vertices = 1u << 24;  ///< vertices of all primitives together
+    std::uint32_t max_indices = 1u << 26;  ///< indices of all primitives together
     std::uint32_t max_joints = 1024;      ///< a palette row holds 3 texels a joint (animation_bake.hpp)
-    std::uint32_t max_nodes = 1u << 16;
+    std::uint32_t max_nodes = 1u << 16;  ///< nodes of the scene
     std::uint64_t max_keys = 1u << 22;    ///< animation keys in all
-    std::uint32_t max_json_depth = 64;
+    std::uint32_t max_json_depth = 64;  ///< the JSON's nesting
 };
 
+/// Reads a glTF 2.0 file (.gltf or .glb) with its buffers and textures beside it; errors name the
+/// file and the element.
 result<animated_model> import_gltf(const std::filesystem::path& path, const gltf_limits& limits = {});
 /// The file's bytes; `name` stands for it in errors. External buffers and images are read from
 /// beside `path` when it is given, and refused when it is not.

@@ -22,7 +22,9 @@ struct impostor_options {
     std::uint32_t views = 8;  ///< around +Y, 1 to 64
     std::uint32_t elevations = 1;         ///< rows, from the horizon up, 1 to 8
     float elevation_step = 0.2094395f;    ///< radians between rows (12 degrees)
+    /// one view's tile, texels @{
     std::uint32_t tile_width = 64, tile_height = 128;
+    /// @}
 };
 
 /// A model drawn from several directions into one texture, for far levels drawn as quads.
@@ -31,23 +33,30 @@ public:
     /// `mesh`: positions, normals (filled in if missing) and its materials' diffuse colours.
     static result<impostor_atlas> bake(backend& b, const mesh_data& mesh, const impostor_options& options = {});
 
+    /// Takes the other's textures; it holds none after.
     impostor_atlas(impostor_atlas&& other) noexcept;
     impostor_atlas& operator=(impostor_atlas&&) = delete;
     impostor_atlas(const impostor_atlas&) = delete;
     ~impostor_atlas();
 
+    /// The colour atlas (RGBA8, alpha: coverage).
     texture_handle albedo() const { return albedo_texture_; }
+    /// The normal atlas (view-space normals packed to RGBA8).
     texture_handle normals() const { return normal_texture_; }
+    /// Views around the model per row.
     std::uint32_t views() const { return views_; }
+    /// Rows of views, from the horizon up.
     std::uint32_t elevations() const { return elevations_; }
     /// The quad: corners (x across, y up, z 0, about the point centre_height() up the mesh's
     /// axis) and uvs (0..1 over one tile), two triangles counter-clockwise towards +Z.
     const mesh_data& quad() const { return quad_; }
+    /// How far up the mesh's axis the quad's centre is.
     float centre_height() const { return centre_; }
     /// The pipeline and parameter block an impostor material needs: the "impostor" program
     /// over the quad's format, and constants (light direction and ambient, then the view count)
     /// with both atlases bound, sampled linearly, clamped.
     pipeline_desc pipeline() const;
+    /// The constants and textures of an impostor material lit from `towards_light` with `ambient`.
     parameter_block_desc parameters(const glm::vec3& towards_light, float ambient) const;
 
 private:

@@ -23,7 +23,7 @@ struct lod_generate_options {
 
 /// One generated level: its mesh data and the error meshoptimizer measured.
 struct lod_mesh {
-    mesh_data mesh{};
+    mesh_data mesh{};  ///< the level's vertices and indices
     /// The largest geometric deviation from the mesh, relative to its extent (meshopt's error,
     /// the largest over the submeshes): drawn at d pixels across, the level is off by about
     /// error * d pixels, so it may stand in for level 0 below 0.5 / error pixels.

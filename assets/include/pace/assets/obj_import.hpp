@@ -12,6 +12,7 @@
 
 namespace pace {
 
+/// Reads a Wavefront OBJ file and the MTL files it names beside it; errors name the file and line.
 result<mesh_data> import_obj(const std::filesystem::path& path);
 /// `name` stands for the file in messages; MTL text may be empty.
 result<mesh_data> import_obj_text(std::string_view obj_text, std::string_view mtl_text,

@@ -22,14 +22,17 @@ namespace pace {
 
 /// A node's local transform: translation, rotation, scale, or a matrix (which no channel animates).
 struct node_transform {
-    glm::vec3 translation{0.0f};
-    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
-    glm::vec3 scale{1.0f};
-    std::optional<glm::mat4> matrix{};
+    glm::vec3 translation{0.0f};  ///< metres
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  ///< x y z w, glm's order
+    glm::vec3 scale{1.0f};  ///< per axis
+    std::optional<glm::mat4> matrix{};  ///< when set, the node's whole transform
+    /// The node's local matrix: matrix, or translation * rotation * scale.
     glm::mat4 local() const;
 };
 
+/// What an animation channel drives.
 enum class channel_path : std::uint8_t { translation, rotation, scale };
+/// How a channel's keys are blended.
 enum class interpolation : std::uint8_t { linear, step, cubic_spline };
 
 /// One animated property of one node. values: one per key (xyz in .xyz for translation and
@@ -37,32 +40,33 @@ enum class interpolation : std::uint8_t { linear, step, cubic_spline };
 /// value, out-tangent), as glTF stores them.
 struct animation_channel {
     std::uint32_t node = 0;  ///< index into skeleton::nodes
-    channel_path path = channel_path::translation;
-    pace::interpolation interpolation = pace::interpolation::linear;
+    channel_path path = channel_path::translation;  ///< which of the node's transforms it drives
+    pace::interpolation interpolation = pace::interpolation::linear;  ///< how values between keys are found
     std::vector<float> times{};  ///< seconds, increasing
-    std::vector<glm::vec4> values{};
+    std::vector<glm::vec4> values{};  ///< one per key (three for cubic_spline)
 };
 
 /// A named clip: its channels, each a joint's keys over time.
 struct animation_clip {
-    std::string name{};
+    std::string name{};  ///< the clip's name, as the file names it
     float duration = 0.0f;  ///< the last key's time over all channels
-    std::vector<animation_channel> channels{};
+    std::vector<animation_channel> channels{};  ///< each an animated property of one node
 };
 
 /// The joints of a skinned model as a node tree, with their rest poses and inverse binds.
 struct skeleton {
     /// One node of the tree: its name, parent and rest transform.
     struct node {
-        std::string name{};
+        std::string name{};  ///< the node's name
         std::int32_t parent = -1;  ///< an earlier node, or -1: nodes are in parent-first order
-        node_transform rest{};
+        node_transform rest{};  ///< its transform in the rest pose
     };
-    std::vector<node> nodes{};
+    std::vector<node> nodes{};  ///< parents before children
     std::vector<std::uint32_t> joint_nodes{};  ///< joint j's node
     std::vector<glm::mat4> inverse_bind{};     ///< one per joint
     glm::mat4 fit{1.0f};                     ///< applied after every joint matrix (the import's normalisation)
 
+    /// Joints of the skin.
     std::uint32_t joint_count() const { return static_cast<std::uint32_t>(joint_nodes.size()); }
     /// The joint of each node, or -1.
     std::vector<std::int32_t> joint_of_nodes() const;
@@ -70,9 +74,10 @@ struct skeleton {
 
 /// A skinned mesh (its vertices carry joints and weights) with its skeleton and clips.
 struct animated_model {
-    mesh_data mesh{};
-    pace::skeleton skeleton{};
-    std::vector<animation_clip> clips{};
+    mesh_data mesh{};  ///< the skinned vertices and their materials
+    pace::skeleton skeleton{};  ///< the joints
+    std::vector<animation_clip> clips{};  ///< the animations
+    /// The index of the clip named `name`, if there is one.
     std::optional<std::uint32_t> find_clip(std::string_view name) const;
 };
 

@@ -30,7 +30,7 @@ struct gl_api {
     PACE_GL_FUNCTIONS(PACE_GL_MEMBER)
 #undef PACE_GL_MEMBER
 
-    mutable std::uint64_t calls = 0;
+    mutable std::uint64_t calls = 0;  ///< GL calls made through the table (counted for the profiler's detail)
 
     /// Loads every entry point; fails naming the ones the context does not provide.
     status load(const std::function<void*(const char*)>& get_proc);

@@ -13,11 +13,14 @@
 
 namespace pace::gl {
 
+/// Adds "gl" to the backend registry (linking pace::gl does it at start-up).
 void register_gl_backend();
+/// A GL 4.5 backend on the context options.context names (osmesa, egl, glfw, current).
 result<std::unique_ptr<backend>> make_gl_backend(const backend_options& options);
 /// A backend on the application's current context whose entry points come from its own loader
 /// (e.g. glfwGetProcAddress, SDL_GL_GetProcAddress): context "current" with any window library.
 using gl_proc_loader = void* (*)(const char* name);
+/// A GL 4.5 backend on the application's current context, its functions found through `get_proc`.
 result<std::unique_ptr<backend>> make_gl_backend_on_current_context(const backend_options& options, gl_proc_loader get_proc);
 /// One line per context provider: whether it works here, and the device it gives.
 std::vector<std::string> probe_contexts();

@@ -14,7 +14,9 @@
 
 namespace pace::vk {
 
+/// Adds "vk" to the backend registry (linking pace::vk does it at start-up).
 void register_vk_backend();
+/// A Vulkan 1.3 backend on a device of its own (lavapipe where there is no GPU).
 result<std::unique_ptr<backend>> make_vk_backend(const backend_options& options);
 
 /// What an application lends a backend of its own Vulkan objects; Pace destroys none of them,
@@ -29,15 +31,16 @@ struct application_vulkan {
     /// the queue is a graphics queue of queue_family (that can present to the surface, if any),
     /// which the application does not submit to from another thread while Pace does.
     VkPhysicalDevice physical_device = VK_NULL_HANDLE;
-    VkDevice device = VK_NULL_HANDLE;
-    std::uint32_t queue_family = 0;
-    VkQueue queue = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;  ///< the application's device
+    std::uint32_t queue_family = 0;  ///< a family of the device's queues with graphics and compute
+    VkQueue queue = VK_NULL_HANDLE;  ///< a queue of that family, used by Pace alone while it records
     /// The device was also made with VK_KHR_push_descriptor, multiDrawIndirect, Vulkan 1.2's
     /// drawIndirectCount and 1.3's maintenance4: what compute, storage buffers and indirect draws
     /// need. Without them a stream
     /// that binds storage or draws indirectly is refused.
     bool gpu_work = false;
 };
+/// A Vulkan backend on the application's instance, device and queue, which it does not destroy.
 result<std::unique_ptr<backend>> make_vk_backend_on(const backend_options& options, const application_vulkan& app);
 /// One line per physical device, "--device N: NAME (Vulkan x.y)".
 std::vector<std::string> probe_devices();

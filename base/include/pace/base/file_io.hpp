@@ -15,10 +15,10 @@ namespace pace {
 
 /// The most bytes each kind of input may hold.
 inline constexpr std::uint64_t max_obj_bytes = 128ull << 20;
-inline constexpr std::uint64_t max_mtl_bytes = 16ull << 20;
-inline constexpr std::uint64_t max_config_bytes = 4ull << 20;
-inline constexpr std::uint64_t max_stream_file_bytes = 512ull << 20;
-inline constexpr std::uint64_t max_image_file_bytes = 256ull << 20;
+inline constexpr std::uint64_t max_mtl_bytes = 16ull << 20;  ///< The largest MTL file read.
+inline constexpr std::uint64_t max_config_bytes = 4ull << 20;  ///< The largest configuration file read.
+inline constexpr std::uint64_t max_stream_file_bytes = 512ull << 20;  ///< The largest command stream file read.
+inline constexpr std::uint64_t max_image_file_bytes = 256ull << 20;  ///< The largest image file read.
 
 /// The whole file, when it is a regular file of at most max_bytes. `what` names the input in
 /// errors ("OBJ", "configuration"): "scene.obj: the OBJ is 300 MiB; the limit is 128 MiB".

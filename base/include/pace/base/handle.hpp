@@ -12,21 +12,25 @@ namespace pace {
 /// A typed handle: an index into a pool and the generation that was live when it was made.
 template <class Tag>
 struct handle {
-    std::uint32_t index = 0;
+    std::uint32_t index = 0;  ///< the slot
     std::uint32_t generation = 0;  ///< 0 = never valid
 
+    /// Whether it names a slot at all (a default handle does not).
     bool valid() const { return generation != 0; }
+    /// Same slot, same generation.
     friend bool operator==(handle, handle) = default;
 };
 
+/// What a handle names now: a live object, one since destroyed, or none.
 enum class handle_state : std::uint8_t { live, stale, invalid };
 
 /// A pool of T addressed by handle<Tag>. Freed slots are reused with a bumped generation.
 template <class T, class Tag>
 class handle_pool {
 public:
-    using handle_type = handle<Tag>;
+    using handle_type = handle<Tag>;  ///< The handles it hands out.
 
+    /// Stores `value` in a free slot and returns its handle.
     handle_type insert(T value) {
         std::uint32_t index;
         if (!free_.empty()) {
@@ -43,17 +47,21 @@ public:
         return {index, s.generation};
     }
 
+    /// Whether `h` names a live object, one since destroyed, or none.
     handle_state state(handle_type h) const {
         if (!h.valid() || h.index >= slots_.size()) return handle_state::invalid;
         const slot& s = slots_[h.index];
         return (s.value && s.generation == h.generation) ? handle_state::live : handle_state::stale;
     }
 
+    /// The object `h` names, or null when it is not live.
     T* get(handle_type h) { return state(h) == handle_state::live ? &*slots_[h.index].value : nullptr; }
+    /// The object `h` names, or null when it is not live.
     const T* get(handle_type h) const {
         return state(h) == handle_state::live ? &*slots_[h.index].value : nullptr;
     }
 
+    /// Destroys the object `h` names; false when it was not live.
     bool erase(handle_type h) {
         if (state(h) != handle_state::live) return false;
         slots_[h.index].value.reset();
@@ -62,8 +70,10 @@ public:
         return true;
     }
 
+    /// Live objects.
     std::size_t size() const { return live_; }
 
+    /// Calls f(value) for every live object.
     template <class F>
     void for_each(F&& f) {
         for (std::uint32_t i = 0; i < slots_.size(); ++i)

@@ -17,24 +17,28 @@ namespace pace {
 
 /// One RGBA8 pixel.
 struct rgba8 {
+    /// channels, 0 to 255 @{
     std::uint8_t r = 0, g = 0, b = 0, a = 0;
+    /// @}
+    /// Same channels.
     friend bool operator==(rgba8, rgba8) = default;
 };
 
 /// An RGBA8 image in memory order, row 0 first.
 struct image_rgba8 {
-    std::uint32_t width = 0;
-    std::uint32_t height = 0;
+    std::uint32_t width = 0;  ///< pixels
+    std::uint32_t height = 0;  ///< pixels
     std::vector<std::uint8_t> pixels{};  ///< width * height * 4, row 0 first
 
+    /// The pixel at (x, y), row 0 first.
     rgba8 at(std::uint32_t x, std::uint32_t y) const;
 };
 
 /// What an image input may be: PNG only unless any_format (then what stb_image reads: TGA, BMP,
 /// JPEG, ...), and no larger than the limits, checked from the header before decoding.
 struct image_read_options {
-    bool any_format = false;
-    std::uint32_t max_side = 16384;
+    bool any_format = false;  ///< accept any format stb_image reads, not only PNG
+    std::uint32_t max_side = 16384;  ///< the largest side accepted, pixels
     std::uint64_t max_pixels = 1ull << 26;  ///< 64 Mpixels: 256 MiB of RGBA8
 };
 

@@ -9,6 +9,7 @@
 
 namespace pace {
 
+/// How much a message matters; the logger drops what is below its level.
 enum class log_level : std::uint8_t { debug, info, warning, error };
 
 /// Every message code, once. Tests match on codes, never on message text.
@@ -73,19 +74,24 @@ enum class log_level : std::uint8_t { debug, info, warning, error };
     X(backend_message)                                                                        \
     X(frame_info)
 
+/// What a message or error is about: every message has one (tests and tools match on them).
 enum class log_code : std::uint16_t {
 #define PACE_LOG_CODE_ENUM(name) name,
     PACE_LOG_CODES(PACE_LOG_CODE_ENUM)
 #undef PACE_LOG_CODE_ENUM
 };
 
+/// The code's name, as messages print it.
 std::string_view to_string(log_code code);
+/// The level's name, as messages print it.
 std::string_view to_string(log_level level);
 
+/// Where messages go: the application's sink.
 using logger_fn = std::function<void(log_level, log_code, std::string_view message)>;
 
 /// Replaces the process-wide logger; an empty function restores the default.
 void set_logger(logger_fn fn);
+/// Logs a message through the sink (stderr by default) when `level` is at or above the set level.
 void log(log_level level, log_code code, std::string_view message);
 
 }  // namespace pace

@@ -20,6 +20,7 @@
 
 namespace pace {
 
+/// Calls body(i) for every i in [begin, end) on the current task arena, in chunks.
 template <class Body>
 void parallel_for(std::size_t begin, std::size_t end, const Body& body) {
 #if defined(__SANITIZE_THREAD__)

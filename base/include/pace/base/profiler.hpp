@@ -15,6 +15,8 @@
 
 namespace pace {
 
+/// The stages the profiler times, in a frame's order: X(name) each (stage, to_string and the
+/// reports come from this list).
 #define PACE_PROFILE_STAGES(X) \
     X(update)                  \
     X(resubmit)                \
@@ -28,27 +30,29 @@ namespace pace {
     X(gpu)                     \
     X(frame)
 
+/// A stage of a frame the profiler times.
 enum class stage : std::uint8_t {
 #define PACE_STAGE_ENUM(name) name,
     PACE_PROFILE_STAGES(PACE_STAGE_ENUM)
 #undef PACE_STAGE_ENUM
     count
 };
-inline constexpr std::size_t stage_count = static_cast<std::size_t>(stage::count);
+inline constexpr std::size_t stage_count = static_cast<std::size_t>(stage::count);  ///< Stages timed.
+/// The stage's name, as reports print it.
 std::string_view to_string(stage s);
 
 /// Per-frame stage timings and a trace of zones, written by any thread.
 class profiler {
 public:
-    using clock = std::chrono::steady_clock;
+    using clock = std::chrono::steady_clock;  ///< The clock zones are timed by.
     using frame_times = std::array<double, stage_count>;  ///< milliseconds
 
     /// One zone of the trace: its stage, thread and span.
     struct trace_event {
-        stage what{};
-        clock::time_point start{};
-        double ms = 0;
-        std::thread::id thread{};
+        stage what{};  ///< the stage timed
+        clock::time_point start{};  ///< when it started
+        double ms = 0;  ///< how long it took, milliseconds
+        std::thread::id thread{};  ///< the thread it ran on
         std::uint64_t frame = 0;  ///< frames ended before it, since the last reset
     };
 
@@ -56,6 +60,7 @@ public:
     /// backend can time its phases whether or not a renderer is profiling it.
     class zone {
     public:
+        /// Starts timing `s` for `p` (null: times nothing).
         zone(profiler* p, stage s) : p_(p), s_(s), start_(p ? clock::now() : clock::time_point{}) {}
         ~zone() {
             if (p_) p_->record(s_, start_, clock::now());
@@ -69,7 +74,9 @@ public:
         clock::time_point start_;
     };
 
+    /// A zone timing `s` until it goes out of scope.
     zone scoped(stage s) { return zone(this, s); }
+    /// Adds `ms` to the current frame's time of `s`.
     void add(stage s, double ms) { current_[static_cast<std::size_t>(s)] += ms; }
     /// A span of `s` that ran from start to end: summed like add, and traced when tracing.
     /// `nested_ms` is time inside the span already recorded as other stages (the backend's
@@ -85,20 +92,26 @@ public:
 
     /// Tracing keeps every span; off by default (a vector push per zone).
     void set_tracing(bool on) { tracing_ = on; }
+    /// Whether zones are recorded as trace events.
     bool tracing() const { return tracing_; }
+    /// The trace events recorded.
     const std::vector<trace_event>& events() const { return events_; }
 
     /// Ends the current frame: its sums are kept if `keep` (warm-up frames are not), then reset.
     void end_frame(bool keep = true);
+    /// The times of the last frame ended.
     const frame_times& last_frame() const { return last_; }
     /// Adds to the frame just ended (e.g. GPU time, known only after the frame was submitted).
     void add_to_last(stage s, double ms);
     /// The kept frames, oldest first: at most frame_capacity() of them, the latest ones, so a
     /// long run holds a bounded window rather than every frame it ever drew.
     const std::deque<frame_times>& frames() const { return frames_; }
+    /// Keeps the last `frames` frames' times (at least one).
     void set_frame_capacity(std::size_t frames) { capacity_ = std::max<std::size_t>(frames, 1); trim(); }
+    /// Frames kept.
     std::size_t frame_capacity() const { return capacity_; }
-    static constexpr std::size_t default_frame_capacity = 10000;
+    static constexpr std::size_t default_frame_capacity = 10000;  ///< Frames kept by default.
+    /// Forgets every frame's times and trace events.
     void reset() {
         frames_.clear();
         events_.clear();
@@ -107,6 +120,7 @@ public:
         last_recorded_ = false;
     }
 
+    /// The kept frames' times of `s`, oldest first.
     std::vector<double> samples(stage s) const;
 
 private:
@@ -124,8 +138,11 @@ private:
 
 /// Median, p95, minimum and maximum of a series of samples.
 struct summary_stats {
+    /// the statistics, in the samples' unit @{
     double median = 0, p95 = 0, min = 0, max = 0, mean = 0;
+    /// @}
 };
+/// The median, 95th percentile, minimum, maximum and mean of `samples`.
 summary_stats summarize(std::vector<double> samples);
 
 }  // namespace pace

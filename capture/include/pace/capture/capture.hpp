@@ -36,54 +36,58 @@ namespace pace::capture {
 
 /// The handle a resource had where it was captured: the stream refers to it by this value.
 struct captured_handle {
-    std::uint32_t index = 0;
-    std::uint32_t generation = 0;
+    std::uint32_t index = 0;  ///< the slot, as the capturing backend's handle had it
+    std::uint32_t generation = 0;  ///< its generation there
+    /// Same slot and generation.
     friend bool operator==(const captured_handle&, const captured_handle&) = default;
 };
 
 /// A captured buffer: its description and its bytes as the frame began.
 struct buffer_record {
-    std::string name{};
-    buffer_kind kind = buffer_kind::vertex;
-    buffer_usage usage = buffer_usage::static_write_only;
+    std::string name{};  ///< the buffer's name, as created
+    buffer_kind kind = buffer_kind::vertex;  ///< what it holds
+    buffer_usage usage = buffer_usage::static_write_only;  ///< how the frames write it
     std::vector<std::byte> bytes{};  ///< the whole buffer as the frame began
 };
 
 /// A captured texture: its description and its texels.
 struct texture_record {
-    std::string name{};
+    std::string name{};  ///< the texture's name, as created
+    /// texels @{
     std::uint32_t width = 0, height = 0;
-    texture_format format = texture_format::rgba8;
-    bool generate_mipmaps = false;
+    /// @}
+    texture_format format = texture_format::rgba8;  ///< its texel format
+    bool generate_mipmaps = false;  ///< whether its mipmaps are generated
     std::vector<std::byte> pixels{};  ///< may be empty
 };
 
 /// A texture a captured parameter block binds, by slot.
 struct parameter_texture {
-    captured_handle texture{};
-    sampler_desc sampler{};
+    captured_handle texture{};  ///< the texture bound, by its captured handle
+    sampler_desc sampler{};  ///< how it is sampled
 };
 
 /// A captured parameter block: its constants and its textures.
 struct parameter_block_record {
-    std::string name{};
-    std::vector<std::byte> constants{};
-    std::vector<parameter_texture> textures{};
+    std::string name{};  ///< the block's name, as created
+    std::vector<std::byte> constants{};  ///< its constants' bytes
+    std::vector<parameter_texture> textures{};  ///< its textures, by slot
 };
 
 /// A render target's colour (or depth) texture, as backend::target_texture gave it.
 struct target_texture_record {
-    captured_handle target{};
-    bool depth = false;
+    captured_handle target{};  ///< the render target, by its captured handle
+    bool depth = false;  ///< its depth texture (else its colour)
 };
 
+/// What a captured resource was made from: one of the descriptions the backend API takes.
 using resource_desc = std::variant<buffer_record, texture_record, pipeline_desc, parameter_block_record,
                                    render_target_desc, target_texture_record, compute_pipeline_desc>;
 
 /// One captured resource with the handle the frame's stream names it by.
 struct resource {
-    captured_handle handle{};
-    resource_desc desc{};
+    captured_handle handle{};  ///< the handle the stream names it by
+    resource_desc desc{};  ///< what it was made from
 };
 
 /// "buffer", "texture", "pipeline", "parameter_block", "render_target", "target_texture",
@@ -95,6 +99,7 @@ std::string_view kind_name(const resource_desc& d);
 /// resource_desc's order.
 enum handle_pool : int { buffer_pool, texture_pool, pipeline_pool, parameter_block_pool, render_target_pool };
 
+/// The pool a resource's handle belongs to.
 inline handle_pool pool_of(const resource_desc& d) {
     if (std::holds_alternative<target_texture_record>(d)) return texture_pool;
     if (std::holds_alternative<compute_pipeline_desc>(d)) return pipeline_pool;
@@ -114,18 +119,20 @@ constexpr int pool_of_handle() {
 
 /// A frame captured whole: its resources, its stream and the image it drew.
 struct frame_capture {
-    std::uint32_t width = 0, height = 0;  ///< the default target
+    /// the default target @{
+    std::uint32_t width = 0, height = 0;
+    /// @}
     std::string backend{};                  ///< where it was captured: "gl", "vk", "null"
-    std::string device{};
+    std::string device{};  ///< the device it was captured on, as the backend named it
     std::vector<resource> resources{};      ///< in creation order
     command_stream stream{};                ///< the frame, whole
 };
 
 /// Limits on what a capture may hold.
 inline constexpr std::uint64_t max_manifest_bytes = 64ull << 20;
-inline constexpr std::uint64_t max_data_bytes = 2ull << 30;
-inline constexpr std::size_t max_resources = 1u << 20;
-inline constexpr int max_manifest_depth = 16;
+inline constexpr std::uint64_t max_data_bytes = 2ull << 30;  ///< The largest data.bin read.
+inline constexpr std::size_t max_resources = 1u << 20;  ///< The most resources a capture holds.
+inline constexpr int max_manifest_depth = 16;  ///< The deepest nesting of capture.json read.
 
 /// Writes DIR/capture.json, DIR/data.bin and DIR/frame.pace (DIR is made if missing).
 status save(const frame_capture& c, const std::filesystem::path& dir);

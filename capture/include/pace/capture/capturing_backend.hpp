@@ -26,6 +26,7 @@ public:
     void capture_after(std::uint64_t later) { frame_target_ = frame_ + later; }
 
     std::string_view name() const override { return name_; }
+    /// The inner backend's device.
     device_info device() const override { return device_; }
     std::uint32_t frame_latency() const override { return inner_->frame_latency(); }
     backend* wrapped() override { return inner_.get(); }
@@ -37,6 +38,7 @@ public:
 
     /// Whether the frame has run, and what was taken.
     bool captured() const { return done_; }
+    /// What was captured so far: the resources made and the latest frame's stream.
     const frame_capture& capture() const { return capture_; }
 
 private:

@@ -29,6 +29,7 @@ public:
     status frame() { return backend_.execute(stream_); }
     /// The stream as this backend runs it (the capture's, with the new handles).
     const command_stream& stream() const { return stream_; }
+    /// Resources made from the capture.
     std::size_t resources() const { return made_.size(); }
 
 private:

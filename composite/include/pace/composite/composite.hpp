@@ -26,9 +26,12 @@ namespace pace {
 /// A frame's colour (RGBA8) and depth (one float a pixel), row 0 first, as read_pixels and
 /// copy_depth give them.
 struct depth_frame {
+    /// pixels @{
     std::uint32_t width = 0, height = 0;
+    /// @}
     std::vector<std::uint8_t> colour{};  ///< width * height * 4
     std::vector<float> depth{};          ///< width * height
+    /// The colour as an image.
     image_rgba8 image() const { return {width, height, colour}; }
 };
 
@@ -45,10 +48,12 @@ status read_depth_frame(backend& b, depth_frame& into, render_target_handle targ
 /// frame-sized allocation for the device. Destroy it before its backend.
 class depth_reader {
 public:
+    /// A reader of `b`'s frames.
     explicit depth_reader(backend& b) : b_(&b) {}
     ~depth_reader();
     depth_reader(const depth_reader&) = delete;
     depth_reader& operator=(const depth_reader&) = delete;
+    /// Reads the target's colour and depth into `into`, reusing its arrays.
     status read(depth_frame& into, render_target_handle target = {});
 
 private:
@@ -71,8 +76,10 @@ status depth_composite(std::span<const depth_frame> layers, depth_frame& out);
 
 /// A rectangle of a frame and its pixels, as a sort-first device draws it.
 struct image_tile {
-    std::uint32_t x = 0, y = 0;  ///< where its row 0, column 0 goes in the frame
-    image_rgba8 image{};
+    /// where its row 0, column 0 goes in the frame @{
+    std::uint32_t x = 0, y = 0;
+    /// @}
+    image_rgba8 image{};  ///< its pixels
 };
 /// The tiles placed into a width x height frame; an error naming the tile that reaches out of the
 /// frame or over another, or the first pixel no tile covers.
@@ -83,8 +90,11 @@ status tile_composite(std::span<const image_tile> tiles, std::uint32_t width, st
 /// The frame cut into n tiles for sort-first rendering: n columns (stripes the full height), as
 /// even as whole pixels allow, left to right.
 struct tile_rect {
+    /// pixels @{
     std::uint32_t x = 0, y = 0, width = 0, height = 0;
+    /// @}
 };
+/// The tiles of a width x height frame split into n columns.
 std::vector<tile_rect> split_into_tiles(std::uint32_t width, std::uint32_t height, std::uint32_t n);
 
 /// The tile `r` of a whole frame's colour into `into`, its pixels reused (a sort-first device

@@ -24,13 +24,18 @@
 
 namespace pace {
 
+/// How several devices share a frame: each draws a slice of the scene (sort-last, composited by
+/// depth) or a tile of the frame (sort-first).
 enum class frame_split : std::uint8_t { sort_last, sort_first };
+/// The split's name, as --split takes it.
 std::string_view to_string(frame_split split);
 
 /// What one device draws: its index among count, and for sort-first its tile.
 struct device_share {
+    /// which device of how many @{
     std::uint32_t index = 0, count = 1;
-    frame_split split = frame_split::sort_last;
+    /// @}
+    frame_split split = frame_split::sort_last;  ///< how the frame is shared
     tile_rect tile{};  ///< sort-first: the columns it draws (split_into_tiles); sort-last: the frame
 };
 
@@ -38,6 +43,7 @@ struct device_share {
 class device_part {
 public:
     virtual ~device_part() = default;
+    /// The part's renderer, which draws its share.
     virtual pace::renderer& renderer() = 0;
     virtual void set_frame(std::uint64_t frame) = 0;  ///< before each render
 };
@@ -45,7 +51,9 @@ public:
 /// Several devices in one process, each drawing its share of the frame on its own render thread.
 class multi_device {
 public:
+    /// Makes device `index`'s backend.
     using backend_factory = std::function<result<std::unique_ptr<backend>>(std::uint32_t index)>;
+    /// Makes the application's scene on one device, for its share.
     using part_factory = std::function<result<std::unique_ptr<device_part>>(backend& b, const device_share& share)>;
 
     /// `count` devices (1 to 16) of width x height each; the first error of a device or its part,
@@ -59,19 +67,25 @@ public:
     status render(std::uint64_t frame);
     /// The latest composited frame (sort-first: colour only), valid until the next render. Its
     /// arrays and the layers' are kept from frame to frame: a fresh frame-sized allocation
-    /// faults in every page again, which costs more than the compositing (docs/findings.md, "Several devices").
+    /// faults in every page again, which costs more than the compositing (docs/findings.md,
+    /// "Several devices").
     const depth_frame& frame() const { return out_; }
 
     /// Where a frame's time went: each device's time to its pixels and the compositing.
     struct timings {
         std::vector<double> device_ms{};  ///< each device: from handing its frame over to its pixels read back
-        double composite_ms = 0.0;
+        double composite_ms = 0.0;  ///< milliseconds to composite the layers
         std::uint64_t bytes = 0;  ///< read back from the devices for the frame
     };
+    /// Where the latest frame's time went.
     const timings& last_timings() const { return timings_; }
+    /// Devices.
     std::uint32_t count() const { return std::uint32_t(devices_.size()); }
+    /// How the frame is shared.
     frame_split split() const { return split_; }
+    /// Device `index`'s backend.
     backend& device_backend(std::uint32_t index) { return *devices_[index].b; }
+    /// Device `index`'s part of the scene.
     device_part& part(std::uint32_t index) { return *devices_[index].part; }
 
 private:

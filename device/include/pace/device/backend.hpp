@@ -31,7 +31,7 @@ namespace pace {
 /// What a backend is made with: the default target's size, the context or window, the device.
 struct backend_options {
     std::uint32_t width = 1280;   ///< size of the default render target
-    std::uint32_t height = 720;
+    std::uint32_t height = 720;  ///< size of the default render target
     std::string context{};          ///< backend-specific: where the backend draws (--list-backends lists each)
     std::string device{};           ///< backend-specific device choice
     bool validation = false;      ///< the API's own validation / debug output (Vulkan layers, KHR_debug)
@@ -53,15 +53,15 @@ struct device_info {
 
 /// The GPU time of one pass of a frame.
 struct gpu_pass_time {
-    std::string pass{};
-    double ms = 0.0;
+    std::string pass{};  ///< the pass's name
+    double ms = 0.0;  ///< milliseconds
 };
 
 /// Counters every backend keeps; names are stable for the report.
 struct backend_counters {
-    std::uint64_t frames = 0;
-    std::uint64_t commands = 0;
-    std::uint64_t draws = 0;
+    std::uint64_t frames = 0;  ///< frames executed
+    std::uint64_t commands = 0;  ///< commands executed
+    std::uint64_t draws = 0;  ///< draws issued (an indirect draw counts its records)
     std::uint64_t errors = 0;    ///< invalid or stale handles met while executing, API errors
     std::uint64_t warnings = 0;  ///< API validation warnings
 };
@@ -69,8 +69,8 @@ struct backend_counters {
 /// A backend-specific figure for the report (e.g. {"gl_calls", 1234}), counted since creation;
 /// the names are stable.
 struct named_count {
-    std::string name{};
-    std::uint64_t value = 0;
+    std::string name{};  ///< the figure's name
+    std::uint64_t value = 0;  ///< its count
 };
 
 /// The backend API: resources made and destroyed, a frame's stream executed, pixels read back.
@@ -80,6 +80,7 @@ public:
 
     /// Its identity, fixed at creation: "gl", "vk", "null", and the device it drives.
     virtual std::string_view name() const = 0;
+    /// The device it drives.
     virtual device_info device() const = 0;
     /// How many frames the device may still read a frame's data after its execute() returns: what
     /// frame F reads in a mapped buffer may be rewritten once execute(F + frame_latency()) has
@@ -113,7 +114,7 @@ public:
     }
 
 protected:
-    profiler* profiler_ = nullptr;
+    profiler* profiler_ = nullptr;  ///< where execute records its phases while set (set_profiler)
 };
 
 /// The backend under every decorator around `b`.
@@ -125,11 +126,11 @@ inline backend& innermost(backend& b) {
 
 }  // namespace pace
 
+#define PACE_BACKEND_OVERRIDE(ret, fn, params, args, qual) ret fn params qual override;
 /// Declares every call of the backend API (backend_api.inc) as an override, in a concrete
 /// backend's class body, so a backend restates none of them and a call added to the list is one
 /// the backend must define (it fails to link otherwise):
 ///   class my_device final : public backend { public: PACE_BACKEND_OVERRIDES ... };
-#define PACE_BACKEND_OVERRIDE(ret, fn, params, args, qual) ret fn params qual override;
 #define PACE_BACKEND_OVERRIDES                        \
     PACE_BACKEND_CALLS(PACE_BACKEND_OVERRIDE)         \
     PACE_BACKEND_FRAME_CALLS(PACE_BACKEND_OVERRIDE)

@@ -15,9 +15,9 @@ namespace pace {
 
 /// A backend registered by name: how to make it and whether it needs the main thread.
 struct backend_entry {
-    std::string name{};
-    std::string description{};
-    std::function<result<std::unique_ptr<backend>>(const backend_options&)> create;
+    std::string name{};  ///< what options pick it by: "gl", "vk", "null"
+    std::string description{};  ///< what it is, for --list-backends
+    std::function<result<std::unique_ptr<backend>>(const backend_options&)> create;  ///< makes one
     /// Lines describing what works here (contexts, devices); may try to create one.
     std::function<std::vector<std::string>()> probe;
     /// Whether a backend made with these options must be driven from the thread that made it
@@ -26,7 +26,9 @@ struct backend_entry {
     std::function<bool(const backend_options&)> needs_main_thread{};
 };
 
+/// Adds a backend to the registry (a second of the same name replaces the first).
 void register_backend(backend_entry entry);
+/// The backends registered, in name order.
 std::vector<const backend_entry*> registered_backends();
 std::string backend_names();  ///< "null, gl, vk" in registration order
 

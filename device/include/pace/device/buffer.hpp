@@ -13,6 +13,7 @@
 
 namespace pace {
 
+/// How a buffer is written and read: the backend places it accordingly.
 enum class buffer_usage : std::uint8_t {
     static_,              ///< written once, read by the CPU too
     dynamic,              ///< rewritten now and then, read by the CPU too
@@ -29,21 +30,24 @@ enum class buffer_usage : std::uint8_t {
 /// compute pass writes, a draw reads.
 enum class buffer_kind : std::uint8_t { vertex, index, instance, uniform, storage };
 
+/// The usage's name, as messages print it.
 std::string_view to_string(buffer_usage usage);
+/// The kind's name, as messages print it.
 std::string_view to_string(buffer_kind kind);
 
 /// A buffer to create: its size, its usage, its kind and optional initial bytes.
 struct buffer_desc {
     std::string name{};  ///< debug label
-    buffer_kind kind = buffer_kind::vertex;
-    buffer_usage usage = buffer_usage::static_write_only;
+    buffer_kind kind = buffer_kind::vertex;  ///< what it holds
+    buffer_usage usage = buffer_usage::static_write_only;  ///< how it is written and read
     std::size_t size = 0;                ///< bytes; 0 means initial_data.size()
-    std::span<const std::byte> initial_data{};
+    std::span<const std::byte> initial_data{};  ///< its first bytes, when given
 };
 
 /// The checks every backend makes. checked_size gives the size a buffer gets (desc.size, or its
 /// initial data's); check_update says whether `bytes` at `offset` fit in a buffer of `size`.
 result<std::uint64_t> checked_size(const buffer_desc& desc);
+/// Whether `bytes` at `offset` fit in a buffer of `size`; the error names the buffer.
 status check_update(std::string_view name, std::uint64_t size, std::uint64_t offset, std::uint64_t bytes);
 /// The bytes read_buffer reads from `offset` of a buffer of `size` (bytes 0: to its end), or the
 /// error when they do not lie inside it.

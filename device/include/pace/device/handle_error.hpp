@@ -11,6 +11,7 @@
 
 namespace pace {
 
+/// The error for a handle that is not live: stale (its object was destroyed) or invalid.
 template <class Tag>
 error not_live(handle_state s, std::string_view what, handle<Tag> h) {
     const bool stale = s == handle_state::stale;

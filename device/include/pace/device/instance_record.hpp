@@ -17,11 +17,12 @@ namespace pace {
 /// start + speed * t for the pass's time t (pass_constants::time), cross-faded into clip
 /// `blend_clip` at the same time by `blend` (0: clip alone). Programs that do not skin ignore it.
 struct instance_animation {
-    std::uint16_t clip = 0;
-    std::uint16_t blend_clip = 0;
-    float blend = 0.0f;
+    std::uint16_t clip = 0;  ///< the clip played
+    std::uint16_t blend_clip = 0;  ///< the clip cross-faded into
+    float blend = 0.0f;  ///< how much of blend_clip, 0 to 1
     float start = 0.0f;  ///< the clip time, seconds, at pass time 0
     float speed = 1.0f;  ///< clip seconds per pass second
+    /// Same animation.
     friend bool operator==(const instance_animation&, const instance_animation&) = default;
 };
 
@@ -33,8 +34,8 @@ struct instance_record {
     glm::vec4 rows[3];                 ///< the model matrix's rows 0..2 (an affine transform)
     std::uint32_t tint = 0xffffffffu;  ///< RGBA8, r in the lowest byte; white leaves a colour as it is
     std::uint32_t clips = 0;           ///< pack_clips
-    float start = 0.0f;
-    float speed = 0.0f;
+    float start = 0.0f;  ///< the clip time, seconds, at pass time 0
+    float speed = 0.0f;  ///< clip seconds per pass second
 };
 static_assert(sizeof(instance_record) == PACE_INSTANCE_STRIDE);
 static_assert(offsetof(instance_record, rows) == PACE_INSTANCE_ROWS_OFFSET);
@@ -42,8 +43,8 @@ static_assert(offsetof(instance_record, tint) == PACE_INSTANCE_TINT_OFFSET);
 static_assert(offsetof(instance_record, clips) == PACE_INSTANCE_CLIPS_OFFSET);
 static_assert(offsetof(instance_record, start) == PACE_INSTANCE_TIME_OFFSET);
 
-inline constexpr std::size_t instance_stride = PACE_INSTANCE_STRIDE;
-inline constexpr std::uint32_t white_tint = 0xffffffffu;
+inline constexpr std::size_t instance_stride = PACE_INSTANCE_STRIDE;  ///< Bytes per instance record.
+inline constexpr std::uint32_t white_tint = 0xffffffffu;  ///< A tint that leaves colours as they are.
 
 /// The record of an affine `model` (its last row is taken to be 0 0 0 1).
 inline instance_record make_instance_record(const glm::mat4& model, std::uint32_t tint = white_tint) {
@@ -71,29 +72,32 @@ inline instance_record make_instance_record(const glm::vec3& position, const glm
     out.speed = animation.speed;
     return out;
 }
+/// The record's transform as a 4x4 matrix (the last row 0 0 0 1).
 glm::mat4 to_matrix(const instance_record& record);
 
 /// Packs a colour in [0, 1] to RGBA8 (round to nearest), and back.
 std::uint32_t pack_tint(const glm::vec4& color);
+/// The colour of an RGBA8 tint, each channel in [0, 1].
 glm::vec4 unpack_tint(std::uint32_t tint);
 
 /// The parts of the record a pipeline's program reads (pipeline_desc::instance_inputs): the
 /// backends bind those attributes only.
 namespace instance_input {
-inline constexpr std::uint8_t transform = 1u << 0;
-inline constexpr std::uint8_t tint = 1u << 1;
-inline constexpr std::uint8_t animation = 1u << 2;
+inline constexpr std::uint8_t transform = 1u << 0;  ///< the model matrix's rows
+inline constexpr std::uint8_t tint = 1u << 1;  ///< the tint
+inline constexpr std::uint8_t animation = 1u << 2;  ///< the clip word and its times
 inline constexpr std::uint8_t standard = transform | tint;  ///< what an unskinned program reads
-inline constexpr std::uint8_t all = transform | tint | animation;
+inline constexpr std::uint8_t all = transform | tint | animation;  ///< every part
 }  // namespace instance_input
 
 /// One vertex attribute of the record, as a backend declares it.
 struct instance_attribute {
-    std::uint32_t location{};
-    vertex_type type{};
-    std::uint32_t offset{};
+    std::uint32_t location{};  ///< its vertex attribute location (instance_layout.h)
+    vertex_type type{};  ///< its type
+    std::uint32_t offset{};  ///< bytes into the record
     std::uint8_t input{};  ///< the instance_input bit it belongs to
 };
+/// The record's attributes, in location order.
 inline constexpr std::array<instance_attribute, 6> instance_attributes{{
     {PACE_INSTANCE_ROW0, vertex_type::float4, PACE_INSTANCE_ROWS_OFFSET + 0, instance_input::transform},
     {PACE_INSTANCE_ROW1, vertex_type::float4, PACE_INSTANCE_ROWS_OFFSET + 16, instance_input::transform},

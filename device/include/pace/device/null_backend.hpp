@@ -11,6 +11,8 @@
 
 namespace pace {
 
+/// A backend that executes nothing and draws nothing, counting what it is given (for timing the CPU
+/// pipeline and for tests).
 std::unique_ptr<backend> make_null_backend(const backend_options& options = {});
 
 }  // namespace pace

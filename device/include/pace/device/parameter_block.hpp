@@ -16,19 +16,20 @@ namespace pace {
 
 /// A texture bound at a sampler slot of a parameter block.
 struct texture_binding {
-    texture_handle texture{};
-    sampler_desc sampler{};
+    texture_handle texture{};  ///< the texture bound
+    sampler_desc sampler{};  ///< how it is sampled
 };
 
 /// A parameter block to create: the material block's constants and its textures.
 struct parameter_block_desc {
     static constexpr std::size_t max_constants = 256;  ///< bytes; one std140 uniform block
-    static constexpr std::size_t max_textures = 8;
+    static constexpr std::size_t max_textures = 8;  ///< sampler slots, at most
 
-    std::string name{};
-    std::vector<std::byte> constants{};
-    std::vector<texture_binding> textures{};
+    std::string name{};  ///< debug label
+    std::vector<std::byte> constants{};  ///< the material block's bytes (std140)
+    std::vector<texture_binding> textures{};  ///< by sampler slot
 
+    /// The constants from a trivially copyable struct laid out as the program's block.
     template <class T>
     void set_constants(const T& value) {
         static_assert(std::is_trivially_copyable_v<T> && sizeof(T) <= max_constants);

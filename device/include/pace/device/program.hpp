@@ -1,7 +1,8 @@
 /// \file
 /// Programs: a vertex and a fragment shader, or one compute shader, in GLSL 450, made by the
 /// application at run time (backend::create_program) or built into Pace (shaders/). Pipelines
-/// name them (pipeline_desc::program, compute_pipeline_desc::program). What a program reads is reflected from its source and checked
+/// name them (pipeline_desc::program, compute_pipeline_desc::program). What a program reads is
+/// reflected from its source and checked
 /// against what is declared here, against its pipelines' vertex formats and against the
 /// parameter blocks drawn with it.
 #pragma once
@@ -17,9 +18,10 @@ struct program_desc {
     std::string name{};  ///< what pipelines call it; not the name of a built-in or an earlier program
     /// GLSL 450 sources. `#include "pace.glsl"` gives Pace's declarations: the PACE_UBO and
     /// PACE_TEXTURE binding macros (one source serves GL and Vulkan), the vertex attribute
-    /// locations, the instance record's inputs and the pass block.
+    /// locations, the instance record's inputs and the pass block. @{
     std::string vertex_source{};
     std::string fragment_source{};
+    /// @}
     /// A compute program has this stage alone (vertex and fragment left empty); it reads the pass
     /// block, its parameter block and storage buffers (PACE_STORAGE), and compute pipelines name it.
     std::string compute_source{};

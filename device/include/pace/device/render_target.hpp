@@ -15,8 +15,9 @@ namespace pace {
 
 /// A width and a height in pixels.
 struct extent2d {
-    std::uint32_t width = 0;
-    std::uint32_t height = 0;
+    std::uint32_t width = 0;  ///< pixels
+    std::uint32_t height = 0;  ///< pixels
+    /// Same size.
     friend bool operator==(const extent2d&, const extent2d&) = default;
 };
 
@@ -27,16 +28,16 @@ inline std::uint32_t scaled_side(std::uint32_t side, float scale) {
 
 /// A render target to create: colour and depth formats, a size or a scale of the default target.
 struct render_target_desc {
-    std::string name{};
-    std::uint32_t width = 0;
-    std::uint32_t height = 0;
+    std::string name{};  ///< debug label
+    std::uint32_t width = 0;  ///< pixels; 0 with height 0: `scale` of the default target
+    std::uint32_t height = 0;  ///< pixels
     /// Above 0: the target is this fraction of the default target (width and height stay 0), and
     /// follows it when the backend is resized, keeping its handle and its textures' handles. A
     /// half-resolution effect buffer is 0.5; a target of the frame's own size is 1.
     float scale = 0.0f;
-    texture_format color_format = texture_format::rgba8;
+    texture_format color_format = texture_format::rgba8;  ///< its colour texture's format
     bool has_color = true;  ///< false: a depth-only target (a shadow map); needs has_depth
-    bool has_depth = true;
+    bool has_depth = true;  ///< whether it has a depth texture
     texture_format depth_format = texture_format::depth32f;  ///< or depth24_stencil8
     /// 1, 2 or 4. A multisampled target draws into samples per pixel and resolves its colour into
     /// its colour texture as each pass ends (the average of the samples); its depth is the
@@ -44,7 +45,7 @@ struct render_target_desc {
     std::uint32_t samples = 1;
 };
 
-inline constexpr float max_target_scale = 16.0f;
+inline constexpr float max_target_scale = 16.0f;  ///< The largest scale of the default target a target may ask for.
 
 /// The size a target of this description has beside a default target of `frame` pixels.
 inline extent2d target_extent(const render_target_desc& d, extent2d frame) {

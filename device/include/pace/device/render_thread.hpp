@@ -25,8 +25,11 @@ namespace pace {
 /// Any backend on a thread of its own, its frames handed over without waiting.
 class render_thread_backend final : public backend {
 public:
+    /// Makes the inner backend, on the render thread.
     using factory = std::function<result<std::unique_ptr<backend>>()>;
+    /// Frames handed over and not yet executed, at most, by default.
     static constexpr std::uint32_t default_frames_in_flight = 2;
+    /// Parts of one frame (execute_part) queued at most before the caller waits.
     static constexpr std::size_t max_parts_in_flight = 16;
 
     /// Starts the thread and creates the inner backend on it; its error if it cannot be made.
@@ -34,6 +37,7 @@ public:
     ~render_thread_backend() override;  ///< executes what was handed over, destroys the inner backend there
 
     std::string_view name() const override { return name_; }
+    /// The inner backend's device.
     device_info device() const override { return device_; }
     /// The inner backend's, plus the frames handed over and not yet executed.
     std::uint32_t frame_latency() const override { return inner_latency_ + frames_in_flight_; }
@@ -47,6 +51,7 @@ public:
     /// Copies the stream and queues it. Returns the first error of a frame executed since the
     /// previous execute() or finish() (so an error shows one or two frames late).
     status execute(const command_stream& stream) override;
+    /// Copies the part and queues it; the frame goes on in the next part or execute().
     status execute_part(const command_stream& part) override;
     /// Waits for every frame handed over, then for the device; returns their first error.
     status finish() override;
@@ -54,12 +59,14 @@ public:
     /// The times the inner backend gave after the latest frame it executed: no wait.
     std::vector<gpu_pass_time> gpu_times() override;
 
+    /// Frames handed over and not yet executed, at most.
     std::uint32_t frames_in_flight() const { return frames_in_flight_; }
 
     /// The render thread's own timeline, for traces: each handed-over piece's execute, with the
     /// inner backend's submit and present/wait inside it, as events on the render thread. Turning
     /// tracing on (or off) clears what was kept, after everything handed over so far.
     void set_tracing(bool on);
+    /// The events recorded on the render thread since tracing was turned on.
     std::vector<profiler::trace_event> trace_events() const;
 
 private:

@@ -20,11 +20,13 @@ namespace pace {
 /// Limits a validated stream keeps to; past them a draw or a viewport is refused.
 struct validation_limits {
     std::uint32_t default_width = 1280;  ///< the default target's size (backend_options)
-    std::uint32_t default_height = 720;
+    std::uint32_t default_height = 720;  ///< the default target's height
     std::uint32_t max_texture_size = 16384;        ///< texels a side, textures and targets
-    std::uint32_t max_instances_per_draw = 1u << 24;
+    std::uint32_t max_instances_per_draw = 1u << 24;  ///< instances one draw may draw
 };
 
+/// `inner` with every call and command checked first: a mistake is an error naming it, and the
+/// inner backend sees only valid streams.
 std::unique_ptr<backend> make_validating_backend(std::unique_ptr<backend> inner, const validation_limits& limits = {});
 
 }  // namespace pace

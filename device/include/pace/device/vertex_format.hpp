@@ -15,33 +15,39 @@ enum class vertex_semantic : std::uint8_t { position, normal, uv, color, joints,
 /// uint16x4 and uint1 are integer attributes (uvec4 and uint in GLSL), the others float.
 enum class vertex_type : std::uint8_t { float2, float3, float4, unorm8x4, uint16x4, uint1 };
 
+/// Whether a type is read as integers (uvec4, uint) rather than floats.
 inline constexpr bool is_integer(vertex_type t) { return t == vertex_type::uint16x4 || t == vertex_type::uint1; }
 /// The vertex shader's input location of a semantic (shaders/pace.glsl: PACE_POSITION...): 0 to
 /// 3, then the instance record's locations, then joints 10 and weights 11.
 inline constexpr std::uint32_t location_of(vertex_semantic s) {
     return s == vertex_semantic::joints ? 10u : s == vertex_semantic::weights ? 11u : std::uint32_t(s);
 }
+/// The type of a mesh's indices.
 enum class index_type : std::uint8_t { u16, u32 };
 
+/// Bytes of one attribute of `type`.
 std::uint32_t size_of(vertex_type type);
+/// Bytes of one index of `type`.
 std::uint32_t size_of(index_type type);
+/// The semantic's name, as messages print it.
 std::string_view to_string(vertex_semantic semantic);
 
 /// One attribute of a vertex format: its semantic, type and offset.
 struct vertex_attribute {
-    vertex_semantic semantic = vertex_semantic::position;
-    vertex_type type = vertex_type::float3;
-    std::uint32_t offset = 0;
-    std::uint32_t stream = 0;
+    vertex_semantic semantic = vertex_semantic::position;  ///< what it is
+    vertex_type type = vertex_type::float3;  ///< how it is stored
+    std::uint32_t offset = 0;  ///< bytes into its stream's vertex
+    std::uint32_t stream = 0;  ///< which vertex buffer it is read from
+    /// Same attribute.
     friend bool operator==(const vertex_attribute&, const vertex_attribute&) = default;
 };
 
 /// The attributes of a vertex stream and its stride.
 struct vertex_format {
-    static constexpr std::uint32_t max_streams = 4;
+    static constexpr std::uint32_t max_streams = 4;  ///< Vertex buffers a format reads at most.
 
-    std::vector<vertex_attribute> attributes{};
-    std::array<std::uint32_t, max_streams> strides{};
+    std::vector<vertex_attribute> attributes{};  ///< every attribute read
+    std::array<std::uint32_t, max_streams> strides{};  ///< bytes per vertex of each stream
 
     /// One interleaved stream, attributes packed in the order given.
     static vertex_format interleaved(std::initializer_list<std::pair<vertex_semantic, vertex_type>> attrs);
@@ -50,8 +56,11 @@ struct vertex_format {
     /// less of a mesh than its other pipelines (a depth-only pass wants the position alone).
     vertex_format with_only(std::initializer_list<vertex_semantic> keep) const;
 
+    /// The attribute of `semantic`, or null.
     const vertex_attribute* find(vertex_semantic semantic) const;
+    /// Streams used (1 + the highest attribute's stream; 0: none).
     std::uint32_t stream_count() const;
+    /// Same attributes and strides.
     friend bool operator==(const vertex_format&, const vertex_format&) = default;
 };
 

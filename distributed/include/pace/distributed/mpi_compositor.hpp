@@ -25,18 +25,24 @@ namespace pace {
 
 /// A contiguous range of a frame's pixels that one rank composites.
 struct pixel_range {
+    /// pixels, from the frame's first @{
     std::size_t first = 0, count = 0;
+    /// @}
+    /// Same range.
     bool operator==(const pixel_range&) const = default;
 };
 /// The range of a frame's `pixels` a rank holds at the end of binary swap among `size` ranks (a
 /// power of two), and the range it owns in direct send.
 pixel_range binary_swap_range(std::size_t pixels, int size, int rank);
+/// The range rank `rank` owns and composites in direct send among `size` ranks.
 pixel_range direct_send_range(std::size_t pixels, int size, int rank);
+/// Whether n is a power of two (binary swap needs one).
 bool is_power_of_two(int n);
 
 /// Composites a frame across MPI ranks: binary swap, direct send or tiles gathered.
 class mpi_compositor {
 public:
+    /// A compositor of rank `rank` among `size`, its messages through `exchange`.
     mpi_compositor(mpi_exchange& exchange, int rank, int size) : exchange_(exchange), rank_(rank), size_(size) {}
 
     /// Every rank's layer (the whole frame, its share drawn; equal sizes on every rank)
@@ -49,6 +55,7 @@ public:
 
     /// The last composite's bytes sent and received by this rank.
     std::uint64_t bytes_sent() const { return sent_; }
+    /// The last composite's bytes received by this rank.
     std::uint64_t bytes_received() const { return received_; }
 
 private:

@@ -23,17 +23,21 @@ namespace pace {
 /// Point-to-point messages between ranks, each finished by a deadline that names the late rank.
 class mpi_exchange {
 public:
-    using clock = std::chrono::steady_clock;
+    using clock = std::chrono::steady_clock;  ///< The clock deadlines are kept by.
 
+    /// Messages over `comm`, each finished within `timeout`.
     mpi_exchange(MPI_Comm comm, std::chrono::milliseconds timeout) : comm_(comm), timeout_(timeout) {}
 
     /// Posts a send or a receive of `bytes` (at most 2^31 - 1 each); nothing waits until wait().
     status send(const void* data, std::size_t bytes, int to, int tag) {
         return post(const_cast<void*>(data), bytes, to, tag, true);  // MPI_Isend only reads it
     }
+    /// Posts a receive of `bytes` from rank `from`; nothing waits until wait().
     status receive(void* data, std::size_t bytes, int from, int tag) { return post(data, bytes, from, tag, false); }
+    /// Posts a send of a span's bytes.
     template <class T>
     status send(std::span<const T> data, int to, int tag) { return send(data.data(), data.size_bytes(), to, tag); }
+    /// Posts a receive into a span's bytes.
     template <class T>
     status receive(std::span<T> data, int from, int tag) { return receive(data.data(), data.size_bytes(), from, tag); }
 
@@ -43,10 +47,15 @@ public:
 
     /// What the finished messages carried since the last reset.
     std::uint64_t bytes_sent() const { return sent_; }
+    /// Bytes received since the last reset.
     std::uint64_t bytes_received() const { return received_; }
+    /// Starts the counts afresh.
     void reset_counts() { sent_ = received_ = 0; }
+    /// How long wait() waits.
     std::chrono::milliseconds timeout() const { return timeout_; }
+    /// Sets how long wait() waits.
     void set_timeout(std::chrono::milliseconds timeout) { timeout_ = timeout; }
+    /// The communicator.
     MPI_Comm comm() const { return comm_; }
 
 private:

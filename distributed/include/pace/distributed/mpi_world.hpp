@@ -25,8 +25,11 @@ public:
     mpi_world(const mpi_world&) = delete;
     mpi_world& operator=(const mpi_world&) = delete;
 
+    /// This process's rank.
     int rank() const { return rank_; }
+    /// Ranks in all.
     int size() const { return size_; }
+    /// MPI_COMM_WORLD.
     MPI_Comm comm() const { return MPI_COMM_WORLD; }
 
     /// Ends every rank of the run now (MPI_Abort): for a peer that no longer answers, where a

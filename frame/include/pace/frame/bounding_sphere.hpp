@@ -10,8 +10,8 @@ namespace pace {
 
 /// A sphere around a mesh or an instance, for culling.
 struct bounding_sphere {
-    glm::vec3 center{0.0f};
-    float radius = 0.0f;
+    glm::vec3 center{0.0f};  ///< its centre
+    float radius = 0.0f;  ///< its radius (0: a point)
 };
 
 /// Ritter's approximate minimal sphere: within a few percent of optimal, one pass plus a grow pass.

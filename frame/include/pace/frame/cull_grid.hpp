@@ -17,14 +17,14 @@ namespace pace {
 
 /// Bounding spheres as structure of arrays, for the culling loops.
 struct sphere_soa {
-    const float* x = nullptr;
-    const float* y = nullptr;
-    const float* z = nullptr;
-    const float* r = nullptr;
-    std::size_t count = 0;
+    const float* x = nullptr;  ///< centres' x
+    const float* y = nullptr;  ///< centres' y
+    const float* z = nullptr;  ///< centres' z
+    const float* r = nullptr;  ///< radii
+    std::size_t count = 0;  ///< spheres
 };
 
-using frustum_planes = std::array<plane, 6>;
+using frustum_planes = std::array<plane, 6>;  ///< Six planes, inside positive (frustum's order).
 
 /// mask[i] = 1 when sphere i of [begin, end) is not wholly outside any plane, else 0.
 void cull_spheres(const frustum_planes& p, const sphere_soa& s, std::size_t begin, std::size_t end, std::uint8_t* mask);
@@ -34,17 +34,22 @@ class cull_grid {
 public:
     /// Below this many spheres a grid does not pay for its cells; the flat test runs instead.
     static constexpr std::size_t min_spheres = std::size_t(1) << 13;
-    static constexpr std::size_t spheres_per_cell = 512;
+    static constexpr std::size_t spheres_per_cell = 512;  ///< Spheres a cell holds, about.
 
     /// Buckets the spheres into cells (in parallel; the result is the same for any thread count).
     void build(const sphere_soa& s);
+    /// Forgets the cells.
     void clear();
+    /// Whether build() made cells.
     bool built() const { return built_; }
+    /// Cells made.
     std::size_t cell_count() const { return cells_.size(); }
 
     /// What a cull did: cells taken whole, dropped whole, and spheres tested.
     struct counts {
-        std::uint32_t outside = 0, inside = 0, straddling = 0;  ///< cells
+        /// cells @{
+        std::uint32_t outside = 0, inside = 0, straddling = 0;
+        /// @}
         std::uint32_t tested = 0;                               ///< spheres tested one by one
     };
     /// Writes mask[i] for every sphere of `s` (the spheres the grid was built on).

@@ -26,6 +26,7 @@ struct gpu_cull_counts {
     std::array<std::uint32_t, max_lod_levels> lod_instances{};  ///< visible, per level
     std::uint32_t culled = 0;                                   ///< outside the frustum
     std::uint32_t occluded = 0;  ///< in the frustum, hidden by what the early draws drew, not drawn
+    /// Instances drawn, over every level.
     std::uint32_t visible() const;
 };
 

@@ -45,7 +45,7 @@ class scene_database;
 
 /// One level of detail: a mesh and its materials, drawn beyond a projected size.
 struct lod_level {
-    mesh_handle mesh{};
+    mesh_handle mesh{};  ///< the level's mesh
     float min_pixels = 0.0f;   ///< drawn while the projected diameter is at least this (lod.hpp)
     /// Drawn with these for every submesh, one per variant (an impostor's atlas of each), or one
     /// for all variants; none: the variant's material (or the mesh's own).
@@ -61,9 +61,9 @@ struct crowd_model {
 
 /// The state of one instance of a set: position, rotation, scale, tint, variant and animation.
 struct instance_state {
-    glm::vec3 position{0.0f};
-    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
-    float scale = 1.0f;
+    glm::vec3 position{0.0f};  ///< world space
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  ///< x y z w, glm's order
+    float scale = 1.0f;  ///< uniform
     std::uint32_t tint = 0xffffffffu;  ///< RGBA8 (pack_tint)
     std::uint8_t variant = 0;          ///< index into crowd_model::variants (0 when there are none)
     instance_animation animation{};    ///< what a skinned model plays (instance_record.hpp)
@@ -76,6 +76,7 @@ class instance_set;
 class instance_memory {
 public:
     virtual ~instance_memory() = default;
+    /// Regions a block holds (the device's frames in flight and one).
     virtual std::uint32_t regions() const = 0;
     /// A block of `bytes` (aligned to 256), or the error why not.
     virtual result<std::byte*> allocate(std::size_t bytes) = 0;
@@ -89,11 +90,12 @@ public:
 /// same memory for a set that is not placed.
 template <class T>
 struct rewrite {
-    std::span<const T> last{};
-    std::span<T> next{};
+    std::span<const T> last{};  ///< last frame's state, element by element
+    std::span<T> next{};  ///< this frame's, to write whole
 };
 
 struct instance_tag {};
+/// An instance of an instance_set: stable across removals of others (handle.hpp).
 using instance_id = handle<instance_tag>;
 
 /// Application-owned per-instance state, updated in place, culled and drawn without resubmission.
@@ -106,7 +108,7 @@ public:
 #undef PACE_ARRAY_ENUM
     };
 #define PACE_ARRAY_COUNT(name, plural, bytes) +1
-    static constexpr std::uint32_t arrays = 0 PACE_INSTANCE_ARRAYS(PACE_ARRAY_COUNT);
+    static constexpr std::uint32_t arrays = 0 PACE_INSTANCE_ARRAYS(PACE_ARRAY_COUNT);  ///< Arrays in instance_arrays.h.
 #undef PACE_ARRAY_COUNT
     /// The bytes of one element of each array (instance_arrays.h's third column).
     static constexpr std::size_t element_bytes[arrays] = {
@@ -122,6 +124,7 @@ public:
         for (std::uint32_t b = 0; b < a; ++b) at += (element_bytes[b] * capacity + 3) / 4 * 4;
         return at;
     }
+    /// The bytes of one region of `capacity` instances (a multiple of 256).
     static constexpr std::size_t region_bytes(std::uint32_t capacity) {
         const std::size_t bytes = offset_of(array(arrays - 1), capacity) + element_bytes[arrays - 1] * capacity;
         return (bytes + 255) / 256 * 256;
@@ -148,16 +151,24 @@ public:
     /// materials, at most 256 variants.
     static result<instance_set> create(const scene_database& scene, const crowd_model& model);
 
+    /// Adds an instance with `state`; its id stays valid until it is removed.
     instance_id add(const instance_state& state);
+    /// Removes an instance: the last one takes its index (ids stay valid).
     status remove(instance_id id);
     /// Where the id's state is in the arrays now; an error for a removed or unknown id.
     result<std::uint32_t> index_of(instance_id id) const;
+    /// The id of the instance at `index` now.
     instance_id id_at(std::uint32_t index) const { return {slot_of_[index], generation_[slot_of_[index]]}; }
+    /// Instances.
     std::uint32_t size() const { return size_; }
+    /// Makes room for `instances` without growing the arrays again.
     void reserve(std::size_t instances);
+    /// Removes every instance (their ids go stale).
     void clear();
 
+    /// Takes the other's instances and arrays; the other is empty after.
     instance_set(instance_set&& other) noexcept;
+    /// Takes the other's instances and arrays; the other is empty after.
     instance_set& operator=(instance_set&& other) noexcept;
     ~instance_set();
 
@@ -183,7 +194,8 @@ public:
     /// Drawing options: with LOD off every instance draws level 0; showing levels replaces each
     /// instance's tint by its level's colour (level_color).
     bool lod = true;
-    bool show_levels = false;
+    bool show_levels = false;  ///< replace each tint by the level's colour
+    /// The colour levels are shown in (distinct, exact in RGBA8).
     static std::uint32_t level_color(std::uint32_t level);
 
     /// Moves on with every change (add, remove, clear, a writable span taken).
@@ -194,13 +206,16 @@ public:
 
     /// What the queue reads.
     const lod_thresholds& thresholds() const { return thresholds_; }
+    /// The model's levels of detail.
     std::uint32_t level_count() const { return thresholds_.count; }
+    /// The model's material variants (at least one).
     std::uint32_t variant_count() const { return variant_count_; }
     /// The model's bounding sphere (all levels), in the instance's own space: scaled, rotated and
     /// moved with it for culling.
     const bounding_sphere& bounds() const { return bounds_; }
     /// The job groups of (level, variant): jobs(group_of(level, variant)) are what one instance draws.
     const job_groups& groups() const { return groups_; }
+    /// The job group instances of `level` and `variant` draw.
     std::uint32_t group_of(std::uint32_t level, std::uint32_t variant) const {
         return group_of_[level * variant_count_ + variant];
     }
@@ -213,13 +228,14 @@ public:
     /// Moves the state into blocks of `memory` (null: back into the set's own), the current region
     /// `region`; an error (a block that could not be had) leaves it where it was.
     status place(instance_memory* memory, std::uint32_t region);
+    /// Whether the state lives in memory a device reads in place.
     bool placed() const { return memory_ != nullptr; }
     /// The region the next frame writes and reads (frame % regions()).
     void select_region(std::uint32_t region) { current_ = region; }
     /// The arrays of a set, in host memory or in memory the device reads in place.
     struct storage {
-        const std::byte* block = nullptr;
-        std::uint32_t capacity = 0;
+        const std::byte* block = nullptr;  ///< the block of every region
+        std::uint32_t capacity = 0;  ///< instances each region holds
         std::size_t region_offset = 0;  ///< of the current region in the block
     };
     /// Brings every array of the current region up to date (copies what a frame in place since

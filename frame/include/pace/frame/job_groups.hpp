@@ -18,32 +18,37 @@ namespace pace {
 
 /// A job as its group holds it: a render job without its transform and key.
 struct group_job {
-    mesh_handle mesh{};
-    material_handle material{};
-    std::uint32_t submesh = 0;
-    std::uint16_t material_key = 0;
-    bool translucent = false;
-    std::uint8_t contexts = 0;
+    mesh_handle mesh{};  ///< what it draws
+    material_handle material{};  ///< with what
+    std::uint32_t submesh = 0;  ///< which submesh of the mesh
+    std::uint16_t material_key = 0;  ///< the material's part of the sort key
+    bool translucent = false;  ///< drawn after opaque jobs, back to front
+    std::uint8_t contexts = 0;  ///< the material_context bits it draws in
 
+    /// The group job of a render job.
     static group_job of(const render_job& j) {
         return {j.mesh, j.material, j.submesh, j.material_key, j.translucent, j.contexts};
     }
+    /// Same job.
     bool operator==(const group_job&) const = default;
 };
 
 /// The distinct job lists of a list's transforms, interned once.
 class job_groups {
 public:
-    static constexpr std::uint32_t empty = 0;
+    static constexpr std::uint32_t empty = 0;  ///< The group of no jobs.
 
     job_groups() { clear(); }
 
     /// The group whose jobs are those of `from` followed by `job`.
     std::uint32_t with(std::uint32_t from, const group_job& job);
+    /// The jobs of `group`, in order.
     std::span<const group_job> jobs(std::uint32_t group) const {
         return {jobs_.data() + groups_[group].first, groups_[group].count};
     }
+    /// Groups interned.
     std::uint32_t size() const { return static_cast<std::uint32_t>(groups_.size()); }
+    /// Forgets every group but the empty one.
     void clear();
 
 private:

@@ -17,17 +17,20 @@
 
 namespace pace {
 
-inline constexpr std::uint32_t max_lod_levels = 8;
+inline constexpr std::uint32_t max_lod_levels = 8;  ///< Levels of detail a model may have.
 inline constexpr std::uint8_t no_level = 0xff;  ///< an instance not drawn before: no band applies
 
 /// The projected sizes at which levels change, with their hysteresis band.
 struct lod_thresholds {
+    /// per level, finest first: drawn while the projected size is at least this
     std::array<float, max_lod_levels> min_pixels{};
-    std::uint32_t count = 1;
-    float hysteresis = 0.1f;
+    std::uint32_t count = 1;  ///< levels
+    float hysteresis = 0.1f;  ///< the band around each threshold, a fraction of it
 
     /// Thresholds finest first, strictly decreasing, the last 0; hysteresis in [0, 0.5).
     static result<lod_thresholds> make(std::span<const float> min_pixels, float hysteresis);
+    /// The level of an instance of projected size `pixels` that drew `previous` last (no_level:
+    /// none), keeping to it inside the band.
     std::uint8_t select(float pixels, std::uint8_t previous) const {
         if (previous >= count) {  // no band: the plain level of this size
             std::uint8_t level = 0;

@@ -21,35 +21,38 @@ namespace pace {
 namespace material_context {
 inline constexpr std::uint8_t world = 0;   ///< what the world, sky and overlay passes draw
 inline constexpr std::uint8_t shadow = 1;  ///< depth from the light, for shadow-map passes
-inline constexpr std::uint8_t count = 2;
+inline constexpr std::uint8_t count = 2;  ///< Contexts.
+/// The bit of `context` in a mask.
 constexpr std::uint8_t bit(std::uint8_t context) { return std::uint8_t(1u << context); }
 /// "world" or "shadow"; nullopt for any other name.
 std::optional<std::uint8_t> from_name(std::string_view name);
+/// The context's name: "world" or "shadow".
 std::string_view name(std::uint8_t context);
 }  // namespace material_context
 
 /// What a material draws in one material context: a pipeline and a parameter block.
 struct material_pass {
-    pipeline_handle pipeline{};
-    parameter_block_handle parameters{};
-    std::uint8_t context = material_context::world;
+    pipeline_handle pipeline{};  ///< what it draws with
+    parameter_block_handle parameters{};  ///< its constants and textures
+    std::uint8_t context = material_context::world;  ///< the material context it draws in
 };
 
 /// A material to add to the scene database: its passes, translucency and sort id.
 struct material_desc {
-    std::string name{};
+    std::string name{};  ///< debug label
     std::vector<material_pass> passes{};  ///< at least one
     bool translucent = false;           ///< drawn after opaque jobs, back to front
 };
 
 /// A material of the scene database.
 struct material {
-    std::string name{};
-    std::vector<material_pass> passes{};
-    bool translucent = false;
+    std::string name{};  ///< debug label
+    std::vector<material_pass> passes{};  ///< one per context it draws in
+    bool translucent = false;  ///< drawn after opaque jobs, back to front
     std::uint16_t sort_id = 0;  ///< assigned by the scene database, in creation order
     std::uint8_t contexts = 0;  ///< material_context bits of its passes
 
+    /// Passes.
     std::uint32_t pass_count() const { return static_cast<std::uint32_t>(passes.size()); }
 };
 

@@ -13,9 +13,9 @@ namespace pace {
 
 /// A sort key and the job it orders.
 struct sort_entry {
-    std::uint64_t key{};
+    std::uint64_t key{};  ///< the 64-bit sort key
     std::uint32_t seq{};  ///< submission index
-    std::uint32_t pad = 0;
+    std::uint32_t pad = 0;  ///< keeps the entry 16 bytes
 };
 
 /// Sorts `data` by key (stable); `scratch` must be as large as `data`. Returns the number of

@@ -39,8 +39,8 @@ namespace pace {
 
 /// A set or list the queue leaves to GPU culling, with its index in the frame's sets or lists.
 struct gpu_source {
-    cull_source source{};
-    std::uint32_t index = 0;
+    cull_source source{};  ///< the set or list
+    std::uint32_t index = 0;  ///< its index among the frame's sets or lists
 };
 
 /// A pass's jobs for one frame: culled, keyed, sorted, batched into instanced draws and encoded.
@@ -76,6 +76,8 @@ public:
         render_target_handle target{};  ///< the pass's target, whose depth the pyramid is built from
         glm::uvec2 extent{0};         ///< its size, which the pass's viewport covers
     };
+    /// Records the prepared draws of the frame's instances; with `occlusion`, culls its sets by the
+    /// previous depth first.
     void encode_instances(frame_context& ctx, const occlusion_pass* occlusion = nullptr);
     /// Whether the pass can cull its GPU-culled sets by occlusion this frame: there are some, and it
     /// draws nothing translucent (which the late draws would have to come before).
@@ -90,16 +92,19 @@ public:
     /// everything it draws with.
     /// The GPU-culled sets' indirect draws come first.
     void encode_draws(frame_context& ctx);
+    /// Batches the encoder records per draw range (a range a backend may record apart).
     static constexpr std::size_t batches_per_range = 64;
 
+    /// What the latest frame drew.
     const queue_stats& stats() const { return stats_; }
     /// The drawn jobs in order, as (list, index into the list's jobs()), or for an instance set's
     /// (set_bit | set index, instance index); valid after sort().
     struct job_ref {
-        std::uint32_t list{};
-        std::uint32_t job{};
+        std::uint32_t list{};  ///< the list's index, or the set's with set_bit
+        std::uint32_t job{};  ///< the job's index in it
     };
-    static constexpr std::uint32_t set_bit = 0x80000000u;
+    static constexpr std::uint32_t set_bit = 0x80000000u;  ///< Marks a job_ref's list as a set.
+    /// The frame's jobs in their sorted order.
     std::vector<job_ref> sorted_jobs() const;
 
 private:

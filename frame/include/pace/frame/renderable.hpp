@@ -17,7 +17,9 @@ class scene_database;
 class job_sink {
 public:
     virtual ~job_sink() = default;
+    /// Adds one transform's record and world sphere; returns its index for jobs to name.
     virtual std::uint32_t add_transform(const instance_record& record, const bounding_sphere& world) = 0;
+    /// Adds a job drawing one of the transforms added.
     virtual void add_job(const render_job& job) = 0;
 };
 

@@ -27,15 +27,15 @@ struct frame_stats {
     /// Transforms that passed culling and that were culled, summed over passes. Instance sets
     /// culled on the GPU count from the counters of frame gpu_counts_frame, a few frames back.
     std::uint32_t visible_instances = 0;
-    std::uint32_t culled_instances = 0;
+    std::uint32_t culled_instances = 0;  ///< transforms outside the frustum, every pass
     std::uint32_t occluded_instances = 0;  ///< in the frustum but hidden (occlusion culling), not drawn
     std::uint32_t gpu_sets = 0;  ///< (pass, set or list) pairs culled on the GPU
     std::uint32_t gpu_visible_instances = 0;  ///< the part of visible_instances that is theirs
-    std::uint64_t gpu_counts_frame = 0;
+    std::uint64_t gpu_counts_frame = 0;  ///< the frame GPU-culled counts are of (a few frames late)
     std::uint32_t jobs = 0;               ///< jobs drawn (one per instance and submesh)
-    std::uint32_t draws = 0;
-    std::uint32_t state_changes = 0;
-    std::uint32_t binds_skipped = 0;
+    std::uint32_t draws = 0;  ///< instanced draws, every pass
+    std::uint32_t state_changes = 0;  ///< pipelines and parameter blocks bound
+    std::uint32_t binds_skipped = 0;  ///< redundant binds the encoder dropped
     std::uint32_t parts = 0;  ///< pieces the frame went to the backend in (1 without intermediary submission)
     std::uint64_t triangles = 0;  ///< drawn, summed over passes
     std::array<std::uint32_t, max_lod_levels> lod_instances{};  ///< visible instances per LOD level, summed over passes
@@ -69,27 +69,35 @@ public:
     /// Empties the renderer's own list and forgets the referenced lists and sets.
     void clear_submission_list();
 
+    /// Adds a pass after the others; the renderer owns it.
     render_pass& add_pass(std::unique_ptr<render_pass> pass);
+    /// Replaces pass `index`; an error when there is none.
     status replace_pass(std::size_t index, std::unique_ptr<render_pass> pass);
     /// Hands every pass back, in order (a configuration being replaced); none is left.
     std::vector<std::unique_ptr<render_pass>> take_passes() { return std::exchange(passes_, {}); }
+    /// Passes.
     std::size_t pass_count() const { return passes_.size(); }
+    /// Pass `index`, or null.
     render_pass* pass(std::size_t index) { return index < passes_.size() ? passes_[index].get() : nullptr; }
 
     /// Worker threads for culling, sorting and encoding (a TBB arena); 0 = all cores.
     void set_threads(std::uint32_t threads);
+    /// Worker threads its task arena runs.
     std::uint32_t threads() const { return static_cast<std::uint32_t>(arena_->max_concurrency()); }
     /// Runs `work` on the renderer's workers (the application's own parallel updates, with
     /// pace::parallel_for inside, then use the same threads the frame does).
     void run_on_workers(const std::function<void()>& work) { arena_->execute(work); }
+    /// How passes sort their keys.
     void set_sort(sort_algorithm s) { sort_ = s; }
     /// Where instance sets and submission lists are culled (gpu_culling.hpp); cpu by default.
     void set_culling(culling_mode mode) { culling_ = mode; }
+    /// Where instance sets and lists are culled: on the CPU or the GPU.
     culling_mode culling() const { return culling_; }
     /// Occlusion culling of the GPU-culled sets (gpu_culling.hpp), off by default: each default_pass
     /// whose viewport covers its target (depth32f, one sample) and that draws nothing translucent
     /// draws in two passes around a depth pyramid. Takes effect with culling_mode::gpu.
     void set_occlusion(bool on) { occlusion_ = on; }
+    /// Whether GPU-culled sets are culled by occlusion too.
     bool occlusion() const { return occlusion_; }
     /// Waits for the device, then the GPU culling counters of the latest frame, summed over its
     /// passes and sets (valid: some were culled on the GPU).
@@ -99,28 +107,35 @@ public:
     /// so it starts on them while the rest of the frame is encoded. 0 (the default): the frame
     /// goes over whole. The stream and the image are the same either way.
     void set_intermediary_submission(std::uint32_t jobs) { intermediary_jobs_ = jobs; }
+    /// Jobs per intermediary submission (0: the frame is submitted whole).
     std::uint32_t intermediary_submission() const { return intermediary_jobs_; }
 
     /// Resizes the backend's default target (and its window, and the targets made with a scale);
     /// the next frame culls, picks LOD levels and sets viewports for the new size.
     status resize(std::uint32_t width, std::uint32_t height);
+    /// The default target's size.
     extent2d size() const { return {width_, height_}; }
 
     /// Prepares every enabled pass, encodes them into one stream and executes it.
     status render();
 
+    /// The stream of the latest frame.
     const command_stream& last_stream() const { return stream_; }
     /// The instance data the latest frame wrote (its region of the mapped instance buffer), for
     /// checks and hashes: the stream carries where it is, not the bytes. Valid until the next frame.
     std::span<const std::byte> last_instance_data() const { return last_instances_; }
     /// FNV-1a of the latest frame: its stream and its instance data.
     std::uint64_t frame_hash() const;
+    /// What the latest frame drew and how long its stages took.
     const frame_stats& stats() const { return stats_; }
+    /// Where the frame's stages are timed.
     pace::profiler& profiler() { return profiler_; }
+    /// Frames rendered.
     std::uint64_t frame_index() const { return frame_index_; }
     /// The clock skinned programs play animations by (the pass block's time), seconds. The
     /// application sets it (a fixed step keeps frames reproducible); it starts at 0.
     void set_time(double seconds) { time_ = seconds; }
+    /// The clock animations play by, seconds.
     double time() const { return time_; }
 
 private:

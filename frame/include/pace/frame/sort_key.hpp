@@ -24,19 +24,19 @@
 
 namespace pace::sort_key {
 
-inline constexpr int pass_shift = 56;
-inline constexpr int translucent_shift = 55;
-inline constexpr int opaque_material_shift = 39;
-inline constexpr int opaque_geometry_shift = 24;
-inline constexpr int opaque_depth_shift = 0;
-inline constexpr int translucent_depth_shift = 31;
-inline constexpr int translucent_material_shift = 15;
+inline constexpr int pass_shift = 56;  ///< bit of the pass index
+inline constexpr int translucent_shift = 55;  ///< bit of the translucent flag
+inline constexpr int opaque_material_shift = 39;  ///< bit of an opaque key's material
+inline constexpr int opaque_geometry_shift = 24;  ///< bit of an opaque key's geometry
+inline constexpr int opaque_depth_shift = 0;  ///< bit of an opaque key's depth
+inline constexpr int translucent_depth_shift = 31;  ///< bit of a translucent key's depth (inverted: far first)
+inline constexpr int translucent_material_shift = 15;  ///< bit of a translucent key's material
 
-inline constexpr std::uint64_t pass_mask = 0xffu;
-inline constexpr std::uint64_t material_mask = 0xffffu;
-inline constexpr std::uint64_t geometry_mask = 0x7fffu;
-inline constexpr std::uint64_t depth_mask = 0xffffffu;
-inline constexpr std::uint32_t max_depth = 0xffffffu;
+inline constexpr std::uint64_t pass_mask = 0xffu;  ///< the pass index's bits
+inline constexpr std::uint64_t material_mask = 0xffffu;  ///< the material's bits
+inline constexpr std::uint64_t geometry_mask = 0x7fffu;  ///< the geometry's bits
+inline constexpr std::uint64_t depth_mask = 0xffffffu;  ///< the depth's bits
+inline constexpr std::uint32_t max_depth = 0xffffffu;  ///< The largest quantized depth.
 
 /// Depth in [0, 1] (distance / far plane) to the 24-bit field; out-of-range values clamp.
 constexpr std::uint32_t quantize_depth(float depth01) {
@@ -67,13 +67,14 @@ constexpr std::uint64_t encode(std::uint8_t pass, bool translucent, std::uint16_
 
 /// A sort key taken apart into its fields.
 struct decoded {
-    std::uint8_t pass{};
-    bool translucent{};
-    std::uint16_t material{};
+    std::uint8_t pass{};  ///< the pass index
+    bool translucent{};  ///< whether the job is translucent
+    std::uint16_t material{};  ///< the material's sort id
     std::uint32_t depth24{};   ///< as given to encode (un-inverted for translucent keys)
     std::uint32_t geometry{};  ///< opaque keys; 0 for translucent ones
 };
 
+/// The fields of `key`.
 constexpr decoded decode(std::uint64_t key) {
     decoded out{};
     out.pass = static_cast<std::uint8_t>((key >> pass_shift) & pass_mask);

@@ -27,40 +27,53 @@ public:
     /// Computes every job's key (depth bits zero: the static order) and sorts the jobs stably
     /// by it. Culling still applies per transform; the sorted order is what the queue starts from.
     void precompile(std::uint8_t pass = 0);
+    /// Whether the list keeps its keys from frame to frame.
     bool precompiled() const { return precompiled_; }
 
+    /// Removes every transform and job.
     void clear();
+    /// Makes room for `transforms` and `jobs`.
     void reserve(std::size_t transforms, std::size_t jobs);
 
     /// job_sink
     std::uint32_t add_transform(const instance_record& record, const bounding_sphere& world) override;
+    /// Adds a job drawing one of the transforms added.
     void add_job(const render_job& job) override;
 
     /// renderable: appends this list's transforms and jobs to `out` (nesting).
     bool emit(const scene_database& scene, job_sink& out) const override;
 
+    /// The jobs, in submission order.
     std::span<const render_job> jobs() const { return jobs_; }
     /// Per transform: the record the GPU reads (instance_record.hpp), written as it is.
     std::span<const instance_record> records() const { return records_; }
+    /// Transforms added.
     std::size_t transform_count() const { return records_.size(); }
 
     /// Culling data, one entry per transform.
     std::span<const float> sphere_x() const { return sx_; }
+    /// The spheres' centres' y, one per transform.
     std::span<const float> sphere_y() const { return sy_; }
+    /// The spheres' centres' z, one per transform.
     std::span<const float> sphere_z() const { return sz_; }
+    /// The spheres' radii, one per transform.
     std::span<const float> sphere_r() const { return sr_; }
     /// True while each transform's jobs are contiguous and in transform order; then the jobs of
     /// transform t are jobs()[job_begin[t] .. job_begin[t] + job_count[t]). Precompiled lists
     /// are not grouped: the queue scans their jobs in pre-sorted order instead.
     bool grouped() const { return grouped_; }
+    /// Per transform, its first job.
     std::span<const std::uint32_t> job_begin() const { return job_begin_; }
+    /// Per transform, its jobs.
     std::span<const std::uint32_t> job_count() const { return job_count_; }
 
     /// The job groups (job_groups.hpp) of the transforms: transform t's jobs are groups().jobs(
     /// transform_groups()[t]), the j-th of them being jobs()[job_index(t, j)]. Kept as jobs are
     /// added to a grouped list; worked out on first use after a list stops being grouped.
     const job_groups& groups() const;
+    /// Per transform, its job group (the distinct job lists, job_groups).
     std::span<const std::uint32_t> transform_groups() const;
+    /// The index of transform `transform`'s `j`th job in jobs().
     std::uint32_t job_index(std::uint32_t transform, std::uint32_t j) const;
     /// The culling grid over the spheres, built on first use after the transforms change; null
     /// for lists too small for one (cull_grid::min_spheres).

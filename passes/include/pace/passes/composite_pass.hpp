@@ -25,6 +25,7 @@ namespace pace {
 /// A pass that composites layers by depth, or tiles by place, on the device.
 class composite_pass final : public render_pass {
 public:
+    /// What it composites: layers by depth (sort-last) or tiles by place (sort-first).
     enum class mode : std::uint8_t { depth, tiles };
     /// `count` layers of width x height, or `count` tiles of the rectangles split_into_tiles gives
     /// for a frame of width x height. `b` must outlive the pass.
@@ -37,10 +38,11 @@ public:
     status set_layer(std::uint32_t index, const depth_frame& layer);
     /// Tile `index`'s colour (mode::tiles), the size of its rectangle (tiles()).
     status set_tile(std::uint32_t index, const image_rgba8& tile);
+    /// The tiles' rectangles (mode::tiles).
     const std::vector<tile_rect>& tiles() const { return rects_; }
 
     render_target_handle target;  ///< {} = the default target (the frame)
-    glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};
+    glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};  ///< what pixels no layer covers get
 
     std::uint32_t prepare(frame_context& ctx) override;
     void encode(frame_context& ctx) override;

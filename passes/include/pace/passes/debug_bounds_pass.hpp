@@ -17,7 +17,7 @@ namespace pace {
 /// A pass that draws the bounding boxes of what the frame draws, as lines.
 class debug_bounds_pass final : public render_pass {
 public:
-    static constexpr glm::vec4 default_color{1.0f, 0.9f, 0.1f, 1.0f};
+    static constexpr glm::vec4 default_color{1.0f, 0.9f, 0.1f, 1.0f};  ///< The wire boxes' colour by default.
 
     /// Creates the wire cube and its pipeline on `b`, which must outlive the pass.
     static result<std::unique_ptr<debug_bounds_pass>> create(backend& b, const camera& follows,
@@ -29,6 +29,7 @@ public:
     std::uint32_t prepare(frame_context& ctx) override;
     void encode(frame_context& ctx) override;
     queue_stats stats() const override { return {.visible_transforms = 0, .jobs = 0, .batches = boxes_.empty() ? 0u : 1u}; }
+    /// Boxes drawn in the latest frame.
     std::uint32_t boxes() const { return std::uint32_t(boxes_.size()); }
 
 private:

@@ -18,7 +18,7 @@ namespace pace {
 /// A pass that draws rectangles and text over the frame (the HUD).
 class overlay_pass final : public render_pass {
 public:
-    static constexpr std::uint32_t default_max_quads = 8192;
+    static constexpr std::uint32_t default_max_quads = 8192;  ///< Quads a pass holds by default.
 
     /// Creates the pass's pipeline, vertex ring and index buffer on `b`, which must outlive it.
     static result<std::unique_ptr<overlay_pass>> create(backend& b, std::string name = "hud",
@@ -34,6 +34,7 @@ public:
     void clear();  ///< forget this frame's text and rectangles
     /// The size add_text would give `text` at `scale`, in pixels (for panels behind it).
     static glm::vec2 text_size(std::string_view text, float scale = 1.0f);
+    /// Quads added this frame.
     std::uint32_t quads() const { return std::uint32_t(vertices_.size() / 4); }
 
     std::uint32_t prepare(frame_context& ctx) override;
@@ -41,8 +42,10 @@ public:
 
     /// One vertex of the overlay: position, texture coordinate and colour.
     struct vertex {  // stb_easy_font's vertex: position in pixels, then RGBA8
+        /// pixels @{
         float x{}, y{}, z{};
-        std::uint8_t color[4];
+        /// @}
+        std::uint8_t color[4];  ///< RGBA8
     };
     static_assert(sizeof(vertex) == 16);
 

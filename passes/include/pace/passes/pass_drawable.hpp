@@ -19,25 +19,28 @@ namespace pace {
 /// One triangle over the whole viewport (clip space), counter-clockwise, no diagonal seam: what
 /// the post-process and composite passes draw.
 inline constexpr std::array<glm::vec3, 3> fullscreen_corners = {{{-1, -1, 0}, {3, -1, 0}, {-1, 3, 0}}};
-inline constexpr std::array<std::uint32_t, 3> fullscreen_indices = {0, 1, 2};
+inline constexpr std::array<std::uint32_t, 3> fullscreen_indices = {0, 1, 2};  ///< The fullscreen triangle's indices.
 
 /// The resources a built-in pass draws with, made and released together.
 class pass_drawable {
 public:
     /// What a pass drawable is made of: pipeline, vertex and index buffers.
     struct desc {
-        pipeline_desc pipeline{};
-        buffer_desc vertices{};
-        buffer_desc indices{};
-        std::optional<parameter_block_desc> parameters{};
+        pipeline_desc pipeline{};  ///< what it draws with
+        buffer_desc vertices{};  ///< its vertices
+        buffer_desc indices{};  ///< its indices (u32)
+        std::optional<parameter_block_desc> parameters{};  ///< its constants and textures, if any
     };
+    /// Makes the pass drawable's resources on `b`; the first error names the resource.
     static result<pass_drawable> create(backend& b, const desc& d);
 
+    /// Takes the other's resources; it holds none after.
     pass_drawable(pass_drawable&& other) noexcept;
     pass_drawable& operator=(pass_drawable&&) = delete;
     pass_drawable(const pass_drawable&) = delete;
     ~pass_drawable();
 
+    /// Its vertex buffer.
     buffer_handle vertices() const { return vertices_; }
     /// Binds the pipeline, the buffers, the parameters (if any) and the frame's instances, and
     /// draws `index_count` indices (u32) for `instance_count` instances from the pass's first instance.
@@ -52,7 +55,8 @@ private:
     parameter_block_handle parameters_;
 };
 
-/// Writes `transforms` (as instance records, white) into the frame's instance buffer at the pass's first instance: in place
+/// Writes `transforms` (as instance records, white) into the frame's instance buffer at the pass's
+/// first instance: in place
 /// into its mapped memory, or by an update_buffer command (outside a pass).
 void write_instances(command_stream& s, const frame_context& ctx, std::span<const glm::mat4> transforms);
 /// Sets the pass constants to `cam` and the viewport (x, y, width, height in pixels).

@@ -23,14 +23,16 @@ namespace pace {
 
 /// What the factory needs beyond the configuration: the default target's size, a name prefix.
 struct pass_factory_options {
-    std::uint32_t width = 1280, height = 720;  ///< the default target: a target's `scale` is of it
+    /// the default target: a target's `scale` is of it @{
+    std::uint32_t width = 1280, height = 720;
+    /// @}
     std::string name_prefix{};                   ///< put before every target's name
     /// The shadow map's light when its pass names no direction, and the half-size of the square
     /// it covers around `light_centre`.
     glm::vec3 light_direction{-0.45f, -1.0f, -0.3f};
-    glm::vec3 light_centre{0.0f};
-    float light_extent = 16.0f;
-    glm::vec4 world_clear_color{0.1f, 0.1f, 0.1f, 1.0f};
+    glm::vec3 light_centre{0.0f};  ///< the centre of the square the shadow map covers
+    float light_extent = 16.0f;  ///< the half-size of that square
+    glm::vec4 world_clear_color{0.1f, 0.1f, 0.1f, 1.0f};  ///< what the world pass clears to
 };
 
 /// The passes and targets a configuration made, in the configuration's order.
@@ -40,11 +42,11 @@ struct built_passes {
     /// The one world pass (the camera the sky box and debug passes follow), and the first pass of
     /// each other kind, or null: pointers into `passes` (or wherever they are handed on to).
     default_pass* world = nullptr;
-    shadow_map_pass* shadow = nullptr;
-    sky_box_pass* sky = nullptr;
-    overlay_pass* hud = nullptr;
-    debug_bounds_pass* debug = nullptr;
-    post_process_pass* post = nullptr;
+    shadow_map_pass* shadow = nullptr;  ///< the first shadow_map pass, or null
+    sky_box_pass* sky = nullptr;  ///< the first sky_box pass, or null
+    overlay_pass* hud = nullptr;  ///< the first hud pass, or null
+    debug_bounds_pass* debug = nullptr;  ///< the first debug_bounds pass, or null
+    post_process_pass* post = nullptr;  ///< the first post pass, or null
 };
 
 /// Errors name the pass and its line. A configuration needs exactly one world pass and at most

@@ -35,6 +35,7 @@ public:
     static parameter_block_desc unshadowed_parameters(std::string name, glm::vec3 towards_light, glm::vec4 color,
                                                       float ambient, texture_handle base_texture,
                                                       const sampler_desc& base_sampler = {});
+    /// A shadow-map pass of a size x size depth target on `b` for light `l`.
     static result<std::unique_ptr<shadow_map_pass>> create(backend& b, std::uint32_t size, const light& l,
                                                            std::string name = "shadow_map");
     ~shadow_map_pass() override;
@@ -47,9 +48,13 @@ public:
     void encode_disabled(frame_context& ctx) override;
     queue_stats stats() const override { return queue_.stats(); }
 
+    /// The depth texture receivers sample.
     texture_handle depth_texture() const { return depth_; }
+    /// Texels a side.
     std::uint32_t size() const { return size_; }
+    /// The light's camera.
     const camera& light_camera() const { return camera_; }
+    /// World to the light's clip space.
     glm::mat4 light_view_projection() const { return camera_.view_projection(); }
     /// The unit vector towards the light (what lighting programs want).
     glm::vec3 towards_light() const { return -glm::normalize(light_.direction); }
@@ -59,9 +64,9 @@ public:
 
     /// The constants of the shadowed program (shaders/shadowed.frag), std140.
     struct receiver_constants {
-        glm::vec4 color{};
+        glm::vec4 color{};  ///< the receiver's colour
         glm::vec4 light_direction{};  ///< xyz: towards the light; w: ambient
-        glm::mat4 light_view_projection{};
+        glm::mat4 light_view_projection{};  ///< world to the light's clip space
         glm::vec4 shadow{};  ///< x: depth bias; yzw: zero
     };
     /// A parameter block for a material that receives this map's shadows: its colour times

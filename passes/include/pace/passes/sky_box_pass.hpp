@@ -19,15 +19,16 @@ class sky_box_pass final : public render_pass {
 public:
     /// The sky's zenith, horizon and ground colours.
     struct colors {
-        glm::vec4 zenith{0.22f, 0.40f, 0.80f, 1.0f};
-        glm::vec4 horizon{0.75f, 0.85f, 0.95f, 1.0f};
-        glm::vec4 ground{0.30f, 0.28f, 0.25f, 1.0f};
+        glm::vec4 zenith{0.22f, 0.40f, 0.80f, 1.0f};  ///< overhead
+        glm::vec4 horizon{0.75f, 0.85f, 0.95f, 1.0f};  ///< at the horizon
+        glm::vec4 ground{0.30f, 0.28f, 0.25f, 1.0f};  ///< below the horizon
     };
 
     /// Creates the cube, the sky program's pipeline and its colours on `b`, which must outlive the
     /// pass; `follows` is the camera whose orientation it takes each frame (usually the world's).
     static result<std::unique_ptr<sky_box_pass>> create(backend& b, const camera& follows, const colors& c,
                                                         std::string name = "sky");
+    /// The sky with the default colours.
     static result<std::unique_ptr<sky_box_pass>> create(backend& b, const camera& follows) {
         return create(b, follows, colors{});
     }
@@ -36,7 +37,7 @@ public:
     /// The sky covers every pixel, so it needs no colour clear; the depth clear readies the
     /// target for the world (whose own pass then clears nothing, or depth only).
     std::uint32_t clear_flags = clear_depth_bit;
-    float clear_depth = 1.0f;
+    float clear_depth = 1.0f;  ///< the depth it clears to
 
     std::uint32_t prepare(frame_context& ctx) override;
     void encode(frame_context& ctx) override;

@@ -23,20 +23,20 @@ namespace pace {
 struct program_interface {
     /// One vertex or instance input of a program, as reflected.
     struct input {
-        std::string name{};
-        std::uint32_t location = 0;
+        std::string name{};  ///< as the shader names it
+        std::uint32_t location = 0;  ///< its location
     };
     /// One member of its material block, as reflected: a GLSL type ("vec4", "float[4]").
     struct member {
-        std::string name{};
-        std::uint32_t offset = 0;
-        std::string type{};
+        std::string name{};  ///< as glslang names it ("material_block.color")
+        std::uint32_t offset = 0;  ///< bytes into the block
+        std::string type{};  ///< its GLSL type
     };
     /// One sampler of its parameter block: the block's texture `slot` (set 1, binding slot + 1).
     struct sampler {
-        std::string name{};
-        std::uint32_t slot = 0;
-        std::string type{};
+        std::string name{};  ///< as the shader names it
+        std::uint32_t slot = 0;  ///< the parameter block's texture it reads
+        std::string type{};  ///< its GLSL type ("sampler2D")
     };
     std::vector<input> vertex_inputs{};       ///< the vertex stage's located inputs
     std::vector<member> constants{};          ///< its material block's members, by offset
@@ -50,11 +50,16 @@ struct program_interface {
 
 /// A program compiled to SPIR-V for each stage, with its reflected interface.
 struct compiled_program {
-    std::string name{};
-    std::string vertex_glsl{}, fragment_glsl{}, compute_glsl{};  ///< pace.glsl spliced in: what GL compiles
-    std::vector<std::uint32_t> vertex_spirv{}, fragment_spirv{}, compute_spirv{};  ///< for Vulkan 1.3
-    program_interface interface{};
+    std::string name{};  ///< the program's name
+    /// pace.glsl spliced in: what GL compiles @{
+    std::string vertex_glsl{}, fragment_glsl{}, compute_glsl{};
+    /// @}
+    /// for Vulkan 1.3 @{
+    std::vector<std::uint32_t> vertex_spirv{}, fragment_spirv{}, compute_spirv{};
+    /// @}
+    program_interface interface{};  ///< what it reads
 
+    /// Whether it is a compute program.
     bool is_compute() const { return !compute_spirv.empty(); }
 };
 
@@ -79,6 +84,7 @@ public:
     /// Compiles the application's program and adds it; a name already taken (built in or added)
     /// is an error.
     result<const compiled_program*> add(const program_desc& desc);
+    /// Forgets the application's program `name`.
     void remove(const std::string& name) { programs_.erase(name); }
 
 private:

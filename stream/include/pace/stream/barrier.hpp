@@ -20,7 +20,7 @@ inline constexpr std::uint32_t transfer = 1u << 5;       ///< update_buffer, fil
 /// The CPU reading a mapped buffer once the frame is done (frame_latency() frames after it was
 /// executed, or after finish()): what the frame wrote there is visible to it then.
 inline constexpr std::uint32_t host_read = 1u << 6;
-inline constexpr std::uint32_t all = (1u << 7) - 1;
+inline constexpr std::uint32_t all = (1u << 7) - 1;  ///< Every kind of access.
 
 /// "compute_write|indirect", for dumps and messages.
 std::string to_string(std::uint32_t bits);

@@ -15,8 +15,10 @@ namespace pace {
 /// string when they are plain text, else as hex (`x:0a1b...`). Floats print with enough digits
 /// to round-trip exactly.
 std::string to_text(const command_stream& stream);
+/// A stream from its text form (to_text); errors name the line and field.
 result<command_stream> parse_text(std::string_view text);
 
+/// Writes the stream's binary form (its two arenas, with a header) to `path`.
 status save_stream(const command_stream& stream, const std::filesystem::path& path);
 /// A file of at most max_stream_file_bytes (file_io.hpp); every header and blob is checked.
 result<command_stream> load_stream(const std::filesystem::path& path);

@@ -22,8 +22,9 @@ struct stream_counts {
     std::array<std::uint32_t, command_type_count> commands{};  ///< by command_type
     std::uint64_t draws = 0;      ///< draw_indexed, and each record of a draw_indexed_indirect
     std::uint64_t instances = 0;  ///< of the direct draws (and triangles)
-    std::uint64_t triangles = 0;
+    std::uint64_t triangles = 0;  ///< of the direct draws
 
+    /// Commands of type `t`.
     std::uint32_t of(command_type t) const { return commands[static_cast<std::size_t>(t)]; }
     /// Binds of pipelines, buffers, parameters and instance ranges: the state changes.
     std::uint32_t state_changes() const;
@@ -34,11 +35,11 @@ class command_stream {
 public:
     /// The header each command starts with: its type and size.
     struct header {
-        command_type type{};
-        std::uint16_t reserved{};
+        command_type type{};  ///< the command
+        std::uint16_t reserved{};  ///< zero
         std::uint32_t size{};  ///< bytes of header + payload, a multiple of alignment
     };
-    static constexpr std::size_t alignment = 8;
+    static constexpr std::size_t alignment = 8;  ///< Bytes every command's record is aligned to.
 
     /// The recorder: one function per command, generated from command_list.inc.
 #define PACE_RECORD_FN(name, scope) \
@@ -46,6 +47,7 @@ public:
     PACE_COMMAND_LIST(PACE_RECORD_FN)
 #undef PACE_RECORD_FN
 
+    /// Records a command (the generated recorder functions call it).
     template <class C>
     void push(const C& c) {
         static_assert(std::is_trivially_copyable_v<C> && alignof(C) <= alignment);
@@ -61,12 +63,15 @@ public:
 
     /// Copies bytes into the data arena.
     blob add_data(std::span<const std::byte> bytes);
+    /// Copies text into the data arena (a label).
     blob add_text(std::string_view text);
     /// Reserves bytes in the data arena for the caller to fill (e.g. instance transforms).
     /// The pointer stays valid until the next add/allocate.
     std::pair<blob, std::byte*> allocate_data(std::size_t size);
 
+    /// The bytes of `b`.
     std::span<const std::byte> data(blob b) const { return {data_.data() + b.offset, b.size}; }
+    /// The bytes of `b`, as text.
     std::string_view text(blob b) const {
         return {reinterpret_cast<const char*>(data_.data() + b.offset), b.size};
     }
@@ -75,13 +80,20 @@ public:
     void append(const command_stream& other);
     /// Appends the commands of `other` whose headers lie in [from, to) of its command arena.
     void append(const command_stream& other, std::size_t from, std::size_t to);
+    /// Forgets every command and blob (keeping the arenas' memory).
     void clear();
+    /// Makes room for `command_bytes` of commands and `data_bytes` of blobs.
     void reserve(std::size_t command_bytes, std::size_t data_bytes);
 
+    /// Whether it holds no command.
     bool empty() const { return commands_.empty(); }
+    /// Bytes of commands.
     std::size_t command_bytes() const { return commands_.size(); }
+    /// Bytes of blobs.
     std::size_t data_bytes() const { return data_.size(); }
+    /// Commands recorded.
     std::size_t command_count() const;
+    /// What it holds, counted as it was recorded.
     const stream_counts& counts() const { return counts_; }
 
     /// FNV-1a over every command's type, fields and blob contents: equal streams, equal hashes,
@@ -93,6 +105,7 @@ public:
 
     /// The raw arenas, for dispatch and serialization.
     std::span<const std::byte> command_arena() const { return commands_; }
+    /// The data arena.
     std::span<const std::byte> data_arena() const { return data_; }
 
 private:
@@ -157,10 +170,12 @@ template <class E>
 concept command_executor = true PACE_COMMAND_LIST(PACE_EXECUTOR_REQUIRES);
 #undef PACE_EXECUTOR_REQUIRES
 
+/// Calls e.execute(c) for every command whose header lies in [from, to) of the command arena.
 template <command_executor E>
 void execute_commands(const command_stream& stream, std::size_t from, std::size_t to, E& e) {
     dispatch(stream, from, to, [&](const auto& c) { e.execute(c); });
 }
+/// Calls e.execute(c) for every command of the stream.
 template <command_executor E>
 void execute_commands(const command_stream& stream, E& e) {
     execute_commands(stream, 0, stream.command_bytes(), e);

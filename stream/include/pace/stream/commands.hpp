@@ -14,12 +14,12 @@ namespace pace {
 
 /// A byte range in a command stream's data arena.
 struct blob {
-    std::uint64_t offset = 0;
-    std::uint64_t size = 0;
+    std::uint64_t offset = 0;  ///< bytes from the arena's start
+    std::uint64_t size = 0;  ///< bytes
 };
 
-inline constexpr std::uint32_t clear_color_bit = 1u << 0;
-inline constexpr std::uint32_t clear_depth_bit = 1u << 1;
+inline constexpr std::uint32_t clear_color_bit = 1u << 0;  ///< begin_pass's clear_flags: clear the colour.
+inline constexpr std::uint32_t clear_depth_bit = 1u << 1;  ///< begin_pass's clear_flags: clear the depth.
 
 /// Where in a frame a command may appear: command_list.inc's second column. The validating
 /// layer checks it for every command, and a backend that records passes apart from the frame
@@ -39,6 +39,7 @@ constexpr bool in_ranges(command_scope s) { return s == command_scope::in_pass |
 
 #include "pace/stream/command_list.inc"
 
+/// The commands, in command_list.inc's order.
 enum class command_type : std::uint16_t {
 #define PACE_COMMAND_ENUM(name, scope) name,
     PACE_COMMAND_LIST(PACE_COMMAND_ENUM)
@@ -46,8 +47,10 @@ enum class command_type : std::uint16_t {
     count
 };
 
+/// Commands in the list.
 inline constexpr std::size_t command_type_count = static_cast<std::size_t>(command_type::count);
 
+/// The command's name, as its text form spells it.
 std::string_view to_string(command_type type);
 
 /// The scope a command of this type may appear in.

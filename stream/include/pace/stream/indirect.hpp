@@ -11,17 +11,19 @@ namespace pace {
 
 /// The arguments of one indirect indexed draw, as the device reads them.
 struct draw_indexed_arguments {
-    std::uint32_t index_count = 0;
-    std::uint32_t instance_count = 0;
-    std::uint32_t first_index = 0;
-    std::int32_t base_vertex = 0;
-    std::uint32_t first_instance = 0;
+    std::uint32_t index_count = 0;  ///< indices per instance
+    std::uint32_t instance_count = 0;  ///< instances
+    std::uint32_t first_index = 0;  ///< first index in the bound index buffer
+    std::int32_t base_vertex = 0;  ///< added to each index
+    std::uint32_t first_instance = 0;  ///< the first instance record read
 };
 static_assert(sizeof(draw_indexed_arguments) == 20);
 
 /// The arguments of one indirect dispatch.
 struct dispatch_arguments {
-    std::uint32_t x = 1, y = 1, z = 1;  ///< workgroups
+    /// workgroups @{
+    std::uint32_t x = 1, y = 1, z = 1;
+    /// @}
 };
 static_assert(sizeof(dispatch_arguments) == 12);
 

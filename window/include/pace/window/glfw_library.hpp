@@ -14,7 +14,9 @@ namespace pace {
 /// Held by each of Pace's windows for as long as it is open.
 class glfw_library {
 public:
+    /// Initialises GLFW if no window holds it yet; the error says why it cannot.
     static result<glfw_library> acquire();
+    /// Takes the other's hold on the library.
     glfw_library(glfw_library&& other) noexcept : held_(other.held_) { other.held_ = false; }
     glfw_library& operator=(glfw_library&&) = delete;
     ~glfw_library();
