@@ -20,7 +20,7 @@ VkFormat vk_device::color_format(texture_format f) {
 
 vk_attachments vk_device::attachments_of(const vk_target& t) {
     vk_attachments a{color_format(t), VK_FORMAT_UNDEFINED, VkSampleCountFlagBits(t.desc.samples)};
-    if (const vk_image* d = t.depth.valid() ? textures_.get(t.depth) : nullptr) a.depth = d->format;
+    if (const vk_image* d = t.depth.valid() ? pools.textures.get(t.depth) : nullptr) a.depth = d->format;
     if (t.ms_depth.image) a.depth = t.ms_depth.format;
     return a;
 }
@@ -30,7 +30,7 @@ VkCommandBuffer vk_device::next_secondary(vk_worker& w, const vk_attachments& a)
         VkCommandBuffer sec = VK_NULL_HANDLE;
         const VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, w.pool,
                                                 VK_COMMAND_BUFFER_LEVEL_SECONDARY, 1};
-        vkAllocateCommandBuffers(device_handle_, &alloc, &sec);
+        vkAllocateCommandBuffers(ctx.device, &alloc, &sec);
         w.secondaries.push_back(sec);
     }
     const VkCommandBuffer sec = w.secondaries[w.used++];
@@ -76,59 +76,59 @@ std::vector<vk_recorder> vk_device::record_ranges(const command_stream& stream, 
     std::vector<VkCommandBuffer> cmds;
     for (const vk_recorder& rec : recs) cmds.push_back(rec.cmd);
     vkCmdExecuteCommands(primary, std::uint32_t(n), cmds.data());
-    vk_counts_.command_buffers += n;
+    stats.vk.command_buffers += n;
     return recs;
 }
 
 void vk_device::read_timers(vk_frame& f) {
-    if (!timestamps_ || f.timed.empty()) return;
+    if (!ctx.timestamps || f.timed.empty()) return;
     std::vector<std::uint64_t> ticks(f.queries_used);
-    if (vkGetQueryPoolResults(device_handle_, f.queries, 0, f.queries_used, ticks.size() * 8, ticks.data(), 8,
+    if (vkGetQueryPoolResults(ctx.device, f.queries, 0, f.queries_used, ticks.size() * 8, ticks.data(), 8,
                               VK_QUERY_RESULT_64_BIT) != VK_SUCCESS)
         return;  // not ready: keep the previous figures rather than wait
-    latest_times_.clear();
+    frames.latest_times.clear();
     for (auto& [name, q] : f.timed)
-        latest_times_.push_back({name, double(ticks[q[1]] - ticks[q[0]]) * double(gpu_props_.limits.timestampPeriod) * 1e-6});
+        frames.latest_times.push_back({name, double(ticks[q[1]] - ticks[q[0]]) * double(ctx.gpu_props.limits.timestampPeriod) * 1e-6});
 }
 
 void vk_device::begin_frame() {
-    frame_slot_ = std::uint32_t(frame_index_ % frames_in_flight);
-    vk_frame& f = frames_[frame_slot_];
+    frames.slot = std::uint32_t(frames.index % frames_in_flight);
+    vk_frame& f = frames.slots[frames.slot];
     if (f.submitted) {
         profiler::zone wait(profiler_, stage::present);
-        vkWaitForFences(device_handle_, 1, &f.fence, VK_TRUE, UINT64_MAX);
-        vkResetFences(device_handle_, 1, &f.fence);
+        vkWaitForFences(ctx.device, 1, &f.fence, VK_TRUE, UINT64_MAX);
+        vkResetFences(ctx.device, 1, &f.fence);
         read_timers(f);
         f.submitted = false;
     }
     for (vk_buffer& r : f.retired_staging) free_buffer(r);
     f.retired_staging.clear();
-    frame_ = {};
+    frames.recording = {};
     if (window_) {
         profiler::zone acquire(profiler_, stage::present);
-        frame_.presenting = window_->acquire(gpu_, device_handle_, acquired_[frame_slot_], frame_.image);
+        frames.recording.presenting = window_->acquire(ctx.gpu, ctx.device, frames.acquired[frames.slot], frames.recording.image);
     }
-    vkResetCommandPool(device_handle_, f.pool, 0);
+    vkResetCommandPool(ctx.device, f.pool, 0);
     for (vk_worker& w : f.workers) {
-        vkResetCommandPool(device_handle_, w.pool, 0);
+        vkResetCommandPool(ctx.device, w.pool, 0);
         w.used = 0;
     }
     f.timed.clear();
     f.queries_used = 0;
     f.staging_used = 0;
 
-    frame_.open = true;
-    frame_.errors_before = counters_.errors;
-    frame_.primary = frame_.cmd = f.cmd;
+    frames.recording.open = true;
+    frames.recording.errors_before = stats.backend.errors;
+    frames.recording.primary = frames.recording.cmd = f.cmd;
     const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
     vkBeginCommandBuffer(f.cmd, &begin);
-    ++vk_counts_.command_buffers;
-    if (timestamps_) vkCmdResetQueryPool(f.cmd, f.queries, 0, max_timestamps);
+    ++stats.vk.command_buffers;
+    if (ctx.timestamps) vkCmdResetQueryPool(f.cmd, f.queries, 0, max_timestamps);
 }
 
 status vk_device::execute_part(const command_stream& part) {
-    if (!frame_.open) begin_frame();
+    if (!frames.recording.open) begin_frame();
     return run(part);
 }
 
@@ -139,9 +139,9 @@ status vk_device::execute_part(const command_stream& part) {
 struct vk_executor {
     vk_device& d;
     const command_stream& stream;
-    vk_frame& f = d.frames_[d.frame_slot_];
-    vk_recorder& rec = *d.pass_recorder_;
-    vk_device::frame_recording& fr = d.frame_;  // carries over from part to part
+    vk_frame& f = d.frames.slots[d.frames.slot];
+    vk_recorder& rec = *d.frames.pass_recorder;
+    vk_frames::frame_recording& fr = d.frames.recording;  // carries over from part to part
     const VkCommandBuffer primary = fr.primary;
     VkCommandBuffer& cmd = fr.cmd;  // where pass-level commands go: the primary, or the pass's own secondary
     status first;
@@ -157,7 +157,7 @@ struct vk_executor {
     std::size_t skip = 0;  // commands of ranges the workers recorded
 
     void fail(error e) {
-        ++d.counters_.errors;
+        ++d.stats.backend.errors;
         log(log_level::error, e.code, "vk: " + e.message);
         if (first.ok()) first = std::move(e);
     }
@@ -175,23 +175,23 @@ struct vk_executor {
         }
     }
     std::uint32_t timestamp(VkPipelineStageFlags2 stage) {
-        if (!d.timestamps_ || f.queries_used >= max_timestamps) return 0;
+        if (!d.ctx.timestamps || f.queries_used >= max_timestamps) return 0;
         vkCmdWriteTimestamp2(cmd, stage, f.queries, f.queries_used);
         return f.queries_used++;
     }
     void drain(vk_recorder& r) {
-        d.counters_.commands += r.commands;
-        d.counters_.draws += r.draws;
-        d.vk_counts_.pipeline_binds += r.pipeline_binds;
-        d.vk_counts_.descriptor_binds += r.descriptor_binds;
-        d.vk_counts_.indirect_draws += r.indirect_draws;
+        d.stats.backend.commands += r.commands;
+        d.stats.backend.draws += r.draws;
+        d.stats.vk.pipeline_binds += r.pipeline_binds;
+        d.stats.vk.descriptor_binds += r.descriptor_binds;
+        d.stats.vk.indirect_draws += r.indirect_draws;
         r.commands = r.draws = r.pipeline_binds = r.descriptor_binds = r.indirect_draws = 0;
         for (error& e : r.errors) fail(std::move(e));
         r.errors.clear();
     }
     VkCommandBuffer begin_secondary(vk_worker& w) {
         VkCommandBuffer sec = d.next_secondary(w, d.attachments_of(*rec.target));
-        ++d.vk_counts_.command_buffers;
+        ++d.stats.vk.command_buffers;
         return sec;
     }
     void end_secondary() {
@@ -215,9 +215,9 @@ struct vk_executor {
 
     void execute(const begin_pass_cmd& c) {
         vk_target* target = d.target_of(c.target);
-        if (!target) target = &d.default_target_;
-        fr.target_color = target->color.valid() ? d.textures_.get(target->color) : nullptr;
-        vk_image* target_depth = target->depth.valid() ? d.textures_.get(target->depth) : nullptr;
+        if (!target) target = &d.pools.default_target;
+        fr.target_color = target->color.valid() ? d.pools.textures.get(target->color) : nullptr;
+        vk_image* target_depth = target->depth.valid() ? d.pools.textures.get(target->depth) : nullptr;
         // A multisampled target draws into its sample images and resolves into its colour.
         const bool multisampled = target->ms_color.image != VK_NULL_HANDLE;
         vk_image* draw_color = multisampled ? &target->ms_color : fr.target_color;
@@ -225,12 +225,12 @@ struct vk_executor {
         fr.in_pass = true;
         fr.pass_offset.reset();
         const std::string name(stream.text(c.label));
-        if (d.begin_label_) {
+        if (d.ctx.begin_label) {
             const VkDebugUtilsLabelEXT l{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT, nullptr, name.c_str(), {0, 0, 0, 0}};
-            d.begin_label_(cmd, &l);
+            d.ctx.begin_label(cmd, &l);
         }
         const std::uint32_t q0 = timestamp(VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-        if (d.timestamps_) f.timed.push_back({name, {q0, q0}});
+        if (d.ctx.timestamps) f.timed.push_back({name, {q0, q0}});
         if (fr.target_color) d.transition(cmd, *fr.target_color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
         if (multisampled) d.transition(cmd, *draw_color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
         if (target_depth) d.transition(cmd, *target_depth, target_depth->attachment_layout());
@@ -270,14 +270,14 @@ struct vk_executor {
         if (!fr.in_pass) return;
         if (cmd != primary) end_secondary();
         vkCmdEndRendering(cmd);
-        if (d.timestamps_ && !f.timed.empty()) f.timed.back().second[1] = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+        if (d.ctx.timestamps && !f.timed.empty()) f.timed.back().second[1] = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
         // Render targets end ready to be sampled by later passes; the frame stays an attachment.
-        if (rec.target != &d.default_target_) {
+        if (rec.target != &d.pools.default_target) {
             if (fr.target_color) d.transition(cmd, *fr.target_color, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-            vk_image* dp = rec.target->depth.valid() ? d.textures_.get(rec.target->depth) : nullptr;
+            vk_image* dp = rec.target->depth.valid() ? d.pools.textures.get(rec.target->depth) : nullptr;
             if (dp && !rec.target->ms_color.image) d.transition(cmd, *dp, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
         }
-        if (d.end_label_) d.end_label_(cmd);
+        if (d.ctx.end_label) d.ctx.end_label(cmd);
         fr.in_pass = false;
         rec.target = nullptr;
     }
@@ -294,30 +294,30 @@ struct vk_executor {
             skip += ranges[r].commands;
         }
         --skip;                  // this begin_range is the current command
-        --d.counters_.commands;  // and its worker counts it
+        --d.stats.backend.commands;  // and its worker counts it
         for (vk_recorder& r : d.record_ranges(stream, f, spans, rec, fr.pass_offset, primary)) drain(r);
         next_range = last + 1;
     }
     void execute(const set_pass_constants_cmd& c) {
-        const VkDeviceSize align = std::max<VkDeviceSize>(d.gpu_props_.limits.minUniformBufferOffsetAlignment, 16);
+        const VkDeviceSize align = std::max<VkDeviceSize>(d.ctx.gpu_props.limits.minUniformBufferOffsetAlignment, 16);
         const VkDeviceSize slot = (fr.pass_used + align - 1) / align * align;
         // The ring's capacity is this backend's own limit: passes past it in one frame are reported.
-        if (slot + c.data.size > vk_device::pass_slot_size) {
+        if (slot + c.data.size > vk_layouts::pass_slot_size) {
             fail(make_error(log_code::out_of_range, "set_pass_constants: more passes in one frame than the " +
-                                                        std::to_string(vk_device::pass_slot_size) + "-byte ring holds"));
+                                                        std::to_string(vk_layouts::pass_slot_size) + "-byte ring holds"));
             return;
         }
-        const VkDeviceSize at = VkDeviceSize(d.frame_slot_) * vk_device::pass_slot_size + slot;
-        std::memcpy(d.pass_ring_.memory.mapped + at, stream.data(c.data).data(), c.data.size);
+        const VkDeviceSize at = VkDeviceSize(d.frames.slot) * vk_layouts::pass_slot_size + slot;
+        std::memcpy(d.layouts.pass_ring.memory.mapped + at, stream.data(c.data).data(), c.data.size);
         fr.pass_used = slot + c.data.size;
         fr.pass_offset = std::uint32_t(at);
-        ++d.vk_counts_.descriptor_binds;
+        ++d.stats.vk.descriptor_binds;
         // Outside a pass, for the compute work that follows (a pass sets its own).
         vkCmdBindDescriptorSets(cmd, fr.in_pass ? VK_PIPELINE_BIND_POINT_GRAPHICS : VK_PIPELINE_BIND_POINT_COMPUTE,
-                                d.pipeline_layout_, 0, 1, &d.pass_set_, 1, &*fr.pass_offset);
+                                d.layouts.pipeline_layout, 0, 1, &d.layouts.pass_set, 1, &*fr.pass_offset);
     }
     void execute(const update_buffer_cmd& c) {
-        const vk_buffer* b = d.buffers_.get(c.buffer);
+        const vk_buffer* b = d.pools.buffers.get(c.buffer);
         if (!b) return;
         const auto bytes = stream.data(c.data);
         if (b->ring) {
@@ -375,7 +375,7 @@ struct vk_executor {
     // The block's uniform buffer is copied into in the stream's order: after the shaders before
     // it read the old constants (frames still in flight included), before those after it read.
     void execute(const update_parameters_cmd& c) {
-        const vk_parameters* p = d.parameters_.get(c.parameters);
+        const vk_parameters* p = d.pools.parameters.get(c.parameters);
         if (!p) return;
         const auto from = stage(stream.data(c.data));
         if (!from) return;
@@ -386,7 +386,7 @@ struct vk_executor {
                        VK_ACCESS_2_UNIFORM_READ_BIT);
     }
     void execute(const update_texture_cmd& c) {
-        vk_image* img = d.textures_.get(c.texture);
+        vk_image* img = d.pools.textures.get(c.texture);
         if (!img) return;
         const auto from = stage(stream.data(c.data));
         if (!from) return;
@@ -399,7 +399,7 @@ struct vk_executor {
     void execute(const timestamp_cmd& c) {
         if (fr.in_pass) return;  // timestamps inside dynamic rendering would split it; the pass has its own
         const std::uint32_t q = timestamp(VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
-        if (d.timestamps_) f.timed.push_back({"timestamp " + std::to_string(c.query), {q, q}});
+        if (d.ctx.timestamps) f.timed.push_back({"timestamp " + std::to_string(c.query), {q, q}});
     }
     // Draw-level commands (command_list.inc's in_pass and anywhere scopes) go through the pass's
     // recorder; the two bindings the compute scope uses too are bound here outside passes.
@@ -410,9 +410,9 @@ struct vk_executor {
     }
     void execute(const bind_parameters_cmd& c) {
         if (fr.in_pass) return draw_level(c);
-        if (const vk_parameters* p = d.parameters_.get(c.parameters)) {  // for the compute work that follows
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, d.pipeline_layout_, 1, 1, &p->set, 0, nullptr);
-            ++d.vk_counts_.descriptor_binds;
+        if (const vk_parameters* p = d.pools.parameters.get(c.parameters)) {  // for the compute work that follows
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, d.layouts.pipeline_layout, 1, 1, &p->set, 0, nullptr);
+            ++d.stats.vk.descriptor_binds;
         }
     }
     void execute(const bind_storage_cmd& c) {
@@ -422,19 +422,19 @@ struct vk_executor {
         drain(rec);
     }
     void execute(const bind_compute_pipeline_cmd& c) {
-        const std::size_t* index = d.pipelines_.get(c.pipeline);
-        if (!index || !d.pipeline_objects_[*index].compute) return;
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, d.pipeline_objects_[*index].compute);
-        ++d.vk_counts_.pipeline_binds;
+        const std::size_t* index = d.pipes.handles.get(c.pipeline);
+        if (!index || !d.pipes.objects[*index].compute) return;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, d.pipes.objects[*index].compute);
+        ++d.stats.vk.pipeline_binds;
     }
     void execute(const dispatch_cmd& c) {
         vkCmdDispatch(cmd, c.x, c.y, c.z);
-        ++d.vk_counts_.dispatches;
+        ++d.stats.vk.dispatches;
     }
     void execute(const dispatch_indirect_cmd& c) {
-        if (const vk_buffer* b = d.buffers_.get(c.buffer)) {
+        if (const vk_buffer* b = d.pools.buffers.get(c.buffer)) {
             vkCmdDispatchIndirect(cmd, b->buffer, c.offset);
-            ++d.vk_counts_.dispatches;
+            ++d.stats.vk.dispatches;
         }
     }
     void execute(const barrier_cmd& c) {
@@ -448,16 +448,16 @@ struct vk_executor {
         vkCmdPipelineBarrier2(cmd, &dep);
     }
     void execute(const copy_buffer_cmd& c) {
-        const vk_buffer* from = d.buffers_.get(c.source);
-        const vk_buffer* to = d.buffers_.get(c.destination);
+        const vk_buffer* from = d.pools.buffers.get(c.source);
+        const vk_buffer* to = d.pools.buffers.get(c.destination);
         if (!from || !to) return;
         const VkBufferCopy region{d.ring_base(*from) + c.source_offset, c.destination_offset, c.size};
         vkCmdCopyBuffer(cmd, from->buffer, to->buffer, 1, &region);
     }
     void execute(const copy_depth_cmd& c) {
-        vk_target* target = c.target.valid() ? d.target_of(c.target) : &d.default_target_;
-        vk_image* depth = target && target->depth.valid() ? d.textures_.get(target->depth) : nullptr;
-        const vk_buffer* b = d.buffers_.get(c.buffer);
+        vk_target* target = c.target.valid() ? d.target_of(c.target) : &d.pools.default_target;
+        vk_image* depth = target && target->depth.valid() ? d.pools.textures.get(target->depth) : nullptr;
+        const vk_buffer* b = d.pools.buffers.get(c.buffer);
         if (!depth || !b || depth->format != VK_FORMAT_D32_SFLOAT) return;
         // The copy waits for the pass's depth writes (the layout's barrier); the image goes back
         // to the layout it was in, for the passes that draw into or sample it next.
@@ -469,7 +469,7 @@ struct vk_executor {
         if (back != VK_IMAGE_LAYOUT_UNDEFINED) d.transition(cmd, *depth, back);
     }
     void execute(const fill_buffer_cmd& c) {
-        if (const vk_buffer* b = d.buffers_.get(c.buffer))
+        if (const vk_buffer* b = d.pools.buffers.get(c.buffer))
             vkCmdFillBuffer(cmd, b->buffer, c.offset, c.size ? c.size : VK_WHOLE_SIZE, c.value);
     }
 };
@@ -483,7 +483,7 @@ status vk_device::run(const command_stream& stream) {
             --e.skip;  // recorded and counted by the range's worker
             return;
         }
-        ++counters_.commands;
+        ++stats.backend.commands;
         e.execute(c);
     });
     return e.first;
@@ -491,24 +491,24 @@ status vk_device::run(const command_stream& stream) {
 
 status vk_device::execute(const command_stream& stream) {
     status first = execute_part(stream);
-    vk_frame& f = frames_[frame_slot_];
-    VkCommandBuffer& cmd = frame_.cmd;
-    const bool presenting = frame_.presenting;
-    const std::uint32_t image = frame_.image;
+    vk_frame& f = frames.slots[frames.slot];
+    VkCommandBuffer& cmd = frames.recording.cmd;
+    const bool presenting = frames.recording.presenting;
+    const std::uint32_t image = frames.recording.image;
     auto fail = [&](error e) {
-        ++counters_.errors;
+        ++stats.backend.errors;
         log(log_level::error, e.code, "vk: " + e.message);
         if (first.ok()) first = std::move(e);
     };
-    if (frame_.in_pass) {
-        if (cmd != frame_.primary) {
+    if (frames.recording.in_pass) {
+        if (cmd != frames.recording.primary) {
             vkEndCommandBuffer(cmd);
-            vkCmdExecuteCommands(frame_.primary, 1, &cmd);
-            cmd = frame_.primary;
+            vkCmdExecuteCommands(frames.recording.primary, 1, &cmd);
+            cmd = frames.recording.primary;
         }
         vkCmdEndRendering(cmd);  // unvalidated streams only: the validating layer ends the pass itself
     }
-    if (presenting) window_->record_blit(cmd, *textures_.get(default_target_.color), image);
+    if (presenting) window_->record_blit(cmd, *pools.textures.get(pools.default_target.color), image);
     vkEndCommandBuffer(cmd);
     const VkCommandBufferSubmitInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, nullptr, cmd, 0};
     VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
@@ -517,7 +517,7 @@ status vk_device::execute(const command_stream& stream) {
     VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
     if (presenting) {
-        wait.semaphore = acquired_[frame_slot_];
+        wait.semaphore = frames.acquired[frames.slot];
         wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;  // the acquired image is first written by the blit
         signal.semaphore = window_->ready_semaphore(image);
         signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
@@ -526,24 +526,24 @@ status vk_device::execute(const command_stream& stream) {
         submit.signalSemaphoreInfoCount = 1;
         submit.pSignalSemaphoreInfos = &signal;
     }
-    ++vk_counts_.submissions;
+    ++stats.vk.submissions;
     {
         profiler::zone submitting(profiler_, stage::submit);
-        if (VkResult r = vkQueueSubmit2(queue_, 1, &submit, f.fence); r != VK_SUCCESS)
+        if (VkResult r = vkQueueSubmit2(ctx.queue, 1, &submit, f.fence); r != VK_SUCCESS)
             fail(make_error(log_code::backend_message, "vkQueueSubmit2: " + result_name(r)));
         else
             f.submitted = true;
     }
     if (presenting && f.submitted) {
         profiler::zone present(profiler_, stage::present);
-        window_->present(gpu_, device_handle_, queue_, image);
+        window_->present(ctx.gpu, ctx.device, ctx.queue, image);
     }
-    ++frame_index_;
-    ++counters_.frames;
-    const std::uint64_t errors_before = frame_.errors_before;
-    frame_ = {};
-    if (first.ok() && counters_.errors != errors_before)
-        first = make_error(log_code::backend_message, "Vulkan reported " + std::to_string(counters_.errors - errors_before) +
+    ++frames.index;
+    ++stats.backend.frames;
+    const std::uint64_t errors_before = frames.recording.errors_before;
+    frames.recording = {};
+    if (first.ok() && stats.backend.errors != errors_before)
+        first = make_error(log_code::backend_message, "Vulkan reported " + std::to_string(stats.backend.errors - errors_before) +
                                                           " error(s) this frame (see log)");
     return first;
 }

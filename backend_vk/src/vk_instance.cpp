@@ -87,10 +87,10 @@ int device_rank(VkPhysicalDeviceType t) {
 
 void vk_device::on_validation_message(bool is_error, const char* prefix, const char* message) {
     if (is_error) {
-        ++counters_.errors;
+        ++stats.backend.errors;
         log(log_level::error, log_code::backend_message, std::string(prefix) + message);
     } else {
-        ++warnings_;
+        ++stats.warnings;
         log(log_level::warning, log_code::backend_message, std::string(prefix) + message);
     }
 }
@@ -126,7 +126,7 @@ status vk_device::create_instance() {
     info.ppEnabledLayerNames = layers.data();
     info.enabledExtensionCount = std::uint32_t(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
-    if (VkResult r = vkCreateInstance(&info, nullptr, &instance_); r != VK_SUCCESS) {
+    if (VkResult r = vkCreateInstance(&info, nullptr, &ctx.instance); r != VK_SUCCESS) {
         if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
             return make_error(log_code::device_creation_failed,
                               "vk: no Vulkan 1.3 driver found (on Debian, lavapipe is in mesa-vulkan-drivers)");
@@ -135,14 +135,14 @@ status vk_device::create_instance() {
     if (debug_utils) {
         messenger.pNext = nullptr;  // the validation features belong to the instance only
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-            vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-        if (create) create(instance_, &messenger, nullptr, &messenger_);
-        set_object_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
-            vkGetInstanceProcAddr(instance_, "vkSetDebugUtilsObjectNameEXT"));
-        begin_label_ = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
-            vkGetInstanceProcAddr(instance_, "vkCmdBeginDebugUtilsLabelEXT"));
-        end_label_ = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
-            vkGetInstanceProcAddr(instance_, "vkCmdEndDebugUtilsLabelEXT"));
+            vkGetInstanceProcAddr(ctx.instance, "vkCreateDebugUtilsMessengerEXT"));
+        if (create) create(ctx.instance, &messenger, nullptr, &ctx.messenger);
+        ctx.set_object_name = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+            vkGetInstanceProcAddr(ctx.instance, "vkSetDebugUtilsObjectNameEXT"));
+        ctx.begin_label = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
+            vkGetInstanceProcAddr(ctx.instance, "vkCmdBeginDebugUtilsLabelEXT"));
+        ctx.end_label = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
+            vkGetInstanceProcAddr(ctx.instance, "vkCmdEndDebugUtilsLabelEXT"));
     }
     return {};
 }
@@ -164,14 +164,14 @@ std::vector<std::string> list_devices(VkInstance instance) {
 
 status vk_device::choose_device() {
     std::uint32_t n = 0;
-    vkEnumeratePhysicalDevices(instance_, &n, nullptr);
+    vkEnumeratePhysicalDevices(ctx.instance, &n, nullptr);
     std::vector<VkPhysicalDevice> gpus(n);
-    vkEnumeratePhysicalDevices(instance_, &n, gpus.data());
+    vkEnumeratePhysicalDevices(ctx.instance, &n, gpus.data());
     if (n == 0)
         return make_error(log_code::device_creation_failed,
                           "vk: no Vulkan device found (on Debian, lavapipe is in mesa-vulkan-drivers)");
     std::string listing;
-    for (const std::string& line : list_devices(instance_)) listing += "\n  " + line;
+    for (const std::string& line : list_devices(ctx.instance)) listing += "\n  " + line;
     int best = -1, best_rank = 99;
     for (std::uint32_t i = 0; i < n; ++i) {
         VkPhysicalDeviceProperties p;
@@ -191,11 +191,11 @@ status vk_device::choose_device() {
         return make_error(log_code::device_creation_failed,
                           options_.device.empty() ? "vk: no device supports Vulkan 1.3; devices:" + listing
                                                   : "vk: no device '" + options_.device + "'; devices:" + listing);
-    gpu_ = gpus[std::size_t(best)];
-    vkGetPhysicalDeviceProperties(gpu_, &gpu_props_);
-    if (gpu_props_.apiVersion < VK_API_VERSION_1_3)
+    ctx.gpu = gpus[std::size_t(best)];
+    vkGetPhysicalDeviceProperties(ctx.gpu, &ctx.gpu_props);
+    if (ctx.gpu_props.apiVersion < VK_API_VERSION_1_3)
         return make_error(log_code::device_creation_failed,
-                          std::string("vk: ") + gpu_props_.deviceName + " does not support Vulkan 1.3");
+                          std::string("vk: ") + ctx.gpu_props.deviceName + " does not support Vulkan 1.3");
     return {};
 }
 

@@ -45,27 +45,27 @@ status vk_device::create_layouts() {
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.bindingCount = 1;
     info.pBindings = &pass;
-    vkCreateDescriptorSetLayout(device_handle_, &info, nullptr, &pass_layout_);
+    vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &layouts.pass_layout);
     std::vector<VkDescriptorSetLayoutBinding> material{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}};
     for (std::uint32_t i = 0; i < max_textures; ++i)
         material.push_back({1 + i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr});
     info.bindingCount = std::uint32_t(material.size());
     info.pBindings = material.data();
-    vkCreateDescriptorSetLayout(device_handle_, &info, nullptr, &material_layout_);
+    vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &layouts.material_layout);
     // Storage buffers are pushed with each bind_storage (no sets to allocate or keep alive); on
     // a device without push descriptors the set is declared and never bound.
     std::vector<VkDescriptorSetLayoutBinding> storage;
     for (std::uint32_t i = 0; i < max_storage_buffers; ++i)
         storage.push_back({i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr});
-    info.flags = gpu_work_ ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
+    info.flags = ctx.gpu_work ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
     info.bindingCount = std::uint32_t(storage.size());
     info.pBindings = storage.data();
-    vkCreateDescriptorSetLayout(device_handle_, &info, nullptr, &storage_layout_);
-    const VkDescriptorSetLayout sets[3] = {pass_layout_, material_layout_, storage_layout_};
+    vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &layouts.storage_layout);
+    const VkDescriptorSetLayout sets[3] = {layouts.pass_layout, layouts.material_layout, layouts.storage_layout};
     VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layout.setLayoutCount = 3;
     layout.pSetLayouts = sets;
-    vkCreatePipelineLayout(device_handle_, &layout, nullptr, &pipeline_layout_);
+    vkCreatePipelineLayout(ctx.device, &layout, nullptr, &layouts.pipeline_layout);
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 4},
                                           {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4096},
                                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4096 * max_textures}};
@@ -74,29 +74,29 @@ status vk_device::create_layouts() {
     pool.maxSets = 4100;
     pool.poolSizeCount = 3;
     pool.pPoolSizes = sizes;
-    if (VkResult r = vkCreateDescriptorPool(device_handle_, &pool, nullptr, &descriptor_pool_); r != VK_SUCCESS)
+    if (VkResult r = vkCreateDescriptorPool(ctx.device, &pool, nullptr, &layouts.descriptor_pool); r != VK_SUCCESS)
         return make_error(log_code::device_creation_failed, "vk: descriptor pool: " + result_name(r));
     return {};
 }
 
 status vk_device::create_program(const program_desc& d) {
-    if (auto made = programs_.add(d); !made) return made.err();
+    if (auto made = pipes.programs.add(d); !made) return made.err();
     return {};
 }
 
 result<VkShaderModule> vk_device::module_for(const compiled_program& program, VkShaderStageFlagBits stage) {
     const bool vertex = stage == VK_SHADER_STAGE_VERTEX_BIT, compute = stage == VK_SHADER_STAGE_COMPUTE_BIT;
     const std::string file = program.name + (vertex ? ".vert" : compute ? ".comp" : ".frag");
-    if (auto it = modules_.find(file); it != modules_.end()) return it->second;
+    if (auto it = pipes.modules.find(file); it != pipes.modules.end()) return it->second;
     const std::vector<std::uint32_t>& words = vertex ? program.vertex_spirv : compute ? program.compute_spirv : program.fragment_spirv;
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     info.codeSize = words.size() * 4;
     info.pCode = words.data();
     VkShaderModule module = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateShaderModule(device_handle_, &info, nullptr, &module); r != VK_SUCCESS)
+    if (VkResult r = vkCreateShaderModule(ctx.device, &info, nullptr, &module); r != VK_SUCCESS)
         return make_error(log_code::parse_error, file + ": " + result_name(r));
-    name_object(VK_OBJECT_TYPE_SHADER_MODULE, std::uint64_t(module), file);
-    modules_.emplace(file, module);
+    ctx.name_object(VK_OBJECT_TYPE_SHADER_MODULE, std::uint64_t(module), file);
+    pipes.modules.emplace(file, module);
     return module;
 }
 
@@ -106,7 +106,7 @@ result<pipeline_handle> vk_device::create_pipeline(const pipeline_desc& d) {
         if (a.stream >= vertex_format::max_streams || d.format.strides[a.stream] == 0)
             return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': attribute " +
                                                               std::string(to_string(a.semantic)) + " has no stream stride");
-    auto program = programs_.find(d.program);
+    auto program = pipes.programs.find(d.program);
     if (!program) return make_error(program.err().code, "pipeline '" + d.name + "': " + program.err().message);
     if ((*program)->is_compute())
         return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': program '" + d.program +
@@ -117,17 +117,17 @@ result<pipeline_handle> vk_device::create_pipeline(const pipeline_desc& d) {
     // Every input the vertex shader reads (reflected by the program compiler) must be provided.
     if (status s = check_vertex_inputs(**program, d.name, d.format, d.instance_inputs); !s) return s.err();
     const std::uint64_t key = pipeline_key(d);
-    if (auto it = pipeline_index_.find(key); it == pipeline_index_.end()) {
-        pipeline_objects_.push_back({d, key, {}});
-        pipeline_index_.emplace(key, pipeline_objects_.size() - 1);
+    if (auto it = pipes.by_key.find(key); it == pipes.by_key.end()) {
+        pipes.objects.push_back({d, key, {}});
+        pipes.by_key.emplace(key, pipes.objects.size() - 1);
     }
-    return pipelines_.insert(pipeline_index_[key]);
+    return pipes.handles.insert(pipes.by_key[key]);
 }
 
 result<pipeline_handle> vk_device::create_compute_pipeline(const compute_pipeline_desc& d) {
     const std::string where = "compute pipeline '" + d.name + "'";
     if (d.program.empty()) return make_error(log_code::invalid_argument, where + ": no program");
-    auto program = programs_.find(d.program);
+    auto program = pipes.programs.find(d.program);
     if (!program) return make_error(program.err().code, where + ": " + program.err().message);
     if (!(*program)->is_compute())
         return make_error(log_code::invalid_argument, where + ": program '" + d.program + "' has no compute stage");
@@ -136,46 +136,46 @@ result<pipeline_handle> vk_device::create_compute_pipeline(const compute_pipelin
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, *module,
                   "main", nullptr};
-    info.layout = pipeline_layout_;
+    info.layout = layouts.pipeline_layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateComputePipelines(device_handle_, pipeline_cache_, 1, &info, nullptr, &pipeline); r != VK_SUCCESS)
+    if (VkResult r = vkCreateComputePipelines(ctx.device, pipes.cache, 1, &info, nullptr, &pipeline); r != VK_SUCCESS)
         return make_error(log_code::device_creation_failed, where + ": " + result_name(r));
-    name_object(VK_OBJECT_TYPE_PIPELINE, std::uint64_t(pipeline), d.name);
+    ctx.name_object(VK_OBJECT_TYPE_PIPELINE, std::uint64_t(pipeline), d.name);
     vk_pipeline_object obj{{.name = d.name, .program = d.program}, 0, {}, pipeline};
-    pipeline_objects_.push_back(std::move(obj));
-    return pipelines_.insert(pipeline_objects_.size() - 1);
+    pipes.objects.push_back(std::move(obj));
+    return pipes.handles.insert(pipes.objects.size() - 1);
 }
 
 result<program_contract> vk_device::describe_program(const std::string& program) {
-    auto compiled = programs_.find(program);
+    auto compiled = pipes.programs.find(program);
     if (!compiled) return compiled.err();
     return contract_of(**compiled);
 }
 
 result<vertex_format> vk_device::pipeline_vertex_format(pipeline_handle h) {
-    const std::size_t* index = pipelines_.get(h);
+    const std::size_t* index = pipes.handles.get(h);
     if (!index)
-        return make_error(pipelines_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+        return make_error(pipes.handles.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
                           "pipeline_vertex_format: pipeline handle is not live");
-    return pipeline_objects_[*index].desc.format;
+    return pipes.objects[*index].desc.format;
 }
 
 status vk_device::destroy(pipeline_handle h) {
     // The cached object and its VkPipelines stay for the next pipeline with the same key.
-    if (!pipelines_.erase(h))
-        return make_error(pipelines_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+    if (!pipes.handles.erase(h))
+        return make_error(pipes.handles.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
                           "destroy: pipeline handle is not live");
     return {};
 }
 
 result<VkPipeline> vk_device::variant(vk_pipeline_object& p, const vk_attachments& k) {
-    std::lock_guard lock(variants_mutex_);
+    std::lock_guard lock(pipes.variants_mutex);
     if (auto it = p.variants.find(k); it != p.variants.end()) return it->second;
     const VkFormat color = k.color;
     const bool depth = k.depth != VK_FORMAT_UNDEFINED;
     const pipeline_desc& d = p.desc;
     VkPipelineShaderStageCreateInfo stages[2]{};
-    auto program = programs_.find(d.program);
+    auto program = pipes.programs.find(d.program);
     if (!program) return program.err();
     for (int i = 0; i < 2; ++i) {
         auto m = module_for(**program, i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT);
@@ -248,11 +248,11 @@ result<VkPipeline> vk_device::variant(vk_pipeline_object& p, const vk_attachment
     info.pDepthStencilState = &ds;
     info.pColorBlendState = &blending;
     info.pDynamicState = &dynamic;
-    info.layout = pipeline_layout_;
+    info.layout = layouts.pipeline_layout;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateGraphicsPipelines(device_handle_, pipeline_cache_, 1, &info, nullptr, &pipeline); r != VK_SUCCESS)
+    if (VkResult r = vkCreateGraphicsPipelines(ctx.device, pipes.cache, 1, &info, nullptr, &pipeline); r != VK_SUCCESS)
         return make_error(log_code::device_creation_failed, "pipeline '" + d.name + "': " + result_name(r));
-    name_object(VK_OBJECT_TYPE_PIPELINE, std::uint64_t(pipeline), d.name);
+    ctx.name_object(VK_OBJECT_TYPE_PIPELINE, std::uint64_t(pipeline), d.name);
     p.variants.emplace(k, pipeline);
     return pipeline;
 }

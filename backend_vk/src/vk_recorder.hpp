@@ -54,7 +54,7 @@ struct vk_recorder {
         set_viewport(v);
         set_scissor(r);
         if (pass_offset) {
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, dev.pipeline_layout_, 0, 1, &dev.pass_set_, 1,
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, dev.layouts.pipeline_layout, 0, 1, &dev.layouts.pass_set, 1,
                                     &*pass_offset);
             ++descriptor_binds;
         }
@@ -72,8 +72,8 @@ struct vk_recorder {
         else set_scissor({{c.x, c.y}, {std::uint32_t(c.width), std::uint32_t(c.height)}});
     }
     void execute(const bind_pipeline_cmd& c) {
-        const std::size_t* index = dev.pipelines_.get(c.pipeline);
-        pipeline = index && target ? &dev.pipeline_objects_[*index] : nullptr;
+        const std::size_t* index = dev.pipes.handles.get(c.pipeline);
+        pipeline = index && target ? &dev.pipes.objects[*index] : nullptr;
         pipeline_bound = false;
         if (!pipeline) return;
         auto v = dev.variant(*pipeline, dev.attachments_of(*target));
@@ -87,26 +87,26 @@ struct vk_recorder {
         pipeline_bound = true;
     }
     void execute(const bind_vertex_buffer_cmd& c) {
-        if (const vk_buffer* b = dev.buffers_.get(c.buffer)) {
+        if (const vk_buffer* b = dev.pools.buffers.get(c.buffer)) {
             const VkDeviceSize offset = dev.ring_base(*b) + c.offset;
             vkCmdBindVertexBuffers(cmd, c.stream, 1, &b->buffer, &offset);
         }
     }
     void execute(const bind_index_buffer_cmd& c) {
-        if ((index_buffer = dev.buffers_.get(c.buffer)))
+        if ((index_buffer = dev.pools.buffers.get(c.buffer)))
             vkCmdBindIndexBuffer(cmd, index_buffer->buffer, dev.ring_base(*index_buffer) + c.offset,
                                  c.format == std::uint32_t(index_type::u16) ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
     }
     void execute(const bind_instances_cmd& c) {
-        if (const vk_buffer* b = dev.buffers_.get(c.buffer)) {
+        if (const vk_buffer* b = dev.pools.buffers.get(c.buffer)) {
             const VkDeviceSize offset = dev.ring_base(*b) + c.offset;
             vkCmdBindVertexBuffers(cmd, instance_binding, 1, &b->buffer, &offset);
         }
     }
     void execute(const bind_parameters_cmd& c) {
-        const vk_parameters* p = dev.parameters_.get(c.parameters);
+        const vk_parameters* p = dev.pools.parameters.get(c.parameters);
         if (!p) return;
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, dev.pipeline_layout_, 1, 1, &p->set, 0, nullptr);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, dev.layouts.pipeline_layout, 1, 1, &p->set, 0, nullptr);
         ++descriptor_binds;
     }
     void execute(const draw_indexed_cmd& c) {
@@ -116,21 +116,21 @@ struct vk_recorder {
     }
     void execute(const bind_storage_cmd& c) { push_storage(c, VK_PIPELINE_BIND_POINT_GRAPHICS); }
     bool gpu_work(const char* what) {
-        if (dev.gpu_work_) return true;
+        if (dev.ctx.gpu_work) return true;
         fail(make_error(log_code::unsupported, std::string(what) + ": the application's device was made without what GPU "
                                                                  "work needs (application_vulkan::gpu_work)"));
         return false;
     }
     void execute(const draw_indexed_indirect_cmd& c) {
-        const vk_buffer* b = dev.buffers_.get(c.buffer);
+        const vk_buffer* b = dev.pools.buffers.get(c.buffer);
         if (!target || !pipeline_bound || !index_buffer || !b || !gpu_work("draw_indexed_indirect")) return;
         vkCmdDrawIndexedIndirect(cmd, b->buffer, c.offset, c.draw_count, c.stride ? c.stride : sizeof(draw_indexed_arguments));
         draws += c.draw_count;
         ++indirect_draws;
     }
     void execute(const draw_indexed_indirect_count_cmd& c) {
-        const vk_buffer* b = dev.buffers_.get(c.buffer);
-        const vk_buffer* n = dev.buffers_.get(c.count_buffer);
+        const vk_buffer* b = dev.pools.buffers.get(c.buffer);
+        const vk_buffer* n = dev.pools.buffers.get(c.count_buffer);
         if (!target || !pipeline_bound || !index_buffer || !b || !n || !gpu_work("draw_indexed_indirect_count")) return;
         vkCmdDrawIndexedIndirectCount(cmd, b->buffer, c.offset, n->buffer, c.count_offset, c.max_draws,
                                       c.stride ? c.stride : sizeof(draw_indexed_arguments));
@@ -139,9 +139,9 @@ struct vk_recorder {
     // A storage buffer into set 2 at `point`, pushed (VK_KHR_push_descriptor): the walker pushes
     // the compute scope's, a pass's recorder its draws'.
     void push_storage(const bind_storage_cmd& c, VkPipelineBindPoint point) {
-        const vk_buffer* b = dev.buffers_.get(c.buffer);
+        const vk_buffer* b = dev.pools.buffers.get(c.buffer);
         if (!b) return;
-        if (!dev.push_descriptors_) {
+        if (!dev.ctx.push_descriptors) {
             fail(make_error(log_code::unsupported, "bind_storage: the application's device was made without what GPU work "
                                                    "needs (application_vulkan::gpu_work)"));
             return;
@@ -152,17 +152,17 @@ struct vk_recorder {
         write.descriptorCount = 1;
         write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         write.pBufferInfo = &info;
-        dev.push_descriptors_(cmd, point, dev.pipeline_layout_, 2, 1, &write);
+        dev.ctx.push_descriptors(cmd, point, dev.layouts.pipeline_layout, 2, 1, &write);
         ++descriptor_binds;
     }
     void execute(const debug_group_begin_cmd& c) {
-        if (!dev.begin_label_) return;
+        if (!dev.ctx.begin_label) return;
         const std::string name(stream->text(c.label));
         const VkDebugUtilsLabelEXT l{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT, nullptr, name.c_str(), {0, 0, 0, 0}};
-        dev.begin_label_(cmd, &l);
+        dev.ctx.begin_label(cmd, &l);
     }
     void execute(const debug_group_end_cmd&) {
-        if (dev.end_label_) dev.end_label_(cmd);
+        if (dev.ctx.end_label) dev.ctx.end_label(cmd);
     }
     // A range's own start: its secondary is begun by whoever records it.
     void execute(const begin_range_cmd&) {}

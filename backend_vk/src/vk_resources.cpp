@@ -43,25 +43,25 @@ result<vk_buffer> vk_device::make_buffer(const std::string& name, VkDeviceSize s
     info.size = size;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    if (VkResult r = vkCreateBuffer(device_handle_, &info, nullptr, &b.buffer); r != VK_SUCCESS)
+    if (VkResult r = vkCreateBuffer(ctx.device, &info, nullptr, &b.buffer); r != VK_SUCCESS)
         return make_error(log_code::device_creation_failed, "buffer '" + name + "': " + result_name(r));
     VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(device_handle_, b.buffer, &req);
-    auto mem = memory_->allocate(req, memory);
+    vkGetBufferMemoryRequirements(ctx.device, b.buffer, &req);
+    auto mem = ctx.memory->allocate(req, memory);
     if (!mem) {
-        vkDestroyBuffer(device_handle_, b.buffer, nullptr);
+        vkDestroyBuffer(ctx.device, b.buffer, nullptr);
         return make_error(mem.err().code, "buffer '" + name + "': " + mem.err().message);
     }
     b.memory = *mem;
-    vkBindBufferMemory(device_handle_, b.buffer, b.memory.memory, b.memory.offset);
-    name_object(VK_OBJECT_TYPE_BUFFER, std::uint64_t(b.buffer), name);
+    vkBindBufferMemory(ctx.device, b.buffer, b.memory.memory, b.memory.offset);
+    ctx.name_object(VK_OBJECT_TYPE_BUFFER, std::uint64_t(b.buffer), name);
     return b;
 }
 
 void vk_device::free_buffer(vk_buffer& b) {
     if (!b.buffer) return;
-    vkDestroyBuffer(device_handle_, b.buffer, nullptr);
-    memory_->free(b.memory);
+    vkDestroyBuffer(ctx.device, b.buffer, nullptr);
+    ctx.memory->free(b.memory);
     b.buffer = VK_NULL_HANDLE;
 }
 
@@ -100,12 +100,12 @@ result<buffer_handle> vk_device::create_buffer(const buffer_desc& d) {
             }
         }
     }
-    return buffers_.insert(std::move(*b));
+    return pools.buffers.insert(std::move(*b));
 }
 
 status vk_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
-    vk_buffer* b = buffers_.get(h);
-    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    vk_buffer* b = pools.buffers.get(h);
+    if (!b) return not_live(pools.buffers.state(h), "buffer", h);
     if (status s = check_update(b->name, b->size, offset, bytes.size()); !s) return s;
     if (bytes.empty()) return {};
     if (b->ring || b->usage == buffer_usage::mapped) {  // the writer keeps frames in flight apart
@@ -130,18 +130,18 @@ status vk_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span
 }
 
 result<std::span<std::byte>> vk_device::map_buffer(buffer_handle h) {
-    vk_buffer* b = buffers_.get(h);
-    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    vk_buffer* b = pools.buffers.get(h);
+    if (!b) return not_live(pools.buffers.state(h), "buffer", h);
     if (b->usage != buffer_usage::mapped) return not_mapped(b->name, b->usage);
     return std::span<std::byte>(b->memory.mapped, std::size_t(b->size));
 }
 
 status vk_device::destroy(buffer_handle h) {
-    vk_buffer* b = buffers_.get(h);
-    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    vk_buffer* b = pools.buffers.get(h);
+    if (!b) return not_live(pools.buffers.state(h), "buffer", h);
     (void)finish();  // submitted frames may still read it
     free_buffer(*b);
-    buffers_.erase(h);
+    pools.buffers.erase(h);
     return {};
 }
 
@@ -163,38 +163,38 @@ result<vk_image> vk_device::make_image(const std::string& name, std::uint32_t w,
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    if (VkResult r = vkCreateImage(device_handle_, &info, nullptr, &img.image); r != VK_SUCCESS)
+    if (VkResult r = vkCreateImage(ctx.device, &info, nullptr, &img.image); r != VK_SUCCESS)
         return make_error(log_code::device_creation_failed, "image '" + name + "': " + result_name(r));
     VkMemoryRequirements req;
-    vkGetImageMemoryRequirements(device_handle_, img.image, &req);
-    auto mem = memory_->allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    vkGetImageMemoryRequirements(ctx.device, img.image, &req);
+    auto mem = ctx.memory->allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!mem) {
-        vkDestroyImage(device_handle_, img.image, nullptr);
+        vkDestroyImage(ctx.device, img.image, nullptr);
         return make_error(mem.err().code, "image '" + name + "': " + mem.err().message);
     }
     img.memory = *mem;
-    vkBindImageMemory(device_handle_, img.image, img.memory.memory, img.memory.offset);
+    vkBindImageMemory(ctx.device, img.image, img.memory.memory, img.memory.offset);
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = img.image;
     view.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view.format = format;
     view.subresourceRange = {img.aspect, 0, levels, 0, 1};
-    vkCreateImageView(device_handle_, &view, nullptr, &img.view);
+    vkCreateImageView(ctx.device, &view, nullptr, &img.view);
     if (img.aspect == (VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT) && (usage & VK_IMAGE_USAGE_SAMPLED_BIT)) {
         view.subresourceRange.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;  // a sampled view reads one aspect
-        vkCreateImageView(device_handle_, &view, nullptr, &img.depth_view);
+        vkCreateImageView(ctx.device, &view, nullptr, &img.depth_view);
     }
-    name_object(VK_OBJECT_TYPE_IMAGE, std::uint64_t(img.image), name);
-    name_object(VK_OBJECT_TYPE_IMAGE_VIEW, std::uint64_t(img.view), name + ".view");
+    ctx.name_object(VK_OBJECT_TYPE_IMAGE, std::uint64_t(img.image), name);
+    ctx.name_object(VK_OBJECT_TYPE_IMAGE_VIEW, std::uint64_t(img.view), name + ".view");
     return img;
 }
 
 void vk_device::free_image(vk_image& img) {
     if (!img.image) return;
-    vkDestroyImageView(device_handle_, img.view, nullptr);
-    if (img.depth_view) vkDestroyImageView(device_handle_, img.depth_view, nullptr);
-    vkDestroyImage(device_handle_, img.image, nullptr);
-    memory_->free(img.memory);
+    vkDestroyImageView(ctx.device, img.view, nullptr);
+    if (img.depth_view) vkDestroyImageView(ctx.device, img.depth_view, nullptr);
+    vkDestroyImage(ctx.device, img.image, nullptr);
+    ctx.memory->free(img.memory);
     img.image = VK_NULL_HANDLE;
 }
 
@@ -217,7 +217,7 @@ result<texture_handle> vk_device::create_texture(const texture_desc& d) {
     const VkFormat format = vk_format(d.format);
     if (levels > 1) {
         VkFormatProperties fp;
-        vkGetPhysicalDeviceFormatProperties(gpu_, format, &fp);
+        vkGetPhysicalDeviceFormatProperties(ctx.gpu, format, &fp);
         const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
                                           VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
         if ((fp.optimalTilingFeatures & need) != need)
@@ -273,21 +273,21 @@ result<texture_handle> vk_device::create_texture(const texture_desc& d) {
         free_image(*img);
         return s.err();
     }
-    return textures_.insert(std::move(*img));
+    return pools.textures.insert(std::move(*img));
 }
 
 status vk_device::destroy(texture_handle h) {
-    vk_image* img = textures_.get(h);
-    if (!img) return not_live(textures_.state(h), "texture", h);
+    vk_image* img = pools.textures.get(h);
+    if (!img) return not_live(pools.textures.state(h), "texture", h);
     (void)finish();
     free_image(*img);
-    textures_.erase(h);
+    pools.textures.erase(h);
     return {};
 }
 
 VkSampler vk_device::sampler_for(const sampler_desc& s) {
     const auto key = std::make_pair(int(s.filter), s.repeat);
-    if (auto it = samplers_.find(key); it != samplers_.end()) return it->second;
+    if (auto it = pools.samplers.find(key); it != pools.samplers.end()) return it->second;
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = s.filter == texture_filter::nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
     info.minFilter = info.magFilter;
@@ -297,8 +297,8 @@ VkSampler vk_device::sampler_for(const sampler_desc& s) {
     const VkSamplerAddressMode mode = s.repeat ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     info.addressModeU = info.addressModeV = info.addressModeW = mode;
     VkSampler sampler = VK_NULL_HANDLE;
-    vkCreateSampler(device_handle_, &info, nullptr, &sampler);
-    samplers_.emplace(key, sampler);
+    vkCreateSampler(ctx.device, &info, nullptr, &sampler);
+    pools.samplers.emplace(key, sampler);
     return sampler;
 }
 
@@ -310,16 +310,16 @@ result<vk_target> vk_device::make_target(const render_target_desc& d) {
     const VkFormat depth_format = vk_format(d.depth_format);
     if (d.has_depth) {
         VkFormatProperties props{};
-        vkGetPhysicalDeviceFormatProperties(gpu_, depth_format, &props);
+        vkGetPhysicalDeviceFormatProperties(ctx.gpu, depth_format, &props);
         if (!(props.optimalTilingFeatures & VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT))
-            return make_error(log_code::unsupported, "render target '" + d.name + "': " + gpu_props_.deviceName +
+            return make_error(log_code::unsupported, "render target '" + d.name + "': " + ctx.gpu_props.deviceName +
                                                          " cannot draw into " + std::string(to_string(d.depth_format)));
     }
     const VkSampleCountFlagBits samples = VkSampleCountFlagBits(d.samples);
     if (d.samples > 1) {
-        const VkSampleCountFlags can = gpu_props_.limits.framebufferColorSampleCounts & gpu_props_.limits.framebufferDepthSampleCounts;
+        const VkSampleCountFlags can = ctx.gpu_props.limits.framebufferColorSampleCounts & ctx.gpu_props.limits.framebufferDepthSampleCounts;
         if (!(can & samples))
-            return make_error(log_code::unsupported, "render target '" + d.name + "': " + gpu_props_.deviceName + " cannot draw " +
+            return make_error(log_code::unsupported, "render target '" + d.name + "': " + ctx.gpu_props.deviceName + " cannot draw " +
                                                          std::to_string(d.samples) + " samples a pixel");
         // The passes draw into these; the colour resolves into the target's colour texture.
         auto ms_color = make_image(d.name + ".color_samples", t.width, t.height, 1, vk_format(d.color_format),
@@ -346,18 +346,18 @@ result<vk_target> vk_device::make_target(const render_target_desc& d) {
             return color.err();
         }
         color->owned_by_target = true;
-        t.color = textures_.insert(std::move(*color));
+        t.color = pools.textures.insert(std::move(*color));
     }
     if (d.has_depth && d.samples == 1) {
         auto depth = make_image(d.name + ".depth", t.width, t.height, 1, depth_format,
                                 VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                                     VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
         if (!depth) {
-            if (vk_image* c = textures_.get(t.color)) free_image(*c), textures_.erase(t.color);
+            if (vk_image* c = pools.textures.get(t.color)) free_image(*c), pools.textures.erase(t.color);
             return depth.err();
         }
         depth->owned_by_target = true;
-        t.depth = textures_.insert(std::move(*depth));
+        t.depth = pools.textures.insert(std::move(*depth));
     }
     return t;
 }
@@ -371,7 +371,7 @@ result<render_target_handle> vk_device::create_render_target(const render_target
     if (status s = check_attachments(d); !s) return s.err();
     auto t = make_target(d);
     if (!t) return t.err();
-    return targets_.insert(std::move(*t));
+    return pools.targets.insert(std::move(*t));
 }
 
 status vk_device::rebuild_target(vk_target& t) {
@@ -379,11 +379,11 @@ status vk_device::rebuild_target(vk_target& t) {
     if (!made) return made.err();
     vk_target n = std::move(*made);
     for (auto [keep, fresh] : {std::pair{t.color, n.color}, std::pair{t.depth, n.depth}}) {
-        vk_image* old = textures_.get(keep);
+        vk_image* old = pools.textures.get(keep);
         if (!old) continue;
         free_image(*old);
-        *old = *textures_.get(fresh);
-        textures_.erase(fresh);
+        *old = *pools.textures.get(fresh);
+        pools.textures.erase(fresh);
     }
     n.color = t.color;
     n.depth = t.depth;
@@ -396,46 +396,46 @@ status vk_device::resize(std::uint32_t width, std::uint32_t height) {
     if (width == 0 || height == 0)
         return make_error(log_code::invalid_argument,
                           "vk: resize to " + std::to_string(width) + "x" + std::to_string(height) + ": a side is 0");
-    if (frame_.open) return make_error(log_code::invalid_argument, "vk: resize inside a frame; resize between frames");
+    if (frames.recording.open) return make_error(log_code::invalid_argument, "vk: resize inside a frame; resize between frames");
     (void)finish();  // nothing in flight may still use an image about to go
-    default_target_.desc.width = width;
-    default_target_.desc.height = height;
-    status first = rebuild_target(default_target_);
-    targets_.for_each([&](render_target_handle, vk_target& t) {
+    pools.default_target.desc.width = width;
+    pools.default_target.desc.height = height;
+    status first = rebuild_target(pools.default_target);
+    pools.targets.for_each([&](render_target_handle, vk_target& t) {
         if (t.desc.scale > 0.0f)
             if (status s = rebuild_target(t); !s && first.ok()) first = s;
     });
     // Descriptor sets hold image views: every block that samples a rebuilt texture needs them again.
-    parameters_.for_each([&](parameter_block_handle, vk_parameters& p) { write_textures(p); });
+    pools.parameters.for_each([&](parameter_block_handle, vk_parameters& p) { write_textures(p); });
     if (window_) window_->resize(width, height);  // the swapchain follows on the next acquire
     return first;
 }
 
-vk_target* vk_device::target_of(render_target_handle h) { return h.valid() ? targets_.get(h) : &default_target_; }
+vk_target* vk_device::target_of(render_target_handle h) { return h.valid() ? pools.targets.get(h) : &pools.default_target; }
 
 result<texture_handle> vk_device::target_texture(render_target_handle h) {
     const vk_target* t = target_of(h);
-    if (!t) return not_live(targets_.state(h), "render target", h);
+    if (!t) return not_live(pools.targets.state(h), "render target", h);
     return t->color;
 }
 
 result<texture_handle> vk_device::target_depth_texture(render_target_handle h) {
     const vk_target* t = target_of(h);
-    if (!t) return not_live(targets_.state(h), "render target", h);
+    if (!t) return not_live(pools.targets.state(h), "render target", h);
     return t->depth;
 }
 
 status vk_device::destroy(render_target_handle h) {
-    vk_target* t = targets_.get(h);
-    if (!t) return not_live(targets_.state(h), "render target", h);
+    vk_target* t = pools.targets.get(h);
+    if (!t) return not_live(pools.targets.state(h), "render target", h);
     (void)finish();
     free_target_images(*t);
     for (texture_handle owned : {t->color, t->depth})
-        if (vk_image* img = textures_.get(owned)) {
+        if (vk_image* img = pools.textures.get(owned)) {
             free_image(*img);
-            textures_.erase(owned);
+            pools.textures.erase(owned);
         }
-    targets_.erase(h);
+    pools.targets.erase(h);
     return {};
 }
 
@@ -450,13 +450,13 @@ result<parameter_block_handle> vk_device::create_parameter_block(const parameter
     p.memory = ubo->memory;
     std::memset(p.memory.mapped, 0, parameter_block_desc::max_constants);
     if (!d.constants.empty()) std::memcpy(p.memory.mapped, d.constants.data(), d.constants.size());
-    const VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, descriptor_pool_, 1,
-                                            &material_layout_};
-    if (VkResult r = vkAllocateDescriptorSets(device_handle_, &alloc, &p.set); r != VK_SUCCESS) {
+    const VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, layouts.descriptor_pool, 1,
+                                            &layouts.material_layout};
+    if (VkResult r = vkAllocateDescriptorSets(ctx.device, &alloc, &p.set); r != VK_SUCCESS) {
         free_buffer(*ubo);
         return make_error(log_code::device_creation_failed, "parameter block '" + d.name + "': " + result_name(r));
     }
-    name_object(VK_OBJECT_TYPE_DESCRIPTOR_SET, std::uint64_t(p.set), d.name);
+    ctx.name_object(VK_OBJECT_TYPE_DESCRIPTOR_SET, std::uint64_t(p.set), d.name);
     const VkDescriptorBufferInfo buffer_info{p.ubo, 0, parameter_block_desc::max_constants};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = p.set;
@@ -464,10 +464,10 @@ result<parameter_block_handle> vk_device::create_parameter_block(const parameter
     w.descriptorCount = 1;
     w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     w.pBufferInfo = &buffer_info;
-    vkUpdateDescriptorSets(device_handle_, 1, &w, 0, nullptr);
-    ++vk_counts_.descriptor_writes;
+    vkUpdateDescriptorSets(ctx.device, 1, &w, 0, nullptr);
+    ++stats.vk.descriptor_writes;
     write_textures(p);
-    return parameters_.insert(std::move(p));
+    return pools.parameters.insert(std::move(p));
 }
 
 void vk_device::write_textures(const vk_parameters& p) {
@@ -476,10 +476,10 @@ void vk_device::write_textures(const vk_parameters& p) {
     std::array<VkDescriptorImageInfo, max_textures> images{};
     std::array<VkWriteDescriptorSet, max_textures> writes{};
     for (std::uint32_t i = 0; i < max_textures; ++i) {
-        const texture_binding t = i < p.textures.size() ? p.textures[i] : texture_binding{blank_texture_, {}};
+        const texture_binding t = i < p.textures.size() ? p.textures[i] : texture_binding{pools.blank_texture, {}};
         // A texture that is not live (the validating layer refuses it) reads as the blank one.
-        const vk_image* img = textures_.get(t.texture);
-        if (!img) img = textures_.get(blank_texture_);
+        const vk_image* img = pools.textures.get(t.texture);
+        if (!img) img = pools.textures.get(pools.blank_texture);
         images[i] = {sampler_for(t.sampler), img->sampled_view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         writes[i].dstSet = p.set;
@@ -488,18 +488,18 @@ void vk_device::write_textures(const vk_parameters& p) {
         writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
         writes[i].pImageInfo = &images[i];
     }
-    vkUpdateDescriptorSets(device_handle_, max_textures, writes.data(), 0, nullptr);
-    vk_counts_.descriptor_writes += max_textures;
+    vkUpdateDescriptorSets(ctx.device, max_textures, writes.data(), 0, nullptr);
+    stats.vk.descriptor_writes += max_textures;
 }
 
 status vk_device::destroy(parameter_block_handle h) {
-    vk_parameters* p = parameters_.get(h);
-    if (!p) return not_live(parameters_.state(h), "parameter block", h);
+    vk_parameters* p = pools.parameters.get(h);
+    if (!p) return not_live(pools.parameters.state(h), "parameter block", h);
     (void)finish();
-    vkFreeDescriptorSets(device_handle_, descriptor_pool_, 1, &p->set);
-    vkDestroyBuffer(device_handle_, p->ubo, nullptr);
-    memory_->free(p->memory);
-    parameters_.erase(h);
+    vkFreeDescriptorSets(ctx.device, layouts.descriptor_pool, 1, &p->set);
+    vkDestroyBuffer(ctx.device, p->ubo, nullptr);
+    ctx.memory->free(p->memory);
+    pools.parameters.erase(h);
     return {};
 }
 
