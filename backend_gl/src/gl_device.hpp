@@ -104,6 +104,54 @@ struct gl_counters {
     std::uint64_t storage_binds = 0;     // glBindBufferRange of storage buffers
 };
 
+// What the application's handles name, the default target, and the samplers blocks share.
+struct gl_pools {
+    handle_pool<gl_buffer, buffer_tag> buffers;
+    handle_pool<gl_texture, texture_tag> textures;
+    handle_pool<gl_target, render_target_tag> targets;
+    handle_pool<gl_parameters, parameter_block_tag> parameters;
+    std::map<std::pair<int, bool>, GLuint> samplers;
+    gl_target default_target;
+};
+
+// Pipelines by handle and their objects, the programs they link and the vertex arrays.
+struct gl_pipeline_cache {
+    handle_pool<std::size_t, pipeline_tag> handles;       // index into objects
+    std::vector<gl_pipeline_object> objects;
+    std::map<std::uint64_t, std::size_t> by_key;          // pipeline_key -> object
+    program_set compiled;                                 // built in and the application's (program_compiler.hpp)
+    std::map<std::string, GLuint> linked;                 // linked, by name
+    std::map<std::vector<std::uint32_t>, GLuint> vaos;    // by encoded vertex format
+};
+
+// Frames in flight: their fences and the ring of pass constants (instance data lives in
+// dynamic_discardable buffers), the GPU timers, and the frame being executed.
+struct gl_frames {
+    std::uint32_t slot = 0;
+    std::array<GLsync, frames_in_flight> fences{};
+    GLuint constants_ring = 0;
+    std::byte* constants_mapped = nullptr;
+    std::uint64_t constants_slot_size = 64u << 10;
+    std::uint64_t constants_used = 0;
+    // GPU timers: a few frames of timestamp queries, read back once they are available.
+    struct timer_frame {
+        std::vector<std::pair<std::string, std::array<GLuint, 2>>> passes;
+        bool pending = false;
+    };
+    static constexpr std::uint32_t timer_frames = 4;
+    std::array<timer_frame, timer_frames> timers;
+    std::vector<GLuint> free_queries;
+    std::uint64_t index = 0;
+    std::vector<gpu_pass_time> latest_times;
+    // The frame being executed, carried from part to part (execute_part) until execute ends it.
+    struct frame_state {
+        bool open = false;
+        bool in_pass = false;
+        std::uint64_t errors_before = 0;
+        state_cache cache;
+    } state;
+};
+
 class gl_device final : public backend {
 public:
     static result<std::unique_ptr<backend>> create(const backend_options& options);
@@ -121,14 +169,15 @@ public:
 
 
 
-    const gl_counters& gl_stats() const { return gl_stats_; }
-    std::uint64_t gl_calls() const { return gl_.calls; }
+    const gl_counters& gl_stats() const { return stats.gl; }
+    std::uint64_t gl_calls() const { return api.calls; }
     void on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity, const char* message);
 
 private:
-    friend struct gl_executor;  // gl_execute.cpp: one member per command
     gl_device(std::unique_ptr<gl_context> context, const backend_options& options);
     status init();
+
+public:  // what the walker uses
     // Makes this device's context current on the calling thread (a no-op when it already is):
     // several devices, or a baseline's raw context, may share a thread.
     void bind_context();
@@ -159,56 +208,28 @@ private:
     void pass_timer(const std::string& label, bool begin);
     void end_frame_timers();
 
+    // The parts, each with one job; the walker (gl_execute.cpp) works on them by reference.
+    gl_pools pools;
+    gl_pipeline_cache pipes;
+    gl_frames frames;
+
+    gl_api api;  // the context's functions, counted
+    // What the context offers beyond GL 4.5's core.
+    struct capabilities {
+        GLint ubo_alignment = 256;
+        bool indirect_count = false;  // GL 4.6 or ARB_indirect_parameters: draw_indexed_indirect_count
+    } caps;
+    // What the device counted: the backend's counters and GL's own figures for the report.
+    struct counts {
+        backend_counters backend;
+        gl_counters gl;
+    } stats;
+
+private:
     std::unique_ptr<gl_context> context_;
     backend_options options_;
-    gl_api gl_;
     device_info device_;
     std::unique_ptr<gl_memory_manager> pool_;
-    GLint ubo_alignment_ = 256;
-    bool indirect_count_ = false;  // GL 4.6 or ARB_indirect_parameters: draw_indexed_indirect_count
-
-    handle_pool<gl_buffer, buffer_tag> buffers_;
-    handle_pool<gl_texture, texture_tag> textures_;
-    handle_pool<gl_target, render_target_tag> targets_;
-    handle_pool<gl_parameters, parameter_block_tag> parameters_;
-    handle_pool<std::size_t, pipeline_tag> pipelines_;  // index into pipeline_objects_
-    std::vector<gl_pipeline_object> pipeline_objects_;
-    std::map<std::uint64_t, std::size_t> pipeline_cache_;  // pipeline_key -> object
-    program_set compiled_;                    // built in and the application's (program_compiler.hpp)
-    std::map<std::string, GLuint> programs_;  // linked, by name
-    std::map<std::vector<std::uint32_t>, GLuint> vaos_;  // by encoded vertex format
-    std::map<std::pair<int, bool>, GLuint> samplers_;
-
-    gl_target default_target_;
-
-    // Per-frame rings: instance data lives in dynamic_discardable buffers; pass constants here.
-    std::uint32_t frame_slot_ = 0;
-    std::array<GLsync, frames_in_flight> fences_{};
-    GLuint constants_ring_ = 0;
-    std::byte* constants_mapped_ = nullptr;
-    std::uint64_t constants_slot_size_ = 64u << 10;
-    std::uint64_t constants_used_ = 0;
-
-    // GPU timers: a few frames of timestamp queries, read back once they are available.
-    struct timer_frame {
-        std::vector<std::pair<std::string, std::array<GLuint, 2>>> passes;
-        bool pending = false;
-    };
-    static constexpr std::uint32_t timer_frames = 4;
-    std::array<timer_frame, timer_frames> timers_;
-    std::vector<GLuint> free_queries_;
-    std::uint64_t frame_index_ = 0;
-    std::vector<gpu_pass_time> latest_times_;
-
-    backend_counters counters_;
-    gl_counters gl_stats_;
-    // The frame being executed, carried from part to part (execute_part) until execute ends it.
-    struct frame_state {
-        bool open = false;
-        bool in_pass = false;
-        std::uint64_t errors_before = 0;
-        state_cache cache;
-    } frame_;
 };
 
 }  // namespace pace::gl

@@ -27,26 +27,26 @@ GLenum gl_compare(compare_op op) {
 
 void gl_device::begin_frame() {
     // The ring region of this frame must be free: the GPU finished with it frames_in_flight ago.
-    frame_slot_ = std::uint32_t(frame_index_ % frames_in_flight);
-    if (GLsync& fence = fences_[frame_slot_]) {
+    frames.slot = std::uint32_t(frames.index % frames_in_flight);
+    if (GLsync& fence = frames.fences[frames.slot]) {
         profiler::zone wait(profiler_, stage::present);
-        if (gl_.ClientWaitSync(fence, 0, 0) == GL_TIMEOUT_EXPIRED) {
-            ++gl_stats_.ring_stalls;
-            gl_.ClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, 5'000'000'000ull);
+        if (api.ClientWaitSync(fence, 0, 0) == GL_TIMEOUT_EXPIRED) {
+            ++stats.gl.ring_stalls;
+            api.ClientWaitSync(fence, GL_SYNC_FLUSH_COMMANDS_BIT, 5'000'000'000ull);
         }
-        gl_.DeleteSync(fence);
+        api.DeleteSync(fence);
         fence = nullptr;
     }
-    constants_used_ = 0;
+    frames.constants_used = 0;
     begin_frame_timers();
-    frame_ = {};
-    frame_.open = true;
-    frame_.errors_before = counters_.errors;
+    frames.state = {};
+    frames.state.open = true;
+    frames.state.errors_before = stats.backend.errors;
 }
 
 status gl_device::execute_part(const command_stream& part) {
     bind_context();
-    if (!frame_.open) begin_frame();
+    if (!frames.state.open) begin_frame();
     return run(part);
 }
 
@@ -55,28 +55,28 @@ status gl_device::execute(const command_stream& stream) {
     if (context_->is_window()) {
         std::uint32_t w = 0, h = 0;
         context_->framebuffer_size(w, h);
-        gl_.BlitNamedFramebuffer(default_target_.fbo, 0, 0, 0, GLint(default_target_.width), GLint(default_target_.height),
+        api.BlitNamedFramebuffer(pools.default_target.fbo, 0, 0, 0, GLint(pools.default_target.width), GLint(pools.default_target.height),
                                  0, 0, GLint(w), GLint(h), GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);  // the window's own framebuffer, for whatever draws after
+        api.BindFramebuffer(GL_FRAMEBUFFER, 0);  // the window's own framebuffer, for whatever draws after
     }
     end_frame_timers();
     {
         // GL has no explicit submit; the flush hands the frame to the driver now, so it renders
         // while the application builds the next one.
         profiler::zone submit(profiler_, stage::submit);
-        fences_[frame_slot_] = gl_.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
-        gl_.Flush();
+        frames.fences[frames.slot] = api.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+        api.Flush();
     }
     if (context_->is_window()) {
         profiler::zone present(profiler_, stage::present);
         context_->present();
     }
-    ++frame_index_;
-    ++counters_.frames;
-    if (first.ok() && counters_.errors != frame_.errors_before)
-        first = make_error(log_code::backend_message, "GL reported " + std::to_string(counters_.errors - frame_.errors_before) +
+    ++frames.index;
+    ++stats.backend.frames;
+    if (first.ok() && stats.backend.errors != frames.state.errors_before)
+        first = make_error(log_code::backend_message, "GL reported " + std::to_string(stats.backend.errors - frames.state.errors_before) +
                                                           " error(s) this frame (see log)");
-    frame_ = {};
+    frames.state = {};
     return first;
 }
 
@@ -85,12 +85,12 @@ status gl_device::execute(const command_stream& stream) {
 struct gl_executor {
     gl_device& d;
     const command_stream& stream;
-    gl_api& gl = d.gl_;
-    state_cache& st = d.frame_.cache;  // the frame's state carries over from part to part
+    gl_api& gl = d.api;
+    state_cache& st = d.frames.state.cache;  // the frame's state carries over from part to part
 
     void set_flag(int& cached, int want, GLenum cap) {
         if (cached == want) {
-            ++d.gl_stats_.redundant_skipped;
+            ++d.stats.gl.redundant_skipped;
             return;
         }
         want ? gl.Enable(cap) : gl.Disable(cap);
@@ -104,7 +104,7 @@ struct gl_executor {
     void bind_ubo(GLuint index, GLuint buffer, GLintptr offset, GLsizeiptr size) {
         const binding b{buffer, offset, GLsizei(size)};
         if (st.ubo[index] == b) {
-            ++d.gl_stats_.redundant_skipped;
+            ++d.stats.gl.redundant_skipped;
             return;
         }
         gl.BindBufferRange(GL_UNIFORM_BUFFER, index, buffer, offset, size);
@@ -116,8 +116,8 @@ struct gl_executor {
 
     void execute(const begin_pass_cmd& c) {
         const gl_target* t = d.target_of(c.target);
-        if (!t) t = &d.default_target_;
-        d.frame_.in_pass = true;
+        if (!t) t = &d.pools.default_target;
+        d.frames.state.in_pass = true;
         st.target = t;
         const std::string_view label = stream.text(c.label);
         gl.PushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, GLsizei(label.size()), label.data());
@@ -147,7 +147,7 @@ struct gl_executor {
         }
         d.pass_timer({}, false);
         gl.PopDebugGroup();
-        d.frame_.in_pass = false;
+        d.frames.state.in_pass = false;
     }
     void execute(const set_viewport_cmd& c) { gl.Viewport(c.x, c.y, c.width, c.height); }
     void execute(const set_scissor_cmd& c) {
@@ -155,15 +155,15 @@ struct gl_executor {
         if (c.enabled) gl.Scissor(c.x, c.y, c.width, c.height);
     }
     void execute(const bind_pipeline_cmd& c) {
-        const std::size_t* index = d.pipelines_.get(c.pipeline);
-        st.pipeline = index ? &d.pipeline_objects_[*index] : nullptr;
+        const std::size_t* index = d.pipes.handles.get(c.pipeline);
+        st.pipeline = index ? &d.pipes.objects[*index] : nullptr;
         if (!st.pipeline) return;
         const gl_pipeline_object& p = *st.pipeline;
         const pipeline_desc& pd = p.desc;
         if (st.program != p.program) gl.UseProgram(st.program = p.program);
-        else ++d.gl_stats_.redundant_skipped;
+        else ++d.stats.gl.redundant_skipped;
         if (st.vao != p.vao) gl.BindVertexArray(st.vao = p.vao);
-        else ++d.gl_stats_.redundant_skipped;
+        else ++d.stats.gl.redundant_skipped;
         set_flag(st.cull, pd.cull != cull_mode::none, GL_CULL_FACE);
         if (pd.cull != cull_mode::none) gl.CullFace(pd.cull == cull_mode::back ? GL_BACK : GL_FRONT);
         set_flag(st.depth_test, pd.depth_test && st.target && st.target->depth, GL_DEPTH_TEST);
@@ -186,43 +186,43 @@ struct gl_executor {
         }
     }
     void execute(const bind_vertex_buffer_cmd& c) {
-        if (const gl_buffer* b = d.buffers_.get(c.buffer); b && c.stream < vertex_format::max_streams)
+        if (const gl_buffer* b = d.pools.buffers.get(c.buffer); b && c.stream < vertex_format::max_streams)
             st.vertex[c.stream] = {b->storage.buffer, at(*b, c.offset), 0};
     }
     void execute(const bind_index_buffer_cmd& c) {
-        if (const gl_buffer* b = d.buffers_.get(c.buffer)) {
+        if (const gl_buffer* b = d.pools.buffers.get(c.buffer)) {
             st.elements = b->storage.buffer;
             st.element_offset = std::uint64_t(at(*b, c.offset));
             st.element_type = c.format == std::uint32_t(index_type::u16) ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT;
         }
     }
     void execute(const bind_instances_cmd& c) {
-        if (const gl_buffer* b = d.buffers_.get(c.buffer)) st.instances = {b->storage.buffer, at(*b, c.offset), GLsizei(instance_stride)};
+        if (const gl_buffer* b = d.pools.buffers.get(c.buffer)) st.instances = {b->storage.buffer, at(*b, c.offset), GLsizei(instance_stride)};
     }
     void execute(const set_pass_constants_cmd& c) {
-        const std::uint64_t align = std::uint64_t(d.ubo_alignment_);
-        const std::uint64_t slot = (d.constants_used_ + align - 1) / align * align;
+        const std::uint64_t align = std::uint64_t(d.caps.ubo_alignment);
+        const std::uint64_t slot = (d.frames.constants_used + align - 1) / align * align;
         // The ring's capacity is this backend's own limit: passes past it in one frame are reported.
-        if (slot + c.data.size > d.constants_slot_size_) {
+        if (slot + c.data.size > d.frames.constants_slot_size) {
             (void)d.report(make_error(log_code::out_of_range, "set_pass_constants: more passes in one frame than the " +
-                                                                  std::to_string(d.constants_slot_size_) + "-byte ring holds"));
+                                                                  std::to_string(d.frames.constants_slot_size) + "-byte ring holds"));
             return;
         }
-        const std::uint64_t offset = std::uint64_t(d.frame_slot_) * d.constants_slot_size_ + slot;
-        std::memcpy(d.constants_mapped_ + offset, stream.data(c.data).data(), c.data.size);
-        d.constants_used_ = slot + c.data.size;
-        bind_ubo(0, d.constants_ring_, GLintptr(offset), GLsizeiptr(c.data.size));
+        const std::uint64_t offset = std::uint64_t(d.frames.slot) * d.frames.constants_slot_size + slot;
+        std::memcpy(d.frames.constants_mapped + offset, stream.data(c.data).data(), c.data.size);
+        d.frames.constants_used = slot + c.data.size;
+        bind_ubo(0, d.frames.constants_ring, GLintptr(offset), GLsizeiptr(c.data.size));
     }
     void execute(const bind_parameters_cmd& c) {
-        const gl_parameters* p = d.parameters_.get(c.parameters);
+        const gl_parameters* p = d.pools.parameters.get(c.parameters);
         if (!p) return;
         if (p->constants.buffer) bind_ubo(1, p->constants.buffer, GLintptr(p->constants.offset), GLsizeiptr(p->constants_size));
         for (GLuint unit = 0; unit < p->textures.size(); ++unit) {
-            const gl_texture* t = d.textures_.get(p->textures[unit].texture);
+            const gl_texture* t = d.pools.textures.get(p->textures[unit].texture);
             if (!t) continue;
             const GLuint sampler = d.sampler_for(p->textures[unit].sampler);
             if (st.units[unit] == std::make_pair(t->name, sampler)) {
-                ++d.gl_stats_.redundant_skipped;
+                ++d.stats.gl.redundant_skipped;
                 continue;
             }
             gl.BindTextureUnit(unit, t->name);
@@ -259,7 +259,7 @@ struct gl_executor {
             mode, GLsizei(c.index_count), st.element_type,
             reinterpret_cast<const void*>(st.element_offset + std::uint64_t(c.first_index) * index_size),
             GLsizei(c.instance_count), c.base_vertex, c.first_instance);
-        ++d.counters_.draws;
+        ++d.stats.backend.draws;
     }
     void bind_indirect(GLenum target, GLuint buffer) {
         GLuint& cached = target == GL_DRAW_INDIRECT_BUFFER ? st.draw_indirect : target == GL_PARAMETER_BUFFER_ARB ? st.parameter
@@ -267,21 +267,21 @@ struct gl_executor {
         if (cached != buffer) gl.BindBuffer(target, cached = buffer);
     }
     void execute(const draw_indexed_indirect_cmd& c) {
-        const gl_buffer* b = d.buffers_.get(c.buffer);
+        const gl_buffer* b = d.pools.buffers.get(c.buffer);
         const GLenum mode = prepare_draw();
         if (!mode || !b) return;
         bind_indirect(GL_DRAW_INDIRECT_BUFFER, b->storage.buffer);
         gl.MultiDrawElementsIndirect(mode, st.element_type, reinterpret_cast<const void*>(at(*b, c.offset)),
                                      GLsizei(c.draw_count), GLsizei(c.stride));
-        d.counters_.draws += c.draw_count;
-        ++d.gl_stats_.indirect_draws;
+        d.stats.backend.draws += c.draw_count;
+        ++d.stats.gl.indirect_draws;
     }
     void execute(const draw_indexed_indirect_count_cmd& c) {
-        const gl_buffer* b = d.buffers_.get(c.buffer);
-        const gl_buffer* n = d.buffers_.get(c.count_buffer);
+        const gl_buffer* b = d.pools.buffers.get(c.buffer);
+        const gl_buffer* n = d.pools.buffers.get(c.count_buffer);
         const GLenum mode = prepare_draw();
         if (!mode || !b || !n) return;
-        if (!d.indirect_count_) {
+        if (!d.caps.indirect_count) {
             (void)d.report(make_error(log_code::unsupported, "draw_indexed_indirect_count: the context has neither GL 4.6 "
                                                              "nor ARB_indirect_parameters"));
             return;
@@ -290,37 +290,37 @@ struct gl_executor {
         bind_indirect(GL_PARAMETER_BUFFER_ARB, n->storage.buffer);
         gl.MultiDrawElementsIndirectCountARB(mode, st.element_type, reinterpret_cast<const void*>(at(*b, c.offset)),
                                              at(*n, c.count_offset), GLsizei(c.max_draws), GLsizei(c.stride));
-        ++d.gl_stats_.indirect_draws;
+        ++d.stats.gl.indirect_draws;
     }
     void execute(const bind_compute_pipeline_cmd& c) {
-        const std::size_t* index = d.pipelines_.get(c.pipeline);
-        if (!index || !d.pipeline_objects_[*index].compute) return;
+        const std::size_t* index = d.pipes.handles.get(c.pipeline);
+        if (!index || !d.pipes.objects[*index].compute) return;
         // GL has one program binding: a pass's bind_pipeline sets its own again.
         st.pipeline = nullptr;
-        if (st.program != d.pipeline_objects_[*index].program) gl.UseProgram(st.program = d.pipeline_objects_[*index].program);
+        if (st.program != d.pipes.objects[*index].program) gl.UseProgram(st.program = d.pipes.objects[*index].program);
     }
     void execute(const bind_storage_cmd& c) {
-        const gl_buffer* b = d.buffers_.get(c.buffer);
+        const gl_buffer* b = d.pools.buffers.get(c.buffer);
         if (!b || c.slot >= st.storage.size()) return;
         const binding want{b->storage.buffer, at(*b, c.offset), GLsizei(c.size ? c.size : b->size - c.offset)};
         if (st.storage[c.slot] == want) {
-            ++d.gl_stats_.redundant_skipped;
+            ++d.stats.gl.redundant_skipped;
             return;
         }
         gl.BindBufferRange(GL_SHADER_STORAGE_BUFFER, c.slot, want.buffer, want.offset, want.stride);
         st.storage[c.slot] = want;
-        ++d.gl_stats_.storage_binds;
+        ++d.stats.gl.storage_binds;
     }
     void execute(const dispatch_cmd& c) {
         gl.DispatchCompute(c.x, c.y, c.z);
-        ++d.gl_stats_.dispatches;
+        ++d.stats.gl.dispatches;
     }
     void execute(const dispatch_indirect_cmd& c) {
-        const gl_buffer* b = d.buffers_.get(c.buffer);
+        const gl_buffer* b = d.pools.buffers.get(c.buffer);
         if (!b) return;
         bind_indirect(GL_DISPATCH_INDIRECT_BUFFER, b->storage.buffer);
         gl.DispatchComputeIndirect(at(*b, c.offset));
-        ++d.gl_stats_.dispatches;
+        ++d.stats.gl.dispatches;
     }
     // GL orders its own calls; only shader writes (incoherent) need a barrier, whose bits name
     // how the memory is read next (the CPU's reads of a persistent mapping included).
@@ -339,25 +339,25 @@ struct gl_executor {
     }
     // GL orders an update after the draws before it: they read the old contents.
     void execute(const update_parameters_cmd& c) {
-        const gl_parameters* p = d.parameters_.get(c.parameters);
+        const gl_parameters* p = d.pools.parameters.get(c.parameters);
         if (!p || !p->constants.buffer) return;
         gl.NamedBufferSubData(p->constants.buffer, GLintptr(p->constants.offset), GLsizeiptr(c.data.size),
                               stream.data(c.data).data());
     }
     void execute(const update_texture_cmd& c) {
-        if (const gl_texture* t = d.textures_.get(c.texture))
+        if (const gl_texture* t = d.pools.textures.get(c.texture))
             d.upload_texels(*t, c.x, c.y, c.width, c.height, stream.data(c.data).data());
     }
     void execute(const copy_buffer_cmd& c) {
-        const gl_buffer* from = d.buffers_.get(c.source);
-        const gl_buffer* to = d.buffers_.get(c.destination);
+        const gl_buffer* from = d.pools.buffers.get(c.source);
+        const gl_buffer* to = d.pools.buffers.get(c.destination);
         if (from && to)
             gl.CopyNamedBufferSubData(from->storage.buffer, to->storage.buffer, at(*from, c.source_offset),
                                       at(*to, c.destination_offset), GLsizeiptr(c.size));
     }
     void execute(const copy_depth_cmd& c) {
-        const gl_target* t = c.target.valid() ? d.target_of(c.target) : &d.default_target_;
-        const gl_buffer* b = d.buffers_.get(c.buffer);
+        const gl_target* t = c.target.valid() ? d.target_of(c.target) : &d.pools.default_target;
+        const gl_buffer* b = d.pools.buffers.get(c.buffer);
         if (!t || !b || !t->depth || t->ms_depth || t->desc.depth_format != texture_format::depth32f) return;
         // Into the buffer as a pixel pack buffer; rows bottom row first: Pace's memory order.
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, t->fbo);
@@ -369,7 +369,7 @@ struct gl_executor {
         if (st.fbo != ~0u) gl.BindFramebuffer(GL_READ_FRAMEBUFFER, st.fbo);
     }
     void execute(const fill_buffer_cmd& c) {
-        const gl_buffer* b = d.buffers_.get(c.buffer);
+        const gl_buffer* b = d.pools.buffers.get(c.buffer);
         if (!b) return;
         const GLsizeiptr size = GLsizeiptr(c.size ? c.size : b->size - c.offset);
         gl.ClearNamedBufferSubData(b->storage.buffer, GL_R32UI, at(*b, c.offset), size, GL_RED_INTEGER, GL_UNSIGNED_INT, &c.value);
@@ -388,12 +388,12 @@ struct gl_executor {
 };
 
 status gl_device::run(const command_stream& stream) {
-    const std::uint64_t errors_before = counters_.errors;
+    const std::uint64_t errors_before = stats.backend.errors;
     gl_executor e{*this, stream};
-    counters_.commands += stream.command_count();
+    stats.backend.commands += stream.command_count();
     execute_commands(stream, e);
-    if (counters_.errors != errors_before)
-        return make_error(log_code::backend_message, "GL reported " + std::to_string(counters_.errors - errors_before) +
+    if (stats.backend.errors != errors_before)
+        return make_error(log_code::backend_message, "GL reported " + std::to_string(stats.backend.errors - errors_before) +
                                                          " error(s) in this part (see log)");
     return {};
 }

@@ -40,18 +40,18 @@ std::string shader_log(const gl_api& gl, GLuint obj, bool program) {
 }  // namespace
 
 status gl_device::create_program(const program_desc& d) {
-    if (auto made = compiled_.add(d); !made) return made.err();
+    if (auto made = pipes.compiled.add(d); !made) return made.err();
     bind_context();
     if (auto linked = program_for(d.name); !linked) {
-        compiled_.remove(d.name);
+        pipes.compiled.remove(d.name);
         return linked.err();
     }
     return {};
 }
 
 result<GLuint> gl_device::program_for(const std::string& program) {
-    if (auto it = programs_.find(program); it != programs_.end()) return it->second;
-    auto compiled = compiled_.find(program);
+    if (auto it = pipes.linked.find(program); it != pipes.linked.end()) return it->second;
+    auto compiled = pipes.compiled.find(program);
     if (!compiled) return compiled.err();
     const compiled_program& cp = **compiled;
     struct stage {
@@ -67,39 +67,39 @@ result<GLuint> gl_device::program_for(const std::string& program) {
     std::vector<GLuint> shaders(stages.size(), 0);
     auto cleanup = [&] {
         for (GLuint s : shaders)
-            if (s) gl_.DeleteShader(s);
+            if (s) api.DeleteShader(s);
     };
     for (std::size_t i = 0; i < stages.size(); ++i) {
         const std::string file = program + stages[i].ext;
-        shaders[i] = gl_.CreateShader(stages[i].kind);
+        shaders[i] = api.CreateShader(stages[i].kind);
         const GLchar* text = stages[i].text->data();
         const GLint len = GLint(stages[i].text->size());
-        gl_.ShaderSource(shaders[i], 1, &text, &len);
-        gl_.CompileShader(shaders[i]);
+        api.ShaderSource(shaders[i], 1, &text, &len);
+        api.CompileShader(shaders[i]);
         GLint ok = 0;
-        gl_.GetShaderiv(shaders[i], GL_COMPILE_STATUS, &ok);
+        api.GetShaderiv(shaders[i], GL_COMPILE_STATUS, &ok);
         if (!ok) {
             // Messages read "0:LINE(COL)": source string 0 is the file itself, 1 is pace.glsl.
-            const std::string why = shader_log(gl_, shaders[i], false);
+            const std::string why = shader_log(api, shaders[i], false);
             cleanup();
             return make_error(log_code::parse_error, file + ": compile failed:\n" + why);
         }
     }
-    const GLuint prog = gl_.CreateProgram();
-    for (GLuint s : shaders) gl_.AttachShader(prog, s);
-    gl_.LinkProgram(prog);
-    for (GLuint s : shaders) gl_.DetachShader(prog, s);
+    const GLuint prog = api.CreateProgram();
+    for (GLuint s : shaders) api.AttachShader(prog, s);
+    api.LinkProgram(prog);
+    for (GLuint s : shaders) api.DetachShader(prog, s);
     cleanup();
     GLint linked = 0;
-    gl_.GetProgramiv(prog, GL_LINK_STATUS, &linked);
+    api.GetProgramiv(prog, GL_LINK_STATUS, &linked);
     if (!linked) {
-        const std::string why = shader_log(gl_, prog, true);
-        gl_.DeleteProgram(prog);
+        const std::string why = shader_log(api, prog, true);
+        api.DeleteProgram(prog);
         return make_error(log_code::parse_error, program + (stages.size() == 1 ? ".comp" : ".vert + .frag") +
                                                      ": link failed:\n" + why);
     }
     label(GL_PROGRAM, prog, program);
-    programs_.emplace(program, prog);
+    pipes.linked.emplace(program, prog);
     return prog;
 }
 
@@ -107,27 +107,27 @@ GLuint gl_device::vao_for(const vertex_format& f, std::uint8_t instance_inputs) 
     std::vector<std::uint32_t> key{instance_inputs};
     for (const vertex_attribute& a : f.attributes)
         key.insert(key.end(), {std::uint32_t(a.semantic), std::uint32_t(a.type), a.offset, a.stream});
-    if (auto it = vaos_.find(key); it != vaos_.end()) return it->second;
+    if (auto it = pipes.vaos.find(key); it != pipes.vaos.end()) return it->second;
     GLuint vao = 0;
-    gl_.CreateVertexArrays(1, &vao);
+    api.CreateVertexArrays(1, &vao);
     // Integer attributes (joints, the clip word) keep their integers: the I format.
     auto attribute = [&](GLuint location, vertex_type type, std::uint32_t offset, GLuint binding) {
         const attrib_format af = format_of(type);
-        gl_.EnableVertexArrayAttrib(vao, location);
+        api.EnableVertexArrayAttrib(vao, location);
         if (is_integer(type))
-            gl_.VertexArrayAttribIFormat(vao, location, af.size, af.type, offset);
+            api.VertexArrayAttribIFormat(vao, location, af.size, af.type, offset);
         else
-            gl_.VertexArrayAttribFormat(vao, location, af.size, af.type, af.normalized, offset);
-        gl_.VertexArrayAttribBinding(vao, location, binding);
+            api.VertexArrayAttribFormat(vao, location, af.size, af.type, af.normalized, offset);
+        api.VertexArrayAttribBinding(vao, location, binding);
     };
     for (const vertex_attribute& a : f.attributes) attribute(location_of(a.semantic), a.type, a.offset, a.stream);
     // The instance record's attributes the program reads (instance_record.hpp), one step per
     // instance. Base instance offsets them, so draws of one frame index one shared buffer.
     for (const instance_attribute& a : instance_attributes)
         if (a.input & instance_inputs) attribute(a.location, a.type, a.offset, instance_binding);
-    gl_.VertexArrayBindingDivisor(vao, instance_binding, 1);
-    label(GL_VERTEX_ARRAY, vao, "pace.vao." + std::to_string(vaos_.size()));
-    vaos_.emplace(std::move(key), vao);
+    api.VertexArrayBindingDivisor(vao, instance_binding, 1);
+    label(GL_VERTEX_ARRAY, vao, "pace.vao." + std::to_string(pipes.vaos.size()));
+    pipes.vaos.emplace(std::move(key), vao);
     return vao;
 }
 
@@ -139,18 +139,18 @@ result<pipeline_handle> gl_device::create_pipeline(const pipeline_desc& d) {
             return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': attribute " +
                                                               std::string(to_string(a.semantic)) + " has no stream stride");
     const std::uint64_t key = pipeline_key(d);
-    if (auto it = pipeline_cache_.find(key); it != pipeline_cache_.end()) return pipelines_.insert(it->second);
+    if (auto it = pipes.by_key.find(key); it != pipes.by_key.end()) return pipes.handles.insert(it->second);
     auto prog = program_for(d.program);
     if (!prog) return make_error(prog.err().code, "pipeline '" + d.name + "': " + prog.err().message);
-    if ((*compiled_.find(d.program))->is_compute())
+    if ((*pipes.compiled.find(d.program))->is_compute())
         return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': program '" + d.program +
                                                           "' is a compute program; make a compute pipeline of it");
     // Every input the vertex shader reads (reflected by the program compiler) must be provided.
-    if (status s = check_vertex_inputs(**compiled_.find(d.program), d.name, d.format, d.instance_inputs); !s) return s.err();
+    if (status s = check_vertex_inputs(**pipes.compiled.find(d.program), d.name, d.format, d.instance_inputs); !s) return s.err();
     gl_pipeline_object obj{*prog, vao_for(d.format, d.instance_inputs), d, d.format.strides};
-    pipeline_objects_.push_back(std::move(obj));
-    pipeline_cache_.emplace(key, pipeline_objects_.size() - 1);
-    return pipelines_.insert(pipeline_objects_.size() - 1);
+    pipes.objects.push_back(std::move(obj));
+    pipes.by_key.emplace(key, pipes.objects.size() - 1);
+    return pipes.handles.insert(pipes.objects.size() - 1);
 }
 
 result<pipeline_handle> gl_device::create_compute_pipeline(const compute_pipeline_desc& d) {
@@ -159,31 +159,31 @@ result<pipeline_handle> gl_device::create_compute_pipeline(const compute_pipelin
     if (d.program.empty()) return make_error(log_code::invalid_argument, where + ": no program");
     auto prog = program_for(d.program);
     if (!prog) return make_error(prog.err().code, where + ": " + prog.err().message);
-    if (!(*compiled_.find(d.program))->is_compute())
+    if (!(*pipes.compiled.find(d.program))->is_compute())
         return make_error(log_code::invalid_argument, where + ": program '" + d.program + "' has no compute stage");
     gl_pipeline_object obj{*prog, 0, {.name = d.name, .program = d.program}, {}, true};
-    pipeline_objects_.push_back(std::move(obj));
-    return pipelines_.insert(pipeline_objects_.size() - 1);
+    pipes.objects.push_back(std::move(obj));
+    return pipes.handles.insert(pipes.objects.size() - 1);
 }
 
 result<program_contract> gl_device::describe_program(const std::string& program) {
-    auto compiled = compiled_.find(program);
+    auto compiled = pipes.compiled.find(program);
     if (!compiled) return compiled.err();
     return contract_of(**compiled);
 }
 
 result<vertex_format> gl_device::pipeline_vertex_format(pipeline_handle h) {
-    const std::size_t* index = pipelines_.get(h);
+    const std::size_t* index = pipes.handles.get(h);
     if (!index)
-        return make_error(pipelines_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+        return make_error(pipes.handles.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
                           "pipeline_vertex_format: pipeline handle is not live");
-    return pipeline_objects_[*index].desc.format;
+    return pipes.objects[*index].desc.format;
 }
 
 status gl_device::destroy(pipeline_handle h) {
     // The cached program and vertex array stay for the next pipeline that wants them.
-    if (!pipelines_.erase(h))
-        return make_error(pipelines_.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
+    if (!pipes.handles.erase(h))
+        return make_error(pipes.handles.state(h) == handle_state::stale ? log_code::stale_handle : log_code::invalid_handle,
                           "destroy: pipeline handle is not live");
     return {};
 }

@@ -49,7 +49,7 @@ std::uint32_t mip_levels(std::uint32_t w, std::uint32_t h) {
 }  // namespace
 
 std::uint64_t gl_device::ring_base(const gl_buffer& b) const {
-    return b.usage == buffer_usage::dynamic_discardable ? std::uint64_t(frame_slot_) * b.size : 0;
+    return b.usage == buffer_usage::dynamic_discardable ? std::uint64_t(frames.slot) * b.size : 0;
 }
 
 result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
@@ -72,16 +72,16 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
             b.storage = pool_->allocate(size);
             b.pooled = true;
             if (!d.initial_data.empty())
-                gl_.NamedBufferSubData(b.storage.buffer, GLintptr(b.storage.offset), GLsizeiptr(d.initial_data.size()),
+                api.NamedBufferSubData(b.storage.buffer, GLintptr(b.storage.offset), GLsizeiptr(d.initial_data.size()),
                                        d.initial_data.data());
             break;
         case buffer_usage::dynamic:
         case buffer_usage::dynamic_write_only: {
-            gl_.CreateBuffers(1, &b.storage.buffer);
+            api.CreateBuffers(1, &b.storage.buffer);
             const GLbitfield flags = GL_DYNAMIC_STORAGE_BIT | (usage == buffer_usage::dynamic ? GL_MAP_READ_BIT : 0);
-            gl_.NamedBufferStorage(b.storage.buffer, GLsizeiptr(size), nullptr, flags);
+            api.NamedBufferStorage(b.storage.buffer, GLsizeiptr(size), nullptr, flags);
             if (!d.initial_data.empty())
-                gl_.NamedBufferSubData(b.storage.buffer, 0, GLsizeiptr(d.initial_data.size()), d.initial_data.data());
+                api.NamedBufferSubData(b.storage.buffer, 0, GLsizeiptr(d.initial_data.size()), d.initial_data.data());
             b.storage.size = size;
             label(GL_BUFFER, b.storage.buffer, d.name);
             break;
@@ -89,13 +89,13 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
         case buffer_usage::dynamic_discardable: {
             // Rewritten every frame: one region per frame in flight, persistently mapped, so the
             // CPU writes frame N+1 while the GPU may still read frame N.
-            gl_.CreateBuffers(1, &b.storage.buffer);
+            api.CreateBuffers(1, &b.storage.buffer);
             const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
             b.storage.size = size * frames_in_flight;
-            gl_.NamedBufferStorage(b.storage.buffer, GLsizeiptr(b.storage.size), nullptr, flags);
-            b.mapped = static_cast<std::byte*>(gl_.MapNamedBufferRange(b.storage.buffer, 0, GLsizeiptr(b.storage.size), flags));
+            api.NamedBufferStorage(b.storage.buffer, GLsizeiptr(b.storage.size), nullptr, flags);
+            b.mapped = static_cast<std::byte*>(api.MapNamedBufferRange(b.storage.buffer, 0, GLsizeiptr(b.storage.size), flags));
             if (!b.mapped) {
-                gl_.DeleteBuffers(1, &b.storage.buffer);
+                api.DeleteBuffers(1, &b.storage.buffer);
                 return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': cannot map the ring");
             }
             for (std::uint32_t i = 0; i < frames_in_flight && !d.initial_data.empty(); ++i)
@@ -106,13 +106,13 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
         case buffer_usage::mapped: {
             // Written in place by the application, from any thread, while earlier frames draw
             // from other bytes of it: persistent and coherent, readable for captures.
-            gl_.CreateBuffers(1, &b.storage.buffer);
+            api.CreateBuffers(1, &b.storage.buffer);
             const GLbitfield flags = GL_MAP_WRITE_BIT | GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
             b.storage.size = size;
-            gl_.NamedBufferStorage(b.storage.buffer, GLsizeiptr(size), nullptr, flags);
-            b.mapped = static_cast<std::byte*>(gl_.MapNamedBufferRange(b.storage.buffer, 0, GLsizeiptr(size), flags));
+            api.NamedBufferStorage(b.storage.buffer, GLsizeiptr(size), nullptr, flags);
+            b.mapped = static_cast<std::byte*>(api.MapNamedBufferRange(b.storage.buffer, 0, GLsizeiptr(size), flags));
             if (!b.mapped) {
-                gl_.DeleteBuffers(1, &b.storage.buffer);
+                api.DeleteBuffers(1, &b.storage.buffer);
                 return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': cannot map it");
             }
             if (!d.initial_data.empty()) std::memcpy(b.mapped, d.initial_data.data(), d.initial_data.size());
@@ -120,25 +120,25 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
             break;
         }
     }
-    return buffers_.insert(std::move(b));
+    return pools.buffers.insert(std::move(b));
 }
 
 status gl_device::update_buffer(buffer_handle h, std::uint64_t offset, std::span<const std::byte> bytes) {
     bind_context();
-    gl_buffer* b = buffers_.get(h);
-    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    gl_buffer* b = pools.buffers.get(h);
+    if (!b) return not_live(pools.buffers.state(h), "buffer", h);
     if (status s = check_update(b->name, b->size, offset, bytes.size()); !s) return s;
     if (bytes.empty()) return {};
     if (b->mapped)
         std::memcpy(b->mapped + ring_base(*b) + offset, bytes.data(), bytes.size());
     else
-        gl_.NamedBufferSubData(b->storage.buffer, GLintptr(b->storage.offset + offset), GLsizeiptr(bytes.size()), bytes.data());
+        api.NamedBufferSubData(b->storage.buffer, GLintptr(b->storage.offset + offset), GLsizeiptr(bytes.size()), bytes.data());
     return {};
 }
 
 result<std::vector<std::byte>> gl_device::read_buffer(buffer_handle h, std::uint64_t offset, std::uint64_t size) {
-    gl_buffer* b = buffers_.get(h);
-    if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
+    gl_buffer* b = pools.buffers.get(h);
+    if (!b) return not_live(pools.buffers.state(h), "read_buffer", "buffer", h);
     auto range = read_range(b->name, b->size, offset, size);
     if (!range) return range.err();
     std::vector<std::byte> out(*range);
@@ -148,37 +148,37 @@ result<std::vector<std::byte>> gl_device::read_buffer(buffer_handle h, std::uint
 
 status gl_device::read_buffer_into(buffer_handle h, std::uint64_t offset, std::span<std::byte> into) {
     bind_context();
-    gl_buffer* b = buffers_.get(h);
-    if (!b) return not_live(buffers_.state(h), "read_buffer", "buffer", h);
+    gl_buffer* b = pools.buffers.get(h);
+    if (!b) return not_live(pools.buffers.state(h), "read_buffer", "buffer", h);
     if (into.empty()) return {};
     auto range = read_range(b->name, b->size, offset, into.size());
     if (!range) return range.err();
     // Shader writes reach glGetBufferSubData only after a barrier for buffer updates.
-    gl_.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    gl_.GetNamedBufferSubData(b->storage.buffer, GLintptr(b->storage.offset + ring_base(*b) + offset), GLsizeiptr(into.size()),
+    api.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    api.GetNamedBufferSubData(b->storage.buffer, GLintptr(b->storage.offset + ring_base(*b) + offset), GLsizeiptr(into.size()),
                               into.data());
     return {};
 }
 
 result<std::span<std::byte>> gl_device::map_buffer(buffer_handle h) {
-    gl_buffer* b = buffers_.get(h);
-    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    gl_buffer* b = pools.buffers.get(h);
+    if (!b) return not_live(pools.buffers.state(h), "buffer", h);
     if (b->usage != buffer_usage::mapped) return not_mapped(b->name, b->usage);
     return std::span<std::byte>(b->mapped, std::size_t(b->size));
 }
 
 status gl_device::destroy(buffer_handle h) {
     bind_context();
-    gl_buffer* b = buffers_.get(h);
-    if (!b) return not_live(buffers_.state(h), "buffer", h);
+    gl_buffer* b = pools.buffers.get(h);
+    if (!b) return not_live(pools.buffers.state(h), "buffer", h);
     if (b->pooled) {
         pool_->free(b->storage);
     } else {
         // GL keeps the storage alive until in-flight commands that use it are done.
-        if (b->mapped) gl_.UnmapNamedBuffer(b->storage.buffer);
-        gl_.DeleteBuffers(1, &b->storage.buffer);
+        if (b->mapped) api.UnmapNamedBuffer(b->storage.buffer);
+        api.DeleteBuffers(1, &b->storage.buffer);
     }
-    buffers_.erase(h);
+    pools.buffers.erase(h);
     return {};
 }
 
@@ -189,47 +189,47 @@ result<texture_handle> gl_device::create_texture(const texture_desc& d) {
                                                           " bytes of pixels for " + std::to_string(d.width) + "x" +
                                                           std::to_string(d.height));
     gl_texture t{0, d.width, d.height, d.format, false};
-    gl_.CreateTextures(GL_TEXTURE_2D, 1, &t.name);
+    api.CreateTextures(GL_TEXTURE_2D, 1, &t.name);
     const std::uint32_t levels = d.generate_mipmaps ? mip_levels(d.width, d.height) : 1;
-    gl_.TextureStorage2D(t.name, GLsizei(levels), internal_format(d.format), GLsizei(d.width), GLsizei(d.height));
+    api.TextureStorage2D(t.name, GLsizei(levels), internal_format(d.format), GLsizei(d.width), GLsizei(d.height));
     if (!d.pixels.empty()) {
         upload_texels(t, 0, 0, d.width, d.height, d.pixels.data());
-        if (levels > 1) gl_.GenerateTextureMipmap(t.name);
+        if (levels > 1) api.GenerateTextureMipmap(t.name);
     }
     label(GL_TEXTURE, t.name, d.name);
-    return textures_.insert(t);
+    return pools.textures.insert(t);
 }
 
 void gl_device::upload_texels(const gl_texture& t, std::uint32_t x, std::uint32_t y, std::uint32_t width,
                               std::uint32_t height, const void* texels) {
     const auto [fmt, type] = upload_format(t.format);
-    gl_.TextureSubImage2D(t.name, 0, GLint(x), GLint(y), GLsizei(width), GLsizei(height), fmt, type, texels);
+    api.TextureSubImage2D(t.name, 0, GLint(x), GLint(y), GLsizei(width), GLsizei(height), fmt, type, texels);
 }
 
 status gl_device::destroy(texture_handle h) {
     bind_context();
-    gl_texture* t = textures_.get(h);
-    if (!t) return not_live(textures_.state(h), "texture", h);
-    gl_.DeleteTextures(1, &t->name);
-    textures_.erase(h);
+    gl_texture* t = pools.textures.get(h);
+    if (!t) return not_live(pools.textures.state(h), "texture", h);
+    api.DeleteTextures(1, &t->name);
+    pools.textures.erase(h);
     return {};
 }
 
 GLuint gl_device::sampler_for(const sampler_desc& s) {
     const auto key = std::make_pair(int(s.filter), s.repeat);
-    if (auto it = samplers_.find(key); it != samplers_.end()) return it->second;
+    if (auto it = pools.samplers.find(key); it != pools.samplers.end()) return it->second;
     GLuint sampler = 0;
-    gl_.CreateSamplers(1, &sampler);
+    api.CreateSamplers(1, &sampler);
     const GLint mag = s.filter == texture_filter::nearest ? GL_NEAREST : GL_LINEAR;
     const GLint min = s.filter == texture_filter::nearest ? GL_NEAREST
                       : s.filter == texture_filter::linear ? GL_LINEAR
                                                            : GL_LINEAR_MIPMAP_LINEAR;
-    gl_.SamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, mag);
-    gl_.SamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, min);
+    api.SamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, mag);
+    api.SamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, min);
     const GLint wrap = s.repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE;
-    gl_.SamplerParameteri(sampler, GL_TEXTURE_WRAP_S, wrap);
-    gl_.SamplerParameteri(sampler, GL_TEXTURE_WRAP_T, wrap);
-    samplers_.emplace(key, sampler);
+    api.SamplerParameteri(sampler, GL_TEXTURE_WRAP_S, wrap);
+    api.SamplerParameteri(sampler, GL_TEXTURE_WRAP_T, wrap);
+    pools.samplers.emplace(key, sampler);
     return sampler;
 }
 
@@ -244,78 +244,78 @@ result<gl_target> gl_device::make_target(const render_target_desc& d) {
     // so a count the format does not list is refused.
     if (multisampled) {
         GLint counts = 0;
-        gl_.GetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal_format(d.color_format), GL_NUM_SAMPLE_COUNTS, 1, &counts);
+        api.GetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal_format(d.color_format), GL_NUM_SAMPLE_COUNTS, 1, &counts);
         std::vector<GLint> listed(std::size_t(std::max(counts, 0)));
         if (counts > 0)
-            gl_.GetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal_format(d.color_format), GL_SAMPLES, counts, listed.data());
+            api.GetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, internal_format(d.color_format), GL_SAMPLES, counts, listed.data());
         if (std::find(listed.begin(), listed.end(), GLint(d.samples)) == listed.end())
             return make_error(log_code::unsupported, "render target '" + d.name + "': " + device_.name + " cannot draw " +
                                                          std::to_string(d.samples) + " samples a pixel");
     }
-    gl_.CreateFramebuffers(1, &t.fbo);
+    api.CreateFramebuffers(1, &t.fbo);
     // A multisampled target draws into multisample textures (fixed sample positions, as
     // Vulkan's standard ones) and resolves into its colour texture, attached to resolve_fbo.
     auto multisample = [&](GLenum format, const std::string& what) {
         GLuint name = 0;
-        gl_.CreateTextures(GL_TEXTURE_2D_MULTISAMPLE, 1, &name);
-        gl_.TextureStorage2DMultisample(name, GLsizei(d.samples), format, GLsizei(w), GLsizei(h), GL_TRUE);
+        api.CreateTextures(GL_TEXTURE_2D_MULTISAMPLE, 1, &name);
+        api.TextureStorage2DMultisample(name, GLsizei(d.samples), format, GLsizei(w), GLsizei(h), GL_TRUE);
         label(GL_TEXTURE, name, d.name + what);
         return name;
     };
     gl_texture color{0, w, h, d.color_format, true};
     if (d.has_color) {
-        gl_.CreateTextures(GL_TEXTURE_2D, 1, &color.name);
-        gl_.TextureStorage2D(color.name, 1, internal_format(d.color_format), GLsizei(w), GLsizei(h));
+        api.CreateTextures(GL_TEXTURE_2D, 1, &color.name);
+        api.TextureStorage2D(color.name, 1, internal_format(d.color_format), GLsizei(w), GLsizei(h));
         label(GL_TEXTURE, color.name, d.name + ".color");
         if (multisampled) {
             t.ms_color = multisample(internal_format(d.color_format), ".color_samples");
-            gl_.NamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, t.ms_color, 0);
-            gl_.CreateFramebuffers(1, &t.resolve_fbo);
-            gl_.NamedFramebufferTexture(t.resolve_fbo, GL_COLOR_ATTACHMENT0, color.name, 0);
+            api.NamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, t.ms_color, 0);
+            api.CreateFramebuffers(1, &t.resolve_fbo);
+            api.NamedFramebufferTexture(t.resolve_fbo, GL_COLOR_ATTACHMENT0, color.name, 0);
             label(GL_FRAMEBUFFER, t.resolve_fbo, d.name + ".resolve");
         } else {
-            gl_.NamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, color.name, 0);
+            api.NamedFramebufferTexture(t.fbo, GL_COLOR_ATTACHMENT0, color.name, 0);
         }
     } else {
         // Depth only: no colour buffer to draw into or read from, or the framebuffer is incomplete.
-        gl_.NamedFramebufferDrawBuffer(t.fbo, GL_NONE);
-        gl_.NamedFramebufferReadBuffer(t.fbo, GL_NONE);
+        api.NamedFramebufferDrawBuffer(t.fbo, GL_NONE);
+        api.NamedFramebufferReadBuffer(t.fbo, GL_NONE);
     }
     gl_texture depth{0, w, h, d.depth_format, true};
     // The depth attachment point of a depth format with stencil takes both.
     const GLenum depth_point = d.depth_format == texture_format::depth24_stencil8 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT;
     if (d.has_depth && multisampled) {
         t.ms_depth = multisample(internal_format(d.depth_format), ".depth_samples");
-        gl_.NamedFramebufferTexture(t.fbo, depth_point, t.ms_depth, 0);
+        api.NamedFramebufferTexture(t.fbo, depth_point, t.ms_depth, 0);
         t.depth = t.ms_depth;
     } else if (d.has_depth) {
-        gl_.CreateTextures(GL_TEXTURE_2D, 1, &depth.name);
-        gl_.TextureStorage2D(depth.name, 1, internal_format(d.depth_format), GLsizei(w), GLsizei(h));
+        api.CreateTextures(GL_TEXTURE_2D, 1, &depth.name);
+        api.TextureStorage2D(depth.name, 1, internal_format(d.depth_format), GLsizei(w), GLsizei(h));
         label(GL_TEXTURE, depth.name, d.name + ".depth");
-        gl_.NamedFramebufferTexture(t.fbo, depth_point, depth.name, 0);
+        api.NamedFramebufferTexture(t.fbo, depth_point, depth.name, 0);
         t.depth = depth.name;
     }
     label(GL_FRAMEBUFFER, t.fbo, d.name);
-    GLenum complete = gl_.CheckNamedFramebufferStatus(t.fbo, GL_FRAMEBUFFER);
+    GLenum complete = api.CheckNamedFramebufferStatus(t.fbo, GL_FRAMEBUFFER);
     if (complete == GL_FRAMEBUFFER_COMPLETE && t.resolve_fbo)
-        complete = gl_.CheckNamedFramebufferStatus(t.resolve_fbo, GL_FRAMEBUFFER);
+        complete = api.CheckNamedFramebufferStatus(t.resolve_fbo, GL_FRAMEBUFFER);
     if (complete != GL_FRAMEBUFFER_COMPLETE) {
         free_framebuffers(t);
-        if (color.name) gl_.DeleteTextures(1, &color.name);
-        if (depth.name) gl_.DeleteTextures(1, &depth.name);
+        if (color.name) api.DeleteTextures(1, &color.name);
+        if (depth.name) api.DeleteTextures(1, &depth.name);
         return make_error(log_code::device_creation_failed,
                           "render target '" + d.name + "': framebuffer incomplete (" + std::to_string(complete) + ")");
     }
-    if (color.name) t.color = textures_.insert(color);
-    if (depth.name) t.depth_texture = textures_.insert(depth);
+    if (color.name) t.color = pools.textures.insert(color);
+    if (depth.name) t.depth_texture = pools.textures.insert(depth);
     return t;
 }
 
 void gl_device::free_framebuffers(gl_target& t) {
     for (GLuint* fb : {&t.fbo, &t.resolve_fbo})
-        if (*fb) gl_.DeleteFramebuffers(1, fb), *fb = 0;
+        if (*fb) api.DeleteFramebuffers(1, fb), *fb = 0;
     for (GLuint* tex : {&t.ms_color, &t.ms_depth})
-        if (*tex) gl_.DeleteTextures(1, tex), *tex = 0;
+        if (*tex) api.DeleteTextures(1, tex), *tex = 0;
 }
 
 result<render_target_handle> gl_device::create_render_target(const render_target_desc& d) {
@@ -323,7 +323,7 @@ result<render_target_handle> gl_device::create_render_target(const render_target
     bind_context();
     auto t = make_target(d);
     if (!t) return t.err();
-    return targets_.insert(*t);
+    return pools.targets.insert(*t);
 }
 
 status gl_device::rebuild_target(gl_target& t) {
@@ -331,11 +331,11 @@ status gl_device::rebuild_target(gl_target& t) {
     if (!made) return made.err();
     gl_target n = *made;
     for (auto [keep, fresh] : {std::pair{t.color, n.color}, std::pair{t.depth_texture, n.depth_texture}}) {
-        gl_texture* old = textures_.get(keep);
+        gl_texture* old = pools.textures.get(keep);
         if (!old) continue;
-        gl_.DeleteTextures(1, &old->name);
-        *old = *textures_.get(fresh);
-        textures_.erase(fresh);
+        api.DeleteTextures(1, &old->name);
+        *old = *pools.textures.get(fresh);
+        pools.textures.erase(fresh);
     }
     n.color = t.color;
     n.depth_texture = t.depth_texture;
@@ -348,14 +348,14 @@ status gl_device::resize(std::uint32_t width, std::uint32_t height) {
     if (width == 0 || height == 0)
         return make_error(log_code::invalid_argument,
                           "gl: resize to " + std::to_string(width) + "x" + std::to_string(height) + ": a side is 0");
-    if (frame_.open) return make_error(log_code::invalid_argument, "gl: resize inside a frame; resize between frames");
+    if (frames.state.open) return make_error(log_code::invalid_argument, "gl: resize inside a frame; resize between frames");
     bind_context();
-    gl_.Finish();  // nothing in flight may still draw into a target about to go
-    default_target_.desc.width = width;
-    default_target_.desc.height = height;
-    if (status s = rebuild_target(default_target_); !s) return s;
+    api.Finish();  // nothing in flight may still draw into a target about to go
+    pools.default_target.desc.width = width;
+    pools.default_target.desc.height = height;
+    if (status s = rebuild_target(pools.default_target); !s) return s;
     status first;
-    targets_.for_each([&](render_target_handle, gl_target& t) {
+    pools.targets.for_each([&](render_target_handle, gl_target& t) {
         if (t.desc.scale > 0.0f)
             if (status s = rebuild_target(t); !s && first.ok()) first = s;
     });
@@ -363,31 +363,31 @@ status gl_device::resize(std::uint32_t width, std::uint32_t height) {
     return first;
 }
 
-const gl_target* gl_device::target_of(render_target_handle h) { return h.valid() ? targets_.get(h) : &default_target_; }
+const gl_target* gl_device::target_of(render_target_handle h) { return h.valid() ? pools.targets.get(h) : &pools.default_target; }
 
 result<texture_handle> gl_device::target_texture(render_target_handle h) {
-    const gl_target* t = h.valid() ? targets_.get(h) : &default_target_;
-    if (!t) return not_live(targets_.state(h), "render target", h);
+    const gl_target* t = h.valid() ? pools.targets.get(h) : &pools.default_target;
+    if (!t) return not_live(pools.targets.state(h), "render target", h);
     return t->color;
 }
 
 result<texture_handle> gl_device::target_depth_texture(render_target_handle h) {
-    const gl_target* t = h.valid() ? targets_.get(h) : &default_target_;
-    if (!t) return not_live(targets_.state(h), "render target", h);
+    const gl_target* t = h.valid() ? pools.targets.get(h) : &pools.default_target;
+    if (!t) return not_live(pools.targets.state(h), "render target", h);
     return t->depth_texture;
 }
 
 status gl_device::destroy(render_target_handle h) {
     bind_context();
-    gl_target* t = targets_.get(h);
-    if (!t) return not_live(targets_.state(h), "render target", h);
+    gl_target* t = pools.targets.get(h);
+    if (!t) return not_live(pools.targets.state(h), "render target", h);
     free_framebuffers(*t);
     for (texture_handle owned : {t->color, t->depth_texture})
-        if (gl_texture* c = textures_.get(owned)) {
-            gl_.DeleteTextures(1, &c->name);
-            textures_.erase(owned);
+        if (gl_texture* c = pools.textures.get(owned)) {
+            api.DeleteTextures(1, &c->name);
+            pools.textures.erase(owned);
         }
-    targets_.erase(h);
+    pools.targets.erase(h);
     return {};
 }
 
@@ -396,20 +396,20 @@ result<parameter_block_handle> gl_device::create_parameter_block(const parameter
     gl_parameters p;
     if (!d.constants.empty()) {
         p.constants = pool_->allocate(d.constants.size());
-        gl_.NamedBufferSubData(p.constants.buffer, GLintptr(p.constants.offset), GLsizeiptr(d.constants.size()),
+        api.NamedBufferSubData(p.constants.buffer, GLintptr(p.constants.offset), GLsizeiptr(d.constants.size()),
                                d.constants.data());
         p.constants_size = d.constants.size();
     }
     p.textures = d.textures;
-    return parameters_.insert(std::move(p));
+    return pools.parameters.insert(std::move(p));
 }
 
 status gl_device::destroy(parameter_block_handle h) {
     bind_context();
-    gl_parameters* p = parameters_.get(h);
-    if (!p) return not_live(parameters_.state(h), "parameter block", h);
+    gl_parameters* p = pools.parameters.get(h);
+    if (!p) return not_live(pools.parameters.state(h), "parameter block", h);
     if (p->constants.buffer) pool_->free(p->constants);
-    parameters_.erase(h);
+    pools.parameters.erase(h);
     return {};
 }
 
