@@ -61,27 +61,27 @@ void sort_with(sort_algorithm algorithm, std::vector<T>& v, std::vector<T>& scra
 }  // namespace
 
 void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t contexts, float viewport_height) {
-    pass_ = pass;
-    contexts_ = contexts;
-    camera_ = cam;
-    frustum_ = cam.get_frustum();
-    if (cull_columns_ != glm::vec2(-1.0f, 1.0f)) {
+    view_.pass = pass;
+    view_.contexts = contexts;
+    view_.camera = cam;
+    view_.frustum = cam.get_frustum();
+    if (view_.cull_columns != glm::vec2(-1.0f, 1.0f)) {
         // Clip x mapped so that the columns span -1 to 1 (x' = scale * (x - centre * w)): the
         // planes of the narrower frustum.
-        const float scale = 2.0f / (cull_columns_.y - cull_columns_.x), centre = 0.5f * (cull_columns_.x + cull_columns_.y);
+        const float scale = 2.0f / (view_.cull_columns.y - view_.cull_columns.x), centre = 0.5f * (view_.cull_columns.x + view_.cull_columns.y);
         glm::mat4 narrow(1.0f);
         narrow[0][0] = scale;
         narrow[3][0] = -scale * centre;
-        frustum_ = frustum::from_matrix(narrow * cam.view_projection());
+        view_.frustum = frustum::from_matrix(narrow * cam.view_projection());
     }
     // NDC y = projection[1][1] * y (over the distance, in perspective): a sphere of radius r
     // covers r * projection[1][1] * height pixels of diameter (/ distance).
-    lod_scale_ = cam.projection()[1][1] * viewport_height;
-    perspective_ = cam.projection()[3][3] == 0.0f;
+    view_.lod_scale = cam.projection()[1][1] * viewport_height;
+    view_.perspective = cam.projection()[3][3] == 0.0f;
     gpu_sources_.clear();
-    lists_.clear();  // list_groups_ keeps its vectors: each list's is rewritten when it is inserted
+    lists_.clear();  // tables_.of_list keeps its vectors: each list's is rewritten when it is inserted
     sets_.clear();
-    if (groups_.size() > (1u << 16)) groups_.clear();  // bounded: the lists' groups are mapped again each frame
+    if (tables_.groups.size() > (1u << 16)) tables_.groups.clear();  // bounded: the lists' groups are mapped again each frame
     vis_source_.clear();
     vis_group_.clear();
     order_.clear();
@@ -93,10 +93,10 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     precompiled_used_ = 0;
     translucent_.clear();
     translucent_jobs_.clear();
-    batches_.clear();
-    arena_.clear();
-    arena_slots_.clear();
-    instances_ = 0;
+    batching_.batches.clear();
+    batching_.arena.clear();
+    batching_.arena_slots.clear();
+    batching_.instances = 0;
     stats_ = {};
 }
 
@@ -124,52 +124,52 @@ void render_queue::map_groups(const job_groups& from, std::vector<std::uint32_t>
     map.resize(from.size());
     for (std::uint32_t g = 0; g < from.size(); ++g) {
         std::uint32_t q = job_groups::empty;
-        for (const group_job& j : from.jobs(g)) q = groups_.with(q, j);
+        for (const group_job& j : from.jobs(g)) q = tables_.groups.with(q, j);
         map[g] = q;
     }
-    use_.resize(groups_.size());
+    tables_.use.resize(tables_.groups.size());
     for (std::uint32_t q : map) {
         group_use u;
-        for (const group_job& j : groups_.jobs(q)) {
-            if (!(j.contexts & contexts_)) continue;
+        for (const group_job& j : tables_.groups.jobs(q)) {
+            if (!(j.contexts & view_.contexts)) continue;
             (j.translucent ? u.translucent : u.opaque) = true;
         }
-        use_[q] = u;
+        tables_.use[q] = u;
     }
 }
 
 void render_queue::insert_visible(const submission_list& list, std::uint32_t list_index, profiler& prof) {
     if (lists_.size() <= list_index) lists_.resize(list_index + 1, nullptr);
-    if (list_groups_.size() <= list_index) list_groups_.resize(list_index + 1);
+    if (tables_.of_list.size() <= list_index) tables_.of_list.resize(list_index + 1);
     lists_[list_index] = &list;
     const std::size_t n = list.transform_count();
     if (n == 0) return;
     const sphere_soa spheres{list.sphere_x().data(), list.sphere_y().data(), list.sphere_z().data(),
                              list.sphere_r().data(), n};
     const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
-    mask_.resize(n);
+    scratch_.mask.resize(n);
     {
         auto zone = prof.scoped(stage::cull);
-        const frustum_planes planes = frustum_.planes;
-        if (seen_.size() <= list_index) seen_.resize(list_index + 1);
-        const bool stayed = seen_[list_index].list == &list && seen_[list_index].version == list.version();
-        seen_[list_index] = {&list, list.version()};
+        const frustum_planes planes = view_.frustum.planes;
+        if (tables_.seen.size() <= list_index) tables_.seen.resize(list_index + 1);
+        const bool stayed = tables_.seen[list_index].list == &list && tables_.seen[list_index].version == list.version();
+        tables_.seen[list_index] = {&list, list.version()};
         if (const cull_grid* grid = stayed ? list.grid() : nullptr) {
-            const cull_grid::counts c = grid->cull(planes, spheres, mask_.data());
+            const cull_grid::counts c = grid->cull(planes, spheres, scratch_.mask.data());
             stats_.cells_outside += c.outside;
             stats_.cells_inside += c.inside;
             stats_.cells_straddling += c.straddling;
             stats_.spheres_tested += c.tested;
         } else {
             parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-                cull_spheres(planes, spheres, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), mask_.data());
+                cull_spheres(planes, spheres, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), scratch_.mask.data());
             });
             stats_.spheres_tested += static_cast<std::uint32_t>(n);
         }
     }
 
     auto zone = prof.scoped(stage::key);
-    map_groups(list.groups(), list_groups_[list_index]);
+    map_groups(list.groups(), tables_.of_list[list_index]);
     // A precompiled list's transforms keep their order (its stored jobs' order within a key);
     // the others get an order word each, for the depth sort.
     sequence* pre = nullptr;
@@ -179,7 +179,7 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
     }
     const instance_record* records = list.records().data();
     const std::uint32_t* list_group = list.transform_groups().data();
-    const std::uint32_t* to_queue = list_groups_[list_index].data();
+    const std::uint32_t* to_queue = tables_.of_list[list_index].data();
     const std::uint32_t visible = key_visible(
         n, pre, [&](std::size_t t, std::size_t) { return std::uint64_t(reinterpret_cast<std::uintptr_t>(records + t)); },
         [&](std::size_t t) { return to_queue[list_group[t]]; },
@@ -189,28 +189,28 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
 
 void render_queue::insert_visible(const instance_set& set, std::uint32_t set_index, profiler& prof) {
     if (sets_.size() <= set_index) sets_.resize(set_index + 1, nullptr);
-    if (set_groups_.size() <= set_index) set_groups_.resize(set_index + 1);
+    if (tables_.of_set.size() <= set_index) tables_.of_set.resize(set_index + 1);
     sets_[set_index] = &set;
     const std::size_t n = set.size();
     if (n == 0) return;
     const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
-    mask_.resize(n);
-    depth_.resize(n);
-    const std::span<std::uint8_t> levels = set.levels_of_pass(pass_);
+    scratch_.mask.resize(n);
+    scratch_.depth.resize(n);
+    const std::span<std::uint8_t> levels = set.levels_of_pass(view_.pass);
     {
         // Each instance's sphere is the model's, scaled, rotated and moved with it; its level
         // follows from the sphere's projected size, and its depth from the sphere's centre.
         auto zone = prof.scoped(stage::cull);
-        const frustum_planes planes = frustum_.planes;
-        const glm::vec3 eye = camera_.position();
-        const float inv_far = 1.0f / camera_.far_plane();
+        const frustum_planes planes = view_.frustum.planes;
+        const glm::vec3 eye = view_.camera.position();
+        const float inv_far = 1.0f / view_.camera.far_plane();
         const glm::vec3 centre = set.bounds().center;
         const float radius = set.bounds().radius;
         const glm::vec3* p = set.positions().data();
         const glm::quat* q = set.rotations().data();
         const float* s = set.scales().data();
         const lod_thresholds& th = set.thresholds();
-        const bool lod = set.lod && lod_scale_ > 0.0f;
+        const bool lod = set.lod && view_.lod_scale > 0.0f;
         // Visible instances per level, counted per chunk while the levels are picked.
         std::vector<std::array<std::uint32_t, max_lod_levels>> chunk_levels(chunks);
         parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
@@ -223,12 +223,12 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
                     const glm::vec3 w = p[i] + q[i] * (centre * s[i]);
                     x[k] = w.x, y[k] = w.y, z[k] = w.z, r[k] = radius * s[i];
                 }
-                cull_spheres(planes, {x, y, z, r, m}, 0, m, mask_.data() + b);
+                cull_spheres(planes, {x, y, z, r, m}, 0, m, scratch_.mask.data() + b);
                 for (std::size_t k = 0; k < m; ++k) {
-                    if (!mask_[b + k]) continue;
+                    if (!scratch_.mask[b + k]) continue;
                     const float distance = glm::length(glm::vec3{x[k], y[k], z[k]} - eye);
-                    depth_[b + k] = sort_key::quantize_depth(distance * inv_far);
-                    const float pixels = r[k] * lod_scale_ / (perspective_ ? std::max(distance, 1e-6f) : 1.0f);
+                    scratch_.depth[b + k] = sort_key::quantize_depth(distance * inv_far);
+                    const float pixels = r[k] * view_.lod_scale / (view_.perspective ? std::max(distance, 1e-6f) : 1.0f);
                     levels[b + k] = lod ? th.select(pixels, levels[b + k]) : 0;
                     ++chunk_levels[c][levels[b + k]];
                 }
@@ -239,8 +239,8 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
             for (std::uint32_t l = 0; l < max_lod_levels; ++l) stats_.lod_instances[l] += counts[l];
     }
     auto zone = prof.scoped(stage::key);
-    map_groups(set.groups(), set_groups_[set_index]);
-    const std::uint32_t* to_queue = set_groups_[set_index].data();
+    map_groups(set.groups(), tables_.of_set[set_index]);
+    const std::uint32_t* to_queue = tables_.of_set[set_index].data();
     const std::uint8_t* variant = set.variants().data();
     const std::uint32_t variants = set.variant_count();
     const std::uint64_t tag = std::uint64_t(set_index) << 42 | 1u;
@@ -264,7 +264,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
             return tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
         },
         [&](std::size_t i) { return to_queue[set.group_of(levels[i], std::min<std::uint32_t>(variant[i], variants - 1))]; },
-        [&](std::size_t i) { return depth_[i]; });
+        [&](std::size_t i) { return scratch_.depth[i]; });
 }
 
 // The mask's visible transforms (of n), appended to the frame's in order, in parallel chunks:
@@ -275,15 +275,15 @@ template <class Source, class Group, class Centre>
 std::uint32_t render_queue::key_visible(std::size_t n, sequence* kept, Source source, Group group, Centre centre) {
     const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
     // Compaction: count each chunk's visible transforms, then each chunk writes its own range.
-    chunk_visible_.assign(chunks + 1, 0);
-    const std::uint8_t* mask = mask_.data();
+    scratch_.chunk_visible.assign(chunks + 1, 0);
+    const std::uint8_t* mask = scratch_.mask.data();
     parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::uint32_t count = 0;
         for (std::size_t i = c * cull_chunk, e = std::min(n, (c + 1) * cull_chunk); i < e; ++i) count += mask[i];
-        chunk_visible_[c + 1] = count;
+        scratch_.chunk_visible[c + 1] = count;
     });
-    for (std::size_t c = 0; c < chunks; ++c) chunk_visible_[c + 1] += chunk_visible_[c];
-    const std::uint32_t visible = chunk_visible_[chunks];
+    for (std::size_t c = 0; c < chunks; ++c) scratch_.chunk_visible[c + 1] += scratch_.chunk_visible[c];
+    const std::uint32_t visible = scratch_.chunk_visible[chunks];
     stats_.visible_transforms += visible;
     stats_.culled_instances += static_cast<std::uint32_t>(n) - visible;
     if (visible == 0) return 0;
@@ -298,14 +298,14 @@ std::uint32_t render_queue::key_visible(std::size_t n, sequence* kept, Source so
     }
     const std::size_t order_base = order_.size();
     if (!kept) order_.resize(order_base + visible);
-    const glm::vec3 eye = camera_.position();
-    const float inv_far = 1.0f / camera_.far_plane();
+    const glm::vec3 eye = view_.camera.position();
+    const float inv_far = 1.0f / view_.camera.far_plane();
     std::vector<std::uint32_t> chunk_group(chunks, 0);
     std::vector<std::uint8_t> chunk_mixed(chunks, 0);
     parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-        std::size_t v = base + chunk_visible_[c];
-        std::uint64_t* order = kept ? nullptr : order_.data() + order_base + chunk_visible_[c];
-        std::uint32_t* keep = kept ? kept->order.data() + chunk_visible_[c] : nullptr;
+        std::size_t v = base + scratch_.chunk_visible[c];
+        std::uint64_t* order = kept ? nullptr : order_.data() + order_base + scratch_.chunk_visible[c];
+        std::uint32_t* keep = kept ? kept->order.data() + scratch_.chunk_visible[c] : nullptr;
         std::uint32_t first_group = no_group;
         bool mixed = false;
         for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t t) {
@@ -332,7 +332,7 @@ std::uint32_t render_queue::key_visible(std::size_t n, sequence* kept, Source so
     sequence& into = kept ? *kept : frame_;
     for (std::size_t c = 0; c < chunks; ++c)
         if (chunk_group[c] != no_group) into.note_group(chunk_group[c], chunk_mixed[c]);
-    if (kept) kept->partition(vis_group_, groups_.size());
+    if (kept) kept->partition(vis_group_, tables_.groups.size());
     return visible;
 }
 
@@ -369,7 +369,7 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
         sort_translucent(algorithm);  // from order_ in submission order, before it is sorted
         // Up to 256 queue groups, the group byte sorts too; past that it is left out (the
         // transforms are partitioned by group after).
-        const bool by_group = groups_.size() <= 256 && !frame_.one_group;
+        const bool by_group = tables_.groups.size() <= 256 && !frame_.one_group;
         const std::uint64_t sorted_bits = depth_bits | (by_group ? group_bits : 0);
         // Order words are unique (the visible index), so every sort gives the same order.
         const std::uint64_t compared = sorted_bits | index_bits;
@@ -387,7 +387,7 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
             for (std::size_t i = c * copy_chunk, e = std::min(m, (c + 1) * copy_chunk); i < e; ++i)
                 frame_.order[i] = static_cast<std::uint32_t>(order_[i]);
         });
-        frame_.partition(vis_group_, groups_.size());
+        frame_.partition(vis_group_, tables_.groups.size());
     }
     auto zone = prof.scoped(stage::encode);
     build_batches();
@@ -395,17 +395,17 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
 
 void render_queue::sort_translucent(sort_algorithm algorithm) {
     bool any = false;
-    for (std::uint32_t q = 0; q < use_.size() && !any; ++q) any = use_[q].translucent;
+    for (std::uint32_t q = 0; q < tables_.use.size() && !any; ++q) any = tables_.use[q].translucent;
     if (!any) return;
     for (std::uint64_t word : order_) {
         const auto v = static_cast<std::uint32_t>(word);
         const std::uint32_t g = vis_group_[v];
-        if (!use_[g].translucent) continue;
+        if (!tables_.use[g].translucent) continue;
         const auto depth = static_cast<std::uint32_t>((word >> 32) & sort_key::depth_mask);
-        const std::span<const group_job> jobs = groups_.jobs(g);
+        const std::span<const group_job> jobs = tables_.groups.jobs(g);
         for (std::uint32_t j = 0; j < jobs.size(); ++j) {
-            if (!jobs[j].translucent || !(jobs[j].contexts & contexts_)) continue;
-            translucent_.push_back({sort_key::encode(pass_, true, jobs[j].material_key, depth),
+            if (!jobs[j].translucent || !(jobs[j].contexts & view_.contexts)) continue;
+            translucent_.push_back({sort_key::encode(view_.pass, true, jobs[j].material_key, depth),
                                     static_cast<std::uint32_t>(translucent_jobs_.size())});
             translucent_jobs_.push_back({v, j});
         }
@@ -417,48 +417,48 @@ void render_queue::sort_translucent(sort_algorithm algorithm) {
 }
 
 render_queue::identity render_queue::identity_of(std::uint32_t group, std::uint32_t slot) const {
-    const group_job& j = groups_.jobs(group)[slot];
+    const group_job& j = tables_.groups.jobs(group)[slot];
     return {j.material, j.mesh, j.submesh};
 }
 
 void render_queue::add_elements(const identity& what, const std::uint32_t* visible, const std::uint32_t* slots,
                                 std::uint32_t slot, std::uint32_t count) {
     if (count == 0) return;
-    if (batches_.empty() || !(batches_.back().what == what)) {
-        batches_.push_back({.what = what, .visible = visible, .slots = slots, .slot = slot, .count = count});
+    if (batching_.batches.empty() || !(batching_.batches.back().what == what)) {
+        batching_.batches.push_back({.what = what, .visible = visible, .slots = slots, .slot = slot, .count = count});
         return;
     }
     for (std::uint32_t k = 0; k < count; ++k) add_element(what, visible[k], slots ? slots[k] : slot);
 }
 
 void render_queue::add_element(const identity& what, std::uint32_t visible, std::uint32_t slot) {
-    if (!batches_.empty() && batches_.back().what == what) {
-        batch& b = batches_.back();
+    if (!batching_.batches.empty() && batching_.batches.back().what == what) {
+        batch& b = batching_.batches.back();
         if (!b.in_arena) {  // a span so far: its instances move to the arena, where the run goes on
-            b.arena = arena_.size();
+            b.arena = batching_.arena.size();
             for (std::uint32_t k = 0; k < b.count; ++k) {
-                arena_.push_back(b.visible[k]);
-                arena_slots_.push_back(b.slots ? b.slots[k] : b.slot);
+                batching_.arena.push_back(b.visible[k]);
+                batching_.arena_slots.push_back(b.slots ? b.slots[k] : b.slot);
             }
             b.in_arena = true;
         }
-        arena_.push_back(visible);
-        arena_slots_.push_back(slot);
+        batching_.arena.push_back(visible);
+        batching_.arena_slots.push_back(slot);
         ++b.count;
         return;
     }
-    batches_.push_back({.what = what, .arena = arena_.size(), .count = 1, .in_arena = true});
-    arena_.push_back(visible);
-    arena_slots_.push_back(slot);
+    batching_.batches.push_back({.what = what, .arena = batching_.arena.size(), .count = 1, .in_arena = true});
+    batching_.arena.push_back(visible);
+    batching_.arena_slots.push_back(slot);
 }
 
 std::vector<render_queue::use> render_queue::uses_of(const sequence& s, bool translucent) const {
     std::vector<use> uses;
-    for (std::uint32_t g = 0; g < groups_.size(); ++g) {
-        if (s.group_first[g + 1] == s.group_first[g] || !(translucent ? use_[g].translucent : use_[g].opaque)) continue;
-        const std::span<const group_job> jobs = groups_.jobs(g);
+    for (std::uint32_t g = 0; g < tables_.groups.size(); ++g) {
+        if (s.group_first[g + 1] == s.group_first[g] || !(translucent ? tables_.use[g].translucent : tables_.use[g].opaque)) continue;
+        const std::span<const group_job> jobs = tables_.groups.jobs(g);
         for (std::uint32_t j = 0; j < jobs.size(); ++j)
-            if (jobs[j].translucent == translucent && (jobs[j].contexts & contexts_)) {
+            if (jobs[j].translucent == translucent && (jobs[j].contexts & view_.contexts)) {
                 const std::uint32_t geometry = translucent ? 0 : sort_key::geometry_of(jobs[j].mesh.index, jobs[j].submesh);
                 uses.push_back({std::uint32_t(jobs[j].material_key) << 15 | geometry, g, j});
             }
@@ -537,10 +537,10 @@ void render_queue::add_by_key(std::span<const sequence* const> from, bool transl
 }
 
 void render_queue::build_batches() {
-    batches_.clear();
-    arena_.clear();
-    arena_slots_.clear();
-    instances_ = 0;
+    batching_.batches.clear();
+    batching_.arena.clear();
+    batching_.arena_slots.clear();
+    batching_.instances = 0;
     const std::span<const sequence> pre(precompiled_.data(), precompiled_used_);
 
     // Opaque jobs by material key. A precompiled list's stored keys have depth 0, so its jobs
@@ -559,18 +559,18 @@ void render_queue::build_batches() {
     add_by_key(from, true);
 
     // The arena is complete: batches formed element by element point into it now.
-    for (batch& b : batches_)
+    for (batch& b : batching_.batches)
         if (b.in_arena) {
-            b.visible = arena_.data() + b.arena;
-            b.slots = arena_slots_.data() + b.arena;
+            b.visible = batching_.arena.data() + b.arena;
+            b.slots = batching_.arena_slots.data() + b.arena;
         }
 
     const batch* written = nullptr;  // the last batch that wrote its own range
-    written_.clear();
-    write_first_.clear();
+    batching_.written.clear();
+    batching_.write_first.clear();
     std::uint32_t jobs = 0;
-    for (std::size_t k = 0; k < batches_.size(); ++k) {
-        batch& b = batches_[k];
+    for (std::size_t k = 0; k < batching_.batches.size(); ++k) {
+        batch& b = batching_.batches[k];
         jobs += b.count;
         const bool same = written && written->count == b.count &&
                           (written->visible == b.visible ||
@@ -578,20 +578,20 @@ void render_queue::build_batches() {
         if (same) {
             b.instance = written->instance;  // shares the range of the batch that wrote it
         } else {
-            b.instance = instances_;
-            instances_ += b.count;
+            b.instance = batching_.instances;
+            batching_.instances += b.count;
             written = &b;
-            written_.push_back(static_cast<std::uint32_t>(k));
-            write_first_.push_back(b.instance);
+            batching_.written.push_back(static_cast<std::uint32_t>(k));
+            batching_.write_first.push_back(b.instance);
         }
     }
     stats_.jobs = jobs;
-    stats_.instances_written = instances_;
+    stats_.instances_written = batching_.instances;
 }
 
 std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
     std::vector<job_ref> out;
-    for (const batch& b : batches_)
+    for (const batch& b : batching_.batches)
         for (std::uint32_t k = 0; k < b.count; ++k) {
             const std::uint64_t source = vis_source_[b.visible[k]];
             if (source & 1) {  // an instance set's
@@ -620,10 +620,10 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
     auto zone = ctx.prof.scoped(stage::encode);
     occlusion_ = occlusion ? std::optional<occlusion_pass>(*occlusion) : std::nullopt;
     cull_on_gpu(ctx);
-    if (instances_ == 0) return;
+    if (batching_.instances == 0) return;
     // In place into the frame's mapped instance memory (the one copy of each transform), or into
     // the stream's data for an update_buffer where there is none.
-    const std::size_t bytes = std::size_t(instances_) * instance_stride;
+    const std::size_t bytes = std::size_t(batching_.instances) * instance_stride;
     const std::size_t at = std::size_t(ctx.first_instance) * instance_stride;
     const bool in_place = !ctx.instance_memory.empty();
     if (in_place && (at > ctx.instance_memory.size() || bytes > ctx.instance_memory.size() - at)) {
@@ -641,12 +641,12 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
     }
     // Fixed chunks of the written instances, across batch boundaries, so that one large batch
     // copies on every thread.
-    parallel_for(std::size_t(0), (std::size_t(instances_) + copy_chunk - 1) / copy_chunk, [&](std::size_t c) {
+    parallel_for(std::size_t(0), (std::size_t(batching_.instances) + copy_chunk - 1) / copy_chunk, [&](std::size_t c) {
         const auto first = static_cast<std::uint32_t>(c * copy_chunk);
-        const auto last = static_cast<std::uint32_t>(std::min<std::size_t>(instances_, (c + 1) * copy_chunk));
-        std::size_t w = std::size_t(std::upper_bound(write_first_.begin(), write_first_.end(), first) - write_first_.begin()) - 1;
+        const auto last = static_cast<std::uint32_t>(std::min<std::size_t>(batching_.instances, (c + 1) * copy_chunk));
+        std::size_t w = std::size_t(std::upper_bound(batching_.write_first.begin(), batching_.write_first.end(), first) - batching_.write_first.begin()) - 1;
         for (std::uint32_t i = first; i < last;) {
-            const batch& b = batches_[written_[w]];
+            const batch& b = batching_.batches[batching_.written[w]];
             const std::uint32_t end = std::min(last, b.instance + b.count);
             std::byte* dst = out + std::size_t(i) * instance_stride;
             const std::uint32_t* v = b.visible + (i - b.instance);
@@ -692,9 +692,9 @@ std::uint64_t triangles_of(const gpu_source& g, const gpu_cull_counts& c, const 
 
 void render_queue::cull_on_gpu(frame_context& ctx) {
     if (gpu_sources_.empty() || !ctx.gpu) return;
-    const gpu_cull_view view{.planes = frustum_.planes, .eye = camera_.position(), .lod_scale = lod_scale_,
-                             .perspective = perspective_, .inv_far = 1.0f / camera_.far_plane(), .contexts = contexts_,
-                             .occlusion = occlusion_.has_value(), .view_projection = camera_.view_projection(),
+    const gpu_cull_view view{.planes = view_.frustum.planes, .eye = view_.camera.position(), .lod_scale = view_.lod_scale,
+                             .perspective = view_.perspective, .inv_far = 1.0f / view_.camera.far_plane(), .contexts = view_.contexts,
+                             .occlusion = occlusion_.has_value(), .view_projection = view_.camera.view_projection(),
                              .extent = occlusion_ ? occlusion_->extent : glm::uvec2(0)};
     for (const gpu_source& g : gpu_sources_) {
         if (status s = ctx.gpu->cull(ctx, g.source, view); !s) {
@@ -702,7 +702,7 @@ void render_queue::cull_on_gpu(frame_context& ctx) {
                                                     s.err().message);
             continue;
         }
-        const gpu_cull_counts c = ctx.gpu->counts(pass_, g.source);
+        const gpu_cull_counts c = ctx.gpu->counts(view_.pass, g.source);
         ++stats_.gpu_sets;
         if (!c.valid) continue;
         stats_.gpu_counts_frame = c.frame;
@@ -711,7 +711,7 @@ void render_queue::cull_on_gpu(frame_context& ctx) {
         stats_.culled_instances += c.culled;
         stats_.occluded_instances += c.occluded;
         for (std::uint32_t l = 0; l < max_lod_levels; ++l) stats_.lod_instances[l] += c.lod_instances[l];
-        stats_.triangles += triangles_of(g, c, ctx.scene, contexts_);
+        stats_.triangles += triangles_of(g, c, ctx.scene, view_.contexts);
     }
 }
 
@@ -742,39 +742,39 @@ void render_queue::encode_late_draws(frame_context& ctx) {
 
 void render_queue::encode_draws(frame_context& ctx) {
     if (ctx.gpu) draw_on_gpu(ctx);
-    if (batches_.empty()) return;
+    if (batching_.batches.empty()) return;
     const auto start = profiler::clock::now();
     double handing_over_ms = 0;  // in ctx.range_encoded: the renderer's, not the encoder's
     auto range_done = [&](std::size_t first, std::size_t last) {
         if (!ctx.range_encoded) return;
         std::uint32_t jobs = 0;
-        for (std::size_t k = first; k < last; ++k) jobs += batches_[k].count;
+        for (std::size_t k = first; k < last; ++k) jobs += batching_.batches[k].count;
         handing_over_ms += ctx.range_encoded(jobs);
     };
-    const std::size_t ranges = (batches_.size() + batches_per_range - 1) / batches_per_range;
+    const std::size_t ranges = (batching_.batches.size() + batches_per_range - 1) / batches_per_range;
     if (ranges == 1) {
-        encode_range(ctx, 0, batches_.size(), ctx.stream, stats_);
-        range_done(0, batches_.size());
+        encode_range(ctx, 0, batching_.batches.size(), ctx.stream, stats_);
+        range_done(0, batching_.batches.size());
         ctx.prof.record(stage::encode, start, profiler::clock::now(), handing_over_ms);
         return;
     }
     // Ranges are fixed by batch count, not thread count, so the stream is the same for any
     // number of threads. Each is encoded into its own stream, then appended in order.
-    if (range_streams_.size() < ranges) range_streams_.resize(ranges);
+    if (batching_.range_streams.size() < ranges) batching_.range_streams.resize(ranges);
     std::vector<queue_stats> range_stats(ranges);
     parallel_for(std::size_t(0), ranges, [&](std::size_t r) {
-        command_stream& rs = range_streams_[r];
+        command_stream& rs = batching_.range_streams[r];
         rs.clear();
-        const std::size_t first = r * batches_per_range, last = std::min(batches_.size(), first + batches_per_range);
+        const std::size_t first = r * batches_per_range, last = std::min(batching_.batches.size(), first + batches_per_range);
         rs.begin_range({.index = std::uint32_t(r)});
         encode_range(ctx, first, last, rs, range_stats[r]);
     });
     for (std::size_t r = 0; r < ranges; ++r) {
-        ctx.stream.append(range_streams_[r]);
+        ctx.stream.append(batching_.range_streams[r]);
         stats_.batches += range_stats[r].batches;
         stats_.binds_skipped += range_stats[r].binds_skipped;
         stats_.triangles += range_stats[r].triangles;
-        range_done(r * batches_per_range, std::min(batches_.size(), (r + 1) * batches_per_range));
+        range_done(r * batches_per_range, std::min(batching_.batches.size(), (r + 1) * batches_per_range));
     }
     ctx.prof.record(stage::encode, start, profiler::clock::now(), handing_over_ms);
 }
@@ -785,7 +785,7 @@ void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size
     s.bind_instances({.buffer = ctx.instance_buffer, .offset = ctx.instance_base});
 
     for (std::size_t k = first; k < last; ++k) {
-        const batch& b = batches_[k];
+        const batch& b = batching_.batches[k];
         const mesh* m = ctx.scene.get(b.what.mesh);
         const material* mat = ctx.scene.get(b.what.material);
         if (!m || !mat || b.what.submesh >= m->submeshes.size()) {
@@ -794,7 +794,7 @@ void render_queue::encode_range(frame_context& ctx, std::size_t first, std::size
         }
         const submesh& sm = m->submeshes[b.what.submesh];
         for (const material_pass& mp : mat->passes) {
-            if (!(material_context::bit(mp.context) & contexts_)) continue;
+            if (!(material_context::bit(mp.context) & view_.contexts)) continue;
             st.binds_skipped += bound.bind(s, mp, *m);
             st.triangles += std::uint64_t(sm.index_count / 3) * b.count;
             s.draw_indexed({.index_count = sm.index_count,

@@ -39,7 +39,7 @@ status renderer::resize(std::uint32_t width, std::uint32_t height) {
 renderer::~renderer() {
     gpu_.reset();
     device_memory_.reset();  // the placed sets back in their own memory
-    if (instance_buffer_.valid()) (void)backend_.destroy(instance_buffer_);
+    if (instances_.buffer.valid()) (void)backend_.destroy(instances_.buffer);
 }
 
 result<gpu_cull_counts> renderer::latest_gpu_counts() {
@@ -98,40 +98,40 @@ void renderer::set_threads(std::uint32_t threads) {
 }
 
 status renderer::ensure_instance_capacity(std::uint32_t instances) {
-    if (instances <= instance_capacity_ && instance_buffer_.valid()) return {};
+    if (instances <= instances_.capacity && instances_.buffer.valid()) return {};
     // A quarter of headroom, so a crowd that comes a little more into view does not regrow it.
-    const std::uint32_t capacity = std::max({instances + instances / 4, instance_capacity_ * 2, 1024u});
-    if (instance_buffer_.valid()) (void)backend_.destroy(instance_buffer_);
-    instance_buffer_ = {};
-    instance_memory_ = {};
-    instance_capacity_ = 0;
-    regions_ = std::max(backend_.frame_latency() + 1, min_instance_regions);
+    const std::uint32_t capacity = std::max({instances + instances / 4, instances_.capacity * 2, 1024u});
+    if (instances_.buffer.valid()) (void)backend_.destroy(instances_.buffer);
+    instances_.buffer = {};
+    instances_.memory = {};
+    instances_.capacity = 0;
+    instances_.regions = std::max(backend_.frame_latency() + 1, min_instance_regions);
     auto b = backend_.create_buffer({.name = "pace.instances",
                                      .kind = buffer_kind::instance,
                                      .usage = buffer_usage::mapped,
-                                     .size = std::size_t(regions_) * capacity * instance_stride});
+                                     .size = std::size_t(instances_.regions) * capacity * instance_stride});
     if (!b) return b.err();
     auto memory = backend_.map_buffer(*b);
     if (!memory) {
         (void)backend_.destroy(*b);
         return memory.err();
     }
-    instance_buffer_ = *b;
-    instance_memory_ = *memory;
-    instance_capacity_ = capacity;
+    instances_.buffer = *b;
+    instances_.memory = *memory;
+    instances_.capacity = capacity;
     return {};
 }
 
-std::uint64_t renderer::frame_hash() const { return fnv1a(last_instances_, stream_.hash()); }
+std::uint64_t renderer::frame_hash() const { return fnv1a(instances_.last, stream_.hash()); }
 
 status renderer::hand_over(bool last) {
     const command_stream* piece = &stream_;
-    if (handed_ > 0 || !last) {
-        part_.clear();
-        part_.append(stream_, handed_, stream_.command_bytes());
-        handed_ = stream_.command_bytes();
-        jobs_since_hand_off_ = 0;
-        piece = &part_;
+    if (hand_off_.handed > 0 || !last) {
+        hand_off_.part.clear();
+        hand_off_.part.append(stream_, hand_off_.handed, stream_.command_bytes());
+        hand_off_.handed = stream_.command_bytes();
+        hand_off_.jobs_since = 0;
+        piece = &hand_off_.part;
     }
     ++stats_.parts;
     // execute's sum leaves out the submit and present/wait spans the backend records inside it.
@@ -165,15 +165,15 @@ status renderer::render() {
     if (culling_ == culling_mode::cpu) gpu_.reset();
     if (gpu_) gpu_->use_placed(device_memory_.get());
     frame_context ctx = context(profiler_);
-    handed_ = 0;
-    jobs_since_hand_off_ = 0;
-    part_error_ = {};
-    if (intermediary_jobs_ > 0)
+    hand_off_.handed = 0;
+    hand_off_.jobs_since = 0;
+    hand_off_.error = {};
+    if (hand_off_.jobs > 0)
         ctx.range_encoded = [this](std::uint32_t jobs) {
-            jobs_since_hand_off_ += jobs;
-            if (jobs_since_hand_off_ < intermediary_jobs_) return 0.0;
+            hand_off_.jobs_since += jobs;
+            if (hand_off_.jobs_since < hand_off_.jobs) return 0.0;
             const auto start = pace::profiler::clock::now();
-            if (status s = hand_over(false); !s && part_error_.ok()) part_error_ = s;
+            if (status s = hand_over(false); !s && hand_off_.error.ok()) hand_off_.error = s;
             return std::chrono::duration<double, std::milli>(pace::profiler::clock::now() - start).count();
         };
 
@@ -198,11 +198,11 @@ status renderer::render() {
         total += counts[i];
     }
     if (status s = ensure_instance_capacity(total); !s) return s;
-    ctx.instance_buffer = instance_buffer_;
-    const std::size_t region_bytes = std::size_t(instance_capacity_) * instance_stride;
-    ctx.instance_base = std::uint64_t(frame_index_ % regions_) * region_bytes;
-    ctx.instance_memory = instance_memory_.subspan(std::size_t(ctx.instance_base), region_bytes);
-    last_instances_ = ctx.instance_memory.first(std::size_t(total) * instance_stride);
+    ctx.instance_buffer = instances_.buffer;
+    const std::size_t region_bytes = std::size_t(instances_.capacity) * instance_stride;
+    ctx.instance_base = std::uint64_t(frame_index_ % instances_.regions) * region_bytes;
+    ctx.instance_memory = instances_.memory.subspan(std::size_t(ctx.instance_base), region_bytes);
+    instances_.last = ctx.instance_memory.first(std::size_t(total) * instance_stride);
     arena_->execute([&] {
         for (std::size_t i = 0; i < passes_.size(); ++i) {
             ctx.pass_index = static_cast<std::uint8_t>(i);
@@ -229,7 +229,7 @@ status renderer::render() {
     stats_.state_changes = stream_.counts().state_changes();
 
     status result = hand_over(true);
-    if (result.ok() && !part_error_.ok()) result = part_error_;
+    if (result.ok() && !hand_off_.error.ok()) result = hand_off_.error;
     profiler_.record(stage::frame, frame_start, pace::profiler::clock::now());
     profiler_.end_frame();
     ++frame_index_;

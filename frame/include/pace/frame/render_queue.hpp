@@ -54,7 +54,7 @@ public:
     /// Culls against the columns [x0, x1] of the view (normalised device x, -1 to 1) from the next
     /// begin() on, not the whole frustum: a tile of the frame (sort-first rendering), the rest
     /// of what is drawn (levels, keys, the camera) unchanged.
-    void set_cull_columns(float x0, float x1) { cull_columns_ = {x0, x1}; }
+    void set_cull_columns(float x0, float x1) { view_.cull_columns = {x0, x1}; }
     /// What a pass drawing the frame's jobs does in prepare(): begin, insert_visible for every
     /// list and instance set of the frame, sort. Returns instance_count().
     std::uint32_t prepare(frame_context& ctx, const camera& cam, std::uint8_t contexts, float viewport_height);
@@ -65,7 +65,7 @@ public:
     /// Sorts, then forms the batches and finds which instance ranges they can share.
     void sort(profiler& prof, sort_algorithm algorithm = sort_algorithm::radix);
     /// Instances this queue writes into the frame's instance buffer (valid after sort()).
-    std::uint32_t instance_count() const { return instances_; }
+    std::uint32_t instance_count() const { return batching_.instances; }
     /// Writes the batches' instance records, in parallel, straight into the frame's mapped instance
     /// memory (ctx.instance_memory): the one copy of each. Without one, into the stream's data
     /// for one update_buffer, recorded outside any pass.
@@ -118,7 +118,7 @@ private:
     struct batch {
         identity what{};
         const std::uint32_t* visible = nullptr;  ///< its instances (visible indices), in order...
-        std::size_t arena = 0;                   ///< ...or, while forming, where they are in arena_
+        std::size_t arena = 0;                   ///< ...or, while forming, where they are in batching_.arena
         const std::uint32_t* slots = nullptr;    ///< each instance's job within its group, or null:
         std::uint32_t slot = 0;                  ///< the same job for all
         std::uint32_t count = 0;
@@ -178,22 +178,22 @@ private:
     const void* record_of(std::uint32_t visible) const;  ///< the record a visible transform's draw reads
     void encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s, queue_stats& st) const;
 
-    std::uint8_t pass_ = 0;
-    std::uint8_t contexts_ = 0;
-    camera camera_;
-    frustum frustum_;
-    glm::vec2 cull_columns_{-1.0f, 1.0f};
+    /// What the pass sees from: its bits of the key, the contexts it draws, its camera and
+    /// frustum (and the columns of a sort-first tile), and how projected sizes are measured.
+    struct view_state {
+        std::uint8_t pass = 0;
+        std::uint8_t contexts = 0;
+        pace::camera camera{};
+        pace::frustum frustum{};
+        glm::vec2 cull_columns{-1.0f, 1.0f};
+        float lod_scale = 0.0f;  ///< projected diameter in pixels = radius * lod_scale (/ distance, perspective)
+        bool perspective = true;
+    } view_;
     std::vector<const submission_list*> lists_;  ///< by list index, as inserted
     std::vector<const instance_set*> sets_;      ///< by set index, as inserted
     std::vector<gpu_source> gpu_sources_;        ///< the sets and lists culled on the GPU (ctx.gpu)
     std::optional<occlusion_pass> occlusion_;    ///< this frame's, while the GPU sets cull by occlusion
-    float lod_scale_ = 0.0f;   ///< projected diameter in pixels = radius * lod_scale_ (/ distance, perspective)
-    bool perspective_ = true;
 
-    /// The job groups of every list, merged (equal job lists share one queue group).
-    job_groups groups_;
-    std::vector<std::vector<std::uint32_t>> list_groups_;  ///< by list: list group -> queue group
-    std::vector<std::vector<std::uint32_t>> set_groups_;   ///< by set: set group -> queue group
     /// By list index: the list and version culled in the latest frame. A list seen unchanged
     /// gets its grid; one that changed since (resubmitted every frame) is culled flat, since
     /// building a grid costs more than the flat test it saves (bm_grid_build, bm_cull_key).
@@ -201,8 +201,14 @@ private:
         const submission_list* list = nullptr;
         std::uint64_t version = 0;
     };
-    std::vector<seen_list> seen_;
-    std::vector<group_use> use_;                           ///< by queue group, this frame
+    /// The job groups of every list and set, merged (equal job lists share one queue group).
+    struct group_tables {
+        job_groups groups{};
+        std::vector<std::vector<std::uint32_t>> of_list{};  ///< by list: list group -> queue group
+        std::vector<std::vector<std::uint32_t>> of_set{};   ///< by set: set group -> queue group
+        std::vector<seen_list> seen{};
+        std::vector<group_use> use{};                       ///< by queue group, this frame
+    } tables_;
 
     /// The visible transforms of this frame, in submission order (lists, then sets): a list's
     /// as the address of its record (low bit 0), a set's as set index << 42 | level << 34 |
@@ -227,15 +233,21 @@ private:
     std::vector<sort_entry> translucent_, translucent_scratch_;
     std::vector<stored_job> translucent_jobs_;
 
-    std::vector<std::uint8_t> mask_;    ///< per transform of the list being culled
-    std::vector<std::uint32_t> depth_;  ///< per instance of the set being culled: its depth24
-    std::vector<std::uint32_t> chunk_visible_;  ///< per culling chunk: visible transforms
-    std::vector<batch> batches_;
-    std::vector<std::uint32_t> arena_, arena_slots_;  ///< instances of batches formed element by element
-    std::vector<std::uint32_t> write_first_;          ///< per written batch: first instance (for the copy)
-    std::vector<std::uint32_t> written_;              ///< indices of batches that write their range
-    std::uint32_t instances_ = 0;
-    std::vector<command_stream> range_streams_;  ///< one per draw range, reused
+    /// The culling's working arrays, kept from frame to frame.
+    struct cull_scratch {
+        std::vector<std::uint8_t> mask{};            ///< per transform of the list being culled
+        std::vector<std::uint32_t> depth{};          ///< per instance of the set being culled: its depth24
+        std::vector<std::uint32_t> chunk_visible{};  ///< per culling chunk: visible transforms
+    } scratch_;
+    /// The frame's batches and what they draw, kept from frame to frame.
+    struct batch_state {
+        std::vector<batch> batches{};
+        std::vector<std::uint32_t> arena{}, arena_slots{};  ///< instances of batches formed element by element
+        std::vector<std::uint32_t> write_first{};           ///< per written batch: first instance (for the copy)
+        std::vector<std::uint32_t> written{};               ///< indices of batches that write their range
+        std::uint32_t instances = 0;
+        std::vector<command_stream> range_streams{};        ///< one per draw range, reused
+    } batching_;
     queue_stats stats_;
 };
 

@@ -106,9 +106,9 @@ public:
     /// hand-off, the commands so far go to the backend (execute_part) at the next range boundary,
     /// so it starts on them while the rest of the frame is encoded. 0 (the default): the frame
     /// goes over whole. The stream and the image are the same either way.
-    void set_intermediary_submission(std::uint32_t jobs) { intermediary_jobs_ = jobs; }
+    void set_intermediary_submission(std::uint32_t jobs) { hand_off_.jobs = jobs; }
     /// Jobs per intermediary submission (0: the frame is submitted whole).
-    std::uint32_t intermediary_submission() const { return intermediary_jobs_; }
+    std::uint32_t intermediary_submission() const { return hand_off_.jobs; }
 
     /// Resizes the backend's default target (and its window, and the targets made with a scale);
     /// the next frame culls, picks LOD levels and sets viewports for the new size.
@@ -123,7 +123,7 @@ public:
     const command_stream& last_stream() const { return stream_; }
     /// The instance data the latest frame wrote (its region of the mapped instance buffer), for
     /// checks and hashes: the stream carries where it is, not the bytes. Valid until the next frame.
-    std::span<const std::byte> last_instance_data() const { return last_instances_; }
+    std::span<const std::byte> last_instance_data() const { return instances_.last; }
     /// FNV-1a of the latest frame: its stream and its instance data.
     std::uint64_t frame_hash() const;
     /// What the latest frame drew and how long its stages took.
@@ -140,7 +140,7 @@ public:
 
 private:
     status ensure_instance_capacity(std::uint32_t instances);
-    /// Hands stream_[handed_, end) to the backend: a part, or the frame's last piece.
+    /// Hands stream_[hand_off_.handed, end) to the backend: a part, or the frame's last piece.
     status hand_over(bool last);
 
     backend& backend_;
@@ -151,20 +151,24 @@ private:
     std::vector<const submission_list*> lists_;
     std::vector<const instance_set*> sets_;
     std::vector<std::unique_ptr<render_pass>> passes_;
-    /// The instances live in one mapped buffer of frame_latency() + 1 regions of
-    /// instance_capacity_ each; frame F writes region F % regions_, which no frame the device
-    /// may still read uses. At least six: what the threaded pipeline needs at its default depth,
-    /// so that a frame's stream (which names the region) is the same serial or threaded.
+    /// The instances live in one mapped buffer of frame_latency() + 1 regions (instances_);
+    /// frame F writes region F % regions, which no frame the device may still read uses. At
+    /// least six: what the threaded pipeline needs at its default depth, so that a frame's
+    /// stream (which names the region) is the same serial or threaded.
     static constexpr std::uint32_t min_instance_regions = 6;
     culling_mode culling_ = culling_mode::cpu;
     bool occlusion_ = false;
     std::unique_ptr<gpu_culling> gpu_;  ///< made on the first frame culled on the GPU
     std::unique_ptr<device_instance_memory> device_memory_;  ///< made by the first place_on_device
-    buffer_handle instance_buffer_;
-    std::span<std::byte> instance_memory_;
-    std::uint32_t instance_capacity_ = 0;
-    std::uint32_t regions_ = 1;
-    std::span<const std::byte> last_instances_;
+    /// The frames' instance records: one mapped buffer of `regions` regions of `capacity`
+    /// records, and where the latest frame wrote its own.
+    struct instance_ring {
+        buffer_handle buffer{};
+        std::span<std::byte> memory{};
+        std::uint32_t capacity = 0;
+        std::uint32_t regions = 1;
+        std::span<const std::byte> last{};
+    } instances_;
     command_stream stream_;
     frame_stats stats_;
     pace::profiler profiler_;
@@ -173,11 +177,15 @@ private:
     double time_ = 0.0;
     std::unique_ptr<tbb::task_arena> arena_ = std::make_unique<tbb::task_arena>();
     sort_algorithm sort_ = sort_algorithm::radix;
-    std::uint32_t intermediary_jobs_ = 0;
-    std::uint32_t jobs_since_hand_off_ = 0;
-    std::size_t handed_ = 0;  ///< command bytes of stream_ already handed to the backend
-    command_stream part_;     ///< the piece being handed over
-    status part_error_;       ///< the first error of this frame's parts
+    /// Intermediary submission: pieces of the frame's stream handed to the backend as it is
+    /// encoded, every `jobs` jobs (0: the frame whole).
+    struct hand_off_state {
+        std::uint32_t jobs = 0;
+        std::uint32_t jobs_since = 0;  ///< jobs encoded since the last piece
+        std::size_t handed = 0;        ///< command bytes of stream_ already handed to the backend
+        command_stream part{};         ///< the piece being handed over
+        status error{};                ///< the first error of this frame's parts
+    } hand_off_;
 };
 
 }  // namespace pace
