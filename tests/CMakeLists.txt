@@ -132,7 +132,7 @@ set_tests_properties(docs.layers_are_one_way PROPERTIES LABELS unit)
 add_test(NAME docs.programs_are_listed
          COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:pace-programs> -DDOC=${PROJECT_SOURCE_DIR}/docs/programs.md
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/programs.md -P ${PROJECT_SOURCE_DIR}/cmake/check_generated_doc.cmake)
-set_tests_properties(docs.programs_are_listed PROPERTIES LABELS unit)
+set_tests_properties(docs.programs_are_listed PROPERTIES LABELS docs)  # not unit: the sanitizer builds do not build the tool
 
 # The two tools' command lines (label conformance).
 set(GOLDEN ${CMAKE_CURRENT_SOURCE_DIR}/golden)
