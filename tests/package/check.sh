@@ -11,7 +11,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BUILD=${1:-build}
-WORK=$(mktemp -d)
+# Inside the clone, not a temporary folder: the compiler cache's base directory is the clone, so
+# these builds' paths are the same from run to run and a warm cache serves them.
+WORK="$PWD/$BUILD/package-check"
+rm -rf "$WORK"
+mkdir -p "$WORK"
 trap 'rm -rf "$WORK"' EXIT
 jobs=${PACE_JOBS:-2}
 launcher=()
