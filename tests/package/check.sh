@@ -13,7 +13,7 @@ cd "$(dirname "$0")/../.."
 BUILD=${1:-build}
 # Inside the clone, not a temporary folder: the compiler cache's base directory is the clone, so
 # these builds' paths are the same from run to run and a warm cache serves them.
-WORK="$PWD/$BUILD/package-check"
+case $BUILD in /*) WORK="$BUILD/package-check" ;; *) WORK="$PWD/$BUILD/package-check" ;; esac
 rm -rf "$WORK"
 mkdir -p "$WORK"
 trap 'rm -rf "$WORK"' EXIT
