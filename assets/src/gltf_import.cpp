@@ -193,10 +193,14 @@ result<std::vector<double>> importer::read(int index, int type, std::initializer
     const std::size_t stride = v.byteStride ? v.byteStride : element;
     if (stride < element) return fail(name + ": byte stride " + std::to_string(stride) + " is less than an element's " +
                                       std::to_string(element) + " bytes");
-    const std::uint64_t end = std::uint64_t(a.byteOffset) + std::uint64_t(a.count - 1) * stride + element;
-    if (end > v.byteLength)
-        return fail(name + ": its " + std::to_string(a.count) + " elements end at byte " + std::to_string(end) +
-                    " of buffer view " + std::to_string(a.bufferView) + ", which holds " + std::to_string(v.byteLength));
+    // A stride is at most 252 bytes (tinygltf refuses more), so with at most max_indices elements
+    // the span cannot wrap; the offset is compared before it is added, so one declared near 2^64
+    // is refused instead of wrapping the end back inside the view.
+    const std::uint64_t span = std::uint64_t(a.count - 1) * stride + element;
+    if (a.byteOffset > v.byteLength || span > v.byteLength - a.byteOffset)
+        return fail(name + ": its " + std::to_string(a.count) + " elements from byte " + std::to_string(a.byteOffset) +
+                    " (" + std::to_string(span) + " bytes) run past buffer view " + std::to_string(a.bufferView) +
+                    ", which holds " + std::to_string(v.byteLength));
     std::vector<double> out(a.count * std::size_t(n));
     const unsigned char* base = b.data.data() + v.byteOffset + a.byteOffset;
     for (std::size_t i = 0; i < a.count; ++i)

@@ -93,6 +93,16 @@ TEST(gltf_import, an_accessor_past_its_buffer_view_is_named) {
     expect_error(import_text(j.dump()), "accessor 0 (mesh 0 'column' primitive 0 POSITION)");
 }
 
+// An offset near 2^64 wrapped the end check back inside the view and the read went wild.
+TEST(gltf_import, an_accessor_offset_that_would_wrap_is_refused) {
+    nlohmann::json j = column_json();
+    j["accessors"][0]["byteOffset"] = std::uint64_t(-1) - (std::uint64_t(1) << 30) + 1;
+    expect_error(import_text(j.dump()), "accessor 0 (mesh 0 'column' primitive 0 POSITION): its");
+    j = column_json();
+    j["bufferViews"][0]["byteStride"] = 4096;  // the span's other factor, bounded by the reader
+    expect_error(import_text(j.dump()), "byteStride");
+}
+
 TEST(gltf_import, a_joint_past_the_skin_is_named) {
     animated_model m = test::make_column();
     m.mesh.joints[5] = {7, 0, 0, 0};
