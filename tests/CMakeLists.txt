@@ -20,6 +20,7 @@ add_executable(pace_unit_tests
   unit/test_image_diff.cpp
   unit/test_obj_import.cpp
   unit/test_pacemark.cpp
+  unit/test_svg_plot.cpp ${PROJECT_SOURCE_DIR}/bench/pacemark/svg_plot.cpp
   unit/test_profiler.cpp
   unit/test_radix_sort.cpp
   unit/test_registry.cpp

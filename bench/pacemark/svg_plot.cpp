@@ -43,15 +43,19 @@ double nice_step(double max, int n) {
 // The footnote's lines, each wrapped at a space to at most `width` characters (a long command
 // line would otherwise run off the picture).
 std::vector<std::string> wrap(const std::string& text, std::size_t width) {
+    constexpr std::size_t indent = 4;  // of continuation lines
+    width = std::max(width, 2 * indent);
     std::vector<std::string> lines;
     for (std::size_t at = 0; at < text.size();) {
         const std::size_t nl = std::min(text.find('\n', at), text.size());
         std::string line = text.substr(at, nl - at);
-        while (line.size() > width) {
+        for (bool continued = false; line.size() > width; continued = true) {
+            // A cut inside a continuation's own indent would give back a line as long as the
+            // one cut, for ever: only a space after it counts.
             std::size_t cut = line.rfind(' ', width);
-            if (cut == std::string::npos || cut == 0) cut = width;
+            if (cut == std::string::npos || cut <= (continued ? indent : 0)) cut = width;
             lines.push_back(line.substr(0, cut));
-            line = "    " + line.substr(line[cut] == ' ' ? cut + 1 : cut);
+            line = std::string(indent, ' ') + line.substr(line[cut] == ' ' ? cut + 1 : cut);
         }
         lines.push_back(line);
         at = nl + 1;
@@ -60,6 +64,8 @@ std::vector<std::string> wrap(const std::string& text, std::size_t width) {
 }
 
 }  // namespace
+
+std::vector<std::string> wrap_footnote(const std::string& text, std::size_t width) { return wrap(text, width); }
 
 std::string to_svg(const plot& p) {
     constexpr double W = 760, left = 90, right = 180, top = 50, bottom = 90;

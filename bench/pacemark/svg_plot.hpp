@@ -27,4 +27,8 @@ struct plot {
 
 std::string to_svg(const plot& p);
 
+// The footnote's lines as to_svg draws them: each wrapped at a space to at most `width`
+// characters, continuations indented.
+std::vector<std::string> wrap_footnote(const std::string& text, std::size_t width);
+
 }  // namespace pace::pacemark
