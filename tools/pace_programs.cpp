@@ -36,11 +36,12 @@ bool is_instance(std::uint32_t location) {
     return false;
 }
 
-// "a, b" of the distinct names, in order.
+// "a, b" of the distinct names, in order (a transform's three rows are one name).
 std::string joined(const std::vector<std::string>& names) {
     std::string out;
-    for (const std::string& n : names)
-        if (out.find(n) == std::string::npos) out += (out.empty() ? "" : ", ") + n;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (std::find(names.begin(), names.begin() + std::ptrdiff_t(i), names[i]) == names.begin() + std::ptrdiff_t(i))
+            out += (out.empty() ? "" : ", ") + names[i];
     return out.empty() ? "—" : out;
 }
 

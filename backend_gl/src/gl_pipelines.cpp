@@ -166,11 +166,7 @@ result<pipeline_handle> gl_device::create_compute_pipeline(const compute_pipelin
     return pipes.handles.insert(pipes.objects.size() - 1);
 }
 
-result<program_contract> gl_device::describe_program(const std::string& program) {
-    auto compiled = pipes.compiled.find(program);
-    if (!compiled) return compiled.err();
-    return contract_of(**compiled);
-}
+result<program_contract> gl_device::describe_program(const std::string& program) { return pipes.compiled.contract(program); }
 
 result<vertex_format> gl_device::pipeline_vertex_format(pipeline_handle h) {
     const std::size_t* index = pipes.handles.get(h);

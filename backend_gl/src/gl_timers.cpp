@@ -1,5 +1,5 @@
-// GPU time per pass from GL_TIMESTAMP queries. Each frame's queries are read back
-// gl_frames::timer_frames frames later, and only if they are ready, so reading never stalls the CPU.
+// GPU time per pass from GL_TIMESTAMP queries. Each frame's queries are read back timer_frames
+// frames later (gl_frames), and only if they are ready, so reading never stalls the CPU.
 #include "gl_device.hpp"
 
 namespace pace::gl {

@@ -146,11 +146,7 @@ result<pipeline_handle> vk_device::create_compute_pipeline(const compute_pipelin
     return pipes.handles.insert(pipes.objects.size() - 1);
 }
 
-result<program_contract> vk_device::describe_program(const std::string& program) {
-    auto compiled = pipes.programs.find(program);
-    if (!compiled) return compiled.err();
-    return contract_of(**compiled);
-}
+result<program_contract> vk_device::describe_program(const std::string& program) { return pipes.programs.contract(program); }
 
 result<vertex_format> vk_device::pipeline_vertex_format(pipeline_handle h) {
     const std::size_t* index = pipes.handles.get(h);

@@ -417,25 +417,26 @@ struct validating_backend::checker {
     // command's own check.
     template <class C>
     bool in_scope(const C&) {
-        const std::string name(to_string(C::type));
+        // The name only for a message: this runs before every command.
+        auto name = [] { return std::string(to_string(C::type)); };
         switch (C::scope) {
             case command_scope::opens_pass:
                 if (!f.in_pass) return true;
-                return fail(log_code::validate_pass_inside_pass, name + " inside a pass; end the open pass first");
+                return fail(log_code::validate_pass_inside_pass, name() + " inside a pass; end the open pass first");
             case command_scope::closes_pass:
                 if (f.in_pass) return true;
-                return fail(log_code::validate_end_pass_outside_pass, name + " outside a pass");
+                return fail(log_code::validate_end_pass_outside_pass, name() + " outside a pass");
             case command_scope::between_passes:
                 if (!f.in_pass) return true;
                 return fail(log_code::validate_command_inside_pass,
-                            name + " inside a pass: compute work, copies, barriers and updates go between passes");
+                            name() + " inside a pass: compute work, copies, barriers and updates go between passes");
             case command_scope::in_pass:
                 if (f.in_pass) return true;
-                return fail(log_code::validate_command_outside_pass, name + " outside a pass");
+                return fail(log_code::validate_command_outside_pass, name() + " outside a pass");
             case command_scope::outside_ranges:
                 if (!f.in_range) return true;
                 return fail(log_code::validate_command_inside_range,
-                            name + " inside a draw range: a range holds viewport, scissor, binds and draws only");
+                            name() + " inside a draw range: a range holds viewport, scissor, binds and draws only");
             case command_scope::anywhere: return true;
         }
         return true;

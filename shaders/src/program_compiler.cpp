@@ -297,6 +297,13 @@ result<const compiled_program*> program_set::find(const std::string& name) {
     return programs_.emplace(name, *made).first->second.get();
 }
 
+result<program_contract> program_set::contract(const std::string& name) {
+    auto p = find(name);
+    if (!p) return p.err();
+    const program_interface& io = (*p)->interface;
+    return program_contract{io.constants_size, io.texture_slots, (*p)->is_compute()};
+}
+
 result<const compiled_program*> program_set::add(const program_desc& d) {
     if (programs_.count(d.name) || built_in_stages(d.name).found())
         return make_error(log_code::invalid_argument, "program '" + d.name + "': a program of that name exists");

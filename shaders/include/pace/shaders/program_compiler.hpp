@@ -63,11 +63,6 @@ struct compiled_program {
     bool is_compute() const { return !compute_spirv.empty(); }
 };
 
-/// What a draw with the program must bind (backend::describe_program), from its reflection.
-inline program_contract contract_of(const compiled_program& program) {
-    return {program.interface.constants_size, program.interface.texture_slots, program.is_compute()};
-}
-
 /// Compiles and checks `desc`. Errors name the program, the stage's source ("wave.frag") and
 /// the line; a reflection that disagrees with the description names both sides.
 result<std::shared_ptr<const compiled_program>> compile_program(const program_desc& desc);
@@ -86,6 +81,9 @@ public:
     result<const compiled_program*> add(const program_desc& desc);
     /// Forgets the application's program `name`.
     void remove(const std::string& name) { programs_.erase(name); }
+    /// What a draw with program `name` must bind (backend::describe_program), from its
+    /// reflection; find()'s error when there is no such program.
+    result<program_contract> contract(const std::string& name);
 
 private:
     std::map<std::string, std::shared_ptr<const compiled_program>> programs_;
