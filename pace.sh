@@ -9,7 +9,7 @@ PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev li
           libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
           glslang-tools glslang-dev xvfb xauth libopenmpi-dev openmpi-bin ccache doxygen)
 FUZZ_PACKAGES=(clang libclang-rt-dev)
-FUZZERS=(obj_text obj_file config stream_text stream_binary image capture gltf)
+FUZZERS=(obj_text obj_file config stream_text stream_binary image capture gltf options)
 JOBS=$(nproc 2>/dev/null || echo 2)
 
 usage() {

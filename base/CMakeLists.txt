@@ -1,7 +1,8 @@
 # libpace_base: what every room speaks — results and the log, generation-checked handles, the
-# math types, bounded file reads, RGBA8 images, the profiler's stages, TBB helpers and small
-# allocators. It knows no command, no backend and no frame.
+# math types, bounded file reads, memory budgets and checked arithmetic, RGBA8 images, the
+# profiler's stages, TBB helpers and small allocators. It knows no command, no backend and no frame.
 add_library(pace_base
+  src/budget.cpp
   src/file_io.cpp
   src/first_fit.cpp
   src/image.cpp

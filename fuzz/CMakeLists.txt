@@ -14,3 +14,6 @@ pace_fuzzer(stream_binary pace_device)
 pace_fuzzer(image pace_base)
 pace_fuzzer(capture pace_capture)
 pace_fuzzer(gltf pace_assets)
+# pacemark's command line (the sweep flags among it), its options compiled in.
+pace_fuzzer(options pace_device)
+target_sources(fuzz_options PRIVATE ${PROJECT_SOURCE_DIR}/bench/pacemark/options.cpp)

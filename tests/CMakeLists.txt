@@ -20,6 +20,7 @@ add_executable(pace_unit_tests
   unit/test_image_diff.cpp
   unit/test_obj_import.cpp
   unit/test_pacemark.cpp
+  unit/test_budget.cpp
   unit/test_svg_plot.cpp ${PROJECT_SOURCE_DIR}/bench/pacemark/svg_plot.cpp
   unit/test_profiler.cpp
   unit/test_radix_sort.cpp
@@ -81,6 +82,7 @@ add_executable(pace_backend_tests
   backend/test_profile_zones.cpp
   backend/test_pipeline_determinism.cpp
   backend/test_showcase.cpp
+  backend/test_allocation_failures.cpp
   backend/test_capture_replay.cpp
   backend/test_impostor.cpp
   backend/test_resize.cpp
@@ -129,6 +131,14 @@ set_tests_properties(docs.readme_snippets_are_compiled PROPERTIES LABELS unit)
 # pace/pace.hpp complete (label unit).
 add_test(NAME docs.layers_are_one_way COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 set_tests_properties(docs.layers_are_one_way PROPERTIES LABELS unit)
+# Every Vulkan call that returns a VkResult has it checked (tests/lint/vk_results_checked.sh).
+find_file(PACE_VULKAN_CORE_H vulkan/vulkan_core.h)
+if(TARGET pace_vk AND PACE_VULKAN_CORE_H)
+  file(GLOB VK_SOURCES ${PROJECT_SOURCE_DIR}/backend_vk/src/*.cpp ${PROJECT_SOURCE_DIR}/backend_vk/src/*.hpp)
+  add_test(NAME docs.vk_results_are_checked
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/vk_results_checked.sh ${PACE_VULKAN_CORE_H} ${VK_SOURCES})
+  set_tests_properties(docs.vk_results_are_checked PROPERTIES LABELS unit)
+endif()
 # docs/programs.md is pace-programs' output: regenerated and compared.
 add_test(NAME docs.programs_are_listed
          COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:pace-programs> -DDOC=${PROJECT_SOURCE_DIR}/docs/programs.md
@@ -217,6 +227,9 @@ if(TARGET pacemark AND PACE_HAVE_MPI)
   set(EXPECT_MPI ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
   set(FAULT_RUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 3 $<TARGET_FILE:pacemark> --distributed sort-last
                 --frames 5 --warmup 1 --size 160x90 --instances 2000 --quiet --timeout 2)
+  add_test(NAME distributed.fault.rank_past_the_run COMMAND ${EXPECT_MPI} 2 "flag '--fault' names rank 5; the run has ranks 0 to 2"
+           ${FAULT_RUN} --fault 5:die@1)
+  set_tests_properties(distributed.fault.rank_past_the_run PROPERTIES LABELS distributed ENVIRONMENT "${MPI_ENV}" TIMEOUT 60)
   add_test(NAME distributed.fault.create COMMAND ${EXPECT_MPI} 1 "rank 0: the run ends: rank 1: backend 'gl' not created"
            ${FAULT_RUN} --fault 1:create)
   add_test(NAME distributed.fault.die COMMAND ${EXPECT_MPI} 137 "process rank 2 with PID"
@@ -225,6 +238,11 @@ if(TARGET pacemark AND PACE_HAVE_MPI)
            ${FAULT_RUN} --fault 2:hang@3)
   set_tests_properties(distributed.fault.create distributed.fault.die distributed.fault.hang
                        PROPERTIES LABELS distributed ENVIRONMENT "${MPI_ENV}" TIMEOUT 60)
+endif()
+
+# Inputs that cost more than they declare: refused within their budgets (tests/hostile).
+if(TARGET pacemark AND PACE_BUILD_TOOLS)  # pace-replay is made in tools/, after tests/
+  add_subdirectory(hostile)
 endif()
 
 # The pacemark command line: exit codes and messages for good and bad input.
@@ -323,7 +341,7 @@ if(TARGET pacemark)
                     --backend null --sweep instances=1000,8000 --frames 2 --warmup 0 --report ${OUT}/sweep.json)
   pacemark_cli_test(sweep_threads 0 "speedup at 2 threads"
                     --backend null --sweep threads=1,2 --instances 8000 --frames 2 --warmup 0 --report ${OUT}/threads.json)
-  pacemark_cli_test(bad_sweep 2 "flag '--sweep' expects instances=N,N,... (up to 16777216) or threads=N,N,... (up to 1024), got 'frames=3'"
+  pacemark_cli_test(bad_sweep 2 "flag '--sweep' expects instances=N,N,... (up to 16777216) or threads=N,N,... (up to 1024), at most 256 points, got 'frames=3'"
                     --backend null --sweep frames=3)
   pacemark_cli_test(sweep_needs_one_backend 2 "flag '--sweep' measures the pace mode on one backend"
                     --backend null,gl --sweep instances=10)

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "pace/base/budget.hpp"
 #include "pace/device/backend_registry.hpp"
 #include "pace/capture/capture.hpp"
 #include "pace/capture/replay.hpp"
@@ -34,7 +35,10 @@ constexpr const char* usage_text =
     "  --context NAME      gl: osmesa (default) or egl\n"
     "  --device N|NAME     vk: the device to use\n"
     "  --frames N          run the frame N times, each timed to completion (default 1; 1..100000)\n"
-    "  --out PNG           write the last frame's image (with a list of backends, PNG-NAME.png each)\n"
+    "  --out PNG           write the last frame's image (with a list of backends, PNG-NAME.png each;\n"
+    "                      the null backend draws none)\n"
+    "  --memory-budget SIZE the most the capture and each backend may hold, e.g. 512M or 2G\n"
+    "                      (default: 1/32 of physical memory, at least 256M)\n"
     "  --help              this text\n"
     "\n"
     "exit status: 0 replayed without an error, 1 run-time failure, 2 bad command line\n";
@@ -67,11 +71,17 @@ int main(int argc, char** argv) {
         if (a == "--help" || a == "-h") {
             std::fputs(usage_text, stdout);
             return 0;
-        } else if (a == "--backend" || a == "--context" || a == "--device" || a == "--frames" || a == "--out") {
+        } else if (a == "--backend" || a == "--context" || a == "--device" || a == "--frames" || a == "--out" ||
+                   a == "--memory-budget") {
             const char* v = value();
             if (!v) return bad("flag '" + std::string(a) + "' needs a value");
             const std::string_view sv = v;
-            if (a == "--frames") {
+            if (a == "--memory-budget") {
+                auto bytes = parse_bytes(sv);
+                if (!bytes || *bytes < (16ull << 20))
+                    return bad("flag '--memory-budget' expects a size of at least 16M, e.g. 512M or 2G, got '" + std::string(sv) + "'");
+                set_memory_budget(*bytes);
+            } else if (a == "--frames") {
                 const auto [end, ec] = std::from_chars(sv.data(), sv.data() + sv.size(), frames);
                 if (ec != std::errc{} || end != sv.data() + sv.size() || frames < 1 || frames > 100000)
                     return bad("flag '--frames' expects a whole number from 1 to 100000, got '" + std::string(sv) + "'");
@@ -95,6 +105,7 @@ int main(int argc, char** argv) {
         bool known = false;
         for (const backend_entry* e : registered_backends()) known |= e->name == n;
         if (!known) return bad("flag '--backend': unknown backend '" + n + "'; available: " + backend_names());
+        if (n == "null" && !out.empty()) return bad("flag '--out': the null backend draws nothing, so it has no image to write");
     }
 
     auto capture = capture::load(dir);
@@ -115,7 +126,8 @@ int main(int argc, char** argv) {
     for (const std::string& name : names) {
         auto b = make_backend(name, {.width = capture->width, .height = capture->height, .context = context,
                                      .device = device, .validate = true, .gpu_timers = false});
-        if (!b) return failed(name + ": " + b.err().message);
+        // A context or device the backend does not know is the command line's mistake.
+        if (!b) return b.err().code == log_code::invalid_argument ? bad(name + ": " + b.err().message) : failed(name + ": " + b.err().message);
         auto r = capture::replayer::create(**b, *capture);
         if (!r) return failed(name + ": " + r.err().message);
         std::vector<double> ms;

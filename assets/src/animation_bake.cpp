@@ -4,6 +4,8 @@
 #include <cstring>
 #include <span>
 
+#include "pace/base/budget.hpp"
+
 namespace pace {
 
 result<animation_palette> bake_palette(const skeleton& s, const std::vector<animation_clip>& clips,
@@ -42,6 +44,23 @@ result<animation_palette> bake_palette(const skeleton& s, const std::vector<anim
         p.clips.push_back(b);
     }
     p.height = std::uint32_t(rows);
+    // What the palette costs before it is sampled: its texels against the memory budget, and its
+    // work (every channel evaluated at every row) against a bound, so a small file of many
+    // channels on a long clip is refused at once rather than baked for minutes.
+    // The texels are held twice while the palette is drawn with: here, and in the copy its upload
+    // makes (a staging buffer on Vulkan, the driver's own on GL).
+    memory_account budget("bake");
+    if (status st = budget.charge(saturating_mul(saturating_mul(saturating_mul(p.width, p.height), sizeof(glm::vec4)), 2),
+                                  "a palette of " + std::to_string(p.width) + "x" + std::to_string(p.height) +
+                                      " RGBA32F texels, and its upload's copy,");
+        !st)
+        return st.err();
+    std::uint64_t samples = 0;
+    for (std::size_t c = 0; c < p.clips.size(); ++c)
+        samples = saturating_add(samples, saturating_mul(p.clips[c].frames, clips.empty() ? 0 : all[c].channels.size()));
+    if (samples > max_bake_samples)
+        return make_error(log_code::input_too_large, "bake: the clips' channels sampled at every palette row are " + std::to_string(samples) +
+                                                         " samples (at most " + std::to_string(max_bake_samples) + "); bake at a lower rate");
     p.texels.assign(std::size_t(p.width) * p.height, glm::vec4(0.0f));
     for (std::size_t c = 0; c < p.clips.size(); ++c) {
         const baked_clip& b = p.clips[c];

@@ -7,32 +7,33 @@
 
 #include <tiny_gltf.h>
 
+#include "pace/base/budget.hpp"
 #include "pace/base/file_io.hpp"
+#include "pace/base/hash.hpp"
 #include "pace/base/image.hpp"
 #include "pace/base/log.hpp"
 #include "pace/assets/mesh_normals.hpp"
+
+#include "gltf_prescan.hpp"
 
 namespace pace {
 
 namespace {
 
-// The JSON's deepest nesting of objects and arrays, counted outside strings: nlohmann's parser
-// and tinygltf recurse into it, so a file of a million '[' must be refused before them.
-std::uint32_t json_depth(std::string_view text) {
-    std::uint32_t depth = 0, deepest = 0;
-    bool in_string = false, escaped = false;
+// Names in messages are the file's own text: control characters (a %00 a URI decodes to) are
+// written as \xNN so a message is never cut short or rewritten by them.
+std::string printable(std::string_view text) {
+    std::string out;
     for (char c : text) {
-        if (in_string) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') in_string = false;
-            continue;
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "\\x%02x", unsigned(static_cast<unsigned char>(c)));
+            out += hex;
+        } else {
+            out += c;
         }
-        if (c == '"') in_string = true;
-        else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
-        else if ((c == ']' || c == '}') && depth > 0) --depth;
     }
-    return deepest;
+    return out;
 }
 
 // Where tinygltf reads external files (buffers, images): only inside the file's own folder,
@@ -83,41 +84,72 @@ bool write_whole_file(std::string* err, const std::string&, const std::vector<un
     return false;
 }
 
-// Images are decoded by Pace's own bounded reader (rows bottom first, as Pace keeps images).
+// Images are decoded by Pace's own bounded reader (rows bottom first, as Pace keeps images),
+// once each: images whose bytes are the same share one decoded copy, and each new one is charged
+// to the import's budget from its header before it is decoded. tinygltf's own copy is left
+// empty; the importer takes the pixels from `decoded`.
 struct image_loader {
     std::string file;
+    memory_account& budget;
     std::string problem;
+    std::vector<std::shared_ptr<const image_rgba8>> decoded;  // by image index
+    std::vector<std::string> problems;                        // by image index: why it was not decoded
+    std::vector<std::pair<std::uint64_t, std::shared_ptr<const image_rgba8>>> seen;  // hash and size of the bytes
 };
 bool load_image(tinygltf::Image* image, int index, std::string* err, std::string*, int, int, const unsigned char* bytes,
                 int size, void* user) {
     auto* l = static_cast<image_loader*>(user);
-    auto decoded = decode_image(std::as_bytes(std::span(bytes, std::size_t(size))), l->file + ": image " + std::to_string(index),
-                                {.any_format = true, .max_side = 8192, .max_pixels = 1ull << 24});
-    if (!decoded) {
-        *err = l->problem = decoded.err().message;
+    const auto data = std::as_bytes(std::span(bytes, std::size_t(size)));
+    const std::string name = l->file + ": image " + std::to_string(index);
+    if (std::size_t(index) >= l->decoded.size()) l->decoded.resize(std::size_t(index) + 1), l->problems.resize(std::size_t(index) + 1);
+    auto refuse = [&](std::string why) {
+        *err = l->problem = l->problems[std::size_t(index)] = std::move(why);
         return false;
+    };
+    const std::uint64_t hash = fnv1a_value(std::uint64_t(size), fnv1a(data));
+    std::shared_ptr<const image_rgba8> shared;
+    for (const auto& [h, img] : l->seen)
+        if (h == hash) shared = img;
+    if (!shared) {
+        const image_read_options options{.any_format = true, .max_side = 8192, .max_pixels = 1ull << 24};
+        auto header = image_header(data, name, options);
+        if (!header) return refuse(header.err().message);
+        if (status s = l->budget.charge(saturating_mul(saturating_mul(header->width, header->height), 4),
+                                        "image " + std::to_string(index) + " (" + std::to_string(header->width) + "x" +
+                                            std::to_string(header->height) + " RGBA8, decoded)");
+            !s)
+            return refuse(s.err().message);
+        auto decoded = decode_image(data, name, options);
+        if (!decoded) return refuse(decoded.err().message);
+        shared = std::make_shared<const image_rgba8>(std::move(*decoded));
+        l->seen.emplace_back(hash, shared);
     }
-    image->width = int(decoded->width);
-    image->height = int(decoded->height);
+    image->width = int(shared->width);
+    image->height = int(shared->height);
     image->component = 4;
     image->bits = 8;
     image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-    image->image = std::move(decoded->pixels);
+    l->decoded[std::size_t(index)] = std::move(shared);
     return true;
 }
 
 class importer {
 public:
-    importer(const tinygltf::Model& m, std::string file, const gltf_limits& limits) : m_(m), file_(std::move(file)), limits_(limits) {}
+    importer(const tinygltf::Model& m, std::string file, const gltf_limits& limits, memory_account& budget, const image_loader& images)
+        : m_(m), file_(std::move(file)), limits_(limits), budget_(budget), images_(images) {}
     result<animated_model> run();
 
 private:
-    error fail(const std::string& what) const { return {log_code::parse_error, file_ + ": " + what}; }
+    error fail(const std::string& what) const { return {log_code::parse_error, file_ + ": " + printable(what)}; }
 
     // An accessor's elements as `components` numbers each (floats: normalized integers scaled to
     // [0, 1] or [-1, 1]), checked against its buffer view and buffer. `types` are the component
     // types allowed; `what` names the accessor's use in errors.
     result<std::vector<double>> read(int index, int type, std::initializer_list<int> types, const std::string& what) const;
+    // The same checks, each element's components handed to `each(i, const double*)` (which
+    // returns a status) instead of kept: no temporary the size of the accessor.
+    template <class F>
+    status visit(int index, int type, std::initializer_list<int> types, const std::string& what, F&& each) const;
 
     status check_hierarchy();
     status build_mesh(animated_model& out);
@@ -129,6 +161,8 @@ private:
     const tinygltf::Model& m_;
     std::string file_;
     gltf_limits limits_;
+    memory_account& budget_;
+    const image_loader& images_;
     std::vector<int> parent_;
     std::vector<int> order_;  // the scene's nodes, parents first
     std::vector<glm::mat4> global_;
@@ -167,7 +201,8 @@ std::size_t component_size(int t) {
     return 0;
 }
 
-result<std::vector<double>> importer::read(int index, int type, std::initializer_list<int> types, const std::string& what) const {
+template <class F>
+status importer::visit(int index, int type, std::initializer_list<int> types, const std::string& what, F&& each) const {
     const std::string name = "accessor " + std::to_string(index) + " (" + what + ")";
     if (index < 0 || std::size_t(index) >= m_.accessors.size()) return fail(name + ": no such accessor");
     const tinygltf::Accessor& a = m_.accessors[std::size_t(index)];
@@ -201,28 +236,48 @@ result<std::vector<double>> importer::read(int index, int type, std::initializer
         return fail(name + ": its " + std::to_string(a.count) + " elements from byte " + std::to_string(a.byteOffset) +
                     " (" + std::to_string(span) + " bytes) run past buffer view " + std::to_string(a.bufferView) +
                     ", which holds " + std::to_string(v.byteLength));
-    std::vector<double> out(a.count * std::size_t(n));
     const unsigned char* base = b.data.data() + v.byteOffset + a.byteOffset;
-    for (std::size_t i = 0; i < a.count; ++i)
+    double x[16];
+    for (std::size_t i = 0; i < a.count; ++i) {
         for (int c = 0; c < n; ++c) {
             const unsigned char* p = base + i * stride + std::size_t(c) * csize;
-            double x = 0;
+            double& out = x[c];
             switch (a.componentType) {
-                case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t q; std::memcpy(&q, p, 1); x = a.normalized ? std::max(q / 127.0, -1.0) : q; break; }
-                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { std::uint8_t q; std::memcpy(&q, p, 1); x = a.normalized ? q / 255.0 : q; break; }
-                case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t q; std::memcpy(&q, p, 2); x = a.normalized ? std::max(q / 32767.0, -1.0) : q; break; }
-                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t q; std::memcpy(&q, p, 2); x = a.normalized ? q / 65535.0 : q; break; }
-                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t q; std::memcpy(&q, p, 4); x = q; break; }
+                case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t q; std::memcpy(&q, p, 1); out = a.normalized ? std::max(q / 127.0, -1.0) : q; break; }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: { std::uint8_t q; std::memcpy(&q, p, 1); out = a.normalized ? q / 255.0 : q; break; }
+                case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t q; std::memcpy(&q, p, 2); out = a.normalized ? std::max(q / 32767.0, -1.0) : q; break; }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t q; std::memcpy(&q, p, 2); out = a.normalized ? q / 65535.0 : q; break; }
+                case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: { std::uint32_t q; std::memcpy(&q, p, 4); out = q; break; }
                 case TINYGLTF_COMPONENT_TYPE_FLOAT: {
                     float q;
                     std::memcpy(&q, p, 4);
                     if (!std::isfinite(q)) return fail(name + ": element " + std::to_string(i) + " is not a finite number");
-                    x = q;
+                    out = q;
                     break;
                 }
+                default: out = 0; break;
             }
-            out[i * std::size_t(n) + std::size_t(c)] = x;
         }
+        if (status st = each(i, static_cast<const double*>(x)); !st) return st;
+    }
+    return {};
+}
+
+result<std::vector<double>> importer::read(int index, int type, std::initializer_list<int> types, const std::string& what) const {
+    // Small arrays only (keys, inverse bind matrices): eight bytes a component, within what the
+    // budget has left. Vertex attributes and indices are visited into the mesh's own arrays.
+    const std::size_t n = std::size_t(components_of(type));
+    if (index >= 0 && std::size_t(index) < m_.accessors.size())
+        if (const std::uint64_t bytes = saturating_mul(saturating_mul(m_.accessors[std::size_t(index)].count, n), sizeof(double));
+            !budget_.fits(bytes))
+            return budget_.charge(bytes, "accessor " + std::to_string(index) + " (" + what + ") read").err();
+    std::vector<double> out;
+    if (status st = visit(index, type, types, what, [&](std::size_t, const double* x) {
+            out.insert(out.end(), x, x + n);
+            return status{};
+        });
+        !st)
+        return st.err();
     return out;
 }
 
@@ -317,6 +372,33 @@ status importer::build_mesh(animated_model& out) {
     if (skin >= 0)
         if (status st = build_skin(out, skin); !st) return st;
     mesh_data& mesh = out.mesh;
+    // What the scene's nodes place, from the accessors' declared counts, before anything is read:
+    // a mesh named by many nodes is placed (and costs) as many times.
+    auto declared = [&](int accessor) -> std::uint64_t {
+        return accessor >= 0 && std::size_t(accessor) < m_.accessors.size() ? m_.accessors[std::size_t(accessor)].count : 0;
+    };
+    std::uint64_t placed_vertices = 0, placed_indices = 0;
+    for (int n : order_) {
+        const tinygltf::Node& node = m_.nodes[std::size_t(n)];
+        if (node.mesh < 0 || std::size_t(node.mesh) >= m_.meshes.size() || (skin >= 0 && node.skin < 0)) continue;
+        for (const tinygltf::Primitive& prim : m_.meshes[std::size_t(node.mesh)].primitives) {
+            const auto pos = prim.attributes.find("POSITION");
+            const std::uint64_t v = pos == prim.attributes.end() ? 0 : declared(pos->second);
+            placed_vertices = saturating_add(placed_vertices, v);
+            placed_indices = saturating_add(placed_indices, prim.indices >= 0 ? declared(prim.indices) : v);
+        }
+    }
+    if (placed_vertices > limits_.max_vertices)
+        return fail("the scene's nodes place " + std::to_string(placed_vertices) + " vertices (at most " +
+                    std::to_string(limits_.max_vertices) + ")");
+    if (placed_indices > limits_.max_indices)
+        return fail("the scene's nodes place " + std::to_string(placed_indices) + " indices (at most " +
+                    std::to_string(limits_.max_indices) + ")");
+    const std::uint64_t vertex_bytes = sizeof(glm::vec3) * 2 + sizeof(glm::vec2) + (skin >= 0 ? sizeof(glm::u16vec4) + sizeof(glm::vec4) : 0);
+    if (status st = budget_.charge(saturating_add(saturating_mul(placed_vertices, vertex_bytes), saturating_mul(placed_indices, 4)),
+                                   "the mesh (" + std::to_string(placed_vertices) + " vertices, " + std::to_string(placed_indices) + " indices)");
+        !st)
+        return st;
     std::vector<int> material_of(m_.materials.size() + 1, -1);  // glTF material (last: none) -> mesh_data material
     bool all_normals = true, any_uvs = false;
     for (int n : order_) {
@@ -340,61 +422,77 @@ status importer::build_mesh(animated_model& out) {
                 return fail(where + ": mode " + std::to_string(prim.mode) + " (triangles, mode 4, only)");
             auto attribute = [&](const char* a) { auto it = prim.attributes.find(a); return it == prim.attributes.end() ? -1 : it->second; };
             if (attribute("POSITION") < 0) return fail(where + ": no POSITION");
-            auto pos = read(attribute("POSITION"), TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " POSITION");
-            if (!pos) return pos.err();
-            const std::size_t count = pos->size() / 3;
+            const std::size_t count = declared(attribute("POSITION"));
             const std::size_t base = mesh.positions.size();
             if (base + count > limits_.max_vertices)
                 return fail(where + ": more than " + std::to_string(limits_.max_vertices) + " vertices in all");
-            auto same_count = [&](const std::vector<double>& v, int n, const char* what) -> status {
-                if (v.size() / std::size_t(n) != count)
-                    return fail(where + ": " + std::to_string(v.size() / std::size_t(n)) + " " + what + " for " + std::to_string(count) + " positions");
+            // Each attribute is visited into the mesh's arrays: nothing the accessor's size besides them.
+            if (status st = visit(attribute("POSITION"), TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " POSITION",
+                                  [&](std::size_t, const double* x) {
+                                      mesh.positions.push_back(glm::vec3(place * glm::vec4(x[0], x[1], x[2], 1.0)));
+                                      return status{};
+                                  });
+                !st)
+                return st;
+            // An attribute's count is compared with the positions' before it is read.
+            auto same_count = [&](int accessor, const char* what) -> status {
+                if (declared(accessor) != count)
+                    return fail(where + ": " + std::to_string(declared(accessor)) + " " + what + " for " + std::to_string(count) + " positions");
                 return {};
             };
-            for (std::size_t i = 0; i < count; ++i)
-                mesh.positions.push_back(glm::vec3(place * glm::vec4((*pos)[3 * i], (*pos)[3 * i + 1], (*pos)[3 * i + 2], 1.0)));
             if (attribute("NORMAL") >= 0) {
-                auto nor = read(attribute("NORMAL"), TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " NORMAL");
-                if (!nor) return nor.err();
-                if (status st = same_count(*nor, 3, "normals"); !st) return st;
+                if (status st = same_count(attribute("NORMAL"), "normals"); !st) return st;
                 mesh.normals.resize(base);
-                for (std::size_t i = 0; i < count; ++i) {
-                    glm::vec3 v = normal_place * glm::vec3((*nor)[3 * i], (*nor)[3 * i + 1], (*nor)[3 * i + 2]);
-                    mesh.normals.push_back(glm::length(v) > 1e-12f ? glm::normalize(v) : glm::vec3(0, 1, 0));
-                }
+                if (status st = visit(attribute("NORMAL"), TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " NORMAL",
+                                      [&](std::size_t, const double* x) {
+                                          const glm::vec3 v = normal_place * glm::vec3(x[0], x[1], x[2]);
+                                          mesh.normals.push_back(glm::length(v) > 1e-12f ? glm::normalize(v) : glm::vec3(0, 1, 0));
+                                          return status{};
+                                      });
+                    !st)
+                    return st;
             } else {
                 all_normals = false;
             }
             if (attribute("TEXCOORD_0") >= 0) {
-                auto uv = read(attribute("TEXCOORD_0"), TINYGLTF_TYPE_VEC2,
-                               {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                               where + " TEXCOORD_0");
-                if (!uv) return uv.err();
-                if (status st = same_count(*uv, 2, "texture coordinates"); !st) return st;
+                if (status st = same_count(attribute("TEXCOORD_0"), "texture coordinates"); !st) return st;
                 mesh.uvs.resize(base);
                 // glTF's v runs down the image; Pace's textures keep row 0 at the bottom.
-                for (std::size_t i = 0; i < count; ++i) mesh.uvs.push_back({(*uv)[2 * i], 1.0 - (*uv)[2 * i + 1]});
+                if (status st = visit(attribute("TEXCOORD_0"), TINYGLTF_TYPE_VEC2,
+                                      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                      where + " TEXCOORD_0", [&](std::size_t, const double* x) {
+                                          mesh.uvs.push_back({x[0], 1.0 - x[1]});
+                                          return status{};
+                                      });
+                    !st)
+                    return st;
                 any_uvs = true;
             }
             if (skin >= 0) {
                 const std::uint32_t joints = out.skeleton.joint_count();
                 if (attribute("JOINTS_0") < 0 || attribute("WEIGHTS_0") < 0) return fail(where + ": a skinned primitive without JOINTS_0 and WEIGHTS_0");
-                auto j = read(attribute("JOINTS_0"), TINYGLTF_TYPE_VEC4,
-                              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}, where + " JOINTS_0");
-                if (!j) return j.err();
-                auto w = read(attribute("WEIGHTS_0"), TINYGLTF_TYPE_VEC4,
-                              {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                              where + " WEIGHTS_0");
-                if (!w) return w.err();
-                if (status st = same_count(*j, 4, "joint sets"); !st) return st;
-                if (status st = same_count(*w, 4, "weight sets"); !st) return st;
-                for (std::size_t i = 0; i < count; ++i) {
+                if (status st = same_count(attribute("JOINTS_0"), "joint sets"); !st) return st;
+                if (status st = same_count(attribute("WEIGHTS_0"), "weight sets"); !st) return st;
+                // The joints as they are stored (u8 or u16), then the weights beside them.
+                std::vector<glm::u16vec4> stored;
+                stored.reserve(count);
+                if (status st = visit(attribute("JOINTS_0"), TINYGLTF_TYPE_VEC4,
+                                      {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}, where + " JOINTS_0",
+                                      [&](std::size_t, const double* x) {
+                                          stored.emplace_back(std::uint16_t(x[0]), std::uint16_t(x[1]), std::uint16_t(x[2]), std::uint16_t(x[3]));
+                                          return status{};
+                                      });
+                    !st)
+                    return st;
+                if (status st = visit(attribute("WEIGHTS_0"), TINYGLTF_TYPE_VEC4,
+                                      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                      where + " WEIGHTS_0", [&](std::size_t i, const double* w) -> status {
                     glm::u16vec4 ji(0);
                     glm::vec4 wi(0.0f);
                     double sum = 0;
                     for (int k = 0; k < 4; ++k) {
-                        const double weight = (*w)[4 * i + std::size_t(k)];
-                        const double joint = (*j)[4 * i + std::size_t(k)];
+                        const double weight = w[k];
+                        const double joint = stored[i][k];
                         if (weight < 0) return fail(where + " WEIGHTS_0: vertex " + std::to_string(i) + " has a negative weight");
                         if (weight > 0 && joint >= joints)
                             return fail(where + " JOINTS_0: vertex " + std::to_string(i) + " names joint " + std::to_string(int(joint)) +
@@ -406,24 +504,40 @@ status importer::build_mesh(animated_model& out) {
                         return fail(where + " WEIGHTS_0: vertex " + std::to_string(i) + "'s weights sum to " + std::to_string(sum) + ", not 1");
                     mesh.joints.push_back(ji);
                     mesh.weights.push_back(wi / float(sum));
-                }
+                    return {};
+                });
+                    !st)
+                    return st;
             }
             // Indices: the accessor's, or the vertices in order.
             std::vector<std::uint32_t> indices;
             if (prim.indices >= 0) {
-                auto idx = read(prim.indices, TINYGLTF_TYPE_SCALAR,
-                                {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-                                where + " indices");
-                if (!idx) return idx.err();
-                for (double i : *idx) {
-                    if (i >= double(count)) return fail(where + " indices: index " + std::to_string(std::uint64_t(i)) + " past its " +
-                                                        std::to_string(count) + " vertices");
-                    indices.push_back(std::uint32_t(base + std::size_t(i)));
-                }
+                indices.reserve(declared(prim.indices));
+                if (status st = visit(prim.indices, TINYGLTF_TYPE_SCALAR,
+                                      {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                                      where + " indices", [&](std::size_t, const double* x) -> status {
+                                          if (x[0] >= double(count))
+                                              return fail(where + " indices: index " + std::to_string(std::uint64_t(x[0])) + " past its " +
+                                                          std::to_string(count) + " vertices");
+                                          indices.push_back(std::uint32_t(base + std::size_t(x[0])));
+                                          return {};
+                                      });
+                    !st)
+                    return st;
             } else {
                 for (std::size_t i = 0; i < count; ++i) indices.push_back(std::uint32_t(base + i));
             }
             if (indices.size() % 3 != 0) return fail(where + ": " + std::to_string(indices.size()) + " indices, not whole triangles");
+            // A triangle with a corner twice covers no pixel: it is left out, so a file of millions
+            // of them costs nothing downstream (normals, levels of detail, impostors).
+            std::size_t kept = 0;
+            for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+                const std::uint32_t a = indices[t], b = indices[t + 1], c = indices[t + 2];
+                if (a == b || b == c || a == c) continue;
+                indices[kept++] = a, indices[kept++] = b, indices[kept++] = c;
+            }
+            indices.resize(kept);
+            if (indices.empty()) continue;
             if (mesh.indices.size() + indices.size() > limits_.max_indices)
                 return fail(where + ": more than " + std::to_string(limits_.max_indices) + " indices in all");
             // Its material.
@@ -444,21 +558,42 @@ status importer::build_mesh(animated_model& out) {
                         const int s = m_.textures[std::size_t(t)].source;
                         if (s < 0 || std::size_t(s) >= m_.images.size()) return fail(mw + ": image " + std::to_string(s) + " does not exist");
                         const tinygltf::Image& im = m_.images[std::size_t(s)];
-                        if (im.width <= 0 || im.height <= 0 || im.image.size() != std::size_t(im.width) * std::size_t(im.height) * 4)
-                            return fail(mw + ": image " + std::to_string(s) + " was not decoded");
-                        md.diffuse_image = std::make_shared<image_rgba8>(
-                            image_rgba8{std::uint32_t(im.width), std::uint32_t(im.height), std::vector<std::uint8_t>(im.image.begin(), im.image.end())});
+                        const auto& pixels = images_.decoded[std::size_t(s)];
+                        if (!pixels) {
+                            const std::string& why = images_.problems[std::size_t(s)];
+                            return fail(mw + ": image " + std::to_string(s) + " was not decoded" + (why.empty() ? "" : " (" + why + ")"));
+                        }
+                        md.diffuse_image = pixels;
                         md.diffuse_texture = im.uri.empty() ? "image " + std::to_string(s) : im.uri;
                     }
                 }
                 material_of[slot] = int(mesh.materials.size());
                 mesh.materials.push_back(std::move(md));
             }
-            mesh.submeshes.push_back({std::uint32_t(mesh.indices.size()), std::uint32_t(indices.size()), std::uint32_t(material_of[slot])});
+            // A run of primitives of one material is one submesh (a file of many nodes sharing a
+            // mesh is one draw, not one job each); distinct materials are bounded.
+            const auto material = std::uint32_t(material_of[slot]);
+            if (!mesh.submeshes.empty() && mesh.submeshes.back().material == material &&
+                mesh.submeshes.back().first_index + mesh.submeshes.back().index_count == mesh.indices.size())
+                mesh.submeshes.back().index_count += std::uint32_t(indices.size());
+            else if (mesh.submeshes.size() == limits_.max_submeshes)
+                return fail(where + ": more than " + std::to_string(limits_.max_submeshes) + " submeshes (runs of primitives of one material)");
+            else
+                mesh.submeshes.push_back({std::uint32_t(mesh.indices.size()), std::uint32_t(indices.size()), material});
             mesh.indices.insert(mesh.indices.end(), indices.begin(), indices.end());
         }
     }
-    if (mesh.positions.empty()) return fail("no triangles in the scene's meshes");
+    if (mesh.positions.empty() || mesh.indices.empty()) return fail("no triangles in the scene's meshes");
+    // A mesh of no extent (every vertex at one point) draws nothing, and one placed past a float's
+    // range draws garbage: both are refused.
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+    for (const glm::vec3& p : mesh.positions) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            return fail("a vertex placed by its node is not a finite point");
+        lo = glm::min(lo, p), hi = glm::max(hi, p);
+    }
+    if (hi == lo) return fail("the scene's meshes have no extent: every vertex is at (" + std::to_string(lo.x) + ", " +
+                              std::to_string(lo.y) + ", " + std::to_string(lo.z) + ")");
     if (any_uvs) mesh.uvs.resize(mesh.positions.size(), glm::vec2(0.0f));
     if (!all_normals) {
         mesh.normals.clear();
@@ -587,25 +722,73 @@ result<animated_model> importer::run() {
 
 }  // namespace
 
+namespace {
+
+constexpr std::uint32_t glb_magic = 0x46546c67, glb_json = 0x4e4f534a, glb_bin = 0x004e4942;  // "glTF", "JSON", "BIN\0"
+
+std::uint32_t le32(const unsigned char* p) {
+    std::uint32_t v;
+    std::memcpy(&v, p, 4);
+    return v;
+}
+
+// A .glb's header and chunks, checked against the bytes there are (tinygltf 2.7 checks a chunk's
+// length without its 8-byte header and reads past the end): version 2, a length no longer than
+// the file, a JSON chunk first and at most a BIN chunk after it, each inside the file.
+result<std::string_view> glb_json_chunk(std::span<const std::byte> bytes, const std::string& file) {
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    auto bad = [&](const std::string& why) { return make_error(log_code::parse_error, file + ": " + why); };
+    if (bytes.size() < 20) return bad("a GLB of " + std::to_string(bytes.size()) + " bytes, shorter than its headers");
+    if (const std::uint32_t version = le32(data + 4); version != 2)
+        return bad("GLB version " + std::to_string(version) + " (Pace reads glTF 2.0, GLB version 2)");
+    const std::uint64_t length = le32(data + 8);
+    if (length < 20 || length > bytes.size())  // under 20, `length - 20` below would wrap
+        return bad("the GLB header says " + std::to_string(length) + " bytes; the file has " + std::to_string(bytes.size()) +
+                   " (and its headers 20)");
+    const std::uint64_t json_length = le32(data + 12);
+    if (le32(data + 16) != glb_json) return bad("the GLB's first chunk is not JSON");
+    if (json_length > length - 20) return bad("a GLB whose JSON chunk (" + std::to_string(json_length) + " bytes) is cut short");
+    const std::uint64_t next = 20 + ((json_length + 3) & ~std::uint64_t(3));
+    if (next + 8 <= length) {
+        const std::uint64_t bin_length = le32(data + next);
+        if (le32(data + next + 4) != glb_bin) return bad("the GLB's second chunk is not BIN");
+        if (bin_length > length - next - 8)
+            return bad("the GLB's BIN chunk says " + std::to_string(bin_length) + " bytes; " + std::to_string(length - next - 8) +
+                       " follow its header");
+    }
+    return std::string_view(reinterpret_cast<const char*>(data + 20), std::size_t(json_length));
+}
+
+// The extensions whose absence changes nothing Pace draws: a file may require them.
+bool readable_extension(const std::string&) { return false; }
+
+}  // namespace
+
 result<animated_model> import_gltf_bytes(std::span<const std::byte> bytes, std::string_view name, const std::filesystem::path& path,
                                          const gltf_limits& limits) {
     const std::string file(name);
     if (bytes.size() > max_gltf_bytes) return make_error(log_code::input_too_large, file + ": larger than the glTF limit");
+    memory_account budget(file, limits.memory_budget);
+    if (status s = budget.charge(bytes.size(), "the file's bytes"); !s) return s.err();
     const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-    const bool binary = bytes.size() >= 4 && std::memcmp(data, "glTF", 4) == 0;
+    const bool binary = bytes.size() >= 4 && le32(data) == glb_magic;
     // The JSON: all of a .gltf, a .glb's first chunk.
     std::string_view json(reinterpret_cast<const char*>(data), bytes.size());
     if (binary) {
-        std::uint32_t length = 0;
-        if (bytes.size() >= 20) std::memcpy(&length, data + 12, 4);
-        if (bytes.size() < 20 || length > bytes.size() - 20) return make_error(log_code::parse_error, file + ": a GLB whose JSON chunk is cut short");
-        json = json.substr(20, length);
+        auto chunk = glb_json_chunk(bytes, file);
+        if (!chunk) return chunk.err();
+        json = *chunk;
     }
-    if (const std::uint32_t depth = json_depth(json); depth > limits.max_json_depth)
-        return make_error(log_code::parse_error, file + ": JSON nested " + std::to_string(depth) + " deep (at most " +
-                                                     std::to_string(limits.max_json_depth) + ")");
+    const gltf_prescan scan = prescan_gltf_json(json, limits.max_json_depth);
+    if (scan.depth > limits.max_json_depth)
+        return make_error(log_code::parse_error, file + ": JSON nested more than " + std::to_string(limits.max_json_depth) + " deep");
+    if (!scan.problem.empty()) return make_error(log_code::parse_error, file + ": " + scan.problem);
+    for (const std::string& e : scan.extensions_required)
+        if (!readable_extension(e))
+            return make_error(log_code::unsupported, file + ": requires the extension " + printable(e) + ", which Pace does not read");
+    if (status s = budget.charge(scan.dom_bytes(), "its JSON (" + std::to_string(scan.values) + " values) parsed"); !s) return s.err();
     file_access access{path, {}};
-    image_loader images{file, {}};
+    image_loader images{file, budget, {}, {}, {}, {}};
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks({&file_exists, &expand_path, &read_whole_file, &write_whole_file, &access});
     loader.SetImageLoader(&load_image, &images);
@@ -616,9 +799,15 @@ result<animated_model> import_gltf_bytes(std::span<const std::byte> bytes, std::
     if (!ok) {
         std::string why = !access.problem.empty() ? access.problem : !images.problem.empty() ? images.problem : err;
         while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
-        return make_error(log_code::parse_error, file + ": " + (why.empty() ? "not a glTF 2.0 file" : why));
+        return make_error(log_code::parse_error, file + ": " + printable(why.empty() ? "not a glTF 2.0 file" : why));
     }
-    return importer(model, file, limits).run();
+    // An image tinygltf could not read (its file missing or refused) is an error when a material
+    // uses it; the reason is kept for that message.
+    images.problems.resize(model.images.size());
+    images.decoded.resize(model.images.size());
+    for (std::string& p : images.problems)
+        if (p.empty() && !access.problem.empty()) p = access.problem;
+    return importer(model, file, limits, budget, images).run();
 }
 
 result<animated_model> import_gltf(const std::filesystem::path& path, const gltf_limits& limits) {

@@ -11,8 +11,11 @@
 
 #include <tiny_obj_loader.h>
 
+#include "pace/base/budget.hpp"
 #include "pace/base/file_io.hpp"
 #include "pace/base/text_lines.hpp"
+
+#include "polygon_triangulate.hpp"
 
 namespace pace {
 
@@ -31,6 +34,9 @@ std::vector<std::string_view> words(std::string_view line) {
     return out;
 }
 
+// A UTF-8 byte order mark, which some editors write first, is no part of the first line.
+std::string_view without_bom(std::string_view text) { return text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text; }
+
 bool finite_number(std::string_view w) {
     const std::string s(w);
     char* end = nullptr;
@@ -42,7 +48,24 @@ bool finite_number(std::string_view w) {
 // mis-splits lines at control characters, and does not check that face indices refer to
 // existing vertices. This pass checks each line first, so a malformed file is an error that
 // names its line, and the library only ever sees lines it parses correctly.
-std::string check_lines(std::string_view text, std::string_view name) {
+// What the line check counted: what tinyobjloader and the conversion will hold is known from it.
+struct obj_counts {
+    std::uint64_t values[3] = {0, 0, 0};  // v, vt, vn
+    std::uint64_t corners = 0;            // face corners
+    std::uint64_t faces = 0;
+    // Bytes held at the parse's peak: the text twice (it and the stream tinyobjloader reads), each
+    // v (position and colour), vt and vn as floats, each corner three times (tinyobjloader's,
+    // the material's list, the output index) with, at worst, a vertex of its own (its key in the
+    // map of unique vertices and its attributes), and each face's count, material and group.
+    std::uint64_t bytes(std::uint64_t text) const {
+        const std::uint64_t per_corner = 12 + 12 + 4 + 80 + 32;
+        return saturating_add(saturating_add(saturating_mul(text, 2), saturating_mul(values[0], 24) + saturating_mul(values[1], 8) +
+                                                                          saturating_mul(values[2], 12)),
+                              saturating_add(saturating_mul(corners, per_corner), saturating_mul(faces, 9)));
+    }
+};
+
+std::string check_lines(std::string_view text, std::string_view name, obj_counts& counted) {
     long counts[3] = {0, 0, 0};  // v, vt, vn
     struct face_ref {
         std::size_t line;
@@ -87,6 +110,11 @@ std::string check_lines(std::string_view text, std::string_view name) {
             ++counts[2];
         } else if (tag == "f" || tag == "l" || tag == "p") {
             if (n == 0) return at(line_no) + "'" + std::string(tag) + "' names no vertex";
+            // tinyobjloader keeps a face's corner count in a byte.
+            if (tag == "f" && n > max_face_corners)
+                return at(line_no) + "a face of " + std::to_string(n) + " corners (at most " + std::to_string(max_face_corners) + ")";
+            counted.corners += n;
+            ++counted.faces;
             for (std::size_t k = 1; k <= n; ++k) {
                 const std::string_view vert = w[k];
                 face_ref r{line_no, {0, 0, 0}, {counts[0], counts[1], counts[2]}};
@@ -113,6 +141,7 @@ std::string check_lines(std::string_view text, std::string_view name) {
         }
         if (!problem.empty()) return problem;
     }
+    for (int k = 0; k < 3; ++k) counted.values[k] = std::uint64_t(counts[k]);
     static const char* what[3] = {"vertex", "texture coordinate", "normal"};
     for (const face_ref& r : refs) {
         for (int k = 0; k < 3; ++k) {
@@ -148,7 +177,7 @@ public:
             if (!bytes) return failed(bytes.err());
             if (std::string problem = check_mtl(*bytes, path->string()); !problem.empty())
                 return failed(make_error(log_code::parse_error, problem));
-            text = std::move(*bytes);
+            text = std::string(without_bom(*bytes));
         }
         std::istringstream in(text);
         tinyobj::LoadMtl(map, materials, &in, warn, err);
@@ -157,11 +186,18 @@ public:
 
     const std::optional<error>& problem() const { return problem_; }
 
-    // The MTL's own lines: text only.
+    // The MTL's own lines: text only, and at most max_obj_materials materials, counted before
+    // tinyobjloader makes (and copies) one for each.
     static std::string check_mtl(std::string_view text, std::string_view name) {
-        for (std::size_t line = 1; !text.empty(); ++line)
-            if (control_character(next_line(text)) >= 0)
+        std::size_t materials = 0;
+        for (std::size_t line = 1; !text.empty(); ++line) {
+            const std::string_view l = next_line(text);
+            if (control_character(l) >= 0)
                 return std::string(name) + ":" + std::to_string(line) + ": control character in the line; an MTL holds text lines only";
+            const std::vector<std::string_view> w = words(l);
+            if (!w.empty() && w[0] == "newmtl" && ++materials > max_obj_materials)
+                return std::string(name) + ":" + std::to_string(line) + ": more than " + std::to_string(max_obj_materials) + " materials";
+        }
         return {};
     }
 
@@ -198,18 +234,42 @@ result<mesh_data> convert(const tinyobj::attrib_t& attrib, const std::vector<tin
 
     // Group triangles by material; one submesh each, in material order.
     std::map<int, std::vector<tinyobj::index_t>> by_material;
+    std::vector<glm::vec3> corners;
+    std::vector<std::uint32_t> triangles;
+    std::uint64_t steps_left = max_triangulation_steps;
+    int default_material = -1;  // added for faces without a material while others have one
     for (const tinyobj::shape_t& shape : shapes) {
         const auto& ids = shape.mesh.material_ids;
-        for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
-            if (shape.mesh.num_face_vertices[f] != 3) continue;  // lines or points; triangulated otherwise
+        std::size_t first = 0;  // the face's first index
+        for (std::size_t f = 0; f < shape.mesh.num_face_vertices.size(); first += shape.mesh.num_face_vertices[f], ++f) {
+            const std::size_t n = shape.mesh.num_face_vertices[f];
+            if (n < 3 || first + n > shape.mesh.indices.size()) continue;
+            // Polygons are triangulated here, in time bounded by their corners (polygon_triangulate.hpp).
+            corners.clear();
+            for (std::size_t k = 0; k < n; ++k) {
+                const int vi = shape.mesh.indices[first + k].vertex_index;
+                if (vi < 0 || std::size_t(vi) * 3 + 2 >= attrib.vertices.size())
+                    return make_error(log_code::parse_error, std::string(name) + ": a face refers to a vertex the file does not define");
+                corners.emplace_back(attrib.vertices[3 * std::size_t(vi)], attrib.vertices[3 * std::size_t(vi) + 1],
+                                     attrib.vertices[3 * std::size_t(vi) + 2]);
+            }
+            triangles.clear();
+            if (!triangulate_polygon(corners, triangles, steps_left))
+                return make_error(log_code::input_too_large, std::string(name) + ": face " + std::to_string(f + 1) + " of '" + shape.name +
+                                                                 "' (a concave polygon of " + std::to_string(n) +
+                                                                 " corners) takes the file's concave polygons past " +
+                                                                 std::to_string(max_triangulation_steps) + " triangulation steps");
             int mat = f < ids.size() ? ids[f] : -1;
-            if (mat < 0 || mat >= int(out.materials.size())) mat = has_default ? 0 : -1;
-            if (mat < 0) {  // faces without a material while others have one: add a default
+            if (mat < 0 || mat >= int(out.materials.size())) mat = has_default ? 0 : default_material;
+            if (mat < 0) {
                 out.materials.push_back({"default", {0.8f, 0.8f, 0.8f, 1.0f}, {}});
-                mat = int(out.materials.size()) - 1;
+                mat = default_material = int(out.materials.size()) - 1;
             }
             auto& dst = by_material[mat];
-            for (int k = 0; k < 3; ++k) dst.push_back(shape.mesh.indices[f * 3 + k]);
+            if (by_material.size() > max_obj_materials)
+                return make_error(log_code::input_too_large, std::string(name) + ": faces of more than " +
+                                                                 std::to_string(max_obj_materials) + " materials");
+            for (std::uint32_t k : triangles) dst.push_back(shape.mesh.indices[first + k]);
         }
     }
     if (by_material.empty()) return make_error(log_code::parse_error, std::string(name) + ": no triangles");
@@ -250,16 +310,30 @@ result<mesh_data> convert(const tinyobj::attrib_t& attrib, const std::vector<tin
         }
         out.submeshes.push_back(sm);
     }
+    // A mesh of no extent (every vertex at one point) draws nothing.
+    glm::vec3 lo = out.positions.front(), hi = lo;
+    for (const glm::vec3& p : out.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    if (lo == hi) return make_error(log_code::parse_error, std::string(name) + ": the mesh has no extent: every vertex is at (" +
+                                                               std::to_string(lo.x) + ", " + std::to_string(lo.y) + ", " +
+                                                               std::to_string(lo.z) + ")");
     return out;
 }
 
 result<mesh_data> parse(std::string_view obj_text, std::string_view mtl_text, std::string_view name,
                         const std::filesystem::path* file) {
+    obj_text = without_bom(obj_text);
+    mtl_text = without_bom(mtl_text);
     if (obj_text.size() > max_obj_bytes)
         return make_error(log_code::input_too_large, std::string(name) + ": the OBJ is " + std::to_string(obj_text.size()) +
                                                          " bytes; the limit is " + std::to_string(max_obj_bytes));
-    if (std::string problem = check_lines(obj_text, name); !problem.empty())
+    obj_counts counted;
+    if (std::string problem = check_lines(obj_text, name, counted); !problem.empty())
         return make_error(log_code::parse_error, problem);
+    memory_account budget{std::string(name)};
+    if (status s = budget.charge(counted.bytes(obj_text.size()), "its " + std::to_string(counted.corners) + " face corners and " +
+                                                                   std::to_string(counted.values[0]) + " vertices parsed");
+        !s)
+        return s.err();
     if (!file && !mtl_text.empty())
         if (std::string problem = mtl_reader::check_mtl(mtl_text, std::string(name) + " (MTL)"); !problem.empty())
             return make_error(log_code::parse_error, problem);
@@ -269,7 +343,7 @@ result<mesh_data> parse(std::string_view obj_text, std::string_view mtl_text, st
     std::string warn, err;
     std::istringstream in{std::string(obj_text)};
     mtl_reader mtl(file, mtl_text);
-    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, /*triangulate=*/true,
+    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, &mtl, /*triangulate=*/false,
                                      /*default_vcols_fallback=*/false);
     if (mtl.problem()) return *mtl.problem();
     if (!ok) {

@@ -14,7 +14,7 @@ void APIENTRY debug_callback(GLenum source, GLenum type, GLuint id, GLenum sever
 }  // namespace
 
 gl_device::gl_device(std::unique_ptr<gl_context> context, const backend_options& options)
-    : context_(std::move(context)), options_(options) {}
+    : context_(std::move(context)), options_(options), ledger_("gl", options) {}
 
 result<std::unique_ptr<backend>> gl_device::create(const backend_options& options) {
     if (!options.device.empty())
@@ -178,6 +178,15 @@ std::vector<named_count> gl_device::details() const {
             {"ring_stalls", stats.gl.ring_stalls},
             {"dispatches", stats.gl.dispatches},
             {"indirect_draw_commands", stats.gl.indirect_draws}};
+}
+
+status gl_device::allocation_error(const std::string& what) {
+    status out;
+    for (GLenum e = api.GetError(); e != GL_NO_ERROR; e = api.GetError()) {
+        if (e == GL_OUT_OF_MEMORY && out.ok()) out = make_error(log_code::device_creation_failed, what + ": GL_OUT_OF_MEMORY");
+        else if (e != GL_OUT_OF_MEMORY) report(make_error(log_code::backend_message, what + ": glGetError " + std::to_string(e)));
+    }
+    return out;
 }
 
 status gl_device::finish() {

@@ -13,6 +13,7 @@
 #include "pace/gl/gl_context.hpp"
 #include "gl_memory_manager.hpp"
 #include "pace/device/backend.hpp"
+#include "pace/device/memory_ledger.hpp"
 #include "pace/base/handle.hpp"
 #include "pace/shaders/program_compiler.hpp"
 
@@ -29,6 +30,7 @@ struct gl_buffer {
     gl_allocation storage;         // pooled, own, or the whole ring
     std::byte* mapped = nullptr;   // dynamic_discardable: persistently mapped ring; mapped: the buffer
     bool pooled = false;
+    std::uint64_t charged = 0;     // what the ledger holds for it
 };
 
 struct gl_texture {
@@ -36,6 +38,7 @@ struct gl_texture {
     std::uint32_t width = 0, height = 0;
     texture_format format = texture_format::rgba8;
     bool owned_by_target = false;
+    std::uint64_t charged = 0;  // what the ledger holds for it; a target's textures are charged to the target
 };
 
 struct gl_target {
@@ -49,6 +52,7 @@ struct gl_target {
     // Multisampled: fbo draws into the multisample textures; resolve_fbo holds the colour texture
     // the end of each pass resolves into.
     GLuint resolve_fbo = 0, ms_color = 0, ms_depth = 0;
+    std::uint64_t charged = 0;  // what the ledger holds for its textures and samples
     GLuint read_fbo() const { return resolve_fbo ? resolve_fbo : fbo; }
 };
 
@@ -183,6 +187,8 @@ public:  // what the walker uses
     void bind_context();
     void label(GLenum kind, GLuint name, const std::string& text);
     error report(error e);  // logs and counts an error met while executing
+    // After a creation: GL_OUT_OF_MEMORY as an error naming `what`; other GL errors are reported.
+    status allocation_error(const std::string& what);
 
     // resources
     result<gl_target> make_target(const render_target_desc& d);
@@ -228,6 +234,7 @@ public:  // what the walker uses
 private:
     std::unique_ptr<gl_context> context_;
     backend_options options_;
+    memory_ledger ledger_;  // what buffers, textures and targets hold, against the budget
     device_info device_;
     std::unique_ptr<gl_memory_manager> pool_;
 };

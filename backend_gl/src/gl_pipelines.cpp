@@ -134,10 +134,7 @@ GLuint gl_device::vao_for(const vertex_format& f, std::uint8_t instance_inputs) 
 result<pipeline_handle> gl_device::create_pipeline(const pipeline_desc& d) {
     bind_context();
     if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
-    for (const vertex_attribute& a : d.format.attributes)
-        if (a.stream >= vertex_format::max_streams || (d.format.strides[a.stream] == 0))
-            return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': attribute " +
-                                                              std::string(to_string(a.semantic)) + " has no stream stride");
+    if (status s = check_vertex_format(d.format, d.name); !s) return s.err();
     const std::uint64_t key = pipeline_key(d);
     if (auto it = pipes.by_key.find(key); it != pipes.by_key.end()) return pipes.handles.insert(it->second);
     auto prog = program_for(d.program);

@@ -65,6 +65,16 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
     const buffer_usage usage = own && (d.usage == buffer_usage::static_ || d.usage == buffer_usage::static_write_only)
                                    ? buffer_usage::dynamic_write_only
                                    : d.usage;
+    b.charged = usage == buffer_usage::dynamic_discardable ? saturating_mul(size, frames_in_flight) : size;
+    const std::string what = "buffer '" + d.name + "' (" + format_bytes(b.charged) + ")";
+    if (status s = ledger_.allocate(b.charged, what); !s) return s.err();
+    // A failure past here gives back what was charged and made.
+    auto failed = [&](error e) {
+        if (b.pooled) pool_->free(b.storage);
+        else if (b.storage.buffer) api.DeleteBuffers(1, &b.storage.buffer);
+        ledger_.free(b.charged);
+        return e;
+    };
     switch (usage) {
         case buffer_usage::static_:
         case buffer_usage::static_write_only:
@@ -94,10 +104,7 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
             b.storage.size = size * frames_in_flight;
             api.NamedBufferStorage(b.storage.buffer, GLsizeiptr(b.storage.size), nullptr, flags);
             b.mapped = static_cast<std::byte*>(api.MapNamedBufferRange(b.storage.buffer, 0, GLsizeiptr(b.storage.size), flags));
-            if (!b.mapped) {
-                api.DeleteBuffers(1, &b.storage.buffer);
-                return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': cannot map the ring");
-            }
+            if (!b.mapped) return failed(make_error(log_code::device_creation_failed, "buffer '" + d.name + "': cannot map the ring"));
             for (std::uint32_t i = 0; i < frames_in_flight && !d.initial_data.empty(); ++i)
                 std::memcpy(b.mapped + i * size, d.initial_data.data(), d.initial_data.size());
             label(GL_BUFFER, b.storage.buffer, d.name);
@@ -111,15 +118,13 @@ result<buffer_handle> gl_device::create_buffer(const buffer_desc& d) {
             b.storage.size = size;
             api.NamedBufferStorage(b.storage.buffer, GLsizeiptr(size), nullptr, flags);
             b.mapped = static_cast<std::byte*>(api.MapNamedBufferRange(b.storage.buffer, 0, GLsizeiptr(size), flags));
-            if (!b.mapped) {
-                api.DeleteBuffers(1, &b.storage.buffer);
-                return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': cannot map it");
-            }
+            if (!b.mapped) return failed(make_error(log_code::device_creation_failed, "buffer '" + d.name + "': cannot map it"));
             if (!d.initial_data.empty()) std::memcpy(b.mapped, d.initial_data.data(), d.initial_data.size());
             label(GL_BUFFER, b.storage.buffer, d.name);
             break;
         }
     }
+    if (status s = allocation_error(what); !s) return failed(s.err());
     return pools.buffers.insert(std::move(b));
 }
 
@@ -171,6 +176,7 @@ status gl_device::destroy(buffer_handle h) {
     bind_context();
     gl_buffer* b = pools.buffers.get(h);
     if (!b) return not_live(pools.buffers.state(h), "buffer", h);
+    ledger_.free(b->charged);
     if (b->pooled) {
         pool_->free(b->storage);
     } else {
@@ -188,10 +194,18 @@ result<texture_handle> gl_device::create_texture(const texture_desc& d) {
         return make_error(log_code::invalid_argument, "texture '" + d.name + "': " + std::to_string(d.pixels.size()) +
                                                           " bytes of pixels for " + std::to_string(d.width) + "x" +
                                                           std::to_string(d.height));
-    gl_texture t{0, d.width, d.height, d.format, false};
+    gl_texture t{0, d.width, d.height, d.format, false, texture_bytes(d.width, d.height, d.format, d.generate_mipmaps)};
+    const std::string what = "texture '" + d.name + "' (" + std::to_string(d.width) + "x" + std::to_string(d.height) + " " +
+                             std::string(to_string(d.format)) + ")";
+    if (status s = ledger_.allocate(t.charged, what); !s) return s.err();
     api.CreateTextures(GL_TEXTURE_2D, 1, &t.name);
     const std::uint32_t levels = d.generate_mipmaps ? mip_levels(d.width, d.height) : 1;
     api.TextureStorage2D(t.name, GLsizei(levels), internal_format(d.format), GLsizei(d.width), GLsizei(d.height));
+    if (status s = allocation_error(what); !s) {
+        api.DeleteTextures(1, &t.name);
+        ledger_.free(t.charged);
+        return s.err();
+    }
     if (!d.pixels.empty()) {
         upload_texels(t, 0, 0, d.width, d.height, d.pixels.data());
         if (levels > 1) api.GenerateTextureMipmap(t.name);
@@ -210,6 +224,7 @@ status gl_device::destroy(texture_handle h) {
     bind_context();
     gl_texture* t = pools.textures.get(h);
     if (!t) return not_live(pools.textures.state(h), "texture", h);
+    ledger_.free(t->charged);
     api.DeleteTextures(1, &t->name);
     pools.textures.erase(h);
     return {};
@@ -252,6 +267,11 @@ result<gl_target> gl_device::make_target(const render_target_desc& d) {
             return make_error(log_code::unsupported, "render target '" + d.name + "': " + device_.name + " cannot draw " +
                                                          std::to_string(d.samples) + " samples a pixel");
     }
+    // Its textures and samples, charged before any is made.
+    t.charged = target_bytes(d, size).total();
+    const std::string what = "render target '" + d.name + "' (" + std::to_string(w) + "x" + std::to_string(h) + ", " +
+                             std::to_string(d.samples) + " samples)";
+    if (status s = ledger_.allocate(t.charged, what); !s) return s.err();
     api.CreateFramebuffers(1, &t.fbo);
     // A multisampled target draws into multisample textures (fixed sample positions, as
     // Vulkan's standard ones) and resolves into its colour texture, attached to resolve_fbo.
@@ -296,13 +316,16 @@ result<gl_target> gl_device::make_target(const render_target_desc& d) {
         t.depth = depth.name;
     }
     label(GL_FRAMEBUFFER, t.fbo, d.name);
+    const status memory = allocation_error(what);
     GLenum complete = api.CheckNamedFramebufferStatus(t.fbo, GL_FRAMEBUFFER);
     if (complete == GL_FRAMEBUFFER_COMPLETE && t.resolve_fbo)
         complete = api.CheckNamedFramebufferStatus(t.resolve_fbo, GL_FRAMEBUFFER);
-    if (complete != GL_FRAMEBUFFER_COMPLETE) {
+    if (!memory || complete != GL_FRAMEBUFFER_COMPLETE) {
         free_framebuffers(t);
         if (color.name) api.DeleteTextures(1, &color.name);
         if (depth.name) api.DeleteTextures(1, &depth.name);
+        ledger_.free(t.charged);
+        if (!memory) return memory.err();
         return make_error(log_code::device_creation_failed,
                           "render target '" + d.name + "': framebuffer incomplete (" + std::to_string(complete) + ")");
     }
@@ -340,6 +363,7 @@ status gl_device::rebuild_target(gl_target& t) {
     n.color = t.color;
     n.depth_texture = t.depth_texture;
     free_framebuffers(t);
+    ledger_.free(t.charged);
     t = n;
     return {};
 }
@@ -381,6 +405,7 @@ status gl_device::destroy(render_target_handle h) {
     bind_context();
     gl_target* t = pools.targets.get(h);
     if (!t) return not_live(pools.targets.state(h), "render target", h);
+    ledger_.free(t->charged);
     free_framebuffers(*t);
     for (texture_handle owned : {t->color, t->depth_texture})
         if (gl_texture* c = pools.textures.get(owned)) {

@@ -99,9 +99,9 @@ status vk_device::create_device() {
     // GPU work: multi-draw indirect with a count read from a buffer, and storage buffers pushed
     // per dispatch or draw (VK_KHR_push_descriptor).
     std::uint32_t n_ext = 0;
-    vkEnumerateDeviceExtensionProperties(ctx.gpu, nullptr, &n_ext, nullptr);
+    PACE_VK_TRY(vkEnumerateDeviceExtensionProperties(ctx.gpu, nullptr, &n_ext, nullptr));
     std::vector<VkExtensionProperties> exts(n_ext);
-    vkEnumerateDeviceExtensionProperties(ctx.gpu, nullptr, &n_ext, exts.data());
+    PACE_VK_TRY(vkEnumerateDeviceExtensionProperties(ctx.gpu, nullptr, &n_ext, exts.data()));
     const bool push = std::any_of(exts.begin(), exts.end(), [](const VkExtensionProperties& e) {
         return std::strcmp(e.extensionName, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME) == 0;
     });
@@ -143,7 +143,7 @@ status vk_device::init_device() {
                                           std::to_string(VK_API_VERSION_MINOR(ctx.gpu_props.apiVersion)) + "." +
                                           std::to_string(VK_API_VERSION_PATCH(ctx.gpu_props.apiVersion))};
 
-    ctx.memory = std::make_unique<vk_memory>(ctx.gpu, ctx.device);
+    ctx.memory = std::make_unique<vk_memory>(ctx.gpu, ctx.device, ledger_);
     // Pace's own device has what GPU work needs (create_device); an application's says so.
     ctx.gpu_work = !app_.device || app_.gpu_work;
     if (ctx.gpu_work)
@@ -152,10 +152,11 @@ status vk_device::init_device() {
     frames.pass_recorder.reset(new vk_recorder{*this});
     const VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO, nullptr,
                                        VK_COMMAND_POOL_CREATE_TRANSIENT_BIT, ctx.queue_family};
-    vkCreateCommandPool(ctx.device, &pool, nullptr, &ctx.upload_pool);
+    PACE_VK_TRY(vkCreateCommandPool(ctx.device, &pool, nullptr, &ctx.upload_pool));
     const VkPipelineCacheCreateInfo cache{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
-    vkCreatePipelineCache(ctx.device, &cache, nullptr, &pipes.cache);
+    PACE_VK_TRY(vkCreatePipelineCache(ctx.device, &cache, nullptr, &pipes.cache));
     if (status s = create_layouts(); !s) return s;
+    if (status s = create_samplers(); !s) return s;
 
     auto ring = make_buffer("pace.pass_constants", vk_layouts::pass_slot_size * frames_in_flight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                             VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
@@ -163,7 +164,7 @@ status vk_device::init_device() {
     layouts.pass_ring = *ring;
     const VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO, nullptr, layouts.descriptor_pool, 1,
                                             &layouts.pass_layout};
-    vkAllocateDescriptorSets(ctx.device, &alloc, &layouts.pass_set);
+    PACE_VK_TRY(vkAllocateDescriptorSets(ctx.device, &alloc, &layouts.pass_set));
     const VkDescriptorBufferInfo pass_info{layouts.pass_ring.buffer, 0, sizeof(pass_constants)};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = layouts.pass_set;
@@ -175,17 +176,17 @@ status vk_device::init_device() {
 
     for (vk_frame& f : frames.slots) {
         const VkCommandPoolCreateInfo fp{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO, nullptr, 0, ctx.queue_family};
-        vkCreateCommandPool(ctx.device, &fp, nullptr, &f.pool);
+        PACE_VK_TRY(vkCreateCommandPool(ctx.device, &fp, nullptr, &f.pool));
         const VkCommandBufferAllocateInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, f.pool,
                                              VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
-        vkAllocateCommandBuffers(ctx.device, &cb, &f.cmd);
-        for (vk_worker& w : f.workers) vkCreateCommandPool(ctx.device, &fp, nullptr, &w.pool);
+        PACE_VK_TRY(vkAllocateCommandBuffers(ctx.device, &cb, &f.cmd));
+        for (vk_worker& w : f.workers) PACE_VK_TRY(vkCreateCommandPool(ctx.device, &fp, nullptr, &w.pool));
         const VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        vkCreateFence(ctx.device, &fence, nullptr, &f.fence);
+        PACE_VK_TRY(vkCreateFence(ctx.device, &fence, nullptr, &f.fence));
         if (ctx.timestamps) {
             const VkQueryPoolCreateInfo q{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO, nullptr, 0, VK_QUERY_TYPE_TIMESTAMP,
                                           max_timestamps, 0};
-            vkCreateQueryPool(ctx.device, &q, nullptr, &f.queries);
+            PACE_VK_TRY(vkCreateQueryPool(ctx.device, &q, nullptr, &f.queries));
         }
     }
 
@@ -197,7 +198,7 @@ status vk_device::init_device() {
     if (window_) {
         if (status st = window_->create_swapchain(ctx.gpu, ctx.device); !st) return st;
         const VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        for (VkSemaphore& sem : frames.acquired) vkCreateSemaphore(ctx.device, &si, nullptr, &sem);
+        for (VkSemaphore& sem : frames.acquired) PACE_VK_TRY(vkCreateSemaphore(ctx.device, &si, nullptr, &sem));
     }
 
     render_target_desc d{.name = "pace.default_target", .width = options_.width, .height = options_.height};
@@ -215,7 +216,7 @@ vk_device::~vk_device() {
         if (ctx.instance && own_instance) vkDestroyInstance(ctx.instance, nullptr);
         return;
     }
-    vkDeviceWaitIdle(ctx.device);
+    (void)vkDeviceWaitIdle(ctx.device);  // result ignored: a lost device is destroyed all the same
     if (window_) window_->destroy(ctx.instance, ctx.device);
     for (VkSemaphore sem : frames.acquired)
         if (sem) vkDestroySemaphore(ctx.device, sem, nullptr);
@@ -264,20 +265,20 @@ status vk_device::submit_now(const std::function<void(VkCommandBuffer)>& record)
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     const VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, ctx.upload_pool,
                                             VK_COMMAND_BUFFER_LEVEL_PRIMARY, 1};
-    vkAllocateCommandBuffers(ctx.device, &alloc, &cmd);
+    PACE_VK_TRY(vkAllocateCommandBuffers(ctx.device, &alloc, &cmd));
     const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
-    vkBeginCommandBuffer(cmd, &begin);
+    PACE_VK_TRY(vkBeginCommandBuffer(cmd, &begin));
     ++stats.vk.command_buffers;
     record(cmd);
-    vkEndCommandBuffer(cmd);
+    PACE_VK_TRY(vkEndCommandBuffer(cmd));
     const VkCommandBufferSubmitInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, nullptr, cmd, 0};
     VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     submit.commandBufferInfoCount = 1;
     submit.pCommandBufferInfos = &cb;
     VkFence fence = VK_NULL_HANDLE;
     const VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    vkCreateFence(ctx.device, &fi, nullptr, &fence);
+    PACE_VK_TRY(vkCreateFence(ctx.device, &fi, nullptr, &fence));
     ++stats.vk.submissions;
     VkResult r = vkQueueSubmit2(ctx.queue, 1, &submit, fence);
     if (r == VK_SUCCESS) r = vkWaitForFences(ctx.device, 1, &fence, VK_TRUE, UINT64_MAX);

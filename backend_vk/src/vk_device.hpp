@@ -27,6 +27,7 @@
 #include "vk_context.hpp"
 #include "vk_frames.hpp"
 #include "vk_layouts.hpp"
+#include "vk_check.hpp"
 #include "vk_memory.hpp"
 #include "vk_pipeline_cache.hpp"
 #include "vk_pools.hpp"
@@ -37,7 +38,6 @@ namespace pace::vk {
 inline constexpr std::uint32_t instance_binding = PACE_INSTANCE_BINDING;  // instance_layout.h
 inline constexpr std::uint32_t max_textures = std::uint32_t(parameter_block_desc::max_textures);
 
-std::string result_name(VkResult r);
 
 // What the device counted: the backend's counters, Vulkan's own figures for the report, and the
 // validation warnings met.
@@ -76,7 +76,7 @@ public:
     vk_window* window() { return window_.get(); }
 
 private:
-    vk_device(const backend_options& options, const application_vulkan& app) : options_(options), app_(app) {}
+    vk_device(const backend_options& options, const application_vulkan& app) : options_(options), ledger_("vk", options), app_(app) {}
     status init();
     status create_device();  // chooses a physical device and makes a device on it
     status init_device();    // everything on the device, Pace's or the application's
@@ -97,6 +97,7 @@ public:  // what the walker and the recorders use
                                 VkFormat format, VkImageUsageFlags usage, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
     void free_target_images(vk_target& t);  // its multisample images (its textures are in the pool)
     void free_image(vk_image& img);
+    status create_samplers();
     VkSampler sampler_for(const sampler_desc& s);
     void transition(VkCommandBuffer cmd, vk_image& img, VkImageLayout to);
     vk_target* target_of(render_target_handle h);
@@ -113,6 +114,8 @@ public:  // what the walker and the recorders use
 
     void read_timers(vk_frame& f);
     void begin_frame();
+    // A frame's Vulkan call: its failure is kept (the first of the frame) for execute to return.
+    void frame_check(VkResult r, const char* call);
     status run(const command_stream& stream);  // a frame's part, recorded into the open frame
     // The worker's next secondary, begun inside dynamic rendering with these attachment formats.
     VkCommandBuffer next_secondary(vk_worker& w, const vk_attachments& a);
@@ -133,6 +136,7 @@ public:  // what the walker and the recorders use
 
 private:
     backend_options options_;
+    memory_ledger ledger_;  // what device memory holds, against the budget (vk_memory charges it)
     application_vulkan app_;  // what the application lent: Pace destroys none of it
     device_info device_;
     std::unique_ptr<vk_window> window_;  // --context glfw

@@ -30,7 +30,7 @@ VkCommandBuffer vk_device::next_secondary(vk_worker& w, const vk_attachments& a)
         VkCommandBuffer sec = VK_NULL_HANDLE;
         const VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO, nullptr, w.pool,
                                                 VK_COMMAND_BUFFER_LEVEL_SECONDARY, 1};
-        vkAllocateCommandBuffers(ctx.device, &alloc, &sec);
+        frame_check(vkAllocateCommandBuffers(ctx.device, &alloc, &sec), "vkAllocateCommandBuffers");
         w.secondaries.push_back(sec);
     }
     const VkCommandBuffer sec = w.secondaries[w.used++];
@@ -44,7 +44,7 @@ VkCommandBuffer vk_device::next_secondary(vk_worker& w, const vk_attachments& a)
                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT |
                                              VK_COMMAND_BUFFER_USAGE_RENDER_PASS_CONTINUE_BIT,
                                          &inheritance};
-    vkBeginCommandBuffer(sec, &begin);
+    frame_check(vkBeginCommandBuffer(sec, &begin), "vkBeginCommandBuffer");
     return sec;
 }
 
@@ -70,7 +70,7 @@ std::vector<vk_recorder> vk_device::record_ranges(const command_stream& stream, 
                 // The validating layer admits only commands of the in-range scopes into a range.
                 if constexpr (in_ranges(std::remove_cvref_t<decltype(c)>::scope)) rec.execute(c);
             });
-            vkEndCommandBuffer(rec.cmd);
+            frame_check(vkEndCommandBuffer(rec.cmd), "vkEndCommandBuffer");
         }
     });
     std::vector<VkCommandBuffer> cmds;
@@ -91,13 +91,20 @@ void vk_device::read_timers(vk_frame& f) {
         frames.latest_times.push_back({name, double(ticks[q[1]] - ticks[q[0]]) * double(ctx.gpu_props.limits.timestampPeriod) * 1e-6});
 }
 
+void vk_device::frame_check(VkResult r, const char* call) {
+    if (r == VK_SUCCESS) return;
+    std::lock_guard lock(frames.failure_lock);
+    // Named as the submit's failure is: execute's fail() adds the "vk: ".
+    if (!frames.failure) frames.failure = make_error(vk_check(r, call).err().code, std::string(call) + ": " + result_name(r));
+}
+
 void vk_device::begin_frame() {
     frames.slot = std::uint32_t(frames.index % frames_in_flight);
     vk_frame& f = frames.slots[frames.slot];
     if (f.submitted) {
         profiler::zone wait(profiler_, stage::present);
-        vkWaitForFences(ctx.device, 1, &f.fence, VK_TRUE, UINT64_MAX);
-        vkResetFences(ctx.device, 1, &f.fence);
+        frame_check(vkWaitForFences(ctx.device, 1, &f.fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+        frame_check(vkResetFences(ctx.device, 1, &f.fence), "vkResetFences");
         read_timers(f);
         f.submitted = false;
     }
@@ -108,9 +115,9 @@ void vk_device::begin_frame() {
         profiler::zone acquire(profiler_, stage::present);
         frames.recording.presenting = window_->acquire(ctx.gpu, ctx.device, frames.acquired[frames.slot], frames.recording.image);
     }
-    vkResetCommandPool(ctx.device, f.pool, 0);
+    frame_check(vkResetCommandPool(ctx.device, f.pool, 0), "vkResetCommandPool");
     for (vk_worker& w : f.workers) {
-        vkResetCommandPool(ctx.device, w.pool, 0);
+        frame_check(vkResetCommandPool(ctx.device, w.pool, 0), "vkResetCommandPool");
         w.used = 0;
     }
     f.timed.clear();
@@ -122,7 +129,7 @@ void vk_device::begin_frame() {
     frames.recording.primary = frames.recording.cmd = f.cmd;
     const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, nullptr,
                                          VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, nullptr};
-    vkBeginCommandBuffer(f.cmd, &begin);
+    frame_check(vkBeginCommandBuffer(f.cmd, &begin), "vkBeginCommandBuffer");
     ++stats.vk.command_buffers;
     if (ctx.timestamps) vkCmdResetQueryPool(f.cmd, f.queries, 0, max_timestamps);
 }
@@ -195,7 +202,7 @@ struct vk_executor {
         return sec;
     }
     void end_secondary() {
-        vkEndCommandBuffer(cmd);
+        d.frame_check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
         vkCmdExecuteCommands(primary, 1, &cmd);
         cmd = primary;
     }
@@ -502,14 +509,14 @@ status vk_device::execute(const command_stream& stream) {
     };
     if (frames.recording.in_pass) {
         if (cmd != frames.recording.primary) {
-            vkEndCommandBuffer(cmd);
+            frame_check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
             vkCmdExecuteCommands(frames.recording.primary, 1, &cmd);
             cmd = frames.recording.primary;
         }
         vkCmdEndRendering(cmd);  // unvalidated streams only: the validating layer ends the pass itself
     }
     if (presenting) window_->record_blit(cmd, *pools.textures.get(pools.default_target.color), image);
-    vkEndCommandBuffer(cmd);
+    frame_check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
     const VkCommandBufferSubmitInfo cb{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, nullptr, cmd, 0};
     VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     submit.commandBufferInfoCount = 1;
@@ -527,7 +534,9 @@ status vk_device::execute(const command_stream& stream) {
         submit.pSignalSemaphoreInfos = &signal;
     }
     ++stats.vk.submissions;
-    {
+    if (std::optional<error> failed = std::exchange(frames.failure, std::nullopt)) {
+        fail(std::move(*failed));  // a command buffer that did not record is not submitted
+    } else {
         profiler::zone submitting(profiler_, stage::submit);
         if (VkResult r = vkQueueSubmit2(ctx.queue, 1, &submit, f.fence); r != VK_SUCCESS)
             fail(make_error(log_code::backend_message, "vkQueueSubmit2: " + result_name(r)));

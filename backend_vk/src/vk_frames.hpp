@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -56,6 +57,10 @@ struct vk_frames {
     std::uint32_t slot = 0;   // the one being recorded: index % frames_in_flight
     std::uint64_t index = 0;  // frames begun
     std::vector<gpu_pass_time> latest_times;
+    // The first Vulkan call of this frame that failed (vk_device::frame_check), from any recording
+    // thread: the frame is not submitted and execute returns it.
+    std::mutex failure_lock;
+    std::optional<error> failure;
     std::array<VkSemaphore, frames_in_flight> acquired{};  // per frame: swapchain image ready
 
     // The frame being recorded, carried from part to part (execute_part) until execute submits it.

@@ -31,6 +31,14 @@ std::string result_name(VkResult r) {
     }
 }
 
+status vk_check(VkResult r, std::string_view call) {
+    if (r == VK_SUCCESS) return {};
+    const std::string_view name = call.substr(0, call.find('('));
+    const log_code code = r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY ? log_code::device_creation_failed
+                                                                                               : log_code::backend_message;
+    return make_error(code, "vk: " + std::string(name) + ": " + result_name(r));
+}
+
 namespace {
 
 VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -55,9 +63,10 @@ VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT
 
 bool has_layer(const char* name) {
     std::uint32_t n = 0;
-    vkEnumerateInstanceLayerProperties(&n, nullptr);
+    if (vkEnumerateInstanceLayerProperties(&n, nullptr) != VK_SUCCESS) return false;  // none listed: none there
     std::vector<VkLayerProperties> layers(n);
-    vkEnumerateInstanceLayerProperties(&n, layers.data());
+    if (vkEnumerateInstanceLayerProperties(&n, layers.data()) < VK_SUCCESS) return false;
+    layers.resize(n);
     for (const VkLayerProperties& l : layers)
         if (std::strcmp(l.layerName, name) == 0) return true;
     return false;
@@ -65,9 +74,10 @@ bool has_layer(const char* name) {
 
 bool has_instance_extension(const char* name) {
     std::uint32_t n = 0;
-    vkEnumerateInstanceExtensionProperties(nullptr, &n, nullptr);
+    if (vkEnumerateInstanceExtensionProperties(nullptr, &n, nullptr) != VK_SUCCESS) return false;
     std::vector<VkExtensionProperties> exts(n);
-    vkEnumerateInstanceExtensionProperties(nullptr, &n, exts.data());
+    if (vkEnumerateInstanceExtensionProperties(nullptr, &n, exts.data()) < VK_SUCCESS) return false;
+    exts.resize(n);
     for (const VkExtensionProperties& e : exts)
         if (std::strcmp(e.extensionName, name) == 0) return true;
     return false;
@@ -149,9 +159,9 @@ status vk_device::create_instance() {
 
 std::vector<std::string> list_devices(VkInstance instance) {
     std::uint32_t n = 0;
-    vkEnumeratePhysicalDevices(instance, &n, nullptr);
+    if (VkResult r = vkEnumeratePhysicalDevices(instance, &n, nullptr); r != VK_SUCCESS) return {"no devices: " + result_name(r)};
     std::vector<VkPhysicalDevice> gpus(n);
-    vkEnumeratePhysicalDevices(instance, &n, gpus.data());
+    if (VkResult r = vkEnumeratePhysicalDevices(instance, &n, gpus.data()); r < VK_SUCCESS) return {"no devices: " + result_name(r)};
     std::vector<std::string> out;
     for (std::uint32_t i = 0; i < n; ++i) {
         VkPhysicalDeviceProperties p;
@@ -164,9 +174,10 @@ std::vector<std::string> list_devices(VkInstance instance) {
 
 status vk_device::choose_device() {
     std::uint32_t n = 0;
-    vkEnumeratePhysicalDevices(ctx.instance, &n, nullptr);
+    PACE_VK_TRY(vkEnumeratePhysicalDevices(ctx.instance, &n, nullptr));
     std::vector<VkPhysicalDevice> gpus(n);
-    vkEnumeratePhysicalDevices(ctx.instance, &n, gpus.data());
+    if (VkResult r = vkEnumeratePhysicalDevices(ctx.instance, &n, gpus.data()); r < VK_SUCCESS)
+        return vk_check(r, "vkEnumeratePhysicalDevices");
     if (n == 0)
         return make_error(log_code::device_creation_failed,
                           "vk: no Vulkan device found (on Debian, lavapipe is in mesa-vulkan-drivers)");

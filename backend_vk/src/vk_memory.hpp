@@ -9,6 +9,7 @@
 
 #include "pace/base/first_fit.hpp"
 #include "pace/base/result.hpp"
+#include "pace/device/memory_ledger.hpp"
 
 namespace pace::vk {
 
@@ -24,12 +25,14 @@ class vk_memory {
 public:
     static constexpr VkDeviceSize block_size = 32ull << 20;
 
-    vk_memory(VkPhysicalDevice gpu, VkDevice device);
+    // Every allocation is charged to `ledger` first (the budget, and the failures tests inject).
+    vk_memory(VkPhysicalDevice gpu, VkDevice device, memory_ledger& ledger);
     ~vk_memory();
     vk_memory(const vk_memory&) = delete;
     vk_memory& operator=(const vk_memory&) = delete;
 
-    result<vk_allocation> allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags want);
+    // `what` names the buffer or image in the budget's errors.
+    result<vk_allocation> allocate(const VkMemoryRequirements& req, VkMemoryPropertyFlags want, std::string_view what);
     void free(const vk_allocation& a);
     std::size_t block_count() const { return blocks_.size(); }
 
@@ -42,6 +45,7 @@ private:
     };
 
     VkDevice device_;
+    memory_ledger& ledger_;
     VkPhysicalDeviceMemoryProperties props_{};
     VkDeviceSize granularity_ = 1;
     std::vector<block> blocks_;

@@ -45,13 +45,13 @@ status vk_device::create_layouts() {
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     info.bindingCount = 1;
     info.pBindings = &pass;
-    vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &layouts.pass_layout);
+    PACE_VK_TRY(vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &layouts.pass_layout));
     std::vector<VkDescriptorSetLayoutBinding> material{{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}};
     for (std::uint32_t i = 0; i < max_textures; ++i)
         material.push_back({1 + i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr});
     info.bindingCount = std::uint32_t(material.size());
     info.pBindings = material.data();
-    vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &layouts.material_layout);
+    PACE_VK_TRY(vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &layouts.material_layout));
     // Storage buffers are pushed with each bind_storage (no sets to allocate or keep alive); on
     // a device without push descriptors the set is declared and never bound.
     std::vector<VkDescriptorSetLayoutBinding> storage;
@@ -60,12 +60,12 @@ status vk_device::create_layouts() {
     info.flags = ctx.gpu_work ? VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR : 0;
     info.bindingCount = std::uint32_t(storage.size());
     info.pBindings = storage.data();
-    vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &layouts.storage_layout);
+    PACE_VK_TRY(vkCreateDescriptorSetLayout(ctx.device, &info, nullptr, &layouts.storage_layout));
     const VkDescriptorSetLayout sets[3] = {layouts.pass_layout, layouts.material_layout, layouts.storage_layout};
     VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layout.setLayoutCount = 3;
     layout.pSetLayouts = sets;
-    vkCreatePipelineLayout(ctx.device, &layout, nullptr, &layouts.pipeline_layout);
+    PACE_VK_TRY(vkCreatePipelineLayout(ctx.device, &layout, nullptr, &layouts.pipeline_layout));
     const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 4},
                                           {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4096},
                                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4096 * max_textures}};
@@ -102,10 +102,7 @@ result<VkShaderModule> vk_device::module_for(const compiled_program& program, Vk
 
 result<pipeline_handle> vk_device::create_pipeline(const pipeline_desc& d) {
     if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
-    for (const vertex_attribute& a : d.format.attributes)
-        if (a.stream >= vertex_format::max_streams || d.format.strides[a.stream] == 0)
-            return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': attribute " +
-                                                              std::string(to_string(a.semantic)) + " has no stream stride");
+    if (status s = check_vertex_format(d.format, d.name); !s) return s.err();
     auto program = pipes.programs.find(d.program);
     if (!program) return make_error(program.err().code, "pipeline '" + d.name + "': " + program.err().message);
     if ((*program)->is_compute())

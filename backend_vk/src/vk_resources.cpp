@@ -47,13 +47,16 @@ result<vk_buffer> vk_device::make_buffer(const std::string& name, VkDeviceSize s
         return make_error(log_code::device_creation_failed, "buffer '" + name + "': " + result_name(r));
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(ctx.device, b.buffer, &req);
-    auto mem = ctx.memory->allocate(req, memory);
+    auto mem = ctx.memory->allocate(req, memory, "buffer '" + name + "'");
     if (!mem) {
         vkDestroyBuffer(ctx.device, b.buffer, nullptr);
-        return make_error(mem.err().code, "buffer '" + name + "': " + mem.err().message);
+        return mem.err();
     }
     b.memory = *mem;
-    vkBindBufferMemory(ctx.device, b.buffer, b.memory.memory, b.memory.offset);
+    if (status s = vk_check(vkBindBufferMemory(ctx.device, b.buffer, b.memory.memory, b.memory.offset), "vkBindBufferMemory"); !s) {
+        free_buffer(b);
+        return make_error(s.err().code, "buffer '" + name + "': " + s.err().message);
+    }
     ctx.name_object(VK_OBJECT_TYPE_BUFFER, std::uint64_t(b.buffer), name);
     return b;
 }
@@ -167,22 +170,30 @@ result<vk_image> vk_device::make_image(const std::string& name, std::uint32_t w,
         return make_error(log_code::device_creation_failed, "image '" + name + "': " + result_name(r));
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device, img.image, &req);
-    auto mem = ctx.memory->allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    auto mem = ctx.memory->allocate(req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                                    "image '" + name + "' (" + std::to_string(w) + "x" + std::to_string(h) + ")");
     if (!mem) {
         vkDestroyImage(ctx.device, img.image, nullptr);
-        return make_error(mem.err().code, "image '" + name + "': " + mem.err().message);
+        return mem.err();
     }
     img.memory = *mem;
-    vkBindImageMemory(ctx.device, img.image, img.memory.memory, img.memory.offset);
+    // Past here a failure frees what was made: free_image destroys only the views that exist.
+    auto failed = [&](const status& s) {
+        free_image(img);
+        return make_error(s.err().code, "image '" + name + "': " + s.err().message);
+    };
+    if (status s = vk_check(vkBindImageMemory(ctx.device, img.image, img.memory.memory, img.memory.offset), "vkBindImageMemory"); !s)
+        return failed(s);
     VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view.image = img.image;
     view.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view.format = format;
     view.subresourceRange = {img.aspect, 0, levels, 0, 1};
-    vkCreateImageView(ctx.device, &view, nullptr, &img.view);
+    if (status s = vk_check(vkCreateImageView(ctx.device, &view, nullptr, &img.view), "vkCreateImageView"); !s) return failed(s);
     if (img.aspect == (VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT) && (usage & VK_IMAGE_USAGE_SAMPLED_BIT)) {
         view.subresourceRange.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;  // a sampled view reads one aspect
-        vkCreateImageView(ctx.device, &view, nullptr, &img.depth_view);
+        if (status s = vk_check(vkCreateImageView(ctx.device, &view, nullptr, &img.depth_view), "vkCreateImageView"); !s)
+            return failed(s);
     }
     ctx.name_object(VK_OBJECT_TYPE_IMAGE, std::uint64_t(img.image), name);
     ctx.name_object(VK_OBJECT_TYPE_IMAGE_VIEW, std::uint64_t(img.view), name + ".view");
@@ -191,7 +202,7 @@ result<vk_image> vk_device::make_image(const std::string& name, std::uint32_t w,
 
 void vk_device::free_image(vk_image& img) {
     if (!img.image) return;
-    vkDestroyImageView(ctx.device, img.view, nullptr);
+    if (img.view) vkDestroyImageView(ctx.device, img.view, nullptr);
     if (img.depth_view) vkDestroyImageView(ctx.device, img.depth_view, nullptr);
     vkDestroyImage(ctx.device, img.image, nullptr);
     ctx.memory->free(img.memory);
@@ -285,22 +296,27 @@ status vk_device::destroy(texture_handle h) {
     return {};
 }
 
-VkSampler vk_device::sampler_for(const sampler_desc& s) {
-    const auto key = std::make_pair(int(s.filter), s.repeat);
-    if (auto it = pools.samplers.find(key); it != pools.samplers.end()) return it->second;
-    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    info.magFilter = s.filter == texture_filter::nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-    info.minFilter = info.magFilter;
-    // GL_NEAREST / GL_LINEAR sample only level 0: maxLod 0 does the same here.
-    info.mipmapMode = s.filter == texture_filter::linear_mipmap ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
-    info.maxLod = s.filter == texture_filter::linear_mipmap ? VK_LOD_CLAMP_NONE : 0.0f;
-    const VkSamplerAddressMode mode = s.repeat ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    info.addressModeU = info.addressModeV = info.addressModeW = mode;
-    VkSampler sampler = VK_NULL_HANDLE;
-    vkCreateSampler(ctx.device, &info, nullptr, &sampler);
-    pools.samplers.emplace(key, sampler);
-    return sampler;
+// Every sampler a parameter block may name is made with the device (there are six), so
+// binding a texture never creates one and cannot fail.
+status vk_device::create_samplers() {
+    for (texture_filter filter : {texture_filter::nearest, texture_filter::linear, texture_filter::linear_mipmap})
+        for (bool repeat : {false, true}) {
+            VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+            info.magFilter = filter == texture_filter::nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+            info.minFilter = info.magFilter;
+            // GL_NEAREST / GL_LINEAR sample only level 0: maxLod 0 does the same here.
+            info.mipmapMode = filter == texture_filter::linear_mipmap ? VK_SAMPLER_MIPMAP_MODE_LINEAR : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+            info.maxLod = filter == texture_filter::linear_mipmap ? VK_LOD_CLAMP_NONE : 0.0f;
+            const VkSamplerAddressMode mode = repeat ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+            info.addressModeU = info.addressModeV = info.addressModeW = mode;
+            VkSampler sampler = VK_NULL_HANDLE;
+            PACE_VK_TRY(vkCreateSampler(ctx.device, &info, nullptr, &sampler));
+            pools.samplers.emplace(std::make_pair(int(filter), repeat), sampler);
+        }
+    return {};
 }
+
+VkSampler vk_device::sampler_for(const sampler_desc& s) { return pools.samplers.at(std::make_pair(int(s.filter), s.repeat)); }
 
 result<vk_target> vk_device::make_target(const render_target_desc& d) {
     const extent2d size = target_extent(d, default_target_size());
@@ -496,11 +512,11 @@ status vk_device::destroy(parameter_block_handle h) {
     vk_parameters* p = pools.parameters.get(h);
     if (!p) return not_live(pools.parameters.state(h), "parameter block", h);
     (void)finish();
-    vkFreeDescriptorSets(ctx.device, layouts.descriptor_pool, 1, &p->set);
+    const VkResult freed = vkFreeDescriptorSets(ctx.device, layouts.descriptor_pool, 1, &p->set);
     vkDestroyBuffer(ctx.device, p->ubo, nullptr);
     ctx.memory->free(p->memory);
     pools.parameters.erase(h);
-    return {};
+    return vk_check(freed, "vkFreeDescriptorSets");
 }
 
 }  // namespace pace::vk

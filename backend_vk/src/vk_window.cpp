@@ -60,19 +60,20 @@ status vk_window::create_surface(VkInstance instance) {
 
 bool vk_window::can_present(VkPhysicalDevice gpu, std::uint32_t family) const {
     VkBool32 ok = VK_FALSE;
-    vkGetPhysicalDeviceSurfaceSupportKHR(gpu, family, surface_, &ok);
-    return ok == VK_TRUE;
+    return vkGetPhysicalDeviceSurfaceSupportKHR(gpu, family, surface_, &ok) == VK_SUCCESS && ok == VK_TRUE;
 }
 
 status vk_window::create_swapchain(VkPhysicalDevice gpu, VkDevice device) {
     VkSurfaceCapabilitiesKHR caps;
-    vkGetPhysicalDeviceSurfaceCapabilitiesKHR(gpu, surface_, &caps);
+    PACE_VK_TRY(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(gpu, surface_, &caps));
     if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT))
         return make_error(log_code::unsupported, "vk: the window's swapchain images cannot be blitted to");
     std::uint32_t n = 0;
-    vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, surface_, &n, nullptr);
+    PACE_VK_TRY(vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, surface_, &n, nullptr));
     std::vector<VkSurfaceFormatKHR> formats(n);
-    vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, surface_, &n, formats.data());
+    if (VkResult r = vkGetPhysicalDeviceSurfaceFormatsKHR(gpu, surface_, &n, formats.data()); r < VK_SUCCESS)
+        return vk_check(r, "vkGetPhysicalDeviceSurfaceFormatsKHR");
+    formats.resize(n);
     VkSurfaceFormatKHR chosen = formats.empty() ? VkSurfaceFormatKHR{VK_FORMAT_B8G8R8A8_UNORM, VK_COLOR_SPACE_SRGB_NONLINEAR_KHR}
                                                 : formats[0];
     for (const VkSurfaceFormatKHR& f : formats)
@@ -100,12 +101,14 @@ status vk_window::create_swapchain(VkPhysicalDevice gpu, VkDevice device) {
     for (VkSemaphore s : ready_) vkDestroySemaphore(device, s, nullptr);
     swapchain_ = next;
     format_ = chosen.format;
-    vkGetSwapchainImagesKHR(device, swapchain_, &n, nullptr);
+    PACE_VK_TRY(vkGetSwapchainImagesKHR(device, swapchain_, &n, nullptr));
     images_.resize(n);
-    vkGetSwapchainImagesKHR(device, swapchain_, &n, images_.data());
+    if (VkResult r = vkGetSwapchainImagesKHR(device, swapchain_, &n, images_.data()); r < VK_SUCCESS)
+        return vk_check(r, "vkGetSwapchainImagesKHR");
+    images_.resize(n);
     ready_.assign(n, VK_NULL_HANDLE);
     const VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    for (VkSemaphore& s : ready_) vkCreateSemaphore(device, &si, nullptr, &s);
+    for (VkSemaphore& s : ready_) PACE_VK_TRY(vkCreateSemaphore(device, &si, nullptr, &s));
     ++builds_;
     return {};
 }
@@ -124,12 +127,12 @@ bool vk_window::acquire(VkPhysicalDevice gpu, VkDevice device, VkSemaphore signa
     const VkExtent2D size = window_size();
     const bool resized = size.width != extent_.width || size.height != extent_.height;
     if (resized || !swapchain_) {
-        vkDeviceWaitIdle(device);
+        (void)vkDeviceWaitIdle(device);  // result ignored: a lost device fails the swapchain's creation next
         if (!create_swapchain(gpu, device) || !swapchain_) return false;
     }
     const VkResult r = vkAcquireNextImageKHR(device, swapchain_, UINT64_MAX, signalled, VK_NULL_HANDLE, &index);
     if (r == VK_ERROR_OUT_OF_DATE_KHR) {
-        vkDeviceWaitIdle(device);
+        (void)vkDeviceWaitIdle(device);  // result ignored: a lost device fails the swapchain's creation next
         (void)create_swapchain(gpu, device);
         return false;
     }
@@ -164,7 +167,7 @@ void vk_window::present(VkPhysicalDevice gpu, VkDevice device, VkQueue queue, st
     info.pImageIndices = &index;
     const VkResult r = vkQueuePresentKHR(queue, &info);
     if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) {
-        vkDeviceWaitIdle(device);
+        (void)vkDeviceWaitIdle(device);  // result ignored: a lost device fails the swapchain's creation next
         (void)create_swapchain(gpu, device);
     }
 }

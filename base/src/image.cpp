@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <limits>
 #include <string>
 
@@ -41,25 +42,56 @@ status write_png(const image_rgba8& image, const std::filesystem::path& path) {
     return {};
 }
 
-result<image_rgba8> decode_image(std::span<const std::byte> bytes, std::string_view name, const image_read_options& options) {
+namespace {
+
+constexpr unsigned char png_signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
+// A PNG's IHDR size, read directly: stb_image's header check refuses large images with
+// "unknown image type" after trying every other format, so the size it refused is said here.
+std::optional<std::pair<std::uint64_t, std::uint64_t>> png_size(std::span<const std::byte> bytes) {
+    if (bytes.size() < 24 || std::memcmp(bytes.data(), png_signature, 8) != 0 || std::memcmp(bytes.data() + 12, "IHDR", 4) != 0)
+        return std::nullopt;
+    auto be32 = [&](std::size_t at) {
+        std::uint64_t v = 0;
+        for (std::size_t i = 0; i < 4; ++i) v = v << 8 | std::uint64_t(bytes[at + i]);
+        return v;
+    };
+    return std::pair{be32(16), be32(20)};
+}
+
+}  // namespace
+
+result<image_size> image_header(std::span<const std::byte> bytes, std::string_view name, const image_read_options& options) {
     const std::string file(name);
-    static constexpr unsigned char png_signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     if (!options.any_format && (bytes.size() < 8 || std::memcmp(bytes.data(), png_signature, 8) != 0))
         return make_error(log_code::parse_error, "cannot read " + file + ": not a PNG file");
     if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
         return make_error(log_code::input_too_large, "cannot read " + file + ": the file is too large");
     const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
     int w = 0, h = 0, n = 0;
-    if (!stbi_info_from_memory(data, int(bytes.size()), &w, &h, &n)) {
+    std::uint64_t width = 0, height = 0;
+    if (stbi_info_from_memory(data, int(bytes.size()), &w, &h, &n)) {
+        width = std::uint64_t(std::max(w, 0)), height = std::uint64_t(std::max(h, 0));
+    } else if (auto png = png_size(bytes); png && (png->first > options.max_side || png->second > options.max_side)) {
+        width = png->first, height = png->second;
+    } else {
         const char* why = stbi_failure_reason();
         return make_error(log_code::parse_error, "cannot read " + file + ": " + (why ? why : "not an image"));
     }
     // The header's claim is checked before anything is allocated for it.
-    if (w <= 0 || h <= 0 || std::uint64_t(w) > options.max_side || std::uint64_t(h) > options.max_side ||
-        std::uint64_t(w) * std::uint64_t(h) > options.max_pixels)
-        return make_error(log_code::input_too_large, "cannot read " + file + ": " + std::to_string(w) + "x" + std::to_string(h) +
+    if (width == 0 || height == 0 || width > options.max_side || height > options.max_side || width * height > options.max_pixels)
+        return make_error(log_code::input_too_large, "cannot read " + file + ": " + std::to_string(width) + "x" + std::to_string(height) +
                                                          " is over the limit of " + std::to_string(options.max_side) +
                                                          " pixels a side and " + std::to_string(options.max_pixels) + " pixels");
+    return image_size{std::uint32_t(width), std::uint32_t(height)};
+}
+
+result<image_rgba8> decode_image(std::span<const std::byte> bytes, std::string_view name, const image_read_options& options) {
+    const std::string file(name);
+    auto header = image_header(bytes, name, options);
+    if (!header) return header.err();
+    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+    int w = 0, h = 0, n = 0;
     stbi_uc* pixels = stbi_load_from_memory(data, int(bytes.size()), &w, &h, &n, 4);
     if (!pixels) {
         const char* why = stbi_failure_reason();

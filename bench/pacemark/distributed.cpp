@@ -63,6 +63,11 @@ int run_distributed(const options& o, int& argc, char**& argv) {
     const mpi_world& world = **started;
     const int rank = world.rank(), size = world.size();
     const std::string me = "rank " + std::to_string(rank);
+    if (o.fault_rank >= size) {
+        if (rank == 0)
+            std::fprintf(stderr, "pacemark: flag '--fault' names rank %d; the run has ranks 0 to %d\n", o.fault_rank, size - 1);
+        return 2;
+    }
     const frame_split split = o.distributed == "sort-first" ? frame_split::sort_first : frame_split::sort_last;
     mpi_exchange exchange(world.comm(), std::chrono::milliseconds(std::uint64_t(o.timeout_s * 1000.0)));
     mpi_compositor compositor(exchange, rank, size);

@@ -9,6 +9,8 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include "pace/base/budget.hpp"
+
 #include "compare.hpp"
 #include "measure.hpp"
 #include "options.hpp"
@@ -144,6 +146,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (o.list_backends) return list_backends();
+    set_memory_budget(o.memory_budget);
     // TBB keeps no more workers than cores unless told: --threads above that is honoured.
     const tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
                                       std::max<std::size_t>(o.threads, std::size_t(tbb::info::default_concurrency())));

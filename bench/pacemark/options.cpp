@@ -1,5 +1,7 @@
 #include "options.hpp"
 
+#include "pace/base/budget.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cstdlib>
@@ -15,10 +17,12 @@ namespace {
 constexpr std::uint32_t max_instances = 1u << 24;
 constexpr std::uint32_t max_side = 8192;
 constexpr std::uint32_t max_threads = 1024;
+constexpr long max_backends = 16;  // a list of backends runs each, interleaved: more is no comparison
+constexpr std::size_t max_sweep_points = 256;  // each point is a whole run
 const std::string instances_expected = "a whole number of instances from 1 to " + std::to_string(max_instances);
 const std::string size_expected = "WxH, e.g. 1280x720, each side from 1 to " + std::to_string(max_side);
 const std::string sweep_expected = "instances=N,N,... (up to " + std::to_string(max_instances) + ") or threads=N,N,... (up to " +
-                                   std::to_string(max_threads) + ")";
+                                   std::to_string(max_threads) + "), at most " + std::to_string(max_sweep_points) + " points";
 
 bool parse_u32(const std::string& s, std::uint32_t& out, std::uint32_t min_value) {
     std::uint64_t v = 0;
@@ -137,6 +141,10 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
                       the frame); the default submits it once and keeps the list
   --precompiled       submit the crowd once as a precompiled list: culled each frame, drawn
                       in its stored order, never keyed or sorted
+  --memory-budget SIZE the most memory a loaded file (its parse, images and mesh) and a
+                      backend (its buffers, textures and targets) may each hold, e.g. 512M or
+                      2G (default: 1/32 of physical memory, at least 256M); past it the input
+                      is refused, naming what it would cost
   --quiet             no summary on stdout
   --list-backends     list the backends and what works here, then exit
   --help              this text
@@ -160,6 +168,7 @@ bool parse_sweep(const std::string& v, std::string& key, std::vector<std::uint32
         if (key == "threads" && n > max_threads) return false;
         if (key == "instances" && n > max_instances) return false;
         values.push_back(n);
+        if (values.size() > max_sweep_points) return false;
         at = comma + 1;
     }
     return !values.empty();
@@ -169,7 +178,17 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
     options o;
     using setter = std::function<bool(const std::string&)>;
     const std::map<std::string, std::pair<setter, std::string>> valued = {
-        {"--backend", {[&](const std::string& v) { o.backend = v; return !v.empty(); }, "a backend name"}},
+        {"--backend", {[&](const std::string& v) {
+                           o.backend = v;
+                           return !v.empty() && std::count(v.begin(), v.end(), ',') < max_backends;
+                       },
+                       "a backend name, or a list of at most " + std::to_string(max_backends)}},
+        {"--memory-budget", {[&](const std::string& v) {
+                                 auto bytes = parse_bytes(v);
+                                 if (bytes) o.memory_budget = *bytes;
+                                 return bytes.ok() && *bytes >= (16ull << 20);
+                             },
+                             "a size of at least 16M, e.g. 512M or 2G"}},
         {"--context", {[&](const std::string& v) { o.context = v; return !v.empty(); }, "a context name"}},
         {"--device", {[&](const std::string& v) { o.device = v; return !v.empty(); }, "a device index or name"}},
         {"--instances", {[&](const std::string& v) { o.instances_given = true; return parse_u32(v, o.instances, 1) && o.instances <= max_instances; },

@@ -53,6 +53,7 @@ struct options {
     std::string split = "sort-last";  // --split: how the devices share the frame
     bool split_given = false;
     std::string distributed;          // --distributed sort-last|sort-first: over MPI (distributed.hpp)
+    std::uint64_t memory_budget = 0;  // --memory-budget: bytes a load or a backend may hold (0: 1/32 of memory, budget.hpp)
     double timeout_s = 60.0;          // --timeout: the deadline of every exchange between ranks
     int fault_rank = -1;              // --fault RANK:create|die@F|hang@F: a failure injected on RANK
     std::string fault_kind;

@@ -6,6 +6,10 @@
 #include <set>
 
 #include "pace/capture/capture.hpp"
+
+#include "pace/base/budget.hpp"
+#include "pace/device/memory_ledger.hpp"
+#include "pace/device/render_target.hpp"
 #include "pace/stream/command_io.hpp"
 #include "pace/config/json_lines.hpp"
 #include "pace/base/file_io.hpp"
@@ -394,10 +398,44 @@ status save(const frame_capture& c, const std::filesystem::path& dir) {
     return save_stream(c.stream, dir / "frame.pace");
 }
 
+// What replaying the capture makes on a backend (its default target, every buffer, texture and
+// target), charged against the memory budget before any of it is made: a manifest's sizes are
+// only numbers until a backend allocates them.
+static status charge_replay(const frame_capture& c, const std::string& name) {
+    memory_account budget(name + " (replayed)");
+    const extent2d frame{c.width, c.height};
+    if (status s = budget.charge(target_bytes({.width = c.width, .height = c.height}, frame).total(),
+                                 "its frame (" + std::to_string(c.width) + "x" + std::to_string(c.height) + ")");
+        !s)
+        return s;
+    for (std::size_t i = 0; i < c.resources.size(); ++i) {
+        const std::string what = "resource " + std::to_string(i) + " (" + std::string(kind_name(c.resources[i].desc)) + ")";
+        const std::uint64_t bytes = std::visit(
+            [&](const auto& d) -> std::uint64_t {
+                using D = std::remove_cvref_t<decltype(d)>;
+                if constexpr (std::is_same_v<D, buffer_record>) return d.bytes.size();
+                else if constexpr (std::is_same_v<D, texture_record>) return texture_bytes(d.width, d.height, d.format, d.generate_mipmaps);
+                else if constexpr (std::is_same_v<D, render_target_desc>) return target_bytes(d, target_extent(d, frame)).total();
+                else return 0;
+            },
+            c.resources[i].desc);
+        if (status s = budget.charge(bytes, what); !s) return s;
+    }
+    return {};
+}
+
 result<frame_capture> load(const std::filesystem::path& dir) {
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec))
         return make_error(log_code::file_not_found, dir.string() + ": not a capture folder (no such folder)");
+    // Loading holds the files and a copy of the data in its records, and the manifest's DOM
+    // (about 20 bytes of nlohmann values a byte of compact JSON at worst): charged first.
+    memory_account budget(dir.string() + " (loaded)");
+    std::uint64_t bytes = 0;
+    for (auto [file, factor] : {std::pair{"capture.json", 20}, {"data.bin", 2}, {"frame.pace", 2}})
+        if (std::error_code size_ec; std::filesystem::is_regular_file(dir / file, size_ec))
+            bytes = saturating_add(bytes, saturating_mul(std::filesystem::file_size(dir / file, size_ec), std::uint64_t(factor)));
+    if (status s = budget.charge(bytes, "its files read"); !s) return s.err();
     auto manifest = read_file(dir / "capture.json", max_manifest_bytes, "capture manifest");
     if (!manifest) return manifest.err();
     auto data = read_file(dir / "data.bin", max_data_bytes, "capture data");
@@ -458,6 +496,10 @@ result<frame_capture> parse(std::string_view manifest, std::span<const std::byte
     auto frame = load_stream_bytes(stream, std::string(name) + "/frame.pace");
     if (!frame) return frame.err();
     c.stream = std::move(*frame);
+    if (const std::uint32_t passes = c.stream.counts().of(command_type::begin_pass); passes > max_passes)
+        return make_error(log_code::input_too_large, std::string(name) + "/frame.pace: " + std::to_string(passes) +
+                                                         " passes in the frame; the most is " + std::to_string(max_passes));
+    if (status s = charge_replay(c, std::string(name)); !s) return s.err();
     return c;
 }
 

@@ -1,5 +1,9 @@
 #include "pace/config/renderer_config.hpp"
 
+#include "pace/base/budget.hpp"
+#include "pace/device/memory_ledger.hpp"
+#include "pace/device/render_target.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -73,8 +77,9 @@ result<target_config> read_target(reader& rd, const json& t, int line, std::size
                 return rd.fail(at, where + ": '" + key + "' must be a whole number from 1 to 16384, got " + v.dump());
             (key == "width" ? out.width : out.height) = v.get<std::uint32_t>();
         } else if (key == "scale") {
-            if (!v.is_number() || !(v.get<double>() > 0.0 && v.get<double>() <= 4.0))
-                return rd.fail(at, where + ": 'scale' must be a number above 0 and at most 4, got " + v.dump());
+            // At least 1/64: a smaller scale (5e-324 reads as a float of 0) leaves a target of no pixels.
+            if (!v.is_number() || !(v.get<double>() >= 1.0 / 64 && v.get<double>() <= 4.0))
+                return rd.fail(at, where + ": 'scale' must be a number from 1/64 (0.015625) to 4, got " + v.dump());
             out.scale = v.get<float>();
         } else if (key == "format") {
             auto f = v.is_string() ? format_of(v.get<std::string>()) : result<texture_format>(make_error(log_code::invalid_argument, ""));
@@ -315,6 +320,15 @@ result<renderer_config> parse_renderer_config(std::string_view text, std::string
         }
     }
     if (!has_passes) return rd.fail(1, "the configuration has no 'passes'");
+    // Targets of a fixed size cost what they declare whether a pass uses them or not: their
+    // colour and depth, charged before any backend is asked for them.
+    memory_account budget{""};  // its errors name the file and line through rd.fail
+    for (const target_config& t : out.targets)
+        if (t.width > 0)
+            if (status st = budget.charge(target_bytes({.width = t.width, .height = t.height, .color_format = t.format}, {t.width, t.height}).total(),
+                                          "target '" + t.name + "' (" + std::to_string(t.width) + "x" + std::to_string(t.height) + ", colour and depth)");
+                !st)
+                return rd.fail(t.line, st.err().message);
     for (const pass_config& p : out.passes) {
         if (!p.target.empty() && !out.find_target(p.target))
             return rd.fail(p.line, "pass '" + p.name + "' draws into target '" + p.target + "', which is not among 'targets'");

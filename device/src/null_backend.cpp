@@ -7,6 +7,7 @@
 #include <string>
 
 #include "pace/device/handle_error.hpp"
+#include "pace/device/memory_ledger.hpp"
 
 namespace pace {
 
@@ -34,6 +35,7 @@ struct buffer_record {
     // Mapped buffers only: the memory map_buffer hands out. Not zeroed (as a device's is not), so
     // its pages are only touched where the application writes.
     host_memory bytes;
+    std::uint64_t charged = 0;  // what the ledger holds for it
 };
 struct render_target_record {
     std::uint32_t width, height;
@@ -43,7 +45,7 @@ struct render_target_record {
 
 class null_backend final : public backend {
 public:
-    explicit null_backend(const backend_options& o) : options_(o), size_{o.width, o.height} {}
+    explicit null_backend(const backend_options& o) : options_(o), size_{o.width, o.height}, ledger_("null", o) {}
 
     std::string_view name() const override { return "null"; }
     device_info device() const override { return {"null device", "no rasterizer"}; }
@@ -51,48 +53,69 @@ public:
 
     // Every call of the backend API (backend_api.inc), declared from the list; defined below.
     PACE_BACKEND_OVERRIDES
-    // Nothing compiles here: the null backend draws nothing, so it takes the program at its word.
-
-
-
-
-    // Only a mapped buffer holds bytes here: nothing on the null device writes the others.
-
-
 private:
     template <class Pool, class H>
     status erase(Pool& pool, H h, const char* what) {
         if (!pool.erase(h)) return not_live(pool.state(h), "destroy", what, h);
         return {};
     }
-
+    // A texture of a target, charged as a device would hold it (the null device charges what the
+    // others would, so a description over the budget is refused on every backend alike).
+    result<texture_handle> target_part(const render_target_desc& d, extent2d e, std::uint64_t bytes, texture_format f, const char* part);
+    void free_texture(texture_handle h) {
+        if (const std::uint64_t* bytes = textures_.get(h)) ledger_.free(*bytes);
+        textures_.erase(h);
+    }
 
     backend_options options_;
     extent2d size_;
     handle_pool<buffer_record, buffer_tag> buffers_;
-    handle_pool<std::uint32_t, texture_tag> textures_;
+    handle_pool<std::uint64_t, texture_tag> textures_;  // the bytes charged for each
     handle_pool<vertex_format, pipeline_tag> pipelines_;
     handle_pool<int, parameter_block_tag> parameters_;
     handle_pool<render_target_record, render_target_tag> targets_;
     backend_counters counters_;
+    memory_ledger ledger_;
     status run(const command_stream& stream);
 };
 
 result<buffer_handle> null_backend::create_buffer(const buffer_desc& d) {
     auto size = checked_size(d);
     if (!size) return size.err();
-    buffer_record r{*size, d.usage, d.name, {}};
+    if (status s = ledger_.allocate(*size, "buffer '" + d.name + "' (" + format_bytes(*size) + ")"); !s) return s.err();
+    buffer_record r{*size, d.usage, d.name, {}, *size};
     if (d.usage == buffer_usage::mapped) {
         r.bytes = allocate_host(std::size_t(*size));
-        if (!r.bytes) return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': no memory for " + std::to_string(*size) + " bytes");
+        if (!r.bytes) {
+            ledger_.free(*size);
+            return make_error(log_code::device_creation_failed, "buffer '" + d.name + "': no memory for " + std::to_string(*size) + " bytes");
+        }
         std::copy(d.initial_data.begin(), d.initial_data.end(), r.bytes.get());
     }
     return buffers_.insert(std::move(r));
 }
 
-result<texture_handle> null_backend::create_texture(const texture_desc& d) { return textures_.insert(d.width); }
+result<texture_handle> null_backend::create_texture(const texture_desc& d) {
+    const std::uint64_t bytes = texture_bytes(d.width, d.height, d.format, d.generate_mipmaps);
+    if (status s = ledger_.allocate(bytes, "texture '" + d.name + "' (" + std::to_string(d.width) + "x" + std::to_string(d.height) +
+                                               " " + std::string(to_string(d.format)) + ")");
+        !s)
+        return s.err();
+    return textures_.insert(bytes);
+}
+
+result<texture_handle> null_backend::target_part(const render_target_desc& d, extent2d e, std::uint64_t bytes, texture_format f,
+                                                 const char* part) {
+    if (status s = ledger_.allocate(bytes, "render target '" + d.name + "' " + part + " (" + std::to_string(e.width) + "x" +
+                                               std::to_string(e.height) + " " + std::string(to_string(f)) + ", " +
+                                               std::to_string(d.samples) + " samples)");
+        !s)
+        return s.err();
+    return textures_.insert(bytes);
+}
 result<pipeline_handle> null_backend::create_pipeline(const pipeline_desc& d) {
     if (d.program.empty()) return make_error(log_code::invalid_argument, "pipeline '" + d.name + "': no program");
+    if (status s = check_vertex_format(d.format, d.name); !s) return s.err();
     return pipelines_.insert(d.format);
 }
 
@@ -121,8 +144,21 @@ status null_backend::create_program(const program_desc& d) {
 result<render_target_handle> null_backend::create_render_target(const render_target_desc& d) {
     if (status s = check_attachments(d); !s) return s.err();
     const extent2d e = target_extent(d, size_);
-    const texture_handle color = d.has_color ? textures_.insert(e.width) : texture_handle{};
-    const texture_handle depth = d.has_depth ? textures_.insert(e.width) : texture_handle{};
+    const render_target_bytes bytes = target_bytes(d, e);
+    texture_handle color, depth;
+    if (d.has_color) {
+        auto c = target_part(d, e, bytes.color, d.color_format, "colour");
+        if (!c) return c.err();
+        color = *c;
+    }
+    if (d.has_depth) {
+        auto z = target_part(d, e, bytes.depth, d.depth_format, "depth");
+        if (!z) {
+            if (color.valid()) free_texture(color);
+            return z.err();
+        }
+        depth = *z;
+    }
     return targets_.insert({e.width, e.height, d.scale, color, depth});
 }
 
@@ -151,14 +187,20 @@ result<texture_handle> null_backend::target_depth_texture(render_target_handle h
     return t->depth;
 }
 
-status null_backend::destroy(buffer_handle h) { return erase(buffers_, h, "buffer"); }
-status null_backend::destroy(texture_handle h) { return erase(textures_, h, "texture"); }
+status null_backend::destroy(buffer_handle h) {
+    if (const buffer_record* b = buffers_.get(h)) ledger_.free(b->charged);
+    return erase(buffers_, h, "buffer");
+}
+status null_backend::destroy(texture_handle h) {
+    if (const std::uint64_t* bytes = textures_.get(h)) ledger_.free(*bytes);
+    return erase(textures_, h, "texture");
+}
 status null_backend::destroy(pipeline_handle h) { return erase(pipelines_, h, "pipeline"); }
 status null_backend::destroy(parameter_block_handle h) { return erase(parameters_, h, "parameter block"); }
 status null_backend::destroy(render_target_handle h) {
     if (const render_target_record* t = targets_.get(h)) {
-        if (t->color.valid()) textures_.erase(t->color);
-        if (t->depth.valid()) textures_.erase(t->depth);
+        if (t->color.valid()) free_texture(t->color);
+        if (t->depth.valid()) free_texture(t->depth);
     }
     return erase(targets_, h, "render target");
 }

@@ -502,6 +502,8 @@ struct validating_backend::checker {
             return fail(log_code::validate_vertex_stream, "bind_vertex_buffer: stream " + std::to_string(c.stream) +
                                                               "; streams are 0 to " + std::to_string(vertex_format::max_streams - 1));
         const buffer_info* b = buffer(c.buffer, "bind_vertex_buffer");
+        if (b && b->kind == buffer_kind::index)
+            return fail(log_code::validate_buffer_kind, "bind_vertex_buffer: buffer '" + b->name + "' is an index buffer");
         return b && offset_in(*b, c.offset, "bind_vertex_buffer");
     }
     bool check(const bind_index_buffer_cmd& c) {
@@ -510,6 +512,9 @@ struct validating_backend::checker {
             return fail(log_code::validate_index_format, "bind_index_buffer: format " + std::to_string(c.format) +
                                                              " is neither u16 (0) nor u32 (1)");
         const buffer_info* b = buffer(c.buffer, "bind_index_buffer");
+        if (b && b->kind != buffer_kind::index && b->kind != buffer_kind::storage)  // storage: indices a compute pass wrote
+            return fail(log_code::validate_buffer_kind, "bind_index_buffer: buffer '" + b->name + "' is a " +
+                                                            std::string(to_string(b->kind)) + " buffer, not an index buffer");
         if (!b || !offset_in(*b, c.offset, "bind_index_buffer")) return false;
         const std::uint64_t size = size_of(index_type(c.format));
         if (c.offset % size != 0)

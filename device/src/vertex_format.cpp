@@ -61,4 +61,17 @@ std::string_view to_string(vertex_semantic semantic) {
     return "unknown";
 }
 
+status check_vertex_format(const vertex_format& format, std::string_view pipeline) {
+    for (const vertex_attribute& a : format.attributes) {
+        const std::string what = "pipeline '" + std::string(pipeline) + "': attribute " + std::string(to_string(a.semantic));
+        if (a.stream >= vertex_format::max_streams || format.strides[a.stream] == 0)
+            return make_error(log_code::invalid_argument, what + " has no stream stride");
+        if (std::uint64_t(a.offset) + size_of(a.type) > format.strides[a.stream])
+            return make_error(log_code::invalid_argument, what + " at byte " + std::to_string(a.offset) + " (" +
+                                                              std::to_string(size_of(a.type)) + " bytes) runs past its stream's stride of " +
+                                                              std::to_string(format.strides[a.stream]));
+    }
+    return {};
+}
+
 }  // namespace pace

@@ -7,6 +7,7 @@
 #pragma once
 
 // base: What every room speaks: results and the log, handles, math, images, the profiler, TBB helpers.
+#include "pace/base/budget.hpp"
 #include "pace/base/file_io.hpp"
 #include "pace/base/first_fit.hpp"
 #include "pace/base/handle.hpp"
@@ -35,6 +36,7 @@
 #include "pace/device/handle_error.hpp"
 #include "pace/device/instance_layout.h"
 #include "pace/device/instance_record.hpp"
+#include "pace/device/memory_ledger.hpp"
 #include "pace/device/null_backend.hpp"
 #include "pace/device/parameter_block.hpp"
 #include "pace/device/pass_constants.hpp"

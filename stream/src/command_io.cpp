@@ -199,10 +199,28 @@ result<command_stream> parse_text(std::string_view text) {
 status save_stream(const command_stream& stream, const std::filesystem::path& path) {
     std::ofstream f(path, std::ios::binary);
     if (!f) return make_error(log_code::io_error, "cannot write " + path.string());
-    const std::uint64_t sizes[2] = {stream.command_bytes(), stream.data_bytes()};
+    // The commands written field by field into zeroed records: the arena's copy of a command holds
+    // its struct's padding as the stack left it, and a file carries no such bytes.
+    std::vector<std::byte> commands;
+    commands.reserve(stream.command_bytes());
+    dispatch(stream, [&](const auto& c) {
+        using C = std::remove_cvref_t<decltype(c)>;
+        constexpr std::uint32_t size = static_cast<std::uint32_t>(
+            (sizeof(command_stream::header) + sizeof(C) + command_stream::alignment - 1) / command_stream::alignment *
+            command_stream::alignment);
+        const std::size_t at = commands.size();
+        commands.resize(at + size);
+        const command_stream::header h{C::type, 0, size};
+        std::memcpy(commands.data() + at, &h, sizeof h);
+        std::byte* payload = commands.data() + at + sizeof h;
+        visit_fields(c, [&](const char*, const auto& v) {
+            std::memcpy(payload + (reinterpret_cast<const std::byte*>(&v) - reinterpret_cast<const std::byte*>(&c)), &v, sizeof v);
+        });
+    });
+    const std::uint64_t sizes[2] = {commands.size(), stream.data_bytes()};
     f.write(file_magic, sizeof file_magic);
     f.write(reinterpret_cast<const char*>(sizes), sizeof sizes);
-    f.write(reinterpret_cast<const char*>(stream.command_arena().data()), std::streamsize(sizes[0]));
+    f.write(reinterpret_cast<const char*>(commands.data()), std::streamsize(sizes[0]));
     f.write(reinterpret_cast<const char*>(stream.data_arena().data()), std::streamsize(sizes[1]));
     if (!f) return make_error(log_code::io_error, "write failed: " + path.string());
     return {};

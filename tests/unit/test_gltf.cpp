@@ -152,12 +152,12 @@ TEST(gltf_import, keys_out_of_order_are_named) {
 TEST(gltf_import, json_nested_too_deep_is_refused_before_parsing) {
     std::string deep;
     for (int i = 0; i < 10000; ++i) deep += "[";
-    expect_error(import_text(deep), "JSON nested 10000 deep (at most 64)");
+    expect_error(import_text(deep), "JSON nested more than 64 deep");
 }
 
 TEST(gltf_import, not_gltf_and_a_short_glb_are_errors) {
     expect_error(import_text("not a glTF file"), "column.gltf: ");
-    expect_error(import_text(std::string("glTF\x02\0\0\0", 8)), "a GLB whose JSON chunk is cut short");
+    expect_error(import_text(std::string("glTF\x02\0\0\0", 8)), "a GLB of 8 bytes, shorter than its headers");
 }
 
 TEST(gltf_import, external_files_are_read_beside_the_file_only) {
@@ -207,6 +207,143 @@ TEST(gltf_import, a_textured_material_carries_its_decoded_image) {
     expect_error(import_text(j.dump(), dir / "column.gltf"), "");
     std::filesystem::remove_all(dir);
 }
+
+// Budgets and what the specification says a loader MUST do, on small files built here: a GLB of
+// `j` with `bin` as its BIN chunk (the buffer without a uri).
+namespace budgets {
+
+std::vector<std::byte> glb(nlohmann::json j, std::vector<float> bin, std::uint32_t version = 2, std::int64_t bin_extra = 0) {
+    j["buffers"] = nlohmann::json::array({{{"byteLength", bin.size() * 4}}});
+    std::string text = j.dump();
+    while (text.size() % 4) text += ' ';
+    std::vector<std::byte> out;
+    auto put = [&](std::uint32_t v) {
+        const auto* p = reinterpret_cast<const std::byte*>(&v);
+        out.insert(out.end(), p, p + 4);
+    };
+    const std::uint32_t bin_bytes = std::uint32_t(bin.size() * 4);
+    put(0x46546c67u), put(version), put(std::uint32_t(12 + 8 + text.size() + 8 + bin_bytes));
+    put(std::uint32_t(text.size())), put(0x4e4f534au);
+    for (char c : text) out.push_back(std::byte(c));
+    put(std::uint32_t(bin_bytes + bin_extra)), put(0x004e4942u);
+    const auto* b = reinterpret_cast<const std::byte*>(bin.data());
+    out.insert(out.end(), b, b + bin_bytes);
+    return out;
+}
+
+// One triangle placed by each of `nodes` nodes, one material.
+nlohmann::json triangles(int nodes) {
+    nlohmann::json j = {{"asset", {{"version", "2.0"}}},
+                        {"bufferViews", nlohmann::json::array({{{"buffer", 0}, {"byteLength", 36}}})},
+                        {"accessors", nlohmann::json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}}})},
+                        {"materials", nlohmann::json::array({{{"name", "paint"}}})},
+                        {"meshes", nlohmann::json::array({{{"primitives", nlohmann::json::array({{{"attributes", {{"POSITION", 0}}}, {"material", 0}}})}}})},
+                        {"nodes", nlohmann::json::array()},
+                        {"scenes", nlohmann::json::array({{{"nodes", nlohmann::json::array()}}})}};
+    for (int i = 0; i < nodes; ++i) {
+        j["nodes"].push_back({{"mesh", 0}, {"translation", {2.0 * i, 0.0, 0.0}}});
+        j["scenes"][0]["nodes"].push_back(i);
+    }
+    return j;
+}
+const std::vector<float> triangle_bin = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+
+result<animated_model> import(const std::vector<std::byte>& bytes, const gltf_limits& limits = {}) {
+    return import_gltf_bytes(bytes, "column.gltf", {}, limits);
+}
+
+TEST(gltf_budgets, nodes_sharing_a_mesh_of_one_material_are_one_submesh) {
+    auto r = import(glb(triangles(500), triangle_bin));
+    ASSERT_TRUE(r.ok()) << r.err().message;
+    EXPECT_EQ(r->mesh.positions.size(), 1500u);
+    ASSERT_EQ(r->mesh.submeshes.size(), 1u);
+    EXPECT_EQ(r->mesh.submeshes[0].index_count, 1500u);
+}
+
+TEST(gltf_budgets, what_the_nodes_place_is_counted_before_anything_is_read) {
+    gltf_limits limits;
+    limits.max_vertices = 299;
+    expect_error(import(glb(triangles(100), triangle_bin), limits), "the scene's nodes place 300 vertices (at most 299)");
+}
+
+TEST(gltf_budgets, a_file_past_its_memory_budget_is_refused_naming_the_budget) {
+    gltf_limits limits;
+    limits.memory_budget = 64 << 10;
+    const auto r = import(glb(triangles(2000), triangle_bin), limits);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.err().code, log_code::over_budget) << r.err().message;
+    EXPECT_NE(r.err().message.find("past the memory budget of 64 KiB"), std::string::npos) << r.err().message;
+}
+
+TEST(gltf_budgets, a_required_extension_pace_does_not_read_is_refused_by_name_and_a_used_one_is_not) {
+    nlohmann::json j = triangles(1);
+    j["extensionsUsed"] = {"KHR_materials_emissive_strength"};
+    EXPECT_TRUE(import(glb(j, triangle_bin)).ok());
+    j["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    expect_error(import(glb(j, triangle_bin)), "requires the extension KHR_draco_mesh_compression, which Pace does not read");
+}
+
+TEST(gltf_budgets, negative_counts_offsets_and_indices_are_refused_and_extras_are_the_applications) {
+    for (auto [where, key] : {std::pair{"bufferViews", "byteStride"}, {"bufferViews", "byteOffset"}, {"accessors", "byteOffset"}}) {
+        nlohmann::json j = triangles(1);
+        j[where][0][key] = -4;
+        expect_error(import(glb(j, triangle_bin)), std::string(1, '"').append(key).append("\": -4 is negative"));
+    }
+    nlohmann::json j = triangles(1);
+    j["scenes"][0]["nodes"] = {-1};
+    expect_error(import(glb(j, triangle_bin)), "\"nodes\": -1 is negative");
+    j = triangles(1);
+    j["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = -2;
+    expect_error(import(glb(j, triangle_bin)), "\"POSITION\": -2 is negative");
+    j = triangles(1);
+    j["extras"] = {{"byteOffset", -1}, {"count", -3}, {"nodes", {-1, -2}}};
+    j["nodes"][0]["translation"] = {-1.0, 0.0, -2.0};
+    EXPECT_TRUE(import(glb(j, triangle_bin)).ok());
+}
+
+TEST(gltf_budgets, a_glb_must_be_version_2_and_its_chunks_inside_the_file) {
+    EXPECT_TRUE(import(glb(triangles(1), triangle_bin)).ok());
+    expect_error(import(glb(triangles(1), triangle_bin, 1)), "GLB version 1 (Pace reads glTF 2.0, GLB version 2)");
+    expect_error(import(glb(triangles(1), triangle_bin, 2, 8)), "the GLB's BIN chunk says 44 bytes; 36 follow its header");
+    std::vector<std::byte> cut = glb(triangles(1), triangle_bin);
+    cut.resize(cut.size() - 10);
+    expect_error(import(cut), "the GLB header says");
+    // A length shorter than the headers: found by fuzzing, it wrapped `length - 20`.
+    std::vector<std::byte> short_length = glb(triangles(1), triangle_bin);
+    short_length[8] = std::byte{1}, short_length[9] = short_length[10] = short_length[11] = std::byte{0};
+    expect_error(import(short_length), "the GLB header says 1 bytes");
+}
+
+TEST(gltf_budgets, degenerate_triangles_are_left_out_and_a_mesh_of_only_them_has_none) {
+    nlohmann::json j = triangles(1);
+    j["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 12}});
+    j["accessors"].push_back({{"bufferView", 1}, {"componentType", 5125}, {"count", 6}, {"type", "SCALAR"}});
+    j["meshes"][0]["primitives"][0]["indices"] = 1;
+    std::vector<float> bin = triangle_bin;
+    const std::uint32_t idx[6] = {0, 1, 2, 1, 1, 2};  // a triangle, then one with a corner twice
+    for (std::uint32_t i : idx) {
+        float f;
+        std::memcpy(&f, &i, 4);
+        bin.push_back(f);
+    }
+    j["bufferViews"][1]["byteLength"] = 24;
+    auto r = import(glb(j, bin));
+    ASSERT_TRUE(r.ok()) << r.err().message;
+    EXPECT_EQ(r->mesh.indices, (std::vector<std::uint32_t>{0, 1, 2}));
+}
+
+TEST(gltf_budgets, a_mesh_of_no_extent_is_refused) {
+    expect_error(import(glb(triangles(1), std::vector<float>(9, 0.5f))), "no extent: every vertex is at (0.500000, 0.500000, 0.500000)");
+}
+
+TEST(gltf_budgets, an_attribute_of_another_count_is_refused_before_it_is_read) {
+    nlohmann::json j = column_json();
+    for (auto& [name, accessor] : j["meshes"][0]["primitives"][0]["attributes"].items())
+        if (name == "JOINTS_0") j["accessors"][accessor.get<int>()]["count"] = 2;
+    expect_error(import_text(j.dump()), "2 joint sets for");
+}
+
+}  // namespace budgets
 
 }  // namespace
 }  // namespace pace

@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 
 #include "pace/assets/obj_import.hpp"
+#include "pace/base/budget.hpp"
 #include "test_helpers.hpp"
 
 namespace pace {
@@ -114,6 +117,112 @@ TEST(obj_import, binary_garbage_is_refused_without_crashing) {
     for (int i = 0; i < 4096; ++i) junk.push_back(static_cast<char>((i * 7919) & 0xff));
     auto r = import_obj_text(junk, "", "junk.obj");
     EXPECT_FALSE(r.ok());
+}
+
+TEST(obj_import, a_byte_order_mark_is_not_part_of_the_first_line) {
+    auto mesh = import_obj_text("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "", "bom.obj");
+    ASSERT_TRUE(mesh.ok()) << mesh.err().message;
+    EXPECT_EQ(mesh->positions.size(), 3u);
+    EXPECT_EQ(mesh->positions[0], glm::vec3(0.0f));
+}
+
+// "v X Y 0\n", built by appending (GCC 12 warns falsely on "v " + std::to_string(...)).
+std::string vertex_line(double x, double y) {
+    std::string line = "v ";
+    line += std::to_string(x);
+    line += ' ';
+    line += std::to_string(y);
+    line += " 0\n";
+    return line;
+}
+std::string corner(int i) {
+    std::string c(1, ' ');
+    c += std::to_string(i);
+    return c;
+}
+
+// The area a mesh's triangles cover in the z = 0 plane.
+float covered_area(const mesh_data& m) {
+    float area = 0.0f;
+    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+        area += std::fabs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)) / 2.0f;
+    }
+    return area;
+}
+
+TEST(obj_import, convex_polygons_are_fans_and_concave_ones_are_clipped_into_ears_that_cover_them) {
+    // A regular hexagon of radius 1: area 3 sqrt(3) / 2, four triangles.
+    std::string hex;
+    for (int i = 0; i < 6; ++i)
+        hex += vertex_line(std::cos(i * 1.0471975511965976), std::sin(i * 1.0471975511965976));
+    auto h = import_obj_text(hex + "f 1 2 3 4 5 6\n", "", "hexagon.obj");
+    ASSERT_TRUE(h.ok()) << h.err().message;
+    EXPECT_EQ(h->indices.size(), 12u);
+    EXPECT_NEAR(covered_area(*h), 2.598076f, 1e-4f);
+    // An arrow head, concave at its notch (1, 1): area 2, three triangles; a fan from its first
+    // corner would cover 4.
+    auto a = import_obj_text("v 0 0 0\nv 2 1 0\nv 0 2 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4 5\n", "", "arrow.obj");
+    ASSERT_TRUE(a.ok()) << a.err().message;
+    EXPECT_EQ(a->indices.size(), 9u);
+    // The outline's own area (shoelace): corners (0,0) (2,1) (0,2) (1,1) (-1,1).
+    EXPECT_NEAR(covered_area(*a), 2.0f, 1e-5f);
+}
+
+TEST(obj_import, a_face_of_more_than_255_corners_is_refused_with_its_line) {
+    std::string obj, face = "f";
+    for (int i = 0; i < 300; ++i) {
+        obj += vertex_line(std::cos(i * 0.0209), std::sin(i * 0.0209));
+        face += corner(i + 1);
+    }
+    auto r = import_obj_text(obj + face + "\n", "", "many.obj");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.err().message.find("many.obj:301: a face of 300 corners (at most 255)"), std::string::npos) << r.err().message;
+}
+
+TEST(obj_import, concave_stars_are_triangulated_into_triangles_that_cover_them) {
+    for (int n : {8, 64, 200, 254}) {
+        std::string obj, face = "f";
+        float area = 0.0f;  // the outline's own (shoelace)
+        for (int i = 0; i < n; ++i) {
+            const double a = 6.283185307179586 * i / n, r = i % 2 ? 0.5 : 1.0;
+            const double b = 6.283185307179586 * (i + 1) / n, q = (i + 1) % 2 ? 0.5 : 1.0;
+            area += float(r * std::cos(a) * q * std::sin(b) - q * std::cos(b) * r * std::sin(a)) / 2.0f;
+            obj += vertex_line(r * std::cos(a), r * std::sin(a));
+            face += corner(i + 1);
+        }
+        auto star = import_obj_text(obj + face + "\n", "", "star.obj");
+        ASSERT_TRUE(star.ok()) << star.err().message;
+        EXPECT_EQ(star->indices.size(), 3u * std::size_t(n - 2)) << n;
+        EXPECT_NEAR(covered_area(*star), area, 1e-3f) << n;
+    }
+}
+
+TEST(obj_import, an_mtl_of_more_than_1024_materials_is_refused_before_it_is_parsed) {
+    std::string mtl;
+    for (int i = 0; i < 1025; ++i) mtl += "newmtl m\n";
+    auto r = import_obj_text("mtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", mtl, "flood.obj");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.err().message.find(":1025: more than 1024 materials"), std::string::npos) << r.err().message;
+}
+
+TEST(obj_import, a_mesh_of_no_extent_is_refused) {
+    auto r = import_obj_text("v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n", "", "point.obj");
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.err().message.find("point.obj: the mesh has no extent"), std::string::npos) << r.err().message;
+}
+
+TEST(obj_import, what_the_parse_will_hold_is_charged_to_the_budget_before_it_is_parsed) {
+    std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (int i = 0; i < 10000; ++i) obj += "f 1 2 3\n";
+    ASSERT_TRUE(import_obj_text(obj, "", "faces.obj").ok());
+    set_memory_budget(1u << 20);  // 30,000 corners at about 140 bytes each do not fit in 1 MiB
+    auto r = import_obj_text(obj, "", "faces.obj");
+    set_memory_budget(0);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.err().code, log_code::over_budget);
+    EXPECT_NE(r.err().message.find("faces.obj: its 30000 face corners and 3 vertices parsed would take"), std::string::npos)
+        << r.err().message;
 }
 
 }  // namespace

@@ -53,6 +53,7 @@ struct animation_palette {
     std::vector<glm::mat4> at(std::uint32_t clip, float time) const;
 };
 
+inline constexpr std::uint64_t max_bake_samples = 1ull << 26;  ///< channel evaluations a bake may make (channels x rows)
 inline constexpr std::uint32_t max_palette_side = 16384;  ///< texels: the texture size both backends allow
 
 /// Every clip of the model (at least one; with none, its rest pose as one clip "rest").

@@ -9,7 +9,10 @@
 /// are left out, with a warning); a file without one gives its meshes placed by their nodes.
 /// Every malformed input is an error naming the file and the element (accessor, primitive, skin,
 /// node, animation channel); external files must lie in the file's own folder; the JSON's
-/// nesting, the vertex, joint and key counts and the images are bounded.
+/// nesting, the vertex, joint and key counts and the images are bounded, and what the file will
+/// cost in memory (its JSON's parse, its images decoded, once each however many times they are
+/// named, and its mesh arrays) is charged to a budget before it is paid. A file that requires an
+/// extension Pace does not read is refused, naming it, as the glTF specification asks.
 #pragma once
 
 #include <cstddef>
@@ -32,6 +35,10 @@ struct gltf_limits {
     std::uint32_t max_nodes = 1u << 16;  ///< nodes of the scene
     std::uint64_t max_keys = 1u << 22;    ///< animation keys in all
     std::uint32_t max_json_depth = 64;  ///< the JSON's nesting
+    std::uint32_t max_submeshes = 1024;  ///< primitives of distinct materials, after runs of one material are merged
+    /// Bytes the import may hold at once: the file, the JSON's parse, decoded images and the mesh's
+    /// arrays (0: the process's budget, budget.hpp). Past it the file is refused before it is read further.
+    std::uint64_t memory_budget = 0;
 };
 
 /// Reads a glTF 2.0 file (.gltf or .glb) with its buffers and textures beside it; errors name the

@@ -42,6 +42,16 @@ struct image_read_options {
     std::uint64_t max_pixels = 1ull << 26;  ///< 64 Mpixels: 256 MiB of RGBA8
 };
 
+/// An image's size as its header declares it.
+struct image_size {
+    std::uint32_t width = 0;  ///< pixels
+    std::uint32_t height = 0;  ///< pixels
+};
+
+/// The size an encoded image declares, checked against `options` without decoding it; errors as
+/// decode_image's.
+result<image_size> image_header(std::span<const std::byte> bytes, std::string_view name, const image_read_options& options = {});
+
 /// Fails on a full disk or a closed file as well as on an unopenable path.
 status write_png(const image_rgba8& image, const std::filesystem::path& path);
 /// A file of at most max_image_file_bytes (file_io.hpp), decoded within `options`.

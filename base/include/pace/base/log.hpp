@@ -26,6 +26,7 @@ enum class log_level : std::uint8_t { debug, info, warning, error };
     X(parse_error)                                                                            \
     X(io_error)                                                                               \
     X(input_too_large)                                                                        \
+    X(over_budget)                                                                            \
     X(invalid_path)                                                                           \
     X(nesting_too_deep)                                                                       \
     X(number_out_of_range)                                                                    \

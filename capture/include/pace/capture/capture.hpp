@@ -132,6 +132,7 @@ struct frame_capture {
 inline constexpr std::uint64_t max_manifest_bytes = 64ull << 20;
 inline constexpr std::uint64_t max_data_bytes = 2ull << 30;  ///< The largest data.bin read.
 inline constexpr std::size_t max_resources = 1u << 20;  ///< The most resources a capture holds.
+inline constexpr std::uint32_t max_passes = 4096;  ///< The most passes a captured frame holds.
 inline constexpr int max_manifest_depth = 16;  ///< The deepest nesting of capture.json read.
 
 /// Writes DIR/capture.json, DIR/data.bin and DIR/frame.pace (DIR is made if missing).

@@ -43,6 +43,12 @@ struct backend_options {
     bool validate = true;
 #endif
     bool gpu_timers = true;       ///< timestamp queries per pass (on some drivers they serialise work)
+    /// The most device memory its buffers, textures and targets may hold together (memory_ledger.hpp);
+    /// 0: the process's budget (budget.hpp).
+    std::uint64_t memory_budget = 0;
+    /// For tests: the Nth device allocation (counting from 0) fails as if the device were out of
+    /// memory; -1: none does.
+    std::int64_t fail_allocation = -1;
 };
 
 /// The device a backend draws on, as the report names it.

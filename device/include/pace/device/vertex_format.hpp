@@ -3,6 +3,8 @@
 /// buffer. Several streams allow separate (non-interleaved) attribute arrays.
 #pragma once
 
+#include "pace/base/result.hpp"
+
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -63,5 +65,10 @@ struct vertex_format {
     /// Same attributes and strides.
     friend bool operator==(const vertex_format&, const vertex_format&) = default;
 };
+
+/// Every attribute inside its stream's vertex: a stream below max_streams with a stride, and
+/// offset + size no more than that stride. Every backend checks a pipeline's format with it, so a
+/// format one API would refuse is refused on all of them; errors name `pipeline`.
+status check_vertex_format(const vertex_format& format, std::string_view pipeline);
 
 }  // namespace pace
