@@ -17,9 +17,11 @@ using test::quad_vertex;
 using test::scene_kit;
 using test::to_rgba8;
 
-// flat: every pixel is a constant colour or a clear colour, so backends agree to the bit.
-// shaded: filtering, blending, lighting or encoding arithmetic: at most 2/255 per channel and
-// 0.1% of pixels may differ.
+// Backends agree to the bit on every scene (the programs fix the order of their arithmetic,
+// pace.glsl). Against the goldens, which another machine's code generation may round
+// otherwise: flat, every pixel is a constant colour or a clear colour, so exact; shaded,
+// filtering, blending, lighting or encoding arithmetic, at most 2/255 per channel and 0.1% of
+// pixels may differ.
 enum class scene_kind { flat, shaded };
 
 // A computed value: the pixel (memory order: row 0 is the bottom) must hold `expected` within

@@ -95,11 +95,28 @@ std::vector<std::string> check_probes(const conformance_scene& scene, const imag
     return failures;
 }
 
-verdict judge(const conformance_scene& scene, const image_rgba8& actual, const image_rgba8& expected) {
-    const compare::tolerance t = rules(scene);
+compare::tolerance backend_rules(const conformance_scene& scene) {
+    compare::tolerance t = compare::tolerance::exact();
+    if (!scene.edge_rule.empty()) t.shift = 1;
+    return t;
+}
+
+namespace {
+
+verdict judge_by(const compare::tolerance& t, const image_rgba8& actual, const image_rgba8& expected) {
     auto s = compare::diff(actual, expected, t);
     if (!s) return {false, s.err().message, std::nullopt};
     return {s->within, compare::summary(*s), *s};
+}
+
+}  // namespace
+
+verdict judge(const conformance_scene& scene, const image_rgba8& actual, const image_rgba8& expected) {
+    return judge_by(rules(scene), actual, expected);
+}
+
+verdict judge_backends(const conformance_scene& scene, const image_rgba8& actual, const image_rgba8& expected) {
+    return judge_by(backend_rules(scene), actual, expected);
 }
 
 std::filesystem::path goldens::path_for(const conformance_scene& scene, const std::string& backend) const {

@@ -2,8 +2,10 @@
 //   1. backend against backend: every case's image against the first case's;
 //   2. golden images: tests/golden/<scene>.png, or <scene>-<backend>.png where backends differ;
 //   3. computed values at chosen pixels (the scene's probes).
-// All three compare by the scene's rules: exact for flat scenes, 2/255 and 0.1% for shaded ones,
-// and a 1-pixel edge shift only where the scene documents an edge rule.
+// Backends drawn in one run agree to the bit (oracle 1: judge_backends); goldens and probes
+// compare by the scene's rules (exact for flat scenes, 2/255 and 0.1% for shaded ones, whose
+// arithmetic another CPU's code generation may round otherwise). A 1-pixel edge shift applies
+// to both only where the scene documents an edge rule.
 #pragma once
 
 #include <filesystem>
@@ -34,7 +36,10 @@ struct rendering {
 result<rendering> render(const conformance_scene& scene, const backend_case& which,
                          culling_mode culling = culling_mode::cpu, bool occlusion = false);
 
+// The rules against goldens: the scene kind's tolerance, and the edge shift where documented.
 compare::tolerance rules(const conformance_scene& scene);
+// The rules between backends of one run: to the bit, and the edge shift where documented.
+compare::tolerance backend_rules(const conformance_scene& scene);
 
 // The probes the image fails, one message each.
 std::vector<std::string> check_probes(const conformance_scene& scene, const image_rgba8& image);
@@ -45,8 +50,10 @@ struct verdict {
     std::optional<compare::diff_stats> stats;
 };
 
-// Oracle 1 and 2 in one form: `actual` against `expected` under the scene's rules.
+// Oracle 2: `actual` against its golden `expected` under the scene's rules.
 verdict judge(const conformance_scene& scene, const image_rgba8& actual, const image_rgba8& expected);
+// Oracle 1: one backend's image against another's, drawn in the same run, under backend_rules.
+verdict judge_backends(const conformance_scene& scene, const image_rgba8& actual, const image_rgba8& expected);
 
 struct goldens {
     std::filesystem::path dir;

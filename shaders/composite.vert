@@ -12,6 +12,6 @@ layout(location = 0) out vec2 v_uv;
 
 void main() {
     const vec4 p = vec4(PACE_INSTANCE_POINT(vec4(position.xy, 0.0, 1.0)), 1.0);
-    v_uv = p.xy * 0.5 + 0.5;
+    v_uv = fma(p.xy, vec2(0.5), vec2(0.5));
     gl_Position = vec4(p.xy, 0.0, 1.0);
 }

@@ -7,5 +7,5 @@ layout(location = PACE_POSITION) in vec3 position;
 PACE_INSTANCE_TRANSFORM_INPUTS
 
 void main() {
-    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
+    gl_Position = pace_clip(PACE_INSTANCE_POINT(vec4(position, 1.0)));
 }

@@ -310,7 +310,7 @@ bool hidden(vec4 sphere) {
     float nearest = 1.0;
     for (uint k = 0u; k < 8u; ++k) {
         const vec3 corner = c + vec3((k & 1u) != 0u ? r : -r, (k & 2u) != 0u ? r : -r, (k & 4u) != 0u ? r : -r);
-        const vec4 q = params.view_projection * vec4(corner, 1.0);
+        const vec4 q = pace_mul(params.view_projection, vec4(corner, 1.0));
         if (!(q.w > 1.0e-6) || q.z < 0.0) return false;
         const vec3 n = q.xyz / q.w;
         lo = min(lo, n.xy);

@@ -12,5 +12,5 @@ layout(location = 0) out vec4 v_color;
 
 void main() {
     v_color = color;
-    gl_Position = pass.projection * vec4(PACE_INSTANCE_POINT(vec4(position.xy, 0.0, 1.0)), 1.0);
+    gl_Position = pace_mul(pass.projection, vec4(PACE_INSTANCE_POINT(vec4(position.xy, 0.0, 1.0)), 1.0));
 }

@@ -26,10 +26,10 @@ void main() {
     // Both atlases are cleared to zero: at a silhouette the filter blends a texel with that, so
     // each value is divided by the coverage (albedo alpha) to get the mesh's own back.
     const vec4 normal = texture(normal_atlas, v_uv) / albedo.a;
-    const vec3 n = normal.xyz * 2.0 - 1.0;
-    const vec3 world_normal = vec3(dot(v_row0, n), dot(v_row1, n), dot(v_row2, n));
-    float diffuse = max(dot(normalize(world_normal), material.light_direction.xyz), 0.0);
-    float light = material.light_direction.w + (1.0 - material.light_direction.w) * diffuse;
+    const vec3 n = fma(normal.xyz, vec3(2.0), vec3(-1.0));
+    const vec3 world_normal = vec3(pace_dot3(v_row0, n), pace_dot3(v_row1, n), pace_dot3(v_row2, n));
+    float diffuse = max(pace_dot3(pace_normalize(world_normal), material.light_direction.xyz), 0.0);
+    float light = fma(1.0 - material.light_direction.w, diffuse, material.light_direction.w);
     const vec4 color = vec4(albedo.rgb / albedo.a, 1.0) * v_tint;
     frag_color = vec4(color.rgb * light, 1.0);
 }

@@ -6,5 +6,5 @@ layout(location = 0) in vec3 v_normal;
 layout(location = 0) out vec4 frag_color;
 
 void main() {
-    frag_color = vec4(normalize(v_normal) * 0.5 + 0.5, 1.0);
+    frag_color = vec4(fma(pace_normalize(v_normal), vec3(0.5), vec3(0.5)), 1.0);
 }

@@ -11,5 +11,5 @@ layout(location = 0) out vec3 v_normal;
 
 void main() {
     v_normal = PACE_INSTANCE_NORMAL(normal);
-    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
+    gl_Position = pace_clip(PACE_INSTANCE_POINT(vec4(position, 1.0)));
 }

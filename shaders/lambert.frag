@@ -13,8 +13,8 @@ layout(location = 1) flat in vec4 v_tint;
 layout(location = 0) out vec4 frag_color;
 
 void main() {
-    float diffuse = max(dot(normalize(v_normal), material.light_direction.xyz), 0.0);
-    float light = material.light_direction.w + (1.0 - material.light_direction.w) * diffuse;
+    float diffuse = max(pace_dot3(pace_normalize(v_normal), material.light_direction.xyz), 0.0);
+    float light = fma(1.0 - material.light_direction.w, diffuse, material.light_direction.w);
     const vec4 color = material.color * v_tint;
     frag_color = vec4(color.rgb * light, color.a);
 }

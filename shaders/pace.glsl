@@ -33,14 +33,30 @@
 #define PACE_INSTANCE_ANIMATION_INPUTS                                   \
     layout(location = PACE_INSTANCE_CLIPS) in uint pace_instance_clips; \
     layout(location = PACE_INSTANCE_TIME) in vec2 pace_instance_time;
+
+// Arithmetic in one fixed order. GL compiles this GLSL in its driver and Vulkan the SPIR-V
+// glslang makes of it; the two front ends order and fuse the products of dot(), normalize() and
+// matrix products differently, which moves a vertex by an ulp, flips depth ties between the
+// overlapping triangles of a figure and changes the last bit of its shading. Every program
+// that places geometry or lights it uses these, so both APIs compute the same bits.
+float pace_dot3(vec3 a, vec3 b) { return fma(a.z, b.z, fma(a.y, b.y, a.x * b.x)); }
+float pace_dot4(vec4 a, vec4 b) { return fma(a.w, b.w, fma(a.z, b.z, fma(a.y, b.y, a.x * b.x))); }
+float pace_length(vec3 v) { return sqrt(pace_dot3(v, v)); }
+vec3 pace_normalize(vec3 v) { return v * inversesqrt(pace_dot3(v, v)); }
+vec3 pace_cross(vec3 a, vec3 b) { return fma(a.yzx, b.zxy, -(a.zxy * b.yzx)); }
+// m * v, column by column.
+vec4 pace_mul(mat4 m, vec4 v) { return fma(m[3], vec4(v.w), fma(m[2], vec4(v.z), fma(m[1], vec4(v.y), m[0] * v.x))); }
+// v * m for a 3x4 matrix: the point or direction v through the rows the columns of m hold.
+vec3 pace_mul(vec4 v, mat3x4 m) { return vec3(pace_dot4(v, m[0]), pace_dot4(v, m[1]), pace_dot4(v, m[2])); }
+
 // The model matrix applied to a point (w = 1) or a direction (w = 0), and its linear part to a
 // normal (instances carry rotations, translations and uniform scales, so normals stay
 // perpendicular; the fragment shader renormalizes). Every program that places geometry uses
 // PACE_INSTANCE_POINT, so two material passes at equal depth meet exactly the same depths.
 #define PACE_INSTANCE_POINT(p) \
-    vec3(dot(pace_instance_row0, (p)), dot(pace_instance_row1, (p)), dot(pace_instance_row2, (p)))
+    vec3(pace_dot4(pace_instance_row0, (p)), pace_dot4(pace_instance_row1, (p)), pace_dot4(pace_instance_row2, (p)))
 #define PACE_INSTANCE_NORMAL(n) \
-    vec3(dot(pace_instance_row0.xyz, (n)), dot(pace_instance_row1.xyz, (n)), dot(pace_instance_row2.xyz, (n)))
+    vec3(pace_dot3(pace_instance_row0.xyz, (n)), pace_dot3(pace_instance_row1.xyz, (n)), pace_dot3(pace_instance_row2.xyz, (n)))
 
 // The pass's camera (device/include/pace/device/pass_constants.hpp).
 PACE_UBO(0, 0, 0) uniform pass_block {
@@ -52,12 +68,15 @@ PACE_UBO(0, 0, 0) uniform pass_block {
     vec4 time;  // x: seconds, the clock animations play by
 } pass;
 
+// A world-space point in the pass's clip space.
+vec4 pace_clip(vec3 world) { return pace_mul(pass.view_projection, vec4(world, 1.0)); }
+
 // Skinning from a baked bone palette (assets/include/pace/assets/animation_bake.hpp): an RGBA32F
 // texture whose row 0 is the clip table, texel c = (first row, frames, frames per second,
 // looping), and each row after it one sampled frame, three texels per joint (the rows of the
 // joint's 3x4 matrix). A skinned vertex shader reads its instance's clips at the pass's time:
 //     mat3x4 skin = pace_skin_matrix(palette, joints, weights, pace_instance_clips, pace_instance_time);
-//     vec3 p = vec4(position, 1.0) * skin;  // then PACE_INSTANCE_POINT as ever
+//     vec3 p = pace_mul(vec4(position, 1.0), skin);  // then PACE_INSTANCE_POINT as ever
 struct pace_clip_frames {
     int row0, row1;  // the palette rows of the frames before and after the time
     float weight;    // of row1
@@ -84,8 +103,9 @@ mat3x4 pace_clip_skin(sampler2D palette, pace_clip_frames f, uvec4 joints, vec4 
     mat3x4 m = mat3x4(0.0);
     for (int i = 0; i < 4; ++i) {
         if (weights[i] == 0.0) continue;
-        m += weights[i] * ((1.0 - f.weight) * pace_palette_joint(palette, f.row0, joints[i]) +
-                           f.weight * pace_palette_joint(palette, f.row1, joints[i]));
+        const mat3x4 a = pace_palette_joint(palette, f.row0, joints[i]);
+        const mat3x4 b = pace_palette_joint(palette, f.row1, joints[i]);
+        for (int c = 0; c < 3; ++c) m[c] = fma(fma(b[c], vec4(f.weight), a[c] * (1.0 - f.weight)), vec4(weights[i]), m[c]);
     }
     return m;
 }
@@ -97,7 +117,7 @@ mat3x4 pace_skin_matrix(sampler2D palette, uvec4 joints, vec4 weights, uint clip
     const float blend = float(clips >> 24) / 255.0;
     if (blend > 0.0) {
         const mat3x4 b = pace_clip_skin(palette, pace_frames_at(palette, (clips >> 12) & 0xfffu, time), joints, weights);
-        m = (1.0 - blend) * m + blend * b;
+        for (int c = 0; c < 3; ++c) m[c] = fma(b[c], vec4(blend), m[c] * (1.0 - blend));
     }
     return m;
 }

@@ -29,9 +29,9 @@ void main() {
     for (int j = 0; j < 5; ++j)
         for (int i = 0; i < 5; ++i) {
             const ivec2 t = clamp(at + ivec2(i - 2, j - 2) * step, ivec2(0), size - 1);
-            glow += weights[i] * weights[j] * max(texelFetch(source, t, 0).rgb - material.settings.z, vec3(0.0));
+            glow = fma(vec3(weights[i] * weights[j]), max(texelFetch(source, t, 0).rgb - material.settings.z, vec3(0.0)), glow);
         }
-    const vec3 c = base + material.settings.y * glow / 256.0;
+    const vec3 c = fma(vec3(material.settings.y / 256.0), glow, base);
     const float e = material.settings.x;
     frag_color = vec4((1.0 - exp(-c * e)) / (1.0 - exp(-e)), 1.0);
 }

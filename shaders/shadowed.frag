@@ -28,10 +28,10 @@ layout(location = 3) flat in vec4 v_tint;
 layout(location = 0) out vec4 frag_color;
 
 float lit_fraction() {
-    const vec4 clip = material.light_view_projection * vec4(v_world, 1.0);
+    const vec4 clip = pace_mul(material.light_view_projection, vec4(v_world, 1.0));
     const vec3 p = clip.xyz / clip.w;
     // Row 0 of the map is clip-space y = -1 on every backend (Pace's memory order).
-    const vec2 uv = p.xy * 0.5 + 0.5;
+    const vec2 uv = fma(p.xy, vec2(0.5), vec2(0.5));
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || p.z > 1.0) return 1.0;
     const ivec2 size = textureSize(shadow_map, 0);
     const ivec2 centre = ivec2(floor(uv * vec2(size)));
@@ -45,9 +45,9 @@ float lit_fraction() {
 }
 
 void main() {
-    const float diffuse = max(dot(normalize(v_normal), material.light_direction.xyz), 0.0);
+    const float diffuse = max(pace_dot3(pace_normalize(v_normal), material.light_direction.xyz), 0.0);
     const float ambient = material.light_direction.w;
-    const float light = ambient + (1.0 - ambient) * diffuse * lit_fraction();
+    const float light = fma(1.0 - ambient, diffuse * lit_fraction(), ambient);
     const vec4 base = material.color * v_tint * texture(base_texture, v_uv);
     frag_color = vec4(base.rgb * light, base.a);
 }

@@ -22,5 +22,5 @@ void main() {
     // The same expression as flat_color.vert, so a second material pass drawn with that program
     // at equal depth (a coat) meets exactly these depths. (An invariant qualifier would say so
     // to the compiler, but Mesa's SPIR-V reader warns about it on gl_PerVertex.)
-    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
+    gl_Position = pace_clip(PACE_INSTANCE_POINT(vec4(position, 1.0)));
 }

@@ -12,5 +12,5 @@ PACE_TEXTURE(1, 1, 0) uniform sampler2D palette;
 
 void main() {
     const mat3x4 skin = pace_skin_matrix(palette, joints, weights, pace_instance_clips, pace_instance_time);
-    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(vec4(position, 1.0) * skin, 1.0)), 1.0);
+    gl_Position = pace_clip(PACE_INSTANCE_POINT(vec4(pace_mul(vec4(position, 1.0), skin), 1.0)));
 }

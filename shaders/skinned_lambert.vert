@@ -17,7 +17,7 @@ layout(location = 1) flat out vec4 v_tint;
 
 void main() {
     const mat3x4 skin = pace_skin_matrix(palette, joints, weights, pace_instance_clips, pace_instance_time);
-    v_normal = PACE_INSTANCE_NORMAL(vec4(normal, 0.0) * skin);
+    v_normal = PACE_INSTANCE_NORMAL(pace_mul(vec4(normal, 0.0), skin));
     v_tint = pace_instance_tint;
-    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(vec4(position, 1.0) * skin, 1.0)), 1.0);
+    gl_Position = pace_clip(PACE_INSTANCE_POINT(vec4(pace_mul(vec4(position, 1.0), skin), 1.0)));
 }

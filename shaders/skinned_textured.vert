@@ -19,5 +19,5 @@ void main() {
     const mat3x4 skin = pace_skin_matrix(palette, joints, weights, pace_instance_clips, pace_instance_time);
     v_uv = uv;
     v_tint = pace_instance_tint;
-    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(vec4(position, 1.0) * skin, 1.0)), 1.0);
+    gl_Position = pace_clip(PACE_INSTANCE_POINT(vec4(pace_mul(vec4(position, 1.0), skin), 1.0)));
 }

@@ -13,6 +13,6 @@ layout(location = 0) in vec3 v_direction;
 layout(location = 0) out vec4 frag_color;
 
 void main() {
-    const float up = normalize(v_direction).y;
-    frag_color = up >= 0.0 ? mix(sky.horizon, sky.zenith, up) : sky.ground;
+    const float up = pace_normalize(v_direction).y;
+    frag_color = up >= 0.0 ? fma(sky.zenith, vec4(up), sky.horizon * (1.0 - up)) : sky.ground;
 }

@@ -12,5 +12,5 @@ layout(location = 0) out vec3 v_direction;
 void main() {
     v_direction = PACE_INSTANCE_POINT(vec4(position, 0.0));
     // Depth w/w = 1, the far plane, whatever the camera's near and far planes.
-    gl_Position = (pass.view_projection * vec4(v_direction, 1.0)).xyww;
+    gl_Position = pace_clip(v_direction).xyww;
 }

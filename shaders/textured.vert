@@ -12,5 +12,5 @@ layout(location = 1) flat out vec4 v_tint;
 void main() {
     v_uv = uv;
     v_tint = pace_instance_tint;
-    gl_Position = pass.view_projection * vec4(PACE_INSTANCE_POINT(vec4(position, 1.0)), 1.0);
+    gl_Position = pace_clip(PACE_INSTANCE_POINT(vec4(position, 1.0)));
 }

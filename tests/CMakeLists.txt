@@ -139,6 +139,13 @@ if(TARGET pace_vk AND PACE_VULKAN_CORE_H)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/vk_results_checked.sh ${PACE_VULKAN_CORE_H} ${VK_SOURCES})
   set_tests_properties(docs.vk_results_are_checked PROPERTIES LABELS unit)
 endif()
+# Pace's programs fix the order of their arithmetic, so GL and Vulkan compute the same bits
+# (tests/lint/shader_arithmetic_order.sh).
+file(GLOB PACE_SHADER_SOURCES ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
+     ${PROJECT_SOURCE_DIR}/shaders/*.comp)
+add_test(NAME docs.shaders_fix_their_arithmetic_order
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/shader_arithmetic_order.sh ${PACE_SHADER_SOURCES})
+set_tests_properties(docs.shaders_fix_their_arithmetic_order PROPERTIES LABELS unit)
 # docs/programs.md is pace-programs' output: regenerated and compared.
 add_test(NAME docs.programs_are_listed
          COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:pace-programs> -DDOC=${PROJECT_SOURCE_DIR}/docs/programs.md
@@ -156,8 +163,13 @@ tool_cli_test(compare.equal 0 "against ${GOLDEN}/clear.png: equal"
 tool_cli_test(compare.differs 1 "differs: 4096 of 4096 pixels"
               $<TARGET_FILE:pace-compare> ${GOLDEN}/clear.png ${GOLDEN}/texture_nearest.png
               --diff ${CMAKE_CURRENT_BINARY_DIR}/cli/clear-diff.png)
+# Two images of a lit sphere a channel apart in places (gl and vk before their programs fixed
+# the order of their arithmetic).
+set(LAMBERT ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/lambert)
 tool_cli_test(compare.within_tolerance 0 "within tolerance: 0 of 9216 pixels"
-              $<TARGET_FILE:pace-compare> ${GOLDEN}/obj_lambert-gl.png ${GOLDEN}/obj_lambert-vk.png --tolerance 1)
+              $<TARGET_FILE:pace-compare> ${LAMBERT}-gl-mesa22.png ${LAMBERT}-vk-mesa22.png --tolerance 1)
+tool_cli_test(compare.over_tolerance 1 "differs:"
+              $<TARGET_FILE:pace-compare> ${LAMBERT}-gl-mesa22.png ${LAMBERT}-vk-mesa22.png)
 tool_cli_test(compare.edge_shift 0 "4 excused by the edge shift"
               $<TARGET_FILE:pace-compare> ${GOLDEN}/debug_bounds-gl.png ${GOLDEN}/debug_bounds-vk.png --shift 1)
 tool_cli_test(compare.json 1 "\"differing_pixels\": 4096"
@@ -304,7 +316,9 @@ if(TARGET pacemark)
            COMMAND ${EXPECT} 1 "vk: no Vulkan 1.3 driver found"
                    env VK_ICD_FILENAMES=${OUT}/no-such-icd.json $<TARGET_FILE:pacemark> --backend vk --frames 1)
   set_tests_properties(cli.pacemark.vk.no_driver PROPERTIES LABELS "backend;cli")
-  pacemark_gl_cli_test(gl_and_vk_agree 0 "pixels differing from gl's image: 0" --backend gl,vk --frames 1 --warmup 0)
+  pacemark_gl_cli_test(gl_and_vk_agree 0 "pixels differing from gl's image: 0 (the pacemark scene)" --backend gl,vk --frames 1 --warmup 0)
+  pacemark_gl_cli_test(showcase_gl_and_vk_agree 0 "pixels differing from gl's image: 0 (the showcase scene)"
+                       --backend gl,vk --scene showcase --frames 1 --warmup 0)
   # The crowd scene.
   pacemark_cli_test(crowd_reports_levels 0 "\"lod_instances\": ["
                     --backend null --scene crowd --instances 2000 --frames 2 --warmup 0 --report ${OUT}/crowd.json --quiet
@@ -325,11 +339,29 @@ if(TARGET pacemark)
                     --frames 2 --warmup 0 --show-skeleton)
   pacemark_cli_test(crowd_malformed_gltf 1 "broken.gltf: accessor 5 (mesh 0 'body' primitive 0 POSITION): no such accessor"
                     --backend null --scene crowd --mesh ${CMAKE_CURRENT_SOURCE_DIR}/cli/data/broken.gltf --frames 1 --warmup 0)
-  pacemark_gl_cli_test(crowd_bind_pose_gl_and_vk_agree 0 "pixels differing from gl's image: 0"
-                       --backend gl,vk --scene crowd --animation off --instances 3000 --frames 1 --warmup 0 --size 320x180)
+  # A backend list draws the scene its flags describe, as a single run does (frame 0: the
+  # showcase's HUD prints the measured frame times after it).
+  foreach(scene_flags "pacemark" "crowd;--lod;colors" "crowd;--culling;gpu;--buildings;4;--occlusion;on" "showcase")
+    string(REPLACE ";" "_" case_name "${scene_flags}")
+    string(REPLACE "-" "" case_name "${case_name}")
+    add_test(NAME cli.pacemark.list_draws_the_scene.${case_name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/list_draws_the_scene.sh $<TARGET_FILE:pacemark> --scene ${scene_flags}
+                     --instances 2000 --frames 1 --warmup 0 --size 320x180)
+    set_tests_properties(cli.pacemark.list_draws_the_scene.${case_name} PROPERTIES LABELS "unit;cli")
+  endforeach()
+  # GL and Vulkan on the crowd at its defaults (10,000 agents, 1280x720), and at 100,000.
+  pacemark_gl_cli_test(crowd_bind_pose_gl_and_vk_agree 0 "pixels differing from gl's image: 0 (the crowd scene)"
+                       --backend gl,vk --scene crowd --animation off --frames 1 --warmup 0)
+  pacemark_gl_cli_test(crowd_100k_gl_and_vk_agree 0 "pixels differing from gl's image: 0 (the crowd scene)"
+                       --backend gl,vk --scene crowd --instances 100000 --frames 1 --warmup 0 --size 320x180)
+  pacemark_gl_cli_test(crowd_lod_colors_gl_and_vk_agree 0 "pixels differing from gl's image: 0 (the crowd scene)"
+                       --backend gl,vk --scene crowd --lod colors --instances 3000 --frames 1 --warmup 0 --size 640x360)
+  pacemark_gl_cli_test(crowd_gpu_culled_gl_and_vk_agree 0 "pixels differing from gl's image: 0 (the crowd scene)"
+                       --backend gl,vk --scene crowd --culling gpu --buildings 8 --occlusion on --frames 3 --warmup 0
+                       --size 640x360)
   pacemark_cli_test(crowd_no_baselines 2 "flag '--scene crowd' draws an instance set" --scene crowd --compare)
-  pacemark_gl_cli_test(crowd_gl_and_vk_agree 0 "pixels differing from gl's image: 0"
-                       --backend gl,vk --scene crowd --instances 3000 --frames 1 --warmup 0 --size 320x180)
+  pacemark_gl_cli_test(crowd_gl_and_vk_agree 0 "pixels differing from gl's image: 0 (the crowd scene)"
+                       --backend gl,vk --scene crowd --frames 1 --warmup 0)
   add_test(NAME cli.pacemark.vk.crowd_validation_clean
            COMMAND ${EXPECT} 0 "!vk validation" env VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation
                    $<TARGET_FILE:pacemark> --backend vk --scene crowd --instances 3000 --frames 3 --warmup 0 --size 160x90)

@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < images.size(); ++i) {
             const rendering& r = images[i];
             if (i > 0) {
-                const verdict v = judge(scene, r.image, images[0].image);
+                const verdict v = judge_backends(scene, r.image, images[0].image);
                 if (!v.ok) {
                     all_ok = false;
                     std::printf("%s: %s against %s: %s\n", scene.name.c_str(), r.which.label().c_str(),
@@ -240,7 +240,7 @@ int main(int argc, char** argv) {
 
     const std::string reference = cases.front().label();
     if (markdown) {
-        std::printf("| scene | rule | computed pixels | against %s | against the golden |\n|---|---|---|---|---|\n",
+        std::printf("| scene | rule against the golden | computed pixels | against %s, to the bit | against the golden |\n|---|---|---|---|---|\n",
                     reference.c_str());
         for (const auto& r : rows)
             std::printf("| `%s` | %s | %s | %s | %s |\n", r[0].c_str(), r[1].c_str(), r[2].c_str(), r[3].c_str(), r[4].c_str());

@@ -117,6 +117,15 @@ public:
     std::vector<std::vector<std::string>> csv(const std::string& f) {
         return exists(f) ? read_csv(dir_ / f) : std::vector<std::vector<std::string>>{};
     }
+    // The Markdown table rows of a file a tool printed (its lines that start with '|').
+    std::vector<std::string> table_lines(const std::string& f) {
+        std::vector<std::string> lines;
+        if (!exists(f)) return lines;
+        std::ifstream in(dir_ / f);
+        for (std::string line; std::getline(in, line);)
+            if (line.rfind('|', 0) == 0) lines.push_back(line);
+        return lines;
+    }
 
 private:
     fs::path dir_;
@@ -244,6 +253,18 @@ void table(writer& w, const std::string& title, const std::string& command, cons
     w.stamp_of({f});
 }
 
+// A Markdown table a tool printed, whole, and a picture after it when there is one.
+void markdown(writer& w, const std::string& title, const std::string& command, const std::string& f,
+              const std::string& picture = {}) {
+    const auto lines = w.table_lines(f);
+    if (lines.empty()) return;
+    w.out << "## " << title << "\n\n" << command << "\n\n";
+    for (const std::string& l : lines) w.out << l << "\n";
+    w.out << "\n";
+    if (!picture.empty()) w.out << picture << "\n\n";
+    w.stamp_of({f});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -276,6 +297,11 @@ int main(int argc, char** argv) {
     table(w, "Animation on the GPU", "`bench/animation.sh docs/results` on gl.", "animation-gpu.csv");
     table(w, "Skinning's own cost", "`bench/animation.sh docs/results`: a crowd of the 10,000 full-resolution figures.",
           "animation-skinning.csv");
+    table(w, "GL and Vulkan agree", "`bench/agreement.sh docs/results`: `pacemark --backend gl,vk SCENE --instances N "
+          "--size WxH --frames 1 --warmup 0`, the pixels of vk's image that differ from gl's.", "agreement.csv");
+    markdown(w, "Conformance", "`bench/agreement.sh docs/results`: `pace-conformance --markdown --sheet docs/conformance.png`; "
+             "\"max\" is the largest channel difference in 0..255.", "conformance.md",
+             "![Every conformance scene's reference image, in table order](conformance.png)");
     table(w, "GPU and occlusion culling", "`bench/occlusion.sh docs/results`.", "occlusion.csv");
     table(w, "Several devices in one process", "`bench/devices.sh docs/results`.", "devices.csv");
     table(w, "Several processes (MPI), the Pacemark grid", "`bench/distributed.sh docs/results`.", "distributed.csv");

@@ -160,29 +160,29 @@ int run_compare(const options& o) {
 int run_backends(const options& o) {
     struct entry {
         std::string name;
-        std::unique_ptr<backend> b;
-        std::unique_ptr<scene> s;
+        session ses;
         std::vector<double> times;
     };
     std::vector<entry> entries;
     for (std::size_t at = 0; at <= o.backend.size();) {
         const std::size_t comma = std::min(o.backend.find(',', at), o.backend.size());
-        const std::string name = o.backend.substr(at, comma - at);
+        options each = o;  // every backend draws the scene the flags describe, as a single run does
+        each.backend = o.backend.substr(at, comma - at);
         at = comma + 1;
-        // --context names a gl context; other backends render offscreen.
-        auto b = make_pace_backend(o, name, {.width = o.width, .height = o.height, .context = name == "gl" ? o.context : "",
-                                     .device = name == "vk" ? o.device : "", .gpu_timers = o.gpu_timers});
-        if (!b) return fail(b.err().code == log_code::unknown_backend ? 2 : 1, b.err().message);
-        auto s = scene::create(**b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh, .showcase = o.scene == "showcase"});
-        if (!s) return fail(1, s.err().message);
-        entries.push_back({name, std::move(*b), std::move(*s), {}});
+        // --context names a gl context and --device a vk device; other backends render offscreen.
+        each.context = each.backend == "gl" ? o.context : "";
+        each.device = each.backend == "vk" ? o.device : "";
+        auto ses = open_session(each);
+        if (!ses) return fail(open_failure_code(ses.err()), ses.err().message);
+        configure(ses->s->renderer(), each);
+        entries.push_back({each.backend, std::move(*ses), {}});
     }
     for (std::uint32_t f = 0; f < o.warmup + o.frames; ++f)
         for (entry& e : entries) {
             const auto t = clock_type::now();
-            e.s->set_frame(f);
-            if (status st = e.s->renderer().render(); !st) return fail(1, e.name + ": " + st.err().message);
-            (void)e.b->finish();
+            e.ses.s->set_frame(f);
+            if (status st = e.ses.s->renderer().render(); !st) return fail(1, e.name + ": " + st.err().message);
+            if (status st = e.ses.b->finish(); !st) return fail(1, e.name + ": " + st.err().message);
             if (f >= o.warmup) e.times.push_back(ms_since(t));
         }
     nlohmann::json backends = nlohmann::json::object();
@@ -193,21 +193,24 @@ int run_backends(const options& o) {
                     entries.size(), o.width, o.height, o.instances, o.frames, o.warmup);
     for (entry& e : entries) {
         const summary_stats st = summarize(e.times);
-        const std::uint32_t visible = e.s->renderer().stats().visible_instances;
-        nlohmann::json j = mode_json(st, visible, std::uint32_t(e.s->renderer().last_stream().counts().draws));
-        j["device"] = e.b->device().name + " (" + e.b->device().version + ")";
-        backends[e.name] = j;
-        if (auto img = e.b->read_pixels({})) {
+        const std::uint32_t visible = e.ses.s->renderer().stats().visible_instances;
+        nlohmann::json j = mode_json(st, visible, std::uint32_t(e.ses.s->renderer().last_stream().counts().draws));
+        j["device"] = e.ses.b->device().name + " (" + e.ses.b->device().version + ")";
+        if (auto img = e.ses.b->read_pixels({})) {
             if (!first_image) first_image = *img;
             else differing += differing_pixels(*first_image, *img);
         }
+        const std::uint64_t hash = e.ses.s->renderer().frame_hash();
+        j["frame_hash"] = hex64(hash);
+        backends[e.name] = j;
         if (!o.quiet)
-            std::printf("  %-6s median %8.3f ms  p95 %8.3f ms  %10.0f instances/s  %s\n", e.name.c_str(), st.median, st.p95,
-                        visible * 1000.0 / st.median, e.b->device().name.c_str());
+            std::printf("  %-6s median %8.3f ms  p95 %8.3f ms  %10.0f instances/s  frame hash %s  %s\n", e.name.c_str(), st.median,
+                        st.p95, visible * 1000.0 / st.median, hex64(hash).c_str(), e.ses.b->device().name.c_str());
     }
-    if (!o.quiet) std::printf("  pixels differing from %s's image: %zu\n", entries.front().name.c_str(), differing);
-    if (int code = write_report(o, {{"schema", "pace.pacemark/1"}, {"instances", o.instances}, {"frames", o.frames}, {"backends", backends},
-                     {"pixels_differing", differing}}))
+    if (!o.quiet)
+        std::printf("  pixels differing from %s's image: %zu (the %s scene)\n", entries.front().name.c_str(), differing, o.scene.c_str());
+    if (int code = write_report(o, {{"schema", "pace.pacemark/1"}, {"scene", o.scene}, {"instances", o.instances}, {"frames", o.frames},
+                     {"backends", backends}, {"pixels_differing", differing}}))
         return code;
     return 0;
 }
@@ -219,33 +222,26 @@ int run_pipelines(const options& o) {
     constexpr std::uint32_t block = 10;
     struct entry {
         std::string pipeline;
-        std::unique_ptr<backend> b;
-        std::unique_ptr<scene> s;
+        session ses;
         std::vector<double> per_frame_ms;  // one per measured block
         std::uint64_t frame = 0;
     };
     std::vector<entry> entries;
     for (const std::string& p : {o.pipeline.substr(0, o.pipeline.find(',')), o.pipeline.substr(o.pipeline.find(',') + 1)}) {
-        options po = o;
+        options po = o;  // each pipeline draws the scene the flags describe
         po.pipeline = p;
-        auto b = make_pace_backend(po, o.backend, {.width = o.width, .height = o.height, .context = o.context,
-                                                   .device = o.device, .gpu_timers = o.gpu_timers});
-        if (!b) return fail(b.err().code == log_code::unknown_backend || b.err().code == log_code::invalid_argument ? 2 : 1,
-                            b.err().message);
-        auto s = scene::create(**b, {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh, .showcase = o.scene == "showcase"});
-        if (!s) return fail(1, s.err().message);
-        (*s)->renderer().set_threads(o.threads);
-        (*s)->renderer().set_intermediary_submission(o.intermediary);
-        (*s)->renderer().set_sort(sort_from(o));
-        entries.push_back({p, std::move(*b), std::move(*s), {}, 0});
+        auto ses = open_session(po);
+        if (!ses) return fail(open_failure_code(ses.err()), ses.err().message);
+        configure(ses->s->renderer(), po);
+        entries.push_back({p, std::move(*ses), {}, 0});
     }
     auto run_block = [&](entry& e, std::uint32_t frames) -> result<double> {
         const auto t = clock_type::now();
         for (std::uint32_t i = 0; i < frames; ++i) {
-            e.s->set_frame(e.frame++);
-            if (status st = e.s->renderer().render(); !st) return st.err();
+            e.ses.s->set_frame(e.frame++);
+            if (status st = e.ses.s->renderer().render(); !st) return st.err();
         }
-        if (status st = e.b->finish(); !st) return st.err();
+        if (status st = e.ses.b->finish(); !st) return st.err();
         return ms_since(t) / frames;
     };
     for (entry& e : entries)
@@ -265,10 +261,10 @@ int run_pipelines(const options& o) {
                     o.pipeline.c_str(), o.backend.c_str(), o.width, o.height, o.instances, blocks, block);
     for (entry& e : entries) {
         const summary_stats st = summarize(e.per_frame_ms);
-        const std::uint32_t visible = e.s->renderer().stats().visible_instances;
+        const std::uint32_t visible = e.ses.s->renderer().stats().visible_instances;
         pipelines[e.pipeline] = {{"frame_ms", {{"median", st.median}, {"min", st.min}, {"max", st.max}}},
                                  {"instances_per_s", st.median > 0 ? visible * 1000.0 / st.median : 0.0}};
-        const std::uint64_t h = e.s->renderer().frame_hash();
+        const std::uint64_t h = e.ses.s->renderer().frame_hash();
         if (!first_hash) first_hash = h;
         same_stream &= h == *first_hash;
         if (!o.quiet)

@@ -72,11 +72,7 @@ private:
 
 int run(const options& o) {
     auto ses = open_session(o);
-    if (!ses) {
-        // An unknown backend or context is a bad command line; a device that fails is not.
-        const bool usage_error = ses.err().code == log_code::unknown_backend || ses.err().code == log_code::invalid_argument;
-        return fail(usage_error ? 2 : 1, ses.err().message);
-    }
+    if (!ses) return fail(open_failure_code(ses.err()), ses.err().message);
     backend& b = *ses->b;
     progress bar(o.warmup + o.frames);
     auto m = measure(*ses, o, !o.trace.empty(), [&](std::uint32_t done) { bar.update(done); });

@@ -17,6 +17,14 @@ sort_algorithm sort_from(const options& o) {
     return o.sort == "std" ? sort_algorithm::std_sort : o.sort == "tbb" ? sort_algorithm::tbb_sort : sort_algorithm::radix;
 }
 
+void configure(renderer& r, const options& o) {
+    r.set_threads(o.threads);
+    r.set_intermediary_submission(o.intermediary);
+    r.set_sort(sort_from(o));
+    r.set_culling(o.culling == "gpu" ? culling_mode::gpu : culling_mode::cpu);
+    r.set_occlusion(o.occlusion);
+}
+
 result<session> open_session(const options& o) {
     backend_options bo{.width = o.width, .height = o.height, .context = o.context, .device = o.device,
                        .validate = o.validate, .gpu_timers = o.gpu_timers};
@@ -62,14 +70,15 @@ result<session> open_session(const options& o) {
     return out;
 }
 
+// An unknown backend or context is a bad command line; a device that fails is not.
+int open_failure_code(const error& e) {
+    return e.code == log_code::unknown_backend || e.code == log_code::invalid_argument ? 2 : 1;
+}
+
 result<measurement> measure(session& ses, const options& o, bool trace, const std::function<void(std::uint32_t)>& tick) {
     backend& b = *ses.b;
     renderer& r = ses.s->renderer();
-    r.set_threads(o.threads);
-    r.set_intermediary_submission(o.intermediary);
-    r.set_sort(sort_from(o));
-    r.set_culling(o.culling == "gpu" ? culling_mode::gpu : culling_mode::cpu);
-    r.set_occlusion(o.occlusion);
+    configure(r, o);
     r.profiler().set_tracing(trace);
     // Every measured frame counts in the medians; the window only bounds longer runs.
     r.profiler().set_frame_capacity(std::max<std::size_t>(o.frames, profiler::default_frame_capacity));

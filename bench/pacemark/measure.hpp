@@ -31,9 +31,15 @@ result<std::unique_ptr<backend>> make_pace_backend(const options& o, std::string
 // --sort as the renderer's enum.
 sort_algorithm sort_from(const options& o);
 
+// The renderer's flags: threads, intermediary submission, sort, culling and occlusion.
+void configure(renderer& r, const options& o);
+
 // Fails with unknown_backend or invalid_argument for a bad name (a usage error), otherwise with
 // what the backend or scene reported.
 result<session> open_session(const options& o);
+
+// The exit status for open_session's failure: 2 for a bad name, 1 otherwise.
+int open_failure_code(const error& e);
 
 // GPU pass times as the backend reported them after a measured frame.
 struct gpu_frame {

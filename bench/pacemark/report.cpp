@@ -5,13 +5,13 @@
 
 namespace pace::pacemark {
 
-namespace {
-
 std::string hex64(std::uint64_t v) {
     char buf[19];
     std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
     return buf;
 }
+
+namespace {
 
 double per_second(double count, double ms) { return ms > 0 ? count * 1000.0 / ms : 0.0; }
 

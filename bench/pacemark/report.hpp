@@ -42,6 +42,9 @@ std::vector<std::pair<std::string, double>> details_per_frame(const run_result& 
 std::string profile_text(const run_result& r);
 std::string bottleneck(const run_result& r);
 
+// A hash as 0x and sixteen hex digits.
+std::string hex64(std::uint64_t v);
+
 nlohmann::json to_json(const run_result& r);
 std::string summary(const run_result& r);
 

@@ -31,7 +31,7 @@ TEST_P(conformance, backends_agree_with_each_other_the_golden_and_the_computed_p
         auto same = [&](const rendering& other, const char* how) {
             for (const std::string& p : other.problems) ADD_FAILURE() << c.label() << " with " << how << " reported: " << p;
             if (other.image.pixels == r->image.pixels) return;
-            const verdict v = judge(scene, other.image, r->image);
+            const verdict v = judge_backends(scene, other.image, r->image);
             ADD_FAILURE() << c.label() << " with " << how << " against CPU culling: not equal to the bit; " << v.message
                           << list(write_failure_images(default_output_dir(), scene, other, r->image));
         };
@@ -54,7 +54,7 @@ TEST_P(conformance, backends_agree_with_each_other_the_golden_and_the_computed_p
     ASSERT_FALSE(images.empty());
     // Oracle 1: backend against backend (the first case is the reference).
     for (std::size_t i = 1; i < images.size(); ++i) {
-        const verdict v = judge(scene, images[i].image, images[0].image);
+        const verdict v = judge_backends(scene, images[i].image, images[0].image);
         if (!v.ok)
             ADD_FAILURE() << images[i].which.label() << " against " << images[0].which.label() << ": " << v.message
                           << list(write_failure_images(default_output_dir(), scene, images[i], images[0].image));

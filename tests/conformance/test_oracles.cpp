@@ -76,14 +76,14 @@ TEST(oracle_controls_edge, the_edge_rule_excuses_the_documented_tie_and_nothing_
     const goldens g{default_golden_dir()};
     auto gl = g.load(scene, "gl"), vk = g.load(scene, "vk");
     ASSERT_TRUE(gl.ok() && vk.ok());
-    const verdict backends = judge(scene, *vk, *gl);
+    const verdict backends = judge_backends(scene, *vk, *gl);
     ASSERT_TRUE(backends.ok) << backends.message;
     EXPECT_EQ(backends.stats->excused, 4u);  // the box's four corners (line ends), and they alone
     EXPECT_EQ(backends.stats->differing, 4u);
     // Without the rule the same images differ; with it, a shifted or recoloured picture still fails.
     conformance_scene strict = scene;
     strict.edge_rule.clear();
-    EXPECT_FALSE(judge(strict, *vk, *gl).ok);
+    EXPECT_FALSE(judge_backends(strict, *vk, *gl).ok);
     EXPECT_FALSE(judge(scene, shifted_right(*gl), *gl).ok);
     EXPECT_FALSE(judge(scene, channels_swapped(*gl), *gl).ok);
     EXPECT_FALSE(judge(scene, one_pixel_changed(*gl, 128, 128), *gl).ok);
