@@ -7,7 +7,9 @@ PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev li
           libbenchmark-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev
           libgl-dev libegl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libglfw3-dev
           libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
-          glslang-tools glslang-dev xvfb xauth libopenmpi-dev openmpi-bin ccache doxygen)
+          glslang-tools glslang-dev xvfb xauth libopenmpi-dev openmpi-bin ccache doxygen gltfpack nodejs)
+# The npm test tools (tests/content), pinned: the Khronos glTF-Validator and glTF-Transform's CLI.
+NPM_TOOLS=(gltf-validator@2.0.0-dev.3.10 @gltf-transform/cli@4.5.1)
 FUZZ_PACKAGES=(clang libclang-rt-dev)
 FUZZERS=(obj_text obj_file config stream_text stream_binary image capture gltf options)
 JOBS=$(nproc 2>/dev/null || echo 2)
@@ -64,6 +66,18 @@ deps() {
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq "${missing[@]}"
 }
 
+# The npm test tools into build/test-tools (tests/content finds them there); true when it
+# installed them now, false when they were there.
+test_tools() {
+  local dir=build/test-tools want="${NPM_TOOLS[*]}"
+  [ -f "$dir/installed" ] && [ "$(cat "$dir/installed")" = "$want" ] && return 1
+  command -v npm > /dev/null || deps npm
+  echo "pace.sh: installing the test tools ${NPM_TOOLS[*]} (npm) into $dir"
+  mkdir -p "$dir"
+  (cd "$dir" && npm install --no-audit --no-fund --no-save --loglevel=error "${NPM_TOOLS[@]}")
+  echo "$want" > "$dir/installed"
+}
+
 # fuzz SECONDS: every target, one after another; the corpus grows in build-fuzz/corpus/NAME.
 fuzz() {
   local seconds=${1:-60}
@@ -108,7 +122,8 @@ machine() {
 stamp_files() {
   local commit stamps=docs/results/stamps.tsv f name
   commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-  git diff --quiet HEAD 2>/dev/null || commit="$commit-dirty"
+  # The run's own outputs (docs/) do not make the tree it measured dirty.
+  git diff --quiet HEAD -- . ':!docs' 2>/dev/null || commit="$commit-dirty"
   [ -f "$stamps" ] || printf 'file\tcommit\tmachine\tdate\thow\n' > "$stamps"
   for f in "$@"; do
     name=$(basename "$f")
@@ -210,6 +225,9 @@ case "$cmd" in
       ./build/bin/pace-conformance --update-goldens
       echo "pace.sh: review the images (git status tests/golden; pace-compare OLD NEW --diff D.png) before committing"
     elif [ -z "$sanitize" ]; then
+      deps
+      # A build configured before the tools were there looks for them again.
+      if test_tools && [ -f build/CMakeCache.txt ]; then cmake -S . -B build > /dev/null; fi
       build_in build
       # The window tests need a display: without one, the whole suite runs under Xvfb.
       if [ -z "${DISPLAY:-}" ]; then

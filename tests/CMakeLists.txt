@@ -257,6 +257,11 @@ if(TARGET pacemark AND PACE_BUILD_TOOLS)  # pace-replay is made in tools/, after
   add_subdirectory(hostile)
 endif()
 
+# Content as packers write it, and the writer against the Khronos validator (tests/content).
+if(TARGET pacemark AND PACE_BUILD_TOOLS)
+  add_subdirectory(content)
+endif()
+
 # The pacemark command line: exit codes and messages for good and bad input.
 if(TARGET pacemark)
   set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)

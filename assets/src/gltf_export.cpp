@@ -1,5 +1,7 @@
 #include "pace/assets/gltf_export.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstring>
 #include <sstream>
 
@@ -74,8 +76,20 @@ result<std::vector<std::byte>> export_gltf(const animated_model& model, bool bin
         for (glm::vec2& uv : flipped) uv.y = 1.0f - uv.y;  // glTF's v runs down the image
         uvs = w.add(flipped, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
     }
-    const int joints = skinned ? w.add(mesh.joints, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TARGET_ARRAY_BUFFER) : -1;
-    const int weights = skinned ? w.add(mesh.weights, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER) : -1;
+    // Each vertex's influences as exporters write them: heaviest first, and a joint of weight
+    // zero as joint 0 (the glTF validator warns of any other, ACCESSOR_JOINTS_USED_ZERO_WEIGHT).
+    // Tools that sort weights take the first as the heaviest: glTF-Transform's quantize moves a
+    // leading zero's joint onto the weight it sorts there.
+    std::vector<glm::u16vec4> joint_sets(mesh.joints);
+    std::vector<glm::vec4> weight_sets(mesh.weights);
+    for (std::size_t v = 0; v < joint_sets.size(); ++v) {
+        std::array<std::pair<float, std::uint16_t>, 4> in;
+        for (int k = 0; k < 4; ++k) in[std::size_t(k)] = {mesh.weights[v][k], mesh.weights[v][k] > 0.0f ? mesh.joints[v][k] : std::uint16_t(0)};
+        std::stable_sort(in.begin(), in.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+        for (int k = 0; k < 4; ++k) weight_sets[v][k] = in[std::size_t(k)].first, joint_sets[v][k] = in[std::size_t(k)].second;
+    }
+    const int joints = skinned ? w.add(joint_sets, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, TINYGLTF_TARGET_ARRAY_BUFFER) : -1;
+    const int weights = skinned ? w.add(weight_sets, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER) : -1;
     tinygltf::Mesh gm;
     gm.name = mesh.name;
     for (const submesh_data& sm : mesh.submeshes) {

@@ -1,8 +1,10 @@
 #include "pace/assets/gltf_import.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <set>
 
 #include <tiny_gltf.h>
@@ -14,6 +16,7 @@
 #include "pace/base/log.hpp"
 #include "pace/assets/mesh_normals.hpp"
 
+#include "gltf_meshopt.hpp"
 #include "gltf_prescan.hpp"
 
 namespace pace {
@@ -152,6 +155,9 @@ private:
     status visit(int index, int type, std::initializer_list<int> types, const std::string& what, F&& each) const;
 
     status check_hierarchy();
+    // KHR_texture_transform of a material's baseColorTexture as the 3x3 matrix the spec gives
+    // (translation * rotation * scale, of (u, v, 1)); the identity without one.
+    result<glm::mat3> base_color_transform(int material) const;
     status build_mesh(animated_model& out);
     status build_skin(animated_model& out, int skin);
     status build_clips(animated_model& out);
@@ -358,6 +364,44 @@ result<node_transform> importer::rest_of(int index) const {
     return t;
 }
 
+result<glm::mat3> importer::base_color_transform(int material) const {
+    if (material < 0 || std::size_t(material) >= m_.materials.size()) return glm::mat3(1.0f);
+    const tinygltf::TextureInfo& info = m_.materials[std::size_t(material)].pbrMetallicRoughness.baseColorTexture;
+    const auto ext = info.extensions.find("KHR_texture_transform");
+    if (info.index < 0 || ext == info.extensions.end()) return glm::mat3(1.0f);
+    const std::string where = "material " + std::to_string(material) + " baseColorTexture KHR_texture_transform";
+    const tinygltf::Value& v = ext->second;
+    auto numbers = [&](const char* key, std::size_t n, std::vector<double> fallback) -> result<std::vector<double>> {
+        if (!v.IsObject() || !v.Has(key)) return fallback;
+        const tinygltf::Value& a = v.Get(key);
+        std::vector<double> out;
+        if (n == 1 && (a.IsNumber() || a.IsInt())) out.push_back(a.GetNumberAsDouble());
+        else if (a.IsArray() && a.ArrayLen() == n)
+            for (std::size_t i = 0; i < n; ++i)
+                if (a.Get(int(i)).IsNumber() || a.Get(int(i)).IsInt()) out.push_back(a.Get(int(i)).GetNumberAsDouble());
+        if (out.size() != n || !std::all_of(out.begin(), out.end(), [](double x) { return std::isfinite(x) && std::fabs(x) < 1e9; }))
+            return fail(where + ": " + key + " is not " + std::to_string(n) + " finite number" + (n > 1 ? "s" : ""));
+        return out;
+    };
+    auto offset = numbers("offset", 2, {0.0, 0.0});
+    if (!offset) return offset.err();
+    auto rotation = numbers("rotation", 1, {0.0});
+    if (!rotation) return rotation.err();
+    auto scale = numbers("scale", 2, {1.0, 1.0});
+    if (!scale) return scale.err();
+    if (v.IsObject() && v.Has("texCoord") && v.Get("texCoord").GetNumberAsInt() != 0)
+        return fail(where + ": texCoord " + std::to_string(v.Get("texCoord").GetNumberAsInt()) + " (TEXCOORD_0 only is read)");
+    const std::vector<double>& o = *offset;
+    const std::vector<double>& k = *scale;
+    const float c = float(std::cos((*rotation)[0])), sn = float(std::sin((*rotation)[0]));
+    // Column-major: translation * rotation * scale.
+    glm::mat3 t(1.0f), r(1.0f), sc(1.0f);
+    t[2] = glm::vec3(float(o[0]), float(o[1]), 1.0f);
+    r[0] = glm::vec3(c, -sn, 0.0f), r[1] = glm::vec3(sn, c, 0.0f);
+    sc[0][0] = float(k[0]), sc[1][1] = float(k[1]);
+    return t * r * sc;
+}
+
 status importer::build_mesh(animated_model& out) {
     // The scene's mesh nodes; with a skin, its skinned ones.
     int skin = -1;
@@ -371,6 +415,27 @@ status importer::build_mesh(animated_model& out) {
         }
     if (skin >= 0)
         if (status st = build_skin(out, skin); !st) return st;
+    // The character as it stands: each joint's rest transform times its inverse bind matrix,
+    // B_j, places a vertex bound to it. For most files every B_j is the identity; a packer that
+    // quantizes the vertices (KHR_mesh_quantization: gltfpack, glTF-Transform) folds the
+    // dequantizing transform into the inverse bind matrices, so every B_j is that transform.
+    // When every B_j is one matrix B, the vertices are placed by it and each inverse bind matrix
+    // takes B^-1: the skinned result is the same to rounding, and the bind pose Pace draws
+    // unskinned, its levels of detail and impostors are the character's own size.
+    glm::mat4 skin_place(1.0f);
+    if (skin >= 0) {
+        const std::vector<int>& joints = m_.skins[std::size_t(skin)].joints;
+        const glm::mat4 first = global_[std::size_t(joints[0])] * out.skeleton.inverse_bind[0];
+        bool same = true;
+        for (std::size_t j = 1; j < joints.size() && same; ++j) {
+            const glm::mat4 b = global_[std::size_t(joints[j])] * out.skeleton.inverse_bind[j];
+            for (int c = 0; c < 4; ++c) {
+                const float scale = std::max({std::fabs(first[c].x), std::fabs(first[c].y), std::fabs(first[c].z), std::fabs(first[c].w)});
+                for (int r = 0; r < 4; ++r) same = same && std::fabs(b[c][r] - first[c][r]) <= 1e-5f * std::max(scale, 1e-30f);
+            }
+        }
+        if (same && std::isfinite(glm::determinant(first)) && std::fabs(glm::determinant(first)) > 1e-30f) skin_place = first;
+    }
     mesh_data& mesh = out.mesh;
     // What the scene's nodes place, from the accessors' declared counts, before anything is read:
     // a mesh named by many nodes is placed (and costs) as many times.
@@ -412,7 +477,7 @@ status importer::build_mesh(animated_model& out) {
             continue;
         }
         const tinygltf::Mesh& gm = m_.meshes[std::size_t(node.mesh)];
-        const glm::mat4 place = skin >= 0 ? glm::mat4(1.0f) : global_[std::size_t(n)];  // skinned: the joints place it
+        const glm::mat4 place = skin >= 0 ? skin_place : global_[std::size_t(n)];
         const glm::mat3 normal_place = glm::transpose(glm::inverse(glm::mat3(place)));
         for (std::size_t p = 0; p < gm.primitives.size(); ++p) {
             const tinygltf::Primitive& prim = gm.primitives[p];
@@ -427,7 +492,12 @@ status importer::build_mesh(animated_model& out) {
             if (base + count > limits_.max_vertices)
                 return fail(where + ": more than " + std::to_string(limits_.max_vertices) + " vertices in all");
             // Each attribute is visited into the mesh's arrays: nothing the accessor's size besides them.
-            if (status st = visit(attribute("POSITION"), TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " POSITION",
+            // KHR_mesh_quantization: positions, normals and texture coordinates may be integers
+            // (normalized or not), which the node's transform (or the texture transform) scales.
+            if (status st = visit(attribute("POSITION"), TINYGLTF_TYPE_VEC3,
+                                  {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                   TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                  where + " POSITION",
                                   [&](std::size_t, const double* x) {
                                       mesh.positions.push_back(glm::vec3(place * glm::vec4(x[0], x[1], x[2], 1.0)));
                                       return status{};
@@ -443,7 +513,9 @@ status importer::build_mesh(animated_model& out) {
             if (attribute("NORMAL") >= 0) {
                 if (status st = same_count(attribute("NORMAL"), "normals"); !st) return st;
                 mesh.normals.resize(base);
-                if (status st = visit(attribute("NORMAL"), TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " NORMAL",
+                if (status st = visit(attribute("NORMAL"), TINYGLTF_TYPE_VEC3,
+                                      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT},
+                                      where + " NORMAL",
                                       [&](std::size_t, const double* x) {
                                           const glm::vec3 v = normal_place * glm::vec3(x[0], x[1], x[2]);
                                           mesh.normals.push_back(glm::length(v) > 1e-12f ? glm::normalize(v) : glm::vec3(0, 1, 0));
@@ -457,11 +529,17 @@ status importer::build_mesh(animated_model& out) {
             if (attribute("TEXCOORD_0") >= 0) {
                 if (status st = same_count(attribute("TEXCOORD_0"), "texture coordinates"); !st) return st;
                 mesh.uvs.resize(base);
-                // glTF's v runs down the image; Pace's textures keep row 0 at the bottom.
+                // The material's texture transform, then glTF's v (down the image) as Pace's (row 0
+                // at the bottom).
+                auto uv_place = base_color_transform(prim.material);
+                if (!uv_place) return uv_place.err();
+                const glm::mat3 uv_matrix = *uv_place;
                 if (status st = visit(attribute("TEXCOORD_0"), TINYGLTF_TYPE_VEC2,
-                                      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                                       TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
                                       where + " TEXCOORD_0", [&](std::size_t, const double* x) {
-                                          mesh.uvs.push_back({x[0], 1.0 - x[1]});
+                                          const glm::vec3 uv = uv_matrix * glm::vec3(float(x[0]), float(x[1]), 1.0f);
+                                          mesh.uvs.push_back({uv.x, 1.0f - uv.y});
                                           return status{};
                                       });
                     !st)
@@ -594,6 +672,10 @@ status importer::build_mesh(animated_model& out) {
     }
     if (hi == lo) return fail("the scene's meshes have no extent: every vertex is at (" + std::to_string(lo.x) + ", " +
                               std::to_string(lo.y) + ", " + std::to_string(lo.z) + ")");
+    if (skin_place != glm::mat4(1.0f)) {
+        const glm::mat4 unplace = glm::inverse(skin_place);
+        for (glm::mat4& ibm : out.skeleton.inverse_bind) ibm = ibm * unplace;
+    }
     if (any_uvs) mesh.uvs.resize(mesh.positions.size(), glm::vec2(0.0f));
     if (!all_normals) {
         mesh.normals.clear();
@@ -759,8 +841,10 @@ result<std::string_view> glb_json_chunk(std::span<const std::byte> bytes, const 
     return std::string_view(reinterpret_cast<const char*>(data + 20), std::size_t(json_length));
 }
 
-// The extensions whose absence changes nothing Pace draws: a file may require them.
-bool readable_extension(const std::string&) { return false; }
+// The extensions Pace reads: a file may require them.
+bool readable_extension(const std::string& e) {
+    return e == "KHR_mesh_quantization" || e == "EXT_meshopt_compression" || e == "KHR_texture_transform";
+}
 
 }  // namespace
 
@@ -787,6 +871,11 @@ result<animated_model> import_gltf_bytes(std::span<const std::byte> bytes, std::
         if (!readable_extension(e))
             return make_error(log_code::unsupported, file + ": requires the extension " + printable(e) + ", which Pace does not read");
     if (status s = budget.charge(scan.dom_bytes(), "its JSON (" + std::to_string(scan.values) + " values) parsed"); !s) return s.err();
+    // EXT_meshopt_compression's fallback buffers declared empty before tinygltf checks them.
+    auto prepared = meshopt_prepare(bytes, binary, json, budget, file);
+    if (!prepared) return prepared.err();
+    const unsigned char* load = *prepared ? (*prepared)->data() : data;
+    const std::size_t load_size = *prepared ? (*prepared)->size() : bytes.size();
     file_access access{path, {}};
     image_loader images{file, budget, {}, {}, {}, {}};
     tinygltf::TinyGLTF loader;
@@ -794,13 +883,20 @@ result<animated_model> import_gltf_bytes(std::span<const std::byte> bytes, std::
     loader.SetImageLoader(&load_image, &images);
     tinygltf::Model model;
     std::string err, warn;
-    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(bytes.size()), "")
-                           : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(data), unsigned(bytes.size()), "");
+    const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, load, unsigned(load_size), "")
+                           : loader.LoadASCIIFromString(&model, &err, &warn, reinterpret_cast<const char*>(load), unsigned(load_size), "");
     if (!ok) {
         std::string why = !access.problem.empty() ? access.problem : !images.problem.empty() ? images.problem : err;
         while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
         return make_error(log_code::parse_error, file + ": " + printable(why.empty() ? "not a glTF 2.0 file" : why));
     }
+    prepared->reset();
+    if (status s = meshopt_decode(model, budget, file); !s) return s.err();
+    // An extension the file uses but does not require changes what it looks like, not whether it
+    // can be drawn: Pace says it is skipped.
+    for (const std::string& e : model.extensionsUsed)
+        if (!readable_extension(e))
+            log(log_level::warning, log_code::unsupported, file + ": the extension " + printable(e) + " is not read; what it adds is left out");
     // An image tinygltf could not read (its file missing or refused) is an error when a material
     // uses it; the reason is kept for that message.
     images.problems.resize(model.images.size());

@@ -1,0 +1,67 @@
+# Content as packers write it (label content): the corpus is made at build time by gltfpack
+# (Debian) and glTF-Transform's CLI (the npm registry), from the walker and the textured quad;
+# each file is drawn on gl and vk (equal) and against its unpacked original. The Khronos
+# glTF-Validator (npm) checks every file Pace's writer produces. ./pace.sh installs the tools:
+# the npm ones into PACE_TEST_TOOLS. Where one is missing, a test says which and fails: a
+# content test is never skipped.
+set(PACE_TEST_TOOLS ${CMAKE_BINARY_DIR}/test-tools CACHE PATH "Where ./pace.sh installs the npm test tools")
+find_program(PACE_GLTFPACK gltfpack)
+find_program(PACE_NODE node)
+set(GLTF_TRANSFORM ${PACE_TEST_TOOLS}/node_modules/.bin/gltf-transform)
+set(GLTF_VALIDATOR ${PACE_TEST_TOOLS}/node_modules/gltf-validator)
+set(missing "")
+if(NOT PACE_GLTFPACK)
+  list(APPEND missing "gltfpack (Debian: gltfpack)")
+endif()
+if(NOT PACE_NODE)
+  list(APPEND missing "node (Debian: nodejs)")
+endif()
+if(NOT EXISTS ${GLTF_TRANSFORM})
+  list(APPEND missing "${GLTF_TRANSFORM} (npm: @gltf-transform/cli)")
+endif()
+if(NOT EXISTS ${GLTF_VALIDATOR})
+  list(APPEND missing "${GLTF_VALIDATOR} (npm: gltf-validator)")
+endif()
+if(missing)
+  string(JOIN ", " missing_text ${missing})
+  add_test(NAME content.tools_are_installed
+           COMMAND ${CMAKE_COMMAND} -E echo "missing: ${missing_text}; ./pace.sh test installs them")
+  set_tests_properties(content.tools_are_installed PROPERTIES LABELS content WILL_FAIL TRUE)
+  return()
+endif()
+
+set(CORPUS ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+set(WALKER ${PROJECT_SOURCE_DIR}/assets/models/walker.gltf)
+set(QUAD ${PROJECT_SOURCE_DIR}/conformance/data/textured_quad.obj)
+add_custom_command(OUTPUT ${CORPUS}/corpus.txt
+                   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.sh ${CORPUS} ${PACE_GLTFPACK} ${GLTF_TRANSFORM} ${WALKER} ${QUAD}
+                   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.sh ${WALKER} ${QUAD}
+                   COMMENT "The content corpus: gltfpack and glTF-Transform on the walker and the textured quad")
+add_custom_target(content_corpus ALL DEPENDS ${CORPUS}/corpus.txt)
+
+# The corpus, as make_corpus.sh lists it: FILE ORIGINAL SCENE.
+set(CORPUS_FILES
+    "walker.gltf walker.gltf crowd" "walker.glb walker.gltf crowd" "walker-quantize.glb walker.gltf crowd"
+    "walker-meshopt.glb walker.gltf crowd" "walker-resample.glb walker.gltf crowd" "walker-gltfpack.glb walker.gltf crowd"
+    "walker-gltfpack-cc.glb walker.gltf crowd" "walker-gltfpack-noq.glb walker.gltf crowd"
+    "quad-gltfpack.glb textured_quad.obj showcase" "quad-gltfpack-cc.glb textured_quad.obj showcase"
+    "quad-gltfpack-noq.glb textured_quad.obj showcase" "quad-quantize.glb textured_quad.obj showcase"
+    "quad-meshopt.glb textured_quad.obj showcase")
+foreach(entry ${CORPUS_FILES})
+  separate_arguments(parts UNIX_COMMAND "${entry}")
+  list(GET parts 0 file)
+  list(GET parts 1 original)
+  list(GET parts 2 scene)
+  add_test(NAME content.${file}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check.sh $<TARGET_FILE:pacemark> $<TARGET_FILE:pace-compare> ${CORPUS}
+                   ${file} ${original} ${scene})
+  set_tests_properties(content.${file} PROPERTIES LABELS content)
+endforeach()
+
+# Pace's writer: the walker as pace-character writes it (.gltf and .glb) and the committed file.
+set(WRITTEN ${CMAKE_CURRENT_BINARY_DIR}/written)
+file(MAKE_DIRECTORY ${WRITTEN})
+add_test(NAME content.writer_passes_the_validator
+         COMMAND sh -c "'$<TARGET_FILE:pace-character>' '${WRITTEN}/walker.gltf' && '$<TARGET_FILE:pace-character>' '${WRITTEN}/walker.glb' && \
+'${PACE_NODE}' '${CMAKE_CURRENT_SOURCE_DIR}/validate.mjs' '${PACE_TEST_TOOLS}' '${WRITTEN}/walker.gltf' '${WRITTEN}/walker.glb' '${WALKER}'")
+set_tests_properties(content.writer_passes_the_validator PROPERTIES LABELS content)
