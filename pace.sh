@@ -26,7 +26,8 @@ usage: ./pace.sh COMMAND [ARGS]
                         writes out/pacemark.{png,json}, out/trace.json, out/sweep.{json,csv,svg}
   test [--sanitize]     build, then run the whole ctest suite (unit, parallel, backend,
                         conformance, window, distributed: 2-4 MPI ranks under mpirun
-                        --oversubscribe); --sanitize builds with ASan+UBSan in
+                        --oversubscribe; content: the glTF packers' files, with the npm
+                        test tools installed into build/test-tools); --sanitize builds with ASan+UBSan in
                         build-asan/ and runs the unit label, then the backend and
                         conformance tests (Mesa's own leaks suppressed by library in
                         tests/sanitizers/lsan.supp); --sanitize=thread builds

@@ -48,11 +48,13 @@ public:
     }
 
     status init() {
-        if (!config_.context.empty() && config_.context != "osmesa" && config_.context != "egl")
+        if (!config_.context.empty() && config_.context != "osmesa" && config_.context != "egl" && config_.context != "zink")
             return make_error(log_code::invalid_argument, "gl baseline: unknown context '" + config_.context +
-                                                              "'; available: osmesa (default), egl");
-        auto ctx = config_.context == "egl" ? gl::make_egl_context({config_.width, config_.height, false})
-                                            : gl::make_osmesa_context({config_.width, config_.height, false});
+                                                              "'; available: osmesa (default), egl, zink");
+        const gl::context_request request{config_.width, config_.height, false};
+        auto ctx = config_.context == "egl"    ? gl::make_egl_context(request)
+                   : config_.context == "zink" ? gl::make_zink_context(request)
+                                               : gl::make_osmesa_context(request);
         if (!ctx) return ctx.err();
         ctx_ = std::move(*ctx);
         if (status s = gl_.load([this](const char* n) { return ctx_->get_proc(n); }); !s) return s;

@@ -38,11 +38,12 @@ add_executable(pace_unit_tests
   unit/test_render_thread.cpp
   unit/test_renderer_config.cpp
   unit/test_gltf.cpp
+  unit/test_gltf_packed.cpp
   unit/test_animation_bake.cpp
 )
 target_compile_definitions(pace_unit_tests PRIVATE PACE_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus"
                            PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(pace_unit_tests PRIVATE pace_frame pace_compare pace_config pace_scenes pace_capture pace_test_models PkgConfig::stb GTest::gtest_main)
+target_link_libraries(pace_unit_tests PRIVATE pace_frame pace_compare pace_config pace_scenes pace_capture pace_test_models PkgConfig::stb meshoptimizer::meshoptimizer GTest::gtest_main)
 # The tests of GPU culling and placed sets reach the frame library's private headers.
 target_include_directories(pace_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/frame/src)
 gtest_discover_tests(pace_unit_tests
@@ -292,7 +293,7 @@ if(TARGET pacemark)
   pacemark_cli_test(malformed_mesh 1 "broken.obj:3: face refers to vertex 3 but the file defines 2"
                     --backend null --mesh ${OUT}/broken.obj --frames 1 --warmup 0)
   pacemark_cli_test(null_has_no_pixels 1 "draws nothing" --backend null --frames 1 --warmup 0 --out ${OUT}/null.png)
-  pacemark_gl_cli_test(unknown_context 2 "gl: unknown context 'wgl'; available: osmesa, egl, glfw"
+  pacemark_gl_cli_test(unknown_context 2 "gl: unknown context 'wgl'; available: osmesa, egl, zink, glfw"
                        --context wgl --frames 1 --warmup 0)
   add_test(NAME cli.pacemark.gl.glfw_without_display
            COMMAND ${EXPECT} 1 "no display (DISPLAY is not set); headless, use the osmesa or egl context"

@@ -23,7 +23,7 @@ constexpr const char* usage_text =
     "other, with the golden images and at the scenes' computed pixels.\n"
     "\n"
     "  --scene A,B        only these scenes (see --list)\n"
-    "  --backend A,B      only these cases: gl_osmesa, gl_egl, vk (the first is the reference)\n"
+    "  --backend A,B      only these cases: gl_osmesa, gl_egl, gl_zink, vk (the first is the reference)\n"
     "  --list             list the scenes and what each tests\n"
     "  --goldens DIR      golden images (default: the source tree's tests/golden)\n"
     "  --out DIR          where failures write actual, expected, diff and mask images\n"
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
         bool found = false;
         for (const backend_case& c : test::headless_cases())
             if (c.label() == n) cases.push_back(c), found = true;
-        if (!found) return bad("unknown backend case '" + n + "'; cases: gl_osmesa, gl_egl, vk");
+        if (!found) return bad("unknown backend case '" + n + "'; cases: gl_osmesa, gl_egl, gl_zink, vk");
     }
     if (cases.empty()) cases = test::headless_cases();
 

@@ -32,7 +32,7 @@ constexpr const char* usage_text =
     "how its image compares with the one taken where it was captured (DIR/frame.png).\n"
     "\n"
     "  --backend NAME      gl (default), vk or null; a list (gl,vk) replays on each in turn\n"
-    "  --context NAME      gl: osmesa (default) or egl\n"
+    "  --context NAME      gl: osmesa (default), egl or zink\n"
     "  --device N|NAME     vk: the device to use\n"
     "  --frames N          run the frame N times, each timed to completion (default 1; 1..100000)\n"
     "  --out PNG           write the last frame's image (with a list of backends, PNG-NAME.png each;\n"

@@ -98,18 +98,17 @@ struct image_loader {
     std::vector<std::shared_ptr<const image_rgba8>> decoded;  // by image index
     std::vector<std::string> problems;                        // by image index: why it was not decoded
     std::vector<std::pair<std::uint64_t, std::shared_ptr<const image_rgba8>>> seen;  // hash and size of the bytes
+    std::vector<int> in_views;  // images whose bytes are a buffer view's, decoded after loading
 };
-bool load_image(tinygltf::Image* image, int index, std::string* err, std::string*, int, int, const unsigned char* bytes,
-                int size, void* user) {
-    auto* l = static_cast<image_loader*>(user);
-    const auto data = std::as_bytes(std::span(bytes, std::size_t(size)));
+// Decodes image `index` from `data` (or finds the copy already decoded from the same bytes).
+bool take_image(image_loader* l, tinygltf::Image* image, int index, std::span<const std::byte> data, std::string* err) {
     const std::string name = l->file + ": image " + std::to_string(index);
     if (std::size_t(index) >= l->decoded.size()) l->decoded.resize(std::size_t(index) + 1), l->problems.resize(std::size_t(index) + 1);
     auto refuse = [&](std::string why) {
         *err = l->problem = l->problems[std::size_t(index)] = std::move(why);
         return false;
     };
-    const std::uint64_t hash = fnv1a_value(std::uint64_t(size), fnv1a(data));
+    const std::uint64_t hash = fnv1a_value(std::uint64_t(data.size()), fnv1a(data));
     std::shared_ptr<const image_rgba8> shared;
     for (const auto& [h, img] : l->seen)
         if (h == hash) shared = img;
@@ -134,6 +133,35 @@ bool load_image(tinygltf::Image* image, int index, std::string* err, std::string
     image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
     l->decoded[std::size_t(index)] = std::move(shared);
     return true;
+}
+bool load_image(tinygltf::Image* image, int index, std::string* err, std::string*, int, int, const unsigned char* bytes,
+                int size, void* user) {
+    auto* l = static_cast<image_loader*>(user);
+    if (image->bufferView >= 0) {
+        // tinygltf 2.7 hands over a view's bytes without checking them against its buffer (and
+        // a compressed view is not decoded yet): the image is decoded after loading, checked.
+        l->in_views.push_back(index);
+        return true;
+    }
+    return take_image(l, image, index, std::as_bytes(std::span(bytes, std::size_t(size))), err);
+}
+// The images in buffer views, each view checked against its buffer first.
+void take_view_images(image_loader& l, tinygltf::Model& model) {
+    for (int index : l.in_views) {
+        if (std::size_t(index) >= model.images.size()) continue;
+        tinygltf::Image& image = model.images[std::size_t(index)];
+        if (std::size_t(index) >= l.decoded.size()) l.decoded.resize(std::size_t(index) + 1), l.problems.resize(std::size_t(index) + 1);
+        const tinygltf::BufferView& v = model.bufferViews[std::size_t(image.bufferView)];  // tinygltf checked both indices
+        const tinygltf::Buffer& b = model.buffers[std::size_t(v.buffer)];
+        if (v.byteOffset > b.data.size() || v.byteLength > b.data.size() - v.byteOffset) {
+            l.problems[std::size_t(index)] = "its buffer view " + std::to_string(image.bufferView) + " (bytes " + std::to_string(v.byteOffset) +
+                                             " + " + std::to_string(v.byteLength) + ") runs past its buffer's " +
+                                             std::to_string(b.data.size()) + " bytes";
+            continue;
+        }
+        std::string err;
+        (void)take_image(&l, &image, index, std::as_bytes(std::span(b.data.data() + v.byteOffset, v.byteLength)), &err);
+    }
 }
 
 class importer {
@@ -892,6 +920,7 @@ result<animated_model> import_gltf_bytes(std::span<const std::byte> bytes, std::
     }
     prepared->reset();
     if (status s = meshopt_decode(model, budget, file); !s) return s.err();
+    take_view_images(images, model);
     // An extension the file uses but does not require changes what it looks like, not whether it
     // can be drawn: Pace says it is skipped.
     for (const std::string& e : model.extensionsUsed)

@@ -1,5 +1,6 @@
 #include "gltf_meshopt.hpp"
 
+#include <cstdio>
 #include <cstring>
 
 #include <meshoptimizer.h>
@@ -32,9 +33,12 @@ result<std::uint64_t> whole(const tinygltf::Value& ext, const char* key, std::ui
     const tinygltf::Value& v = ext.Get(key);
     if (!v.IsNumber() && !v.IsInt()) return make_error(log_code::parse_error, where + ": " + key + " is not a number");
     const double d = v.GetNumberAsDouble();
-    if (!(d >= 0) || d > double(limit) || d != double(std::uint64_t(d)))
-        return make_error(log_code::parse_error, where + ": " + key + " " + std::to_string(d) + " is not a whole number from 0 to " +
+    if (!(d >= 0) || d > double(limit) || d != double(std::uint64_t(d))) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.17g", d);
+        return make_error(log_code::parse_error, where + ": " + key + " " + text + " is not a whole number from 0 to " +
                                                      std::to_string(limit));
+    }
     return std::uint64_t(d);
 }
 

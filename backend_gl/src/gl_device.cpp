@@ -19,7 +19,7 @@ gl_device::gl_device(std::unique_ptr<gl_context> context, const backend_options&
 result<std::unique_ptr<backend>> gl_device::create(const backend_options& options) {
     if (!options.device.empty())
         return make_error(log_code::invalid_argument, "gl: takes no device (got '" + options.device +
-                                                          "'); its context picks the device: osmesa, egl, glfw or current");
+                                                          "'); its context picks the device: osmesa, egl, zink, glfw or current");
     const std::string ctx_name = options.context.empty() ? "osmesa" : options.context;
     const context_request request{options.width, options.height, options.validation};
     result<std::unique_ptr<gl_context>> ctx = make_error(log_code::invalid_argument, "");
@@ -232,7 +232,7 @@ void* glfw_window(backend& b) {
 }
 
 void register_gl_backend() {
-    register_backend({"gl", "OpenGL 4.5 core (contexts: osmesa, egl, glfw, current)",
+    register_backend({"gl", "OpenGL 4.5 core (contexts: osmesa, egl, zink, glfw, current)",
                       [](const backend_options& o) { return gl_device::create(o); }, probe_contexts,
                       [](const backend_options& o) { return o.context == "glfw"; }});
 }

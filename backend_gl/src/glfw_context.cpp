@@ -93,6 +93,7 @@ result<std::unique_ptr<gl_context>> make_glfw_context(const context_request& r) 
 std::vector<context_kind> context_kinds() {
     return {{"osmesa", "Mesa off-screen (default)", make_osmesa_context},
             {"egl", "EGL surfaceless / device platform", make_egl_context},
+            {"zink", "Mesa's zink: GL 4.6 over the Vulkan driver (lavapipe here), EGL surfaceless", make_zink_context},
             {"glfw", "a GLFW window (needs a display)", make_glfw_context},
             {"current", "the application's context, current on the calling thread", make_current_context}};
 }

@@ -47,7 +47,7 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
 
   --backend NAME      backend to render with: gl (default), vk, null; see --list-backends;
                       a list (gl,vk) renders on each, frames interleaved, timed to completion
-  --context NAME      gl: osmesa (default), egl or glfw (a window); vk: glfw (a window)
+  --context NAME      gl: osmesa (default), egl, zink (GL over Vulkan) or glfw (a window); vk: glfw
   --device N|NAME     backend device (backend-specific)
   --instances N       number of instances (default: 8000)
   --frames N          measured frames (default: 100)

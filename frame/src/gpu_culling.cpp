@@ -517,7 +517,7 @@ void gpu_culling::take_late_counts(const frame_context& ctx, target& t) const {
     // not returned yet).
     const std::uint64_t lag = std::uint64_t(backend_.frame_latency()) + 1;
     if (ctx.frame_index < lag) return;
-    const gpu_cull_counts late = read_counts(t, ctx.frame_index - lag);
+    const gpu_cull_counts late = read_counts(t, ctx.frame_index - lag, false);
     if (late.valid) t.late = late;
 }
 
@@ -582,18 +582,27 @@ gpu_cull_counts gpu_culling::counts(std::uint8_t pass, cull_source source, bool 
     const auto found = targets_.find({pass, id_of(source)});
     if (found == targets_.end()) return {};
     const target& t = found->second;
-    return finished ? read_counts(t, t.latest) : t.late;
+    return finished ? read_counts(t, t.latest, true) : t.late;
 }
 
-gpu_cull_counts gpu_culling::read_counts(const target& t, std::uint64_t frame) const {
+gpu_cull_counts gpu_culling::read_counts(const target& t, std::uint64_t frame, bool finished) const {
     gpu_cull_counts out;
     if (!t.readback.valid() || frame == ~0ull) return out;
     const std::uint32_t region = std::uint32_t(frame % t.regions);
     if (t.region_frame[region] != frame) return out;
-    auto memory = backend_.map_buffer(t.readback);
-    if (!memory) return out;
     cull_counters c;
-    std::memcpy(&c, memory->data() + region * counters_bytes, sizeof c);
+    if (finished) {
+        // Read through the device: a GL on Vulkan (zink) does not show the mapping the copy
+        // wrote when the frame has only just finished.
+        if (status st = backend_.read_buffer_into(t.readback, std::uint64_t(region) * counters_bytes,
+                                                  std::as_writable_bytes(std::span(&c, 1)));
+            !st)
+            return out;
+    } else {
+        auto memory = backend_.map_buffer(t.readback);
+        if (!memory) return out;
+        std::memcpy(&c, memory->data() + region * counters_bytes, sizeof c);
+    }
     out.valid = true;
     out.frame = frame;
     std::copy(c.level_counts, c.level_counts + max_lod_levels, out.lod_instances.begin());

@@ -163,7 +163,8 @@ private:
     status make_current(frame_context& ctx, cull_source source, set_copy& copy);
     static void set_layout(set_copy& copy, std::size_t base, std::uint32_t capacity);
     status make_target(frame_context& ctx, cull_source source, target& t);
-    gpu_cull_counts read_counts(const target& t, std::uint64_t frame) const;
+    // `finished`: the frame has just been waited for (read through the device, not the mapping).
+    gpu_cull_counts read_counts(const target& t, std::uint64_t frame, bool finished) const;
     status buffer(buffer_handle& h, const std::string& name, std::uint64_t bytes, buffer_usage usage = buffer_usage::static_);
     void release(buffer_handle& h);
 

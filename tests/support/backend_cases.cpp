@@ -23,6 +23,7 @@ std::vector<backend_case> headless_cases() {
 #ifdef PACE_HAVE_GL
     cases.push_back({"gl", "osmesa"});
     cases.push_back({"gl", "egl"});
+    cases.push_back({"gl", "zink"});  // Mesa's GL over the Vulkan driver: a third implementation
 #endif
 #ifdef PACE_HAVE_VK
     cases.push_back({"vk", ""});

@@ -3,7 +3,11 @@
 /// scene's meshes (each primitive a submesh: POSITION, NORMAL, TEXCOORD_0, JOINTS_0, WEIGHTS_0,
 /// indices of any width), their materials (baseColorFactor, baseColorTexture), and a skin with
 /// its node hierarchy, inverse bind matrices and animations (translation, rotation, scale;
-/// LINEAR, STEP and CUBICSPLINE).
+/// LINEAR, STEP and CUBICSPLINE). Files as packers write them are read: KHR_mesh_quantization
+/// (integer attributes; a dequantization folded into every inverse bind matrix is taken back
+/// out, so the bind pose stands at its own size), EXT_meshopt_compression (views decoded by
+/// meshoptimizer) and KHR_texture_transform (on the base colour texture). An optional extension
+/// Pace does not read is a warning naming it.
 /// 
 /// One skin per file: a file with a skin gives its skinned meshes (unskinned meshes beside them
 /// are left out, with a warning); a file without one gives its meshes placed by their nodes.

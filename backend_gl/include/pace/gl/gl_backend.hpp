@@ -15,7 +15,7 @@ namespace pace::gl {
 
 /// Adds "gl" to the backend registry (linking pace::gl does it at start-up).
 void register_gl_backend();
-/// A GL 4.5 backend on the context options.context names (osmesa, egl, glfw, current).
+/// A GL 4.5 backend on the context options.context names (osmesa, egl, zink, glfw, current).
 result<std::unique_ptr<backend>> make_gl_backend(const backend_options& options);
 /// A backend on the application's current context whose entry points come from its own loader
 /// (e.g. glfwGetProcAddress, SDL_GL_GetProcAddress): context "current" with any window library.

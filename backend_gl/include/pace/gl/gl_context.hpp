@@ -52,6 +52,9 @@ inline constexpr int required_minor = 5;  ///< The GL version a context must off
 result<std::unique_ptr<gl_context>> make_osmesa_context(const context_request& r);
 /// A headless context on EGL (a device or surfaceless platform).
 result<std::unique_ptr<gl_context>> make_egl_context(const context_request& r);
+/// A headless context on Mesa's zink (GL 4.6 over the Vulkan driver), EGL surfaceless: the
+/// loader's variables are set for the display's initialization only, not for the process.
+result<std::unique_ptr<gl_context>> make_zink_context(const context_request& r);
 /// A context with a window, from GLFW.
 result<std::unique_ptr<gl_context>> make_glfw_context(const context_request& r);
 /// The context current on the calling thread, its entry points from EGL, GLX or OSMesa (whichever
@@ -68,7 +71,7 @@ struct context_kind {
     std::string_view description{};  ///< what it is, for --help
     result<std::unique_ptr<gl_context>> (*make)(const context_request&);  ///< makes one
 };
-/// osmesa, egl, glfw: the order --list-backends shows them in.
+/// osmesa, egl, zink, glfw, current: the order --list-backends shows them in.
 std::vector<context_kind> context_kinds();
 
 /// "4.5 (Core Profile) Mesa 22.3.6" -> 4, 5; 0, 0 when unparseable.
