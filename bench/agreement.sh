@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# GL and Vulkan on every Pacemark scene at its defaults: bench/agreement.sh [OUT_DIR] (default
-# docs/results). Each scene is drawn on gl and vk in one process (`pacemark --backend gl,vk`,
-# frame 0, no warm-up; the orbiting camera's third frame) at 320x180, 640x360 and 1280x720 with
+# GL, GL on zink and Vulkan on every Pacemark scene at its defaults: bench/agreement.sh [OUT_DIR]
+# (default docs/results). Each scene is drawn on the three in one process (`pacemark --backend
+# gl,gl:zink,vk`, frame 0, no warm-up; the orbiting camera's third frame) at 320x180, 640x360 and 1280x720 with
 # 3,000, 10,000 and 100,000 agents (boxes in the grid and the showcase), and the pixels that
 # differ counted (agreement.csv). Then the conformance suite's table and contact sheet
 # (conformance.md, and docs/conformance.png when OUT is docs/results).
@@ -29,7 +29,7 @@ for entry in "${scenes[@]}"; do
       frames="--frames 1"
       [[ $flags == *--frames* ]] && frames=""
       # shellcheck disable=SC2086
-      line=$("$P" --backend gl,vk $flags $frames --warmup 0 --instances "$n" --size "$size" | grep "pixels differing")
+      line=$("$P" --backend gl,gl:zink,vk $flags $frames --warmup 0 --instances "$n" --size "$size" | grep "pixels differing")
       d=$(sed -E 's/.*image: ([0-9]+).*/\1/' <<<"$line")
       echo "agreement: $name, $size, $n: $d pixels differ"
       echo "\"$name\",$size,$n,$d" >> "$CSV"

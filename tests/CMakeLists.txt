@@ -366,8 +366,8 @@ if(TARGET pacemark)
                        --backend gl,vk --scene crowd --culling gpu --buildings 8 --occlusion on --frames 3 --warmup 0
                        --size 640x360)
   pacemark_cli_test(crowd_no_baselines 2 "flag '--scene crowd' draws an instance set" --scene crowd --compare)
-  pacemark_gl_cli_test(crowd_gl_and_vk_agree 0 "pixels differing from gl's image: 0 (the crowd scene)"
-                       --backend gl,vk --scene crowd --frames 1 --warmup 0)
+  pacemark_gl_cli_test(crowd_gl_zink_and_vk_agree 0 "pixels differing from gl's image: 0 (the crowd scene)"
+                       --backend gl,gl:zink,vk --scene crowd --frames 1 --warmup 0)
   add_test(NAME cli.pacemark.vk.crowd_validation_clean
            COMMAND ${EXPECT} 0 "!vk validation" env VK_INSTANCE_LAYERS=VK_LAYER_KHRONOS_validation
                    $<TARGET_FILE:pacemark> --backend vk --scene crowd --instances 3000 --frames 3 --warmup 0 --size 160x90)

@@ -297,8 +297,9 @@ int main(int argc, char** argv) {
     table(w, "Animation on the GPU", "`bench/animation.sh docs/results` on gl.", "animation-gpu.csv");
     table(w, "Skinning's own cost", "`bench/animation.sh docs/results`: a crowd of the 10,000 full-resolution figures.",
           "animation-skinning.csv");
-    table(w, "GL and Vulkan agree", "`bench/agreement.sh docs/results`: `pacemark --backend gl,vk SCENE --instances N "
-          "--size WxH --frames 1 --warmup 0`, the pixels of vk's image that differ from gl's.", "agreement.csv");
+    table(w, "GL and Vulkan agree", "`bench/agreement.sh docs/results`: `pacemark --backend gl,gl:zink,vk SCENE --instances N "
+          "--size WxH --frames 1 --warmup 0`, the pixels of gl:zink's and vk's images that differ from gl's (llvmpipe).",
+          "agreement.csv");
     markdown(w, "Conformance", "`bench/agreement.sh docs/results`: `pace-conformance --markdown --sheet docs/conformance.png`; "
              "\"max\" is the largest channel difference in 0..255.", "conformance.md",
              "![Every conformance scene's reference image, in table order](conformance.png)");

@@ -167,15 +167,18 @@ int run_backends(const options& o) {
     for (std::size_t at = 0; at <= o.backend.size();) {
         const std::size_t comma = std::min(o.backend.find(',', at), o.backend.size());
         options each = o;  // every backend draws the scene the flags describe, as a single run does
-        each.backend = o.backend.substr(at, comma - at);
+        const std::string entry = o.backend.substr(at, comma - at);
         at = comma + 1;
-        // --context names a gl context and --device a vk device; other backends render offscreen.
-        each.context = each.backend == "gl" ? o.context : "";
+        // NAME or NAME:CONTEXT (gl:zink beside gl); --context names a gl context otherwise and
+        // --device a vk device; other backends render offscreen.
+        const std::size_t colon = entry.find(':');
+        each.backend = entry.substr(0, colon);
+        each.context = colon != std::string::npos ? entry.substr(colon + 1) : each.backend == "gl" ? o.context : "";
         each.device = each.backend == "vk" ? o.device : "";
         auto ses = open_session(each);
         if (!ses) return fail(open_failure_code(ses.err()), ses.err().message);
         configure(ses->s->renderer(), each);
-        entries.push_back({each.backend, std::move(*ses), {}});
+        entries.push_back({entry, std::move(*ses), {}});
     }
     for (std::uint32_t f = 0; f < o.warmup + o.frames; ++f)
         for (entry& e : entries) {

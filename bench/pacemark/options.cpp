@@ -46,7 +46,8 @@ std::string usage() {
 Renders the Pacemark scene (a crowd of boxes around a turning camera) and reports how fast.
 
   --backend NAME      backend to render with: gl (default), vk, null; see --list-backends;
-                      a list (gl,vk) renders on each, frames interleaved, timed to completion
+                      a list (gl,vk) renders on each, frames interleaved, timed to completion;
+                      an entry NAME:CONTEXT picks its context (gl,gl:zink,vk)
   --context NAME      gl: osmesa (default), egl, zink (GL over Vulkan) or glfw (a window); vk: glfw
   --device N|NAME     backend device (backend-specific)
   --instances N       number of instances (default: 8000)

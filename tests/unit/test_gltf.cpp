@@ -13,6 +13,7 @@
 #include "pace/assets/gltf_import.hpp"
 #include "pace/base/image.hpp"
 #include "pace/scenes/figure.hpp"
+#include "../support/glb_bytes.hpp"
 #include "../support/skinned_column.hpp"
 
 namespace pace {
@@ -214,21 +215,7 @@ namespace budgets {
 
 std::vector<std::byte> glb(nlohmann::json j, std::vector<float> bin, std::uint32_t version = 2, std::int64_t bin_extra = 0) {
     j["buffers"] = nlohmann::json::array({{{"byteLength", bin.size() * 4}}});
-    std::string text = j.dump();
-    while (text.size() % 4) text += ' ';
-    std::vector<std::byte> out;
-    auto put = [&](std::uint32_t v) {
-        const auto* p = reinterpret_cast<const std::byte*>(&v);
-        out.insert(out.end(), p, p + 4);
-    };
-    const std::uint32_t bin_bytes = std::uint32_t(bin.size() * 4);
-    put(0x46546c67u), put(version), put(std::uint32_t(12 + 8 + text.size() + 8 + bin_bytes));
-    put(std::uint32_t(text.size())), put(0x4e4f534au);
-    for (char c : text) out.push_back(std::byte(c));
-    put(std::uint32_t(bin_bytes + bin_extra)), put(0x004e4942u);
-    const auto* b = reinterpret_cast<const std::byte*>(bin.data());
-    out.insert(out.end(), b, b + bin_bytes);
-    return out;
+    return test::glb_bytes(j.dump(), std::as_bytes(std::span(bin)), version, bin_extra);
 }
 
 // One triangle placed by each of `nodes` nodes, one material.

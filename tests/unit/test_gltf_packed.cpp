@@ -13,6 +13,7 @@
 #include "pace/assets/gltf_export.hpp"
 #include "pace/assets/gltf_import.hpp"
 #include "pace/base/log.hpp"
+#include "../support/glb_bytes.hpp"
 #include "../support/skinned_column.hpp"
 
 namespace pace {
@@ -25,19 +26,7 @@ std::vector<std::byte> glb(json j, std::vector<unsigned char> bin) {
     while (bin.size() % 4) bin.push_back(0);
     if (!j.contains("buffers")) j["buffers"] = json::array();
     j["buffers"].insert(j["buffers"].begin(), json{{"byteLength", bin.size()}});
-    std::string text = j.dump();
-    while (text.size() % 4) text += ' ';
-    std::vector<std::byte> out;
-    auto put = [&](std::uint32_t v) {
-        const auto* p = reinterpret_cast<const std::byte*>(&v);
-        out.insert(out.end(), p, p + 4);
-    };
-    put(0x46546c67u), put(2), put(std::uint32_t(12 + 8 + text.size() + 8 + bin.size()));
-    put(std::uint32_t(text.size())), put(0x4e4f534au);
-    for (char c : text) out.push_back(std::byte(c));
-    put(std::uint32_t(bin.size())), put(0x004e4942u);
-    for (unsigned char c : bin) out.push_back(std::byte(c));
-    return out;
+    return test::glb_bytes(j.dump(), std::as_bytes(std::span(bin)));
 }
 
 template <class T>
