@@ -191,6 +191,7 @@ int run_backends(const options& o) {
     nlohmann::json backends = nlohmann::json::object();
     std::optional<image_rgba8> first_image;
     std::size_t differing = 0;
+    std::string each;  // with three or more backends: each one's count after the first
     if (!o.quiet)
         std::printf("pacemark: %zu backends interleaved in one process, %ux%u, %u instances, %u frames each (+%u warm-up)\n",
                     entries.size(), o.width, o.height, o.instances, o.frames, o.warmup);
@@ -200,8 +201,14 @@ int run_backends(const options& o) {
         nlohmann::json j = mode_json(st, visible, std::uint32_t(e.ses.s->renderer().last_stream().counts().draws));
         j["device"] = e.ses.b->device().name + " (" + e.ses.b->device().version + ")";
         if (auto img = e.ses.b->read_pixels({})) {
-            if (!first_image) first_image = *img;
-            else differing += differing_pixels(*first_image, *img);
+            if (!first_image) {
+                first_image = *img;
+            } else {
+                const std::size_t d = differing_pixels(*first_image, *img);
+                differing = d == std::size_t(-1) || differing == std::size_t(-1) ? std::size_t(-1) : differing + d;
+                j["pixels_differing"] = d;
+                each += (each.empty() ? "" : ", ") + e.name + " " + std::to_string(d);
+            }
         }
         const std::uint64_t hash = e.ses.s->renderer().frame_hash();
         j["frame_hash"] = hex64(hash);
@@ -212,6 +219,7 @@ int run_backends(const options& o) {
     }
     if (!o.quiet)
         std::printf("  pixels differing from %s's image: %zu (the %s scene)\n", entries.front().name.c_str(), differing, o.scene.c_str());
+    if (!o.quiet && entries.size() > 2) std::printf("  of which      %s\n", each.c_str());
     if (int code = write_report(o, {{"schema", "pace.pacemark/1"}, {"scene", o.scene}, {"instances", o.instances}, {"frames", o.frames},
                      {"backends", backends}, {"pixels_differing", differing}}))
         return code;
