@@ -47,6 +47,11 @@ set(CORPUS_FILES
     "quad-gltfpack.glb textured_quad.obj showcase" "quad-gltfpack-cc.glb textured_quad.obj showcase"
     "quad-gltfpack-noq.glb textured_quad.obj showcase" "quad-quantize.glb textured_quad.obj showcase"
     "quad-meshopt.glb textured_quad.obj showcase")
+# Each original drawn once, for the files compared with it.
+add_test(NAME content.originals
+         COMMAND sh -c "'${CMAKE_CURRENT_SOURCE_DIR}/check.sh' --original '$<TARGET_FILE:pacemark>' '${CORPUS}' walker.gltf crowd && \
+'${CMAKE_CURRENT_SOURCE_DIR}/check.sh' --original '$<TARGET_FILE:pacemark>' '${CORPUS}' textured_quad.obj showcase")
+set_tests_properties(content.originals PROPERTIES LABELS content FIXTURES_SETUP content_originals)
 foreach(entry ${CORPUS_FILES})
   separate_arguments(parts UNIX_COMMAND "${entry}")
   list(GET parts 0 file)
@@ -55,7 +60,7 @@ foreach(entry ${CORPUS_FILES})
   add_test(NAME content.${file}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check.sh $<TARGET_FILE:pacemark> $<TARGET_FILE:pace-compare> ${CORPUS}
                    ${file} ${original} ${scene})
-  set_tests_properties(content.${file} PROPERTIES LABELS content)
+  set_tests_properties(content.${file} PROPERTIES LABELS content FIXTURES_REQUIRED content_originals)
 endforeach()
 
 # Pace's writer: the walker as pace-character writes it (.gltf and .glb) and the committed file.
