@@ -12,6 +12,7 @@ add_library(pace_conformance STATIC
   scenes_crowd.cpp
   scenes_skinned.cpp
   scenes_gpu.cpp
+  scenes_pbr.cpp
   suite.cpp
 )
 target_link_libraries(pace_conformance PUBLIC pace_test_support pace_compare pace_scenes)

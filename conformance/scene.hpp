@@ -60,5 +60,6 @@ void add_pass_scenes(std::vector<conformance_scene>& out);      // the multi-pas
 void add_crowd_scenes(std::vector<conformance_scene>& out);     // instance sets: tints, LOD levels, impostors
 void add_skinned_scenes(std::vector<conformance_scene>& out);   // skinned instances: poses, clips, shadows
 void add_gpu_scenes(std::vector<conformance_scene>& out);       // indirect draws, multisampling, target formats, updates
+void add_pbr_scenes(std::vector<conformance_scene>& out);       // the metallic-roughness programs: BRDF, maps, alpha, sides
 
 }  // namespace pace::conformance

@@ -11,6 +11,7 @@ const std::vector<conformance_scene>& all_scenes() {
         add_crowd_scenes(out);
         add_skinned_scenes(out);
         add_gpu_scenes(out);
+        add_pbr_scenes(out);
         return out;
     }();
     return scenes;

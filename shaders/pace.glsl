@@ -20,6 +20,7 @@
 #define PACE_COLOR 3
 #define PACE_JOINTS 10  // a skinned vertex's four joints (uvec4) and their weights (vec4)
 #define PACE_WEIGHTS 11
+#define PACE_TANGENT 12  // a normal-mapped vertex's tangent (xyz) and its bitangent's sign (w)
 
 // The instance record (device/include/pace/device/instance_layout.h, spliced in by the build): a vertex
 // shader declares the parts it reads with these macros, as its pipeline's instance_inputs do.

@@ -24,8 +24,7 @@ std::string input_name(std::uint32_t location) {
     for (const instance_attribute& a : instance_attributes)
         if (a.location == location)
             return a.input == instance_input::transform ? "transform" : a.input == instance_input::tint ? "tint" : "animation";
-    for (auto s : {vertex_semantic::position, vertex_semantic::normal, vertex_semantic::uv, vertex_semantic::color,
-                   vertex_semantic::joints, vertex_semantic::weights})
+    for (vertex_semantic s : all_vertex_semantics)
         if (location_of(s) == location) return std::string(to_string(s));
     return "location " + std::to_string(location);
 }

@@ -15,6 +15,7 @@
 #include "pace/base/image.hpp"
 #include "pace/base/log.hpp"
 #include "pace/assets/mesh_normals.hpp"
+#include "pace/assets/mesh_tangents.hpp"
 
 #include "gltf_meshopt.hpp"
 #include "gltf_prescan.hpp"
@@ -183,9 +184,18 @@ private:
     status visit(int index, int type, std::initializer_list<int> types, const std::string& what, F&& each) const;
 
     status check_hierarchy();
-    // KHR_texture_transform of a material's baseColorTexture as the 3x3 matrix the spec gives
-    // (translation * rotation * scale, of (u, v, 1)); the identity without one.
-    result<glm::mat3> base_color_transform(int material) const;
+    // KHR_texture_transform of a texture as the 3x3 matrix the spec gives (translation *
+    // rotation * scale, of (u, v, 1)); the identity without one. `where` names the texture.
+    result<glm::mat3> texture_transform(const tinygltf::ExtensionMap& extensions, const std::string& where) const;
+    // The transform a material's texture coordinates take: its first texture's (base colour,
+    // metallic-roughness, normal, occlusion, emissive), the identity without textures.
+    result<glm::mat3> uv_transform(int material) const;
+    // A material's texture: its decoded image (null when the slot is empty); a texture whose
+    // transform differs from the one the coordinates took, or that names another TEXCOORD, is a warning.
+    template <class Info>
+    result<std::shared_ptr<const image_rgba8>> texture_image(int material, const char* slot, const Info& info, const glm::mat3& uv) const;
+    // glTF material `index` as material_data: factors, textures, alpha and sides.
+    status read_material(int index, material_data& md) const;
     status build_mesh(animated_model& out);
     status build_skin(animated_model& out, int skin);
     status build_clips(animated_model& out);
@@ -392,12 +402,24 @@ result<node_transform> importer::rest_of(int index) const {
     return t;
 }
 
-result<glm::mat3> importer::base_color_transform(int material) const {
+result<glm::mat3> importer::uv_transform(int material) const {
     if (material < 0 || std::size_t(material) >= m_.materials.size()) return glm::mat3(1.0f);
-    const tinygltf::TextureInfo& info = m_.materials[std::size_t(material)].pbrMetallicRoughness.baseColorTexture;
-    const auto ext = info.extensions.find("KHR_texture_transform");
-    if (info.index < 0 || ext == info.extensions.end()) return glm::mat3(1.0f);
-    const std::string where = "material " + std::to_string(material) + " baseColorTexture KHR_texture_transform";
+    const tinygltf::Material& gm = m_.materials[std::size_t(material)];
+    const std::string mw = "material " + std::to_string(material) + " ";
+    const auto& pbr = gm.pbrMetallicRoughness;
+    if (pbr.baseColorTexture.index >= 0) return texture_transform(pbr.baseColorTexture.extensions, mw + "baseColorTexture");
+    if (pbr.metallicRoughnessTexture.index >= 0)
+        return texture_transform(pbr.metallicRoughnessTexture.extensions, mw + "metallicRoughnessTexture");
+    if (gm.normalTexture.index >= 0) return texture_transform(gm.normalTexture.extensions, mw + "normalTexture");
+    if (gm.occlusionTexture.index >= 0) return texture_transform(gm.occlusionTexture.extensions, mw + "occlusionTexture");
+    if (gm.emissiveTexture.index >= 0) return texture_transform(gm.emissiveTexture.extensions, mw + "emissiveTexture");
+    return glm::mat3(1.0f);
+}
+
+result<glm::mat3> importer::texture_transform(const tinygltf::ExtensionMap& extensions, const std::string& texture) const {
+    const auto ext = extensions.find("KHR_texture_transform");
+    if (ext == extensions.end()) return glm::mat3(1.0f);
+    const std::string where = texture + " KHR_texture_transform";
     const tinygltf::Value& v = ext->second;
     auto numbers = [&](const char* key, std::size_t n, std::vector<double> fallback) -> result<std::vector<double>> {
         if (!v.IsObject() || !v.Has(key)) return fallback;
@@ -428,6 +450,106 @@ result<glm::mat3> importer::base_color_transform(int material) const {
     r[0] = glm::vec3(c, -sn, 0.0f), r[1] = glm::vec3(sn, c, 0.0f);
     sc[0][0] = float(k[0]), sc[1][1] = float(k[1]);
     return t * r * sc;
+}
+
+template <class Info>
+result<std::shared_ptr<const image_rgba8>> importer::texture_image(int material, const char* slot, const Info& info,
+                                                                    const glm::mat3& uv) const {
+    if (info.index < 0) return std::shared_ptr<const image_rgba8>{};
+    const std::string mw = "material " + std::to_string(material) + " " + slot;
+    if (std::size_t(info.index) >= m_.textures.size()) return fail(mw + ": texture " + std::to_string(info.index) + " does not exist");
+    const int s = m_.textures[std::size_t(info.index)].source;
+    if (s < 0 || std::size_t(s) >= m_.images.size()) return fail(mw + ": image " + std::to_string(s) + " does not exist");
+    const auto& pixels = images_.decoded[std::size_t(s)];
+    if (!pixels) {
+        const std::string& why = images_.problems[std::size_t(s)];
+        return fail(mw + ": image " + std::to_string(s) + " was not decoded" + (why.empty() ? "" : " (" + why + ")"));
+    }
+    // One set of texture coordinates is kept, transformed as the material's first texture asks.
+    auto own = texture_transform(info.extensions, mw);
+    if (!own) return own.err();
+    if (*own != uv)
+        log(log_level::warning, log_code::unsupported,
+            file_ + ": " + mw + ": its KHR_texture_transform differs from the material's first texture's; that one is used");
+    if (info.texCoord != 0)
+        log(log_level::warning, log_code::unsupported,
+            file_ + ": " + mw + ": uses TEXCOORD_" + std::to_string(info.texCoord) + "; TEXCOORD_0 is read");
+    return pixels;
+}
+
+status importer::read_material(int index, material_data& md) const {
+    const tinygltf::Material& gm = m_.materials[std::size_t(index)];
+    const std::string mw = "material " + std::to_string(index);
+    auto factor = [&](double x, const char* what, double hi) -> result<float> {
+        if (!std::isfinite(x)) return fail(mw + ": " + what + " is not a finite number");
+        return float(std::clamp(x, 0.0, hi));
+    };
+    md.metallic_roughness = true;
+    const auto& pbr = gm.pbrMetallicRoughness;
+    if (pbr.baseColorFactor.size() == 4)
+        for (int c = 0; c < 4; ++c) {
+            auto f = factor(pbr.baseColorFactor[std::size_t(c)], "baseColorFactor", 1.0);
+            if (!f) return f.err();
+            md.diffuse[c] = *f;
+        }
+    auto metallic = factor(pbr.metallicFactor, "metallicFactor", 1.0);
+    if (!metallic) return metallic.err();
+    auto roughness = factor(pbr.roughnessFactor, "roughnessFactor", 1.0);
+    if (!roughness) return roughness.err();
+    md.metallic = *metallic, md.roughness = *roughness;
+    auto uv = uv_transform(index);
+    if (!uv) return uv.err();
+    auto base = texture_image(index, "baseColorTexture", pbr.baseColorTexture, *uv);
+    if (!base) return base.err();
+    if (*base) {
+        md.diffuse_image = *base;
+        const int s = m_.textures[std::size_t(pbr.baseColorTexture.index)].source;
+        md.diffuse_texture = m_.images[std::size_t(s)].uri.empty() ? "image " + std::to_string(s) : m_.images[std::size_t(s)].uri;
+    }
+    auto mr = texture_image(index, "metallicRoughnessTexture", pbr.metallicRoughnessTexture, *uv);
+    if (!mr) return mr.err();
+    md.metallic_roughness_image = *mr;
+    auto normal = texture_image(index, "normalTexture", gm.normalTexture, *uv);
+    if (!normal) return normal.err();
+    md.normal_image = *normal;
+    if (!std::isfinite(gm.normalTexture.scale)) return fail(mw + ": normalTexture scale is not a finite number");
+    md.normal_scale = float(std::clamp(gm.normalTexture.scale, -100.0, 100.0));
+    auto occlusion = texture_image(index, "occlusionTexture", gm.occlusionTexture, *uv);
+    if (!occlusion) return occlusion.err();
+    md.occlusion_image = *occlusion;
+    auto strength = factor(gm.occlusionTexture.strength, "occlusionTexture strength", 1.0);
+    if (!strength) return strength.err();
+    md.occlusion_strength = *strength;
+    auto emissive = texture_image(index, "emissiveTexture", gm.emissiveTexture, *uv);
+    if (!emissive) return emissive.err();
+    md.emissive_image = *emissive;
+    // KHR_materials_emissive_strength scales the factor past 1 (an HDR emitter).
+    double emissive_strength = 1.0;
+    if (auto e = gm.extensions.find("KHR_materials_emissive_strength"); e != gm.extensions.end()) {
+        const tinygltf::Value& v = e->second;
+        if (v.IsObject() && v.Has("emissiveStrength")) {
+            const tinygltf::Value& x = v.Get("emissiveStrength");
+            if (!(x.IsNumber() || x.IsInt()) || !std::isfinite(x.GetNumberAsDouble()) || x.GetNumberAsDouble() < 0.0)
+                return fail(mw + ": KHR_materials_emissive_strength: emissiveStrength is not a number of 0 or more");
+            emissive_strength = std::min(x.GetNumberAsDouble(), 1e6);
+        }
+    }
+    if (!gm.emissiveFactor.empty()) {
+        if (gm.emissiveFactor.size() != 3) return fail(mw + ": emissiveFactor is not 3 numbers");
+        for (int c = 0; c < 3; ++c) {
+            auto f = factor(gm.emissiveFactor[std::size_t(c)], "emissiveFactor", 1.0);
+            if (!f) return f.err();
+            md.emissive[c] = *f * float(emissive_strength);
+        }
+    }
+    if (gm.alphaMode == "OPAQUE") md.alpha_mode = alpha_mode::opaque, md.diffuse.a = 1.0f;
+    else if (gm.alphaMode == "MASK") md.alpha_mode = alpha_mode::mask;
+    else if (gm.alphaMode == "BLEND") md.alpha_mode = alpha_mode::blend;
+    else return fail(mw + ": alphaMode \"" + gm.alphaMode + "\" (OPAQUE, MASK or BLEND)");
+    if (!std::isfinite(gm.alphaCutoff) || gm.alphaCutoff < 0.0) return fail(mw + ": alphaCutoff is not a number of 0 or more");
+    md.alpha_cutoff = float(gm.alphaCutoff);
+    md.double_sided = gm.doubleSided;
+    return {};
 }
 
 status importer::build_mesh(animated_model& out) {
@@ -487,13 +609,17 @@ status importer::build_mesh(animated_model& out) {
     if (placed_indices > limits_.max_indices)
         return fail("the scene's nodes place " + std::to_string(placed_indices) + " indices (at most " +
                     std::to_string(limits_.max_indices) + ")");
-    const std::uint64_t vertex_bytes = sizeof(glm::vec3) * 2 + sizeof(glm::vec2) + (skin >= 0 ? sizeof(glm::u16vec4) + sizeof(glm::vec4) : 0);
+    // A normal texture asks for tangents (generated ones may split a vertex in two: twice theirs).
+    const bool normal_mapped = std::any_of(m_.materials.begin(), m_.materials.end(),
+                                           [](const tinygltf::Material& gm) { return gm.normalTexture.index >= 0; });
+    const std::uint64_t vertex_bytes = sizeof(glm::vec3) * 2 + sizeof(glm::vec2) + (skin >= 0 ? sizeof(glm::u16vec4) + sizeof(glm::vec4) : 0) +
+                                       (normal_mapped ? 2 * sizeof(glm::vec4) : 0);
     if (status st = budget_.charge(saturating_add(saturating_mul(placed_vertices, vertex_bytes), saturating_mul(placed_indices, 4)),
                                    "the mesh (" + std::to_string(placed_vertices) + " vertices, " + std::to_string(placed_indices) + " indices)");
         !st)
         return st;
     std::vector<int> material_of(m_.materials.size() + 1, -1);  // glTF material (last: none) -> mesh_data material
-    bool all_normals = true, any_uvs = false;
+    bool all_normals = true, any_uvs = false, all_tangents = true;
     for (int n : order_) {
         const tinygltf::Node& node = m_.nodes[std::size_t(n)];
         if (node.mesh < 0) continue;
@@ -554,12 +680,30 @@ status importer::build_mesh(animated_model& out) {
             } else {
                 all_normals = false;
             }
+            if (attribute("TANGENT") >= 0 && normal_mapped) {
+                if (status st = same_count(attribute("TANGENT"), "tangents"); !st) return st;
+                mesh.tangents.resize(base);
+                const glm::mat3 tangent_place(place);
+                if (status st = visit(attribute("TANGENT"), TINYGLTF_TYPE_VEC4,
+                                      {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT},
+                                      where + " TANGENT",
+                                      [&](std::size_t, const double* x) {
+                                          const glm::vec3 v = tangent_place * glm::vec3(x[0], x[1], x[2]);
+                                          const float w = x[3] < 0.0 ? -1.0f : 1.0f;
+                                          mesh.tangents.push_back(glm::length(v) > 1e-12f ? glm::vec4(glm::normalize(v), w) : glm::vec4(1, 0, 0, w));
+                                          return status{};
+                                      });
+                    !st)
+                    return st;
+            } else {
+                all_tangents = false;
+            }
             if (attribute("TEXCOORD_0") >= 0) {
                 if (status st = same_count(attribute("TEXCOORD_0"), "texture coordinates"); !st) return st;
                 mesh.uvs.resize(base);
                 // The material's texture transform, then glTF's v (down the image) as Pace's (row 0
                 // at the bottom).
-                auto uv_place = base_color_transform(prim.material);
+                auto uv_place = uv_transform(prim.material);
                 if (!uv_place) return uv_place.err();
                 const glm::mat3 uv_matrix = *uv_place;
                 if (status st = visit(attribute("TEXCOORD_0"), TINYGLTF_TYPE_VEC2,
@@ -654,25 +798,10 @@ status importer::build_mesh(animated_model& out) {
                 material_data md{.name = gmat < 0 ? "default" : m_.materials[slot].name};
                 if (md.name.empty()) md.name = "material " + std::to_string(gmat);
                 md.diffuse = glm::vec4(1.0f);
-                if (gmat >= 0) {
-                    const auto& pbr = m_.materials[slot].pbrMetallicRoughness;
-                    if (pbr.baseColorFactor.size() == 4)
-                        for (int c = 0; c < 4; ++c) md.diffuse[c] = float(std::clamp(pbr.baseColorFactor[std::size_t(c)], 0.0, 1.0));
-                    if (const int t = pbr.baseColorTexture.index; t >= 0) {
-                        const std::string mw = "material " + std::to_string(gmat) + " baseColorTexture";
-                        if (std::size_t(t) >= m_.textures.size()) return fail(mw + ": texture " + std::to_string(t) + " does not exist");
-                        const int s = m_.textures[std::size_t(t)].source;
-                        if (s < 0 || std::size_t(s) >= m_.images.size()) return fail(mw + ": image " + std::to_string(s) + " does not exist");
-                        const tinygltf::Image& im = m_.images[std::size_t(s)];
-                        const auto& pixels = images_.decoded[std::size_t(s)];
-                        if (!pixels) {
-                            const std::string& why = images_.problems[std::size_t(s)];
-                            return fail(mw + ": image " + std::to_string(s) + " was not decoded" + (why.empty() ? "" : " (" + why + ")"));
-                        }
-                        md.diffuse_image = pixels;
-                        md.diffuse_texture = im.uri.empty() ? "image " + std::to_string(s) : im.uri;
-                    }
-                }
+                md.metallic_roughness = true;  // glTF's default material: white, metallic 1, roughness 1
+                md.metallic = 1.0f;
+                if (gmat >= 0)
+                    if (status st = read_material(gmat, md); !st) return st;
                 material_of[slot] = int(mesh.materials.size());
                 mesh.materials.push_back(std::move(md));
             }
@@ -708,6 +837,17 @@ status importer::build_mesh(animated_model& out) {
     if (!all_normals) {
         mesh.normals.clear();
         fill_normals(mesh);
+    }
+    // Tangents where a normal texture needs them: the file's, or generated (glTF asks for
+    // MikkTSpace's construction from the normals and texture coordinates) when any primitive has
+    // none, or its normals were generated.
+    if (!normal_mapped || !any_uvs) {
+        if (normal_mapped) log(log_level::warning, log_code::invalid_argument, file_ + ": a normal texture without TEXCOORD_0 is not applied");
+        mesh.tangents.clear();
+        for (material_data& md : mesh.materials) md.normal_image.reset();
+    } else if (!all_tangents || !all_normals || mesh.tangents.size() != mesh.positions.size()) {
+        mesh.tangents.clear();
+        fill_tangents(mesh);
     }
     return {};
 }
@@ -871,7 +1011,8 @@ result<std::string_view> glb_json_chunk(std::span<const std::byte> bytes, const 
 
 // The extensions Pace reads: a file may require them.
 bool readable_extension(const std::string& e) {
-    return e == "KHR_mesh_quantization" || e == "EXT_meshopt_compression" || e == "KHR_texture_transform";
+    return e == "KHR_mesh_quantization" || e == "EXT_meshopt_compression" || e == "KHR_texture_transform" ||
+           e == "KHR_materials_emissive_strength";
 }
 
 }  // namespace

@@ -57,6 +57,7 @@ std::string_view to_string(vertex_semantic semantic) {
         case vertex_semantic::color: return "color";
         case vertex_semantic::joints: return "joints";
         case vertex_semantic::weights: return "weights";
+        case vertex_semantic::tangent: return "tangent";
     }
     return "unknown";
 }

@@ -6,7 +6,7 @@
 namespace pace {
 
 vertex_format interleaved_format(const mesh_data& data) {
-    // In this order: position, normal, uv, joints, weights (those the data has for every vertex).
+    // In this order: position, normal, uv, joints, weights, tangent (those the data has for every vertex).
     vertex_format f;
     std::uint32_t offset = 0;
     auto add = [&](vertex_semantic s, vertex_type t, std::size_t count) {
@@ -20,6 +20,7 @@ vertex_format interleaved_format(const mesh_data& data) {
     const bool skinned = data.joints.size() == data.positions.size() && data.weights.size() == data.positions.size();
     add(vertex_semantic::joints, vertex_type::uint16x4, skinned ? data.joints.size() : 0);
     add(vertex_semantic::weights, vertex_type::float4, skinned ? data.weights.size() : 0);
+    add(vertex_semantic::tangent, vertex_type::float4, data.tangents.size());
     f.strides[0] = offset;
     return f;
 }
@@ -85,6 +86,7 @@ result<mesh_handle> scene_database::add_mesh(const mesh_data& data, std::span<co
                 case vertex_semantic::uv: from = &data.uvs[i]; break;
                 case vertex_semantic::joints: from = &data.joints[i]; break;
                 case vertex_semantic::weights: from = &data.weights[i]; break;
+                case vertex_semantic::tangent: from = &data.tangents[i]; break;
                 case vertex_semantic::color: continue;
             }
             std::memcpy(vertices.data() + i * stride + a.offset, from, size_of(a.type));

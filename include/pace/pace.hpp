@@ -97,5 +97,7 @@
 #include "pace/assets/impostor_bake.hpp"
 #include "pace/assets/lod_generate.hpp"
 #include "pace/assets/mesh_normals.hpp"
+#include "pace/assets/mesh_tangents.hpp"
+#include "pace/assets/metallic_roughness.hpp"
 #include "pace/assets/obj_import.hpp"
 #include "pace/assets/skeleton.hpp"

@@ -325,8 +325,7 @@ status check_vertex_inputs(const compiled_program& program, const std::string& p
         if (missing.empty()) {
             for (const vertex_attribute& a : format.attributes) provided |= location_of(a.semantic) == in.location;
             missing = "a location no vertex attribute or instance input has";
-            for (auto s : {vertex_semantic::position, vertex_semantic::normal, vertex_semantic::uv, vertex_semantic::color,
-                           vertex_semantic::joints, vertex_semantic::weights})
+            for (vertex_semantic s : all_vertex_semantics)
                 if (location_of(s) == in.location) missing = "a " + std::string(to_string(s)) + " its vertex format does not carry";
         }
         if (!provided)

@@ -12,17 +12,22 @@
 
 namespace pace {
 
-/// A skinned mesh's vertices carry four joint indices and their weights (linear blend skinning).
-enum class vertex_semantic : std::uint8_t { position, normal, uv, color, joints, weights };
+/// A skinned mesh's vertices carry four joint indices and their weights (linear blend skinning);
+/// a normal-mapped one a tangent (xyz) and its bitangent's sign (w).
+enum class vertex_semantic : std::uint8_t { position, normal, uv, color, joints, weights, tangent };
+/// Every semantic, in enum order.
+inline constexpr vertex_semantic all_vertex_semantics[] = {vertex_semantic::position, vertex_semantic::normal, vertex_semantic::uv,
+                                                           vertex_semantic::color,    vertex_semantic::joints, vertex_semantic::weights,
+                                                           vertex_semantic::tangent};
 /// uint16x4 and uint1 are integer attributes (uvec4 and uint in GLSL), the others float.
 enum class vertex_type : std::uint8_t { float2, float3, float4, unorm8x4, uint16x4, uint1 };
 
 /// Whether a type is read as integers (uvec4, uint) rather than floats.
 inline constexpr bool is_integer(vertex_type t) { return t == vertex_type::uint16x4 || t == vertex_type::uint1; }
 /// The vertex shader's input location of a semantic (shaders/pace.glsl: PACE_POSITION...): 0 to
-/// 3, then the instance record's locations, then joints 10 and weights 11.
+/// 3, then the instance record's locations, then joints 10, weights 11 and tangent 12.
 inline constexpr std::uint32_t location_of(vertex_semantic s) {
-    return s == vertex_semantic::joints ? 10u : s == vertex_semantic::weights ? 11u : std::uint32_t(s);
+    return s == vertex_semantic::joints ? 10u : s == vertex_semantic::weights ? 11u : s == vertex_semantic::tangent ? 12u : std::uint32_t(s);
 }
 /// The type of a mesh's indices.
 enum class index_type : std::uint8_t { u16, u32 };

@@ -17,14 +17,33 @@ namespace pace {
 
 struct image_rgba8;
 
-/// A material as an importer reads it: a colour and an optional texture.
+/// How a material's alpha is read (glTF's alphaMode): ignored, a cutoff, or blended over.
+enum class alpha_mode : std::uint8_t { opaque, mask, blend };
+
+/// A material as an importer reads it: a colour and an optional texture, and glTF's
+/// metallic-roughness parameters (an OBJ material keeps their defaults: a rough dielectric).
+/// Images are decoded, rows bottom first as Pace keeps images; colour images (base colour,
+/// emissive) hold sRGB-encoded texels, the others linear ones.
 struct material_data {
     std::string name{};  ///< as the file names it
-    glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};  ///< MTL Kd, glTF baseColorFactor
+    glm::vec4 diffuse{0.8f, 0.8f, 0.8f, 1.0f};  ///< MTL Kd, glTF baseColorFactor (linear)
     std::string diffuse_texture{};  ///< MTL map_Kd: a path (beside the OBJ when relative there), empty if none
-    /// The texture already decoded (a glTF's baseColorTexture, rows bottom first as Pace keeps
-    /// images): used instead of diffuse_texture when set.
+    /// The texture already decoded (a glTF's baseColorTexture): used instead of diffuse_texture when set.
     std::shared_ptr<const image_rgba8> diffuse_image{};
+
+    float metallic = 0.0f;  ///< metallicFactor
+    float roughness = 1.0f;  ///< roughnessFactor (perceptual: the GGX alpha is its square)
+    std::shared_ptr<const image_rgba8> metallic_roughness_image{};  ///< roughness in G, metallic in B
+    std::shared_ptr<const image_rgba8> normal_image{};  ///< tangent-space normals, (n + 1) / 2
+    float normal_scale = 1.0f;  ///< the normal texture's x and y scaled by it
+    std::shared_ptr<const image_rgba8> occlusion_image{};  ///< ambient occlusion in R
+    float occlusion_strength = 1.0f;  ///< 0: no occlusion, 1: the texture's
+    glm::vec3 emissive{0.0f};  ///< emissiveFactor times KHR_materials_emissive_strength (linear)
+    std::shared_ptr<const image_rgba8> emissive_image{};  ///< emissiveTexture (sRGB)
+    pace::alpha_mode alpha_mode = pace::alpha_mode::opaque;  ///< alphaMode
+    float alpha_cutoff = 0.5f;  ///< alphaCutoff, for alpha_mode::mask
+    bool double_sided = false;  ///< doubleSided: both faces drawn, the back's normal flipped
+    bool metallic_roughness = false;  ///< read from a glTF material: drawn with the metallic-roughness programs
 };
 
 /// A submesh as an importer reads it: its index range and material.
@@ -46,6 +65,9 @@ struct mesh_data {
     std::vector<glm::vec2> uvs{};  ///< one per vertex, or none
     std::vector<glm::u16vec4> joints{};  ///< one per vertex (a skinned mesh's), or none
     std::vector<glm::vec4> weights{};  ///< one per vertex (a skinned mesh's), or none
+    /// One per vertex (a normal-mapped mesh's), or none: the tangent (xyz, unit, perpendicular to
+    /// the normal) and the bitangent's sign (w), bitangent = w * cross(normal, tangent).
+    std::vector<glm::vec4> tangents{};
     std::vector<glm::vec3> pose_points{};  ///< points the animations reach, for the bounds
     std::vector<std::uint32_t> indices{};  ///< three per triangle, counter-clockwise
     std::vector<submesh_data> submeshes{};  ///< index ranges, each with its material
