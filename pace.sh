@@ -7,7 +7,7 @@ PACKAGES=(cmake g++ ninja-build pkg-config libtbb-dev libglm-dev libgtest-dev li
           libbenchmark-dev nlohmann-json3-dev libstb-dev libtinyobjloader-dev libtinygltf-dev libmeshoptimizer-dev
           libgl-dev libegl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 libglfw3-dev
           libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
-          glslang-tools glslang-dev xvfb xauth libopenmpi-dev openmpi-bin ccache doxygen gltfpack nodejs)
+          glslang-tools glslang-dev xvfb xauth libopenmpi-dev openmpi-bin ccache doxygen gltfpack nodejs chromium)
 # The npm test tools (tests/content), pinned: the Khronos glTF-Validator and glTF-Transform's CLI.
 NPM_TOOLS=(gltf-validator@2.0.0-dev.3.10 @gltf-transform/cli@4.5.1)
 FUZZ_PACKAGES=(clang libclang-rt-dev)

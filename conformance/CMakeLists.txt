@@ -5,6 +5,7 @@
 # built with the tests (PACE_BUILD_TESTS).
 set(PACE_CONFORMANCE_OUT ${CMAKE_BINARY_DIR}/test-output/conformance)
 add_library(pace_conformance STATIC
+  asset_check.cpp
   scenes.cpp
   scenes_raster.cpp
   scenes_renderer.cpp

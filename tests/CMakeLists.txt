@@ -196,6 +196,32 @@ tool_cli_test(conformance.unknown_scene 2 "unknown scene 'teapot'; scenes: clear
 tool_cli_test(conformance.unknown_case 2 "unknown backend case 'dx12'" $<TARGET_FILE:pace-conformance> --backend dx12)
 tool_cli_test(conformance.one_scene 0 "conformance: every check passed"
               $<TARGET_FILE:pace-conformance> --scene clear,obj_lambert)
+# Conformance on a file: the model on every headless case, its report read in headless chromium
+# (4 cases x 2 frames of pictures; a frame of nothing drawn fails).
+foreach(asset walker:${PROJECT_SOURCE_DIR}/assets/models/walker.gltf:0:PASS:8
+              textured_quad:${PROJECT_SOURCE_DIR}/conformance/data/textured_quad.obj:0:PASS:8
+              turned_away:${CMAKE_CURRENT_SOURCE_DIR}/cli/data/turned_away.obj:1:FAIL:8)
+  string(REPLACE ":" ";" parts "${asset}")
+  list(GET parts 0 name)
+  list(GET parts 1 path)
+  list(GET parts 2 code)
+  list(GET parts 3 verdict)
+  list(GET parts 4 images)
+  add_test(NAME cli.conformance.file.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/asset_report.sh $<TARGET_FILE:pace-conformance> ${path} ${code} ${verdict} ${images})
+  set_tests_properties(cli.conformance.file.${name} PROPERTIES LABELS "conformance;cli")
+endforeach()
+tool_cli_test(conformance.file.unreadable 2 "no-such.gltf" $<TARGET_FILE:pace-conformance> ${CMAKE_CURRENT_BINARY_DIR}/no-such.gltf)
+tool_cli_test(conformance.file.not_a_model 2 "not a model Pace reads (.gltf, .glb or .obj)"
+              $<TARGET_FILE:pace-conformance> ${GOLDEN}/clear.png)
+tool_cli_test(conformance.file.no_such_clip 2 "no clip named 'fly' (its clips: walk, idle)"
+              $<TARGET_FILE:pace-conformance> ${PROJECT_SOURCE_DIR}/assets/models/walker.gltf --clip fly)
+tool_cli_test(conformance.file.frames 2 "flag '--frames' needs a count from 1 to 64, got '0'"
+              $<TARGET_FILE:pace-conformance> ${PROJECT_SOURCE_DIR}/assets/models/walker.gltf --frames 0)
+tool_cli_test(conformance.file.report_name 2 "--out with a FILE names the report, DIR/NAME.html"
+              $<TARGET_FILE:pace-conformance> ${PROJECT_SOURCE_DIR}/assets/models/walker.gltf --out ${CMAKE_CURRENT_BINARY_DIR}/report.txt)
+tool_cli_test(conformance.file.flags_without_file 2 "--frames, --size and --clip go with a FILE"
+              $<TARGET_FILE:pace-conformance> --frames 2)
 
 # Window tests (label window): a real GLFW window; pace.sh runs the suite under Xvfb.
 add_executable(pace_window_tests window/test_glfw_window.cpp window/test_crowd_window.cpp window/test_app_window.cpp)

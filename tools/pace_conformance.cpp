@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "asset_check.hpp"
 #include "split_list.hpp"
 #include "suite.hpp"
 
@@ -18,15 +19,28 @@ using namespace pace::conformance;
 
 constexpr const char* usage_text =
     "usage: pace-conformance [options]\n"
+    "       pace-conformance FILE.gltf|FILE.glb|FILE.obj [--backend A,B] [--frames N] [--size WxH]\n"
+    "                        [--clip NAME] [--out DIR/report.html]\n"
     "\n"
     "Draws every conformance scene on every headless backend and compares the images with each\n"
     "other, with the golden images and at the scenes' computed pixels.\n"
     "\n"
+    "With a FILE, draws that model as it means (its materials through the metallic-roughness\n"
+    "programs, seen from the front three-quarters; a skinned model at N pose times over its clip)\n"
+    "on every headless backend, validation on, and compares each backend's frames with the first's\n"
+    "to the bit. --out writes an HTML report (the frames side by side, heat maps where they\n"
+    "differ, the verdict) with its pictures in DIR/report_files/.\n"
+    "\n"
+    "  --frames N         with FILE: pose times spread over the clip (default 4 for a skinned\n"
+    "                     model, 1 for a static one; up to 64)\n"
+    "  --size WxH         with FILE: the frame (default 640x480)\n"
+    "  --clip NAME        with FILE: the clip a skinned model plays (default its first)\n"
     "  --scene A,B        only these scenes (see --list)\n"
     "  --backend A,B      only these cases: gl_osmesa, gl_egl, gl_zink, vk (the first is the reference)\n"
     "  --list             list the scenes and what each tests\n"
     "  --goldens DIR      golden images (default: the source tree's tests/golden)\n"
-    "  --out DIR          where failures write actual, expected, diff and mask images\n"
+    "  --out DIR          where failures write actual, expected, diff and mask images (with FILE:\n"
+    "                     the HTML report's path)\n"
     "  --culling cpu|gpu  where the scenes drawn through the renderer cull their instance sets\n"
     "                     (default cpu); gpu must give the same images, so the same goldens\n"
     "  --occlusion on|off with --culling gpu, occlusion culling too in the scenes that draw with\n"
@@ -36,7 +50,8 @@ constexpr const char* usage_text =
     "  --sheet FILE.png   also write a contact sheet: each scene's reference image, in table order\n"
     "  --help             this text\n"
     "\n"
-    "exit status: 0 every check passed, 1 a check failed, 2 bad arguments\n";
+    "exit status: 0 every check passed, 1 a check failed, 2 bad arguments (or a FILE that cannot\n"
+    "be read)\n";
 
 // "equal", or the worst channel difference and the differing pixels.
 std::string brief(const verdict& v) {
@@ -83,6 +98,49 @@ int bad(const std::string& m) {
     return 2;
 }
 
+// pace-conformance FILE: the model on each case, the verdict on stdout, the report where asked.
+int check_file(const std::string& file, const std::vector<std::string>& case_names, asset_check_options options,
+               const std::filesystem::path& report_path) {
+    std::vector<backend_case> cases;
+    for (const std::string& n : case_names) {
+        bool found = false;
+        for (const backend_case& c : test::headless_cases())
+            if (c.label() == n) cases.push_back(c), found = true;
+        if (!found) return bad("unknown backend case '" + n + "'; cases: gl_osmesa, gl_egl, gl_zink, vk");
+    }
+    if (cases.empty()) cases = test::headless_cases();
+    if (!report_path.empty() && report_path.extension() != ".html")
+        return bad("--out with a FILE names the report, DIR/NAME.html; got '" + report_path.string() + "'");
+    // A skinned model shows four poses by default, a static one its one frame.
+    const bool frames_given = options.frames != 0;
+    if (!frames_given) options.frames = 1;
+    auto first = check_asset(file, {cases.front()}, options);
+    if (!first) return bad(first.err().message);
+    if (!frames_given && first->summary.find("joints") != std::string::npos && first->summary.find("clip '") != std::string::npos)
+        options.frames = 4;
+    std::fprintf(stderr, "pace-conformance: %s on %zu backend%s, %u frame%s\n", file.c_str(), cases.size(), cases.size() == 1 ? "" : "s",
+                 options.frames, options.frames == 1 ? "" : "s");
+    auto report = check_asset(file, cases, options);
+    if (!report) return bad(report.err().message);
+    std::printf("%s: %s\n", file.c_str(), report->summary.c_str());
+    for (const asset_case& c : report->cases) {
+        std::uint64_t differing = 0;
+        for (const auto& d : c.vs_reference) differing += d ? d->differing : 0;
+        const std::string against = &c == &report->cases.front() ? "reference"
+                                    : c.frames.empty()          ? "did not draw"
+                                    : differing == 0            ? "equal to the bit"
+                                                                : std::to_string(differing) + " pixels differ";
+        std::printf("  %-10s %-40s %s\n", c.which.label().c_str(), c.device.c_str(), against.c_str());
+    }
+    for (const std::string& f : report->failures) std::printf("  FAIL %s\n", f.c_str());
+    if (!report_path.empty()) {
+        if (status st = write_asset_report(*report, report_path); !st) return bad(st.err().message);
+        std::printf("report: %s\n", report_path.string().c_str());
+    }
+    std::printf("conformance: %s\n", report->passed() ? "every backend drew every frame to the bit" : "FAILED (see above)");
+    return report->passed() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -94,6 +152,9 @@ int main(int argc, char** argv) {
     std::filesystem::path out_dir = default_output_dir();
     std::string sheet_path;
     std::vector<image_rgba8> sheet_images;
+    std::string file, clip;
+    std::uint32_t frames = 0, width = 640, height = 480;
+    bool file_flags = false, out_given = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -116,6 +177,25 @@ int main(int argc, char** argv) {
             if (!v || (std::string(v) != "on" && std::string(v) != "off"))
                 return bad("flag '--occlusion' needs on or off, got '" + std::string(v ? v : "") + "'");
             occlusion = std::string(v) == "on";
+        } else if (a == "--frames" || a == "--size" || a == "--clip") {
+            const char* v = value();
+            if (!v) return bad("flag '" + a + "' needs a value");
+            const std::string text = v;
+            if (a == "--clip") clip = text;
+            if (a == "--frames") {
+                char* end = nullptr;
+                const long n = std::strtol(v, &end, 10);
+                if (text.empty() || *end || n < 1 || n > 64) return bad("flag '--frames' needs a count from 1 to 64, got '" + text + "'");
+                frames = std::uint32_t(n);
+            }
+            if (a == "--size") {
+                unsigned w = 0, h = 0;
+                char x = 0, extra = 0;
+                if (std::sscanf(v, "%u%c%u%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 || w > 4096 || h > 4096)
+                    return bad("flag '--size' needs WxH, 16 to 4096 a side, got '" + text + "'");
+                width = w, height = h;
+            }
+            file_flags = true;
         } else if (a == "--scene" || a == "--backend" || a == "--goldens" || a == "--out" || a == "--sheet") {
             const char* v = value();
             if (!v) return bad("flag '" + a + "' needs a value");
@@ -124,12 +204,20 @@ int main(int argc, char** argv) {
             if (a == "--scene") scene_names = split_list(v);
             if (a == "--backend") case_names = split_list(v);
             if (a == "--goldens") g.dir = v;
-            if (a == "--out") out_dir = v;
+            if (a == "--out") out_dir = v, out_given = true;
             if (a == "--sheet") sheet_path = v;
+        } else if (!a.empty() && a[0] != '-' && file.empty()) {
+            file = a;
         } else {
             return bad("unknown argument '" + a + "' (see --help)");
         }
     }
+    if (!file.empty()) {
+        if (!scene_names.empty() || list || update || markdown || !sheet_path.empty() || culling != culling_mode::cpu || occlusion)
+            return bad("with a FILE, only --backend, --frames, --size, --clip and --out apply");
+        return check_file(file, case_names, {.width = width, .height = height, .frames = frames, .clip = clip}, out_given ? out_dir : "");
+    }
+    if (file_flags) return bad("--frames, --size and --clip go with a FILE (see --help)");
 
     if (occlusion && culling != culling_mode::gpu) return bad("--occlusion on needs --culling gpu");
     if (update && culling == culling_mode::gpu)

@@ -61,6 +61,11 @@ foreach(entry ${CORPUS_FILES})
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check.sh $<TARGET_FILE:pacemark> $<TARGET_FILE:pace-compare> ${CORPUS}
                    ${file} ${original} ${scene})
   set_tests_properties(content.${file} PROPERTIES LABELS content FIXTURES_REQUIRED content_originals)
+  # Conformance on the file as a user runs it: drawn as it means on every headless case, to the bit.
+  add_test(NAME content.conformance.${file}
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh 0 "conformance: every backend drew every frame to the bit"
+                   $<TARGET_FILE:pace-conformance> ${CORPUS}/${file} --frames 2 --size 320x240)
+  set_tests_properties(content.conformance.${file} PROPERTIES LABELS content)
 endforeach()
 
 # Pace's writer: the walker as pace-character writes it (.gltf and .glb) and the committed file.
