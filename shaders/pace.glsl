@@ -122,3 +122,84 @@ mat3x4 pace_skin_matrix(sampler2D palette, uvec4 joints, vec4 weights, uint clip
     }
     return m;
 }
+
+// glTF 2.0's metallic-roughness BRDF (the specification's appendix B: GGX distribution, Smith
+// height-correlated visibility, Schlick Fresnel, Lambert diffuse) under a sun (light_direction:
+// towards it, unit, w its intensity; light_color) and a hemisphere ambient (sky above, ground
+// below, mixed by the normal's height) that lights the diffuse colour plus f0 times the
+// occlusion; emissive_factor * emissive_texel adds on top. n and v unit; linear colours in and
+// out. Every product that feeds a sum is an fma: the two APIs' compilers would fuse it otherwise.
+const float pace_pi = 3.14159265358979;
+vec3 pace_metallic_roughness(vec3 base, float metallic, float roughness, float occlusion, vec3 n, vec3 v, vec4 light_direction,
+                             vec3 light_color, vec3 sky, vec3 ground, vec3 emissive_factor, vec3 emissive_texel) {
+    const float alpha = roughness * roughness, alpha2 = alpha * alpha;
+    const vec3 l = light_direction.xyz;
+    const vec3 h = pace_normalize(l + v);
+    const float n_l = clamp(pace_dot3(n, l), 0.0, 1.0);
+    const float n_v = clamp(pace_dot3(n, v), 1e-4, 1.0);
+    const float n_h = clamp(pace_dot3(n, h), 0.0, 1.0);
+    const float v_h = clamp(pace_dot3(v, h), 0.0, 1.0);
+    const vec3 c_diff = base * (1.0 - metallic);
+    const vec3 f0 = fma(base - vec3(0.04), vec3(metallic), vec3(0.04));
+    const float schlick = pow(1.0 - v_h, 5.0);
+    const vec3 fresnel = fma(vec3(1.0) - f0, vec3(schlick), f0);
+    const float d_root = fma(n_h * n_h, alpha2 - 1.0, 1.0);
+    const float distribution = alpha2 / (pace_pi * d_root * d_root);
+    const float vis_l = n_l + sqrt(fma(1.0 - alpha2, n_l * n_l, alpha2));
+    const float vis_v = n_v + sqrt(fma(1.0 - alpha2, n_v * n_v, alpha2));
+    const float visibility = 1.0 / (vis_l * vis_v);
+    const vec3 diffuse = (vec3(1.0) - fresnel) * c_diff * (1.0 / pace_pi);
+    const vec3 brdf = fma(fresnel, vec3(distribution * visibility), diffuse);
+    const vec3 sun = light_color * (light_direction.w * n_l);
+    const vec3 hemisphere = fma(sky - ground, vec3(fma(n.y, 0.5, 0.5)), ground);
+    const vec3 ambient = hemisphere * fma(base, vec3(1.0 - metallic), f0) * occlusion;
+    const vec3 lit = fma(emissive_factor, emissive_texel, ambient);
+    return fma(brdf, sun, lit);
+}
+
+// The sRGB transfer function, linear to encoded (for an 8-bit target).
+vec3 pace_encode_srgb(vec3 c) {
+    const vec3 lo = c * 12.92;
+    const vec3 hi = fma(pow(c, vec3(1.0 / 2.4)), vec3(1.055), vec3(-0.055));
+    return vec3(c.r <= 0.0031308 ? lo.r : hi.r, c.g <= 0.0031308 ? lo.g : hi.g, c.b <= 0.0031308 ? lo.b : hi.b);
+}
+
+// An impostor's corner (impostor.vert, impostor_pbr.vert): the quad faces the camera, turning
+// about the instance's vertical axis and tilting up to it, showing the atlas view baked from
+// the direction nearest the camera's as seen from the instance (views evenly around +Y, view 0
+// from the front, +Z; rows of elevations above the horizon). position and uv are the quad's
+// (in the mesh's units about the middle of its height: x across the view, y up it); atlas: x
+// views, y the quad's centre height, z rows, w radians between rows; rows: the instance's.
+struct pace_impostor {
+    vec3 world;   // the corner, world space
+    vec2 uv;      // in the atlas
+    float scale;  // the instance's (uniform) scale
+};
+pace_impostor pace_impostor_place(vec3 position, vec2 uv, vec4 atlas, vec4 row0, vec4 row1, vec4 row2) {
+    const vec3 origin = vec3(row0.w, row1.w, row2.w);
+    const vec3 column0 = vec3(row0.x, row1.x, row2.x);
+    const vec3 column1 = vec3(row0.y, row1.y, row2.y);
+    const vec3 column2 = vec3(row0.z, row1.z, row2.z);
+    const float scale = pace_length(column0);
+    const vec3 up = column1 / scale;  // the instance's vertical axis
+    const vec3 centre = fma(column1, vec3(atlas.y), origin);
+    const vec3 to_eye = pass.camera_position.xyz - centre;
+    // The view: the direction to the eye in the instance's own frame, as an angle about +Y and
+    // an elevation above its horizon.
+    const vec3 local = vec3(pace_dot3(column0, to_eye), pace_dot3(column1, to_eye), pace_dot3(column2, to_eye));
+    const float views = atlas.x;
+    const float step = 6.28318530718 / views;
+    const float view = mod(floor(atan(local.x, local.z) / step + 0.5) + views, views);
+    const float elevation = atan(local.y, sqrt(fma(local.z, local.z, local.x * local.x)));
+    const float row = clamp(floor(elevation / max(atlas.w, 1e-6) + 0.5), 0.0, atlas.z - 1.0);
+    // Facing the eye about the axis, tilted up to the row's elevation (the view's, not the
+    // eye's: the quad stands as the baked view's camera saw it): across, perpendicular to the
+    // axis and the direction to the eye (an eye straight above keeps the instance's own +X).
+    vec3 right = pace_cross(up, to_eye);
+    right = pace_dot3(right, right) > 1e-12 ? pace_normalize(right) : pace_normalize(column0);
+    const vec3 towards = pace_cross(right, up);  // horizontal, towards the eye
+    const float tilt = row * atlas.w;
+    const vec3 view_up = fma(up, vec3(cos(tilt)), -(towards * sin(tilt)));
+    const vec3 world = fma(fma(right, vec3(position.x), view_up * position.y), vec3(scale), centre);
+    return pace_impostor(world, vec2((view + uv.x) / views, (row + uv.y) / atlas.z), scale);
+}

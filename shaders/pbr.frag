@@ -33,15 +33,6 @@ layout(location = 3) in vec2 v_uv;
 layout(location = 4) flat in vec4 v_tint;
 layout(location = 0) out vec4 frag_color;
 
-const float pi = 3.14159265358979;
-
-// The sRGB transfer function, linear to encoded.
-vec3 pace_encode_srgb(vec3 c) {
-    const vec3 lo = c * 12.92;
-    const vec3 hi = fma(pow(c, vec3(1.0 / 2.4)), vec3(1.055), vec3(-0.055));
-    return vec3(c.r <= 0.0031308 ? lo.r : hi.r, c.g <= 0.0031308 ? lo.g : hi.g, c.b <= 0.0031308 ? lo.b : hi.b);
-}
-
 void main() {
     vec4 base = material.base_color * v_tint * texture(base_color_texture, v_uv);
     const float mode = material.light_color.w;
@@ -51,7 +42,6 @@ void main() {
     const vec4 mr = texture(metallic_roughness_texture, v_uv);
     const float metallic = clamp(material.factors.x * mr.b, 0.0, 1.0);
     const float roughness = clamp(material.factors.y * mr.g, 0.045, 1.0);
-    const float alpha = roughness * roughness, alpha2 = alpha * alpha;
 
     // The shading normal: the interpolated frame (MikkTSpace's per-pixel convention: the
     // bitangent from the unnormalized normal and tangent), the texture's normal in it.
@@ -63,31 +53,10 @@ void main() {
     const vec3 n = pace_normalize(fma(vec3(t.z), vn, fma(vec3(t.y), vb, t.x * vt)));
 
     const vec3 v = pace_normalize(pass.camera_position.xyz - v_world);
-    const vec3 l = material.light_direction.xyz;
-    const vec3 h = pace_normalize(l + v);
-    const float n_l = clamp(pace_dot3(n, l), 0.0, 1.0);
-    const float n_v = clamp(pace_dot3(n, v), 1e-4, 1.0);
-    const float n_h = clamp(pace_dot3(n, h), 0.0, 1.0);
-    const float v_h = clamp(pace_dot3(v, h), 0.0, 1.0);
-
-    const vec3 c_diff = base.rgb * (1.0 - metallic);
-    const vec3 f0 = fma(base.rgb - vec3(0.04), vec3(metallic), vec3(0.04));
-    const float schlick = pow(1.0 - v_h, 5.0);
-    const vec3 fresnel = fma(vec3(1.0) - f0, vec3(schlick), f0);
-    const float d_root = fma(n_h * n_h, alpha2 - 1.0, 1.0);
-    const float distribution = alpha2 / (pi * d_root * d_root);
-    const float vis_l = n_l + sqrt(fma(1.0 - alpha2, n_l * n_l, alpha2));
-    const float vis_v = n_v + sqrt(fma(1.0 - alpha2, n_v * n_v, alpha2));
-    const float visibility = 1.0 / (vis_l * vis_v);
-    // Every product that feeds a sum is an fma: the two APIs' compilers would fuse it differently.
-    const vec3 diffuse = (vec3(1.0) - fresnel) * c_diff * (1.0 / pi);
-    const vec3 brdf = fma(fresnel, vec3(distribution * visibility), diffuse);
-    const vec3 sun = material.light_color.rgb * (material.light_direction.w * n_l);
-
     const float occlusion = fma(material.factors.w, texture(occlusion_texture, v_uv).r - 1.0, 1.0);
-    const vec3 hemisphere = fma(material.sky.rgb - material.ground.rgb, vec3(fma(n.y, 0.5, 0.5)), material.ground.rgb);
-    const vec3 ambient = hemisphere * fma(base.rgb, vec3(1.0 - metallic), f0) * occlusion;
-    const vec3 lit = fma(material.emissive.rgb, texture(emissive_texture, v_uv).rgb, ambient);
-    const vec3 color = fma(brdf, sun, lit);
+    const vec3 emitted_by = texture(emissive_texture, v_uv).rgb;
+    const vec3 color = pace_metallic_roughness(base.rgb, metallic, roughness, occlusion, n, v, material.light_direction,
+                                               material.light_color.rgb, material.sky.rgb, material.ground.rgb,
+                                               material.emissive.rgb, emitted_by);
     frag_color = vec4(pace_encode_srgb(clamp(color, 0.0, 1.0)), base.a);
 }

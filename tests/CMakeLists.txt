@@ -40,6 +40,7 @@ add_executable(pace_unit_tests
   unit/test_gltf.cpp
   unit/test_gltf_packed.cpp
   unit/test_gltf_materials.cpp
+  unit/test_gltf_rig.cpp
   unit/test_animation_bake.cpp
 )
 target_compile_definitions(pace_unit_tests PRIVATE PACE_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus"

@@ -197,7 +197,9 @@ private:
     // glTF material `index` as material_data: factors, textures, alpha and sides.
     status read_material(int index, material_data& md) const;
     status build_mesh(animated_model& out);
-    status build_skin(animated_model& out, int skin);
+    // The skeleton of a rigged model (a skin, or animation over a mesh node): every skin's joints
+    // and a rigid joint per unskinned mesh node; nothing for a static file.
+    status build_rig(animated_model& out);
     status build_clips(animated_model& out);
     glm::mat4 rest_local(int node) const;
     result<node_transform> rest_of(int node) const;
@@ -211,6 +213,11 @@ private:
     std::vector<int> order_;  // the scene's nodes, parents first
     std::vector<glm::mat4> global_;
     std::vector<int> skeleton_index_;  // glTF node -> skeleton node, or -1
+    struct {
+        std::vector<int> skin_base;  // per skin: its first joint, or -1 when no mesh uses it
+        std::vector<glm::mat4> skin_place;  // per skin: the dequantization its vertices take (B above)
+        std::vector<int> rigid_joint;  // per node: the joint of an unskinned mesh node, or -1
+    } rig_;
 };
 
 int components_of(int type) {
@@ -553,39 +560,12 @@ status importer::read_material(int index, material_data& md) const {
 }
 
 status importer::build_mesh(animated_model& out) {
-    // The scene's mesh nodes; with a skin, its skinned ones.
-    int skin = -1;
-    for (int n : order_)
-        if (m_.nodes[std::size_t(n)].mesh >= 0 && m_.nodes[std::size_t(n)].skin >= 0) {
-            const int s = m_.nodes[std::size_t(n)].skin;
-            if (std::size_t(s) >= m_.skins.size()) return fail("node " + std::to_string(n) + ": skin " + std::to_string(s) + " does not exist");
-            if (skin >= 0 && s != skin)
-                return fail("nodes use skins " + std::to_string(skin) + " and " + std::to_string(s) + "; one skinned character a file is imported");
-            skin = s;
-        }
-    if (skin >= 0)
-        if (status st = build_skin(out, skin); !st) return st;
-    // The character as it stands: each joint's rest transform times its inverse bind matrix,
-    // B_j, places a vertex bound to it. For most files every B_j is the identity; a packer that
-    // quantizes the vertices (KHR_mesh_quantization: gltfpack, glTF-Transform) folds the
-    // dequantizing transform into the inverse bind matrices, so every B_j is that transform.
-    // When every B_j is one matrix B, the vertices are placed by it and each inverse bind matrix
-    // takes B^-1: the skinned result is the same to rounding, and the bind pose Pace draws
-    // unskinned, its levels of detail and impostors are the character's own size.
-    glm::mat4 skin_place(1.0f);
-    if (skin >= 0) {
-        const std::vector<int>& joints = m_.skins[std::size_t(skin)].joints;
-        const glm::mat4 first = global_[std::size_t(joints[0])] * out.skeleton.inverse_bind[0];
-        bool same = true;
-        for (std::size_t j = 1; j < joints.size() && same; ++j) {
-            const glm::mat4 b = global_[std::size_t(joints[j])] * out.skeleton.inverse_bind[j];
-            for (int c = 0; c < 4; ++c) {
-                const float scale = std::max({std::fabs(first[c].x), std::fabs(first[c].y), std::fabs(first[c].z), std::fabs(first[c].w)});
-                for (int r = 0; r < 4; ++r) same = same && std::fabs(b[c][r] - first[c][r]) <= 1e-5f * std::max(scale, 1e-30f);
-            }
-        }
-        if (same && std::isfinite(glm::determinant(first)) && std::fabs(glm::determinant(first)) > 1e-30f) skin_place = first;
-    }
+    // A rigged model when the file has a skin, or animates a mesh node or a node above one: every
+    // mesh node joins one skeleton, a skinned one through its skin's joints (each skin's joints
+    // their own palette entries), an unskinned one as a rigid joint of its own node, so props,
+    // hair and clothes beside a character follow their nodes' animation in one palette.
+    if (status st = build_rig(out); !st) return st;
+    const bool rigged = !out.skeleton.nodes.empty();
     mesh_data& mesh = out.mesh;
     // What the scene's nodes place, from the accessors' declared counts, before anything is read:
     // a mesh named by many nodes is placed (and costs) as many times.
@@ -595,7 +575,7 @@ status importer::build_mesh(animated_model& out) {
     std::uint64_t placed_vertices = 0, placed_indices = 0;
     for (int n : order_) {
         const tinygltf::Node& node = m_.nodes[std::size_t(n)];
-        if (node.mesh < 0 || std::size_t(node.mesh) >= m_.meshes.size() || (skin >= 0 && node.skin < 0)) continue;
+        if (node.mesh < 0 || std::size_t(node.mesh) >= m_.meshes.size()) continue;
         for (const tinygltf::Primitive& prim : m_.meshes[std::size_t(node.mesh)].primitives) {
             const auto pos = prim.attributes.find("POSITION");
             const std::uint64_t v = pos == prim.attributes.end() ? 0 : declared(pos->second);
@@ -612,7 +592,7 @@ status importer::build_mesh(animated_model& out) {
     // A normal texture asks for tangents (generated ones may split a vertex in two: twice theirs).
     const bool normal_mapped = std::any_of(m_.materials.begin(), m_.materials.end(),
                                            [](const tinygltf::Material& gm) { return gm.normalTexture.index >= 0; });
-    const std::uint64_t vertex_bytes = sizeof(glm::vec3) * 2 + sizeof(glm::vec2) + (skin >= 0 ? sizeof(glm::u16vec4) + sizeof(glm::vec4) : 0) +
+    const std::uint64_t vertex_bytes = sizeof(glm::vec3) * 2 + sizeof(glm::vec2) + (rigged ? sizeof(glm::u16vec4) + sizeof(glm::vec4) : 0) +
                                        (normal_mapped ? 2 * sizeof(glm::vec4) : 0);
     if (status st = budget_.charge(saturating_add(saturating_mul(placed_vertices, vertex_bytes), saturating_mul(placed_indices, 4)),
                                    "the mesh (" + std::to_string(placed_vertices) + " vertices, " + std::to_string(placed_indices) + " indices)");
@@ -625,13 +605,11 @@ status importer::build_mesh(animated_model& out) {
         if (node.mesh < 0) continue;
         if (std::size_t(node.mesh) >= m_.meshes.size())
             return fail("node " + std::to_string(n) + ": mesh " + std::to_string(node.mesh) + " does not exist");
-        if (skin >= 0 && node.skin < 0) {
-            log(log_level::warning, log_code::invalid_argument,
-                file_ + ": node " + std::to_string(n) + "'s mesh has no skin beside the skinned character; it is left out");
-            continue;
-        }
+        // A skinned mesh is placed by its skin (the node's own transform does not apply); a rigid
+        // one by its node, at rest, and posed by its joint (global pose times global rest^-1).
         const tinygltf::Mesh& gm = m_.meshes[std::size_t(node.mesh)];
-        const glm::mat4 place = skin >= 0 ? skin_place : global_[std::size_t(n)];
+        const int skin = rigged ? node.skin : -1;
+        const glm::mat4 place = skin >= 0 ? rig_.skin_place[std::size_t(skin)] : global_[std::size_t(n)];
         const glm::mat3 normal_place = glm::transpose(glm::inverse(glm::mat3(place)));
         for (std::size_t p = 0; p < gm.primitives.size(); ++p) {
             const tinygltf::Primitive& prim = gm.primitives[p];
@@ -718,8 +696,14 @@ status importer::build_mesh(animated_model& out) {
                     return st;
                 any_uvs = true;
             }
+            if (rigged && skin < 0) {
+                const auto j = std::uint16_t(rig_.rigid_joint[std::size_t(n)]);
+                mesh.joints.insert(mesh.joints.end(), count, glm::u16vec4(j, 0, 0, 0));
+                mesh.weights.insert(mesh.weights.end(), count, glm::vec4(1, 0, 0, 0));
+            }
             if (skin >= 0) {
-                const std::uint32_t joints = out.skeleton.joint_count();
+                const std::uint32_t joints = std::uint32_t(m_.skins[std::size_t(skin)].joints.size());
+                const auto joint_base = std::uint16_t(rig_.skin_base[std::size_t(skin)]);
                 if (attribute("JOINTS_0") < 0 || attribute("WEIGHTS_0") < 0) return fail(where + ": a skinned primitive without JOINTS_0 and WEIGHTS_0");
                 if (status st = same_count(attribute("JOINTS_0"), "joint sets"); !st) return st;
                 if (status st = same_count(attribute("WEIGHTS_0"), "weight sets"); !st) return st;
@@ -747,7 +731,7 @@ status importer::build_mesh(animated_model& out) {
                         if (weight > 0 && joint >= joints)
                             return fail(where + " JOINTS_0: vertex " + std::to_string(i) + " names joint " + std::to_string(int(joint)) +
                                         "; the skin has " + std::to_string(joints));
-                        if (weight > 0) ji[k] = std::uint16_t(joint), wi[k] = float(weight);
+                        if (weight > 0) ji[k] = std::uint16_t(joint_base + joint), wi[k] = float(weight);
                         sum += weight;
                     }
                     if (std::fabs(sum - 1.0) > 0.02)
@@ -829,9 +813,12 @@ status importer::build_mesh(animated_model& out) {
     }
     if (hi == lo) return fail("the scene's meshes have no extent: every vertex is at (" + std::to_string(lo.x) + ", " +
                               std::to_string(lo.y) + ", " + std::to_string(lo.z) + ")");
-    if (skin_place != glm::mat4(1.0f)) {
-        const glm::mat4 unplace = glm::inverse(skin_place);
-        for (glm::mat4& ibm : out.skeleton.inverse_bind) ibm = ibm * unplace;
+    // The dequantizations taken out of the placed skins' inverse bind matrices.
+    for (std::size_t sk = 0; sk < rig_.skin_place.size(); ++sk) {
+        if (rig_.skin_place[sk] == glm::mat4(1.0f) || rig_.skin_base[sk] < 0) continue;
+        const glm::mat4 unplace = glm::inverse(rig_.skin_place[sk]);
+        const std::size_t base = std::size_t(rig_.skin_base[sk]);
+        for (std::size_t j = 0; j < m_.skins[sk].joints.size(); ++j) out.skeleton.inverse_bind[base + j] = out.skeleton.inverse_bind[base + j] * unplace;
     }
     if (any_uvs) mesh.uvs.resize(mesh.positions.size(), glm::vec2(0.0f));
     if (!all_normals) {
@@ -852,18 +839,63 @@ status importer::build_mesh(animated_model& out) {
     return {};
 }
 
-status importer::build_skin(animated_model& out, int index) {
-    const tinygltf::Skin& s = m_.skins[std::size_t(index)];
-    const std::string where = "skin " + std::to_string(index);
-    if (s.joints.empty()) return fail(where + ": no joints");
-    if (s.joints.size() > limits_.max_joints)
-        return fail(where + ": " + std::to_string(s.joints.size()) + " joints (at most " + std::to_string(limits_.max_joints) + ")");
-    // The skeleton's nodes: the joints and every node above them, in the scene's order.
-    std::vector<char> in(m_.nodes.size(), 0);
-    for (int j : s.joints) {
-        if (j < 0 || std::size_t(j) >= m_.nodes.size()) return fail(where + ": joint node " + std::to_string(j) + " does not exist");
-        for (int at = j; at >= 0; at = parent_[std::size_t(at)]) in[std::size_t(at)] = 1;
+status importer::build_rig(animated_model& out) {
+    rig_.skin_base.assign(m_.skins.size(), -1);
+    rig_.skin_place.assign(m_.skins.size(), glm::mat4(1.0f));
+    rig_.rigid_joint.assign(m_.nodes.size(), -1);
+    // Which nodes animation moves, and which meshes sit at or below them.
+    std::vector<char> animated(m_.nodes.size(), 0), in(m_.nodes.size(), 0);
+    for (const tinygltf::Animation& ga : m_.animations)
+        for (const tinygltf::AnimationChannel& ch : ga.channels)
+            if (ch.target_node >= 0 && std::size_t(ch.target_node) < m_.nodes.size() &&
+                (ch.target_path == "translation" || ch.target_path == "rotation" || ch.target_path == "scale"))
+                animated[std::size_t(ch.target_node)] = 1;
+    bool rigged = false;
+    std::vector<int> skins;  // in the order nodes first use them
+    for (int n : order_) {
+        const tinygltf::Node& node = m_.nodes[std::size_t(n)];
+        if (node.mesh < 0) continue;
+        if (node.skin >= 0) {
+            if (std::size_t(node.skin) >= m_.skins.size())
+                return fail("node " + std::to_string(n) + ": skin " + std::to_string(node.skin) + " does not exist");
+            if (std::find(skins.begin(), skins.end(), node.skin) == skins.end()) skins.push_back(node.skin);
+            rigged = true;
+        }
+        for (int at = n; at >= 0 && !rigged; at = parent_[std::size_t(at)]) rigged = animated[std::size_t(at)] != 0;
     }
+    if (!rigged) return {};
+    // The skeleton's nodes: every skin's joints, every mesh node, and every node above them.
+    std::uint64_t joints = 0;
+    for (int sk : skins) {
+        const tinygltf::Skin& s = m_.skins[std::size_t(sk)];
+        const std::string where = "skin " + std::to_string(sk);
+        if (s.joints.empty()) return fail(where + ": no joints");
+        for (int j : s.joints) {
+            if (j < 0 || std::size_t(j) >= m_.nodes.size()) return fail(where + ": joint node " + std::to_string(j) + " does not exist");
+            for (int at = j; at >= 0; at = parent_[std::size_t(at)]) in[std::size_t(at)] = 1;
+        }
+        joints += s.joints.size();
+    }
+    // A mesh node that animation moves (its node or one above) is a rigid joint of its node;
+    // the others share one joint that never moves.
+    auto moves = [&](int n) {
+        for (int at = n; at >= 0; at = parent_[std::size_t(at)])
+            if (animated[std::size_t(at)]) return true;
+        return false;
+    };
+    bool still = false;
+    for (int n : order_)
+        if (m_.nodes[std::size_t(n)].mesh >= 0 && m_.nodes[std::size_t(n)].skin < 0) {
+            if (!moves(n)) {
+                still = true;
+                continue;
+            }
+            for (int at = n; at >= 0; at = parent_[std::size_t(at)]) in[std::size_t(at)] = 1;
+            ++joints;
+        }
+    joints += still;
+    if (joints > limits_.max_joints)
+        return fail("the skins and rigid meshes need " + std::to_string(joints) + " joints (at most " + std::to_string(limits_.max_joints) + ")");
     skeleton_index_.assign(m_.nodes.size(), -1);
     for (int n : order_)
         if (in[std::size_t(n)]) {
@@ -874,24 +906,73 @@ status importer::build_skin(animated_model& out, int index) {
             out.skeleton.nodes.push_back({m_.nodes[std::size_t(n)].name.empty() ? "node " + std::to_string(n) : m_.nodes[std::size_t(n)].name,
                                           p >= 0 ? skeleton_index_[std::size_t(p)] : -1, *rest});
         }
-    std::set<int> seen;
-    for (int j : s.joints) {
-        if (skeleton_index_[std::size_t(j)] < 0) return fail(where + ": joint node " + std::to_string(j) + " is not in the scene");
-        if (!seen.insert(j).second) return fail(where + ": joint node " + std::to_string(j) + " appears twice");
-        out.skeleton.joint_nodes.push_back(std::uint32_t(skeleton_index_[std::size_t(j)]));
-    }
-    if (s.inverseBindMatrices >= 0) {
-        auto ibm = read(s.inverseBindMatrices, TINYGLTF_TYPE_MAT4, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " inverseBindMatrices");
-        if (!ibm) return ibm.err();
-        if (ibm->size() / 16 < s.joints.size())
-            return fail(where + ": " + std::to_string(ibm->size() / 16) + " inverse bind matrices for " + std::to_string(s.joints.size()) + " joints");
-        for (std::size_t j = 0; j < s.joints.size(); ++j) {
-            glm::mat4 m;
-            for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = float((*ibm)[16 * j + std::size_t(i)]);
-            out.skeleton.inverse_bind.push_back(m);
+    // Each skin's joints, with its inverse bind matrices.
+    for (int sk : skins) {
+        const tinygltf::Skin& s = m_.skins[std::size_t(sk)];
+        const std::string where = "skin " + std::to_string(sk);
+        rig_.skin_base[std::size_t(sk)] = int(out.skeleton.joint_nodes.size());
+        std::set<int> seen;
+        for (int j : s.joints) {
+            if (skeleton_index_[std::size_t(j)] < 0) return fail(where + ": joint node " + std::to_string(j) + " is not in the scene");
+            if (!seen.insert(j).second) return fail(where + ": joint node " + std::to_string(j) + " appears twice");
+            out.skeleton.joint_nodes.push_back(std::uint32_t(skeleton_index_[std::size_t(j)]));
         }
-    } else {
-        out.skeleton.inverse_bind.assign(s.joints.size(), glm::mat4(1.0f));
+        if (s.inverseBindMatrices >= 0) {
+            auto ibm = read(s.inverseBindMatrices, TINYGLTF_TYPE_MAT4, {TINYGLTF_COMPONENT_TYPE_FLOAT}, where + " inverseBindMatrices");
+            if (!ibm) return ibm.err();
+            if (ibm->size() / 16 < s.joints.size())
+                return fail(where + ": " + std::to_string(ibm->size() / 16) + " inverse bind matrices for " + std::to_string(s.joints.size()) + " joints");
+            for (std::size_t j = 0; j < s.joints.size(); ++j) {
+                glm::mat4 m;
+                for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = float((*ibm)[16 * j + std::size_t(i)]);
+                out.skeleton.inverse_bind.push_back(m);
+            }
+        } else {
+            out.skeleton.inverse_bind.insert(out.skeleton.inverse_bind.end(), s.joints.size(), glm::mat4(1.0f));
+        }
+        // The character as it stands: each joint's rest transform times its inverse bind matrix,
+        // B_j, places a vertex bound to it. For most files every B_j is the identity; a packer
+        // that quantizes the vertices (KHR_mesh_quantization: gltfpack, glTF-Transform) folds the
+        // dequantizing transform into the inverse bind matrices, so every B_j is that transform.
+        // When every B_j of the skin is one matrix B, its vertices are placed by B and each of its
+        // inverse bind matrices takes B^-1: the skinned result is the same to rounding, and the
+        // bind pose Pace draws unskinned, its levels of detail and impostors are the character's
+        // own size.
+        const std::size_t base = std::size_t(rig_.skin_base[std::size_t(sk)]);
+        const glm::mat4 first = global_[std::size_t(s.joints[0])] * out.skeleton.inverse_bind[base];
+        bool same = true;
+        for (std::size_t j = 1; j < s.joints.size() && same; ++j) {
+            const glm::mat4 b = global_[std::size_t(s.joints[j])] * out.skeleton.inverse_bind[base + j];
+            for (int c = 0; c < 4; ++c) {
+                const float scale = std::max({std::fabs(first[c].x), std::fabs(first[c].y), std::fabs(first[c].z), std::fabs(first[c].w)});
+                for (int r = 0; r < 4; ++r) same = same && std::fabs(b[c][r] - first[c][r]) <= 1e-5f * std::max(scale, 1e-30f);
+            }
+        }
+        if (same && std::isfinite(glm::determinant(first)) && std::fabs(glm::determinant(first)) > 1e-30f)
+            rig_.skin_place[std::size_t(sk)] = first;
+    }
+    // The joint of the meshes nothing moves: a node of its own, at the origin for ever.
+    int still_joint = -1;
+    if (still) {
+        still_joint = int(out.skeleton.joint_nodes.size());
+        out.skeleton.joint_nodes.push_back(std::uint32_t(out.skeleton.nodes.size()));
+        out.skeleton.nodes.push_back({"(still meshes)", -1, {}});
+        out.skeleton.inverse_bind.push_back(glm::mat4(1.0f));
+    }
+    // Each unskinned mesh node animation moves, a rigid joint of its own node: its vertices
+    // placed at rest, its inverse bind the inverse of its rest transform.
+    for (int n : order_) {
+        if (m_.nodes[std::size_t(n)].mesh < 0 || m_.nodes[std::size_t(n)].skin >= 0) continue;
+        if (!moves(n)) {
+            rig_.rigid_joint[std::size_t(n)] = still_joint;
+            continue;
+        }
+        rig_.rigid_joint[std::size_t(n)] = int(out.skeleton.joint_nodes.size());
+        out.skeleton.joint_nodes.push_back(std::uint32_t(skeleton_index_[std::size_t(n)]));
+        const glm::mat4 rest = global_[std::size_t(n)];
+        if (!std::isfinite(glm::determinant(rest)) || std::fabs(glm::determinant(rest)) < 1e-30f)
+            return fail("node " + std::to_string(n) + ": its transform at rest cannot be inverted (a zero scale)");
+        out.skeleton.inverse_bind.push_back(glm::inverse(rest));
     }
     return {};
 }
@@ -958,7 +1039,7 @@ status importer::build_clips(animated_model& out) {
         if (!out.skeleton.nodes.empty()) out.clips.push_back(std::move(clip));
     }
     if (!m_.animations.empty() && out.skeleton.nodes.empty())
-        log(log_level::warning, log_code::invalid_argument, file_ + ": animations without a skin are not played; the meshes stand still");
+        log(log_level::warning, log_code::invalid_argument, file_ + ": its animations move no mesh; the meshes stand still");
     return {};
 }
 

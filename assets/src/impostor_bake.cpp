@@ -7,6 +7,8 @@
 #include "pace/passes/default_pass.hpp"
 #include "pace/frame/instance.hpp"
 #include "pace/assets/mesh_normals.hpp"
+#include "pace/assets/metallic_roughness.hpp"
+#include "pace/base/image.hpp"
 #include "pace/frame/renderer.hpp"
 #include "pace/frame/scene_database.hpp"
 
@@ -22,9 +24,11 @@ struct bake_resources {
     backend& b;
     std::vector<pipeline_handle> pipelines;
     std::vector<parameter_block_handle> blocks;
+    std::vector<texture_handle> textures;
     ~bake_resources() {
         (void)b.finish();
         for (parameter_block_handle p : blocks) (void)b.destroy(p);
+        for (texture_handle t : textures) (void)b.destroy(t);
         for (pipeline_handle p : pipelines) (void)b.destroy(p);
     }
 };
@@ -50,6 +54,8 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
             return make_error(log_code::invalid_argument, "impostor: mesh '" + in.name + "' has a submesh without a material");
     mesh_data m = in;
     fill_normals(m);
+    const bool pbr = o.metallic_roughness;
+    if (pbr && m.uvs.size() != m.positions.size()) m.uvs.assign(m.positions.size(), glm::vec2(0.0f));
 
     // The silhouette from any of the directions: across, the widest distance from the axis;
     // up, the extent along each view's up vector about the middle of the mesh's height. A
@@ -95,8 +101,10 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
     out.quad_.materials = {{"impostor", glm::vec4(1.0f), {}}};
 
     const std::uint32_t width = o.views * o.tile_width, height = o.elevations * o.tile_height;
-    for (auto [target, texture, name] : {std::tuple{&out.albedo_target_, &out.albedo_texture_, "albedo"},
-                                         std::tuple{&out.normal_target_, &out.normal_texture_, "normals"}}) {
+    std::vector<std::tuple<render_target_handle*, texture_handle*, const char*>> atlases = {
+        {&out.albedo_target_, &out.albedo_texture_, "albedo"}, {&out.normal_target_, &out.normal_texture_, "normals"}};
+    if (pbr) atlases.emplace_back(&out.surface_target_, &out.surface_texture_, "surface");
+    for (auto [target, texture, name] : atlases) {
         auto t = b.create_render_target({.name = in.name + ".impostor." + name, .width = width, .height = height});
         if (!t) return t.err();
         *target = *t;
@@ -126,34 +134,94 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
         res.blocks.push_back(*p);
         return *p;
     };
-    std::vector<material_handle> colours;
+    // A metallic-roughness bake samples the materials' textures: the base colour (sRGB, so the
+    // albedo atlas holds linear values) and the metallic-roughness and occlusion ones.
+    pipeline_handle textured{}, surface{};
+    if (pbr) {
+        auto t = b.create_pipeline({.name = "impostor.bake.base_color", .program = "textured",
+                                    .format = format.with_only({vertex_semantic::position, vertex_semantic::uv})});
+        if (!t) return t.err();
+        res.pipelines.push_back(textured = *t);
+        auto sp = b.create_pipeline({.name = "impostor.bake.surface", .program = "impostor_surface",
+                                     .format = format.with_only({vertex_semantic::position, vertex_semantic::uv}),
+                                     .instance_inputs = instance_input::transform});
+        if (!sp) return sp.err();
+        res.pipelines.push_back(surface = *sp);
+    }
+    auto texture_of = [&](const std::shared_ptr<const image_rgba8>& image, bool srgb, const std::string& what) -> result<texture_handle> {
+        static constexpr std::uint8_t white[4] = {255, 255, 255, 255};
+        auto t = image ? b.create_texture({.name = "impostor.bake." + what, .width = image->width, .height = image->height,
+                                           .format = srgb ? texture_format::srgb8_alpha8 : texture_format::rgba8,
+                                           .generate_mipmaps = true, .pixels = std::as_bytes(std::span(image->pixels))})
+                       : b.create_texture({.name = "impostor.bake." + what, .width = 1, .height = 1,
+                                           .format = srgb ? texture_format::srgb8_alpha8 : texture_format::rgba8,
+                                           .pixels = std::as_bytes(std::span(white))});
+        if (t) res.textures.push_back(*t);
+        return t;
+    };
+    const sampler_desc trilinear{.filter = texture_filter::linear_mipmap, .repeat = true};
+    std::vector<material_handle> colours, surfaces;
     for (const material_data& md : m.materials) {
-        auto p = block("impostor.bake." + md.name, glm::vec4(glm::vec3(md.diffuse), 1.0f));
-        if (!p) return p.err();
-        auto mat = db.add_material({.name = "impostor.bake." + md.name, .passes = {{*flat, *p}}});
-        if (!mat) return mat.err();
-        colours.push_back(*mat);
+        if (!pbr) {
+            auto p = block("impostor.bake." + md.name, glm::vec4(glm::vec3(md.diffuse), 1.0f));
+            if (!p) return p.err();
+            auto mat = db.add_material({.name = "impostor.bake." + md.name, .passes = {{*flat, *p}}});
+            if (!mat) return mat.err();
+            colours.push_back(*mat);
+            continue;
+        }
+        auto base = texture_of(md.diffuse_image, true, md.name + ".base_color");
+        if (!base) return base.err();
+        auto mr = texture_of(md.metallic_roughness_image, false, md.name + ".metallic_roughness");
+        if (!mr) return mr.err();
+        auto occlusion = texture_of(md.occlusion_image, false, md.name + ".occlusion");
+        if (!occlusion) return occlusion.err();
+        parameter_block_desc colour{.name = "impostor.bake." + md.name};
+        colour.set_constants(glm::vec4(glm::vec3(md.diffuse), 1.0f));
+        colour.textures = {{*base, trilinear}};
+        auto cp = b.create_parameter_block(colour);
+        if (!cp) return cp.err();
+        res.blocks.push_back(*cp);
+        parameter_block_desc sd{.name = "impostor.bake.surface." + md.name};
+        sd.set_constants(glm::vec4(md.metallic, md.roughness, 0.0f, md.occlusion_strength));
+        sd.textures = {{*mr, trilinear}, {*occlusion, trilinear}};
+        auto spb = b.create_parameter_block(sd);
+        if (!spb) return spb.err();
+        res.blocks.push_back(*spb);
+        auto cm = db.add_material({.name = "impostor.bake." + md.name, .passes = {{textured, *cp}}});
+        if (!cm) return cm.err();
+        colours.push_back(*cm);
+        auto sm = db.add_material({.name = "impostor.bake.surface." + md.name, .passes = {{surface, *spb}}});
+        if (!sm) return sm.err();
+        surfaces.push_back(*sm);
     }
     auto normal_block = block("impostor.bake.normals", glm::vec4(0.0f));
     if (!normal_block) return normal_block.err();
     auto normal_material = db.add_material({.name = "impostor.bake.normals", .passes = {{*normal, *normal_block}}});
     if (!normal_material) return normal_material.err();
-    std::vector<material_handle> per_submesh, normals_only;
+    std::vector<material_handle> per_submesh, normals_only, surface_of;
     for (const submesh_data& sm : m.submeshes) {
         per_submesh.push_back(colours[sm.material]);
         normals_only.push_back(*normal_material);
+        if (pbr) surface_of.push_back(surfaces[sm.material]);
     }
     auto albedo_mesh = db.add_mesh(m, per_submesh);
     if (!albedo_mesh) return albedo_mesh.err();
     auto normal_mesh = db.add_mesh(m, normals_only);
     if (!normal_mesh) return normal_mesh.err();
+    std::vector<std::pair<render_target_handle, mesh_handle>> frames = {{out.albedo_target_, *albedo_mesh}, {out.normal_target_, *normal_mesh}};
+    if (pbr) {
+        auto surface_mesh = db.add_mesh(m, surface_of);
+        if (!surface_mesh) return surface_mesh.err();
+        frames.emplace_back(out.surface_target_, *surface_mesh);
+    }
 
     // One frame per atlas: a pass per view, each into its tile, looking at the middle of the
     // axis from its direction with an orthographic camera that frames the quad.
     float radius = 0.0f;
     for (const glm::vec3& p : m.positions) radius = std::max(radius, glm::length(p - glm::vec3(0, centre, 0)));
     const float distance = 2.0f * radius + 1.0f;
-    for (auto [target, mesh] : {std::pair{out.albedo_target_, *albedo_mesh}, std::pair{out.normal_target_, *normal_mesh}}) {
+    for (auto [target, mesh] : frames) {
         renderer r(b, db);  // every pass draws into its tile of the atlas, at its own size
         r.set_threads(1);
         if (!r.submit(instance(mesh, glm::mat4(1.0f)))) return make_error(log_code::invalid_argument, "impostor: mesh not drawable");
@@ -179,18 +247,20 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
 
 impostor_atlas::impostor_atlas(impostor_atlas&& other) noexcept
     : backend_(other.backend_), albedo_target_(other.albedo_target_), normal_target_(other.normal_target_),
-      albedo_texture_(other.albedo_texture_), normal_texture_(other.normal_texture_), views_(other.views_),
-      elevations_(other.elevations_), step_(other.step_), centre_(other.centre_), quad_(std::move(other.quad_)) {
-    other.albedo_target_ = other.normal_target_ = {};
+      surface_target_(other.surface_target_), albedo_texture_(other.albedo_texture_), normal_texture_(other.normal_texture_),
+      surface_texture_(other.surface_texture_), views_(other.views_), elevations_(other.elevations_), step_(other.step_),
+      centre_(other.centre_), quad_(std::move(other.quad_)) {
+    other.albedo_target_ = other.normal_target_ = other.surface_target_ = {};
 }
 
 impostor_atlas::~impostor_atlas() {
-    for (render_target_handle t : {albedo_target_, normal_target_})
+    for (render_target_handle t : {albedo_target_, normal_target_, surface_target_})
         if (t.valid()) (void)backend_->destroy(t);
 }
 
 pipeline_desc impostor_atlas::pipeline() const {
-    return {.name = quad_.name, .program = "impostor", .format = interleaved_format(quad_), .cull = cull_mode::back};
+    return {.name = quad_.name, .program = surface_texture_.valid() ? "impostor_pbr" : "impostor", .format = interleaved_format(quad_),
+            .cull = cull_mode::back};
 }
 
 parameter_block_desc impostor_atlas::parameters(const glm::vec3& towards_light, float ambient) const {
@@ -200,6 +270,17 @@ parameter_block_desc impostor_atlas::parameters(const glm::vec3& towards_light, 
     pd.set_constants(constants);
     const sampler_desc clamped{.filter = texture_filter::linear, .repeat = false};
     pd.textures = {{albedo_texture_, clamped}, {normal_texture_, clamped}};
+    return pd;
+}
+
+parameter_block_desc impostor_atlas::parameters(const pbr_lighting& light) const {
+    parameter_block_desc pd{.name = quad_.name};
+    const glm::vec4 constants[5] = {glm::vec4(glm::normalize(light.towards_sun), light.sun_intensity), glm::vec4(light.sun_color, 0.0f),
+                                    glm::vec4(light.sky, 0.0f), glm::vec4(light.ground, 0.0f),
+                                    glm::vec4(float(views_), centre_, float(elevations_), step_)};
+    pd.set_constants(constants);
+    const sampler_desc clamped{.filter = texture_filter::linear, .repeat = false};
+    pd.textures = {{albedo_texture_, clamped}, {normal_texture_, clamped}, {surface_texture_, clamped}};
     return pd;
 }
 

@@ -47,10 +47,12 @@ bool write_outputs(const options& o, const nlohmann::json& report, const image_r
 }
 
 scene_config shared_scene(const options& o) {
-    return {.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh,
-            .crowd_scene = o.scene == "crowd", .orbit = o.orbit, .lod = o.lod, .lod_pixels = o.lod_pixels,
-            .impostor_views = o.impostor_views, .impostor_elevations = o.impostor_elevations, .animation = o.animation,
-            .show_skeleton = o.show_skeleton, .bake_rate = o.bake_rate, .buildings = o.buildings};
+    scene_config sc{.instances = o.instances, .width = o.width, .height = o.height, .mesh_path = o.mesh,
+                    .crowd_scene = o.scene == "crowd", .orbit = o.orbit, .lod = o.lod, .lod_pixels = o.lod_pixels,
+                    .impostor_views = o.impostor_views, .impostor_elevations = o.impostor_elevations, .animation = o.animation,
+                    .show_skeleton = o.show_skeleton, .bake_rate = o.bake_rate, .buildings = o.buildings};
+    sc.metallic_roughness = o.shading == "pbr";
+    return sc;
 }
 
 int run_devices(const options& o) {

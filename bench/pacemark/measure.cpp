@@ -43,6 +43,7 @@ result<session> open_session(const options& o) {
                     .lod = o.lod, .lod_pixels = o.lod_pixels, .impostor_views = o.impostor_views,
                     .impostor_elevations = o.impostor_elevations, .animation = o.animation,
                     .show_skeleton = o.show_skeleton, .bake_rate = o.bake_rate, .buildings = o.buildings};
+    sc.metallic_roughness = o.shading == "pbr";
     sc.crowd = o.resubmit ? submission::every_frame : o.precompiled ? submission::precompiled : submission::once;
     if (!o.config.empty()) {
         auto cfg = config::load_renderer_config(o.config);

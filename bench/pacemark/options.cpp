@@ -75,6 +75,10 @@ Renders the Pacemark scene (a crowd of boxes around a turning camera) and report
   --freeze            the crowd stands still (no update stage)
   --animation on|off  the crowd's agents walk and idle with their own clips and phases (default
                       on), or stand in their bind pose, drawn unskinned (off)
+  --shading lambert|pbr
+                      the crowd's agents: Lambert of their materials' colours (default), or
+                      their glTF materials as they mean them (metallic-roughness: textures,
+                      normal maps, alpha modes; the impostor baked for it too)
   --show-skeleton     draw the crowd's joints as lines over the agents
   --bake-rate HZ      palette frames sampled per clip second (default 30, up to 240)
   --config FILE.json  the showcase's passes and targets (shadow_map, sky_box, world, post,
@@ -268,6 +272,7 @@ parse_outcome parse_options(const std::vector<std::string>& args) {
                                    },
                                    "a row count from 1 to 8"}},
         {"--animation", {[&](const std::string& v) { o.animation = v == "on"; return v == "on" || v == "off"; }, "on or off"}},
+        {"--shading", {[&](const std::string& v) { o.shading = v; return v == "lambert" || v == "pbr"; }, "lambert or pbr"}},
         {"--bake-rate", {[&](const std::string& v) {
                              char* end = nullptr;
                              o.bake_rate = std::strtof(v.c_str(), &end);

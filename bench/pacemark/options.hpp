@@ -28,6 +28,7 @@ struct options {
     bool orbit = false;              // --camera orbit: the crowd's camera circles
     bool freeze = false;             // the crowd stands still (no update)
     bool animation = true;           // --animation on|off: the crowd's agents play their clips
+    std::string shading = "lambert";  // --shading lambert|pbr: the crowd's agents' programs
     bool show_skeleton = false;      // --show-skeleton: the crowd's joints as lines
     float bake_rate = 30.0f;         // --bake-rate: palette frames per clip second
     std::vector<float> lod_pixels;   // --lod-pixels A,B,C: the crowd's thresholds (empty: its own)

@@ -52,6 +52,7 @@ result<std::unique_ptr<crowd>> crowd::create(backend& b, scene_database& db, ren
 }
 
 crowd::~crowd() {
+    pbr_.clear();  // their blocks bind the palette
     for (parameter_block_handle p : parameters_) (void)backend_.destroy(p);
     for (pipeline_handle p : pipelines_) (void)backend_.destroy(p);
     if (palette_.valid()) (void)backend_.destroy(palette_);
@@ -67,6 +68,8 @@ status crowd::build(const animated_model& agent) {
     // With the points its poses reach, for its bounds; in the bind pose too, so that a crowd
     // with animation off culls and picks levels exactly as the animated one does.
     mesh_data posed = figure;
+    const bool pbr = options_.metallic_roughness;
+    if (pbr) prepare_for_pbr(posed);
     if (skinned) {
         auto palette = bake_palette(agent.skeleton, agent.clips, {.rate = options_.bake_rate});
         if (!palette) return make_error(palette.err().code, "crowd: " + palette.err().message);
@@ -107,12 +110,23 @@ status crowd::build(const animated_model& agent) {
         return db_.add_material({.name = "crowd." + name, .passes = {{pipeline.valid() ? pipeline : *lambert, *params}}});
     };
 
-    // The agent: its levels generated from the figure, each uploaded as a mesh.
+    // The agent: its levels generated from the figure, each uploaded as a mesh; its materials
+    // Lambert of their colours, or metallic-roughness as the file means them.
     std::vector<material_handle> own;
-    for (const material_data& md : figure.materials) {
-        auto m = material(md.name, md.diffuse);
-        if (!m) return m.err();
-        own.push_back(*m);
+    const vertex_format pbr_format =
+        animated_ ? format
+                  : format.with_only({vertex_semantic::position, vertex_semantic::normal, vertex_semantic::uv, vertex_semantic::tangent});
+    if (pbr) {
+        auto made = pbr_materials::create(backend_, db_, posed, {.name = "crowd", .format = pbr_format, .palette = animated_ ? palette_ : texture_handle{}});
+        if (!made) return made.err();
+        own = (*made)->materials();
+        pbr_.push_back(std::move(*made));
+    } else {
+        for (const material_data& md : figure.materials) {
+            auto m = material(md.name, md.diffuse);
+            if (!m) return m.err();
+            own.push_back(*m);
+        }
     }
     if (options_.lod_pixels.size() != options_.lod_ratios.size() + 1)
         return make_error(log_code::invalid_argument, "crowd: " + std::to_string(options_.lod_pixels.size()) +
@@ -122,6 +136,16 @@ status crowd::build(const animated_model& agent) {
     if (!levels) return levels.err();
     crowd_model model;
     auto suit = material("suit", suit_color);
+    if (pbr) {  // the suit as a rough dielectric of its colour
+        mesh_data suited = posed;
+        material_data cloth{.name = "suit", .diffuse = suit_color};
+        cloth.roughness = 0.8f;
+        suited.materials = {cloth};
+        auto made = pbr_materials::create(backend_, db_, suited, {.name = "crowd.suit", .format = pbr_format, .palette = animated_ ? palette_ : texture_handle{}});
+        if (!made) return made.err();
+        suit = (*made)->materials()[0];
+        pbr_.push_back(std::move(*made));
+    }
     if (!suit) return suit.err();
     model.variants = {material_handle{}, *suit};  // the figure's own materials, or one suit
     for (std::size_t l = 0; l < levels->size(); ++l) {
@@ -135,18 +159,23 @@ status crowd::build(const animated_model& agent) {
     // colour), drawn as a quad with each atlas's material.
     lod_level impostor{.min_pixels = 0.0f};
     for (std::size_t v = 0; v < model.variants.size(); ++v) {
-        mesh_data dressed = figure;
+        mesh_data dressed = pbr ? posed : figure;
+        dressed.pose_points.clear();
         if (v == 1)
-            for (material_data& md : dressed.materials) md.diffuse = suit_color;
+            for (material_data& md : dressed.materials) {
+                md = {.name = md.name, .diffuse = suit_color};
+                md.roughness = 0.8f;
+            }
         dressed.joints.clear(), dressed.weights.clear();  // baked from the bind pose
         auto baked = impostor_atlas::bake(backend_, dressed,
-                                          {.views = options_.impostor_views, .elevations = options_.impostor_elevations});
+                                          {.views = options_.impostor_views, .elevations = options_.impostor_elevations, .metallic_roughness = pbr});
         if (!baked) return baked.err();
         impostors_.push_back(std::make_unique<impostor_atlas>(std::move(*baked)));
         auto pipeline = backend_.create_pipeline(impostors_.back()->pipeline());
         if (!pipeline) return pipeline.err();
         pipelines_.push_back(*pipeline);
-        auto params = backend_.create_parameter_block(impostors_.back()->parameters(glm::vec3(light), light.w));
+        auto params = backend_.create_parameter_block(pbr ? impostors_.back()->parameters(pbr_lighting{.towards_sun = glm::vec3(light)})
+                                                          : impostors_.back()->parameters(glm::vec3(light), light.w));
         if (!params) return params.err();
         parameters_.push_back(*params);
         auto mat = db_.add_material({.name = "crowd.impostor" + std::to_string(v), .passes = {{*pipeline, *params}}});

@@ -245,6 +245,7 @@ status scene::build_crowd(const scene_config& config) {
                       .impostor_elevations = config.impostor_elevations, .animation = config.animation,
                       .show_skeleton = config.show_skeleton, .bake_rate = config.bake_rate};
     co.buildings = config.buildings;
+    co.metallic_roughness = config.metallic_roughness;
     if (!config.lod_pixels.empty()) co.lod_pixels = config.lod_pixels;
     // A share of the frame: sort-last a slab of the agents (by index: they walk, so no slab
     // stays a place), sort-first the whole crowd culled against and drawn into its columns.

@@ -25,7 +25,14 @@ struct impostor_options {
     /// one view's tile, texels @{
     std::uint32_t tile_width = 64, tile_height = 128;
     /// @}
+    /// Bake for the metallic-roughness programs: the albedo is each material's base colour times
+    /// its texture (linear), and a third atlas holds metallic, roughness and occlusion
+    /// (impostor_surface), which impostor_pbr lights as pbr.frag lights the mesh. Normal and
+    /// emissive textures are not baked (the atlas's normals are the mesh's).
+    bool metallic_roughness = false;
 };
+
+struct pbr_lighting;
 
 /// A model drawn from several directions into one texture, for far levels drawn as quads.
 class impostor_atlas {
@@ -43,6 +50,8 @@ public:
     texture_handle albedo() const { return albedo_texture_; }
     /// The normal atlas (view-space normals packed to RGBA8).
     texture_handle normals() const { return normal_texture_; }
+    /// The surface atlas of a metallic-roughness bake (metallic, roughness, occlusion, coverage); {} otherwise.
+    texture_handle surface() const { return surface_texture_; }
     /// Views around the model per row.
     std::uint32_t views() const { return views_; }
     /// Rows of views, from the horizon up.
@@ -58,12 +67,14 @@ public:
     pipeline_desc pipeline() const;
     /// The constants and textures of an impostor material lit from `towards_light` with `ambient`.
     parameter_block_desc parameters(const glm::vec3& towards_light, float ambient) const;
+    /// A metallic-roughness bake's (impostor_pbr) under `light`, as pbr_materials lights the mesh.
+    parameter_block_desc parameters(const pbr_lighting& light) const;
 
 private:
     explicit impostor_atlas(backend& b) : backend_(&b) {}
     backend* backend_;
-    render_target_handle albedo_target_, normal_target_;
-    texture_handle albedo_texture_, normal_texture_;
+    render_target_handle albedo_target_, normal_target_, surface_target_;
+    texture_handle albedo_texture_, normal_texture_, surface_texture_;
     std::uint32_t views_ = 0, elevations_ = 1;
     float step_ = 0.0f, centre_ = 0.0f;
     mesh_data quad_;

@@ -24,6 +24,7 @@
 #include "pace/device/backend.hpp"
 #include "pace/passes/default_pass.hpp"
 #include "pace/assets/impostor_bake.hpp"
+#include "pace/assets/metallic_roughness.hpp"
 #include "pace/frame/instance_set.hpp"
 #include "pace/frame/renderer.hpp"
 #include "pace/frame/scene_database.hpp"
@@ -48,6 +49,9 @@ public:
         std::uint32_t impostor_views = 64;
         std::uint32_t impostor_elevations = 3;  ///< rows of views, 0, 12 and 24 degrees above the horizon
         bool animation = true;       ///< false: the bind pose, unskinned
+        /// The agent's own materials through the metallic-roughness programs (pbr, skinned_pbr,
+        /// and the impostor baked for impostor_pbr); false: Lambert of their colours.
+        bool metallic_roughness = false;
         bool show_skeleton = false;  ///< the joints as lines over the agents (animated agents)
         float bake_rate = 30.0f;     ///< palette frames per clip second
         std::string walk_clip = "walk", idle_clip = "idle";  ///< the model's clips (the first, if it has no such)
@@ -113,6 +117,7 @@ private:
     default_pass* world_ = nullptr;
     std::uint64_t frame_ = 0;
     std::vector<std::unique_ptr<impostor_atlas>> impostors_;  ///< one per material variant
+    std::vector<std::unique_ptr<pbr_materials>> pbr_;  ///< the agent's and the suit's metallic-roughness materials
     std::vector<pipeline_handle> pipelines_;
     std::vector<parameter_block_handle> parameters_;
 };

@@ -44,6 +44,7 @@ struct scene_config {
     std::uint32_t impostor_views = 64;
     std::uint32_t impostor_elevations = 3;
     bool animation = true;        ///< the crowd scene's agents play their clips (a skinned agent)
+    bool metallic_roughness = false;  ///< the crowd scene's agents drawn with the metallic-roughness programs
     bool show_skeleton = false;   ///< the crowd scene's joints as lines
     float bake_rate = 30.0f;
     std::uint32_t buildings = 0;  ///< the crowd scene's N x N grid of buildings (crowd::options)
