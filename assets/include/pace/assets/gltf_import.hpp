@@ -1,16 +1,20 @@
 /// \file
 /// glTF 2.0 import (.gltf with embedded or external buffers, and .glb) through tinygltf: the
-/// scene's meshes (each primitive a submesh: POSITION, NORMAL, TEXCOORD_0, JOINTS_0, WEIGHTS_0,
-/// indices of any width), their materials (baseColorFactor, baseColorTexture), and a skin with
-/// its node hierarchy, inverse bind matrices and animations (translation, rotation, scale;
-/// LINEAR, STEP and CUBICSPLINE). Files as packers write them are read: KHR_mesh_quantization
+/// scene's meshes (each primitive a submesh: POSITION, NORMAL, TEXCOORD_0, TANGENT, JOINTS_0,
+/// WEIGHTS_0, indices of any width), their metallic-roughness materials (every factor and
+/// texture, KHR_materials_emissive_strength, alpha modes, doubleSided; tangents generated where a
+/// normal texture needs them and the file has none), and its skins with the node hierarchy,
+/// inverse bind matrices and animations (translation, rotation, scale; LINEAR, STEP and
+/// CUBICSPLINE). Files as packers write them are read: KHR_mesh_quantization
 /// (integer attributes; a dequantization folded into every inverse bind matrix is taken back
 /// out, so the bind pose stands at its own size), EXT_meshopt_compression (views decoded by
 /// meshoptimizer) and KHR_texture_transform (on the base colour texture). An optional extension
 /// Pace does not read is a warning naming it.
 /// 
-/// One skin per file: a file with a skin gives its skinned meshes (unskinned meshes beside them
-/// are left out, with a warning); a file without one gives its meshes placed by their nodes.
+/// A file with a skin, or whose animation moves a mesh node, is one rigged model: every skin's
+/// joints in one skeleton, each unskinned mesh that animation moves a rigid joint of its node,
+/// the meshes nothing moves on one still joint. A file with neither gives its meshes placed by
+/// their nodes.
 /// Every malformed input is an error naming the file and the element (accessor, primitive, skin,
 /// node, animation channel); external files must lie in the file's own folder; the JSON's
 /// nesting, the vertex, joint and key counts and the images are bounded, and what the file will
