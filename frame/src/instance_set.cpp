@@ -1,5 +1,6 @@
 #include "pace/frame/instance_set.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #include <string>
@@ -42,6 +43,9 @@ result<instance_set> instance_set::create(const scene_database& scene, const cro
     instance_set set;
     set.thresholds_ = *t;
     set.variant_count_ = std::max<std::uint32_t>(1, std::uint32_t(model.variants.size()));
+    if (model.hidden.size() > set.variant_count_)
+        return make_error(log_code::invalid_argument, "instance_set: hidden materials for " + std::to_string(model.hidden.size()) +
+                                                          " variants of " + std::to_string(set.variant_count_));
     for (std::size_t v = 0; v < model.variants.size(); ++v)
         if (model.variants[v].valid() && !scene.get(model.variants[v]))
             return make_error(log_code::stale_handle, "instance_set: material variant " + std::to_string(v) + " is not live");
@@ -63,7 +67,9 @@ result<instance_set> instance_set::create(const scene_database& scene, const cro
             const material_handle variant = v < model.variants.size() ? model.variants[v] : material_handle{};
             const material_handle level = l.materials.empty() ? material_handle{} : l.materials[std::min<std::size_t>(v, l.materials.size() - 1)];
             std::uint32_t g = job_groups::empty;
+            const std::vector<material_handle>* hides = v < model.hidden.size() ? &model.hidden[v] : nullptr;
             for (std::uint32_t s = 0; s < m->submeshes.size(); ++s) {
+                if (hides && std::find(hides->begin(), hides->end(), m->submeshes[s].material) != hides->end()) continue;
                 const material_handle mh = level.valid() ? level : variant.valid() ? variant : m->submeshes[s].material;
                 const material* mat = scene.get(mh);
                 if (!mat) return make_error(log_code::stale_handle, which + ": submesh " + std::to_string(s) + "'s material is not live");

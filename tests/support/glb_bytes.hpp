@@ -27,4 +27,11 @@ inline std::vector<std::byte> glb_bytes(std::string json, std::span<const std::b
     return out;
 }
 
+// `v`'s bytes appended to `out` (a BIN chunk put together by hand).
+template <class T>
+void append_bytes(std::vector<unsigned char>& out, const std::vector<T>& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+    out.insert(out.end(), p, p + v.size() * sizeof(T));
+}
+
 }  // namespace pace::test

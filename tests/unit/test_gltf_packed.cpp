@@ -29,11 +29,7 @@ std::vector<std::byte> glb(json j, std::vector<unsigned char> bin) {
     return test::glb_bytes(j.dump(), std::as_bytes(std::span(bin)));
 }
 
-template <class T>
-void append(std::vector<unsigned char>& out, const std::vector<T>& v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
-    out.insert(out.end(), p, p + v.size() * sizeof(T));
-}
+using test::append_bytes;
 
 result<animated_model> import(const std::vector<std::byte>& bytes) { return import_gltf_bytes(bytes, "packed.glb"); }
 
@@ -56,9 +52,9 @@ json quantized_quad() {
 
 std::vector<unsigned char> quantized_quad_bin() {
     std::vector<unsigned char> bin;
-    append(bin, std::vector<std::uint16_t>{0, 0, 0, 0, 1000, 0, 0, 0, 1000, 1000, 0, 0, 0, 1000, 0, 0});  // xyz + pad
-    append(bin, std::vector<std::int8_t>{0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0});
-    append(bin, std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
+    append_bytes(bin, std::vector<std::uint16_t>{0, 0, 0, 0, 1000, 0, 0, 0, 1000, 1000, 0, 0, 0, 1000, 0, 0});  // xyz + pad
+    append_bytes(bin, std::vector<std::int8_t>{0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0});
+    append_bytes(bin, std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
     return bin;
 }
 
@@ -88,7 +84,7 @@ TEST(gltf_packed, a_texture_transform_places_quantized_texture_coordinates) {
                                     {{"baseColorTexture",
                                       {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.25}}, {"scale", {2.0, 4.0}}}}}}}}}}}});
     std::vector<unsigned char> bin = quantized_quad_bin();
-    append(bin, std::vector<std::uint16_t>{0, 0, 65535, 0, 65535, 65535, 0, 65535});
+    append_bytes(bin, std::vector<std::uint16_t>{0, 0, 65535, 0, 65535, 65535, 0, 65535});
     auto r = import(glb(j, bin));
     ASSERT_TRUE(r.ok()) << r.err().message;
     ASSERT_EQ(r->mesh.uvs.size(), 4u);
@@ -112,7 +108,7 @@ json compressed_quad(std::vector<unsigned char>& bin) {
     packed.resize(meshopt_encodeVertexBuffer(packed.data(), packed.size(), positions.data(), 4, 12));
     bin = packed;
     const std::size_t at = bin.size();
-    append(bin, std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
+    append_bytes(bin, std::vector<std::uint16_t>{0, 1, 2, 0, 2, 3});
     return {{"asset", {{"version", "2.0"}}},
             {"extensionsUsed", {"EXT_meshopt_compression"}},
             {"extensionsRequired", {"EXT_meshopt_compression"}},

@@ -14,11 +14,7 @@ namespace {
 
 using json = nlohmann::json;
 
-template <class T>
-void append(std::vector<unsigned char>& out, const std::vector<T>& v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
-    out.insert(out.end(), p, p + v.size() * sizeof(T));
-}
+using test::append_bytes;
 
 // One triangle (1,0,0), (0,0,0), (0,0,1), skinned to joint 0 with weight 1 (mesh 0) and bare
 // (mesh 1); a clip of 1 s turning node "arm" 90 degrees about +z and moving node "cart" up 2.
@@ -27,14 +23,14 @@ void append(std::vector<unsigned char>& out, const std::vector<T>& v) {
 // inverse bind translate(0,-1,0)).
 std::vector<std::byte> rig_file(bool with_skins = true) {
     std::vector<unsigned char> bin;
-    append(bin, std::vector<float>{1, 0, 0, 0, 0, 0, 0, 0, 1});                         // 0: positions, 36
-    append(bin, std::vector<std::uint8_t>{0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});           // 36: joints, 12
-    append(bin, std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});                  // 48: weights, 48
-    append(bin, std::vector<float>{0, 1});                                              // 96: times, 8
+    append_bytes(bin, std::vector<float>{1, 0, 0, 0, 0, 0, 0, 0, 1});                         // 0: positions, 36
+    append_bytes(bin, std::vector<std::uint8_t>{0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});           // 36: joints, 12
+    append_bytes(bin, std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});                  // 48: weights, 48
+    append_bytes(bin, std::vector<float>{0, 1});                                              // 96: times, 8
     const float h = std::sqrt(0.5f);
-    append(bin, std::vector<float>{0, 0, 0, 1, 0, 0, h, h});                            // 104: rotations, 32
-    append(bin, std::vector<float>{5, 0, 0, 5, 2, 0});                                  // 136: translations, 24
-    append(bin, std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1});   // 160: inverse bind, 64
+    append_bytes(bin, std::vector<float>{0, 0, 0, 1, 0, 0, h, h});                            // 104: rotations, 32
+    append_bytes(bin, std::vector<float>{5, 0, 0, 5, 2, 0});                                  // 136: translations, 24
+    append_bytes(bin, std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1});   // 160: inverse bind, 64
     json j = {{"asset", {{"version", "2.0"}}},
               {"buffers", json::array({{{"byteLength", bin.size()}}})},
               {"bufferViews", json::array({{{"buffer", 0}, {"byteLength", 36}},
@@ -74,7 +70,7 @@ std::vector<std::byte> rig_file(bool with_skins = true) {
     return test::glb_bytes(j.dump(), std::as_bytes(std::span(bin)));
 }
 
-void expect_near(glm::vec3 a, glm::vec3 b, const std::string& what) {
+void expect_posed(glm::vec3 a, glm::vec3 b, const std::string& what) {
     EXPECT_NEAR(a.x, b.x, 1e-5f) << what;
     EXPECT_NEAR(a.y, b.y, 1e-5f) << what;
     EXPECT_NEAR(a.z, b.z, 1e-5f) << what;
@@ -96,20 +92,20 @@ TEST(GltfRig, SkinsAndRigidMeshesShareOneSkeleton) {
     const std::vector<glm::vec3> at_rest = skin_positions(model->mesh, rest);
     const std::vector<glm::vec3> posed = skin_positions(model->mesh, end);
     // The stored vertices are the rest pose: every joint matrix there is the identity.
-    for (std::size_t i = 0; i < at_rest.size(); ++i) expect_near(at_rest[i], model->mesh.positions[i], "rest vertex " + std::to_string(i));
+    for (std::size_t i = 0; i < at_rest.size(); ++i) expect_posed(at_rest[i], model->mesh.positions[i], "rest vertex " + std::to_string(i));
     // The prop's corner (1,0,0) sits at arm (0,1,0) + prop (1,0,0) + (1,0,0) = (2,1,0) at rest;
     // with the arm turned 90 degrees: (0,1,0) + R(2,0,0) = (0,3,0).
-    expect_near(model->mesh.positions[0], {2, 1, 0}, "prop at rest");
-    expect_near(posed[0], {0, 3, 0}, "prop posed");
+    expect_posed(model->mesh.positions[0], {2, 1, 0}, "prop at rest");
+    expect_posed(posed[0], {0, 3, 0}, "prop posed");
     // The body's (skin 0, bound where the arm stands): (1,0,0) -> (1,1,0) at rest, (0,2,0) posed.
-    expect_near(model->mesh.positions[3], {1, 1, 0}, "body at rest");
-    expect_near(posed[3], {0, 2, 0}, "body posed");
+    expect_posed(model->mesh.positions[3], {1, 1, 0}, "body at rest");
+    expect_posed(posed[3], {0, 2, 0}, "body posed");
     // The cart moves up 2 with its own node's animation.
-    expect_near(model->mesh.positions[6], {6, 0, 0}, "cart at rest");
-    expect_near(posed[6], {6, 2, 0}, "cart posed");
+    expect_posed(model->mesh.positions[6], {6, 0, 0}, "cart at rest");
+    expect_posed(posed[6], {6, 2, 0}, "cart posed");
     // The sleeve (skin 1, inverse bind translate(0,-1,0)): (1,0,0) -> (1,0,0) at rest, (1,2,0) posed.
-    expect_near(model->mesh.positions[9], {1, 0, 0}, "sleeve at rest");
-    expect_near(posed[9], {1, 2, 0}, "sleeve posed");
+    expect_posed(model->mesh.positions[9], {1, 0, 0}, "sleeve at rest");
+    expect_posed(posed[9], {1, 2, 0}, "sleeve posed");
 }
 
 // Without skins, the clip that moves mesh nodes still plays: the file is rigged by its animation.
@@ -121,9 +117,9 @@ TEST(GltfRig, NodeAnimationOfAStaticFileIsPlayed) {
     ASSERT_EQ(model->skeleton.joint_count(), 3u);
     ASSERT_EQ(model->clips.size(), 1u);
     const std::vector<glm::vec3> posed = skin_positions(model->mesh, joint_matrices(model->skeleton, &model->clips[0], 1.0f));
-    expect_near(posed[0], {0, 3, 0}, "prop posed");
-    expect_near(posed[6], {6, 2, 0}, "cart posed");
-    expect_near(posed[3], {1, 0, 0}, "body (now rigid under the root) stands still");
+    expect_posed(posed[0], {0, 3, 0}, "prop posed");
+    expect_posed(posed[6], {6, 2, 0}, "cart posed");
+    expect_posed(posed[3], {1, 0, 0}, "body (now rigid under the root) stands still");
 }
 
 }  // namespace

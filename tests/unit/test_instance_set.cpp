@@ -161,6 +161,29 @@ TEST_F(set_queue_fixture, instances_at_computed_distances_draw_their_computed_le
     EXPECT_EQ(jobs[1].job, 3u);
 }
 
+// Attachments per variant: a body and a hat (each its own material) on one mesh; variant 0
+// wears the hat, variant 1 leaves it out. Each instance draws its variant's submeshes only.
+TEST_F(set_queue_fixture, a_variant_leaves_out_the_attachments_it_hides) {
+    const material_handle body = w.make_material("body"), hat = w.make_material("hat");
+    const mesh_handle dressed = w.make_mesh({body, hat});
+    instance_set set = make({.levels = {{dressed}}, .variants = {material_handle{}, material_handle{}}, .hidden = {{}, {hat}}});
+    set.lod = false;
+    set.add({.position = {0, 0, -2}, .variant = 0});
+    set.add({.position = {0.5f, 0, -2}, .variant = 1});
+    set.add({.position = {-0.5f, 0, -2}, .variant = 1});
+    EXPECT_EQ(set.groups().jobs(set.group_of(0, 0)).size(), 2u);
+    ASSERT_EQ(set.groups().jobs(set.group_of(0, 1)).size(), 1u);
+    EXPECT_EQ(set.groups().jobs(set.group_of(0, 1))[0].material, body);
+    run(set);
+    // Three bodies (one batch) and one hat (one batch): four jobs, not six.
+    EXPECT_EQ(queue.sorted_jobs().size(), 4u);
+    EXPECT_EQ(stream.counts().draws, 2u);
+    // More variants' hidden lists than variants is refused.
+    auto bad = instance_set::create(w.db, {.levels = {{dressed}}, .hidden = {{}, {hat}}});
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.err().message.find("hidden materials for 2 variants of 1"), std::string::npos) << bad.err().message;
+}
+
 TEST_F(set_queue_fixture, lod_off_draws_level_0_and_show_levels_tints_by_level) {
     instance_set set = make(three_levels());
     for (float d : {2.0f, 8.0f, 30.0f}) set.add({.position = {0, 0, -d}});

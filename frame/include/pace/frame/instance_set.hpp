@@ -56,6 +56,11 @@ struct lod_level {
 struct crowd_model {
     std::vector<lod_level> levels{};           ///< finest first, at least one
     std::vector<material_handle> variants{};   ///< per-instance choice; none: the meshes' own materials
+    /// Per variant, the meshes' own materials whose submeshes it leaves out: the attachments
+    /// (a hat, a bag, a sword, each its own material, skinned to a joint) other variants wear.
+    /// Fewer entries than variants: the rest leave nothing out. Matched against each submesh's
+    /// own material, so levels that simplified a submesh away agree.
+    std::vector<std::vector<material_handle>> hidden{};
     float hysteresis = 0.1f;                 ///< the band around each threshold (lod.hpp)
 };
 
