@@ -6,7 +6,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "pace/assets/animation_bake.hpp"
 #include "pace/assets/metallic_roughness.hpp"
+#include "pace/frame/instance_set.hpp"
 #include "pace/frame/instance.hpp"
 #include "renderer_scene.hpp"
 #include "scene.hpp"
@@ -407,6 +409,101 @@ std::vector<probe> map_probes() {
     return out;
 }
 
+// Morph targets through skinned_pbr: a quad whose one target lifts its top edge by 0.5, its
+// weight animated 0 to 1 over a second (rest weight 0.25, so the mesh stands a quarter lifted);
+// three instances posed at t = 0, 0.5 and 0.9 in one instanced draw (the clip loops: 1 is 0), lit by their emission alone
+// (a black metal: no diffuse, no reflection), so each covers exactly its lifted height.
+// Orthographic over x in [-1.5, 1.5], y in [-1, 1]: 32 pixels a unit.
+const glm::vec3 morph_glow{1.0f, 0.5f, 0.25f};
+constexpr float morph_times[3] = {0.0f, 0.5f, 0.9f};
+animated_model morph_quad() {
+    animated_model m;
+    mesh_data& q = m.mesh;
+    q.name = "morph_quad";
+    q.positions = {{-0.4f, -0.5f, 0}, {0.4f, -0.5f, 0}, {0.4f, 0.0f, 0}, {-0.4f, 0.0f, 0}};
+    q.normals.assign(4, {0, 0, 1});
+    q.indices = {0, 1, 2, 0, 2, 3};
+    q.submeshes = {{0, 6, 0}};
+    q.joints.assign(4, glm::u16vec4(0));
+    q.weights.assign(4, glm::vec4(1, 0, 0, 0));
+    q.morph_targets = {{.positions = {{0, 0, 0}, {0, 0, 0}, {0, 0.5f, 0}, {0, 0.5f, 0}}, .normals = std::vector<glm::vec3>(4, glm::vec3(0.0f))}};
+    // The mesh holds the rest weight (0.25 of the lift), as the importer leaves it.
+    for (std::size_t v = 2; v < 4; ++v) q.positions[v].y += 0.25f * 0.5f;
+    material_data glow{.name = "glow", .diffuse = {0, 0, 0, 1}};
+    glow.metallic = 1.0f, glow.emissive = morph_glow, glow.metallic_roughness = true;
+    q.materials = {glow};
+    m.skeleton.nodes = {{"root", -1, {}}};
+    m.skeleton.joint_nodes = {0};
+    m.skeleton.inverse_bind = {glm::mat4(1.0f)};
+    m.skeleton.morph_rest = {0.25f};
+    animation_clip grow{"grow", 1.0f, {}};
+    grow.channels.push_back({.node = 0, .path = channel_path::weights, .times = {0.0f, 1.0f}, .values = {glm::vec4(0.0f), glm::vec4(1, 0, 0, 0)}});
+    m.clips = {grow};
+    return m;
+}
+
+result<image_rgba8> draw_morph_targets(scene_kit& k) {
+    renderer_scene rs(k);
+    animated_model model = morph_quad();
+    prepare_for_pbr(model.mesh);
+    auto palette = bake_palette(model.skeleton, model.clips);
+    if (!palette) return palette.err();
+    auto deltas = bake_morph_deltas(model.mesh, model.skeleton.joint_count());
+    if (!deltas) return deltas.err();
+    auto palette_texture = k.get_backend().create_texture(palette->texture("morph.palette"));
+    if (!palette_texture) return palette_texture.err();
+    auto delta_texture = k.get_backend().create_texture(deltas->texture("morph.deltas"));
+    if (!delta_texture) return delta_texture.err();
+    struct release {
+        backend& b;
+        texture_handle a, c;
+        ~release() {
+            (void)b.finish();
+            (void)b.destroy(a), (void)b.destroy(c);
+        }
+    } done{k.get_backend(), *palette_texture, *delta_texture};
+    auto materials = pbr_materials::create(k.get_backend(), rs.db, model.mesh,
+                                           {.name = "morph", .format = interleaved_format(model.mesh), .palette = *palette_texture,
+                                            .morphs = *delta_texture});
+    if (!materials) return materials.err();
+    auto mesh = rs.db.add_mesh(model.mesh, (*materials)->per_submesh(model.mesh));
+    if (!mesh) return mesh.err();
+    // The bounds of every pose: the lifted edge at weight 1.
+    auto set = instance_set::create(rs.db, {.levels = {{.mesh = *mesh}}});
+    if (!set) return set.err();
+    set->lod = false;
+    for (int i = 0; i < 3; ++i)
+        set->add({.position = {float(i - 1), 0.0f, 0.0f}, .animation = {.clip = 0, .start = morph_times[i], .speed = 0.0f}});
+    rs.r.submit(*set);
+    rs.world->clear_color = {0, 0, 0, 1};
+    rs.world->camera.look_at({0, 0, 5}, {0, 0, 0});
+    rs.world->camera.set_orthographic(-1.5f, 1.5f, -1.0f, 1.0f, 1.0f, 10.0f);
+    if (status st = rs.r.render(); !st) return st.err();
+    if (!k.failed() && rs.r.stats().draws != 1)
+        return make_error(log_code::invalid_argument, "three posed quads drew " + std::to_string(rs.r.stats().draws) + " batches; expected one");
+    return k.read();
+}
+
+std::vector<probe> morph_probes() {
+    const rgba8 glow = to_rgba8({float(encode_srgb(morph_glow.r)), float(encode_srgb(morph_glow.g)), float(encode_srgb(morph_glow.b)), 1.0f});
+    const rgba8 black{0, 0, 0, 255};
+    // Instance i's top edge is lifted by 0.5 times its weight (its time): y = 0, 0.25 and 0.45.
+    auto at = [](float x, float y) { return std::pair{std::uint32_t((x + 1.5f) * 32.0f), std::uint32_t((y + 1.0f) * 32.0f)}; };
+    std::vector<probe> out;
+    const float tops[3] = {0.5f * morph_times[0], 0.5f * morph_times[1], 0.5f * morph_times[2]};
+    for (int i = 0; i < 3; ++i) {
+        const auto [x, inside] = at(float(i - 1), tops[i] - 0.06f);
+        const auto [x2, above] = at(float(i - 1), tops[i] + 0.06f);
+        char what[96];
+        std::snprintf(what, sizeof what, "weight %.2f: just below the lifted edge (y = %.2f)", double(morph_times[i]), double(tops[i]));
+        out.push_back({x, inside, glow, 2, what});
+        std::snprintf(what, sizeof what, "weight %.2f: just above it", double(morph_times[i]));
+        out.push_back({x2, above, black, 0, what});
+        (void)x2;
+    }
+    return out;
+}
+
 }  // namespace
 
 void add_pbr_scenes(std::vector<conformance_scene>& out) {
@@ -418,6 +515,16 @@ void add_pbr_scenes(std::vector<conformance_scene>& out) {
         .height = 320,
         .probes = sphere_probes(),
         .draw = draw_metal_rough_spheres,
+    });
+    out.push_back({
+        .name = "morph_targets",
+        .what = "morph targets (skinned_pbr): a target lifting a quad's top edge, weights 0, 0.5 and 0.9 in one instanced draw",
+        .kind = scene_kind::shaded,
+        .width = 96,
+        .height = 64,
+        .probes = morph_probes(),
+        .instance_sets = true,
+        .draw = draw_morph_targets,
     });
     out.push_back({
         .name = "pbr_maps",

@@ -111,6 +111,13 @@ mat3x4 pace_clip_skin(sampler2D palette, pace_clip_frames f, uvec4 joints, vec4 
     return m;
 }
 
+// A vertex's index in its mesh's vertex buffer (the draw's base vertex included, on both APIs).
+#ifdef VULKAN
+#define PACE_VERTEX_INDEX gl_VertexIndex
+#else
+#define PACE_VERTEX_INDEX gl_VertexID
+#endif
+
 // The instance's clip at its time start + speed * pass time, cross-faded into its blend clip.
 mat3x4 pace_skin_matrix(sampler2D palette, uvec4 joints, vec4 weights, uint clips, vec2 start_speed) {
     const float time = start_speed.x + start_speed.y * pass.time.x;
@@ -202,4 +209,36 @@ pace_impostor pace_impostor_place(vec3 position, vec2 uv, vec4 atlas, vec4 row0,
     const vec3 view_up = fma(up, vec3(cos(tilt)), -(towards * sin(tilt)));
     const vec3 world = fma(fma(right, vec3(position.x), view_up * position.y), vec3(scale), centre);
     return pace_impostor(world, vec2((view + uv.x) / views, (row + uv.y) / atlas.z), scale);
+}
+
+// Morph targets (animation_bake.hpp: morph_deltas, and the palette's weights after the joints):
+// the vertex's position and normal plus each target's deltas times the instance's weight of it
+// at its clip's frames (less the rest weights the mesh holds), cross-faded as pace_skin_matrix
+// does; before skinning. A mesh without targets says 0 in texel 0 and costs one fetch.
+struct pace_morphed {
+    vec3 position;
+    vec3 normal;
+};
+float pace_clip_morph(sampler2D palette, pace_clip_frames f, int texel, int k) {
+    const float a = texelFetch(palette, ivec2(texel, f.row0), 0)[k], b = texelFetch(palette, ivec2(texel, f.row1), 0)[k];
+    return fma(b, f.weight, a * (1.0 - f.weight));
+}
+pace_morphed pace_morph(sampler2D palette, sampler2D deltas, int vertex, vec3 position, vec3 normal, uint clips, vec2 start_speed) {
+    pace_morphed m = pace_morphed(position, normal);
+    const vec4 info = texelFetch(deltas, ivec2(0, 0), 0);
+    const int targets = int(info.x), first = int(info.y), width = textureSize(deltas, 0).x;
+    if (targets == 0) return m;
+    const float time = fma(start_speed.y, pass.time.x, start_speed.x);
+    const pace_clip_frames f = pace_frames_at(palette, clips & 0xfffu, time);
+    const float blend = float(clips >> 24) / 255.0;
+    const pace_clip_frames g = pace_frames_at(palette, (clips >> 12) & 0xfffu, time);
+    for (int t = 0; t < targets; ++t) {
+        float w = pace_clip_morph(palette, f, first + t / 4, t % 4);
+        if (blend > 0.0) w = fma(pace_clip_morph(palette, g, first + t / 4, t % 4), blend, w * (1.0 - blend));
+        if (w == 0.0) continue;
+        const int at = 1 + 2 * (vertex * targets + t);
+        m.position = fma(texelFetch(deltas, ivec2(at % width, at / width), 0).xyz, vec3(w), m.position);
+        m.normal = fma(texelFetch(deltas, ivec2((at + 1) % width, (at + 1) / width), 0).xyz, vec3(w), m.normal);
+    }
+    return m;
 }

@@ -19,7 +19,8 @@ result<animation_palette> bake_palette(const skeleton& s, const std::vector<anim
                                                       std::to_string(PACE_MAX_CLIPS) + ")");
     animation_palette p;
     p.joints = s.joint_count();
-    const std::uint64_t width = std::max<std::uint64_t>(3ull * p.joints, std::max<std::size_t>(clips.size(), 1));
+    p.morph_targets = std::uint32_t(s.morph_rest.size());
+    const std::uint64_t width = std::max<std::uint64_t>(3ull * p.joints + (p.morph_targets + 3) / 4, std::max<std::size_t>(clips.size(), 1));
     if (width > max_palette_side)
         return make_error(log_code::out_of_range, "bake: " + std::to_string(p.joints) + " joints need a palette " +
                                                       std::to_string(width) + " texels wide (at most " +
@@ -71,9 +72,53 @@ result<animation_palette> bake_palette(const skeleton& s, const std::vector<anim
             glm::vec4* row = p.texels.data() + std::size_t(b.first_row + f) * p.width;
             for (std::uint32_t j = 0; j < p.joints; ++j)
                 for (int r = 0; r < 3; ++r) row[3 * j + r] = {m[j][0][r], m[j][1][r], m[j][2][r], m[j][3][r]};
+            if (p.morph_targets == 0) continue;
+            const std::vector<float> w = morph_weights(s, clips.empty() ? nullptr : &all[c], time);
+            for (std::uint32_t t = 0; t < p.morph_targets; ++t) row[3 * p.joints + t / 4][int(t % 4)] = w[t];
         }
     }
     return p;
+}
+
+std::vector<float> animation_palette::morphs(std::uint32_t clip, std::uint32_t f) const {
+    const glm::vec4* row = texels.data() + std::size_t(clips[clip].first_row + f) * width;
+    std::vector<float> out(morph_targets);
+    for (std::uint32_t t = 0; t < morph_targets; ++t) out[t] = row[3 * joints + t / 4][int(t % 4)];
+    return out;
+}
+
+result<morph_deltas> bake_morph_deltas(const mesh_data& mesh, std::uint32_t joints) {
+    morph_deltas d;
+    d.targets = std::uint32_t(mesh.morph_targets.size());
+    const std::uint64_t texels = 1 + 2ull * mesh.positions.size() * d.targets;
+    d.width = std::uint32_t(std::min<std::uint64_t>(texels, 4096));
+    const std::uint64_t height = (texels + d.width - 1) / d.width;
+    if (height > max_palette_side)
+        return make_error(log_code::out_of_range, "bake: " + std::to_string(d.targets) + " morph targets of " +
+                                                      std::to_string(mesh.positions.size()) + " vertices need " + std::to_string(texels) +
+                                                      " texels (at most " + std::to_string(4096ull * max_palette_side) + ")");
+    d.height = std::uint32_t(height);
+    memory_account budget("bake");
+    if (status st = budget.charge(saturating_mul(saturating_mul(std::uint64_t(d.width) * d.height, sizeof(glm::vec4)), 2),
+                                  "morph deltas of " + std::to_string(d.width) + "x" + std::to_string(d.height) + " RGBA32F texels, and their upload's copy,");
+        !st)
+        return st.err();
+    d.texels.assign(std::size_t(d.width) * d.height, glm::vec4(0.0f));
+    d.texels[0] = {float(d.targets), float(3 * joints), 0.0f, 0.0f};
+    for (std::uint32_t t = 0; t < d.targets; ++t) {
+        const mesh_data::morph_target& m = mesh.morph_targets[t];
+        for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+            const std::size_t at = 1 + 2 * (v * d.targets + t);
+            if (v < m.positions.size()) d.texels[at] = glm::vec4(m.positions[v], 0.0f);
+            if (v < m.normals.size()) d.texels[at + 1] = glm::vec4(m.normals[v], 0.0f);
+        }
+    }
+    return d;
+}
+
+texture_desc morph_deltas::texture(std::string name) const {
+    return {.name = std::move(name), .width = width, .height = height, .format = texture_format::rgba32f,
+            .pixels = std::as_bytes(std::span(texels))};
 }
 
 texture_desc animation_palette::texture(std::string name) const {

@@ -145,6 +145,7 @@ result<std::vector<std::byte>> export_gltf(const animated_model& model, bool bin
             tinygltf::Animation a;
             a.name = clip.name;
             for (const animation_channel& c : clip.channels) {
+                if (c.path == channel_path::weights) continue;  // morph targets are not written
                 tinygltf::AnimationSampler sm;
                 sm.input = w.add(c.times, TINYGLTF_TYPE_SCALAR, TINYGLTF_COMPONENT_TYPE_FLOAT, 0);
                 m.accessors[std::size_t(sm.input)].minValues = {c.times.front()};

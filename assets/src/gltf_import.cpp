@@ -196,6 +196,11 @@ private:
     result<std::shared_ptr<const image_rgba8>> texture_image(int material, const char* slot, const Info& info, const glm::mat3& uv) const;
     // glTF material `index` as material_data: factors, textures, alpha and sides.
     status read_material(int index, material_data& md) const;
+    // A primitive's morph targets (its vertices from `base`, `count` of them): their deltas placed
+    // as the vertices are, the node's rest weights applied to the vertices, and the deltas kept
+    // as the model's targets where the node's weights are animated (rig_.morph_base).
+    status read_targets(const tinygltf::Node& node, int n, const tinygltf::Primitive& prim, const std::string& where, std::size_t base,
+                        std::size_t count, const glm::mat4& place, const glm::mat3& normal_place, mesh_data& mesh, skeleton& s);
     status build_mesh(animated_model& out);
     // The skeleton of a rigged model (a skin, or animation over a mesh node): every skin's joints
     // and a rigid joint per unskinned mesh node; nothing for a static file.
@@ -217,6 +222,8 @@ private:
         std::vector<int> skin_base;  // per skin: its first joint, or -1 when no mesh uses it
         std::vector<glm::mat4> skin_place;  // per skin: the dequantization its vertices take (B above)
         std::vector<int> rigid_joint;  // per node: the joint of an unskinned mesh node, or -1
+        std::set<int> weights_animated;  // nodes whose morph weights a clip animates
+        std::vector<int> morph_base;  // per node: its first morph target in the model, or -1 (none kept)
     } rig_;
 };
 
@@ -559,6 +566,62 @@ status importer::read_material(int index, material_data& md) const {
     return {};
 }
 
+status importer::read_targets(const tinygltf::Node& node, int n, const tinygltf::Primitive& prim, const std::string& where,
+                              std::size_t base, std::size_t count, const glm::mat4& place, const glm::mat3& normal_place, mesh_data& mesh,
+                              skeleton& s) {
+    if (prim.targets.empty()) return {};
+    const tinygltf::Mesh& gm = m_.meshes[std::size_t(node.mesh)];
+    const std::size_t targets = prim.targets.size();
+    if (targets > limits_.max_morph_targets)
+        return fail(where + ": " + std::to_string(targets) + " morph targets (at most " + std::to_string(limits_.max_morph_targets) + ")");
+    if (!gm.primitives.empty() && gm.primitives[0].targets.size() != targets)
+        return fail(where + ": " + std::to_string(targets) + " morph targets; the mesh's first primitive has " +
+                    std::to_string(gm.primitives[0].targets.size()));
+    // The rest weights: the node's, else the mesh's, else zeros.
+    const std::vector<double>& declared = !node.weights.empty() ? node.weights : gm.weights;
+    if (!declared.empty() && declared.size() != targets)
+        return fail(where + ": " + std::to_string(declared.size()) + " weights for " + std::to_string(targets) + " morph targets");
+    const int keep = rig_.morph_base[std::size_t(n)];
+    const glm::mat3 linear(place);
+    for (std::size_t t = 0; t < targets; ++t) {
+        const double w = declared.empty() ? 0.0 : declared[t];
+        if (!std::isfinite(w)) return fail(where + ": morph weight " + std::to_string(t) + " is not a finite number");
+        std::vector<glm::vec3> dp(count, glm::vec3(0.0f)), dn(count, glm::vec3(0.0f));
+        for (const auto& [semantic, accessor] : prim.targets[t]) {
+            if (semantic != "POSITION" && semantic != "NORMAL") continue;  // TANGENT deltas are not read
+            const bool positions = semantic == "POSITION";
+            const std::string what = where + " target " + std::to_string(t) + " " + semantic;
+            std::size_t i = 0;
+            if (status st = visit(accessor, TINYGLTF_TYPE_VEC3,
+                                  {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT}, what,
+                                  [&](std::size_t, const double* x) -> status {
+                                      if (i >= count) return fail(what + ": more deltas than the primitive's " + std::to_string(count) + " vertices");
+                                      const glm::vec3 d{static_cast<float>(x[0]), static_cast<float>(x[1]), static_cast<float>(x[2])};
+                                      (positions ? dp : dn)[i++] = positions ? linear * d : normal_place * d;
+                                      return {};
+                                  });
+                !st)
+                return st;
+            if (i != count) return fail(what + ": " + std::to_string(i) + " deltas for " + std::to_string(count) + " vertices");
+        }
+        // The vertices stand at the rest weights.
+        for (std::size_t v = 0; v < count; ++v) {
+            mesh.positions[base + v] += float(w) * dp[v];
+            if (mesh.normals.size() > base + v) mesh.normals[base + v] += float(w) * dn[v];
+        }
+        if (keep < 0) continue;
+        mesh_data::morph_target& target = mesh.morph_targets[std::size_t(keep) + t];
+        target.positions.resize(base, glm::vec3(0.0f)), target.normals.resize(base, glm::vec3(0.0f));
+        target.positions.insert(target.positions.end(), dp.begin(), dp.end());
+        target.normals.insert(target.normals.end(), dn.begin(), dn.end());
+        s.morph_rest[std::size_t(keep) + t] = float(w);
+    }
+    if (mesh.normals.size() >= base + count)
+        for (std::size_t v = base; v < base + count; ++v)
+            if (glm::length(mesh.normals[v]) > 1e-12f) mesh.normals[v] = glm::normalize(mesh.normals[v]);
+    return {};
+}
+
 status importer::build_mesh(animated_model& out) {
     // A rigged model when the file has a skin, or animates a mesh node or a node above one: every
     // mesh node joins one skeleton, a skinned one through its skin's joints (each skin's joints
@@ -598,6 +661,29 @@ status importer::build_mesh(animated_model& out) {
                                    "the mesh (" + std::to_string(placed_vertices) + " vertices, " + std::to_string(placed_indices) + " indices)");
         !st)
         return st;
+    // Morph targets: kept (the model's targets, in node order) where a clip animates the node's
+    // weights in a rigged model; elsewhere the rest weights are applied to the vertices and the
+    // targets dropped. The vertices hold the rest weights either way (a pose adds the rest).
+    rig_.morph_base.assign(m_.nodes.size(), -1);
+    std::uint32_t morph_total = 0;
+    for (int n : order_) {
+        const tinygltf::Node& node = m_.nodes[std::size_t(n)];
+        if (node.mesh < 0 || std::size_t(node.mesh) >= m_.meshes.size() || !rigged || !rig_.weights_animated.count(n)) continue;
+        const tinygltf::Mesh& gm = m_.meshes[std::size_t(node.mesh)];
+        const std::size_t targets = gm.primitives.empty() ? 0 : gm.primitives[0].targets.size();
+        if (targets == 0) continue;
+        if (morph_total + targets > limits_.max_morph_targets)
+            return fail("node " + std::to_string(n) + ": more than " + std::to_string(limits_.max_morph_targets) + " animated morph targets in all");
+        rig_.morph_base[std::size_t(n)] = int(morph_total);
+        morph_total += std::uint32_t(targets);
+    }
+    if (morph_total)
+        if (status st = budget_.charge(saturating_mul(saturating_mul(placed_vertices, morph_total), 2 * sizeof(glm::vec3)),
+                                       "the morph targets (" + std::to_string(morph_total) + " of " + std::to_string(placed_vertices) + " vertices)");
+            !st)
+            return st;
+    mesh.morph_targets.resize(morph_total);
+    out.skeleton.morph_rest.assign(morph_total, 0.0f);
     std::vector<int> material_of(m_.materials.size() + 1, -1);  // glTF material (last: none) -> mesh_data material
     bool all_normals = true, any_uvs = false, all_tangents = true;
     for (int n : order_) {
@@ -696,6 +782,7 @@ status importer::build_mesh(animated_model& out) {
                     return st;
                 any_uvs = true;
             }
+            if (status st = read_targets(node, n, prim, where, base, count, place, normal_place, mesh, out.skeleton); !st) return st;
             if (rigged && skin < 0) {
                 const auto j = std::uint16_t(rig_.rigid_joint[std::size_t(n)]);
                 mesh.joints.insert(mesh.joints.end(), count, glm::u16vec4(j, 0, 0, 0));
@@ -820,6 +907,8 @@ status importer::build_mesh(animated_model& out) {
         const std::size_t base = std::size_t(rig_.skin_base[sk]);
         for (std::size_t j = 0; j < m_.skins[sk].joints.size(); ++j) out.skeleton.inverse_bind[base + j] = out.skeleton.inverse_bind[base + j] * unplace;
     }
+    for (mesh_data::morph_target& t : mesh.morph_targets)
+        t.positions.resize(mesh.positions.size(), glm::vec3(0.0f)), t.normals.resize(mesh.positions.size(), glm::vec3(0.0f));
     if (any_uvs) mesh.uvs.resize(mesh.positions.size(), glm::vec2(0.0f));
     if (!all_normals) {
         mesh.normals.clear();
@@ -848,8 +937,12 @@ status importer::build_rig(animated_model& out) {
     for (const tinygltf::Animation& ga : m_.animations)
         for (const tinygltf::AnimationChannel& ch : ga.channels)
             if (ch.target_node >= 0 && std::size_t(ch.target_node) < m_.nodes.size() &&
-                (ch.target_path == "translation" || ch.target_path == "rotation" || ch.target_path == "scale"))
+                (ch.target_path == "translation" || ch.target_path == "rotation" || ch.target_path == "scale" || ch.target_path == "weights"))
                 animated[std::size_t(ch.target_node)] = 1;
+    for (const tinygltf::Animation& ga : m_.animations)
+        for (const tinygltf::AnimationChannel& ch : ga.channels)
+            if (ch.target_node >= 0 && std::size_t(ch.target_node) < m_.nodes.size() && ch.target_path == "weights")
+                rig_.weights_animated.insert(ch.target_node);
     bool rigged = false;
     std::vector<int> skins;  // in the order nodes first use them
     for (int n : order_) {
@@ -994,7 +1087,11 @@ status importer::build_clips(animated_model& out) {
             if (ch.target_path == "translation") path = channel_path::translation;
             else if (ch.target_path == "scale") path = channel_path::scale;
             else if (ch.target_path == "rotation") path = channel_path::rotation, type = TINYGLTF_TYPE_VEC4;
-            else continue;  // morph weights: not drawn
+            else if (ch.target_path == "weights") path = channel_path::weights, type = TINYGLTF_TYPE_SCALAR;
+            else continue;
+            // Morph weights: one scalar a target a key, kept where the node's targets are.
+            const int morph = ch.target_path == "weights" ? rig_.morph_base[std::size_t(ch.target_node)] : 0;
+            if (morph < 0) continue;
             if (out.skeleton.nodes[std::size_t(node)].rest.matrix)
                 return fail(where + ": node " + std::to_string(ch.target_node) + " has a matrix, which animations may not target");
             if (ch.sampler < 0 || std::size_t(ch.sampler) >= ga.samplers.size())
@@ -1016,6 +1113,34 @@ status importer::build_clips(animated_model& out) {
                                where + " output");
             if (!values) return values.err();
             const std::size_t per_key = out_channel.interpolation == interpolation::cubic_spline ? 3 : 1;
+            if (path == channel_path::weights) {
+                const tinygltf::Mesh& gm = m_.meshes[std::size_t(m_.nodes[std::size_t(ch.target_node)].mesh)];
+                const std::size_t targets = gm.primitives[0].targets.size();
+                if (values->size() != times->size() * per_key * targets)
+                    return fail(where + ": " + std::to_string(values->size()) + " weights for " + std::to_string(times->size()) + " keys of " +
+                                std::to_string(targets) + " morph targets");
+                keys += times->size();
+                if (keys > limits_.max_keys) return fail("more than " + std::to_string(limits_.max_keys) + " animation keys");
+                for (std::size_t k = 0; k < times->size(); ++k) {
+                    const double t = (*times)[k];
+                    if (t < 0 || (k > 0 && t <= (*times)[k - 1]))
+                        return fail(where + " input: key " + std::to_string(k) + "'s time " + std::to_string(t) + " is not after the one before");
+                    out_channel.times.push_back(float(t));
+                }
+                // Four targets a channel, so the samplers of translations and rotations serve.
+                for (std::size_t first = 0; first < targets; first += 4) {
+                    animation_channel part = out_channel;
+                    part.first_target = std::uint32_t(morph) + std::uint32_t(first);
+                    for (std::size_t v = 0; v < times->size() * per_key; ++v) {
+                        glm::vec4 x(0.0f);
+                        for (std::size_t i = 0; i < 4 && first + i < targets; ++i) x[int(i)] = float((*values)[v * targets + first + i]);
+                        part.values.push_back(x);
+                    }
+                    clip.channels.push_back(std::move(part));
+                }
+                clip.duration = std::max(clip.duration, out_channel.times.back());
+                continue;
+            }
             const std::size_t n = std::size_t(components_of(type));
             if (values->size() / n != times->size() * per_key)
                 return fail(where + ": " + std::to_string(values->size() / n) + " output values for " + std::to_string(times->size()) +

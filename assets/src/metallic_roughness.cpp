@@ -54,6 +54,15 @@ result<std::unique_ptr<pbr_materials>> pbr_materials::create(backend& b, scene_d
     if (!white) return white.err();
     auto flat = solid("flat_normal", {128, 128, 255, 255}, texture_format::rgba8);
     if (!flat) return flat.err();
+    // A skinned mesh without morph targets binds deltas that say so (texel 0: no targets).
+    texture_handle morphs = o.morphs;
+    if (skinned && !morphs.valid()) {
+        const glm::vec4 none(0.0f);
+        auto t = b.create_texture({.name = o.name + ".no_morph_targets", .width = 1, .height = 1, .format = texture_format::rgba32f,
+                                   .pixels = std::as_bytes(std::span(&none, 1))});
+        if (!t) return t.err();
+        out->textures_.push_back(morphs = *t);
+    }
     // Each image once, however many materials and slots name it (in its slot's encoding).
     std::map<std::pair<const image_rgba8*, bool>, texture_handle> uploaded;
     auto texture = [&](const std::shared_ptr<const image_rgba8>& image, bool srgb, texture_handle fallback,
@@ -105,7 +114,10 @@ result<std::unique_ptr<pbr_materials>> pbr_materials::create(backend& b, scene_d
         pd.set_constants(pbr_constants_of(md, o.light));
         const sampler_desc trilinear{.filter = texture_filter::linear_mipmap, .repeat = true};
         pd.textures = {{*base, trilinear}, {*mr, trilinear}, {*normal, trilinear}, {*occlusion, trilinear}, {*emissive, trilinear}};
-        if (skinned) pd.textures.push_back({o.palette, {.filter = texture_filter::nearest, .repeat = false}});
+        if (skinned) {
+            pd.textures.push_back({o.palette, {.filter = texture_filter::nearest, .repeat = false}});
+            pd.textures.push_back({morphs, {.filter = texture_filter::nearest, .repeat = false}});
+        }
         auto params = b.create_parameter_block(pd);
         if (!params) return params.err();
         out->parameters_.push_back(*params);

@@ -79,6 +79,7 @@ std::vector<glm::mat4> joint_matrices(const skeleton& s, const animation_clip* c
                 case channel_path::translation: t.translation = glm::vec3(v); break;
                 case channel_path::rotation: t.rotation = glm::normalize(as_quat(v)); break;
                 case channel_path::scale: t.scale = glm::vec3(v); break;
+                case channel_path::weights: break;  // morph_weights
             }
         }
     }
@@ -92,13 +93,29 @@ std::vector<glm::mat4> joint_matrices(const skeleton& s, const animation_clip* c
     return out;
 }
 
-std::vector<glm::vec3> skin_positions(const mesh_data& mesh, std::span<const glm::mat4> joints) {
+std::vector<float> morph_weights(const skeleton& s, const animation_clip* clip, float time) {
+    std::vector<float> out(s.morph_rest.size(), 0.0f);
+    if (!clip) return out;
+    time = std::clamp(time, 0.0f, clip->duration);
+    for (const animation_channel& c : clip->channels) {
+        if (c.path != channel_path::weights || c.times.empty()) continue;
+        const glm::vec4 v = sample(c, time);
+        for (std::uint32_t k = 0; k < 4; ++k)
+            if (c.first_target + k < out.size()) out[c.first_target + k] = v[int(k)] - s.morph_rest[c.first_target + k];
+    }
+    return out;
+}
+
+std::vector<glm::vec3> skin_positions(const mesh_data& mesh, std::span<const glm::mat4> joints, std::span<const float> morphs) {
     std::vector<glm::vec3> out(mesh.positions.size());
     for (std::size_t i = 0; i < out.size(); ++i) {
         glm::mat4 m(0.0f);
         for (int k = 0; k < 4; ++k)
             if (mesh.weights[i][k] != 0.0f) m += mesh.weights[i][k] * joints[mesh.joints[i][k]];
-        out[i] = glm::vec3(m * glm::vec4(mesh.positions[i], 1.0f));
+        glm::vec3 p = mesh.positions[i];
+        for (std::size_t t = 0; t < morphs.size() && t < mesh.morph_targets.size(); ++t)
+            if (morphs[t] != 0.0f) p += morphs[t] * mesh.morph_targets[t].positions[i];
+        out[i] = glm::vec3(m * glm::vec4(p, 1.0f));
     }
     return out;
 }

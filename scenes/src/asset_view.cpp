@@ -20,7 +20,7 @@ struct asset_view::state {
     scene_database db;
     renderer r;
     default_pass* world = nullptr;
-    texture_handle palette{};
+    texture_handle palette{}, morphs{};
     std::unique_ptr<pbr_materials> materials;
     std::unique_ptr<instance_set> skinned;  // the posed model, or
     std::unique_ptr<instance> still;        // the static one
@@ -32,6 +32,7 @@ struct asset_view::state {
     ~state() {
         skinned.reset(), still.reset(), materials.reset();
         if (palette.valid()) (void)b.destroy(palette);
+        if (morphs.valid()) (void)b.destroy(morphs);
     }
 };
 
@@ -85,7 +86,8 @@ result<std::unique_ptr<asset_view>> asset_view::create(backend& b, animated_mode
             s->seconds = c.duration;
             played = "clip '" + c.name + "' (" + std::to_string(c.duration).substr(0, 5) + " s)";
             for (std::uint32_t f = 0; f < palette->clips[s->clip].frames; ++f)
-                for (const glm::vec3& p : skin_positions(mesh, palette->frame(s->clip, f))) lo = glm::min(lo, p), hi = glm::max(hi, p);
+                for (const glm::vec3& p : skin_positions(mesh, palette->frame(s->clip, f), palette->morphs(s->clip, f)))
+                    lo = glm::min(lo, p), hi = glm::max(hi, p);
         } else {
             played = "bind pose (no clips)";
         }
@@ -94,7 +96,15 @@ result<std::unique_ptr<asset_view>> asset_view::create(backend& b, animated_mode
     vertex_format format = interleaved_format(mesh);
     if (!skinned)
         format = format.with_only({vertex_semantic::position, vertex_semantic::normal, vertex_semantic::uv, vertex_semantic::tangent});
-    auto materials = pbr_materials::create(b, s->db, mesh, {.name = name, .format = format, .palette = s->palette});
+    // The morph targets a skinned program adds before skinning.
+    if (skinned) {
+        auto deltas = bake_morph_deltas(mesh, model.skeleton.joint_count());
+        if (!deltas) return make_error(deltas.err().code, name + ": " + deltas.err().message);
+        auto texture = b.create_texture(deltas->texture(name + ".morph_deltas"));
+        if (!texture) return texture.err();
+        s->morphs = *texture;
+    }
+    auto materials = pbr_materials::create(b, s->db, mesh, {.name = name, .format = format, .palette = s->palette, .morphs = s->morphs});
     if (!materials) return materials.err();
     s->materials = std::move(*materials);
     auto uploaded = s->db.add_mesh(mesh, s->materials->per_submesh(mesh));
@@ -122,13 +132,15 @@ result<std::unique_ptr<asset_view>> asset_view::create(backend& b, animated_mode
     s->world->clear_color = {0.18f, 0.19f, 0.21f, 1.0f};
     s->world->camera.look_at(eye, centre);
     s->world->camera.set_perspective(fov, aspect, std::max(fit * 1.1f - radius * 1.5f, fit * 1e-3f), fit * 1.1f + radius * 1.5f);
+    const std::size_t targets = mesh.morph_targets.size();
     std::uint32_t textures = 0;
     for (const material_data& md : mesh.materials)
         textures += !!md.diffuse_image + !!md.metallic_roughness_image + !!md.normal_image + !!md.occlusion_image + !!md.emissive_image;
     s->summary = std::to_string(mesh.positions.size()) + " vertices, " + std::to_string(mesh.indices.size() / 3) + " triangles, " +
                  std::to_string(mesh.materials.size()) + " material" + (mesh.materials.size() == 1 ? "" : "s") + " (" +
                  std::to_string(textures) + " texture" + (textures == 1 ? "" : "s") + ")" +
-                 (skinned ? ", " + std::to_string(model.skeleton.joint_count()) + " joints, " + played : ", static");
+                 (skinned ? ", " + std::to_string(model.skeleton.joint_count()) + " joints, " + played : ", static") +
+                 (targets ? ", " + std::to_string(targets) + " morph target" + (targets == 1 ? "" : "s") : "");
     return std::unique_ptr<asset_view>(new asset_view(std::move(s)));
 }
 

@@ -56,6 +56,7 @@ crowd::~crowd() {
     for (parameter_block_handle p : parameters_) (void)backend_.destroy(p);
     for (pipeline_handle p : pipelines_) (void)backend_.destroy(p);
     if (palette_.valid()) (void)backend_.destroy(palette_);
+    if (morphs_.valid()) (void)backend_.destroy(morphs_);
 }
 
 status crowd::build(const animated_model& agent) {
@@ -84,7 +85,7 @@ status crowd::build(const animated_model& agent) {
         glm::vec3 lo(INFINITY), hi(-INFINITY);
         for (std::uint32_t c = 0; c < palette->clips.size(); ++c)
             for (std::uint32_t f = 0; f < palette->clips[c].frames; ++f)
-                for (const glm::vec3& p : skin_positions(figure, palette->frame(c, f))) lo = glm::min(lo, p), hi = glm::max(hi, p);
+                for (const glm::vec3& p : skin_positions(figure, palette->frame(c, f), palette->morphs(c, f))) lo = glm::min(lo, p), hi = glm::max(hi, p);
         for (int k = 0; k < 8; ++k) posed.pose_points.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
     }
     const vertex_format format = interleaved_format(posed);
@@ -116,8 +117,16 @@ status crowd::build(const animated_model& agent) {
     const vertex_format pbr_format =
         animated_ ? format
                   : format.with_only({vertex_semantic::position, vertex_semantic::normal, vertex_semantic::uv, vertex_semantic::tangent});
+    if (pbr && animated_ && !posed.morph_targets.empty()) {  // the morph targets skinned_pbr adds before skinning
+        auto deltas = bake_morph_deltas(posed, agent.skeleton.joint_count());
+        if (!deltas) return make_error(deltas.err().code, "crowd: " + deltas.err().message);
+        auto texture = backend_.create_texture(deltas->texture("crowd.morph_deltas"));
+        if (!texture) return texture.err();
+        morphs_ = *texture;
+    }
     if (pbr) {
-        auto made = pbr_materials::create(backend_, db_, posed, {.name = "crowd", .format = pbr_format, .palette = animated_ ? palette_ : texture_handle{}});
+        auto made = pbr_materials::create(backend_, db_, posed,
+                                          {.name = "crowd", .format = pbr_format, .palette = animated_ ? palette_ : texture_handle{}, .morphs = morphs_});
         if (!made) return made.err();
         own = (*made)->materials();
         pbr_.push_back(std::move(*made));
@@ -141,7 +150,8 @@ status crowd::build(const animated_model& agent) {
         material_data cloth{.name = "suit", .diffuse = suit_color};
         cloth.roughness = 0.8f;
         suited.materials = {cloth};
-        auto made = pbr_materials::create(backend_, db_, suited, {.name = "crowd.suit", .format = pbr_format, .palette = animated_ ? palette_ : texture_handle{}});
+        auto made = pbr_materials::create(backend_, db_, suited,
+                                          {.name = "crowd.suit", .format = pbr_format, .palette = animated_ ? palette_ : texture_handle{}, .morphs = morphs_});
         if (!made) return made.err();
         suit = (*made)->materials()[0];
         pbr_.push_back(std::move(*made));

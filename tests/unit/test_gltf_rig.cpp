@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "pace/assets/animation_bake.hpp"
 #include "pace/assets/gltf_import.hpp"
 #include "../support/glb_bytes.hpp"
 
@@ -120,6 +121,88 @@ TEST(GltfRig, NodeAnimationOfAStaticFileIsPlayed) {
     expect_posed(posed[0], {0, 3, 0}, "prop posed");
     expect_posed(posed[6], {6, 2, 0}, "cart posed");
     expect_posed(posed[3], {1, 0, 0}, "body (now rigid under the root) stands still");
+}
+
+// Morph targets: a triangle with two targets (vertex 2 up by 1; vertex 0 left by 1), rest
+// weights (0.5, 0), and a clip animating both weights 0 -> 1 over a second. The vertices hold the
+// rest weights; a pose adds weight - rest of each target's deltas, on the CPU and in the palette.
+std::vector<std::byte> morph_file() {
+    std::vector<unsigned char> bin;
+    append_bytes(bin, std::vector<float>{1, 0, 0, 0, 0, 0, 0, 0, 1});   // 0: positions, 36
+    append_bytes(bin, std::vector<float>{0, 0, 0, 0, 0, 0, 0, 1, 0});   // 36: target 0, 36
+    append_bytes(bin, std::vector<float>{-1, 0, 0, 0, 0, 0, 0, 0, 0});  // 72: target 1, 36
+    append_bytes(bin, std::vector<float>{0, 1});                        // 108: times, 8
+    append_bytes(bin, std::vector<float>{0, 0, 1, 1});                  // 116: weights, 16
+    json j = {{"asset", {{"version", "2.0"}}},
+              {"buffers", json::array({{{"byteLength", bin.size()}}})},
+              {"bufferViews", json::array({{{"buffer", 0}, {"byteLength", 36}},
+                                           {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 36}},
+                                           {{"buffer", 0}, {"byteOffset", 72}, {"byteLength", 36}},
+                                           {{"buffer", 0}, {"byteOffset", 108}, {"byteLength", 8}},
+                                           {{"buffer", 0}, {"byteOffset", 116}, {"byteLength", 16}}})},
+              {"accessors", json::array({{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
+                                         {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
+                                         {{"bufferView", 2}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
+                                         {{"bufferView", 3}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}},
+                                         {{"bufferView", 4}, {"componentType", 5126}, {"count", 4}, {"type", "SCALAR"}}})},
+              {"meshes", json::array({{{"weights", {0.5, 0.0}},
+                                       {"primitives", json::array({{{"attributes", {{"POSITION", 0}}},
+                                                                     {"targets", json::array({{{"POSITION", 1}}, {{"POSITION", 2}}})}}})}}})},
+              {"nodes", json::array({{{"name", "face"}, {"mesh", 0}}})},
+              {"animations", json::array({{{"name", "blink"},
+                                           {"samplers", json::array({{{"input", 3}, {"output", 4}}})},
+                                           {"channels", json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}})},
+              {"scenes", json::array({{{"nodes", {0}}}})}};
+    while (bin.size() % 4) bin.push_back(0);
+    return test::glb_bytes(j.dump(), std::as_bytes(std::span(bin)));
+}
+
+TEST(GltfRig, MorphTargetsAreReadAndTheirWeightsBaked) {
+    auto model = import_gltf_bytes(morph_file(), "morph.glb");
+    ASSERT_TRUE(model) << model.err().message;
+    ASSERT_EQ(model->mesh.morph_targets.size(), 2u);
+    EXPECT_EQ(model->skeleton.morph_rest, (std::vector<float>{0.5f, 0.0f}));
+    expect_posed(model->mesh.positions[2], {0, 0.5f, 1}, "vertex 2 holds the rest weight");
+    ASSERT_EQ(model->clips.size(), 1u);
+    const animation_clip& blink = model->clips[0];
+    const auto joints = joint_matrices(model->skeleton, &blink, 1.0f);
+    const std::vector<float> end = morph_weights(model->skeleton, &blink, 1.0f);
+    EXPECT_EQ(end, (std::vector<float>{0.5f, 1.0f}));  // less the rest
+    const std::vector<glm::vec3> posed = skin_positions(model->mesh, joints, end);
+    expect_posed(posed[2], {0, 1, 1}, "vertex 2 at weight 1");
+    expect_posed(posed[0], {0, 0, 0}, "vertex 0 at weight 1");
+    const std::vector<glm::vec3> start = skin_positions(model->mesh, joint_matrices(model->skeleton, &blink, 0.0f),
+                                                        morph_weights(model->skeleton, &blink, 0.0f));
+    expect_posed(start[2], {0, 0, 1}, "vertex 2 at weight 0");
+    // The palette holds the same weights after the joints, frame by frame.
+    auto palette = bake_palette(model->skeleton, model->clips, {.rate = 10.0f});
+    ASSERT_TRUE(palette) << palette.err().message;
+    ASSERT_EQ(palette->morph_targets, 2u);
+    const std::vector<float> half = palette->morphs(0, 5);  // t = 0.5
+    EXPECT_NEAR(half[0], 0.0f, 1e-6f);                        // 0.5 - 0.5
+    EXPECT_NEAR(half[1], 0.5f, 1e-6f);
+    // The deltas texture: (targets, first weight texel) then each vertex's deltas.
+    auto deltas = bake_morph_deltas(model->mesh, model->skeleton.joint_count());
+    ASSERT_TRUE(deltas) << deltas.err().message;
+    EXPECT_EQ(deltas->texels[0], glm::vec4(2.0f, float(3 * model->skeleton.joint_count()), 0.0f, 0.0f));
+    EXPECT_EQ(deltas->texels[1 + 2 * (2 * 2 + 0)], glm::vec4(0, 1, 0, 0));  // vertex 2, target 0
+    EXPECT_EQ(deltas->texels[1 + 2 * (0 * 2 + 1)], glm::vec4(-1, 0, 0, 0));  // vertex 0, target 1
+}
+
+// Without a clip for the weights, the rest weights are applied and the targets dropped.
+TEST(GltfRig, StillMorphTargetsAreApplied) {
+    std::vector<std::byte> bytes = morph_file();
+    // The same file without its animation: the JSON chunk rewritten.
+    const std::uint32_t json_length = std::uint32_t(bytes[12]) | std::uint32_t(bytes[13]) << 8 | std::uint32_t(bytes[14]) << 16 | std::uint32_t(bytes[15]) << 24;
+    json j = json::parse(std::string(reinterpret_cast<const char*>(bytes.data() + 20), json_length));
+    j.erase("animations");
+    std::vector<unsigned char> bin(reinterpret_cast<const unsigned char*>(bytes.data() + 20 + json_length + 8),
+                                   reinterpret_cast<const unsigned char*>(bytes.data() + bytes.size()));
+    auto model = import_gltf_bytes(test::glb_bytes(j.dump(), std::as_bytes(std::span(bin))), "still.glb");
+    ASSERT_TRUE(model) << model.err().message;
+    EXPECT_TRUE(model->mesh.morph_targets.empty());
+    EXPECT_EQ(model->skeleton.joint_count(), 0u);
+    expect_posed(model->mesh.positions[2], {0, 0.5f, 1}, "the rest weight applied");
 }
 
 }  // namespace

@@ -39,6 +39,8 @@ struct baked_clip {
 /// A model's clips baked into one texture of joint matrices that skinned programs read.
 struct animation_palette {
     std::uint32_t joints = 0;  ///< joints per frame (three texels each)
+    /// Morph targets per frame: their weights less the rest weights, four a texel, after the joints.
+    std::uint32_t morph_targets = 0;
     /// the texture's size, texels @{
     std::uint32_t width = 0, height = 0;
     /// @}
@@ -51,10 +53,27 @@ struct animation_palette {
     std::vector<glm::mat4> frame(std::uint32_t clip, std::uint32_t frame) const;
     /// What the shader computes for a clip at a clip time: the two frames around it, blended.
     std::vector<glm::mat4> at(std::uint32_t clip, float time) const;
+    /// The morph weights (less the rest weights) of frame `frame` of clip `clip`.
+    std::vector<float> morphs(std::uint32_t clip, std::uint32_t frame) const;
 };
 
 inline constexpr std::uint64_t max_bake_samples = 1ull << 26;  ///< channel evaluations a bake may make (channels x rows)
 inline constexpr std::uint32_t max_palette_side = 16384;  ///< texels: the texture size both backends allow
+
+/// A mesh's morph targets as skinned_pbr reads them (pace_morph in shaders/pace.glsl): texel 0
+/// holds (targets, the palette texel of the first weights, 0, 0); texel 1 + 2 (v * targets + t)
+/// is target t's position delta of vertex v, the next its normal delta, row after row of `width`.
+struct morph_deltas {
+    std::uint32_t targets = 0;  ///< morph targets
+    /// the texture's size, texels @{
+    std::uint32_t width = 1, height = 1;
+    /// @}
+    std::vector<glm::vec4> texels{glm::vec4(0.0f)};  ///< width * height
+    /// As an RGBA32F texture named `name`.
+    texture_desc texture(std::string name) const;
+};
+/// The deltas of `mesh` whose palette has `joints` joints (no targets: texel 0 alone, which says so).
+result<morph_deltas> bake_morph_deltas(const mesh_data& mesh, std::uint32_t joints);
 
 /// Every clip of the model (at least one; with none, its rest pose as one clip "rest").
 result<animation_palette> bake_palette(const skeleton& s, const std::vector<animation_clip>& clips,

@@ -2,7 +2,8 @@
 /// glTF 2.0 export through tinygltf, of what the importer reads: an animated model (or a static
 /// mesh: no skeleton) as one mesh, a primitive per submesh, materials' baseColorFactor, the
 /// skeleton's nodes and skin, and its clips. The buffer is embedded (a data URI in a .gltf, the
-/// binary chunk of a .glb); the output is the same bytes for the same model.
+/// binary chunk of a .glb); the output is the same bytes for the same model. Morph targets and
+/// the materials' other factors and textures are not written.
 #pragma once
 
 #include <cstddef>

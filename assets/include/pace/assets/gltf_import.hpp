@@ -44,6 +44,7 @@ struct gltf_limits {
     std::uint64_t max_keys = 1u << 22;    ///< animation keys in all
     std::uint32_t max_json_depth = 64;  ///< the JSON's nesting
     std::uint32_t max_submeshes = 1024;  ///< primitives of distinct materials, after runs of one material are merged
+    std::uint32_t max_morph_targets = 64;  ///< animated morph targets of all meshes together (and a primitive's)
     /// Bytes the import may hold at once: the file, the JSON's parse, decoded images and the mesh's
     /// arrays (0: the process's budget, budget.hpp). Past it the file is refused before it is read further.
     std::uint64_t memory_budget = 0;

@@ -51,6 +51,7 @@ public:
         std::string name = "pbr";  ///< prefix of every object's debug label
         vertex_format format{};  ///< the uploaded mesh's format (interleaved_format of a prepared mesh)
         texture_handle palette{};  ///< a skinned mesh's bone palette: drawn with skinned_pbr
+        texture_handle morphs{};  ///< with a palette, its morph deltas (bake_morph_deltas); {}: none
         pbr_lighting light{};  ///< the light
     };
     /// The materials of `mesh` (prepared: prepare_for_pbr), in its order, added to `db`.

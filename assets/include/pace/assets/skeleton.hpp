@@ -30,8 +30,9 @@ struct node_transform {
     glm::mat4 local() const;
 };
 
-/// What an animation channel drives.
-enum class channel_path : std::uint8_t { translation, rotation, scale };
+/// What an animation channel drives: a node's transform, or four of the model's morph target
+/// weights (animation_channel::first_target on).
+enum class channel_path : std::uint8_t { translation, rotation, scale, weights };
 /// How a channel's keys are blended.
 enum class interpolation : std::uint8_t { linear, step, cubic_spline };
 
@@ -44,6 +45,9 @@ struct animation_channel {
     pace::interpolation interpolation = pace::interpolation::linear;  ///< how values between keys are found
     std::vector<float> times{};  ///< seconds, increasing
     std::vector<glm::vec4> values{};  ///< one per key (three for cubic_spline)
+    /// A weights channel's first morph target: values hold targets first_target.. +3 (past the
+    /// model's last: zeros), as the weights at the key, not less the rest weights.
+    std::uint32_t first_target = 0;
 };
 
 /// A named clip: its channels, each a joint's keys over time.
@@ -65,6 +69,9 @@ struct skeleton {
     std::vector<std::uint32_t> joint_nodes{};  ///< joint j's node
     std::vector<glm::mat4> inverse_bind{};     ///< one per joint
     glm::mat4 fit{1.0f};                     ///< applied after every joint matrix (the import's normalisation)
+    /// The morph targets' weights at rest, one per target of the mesh (mesh_data::morph_targets):
+    /// the mesh's vertices already hold them, so a pose adds weight(t) - rest of each target.
+    std::vector<float> morph_rest{};
 
     /// Joints of the skin.
     std::uint32_t joint_count() const { return static_cast<std::uint32_t>(joint_nodes.size()); }
@@ -83,8 +90,12 @@ struct animated_model {
 
 /// The joint matrices of `clip` at `time` (seconds, clamped to the clip; no clip: the rest pose).
 std::vector<glm::mat4> joint_matrices(const skeleton& s, const animation_clip* clip, float time);
-/// The mesh's vertices posed by those matrices (linear blend skinning with its weights).
-std::vector<glm::vec3> skin_positions(const mesh_data& mesh, std::span<const glm::mat4> joints);
+/// The morph targets' weights of `clip` at `time` less the rest weights (zeros at rest): what
+/// a pose adds of each target's deltas to the mesh's vertices.
+std::vector<float> morph_weights(const skeleton& s, const animation_clip* clip, float time);
+/// The mesh's vertices posed by those matrices (linear blend skinning with its weights), after
+/// its morph targets' deltas times `morphs` (morph_weights; empty: none).
+std::vector<glm::vec3> skin_positions(const mesh_data& mesh, std::span<const glm::mat4> joints, std::span<const float> morphs = {});
 /// Scales and moves the model so that its bind pose stands `height` tall, feet at y = 0, centred
 /// on the vertical axis (positions, and the skeleton's fit so that poses follow).
 void fit_height(animated_model& model, float height);

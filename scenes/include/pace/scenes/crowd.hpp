@@ -114,6 +114,7 @@ private:
     std::uint64_t steps_ = 0;  ///< simulation steps taken: the animation clock is steps_ * step_seconds
     std::unique_ptr<instance_set> skeletons_;  ///< the skeleton view's lines, one per agent
     texture_handle palette_;
+    texture_handle morphs_;  ///< the agent's morph deltas (a skinned, morphed agent drawn metallic-roughness)
     default_pass* world_ = nullptr;
     std::uint64_t frame_ = 0;
     std::vector<std::unique_ptr<impostor_atlas>> impostors_;  ///< one per material variant
