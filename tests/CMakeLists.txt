@@ -202,6 +202,7 @@ tool_cli_test(conformance.one_scene 0 "conformance: every check passed"
 foreach(asset walker:${PROJECT_SOURCE_DIR}/assets/models/walker.gltf:0:PASS:8
               textured_quad:${PROJECT_SOURCE_DIR}/conformance/data/textured_quad.obj:0:PASS:8
               morph_triangle:${CMAKE_CURRENT_SOURCE_DIR}/cli/data/morph_triangle.glb:0:PASS:8
+              walker_with_hat:${CMAKE_CURRENT_SOURCE_DIR}/cli/data/walker_with_hat.gltf:0:PASS:8
               turned_away:${CMAKE_CURRENT_SOURCE_DIR}/cli/data/turned_away.obj:1:FAIL:8)
   string(REPLACE ":" ";" parts "${asset}")
   list(GET parts 0 name)

@@ -684,7 +684,14 @@ status importer::build_mesh(animated_model& out) {
             return st;
     mesh.morph_targets.resize(morph_total);
     out.skeleton.morph_rest.assign(morph_total, 0.0f);
-    std::vector<int> material_of(m_.materials.size() + 1, -1);  // glTF material (last: none) -> mesh_data material
+    // glTF material (last: none) -> mesh_data material, for meshes and (second half) attachments.
+    std::vector<int> material_of(2 * (m_.materials.size() + 1), -1);
+    // The nodes that are a skin's joints: an unskinned mesh below one is an attachment.
+    std::vector<char> joint_node(m_.nodes.size(), 0);
+    if (rigged)
+        for (const tinygltf::Skin& sk : m_.skins)
+            for (int j : sk.joints)
+                if (j >= 0 && std::size_t(j) < joint_node.size()) joint_node[std::size_t(j)] = 1;
     bool all_normals = true, any_uvs = false, all_tangents = true;
     for (int n : order_) {
         const tinygltf::Node& node = m_.nodes[std::size_t(n)];
@@ -864,10 +871,17 @@ status importer::build_mesh(animated_model& out) {
             // Its material.
             const int gmat = prim.material;
             if (gmat >= int(m_.materials.size())) return fail(where + ": material " + std::to_string(gmat) + " does not exist");
-            const std::size_t slot = gmat < 0 ? m_.materials.size() : std::size_t(gmat);
+            // A mesh attached to a joint of a skinned mesh (a hat, a bag, a sword: unskinned, below a
+            // joint) keeps its materials apart, marked, so that variants may leave it out.
+            bool attached = false;
+            if (rigged && skin < 0)
+                for (int at = parent_[std::size_t(n)]; at >= 0 && !attached; at = parent_[std::size_t(at)]) attached = joint_node[std::size_t(at)] != 0;
+            const std::size_t own = gmat < 0 ? m_.materials.size() : std::size_t(gmat);
+            const std::size_t slot = own + (attached ? m_.materials.size() + 1 : 0);
             if (material_of[slot] < 0) {
-                material_data md{.name = gmat < 0 ? "default" : m_.materials[slot].name};
+                material_data md{.name = gmat < 0 ? "default" : m_.materials[own].name};
                 if (md.name.empty()) md.name = "material " + std::to_string(gmat);
+                if (attached) md.name += " (attachment)", md.attachment = true;
                 md.diffuse = glm::vec4(1.0f);
                 md.metallic_roughness = true;  // glTF's default material: white, metallic 1, roughness 1
                 md.metallic = 1.0f;

@@ -158,6 +158,10 @@ status crowd::build(const animated_model& agent) {
     }
     if (!suit) return suit.err();
     model.variants = {material_handle{}, *suit};  // the figure's own materials, or one suit
+    // The suited variant leaves the attachments (a hat, a bag: meshes attached to a joint) out.
+    model.hidden = {{}, {}};
+    for (std::size_t m = 0; m < figure.materials.size(); ++m)
+        if (figure.materials[m].attachment) model.hidden[1].push_back(own[m]);
     for (std::size_t l = 0; l < levels->size(); ++l) {
         std::vector<material_handle> per_submesh;
         for (const submesh_data& sm : (*levels)[l].mesh.submeshes) per_submesh.push_back(own[sm.material]);
@@ -171,6 +175,13 @@ status crowd::build(const animated_model& agent) {
     for (std::size_t v = 0; v < model.variants.size(); ++v) {
         mesh_data dressed = pbr ? posed : figure;
         dressed.pose_points.clear();
+        if (v == 1) {
+            // Without its attachments, as the suited variant draws it.
+            std::vector<submesh_data> worn;
+            for (const submesh_data& sm : dressed.submeshes)
+                if (!dressed.materials[sm.material].attachment) worn.push_back(sm);
+            if (!worn.empty()) dressed.submeshes = worn;
+        }
         if (v == 1)
             for (material_data& md : dressed.materials) {
                 md = {.name = md.name, .diffuse = suit_color};

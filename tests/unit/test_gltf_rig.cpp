@@ -107,6 +107,14 @@ TEST(GltfRig, SkinsAndRigidMeshesShareOneSkeleton) {
     // The sleeve (skin 1, inverse bind translate(0,-1,0)): (1,0,0) -> (1,0,0) at rest, (1,2,0) posed.
     expect_posed(model->mesh.positions[9], {1, 0, 0}, "sleeve at rest");
     expect_posed(posed[9], {1, 2, 0}, "sleeve posed");
+    // The prop hangs below a joint: an attachment, its material apart and marked; the cart is not.
+    ASSERT_EQ(model->mesh.materials.size(), 2u);
+    ASSERT_GE(model->mesh.submeshes.size(), 2u);
+    const material_data& prop = model->mesh.materials[model->mesh.submeshes[0].material];
+    const material_data& body = model->mesh.materials[model->mesh.submeshes[1].material];
+    EXPECT_TRUE(prop.attachment);
+    EXPECT_EQ(prop.name, "default (attachment)");
+    EXPECT_FALSE(body.attachment);
 }
 
 // Without skins, the clip that moves mesh nodes still plays: the file is rigged by its animation.

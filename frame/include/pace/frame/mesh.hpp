@@ -44,6 +44,9 @@ struct material_data {
     float alpha_cutoff = 0.5f;  ///< alphaCutoff, for alpha_mode::mask
     bool double_sided = false;  ///< doubleSided: both faces drawn, the back's normal flipped
     bool metallic_roughness = false;  ///< read from a glTF material: drawn with the metallic-roughness programs
+    /// On a mesh attached to a joint of a skinned mesh (a hat, a bag, a sword): material variants
+    /// may leave it out (crowd_model::hidden).
+    bool attachment = false;
 };
 
 /// A submesh as an importer reads it: its index range and material.
