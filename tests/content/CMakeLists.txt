@@ -68,6 +68,15 @@ foreach(entry ${CORPUS_FILES})
   set_tests_properties(content.conformance.${file} PROPERTIES LABELS content)
 endforeach()
 
+# Generated tangents against the MikkTSpace reference (the mikktspace package glTF-Transform's
+# `tangents` runs), corner by corner.
+add_executable(pace-tangent-meshes tangent_meshes.cpp)
+target_link_libraries(pace-tangent-meshes PRIVATE pace_assets nlohmann_json::nlohmann_json)
+add_test(NAME content.tangents_match_mikktspace
+         COMMAND sh -c "'$<TARGET_FILE:pace-tangent-meshes>' '${CMAKE_CURRENT_BINARY_DIR}/tangent-meshes.json' && \
+'${PACE_NODE}' '${CMAKE_CURRENT_SOURCE_DIR}/mikktspace.mjs' '${PACE_TEST_TOOLS}' '${CMAKE_CURRENT_BINARY_DIR}/tangent-meshes.json'")
+set_tests_properties(content.tangents_match_mikktspace PROPERTIES LABELS content)
+
 # Pace's writer: the walker as pace-character writes it (.gltf and .glb) and the committed file.
 set(WRITTEN ${CMAKE_CURRENT_BINARY_DIR}/written)
 file(MAKE_DIRECTORY ${WRITTEN})
