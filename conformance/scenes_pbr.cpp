@@ -7,9 +7,11 @@
 #include <numbers>
 
 #include "pace/assets/animation_bake.hpp"
+#include "pace/assets/impostor_bake.hpp"
 #include "pace/assets/metallic_roughness.hpp"
 #include "pace/frame/instance_set.hpp"
 #include "pace/frame/instance.hpp"
+#include "pace/scenes/pacemark_scene.hpp"
 #include "renderer_scene.hpp"
 #include "scene.hpp"
 
@@ -504,6 +506,53 @@ std::vector<probe> morph_probes() {
     return out;
 }
 
+// A metallic-roughness impostor (impostor_pbr): the shaded box baked with
+// impostor_options::metallic_roughness, its front face metallic 0.5, roughness 0.6 and
+// normal-mapped (a constant texel tilting the normal), seen straight from the front under the
+// default sun. The face's centre must be the BRDF of what the atlases hold there: the base
+// colour, the mapped normal and the surface, each stored in 8 bits.
+const glm::dvec3 impostor_tilt = glm::normalize(glm::dvec3(200, 160, 220) / 255.0 * 2.0 - 1.0);
+
+result<image_rgba8> draw_pbr_impostor(scene_kit& k) {
+    mesh_data box = pacemark::make_shaded_box();
+    for (material_data& md : box.materials) md.metallic_roughness = true;
+    material_data& front = box.materials[1];  // +Z
+    front.metallic = 0.5f, front.roughness = 0.6f;
+    front.normal_image = solid_image({200, 160, 220, 255}, {200, 160, 220, 255});
+    auto atlas = impostor_atlas::bake(k.get_backend(), box, {.views = 8, .tile_width = 64, .tile_height = 64, .metallic_roughness = true});
+    if (!atlas) return atlas.err();
+    renderer_scene rs(k);
+    const pipeline_handle p = k.pipeline(atlas->pipeline());
+    auto params = k.get_backend().create_parameter_block(atlas->parameters(pbr_lighting{}));
+    if (!params) return params.err();
+    auto m = rs.db.add_material({.name = "impostor_pbr", .passes = {{p, *params}}});
+    if (!m) return m.err();
+    auto quad = rs.db.add_mesh(atlas->quad(), std::span(&*m, 1));
+    if (!quad) return quad.err();
+    rs.r.submit(instance(*quad, glm::mat4(1.0f)));
+    const std::vector<glm::vec3>& corners = atlas->quad().positions;
+    const float half_width = corners[1].x, lo = corners[0].y, hi = corners[2].y, centre = atlas->centre_height();
+    const glm::vec3 axis(0.0f, centre, 0.0f);
+    rs.world->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
+    rs.world->camera.look_at(axis + glm::vec3(0.0f, 0.0f, 4.0f), axis);
+    rs.world->camera.set_orthographic(-half_width, half_width, lo, hi, 0.5f, 8.0f);
+    status st = rs.r.render();
+    auto img = st ? k.read() : result<image_rgba8>(st.err());
+    (void)k.get_backend().finish();
+    (void)k.get_backend().destroy(*params);
+    return img;
+}
+
+std::vector<probe> pbr_impostor_probes() {
+    // What the atlases hold, 8 bits each: the base colour (linear), the mapped normal, the surface.
+    auto q = [](double x) { return std::round(std::clamp(x, 0.0, 1.0) * 255.0) / 255.0; };
+    const glm::vec4 c = pacemark::face_color(1);
+    const surface sf{.base = {q(c.r), q(c.g), q(c.b)}, .metallic = q(0.5), .roughness = q(0.6)};
+    const dvec3 stored = glm::dvec3(q(impostor_tilt.x * 0.5 + 0.5), q(impostor_tilt.y * 0.5 + 0.5), q(impostor_tilt.z * 0.5 + 0.5));
+    const dvec3 n = glm::normalize(stored * 2.0 - 1.0);
+    return {{32, 32, shade(sf, n, {0, 0, 1}, pbr_lighting{}), 2, "the front face's centre: metallic 0.5, roughness 0.6, normal-mapped"}};
+}
+
 }  // namespace
 
 void add_pbr_scenes(std::vector<conformance_scene>& out) {
@@ -525,6 +574,13 @@ void add_pbr_scenes(std::vector<conformance_scene>& out) {
         .probes = morph_probes(),
         .instance_sets = true,
         .draw = draw_morph_targets,
+    });
+    out.push_back({
+        .name = "impostor_pbr",
+        .what = "a metallic-roughness impostor: the box baked for impostor_pbr (base colour, mapped normals, metallic-roughness-occlusion), from the front",
+        .kind = scene_kind::shaded,
+        .probes = pbr_impostor_probes(),
+        .draw = draw_pbr_impostor,
     });
     out.push_back({
         .name = "pbr_maps",

@@ -12,7 +12,7 @@ set(PACE_SHADER_FILES flat_color.vert flat_color.frag textured.vert textured.fra
                       shadowed.vert shadowed.frag post.vert post.frag impostor.vert impostor.frag
                       impostor_normal.vert impostor_normal.frag
                       skinned_lambert.vert skinned_textured.vert skinned_depth_only.vert skinned_flat_color.vert
-                      pbr.vert pbr.frag skinned_pbr.vert impostor_pbr.vert impostor_pbr.frag impostor_surface.vert impostor_surface.frag
+                      pbr.vert pbr.frag skinned_pbr.vert impostor_pbr.vert impostor_pbr.frag impostor_surface.vert impostor_surface.frag impostor_pbr_normal.vert impostor_pbr_normal.frag
                       composite.vert composite.frag
                       gpu_cull.comp gpu_sort.comp gpu_depth_pyramid.comp)
 set(expanded_dir ${CMAKE_CURRENT_BINARY_DIR}/expanded)

@@ -130,6 +130,17 @@ mat3x4 pace_skin_matrix(sampler2D palette, uvec4 joints, vec4 weights, uint clip
     return m;
 }
 
+// A normal texture's normal in the interpolated frame (MikkTSpace's per-pixel convention: the
+// bitangent from the unnormalized normal and tangent, w its sign): texel (n + 1) / 2, its x and
+// y times scale.
+vec3 pace_mapped_normal(vec3 vn, vec4 tangent, vec3 texel, float scale) {
+    const vec3 vt = tangent.xyz;
+    const vec3 vb = pace_cross(vn, vt) * tangent.w;
+    vec3 t = fma(texel, vec3(2.0), vec3(-1.0));
+    t.xy *= scale;
+    return pace_normalize(fma(vec3(t.z), vn, fma(vec3(t.y), vb, t.x * vt)));
+}
+
 // glTF 2.0's metallic-roughness BRDF (the specification's appendix B: GGX distribution, Smith
 // height-correlated visibility, Schlick Fresnel, Lambert diffuse) under a sun (light_direction:
 // towards it, unit, w its intensity; light_color) and a hemisphere ambient (sky above, ground

@@ -46,11 +46,8 @@ void main() {
     // The shading normal: the interpolated frame (MikkTSpace's per-pixel convention: the
     // bitangent from the unnormalized normal and tangent), the texture's normal in it.
     const float side = material.sky.w == 1.0 && !gl_FrontFacing ? -1.0 : 1.0;
-    const vec3 vn = v_normal * side, vt = v_tangent.xyz * side;
-    const vec3 vb = pace_cross(vn, vt) * v_tangent.w;
-    vec3 t = fma(texture(normal_texture, v_uv).xyz, vec3(2.0), vec3(-1.0));
-    t.xy *= material.factors.z;
-    const vec3 n = pace_normalize(fma(vec3(t.z), vn, fma(vec3(t.y), vb, t.x * vt)));
+    const vec3 n = pace_mapped_normal(v_normal * side, vec4(v_tangent.xyz * side, v_tangent.w), texture(normal_texture, v_uv).xyz,
+                                      material.factors.z);
 
     const vec3 v = pace_normalize(pass.camera_position.xyz - v_world);
     const float occlusion = fma(material.factors.w, texture(occlusion_texture, v_uv).r - 1.0, 1.0);

@@ -55,7 +55,7 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
     mesh_data m = in;
     fill_normals(m);
     const bool pbr = o.metallic_roughness;
-    if (pbr && m.uvs.size() != m.positions.size()) m.uvs.assign(m.positions.size(), glm::vec2(0.0f));
+    if (pbr) prepare_for_pbr(m);  // coordinates and tangents, for its textures
 
     // The silhouette from any of the directions: across, the widest distance from the axis;
     // up, the extent along each view's up vector about the middle of the mesh's height. A
@@ -136,8 +136,14 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
     };
     // A metallic-roughness bake samples the materials' textures: the base colour (sRGB, so the
     // albedo atlas holds linear values) and the metallic-roughness and occlusion ones.
-    pipeline_handle textured{}, surface{};
+    pipeline_handle textured{}, surface{}, mapped{};
     if (pbr) {
+        auto mp = b.create_pipeline({.name = "impostor.bake.mapped_normals", .program = "impostor_pbr_normal",
+                                     .format = format.with_only({vertex_semantic::position, vertex_semantic::normal, vertex_semantic::uv,
+                                                                 vertex_semantic::tangent}),
+                                     .instance_inputs = instance_input::transform});
+        if (!mp) return mp.err();
+        res.pipelines.push_back(mapped = *mp);
         auto t = b.create_pipeline({.name = "impostor.bake.base_color", .program = "textured",
                                     .format = format.with_only({vertex_semantic::position, vertex_semantic::uv})});
         if (!t) return t.err();
@@ -148,19 +154,20 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
         if (!sp) return sp.err();
         res.pipelines.push_back(surface = *sp);
     }
-    auto texture_of = [&](const std::shared_ptr<const image_rgba8>& image, bool srgb, const std::string& what) -> result<texture_handle> {
-        static constexpr std::uint8_t white[4] = {255, 255, 255, 255};
+    auto texture_of = [&](const std::shared_ptr<const image_rgba8>& image, bool srgb, const std::string& what,
+                          bool flat_normal = false) -> result<texture_handle> {
+        static constexpr std::uint8_t white[4] = {255, 255, 255, 255}, flat[4] = {128, 128, 255, 255};
         auto t = image ? b.create_texture({.name = "impostor.bake." + what, .width = image->width, .height = image->height,
                                            .format = srgb ? texture_format::srgb8_alpha8 : texture_format::rgba8,
                                            .generate_mipmaps = true, .pixels = std::as_bytes(std::span(image->pixels))})
                        : b.create_texture({.name = "impostor.bake." + what, .width = 1, .height = 1,
                                            .format = srgb ? texture_format::srgb8_alpha8 : texture_format::rgba8,
-                                           .pixels = std::as_bytes(std::span(white))});
+                                           .pixels = std::as_bytes(std::span(flat_normal ? flat : white))});
         if (t) res.textures.push_back(*t);
         return t;
     };
     const sampler_desc trilinear{.filter = texture_filter::linear_mipmap, .repeat = true};
-    std::vector<material_handle> colours, surfaces;
+    std::vector<material_handle> colours, surfaces, normals;
     for (const material_data& md : m.materials) {
         if (!pbr) {
             auto p = block("impostor.bake." + md.name, glm::vec4(glm::vec3(md.diffuse), 1.0f));
@@ -194,6 +201,18 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
         auto sm = db.add_material({.name = "impostor.bake.surface." + md.name, .passes = {{surface, *spb}}});
         if (!sm) return sm.err();
         surfaces.push_back(*sm);
+        // The normals as the normal texture turns them.
+        auto nt = texture_of(md.normal_image, false, md.name + ".normal", true);
+        if (!nt) return nt.err();
+        parameter_block_desc nd{.name = "impostor.bake.normals." + md.name};
+        nd.set_constants(glm::vec4(0.0f, 0.0f, md.normal_scale, 0.0f));
+        nd.textures = {{*nt, trilinear}};
+        auto npb = b.create_parameter_block(nd);
+        if (!npb) return npb.err();
+        res.blocks.push_back(*npb);
+        auto nm = db.add_material({.name = "impostor.bake.normals." + md.name, .passes = {{mapped, *npb}}});
+        if (!nm) return nm.err();
+        normals.push_back(*nm);
     }
     auto normal_block = block("impostor.bake.normals", glm::vec4(0.0f));
     if (!normal_block) return normal_block.err();
@@ -202,7 +221,7 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
     std::vector<material_handle> per_submesh, normals_only, surface_of;
     for (const submesh_data& sm : m.submeshes) {
         per_submesh.push_back(colours[sm.material]);
-        normals_only.push_back(*normal_material);
+        normals_only.push_back(pbr ? normals[sm.material] : *normal_material);
         if (pbr) surface_of.push_back(surfaces[sm.material]);
     }
     auto albedo_mesh = db.add_mesh(m, per_submesh);

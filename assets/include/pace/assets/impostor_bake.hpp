@@ -27,8 +27,9 @@ struct impostor_options {
     /// @}
     /// Bake for the metallic-roughness programs: the albedo is each material's base colour times
     /// its texture (linear), and a third atlas holds metallic, roughness and occlusion
-    /// (impostor_surface), which impostor_pbr lights as pbr.frag lights the mesh. Normal and
-    /// emissive textures are not baked (the atlas's normals are the mesh's).
+    /// (impostor_surface), the normal atlas the normals as the normal textures turn them
+    /// (impostor_pbr_normal), and impostor_pbr lights the texel as pbr.frag lights the mesh.
+    /// Emissive textures are not baked.
     bool metallic_roughness = false;
 };
 
