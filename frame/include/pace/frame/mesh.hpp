@@ -72,14 +72,13 @@ struct mesh_data {
     /// the normal) and the bitangent's sign (w), bitangent = w * cross(normal, tangent).
     std::vector<glm::vec4> tangents{};
     std::vector<glm::vec3> pose_points{};  ///< points the animations reach, for the bounds
-    /// Morph targets (a glTF mesh's "targets"): per target, a position and a normal delta per
-    /// vertex (zeros where a target leaves a vertex alone), added times the target's weight
-    /// before skinning.
+    /// One morph target (a glTF mesh's "targets"): a position and a normal delta per vertex
+    /// (zeros where it leaves a vertex alone), added times the target's weight before skinning.
     struct morph_target {
         std::vector<glm::vec3> positions{};  ///< one per vertex
         std::vector<glm::vec3> normals{};    ///< one per vertex
     };
-    std::vector<morph_target> morph_targets{};
+    std::vector<morph_target> morph_targets{};  ///< the mesh's morph targets, or none
     std::vector<std::uint32_t> indices{};  ///< three per triangle, counter-clockwise
     std::vector<submesh_data> submeshes{};  ///< index ranges, each with its material
     std::vector<material_data> materials{};  ///< the materials submeshes name
