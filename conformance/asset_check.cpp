@@ -41,8 +41,7 @@ result<asset_report> check_asset(const std::filesystem::path& file, const std::v
     test::register_backends();
     asset_report report{.file = file.string(), .options = options};
     if (cases.empty()) return make_error(log_code::invalid_argument, "no backend to draw " + file.string() + " on");
-    if (options.frames == 0 || options.frames > 64)
-        return make_error(log_code::invalid_argument, std::to_string(options.frames) + " frames (1 to 64)");
+    if (options.frames > 64) return make_error(log_code::invalid_argument, std::to_string(options.frames) + " frames (1 to 64)");
     // The file is read once, before any backend: a file that cannot be read is the error.
     auto model = read_asset(file);
     if (!model) return model.err();
@@ -53,6 +52,9 @@ result<asset_report> check_asset(const std::filesystem::path& file, const std::v
                                                           (clips.empty() ? "none" : clips) + ")");
     }
     const std::string name = file.filename().string();
+    // A model that plays a clip shows four poses by default, a still one its one frame.
+    if (report.options.frames == 0) report.options.frames = model->skeleton.joint_count() > 0 && !model->clips.empty() ? 4 : 1;
+    const std::uint32_t frames = report.options.frames;
     for (const test::backend_case& which : cases) {
         asset_case out{.which = which};
         set_logger([&](log_level level, log_code, std::string_view message) {
@@ -77,8 +79,7 @@ result<asset_report> check_asset(const std::filesystem::path& file, const std::v
             } else {
                 if (report.times.empty()) {
                     report.summary = (*view)->summary();
-                    for (std::uint32_t f = 0; f < options.frames; ++f)
-                        report.times.push_back((*view)->clip_seconds() * float(f) / float(options.frames));
+                    for (std::uint32_t f = 0; f < frames; ++f) report.times.push_back((*view)->clip_seconds() * float(f) / float(frames));
                 }
                 for (float t : report.times) {
                     auto image = (*view)->draw(t);

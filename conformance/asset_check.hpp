@@ -16,7 +16,7 @@ namespace pace::conformance {
 
 struct asset_check_options {
     std::uint32_t width = 640, height = 480;
-    std::uint32_t frames = 1;  // pose times spread over the clip (one: its start)
+    std::uint32_t frames = 0;  // pose times spread over the clip (one: its start); 0: 4 for a model with a clip, else 1
     std::string clip;          // the clip played (empty: the first)
 };
 

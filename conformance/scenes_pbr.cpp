@@ -501,7 +501,6 @@ std::vector<probe> morph_probes() {
         out.push_back({x, inside, glow, 2, what});
         std::snprintf(what, sizeof what, "weight %.2f: just above it", double(morph_times[i]));
         out.push_back({x2, above, black, 0, what});
-        (void)x2;
     }
     return out;
 }

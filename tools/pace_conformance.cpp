@@ -111,17 +111,10 @@ int check_file(const std::string& file, const std::vector<std::string>& case_nam
     if (cases.empty()) cases = test::headless_cases();
     if (!report_path.empty() && report_path.extension() != ".html")
         return bad("--out with a FILE names the report, DIR/NAME.html; got '" + report_path.string() + "'");
-    // A skinned model shows four poses by default, a static one its one frame.
-    const bool frames_given = options.frames != 0;
-    if (!frames_given) options.frames = 1;
-    auto first = check_asset(file, {cases.front()}, options);
-    if (!first) return bad(first.err().message);
-    if (!frames_given && first->summary.find("joints") != std::string::npos && first->summary.find("clip '") != std::string::npos)
-        options.frames = 4;
-    std::fprintf(stderr, "pace-conformance: %s on %zu backend%s, %u frame%s\n", file.c_str(), cases.size(), cases.size() == 1 ? "" : "s",
-                 options.frames, options.frames == 1 ? "" : "s");
+    std::fprintf(stderr, "pace-conformance: %s on %zu backend%s\n", file.c_str(), cases.size(), cases.size() == 1 ? "" : "s");
     auto report = check_asset(file, cases, options);
     if (!report) return bad(report.err().message);
+    std::fprintf(stderr, "pace-conformance: %u frame%s\n", report->options.frames, report->options.frames == 1 ? "" : "s");
     std::printf("%s: %s\n", file.c_str(), report->summary.c_str());
     for (const asset_case& c : report->cases) {
         std::uint64_t differing = 0;

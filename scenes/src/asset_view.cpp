@@ -1,5 +1,6 @@
 #include "pace/scenes/asset_view.hpp"
 
+#include <cctype>
 #include <cmath>
 
 #include "pace/assets/animation_bake.hpp"
