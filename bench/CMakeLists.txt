@@ -15,6 +15,6 @@ endif()
 # Micro-benchmarks (Google Benchmark): build/bin/pace-microbench. Measurements, not tests.
 if(PACE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(pace-microbench micro/bench_pipeline.cpp micro/bench_composite.cpp)
+  add_executable(pace-microbench micro/bench_pipeline.cpp micro/bench_composite.cpp micro/bench_bandwidth.cpp)
   target_link_libraries(pace-microbench PRIVATE pace_scenes benchmark::benchmark)
 endif()
