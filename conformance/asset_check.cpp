@@ -4,9 +4,8 @@
 #include <cstring>
 #include <fstream>
 
-#include "pace/base/log.hpp"
-#include "pace/device/backend_registry.hpp"
 #include "pace/scenes/asset_view.hpp"
+#include "suite.hpp"
 
 namespace pace::conformance {
 
@@ -38,7 +37,6 @@ std::string percent(double f) {
 
 result<asset_report> check_asset(const std::filesystem::path& file, const std::vector<test::backend_case>& cases,
                                  const asset_check_options& options) {
-    test::register_backends();
     asset_report report{.file = file.string(), .options = options};
     if (cases.empty()) return make_error(log_code::invalid_argument, "no backend to draw " + file.string() + " on");
     if (options.frames > 64) return make_error(log_code::invalid_argument, std::to_string(options.frames) + " frames (1 to 64)");
@@ -57,14 +55,8 @@ result<asset_report> check_asset(const std::filesystem::path& file, const std::v
     const std::uint32_t frames = report.options.frames;
     for (const test::backend_case& which : cases) {
         asset_case out{.which = which};
-        set_logger([&](log_level level, log_code, std::string_view message) {
-            if (level == log_level::error || level == log_level::warning) out.problems.emplace_back(message);
-        });
-        struct restore_logger {
-            ~restore_logger() { set_logger({}); }
-        } restore;
-        auto made = make_backend(which.backend, {.width = options.width, .height = options.height, .context = which.context,
-                                                 .validation = true, .validate = true});
+        const problem_log log(out.problems);
+        auto made = make_validated(which, options.width, options.height);
         if (!made) {
             out.problems.push_back(made.err().message);
             report.cases.push_back(std::move(out));
@@ -93,9 +85,7 @@ result<asset_report> check_asset(const std::filesystem::path& file, const std::v
             }
         }
         if (status st = b->finish(); !st) out.problems.push_back(st.err().message);
-        const backend_counters c = b->counters();
-        if (c.errors) out.problems.push_back(std::to_string(c.errors) + " backend errors counted");
-        if (c.warnings) out.problems.push_back(std::to_string(c.warnings) + " validation warnings counted");
+        note_counters(*b, out.problems);
         report.cases.push_back(std::move(out));
     }
     // Every backend against the first, frame by frame, to the bit.

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <memory>
 
+#include "pace/assets/impostor_bake.hpp"
+#include "pace/frame/instance.hpp"
 #include "pace/passes/default_pass.hpp"
 #include "pace/frame/renderer.hpp"
 #include "pace/frame/scene_database.hpp"
@@ -59,6 +61,32 @@ inline result<std::array<std::uint32_t, max_lod_levels>> drawn_levels(renderer& 
     if (!counts) return counts.err();
     for (std::uint32_t l = 0; l < max_lod_levels; ++l) levels[l] += counts->lod_instances[l];
     return levels;
+}
+
+// One instance of `atlas`'s impostor with `parameters` (an impostor material's), seen from
+// `azimuth` degrees about its axis, orthographic over its quad, on a dark grey clear.
+inline result<image_rgba8> draw_impostor_view(scene_kit& k, const impostor_atlas& atlas, const parameter_block_desc& parameters, float azimuth) {
+    renderer_scene rs(k);
+    const pipeline_handle p = k.pipeline(atlas.pipeline());
+    auto params = k.get_backend().create_parameter_block(parameters);
+    if (!params) return params.err();
+    auto m = rs.db.add_material({.name = "impostor", .passes = {{p, *params}}});
+    if (!m) return m.err();
+    auto quad = rs.db.add_mesh(atlas.quad(), std::span(&*m, 1));
+    if (!quad) return quad.err();
+    rs.r.submit(instance(*quad, glm::mat4(1.0f)));
+    const std::vector<glm::vec3>& corners = atlas.quad().positions;
+    const float half_width = corners[1].x, lo = corners[0].y, hi = corners[2].y, centre = atlas.centre_height();
+    const glm::vec3 axis(0.0f, centre, 0.0f);
+    const float a = glm::radians(azimuth);
+    rs.world->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
+    rs.world->camera.look_at(axis + glm::vec3(std::sin(a), 0.0f, std::cos(a)) * 4.0f, axis);
+    rs.world->camera.set_orthographic(-half_width, half_width, lo, hi, 0.5f, 8.0f);
+    status st = rs.r.render();
+    auto img = st ? k.read() : result<image_rgba8>(st.err());
+    (void)k.get_backend().finish();
+    (void)k.get_backend().destroy(*params);
+    return img;
 }
 
 // A unit quad in the z = 0 plane facing +z.

@@ -92,27 +92,7 @@ result<image_rgba8> draw_impostor(scene_kit& k, float azimuth) {
     const mesh_data box = pacemark::make_shaded_box();
     auto atlas = impostor_atlas::bake(k.get_backend(), box, {.views = 8, .tile_width = 64, .tile_height = 64});
     if (!atlas) return atlas.err();
-    renderer_scene rs(k);
-    const pipeline_handle p = k.pipeline(atlas->pipeline());
-    auto params = k.get_backend().create_parameter_block(atlas->parameters(impostor_light, impostor_ambient));
-    if (!params) return params.err();
-    auto m = rs.db.add_material({.name = "impostor", .passes = {{p, *params}}});
-    if (!m) return m.err();
-    auto quad = rs.db.add_mesh(atlas->quad(), std::span(&*m, 1));
-    if (!quad) return quad.err();
-    rs.r.submit(instance(*quad, glm::mat4(1.0f)));
-    const std::vector<glm::vec3>& corners = atlas->quad().positions;
-    const float half_width = corners[1].x, lo = corners[0].y, hi = corners[2].y, centre = atlas->centre_height();
-    const glm::vec3 axis(0.0f, centre, 0.0f);
-    const float a = glm::radians(azimuth);
-    rs.world->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
-    rs.world->camera.look_at(axis + glm::vec3(std::sin(a), 0.0f, std::cos(a)) * 4.0f, axis);
-    rs.world->camera.set_orthographic(-half_width, half_width, lo, hi, 0.5f, 8.0f);
-    status st = rs.r.render();
-    auto img = st ? k.read() : result<image_rgba8>(st.err());
-    (void)k.get_backend().finish();
-    (void)k.get_backend().destroy(*params);
-    return img;
+    return draw_impostor_view(k, *atlas, atlas->parameters(impostor_light, impostor_ambient), azimuth);
 }
 
 // The crowd among buildings (the occluders of occlusion culling): 2,000 agents, frame 30; three

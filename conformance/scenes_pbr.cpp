@@ -5,6 +5,7 @@
 // program's.
 #include <cmath>
 #include <numbers>
+#include <span>
 
 #include "pace/assets/animation_bake.hpp"
 #include "pace/assets/impostor_bake.hpp"
@@ -13,6 +14,7 @@
 #include "pace/frame/instance.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
 #include "renderer_scene.hpp"
+#include "uv_sphere.hpp"
 #include "scene.hpp"
 
 namespace pace::conformance {
@@ -63,26 +65,6 @@ rgba8 shade(const surface& s, dvec3 n, dvec3 v, const pbr_lighting& light, doubl
     return to_rgba8({float(encode_srgb(color.r)), float(encode_srgb(color.g)), float(encode_srgb(color.b)), float(alpha_out)});
 }
 
-// A UV sphere of radius 1: rings x segments, with normals and coordinates.
-mesh_data sphere(std::uint32_t rings, std::uint32_t segments) {
-    mesh_data m{.name = "sphere"};
-    for (std::uint32_t i = 0; i <= rings; ++i)
-        for (std::uint32_t j = 0; j <= segments; ++j) {
-            const double theta = std::numbers::pi * double(i) / double(rings), phi = 2.0 * std::numbers::pi * double(j) / double(segments);
-            const glm::vec3 p(float(std::sin(theta) * std::sin(phi)), float(std::cos(theta)), float(std::sin(theta) * std::cos(phi)));
-            m.positions.push_back(p);
-            m.normals.push_back(p);
-            m.uvs.push_back({float(j) / float(segments), 1.0f - float(i) / float(rings)});
-        }
-    for (std::uint32_t i = 0; i < rings; ++i)
-        for (std::uint32_t j = 0; j < segments; ++j) {
-            const std::uint32_t a = i * (segments + 1) + j, b = a + segments + 1;
-            if (i != 0) m.indices.insert(m.indices.end(), {a, b, a + 1});
-            if (i + 1 != rings) m.indices.insert(m.indices.end(), {a + 1, b, b + 1});
-        }
-    return m;
-}
-
 // 5 x 5 spheres of 32 pixels' cell over 160 x 160: metallic 0 to 1 left to right, roughness
 // 0 to 1 bottom to top (the first row is held at 0.045). A warm base colour, so the metals
 // tint their reflection and the dielectrics do not.
@@ -105,14 +87,14 @@ dvec3 sphere_centre(int half, int row, int column) { return {(column + 0.5) * ce
 
 result<image_rgba8> draw_metal_rough_spheres(scene_kit& k) {
     renderer_scene rs(k);
-    mesh_data ball = sphere(48, 96);
+    mesh_data ball = test::uv_sphere(48, 96);
     for (int row = 0; row < grid; ++row)
         for (int column = 0; column < grid; ++column) ball.materials.push_back(sphere_material(row, column));
     ball.submeshes = {{0, std::uint32_t(ball.indices.size()), 0}};
     prepare_for_pbr(ball);
     std::unique_ptr<pbr_materials> materials[2];
     for (int half = 0; half < 2; ++half) {
-        auto made = pbr_materials::create(k.get_backend(), rs.db, ball,
+        auto made = pbr_materials::create(k.get_backend(), rs.db, ball.materials,
                                           {.name = half ? "spheres.behind" : "spheres.front", .format = interleaved_format(ball), .light = lights[half]});
         if (!made) return made.err();
         materials[half] = std::move(*made);
@@ -142,11 +124,12 @@ struct seen {
     glm::dvec2 uv{0.0};
     bool hit = false;
 };
-seen on_mesh(const mesh_data& m, double x, double y, double ppu, dvec3 centre, double r) {
+// `triangles`: the first indices of the triangles that may cover the pixel.
+seen on_mesh(const mesh_data& m, std::span<const std::size_t> triangles, double x, double y, double ppu, dvec3 centre, double r) {
     const glm::dvec2 q((x + 0.5) / ppu, (y + 0.5) / ppu);
     seen best;
     double depth = -1e30;
-    for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    for (const std::size_t t : triangles) {
         dvec3 p[3];
         for (int k = 0; k < 3; ++k) p[k] = centre + r * dvec3(m.positions[m.indices[t + std::size_t(k)]]);
         const double area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
@@ -174,7 +157,31 @@ seen on_mesh(const mesh_data& m, double x, double y, double ppu, dvec3 centre, d
 std::vector<probe> sphere_probes() {
     std::vector<probe> out;
     constexpr double ppu = 32.0;  // pixels a unit
-    const mesh_data ball = sphere(48, 96);
+    constexpr std::uint32_t rings = 48, segments = 96;
+    const mesh_data ball = test::uv_sphere(rings, segments);
+    // The triangles of each (ring, segment) cell of the sphere, so a pixel's search tests the few
+    // around its point rather than all of them (the probes are made whenever the suite starts).
+    std::vector<std::vector<std::size_t>> cells(rings * segments);
+    for (std::size_t t = 0; t + 2 < ball.indices.size(); t += 3) {
+        const std::uint32_t a = ball.indices[t];
+        cells[(a / (segments + 1)) * segments + a % (segments + 1) % segments].push_back(t);
+    }
+    // The cells around the point of the sphere (unit, about `c`) under pixel (x, y), and the ones beside them.
+    auto candidates = [&](double x, double y, dvec3 c) {
+        std::vector<std::size_t> out;
+        const double ux = std::clamp(((x + 0.5) / ppu - c.x) / radius, -1.0, 1.0), uy = std::clamp(((y + 0.5) / ppu - c.y) / radius, -1.0, 1.0);
+        const double uz = std::sqrt(std::max(0.0, 1.0 - ux * ux - uy * uy));
+        const int ring = int(std::acos(uy) / std::numbers::pi * rings);
+        const int segment = int(std::floor(std::atan2(ux, uz) / (2.0 * std::numbers::pi) * segments));
+        for (int di = -1; di <= 1; ++di)
+            for (int dj = -1; dj <= 1; ++dj) {
+                const int i = ring + di, j = ((segment + dj) % int(segments) + int(segments)) % int(segments);
+                if (i < 0 || i >= int(rings)) continue;
+                const std::vector<std::size_t>& cell = cells[std::size_t(i) * segments + std::size_t(j)];
+                out.insert(out.end(), cell.begin(), cell.end());
+            }
+        return out;
+    };
     // Per sphere lit from the front: its centre, the highlight's peak (where the normal is the
     // half vector) and a point turned from the sun, lit by the ambient alone; lit from behind:
     // the peak (at a grazing angle, where Fresnel rises) and two points of the rim.
@@ -200,12 +207,12 @@ std::vector<probe> sphere_probes() {
                 for (int dy = -2; dy <= 2; ++dy)
                     for (int dx = -2; dx <= 2; ++dx) {
                         const auto x = std::uint32_t(x0 + dx), y = std::uint32_t(y0 + dy);
-                        const seen s = on_mesh(ball, x, y, ppu, c, radius);
+                        const seen s = on_mesh(ball, candidates(x, y, c), x, y, ppu, c, radius);
                         if (!s.hit) continue;
                         const rgba8 expected = shade(sf, s.n, s.v, light);
                         int slope = 0;
                         for (const glm::dvec2 d : {glm::dvec2(-0.25, 0), glm::dvec2(0.25, 0), glm::dvec2(0, -0.25), glm::dvec2(0, 0.25)}) {
-                            const seen near = on_mesh(ball, x + d.x, y + d.y, ppu, c, radius);
+                            const seen near = on_mesh(ball, candidates(x + d.x, y + d.y, c), x + d.x, y + d.y, ppu, c, radius);
                             if (!near.hit) slope = 255;
                             const rgba8 e = shade(sf, near.n, near.v, light);
                             slope = std::max({slope, std::abs(e.r - expected.r), std::abs(e.g - expected.g), std::abs(e.b - expected.b)});
@@ -322,11 +329,10 @@ result<image_rgba8> draw_pbr_maps(scene_kit& k) {
     quad.uvs = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     prepare_for_pbr(quad);
     std::unique_ptr<pbr_materials> sets[2];
+    std::vector<material_data> looks;
+    for (const panel& p : panels) looks.push_back(p.material);
     for (int l = 0; l < 2; ++l) {
-        mesh_data lit = quad;
-        lit.materials.clear();
-        for (const panel& p : panels) lit.materials.push_back(p.material);
-        auto made = pbr_materials::create(k.get_backend(), rs.db, lit,
+        auto made = pbr_materials::create(k.get_backend(), rs.db, looks,
                                           {.name = l ? "maps.grazing" : "maps", .format = interleaved_format(quad), .light = l ? grazing_light : map_light});
         if (!made) return made.err();
         sets[l] = std::move(*made);
@@ -338,9 +344,7 @@ result<image_rgba8> draw_pbr_maps(scene_kit& k) {
     // A single-sided panel turned away, behind the mask's discarded half: culled.
     panel away = panels[7];
     away.material.double_sided = false;
-    mesh_data single = quad;
-    single.materials = {away.material};
-    auto single_set = pbr_materials::create(k.get_backend(), rs.db, single, {.name = "maps.single", .format = interleaved_format(quad), .light = map_light});
+    auto single_set = pbr_materials::create(k.get_backend(), rs.db, std::span(&away.material, 1), {.name = "maps.single", .format = interleaved_format(quad), .light = map_light});
     if (!single_set) return single_set.err();
     rs.r.submit(instance(*mesh, glm::mat4(away_transform()), (*single_set)->materials()[0]));
     rs.world->clear_color = {0, 0, 0, 1};
@@ -464,7 +468,7 @@ result<image_rgba8> draw_morph_targets(scene_kit& k) {
             (void)b.destroy(a), (void)b.destroy(c);
         }
     } done{k.get_backend(), *palette_texture, *delta_texture};
-    auto materials = pbr_materials::create(k.get_backend(), rs.db, model.mesh,
+    auto materials = pbr_materials::create(k.get_backend(), rs.db, model.mesh.materials,
                                            {.name = "morph", .format = interleaved_format(model.mesh), .palette = *palette_texture,
                                             .morphs = *delta_texture});
     if (!materials) return materials.err();
@@ -520,26 +524,7 @@ result<image_rgba8> draw_pbr_impostor(scene_kit& k) {
     front.normal_image = solid_image({200, 160, 220, 255}, {200, 160, 220, 255});
     auto atlas = impostor_atlas::bake(k.get_backend(), box, {.views = 8, .tile_width = 64, .tile_height = 64, .metallic_roughness = true});
     if (!atlas) return atlas.err();
-    renderer_scene rs(k);
-    const pipeline_handle p = k.pipeline(atlas->pipeline());
-    auto params = k.get_backend().create_parameter_block(atlas->parameters(pbr_lighting{}));
-    if (!params) return params.err();
-    auto m = rs.db.add_material({.name = "impostor_pbr", .passes = {{p, *params}}});
-    if (!m) return m.err();
-    auto quad = rs.db.add_mesh(atlas->quad(), std::span(&*m, 1));
-    if (!quad) return quad.err();
-    rs.r.submit(instance(*quad, glm::mat4(1.0f)));
-    const std::vector<glm::vec3>& corners = atlas->quad().positions;
-    const float half_width = corners[1].x, lo = corners[0].y, hi = corners[2].y, centre = atlas->centre_height();
-    const glm::vec3 axis(0.0f, centre, 0.0f);
-    rs.world->clear_color = {0.1f, 0.1f, 0.1f, 1.0f};
-    rs.world->camera.look_at(axis + glm::vec3(0.0f, 0.0f, 4.0f), axis);
-    rs.world->camera.set_orthographic(-half_width, half_width, lo, hi, 0.5f, 8.0f);
-    status st = rs.r.render();
-    auto img = st ? k.read() : result<image_rgba8>(st.err());
-    (void)k.get_backend().finish();
-    (void)k.get_backend().destroy(*params);
-    return img;
+    return draw_impostor_view(k, *atlas, atlas->parameters(pbr_lighting{}), 0.0f);
 }
 
 std::vector<probe> pbr_impostor_probes() {

@@ -36,18 +36,29 @@ bool identical(const image_rgba8& a, const image_rgba8& b) {
 std::filesystem::path default_golden_dir() { return PACE_GOLDEN_DIR; }
 std::filesystem::path default_output_dir() { return PACE_CONFORMANCE_OUT_DIR; }
 
-result<rendering> render(const conformance_scene& scene, const backend_case& which, culling_mode culling, bool occlusion) {
-    test::register_backends();
-    rendering out{.which = which};
-    set_logger([&](log_level level, log_code, std::string_view message) {
-        // Warnings are kept too: a validation warning fails the scene, and says why.
-        if (level == log_level::error || level == log_level::warning) out.problems.emplace_back(message);
+problem_log::problem_log(std::vector<std::string>& into) {
+    set_logger([&into](log_level level, log_code, std::string_view message) {
+        // Warnings are kept too: a validation warning fails the check, and says why.
+        if (level == log_level::error || level == log_level::warning) into.emplace_back(message);
     });
-    struct restore_logger {
-        ~restore_logger() { set_logger({}); }
-    } restore;
-    auto made = make_backend(which.backend,
-                             {.width = scene.width, .height = scene.height, .context = which.context, .validation = true, .validate = true});
+}
+problem_log::~problem_log() { set_logger({}); }
+
+result<std::unique_ptr<backend>> make_validated(const backend_case& which, std::uint32_t width, std::uint32_t height) {
+    test::register_backends();
+    return make_backend(which.backend, {.width = width, .height = height, .context = which.context, .validation = true, .validate = true});
+}
+
+void note_counters(backend& b, std::vector<std::string>& problems) {
+    const backend_counters c = b.counters();
+    if (c.errors) problems.push_back(std::to_string(c.errors) + " backend errors counted");
+    if (c.warnings) problems.push_back(std::to_string(c.warnings) + " validation warnings counted");
+}
+
+result<rendering> render(const conformance_scene& scene, const backend_case& which, culling_mode culling, bool occlusion) {
+    rendering out{.which = which};
+    const problem_log log(out.problems);
+    auto made = make_validated(which, scene.width, scene.height);
     if (!made) return made.err();
     std::unique_ptr<backend> b = std::move(*made);
     out.device = short_device_name(b->device().name);
@@ -63,9 +74,7 @@ result<rendering> render(const conformance_scene& scene, const backend_case& whi
         out.image = std::move(*image);
     }
     if (status st = b->finish(); !st) return st.err();
-    const backend_counters c = b->counters();
-    if (c.errors) out.problems.push_back(std::to_string(c.errors) + " backend errors counted");
-    if (c.warnings) out.problems.push_back(std::to_string(c.warnings) + " validation warnings counted");
+    note_counters(*b, out.problems);
     return out;
 }
 

@@ -31,6 +31,20 @@ struct rendering {
     std::uint32_t occluded = 0;         // instances occlusion culling hid in the last frame
 };
 
+// While it lives, every error and warning logged (a backend's, its validation's) is kept in `into`.
+class problem_log {
+public:
+    explicit problem_log(std::vector<std::string>& into);
+    ~problem_log();
+    problem_log(const problem_log&) = delete;
+    problem_log& operator=(const problem_log&) = delete;
+};
+// A fresh backend of `which` at width x height with both validations on (the API's layer and
+// Pace's validating backend).
+result<std::unique_ptr<backend>> make_validated(const backend_case& which, std::uint32_t width, std::uint32_t height);
+// The errors and validation warnings `b` counted, as problems (after its work is finished).
+void note_counters(backend& b, std::vector<std::string>& problems);
+
 // Draws `scene` on a fresh backend of `which` (validation on), its instance sets and lists
 // culled as `culling` says, by occlusion too with `occlusion` (the scenes that draw with it).
 result<rendering> render(const conformance_scene& scene, const backend_case& which,

@@ -98,17 +98,28 @@ int bad(const std::string& m) {
     return 2;
 }
 
+// The headless cases `names` names, in their order (every one when none are named).
+result<std::vector<backend_case>> named_cases(const std::vector<std::string>& names) {
+    const std::vector<backend_case> all = test::headless_cases();
+    std::vector<backend_case> out;
+    for (const std::string& n : names) {
+        auto it = std::find_if(all.begin(), all.end(), [&](const backend_case& c) { return c.label() == n; });
+        if (it == all.end()) {
+            std::string known;
+            for (const backend_case& c : all) known += (known.empty() ? "" : ", ") + c.label();
+            return make_error(log_code::invalid_argument, "unknown backend case '" + n + "'; cases: " + known);
+        }
+        out.push_back(*it);
+    }
+    return out.empty() ? all : out;
+}
+
 // pace-conformance FILE: the model on each case, the verdict on stdout, the report where asked.
 int check_file(const std::string& file, const std::vector<std::string>& case_names, asset_check_options options,
                const std::filesystem::path& report_path) {
-    std::vector<backend_case> cases;
-    for (const std::string& n : case_names) {
-        bool found = false;
-        for (const backend_case& c : test::headless_cases())
-            if (c.label() == n) cases.push_back(c), found = true;
-        if (!found) return bad("unknown backend case '" + n + "'; cases: gl_osmesa, gl_egl, gl_zink, vk");
-    }
-    if (cases.empty()) cases = test::headless_cases();
+    auto named = named_cases(case_names);
+    if (!named) return bad(named.err().message);
+    const std::vector<backend_case>& cases = *named;
     if (!report_path.empty() && report_path.extension() != ".html")
         return bad("--out with a FILE names the report, DIR/NAME.html; got '" + report_path.string() + "'");
     std::fprintf(stderr, "pace-conformance: %s on %zu backend%s\n", file.c_str(), cases.size(), cases.size() == 1 ? "" : "s");
@@ -233,14 +244,9 @@ int main(int argc, char** argv) {
                         s->width, s->height, s->what.c_str());
         return 0;
     }
-    std::vector<backend_case> cases;
-    for (const std::string& n : case_names) {
-        bool found = false;
-        for (const backend_case& c : test::headless_cases())
-            if (c.label() == n) cases.push_back(c), found = true;
-        if (!found) return bad("unknown backend case '" + n + "'; cases: gl_osmesa, gl_egl, gl_zink, vk");
-    }
-    if (cases.empty()) cases = test::headless_cases();
+    auto named = named_cases(case_names);
+    if (!named) return bad(named.err().message);
+    const std::vector<backend_case>& cases = *named;
 
     bool all_ok = true;
     std::vector<std::vector<std::string>> rows;

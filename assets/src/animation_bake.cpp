@@ -116,6 +116,17 @@ result<morph_deltas> bake_morph_deltas(const mesh_data& mesh, std::uint32_t join
     return d;
 }
 
+void add_pose_points(mesh_data& mesh, const animation_palette& palette, std::optional<std::uint32_t> clip) {
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (std::uint32_t c = 0; c < palette.clips.size(); ++c) {
+        if (clip && c != *clip) continue;
+        for (std::uint32_t f = 0; f < palette.clips[c].frames; ++f)
+            for (const glm::vec3& p : skin_positions(mesh, palette.frame(c, f), palette.morphs(c, f))) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    }
+    if (lo.x > hi.x) return;  // no frame
+    for (int k = 0; k < 8; ++k) mesh.pose_points.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+}
+
 texture_desc morph_deltas::texture(std::string name) const {
     return {.name = std::move(name), .width = width, .height = height, .format = texture_format::rgba32f,
             .pixels = std::as_bytes(std::span(texels))};

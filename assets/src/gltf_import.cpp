@@ -1127,38 +1127,13 @@ status importer::build_clips(animated_model& out) {
                                where + " output");
             if (!values) return values.err();
             const std::size_t per_key = out_channel.interpolation == interpolation::cubic_spline ? 3 : 1;
-            if (path == channel_path::weights) {
-                const tinygltf::Mesh& gm = m_.meshes[std::size_t(m_.nodes[std::size_t(ch.target_node)].mesh)];
-                const std::size_t targets = gm.primitives[0].targets.size();
-                if (values->size() != times->size() * per_key * targets)
-                    return fail(where + ": " + std::to_string(values->size()) + " weights for " + std::to_string(times->size()) + " keys of " +
-                                std::to_string(targets) + " morph targets");
-                keys += times->size();
-                if (keys > limits_.max_keys) return fail("more than " + std::to_string(limits_.max_keys) + " animation keys");
-                for (std::size_t k = 0; k < times->size(); ++k) {
-                    const double t = (*times)[k];
-                    if (t < 0 || (k > 0 && t <= (*times)[k - 1]))
-                        return fail(where + " input: key " + std::to_string(k) + "'s time " + std::to_string(t) + " is not after the one before");
-                    out_channel.times.push_back(float(t));
-                }
-                // Four targets a channel, so the samplers of translations and rotations serve.
-                for (std::size_t first = 0; first < targets; first += 4) {
-                    animation_channel part = out_channel;
-                    part.first_target = std::uint32_t(morph) + std::uint32_t(first);
-                    for (std::size_t v = 0; v < times->size() * per_key; ++v) {
-                        glm::vec4 x(0.0f);
-                        for (std::size_t i = 0; i < 4 && first + i < targets; ++i) x[int(i)] = float((*values)[v * targets + first + i]);
-                        part.values.push_back(x);
-                    }
-                    clip.channels.push_back(std::move(part));
-                }
-                clip.duration = std::max(clip.duration, out_channel.times.back());
-                continue;
-            }
-            const std::size_t n = std::size_t(components_of(type));
-            if (values->size() / n != times->size() * per_key)
+            // A weights channel's output holds one scalar a morph target a key; the others a vector.
+            const bool weights = path == channel_path::weights;
+            const std::size_t n = weights ? m_.meshes[std::size_t(m_.nodes[std::size_t(ch.target_node)].mesh)].primitives[0].targets.size()
+                                          : std::size_t(components_of(type));
+            if (values->size() != times->size() * per_key * n)
                 return fail(where + ": " + std::to_string(values->size() / n) + " output values for " + std::to_string(times->size()) +
-                            " keys (" + (per_key == 3 ? "three" : "one") + " a key)");
+                            " keys (" + (per_key == 3 ? "three" : "one") + " a key" + (weights ? ", of " + std::to_string(n) + " morph targets" : "") + ")");
             keys += times->size();
             if (keys > limits_.max_keys) return fail("more than " + std::to_string(limits_.max_keys) + " animation keys");
             for (std::size_t k = 0; k < times->size(); ++k) {
@@ -1167,13 +1142,19 @@ status importer::build_clips(animated_model& out) {
                     return fail(where + " input: key " + std::to_string(k) + "'s time " + std::to_string(t) + " is not after the one before");
                 out_channel.times.push_back(float(t));
             }
-            for (std::size_t v = 0; v < values->size() / n; ++v) {
-                glm::vec4 x(0.0f);
-                for (std::size_t i = 0; i < n; ++i) x[int(i)] = float((*values)[v * n + i]);
-                out_channel.values.push_back(x);
-            }
             clip.duration = std::max(clip.duration, out_channel.times.back());
-            clip.channels.push_back(std::move(out_channel));
+            // Four components a channel: a weights channel of more targets is split four by four,
+            // so the samplers of translations and rotations serve it.
+            for (std::size_t first = 0; first < n; first += 4) {
+                animation_channel part = out_channel;
+                part.first_target = weights ? std::uint32_t(morph) + std::uint32_t(first) : 0;
+                for (std::size_t v = 0; v < values->size() / n; ++v) {
+                    glm::vec4 x(0.0f);
+                    for (std::size_t i = 0; i < 4 && first + i < n; ++i) x[int(i)] = float((*values)[v * n + first + i]);
+                    part.values.push_back(x);
+                }
+                clip.channels.push_back(std::move(part));
+            }
         }
         if (!out.skeleton.nodes.empty()) out.clips.push_back(std::move(clip));
     }

@@ -1,6 +1,8 @@
 #include "pace/assets/impostor_bake.hpp"
 
 #include <cmath>
+#include <map>
+#include <tuple>
 #include <numbers>
 #include <string>
 
@@ -126,13 +128,15 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
                                      .instance_inputs = instance_input::transform});
     if (!normal) return normal.err();
     res.pipelines.push_back(*normal);
-    auto block = [&](const std::string& name, glm::vec4 constants) -> result<parameter_block_handle> {
-        parameter_block_desc pd{.name = name};
+    // A bake material: `pipeline` with its constants and textures, the block released after the bake.
+    auto material = [&](const std::string& name, pipeline_handle pipeline, glm::vec4 constants,
+                        std::vector<texture_binding> textures = {}) -> result<material_handle> {
+        parameter_block_desc pd{.name = name, .textures = std::move(textures)};
         pd.set_constants(constants);
         auto p = b.create_parameter_block(pd);
         if (!p) return p.err();
         res.blocks.push_back(*p);
-        return *p;
+        return db.add_material({.name = name, .passes = {{pipeline, *p}}});
     };
     // A metallic-roughness bake samples the materials' textures: the base colour (sRGB, so the
     // albedo atlas holds linear values) and the metallic-roughness and occlusion ones.
@@ -154,25 +158,29 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
         if (!sp) return sp.err();
         res.pipelines.push_back(surface = *sp);
     }
+    // Each image once however many materials name it, and one 1x1 texture per empty slot's kind.
+    std::map<std::tuple<const image_rgba8*, bool, bool>, texture_handle> uploaded;
     auto texture_of = [&](const std::shared_ptr<const image_rgba8>& image, bool srgb, const std::string& what,
                           bool flat_normal = false) -> result<texture_handle> {
         static constexpr std::uint8_t white[4] = {255, 255, 255, 255}, flat[4] = {128, 128, 255, 255};
+        const auto key = std::make_tuple(image.get(), srgb, flat_normal);
+        if (auto it = uploaded.find(key); it != uploaded.end()) return it->second;
         auto t = image ? b.create_texture({.name = "impostor.bake." + what, .width = image->width, .height = image->height,
                                            .format = srgb ? texture_format::srgb8_alpha8 : texture_format::rgba8,
                                            .generate_mipmaps = true, .pixels = std::as_bytes(std::span(image->pixels))})
                        : b.create_texture({.name = "impostor.bake." + what, .width = 1, .height = 1,
                                            .format = srgb ? texture_format::srgb8_alpha8 : texture_format::rgba8,
                                            .pixels = std::as_bytes(std::span(flat_normal ? flat : white))});
-        if (t) res.textures.push_back(*t);
-        return t;
+        if (!t) return t.err();
+        res.textures.push_back(*t);
+        uploaded.emplace(key, *t);
+        return *t;
     };
     const sampler_desc trilinear{.filter = texture_filter::linear_mipmap, .repeat = true};
     std::vector<material_handle> colours, surfaces, normals;
     for (const material_data& md : m.materials) {
         if (!pbr) {
-            auto p = block("impostor.bake." + md.name, glm::vec4(glm::vec3(md.diffuse), 1.0f));
-            if (!p) return p.err();
-            auto mat = db.add_material({.name = "impostor.bake." + md.name, .passes = {{*flat, *p}}});
+            auto mat = material("impostor.bake." + md.name, *flat, glm::vec4(glm::vec3(md.diffuse), 1.0f));
             if (!mat) return mat.err();
             colours.push_back(*mat);
             continue;
@@ -183,40 +191,21 @@ result<impostor_atlas> impostor_atlas::bake(backend& b, const mesh_data& in, con
         if (!mr) return mr.err();
         auto occlusion = texture_of(md.occlusion_image, false, md.name + ".occlusion");
         if (!occlusion) return occlusion.err();
-        parameter_block_desc colour{.name = "impostor.bake." + md.name};
-        colour.set_constants(glm::vec4(glm::vec3(md.diffuse), 1.0f));
-        colour.textures = {{*base, trilinear}};
-        auto cp = b.create_parameter_block(colour);
-        if (!cp) return cp.err();
-        res.blocks.push_back(*cp);
-        parameter_block_desc sd{.name = "impostor.bake.surface." + md.name};
-        sd.set_constants(glm::vec4(md.metallic, md.roughness, 0.0f, md.occlusion_strength));
-        sd.textures = {{*mr, trilinear}, {*occlusion, trilinear}};
-        auto spb = b.create_parameter_block(sd);
-        if (!spb) return spb.err();
-        res.blocks.push_back(*spb);
-        auto cm = db.add_material({.name = "impostor.bake." + md.name, .passes = {{textured, *cp}}});
+        auto nt = texture_of(md.normal_image, false, md.name + ".normal", true);
+        if (!nt) return nt.err();
+        auto cm = material("impostor.bake." + md.name, textured, glm::vec4(glm::vec3(md.diffuse), 1.0f), {{*base, trilinear}});
         if (!cm) return cm.err();
         colours.push_back(*cm);
-        auto sm = db.add_material({.name = "impostor.bake.surface." + md.name, .passes = {{surface, *spb}}});
+        auto sm = material("impostor.bake.surface." + md.name, surface, glm::vec4(md.metallic, md.roughness, 0.0f, md.occlusion_strength),
+                           {{*mr, trilinear}, {*occlusion, trilinear}});
         if (!sm) return sm.err();
         surfaces.push_back(*sm);
         // The normals as the normal texture turns them.
-        auto nt = texture_of(md.normal_image, false, md.name + ".normal", true);
-        if (!nt) return nt.err();
-        parameter_block_desc nd{.name = "impostor.bake.normals." + md.name};
-        nd.set_constants(glm::vec4(0.0f, 0.0f, md.normal_scale, 0.0f));
-        nd.textures = {{*nt, trilinear}};
-        auto npb = b.create_parameter_block(nd);
-        if (!npb) return npb.err();
-        res.blocks.push_back(*npb);
-        auto nm = db.add_material({.name = "impostor.bake.normals." + md.name, .passes = {{mapped, *npb}}});
+        auto nm = material("impostor.bake.normals." + md.name, mapped, glm::vec4(0.0f, 0.0f, md.normal_scale, 0.0f), {{*nt, trilinear}});
         if (!nm) return nm.err();
         normals.push_back(*nm);
     }
-    auto normal_block = block("impostor.bake.normals", glm::vec4(0.0f));
-    if (!normal_block) return normal_block.err();
-    auto normal_material = db.add_material({.name = "impostor.bake.normals", .passes = {{*normal, *normal_block}}});
+    auto normal_material = material("impostor.bake.normals", *normal, glm::vec4(0.0f));
     if (!normal_material) return normal_material.err();
     std::vector<material_handle> per_submesh, normals_only, surface_of;
     for (const submesh_data& sm : m.submeshes) {

@@ -37,7 +37,8 @@ void prepare_for_pbr(mesh_data& mesh) {
     }
 }
 
-result<std::unique_ptr<pbr_materials>> pbr_materials::create(backend& b, scene_database& db, const mesh_data& mesh, const options& o) {
+result<std::unique_ptr<pbr_materials>> pbr_materials::create(backend& b, scene_database& db, std::span<const material_data> materials,
+                                                             const options& o) {
     std::unique_ptr<pbr_materials> out(new pbr_materials(b));
     const bool skinned = o.palette.valid();
     // The 1x1 textures of empty slots: white (base colour, metallic-roughness, occlusion,
@@ -94,8 +95,8 @@ result<std::unique_ptr<pbr_materials>> pbr_materials::create(backend& b, scene_d
         pipelines.emplace(std::make_pair(blend, two_sided), *p);
         return *p;
     };
-    for (std::size_t i = 0; i < mesh.materials.size(); ++i) {
-        const material_data& md = mesh.materials[i];
+    for (std::size_t i = 0; i < materials.size(); ++i) {
+        const material_data& md = materials[i];
         const std::string name = o.name + "." + (md.name.empty() ? "material" + std::to_string(i) : md.name);
         auto base = texture(md.diffuse_image, true, *white_srgb, md.name + ".base_color");
         if (!base) return base.err();

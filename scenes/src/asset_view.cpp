@@ -86,13 +86,11 @@ result<std::unique_ptr<asset_view>> asset_view::create(backend& b, animated_mode
             const animation_clip& c = model.clips[s->clip];
             s->seconds = c.duration;
             played = "clip '" + c.name + "' (" + std::to_string(c.duration).substr(0, 5) + " s)";
-            for (std::uint32_t f = 0; f < palette->clips[s->clip].frames; ++f)
-                for (const glm::vec3& p : skin_positions(mesh, palette->frame(s->clip, f), palette->morphs(s->clip, f)))
-                    lo = glm::min(lo, p), hi = glm::max(hi, p);
+            add_pose_points(mesh, *palette, s->clip);
         } else {
             played = "bind pose (no clips)";
         }
-        for (int k = 0; k < 8; ++k) mesh.pose_points.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+        for (const glm::vec3& p : mesh.pose_points) lo = glm::min(lo, p), hi = glm::max(hi, p);
     }
     vertex_format format = interleaved_format(mesh);
     if (!skinned)
@@ -105,7 +103,7 @@ result<std::unique_ptr<asset_view>> asset_view::create(backend& b, animated_mode
         if (!texture) return texture.err();
         s->morphs = *texture;
     }
-    auto materials = pbr_materials::create(b, s->db, mesh, {.name = name, .format = format, .palette = s->palette, .morphs = s->morphs});
+    auto materials = pbr_materials::create(b, s->db, mesh.materials, {.name = name, .format = format, .palette = s->palette, .morphs = s->morphs});
     if (!materials) return materials.err();
     s->materials = std::move(*materials);
     auto uploaded = s->db.add_mesh(mesh, s->materials->per_submesh(mesh));

@@ -82,11 +82,7 @@ status crowd::build(const animated_model& agent) {
         const auto walk = agent.find_clip(options_.walk_clip), idle = agent.find_clip(options_.idle_clip);
         walk_ = std::uint16_t(walk.value_or(0));
         idle_ = std::uint16_t(idle.value_or(walk_));
-        glm::vec3 lo(INFINITY), hi(-INFINITY);
-        for (std::uint32_t c = 0; c < palette->clips.size(); ++c)
-            for (std::uint32_t f = 0; f < palette->clips[c].frames; ++f)
-                for (const glm::vec3& p : skin_positions(figure, palette->frame(c, f), palette->morphs(c, f))) lo = glm::min(lo, p), hi = glm::max(hi, p);
-        for (int k = 0; k < 8; ++k) posed.pose_points.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+        add_pose_points(posed, *palette);
     }
     const vertex_format format = interleaved_format(posed);
     auto lambert = backend_.create_pipeline(
@@ -124,11 +120,17 @@ status crowd::build(const animated_model& agent) {
         if (!texture) return texture.err();
         morphs_ = *texture;
     }
-    if (pbr) {
-        auto made = pbr_materials::create(backend_, db_, posed,
+    material_handle pbr_suit{};
+    if (pbr) {  // the figure's own materials, then the suit, a rough dielectric of its colour
+        std::vector<material_data> looks = posed.materials;
+        material_data cloth{.name = "suit", .diffuse = suit_color};
+        cloth.roughness = 0.8f;
+        looks.push_back(cloth);
+        auto made = pbr_materials::create(backend_, db_, looks,
                                           {.name = "crowd", .format = pbr_format, .palette = animated_ ? palette_ : texture_handle{}, .morphs = morphs_});
         if (!made) return made.err();
-        own = (*made)->materials();
+        own.assign((*made)->materials().begin(), (*made)->materials().end() - 1);
+        pbr_suit = (*made)->materials().back();
         pbr_.push_back(std::move(*made));
     } else {
         for (const material_data& md : figure.materials) {
@@ -144,18 +146,7 @@ status crowd::build(const animated_model& agent) {
     auto levels = generate_lods(posed, {.ratios = options_.lod_ratios});
     if (!levels) return levels.err();
     crowd_model model;
-    auto suit = material("suit", suit_color);
-    if (pbr) {  // the suit as a rough dielectric of its colour
-        mesh_data suited = posed;
-        material_data cloth{.name = "suit", .diffuse = suit_color};
-        cloth.roughness = 0.8f;
-        suited.materials = {cloth};
-        auto made = pbr_materials::create(backend_, db_, suited,
-                                          {.name = "crowd.suit", .format = pbr_format, .palette = animated_ ? palette_ : texture_handle{}, .morphs = morphs_});
-        if (!made) return made.err();
-        suit = (*made)->materials()[0];
-        pbr_.push_back(std::move(*made));
-    }
+    auto suit = pbr ? result<material_handle>(pbr_suit) : material("suit", suit_color);
     if (!suit) return suit.err();
     model.variants = {material_handle{}, *suit};  // the figure's own materials, or one suit
     // The suited variant leaves the attachments (a hat, a bag: meshes attached to a joint) out.

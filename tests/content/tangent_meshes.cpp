@@ -10,28 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "pace/assets/mesh_tangents.hpp"
+#include "../support/uv_sphere.hpp"
 
 namespace {
 
 using pace::mesh_data;
-
-mesh_data sphere(std::uint32_t rings, std::uint32_t segments) {
-    mesh_data m{.name = "uv_sphere"};
-    for (std::uint32_t i = 0; i <= rings; ++i)
-        for (std::uint32_t j = 0; j <= segments; ++j) {
-            const double theta = std::numbers::pi * i / rings, phi = 2.0 * std::numbers::pi * j / segments;
-            const glm::vec3 p(float(std::sin(theta) * std::sin(phi)), float(std::cos(theta)), float(std::sin(theta) * std::cos(phi)));
-            m.positions.push_back(p), m.normals.push_back(p);
-            m.uvs.push_back({float(j) / float(segments), 1.0f - float(i) / float(rings)});
-        }
-    for (std::uint32_t i = 0; i < rings; ++i)
-        for (std::uint32_t j = 0; j < segments; ++j) {
-            const std::uint32_t a = i * (segments + 1) + j, b = a + segments + 1;
-            if (i != 0) m.indices.insert(m.indices.end(), {a, b, a + 1});
-            if (i + 1 != rings) m.indices.insert(m.indices.end(), {a + 1, b, b + 1});
-        }
-    return m;
-}
 
 // A bumpy strip: x in [0, 2], u = x up to 1 then 2 - x (mirrored), heights in z for curved normals.
 mesh_data mirrored_strip() {
@@ -77,7 +60,7 @@ mesh_data sheared_plane() {
 int main(int argc, char** argv) {
     if (argc != 2) return std::fprintf(stderr, "usage: pace-tangent-meshes OUT.json\n"), 2;
     nlohmann::json out = nlohmann::json::array();
-    for (mesh_data m : {sphere(12, 24), mirrored_strip(), sheared_plane()}) {
+    for (mesh_data m : {pace::test::uv_sphere(12, 24), mirrored_strip(), sheared_plane()}) {
         pace::fill_tangents(m);
         nlohmann::json corners = nlohmann::json::array();
         for (std::uint32_t i : m.indices) {

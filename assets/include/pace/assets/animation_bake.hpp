@@ -10,6 +10,8 @@
 /// its end included. The shader interpolates linearly between the two frames around the time.
 #pragma once
 
+#include <optional>
+
 #include <string>
 #include <vector>
 
@@ -59,6 +61,10 @@ struct animation_palette {
 
 inline constexpr std::uint64_t max_bake_samples = 1ull << 26;  ///< channel evaluations a bake may make (channels x rows)
 inline constexpr std::uint32_t max_palette_side = 16384;  ///< texels: the texture size both backends allow
+
+/// The corners of the box every baked frame of `clip` (of every clip, when none) poses `mesh`
+/// within, added to its pose_points: its bounds (and so its culling) include every pose.
+void add_pose_points(mesh_data& mesh, const animation_palette& palette, std::optional<std::uint32_t> clip = std::nullopt);
 
 /// A mesh's morph targets as skinned_pbr reads them (pace_morph in shaders/pace.glsl): texel 0
 /// holds (targets, the palette texel of the first weights, 0, 0); texel 1 + 2 (v * targets + t)

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "pace/device/backend.hpp"
@@ -54,8 +55,10 @@ public:
         texture_handle morphs{};  ///< with a palette, its morph deltas (bake_morph_deltas); {}: none
         pbr_lighting light{};  ///< the light
     };
-    /// The materials of `mesh` (prepared: prepare_for_pbr), in its order, added to `db`.
-    static result<std::unique_ptr<pbr_materials>> create(backend& b, scene_database& db, const mesh_data& mesh, const options& o);
+    /// `materials` (a prepared mesh's, prepare_for_pbr, or any others drawn over its format), in
+    /// their order, added to `db`.
+    static result<std::unique_ptr<pbr_materials>> create(backend& b, scene_database& db, std::span<const material_data> materials,
+                                                         const options& o);
     ~pbr_materials();
     pbr_materials(const pbr_materials&) = delete;
     pbr_materials& operator=(const pbr_materials&) = delete;
