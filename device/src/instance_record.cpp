@@ -21,11 +21,6 @@ std::uint32_t pack_tint(const glm::vec4& color) {
     return out;
 }
 
-std::uint32_t pack_clips(const instance_animation& a) {
-    const auto blend = std::uint32_t(std::lround(std::clamp(a.blend, 0.0f, 1.0f) * 255.0f));
-    return (std::uint32_t(a.clip) & 0xfffu) | (std::uint32_t(a.blend_clip) & 0xfffu) << 12 | blend << 24;
-}
-
 glm::vec4 unpack_tint(std::uint32_t tint) {
     glm::vec4 out;
     for (int c = 0; c < 4; ++c) out[c] = float((tint >> (8 * c)) & 0xffu) / 255.0f;

@@ -63,6 +63,7 @@ result<instance_set> instance_set::create(const scene_database& scene, const cro
                                                               " variants (one, or one per variant)");
         set.bounds_ = level == 0 ? m->bounds : merge(set.bounds_, m->bounds);
         for (const submesh& sm : m->submeshes) set.triangles_[level] += sm.index_count / 3;
+        if (!l.depth_sorted) set.unsorted_levels_ |= 1u << level;
         for (std::uint32_t v = 0; v < set.variant_count_; ++v) {
             const material_handle variant = v < model.variants.size() ? model.variants[v] : material_handle{};
             const material_handle level = l.materials.empty() ? material_handle{} : l.materials[std::min<std::size_t>(v, l.materials.size() - 1)];
@@ -101,6 +102,7 @@ instance_set& instance_set::operator=(instance_set&& o) noexcept {
     generation_ = std::move(o.generation_), free_slots_ = std::move(o.free_slots_);
     thresholds_ = o.thresholds_, variant_count_ = o.variant_count_, bounds_ = o.bounds_;
     groups_ = std::move(o.groups_), group_of_ = std::move(o.group_of_), triangles_ = o.triangles_;
+    unsorted_levels_ = o.unsorted_levels_;
     levels_ = std::move(o.levels_);
     settle_mutex_ = std::move(o.settle_mutex_);
     o.levels_ = std::make_unique<level_store>();

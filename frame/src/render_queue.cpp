@@ -46,8 +46,8 @@ void for_each_set(const std::uint8_t* mask, std::size_t begin, std::size_t end, 
 
 // Sorts v by `less` with the chosen algorithm; the radix sort is `radix(v, scratch)`, which
 // must order as `less` does.
-template <class T, class Less, class Radix>
-void sort_with(sort_algorithm algorithm, std::vector<T>& v, std::vector<T>& scratch, Less less, Radix radix) {
+template <class Vector, class Less, class Radix>
+void sort_with(sort_algorithm algorithm, Vector& v, Vector& scratch, Less less, Radix radix) {
     switch (algorithm) {
         case sort_algorithm::std_sort: std::sort(v.begin(), v.end(), less); break;
         case sort_algorithm::tbb_sort: tbb::parallel_sort(v.begin(), v.end(), less); break;
@@ -85,6 +85,7 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     vis_source_.clear();
     vis_group_.clear();
     order_.clear();
+    unordered_.clear();
     frame_.order.clear();
     frame_.one_group = true;
     frame_.single_group = no_group;
@@ -190,6 +191,7 @@ void render_queue::insert_visible(const submission_list& list, std::uint32_t lis
 void render_queue::insert_visible(const instance_set& set, std::uint32_t set_index, profiler& prof) {
     if (sets_.size() <= set_index) sets_.resize(set_index + 1, nullptr);
     if (tables_.of_set.size() <= set_index) tables_.of_set.resize(set_index + 1);
+    if (set_views_.size() <= set_index) set_views_.resize(set_index + 1);
     sets_[set_index] = &set;
     const std::size_t n = set.size();
     if (n == 0) return;
@@ -197,6 +199,25 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     scratch_.mask.resize(n);
     scratch_.depth.resize(n);
     const std::span<std::uint8_t> levels = set.levels_of_pass(view_.pass);
+    // The arrays the copy builds each visible instance's record from (encode_instances): they
+    // do not change between the frame's preparation and its encoding.
+    set_views_[set_index] = {.positions = set.positions().data(), .rotations = set.rotations().data(),
+                             .scales = set.scales().data(), .tints = set.tints().data(),
+                             .animations = set.animations().data(), .levels = levels.data(), .show_levels = set.show_levels};
+    map_groups(set.groups(), tables_.of_set[set_index]);
+    const std::uint32_t* to_queue = tables_.of_set[set_index].data();
+    // Which levels are sorted by depth: those the model asks to, and any drawing translucent jobs
+    // (they interleave by depth with the frame's others).
+    std::uint32_t sorted_levels = 0;
+    for (std::uint32_t l = 0; l < set.level_count(); ++l) {
+        bool sorted = set.depth_sorted(l);
+        for (std::uint32_t v = 0; v < set.variant_count(); ++v) sorted |= tables_.use[to_queue[set.group_of(l, v)]].translucent;
+        if (sorted) sorted_levels |= 1u << l;
+    }
+    // Visible instances per chunk, all and depth-sorted, counted while the levels are picked:
+    // where each chunk's entries go.
+    scratch_.chunk_visible.assign(chunks + 1, 0);
+    scratch_.chunk_sorted.assign(chunks + 1, 0);
     {
         // Each instance's sphere is the model's, scaled, rotated and moved with it; its level
         // follows from the sphere's projected size, and its depth from the sphere's centre.
@@ -211,11 +232,11 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         const float* s = set.scales().data();
         const lod_thresholds& th = set.thresholds();
         const bool lod = set.lod && view_.lod_scale > 0.0f;
-        // Visible instances per level, counted per chunk while the levels are picked.
         std::vector<std::array<std::uint32_t, max_lod_levels>> chunk_levels(chunks);
         parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
             constexpr std::size_t block = 512;  // spheres built on the stack, then tested together
             float x[block], y[block], z[block], r[block];
+            std::array<std::uint32_t, max_lod_levels> counts{};
             for (std::size_t b = c * cull_chunk, e = std::min(n, (c + 1) * cull_chunk); b < e; b += block) {
                 const std::size_t m = std::min(block, e - b);
                 for (std::size_t k = 0; k < m; ++k) {
@@ -230,8 +251,13 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
                     scratch_.depth[b + k] = sort_key::quantize_depth(distance * inv_far);
                     const float pixels = r[k] * view_.lod_scale / (view_.perspective ? std::max(distance, 1e-6f) : 1.0f);
                     levels[b + k] = lod ? th.select(pixels, levels[b + k]) : 0;
-                    ++chunk_levels[c][levels[b + k]];
+                    ++counts[levels[b + k]];
                 }
+            }
+            chunk_levels[c] = counts;
+            for (std::uint32_t l = 0; l < max_lod_levels; ++l) {
+                scratch_.chunk_visible[c + 1] += counts[l];
+                if (sorted_levels >> l & 1u) scratch_.chunk_sorted[c + 1] += counts[l];
             }
         });
         stats_.spheres_tested += static_cast<std::uint32_t>(n);
@@ -239,32 +265,53 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
             for (std::uint32_t l = 0; l < max_lod_levels; ++l) stats_.lod_instances[l] += counts[l];
     }
     auto zone = prof.scoped(stage::key);
-    map_groups(set.groups(), tables_.of_set[set_index]);
-    const std::uint32_t* to_queue = tables_.of_set[set_index].data();
+    for (std::size_t c = 0; c < chunks; ++c) {
+        scratch_.chunk_visible[c + 1] += scratch_.chunk_visible[c];
+        scratch_.chunk_sorted[c + 1] += scratch_.chunk_sorted[c];
+    }
+    const std::uint32_t visible = scratch_.chunk_visible[chunks], sorted = scratch_.chunk_sorted[chunks];
+    stats_.visible_transforms += visible;
+    stats_.culled_instances += static_cast<std::uint32_t>(n) - visible;
+    if (visible == 0) return;
+    // Each visible instance's entry: its source and queue group, and a sort word (group, depth,
+    // visible index) where its level is sorted, or a word of its group and visible index alone,
+    // in the set's order. Its record is built from the set's arrays as it is copied.
+    const std::size_t base = vis_source_.size(), order_base = order_.size(), unordered_base = unordered_.size();
+    vis_source_.resize(base + visible);
+    vis_group_.resize(base + visible);
+    order_.resize(order_base + sorted);
+    unordered_.resize(unordered_base + (visible - sorted));
     const std::uint8_t* variant = set.variants().data();
     const std::uint32_t variants = set.variant_count();
     const std::uint64_t tag = std::uint64_t(set_index) << 42 | 1u;
-    // Each visible instance's record is built as it is keyed, in index order by the chunk that
-    // culled it, so the copy gathers one record per instance in draw order, not four arrays. A
-    // gather reads lines on whichever thread copies them; when those are the set's own arrays,
-    // the application's next update pays to take each line back from the other core (at 1M
-    // agents on two threads it took 3 ms instead of 0.8). At most n of them are visible.
-    if (set_records_.size() < vis_source_.size() + n) set_records_.resize(vis_source_.size() + n);
-    const glm::vec3* p = set.positions().data();
-    const glm::quat* q = set.rotations().data();
-    const float* s = set.scales().data();
-    const std::uint32_t* tints = set.tints().data();
-    const instance_animation* animations = set.animations().data();
-    const bool show = set.show_levels;
-    key_visible(
-        n, nullptr,
-        [&](std::size_t i, std::size_t v) {
-            set_records_[v] = make_instance_record(p[i], q[i], s[i], show ? instance_set::level_color(levels[i]) : tints[i],
-                                                   animations[i]);
-            return tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
-        },
-        [&](std::size_t i) { return to_queue[set.group_of(levels[i], std::min<std::uint32_t>(variant[i], variants - 1))]; },
-        [&](std::size_t i) { return scratch_.depth[i]; });
+    const std::uint8_t* mask = scratch_.mask.data();
+    std::vector<std::uint32_t> chunk_group(chunks, no_group);
+    std::vector<std::uint8_t> chunk_mixed(chunks, 0);
+    parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
+        std::size_t v = base + scratch_.chunk_visible[c];
+        std::uint64_t* order = order_.data() + order_base + scratch_.chunk_sorted[c];
+        std::uint64_t* loose = unordered_.data() + unordered_base + (scratch_.chunk_visible[c] - scratch_.chunk_sorted[c]);
+        std::uint32_t first_group = no_group;
+        bool mixed = false;
+        for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t i) {
+            const std::uint8_t level = levels[i];
+            const std::uint32_t g = to_queue[set.group_of(level, std::min<std::uint32_t>(variant[i], variants - 1))];
+            vis_source_[v] = tag | std::uint64_t(level) << 34 | std::uint64_t(i) << 2;
+            vis_group_[v] = g;
+            const std::uint64_t word = std::uint64_t(g & 0xff) << 56 | std::uint64_t(v);
+            if (sorted_levels >> level & 1u)
+                *order++ = word | std::uint64_t(scratch_.depth[i]) << 32;
+            else
+                *loose++ = word;
+            mixed |= first_group != no_group && g != first_group;
+            if (first_group == no_group) first_group = g;
+            ++v;
+        });
+        chunk_group[c] = first_group;
+        chunk_mixed[c] = mixed;
+    });
+    for (std::size_t c = 0; c < chunks; ++c)
+        if (chunk_group[c] != no_group) frame_.note_group(chunk_group[c], chunk_mixed[c]);
 }
 
 // The mask's visible transforms (of n), appended to the frame's in order, in parallel chunks:
@@ -373,13 +420,20 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
         const std::uint64_t sorted_bits = depth_bits | (by_group ? group_bits : 0);
         // Order words are unique (the visible index), so every sort gives the same order.
         const std::uint64_t compared = sorted_bits | index_bits;
+        // Words of levels drawn in the set's order have depth 0; with too many groups for the
+        // group byte they are sorted with the rest (a stable sort keeps their order).
+        if (!unordered_.empty() && !by_group && !frame_.one_group) {
+            order_.insert(order_.end(), unordered_.begin(), unordered_.end());
+            unordered_.clear();
+        }
+        stats_.sort_entries = static_cast<std::uint32_t>(order_.size() + translucent_.size());
         sort_with(
             algorithm, order_, order_scratch_,
             [&](std::uint64_t a, std::uint64_t b) { return (a & compared) < (b & compared); },
-            [&](std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& scratch) { radix_sort(v, scratch, sorted_bits); });
+            [&](auto& v, auto& scratch) { radix_sort(v, scratch, sorted_bits); });
+        if (!unordered_.empty()) merge_unordered(by_group);
         frame_.sorted_by_group = by_group;
         frame_.keys = by_group ? order_.data() : nullptr;
-        stats_.sort_entries = static_cast<std::uint32_t>(order_.size() + translucent_.size());
         const std::size_t m = order_.size();
         frame_.order.resize(m);
         const std::size_t chunks = (m + copy_chunk - 1) / copy_chunk;
@@ -391,6 +445,49 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
     }
     auto zone = prof.scoped(stage::encode);
     build_batches();
+}
+
+// The unordered words (groups' instances in the sets' order) joined to the sorted ones: each
+// group's sorted words, then its unordered ones. With one group, the unordered words follow.
+void render_queue::merge_unordered(bool by_group) {
+    if (by_group) {
+        unordered_scratch_.resize(unordered_.size());
+        radix_sort(unordered_, unordered_scratch_, group_bits);  // stable: each group's stay in order
+    }
+    struct piece {
+        const std::uint64_t* from;
+        std::size_t count, at;
+    };
+    std::vector<piece> pieces;
+    std::size_t at = 0;
+    auto add = [&](const std::uint64_t* first, const std::uint64_t* last) {
+        for (; first < last; first += copy_chunk * 16) {  // pieces of 64k words, copied side by side
+            const std::size_t count = std::min<std::size_t>(last - first, copy_chunk * 16);
+            pieces.push_back({first, count, at});
+            at += count;
+        }
+    };
+    const std::uint64_t *s = order_.data(), *s_end = s + order_.size();
+    const std::uint64_t *u = unordered_.data(), *u_end = u + unordered_.size();
+    if (!by_group) {
+        add(s, s_end);
+        add(u, u_end);
+    }
+    while (by_group && (s < s_end || u < u_end)) {
+        const std::uint64_t group = std::min(s < s_end ? *s >> 56 : 256, u < u_end ? *u >> 56 : 256);
+        const auto in_group = [&](std::uint64_t w) { return (w >> 56) == group; };
+        const std::uint64_t* s_next = std::find_if_not(s, s_end, in_group);
+        const std::uint64_t* u_next = std::partition_point(u, u_end, in_group);
+        add(s, s_next);
+        add(u, u_next);
+        s = s_next, u = u_next;
+    }
+    merged_.resize(at);
+    parallel_for(std::size_t(0), pieces.size(), [&](std::size_t k) {
+        std::memcpy(merged_.data() + pieces[k].at, pieces[k].from, pieces[k].count * sizeof(std::uint64_t));
+    });
+    order_.swap(merged_);
+    unordered_.clear();
 }
 
 void render_queue::sort_translucent(sort_algorithm algorithm) {
@@ -610,10 +707,31 @@ std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
     return out;
 }
 
-const void* render_queue::record_of(std::uint32_t visible) const {
-    // A list's record where the list holds it; an instance set's where the key stage built it.
-    const std::uint64_t source = vis_source_[visible];
-    return source & 1 ? static_cast<const void*>(set_records_.data() + visible) : reinterpret_cast<const void*>(source);
+void render_queue::write_record(std::uint64_t source, std::byte* to) const {
+    if (!(source & 1)) {  // a list's record, where the list holds it
+        std::memcpy(to, reinterpret_cast<const void*>(source), instance_stride);
+        return;
+    }
+    // An instance set's, from its arrays.
+    const set_view& s = set_views_[source >> 42];
+    const auto i = std::size_t(source >> 2 & 0xffffffffu);
+    const std::uint32_t tint = s.show_levels ? instance_set::level_color(std::uint32_t(source >> 34 & 0xff)) : s.tints[i];
+    const instance_record r = make_instance_record(s.positions[i], s.rotations[i], s.scales[i], tint, s.animations[i]);
+    std::memcpy(to, &r, instance_stride);
+}
+
+void render_queue::prefetch_record(std::uint64_t source) const {
+    if (!(source & 1)) {
+        __builtin_prefetch(reinterpret_cast<const void*>(source));
+        return;
+    }
+    const set_view& s = set_views_[source >> 42];
+    const auto i = std::size_t(source >> 2 & 0xffffffffu);
+    __builtin_prefetch(s.positions + i);
+    __builtin_prefetch(s.rotations + i);
+    __builtin_prefetch(s.scales + i);
+    __builtin_prefetch(s.tints + i);
+    __builtin_prefetch(s.animations + i);
 }
 
 void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* occlusion) {
@@ -650,11 +768,13 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
             const std::uint32_t end = std::min(last, b.instance + b.count);
             std::byte* dst = out + std::size_t(i) * instance_stride;
             const std::uint32_t* v = b.visible + (i - b.instance);
-            // A gather in depth order: each source is a miss, so the ones a few ahead are fetched early.
+            // A gather in depth order: each source is a miss, so the ones a few ahead are fetched
+            // early (their entries further ahead still). Instances in a set's order stream.
             constexpr std::uint32_t ahead = 8;
             for (; i < end; ++i, ++v, dst += instance_stride) {
-                if (i + ahead < end) __builtin_prefetch(record_of(v[ahead]));
-                std::memcpy(dst, record_of(*v), instance_stride);
+                if (i + 2 * ahead < end) __builtin_prefetch(vis_source_.data() + v[2 * ahead]);
+                if (i + ahead < end) prefetch_record(vis_source_[v[ahead]]);
+                write_record(vis_source_[*v], dst);
             }
             ++w;
         }

@@ -20,6 +20,7 @@
 #include "pace/base/resident_memory.hpp"
 #include "pace/base/resource_handles.hpp"
 #include "pace/base/result.hpp"
+#include "pace/base/scratch_vector.hpp"
 #include "pace/base/text_lines.hpp"
 
 // stream: The command stream: every command once, recorded, dispatched, dumped and hashed.

@@ -162,7 +162,7 @@ status crowd::build(const animated_model& agent) {
     }
     // The impostor: the figure baked into views around it, once per variant (the suit's in its
     // colour), drawn as a quad with each atlas's material.
-    lod_level impostor{.min_pixels = 0.0f};
+    lod_level impostor{.min_pixels = 0.0f, .depth_sorted = false};
     for (std::size_t v = 0; v < model.variants.size(); ++v) {
         mesh_data dressed = pbr ? posed : figure;
         dressed.pose_points.clear();
@@ -252,11 +252,7 @@ status crowd::build(const animated_model& agent) {
     const std::uint32_t drawn = options_.drawn_agents ? std::min(options_.drawn_agents, options_.agents - first)
                                                       : options_.agents - first;
     agents_->reserve(drawn);
-    vx_.resize(drawn);
-    vz_.resize(drawn);
-    walk_steps_.resize(drawn);
-    stand_steps_.resize(drawn);
-    schedule_offset_.resize(drawn);
+    walkers_.resize(drawn);
     phase_.resize(drawn);
     for (std::uint32_t i = 0; i < drawn; ++i) {
         const std::uint64_t h = mix(first + i);  // agent first + i of the whole crowd
@@ -264,18 +260,21 @@ status crowd::build(const animated_model& agent) {
         const float angle = 2.0f * std::numbers::pi_v<float> * unit(mix(h ^ 3));
         const float speed = 0.8f + 0.8f * unit(mix(h ^ 4));  // units per second
         const float dx = std::sin(angle), dz = std::cos(angle);
-        vx_[i] = dx * speed * step_seconds;
-        vz_[i] = dz * speed * step_seconds;
-        walk_steps_[i] = std::uint32_t((8.0f + 12.0f * unit(mix(h ^ 8))) / step_seconds);
-        stand_steps_[i] = std::uint32_t((2.0f + 3.0f * unit(mix(h ^ 9))) / step_seconds);
-        schedule_offset_[i] = std::uint32_t(mix(h ^ 10) % (walk_steps_[i] + stand_steps_[i]));
+        walker& w = walkers_[i];
+        w.vx = dx * speed * step_seconds;
+        w.vz = dz * speed * step_seconds;
+        const auto walk = std::uint32_t((8.0f + 12.0f * unit(mix(h ^ 8))) / step_seconds);
+        const auto stand = std::uint32_t((2.0f + 3.0f * unit(mix(h ^ 9))) / step_seconds);
+        w.walk = std::uint16_t(walk);
+        w.period = std::uint16_t(walk + stand);  // at most 25 s: 750 steps
+        w.cycle = std::uint16_t(mix(h ^ 10) % w.period);
         phase_[i] = unit(mix(h ^ 11));
         agents_->add({.position = {x, 0.0f, z},
                       .rotation = heading(dx, dz),
                       .scale = 0.9f + 0.2f * unit(mix(h ^ 5)),
                       .tint = palette[mix(h ^ 6) % 8],
                       .variant = std::uint8_t(mix(h ^ 7) % 4 == 0 ? 1 : 0),
-                      .animation = animation_at(i, cycle_at(i, 0))});
+                      .animation = animation_at(i, w.cycle)});
     }
     renderer_.submit(*agents_);
     if (options_.show_skeleton && animated_)
@@ -292,9 +291,10 @@ status crowd::build(const animated_model& agent) {
 instance_animation crowd::animation_at(std::uint32_t i, std::uint32_t cycle) const {
     // The walk at the agent's speed over the stride, from its phase; the idle at the same clock.
     // Within fade_steps of a change, the clip it left fades out.
-    const float speed = std::sqrt(vx_[i] * vx_[i] + vz_[i] * vz_[i]) / step_seconds / walk_stride;
-    const bool walking = cycle < walk_steps_[i];
-    const std::uint32_t since = walking ? cycle : cycle - walk_steps_[i];
+    const walker& w = walkers_[i];
+    const float speed = std::sqrt(w.vx * w.vx + w.vz * w.vz) / step_seconds / walk_stride;
+    const bool walking = cycle < w.walk;
+    const std::uint32_t since = walking ? cycle : cycle - w.walk;
     const float blend = since < fade_steps ? 1.0f - float(since) / float(fade_steps) : 0.0f;
     return {.clip = walking ? walk_ : idle_, .blend_clip = walking ? idle_ : walk_, .blend = blend, .start = phase_[i], .speed = speed};
 }
@@ -311,37 +311,42 @@ void crowd::update() {
     const rewrite<glm::quat> q = agents_->rewrite_rotations();
     const rewrite<instance_animation> anim = animated ? agents_->rewrite_animations() : rewrite<instance_animation>{};
     const bool whole = p.last.data() != p.next.data();
-    float* vx = vx_.data();
-    float* vz = vz_.data();
+    walker* walkers = walkers_.data();
     const float half = half_;
-    const std::uint64_t step = ++steps_;
+    ++steps_;
     constexpr std::size_t chunk = std::size_t(1) << 14;
     renderer_.run_on_workers([&] {
         parallel_for(std::size_t(0), (n + chunk - 1) / chunk, [&](std::size_t c) {
+            // Plain pointers, each component written on its own: a vec3 built in a temporary
+            // and stored whole made the next load wait on a store it only partly overlapped.
+            const glm::vec3* last = p.last.data();
+            glm::vec3* next = p.next.data();
             for (std::size_t i = c * chunk, e = std::min(n, (c + 1) * chunk); i < e; ++i) {
-                const auto a = std::uint32_t(i);
-                const std::uint32_t at = cycle_at(a, step);
+                walker& w = walkers[i];
+                const std::uint32_t at = w.cycle + 1u == w.period ? 0u : w.cycle + 1u;
+                w.cycle = std::uint16_t(at);
                 if (animated) {
-                    if (at < fade_steps || (at >= walk_steps_[a] && at < walk_steps_[a] + fade_steps))
-                        anim.next[i] = animation_at(a, at);  // a change, or a fade under way
+                    // Within fade_steps of setting off or of stopping (at - walk wraps below the
+                    // walk): one test, not taken 29 times in 30, where two depended on the phase.
+                    if ((at < fade_steps) | (at - w.walk < fade_steps)) [[unlikely]]
+                        anim.next[i] = animation_at(std::uint32_t(i), at);  // a change, or a fade under way
                     else if (whole)
                         anim.next[i] = anim.last[i];
                 }
-                if (at >= walk_steps_[a]) {  // standing
-                    if (whole) p.next[i] = p.last[i], q.next[i] = q.last[i];
-                    continue;
-                }
-                glm::vec3 pos = p.last[i];
-                pos.x += vx[i];
-                pos.z += vz[i];
-                p.next[i] = pos;
-                const bool turn_x = (pos.x > half && vx[i] > 0) || (pos.x < -half && vx[i] < 0);
-                const bool turn_z = (pos.z > half && vz[i] > 0) || (pos.z < -half && vz[i] < 0);
-                if (turn_x | turn_z) [[unlikely]] {
-                    if (turn_x) vx[i] = -vx[i];
-                    if (turn_z) vz[i] = -vz[i];
-                    const float inv = 1.0f / std::sqrt(vx[i] * vx[i] + vz[i] * vz[i]);
-                    q.next[i] = heading(vx[i] * inv, vz[i] * inv);
+                // Standing agents step by zero: no branch on which an agent is doing (a fifth stand).
+                const bool walking = at < w.walk;
+                const float go = walking ? 1.0f : 0.0f;
+                const float x = last[i].x + go * w.vx, y = last[i].y, z = last[i].z + go * w.vz;
+                next[i].x = x;
+                next[i].y = y;
+                next[i].z = z;
+                const bool turn_x = ((x > half) & (w.vx > 0)) | ((x < -half) & (w.vx < 0));
+                const bool turn_z = ((z > half) & (w.vz > 0)) | ((z < -half) & (w.vz < 0));
+                if (walking & (turn_x | turn_z)) [[unlikely]] {
+                    if (turn_x) w.vx = -w.vx;
+                    if (turn_z) w.vz = -w.vz;
+                    const float inv = 1.0f / std::sqrt(w.vx * w.vx + w.vz * w.vz);
+                    q.next[i] = heading(w.vx * inv, w.vz * inv);
                 } else if (whole) {
                     q.next[i] = q.last[i];
                 }

@@ -3,6 +3,7 @@
 /// instance_layout.h, shared with the shaders), and the inputs a pipeline may read from it.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -26,8 +27,14 @@ struct instance_animation {
     friend bool operator==(const instance_animation&, const instance_animation&) = default;
 };
 
-/// The record's clip word: clip in bits 0-11, the blend clip in 12-23, the blend as unorm8 in 24-31.
-std::uint32_t pack_clips(const instance_animation& a);
+/// The record's clip word: clip in bits 0-11, the blend clip in 12-23, the blend as unorm8 in 24-31
+/// (rounded half away from zero, as std::lround, without its call: it is built per instance).
+inline std::uint32_t pack_clips(const instance_animation& a) {
+    const float x = std::clamp(a.blend, 0.0f, 1.0f) * 255.0f;
+    const auto whole = std::uint32_t(x);
+    const std::uint32_t blend = whole + (x - float(whole) >= 0.5f ? 1u : 0u);  // the fraction is exact below 2^23
+    return (std::uint32_t(a.clip) & 0xfffu) | (std::uint32_t(a.blend_clip) & 0xfffu) << 12 | blend << 24;
+}
 
 /// The 64 bytes the GPU reads per instance: three rows of the transform, a tint and the animation.
 struct instance_record {

@@ -50,6 +50,10 @@ struct lod_level {
     /// Drawn with these for every submesh, one per variant (an impostor's atlas of each), or one
     /// for all variants; none: the variant's material (or the mesh's own).
     std::vector<material_handle> materials{};
+    /// Drawn front to back (true), or in the set's own order without a depth to sort by: for a
+    /// level of few pixels an instance (an impostor, a far mesh) whose draws the depth test
+    /// orders alike, the sort being what would cost. Levels with translucent jobs sort anyway.
+    bool depth_sorted = true;
 };
 
 /// What an instance set draws: its levels, finest first, an optional impostor and variants.
@@ -224,6 +228,8 @@ public:
     std::uint32_t group_of(std::uint32_t level, std::uint32_t variant) const {
         return group_of_[level * variant_count_ + variant];
     }
+    /// Whether the level's instances are drawn front to back (lod_level::depth_sorted).
+    bool depth_sorted(std::uint32_t level) const { return (unsorted_levels_ >> level & 1u) == 0; }
     /// Triangles of one instance at each level (all submeshes).
     std::uint64_t triangles(std::uint32_t level) const { return triangles_[level]; }
     /// The level each instance drew last, as one render pass selected it (the hysteresis state),
@@ -305,6 +311,7 @@ private:
     job_groups groups_;
     std::vector<std::uint32_t> group_of_;
     std::array<std::uint64_t, max_lod_levels> triangles_{};
+    std::uint32_t unsorted_levels_ = 0;  ///< bit l: level l is not depth sorted
 
     struct level_store {
         std::mutex mutex{};

@@ -27,6 +27,7 @@
 #include <optional>
 #include <vector>
 
+#include "pace/base/scratch_vector.hpp"
 #include "pace/frame/camera.hpp"
 #include "pace/frame/gpu_cull_counts.hpp"
 #include "pace/frame/instance_set.hpp"
@@ -133,8 +134,8 @@ private:
     /// Visible transforms in draw order, and each group's of them: the frame's own in depth order,
     /// and one per precompiled list in its transform order (the order its stored jobs keep).
     struct sequence {
-        std::vector<std::uint32_t> order{};  ///< visible indices
-        std::vector<std::uint32_t> by_group{};     ///< order partitioned by group (stable), unless one group
+        scratch_vector<std::uint32_t> order{};  ///< visible indices
+        scratch_vector<std::uint32_t> by_group{};     ///< order partitioned by group (stable), unless one group
         std::vector<std::uint32_t> group_first{};  ///< by queue group: where its transforms start
         std::uint32_t single_group = std::uint32_t(-1);  ///< the group of every transform, if one_group
         bool one_group = true;
@@ -175,7 +176,11 @@ private:
                       std::uint32_t count);
     void add_element(const identity& what, std::uint32_t visible, std::uint32_t slot);
     identity identity_of(std::uint32_t group, std::uint32_t slot) const;
-    const void* record_of(std::uint32_t visible) const;  ///< the record a visible transform's draw reads
+    /// Writes the record a visible transform's draw reads (a list's copied, a set's built from its
+    /// arrays) to `to`; prefetch_record fetches what it reads.
+    void write_record(std::uint64_t source, std::byte* to) const;
+    void prefetch_record(std::uint64_t source) const;
+    void merge_unordered(bool by_group);
     void encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s, queue_stats& st) const;
 
     /// What the pass sees from: its bits of the key, the contexts it draws, its camera and
@@ -212,16 +217,27 @@ private:
 
     /// The visible transforms of this frame, in submission order (lists, then sets): a list's
     /// as the address of its record (low bit 0), a set's as set index << 42 | level << 34 |
-    /// instance index << 2 | 1 (its record is built in the key stage, into set_records_).
-    std::vector<std::uint64_t> vis_source_;
-    /// The instance sets' visible records, by visible index (a list's entries unused), built in
-    /// the key stage from the set's arrays, gathered by the copy.
-    std::vector<instance_record> set_records_;
-    std::vector<std::uint32_t> vis_group_;  ///< their queue groups (the list and index follow from the pointer)
+    /// instance index << 2 | 1 (its record is built from the set's arrays as it is copied).
+    scratch_vector<std::uint64_t> vis_source_;
+    /// By set index: the arrays a set's records are built from this frame.
+    struct set_view {
+        const glm::vec3* positions = nullptr;
+        const glm::quat* rotations = nullptr;
+        const float* scales = nullptr;
+        const std::uint32_t* tints = nullptr;
+        const instance_animation* animations = nullptr;
+        const std::uint8_t* levels = nullptr;
+        bool show_levels = false;
+    };
+    std::vector<set_view> set_views_;
+    scratch_vector<std::uint32_t> vis_group_;  ///< their queue groups (the list and index follow from the pointer)
     /// One word per visible transform of the lists that are not precompiled: its queue group's low
     /// 8 bits << 56 | depth24 << 32 | visible index. With at most 256 queue groups the sort takes
     /// the group too, which groups the transforms without a partition afterwards.
-    std::vector<std::uint64_t> order_, order_scratch_;
+    scratch_vector<std::uint64_t> order_, order_scratch_;
+    /// The words of instances whose level is drawn in the set's order (lod_level::depth_sorted
+    /// false): group << 56 | visible index, not sorted but grouped, then joined to order_.
+    scratch_vector<std::uint64_t> unordered_, unordered_scratch_, merged_;
     sequence frame_;                       ///< from order_, sorted
     std::vector<sequence> precompiled_;    ///< one per precompiled list with visible transforms, in list order
     std::size_t precompiled_used_ = 0;     ///< of precompiled_ this frame (the rest keep their capacity)
@@ -235,9 +251,10 @@ private:
 
     /// The culling's working arrays, kept from frame to frame.
     struct cull_scratch {
-        std::vector<std::uint8_t> mask{};            ///< per transform of the list being culled
-        std::vector<std::uint32_t> depth{};          ///< per instance of the set being culled: its depth24
-        std::vector<std::uint32_t> chunk_visible{};  ///< per culling chunk: visible transforms
+        scratch_vector<std::uint8_t> mask{};            ///< per transform of the list being culled
+        scratch_vector<std::uint32_t> depth{};          ///< per instance of the set being culled: its depth24
+        std::vector<std::uint32_t> chunk_visible{};  ///< per culling chunk: visible transforms (a prefix sum after)
+        std::vector<std::uint32_t> chunk_sorted{};   ///< per culling chunk of a set: those sorted by depth
     } scratch_;
     /// The frame's batches and what they draw, kept from frame to frame.
     struct batch_state {

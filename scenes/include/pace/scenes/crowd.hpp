@@ -90,11 +90,14 @@ private:
     status build(const animated_model& agent);
     status build_skeleton_view(const animated_model& agent);
     void update();
-    /// Where simulation step `step` falls in agent i's walk-then-stand cycle (its own schedule).
-    std::uint32_t cycle_at(std::uint32_t i, std::uint64_t step) const {
-        return std::uint32_t((step + schedule_offset_[i]) % (walk_steps_[i] + stand_steps_[i]));
-    }
-    /// Agent i's animation at that point of its cycle.
+    /// The application's own state of one agent beside the set's, in one record so that the
+    /// update reads one stream: its velocity (units per step) and its walk schedule (steps
+    /// walking, then standing, `period` in all), where it is in it now (steps since it set off).
+    struct walker {
+        float vx = 0.0f, vz = 0.0f;
+        std::uint16_t walk = 0, period = 1, cycle = 0;
+    };
+    /// Agent i's animation at `cycle` of its schedule.
     instance_animation animation_at(std::uint32_t i, std::uint32_t cycle) const;
 
     backend& backend_;
@@ -104,11 +107,8 @@ private:
     float half_ = 1.0f;
     float eye_height() const { return 6.0f + 0.01f * half_; }  // the camera's
     std::unique_ptr<instance_set> agents_;
-    /// The application's own per-agent state beside the set's: velocity (units per step).
-    std::vector<float> vx_, vz_;
-    /// Its walk schedule: steps walking, then steps standing, from its own offset; its walk's phase.
-    std::vector<std::uint32_t> walk_steps_, stand_steps_, schedule_offset_;
-    std::vector<float> phase_;
+    std::vector<walker> walkers_;
+    std::vector<float> phase_;  ///< each agent's walk phase (read when its clip changes)
     bool animated_ = false;
     std::uint16_t walk_ = 0, idle_ = 0;
     std::uint64_t steps_ = 0;  ///< simulation steps taken: the animation clock is steps_ * step_seconds
