@@ -3,6 +3,7 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 #include "bound_state.hpp"
@@ -716,8 +717,18 @@ void render_queue::write_record(std::uint64_t source, std::byte* to) const {
     const set_view& s = set_views_[source >> 42];
     const auto i = std::size_t(source >> 2 & 0xffffffffu);
     const std::uint32_t tint = s.show_levels ? instance_set::level_color(std::uint32_t(source >> 34 & 0xff)) : s.tints[i];
-    const instance_record r = make_instance_record(s.positions[i], s.rotations[i], s.scales[i], tint, s.animations[i]);
-    std::memcpy(to, &r, instance_stride);
+    // make_instance_record's fields, each stored where it goes: a record built in a temporary and
+    // copied whole is read back in 16-byte pieces its narrower stores cannot forward to.
+    const glm::mat3 m = glm::mat3_cast(s.rotations[i]) * s.scales[i];
+    const glm::vec3& p = s.positions[i];
+    const instance_animation& a = s.animations[i];
+    const float rows[12] = {m[0][0], m[1][0], m[2][0], p.x, m[0][1], m[1][1], m[2][1], p.y, m[0][2], m[1][2], m[2][2], p.z};
+    for (int k = 0; k < 12; ++k) std::memcpy(to + offsetof(instance_record, rows) + 4 * k, &rows[k], 4);
+    const std::uint32_t clips = pack_clips(a);
+    std::memcpy(to + offsetof(instance_record, tint), &tint, 4);
+    std::memcpy(to + offsetof(instance_record, clips), &clips, 4);
+    std::memcpy(to + offsetof(instance_record, start), &a.start, 4);
+    std::memcpy(to + offsetof(instance_record, speed), &a.speed, 4);
 }
 
 void render_queue::prefetch_record(std::uint64_t source) const {
