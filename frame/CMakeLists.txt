@@ -14,6 +14,7 @@ add_library(pace_frame
   src/lod.cpp
   src/material.cpp
   src/radix_sort.cpp
+  src/instance_cull.cpp
   src/render_queue.cpp
   src/renderer.cpp
   src/scene_database.cpp

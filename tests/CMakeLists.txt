@@ -31,6 +31,8 @@ add_executable(pace_unit_tests
   unit/test_validating_backend.cpp
   unit/test_submission_list.cpp
   unit/test_instance_record.cpp
+  unit/test_crowd_walkers.cpp
+  unit/test_instance_cull.cpp
   unit/test_instance_set.cpp
   unit/test_placed_set.cpp
   unit/test_composite.cpp
@@ -46,8 +48,8 @@ add_executable(pace_unit_tests
 target_compile_definitions(pace_unit_tests PRIVATE PACE_FUZZ_CORPUS_DIR="${CMAKE_SOURCE_DIR}/fuzz/corpus"
                            PACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(pace_unit_tests PRIVATE pace_frame pace_compare pace_config pace_scenes pace_capture pace_test_models PkgConfig::stb meshoptimizer::meshoptimizer GTest::gtest_main)
-# The tests of GPU culling and placed sets reach the frame library's private headers.
-target_include_directories(pace_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/frame/src)
+# The tests of GPU culling, placed sets, the cull arithmetic and the crowd's step reach private headers.
+target_include_directories(pace_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/frame/src ${PROJECT_SOURCE_DIR}/scenes/src)
 gtest_discover_tests(pace_unit_tests
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)

@@ -8,6 +8,7 @@
 
 #include "bound_state.hpp"
 #include "gpu_culling.hpp"
+#include "instance_cull.hpp"
 #include "pace/base/parallel.hpp"
 #include "pace/frame/scene_database.hpp"
 #include "pace/frame/sort_key.hpp"
@@ -223,11 +224,9 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         // Each instance's sphere is the model's, scaled, rotated and moved with it; its level
         // follows from the sphere's projected size, and its depth from the sphere's centre.
         auto zone = prof.scoped(stage::cull);
-        const frustum_planes planes = view_.frustum.planes;
-        const glm::vec3 eye = view_.camera.position();
-        const float inv_far = 1.0f / view_.camera.far_plane();
-        const glm::vec3 centre = set.bounds().center;
-        const float radius = set.bounds().radius;
+        const instance_cull_view cull{.planes = view_.frustum.planes, .eye = view_.camera.position(),
+                                      .inv_far = 1.0f / view_.camera.far_plane(), .centre = set.bounds().center,
+                                      .radius = set.bounds().radius, .lod_scale = view_.lod_scale, .perspective = view_.perspective};
         const glm::vec3* p = set.positions().data();
         const glm::quat* q = set.rotations().data();
         const float* s = set.scales().data();
@@ -235,23 +234,15 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         const bool lod = set.lod && view_.lod_scale > 0.0f;
         std::vector<std::array<std::uint32_t, max_lod_levels>> chunk_levels(chunks);
         parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
-            constexpr std::size_t block = 512;  // spheres built on the stack, then tested together
-            float x[block], y[block], z[block], r[block];
+            constexpr std::size_t block = 512;  // projected sizes on the stack, a block at a time
+            float pixels[block];
             std::array<std::uint32_t, max_lod_levels> counts{};
             for (std::size_t b = c * cull_chunk, e = std::min(n, (c + 1) * cull_chunk); b < e; b += block) {
                 const std::size_t m = std::min(block, e - b);
-                for (std::size_t k = 0; k < m; ++k) {
-                    const std::size_t i = b + k;
-                    const glm::vec3 w = p[i] + q[i] * (centre * s[i]);
-                    x[k] = w.x, y[k] = w.y, z[k] = w.z, r[k] = radius * s[i];
-                }
-                cull_spheres(planes, {x, y, z, r, m}, 0, m, scratch_.mask.data() + b);
+                cull_instances(cull, p + b, q + b, s + b, m, scratch_.mask.data() + b, scratch_.depth.data() + b, pixels);
                 for (std::size_t k = 0; k < m; ++k) {
                     if (!scratch_.mask[b + k]) continue;
-                    const float distance = glm::length(glm::vec3{x[k], y[k], z[k]} - eye);
-                    scratch_.depth[b + k] = sort_key::quantize_depth(distance * inv_far);
-                    const float pixels = r[k] * view_.lod_scale / (view_.perspective ? std::max(distance, 1e-6f) : 1.0f);
-                    levels[b + k] = lod ? th.select(pixels, levels[b + k]) : 0;
+                    levels[b + k] = lod ? th.select(pixels[k], levels[b + k]) : 0;
                     ++counts[levels[b + k]];
                 }
             }

@@ -1,5 +1,8 @@
 #include "pace/scenes/crowd.hpp"
 
+#include "crowd_walkers.hpp"
+
+
 #include <cmath>
 #include <numbers>
 
@@ -23,6 +26,7 @@ constexpr std::uint32_t palette[8] = {0xff6060f0u, 0xff60c0f0u, 0xff60f0a0u, 0xf
 
 constexpr glm::vec4 suit_color{0.30f, 0.33f, 0.45f, 1.0f};  // the second variant's one material
 constexpr std::uint32_t fade_steps = 8;  // a quarter of a second between walking and idling
+static_assert(fade_steps > 0, "0 fade steps would say the crowd is not animated");
 
 // A deterministic hash of the agent index (splitmix64), for its starting state.
 std::uint64_t mix(std::uint64_t x) {
@@ -50,6 +54,9 @@ result<std::unique_ptr<crowd>> crowd::create(backend& b, scene_database& db, ren
     if (status st = c->build(agent); !st) return st.err();
     return c;
 }
+
+crowd::crowd(backend& b, scene_database& db, renderer& r, const options& o)
+    : backend_(b), db_(db), renderer_(r), options_(o) {}
 
 crowd::~crowd() {
     pbr_.clear();  // their blocks bind the palette
@@ -252,7 +259,8 @@ status crowd::build(const animated_model& agent) {
     const std::uint32_t drawn = options_.drawn_agents ? std::min(options_.drawn_agents, options_.agents - first)
                                                       : options_.agents - first;
     agents_->reserve(drawn);
-    walkers_.resize(drawn);
+    walkers_ = std::make_unique<walkers>();
+    walkers_->resize(drawn);
     phase_.resize(drawn);
     for (std::uint32_t i = 0; i < drawn; ++i) {
         const std::uint64_t h = mix(first + i);  // agent first + i of the whole crowd
@@ -260,21 +268,21 @@ status crowd::build(const animated_model& agent) {
         const float angle = 2.0f * std::numbers::pi_v<float> * unit(mix(h ^ 3));
         const float speed = 0.8f + 0.8f * unit(mix(h ^ 4));  // units per second
         const float dx = std::sin(angle), dz = std::cos(angle);
-        walker& w = walkers_[i];
-        w.vx = dx * speed * step_seconds;
-        w.vz = dz * speed * step_seconds;
+        walkers& w = *walkers_;
+        w.vx[i] = dx * speed * step_seconds;
+        w.vz[i] = dz * speed * step_seconds;
         const auto walk = std::uint32_t((8.0f + 12.0f * unit(mix(h ^ 8))) / step_seconds);
         const auto stand = std::uint32_t((2.0f + 3.0f * unit(mix(h ^ 9))) / step_seconds);
-        w.walk = std::uint16_t(walk);
-        w.period = std::uint16_t(walk + stand);  // at most 25 s: 750 steps
-        w.cycle = std::uint16_t(mix(h ^ 10) % w.period);
+        w.walk[i] = walk;
+        w.period[i] = walk + stand;
+        w.cycle[i] = std::uint32_t(mix(h ^ 10) % w.period[i]);
         phase_[i] = unit(mix(h ^ 11));
         agents_->add({.position = {x, 0.0f, z},
                       .rotation = heading(dx, dz),
                       .scale = 0.9f + 0.2f * unit(mix(h ^ 5)),
                       .tint = palette[mix(h ^ 6) % 8],
                       .variant = std::uint8_t(mix(h ^ 7) % 4 == 0 ? 1 : 0),
-                      .animation = animation_at(i, w.cycle)});
+                      .animation = animation_at(i, w.cycle[i])});
     }
     renderer_.submit(*agents_);
     if (options_.show_skeleton && animated_)
@@ -291,10 +299,10 @@ status crowd::build(const animated_model& agent) {
 instance_animation crowd::animation_at(std::uint32_t i, std::uint32_t cycle) const {
     // The walk at the agent's speed over the stride, from its phase; the idle at the same clock.
     // Within fade_steps of a change, the clip it left fades out.
-    const walker& w = walkers_[i];
-    const float speed = std::sqrt(w.vx * w.vx + w.vz * w.vz) / step_seconds / walk_stride;
-    const bool walking = cycle < w.walk;
-    const std::uint32_t since = walking ? cycle : cycle - w.walk;
+    const walkers& w = *walkers_;
+    const float speed = std::sqrt(w.vx[i] * w.vx[i] + w.vz[i] * w.vz[i]) / step_seconds / walk_stride;
+    const bool walking = cycle < w.walk[i];
+    const std::uint32_t since = walking ? cycle : cycle - w.walk[i];
     const float blend = since < fade_steps ? 1.0f - float(since) / float(fade_steps) : 0.0f;
     return {.clip = walking ? walk_ : idle_, .blend_clip = walking ? idle_ : walk_, .blend = blend, .start = phase_[i], .speed = speed};
 }
@@ -311,45 +319,29 @@ void crowd::update() {
     const rewrite<glm::quat> q = agents_->rewrite_rotations();
     const rewrite<instance_animation> anim = animated ? agents_->rewrite_animations() : rewrite<instance_animation>{};
     const bool whole = p.last.data() != p.next.data();
-    walker* walkers = walkers_.data();
     const float half = half_;
     ++steps_;
     constexpr std::size_t chunk = std::size_t(1) << 14;
     renderer_.run_on_workers([&] {
         parallel_for(std::size_t(0), (n + chunk - 1) / chunk, [&](std::size_t c) {
-            // Plain pointers, each component written on its own: a vec3 built in a temporary
-            // and stored whole made the next load wait on a store it only partly overlapped.
-            const glm::vec3* last = p.last.data();
-            glm::vec3* next = p.next.data();
-            for (std::size_t i = c * chunk, e = std::min(n, (c + 1) * chunk); i < e; ++i) {
-                walker& w = walkers[i];
-                const std::uint32_t at = w.cycle + 1u == w.period ? 0u : w.cycle + 1u;
-                w.cycle = std::uint16_t(at);
-                if (animated) {
-                    // Within fade_steps of setting off or of stopping (at - walk wraps below the
-                    // walk): one test, not taken 29 times in 30, where two depended on the phase.
-                    if ((at < fade_steps) | (at - w.walk < fade_steps)) [[unlikely]]
-                        anim.next[i] = animation_at(std::uint32_t(i), at);  // a change, or a fade under way
-                    else if (whole)
-                        anim.next[i] = anim.last[i];
+            const std::size_t first = c * chunk, last = std::min(n, (c + 1) * chunk);
+            step_walkers(*walkers_, first, last, p.last.data(), p.next.data(), half, animated ? fade_steps : 0);
+            // The rarer work, agent by agent where the step flagged it: a turn at the border (the
+            // rotation), a change of clip or a fade under way; and, for a set written whole, the
+            // state that did not change carried over.
+            const std::uint8_t* events = walkers_->events.data();
+            if (whole) {
+                std::copy(q.last.begin() + first, q.last.begin() + last, q.next.begin() + first);
+                if (animated) std::copy(anim.last.begin() + first, anim.last.begin() + last, anim.next.begin() + first);
+            }
+            for (std::size_t i = first; i < last; ++i) {
+                if (!events[i]) [[likely]] continue;
+                if (events[i] & walker_events::turned) {
+                    const float vx = walkers_->vx[i], vz = walkers_->vz[i];
+                    const float inv = 1.0f / std::sqrt(vx * vx + vz * vz);
+                    q.next[i] = heading(vx * inv, vz * inv);
                 }
-                // Standing agents step by zero: no branch on which an agent is doing (a fifth stand).
-                const bool walking = at < w.walk;
-                const float go = walking ? 1.0f : 0.0f;
-                const float x = last[i].x + go * w.vx, y = last[i].y, z = last[i].z + go * w.vz;
-                next[i].x = x;
-                next[i].y = y;
-                next[i].z = z;
-                const bool turn_x = ((x > half) & (w.vx > 0)) | ((x < -half) & (w.vx < 0));
-                const bool turn_z = ((z > half) & (w.vz > 0)) | ((z < -half) & (w.vz < 0));
-                if (walking & (turn_x | turn_z)) [[unlikely]] {
-                    if (turn_x) w.vx = -w.vx;
-                    if (turn_z) w.vz = -w.vz;
-                    const float inv = 1.0f / std::sqrt(w.vx * w.vx + w.vz * w.vz);
-                    q.next[i] = heading(w.vx * inv, w.vz * inv);
-                } else if (whole) {
-                    q.next[i] = q.last[i];
-                }
+                if (events[i] & walker_events::fading) anim.next[i] = animation_at(std::uint32_t(i), walkers_->cycle[i]);
             }
         });
     });

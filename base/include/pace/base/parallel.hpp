@@ -40,7 +40,7 @@ void parallel_for(std::size_t begin, std::size_t end, const Body& body) {
     work();
     for (std::thread& h : helpers) h.join();
 #else
-    tbb::parallel_for(begin, end, body);
+    tbb::parallel_for(begin, end, body, tbb::static_partitioner{});
 #endif
 }
 

@@ -32,6 +32,8 @@
 
 namespace pace::pacemark {
 
+struct walkers;
+
 class crowd {
 public:
     struct options {
@@ -86,17 +88,10 @@ public:
     static constexpr float step_seconds = 1.0f / 30.0f;  ///< the simulation's fixed step
 
 private:
-    crowd(backend& b, scene_database& db, renderer& r, const options& o) : backend_(b), db_(db), renderer_(r), options_(o) {}
+    crowd(backend& b, scene_database& db, renderer& r, const options& o);
     status build(const animated_model& agent);
     status build_skeleton_view(const animated_model& agent);
     void update();
-    /// The application's own state of one agent beside the set's, in one record so that the
-    /// update reads one stream: its velocity (units per step) and its walk schedule (steps
-    /// walking, then standing, `period` in all), where it is in it now (steps since it set off).
-    struct walker {
-        float vx = 0.0f, vz = 0.0f;
-        std::uint16_t walk = 0, period = 1, cycle = 0;
-    };
     /// Agent i's animation at `cycle` of its schedule.
     instance_animation animation_at(std::uint32_t i, std::uint32_t cycle) const;
 
@@ -107,7 +102,7 @@ private:
     float half_ = 1.0f;
     float eye_height() const { return 6.0f + 0.01f * half_; }  // the camera's
     std::unique_ptr<instance_set> agents_;
-    std::vector<walker> walkers_;
+    std::unique_ptr<walkers> walkers_;  ///< the application's own state of each agent (crowd_walkers.hpp)
     std::vector<float> phase_;  ///< each agent's walk phase (read when its clip changes)
     bool animated_ = false;
     std::uint16_t walk_ = 0, idle_ = 0;
