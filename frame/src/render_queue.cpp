@@ -87,7 +87,7 @@ void render_queue::begin(std::uint8_t pass, const camera& cam, std::uint8_t cont
     vis_source_.clear();
     vis_group_.clear();
     order_.clear();
-    unordered_.clear();
+    loose_used_ = 0;
     frame_.order.clear();
     frame_.one_group = true;
     frame_.single_group = no_group;
@@ -209,17 +209,33 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     map_groups(set.groups(), tables_.of_set[set_index]);
     const std::uint32_t* to_queue = tables_.of_set[set_index].data();
     // Which levels are sorted by depth: those the model asks to, and any drawing translucent jobs
-    // (they interleave by depth with the frame's others).
+    // (they interleave by depth with the frame's others). The others' instances go into a
+    // sequence of their own in the set's order, grouped: `local` numbers the queue groups they
+    // fall in (in queue group order), by the set's (level, variant).
+    const std::uint32_t variants = set.variant_count();
     std::uint32_t sorted_levels = 0;
     for (std::uint32_t l = 0; l < set.level_count(); ++l) {
         bool sorted = set.depth_sorted(l);
-        for (std::uint32_t v = 0; v < set.variant_count(); ++v) sorted |= tables_.use[to_queue[set.group_of(l, v)]].translucent;
+        for (std::uint32_t v = 0; v < variants; ++v) sorted |= tables_.use[to_queue[set.group_of(l, v)]].translucent;
         if (sorted) sorted_levels |= 1u << l;
     }
-    // Visible instances per chunk, all and depth-sorted, counted while the levels are picked:
-    // where each chunk's entries go.
+    std::vector<std::uint32_t> local(std::size_t(set.level_count()) * variants, no_group), local_group;
+    for (std::uint32_t l = 0; l < set.level_count(); ++l)
+        if (!(sorted_levels >> l & 1u))
+            for (std::uint32_t v = 0; v < variants; ++v) local_group.push_back(to_queue[set.group_of(l, v)]);
+    std::ranges::sort(local_group);
+    local_group.erase(std::unique(local_group.begin(), local_group.end()), local_group.end());
+    for (std::uint32_t l = 0; l < set.level_count(); ++l)
+        if (!(sorted_levels >> l & 1u))
+            for (std::uint32_t v = 0; v < variants; ++v)
+                local[l * variants + v] = std::uint32_t(std::ranges::lower_bound(local_group, to_queue[set.group_of(l, v)]) - local_group.begin());
+    const std::size_t groups = local_group.size();
+    // Visible instances per chunk, all and depth-sorted, and of each in-order group, counted
+    // while the levels are picked: where each chunk's entries go.
     scratch_.chunk_visible.assign(chunks + 1, 0);
     scratch_.chunk_sorted.assign(chunks + 1, 0);
+    scratch_.chunk_groups.assign(chunks * groups, 0);
+    const std::uint8_t* variant = set.variants().data();
     {
         // Each instance's sphere is the model's, scaled, rotated and moved with it; its level
         // follows from the sphere's projected size, and its depth from the sphere's centre.
@@ -237,13 +253,16 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
             constexpr std::size_t block = 512;  // projected sizes on the stack, a block at a time
             float pixels[block];
             std::array<std::uint32_t, max_lod_levels> counts{};
+            std::uint32_t* in_group = scratch_.chunk_groups.data() + c * groups;
             for (std::size_t b = c * cull_chunk, e = std::min(n, (c + 1) * cull_chunk); b < e; b += block) {
                 const std::size_t m = std::min(block, e - b);
                 cull_instances(cull, p + b, q + b, s + b, m, scratch_.mask.data() + b, scratch_.depth.data() + b, pixels);
                 for (std::size_t k = 0; k < m; ++k) {
                     if (!scratch_.mask[b + k]) continue;
-                    levels[b + k] = lod ? th.select(pixels[k], levels[b + k]) : 0;
-                    ++counts[levels[b + k]];
+                    const std::uint8_t level = lod ? th.select(pixels[k], levels[b + k]) : 0;
+                    levels[b + k] = level;
+                    ++counts[level];
+                    if (!(sorted_levels >> level & 1u)) ++in_group[local[level * variants + std::min<std::uint32_t>(variant[b + k], variants - 1)]];
                 }
             }
             chunk_levels[c] = counts;
@@ -265,16 +284,34 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     stats_.visible_transforms += visible;
     stats_.culled_instances += static_cast<std::uint32_t>(n) - visible;
     if (visible == 0) return;
-    // Each visible instance's entry: its source and queue group, and a sort word (group, depth,
-    // visible index) where its level is sorted, or a word of its group and visible index alone,
-    // in the set's order. Its record is built from the set's arrays as it is copied.
-    const std::size_t base = vis_source_.size(), order_base = order_.size(), unordered_base = unordered_.size();
+    // The in-order sequence: each group's instances after the groups before it, each chunk's
+    // after the chunks before it (chunk_groups becomes where each chunk's go).
+    sequence* loose = nullptr;
+    if (visible > sorted) {
+        if (loose_used_ == loose_.size()) loose_.emplace_back();
+        loose = &loose_[loose_used_++];
+        loose->order.resize(visible - sorted);
+        loose->group_first.assign(tables_.groups.size() + 1, 0);
+        loose->keys = nullptr;
+        loose->sorted_by_group = true;  // grouped as written
+        loose->single_group = no_group;
+        std::uint32_t at = 0, nonempty = 0;
+        for (std::size_t g = 0; g < groups; ++g) {
+            const std::uint32_t first = at;
+            for (std::size_t c = 0; c < chunks; ++c) at += std::exchange(scratch_.chunk_groups[c * groups + g], at);
+            loose->group_first[local_group[g] + 1] = at - first;
+            if (at > first) ++nonempty, loose->single_group = local_group[g];
+        }
+        for (std::size_t g = 0; g < tables_.groups.size(); ++g) loose->group_first[g + 1] += loose->group_first[g];
+        loose->one_group = nonempty == 1;
+    }
+    // Each visible instance's entry: its source and queue group, and where its level is sorted,
+    // a sort word (group, depth, visible index), else its place in the set's sequence. Its
+    // record is built from the set's arrays as it is copied.
+    const std::size_t base = vis_source_.size(), order_base = order_.size();
     vis_source_.resize(base + visible);
     vis_group_.resize(base + visible);
     order_.resize(order_base + sorted);
-    unordered_.resize(unordered_base + (visible - sorted));
-    const std::uint8_t* variant = set.variants().data();
-    const std::uint32_t variants = set.variant_count();
     const std::uint64_t tag = std::uint64_t(set_index) << 42 | 1u;
     const std::uint8_t* mask = scratch_.mask.data();
     std::vector<std::uint32_t> chunk_group(chunks, no_group);
@@ -282,21 +319,22 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::size_t v = base + scratch_.chunk_visible[c];
         std::uint64_t* order = order_.data() + order_base + scratch_.chunk_sorted[c];
-        std::uint64_t* loose = unordered_.data() + unordered_base + (scratch_.chunk_visible[c] - scratch_.chunk_sorted[c]);
+        std::uint32_t* at = scratch_.chunk_groups.data() + c * groups;  // this chunk's place in each group
         std::uint32_t first_group = no_group;
         bool mixed = false;
         for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t i) {
             const std::uint8_t level = levels[i];
-            const std::uint32_t g = to_queue[set.group_of(level, std::min<std::uint32_t>(variant[i], variants - 1))];
+            const std::uint32_t var = std::min<std::uint32_t>(variant[i], variants - 1);
+            const std::uint32_t g = to_queue[set.group_of(level, var)];
             vis_source_[v] = tag | std::uint64_t(level) << 34 | std::uint64_t(i) << 2;
             vis_group_[v] = g;
-            const std::uint64_t word = std::uint64_t(g & 0xff) << 56 | std::uint64_t(v);
-            if (sorted_levels >> level & 1u)
-                *order++ = word | std::uint64_t(scratch_.depth[i]) << 32;
-            else
-                *loose++ = word;
-            mixed |= first_group != no_group && g != first_group;
-            if (first_group == no_group) first_group = g;
+            if (sorted_levels >> level & 1u) {
+                *order++ = std::uint64_t(g & 0xff) << 56 | std::uint64_t(scratch_.depth[i]) << 32 | std::uint64_t(v);
+                mixed |= first_group != no_group && g != first_group;
+                if (first_group == no_group) first_group = g;
+            } else {
+                loose->order[at[local[level * variants + var]]++] = static_cast<std::uint32_t>(v);
+            }
             ++v;
         });
         chunk_group[c] = first_group;
@@ -412,18 +450,11 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
         const std::uint64_t sorted_bits = depth_bits | (by_group ? group_bits : 0);
         // Order words are unique (the visible index), so every sort gives the same order.
         const std::uint64_t compared = sorted_bits | index_bits;
-        // Words of levels drawn in the set's order have depth 0; with too many groups for the
-        // group byte they are sorted with the rest (a stable sort keeps their order).
-        if (!unordered_.empty() && !by_group && !frame_.one_group) {
-            order_.insert(order_.end(), unordered_.begin(), unordered_.end());
-            unordered_.clear();
-        }
         stats_.sort_entries = static_cast<std::uint32_t>(order_.size() + translucent_.size());
         sort_with(
             algorithm, order_, order_scratch_,
             [&](std::uint64_t a, std::uint64_t b) { return (a & compared) < (b & compared); },
             [&](auto& v, auto& scratch) { radix_sort(v, scratch, sorted_bits); });
-        if (!unordered_.empty()) merge_unordered(by_group);
         frame_.sorted_by_group = by_group;
         frame_.keys = by_group ? order_.data() : nullptr;
         const std::size_t m = order_.size();
@@ -437,49 +468,6 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
     }
     auto zone = prof.scoped(stage::encode);
     build_batches();
-}
-
-// The unordered words (groups' instances in the sets' order) joined to the sorted ones: each
-// group's sorted words, then its unordered ones. With one group, the unordered words follow.
-void render_queue::merge_unordered(bool by_group) {
-    if (by_group) {
-        unordered_scratch_.resize(unordered_.size());
-        radix_sort(unordered_, unordered_scratch_, group_bits);  // stable: each group's stay in order
-    }
-    struct piece {
-        const std::uint64_t* from;
-        std::size_t count, at;
-    };
-    std::vector<piece> pieces;
-    std::size_t at = 0;
-    auto add = [&](const std::uint64_t* first, const std::uint64_t* last) {
-        for (; first < last; first += copy_chunk * 16) {  // pieces of 64k words, copied side by side
-            const std::size_t count = std::min<std::size_t>(last - first, copy_chunk * 16);
-            pieces.push_back({first, count, at});
-            at += count;
-        }
-    };
-    const std::uint64_t *s = order_.data(), *s_end = s + order_.size();
-    const std::uint64_t *u = unordered_.data(), *u_end = u + unordered_.size();
-    if (!by_group) {
-        add(s, s_end);
-        add(u, u_end);
-    }
-    while (by_group && (s < s_end || u < u_end)) {
-        const std::uint64_t group = std::min(s < s_end ? *s >> 56 : 256, u < u_end ? *u >> 56 : 256);
-        const auto in_group = [&](std::uint64_t w) { return (w >> 56) == group; };
-        const std::uint64_t* s_next = std::find_if_not(s, s_end, in_group);
-        const std::uint64_t* u_next = std::partition_point(u, u_end, in_group);
-        add(s, s_next);
-        add(u, u_next);
-        s = s_next, u = u_next;
-    }
-    merged_.resize(at);
-    parallel_for(std::size_t(0), pieces.size(), [&](std::size_t k) {
-        std::memcpy(merged_.data() + pieces[k].at, pieces[k].from, pieces[k].count * sizeof(std::uint64_t));
-    });
-    order_.swap(merged_);
-    unordered_.clear();
 }
 
 void render_queue::sort_translucent(sort_algorithm algorithm) {
@@ -637,6 +625,7 @@ void render_queue::build_batches() {
     std::vector<const sequence*> from;
     for (const sequence& p : pre) from.push_back(&p);
     from.push_back(&frame_);
+    for (std::size_t k = 0; k < loose_used_; ++k) from.push_back(&loose_[k]);  // the sets' in-order levels, after
     add_by_key(from, false);
     // Translucent jobs: the frame's, back to front; then the precompiled lists' by stored key
     // (depth 0, nearest: drawn last), list by list within a key.
@@ -644,7 +633,7 @@ void render_queue::build_batches() {
         const stored_job& j = translucent_jobs_[e.seq];
         add_element(identity_of(vis_group_[j.visible], j.slot), j.visible, j.slot);
     }
-    from.pop_back();
+    from.resize(pre.size());  // only the precompiled lists keep stored translucent jobs
     add_by_key(from, true);
 
     // The arena is complete: batches formed element by element point into it now.
@@ -759,26 +748,75 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
         data = allocation.first;
         out = allocation.second;
     }
-    // Fixed chunks of the written instances, across batch boundaries, so that one large batch
-    // copies on every thread.
-    parallel_for(std::size_t(0), (std::size_t(batching_.instances) + copy_chunk - 1) / copy_chunk, [&](std::size_t c) {
-        const auto first = static_cast<std::uint32_t>(c * copy_chunk);
-        const auto last = static_cast<std::uint32_t>(std::min<std::size_t>(batching_.instances, (c + 1) * copy_chunk));
-        std::size_t w = std::size_t(std::upper_bound(batching_.write_first.begin(), batching_.write_first.end(), first) - batching_.write_first.begin()) - 1;
-        for (std::uint32_t i = first; i < last;) {
-            const batch& b = batching_.batches[batching_.written[w]];
-            const std::uint32_t end = std::min(last, b.instance + b.count);
-            std::byte* dst = out + std::size_t(i) * instance_stride;
-            const std::uint32_t* v = b.visible + (i - b.instance);
+    // The copy's pieces, each part of one written batch. A batch of a set's instances in the
+    // set's order (a loose sequence's) is cut where the set's culling chunks are, and the pieces
+    // of one chunk go together, in chunk order: split evenly over the threads, each thread
+    // copies the agents it culled and keyed, whose lines its cache holds (and which the
+    // application's next update, split the same way, writes on the same thread). Other batches
+    // are cut into fixed pieces, so that one large batch copies on every thread.
+    struct piece {
+        std::uint32_t batch, first, last;  ///< written batch; instances [first, last) of it
+        bool streams;                      ///< read in the set's order: no prefetch
+    };
+    std::vector<piece> pieces;
+    std::vector<std::uint32_t> loose_chunk;  // of pieces: the set's chunk, for the loose ones
+    std::vector<std::size_t> others;
+    auto is_loose = [&](const batch& b) {
+        for (std::size_t k = 0; k < loose_used_; ++k) {
+            const std::uint32_t* o = loose_[k].order.data();
+            if (!std::less<>{}(b.visible, o) && std::less<>{}(b.visible, o + loose_[k].order.size())) return true;
+        }
+        return false;
+    };
+    auto instance_of = [&](std::uint32_t v) { return std::uint32_t(vis_source_[v] >> 2 & 0xffffffffu); };
+    for (std::uint32_t w = 0; w < batching_.written.size(); ++w) {
+        const batch& b = batching_.batches[batching_.written[w]];
+        if (is_loose(b)) {
+            for (std::uint32_t i = 0; i < b.count;) {
+                const std::uint32_t chunk = instance_of(b.visible[i]) / std::uint32_t(cull_chunk);
+                const std::uint32_t limit = (chunk + 1) * std::uint32_t(cull_chunk);
+                const auto end = std::uint32_t(std::partition_point(b.visible + i, b.visible + b.count,
+                                                                    [&](std::uint32_t v) { return instance_of(v) < limit; }) - b.visible);
+                loose_chunk.push_back(chunk);
+                pieces.push_back({w, i, end, true});
+                i = end;
+            }
+            continue;
+        }
+        for (std::uint32_t i = 0; i < b.count; i += std::uint32_t(copy_chunk)) {
+            others.push_back(pieces.size());
+            loose_chunk.push_back(std::uint32_t(-1));
+            pieces.push_back({w, i, std::min(b.count, i + std::uint32_t(copy_chunk)), false});
+        }
+    }
+    // Tasks: the loose pieces by chunk, then the others one by one.
+    std::vector<std::size_t> order(pieces.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::ranges::stable_sort(order, {}, [&](std::size_t k) { return loose_chunk[k]; });
+    std::vector<std::size_t> task_first;
+    for (std::size_t k = 0; k < order.size(); ++k)
+        if (k == 0 || loose_chunk[order[k]] == std::uint32_t(-1) || loose_chunk[order[k]] != loose_chunk[order[k - 1]])
+            task_first.push_back(k);
+    task_first.push_back(order.size());
+    parallel_for(std::size_t(0), task_first.size() - 1, [&](std::size_t t) {
+        for (std::size_t k = task_first[t]; k < task_first[t + 1]; ++k) {
+            const piece& pc = pieces[order[k]];
+            const batch& b = batching_.batches[batching_.written[pc.batch]];
+            std::byte* dst = out + std::size_t(b.instance + pc.first) * instance_stride;
+            const std::uint32_t* v = b.visible + pc.first;
+            const std::uint32_t* v_end = b.visible + pc.last;
+            if (pc.streams) {
+                for (; v < v_end; ++v, dst += instance_stride) write_record(vis_source_[*v], dst);
+                continue;
+            }
             // A gather in depth order: each source is a miss, so the ones a few ahead are fetched
-            // early (their entries further ahead still). Instances in a set's order stream.
-            constexpr std::uint32_t ahead = 8;
-            for (; i < end; ++i, ++v, dst += instance_stride) {
-                if (i + 2 * ahead < end) __builtin_prefetch(vis_source_.data() + v[2 * ahead]);
-                if (i + ahead < end) prefetch_record(vis_source_[v[ahead]]);
+            // early (their entries further ahead still).
+            constexpr std::ptrdiff_t ahead = 8;
+            for (; v < v_end; ++v, dst += instance_stride) {
+                if (v_end - v > 2 * ahead) __builtin_prefetch(vis_source_.data() + v[2 * ahead]);
+                if (v_end - v > ahead) prefetch_record(vis_source_[v[ahead]]);
                 write_record(vis_source_[*v], dst);
             }
-            ++w;
         }
     });
     if (!in_place)

@@ -180,7 +180,7 @@ private:
     /// arrays) to `to`; prefetch_record fetches what it reads.
     void write_record(std::uint64_t source, std::byte* to) const;
     void prefetch_record(std::uint64_t source) const;
-    void merge_unordered(bool by_group);
+
     void encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s, queue_stats& st) const;
 
     /// What the pass sees from: its bits of the key, the contexts it draws, its camera and
@@ -235,9 +235,11 @@ private:
     /// 8 bits << 56 | depth24 << 32 | visible index. With at most 256 queue groups the sort takes
     /// the group too, which groups the transforms without a partition afterwards.
     scratch_vector<std::uint64_t> order_, order_scratch_;
-    /// The words of instances whose level is drawn in the set's order (lod_level::depth_sorted
-    /// false): group << 56 | visible index, not sorted but grouped, then joined to order_.
-    scratch_vector<std::uint64_t> unordered_, unordered_scratch_, merged_;
+    /// Per instance set with levels drawn in its own order (lod_level::depth_sorted false): their
+    /// visible instances, grouped, in the set's order; no sort word. Drawn after the frame's of
+    /// the same material. Those of this frame are the first loose_used_.
+    std::vector<sequence> loose_;
+    std::size_t loose_used_ = 0;
     sequence frame_;                       ///< from order_, sorted
     std::vector<sequence> precompiled_;    ///< one per precompiled list with visible transforms, in list order
     std::size_t precompiled_used_ = 0;     ///< of precompiled_ this frame (the rest keep their capacity)
@@ -255,6 +257,7 @@ private:
         scratch_vector<std::uint32_t> depth{};          ///< per instance of the set being culled: its depth24
         std::vector<std::uint32_t> chunk_visible{};  ///< per culling chunk: visible transforms (a prefix sum after)
         std::vector<std::uint32_t> chunk_sorted{};   ///< per culling chunk of a set: those sorted by depth
+        std::vector<std::uint32_t> chunk_groups{};   ///< per (chunk, in-order group) of a set: its count, then its place
     } scratch_;
     /// The frame's batches and what they draw, kept from frame to frame.
     struct batch_state {
