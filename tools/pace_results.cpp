@@ -293,6 +293,13 @@ int main(int argc, char** argv) {
     crowd(w);
     table(w, "The crowd's update", "`bench/crowd.sh docs/results`: the application's update stage, moving and standing.",
           "crowd-update.csv");
+    table(w, "The walking crowd against the memory bound",
+          "`bench/crowd.sh docs/results bound`: 1,000,000 agents on null, five interleaved runs of `pacemark --scene crowd "
+          "--backend null --instances 1000000 --threads T --frames 20 --warmup 8` for each thread count, beside "
+          "`pace-microbench --benchmark_filter=bm_bandwidth` in the same run. The bytes are what each stage reads and "
+          "writes (the script lists them); the bound is their time at the copy bandwidth; \"x bound\" is one thread's "
+          "time over it.",
+          "crowd-bound.csv");
     table(w, "Animation on the CPU path", "`bench/animation.sh docs/results` on null.", "animation-cpu.csv");
     table(w, "Animation on the GPU", "`bench/animation.sh docs/results` on gl.", "animation-gpu.csv");
     table(w, "Skinning's own cost", "`bench/animation.sh docs/results`: a crowd of the 10,000 full-resolution figures.",
