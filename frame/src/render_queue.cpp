@@ -466,6 +466,12 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
         });
         frame_.partition(vis_group_, tables_.groups.size());
     }
+    // Sequences partitioned while the frame's sources were still being inserted know the groups
+    // there were then; the later ones are empty in them.
+    const std::size_t groups = tables_.groups.size();
+    for (std::size_t k = 0; k < loose_used_; ++k) loose_[k].group_first.resize(groups + 1, loose_[k].group_first.back());
+    for (std::size_t k = 0; k < precompiled_used_; ++k)
+        if (!precompiled_[k].group_first.empty()) precompiled_[k].group_first.resize(groups + 1, precompiled_[k].group_first.back());
     auto zone = prof.scoped(stage::encode);
     build_batches();
 }

@@ -293,7 +293,7 @@ TEST(gltf_budgets, a_glb_must_be_version_2_and_its_chunks_inside_the_file) {
     expect_error(import(glb(triangles(1), triangle_bin, 1)), "GLB version 1 (Pace reads glTF 2.0, GLB version 2)");
     expect_error(import(glb(triangles(1), triangle_bin, 2, 8)), "the GLB's BIN chunk says 44 bytes; 36 follow its header");
     std::vector<std::byte> cut = glb(triangles(1), triangle_bin);
-    cut.resize(cut.size() - 10);
+    cut.erase(cut.end() - 10, cut.end());  // (a resize here reads to GCC 12 as a huge memset)
     expect_error(import(cut), "the GLB header says");
     // A length shorter than the headers: found by fuzzing, it wrapped `length - 20`.
     std::vector<std::byte> short_length = glb(triangles(1), triangle_bin);

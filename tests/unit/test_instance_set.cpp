@@ -261,6 +261,34 @@ TEST_F(set_queue_fixture, a_level_drawn_in_the_sets_order_draws_the_same_instanc
     EXPECT_EQ(runs, 2u);
 }
 
+// A set drawn in its own order inserted before another set whose jobs are new queue groups:
+// both draw every instance, each in its batch (the first set's sequence knows only the groups
+// there were when it was keyed).
+TEST_F(set_queue_fixture, a_set_in_its_own_order_and_a_later_set_of_new_groups_both_draw) {
+    crowd_model loose_model{.levels = {{level2, 0.0f, {}, false}}};
+    instance_set first = make(loose_model);
+    const material_handle d = w.make_material("d");
+    instance_set second = make({.levels = {{w.make_mesh({d})}}});
+    for (float x : {-1.0f, 0.0f, 1.0f}) first.add({.position = {x, 0, -4}});
+    for (float x : {-0.5f, 0.5f}) second.add({.position = {x, 0, -3}});
+    queue.begin(0, cam, material_context::bit(material_context::world), 100.0f);
+    queue.insert_visible(first, 0, prof);
+    queue.insert_visible(second, 1, prof);
+    queue.sort(prof);
+    stream.clear();
+    frame_context ctx{w.db, {}, {}, stream, prof};
+    ctx.instance_memory = memory;
+    queue.encode_instances(ctx);
+    queue.encode_draws(ctx);
+    EXPECT_EQ(stream.counts().draws, 2u);
+    const auto jobs = queue.sorted_jobs();
+    ASSERT_EQ(jobs.size(), 5u);
+    std::vector<std::uint32_t> of_first, of_second;
+    for (const auto& j : jobs) (j.list == (render_queue::set_bit | 0u) ? of_first : of_second).push_back(j.job);
+    EXPECT_EQ(of_first, (std::vector<std::uint32_t>{0, 1, 2}));  // in the set's order
+    EXPECT_EQ(of_second.size(), 2u);
+}
+
 TEST_F(set_queue_fixture, lod_off_draws_level_0_and_show_levels_tints_by_level) {
     instance_set set = make(three_levels());
     for (float d : {2.0f, 8.0f, 30.0f}) set.add({.position = {0, 0, -d}});
