@@ -29,7 +29,7 @@ inline void step_agent(std::size_t i, const float* in, float* out, float half, s
     if (turn_z) vz[i] = -vz[i];
     // Within fade_steps of setting off or of stopping (at - walk wraps below the walk).
     const bool changing = (at < fade_steps) | (at - walk[i] < fade_steps);
-    events[i] = std::uint8_t((turn_x | turn_z ? walker_events::turned : 0) | (changing ? fade : 0));
+    events[i] = std::uint8_t(((turn_x | turn_z) ? walker_events::turned : 0) | (changing ? fade : 0));
 }
 
 }  // namespace

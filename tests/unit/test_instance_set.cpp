@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <initializer_list>
 #include <map>
 
 #include "pace/frame/instance_set.hpp"
@@ -118,10 +119,11 @@ struct set_queue_fixture : set_fixture {
     std::vector<std::byte> memory = std::vector<std::byte>(1 << 16);
     camera cam = test::forward_camera();
 
-    // One frame of the set through a queue drawing into a 100-pixel-high viewport.
-    void run(const instance_set& set) {
+    // One frame of the sets (set indices in order) through a queue drawing into a 100-pixel-high viewport.
+    void run(std::initializer_list<const instance_set*> sets) {
         queue.begin(0, cam, material_context::bit(material_context::world), 100.0f);
-        queue.insert_visible(set, 0, prof);
+        std::uint32_t index = 0;
+        for (const instance_set* set : sets) queue.insert_visible(*set, index++, prof);
         queue.sort(prof);
         stream.clear();
         frame_context ctx{w.db, {}, {}, stream, prof};
@@ -129,6 +131,7 @@ struct set_queue_fixture : set_fixture {
         queue.encode_instances(ctx);
         queue.encode_draws(ctx);
     }
+    void run(const instance_set& set) { run({&set}); }
     instance_record record(std::uint32_t i) const {
         instance_record r;
         std::memcpy(&r, memory.data() + i * instance_stride, instance_stride);
@@ -271,15 +274,7 @@ TEST_F(set_queue_fixture, a_set_in_its_own_order_and_a_later_set_of_new_groups_b
     instance_set second = make({.levels = {{w.make_mesh({d})}}});
     for (float x : {-1.0f, 0.0f, 1.0f}) first.add({.position = {x, 0, -4}});
     for (float x : {-0.5f, 0.5f}) second.add({.position = {x, 0, -3}});
-    queue.begin(0, cam, material_context::bit(material_context::world), 100.0f);
-    queue.insert_visible(first, 0, prof);
-    queue.insert_visible(second, 1, prof);
-    queue.sort(prof);
-    stream.clear();
-    frame_context ctx{w.db, {}, {}, stream, prof};
-    ctx.instance_memory = memory;
-    queue.encode_instances(ctx);
-    queue.encode_draws(ctx);
+    run({&first, &second});
     EXPECT_EQ(stream.counts().draws, 2u);
     const auto jobs = queue.sorted_jobs();
     ASSERT_EQ(jobs.size(), 5u);
