@@ -316,6 +316,18 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     const std::uint8_t* mask = scratch_.mask.data();
     std::vector<std::uint32_t> chunk_group(chunks, no_group);
     std::vector<std::uint8_t> chunk_mixed(chunks, 0);
+    // Per (level, variant): its queue group, and for an in-order level its place in `local`.
+    struct combo {
+        std::uint32_t group, loose;  ///< loose: the in-order group's index, or no_group (sorted)
+    };
+    std::vector<combo> combos(std::size_t(set.level_count()) * variants);
+    for (std::uint32_t l = 0; l < set.level_count(); ++l)
+        for (std::uint32_t var = 0; var < variants; ++var)
+            combos[l * variants + var] = {to_queue[set.group_of(l, var)], sorted_levels >> l & 1u ? no_group : local[l * variants + var]};
+    std::uint64_t* const sources = vis_source_.data();
+    std::uint32_t* const queue_groups = vis_group_.data();
+    std::uint32_t* const loose_order = loose ? loose->order.data() : nullptr;
+    const std::uint32_t* const depths = scratch_.depth.data();
     parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::size_t v = base + scratch_.chunk_visible[c];
         std::uint64_t* order = order_.data() + order_base + scratch_.chunk_sorted[c];
@@ -324,16 +336,15 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         bool mixed = false;
         for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t i) {
             const std::uint8_t level = levels[i];
-            const std::uint32_t var = std::min<std::uint32_t>(variant[i], variants - 1);
-            const std::uint32_t g = to_queue[set.group_of(level, var)];
-            vis_source_[v] = tag | std::uint64_t(level) << 34 | std::uint64_t(i) << 2;
-            vis_group_[v] = g;
-            if (sorted_levels >> level & 1u) {
-                *order++ = std::uint64_t(g & 0xff) << 56 | std::uint64_t(scratch_.depth[i]) << 32 | std::uint64_t(v);
-                mixed |= first_group != no_group && g != first_group;
-                if (first_group == no_group) first_group = g;
+            const combo& k = combos[level * variants + std::min<std::uint32_t>(variant[i], variants - 1)];
+            sources[v] = tag | std::uint64_t(level) << 34 | std::uint64_t(i) << 2;
+            queue_groups[v] = k.group;
+            if (k.loose == no_group) {
+                *order++ = std::uint64_t(k.group & 0xff) << 56 | std::uint64_t(depths[i]) << 32 | std::uint64_t(v);
+                mixed |= first_group != no_group && k.group != first_group;
+                if (first_group == no_group) first_group = k.group;
             } else {
-                loose->order[at[local[level * variants + var]]++] = static_cast<std::uint32_t>(v);
+                loose_order[at[k.loose]++] = static_cast<std::uint32_t>(v);
             }
             ++v;
         });
