@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <map>
-#include <tuple>
 #include <numbers>
 #include <string>
+#include <tuple>
 
 #include "pace/passes/default_pass.hpp"
 #include "pace/frame/instance.hpp"

@@ -205,7 +205,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     // do not change between the frame's preparation and its encoding.
     set_views_[set_index] = {.positions = set.positions().data(), .rotations = set.rotations().data(),
                              .scales = set.scales().data(), .tints = set.tints().data(),
-                             .animations = set.animations().data(), .levels = levels.data(), .show_levels = set.show_levels};
+                             .animations = set.animations().data(), .show_levels = set.show_levels};
     map_groups(set.groups(), tables_.of_set[set_index]);
     const std::uint32_t* to_queue = tables_.of_set[set_index].data();
     // Which levels are sorted by depth: those the model asks to, and any drawing translucent jobs
@@ -219,17 +219,25 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         for (std::uint32_t v = 0; v < variants; ++v) sorted |= tables_.use[to_queue[set.group_of(l, v)]].translucent;
         if (sorted) sorted_levels |= 1u << l;
     }
-    std::vector<std::uint32_t> local(std::size_t(set.level_count()) * variants, no_group), local_group;
+    std::vector<std::uint32_t> local_group;
     for (std::uint32_t l = 0; l < set.level_count(); ++l)
         if (!(sorted_levels >> l & 1u))
             for (std::uint32_t v = 0; v < variants; ++v) local_group.push_back(to_queue[set.group_of(l, v)]);
     std::ranges::sort(local_group);
     local_group.erase(std::unique(local_group.begin(), local_group.end()), local_group.end());
-    for (std::uint32_t l = 0; l < set.level_count(); ++l)
-        if (!(sorted_levels >> l & 1u))
-            for (std::uint32_t v = 0; v < variants; ++v)
-                local[l * variants + v] = std::uint32_t(std::ranges::lower_bound(local_group, to_queue[set.group_of(l, v)]) - local_group.begin());
     const std::size_t groups = local_group.size();
+    // Per (level, variant): its queue group, and for an in-order level the index of that group
+    // in local_group (no_group for a sorted level).
+    struct combo {
+        std::uint32_t group, loose;
+    };
+    std::vector<combo> combos(std::size_t(set.level_count()) * variants);
+    for (std::uint32_t l = 0; l < set.level_count(); ++l)
+        for (std::uint32_t v = 0; v < variants; ++v) {
+            const std::uint32_t g = to_queue[set.group_of(l, v)];
+            const auto in_order = std::uint32_t(std::ranges::lower_bound(local_group, g) - local_group.begin());
+            combos[l * variants + v] = {g, sorted_levels >> l & 1u ? no_group : in_order};
+        }
     // Visible instances per chunk, all and depth-sorted, and of each in-order group, counted
     // while the levels are picked: where each chunk's entries go.
     scratch_.chunk_visible.assign(chunks + 1, 0);
@@ -262,7 +270,8 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
                     const std::uint8_t level = lod ? th.select(pixels[k], levels[b + k]) : 0;
                     levels[b + k] = level;
                     ++counts[level];
-                    if (!(sorted_levels >> level & 1u)) ++in_group[local[level * variants + std::min<std::uint32_t>(variant[b + k], variants - 1)]];
+                    const std::uint32_t in_order = combos[level * variants + std::min<std::uint32_t>(variant[b + k], variants - 1)].loose;
+                    if (in_order != no_group) ++in_group[in_order];
                 }
             }
             chunk_levels[c] = counts;
@@ -316,14 +325,6 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     const std::uint8_t* mask = scratch_.mask.data();
     std::vector<std::uint32_t> chunk_group(chunks, no_group);
     std::vector<std::uint8_t> chunk_mixed(chunks, 0);
-    // Per (level, variant): its queue group, and for an in-order level its place in `local`.
-    struct combo {
-        std::uint32_t group, loose;  ///< loose: the in-order group's index, or no_group (sorted)
-    };
-    std::vector<combo> combos(std::size_t(set.level_count()) * variants);
-    for (std::uint32_t l = 0; l < set.level_count(); ++l)
-        for (std::uint32_t var = 0; var < variants; ++var)
-            combos[l * variants + var] = {to_queue[set.group_of(l, var)], sorted_levels >> l & 1u ? no_group : local[l * variants + var]};
     std::uint64_t* const sources = vis_source_.data();
     std::uint32_t* const queue_groups = vis_group_.data();
     std::uint32_t* const loose_order = loose ? loose->order.data() : nullptr;
@@ -356,9 +357,9 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
 }
 
 // The mask's visible transforms (of n), appended to the frame's in order, in parallel chunks:
-// each gets its source and queue group, and an order word from centre(t) (a point, or a
-// depth24 already computed), unless `kept` is a precompiled list's sequence, which keeps them
-// in order instead. Returns how many were visible.
+// each gets its source and queue group, and an order word from the depth of centre(t), unless
+// `kept` is a precompiled list's sequence, which keeps them in order instead. Returns how many
+// were visible.
 template <class Source, class Group, class Centre>
 std::uint32_t render_queue::key_visible(std::size_t n, sequence* kept, Source source, Group group, Centre centre) {
     const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
@@ -403,11 +404,7 @@ std::uint32_t render_queue::key_visible(std::size_t n, sequence* kept, Source so
             if (kept) {
                 *keep++ = static_cast<std::uint32_t>(v);
             } else {
-                std::uint32_t depth;
-                if constexpr (std::is_same_v<decltype(centre(t)), std::uint32_t>)
-                    depth = centre(t);
-                else
-                    depth = sort_key::quantize_depth(glm::length(centre(t) - eye) * inv_far);
+                const std::uint32_t depth = sort_key::quantize_depth(glm::length(centre(t) - eye) * inv_far);
                 *order++ = std::uint64_t(g & 0xff) << 56 | std::uint64_t(depth) << 32 | std::uint64_t(v);
             }
             mixed |= first_group != no_group && g != first_group;
@@ -477,12 +474,6 @@ void render_queue::sort(profiler& prof, sort_algorithm algorithm) {
         });
         frame_.partition(vis_group_, tables_.groups.size());
     }
-    // Sequences partitioned while the frame's sources were still being inserted know the groups
-    // there were then; the later ones are empty in them.
-    const std::size_t groups = tables_.groups.size();
-    for (std::size_t k = 0; k < loose_used_; ++k) loose_[k].group_first.resize(groups + 1, loose_[k].group_first.back());
-    for (std::size_t k = 0; k < precompiled_used_; ++k)
-        if (!precompiled_[k].group_first.empty()) precompiled_[k].group_first.resize(groups + 1, precompiled_[k].group_first.back());
     auto zone = prof.scoped(stage::encode);
     build_batches();
 }
@@ -548,7 +539,10 @@ void render_queue::add_element(const identity& what, std::uint32_t visible, std:
 
 std::vector<render_queue::use> render_queue::uses_of(const sequence& s, bool translucent) const {
     std::vector<use> uses;
-    for (std::uint32_t g = 0; g < tables_.groups.size(); ++g) {
+    // A sequence partitioned while the frame's sources were still being inserted (a precompiled
+    // list's, a set's in-order levels) knows the groups there were then: the later are not in it.
+    const std::size_t groups = std::min<std::size_t>(tables_.groups.size(), s.group_first.empty() ? 0 : s.group_first.size() - 1);
+    for (std::uint32_t g = 0; g < groups; ++g) {
         if (s.group_first[g + 1] == s.group_first[g] || !(translucent ? tables_.use[g].translucent : tables_.use[g].opaque)) continue;
         const std::span<const group_job> jobs = tables_.groups.jobs(g);
         for (std::uint32_t j = 0; j < jobs.size(); ++j)
@@ -662,7 +656,6 @@ void render_queue::build_batches() {
 
     const batch* written = nullptr;  // the last batch that wrote its own range
     batching_.written.clear();
-    batching_.write_first.clear();
     std::uint32_t jobs = 0;
     for (std::size_t k = 0; k < batching_.batches.size(); ++k) {
         batch& b = batching_.batches[k];
@@ -677,7 +670,6 @@ void render_queue::build_batches() {
             batching_.instances += b.count;
             written = &b;
             batching_.written.push_back(static_cast<std::uint32_t>(k));
-            batching_.write_first.push_back(b.instance);
         }
     }
     stats_.jobs = jobs;
@@ -777,7 +769,6 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
     };
     std::vector<piece> pieces;
     std::vector<std::uint32_t> loose_chunk;  // of pieces: the set's chunk, for the loose ones
-    std::vector<std::size_t> others;
     auto is_loose = [&](const batch& b) {
         for (std::size_t k = 0; k < loose_used_; ++k) {
             const std::uint32_t* o = loose_[k].order.data();
@@ -801,7 +792,6 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
             continue;
         }
         for (std::uint32_t i = 0; i < b.count; i += std::uint32_t(copy_chunk)) {
-            others.push_back(pieces.size());
             loose_chunk.push_back(std::uint32_t(-1));
             pieces.push_back({w, i, std::min(b.count, i + std::uint32_t(copy_chunk)), false});
         }

@@ -1,8 +1,5 @@
 #include "pace/scenes/crowd.hpp"
 
-#include "crowd_walkers.hpp"
-
-
 #include <cmath>
 #include <numbers>
 
@@ -13,6 +10,8 @@
 #include "pace/base/parallel.hpp"
 #include "pace/scenes/figure.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
+
+#include "crowd_walkers.hpp"
 
 namespace pace::pacemark {
 

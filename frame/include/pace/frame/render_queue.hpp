@@ -139,8 +139,9 @@ private:
         std::vector<std::uint32_t> group_first{};  ///< by queue group: where its transforms start
         std::uint32_t single_group = std::uint32_t(-1);  ///< the group of every transform, if one_group
         bool one_group = true;
-        /// The frame's: sorted by (group, depth) already, so `order` is grouped; keys[k] is the
-        /// order word of order[k], whose low 56 bits (depth, then index) give its draw order.
+        /// `order` is grouped already: the frame's, sorted by (group, depth), with keys[k] the
+        /// order word of order[k], whose low 56 bits (depth, then index) give its draw order; a
+        /// set's in-order levels, written grouped, without keys (their order is the index's).
         bool sorted_by_group = false;
         const std::uint64_t* keys = nullptr;
         const std::uint32_t* grouped() const { return one_group || sorted_by_group ? order.data() : by_group.data(); }
@@ -162,9 +163,9 @@ private:
     void draw_on_gpu(frame_context& ctx);  ///< every GPU-culled source's draws, in key order
     void map_groups(const job_groups& from, std::vector<std::uint32_t>& map);
     /// Keys the visible transforms of the mask (n of them, in chunks), appending them to the
-    /// frame's: source(t, v) is each one's entry in vis_source_ (v its visible index; a set's
-    /// source also builds its record, set_records_[v]), group(t) its queue group, centre(t)
-    /// its sphere's centre (for the depth), or with `kept` (a precompiled list) their order.
+    /// frame's: source(t, v) is each one's entry in vis_source_ (v its visible index), group(t)
+    /// its queue group, centre(t) its sphere's centre (for the depth), or with `kept` (a
+    /// precompiled list) their order. (Instance sets key their own: insert_visible.)
     template <class Source, class Group, class Centre>
     std::uint32_t key_visible(std::size_t n, sequence* kept, Source source, Group group, Centre centre);
     void sort_translucent(sort_algorithm algorithm);
@@ -226,7 +227,6 @@ private:
         const float* scales = nullptr;
         const std::uint32_t* tints = nullptr;
         const instance_animation* animations = nullptr;
-        const std::uint8_t* levels = nullptr;
         bool show_levels = false;
     };
     std::vector<set_view> set_views_;
@@ -263,7 +263,6 @@ private:
     struct batch_state {
         std::vector<batch> batches{};
         std::vector<std::uint32_t> arena{}, arena_slots{};  ///< instances of batches formed element by element
-        std::vector<std::uint32_t> write_first{};           ///< per written batch: first instance (for the copy)
         std::vector<std::uint32_t> written{};               ///< indices of batches that write their range
         std::uint32_t instances = 0;
         std::vector<command_stream> range_streams{};        ///< one per draw range, reused
