@@ -15,6 +15,8 @@ add_library(pace_frame
   src/material.cpp
   src/radix_sort.cpp
   src/instance_cull.cpp
+  src/set_records.cpp
+  src/level_pick.cpp
   src/render_queue.cpp
   src/renderer.cpp
   src/scene_database.cpp

@@ -3,15 +3,22 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <bit>
 #include <cstddef>
 #include <cstring>
 
 #include "bound_state.hpp"
 #include "gpu_culling.hpp"
 #include "instance_cull.hpp"
+#include "level_pick.hpp"
+#include "set_records.hpp"
 #include "pace/base/parallel.hpp"
 #include "pace/frame/scene_database.hpp"
 #include "pace/frame/sort_key.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace pace {
 
@@ -28,22 +35,32 @@ constexpr std::uint64_t group_bits = std::uint64_t(0xff) << 56;
 constexpr std::uint64_t index_bits = 0xffffffffull;
 constexpr std::uint32_t no_group = std::uint32_t(-1);
 
-// Calls f(i) for every i in [begin, end) with mask[i] set, skipping zero bytes eight at a time.
+// The nonzero bytes of mask[0, 64) as bits.
+std::uint64_t set_bits(const std::uint8_t* mask) {
+#if defined(__SSE2__)
+    const __m128i zero = _mm_setzero_si128();
+    std::uint64_t zeros = 0;
+    for (int k = 0; k < 4; ++k) {
+        const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(mask + 16 * k));
+        zeros |= std::uint64_t(std::uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, zero)))) << (16 * k);
+    }
+    return ~zeros;
+#else
+    std::uint64_t bits = 0;
+    for (int k = 0; k < 64; ++k) bits |= std::uint64_t(mask[k] != 0) << k;
+    return bits;
+#endif
+}
+
+// Calls f(i) for every i in [begin, end) with mask[i] set, in order: sixty-four bytes at a time
+// as bits, so that a mask of mixed bytes costs no branch per byte.
 template <class F>
 void for_each_set(const std::uint8_t* mask, std::size_t begin, std::size_t end, F&& f) {
     std::size_t i = begin;
-    while (i < end) {
-        if (i + 8 <= end) {
-            std::uint64_t word;
-            std::memcpy(&word, mask + i, 8);
-            if (word == 0) {
-                i += 8;
-                continue;
-            }
-        }
+    for (; i + 64 <= end; i += 64)
+        for (std::uint64_t bits = set_bits(mask + i); bits != 0; bits &= bits - 1) f(i + std::size_t(std::countr_zero(bits)));
+    for (; i < end; ++i)
         if (mask[i]) f(i);
-        ++i;
-    }
 }
 
 // Sorts v by `less` with the chosen algorithm; the radix sort is `radix(v, scratch)`, which
@@ -200,6 +217,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     const std::size_t chunks = (n + cull_chunk - 1) / cull_chunk;
     scratch_.mask.resize(n);
     scratch_.depth.resize(n);
+    scratch_.combination.resize(n);
     const std::span<std::uint8_t> levels = set.levels_of_pass(view_.pass);
     // The arrays the copy builds each visible instance's record from (encode_instances): they
     // do not change between the frame's preparation and its encoding.
@@ -257,22 +275,26 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         const lod_thresholds& th = set.thresholds();
         const bool lod = set.lod && view_.lod_scale > 0.0f;
         std::vector<std::array<std::uint32_t, max_lod_levels>> chunk_levels(chunks);
+        std::uint16_t* const combination = scratch_.combination.data();
+        const auto combination_count = std::uint32_t(combos.size());
         parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
             constexpr std::size_t block = 512;  // projected sizes on the stack, a block at a time
             float pixels[block];
-            std::array<std::uint32_t, max_lod_levels> counts{};
-            std::uint32_t* in_group = scratch_.chunk_groups.data() + c * groups;
             for (std::size_t b = c * cull_chunk, e = std::min(n, (c + 1) * cull_chunk); b < e; b += block) {
                 const std::size_t m = std::min(block, e - b);
                 cull_instances(cull, p + b, q + b, s + b, m, scratch_.mask.data() + b, scratch_.depth.data() + b, pixels);
-                for (std::size_t k = 0; k < m; ++k) {
-                    if (!scratch_.mask[b + k]) continue;
-                    const std::uint8_t level = lod ? th.select(pixels[k], levels[b + k]) : 0;
-                    levels[b + k] = level;
-                    ++counts[level];
-                    const std::uint32_t in_order = combos[level * variants + std::min<std::uint32_t>(variant[b + k], variants - 1)].loose;
-                    if (in_order != no_group) ++in_group[in_order];
-                }
+                pick_levels(th, lod, variants, pixels, scratch_.mask.data() + b, variant + b, m, levels.data() + b, combination + b);
+            }
+            // The chunk's visible instances by (level, variant): per level, and per in-order group.
+            std::uint32_t per_combination[max_lod_levels * 256];  // levels times variants (instance_set: at most 256)
+            std::fill_n(per_combination, combination_count, 0u);
+            const std::size_t first = c * cull_chunk;
+            count_combinations(combination + first, std::min(n, first + cull_chunk) - first, combination_count, per_combination);
+            std::array<std::uint32_t, max_lod_levels> counts{};
+            std::uint32_t* in_group = scratch_.chunk_groups.data() + c * groups;
+            for (std::uint32_t k = 0; k < combination_count; ++k) {
+                counts[k / variants] += per_combination[k];
+                if (combos[k].loose != no_group) in_group[combos[k].loose] += per_combination[k];
             }
             chunk_levels[c] = counts;
             for (std::uint32_t l = 0; l < max_lod_levels; ++l) {
@@ -329,6 +351,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     std::uint32_t* const queue_groups = vis_group_.data();
     std::uint32_t* const loose_order = loose ? loose->order.data() : nullptr;
     const std::uint32_t* const depths = scratch_.depth.data();
+    const std::uint16_t* const combination = scratch_.combination.data();
     parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::size_t v = base + scratch_.chunk_visible[c];
         std::uint64_t* order = order_.data() + order_base + scratch_.chunk_sorted[c];
@@ -336,9 +359,8 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         std::uint32_t first_group = no_group;
         bool mixed = false;
         for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t i) {
-            const std::uint8_t level = levels[i];
-            const combo& k = combos[level * variants + std::min<std::uint32_t>(variant[i], variants - 1)];
-            sources[v] = tag | std::uint64_t(level) << 34 | std::uint64_t(i) << 2;
+            const combo& k = combos[combination[i]];
+            sources[v] = tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
             queue_groups[v] = k.group;
             if (k.loose == no_group) {
                 *order++ = std::uint64_t(k.group & 0xff) << 56 | std::uint64_t(depths[i]) << 32 | std::uint64_t(v);
@@ -697,6 +719,10 @@ std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
     return out;
 }
 
+set_record_arrays render_queue::set_view::arrays() const {
+    return {.positions = positions, .rotations = rotations, .scales = scales, .tints = tints, .animations = animations};
+}
+
 void render_queue::write_record(std::uint64_t source, std::byte* to) const {
     if (!(source & 1)) {  // a list's record, where the list holds it
         std::memcpy(to, reinterpret_cast<const void*>(source), instance_stride);
@@ -704,20 +730,34 @@ void render_queue::write_record(std::uint64_t source, std::byte* to) const {
     }
     // An instance set's, from its arrays.
     const set_view& s = set_views_[source >> 42];
-    const auto i = std::size_t(source >> 2 & 0xffffffffu);
+    const auto i = std::uint32_t(source >> 2 & 0xffffffffu);
     const std::uint32_t tint = s.show_levels ? instance_set::level_color(std::uint32_t(source >> 34 & 0xff)) : s.tints[i];
-    // make_instance_record's fields, each stored where it goes: a record built in a temporary and
-    // copied whole is read back in 16-byte pieces its narrower stores cannot forward to.
-    const glm::mat3 m = glm::mat3_cast(s.rotations[i]) * s.scales[i];
-    const glm::vec3& p = s.positions[i];
-    const instance_animation& a = s.animations[i];
-    const float rows[12] = {m[0][0], m[1][0], m[2][0], p.x, m[0][1], m[1][1], m[2][1], p.y, m[0][2], m[1][2], m[2][2], p.z};
-    for (int k = 0; k < 12; ++k) std::memcpy(to + offsetof(instance_record, rows) + 4 * k, &rows[k], 4);
-    const std::uint32_t clips = pack_clips(a);
-    std::memcpy(to + offsetof(instance_record, tint), &tint, 4);
-    std::memcpy(to + offsetof(instance_record, clips), &clips, 4);
-    std::memcpy(to + offsetof(instance_record, start), &a.start, 4);
-    std::memcpy(to + offsetof(instance_record, speed), &a.speed, 4);
+    write_set_record(s.arrays(), i, tint, to);
+}
+
+void render_queue::write_records_in_order(const std::uint32_t* v, const std::uint32_t* v_end, std::byte* to) const {
+    // A set's instances in its order: their indices a run at a time, and the run's records
+    // built four at a time (write_set_records). Others, and a set drawn in its levels' colours,
+    // one by one.
+    constexpr std::size_t run = 64;
+    std::uint32_t index[run];
+    while (v < v_end) {
+        const std::uint64_t first = vis_source_[*v];
+        const set_view* s = first & 1 ? &set_views_[first >> 42] : nullptr;
+        if (!s || s->show_levels) {
+            write_record(first, to);
+            ++v, to += instance_stride;
+            continue;
+        }
+        std::size_t m = 0;
+        for (; m < run && v + m < v_end; ++m) {
+            const std::uint64_t source = vis_source_[v[m]];
+            if ((source & 1) == 0 || (source >> 42) != (first >> 42)) break;
+            index[m] = std::uint32_t(source >> 2 & 0xffffffffu);
+        }
+        write_set_records(s->arrays(), index, m, to);
+        v += m, to += m * instance_stride;
+    }
 }
 
 void render_queue::prefetch_record(std::uint64_t source) const {
@@ -813,7 +853,7 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
             const std::uint32_t* v = b.visible + pc.first;
             const std::uint32_t* v_end = b.visible + pc.last;
             if (pc.streams) {
-                for (; v < v_end; ++v, dst += instance_stride) write_record(vis_source_[*v], dst);
+                write_records_in_order(v, v_end, dst);
                 continue;
             }
             // A gather in depth order: each source is a miss, so the ones a few ahead are fetched

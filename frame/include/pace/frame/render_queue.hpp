@@ -38,6 +38,8 @@
 
 namespace pace {
 
+struct set_record_arrays;
+
 /// A set or list the queue leaves to GPU culling, with its index in the frame's sets or lists.
 struct gpu_source {
     cull_source source{};  ///< the set or list
@@ -181,6 +183,9 @@ private:
     /// arrays) to `to`; prefetch_record fetches what it reads.
     void write_record(std::uint64_t source, std::byte* to) const;
     void prefetch_record(std::uint64_t source) const;
+    /// Writes the records of visible transforms [v, v_end), in that order, from `to`: a set's in
+    /// the set's order built four at a time.
+    void write_records_in_order(const std::uint32_t* v, const std::uint32_t* v_end, std::byte* to) const;
 
     void encode_range(frame_context& ctx, std::size_t first, std::size_t last, command_stream& s, queue_stats& st) const;
 
@@ -228,6 +233,7 @@ private:
         const std::uint32_t* tints = nullptr;
         const instance_animation* animations = nullptr;
         bool show_levels = false;
+        set_record_arrays arrays() const;  ///< the arrays the records are built from
     };
     std::vector<set_view> set_views_;
     scratch_vector<std::uint32_t> vis_group_;  ///< their queue groups (the list and index follow from the pointer)
@@ -255,6 +261,7 @@ private:
     struct cull_scratch {
         scratch_vector<std::uint8_t> mask{};            ///< per transform of the list being culled
         scratch_vector<std::uint32_t> depth{};          ///< per instance of the set being culled: its depth24
+        scratch_vector<std::uint16_t> combination{};    ///< and its level * variants + variant (level_pick.hpp)
         std::vector<std::uint32_t> chunk_visible{};  ///< per culling chunk: visible transforms (a prefix sum after)
         std::vector<std::uint32_t> chunk_sorted{};   ///< per culling chunk of a set: those sorted by depth
         std::vector<std::uint32_t> chunk_groups{};   ///< per (chunk, in-order group) of a set: its count, then its place
