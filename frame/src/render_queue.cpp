@@ -3,7 +3,6 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
-#include <bit>
 #include <cstddef>
 #include <cstring>
 
@@ -12,13 +11,10 @@
 #include "instance_cull.hpp"
 #include "level_pick.hpp"
 #include "set_records.hpp"
+#include "pace/base/byte_mask.hpp"
 #include "pace/base/parallel.hpp"
 #include "pace/frame/scene_database.hpp"
 #include "pace/frame/sort_key.hpp"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace pace {
 
@@ -34,34 +30,6 @@ constexpr std::uint64_t depth_bits = std::uint64_t(sort_key::depth_mask) << 32;
 constexpr std::uint64_t group_bits = std::uint64_t(0xff) << 56;
 constexpr std::uint64_t index_bits = 0xffffffffull;
 constexpr std::uint32_t no_group = std::uint32_t(-1);
-
-// The nonzero bytes of mask[0, 64) as bits.
-std::uint64_t set_bits(const std::uint8_t* mask) {
-#if defined(__SSE2__)
-    const __m128i zero = _mm_setzero_si128();
-    std::uint64_t zeros = 0;
-    for (int k = 0; k < 4; ++k) {
-        const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(mask + 16 * k));
-        zeros |= std::uint64_t(std::uint32_t(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, zero)))) << (16 * k);
-    }
-    return ~zeros;
-#else
-    std::uint64_t bits = 0;
-    for (int k = 0; k < 64; ++k) bits |= std::uint64_t(mask[k] != 0) << k;
-    return bits;
-#endif
-}
-
-// Calls f(i) for every i in [begin, end) with mask[i] set, in order: sixty-four bytes at a time
-// as bits, so that a mask of mixed bytes costs no branch per byte.
-template <class F>
-void for_each_set(const std::uint8_t* mask, std::size_t begin, std::size_t end, F&& f) {
-    std::size_t i = begin;
-    for (; i + 64 <= end; i += 64)
-        for (std::uint64_t bits = set_bits(mask + i); bits != 0; bits &= bits - 1) f(i + std::size_t(std::countr_zero(bits)));
-    for (; i < end; ++i)
-        if (mask[i]) f(i);
-}
 
 // Sorts v by `less` with the chosen algorithm; the radix sort is `radix(v, scratch)`, which
 // must order as `less` does.
@@ -358,7 +326,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         std::uint32_t* at = scratch_.chunk_groups.data() + c * groups;  // this chunk's place in each group
         std::uint32_t first_group = no_group;
         bool mixed = false;
-        for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t i) {
+        for_each_nonzero(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t i) {
             const combo& k = combos[combination[i]];
             sources[v] = tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
             queue_groups[v] = k.group;
@@ -419,7 +387,7 @@ std::uint32_t render_queue::key_visible(std::size_t n, sequence* kept, Source so
         std::uint32_t* keep = kept ? kept->order.data() + scratch_.chunk_visible[c] : nullptr;
         std::uint32_t first_group = no_group;
         bool mixed = false;
-        for_each_set(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t t) {
+        for_each_nonzero(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t t) {
             const std::uint32_t g = group(t);
             vis_source_[v] = source(t, v);
             vis_group_[v] = g;

@@ -8,6 +8,7 @@
 
 // base: What every room speaks: results and the log, handles, math, images, the profiler, TBB helpers.
 #include "pace/base/budget.hpp"
+#include "pace/base/byte_mask.hpp"
 #include "pace/base/file_io.hpp"
 #include "pace/base/first_fit.hpp"
 #include "pace/base/handle.hpp"

@@ -7,6 +7,7 @@
 #include "pace/assets/impostor_bake.hpp"
 #include "pace/frame/instance.hpp"
 #include "pace/assets/lod_generate.hpp"
+#include "pace/base/byte_mask.hpp"
 #include "pace/base/parallel.hpp"
 #include "pace/scenes/figure.hpp"
 #include "pace/scenes/pacemark_scene.hpp"
@@ -261,6 +262,7 @@ status crowd::build(const animated_model& agent) {
     walkers_ = std::make_unique<walkers>();
     walkers_->resize(drawn);
     phase_.resize(drawn);
+    clip_speed_.resize(drawn);
     for (std::uint32_t i = 0; i < drawn; ++i) {
         const std::uint64_t h = mix(first + i);  // agent first + i of the whole crowd
         const float x = (2.0f * unit(mix(h ^ 1)) - 1.0f) * half_, z = (2.0f * unit(mix(h ^ 2)) - 1.0f) * half_;
@@ -276,6 +278,8 @@ status crowd::build(const animated_model& agent) {
         w.period[i] = walk + stand;
         w.cycle[i] = std::uint32_t(mix(h ^ 10) % w.period[i]);
         phase_[i] = unit(mix(h ^ 11));
+        // The walk's clip speed, from the agent's: a turn reflects its velocity, not its length.
+        clip_speed_[i] = std::sqrt(w.vx[i] * w.vx[i] + w.vz[i] * w.vz[i]) / step_seconds / walk_stride;
         agents_->add({.position = {x, 0.0f, z},
                       .rotation = heading(dx, dz),
                       .scale = 0.9f + 0.2f * unit(mix(h ^ 5)),
@@ -299,11 +303,10 @@ instance_animation crowd::animation_at(std::uint32_t i, std::uint32_t cycle) con
     // The walk at the agent's speed over the stride, from its phase; the idle at the same clock.
     // Within fade_steps of a change, the clip it left fades out.
     const walkers& w = *walkers_;
-    const float speed = std::sqrt(w.vx[i] * w.vx[i] + w.vz[i] * w.vz[i]) / step_seconds / walk_stride;
     const bool walking = cycle < w.walk[i];
     const std::uint32_t since = walking ? cycle : cycle - w.walk[i];
     const float blend = since < fade_steps ? 1.0f - float(since) / float(fade_steps) : 0.0f;
-    return {.clip = walking ? walk_ : idle_, .blend_clip = walking ? idle_ : walk_, .blend = blend, .start = phase_[i], .speed = speed};
+    return {.clip = walking ? walk_ : idle_, .blend_clip = walking ? idle_ : walk_, .blend = blend, .start = phase_[i], .speed = clip_speed_[i]};
 }
 
 void crowd::update() {
@@ -333,15 +336,14 @@ void crowd::update() {
                 std::copy(q.last.begin() + first, q.last.begin() + last, q.next.begin() + first);
                 if (animated) std::copy(anim.last.begin() + first, anim.last.begin() + last, anim.next.begin() + first);
             }
-            for (std::size_t i = first; i < last; ++i) {
-                if (!events[i]) [[likely]] continue;
+            for_each_nonzero(events, first, last, [&](std::size_t i) {
                 if (events[i] & walker_events::turned) {
                     const float vx = walkers_->vx[i], vz = walkers_->vz[i];
                     const float inv = 1.0f / std::sqrt(vx * vx + vz * vz);
                     q.next[i] = heading(vx * inv, vz * inv);
                 }
                 if (events[i] & walker_events::fading) anim.next[i] = animation_at(std::uint32_t(i), walkers_->cycle[i]);
-            }
+            });
         });
     });
 }

@@ -63,6 +63,9 @@ void step_walkers(walkers& w, std::size_t first, std::size_t last, const glm::ve
     const __m128i turned_bits = _mm_set1_epi32(walker_events::turned), fade_bits = _mm_set1_epi32(fade);
     const __m128 limit = _mm_set1_ps(half), neg_limit = _mm_set1_ps(-half), zero = _mm_setzero_ps();
     const __m128 sign = _mm_set1_ps(-0.0f);
+    // The lanes of the three position vectors that hold a y (kept as loaded).
+    const __m128 keep_a = _mm_castsi128_ps(_mm_set_epi32(0, 0, -1, 0)), keep_b = _mm_castsi128_ps(_mm_set_epi32(-1, 0, 0, -1));
+    const __m128 keep_c = _mm_castsi128_ps(_mm_set_epi32(0, -1, 0, 0));
     for (; i + 4 <= last; i += 4) {
         const __m128i next = _mm_add_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(cycle + i)), one);
         const __m128i steps = _mm_loadu_si128(reinterpret_cast<const __m128i*>(walk + i));
@@ -76,22 +79,24 @@ void step_walkers(walkers& w, std::size_t first, std::size_t last, const glm::ve
         const __m128 v0 = _mm_loadu_ps(vx + i), v1 = _mm_loadu_ps(vz + i);
         const __m128 nx = _mm_or_ps(_mm_and_ps(walking, _mm_add_ps(x, v0)), _mm_andnot_ps(walking, x));
         const __m128 nz = _mm_or_ps(_mm_and_ps(walking, _mm_add_ps(z, v1)), _mm_andnot_ps(walking, z));
-        alignas(16) float sx[4], sz[4];
-        _mm_store_ps(sx, nx);
-        _mm_store_ps(sz, nz);
-        for (int k = 0; k < 4; ++k) {
-            out[3 * (i + k)] = sx[k];
-            out[3 * (i + k) + 1] = in[3 * (i + k) + 1];
-            out[3 * (i + k) + 2] = sz[k];
-        }
+        // Back in place: the new x and z where the loads had them, the ys as loaded.
+        auto pick = [](__m128 keep, __m128 from, __m128 put) { return _mm_or_ps(_mm_and_ps(keep, from), _mm_andnot_ps(keep, put)); };
+        const __m128 t0 = _mm_shuffle_ps(nx, nz, _MM_SHUFFLE(0, 0, 1, 0));  // x0 x1 z0 z0
+        const __m128 t1 = _mm_shuffle_ps(nz, nx, _MM_SHUFFLE(2, 2, 1, 1));  // z1 z1 x2 x2
+        const __m128 t2 = _mm_shuffle_ps(nz, nx, _MM_SHUFFLE(3, 3, 3, 2));  // z2 z3 x3 x3
+        _mm_storeu_ps(out + 3 * i, pick(keep_a, a, _mm_shuffle_ps(t0, t0, _MM_SHUFFLE(1, 2, 0, 0))));
+        _mm_storeu_ps(out + 3 * i + 4, pick(keep_b, b, t1));
+        _mm_storeu_ps(out + 3 * i + 8, pick(keep_c, c, _mm_shuffle_ps(t2, t2, _MM_SHUFFLE(1, 0, 2, 0))));
         auto turns = [&](__m128 p, __m128 v) {
             const __m128 out_high = _mm_and_ps(_mm_cmpgt_ps(p, limit), _mm_cmpgt_ps(v, zero));
             const __m128 out_low = _mm_and_ps(_mm_cmplt_ps(p, neg_limit), _mm_cmplt_ps(v, zero));
             return _mm_and_ps(walking, _mm_or_ps(out_high, out_low));
         };
         const __m128 tx = turns(nx, v0), tz = turns(nz, v1);
-        _mm_storeu_ps(vx + i, _mm_xor_ps(v0, _mm_and_ps(tx, sign)));
-        _mm_storeu_ps(vz + i, _mm_xor_ps(v1, _mm_and_ps(tz, sign)));
+        if (_mm_movemask_ps(_mm_or_ps(tx, tz))) {  // rare: the velocities' lines stay clean otherwise
+            _mm_storeu_ps(vx + i, _mm_xor_ps(v0, _mm_and_ps(tx, sign)));
+            _mm_storeu_ps(vz + i, _mm_xor_ps(v1, _mm_and_ps(tz, sign)));
+        }
         const __m128i since_walk = _mm_xor_si128(_mm_sub_epi32(at, steps), bias);  // unsigned compare, biased
         const __m128i changing = _mm_or_si128(_mm_cmplt_epi32(at, fades), _mm_cmplt_epi32(since_walk, biased_fades));
         const __m128i ev = _mm_or_si128(_mm_and_si128(_mm_castps_si128(_mm_or_ps(tx, tz)), turned_bits),

@@ -104,6 +104,7 @@ private:
     std::unique_ptr<instance_set> agents_;
     std::unique_ptr<walkers> walkers_;  ///< the application's own state of each agent (crowd_walkers.hpp)
     std::vector<float> phase_;  ///< each agent's walk phase (read when its clip changes)
+    std::vector<float> clip_speed_;  ///< and its walk clip's speed, clip seconds per second
     bool animated_ = false;
     std::uint16_t walk_ = 0, idle_ = 0;
     std::uint64_t steps_ = 0;  ///< simulation steps taken: the animation clock is steps_ * step_seconds
