@@ -1,7 +1,7 @@
 /// \file
 /// The per-instance arithmetic of an instance set's cull stage, four instances a step on SSE2:
 /// each instance's sphere (the model's, scaled, rotated and moved with it) tested against the
-/// frustum, and its distance's depth word and projected size. The vector path computes every
+/// frustum, and its distance (over the far plane) and projected size. The vector path computes every
 /// value as the scalar one does, operation for operation (no fused multiply-adds), so both give
 /// the same bits and the frame the same hash on any machine.
 #pragma once
@@ -26,13 +26,13 @@ struct instance_cull_view {
 };
 
 /// For instances [0, count) of the arrays: mask[k] = 1 where the sphere meets the frustum (else
-/// 0), and for those depth[k] (sort_key::quantize_depth of the distance over the far plane) and
-/// pixels[k] (the projected diameter); both are written for every instance, meaningful where the
-/// mask is set.
+/// 0), and for those depth01[k] (the distance over the far plane: what sort_key::quantize_depth
+/// takes, for the instances whose level is sorted by depth) and pixels[k] (the projected
+/// diameter); both are written for every instance, meaningful where the mask is set.
 void cull_instances(const instance_cull_view& view, const glm::vec3* positions, const glm::quat* rotations,
-                    const float* scales, std::size_t count, std::uint8_t* mask, std::uint32_t* depth, float* pixels);
+                    const float* scales, std::size_t count, std::uint8_t* mask, float* depth01, float* pixels);
 /// The same, one instance at a time: the reference the vector path is tested against.
 void cull_instances_scalar(const instance_cull_view& view, const glm::vec3* positions, const glm::quat* rotations,
-                           const float* scales, std::size_t count, std::uint8_t* mask, std::uint32_t* depth, float* pixels);
+                           const float* scales, std::size_t count, std::uint8_t* mask, float* depth01, float* pixels);
 
 }  // namespace pace

@@ -318,7 +318,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     std::uint64_t* const sources = vis_source_.data();
     std::uint32_t* const queue_groups = vis_group_.data();
     std::uint32_t* const loose_order = loose ? loose->order.data() : nullptr;
-    const std::uint32_t* const depths = scratch_.depth.data();
+    const float* const depths = scratch_.depth.data();  // over the far plane
     const std::uint16_t* const combination = scratch_.combination.data();
     parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::size_t v = base + scratch_.chunk_visible[c];
@@ -331,7 +331,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
             sources[v] = tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
             queue_groups[v] = k.group;
             if (k.loose == no_group) {
-                *order++ = std::uint64_t(k.group & 0xff) << 56 | std::uint64_t(depths[i]) << 32 | std::uint64_t(v);
+                *order++ = std::uint64_t(k.group & 0xff) << 56 | std::uint64_t(sort_key::quantize_depth(depths[i])) << 32 | std::uint64_t(v);
                 mixed |= first_group != no_group && k.group != first_group;
                 if (first_group == no_group) first_group = k.group;
             } else {

@@ -37,14 +37,14 @@ TEST(instance_cull, four_at_a_time_gives_the_bits_one_at_a_time_does) {
                 s[i] = size(rng);
             }
             std::vector<std::uint8_t> mask(n, 9), mask_ref(n, 9);
-            std::vector<std::uint32_t> depth(n), depth_ref(n);
+            std::vector<float> depth(n), depth_ref(n);
             std::vector<float> pixels(n), pixels_ref(n);
             cull_instances(view, p.data(), q.data(), s.data(), n, mask.data(), depth.data(), pixels.data());
             cull_instances_scalar(view, p.data(), q.data(), s.data(), n, mask_ref.data(), depth_ref.data(), pixels_ref.data());
             std::size_t visible = 0;
             for (std::size_t i = 0; i < n; ++i) {
                 ASSERT_EQ(mask[i], mask_ref[i]) << n << " " << i;
-                ASSERT_EQ(depth[i], depth_ref[i]) << n << " " << i;
+                ASSERT_EQ(bits(depth[i]), bits(depth_ref[i])) << n << " " << i;
                 ASSERT_EQ(bits(pixels[i]), bits(pixels_ref[i])) << n << " " << i;
                 visible += mask[i];
             }
@@ -56,7 +56,7 @@ TEST(instance_cull, four_at_a_time_gives_the_bits_one_at_a_time_does) {
             for (std::size_t i = 0; i < std::min<std::size_t>(n, 16); ++i) {
                 const glm::vec3 w = p[i] + q[i] * (view.centre * s[i]);
                 const float d = glm::length(w - view.eye);
-                EXPECT_EQ(depth_ref[i], sort_key::quantize_depth(d * view.inv_far)) << i;
+                EXPECT_EQ(bits(depth_ref[i]), bits(d * view.inv_far)) << i;
             }
         }
     }

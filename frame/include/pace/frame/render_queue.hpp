@@ -260,7 +260,7 @@ private:
     /// The culling's working arrays, kept from frame to frame.
     struct cull_scratch {
         scratch_vector<std::uint8_t> mask{};            ///< per transform of the list being culled
-        scratch_vector<std::uint32_t> depth{};          ///< per instance of the set being culled: its depth24
+        scratch_vector<float> depth{};                 ///< per instance of the set being culled: its distance over the far plane
         scratch_vector<std::uint16_t> combination{};    ///< and its level * variants + variant (level_pick.hpp)
         std::vector<std::uint32_t> chunk_visible{};  ///< per culling chunk: visible transforms (a prefix sum after)
         std::vector<std::uint32_t> chunk_sorted{};   ///< per culling chunk of a set: those sorted by depth
