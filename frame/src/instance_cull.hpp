@@ -1,7 +1,8 @@
 /// \file
 /// The per-instance arithmetic of an instance set's cull stage, four instances a step on SSE2:
 /// each instance's sphere (the model's, scaled, rotated and moved with it) tested against the
-/// frustum, and its distance (over the far plane) and projected size. The vector path computes every
+/// frustum, and its distance (over the far plane) and projected size; eight instances a step
+/// where the processor has AVX2. The vector path computes every
 /// value as the scalar one does, operation for operation (no fused multiply-adds), so both give
 /// the same bits and the frame the same hash on any machine.
 #pragma once
@@ -31,6 +32,10 @@ struct instance_cull_view {
 /// diameter); both are written for every instance, meaningful where the mask is set.
 void cull_instances(const instance_cull_view& view, const glm::vec3* positions, const glm::quat* rotations,
                     const float* scales, std::size_t count, std::uint8_t* mask, float* depth01, float* pixels);
+/// The same four instances a step on SSE2 only (cull_instances takes eight a step where the
+/// processor has AVX2, then this): the path a processor without AVX2 takes, tested here too.
+void cull_instances_sse2(const instance_cull_view& view, const glm::vec3* positions, const glm::quat* rotations,
+                         const float* scales, std::size_t count, std::uint8_t* mask, float* depth01, float* pixels);
 /// The same, one instance at a time: the reference the vector path is tested against.
 void cull_instances_scalar(const instance_cull_view& view, const glm::vec3* positions, const glm::quat* rotations,
                            const float* scales, std::size_t count, std::uint8_t* mask, float* depth01, float* pixels);

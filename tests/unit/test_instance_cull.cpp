@@ -1,4 +1,4 @@
-// The instance set's cull arithmetic: the four-at-a-time path against the one-at-a-time
+// The instance set's cull arithmetic: the eight- and four-at-a-time paths against the one-at-a-time
 // reference (every mask, depth and projected size the same bits, over sizes that leave tails).
 #include <gtest/gtest.h>
 
@@ -20,14 +20,14 @@ std::uint32_t bits(float f) {
     return u;
 }
 
-TEST(instance_cull, four_at_a_time_gives_the_bits_one_at_a_time_does) {
+TEST(instance_cull, eight_and_four_at_a_time_give_the_bits_one_at_a_time_does) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> pos(-60.0f, 60.0f), unit(-1.0f, 1.0f), size(0.5f, 1.5f);
     const camera cam = test::forward_camera(100.0f);
     for (const bool perspective : {true, false}) {
         instance_cull_view view{.planes = cam.get_frustum().planes, .eye = cam.position(), .inv_far = 1.0f / 100.0f,
                                 .centre = {0.1f, 0.9f, -0.05f}, .radius = 1.2f, .lod_scale = 720.0f, .perspective = perspective};
-        for (const std::size_t n : {0u, 1u, 3u, 4u, 7u, 513u, 4099u}) {
+        for (const std::size_t n : {0u, 1u, 3u, 4u, 7u, 8u, 12u, 15u, 513u, 4099u}) {
             std::vector<glm::vec3> p(n);
             std::vector<glm::quat> q(n);
             std::vector<float> s(n);
@@ -41,11 +41,18 @@ TEST(instance_cull, four_at_a_time_gives_the_bits_one_at_a_time_does) {
             std::vector<float> pixels(n), pixels_ref(n);
             cull_instances(view, p.data(), q.data(), s.data(), n, mask.data(), depth.data(), pixels.data());
             cull_instances_scalar(view, p.data(), q.data(), s.data(), n, mask_ref.data(), depth_ref.data(), pixels_ref.data());
+            // The four-at-a-time path alone (the processor may take eight at a time above).
+            std::vector<std::uint8_t> mask4(n, 9);
+            std::vector<float> depth4(n), pixels4(n);
+            cull_instances_sse2(view, p.data(), q.data(), s.data(), n, mask4.data(), depth4.data(), pixels4.data());
             std::size_t visible = 0;
             for (std::size_t i = 0; i < n; ++i) {
                 ASSERT_EQ(mask[i], mask_ref[i]) << n << " " << i;
                 ASSERT_EQ(bits(depth[i]), bits(depth_ref[i])) << n << " " << i;
                 ASSERT_EQ(bits(pixels[i]), bits(pixels_ref[i])) << n << " " << i;
+                ASSERT_EQ(mask4[i], mask_ref[i]) << n << " " << i;
+                ASSERT_EQ(bits(depth4[i]), bits(depth_ref[i])) << n << " " << i;
+                ASSERT_EQ(bits(pixels4[i]), bits(pixels_ref[i])) << n << " " << i;
                 visible += mask[i];
             }
             if (n > 500) {  // the camera sees some and not others
