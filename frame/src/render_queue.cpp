@@ -304,9 +304,10 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         for (std::size_t g = 0; g < tables_.groups.size(); ++g) loose->group_first[g + 1] += loose->group_first[g];
         loose->one_group = nonempty == 1;
     }
-    // Each visible instance's entry: its source and queue group, and where its level is sorted,
-    // a sort word (group, depth, visible index), else its place in the set's sequence. Its
-    // record is built from the set's arrays as it is copied.
+    // Each visible instance's entry: its source, and where its level is sorted, its queue group
+    // and a sort word (group, depth, visible index), else its place in the set's sequence (whose
+    // group is where it stands: the queue group is not read for it). Its record is built from
+    // the set's arrays as it is copied.
     const std::size_t base = vis_source_.size(), order_base = order_.size();
     vis_source_.resize(base + visible);
     vis_group_.resize(base + visible);
@@ -326,19 +327,43 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         std::uint32_t* at = scratch_.chunk_groups.data() + c * groups;  // this chunk's place in each group
         std::uint32_t first_group = no_group;
         bool mixed = false;
-        for_each_nonzero(mask, c * cull_chunk, std::min(n, (c + 1) * cull_chunk), [&](std::size_t i) {
-            const combo& k = combos[combination[i]];
-            sources[v] = tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
-            queue_groups[v] = k.group;
-            if (k.loose == no_group) {
-                *order++ = std::uint64_t(k.group & 0xff) << 56 | std::uint64_t(sort_key::quantize_depth(depths[i])) << 32 | std::uint64_t(v);
-                mixed |= first_group != no_group && k.group != first_group;
-                if (first_group == no_group) first_group = k.group;
-            } else {
-                loose_order[at[k.loose]++] = static_cast<std::uint32_t>(v);
-            }
-            ++v;
-        });
+        auto sorted_entry = [&](const combo& k, std::size_t i, std::size_t at_v) {
+            queue_groups[at_v] = k.group;
+            *order++ = std::uint64_t(k.group & 0xff) << 56 | std::uint64_t(sort_key::quantize_depth(depths[i])) << 32 | std::uint64_t(at_v);
+            mixed |= first_group != no_group && k.group != first_group;
+            if (first_group == no_group) first_group = k.group;
+        };
+        const std::size_t first = c * cull_chunk, last = std::min(n, (c + 1) * cull_chunk);
+        if (groups <= 2) {
+            // One or two in-order groups (the usual: a level's variants): where the next of each
+            // goes is held in a register and picked without a branch, where an increment in
+            // memory would wait on the last one to the same group.
+            std::uint32_t* next0 = groups > 0 ? loose_order + at[0] : nullptr;
+            std::uint32_t* next1 = groups > 1 ? loose_order + at[1] : nullptr;
+            for_each_nonzero(mask, first, last, [&](std::size_t i) {
+                const combo& k = combos[combination[i]];
+                sources[v] = tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
+                if (k.loose == no_group) {
+                    sorted_entry(k, i, v);
+                } else {
+                    const bool second = k.loose == 1;
+                    *(second ? next1 : next0) = static_cast<std::uint32_t>(v);
+                    next0 += !second;
+                    next1 += second;
+                }
+                ++v;
+            });
+        } else {
+            for_each_nonzero(mask, first, last, [&](std::size_t i) {
+                const combo& k = combos[combination[i]];
+                sources[v] = tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
+                if (k.loose == no_group)
+                    sorted_entry(k, i, v);
+                else
+                    loose_order[at[k.loose]++] = static_cast<std::uint32_t>(v);
+                ++v;
+            });
+        }
         chunk_group[c] = first_group;
         chunk_mixed[c] = mixed;
     });

@@ -52,15 +52,19 @@ void write_set_records(const set_record_arrays& a, const std::uint32_t* index, s
         auto diagonal = [&](__m128 u, __m128 v) { return _mm_mul_ps(_mm_sub_ps(one, _mm_mul_ps(two, _mm_add_ps(u, v))), s); };
         auto twice = [&](__m128 u) { return _mm_mul_ps(_mm_mul_ps(two, u), s); };
         // Row r of the record is (m[0][r], m[1][r], m[2][r], position[r]).
-        __m128 r00 = diagonal(qyy, qzz), r01 = twice(_mm_sub_ps(qxy, qwz)), r02 = twice(_mm_add_ps(qxz, qwy));
-        __m128 r10 = twice(_mm_add_ps(qxy, qwz)), r11 = diagonal(qxx, qzz), r12 = twice(_mm_sub_ps(qyz, qwx));
-        __m128 r20 = twice(_mm_sub_ps(qxz, qwy)), r21 = twice(_mm_add_ps(qyz, qwx)), r22 = diagonal(qxx, qyy);
+        const __m128 r00 = diagonal(qyy, qzz), r01 = twice(_mm_sub_ps(qxy, qwz)), r02 = twice(_mm_add_ps(qxz, qwy));
+        const __m128 r10 = twice(_mm_add_ps(qxy, qwz)), r11 = diagonal(qxx, qzz), r12 = twice(_mm_sub_ps(qyz, qwx));
+        const __m128 r20 = twice(_mm_sub_ps(qxz, qwy)), r21 = twice(_mm_add_ps(qyz, qwx)), r22 = diagonal(qxx, qyy);
         const glm::vec3 &p0 = a.positions[i0], &p1 = a.positions[i1], &p2 = a.positions[i2], &p3 = a.positions[i3];
-        __m128 px = _mm_set_ps(p3.x, p2.x, p1.x, p0.x), py = _mm_set_ps(p3.y, p2.y, p1.y, p0.y),
-               pz = _mm_set_ps(p3.z, p2.z, p1.z, p0.z);
-        _MM_TRANSPOSE4_PS(r00, r01, r02, px);
-        _MM_TRANSPOSE4_PS(r10, r11, r12, py);
-        _MM_TRANSPOSE4_PS(r20, r21, r22, pz);
+        // Each row transposed to the four records' and stored at once (the registers are few).
+        auto store_row = [&](int row, __m128 c0, __m128 c1, __m128 c2, __m128 c3) {
+            _MM_TRANSPOSE4_PS(c0, c1, c2, c3);
+            float* f = reinterpret_cast<float*>(to) + 4 * row;
+            _mm_storeu_ps(f, c0), _mm_storeu_ps(f + 16, c1), _mm_storeu_ps(f + 32, c2), _mm_storeu_ps(f + 48, c3);
+        };
+        store_row(0, r00, r01, r02, _mm_set_ps(p3.x, p2.x, p1.x, p0.x));
+        store_row(1, r10, r11, r12, _mm_set_ps(p3.y, p2.y, p1.y, p0.y));
+        store_row(2, r20, r21, r22, _mm_set_ps(p3.z, p2.z, p1.z, p0.z));
         // The animations (clip words, blend, start, speed), the clip word packed as pack_clips does.
         auto animation = [&](std::uint32_t i) { return _mm_loadu_ps(reinterpret_cast<const float*>(a.animations + i)); };
         __m128 w = animation(i0), blend = animation(i1), start = animation(i2), speed = animation(i3);
@@ -72,13 +76,9 @@ void write_set_records(const set_record_arrays& a, const std::uint32_t* index, s
         const __m128i clips = _mm_or_si128(_mm_or_si128(_mm_and_si128(words, twelve_bits),
                                                         _mm_slli_epi32(_mm_and_si128(_mm_srli_epi32(words, 16), twelve_bits), 12)),
                                            _mm_slli_epi32(rounded, 24));
-        __m128 tint = _mm_castsi128_ps(_mm_set_epi32(std::int32_t(a.tints[i3]), std::int32_t(a.tints[i2]),
-                                                     std::int32_t(a.tints[i1]), std::int32_t(a.tints[i0])));
-        __m128 packed = _mm_castsi128_ps(clips);
-        _MM_TRANSPOSE4_PS(tint, packed, start, speed);
-        const __m128 record[4][4] = {{r00, r10, r20, tint}, {r01, r11, r21, packed}, {r02, r12, r22, start}, {px, py, pz, speed}};
-        for (int j = 0; j < 4; ++j)
-            for (int f = 0; f < 4; ++f) _mm_storeu_ps(reinterpret_cast<float*>(to + j * instance_stride + 16 * f), record[j][f]);
+        const __m128 tint = _mm_castsi128_ps(_mm_set_epi32(std::int32_t(a.tints[i3]), std::int32_t(a.tints[i2]),
+                                                           std::int32_t(a.tints[i1]), std::int32_t(a.tints[i0])));
+        store_row(3, tint, _mm_castsi128_ps(clips), start, speed);  // the last 16 bytes: tint, clips, start, speed
     }
     write_set_records_scalar(a, index + k, count - k, to);
 }

@@ -236,7 +236,9 @@ private:
         set_record_arrays arrays() const;  ///< the arrays the records are built from
     };
     std::vector<set_view> set_views_;
-    scratch_vector<std::uint32_t> vis_group_;  ///< their queue groups (the list and index follow from the pointer)
+    /// Their queue groups (the list and index follow from the pointer), where the frame's sort or
+    /// a list's sequence reads them: those in a set's in-order sequence are left unwritten.
+    scratch_vector<std::uint32_t> vis_group_;
     /// One word per visible transform of the lists that are not precompiled: its queue group's low
     /// 8 bits << 56 | depth24 << 32 | visible index. With at most 256 queue groups the sort takes
     /// the group too, which groups the transforms without a partition afterwards.
