@@ -43,15 +43,18 @@ runs = {t: [json.load(open(f)) for f in sorted(glob.glob(f"{d}/run-*-{t}.json"))
 agents = runs[1][0]["instances"]
 visible = statistics.median(r["visible_instances"] for r in runs[1])
 # What each stage reads and writes (bytes), per agent and per visible agent:
-#  update: its own state (velocity 8, schedule 12) and the position (12); writes the schedule's
-#          place (4), the velocity (8), the position (12) and the step's events (1);
-#  cull:   position 12, rotation 16, scale 4, variant 1, level 1; writes mask 1, depth 4, level 1;
-#  key:    the mask; per visible, level and variant; writes its source 8, group 4, place 4;
+#  update: its own state (velocity 8, schedule 12) and the position (12), then the step's events
+#          (1); writes the schedule's place (4), the position (12) and the events (1) (the
+#          velocity only where an agent turns, the animation only where one fades: rare);
+#  cull:   position 12, rotation 16, scale 4, variant 1, level 1; writes mask 1, distance 4,
+#          level 1 and the (level, variant) number 2;
+#  key:    the mask; per visible, its (level, variant) number and level; writes its source 8 and
+#          place 4 (a queue group and sort word only for the few of depth-sorted levels);
 #  encode: per visible, its place 4 and source 8, position, rotation, scale, tint, animation (52);
 #          writes its 64-byte record.
 # "frame, the least": the state read once (53) and each visible record written once with an
 # 8-byte sort word.
-model = [("update", 32 + 25, 0), ("cull", 34 + 6, 0), ("key", 1, 2 + 16), ("sort", 0, 0), ("encode", 0, 64 + 64)]
+model = [("update", 33 + 17, 0), ("cull", 34 + 8, 0), ("key", 1, 3 + 12), ("sort", 0, 0), ("encode", 0, 64 + 64)]
 med = lambda t, s: statistics.median(r["stages_ms"][s] for r in runs[t])
 frame = lambda t: statistics.median(r["frame_ms"]["median"] for r in runs[t])
 print("stage,bytes per agent,bytes per visible,MB,bound ms,1 thread ms,x bound,2 threads ms,speed-up")
