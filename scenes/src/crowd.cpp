@@ -301,12 +301,19 @@ status crowd::build(const animated_model& agent) {
 
 instance_animation crowd::animation_at(std::uint32_t i, std::uint32_t cycle) const {
     // The walk at the agent's speed over the stride, from its phase; the idle at the same clock.
+    instance_animation a{.start = phase_[i], .speed = clip_speed_[i]};
+    set_clips(a, i, cycle);
+    return a;
+}
+
+void crowd::set_clips(instance_animation& a, std::uint32_t i, std::uint32_t cycle) const {
     // Within fade_steps of a change, the clip it left fades out.
     const walkers& w = *walkers_;
     const bool walking = cycle < w.walk[i];
     const std::uint32_t since = walking ? cycle : cycle - w.walk[i];
-    const float blend = since < fade_steps ? 1.0f - float(since) / float(fade_steps) : 0.0f;
-    return {.clip = walking ? walk_ : idle_, .blend_clip = walking ? idle_ : walk_, .blend = blend, .start = phase_[i], .speed = clip_speed_[i]};
+    a.clip = walking ? walk_ : idle_;
+    a.blend_clip = walking ? idle_ : walk_;
+    a.blend = since < fade_steps ? 1.0f - float(since) / float(fade_steps) : 0.0f;
 }
 
 void crowd::update() {
@@ -342,7 +349,9 @@ void crowd::update() {
                     const float inv = 1.0f / std::sqrt(vx * vx + vz * vz);
                     q.next[i] = heading(vx * inv, vz * inv);
                 }
-                if (events[i] & walker_events::fading) anim.next[i] = animation_at(std::uint32_t(i), walkers_->cycle[i]);
+                // Only the clips change (the phase and clip speed are the agent's own), so the
+                // record is changed where it is, without reading the agent's other arrays.
+                if (events[i] & walker_events::fading) set_clips(anim.next[i], std::uint32_t(i), walkers_->cycle[i]);
             });
         });
     });
