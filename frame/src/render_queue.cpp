@@ -25,6 +25,11 @@ namespace {
 // so chunk boundaries (and results) never vary.
 constexpr std::size_t cull_chunk = std::size_t(1) << 14;
 constexpr std::size_t copy_chunk = std::size_t(1) << 12;
+// The copy's block of a set's instances drawn in its order: the pieces of all its batches (a
+// level's variants, each its own batch) in one block are copied one after another, so the set's
+// arrays are read from memory once and from the cache by the batches after the first.
+constexpr std::size_t copy_block = std::size_t(1) << 12;
+static_assert(cull_chunk % copy_block == 0, "a culling chunk is whole blocks");
 // The bits of an order word that hold the depth: the visible index below them is the tie-break.
 constexpr std::uint64_t depth_bits = std::uint64_t(sort_key::depth_mask) << 32;
 constexpr std::uint64_t group_bits = std::uint64_t(0xff) << 56;
@@ -791,8 +796,8 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
         out = allocation.second;
     }
     // The copy's pieces, each part of one written batch. A batch of a set's instances in the
-    // set's order (a loose sequence's) is cut where the set's culling chunks are, and the pieces
-    // of one chunk go together, in chunk order: split evenly over the threads, each thread
+    // set's order (a loose sequence's) is cut where the set's copy blocks are, and the pieces of
+    // one culling chunk go together, block by block: split evenly over the threads, each thread
     // copies the agents it culled and keyed, whose lines its cache holds (and which the
     // application's next update, split the same way, writes on the same thread). Other batches
     // are cut into fixed pieces, so that one large batch copies on every thread.
@@ -801,7 +806,7 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
         bool streams;                      ///< read in the set's order: no prefetch
     };
     std::vector<piece> pieces;
-    std::vector<std::uint32_t> loose_chunk;  // of pieces: the set's chunk, for the loose ones
+    std::vector<std::uint32_t> loose_block;  // of pieces: the set's copy block, for the loose ones
     auto is_loose = [&](const batch& b) {
         for (std::size_t k = 0; k < loose_used_; ++k) {
             const std::uint32_t* o = loose_[k].order.data();
@@ -814,29 +819,30 @@ void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* oc
         const batch& b = batching_.batches[batching_.written[w]];
         if (is_loose(b)) {
             for (std::uint32_t i = 0; i < b.count;) {
-                const std::uint32_t chunk = instance_of(b.visible[i]) / std::uint32_t(cull_chunk);
-                const std::uint32_t limit = (chunk + 1) * std::uint32_t(cull_chunk);
+                const std::uint32_t block = instance_of(b.visible[i]) / std::uint32_t(copy_block);
+                const std::uint32_t limit = (block + 1) * std::uint32_t(copy_block);
                 const auto end = std::uint32_t(std::partition_point(b.visible + i, b.visible + b.count,
                                                                     [&](std::uint32_t v) { return instance_of(v) < limit; }) - b.visible);
-                loose_chunk.push_back(chunk);
+                loose_block.push_back(block);
                 pieces.push_back({w, i, end, true});
                 i = end;
             }
             continue;
         }
         for (std::uint32_t i = 0; i < b.count; i += std::uint32_t(copy_chunk)) {
-            loose_chunk.push_back(std::uint32_t(-1));
+            loose_block.push_back(std::uint32_t(-1));
             pieces.push_back({w, i, std::min(b.count, i + std::uint32_t(copy_chunk)), false});
         }
     }
-    // Tasks: the loose pieces by chunk, then the others one by one.
+    // Tasks: the loose pieces by culling chunk (block by block), then the others one by one.
     std::vector<std::size_t> order(pieces.size());
     for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::ranges::stable_sort(order, {}, [&](std::size_t k) { return loose_chunk[k]; });
+    std::ranges::stable_sort(order, {}, [&](std::size_t k) { return loose_block[k]; });
+    constexpr auto blocks_per_chunk = std::uint32_t(cull_chunk / copy_block);
+    auto chunk_of = [&](std::size_t k) { return loose_block[order[k]] / blocks_per_chunk; };
     std::vector<std::size_t> task_first;
     for (std::size_t k = 0; k < order.size(); ++k)
-        if (k == 0 || loose_chunk[order[k]] == std::uint32_t(-1) || loose_chunk[order[k]] != loose_chunk[order[k - 1]])
-            task_first.push_back(k);
+        if (k == 0 || loose_block[order[k]] == std::uint32_t(-1) || chunk_of(k) != chunk_of(k - 1)) task_first.push_back(k);
     task_first.push_back(order.size());
     parallel_for(std::size_t(0), task_first.size() - 1, [&](std::size_t t) {
         for (std::size_t k = task_first[t]; k < task_first[t + 1]; ++k) {
