@@ -221,13 +221,15 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     // in local_group (no_group for a sorted level).
     struct combo {
         std::uint32_t group, loose;
+        std::uint64_t source;  ///< an entry's source but for its instance index: set index, level, tag
     };
     std::vector<combo> combos(std::size_t(set.level_count()) * variants);
     for (std::uint32_t l = 0; l < set.level_count(); ++l)
         for (std::uint32_t v = 0; v < variants; ++v) {
             const std::uint32_t g = to_queue[set.group_of(l, v)];
             const auto in_order = std::uint32_t(std::ranges::lower_bound(local_group, g) - local_group.begin());
-            combos[l * variants + v] = {g, sorted_levels >> l & 1u ? no_group : in_order};
+            combos[l * variants + v] = {g, sorted_levels >> l & 1u ? no_group : in_order,
+                                        std::uint64_t(set_index) << 42 | std::uint64_t(l) << 34 | 1u};
         }
     // Visible instances per chunk, all and depth-sorted, and of each in-order group, counted
     // while the levels are picked: where each chunk's entries go.
@@ -317,7 +319,6 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     vis_source_.resize(base + visible);
     vis_group_.resize(base + visible);
     order_.resize(order_base + sorted);
-    const std::uint64_t tag = std::uint64_t(set_index) << 42 | 1u;
     const std::uint8_t* mask = scratch_.mask.data();
     std::vector<std::uint32_t> chunk_group(chunks, no_group);
     std::vector<std::uint8_t> chunk_mixed(chunks, 0);
@@ -347,7 +348,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
             std::uint32_t* next1 = groups > 1 ? loose_order + at[1] : nullptr;
             for_each_nonzero(mask, first, last, [&](std::size_t i) {
                 const combo& k = combos[combination[i]];
-                sources[v] = tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
+                sources[v] = k.source | std::uint64_t(i) << 2;
                 if (k.loose == no_group) {
                     sorted_entry(k, i, v);
                 } else {
@@ -361,7 +362,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         } else {
             for_each_nonzero(mask, first, last, [&](std::size_t i) {
                 const combo& k = combos[combination[i]];
-                sources[v] = tag | std::uint64_t(levels[i]) << 34 | std::uint64_t(i) << 2;
+                sources[v] = k.source | std::uint64_t(i) << 2;
                 if (k.loose == no_group)
                     sorted_entry(k, i, v);
                 else
