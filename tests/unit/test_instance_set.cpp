@@ -5,6 +5,7 @@
 #include <cstring>
 #include <initializer_list>
 #include <map>
+#include <string>
 
 #include "pace/frame/instance_set.hpp"
 #include "pace/frame/render_queue.hpp"
@@ -193,75 +194,82 @@ TEST_F(set_queue_fixture, a_variant_leaves_out_the_attachments_it_hides) {
 // same records as when every level is sorted; the sorted levels keep their depth order, the
 // unsorted one is in index order, one batch per (level, variant) either way.
 TEST_F(set_queue_fixture, a_level_drawn_in_the_sets_order_draws_the_same_instances_in_index_order) {
-    constexpr std::uint32_t n = 50'000;  // three culling chunks
-    const material_handle suit = w.make_material("suit");
-    std::vector<std::uint8_t> variant(n);
-    auto fill = [&](instance_set& set) {
-        std::uint32_t h = 12345;
-        auto next = [&] { return (h = h * 1664525u + 1013904223u) >> 8; };
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const float x = float(next() % 8000) * 0.01f - 40.0f, z = -1.0f - float(next() % 9000) * 0.01f;
-            variant[i] = std::uint8_t(next() % 4 == 0);
-            set.add({.position = {x, 0, z}, .tint = next(), .variant = variant[i]});
+    constexpr std::uint32_t n = 50'000;  // three culling chunks, thirteen copy blocks
+    const material_handle suit = w.make_material("suit"), coat = w.make_material("coat");
+    // Two variants (the impostor level's two in-order groups, whose places the key stage holds in
+    // registers) and three (the general case).
+    for (const std::uint32_t variants : {2u, 3u}) {
+        SCOPED_TRACE(std::to_string(variants) + " variants");
+        std::vector<std::uint8_t> variant(n);
+        auto fill = [&](instance_set& set) {
+            std::uint32_t h = 12345;
+            auto next = [&] { return (h = h * 1664525u + 1013904223u) >> 8; };
+            for (std::uint32_t i = 0; i < n; ++i) {
+                const float x = float(next() % 8000) * 0.01f - 40.0f, z = -1.0f - float(next() % 9000) * 0.01f;
+                const std::uint32_t pick = next() % 8;
+                variant[i] = std::uint8_t(pick < 2 ? 1 : pick == 2 && variants == 3 ? 2 : 0);
+                set.add({.position = {x, 0, z}, .tint = next(), .variant = variant[i]});
+            }
+        };
+        struct drawn {
+            std::vector<render_queue::job_ref> jobs;
+            std::vector<std::uint8_t> levels;
+            std::vector<std::byte> records;
+            std::uint32_t draws;
+        };
+        std::vector<std::byte> big(std::size_t(n) * instance_stride);
+        auto draw = [&](bool impostor_sorted) {
+            crowd_model model = three_levels();
+            model.variants = {material_handle{}, suit};
+            if (variants == 3) model.variants.push_back(coat);
+            model.levels[2].depth_sorted = impostor_sorted;
+            instance_set set = make(model);
+            fill(set);
+            memory.swap(big);
+            run(set);
+            memory.swap(big);
+            const std::span<const std::uint8_t> levels = set.levels_of_pass(0);
+            return drawn{queue.sorted_jobs(), {levels.begin(), levels.end()},
+                         {big.begin(), big.begin() + std::ptrdiff_t(queue.instance_count() * instance_stride)},
+                         std::uint32_t(stream.counts().draws)};
+        };
+        const drawn sorted = draw(true), in_order = draw(false);
+        EXPECT_EQ(in_order.levels, sorted.levels);
+        ASSERT_EQ(in_order.jobs.size(), sorted.jobs.size());
+        EXPECT_GT(sorted.jobs.size(), 10'000u);
+        EXPECT_EQ(in_order.draws, sorted.draws);
+        EXPECT_EQ(sorted.draws, 3u * variants);  // three levels, each variant
+        // Job by job: the sorted levels' instances where they were; the impostor level's, of each
+        // variant, in index order, each with the record it had.
+        auto record_at = [&](const drawn& d, std::size_t k) {
+            return std::vector<std::byte>(d.records.begin() + std::ptrdiff_t(k * instance_stride),
+                                          d.records.begin() + std::ptrdiff_t((k + 1) * instance_stride));
+        };
+        std::vector<std::uint32_t> impostor_jobs;
+        std::map<std::uint32_t, std::size_t> sorted_position;
+        for (std::size_t k = 0; k < sorted.jobs.size(); ++k) sorted_position[sorted.jobs[k].job] = k;
+        for (std::size_t k = 0; k < in_order.jobs.size(); ++k) {
+            const std::uint32_t i = in_order.jobs[k].job;
+            ASSERT_TRUE(sorted_position.count(i)) << i;
+            EXPECT_EQ(record_at(in_order, k), record_at(sorted, sorted_position[i])) << i;
+            if (in_order.levels[i] != 2) {
+                EXPECT_EQ(sorted.jobs[k].job, i) << k;  // before the impostors, in the same place
+                continue;
+            }
+            impostor_jobs.push_back(i);
         }
-    };
-    struct drawn {
-        std::vector<render_queue::job_ref> jobs;
-        std::vector<std::uint8_t> levels;
-        std::vector<std::byte> records;
-        std::uint32_t draws;
-    };
-    std::vector<std::byte> big(std::size_t(n) * instance_stride);
-    auto draw = [&](bool impostor_sorted) {
-        crowd_model model = three_levels();
-        model.variants = {material_handle{}, suit};
-        model.levels[2].depth_sorted = impostor_sorted;
-        instance_set set = make(model);
-        fill(set);
-        memory.swap(big);
-        run(set);
-        memory.swap(big);
-        const std::span<const std::uint8_t> levels = set.levels_of_pass(0);
-        return drawn{queue.sorted_jobs(), {levels.begin(), levels.end()},
-                     {big.begin(), big.begin() + std::ptrdiff_t(queue.instance_count() * instance_stride)},
-                     std::uint32_t(stream.counts().draws)};
-    };
-    const drawn sorted = draw(true), in_order = draw(false);
-    EXPECT_EQ(in_order.levels, sorted.levels);
-    ASSERT_EQ(in_order.jobs.size(), sorted.jobs.size());
-    EXPECT_GT(sorted.jobs.size(), 10'000u);
-    EXPECT_EQ(in_order.draws, sorted.draws);
-    EXPECT_EQ(sorted.draws, 6u);  // three levels, two variants
-    // Job by job: the sorted levels' instances where they were; the impostor level's, of each
-    // variant, in index order, each with the record it had.
-    auto record_at = [&](const drawn& d, std::size_t k) {
-        return std::vector<std::byte>(d.records.begin() + std::ptrdiff_t(k * instance_stride),
-                                      d.records.begin() + std::ptrdiff_t((k + 1) * instance_stride));
-    };
-    std::vector<std::uint32_t> impostor_jobs;
-    std::map<std::uint32_t, std::size_t> sorted_position;
-    for (std::size_t k = 0; k < sorted.jobs.size(); ++k) sorted_position[sorted.jobs[k].job] = k;
-    for (std::size_t k = 0; k < in_order.jobs.size(); ++k) {
-        const std::uint32_t i = in_order.jobs[k].job;
-        ASSERT_TRUE(sorted_position.count(i)) << i;
-        EXPECT_EQ(record_at(in_order, k), record_at(sorted, sorted_position[i])) << i;
-        if (in_order.levels[i] != 2) {
-            EXPECT_EQ(sorted.jobs[k].job, i) << k;  // before the impostors, in the same place
-            continue;
+        // One run per variant, each ascending and of one variant.
+        EXPECT_GT(impostor_jobs.size(), 1'000u);
+        std::size_t runs = 1;
+        for (std::size_t k = 1; k < impostor_jobs.size(); ++k) {
+            if (variant[impostor_jobs[k]] != variant[impostor_jobs[k - 1]]) {
+                ++runs;
+                continue;
+            }
+            EXPECT_GT(impostor_jobs[k], impostor_jobs[k - 1]) << k;
         }
-        impostor_jobs.push_back(i);
+        EXPECT_EQ(runs, variants);
     }
-    // Two runs (one per variant), each ascending and of one variant.
-    EXPECT_GT(impostor_jobs.size(), 1'000u);
-    std::size_t runs = 1;
-    for (std::size_t k = 1; k < impostor_jobs.size(); ++k) {
-        if (variant[impostor_jobs[k]] != variant[impostor_jobs[k - 1]]) {
-            ++runs;
-            continue;
-        }
-        EXPECT_GT(impostor_jobs[k], impostor_jobs[k - 1]) << k;
-    }
-    EXPECT_EQ(runs, 2u);
 }
 
 // A set drawn in its own order inserted before another set whose jobs are new queue groups:
