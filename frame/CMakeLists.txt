@@ -17,6 +17,7 @@ add_library(pace_frame
   src/instance_cull.cpp
   src/set_records.cpp
   src/level_pick.cpp
+  src/in_order_keys.cpp
   src/render_queue.cpp
   src/renderer.cpp
   src/scene_database.cpp

@@ -8,6 +8,7 @@
 
 #include "bound_state.hpp"
 #include "gpu_culling.hpp"
+#include "in_order_keys.hpp"
 #include "instance_cull.hpp"
 #include "level_pick.hpp"
 #include "set_records.hpp"
@@ -327,6 +328,13 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     std::uint32_t* const loose_order = loose ? loose->order.data() : nullptr;
     const float* const depths = scratch_.depth.data();  // over the far plane
     const std::uint16_t* const combination = scratch_.combination.data();
+    // The vector path's table: with one or two in-order groups and at most sixteen (level,
+    // variant) numbers.
+    in_order_table table;
+    const bool sixteen = groups <= 2 && combos.size() <= 16 && has_key_sixteen();
+    for (std::size_t k = 0; k < combos.size() && k < 16; ++k)
+        table.source[k] = combos[k].source, table.group[k] = combos[k].loose == no_group ? 2u : combos[k].loose;
+    for (std::size_t k = combos.size(); k < 16; ++k) table.group[k] = 2;
     parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::size_t v = base + scratch_.chunk_visible[c];
         std::uint64_t* order = order_.data() + order_base + scratch_.chunk_sorted[c];
@@ -346,7 +354,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
             // memory would wait on the last one to the same group.
             std::uint32_t* next0 = groups > 0 ? loose_order + at[0] : nullptr;
             std::uint32_t* next1 = groups > 1 ? loose_order + at[1] : nullptr;
-            for_each_nonzero(mask, first, last, [&](std::size_t i) {
+            auto one = [&](std::size_t i) {
                 const combo& k = combos[combination[i]];
                 sources[v] = k.source | std::uint64_t(i) << 2;
                 if (k.loose == no_group) {
@@ -358,7 +366,14 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
                     next1 += second;
                 }
                 ++v;
-            });
+            };
+            // Sixteen at a time where the processor can (a block with a depth-sorted instance
+            // one at a time), then the rest.
+            std::size_t i = first;
+            if (sixteen)
+                for (; i + 16 <= last; i += 16)
+                    if (!key_sixteen(table, mask, combination, i, sources, v, next0, next1)) for_each_nonzero(mask, i, i + 16, one);
+            for_each_nonzero(mask, i, last, one);
         } else {
             for_each_nonzero(mask, first, last, [&](std::size_t i) {
                 const combo& k = combos[combination[i]];
