@@ -16,8 +16,10 @@ bool has_key_sixteen() {
 }
 
 // GCC 12 warns of the intrinsics' own _mm512_undefined_epi32 (a known false positive).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 __attribute__((target("avx512f"))) bool key_sixteen(const in_order_table& table, const std::uint8_t* mask,
                                                      const std::uint16_t* combination, std::size_t first,
                                                      std::uint64_t* sources, std::size_t& v, std::uint32_t*& next0,
@@ -53,7 +55,9 @@ __attribute__((target("avx512f"))) bool key_sixteen(const in_order_table& table,
     }
     return true;
 }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #else
 
