@@ -48,6 +48,8 @@ void cull_instances_scalar(const instance_cull_view& view, const glm::vec3* posi
 #if defined(__x86_64__) || defined(__i386__)
 #define PACE_CULL_AVX2 1
 
+namespace {
+
 // Two 128-bit loads, instances 0-3 in the low half and 4-7 in the high one: the shuffles
 // below work within each half, as the four-at-a-time path does in its one register.
 __attribute__((target("avx2"))) inline __m256 halves(const float* lo, const float* hi) {
@@ -118,6 +120,8 @@ __attribute__((target("avx2"))) std::size_t cull_eight_at_a_time(const instance_
     }
     return k;
 }
+
+}  // namespace
 
 #endif
 
