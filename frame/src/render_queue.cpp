@@ -195,9 +195,10 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     const std::span<std::uint8_t> levels = set.levels_of_pass(view_.pass);
     // The arrays the copy builds each visible instance's record from (encode_instances): they
     // do not change between the frame's preparation and its encoding.
-    set_views_[set_index] = {.positions = set.positions().data(), .rotations = set.rotations().data(),
-                             .scales = set.scales().data(), .tints = set.tints().data(),
-                             .animations = set.animations().data(), .show_levels = set.show_levels};
+    set_views_[set_index] = {.arrays = {.positions = set.positions().data(), .rotations = set.rotations().data(),
+                                        .scales = set.scales().data(), .tints = set.tints().data(),
+                                        .animations = set.animations().data()},
+                             .show_levels = set.show_levels};
     map_groups(set.groups(), tables_.of_set[set_index]);
     const std::uint32_t* to_queue = tables_.of_set[set_index].data();
     // Which levels are sorted by depth: those the model asks to, and any drawing translucent jobs
@@ -341,11 +342,20 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
         std::uint32_t* at = scratch_.chunk_groups.data() + c * groups;  // this chunk's place in each group
         std::uint32_t first_group = no_group;
         bool mixed = false;
-        auto sorted_entry = [&](const combo& k, std::size_t i, std::size_t at_v) {
-            queue_groups[at_v] = k.group;
-            *order++ = std::uint64_t(k.group & 0xff) << 56 | std::uint64_t(sort_key::quantize_depth(depths[i])) << 32 | std::uint64_t(at_v);
-            mixed |= first_group != no_group && k.group != first_group;
-            if (first_group == no_group) first_group = k.group;
+        // Instance i's entry: its source, and its sort word, or its place in its in-order
+        // group (put(group) writes v there).
+        auto entry = [&](std::size_t i, auto&& put) {
+            const combo& k = combos[combination[i]];
+            sources[v] = k.source | std::uint64_t(i) << 2;
+            if (k.loose != no_group) {
+                put(k.loose);
+            } else {
+                queue_groups[v] = k.group;
+                *order++ = std::uint64_t(k.group & 0xff) << 56 | std::uint64_t(sort_key::quantize_depth(depths[i])) << 32 | std::uint64_t(v);
+                mixed |= first_group != no_group && k.group != first_group;
+                if (first_group == no_group) first_group = k.group;
+            }
+            ++v;
         };
         const std::size_t first = c * cull_chunk, last = std::min(n, (c + 1) * cull_chunk);
         if (groups <= 2) {
@@ -355,17 +365,12 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
             std::uint32_t* next0 = groups > 0 ? loose_order + at[0] : nullptr;
             std::uint32_t* next1 = groups > 1 ? loose_order + at[1] : nullptr;
             auto one = [&](std::size_t i) {
-                const combo& k = combos[combination[i]];
-                sources[v] = k.source | std::uint64_t(i) << 2;
-                if (k.loose == no_group) {
-                    sorted_entry(k, i, v);
-                } else {
-                    const bool second = k.loose == 1;
+                entry(i, [&](std::uint32_t group) {
+                    const bool second = group == 1;
                     *(second ? next1 : next0) = static_cast<std::uint32_t>(v);
                     next0 += !second;
                     next1 += second;
-                }
-                ++v;
+                });
             };
             // Sixteen at a time where the processor can (a block with a depth-sorted instance
             // one at a time), then the rest.
@@ -376,13 +381,7 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
             for_each_nonzero(mask, i, last, one);
         } else {
             for_each_nonzero(mask, first, last, [&](std::size_t i) {
-                const combo& k = combos[combination[i]];
-                sources[v] = k.source | std::uint64_t(i) << 2;
-                if (k.loose == no_group)
-                    sorted_entry(k, i, v);
-                else
-                    loose_order[at[k.loose]++] = static_cast<std::uint32_t>(v);
-                ++v;
+                entry(i, [&](std::uint32_t group) { loose_order[at[group]++] = static_cast<std::uint32_t>(v); });
             });
         }
         chunk_group[c] = first_group;
@@ -733,10 +732,6 @@ std::vector<render_queue::job_ref> render_queue::sorted_jobs() const {
     return out;
 }
 
-set_record_arrays render_queue::set_view::arrays() const {
-    return {.positions = positions, .rotations = rotations, .scales = scales, .tints = tints, .animations = animations};
-}
-
 void render_queue::write_record(std::uint64_t source, std::byte* to) const {
     if (!(source & 1)) {  // a list's record, where the list holds it
         std::memcpy(to, reinterpret_cast<const void*>(source), instance_stride);
@@ -745,8 +740,8 @@ void render_queue::write_record(std::uint64_t source, std::byte* to) const {
     // An instance set's, from its arrays.
     const set_view& s = set_views_[source >> 42];
     const auto i = std::uint32_t(source >> 2 & 0xffffffffu);
-    const std::uint32_t tint = s.show_levels ? instance_set::level_color(std::uint32_t(source >> 34 & 0xff)) : s.tints[i];
-    write_set_record(s.arrays(), i, tint, to);
+    const std::uint32_t tint = s.show_levels ? instance_set::level_color(std::uint32_t(source >> 34 & 0xff)) : s.arrays.tints[i];
+    write_set_record(s.arrays, i, tint, to);
 }
 
 void render_queue::write_records_in_order(const std::uint32_t* v, const std::uint32_t* v_end, std::byte* to) const {
@@ -769,7 +764,7 @@ void render_queue::write_records_in_order(const std::uint32_t* v, const std::uin
             if ((source & 1) == 0 || (source >> 42) != (first >> 42)) break;
             index[m] = std::uint32_t(source >> 2 & 0xffffffffu);
         }
-        write_set_records(s->arrays(), index, m, to);
+        write_set_records(s->arrays, index, m, to);
         v += m, to += m * instance_stride;
     }
 }
@@ -781,11 +776,11 @@ void render_queue::prefetch_record(std::uint64_t source) const {
     }
     const set_view& s = set_views_[source >> 42];
     const auto i = std::size_t(source >> 2 & 0xffffffffu);
-    __builtin_prefetch(s.positions + i);
-    __builtin_prefetch(s.rotations + i);
-    __builtin_prefetch(s.scales + i);
-    __builtin_prefetch(s.tints + i);
-    __builtin_prefetch(s.animations + i);
+    __builtin_prefetch(s.arrays.positions + i);
+    __builtin_prefetch(s.arrays.rotations + i);
+    __builtin_prefetch(s.arrays.scales + i);
+    __builtin_prefetch(s.arrays.tints + i);
+    __builtin_prefetch(s.arrays.animations + i);
 }
 
 void render_queue::encode_instances(frame_context& ctx, const occlusion_pass* occlusion) {

@@ -14,15 +14,6 @@
 
 namespace pace {
 
-/// The arrays an instance set's records are built from (one element per instance).
-struct set_record_arrays {
-    const glm::vec3* positions = nullptr;
-    const glm::quat* rotations = nullptr;
-    const float* scales = nullptr;
-    const std::uint32_t* tints = nullptr;
-    const instance_animation* animations = nullptr;
-};
-
 /// The records of instances index[0, count) of the arrays, one after another from `to`
 /// (instance_stride bytes each; `to` needs no alignment).
 void write_set_records(const set_record_arrays& a, const std::uint32_t* index, std::size_t count, std::byte* to);

@@ -261,8 +261,6 @@ status crowd::build(const animated_model& agent) {
     agents_->reserve(drawn);
     walkers_ = std::make_unique<walkers>();
     walkers_->resize(drawn);
-    phase_.resize(drawn);
-    clip_speed_.resize(drawn);
     for (std::uint32_t i = 0; i < drawn; ++i) {
         const std::uint64_t h = mix(first + i);  // agent first + i of the whole crowd
         const float x = (2.0f * unit(mix(h ^ 1)) - 1.0f) * half_, z = (2.0f * unit(mix(h ^ 2)) - 1.0f) * half_;
@@ -277,15 +275,18 @@ status crowd::build(const animated_model& agent) {
         w.walk[i] = walk;
         w.period[i] = walk + stand;
         w.cycle[i] = std::uint32_t(mix(h ^ 10) % w.period[i]);
-        phase_[i] = unit(mix(h ^ 11));
-        // The walk's clip speed, from the agent's: a turn reflects its velocity, not its length.
-        clip_speed_[i] = std::sqrt(w.vx[i] * w.vx[i] + w.vz[i] * w.vz[i]) / step_seconds / walk_stride;
+        // The walk at the agent's speed over the stride, from its phase; the idle at the same
+        // clock. Both stay the agent's (a turn reflects its velocity, not its length): only the
+        // clips change after (set_clips).
+        instance_animation animation{.start = unit(mix(h ^ 11)),
+                                     .speed = std::sqrt(w.vx[i] * w.vx[i] + w.vz[i] * w.vz[i]) / step_seconds / walk_stride};
+        set_clips(animation, i, w.cycle[i]);
         agents_->add({.position = {x, 0.0f, z},
                       .rotation = heading(dx, dz),
                       .scale = 0.9f + 0.2f * unit(mix(h ^ 5)),
                       .tint = palette[mix(h ^ 6) % 8],
                       .variant = std::uint8_t(mix(h ^ 7) % 4 == 0 ? 1 : 0),
-                      .animation = animation_at(i, w.cycle[i])});
+                      .animation = animation});
     }
     renderer_.submit(*agents_);
     if (options_.show_skeleton && animated_)
@@ -297,13 +298,6 @@ status crowd::build(const animated_model& agent) {
     renderer_.add_pass(std::move(world));
     set_frame(0);
     return {};
-}
-
-instance_animation crowd::animation_at(std::uint32_t i, std::uint32_t cycle) const {
-    // The walk at the agent's speed over the stride, from its phase; the idle at the same clock.
-    instance_animation a{.start = phase_[i], .speed = clip_speed_[i]};
-    set_clips(a, i, cycle);
-    return a;
 }
 
 void crowd::set_clips(instance_animation& a, std::uint32_t i, std::uint32_t cycle) const {

@@ -79,6 +79,15 @@ inline instance_record make_instance_record(const glm::vec3& position, const glm
     out.speed = animation.speed;
     return out;
 }
+/// The arrays an instance set's records are built from, one element per instance: record i is
+/// make_instance_record(positions[i], rotations[i], scales[i], tints[i], animations[i]).
+struct set_record_arrays {
+    const glm::vec3* positions = nullptr;  ///< where each instance is
+    const glm::quat* rotations = nullptr;  ///< how each is turned
+    const float* scales = nullptr;  ///< each one's uniform scale
+    const std::uint32_t* tints = nullptr;  ///< each one's tint (RGBA8)
+    const instance_animation* animations = nullptr;  ///< what each plays
+};
 /// The record's transform as a 4x4 matrix (the last row 0 0 0 1).
 glm::mat4 to_matrix(const instance_record& record);
 

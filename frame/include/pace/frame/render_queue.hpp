@@ -38,8 +38,6 @@
 
 namespace pace {
 
-struct set_record_arrays;
-
 /// A set or list the queue leaves to GPU culling, with its index in the frame's sets or lists.
 struct gpu_source {
     cull_source source{};  ///< the set or list
@@ -227,13 +225,8 @@ private:
     scratch_vector<std::uint64_t> vis_source_;
     /// By set index: the arrays a set's records are built from this frame.
     struct set_view {
-        const glm::vec3* positions = nullptr;
-        const glm::quat* rotations = nullptr;
-        const float* scales = nullptr;
-        const std::uint32_t* tints = nullptr;
-        const instance_animation* animations = nullptr;
-        bool show_levels = false;
-        set_record_arrays arrays() const;  ///< the arrays the records are built from
+        set_record_arrays arrays{};
+        bool show_levels = false;  ///< tinted by level (instance_set::show_levels) instead
     };
     std::vector<set_view> set_views_;
     /// Their queue groups (the list and index follow from the pointer), where the frame's sort or

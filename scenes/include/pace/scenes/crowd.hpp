@@ -92,9 +92,8 @@ private:
     status build(const animated_model& agent);
     status build_skeleton_view(const animated_model& agent);
     void update();
-    /// Agent i's animation at `cycle` of its schedule.
-    instance_animation animation_at(std::uint32_t i, std::uint32_t cycle) const;
-    /// Its clips and their blend there (what changes as it sets off or stops).
+    /// Agent i's clips and their blend at `cycle` of its schedule (what changes as it sets off
+    /// or stops; its animation's start and speed stay).
     void set_clips(instance_animation& a, std::uint32_t i, std::uint32_t cycle) const;
 
     backend& backend_;
@@ -105,8 +104,6 @@ private:
     float eye_height() const { return 6.0f + 0.01f * half_; }  // the camera's
     std::unique_ptr<instance_set> agents_;
     std::unique_ptr<walkers> walkers_;  ///< the application's own state of each agent (crowd_walkers.hpp)
-    std::vector<float> phase_;  ///< each agent's walk phase (its animation's start)
-    std::vector<float> clip_speed_;  ///< and its walk clip's speed, clip seconds per second
     bool animated_ = false;
     std::uint16_t walk_ = 0, idle_ = 0;
     std::uint64_t steps_ = 0;  ///< simulation steps taken: the animation clock is steps_ * step_seconds
