@@ -19,16 +19,17 @@ PACE_UBO(1, 0, 1) uniform material_block {
 
 layout(location = 0) out vec2 v_uv;
 layout(location = 1) flat out vec4 v_tint;
-layout(location = 2) flat out vec3 v_row0;  // the instance's rotation (rows), for the normals
-layout(location = 3) flat out vec3 v_row1;
-layout(location = 4) flat out vec3 v_row2;
+layout(location = 2) flat out vec3 v_light;  // towards the light in the instance's frame, times 1 - ambient
 
 void main() {
     const pace_impostor at = pace_impostor_place(position, uv, material.atlas, pace_instance_row0, pace_instance_row1, pace_instance_row2);
     v_uv = at.uv;
     v_tint = pace_instance_tint;
-    v_row0 = pace_instance_row0.xyz / at.scale;
-    v_row1 = pace_instance_row1.xyz / at.scale;
-    v_row2 = pace_instance_row2.xyz / at.scale;
+    // The rows are the rotation times the scale: the light through their transpose, over the
+    // scale, is the light in the instance's frame (what the world normal's dot product with it
+    // was, taken on the texel's own normal).
+    const vec3 l = material.light_direction.xyz;
+    const vec3 turned = fma(pace_instance_row2.xyz, vec3(l.z), fma(pace_instance_row1.xyz, vec3(l.y), pace_instance_row0.xyz * l.x));
+    v_light = turned * ((1.0 - material.light_direction.w) / at.scale);
     gl_Position = pace_clip(at.world);
 }
