@@ -9,6 +9,7 @@ add_library(pace_device
   src/memory_ledger.cpp
   src/null_backend.cpp
   src/pipeline.cpp
+  src/rasterizer_memory.cpp
   src/render_thread.cpp
   src/texture.cpp
   src/validating_backend.cpp

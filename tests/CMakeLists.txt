@@ -36,6 +36,7 @@ add_executable(pace_unit_tests
   unit/test_level_pick.cpp
   unit/test_set_records.cpp
   unit/test_byte_mask.cpp
+  unit/test_rasterizer_memory.cpp
   unit/test_instance_set.cpp
   unit/test_placed_set.cpp
   unit/test_composite.cpp

@@ -1,5 +1,6 @@
 #include "gl_device.hpp"
 
+#include "pace/device/rasterizer_memory.hpp"
 #include "pace/gl/gl_backend.hpp"
 
 namespace pace::gl {
@@ -55,6 +56,7 @@ status gl_device::init() {
                                                                 ": OpenGL 4.5 core profile requested; got " +
                                                                 (version ? version : "no version string"));
     device_ = {renderer ? renderer : "unknown renderer", std::string("OpenGL ") + (version ? version : "")};
+    if (options_.keep_rasterizer_memory) (void)keep_rasterizer_memory(device_.name);
 
     api.Enable(GL_DEBUG_OUTPUT);
     if (options_.validation) api.Enable(GL_DEBUG_OUTPUT_SYNCHRONOUS);

@@ -5,6 +5,7 @@
 
 #include "pace/device/handle_error.hpp"
 #include "pace/device/pass_constants.hpp"
+#include "pace/device/rasterizer_memory.hpp"
 #include "pace/vk/vk_backend.hpp"
 #include "vk_recorder.hpp"
 
@@ -142,6 +143,7 @@ status vk_device::init_device() {
                                           std::to_string(VK_API_VERSION_MAJOR(ctx.gpu_props.apiVersion)) + "." +
                                           std::to_string(VK_API_VERSION_MINOR(ctx.gpu_props.apiVersion)) + "." +
                                           std::to_string(VK_API_VERSION_PATCH(ctx.gpu_props.apiVersion))};
+    if (options_.keep_rasterizer_memory) (void)keep_rasterizer_memory(device_.name);
 
     ctx.memory = std::make_unique<vk_memory>(ctx.gpu, ctx.device, ledger_);
     // Pace's own device has what GPU work needs (create_device); an application's says so.

@@ -44,6 +44,7 @@
 #include "pace/device/pass_constants.hpp"
 #include "pace/device/pipeline.hpp"
 #include "pace/device/program.hpp"
+#include "pace/device/rasterizer_memory.hpp"
 #include "pace/device/render_target.hpp"
 #include "pace/device/render_thread.hpp"
 #include "pace/device/texture.hpp"

@@ -43,6 +43,11 @@ struct backend_options {
     bool validate = true;
 #endif
     bool gpu_timers = true;       ///< timestamp queries per pass (on some drivers they serialise work)
+    /// On a software rasterizer (llvmpipe, lavapipe), keep the memory its threads free each frame
+    /// instead of handing it back to the system and faulting it in again the next
+    /// (rasterizer_memory.hpp: glibc's trim threshold raised, process-wide). Off: the C library's
+    /// allocator as the application left it.
+    bool keep_rasterizer_memory = true;
     /// The most device memory its buffers, textures and targets may hold together (memory_ledger.hpp);
     /// 0: the process's budget (budget.hpp).
     std::uint64_t memory_budget = 0;
