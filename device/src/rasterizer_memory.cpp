@@ -5,6 +5,9 @@
 #endif
 
 namespace pace {
+namespace {
+constexpr int trim_threshold = 64 << 20;  // bytes
+}  // namespace
 
 bool is_software_rasterizer(std::string_view device_name) {
     for (std::string_view name : {"llvmpipe", "lavapipe", "softpipe"})
@@ -18,7 +21,7 @@ bool keep_rasterizer_memory(std::string_view device_name) {
     // Setting the threshold also fixes glibc's mmap threshold at its default (it no longer
     // grows with what is freed); the rasterizers' large blocks come from their heaps' tops,
     // which is what the threshold keeps.
-    static const bool raised = mallopt(M_TRIM_THRESHOLD, rasterizer_trim_threshold) == 1;
+    static const bool raised = mallopt(M_TRIM_THRESHOLD, trim_threshold) == 1;
     return raised;
 #else
     (void)device_name;

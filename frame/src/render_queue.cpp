@@ -333,9 +333,11 @@ void render_queue::insert_visible(const instance_set& set, std::uint32_t set_ind
     // variant) numbers.
     in_order_table table;
     const bool sixteen = groups <= 2 && combos.size() <= 16 && has_key_sixteen();
-    for (std::size_t k = 0; k < combos.size() && k < 16; ++k)
-        table.source[k] = combos[k].source, table.group[k] = combos[k].loose == no_group ? 2u : combos[k].loose;
-    for (std::size_t k = combos.size(); k < 16; ++k) table.group[k] = 2;
+    if (sixteen)
+        for (std::size_t k = 0; k < 16; ++k) {
+            table.source[k] = k < combos.size() ? combos[k].source : 0;
+            table.group[k] = k < combos.size() && combos[k].loose != no_group ? combos[k].loose : 2u;
+        }
     parallel_for(std::size_t(0), chunks, [&](std::size_t c) {
         std::size_t v = base + scratch_.chunk_visible[c];
         std::uint64_t* order = order_.data() + order_base + scratch_.chunk_sorted[c];

@@ -2,15 +2,6 @@
 
 #include "pace/device/rasterizer_memory.hpp"
 
-// The sanitizers' allocators answer mallopt with a refusal.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define PACE_TEST_SANITIZED_ALLOCATOR 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define PACE_TEST_SANITIZED_ALLOCATOR 1
-#endif
-#endif
-
 namespace pace {
 namespace {
 
@@ -29,8 +20,8 @@ TEST(rasterizer_memory, only_a_software_rasterizer_changes_the_allocator) {
     // Once per process: asking again answers as the first time did.
     const bool raised = keep_rasterizer_memory("llvmpipe (LLVM 15.0.6, 256 bits)");
     EXPECT_EQ(keep_rasterizer_memory("llvmpipe (LLVM 15.0.6, 256 bits)"), raised);
-#if defined(__GLIBC__) && !defined(PACE_TEST_SANITIZED_ALLOCATOR)
-    EXPECT_TRUE(raised);  // glibc's own allocator accepts the threshold
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+    EXPECT_TRUE(raised);  // glibc's own allocator accepts the threshold (the sanitizers' refuse it)
 #endif
 }
 

@@ -18,11 +18,8 @@ namespace pace {
 /// software rasterizers (llvmpipe, lavapipe, softpipe; zink reports the device under it).
 bool is_software_rasterizer(std::string_view device_name);
 
-/// The trim threshold keep_rasterizer_memory sets: above a large crowd's frame on llvmpipe.
-inline constexpr int rasterizer_trim_threshold = 64 << 20;
-
-/// Raises the C library's trim threshold to rasterizer_trim_threshold (mallopt, process-wide,
-/// once) where `device_name` is a software rasterizer and the C library is glibc; returns whether
+/// Raises the C library's trim threshold to 64 MiB, above a large crowd's frame on llvmpipe
+/// (mallopt, process-wide, once) where `device_name` is a software rasterizer and the C library is glibc; returns whether
 /// the threshold is raised (false for other devices, other C libraries, and an allocator that
 /// refuses mallopt, as the sanitizers' do).
 bool keep_rasterizer_memory(std::string_view device_name);
